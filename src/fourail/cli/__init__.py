@@ -1,0 +1,47 @@
+"""Command-line interface: ``fourail <command> ...``.
+
+Each sub-command lives in its own module exposing ``add_parser(subparsers)``
+(which registers the command and sets ``func``) and is listed in `_COMMANDS`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from ..validation import InputError
+
+_COMMANDS = (
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="fourail",
+        description="Wheels rolling on a periodically supported rail: the Fourier-series method.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in _COMMANDS:
+        importlib.import_module(f"{__name__}.{name}").add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except InputError as exc:
+        print(f"fourail: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("fourail: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

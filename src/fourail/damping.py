@@ -1,0 +1,100 @@
+"""Damping conventions: how a loss factor turns a real stiffness into a complex one.
+
+Time factor is :math:`e^{+i\\omega t}` throughout fourail. A spring of real
+stiffness ``k`` and loss factor ``eta`` has the complex dynamic stiffness
+``k * factor(eta, omega)`` with
+
+``hysteretic`` (default)
+    ``1 + i*eta*sgn(omega)``. The only choice of the three for which the
+    responses at ``+omega`` and ``-omega`` are complex conjugates, so that time
+    responses are real. At ``omega = 0`` the loss term vanishes (``sgn 0 = 0``):
+    the static stiffness is real.
+``constant``
+    ``1 + i*eta`` for every ``omega``, including negative and zero frequency.
+    Responses at ``-omega`` are then not the conjugates of those at ``+omega``.
+``viscous``
+    ``1 + i*eta*omega/omega_ref``: a dashpot of coefficient
+    ``eta*k/omega_ref`` [N s/m] in parallel with the spring. It equals the
+    hysteretic value at ``omega = omega_ref`` and can be represented exactly
+    by a time-domain model.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+__all__ = ["Damping", "DAMPING_KINDS"]
+
+DAMPING_KINDS = ("hysteretic", "constant", "viscous")
+
+
+@dataclass(frozen=True, kw_only=True)
+class Damping:
+    """Convention by which loss factors enter the complex stiffnesses.
+
+    Attributes
+    ----------
+    kind : {"hysteretic", "constant", "viscous"}
+        See the module documentation.
+    reference_frequency : float
+        Frequency ``f_ref`` [Hz] at which a ``viscous`` element has the loss
+        factor it is given (``omega_ref = 2*pi*f_ref``). Unused by the other kinds.
+    """
+
+    kind: Literal["hysteretic", "constant", "viscous"] = "hysteretic"
+    reference_frequency: float = 1000.0
+
+    def __post_init__(self) -> None:
+        if self.kind not in DAMPING_KINDS:
+            raise ValueError(
+                f"damping: unknown kind {self.kind!r}; accepted: {', '.join(DAMPING_KINDS)}"
+            )
+        f = self.reference_frequency
+        if not (isinstance(f, (int, float)) and math.isfinite(f) and f > 0):
+            raise ValueError(
+                f"damping.reference_frequency must be a finite number > 0 Hz, got {f!r}"
+            )
+
+    @property
+    def reference_omega(self) -> float:
+        """Reference radian frequency ``omega_ref`` [rad/s] of the viscous kind."""
+        return 2.0 * math.pi * self.reference_frequency
+
+    def factor(self, loss_factor: float, omega: ArrayLike) -> np.ndarray:
+        """Complex factor multiplying a real stiffness.
+
+        Parameters
+        ----------
+        loss_factor : float
+            Loss factor ``eta`` [-], ``>= 0``.
+        omega : array_like
+            Radian frequency [rad/s]; may be negative (complex-valued allowed
+            only for ``constant`` and ``viscous``, which are analytic in omega).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``1 + i*eta*sgn(omega)``, ``1 + i*eta`` or ``1 + i*eta*omega/omega_ref``.
+        """
+        omega = np.asarray(omega)
+        if self.kind == "hysteretic":
+            return 1.0 + 1j * loss_factor * np.sign(np.real(omega))
+        if self.kind == "constant":
+            return np.full(np.shape(omega), 1.0 + 1j * loss_factor, dtype=complex)
+        return 1.0 + 1j * loss_factor * omega / self.reference_omega
+
+    def dashpot(self, stiffness: float, loss_factor: float) -> float:
+        """Viscous dashpot coefficient [N s/m] equivalent to ``stiffness, loss_factor``.
+
+        Only meaningful for the ``viscous`` kind: ``c = eta*k/omega_ref``.
+        """
+        if self.kind != "viscous":
+            raise ValueError(
+                f"damping.kind is {self.kind!r}: only 'viscous' damping maps exactly to dashpots"
+            )
+        return loss_factor * stiffness / self.reference_omega
