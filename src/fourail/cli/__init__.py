@@ -13,6 +13,7 @@ import sys
 from ..validation import InputError
 
 _COMMANDS = (
+    "roughness",
 )
 
 
