@@ -494,8 +494,10 @@ def contact_filter_2d(
 
     .. math:: |H(k)|^2 \\to \\frac{4}{\\pi \\sqrt{1 + \\beta^2}\\,(ka)^3},
 
-    a fall of 30 dB per decade (9 dB per octave), smooth (the lateral
-    averaging fills in the zeros of the one-dimensional filter).
+    a fall of 30 dB per decade (9 dB per octave). The lateral averaging fills
+    in the zeros of the one-dimensional filter; a ripple about the asymptote
+    remains whose relative size decays as ``(ka)^{-1/2}`` and which averages
+    out over a 1/3-octave band.
     """
     k = _check_wavenumber(wavenumber)
     a = check_positive("half_length", half_length, "m")
