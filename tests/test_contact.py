@@ -289,7 +289,7 @@ def test_band_attenuation_of_the_paper_contact_is_small_above_5_cm():
     c = hertz_contact(100e3, 0.575, 0.3)
     lam = np.array([0.1, 0.05, 0.02, 0.01, 0.005])
     att = contact_filter_band_db(lam, c.semi_axis_longitudinal)
-    assert np.all(np.diff(att) < 0)  # monotone fall below the first zero region
+    assert np.all(np.diff(att) < 0)  # band levels fall monotonically with wavelength
     assert att[0] > -0.5 and att[1] > -2.0
     assert att[-1] < -10.0
 

@@ -253,6 +253,8 @@ def test_too_short_period_and_too_coarse_sampling_are_reported():
         realise_profile(s, -1.0)
     with pytest.raises(InputError, match="realisations"):
         realise_profile(s, 1.2, realisations=0)
+    with pytest.raises(InputError, match="overlap"):
+        realise_profile(RoughnessSpectrum((0.1, 0.09), (0.0, 0.0)), 6.0)
 
 
 def test_analyse_rejects_uneven_sampling():

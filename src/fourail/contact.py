@@ -510,13 +510,17 @@ def contact_filter_2d(
     n_nodes = 2 ** np.ceil(np.log2(64.0 + 16.0 * periods)).astype(int)
     out = np.empty_like(x)
     for n in np.unique(n_nodes):
-        sel = n_nodes == n
+        idx = np.flatnonzero(n_nodes == n)
         t, w = _gauss_legendre(int(n))
-        u = x[sel, None] * np.sqrt(1.0 + (beta * t[None, :]) ** 2)
-        small = u < 1e-4
-        us = np.where(small, 1.0, u)
-        f = np.where(small, 1.0 - u**2 / 8.0, 2.0 * special.j1(us) / us) ** 2
-        out[sel] = f @ w
+        root = np.sqrt(1.0 + (beta * t) ** 2)
+        rows = max(1, 2**22 // int(n))  # bound the work array to ~32 MB
+        for start in range(0, idx.size, rows):
+            sel = idx[start : start + rows]
+            u = x[sel, None] * root[None, :]
+            small = u < 1e-4
+            us = np.where(small, 1.0, u)
+            f = np.where(small, 1.0 - u**2 / 8.0, 2.0 * special.j1(us) / us) ** 2
+            out[sel] = f @ w
     return out.reshape(k.shape)
 
 

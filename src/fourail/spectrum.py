@@ -525,6 +525,11 @@ def realise_profile(
         raise InputError(f"realisations must be an integer >= 1, got {realisations!r}")
     short, long_ = band_edges(np.asarray(spectrum.wavelength_m))
     short, long_ = np.atleast_1d(short), np.atleast_1d(long_)
+    if np.any(short[:-1] < long_[1:] * (1.0 - 1e-12)):
+        raise InputError(
+            "spectrum bands overlap: centres closer than 1/3 octave cannot each own the lines of "
+            "their band; interpolate the spectrum onto 1/3-octave bands first"
+        )
     if n_samples is None:
         n = _default_samples(p, float(short.min()))
     else:
