@@ -337,3 +337,26 @@ def test_filter_input_errors():
         contact_filter_1d(10.0, A, weighting="gauss")
     with pytest.raises(InputError, match="half_width"):
         contact_filter_band_db(0.01, A, model="2d")
+
+
+def test_filtered_profile_band_levels_drop_by_the_band_attenuation():
+    """Realise the ISO 3095 curve over 100 bays, filter it, analyse it: levels fall by the band attenuation.
+
+    The profile's lines are evenly spaced in k with equal energy, while the
+    band attenuation assumes energy evenly spread in ln k; over a band of
+    relative width 0.23 the two weightings differ by up to +-12 %, which moves
+    the band mean of a steep |H|^2 by a few tenths of a dB: hence 0.5 dB, and
+    0.01 dB where the attenuation is below 1 dB.
+    """
+    from fourail.spectrum import analyse_profile, load_spectrum_preset, realise_profile
+
+    s = load_spectrum_preset("iso3095")
+    period = 60.0
+    x, z = realise_profile(s, period, seed=2)
+    for model, kw in (("1d", {}), ("2d", dict(half_width=B, alpha=0.5))):
+        zf = apply_contact_filter(z, period, A, model=model, **kw)
+        drop = np.array(analyse_profile(x, zf, period, band_wavelengths=s.wavelength_m).level_db) - s.level_db
+        att = contact_filter_band_db(s.wavelength_m, A, model=model, **kw)
+        assert np.all(np.abs(drop - att) < 0.5)
+        mild = att > -1.0
+        assert np.all(np.abs(drop - att)[mild] < 0.01)
