@@ -59,7 +59,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.linalg import expm
 
-from ..track import Track
+from ..track import TabulatedSupport, Track
 from ..validation import InputError, check_finite_array
 
 __all__ = ["stationary_receptance", "transfer_receptance", "floquet_multipliers"]
@@ -90,6 +90,19 @@ class _Beam:
     scale: float  # L^3 / EI0 [m/N]: w = scale * w~ for a unit force
 
 
+def _support_stiffness(track: Track, omega: np.ndarray) -> np.ndarray:
+    """Complex ``k_s(omega)`` [N/m] of the track's support.
+
+    A :class:`~fourail.track.TabulatedSupport` is evaluated through its
+    ``stiffness_at`` method: its data field ``stiffness`` (the table) hides
+    the ``stiffness(omega, damping)`` method that other supports provide.
+    """
+    table_lookup = getattr(track.support, "stiffness_at", None)
+    if isinstance(track.support, TabulatedSupport) and callable(table_lookup):
+        return np.asarray(table_lookup(omega), dtype=complex)
+    return np.asarray(track.support_stiffness(omega), dtype=complex)
+
+
 def _beam_data(track: Track, omega: np.ndarray) -> _Beam:
     rail = track.rail
     spacing = track.sleeper_spacing
@@ -107,8 +120,7 @@ def _beam_data(track: Track, omega: np.ndarray) -> _Beam:
     if rail.theory == "timoshenko":
         a[:, 0, 2] = ei0 / (ga * spacing**2)
         a[:, 3, 1] = -rail.density * rail.second_moment * omega**2 * spacing**2 / ei0
-    ks = np.asarray(track.support_stiffness(omega), dtype=complex)
-    ks = np.broadcast_to(ks, omega.shape) * spacing**3 / ei0
+    ks = np.broadcast_to(_support_stiffness(track, omega), omega.shape) * spacing**3 / ei0
     if not np.all(np.isfinite(ks)):
         raise InputError("support stiffness must be finite at every omega")
     growth = np.max(np.abs(np.linalg.eigvals(a).real), axis=-1)
@@ -182,26 +194,38 @@ def _solvents(k_bay: np.ndarray, support: np.ndarray, omega: np.ndarray) -> tupl
     hat_y = a1.copy()
     ref = np.linalg.norm(a1, axis=(1, 2))
     active = np.ones(omega.size, dtype=bool)
-    for _ in range(_CR_MAX_ITER):
-        idx = np.nonzero(active)[0]
-        if idx.size == 0:
-            break
-        b0, b1, b2 = a0[idx], a1[idx], a2[idx]
-        s0 = np.linalg.solve(b1, b0)
-        s2 = np.linalg.solve(b1, b2)
-        a0[idx] = -b0 @ s0
-        a2[idx] = -b2 @ s2
-        a1[idx] = b1 - b0 @ s2 - b2 @ s0
-        hat_x[idx] -= b2 @ s0
-        hat_y[idx] -= b0 @ s2
-        small = np.maximum(np.linalg.norm(a0[idx], axis=(1, 2)), np.linalg.norm(a2[idx], axis=(1, 2)))
-        active[idx[small <= 1e-17 * ref[idx]]] = False
-    x = -np.linalg.solve(hat_x, k_bay[:, 2:, :2])
-    y = -np.linalg.solve(hat_y, k_bay[:, :2, 2:])
-    rho = np.maximum(
-        np.max(np.abs(np.linalg.eigvals(x)), axis=-1), np.max(np.abs(np.linalg.eigvals(y)), axis=-1)
-    )
-    bad = active | ~np.isfinite(rho) | (rho >= 1.0 - 1e-12)
+    with np.errstate(all="ignore"):  # lossless pass bands diverge; detected below
+        for _ in range(_CR_MAX_ITER):
+            idx = np.nonzero(active)[0]
+            if idx.size == 0:
+                break
+            b0, b1, b2 = a0[idx], a1[idx], a2[idx]
+            finite = np.all(np.isfinite(b1), axis=(1, 2))
+            if not np.all(finite):
+                active[idx[~finite]] = False  # left marked as failed through `hat_x`
+                hat_x[idx[~finite]] = np.nan
+                idx, b0, b1, b2 = idx[finite], b0[finite], b1[finite], b2[finite]
+            s0 = np.linalg.solve(b1, b0)
+            s2 = np.linalg.solve(b1, b2)
+            a0[idx] = -b0 @ s0
+            a2[idx] = -b2 @ s2
+            a1[idx] = b1 - b0 @ s2 - b2 @ s0
+            hat_x[idx] -= b2 @ s0
+            hat_y[idx] -= b0 @ s2
+            small = np.maximum(np.linalg.norm(a0[idx], axis=(1, 2)), np.linalg.norm(a2[idx], axis=(1, 2)))
+            active[idx[small <= 1e-17 * ref[idx]]] = False
+        ok = ~active & np.all(np.isfinite(hat_x), axis=(1, 2)) & np.all(np.isfinite(hat_y), axis=(1, 2))
+        x = np.full_like(hat_x, np.nan)
+        y = np.full_like(hat_y, np.nan)
+        x[ok] = -np.linalg.solve(hat_x[ok], k_bay[ok, 2:, :2])
+        y[ok] = -np.linalg.solve(hat_y[ok], k_bay[ok, :2, 2:])
+        ok &= np.all(np.isfinite(x), axis=(1, 2)) & np.all(np.isfinite(y), axis=(1, 2))
+        rho = np.full(omega.size, np.inf)
+        rho[ok] = np.maximum(
+            np.max(np.abs(np.linalg.eigvals(x[ok])), axis=-1),
+            np.max(np.abs(np.linalg.eigvals(y[ok])), axis=-1),
+        )
+    bad = ~ok | (rho >= 1.0 - 1e-12)
     if np.any(bad):
         f_bad = omega[np.argmax(bad)] / (2 * math.pi)
         raise InputError(

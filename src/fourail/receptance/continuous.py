@@ -1,0 +1,495 @@
+"""Closed-form receptances of a rail on a continuous (Winkler) foundation.
+
+These are the continuous-support limits against which the periodic-track
+receptances are checked: a Timoshenko (or Euler-Bernoulli) beam on a
+foundation of complex dynamic stiffness per unit length ``k_f(omega)``
+[N/m^2]; for a discretely supported track the limit is ``k_f = k_s / L``.
+
+Conventions
+-----------
+SI units; radian frequencies [rad/s]; time factor ``exp(+i*omega*t)``;
+displacement and load positive downwards. For a field
+``exp(i*beta*x) * exp(i*omega*t)`` the beam equations (paper Eqs. 1a-1b,
+complex ``EI``, ``kappa*A*G``) plus the foundation give the dynamic
+stiffness in wavenumber ``beta`` [rad/m]
+
+.. math::
+
+    D(\\beta, \\omega) = \\frac{P(\\beta, \\omega)}{EI\\beta^2 + \\kappa AG - \\rho I\\omega^2},\\quad
+    P = EI\\,\\kappa AG\\,\\beta^4
+        + \\beta^2\\,[EI(k_f - \\rho A\\omega^2) - \\kappa AG\\,\\rho I\\omega^2]
+        + (k_f - \\rho A\\omega^2)(\\kappa AG - \\rho I\\omega^2),
+
+and for Euler-Bernoulli ``D = EI beta^4 - rho A omega^2 + k_f``. A unit
+point load at ``x = 0`` gives ``w(x) = (1/2 pi) int exp(i beta x) / D d beta``.
+
+A unit load ``exp(i Omega t)`` moving at ``x = c t`` (``c > 0``, towards
+``+x``) gives, at ``x = c t + d``, the steady displacement
+``exp(i Omega t) r(Omega; d)`` with
+
+.. math:: r(\\Omega; d) = \\frac{1}{2\\pi}\\int_{-\\infty}^{\\infty}
+          \\frac{e^{i\\beta d}}{D(\\beta, \\Omega - \\beta c)}\\,d\\beta .
+
+Both integrals are evaluated by residues. For ``d > 0`` the contour closes
+in the upper half plane (poles with ``Im beta > 0``), for ``d < 0`` in the
+lower one; for ``d = 0`` the integrand decays like ``1/beta^2``
+(Timoshenko) or ``1/beta^4`` (Euler-Bernoulli) so either closure is
+valid and the two agree; the upper one is used.
+
+For the moving load the substitution ``omega = Omega - beta c`` must keep
+``1/D`` a rational function of ``beta``; that requires loss factors that are
+analytic in ``omega`` (``constant`` or ``viscous`` damping) and a foundation
+stiffness that is a ratio of polynomials in ``omega``
+(:class:`RationalFoundation`). Hysteretic damping, ``1 + i eta sgn(omega)``,
+switches sign at ``beta = Omega/c`` on the real axis; the residue method
+does not apply and :func:`winkler_moving_receptance` raises `InputError`
+(split the integral at ``beta = Omega/c`` and integrate numerically if that
+convention is needed).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+from numpy.polynomial import Polynomial
+from numpy.typing import ArrayLike
+
+from ..damping import Damping
+from ..track import DiscreteSupport, Rail, Track
+from ..validation import InputError, check_finite_array, check_positive
+
+__all__ = [
+    "RationalFoundation",
+    "track_foundation",
+    "winkler_wavenumber_stiffness",
+    "winkler_stationary_receptance",
+    "winkler_moving_receptance",
+    "winkler_critical_speed",
+]
+
+
+# ---------------------------------------------------------------------------
+# foundation models
+# ---------------------------------------------------------------------------
+@dataclass(frozen=True, kw_only=True)
+class RationalFoundation:
+    """Foundation stiffness per length as a ratio of polynomials in ``omega``.
+
+    ``k_f(omega) = sum_i numerator[i] omega^i / sum_i denominator[i] omega^i``
+    [N/m^2], ``omega`` in rad/s.
+
+    Attributes
+    ----------
+    numerator : tuple of complex
+        Coefficients in increasing powers of ``omega`` [N/m^2 (s/rad)^i].
+    denominator : tuple of complex
+        Coefficients in increasing powers of ``omega`` [(s/rad)^i]; default 1.
+    static_stiffness : float
+        Real static stiffness per length ``k_f(0)`` used for the critical
+        speed [N/m^2]; default ``Re(numerator[0]/denominator[0])``.
+    """
+
+    numerator: tuple
+    denominator: tuple = (1.0,)
+    static_stiffness: float | None = None
+
+    def __post_init__(self) -> None:
+        num = np.asarray(self.numerator, dtype=complex)
+        den = np.asarray(self.denominator, dtype=complex)
+        if num.ndim != 1 or den.ndim != 1 or num.size == 0 or den.size == 0:
+            raise InputError("foundation.numerator and foundation.denominator must be non-empty 1-D")
+        if not (np.all(np.isfinite(num)) and np.all(np.isfinite(den))):
+            raise InputError("foundation coefficients must be finite")
+        if den[0] == 0:
+            raise InputError("foundation.denominator[0] must be non-zero (finite static stiffness)")
+        object.__setattr__(self, "numerator", tuple(complex(v) for v in num))
+        object.__setattr__(self, "denominator", tuple(complex(v) for v in den))
+        k0 = (num[0] / den[0]).real if self.static_stiffness is None else self.static_stiffness
+        object.__setattr__(self, "static_stiffness", check_positive("foundation.static_stiffness", k0, "N/m^2"))
+
+    def __call__(self, omega: ArrayLike) -> np.ndarray:
+        """Complex ``k_f(omega)`` [N/m^2] at ``omega`` [rad/s]."""
+        omega = np.asarray(omega)
+        return Polynomial(self.numerator)(omega) / Polynomial(self.denominator)(omega)
+
+    def polynomials(self) -> tuple[Polynomial, Polynomial]:
+        """``(numerator, denominator)`` as :class:`numpy.polynomial.Polynomial` in ``omega``."""
+        return Polynomial(self.numerator), Polynomial(self.denominator)
+
+
+def _loss_polynomial(damping: Damping, loss_factor: float) -> Polynomial:
+    """``factor(eta, omega)`` as a polynomial in omega (constant or viscous damping)."""
+    if damping.kind == "constant":
+        return Polynomial([1.0 + 1j * loss_factor])
+    if damping.kind == "viscous":
+        return Polynomial([1.0, 1j * loss_factor / damping.reference_omega])
+    raise InputError(
+        "damping.kind must be 'constant' or 'viscous' for a moving load on a Winkler beam: "
+        "hysteretic loss factors (sgn omega) are not analytic in omega, so the residue "
+        "method does not apply"
+    )
+
+
+def track_foundation(track: Track) -> RationalFoundation:
+    """Continuous foundation ``k_f = k_s / L`` of a discretely supported track.
+
+    Parameters
+    ----------
+    track : Track
+        A track with a :class:`~fourail.track.DiscreteSupport` (pad, sleeper
+        mass, ballast) and ``constant`` or ``viscous`` damping.
+
+    Returns
+    -------
+    RationalFoundation
+        ``k_f(omega) = k_P (k_B - m_S omega^2) / (L (k_P + k_B - m_S omega^2))``
+        with complex ``k_P``, ``k_B`` [N/m^2].
+
+    Raises
+    ------
+    InputError
+        For other support types or hysteretic damping (use
+        ``lambda w: track.support_stiffness(w) / track.sleeper_spacing`` with
+        :func:`winkler_stationary_receptance` then).
+    """
+    sup = track.support
+    if not isinstance(sup, DiscreteSupport):
+        raise InputError("track_foundation needs a DiscreteSupport (pad, sleeper mass, ballast)")
+    kp = sup.pad.stiffness * _loss_polynomial(track.damping, sup.pad.loss_factor)
+    kb = sup.ballast.stiffness * _loss_polynomial(track.damping, sup.ballast.loss_factor)
+    kb = kb - Polynomial([0.0, 0.0, sup.sleeper_mass])
+    num = kp * kb
+    den = (kp + kb) * track.sleeper_spacing
+    k0 = sup.pad.stiffness * sup.ballast.stiffness / (sup.pad.stiffness + sup.ballast.stiffness)
+    return RationalFoundation(
+        numerator=tuple(num.coef),
+        denominator=tuple(den.coef),
+        static_stiffness=k0 / track.sleeper_spacing,
+    )
+
+
+# ---------------------------------------------------------------------------
+# helpers
+# ---------------------------------------------------------------------------
+def _moduli(rail: Rail, damping: Damping, omega: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    f = damping.factor(rail.loss_factor, omega)
+    return rail.bending_stiffness * f, rail.shear_stiffness * f
+
+
+def winkler_wavenumber_stiffness(
+    rail: Rail, damping: Damping, foundation: Callable[[np.ndarray], np.ndarray], beta: ArrayLike, omega: ArrayLike
+) -> np.ndarray:
+    """Dynamic stiffness ``D(beta, omega)`` [N/m^2] of the beam on a Winkler foundation.
+
+    Parameters
+    ----------
+    rail : Rail
+    damping : Damping
+        Convention for the rail loss factor.
+    foundation : callable
+        ``omega -> k_f`` [rad/s -> N/m^2], complex.
+    beta : array_like
+        Wavenumber [rad/m] of the field ``exp(i beta x)``.
+    omega : array_like
+        Radian frequency [rad/s], broadcast against ``beta``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``D`` such that ``D * W = F`` for ``w = W exp(i(beta x + omega t))``.
+    """
+    beta = np.asarray(beta)
+    omega = np.asarray(omega)
+    ei, ga = _moduli(rail, damping, omega)
+    kf = np.asarray(foundation(omega))
+    ra = rail.mass_per_length * omega**2
+    if rail.theory == "euler-bernoulli":
+        return ei * beta**4 - ra + kf
+    ri = rail.density * rail.second_moment * omega**2
+    return ga * beta**2 - ra + kf - ga**2 * beta**2 / (ei * beta**2 + ga - ri)
+
+
+def _check_1d(name: str, v: ArrayLike) -> np.ndarray:
+    a = check_finite_array(name, v)
+    if a.ndim > 1:
+        raise InputError(f"{name} must be a scalar or 1-D array, got shape {a.shape}")
+    return np.atleast_1d(a)
+
+
+def _upper(beta: np.ndarray) -> np.ndarray:
+    """Choose the square root with positive imaginary part."""
+    return np.where(beta.imag < 0, -beta, beta)
+
+
+# ---------------------------------------------------------------------------
+# stationary load
+# ---------------------------------------------------------------------------
+def winkler_stationary_receptance(
+    rail: Rail,
+    damping: Damping,
+    foundation: Callable[[np.ndarray], np.ndarray],
+    omega: ArrayLike,
+    x: ArrayLike,
+) -> np.ndarray:
+    """Receptance of a beam on a Winkler foundation to a stationary point load.
+
+    Parameters
+    ----------
+    rail : Rail
+        Timoshenko or Euler-Bernoulli rail.
+    damping : Damping
+        Convention for the rail loss factor (any kind: only real ``omega``
+        is used).
+    foundation : callable
+        ``omega -> k_f(omega)`` [rad/s -> N/m^2], complex, e.g.
+        ``lambda w: track.support_stiffness(w) / track.sleeper_spacing``.
+    omega : array_like
+        Radian frequencies [rad/s], scalar or 1-D, any sign, including 0.
+    x : array_like
+        Distances from the load [m], scalar or 1-D (the result depends on
+        ``|x|``).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(len(omega), len(x))`` [m/N]: downward displacement
+        per unit downward load ``exp(i omega t)`` at ``x = 0``.
+
+    Raises
+    ------
+    InputError
+        If inputs are not finite, or a wavenumber is real (no losses and a
+        propagating wave), where the decaying solution is not defined.
+
+    Notes
+    -----
+    ``P(beta) = a (beta^2 - s1)(beta^2 - s2)`` with roots ``s1, s2`` in
+    ``beta^2``; with ``beta_j = sqrt(s_j)``, ``Im beta_j > 0``:
+    ``w(x) = i sum_j N(s_j) exp(i beta_j |x|) / (2 a beta_j (s_j - s_k))``,
+    ``N(s) = EI s + kappa A G - rho I omega^2`` (Timoshenko), and
+    ``w(x) = i sum exp(i beta |x|)/(4 EI beta^3)`` over the two roots of
+    ``beta^4 = (rho A omega^2 - k_f)/EI`` in the upper half plane
+    (Euler-Bernoulli).
+    """
+    w = _check_1d("omega", omega)
+    xs = np.abs(_check_1d("x", x))
+    ei, ga = _moduli(rail, damping, w)
+    ei = np.broadcast_to(ei, w.shape).astype(complex)
+    ga = np.broadcast_to(ga, w.shape).astype(complex)
+    kf = np.broadcast_to(np.asarray(foundation(w), dtype=complex), w.shape)
+    ra = rail.mass_per_length * w**2
+    if rail.theory == "euler-bernoulli":
+        s4 = (ra - kf) / ei
+        root = s4.astype(complex) ** 0.25
+        cands = root[:, None] * np.array([1, 1j, -1, -1j])[None, :]
+        im = cands.imag
+        if np.any(np.min(np.abs(im), axis=1) <= 1e-14 * np.abs(root)):
+            raise InputError("a real wavenumber (undamped propagating wave): give the rail or foundation a loss factor > 0")
+        order = np.argsort(-im, axis=1)[:, :2]
+        b = np.take_along_axis(cands, order, axis=1)  # two roots with Im > 0
+        terms = np.exp(1j * b[:, :, None] * xs[None, None, :]) / (4 * ei[:, None, None] * b[:, :, None] ** 3)
+        return 1j * terms.sum(axis=1)
+    ri = rail.density * rail.second_moment * w**2
+    a = ei * ga
+    bq = ei * (kf - ra) - ga * ri
+    c = (kf - ra) * (ga - ri)
+    disc = np.sqrt(bq * bq - 4 * a * c)
+    sgn = np.where((np.conj(bq) * disc).real >= 0, 1.0, -1.0)
+    q = -0.5 * (bq + sgn * disc)
+    s1 = q / a
+    s2 = c / q
+    s = np.stack([s1, s2], axis=1)
+    b = _upper(np.sqrt(s))
+    if np.any(np.abs(b.imag) <= 1e-14 * np.abs(b)):
+        raise InputError("a real wavenumber (undamped propagating wave): give the rail or foundation a loss factor > 0")
+    numer = ei[:, None] * s + (ga - ri)[:, None]
+    diff = np.stack([s1 - s2, s2 - s1], axis=1)
+    coef = 1j * numer / (2 * a[:, None] * b * diff)
+    return np.einsum("nj,njx->nx", coef, np.exp(1j * b[:, :, None] * xs[None, None, :]))
+
+
+# ---------------------------------------------------------------------------
+# moving load
+# ---------------------------------------------------------------------------
+def winkler_critical_speed(rail: Rail, static_stiffness: float) -> float:
+    """Critical speed [m/s] of the undamped beam on a static Winkler foundation.
+
+    The lowest speed ``c`` at which the undamped dispersion relation
+    ``D(beta, c beta) = 0`` (real moduli, foundation ``k_f(0)``) has a real
+    root ``beta``: a constant load moving at ``c`` then resonates with a
+    free wave whose phase speed equals ``c``, and no bounded steady solution
+    exists for the undamped beam. Euler-Bernoulli: ``(4 k EI / (rho A)^2)^(1/4)``;
+    Timoshenko: the minimum over ``beta`` of the phase speed of the lowest
+    branch.
+
+    Parameters
+    ----------
+    rail : Rail
+    static_stiffness : float
+        Foundation stiffness per length ``k_f(0)`` [N/m^2], > 0.
+    """
+    k = check_positive("static_stiffness", static_stiffness, "N/m^2")
+    ei, ra = rail.bending_stiffness, rail.mass_per_length
+    c_eb = (4 * k * ei / ra**2) ** 0.25
+    if rail.theory == "euler-bernoulli":
+        return c_eb
+    ga, ri = rail.shear_stiffness, rail.density * rail.second_moment
+
+    def phase_speed(beta: np.ndarray) -> np.ndarray:
+        # P(beta, omega) = 0 as a quadratic in omega^2: A W^2 + B W + C = 0
+        qa = ra * ri
+        qb = -(ra * (ei * beta**2 + ga) + ri * (k + ga * beta**2))
+        qc = ei * ga * beta**4 + ei * k * beta**2 + k * ga
+        disc = np.sqrt(qb * qb - 4 * qa * qc)
+        w2 = 2 * qc / (-qb + disc)  # the smaller root, free of cancellation
+        return np.sqrt(w2) / beta
+
+    beta0 = (k / ei) ** 0.25
+    grid = beta0 * np.logspace(-2, 2, 4001)
+    v = phase_speed(grid)
+    i = int(np.argmin(v))
+    lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
+    for _ in range(100):  # golden-section refinement
+        m1 = hi - 0.618033988749895 * (hi - lo)
+        m2 = lo + 0.618033988749895 * (hi - lo)
+        if phase_speed(np.array(m1)) < phase_speed(np.array(m2)):
+            hi = m2
+        else:
+            lo = m1
+    return float(phase_speed(np.array(0.5 * (lo + hi))))
+
+
+def _moving_polynomials(
+    rail: Rail, damping: Damping, foundation: RationalFoundation, big_omega: float, speed: float, ell: float
+) -> tuple[Polynomial, Polynomial]:
+    """``(N, P)`` with ``1/D(beta, Omega - beta c) = N(t)/P(t)``, ``t = beta*ell``."""
+    beta = Polynomial([0.0, 1.0 / ell])
+    om = big_omega - speed * beta
+    fac = _loss_polynomial(damping, rail.loss_factor)(om)
+    num_f, den_f = foundation.polynomials()
+    kn, kd = num_f(om), den_f(om)
+    ra = rail.mass_per_length * om**2
+    ei = rail.bending_stiffness * fac
+    if rail.theory == "euler-bernoulli":
+        return kd, ei * beta**4 * kd + kn - ra * kd
+    ga = rail.shear_stiffness * fac
+    ri = rail.density * rail.second_moment * om**2
+    numer = kd * (ei * beta**2 + ga - ri)
+    p = ei * ga * beta**4 * kd + beta**2 * (ei * (kn - ra * kd) - ga * ri * kd) + (kn - ra * kd) * (ga - ri)
+    return numer, p
+
+
+def _trim(p: Polynomial) -> Polynomial:
+    coef = p.coef
+    scale = np.max(np.abs(coef))
+    keep = np.nonzero(np.abs(coef) > 1e-14 * scale)[0]
+    return Polynomial(coef[: keep[-1] + 1])
+
+
+def winkler_moving_receptance(
+    rail: Rail,
+    damping: Damping,
+    foundation: RationalFoundation,
+    Omega: ArrayLike,
+    speed: float,
+    offset: ArrayLike = 0.0,
+) -> np.ndarray:
+    """Steady receptance of a Winkler beam to a moving harmonic point load.
+
+    Parameters
+    ----------
+    rail : Rail
+        Timoshenko or Euler-Bernoulli rail.
+    damping : Damping
+        ``constant`` or ``viscous`` (analytic in omega); it sets the rail
+        loss factor's frequency dependence (the foundation carries its own).
+    foundation : RationalFoundation
+        ``k_f(omega)`` [N/m^2] as a ratio of polynomials, e.g.
+        :func:`track_foundation`.
+    Omega : array_like
+        Load frequencies [rad/s], scalar or 1-D, any sign, including 0.
+    speed : float
+        Load speed ``c`` [m/s] towards ``+x``; ``0 < c < c_cr`` with ``c_cr``
+        from :func:`winkler_critical_speed` at ``foundation.static_stiffness``.
+    offset : array_like
+        Observation point relative to the load, ``d`` [m] (``d > 0`` ahead
+        of the load), scalar or 1-D.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(len(Omega), len(offset))`` [m/N]: ``r(Omega; d)``,
+        the downward displacement at ``x = c t + d`` divided by the downward
+        load ``exp(i Omega t)`` at ``x = c t``.
+
+    Raises
+    ------
+    InputError
+        Hysteretic damping; ``speed`` not in ``(0, c_cr)``; a pole on the
+        real ``beta`` axis; non-finite input.
+
+    Notes
+    -----
+    ``r = (1/2 pi) int exp(i beta d) N(beta)/P(beta) d beta`` with
+    polynomials ``N``, ``P`` in ``beta`` obtained by substituting
+    ``omega = Omega - beta c`` into ``D`` and clearing the foundation's
+    denominator. By residues, ``r = i sum_{Im beta_p > 0} N/P' exp(i beta_p d)``
+    for ``d >= 0`` and ``r = -i sum_{Im beta_p < 0} ...`` for ``d < 0``.
+    The roots are found as companion-matrix eigenvalues of the polynomial in
+    the scaled wavenumber ``beta * ell`` (``ell = (EI/k_f(0))^(1/4)``) and
+    refined by Newton steps.
+    """
+    if not isinstance(foundation, RationalFoundation):
+        raise InputError("foundation must be a RationalFoundation (polynomial ratio in omega)")
+    _loss_polynomial(damping, 0.0)  # rejects hysteretic damping
+    om = _check_1d("Omega", Omega)
+    d = _check_1d("offset", offset)
+    c = check_positive("speed", speed, "m/s")
+    c_cr = winkler_critical_speed(rail, foundation.static_stiffness)
+    if c >= c_cr:
+        raise InputError(
+            f"speed must be below the critical speed {c_cr:.6g} m/s of the beam on its "
+            f"foundation (no steady solution at or above it), got {c!r}"
+        )
+    ell = (rail.bending_stiffness / foundation.static_stiffness) ** 0.25
+    out = np.empty((om.size, d.size), dtype=complex)
+    for i, big in enumerate(om):
+        numer, p = _moving_polynomials(rail, damping, foundation, float(big), c, ell)
+        p = _trim(p)
+        norm = np.max(np.abs(p.coef))
+        p, numer = p / norm, numer / norm
+        dp = p.deriv()
+        roots = p.roots()
+        for _ in range(3):
+            step = p(roots) / dp(roots)
+            ok = np.isfinite(step)
+            roots = np.where(ok, roots - np.where(ok, step, 0), roots)
+        if np.any(np.abs(roots.imag) <= 1e-12 * np.maximum(np.abs(roots), 1.0)):
+            raise InputError(
+                f"a pole on the real wavenumber axis at Omega = {big!r} rad/s (undamped wave "
+                "travelling with the load): the steady receptance is not defined"
+            )
+        res = numer(roots) / dp(roots)  # residues in t = beta*ell; d beta = dt/ell
+        upper = roots.imag > 0
+        for j, dj in enumerate(d):
+            kb = roots * (dj / ell)
+            if dj >= 0:
+                out[i, j] = 1j * np.sum(res[upper] * np.exp(1j * kb[upper])) / ell
+            else:
+                out[i, j] = -1j * np.sum(res[~upper] * np.exp(1j * kb[~upper])) / ell
+    return out
+
+
+def _lower_closure(rail: Rail, damping: Damping, foundation: RationalFoundation, big_omega: float, speed: float) -> complex:
+    """``r(Omega; 0)`` from the lower-half-plane closure (valid since the integrand is O(beta^-2))."""
+    ell = (rail.bending_stiffness / foundation.static_stiffness) ** 0.25
+    numer, p = _moving_polynomials(rail, damping, foundation, big_omega, speed, ell)
+    p = _trim(p)
+    roots = p.roots()
+    lower = roots.imag < 0
+    return complex(-1j * np.sum(numer(roots[lower]) / p.deriv()(roots[lower])) / ell)
+
+
