@@ -1,0 +1,321 @@
+"""Result of a time-domain run: histories per wheel and their force harmonics.
+
+Time origin: ``t = 0`` is the instant at which wheel ``l`` is at its
+``position`` ``a_l`` (``x_l(t) = a_l + c t``). The run starts at negative
+time (lead-in) and the analysis window is ``0 <= t <= t_end``.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from ..validation import InputError
+from ..wheel import Wheel
+
+__all__ = ["ForceComponent", "TimeDomainResult"]
+
+
+@dataclass(frozen=True)
+class ForceComponent:
+    """One harmonic of a wheel/rail force.
+
+    The force is ``P(t) = sum over +-omega of P~ exp(i omega t)``, so that a
+    component at ``f > 0`` contributes ``2 |P~| cos(2 pi f t + angle(P~))``.
+
+    Attributes
+    ----------
+    frequency_hz : float
+        Frequency ``f`` [Hz].
+    amplitude : complex
+        Complex amplitude ``P~`` [N] (time origin: wheel at its ``position``).
+    amplitude_n : float
+        Single-sided amplitude ``2 |P~|`` [N] (``|P~|`` for the mean, ``f = 0``).
+    phase_rad : float
+        ``angle(P~)`` [rad].
+    """
+
+    frequency_hz: float
+    amplitude: complex
+    amplitude_n: float
+    phase_rad: float
+
+    def to_dict(self) -> dict[str, float]:
+        """``{"frequency_hz", "amplitude_n", "phase_rad"}`` (the JSON component format)."""
+        return {"frequency_hz": self.frequency_hz, "amplitude_n": self.amplitude_n, "phase_rad": self.phase_rad}
+
+
+def fourier_coefficients(t: np.ndarray, y: np.ndarray, f1: float, orders: np.ndarray, periods: int) -> np.ndarray:
+    """``(1/T) int_0^T y(t) exp(-i 2 pi m f1 t) dt`` over ``T = periods / f1`` from ``t = t[0]``.
+
+    Samples are assumed uniform; when ``T`` is a whole number of steps the
+    rectangle rule is used (exact for the trigonometric interpolant of a
+    periodic signal), otherwise the trapezoidal rule with the last partial
+    step interpolated linearly.
+    """
+    dt = t[1] - t[0]
+    T = periods / f1
+    nsteps = T / dt
+    t0 = t[0]
+    if abs(nsteps - round(nsteps)) < 1e-6 * max(1.0, nsteps):
+        n = int(round(nsteps))
+        tt, yy = t[:n], y[:n]
+        w = np.full(n, dt)
+    else:
+        n = int(math.floor(nsteps))
+        frac = nsteps - n
+        y_end = y[n] + frac * (y[n + 1] - y[n])
+        tt = np.append(t[: n + 1], t0 + T)
+        yy = np.append(y[: n + 1], y_end)
+        w = np.full(n + 2, dt)
+        w[0] = w[n] = 0.5 * dt
+        w[n] = 0.5 * dt + 0.5 * frac * dt
+        w[n + 1] = 0.5 * frac * dt
+    phase = np.exp(-2j * math.pi * f1 * np.multiply.outer(orders, tt))
+    return phase @ (w * yy) / T
+
+
+@dataclass(frozen=True, eq=False)
+class TimeDomainResult:
+    """Histories of a time-domain run.
+
+    Attributes
+    ----------
+    time : numpy.ndarray, shape (n,)
+        Time [s]; ``t = 0`` when every wheel is at its ``position``.
+    positions : numpy.ndarray, shape (M, n)
+        Wheel positions ``x_l = a_l + c t`` [m].
+    contact_force : numpy.ndarray, shape (M, n)
+        Compressive wheel/rail force ``P`` [N].
+    wheel_displacement : numpy.ndarray, shape (M, n)
+        Wheel displacement [m], positive upwards, zero where the undeformed
+        wheel touches the undeformed smooth rail.
+    rail_displacement : numpy.ndarray, shape (M, n)
+        Rail displacement under each wheel [m], positive downwards (including
+        the local element flexibility).
+    roughness : numpy.ndarray, shape (M, n)
+        Roughness under each wheel as applied [m], positive upwards (faded in
+        during the lead-in).
+    wheels : tuple of Wheel
+    speed : float
+        ``c`` [m/s].
+    contact : str
+        ``"linear"`` or ``"hertz"``.
+    fundamental_frequency : float or None
+        Frequency [Hz] whose whole periods fill the analysis window.
+    periods : int
+        Number of those periods in the window.
+    window_start : int
+        Index of ``t = 0`` in `time`.
+    time_step : float
+        [s].
+    dofs : int
+        Number of degrees of freedom of the model.
+    model_extent : tuple of float
+        ``(x_left, x_right)`` of the model rail [m].
+    runtime_s : float
+        Wall-clock time of the time stepping [s].
+    warnings : list of str
+    """
+
+    time: np.ndarray
+    positions: np.ndarray
+    contact_force: np.ndarray
+    wheel_displacement: np.ndarray
+    rail_displacement: np.ndarray
+    roughness: np.ndarray
+    wheels: tuple
+    speed: float
+    contact: str
+    fundamental_frequency: float | None
+    periods: int
+    window_start: int
+    time_step: float
+    dofs: int
+    model_extent: tuple
+    runtime_s: float
+    warnings: list = field(default_factory=list)
+
+    # -- selection --------------------------------------------------------
+    @property
+    def window(self) -> slice:
+        """Slice of the analysis window ``t >= 0`` in the histories."""
+        return slice(self.window_start, None)
+
+    def _wheel_indices(self, wheel: int | None) -> list[int]:
+        m = len(self.wheels)
+        if wheel is None:
+            return list(range(m))
+        if not isinstance(wheel, (int, np.integer)) or not -m <= wheel < m:
+            raise InputError(f"wheel must be an index in 0..{m - 1}, got {wheel!r}")
+        return [int(wheel) % m]
+
+    # -- derived quantities ------------------------------------------------
+    def harmonics(
+        self,
+        fundamental_frequency: float | None = None,
+        n_harmonics: int = 8,
+        *,
+        wheel: int | None = None,
+        include_mean: bool = False,
+        periods: int | None = None,
+    ) -> list[list[ForceComponent]]:
+        """Force harmonics per wheel from whole periods of the analysis window.
+
+        Parameters
+        ----------
+        fundamental_frequency : float, optional
+            ``f1`` [Hz], e.g. ``c / (N L)``; defaults to the run's.
+        n_harmonics : int
+            Components at ``f1, 2 f1, ..., n_harmonics f1`` are returned.
+        wheel : int, optional
+            Only this wheel (still returned as a one-element list).
+        include_mean : bool
+            Also return the mean force (``f = 0``) first.
+        periods : int, optional
+            Number of periods used, starting at ``t = 0``; default: all whole
+            periods of ``1/f1`` in the window.
+
+        Returns
+        -------
+        list of list of ForceComponent
+            ``result[l][k]``: wheel ``l``, component ``k``.
+        """
+        f1 = self.fundamental_frequency if fundamental_frequency is None else fundamental_frequency
+        if f1 is None or not (isinstance(f1, (int, float)) and math.isfinite(f1) and f1 > 0):
+            raise InputError(f"fundamental_frequency must be a finite number > 0 Hz, got {f1!r}")
+        if not isinstance(n_harmonics, int) or n_harmonics < 0:
+            raise InputError(f"n_harmonics must be an integer >= 0, got {n_harmonics!r}")
+        t = self.time[self.window]
+        available = int(math.floor((t[-1] - t[0]) * f1 * (1 + 1e-9)))
+        if periods is None:
+            periods = available
+        if not isinstance(periods, int) or not 1 <= periods <= max(available, 0):
+            raise InputError(
+                f"periods must be an integer in 1..{available} (whole periods of {f1:g} Hz "
+                f"in the {t[-1] - t[0]:g} s analysis window), got {periods!r}"
+            )
+        orders = np.arange(0 if include_mean else 1, n_harmonics + 1)
+        out = []
+        for l in self._wheel_indices(wheel):
+            coef = fourier_coefficients(t, self.contact_force[l, self.window], f1, orders, periods)
+            comps = []
+            for m, p in zip(orders, coef):
+                amp = abs(p) if m == 0 else 2.0 * abs(p)
+                comps.append(ForceComponent(float(m * f1), complex(p), float(amp), float(np.angle(p))))
+            out.append(comps)
+        return out
+
+    def steady_state_change(self, fundamental_frequency: float | None = None, n_harmonics: int = 8) -> float:
+        """Largest change of the harmonics between the first and the last period, relative to the largest one.
+
+        A measure of how far the start-up transient has decayed; needs at
+        least two periods in the window. Returns the maximum over wheels of
+        ``max_k |P~_k(last) - P~_k(first)| / max_k |P~_k|``.
+        """
+        f1 = self.fundamental_frequency if fundamental_frequency is None else fundamental_frequency
+        t = self.time[self.window]
+        n = int(math.floor((t[-1] - t[0]) * f1 * (1 + 1e-9)))
+        if n < 2:
+            raise InputError("steady_state_change needs at least two periods in the analysis window")
+        orders = np.arange(1, n_harmonics + 1)
+        worst = 0.0
+        k_last = int(round((n - 1) / (f1 * self.time_step)))
+        for l in range(len(self.wheels)):
+            y = self.contact_force[l, self.window]
+            first = fourier_coefficients(t, y, f1, orders, 1)
+            last = fourier_coefficients(t[k_last:], y[k_last:], f1, orders, 1)
+            last = last * np.exp(2j * math.pi * f1 * orders * t[k_last])  # back to the time origin
+            scale = max(np.max(np.abs(first)), np.max(np.abs(last)), 1e-300)
+            worst = max(worst, float(np.max(np.abs(last - first)) / scale))
+        return worst
+
+    def force_range(self, wheel: int) -> tuple[float, float]:
+        """``(min, max)`` contact force [N] of `wheel` in the analysis window."""
+        (l,) = self._wheel_indices(wheel)
+        p = self.contact_force[l, self.window]
+        return float(p.min()), float(p.max())
+
+    def loss_of_contact(self, wheel: int) -> float:
+        """Fraction of the analysis window in which `wheel` has lost contact (``P = 0``)."""
+        (l,) = self._wheel_indices(wheel)
+        return float(np.mean(self.contact_force[l, self.window] <= 0.0))
+
+    def position_history(self, wheel: int) -> tuple[np.ndarray, np.ndarray]:
+        """``(x, P)``: wheel position [m] and contact force [N] over the analysis window."""
+        (l,) = self._wheel_indices(wheel)
+        return self.positions[l, self.window], self.contact_force[l, self.window]
+
+    # -- export -------------------------------------------------------------
+    def to_dict(self, n_harmonics: int = 8, fundamental_frequency: float | None = None) -> dict[str, Any]:
+        """JSON-ready summary: per wheel the force range and harmonics (``fourail run --json`` format)."""
+        comps = self.harmonics(fundamental_frequency, n_harmonics) if self.speed > 0 else [[] for _ in self.wheels]
+        wheels = []
+        for l, w in enumerate(self.wheels):
+            lo, hi = self.force_range(l)
+            wheels.append(
+                {
+                    "position_m": w.position,
+                    "static_load_n": w.static_load,
+                    "min_force_n": lo,
+                    "max_force_n": hi,
+                    "loss_of_contact_fraction": self.loss_of_contact(l),
+                    "components": [c.to_dict() for c in comps[l]],
+                }
+            )
+        return {
+            "speed_m_s": self.speed,
+            "contact": self.contact,
+            "fundamental_frequency_hz": self.fundamental_frequency,
+            "time_step_s": self.time_step,
+            "dofs": self.dofs,
+            "runtime_s": self.runtime_s,
+            "wheels": wheels,
+            "warnings": list(self.warnings),
+        }
+
+    def to_csv(self, path: str | Path, window_only: bool = True) -> Path:
+        """Write the histories to `path` (one row per time step, columns per wheel)."""
+        path = Path(path)
+        sl = self.window if window_only else slice(None)
+        m = len(self.wheels)
+        header = ["time_s"]
+        for l in range(m):
+            header += [
+                f"x{l + 1}_m", f"force{l + 1}_n", f"wheel_disp{l + 1}_m_up",
+                f"rail_disp{l + 1}_m_down", f"roughness{l + 1}_m_up",
+            ]
+        cols = [self.time[sl]]
+        for l in range(m):
+            cols += [
+                self.positions[l, sl], self.contact_force[l, sl], self.wheel_displacement[l, sl],
+                self.rail_displacement[l, sl], self.roughness[l, sl],
+            ]
+        with path.open("w", newline="") as fh:
+            writer = csv.writer(fh)
+            writer.writerow(header)
+            writer.writerows(np.column_stack(cols).tolist())
+        return path
+
+    def plot(self, ax: Any = None, wheels: Sequence[int] | None = None) -> Any:
+        """Contact force against position over the analysis window, sleepers marked.
+
+        Returns the matplotlib axes (created when `ax` is None).
+        """
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots()
+        idx = range(len(self.wheels)) if wheels is None else [self._wheel_indices(w)[0] for w in wheels]
+        for l in idx:
+            x, p = self.position_history(l)
+            ax.plot(x, p / 1e3, label=f"wheel {l + 1} (a = {self.wheels[l].position:g} m)")
+        ax.set_xlabel("wheel position x [m]")
+        ax.set_ylabel("contact force P [kN]")
+        ax.legend()
+        return ax

@@ -1,0 +1,340 @@
+"""Finite-element model of a finite length of the discretely supported track.
+
+The rail is meshed with `elements_per_bay` beam elements per sleeper bay, so
+that there is a node on every sleeper. Each sleeper is a rigid mass ``m_S``
+with one vertical degree of freedom, tied to the rail node above it by the
+rail pad (spring ``k_P`` and dashpot ``c_P``) and to the ground by the
+ballast (``k_B``, ``c_B``). Both rail ends are free. Towards each end the
+model has an absorbing layer: Rayleigh damping ``s(d) (alpha M + beta K)``
+graded quadratically with the depth ``d`` into the layer, so that waves
+leaving the analysed region are dissipated instead of reflected.
+
+Conventions
+-----------
+* Rail and sleeper displacements [m] positive downwards; ``psi`` [rad] is the
+  bending rotation (paper Eqs. 1a-b).
+* Supports at ``x = j L`` (``x = 0`` on a sleeper).
+* ``viscous`` damping (``k (1 + i eta omega/omega_ref)``) maps to a dashpot
+  ``c = eta k / omega_ref`` in parallel with each spring; for the rail both
+  ``E`` and ``G`` carry it, i.e. ``C_rail = (eta_R / omega_ref) K_rail``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.linalg import cho_solve_banded, cholesky_banded
+
+from ..track import DiscreteSupport, Track
+from ..validation import InputError
+from .elements import element_bubble_flexibility, element_mass, element_stiffness, shear_parameter
+
+__all__ = ["AbsorbingLayer", "TrackModel", "check_track"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class AbsorbingLayer:
+    """Graded Rayleigh damping at both ends of the finite track.
+
+    In a layer of `bays` sleeper bays the damping matrix of every rail element
+    and sleeper gets ``s (alpha M + beta K)`` with ``s = (d / D)^2``, ``d`` the
+    depth of the element centre into the layer and ``D`` the layer length.
+
+    Attributes
+    ----------
+    bays : int
+        Layer length in sleeper bays (0: no layer, reflecting free ends).
+    mass_damping : float
+        ``alpha`` [1/s] at the end of the track (absorbs the slow, low-frequency waves).
+    stiffness_damping : float
+        ``beta`` [s] at the end of the track (absorbs the fast, high-frequency waves).
+    """
+
+    bays: int = 40
+    mass_damping: float = 2000.0
+    stiffness_damping: float = 2e-4
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.bays, int) or isinstance(self.bays, bool) or self.bays < 0:
+            raise InputError(f"absorbing_layer.bays must be an integer >= 0, got {self.bays!r}")
+        for name in ("mass_damping", "stiffness_damping"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+                raise InputError(f"absorbing_layer.{name} must be a finite number >= 0, got {v!r}")
+
+
+def check_track(track: Track, undamped: bool = False) -> DiscreteSupport:
+    """Check that `track` can be represented exactly in the time domain.
+
+    Parameters
+    ----------
+    track : Track
+        Track with a `DiscreteSupport` and, unless `undamped`, ``viscous`` damping.
+    undamped : bool
+        Drop all damping (then the damping kind does not matter).
+
+    Returns
+    -------
+    DiscreteSupport
+        The support of `track`.
+
+    Raises
+    ------
+    InputError
+        If the support is tabulated or a function, or the damping kind is not ``viscous``.
+    """
+    if not isinstance(track, Track):
+        raise InputError(f"track must be a fourail.Track, got {type(track).__name__}")
+    if not isinstance(track.support, DiscreteSupport):
+        raise InputError(
+            "track.support must be a DiscreteSupport (pad, sleeper mass, ballast) for the "
+            f"time-domain model, got {type(track.support).__name__}"
+        )
+    if not undamped and track.damping.kind != "viscous":
+        raise InputError(
+            f"track.damping.kind is {track.damping.kind!r}; the time-domain model needs 'viscous' "
+            "(k(1 + i eta omega/omega_ref), exact dashpots). Use track.with_damping('viscous')."
+        )
+    return track.support
+
+
+def _to_upper_banded(a: sp.spmatrix, bandwidth: int) -> np.ndarray:
+    """Upper banded storage of a symmetric sparse matrix for LAPACK (``ab[u + i - j, j] = a[i, j]``)."""
+    coo = sp.triu(a, format="coo")
+    ab = np.zeros((bandwidth + 1, a.shape[0]))
+    ab[bandwidth + coo.row - coo.col, coo.col] = coo.data
+    return ab
+
+
+class BandedSPD:
+    """Cholesky factor of a symmetric positive definite banded matrix, factorised once."""
+
+    def __init__(self, a: sp.spmatrix) -> None:
+        coo = sp.triu(a, format="coo")
+        self.bandwidth = int(np.max(coo.col - coo.row)) if coo.nnz else 0
+        self._factor = cholesky_banded(_to_upper_banded(a, self.bandwidth), lower=False)
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        """Solve ``A x = rhs`` for one or several right-hand sides (columns)."""
+        return cho_solve_banded((self._factor, False), rhs, check_finite=False)
+
+
+class TrackModel:
+    """Sparse mass, damping and stiffness matrices of a finite track.
+
+    Parameters
+    ----------
+    track : Track
+        Track parameters (rail, discrete support, sleeper spacing, damping).
+    first_sleeper : int
+        Index ``j0`` of the sleeper at the left end (``x = j0 L``).
+    bays : int
+        Number of sleeper bays of the model (``bays + 1`` sleepers).
+    elements_per_bay : int
+        Rail elements per bay (element length ``h = L / elements_per_bay``).
+    absorbing_layer : AbsorbingLayer
+        Damping layer at each end (its bays are part of `bays`).
+    undamped : bool
+        Drop all damping (track and layer), e.g. to check energy conservation.
+
+    Attributes
+    ----------
+    x_nodes : numpy.ndarray
+        Rail node positions [m].
+    w_dof, psi_dof : numpy.ndarray
+        Global DOF index of ``w`` and ``psi`` at every rail node.
+    sleeper_dof : numpy.ndarray
+        DOF index of every sleeper; sleeper ``i`` sits under rail node ``sleeper_node[i]``.
+    M, C, K : scipy.sparse.csr_matrix
+        Mass [kg], damping [N s/m] and stiffness [N/m] matrices (rotational
+        entries in the consistent units).
+    """
+
+    def __init__(
+        self,
+        track: Track,
+        *,
+        first_sleeper: int,
+        bays: int,
+        elements_per_bay: int = 10,
+        absorbing_layer: AbsorbingLayer | None = None,
+        undamped: bool = False,
+    ) -> None:
+        support = check_track(track, undamped)
+        if not isinstance(elements_per_bay, int) or elements_per_bay < 1:
+            raise InputError(f"elements_per_bay must be an integer >= 1, got {elements_per_bay!r}")
+        layer = AbsorbingLayer(bays=0) if absorbing_layer is None else absorbing_layer
+        if not isinstance(bays, int) or bays < max(1, 2 * layer.bays + 1):
+            raise InputError(
+                f"bays must be an integer >= {max(1, 2 * layer.bays + 1)} (more than two "
+                f"absorbing layers of {layer.bays} bays), got {bays!r}"
+            )
+        self.track = track
+        self.undamped = bool(undamped)
+        self.layer = layer
+        L = track.sleeper_spacing
+        rail = track.rail
+        self.sleeper_spacing = L
+        self.elements_per_bay = elements_per_bay
+        self.bays = bays
+        self.first_sleeper = int(first_sleeper)
+        self.h = L / elements_per_bay
+        n_el = bays * elements_per_bay
+        n_nodes = n_el + 1
+        self.x_nodes = (self.first_sleeper + np.arange(n_nodes) / elements_per_bay) * L
+        self.x_left = float(self.x_nodes[0])
+        self.x_right = float(self.x_nodes[-1])
+
+        # DOF numbering node by node (w, psi, then the sleeper under it): bandwidth 4.
+        is_sleeper = (np.arange(n_nodes) % elements_per_bay) == 0
+        per_node = 2 + is_sleeper.astype(int)
+        start = np.concatenate([[0], np.cumsum(per_node)[:-1]])
+        self.w_dof = start
+        self.psi_dof = start + 1
+        self.sleeper_node = np.flatnonzero(is_sleeper)
+        self.sleeper_dof = start[is_sleeper] + 2
+        self.n_dof = int(per_node.sum())
+
+        self.bending_stiffness = rail.bending_stiffness
+        self.shear_stiffness = None if rail.theory == "euler-bernoulli" else rail.shear_stiffness
+        self.phi = shear_parameter(self.bending_stiffness, self.shear_stiffness, self.h)
+        rotary = 0.0 if rail.theory == "euler-bernoulli" else rail.density * rail.second_moment
+        ke = element_stiffness(self.bending_stiffness, self.shear_stiffness, self.h)
+        me = element_mass(rail.mass_per_length, rotary, self.bending_stiffness, self.shear_stiffness, self.h)
+
+        edofs = np.stack(
+            [self.w_dof[:-1], self.psi_dof[:-1], self.w_dof[1:], self.psi_dof[1:]], axis=1
+        )
+        self.element_dofs = edofs
+        rows = np.repeat(edofs, 4, axis=1).ravel()
+        cols = np.tile(edofs, (1, 4)).ravel()
+
+        # layer grading: depth of each element centre into the nearer layer
+        x_mid = 0.5 * (self.x_nodes[:-1] + self.x_nodes[1:])
+        depth_len = layer.bays * L
+        if layer.bays > 0 and not self.undamped:
+            d = np.maximum(self.x_left + depth_len - x_mid, x_mid - (self.x_right - depth_len))
+            s_el = np.clip(d / depth_len, 0.0, 1.0) ** 2
+            xs = self.x_nodes[self.sleeper_node]
+            ds = np.maximum(self.x_left + depth_len - xs, xs - (self.x_right - depth_len))
+            s_sl = np.clip(ds / depth_len, 0.0, 1.0) ** 2
+        else:
+            s_el = np.zeros(n_el)
+            s_sl = np.zeros(self.sleeper_node.size)
+        self.layer_weight = s_el
+
+        if self.undamped:
+            rail_c = 0.0
+        else:
+            rail_c = track.damping.dashpot(1.0, rail.loss_factor)  # eta_R / omega_ref [s]
+        c_el = (rail_c + s_el * layer.stiffness_damping)[:, None] * ke.ravel()[None, :]
+        c_el = c_el + (s_el * layer.mass_damping)[:, None] * me.ravel()[None, :]
+
+        n = self.n_dof
+        K = sp.coo_matrix((np.tile(ke.ravel(), n_el), (rows, cols)), shape=(n, n))
+        M = sp.coo_matrix((np.tile(me.ravel(), n_el), (rows, cols)), shape=(n, n))
+        C = sp.coo_matrix((c_el.ravel(), (rows, cols)), shape=(n, n))
+
+        # supports: pad between rail w and sleeper, ballast from sleeper to ground
+        kp, kb = support.pad.stiffness, support.ballast.stiffness
+        if self.undamped:
+            cp = cb = 0.0
+        else:
+            cp = track.damping.dashpot(kp, support.pad.loss_factor)
+            cb = track.damping.dashpot(kb, support.ballast.loss_factor)
+        rw = self.w_dof[self.sleeper_node]
+        rs = self.sleeper_dof
+        pr = np.concatenate([rw, rw, rs, rs, rs])
+        pc = np.concatenate([rw, rs, rw, rs, rs])
+        ones = np.ones(rs.size)
+        K = K + sp.coo_matrix(
+            (np.concatenate([kp * ones, -kp * ones, -kp * ones, kp * ones, kb * ones]), (pr, pc)), shape=(n, n)
+        )
+        C = C + sp.coo_matrix(
+            (np.concatenate([cp * ones, -cp * ones, -cp * ones, cp * ones, cb * ones]), (pr, pc)), shape=(n, n)
+        )
+        ms = support.sleeper_mass
+        M = M + sp.coo_matrix((ms * ones, (rs, rs)), shape=(n, n))
+        if not self.undamped:
+            C = C + sp.coo_matrix((layer.mass_damping * s_sl * ms, (rs, rs)), shape=(n, n))
+        self.K = K.tocsr()
+        self.M = M.tocsr()
+        self.C = C.tocsr()
+        self.support = support
+
+    # -- geometry ------------------------------------------------------------
+    def locate(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Element index and local coordinate ``xi`` of the positions `x` [m].
+
+        Raises
+        ------
+        InputError
+            If a position lies outside the rail.
+        """
+        x = np.atleast_1d(np.asarray(x, dtype=float))
+        if np.any(x < self.x_left) or np.any(x > self.x_right):
+            raise InputError(
+                f"positions {x.min():g}..{x.max():g} m outside the model rail "
+                f"{self.x_left:g}..{self.x_right:g} m"
+            )
+        s = (x - self.x_left) / self.h
+        e = np.minimum(np.floor(s).astype(int), self.x_nodes.size - 2)
+        return e, s - e
+
+    def load_vectors(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Consistent load vectors of unit downward point loads at `x` [m].
+
+        Returns
+        -------
+        dofs : numpy.ndarray, shape (n, 4)
+            Global DOFs of the element under each load.
+        values : numpy.ndarray, shape (n, 4)
+            Shape-function values: the rail displacement at ``x[i]`` read from
+            the nodes is ``values[i] @ u[dofs[i]]``, and a load ``P`` at ``x[i]``
+            enters as ``values[i] * P`` on ``dofs[i]``.
+        bubble : numpy.ndarray, shape (n,)
+            Local flexibility [m/N] of the clamped element under the load, to be
+            added to the contact flexibility (see
+            `fourail.timedomain.elements.element_bubble_flexibility`).
+        """
+        e, xi = self.locate(x)
+        values = np.empty((e.size, 4))
+        for i, (ei, xii) in enumerate(zip(e, xi)):
+            values[i] = _nw(xii, self.h, self.phi)
+        bubble = element_bubble_flexibility(xi, self.bending_stiffness, self.shear_stiffness, self.h)
+        return self.element_dofs[e], values, bubble
+
+    def rail_displacement(self, u: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """Rail displacement [m, downwards] at positions `x` from the nodal vector `u` (no bubble)."""
+        dofs, values, _ = self.load_vectors(x)
+        return np.einsum("ij,ij->i", values, u[dofs])
+
+    # -- linear algebra --------------------------------------------------------
+    def static_solution(self, x: np.ndarray, loads: np.ndarray) -> np.ndarray:
+        """Static displacement vector [m] under downward point loads `loads` [N] at `x` [m]."""
+        dofs, values, _ = self.load_vectors(x)
+        f = np.zeros(self.n_dof)
+        np.add.at(f, dofs.ravel(), (values * np.asarray(loads, dtype=float)[:, None]).ravel())
+        return BandedSPD(self.K).solve(f)
+
+    def energy(self, u: np.ndarray, v: np.ndarray) -> float:
+        """Kinetic plus strain energy [J] of the track (rail, pads, sleepers, ballast)."""
+        return 0.5 * float(v @ (self.M @ v) + u @ (self.K @ u))
+
+
+def _nw(xi: float, h: float, phi: float) -> np.ndarray:
+    """Displacement shape functions at one point (fast scalar version of `shape_functions`)."""
+    mu = 1.0 / (1.0 + phi)
+    x2 = xi * xi
+    x3 = x2 * xi
+    return np.array(
+        [
+            mu * (1.0 - 3.0 * x2 + 2.0 * x3 + phi * (1.0 - xi)),
+            mu * h * (xi - 2.0 * x2 + x3 + 0.5 * phi * (xi - x2)),
+            mu * (3.0 * x2 - 2.0 * x3 + phi * xi),
+            mu * h * (-x2 + x3 - 0.5 * phi * (xi - x2)),
+        ]
+    )

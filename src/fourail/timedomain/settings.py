@@ -1,0 +1,105 @@
+"""Numerical settings of the time-domain model."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from ..validation import InputError
+from .model import AbsorbingLayer
+
+__all__ = ["TimeDomainSettings", "SimulationError"]
+
+
+class SimulationError(RuntimeError):
+    """A time-domain run that became unstable or inaccurate (NaN, blow-up, reflections)."""
+
+
+def _positive_int(name: str, value: object, minimum: int = 1) -> None:
+    if not isinstance(value, int) or isinstance(value, bool) or value < minimum:
+        raise InputError(f"{name} must be an integer >= {minimum}, got {value!r}")
+
+
+def _number(name: str, value: object, low: float, low_inclusive: bool = False) -> None:
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    ok = ok and (value >= low if low_inclusive else value > low)
+    if not ok:
+        raise InputError(f"{name} must be a finite number {'>=' if low_inclusive else '>'} {low:g}, got {value!r}")
+
+
+@dataclass(frozen=True, kw_only=True)
+class TimeDomainSettings:
+    """Discretisation and run-control parameters.
+
+    Attributes
+    ----------
+    elements_per_bay : int
+        Rail elements per sleeper bay (element length ``L / elements_per_bay``).
+    max_frequency : float
+        Highest frequency of interest ``f_max`` [Hz]; the time step is
+        ``1 / (steps_per_period f_max)``, rounded down so that one period of
+        the fundamental frequency is a whole number of steps.
+    steps_per_period : int
+        Time steps per period of `max_frequency`. The Newmark average
+        acceleration rule lengthens a period by about ``(2 pi / n)^2 / 12``
+        (0.8 % at ``f_max`` for n = 20, 0.03 % at ``f_max / 5``).
+    lead_in_bays : float
+        Distance [sleeper bays] the wheels travel before the analysis window
+        (which starts at t = 0), for the start-up transient to decay.
+    ramp_fraction : float
+        Fraction of the lead-in over which the roughness is faded in
+        (half-cosine ramp), in [0, 1].
+    margin_bays : int
+        Undamped-layer track [bays] beyond the wheels' path on each side.
+    absorbing_layer : AbsorbingLayer
+        Graded damping layer at both ends of the model.
+    undamped : bool
+        Drop all damping of track and layer (for checks of the integrator).
+    check_every : int
+        Steps between energy checks.
+    energy_limit : float
+        A run stops when the track energy exceeds `energy_limit` times the
+        reference energy (static strain energy plus ``k_H z_max^2 / 2`` per wheel).
+    reflection_tolerance : float
+        A run stops when the estimated amplitude of waves reflected by the
+        model ends exceeds this fraction of the dynamic rail displacement at
+        the wheels.
+    layer_reflection : float
+        Design upper bound of the amplitude reflection coefficient of the
+        absorbing layer used in that estimate (verified by the test suite).
+    influence_tolerance : float
+        Relative size below which the rail's response to a unit contact force
+        in one time step is truncated to a local window (set 0 to always
+        solve the whole model for it).
+    """
+
+    elements_per_bay: int = 10
+    max_frequency: float = 3000.0
+    steps_per_period: int = 20
+    lead_in_bays: float = 15.0
+    ramp_fraction: float = 0.5
+    margin_bays: int = 25
+    absorbing_layer: AbsorbingLayer = field(default_factory=lambda: AbsorbingLayer(bays=25, mass_damping=1000.0, stiffness_damping=1e-4))
+    undamped: bool = False
+    check_every: int = 100
+    energy_limit: float = 1e3
+    reflection_tolerance: float = 0.01
+    layer_reflection: float = 0.05
+    influence_tolerance: float = 1e-15
+
+    def __post_init__(self) -> None:
+        _positive_int("settings.elements_per_bay", self.elements_per_bay)
+        _number("settings.max_frequency", self.max_frequency, 0.0)
+        _positive_int("settings.steps_per_period", self.steps_per_period, 4)
+        _number("settings.lead_in_bays", self.lead_in_bays, 0.0, low_inclusive=True)
+        _number("settings.ramp_fraction", self.ramp_fraction, 0.0, low_inclusive=True)
+        if self.ramp_fraction > 1.0:
+            raise InputError(f"settings.ramp_fraction must be in [0, 1], got {self.ramp_fraction!r}")
+        _positive_int("settings.margin_bays", self.margin_bays, 0)
+        if not isinstance(self.absorbing_layer, AbsorbingLayer):
+            raise InputError("settings.absorbing_layer must be an AbsorbingLayer")
+        _positive_int("settings.check_every", self.check_every)
+        _number("settings.energy_limit", self.energy_limit, 1.0)
+        _number("settings.reflection_tolerance", self.reflection_tolerance, 0.0)
+        _number("settings.layer_reflection", self.layer_reflection, 0.0, low_inclusive=True)
+        _number("settings.influence_tolerance", self.influence_tolerance, 0.0, low_inclusive=True)

@@ -1,0 +1,468 @@
+"""Time stepping of wheels rolling over the finite-element track.
+
+Method
+------
+Newmark average-acceleration rule (trapezoidal, unconditionally stable,
+no numerical damping) on ``M u'' + C u' + K u = sum_l n_l(t) P_l(t)``, with
+``n_l`` the consistent load vector of a unit downward load at the contact
+point ``x_l = a_l + c t`` of wheel ``l``, and for each wheel the rigid-mass
+equation ``m_W w_W'' = P - W`` (paper Eq. 1c, ``w_W`` upwards).
+
+The effective matrix ``S = K + 4 M / dt^2 + 2 C / dt`` of the track does not
+depend on the wheel positions; it is factorised once (banded Cholesky). In
+each step the track is first advanced without contact forces (one banded
+solve), and the response ``S^-1 n_l`` to a unit contact force is added with
+the contact forces as unknowns. Because ``S^-1`` decays within a few tens of
+centimetres, ``S^-1 n_l`` is taken from a table computed for one bay and
+shifted to the wheel's bay, truncated where it falls below
+``influence_tolerance`` relative to its peak. The contact forces then solve
+``M`` scalar equations (linear, or Hertz with Newton's method and
+Gauss-Seidel coupling between wheels), implicitly at the new time level.
+
+The rail displacement at a contact point is read with the same shape
+functions that distribute the force, plus the static flexibility of the
+clamped element under the load (the shear kink that cubic interpolation
+cannot represent), which acts in series with the contact spring.
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+from typing import Callable, Sequence
+
+import numpy as np
+
+from ..track import Track
+from ..validation import InputError, check_nonnegative
+from ..wheel import Wheel
+from .contact import CONTACT_LAWS, make_contact
+from .elements import element_bubble_flexibility, shape_functions
+from .history import TimeDomainResult
+from .model import BandedSPD, TrackModel
+from .profiles import Roughness, roughness_period
+from .settings import SimulationError, TimeDomainSettings
+
+__all__ = ["simulate", "build_model"]
+
+
+def _check_wheels(wheels: Wheel | Sequence[Wheel]) -> tuple[Wheel, ...]:
+    if isinstance(wheels, Wheel):
+        wheels = (wheels,)
+    wheels = tuple(wheels)
+    if not wheels or not all(isinstance(w, Wheel) for w in wheels):
+        raise InputError("wheels must be a Wheel or a non-empty sequence of Wheel")
+    for i, w in enumerate(wheels):
+        if w.receptance is not None:
+            raise InputError(
+                f"wheels[{i}].receptance: the time-domain model represents wheels as rigid masses; "
+                "a tabulated receptance is not supported"
+            )
+    return wheels
+
+
+def build_model(
+    track: Track,
+    wheels: Sequence[Wheel],
+    speed: float,
+    t_start: float,
+    t_end: float,
+    settings: TimeDomainSettings,
+) -> TrackModel:
+    """Finite track long enough for the wheels' path from `t_start` to `t_end` [s].
+
+    The rail extends `settings.margin_bays` beyond the wheels' path on each
+    side, plus the absorbing layers.
+    """
+    L = track.sleeper_spacing
+    a = np.array([w.position for w in wheels])
+    x_lo = a.min() + speed * t_start
+    x_hi = a.max() + speed * t_end
+    nl = settings.absorbing_layer.bays
+    first = int(math.floor(x_lo / L + 1e-9)) - settings.margin_bays - nl
+    last = int(math.ceil(x_hi / L - 1e-9)) + settings.margin_bays + nl
+    return TrackModel(
+        track,
+        first_sleeper=first,
+        bays=max(last - first, 2 * nl + 1),
+        elements_per_bay=settings.elements_per_bay,
+        absorbing_layer=settings.absorbing_layer,
+        undamped=settings.undamped,
+    )
+
+
+class _Influence:
+    """``S^-1 n`` for a unit load in any element, from a table for one bay shifted by whole bays."""
+
+    def __init__(self, model: TrackModel, solver: BandedSPD, tol: float, elements_needed: np.ndarray) -> None:
+        self.model = model
+        self.solver = solver
+        epb = model.elements_per_bay
+        self.epb = epb
+        self.dofs_per_bay = 2 * epb + 1
+        self.local = False
+        if tol <= 0:
+            return
+        # uniform region: elements and sleepers outside the absorbing layers
+        uniform = model.layer_weight == 0.0
+        n_el = uniform.size
+        ref_bay = model.bays // 2
+        e0 = ref_bay * epb
+        if not np.all(uniform[e0 : e0 + epb]):
+            return
+        nodes = np.arange(e0, e0 + epb + 1)
+        cols = np.concatenate([model.w_dof[nodes], model.psi_dof[nodes]])
+        rhs = np.zeros((model.n_dof, cols.size))
+        rhs[cols, np.arange(cols.size)] = 1.0
+        g = solver.solve(rhs)
+        # node-wise magnitude of the columns, to find how far they reach
+        node_mag = np.max(np.abs(g[model.w_dof]), axis=1)
+        reach = 0
+        for c in range(cols.size):
+            mag = np.abs(g[model.w_dof, c]) + np.abs(g[model.psi_dof, c])
+            big = np.flatnonzero(mag > tol * mag.max())
+            reach = max(reach, int(big.max() - nodes[0]), int(nodes[-1] - big.min()))
+        del node_mag
+        radius = reach + 2
+        lo_node = e0 - radius
+        hi_node = e0 + epb + radius
+        if lo_node < 0 or hi_node >= model.x_nodes.size:
+            return
+        # every element on the wheels' path must have its window inside the uniform region
+        el = np.unique(elements_needed)
+        win_lo = el - (e0 - lo_node) - (el % epb)
+        win_hi = win_lo + (hi_node - lo_node)
+        if win_lo.min() < 0 or win_hi.max() >= n_el:
+            return
+        uniform_prefix = np.concatenate([[0], np.cumsum(~uniform)])
+        if np.any(uniform_prefix[win_hi] - uniform_prefix[win_lo] > 0):
+            return
+        self.lo_dof = int(model.w_dof[lo_node])
+        self.hi_dof = int(model.w_dof[hi_node])  # exclusive: DOFs of nodes lo_node..hi_node-1
+        self.ref_bay = ref_bay
+        col_index = {int(d): i for i, d in enumerate(cols)}
+        self.table = []
+        self.local_dofs = []
+        for q in range(epb):
+            ed = model.element_dofs[e0 + q]
+            gq = g[self.lo_dof : self.hi_dof][:, [col_index[int(d)] for d in ed]]
+            self.table.append(np.ascontiguousarray(gq))
+            self.local_dofs.append(ed - self.lo_dof)
+        self.local = True
+
+    def column(self, element: int, values: np.ndarray) -> tuple[int, np.ndarray]:
+        """``(lo, g)`` with ``S^-1 n = g`` on DOFs ``lo .. lo + len(g) - 1`` (zero elsewhere)."""
+        if self.local:
+            q = element % self.epb
+            shift = (element // self.epb - self.ref_bay) * self.dofs_per_bay
+            return self.lo_dof + shift, self.table[q] @ values
+        f = np.zeros(self.model.n_dof)
+        f[self.model.element_dofs[element]] = values
+        return 0, self.solver.solve(f)
+
+
+def _ramp(t: np.ndarray, t0: float, duration: float) -> np.ndarray:
+    if duration <= 0:
+        return np.ones_like(t)
+    s = np.clip((t - t0) / duration, 0.0, 1.0)
+    return 0.5 - 0.5 * np.cos(math.pi * s)
+
+
+def simulate(
+    track: Track,
+    wheels: Wheel | Sequence[Wheel],
+    speed: float,
+    *,
+    roughness: Roughness | None = None,
+    contact: str = "linear",
+    fundamental_frequency: float | None = None,
+    periods: int | None = None,
+    duration: float | None = None,
+    settings: TimeDomainSettings | None = None,
+    progress: Callable[[float], None] | None = None,
+) -> TimeDomainResult:
+    """Simulate wheels rolling at constant speed over the discretely supported rail.
+
+    Parameters
+    ----------
+    track : Track
+        Track with a `DiscreteSupport` and ``viscous`` damping (the only kind
+        that maps exactly to dashpots; see `fourail.Damping`).
+    wheels : Wheel or sequence of Wheel
+        Rigid wheels; wheel ``l`` is at ``x = position_l + c t``.
+    speed : float
+        ``c`` [m/s], >= 0 (0 needs `duration`).
+    roughness : callable, optional
+        ``z(x)`` [m -> m], positive upwards (`HarmonicRoughness`,
+        `PeriodicProfile` or any vectorised callable); None for a smooth rail.
+    contact : {"linear", "hertz"}
+        Linear spring ``k_H`` (never separates) or Hertz ``C_H delta^1.5``
+        with the same tangent stiffness at the static load, with loss of
+        contact.
+    fundamental_frequency : float, optional
+        ``f1`` [Hz] of the steady state; default ``c / (N L)`` with ``N``
+        the roughness period in bays (1 for a smooth rail). The time step is
+        chosen so that ``1 / f1`` is a whole number of steps.
+    periods : int, optional
+        Periods of ``1/f1`` in the analysis window (default: enough for 10 bays, at least 2).
+    duration : float, optional
+        Analysis window [s] instead of `periods` (needed when ``speed = 0``).
+    settings : TimeDomainSettings, optional
+        Mesh, time step, lead-in, absorbing layer and run guards.
+    progress : callable, optional
+        Called with the completed fraction (0..1) about every 2 % of the steps.
+
+    Returns
+    -------
+    TimeDomainResult
+        Histories over the lead-in and the analysis window ``t >= 0``.
+
+    Raises
+    ------
+    InputError
+        For invalid input (field and accepted range named).
+    SimulationError
+        If the run produces non-finite values, its energy grows beyond the
+        limit, or reflections from the model ends could reach the wheels.
+    """
+    settings = TimeDomainSettings() if settings is None else settings
+    if not isinstance(settings, TimeDomainSettings):
+        raise InputError("settings must be a TimeDomainSettings")
+    wheels = _check_wheels(wheels)
+    c = check_nonnegative("speed", speed, "m/s")
+    if contact not in CONTACT_LAWS:
+        raise InputError(f"contact must be one of {', '.join(CONTACT_LAWS)}, got {contact!r}")
+    if roughness is not None and not callable(roughness):
+        raise InputError("roughness must be a callable z(x) [m -> m] or None")
+    L = track.sleeper_spacing
+
+    # -- time grid -----------------------------------------------------------
+    dt_target = 1.0 / (settings.steps_per_period * settings.max_frequency)
+    if c > 0:
+        if fundamental_frequency is None:
+            n_bays = roughness_period(roughness, L)
+            f1 = c / (n_bays * L)
+        else:
+            f1 = float(fundamental_frequency)
+            if not (math.isfinite(f1) and f1 > 0):
+                raise InputError(f"fundamental_frequency must be a finite number > 0 Hz, got {fundamental_frequency!r}")
+        steps_per_f1 = max(1, int(math.ceil(1.0 / (f1 * dt_target) - 1e-9)))
+        dt = 1.0 / (f1 * steps_per_f1)
+        if duration is not None:
+            raise InputError("give either periods or duration for a moving load, not duration")
+        if periods is None:
+            periods = max(2, int(math.ceil(10.0 * L / c * f1 - 1e-9)))
+        if not isinstance(periods, int) or isinstance(periods, bool) or periods < 1:
+            raise InputError(f"periods must be an integer >= 1, got {periods!r}")
+        n_window = periods * steps_per_f1
+        n_lead = int(math.ceil(settings.lead_in_bays * L / c / dt - 1e-9))
+    else:
+        f1 = None
+        if duration is None or not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
+            raise InputError(f"duration must be a finite number > 0 s when speed = 0, got {duration!r}")
+        dt = dt_target
+        n_window = int(math.ceil(duration / dt))
+        n_lead = 0
+        periods = 0
+    n_steps = n_lead + n_window
+    t = (np.arange(n_steps + 1) - n_lead) * dt
+    t_start, t_end = float(t[0]), float(t[-1])
+
+    model = build_model(track, wheels, c, t_start, t_end, settings)
+    n_w = len(wheels)
+    pos0 = np.array([w.position for w in wheels])
+    x = pos0[:, None] + c * t[None, :]  # (M, n)
+    element, xi = model.locate(x.ravel())
+    element = element.reshape(x.shape)
+    xi = xi.reshape(x.shape)
+    values = shape_functions(xi.ravel(), model.h, model.phi)[0].reshape(n_w, -1, 4)
+    bubble = element_bubble_flexibility(
+        xi.ravel(), model.bending_stiffness, model.shear_stiffness, model.h
+    ).reshape(x.shape)
+    if roughness is None:
+        z = np.zeros_like(x)
+    else:
+        z = np.asarray(roughness(x.ravel()), dtype=float)
+        if z.shape != (x.size,) or not np.all(np.isfinite(z)):
+            raise InputError("roughness(x) must return finite heights [m] of the same shape as x")
+        z = z.reshape(x.shape)
+    ramp = _ramp(t, t_start, settings.ramp_fraction * (n_lead * dt))
+    z = z * ramp[None, :]
+
+    mass = np.array([w.mass for w in wheels])
+    load = np.array([w.static_load for w in wheels])
+    laws = [make_contact(contact, w.contact_stiffness, w.static_load) for w in wheels]
+
+    # -- Newmark constants and factorisation ------------------------------------
+    a0, a1, a2 = 4.0 / dt**2, 2.0 / dt, 4.0 / dt
+    K, M, C = model.K, model.M, model.C
+    solver = BandedSPD(K + a0 * M + a1 * C)
+    influence = _Influence(model, solver, settings.influence_tolerance, element)
+
+    # -- initial state: static deflection convected at speed c -----------------
+    ks = BandedSPD(K)
+
+    def static_state(xq: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        dofs, vals, bub = model.load_vectors(xq)
+        f = np.zeros(model.n_dof)
+        np.add.at(f, dofs.ravel(), (vals * load[:, None]).ravel())
+        u = ks.solve(f)
+        wc = np.einsum("ij,ij->i", vals, u[dofs]) + bub * load
+        return u, wc
+
+    x_init = x[:, 0]
+    u, wc0 = static_state(x_init)
+    if c > 0:
+        eps = 1e-3 * model.h
+        u_p, wc_p = static_state(x_init + eps)
+        u_m, wc_m = static_state(x_init - eps)
+        v = c * (u_p - u_m) / (2 * eps)
+        dwc = c * (wc_p - wc_m) / (2 * eps)
+        if roughness is not None and ramp[0] > 0:
+            dz = c * ramp[0] * (np.asarray(roughness(x_init + eps)) - np.asarray(roughness(x_init - eps))) / (2 * eps)
+        else:
+            dz = np.zeros(n_w)
+    else:
+        v = np.zeros(model.n_dof)
+        dwc = dz = np.zeros(n_w)
+    acc = -BandedSPD(M).solve(C @ v)
+    delta0 = np.array([law.static_compression(w.static_load) for law, w in zip(laws, wheels)])
+    ww = z[:, 0] - wc0 - delta0
+    vw = dz - dwc
+    aw = np.zeros(n_w)
+
+    # -- storage and guards --------------------------------------------------
+    force = np.empty((n_w, n_steps + 1))
+    wheel_disp = np.empty((n_w, n_steps + 1))
+    rail_disp = np.empty((n_w, n_steps + 1))
+    force[:, 0] = load
+    wheel_disp[:, 0] = ww
+    rail_disp[:, 0] = wc0
+    k_h = np.array([w.contact_stiffness for w in wheels])
+    zmax = float(np.max(np.abs(z))) if z.size else 0.0
+    e_scale = float(np.sum(0.5 * load * wc0 + 0.5 * k_h * zmax**2))
+    e_limit = settings.energy_limit * max(e_scale, 1e-300)
+    layer_len = model.layer.bays * L
+    probe_nodes = np.array(
+        [np.argmin(np.abs(model.x_nodes - (model.x_left + layer_len))),
+         np.argmin(np.abs(model.x_nodes - (model.x_right - layer_len)))]
+    )
+    probe_dofs = model.w_dof[probe_nodes]
+    probe0 = u[probe_dofs].copy()
+    probe_max = np.zeros(2)
+
+    beta_w = dt * dt / (4.0 * mass)
+    pf = load.copy()
+    report_every = max(1, n_steps // 50)
+    clock = _time.perf_counter()
+    for k in range(n_steps):
+        n1 = k + 1
+        rhs = M @ (a0 * u + a2 * v + acc) + C @ (a1 * u + v)
+        x0 = solver.solve(rhs)
+        cols = []
+        wfree = np.empty(n_w)
+        edofs = []
+        for l in range(n_w):
+            el = element[l, n1]
+            vals = values[l, n1]
+            ed = model.element_dofs[el]
+            edofs.append(ed)
+            cols.append(influence.column(el, vals))
+            wfree[l] = vals @ x0[ed]
+        flex = np.zeros((n_w, n_w))
+        for l in range(n_w):
+            vals = values[l, n1]
+            for j in range(n_w):
+                lo, g = cols[j]
+                idx = edofs[l] - lo
+                if idx.min() >= 0 and idx.max() < g.size:
+                    flex[l, j] = vals @ g[idx]
+        wpred = ww + dt * vw + 0.25 * dt * dt * aw
+        e = z[:, n1] - wfree - wpred + beta_w * load
+        diag = np.diag(flex) + bubble[:, n1] + beta_w
+        # Gauss-Seidel over wheels (the coupling through the rail in one step is weak)
+        for _sweep in range(50):
+            change = 0.0
+            for l in range(n_w):
+                el_e = e[l] - (flex[l] @ pf - flex[l, l] * pf[l])
+                p_new = laws[l].solve(el_e, diag[l])
+                change = max(change, abs(p_new - pf[l]))
+                pf[l] = p_new
+            if n_w == 1 or change <= 1e-12 * float(np.max(load)):
+                break
+        u_new = x0
+        for l in range(n_w):
+            lo, g = cols[l]
+            u_new[lo : lo + g.size] += g * pf[l]
+        acc_new = a0 * (u_new - u) - a2 * v - acc
+        v = v + 0.5 * dt * (acc + acc_new)
+        acc = acc_new
+        u = u_new
+        aw_new = (pf - load) / mass
+        ww = wpred + 0.25 * dt * dt * aw_new
+        vw = vw + 0.5 * dt * (aw + aw_new)
+        aw = aw_new
+        force[:, n1] = pf
+        wheel_disp[:, n1] = ww
+        rail_disp[:, n1] = wfree + flex @ pf + bubble[:, n1] * pf
+        np.maximum(probe_max, np.abs(u[probe_dofs] - probe0), out=probe_max)
+
+        if not all(math.isfinite(p) for p in pf):
+            raise SimulationError(f"contact force became non-finite at t = {t[n1]:.6g} s (step {n1})")
+        if n1 % settings.check_every == 0 or n1 == n_steps:
+            energy = model.energy(u, v)
+            if not math.isfinite(energy) or energy > e_limit:
+                raise SimulationError(
+                    f"track energy {energy:.3g} J at t = {t[n1]:.6g} s exceeds {settings.energy_limit:g} times "
+                    f"the reference {e_scale:.3g} J: the run is unstable (check speed, time step, contact)"
+                )
+        if progress is not None and (n1 % report_every == 0 or n1 == n_steps):
+            progress(n1 / n_steps)
+    runtime = _time.perf_counter() - clock
+
+    # -- reflection guard ----------------------------------------------------
+    warnings: list[str] = []
+    win = slice(n_lead, None)
+    dyn = 0.5 * (rail_disp[:, win].max(axis=1) - rail_disp[:, win].min(axis=1))
+    reflected = settings.layer_reflection * float(probe_max.max())
+    if model.layer.bays > 0 and not settings.undamped:
+        allowed = settings.reflection_tolerance * float(dyn.min())
+        if reflected > allowed:
+            raise SimulationError(
+                f"waves reaching the absorbing layers ({probe_max.max():.3g} m) could reflect back to the "
+                f"wheels with up to {reflected:.3g} m, more than {settings.reflection_tolerance:g} of the "
+                f"dynamic rail displacement there ({dyn.min():.3g} m); increase settings.margin_bays or "
+                "settings.absorbing_layer.bays"
+            )
+    result = TimeDomainResult(
+        time=t,
+        positions=x,
+        contact_force=force,
+        wheel_displacement=wheel_disp,
+        rail_displacement=rail_disp,
+        roughness=z,
+        wheels=wheels,
+        speed=c,
+        contact=contact,
+        fundamental_frequency=f1,
+        periods=int(periods),
+        window_start=n_lead,
+        time_step=dt,
+        dofs=model.n_dof,
+        model_extent=(model.x_left, model.x_right),
+        runtime_s=runtime,
+        warnings=warnings,
+    )
+    if contact == "hertz":
+        for l in range(n_w):
+            frac = result.loss_of_contact(l)
+            if frac > 0:
+                warnings.append(f"wheel {l + 1}: loss of contact during {100 * frac:.3g} % of the analysis window")
+    if c > 0 and periods >= 2:
+        change = result.steady_state_change(f1, 8)
+        if change > 0.01:
+            warnings.append(
+                f"harmonics changed by {100 * change:.3g} % between the first and last period: the start-up "
+                "transient has not decayed; increase settings.lead_in_bays"
+            )
+    return result
