@@ -246,9 +246,10 @@ class RoughnessSpectrum:
 
     def labels(self, unit: str = "cm") -> list[str]:
         """Nominal band labels (see `band_label`); non-standard centres print as ``%g``."""
-        scale = {"m": 1.0, "cm": 100.0, "mm": 1000.0}[unit] if unit in ("m", "cm", "mm") else None
-        if scale is None:
+        scales = {"m": 1.0, "cm": 100.0, "mm": 1000.0}
+        if unit not in scales:
             raise InputError(f"unit must be one of 'm', 'cm', 'mm', got {unit!r}")
+        scale = scales[unit]
         out = []
         for lam in self.wavelength_m:
             try:
