@@ -57,7 +57,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.linalg import expm
 
 from ..track import TabulatedSupport, Track
 from ..validation import InputError, check_finite_array
@@ -127,6 +126,27 @@ def _beam_data(track: Track, omega: np.ndarray) -> _Beam:
     return _Beam(omega=omega, state=a, support=ks, growth=growth, scale=spacing**3 / ei0)
 
 
+def _expm(a: np.ndarray) -> np.ndarray:
+    """Matrix exponential of a stack (n, 4, 4) by scaling, Taylor series and squaring.
+
+    Each matrix is scaled by ``2^-s`` to a 1-norm <= 1/2, where a degree-18
+    Taylor polynomial is accurate to below 1e-22 relative, then squared
+    ``s`` times. Vectorised over the stack (``scipy.linalg.expm`` loops over
+    it in Python).
+    """
+    norm = np.max(np.sum(np.abs(a), axis=-2), axis=-1)
+    squarings = np.maximum(0, np.ceil(np.log2(np.maximum(norm, 1e-300) / 0.5))).astype(int)
+    scaled = a * (0.5 ** squarings)[:, None, None]
+    eye = np.broadcast_to(np.eye(a.shape[-1], dtype=complex), a.shape)
+    result = eye + scaled / 18.0
+    for k in range(17, 0, -1):  # Horner: I + A/1 (I + A/2 (I + ... ))
+        result = eye + (scaled @ result) / k
+    for level in range(1, int(squarings.max(initial=0)) + 1):
+        sel = squarings >= level
+        result[sel] = result[sel] @ result[sel]
+    return result
+
+
 def _stiffness_from_transfer(phi: np.ndarray) -> np.ndarray:
     """Dynamic stiffness ``f = K u`` of a segment from its transfer matrix.
 
@@ -168,7 +188,7 @@ def _segment_stiffness(beam: _Beam, length: float) -> np.ndarray:
     for level in np.unique(levels):
         sel = levels == level
         sub = length / 2.0**level
-        k = _stiffness_from_transfer(expm(beam.state[sel] * sub))
+        k = _stiffness_from_transfer(_expm(beam.state[sel] * sub))
         for _ in range(level):
             k = _double(k)
         out[sel] = k
