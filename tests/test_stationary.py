@@ -78,8 +78,10 @@ def green_superposition(track, omega, x_load, x_resp, n_bays=500):
     free infinite beam Green function ``G`` (residues), the support
     displacements ``w_j`` solved from the same relation at ``x = jL``, for
     the ``2*n_bays + 1`` supports nearest to the load. The supports omitted
-    act through waves that decay by ``|lambda|^(2 n_bays)`` or more
-    (``|lambda| <= 0.964`` for the paper track up to 10 kHz): < 1e-15.
+    act through waves that travel out and back, decaying by about
+    ``|lambda|^(2 n_bays)``; up to 10 kHz ``|lambda| <= 0.964`` (Timoshenko)
+    and ``<= 0.982`` (Euler-Bernoulli) for the paper track, hence 500 and
+    1000 bays each side: < 1e-15.
     """
     spacing = track.sleeper_spacing
     xj = spacing * np.arange(-n_bays, n_bays + 1)
@@ -140,15 +142,16 @@ def test_dynamic_receptance_matches_green_function_superposition(track, theory):
     second pinned-pinned frequencies, 5 kHz and 10 kHz (where evanescent waves
     grow by e^8 over a bay for Euler-Bernoulli, exercising the stable
     segment formulation). The reference is exact apart from truncation
-    (< 1e-15) and rounding in a 1001-unknown solve: tolerance 1e-8.
+    (< 1e-15) and rounding in a dense solve of up to 2001 unknowns (measured
+    <= 1.6e-12 relative to the largest value): tolerance 1e-10.
     """
     tr = track if theory == "timoshenko" else euler_bernoulli(track)
     x_load = 0.21
     x_resp = np.array([0.21, 0.0, 0.3, 0.55, 2.4, -1.7])
     for f in [150.0, 500.0, 1070.0, 2700.0, 5000.0, 10000.0]:
         got = stationary_receptance(tr, [TWO_PI * f], x_resp, load_position=x_load)[0]
-        ref = green_superposition(tr, TWO_PI * f, x_load, x_resp)
-        np.testing.assert_allclose(got, ref, rtol=1e-8, atol=1e-8 * np.abs(ref).max(), err_msg=f"{f} Hz")
+        ref = green_superposition(tr, TWO_PI * f, x_load, x_resp, n_bays=500 if theory == "timoshenko" else 1000)
+        np.testing.assert_allclose(got, ref, rtol=1e-10, atol=1e-10 * np.abs(ref).max(), err_msg=f"{f} Hz")
 
 
 def test_segment_formulation_is_exact_not_discretised(track, monkeypatch):
