@@ -1,0 +1,319 @@
+"""The Fourier-series wheel/rail interaction solver (paper Sections 2.3-2.7).
+
+With the roughness periodic over ``N`` bays, each compressive wheel/rail force
+is ``P_l(t) = sum_{n<N} sum_k P[n, l, k] exp(i (k + n/N) Omega0 t)`` (Eq. 9)
+and the coefficients of block ``n`` solve, independently of the other blocks
+(Eqs. 16, 20-25),
+
+.. math::
+    (g^l_{nk} + 1/k_H^l) P^l_{nk} + \\sum_m \\sum_j r^{lj}_{m-k}((m + n/N)\\Omega_0) P^j_{nm}
+        = Z_{nk} e^{i (k + n/N) \\beta_0 a_l}
+          \\; [- \\sum_j r^{lj}_{-k}(0) W_j \\text{ for } n = 0],
+
+with ``k, m`` in ``-K..K`` (``k, m != 0`` for ``n = 0``, where ``P_00 = W``).
+The cross-receptance of wheel ``l`` to the force at wheel ``j`` (initial
+positions ``a_l``, ``a_j``) follows from the single-load coefficients as
+``r^{lj}_mu(Omega) = r_mu(Omega; a_l - a_j) exp(-i mu beta0 a_j)``.
+
+The coefficient matrices do not depend on the roughness: `InteractionSolver`
+keeps their LU factorisations, so a new roughness at the same speed and track
+is a triangular solve (`InteractionSolver.solve`).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+from scipy import linalg
+
+from .receptance.moving import receptance_block
+from .roughness import Roughness, Smooth
+from .track import Track
+from .validation import InputError, check_positive
+from .wheel import Wheel
+
+__all__ = ["InteractionSolver", "solve", "DEFAULT_HARMONICS"]
+
+DEFAULT_HARMONICS = 50
+
+
+@dataclass
+class _Block:
+    sigma: float
+    matrix_lu: tuple  # LU factorisation of the block matrix
+    matrix: np.ndarray
+    keep: np.ndarray  # k indices (with k=0 removed for n = 0)
+    axle_rhs: np.ndarray | None  # -sum_j r^{lj}_{-k}(0) W_j, shape (M, len(keep)) for n = 0
+    row0: np.ndarray | None  # r^{lj}_{m}(m Omega0) for k = 0 (mean rail displacement), shape (M, M, 2K+1)
+
+
+class InteractionSolver:
+    """Factorised Fourier-series systems of one track, wheel set and speed.
+
+    Parameters
+    ----------
+    track : Track
+    wheels : sequence of Wheel
+        Wheels with their initial positions ``a_l`` [m] (wheel at ``a_l + c t``).
+    speed : float
+        Running speed ``c`` [m/s].
+    harmonics : int
+        Truncation ``K`` (orders ``-K..K`` in every block).
+    rtol : float
+        Quadrature tolerance of the receptances (relative to the static
+        deflection scale).
+    extra_segments : int
+        Brillouin-zone segments beyond ``+-K`` in the receptance integrals.
+    """
+
+    def __init__(
+        self,
+        track: Track,
+        wheels: Sequence[Wheel],
+        speed: float,
+        harmonics: int = DEFAULT_HARMONICS,
+        *,
+        rtol: float = 1e-8,
+        extra_segments: int = 24,
+    ) -> None:
+        if not wheels:
+            raise InputError("wheels: at least one wheel is needed")
+        if not isinstance(harmonics, (int, np.integer)) or not (1 <= harmonics <= 400):
+            raise InputError(f"solver.harmonics must be an integer in 1..400, got {harmonics!r}")
+        self.track = track
+        self.wheels = tuple(wheels)
+        self.speed = check_positive("motion.speed", speed, "m/s")
+        self.harmonics = int(harmonics)
+        self.rtol = rtol
+        self.extra_segments = extra_segments
+        pos = np.array([w.position for w in self.wheels])
+        if len(np.unique(np.round(pos, 9))) != pos.size:
+            raise InputError("wheels: two wheels have the same position")
+        self.positions = pos
+        self.loads = np.array([w.static_load for w in self.wheels])
+        self._blocks: dict[float, _Block] = {}
+        self._cross_cache: dict[float, np.ndarray] = {}
+        self.timing = {"receptances": 0.0, "factorise": 0.0, "solve": 0.0}
+
+    # -- geometry --------------------------------------------------------
+    @property
+    def omega0(self) -> float:
+        """Sleeper-passing radian frequency ``Omega0 = 2 pi c / L`` [rad/s]."""
+        return self.track.beta0 * self.speed
+
+    @property
+    def orders(self) -> np.ndarray:
+        return np.arange(-self.harmonics, self.harmonics + 1)
+
+    def _offsets(self) -> tuple[np.ndarray, np.ndarray]:
+        d = self.positions[:, None] - self.positions[None, :]
+        uniq, inv = np.unique(np.round(d, 12), return_inverse=True)
+        return uniq, inv.reshape(d.shape)
+
+    # -- blocks -----------------------------------------------------------
+    def cross_receptances(self, sigma: float) -> np.ndarray:
+        """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K."""
+        t0 = time.perf_counter()
+        uniq, inv = self._offsets()
+        E = receptance_block(
+            self.track, self.speed, sigma, self.orders, offsets=uniq,
+            rtol=self.rtol, extra_segments=self.extra_segments,
+        )
+        k = self.orders
+        mu = k[None, :] - k[:, None]  # m - k
+        b0 = self.track.beta0
+        M = len(self.wheels)
+        C = np.empty((M, M, k.size, k.size), dtype=complex)
+        for l in range(M):
+            for j in range(M):
+                C[l, j] = E[inv[l, j]] * np.exp(-1j * mu * b0 * self.positions[j])
+        self.timing["receptances"] += time.perf_counter() - t0
+        return C
+
+    def wheel_diagonal(self, sigma: float) -> np.ndarray:
+        """``g^l((k + sigma) Omega0) + 1/k_H^l`` [m/N], shape (M, 2K+1); NaN where omega = 0."""
+        om = (self.orders + sigma) * self.omega0
+        out = np.empty((len(self.wheels), om.size), dtype=complex)
+        nz = om != 0
+        for l, w in enumerate(self.wheels):
+            out[l, nz] = w.wheel_receptance(om[nz]) + w.contact_receptance()
+            out[l, ~nz] = np.nan
+        return out
+
+    def assemble(self, sigma: float, C: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Coefficient matrix of Eq. (22)/(24)/(32) for block ``sigma``.
+
+        Returns the matrix (wheel-major: row ``l*len(keep) + i``), the kept
+        orders ``keep`` and the cross receptances ``C``.
+        """
+        if C is None:
+            C = self.cross_receptances(sigma)
+        K = self.harmonics
+        keep = self.orders if sigma != 0.0 else self.orders[self.orders != 0]
+        idx = keep + K
+        M = len(self.wheels)
+        nk = idx.size
+        A = C[:, :, idx][:, :, :, idx].transpose(0, 2, 1, 3).reshape(M * nk, M * nk).copy()
+        diag = self.wheel_diagonal(sigma)[:, idx].reshape(-1)
+        A[np.arange(M * nk), np.arange(M * nk)] += diag
+        return A, keep, C
+
+    def block(self, sigma: float) -> _Block:
+        """The factorised block of fractional frequency ``sigma = n/N``."""
+        key = round(float(sigma), 12)
+        if key in self._blocks:
+            return self._blocks[key]
+        A, keep, C = self.assemble(key)
+        self._cross_cache[key] = C
+        t0 = time.perf_counter()
+        lu = linalg.lu_factor(A, check_finite=True)
+        self.timing["factorise"] += time.perf_counter() - t0
+        axle = row0 = None
+        if key == 0.0:
+            K = self.harmonics
+            # moving-axle-load excitation: -sum_j r^{lj}_{-k}(0) W_j  (column m = 0)
+            axle = -np.einsum("ljk,j->lk", C[:, :, keep + K, K], self.loads)
+            row0 = C[:, :, K, :]
+        blk = _Block(sigma=key, matrix_lu=lu, matrix=A, keep=keep, axle_rhs=axle, row0=row0)
+        self._blocks[key] = blk
+        return blk
+
+    # -- solving ------------------------------------------------------------
+    def solve(self, roughness: Roughness | None = None, *, axle_load: bool = True):
+        """Solve for the force coefficients with roughness `roughness`.
+
+        Parameters
+        ----------
+        roughness : Roughness, optional
+            Periodic roughness (default smooth rail).
+        axle_load : bool
+            Include the moving-axle-load excitation (Eq. 20). False gives the
+            response to the roughness alone.
+
+        Returns
+        -------
+        fourail.results.InteractionResult
+        """
+        from .results import InteractionResult
+
+        roughness = Smooth() if roughness is None else roughness
+        L = self.track.sleeper_spacing
+        K = self.harmonics
+        N = roughness.period_bays(L)
+        Z = roughness.coefficients(L, K)  # (N, 2K+1)
+        M = len(self.wheels)
+        P = np.zeros((N, M, 2 * K + 1), dtype=complex)
+        b0 = self.track.beta0
+        for n in range(N):
+            sigma = n / N
+            if n > 0 and not np.any(Z[n]):
+                continue  # a block without excitation has the zero solution (if regular)
+            blk = self.block(sigma)
+            t0 = time.perf_counter()
+            kk = blk.keep
+            phase = np.exp(1j * np.outer(self.positions, (kk + sigma) * b0))
+            rhs = Z[n, kk + K][None, :] * phase
+            if n == 0 and axle_load:
+                rhs = rhs + blk.axle_rhs
+            x = linalg.lu_solve(blk.matrix_lu, rhs.reshape(-1), check_finite=False)
+            P[n][:, kk + K] = x.reshape(M, kk.size)
+            self.timing["solve"] += time.perf_counter() - t0
+        if axle_load:
+            P[0, :, K] = self.loads
+        else:
+            P[0, :, K] = 0.0
+        return InteractionResult(
+            solver=self, roughness=roughness, period_bays=N, coefficients=P,
+            roughness_coefficients=Z, axle_load=axle_load,
+        )
+
+    def solve_many(self, Z: np.ndarray, *, axle_load: bool = False) -> np.ndarray:
+        """Force coefficients for many roughness inputs of one block at once.
+
+        Parameters
+        ----------
+        Z : numpy.ndarray
+            Complex ``(R, N, 2K+1)`` roughness coefficients (``R`` inputs of
+            period ``N`` bays).
+        axle_load : bool
+            Add the moving-axle-load excitation to block 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex ``(R, N, M, 2K+1)`` force coefficients [N].
+        """
+        Z = np.asarray(Z, dtype=complex)
+        R, N, nk_all = Z.shape
+        K = self.harmonics
+        if nk_all != 2 * K + 1:
+            raise InputError(f"roughness coefficients need 2K+1 = {2 * K + 1} orders, got {nk_all}")
+        M = len(self.wheels)
+        out = np.zeros((R, N, M, nk_all), dtype=complex)
+        b0 = self.track.beta0
+        for n in range(N):
+            sigma = n / N
+            blk = self.block(sigma)
+            kk = blk.keep
+            phase = np.exp(1j * np.outer(self.positions, (kk + sigma) * b0))
+            rhs = Z[:, n, kk + K][:, None, :] * phase[None]
+            if n == 0 and axle_load:
+                rhs = rhs + blk.axle_rhs[None]
+            x = linalg.lu_solve(blk.matrix_lu, rhs.reshape(R, -1).T, check_finite=False)
+            out[:, n][:, :, kk + K] = x.T.reshape(R, M, kk.size)
+        if axle_load:
+            out[:, 0, :, K] = self.loads
+        return out
+
+    # -- existence and uniqueness (Eq. 32) -----------------------------------
+    def existence_check(self, points: int = 8, *, rtol: float = 1e-6, extra_segments: int = 12) -> dict:
+        """Regularity of the Eq. (32) matrices over ``sigma`` in ``[0, 1)``.
+
+        Returns a dict with the sampled ``sigma``, the smallest singular value
+        and the condition number of each (rows scaled by their diagonal), and
+        their worst values. For ``sigma = 0`` the reduced matrix of Eq. (27)
+        (``k != 0``) is used, the rigid wheel receptance being undefined at 0 Hz.
+        """
+        sig = np.arange(points) / points
+        smin, cond = [], []
+        for s in sig:
+            C = None
+            key = round(float(s), 12)
+            if key in self._blocks:
+                A = self._blocks[key].matrix
+            else:
+                solver = InteractionSolver(
+                    self.track, self.wheels, self.speed, self.harmonics,
+                    rtol=rtol, extra_segments=extra_segments,
+                )
+                A, _, C = solver.assemble(key)
+            d = np.abs(np.diag(A))
+            As = A / d[:, None]
+            sv = linalg.svdvals(As)
+            smin.append(float(sv[-1]))
+            cond.append(float(sv[0] / sv[-1]))
+        return {
+            "sigma": sig.tolist(),
+            "smallest_singular_value": smin,
+            "condition_number": cond,
+            "worst_smallest_singular_value": min(smin),
+            "worst_condition_number": max(cond),
+        }
+
+
+def solve(
+    track: Track,
+    wheels: Sequence[Wheel] | Wheel,
+    speed: float,
+    roughness: Roughness | None = None,
+    harmonics: int = DEFAULT_HARMONICS,
+    **kwargs,
+):
+    """Solve one case: track, wheels, speed, roughness (see `InteractionSolver`)."""
+    if isinstance(wheels, Wheel):
+        wheels = [wheels]
+    return InteractionSolver(track, wheels, speed, harmonics, **kwargs).solve(roughness)
