@@ -13,6 +13,8 @@ import sys
 from ..validation import InputError
 
 _COMMANDS = (
+    "run",
+    "receptance",
     "roughness",
     "simulate",
 )
@@ -40,6 +42,13 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as exc:
         print(f"fourail: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # output piped into a program that stopped reading (e.g. head)
+        import os
+
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
     except KeyboardInterrupt:
         print("fourail: interrupted", file=sys.stderr)
         return 130

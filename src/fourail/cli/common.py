@@ -1,0 +1,88 @@
+"""Helpers shared by the sub-commands: parsing lists, JSON output, atomic output folders."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import shutil
+import sys
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, Iterator
+
+import numpy as np
+
+from ..validation import InputError
+
+
+def parse_floats(name: str, text: str) -> np.ndarray:
+    """``"1,2.5,3"`` -> array; a clear error naming the option otherwise."""
+    try:
+        vals = np.array([float(v) for v in text.split(",") if v.strip() != ""])
+    except ValueError:
+        raise InputError(f"{name} must be comma-separated numbers, got {text!r}") from None
+    if vals.size == 0:
+        raise InputError(f"{name} needs at least one value")
+    if not np.all(np.isfinite(vals)):
+        raise InputError(f"{name} must be finite numbers, got {text!r}")
+    return vals
+
+
+def parse_orders(text: str) -> np.ndarray:
+    """``"-3:3"`` (inclusive range) or ``"0,1,5"`` -> integer array."""
+    try:
+        if ":" in text:
+            a, b = text.split(":")
+            lo, hi = int(a), int(b)
+            if hi < lo:
+                raise ValueError
+            return np.arange(lo, hi + 1)
+        return np.array([int(v) for v in text.split(",") if v.strip() != ""])
+    except ValueError:
+        raise InputError(f"--orders must be a range like -3:3 or integers like 0,1,2, got {text!r}") from None
+
+
+def frequency_grid(args) -> np.ndarray:
+    """Frequencies [Hz] from ``--frequencies`` or ``--fmin/--fmax/--points`` (log-spaced)."""
+    if args.frequencies is not None:
+        return parse_floats("--frequencies", args.frequencies)
+    fmin, fmax, n = args.fmin, args.fmax, args.points
+    if not (math.isfinite(fmin) and math.isfinite(fmax) and 0 < fmin < fmax):
+        raise InputError(f"--fmin/--fmax must satisfy 0 < fmin < fmax, got {fmin:g}, {fmax:g}")
+    if n < 2:
+        raise InputError(f"--points must be >= 2, got {n}")
+    return np.geomspace(fmin, fmax, n)
+
+
+def print_json(obj: Any) -> None:
+    """Pure JSON on stdout at full double precision."""
+    sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False) + "\n")
+    sys.stdout.flush()
+
+
+def warn(message: str) -> None:
+    print(f"fourail: warning: {message}", file=sys.stderr)
+
+
+def progress(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
+@contextmanager
+def atomic_output(out: str | os.PathLike) -> Iterator[Path]:
+    """Yield a temporary folder whose files move into `out` only if the block succeeds."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out {out} exists and is not a folder")
+    parent = out.resolve().parent
+    parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=".fourail-", dir=parent))
+    try:
+        yield tmp
+        out.mkdir(parents=True, exist_ok=True)
+        for f in tmp.iterdir():
+            os.replace(f, out / f.name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)

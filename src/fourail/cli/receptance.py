@@ -1,0 +1,114 @@
+"""``fourail receptance``: stationary and moving-load receptances of the track."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .common import frequency_grid, parse_floats, parse_orders, print_json, progress
+
+EPILOG = """examples:
+  fourail receptance --frequencies 100,500,1070 --positions 0,0.3 --json
+  fourail receptance --fmin 10 --fmax 5000 --points 400 --plot fig3.png
+  fourail receptance --speed 40 --orders=-3:3 --offset=0 --frequencies 0,500 --json
+
+Stationary: alpha(x, f) [m/N], downward rail displacement per unit downward
+load at x (time factor exp(+i omega t)). Moving (with --speed): r_m(f; d) of
+a unit load exp(i 2 pi f t) at x = c t (over a sleeper at t = 0), the
+displacement at x = c t + d being exp(i 2 pi f t) sum_m r_m exp(-i m 2 pi (c/L) t).
+"""
+
+
+def add_parser(sub) -> None:
+    import argparse
+
+    p = sub.add_parser(
+        "receptance", help="stationary or moving-load receptances of the track",
+        description="Receptances of the rail on periodic discrete supports.",
+        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("case", nargs="?", help="TOML case file (its [track]); default the preset 'paper'")
+    p.add_argument("--frequencies", help="comma-separated frequencies [Hz]")
+    p.add_argument("--fmin", type=float, default=10.0, help="lowest frequency [Hz] of a log grid (default 10)")
+    p.add_argument("--fmax", type=float, default=5000.0, help="highest frequency [Hz] (default 5000)")
+    p.add_argument("--points", type=int, default=200, help="points of the log grid (default 200)")
+    p.add_argument("--positions", help="comma-separated load positions [m] (default 0 and L/2)")
+    p.add_argument("--speed", type=float, help="load speed [m/s]: moving-load quasi-receptances")
+    p.add_argument("--orders", default="-3:3", help="orders m, e.g. -3:3 or 0,1,2 (moving load)")
+    p.add_argument("--offset", type=float, default=0.0, help="observation offset d [m] ahead of the load")
+    p.add_argument("--damping", choices=("hysteretic", "constant", "viscous"), help="override the damping convention")
+    p.add_argument("--json", action="store_true", help="print JSON on stdout")
+    p.add_argument("--plot", help="draw magnitude and phase to this PNG file")
+    p.set_defaults(func=main)
+
+
+def _track(args):
+    from ..config import load_case, track_from_preset
+
+    track = load_case(args.case).track if args.case else track_from_preset("paper")
+    if args.damping:
+        track = track.with_damping(args.damping)
+    return track
+
+
+def main(args) -> int:
+    from ..validation import InputError
+
+    track = _track(args)
+    f = frequency_grid(args)
+    L = track.sleeper_spacing
+    if args.speed is None:
+        from ..receptance.stationary import stationary_receptance
+
+        x = parse_floats("--positions", args.positions) if args.positions else np.array([0.0, 0.5 * L])
+        alpha = stationary_receptance(track, 2 * math.pi * f, x)
+        if args.json:
+            print_json({
+                "frequency_hz": f.tolist(),
+                "curves": [
+                    {"position_m": float(xi), "real": alpha[:, i].real.tolist(), "imag": alpha[:, i].imag.tolist()}
+                    for i, xi in enumerate(x)
+                ],
+            })
+        else:
+            head = "".join(f"  |alpha(x={xi:g} m)| [m/N]   phase [deg]" for xi in x)
+            print(f"{'frequency [Hz]':>15}{head}")
+            for i, fi in enumerate(f):
+                row = "".join(f"  {abs(alpha[i, j]):22.6e} {math.degrees(np.angle(alpha[i, j])):13.2f}" for j in range(x.size))
+                print(f"{fi:15.4f}{row}")
+        if args.plot:
+            from .. import plotting
+
+            curves = {f"stationary load at x = {xi:g} m": alpha[:, i] for i, xi in enumerate(x)}
+            plotting.save(plotting.plot_receptance(f, curves, title="Stationary point receptance"), args.plot)
+        return 0
+    from ..receptance.moving import moving_receptance
+
+    if args.positions:
+        raise InputError("--positions applies to stationary receptances; with --speed use --offset")
+    orders = parse_orders(args.orders)
+    if not args.json:
+        progress(f"moving-load receptances at {args.speed:g} m/s for {f.size} frequencies ...")
+    r = moving_receptance(track, args.speed, 2 * math.pi * f, orders, args.offset)
+    if args.json:
+        print_json({
+            "frequency_hz": f.tolist(),
+            "speed_m_s": float(args.speed),
+            "offset_m": float(args.offset),
+            "orders": orders.tolist(),
+            "real": r.real.tolist(),
+            "imag": r.imag.tolist(),
+        })
+    else:
+        print(f"speed {args.speed:g} m/s, offset d = {args.offset:g} m; |r_m| [m/N]")
+        print(f"{'frequency [Hz]':>15}" + "".join(f"{'m=' + str(m):>14}" for m in orders))
+        for i, fi in enumerate(f):
+            print(f"{fi:15.4f}" + "".join(f"{abs(v):14.4e}" for v in r[i]))
+    if args.plot:
+        from .. import plotting
+
+        curves = {f"r_{m}": r[:, j] for j, m in enumerate(orders)}
+        plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s"),
+                      args.plot)
+    return 0
