@@ -121,6 +121,10 @@ class TimeDomainResult:
     runtime_s : float
         Wall-clock time of the time stepping [s].
     warnings : list of str
+    layer_entrance_displacement : numpy.ndarray, shape (2, n)
+        Rail displacement [m, downwards] at the entrance of the rear and the
+        front absorbing layer (which follow the wheels), a monitor of the
+        waves that reach the model ends.
     """
 
     time: np.ndarray
@@ -140,6 +144,7 @@ class TimeDomainResult:
     model_extent: tuple
     runtime_s: float
     warnings: list = field(default_factory=list)
+    layer_entrance_displacement: np.ndarray | None = None
 
     # -- selection --------------------------------------------------------
     @property
@@ -212,24 +217,29 @@ class TimeDomainResult:
         return out
 
     def steady_state_change(self, fundamental_frequency: float | None = None, n_harmonics: int = 8) -> float:
-        """Largest change of the harmonics between the first and the last period, relative to the largest one.
+        """Change of the harmonics between the two halves of the analysis window.
 
-        A measure of how far the start-up transient has decayed; needs at
-        least two periods in the window. Returns the maximum over wheels of
-        ``max_k |P~_k(last) - P~_k(first)| / max_k |P~_k|``.
+        A measure of the start-up transient left in the harmonics: the
+        harmonics are computed over the first and over the last
+        ``floor(n/2)`` whole periods of ``1/f1`` (needs ``n >= 2``), and the
+        largest difference is returned relative to the largest harmonic,
+        maximised over the wheels.
         """
         f1 = self.fundamental_frequency if fundamental_frequency is None else fundamental_frequency
+        if f1 is None:
+            raise InputError("steady_state_change needs a fundamental frequency")
         t = self.time[self.window]
         n = int(math.floor((t[-1] - t[0]) * f1 * (1 + 1e-9)))
         if n < 2:
             raise InputError("steady_state_change needs at least two periods in the analysis window")
+        half = n // 2
         orders = np.arange(1, n_harmonics + 1)
+        k_last = int(round((n - half) / (f1 * self.time_step)))
         worst = 0.0
-        k_last = int(round((n - 1) / (f1 * self.time_step)))
         for l in range(len(self.wheels)):
             y = self.contact_force[l, self.window]
-            first = fourier_coefficients(t, y, f1, orders, 1)
-            last = fourier_coefficients(t[k_last:], y[k_last:], f1, orders, 1)
+            first = fourier_coefficients(t, y, f1, orders, half)
+            last = fourier_coefficients(t[k_last:], y[k_last:], f1, orders, half)
             last = last * np.exp(2j * math.pi * f1 * orders * t[k_last])  # back to the time origin
             scale = max(np.max(np.abs(first)), np.max(np.abs(last)), 1e-300)
             worst = max(worst, float(np.max(np.abs(last - first)) / scale))

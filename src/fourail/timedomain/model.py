@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.linalg import cho_solve_banded, cholesky_banded
+from scipy.linalg import cholesky_banded, lapack
 
 from ..track import DiscreteSupport, Track
 from ..validation import InputError
@@ -53,9 +53,9 @@ class AbsorbingLayer:
         ``beta`` [s] at the end of the track (absorbs the fast, high-frequency waves).
     """
 
-    bays: int = 40
-    mass_damping: float = 2000.0
-    stiffness_damping: float = 2e-4
+    bays: int = 25
+    mass_damping: float = 300.0
+    stiffness_damping: float = 3e-5
 
     def __post_init__(self) -> None:
         if not isinstance(self.bays, int) or isinstance(self.bays, bool) or self.bays < 0:
@@ -119,7 +119,10 @@ class BandedSPD:
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
         """Solve ``A x = rhs`` for one or several right-hand sides (columns)."""
-        return cho_solve_banded((self._factor, False), rhs, check_finite=False)
+        x, info = lapack.dpbtrs(self._factor, rhs, lower=0)
+        if info != 0:  # pragma: no cover - only for malformed input
+            raise ValueError(f"banded Cholesky solve failed (info = {info})")
+        return x
 
 
 class TrackModel:

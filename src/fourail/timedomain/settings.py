@@ -43,14 +43,26 @@ class TimeDomainSettings:
         Time steps per period of `max_frequency`. The Newmark average
         acceleration rule lengthens a period by about ``(2 pi / n)^2 / 12``
         (0.8 % at ``f_max`` for n = 20, 0.03 % at ``f_max / 5``).
-    lead_in_bays : float
-        Distance [sleeper bays] the wheels travel before the analysis window
-        (which starts at t = 0), for the start-up transient to decay.
+    lead_in_time : float
+        Time [s] the wheels roll before the analysis window (which starts at
+        t = 0), for the start-up transient to decay. With ``viscous``
+        damping the low-frequency modes of wheel and track (40-80 Hz for the
+        paper's track) are lightly damped (about 2 % of critical), so the
+        transient takes about a second to fall below 1e-3.
+    fine_lead_in_time : float
+        The last part [s] of the lead-in, stepped with the fine time step
+        (for the high-frequency response to settle after the switch).
+    lead_in_max_frequency : float
+        Highest frequency [Hz] resolved in the first, coarse part of the
+        lead-in (time step ``1 / (steps_per_period * lead_in_max_frequency)``).
     ramp_fraction : float
-        Fraction of the lead-in over which the roughness is faded in
-        (half-cosine ramp), in [0, 1].
+        Fraction of the coarse lead-in (of the fine one if there is no coarse
+        part) over which the roughness is faded in (half-cosine), in [0, 1].
     margin_bays : int
-        Undamped-layer track [bays] beyond the wheels' path on each side.
+        Track [bays] between the wheels and each absorbing layer. The model
+        follows the wheels: whenever they have rolled one bay, the state is
+        shifted back by one bay (the track is periodic), so the model length
+        does not grow with the distance travelled.
     absorbing_layer : AbsorbingLayer
         Graded damping layer at both ends of the model.
     undamped : bool
@@ -63,10 +75,14 @@ class TimeDomainSettings:
     reflection_tolerance : float
         A run stops when the estimated amplitude of waves reflected by the
         model ends exceeds this fraction of the dynamic rail displacement at
-        the wheels.
+        the wheels (and warns above a tenth of it). The estimate is
+        `layer_reflection` times the largest displacement at the layer
+        entrances, ignoring the attenuation on the way back (conservative).
     layer_reflection : float
         Design upper bound of the amplitude reflection coefficient of the
-        absorbing layer used in that estimate (verified by the test suite).
+        absorbing layer used in that estimate. The default layer reflects
+        0.3 % of a broadband (0-3 kHz) pulse on the paper's track; the test
+        suite checks that it stays below 1 %.
     influence_tolerance : float
         Relative size below which the rail's response to a unit contact force
         in one time step is truncated to a local window (set 0 to always
@@ -76,22 +92,26 @@ class TimeDomainSettings:
     elements_per_bay: int = 10
     max_frequency: float = 3000.0
     steps_per_period: int = 20
-    lead_in_bays: float = 15.0
+    lead_in_time: float = 1.0
+    fine_lead_in_time: float = 0.25
+    lead_in_max_frequency: float = 500.0
     ramp_fraction: float = 0.5
     margin_bays: int = 25
-    absorbing_layer: AbsorbingLayer = field(default_factory=lambda: AbsorbingLayer(bays=25, mass_damping=1000.0, stiffness_damping=1e-4))
+    absorbing_layer: AbsorbingLayer = field(default_factory=lambda: AbsorbingLayer(bays=25, mass_damping=300.0, stiffness_damping=3e-5))
     undamped: bool = False
     check_every: int = 100
     energy_limit: float = 1e3
     reflection_tolerance: float = 0.01
-    layer_reflection: float = 0.05
+    layer_reflection: float = 0.01
     influence_tolerance: float = 1e-15
 
     def __post_init__(self) -> None:
         _positive_int("settings.elements_per_bay", self.elements_per_bay)
         _number("settings.max_frequency", self.max_frequency, 0.0)
         _positive_int("settings.steps_per_period", self.steps_per_period, 4)
-        _number("settings.lead_in_bays", self.lead_in_bays, 0.0, low_inclusive=True)
+        _number("settings.lead_in_time", self.lead_in_time, 0.0, low_inclusive=True)
+        _number("settings.fine_lead_in_time", self.fine_lead_in_time, 0.0, low_inclusive=True)
+        _number("settings.lead_in_max_frequency", self.lead_in_max_frequency, 0.0)
         _number("settings.ramp_fraction", self.ramp_fraction, 0.0, low_inclusive=True)
         if self.ramp_fraction > 1.0:
             raise InputError(f"settings.ramp_fraction must be in [0, 1], got {self.ramp_fraction!r}")

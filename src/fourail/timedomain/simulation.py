@@ -32,6 +32,7 @@ import time as _time
 from typing import Callable, Sequence
 
 import numpy as np
+import scipy.sparse as sp
 
 from ..track import Track
 from ..validation import InputError, check_nonnegative
@@ -61,26 +62,17 @@ def _check_wheels(wheels: Wheel | Sequence[Wheel]) -> tuple[Wheel, ...]:
     return wheels
 
 
-def build_model(
-    track: Track,
-    wheels: Sequence[Wheel],
-    speed: float,
-    t_start: float,
-    t_end: float,
-    settings: TimeDomainSettings,
-) -> TrackModel:
-    """Finite track long enough for the wheels' path from `t_start` to `t_end` [s].
+def build_model(track: Track, start_positions: np.ndarray, settings: TimeDomainSettings) -> TrackModel:
+    """Finite track around the wheels at `start_positions` [m].
 
-    The rail extends `settings.margin_bays` beyond the wheels' path on each
-    side, plus the absorbing layers.
+    The rail extends `settings.margin_bays` beyond the outermost wheels on
+    each side (one more bay ahead, since the model is moved on by whole
+    bays), plus the absorbing layers.
     """
     L = track.sleeper_spacing
-    a = np.array([w.position for w in wheels])
-    x_lo = a.min() + speed * t_start
-    x_hi = a.max() + speed * t_end
     nl = settings.absorbing_layer.bays
-    first = int(math.floor(x_lo / L + 1e-9)) - settings.margin_bays - nl
-    last = int(math.ceil(x_hi / L - 1e-9)) + settings.margin_bays + nl
+    first = int(math.floor(float(np.min(start_positions)) / L + 1e-9)) - settings.margin_bays - nl
+    last = int(math.ceil(float(np.max(start_positions)) / L - 1e-9)) + 1 + settings.margin_bays + nl
     return TrackModel(
         track,
         first_sleeper=first,
@@ -168,6 +160,62 @@ def _ramp(t: np.ndarray, t0: float, duration: float) -> np.ndarray:
     return 0.5 - 0.5 * np.cos(math.pi * s)
 
 
+def _time_grid(
+    c: float,
+    L: float,
+    roughness: Roughness | None,
+    fundamental_frequency: float | None,
+    periods: int | None,
+    duration: float | None,
+    settings: TimeDomainSettings,
+) -> tuple[np.ndarray, int, float, float | None, int, int]:
+    """Time instants (coarse lead-in, fine lead-in, window), index of t = 0, fine step, f1, periods, coarse steps."""
+    dt_target = 1.0 / (settings.steps_per_period * settings.max_frequency)
+    if c > 0:
+        if duration is not None:
+            raise InputError("duration is only for speed = 0; give periods for a moving load")
+        if fundamental_frequency is None:
+            f1 = c / (roughness_period(roughness, L) * L)
+        else:
+            f1 = fundamental_frequency
+            if not (isinstance(f1, (int, float)) and math.isfinite(f1) and f1 > 0):
+                raise InputError(f"fundamental_frequency must be a finite number > 0 Hz, got {f1!r}")
+            f1 = float(f1)
+        steps_per_f1 = max(1, int(math.ceil(1.0 / (f1 * dt_target) - 1e-9)))
+        dt = 1.0 / (f1 * steps_per_f1)
+        if periods is None:
+            periods = max(2, int(math.ceil(10.0 * L / c * f1 - 1e-9)))
+        if not isinstance(periods, int) or isinstance(periods, bool) or periods < 1:
+            raise InputError(f"periods must be an integer >= 1, got {periods!r}")
+        n_window = periods * steps_per_f1
+        lead = settings.lead_in_time
+        dt_coarse = 1.0 / (settings.steps_per_period * settings.lead_in_max_frequency)
+        if dt_coarse <= dt:
+            n_fine_lead = int(math.ceil(lead / dt - 1e-9))
+            n_coarse, coarse_len = 0, 0.0
+        else:
+            n_fine_lead = int(math.ceil(min(settings.fine_lead_in_time, lead) / dt - 1e-9))
+            coarse_len = max(lead - n_fine_lead * dt, 0.0)
+            n_coarse = int(math.ceil(coarse_len / dt_coarse - 1e-9))
+    else:
+        f1 = None
+        if duration is None or not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
+            raise InputError(f"duration must be a finite number > 0 s when speed = 0, got {duration!r}")
+        dt = dt_target
+        n_window = int(math.ceil(duration / dt))
+        n_fine_lead = n_coarse = 0
+        coarse_len = 0.0
+        periods = 0
+    t_fine0 = -n_fine_lead * dt
+    t_fine = t_fine0 + dt * np.arange(n_fine_lead + n_window + 1)
+    if n_coarse:
+        t_coarse = t_fine0 - (coarse_len / n_coarse) * np.arange(n_coarse, 0, -1)
+        t = np.concatenate([t_coarse, t_fine])
+    else:
+        t = t_fine
+    return t, n_coarse + n_fine_lead, dt, f1, int(periods), n_coarse
+
+
 def simulate(
     track: Track,
     wheels: Wheel | Sequence[Wheel],
@@ -204,9 +252,10 @@ def simulate(
         the roughness period in bays (1 for a smooth rail). The time step is
         chosen so that ``1 / f1`` is a whole number of steps.
     periods : int, optional
-        Periods of ``1/f1`` in the analysis window (default: enough for 10 bays, at least 2).
+        Periods of ``1/f1`` in the analysis window (default: enough for 10
+        bays, at least 2).
     duration : float, optional
-        Analysis window [s] instead of `periods` (needed when ``speed = 0``).
+        Analysis window [s] when ``speed = 0`` (then there is no lead-in).
     settings : TimeDomainSettings, optional
         Mesh, time step, lead-in, absorbing layer and run guards.
     progress : callable, optional
@@ -224,6 +273,12 @@ def simulate(
     SimulationError
         If the run produces non-finite values, its energy grows beyond the
         limit, or reflections from the model ends could reach the wheels.
+
+    Notes
+    -----
+    The run starts from the static deflection under the wheels, convected at
+    speed ``c`` (velocity ``-c dw/dx``), with the wheels in static contact;
+    the roughness is faded in during the lead-in.
     """
     settings = TimeDomainSettings() if settings is None else settings
     if not isinstance(settings, TimeDomainSettings):
@@ -235,44 +290,19 @@ def simulate(
     if roughness is not None and not callable(roughness):
         raise InputError("roughness must be a callable z(x) [m -> m] or None")
     L = track.sleeper_spacing
-
-    # -- time grid -----------------------------------------------------------
-    dt_target = 1.0 / (settings.steps_per_period * settings.max_frequency)
-    if c > 0:
-        if fundamental_frequency is None:
-            n_bays = roughness_period(roughness, L)
-            f1 = c / (n_bays * L)
-        else:
-            f1 = float(fundamental_frequency)
-            if not (math.isfinite(f1) and f1 > 0):
-                raise InputError(f"fundamental_frequency must be a finite number > 0 Hz, got {fundamental_frequency!r}")
-        steps_per_f1 = max(1, int(math.ceil(1.0 / (f1 * dt_target) - 1e-9)))
-        dt = 1.0 / (f1 * steps_per_f1)
-        if duration is not None:
-            raise InputError("give either periods or duration for a moving load, not duration")
-        if periods is None:
-            periods = max(2, int(math.ceil(10.0 * L / c * f1 - 1e-9)))
-        if not isinstance(periods, int) or isinstance(periods, bool) or periods < 1:
-            raise InputError(f"periods must be an integer >= 1, got {periods!r}")
-        n_window = periods * steps_per_f1
-        n_lead = int(math.ceil(settings.lead_in_bays * L / c / dt - 1e-9))
-    else:
-        f1 = None
-        if duration is None or not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
-            raise InputError(f"duration must be a finite number > 0 s when speed = 0, got {duration!r}")
-        dt = dt_target
-        n_window = int(math.ceil(duration / dt))
-        n_lead = 0
-        periods = 0
-    n_steps = n_lead + n_window
-    t = (np.arange(n_steps + 1) - n_lead) * dt
-    t_start, t_end = float(t[0]), float(t[-1])
-
-    model = build_model(track, wheels, c, t_start, t_end, settings)
+    t, n_lead, dt_fine, f1, periods, n_coarse = _time_grid(
+        c, L, roughness, fundamental_frequency, periods, duration, settings
+    )
+    n_steps = t.size - 1
     n_w = len(wheels)
     pos0 = np.array([w.position for w in wheels])
-    x = pos0[:, None] + c * t[None, :]  # (M, n)
-    element, xi = model.locate(x.ravel())
+    x = pos0[:, None] + c * t[None, :]  # (M, n) positions along the track
+
+    model = build_model(track, x[:, 0], settings)
+    dpb = 2 * model.elements_per_bay + 1  # DOFs per bay: the state shifts by this per bay rolled
+    shift = np.floor(c * (t - t[0]) / L + 1e-9).astype(int)
+    x_model = x - (shift * L)[None, :]  # positions in the model, which moves on by whole bays
+    element, xi = model.locate(x_model.ravel())
     element = element.reshape(x.shape)
     xi = xi.reshape(x.shape)
     values = shape_functions(xi.ravel(), model.h, model.phi)[0].reshape(n_w, -1, 4)
@@ -284,20 +314,17 @@ def simulate(
     else:
         z = np.asarray(roughness(x.ravel()), dtype=float)
         if z.shape != (x.size,) or not np.all(np.isfinite(z)):
-            raise InputError("roughness(x) must return finite heights [m] of the same shape as x")
+            raise InputError("roughness(x) must return finite heights [m], one per position")
         z = z.reshape(x.shape)
-    ramp = _ramp(t, t_start, settings.ramp_fraction * (n_lead * dt))
+    ramp_len = settings.ramp_fraction * ((t[n_coarse] - t[0]) if n_coarse else (t[n_lead] - t[0]))
+    ramp = _ramp(t, float(t[0]), ramp_len)
     z = z * ramp[None, :]
 
     mass = np.array([w.mass for w in wheels])
     load = np.array([w.static_load for w in wheels])
     laws = [make_contact(contact, w.contact_stiffness, w.static_load) for w in wheels]
-
-    # -- Newmark constants and factorisation ------------------------------------
-    a0, a1, a2 = 4.0 / dt**2, 2.0 / dt, 4.0 / dt
     K, M, C = model.K, model.M, model.C
-    solver = BandedSPD(K + a0 * M + a1 * C)
-    influence = _Influence(model, solver, settings.influence_tolerance, element)
+    MC = sp.hstack([M, C], format="csr")  # one product M p + C q per step
 
     # -- initial state: static deflection convected at speed c -----------------
     ks = BandedSPD(K)
@@ -306,11 +333,10 @@ def simulate(
         dofs, vals, bub = model.load_vectors(xq)
         f = np.zeros(model.n_dof)
         np.add.at(f, dofs.ravel(), (vals * load[:, None]).ravel())
-        u = ks.solve(f)
-        wc = np.einsum("ij,ij->i", vals, u[dofs]) + bub * load
-        return u, wc
+        u_s = ks.solve(f)
+        return u_s, np.einsum("ij,ij->i", vals, u_s[dofs]) + bub * load
 
-    x_init = x[:, 0]
+    x_init = x_model[:, 0]
     u, wc0 = static_state(x_init)
     if c > 0:
         eps = 1e-3 * model.h
@@ -319,7 +345,9 @@ def simulate(
         v = c * (u_p - u_m) / (2 * eps)
         dwc = c * (wc_p - wc_m) / (2 * eps)
         if roughness is not None and ramp[0] > 0:
-            dz = c * ramp[0] * (np.asarray(roughness(x_init + eps)) - np.asarray(roughness(x_init - eps))) / (2 * eps)
+            zp = np.asarray(roughness(x[:, 0] + eps), dtype=float)
+            zm = np.asarray(roughness(x[:, 0] - eps), dtype=float)
+            dz = c * ramp[0] * (zp - zm) / (2 * eps)
         else:
             dz = np.zeros(n_w)
     else:
@@ -348,64 +376,98 @@ def simulate(
          np.argmin(np.abs(model.x_nodes - (model.x_right - layer_len)))]
     )
     probe_dofs = model.w_dof[probe_nodes]
-    probe0 = u[probe_dofs].copy()
-    probe_max = np.zeros(2)
+    probe = np.zeros((2, n_steps + 1))
+    probe[:, 0] = u[probe_dofs]
 
-    beta_w = dt * dt / (4.0 * mass)
-    pf = load.copy()
+    pf = [float(p) for p in load]
+    load_max = float(np.max(load))
+    ww, vw, aw = [float(q) for q in ww], [float(q) for q in vw], [float(q) for q in aw]
+    elem_dofs = model.element_dofs[element]  # (M, n, 4)
+    n_d = model.n_dof
+    pq = np.empty(2 * n_d)
+    tmp = np.empty(n_d)
     report_every = max(1, n_steps // 50)
+    dt = math.nan
     clock = _time.perf_counter()
     for k in range(n_steps):
         n1 = k + 1
-        rhs = M @ (a0 * u + a2 * v + acc) + C @ (a1 * u + v)
-        x0 = solver.solve(rhs)
+        step = t[n1] - t[k]
+        if not abs(step - dt) <= 1e-9 * step:
+            # new time step: factorise the effective matrix once for this segment
+            dt = step
+            a0, a1, a2 = 4.0 / dt**2, 2.0 / dt, 4.0 / dt
+            solver = BandedSPD(K + a0 * M + a1 * C)
+            seg_end = n1
+            while seg_end < n_steps and abs((t[seg_end + 1] - t[seg_end]) - dt) <= 1e-9 * dt:
+                seg_end += 1
+            influence = _Influence(model, solver, settings.influence_tolerance, element[:, n1 : seg_end + 1])
+            beta_w = dt * dt / (4.0 * mass)
+        moved = shift[n1] - shift[k]
+        if moved:
+            s = moved * dpb
+            for arr in (u, v, acc):
+                arr[:-s] = arr[s:]
+                arr[-s:] = 0.0
+        np.multiply(u, a0, out=pq[:n_d])
+        pq[:n_d] += a2 * v
+        pq[:n_d] += acc
+        np.multiply(u, a1, out=pq[n_d:])
+        pq[n_d:] += v
+        x0 = solver.solve(MC @ pq)
+        # contact point quantities; flex[l][j] = rail displacement at wheel l per unit force at wheel j
         cols = []
-        wfree = np.empty(n_w)
-        edofs = []
+        wfree = [0.0] * n_w
         for l in range(n_w):
-            el = element[l, n1]
+            ed = elem_dofs[l, n1]
             vals = values[l, n1]
-            ed = model.element_dofs[el]
-            edofs.append(ed)
-            cols.append(influence.column(el, vals))
-            wfree[l] = vals @ x0[ed]
-        flex = np.zeros((n_w, n_w))
+            cols.append(influence.column(element[l, n1], vals))
+            wfree[l] = float(vals @ x0[ed])
+        flex = [[0.0] * n_w for _ in range(n_w)]
         for l in range(n_w):
+            ed = elem_dofs[l, n1]
             vals = values[l, n1]
             for j in range(n_w):
                 lo, g = cols[j]
-                idx = edofs[l] - lo
-                if idx.min() >= 0 and idx.max() < g.size:
-                    flex[l, j] = vals @ g[idx]
-        wpred = ww + dt * vw + 0.25 * dt * dt * aw
-        e = z[:, n1] - wfree - wpred + beta_w * load
-        diag = np.diag(flex) + bubble[:, n1] + beta_w
-        # Gauss-Seidel over wheels (the coupling through the rail in one step is weak)
-        for _sweep in range(50):
-            change = 0.0
-            for l in range(n_w):
-                el_e = e[l] - (flex[l] @ pf - flex[l, l] * pf[l])
-                p_new = laws[l].solve(el_e, diag[l])
-                change = max(change, abs(p_new - pf[l]))
-                pf[l] = p_new
-            if n_w == 1 or change <= 1e-12 * float(np.max(load)):
-                break
-        u_new = x0
+                if ed[0] >= lo and ed[3] < lo + g.size:
+                    flex[l][j] = float(vals @ g[ed - lo])
+        h2 = 0.25 * dt * dt
+        wpred = [ww[l] + dt * vw[l] + h2 * aw[l] for l in range(n_w)]
+        e = [z[l, n1] - wfree[l] - wpred[l] + beta_w[l] * load[l] for l in range(n_w)]
+        diag = [flex[l][l] + bubble[l, n1] + beta_w[l] for l in range(n_w)]
+        if n_w == 1:
+            pf[0] = laws[0].solve(e[0], diag[0])
+        else:
+            # Gauss-Seidel over wheels (their coupling through the rail within one step is weak)
+            for _sweep in range(50):
+                change = 0.0
+                for l in range(n_w):
+                    e_l = e[l] - sum(flex[l][j] * pf[j] for j in range(n_w) if j != l)
+                    p_new = laws[l].solve(e_l, diag[l])
+                    change = max(change, abs(p_new - pf[l]))
+                    pf[l] = p_new
+                if change <= 1e-12 * load_max:
+                    break
         for l in range(n_w):
             lo, g = cols[l]
-            u_new[lo : lo + g.size] += g * pf[l]
-        acc_new = a0 * (u_new - u) - a2 * v - acc
-        v = v + 0.5 * dt * (acc + acc_new)
-        acc = acc_new
-        u = u_new
-        aw_new = (pf - load) / mass
-        ww = wpred + 0.25 * dt * dt * aw_new
-        vw = vw + 0.5 * dt * (aw + aw_new)
-        aw = aw_new
-        force[:, n1] = pf
-        wheel_disp[:, n1] = ww
-        rail_disp[:, n1] = wfree + flex @ pf + bubble[:, n1] * pf
-        np.maximum(probe_max, np.abs(u[probe_dofs] - probe0), out=probe_max)
+            x0[lo : lo + g.size] += g * pf[l]
+        # Newmark update: acc_new = a0 (u_new - u) - a2 v - acc ; v += dt/2 (acc + acc_new)
+        np.subtract(x0, u, out=tmp)
+        tmp *= a0
+        tmp -= acc
+        tmp -= a2 * v
+        v += (0.5 * dt) * acc
+        v += (0.5 * dt) * tmp
+        acc, tmp = tmp, acc
+        u = x0
+        for l in range(n_w):
+            aw_new = (pf[l] - load[l]) / mass[l]
+            ww[l] = wpred[l] + h2 * aw_new
+            vw[l] = vw[l] + 0.5 * dt * (aw[l] + aw_new)
+            aw[l] = aw_new
+            force[l, n1] = pf[l]
+            wheel_disp[l, n1] = ww[l]
+            rail_disp[l, n1] = wfree[l] + sum(flex[l][j] * pf[j] for j in range(n_w)) + bubble[l, n1] * pf[l]
+        probe[:, n1] = u[probe_dofs]
 
         if not all(math.isfinite(p) for p in pf):
             raise SimulationError(f"contact force became non-finite at t = {t[n1]:.6g} s (step {n1})")
@@ -424,16 +486,20 @@ def simulate(
     warnings: list[str] = []
     win = slice(n_lead, None)
     dyn = 0.5 * (rail_disp[:, win].max(axis=1) - rail_disp[:, win].min(axis=1))
-    reflected = settings.layer_reflection * float(probe_max.max())
-    if model.layer.bays > 0 and not settings.undamped:
-        allowed = settings.reflection_tolerance * float(dyn.min())
-        if reflected > allowed:
+    probe_max = float(np.max(np.abs(probe)))
+    if model.layer.bays > 0 and not settings.undamped and c > 0:
+        estimate = settings.layer_reflection * probe_max / max(float(dyn.min()), 1e-300)
+        message = (
+            f"waves reaching the absorbing layers ({probe_max:.3g} m) could reflect back to the wheels "
+            f"with up to {100 * estimate:.3g} % of the dynamic rail displacement there ({dyn.min():.3g} m)"
+        )
+        if estimate > settings.reflection_tolerance:
             raise SimulationError(
-                f"waves reaching the absorbing layers ({probe_max.max():.3g} m) could reflect back to the "
-                f"wheels with up to {reflected:.3g} m, more than {settings.reflection_tolerance:g} of the "
-                f"dynamic rail displacement there ({dyn.min():.3g} m); increase settings.margin_bays or "
-                "settings.absorbing_layer.bays"
+                message + f", more than {100 * settings.reflection_tolerance:g} %; increase "
+                "settings.margin_bays or settings.absorbing_layer.bays"
             )
+        if estimate > 0.1 * settings.reflection_tolerance:
+            warnings.append(message)
     result = TimeDomainResult(
         time=t,
         positions=x,
@@ -445,13 +511,14 @@ def simulate(
         speed=c,
         contact=contact,
         fundamental_frequency=f1,
-        periods=int(periods),
+        periods=periods,
         window_start=n_lead,
-        time_step=dt,
+        time_step=dt_fine,
         dofs=model.n_dof,
         model_extent=(model.x_left, model.x_right),
         runtime_s=runtime,
         warnings=warnings,
+        layer_entrance_displacement=probe,
     )
     if contact == "hertz":
         for l in range(n_w):
@@ -462,7 +529,7 @@ def simulate(
         change = result.steady_state_change(f1, 8)
         if change > 0.01:
             warnings.append(
-                f"harmonics changed by {100 * change:.3g} % between the first and last period: the start-up "
-                "transient has not decayed; increase settings.lead_in_bays"
+                f"harmonics differ by {100 * change:.3g} % between the two halves of the analysis window: "
+                "the start-up transient has not decayed; increase settings.lead_in_time or the periods"
             )
     return result
