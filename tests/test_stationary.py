@@ -147,7 +147,7 @@ def test_dynamic_receptance_matches_green_function_superposition(track, theory):
     """
     tr = track if theory == "timoshenko" else euler_bernoulli(track)
     x_load = 0.21
-    x_resp = np.array([0.21, 0.0, 0.3, 0.55, 2.4, -1.7])
+    x_resp = np.array([0.21, 0.0, 0.1, 0.3, 0.55, 2.4, -1.7, -0.45])
     for f in [150.0, 500.0, 1070.0, 2700.0, 5000.0, 10000.0]:
         got = stationary_receptance(tr, [TWO_PI * f], x_resp, load_position=x_load)[0]
         ref = green_superposition(tr, TWO_PI * f, x_load, x_resp, n_bays=500 if theory == "timoshenko" else 1000)
@@ -197,6 +197,22 @@ def test_floquet_multipliers_match_cell_transfer_matrix(track):
         lam = floquet_multipliers(track, [w])[0]
         key = lambda v: v[np.lexsort((v.real, v.imag))]  # noqa: E731
         np.testing.assert_allclose(key(lam), key(inside), rtol=1e-9, atol=1e-12)
+
+
+def test_receptance_is_continuous_at_nodes_and_load(track):
+    """w(x) is continuous across sleepers and across the load point (shear force jumps, w does not).
+
+    Positions 1e-7 m from a sleeper or the load differ from the value on it
+    by about the slope times 1e-7 m, i.e. < 1e-5 relative (the slope is at
+    most ~ |w| k with k < 50 rad/m up to 10 kHz).
+    """
+    w = TWO_PI * np.array([0.0, 300.0, 1070.0, 10000.0])
+    eps = 1e-7
+    for x0 in (0.0, 0.23):
+        for xc in (0.0, 0.6, x0):
+            at = transfer_receptance(track, w, xc, x0)
+            for side in (-eps, eps):
+                np.testing.assert_allclose(transfer_receptance(track, w, xc + side, x0), at, rtol=1e-5)
 
 
 # ---------------------------------------------------------------------------

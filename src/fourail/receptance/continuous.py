@@ -108,7 +108,8 @@ class RationalFoundation:
         object.__setattr__(self, "numerator", tuple(complex(v) for v in num))
         object.__setattr__(self, "denominator", tuple(complex(v) for v in den))
         k0 = (num[0] / den[0]).real if self.static_stiffness is None else self.static_stiffness
-        object.__setattr__(self, "static_stiffness", check_positive("foundation.static_stiffness", k0, "N/m^2"))
+        k0 = check_positive("foundation.static_stiffness", k0, "N/m^2")
+        object.__setattr__(self, "static_stiffness", k0)
 
     def __call__(self, omega: ArrayLike) -> np.ndarray:
         """Complex ``k_f(omega)`` [N/m^2] at ``omega`` [rad/s]."""
@@ -180,7 +181,11 @@ def _moduli(rail: Rail, damping: Damping, omega: ArrayLike) -> tuple[np.ndarray,
 
 
 def winkler_wavenumber_stiffness(
-    rail: Rail, damping: Damping, foundation: Callable[[np.ndarray], np.ndarray], beta: ArrayLike, omega: ArrayLike
+    rail: Rail,
+    damping: Damping,
+    foundation: Callable[[np.ndarray], np.ndarray],
+    beta: ArrayLike,
+    omega: ArrayLike,
 ) -> np.ndarray:
     """Dynamic stiffness ``D(beta, omega)`` [N/m^2] of the beam on a Winkler foundation.
 
@@ -217,6 +222,11 @@ def _check_1d(name: str, v: ArrayLike) -> np.ndarray:
     if a.ndim > 1:
         raise InputError(f"{name} must be a scalar or 1-D array, got shape {a.shape}")
     return np.atleast_1d(a)
+
+
+_REAL_ROOT = (
+    "a real wavenumber (undamped propagating wave): give the rail or foundation a loss factor > 0"
+)
 
 
 def _upper(beta: np.ndarray) -> np.ndarray:
@@ -287,7 +297,7 @@ def winkler_stationary_receptance(
         cands = root[:, None] * np.array([1, 1j, -1, -1j])[None, :]
         im = cands.imag
         if np.any(np.min(np.abs(im), axis=1) <= 1e-14 * np.abs(root)):
-            raise InputError("a real wavenumber (undamped propagating wave): give the rail or foundation a loss factor > 0")
+            raise InputError(_REAL_ROOT)
         order = np.argsort(-im, axis=1)[:, :2]
         b = np.take_along_axis(cands, order, axis=1)  # two roots with Im > 0
         terms = np.exp(1j * b[:, :, None] * xs[None, None, :]) / (4 * ei[:, None, None] * b[:, :, None] ** 3)
@@ -304,7 +314,7 @@ def winkler_stationary_receptance(
     s = np.stack([s1, s2], axis=1)
     b = _upper(np.sqrt(s))
     if np.any(np.abs(b.imag) <= 1e-14 * np.abs(b)):
-        raise InputError("a real wavenumber (undamped propagating wave): give the rail or foundation a loss factor > 0")
+        raise InputError(_REAL_ROOT)
     numer = ei[:, None] * s + (ga - ri)[:, None]
     diff = np.stack([s1 - s2, s2 - s1], axis=1)
     coef = 1j * numer / (2 * a[:, None] * b * diff)
@@ -483,7 +493,9 @@ def winkler_moving_receptance(
     return out
 
 
-def _lower_closure(rail: Rail, damping: Damping, foundation: RationalFoundation, big_omega: float, speed: float) -> complex:
+def _lower_closure(
+    rail: Rail, damping: Damping, foundation: RationalFoundation, big_omega: float, speed: float
+) -> complex:
     """``r(Omega; 0)`` from the lower-half-plane closure (valid since the integrand is O(beta^-2))."""
     ell = (rail.bending_stiffness / foundation.static_stiffness) ** 0.25
     numer, p = _moving_polynomials(rail, damping, foundation, big_omega, speed, ell)
