@@ -222,12 +222,15 @@ def test_receptance_is_continuous_at_nodes_and_load(track):
 def test_closely_spaced_supports_tend_to_winkler_beam(track, theory):
     """L -> 0 with k_s/L fixed: the receptance tends to the Winkler-beam closed form.
 
-    The lattice corrections are the aliased terms 1/D(beta + 2 pi n/L),
-    D ~ kappa A G beta^2 (Timoshenko) or EI beta^4 (Euler-Bernoulli), so
-    the error falls like L^2 (Timoshenko) or L^4 (EB). Checked: the error
-    at L = 0.6/32 m is below 5e-4 (measured 2.2e-4) for Timoshenko and
-    1e-6 for EB, and halving L divides it by 4 (Timoshenko, ratio in
-    0.2-0.3) -- the order of the limit, not a tuned bound.
+    The support forces sample ``k_f w`` at the nodes; the sampling error is
+    set by the smoothness of ``w`` at the load, which has a kink in ``w'``
+    (Timoshenko: shear) or in ``w'''`` (Euler-Bernoulli), so the error falls
+    like ``L^2`` or ``L^4``. Checked: at L = 0.6/32 m (Timoshenko) the error
+    is below 5e-4 (measured 2.2e-4) and halving L divides it by 4 (ratio
+    0.2-0.3); at L = 0.6/16 m (EB) it is below 2e-6 (measured 7.2e-7) and
+    halving L divides it by 16 (ratio 1/20-1/12). The order of the limit is
+    what is tested, not a tuned bound. (Much finer EB spacings reach the
+    rounding floor described in the module notes.)
     """
     base = track if theory == "timoshenko" else euler_bernoulli(track)
     kf = lambda w: track.support_stiffness(w) / track.sleeper_spacing  # noqa: E731
@@ -235,7 +238,7 @@ def test_closely_spaced_supports_tend_to_winkler_beam(track, theory):
     x = np.array([0.0, 0.2, -0.45])
     ref = winkler_stationary_receptance(base.rail, base.damping, kf, w, x)
     errors = []
-    for n in (32, 64):
+    for n in (32, 64) if theory == "timoshenko" else (16, 32):
         spacing = track.sleeper_spacing / n
         tr = dataclasses.replace(
             base, sleeper_spacing=spacing, support=FunctionSupport(function=lambda w, s=spacing: kf(w) * s)
@@ -246,7 +249,8 @@ def test_closely_spaced_supports_tend_to_winkler_beam(track, theory):
         assert errors[0] < 5e-4
         assert 0.2 < errors[1] / errors[0] < 0.3
     else:
-        assert errors[0] < 1e-6
+        assert errors[0] < 2e-6
+        assert 1 / 20 < errors[1] / errors[0] < 1 / 12
 
 
 # ---------------------------------------------------------------------------

@@ -44,6 +44,13 @@ sub-segments (doubling). This is exact (no discretisation error) and
 remains well conditioned at 5-10 kHz and at ``omega = 0``, where the
 closed-form hyperbolic-trigonometric dynamic stiffness suffers cancellation.
 
+The formulation works with one bay as the periodic cell. When the supports
+are very soft compared with the bending stiffness of a bay (decay length
+``l_d`` of the rail many bays long, e.g. a continuous-support limit with
+millimetre spacing), the Floquet problem approaches that of the free beam
+and rounding errors grow roughly like ``1e-16 (l_d/L)^4``; for ordinary
+tracks (``l_d ~ 1-2 L``) this is immaterial.
+
 A track with no losses has Floquet waves with ``|lambda| = 1`` in its
 pass bands; the steady response of the infinite track is then not defined
 by decay, and an `InputError` is raised (give the rail or the supports a
