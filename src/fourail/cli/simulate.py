@@ -30,16 +30,18 @@ case file (every section optional):
   [[wheels]]    position, mass, static_load, contact_stiffness
   [motion]      speed = 40.0
   [roughness]   type = "smooth" | "harmonic"; amplitude [m], wavelength [m] or frequency [Hz], phase [rad]
-  [timedomain]  elements_per_bay, max_frequency, steps_per_period, lead_in_bays, margin_bays,
-                absorbing_bays, periods, harmonics
+  [timedomain]  elements_per_bay, max_frequency [Hz], steps_per_period, lead_in_time [s],
+                fine_lead_in_time [s], lead_in_max_frequency [Hz], margin_bays, absorbing_bays,
+                periods, harmonics
 """
 
 _TOP_KEYS = {"track", "wheels", "motion", "roughness", "timedomain", "solver", "title", "description"}
 _WHEEL_KEYS = {"position", "mass", "static_load", "contact_stiffness"}
-_TD_KEYS = {
-    "elements_per_bay", "max_frequency", "steps_per_period", "lead_in_bays", "margin_bays",
-    "absorbing_bays", "periods", "harmonics",
-}
+_SETTINGS_KEYS = (
+    "elements_per_bay", "max_frequency", "steps_per_period", "lead_in_time", "fine_lead_in_time",
+    "lead_in_max_frequency", "margin_bays",
+)
+_TD_KEYS = set(_SETTINGS_KEYS) | {"absorbing_bays", "periods", "harmonics"}
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -116,7 +118,7 @@ def read_case(path: str | None) -> dict[str, Any]:
             raise InputError("roughness: type 'harmonic' needs amplitude [m]")
     td = data.get("timedomain", {})
     check_keys("timedomain", td, _TD_KEYS)
-    settings = {k: td[k] for k in ("elements_per_bay", "max_frequency", "steps_per_period", "lead_in_bays", "margin_bays") if k in td}
+    settings = {k: td[k] for k in _SETTINGS_KEYS if k in td}
     if "absorbing_bays" in td:
         from ..timedomain import AbsorbingLayer
         from ..timedomain.settings import TimeDomainSettings

@@ -125,6 +125,9 @@ class TimeDomainResult:
         Rail displacement [m, downwards] at the entrance of the rear and the
         front absorbing layer (which follow the wheels), a monitor of the
         waves that reach the model ends.
+    energy : numpy.ndarray or None, shape (n,)
+        Total mechanical energy [J] (track, wheels, contact springs, and the
+        potential ``W w_W`` of the wheel loads), if recorded.
     """
 
     time: np.ndarray
@@ -145,6 +148,7 @@ class TimeDomainResult:
     runtime_s: float
     warnings: list = field(default_factory=list)
     layer_entrance_displacement: np.ndarray | None = None
+    energy: np.ndarray | None = None
 
     # -- selection --------------------------------------------------------
     @property

@@ -35,6 +35,10 @@ class TimeDomainSettings:
     ----------
     elements_per_bay : int
         Rail elements per sleeper bay (element length ``L / elements_per_bay``).
+        The Timoshenko element is exact for statics; its frequencies converge
+        as ``h^2``: with 10 elements per 0.6 m bay the first pinned-pinned
+        frequency of the paper's rail is 0.16 % high and the second 1.1 %;
+        use 20 for excitation near the pinned-pinned frequencies.
     max_frequency : float
         Highest frequency of interest ``f_max`` [Hz]; the time step is
         ``1 / (steps_per_period f_max)``, rounded down so that one period of
@@ -67,6 +71,10 @@ class TimeDomainSettings:
         Graded damping layer at both ends of the model.
     undamped : bool
         Drop all damping of track and layer (for checks of the integrator).
+    record_energy : bool
+        Record the total mechanical energy at every step (track, wheels,
+        contact springs and the wheel loads' potential; costs two sparse
+        products per step).
     check_every : int
         Steps between energy checks.
     energy_limit : float
@@ -76,8 +84,11 @@ class TimeDomainSettings:
         A run stops when the estimated amplitude of waves reflected by the
         model ends exceeds this fraction of the dynamic rail displacement at
         the wheels (and warns above a tenth of it). The estimate is
-        `layer_reflection` times the largest displacement at the layer
-        entrances, ignoring the attenuation on the way back (conservative).
+        ``layer_reflection * (A_entrance / A_wheel)^2``: the wave reflected
+        at a layer entrance is attenuated on its way back as much as it was
+        on its way out. For the paper's single wheel at 40 m/s it gives
+        0.07 % with 25 margin bays, where doubling the margin changes the
+        harmonics by 1.3e-5 (relative to the largest).
     layer_reflection : float
         Design upper bound of the amplitude reflection coefficient of the
         absorbing layer used in that estimate. The default layer reflects
@@ -96,9 +107,10 @@ class TimeDomainSettings:
     fine_lead_in_time: float = 0.25
     lead_in_max_frequency: float = 500.0
     ramp_fraction: float = 0.5
-    margin_bays: int = 25
+    margin_bays: int = 20
     absorbing_layer: AbsorbingLayer = field(default_factory=lambda: AbsorbingLayer(bays=25, mass_damping=300.0, stiffness_damping=3e-5))
     undamped: bool = False
+    record_energy: bool = False
     check_every: int = 100
     energy_limit: float = 1e3
     reflection_tolerance: float = 0.01

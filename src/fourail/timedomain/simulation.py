@@ -203,7 +203,8 @@ def _time_grid(
             raise InputError(f"duration must be a finite number > 0 s when speed = 0, got {duration!r}")
         dt = dt_target
         n_window = int(math.ceil(duration / dt))
-        n_fine_lead = n_coarse = 0
+        n_fine_lead = int(math.ceil(settings.lead_in_time / dt - 1e-9))
+        n_coarse = 0
         coarse_len = 0.0
         periods = 0
     t_fine0 = -n_fine_lead * dt
@@ -255,7 +256,8 @@ def simulate(
         Periods of ``1/f1`` in the analysis window (default: enough for 10
         bays, at least 2).
     duration : float, optional
-        Analysis window [s] when ``speed = 0`` (then there is no lead-in).
+        Analysis window [s] when ``speed = 0`` (then the whole lead-in uses
+        the fine time step; roughness under the standing wheels is faded in).
     settings : TimeDomainSettings, optional
         Mesh, time step, lead-in, absorbing layer and run guards.
     progress : callable, optional
@@ -376,6 +378,19 @@ def simulate(
          np.argmin(np.abs(model.x_nodes - (model.x_right - layer_len)))]
     )
     probe_dofs = model.w_dof[probe_nodes]
+    energy_hist = np.full(n_steps + 1, np.nan) if settings.record_energy else None
+
+    def total_energy(u_: np.ndarray, v_: np.ndarray, pw: Sequence[float], n: int) -> float:
+        e_tot = model.energy(u_, v_)
+        for l in range(n_w):
+            p_l = max(pw[l], 0.0) if contact == "hertz" else pw[l]
+            if contact == "hertz":
+                spring = 0.4 * laws[l].coefficient * (p_l / laws[l].coefficient) ** (5.0 / 3.0)
+            else:
+                spring = 0.5 * p_l * p_l / laws[l].stiffness
+            e_tot += 0.5 * mass[l] * vw[l] ** 2 + load[l] * ww[l] + spring + 0.5 * bubble[l, n] * p_l * p_l
+        return e_tot
+
     probe = np.zeros((2, n_steps + 1))
     probe[:, 0] = u[probe_dofs]
 
@@ -386,6 +401,8 @@ def simulate(
     n_d = model.n_dof
     pq = np.empty(2 * n_d)
     tmp = np.empty(n_d)
+    if energy_hist is not None:
+        energy_hist[0] = total_energy(u, v, pf, 0)
     report_every = max(1, n_steps // 50)
     dt = math.nan
     clock = _time.perf_counter()
@@ -468,6 +485,8 @@ def simulate(
             wheel_disp[l, n1] = ww[l]
             rail_disp[l, n1] = wfree[l] + sum(flex[l][j] * pf[j] for j in range(n_w)) + bubble[l, n1] * pf[l]
         probe[:, n1] = u[probe_dofs]
+        if energy_hist is not None:
+            energy_hist[n1] = total_energy(u, v, pf, n1)
 
         if not all(math.isfinite(p) for p in pf):
             raise SimulationError(f"contact force became non-finite at t = {t[n1]:.6g} s (step {n1})")
@@ -488,7 +507,8 @@ def simulate(
     dyn = 0.5 * (rail_disp[:, win].max(axis=1) - rail_disp[:, win].min(axis=1))
     probe_max = float(np.max(np.abs(probe)))
     if model.layer.bays > 0 and not settings.undamped and c > 0:
-        estimate = settings.layer_reflection * probe_max / max(float(dyn.min()), 1e-300)
+        # the reflected wave decays on its way back as the incident one did on its way out
+        estimate = settings.layer_reflection * (probe_max / max(float(dyn.min()), 1e-300)) ** 2
         message = (
             f"waves reaching the absorbing layers ({probe_max:.3g} m) could reflect back to the wheels "
             f"with up to {100 * estimate:.3g} % of the dynamic rail displacement there ({dyn.min():.3g} m)"
@@ -519,6 +539,7 @@ def simulate(
         runtime_s=runtime,
         warnings=warnings,
         layer_entrance_displacement=probe,
+        energy=energy_hist,
     )
     if contact == "hertz":
         for l in range(n_w):
