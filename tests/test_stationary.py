@@ -154,6 +154,25 @@ def test_dynamic_receptance_matches_green_function_superposition(track, theory):
         np.testing.assert_allclose(got, ref, rtol=1e-10, atol=1e-10 * np.abs(ref).max(), err_msg=f"{f} Hz")
 
 
+def test_stable_when_evanescent_waves_grow_e23_over_a_bay(track):
+    """EB rail, L = 1.2 m, 20 and 30 kHz: evanescent waves grow by e^23.6 and e^28.9 across a bay.
+
+    A transfer-matrix eigen-decomposition would lose ~10 digits here; the
+    bay-stiffness/cyclic-reduction route keeps full accuracy. Reference: the
+    Green-function superposition (500 bays each side, |lambda| <= 0.943 so
+    truncation < 1e-25); measured agreement 8e-11, tolerance 1e-9. The
+    evanescent multiplier must come out as exp(-23.6) ~ 6e-11.
+    """
+    tr = euler_bernoulli(dataclasses.replace(track, sleeper_spacing=1.2))
+    x_resp = np.array([0.37, 0.0, 0.6, 1.9, -3.1])
+    for f in (20000.0, 30000.0):
+        got = stationary_receptance(tr, [TWO_PI * f], x_resp, load_position=0.37)[0]
+        ref = green_superposition(tr, TWO_PI * f, 0.37, x_resp, n_bays=500)
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-9 * np.abs(ref).max(), err_msg=f"{f} Hz")
+    lam = floquet_multipliers(tr, [TWO_PI * 20000.0])[0]
+    assert 1e-11 < abs(lam[0]) < 1e-10 and 0.9 < abs(lam[1]) < 1.0
+
+
 def test_segment_formulation_is_exact_not_discretised(track, monkeypatch):
     """Changing the sub-segment length (the doubling depth) leaves the result unchanged.
 
