@@ -317,6 +317,7 @@ class _Solver:
         self.beam = _beam_data(track, omega)
         self.n = omega.size
         self._cache: dict[float, np.ndarray] = {}
+        self._loads: dict[float, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self.k_bay = self.segment(1.0)
         self.x, self.y = _solvents(self.k_bay, self.beam.support, omega)
         self.z_right = self.k_bay[:, :2, :2] + self.k_bay[:, :2, 2:] @ self.x
@@ -332,6 +333,11 @@ class _Solver:
 
     def load_nodes(self, xi0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Nodal displacements (n, 2) at x = 0, the load point, x = L for a unit load at ``xi0``."""
+        if xi0 not in self._loads:
+            self._loads[xi0] = self._solve_load(xi0)
+        return self._loads[xi0]
+
+    def _solve_load(self, xi0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         f = np.zeros((self.n, 2), dtype=complex)
         f[:, 0] = 1.0
         if xi0 == 0.0:
