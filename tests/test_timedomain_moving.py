@@ -165,3 +165,19 @@ def test_reflection_guard_stops_a_run_with_too_short_a_track():
     settings = replace(SHORT, margin_bays=0, absorbing_layer=AbsorbingLayer(bays=3), layer_reflection=0.5)
     with pytest.raises(SimulationError, match="reflect"):
         simulate(TRACK, WHEEL, 10.0, periods=1, settings=settings)
+
+
+def test_linear_contact_response_is_linear_in_the_roughness():
+    """With the linear spring the model is linear: P(2A) - P(0) = 2 (P(A) - P(0)) up to round-off.
+
+    (Round-off: 1e-9 of the roughness-induced force, which is ~1e-4 of the
+    static load whose history is subtracted.)
+    """
+    def force(amplitude):
+        rough = None if amplitude == 0 else HarmonicRoughness(amplitude=amplitude, wavelength=0.0713, phase=0.4)
+        res = simulate(TRACK, WHEEL, 10.0, roughness=rough, fundamental_frequency=10.0 / 0.6, periods=1, settings=SHORT)
+        return res.contact_force[0]
+
+    p0, p1, p2 = force(0.0), force(2e-6), force(4e-6)
+    d1, d2 = p1 - p0, p2 - p0
+    assert np.max(np.abs(d2 - 2 * d1)) < 1e-9 * np.max(np.abs(d2)) + 1e-9 * WHEEL.static_load

@@ -1,0 +1,91 @@
+"""``fourail simulate``: JSON schema, output files, errors."""
+
+import json
+
+import pytest
+
+from fourail.cli import main
+
+FAST = """
+[motion]
+speed = 20.0
+
+[timedomain]
+elements_per_bay = 5
+max_frequency = 1000.0
+lead_in_time = 0.02
+lead_in_max_frequency = 1000.0
+margin_bays = 10
+absorbing_bays = 15
+periods = 2
+harmonics = 4
+"""
+
+
+@pytest.fixture
+def case(tmp_path):
+    path = tmp_path / "case.toml"
+    path.write_text(FAST)
+    return path
+
+
+def test_json_output_schema(case, capsys):
+    assert main(["simulate", str(case), "--json"]) == 0
+    out = capsys.readouterr()
+    data = json.loads(out.out)  # pure JSON on stdout
+    assert "simulating" in out.err  # progress on stderr
+    assert data["speed_m_s"] == 20.0
+    assert isinstance(data["warnings"], list)
+    (wheel,) = data["wheels"]
+    assert wheel["position_m"] == 0.0 and wheel["static_load_n"] == 100e3
+    assert wheel["min_force_n"] < 100e3 < wheel["max_force_n"]
+    comps = wheel["components"]
+    assert len(comps) == 4
+    f1 = 20.0 / 0.6
+    for k, c in enumerate(comps, start=1):
+        assert set(c) == {"frequency_hz", "amplitude_n", "phase_rad"}
+        assert c["frequency_hz"] == pytest.approx(k * f1, rel=1e-12)
+        assert c["amplitude_n"] > 0 and -3.1416 < c["phase_rad"] < 3.1416
+
+
+def test_speed_option_and_output_files(case, tmp_path, capsys):
+    out_dir = tmp_path / "out"
+    assert main(["simulate", str(case), "--speed", "30", "--contact", "hertz", "--out", str(out_dir)]) == 0
+    text = capsys.readouterr().out
+    assert "30 m/s" in text and "hertz" in text
+    header = (out_dir / "timedomain_history.csv").read_text().splitlines()[0]
+    assert header.startswith("time_s,x1_m,force1_n")
+    summary = json.loads((out_dir / "timedomain_harmonics.json").read_text())
+    assert summary["speed_m_s"] == 30.0 and summary["contact"] == "hertz"
+
+
+def test_harmonic_roughness_from_frequency(case, tmp_path, capsys):
+    assert main(["simulate", str(case), "--json"]) == 0
+    smooth = json.loads(capsys.readouterr().out)["wheels"][0]["components"]
+    path = tmp_path / "rough.toml"
+    path.write_text(FAST + '\n[roughness]\ntype = "harmonic"\namplitude = 1e-6\nfrequency = 100.0\n')
+    assert main(["simulate", str(path), "--json"]) == 0
+    rough = json.loads(capsys.readouterr().out)["wheels"][0]["components"]
+    # 100 Hz at 20 m/s: wavelength 0.2 m, period one bay, so the same frequencies; the
+    # roughness changes the third (100 Hz) component most
+    assert [c["frequency_hz"] for c in rough] == [c["frequency_hz"] for c in smooth]
+    change = [abs(r["amplitude_n"] - s["amplitude_n"]) for r, s in zip(rough, smooth)]
+    assert change.index(max(change)) == 2
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ('[track]\ndamping = "hysteretic"\n', "viscous"),
+        ("[motion]\nspeed = -3.0\n", "speed"),
+        ("[motion]\nvelocity = 3.0\n", "velocity"),
+        ("[[wheels]]\nmass = -1.0\n", "wheel.mass"),
+        ('[roughness]\ntype = "harmonic"\namplitude = 1e-6\n', "wavelength"),
+    ],
+)
+def test_bad_case_exits_with_a_one_line_message(tmp_path, capsys, text, message):
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    assert main(["simulate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1 + err.count("fourail simulate:")
