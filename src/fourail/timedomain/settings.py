@@ -93,7 +93,7 @@ class TimeDomainSettings:
         Design upper bound of the amplitude reflection coefficient of the
         absorbing layer used in that estimate. The default layer reflects
         0.3 % of a broadband (0-3 kHz) pulse on the paper's track; the test
-        suite checks that it stays below 1 %.
+        suite checks that it stays below 0.5 %.
     influence_tolerance : float
         Relative size below which the rail's response to a unit contact force
         in one time step is truncated to a local window (set 0 to always
@@ -114,7 +114,7 @@ class TimeDomainSettings:
     check_every: int = 100
     energy_limit: float = 1e3
     reflection_tolerance: float = 0.01
-    layer_reflection: float = 0.01
+    layer_reflection: float = 0.005
     influence_tolerance: float = 1e-15
 
     def __post_init__(self) -> None:
