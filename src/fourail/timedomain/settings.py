@@ -104,7 +104,7 @@ class TimeDomainSettings:
     max_frequency: float = 3000.0
     steps_per_period: int = 20
     lead_in_time: float = 1.0
-    fine_lead_in_time: float = 0.25
+    fine_lead_in_time: float = 0.1
     lead_in_max_frequency: float = 500.0
     ramp_fraction: float = 0.5
     margin_bays: int = 20
