@@ -117,3 +117,21 @@ def test_four_wheels_front_bogie_close_to_single_wheel():
     h1 = _amps(res1)
     assert np.max(np.abs(h4 - h1)) < 0.1 * np.max(np.abs(h1))
     assert res4.steady_state_change(C / L) < 0.01
+
+
+def test_rear_wheel_feels_the_front_wheel_more_than_the_front_feels_the_rear(runs):
+    """Paper Sec. 4.3: the rail deforms more, and further, behind a moving load than ahead of it.
+
+    Two wheels 1.8 m (3 bays) apart: the change of the trailing wheel's
+    harmonics from the single-wheel ones exceeds that of the leading wheel.
+    (Measured: 100 % and 15 % of the largest single-wheel component.)
+    """
+    single = _amps(runs[0.0])
+    pair = simulate(
+        TRACK, [fourail.paper_wheel(position=0.0), fourail.paper_wheel(position=-1.8)], C, periods=10, settings=QUICK
+    )
+    front = np.array([c.amplitude for c in pair.harmonics(C / L, 8)[0]])
+    rear = np.array([c.amplitude for c in pair.harmonics(C / L, 8)[1]])  # a = -3 L: same phase reference
+    change_front = np.max(np.abs(front - single))
+    change_rear = np.max(np.abs(rear - single))
+    assert change_rear > 2 * change_front > 0

@@ -125,6 +125,12 @@ class TimeDomainResult:
         Rail displacement [m, downwards] at the entrance of the rear and the
         front absorbing layer (which follow the wheels), a monitor of the
         waves that reach the model ends.
+    mesh_frequency : float or None
+        Element-passing frequency ``c elements_per_bay / L`` [Hz]. The moving
+        load is not exactly smooth on the mesh, which adds a small spurious
+        component at this frequency and its multiples (for 5 elements per
+        bay, 15 % on the paper's 5th harmonic at 40 m/s); keep it above the
+        harmonics analysed.
     energy : numpy.ndarray or None, shape (n,)
         Total mechanical energy [J] (track, wheels, contact springs, and the
         potential ``W w_W`` of the wheel loads), if recorded.
@@ -149,6 +155,7 @@ class TimeDomainResult:
     warnings: list = field(default_factory=list)
     layer_entrance_displacement: np.ndarray | None = None
     energy: np.ndarray | None = None
+    mesh_frequency: float | None = None
 
     # -- selection --------------------------------------------------------
     @property
@@ -186,6 +193,7 @@ class TimeDomainResult:
             Only this wheel (still returned as a one-element list).
         include_mean : bool
             Also return the mean force (``f = 0``) first.
+            Components at or above `mesh_frequency` carry a mesh artefact.
         periods : int, optional
             Number of periods used, starting at ``t = 0``; default: all whole
             periods of ``1/f1`` in the window.
@@ -269,6 +277,13 @@ class TimeDomainResult:
     def to_dict(self, n_harmonics: int = 8, fundamental_frequency: float | None = None) -> dict[str, Any]:
         """JSON-ready summary: per wheel the force range and harmonics (``fourail run --json`` format)."""
         comps = self.harmonics(fundamental_frequency, n_harmonics) if self.speed > 0 else [[] for _ in self.wheels]
+        warnings = list(self.warnings)
+        f_top = max((c.frequency_hz for cs in comps for c in cs), default=0.0)
+        if self.mesh_frequency and f_top >= 0.99 * self.mesh_frequency:
+            warnings.append(
+                f"harmonics up to {f_top:.4g} Hz reach the element-passing frequency {self.mesh_frequency:.4g} Hz, "
+                "where the mesh adds a spurious component; use more elements per bay"
+            )
         wheels = []
         for l, w in enumerate(self.wheels):
             lo, hi = self.force_range(l)
@@ -290,7 +305,7 @@ class TimeDomainResult:
             "dofs": self.dofs,
             "runtime_s": self.runtime_s,
             "wheels": wheels,
-            "warnings": list(self.warnings),
+            "warnings": warnings,
         }
 
     def to_csv(self, path: str | Path, window_only: bool = True) -> Path:

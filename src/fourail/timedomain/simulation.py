@@ -540,6 +540,7 @@ def simulate(
         warnings=warnings,
         layer_entrance_displacement=probe,
         energy=energy_hist,
+        mesh_frequency=(c * model.elements_per_bay / L) if c > 0 else None,
     )
     if contact == "hertz":
         for l in range(n_w):
