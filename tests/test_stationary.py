@@ -346,7 +346,7 @@ def test_tabulated_and_function_supports_reproduce_discrete_support(track):
     """A support given as a table (at its own grid points) or a function gives the same receptance."""
     f = np.array([0.0, 50.0, 300.0, 1000.0, 3000.0])  # Re k_s > 0 (required by a table) at these
     k = track.support_stiffness(TWO_PI * f)
-    tab = dataclasses.replace(track, support=TabulatedSupport(frequency=tuple(f), stiffness=tuple(k)))
+    tab = dataclasses.replace(track, support=TabulatedSupport(frequency=tuple(f), values=tuple(k)))
     fun = dataclasses.replace(track, support=FunctionSupport(function=track.support_stiffness))
     ref = stationary_receptance(track, TWO_PI * f, [0.0, 0.3])
     np.testing.assert_allclose(stationary_receptance(tab, TWO_PI * f, [0.0, 0.3]), ref, rtol=1e-12)

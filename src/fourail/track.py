@@ -170,32 +170,32 @@ class TabulatedSupport:
     ----------
     frequency : tuple of float
         Frequencies [Hz], strictly increasing, starting at 0.
-    stiffness : tuple of complex
+    values : tuple of complex
         Complex dynamic stiffness at each frequency [N/m].
     """
 
     frequency: tuple
-    stiffness: tuple
+    values: tuple
 
     def __post_init__(self) -> None:
         f = check_finite_array("support.frequency", self.frequency)
-        k = np.asarray(self.stiffness, dtype=complex)
+        k = np.asarray(self.values, dtype=complex)
         if f.ndim != 1 or f.size < 1 or k.shape != f.shape:
-            raise InputError("support.frequency and support.stiffness must be 1-D of equal length")
+            raise InputError("support.frequency and support.values must be 1-D of equal length")
         if f[0] != 0.0 or np.any(np.diff(f) <= 0):
             raise InputError("support.frequency must start at 0 Hz and increase strictly")
         if not np.all(np.isfinite(k)) or np.any(k.real <= 0):
-            raise InputError("support.stiffness must be finite with a real part > 0 N/m")
+            raise InputError("support.values must be finite with a real part > 0 N/m")
         if k[0].imag != 0.0:
-            raise InputError("support.stiffness at 0 Hz must be real (the static stiffness)")
+            raise InputError("support.values at 0 Hz must be real (the static stiffness)")
         object.__setattr__(self, "frequency", tuple(float(v) for v in f))
-        object.__setattr__(self, "stiffness", tuple(complex(v) for v in k))
+        object.__setattr__(self, "values", tuple(complex(v) for v in k))
 
     def stiffness_at(self, omega: ArrayLike) -> np.ndarray:
         omega = np.asarray(omega, dtype=float)
         f = np.abs(omega) / (2 * math.pi)
         tab_f = np.asarray(self.frequency)
-        tab_k = np.asarray(self.stiffness)
+        tab_k = np.asarray(self.values)
         k = np.interp(f, tab_f, tab_k.real) + 1j * np.interp(f, tab_f, tab_k.imag)
         return np.where(omega < 0, np.conj(k), k)
 

@@ -100,7 +100,23 @@ def _static_sums(q: np.ndarray, L: float, without_home: bool) -> tuple[np.ndarra
 
 
 def _static_route(bp: BeamProperties, q: np.ndarray, without_home: bool) -> np.ndarray:
-    """Lattice sum by static closed form plus direct correction (small |omega|)."""
+    """Lattice sum by static closed form plus direct correction (small |omega|).
+
+    For real ``q`` the ``n = 0`` term is kept apart (``S = H(q) + sum_{n != 0}``)
+    so that no ``1/q^4`` cancellation occurs as ``q -> 0``.
+    """
+    q = np.asarray(q)
+    if np.iscomplexobj(q) and np.any(np.imag(q) != 0):
+        if without_home:
+            raise ValueError("lattice sum without the home term needs real q")
+        return _static_route_terms(bp, q, without_home=False)
+    rest = _static_route_terms(bp, np.real(q), without_home=True)
+    if without_home:
+        return rest
+    return rest + 1.0 / dynamic_stiffness(bp, np.real(q))
+
+
+def _static_route_terms(bp: BeamProperties, q: np.ndarray, without_home: bool) -> np.ndarray:
     L = bp.L
     b0 = 2 * np.pi / L
     s2, s4 = _static_sums(q, L, without_home)

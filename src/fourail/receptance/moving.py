@@ -111,7 +111,19 @@ def _check_speed(track: Track, speed: float) -> float:
 
 
 class _Integrand:
-    """Evaluates the factorised integrand at nodes ``(segment, q)``."""
+    """Evaluates the factorised integrand at nodes ``(segment, q)``.
+
+    On segment ``s`` the *home* term of the lattice (``beta = q``) is the
+    column of global index ``k = s``. It is the only term that can become
+    singular (``q -> 0`` with ``omega_s -> 0``: the free rail under a moving
+    static load) or nearly so, so it is always kept apart from the lattice
+    sum: with ``D_h = D(q, omega_s)`` and ``S_r = S - 1/D_h``,
+
+    ``w = -kappa D_h / den``, ``w a_h = -kappa / den``,
+    ``a_h (1 + w a_h) = (1 + kappa S_r) / den``, ``den = D_h (1 + kappa S_r) + kappa``,
+
+    all finite and free of cancellation.
+    """
 
     def __init__(self, track: Track, speed: float, sigma: float, index: np.ndarray):
         self.track = track
@@ -120,22 +132,23 @@ class _Integrand:
         self.L = track.sleeper_spacing
         self.b0 = track.beta0
         self.W0 = self.b0 * speed
-        self.index = index  # global row/column indices k (or m)
-        self.singular_possible = sigma == 0.0
-        # position of global index 0 in `index` (the home term of segment 0)
-        hits = np.nonzero(index == 0)[0]
-        self.u0 = int(hits[0]) if hits.size else -1
+        self.index = index  # sorted global row/column indices
 
     def omega(self, s: np.ndarray, q: np.ndarray) -> np.ndarray:
         return (s + self.sigma) * self.W0 - q * self.c
 
-    def __call__(self, s: np.ndarray, q: np.ndarray):
-        """Return ``X, Y, A, special`` at the nodes.
+    def home_column(self, s: np.ndarray) -> np.ndarray:
+        """Position of global index ``s`` in `index` for each node (-1 if absent)."""
+        u = np.searchsorted(self.index, s)
+        u = np.clip(u, 0, self.index.size - 1)
+        return np.where(self.index[u] == s, u, -1)
 
-        ``X[i, u] = w a_{k_u - s}`` and ``Y[i, u] = a_{k_u - s}`` except on
-        singular nodes (segment 0, sigma = 0), where ``X[i, u0] = w a_0``
-        (finite), ``Y[i, u0] = A[i, u0] = 0`` and ``special = (mask, f0,
-        diag0)`` carries ``w a_0`` and ``a_0 (1 + w a_0)``.
+    def __call__(self, s: np.ndarray, q: np.ndarray):
+        """Return ``X, A, home`` at the nodes.
+
+        ``X[i, u] = w a_{k_u - s}`` and ``A[i, u] = a_{k_u - s}`` except in the
+        home column ``u_h`` (global index ``s``), where ``X = w a_h`` and
+        ``A = 0``; ``home = (u_h, w a_h, a_h (1 + w a_h))`` carries the rest.
         """
         om = self.omega(s, q)
         bp = BeamProperties(self.track, om)
@@ -145,30 +158,21 @@ class _Integrand:
         bp2 = BeamProperties.__new__(BeamProperties)
         bp2.rhoA, bp2.rhoI, bp2.timoshenko, bp2.L = bp.rhoA, bp.rhoI, bp.timoshenko, bp.L
         bp2.omega, bp2.EI, bp2.GA = om[:, None], bp.EI[:, None], bp.GA[:, None]
-        sing = (s == 0) & self.singular_possible
+        uh = self.home_column(s)
         with np.errstate(divide="ignore", invalid="ignore"):
             A = 1.0 / dynamic_stiffness(bp2, beta)
-        w = np.empty(q.shape, dtype=complex)
-        reg = ~sing
-        if np.any(reg):
-            S = lattice_sum(_sub(bp, reg), q[reg])
-            w[reg] = -kappa[reg] / (1.0 + kappa[reg] * S)
-        f0 = diag0 = None
-        if np.any(sing):
-            bps = _sub(bp, sing)
-            qs = q[sing]
-            D0 = dynamic_stiffness(bps, qs)
-            Srest = lattice_sum_without_home(bps, qs)
-            ks = kappa[sing]
-            den = D0 * (1.0 + ks * Srest) + ks
-            w[sing] = -ks * D0 / den
-            f0 = -ks / den
-            diag0 = (1.0 + ks * Srest) / den
+        Dh = dynamic_stiffness(bp, q)
+        Sr = lattice_sum_without_home(bp, q)
+        den = Dh * (1.0 + kappa * Sr) + kappa
+        w = -kappa * Dh / den
+        fh = -kappa / den
+        dh = (1.0 + kappa * Sr) / den
         X = w[:, None] * A
-        if f0 is not None and self.u0 >= 0:
-            X[sing, self.u0] = f0
-            A[sing, self.u0] = 0.0
-        return X, A, (sing, f0, diag0)
+        has = uh >= 0
+        rows = np.nonzero(has)[0]
+        X[rows, uh[has]] = fh[has]
+        A[rows, uh[has]] = 0.0
+        return X, A, (uh, fh, dh)
 
 
 def _sub(bp: BeamProperties, mask: np.ndarray) -> BeamProperties:
@@ -178,21 +182,23 @@ def _sub(bp: BeamProperties, mask: np.ndarray) -> BeamProperties:
     return out
 
 
-def _indicator(X, A, special_, u0):
+def _indicator(X, A, home):
     """Functions whose panel integrals drive the refinement.
 
     ``w a_n^2 + a_n`` (the diagonal entries) and ``w a_n a_{n+1}`` (the first
-    off-diagonal), with the regularised values on singular nodes.
+    off-diagonal), with the regularised values in the home column.
     """
-    sing, f0, diag0 = special_
+    uh, fh, dh = home
     I1 = X * A + A
     I2 = X[:, :-1] * A[:, 1:]
-    if f0 is not None and u0 >= 0:
-        I1[sing, u0] = diag0
-        if u0 + 1 < A.shape[1]:
-            I2[sing, u0] = f0 * A[sing, u0 + 1]
-        if u0 >= 1:
-            I2[sing, u0 - 1] = X[sing, u0 - 1] * 0 + f0 * A[sing, u0 - 1]
+    has = np.nonzero(uh >= 0)[0]
+    u = uh[has]
+    I1[has, u] = dh[has]
+    # a_{h-1} w a_h and w a_h a_{h+1}
+    right = u + 1 < A.shape[1]
+    I2[has[right], u[right]] = fh[has[right]] * A[has[right], u[right] + 1]
+    left = u >= 1
+    I2[has[left], u[left] - 1] = fh[has[left]] * A[has[left], u[left] - 1]
     return np.concatenate([I1, I2], axis=1)
 
 
@@ -326,8 +332,8 @@ def receptance_block(
         mid = 0.5 * (hi + lo)
         q = (mid[:, None] + half[:, None] * _XK[None, :]).ravel()
         s = np.repeat(seg, _XK.size)
-        X, A, sp = f(s, q)
-        ind = _indicator(X, A, sp, f.u0)
+        X, A, home = f(s, q)
+        ind = _indicator(X, A, home)
         P = lo.size
         ind = ind.reshape(P, _XK.size, -1)
         err = np.max(np.abs(np.einsum("pnk,n->pk", ind, _WDIFF)), axis=1) * half / (2 * math.pi)
@@ -350,21 +356,28 @@ def receptance_block(
     q = np.concatenate(acc_q)
     s = np.concatenate(acc_s)
     wt = np.concatenate(acc_w)
-    X, A, (sing, f0, diag0) = f(s, q)
+    X, A, (uh, fh, dh) = f(s, q)
     out = np.zeros((offsets.size, rows.size, cols.size), dtype=complex)
     diag_pairs = [(i, j) for j, m in enumerate(cols) for i in np.nonzero(rows == m)[0]]
+    # nodes whose home column is one of the requested columns
+    col_of = {int(m): j for j, m in enumerate(cols)}
+    hn = np.nonzero(uh >= 0)[0]
+    hcol = np.array([col_of.get(int(v), -1) for v in s[hn]], dtype=int) if hn.size else np.zeros(0, int)
+    hn, hcol = hn[hcol >= 0], hcol[hcol >= 0]
+    order = np.argsort(hcol, kind="stable")
+    hn, hcol = hn[order], hcol[order]
+    starts = np.nonzero(np.r_[True, hcol[1:] != hcol[:-1]])[0] if hn.size else np.zeros(0, int)
     for t, d in enumerate(offsets):
         phase = np.exp(1j * (q[:, None] + (index[None, :] - s[:, None]) * b0) * d)
         Xd = X[:, ri] * phase[:, ri] * wt[:, None]
         E = Xd.T @ A[:, ci]
         free = (A * phase * wt[:, None]).sum(axis=0)
-        if f0 is not None and f.u0 >= 0:
-            # column of global index 0 on singular nodes: w a_k a_0 = f0 a_k, and a_0(1 + w a_0)
-            colw = wt[sing] * f0
-            col = (A[sing] * phase[sing]).T @ colw
-            col[f.u0] = np.sum(wt[sing] * diag0 * phase[sing, f.u0])
-            for j in np.nonzero(cols == 0)[0]:
-                E[:, j] += col[ri]
+        if hn.size:
+            # home column: w a_k a_h = (w a_h) a_k for k != h, and a_h (1 + w a_h) for k = h
+            v = A[hn] * phase[hn] * (wt[hn] * fh[hn])[:, None]
+            v[np.arange(hn.size), uh[hn]] = wt[hn] * dh[hn] * phase[hn, uh[hn]]
+            sums = np.add.reduceat(v[:, ri], starts, axis=0)
+            E[:, hcol[starts]] += sums.T
         for i, j in diag_pairs:
             m = cols[j]
             u = ci[j]

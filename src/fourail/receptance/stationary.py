@@ -65,7 +65,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..track import TabulatedSupport, Track
+from ..track import Track
 from ..validation import InputError, check_finite_array
 
 __all__ = ["stationary_receptance", "transfer_receptance", "floquet_multipliers"]
@@ -97,15 +97,7 @@ class _Beam:
 
 
 def _support_stiffness(track: Track, omega: np.ndarray) -> np.ndarray:
-    """Complex ``k_s(omega)`` [N/m] of the track's support.
-
-    A :class:`~fourail.track.TabulatedSupport` is evaluated through its
-    ``stiffness_at`` method: its data field ``stiffness`` (the table) hides
-    the ``stiffness(omega, damping)`` method that other supports provide.
-    """
-    table_lookup = getattr(track.support, "stiffness_at", None)
-    if isinstance(track.support, TabulatedSupport) and callable(table_lookup):
-        return np.asarray(table_lookup(omega), dtype=complex)
+    """Complex ``k_s(omega)`` [N/m] of the track's support."""
     return np.asarray(track.support_stiffness(omega), dtype=complex)
 
 
