@@ -16,7 +16,6 @@ from typing import Any, Sequence
 import numpy as np
 
 from ..validation import InputError
-from ..wheel import Wheel
 
 __all__ = ["ForceComponent", "TimeDomainResult"]
 

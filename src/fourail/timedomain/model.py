@@ -30,7 +30,13 @@ from scipy.linalg import cholesky_banded, lapack
 
 from ..track import DiscreteSupport, Track
 from ..validation import InputError
-from .elements import element_bubble_flexibility, element_mass, element_stiffness, shear_parameter
+from .elements import (
+    element_bubble_flexibility,
+    element_mass,
+    element_stiffness,
+    shape_functions,
+    shear_parameter,
+)
 
 __all__ = ["AbsorbingLayer", "TrackModel", "check_track"]
 
@@ -304,9 +310,7 @@ class TrackModel:
             `fourail.timedomain.elements.element_bubble_flexibility`).
         """
         e, xi = self.locate(x)
-        values = np.empty((e.size, 4))
-        for i, (ei, xii) in enumerate(zip(e, xi)):
-            values[i] = _nw(xii, self.h, self.phi)
+        values = shape_functions(xi, self.h, self.phi)[0]
         bubble = element_bubble_flexibility(xi, self.bending_stiffness, self.shear_stiffness, self.h)
         return self.element_dofs[e], values, bubble
 
@@ -327,17 +331,3 @@ class TrackModel:
         """Kinetic plus strain energy [J] of the track (rail, pads, sleepers, ballast)."""
         return 0.5 * float(v @ (self.M @ v) + u @ (self.K @ u))
 
-
-def _nw(xi: float, h: float, phi: float) -> np.ndarray:
-    """Displacement shape functions at one point (fast scalar version of `shape_functions`)."""
-    mu = 1.0 / (1.0 + phi)
-    x2 = xi * xi
-    x3 = x2 * xi
-    return np.array(
-        [
-            mu * (1.0 - 3.0 * x2 + 2.0 * x3 + phi * (1.0 - xi)),
-            mu * h * (xi - 2.0 * x2 + x3 + 0.5 * phi * (xi - x2)),
-            mu * (3.0 * x2 - 2.0 * x3 + phi * xi),
-            mu * h * (-x2 + x3 - 0.5 * phi * (xi - x2)),
-        ]
-    )
