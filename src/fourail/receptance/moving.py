@@ -367,17 +367,25 @@ def receptance_block(
     order = np.argsort(hcol, kind="stable")
     hn, hcol = hn[order], hcol[order]
     starts = np.nonzero(np.r_[True, hcol[1:] != hcol[:-1]])[0] if hn.size else np.zeros(0, int)
+    # the phase exp(i (q + (k - s) beta0) d) factorises into a per-node part
+    # exp(i (q - s beta0) d) and a per-index part exp(i k beta0 d)
+    XW = X[:, ri] * wt[:, None]
+    Aci = A[:, ci]
+    Aw = A * wt[:, None]
+    if hn.size:
+        # home column: w a_k a_h = (w a_h) a_k for k != h, and a_h (1 + w a_h) for k = h
+        v0 = A[hn] * (wt[hn] * fh[hn])[:, None]
+        v0[np.arange(hn.size), uh[hn]] = wt[hn] * dh[hn]
+        v0 = v0[:, ri]
     for t, d in enumerate(offsets):
-        phase = np.exp(1j * (q[:, None] + (index[None, :] - s[:, None]) * b0) * d)
-        Xd = X[:, ri] * phase[:, ri] * wt[:, None]
-        E = Xd.T @ A[:, ci]
-        free = (A * phase * wt[:, None]).sum(axis=0)
+        nu = np.exp(1j * (q - s * b0) * d)
+        rho = np.exp(1j * index * b0 * d)
+        E = (XW.T * nu[None, :]) @ Aci
+        free = rho * (nu @ Aw)
         if hn.size:
-            # home column: w a_k a_h = (w a_h) a_k for k != h, and a_h (1 + w a_h) for k = h
-            v = A[hn] * phase[hn] * (wt[hn] * fh[hn])[:, None]
-            v[np.arange(hn.size), uh[hn]] = wt[hn] * dh[hn] * phase[hn, uh[hn]]
-            sums = np.add.reduceat(v[:, ri], starts, axis=0)
+            sums = np.add.reduceat(v0 * nu[hn, None], starts, axis=0)
             E[:, hcol[starts]] += sums.T
+        E *= rho[ri][:, None]
         for i, j in diag_pairs:
             m = cols[j]
             u = ci[j]
