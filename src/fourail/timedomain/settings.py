@@ -51,8 +51,9 @@ class TimeDomainSettings:
         Time [s] the wheels roll before the analysis window (which starts at
         t = 0), for the start-up transient to decay. With ``viscous``
         damping the low-frequency modes of wheel and track (40-80 Hz for the
-        paper's track) are lightly damped (about 2 % of critical), so the
-        transient takes about a second to fall below 1e-3.
+        paper's track) are lightly damped (about 2 % of critical, time
+        constant ~0.3 s): for the paper's wheel at 40 m/s the first harmonic
+        is 0.2 % off after 1 s and within 1e-4 after 2 s.
     fine_lead_in_time : float
         The last part [s] of the lead-in, stepped with the fine time step
         (for the high-frequency response to settle after the switch).
@@ -103,9 +104,9 @@ class TimeDomainSettings:
     elements_per_bay: int = 10
     max_frequency: float = 3000.0
     steps_per_period: int = 20
-    lead_in_time: float = 1.0
+    lead_in_time: float = 2.0
     fine_lead_in_time: float = 0.1
-    lead_in_max_frequency: float = 500.0
+    lead_in_max_frequency: float = 300.0
     ramp_fraction: float = 0.5
     margin_bays: int = 20
     absorbing_layer: AbsorbingLayer = field(default_factory=lambda: AbsorbingLayer(bays=25, mass_damping=300.0, stiffness_damping=3e-5))
