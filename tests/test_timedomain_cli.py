@@ -89,3 +89,21 @@ def test_bad_case_exits_with_a_one_line_message(tmp_path, capsys, text, message)
     assert main(["simulate", str(path)]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1 + err.count("fourail simulate:")
+
+
+def test_result_plot_and_csv(tmp_path):
+    """The position-history plot draws one line per wheel (matplotlib imported only here)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import fourail
+    from fourail.timedomain import TimeDomainSettings, simulate
+
+    settings = TimeDomainSettings(elements_per_bay=5, max_frequency=1000.0, lead_in_time=0.02, margin_bays=10)
+    res = simulate(fourail.paper_track(damping="viscous"), fourail.paper_wheel(), 20.0, periods=2, settings=settings)
+    ax = res.plot()
+    assert len(ax.lines) == 1
+    x, p = res.position_history(0)
+    assert x[0] == pytest.approx(0.0) and x[-1] == pytest.approx(1.2)
+    rows = res.to_csv(tmp_path / "h.csv").read_text().splitlines()
+    assert len(rows) == 1 + res.time.size - res.window_start

@@ -181,3 +181,22 @@ def test_linear_contact_response_is_linear_in_the_roughness():
     p0, p1, p2 = force(0.0), force(2e-6), force(4e-6)
     d1, d2 = p1 - p0, p2 - p0
     assert np.max(np.abs(d2 - 2 * d1)) < 1e-9 * np.max(np.abs(d2)) + 1e-9 * WHEEL.static_load
+
+
+@pytest.mark.parametrize("positions", [(0.0,), (0.0, -0.2)], ids=["one wheel", "two wheels 0.2 m apart"])
+def test_local_influence_table_equals_full_solves(positions):
+    """The per-step response to a unit contact force, taken from a one-bay table truncated at 1e-15,
+    gives the same histories as solving the whole model for it every step (1e-10 of the dynamic force).
+
+    Two wheels 0.2 m apart are coupled within one step (their local responses overlap),
+    which exercises the Gauss-Seidel iteration over the wheels.
+    """
+    wheels = [fourail.paper_wheel(position=a) for a in positions]
+    rough = HarmonicRoughness(amplitude=5e-6, wavelength=10.0 / 300.0)
+    runs = [
+        simulate(TRACK, wheels, 10.0, roughness=rough, contact="hertz", periods=1, settings=replace(SHORT, influence_tolerance=tol))
+        for tol in (1e-15, 0.0)
+    ]
+    fast, full = (r.contact_force for r in runs)
+    scale = np.max(np.abs(full - WHEEL.static_load))
+    assert np.max(np.abs(fast - full)) < 1e-10 * scale + 1e-12 * WHEEL.static_load
