@@ -30,7 +30,7 @@ from typing import Sequence
 import numpy as np
 from scipy import linalg
 
-from .receptance.moving import receptance_block
+from .receptance.moving import check_speed, receptance_block
 from .roughness import Roughness, Smooth
 from .track import Track
 from .validation import InputError, check_positive
@@ -87,6 +87,7 @@ class InteractionSolver:
         self.track = track
         self.wheels = tuple(wheels)
         self.speed = check_positive("motion.speed", speed, "m/s")
+        check_speed(track, self.speed)
         self.harmonics = int(harmonics)
         self.rtol = rtol
         self.extra_segments = extra_segments

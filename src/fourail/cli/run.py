@@ -33,13 +33,19 @@ def add_parser(sub) -> None:
     p.set_defaults(func=main)
 
 
-def solve_case(case, *, existence: bool = False):
-    """Solve `case`; return ``(result, warnings, timing)``."""
+def solve_case(case, *, existence: bool = False, report=None):
+    """Solve `case`; return ``(result, warnings, timing)``.
+
+    `report`, if given, is called with a progress message once the input has
+    been validated.
+    """
     from ..solver import InteractionSolver
 
     t0 = time.perf_counter()
     solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
                                rtol=case.rtol, extra_segments=case.extra_segments)
+    if report is not None:
+        report(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = solver.solve(case.roughness)
     warnings = result.warnings(check_existence=existence)
     total = time.perf_counter() - t0
@@ -105,9 +111,8 @@ def main(args) -> int:
         if not (1 <= args.harmonics <= 400):
             raise InputError(f"--harmonics must be in 1..400, got {args.harmonics}")
         case = replace(case, harmonics=args.harmonics)
-    if not args.json:
-        progress(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
-    result, warnings, timing = solve_case(case, existence=args.existence)
+    result, warnings, timing = solve_case(case, existence=args.existence,
+                                          report=None if args.json else progress)
     for w in warnings:
         warn(w)
     if args.out:

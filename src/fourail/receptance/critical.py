@@ -12,11 +12,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from functools import lru_cache
+
 from ..track import Track
 
 __all__ = ["critical_speed"]
 
 
+@lru_cache(maxsize=64)
 def critical_speed(track: Track, f_max: float = 20e3, points: int = 20000) -> float:
     """Minimum phase velocity ``omega/beta`` [m/s] of the free waves.
 

@@ -99,7 +99,8 @@ def receptance_scale(track: Track) -> float:
     return bw / (2.0 * kf)
 
 
-def _check_speed(track: Track, speed: float) -> float:
+def check_speed(track: Track, speed: float) -> float:
+    """Return `speed` [m/s] if ``0 < speed <`` the track's critical speed, else raise `InputError`."""
     c = check_positive("speed", speed, "m/s")
     ccr = critical_speed(track)
     if c >= ccr:
@@ -306,7 +307,7 @@ def receptance_block(
         downward rail displacement at ``c t + d`` per unit downward load,
         coefficient of ``exp(i (Omega - (m_j - k_i) Omega0) t)``.
     """
-    c = _check_speed(track, speed)
+    c = check_speed(track, speed)
     sigma = float(sigma)
     if not (0.0 <= sigma < 1.0):
         raise InputError(f"sigma must satisfy 0 <= sigma < 1, got {sigma!r}")
@@ -450,7 +451,7 @@ def moving_receptance(
         load ``exp(i Omega t)`` at ``x = c t`` is
         ``exp(i Omega t) sum_m r_m exp(-i m Omega0 t)``.
     """
-    c = _check_speed(track, speed)
+    c = check_speed(track, speed)
     omega = check_finite_array("frequency", np.atleast_1d(omega))
     orders = np.atleast_1d(np.asarray(orders))
     if not np.issubdtype(orders.dtype, np.integer):
