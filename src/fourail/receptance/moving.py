@@ -33,8 +33,9 @@ Quadrature: adaptive Gauss-Kronrod (7, 15) on panels of every segment, all
 segments refined together; panels are split at ``omega_s = 0`` (where the
 hysteretic loss term changes sign). The one singular point, ``q = 0`` with
 ``omega = 0`` (moving static load on the free beam), is removed analytically:
-there the combinations ``w a_0``, ``a_0 (1 + w a_0)`` are evaluated in a form
-that stays finite. The free-beam term beyond the segments used is added from
+on every segment the home term (``beta = q``) is kept out of the lattice sum
+and the combinations ``w``, ``w a_h``, ``a_h (1 + w a_h)`` are evaluated in
+forms that stay finite (see `_Integrand`). The free-beam term beyond the segments used is added from
 its asymptotic expansion; the coupled term beyond them decays like ``n^-4``
 and is controlled by the number of extra segments.
 """
