@@ -37,8 +37,7 @@ class TimeDomainSettings:
         Rail elements per sleeper bay (element length ``L / elements_per_bay``).
         The Timoshenko element is exact for statics; its frequencies converge
         as ``h^2``: with 10 elements per 0.6 m bay the first pinned-pinned
-        frequency of the paper's rail is 0.16 % high and the second 1.1 %;
-        use 20 for excitation near the pinned-pinned frequencies.
+        frequency of the paper's rail is 0.16 % high and the second 1.1 %.
     max_frequency : float
         Highest frequency of interest ``f_max`` [Hz]; the time step is
         ``1 / (steps_per_period f_max)``, rounded down so that one period of
@@ -46,7 +45,7 @@ class TimeDomainSettings:
     steps_per_period : int
         Time steps per period of `max_frequency`. The Newmark average
         acceleration rule lengthens a period by about ``(2 pi / n)^2 / 12``
-        (0.8 % at ``f_max`` for n = 20, 0.03 % at ``f_max / 5``).
+        (0.8 % at ``f_max`` for n = 20, 0.09 % at ``f_max / 3``).
     lead_in_time : float
         Time [s] the wheels roll before the analysis window (which starts at
         t = 0), for the start-up transient to decay. With ``viscous``
@@ -99,6 +98,17 @@ class TimeDomainSettings:
         Relative size below which the rail's response to a unit contact force
         in one time step is truncated to a local window (set 0 to always
         solve the whole model for it).
+
+    Notes
+    -----
+    Measured discretisation errors of the force harmonics (paper wheel,
+    40 m/s, largest change relative to the largest component): smooth rail,
+    first 8 harmonics, defaults against 20 elements per bay and 40 steps
+    per period, 0.02 %; 10 um roughness at 1000 Hz (next to the
+    pinned-pinned resonance, where both the mesh's stiffening and the
+    integrator's period error shift the peak), against 40 elements and 40
+    steps, 0.8 % with the defaults and 0.5 % with 20 elements and 40 steps. For better than 1 % near the pinned-pinned frequency use
+    ``elements_per_bay=20, steps_per_period=40`` or finer.
     """
 
     elements_per_bay: int = 10

@@ -107,21 +107,20 @@ class _Influence:
         rhs = np.zeros((model.n_dof, cols.size))
         rhs[cols, np.arange(cols.size)] = 1.0
         g = solver.solve(rhs)
-        # node-wise magnitude of the columns, to find how far they reach
-        node_mag = np.max(np.abs(g[model.w_dof]), axis=1)
+        # how far the columns reach before falling below tol (relative to their peak)
         reach = 0
         for c in range(cols.size):
             mag = np.abs(g[model.w_dof, c]) + np.abs(g[model.psi_dof, c])
             big = np.flatnonzero(mag > tol * mag.max())
             reach = max(reach, int(big.max() - nodes[0]), int(nodes[-1] - big.min()))
-        del node_mag
         radius = reach + 2
         lo_node = e0 - radius
         hi_node = e0 + epb + radius
         if lo_node < 0 or hi_node >= model.x_nodes.size:
             return
-        # every element on the wheels' path must have its window inside the uniform region
-        el = np.unique(elements_needed)
+        # the reference bay and every element on the wheels' path must have their window
+        # inside the uniform region (outside the absorbing layers)
+        el = np.unique(np.append(np.ravel(elements_needed), e0))
         win_lo = el - (e0 - lo_node) - (el % epb)
         win_hi = win_lo + (hi_node - lo_node)
         if win_lo.min() < 0 or win_hi.max() >= n_el:
@@ -134,12 +133,10 @@ class _Influence:
         self.ref_bay = ref_bay
         col_index = {int(d): i for i, d in enumerate(cols)}
         self.table = []
-        self.local_dofs = []
         for q in range(epb):
             ed = model.element_dofs[e0 + q]
             gq = g[self.lo_dof : self.hi_dof][:, [col_index[int(d)] for d in ed]]
             self.table.append(np.ascontiguousarray(gq))
-            self.local_dofs.append(ed - self.lo_dof)
         self.local = True
 
     def column(self, element: int, values: np.ndarray) -> tuple[int, np.ndarray]:
