@@ -265,8 +265,12 @@ def force_lines(result: "InteractionResult", wheel: int = 0) -> tuple[np.ndarray
 
 
 def _top_frequency(result: "InteractionResult") -> float:
-    """First frequency not solved: ``(K + 1) c/L`` [Hz]; all lines below it are in the solution."""
-    return (result.harmonics + 1) * result.sleeper_passing_frequency
+    """``K c/L`` [Hz]: every line up to it is solved together with its conjugate.
+
+    A line ``(k + n/N) c/L`` with ``k = K`` and ``n > 0`` is solved, but its
+    conjugate at ``-(K + 1) + (N - n)/N`` lies outside the truncation.
+    """
+    return result.harmonics * result.sleeper_passing_frequency
 
 
 def force_bands(
@@ -287,28 +291,30 @@ def force_bands(
         Wheel index (0-based).
     complete : bool
         Keep only bands that lie wholly below the truncation, i.e. whose
-        upper edge is at most ``(K + 1) c/L`` [Hz] (every line of the band is
-        solved). With ``False`` every band holding a component is listed and
-        the band energies add up to the mean square of the dynamic force.
+        upper edge is at most ``K c/L`` [Hz]: every line of the band is solved
+        together with its conjugate at ``-f``. With ``False`` every band
+        holding a component is listed, including the lines between ``K c/L``
+        and ``(K + 1) c/L`` (blocks ``n > 0``) whose conjugate lies outside the
+        truncation; they are counted as pairs like all others.
     fmin, fmax : float, optional
         Keep only bands whose exact centre lies in ``[fmin, fmax]`` [Hz].
 
     Returns
     -------
     ForceBands
-        Bands that hold at least one component (ascending). A band with
-        components of zero amplitude has level ``-inf``.
+        Bands that hold at least one component of non-zero amplitude,
+        ascending in frequency.
 
     Notes
     -----
     ``L_F = 10 log10(sum_band 2|P|^2 / (1 N)^2)``: the band's mean-square
-    force, so that by Parseval the energies of all bands sum to the mean
-    square of ``P(t) - W`` over one period ``N L / c``.
+    force, so that by Parseval the energies of the bands sum to the mean
+    square of the part of ``P(t) - W`` they hold, over one period ``N L / c``.
     """
     f, ms = force_lines(result, wheel)
     band, energy, lines = band_energies(f, ms, "frequency")
     centre = np.asarray(frequency_band_centre(band), dtype=float).reshape(-1)
-    keep = np.ones(band.size, dtype=bool)
+    keep = energy > 0.0  # e.g. the n = 0 block of a solution without axle load
     if complete:
         keep &= centre * _HALF_BAND <= _top_frequency(result) * (1.0 + 1e-12)
     if fmin is not None:
