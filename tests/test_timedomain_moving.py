@@ -200,3 +200,19 @@ def test_local_influence_table_equals_full_solves(positions):
     fast, full = (r.contact_force for r in runs)
     scale = np.max(np.abs(full - WHEEL.static_load))
     assert np.max(np.abs(fast - full)) < 1e-10 * scale + 1e-12 * WHEEL.static_load
+
+
+def test_sampled_profile_gives_the_same_run_as_the_harmonic_it_samples():
+    """A PeriodicProfile (Fourier interpolation) of a sampled harmonic reproduces the harmonic exactly,
+    so the runs agree to round-off (1e-9 of the dynamic force); its period (2 bays) sets the fundamental.
+    """
+    from fourail.timedomain import PeriodicProfile
+
+    harmonic = HarmonicRoughness(amplitude=3e-6, wavelength=0.08, phase=0.3)  # L/lambda = 7.5: N = 2
+    n = 64
+    x = np.arange(n) * 1.2 / n
+    profile = PeriodicProfile(x=x, z=harmonic(x), period=1.2, interpolation="fourier")
+    runs = [simulate(TRACK, WHEEL, 10.0, roughness=r, periods=1, settings=SHORT) for r in (harmonic, profile)]
+    assert runs[0].fundamental_frequency == runs[1].fundamental_frequency == pytest.approx(10.0 / 1.2)
+    p_h, p_p = (r.contact_force[0] for r in runs)
+    assert np.max(np.abs(p_h - p_p)) < 1e-9 * np.max(np.abs(p_h - WHEEL.static_load))
