@@ -1,0 +1,282 @@
+"""The solved cases of the reproduction, computed once and shared by figures, tables and checks.
+
+`Cases` keeps one `fourail.solver.InteractionSolver` per (speed, wheel set),
+so that every roughness at that speed reuses the factorised blocks: the
+excitation-frequency sweeps are laid on the grid ``(k + n/N) c/L``, where all
+frequencies with the same ``n/N`` share one block.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .. import paper_track, paper_wheel
+from ..presets import load_preset
+from ..receptance.stationary import stationary_receptance
+from ..roughness import Harmonic, Roughness
+from ..solver import InteractionSolver
+from .settings import ROUGHNESS_AMPLITUDE, ReproductionSettings
+
+__all__ = ["Cases", "Sweep", "WHEEL_SETS", "CoefficientRoughness"]
+
+#: Wheel sets: one locomotive wheel at a = 0, or the locomotive's four wheels (Sec. 4.3).
+WHEEL_SETS = ("single", "locomotive")
+
+
+class CoefficientRoughness(Roughness):
+    """A roughness given directly by its coefficients ``Z[n, k + K]`` [m] (paper Eq. 6).
+
+    Used to feed an alternative excitation (the quasi-static deflection
+    harmonics of `Cases.quasi_static`) through the solver's roughness input.
+
+    Parameters
+    ----------
+    coefficients : numpy.ndarray
+        Complex ``(N, 2K+1)`` array.
+    """
+
+    def __init__(self, coefficients: np.ndarray) -> None:
+        self._Z = np.asarray(coefficients, dtype=complex)
+
+    def period_bays(self, sleeper_spacing: float) -> int:
+        return int(self._Z.shape[0])
+
+    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
+        K = (self._Z.shape[1] - 1) // 2
+        if K != harmonics:
+            raise ValueError(f"coefficients were built for K = {K}, solver has K = {harmonics}")
+        return self._Z
+
+    def __call__(self, x: ArrayLike) -> np.ndarray:
+        raise NotImplementedError("CoefficientRoughness is a solver input, not a profile")
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """Component of the force at the excitation frequency over a grid of harmonic roughnesses.
+
+    Attributes
+    ----------
+    speed : float
+        [m/s].
+    wheel_set : str
+        ``"single"`` or ``"locomotive"``.
+    bays : int
+        ``N`` of the grid ``f = (k + n/N) c/L``.
+    frequency_hz : numpy.ndarray
+        Excitation frequencies [Hz], ascending.
+    order, block : numpy.ndarray
+        ``k`` and ``n`` of each frequency.
+    roughness_part : numpy.ndarray
+        Complex force coefficient ``P`` [N] at the excitation frequency per
+        wheel, ``(R, M)``, roughness excitation alone (amplitude ``2|P|``).
+    axle_part : numpy.ndarray
+        The moving-axle-load component at the same frequency, ``(R, M)``
+        (non-zero only on the multiples of ``c/L``); the total is the sum.
+    amplitude : float
+        Roughness amplitude [m].
+    """
+
+    speed: float
+    wheel_set: str
+    bays: int
+    frequency_hz: np.ndarray
+    order: np.ndarray
+    block: np.ndarray
+    roughness_part: np.ndarray
+    axle_part: np.ndarray
+    amplitude: float
+
+    def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
+        """Level ``20 log10(2|P| / 1 N)`` [dB re 1 N] of the component at the excitation frequency."""
+        P = self.roughness_part[:, wheel] + (self.axle_part[:, wheel] if total else 0.0)
+        return 20.0 * np.log10(np.maximum(2.0 * np.abs(P), 1e-30))
+
+
+class Cases:
+    """Lazily solved cases of the paper's track and locomotive wheels.
+
+    Parameters
+    ----------
+    settings : ReproductionSettings
+    progress : callable, optional
+        Receives one-line progress messages.
+    """
+
+    def __init__(self, settings: ReproductionSettings, progress: Callable[[str], None] | None = None) -> None:
+        self.settings = settings
+        self.track = paper_track()
+        self.sleeper_spacing = self.track.sleeper_spacing
+        self.log = progress or (lambda message: None)
+        self._solvers: dict[tuple[float, str], InteractionSolver] = {}
+        self._built: dict[tuple[float, str], set[float]] = {}
+        self._results: dict[tuple, object] = {}
+        self._sweeps: dict[tuple, Sweep] = {}
+        self._existence: dict[tuple, dict] = {}
+        self.block_seconds = 0.0
+        self.blocks_built = 0
+
+    # -- wheel sets and solvers ---------------------------------------------
+    def wheels(self, wheel_set: str = "single") -> list:
+        """The wheels of `wheel_set` (paper Sec. 4: 1350 kg, 100 kN, k_H = 1.4e9 N/m)."""
+        if wheel_set == "single":
+            return [paper_wheel(position=0.0)]
+        if wheel_set == "locomotive":
+            positions = load_preset("paper")["locomotive"]["positions"]
+            return [paper_wheel(position=float(a)) for a in positions]
+        raise ValueError(f"unknown wheel set {wheel_set!r}")
+
+    def solver(self, speed: float, wheel_set: str = "single") -> InteractionSolver:
+        """The (cached) solver of `speed` [m/s] and `wheel_set`."""
+        key = (float(speed), wheel_set)
+        if key not in self._solvers:
+            s = self.settings
+            self._solvers[key] = InteractionSolver(
+                self.track, self.wheels(wheel_set), float(speed), s.harmonics,
+                rtol=s.rtol, extra_segments=s.extra_segments,
+            )
+            self._built[key] = set()
+        return self._solvers[key]
+
+    def factorise(self, speed: float, wheel_set: str, sigmas: ArrayLike) -> InteractionSolver:
+        """Build the blocks ``sigma`` [fractions of c/L] of a solver, reporting progress."""
+        solver = self.solver(speed, wheel_set)
+        built = self._built[(float(speed), wheel_set)]
+        todo = sorted({round(float(s), 12) for s in np.atleast_1d(sigmas)} - built)
+        for i, sg in enumerate(todo):
+            t0 = time.perf_counter()
+            solver.block(sg)
+            dt = time.perf_counter() - t0
+            built.add(sg)
+            self.block_seconds += dt
+            self.blocks_built += 1
+            frac = Fraction(sg).limit_denominator(64)
+            self.log(
+                f"  {speed:g} m/s, {len(solver.wheels)} wheel(s): block sigma = {frac} "
+                f"({i + 1}/{len(todo)}) {dt:.1f} s"
+            )
+        return solver
+
+    # -- single cases -----------------------------------------------------------
+    def smooth(self, speed: float, wheel_set: str = "single"):
+        """Smooth railhead: the moving-axle-load excitation alone (Figs. 2, 4, 5, 12; Table 2)."""
+        key = ("smooth", float(speed), wheel_set)
+        if key not in self._results:
+            solver = self.factorise(speed, wheel_set, [0.0])
+            self._results[key] = solver.solve(None, axle_load=True)
+        return self._results[key]
+
+    def harmonic_roughness(self, speed: float, frequency_hz: float) -> Harmonic:
+        """``z = 10 um cos(2 pi x / lambda)``, ``lambda = c/f``, ``x = 0`` on a sleeper (Sec. 4.2.2)."""
+        return Harmonic(amplitude=ROUGHNESS_AMPLITUDE, wavelength=float(speed) / float(frequency_hz), phase=0.0)
+
+    def harmonic(self, speed: float, frequency_hz: float, *, axle_load: bool = True, wheel_set: str = "single"):
+        """Harmonic roughness of excitation frequency `frequency_hz` [Hz] at `speed` [m/s] (Figs. 6-11)."""
+        key = ("harmonic", float(speed), float(frequency_hz), axle_load, wheel_set)
+        if key not in self._results:
+            rough = self.harmonic_roughness(speed, frequency_hz)
+            N = rough.period_bays(self.sleeper_spacing)
+            Z = rough.coefficients(self.sleeper_spacing, self.settings.harmonics)
+            sig = [0.0] + [n / N for n in range(1, N) if np.any(Z[n])]
+            solver = self.factorise(speed, wheel_set, sig)
+            self._results[key] = solver.solve(rough, axle_load=axle_load)
+        return self._results[key]
+
+    # -- sweeps -----------------------------------------------------------------
+    def sweep_grid(self, speed: float, bays: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Excitation frequencies ``(k + n/N) c/L`` [Hz] within the sweep range, with ``k`` and ``n``."""
+        s = self.settings
+        f0 = float(speed) / self.sleeper_spacing
+        kmax = s.harmonics - s.sweep_order_margin
+        k, n = np.meshgrid(np.arange(0, kmax + 1), np.arange(bays), indexing="ij")
+        k, n = k.ravel(), n.ravel()
+        f = (k + n / bays) * f0
+        sel = (f > 0) & (f <= s.sweep_max_frequency * (1 + 1e-12))
+        order = np.argsort(f[sel])
+        return f[sel][order], k[sel][order], n[sel][order]
+
+    def sweep(self, speed: float, wheel_set: str = "single", bays: int | None = None) -> Sweep:
+        """The component at the excitation frequency for every frequency of the grid (Figs. 9, 13-16)."""
+        bays = self.settings.sweep_bays if bays is None else int(bays)
+        key = (float(speed), wheel_set, bays)
+        if key in self._sweeps:
+            return self._sweeps[key]
+        L, K = self.sleeper_spacing, self.settings.harmonics
+        f, k, n = self.sweep_grid(speed, bays)
+        Z = np.zeros((f.size, bays, 2 * K + 1), dtype=complex)
+        for r, (kk, nn) in enumerate(zip(k, n)):
+            rough = Harmonic(amplitude=ROUGHNESS_AMPLITUDE, wavelength=L / (kk + nn / bays), phase=0.0)
+            Zr = rough.coefficients(L, K)
+            step = bays // Zr.shape[0]
+            Z[r, ::step] = Zr
+        solver = self.factorise(speed, wheel_set, np.arange(bays) / bays)
+        P = solver.solve_many(Z, axle_load=False)  # (R, N, M, 2K+1)
+        rough_part = P[np.arange(f.size), n, :, k + K]
+        smooth = self.smooth(speed, wheel_set)
+        axle = np.where((n == 0)[:, None], smooth.coefficients[0][:, k + K].T, 0.0)
+        sw = Sweep(speed=float(speed), wheel_set=wheel_set, bays=bays, frequency_hz=f, order=k, block=n,
+                   roughness_part=rough_part, axle_part=axle, amplitude=ROUGHNESS_AMPLITUDE)
+        self._sweeps[key] = sw
+        return sw
+
+    # -- the errata's alternative ----------------------------------------------
+    def static_deflection_harmonics(self, samples: int = 1024) -> np.ndarray:
+        """Fourier coefficients ``a_k`` [m/N], ``k = -K..K``, of the static point receptance ``alpha(x, x; 0)``.
+
+        ``alpha(x, x; 0)`` is the rail deflection under a unit static load
+        standing at ``x`` in the bay; a load moving without dynamic
+        amplification deflects the rail under it by ``W sum_k a_k exp(i k
+        beta0 c t)``.
+        """
+        key = ("static_harmonics", samples)
+        if key not in self._results:
+            L, K = self.sleeper_spacing, self.settings.harmonics
+            x = np.arange(samples) * L / samples
+            alpha = stationary_receptance(self.track, np.array([0.0]), x)[0]
+            a = np.fft.fft(alpha) / samples
+            self._results[key] = a[np.arange(-K, K + 1) % samples]
+        return self._results[key]
+
+    def quasi_static(self, speed: float):
+        """ALTERNATIVE (errata hypothesis, not the method): single wheel, smooth rail, with the
+        moving-axle-load excitation ``-r_{-k}(0) W`` of Eq. (20) replaced by the static-deflection
+        harmonics ``-a_k W`` (no dynamic amplification of the moving static load)."""
+        key = ("quasi_static", float(speed))
+        if key not in self._results:
+            K = self.settings.harmonics
+            W = self.wheels("single")[0].static_load
+            Z = (-W * self.static_deflection_harmonics())[None, :].copy()
+            Z[0, K] = 0.0
+            solver = self.factorise(speed, "single", [0.0])
+            self._results[key] = solver.solve(CoefficientRoughness(Z), axle_load=False)
+        return self._results[key]
+
+    # -- existence (Eq. 32) ---------------------------------------------------------
+    def existence(self, speed: float, wheel_set: str = "single") -> dict:
+        """Eq. (32) check of a solver: all its built blocks, or `existence_points` values of sigma."""
+        key = (float(speed), wheel_set)
+        if key not in self._existence:
+            solver = self.solver(speed, wheel_set)
+            built = self._built[key]
+            points = max(self.settings.existence_points, 1)
+            # sample the sigma grid of the blocks already factorised when it is at least as fine
+            n_built = len(built)
+            if n_built > points and all(math.isclose(s * n_built, round(s * n_built), abs_tol=1e-9) for s in built):
+                points = n_built
+            t0 = time.perf_counter()
+            res = solver.existence_check(points)
+            self.log(f"  existence check (Eq. 32), {speed:g} m/s, {len(solver.wheels)} wheel(s), "
+                     f"{points} values of sigma: {time.perf_counter() - t0:.1f} s")
+            self._existence[key] = res
+        return self._existence[key]
+
+    def solved_keys(self) -> list[tuple[float, str]]:
+        """(speed, wheel set) of every solver created so far."""
+        return sorted(self._solvers)

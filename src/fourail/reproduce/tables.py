@@ -1,0 +1,94 @@
+"""The paper's Tables 2 and 3 computed by fourail, next to the published values."""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..roughness import decompose_wavelength
+from .cases import Cases
+from .settings import PAPER_TABLE2, PAPER_TABLE3, TABLE2_SPEEDS, TABLE3_FREQUENCIES, TABLE3_SPEEDS
+
+__all__ = ["TableData", "table2", "table3", "TABLES", "first_components"]
+
+
+@dataclass
+class TableData:
+    """A table: CSV columns/rows and a Markdown rendering."""
+
+    name: str
+    title: str
+    header: list
+    rows: list = field(default_factory=list)
+    notes: list = field(default_factory=list)
+
+    def write(self, folder: Path) -> list[Path]:
+        folder = Path(folder)
+        csv_path = folder / f"{self.name}.csv"
+        with csv_path.open("w", newline="") as fh:
+            wr = csv.writer(fh, lineterminator="\n")
+            wr.writerow(self.header)
+            for row in self.rows:
+                wr.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in row])
+        md_path = folder / f"{self.name}.md"
+        md_path.write_text(self.markdown() + "\n")
+        return [csv_path, md_path]
+
+    def markdown(self) -> str:
+        def cell(v):
+            if isinstance(v, float):
+                return f"{v:.3g}" if abs(v) < 100 else f"{v:.0f}"
+            return str(v)
+
+        lines = [f"**{self.title}**", "", "| " + " | ".join(self.header) + " |",
+                 "|" + "|".join("---" for _ in self.header) + "|"]
+        lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in self.rows]
+        if self.notes:
+            lines.append("")
+            lines += [f"{n}" for n in self.notes]
+        lines.append("")
+        return "\n".join(lines)
+
+
+def first_components(result, count: int = 3) -> list:
+    """The first `count` dynamic components of wheel 0 (multiples of c/L) as (frequency [Hz], % of W)."""
+    W = result.wheels[0].static_load
+    comps = [c for c in result.components(0) if c.block == 0][:count]
+    return [(c.frequency_hz, 100.0 * c.amplitude_n / W) for c in comps]
+
+
+def table2(cases: Cases) -> TableData:
+    t = TableData("table2", "Table 2. First three components of the smooth-rail wheel/rail force, % of the static load",
+                  ["speed_m_s", "component", "frequency_hz", "fourail_percent", "paper_percent",
+                   "relative_difference_percent"])
+    for c in TABLE2_SPEEDS:
+        for i, (f, ours) in enumerate(first_components(cases.smooth(c)), start=1):
+            paper = PAPER_TABLE2[c][i - 1]
+            rel = 100.0 * (ours - paper) / paper if paper else "n/a (paper 0.0)"
+            t.rows.append([c, i, f, ours, paper, rel])
+    t.notes.append("Component i is at i times the sleeper-passing frequency c/L; amplitude 2|P| of the single-sided "
+                   "series P(t) = W + sum A_f cos(2 pi f t + phase). Paper values as printed (one decimal).")
+    return t
+
+
+def table3(cases: Cases) -> TableData:
+    K = cases.settings.harmonics
+    L = cases.sleeper_spacing
+    t = TableData("table3", "Table 3. Wavelength and (k, N, n) of Eq. (8), L/lambda = k + n/N",
+                  ["frequency_hz", "speed_m_s", "wavelength_m", "fourail_k_N_n", "paper_k_N_n", "agree"])
+    for f in TABLE3_FREQUENCIES:
+        for c in TABLE3_SPEEDS:
+            lam = c / f
+            k, N, n = decompose_wavelength(lam, L)
+            feasible = k + (1 if n else 0) <= K
+            ours = f"({k}, {N}, {n})" if feasible else f"— (k = {k} > K = {K})"
+            ref = PAPER_TABLE3[(f, c)]
+            paper = f"({ref[1]}, {ref[2]}, {ref[3]})" if ref else "—"
+            agree = (ref is None and not feasible) or (ref is not None and feasible and (k, N, n) == tuple(ref[1:]))
+            t.rows.append([f, c, lam, ours, paper, "yes" if agree else "no"])
+    t.notes.append(f"'—': the order k exceeds the truncation K = {K} (the paper's K = 50).")
+    return t
+
+
+TABLES = {"table2": table2, "table3": table3}
