@@ -63,6 +63,7 @@ __all__ = [
     "ContactFilter",
     "contact_filter_from_mapping",
     "roughness_realisations",
+    "case_contact_filter",
     "case_roughness",
 ]
 
@@ -344,6 +345,47 @@ def roughness_realisations(
     return [Profile.from_samples(x, zi, N, L, lam_min) for zi in z]
 
 
+def case_contact_filter(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> ContactFilter | None:
+    """The `ContactFilter` of a whole case-file mapping, or ``None`` without ``[contact_filter]``.
+
+    The Hertz patch uses the static load of the first wheel, the
+    ``wheel_radius`` and ``rail_radius`` of the first ``[[wheels]]`` table
+    when given, and otherwise the ``radius`` of the track preset's wheel;
+    keys of ``[contact_filter]`` take precedence.
+
+    Raises
+    ------
+    InputError
+        Also when a Hertz patch is asked for but the wheels carry different
+        static loads: the solver takes one roughness for all wheels, so one
+        filter must serve them all (give ``half_length`` or ``load``).
+    """
+    filt = case_spec.get("contact_filter")
+    if filt is None:
+        return None
+    if not isinstance(filt, Mapping):
+        raise InputError(f"[contact_filter] must be a table, got {type(filt).__name__}")
+    wheels_spec = case_spec.get("wheels") or [{}]
+    first = wheels_spec[0] if isinstance(wheels_spec, list) and isinstance(wheels_spec[0], Mapping) else {}
+    loads = [float(w.static_load) for w in wheels]
+    if "half_length" not in filt and "load" not in filt and max(loads) > min(loads) * (1.0 + 1e-12):
+        raise InputError(
+            "[contact_filter]: the wheels carry different static loads, so their Hertz patches differ; "
+            "give half_length or load (one filter for the rail roughness all wheels see)"
+        )
+    from .presets import load_preset
+
+    track = case_spec.get("track")
+    preset = track.get("preset", "paper") if isinstance(track, Mapping) else "paper"
+    preset_wheel = load_preset(preset).get("wheel") or {}
+    return contact_filter_from_mapping(
+        filt,
+        wheel_load=loads[0],
+        wheel_radius=first.get("wheel_radius", preset_wheel.get("radius")),
+        rail_radius=first.get("rail_radius"),
+    )
+
+
 def case_roughness(
     case_spec: Mapping[str, Any],
     *,
@@ -354,40 +396,15 @@ def case_roughness(
 ) -> list[Roughness]:
     """`roughness_realisations` for a whole case-file mapping.
 
-    Takes ``[roughness]`` (default smooth) and ``[contact_filter]`` (optional)
-    from ``case_spec``; the Hertz patch uses the static load of the first
-    wheel, the ``wheel_radius`` and ``rail_radius`` of the first
-    ``[[wheels]]`` table when given, and otherwise the ``radius`` of the
-    track preset's wheel.
+    Takes ``[roughness]`` (default smooth) and ``[contact_filter]`` (optional,
+    see `case_contact_filter`) from ``case_spec``; ``wheels`` are the case's
+    `Wheel` objects (their static loads set the Hertz patch).
 
     Raises
     ------
     InputError
-        Also when a Hertz patch is asked for but the wheels carry different
-        static loads: the solver takes one roughness for all wheels, so one
-        filter must serve them all (give ``half_length`` instead).
+        Naming the offending key.
     """
     spec = case_spec.get("roughness", {"type": "smooth"})
-    filt = case_spec.get("contact_filter")
-    if filt is None:
-        return roughness_realisations(spec, None, speed=speed, track=track, folder=folder)
-    if not isinstance(filt, Mapping):
-        raise InputError(f"[contact_filter] must be a table, got {type(filt).__name__}")
-    wheels_spec = case_spec.get("wheels") or [{}]
-    first = wheels_spec[0] if isinstance(wheels_spec, list) and isinstance(wheels_spec[0], Mapping) else {}
-    loads = [float(w.static_load) for w in wheels]
-    if "half_length" not in filt and "load" not in filt and max(loads) > min(loads) * (1.0 + 1e-12):
-        raise InputError(
-            "[contact_filter]: the wheels carry different static loads, so their Hertz patches differ; "
-            "give half_length (one filter for the rail roughness all wheels see)"
-        )
-    from .presets import load_preset
-
-    preset = case_spec.get("track", {}).get("preset", "paper") if isinstance(case_spec.get("track"), Mapping) else "paper"
-    preset_wheel = load_preset(preset).get("wheel") or {}
-    return roughness_realisations(
-        spec, filt, speed=speed, track=track, folder=folder,
-        wheel_load=loads[0],
-        wheel_radius=first.get("wheel_radius", preset_wheel.get("radius")),
-        rail_radius=first.get("rail_radius"),
-    )
+    filt = case_contact_filter(case_spec, wheels)
+    return roughness_realisations(spec, filt, speed=speed, track=track, folder=folder)

@@ -1,0 +1,257 @@
+"""``fourail bands``: force levels in 1/3-octave bands and the total effective roughness of a case."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from .common import atomic_output, print_json, progress, warn
+
+EPILOG = """examples:
+  fourail bands                          the default case: one paper wheel at 40 m/s, smooth rail
+  fourail bands case.toml --json         band levels as JSON on stdout
+  fourail bands case.toml --out bands    CSV files (the total effective roughness loads back with
+                                         RoughnessSpectrum.from_csv) and PNG plots in bands/
+
+A case may ask for several roughness realisations and for the contact filter:
+  [roughness]
+  type = "spectrum"
+  preset = "iso3095"
+  period_bays = 4
+  seed = 1
+  realisations = 8
+  [contact_filter]
+  rail_radius = 0.3        # Hertz patch for the wheel load and radius (or half_length = ...)
+"""
+
+
+def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Register ``bands`` on the ``fourail`` sub-command parser."""
+    p = sub.add_parser(
+        "bands",
+        help="force levels and total effective roughness in 1/3-octave bands",
+        description=(
+            "Solve a case and print the dynamic wheel/rail force in 1/3-octave frequency bands "
+            "(dB re 1 N; mean and standard deviation over roughness realisations) and the total "
+            "effective roughness (actual contact-filtered roughness + the roughness equivalent to "
+            "the moving axle load, dB re 1 um) in 1/3-octave wavelength bands."
+        ),
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("case", nargs="?", help="TOML case file (default: the embedded default case)")
+    p.add_argument("--speed", type=float, help="running speed [m/s], overrides [motion] speed")
+    p.add_argument("--harmonics", type=int, help="truncation K, overrides [solver] harmonics")
+    p.add_argument("--wheel", type=int, default=1, help="wheel number, 1-based (default 1)")
+    p.add_argument("--all-bands", action="store_true",
+                   help="also list bands only partly inside the truncation (K c/L, L/(K+1))")
+    p.add_argument("--json", action="store_true", help="print JSON on stdout")
+    p.add_argument("--out", metavar="DIR", help="write CSV files and PNG plots to this folder")
+    p.set_defaults(func=main)
+    return p
+
+
+def load_band_case(path: str | None, speed: float | None = None, harmonics: int | None = None):
+    """Read a case file with its roughness realisations and contact filter.
+
+    Returns ``(case, roughnesses, contact_filter)``: the `Case` (its own
+    ``roughness`` is the first realisation), the list of roughness
+    realisations (contact-filtered) and the `ContactFilter` or ``None``.
+    """
+    from ..config import DEFAULT_CASE, case_from_mapping, read_toml
+    from ..roughness_cases import case_contact_filter, case_roughness
+    from ..validation import InputError
+
+    if path is None:
+        spec: dict[str, Any] = dict(DEFAULT_CASE)
+        folder = Path(".")
+    else:
+        spec = read_toml(path)
+        folder = Path(path).parent
+    if speed is not None:
+        spec["motion"] = dict(spec.get("motion", {}), speed=speed)
+    if harmonics is not None:
+        if not (1 <= harmonics <= 400):
+            raise InputError(f"--harmonics must be in 1..400, got {harmonics}")
+        spec["solver"] = dict(spec.get("solver", {}), harmonics=harmonics)
+    # The keys of the realisations and of the filter are read here; the rest
+    # of the case is built and validated as for ``fourail run``.
+    base = {k: v for k, v in spec.items() if k != "contact_filter"}
+    rough = spec.get("roughness", DEFAULT_CASE["roughness"])
+    if isinstance(rough, dict):
+        base["roughness"] = {k: v for k, v in rough.items() if k != "realisations"}
+    case = case_from_mapping(base, folder)
+    roughnesses = case_roughness(spec, speed=case.speed, track=case.track, wheels=case.wheels, folder=folder)
+    filt = case_contact_filter(spec, case.wheels)
+    return replace(case, roughness=roughnesses[0]), roughnesses, filt
+
+
+def _force_rows(force, stats) -> list[dict[str, Any]]:
+    """One realisation: ``level_db`` per band; several: ``mean_db``, ``std_db``, ``min_db``, ``max_db``."""
+    return force[0].to_dict()["bands"] if len(force) == 1 else stats.to_dict()["bands"]
+
+
+def main(args: argparse.Namespace) -> int:
+    from .. import bands
+    from ..solver import InteractionSolver
+    from ..validation import InputError
+
+    case, roughnesses, filt = load_band_case(args.case, args.speed, args.harmonics)
+    wheel = args.wheel - 1
+    if not (0 <= wheel < len(case.wheels)):
+        raise InputError(f"--wheel must be in 1..{len(case.wheels)}, got {args.wheel}")
+    R = len(roughnesses)
+    if not args.json:
+        progress(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics}, "
+                 f"{R} roughness realisation{'s' if R > 1 else ''} ...")
+    solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
+                               rtol=case.rtol, extra_segments=case.extra_segments)
+    results = bands.solve_realisations(solver, roughnesses)
+    complete = not args.all_bands
+    force = [bands.force_bands(r, wheel, complete=complete) for r in results]
+    stats = bands.force_band_statistics(force)
+    # Realisations of one spectrum share their band levels (only the phases are
+    # random), so the actual roughness is averaged in energy for generality.
+    effs = [bands.effective_roughness(r, wheel, complete=complete) for r in results]
+    eff = effs[0] if R == 1 else _mean_effective(effs)
+    warnings = _warnings(results)
+    for w in warnings:
+        warn(w)
+
+    summary = {
+        "title": case.title,
+        "speed_m_s": case.speed,
+        "wheel": wheel + 1,
+        "position_m": case.wheels[wheel].position,
+        "harmonics": case.harmonics,
+        "period_bays": results[0].period_bays,
+        "realisations": R,
+        "contact_filter": None if filt is None else {
+            "model": filt.model, "half_length_m": filt.half_length, "weighting": filt.weighting,
+            "half_width_m": filt.half_width, "alpha": filt.alpha, "source": filt.source,
+        },
+        "force_bands": _force_rows(force, stats),
+        "effective_roughness": eff.to_dict()["bands"],
+        "warnings": warnings,
+    }
+    if args.out:
+        with atomic_output(args.out) as tmp:
+            _write_outputs(tmp, force, stats, eff)
+        if not args.json:
+            progress(f"wrote band levels to {args.out}")
+    if args.json:
+        print_json(summary)
+    else:
+        print(_text(summary, filt))
+    return 0
+
+
+def _warnings(results, convergence_tol: float = 0.01) -> list[str]:
+    """Loss of contact in any realisation; truncation check on the first one."""
+    out = []
+    R = len(results)
+    for i, r in enumerate(results, start=1):
+        for l, w in enumerate(r.wheels):
+            pmin, _ = r.force_extremes(l)
+            if pmin <= 0:
+                where = f"realisation {i}, " if R > 1 else ""
+                out.append(f"{where}wheel {l + 1} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
+                           "loss of contact, the linear model is not valid")
+    first = results[0]
+    if first.harmonics >= 5:
+        conv = first.convergence()
+        change = conv["max_relative_change"]
+        if math.isinf(change):
+            # A profile whose shortest wavelength needs all K orders cannot be
+            # solved with fewer: the check would need a larger K.
+            out.append(f"truncation not checked: the roughness needs more than K = {conv['reduced_harmonics']} "
+                       "orders; compare with a larger solver.harmonics")
+        elif change > convergence_tol:
+            out.append(f"not converged in K: the dynamic force changes by {100 * change:.2g}% (RMS) from "
+                       f"K = {conv['reduced_harmonics']} to K = {first.harmonics}; raise solver.harmonics")
+    return out
+
+
+def _mean_effective(effs):
+    """Energy mean of the actual part over realisations; the equivalent part is common to all."""
+    import numpy as np
+
+    from ..bands import EffectiveRoughness
+
+    lam = effs[0].wavelength_m
+    if any(e.wavelength_m != lam for e in effs[1:]):
+        from ..validation import InputError
+
+        raise InputError("the roughness realisations do not share their bands")
+    with np.errstate(divide="ignore"):
+        act = 10 * np.log10(np.mean([10 ** (np.asarray(e.actual_db) / 10) for e in effs], axis=0))
+        eq = np.asarray(effs[0].equivalent_db)
+        tot = 10 * np.log10(10 ** (act / 10) + 10 ** (eq / 10))
+    return EffectiveRoughness(
+        wavelength_m=lam, level_db=tuple(tot.tolist()), actual_db=tuple(act.tolist()),
+        equivalent_db=tuple(eq.tolist()), speed=effs[0].speed, wheel=effs[0].wheel,
+        wheel_position=effs[0].wheel_position,
+        source=f"{effs[0].source}; actual part averaged in energy over {len(effs)} realisations",
+    )
+
+
+def _write_outputs(folder: Path, force, stats, eff) -> None:
+    from .. import bands
+    from .. import plotting  # selects a non-interactive backend
+
+    import numpy as np
+
+    if len(force) == 1:
+        force[0].to_csv(folder / "force_bands.csv")
+        ax = bands.plot_force_bands(force[0])
+    else:
+        stats.to_csv(folder / "force_bands.csv")
+        ax = bands.plot_force_bands(stats)
+    plotting.save(ax.figure, folder / "force_bands.png")
+    eff.to_csv(folder / "effective_roughness.csv")
+    fig = bands.plot_effective_roughness(eff).figure
+    with np.errstate(divide="ignore"):  # the frequency axis c/lambda is evaluated at lambda = 0 while drawing
+        plotting.save(fig, folder / "effective_roughness.png")
+
+
+def _fmt(v: float | None, width: int = 8) -> str:
+    return f"{'-':>{width}}" if v is None else f"{v:{width}.2f}"
+
+
+def _text(s: dict[str, Any], filt) -> str:
+    lines = []
+    if s["title"]:
+        lines.append(s["title"])
+    lines.append(
+        f"speed {s['speed_m_s']:g} m/s, wheel {s['wheel']} (a = {s['position_m']:g} m), K = {s['harmonics']}, "
+        f"roughness period N = {s['period_bays']} bays, {s['realisations']} realisation"
+        f"{'s' if s['realisations'] > 1 else ''}"
+    )
+    lines.append(f"contact filter: {'none' if filt is None else f'{filt.model}, {filt.source}'}")
+    lines.append("")
+    lines.append("dynamic wheel/rail force, 1/3-octave bands [dB re 1 N]")
+    many = s["realisations"] > 1
+    head = f"{'band [Hz]':>10} {'mean' if many else 'level':>8}"
+    lines.append(head + (f" {'s.d.':>6} {'min':>8} {'max':>8}" if many else ""))
+    for b in s["force_bands"]:
+        row = f"{b['nominal_hz']:>10g} {_fmt(b['mean_db'] if many else b['level_db'])}"
+        if many:
+            row += f" {_fmt(b['std_db'], 6)} {_fmt(b['min_db'])} {_fmt(b['max_db'])}"
+        lines.append(row)
+    lines.append("")
+    lines.append("total effective roughness = actual (+) equivalent to the moving axle load [dB re 1 um]")
+    lines.append(f"{'band [cm]':>10} {'f [Hz]':>8} {'total':>8} {'actual':>8} {'equiv.':>8}")
+    from ..spectrum import band_label
+
+    for b in s["effective_roughness"]:
+        lines.append(
+            f"{band_label(b['wavelength_m']):>10} {s['speed_m_s'] / b['wavelength_m']:8.1f} "
+            f"{_fmt(b['level_db'])} {_fmt(b['actual_db'])} {_fmt(b['equivalent_db'])}"
+        )
+    if s["warnings"]:
+        lines.append("")
+        lines.extend(f"warning: {w}" for w in s["warnings"])
+    return "\n".join(lines)
