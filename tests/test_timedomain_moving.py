@@ -216,3 +216,8 @@ def test_sampled_profile_gives_the_same_run_as_the_harmonic_it_samples():
     assert runs[0].fundamental_frequency == runs[1].fundamental_frequency == pytest.approx(10.0 / 1.2)
     p_h, p_p = (r.contact_force[0] for r in runs)
     assert np.max(np.abs(p_h - p_p)) < 1e-9 * np.max(np.abs(p_h - WHEEL.static_load))
+
+
+def test_a_run_that_would_not_finish_is_refused():
+    with pytest.raises(InputError, match="max_steps"):
+        simulate(TRACK, WHEEL, 0.001, settings=SHORT)

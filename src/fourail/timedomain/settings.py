@@ -94,6 +94,9 @@ class TimeDomainSettings:
         absorbing layer used in that estimate. The default layer reflects
         0.3 % of a broadband (0-3 kHz) pulse on the paper's track; the test
         suite checks that it stays below 0.5 %.
+    max_steps : int
+        Largest number of time steps a run may take (a guard against runs
+        that would not finish, e.g. a very low speed with a fine time step).
     influence_tolerance : float
         Relative size below which the rail's response to a unit contact force
         in one time step is truncated to a local window (set 0 to always
@@ -127,6 +130,7 @@ class TimeDomainSettings:
     reflection_tolerance: float = 0.01
     layer_reflection: float = 0.005
     influence_tolerance: float = 1e-15
+    max_steps: int = 5_000_000
 
     def __post_init__(self) -> None:
         _positive_int("settings.elements_per_bay", self.elements_per_bay)
@@ -146,3 +150,4 @@ class TimeDomainSettings:
         _number("settings.reflection_tolerance", self.reflection_tolerance, 0.0)
         _number("settings.layer_reflection", self.layer_reflection, 0.0, low_inclusive=True)
         _number("settings.influence_tolerance", self.influence_tolerance, 0.0, low_inclusive=True)
+        _positive_int("settings.max_steps", self.max_steps)

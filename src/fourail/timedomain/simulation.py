@@ -204,6 +204,12 @@ def _time_grid(
         n_coarse = 0
         coarse_len = 0.0
         periods = 0
+    n_total = n_coarse + n_fine_lead + n_window
+    if n_total > settings.max_steps:
+        raise InputError(
+            f"the run would take {n_total} time steps, more than settings.max_steps = {settings.max_steps}: "
+            f"reduce periods or duration, raise the speed, or lower settings.max_frequency"
+        )
     t_fine0 = -n_fine_lead * dt
     t_fine = t_fine0 + dt * np.arange(n_fine_lead + n_window + 1)
     if n_coarse:
