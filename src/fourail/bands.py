@@ -683,7 +683,10 @@ def effective_roughness(
     Notes
     -----
     Lines are assigned to the band containing them (see the module notes);
-    ``L_total = 10 log10(10^(L_actual/10) + 10^(L_equivalent/10))``.
+    ``L_total = 10 log10(10^(L_actual/10) + 10^(L_equivalent/10))``. Bands of
+    the actual roughness below ``1e-20`` of its mean square hold only the
+    rounding noise of the profile's FFT and count as empty, as in
+    `fourail.spectrum.analyse_profile`.
     """
     lam_eq, ms_eq = equivalent_roughness_lines(result, wheel)
     b_eq, e_eq, _ = band_energies(lam_eq, ms_eq, "wavelength")
@@ -758,15 +761,27 @@ def plot_effective_roughness(effective: EffectiveRoughness, ax: Any = None, *, p
     -------
     matplotlib.axes.Axes
         With a secondary axis of frequency ``c / lambda`` [Hz] at the running speed.
+
+    Notes
+    -----
+    The equivalent roughness is drawn as markers only: it exists in the bands
+    holding a wavelength ``L/k`` and nowhere between them.
     """
     spectra = [effective.to_spectrum("total")]
     if parts:
         for part in ("actual", "equivalent"):
             if np.isfinite(getattr(effective, f"{part}_db")).any():
                 spectra.append(effective.to_spectrum(part))
+    from matplotlib.ticker import NullFormatter
+
     ax = plot_spectrum(spectra, ax=ax, speed=effective.speed)
-    for line, style in zip(ax.get_lines()[-len(spectra):], ("-", "--", ":")):
-        line.set_linestyle(style)
+    for line, spectrum in zip(ax.get_lines()[-len(spectra):], spectra):
+        if spectrum.source.startswith("equivalent"):
+            line.set_linestyle("none")  # discrete lines at L/k: no level between them
+        elif spectrum.source.startswith("actual"):
+            line.set_linestyle("--")
+    for axis in [ax.xaxis] + [c.xaxis for c in ax.child_axes]:
+        axis.set_minor_formatter(NullFormatter())  # decade labels only: the minor ones overlap
     ax.legend(fontsize="small")
     return ax
 
