@@ -40,7 +40,7 @@ from ..wheel import Wheel
 from .contact import CONTACT_LAWS, make_contact
 from .elements import element_bubble_flexibility, shape_functions
 from .history import TimeDomainResult
-from .model import BandedSPD, TrackModel
+from .model import BandedSPD, TrackModel, check_track
 from .profiles import Roughness, roughness_period
 from .settings import SimulationError, TimeDomainSettings
 
@@ -288,6 +288,7 @@ def simulate(
     settings = TimeDomainSettings() if settings is None else settings
     if not isinstance(settings, TimeDomainSettings):
         raise InputError("settings must be a TimeDomainSettings")
+    check_track(track, settings.undamped)
     wheels = _check_wheels(wheels)
     c = check_nonnegative("speed", speed, "m/s")
     if contact not in CONTACT_LAWS:
