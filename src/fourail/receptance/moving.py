@@ -325,7 +325,7 @@ def receptance_block(
     lo, hi, seg = _initial_panels(segments, f, 4, split)
     atol = rtol * receptance_scale(track)
     b0 = f.b0
-    acc_q, acc_w, acc_s = [], [], []
+    acc_q, acc_w, acc_s, acc_X, acc_A, acc_h = [], [], [], [], [], []
     err_total = 0.0
     converged = True
     n_panels = 0
@@ -349,6 +349,9 @@ def receptance_block(
         acc_q.append(q[okn])
         acc_s.append(s[okn])
         acc_w.append((half[:, None] * _WK[None, :]).ravel()[okn] / (2 * math.pi))
+        acc_X.append(X[okn])
+        acc_A.append(A[okn])
+        acc_h.append(tuple(h[okn] for h in home))
         bad = ~ok
         lo, hi, seg = (
             np.concatenate([lo[bad], mid[bad]]),
@@ -358,7 +361,10 @@ def receptance_block(
     q = np.concatenate(acc_q)
     s = np.concatenate(acc_s)
     wt = np.concatenate(acc_w)
-    X, A, (uh, fh, dh) = f(s, q)
+    X = np.concatenate(acc_X)
+    A = np.concatenate(acc_A)
+    uh, fh, dh = (np.concatenate([h[i] for h in acc_h]) for i in range(3))
+    del acc_X, acc_A
     out = np.zeros((offsets.size, rows.size, cols.size), dtype=complex)
     diag_pairs = [(i, j) for j, m in enumerate(cols) for i in np.nonzero(rows == m)[0]]
     # nodes whose home column is one of the requested columns
