@@ -117,6 +117,20 @@ def test_contact_filter_acts_on_harmonics_profiles_and_smooth_rails():
     assert f2.band_db(lam)[0] > f.band_db(lam)[0]
 
 
+def test_profile_file_is_filtered_like_the_realised_spectrum(tmp_path):
+    """A profile read from a file gets the same FFT filter as a spectrum realised in the case."""
+    from fourail.spectrum import realise_profile, write_profile_csv
+
+    x, z = realise_profile(load_spectrum_preset("iso3095"), 2 * L, seed=3)
+    write_profile_csv(tmp_path / "p.csv", x, z)
+    spec = {"type": "profile", "file": "p.csv", "period_bays": 2}
+    (from_file,) = _realise(spec, {"rail_radius": R_R}, folder=tmp_path)
+    (realised,) = _realise(SPEC, {"rail_radius": R_R})
+    assert np.allclose(from_file.z, realised.z, rtol=0, atol=1e-15)
+    (unfiltered,) = _realise(spec, None, folder=tmp_path)
+    assert np.array_equal(unfiltered.z, z)
+
+
 # ---------------------------------------------------------------------------
 # Realisations
 # ---------------------------------------------------------------------------
