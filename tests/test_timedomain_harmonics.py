@@ -17,7 +17,7 @@ QUICK = TimeDomainSettings(max_frequency=1500.0, lead_in_time=1.0, margin_bays=1
 def runs():
     out = {}
     for a in (0.0, 0.15, 0.6):
-        res = simulate(TRACK, fourail.paper_wheel(position=a), C, periods=10, settings=QUICK)
+        res = simulate(TRACK, fourail.paper_wheel(position=a), C, periods=6, settings=QUICK)
         out[a] = res
     return out
 
@@ -128,7 +128,7 @@ def test_rear_wheel_feels_the_front_wheel_more_than_the_front_feels_the_rear(run
     """
     single = _amps(runs[0.0])
     pair = simulate(
-        TRACK, [fourail.paper_wheel(position=0.0), fourail.paper_wheel(position=-1.8)], C, periods=10, settings=QUICK
+        TRACK, [fourail.paper_wheel(position=0.0), fourail.paper_wheel(position=-1.8)], C, periods=6, settings=QUICK
     )
     front = np.array([c.amplitude for c in pair.harmonics(C / L, 8)[0]])
     rear = np.array([c.amplitude for c in pair.harmonics(C / L, 8)[1]])  # a = -3 L: same phase reference

@@ -46,10 +46,11 @@ def test_default_layer_reflects_less_than_its_design_bound():
     """What returns from the default layer is below `layer_reflection` (0.5 %) of the incident pulse.
 
     Measured at the layer entrance 6 m from the source as the difference to a
-    track so long that no reflection arrives in 0.1 s (0.3 % is measured in
-    0.25 s; see the slow test).
+    track so long that no reflection arrives in 60 ms, enough for the fast
+    (high-frequency) waves to cross the 15 m layer and return; the slow test
+    waits 0.25 s for the low-frequency ones. Measured 0.31 % in both.
     """
-    assert _reflection(0.1) < TimeDomainSettings().layer_reflection
+    assert _reflection(0.06) < TimeDomainSettings().layer_reflection
 
 
 @pytest.mark.slow

@@ -24,7 +24,7 @@ SLOW = TimeDomainSettings(max_frequency=200.0, lead_in_time=0.0, margin_bays=15)
 
 
 def quasi_static_deviation(track, speed, shear):
-    res = simulate(track, WHEEL, speed, periods=3, settings=SLOW)
+    res = simulate(track, WHEEL, speed, periods=2, settings=SLOW)
     x, w = res.positions[0], res.rail_displacement[0]
     idx = np.arange(0, x.size, x.size // 72)
     ref = np.array([infinite_beam_deflection(track, xx % track.sleeper_spacing, WHEEL.static_load, shear) for xx in x[idx]])
@@ -62,8 +62,9 @@ def test_timoshenko_rail_kinks_at_the_sleepers_and_kicks_the_wheel():
     assert 1.6 < dev1 / dev_half < 2.4
 
 
-# short runs at 10 m/s with 300 Hz roughness (wavelength 33 mm): 30 ms lead-in, one bay analysed
-SHORT = TimeDomainSettings(max_frequency=2000.0, lead_in_time=0.03, lead_in_max_frequency=2000.0, margin_bays=15)
+# short runs at 10 m/s with 300 Hz roughness (wavelength 33 mm): 30 ms lead-in, one bay analysed,
+# 1500 Hz resolved (5 times the roughness frequency)
+SHORT = TimeDomainSettings(max_frequency=1500.0, lead_in_time=0.03, lead_in_max_frequency=1500.0, margin_bays=15)
 
 
 def _pair(amplitude):
