@@ -166,14 +166,14 @@ def wheel_from_preset(name: str, position: float = 0.0) -> Wheel:
 # ---------------------------------------------------------------------------
 # whole case files
 # ---------------------------------------------------------------------------
-_TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title"}
+_TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title", "contact_filter"}
 _WHEEL_KEYS = {
     "position", "mass", "static_load", "contact_stiffness", "wheel_radius", "rail_radius",
     "receptance_file",
 }
 _ROUGHNESS_KEYS = {
     "type", "amplitude", "wavelength", "frequency", "phase", "components", "file", "period_bays",
-    "shortest_wavelength", "preset", "seed", "wavelength_rtol", "max_period_bays",
+    "shortest_wavelength", "preset", "seed", "wavelength_rtol", "max_period_bays", "realisations",
 }
 _ROUGHNESS_TYPES = ("smooth", "harmonic", "harmonics", "profile", "spectrum")
 _SOLVER_KEYS = {"harmonics", "rtol", "extra_segments"}
@@ -217,6 +217,7 @@ class Case:
     rtol: float = 1e-8
     extra_segments: int = 24
     title: str = ""
+    roughness_realisations: tuple = ()
 
     def with_speed(self, speed: float) -> "Case":
         """Copy at another speed (a harmonic given by frequency keeps its wavelength)."""
@@ -364,10 +365,13 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     extra = solver.get("extra_segments", 24)
     if not isinstance(extra, int) or not (2 <= extra <= 400):
         raise InputError(f"solver.extra_segments must be an integer in 2..400, got {extra!r}")
-    roughness = _roughness_from_mapping(spec.get("roughness", DEFAULT_CASE["roughness"]), speed, track, folder)
+    from .roughness_cases import case_roughness
+
+    realised = case_roughness({**spec, "roughness": spec.get("roughness", DEFAULT_CASE["roughness"])},
+                              speed=speed, track=track, wheels=wheels, folder=folder)
     title = spec.get("title", "")
-    return Case(track=track, wheels=wheels, speed=speed, roughness=roughness, harmonics=K,
-                rtol=rtol, extra_segments=extra, title=str(title))
+    return Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
+                rtol=rtol, extra_segments=extra, title=str(title), roughness_realisations=tuple(realised))
 
 
 def load_case(path: str | Path | None = None, *, speed: float | None = None) -> Case:

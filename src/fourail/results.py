@@ -277,11 +277,8 @@ class InteractionResult:
             return parent._cross_cache[key][:, :, cut, cut]
 
         small.cross_receptances = cross  # type: ignore[method-assign]
-        try:
-            Zr = self.roughness.coefficients(self.solver.track.sleeper_spacing, Kr)
-        except InputError:
-            return {"reduced_harmonics": Kr, "relative_change": [math.inf] * len(self.wheels),
-                    "max_relative_change": math.inf}
+        # the roughness lines with |k| <= Kr (lines beyond the reduced truncation are dropped)
+        Zr = self.roughness_coefficients[:, cut]
         res = small.solve(_FixedRoughness(Zr, self.period_bays), axle_load=self.axle_load)
         fz = self.frequencies()
         dyn = fz != 0
