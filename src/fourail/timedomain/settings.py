@@ -83,12 +83,15 @@ class TimeDomainSettings:
     reflection_tolerance : float
         A run stops when the estimated amplitude of waves reflected by the
         model ends exceeds this fraction of the dynamic rail displacement at
-        the wheels (and warns above a tenth of it). The estimate is
-        ``layer_reflection * (A_entrance / A_wheel)^2``: the wave reflected
-        at a layer entrance is attenuated on its way back as much as it was
-        on its way out. For the paper's single wheel at 40 m/s it gives
-        0.07 % with 25 margin bays, where doubling the margin changes the
-        harmonics by 1.3e-5 (relative to the largest).
+        the wheels (and warns above half of it). The estimate,
+        ``layer_reflection * A_entrance / A_wheel`` with ``A_entrance`` the
+        largest displacement at the layer entrances during the fine lead-in
+        and the window, ignores
+        the attenuation on the way back and is conservative: for the paper's
+        wheel with the default 25 margin bays it gives 0.15 % at 40 m/s and
+        0.8 % at 80 m/s (where the wake behind the wheel is still 4.4 um at
+        the rear layer, 15 m behind), while doubling the margin changes the
+        harmonics by only 1e-5 of the largest at both speeds.
     layer_reflection : float
         Design upper bound of the amplitude reflection coefficient of the
         absorbing layer used in that estimate. The default layer reflects
@@ -121,7 +124,7 @@ class TimeDomainSettings:
     fine_lead_in_time: float = 0.1
     lead_in_max_frequency: float = 300.0
     ramp_fraction: float = 0.5
-    margin_bays: int = 20
+    margin_bays: int = 25
     absorbing_layer: AbsorbingLayer = field(default_factory=lambda: AbsorbingLayer(bays=25, mass_damping=300.0, stiffness_damping=3e-5))
     undamped: bool = False
     record_energy: bool = False

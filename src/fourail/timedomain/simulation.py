@@ -509,10 +509,12 @@ def simulate(
     warnings: list[str] = []
     win = slice(n_lead, None)
     dyn = 0.5 * (rail_disp[:, win].max(axis=1) - rail_disp[:, win].min(axis=1))
-    probe_max = float(np.max(np.abs(probe)))
+    # waves that reached the layers during the fine lead-in and the window (earlier ones, such as
+    # the start-up transient, have been absorbed or have died out by the window)
+    probe_max = float(np.max(np.abs(probe[:, n_coarse:])))
     if model.layer.bays > 0 and not settings.undamped and c > 0:
-        # the reflected wave decays on its way back as the incident one did on its way out
-        estimate = settings.layer_reflection * (probe_max / max(float(dyn.min()), 1e-300)) ** 2
+        # upper bound: the reflected wave is not attenuated on its way back to the wheels
+        estimate = settings.layer_reflection * probe_max / max(float(dyn.min()), 1e-300)
         message = (
             f"waves reaching the absorbing layers ({probe_max:.3g} m) could reflect back to the wheels "
             f"with up to {100 * estimate:.3g} % of the dynamic rail displacement there ({dyn.min():.3g} m)"
@@ -522,7 +524,7 @@ def simulate(
                 message + f", more than {100 * settings.reflection_tolerance:g} %; increase "
                 "settings.margin_bays or settings.absorbing_layer.bays"
             )
-        if estimate > 0.1 * settings.reflection_tolerance:
+        if estimate > 0.5 * settings.reflection_tolerance:
             warnings.append(message)
     result = TimeDomainResult(
         time=t,
