@@ -36,6 +36,7 @@ from ..track import Track
 __all__ = [
     "BeamProperties",
     "dynamic_stiffness",
+    "receptance",
     "lattice_sum",
     "lattice_sum_without_home",
 ]
@@ -66,6 +67,18 @@ class BeamProperties:
         self.rhoI = rail.density * rail.second_moment if self.timoshenko else 0.0
         self.EI, self.GA = track.rail_moduli(self.omega)
         self.L = track.sleeper_spacing
+
+
+def receptance(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
+    """Free-rail wavenumber receptance ``H = 1/D(beta, omega)`` [m^2/N] (one division)."""
+    w2 = bp.omega**2
+    b2 = beta * beta
+    if not bp.timoshenko:
+        return 1.0 / (bp.EI * b2 * b2 - bp.rhoA * w2)
+    GA = bp.GA
+    t = bp.EI * b2 - bp.rhoI * w2
+    den = t + GA
+    return den / (GA * b2 * t - bp.rhoA * w2 * den)
 
 
 def dynamic_stiffness(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:

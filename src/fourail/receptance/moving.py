@@ -51,7 +51,7 @@ from scipy import special
 
 from ..track import Track
 from ..validation import InputError, check_finite_array, check_positive
-from .beam import BeamProperties, dynamic_stiffness, lattice_sum, lattice_sum_without_home
+from .beam import BeamProperties, dynamic_stiffness, lattice_sum, lattice_sum_without_home, receptance
 from .critical import critical_speed
 from .quadrature import GAUSS_WEIGHTS_ON_KRONROD, KRONROD_NODES, KRONROD_WEIGHTS
 
@@ -162,7 +162,7 @@ class _Integrand:
         bp2.omega, bp2.EI, bp2.GA = om[:, None], bp.EI[:, None], bp.GA[:, None]
         uh = self.home_column(s)
         with np.errstate(divide="ignore", invalid="ignore"):
-            A = 1.0 / dynamic_stiffness(bp2, beta)
+            A = receptance(bp2, beta)
         Dh = dynamic_stiffness(bp, q)
         Sr = lattice_sum_without_home(bp, q)
         den = Dh * (1.0 + kappa * Sr) + kappa
@@ -184,24 +184,45 @@ def _sub(bp: BeamProperties, mask: np.ndarray) -> BeamProperties:
     return out
 
 
-def _indicator(X, A, home):
+def _indicator(X, A, home, s, index, window):
     """Functions whose panel integrals drive the refinement.
 
     ``w a_n^2 + a_n`` (the diagonal entries) and ``w a_n a_{n+1}`` (the first
-    off-diagonal), with the regularised values in the home column.
+    off-diagonal), with the regularised values in the home column, for the
+    columns within `window` of each node's home index ``k = s``: the free-rail
+    poles of ``a_n`` lie there (``|q + n beta0|`` equal to a free wavenumber),
+    the Floquet poles of ``w`` are common to all columns, and farther columns
+    are smooth.
     """
     uh, fh, dh = home
-    I1 = X * A + A
-    I2 = X[:, :-1] * A[:, 1:]
+    U = A.shape[1]
+    rel = np.arange(-window, window + 1)
+    centre = np.searchsorted(index, s)  # position of k = s (or where it would be)
+    cols = centre[:, None] + rel[None, :]
+    valid = (cols >= 0) & (cols < U)
+    cols = np.clip(cols, 0, U - 1)
+    Xg = np.take_along_axis(X, cols, axis=1)
+    Ag = np.take_along_axis(A, cols, axis=1)
+    I1 = Xg * Ag + Ag
+    I2 = Xg[:, :-1] * Ag[:, 1:]
     has = np.nonzero(uh >= 0)[0]
-    u = uh[has]
-    I1[has, u] = dh[has]
+    w0 = window
+    I1[has, w0] = dh[has]
     # a_{h-1} w a_h and w a_h a_{h+1}
-    right = u + 1 < A.shape[1]
-    I2[has[right], u[right]] = fh[has[right]] * A[has[right], u[right] + 1]
-    left = u >= 1
-    I2[has[left], u[left] - 1] = fh[has[left]] * A[has[left], u[left] - 1]
+    I2[has, w0] = fh[has] * Ag[has, w0 + 1]
+    I2[has, w0 - 1] = fh[has] * Ag[has, w0 - 1]
+    I1 = np.where(valid, I1, 0.0)
+    I2 = np.where(valid[:, :-1] & valid[:, 1:], I2, 0.0)
     return np.concatenate([I1, I2], axis=1)
+
+
+def _pole_window(track: Track, omega_max: float) -> int:
+    """Number of lattice indices around the home term that can hold free-rail poles."""
+    rail = track.rail
+    b_eb = (rail.density * rail.area * omega_max**2 / rail.bending_stiffness) ** 0.25
+    c_shear = math.sqrt(rail.shear_coefficient * rail.shear_modulus / rail.density)
+    b = max(1.5 * b_eb, 1.2 * omega_max / c_shear)
+    return int(math.ceil(b / track.beta0)) + 3
 
 
 def _initial_panels(segments: np.ndarray, integrand: _Integrand, per_zone: int, split_zero: bool):
@@ -323,6 +344,8 @@ def receptance_block(
     segments = np.arange(smin, smax + 1)
     split = track.damping.kind == "hysteretic" or sigma == 0.0
     lo, hi, seg = _initial_panels(segments, f, 4, split)
+    omega_max = (max(abs(smin), abs(smax)) + 1.5) * f.W0
+    window = _pole_window(track, omega_max)
     atol = rtol * receptance_scale(track)
     b0 = f.b0
     acc_q, acc_w, acc_s, acc_X, acc_A, acc_h = [], [], [], [], [], []
@@ -335,7 +358,7 @@ def receptance_block(
         q = (mid[:, None] + half[:, None] * _XK[None, :]).ravel()
         s = np.repeat(seg, _XK.size)
         X, A, home = f(s, q)
-        ind = _indicator(X, A, home)
+        ind = _indicator(X, A, home, s, index, window)
         P = lo.size
         ind = ind.reshape(P, _XK.size, -1)
         err = np.max(np.abs(np.einsum("pnk,n->pk", ind, _WDIFF)), axis=1) * half / (2 * math.pi)
