@@ -107,3 +107,14 @@ def test_result_plot_and_csv(tmp_path):
     assert x[0] == pytest.approx(0.0) and x[-1] == pytest.approx(1.2)
     rows = res.to_csv(tmp_path / "h.csv").read_text().splitlines()
     assert len(rows) == 1 + res.time.size - res.window_start
+
+
+def test_default_harmonics_reach_past_the_roughness_frequency(tmp_path, capsys):
+    """Without a harmonics count, a roughness case reports up to 1.5 times its frequency."""
+    path = tmp_path / "rough.toml"
+    text = FAST.replace("harmonics = 4\n", "") + '\n[roughness]\ntype = "harmonic"\namplitude = 1e-6\nfrequency = 200.0\n'
+    path.write_text(text)
+    assert main(["simulate", str(path), "--json"]) == 0
+    comps = json.loads(capsys.readouterr().out)["wheels"][0]["components"]
+    assert comps[-1]["frequency_hz"] >= 1.5 * 200.0 - 1e-9
+    assert any(abs(c["frequency_hz"] - 200.0) < 1e-9 for c in comps)

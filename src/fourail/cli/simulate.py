@@ -62,7 +62,11 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
     p.add_argument("--out", metavar="DIR", help="write histories (CSV) and harmonics (JSON) to DIR")
     p.add_argument("--speed", type=float, metavar="C", help="wheel speed [m/s], overrides [motion] speed")
-    p.add_argument("--harmonics", type=int, metavar="K", help="number of harmonics to report (default 8)")
+    p.add_argument(
+        "--harmonics", type=int, metavar="K",
+        help="number of harmonics of the fundamental to report (default 8, or up to 1.5 times the "
+        "roughness frequency if that is higher)",
+    )
     p.set_defaults(func=run)
     return p
 
@@ -134,7 +138,7 @@ def read_case(path: str | None) -> dict[str, Any]:
         "roughness": dict(rough) if kind == "harmonic" else None,
         "settings": settings,
         "periods": td.get("periods"),
-        "harmonics": td.get("harmonics", 8),
+        "harmonics": td.get("harmonics"),
     }
 
 
@@ -181,10 +185,15 @@ def run(args: argparse.Namespace) -> int:
     if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
         raise InputError(f"motion.speed must be a finite number > 0 m/s, got {speed!r}")
     n_harm = case["harmonics"] if args.harmonics is None else args.harmonics
-    if not isinstance(n_harm, int) or n_harm < 1:
+    if n_harm is not None and (not isinstance(n_harm, int) or isinstance(n_harm, bool) or n_harm < 1):
         raise InputError(f"harmonics must be an integer >= 1, got {n_harm!r}")
     settings = TimeDomainSettings(**case["settings"])
     roughness = _roughness(case["roughness"], speed)
+    if n_harm is None:
+        n_harm = 8
+        if roughness is not None:
+            f1 = speed / (roughness.period_bays(case["track"].sleeper_spacing) * case["track"].sleeper_spacing)
+            n_harm = max(8, int(math.ceil(1.5 * (speed / roughness.wavelength) / f1)))
     print(
         f"fourail simulate: {len(case['wheels'])} wheel(s) at {speed:g} m/s, {args.contact} contact, "
         f"{'smooth rail' if roughness is None else f'roughness {roughness.amplitude:g} m at {roughness.wavelength:g} m'}",
