@@ -9,11 +9,12 @@ point ``x_l = a_l + c t`` of wheel ``l``, and for each wheel the rigid-mass
 equation ``m_W w_W'' = P - W`` (paper Eq. 1c, ``w_W`` upwards).
 
 The effective matrix ``S = K + 4 M / dt^2 + 2 C / dt`` of the track does not
-depend on the wheel positions; it is factorised once (banded Cholesky). In
+depend on the wheel positions; it is factorised once per time step size
+(banded Cholesky, bandwidth 4 with the DOFs numbered node by node). In
 each step the track is first advanced without contact forces (one banded
 solve), and the response ``S^-1 n_l`` to a unit contact force is added with
-the contact forces as unknowns. Because ``S^-1`` decays within a few tens of
-centimetres, ``S^-1 n_l`` is taken from a table computed for one bay and
+the contact forces as unknowns. Because ``S^-1`` decays within a few metres
+(faster the smaller ``dt``), ``S^-1 n_l`` is taken from a table computed for one bay and
 shifted to the wheel's bay, truncated where it falls below
 ``influence_tolerance`` relative to its peak. The contact forces then solve
 ``M`` scalar equations (linear, or Hertz with Newton's method and
@@ -23,6 +24,13 @@ The rail displacement at a contact point is read with the same shape
 functions that distribute the force, plus the static flexibility of the
 clamped element under the load (the shear kink that cubic interpolation
 cannot represent), which acts in series with the contact spring.
+
+The model follows the wheels: when they have rolled one bay the state
+vectors are shifted by one bay's DOFs (the track is periodic), the rear bay
+is dropped and an undisturbed bay is added ahead. The lead-in is stepped
+first with a coarse time step (`lead_in_max_frequency`), then with the fine
+one; the analysis window ``t >= 0`` is a whole number of periods of the
+fundamental frequency, each a whole number of fine steps.
 """
 
 from __future__ import annotations
