@@ -166,7 +166,7 @@ def wheel_from_preset(name: str, position: float = 0.0) -> Wheel:
 # ---------------------------------------------------------------------------
 # whole case files
 # ---------------------------------------------------------------------------
-_TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title", "contact_filter"}
+_TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title", "contact_filter", "timedomain"}
 _WHEEL_KEYS = {
     "position", "mass", "static_load", "contact_stiffness", "wheel_radius", "rail_radius",
     "receptance_file",
@@ -218,6 +218,7 @@ class Case:
     extra_segments: int = 24
     title: str = ""
     roughness_realisations: tuple = ()
+    timedomain: tuple = ()  # (key, value) pairs of the [timedomain] settings table
 
     def with_speed(self, speed: float) -> "Case":
         """Copy at another speed (a harmonic given by frequency keeps its wavelength)."""
@@ -370,8 +371,12 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     realised = case_roughness({**spec, "roughness": spec.get("roughness", DEFAULT_CASE["roughness"])},
                               speed=speed, track=track, wheels=wheels, folder=folder)
     title = spec.get("title", "")
+    td = spec.get("timedomain", {})
+    if not isinstance(td, Mapping):
+        raise InputError("[timedomain] must be a table")
     return Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
-                rtol=rtol, extra_segments=extra, title=str(title), roughness_realisations=tuple(realised))
+                rtol=rtol, extra_segments=extra, title=str(title), roughness_realisations=tuple(realised),
+                timedomain=tuple(sorted(td.items())))
 
 
 def load_case(path: str | Path | None = None, *, speed: float | None = None) -> Case:

@@ -17,6 +17,7 @@ _COMMANDS = (
     "receptance",
     "roughness",
     "simulate",
+    "crosscheck",
     "bands",
     "reproduce",
 )
