@@ -99,7 +99,8 @@ class TimeDomainSettings:
         suite checks that it stays below 0.5 %.
     max_steps : int
         Largest number of time steps a run may take (a guard against runs
-        that would not finish, e.g. a very low speed with a fine time step).
+        that would not finish, e.g. a very low speed with a fine time step;
+        a run keeps about 140 bytes per wheel and step).
     influence_tolerance : float
         Relative size below which the rail's response to a unit contact force
         in one time step is truncated to a local window (set 0 to always
@@ -133,7 +134,7 @@ class TimeDomainSettings:
     reflection_tolerance: float = 0.01
     layer_reflection: float = 0.005
     influence_tolerance: float = 1e-15
-    max_steps: int = 5_000_000
+    max_steps: int = 1_000_000
 
     def __post_init__(self) -> None:
         _positive_int("settings.elements_per_bay", self.elements_per_bay)
