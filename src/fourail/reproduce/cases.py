@@ -26,8 +26,9 @@ from .settings import ROUGHNESS_AMPLITUDE, ReproductionSettings
 
 __all__ = ["Cases", "Sweep", "WHEEL_SETS", "CoefficientRoughness"]
 
-#: Wheel sets: one locomotive wheel at a = 0, or the locomotive's four wheels (Sec. 4.3).
-WHEEL_SETS = ("single", "locomotive")
+#: Wheel sets: one locomotive wheel at a = 0, the front bogie's two wheels (0, -3.3 m), or the
+#: locomotive's four wheels (Sec. 4.3).
+WHEEL_SETS = ("single", "bogie", "locomotive")
 
 
 class CoefficientRoughness(Roughness):
@@ -128,8 +129,9 @@ class Cases:
         """The wheels of `wheel_set` (paper Sec. 4: 1350 kg, 100 kN, k_H = 1.4e9 N/m)."""
         if wheel_set == "single":
             return [paper_wheel(position=0.0)]
-        if wheel_set == "locomotive":
+        if wheel_set in ("locomotive", "bogie"):
             positions = load_preset("paper")["locomotive"]["positions"]
+            positions = positions[:2] if wheel_set == "bogie" else positions
             return [paper_wheel(position=float(a)) for a in positions]
         raise ValueError(f"unknown wheel set {wheel_set!r}")
 

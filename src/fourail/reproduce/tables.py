@@ -30,7 +30,7 @@ class TableData:
             wr = csv.writer(fh, lineterminator="\n")
             wr.writerow(self.header)
             for row in self.rows:
-                wr.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in row])
+                wr.writerow([f"{v:.12g}" if isinstance(v, float) else v for v in row])
         md_path = folder / f"{self.name}.md"
         md_path.write_text(self.markdown() + "\n")
         return [csv_path, md_path]
