@@ -136,6 +136,13 @@ class TimeDomainSettings:
     influence_tolerance: float = 1e-15
     max_steps: int = 1_000_000
 
+    @classmethod
+    def fine(cls, **overrides: object) -> "TimeDomainSettings":
+        """Settings for components near the pinned-pinned frequency: 20 elements per bay, 40 steps per period."""
+        values: dict[str, object] = {"elements_per_bay": 20, "steps_per_period": 40}
+        values.update(overrides)
+        return cls(**values)  # type: ignore[arg-type]
+
     def __post_init__(self) -> None:
         _positive_int("settings.elements_per_bay", self.elements_per_bay)
         _number("settings.max_frequency", self.max_frequency, 0.0)
