@@ -114,8 +114,18 @@ class TimeDomainSettings:
     per period, 0.02 %; 10 um roughness at 1000 Hz (next to the
     pinned-pinned resonance, where both the mesh's stiffening and the
     integrator's period error shift the peak), against 40 elements and 40
-    steps, 0.8 % with the defaults and 0.5 % with 20 elements and 40 steps. For better than 1 % near the pinned-pinned frequency use
-    ``elements_per_bay=20, steps_per_period=40`` or finer.
+    steps, 0.8 % with the defaults and 0.5 % with 20 elements and 40
+    steps. For better than 1 % near the pinned-pinned frequency use
+    ``elements_per_bay=20, steps_per_period=40`` (`TimeDomainSettings.fine`)
+    or finer.
+
+    Against the Fourier-series solver (``fourail crosscheck``, single paper
+    wheel, smooth rail): at 40 m/s the defaults agree within 0.5 % on the
+    first 8 harmonics; at 80 m/s the defaults agree within 0.1 % up to
+    533 Hz and 0.5 % at 667 Hz, but the components at 800-1067 Hz, next to
+    the pinned-pinned resonance, differ by 2-60 % (mostly in phase: the
+    resonance is shifted by ~0.25 %), while `fine` settings agree within
+    0.1 % on all 8 (20 s instead of 4 s).
     """
 
     elements_per_bay: int = 10
