@@ -379,11 +379,12 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
                 timedomain=tuple(sorted(td.items())))
 
 
-def load_case(path: str | Path | None = None, *, speed: float | None = None) -> Case:
+def load_case(path: str | Path | None = None, *, speed: float | None = None, harmonics: int | None = None) -> Case:
     """Read a TOML case file (``None``: the embedded default case).
 
     A ``speed`` override replaces ``[motion] speed`` before the roughness is
-    built, so a harmonic given by ``frequency`` keeps that frequency.
+    built, so a harmonic given by ``frequency`` keeps that frequency; a
+    ``harmonics`` override replaces ``[solver] harmonics``.
     """
     if path is None:
         spec: dict[str, Any] = dict(DEFAULT_CASE)
@@ -394,4 +395,9 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None) -> 
     if speed is not None:
         spec = dict(spec)
         spec["motion"] = dict(spec.get("motion", {}), speed=speed)
+    if harmonics is not None:
+        if not isinstance(harmonics, int) or not (1 <= harmonics <= 400):
+            raise InputError(f"--harmonics must be an integer in 1..400, got {harmonics!r}")
+        spec = dict(spec)
+        spec["solver"] = dict(spec.get("solver", {}), harmonics=harmonics)
     return case_from_mapping(spec, folder)

@@ -186,7 +186,6 @@ class InteractionResult:
     # -- displacements -------------------------------------------------------
     def wheel_displacement(self) -> np.ndarray:
         """Upward wheel displacement coefficients ``g P`` [m], zero for the static term."""
-        N, K = self.period_bays, self.harmonics
         out = np.zeros_like(self.coefficients)
         om = 2 * math.pi * self.frequencies()
         for l, w in enumerate(self.wheels):
@@ -231,7 +230,6 @@ class InteractionResult:
         l = self._wheel_index(wheel)
         s = self.solver
         blk = s.block(0.0)
-        K = self.harmonics
         keep = blk.keep
         b0 = s.track.beta0
         z = blk.axle_rhs[l] * np.exp(-1j * keep * b0 * s.positions[l])

@@ -22,7 +22,6 @@ is a triangular solve (`InteractionSolver.solve`).
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass
 from typing import Sequence

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import math
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -61,32 +60,13 @@ def load_band_case(path: str | None, speed: float | None = None, harmonics: int 
     ``roughness`` is the first realisation), the list of roughness
     realisations (contact-filtered) and the `ContactFilter` or ``None``.
     """
-    from ..config import DEFAULT_CASE, case_from_mapping, read_toml
-    from ..roughness_cases import case_contact_filter, case_roughness
-    from ..validation import InputError
+    from ..config import DEFAULT_CASE, load_case, read_toml
+    from ..roughness_cases import case_contact_filter
 
-    if path is None:
-        spec: dict[str, Any] = dict(DEFAULT_CASE)
-        folder = Path(".")
-    else:
-        spec = read_toml(path)
-        folder = Path(path).parent
-    if speed is not None:
-        spec["motion"] = dict(spec.get("motion", {}), speed=speed)
-    if harmonics is not None:
-        if not (1 <= harmonics <= 400):
-            raise InputError(f"--harmonics must be in 1..400, got {harmonics}")
-        spec["solver"] = dict(spec.get("solver", {}), harmonics=harmonics)
-    # The keys of the realisations and of the filter are read here; the rest
-    # of the case is built and validated as for ``fourail run``.
-    base = {k: v for k, v in spec.items() if k != "contact_filter"}
-    rough = spec.get("roughness", DEFAULT_CASE["roughness"])
-    if isinstance(rough, dict):
-        base["roughness"] = {k: v for k, v in rough.items() if k != "realisations"}
-    case = case_from_mapping(base, folder)
-    roughnesses = case_roughness(spec, speed=case.speed, track=case.track, wheels=case.wheels, folder=folder)
+    case = load_case(path, speed=speed, harmonics=harmonics)
+    spec = dict(DEFAULT_CASE) if path is None else read_toml(path)
     filt = case_contact_filter(spec, case.wheels)
-    return replace(case, roughness=roughnesses[0]), roughnesses, filt
+    return case, list(case.roughness_realisations), filt
 
 
 def _force_rows(force, stats) -> list[dict[str, Any]]:

@@ -102,15 +102,7 @@ def write_outputs(folder, case, result, warnings, timing) -> None:
 def main(args) -> int:
     from ..config import load_case
 
-    case = load_case(args.case, speed=args.speed)
-    if args.harmonics is not None:
-        from dataclasses import replace
-
-        from ..validation import InputError
-
-        if not (1 <= args.harmonics <= 400):
-            raise InputError(f"--harmonics must be in 1..400, got {args.harmonics}")
-        case = replace(case, harmonics=args.harmonics)
+    case = load_case(args.case, speed=args.speed, harmonics=args.harmonics)
     result, warnings, timing = solve_case(case, existence=args.existence,
                                           report=None if args.json else progress)
     for w in warnings:

@@ -51,7 +51,7 @@ from scipy import special
 
 from ..track import Track
 from ..validation import InputError, check_finite_array, check_positive
-from .beam import BeamProperties, dynamic_stiffness, lattice_sum, lattice_sum_without_home, receptance
+from .beam import BeamProperties, dynamic_stiffness, lattice_sum_without_home, receptance
 from .critical import critical_speed
 from .quadrature import GAUSS_WEIGHTS_ON_KRONROD, KRONROD_NODES, KRONROD_WEIGHTS
 
