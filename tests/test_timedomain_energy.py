@@ -15,6 +15,7 @@ WHEEL = fourail.paper_wheel(position=0.3)
 
 def _run(undamped, contact):
     settings = TimeDomainSettings(
+        elements_per_bay=10,
         undamped=undamped,
         record_energy=True,
         lead_in_time=0.005,

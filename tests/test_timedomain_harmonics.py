@@ -9,8 +9,9 @@ from fourail.timedomain import TimeDomainSettings, simulate
 TRACK = fourail.paper_track(damping="viscous")
 L = TRACK.sleeper_spacing
 C = 40.0
-# 1500 Hz covers the first 8 harmonics (533 Hz) with margin; 1 s lead-in leaves ~0.2 % transient
-QUICK = TimeDomainSettings(max_frequency=1500.0, lead_in_time=1.0, margin_bays=15)
+# 1500 Hz covers the first 8 harmonics (533 Hz) with margin; 1 s lead-in leaves ~0.2 % transient;
+# 10 elements per bay (half the default) are enough for comparisons between runs with equal settings
+QUICK = TimeDomainSettings(elements_per_bay=10, max_frequency=1500.0, lead_in_time=1.0, margin_bays=15)
 
 
 @pytest.fixture(scope="module")

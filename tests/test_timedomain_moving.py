@@ -20,7 +20,7 @@ TRACK = fourail.paper_track(damping="viscous")
 EB_TRACK = replace(TRACK, rail=replace(TRACK.rail, theory="euler-bernoulli"))
 WHEEL = fourail.paper_wheel(position=0.0)
 # slow runs resolve 200 Hz only (the lowest wheel/track resonance is ~40 Hz, 50 steps per period)
-SLOW = TimeDomainSettings(max_frequency=200.0, lead_in_time=0.0, margin_bays=15)
+SLOW = TimeDomainSettings(elements_per_bay=10, max_frequency=200.0, lead_in_time=0.0, margin_bays=15)
 
 
 def quasi_static_deviation(track, speed, shear):
@@ -64,7 +64,9 @@ def test_timoshenko_rail_kinks_at_the_sleepers_and_kicks_the_wheel():
 
 # short runs at 10 m/s with 300 Hz roughness (wavelength 33 mm): 30 ms lead-in, one bay analysed,
 # 1500 Hz resolved (5 times the roughness frequency)
-SHORT = TimeDomainSettings(max_frequency=1500.0, lead_in_time=0.03, lead_in_max_frequency=1500.0, margin_bays=15)
+SHORT = TimeDomainSettings(
+    elements_per_bay=10, max_frequency=1500.0, lead_in_time=0.03, lead_in_max_frequency=1500.0, margin_bays=15
+)
 
 
 def _pair(amplitude):

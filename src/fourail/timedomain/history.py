@@ -125,11 +125,13 @@ class TimeDomainResult:
         front absorbing layer (which follow the wheels), a monitor of the
         waves that reach the model ends.
     mesh_frequency : float or None
-        Element-passing frequency ``c elements_per_bay / L`` [Hz]. The moving
-        load is not exactly smooth on the mesh, which adds a small spurious
-        component at this frequency and its multiples (for 5 elements per
-        bay, 15 % on the paper's 5th harmonic at 40 m/s); keep it above the
-        harmonics analysed.
+        Element-passing frequency ``c elements_per_bay / L`` [Hz]. The mesh
+        is periodic with the element length, so the moving load on it
+        excites a small spurious component at this frequency and couples
+        each component at ``f`` to ``f - mesh_frequency`` (with 5 elements
+        per bay the paper's 5th harmonic at 40 m/s is 15 % off; with 10 the
+        8th at 80 m/s is 60 % off, mostly in phase, through its coupling to
+        the large 2nd). Keep the analysed frequencies below half of it.
     energy : numpy.ndarray or None, shape (n,)
         Total mechanical energy [J] (track, wheels, contact springs, and the
         potential ``W w_W`` of the wheel loads), if recorded.
@@ -192,7 +194,7 @@ class TimeDomainResult:
             Only this wheel (still returned as a one-element list).
         include_mean : bool
             Also return the mean force (``f = 0``) first.
-            Components at or above `mesh_frequency` carry a mesh artefact.
+            Components above half the `mesh_frequency` carry a mesh artefact.
         periods : int, optional
             Number of periods used, starting at ``t = 0``; default: all whole
             periods of ``1/f1`` in the window.
@@ -278,10 +280,11 @@ class TimeDomainResult:
         comps = self.harmonics(fundamental_frequency, n_harmonics) if self.speed > 0 else [[] for _ in self.wheels]
         warnings = list(self.warnings)
         f_top = max((c.frequency_hz for cs in comps for c in cs), default=0.0)
-        if self.mesh_frequency and f_top >= 0.99 * self.mesh_frequency:
+        if self.mesh_frequency and f_top > 0.5 * self.mesh_frequency * (1 + 1e-9):
             warnings.append(
-                f"harmonics up to {f_top:.4g} Hz reach the element-passing frequency {self.mesh_frequency:.4g} Hz, "
-                "where the mesh adds a spurious component; use more elements per bay"
+                f"harmonics up to {f_top:.4g} Hz exceed half the element-passing frequency "
+                f"{self.mesh_frequency:.4g} Hz, where the mesh couples components to spurious ones; "
+                "use more elements per bay"
             )
         wheels = []
         for l, w in enumerate(self.wheels):

@@ -36,8 +36,12 @@ class TimeDomainSettings:
     elements_per_bay : int
         Rail elements per sleeper bay (element length ``L / elements_per_bay``).
         The Timoshenko element is exact for statics; its frequencies converge
-        as ``h^2``: with 10 elements per 0.6 m bay the first pinned-pinned
-        frequency of the paper's rail is 0.16 % high and the second 1.1 %.
+        as ``h^2``: the first pinned-pinned frequency of the paper's rail is
+        0.04 % high with 20 elements per 0.6 m bay (0.16 % with 10). The mesh
+        is periodic with the element length, so it couples force harmonic
+        ``k`` (of the sleeper-passing frequency) to ``k - elements_per_bay``:
+        keep it at least twice the highest harmonic analysed (see
+        `TimeDomainResult.mesh_frequency`).
     max_frequency : float
         Highest frequency of interest ``f_max`` [Hz]; the time step is
         ``1 / (steps_per_period f_max)``, rounded down so that one period of
@@ -109,26 +113,23 @@ class TimeDomainSettings:
     Notes
     -----
     Measured discretisation errors of the force harmonics (paper wheel,
-    40 m/s, largest change relative to the largest component): smooth rail,
-    first 8 harmonics, defaults against 20 elements per bay and 40 steps
-    per period, 0.02 %; 10 um roughness at 1000 Hz (next to the
-    pinned-pinned resonance, where both the mesh's stiffening and the
+    largest change relative to the largest component). Smooth rail at
+    40 m/s, first 8 harmonics: 10 elements per bay and 20 steps per period
+    against 20 and 40, 0.02 %. 10 um roughness at 1000 Hz, 40 m/s (next to
+    the pinned-pinned resonance, where both the mesh's stiffening and the
     integrator's period error shift the peak), against 40 elements and 40
-    steps, 0.8 % with the defaults and 0.5 % with 20 elements and 40
-    steps. For better than 1 % near the pinned-pinned frequency use
-    ``elements_per_bay=20, steps_per_period=40`` (`TimeDomainSettings.fine`)
-    or finer.
+    steps: 0.8 % for 10 elements and 20 steps, 0.5 % for 20 and 40.
 
     Against the Fourier-series solver (``fourail crosscheck``, single paper
-    wheel, smooth rail): at 40 m/s the defaults agree within 0.5 % on the
-    first 8 harmonics; at 80 m/s the defaults agree within 0.1 % up to
-    533 Hz and 0.5 % at 667 Hz, but the components at 800-1067 Hz, next to
-    the pinned-pinned resonance, differ by 2-60 % (mostly in phase: the
-    resonance is shifted by ~0.25 %), while `fine` settings agree within
-    0.1 % on all 8 (20 s instead of 4 s).
+    wheel, smooth rail, first 8 harmonics): at 40 m/s 10 elements per bay
+    agree within 0.5 %. At 80 m/s 10 elements agree within 0.1 % up to
+    533 Hz, but the harmonics 6-8 (800-1067 Hz) differ by 2-60 %, mostly in
+    phase, through the mesh coupling of harmonic 8 to harmonic -2 (2.7 kN)
+    next to the pinned-pinned resonance; 20 elements (the default) agree
+    within 0.75 %, 20 elements with 40 steps per period (`fine`) within 0.1 %.
     """
 
-    elements_per_bay: int = 10
+    elements_per_bay: int = 20
     max_frequency: float = 3000.0
     steps_per_period: int = 20
     lead_in_time: float = 2.0
