@@ -577,15 +577,16 @@ def checks_four(cases: Cases, figures: dict) -> list[Check]:
         lev = 10 ** (sw.level_db(l) / 20)
         ex = [fr for fr, k in local_extrema(f, lev) if k == "peak" and fr > 600]
         peaks.append(sum(1 for fr in ex if np.interp(fr, f, d) >= 3.0))
-    ok = max(lows) < 2.0 and min(peaks) >= 3
+    holds = [lo < 2.0 and n >= 3 for lo, n in zip(lows, peaks)]
     out.append(Check("Figs. 13-16", "Below 600 Hz the component at the excitation frequency differs little from "
                      "the single wheel; above, many strong peaks appear (interaction of the four wheels)",
                      "small below 600 Hz; strong peaks above",
                      "largest |four - single| below 600 Hz: " + _fmt(lows) + " dB; above: " + _fmt(highs)
                      + " dB; peaks > 600 Hz at least 3 dB above the single wheel: "
-                     + _fmt(peaks, "{:d}") + " (wheels 1-4)",
-                     AGREES if ok else (PARTLY if max(lows) < 2.0 or min(peaks) >= 3 else DIFFERS),
-                     "below 600 Hz within 2 dB; at least 3 such peaks per wheel above 600 Hz",
+                     + _fmt(peaks, "{:d}") + " (wheels 1-4); both parts hold for wheel(s) "
+                     + (", ".join(str(i + 1) for i, h in enumerate(holds) if h) or "none"),
+                     AGREES if all(holds) else (PARTLY if any(holds) else DIFFERS),
+                     "per wheel: below 600 Hz within 2 dB and at least 3 such peaks above 600 Hz",
                      f"Grid: multiples of c/L = {c / L:.1f} Hz (N = {bays}), as in the paper."))
     # stop band
     t = cases.track

@@ -111,6 +111,33 @@ def _fig_spectrum(fd, ax, L):
     ax.legend(title="wheel speed")
 
 
+def _spectrum_panels(fd: FigureData, path: Path, title: str) -> Path:
+    """One panel per speed: the discrete spectra of a harmonic railhead interleave the blocks n/N,
+    which a single panel of three speeds makes hard to read."""
+    from ..plotting import save
+
+    plt = _plt()
+    n = len(fd.series)
+    fig, axes = plt.subplots(n, 1, figsize=(7.2, 1.0 + 2.1 * n), sharex=True, sharey=True, constrained_layout=True)
+    axes = np.atleast_1d(axes)
+    f_exc = fd.meta.get("excitation_hz")
+    lo = min(np.min(s.y[s.x > 0]) for s in fd.series)
+    hi = max(np.max(s.y) for s in fd.series)
+    for ax, s in zip(axes, fd.series):
+        ax.plot(s.x, s.y, label=s.label, marker=".", ms=3, **STYLES.get(s.style, {}))
+        ax.axvline(f_exc, color="0.4", lw=0.8, ls=(0, (1, 2)), zorder=0)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8.5)
+        ax.set_ylim(max(lo - 5, -20.0), hi + 6)
+    axes[0].annotate(f"excitation {f_exc:g} Hz", (f_exc, 0.06), xycoords=("data", "axes fraction"),
+                     xytext=(4, 0), textcoords="offset points", fontsize=8, color="0.3")
+    axes[-1].set_xlim(0.0, 3000.0)
+    axes[-1].set_xlabel("Frequency [Hz]")
+    fig.supylabel("Force amplitude 2|P| [dB re 1 N]", fontsize=10)
+    fig.suptitle(title, fontsize=10.5)
+    return save(fig, path)
+
+
 def _fig_history(fd, ax, L, dynamic: bool):
     _lines(ax, fd)
     _sleepers(ax, L, L)
@@ -118,7 +145,8 @@ def _fig_history(fd, ax, L, dynamic: bool):
     ax.annotate("mid-span", (0.5 * L, 0.02), xycoords=("data", "axes fraction"), xytext=(3, 0),
                 textcoords="offset points", fontsize=8, color="0.4")
     ax.set_ylabel("Dynamic wheel/rail force [kN]" if dynamic else "Wheel/rail force [kN]")
-    ax.legend(fontsize=8, loc="best", framealpha=0.9)
+    # below the axes: the histories fill the whole frame (Figs. 10-11 oscillate over the full height)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, frameon=False)
 
 
 def _fig09(fd, ax, L):
@@ -161,14 +189,16 @@ def draw(fd: FigureData, path: Path, sleeper_spacing: float) -> Path:
     """Draw `fd` and save it as PNG at `path`."""
     from ..plotting import save
 
-    fig, ax = _new(TITLES.get(fd.name, fd.name))
     name = fd.name
+    if name in ("fig06", "fig07", "fig08"):
+        return _spectrum_panels(fd, path, TITLES[name])
+    fig, ax = _new(TITLES.get(fd.name, fd.name))
     L = sleeper_spacing
     if name == "fig02":
         _fig02(fd, ax, L)
     elif name == "fig03":
         _fig03(fd, ax, L)
-    elif name in ("fig04", "fig06", "fig07", "fig08"):
+    elif name == "fig04":
         _fig_spectrum(fd, ax, L)
     elif name == "fig05":
         _fig_history(fd, ax, L, dynamic=False)
