@@ -27,10 +27,16 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--speed", type=float, default=40.0, help="wheel speed [m/s]")
     p.add_argument("--bays", type=int, default=20, help="analysis window [sleeper bays]")
-    p.add_argument("--elements-per-bay", type=int, default=10)
-    p.add_argument("--steps-per-period", type=int, default=20, help="time steps per period of --max-frequency")
-    p.add_argument("--max-frequency", type=float, default=3000.0, help="highest frequency of interest [Hz]")
-    p.add_argument("--lead-in", type=float, default=TimeDomainSettings().lead_in_time, help="lead-in time [s]")
+    defaults = TimeDomainSettings()
+    p.add_argument("--elements-per-bay", type=int, default=defaults.elements_per_bay)
+    p.add_argument(
+        "--steps-per-period", type=int, default=defaults.steps_per_period,
+        help="time steps per period of --max-frequency",
+    )
+    p.add_argument(
+        "--max-frequency", type=float, default=defaults.max_frequency, help="highest frequency of interest [Hz]"
+    )
+    p.add_argument("--lead-in", type=float, default=defaults.lead_in_time, help="lead-in time [s]")
     p.add_argument("--contact", choices=("linear", "hertz"), default="linear")
     p.add_argument("--wheels", type=int, choices=(1, 4), default=1, help="1 wheel or the 4-wheel locomotive")
     p.add_argument("--json", action="store_true", help="print the harmonics as JSON")
