@@ -20,7 +20,11 @@ leading non-zero components (amplitude above 0.1% of the largest) up to
 max(8 c/L, 1.2 x the highest roughness frequency) are compared;
 relative_difference = |P_td - P_fs| / |P_fs| of the complex amplitudes.
 A [timedomain] table in the case file sets the time-domain settings
-(elements_per_bay, max_frequency, steps_per_period, ...).
+(elements_per_bay, max_frequency, steps_per_period, ...); the cross-check
+uses 20 elements per bay unless told otherwise: near the pinned-pinned
+frequency 10 elements per bay shift the FE resonance enough to change the
+force by several per cent (measured: 8th harmonic at 80 m/s, 62% with 10,
+0.7% with 20 elements per bay).
 """
 
 
@@ -68,7 +72,7 @@ def crosscheck(case, *, threshold: float = 1e-3, report=None) -> dict:
     n_harm = int(math.floor(fmax / f1 + 1e-9))
     if report:
         report(f"Fourier series: {t_fs:.2f} s; time-domain model up to {n_harm} x {f1:.4g} Hz ...")
-    settings = TimeDomainSettings(**dict(case.timedomain))
+    settings = TimeDomainSettings(**({"elements_per_bay": 20} | dict(case.timedomain)))
     t1 = time.perf_counter()
     td = simulate(track, case.wheels, case.speed, roughness=None if case.roughness.is_smooth() else case.roughness,
                   contact="linear", fundamental_frequency=f1, settings=settings,
