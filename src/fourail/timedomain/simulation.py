@@ -338,7 +338,7 @@ def simulate(
     load = np.array([w.static_load for w in wheels])
     laws = [make_contact(contact, w.contact_stiffness, w.static_load) for w in wheels]
     K, M, C = model.K, model.M, model.C
-    MC = sp.hstack([M, C], format="csr")  # one product M p + C q per step
+    KC = -sp.hstack([K, C], format="csr")  # one product -(K u~ + C v~) per step
 
     # -- initial state: static deflection convected at speed c -----------------
     ks = BandedSPD(K)
@@ -412,6 +412,7 @@ def simulate(
     elem_dofs = model.element_dofs[element]  # (M, n, 4)
     n_d = model.n_dof
     pq = np.empty(2 * n_d)
+    ut, vt = pq[:n_d], pq[n_d:]  # predictors, stored side by side for the product with [K C]
     tmp = np.empty(n_d)
     if energy_hist is not None:
         energy_hist[0] = total_energy(u, v, pf, 0)
@@ -424,7 +425,7 @@ def simulate(
         if not abs(step - dt) <= 1e-9 * step:
             # new time step: factorise the effective matrix once for this segment
             dt = step
-            a0, a1, a2 = 4.0 / dt**2, 2.0 / dt, 4.0 / dt
+            a0, a1 = 4.0 / dt**2, 2.0 / dt
             solver = BandedSPD(K + a0 * M + a1 * C)
             seg_end = n1
             while seg_end < n_steps and abs((t[seg_end + 1] - t[seg_end]) - dt) <= 1e-9 * dt:
@@ -437,12 +438,15 @@ def simulate(
             for arr in (u, v, acc):
                 arr[:-s] = arr[s:]
                 arr[-s:] = 0.0
-        np.multiply(u, a0, out=pq[:n_d])
-        pq[:n_d] += a2 * v
-        pq[:n_d] += acc
-        np.multiply(u, a1, out=pq[n_d:])
-        pq[n_d:] += v
-        x0 = solver.solve(MC @ pq)
+        # Newmark predictors u~ = u + dt v + dt^2/4 a, v~ = v + dt/2 a; then
+        # S (u_new - u~) = f - K u~ - C v~ with S = K + 4 M/dt^2 + 2 C/dt
+        np.multiply(v, dt, out=ut)
+        ut += u
+        np.multiply(acc, 0.25 * dt * dt, out=tmp)
+        ut += tmp
+        np.multiply(acc, 0.5 * dt, out=vt)
+        vt += v
+        x0 = solver.solve(KC @ pq)  # u_new - u~ without contact forces
         # contact point quantities; flex[l][j] = rail displacement at wheel l per unit force at wheel j
         cols = []
         wfree = [0.0] * n_w
@@ -450,7 +454,7 @@ def simulate(
             ed = elem_dofs[l, n1]
             vals = values[l, n1]
             cols.append(influence.column(element[l, n1], vals))
-            wfree[l] = float(vals @ x0[ed])
+            wfree[l] = float(vals @ (x0[ed] + ut[ed]))
         flex = [[0.0] * n_w for _ in range(n_w)]
         for l in range(n_w):
             ed = elem_dofs[l, n1]
@@ -479,14 +483,11 @@ def simulate(
         for l in range(n_w):
             lo, g = cols[l]
             x0[lo : lo + g.size] += g * pf[l]
-        # Newmark update: acc_new = a0 (u_new - u) - a2 v - acc ; v += dt/2 (acc + acc_new)
-        np.subtract(x0, u, out=tmp)
-        tmp *= a0
-        tmp -= acc
-        tmp -= a2 * v
-        v += (0.5 * dt) * acc
-        v += (0.5 * dt) * tmp
-        acc, tmp = tmp, acc
+        # correctors: a_new = 4/dt^2 (u_new - u~), v_new = v~ + dt/2 a_new, with x0 = u_new - u~
+        np.multiply(x0, a0, out=acc)
+        np.multiply(x0, a1, out=v)
+        v += vt
+        x0 += ut
         u = x0
         for l in range(n_w):
             aw_new = (pf[l] - load[l]) / mass[l]
