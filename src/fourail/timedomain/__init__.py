@@ -9,7 +9,7 @@ Model
 -----
 * Rail: exact-stiffness (interdependent interpolation) Timoshenko elements,
   consistent mass with rotary inertia, or Hermite Euler-Bernoulli elements
-  (``rail.theory``); 10 elements per bay by default, a node on every sleeper
+  (``rail.theory``); 20 elements per bay by default, a node on every sleeper
   (`elements`, `model`).
 * Supports: pad spring and dashpot, rigid sleeper mass, ballast spring and
   dashpot at every sleeper; ``viscous`` damping only (exact dashpots; the

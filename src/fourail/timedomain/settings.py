@@ -122,7 +122,7 @@ class TimeDomainSettings:
 
     Against the Fourier-series solver (``fourail crosscheck``, single paper
     wheel, smooth rail, first 8 harmonics): at 40 m/s 10 elements per bay
-    agree within 0.5 %. At 80 m/s 10 elements agree within 0.1 % up to
+    agree within 0.5 %, 20 (the default) within 0.05 %. At 80 m/s 10 elements agree within 0.1 % up to
     533 Hz, but the harmonics 6-8 (800-1067 Hz) differ by 2-60 %, mostly in
     phase, through the mesh coupling of harmonic 8 to harmonic -2 (2.7 kN)
     next to the pinned-pinned resonance; 20 elements (the default) agree
