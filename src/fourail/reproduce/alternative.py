@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import paper_track
+from ..receptance.stationary import stationary_receptance
+from ..solver import InteractionSolver
 from .cases import Cases
 from .checks import AGREES, DIFFERS, INFO, PARTLY, Check, _fmt, _spec, dip_depth, peak_prominence
 from .settings import PAPER_TABLE2, SINGLE_SPEEDS, TABLE2_SPEEDS
 from .tables import first_components
 
-__all__ = ["alternative_checks", "alternative_table2"]
+__all__ = ["alternative_checks", "alternative_table2", "damping_convention_check"]
 
 
 def alternative_table2(cases: Cases) -> list[tuple[float, list[float], list[float]]]:
@@ -87,4 +90,49 @@ def alternative_checks(cases: Cases) -> list[Check]:
                      f"{lev[0]:.1f} dB at {L:g} m, {lev[1]:.1f} dB at {L / 2:g} m, {lev[2]:.1f} dB at {L / 3:.2g} m",
                      INFO, "", "Speed-independent by construction: this alternative cannot give the paper's +3 dB "
                      "at 0.3 m for 80 m/s."))
+    out.append(damping_convention_check(cases))
     return out
+
+
+def damping_convention_check(cases: Cases, kind: str = "constant") -> Check:
+    """Moving static load and Table 2 with the loss factors as ``k(1 + i eta)`` at all frequencies.
+
+    Tests the errata's remark that the convention ``k(1 + i eta sgn omega)`` makes the slowly moving
+    static load differ from the static deflection: with `kind` the ratio ``|r_{-k}(0)| / |a_k|`` and the
+    first three smooth-rail components are computed again (``a_k`` with the same convention).
+    """
+    track = paper_track().with_damping(kind)
+    s = cases.settings
+    K = s.harmonics
+    samples = 1024
+    x = np.arange(samples) * cases.sleeper_spacing / samples
+    a = np.fft.fft(stationary_receptance(track, np.array([0.0]), x)[0]) / samples
+    wheel = cases.wheels("single")
+    W = wheel[0].static_load
+    ratios, comps = [], []
+    for c in TABLE2_SPEEDS:
+        solver = InteractionSolver(track, wheel, c, K, rtol=s.rtol, extra_segments=s.extra_segments)
+        res = solver.solve()
+        blk = solver.block(0.0)
+        r = -blk.axle_rhs[0] / W
+        ratios.append([abs(r[blk.keep == k][0]) / abs(a[k]) for k in (1, 2, 3)])
+        comps.append([v for _, v in first_components(res)])
+        cases.log(f"  damping convention '{kind}', {c:g} m/s solved")
+    method = [[v for _, v in first_components(cases.smooth(c))] for c in TABLE2_SPEEDS]
+    change = max(abs(m - q) / m for mm, qq in zip(method, comps) for m, q in zip(mm[:2], qq[:2]))
+    return Check("Sec. 3 (alternative)", f"Damping convention k(1 + i eta) at all frequencies ('{kind}') instead of "
+                 "k(1 + i eta sgn omega)", "",
+                 "|r_{-k}(0)| / |a_k|, k = 1, 2, 3: " + "; ".join(
+                     f"{c:g} m/s: " + _fmt(rr, "{:.2f}", ", ") for c, rr in zip(TABLE2_SPEEDS, ratios))
+                 + ". Table 2 components 1-3 [%]: " + "; ".join(
+                     f"{c:g} m/s: " + _fmt(cc, "{:.2f}", ", ") for c, cc in zip(TABLE2_SPEEDS, comps))
+                 + f" (largest change of components 1-2 from the default convention {100 * change:.1f} %)",
+                 INFO, "",
+                 ("With this convention the slowest moving static load reproduces the static deflection "
+                  if abs(ratios[0][0] - 1) < 0.02 else "With this convention the slowest moving static load still "
+                  "differs from the static deflection ")
+                 + f"(ratio {ratios[0][0]:.3f} at {TABLE2_SPEEDS[0]:g} m/s), and Table 2 changes by at most "
+                 f"{100 * change:.1f} %: the loss-factor convention "
+                 + ("does not explain" if change < 0.05 else "contributes to")
+                 + " the difference of our first column from the paper's.")
+

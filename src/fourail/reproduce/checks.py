@@ -111,7 +111,6 @@ def checks_fig02(cases: Cases, figures: dict) -> list[Check]:
                      + _fmt([at[c][1] for c in SINGLE_SPEEDS]) + " dB (20 / 40 / 80 m/s)",
                      AGREES if ok else DIFFERS, "all four levels > 0 dB and the largest > 10 dB"))
     # straight line below L/3
-    K = cases.settings.harmonics
     sel = (lam <= 0.2 + 1e-12) & (lam >= 0.02 - 1e-12)
     fits = []
     for c in SINGLE_SPEEDS:

@@ -9,7 +9,6 @@ phase, time origin at the wheel's initial position).
 
 from __future__ import annotations
 
-import math
 import time
 from typing import Callable
 

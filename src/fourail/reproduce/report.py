@@ -37,9 +37,10 @@ def write_report(groups: dict, figures: dict, tables: dict, cases: Cases, timing
         "Known problems of the paper are in its errata (`ERRATA.md` of the paper's folder); their hypothesis about "
         "the moving-axle-load term is tested as a labelled alternative in its own section, never as the default.",
         "",
-        f"- fourail {__version__}, Python {platform.python_version()}; {s.describe()}.",
-        f"- Damping: hysteretic, k(1 + i eta sgn omega) (the library default); the time-domain cross-check uses "
-        f"viscous damping in both methods.",
+        f"- Command: `fourail reproduce{' --quick' if s.quick else ''}{' --crosscheck' if crosscheck else ''}`; "
+        f"fourail {__version__}, Python {platform.python_version()}; {s.describe()}.",
+        "- Damping: hysteretic, k(1 + i eta sgn omega) (the library default); the time-domain cross-check uses "
+        "viscous damping in both methods.",
         f"- Run time: {total:.0f} s in total, {cases.blocks_built} factorised blocks ({cases.block_seconds:.0f} s).",
         "- Figures: `figNN.png` with their data `figNN.csv` in the output folder of the command; tables below.",
         "",
