@@ -1,0 +1,627 @@
+"""Moving-load quasi-receptance blocks by Floquet-pole residues.
+
+Same quantity as `fourail.receptance.moving.receptance_block`, evaluated by
+contour integration instead of adaptive quadrature.
+
+Derivation
+----------
+With ``Omega = (m + sigma) Omega0`` and ``u = q - s beta0`` (``q`` in the
+Brillouin zone, ``s`` the segment), the segment integrals of
+``docs/theory.md`` Section 3.1 join into one integral over the whole real
+``u`` line (units: ``u`` in rad/m, receptances in m/N):
+
+.. math::
+    E[k, m] = \\frac{1}{2\\pi}\\int_{-\\infty}^{\\infty} F_{km}(u)\\,du,\\qquad
+    F_{km} = w\\,x_k\\,y_m + \\delta_{km}\\,y_m e^{i(u + k\\beta_0)d},
+
+    x_k = H(u + k\\beta_0, \\omega)\\,e^{i(u + k\\beta_0) d},\\quad
+    y_m = H(u + m\\beta_0, \\omega),\\quad
+    w = -\\frac{\\kappa}{1 + \\kappa S(u, \\omega)},\\quad
+    \\omega(u) = \\sigma\\Omega_0 - u c,
+
+with ``H`` the free-rail receptance, ``S`` its lattice sum and ``kappa =
+k_s(omega)/L`` (downward displacement per downward load, time factor
+``exp(+i omega t)``, as in `moving`).
+
+*Analytic structure.* For ``constant`` and ``viscous`` damping every factor
+is meromorphic in ``u``. At a pole of ``H(u + k beta0)`` the lattice sum has
+the same pole, so ``w x_k`` stays finite: the off-diagonal ``w x_k y_m`` is
+analytic there, and on the diagonal the pole of ``w x_k y_k`` cancels that of
+the free term. The poles of ``kappa`` (sleeper resonance) are not poles of
+``w`` (``w -> -1/S``). The only poles of ``F`` are therefore the *Floquet
+poles*, the zeros of ``1 + kappa S``. Writing the lattice sum in partial
+fractions, ``S = A_1/(C_1 - C) + A_2/(C_2 - C)`` with ``C = cos uL``,
+``C_i = cos b_i L``, ``A_i = c_i (L/2b_i) sin b_i L`` (``b_i^2`` the roots of
+the free-rail dispersion relation in ``beta^2``), and ``kappa = N/(L D_s)``
+(``N = k_P(k_B - m_S omega^2)``, ``D_s = k_P + k_B - m_S omega^2``),
+
+.. math::
+    P(u) = D_s (C_1 - C)(C_2 - C) + \\frac{N}{L}\\,[A_1 (C_2 - C) + A_2 (C_1 - C)]
+
+is entire in ``u`` (symmetric in the two partial fractions, no poles at the
+sleeper resonance) and its zeros are the Floquet poles; ``w = -(N/L)(C_1 -
+C)(C_2 - C)/P``. Each simple zero ``u_p`` gives the rank-one residue
+``Res_p(w) x_k(u_p) y_m(u_p)``.
+
+*Closure.* ``F`` decays like ``u^-2`` in every direction of the half plane
+where ``exp(i u d)`` does not grow, so for ``d >= 0`` the line is closed in
+the upper half plane and ``E = i sum_{Im u_p > 0} Res_p``; for ``d < 0`` in
+the lower half plane, ``E = -i sum_{Im u_p < 0} Res_p``. At ``d = 0`` both
+closures are valid and use disjoint pole sets; their difference is an error
+estimate (`ResidueInfo.closure_difference`).
+
+*Hysteretic damping.* The loss factors carry ``sgn omega``, so ``F`` is one
+analytic function ``F_+`` for ``u < sigma beta0`` (``omega > 0``) and another,
+``F_-``, for ``u > sigma beta0``. The two segments around the jump
+(``u`` in ``[-beta0/2, 3 beta0/2]``, i.e. segments ``s = 0, -1``) are
+integrated directly on the real axis with the regularised integrand of
+`moving` (adaptive Gauss-Kronrod). Beyond them each side is closed on its own
+side with a vertical leg at ``u_a = -beta0/2`` (for ``F_+``) or ``u_b = 3
+beta0/2`` (for ``F_-``), with the signs ``h = +1`` (upper) or ``-1``
+(lower):
+
+.. math::
+    \\int_{-\\infty}^{u_a} F_+ = 2\\pi i h \\sum_{\\mathrm{Re}\\,u_p<u_a} \\mathrm{Res}
+      - \\int_{u_a}^{u_a + ih\\infty} F_+,\\qquad
+    \\int_{u_b}^{\\infty} F_- = 2\\pi i h \\sum_{\\mathrm{Re}\\,u_p>u_b} \\mathrm{Res}
+      + \\int_{u_b}^{u_b + ih\\infty} F_-.
+
+The legs are integrated by Gauss-Legendre in ``t = a tau/(1 - tau)``; their
+nodes enter the same matrix product as the residues.
+
+*Truncation.* Poles are kept with ``Re u_p`` inside the range of the
+segments integrated by `receptance_block` with the same ``extra_segments``
+(``u`` from ``-(k_max + E + 1/2) beta0`` to ``-(k_min - E - 1/2) beta0``).
+Every neglected residue is of order ``|n|^-4`` (``x_k y_m`` both decay like
+``(u + k beta0)^-2``), so the remainder falls like ``E^-3``; the default
+``E = 60`` matches the tight reference.
+
+*Finding the poles.* For a fixed frequency ``P = 0`` is a quadratic in ``C =
+cos uL``; its two roots at three frequencies per zone give seeds
+``u = +-arccos(C)/L + n beta0``, and extra seeds are placed around the
+poles of ``kappa`` (``D_s(omega) = 0``), where ``1 + kappa S`` has zeros that
+the stationary dispersion relation alone misses. Every seed is refined by
+Newton's method on ``P`` and duplicates are merged. The residue is
+``-(N/L)(C_1 - C)(C_2 - C)/P'(u_p)`` with ``P'`` evaluated from the analytic
+``dP/dC`` and a trapezoidal circle rule for ``dP/domega``. `count_zeros`
+counts the zeros of ``P`` in a rectangle by the argument principle, so that a
+missed pole can be detected (tests).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..track import DiscreteSupport, Track
+from ..validation import InputError, check_finite_array
+from .beam import BeamProperties, receptance
+from .moving import (
+    _WDIFF,
+    _WK,
+    _XK,
+    _Integrand,
+    _indicator,
+    _pole_window,
+    check_speed,
+    receptance_block as _quadrature_block,
+    receptance_scale,
+)
+
+__all__ = ["residue_block", "ResidueInfo", "floquet_poles", "count_zeros"]
+
+_TWO_PI = 2.0 * math.pi
+
+
+@dataclass(frozen=True)
+class ResidueInfo:
+    """How a block was evaluated by `residue_block`.
+
+    Attributes
+    ----------
+    poles : int
+        Floquet poles used (both half planes, all branches).
+    leg_nodes : int
+        Quadrature nodes on the vertical legs (hysteretic damping only).
+    real_nodes : int
+        Real-axis quadrature nodes around ``omega = 0`` (hysteretic only).
+    closure_difference : float
+        ``max |E_upper - E_lower|`` at ``d = 0`` relative to ``max |E|``
+        (both closures; NaN if not computed).
+    """
+
+    poles: int
+    leg_nodes: int
+    real_nodes: int
+    closure_difference: float
+
+
+class _Branch:
+    """Analytic form of the track's complex moduli on one side of ``omega = 0``.
+
+    ``sign`` is ``+1`` or ``-1`` for hysteretic damping (the value of
+    ``sgn omega`` continued analytically), ``0`` for the analytic kinds.
+    """
+
+    def __init__(self, track: Track, sign: int) -> None:
+        if not isinstance(track.support, DiscreteSupport):
+            raise InputError("residue_block needs a DiscreteSupport (pad, sleeper, ballast)")
+        self.track = track
+        self.sign = sign
+        rail = track.rail
+        self.rhoA = rail.density * rail.area
+        self.timoshenko = rail.theory == "timoshenko"
+        self.rhoI = rail.density * rail.second_moment if self.timoshenko else 0.0
+        self.L = track.sleeper_spacing
+        self.kind = track.damping.kind
+        self.wref = track.damping.reference_omega
+        sup = track.support
+        self.kp0, self.etap = sup.pad.stiffness, sup.pad.loss_factor
+        self.kb0, self.etab = sup.ballast.stiffness, sup.ballast.loss_factor
+        self.ms = sup.sleeper_mass
+        self.EI0, self.GA0, self.etar = rail.bending_stiffness, rail.shear_stiffness, rail.loss_factor
+
+    def factor(self, eta: float, om):
+        if self.kind == "hysteretic":
+            return 1.0 + 1j * eta * self.sign + 0.0 * om
+        if self.kind == "constant":
+            return 1.0 + 1j * eta + 0.0 * om
+        return 1.0 + 1j * eta * om / self.wref
+
+    def beam(self, om) -> BeamProperties:
+        bp = BeamProperties.__new__(BeamProperties)
+        bp.rhoA, bp.rhoI, bp.timoshenko, bp.L = self.rhoA, self.rhoI, self.timoshenko, self.L
+        f = self.factor(self.etar, om)
+        bp.omega, bp.EI, bp.GA = om, self.EI0 * f, self.GA0 * f
+        return bp
+
+    def support(self, om):
+        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m]."""
+        kp = self.kp0 * self.factor(self.etap, om)
+        kb = self.kb0 * self.factor(self.etab, om) - self.ms * om * om
+        return kp * kb, kp + kb
+
+    def support_poles(self) -> np.ndarray:
+        """Complex ``omega`` where ``D_s = 0`` (sleeper resonance) [rad/s]."""
+        if self.kind == "viscous":
+            a = -self.ms
+            b = 1j * (self.kp0 * self.etap + self.kb0 * self.etab) / self.wref
+            c0 = self.kp0 + self.kb0
+            return np.roots([a, b, c0])
+        fp = self.factor(self.etap, 0.0)
+        fb = self.factor(self.etab, 0.0)
+        r = np.sqrt((self.kp0 * fp + self.kb0 * fb) / self.ms)
+        return np.array([r, -r])
+
+    def lattice(self, om):
+        """``(A1, A2, C1, C2)``: ``S = A1/(C1 - C) + A2/(C2 - C)``, ``C = cos uL``."""
+        bp = self.beam(om)
+        w2 = om * om
+        EI, GA = bp.EI, bp.GA
+        if self.timoshenko:
+            a = EI * GA
+            bq = -w2 * (GA * self.rhoI + self.rhoA * EI)
+            cq = -self.rhoA * w2 * (GA - self.rhoI * w2)
+            disc = np.sqrt(bq * bq - 4 * a * cq)
+            X1 = (-bq + disc) / (2 * a)
+            X2 = (-bq - disc) / (2 * a)
+            c1 = (EI * X1 + GA - self.rhoI * w2) / (a * (X1 - X2))
+            c2 = (EI * X2 + GA - self.rhoI * w2) / (a * (X2 - X1))
+        else:
+            X1 = np.sqrt(self.rhoA * w2 / EI)
+            X2 = -X1
+            c1 = 1.0 / (2.0 * EI * X1)
+            c2 = -c1
+        L = self.L
+        b1, b2 = np.sqrt(X1), np.sqrt(X2)
+        A1 = c1 * (0.5 * L / b1) * np.sin(b1 * L)
+        A2 = c2 * (0.5 * L / b2) * np.sin(b2 * L)
+        return A1, A2, np.cos(b1 * L), np.cos(b2 * L)
+
+    def dispersion(self, om, C):
+        """Entire dispersion function ``P(C, omega)`` and ``dP/dC``."""
+        A1, A2, C1, C2 = self.lattice(om)
+        N, Ds = self.support(om)
+        NL = N / self.L
+        P = Ds * (C1 - C) * (C2 - C) + NL * (A1 * (C2 - C) + A2 * (C1 - C))
+        dP = -Ds * ((C2 - C) + (C1 - C)) - NL * (A1 + A2)
+        return P, dP
+
+    def quadratic_roots(self, om):
+        """The two roots ``C`` of ``P(C, omega) = 0`` at fixed ``omega``."""
+        A1, A2, C1, C2 = self.lattice(om)
+        N, Ds = self.support(om)
+        NL = N / self.L
+        a = Ds
+        b = -(Ds * (C1 + C2) + NL * (A1 + A2))
+        c0 = Ds * C1 * C2 + NL * (A1 * C2 + A2 * C1)
+        d = np.sqrt(b * b - 4 * a * c0)
+        return (-b + d) / (2 * a), (-b - d) / (2 * a)
+
+
+class _Problem:
+    """The block problem at one speed and ``sigma``."""
+
+    def __init__(self, track: Track, speed: float, sigma: float) -> None:
+        self.track = track
+        self.c = speed
+        self.sigma = sigma
+        self.L = track.sleeper_spacing
+        self.b0 = track.beta0
+        self.W0 = self.b0 * speed
+        self.hysteretic = track.damping.kind == "hysteretic"
+
+    def omega(self, u):
+        return self.sigma * self.W0 - u * self.c
+
+    def P(self, br: _Branch, u):
+        return br.dispersion(self.omega(u), np.cos(u * self.L))[0]
+
+    def dP_du(self, br: _Branch, u, radius: float = 1.0, points: int = 8):
+        """``P'(u)``: analytic ``dP/dC`` and a circle rule for ``dP/domega``."""
+        om = self.omega(u)
+        C = np.cos(u * self.L)
+        P, dPdC = br.dispersion(om, C)
+        z = radius * np.exp(2j * np.pi * np.arange(points) / points)
+        Pc = br.dispersion(om[..., None] + z, C[..., None])[0]
+        dPdw = np.mean(Pc / z, axis=-1)
+        return P, dPdC * (-self.L * np.sin(u * self.L)) - self.c * dPdw
+
+    def seeds(self, br: _Branch, zones: np.ndarray) -> np.ndarray:
+        b0, L = self.b0, self.L
+        out = []
+        for off in (-0.3, 0.05, 0.35):
+            uc = (zones + off) * b0
+            om = self.omega(uc) + 0j
+            for C in br.quadratic_roots(om):
+                th = np.arccos(C + 0j) / L
+                for sgn in (1.0, -1.0):
+                    v = sgn * th
+                    # shift into the zone of uc
+                    n = np.round((uc - v.real) / b0)
+                    out.append(v + n * b0)
+        seeds = [np.concatenate(out)]
+        # around the poles of kappa (sleeper resonance): extra zeros of 1 + kappa S
+        for wk in br.support_poles():
+            uk = (self.sigma * self.W0 - wk) / self.c
+            ring = uk + 0.15 * b0 * np.exp(2j * np.pi * np.arange(6) / 6)
+            seeds.append(np.concatenate([[uk], ring]))
+        return np.concatenate(seeds)
+
+    def newton(self, br: _Branch, u, iters: int = 40):
+        u = np.asarray(u, dtype=complex).copy()
+        active = np.ones(u.shape, bool)
+        for _ in range(iters):
+            if not np.any(active):
+                break
+            ua = u[active]
+            P, dP = self.dP_du(br, ua, radius=0.5, points=4)
+            step = P / dP
+            step = np.where(np.isfinite(step), step, 0.0)
+            # limit the step to a fraction of a zone
+            big = np.abs(step) > 0.25 * self.b0
+            step = np.where(big, step / np.abs(step) * 0.25 * self.b0, step)
+            u[active] = ua - step
+            idx = np.nonzero(active)[0]
+            done = np.abs(step) < 1e-13 * (1.0 + np.abs(ua))
+            active[idx[done]] = False
+        ok = ~active
+        P = self.P(br, u[ok])
+        _, dP = self.dP_du(br, u[ok])
+        good = np.abs(P) <= 1e-9 * np.abs(dP) * self.b0
+        return u[ok][good]
+
+
+def _unique(u: np.ndarray, tol: float) -> np.ndarray:
+    if u.size == 0:
+        return u
+    u = u[np.lexsort((u.imag, u.real))]
+    keep = [u[0]]
+    for v in u[1:]:
+        if np.min(np.abs(np.asarray(keep[-8:]) - v)) > tol:
+            keep.append(v)
+    return np.array(keep)
+
+
+def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float, float],
+                  sign: int = 0) -> np.ndarray:
+    """Zeros of ``1 + kappa S`` (Floquet poles) with ``Re u`` in `u_range` [rad/m].
+
+    Parameters
+    ----------
+    track : Track
+    speed : float
+        Load speed [m/s].
+    sigma : float
+        Fractional frequency, ``omega(u) = sigma Omega0 - u c``.
+    u_range : (float, float)
+        Range of ``Re u`` [rad/m].
+    sign : int
+        ``+1``/``-1``: the hysteretic loss sign continued analytically; ``0``
+        for constant and viscous damping.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex poles, both half planes, sorted by real part.
+    """
+    pr = _Problem(track, speed, sigma)
+    br = _Branch(track, sign)
+    return _find_poles(pr, br, u_range)
+
+
+def _find_poles(pr: _Problem, br: _Branch, u_range) -> np.ndarray:
+    b0 = pr.b0
+    zones = np.arange(math.floor(u_range[0] / b0) - 1, math.ceil(u_range[1] / b0) + 2)
+    with np.errstate(all="ignore"):
+        roots = pr.newton(br, pr.seeds(br, zones))
+    roots = roots[np.abs(roots.imag) > 1e-12]
+    roots = _unique(roots, 1e-7 * b0)
+    sel = (roots.real >= u_range[0]) & (roots.real < u_range[1])
+    return roots[sel]
+
+
+def _residues(pr: _Problem, br: _Branch, up: np.ndarray) -> np.ndarray:
+    """``Res_{u_p} w`` with ``w = -(N/L)(C1 - C)(C2 - C)/P``."""
+    om = pr.omega(up)
+    C = np.cos(up * pr.L)
+    _, _, C1, C2 = br.lattice(om)
+    N, _ = br.support(om)
+    _, dP = pr.dP_du(br, up)
+    return -(N / pr.L) * (C1 - C) * (C2 - C) / dP
+
+
+def count_zeros(track: Track, speed: float, sigma: float, u_lo: float, u_hi: float,
+                y_lo: float, y_hi: float, sign: int = 0, points: int = 4000) -> int:
+    """Number of zeros of the entire dispersion function in a rectangle (argument principle).
+
+    The rectangle is ``u_lo <= Re u <= u_hi``, ``y_lo <= Im u <= y_hi``
+    [rad/m]; the phase of ``P`` is followed along its boundary with points
+    added where it changes by more than 0.3 rad between neighbours.
+    """
+    pr = _Problem(track, speed, sigma)
+    br = _Branch(track, sign)
+    corners = [complex(u_lo, y_lo), complex(u_hi, y_lo), complex(u_hi, y_hi), complex(u_lo, y_hi)]
+    total = 0.0
+    for a, b in zip(corners, corners[1:] + corners[:1]):
+        t = np.linspace(0.0, 1.0, points)
+        for _ in range(30):
+            z = a + (b - a) * t
+            with np.errstate(all="ignore"):
+                ph = np.angle(pr.P(br, z))
+            dph = np.angle(np.exp(1j * np.diff(ph)))
+            bad = np.abs(dph) > 0.3
+            if not np.any(bad):
+                break
+            t = np.sort(np.concatenate([t, 0.5 * (t[:-1][bad] + t[1:][bad])]))
+        total += float(np.sum(dph))
+    return int(round(total / _TWO_PI))
+
+
+def _columns(pr: _Problem, br: _Branch, u: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``H(u + k beta0, omega(u))`` for every node (rows) and index ``k`` (columns)."""
+    om = pr.omega(u)
+    bp = br.beam(om[:, None])
+    with np.errstate(all="ignore"):
+        return receptance(bp, u[:, None] + index[None, :] * pr.b0)
+
+
+def _w(pr: _Problem, br: _Branch, u: np.ndarray) -> np.ndarray:
+    om = pr.omega(u)
+    with np.errstate(all="ignore"):
+        C = np.cos(u * pr.L)
+    A1, A2, C1, C2 = br.lattice(om)
+    N, Ds = br.support(om)
+    kappa = N / (Ds * pr.L)
+    with np.errstate(all="ignore"):
+        S = A1 / (C1 - C) + A2 / (C2 - C)
+    # far from the real axis cos uL overflows and S vanishes exponentially
+    S = np.where(np.abs(np.imag(u)) * pr.L > 600.0, 0.0, S)
+    return -kappa / (1.0 + kappa * S)
+
+
+def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 48, scale: float = 4.0):
+    """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity."""
+    x, wg = np.polynomial.legendre.leggauss(nodes)
+    tau = 0.5 * (x + 1.0)
+    t = scale * tau / (1.0 - tau)
+    wt = 0.5 * wg * scale / (1.0 - tau) ** 2
+    return u0 + 1j * direction * t, 1j * direction * wt
+
+
+def _real_part(track, speed, sigma, index, segments, rtol):
+    """Direct real-axis quadrature over `segments` (regularised integrand of `moving`).
+
+    Returns nodes ``u``, weights ``dq/2pi``, ``X``, ``A`` (as in
+    `moving._Integrand`) and the home data.
+    """
+    f = _Integrand(track, speed, sigma, index)
+    b0 = f.b0
+    edges = np.linspace(-0.5 * b0, 0.5 * b0, 5)
+    lo_l, hi_l, sg_l = [], [], []
+    for s in segments:
+        e = edges
+        qz = (s + sigma) * b0
+        if -0.5 * b0 < qz < 0.5 * b0 and not np.any(np.isclose(e, qz, rtol=0, atol=1e-12 * b0)):
+            e = np.sort(np.append(e, qz))
+        lo_l.append(e[:-1])
+        hi_l.append(e[1:])
+        sg_l.append(np.full(e.size - 1, s))
+    lo, hi, seg = np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(sg_l)
+    omega_max = (max(abs(int(index.min())), abs(int(index.max()))) + 3) * f.W0
+    window = _pole_window(track, omega_max)
+    atol = rtol * receptance_scale(track)
+    acc = []
+    panels = 0
+    while lo.size:
+        half = 0.5 * (hi - lo)
+        mid = 0.5 * (hi + lo)
+        q = (mid[:, None] + half[:, None] * _XK[None, :]).ravel()
+        s = np.repeat(seg, _XK.size)
+        X, A, home = f(s, q)
+        ind = _indicator(X, A, home, s, index, window).reshape(lo.size, _XK.size, -1)
+        err = np.max(np.abs(np.einsum("pnk,n->pk", ind, _WDIFF)), axis=1) * half / _TWO_PI
+        ok = (err <= 0.25 * atol * (2 * half / b0)) | (panels > 20000)
+        panels += lo.size
+        okn = np.repeat(ok, _XK.size)
+        wt = (half[:, None] * _WK[None, :]).ravel() / _TWO_PI
+        acc.append((q[okn], s[okn], wt[okn], X[okn], A[okn], tuple(h[okn] for h in home)))
+        bad = ~ok
+        lo, hi, seg = (np.concatenate([lo[bad], mid[bad]]), np.concatenate([mid[bad], hi[bad]]),
+                       np.concatenate([seg[bad], seg[bad]]))
+    q = np.concatenate([a[0] for a in acc])
+    s = np.concatenate([a[1] for a in acc])
+    wt = np.concatenate([a[2] for a in acc])
+    X = np.concatenate([a[3] for a in acc])
+    A = np.concatenate([a[4] for a in acc])
+    home = tuple(np.concatenate([a[5][i] for a in acc]) for i in range(3))
+    return q, s, wt, X, A, home
+
+
+def residue_block(
+    track: Track,
+    speed: float,
+    sigma: float,
+    rows: ArrayLike,
+    cols: ArrayLike | None = None,
+    offsets: ArrayLike = (0.0,),
+    *,
+    extra_segments: int = 60,
+    rtol: float = 1e-10,
+    return_info: bool = False,
+):
+    """Block ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)`` by residues.
+
+    Same quantity, arguments and return as
+    `fourail.receptance.moving.receptance_block`.
+
+    Parameters
+    ----------
+    track : Track
+        Must have a `DiscreteSupport` (pad, sleeper, ballast).
+    speed : float
+        Load speed ``c`` [m/s], below the critical speed.
+    sigma : float
+        Fractional frequency ``0 <= sigma < 1`` (``Omega = (m + sigma) Omega0``).
+    rows, cols : array_like of int
+        Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``).
+    offsets : array_like of float
+        Offsets ``d`` [m] of the observation point ahead of the load.
+    extra_segments : int
+        Zones beyond the index range whose poles are kept (remainder
+        ``~ extra_segments^-3``).
+    rtol : float
+        Tolerance (relative to `receptance_scale`) of the real-axis
+        quadrature around ``omega = 0`` (hysteretic damping only).
+    return_info : bool
+        Also return a `ResidueInfo`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(offsets), len(rows), len(cols))`` [m/N].
+    """
+    c = check_speed(track, speed)
+    sigma = float(sigma)
+    if not (0.0 <= sigma < 1.0):
+        raise InputError(f"sigma must satisfy 0 <= sigma < 1, got {sigma!r}")
+    rows = np.atleast_1d(np.asarray(rows, dtype=int))
+    cols = rows if cols is None else np.atleast_1d(np.asarray(cols, dtype=int))
+    offsets = check_finite_array("offset", np.atleast_1d(offsets))
+    index = np.union1d(rows, cols)
+    ri = np.searchsorted(index, rows)
+    ci = np.searchsorted(index, cols)
+    pr = _Problem(track, c, sigma)
+    b0 = pr.b0
+    E_ = extra_segments
+    u_lo = -(int(index.max()) + E_ + 0.5) * b0
+    u_hi = -(int(index.min()) - E_ - 0.5) * b0
+    diag = rows[:, None] == cols[None, :]
+
+    # pieces: list of (nodes u, weights incl. 1/2pi and orientation, branch, half plane)
+    pieces = []
+    n_poles = 0
+    if not pr.hysteretic:
+        br = _Branch(track, 0)
+        up = _find_poles(pr, br, (u_lo, u_hi))
+        res = _residues(pr, br, up)
+        n_poles += up.size
+        for h in (1, -1):
+            sel = np.sign(up.imag) == h
+            pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
+        real = None
+    else:
+        ua, ub = -0.5 * b0, 1.5 * b0
+        for sign, rng in ((1, (u_lo, ua)), (-1, (ub, u_hi))):
+            br = _Branch(track, sign)
+            up = _find_poles(pr, br, rng)
+            res = _residues(pr, br, up)
+            n_poles += up.size
+            for h in (1, -1):
+                sel = np.sign(up.imag) == h
+                pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
+                u0 = ua if sign == 1 else ub
+                nodes, wts = _legs(pr, u0, h)
+                fac = -1.0 if sign == 1 else 1.0
+                pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
+        real = _real_part(track, c, sigma, index, np.array([0, -1]), rtol)
+
+    def assemble(h: int, d: float) -> np.ndarray:
+        E = np.zeros((rows.size, cols.size), dtype=complex)
+        for u, wts, br, hh, kind in pieces:
+            if hh != h or u.size == 0:
+                continue
+            Y = _columns(pr, br, u, index)
+            ph = np.exp(1j * (u[:, None] + index[None, :] * b0) * d)
+            if kind == "pole":
+                coef = wts
+            else:
+                coef = wts * _w(pr, br, u)
+                # free-rail term on the legs (diagonal)
+                free = (wts[:, None] * Y * ph).sum(axis=0)
+                E[diag] += free[ci][np.nonzero(diag)[1]]
+            X = Y[:, ri] * ph[:, ri] * coef[:, None]
+            E += X.T @ Y[:, ci]
+        if real is not None:
+            E += _real_contribution(real, index, rows, cols, ri, ci, b0, d)
+        return E
+
+    out = np.zeros((offsets.size, rows.size, cols.size), dtype=complex)
+    diff = math.nan
+    for t, d in enumerate(offsets):
+        out[t] = assemble(1 if d >= 0 else -1, float(d))
+    if return_info:
+        Eu, El = assemble(1, 0.0), assemble(-1, 0.0)
+        diff = float(np.max(np.abs(Eu - El)) / np.max(np.abs(Eu)))
+        legs = sum(p[0].size for p in pieces if p[4] == "leg")
+        info = ResidueInfo(poles=n_poles, leg_nodes=legs,
+                           real_nodes=0 if real is None else int(real[0].size),
+                           closure_difference=diff)
+        return out, info
+    return out
+
+
+def _real_contribution(real, index, rows, cols, ri, ci, b0, d):
+    """Real-axis part over the segments around ``omega = 0`` (as in `moving`)."""
+    q, s, wt, X, A, (uh, fh, dh) = real
+    E = np.zeros((rows.size, cols.size), dtype=complex)
+    nu = np.exp(1j * (q - s * b0) * d)
+    rho = np.exp(1j * index * b0 * d)
+    E += (X[:, ri] * (wt * nu)[:, None]).T @ A[:, ci]
+    free = (A * (wt * nu)[:, None]).sum(axis=0)
+    col_of = {int(m): j for j, m in enumerate(cols)}
+    for n in np.nonzero(uh >= 0)[0]:
+        j = col_of.get(int(s[n]), -1)
+        if j < 0:
+            continue
+        v = A[n, ri] * (wt[n] * fh[n] * nu[n])
+        v[rows == cols[j]] = wt[n] * dh[n] * nu[n]
+        E[:, j] += v
+    E *= rho[ri][:, None]
+    diag = rows[:, None] == cols[None, :]
+    ii, jj = np.nonzero(diag)
+    E[ii, jj] += free[ci[jj]] * rho[ci[jj]]
+    return E
