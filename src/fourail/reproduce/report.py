@@ -65,6 +65,11 @@ def write_report(groups: dict, figures: dict, tables: dict, cases: Cases, timing
                       "replaced by -a_k W, the harmonics of the static rail deflection under a load standing at "
                       "each point of the bay (`Cases.quasi_static`). It tests the errata's hypothesis; every "
                       "figure and table above uses the method as published.", ""]
+        if title.startswith("Time-domain"):
+            lines += ["Both methods with the paper's track but viscous damping (k(1 + i eta omega/omega_ref), "
+                      "omega_ref = 2 pi 1 kHz: exact dashpots in the time domain) and a linear contact spring; "
+                      "the complex harmonics of the steady-state force are compared (time origin at the wheel's "
+                      "initial position). `fourail crosscheck CASE` runs such a comparison for any case file.", ""]
         if title.startswith("Fig. 3"):
             feats = figures["fig03"].meta["features"]
             lines += ["Extrema of the stationary receptances (10 Hz-5 kHz): " + ", ".join(

@@ -22,6 +22,7 @@ class TableData:
     header: list
     rows: list = field(default_factory=list)
     notes: list = field(default_factory=list)
+    labels: list = field(default_factory=list)  # Markdown column titles (default: the CSV header)
 
     def write(self, folder: Path) -> list[Path]:
         folder = Path(folder)
@@ -38,10 +39,11 @@ class TableData:
     def markdown(self) -> str:
         def cell(v):
             if isinstance(v, float):
-                return f"{v:.3g}" if abs(v) < 100 else f"{v:.0f}"
+                return f"{v:#.3g}" if abs(v) < 100 else f"{v:.0f}"
             return str(v)
 
-        lines = [f"**{self.title}**", "", "| " + " | ".join(self.header) + " |",
+        labels = self.labels or self.header
+        lines = [f"**{self.title}**", "", "| " + " | ".join(labels) + " |",
                  "|" + "|".join("---" for _ in self.header) + "|"]
         lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in self.rows]
         if self.notes:
@@ -61,12 +63,14 @@ def first_components(result, count: int = 3) -> list:
 def table2(cases: Cases) -> TableData:
     t = TableData("table2", "Table 2. First three components of the smooth-rail wheel/rail force, % of the static load",
                   ["speed_m_s", "component", "frequency_hz", "fourail_percent", "paper_percent",
-                   "relative_difference_percent"])
+                   "relative_difference_percent"],
+                  labels=["Speed [m/s]", "Component", "Frequency [Hz]", "fourail [%]", "Paper [%]",
+                          "Relative difference [%]"])
     for c in TABLE2_SPEEDS:
         for i, (f, ours) in enumerate(first_components(cases.smooth(c)), start=1):
             paper = PAPER_TABLE2[c][i - 1]
             rel = 100.0 * (ours - paper) / paper if paper else "n/a (paper 0.0)"
-            t.rows.append([c, i, f, ours, paper, rel])
+            t.rows.append([c, i, f, ours, f"{paper:.1f}", rel])  # the paper's value as printed
     t.notes.append("Component i is at i times the sleeper-passing frequency c/L; amplitude 2|P| of the single-sided "
                    "series P(t) = W + sum A_f cos(2 pi f t + phase). Paper values as printed (one decimal).")
     return t
@@ -76,7 +80,9 @@ def table3(cases: Cases) -> TableData:
     K = cases.settings.harmonics
     L = cases.sleeper_spacing
     t = TableData("table3", "Table 3. Wavelength and (k, N, n) of Eq. (8), L/lambda = k + n/N",
-                  ["frequency_hz", "speed_m_s", "wavelength_m", "fourail_k_N_n", "paper_k_N_n", "agree"])
+                  ["frequency_hz", "speed_m_s", "wavelength_m", "fourail_k_N_n", "paper_k_N_n", "agree"],
+                  labels=["Frequency [Hz]", "Speed [m/s]", "Wavelength [m]", "fourail (k, N, n)",
+                          "Paper (k, N, n)", "Agree"])
     for f in TABLE3_FREQUENCIES:
         for c in TABLE3_SPEEDS:
             lam = c / f
