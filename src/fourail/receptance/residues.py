@@ -287,8 +287,9 @@ class _Problem:
         # around the poles of kappa (sleeper resonance): extra zeros of 1 + kappa S
         for wk in br.support_poles():
             uk = (self.sigma * self.W0 - wk) / self.c
-            ring = uk + 0.15 * b0 * np.exp(2j * np.pi * np.arange(6) / 6)
-            seeds.append(np.concatenate([[uk], ring]))
+            ang = np.exp(2j * np.pi * np.arange(12) / 12)
+            rings = uk + b0 * np.concatenate([r * ang for r in (0.1, 0.25, 0.45, 0.7)])
+            seeds.append(np.concatenate([[uk], rings]))
         return np.concatenate(seeds)
 
     def newton(self, br: _Branch, u, iters: int = 40):
