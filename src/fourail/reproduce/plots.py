@@ -146,7 +146,9 @@ def _fig_history(fd, ax, L, dynamic: bool):
                 textcoords="offset points", fontsize=8, color="0.4")
     ax.set_ylabel("Dynamic wheel/rail force [kN]" if dynamic else "Wheel/rail force [kN]")
     # below the axes: the histories fill the whole frame (Figs. 10-11 oscillate over the full height)
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, frameon=False)
+    entries = len(ax.get_legend_handles_labels()[0])
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4 if entries <= 4 else 3,
+              frameon=False)
 
 
 def _fig09(fd, ax, L):
