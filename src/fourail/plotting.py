@@ -54,10 +54,18 @@ def save(fig, path: str | Path, dpi: int = 150) -> Path:
 
 
 def mark_sleepers(ax, x0: float, x1: float, spacing: float) -> None:
-    """Dotted vertical lines at the sleepers ``j*spacing`` within ``[x0, x1]``, labelled once."""
+    """Sleepers ``j*spacing`` within ``[x0, x1]``: dashed lines and triangles on the axis, labelled once.
+
+    The x-range is padded by 3% so that sleepers at the ends stay visible.
+    """
     j0, j1 = int(np.ceil(x0 / spacing - 1e-9)), int(np.floor(x1 / spacing + 1e-9))
-    for i, j in enumerate(range(j0, j1 + 1)):
-        ax.axvline(j * spacing, color="0.5", lw=0.8, ls=":", label="sleeper" if i == 0 else None)
+    xs = np.arange(j0, j1 + 1) * spacing
+    for x in xs:
+        ax.axvline(x, color="0.45", lw=0.9, ls="--", zorder=0)
+    ax.plot(xs, np.zeros_like(xs), marker="^", ms=9, color="0.3", ls="none", clip_on=False,
+            transform=ax.get_xaxis_transform(), label="sleeper", zorder=5)
+    pad = 0.03 * (x1 - x0)
+    ax.set_xlim(x0 - pad, x1 + pad)
 
 
 def plot_force_spectrum(result, wheels: Sequence[int] | None = None, ax=None, labels: Sequence[str] | None = None,
@@ -96,7 +104,7 @@ def plot_position_history(result, bays: int = 1, wheels: Sequence[int] | None = 
     mark_sleepers(ax, x[0], x[-1], L)
     ax.set_xlabel("Position of the wheel along the track x [m] (sleepers at x = jL)")
     ax.set_ylabel("Dynamic force [kN]" if dynamic_only else "Wheel/rail force [kN]")
-    ax.set_xlim(x[0], x[-1])
+    ax.set_title(f"Wheel/rail force position-history, {result.speed:g} m/s")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize="small")
     return fig
