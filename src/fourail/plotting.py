@@ -14,6 +14,7 @@ from typing import Sequence
 import numpy as np
 
 __all__ = [
+    "pyplot",
     "save",
     "plot_force_spectrum",
     "plot_position_history",
@@ -21,6 +22,11 @@ __all__ = [
     "plot_receptance",
     "mark_sleepers",
 ]
+
+
+def pyplot():
+    """``matplotlib.pyplot`` with a non-interactive backend (imported on first use)."""
+    return _mpl()
 
 
 def _mpl():

@@ -229,10 +229,8 @@ class InteractionResult:
         """
         l = self._wheel_index(wheel)
         s = self.solver
-        blk = s.block(0.0)
-        keep = blk.keep
-        b0 = s.track.beta0
-        z = blk.axle_rhs[l] * np.exp(-1j * keep * b0 * s.positions[l])
+        keep, rhs = s.axle_load_excitation()
+        z = rhs[l] * np.exp(-1j * keep * s.track.beta0 * s.positions[l])
         pos = keep > 0
         return keep[pos], z[pos]
 

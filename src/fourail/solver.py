@@ -182,6 +182,19 @@ class InteractionSolver:
         self._blocks[key] = blk
         return blk
 
+    def axle_load_excitation(self) -> tuple[np.ndarray, np.ndarray]:
+        """Moving-axle-load excitation of Eq. (20), ``-sum_j r^{lj}_{-k}(0) W_j`` [m].
+
+        Returns
+        -------
+        orders : numpy.ndarray
+            ``k = -K..K`` without 0.
+        excitation : numpy.ndarray
+            Complex, shape ``(M, 2K)``: the right-hand side of wheel ``l`` at order ``k``.
+        """
+        blk = self.block(0.0)
+        return blk.keep.copy(), blk.axle_rhs.copy()
+
     # -- solving ------------------------------------------------------------
     def solve(self, roughness: Roughness | None = None, *, axle_load: bool = True):
         """Solve for the force coefficients with roughness `roughness`.

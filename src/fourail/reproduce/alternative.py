@@ -70,9 +70,8 @@ def alternative_checks(cases: Cases) -> list[Check]:
     W = cases.wheels("single")[0].static_load
     txt, first = [], []
     for c in TABLE2_SPEEDS:
-        blk = cases.solver(c).block(0.0)
-        keep = blk.keep
-        r = -blk.axle_rhs[0] / W  # r_{-k}(0), k in keep
+        keep, rhs = cases.solver(c).axle_load_excitation()
+        r = -rhs[0] / W  # r_{-k}(0), k in keep
         ratio = [abs(r[keep == k][0]) / abs(a[k + K]) for k in (1, 2, 3)]
         first.append(ratio[0])
         txt.append(f"{c:g} m/s: " + _fmt(ratio, "{:.2f}", ", "))
@@ -113,9 +112,9 @@ def damping_convention_check(cases: Cases, kind: str = "constant") -> Check:
     for c in TABLE2_SPEEDS:
         solver = InteractionSolver(track, wheel, c, K, rtol=s.rtol, extra_segments=s.extra_segments)
         res = solver.solve()
-        blk = solver.block(0.0)
-        r = -blk.axle_rhs[0] / W
-        ratios.append([abs(r[blk.keep == k][0]) / abs(a[k]) for k in (1, 2, 3)])
+        keep, rhs = solver.axle_load_excitation()
+        r = -rhs[0] / W
+        ratios.append([abs(r[keep == k][0]) / abs(a[k]) for k in (1, 2, 3)])
         comps.append([v for _, v in first_components(res)])
         cases.log(f"  damping convention '{kind}', {c:g} m/s solved")
     method = [[v for _, v in first_components(cases.smooth(c))] for c in TABLE2_SPEEDS]

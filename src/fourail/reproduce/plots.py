@@ -38,7 +38,7 @@ FIGSIZE = (7.2, 4.4)
 def _plt():
     from .. import plotting
 
-    return plotting._mpl()
+    return plotting.pyplot()
 
 
 def _new(title: str, figsize=FIGSIZE):
