@@ -76,10 +76,9 @@ def test_harmonic_roughness_from_frequency(case, tmp_path, capsys):
 @pytest.mark.parametrize(
     "text, message",
     [
-        ('[track]\ndamping = "hysteretic"\n', "viscous"),
         ("[motion]\nspeed = -3.0\n", "speed"),
         ("[motion]\nvelocity = 3.0\n", "velocity"),
-        ("[[wheels]]\nmass = -1.0\n", "wheel.mass"),
+        ("[[wheels]]\nmass = -1.0\n", "wheels[0].mass"),
         ('[roughness]\ntype = "harmonic"\namplitude = 1e-6\n', "wavelength"),
     ],
 )
@@ -89,6 +88,19 @@ def test_bad_case_exits_with_a_one_line_message(tmp_path, capsys, text, message)
     assert main(["simulate", str(path)]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1 + err.count("fourail simulate:")
+
+
+def test_case_file_damping_is_replaced_by_viscous_with_a_note(tmp_path):
+    """The time-domain model represents only viscous damping: other conventions are replaced, and said so."""
+    from fourail.cli.simulate import read_case
+
+    path = tmp_path / "c.toml"
+    path.write_text('[track]\ndamping = "hysteretic"\ndamping_reference_frequency = 500.0\n')
+    case = read_case(str(path))
+    assert case["track"].damping.kind == "viscous"
+    assert case["track"].damping.reference_frequency == 500.0
+    assert case["notes"] and "viscous" in case["notes"][0]
+    assert read_case(None)["track"].damping.kind == "viscous"
 
 
 def test_result_plot_and_csv(tmp_path):

@@ -72,10 +72,13 @@ def crosscheck(case, *, threshold: float = 1e-3, report=None) -> dict:
     n_harm = int(math.floor(fmax / f1 + 1e-9))
     if report:
         report(f"Fourier series: {t_fs:.2f} s; time-domain model up to {n_harm} x {f1:.4g} Hz ...")
-    settings = TimeDomainSettings(**({"elements_per_bay": 20} | dict(case.timedomain)))
+    from .simulate import timedomain_options
+
+    options, periods, _ = timedomain_options(dict(case.timedomain))
+    settings = TimeDomainSettings(**({"elements_per_bay": 20} | options))
     t1 = time.perf_counter()
     td = simulate(track, case.wheels, case.speed, roughness=None if case.roughness.is_smooth() else case.roughness,
-                  contact="linear", fundamental_frequency=f1, settings=settings,
+                  contact="linear", fundamental_frequency=f1, settings=settings, periods=periods,
                   progress=_progress_printer() if report else None)
     t_td = time.perf_counter() - t1
     harm = td.harmonics(f1, n_harm)

@@ -1,8 +1,9 @@
 """``fourail simulate``: time-domain simulation of wheels rolling over the track.
 
-Reads a small case file (``[track]``, ``[[wheels]]``, ``[motion]``,
-``[roughness]``, optional ``[timedomain]``); without one it runs the default
-case: one paper wheel at 40 m/s on a smooth rail, viscous damping.
+Reads the same case files as ``fourail run`` (plus an optional
+``[timedomain]`` table); without one it runs the default case of ``fourail
+run``: one paper wheel at 40 m/s on a smooth rail, with viscous damping (the
+only convention a time-domain model represents exactly).
 """
 
 from __future__ import annotations
@@ -14,10 +15,8 @@ import sys
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..config import check_keys, read_toml, track_from_mapping
-from ..presets import load_preset
+from ..config import check_keys
 from ..validation import InputError
-from ..wheel import Wheel
 
 EXAMPLES = """\
 examples:
@@ -25,18 +24,13 @@ examples:
   fourail simulate case.toml --contact hertz --json
   fourail simulate --speed 80 --out results/
 
-case file (every section optional):
-  [track]       preset = "paper", overrides as for `fourail run` (damping must be "viscous")
-  [[wheels]]    position, mass, static_load, contact_stiffness
-  [motion]      speed = 40.0
-  [roughness]   type = "smooth" | "harmonic"; amplitude [m], wavelength [m] or frequency [Hz], phase [rad]
+case file: as for `fourail run` (damping other than "viscous" is replaced by
+"viscous" with its reference frequency), plus
   [timedomain]  elements_per_bay, max_frequency [Hz], steps_per_period, lead_in_time [s],
                 fine_lead_in_time [s], lead_in_max_frequency [Hz], margin_bays, absorbing_bays,
                 periods, harmonics
 """
 
-_TOP_KEYS = {"track", "wheels", "motion", "roughness", "timedomain", "solver", "title", "description"}
-_WHEEL_KEYS = {"position", "mass", "static_load", "contact_stiffness"}
 _SETTINGS_KEYS = (
     "elements_per_bay", "max_frequency", "steps_per_period", "lead_in_time", "fine_lead_in_time",
     "lead_in_max_frequency", "margin_bays",
@@ -71,56 +65,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     return p
 
 
-# -- case reading (kept separate so that it can be replaced by the shared case reader) ----
-def read_case(path: str | None) -> dict[str, Any]:
-    """Case for the time-domain model from a TOML file (or the default case when `path` is None).
-
-    Returns
-    -------
-    dict
-        ``track``, ``wheels``, ``speed``, ``roughness`` (spec or None),
-        ``settings`` (keyword arguments of `TimeDomainSettings`), ``periods``, ``harmonics``.
-    """
-    data: Mapping[str, Any] = {} if path is None else read_toml(path)
-    check_keys("case", data, _TOP_KEYS)
-    track_spec = dict(data.get("track", {}))
-    if not isinstance(track_spec, dict):
-        raise InputError("[track] must be a table")
-    track_spec.setdefault("damping", "viscous")
-    track = track_from_mapping(track_spec)
-
-    preset_wheel = load_preset(track_spec.get("preset", "paper")).get("wheel") or load_preset("paper")["wheel"]
-    wheel_specs = data.get("wheels", [{}])
-    if not isinstance(wheel_specs, list) or not wheel_specs:
-        raise InputError("[[wheels]] must be a non-empty array of tables")
-    wheels = []
-    for i, spec in enumerate(wheel_specs):
-        check_keys(f"wheels[{i}]", spec, _WHEEL_KEYS)
-        values = {k: preset_wheel[k] for k in ("mass", "static_load", "contact_stiffness")}
-        values["position"] = 0.0
-        values.update(spec)
-        try:
-            wheels.append(Wheel(**values))
-        except InputError as exc:
-            raise InputError(f"wheels[{i}]: {exc}") from None
-
-    motion = data.get("motion", {})
-    check_keys("motion", motion, {"speed"})
-    speed = motion.get("speed", 40.0)
-
-    rough = data.get("roughness", {"type": "smooth"})
-    check_keys("roughness", rough, {"type", "amplitude", "wavelength", "frequency", "phase"})
-    kind = rough.get("type", "smooth")
-    if kind not in ("smooth", "harmonic"):
-        raise InputError(f"roughness.type must be 'smooth' or 'harmonic', got {kind!r}")
-    if kind == "smooth" and set(rough) - {"type"}:
-        raise InputError("roughness: type 'smooth' takes no other keys")
-    if kind == "harmonic":
-        if ("wavelength" in rough) == ("frequency" in rough):
-            raise InputError("roughness: give exactly one of wavelength [m] or frequency [Hz]")
-        if "amplitude" not in rough:
-            raise InputError("roughness: type 'harmonic' needs amplitude [m]")
-    td = data.get("timedomain", {})
+# -- case reading: the shared case reader plus the [timedomain] table ------------------
+def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | None, int | None]:
+    """``[timedomain]`` table -> (`TimeDomainSettings` keyword arguments, periods, harmonics)."""
     check_keys("timedomain", td, _TD_KEYS)
     settings = {k: td[k] for k in _SETTINGS_KEYS if k in td}
     if "absorbing_bays" in td:
@@ -131,30 +78,59 @@ def read_case(path: str | None) -> dict[str, Any]:
         settings["absorbing_layer"] = AbsorbingLayer(
             bays=td["absorbing_bays"], mass_damping=layer.mass_damping, stiffness_damping=layer.stiffness_damping
         )
+    return settings, td.get("periods"), td.get("harmonics")
+
+
+def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
+    """Case for the time-domain model (the default case of ``fourail run`` when `path` is None).
+
+    The case file is read by the shared reader (`fourail.config.load_case`);
+    the time-domain model represents only ``viscous`` damping, so another
+    damping convention is replaced by it (keeping its reference frequency).
+
+    Returns
+    -------
+    dict
+        ``track``, ``wheels``, ``speed``, ``roughness`` (a Roughness or None),
+        ``settings`` (keyword arguments of `TimeDomainSettings`), ``periods``,
+        ``harmonics``, ``notes`` (what was changed).
+    """
+    from ..config import load_case
+
+    case = load_case(path, speed=speed)
+    notes = []
+    track = case.track
+    if track.damping.kind != "viscous":
+        notes.append(
+            f"damping '{track.damping.kind}' replaced by 'viscous' (reference frequency "
+            f"{track.damping.reference_frequency:g} Hz): the time-domain model uses exact dashpots"
+        )
+        track = track.with_damping("viscous")
+    settings, periods, harmonics = timedomain_options(dict(case.timedomain))
     return {
         "track": track,
-        "wheels": wheels,
-        "speed": speed,
-        "roughness": dict(rough) if kind == "harmonic" else None,
+        "wheels": list(case.wheels),
+        "speed": case.speed,
+        "roughness": None if case.roughness.is_smooth() else case.roughness,
         "settings": settings,
-        "periods": td.get("periods"),
-        "harmonics": td.get("harmonics"),
+        "periods": periods,
+        "harmonics": harmonics,
+        "notes": notes,
     }
 
 
-def _roughness(spec: Mapping[str, Any] | None, speed: float):
-    from ..timedomain import HarmonicRoughness
+def _highest_roughness_frequency(roughness, track, speed: float) -> float:
+    """Highest frequency [Hz] at which the roughness excites the wheel (0 for a smooth rail)."""
+    if roughness is None:
+        return 0.0
+    import numpy as np
 
-    if spec is None:
-        return None
-    if "frequency" in spec:
-        f = spec["frequency"]
-        if not (isinstance(f, (int, float)) and math.isfinite(f) and f > 0):
-            raise InputError(f"roughness.frequency must be a finite number > 0 Hz, got {f!r}")
-        wavelength = speed / f
-    else:
-        wavelength = spec["wavelength"]
-    return HarmonicRoughness(amplitude=spec["amplitude"], wavelength=wavelength, phase=spec.get("phase", 0.0))
+    L = track.sleeper_spacing
+    Z = roughness.coefficients(L, 400)
+    N = Z.shape[0]
+    k = np.arange(-400, 401)
+    f = np.abs(k[None, :] + np.arange(N)[:, None] / N) * speed / L
+    return float(f[Z != 0].max()) if np.any(Z) else 0.0
 
 
 class _Progress:
@@ -180,23 +156,25 @@ def run(args: argparse.Namespace) -> int:
     """Run ``fourail simulate``; returns the exit code."""
     from ..timedomain import SimulationError, TimeDomainSettings, simulate
 
-    case = read_case(args.case)
-    speed = case["speed"] if args.speed is None else args.speed
-    if not (isinstance(speed, (int, float)) and math.isfinite(speed) and speed > 0):
-        raise InputError(f"motion.speed must be a finite number > 0 m/s, got {speed!r}")
+    case = read_case(args.case, args.speed)
+    speed = case["speed"]
+    for note in case["notes"]:
+        print(f"fourail simulate: {note}", file=sys.stderr)
     n_harm = case["harmonics"] if args.harmonics is None else args.harmonics
     if n_harm is not None and (not isinstance(n_harm, int) or isinstance(n_harm, bool) or n_harm < 1):
         raise InputError(f"harmonics must be an integer >= 1, got {n_harm!r}")
     settings = TimeDomainSettings(**case["settings"])
-    roughness = _roughness(case["roughness"], speed)
+    roughness = case["roughness"]
     if n_harm is None:
         n_harm = 8
         if roughness is not None:
-            f1 = speed / (roughness.period_bays(case["track"].sleeper_spacing) * case["track"].sleeper_spacing)
-            n_harm = max(8, int(math.ceil(1.5 * (speed / roughness.wavelength) / f1)))
+            L = case["track"].sleeper_spacing
+            f1 = speed / (roughness.period_bays(L) * L)
+            fz = _highest_roughness_frequency(roughness, case["track"], speed)
+            n_harm = max(8, int(math.ceil(1.5 * fz / f1)))
     print(
         f"fourail simulate: {len(case['wheels'])} wheel(s) at {speed:g} m/s, {args.contact} contact, "
-        f"{'smooth rail' if roughness is None else f'roughness {roughness.amplitude:g} m at {roughness.wavelength:g} m'}",
+        f"{'smooth rail' if roughness is None else type(roughness).__name__.lower() + ' roughness'}",
         file=sys.stderr,
     )
     try:
