@@ -293,38 +293,52 @@ class _Problem:
         return np.concatenate(seeds)
 
     def newton(self, br: _Branch, u, iters: int = 40):
+        """Refine the seeds `u` to zeros of ``P`` (duplicates merged)."""
         u = np.asarray(u, dtype=complex).copy()
-        active = np.ones(u.shape, bool)
-        for _ in range(iters):
-            if not np.any(active):
+        b0, L, c = self.b0, self.L, self.c
+        converged = []
+        for it in range(iters):
+            if u.size == 0:
                 break
-            ua = u[active]
-            P, dP = self.dP_du(br, ua, radius=0.5, points=4)
+            om = self.omega(u)
+            C = np.cos(u * L)
+            P, dPdC = br.dispersion(om, C)
+            h = 1e-7 * (1.0 + np.abs(om))
+            dPdw = (br.dispersion(om + h, C)[0] - P) / h
+            dP = dPdC * (-L * np.sin(u * L)) - c * dPdw
             step = P / dP
             step = np.where(np.isfinite(step), step, 0.0)
-            # limit the step to a fraction of a zone
-            big = np.abs(step) > 0.25 * self.b0
-            step = np.where(big, step / np.abs(step) * 0.25 * self.b0, step)
-            u[active] = ua - step
-            idx = np.nonzero(active)[0]
-            done = np.abs(step) < 1e-13 * (1.0 + np.abs(ua))
-            active[idx[done]] = False
-        ok = ~active
-        P = self.P(br, u[ok])
-        _, dP = self.dP_du(br, u[ok])
-        good = np.abs(P) <= 1e-9 * np.abs(dP) * self.b0
-        return u[ok][good]
+            big = np.abs(step) > 0.25 * b0
+            step = np.where(big, step / np.abs(step) * 0.25 * b0, step)
+            u = u - step
+            done = np.abs(step) < 1e-12 * (1.0 + np.abs(u))
+            converged.append(u[done])
+            u = u[~done]
+            if it in (3, 8):
+                u = _unique(u, 1e-6 * b0)
+        roots = _unique(np.concatenate(converged), 1e-7 * b0)
+        P = self.P(br, roots)
+        _, dP = self.dP_du(br, roots)
+        good = np.abs(P) <= 1e-9 * np.abs(dP) * b0
+        return roots[good]
 
 
 def _unique(u: np.ndarray, tol: float) -> np.ndarray:
-    if u.size == 0:
+    """`u` with points closer than `tol` to an earlier one removed."""
+    if u.size < 2:
         return u
-    u = u[np.lexsort((u.imag, u.real))]
-    keep = [u[0]]
-    for v in u[1:]:
-        if np.min(np.abs(np.asarray(keep[-8:]) - v)) > tol:
-            keep.append(v)
-    return np.array(keep)
+    u = u[np.argsort(u.real)]
+    keep = np.ones(u.size, bool)
+    # compare with the next few neighbours in the real-part order
+    for shift in range(1, 9):
+        if shift >= u.size:
+            break
+        near = np.abs(u[shift:] - u[:-shift]) < tol
+        close_re = (u[shift:].real - u[:-shift].real) < tol
+        keep[shift:][near & keep[:-shift]] = False
+        if not np.any(close_re):
+            break
+    return u[keep]
 
 
 def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float, float],
@@ -414,22 +428,31 @@ def _w(pr: _Problem, br: _Branch, u: np.ndarray) -> np.ndarray:
     om = pr.omega(u)
     with np.errstate(all="ignore"):
         C = np.cos(u * pr.L)
-    A1, A2, C1, C2 = br.lattice(om)
+        A1, A2, C1, C2 = br.lattice(om)
+        S = A1 / (C1 - C) + A2 / (C2 - C)
     N, Ds = br.support(om)
     kappa = N / (Ds * pr.L)
-    with np.errstate(all="ignore"):
-        S = A1 / (C1 - C) + A2 / (C2 - C)
     # far from the real axis cos uL overflows and S vanishes exponentially
     S = np.where(np.abs(np.imag(u)) * pr.L > 600.0, 0.0, S)
     return -kappa / (1.0 + kappa * S)
 
 
-def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 48, scale: float = 4.0):
-    """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity."""
+def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 12, t_max: float = 2.0**18):
+    """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity.
+
+    The integrand decays like ``t^-2`` beyond ``|u0 + k beta0|``, a scale that
+    differs from column to column, so ``t`` is split into panels growing by a
+    factor 2 (Gauss-Legendre on each) from ``0.5`` to `t_max`, and the rest is
+    mapped by ``t = t_max/(1 - tau)``.
+    """
     x, wg = np.polynomial.legendre.leggauss(nodes)
+    edges = np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])
+    a, b = edges[:-1, None], edges[1:, None]
+    t = (0.5 * (a + b) + 0.5 * (b - a) * x).ravel()
+    wt = (0.5 * (b - a) * wg).ravel()
     tau = 0.5 * (x + 1.0)
-    t = scale * tau / (1.0 - tau)
-    wt = 0.5 * wg * scale / (1.0 - tau) ** 2
+    t = np.concatenate([t, edges[-1] / (1.0 - tau)])
+    wt = np.concatenate([wt, 0.5 * wg * edges[-1] / (1.0 - tau) ** 2])
     return u0 + 1j * direction * t, 1j * direction * wt
 
 

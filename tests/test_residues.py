@@ -1,0 +1,140 @@
+"""Residue evaluation of the moving-load receptance blocks against the quadrature."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import fourail
+from fourail.receptance.beam import BeamProperties, receptance
+from fourail.receptance.moving import _free_tail, receptance_block
+from fourail.receptance.residues import count_zeros, floquet_poles, residue_block
+
+OFFSETS = (0.0, 3.3, -3.3)
+IDX = np.arange(-3, 4)
+
+
+def _track(kind: str, theory: str = "timoshenko"):
+    track = fourail.paper_track(damping=kind)
+    if theory != "timoshenko":
+        track = dataclasses.replace(track, rail=dataclasses.replace(track.rail, theory=theory))
+    return track
+
+
+def _rel_err(E, ref):
+    return np.max(np.abs(E - ref), axis=(1, 2)) / np.max(np.abs(ref))
+
+
+@pytest.mark.parametrize("kind", ["hysteretic", "constant"])
+@pytest.mark.parametrize("speed", [20.0, 40.0, 80.0])
+@pytest.mark.parametrize("sigma", [0.0, 1e-4, 0.25, 0.5, 0.75])
+def test_matches_quadrature_timoshenko(kind, speed, sigma):
+    track = _track(kind)
+    ref = receptance_block(track, speed, sigma, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
+    E = residue_block(track, speed, sigma, IDX, IDX, OFFSETS)
+    assert E.shape == ref.shape
+    assert np.all(_rel_err(E, ref) < 2e-9)
+
+
+@pytest.mark.parametrize("kind", ["hysteretic", "constant"])
+@pytest.mark.parametrize("speed,sigma", [(20.0, 0.5), (40.0, 0.0), (80.0, 1e-4), (80.0, 0.75)])
+def test_matches_quadrature_euler_bernoulli(kind, speed, sigma):
+    track = _track(kind, "euler-bernoulli")
+    ref = receptance_block(track, speed, sigma, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
+    E = residue_block(track, speed, sigma, IDX, IDX, OFFSETS)
+    assert np.all(_rel_err(E, ref) < 2e-9)
+
+
+def test_rectangular_block_and_order_of_indices():
+    track = _track("hysteretic")
+    rows, cols = np.array([3, -2, 0, 5]), np.array([1, -4, 0])
+    ref = receptance_block(track, 40.0, 0.25, rows, cols, (0.0, -1.2), rtol=1e-9, extra_segments=60)
+    E = residue_block(track, 40.0, 0.25, rows, cols, (0.0, -1.2))
+    assert np.all(_rel_err(E, ref) < 2e-9)
+
+
+def _exact_free_tail(track, speed, Omega, beta_lo, beta_hi):
+    """Free-rail tail at d = 0 integrated numerically with the exact moduli."""
+    x, wg = np.polynomial.legendre.leggauss(4000)
+    tau = 0.5 * (x + 1.0)
+    total = 0.0
+    for B, sg in ((beta_hi, 1.0), (-beta_lo, -1.0)):
+        beta = sg * B / (1.0 - tau)
+        jac = 0.5 * B / (1.0 - tau) ** 2
+        bp = BeamProperties(track, Omega - beta * speed)
+        total += np.sum(receptance(bp, beta) * jac * wg)
+    return total / (2.0 * math.pi)
+
+
+@pytest.mark.parametrize("theory", ["timoshenko", "euler-bernoulli"])
+def test_viscous_damping(theory):
+    """Viscous damping; at d = 0 the quadrature's free tail (moduli frozen at the
+    cut-off) is replaced by the exact tail for the comparison of the diagonal."""
+    track = _track("viscous", theory)
+    idx = np.arange(0, 1)
+    speed, sigma, extra = 80.0, 0.25, 60
+    ref = receptance_block(track, speed, sigma, idx, idx, OFFSETS, rtol=1e-9, extra_segments=extra)
+    E = residue_block(track, speed, sigma, idx, idx, OFFSETS, extra_segments=extra)
+    scale = np.max(np.abs(ref))
+    b0 = track.beta0
+    for i, m in enumerate(idx):
+        Om = (m + sigma) * b0 * speed
+        hi = (m - idx.min() + extra + 0.5) * b0
+        lo = (m - idx.max() - extra - 0.5) * b0
+        ref[0, i, i] += _exact_free_tail(track, speed, Om, lo, hi) - _free_tail(track, speed, Om, lo, hi, 0.0)
+    assert np.all(np.max(np.abs(E - ref), axis=(1, 2)) / scale < 2e-9)
+
+
+@pytest.mark.parametrize("kind,sign", [("hysteretic", 1), ("hysteretic", -1), ("viscous", 0), ("constant", 0)])
+@pytest.mark.parametrize("speed", [20.0, 80.0])
+def test_no_floquet_pole_missed(kind, sign, speed):
+    """Argument principle on each zone: as many zeros of P as poles found."""
+    track = _track(kind)
+    b0 = track.beta0
+    sigma = 0.3
+    zones = list(range(-40, 41, 7))
+    # the zones around the sleeper-resonance poles of kappa, where extra zeros appear
+    from fourail.receptance.residues import _Branch
+
+    for wk in _Branch(track, sign).support_poles():
+        uk = (sigma * b0 * speed - wk) / speed
+        zones += [int(round(uk.real / b0)) + j for j in (-1, 0, 1)]
+    poles = floquet_poles(track, speed, sigma, (-45.5 * b0, 45.5 * b0), sign)
+    for n in sorted(set(zones)):
+        lo, hi = (n - 0.5) * b0, (n + 0.5) * b0
+        sel = (poles.real >= lo) & (poles.real < hi)
+        for y0, y1 in ((1e-9, 50.0), (-50.0, -1e-9)):
+            found = int(np.count_nonzero(sel & (poles.imag > y0) & (poles.imag < y1)))
+            assert found == count_zeros(track, speed, sigma, lo, hi, y0, y1, sign, points=400), (n, y0)
+
+
+def test_zeros_near_the_sleeper_resonance_exist():
+    """The pitfall is real: zeros near the kappa pole lie off the stationary branches."""
+    track = _track("viscous")
+    speed, sigma = 40.0, 0.25
+    from fourail.receptance.residues import _Branch
+
+    wk = _Branch(track, 0).support_poles()
+    uk = (sigma * track.beta0 * speed - wk) / speed
+    poles = floquet_poles(track, speed, sigma, (-30 * track.beta0, 30 * track.beta0))
+    dist = np.min(np.abs(poles[:, None] - uk[None, :]), axis=0)
+    assert np.all(dist < 0.5 * track.beta0)
+
+
+@pytest.mark.parametrize("kind", ["hysteretic", "constant"])
+def test_both_closures_agree(kind):
+    track = _track(kind)
+    _, info = residue_block(track, 40.0, 0.25, IDX, IDX, (0.0,), return_info=True)
+    assert info.closure_difference < 1e-10
+    assert info.poles > 400
+
+
+def test_solver_block_k50():
+    track = _track("hysteretic")
+    idx = np.arange(-50, 51)
+    ref = receptance_block(track, 40.0, 0.0, idx, idx, (0.0,), rtol=1e-9, extra_segments=60)
+    E = residue_block(track, 40.0, 0.0, idx, idx, (0.0,))
+    assert _rel_err(E, ref)[0] < 2e-9
