@@ -307,20 +307,17 @@ class _Problem:
             dPdw = (br.dispersion(om + h, C)[0] - P) / h
             dP = dPdC * (-L * np.sin(u * L)) - c * dPdw
             step = P / dP
-            step = np.where(np.isfinite(step), step, 0.0)
+            finite = np.isfinite(step)
+            u, step = u[finite], step[finite]
             big = np.abs(step) > 0.25 * b0
             step = np.where(big, step / np.abs(step) * 0.25 * b0, step)
             u = u - step
             done = np.abs(step) < 1e-12 * (1.0 + np.abs(u))
             converged.append(u[done])
             u = u[~done]
-            if it in (3, 8):
+            if it in (1, 4, 9):
                 u = _unique(u, 1e-6 * b0)
-        roots = _unique(np.concatenate(converged), 1e-7 * b0)
-        P = self.P(br, roots)
-        _, dP = self.dP_du(br, roots)
-        good = np.abs(P) <= 1e-9 * np.abs(dP) * b0
-        return roots[good]
+        return _unique(np.concatenate(converged), 1e-7 * b0)
 
 
 def _unique(u: np.ndarray, tol: float) -> np.ndarray:
@@ -437,7 +434,16 @@ def _w(pr: _Problem, br: _Branch, u: np.ndarray) -> np.ndarray:
     return -kappa / (1.0 + kappa * S)
 
 
-def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 12, t_max: float = 2.0**18):
+_GL_CACHE: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
+    if n not in _GL_CACHE:
+        _GL_CACHE[n] = np.polynomial.legendre.leggauss(n)
+    return _GL_CACHE[n]
+
+
+def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 8, t_max: float = 2.0**18):
     """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity.
 
     The integrand decays like ``t^-2`` beyond ``|u0 + k beta0|``, a scale that
@@ -445,7 +451,7 @@ def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 12, t_max: float
     factor 2 (Gauss-Legendre on each) from ``0.5`` to `t_max`, and the rest is
     mapped by ``t = t_max/(1 - tau)``.
     """
-    x, wg = np.polynomial.legendre.leggauss(nodes)
+    x, wg = _gauss_legendre(nodes)
     edges = np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])
     a, b = edges[:-1, None], edges[1:, None]
     t = (0.5 * (a + b) + 0.5 * (b - a) * x).ravel()
@@ -579,9 +585,22 @@ def residue_block(
         real = None
     else:
         ua, ub = -0.5 * b0, 1.5 * b0
+        # For sigma = 0 or 1/2, u -> 2 sigma beta0 - conj(u) maps omega to
+        # -conj(omega) and cos uL to conj(cos uL): the poles of F_- are the
+        # mirror images of those of F_+, so only one branch is searched.
+        mirror = sigma in (0.0, 0.5)
+        shift = 2.0 * sigma * b0
+        left = None
         for sign, rng in ((1, (u_lo, ua)), (-1, (ub, u_hi))):
             br = _Branch(track, sign)
-            up = _find_poles(pr, br, rng)
+            if sign == 1 and mirror:
+                left = _find_poles(pr, br, (min(u_lo, shift - u_hi), ua))
+                up = left[left.real >= u_lo]
+            elif sign == -1 and mirror:
+                up = shift - np.conj(left)
+                up = np.sort_complex(up[(up.real >= ub) & (up.real < u_hi)])
+            else:
+                up = _find_poles(pr, br, rng)
             res = _residues(pr, br, up)
             n_poles += up.size
             for h in (1, -1):
@@ -593,22 +612,25 @@ def residue_block(
                 pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
         real = _real_part(track, c, sigma, index, np.array([0, -1]), rtol)
 
+    jd = np.nonzero(diag)[1]
+
     def assemble(h: int, d: float) -> np.ndarray:
         E = np.zeros((rows.size, cols.size), dtype=complex)
+        rho = np.exp(1j * index * b0 * d)
         for u, wts, br, hh, kind in pieces:
             if hh != h or u.size == 0:
                 continue
             Y = _columns(pr, br, u, index)
-            ph = np.exp(1j * (u[:, None] + index[None, :] * b0) * d)
+            # exp(i (u + k beta0) d) = exp(i u d) exp(i k beta0 d)
+            nu = np.exp(1j * u * d) if d != 0.0 else np.ones(u.size)
             if kind == "pole":
-                coef = wts
+                coef = wts * nu
             else:
-                coef = wts * _w(pr, br, u)
+                coef = wts * nu * _w(pr, br, u)
                 # free-rail term on the legs (diagonal)
-                free = (wts[:, None] * Y * ph).sum(axis=0)
-                E[diag] += free[ci][np.nonzero(diag)[1]]
-            X = Y[:, ri] * ph[:, ri] * coef[:, None]
-            E += X.T @ Y[:, ci]
+                free = (wts * nu) @ Y
+                E[diag] += (free * rho)[ci][jd]
+            E += ((Y[:, ri] * coef[:, None]).T @ Y[:, ci]) * rho[ri][:, None]
         if real is not None:
             E += _real_contribution(real, index, rows, cols, ri, ci, b0, d)
         return E
@@ -636,14 +658,23 @@ def _real_contribution(real, index, rows, cols, ri, ci, b0, d):
     rho = np.exp(1j * index * b0 * d)
     E += (X[:, ri] * (wt * nu)[:, None]).T @ A[:, ci]
     free = (A * (wt * nu)[:, None]).sum(axis=0)
-    col_of = {int(m): j for j, m in enumerate(cols)}
-    for n in np.nonzero(uh >= 0)[0]:
-        j = col_of.get(int(s[n]), -1)
-        if j < 0:
-            continue
-        v = A[n, ri] * (wt[n] * fh[n] * nu[n])
-        v[rows == cols[j]] = wt[n] * dh[n] * nu[n]
-        E[:, j] += v
+    # home column (global index s of the node): w a_h a_k and a_h (1 + w a_h)
+    hn = np.nonzero(uh >= 0)[0]
+    pos = np.searchsorted(cols, s[hn]) if np.all(np.diff(cols) > 0) else None
+    if pos is None:
+        col_of = {int(m): j for j, m in enumerate(cols)}
+        jh = np.array([col_of.get(int(v), -1) for v in s[hn]], dtype=int)
+    else:
+        pos = np.clip(pos, 0, cols.size - 1)
+        jh = np.where(cols[pos] == s[hn], pos, -1)
+    hn, jh = hn[jh >= 0], jh[jh >= 0]
+    if hn.size:
+        V = A[hn][:, ri] * (wt[hn] * fh[hn] * nu[hn])[:, None]
+        same = rows[None, :] == s[hn][:, None]
+        V = np.where(same, (wt[hn] * dh[hn] * nu[hn])[:, None], V)
+        M = np.zeros((hn.size, cols.size))
+        M[np.arange(hn.size), jh] = 1.0
+        E += V.T @ M
     E *= rho[ri][:, None]
     diag = rows[:, None] == cols[None, :]
     ii, jj = np.nonzero(diag)
