@@ -127,9 +127,12 @@ def test_zeros_near_the_sleeper_resonance_exist():
 @pytest.mark.parametrize("kind", ["hysteretic", "constant"])
 def test_both_closures_agree(kind):
     track = _track(kind)
-    _, info = residue_block(track, 40.0, 0.25, IDX, IDX, (0.0,), return_info=True)
+    extra = 30
+    _, info = residue_block(track, 40.0, 0.25, IDX, IDX, (0.0,), extra_segments=extra, return_info=True)
     assert info.closure_difference < 1e-10
-    assert info.poles > 400
+    zones = IDX.size + 2 * extra
+    # about two poles per zone in each half plane
+    assert 3.5 * zones < info.poles < 4.5 * zones
 
 
 def test_solver_block_k50():

@@ -73,8 +73,9 @@ nodes enter the same matrix product as the residues.
 segments integrated by `receptance_block` with the same ``extra_segments``
 (``u`` from ``-(k_max + E + 1/2) beta0`` to ``-(k_min - E - 1/2) beta0``).
 Every neglected residue is of order ``|n|^-4`` (``x_k y_m`` both decay like
-``(u + k beta0)^-2``), so the remainder falls like ``E^-3``; the default
-``E = 60`` matches the tight reference.
+``(u + k beta0)^-2``), so the remainder falls like ``E^-3``. Measured on the
+paper's track (40 m/s, ``K = 50``): the block changes by 6e-11 of max|r|
+between ``E = 24`` and ``E = 60``; the default is ``E = 30``.
 
 *Finding the poles.* For a fixed frequency ``P = 0`` is a quadratic in ``C =
 cos uL``; its two roots at three frequencies per zone give seeds
@@ -273,7 +274,7 @@ class _Problem:
     def seeds(self, br: _Branch, zones: np.ndarray) -> np.ndarray:
         b0, L = self.b0, self.L
         out = []
-        for off in (-0.3, 0.05, 0.35):
+        for off in (-0.25, 0.25):
             uc = (zones + off) * b0
             om = self.omega(uc) + 0j
             for C in br.quadratic_roots(om):
@@ -443,7 +444,7 @@ def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
     return _GL_CACHE[n]
 
 
-def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 8, t_max: float = 2.0**18):
+def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 8, t_max: float = 2.0**14):
     """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity.
 
     The integrand decays like ``t^-2`` beyond ``|u0 + k beta0|``, a scale that
@@ -519,7 +520,7 @@ def residue_block(
     cols: ArrayLike | None = None,
     offsets: ArrayLike = (0.0,),
     *,
-    extra_segments: int = 60,
+    extra_segments: int = 30,
     rtol: float = 1e-10,
     return_info: bool = False,
 ):
