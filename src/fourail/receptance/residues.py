@@ -463,21 +463,41 @@ def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 8, t_max: float 
     return u0 + 1j * direction * t, 1j * direction * wt
 
 
-def _real_part(track, speed, sigma, index, segments, rtol):
-    """Direct real-axis quadrature over `segments` (regularised integrand of `moving`).
+def _leg_position(poles: np.ndarray, lo: float, hi: float, candidates: int = 17) -> float:
+    """Abscissa ``x`` in ``[lo, hi]`` of a vertical leg, chosen far from `poles`.
 
-    Returns nodes ``u``, weights ``dq/2pi``, ``X``, ``A`` (as in
-    `moving._Integrand`) and the home data.
+    Maximises over `candidates` equally spaced values the smallest
+    ``hypot(Re p - x, Im p / 4)`` over the poles ``p`` (both half planes):
+    a pole high above the axis matters less, as the leg's integrand is
+    largest near the axis.
+    """
+    xs = np.linspace(lo, hi, candidates)
+    near = poles[(poles.real > lo - 10.0) & (poles.real < hi + 10.0)]
+    if near.size == 0:
+        return float(xs[0])
+    d = np.min(np.hypot(near.real[None, :] - xs[:, None], 0.25 * near.imag[None, :]), axis=1)
+    return float(xs[int(np.argmax(d))])
+
+
+def _real_part(track, speed, sigma, index, u_a, u_b, rtol):
+    """Direct real-axis quadrature over ``u_a <= u <= u_b`` (regularised integrand of `moving`).
+
+    The interval lies in segments ``s = 0`` (``q = u``) and ``s = -1``
+    (``q = u - beta0``); it is split at ``u = beta0/2`` and at the jump
+    ``u = sigma beta0``. Returns nodes ``q``, segments, weights ``dq/2pi``,
+    ``X``, ``A`` (as in `moving._Integrand`) and the home data.
     """
     f = _Integrand(track, speed, sigma, index)
     b0 = f.b0
-    edges = np.linspace(-0.5 * b0, 0.5 * b0, 5)
+    cuts = [u_a, u_b]
+    for v in (0.5 * b0, sigma * b0):
+        if u_a < v < u_b:
+            cuts.append(v)
+    cuts = np.unique(cuts)
     lo_l, hi_l, sg_l = [], [], []
-    for s in segments:
-        e = edges
-        qz = (s + sigma) * b0
-        if -0.5 * b0 < qz < 0.5 * b0 and not np.any(np.isclose(e, qz, rtol=0, atol=1e-12 * b0)):
-            e = np.sort(np.append(e, qz))
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        s = 0 if b <= 0.5 * b0 else -1
+        e = np.linspace(a, b, 3) + s * b0
         lo_l.append(e[:-1])
         hi_l.append(e[1:])
         sg_l.append(np.full(e.size - 1, s))
@@ -585,33 +605,38 @@ def residue_block(
             pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
         real = None
     else:
-        ua, ub = -0.5 * b0, 1.5 * b0
+        # Real-axis interval [u0 - a_l, u0 + a_r] around the jump at u0 = sigma beta0.
+        # The legs start at |omega| >= 80 rad/s (partial fractions accurate) and
+        # are placed as far as possible from the poles of their branch.
+        u0 = sigma * b0
+        a_min = min(max(0.25 * b0, 80.0 / c), 0.5 * b0)
+        a_max = max(a_min, 0.75 * b0)
         # For sigma = 0 or 1/2, u -> 2 sigma beta0 - conj(u) maps omega to
         # -conj(omega) and cos uL to conj(cos uL): the poles of F_- are the
         # mirror images of those of F_+, so only one branch is searched.
         mirror = sigma in (0.0, 0.5)
         shift = 2.0 * sigma * b0
-        left = None
-        for sign, rng in ((1, (u_lo, ua)), (-1, (ub, u_hi))):
-            br = _Branch(track, sign)
-            if sign == 1 and mirror:
-                left = _find_poles(pr, br, (min(u_lo, shift - u_hi), ua))
-                up = left[left.real >= u_lo]
-            elif sign == -1 and mirror:
-                up = shift - np.conj(left)
-                up = np.sort_complex(up[(up.real >= ub) & (up.real < u_hi)])
-            else:
-                up = _find_poles(pr, br, rng)
+        br_p, br_m = _Branch(track, 1), _Branch(track, -1)
+        if mirror:
+            left = _find_poles(pr, br_p, (min(u_lo, shift - u_hi), u0 - a_min))
+            right = shift - np.conj(left)
+        else:
+            left = _find_poles(pr, br_p, (u_lo, u0 - a_min))
+            right = _find_poles(pr, br_m, (u0 + a_min, u_hi))
+        ua = _leg_position(left, u0 - a_max, u0 - a_min)
+        ub = _leg_position(right, u0 + a_min, u0 + a_max)
+        for sign, br, up, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua),
+                                        (-1, br_m, right, (ub, u_hi), ub)):
+            up = np.sort_complex(up[(up.real >= rng[0]) & (up.real < rng[1])])
             res = _residues(pr, br, up)
             n_poles += up.size
             for h in (1, -1):
                 sel = np.sign(up.imag) == h
                 pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
-                u0 = ua if sign == 1 else ub
-                nodes, wts = _legs(pr, u0, h)
+                nodes, wts = _legs(pr, u_leg, h)
                 fac = -1.0 if sign == 1 else 1.0
                 pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
-        real = _real_part(track, c, sigma, index, np.array([0, -1]), rtol)
+        real = _real_part(track, c, sigma, index, ua, ub, rtol)
 
     jd = np.nonzero(diag)[1]
 
