@@ -218,9 +218,12 @@ class _Branch:
             c2 = -c1
         L = self.L
         b1, b2 = np.sqrt(X1), np.sqrt(X2)
-        A1 = c1 * (0.5 * L / b1) * np.sin(b1 * L)
-        A2 = c2 * (0.5 * L / b2) * np.sin(b2 * L)
-        return A1, A2, np.cos(b1 * L), np.cos(b2 * L)
+        # sin and cos from one exponential and its reciprocal each
+        e1, e2 = np.exp(1j * b1 * L), np.exp(1j * b2 * L)
+        i1, i2 = 1.0 / e1, 1.0 / e2
+        A1 = c1 * (0.5 * L / b1) * (-0.5j) * (e1 - i1)
+        A2 = c2 * (0.5 * L / b2) * (-0.5j) * (e2 - i2)
+        return A1, A2, 0.5 * (e1 + i1), 0.5 * (e2 + i2)
 
     def dispersion(self, om, C):
         """Entire dispersion function ``P(C, omega)`` and ``dP/dC``."""
@@ -294,38 +297,54 @@ class _Problem:
         return np.concatenate(seeds)
 
     def newton(self, br: _Branch, u, iters: int = 40):
-        """Refine the seeds `u` to zeros of ``P`` (duplicates merged)."""
+        """Refine the seeds `u` to zeros of ``P`` (duplicates merged).
+
+        ``dP/du = -L sin(uL) dP/dC - c dP/domega``: ``dP/dC`` is exact at every
+        step, ``dP/domega`` (a forward difference) is refreshed on the first
+        three steps and every third step after (a quasi-Newton iteration).
+        """
         u = np.asarray(u, dtype=complex).copy()
         b0, L, c = self.b0, self.L, self.c
         converged = []
+        dPdw = None
         for it in range(iters):
             if u.size == 0:
                 break
             om = self.omega(u)
-            C = np.cos(u * L)
+            e = np.exp(1j * u * L)
+            ei = 1.0 / e
+            C, Sn = 0.5 * (e + ei), -0.5j * (e - ei)
             P, dPdC = br.dispersion(om, C)
-            h = 1e-7 * (1.0 + np.abs(om))
-            dPdw = (br.dispersion(om + h, C)[0] - P) / h
-            dP = dPdC * (-L * np.sin(u * L)) - c * dPdw
+            if it < 3 or it % 3 == 0:
+                h = 1e-7 * (1.0 + np.abs(om))
+                dPdw = (br.dispersion(om + h, C)[0] - P) / h
+            dP = dPdC * (-L * Sn) - c * dPdw
             step = P / dP
             finite = np.isfinite(step)
-            u, step = u[finite], step[finite]
+            u, step, dPdw = u[finite], step[finite], dPdw[finite]
             big = np.abs(step) > 0.25 * b0
             step = np.where(big, step / np.abs(step) * 0.25 * b0, step)
             u = u - step
             done = np.abs(step) < 1e-12 * (1.0 + np.abs(u))
             converged.append(u[done])
-            u = u[~done]
+            u, dPdw = u[~done], dPdw[~done]
             if it in (1, 4, 9):
-                u = _unique(u, 1e-6 * b0)
+                keep = _unique_index(u, 1e-6 * b0)
+                u, dPdw = u[keep], dPdw[keep]
         return _unique(np.concatenate(converged), 1e-7 * b0)
 
 
 def _unique(u: np.ndarray, tol: float) -> np.ndarray:
-    """`u` with points closer than `tol` to an earlier one removed."""
+    """`u` with points closer than `tol` to an earlier one removed (sorted by real part)."""
+    return u[_unique_index(u, tol)]
+
+
+def _unique_index(u: np.ndarray, tol: float) -> np.ndarray:
+    """Indices into `u` of the points kept by `_unique`."""
+    order = np.argsort(u.real)
     if u.size < 2:
-        return u
-    u = u[np.argsort(u.real)]
+        return order
+    u = u[order]
     keep = np.ones(u.size, bool)
     # compare with the next few neighbours in the real-part order
     for shift in range(1, 9):
@@ -336,7 +355,7 @@ def _unique(u: np.ndarray, tol: float) -> np.ndarray:
         keep[shift:][near & keep[:-shift]] = False
         if not np.any(close_re):
             break
-    return u[keep]
+    return order[keep]
 
 
 def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float, float],
