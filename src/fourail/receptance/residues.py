@@ -616,7 +616,17 @@ def residue_block(
     n_poles = 0
     if not pr.hysteretic:
         br = _Branch(track, 0)
-        up = _find_poles(pr, br, (u_lo, u_hi))
+        shift = 2.0 * sigma * b0
+        if track.damping.kind == "constant" and sigma in (0.0, 0.5):
+            # constant damping: P depends on omega only through omega^2, and
+            # u -> 2 sigma beta0 - u maps omega to -omega and cos uL to itself,
+            # so P(2 sigma beta0 - u) = P(u): search one half and mirror it
+            u0 = 0.5 * shift
+            half = _find_poles(pr, br, (min(u_lo, shift - u_hi), u0 + 0.01 * b0))
+            up = _unique(np.concatenate([half, shift - half]), 1e-7 * b0)
+            up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
+        else:
+            up = _find_poles(pr, br, (u_lo, u_hi))
         res = _residues(pr, br, up)
         n_poles += up.size
         for h in (1, -1):
