@@ -167,9 +167,9 @@ class _Branch:
 
     def factor(self, eta: float, om):
         if self.kind == "hysteretic":
-            return 1.0 + 1j * eta * self.sign + 0.0 * om
+            return complex(1.0, eta * self.sign)  # a scalar: broadcasts
         if self.kind == "constant":
-            return 1.0 + 1j * eta + 0.0 * om
+            return complex(1.0, eta)
         return 1.0 + 1j * eta * om / self.wref
 
     def beam(self, om) -> BeamProperties:
@@ -526,7 +526,7 @@ def _real_part(track, speed, sigma, index, u_a, u_b, rtol):
     lo_l, hi_l, sg_l = [], [], []
     for a, b in zip(cuts[:-1], cuts[1:]):
         s = 0 if b <= 0.5 * b0 else -1
-        e = np.linspace(a, b, 3) + s * b0
+        e = np.linspace(a, b, 5) + s * b0
         lo_l.append(e[:-1])
         hi_l.append(e[1:])
         sg_l.append(np.full(e.size - 1, s))
