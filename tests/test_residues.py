@@ -125,10 +125,13 @@ def test_zeros_near_the_sleeper_resonance_exist():
 
 
 @pytest.mark.parametrize("kind", ["hysteretic", "constant"])
-def test_both_closures_agree(kind):
+@pytest.mark.parametrize("speed", [20.0, 40.0])
+@pytest.mark.parametrize("sigma", [0.0, 0.25, 0.5, 0.75])
+def test_both_closures_agree(kind, speed, sigma):
+    """Disjoint pole sets (and, for hysteretic damping, different legs) give the same block."""
     track = _track(kind)
     extra = 30
-    _, info = residue_block(track, 40.0, 0.25, IDX, IDX, (0.0,), extra_segments=extra, return_info=True)
+    _, info = residue_block(track, speed, sigma, IDX, IDX, (0.0,), extra_segments=extra, return_info=True)
     assert info.closure_difference < 1e-10
     zones = IDX.size + 2 * extra
     # about two poles per zone in each half plane

@@ -48,17 +48,24 @@ where ``exp(i u d)`` does not grow, so for ``d >= 0`` the line is closed in
 the upper half plane and ``E = i sum_{Im u_p > 0} Res_p``; for ``d < 0`` in
 the lower half plane, ``E = -i sum_{Im u_p < 0} Res_p``. At ``d = 0`` both
 closures are valid and use disjoint pole sets; their difference is an error
-estimate (`ResidueInfo.closure_difference`).
+estimate (`ResidueInfo.closure_difference`). Exception: with ``viscous``
+damping the rail's loss grows like ``omega`` and puts a further cluster of
+poles at ``Im u ~ -omega_ref/(eta_R c)`` (about -1.6e4 rad/m at 40 m/s),
+which the search does not reach. The upper closure does not need them, the
+lower one (``d < 0``) sees them damped by ``exp(-|Im u| |d|)`` (negligible
+for ``|d|`` above a few millimetres); only the closure difference at
+``d = 0`` is then not an error estimate.
 
 *Hysteretic damping.* The loss factors carry ``sgn omega``, so ``F`` is one
 analytic function ``F_+`` for ``u < sigma beta0`` (``omega > 0``) and another,
-``F_-``, for ``u > sigma beta0``. The two segments around the jump
-(``u`` in ``[-beta0/2, 3 beta0/2]``, i.e. segments ``s = 0, -1``) are
+``F_-``, for ``u > sigma beta0``. A short interval ``[u_a, u_b]`` around
+the jump (``u_b - u_a`` between ``beta0/2`` and ``1.5 beta0``, its ends at
+``|omega| >= 80`` rad/s and placed as far as possible from the poles) is
 integrated directly on the real axis with the regularised integrand of
-`moving` (adaptive Gauss-Kronrod). Beyond them each side is closed on its own
-side with a vertical leg at ``u_a = -beta0/2`` (for ``F_+``) or ``u_b = 3
-beta0/2`` (for ``F_-``), with the signs ``h = +1`` (upper) or ``-1``
-(lower):
+`moving` (adaptive Gauss-Kronrod; it keeps the near-singular home term of
+``sigma -> 0`` finite). Beyond it each side is closed on its own side with a
+vertical leg at ``u_a`` (for ``F_+``) or ``u_b`` (for ``F_-``), with the
+signs ``h = +1`` (upper) or ``-1`` (lower):
 
 .. math::
     \\int_{-\\infty}^{u_a} F_+ = 2\\pi i h \\sum_{\\mathrm{Re}\\,u_p<u_a} \\mathrm{Res}
@@ -66,8 +73,15 @@ beta0/2`` (for ``F_-``), with the signs ``h = +1`` (upper) or ``-1``
     \\int_{u_b}^{\\infty} F_- = 2\\pi i h \\sum_{\\mathrm{Re}\\,u_p>u_b} \\mathrm{Res}
       + \\int_{u_b}^{u_b + ih\\infty} F_-.
 
-The legs are integrated by Gauss-Legendre in ``t = a tau/(1 - tau)``; their
-nodes enter the same matrix product as the residues.
+The legs are integrated by Gauss-Legendre on panels ``[2^j, 2^{j+1}]/2`` in
+``t = Im u`` plus a mapped tail (`_legs`); their nodes enter the same matrix
+product as the residues.
+
+*Symmetry.* For ``sigma = 0`` or ``1/2`` the map ``u -> 2 sigma beta0 -
+conj(u)`` sends ``omega`` to ``-conj(omega)`` and ``cos uL`` to its
+conjugate, so the poles of ``F_-`` are the mirror images of those of ``F_+``
+(hysteretic); with constant damping ``P(2 sigma beta0 - u) = P(u)``. Only
+half of the poles are searched in these cases.
 
 *Truncation.* Poles are kept with ``Re u_p`` inside the range of the
 segments integrated by `receptance_block` with the same ``extra_segments``
@@ -78,7 +92,7 @@ paper's track (40 m/s, ``K = 50``): the block changes by 6e-11 of max|r|
 between ``E = 24`` and ``E = 60``; the default is ``E = 30``.
 
 *Finding the poles.* For a fixed frequency ``P = 0`` is a quadratic in ``C =
-cos uL``; its two roots at three frequencies per zone give seeds
+cos uL``; its two roots at two frequencies per zone give seeds
 ``u = +-arccos(C)/L + n beta0``, and extra seeds are placed around the
 poles of ``kappa`` (``D_s(omega) = 0``), where ``1 + kappa S`` has zeros that
 the stationary dispersion relation alone misses. Every seed is refined by
@@ -492,6 +506,30 @@ def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 8, t_max: float 
     return u0 + 1j * direction * t, 1j * direction * wt
 
 
+def _free_poles(pr: _Problem, br: _Branch, ks: np.ndarray) -> np.ndarray:
+    """Poles in ``u`` of ``H(u + k beta0, omega(u))`` for the indices `ks`.
+
+    Roots of the numerator polynomial of ``D(beta, omega)`` with ``beta = u +
+    k beta0`` and ``omega = sigma Omega0 - u c``.
+    """
+    from numpy.polynomial import Polynomial as Poly
+
+    out = []
+    W = Poly([pr.sigma * pr.W0, -pr.c])
+    for k in ks:
+        B = Poly([k * pr.b0, 1.0])
+        # the rail's damping factor, a polynomial in u for the viscous kind
+        f = 1.0 + 1j * br.etar / br.wref * W if br.kind == "viscous" else br.factor(br.etar, 0.0)
+        EI, GA = br.EI0 * f, br.GA0 * f
+        if br.timoshenko:
+            num = GA * B * B * (EI * B * B - br.rhoI * W * W) - br.rhoA * W * W * (
+                EI * B * B + GA - br.rhoI * W * W)
+        else:
+            num = EI * B ** 4 - br.rhoA * W * W
+        out.append(num.roots())
+    return np.concatenate(out) if out else np.zeros(0, complex)
+
+
 def _leg_position(poles: np.ndarray, lo: float, hi: float, candidates: int = 17) -> float:
     """Abscissa ``x`` in ``[lo, hi]`` of a vertical leg, chosen far from `poles`.
 
@@ -662,8 +700,13 @@ def residue_block(
         else:
             left = _find_poles(pr, br_p, (u_lo, u0 - a_min))
             right = _find_poles(pr, br_m, (u0 + a_min, u_hi))
-        ua = _leg_position(left, u0 - a_max, u0 - a_min)
-        ub = _leg_position(right, u0 + a_min, u0 + a_max)
+        # the legs also keep away from the free-rail poles of the columns
+        # (nearly on the real axis): F is regular there, its terms are not
+        near_k = index[np.abs(index * b0 + u0) < 2.0 * b0]
+        ua = _leg_position(np.concatenate([left, _free_poles(pr, br_p, near_k)]),
+                           u0 - a_max, u0 - a_min)
+        ub = _leg_position(np.concatenate([right, _free_poles(pr, br_m, near_k)]),
+                           u0 + a_min, u0 + a_max)
         for sign, br, up, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua),
                                         (-1, br_m, right, (ub, u_hi), ub)):
             up = np.sort_complex(up[(up.real >= rng[0]) & (up.real < rng[1])])
