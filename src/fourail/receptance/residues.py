@@ -122,7 +122,6 @@ from .moving import (
     _indicator,
     _pole_window,
     check_speed,
-    receptance_block as _quadrature_block,
     receptance_scale,
 )
 
@@ -510,40 +509,52 @@ def _free_poles(pr: _Problem, br: _Branch, ks: np.ndarray) -> np.ndarray:
     """Poles in ``u`` of ``H(u + k beta0, omega(u))`` for the indices `ks`.
 
     Roots of the numerator polynomial of ``D(beta, omega)`` with ``beta = u +
-    k beta0`` and ``omega = sigma Omega0 - u c``.
+    k beta0`` and ``omega = sigma Omega0 - u c`` (coefficients in ascending
+    powers of ``u``).
     """
-    from numpy.polynomial import Polynomial as Poly
-
+    pp = np.polynomial.polynomial
+    mul, add, sub = pp.polymul, pp.polyadd, pp.polysub
+    W = np.array([pr.sigma * pr.W0, -pr.c], dtype=complex)
+    W2 = mul(W, W)
+    if br.kind == "viscous":  # the rail's damping factor, linear in u
+        f = np.array([1.0 + 1j * br.etar / br.wref * W[0], 1j * br.etar / br.wref * W[1]])
+    else:
+        f = np.array([br.factor(br.etar, 0.0)])
+    EI, GA = br.EI0 * f, br.GA0 * f
     out = []
-    W = Poly([pr.sigma * pr.W0, -pr.c])
     for k in ks:
-        B = Poly([k * pr.b0, 1.0])
-        # the rail's damping factor, a polynomial in u for the viscous kind
-        f = 1.0 + 1j * br.etar / br.wref * W if br.kind == "viscous" else br.factor(br.etar, 0.0)
-        EI, GA = br.EI0 * f, br.GA0 * f
+        B2 = mul([k * pr.b0, 1.0], [k * pr.b0, 1.0])
+        EIB2 = mul(EI, B2)
         if br.timoshenko:
-            num = GA * B * B * (EI * B * B - br.rhoI * W * W) - br.rhoA * W * W * (
-                EI * B * B + GA - br.rhoI * W * W)
+            num = sub(mul(mul(GA, B2), sub(EIB2, br.rhoI * W2)),
+                      br.rhoA * mul(W2, add(add(EIB2, GA), -br.rhoI * W2)))
         else:
-            num = EI * B ** 4 - br.rhoA * W * W
-        out.append(num.roots())
+            num = sub(mul(EIB2, B2), br.rhoA * W2)
+        out.append(pp.polyroots(num))
     return np.concatenate(out) if out else np.zeros(0, complex)
 
 
-def _leg_position(poles: np.ndarray, lo: float, hi: float, candidates: int = 17) -> float:
-    """Abscissa ``x`` in ``[lo, hi]`` of a vertical leg, chosen far from `poles`.
+def _leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
+                  clearance: float = 1.5, candidates: int = 17) -> float:
+    """Abscissa ``x`` in ``[lo, hi]`` of a vertical leg, chosen away from `poles`.
 
-    Maximises over `candidates` equally spaced values the smallest
-    ``hypot(Re p - x, Im p / 4)`` over the poles ``p`` (both half planes):
-    a pole high above the axis matters less, as the leg's integrand is
-    largest near the axis.
+    The clearance of ``x`` is the smallest ``hypot(Re p - x, Im p / 4)``
+    over the poles ``p`` (both half planes; a pole high above the axis
+    matters less, as the leg's integrand is largest near the axis). Of
+    `candidates` equally spaced values, the one nearest to the jump
+    (`jump_side`: ``"lo"`` or ``"hi"`` end) with clearance at least
+    `clearance` [rad/m] (or 0.9 of the best available) is taken.
     """
     xs = np.linspace(lo, hi, candidates)
+    if jump_side == "hi":
+        xs = xs[::-1]
     near = poles[(poles.real > lo - 10.0) & (poles.real < hi + 10.0)]
     if near.size == 0:
         return float(xs[0])
     d = np.min(np.hypot(near.real[None, :] - xs[:, None], 0.25 * near.imag[None, :]), axis=1)
-    return float(xs[int(np.argmax(d))])
+    # the nearest to the jump (shortest real-axis interval) that is clear enough
+    ok = np.nonzero(d >= min(clearance, 0.9 * np.max(d)))[0]
+    return float(xs[ok[0]])
 
 
 def _real_part(track, speed, sigma, index, u_a, u_b, rtol):
@@ -704,9 +715,9 @@ def residue_block(
         # (nearly on the real axis): F is regular there, its terms are not
         near_k = index[np.abs(index * b0 + u0) < 2.0 * b0]
         ua = _leg_position(np.concatenate([left, _free_poles(pr, br_p, near_k)]),
-                           u0 - a_max, u0 - a_min)
+                           u0 - a_max, u0 - a_min, "hi")
         ub = _leg_position(np.concatenate([right, _free_poles(pr, br_m, near_k)]),
-                           u0 + a_min, u0 + a_max)
+                           u0 + a_min, u0 + a_max, "lo")
         for sign, br, up, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua),
                                         (-1, br_m, right, (ub, u_hi), ub)):
             up = np.sort_complex(up[(up.real >= rng[0]) & (up.real < rng[1])])
