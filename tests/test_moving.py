@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
@@ -14,7 +13,6 @@ from fourail.receptance.beam import BeamProperties, dynamic_stiffness, lattice_s
 from fourail.receptance.continuous import track_foundation, winkler_moving_receptance
 from fourail.receptance.moving import moving_receptance, receptance_block, receptance_scale
 from fourail.receptance.stationary import stationary_receptance
-from fourail.track import DiscreteSupport, Spring
 
 TRACK = fourail.paper_track()
 L = TRACK.sleeper_spacing
@@ -102,16 +100,9 @@ def test_continuous_support_limit(factor):
     at L = 0.15 m and 0.075 m the relative error must fall below 2% and 0.5%.
     """
     base = TRACK.with_damping("constant")
-    sup = base.support
     results = []
     for Ls in (0.15 * factor, 0.075 * factor):
-        s = Ls / L
-        support = DiscreteSupport(
-            pad=Spring(stiffness=sup.pad.stiffness * s, loss_factor=sup.pad.loss_factor),
-            sleeper_mass=sup.sleeper_mass * s,
-            ballast=Spring(stiffness=sup.ballast.stiffness * s, loss_factor=sup.ballast.loss_factor),
-        )
-        track = dataclasses.replace(base, support=support, sleeper_spacing=Ls)
+        track = base.with_sleeper_spacing(Ls)
         om = 2 * math.pi * np.array([100.0, 700.0])
         r = moving_receptance(track, 40.0, om, [-1, 0, 1])
         w = winkler_moving_receptance(track.rail, track.damping, track_foundation(track), om, 40.0, 0.0)[:, 0]

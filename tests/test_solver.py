@@ -10,7 +10,7 @@ import pytest
 import fourail
 from fourail import InputError
 from fourail.moving_roughness import moving_roughness_force
-from fourail.roughness import Harmonic, HarmonicSum, Profile, Smooth, decompose_wavelength
+from fourail.roughness import Harmonic, HarmonicSum, Profile, decompose_wavelength
 from fourail.solver import InteractionSolver
 
 TRACK = fourail.paper_track()
@@ -259,20 +259,9 @@ def test_continuous_support_limit_gives_no_axle_load_excitation():
     frequency, though amplified on the way by the track's resonances as
     c/L sweeps through them, ends below 2% of its value at L = 0.6 m.
     """
-    import dataclasses
-
-    from fourail.track import DiscreteSupport, Spring
-
-    sup = TRACK.support
     amps, zs = [], []
     for Ls in (0.6, 0.3, 0.15, 0.075, 0.0375):
-        s = Ls / L
-        support = DiscreteSupport(
-            pad=Spring(stiffness=sup.pad.stiffness * s, loss_factor=sup.pad.loss_factor),
-            sleeper_mass=sup.sleeper_mass * s,
-            ballast=Spring(stiffness=sup.ballast.stiffness * s, loss_factor=sup.ballast.loss_factor),
-        )
-        track = dataclasses.replace(TRACK, support=support, sleeper_spacing=Ls)
+        track = TRACK.with_sleeper_spacing(Ls)
         r = InteractionSolver(track, [WHEEL], 40.0, 10).solve()
         amps.append(r.spectrum(0)[1][0])
         zs.append(abs(r.equivalent_roughness(0)[1][0]))

@@ -272,6 +272,26 @@ class Track:
         f = self.damping.factor(self.rail.loss_factor, omega)
         return self.rail.bending_stiffness * f, self.rail.shear_stiffness * f
 
+    def with_sleeper_spacing(self, spacing: float) -> "Track":
+        """Copy with support spacing `spacing` [m] and the same support per unit length.
+
+        Pad and ballast stiffnesses and the sleeper mass are scaled by
+        ``spacing / L``, so ``k_s/L`` (and the support mass per length) is
+        unchanged: halving the spacing repeatedly tends to the continuously
+        supported rail. Only for a `DiscreteSupport`.
+        """
+        check_positive("track.sleeper_spacing", spacing, "m")
+        sup = self.support
+        if not isinstance(sup, DiscreteSupport):
+            raise InputError("with_sleeper_spacing needs a discrete (pad, sleeper, ballast) support")
+        s = spacing / self.sleeper_spacing
+        scaled = DiscreteSupport(
+            pad=Spring(stiffness=sup.pad.stiffness * s, loss_factor=sup.pad.loss_factor),
+            sleeper_mass=sup.sleeper_mass * s,
+            ballast=Spring(stiffness=sup.ballast.stiffness * s, loss_factor=sup.ballast.loss_factor),
+        )
+        return replace(self, support=scaled, sleeper_spacing=spacing)
+
     def with_damping(self, kind: str, reference_frequency: float | None = None) -> "Track":
         """Copy of this track with another damping convention."""
         ref = self.damping.reference_frequency if reference_frequency is None else reference_frequency
