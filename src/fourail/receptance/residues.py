@@ -713,7 +713,7 @@ def residue_block(
             right = _find_poles(pr, br_m, (u0 + a_min, u_hi))
         # the legs also keep away from the free-rail poles of the columns
         # (nearly on the real axis): F is regular there, its terms are not
-        near_k = index[np.abs(index * b0 + u0) < 2.0 * b0]
+        near_k = index[np.abs(index * b0 + u0) < a_max + 2.5]
         ua = _leg_position(np.concatenate([left, _free_poles(pr, br_p, near_k)]),
                            u0 - a_max, u0 - a_min, "hi")
         ub = _leg_position(np.concatenate([right, _free_poles(pr, br_m, near_k)]),
