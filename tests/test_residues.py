@@ -144,3 +144,13 @@ def test_solver_block_k50():
     ref = receptance_block(track, 40.0, 0.0, idx, idx, (0.0,), rtol=1e-9, extra_segments=60)
     E = residue_block(track, 40.0, 0.0, idx, idx, (0.0,))
     assert _rel_err(E, ref)[0] < 2e-9
+
+
+@pytest.mark.parametrize("sigma", [0.9, 0.999])
+def test_sigma_close_to_one(sigma):
+    """The real-axis interval then reaches into the segment s = -2."""
+    track = _track("hysteretic")
+    ref = receptance_block(track, 40.0, sigma, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
+    E, info = residue_block(track, 40.0, sigma, IDX, IDX, OFFSETS, return_info=True)
+    assert np.all(_rel_err(E, ref) < 2e-9)
+    assert info.closure_difference < 1e-10

@@ -560,21 +560,18 @@ def _leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
 def _real_part(track, speed, sigma, index, u_a, u_b, rtol):
     """Direct real-axis quadrature over ``u_a <= u <= u_b`` (regularised integrand of `moving`).
 
-    The interval lies in segments ``s = 0`` (``q = u``) and ``s = -1``
-    (``q = u - beta0``); it is split at ``u = beta0/2`` and at the jump
-    ``u = sigma beta0``. Returns nodes ``q``, segments, weights ``dq/2pi``,
+    The interval is split at the zone boundaries ``u = (n + 1/2) beta0`` and
+    at the jump ``u = sigma beta0``; on segment ``s``, ``q = u + s beta0``. Returns nodes ``q``, segments, weights ``dq/2pi``,
     ``X``, ``A`` (as in `moving._Integrand`) and the home data.
     """
     f = _Integrand(track, speed, sigma, index)
     b0 = f.b0
-    cuts = [u_a, u_b]
-    for v in (0.5 * b0, sigma * b0):
-        if u_a < v < u_b:
-            cuts.append(v)
-    cuts = np.unique(cuts)
+    cuts = [u_a, u_b, sigma * b0]
+    cuts += [(n + 0.5) * b0 for n in range(math.floor(u_a / b0) - 1, math.ceil(u_b / b0) + 1)]
+    cuts = np.unique([v for v in cuts if u_a <= v <= u_b])
     lo_l, hi_l, sg_l = [], [], []
     for a, b in zip(cuts[:-1], cuts[1:]):
-        s = 0 if b <= 0.5 * b0 else -1
+        s = -int(round(0.5 * (a + b) / b0))  # the segment holding u in (a, b)
         e = np.linspace(a, b, 5) + s * b0
         lo_l.append(e[:-1])
         hi_l.append(e[1:])
