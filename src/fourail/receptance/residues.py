@@ -275,6 +275,7 @@ class _Problem:
         return self.sigma * self.W0 - u * self.c
 
     def P(self, br: _Branch, u):
+        """The entire dispersion function ``P`` at complex ``u`` [rad/m]."""
         return br.dispersion(self.omega(u), np.cos(u * self.L))[0]
 
     def dP_du(self, br: _Branch, u, radius: float = 0.5, points: int = 4):
@@ -292,6 +293,12 @@ class _Problem:
         return P, dPdC * (-self.L * np.sin(u * self.L)) - self.c * dPdw
 
     def seeds(self, br: _Branch, zones: np.ndarray) -> np.ndarray:
+        """Starting points for Newton's method in the given zones (integers ``n``).
+
+        The roots ``C`` of the quadratic at the frequencies of ``u = (n -+ 1/4)
+        beta0`` give ``u = +-arccos(C)/L`` shifted into the zone; rings of
+        points around the poles of ``kappa`` are added.
+        """
         b0, L = self.b0, self.L
         out = []
         for off in (-0.25, 0.25):
@@ -730,19 +737,27 @@ def residue_block(
 
     jd = np.nonzero(diag)[1]
 
+    # receptances at the poles and leg nodes, shared by every offset
+    cache: dict[int, tuple[np.ndarray, np.ndarray | None]] = {}
+
+    def columns(n: int, u, br, kind):
+        if n not in cache:
+            cache[n] = (_columns(pr, br, u, index), _w(pr, br, u) if kind == "leg" else None)
+        return cache[n]
+
     def assemble(h: int, d: float) -> np.ndarray:
         E = np.zeros((rows.size, cols.size), dtype=complex)
         rho = np.exp(1j * index * b0 * d)
-        for u, wts, br, hh, kind in pieces:
+        for n, (u, wts, br, hh, kind) in enumerate(pieces):
             if hh != h or u.size == 0:
                 continue
-            Y = _columns(pr, br, u, index)
+            Y, wl = columns(n, u, br, kind)
             # exp(i (u + k beta0) d) = exp(i u d) exp(i k beta0 d)
             nu = np.exp(1j * u * d) if d != 0.0 else np.ones(u.size)
             if kind == "pole":
                 coef = wts * nu
             else:
-                coef = wts * nu * _w(pr, br, u)
+                coef = wts * nu * wl
                 # free-rail term on the legs (diagonal)
                 free = (wts * nu) @ Y
                 E[diag] += (free * rho)[ci][jd]
