@@ -154,3 +154,12 @@ def test_sigma_close_to_one(sigma):
     E, info = residue_block(track, 40.0, sigma, IDX, IDX, OFFSETS, return_info=True)
     assert np.all(_rel_err(E, ref) < 2e-9)
     assert info.closure_difference < 1e-10
+
+
+@pytest.mark.parametrize("kind", ["hysteretic", "constant"])
+def test_slow_load_needs_more_zones(kind):
+    """At 10 m/s the default number of extra zones grows (600 m/s / c)."""
+    track = _track(kind)
+    ref = receptance_block(track, 10.0, 0.25, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
+    E = residue_block(track, 10.0, 0.25, IDX, IDX, OFFSETS)
+    assert np.all(_rel_err(E, ref) < 2e-9)

@@ -89,7 +89,9 @@ segments integrated by `receptance_block` with the same ``extra_segments``
 Every neglected residue is of order ``|n|^-4`` (``x_k y_m`` both decay like
 ``(u + k beta0)^-2``), so the remainder falls like ``E^-3``. Measured on the
 paper's track (40 m/s, ``K = 50``): the block changes by 6e-11 of max|r|
-between ``E = 24`` and ``E = 60``; the default is ``E = 30``.
+between ``E = 24`` and ``E = 60``. Slow loads need more zones (5 m/s: 5e-9
+with ``E = 30``, 6e-11 with ``E = 120``); the default is ``E = max(30,
+ceil(600 m/s / c))``.
 
 *Finding the poles.* For a fixed frequency ``P = 0`` is a quadratic in ``C =
 cos uL``; its two roots at two frequencies per zone give seeds
@@ -622,7 +624,7 @@ def residue_block(
     cols: ArrayLike | None = None,
     offsets: ArrayLike = (0.0,),
     *,
-    extra_segments: int = 30,
+    extra_segments: int | None = None,
     rtol: float = 1e-10,
     return_info: bool = False,
 ):
@@ -643,9 +645,12 @@ def residue_block(
         Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``).
     offsets : array_like of float
         Offsets ``d`` [m] of the observation point ahead of the load.
-    extra_segments : int
+    extra_segments : int, optional
         Zones beyond the index range whose poles are kept (remainder
-        ``~ extra_segments^-3``).
+        ``~ extra_segments^-3``). Default ``max(30, ceil(600 m/s / c))``:
+        measured on the paper's track, 30 zones keep the truncation below
+        1e-10 of max|r| at 20-80 m/s, while at 5 m/s 30 zones leave 5e-9 and
+        120 zones 6e-11.
     rtol : float
         Tolerance (relative to `receptance_scale`) of the real-axis
         quadrature around ``omega = 0`` (hysteretic damping only).
@@ -669,7 +674,7 @@ def residue_block(
     ci = np.searchsorted(index, cols)
     pr = _Problem(track, c, sigma)
     b0 = pr.b0
-    E_ = extra_segments
+    E_ = max(30, math.ceil(600.0 / c)) if extra_segments is None else int(extra_segments)
     u_lo = -(int(index.max()) + E_ + 0.5) * b0
     u_hi = -(int(index.min()) - E_ - 0.5) * b0
     diag = rows[:, None] == cols[None, :]
