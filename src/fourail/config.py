@@ -204,8 +204,8 @@ class Case:
         Truncation ``K``.
     rtol : float
         Receptance quadrature tolerance.
-    extra_segments : int
-        Extra Brillouin-zone segments in the receptance integrals.
+    extra_segments : int or None
+        Extra Brillouin-zone segments in the receptance integrals (None: the method's default).
     title : str
     """
 
@@ -215,7 +215,7 @@ class Case:
     roughness: Any
     harmonics: int = 50
     rtol: float = 1e-8
-    extra_segments: int = 24
+    extra_segments: int | None = None
     title: str = ""
     roughness_realisations: tuple = ()
     timedomain: tuple = ()  # (key, value) pairs of the [timedomain] settings table
@@ -363,8 +363,8 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     rtol = check_positive("solver.rtol", solver.get("rtol", 1e-8))
     if rtol >= 1e-2:
         raise InputError(f"solver.rtol must be < 0.01, got {rtol!r}")
-    extra = solver.get("extra_segments", 24)
-    if not isinstance(extra, int) or not (2 <= extra <= 400):
+    extra = solver.get("extra_segments")
+    if extra is not None and (not isinstance(extra, int) or not (2 <= extra <= 400)):
         raise InputError(f"solver.extra_segments must be an integer in 2..400, got {extra!r}")
     from .roughness_cases import case_roughness
 

@@ -29,7 +29,7 @@ from typing import Sequence
 import numpy as np
 from scipy import linalg
 
-from .receptance.moving import check_speed, receptance_block
+from .receptance.moving import check_speed, quasi_receptance_block
 from .roughness import Roughness, Smooth
 from .track import Track
 from .validation import InputError, check_positive
@@ -65,8 +65,12 @@ class InteractionSolver:
     rtol : float
         Quadrature tolerance of the receptances (relative to the static
         deflection scale).
-    extra_segments : int
-        Brillouin-zone segments beyond ``+-K`` in the receptance integrals.
+    extra_segments : int or None
+        Brillouin-zone segments beyond ``+-K`` in the receptance integrals
+        (None: the method's default).
+    method : {"auto", "residues", "quadrature"}
+        How the moving-load receptance blocks are computed (see
+        `fourail.receptance.moving.quasi_receptance_block`).
     """
 
     def __init__(
@@ -77,7 +81,8 @@ class InteractionSolver:
         harmonics: int = DEFAULT_HARMONICS,
         *,
         rtol: float = 1e-8,
-        extra_segments: int = 24,
+        extra_segments: int | None = None,
+        method: str = "auto",
     ) -> None:
         if not wheels:
             raise InputError("wheels: at least one wheel is needed")
@@ -90,6 +95,7 @@ class InteractionSolver:
         self.harmonics = int(harmonics)
         self.rtol = rtol
         self.extra_segments = extra_segments
+        self.method = method
         pos = np.array([w.position for w in self.wheels])
         if len(np.unique(np.round(pos, 9))) != pos.size:
             raise InputError("wheels: two wheels have the same position")
@@ -119,9 +125,9 @@ class InteractionSolver:
         """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K."""
         t0 = time.perf_counter()
         uniq, inv = self._offsets()
-        E = receptance_block(
+        E = quasi_receptance_block(
             self.track, self.speed, sigma, self.orders, offsets=uniq,
-            rtol=self.rtol, extra_segments=self.extra_segments,
+            rtol=self.rtol, extra_segments=self.extra_segments, method=self.method,
         )
         k = self.orders
         mu = k[None, :] - k[:, None]  # m - k
@@ -283,7 +289,7 @@ class InteractionSolver:
         return out
 
     # -- existence and uniqueness (Eq. 32) -----------------------------------
-    def existence_check(self, points: int = 8, *, rtol: float = 1e-6, extra_segments: int = 12) -> dict:
+    def existence_check(self, points: int = 8, *, rtol: float = 1e-6, extra_segments: int | None = None) -> dict:
         """Regularity of the Eq. (32) matrices over ``sigma`` in ``[0, 1)``.
 
         Returns a dict with the sampled ``sigma``, the smallest singular value
@@ -301,7 +307,7 @@ class InteractionSolver:
             else:
                 solver = InteractionSolver(
                     self.track, self.wheels, self.speed, self.harmonics,
-                    rtol=rtol, extra_segments=extra_segments,
+                    rtol=rtol, extra_segments=extra_segments, method=self.method,
                 )
                 A, _, C = solver.assemble(key)
             d = np.abs(np.diag(A))

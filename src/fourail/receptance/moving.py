@@ -55,7 +55,7 @@ from .beam import BeamProperties, dynamic_stiffness, lattice_sum_without_home, r
 from .critical import critical_speed
 from .quadrature import GAUSS_WEIGHTS_ON_KRONROD, KRONROD_NODES, KRONROD_WEIGHTS
 
-__all__ = ["moving_receptance", "receptance_block", "QuadratureInfo", "receptance_scale"]
+__all__ = ["moving_receptance", "quasi_receptance_block", "receptance_block", "QuadratureInfo", "receptance_scale"]
 
 _XK = KRONROD_NODES
 _WK = KRONROD_WEIGHTS
@@ -436,6 +436,42 @@ def receptance_block(
     return (out, info) if return_info else out
 
 
+def quasi_receptance_block(
+    track: Track,
+    speed: float,
+    sigma: float,
+    rows: ArrayLike,
+    cols: ArrayLike | None = None,
+    offsets: ArrayLike = (0.0,),
+    *,
+    rtol: float = 1e-8,
+    extra_segments: int | None = None,
+    method: str = "auto",
+) -> np.ndarray:
+    """The block of `receptance_block` by the best available method.
+
+    ``method``: ``"residues"`` (Floquet-pole residues,
+    `fourail.receptance.residues.residue_block`; pad/sleeper/ballast supports,
+    some 40 times faster and more accurate), ``"quadrature"``
+    (`receptance_block`; any support) or ``"auto"`` (residues where they
+    apply). ``extra_segments=None`` takes each method's default (24 for the
+    quadrature; ``max(30, ceil(600 m/s / c))`` for residues).
+    """
+    from ..track import DiscreteSupport
+
+    if method not in ("auto", "residues", "quadrature"):
+        raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
+    if method == "auto":
+        method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
+    if method == "residues":
+        from .residues import residue_block
+
+        return residue_block(track, speed, sigma, rows, cols, offsets, rtol=min(rtol, 1e-10) if rtol else 1e-10,
+                             extra_segments=extra_segments)
+    return receptance_block(track, speed, sigma, rows, cols, offsets, rtol=rtol,
+                            extra_segments=24 if extra_segments is None else extra_segments)
+
+
 def _split_frequency(omega: np.ndarray, W0: float) -> tuple[np.ndarray, np.ndarray]:
     """``Omega = (j + sigma) Omega0`` with integer j and ``0 <= sigma < 1``."""
     x = omega / W0
@@ -455,7 +491,8 @@ def moving_receptance(
     offset: float = 0.0,
     *,
     rtol: float = 1e-8,
-    extra_segments: int = 24,
+    extra_segments: int | None = None,
+    method: str = "auto",
 ) -> np.ndarray:
     """Quasi-receptance coefficients ``r_m(Omega; d)`` of paper Eq. (12).
 
@@ -470,8 +507,8 @@ def moving_receptance(
         Orders ``m``.
     offset : float
         Observation point ``d`` [m] ahead of the load (negative: behind).
-    rtol, extra_segments
-        See `receptance_block`.
+    rtol, extra_segments, method
+        See `quasi_receptance_block`.
 
     Returns
     -------
@@ -495,8 +532,8 @@ def moving_receptance(
         sel = np.nonzero(sigma == sg)[0]
         cols = np.unique(j[sel])
         rows = np.unique((cols[:, None] - orders[None, :]).ravel())
-        E = receptance_block(
-            track, c, float(sg), rows, cols, (offset,), rtol=rtol, extra_segments=extra_segments
+        E = quasi_receptance_block(
+            track, c, float(sg), rows, cols, (offset,), rtol=rtol, extra_segments=extra_segments, method=method
         )[0]
         for i in sel:
             jc = np.searchsorted(cols, j[i])
