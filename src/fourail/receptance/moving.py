@@ -256,17 +256,34 @@ def _tail_integrals(B: float, d: float, nmax: int) -> np.ndarray:
     return J
 
 
+def _tail_nodes(n: int = 48) -> tuple[np.ndarray, np.ndarray]:
+    x, w = np.polynomial.legendre.leggauss(n)
+    return 0.5 * (x + 1.0), 0.5 * w
+
+
+_TAIL_NODES = _tail_nodes()
+
+
 def _free_tail(track: Track, speed: float, Omega: float, beta_lo: float, beta_hi: float, d: float) -> complex:
     """``(1/2pi) int H(beta, Omega - beta c) e^{i beta d}`` over beta > beta_hi and beta < beta_lo.
 
     From the large-``|beta|`` expansion of the free-rail receptance, with the
     moduli evaluated at the cut-off frequency (exact for hysteretic and
-    constant damping, whose factor is constant on each tail).
+    constant damping, whose factor is constant on each tail). With viscous
+    damping the loss term grows along the tail; at ``d = 0`` the tail is then
+    integrated numerically in ``t = B/beta`` (a smooth integrand on (0, 1]).
     """
     rail = track.rail
     rhoA = rail.density * rail.area
     c = speed
     total = 0.0 + 0.0j
+    if track.damping.kind == "viscous" and d == 0.0:
+        t, wq = _TAIL_NODES
+        for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
+            beta = sign * B / t
+            bp = BeamProperties(track, Omega - beta * c)
+            total += np.sum(wq * receptance(bp, beta) * B / t**2)
+        return total / (2.0 * math.pi)
     for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
         om = Omega - sign * B * c
         EI, GA = track.rail_moduli(np.array(om))
