@@ -1,6 +1,7 @@
 """Benchmark: moving-load quasi-receptances of the paper's track.
 
-Times the block the solver needs (``r_{m-k}(m Omega0)``, ``k, m = -50..50``)
+Times, for both methods (Floquet-pole residues, the solver's default for
+pad/sleeper/ballast supports, and the adaptive quadrature), the block the solver needs (``r_{m-k}(m Omega0)``, ``k, m = -50..50``)
 and the full set ``r_mu`` for every order ``|mu| <= 100`` at the 101
 frequencies ``m Omega0`` (``m = -50..50``), one speed, ``d = 0``, and prints
 the accuracy against a tightly converged reference. Run:
@@ -17,7 +18,7 @@ import time
 import numpy as np
 
 import fourail
-from fourail.receptance.moving import receptance_block
+from fourail.receptance.moving import quasi_receptance_block, receptance_block
 
 
 def timed(fn, repeat):
@@ -42,12 +43,15 @@ def main() -> None:
                                                 extra_segments=60)[0], 1)
     print(f"reference (rtol 1e-11, 60 extra segments): {t_ref:.2f} s")
     scale = np.max(np.abs(ref))
-    for label, rows in (("solver block 101 x 101 (|m-k| <= 100)", cols), ("all |mu| <= 100 at 101 frequencies", rows_full)):
-        t, E = timed(lambda: receptance_block(track, args.speed, 0.0, rows, cols)[0], args.repeat)
-        sub = ref[np.searchsorted(rows_full, rows)]
-        err = np.max(np.abs(E - sub)) / scale
-        print(f"{label}: {t:.3f} s (median of {args.repeat}), max error {err:.1e} of max|r|, "
-              f"ratio to the 2 s budget {t / 2.0:.2f}")
+    for method in ("residues", "quadrature"):
+        for label, rows in (("solver block 101 x 101 (|m-k| <= 100)", cols),
+                            ("all |mu| <= 100 at 101 frequencies", rows_full)):
+            t, E = timed(lambda: quasi_receptance_block(track, args.speed, 0.0, rows, cols, method=method)[0],
+                         args.repeat)
+            sub = ref[np.searchsorted(rows_full, rows)]
+            err = np.max(np.abs(E - sub)) / scale
+            print(f"[{method}] {label}: {t:.3f} s (median of {args.repeat}), max error {err:.1e} of max|r|, "
+                  f"ratio to the 2 s budget {t / 2.0:.3f}")
 
 
 if __name__ == "__main__":
