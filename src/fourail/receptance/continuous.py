@@ -49,7 +49,6 @@ convention is needed).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Callable
 
