@@ -72,7 +72,6 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy import special
-from scipy.optimize import brentq
 
 from .validation import InputError, check_finite, check_finite_array, check_positive
 
@@ -163,6 +162,8 @@ def _axis_ratio(curvature_ratio: float) -> float:
         lo *= 2.0
         if lo < -200.0:
             raise InputError(f"curvature ratio B/A = {curvature_ratio:g} is too large for a point contact")
+    from scipy.optimize import brentq  # imported here: scipy.optimize is slow to import
+
     return math.exp(brentq(f, lo, 0.0, xtol=1e-15, rtol=1e-14))
 
 
