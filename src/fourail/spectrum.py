@@ -749,9 +749,16 @@ def plot_spectrum(
         ax.legend()
     if speed is not None:
         c = check_positive("speed", speed, "m/s")
+        def reciprocal(v, scale):
+            # wavelength [cm] <-> frequency [Hz]; matplotlib probes 0 and the
+            # reciprocal is infinite there: no warning
+            v = np.asarray(v, dtype=float)
+            with np.errstate(divide="ignore"):
+                return scale / v
+
         sec = ax.secondary_xaxis(
             "top",
-            functions=(lambda lam_cm: c / (np.asarray(lam_cm) / 100.0), lambda f: 100.0 * c / np.asarray(f)),
+            functions=(lambda lam_cm: reciprocal(lam_cm, 100.0 * c), lambda f: reciprocal(f, 100.0 * c)),
         )
         sec.set_xlabel(f"frequency at {c:g} m/s [Hz]")
     return ax
