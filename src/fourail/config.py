@@ -10,7 +10,7 @@ may be omitted and takes the default case's values. Unknown keys are errors.
 from __future__ import annotations
 
 import tomllib
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -219,10 +219,6 @@ class Case:
     title: str = ""
     roughness_realisations: tuple = ()
     timedomain: tuple = ()  # (key, value) pairs of the [timedomain] settings table
-
-    def with_speed(self, speed: float) -> "Case":
-        """Copy at another speed (a harmonic given by frequency keeps its wavelength)."""
-        return replace(self, speed=check_positive("motion.speed", speed, "m/s"))
 
 
 def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any], folder: Path) -> Wheel:

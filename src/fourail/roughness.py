@@ -14,7 +14,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -299,11 +298,3 @@ class Profile(Roughness):
         x = np.asarray(x, dtype=float)
         ph = np.exp(2j * math.pi * np.multiply.outer(x, p) / P)
         return np.real(ph @ Zp)
-
-
-def roughness_from_components(
-    components: Sequence[tuple[float, float, float]]
-) -> Roughness:
-    """Harmonic or HarmonicSum from ``(amplitude, wavelength, phase)`` triples."""
-    hs = [Harmonic(amplitude=a, wavelength=lam, phase=ph) for a, lam, ph in components]
-    return hs[0] if len(hs) == 1 else HarmonicSum(tuple(hs))
