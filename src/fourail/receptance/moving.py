@@ -300,6 +300,26 @@ def _free_tail(track: Track, speed: float, Omega: float, beta_lo: float, beta_hi
     return total / (2.0 * math.pi)
 
 
+def block_arguments(track: Track, speed: float, sigma: float, rows: ArrayLike, cols: ArrayLike | None,
+                    offsets: ArrayLike):
+    """Checked arguments of a receptance block and the union of its indices.
+
+    Returns ``(c, sigma, rows, cols, offsets, index, ri, ci)``: speed [m/s],
+    fractional frequency, integer row and column indices, offsets [m], the
+    sorted union ``index`` of rows and columns and the positions ``ri``,
+    ``ci`` of rows and columns in it.
+    """
+    c = check_speed(track, speed)
+    sigma = float(sigma)
+    if not (0.0 <= sigma < 1.0):
+        raise InputError(f"sigma must satisfy 0 <= sigma < 1, got {sigma!r}")
+    rows = np.atleast_1d(np.asarray(rows, dtype=int))
+    cols = rows if cols is None else np.atleast_1d(np.asarray(cols, dtype=int))
+    offsets = check_finite_array("offset", np.atleast_1d(offsets))
+    index = np.union1d(rows, cols)
+    return c, sigma, rows, cols, offsets, index, np.searchsorted(index, rows), np.searchsorted(index, cols)
+
+
 def receptance_block(
     track: Track,
     speed: float,
@@ -346,16 +366,7 @@ def receptance_block(
         downward rail displacement at ``c t + d`` per unit downward load,
         coefficient of ``exp(i (Omega - (m_j - k_i) Omega0) t)``.
     """
-    c = check_speed(track, speed)
-    sigma = float(sigma)
-    if not (0.0 <= sigma < 1.0):
-        raise InputError(f"sigma must satisfy 0 <= sigma < 1, got {sigma!r}")
-    rows = np.atleast_1d(np.asarray(rows, dtype=int))
-    cols = rows if cols is None else np.atleast_1d(np.asarray(cols, dtype=int))
-    offsets = check_finite_array("offset", np.atleast_1d(offsets))
-    index = np.union1d(rows, cols)
-    ri = np.searchsorted(index, rows)
-    ci = np.searchsorted(index, cols)
+    c, sigma, rows, cols, offsets, index, ri, ci = block_arguments(track, speed, sigma, rows, cols, offsets)
     f = _Integrand(track, c, sigma, index)
     smin, smax = int(index.min()) - extra_segments, int(index.max()) + extra_segments
     segments = np.arange(smin, smax + 1)
@@ -483,7 +494,7 @@ def quasi_receptance_block(
     if method == "residues":
         from .residues import residue_block
 
-        return residue_block(track, speed, sigma, rows, cols, offsets, rtol=min(rtol, 1e-10) if rtol else 1e-10,
+        return residue_block(track, speed, sigma, rows, cols, offsets, rtol=min(rtol, 1e-10),
                              extra_segments=extra_segments)
     return receptance_block(track, speed, sigma, rows, cols, offsets, rtol=rtol,
                             extra_segments=24 if extra_segments is None else extra_segments)

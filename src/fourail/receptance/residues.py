@@ -114,7 +114,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..track import DiscreteSupport, Track
-from ..validation import InputError, check_finite_array
+from ..validation import InputError
 from .beam import BeamProperties, receptance
 from .moving import (
     _WDIFF,
@@ -123,7 +123,7 @@ from .moving import (
     _Integrand,
     _indicator,
     _pole_window,
-    check_speed,
+    block_arguments,
     receptance_scale,
 )
 
@@ -662,16 +662,7 @@ def residue_block(
     numpy.ndarray
         Complex ``(len(offsets), len(rows), len(cols))`` [m/N].
     """
-    c = check_speed(track, speed)
-    sigma = float(sigma)
-    if not (0.0 <= sigma < 1.0):
-        raise InputError(f"sigma must satisfy 0 <= sigma < 1, got {sigma!r}")
-    rows = np.atleast_1d(np.asarray(rows, dtype=int))
-    cols = rows if cols is None else np.atleast_1d(np.asarray(cols, dtype=int))
-    offsets = check_finite_array("offset", np.atleast_1d(offsets))
-    index = np.union1d(rows, cols)
-    ri = np.searchsorted(index, rows)
-    ci = np.searchsorted(index, cols)
+    c, sigma, rows, cols, offsets, index, ri, ci = block_arguments(track, speed, sigma, rows, cols, offsets)
     pr = _Problem(track, c, sigma)
     b0 = pr.b0
     E_ = max(30, math.ceil(600.0 / c)) if extra_segments is None else int(extra_segments)
