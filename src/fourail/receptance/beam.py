@@ -68,6 +68,13 @@ class BeamProperties:
         self.EI, self.GA = track.rail_moduli(self.omega)
         self.L = track.sleeper_spacing
 
+    def with_arrays(self, omega: np.ndarray, EI: np.ndarray, GA: np.ndarray) -> "BeamProperties":
+        """Copy with the same rail constants and other frequency arrays (e.g. reshaped or masked)."""
+        out = BeamProperties.__new__(BeamProperties)
+        out.rhoA, out.rhoI, out.timoshenko, out.L = self.rhoA, self.rhoI, self.timoshenko, self.L
+        out.omega, out.EI, out.GA = omega, EI, GA
+        return out
+
 
 def receptance(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
     """Free-rail wavenumber receptance ``H = 1/D(beta, omega)`` [m^2/N] (one division)."""
@@ -140,10 +147,7 @@ def _static_route_terms(bp: BeamProperties, q: np.ndarray, without_home: bool) -
     if without_home:
         n = n[n != 0]
     beta = q[..., None] + n * b0
-    sub = BeamProperties.__new__(BeamProperties)
-    sub.rhoA, sub.rhoI, sub.timoshenko, sub.L = bp.rhoA, bp.rhoI, bp.timoshenko, bp.L
-    sub.omega = bp.omega[..., None]
-    sub.EI, sub.GA = EI[..., None], GA[..., None]
+    sub = bp.with_arrays(bp.omega[..., None], EI[..., None], GA[..., None])
     b2 = beta * beta
     h_static = 1.0 / (sub.EI * b2 * b2)
     if bp.timoshenko:
@@ -225,9 +229,5 @@ def lattice_sum_without_home(bp: BeamProperties, q: np.ndarray) -> np.ndarray:
 
 
 def _subset(bp: BeamProperties, mask: np.ndarray) -> BeamProperties:
-    sub = BeamProperties.__new__(BeamProperties)
-    sub.rhoA, sub.rhoI, sub.timoshenko, sub.L = bp.rhoA, bp.rhoI, bp.timoshenko, bp.L
-    sub.omega = bp.omega[mask]
-    sub.EI = np.broadcast_to(bp.EI, bp.omega.shape)[mask]
-    sub.GA = np.broadcast_to(bp.GA, bp.omega.shape)[mask]
-    return sub
+    shape = bp.omega.shape
+    return bp.with_arrays(bp.omega[mask], np.broadcast_to(bp.EI, shape)[mask], np.broadcast_to(bp.GA, shape)[mask])

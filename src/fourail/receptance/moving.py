@@ -157,9 +157,7 @@ class _Integrand:
         kappa = self.track.support_stiffness(om) / self.L
         n = self.index[None, :] - s[:, None]
         beta = q[:, None] + n * self.b0
-        bp2 = BeamProperties.__new__(BeamProperties)
-        bp2.rhoA, bp2.rhoI, bp2.timoshenko, bp2.L = bp.rhoA, bp.rhoI, bp.timoshenko, bp.L
-        bp2.omega, bp2.EI, bp2.GA = om[:, None], bp.EI[:, None], bp.GA[:, None]
+        bp2 = bp.with_arrays(om[:, None], bp.EI[:, None], bp.GA[:, None])
         uh = self.home_column(s)
         with np.errstate(divide="ignore", invalid="ignore"):
             A = receptance(bp2, beta)
@@ -175,13 +173,6 @@ class _Integrand:
         X[rows, uh[has]] = fh[has]
         A[rows, uh[has]] = 0.0
         return X, A, (uh, fh, dh)
-
-
-def _sub(bp: BeamProperties, mask: np.ndarray) -> BeamProperties:
-    out = BeamProperties.__new__(BeamProperties)
-    out.rhoA, out.rhoI, out.timoshenko, out.L = bp.rhoA, bp.rhoI, bp.timoshenko, bp.L
-    out.omega, out.EI, out.GA = bp.omega[mask], bp.EI[mask], bp.GA[mask]
-    return out
 
 
 def _indicator(X, A, home, s, index, window):
