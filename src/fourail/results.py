@@ -251,28 +251,10 @@ class InteractionResult:
         the RMS of the change of the common components relative to the RMS
         of the dynamic force, and the worst over the wheels.
         """
-        from .solver import InteractionSolver
-
         K = self.harmonics
         Kr = int(reduced if reduced is not None else max(1, math.floor(0.8 * K)))
-        if not (1 <= Kr < K):
-            raise InputError(f"reduced harmonics must be in 1..{K - 1}, got {Kr}")
-        small = InteractionSolver.__new__(InteractionSolver)
-        small.__dict__.update(self.solver.__dict__)
-        small.harmonics = Kr
-        small._blocks = {}
-        small._cross_cache = {}
-        small.timing = {"receptances": 0.0, "factorise": 0.0, "solve": 0.0}
+        small = self.solver.reduced(Kr)
         cut = slice(K - Kr, K + Kr + 1)
-        parent = self.solver
-
-        def cross(sigma):
-            key = round(float(sigma), 12)
-            if key not in parent._cross_cache:
-                parent.block(key)
-            return parent._cross_cache[key][:, :, cut, cut]
-
-        small.cross_receptances = cross  # type: ignore[method-assign]
         # the roughness lines with |k| <= Kr (lines beyond the reduced truncation are dropped)
         Zr = self.roughness_coefficients[:, cut]
         res = small.solve(_FixedRoughness(Zr, self.period_bays), axle_load=self.axle_load)

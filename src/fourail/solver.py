@@ -103,6 +103,7 @@ class InteractionSolver:
         self.loads = np.array([w.static_load for w in self.wheels])
         self._blocks: dict[float, _Block] = {}
         self._cross_cache: dict[float, np.ndarray] = {}
+        self._source: InteractionSolver | None = None  # set by `reduced`
         self.timing = {"receptances": 0.0, "factorise": 0.0, "solve": 0.0}
 
     # -- geometry --------------------------------------------------------
@@ -121,8 +122,29 @@ class InteractionSolver:
         return uniq, inv.reshape(d.shape)
 
     # -- blocks -----------------------------------------------------------
+    def reduced(self, harmonics: int) -> "InteractionSolver":
+        """Solver of truncation ``harmonics < K`` whose blocks are sub-blocks of this one's.
+
+        Its cross receptances are the entries ``|k|, |m| <= harmonics`` of
+        this solver's (computed here on first use), so the truncation check
+        costs no receptance evaluation.
+        """
+        if not (1 <= harmonics < self.harmonics):
+            raise InputError(f"reduced harmonics must be in 1..{self.harmonics - 1}, got {harmonics}")
+        small = InteractionSolver(self.track, self.wheels, self.speed, harmonics, rtol=self.rtol,
+                                  extra_segments=self.extra_segments, method=self.method)
+        small._source = self
+        return small
+
     def cross_receptances(self, sigma: float) -> np.ndarray:
         """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K."""
+        if self._source is not None:
+            parent = self._source
+            key = round(float(sigma), 12)
+            if key not in parent._cross_cache:
+                parent.block(key)
+            cut = slice(parent.harmonics - self.harmonics, parent.harmonics + self.harmonics + 1)
+            return parent._cross_cache[key][:, :, cut, cut]
         t0 = time.perf_counter()
         uniq, inv = self._offsets()
         E = quasi_receptance_block(
