@@ -151,14 +151,16 @@ def test_sigma_close_to_one(sigma):
     """The real-axis interval then reaches into the segment s = -2."""
     track = _track("hysteretic")
     ref = receptance_block(track, 40.0, sigma, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
-    E, info = residue_block(track, 40.0, sigma, IDX, IDX, OFFSETS, return_info=True)
+    E = residue_block(track, 40.0, sigma, IDX, IDX, OFFSETS)
     assert np.all(_rel_err(E, ref) < 2e-9)
+    # the closure difference includes the truncation remainder: 30 zones as above
+    _, info = residue_block(track, 40.0, sigma, IDX, IDX, (0.0,), extra_segments=30, return_info=True)
     assert info.closure_difference < 1e-10
 
 
 @pytest.mark.parametrize("kind", ["hysteretic", "constant"])
 def test_slow_load_needs_more_zones(kind):
-    """At 10 m/s the default number of extra zones grows (600 m/s / c)."""
+    """At 10 m/s the default number of extra zones grows (500 m/s / c)."""
     track = _track(kind)
     ref = receptance_block(track, 10.0, 0.25, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
     E = residue_block(track, 10.0, 0.25, IDX, IDX, OFFSETS)

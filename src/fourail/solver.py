@@ -31,7 +31,7 @@ from scipy import linalg
 
 from .receptance.moving import check_speed, quasi_receptance_block
 from .roughness import Roughness, Smooth
-from .track import Track
+from .track import FunctionSupport, Track
 from .validation import InputError, check_positive
 from .wheel import Wheel
 
@@ -101,6 +101,9 @@ class InteractionSolver:
             raise InputError("wheels: two wheels have the same position")
         self.positions = pos
         self.loads = np.array([w.static_load for w in self.wheels])
+        # time responses are real: r_mu(-Omega) = conj r_{-mu}(Omega) (see cross_receptances)
+        self._real_time = (track.damping.kind in ("hysteretic", "viscous")
+                           and not isinstance(track.support, FunctionSupport))
         self._blocks: dict[float, _Block] = {}
         self._cross_cache: dict[float, np.ndarray] = {}
         self._source: InteractionSolver | None = None  # set by `reduced`
@@ -137,28 +140,42 @@ class InteractionSolver:
         return small
 
     def cross_receptances(self, sigma: float) -> np.ndarray:
-        """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K."""
+        """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K.
+
+        When the track's response is real in time (hysteretic or viscous
+        damping, no user-function support) the blocks ``sigma`` and ``1 -
+        sigma`` are conjugate mirror images,
+        ``C_{1-sigma}[l, j, k, m] = conj C_sigma[l, j, -1-k, -1-m]``
+        (from ``r_mu(-Omega; d) = conj r_{-mu}(Omega; d)``): one evaluation on
+        the orders ``-K-1..K`` serves both, and the second is taken from the
+        cache.
+        """
+        key = round(float(sigma), 12)
         if self._source is not None:
             parent = self._source
-            key = round(float(sigma), 12)
             if key not in parent._cross_cache:
                 parent.block(key)
             cut = slice(parent.harmonics - self.harmonics, parent.harmonics + self.harmonics + 1)
             return parent._cross_cache[key][:, :, cut, cut]
+        if key in self._cross_cache:
+            return self._cross_cache[key]
         t0 = time.perf_counter()
+        K = self.harmonics
+        pair = self._real_time and key not in (0.0, 0.5)
+        k = np.arange(-K - 1, K + 1) if pair else self.orders
         uniq, inv = self._offsets()
         E = quasi_receptance_block(
-            self.track, self.speed, sigma, self.orders, offsets=uniq,
+            self.track, self.speed, key, k, offsets=uniq,
             rtol=self.rtol, extra_segments=self.extra_segments, method=self.method,
         )
-        k = self.orders
-        mu = k[None, :] - k[:, None]  # m - k
-        b0 = self.track.beta0
-        M = len(self.wheels)
-        C = np.empty((M, M, k.size, k.size), dtype=complex)
-        for l in range(M):
-            for j in range(M):
-                C[l, j] = E[inv[l, j]] * np.exp(-1j * mu * b0 * self.positions[j])
+        # exp(-i (m - k) beta0 a_j) = exp(i k beta0 a_j) exp(-i m beta0 a_j)
+        ph = np.exp(1j * self.track.beta0 * np.outer(self.positions, k))  # (M, n)
+        C = E[inv] * (ph[None, :, :, None] * np.conj(ph)[None, :, None, :])
+        if pair:
+            partner = round(1.0 - key, 12)
+            self._cross_cache[partner] = np.conj(C[:, :, -2::-1, -2::-1])
+            C = C[:, :, 1:, 1:]
+        self._cross_cache[key] = C
         self.timing["receptances"] += time.perf_counter() - t0
         return C
 
@@ -196,7 +213,6 @@ class InteractionSolver:
         if key in self._blocks:
             return self._blocks[key]
         A, keep, C = self.assemble(key)
-        self._cross_cache[key] = C
         t0 = time.perf_counter()
         lu = linalg.lu_factor(A, check_finite=True)
         self.timing["factorise"] += time.perf_counter() - t0
@@ -293,21 +309,52 @@ class InteractionSolver:
         K = self.harmonics
         if nk_all != 2 * K + 1:
             raise InputError(f"roughness coefficients need 2K+1 = {2 * K + 1} orders, got {nk_all}")
-        M = len(self.wheels)
-        out = np.zeros((R, N, M, nk_all), dtype=complex)
-        b0 = self.track.beta0
+        out = np.zeros((R, N, len(self.wheels), nk_all), dtype=complex)
         for n in range(N):
-            sigma = n / N
-            blk = self.block(sigma)
-            kk = blk.keep
-            phase = np.exp(1j * np.outer(self.positions, (kk + sigma) * b0))
-            rhs = Z[:, n, kk + K][:, None, :] * phase[None]
-            if n == 0 and axle_load:
-                rhs = rhs + blk.axle_rhs[None]
-            x = linalg.lu_solve(blk.matrix_lu, rhs.reshape(R, -1).T, check_finite=False)
-            out[:, n][:, :, kk + K] = x.T.reshape(R, M, kk.size)
+            out[:, n] = self.solve_block(n / N, Z[:, n], axle_load=axle_load and n == 0)
         if axle_load:
             out[:, 0, :, K] = self.loads
+        return out
+
+    def solve_block(self, sigma: float, Z: np.ndarray, *, axle_load: bool = False) -> np.ndarray:
+        """Force coefficients of one block for many roughness inputs.
+
+        Parameters
+        ----------
+        sigma : float
+            Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
+        Z : numpy.ndarray
+            Complex ``(R, 2K+1)`` roughness coefficients ``Z_{nk}`` [m] of the
+            block (orders ``k = -K..K``).
+        axle_load : bool
+            Add the moving-axle-load excitation (``sigma = 0`` only; the
+            returned ``k = 0`` entry is then ``W``, else 0).
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex ``(R, M, 2K+1)`` force coefficients ``P^l_{nk}`` [N].
+        """
+        Z = np.asarray(Z, dtype=complex)
+        K = self.harmonics
+        if Z.ndim != 2 or Z.shape[1] != 2 * K + 1:
+            raise InputError(f"roughness coefficients of a block need shape (R, 2K+1 = {2 * K + 1}), got {Z.shape}")
+        if axle_load and sigma != 0.0:
+            raise InputError("the moving-axle-load excitation belongs to block sigma = 0")
+        blk = self.block(sigma)
+        t0 = time.perf_counter()
+        R, M = Z.shape[0], len(self.wheels)
+        kk = blk.keep
+        phase = np.exp(1j * np.outer(self.positions, (kk + blk.sigma) * self.track.beta0))
+        rhs = Z[:, kk + K][:, None, :] * phase[None]
+        if axle_load:
+            rhs = rhs + blk.axle_rhs[None]
+        x = linalg.lu_solve(blk.matrix_lu, rhs.reshape(R, -1).T, check_finite=False)
+        out = np.zeros((R, M, 2 * K + 1), dtype=complex)
+        out[:, :, kk + K] = x.T.reshape(R, M, kk.size)
+        if axle_load:
+            out[:, :, K] = self.loads
+        self.timing["solve"] += time.perf_counter() - t0
         return out
 
     # -- existence and uniqueness (Eq. 32) -----------------------------------

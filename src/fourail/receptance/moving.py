@@ -474,7 +474,7 @@ def quasi_receptance_block(
     some 40 times faster and more accurate), ``"quadrature"``
     (`receptance_block`; any support) or ``"auto"`` (residues where they
     apply). ``extra_segments=None`` takes each method's default (24 for the
-    quadrature; ``max(30, ceil(600 m/s / c))`` for residues).
+    quadrature; ``max(20, ceil(500 m/s / c))`` for residues).
     """
     from ..track import DiscreteSupport
 

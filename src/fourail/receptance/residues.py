@@ -88,10 +88,13 @@ segments integrated by `receptance_block` with the same ``extra_segments``
 (``u`` from ``-(k_max + E + 1/2) beta0`` to ``-(k_min - E - 1/2) beta0``).
 Every neglected residue is of order ``|n|^-4`` (``x_k y_m`` both decay like
 ``(u + k beta0)^-2``), so the remainder falls like ``E^-3``. Measured on the
-paper's track (40 m/s, ``K = 50``): the block changes by 6e-11 of max|r|
-between ``E = 24`` and ``E = 60``. Slow loads need more zones (5 m/s: 5e-9
-with ``E = 30``, 6e-11 with ``E = 120``); the default is ``E = max(30,
-ceil(600 m/s / c))``.
+paper's track (``K = 50``, against ``E = 80``): ``E = 8, 12, 16, 20, 30``
+leave 3.8e-9, 1.1e-9, 4.3e-10, 2.7e-10, 6.4e-11 of max|r| at 40 m/s and
+1.0e-8, 2.7e-9, 9.9e-10, 4.5e-10, 1.1e-10 at 20 m/s; small blocks, whose
+edge rows are low frequencies, need a few more (``k = -3..3``: 3.3e-9 with
+``E = 16``, 8e-10 with 20). Slow loads need more zones; the default ``E =
+max(20, ceil(500 m/s / c))`` keeps the remainder below 1e-9 of max|r|
+(10 m/s: 1.1e-10 with ``E = 40``; 5 m/s: 1.3e-11 with ``E = 80``).
 
 *Finding the poles.* For a fixed frequency ``P = 0`` is a quadratic in ``C =
 cos uL``; its two roots at two frequencies per zone give seeds
@@ -495,13 +498,17 @@ def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
     return _GL_CACHE[n]
 
 
-def _legs(pr: _Problem, u0: float, direction: int, nodes: int = 8, t_max: float = 2.0**14):
+def _legs(pr: _Problem, u0: float, direction: int, t_max: float, nodes: int = 8):
     """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity.
 
     The integrand decays like ``t^-2`` beyond ``|u0 + k beta0|``, a scale that
     differs from column to column, so ``t`` is split into panels growing by a
     factor 2 (Gauss-Legendre on each) from ``0.5`` to `t_max`, and the rest is
-    mapped by ``t = t_max/(1 - tau)``.
+    mapped by ``t = t_max/(1 - tau)``. With `t_max` the power of 2 at or
+    above the largest ``|k| beta0`` of the block (the caller's choice) the
+    legs are exact to rounding: measured on the paper's track (K = 50), the
+    block changes by 2e-14 of max|r| between ``t_max = 512`` and ``2^14``
+    rad/m, by 3e-11 at 256 and 4e-9 at 128; 7 nodes per panel leave 1e-9.
     """
     x, wg = _gauss_legendre(nodes)
     edges = np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])
@@ -647,10 +654,11 @@ def residue_block(
         Offsets ``d`` [m] of the observation point ahead of the load.
     extra_segments : int, optional
         Zones beyond the index range whose poles are kept (remainder
-        ``~ extra_segments^-3``). Default ``max(30, ceil(600 m/s / c))``:
-        measured on the paper's track, 30 zones keep the truncation below
-        1e-10 of max|r| at 20-80 m/s, while at 5 m/s 30 zones leave 5e-9 and
-        120 zones 6e-11.
+        ``~ extra_segments^-3``). Default ``max(20, ceil(500 m/s / c))``:
+        measured on the paper's track (sigma = 0 and 1/4, offsets 0 and
+        +-3.3 m), the truncation stays below 1e-9 of max|r| (8e-10 for
+        ``k = -3..3`` at 20-80 m/s, whose edge rows are low frequencies with
+        large receptances; 3e-10 for ``k = -50..50``; 1e-10 at 10 m/s).
     rtol : float
         Tolerance (relative to `receptance_scale`) of the real-axis
         quadrature around ``omega = 0`` (hysteretic damping only).
@@ -665,10 +673,9 @@ def residue_block(
     c, sigma, rows, cols, offsets, index, ri, ci = block_arguments(track, speed, sigma, rows, cols, offsets)
     pr = _Problem(track, c, sigma)
     b0 = pr.b0
-    E_ = max(30, math.ceil(600.0 / c)) if extra_segments is None else int(extra_segments)
+    E_ = max(20, math.ceil(500.0 / c)) if extra_segments is None else int(extra_segments)
     u_lo = -(int(index.max()) + E_ + 0.5) * b0
     u_hi = -(int(index.min()) - E_ - 0.5) * b0
-    diag = rows[:, None] == cols[None, :]
 
     # pieces: list of (nodes u, weights incl. 1/2pi and orientation, branch, half plane)
     pieces = []
@@ -714,6 +721,7 @@ def residue_block(
         # the legs also keep away from the free-rail poles of the columns
         # (nearly on the real axis): F is regular there, its terms are not
         near_k = index[np.abs(index * b0 + u0) < a_max + 2.5]
+        t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
         ua = _leg_position(np.concatenate([left, _free_poles(pr, br_p, near_k)]),
                            u0 - a_max, u0 - a_min, "hi")
         ub = _leg_position(np.concatenate([right, _free_poles(pr, br_m, near_k)]),
@@ -726,48 +734,76 @@ def residue_block(
             for h in (1, -1):
                 sel = np.sign(up.imag) == h
                 pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
-                nodes, wts = _legs(pr, u_leg, h)
+                nodes, wts = _legs(pr, u_leg, h, t_max)
                 fac = -1.0 if sign == 1 else 1.0
                 pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
         real = _real_part(track, c, sigma, index, ua, ub, rtol)
 
-    jd = np.nonzero(diag)[1]
+    # Reality (hysteretic and viscous damping): r_mu(-Omega; d) = conj r_{-mu}(Omega; d),
+    # so for sigma = 0 or 1/2 row k' = -k - 2 sigma is the conjugate mirror of
+    # row k: only rows with k >= k' are assembled when both index sets are closed
+    # under the map.
+    shift_k = int(round(2.0 * sigma))
+    real_time = track.damping.kind in ("hysteretic", "viscous") and sigma in (0.0, 0.5)
+    mirror_rows = (real_time and np.all(np.isin(-rows - shift_k, rows))
+                   and np.all(np.isin(-cols - shift_k, cols)))
+    calc = rows >= -rows - shift_k if mirror_rows else np.ones(rows.size, bool)
+    rc, ric = rows[calc], ri[calc]
 
-    # receptances at the poles and leg nodes, shared by every offset
-    cache: dict[int, tuple[np.ndarray, np.ndarray | None]] = {}
+    # every pole and leg node of one half plane in one matrix (receptance columns
+    # shared by every offset): E = (Y_r^T diag(coef)) Y_c, one product for all offsets
+    halves = {}
+    for h in (1, -1):
+        sel = [p for p in pieces if p[3] == h and p[0].size]
+        if not sel:
+            halves[h] = None
+            continue
+        u = np.concatenate([p[0] for p in sel])
+        Y = np.concatenate([_columns(pr, p[2], p[0], index) for p in sel])
+        # pole terms: wts; leg terms: wts * w (and the free-rail term wts on the diagonal)
+        wpole = np.concatenate([p[1] * _w(pr, p[2], p[0]) if p[4] == "leg" else p[1] for p in sel])
+        wfree = np.concatenate([p[1] if p[4] == "leg" else np.zeros(p[0].size, complex) for p in sel])
+        halves[h] = (u, Y, wpole, wfree, np.any(wfree != 0))
 
-    def columns(n: int, u, br, kind):
-        if n not in cache:
-            cache[n] = (_columns(pr, br, u, index), _w(pr, br, u) if kind == "leg" else None)
-        return cache[n]
-
-    def assemble(h: int, d: float) -> np.ndarray:
-        E = np.zeros((rows.size, cols.size), dtype=complex)
-        rho = np.exp(1j * index * b0 * d)
-        for n, (u, wts, br, hh, kind) in enumerate(pieces):
-            if hh != h or u.size == 0:
-                continue
-            Y, wl = columns(n, u, br, kind)
-            # exp(i (u + k beta0) d) = exp(i u d) exp(i k beta0 d)
-            nu = np.exp(1j * u * d) if d != 0.0 else np.ones(u.size)
-            if kind == "pole":
-                coef = wts * nu
-            else:
-                coef = wts * nu * wl
-                # free-rail term on the legs (diagonal)
-                free = (wts * nu) @ Y
-                E[diag] += (free * rho)[ci][jd]
-            E += ((Y[:, ri] * coef[:, None]).T @ Y[:, ci]) * rho[ri][:, None]
+    def assemble(h: int, ds: np.ndarray) -> np.ndarray:
+        """Rows `calc` of the blocks of offsets `ds` (all closed in half plane `h`)."""
+        E = np.zeros((ds.size, rc.size, cols.size), dtype=complex)
+        rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
+        if halves[h] is not None:
+            u, Y, wpole, wfree, has_free = halves[h]
+            nu = np.exp(1j * ds[:, None] * u[None, :])  # exp(i u d), (D, P)
+            left = (wpole[None, :] * nu)[:, None, :] * Y[:, ric].T[None]  # (D, R, P)
+            E += (left.reshape(-1, u.size) @ Y[:, ci]).reshape(E.shape)
+            E *= rho[:, ric][:, :, None]
+            if has_free:
+                free = ((wfree[None, :] * nu) @ Y) * rho  # (D, n_index)
+                ii, jj = np.nonzero(rc[:, None] == cols[None, :])
+                E[:, ii, jj] += free[:, ci[jj]]
         if real is not None:
-            E += _real_contribution(real, index, rows, cols, ri, ci, b0, d)
+            E += _real_contribution(real, index, rc, cols, ric, ci, b0, ds)
         return E
 
+    def full(h: int, ds: np.ndarray) -> np.ndarray:
+        part = assemble(h, ds)
+        if not mirror_rows:
+            return part
+        out = np.empty((ds.size, rows.size, cols.size), dtype=complex)
+        out[:, calc] = part
+        pos_r = np.searchsorted(rc, -rows[~calc] - shift_k) if np.all(np.diff(rc) > 0) else \
+            np.array([int(np.nonzero(rc == v)[0][0]) for v in -rows[~calc] - shift_k])
+        order = np.argsort(cols)
+        pos_c = order[np.searchsorted(cols, -cols - shift_k, sorter=order)]
+        out[:, ~calc] = np.conj(part[:, pos_r][:, :, pos_c])
+        return out
+
     out = np.zeros((offsets.size, rows.size, cols.size), dtype=complex)
-    diff = math.nan
-    for t, d in enumerate(offsets):
-        out[t] = assemble(1 if d >= 0 else -1, float(d))
+    for h in (1, -1):
+        sel = np.nonzero((offsets >= 0) if h == 1 else (offsets < 0))[0]
+        if sel.size:
+            out[sel] = full(h, offsets[sel].astype(float))
     if return_info:
-        Eu, El = assemble(1, 0.0), assemble(-1, 0.0)
+        zero = np.zeros(1)
+        Eu, El = full(1, zero)[0], full(-1, zero)[0]
         diff = float(np.max(np.abs(Eu - El)) / np.max(np.abs(Eu)))
         legs = sum(p[0].size for p in pieces if p[4] == "leg")
         info = ResidueInfo(poles=n_poles, leg_nodes=legs,
@@ -777,33 +813,33 @@ def residue_block(
     return out
 
 
-def _real_contribution(real, index, rows, cols, ri, ci, b0, d):
-    """Real-axis part over the segments around ``omega = 0`` (as in `moving`)."""
+def _real_contribution(real, index, rows, cols, ri, ci, b0, ds):
+    """Real-axis part over the segments around ``omega = 0`` (as in `moving`), offsets `ds`.
+
+    Returns the complex ``(len(ds), len(rows), len(cols))`` contribution [m/N].
+    """
     q, s, wt, X, A, (uh, fh, dh) = real
-    E = np.zeros((rows.size, cols.size), dtype=complex)
-    nu = np.exp(1j * (q - s * b0) * d)
-    rho = np.exp(1j * index * b0 * d)
-    E += (X[:, ri] * (wt * nu)[:, None]).T @ A[:, ci]
-    free = (A * (wt * nu)[:, None]).sum(axis=0)
+    D = ds.size
+    nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
+    rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
+    wn = wt[None, :] * nu
+    left = wn[:, None, :] * X[:, ri].T[None]  # (D, R, Q)
+    E = (left.reshape(-1, q.size) @ A[:, ci]).reshape(D, rows.size, cols.size)
+    free = wn @ A  # (D, n_index)
     # home column (global index s of the node): w a_h a_k and a_h (1 + w a_h)
     hn = np.nonzero(uh >= 0)[0]
-    pos = np.searchsorted(cols, s[hn]) if np.all(np.diff(cols) > 0) else None
-    if pos is None:
-        col_of = {int(m): j for j, m in enumerate(cols)}
-        jh = np.array([col_of.get(int(v), -1) for v in s[hn]], dtype=int)
-    else:
-        pos = np.clip(pos, 0, cols.size - 1)
-        jh = np.where(cols[pos] == s[hn], pos, -1)
+    order = np.argsort(cols)
+    pos = order[np.clip(np.searchsorted(cols, s[hn], sorter=order), 0, cols.size - 1)]
+    jh = np.where(cols[pos] == s[hn], pos, -1)
     hn, jh = hn[jh >= 0], jh[jh >= 0]
     if hn.size:
-        V = A[hn][:, ri] * (wt[hn] * fh[hn] * nu[hn])[:, None]
+        V = A[hn][:, ri][None] * (wt[hn] * fh[hn])[None, :, None] * nu[:, hn][:, :, None]  # (D, H, R)
         same = rows[None, :] == s[hn][:, None]
-        V = np.where(same, (wt[hn] * dh[hn] * nu[hn])[:, None], V)
+        V = np.where(same[None], (wt[hn] * dh[hn])[None, :, None] * nu[:, hn][:, :, None], V)
         M = np.zeros((hn.size, cols.size))
         M[np.arange(hn.size), jh] = 1.0
-        E += V.T @ M
-    E *= rho[ri][:, None]
-    diag = rows[:, None] == cols[None, :]
-    ii, jj = np.nonzero(diag)
-    E[ii, jj] += free[ci[jj]] * rho[ci[jj]]
+        E += np.swapaxes(V, 1, 2) @ M
+    E *= rho[:, ri][:, :, None]
+    ii, jj = np.nonzero(rows[:, None] == cols[None, :])
+    E[:, ii, jj] += free[:, ci[jj]] * rho[:, ci[jj]]
     return E
