@@ -166,3 +166,24 @@ def plot_receptance(frequency_hz: np.ndarray, curves: dict[str, np.ndarray], ax=
     if title:
         am.set_title(title)
     return fig
+
+
+def plot_sweep(sweeps, wheel: int = 0, ax=None, *, total: bool = False):
+    """Force level at the excitation frequency [dB re 1 N] vs frequency [Hz], one line per speed.
+
+    `sweeps` are `fourail.sweep.HarmonicSweep` results; `total` adds the
+    moving-axle-load component on the multiples of ``c/L``.
+    """
+    fig, ax = _axes(ax)
+    for sw in sweeps:
+        order = np.argsort(sw.frequency_hz)
+        ax.semilogx(sw.frequency_hz[order], sw.level_db(wheel, total=total)[order], lw=1,
+                    label=f"{sw.speed:g} m/s")
+    amp = sweeps[0].amplitude if sweeps else 0.0
+    ax.set_xlabel("Excitation frequency [Hz]")
+    ax.set_ylabel("Force level [dB re 1 N]")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.set_title(f"Force at the excitation frequency, roughness amplitude {amp * 1e6:g} um, wheel {wheel + 1}")
+    if len(sweeps) > 1:
+        ax.legend()
+    return fig

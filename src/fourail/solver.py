@@ -29,7 +29,7 @@ from typing import Sequence
 import numpy as np
 from scipy import linalg
 
-from .receptance.moving import check_speed, quasi_receptance_block
+from .receptance.moving import check_speed, quasi_receptance_blocks
 from .roughness import Roughness, Smooth
 from .track import FunctionSupport, Track
 from .validation import InputError, check_positive
@@ -157,27 +157,62 @@ class InteractionSolver:
                 parent.block(key)
             cut = slice(parent.harmonics - self.harmonics, parent.harmonics + self.harmonics + 1)
             return parent._cross_cache[key][:, :, cut, cut]
-        if key in self._cross_cache:
-            return self._cross_cache[key]
+        if key not in self._cross_cache:
+            self._compute_cross([key])
+        return self._cross_cache[key]
+
+    def _compute_cross(self, keys: Sequence[float]) -> None:
+        """Cross receptances of the blocks `keys` (rounded sigmas), evaluated together."""
         t0 = time.perf_counter()
         K = self.harmonics
-        pair = self._real_time and key not in (0.0, 0.5)
-        k = np.arange(-K - 1, K + 1) if pair else self.orders
         uniq, inv = self._offsets()
-        E = quasi_receptance_block(
-            self.track, self.speed, key, k, offsets=uniq,
-            rtol=self.rtol, extra_segments=self.extra_segments, method=self.method,
-        )
-        # exp(-i (m - k) beta0 a_j) = exp(i k beta0 a_j) exp(-i m beta0 a_j)
-        ph = np.exp(1j * self.track.beta0 * np.outer(self.positions, k))  # (M, n)
-        C = E[inv] * (ph[None, :, :, None] * np.conj(ph)[None, :, None, :])
-        if pair:
-            partner = round(1.0 - key, 12)
-            self._cross_cache[partner] = np.conj(C[:, :, -2::-1, -2::-1])
-            C = C[:, :, 1:, 1:]
-        self._cross_cache[key] = C
+        for pair in (False, True):
+            group = [k for k in keys if (self._real_time and k not in (0.0, 0.5)) == pair]
+            if not group:
+                continue
+            k = np.arange(-K - 1, K + 1) if pair else self.orders
+            Es = quasi_receptance_blocks(
+                self.track, self.speed, group, k, offsets=uniq,
+                rtol=self.rtol, extra_segments=self.extra_segments, method=self.method,
+            )
+            # exp(-i (m - k) beta0 a_j) = exp(i k beta0 a_j) exp(-i m beta0 a_j)
+            ph = np.exp(1j * self.track.beta0 * np.outer(self.positions, k))  # (M, n)
+            phase = ph[None, :, :, None] * np.conj(ph)[None, :, None, :]
+            for key, E in zip(group, Es):
+                C = E[inv] * phase
+                if pair:
+                    self._cross_cache[round(1.0 - key, 12)] = np.conj(C[:, :, -2::-1, -2::-1])
+                    C = C[:, :, 1:, 1:]
+                self._cross_cache[key] = C
         self.timing["receptances"] += time.perf_counter() - t0
-        return C
+
+    def prepare(self, sigmas: Sequence[float]) -> None:
+        """Factorise the blocks `sigmas` (fractions ``n/N``), their receptances evaluated together.
+
+        Equivalent to calling `block` for each, but the receptance blocks not
+        yet known are computed in one pass (one pole search for all of them),
+        and of each conjugate pair ``sigma``, ``1 - sigma`` only one is
+        evaluated.
+        """
+        keys = sorted({round(float(s), 12) for s in sigmas})
+        for key in keys:
+            if not (0.0 <= key < 1.0):
+                raise InputError(f"block sigma must satisfy 0 <= sigma < 1, got {key!r}")
+        if self._source is None:
+            todo, seen = [], set()
+            for key in keys:
+                if key in self._cross_cache or key in seen:
+                    continue
+                todo.append(key)
+                seen.add(key)
+                if self._real_time:
+                    seen.add(round(1.0 - key, 12))  # comes with its partner
+            if todo:
+                self._compute_cross(todo)
+        elif keys:
+            self._source.prepare(keys)
+        for key in keys:
+            self.block(key)
 
     def wheel_diagonal(self, sigma: float) -> np.ndarray:
         """``g^l((k + sigma) Omega0) + 1/k_H^l`` [m/N], shape (M, 2K+1); NaN where omega = 0."""

@@ -14,6 +14,7 @@ from ..validation import InputError
 
 _COMMANDS = (
     "run",
+    "sweep",
     "receptance",
     "roughness",
     "simulate",

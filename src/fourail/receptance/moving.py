@@ -55,7 +55,8 @@ from .beam import BeamProperties, dynamic_stiffness, lattice_sum_without_home, r
 from .critical import critical_speed
 from .quadrature import GAUSS_WEIGHTS_ON_KRONROD, KRONROD_NODES, KRONROD_WEIGHTS
 
-__all__ = ["moving_receptance", "quasi_receptance_block", "receptance_block", "QuadratureInfo", "receptance_scale"]
+__all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block", "QuadratureInfo",
+           "receptance_scale"]
 
 _XK = KRONROD_NODES
 _WK = KRONROD_WEIGHTS
@@ -476,19 +477,38 @@ def quasi_receptance_block(
     apply). ``extra_segments=None`` takes each method's default (24 for the
     quadrature; ``max(20, ceil(500 m/s / c))`` for residues).
     """
+    return quasi_receptance_blocks(track, speed, [sigma], rows, cols, offsets, rtol=rtol,
+                                   extra_segments=extra_segments, method=method)[0]
+
+
+def quasi_receptance_blocks(
+    track: Track,
+    speed: float,
+    sigmas: ArrayLike,
+    rows: ArrayLike,
+    cols: ArrayLike | None = None,
+    offsets: ArrayLike = (0.0,),
+    *,
+    rtol: float = 1e-8,
+    extra_segments: int | None = None,
+    method: str = "auto",
+) -> list[np.ndarray]:
+    """`quasi_receptance_block` for several ``sigma`` (the residue method evaluates them together)."""
     from ..track import DiscreteSupport
 
     if method not in ("auto", "residues", "quadrature"):
         raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
     if method == "auto":
         method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
+    sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
     if method == "residues":
-        from .residues import residue_block
+        from .residues import residue_blocks
 
-        return residue_block(track, speed, sigma, rows, cols, offsets, rtol=min(rtol, 1e-10),
-                             extra_segments=extra_segments)
-    return receptance_block(track, speed, sigma, rows, cols, offsets, rtol=rtol,
-                            extra_segments=24 if extra_segments is None else extra_segments)
+        return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(rtol, 1e-10),
+                              extra_segments=extra_segments)
+    return [receptance_block(track, speed, sg, rows, cols, offsets, rtol=rtol,
+                             extra_segments=24 if extra_segments is None else extra_segments)
+            for sg in sigmas]
 
 
 def _split_frequency(omega: np.ndarray, W0: float) -> tuple[np.ndarray, np.ndarray]:

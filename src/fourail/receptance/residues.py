@@ -130,7 +130,7 @@ from .moving import (
     receptance_scale,
 )
 
-__all__ = ["residue_block", "ResidueInfo", "floquet_poles", "count_zeros"]
+__all__ = ["residue_block", "residue_blocks", "ResidueInfo", "floquet_poles", "count_zeros"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -185,7 +185,8 @@ class _Branch:
 
     def factor(self, eta: float, om):
         if self.kind == "hysteretic":
-            return complex(1.0, eta * self.sign)  # a scalar: broadcasts
+            # a scalar (or, in a joint Newton iteration of both branches, one sign per point)
+            return 1.0 + 1j * eta * self.sign
         if self.kind == "constant":
             return complex(1.0, eta)
         return 1.0 + 1j * eta * om / self.wref
@@ -297,12 +298,13 @@ class _Problem:
         dPdw = np.mean(Pc / z, axis=-1)
         return P, dPdC * (-self.L * np.sin(u * self.L)) - self.c * dPdw
 
-    def seeds(self, br: _Branch, zones: np.ndarray) -> np.ndarray:
+    def seeds(self, br: _Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
         """Starting points for Newton's method in the given zones (integers ``n``).
 
         The roots ``C`` of the quadratic at the frequencies of ``u = (n -+ 1/4)
-        beta0`` give ``u = +-arccos(C)/L`` shifted into the zone; rings of
-        points around the poles of ``kappa`` are added.
+        beta0`` give ``u = +-arccos(C)/L`` shifted into the zone (of the two
+        signs only the one in half plane `half` when it is ``+1`` or ``-1``);
+        rings of points around the poles of ``kappa`` are added.
         """
         b0, L = self.b0, self.L
         out = []
@@ -311,62 +313,97 @@ class _Problem:
             om = self.omega(uc) + 0j
             for C in br.quadratic_roots(om):
                 th = np.arccos(C + 0j) / L
-                for sgn in (1.0, -1.0):
+                if half:  # the sign that puts the seed in the wanted half plane
+                    th = np.where(th.imag * half < 0, -th, th)
+                for sgn in ((1.0,) if half else (1.0, -1.0)):
                     v = sgn * th
                     # shift into the zone of uc
                     n = np.round((uc - v.real) / b0)
                     out.append(v + n * b0)
         seeds = [np.concatenate(out)]
         # around the poles of kappa (sleeper resonance): extra zeros of 1 + kappa S
+        # (rings only where they reach the zones searched)
+        lo, hi = (zones.min() - 0.5) * b0, (zones.max() + 0.5) * b0
         for wk in br.support_poles():
             uk = (self.sigma * self.W0 - wk) / self.c
+            if uk.real + 0.7 * b0 < lo or uk.real - 0.7 * b0 > hi:
+                continue
             ang = np.exp(2j * np.pi * np.arange(12) / 12)
             rings = uk + b0 * np.concatenate([r * ang for r in (0.1, 0.25, 0.45, 0.7)])
+            if half:
+                rings = rings[rings.imag * half > -0.05 * b0]
             seeds.append(np.concatenate([[uk], rings]))
         return np.concatenate(seeds)
 
     def newton(self, br: _Branch, u, iters: int = 16):
-        """Refine the seeds `u` to zeros of ``P`` (duplicates merged).
+        """Refine the seeds `u` to zeros of ``P`` of branch `br` (duplicates merged)."""
+        u = np.asarray(u, dtype=complex)
+        zero = np.zeros(u.size)
+        roots, _ = _newton(self, br, u, zero + self.sigma, zero + br.sign, zero.astype(int), iters)
+        return roots
 
-        Seeds still moving after `iters` steps are dropped: on the paper's
-        track (all damping kinds, 20-80 m/s) every root inside the range is
-        reached within 12 steps by some seed, and the later arrivals are
-        duplicates or lie outside the range (the argument-principle tests
-        check that nothing is missed).
 
-        ``dP/du = -L sin(uL) dP/dC - c dP/domega``: ``dP/dC`` is exact at every
-        step, ``dP/domega`` (a forward difference) is refreshed on the first
-        three steps and every third step after (a quasi-Newton iteration).
-        """
-        u = np.asarray(u, dtype=complex).copy()
-        b0, L, c = self.b0, self.L, self.c
-        converged = []
-        dPdw = None
-        for it in range(iters):
-            if u.size == 0:
-                break
-            om = self.omega(u)
-            e = np.exp(1j * u * L)
-            ei = 1.0 / e
-            C, Sn = 0.5 * (e + ei), -0.5j * (e - ei)
-            P, dPdC = br.dispersion(om, C)
-            if it < 3 or it % 3 == 0:
-                h = 1e-7 * (1.0 + np.abs(om))
-                dPdw = (br.dispersion(om + h, C)[0] - P) / h
-            dP = dPdC * (-L * Sn) - c * dPdw
-            step = P / dP
-            finite = np.isfinite(step)
+def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 16):
+    """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
+
+    All seeds share the track and speed of `pr` and the damping kind of `br`;
+    ``sigma`` (fractional frequency, ``omega = sigma Omega0 - u c``) and
+    ``sign`` (hysteretic branch) are per seed, so the poles of several blocks
+    and both branches are found by one set of array operations per step.
+    Duplicates are merged within each ``group``. Returns ``(roots, groups)``.
+
+    Seeds still moving after `iters` steps are dropped: on the paper's
+    track (all damping kinds, 20-80 m/s) every root inside the range is
+    reached within 12 steps by some seed, and the later arrivals are
+    duplicates or lie outside the range (the argument-principle tests
+    check that nothing is missed).
+
+    ``dP/du = -L sin(uL) dP/dC - c dP/domega``: ``dP/dC`` is exact at every
+    step, ``dP/domega`` (a forward difference) is refreshed on the first
+    three steps and every third step after (a quasi-Newton iteration).
+    """
+    u = np.asarray(u, dtype=complex).copy()
+    tags = [np.asarray(sigma, dtype=float).copy(), np.asarray(sign, dtype=float).copy(),
+            np.asarray(group, dtype=int).copy()]
+    b0, L, c, W0 = pr.b0, pr.L, pr.c, pr.W0
+    work = _Branch.__new__(_Branch)
+    work.__dict__.update(br.__dict__)
+    converged, conv_group = [], []
+    dPdw = None
+    for it in range(iters):
+        if u.size == 0:
+            break
+        sg, sn, gr = tags
+        work.sign = sn
+        om = sg * W0 - u * c
+        e = np.exp(1j * u * L)
+        ei = 1.0 / e
+        C, Sn = 0.5 * (e + ei), -0.5j * (e - ei)
+        P, dPdC = work.dispersion(om, C)
+        if it < 3 or it % 3 == 0:
+            h = 1e-7 * (1.0 + np.abs(om))
+            dPdw = (work.dispersion(om + h, C)[0] - P) / h
+        dP = dPdC * (-L * Sn) - c * dPdw
+        step = P / dP
+        finite = np.isfinite(step)
+        if not np.all(finite):
             u, step, dPdw = u[finite], step[finite], dPdw[finite]
-            big = np.abs(step) > 0.25 * b0
-            step = np.where(big, step / np.abs(step) * 0.25 * b0, step)
-            u = u - step
-            done = np.abs(step) < 1e-12 * (1.0 + np.abs(u))
-            converged.append(u[done])
-            u, dPdw = u[~done], dPdw[~done]
-            if it in (1, 4, 9):
-                keep = _unique_index(u, 1e-6 * b0)
-                u, dPdw = u[keep], dPdw[keep]
-        return _unique(np.concatenate(converged), 1e-7 * b0)
+            tags = [t[finite] for t in tags]
+        big = np.abs(step) > 0.25 * b0
+        step = np.where(big, step / np.abs(step) * 0.25 * b0, step)
+        u = u - step
+        done = np.abs(step) < 1e-12 * (1.0 + np.abs(u))
+        converged.append(u[done])
+        conv_group.append(tags[2][done])
+        u, dPdw = u[~done], dPdw[~done]
+        tags = [t[~done] for t in tags]
+        if it in (1, 4, 9):
+            keep = _unique_index(u, 1e-6 * b0, tags[2])
+            u, dPdw = u[keep], dPdw[keep]
+            tags = [t[keep] for t in tags]
+    roots, groups = np.concatenate(converged), np.concatenate(conv_group)
+    keep = _unique_index(roots, 1e-7 * b0, groups)
+    return roots[keep], groups[keep]
 
 
 def _unique(u: np.ndarray, tol: float) -> np.ndarray:
@@ -374,19 +411,24 @@ def _unique(u: np.ndarray, tol: float) -> np.ndarray:
     return u[_unique_index(u, tol)]
 
 
-def _unique_index(u: np.ndarray, tol: float) -> np.ndarray:
-    """Indices into `u` of the points kept by `_unique`."""
-    order = np.argsort(u.real)
+def _unique_index(u: np.ndarray, tol: float, group: np.ndarray | None = None) -> np.ndarray:
+    """Indices into `u` of the points kept by `_unique` (merging only within a `group`)."""
+    order = np.argsort(u.real) if group is None else np.lexsort((u.real, group))
     if u.size < 2:
         return order
     u = u[order]
+    g = None if group is None else group[order]
     keep = np.ones(u.size, bool)
-    # compare with the next few neighbours in the real-part order
+    # compare with the next few neighbours in the (group, real part) order
     for shift in range(1, 9):
         if shift >= u.size:
             break
         near = np.abs(u[shift:] - u[:-shift]) < tol
-        close_re = (u[shift:].real - u[:-shift].real) < tol
+        close_re = np.abs(u[shift:].real - u[:-shift].real) < tol
+        if g is not None:
+            same = g[shift:] == g[:-shift]
+            near &= same
+            close_re &= same
         keep[shift:][near & keep[:-shift]] = False
         if not np.any(close_re):
             break
@@ -394,7 +436,7 @@ def _unique_index(u: np.ndarray, tol: float) -> np.ndarray:
 
 
 def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float, float],
-                  sign: int = 0) -> np.ndarray:
+                  sign: int = 0, half: int = 0) -> np.ndarray:
     """Zeros of ``1 + kappa S`` (Floquet poles) with ``Re u`` in `u_range` [rad/m].
 
     Parameters
@@ -409,26 +451,56 @@ def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float
     sign : int
         ``+1``/``-1``: the hysteretic loss sign continued analytically; ``0``
         for constant and viscous damping.
+    half : int
+        ``+1`` or ``-1``: search only the upper or lower half plane (what one
+        closure needs); ``0``: both.
 
     Returns
     -------
     numpy.ndarray
-        Complex poles, both half planes, sorted by real part.
+        Complex poles, sorted by real part.
     """
     pr = _Problem(track, speed, sigma)
     br = _Branch(track, sign)
-    return _find_poles(pr, br, u_range)
+    return _find_poles(pr, br, u_range, half)
 
 
-def _find_poles(pr: _Problem, br: _Branch, u_range) -> np.ndarray:
-    b0 = pr.b0
-    zones = np.arange(math.floor(u_range[0] / b0) - 1, math.ceil(u_range[1] / b0) + 2)
+def _find_poles(pr: _Problem, br: _Branch, u_range, half: int = 0) -> np.ndarray:
+    """Poles of branch `br` with ``Re u`` in `u_range` in half plane `half` (0: both)."""
+    return _find_pole_sets([(pr, br, u_range, half)])[0]
+
+
+def _find_pole_sets(requests) -> list[np.ndarray]:
+    """Poles for several ``(problem, branch, u_range, half)`` requests by one Newton iteration.
+
+    The requests share the track and speed (their ``sigma`` and hysteretic
+    branch may differ); the seeds of all are refined together, which costs one
+    set of array operations per step instead of one per request.
+    """
+    if not requests:
+        return []
+    pr0, br0 = requests[0][0], requests[0][1]
+    b0 = pr0.b0
+    seeds, sig, sgn, grp = [], [], [], []
+    for g, (pr, br, rng, hh) in enumerate(requests):
+        zones = np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
+        with np.errstate(all="ignore"):
+            seeds.append(pr.seeds(br, zones, hh))
+        n = seeds[-1].size
+        sig.append(np.full(n, pr.sigma))
+        sgn.append(np.full(n, float(br.sign)))
+        grp.append(np.full(n, g))
     with np.errstate(all="ignore"):
-        roots = pr.newton(br, pr.seeds(br, zones))
-    roots = roots[np.abs(roots.imag) > 1e-12]
-    roots = _unique(roots, 1e-7 * b0)
-    sel = (roots.real >= u_range[0]) & (roots.real < u_range[1])
-    return roots[sel]
+        roots, groups = _newton(pr0, br0, np.concatenate(seeds), np.concatenate(sig),
+                                np.concatenate(sgn), np.concatenate(grp))
+    out = []
+    for g, (pr, br, rng, hh) in enumerate(requests):
+        sel = (groups == g) & (np.abs(roots.imag) > 1e-12) & (roots.real >= rng[0]) & (roots.real < rng[1])
+        if hh:
+            sel &= roots.imag * hh > 0
+        r = roots[sel]
+        out.append(r[np.argsort(r.real)])
+    return out
 
 
 def _residues(pr: _Problem, br: _Branch, up: np.ndarray) -> np.ndarray:
@@ -521,33 +593,60 @@ def _legs(pr: _Problem, u0: float, direction: int, t_max: float, nodes: int = 8)
     return u0 + 1j * direction * t, 1j * direction * wt
 
 
+def _pmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Product of polynomials with ascending coefficients on the last axis (broadcast)."""
+    a, b = np.asarray(a), np.asarray(b)
+    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1]) + (a.shape[-1] + b.shape[-1] - 1,)
+    out = np.zeros(shape, dtype=complex)
+    for i in range(a.shape[-1]):
+        out[..., i:i + b.shape[-1]] += a[..., i:i + 1] * b
+    return out
+
+
+def _padd(*ps: np.ndarray) -> np.ndarray:
+    """Sum of polynomials (ascending coefficients on the last axis, broadcast)."""
+    n = max(np.shape(p)[-1] for p in ps)
+    return sum(np.concatenate([np.asarray(p, complex),
+                               np.zeros(np.shape(p)[:-1] + (n - np.shape(p)[-1],))], axis=-1) for p in ps)
+
+
 def _free_poles(pr: _Problem, br: _Branch, ks: np.ndarray) -> np.ndarray:
     """Poles in ``u`` of ``H(u + k beta0, omega(u))`` for the indices `ks`.
 
     Roots of the numerator polynomial of ``D(beta, omega)`` with ``beta = u +
     k beta0`` and ``omega = sigma Omega0 - u c`` (coefficients in ascending
-    powers of ``u``).
+    powers of ``u``), all indices at once as eigenvalues of companion matrices.
     """
-    pp = np.polynomial.polynomial
-    mul, add, sub = pp.polymul, pp.polyadd, pp.polysub
+    ks = np.asarray(ks, dtype=float)
+    if ks.size == 0:
+        return np.zeros(0, complex)
     W = np.array([pr.sigma * pr.W0, -pr.c], dtype=complex)
-    W2 = mul(W, W)
+    W2 = _pmul(W, W)
     if br.kind == "viscous":  # the rail's damping factor, linear in u
         f = np.array([1.0 + 1j * br.etar / br.wref * W[0], 1j * br.etar / br.wref * W[1]])
     else:
-        f = np.array([br.factor(br.etar, 0.0)])
+        f = np.array([br.factor(br.etar, 0.0)], dtype=complex)
     EI, GA = br.EI0 * f, br.GA0 * f
-    out = []
-    for k in ks:
-        B2 = mul([k * pr.b0, 1.0], [k * pr.b0, 1.0])
-        EIB2 = mul(EI, B2)
-        if br.timoshenko:
-            num = sub(mul(mul(GA, B2), sub(EIB2, br.rhoI * W2)),
-                      br.rhoA * mul(W2, add(add(EIB2, GA), -br.rhoI * W2)))
-        else:
-            num = sub(mul(EIB2, B2), br.rhoA * W2)
-        out.append(pp.polyroots(num))
-    return np.concatenate(out) if out else np.zeros(0, complex)
+    kb = ks[:, None] * pr.b0
+    B = np.concatenate([kb, np.ones_like(kb)], axis=1)  # u + k beta0, one row per index
+    B2 = _pmul(B, B)
+    EIB2 = _pmul(EI, B2)
+    if br.timoshenko:
+        num = _padd(_pmul(_pmul(GA, B2), _padd(EIB2, -br.rhoI * W2)),
+                    -br.rhoA * _pmul(W2, _padd(EIB2, GA, -br.rhoI * W2)))
+    else:
+        num = _padd(_pmul(EIB2, B2), -br.rhoA * W2)
+    # trim leading (highest-power) coefficients that vanish for every index
+    scale = np.max(np.abs(num), axis=1, keepdims=True)
+    while num.shape[1] > 1 and np.all(np.abs(num[:, -1]) <= 1e-14 * scale[:, 0]):
+        num = num[:, :-1]
+    d = num.shape[1] - 1
+    if d < 1:
+        return np.zeros(0, complex)
+    comp = np.zeros((ks.size, d, d), dtype=complex)
+    comp[:, np.arange(1, d), np.arange(d - 1)] = 1.0
+    comp[:, :, -1] = -num[:, :d] / num[:, d:]
+    return np.linalg.eigvals(comp).ravel()
 
 
 def _leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
@@ -671,11 +770,63 @@ def residue_block(
         Complex ``(len(offsets), len(rows), len(cols))`` [m/N].
     """
     c, sigma, rows, cols, offsets, index, ri, ci = block_arguments(track, speed, sigma, rows, cols, offsets)
+    return _run_steps([_block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci,
+                                    extra_segments, rtol, return_info)])[0]
+
+
+def residue_blocks(
+    track: Track,
+    speed: float,
+    sigmas: ArrayLike,
+    rows: ArrayLike,
+    cols: ArrayLike | None = None,
+    offsets: ArrayLike = (0.0,),
+    *,
+    extra_segments: int | None = None,
+    rtol: float = 1e-10,
+) -> list[np.ndarray]:
+    """`residue_block` for several ``sigma`` at once (same rows, columns, offsets).
+
+    The Floquet poles of every block are found by one Newton iteration over
+    all their seeds, which removes most of the per-block overhead of a sweep.
+    Returns the list of blocks, in the order of `sigmas`.
+    """
+    gens = []
+    for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float)):
+        c, sg, r, cl, off, index, ri, ci = block_arguments(track, speed, sigma, rows, cols, offsets)
+        gens.append(_block_steps(track, c, sg, r, cl, off, index, ri, ci, extra_segments, rtol, False))
+    return _run_steps(gens)
+
+
+def _run_steps(gens: list) -> list:
+    """Drive `_block_steps` generators: gather their pole requests, search them jointly, finish."""
+    reqs = [g.send(None) for g in gens]
+    sets = _find_pole_sets([r for rs in reqs for r in rs])
+    out, pos = [], 0
+    for g, rs in zip(gens, reqs):
+        try:
+            g.send(sets[pos:pos + len(rs)])
+        except StopIteration as stop:
+            out.append(stop.value)
+        else:  # pragma: no cover - each generator asks once
+            raise RuntimeError("residue block asked for poles twice")
+        pos += len(rs)
+    return out
+
+
+def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segments, rtol, return_info):
+    """One block as a generator: yields its pole requests, receives the poles, returns the block."""
     pr = _Problem(track, c, sigma)
     b0 = pr.b0
     E_ = max(20, math.ceil(500.0 / c)) if extra_segments is None else int(extra_segments)
     u_lo = -(int(index.max()) + E_ + 0.5) * b0
     u_hi = -(int(index.min()) - E_ - 0.5) * b0
+
+    # half planes needed: d >= 0 closes upwards, d < 0 downwards (both for the
+    # closure difference); a single one halves the pole search
+    needed = sorted({1 if d >= 0 else -1 for d in offsets} | ({1, -1} if return_info else set()),
+                    reverse=True)
+    half = needed[0] if len(needed) == 1 else 0
 
     # pieces: list of (nodes u, weights incl. 1/2pi and orientation, branch, half plane)
     pieces = []
@@ -683,19 +834,19 @@ def residue_block(
     if not pr.hysteretic:
         br = _Branch(track, 0)
         shift = 2.0 * sigma * b0
-        if track.damping.kind == "constant" and sigma in (0.0, 0.5):
+        if track.damping.kind == "constant" and sigma in (0.0, 0.5) and not half:
             # constant damping: P depends on omega only through omega^2, and
             # u -> 2 sigma beta0 - u maps omega to -omega and cos uL to itself,
             # so P(2 sigma beta0 - u) = P(u): search one half and mirror it
             u0 = 0.5 * shift
-            half = _find_poles(pr, br, (min(u_lo, shift - u_hi), u0 + 0.01 * b0))
-            up = _unique(np.concatenate([half, shift - half]), 1e-7 * b0)
+            (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), u0 + 0.01 * b0), 0)]
+            up = _unique(np.concatenate([part, shift - part]), 1e-7 * b0)
             up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
         else:
-            up = _find_poles(pr, br, (u_lo, u_hi))
+            (up,) = yield [(pr, br, (u_lo, u_hi), half)]
         res = _residues(pr, br, up)
         n_poles += up.size
-        for h in (1, -1):
+        for h in needed:
             sel = np.sign(up.imag) == h
             pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
         real = None
@@ -708,30 +859,44 @@ def residue_block(
         a_max = max(a_min, 0.75 * b0)
         # For sigma = 0 or 1/2, u -> 2 sigma beta0 - conj(u) maps omega to
         # -conj(omega) and cos uL to conj(cos uL): the poles of F_- are the
-        # mirror images of those of F_+, so only one branch is searched.
+        # mirror images of those of F_+ (same half plane), so only one branch
+        # is searched.
         mirror = sigma in (0.0, 0.5)
         shift = 2.0 * sigma * b0
         br_p, br_m = _Branch(track, 1), _Branch(track, -1)
+        # the legs keep clear of the poles of both half planes near the axis
+        # (with one half plane needed, the other is searched only around the
+        # legs) and of the free-rail poles of the columns (nearly on the real
+        # axis): F is regular there, its terms are not
+        win_l = ((u0 - a_max - 12.0, u0 - a_min + 12.0), -half)
+        win_r = ((u0 + a_min - 12.0, u0 + a_max + 12.0), -half)
+        near_l = near_r = np.zeros(0, complex)
         if mirror:
-            left = _find_poles(pr, br_p, (min(u_lo, shift - u_hi), u0 - a_min))
+            rng = (min(u_lo, shift - u_hi), u0 - a_min)
+            if half:
+                left, near_l = yield [(pr, br_p, rng, half), (pr, br_p, *win_l)]
+                near_r = shift - np.conj(near_l)
+            else:
+                (left,) = yield [(pr, br_p, rng, 0)]
             right = shift - np.conj(left)
+        elif half:
+            left, near_l, right, near_r = yield [
+                (pr, br_p, (u_lo, u0 - a_min), half), (pr, br_p, *win_l),
+                (pr, br_m, (u0 + a_min, u_hi), half), (pr, br_m, *win_r)]
         else:
-            left = _find_poles(pr, br_p, (u_lo, u0 - a_min))
-            right = _find_poles(pr, br_m, (u0 + a_min, u_hi))
-        # the legs also keep away from the free-rail poles of the columns
-        # (nearly on the real axis): F is regular there, its terms are not
+            left, right = yield [(pr, br_p, (u_lo, u0 - a_min), 0), (pr, br_m, (u0 + a_min, u_hi), 0)]
         near_k = index[np.abs(index * b0 + u0) < a_max + 2.5]
         t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
-        ua = _leg_position(np.concatenate([left, _free_poles(pr, br_p, near_k)]),
+        ua = _leg_position(np.concatenate([left, near_l, _free_poles(pr, br_p, near_k)]),
                            u0 - a_max, u0 - a_min, "hi")
-        ub = _leg_position(np.concatenate([right, _free_poles(pr, br_m, near_k)]),
+        ub = _leg_position(np.concatenate([right, near_r, _free_poles(pr, br_m, near_k)]),
                            u0 + a_min, u0 + a_max, "lo")
         for sign, br, up, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua),
                                         (-1, br_m, right, (ub, u_hi), ub)):
             up = np.sort_complex(up[(up.real >= rng[0]) & (up.real < rng[1])])
             res = _residues(pr, br, up)
             n_poles += up.size
-            for h in (1, -1):
+            for h in needed:
                 sel = np.sign(up.imag) == h
                 pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
                 nodes, wts = _legs(pr, u_leg, h, t_max)
@@ -753,7 +918,7 @@ def residue_block(
     # every pole and leg node of one half plane in one matrix (receptance columns
     # shared by every offset): E = (Y_r^T diag(coef)) Y_c, one product for all offsets
     halves = {}
-    for h in (1, -1):
+    for h in needed:
         sel = [p for p in pieces if p[3] == h and p[0].size]
         if not sel:
             halves[h] = None

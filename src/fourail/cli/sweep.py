@@ -1,0 +1,127 @@
+"""``fourail sweep``: harmonic-roughness sweeps over frequencies and speeds."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+
+from .common import atomic_output, frequency_grid, parse_floats, print_json, progress, warn
+
+EPILOG = """examples:
+  fourail sweep                                   the default case, 40 m/s, 300 frequencies 50-3000 Hz
+  fourail sweep case.toml --speeds 20:80:10       speeds 20, 30, ..., 80 m/s (two worker processes)
+  fourail sweep case.toml --speeds 40,80 --fmin 100 --fmax 2000 --points 200 --out sweep
+  fourail sweep --frequencies 500,1000,2000 --json
+
+Each frequency is moved to the nearest (k + n/N) c/L with N <= --max-bays (the
+frequencies solved are listed); the roughness is z = A cos(2 pi x c/f) with x = 0
+on a sleeper. The case's own [roughness] is not used. The force is the response to
+the roughness alone (2|P|, dB re 1 N); total_amplitude_n adds the moving-axle-load
+component on the multiples of c/L.
+"""
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "sweep", help="force at the excitation frequency over harmonic roughnesses (frequencies x speeds)",
+        description="Solve a harmonic roughness at many excitation frequencies and speeds, re-using one "
+                    "factorised block per fractional frequency n/N.",
+        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("case", nargs="?", help="TOML case file (default: the embedded default case)")
+    p.add_argument("--speeds", help="speeds [m/s]: 40,80 or a range 20:80:10 (default: the case's speed)")
+    p.add_argument("--frequencies", help="comma-separated excitation frequencies [Hz]")
+    p.add_argument("--fmin", type=float, default=50.0, help="lowest frequency [Hz] (default 50)")
+    p.add_argument("--fmax", type=float, default=3000.0, help="highest frequency [Hz] (default 3000)")
+    p.add_argument("--points", type=int, default=300, help="log-spaced frequencies (default 300)")
+    p.add_argument("--max-bays", type=int, default=8, help="largest roughness period N of the grid (default 8)")
+    p.add_argument("--amplitude", type=float, default=10.0, help="roughness amplitude [um] (default 10)")
+    p.add_argument("--harmonics", type=int,
+                   help="truncation K (default: the highest excitation order + 10 at each speed)")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="worker processes over speeds (default: 2 for several speeds, 1 for one)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="print JSON on stdout")
+    p.add_argument("--out", metavar="DIR", help="write sweep.csv, sweep.json and sweep.png to this folder")
+    p.set_defaults(func=main)
+
+
+def parse_speeds(text: str | None, default: float):
+    """``"40,80"`` or ``"20:80:10"`` (inclusive) -> array of speeds [m/s]."""
+    import numpy as np
+
+    from ..validation import InputError
+
+    if text is None:
+        return np.array([default])
+    if ":" in text:
+        try:
+            a, b, st = (float(v) for v in text.split(":"))
+        except ValueError:
+            raise InputError(f"--speeds range must be start:stop:step, got {text!r}") from None
+        if not (a > 0 and b >= a and st > 0):
+            raise InputError(f"--speeds range needs 0 < start <= stop and step > 0, got {text!r}")
+        return np.arange(a, b + 0.5 * st, st)
+    return parse_floats("--speeds", text)
+
+
+def rows_csv(sweeps) -> str:
+    buf = io.StringIO()
+    rows = [r for sw in sweeps for r in sw.to_rows()]
+    w = csv.DictWriter(buf, fieldnames=list(rows[0]))
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: (f"{v:.10g}" if isinstance(v, float) else v) for k, v in r.items()})
+    return buf.getvalue()
+
+
+def main(args) -> int:
+    import time
+
+    from ..config import load_case
+    from ..sweep import sweep_speeds
+    from ..validation import InputError
+
+    case = load_case(args.case, harmonics=args.harmonics)
+    speeds = parse_speeds(args.speeds, case.speed)
+    freqs = frequency_grid(args)
+    if not (args.amplitude > 0):
+        raise InputError(f"--amplitude must be positive [um], got {args.amplitude:g}")
+    jobs = args.jobs if args.jobs is not None else (2 if speeds.size > 1 else 1)
+    t0 = time.perf_counter()
+    sweeps = sweep_speeds(
+        case.track, case.wheels, speeds, freqs, jobs=jobs,
+        progress=not (args.no_progress or args.json),
+        amplitude=args.amplitude * 1e-6, max_bays=args.max_bays, harmonics=args.harmonics,
+        rtol=case.rtol, extra_segments=case.extra_segments,
+    )
+    elapsed = time.perf_counter() - t0
+    warnings = [w for sw in sweeps for w in sw.warnings()]
+    for w in warnings:
+        warn(w)
+    doc = {"title": case.title, "timing_s": {"total": elapsed}, "warnings": warnings,
+           "sweeps": [sw.to_dict() for sw in sweeps]}
+    if args.out:
+        from .. import plotting
+
+        with atomic_output(args.out) as tmp:
+            (tmp / "sweep.csv").write_text(rows_csv(sweeps))
+            (tmp / "sweep.json").write_text(json.dumps(doc, indent=2) + "\n")
+            for l in range(len(case.wheels)):
+                name = "sweep.png" if len(case.wheels) == 1 else f"sweep_wheel{l + 1}.png"
+                plotting.save(plotting.plot_sweep(sweeps, wheel=l), tmp / name)
+        if not args.json:
+            progress(f"wrote results to {args.out}")
+    if args.json:
+        print_json(doc)
+        return 0
+    print(f"{len(freqs)} frequencies x {speeds.size} speed(s) in {elapsed:.2f} s "
+          f"(max N = {args.max_bays}, roughness amplitude {args.amplitude:g} um)")
+    for sw in sweeps:
+        lev = sw.level_db(0)
+        i = int(lev.argmax())
+        print(f"  {sw.speed:g} m/s, K = {sw.harmonics}: wheel 1 force {lev.min():.1f} to {lev.max():.1f} dB re 1 N "
+              f"(maximum at {sw.frequency_hz[i]:.1f} Hz)")
+    return 0
