@@ -217,31 +217,40 @@ class _Branch:
         return np.array([r, -r])
 
     def lattice(self, om):
-        """``(A1, A2, C1, C2)``: ``S = A1/(C1 - C) + A2/(C2 - C)``, ``C = cos uL``."""
-        bp = self.beam(om)
+        """``(A1, A2, C1, C2)``: ``S = A1/(C1 - C) + A2/(C2 - C)``, ``C = cos uL``.
+
+        ``b_i^2 = X_i`` are the roots of the free-rail dispersion relation
+        (Timoshenko: ``EI GA X^2 - omega^2 (GA rho I + rho A EI) X - rho A
+        omega^2 (GA - rho I omega^2) = 0``), ``c_i`` the partial-fraction
+        coefficients of ``H`` in ``beta^2``, ``C_i = cos b_i L`` and ``A_i =
+        c_i (L / 2 b_i) sin b_i L``. Written with few array operations: it is
+        the inner loop of the pole search.
+        """
         w2 = om * om
-        EI, GA = bp.EI, bp.GA
+        f = self.factor(self.etar, om)
+        EI, GA = self.EI0 * f, self.GA0 * f
+        L = self.L
         if self.timoshenko:
             a = EI * GA
+            t = GA - self.rhoI * w2
             bq = -w2 * (GA * self.rhoI + self.rhoA * EI)
-            cq = -self.rhoA * w2 * (GA - self.rhoI * w2)
-            disc = np.sqrt(bq * bq - 4 * a * cq)
-            X1 = (-bq + disc) / (2 * a)
-            X2 = (-bq - disc) / (2 * a)
-            c1 = (EI * X1 + GA - self.rhoI * w2) / (a * (X1 - X2))
-            c2 = (EI * X2 + GA - self.rhoI * w2) / (a * (X2 - X1))
+            disc = np.sqrt(bq * bq + (4.0 * self.rhoA) * a * w2 * t)
+            X1 = (disc - bq) / (2.0 * a)
+            X2 = (-bq - disc) / (2.0 * a)
+            # a (X1 - X2) = disc
+            c1 = (EI * X1 + t) / disc
+            c2 = -(EI * X2 + t) / disc
         else:
             X1 = np.sqrt(self.rhoA * w2 / EI)
             X2 = -X1
-            c1 = 1.0 / (2.0 * EI * X1)
+            c1 = 0.5 / (EI * X1)
             c2 = -c1
-        L = self.L
         b1, b2 = np.sqrt(X1), np.sqrt(X2)
         # sin and cos from one exponential and its reciprocal each
-        e1, e2 = np.exp(1j * b1 * L), np.exp(1j * b2 * L)
+        e1, e2 = np.exp((1j * L) * b1), np.exp((1j * L) * b2)
         i1, i2 = 1.0 / e1, 1.0 / e2
-        A1 = c1 * (0.5 * L / b1) * (-0.5j) * (e1 - i1)
-        A2 = c2 * (0.5 * L / b2) * (-0.5j) * (e2 - i2)
+        A1 = (-0.25j * L) * c1 * (e1 - i1) / b1
+        A2 = (-0.25j * L) * c2 * (e2 - i2) / b2
         return A1, A2, 0.5 * (e1 + i1), 0.5 * (e2 + i2)
 
     def dispersion(self, om, C):
@@ -249,8 +258,9 @@ class _Branch:
         A1, A2, C1, C2 = self.lattice(om)
         N, Ds = self.support(om)
         NL = N / self.L
-        P = Ds * (C1 - C) * (C2 - C) + NL * (A1 * (C2 - C) + A2 * (C1 - C))
-        dP = -Ds * ((C2 - C) + (C1 - C)) - NL * (A1 + A2)
+        d1, d2 = C1 - C, C2 - C
+        P = Ds * d1 * d2 + NL * (A1 * d2 + A2 * d1)
+        dP = -Ds * (d1 + d2) - NL * (A1 + A2)
         return P, dP
 
     def quadratic_roots(self, om):
@@ -374,15 +384,21 @@ def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 16):
         if u.size == 0:
             break
         sg, sn, gr = tags
-        work.sign = sn
         om = sg * W0 - u * c
         e = np.exp(1j * u * L)
         ei = 1.0 / e
         C, Sn = 0.5 * (e + ei), -0.5j * (e - ei)
-        P, dPdC = work.dispersion(om, C)
         if it < 3 or it % 3 == 0:
+            # P at omega and omega + h in one evaluation (forward difference in omega)
             h = 1e-7 * (1.0 + np.abs(om))
-            dPdw = (work.dispersion(om + h, C)[0] - P) / h
+            n = u.size
+            work.sign = np.concatenate([sn, sn])
+            PP, dd = work.dispersion(np.concatenate([om, om + h]), np.concatenate([C, C]))
+            P, dPdC = PP[:n], dd[:n]
+            dPdw = (PP[n:] - P) / h
+        else:
+            work.sign = sn
+            P, dPdC = work.dispersion(om, C)
         dP = dPdC * (-L * Sn) - c * dPdw
         step = P / dP
         finite = np.isfinite(step)
