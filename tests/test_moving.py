@@ -206,3 +206,15 @@ def test_bad_speed_is_a_clear_error(speed):
 def test_non_finite_frequency_is_an_error():
     with pytest.raises(InputError, match="frequency"):
         moving_receptance(TRACK, 40.0, [float("inf")], [0])
+
+
+def test_hurwitz_zeta_matches_scipy():
+    from scipy import special
+
+    from fourail.receptance.beam import hurwitz_zeta
+
+    v = np.linspace(-0.5, 0.5, 201)
+    for s in (2, 4):
+        for a in (1.0 + v, 1.0 - v, np.array([0.5, 3.0, 26.0, 1e3])):
+            ref = special.zeta(float(s), a)
+            assert np.max(np.abs(hurwitz_zeta(s, a) - ref) / ref) < 2e-15

@@ -71,9 +71,15 @@ from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy import special
 
 from .validation import InputError, check_finite, check_finite_array, check_positive
+
+
+def _special():
+    """``scipy.special``, imported on first use (it takes a quarter of a second)."""
+    from scipy import special
+
+    return special
 
 __all__ = [
     "HertzContact",
@@ -155,7 +161,7 @@ def _axis_ratio(curvature_ratio: float) -> float:
 
     def f(log_g: float) -> float:
         g2 = math.exp(2.0 * log_g)
-        return special.elliprd(0.0, 1.0, g2) / special.elliprd(0.0, g2, 1.0) - curvature_ratio
+        return _special().elliprd(0.0, 1.0, g2) / _special().elliprd(0.0, g2, 1.0) - curvature_ratio
 
     lo = -1.0
     while f(lo) < 0.0:  # the ratio grows without bound as g -> 0
@@ -260,8 +266,8 @@ def hertz_contact(
     small, large = min(a_curv, b_curv), max(a_curv, b_curv)
     g = _axis_ratio(large / small)
     g2 = g * g
-    rd = float(special.elliprd(0.0, g2, 1.0))
-    rf = float(special.elliprf(0.0, g2, 1.0))
+    rd = float(_special().elliprd(0.0, g2, 1.0))
+    rf = float(_special().elliprf(0.0, g2, 1.0))
 
     major = np.cbrt(w * rd / (2.0 * math.pi * small * e_star))
     minor = g * major
@@ -425,10 +431,10 @@ def contact_filter_transfer(
     small = x < 1e-4
     xs = np.where(small, 1.0, x)
     if weighting == "uniform":
-        h = 2.0 * special.j1(xs) / xs
+        h = 2.0 * _special().j1(xs) / xs
         h_small = 1.0 - x**2 / 8.0
     else:
-        h = 3.0 * special.spherical_jn(1, xs) / xs
+        h = 3.0 * _special().spherical_jn(1, xs) / xs
         h_small = 1.0 - x**2 / 10.0
     return np.where(small, h_small, h)
 
@@ -520,7 +526,7 @@ def contact_filter_2d(
             u = x[sel, None] * root[None, :]
             small = u < 1e-4
             us = np.where(small, 1.0, u)
-            f = np.where(small, 1.0 - u**2 / 8.0, 2.0 * special.j1(us) / us) ** 2
+            f = np.where(small, 1.0 - u**2 / 8.0, 2.0 * _special().j1(us) / us) ** 2
             out[sel] = f @ w
     return out.reshape(k.shape)
 

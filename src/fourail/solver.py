@@ -27,7 +27,6 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
-from scipy import linalg
 
 from .receptance.moving import check_speed, quasi_receptance_blocks
 from .roughness import Roughness, Smooth
@@ -43,11 +42,28 @@ DEFAULT_HARMONICS = 50
 @dataclass
 class _Block:
     sigma: float
-    matrix_lu: tuple  # LU factorisation of the block matrix
     matrix: np.ndarray
     keep: np.ndarray  # k indices (with k=0 removed for n = 0)
     axle_rhs: np.ndarray | None  # -sum_j r^{lj}_{-k}(0) W_j, shape (M, len(keep)) for n = 0
     row0: np.ndarray | None  # r^{lj}_{m}(m Omega0) for k = 0 (mean rail displacement), shape (M, M, 2K+1)
+    lu: tuple | None = None  # LU factorisation, made when the block is solved a second time
+    solves: int = 0
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        """``A^-1 rhs`` (rhs of shape (n,) or (n, R)).
+
+        The first solve uses ``numpy.linalg.solve`` (a single case needs no
+        more, and ``scipy.linalg`` takes a third of a second to import); from
+        the second on, the LU factorisation is kept and re-used.
+        """
+        self.solves += 1
+        if self.lu is None and self.solves == 1:
+            return np.linalg.solve(self.matrix, rhs)
+        from scipy import linalg
+
+        if self.lu is None:
+            self.lu = linalg.lu_factor(self.matrix, check_finite=False)
+        return linalg.lu_solve(self.lu, rhs, check_finite=False)
 
 
 class InteractionSolver:
@@ -248,16 +264,18 @@ class InteractionSolver:
         if key in self._blocks:
             return self._blocks[key]
         A, keep, C = self.assemble(key)
-        t0 = time.perf_counter()
-        lu = linalg.lu_factor(A, check_finite=True)
-        self.timing["factorise"] += time.perf_counter() - t0
+        if not np.all(np.isfinite(A)):
+            raise InputError(
+                f"the block matrix of sigma = {key:g} has non-finite entries (receptances or wheel "
+                "receptance at these frequencies): check the track and wheel data"
+            )
         axle = row0 = None
         if key == 0.0:
             K = self.harmonics
             # moving-axle-load excitation: -sum_j r^{lj}_{-k}(0) W_j  (column m = 0)
             axle = -np.einsum("ljk,j->lk", C[:, :, keep + K, K], self.loads)
             row0 = C[:, :, K, :]
-        blk = _Block(sigma=key, matrix_lu=lu, matrix=A, keep=keep, axle_rhs=axle, row0=row0)
+        blk = _Block(sigma=key, matrix=A, keep=keep, axle_rhs=axle, row0=row0)
         self._blocks[key] = blk
         return blk
 
@@ -311,7 +329,7 @@ class InteractionSolver:
             rhs = Z[n, kk + K][None, :] * phase
             if n == 0 and axle_load:
                 rhs = rhs + blk.axle_rhs
-            x = linalg.lu_solve(blk.matrix_lu, rhs.reshape(-1), check_finite=False)
+            x = blk.solve(rhs.reshape(-1))
             P[n][:, kk + K] = x.reshape(M, kk.size)
             self.timing["solve"] += time.perf_counter() - t0
         if axle_load:
@@ -384,7 +402,7 @@ class InteractionSolver:
         rhs = Z[:, kk + K][:, None, :] * phase[None]
         if axle_load:
             rhs = rhs + blk.axle_rhs[None]
-        x = linalg.lu_solve(blk.matrix_lu, rhs.reshape(R, -1).T, check_finite=False)
+        x = blk.solve(rhs.reshape(R, -1).T)
         out = np.zeros((R, M, 2 * K + 1), dtype=complex)
         out[:, :, kk + K] = x.T.reshape(R, M, kk.size)
         if axle_load:
@@ -416,7 +434,7 @@ class InteractionSolver:
                 A, _, C = solver.assemble(key)
             d = np.abs(np.diag(A))
             As = A / d[:, None]
-            sv = linalg.svdvals(As)
+            sv = np.linalg.svd(As, compute_uv=False)
             smin.append(float(sv[-1]))
             cond.append(float(sv[0] / sv[-1]))
         return {

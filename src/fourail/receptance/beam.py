@@ -29,7 +29,7 @@ rapidly converging direct correction are used instead.
 from __future__ import annotations
 
 import numpy as np
-from scipy import special
+from numpy.typing import ArrayLike
 
 from ..track import Track
 
@@ -102,6 +102,34 @@ def dynamic_stiffness(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
     return -bp.rhoA * w2 + GA * b2 * t / (t + GA)
 
 
+# Bernoulli numbers B_2 ... B_12 for the Euler-Maclaurin tail of `hurwitz_zeta`
+_BERNOULLI = (1.0 / 6.0, -1.0 / 30.0, 1.0 / 42.0, -1.0 / 30.0, 5.0 / 66.0, -691.0 / 2730.0)
+_ZETA_DIRECT = 16
+
+
+def hurwitz_zeta(s: int, a: ArrayLike) -> np.ndarray:
+    """Hurwitz zeta ``zeta(s, a) = sum_{n >= 0} (n + a)^-s`` for integer ``s >= 2`` and real ``a >= 1/2``.
+
+    The first 16 terms are summed directly and the rest by the
+    Euler-Maclaurin formula with the Bernoulli numbers up to ``B_12``
+    (remainder below 1e-16 relative for ``s = 2, 4``; checked against
+    ``scipy.special.zeta`` in the tests). Numpy only, so that importing the
+    solver does not import ``scipy.special``.
+    """
+    a = np.asarray(a, dtype=float)
+    n = np.arange(_ZETA_DIRECT)
+    direct = np.sum((a[..., None] + n) ** (-float(s)), axis=-1)
+    x = a + _ZETA_DIRECT
+    tail = x ** (1.0 - s) / (s - 1.0) + 0.5 * x ** (-float(s))
+    rising = float(s)  # s (s+1) ... (s + 2k - 2)
+    fact = 2.0  # (2k)!
+    for k, B in enumerate(_BERNOULLI, start=1):
+        tail = tail + B / fact * rising * x ** (-float(s) - 2 * k + 1)
+        rising *= (s + 2 * k - 1) * (s + 2 * k)
+        fact *= (2 * k + 1) * (2 * k + 2)
+    return direct + tail
+
+
 def _static_sums(q: np.ndarray, L: float, without_home: bool) -> tuple[np.ndarray, np.ndarray]:
     """``sum_n (q+n b0)^-2`` and ``sum_n (q+n b0)^-4`` (optionally without n = 0).
 
@@ -112,8 +140,8 @@ def _static_sums(q: np.ndarray, L: float, without_home: bool) -> tuple[np.ndarra
     h2 = (0.5 * L) ** 2
     if without_home:
         v = np.real(u) / np.pi
-        z2 = (special.zeta(2.0, 1.0 + v) + special.zeta(2.0, 1.0 - v)) / np.pi**2
-        z4 = (special.zeta(4.0, 1.0 + v) + special.zeta(4.0, 1.0 - v)) / np.pi**4
+        z2 = (hurwitz_zeta(2, 1.0 + v) + hurwitz_zeta(2, 1.0 - v)) / np.pi**2
+        z4 = (hurwitz_zeta(4, 1.0 + v) + hurwitz_zeta(4, 1.0 - v)) / np.pi**4
         return h2 * z2, h2 * h2 * z4
     c2 = 1.0 / np.sin(u) ** 2
     return h2 * c2, h2 * h2 * (c2 * c2 - 2.0 / 3.0 * c2)
@@ -155,7 +183,7 @@ def _static_route_terms(bp: BeamProperties, q: np.ndarray, without_home: bool) -
     corr = np.sum(1.0 / dynamic_stiffness(sub, beta) - h_static, axis=-1)
     if bp.timoshenko:
         # tail of H - H_static ~ rho A omega^2 / (GA^2 beta^4) beyond |n| > N
-        tail = 2.0 * special.zeta(4.0, _N_DIRECT + 1.0) / b0**4
+        tail = 2.0 * hurwitz_zeta(4, _N_DIRECT + 1.0) / b0**4
         corr = corr + bp.rhoA * bp.omega**2 / GA**2 * tail
     return total + corr
 

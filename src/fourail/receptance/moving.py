@@ -47,7 +47,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy import special
 
 from ..track import Track
 from ..validation import InputError, check_finite_array, check_positive
@@ -240,7 +239,9 @@ def _tail_integrals(B: float, d: float, nmax: int) -> np.ndarray:
         for n in range(2, nmax + 1):
             J[n] = B ** (1 - n) / (n - 1)
         return J
-    si, ci = special.sici(B * abs(d))
+    from scipy.special import sici
+
+    si, ci = sici(B * abs(d))
     J[1] = -ci + 1j * math.copysign(1.0, d) * (0.5 * math.pi - si)
     e = np.exp(1j * B * d)
     for n in range(2, nmax + 1):
