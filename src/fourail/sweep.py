@@ -26,7 +26,6 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from fractions import Fraction
 from typing import Callable, Sequence
 
 import numpy as np
@@ -191,16 +190,18 @@ def grid_frequencies(speed: float, sleeper_spacing: float, frequencies: ArrayLik
     if not isinstance(max_bays, (int, np.integer)) or not (1 <= max_bays <= 64):
         raise InputError(f"sweep max_bays must be an integer in 1..64, got {max_bays!r}")
     f0 = speed / sleeper_spacing
-    ks, Ns, ns = [], [], []
-    for v in f / f0:
-        q = Fraction(float(v)).limit_denominator(int(max_bays))
-        if q <= 0:  # below half a grid step: the first grid frequency
-            q = Fraction(1, int(max_bays))
-        k, rem = divmod(q.numerator, q.denominator)
-        ks.append(k)
-        Ns.append(q.denominator)
-        ns.append(rem)
-    k, N, n = np.array(ks), np.array(Ns), np.array(ns)
+    v = f / f0
+    # nearest n/N for every N <= max_bays; the smallest N among equally near ones
+    Ns = np.arange(1, int(max_bays) + 1)
+    num = np.rint(v[:, None] * Ns[None, :])
+    num = np.maximum(num, 1.0)  # below half a grid step: the first grid frequency of that N
+    err = np.abs(v[:, None] - num / Ns[None, :])
+    best = np.argmin(err + 1e-12 * v[:, None] * Ns[None, :], axis=1)
+    N = Ns[best]
+    tot = num[np.arange(v.size), best].astype(int)
+    g = np.gcd(tot, N)
+    tot, N = tot // g, N // g
+    k, n = np.divmod(tot, N)
     return (k + n / N) * f0, k, N, n
 
 

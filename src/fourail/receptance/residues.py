@@ -688,26 +688,33 @@ def _leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
     return float(xs[ok[0]])
 
 
-def _real_part(track, speed, sigma, index, u_a, u_b, rtol):
+def _real_parts(track, speed, index, rtol, jobs):
     """Direct real-axis quadrature over ``u_a <= u <= u_b`` (regularised integrand of `moving`).
 
-    The interval is split at the zone boundaries ``u = (n + 1/2) beta0`` and
-    at the jump ``u = sigma beta0``; on segment ``s``, ``q = u + s beta0``. Returns nodes ``q``, segments, weights ``dq/2pi``,
-    ``X``, ``A`` (as in `moving._Integrand`) and the home data.
+    `jobs` lists ``(sigma, u_a, u_b)`` of several blocks, integrated by one
+    adaptive loop (panels of all blocks evaluated together). Each interval
+    is split at the zone boundaries ``u = (n + 1/2) beta0`` and at the jump
+    ``u = sigma beta0``; on segment ``s``, ``q = u + s beta0``. Returns, per
+    job, nodes ``q``, segments, weights ``dq/2pi``, ``X``, ``A`` (as in
+    `moving._Integrand`) and the home data.
     """
-    f = _Integrand(track, speed, sigma, index)
+    f = _Integrand(track, speed, 0.0, index)
     b0 = f.b0
-    cuts = [u_a, u_b, sigma * b0]
-    cuts += [(n + 0.5) * b0 for n in range(math.floor(u_a / b0) - 1, math.ceil(u_b / b0) + 1)]
-    cuts = np.unique([v for v in cuts if u_a <= v <= u_b])
-    lo_l, hi_l, sg_l = [], [], []
-    for a, b in zip(cuts[:-1], cuts[1:]):
-        s = -int(round(0.5 * (a + b) / b0))  # the segment holding u in (a, b)
-        e = np.linspace(a, b, 5) + s * b0
-        lo_l.append(e[:-1])
-        hi_l.append(e[1:])
-        sg_l.append(np.full(e.size - 1, s))
-    lo, hi, seg = np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(sg_l)
+    lo_l, hi_l, sg_l, bl_l = [], [], [], []
+    sigmas = np.array([j[0] for j in jobs], dtype=float)
+    for b, (sigma, u_a, u_b) in enumerate(jobs):
+        cuts = [u_a, u_b, sigma * b0]
+        cuts += [(n + 0.5) * b0 for n in range(math.floor(u_a / b0) - 1, math.ceil(u_b / b0) + 1)]
+        cuts = np.unique([v for v in cuts if u_a <= v <= u_b])
+        for a, bb in zip(cuts[:-1], cuts[1:]):
+            s = -int(round(0.5 * (a + bb) / b0))  # the segment holding u in (a, bb)
+            e = np.linspace(a, bb, 5) + s * b0
+            lo_l.append(e[:-1])
+            hi_l.append(e[1:])
+            sg_l.append(np.full(e.size - 1, s))
+            bl_l.append(np.full(e.size - 1, b))
+    lo, hi, seg, blk = (np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(sg_l),
+                        np.concatenate(bl_l))
     omega_max = (max(abs(int(index.min())), abs(int(index.max()))) + 3) * f.W0
     window = _pole_window(track, omega_max)
     atol = rtol * receptance_scale(track)
@@ -718,6 +725,8 @@ def _real_part(track, speed, sigma, index, u_a, u_b, rtol):
         mid = 0.5 * (hi + lo)
         q = (mid[:, None] + half[:, None] * _XK[None, :]).ravel()
         s = np.repeat(seg, _XK.size)
+        bn = np.repeat(blk, _XK.size)
+        f.sigma = sigmas[bn]
         X, A, home = f(s, q)
         ind = _indicator(X, A, home, s, index, window).reshape(lo.size, _XK.size, -1)
         err = np.max(np.abs(np.einsum("pnk,n->pk", ind, _WDIFF)), axis=1) * half / _TWO_PI
@@ -725,17 +734,17 @@ def _real_part(track, speed, sigma, index, u_a, u_b, rtol):
         panels += lo.size
         okn = np.repeat(ok, _XK.size)
         wt = (half[:, None] * _WK[None, :]).ravel() / _TWO_PI
-        acc.append((q[okn], s[okn], wt[okn], X[okn], A[okn], tuple(h[okn] for h in home)))
+        acc.append((q[okn], s[okn], wt[okn], X[okn], A[okn], tuple(h[okn] for h in home), bn[okn]))
         bad = ~ok
-        lo, hi, seg = (np.concatenate([lo[bad], mid[bad]]), np.concatenate([mid[bad], hi[bad]]),
-                       np.concatenate([seg[bad], seg[bad]]))
-    q = np.concatenate([a[0] for a in acc])
-    s = np.concatenate([a[1] for a in acc])
-    wt = np.concatenate([a[2] for a in acc])
-    X = np.concatenate([a[3] for a in acc])
-    A = np.concatenate([a[4] for a in acc])
-    home = tuple(np.concatenate([a[5][i] for a in acc]) for i in range(3))
-    return q, s, wt, X, A, home
+        lo, hi, seg, blk = (np.concatenate([lo[bad], mid[bad]]), np.concatenate([mid[bad], hi[bad]]),
+                            np.concatenate([seg[bad], seg[bad]]), np.concatenate([blk[bad], blk[bad]]))
+    cat = [np.concatenate([a[i] for a in acc]) for i in (0, 1, 2, 3, 4, 6)]
+    home = [np.concatenate([a[5][i] for a in acc]) for i in range(3)]
+    out = []
+    for b in range(len(jobs)):
+        m = cat[5] == b
+        out.append((cat[0][m], cat[1][m], cat[2][m], cat[3][m], cat[4][m], tuple(h[m] for h in home)))
+    return out
 
 
 def residue_block(
@@ -815,18 +824,33 @@ def residue_blocks(
 
 
 def _run_steps(gens: list) -> list:
-    """Drive `_block_steps` generators: gather their pole requests, search them jointly, finish."""
+    """Drive `_block_steps` generators through their two joint stages.
+
+    Each generator first yields its pole requests (all searched by one
+    Newton iteration), then, with hysteretic damping, its real-axis
+    interval around ``omega = 0`` (all integrated by one adaptive
+    quadrature), and finally returns its block.
+    """
     reqs = [g.send(None) for g in gens]
     sets = _find_pole_sets([r for rs in reqs for r in rs])
-    out, pos = [], 0
-    for g, rs in zip(gens, reqs):
+    out: list = [None] * len(gens)
+    jobs, pos = {}, 0
+    for i, (g, rs) in enumerate(zip(gens, reqs)):
         try:
-            g.send(sets[pos:pos + len(rs)])
+            jobs[i] = g.send(sets[pos:pos + len(rs)])  # (sigma, u_a, u_b) of the real-axis part
         except StopIteration as stop:
-            out.append(stop.value)
-        else:  # pragma: no cover - each generator asks once
-            raise RuntimeError("residue block asked for poles twice")
+            out[i] = stop.value
         pos += len(rs)
+    if jobs:
+        g0 = next(iter(jobs))
+        parts = _real_parts(*jobs[g0][0], [jobs[i][1] for i in jobs])
+        for i, part in zip(jobs, parts):
+            try:
+                gens[i].send(part)
+            except StopIteration as stop:
+                out[i] = stop.value
+            else:  # pragma: no cover - two stages only
+                raise RuntimeError("residue block asked for a third stage")
     return out
 
 
@@ -918,7 +942,7 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
                 nodes, wts = _legs(pr, u_leg, h, t_max)
                 fac = -1.0 if sign == 1 else 1.0
                 pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
-        real = _real_part(track, c, sigma, index, ua, ub, rtol)
+        real = yield ((track, c, index, rtol), (sigma, ua, ub))
 
     # Reality (hysteretic and viscous damping): r_mu(-Omega; d) = conj r_{-mu}(Omega; d),
     # so for sigma = 0 or 1/2 row k' = -k - 2 sigma is the conjugate mirror of
