@@ -165,3 +165,28 @@ def test_slow_load_needs_more_zones(kind):
     ref = receptance_block(track, 10.0, 0.25, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
     E = residue_block(track, 10.0, 0.25, IDX, IDX, OFFSETS)
     assert np.all(_rel_err(E, ref) < 2e-9)
+
+
+@pytest.mark.parametrize("kind,speed,sigma", [("hysteretic", 10.0, 0.1), ("hysteretic", 80.0, 0.77),
+                                              ("viscous", 150.0, 0.5), ("constant", 20.0, 0.0)])
+def test_newton_steps_suffice(kind, speed, sigma):
+    """The default number of Newton steps finds the same poles as many more steps."""
+    from fourail.receptance import residues as R
+
+    track = _track(kind)
+    pr = R._Problem(track, speed, sigma)
+    b0 = track.beta0
+    signs = (1, -1) if kind == "hysteretic" else (0,)
+    for half in (1, -1):
+        for sign in signs:
+            br = R._Branch(track, sign)
+            seeds = pr.seeds(br, np.arange(-61, 62), half)
+            n = seeds.size
+            with np.errstate(all="ignore"):
+                a, _ = R._newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int))
+                b, _ = R._newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int),
+                                 iters=30)
+            inside = lambda r: r[(np.abs(r.real) < 60 * b0) & (r.imag * half > 1e-12)]  # noqa: E731
+            a, b = inside(a), inside(b)
+            assert a.size == b.size
+            assert np.all(np.min(np.abs(b[:, None] - a[None, :]), axis=1) < 1e-9)

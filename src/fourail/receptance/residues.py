@@ -353,7 +353,7 @@ class _Problem:
         return roots
 
 
-def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 16):
+def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 12):
     """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
 
     All seeds share the track and speed of `pr` and the damping kind of `br`;
@@ -363,10 +363,12 @@ def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 16):
     Duplicates are merged within each ``group``. Returns ``(roots, groups)``.
 
     Seeds still moving after `iters` steps are dropped: on the paper's
-    track (all damping kinds, 20-80 m/s) every root inside the range is
-    reached within 12 steps by some seed, and the later arrivals are
-    duplicates or lie outside the range (the argument-principle tests
-    check that nothing is missed).
+    track every root inside the range is reached within 12 steps by some
+    seed, and the later arrivals are duplicates or lie outside the range
+    (measured: the same 400 pole sets with 12 and with 30 steps for all
+    damping kinds, both beam theories, 10-150 m/s, five values of sigma and
+    both half planes; the tests repeat part of this and the
+    argument-principle count checks that nothing is missed).
 
     ``dP/du = -L sin(uL) dP/dC - c dP/domega``: ``dP/dC`` is exact at every
     step, ``dP/domega`` (a forward difference) is refreshed on the first
