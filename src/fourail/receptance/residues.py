@@ -374,52 +374,51 @@ def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 12):
     step, ``dP/domega`` (a forward difference) is refreshed on the first
     three steps and every third step after (a quasi-Newton iteration).
     """
-    u = np.asarray(u, dtype=complex).copy()
-    tags = [np.asarray(sigma, dtype=float).copy(), np.asarray(sign, dtype=float).copy(),
-            np.asarray(group, dtype=int).copy()]
+    u = np.asarray(u, dtype=complex)
+    # state, one column per seed: u, dP/domega, sigma, branch sign, group
+    st = np.empty((5, u.size), dtype=complex)
+    st[0], st[2], st[3], st[4] = u, sigma, sign, group
     b0, L, c, W0 = pr.b0, pr.L, pr.c, pr.W0
+    iL, cap = 1j * L, 0.25 * b0
     work = _Branch.__new__(_Branch)
     work.__dict__.update(br.__dict__)
-    converged, conv_group = [], []
-    dPdw = None
+    converged = []
     for it in range(iters):
-        if u.size == 0:
+        n = st.shape[1]
+        if n == 0:
             break
-        sg, sn, gr = tags
+        u = st[0]
+        sg, sn = st[2].real, st[3].real
         om = sg * W0 - u * c
-        e = np.exp(1j * u * L)
+        e = np.exp(iL * u)
         ei = 1.0 / e
         C, Sn = 0.5 * (e + ei), -0.5j * (e - ei)
         if it < 3 or it % 3 == 0:
             # P at omega and omega + h in one evaluation (forward difference in omega)
             h = 1e-7 * (1.0 + np.abs(om))
-            n = u.size
             work.sign = np.concatenate([sn, sn])
             PP, dd = work.dispersion(np.concatenate([om, om + h]), np.concatenate([C, C]))
             P, dPdC = PP[:n], dd[:n]
-            dPdw = (PP[n:] - P) / h
+            st[1] = (PP[n:] - P) / h
         else:
             work.sign = sn
             P, dPdC = work.dispersion(om, C)
-        dP = dPdC * (-L * Sn) - c * dPdw
-        step = P / dP
-        finite = np.isfinite(step)
+        step = P / (dPdC * (-L * Sn) - c * st[1])
+        a = np.abs(step)
+        finite = np.isfinite(a)
         if not np.all(finite):
-            u, step, dPdw = u[finite], step[finite], dPdw[finite]
-            tags = [t[finite] for t in tags]
-        big = np.abs(step) > 0.25 * b0
-        step = np.where(big, step / np.abs(step) * 0.25 * b0, step)
-        u = u - step
-        done = np.abs(step) < 1e-12 * (1.0 + np.abs(u))
-        converged.append(u[done])
-        conv_group.append(tags[2][done])
-        u, dPdw = u[~done], dPdw[~done]
-        tags = [t[~done] for t in tags]
+            st, step, a = st[:, finite], step[finite], a[finite]
+        big = a > cap
+        if np.any(big):
+            step = np.where(big, step * (cap / np.where(big, a, 1.0)), step)
+        st[0] -= step
+        done = a < 1e-12 * (1.0 + np.abs(st[0]))
+        converged.append(st[:, done][[0, 4]])
+        st = st[:, ~done]
         if it in (1, 4, 9):
-            keep = _unique_index(u, 1e-6 * b0, tags[2])
-            u, dPdw = u[keep], dPdw[keep]
-            tags = [t[keep] for t in tags]
-    roots, groups = np.concatenate(converged), np.concatenate(conv_group)
+            st = st[:, _unique_index(st[0], 1e-6 * b0, st[4].real.astype(int))]
+    res = np.concatenate(converged, axis=1)
+    roots, groups = res[0], res[1].real.astype(int)
     keep = _unique_index(roots, 1e-7 * b0, groups)
     return roots[keep], groups[keep]
 
