@@ -152,17 +152,17 @@ class Cases:
         solver = self.solver(speed, wheel_set)
         built = self._built[(float(speed), wheel_set)]
         todo = sorted({round(float(s), 12) for s in np.atleast_1d(sigmas)} - built)
-        for i, sg in enumerate(todo):
+        if todo:
             t0 = time.perf_counter()
-            solver.block(sg)
+            solver.prepare(todo)  # all receptance blocks in one pass
             dt = time.perf_counter() - t0
-            built.add(sg)
+            built.update(todo)
             self.block_seconds += dt
-            self.blocks_built += 1
-            frac = Fraction(sg).limit_denominator(64)
+            self.blocks_built += len(todo)
+            fracs = ", ".join(str(Fraction(sg).limit_denominator(64)) for sg in todo)
             self.log(
-                f"  {speed:g} m/s, {len(solver.wheels)} wheel(s): block sigma = {frac} "
-                f"({i + 1}/{len(todo)}) {dt:.1f} s"
+                f"  {speed:g} m/s, {len(solver.wheels)} wheel(s): {len(todo)} block(s) sigma = {fracs} "
+                f"{dt:.1f} s"
             )
         return solver
 
