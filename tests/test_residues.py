@@ -97,7 +97,7 @@ def test_no_floquet_pole_missed(kind, sign, speed):
     sigma = 0.3
     zones = list(range(-40, 41, 7))
     # the zones around the sleeper-resonance poles of kappa, where extra zeros appear
-    from fourail.receptance.residues import _Branch
+    from fourail.receptance.floquet import _Branch
 
     for wk in _Branch(track, sign).support_poles():
         uk = (sigma * b0 * speed - wk) / speed
@@ -115,7 +115,7 @@ def test_zeros_near_the_sleeper_resonance_exist():
     """The pitfall is real: zeros near the kappa pole lie off the stationary branches."""
     track = _track("viscous")
     speed, sigma = 40.0, 0.25
-    from fourail.receptance.residues import _Branch
+    from fourail.receptance.floquet import _Branch
 
     wk = _Branch(track, 0).support_poles()
     uk = (sigma * track.beta0 * speed - wk) / speed
@@ -171,7 +171,7 @@ def test_slow_load_needs_more_zones(kind):
                                               ("viscous", 150.0, 0.5), ("constant", 20.0, 0.0)])
 def test_newton_steps_suffice(kind, speed, sigma):
     """The default number of Newton steps finds the same poles as many more steps."""
-    from fourail.receptance import residues as R
+    from fourail.receptance import floquet as R
 
     track = _track(kind)
     pr = R._Problem(track, speed, sigma)
