@@ -185,10 +185,11 @@ class _Problem:
         """
         om = self.omega(u)
         C = np.cos(u * self.L)
-        P, dPdC = br.dispersion(om, C)
         z = radius * np.exp(2j * np.pi * np.arange(points) / points)
-        Pc = br.dispersion(om[..., None] + z, C[..., None])[0]
-        dPdw = np.mean(Pc / z, axis=-1)
+        # the point itself and the circle in one evaluation
+        Pall, dall = br.dispersion(om[..., None] + np.concatenate([[0.0], z]), C[..., None])
+        P, dPdC = Pall[..., 0], dall[..., 0]
+        dPdw = np.mean(Pall[..., 1:] / z, axis=-1)
         return P, dPdC * (-self.L * np.sin(u * self.L)) - self.c * dPdw
 
     def seeds(self, br: _Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
@@ -200,20 +201,15 @@ class _Problem:
         rings of points around the poles of ``kappa`` are added.
         """
         b0, L = self.b0, self.L
-        out = []
-        for off in (-0.25, 0.25):
-            uc = (zones + off) * b0
-            om = self.omega(uc) + 0j
-            for C in br.quadratic_roots(om):
-                th = np.arccos(C + 0j) / L
-                if half:  # the sign that puts the seed in the wanted half plane
-                    th = np.where(th.imag * half < 0, -th, th)
-                for sgn in ((1.0,) if half else (1.0, -1.0)):
-                    v = sgn * th
-                    # shift into the zone of uc
-                    n = np.round((uc - v.real) / b0)
-                    out.append(v + n * b0)
-        seeds = [np.concatenate(out)]
+        uc = np.concatenate([zones - 0.25, zones + 0.25]) * b0
+        C = np.stack(br.quadratic_roots(self.omega(uc) + 0j))  # (2, n): both roots
+        th = np.arccos(C + 0j) / L
+        if half:  # the sign that puts the seed in the wanted half plane
+            v = np.where(th.imag * half < 0, -th, th)
+        else:
+            v = np.concatenate([th, -th])
+        # shift into the zone of uc
+        seeds = [(v + np.round((uc - v.real) / b0) * b0).ravel()]
         # around the poles of kappa (sleeper resonance): extra zeros of 1 + kappa S
         # (rings only where they reach the zones searched)
         lo, hi = (zones.min() - 0.5) * b0, (zones.max() + 0.5) * b0
