@@ -116,13 +116,15 @@ class _Branch:
         if self.timoshenko:
             a = EI * GA
             t = GA - self.rhoI * w2
-            bq = -w2 * (GA * self.rhoI + self.rhoA * EI)
-            disc = np.sqrt(bq * bq + (4.0 * self.rhoA) * a * w2 * t)
-            X1 = (disc - bq) / (2.0 * a)
-            X2 = (-bq - disc) / (2.0 * a)
+            mb = w2 * (GA * self.rhoI + self.rhoA * EI)  # -b of the quadratic
+            disc = np.sqrt(mb * mb + (4.0 * self.rhoA) * a * w2 * t)
+            inv2a = 0.5 / a
+            X1 = (mb + disc) * inv2a
+            X2 = (mb - disc) * inv2a
             # a (X1 - X2) = disc
-            c1 = (EI * X1 + t) / disc
-            c2 = -(EI * X2 + t) / disc
+            idisc = 1.0 / disc
+            c1 = (EI * X1 + t) * idisc
+            c2 = -(EI * X2 + t) * idisc
         else:
             X1 = np.sqrt(self.rhoA * w2 / EI)
             X2 = -X1
@@ -130,20 +132,23 @@ class _Branch:
             c2 = -c1
         b1, b2 = np.sqrt(X1), np.sqrt(X2)
         # sin and cos from one exponential and its reciprocal each
-        e1, e2 = np.exp((1j * L) * b1), np.exp((1j * L) * b2)
+        iL = 1j * L
+        e1, e2 = np.exp(iL * b1), np.exp(iL * b2)
         i1, i2 = 1.0 / e1, 1.0 / e2
-        A1 = (-0.25j * L) * c1 * (e1 - i1) / b1
-        A2 = (-0.25j * L) * c2 * (e2 - i2) / b2
+        A1 = (e1 - i1) * ((-0.25j * L) * c1 / b1)
+        A2 = (e2 - i2) * ((-0.25j * L) * c2 / b2)
         return A1, A2, 0.5 * (e1 + i1), 0.5 * (e2 + i2)
 
-    def dispersion(self, om, C):
-        """Entire dispersion function ``P(C, omega)`` and ``dP/dC``."""
+    def dispersion(self, om, C, parts: bool = False):
+        """Entire dispersion function ``P(C, omega)`` and ``dP/dC`` (and ``C1 - C``, ``C2 - C``, ``N``)."""
         A1, A2, C1, C2 = self.lattice(om)
         N, Ds = self.support(om)
         NL = N / self.L
         d1, d2 = C1 - C, C2 - C
         P = Ds * d1 * d2 + NL * (A1 * d2 + A2 * d1)
         dP = -Ds * (d1 + d2) - NL * (A1 + A2)
+        if parts:
+            return P, dP, d1, d2, N
         return P, dP
 
     def quadratic_roots(self, om):
@@ -177,20 +182,26 @@ class _Problem:
         """The entire dispersion function ``P`` at complex ``u`` [rad/m]."""
         return br.dispersion(self.omega(u), np.cos(u * self.L))[0]
 
-    def dP_du(self, br: _Branch, u, radius: float = 0.5, points: int = 4):
+    def dP_du(self, br: _Branch, u, radius: float = 0.5, points: int = 4, parts: bool = False):
         """``P'(u)``: analytic ``dP/dC`` and a circle rule for ``dP/domega``.
 
         Four points on a circle of radius 0.5 rad/s: relative error below
         2e-12 (measured against twelve points, paper track, 20-80 m/s).
+        Returns ``(P, P')``, with `parts` also ``(C1 - C)(C2 - C)`` and ``N``
+        at `u` (for the residues).
         """
         om = self.omega(u)
         C = np.cos(u * self.L)
         z = radius * np.exp(2j * np.pi * np.arange(points) / points)
         # the point itself and the circle in one evaluation
-        Pall, dall = br.dispersion(om[..., None] + np.concatenate([[0.0], z]), C[..., None])
+        Pall, dall, d1, d2, N = br.dispersion(om[..., None] + np.concatenate([[0.0], z]), C[..., None],
+                                              parts=True)
         P, dPdC = Pall[..., 0], dall[..., 0]
         dPdw = np.mean(Pall[..., 1:] / z, axis=-1)
-        return P, dPdC * (-self.L * np.sin(u * self.L)) - self.c * dPdw
+        dP = dPdC * (-self.L * np.sin(u * self.L)) - self.c * dPdw
+        if parts:
+            return P, dP, d1[..., 0] * d2[..., 0], N[..., 0]
+        return P, dP
 
     def seeds(self, br: _Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
         """Starting points for Newton's method in the given zones (integers ``n``).
@@ -285,10 +296,10 @@ def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 12):
         step = P / (dPdC * (-L * Sn) - c * st[1])
         a = np.abs(step)
         finite = np.isfinite(a)
-        if not np.all(finite):
+        if not finite.all():
             st, step, a = st[:, finite], step[finite], a[finite]
         big = a > cap
-        if np.any(big):
+        if big.any():
             step = np.where(big, step * (cap / np.where(big, a, 1.0)), step)
         st[0] -= step
         done = a < 1e-12 * (1.0 + np.abs(st[0]))

@@ -156,12 +156,8 @@ class ResidueInfo:
 
 def _residues(pr: _Problem, br: _Branch, up: np.ndarray) -> np.ndarray:
     """``Res_{u_p} w`` with ``w = -(N/L)(C1 - C)(C2 - C)/P``."""
-    om = pr.omega(up)
-    C = np.cos(up * pr.L)
-    _, _, C1, C2 = br.lattice(om)
-    N, _ = br.support(om)
-    _, dP = pr.dP_du(br, up)
-    return -(N / pr.L) * (C1 - C) * (C2 - C) / dP
+    _, dP, dd, N = pr.dP_du(br, up, parts=True)
+    return -(N / pr.L) * dd / dP
 
 
 def _columns(pr: _Problem, br: _Branch, u: np.ndarray, index: np.ndarray) -> np.ndarray:
