@@ -137,8 +137,14 @@ class InteractionSolver:
 
     def _offsets(self) -> tuple[np.ndarray, np.ndarray]:
         d = self.positions[:, None] - self.positions[None, :]
-        uniq, inv = np.unique(np.round(d, 12), return_inverse=True)
-        return uniq, inv.reshape(d.shape)
+        # unique values with their inverse (np.unique(return_inverse=True) imports numpy.ma)
+        flat = np.round(d, 12).ravel()
+        order = np.argsort(flat, kind="stable")
+        srt = flat[order]
+        new = np.concatenate([[True], srt[1:] != srt[:-1]])
+        inv = np.empty(flat.size, dtype=int)
+        inv[order] = np.cumsum(new) - 1
+        return srt[new], inv.reshape(d.shape)
 
     # -- blocks -----------------------------------------------------------
     def reduced(self, harmonics: int) -> "InteractionSolver":
