@@ -135,3 +135,9 @@ def test_sweep_speeds_in_worker_processes_equals_serial():
     for a, b in zip(serial, parallel):
         assert a.speed == b.speed
         np.testing.assert_allclose(a.force, b.force, rtol=1e-12)
+
+
+def test_sweep_speeds_progress_bar(capsys):
+    out = sweep_speeds(TRACK, fourail.paper_wheel(), [40.0, 60.0], [300.0], harmonics=12, progress=True)
+    assert [sw.speed for sw in out] == [40.0, 60.0]
+    assert "sweep" in capsys.readouterr().err
