@@ -39,3 +39,11 @@ def test_sweep_out_folder(tmp_path, capsys):
 def test_sweep_bad_speeds(capsys):
     assert main(["sweep", "--speeds", "80:20:10"]) == 2
     assert "--speeds" in capsys.readouterr().err
+
+
+def test_sweep_input_errors_before_any_work(capsys):
+    assert main(["sweep", "--max-bays", "0"]) == 2
+    assert "--max-bays" in capsys.readouterr().err
+    assert main(["sweep", "--harmonics", "10", "--points", "5"]) == 2
+    err = capsys.readouterr().err
+    assert "solver.harmonics" in err and "sweep:" not in err  # no progress bar started

@@ -373,6 +373,16 @@ def sweep_speeds(
     if jobs <= 0:
         jobs = os.cpu_count() or 1
     jobs = int(min(jobs, speeds.size))
+    # input errors before any work starts: the slowest speed needs the highest orders
+    slow = float(np.min(speeds))
+    _, k, _, n = grid_frequencies(slow, track.sleeper_spacing, frequencies, options.get("max_bays", 8))
+    K = options.get("harmonics")
+    kmax = int(np.max(k + (n > 0)))
+    if K is not None and kmax + _CHECK_DROP > int(K):
+        raise InputError(
+            f"solver.harmonics = {K} is too small for the frequencies at {slow:g} m/s "
+            f"(order {kmax}); it must be at least {kmax + _CHECK_DROP}"
+        )
     tasks = [(track, wheels, float(c), frequencies, options) for c in speeds]
     bar, report = _progress(progress, speeds.size)
     results: list[HarmonicSweep | None] = [None] * speeds.size

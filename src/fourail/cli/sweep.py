@@ -89,6 +89,8 @@ def main(args) -> int:
     freqs = frequency_grid(args)
     if not (args.amplitude > 0):
         raise InputError(f"--amplitude must be positive [um], got {args.amplitude:g}")
+    if not (1 <= args.max_bays <= 64):
+        raise InputError(f"--max-bays must be an integer in 1..64, got {args.max_bays}")
     jobs = args.jobs if args.jobs is not None else (2 if speeds.size > 1 else 1)
     t0 = time.perf_counter()
     sweeps = sweep_speeds(
