@@ -426,18 +426,17 @@ class InteractionSolver:
         (``k != 0``) is used, the rigid wheel receptance being undefined at 0 Hz.
         """
         sig = np.arange(points) / points
+        keys = [round(float(s), 12) for s in sig]
+        missing = [k for k in keys if k not in self._blocks]
+        other = None
+        if missing:
+            # the blocks not solved yet, evaluated together (and in conjugate pairs)
+            other = InteractionSolver(self.track, self.wheels, self.speed, self.harmonics,
+                                      rtol=rtol, extra_segments=extra_segments, method=self.method)
+            other.prepare(missing)
         smin, cond = [], []
-        for s in sig:
-            C = None
-            key = round(float(s), 12)
-            if key in self._blocks:
-                A = self._blocks[key].matrix
-            else:
-                solver = InteractionSolver(
-                    self.track, self.wheels, self.speed, self.harmonics,
-                    rtol=rtol, extra_segments=extra_segments, method=self.method,
-                )
-                A, _, C = solver.assemble(key)
+        for key in keys:
+            A = (self._blocks[key] if key in self._blocks else other.block(key)).matrix
             d = np.abs(np.diag(A))
             As = A / d[:, None]
             sv = np.linalg.svd(As, compute_uv=False)
