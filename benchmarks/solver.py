@@ -37,17 +37,18 @@ def main() -> None:
     track = fourail.paper_track()
     wheel = fourail.paper_wheel()
     t1 = median_time(lambda: InteractionSolver(track, [wheel], 40.0, 50).solve(), args.repeat)
-    print(f"single wheel, smooth rail, K = 50, 40 m/s: {t1:.3f} s   (budget 2 s: ratio {t1 / 2:.2f})")
+    print(f"single wheel, smooth rail, K = 50, 40 m/s: {t1:.4f} s   (target 0.02 s: ratio {t1 / 0.02:.2f})")
     pos = fourail.presets.load_preset("paper")["locomotive"]["positions"]
-    t4 = median_time(lambda: InteractionSolver(track, [fourail.paper_wheel(a) for a in pos], 40.0, 50).solve(), 1)
-    print(f"four wheels, smooth rail, K = 50, 40 m/s:  {t4:.3f} s   (budget 20 s: ratio {t4 / 20:.2f})")
+    t4 = median_time(lambda: InteractionSolver(track, [fourail.paper_wheel(a) for a in pos], 40.0, 50).solve(),
+                     args.repeat)
+    print(f"four wheels, smooth rail, K = 50, 40 m/s:  {t4:.4f} s   (target 0.06 s: ratio {t4 / 0.06:.2f})")
     s = InteractionSolver(track, [wheel], 40.0, 50)
     s.solve()
     h = Harmonic(amplitude=1e-5, wavelength=0.6 / 7)
     n = 200
     tr = median_time(lambda: [s.solve(h) for _ in range(n)], args.repeat) / n
     print(f"new roughness, same speed (factorisations reused): {1e3 * tr:.3f} ms per solve "
-          f"(budget 10 ms: ratio {tr / 0.01:.3f})")
+          f"(one solve() call at a time)")
     Z = np.zeros((1000, 1, 101), dtype=complex)
     rng = np.random.default_rng(1)
     Z[:, 0, 51:] = (rng.standard_normal((1000, 50)) + 1j * rng.standard_normal((1000, 50))) * 1e-6
