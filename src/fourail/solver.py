@@ -113,7 +113,8 @@ class InteractionSolver:
         self.extra_segments = extra_segments
         self.method = method
         pos = np.array([w.position for w in self.wheels])
-        if len(np.unique(np.round(pos, 9))) != pos.size:
+        srt = np.sort(np.round(pos, 9))
+        if np.any(srt[1:] == srt[:-1]):
             raise InputError("wheels: two wheels have the same position")
         self.positions = pos
         self.loads = np.array([w.static_load for w in self.wheels])

@@ -149,7 +149,7 @@ def _real_parts(track, speed, index, rtol, jobs):
     for b, (sigma, u_a, u_b) in enumerate(jobs):
         cuts = [u_a, u_b, sigma * b0]
         cuts += [(n + 0.5) * b0 for n in range(math.floor(u_a / b0) - 1, math.ceil(u_b / b0) + 1)]
-        cuts = np.unique([v for v in cuts if u_a <= v <= u_b])
+        cuts = np.array(sorted({v for v in cuts if u_a <= v <= u_b}))
         for a, bb in zip(cuts[:-1], cuts[1:]):
             s = -int(round(0.5 * (a + bb) / b0))  # the segment holding u in (a, bb)
             e = np.linspace(a, bb, 5) + s * b0

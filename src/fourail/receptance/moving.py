@@ -309,7 +309,9 @@ def block_arguments(track: Track, speed: float, sigma: float, rows: ArrayLike, c
     rows = np.atleast_1d(np.asarray(rows, dtype=int))
     cols = rows if cols is None else np.atleast_1d(np.asarray(cols, dtype=int))
     offsets = check_finite_array("offset", np.atleast_1d(offsets))
-    index = np.union1d(rows, cols)
+    # sorted union (np.union1d would import numpy.ma on first use)
+    index = np.sort(np.concatenate([rows, cols]))
+    index = index[np.concatenate([[True], index[1:] != index[:-1]])]
     return c, sigma, rows, cols, offsets, index, np.searchsorted(index, rows), np.searchsorted(index, cols)
 
 
