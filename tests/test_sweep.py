@@ -141,3 +141,13 @@ def test_sweep_speeds_progress_bar(capsys):
     out = sweep_speeds(TRACK, fourail.paper_wheel(), [40.0, 60.0], [300.0], harmonics=12, progress=True)
     assert [sw.speed for sw in out] == [40.0, 60.0]
     assert "sweep" in capsys.readouterr().err
+
+
+def test_sweep_reuses_a_given_solver():
+    w = fourail.paper_wheel()
+    s = InteractionSolver(TRACK, [w], 40.0, 30)
+    a = harmonic_sweep(TRACK, w, 40.0, [200.0, 700.0], solver=s)
+    b = harmonic_sweep(TRACK, w, 40.0, [200.0, 700.0], harmonics=30)
+    np.testing.assert_allclose(a.force, b.force, rtol=1e-12)
+    with pytest.raises(InputError, match="same track, wheels and speed"):
+        harmonic_sweep(TRACK, w, 50.0, [200.0], solver=s)

@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import Callable, Sequence
+from typing import TYPE_CHECKING, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -34,6 +34,9 @@ from numpy.typing import ArrayLike
 from .track import Track
 from .validation import InputError, check_finite, check_positive
 from .wheel import Wheel
+
+if TYPE_CHECKING:
+    from .solver import InteractionSolver
 
 __all__ = ["HarmonicSweep", "grid_frequencies", "harmonic_sweep", "sweep_speeds", "block_coefficients",
            "default_frequencies", "TRUNCATION_MARGIN"]
@@ -236,7 +239,7 @@ def harmonic_sweep(
     phase: float = 0.0,
     max_bays: int = 8,
     harmonics: int | None = None,
-    solver=None,
+    solver: "InteractionSolver | None" = None,
     **solver_options,
 ) -> HarmonicSweep:
     """Force at the excitation frequency for harmonic roughnesses of many frequencies.
@@ -280,6 +283,8 @@ def harmonic_sweep(
     fq, k, N, n = grid_frequencies(speed, L, frequencies, max_bays)
     kmax = int(np.max(k + (n > 0)))  # the conjugate image of block n sits at -(k+1)
     if solver is not None:
+        if solver.speed != speed or solver.track != track or len(solver.wheels) != len(wheels):
+            raise InputError("solver: the solver given must be of the same track, wheels and speed as the sweep")
         K = solver.harmonics
     else:
         K = kmax + TRUNCATION_MARGIN if harmonics is None else int(harmonics)
