@@ -190,3 +190,61 @@ def test_newton_steps_suffice(kind, speed, sigma):
             a, b = inside(a), inside(b)
             assert a.size == b.size
             assert np.all(np.min(np.abs(b[:, None] - a[None, :]), axis=1) < 1e-9)
+
+
+# Tracks far from the paper's (soft, heavily damped ballast; heavy sleepers; fast loads) on
+# which a search seeded only from the stationary branches and the sleeper-resonance rings
+# missed Floquet poles: near omega = 0 (moving-load poles of the equivalent continuously
+# supported rail) and near the sleeper resonance far off the real axis; and where a zero
+# next to a leg, well off the axis, needed graded leg panels.
+HARD_TRACKS = [
+    # kind, L [m], pad k, eta, ballast k, eta, sleeper mass [kg], speed [m/s], sigma, offset [m]
+    ("viscous", 0.6, 3.45e8, 0.137, 1.036e7, 0.531, 252.1, 120.0, 0.0, 0.0),
+    ("constant", 0.7262, 3.276e8, 0.021, 1.057e7, 1.941, 392.8, 89.2, 0.5, 0.0),
+    ("viscous", 0.6824, 1.263e9, 0.434, 2.281e7, 0.303, 446.2, 185.6, 0.0, 1.3),
+    ("hysteretic", 0.6212, 1.192e9, 0.416, 1.584e7, 0.627, 637.8, 187.3, 0.5, -2.2),
+]
+
+
+@pytest.mark.parametrize("case", HARD_TRACKS)
+def test_hard_tracks_match_quadrature(case):
+    from fourail.track import DiscreteSupport, Spring
+
+    kind, L, kp, etap, kb, etab, ms, speed, sigma, d = case
+    sup = DiscreteSupport(pad=Spring(stiffness=kp, loss_factor=etap), sleeper_mass=ms,
+                          ballast=Spring(stiffness=kb, loss_factor=etab))
+    track = dataclasses.replace(fourail.paper_track(), support=sup, sleeper_spacing=L).with_damping(kind)
+    idx = np.arange(-4, 5)
+    ref = receptance_block(track, speed, sigma, idx, idx, (d,), rtol=1e-10, extra_segments=80)
+    E = residue_block(track, speed, sigma, idx, idx, (d,))
+    # (the remainder of 20 extra zones is a few 1e-9 on such tracks)
+    assert np.max(np.abs(E - ref)) < 2e-8 * np.max(np.abs(ref))
+
+
+@pytest.mark.slow
+def test_random_tracks_match_quadrature():
+    """Twenty random tracks, speeds, sigma and offsets: residues agree with the quadrature."""
+    from fourail.track import DiscreteSupport, Spring
+
+    rng = np.random.default_rng(2026)
+    base = fourail.paper_track()
+    worst = 0.0
+    for trial in range(20):
+        s = base.support
+        sup = DiscreteSupport(
+            pad=Spring(stiffness=s.pad.stiffness * 10 ** rng.uniform(-1.3, 1), loss_factor=rng.uniform(0.02, 0.5)),
+            sleeper_mass=s.sleeper_mass * 10 ** rng.uniform(-0.6, 0.6),
+            ballast=Spring(stiffness=s.ballast.stiffness * 10 ** rng.uniform(-1, 0.7),
+                           loss_factor=rng.uniform(0.2, 2.0)),
+        )
+        track = dataclasses.replace(base, support=sup, sleeper_spacing=float(rng.uniform(0.5, 0.75)))
+        track = track.with_damping(["hysteretic", "constant", "viscous"][trial % 3])
+        if trial % 4 == 3:
+            track = dataclasses.replace(track, rail=dataclasses.replace(track.rail, theory="euler-bernoulli"))
+        speed, sigma = float(rng.uniform(5, 200)), float(rng.choice([0.0, 0.5, rng.uniform(0, 1)]))
+        idx = np.arange(-4, 5)
+        offs = (0.0, 1.3, -2.2)
+        ref = receptance_block(track, speed, sigma, idx, idx, offs, rtol=1e-10, extra_segments=80)
+        E = residue_block(track, speed, sigma, idx, idx, offs)
+        worst = max(worst, float(np.max(np.abs(E - ref)) / np.max(np.abs(ref))))
+    assert worst < 1e-7

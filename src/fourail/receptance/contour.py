@@ -30,7 +30,8 @@ def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
     return _GL_CACHE[n]
 
 
-def _legs(pr: _Problem, u0: float, direction: int, t_max: float, nodes: int = 8):
+def _legs(pr: _Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
+          poles: np.ndarray | None = None):
     """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity.
 
     The integrand decays like ``t^-2`` beyond ``|u0 + k beta0|``, a scale that
@@ -41,9 +42,24 @@ def _legs(pr: _Problem, u0: float, direction: int, t_max: float, nodes: int = 8)
     legs are exact to rounding: measured on the paper's track (K = 50), the
     block changes by 2e-14 of max|r| between ``t_max = 512`` and ``2^14``
     rad/m, by 3e-11 at 256 and 4e-9 at 128; 7 nodes per panel leave 1e-9.
+
+    `poles` (of the integrand, in the leg's half plane): a pole at height
+    ``t_p`` closer to the leg than ``t_p`` (horizontal distance ``d``) gets
+    panel edges at ``t_p -+ d 2^j`` (``j >= -2``), so that no panel is wider
+    than its distance to the pole: with strongly damped supports the zeros
+    near the sleeper resonance can lie next to the leg well off the axis.
     """
     x, wg = _gauss_legendre(nodes)
-    edges = np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])
+    edges = [np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])]
+    if poles is not None and poles.size:
+        tp = np.abs(poles.imag)
+        d = np.abs(poles.real - u0)
+        close = (d < tp) & (tp < t_max)
+        for t0, d0 in zip(tp[close], np.maximum(d[close], 1e-6)):
+            steps = d0 * 2.0 ** np.arange(-2, max(0, math.ceil(math.log2(t0 / d0))) + 2)
+            edges.append(np.concatenate([t0 - steps, t0 + steps]))
+    edges = np.concatenate(edges)
+    edges = np.unique(edges[(edges >= 0.0) & (edges <= t_max)])
     a, b = edges[:-1, None], edges[1:, None]
     t = (0.5 * (a + b) + 0.5 * (b - a) * x).ravel()
     wt = (0.5 * (b - a) * wg).ravel()

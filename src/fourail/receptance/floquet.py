@@ -208,32 +208,63 @@ class _Problem:
 
         The roots ``C`` of the quadratic at the frequencies of ``u = (n -+ 1/4)
         beta0`` give ``u = +-arccos(C)/L`` shifted into the zone (of the two
-        signs only the one in half plane `half` when it is ``+1`` or ``-1``);
-        rings of points around the poles of ``kappa`` are added.
+        signs only the one in half plane `half` when it is ``+1`` or ``-1``).
+        Added: rings of points around the poles of ``kappa`` (sleeper
+        resonance), and the four poles of the moving load on the equivalent
+        continuously supported Euler-Bernoulli rail with rings around them
+        (near ``omega = 0``, where at high speed or on soft supports ``P`` has
+        zeros that neither the stationary branches nor the rings reach).
         """
         b0, L = self.b0, self.L
-        uc = np.concatenate([zones - 0.25, zones + 0.25]) * b0
+        lo, hi = (zones.min() - 0.5) * b0, (zones.max() + 0.5) * b0
+        # frequencies omega(u_c) of the quadratic: two per zone on the real axis,
+        # and, near the poles of kappa (sleeper resonance), complex ones
+        # omega(u_c + i y): with a heavily damped support the extra zeros of
+        # 1 + kappa S lie far off the real axis, where real-axis seeds miss them
+        uc = [np.concatenate([zones - 0.25, zones + 0.25]) * b0]
+        extra = []
+        for wk in br.support_poles():
+            uk = (self.sigma * self.W0 - wk) / self.c
+            if uk.real + 1.5 * b0 < lo or uk.real - 1.5 * b0 > hi:
+                continue
+            ang = np.exp(2j * np.pi * np.arange(12) / 12)
+            extra.append(uk + b0 * np.concatenate([[0.0], *(r * ang for r in (0.1, 0.25, 0.45, 0.7))]))
+            nk = np.round(uk.real / b0) + np.arange(-1, 2)
+            ys = b0 * np.array([0.3, 0.7])
+            ys = np.concatenate([ys, -ys]) if not half else half * ys
+            uc.append(((nk[:, None] + np.array([-0.25, 0.25])[None, :]).ravel() * b0)[:, None] + 1j * ys[None, :])
+        uc = np.concatenate([a.ravel() for a in uc])
         C = np.stack(br.quadratic_roots(self.omega(uc) + 0j))  # (2, n): both roots
         th = np.arccos(C + 0j) / L
         if half:  # the sign that puts the seed in the wanted half plane
             v = np.where(th.imag * half < 0, -th, th)
         else:
             v = np.concatenate([th, -th])
-        # shift into the zone of uc
-        seeds = [(v + np.round((uc - v.real) / b0) * b0).ravel()]
-        # around the poles of kappa (sleeper resonance): extra zeros of 1 + kappa S
-        # (rings only where they reach the zones searched)
-        lo, hi = (zones.min() - 0.5) * b0, (zones.max() + 0.5) * b0
-        for wk in br.support_poles():
-            uk = (self.sigma * self.W0 - wk) / self.c
-            if uk.real + 0.7 * b0 < lo or uk.real - 0.7 * b0 > hi:
-                continue
-            ang = np.exp(2j * np.pi * np.arange(12) / 12)
-            rings = uk + b0 * np.concatenate([r * ang for r in (0.1, 0.25, 0.45, 0.7)])
-            if half:
-                rings = rings[rings.imag * half > -0.05 * b0]
-            seeds.append(np.concatenate([[uk], rings]))
+        # shift into the zone of u_c
+        seeds = [(v + np.round((uc.real - v.real) / b0) * b0).ravel()]
+        # near omega = 0 (the zone of u = sigma beta0) the moving load on the
+        # equivalent continuously supported rail has its own poles, far from the
+        # stationary branches: EI u^4 - rho A (sigma Omega0 - u c)^2 + k_s(0)/L = 0
+        kap0 = self._static_support() / L
+        W = self.sigma * self.W0
+        comp = np.zeros((4, 4))
+        comp[np.arange(1, 4), np.arange(3)] = 1.0
+        comp[:, -1] = -np.array([kap0 - br.rhoA * W * W, 2.0 * br.rhoA * W * self.c, -br.rhoA * self.c**2, 0.0]) / br.EI0
+        wk_roots = np.linalg.eigvals(comp)
+        ring = np.exp(2j * np.pi * np.arange(6) / 6)
+        near0 = np.concatenate([wk_roots, (wk_roots[:, None] + 0.3 * np.abs(wk_roots)[:, None] * ring).ravel()])
+        extra.append(near0[(near0.real >= lo - b0) & (near0.real <= hi + b0)])
+        extra = np.concatenate(extra)
+        if half:
+            extra = extra[extra.imag * half > -0.05 * b0]
+        seeds.append(extra)
         return np.concatenate(seeds)
+
+    def _static_support(self) -> float:
+        """Static stiffness of one support ``k_s(0)`` [N/m] (pad and ballast in series)."""
+        sup = self.track.support
+        kp, kb = sup.pad.stiffness, sup.ballast.stiffness
+        return kp * kb / (kp + kb)
 
     def newton(self, br: _Branch, u, iters: int = 16):
         """Refine the seeds `u` to zeros of ``P`` of branch `br` (duplicates merged)."""

@@ -345,8 +345,11 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
         win_l = ((u0 - a_max - 12.0, u0 - a_min + 12.0), -half)
         win_r = ((u0 + a_min - 12.0, u0 + a_max + 12.0), -half)
         near_l = near_r = np.zeros(0, complex)
+        # each branch is searched a little past the end of its residue sum, so
+        # that the legs also know the poles just beyond them
+        m = 12.0
         if mirror:
-            rng = (min(u_lo, shift - u_hi), u0 - a_min)
+            rng = (min(u_lo, shift - u_hi), u0 - a_min + m)
             if half:
                 left, near_l = yield [(pr, br_p, rng, half), (pr, br_p, *win_l)]
                 near_r = shift - np.conj(near_l)
@@ -355,25 +358,25 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
             right = shift - np.conj(left)
         elif half:
             left, near_l, right, near_r = yield [
-                (pr, br_p, (u_lo, u0 - a_min), half), (pr, br_p, *win_l),
-                (pr, br_m, (u0 + a_min, u_hi), half), (pr, br_m, *win_r)]
+                (pr, br_p, (u_lo, u0 - a_min + m), half), (pr, br_p, *win_l),
+                (pr, br_m, (u0 + a_min - m, u_hi), half), (pr, br_m, *win_r)]
         else:
-            left, right = yield [(pr, br_p, (u_lo, u0 - a_min), 0), (pr, br_m, (u0 + a_min, u_hi), 0)]
+            left, right = yield [(pr, br_p, (u_lo, u0 - a_min + m), 0), (pr, br_m, (u0 + a_min - m, u_hi), 0)]
         near_k = index[np.abs(index * b0 + u0) < a_max + 2.5]
         t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
         ua = _leg_position(np.concatenate([left, near_l, _free_poles(pr, br_p, near_k)]),
                            u0 - a_max, u0 - a_min, "hi")
         ub = _leg_position(np.concatenate([right, near_r, _free_poles(pr, br_m, near_k)]),
                            u0 + a_min, u0 + a_max, "lo")
-        for sign, br, up, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua),
-                                        (-1, br_m, right, (ub, u_hi), ub)):
-            up = np.sort_complex(up[(up.real >= rng[0]) & (up.real < rng[1])])
+        for sign, br, found, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua),
+                                           (-1, br_m, right, (ub, u_hi), ub)):
+            up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
             res = _residues(pr, br, up)
             n_poles += up.size
             for h in needed:
                 sel = np.sign(up.imag) == h
                 pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
-                nodes, wts = _legs(pr, u_leg, h, t_max)
+                nodes, wts = _legs(pr, u_leg, h, t_max, poles=found[np.sign(found.imag) == h])
                 fac = -1.0 if sign == 1 else 1.0
                 pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
         real = yield ((track, c, index, rtol), (sigma, ua, ub))
