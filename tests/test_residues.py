@@ -217,7 +217,6 @@ def test_hard_tracks_match_quadrature(case):
     idx = np.arange(-4, 5)
     ref = receptance_block(track, speed, sigma, idx, idx, (d,), rtol=1e-10, extra_segments=80)
     E = residue_block(track, speed, sigma, idx, idx, (d,))
-    # (the remainder of 20 extra zones is a few 1e-9 on such tracks)
     assert np.max(np.abs(E - ref)) < 2e-8 * np.max(np.abs(ref))
 
 
@@ -247,4 +246,28 @@ def test_random_tracks_match_quadrature():
         ref = receptance_block(track, speed, sigma, idx, idx, offs, rtol=1e-10, extra_segments=80)
         E = residue_block(track, speed, sigma, idx, idx, offs)
         worst = max(worst, float(np.max(np.abs(E - ref)) / np.max(np.abs(ref))))
-    assert worst < 1e-7
+    assert worst < 2e-8
+
+
+def test_truncation_estimate_bounds_the_remainder_and_zones_adapt():
+    """The estimate is above the actual remainder; a slow load on a soft track gets more zones."""
+    from fourail.track import DiscreteSupport, Spring
+
+    track = fourail.paper_track()
+    idx = np.arange(-4, 5)
+    ref = residue_block(track, 40.0, 0.25, idx, idx, (0.0, -3.3), extra_segments=200)
+    for zones in (10, 20):
+        E, info = residue_block(track, 40.0, 0.25, idx, idx, (0.0, -3.3), extra_segments=zones, return_info=True)
+        actual = np.max(np.abs(E - ref)) / np.max(np.abs(ref))
+        assert actual < info.truncation_estimate < 100 * actual
+    # track 9 of the slow random test (stiff pad, light sleeper, soft ballast, 23 m/s):
+    # the default 22 zones leave 6e-8, so the block is evaluated again with more
+    sup = DiscreteSupport(pad=Spring(stiffness=2.644e9, loss_factor=0.03134), sleeper_mass=92.63,
+                          ballast=Spring(stiffness=1.506e7, loss_factor=1.409))
+    hard = dataclasses.replace(track, support=sup, sleeper_spacing=0.6218)
+    ref = residue_block(hard, 23.11, 0.0, idx, idx, (0.0,), extra_segments=200)
+    E22 = residue_block(hard, 23.11, 0.0, idx, idx, (0.0,), extra_segments=22)
+    assert np.max(np.abs(E22 - ref)) > 1e-8 * np.max(np.abs(ref))
+    E, info = residue_block(hard, 23.11, 0.0, idx, idx, (0.0,), return_info=True)
+    assert info.extra_zones > 22 and info.truncation_estimate < 1e-8
+    assert np.max(np.abs(E - ref)) < 1e-8 * np.max(np.abs(ref))

@@ -94,7 +94,11 @@ leave 3.8e-9, 1.1e-9, 4.3e-10, 2.7e-10, 6.4e-11 of max|r| at 40 m/s and
 edge rows are low frequencies, need a few more (``k = -3..3``: 3.3e-9 with
 ``E = 16``, 8e-10 with 20). Slow loads need more zones; the default ``E =
 max(20, ceil(500 m/s / c))`` keeps the remainder below 1e-9 of max|r|
-(10 m/s: 1.1e-10 with ``E = 40``; 5 m/s: 1.3e-11 with ``E = 80``).
+(10 m/s: 1.1e-10 with ``E = 40``; 5 m/s: 1.3e-11 with ``E = 80``). Other
+tracks (soft or heavily damped ballast, light sleepers) can leave more: each
+block therefore estimates its remainder as ``E`` times a bound of the terms of
+the outermost zone (measured 3 to 30 times the actual remainder) and is
+evaluated again with twice the zones while the estimate exceeds 1e-8.
 
 *Finding the poles* (`fourail.receptance.floquet`): Newton's method on
 ``P`` from seeds on the stationary dispersion relation and around the
@@ -126,7 +130,7 @@ from .contour import _free_poles, _leg_position, _legs, _real_contribution, _rea
 from .floquet import _Branch, _find_pole_sets, _Problem, _unique, count_zeros, floquet_poles
 from .moving import block_arguments
 
-__all__ = ["residue_block", "residue_blocks", "ResidueInfo", "floquet_poles", "count_zeros"]
+__all__ = ["residue_block", "residue_blocks", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -146,12 +150,19 @@ class ResidueInfo:
     closure_difference : float
         ``max |E_upper - E_lower|`` at ``d = 0`` relative to ``max |E|``
         (both closures; NaN if not computed).
+    truncation_estimate : float
+        Estimated remainder of the neglected zones relative to ``max |E|``:
+        ``extra_zones`` times the bound of the outermost zone's terms.
+    extra_zones : int
+        Zones kept beyond the index range on either side.
     """
 
     poles: int
     leg_nodes: int
     real_nodes: int
     closure_difference: float
+    truncation_estimate: float = math.nan
+    extra_zones: int = 0
 
 
 def _residues(pr: _Problem, br: _Branch, up: np.ndarray) -> np.ndarray:
@@ -212,11 +223,14 @@ def residue_block(
         Offsets ``d`` [m] of the observation point ahead of the load.
     extra_segments : int, optional
         Zones beyond the index range whose poles are kept (remainder
-        ``~ extra_segments^-3``). Default ``max(20, ceil(500 m/s / c))``:
-        measured on the paper's track (sigma = 0 and 1/4, offsets 0 and
-        +-3.3 m), the truncation stays below 1e-9 of max|r| (8e-10 for
-        ``k = -3..3`` at 20-80 m/s, whose edge rows are low frequencies with
-        large receptances; 3e-10 for ``k = -50..50``; 1e-10 at 10 m/s).
+        ``~ extra_segments^-3``). Default (None): ``max(20, ceil(500 m/s /
+        c))``, doubled while the estimated remainder
+        (`ResidueInfo.truncation_estimate`) exceeds `TRUNCATION_RTOL` = 1e-8
+        of max|E|. Measured on the paper's track (sigma = 0 and 1/4, offsets
+        0 and +-3.3 m), the first choice leaves below 1e-9 of max|r| (8e-10
+        for ``k = -3..3`` at 20-80 m/s, whose edge rows are low frequencies
+        with large receptances; 3e-10 for ``k = -50..50``; 1e-10 at 10 m/s);
+        on other tracks up to 1e-7, which the doubling brings below 1e-8.
     rtol : float
         Tolerance (relative to `receptance_scale`) of the real-axis
         quadrature around ``omega = 0`` (hysteretic damping only).
@@ -228,9 +242,9 @@ def residue_block(
     numpy.ndarray
         Complex ``(len(offsets), len(rows), len(cols))`` [m/N].
     """
-    c, sigma, rows, cols, offsets, index, ri, ci = block_arguments(track, speed, sigma, rows, cols, offsets)
-    return _run_steps([_block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci,
-                                    extra_segments, rtol, return_info)])[0]
+    args = block_arguments(track, speed, sigma, rows, cols, offsets)
+    block, info = _evaluate(track, [args], extra_segments, rtol, return_info)[0]
+    return (block, info) if return_info else block
 
 
 def residue_blocks(
@@ -250,11 +264,39 @@ def residue_blocks(
     all their seeds, which removes most of the per-block overhead of a sweep.
     Returns the list of blocks, in the order of `sigmas`.
     """
-    gens = []
-    for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float)):
-        c, sg, r, cl, off, index, ri, ci = block_arguments(track, speed, sigma, rows, cols, offsets)
-        gens.append(_block_steps(track, c, sg, r, cl, off, index, ri, ci, extra_segments, rtol, False))
-    return _run_steps(gens)
+    specs = [block_arguments(track, speed, sigma, rows, cols, offsets)
+             for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float))]
+    return [block for block, _ in _evaluate(track, specs, extra_segments, rtol, False)]
+
+
+#: Truncation tolerance (relative to max|E|) of the default number of extra zones:
+#: blocks whose estimated remainder (`ResidueInfo.truncation_estimate`, an upper
+#: bound, measured 3 to 30 times the actual remainder) exceeds it are evaluated
+#: again with twice the zones.
+TRUNCATION_RTOL = 1e-8
+_MAX_EXTRA_ZONES = 640
+
+
+def _evaluate(track, specs, extra_segments, rtol, return_info) -> list:
+    """``(block, info)`` of every spec (checked block arguments), zones adapted by default.
+
+    With ``extra_segments=None`` each block starts from ``max(20, ceil(500 m/s
+    / c))`` extra zones, and those whose truncation estimate exceeds
+    `TRUNCATION_RTOL` are evaluated again with twice as many (up to 640).
+    """
+    def gen(spec, zones, info):
+        c, sg, r, cl, off, index, ri, ci = spec
+        return _block_steps(track, c, sg, r, cl, off, index, ri, ci, zones, rtol, info)
+
+    out = _run_steps([gen(spec, extra_segments, return_info) for spec in specs])
+    if extra_segments is None:
+        todo = [i for i, (_, est, zones) in enumerate(out) if est > TRUNCATION_RTOL and zones < _MAX_EXTRA_ZONES]
+        while todo:
+            again = _run_steps([gen(specs[i], min(2 * out[i][2], _MAX_EXTRA_ZONES), return_info) for i in todo])
+            for i, res in zip(todo, again):
+                out[i] = res
+            todo = [i for i in todo if out[i][1] > TRUNCATION_RTOL and out[i][2] < _MAX_EXTRA_ZONES]
+    return [res[0] for res in out]
 
 
 def _run_steps(gens: list) -> list:
@@ -395,6 +437,7 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
     # every pole and leg node of one half plane in one matrix (receptance columns
     # shared by every offset): E = (Y_r^T diag(coef)) Y_c, one product for all offsets
     halves = {}
+    tail_terms = []
     for h in needed:
         sel = [p for p in pieces if p[3] == h and p[0].size]
         if not sel:
@@ -406,6 +449,14 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
         wpole = np.concatenate([p[1] * _w(pr, p[2], p[0]) if p[4] == "leg" else p[1] for p in sel])
         wfree = np.concatenate([p[1] if p[4] == "leg" else np.zeros(p[0].size, complex) for p in sel])
         halves[h] = (u, Y, wpole, wfree, np.any(wfree != 0))
+        # truncation estimate: the poles of the outermost zone on either side,
+        # each term bounded by |w| max_k |y_k| max_m |y_m| (|exp(i u d)| <= 1 in
+        # its closing half plane); the zones beyond add about E times as much
+        pole = np.concatenate([np.full(p[0].size, p[4] == "pole") for p in sel])
+        outer = pole & ((u.real < u_lo + b0) | (u.real >= u_hi - b0))
+        if np.any(outer):
+            Yo = np.abs(Y[outer])
+            tail_terms.append(float(np.sum(np.abs(wpole[outer]) * Yo[:, ri].max(axis=1) * Yo[:, ci].max(axis=1))))
 
     def assemble(h: int, ds: np.ndarray) -> np.ndarray:
         """Rows `calc` of the blocks of offsets `ds` (all closed in half plane `h`)."""
@@ -443,6 +494,8 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
         sel = np.nonzero((offsets >= 0) if h == 1 else (offsets < 0))[0]
         if sel.size:
             out[sel] = full(h, offsets[sel].astype(float))
+    truncation = E_ * max(tail_terms, default=0.0) / max(float(np.max(np.abs(out))), 1e-300)
+    info = None
     if return_info:
         zero = np.zeros(1)
         Eu, El = full(1, zero)[0], full(-1, zero)[0]
@@ -450,6 +503,5 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
         legs = sum(p[0].size for p in pieces if p[4] == "leg")
         info = ResidueInfo(poles=n_poles, leg_nodes=legs,
                            real_nodes=0 if real is None else int(real[0].size),
-                           closure_difference=diff)
-        return out, info
-    return out
+                           closure_difference=diff, truncation_estimate=truncation, extra_zones=E_)
+    return (out, info), truncation, E_
