@@ -230,7 +230,7 @@ class _Problem:
             ang = np.exp(2j * np.pi * np.arange(12) / 12)
             extra.append(uk + b0 * np.concatenate([[0.0], *(r * ang for r in (0.1, 0.25, 0.45, 0.7))]))
             nk = np.round(uk.real / b0) + np.arange(-1, 2)
-            ys = b0 * np.array([0.3, 0.7])
+            ys = b0 * np.array([0.5])
             ys = np.concatenate([ys, -ys]) if not half else half * ys
             uc.append(((nk[:, None] + np.array([-0.25, 0.25])[None, :]).ravel() * b0)[:, None] + 1j * ys[None, :])
         uc = np.concatenate([a.ravel() for a in uc])
