@@ -18,7 +18,10 @@ two roots at two frequencies per zone give seeds ``u = +-arccos(C)/L + n
 beta0`` (only the sign in the wanted half plane when one closure is
 needed), and extra seeds are placed around the poles of ``kappa``
 (``D_s(omega) = 0``, the sleeper resonance), where ``1 + kappa S`` has zeros
-that the stationary dispersion relation alone misses. Every seed is refined
+that the stationary dispersion relation alone misses (rings, and the roots
+of the quadratic at complex frequencies, for heavily damped supports), and
+at the moving-load poles of the equivalent continuously supported rail near
+``omega = 0`` (high speeds, soft supports). Every seed is refined
 by a quasi-Newton iteration on ``P`` and duplicates are merged; the seeds of
 several blocks (values of ``sigma``) and of both hysteretic branches are
 iterated together (`_find_pole_sets`). `count_zeros` counts the zeros of
