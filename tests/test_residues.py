@@ -271,3 +271,13 @@ def test_truncation_estimate_bounds_the_remainder_and_zones_adapt():
     E, info = residue_block(hard, 23.11, 0.0, idx, idx, (0.0,), return_info=True)
     assert info.extra_zones > 22 and info.truncation_estimate < 1e-8
     assert np.max(np.abs(E - ref)) < 1e-8 * np.max(np.abs(ref))
+
+
+@pytest.mark.parametrize("speed", [20.0, 80.0])
+@pytest.mark.parametrize("sigma", [0.0, 0.5])
+def test_viscous_mirror_blocks_match_quadrature(speed, sigma):
+    """sigma = 0 and 1/2 with viscous damping: half the zones searched, the rest mirrored."""
+    track = _track("viscous")
+    ref = receptance_block(track, speed, sigma, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
+    E = residue_block(track, speed, sigma, IDX, IDX, OFFSETS)
+    assert np.all(_rel_err(E, ref) < 2e-9)

@@ -358,6 +358,14 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
             (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), u0 + 0.01 * b0), 0)]
             up = _unique(np.concatenate([part, shift - part]), 1e-7 * b0)
             up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
+        elif track.damping.kind == "viscous" and sigma in (0.0, 0.5):
+            # viscous damping gives real time responses: u -> 2 sigma beta0 - conj(u)
+            # maps omega to -conj(omega) and cos uL to its conjugate, so P there is
+            # conj P(u) and the zeros are mirror images within each half plane
+            u0 = 0.5 * shift
+            (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), u0 + 0.01 * b0), half)]
+            up = _unique(np.concatenate([part, shift - np.conj(part)]), 1e-7 * b0)
+            up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
         else:
             (up,) = yield [(pr, br, (u_lo, u_hi), half)]
         res = _residues(pr, br, up)
