@@ -52,12 +52,12 @@ class _Block:
     def solve(self, rhs: np.ndarray) -> np.ndarray:
         """``A^-1 rhs`` (rhs of shape (n,) or (n, R)).
 
-        The first solve uses ``numpy.linalg.solve`` (a single case needs no
-        more, and ``scipy.linalg`` takes a third of a second to import); from
-        the second on, the LU factorisation is kept and re-used.
+        The first two solves use ``numpy.linalg.solve`` (a single case or a
+        sweep needs no more, and ``scipy.linalg`` takes a third of a second to
+        import); from the third on, the LU factorisation is kept and re-used.
         """
         self.solves += 1
-        if self.lu is None and self.solves == 1:
+        if self.lu is None and self.solves <= 2:
             return np.linalg.solve(self.matrix, rhs)
         from scipy import linalg
 
