@@ -269,14 +269,6 @@ class _Problem:
         kp, kb = sup.pad.stiffness, sup.ballast.stiffness
         return kp * kb / (kp + kb)
 
-    def newton(self, br: _Branch, u, iters: int = 16):
-        """Refine the seeds `u` to zeros of ``P`` of branch `br` (duplicates merged)."""
-        u = np.asarray(u, dtype=complex)
-        zero = np.zeros(u.size)
-        roots, _ = _newton(self, br, u, zero + self.sigma, zero + br.sign, zero.astype(int), iters)
-        return roots
-
-
 def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 12):
     """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
 
@@ -403,11 +395,6 @@ def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float
     """
     pr = _Problem(track, speed, sigma)
     br = _Branch(track, sign)
-    return _find_poles(pr, br, u_range, half)
-
-
-def _find_poles(pr: _Problem, br: _Branch, u_range, half: int = 0) -> np.ndarray:
-    """Poles of branch `br` with ``Re u`` in `u_range` in half plane `half` (0: both)."""
     return _find_pole_sets([(pr, br, u_range, half)])[0]
 
 

@@ -350,24 +350,27 @@ def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segm
     if not pr.hysteretic:
         br = _Branch(track, 0)
         shift = 2.0 * sigma * b0
-        if track.damping.kind == "constant" and sigma in (0.0, 0.5) and not half:
-            # constant damping: P depends on omega only through omega^2, and
-            # u -> 2 sigma beta0 - u maps omega to -omega and cos uL to itself,
-            # so P(2 sigma beta0 - u) = P(u): search one half and mirror it
-            u0 = 0.5 * shift
-            (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), u0 + 0.01 * b0), 0)]
-            up = _unique(np.concatenate([part, shift - part]), 1e-7 * b0)
-            up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
-        elif track.damping.kind == "viscous" and sigma in (0.0, 0.5):
-            # viscous damping gives real time responses: u -> 2 sigma beta0 - conj(u)
-            # maps omega to -conj(omega) and cos uL to its conjugate, so P there is
-            # conj P(u) and the zeros are mirror images within each half plane
-            u0 = 0.5 * shift
-            (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), u0 + 0.01 * b0), half)]
-            up = _unique(np.concatenate([part, shift - np.conj(part)]), 1e-7 * b0)
-            up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
-        else:
+        # For sigma = 0 or 1/2 the zeros are symmetric about u = sigma beta0, so
+        # only the half u < sigma beta0 is searched and mirrored:
+        # - constant damping: P depends on omega only through omega^2, and
+        #   u -> 2 sigma beta0 - u maps omega to -omega and cos uL to itself, so
+        #   P(2 sigma beta0 - u) = P(u) (the image is in the other half plane,
+        #   so only when both are needed);
+        # - viscous damping gives real time responses: u -> 2 sigma beta0 -
+        #   conj(u) maps omega to -conj(omega) and cos uL to its conjugate, so
+        #   P there is conj P(u) (the image is in the same half plane).
+        mirror = None
+        if sigma in (0.0, 0.5):
+            if track.damping.kind == "constant" and not half:
+                mirror = lambda v: shift - v  # noqa: E731
+            elif track.damping.kind == "viscous":
+                mirror = lambda v: shift - np.conj(v)  # noqa: E731
+        if mirror is None:
             (up,) = yield [(pr, br, (u_lo, u_hi), half)]
+        else:
+            (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0), half)]
+            up = _unique(np.concatenate([part, mirror(part)]), 1e-7 * b0)
+            up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
         res = _residues(pr, br, up)
         n_poles += up.size
         for h in needed:
