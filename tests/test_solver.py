@@ -278,3 +278,16 @@ def test_bad_solver_input():
         InteractionSolver(TRACK, [WHEEL, WHEEL], 40.0)
     with pytest.raises(InputError, match="critical speed"):
         InteractionSolver(TRACK, [WHEEL], 900.0, 5).solve()
+
+
+def test_sorted_unique_is_numpy_unique():
+    from fourail.arrays import sorted_unique
+
+    rng = np.random.default_rng(3)
+    a = np.round(rng.standard_normal((5, 7)), 1)
+    u, inv = sorted_unique(a, return_inverse=True)
+    ref_u, ref_inv = np.unique(a, return_inverse=True)
+    np.testing.assert_array_equal(u, ref_u)
+    np.testing.assert_array_equal(inv, ref_inv.ravel())
+    np.testing.assert_array_equal(sorted_unique([3, 1, 3, 2]), [1, 2, 3])
+    assert sorted_unique([]).size == 0

@@ -16,8 +16,9 @@ positions ``a_l``, ``a_j``) follows from the single-load coefficients as
 ``r^{lj}_mu(Omega) = r_mu(Omega; a_l - a_j) exp(-i mu beta0 a_j)``.
 
 The coefficient matrices do not depend on the roughness: `InteractionSolver`
-keeps their LU factorisations, so a new roughness at the same speed and track
-is a triangular solve (`InteractionSolver.solve`).
+keeps them (and, once a block is solved repeatedly, their LU factorisations),
+so a new roughness at the same speed and track is a triangular solve
+(`InteractionSolver.solve`).
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from typing import Sequence
 
 import numpy as np
 
+from .arrays import sorted_unique
 from .receptance.moving import check_speed, quasi_receptance_blocks
 from .roughness import Roughness, Smooth
 from .track import FunctionSupport, Track
@@ -46,7 +48,7 @@ class _Block:
     keep: np.ndarray  # k indices (with k=0 removed for n = 0)
     axle_rhs: np.ndarray | None  # -sum_j r^{lj}_{-k}(0) W_j, shape (M, len(keep)) for n = 0
     row0: np.ndarray | None  # r^{lj}_{m}(m Omega0) for k = 0 (mean rail displacement), shape (M, M, 2K+1)
-    lu: tuple | None = None  # LU factorisation, made when the block is solved a second time
+    lu: tuple | None = None  # LU factorisation, made when the block is solved a third time
     solves: int = 0
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
@@ -113,8 +115,7 @@ class InteractionSolver:
         self.extra_segments = extra_segments
         self.method = method
         pos = np.array([w.position for w in self.wheels])
-        srt = np.sort(np.round(pos, 9))
-        if np.any(srt[1:] == srt[:-1]):
+        if sorted_unique(np.round(pos, 9)).size != pos.size:
             raise InputError("wheels: two wheels have the same position")
         self.positions = pos
         self.loads = np.array([w.static_load for w in self.wheels])
@@ -124,7 +125,7 @@ class InteractionSolver:
         self._blocks: dict[float, _Block] = {}
         self._cross_cache: dict[float, np.ndarray] = {}
         self._source: InteractionSolver | None = None  # set by `reduced`
-        self.timing = {"receptances": 0.0, "factorise": 0.0, "solve": 0.0}
+        self.timing = {"receptances": 0.0, "solve": 0.0}  # wall seconds
 
     # -- geometry --------------------------------------------------------
     @property
@@ -138,14 +139,8 @@ class InteractionSolver:
 
     def _offsets(self) -> tuple[np.ndarray, np.ndarray]:
         d = self.positions[:, None] - self.positions[None, :]
-        # unique values with their inverse (np.unique(return_inverse=True) imports numpy.ma)
-        flat = np.round(d, 12).ravel()
-        order = np.argsort(flat, kind="stable")
-        srt = flat[order]
-        new = np.concatenate([[True], srt[1:] != srt[:-1]])
-        inv = np.empty(flat.size, dtype=int)
-        inv[order] = np.cumsum(new) - 1
-        return srt[new], inv.reshape(d.shape)
+        uniq, inv = sorted_unique(np.round(d, 12), return_inverse=True)
+        return uniq, inv.reshape(d.shape)
 
     # -- blocks -----------------------------------------------------------
     def reduced(self, harmonics: int) -> "InteractionSolver":
@@ -322,23 +317,11 @@ class InteractionSolver:
         K = self.harmonics
         N = roughness.period_bays(L)
         Z = roughness.coefficients(L, K)  # (N, 2K+1)
-        M = len(self.wheels)
-        P = np.zeros((N, M, 2 * K + 1), dtype=complex)
-        b0 = self.track.beta0
+        P = np.zeros((N, len(self.wheels), 2 * K + 1), dtype=complex)
         for n in range(N):
-            sigma = n / N
             if n > 0 and not np.any(Z[n]):
                 continue  # a block without excitation has the zero solution (if regular)
-            blk = self.block(sigma)
-            t0 = time.perf_counter()
-            kk = blk.keep
-            phase = np.exp(1j * np.outer(self.positions, (kk + sigma) * b0))
-            rhs = Z[n, kk + K][None, :] * phase
-            if n == 0 and axle_load:
-                rhs = rhs + blk.axle_rhs
-            x = blk.solve(rhs.reshape(-1))
-            P[n][:, kk + K] = x.reshape(M, kk.size)
-            self.timing["solve"] += time.perf_counter() - t0
+            P[n] = self.solve_block(n / N, Z[n][None], axle_load=axle_load and n == 0)[0]
         if axle_load:
             P[0, :, K] = self.loads
         else:

@@ -229,6 +229,20 @@ def block_coefficients(orders: np.ndarray, sigma: float, harmonics: int, amplitu
     return Z
 
 
+def _highest_order(k: np.ndarray, n: np.ndarray) -> int:
+    """Highest ``|order|`` a sweep needs (the conjugate image of block ``n > 0`` is at ``-(k+1)``)."""
+    return int(np.max(k + (n > 0)))
+
+
+def _check_harmonics(K: int, kmax: int, where: str) -> None:
+    """``K`` must exceed the highest order by the orders dropped in the truncation check."""
+    if kmax + _CHECK_DROP > K:
+        raise InputError(
+            f"solver.harmonics = {K} is too small for {where} "
+            f"(order {kmax}); it must be at least {kmax + _CHECK_DROP}"
+        )
+
+
 def harmonic_sweep(
     track: Track,
     wheels: Sequence[Wheel] | Wheel,
@@ -281,18 +295,14 @@ def harmonic_sweep(
     check_finite("roughness.phase", phase)
     L = track.sleeper_spacing
     fq, k, N, n = grid_frequencies(speed, L, frequencies, max_bays)
-    kmax = int(np.max(k + (n > 0)))  # the conjugate image of block n sits at -(k+1)
+    kmax = _highest_order(k, n)
     if solver is not None:
         if solver.speed != speed or solver.track != track or len(solver.wheels) != len(wheels):
             raise InputError("solver: the solver given must be of the same track, wheels and speed as the sweep")
         K = solver.harmonics
     else:
         K = kmax + TRUNCATION_MARGIN if harmonics is None else int(harmonics)
-    if kmax + _CHECK_DROP > K:
-        raise InputError(
-            f"solver.harmonics = {K} is too small for {np.max(fq):.1f} Hz at {speed:g} m/s "
-            f"(order {kmax}); it must be at least {kmax + _CHECK_DROP}"
-        )
+    _check_harmonics(K, kmax, f"{np.max(fq):.1f} Hz at {speed:g} m/s")
     if solver is None:
         solver = InteractionSolver(track, wheels, speed, K, **solver_options)
     check = solver.reduced(K - _CHECK_DROP)
@@ -381,13 +391,8 @@ def sweep_speeds(
     # input errors before any work starts: the slowest speed needs the highest orders
     slow = float(np.min(speeds))
     _, k, _, n = grid_frequencies(slow, track.sleeper_spacing, frequencies, options.get("max_bays", 8))
-    K = options.get("harmonics")
-    kmax = int(np.max(k + (n > 0)))
-    if K is not None and kmax + _CHECK_DROP > int(K):
-        raise InputError(
-            f"solver.harmonics = {K} is too small for the frequencies at {slow:g} m/s "
-            f"(order {kmax}); it must be at least {kmax + _CHECK_DROP}"
-        )
+    if options.get("harmonics") is not None:
+        _check_harmonics(int(options["harmonics"]), _highest_order(k, n), f"the frequencies at {slow:g} m/s")
     tasks = [(track, wheels, float(c), frequencies, options) for c in speeds]
     bar, report = _progress(progress, speeds.size)
     results: list[HarmonicSweep | None] = [None] * speeds.size

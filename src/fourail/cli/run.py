@@ -51,7 +51,7 @@ def solve_case(case, *, existence: bool = False, report=None):
     total = time.perf_counter() - t0
     timing = {
         "receptances": solver.timing["receptances"],
-        "solve": solver.timing["factorise"] + solver.timing["solve"],
+        "solve": solver.timing["solve"],
         "total": total,
     }
     return result, warnings, timing

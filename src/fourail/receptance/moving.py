@@ -48,6 +48,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..arrays import sorted_unique
 from ..track import Track
 from ..validation import InputError, check_finite_array, check_positive
 from .beam import BeamProperties, dynamic_stiffness, lattice_sum_without_home, receptance
@@ -309,9 +310,7 @@ def block_arguments(track: Track, speed: float, sigma: float, rows: ArrayLike, c
     rows = np.atleast_1d(np.asarray(rows, dtype=int))
     cols = rows if cols is None else np.atleast_1d(np.asarray(cols, dtype=int))
     offsets = check_finite_array("offset", np.atleast_1d(offsets))
-    # sorted union (np.union1d would import numpy.ma on first use)
-    index = np.sort(np.concatenate([rows, cols]))
-    index = index[np.concatenate([[True], index[1:] != index[:-1]])]
+    index = sorted_unique(np.concatenate([rows, cols]))
     return c, sigma, rows, cols, offsets, index, np.searchsorted(index, rows), np.searchsorted(index, cols)
 
 
@@ -478,7 +477,8 @@ def quasi_receptance_block(
     some 40 times faster and more accurate), ``"quadrature"``
     (`receptance_block`; any support) or ``"auto"`` (residues where they
     apply). ``extra_segments=None`` takes each method's default (24 for the
-    quadrature; ``max(20, ceil(500 m/s / c))`` for residues).
+    quadrature; ``max(20, ceil(500 m/s / c))`` for residues, doubled while
+    the estimated remainder exceeds 1e-8 of the block).
     """
     return quasi_receptance_blocks(track, speed, [sigma], rows, cols, offsets, rtol=rtol,
                                    extra_segments=extra_segments, method=method)[0]

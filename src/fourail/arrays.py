@@ -1,0 +1,25 @@
+"""Small array helpers shared by the solver and the receptances."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+
+def sorted_unique(values: ArrayLike, return_inverse: bool = False):
+    """Sorted distinct values of `values` (flattened), optionally with the inverse map.
+
+    The same result as ``numpy.unique``, whose first call imports ``numpy.ma``
+    (15-30 ms, on the path of every first solve). With `return_inverse`,
+    returns ``(unique, inverse)`` with ``unique[inverse]`` equal to the
+    flattened input.
+    """
+    flat = np.asarray(values).ravel()
+    order = np.argsort(flat, kind="stable")
+    srt = flat[order]
+    new = np.concatenate([[True], srt[1:] != srt[:-1]]) if srt.size else np.zeros(0, bool)
+    if not return_inverse:
+        return srt[new]
+    inv = np.empty(flat.size, dtype=int)
+    inv[order] = np.cumsum(new) - 1
+    return srt[new], inv
