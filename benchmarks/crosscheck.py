@@ -17,8 +17,8 @@ import statistics
 import time
 
 from fourail.cli.crosscheck import crosscheck
-from fourail.config import load_case
-from fourail.solver import InteractionSolver
+from fourail.io.case import load_case
+from fourail.solver.interaction import InteractionSolver
 
 
 def main() -> None:

@@ -19,7 +19,7 @@ import numpy as np
 
 import fourail
 from fourail.receptance.moving import receptance_block
-from fourail.receptance.residues import residue_block
+from fourail.receptance._residues import residue_block
 
 
 def timed(fn, repeat):

@@ -39,10 +39,10 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 import fourail  # noqa: E402
-from fourail.presets import load_preset  # noqa: E402
-from fourail.receptance.residues import residue_block  # noqa: E402
-from fourail.solver import InteractionSolver  # noqa: E402
-from fourail.sweep import default_frequencies, harmonic_sweep  # noqa: E402
+from fourail.components.presets import load_preset  # noqa: E402
+from fourail.receptance._residues import residue_block  # noqa: E402
+from fourail.solver.interaction import InteractionSolver  # noqa: E402
+from fourail.solver.sweep import default_frequencies, harmonic_sweep  # noqa: E402
 
 ROWS: list[tuple] = []
 
@@ -108,7 +108,7 @@ def single_and_four(repeat: int) -> None:
     t, _ = median_time(lambda: s.solve_many(Z), repeat)
     report("new roughness, 1000 inputs at once (factorisations reused)", 1000 / t, 1e4, "solves/s",
            "same blocks as above", higher_is_better=True)
-    from fourail.roughness import Harmonic
+    from fourail.roughness.periodic import Harmonic
 
     h = Harmonic(amplitude=1e-5, wavelength=0.6 / 7.25)
     s.solve(h)

@@ -22,7 +22,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 import fourail  # noqa: E402
-from fourail.solver import InteractionSolver  # noqa: E402
+from fourail.solver.interaction import InteractionSolver  # noqa: E402
 
 
 def median_time(fn, repeat: int) -> float:

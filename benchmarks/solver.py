@@ -17,8 +17,8 @@ import time
 import numpy as np
 
 import fourail
-from fourail.roughness import Harmonic
-from fourail.solver import InteractionSolver
+from fourail.roughness.periodic import Harmonic
+from fourail.solver.interaction import InteractionSolver
 
 
 def median_time(fn, repeat):
@@ -38,7 +38,7 @@ def main() -> None:
     wheel = fourail.paper_wheel()
     t1 = median_time(lambda: InteractionSolver(track, [wheel], 40.0, 50).solve(), args.repeat)
     print(f"single wheel, smooth rail, K = 50, 40 m/s: {t1:.4f} s   (target 0.02 s: ratio {t1 / 0.02:.2f})")
-    pos = fourail.presets.load_preset("paper")["locomotive"]["positions"]
+    pos = fourail.components.presets.load_preset("paper")["locomotive"]["positions"]
     t4 = median_time(lambda: InteractionSolver(track, [fourail.paper_wheel(a) for a in pos], 40.0, 50).solve(),
                      args.repeat)
     print(f"four wheels, smooth rail, K = 50, 40 m/s:  {t4:.4f} s   (target 0.06 s: ratio {t4 / 0.06:.2f})")

@@ -16,7 +16,7 @@ import pytest
 
 from fourail.cli import main
 from fourail.cli.crosscheck import crosscheck
-from fourail.config import case_from_mapping
+from fourail.io.case import case_from_mapping
 
 
 def _case(**over):

@@ -9,41 +9,85 @@ Conventions: SI units; time factor ``exp(+i*omega*t)``; rail displacement and
 wheel/rail force positive downwards (compressive), roughness positive upwards;
 supports at ``x = j*L`` with ``x = 0`` on a sleeper; hysteretic damping
 ``k(1 + i*eta*sgn(omega))`` by default.
+
+The package follows the data flow components -> receptance | roughness ->
+solver -> results -> plotting / io -> command line:
+
+========================  ==================================================
+`fourail.components`      damping, rail, supports, track, wheel, Hertz, presets
+`fourail.receptance`      stationary and moving-load receptances of the track
+`fourail.roughness`       periodic roughness profiles, 1/3-octave spectra
+`fourail.solver`          `InteractionSolver`, `solve`, harmonic sweeps
+`fourail.results`         `InteractionResult`, sweeps, 1/3-octave bands
+`fourail.timedomain`      the independent finite-element time-domain model
+`fourail.io`              case files (TOML) and CSV inputs
+`fourail.plotting`        every figure (``ax=None`` in, Axes out)
+`fourail.reproduce`       every table and figure of the reference paper
+========================  ==================================================
+
+The names below are importable from ``fourail`` directly; they are loaded on
+first use, so ``import fourail`` itself imports neither scipy nor matplotlib.
 """
 
-from .damping import Damping
-from .track import DiscreteSupport, FunctionSupport, Rail, Spring, TabulatedSupport, Track
-from .validation import InputError
-from .wheel import TabulatedReceptance, Wheel
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+from .errors import FourailWarning, InputError, SimulationError
 
 __version__ = "0.1.0"
 
-__all__ = [
-    "Damping",
-    "DiscreteSupport",
-    "FunctionSupport",
-    "InputError",
-    "Rail",
-    "Spring",
-    "TabulatedReceptance",
-    "TabulatedSupport",
-    "Track",
-    "Wheel",
-    "paper_track",
-    "paper_wheel",
-]
+_LAZY = {
+    # components
+    "Damping": "fourail.components",
+    "Rail": "fourail.components",
+    "Spring": "fourail.components",
+    "DiscreteSupport": "fourail.components",
+    "TabulatedSupport": "fourail.components",
+    "FunctionSupport": "fourail.components",
+    "Track": "fourail.components",
+    "Wheel": "fourail.components",
+    "TabulatedReceptance": "fourail.components",
+    "hertz_stiffness": "fourail.components",
+    "paper_track": "fourail.components",
+    "paper_wheel": "fourail.components",
+    "paper_locomotive": "fourail.components",
+    # receptance
+    "stationary_receptance": "fourail.receptance",
+    "transfer_receptance": "fourail.receptance",
+    "moving_receptance": "fourail.receptance",
+    # roughness
+    "Smooth": "fourail.roughness",
+    "Harmonic": "fourail.roughness",
+    "HarmonicSum": "fourail.roughness",
+    "Profile": "fourail.roughness",
+    "RoughnessSpectrum": "fourail.roughness",
+    # solver and results
+    "InteractionSolver": "fourail.solver",
+    "solve": "fourail.solver",
+    "harmonic_sweep": "fourail.solver",
+    "sweep_speeds": "fourail.solver",
+    "InteractionResult": "fourail.results",
+    # case files
+    "Case": "fourail.io",
+    "load_case": "fourail.io",
+    # time domain
+    "simulate": "fourail.timedomain",
+    "TimeDomainSettings": "fourail.timedomain",
+}
+
+__all__ = ["FourailWarning", "InputError", "SimulationError", "__version__", *_LAZY]
 
 
-def paper_track(damping: str = "hysteretic") -> Track:
-    """The track of the reference paper's Table 1 (with I = 30.55e-6 m^4)."""
-    from .config import track_from_preset
+def __getattr__(name: str) -> Any:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'fourail' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
 
-    track = track_from_preset("paper")
-    return track if damping == "hysteretic" else track.with_damping(damping)
 
-
-def paper_wheel(position: float = 0.0) -> Wheel:
-    """The paper's locomotive wheel: 1350 kg, 100 kN, k_H = 1.4e9 N/m."""
-    from .config import wheel_from_preset
-
-    return wheel_from_preset("paper", position=position)
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

@@ -5,13 +5,20 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from collections.abc import Mapping
+
 import numpy as np
 
-__all__ = ["InputError", "check_positive", "check_nonnegative", "check_finite", "check_finite_array"]
+from .errors import InputError
 
-
-class InputError(ValueError):
-    """Invalid user input; the message names the field and the accepted range."""
+__all__ = [
+    "InputError",
+    "check_positive",
+    "check_nonnegative",
+    "check_finite",
+    "check_finite_array",
+    "check_keys",
+]
 
 
 def _is_real_number(value: Any) -> bool:
@@ -50,3 +57,31 @@ def check_finite_array(name: str, values: Any) -> np.ndarray:
     if not np.all(np.isfinite(arr)):
         raise InputError(f"{name} must all be finite, got {values!r}")
     return arr
+
+
+def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | frozenset[str]) -> None:
+    """Raise `InputError` naming any key of ``mapping`` not in ``allowed``.
+
+    Parameters
+    ----------
+    section : str
+        Name of the table in messages (e.g. ``"track.pad"``).
+    mapping : mapping
+        The table read from a case file.
+    allowed : set of str
+        The accepted keys.
+
+    Raises
+    ------
+    InputError
+        If ``mapping`` is not a table or has an unknown key; the message lists
+        the accepted keys.
+    """
+    if not isinstance(mapping, Mapping):
+        raise InputError(f"[{section}] must be a table, got {type(mapping).__name__}")
+    unknown = sorted(set(mapping) - set(allowed))
+    if unknown:
+        raise InputError(
+            f"unknown key{'s' if len(unknown) > 1 else ''} in [{section}]: "
+            f"{', '.join(unknown)}; accepted: {', '.join(sorted(allowed))}"
+        )

@@ -60,8 +60,8 @@ def load_band_case(path: str | None, speed: float | None = None, harmonics: int 
     ``roughness`` is the first realisation), the list of roughness
     realisations (contact-filtered) and the `ContactFilter` or ``None``.
     """
-    from ..config import DEFAULT_CASE, load_case, read_toml
-    from ..roughness_cases import case_contact_filter
+    from ..io.case import DEFAULT_CASE, load_case, read_toml
+    from ..io.roughness_table import case_contact_filter
 
     case = load_case(path, speed=speed, harmonics=harmonics)
     spec = dict(DEFAULT_CASE) if path is None else read_toml(path)
@@ -75,8 +75,8 @@ def _force_rows(force, stats) -> list[dict[str, Any]]:
 
 
 def main(args: argparse.Namespace) -> int:
-    from .. import bands
-    from ..solver import InteractionSolver
+    from ..results import bands
+    from ..solver.interaction import InteractionSolver
     from ..validation import InputError
 
     case, roughnesses, filt = load_band_case(args.case, args.speed, args.harmonics)
@@ -159,7 +159,7 @@ def _mean_effective(effs):
     """Energy mean of the actual part over realisations; the equivalent part is common to all."""
     import numpy as np
 
-    from ..bands import EffectiveRoughness
+    from ..results.bands import EffectiveRoughness
 
     lam = effs[0].wavelength_m
     if any(e.wavelength_m != lam for e in effs[1:]):
@@ -179,8 +179,8 @@ def _mean_effective(effs):
 
 
 def _write_outputs(folder: Path, force, stats, eff) -> None:
-    from .. import bands
-    from .. import plotting  # selects a non-interactive backend
+    from ..results import bands
+    from ..plotting import core as plotting  # selects a non-interactive backend
 
     import numpy as np
 
@@ -224,7 +224,7 @@ def _text(s: dict[str, Any], filt) -> str:
     lines.append("")
     lines.append("total effective roughness = actual (+) equivalent to the moving axle load [dB re 1 um]")
     lines.append(f"{'band [cm]':>10} {'f [Hz]':>8} {'total':>8} {'actual':>8} {'equiv.':>8}")
-    from ..spectrum import band_label
+    from ..roughness.spectrum import band_label
 
     for b in s["effective_roughness"]:
         lines.append(

@@ -48,7 +48,7 @@ def crosscheck(case, *, threshold: float = 1e-3, report=None) -> dict:
     """Run `case` by both methods with viscous damping; return the comparison dictionary."""
     from dataclasses import replace
 
-    from ..solver import InteractionSolver
+    from ..solver.interaction import InteractionSolver
     from ..timedomain import TimeDomainSettings, simulate
     from ..validation import InputError
 
@@ -126,7 +126,7 @@ class _progress_printer:
 
 
 def main(args) -> int:
-    from ..config import load_case
+    from ..io.case import load_case
     from ..timedomain import SimulationError
 
     case = load_case(args.case, speed=args.speed)

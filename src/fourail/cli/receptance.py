@@ -44,7 +44,7 @@ def add_parser(sub) -> None:
 
 
 def _track(args):
-    from ..config import load_case, track_from_preset
+    from ..io.case import load_case, track_from_preset
 
     track = load_case(args.case).track if args.case else track_from_preset("paper")
     if args.damping:
@@ -78,7 +78,7 @@ def main(args) -> int:
                 row = "".join(f"  {abs(alpha[i, j]):22.6e} {math.degrees(np.angle(alpha[i, j])):13.2f}" for j in range(x.size))
                 print(f"{fi:15.4f}{row}")
         if args.plot:
-            from .. import plotting
+            from ..plotting import core as plotting
 
             curves = {f"stationary load at x = {xi:g} m": alpha[:, i] for i, xi in enumerate(x)}
             plotting.save(plotting.plot_receptance(f, curves, title="Stationary point receptance"), args.plot)
@@ -106,7 +106,7 @@ def main(args) -> int:
         for i, fi in enumerate(f):
             print(f"{fi:15.4f}" + "".join(f"{abs(v):14.4e}" for v in r[i]))
     if args.plot:
-        from .. import plotting
+        from ..plotting import core as plotting
 
         curves = {f"r_{m}": r[:, j] for j, m in enumerate(orders)}
         plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s"),

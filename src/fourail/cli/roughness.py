@@ -7,7 +7,7 @@ import json
 import math
 import sys
 
-from ..spectrum import (
+from ..roughness.spectrum import (
     RoughnessSpectrum,
     analyse_profile,
     available_spectrum_presets,

@@ -39,7 +39,7 @@ def solve_case(case, *, existence: bool = False, report=None):
     `report`, if given, is called with a progress message once the input has
     been validated.
     """
-    from ..solver import InteractionSolver
+    from ..solver.interaction import InteractionSolver
 
     t0 = time.perf_counter()
     solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
@@ -86,7 +86,7 @@ def summary_text(case, result, warnings) -> str:
 
 def write_outputs(folder, case, result, warnings, timing) -> None:
     """Write the standard files of a run into `folder`."""
-    from .. import plotting
+    from ..plotting import core as plotting
 
     (folder / "result.json").write_text(
         json.dumps(dict(result.to_dict(warnings=warnings), timing_s=timing), indent=2) + "\n"
@@ -100,7 +100,7 @@ def write_outputs(folder, case, result, warnings, timing) -> None:
 
 
 def main(args) -> int:
-    from ..config import load_case
+    from ..io.case import load_case
 
     case = load_case(args.case, speed=args.speed, harmonics=args.harmonics)
     result, warnings, timing = solve_case(case, existence=args.existence,

@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..config import check_keys
+from ..io.case import check_keys
 from ..validation import InputError
 
 EXAMPLES = """\
@@ -84,7 +84,7 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
 def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
     """Case for the time-domain model (the default case of ``fourail run`` when `path` is None).
 
-    The case file is read by the shared reader (`fourail.config.load_case`);
+    The case file is read by the shared reader (`fourail.io.case.load_case`);
     the time-domain model represents only ``viscous`` damping, so another
     damping convention is replaced by it (keeping its reference frequency).
 
@@ -95,7 +95,7 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
         ``settings`` (keyword arguments of `TimeDomainSettings`), ``periods``,
         ``harmonics``, ``notes`` (what was changed).
     """
-    from ..config import load_case
+    from ..io.case import load_case
 
     case = load_case(path, speed=speed)
     notes = []

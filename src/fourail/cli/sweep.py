@@ -80,8 +80,8 @@ def rows_csv(sweeps) -> str:
 def main(args) -> int:
     import time
 
-    from ..config import load_case
-    from ..sweep import sweep_speeds
+    from ..io.case import load_case
+    from ..solver.sweep import sweep_speeds
     from ..validation import InputError
 
     case = load_case(args.case, harmonics=args.harmonics)
@@ -106,7 +106,7 @@ def main(args) -> int:
     doc = {"title": case.title, "timing_s": {"total": elapsed}, "warnings": warnings,
            "sweeps": [sw.to_dict() for sw in sweeps]}
     if args.out:
-        from .. import plotting
+        from ..plotting import core as plotting
 
         with atomic_output(args.out) as tmp:
             (tmp / "sweep.csv").write_text(rows_csv(sweeps))

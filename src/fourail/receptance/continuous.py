@@ -56,8 +56,8 @@ import numpy as np
 from numpy.polynomial import Polynomial
 from numpy.typing import ArrayLike
 
-from ..damping import Damping
-from ..track import DiscreteSupport, Rail, Track
+from ..components.damping import Damping
+from ..components.track import DiscreteSupport, Rail, Track
 from ..validation import InputError, check_finite_array, check_positive
 
 __all__ = [
@@ -139,7 +139,7 @@ def track_foundation(track: Track) -> RationalFoundation:
     Parameters
     ----------
     track : Track
-        A track with a :class:`~fourail.track.DiscreteSupport` (pad, sleeper
+        A track with a :class:`~fourail.components.track.DiscreteSupport` (pad, sleeper
         mass, ballast) and ``constant`` or ``viscous`` damping.
 
     Returns

@@ -14,7 +14,7 @@ import numpy as np
 
 from functools import lru_cache
 
-from ..track import Track
+from ..components.track import Track
 
 __all__ = ["critical_speed"]
 

@@ -49,11 +49,11 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..arrays import sorted_unique
-from ..track import Track
+from ..components.track import Track
 from ..validation import InputError, check_finite_array, check_positive
-from .beam import BeamProperties, dynamic_stiffness, lattice_sum_without_home, receptance
+from ._beam import BeamProperties, dynamic_stiffness, lattice_sum_without_home, receptance
 from .critical import critical_speed
-from .quadrature import GAUSS_WEIGHTS_ON_KRONROD, KRONROD_NODES, KRONROD_WEIGHTS
+from ._gauss_kronrod import GAUSS_WEIGHTS_ON_KRONROD, KRONROD_NODES, KRONROD_WEIGHTS
 
 __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block", "QuadratureInfo",
            "receptance_scale"]
@@ -473,7 +473,7 @@ def quasi_receptance_block(
     """The block of `receptance_block` by the best available method.
 
     ``method``: ``"residues"`` (Floquet-pole residues,
-    `fourail.receptance.residues.residue_block`; pad/sleeper/ballast supports,
+    `fourail.receptance._residues.residue_block`; pad/sleeper/ballast supports,
     some 40 times faster and more accurate), ``"quadrature"``
     (`receptance_block`; any support) or ``"auto"`` (residues where they
     apply). ``extra_segments=None`` takes each method's default (24 for the
@@ -497,7 +497,7 @@ def quasi_receptance_blocks(
     method: str = "auto",
 ) -> list[np.ndarray]:
     """`quasi_receptance_block` for several ``sigma`` (the residue method evaluates them together)."""
-    from ..track import DiscreteSupport
+    from ..components.track import DiscreteSupport
 
     if method not in ("auto", "residues", "quadrature"):
         raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
@@ -505,7 +505,7 @@ def quasi_receptance_blocks(
         method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
     sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
     if method == "residues":
-        from .residues import residue_blocks
+        from ._residues import residue_blocks
 
         return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(rtol, 1e-10),
                               extra_segments=extra_segments)

@@ -28,8 +28,8 @@ SI units; ``omega`` in rad/s (any sign, including 0); time factor
 ``exp(+i*omega*t)``; displacement ``w`` and load positive downwards;
 supports at ``x = j*L`` with ``x = 0`` on a sleeper; a support acts on the
 rail with the force ``-k_s(omega) * w(jL)``; rail moduli and support
-stiffness are the complex values of :meth:`fourail.track.Track.rail_moduli`
-and :meth:`fourail.track.Track.support_stiffness`, so the damping
+stiffness are the complex values of :meth:`fourail.components.track.Track.rail_moduli`
+and :meth:`fourail.components.track.Track.support_stiffness`, so the damping
 convention of the track applies. Internal forces: shear force
 ``Q = kappa*A*G*(w' - psi)`` and bending moment ``M = E*I*psi'``; a downward
 point force ``F`` at ``x0`` makes ``Q`` jump by ``-F``.
@@ -65,7 +65,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..track import Track
+from ..components.track import Track
 from ..validation import InputError, check_finite_array
 
 __all__ = ["stationary_receptance", "transfer_receptance", "floquet_multipliers"]

@@ -13,7 +13,7 @@ import numpy as np
 
 from .. import paper_track
 from ..receptance.stationary import stationary_receptance
-from ..solver import InteractionSolver
+from ..solver.interaction import InteractionSolver
 from .cases import Cases
 from .checks import AGREES, DIFFERS, INFO, PARTLY, Check, _fmt, _spec, dip_depth, peak_prominence
 from .settings import PAPER_TABLE2, SINGLE_SPEEDS, TABLE2_SPEEDS

@@ -1,6 +1,6 @@
 """The solved cases of the reproduction, computed once and shared by figures, tables and checks.
 
-`Cases` keeps one `fourail.solver.InteractionSolver` per (speed, wheel set),
+`Cases` keeps one `fourail.solver.interaction.InteractionSolver` per (speed, wheel set),
 so that every roughness at that speed reuses the factorised blocks: the
 excitation-frequency sweeps are laid on the grid ``(k + n/N) c/L``, where all
 frequencies with the same ``n/N`` share one block.
@@ -18,10 +18,10 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import paper_track, paper_wheel
-from ..presets import load_preset
+from ..components.presets import load_preset
 from ..receptance.stationary import stationary_receptance
-from ..roughness import Harmonic, Roughness
-from ..solver import InteractionSolver
+from ..roughness.periodic import Harmonic, Roughness
+from ..solver.interaction import InteractionSolver
 from .settings import ROUGHNESS_AMPLITUDE, ReproductionSettings
 
 __all__ = ["Cases", "Sweep", "WHEEL_SETS", "CoefficientRoughness"]

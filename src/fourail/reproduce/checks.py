@@ -15,7 +15,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..moving_roughness import moving_roughness_force
+from ..solver.moving_roughness import moving_roughness_force
 from ..receptance.stationary import floquet_multipliers, stationary_receptance
 from .cases import Cases
 from .figures import FigureData, db, local_extrema
@@ -678,4 +678,4 @@ def _table3_check(tables: dict) -> list[Check]:
     return [Check("Table 3", "Wavelengths and (k, N, n) of Eq. (8) for 500 / 1000 / 2000 Hz at 20 / 40 / 80 m/s "
                   "('—' for 2000 Hz at 20 m/s: k = 60 > K)", "9 entries",
                   f"{len(agree)} of {len(t3.rows)} entries identical", AGREES if len(agree) == len(t3.rows) else DIFFERS,
-                  "exact (k, N, n) from fourail.roughness.decompose_wavelength")]
+                  "exact (k, N, n) from fourail.roughness.periodic.decompose_wavelength")]

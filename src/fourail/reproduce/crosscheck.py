@@ -15,8 +15,8 @@ from typing import Callable
 import numpy as np
 
 from .. import paper_track
-from ..roughness import Harmonic
-from ..solver import InteractionSolver
+from ..roughness.periodic import Harmonic
+from ..solver.interaction import InteractionSolver
 from .cases import Cases
 from .checks import AGREES, DIFFERS, Check
 from .settings import ROUGHNESS_AMPLITUDE

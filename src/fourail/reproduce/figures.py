@@ -14,7 +14,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..moving_roughness import moving_roughness_force
+from ..solver.moving_roughness import moving_roughness_force
 from ..receptance.moving import moving_receptance
 from ..receptance.stationary import stationary_receptance
 from .cases import Cases
@@ -243,7 +243,7 @@ def _harmonic_spectrum(cases: Cases, name: str, frequency: float) -> FigureData:
 
 def _feasible(cases: Cases, speed: float, frequency: float) -> bool:
     """Whether the wavelength ``c/f`` is representable with ``|k| <= K`` (Table 3's "—")."""
-    from ..roughness import decompose_wavelength
+    from ..roughness.periodic import decompose_wavelength
 
     k, N, n = decompose_wavelength(speed / frequency, cases.sleeper_spacing)
     return (k + (1 if n else 0)) <= cases.settings.harmonics

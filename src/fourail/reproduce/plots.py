@@ -36,7 +36,7 @@ FIGSIZE = (7.2, 4.4)
 
 
 def _plt():
-    from .. import plotting
+    from ..plotting import core as plotting
 
     return plotting.pyplot()
 
@@ -62,7 +62,7 @@ def _freq_axis(ax, fmax: float) -> None:
 
 
 def _sleepers(ax, L: float, x1: float) -> None:
-    from ..plotting import mark_sleepers
+    from ..plotting.core import mark_sleepers
 
     mark_sleepers(ax, 0.0, x1, L)
     pad = 0.015 * x1  # keeps the sleeper lines at the ends visible
@@ -114,7 +114,7 @@ def _fig_spectrum(fd, ax, L):
 def _spectrum_panels(fd: FigureData, path: Path, title: str) -> Path:
     """One panel per speed: the discrete spectra of a harmonic railhead interleave the blocks n/N,
     which a single panel of three speeds makes hard to read."""
-    from ..plotting import save
+    from ..plotting.core import save
 
     plt = _plt()
     n = len(fd.series)
@@ -189,7 +189,7 @@ TITLES = {
 
 def draw(fd: FigureData, path: Path, sleeper_spacing: float) -> Path:
     """Draw `fd` and save it as PNG at `path`."""
-    from ..plotting import save
+    from ..plotting.core import save
 
     name = fd.name
     if name in ("fig06", "fig07", "fig08"):

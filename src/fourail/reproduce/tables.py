@@ -6,7 +6,7 @@ import csv
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..roughness import decompose_wavelength
+from ..roughness.periodic import decompose_wavelength
 from .cases import Cases
 from .settings import PAPER_TABLE2, PAPER_TABLE3, TABLE2_SPEEDS, TABLE3_FREQUENCIES, TABLE3_SPEEDS
 

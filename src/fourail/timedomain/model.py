@@ -28,7 +28,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import cholesky_banded, lapack
 
-from ..track import DiscreteSupport, Track
+from ..components.track import DiscreteSupport, Track
 from ..validation import InputError
 from .elements import (
     element_bubble_flexibility,

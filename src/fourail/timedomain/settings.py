@@ -5,14 +5,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from ..errors import SimulationError
 from ..validation import InputError
 from .model import AbsorbingLayer
 
 __all__ = ["TimeDomainSettings", "SimulationError"]
-
-
-class SimulationError(RuntimeError):
-    """A time-domain run that became unstable or inaccurate (NaN, blow-up, reflections)."""
 
 
 def _positive_int(name: str, value: object, minimum: int = 1) -> None:

@@ -42,9 +42,9 @@ from typing import Callable, Sequence
 import numpy as np
 import scipy.sparse as sp
 
-from ..track import Track
+from ..components.track import Track
 from ..validation import InputError, check_nonnegative
-from ..wheel import Wheel
+from ..components.wheel import Wheel
 from .contact import CONTACT_LAWS, make_contact
 from .elements import element_bubble_flexibility, shape_functions
 from .history import TimeDomainResult

@@ -1,0 +1,212 @@
+"""Parameter sets shipped with fourail (``data/presets/*.toml``), each naming its source.
+
+A preset holds a ``[track]`` table in the schema of the case files, a
+``[wheel]`` table and, optionally, a ``[locomotive]`` table of wheel positions.
+`paper_track`, `paper_wheel` and `paper_locomotive` build the reference paper's
+components (Table 1 with I = 30.55e-6 m^4; the 1350 kg, 100 kN locomotive
+wheel; its four wheels at 0, -3.3, -10 and -13.3 m).
+"""
+
+from __future__ import annotations
+
+import tomllib
+from collections.abc import Mapping
+from functools import lru_cache
+from importlib import resources
+from typing import Any
+
+from ..validation import InputError, check_keys
+from .damping import Damping
+from .track import DiscreteSupport, Rail, Spring, Track
+from .wheel import Wheel
+
+__all__ = [
+    "available_presets",
+    "load_preset",
+    "merge_tables",
+    "track_from_mapping",
+    "track_from_preset",
+    "wheel_from_preset",
+    "paper_track",
+    "paper_wheel",
+    "paper_locomotive",
+]
+
+
+def available_presets() -> list[str]:
+    """Names of the shipped presets."""
+    folder = resources.files("fourail") / "data" / "presets"
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
+
+
+@lru_cache(maxsize=None)
+def _load(name: str) -> dict[str, Any]:
+    folder = resources.files("fourail") / "data" / "presets"
+    path = folder / f"{name}.toml"
+    if not path.is_file():
+        raise InputError(
+            f"unknown preset {name!r}; available: {', '.join(available_presets())}"
+        )
+    with path.open("rb") as fh:
+        return tomllib.load(fh)
+
+
+def load_preset(name: str) -> dict[str, Any]:
+    """Raw contents of preset `name` (a fresh deep copy)."""
+    import copy
+
+    return copy.deepcopy(_load(name))
+
+
+_RAIL_KEYS = {
+    "density", "youngs_modulus", "shear_modulus", "loss_factor", "area",
+    "second_moment", "shear_coefficient", "theory",
+}
+_SPRING_KEYS = {"stiffness", "loss_factor"}
+_TRACK_KEYS = {
+    "preset", "sleeper_spacing", "damping", "damping_reference_frequency",
+    "rail", "pad", "sleeper", "ballast",
+}
+
+
+def merge_tables(base: dict[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
+    out = dict(base)
+    for key, value in over.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = merge_tables(dict(out[key]), value)
+        else:
+            out[key] = value
+    return out
+
+
+def _number(section: str, mapping: Mapping[str, Any], key: str) -> Any:
+    if key not in mapping:
+        raise InputError(f"[{section}] needs key {key!r}")
+    return mapping[key]
+
+
+def _prefixed(section: str):
+    """Context that re-raises InputError with the section name prepended."""
+
+    class _Ctx:
+        def __enter__(self):
+            return self
+
+        def __exit__(self, exc_type, exc, tb):
+            if exc_type is InputError and not str(exc).startswith(f"{section}."):
+                msg = str(exc)
+                for short in ("stiffness", "loss_factor"):
+                    if msg.startswith(short):
+                        raise InputError(f"{section}.{msg}") from None
+            return False
+
+    return _Ctx()
+
+
+def track_from_mapping(spec: Mapping[str, Any]) -> Track:
+    """Build a `Track` from a ``[track]`` table (preset plus overrides)."""
+    check_keys("track", spec, _TRACK_KEYS)
+    preset = spec.get("preset", "paper")
+    if not isinstance(preset, str):
+        raise InputError(f"track.preset must be a preset name, got {preset!r}")
+    base = load_preset(preset).get("track")
+    if base is None:
+        raise InputError(f"preset {preset!r} has no [track] table")
+    merged = merge_tables(base, {k: v for k, v in spec.items() if k != "preset"})
+    rail = merged.get("rail", {})
+    check_keys("track.rail", rail, _RAIL_KEYS)
+    try:
+        rail_obj = Rail(**{k: rail[k] for k in _RAIL_KEYS if k in rail})
+    except TypeError as exc:
+        raise InputError(f"[track.rail] incomplete: {exc}") from None
+    springs = {}
+    for name in ("pad", "ballast"):
+        table = merged.get(name, {})
+        check_keys(f"track.{name}", table, _SPRING_KEYS)
+        with _prefixed(f"track.{name}"):
+            springs[name] = Spring(
+                stiffness=_number(f"track.{name}", table, "stiffness"),
+                loss_factor=table.get("loss_factor", 0.0),
+            )
+    sleeper = merged.get("sleeper", {})
+    check_keys("track.sleeper", sleeper, {"mass"})
+    support = DiscreteSupport(
+        pad=springs["pad"],
+        sleeper_mass=_number("track.sleeper", sleeper, "mass"),
+        ballast=springs["ballast"],
+    )
+    damping = Damping(
+        kind=merged.get("damping", "hysteretic"),
+        reference_frequency=merged.get("damping_reference_frequency", 1000.0),
+    )
+    return Track(
+        rail=rail_obj,
+        support=support,
+        sleeper_spacing=_number("track", merged, "sleeper_spacing"),
+        damping=damping,
+    )
+
+
+def track_from_preset(name: str) -> Track:
+    """The track of preset `name`."""
+    return track_from_mapping({"preset": name})
+
+
+def wheel_from_preset(name: str, position: float = 0.0) -> Wheel:
+    """The wheel of preset `name` at initial position `position` [m]."""
+    spec = load_preset(name).get("wheel")
+    if spec is None:
+        raise InputError(f"preset {name!r} has no [wheel] table")
+    return Wheel(
+        position=position,
+        mass=spec["mass"],
+        static_load=spec["static_load"],
+        contact_stiffness=spec["contact_stiffness"],
+    )
+
+
+def paper_track(damping: str = "hysteretic") -> Track:
+    """The track of the reference paper's Table 1 (with I = 30.55e-6 m^4).
+
+    Parameters
+    ----------
+    damping : {"hysteretic", "constant", "viscous"}
+        Loss-factor convention (see `fourail.components.damping.Damping`);
+        hysteretic ``k(1 + i eta sgn omega)`` by default.
+
+    Returns
+    -------
+    Track
+        UIC60 rail (Timoshenko) on pads 3.5e8 N/m (eta 0.25), half sleepers
+        162 kg, ballast 50e6 N/m (eta 1.0), sleeper spacing 0.6 m.
+    """
+    track = track_from_preset("paper")
+    return track if damping == "hysteretic" else track.with_damping(damping)
+
+
+def paper_wheel(position: float = 0.0) -> Wheel:
+    """The paper's locomotive wheel: 1350 kg, 100 kN, k_H = 1.4e9 N/m.
+
+    Parameters
+    ----------
+    position : float
+        Initial position ``a_l`` [m] of the wheel (at ``t = 0``).
+
+    Returns
+    -------
+    Wheel
+    """
+    return wheel_from_preset("paper", position=position)
+
+
+def paper_locomotive() -> tuple[Wheel, ...]:
+    """The four wheels of the paper's locomotive (Section 4.3).
+
+    Returns
+    -------
+    tuple of Wheel
+        Paper wheels at ``a = 0, -3.3, -10, -13.3`` m (wheelbase 3.3 m, bogie
+        centres 10 m apart), first wheel first.
+    """
+    positions = load_preset("paper")["locomotive"]["positions"]
+    return tuple(paper_wheel(float(a)) for a in positions)

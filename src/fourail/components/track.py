@@ -1,0 +1,302 @@
+"""Track components: rail, discrete supports, and the periodic track.
+
+Conventions
+-----------
+* SI units throughout; frequencies ``omega`` in rad/s unless a name says Hz.
+* Time factor :math:`e^{+i\\omega t}`.
+* Rail displacement ``w`` positive downwards; the rail is an infinite
+  Timoshenko (or Euler-Bernoulli) beam on supports at ``x = j*L``, with
+  ``x = 0`` on a sleeper.
+* A support acts on the rail with the force ``-k_s(omega) * w(jL)``
+  (``k_s`` the complex dynamic stiffness of the support seen from the rail).
+* Loss factors enter through :class:`fourail.components.damping.Damping`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Callable, Literal, Union
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .damping import Damping
+from ..validation import InputError, check_finite_array, check_nonnegative, check_positive
+
+__all__ = [
+    "Rail",
+    "Spring",
+    "DiscreteSupport",
+    "TabulatedSupport",
+    "FunctionSupport",
+    "Support",
+    "Track",
+]
+
+BEAM_THEORIES = ("timoshenko", "euler-bernoulli")
+
+
+@dataclass(frozen=True, kw_only=True)
+class Rail:
+    """A uniform rail beam (Timoshenko by default).
+
+    Attributes
+    ----------
+    density : float
+        Mass density ``rho`` [kg/m^3].
+    youngs_modulus : float
+        Young's modulus ``E`` [N/m^2].
+    shear_modulus : float
+        Shear modulus ``G`` [N/m^2].
+    loss_factor : float
+        Material loss factor ``eta_R`` [-]; it multiplies both ``E`` and ``G``.
+    area : float
+        Cross-sectional area ``A`` [m^2].
+    second_moment : float
+        Second moment of area ``I`` [m^4] about the horizontal axis.
+    shear_coefficient : float
+        Timoshenko shear coefficient ``kappa`` [-].
+    theory : {"timoshenko", "euler-bernoulli"}
+        Beam theory. Euler-Bernoulli drops shear deformation and rotary inertia.
+    """
+
+    density: float
+    youngs_modulus: float
+    shear_modulus: float
+    loss_factor: float
+    area: float
+    second_moment: float
+    shear_coefficient: float
+    theory: Literal["timoshenko", "euler-bernoulli"] = "timoshenko"
+
+    def __post_init__(self) -> None:
+        check_positive("rail.density", self.density, "kg/m^3")
+        check_positive("rail.youngs_modulus", self.youngs_modulus, "N/m^2")
+        check_positive("rail.shear_modulus", self.shear_modulus, "N/m^2")
+        check_nonnegative("rail.loss_factor", self.loss_factor)
+        check_positive("rail.area", self.area, "m^2")
+        check_positive("rail.second_moment", self.second_moment, "m^4")
+        check_positive("rail.shear_coefficient", self.shear_coefficient)
+        if self.theory not in BEAM_THEORIES:
+            raise InputError(
+                f"rail.theory must be one of {', '.join(BEAM_THEORIES)}, got {self.theory!r}"
+            )
+
+    @property
+    def mass_per_length(self) -> float:
+        """Mass per unit length ``rho*A`` [kg/m]."""
+        return self.density * self.area
+
+    @property
+    def bending_stiffness(self) -> float:
+        """Real bending stiffness ``E*I`` [N m^2]."""
+        return self.youngs_modulus * self.second_moment
+
+    @property
+    def shear_stiffness(self) -> float:
+        """Real shear stiffness ``kappa*A*G`` [N]."""
+        return self.shear_coefficient * self.area * self.shear_modulus
+
+
+@dataclass(frozen=True, kw_only=True)
+class Spring:
+    """A spring with a loss factor (rail pad or ballast).
+
+    Attributes
+    ----------
+    stiffness : float
+        Real (storage) stiffness ``k`` [N/m].
+    loss_factor : float
+        Loss factor ``eta`` [-].
+    """
+
+    stiffness: float
+    loss_factor: float = 0.0
+
+    def __post_init__(self) -> None:
+        check_positive("stiffness", self.stiffness, "N/m")
+        check_nonnegative("loss_factor", self.loss_factor)
+
+    def dynamic(self, omega: ArrayLike, damping: Damping) -> np.ndarray:
+        """Complex stiffness ``k * factor(eta, omega)`` [N/m]."""
+        return self.stiffness * damping.factor(self.loss_factor, omega)
+
+
+@dataclass(frozen=True, kw_only=True)
+class DiscreteSupport:
+    """Rail pad, rigid sleeper mass and ballast spring in series.
+
+    Attributes
+    ----------
+    pad : Spring
+        Rail pad (between rail and sleeper) [N/m].
+    sleeper_mass : float
+        Mass of the (half-)sleeper ``m_S`` [kg].
+    ballast : Spring
+        Ballast (between sleeper and ground) [N/m].
+    """
+
+    pad: Spring
+    sleeper_mass: float
+    ballast: Spring
+
+    def __post_init__(self) -> None:
+        check_positive("sleeper.mass", self.sleeper_mass, "kg")
+
+    def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:
+        """Dynamic stiffness of the support seen from the rail [N/m].
+
+        ``k_s = k_P (k_B - m_S w^2) / (k_P + k_B - m_S w^2)`` with complex
+        ``k_P``, ``k_B`` from `damping`; ``omega`` in rad/s (any sign).
+        """
+        omega = np.asarray(omega)
+        kp = self.pad.dynamic(omega, damping)
+        kb = self.ballast.dynamic(omega, damping) - self.sleeper_mass * omega**2
+        return kp * kb / (kp + kb)
+
+
+@dataclass(frozen=True, kw_only=True)
+class TabulatedSupport:
+    """Support given as a table of complex dynamic stiffness vs frequency.
+
+    Values between table points are interpolated linearly in real and
+    imaginary parts; outside the table the end values are held. At negative
+    frequency the conjugate of the value at ``|f|`` is used, so time responses
+    stay real. The table must start at 0 Hz with a real value (the static
+    stiffness).
+
+    Attributes
+    ----------
+    frequency : tuple of float
+        Frequencies [Hz], strictly increasing, starting at 0.
+    values : tuple of complex
+        Complex dynamic stiffness at each frequency [N/m].
+    """
+
+    frequency: tuple
+    values: tuple
+
+    def __post_init__(self) -> None:
+        f = check_finite_array("support.frequency", self.frequency)
+        k = np.asarray(self.values, dtype=complex)
+        if f.ndim != 1 or f.size < 1 or k.shape != f.shape:
+            raise InputError("support.frequency and support.values must be 1-D of equal length")
+        if f[0] != 0.0 or np.any(np.diff(f) <= 0):
+            raise InputError("support.frequency must start at 0 Hz and increase strictly")
+        if not np.all(np.isfinite(k)) or np.any(k.real <= 0):
+            raise InputError("support.values must be finite with a real part > 0 N/m")
+        if k[0].imag != 0.0:
+            raise InputError("support.values at 0 Hz must be real (the static stiffness)")
+        object.__setattr__(self, "frequency", tuple(float(v) for v in f))
+        object.__setattr__(self, "values", tuple(complex(v) for v in k))
+
+    def stiffness_at(self, omega: ArrayLike) -> np.ndarray:
+        omega = np.asarray(omega, dtype=float)
+        f = np.abs(omega) / (2 * math.pi)
+        tab_f = np.asarray(self.frequency)
+        tab_k = np.asarray(self.values)
+        k = np.interp(f, tab_f, tab_k.real) + 1j * np.interp(f, tab_f, tab_k.imag)
+        return np.where(omega < 0, np.conj(k), k)
+
+    def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:  # noqa: ARG002
+        """Dynamic stiffness [N/m] from the table (the damping convention is in the data)."""
+        return self.stiffness_at(omega)
+
+
+@dataclass(frozen=True, kw_only=True)
+class FunctionSupport:
+    """Support given by a user function ``k_s(omega)`` [N/m] of radian frequency.
+
+    The function must accept a numpy array of ``omega`` [rad/s] (any sign)
+    and return the complex dynamic stiffness of the same shape.
+
+    Attributes
+    ----------
+    function : callable
+        ``omega -> k_s`` [rad/s -> N/m].
+    name : str
+        A label for printing.
+    """
+
+    function: Callable[[np.ndarray], np.ndarray] = field(compare=False)
+    name: str = "user function"
+
+    def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:  # noqa: ARG002
+        omega = np.asarray(omega)
+        k = np.asarray(self.function(omega), dtype=complex)
+        if k.shape != omega.shape:
+            k = np.broadcast_to(k, omega.shape).astype(complex)
+        if not np.all(np.isfinite(k)):
+            raise InputError(f"support function {self.name!r} returned non-finite stiffness")
+        return k
+
+
+Support = Union[DiscreteSupport, TabulatedSupport, FunctionSupport]
+
+
+@dataclass(frozen=True, kw_only=True)
+class Track:
+    """Infinite rail on identical supports at ``x = j*sleeper_spacing``.
+
+    Attributes
+    ----------
+    rail : Rail
+    support : DiscreteSupport, TabulatedSupport or FunctionSupport
+    sleeper_spacing : float
+        Support spacing ``L`` [m].
+    damping : Damping
+        Convention for all loss factors of this track.
+    """
+
+    rail: Rail
+    support: Support
+    sleeper_spacing: float
+    damping: Damping = field(default_factory=Damping)
+
+    def __post_init__(self) -> None:
+        check_positive("track.sleeper_spacing", self.sleeper_spacing, "m")
+
+    # -- derived quantities ------------------------------------------------
+    @property
+    def beta0(self) -> float:
+        """Lattice wavenumber ``2*pi/L`` [rad/m]."""
+        return 2.0 * math.pi / self.sleeper_spacing
+
+    def support_stiffness(self, omega: ArrayLike) -> np.ndarray:
+        """Complex dynamic stiffness of one support [N/m] at ``omega`` [rad/s]."""
+        return self.support.stiffness(omega, self.damping)
+
+    def rail_moduli(self, omega: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """Complex ``(E*I, kappa*A*G)`` [N m^2, N] at ``omega`` [rad/s]."""
+        f = self.damping.factor(self.rail.loss_factor, omega)
+        return self.rail.bending_stiffness * f, self.rail.shear_stiffness * f
+
+    def with_sleeper_spacing(self, spacing: float) -> "Track":
+        """Copy with support spacing `spacing` [m] and the same support per unit length.
+
+        Pad and ballast stiffnesses and the sleeper mass are scaled by
+        ``spacing / L``, so ``k_s/L`` (and the support mass per length) is
+        unchanged: halving the spacing repeatedly tends to the continuously
+        supported rail. Only for a `DiscreteSupport`.
+        """
+        check_positive("track.sleeper_spacing", spacing, "m")
+        sup = self.support
+        if not isinstance(sup, DiscreteSupport):
+            raise InputError("with_sleeper_spacing needs a discrete (pad, sleeper, ballast) support")
+        s = spacing / self.sleeper_spacing
+        scaled = DiscreteSupport(
+            pad=Spring(stiffness=sup.pad.stiffness * s, loss_factor=sup.pad.loss_factor),
+            sleeper_mass=sup.sleeper_mass * s,
+            ballast=Spring(stiffness=sup.ballast.stiffness * s, loss_factor=sup.ballast.loss_factor),
+        )
+        return replace(self, support=scaled, sleeper_spacing=spacing)
+
+    def with_damping(self, kind: str, reference_frequency: float | None = None) -> "Track":
+        """Copy of this track with another damping convention."""
+        ref = self.damping.reference_frequency if reference_frequency is None else reference_frequency
+        return replace(self, damping=Damping(kind=kind, reference_frequency=ref))
+
+    def static_support_stiffness(self) -> float:
+        """Real static stiffness of one support [N/m]."""
+        return float(np.real(self.support_stiffness(np.array(0.0))))

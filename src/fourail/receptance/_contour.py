@@ -1,0 +1,239 @@
+"""Contour pieces of the residue evaluation: vertical legs and the real-axis part around ``omega = 0``.
+
+With hysteretic damping the moving-load integrand of
+`fourail.receptance._residues` jumps at ``omega = 0`` (``sgn omega`` in the
+loss factors). A short real-axis interval around the jump is integrated
+directly (`_real_parts`, the regularised integrand of
+`fourail.receptance.moving`, adaptive Gauss-Kronrod), and each side is closed
+with a vertical leg to infinity (`_legs`), placed away from the poles
+(`_leg_position`, `_free_poles`). Units: ``u`` in rad/m, receptances in m/N.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._floquet import _Branch, _Problem
+from .moving import _WDIFF, _WK, _XK, _Integrand, _indicator, _pole_window, receptance_scale
+
+_TWO_PI = 2.0 * math.pi
+
+
+_GL_CACHE: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
+    if n not in _GL_CACHE:
+        _GL_CACHE[n] = np.polynomial.legendre.leggauss(n)
+    return _GL_CACHE[n]
+
+
+def _legs(pr: _Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
+          poles: np.ndarray | None = None):
+    """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity.
+
+    The integrand decays like ``t^-2`` beyond ``|u0 + k beta0|``, a scale that
+    differs from column to column, so ``t`` is split into panels growing by a
+    factor 2 (Gauss-Legendre on each) from ``0.5`` to `t_max`, and the rest is
+    mapped by ``t = t_max/(1 - tau)``. With `t_max` the power of 2 at or
+    above the largest ``|k| beta0`` of the block (the caller's choice) the
+    legs are exact to rounding: measured on the paper's track (K = 50), the
+    block changes by 2e-14 of max|r| between ``t_max = 512`` and ``2^14``
+    rad/m, by 3e-11 at 256 and 4e-9 at 128; 7 nodes per panel leave 1e-9.
+
+    `poles` (of the integrand, in the leg's half plane): a pole at height
+    ``t_p`` closer to the leg than ``t_p`` (horizontal distance ``d``) gets
+    panel edges at ``t_p -+ d 2^j`` (``j >= -2``), so that no panel is wider
+    than its distance to the pole: with strongly damped supports the zeros
+    near the sleeper resonance can lie next to the leg well off the axis.
+    """
+    x, wg = _gauss_legendre(nodes)
+    edges = [np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])]
+    if poles is not None and poles.size:
+        tp = np.abs(poles.imag)
+        d = np.abs(poles.real - u0)
+        close = (d < tp) & (tp < t_max)
+        for t0, d0 in zip(tp[close], np.maximum(d[close], 1e-6)):
+            steps = d0 * 2.0 ** np.arange(-2, max(0, math.ceil(math.log2(t0 / d0))) + 2)
+            edges.append(np.concatenate([t0 - steps, t0 + steps]))
+    edges = np.concatenate(edges)
+    edges = np.unique(edges[(edges >= 0.0) & (edges <= t_max)])
+    a, b = edges[:-1, None], edges[1:, None]
+    t = (0.5 * (a + b) + 0.5 * (b - a) * x).ravel()
+    wt = (0.5 * (b - a) * wg).ravel()
+    tau = 0.5 * (x + 1.0)
+    t = np.concatenate([t, edges[-1] / (1.0 - tau)])
+    wt = np.concatenate([wt, 0.5 * wg * edges[-1] / (1.0 - tau) ** 2])
+    return u0 + 1j * direction * t, 1j * direction * wt
+
+
+def _pmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Product of polynomials with ascending coefficients on the last axis (broadcast)."""
+    a, b = np.asarray(a), np.asarray(b)
+    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1]) + (a.shape[-1] + b.shape[-1] - 1,)
+    out = np.zeros(shape, dtype=complex)
+    for i in range(a.shape[-1]):
+        out[..., i:i + b.shape[-1]] += a[..., i:i + 1] * b
+    return out
+
+
+def _padd(*ps: np.ndarray) -> np.ndarray:
+    """Sum of polynomials (ascending coefficients on the last axis, broadcast)."""
+    n = max(np.shape(p)[-1] for p in ps)
+    return sum(np.concatenate([np.asarray(p, complex),
+                               np.zeros(np.shape(p)[:-1] + (n - np.shape(p)[-1],))], axis=-1) for p in ps)
+
+
+def _free_poles(pr: _Problem, br: _Branch, ks: np.ndarray) -> np.ndarray:
+    """Poles in ``u`` of ``H(u + k beta0, omega(u))`` for the indices `ks`.
+
+    Roots of the numerator polynomial of ``D(beta, omega)`` with ``beta = u +
+    k beta0`` and ``omega = sigma Omega0 - u c`` (coefficients in ascending
+    powers of ``u``), all indices at once as eigenvalues of companion matrices.
+    """
+    ks = np.asarray(ks, dtype=float)
+    if ks.size == 0:
+        return np.zeros(0, complex)
+    W = np.array([pr.sigma * pr.W0, -pr.c], dtype=complex)
+    W2 = _pmul(W, W)
+    if br.kind == "viscous":  # the rail's damping factor, linear in u
+        f = np.array([1.0 + 1j * br.etar / br.wref * W[0], 1j * br.etar / br.wref * W[1]])
+    else:
+        f = np.array([br.factor(br.etar, 0.0)], dtype=complex)
+    EI, GA = br.EI0 * f, br.GA0 * f
+    kb = ks[:, None] * pr.b0
+    B = np.concatenate([kb, np.ones_like(kb)], axis=1)  # u + k beta0, one row per index
+    B2 = _pmul(B, B)
+    EIB2 = _pmul(EI, B2)
+    if br.timoshenko:
+        num = _padd(_pmul(_pmul(GA, B2), _padd(EIB2, -br.rhoI * W2)),
+                    -br.rhoA * _pmul(W2, _padd(EIB2, GA, -br.rhoI * W2)))
+    else:
+        num = _padd(_pmul(EIB2, B2), -br.rhoA * W2)
+    # trim leading (highest-power) coefficients that vanish for every index
+    scale = np.max(np.abs(num), axis=1, keepdims=True)
+    while num.shape[1] > 1 and np.all(np.abs(num[:, -1]) <= 1e-14 * scale[:, 0]):
+        num = num[:, :-1]
+    d = num.shape[1] - 1
+    if d < 1:
+        return np.zeros(0, complex)
+    comp = np.zeros((ks.size, d, d), dtype=complex)
+    comp[:, np.arange(1, d), np.arange(d - 1)] = 1.0
+    comp[:, :, -1] = -num[:, :d] / num[:, d:]
+    return np.linalg.eigvals(comp).ravel()
+
+
+def _leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
+                  clearance: float = 1.5, candidates: int = 17) -> float:
+    """Abscissa ``x`` in ``[lo, hi]`` of a vertical leg, chosen away from `poles`.
+
+    The clearance of ``x`` is the smallest ``hypot(Re p - x, Im p / 4)``
+    over the poles ``p`` (both half planes; a pole high above the axis
+    matters less, as the leg's integrand is largest near the axis). Of
+    `candidates` equally spaced values, the one nearest to the jump
+    (`jump_side`: ``"lo"`` or ``"hi"`` end) with clearance at least
+    `clearance` [rad/m] (or 0.9 of the best available) is taken.
+    """
+    xs = np.linspace(lo, hi, candidates)
+    if jump_side == "hi":
+        xs = xs[::-1]
+    near = poles[(poles.real > lo - 10.0) & (poles.real < hi + 10.0)]
+    if near.size == 0:
+        return float(xs[0])
+    d = np.min(np.hypot(near.real[None, :] - xs[:, None], 0.25 * near.imag[None, :]), axis=1)
+    # the nearest to the jump (shortest real-axis interval) that is clear enough
+    ok = np.nonzero(d >= min(clearance, 0.9 * np.max(d)))[0]
+    return float(xs[ok[0]])
+
+
+def _real_parts(track, speed, index, rtol, jobs):
+    """Direct real-axis quadrature over ``u_a <= u <= u_b`` (regularised integrand of `moving`).
+
+    `jobs` lists ``(sigma, u_a, u_b)`` of several blocks, integrated by one
+    adaptive loop (panels of all blocks evaluated together). Each interval
+    is split at the zone boundaries ``u = (n + 1/2) beta0`` and at the jump
+    ``u = sigma beta0``; on segment ``s``, ``q = u + s beta0``. Returns, per
+    job, nodes ``q``, segments, weights ``dq/2pi``, ``X``, ``A`` (as in
+    `moving._Integrand`) and the home data.
+    """
+    f = _Integrand(track, speed, 0.0, index)
+    b0 = f.b0
+    lo_l, hi_l, sg_l, bl_l = [], [], [], []
+    sigmas = np.array([j[0] for j in jobs], dtype=float)
+    for b, (sigma, u_a, u_b) in enumerate(jobs):
+        cuts = [u_a, u_b, sigma * b0]
+        cuts += [(n + 0.5) * b0 for n in range(math.floor(u_a / b0) - 1, math.ceil(u_b / b0) + 1)]
+        cuts = np.array(sorted({v for v in cuts if u_a <= v <= u_b}))
+        for a, bb in zip(cuts[:-1], cuts[1:]):
+            s = -int(round(0.5 * (a + bb) / b0))  # the segment holding u in (a, bb)
+            e = np.linspace(a, bb, 5) + s * b0
+            lo_l.append(e[:-1])
+            hi_l.append(e[1:])
+            sg_l.append(np.full(e.size - 1, s))
+            bl_l.append(np.full(e.size - 1, b))
+    lo, hi, seg, blk = (np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(sg_l),
+                        np.concatenate(bl_l))
+    omega_max = (max(abs(int(index.min())), abs(int(index.max()))) + 3) * f.W0
+    window = _pole_window(track, omega_max)
+    atol = rtol * receptance_scale(track)
+    acc = []
+    panels = 0
+    while lo.size:
+        half = 0.5 * (hi - lo)
+        mid = 0.5 * (hi + lo)
+        q = (mid[:, None] + half[:, None] * _XK[None, :]).ravel()
+        s = np.repeat(seg, _XK.size)
+        bn = np.repeat(blk, _XK.size)
+        f.sigma = sigmas[bn]
+        X, A, home = f(s, q)
+        ind = _indicator(X, A, home, s, index, window).reshape(lo.size, _XK.size, -1)
+        err = np.max(np.abs(np.einsum("pnk,n->pk", ind, _WDIFF)), axis=1) * half / _TWO_PI
+        ok = (err <= 0.25 * atol * (2 * half / b0)) | (panels > 20000)
+        panels += lo.size
+        okn = np.repeat(ok, _XK.size)
+        wt = (half[:, None] * _WK[None, :]).ravel() / _TWO_PI
+        acc.append((q[okn], s[okn], wt[okn], X[okn], A[okn], tuple(h[okn] for h in home), bn[okn]))
+        bad = ~ok
+        lo, hi, seg, blk = (np.concatenate([lo[bad], mid[bad]]), np.concatenate([mid[bad], hi[bad]]),
+                            np.concatenate([seg[bad], seg[bad]]), np.concatenate([blk[bad], blk[bad]]))
+    cat = [np.concatenate([a[i] for a in acc]) for i in (0, 1, 2, 3, 4, 6)]
+    home = [np.concatenate([a[5][i] for a in acc]) for i in range(3)]
+    out = []
+    for b in range(len(jobs)):
+        m = cat[5] == b
+        out.append((cat[0][m], cat[1][m], cat[2][m], cat[3][m], cat[4][m], tuple(h[m] for h in home)))
+    return out
+
+
+def _real_contribution(real, index, rows, cols, ri, ci, b0, ds):
+    """Real-axis part over the segments around ``omega = 0`` (as in `moving`), offsets `ds`.
+
+    Returns the complex ``(len(ds), len(rows), len(cols))`` contribution [m/N].
+    """
+    q, s, wt, X, A, (uh, fh, dh) = real
+    D = ds.size
+    nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
+    rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
+    wn = wt[None, :] * nu
+    left = wn[:, None, :] * X[:, ri].T[None]  # (D, R, Q)
+    E = (left.reshape(-1, q.size) @ A[:, ci]).reshape(D, rows.size, cols.size)
+    free = wn @ A  # (D, n_index)
+    # home column (global index s of the node): w a_h a_k and a_h (1 + w a_h)
+    hn = np.nonzero(uh >= 0)[0]
+    order = np.argsort(cols)
+    pos = order[np.clip(np.searchsorted(cols, s[hn], sorter=order), 0, cols.size - 1)]
+    jh = np.where(cols[pos] == s[hn], pos, -1)
+    hn, jh = hn[jh >= 0], jh[jh >= 0]
+    if hn.size:
+        V = A[hn][:, ri][None] * (wt[hn] * fh[hn])[None, :, None] * nu[:, hn][:, :, None]  # (D, H, R)
+        same = rows[None, :] == s[hn][:, None]
+        V = np.where(same[None], (wt[hn] * dh[hn])[None, :, None] * nu[:, hn][:, :, None], V)
+        M = np.zeros((hn.size, cols.size))
+        M[np.arange(hn.size), jh] = 1.0
+        E += np.swapaxes(V, 1, 2) @ M
+    E *= rho[:, ri][:, :, None]
+    ii, jj = np.nonzero(rows[:, None] == cols[None, :])
+    E[:, ii, jj] += free[:, ci[jj]] * rho[:, ci[jj]]
+    return E

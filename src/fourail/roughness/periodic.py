@@ -1,0 +1,300 @@
+"""Railhead roughness periodic over N sleeper bays, in the form of paper Eqs. (4)-(8).
+
+Conventions
+-----------
+* ``z(x)`` [m] positive upwards; ``x = 0`` on a sleeper.
+* ``z(x) = sum_{n=0}^{N-1} sum_k Z[n, k] exp(i (k + n/N) beta0 x)`` with
+  ``beta0 = 2 pi/L`` (Eq. 6): ``Z[n, k]`` is the paper's ``Z~_nk = Z_{kN+n}``.
+* The contact patch filters out wavelengths shorter than about 2 cm (Eq. 5);
+  profiles are truncated there (``shortest_wavelength``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..validation import InputError, check_finite, check_finite_array, check_positive
+
+__all__ = [
+    "Smooth",
+    "Harmonic",
+    "HarmonicSum",
+    "Profile",
+    "decompose_wavelength",
+    "Roughness",
+]
+
+#: Default relative tolerance of the rational approximation of L/lambda.
+WAVELENGTH_RTOL = 1e-6
+#: Default cap on the number of bays N of the roughness period.
+MAX_PERIOD_BAYS = 64
+
+
+def decompose_wavelength(
+    wavelength: float, sleeper_spacing: float, *, rtol: float = WAVELENGTH_RTOL, max_bays: int = MAX_PERIOD_BAYS
+) -> tuple[int, int, int]:
+    """Write ``L/lambda = k + n/N`` with integers ``k >= 0``, ``0 <= n < N`` (paper Eq. 8).
+
+    Parameters
+    ----------
+    wavelength : float
+        Roughness wavelength ``lambda`` [m].
+    sleeper_spacing : float
+        Sleeper spacing ``L`` [m].
+    rtol : float
+        Accepted relative error of ``k + n/N`` against ``L/lambda``.
+    max_bays : int
+        Largest period ``N`` [bays] accepted.
+
+    Returns
+    -------
+    (k, N, n)
+        With ``n/N`` in lowest terms (``n = 0, N = 1`` when ``L/lambda`` is an integer).
+
+    Raises
+    ------
+    InputError
+        If no ``N <= max_bays`` represents ``L/lambda`` within ``rtol``.
+    """
+    lam = check_positive("roughness.wavelength", wavelength, "m")
+    ratio = sleeper_spacing / lam
+    frac = Fraction(ratio).limit_denominator(max_bays)
+    if abs(float(frac) - ratio) > rtol * ratio:
+        raise InputError(
+            f"roughness.wavelength {lam:g} m: L/lambda = {ratio:.10g} has no representation "
+            f"k + n/N with N <= {max_bays} within relative tolerance {rtol:g}; "
+            f"choose a wavelength L/(k + n/N) or raise the cap on N"
+        )
+    k = frac.numerator // frac.denominator
+    rem = frac - k
+    return int(k), int(rem.denominator), int(rem.numerator)
+
+
+class Roughness:
+    """Base of the periodic roughness types.
+
+    Subclasses provide `period_bays(L)` and `coefficients(L, K)`; every
+    roughness is also callable as ``z(x)`` [m] (for time-domain models).
+    """
+
+    def period_bays(self, sleeper_spacing: float) -> int:
+        raise NotImplementedError
+
+    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
+        """Complex ``Z[n, k + K]`` [m] for ``n < N``, ``|k| <= K`` (paper Eq. 7)."""
+        raise NotImplementedError
+
+    def __call__(self, x: ArrayLike) -> np.ndarray:
+        raise NotImplementedError
+
+    def is_smooth(self) -> bool:
+        return False
+
+
+@dataclass(frozen=True)
+class Smooth(Roughness):
+    """A perfectly smooth railhead (moving-axle-load excitation only)."""
+
+    def period_bays(self, sleeper_spacing: float) -> int:
+        return 1
+
+    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
+        return np.zeros((1, 2 * harmonics + 1), dtype=complex)
+
+    def __call__(self, x: ArrayLike) -> np.ndarray:
+        return np.zeros(np.shape(x))
+
+    def is_smooth(self) -> bool:
+        return True
+
+
+@dataclass(frozen=True, kw_only=True)
+class Harmonic(Roughness):
+    """``z(x) = amplitude * cos(2 pi x / wavelength + phase)``.
+
+    Attributes
+    ----------
+    amplitude : float
+        Amplitude [m] (10e-6 m is 17 dB re 1 um).
+    wavelength : float
+        Wavelength [m]; ``L/wavelength`` must be ``k + n/N`` (Eq. 8) with
+        ``N <= max_bays`` within ``rtol``.
+    phase : float
+        Phase [rad] at ``x = 0``.
+    rtol, max_bays
+        Tolerance and cap of the rational decomposition.
+    """
+
+    amplitude: float
+    wavelength: float
+    phase: float = 0.0
+    rtol: float = WAVELENGTH_RTOL
+    max_bays: int = MAX_PERIOD_BAYS
+
+    def __post_init__(self) -> None:
+        check_finite("roughness.amplitude", self.amplitude)
+        check_positive("roughness.wavelength", self.wavelength, "m")
+        check_finite("roughness.phase", self.phase)
+
+    def decomposition(self, sleeper_spacing: float) -> tuple[int, int, int]:
+        """``(k, N, n)`` with ``L/lambda = k + n/N``."""
+        return decompose_wavelength(self.wavelength, sleeper_spacing, rtol=self.rtol, max_bays=self.max_bays)
+
+    def period_bays(self, sleeper_spacing: float) -> int:
+        return self.decomposition(sleeper_spacing)[1]
+
+    def _add_to(self, Z: np.ndarray, sleeper_spacing: float, harmonics: int, N: int) -> None:
+        k, Nh, n = self.decomposition(sleeper_spacing)
+        scale = N // Nh
+        n *= scale  # same wavenumber on the common period N
+        half = 0.5 * self.amplitude
+        # +wavenumber (k + n/N) beta0, and its conjugate at -(k + n/N) = -(k+1) + (N-n)/N
+        pairs = [(n, k, half * np.exp(1j * self.phase))]
+        if n == 0:
+            pairs.append((0, -k, half * np.exp(-1j * self.phase)))
+        else:
+            pairs.append((N - n, -(k + 1), half * np.exp(-1j * self.phase)))
+        for nn, kk, val in pairs:
+            if abs(kk) > harmonics:
+                raise InputError(
+                    f"roughness.wavelength {self.wavelength:g} m needs harmonic order |k| = {abs(kk)} "
+                    f"> solver.harmonics = {harmonics}; raise solver.harmonics"
+                )
+            Z[nn, kk + harmonics] += val
+
+    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
+        N = self.period_bays(sleeper_spacing)
+        Z = np.zeros((N, 2 * harmonics + 1), dtype=complex)
+        self._add_to(Z, sleeper_spacing, harmonics, N)
+        return Z
+
+    def __call__(self, x: ArrayLike) -> np.ndarray:
+        return self.amplitude * np.cos(2 * math.pi * np.asarray(x) / self.wavelength + self.phase)
+
+
+@dataclass(frozen=True)
+class HarmonicSum(Roughness):
+    """A sum of harmonics; the period is the least common multiple of theirs."""
+
+    harmonics: tuple = field(default_factory=tuple)
+
+    def __post_init__(self) -> None:
+        if not self.harmonics or not all(isinstance(h, Harmonic) for h in self.harmonics):
+            raise InputError("roughness.harmonics must be a non-empty list of harmonics")
+        object.__setattr__(self, "harmonics", tuple(self.harmonics))
+
+    def period_bays(self, sleeper_spacing: float) -> int:
+        N = 1
+        for h in self.harmonics:
+            N = math.lcm(N, h.period_bays(sleeper_spacing))
+        return N
+
+    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
+        N = self.period_bays(sleeper_spacing)
+        Z = np.zeros((N, 2 * harmonics + 1), dtype=complex)
+        for h in self.harmonics:
+            h._add_to(Z, sleeper_spacing, harmonics, N)
+        return Z
+
+    def __call__(self, x: ArrayLike) -> np.ndarray:
+        return sum(h(x) for h in self.harmonics)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Profile(Roughness):
+    """A sampled profile periodic over ``period_bays`` sleeper bays.
+
+    Attributes
+    ----------
+    z : tuple of float
+        Heights [m] at ``x_i = i * N L / len(z)``, ``i = 0 .. len(z)-1``
+        (uniform samples over one period starting on a sleeper).
+    period_bays : int
+        Period ``N`` [bays].
+    sleeper_spacing : float
+        ``L`` [m] the samples refer to.
+    shortest_wavelength : float
+        Wavelengths shorter than this [m] are removed (contact-patch limit,
+        paper Eq. 5; 0.02 m by default).
+    """
+
+    z: tuple
+    period_bays_: int
+    sleeper_spacing: float
+    shortest_wavelength: float = 0.02
+
+    def __post_init__(self) -> None:
+        z = check_finite_array("roughness profile z", self.z)
+        if z.ndim != 1 or z.size < 4:
+            raise InputError("roughness profile needs at least 4 samples")
+        if not isinstance(self.period_bays_, (int, np.integer)) or self.period_bays_ < 1:
+            raise InputError(f"roughness.period_bays must be an integer >= 1, got {self.period_bays_!r}")
+        check_positive("track.sleeper_spacing", self.sleeper_spacing, "m")
+        check_positive("roughness.shortest_wavelength", self.shortest_wavelength, "m")
+        object.__setattr__(self, "z", tuple(float(v) for v in z))
+
+    @classmethod
+    def from_samples(
+        cls, x: ArrayLike, z: ArrayLike, period_bays: int, sleeper_spacing: float, shortest_wavelength: float = 0.02
+    ) -> "Profile":
+        """Profile from samples ``(x, z)`` covering one period ``[0, N L)`` uniformly."""
+        x = check_finite_array("profile x", x)
+        z = check_finite_array("profile z", z)
+        if x.shape != z.shape or x.ndim != 1:
+            raise InputError("profile x and z must be 1-D of equal length")
+        P = period_bays * sleeper_spacing
+        dx = P / x.size
+        expected = np.arange(x.size) * dx + x[0]
+        if abs(x[0]) > 1e-9 * P or np.max(np.abs(x - expected)) > 1e-6 * dx:
+            raise InputError(
+                f"profile x must be uniform samples x_i = i*{dx:.6g} m starting at 0 over one period "
+                f"of {period_bays} bays ({P:g} m)"
+            )
+        return cls(z=tuple(z), period_bays_=int(period_bays), sleeper_spacing=sleeper_spacing,
+                   shortest_wavelength=shortest_wavelength)
+
+    def period_bays(self, sleeper_spacing: float) -> int:  # type: ignore[override]
+        if not math.isclose(sleeper_spacing, self.sleeper_spacing, rel_tol=1e-12):
+            raise InputError(
+                f"roughness profile was sampled for L = {self.sleeper_spacing:g} m, track has {sleeper_spacing:g} m"
+            )
+        return self.period_bays_
+
+    def line_coefficients(self) -> tuple[np.ndarray, np.ndarray]:
+        """Indices ``p`` and complex ``Z_p`` [m] of Eq. (4), after the wavelength limit."""
+        z = np.asarray(self.z)
+        N = self.period_bays_
+        P = N * self.sleeper_spacing
+        Zf = np.fft.fft(z) / z.size
+        p = np.fft.fftfreq(z.size, d=1.0 / z.size).astype(int)
+        pmax = int(math.floor(P / self.shortest_wavelength + 1e-9))
+        keep = (np.abs(p) <= pmax) & (p != 0) & (np.abs(p) < z.size // 2)
+        return p[keep], Zf[keep]
+
+    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
+        N = self.period_bays(sleeper_spacing)
+        p, Zp = self.line_coefficients()
+        n = np.mod(p, N)
+        k = (p - n) // N
+        if np.any(np.abs(k) > harmonics):
+            kmax = int(np.max(np.abs(k)))
+            raise InputError(
+                f"roughness profile has wavelengths down to {self.shortest_wavelength:g} m, "
+                f"which need solver.harmonics >= {kmax} (got {harmonics}); raise it or the wavelength limit"
+            )
+        Z = np.zeros((N, 2 * harmonics + 1), dtype=complex)
+        np.add.at(Z, (n, k + harmonics), Zp)
+        return Z
+
+    def __call__(self, x: ArrayLike) -> np.ndarray:
+        """The (wavelength-limited) profile at positions ``x`` [m], periodic."""
+        p, Zp = self.line_coefficients()
+        P = self.period_bays_ * self.sleeper_spacing
+        x = np.asarray(x, dtype=float)
+        ph = np.exp(2j * math.pi * np.multiply.outer(x, p) / P)
+        return np.real(ph @ Zp)

@@ -1,0 +1,59 @@
+"""The classic moving-roughness model, for comparison with the moving-wheel solution.
+
+The wheel is held at a fixed position ``x0`` in the bay and a roughness
+strip moves under it, so the system is linear time-invariant and each
+roughness harmonic ``z = Z exp(i omega t)`` gives a force at that frequency
+only:
+
+.. math::
+    P(\\omega) = \\frac{Z}{g(\\omega) + 1/k_H + \\alpha(x_0, \\omega)},
+
+with ``g`` the wheel receptance (upward per compressive force), ``1/k_H`` the
+contact spring and ``alpha(x0, omega)`` the stationary point receptance of the
+rail (downward per downward force). The moving axle load and the speed do not
+enter (paper, Section 1 and the discussion of Fig. 9).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..receptance.stationary import stationary_receptance
+from ..components.track import Track
+from ..validation import InputError, check_finite_array
+from ..components.wheel import Wheel
+
+__all__ = ["moving_roughness_force"]
+
+
+def moving_roughness_force(
+    track: Track, wheel: Wheel, frequency_hz: ArrayLike, amplitude: float = 1.0, position: float = 0.0
+) -> np.ndarray:
+    """Complex force amplitude [N] for a roughness harmonic of `amplitude` [m] at `frequency_hz`.
+
+    Parameters
+    ----------
+    track : Track
+    wheel : Wheel
+        Wheel mass / receptance and contact stiffness.
+    frequency_hz : array_like
+        Excitation frequencies [Hz], non-zero.
+    amplitude : float
+        Roughness amplitude [m] (single-sided: ``z = A cos(omega t)``).
+    position : float
+        Wheel position in the track ``x0`` [m] (0: above a sleeper; ``L/2``: mid-span).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``P`` [N] such that ``P(t) = Re(P exp(i omega t))`` for
+        ``z(t) = A cos(omega t)``; ``|P|`` is the single-sided amplitude.
+    """
+    f = check_finite_array("frequency_hz", np.atleast_1d(frequency_hz))
+    if np.any(f == 0):
+        raise InputError("frequency_hz must be non-zero for the moving-roughness model")
+    om = 2 * np.pi * f
+    alpha = stationary_receptance(track, om, [position])[:, 0]
+    g = wheel.wheel_receptance(om)
+    return amplitude / (g + wheel.contact_receptance() + alpha)

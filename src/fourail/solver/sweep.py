@@ -1,0 +1,460 @@
+"""Harmonic-roughness sweeps: the force at the excitation frequency over frequencies and speeds.
+
+A harmonic roughness ``z(x) = A cos(2 pi x / lambda + phi)`` (roughness
+positive upwards, ``x = 0`` on a sleeper) excites, at speed ``c``, the
+frequency ``f = c/lambda``. With ``L/lambda = f/f0 = k + n/N``
+(``f0 = c/L`` the sleeper-passing frequency, paper Eq. 8) the force
+component at ``f`` lies in block ``n`` of the ``N``-bay problem (Eq. 9), which
+is independent of every other block: a sweep solves one block per distinct
+``n/N`` and one right-hand side per frequency. Each requested frequency is
+moved to the nearest ``(k + n/N) f0`` with ``N <= max_bays`` (so the number of
+blocks stays small); the frequencies actually solved are reported.
+
+The result at each frequency is the compressive force coefficient ``P`` [N]
+(time factor ``exp(+i 2 pi f t)``, single-sided amplitude ``2|P|``) of the
+roughness alone; the moving-axle-load component at the same frequency
+(non-zero only on multiples of ``f0``) is reported separately and the linear
+total is their sum.
+
+With hysteretic or viscous damping the blocks ``n/N`` and ``1 - n/N`` are
+conjugate mirror images (`InteractionSolver.cross_receptances`), so a sweep
+with ``N <= 8`` evaluates at most 12 receptance blocks per speed.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Callable, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..components.track import Track
+from ..validation import InputError, check_finite, check_positive
+from ..components.wheel import Wheel
+
+if TYPE_CHECKING:
+    from .interaction import InteractionSolver
+
+__all__ = ["HarmonicSweep", "grid_frequencies", "harmonic_sweep", "sweep_speeds", "block_coefficients",
+           "default_frequencies", "TRUNCATION_MARGIN"]
+
+#: Orders kept above the highest excitation order when ``harmonics`` is not given.
+TRUNCATION_MARGIN = 10
+#: Orders dropped in the truncation check (the sweep is also solved with ``K - 5``).
+_CHECK_DROP = 5
+
+
+@dataclass(frozen=True)
+class HarmonicSweep:
+    """Force at the excitation frequency for a set of harmonic roughnesses at one speed.
+
+    Attributes
+    ----------
+    speed : float
+        Running speed ``c`` [m/s].
+    requested_hz : numpy.ndarray
+        Frequencies asked for [Hz].
+    frequency_hz : numpy.ndarray
+        Excitation frequencies solved, ``(k + n/N) c/L`` [Hz] (nearest grid point).
+    order, bays, block : numpy.ndarray
+        ``k``, ``N`` and ``n`` of each frequency (``n/N`` in lowest terms).
+    force : numpy.ndarray
+        Complex force coefficient ``P`` [N] at the excitation frequency per
+        wheel, shape ``(R, M)``: the response to the roughness alone.
+    axle_part : numpy.ndarray
+        Moving-axle-load component [N] at the same frequency, ``(R, M)``
+        (zero except on the multiples of ``c/L``).
+    truncation_change : numpy.ndarray
+        ``|P_K - P_{K-5}| / |P_K|`` per frequency (worst wheel): the
+        truncation check.
+    amplitude, phase : float
+        Roughness amplitude [m] and phase at ``x = 0`` [rad].
+    harmonics : int
+        Truncation ``K``.
+    static_load : numpy.ndarray
+        Static wheel loads ``W`` [N].
+    """
+
+    speed: float
+    requested_hz: np.ndarray
+    frequency_hz: np.ndarray
+    order: np.ndarray
+    bays: np.ndarray
+    block: np.ndarray
+    force: np.ndarray
+    axle_part: np.ndarray
+    truncation_change: np.ndarray
+    amplitude: float
+    phase: float
+    harmonics: int
+    static_load: np.ndarray
+
+    @property
+    def wavelength_m(self) -> np.ndarray:
+        """Roughness wavelengths ``c/f`` [m]."""
+        return self.speed / self.frequency_hz
+
+    def force_amplitude(self, *, total: bool = False) -> np.ndarray:
+        """Single-sided amplitude ``2|P|`` [N], ``(R, M)``; `total` adds the axle-load part."""
+        P = self.force + (self.axle_part if total else 0.0)
+        return 2.0 * np.abs(P)
+
+    def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
+        """``20 log10(2|P| / 1 N)`` [dB re 1 N] of wheel `wheel` (0-based)."""
+        return 20.0 * np.log10(np.maximum(self.force_amplitude(total=total)[:, wheel], 1e-30))
+
+    def contact_loss(self) -> np.ndarray:
+        """Frequencies where the total component alone exceeds the static load (``(R,)`` bool).
+
+        The linear model assumes the wheel stays on the rail: an amplitude
+        ``2|P|`` above ``W`` means the compressive force would turn tensile.
+        """
+        return np.any(self.force_amplitude(total=True) >= self.static_load[None, :], axis=1)
+
+    def warnings(self, tolerance: float = 1e-3) -> list[str]:
+        """Where the linear model or the truncation is not to be trusted."""
+        out = []
+        bad = np.nonzero(self.truncation_change > tolerance)[0]
+        if bad.size:
+            out.append(
+                f"{self.speed:g} m/s: truncation K = {self.harmonics} not converged at {bad.size} frequencies "
+                f"(change up to {np.max(self.truncation_change[bad]):.1e} from K - {_CHECK_DROP}, e.g. "
+                f"{self.frequency_hz[bad[0]]:.1f} Hz); raise solver.harmonics"
+            )
+        loss = np.nonzero(self.contact_loss())[0]
+        if loss.size:
+            out.append(
+                f"{self.speed:g} m/s: the force amplitude exceeds the static load at {loss.size} frequencies "
+                f"(e.g. {self.frequency_hz[loss[0]]:.1f} Hz): loss of contact, the linear model does not hold"
+            )
+        return out
+
+    def to_rows(self) -> list[dict]:
+        """One row per frequency and wheel (for CSV and JSON)."""
+        rows = []
+        amp = self.force_amplitude()
+        tot = self.force_amplitude(total=True)
+        for r in range(self.frequency_hz.size):
+            for w in range(self.force.shape[1]):
+                rows.append({
+                    "speed_m_s": self.speed,
+                    "requested_hz": float(self.requested_hz[r]),
+                    "frequency_hz": float(self.frequency_hz[r]),
+                    "wavelength_m": float(self.wavelength_m[r]),
+                    "order_k": int(self.order[r]),
+                    "bays_N": int(self.bays[r]),
+                    "block_n": int(self.block[r]),
+                    "wheel": w + 1,
+                    "force_amplitude_n": float(amp[r, w]),
+                    "force_phase_rad": float(np.angle(self.force[r, w])),
+                    "force_level_db": float(20.0 * np.log10(max(amp[r, w], 1e-30))),
+                    "total_amplitude_n": float(tot[r, w]),
+                    "truncation_change": float(self.truncation_change[r]),
+                })
+        return rows
+
+    def to_dict(self) -> dict:
+        return {
+            "speed_m_s": self.speed,
+            "harmonics": self.harmonics,
+            "roughness_amplitude_m": self.amplitude,
+            "roughness_phase_rad": self.phase,
+            "warnings": self.warnings(),
+            "rows": self.to_rows(),
+        }
+
+
+def grid_frequencies(speed: float, sleeper_spacing: float, frequencies: ArrayLike,
+                     max_bays: int = 8) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Nearest grid frequencies ``(k + n/N) c/L`` with ``N <= max_bays``.
+
+    Parameters
+    ----------
+    speed : float
+        [m/s].
+    sleeper_spacing : float
+        ``L`` [m].
+    frequencies : array_like
+        Requested frequencies [Hz], positive.
+    max_bays : int
+        Largest period ``N`` [bays] allowed (1..64).
+
+    Returns
+    -------
+    frequency_hz, k, N, n : numpy.ndarray
+        Grid frequencies [Hz] and their ``k``, ``N``, ``n`` (``n/N`` in lowest terms).
+    """
+    f = np.atleast_1d(np.asarray(frequencies, dtype=float))
+    if f.size == 0 or not np.all(np.isfinite(f)) or np.any(f <= 0):
+        raise InputError("sweep frequencies must be positive finite numbers [Hz]")
+    if not isinstance(max_bays, (int, np.integer)) or not (1 <= max_bays <= 64):
+        raise InputError(f"sweep max_bays must be an integer in 1..64, got {max_bays!r}")
+    f0 = speed / sleeper_spacing
+    v = f / f0
+    # nearest n/N for every N <= max_bays; the smallest N among equally near ones
+    Ns = np.arange(1, int(max_bays) + 1)
+    num = np.rint(v[:, None] * Ns[None, :])
+    num = np.maximum(num, 1.0)  # below half a grid step: the first grid frequency of that N
+    err = np.abs(v[:, None] - num / Ns[None, :])
+    best = np.argmin(err + 1e-12 * v[:, None] * Ns[None, :], axis=1)
+    N = Ns[best]
+    tot = num[np.arange(v.size), best].astype(int)
+    g = np.gcd(tot, N)
+    tot, N = tot // g, N // g
+    k, n = np.divmod(tot, N)
+    return (k + n / N) * f0, k, N, n
+
+
+def block_coefficients(orders: np.ndarray, sigma: float, harmonics: int, amplitude: float,
+                       phase: float) -> np.ndarray:
+    """Roughness coefficients ``Z_{nk}`` [m] of block ``sigma = n/N`` for harmonics of orders `orders`.
+
+    ``z = A cos((k + n/N) beta0 x + phi)`` puts ``(A/2) e^{i phi}`` at order
+    ``k`` of block ``n`` and its conjugate at order ``-(k + 1)`` of block
+    ``N - n`` (order ``-k`` of block 0 when ``n = 0``). Both lie in the same
+    block when ``sigma`` is 0 or 1/2. The same coefficients as
+    `fourail.roughness.periodic.Harmonic.coefficients`; returns ``(len(orders), 2K+1)``.
+    """
+    orders = np.asarray(orders, dtype=int)
+    Z = np.zeros((orders.size, 2 * harmonics + 1), dtype=complex)
+    rows = np.arange(orders.size)
+    Z[rows, orders + harmonics] += 0.5 * amplitude * np.exp(1j * phase)
+    if sigma == 0.0:
+        Z[rows, -orders + harmonics] += 0.5 * amplitude * np.exp(-1j * phase)
+    elif sigma == 0.5:
+        Z[rows, -orders - 1 + harmonics] += 0.5 * amplitude * np.exp(-1j * phase)
+    return Z
+
+
+def _highest_order(k: np.ndarray, n: np.ndarray) -> int:
+    """Highest ``|order|`` a sweep needs (the conjugate image of block ``n > 0`` is at ``-(k+1)``)."""
+    return int(np.max(k + (n > 0)))
+
+
+def _check_harmonics(K: int, kmax: int, where: str) -> None:
+    """``K`` must exceed the highest order by the orders dropped in the truncation check."""
+    if kmax + _CHECK_DROP > K:
+        raise InputError(
+            f"solver.harmonics = {K} is too small for {where} "
+            f"(order {kmax}); it must be at least {kmax + _CHECK_DROP}"
+        )
+
+
+def harmonic_sweep(
+    track: Track,
+    wheels: Sequence[Wheel] | Wheel,
+    speed: float,
+    frequencies: ArrayLike,
+    *,
+    amplitude: float = 10e-6,
+    phase: float = 0.0,
+    max_bays: int = 8,
+    harmonics: int | None = None,
+    solver: "InteractionSolver | None" = None,
+    **solver_options,
+) -> HarmonicSweep:
+    """Force at the excitation frequency for harmonic roughnesses of many frequencies.
+
+    Parameters
+    ----------
+    track : Track
+    wheels : Wheel or sequence of Wheel
+    speed : float
+        Running speed [m/s].
+    frequencies : array_like
+        Excitation frequencies [Hz]; each is moved to the nearest ``(k + n/N)
+        c/L`` with ``N <= max_bays`` (see `grid_frequencies`).
+    amplitude : float
+        Roughness amplitude ``A`` [m] (default 10 um); the response is linear in it.
+    phase : float
+        Roughness phase at ``x = 0`` [rad].
+    max_bays : int
+        Largest period of the grid [bays]: the sweep needs one block per
+        distinct ``n/N`` (at most 23 for ``N <= 8``; 12 evaluated with
+        hysteretic or viscous damping).
+    harmonics : int, optional
+        Truncation ``K``; default: the highest excitation order plus
+        `TRUNCATION_MARGIN`. Must exceed every excitation order by at least 5.
+    solver : InteractionSolver, optional
+        Re-use the factorised blocks of this solver (same track, wheels, speed).
+    **solver_options
+        Passed to `InteractionSolver` (``rtol``, ``extra_segments``, ``method``).
+
+    Returns
+    -------
+    HarmonicSweep
+    """
+    from .interaction import InteractionSolver
+
+    wheels = [wheels] if isinstance(wheels, Wheel) else list(wheels)
+    speed = check_positive("motion.speed", speed, "m/s")
+    check_finite("roughness.amplitude", amplitude)
+    check_finite("roughness.phase", phase)
+    L = track.sleeper_spacing
+    fq, k, N, n = grid_frequencies(speed, L, frequencies, max_bays)
+    kmax = _highest_order(k, n)
+    if solver is not None:
+        if solver.speed != speed or solver.track != track or len(solver.wheels) != len(wheels):
+            raise InputError("solver: the solver given must be of the same track, wheels and speed as the sweep")
+        K = solver.harmonics
+    else:
+        K = kmax + TRUNCATION_MARGIN if harmonics is None else int(harmonics)
+    _check_harmonics(K, kmax, f"{np.max(fq):.1f} Hz at {speed:g} m/s")
+    if solver is None:
+        solver = InteractionSolver(track, wheels, speed, K, **solver_options)
+    check = solver.reduced(K - _CHECK_DROP)
+    M = len(solver.wheels)
+    # requested frequencies that fall on the same grid point are solved once
+    _, first, back = np.unique(np.stack([k, N, n]), axis=1, return_index=True, return_inverse=True)
+    uk, uN, un = k[first], N[first], n[first]
+    U = first.size
+    force_u = np.zeros((U, M), dtype=complex)
+    coarse_u = np.zeros((U, M), dtype=complex)
+    keys = np.round(un / uN, 12)
+    solver.prepare(np.unique(keys))  # every receptance block in one pass
+    for key in np.unique(keys):
+        idx = np.nonzero(keys == key)[0]
+        for s, KK, P_out in ((solver, K, force_u), (check, K - _CHECK_DROP, coarse_u)):
+            Z = block_coefficients(uk[idx], float(key), KK, amplitude, phase)
+            P = s.solve_block(float(key), Z)  # (R_b, M, 2KK+1)
+            P_out[idx] = P[np.arange(idx.size), :, uk[idx] + KK]
+    back = np.ravel(back)
+    force, coarse = force_u[back], coarse_u[back]
+    R = fq.size
+    axle = np.zeros((R, M), dtype=complex)
+    on_f0 = np.nonzero(n == 0)[0]
+    if on_f0.size:
+        smooth = solver.solve(None).coefficients[0]  # (M, 2K+1)
+        axle[on_f0] = smooth[:, k[on_f0] + K].T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        change = np.max(np.abs(force - coarse) / np.abs(force), axis=1)
+    change = np.where(np.isfinite(change), change, 0.0)
+    return HarmonicSweep(
+        speed=float(speed), requested_hz=np.atleast_1d(np.asarray(frequencies, dtype=float)),
+        frequency_hz=fq, order=k, bays=N, block=n, force=force, axle_part=axle,
+        truncation_change=change, amplitude=float(amplitude), phase=float(phase), harmonics=K,
+        static_load=solver.loads.copy(),
+    )
+
+
+def _sweep_task(args: tuple) -> HarmonicSweep:
+    track, wheels, speed, frequencies, options = args
+    return harmonic_sweep(track, wheels, speed, frequencies, **options)
+
+
+_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def sweep_speeds(
+    track: Track,
+    wheels: Sequence[Wheel] | Wheel,
+    speeds: ArrayLike,
+    frequencies: ArrayLike,
+    *,
+    jobs: int = 1,
+    progress: bool | Callable[[int, int], None] = False,
+    **options,
+) -> list[HarmonicSweep]:
+    """`harmonic_sweep` at several speeds, optionally in parallel processes.
+
+    Parameters
+    ----------
+    track, wheels, frequencies, **options
+        As in `harmonic_sweep` (the frequencies are the same at every speed).
+    speeds : array_like
+        Running speeds [m/s].
+    jobs : int
+        Worker processes (``concurrent.futures.ProcessPoolExecutor``, spawned
+        with one BLAS thread each); 1 runs in this process. ``0`` or a
+        negative value means one per CPU.
+    progress : bool or callable
+        ``True`` shows a progress bar (tqdm) on stderr; a callable receives
+        ``(done, total)`` after each speed.
+
+    Returns
+    -------
+    list of HarmonicSweep
+        In the order of `speeds`.
+    """
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if speeds.size == 0 or not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
+        raise InputError("sweep speeds must be positive finite numbers [m/s]")
+    wheels = [wheels] if isinstance(wheels, Wheel) else list(wheels)
+    if not isinstance(jobs, (int, np.integer)):
+        raise InputError(f"jobs must be an integer, got {jobs!r}")
+    if jobs <= 0:
+        jobs = os.cpu_count() or 1
+    jobs = int(min(jobs, speeds.size))
+    # input errors before any work starts: the slowest speed needs the highest orders
+    slow = float(np.min(speeds))
+    _, k, _, n = grid_frequencies(slow, track.sleeper_spacing, frequencies, options.get("max_bays", 8))
+    if options.get("harmonics") is not None:
+        _check_harmonics(int(options["harmonics"]), _highest_order(k, n), f"the frequencies at {slow:g} m/s")
+    tasks = [(track, wheels, float(c), frequencies, options) for c in speeds]
+    bar, report = _progress(progress, speeds.size)
+    results: list[HarmonicSweep | None] = [None] * speeds.size
+    try:
+        if jobs == 1:
+            for i, t in enumerate(tasks):
+                results[i] = _sweep_task(t)
+                report(i + 1)
+        else:
+            results = _parallel(tasks, jobs, report)
+    finally:
+        if bar is not None:
+            bar.close()
+    return results
+
+
+def _parallel(tasks: list, jobs: int, report: Callable[[int], None]) -> list:
+    import multiprocessing
+    import pickle
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    try:
+        pickle.dumps(tasks[0])
+    except Exception as exc:  # e.g. a FunctionSupport holding a lambda
+        raise InputError(f"jobs > 1 needs a track and wheels that can be pickled ({exc}); use jobs = 1") from None
+    saved = {v: os.environ.get(v) for v in _THREAD_VARIABLES}
+    os.environ.update({v: "1" for v in _THREAD_VARIABLES})  # inherited by the spawned workers
+    try:
+        ctx = multiprocessing.get_context("spawn")
+        out = [None] * len(tasks)
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+            futures = {pool.submit(_sweep_task, t): i for i, t in enumerate(tasks)}
+            for done, fut in enumerate(as_completed(futures), start=1):
+                out[futures[fut]] = fut.result()
+                report(done)
+        return out
+    finally:
+        for v, val in saved.items():
+            if val is None:
+                os.environ.pop(v, None)
+            else:
+                os.environ[v] = val
+
+
+def _progress(progress, total: int):
+    """``(bar, report)``: a tqdm bar (or None) and the callback taking the number done."""
+    if callable(progress):
+        return None, lambda done: progress(done, total)
+    if not progress:
+        return None, lambda done: None
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, unit="speed", desc="sweep", leave=False)
+
+    def report(done: int) -> None:
+        bar.update(done - bar.n)
+
+    return bar, report
+
+
+def default_frequencies(fmin: float = 50.0, fmax: float = 3000.0, points: int = 300) -> np.ndarray:
+    """Log-spaced frequencies [Hz] (the range of the paper's Fig. 9)."""
+    if not (math.isfinite(fmin) and math.isfinite(fmax) and 0 < fmin < fmax) or points < 1:
+        raise InputError(f"sweep frequencies need 0 < fmin < fmax and points >= 1, got {fmin}, {fmax}, {points}")
+    return np.geomspace(fmin, fmax, int(points))
