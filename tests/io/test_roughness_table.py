@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import fourail
+from fourail import bands as fbands
 from fourail.results import bands
 from fourail.components.hertz import (
     contact_filter_1d,
@@ -44,7 +45,7 @@ def _line_bands(profile: Profile):
     p, z = profile.line_coefficients()
     pos = p > 0
     lam = profile.period_bays_ * profile.sleeper_spacing / p[pos]
-    b, e, n = bands.band_energies(lam, 2 * np.abs(z[pos]) ** 2, "wavelength")
+    b, e, n = fbands.band_energies(lam, 2 * np.abs(z[pos]) ** 2, "wavelength")
     keep = e > 1e-20 * e.sum()
     return b[keep], e[keep], n[keep]
 

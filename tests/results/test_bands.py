@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import fourail
+from fourail import bands as fbands
 from fourail.results import bands
 from fourail.roughness.periodic import Harmonic, Profile
 from fourail.io.roughness_table import roughness_realisations
@@ -44,15 +45,15 @@ def rough(solver):
 
 def test_single_force_line_lands_in_its_band_with_its_level():
     """A 1000 N amplitude line at 100 Hz is 10 log10(1000^2/2) = 56.99 dB re 1 N in the 100 Hz band."""
-    band, energy, lines = bands.band_energies([100.0], [0.5 * 1000.0**2], "frequency")
+    band, energy, lines = fbands.band_energies([100.0], [0.5 * 1000.0**2], "frequency")
     assert band.tolist() == [20] and lines.tolist() == [1]
     assert 10 * np.log10(energy[0]) == pytest.approx(20 * np.log10(1000 / math.sqrt(2)), abs=1e-12)
-    lo, hi = bands.frequency_band_edges(20)
+    lo, hi = fbands.frequency_band_edges(20)
     assert lo == pytest.approx(89.125, rel=1e-4) and hi == pytest.approx(112.20, rel=1e-4)
     # just inside either edge: the lower edge belongs to the band, the upper one to the next
-    band, _, _ = bands.band_energies([lo * (1 + 1e-9), hi * (1 - 1e-9), hi * (1 + 1e-9)], [1, 1, 1], "frequency")
+    band, _, _ = fbands.band_energies([lo * (1 + 1e-9), hi * (1 - 1e-9), hi * (1 + 1e-9)], [1, 1, 1], "frequency")
     assert band.tolist() == [20, 21]
-    assert bands.nominal_frequency(bands.frequency_band_centre(15)) == 31.5
+    assert fbands.nominal_frequency(fbands.frequency_band_centre(15)) == 31.5
 
 
 def test_equivalent_roughness_lines_are_assigned_to_the_bands_containing_them(smooth):
@@ -219,7 +220,7 @@ def test_realisation_statistics_and_batched_solution(solver):
     # random phases change how the periodic track mixes the lines: the band levels scatter
     assert stats.std_db.max() > 0.5
     # the sleeper-passing band is set by the axle load, hardly by the roughness phases
-    assert stats.std_db[stats.frequency_hz.index(bands.frequency_band_centre(18))] < 0.2
+    assert stats.std_db[stats.frequency_hz.index(fbands.frequency_band_centre(18))] < 0.2
     d = stats.to_dict()
     assert d["realisations"] == 3 and len(d["bands"]) == len(stats.frequency_hz)
     with pytest.raises(InputError):

@@ -7,18 +7,13 @@ import math
 import numpy as np
 import pytest
 
+from fourail.bands import REFERENCE_ROUGHNESS, band_centres, band_edges, band_label, band_number, nominal_wavelength
 from fourail.roughness.spectrum import (
-    REFERENCE_ROUGHNESS,
     RoughnessSpectrum,
     analyse_profile,
     available_spectrum_presets,
-    band_centres,
-    band_edges,
-    band_label,
-    band_number,
     energy_sum,
     load_spectrum_preset,
-    nominal_wavelength,
     read_profile_csv,
     realise_profile,
     write_profile_csv,

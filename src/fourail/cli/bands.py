@@ -224,7 +224,7 @@ def _text(s: dict[str, Any], filt) -> str:
     lines.append("")
     lines.append("total effective roughness = actual (+) equivalent to the moving axle load [dB re 1 um]")
     lines.append(f"{'band [cm]':>10} {'f [Hz]':>8} {'total':>8} {'actual':>8} {'equiv.':>8}")
-    from ..roughness.spectrum import band_label
+    from ..bands import band_label
 
     for b in s["effective_roughness"]:
         lines.append(

@@ -532,7 +532,7 @@ def contact_filter_2d(
 
 
 def _band_wavenumbers(centre_wavelength: np.ndarray, points: int, half_length: float) -> list[np.ndarray]:
-    from ..roughness.spectrum import band_edges
+    from ..bands import band_edges
 
     short, long_ = band_edges(centre_wavelength)
     out = []

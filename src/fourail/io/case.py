@@ -14,9 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..components.damping import Damping
-from ..components.presets import load_preset, merge_tables, track_from_mapping, track_from_preset, wheel_from_preset
-from ..components.track import DiscreteSupport, Rail, Spring, Track
+from ..components.presets import load_preset, track_from_mapping, track_from_preset, wheel_from_preset
+from ..components.track import Track
 from ..validation import InputError, check_keys, check_positive
 from ..components.wheel import Wheel
 

@@ -35,19 +35,22 @@ import math
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numpy.typing import ArrayLike
 
-from ..roughness.spectrum import (
+from ..bands import (
+    HALF_BAND,
+    REFERENCE_FORCE,
     REFERENCE_ROUGHNESS,
-    RoughnessSpectrum,
+    band_energies,
+    containing_band_number,
     band_number,
-    nominal_wavelength,
-    plot_spectrum,
+    frequency_band_centre,
+    nominal_frequency,
 )
-from ..validation import InputError, check_finite_array, check_positive
+from ..roughness.spectrum import RoughnessSpectrum, plot_spectrum
+from ..validation import InputError, check_positive
 
 if TYPE_CHECKING:  # pragma: no cover
     from .interaction import InteractionResult
@@ -55,11 +58,6 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..solver.interaction import InteractionSolver
 
 __all__ = [
-    "REFERENCE_FORCE",
-    "frequency_band_centre",
-    "frequency_band_edges",
-    "nominal_frequency",
-    "band_energies",
     "ForceBands",
     "force_lines",
     "force_bands",
@@ -74,11 +72,7 @@ __all__ = [
     "plot_effective_roughness",
 ]
 
-#: Reference force of the dB levels [N].
-REFERENCE_FORCE = 1.0
 
-_HALF_BAND = 10.0 ** (1.0 / 20.0)
-Axis = Literal["frequency", "wavelength"]
 
 
 # ---------------------------------------------------------------------------
@@ -86,85 +80,14 @@ Axis = Literal["frequency", "wavelength"]
 # ---------------------------------------------------------------------------
 
 
-def frequency_band_centre(n: ArrayLike) -> float | np.ndarray:
-    """Exact centre ``10^(n/10)`` [Hz] of frequency band number ``n`` (1 kHz: ``n = 30``)."""
-    c = 10.0 ** (np.asarray(n, dtype=float) / 10.0)
-    return float(c) if c.ndim == 0 else c
 
 
-def frequency_band_edges(n: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
-    """Edges ``(lower, upper)`` [Hz] of frequency band number ``n`` (IEC 61260-1, base 10)."""
-    c = np.asarray(frequency_band_centre(n))
-    lo, hi = c / _HALF_BAND, c * _HALF_BAND
-    if c.ndim == 0:
-        return float(lo), float(hi)
-    return lo, hi
 
 
-def nominal_frequency(frequency_hz: ArrayLike) -> float | np.ndarray:
-    """Nominal (R10 preferred-number) centre [Hz] of the band centred on ``frequency_hz``.
-
-    E.g. ``10^1.5 = 31.62`` Hz gives 31.5 Hz and ``10^3.2 = 1585`` Hz gives
-    1600 Hz. The exact centre must be within 3 % of ``frequency_hz``.
-    """
-    # The base-10 series and its R10 labels are the same for Hz as for m.
-    return nominal_wavelength(frequency_hz)
 
 
-def _band_numbers(values: np.ndarray, axis: Axis) -> np.ndarray:
-    with np.errstate(divide="ignore"):
-        d = 10.0 * np.log10(values)
-    if axis == "frequency":
-        return np.floor(d + 0.5).astype(int)  # lower <= f < upper
-    return np.ceil(d - 0.5).astype(int)  # short < lambda <= long
 
 
-def band_energies(
-    values: ArrayLike, mean_square: ArrayLike, axis: Axis
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Energy sum of discrete lines in 1/3-octave bands.
-
-    Parameters
-    ----------
-    values : array_like
-        Line frequencies [Hz] (``axis="frequency"``) or wavelengths [m]
-        (``axis="wavelength"``), > 0.
-    mean_square : array_like
-        Mean square of each line (any unit; e.g. N^2 or m^2), >= 0.
-    axis : {"frequency", "wavelength"}
-        Which band series and which edge rule (see the module notes).
-
-    Returns
-    -------
-    band : ndarray of int
-        Band numbers ``n`` (centre ``10^(n/10)`` Hz or m) of every band that
-        holds at least one line, ascending in frequency or long to short in
-        wavelength.
-    energy : ndarray
-        Sum of ``mean_square`` of the lines in each band.
-    lines : ndarray of int
-        Number of lines in each band.
-    """
-    if axis not in ("frequency", "wavelength"):
-        raise InputError(f"axis must be 'frequency' or 'wavelength', got {axis!r}")
-    v = np.ravel(check_finite_array("values", values))
-    ms = np.ravel(check_finite_array("mean_square", mean_square))
-    if v.shape != ms.shape:
-        raise InputError(f"values and mean_square must have the same length, got {v.size} and {ms.size}")
-    if np.any(v <= 0):
-        raise InputError("line frequencies/wavelengths must be > 0")
-    if np.any(ms < 0):
-        raise InputError("mean squares must be >= 0")
-    if v.size == 0:
-        empty = np.zeros(0)
-        return empty.astype(int), empty, empty.astype(int)
-    n = _band_numbers(v, axis)
-    band, inv = np.unique(n, return_inverse=True)
-    energy = np.bincount(inv, weights=ms, minlength=band.size)
-    lines = np.bincount(inv, minlength=band.size)
-    if axis == "wavelength":
-        band, energy, lines = band[::-1], energy[::-1], lines[::-1]
-    return band, energy, lines
 
 
 def _db(energy: np.ndarray, reference: float) -> np.ndarray:
@@ -322,7 +245,7 @@ def force_bands(
     centre = np.asarray(frequency_band_centre(band), dtype=float).reshape(-1)
     keep = energy > 0.0  # e.g. the n = 0 block of a solution without axle load
     if complete:
-        keep &= centre * _HALF_BAND <= _top_frequency(result) * (1.0 + 1e-12)
+        keep &= centre * HALF_BAND <= _top_frequency(result) * (1.0 + 1e-12)
     if fmin is not None:
         keep &= centre >= check_positive("fmin", fmin, "Hz") * (1.0 - 1e-12)
     if fmax is not None:
@@ -573,7 +496,7 @@ class EffectiveRoughness:
 
     def level_at(self, wavelength: float, part: str = "total") -> float:
         """Level [dB re 1 um] of the band containing ``wavelength`` [m] (``part``: total/actual/equivalent)."""
-        n = int(_band_numbers(np.array([check_positive("wavelength", wavelength, "m")]), "wavelength")[0])
+        n = int(containing_band_number(np.array([check_positive("wavelength", wavelength, "m")]), "wavelength")[0])
         levels = {"total": self.level_db, "actual": self.actual_db, "equivalent": self.equivalent_db}
         if part not in levels:
             raise InputError(f"part must be 'total', 'actual' or 'equivalent', got {part!r}")
@@ -719,7 +642,7 @@ def effective_roughness(
     rows = []
     for b in bands:
         centre = 10.0 ** (b / 10.0)
-        short_edge = centre / _HALF_BAND
+        short_edge = centre / HALF_BAND
         if complete and short_edge < limit * (1.0 - 1e-12):
             continue
         if longest is not None and centre > check_positive("longest", longest, "m") * (1.0 + 1e-12):

@@ -6,7 +6,7 @@ metres); `RoughnessSpectrum` holds levels in 1/3-octave wavelength bands
 (dB re 1 um) and `realise_profile` draws a random periodic profile from one.
 """
 
-from .periodic import Harmonic, HarmonicSum, Profile, Roughness, Smooth, decompose_wavelength
+from .periodic import Coefficients, Harmonic, HarmonicSum, Profile, Roughness, Smooth, decompose_wavelength
 from .spectrum import (
     REFERENCE_ROUGHNESS,
     RoughnessSpectrum,
@@ -23,6 +23,7 @@ __all__ = [
     "Harmonic",
     "HarmonicSum",
     "Profile",
+    "Coefficients",
     "decompose_wavelength",
     "REFERENCE_ROUGHNESS",
     "RoughnessSpectrum",

@@ -25,8 +25,11 @@ __all__ = [
     "Harmonic",
     "HarmonicSum",
     "Profile",
+    "Coefficients",
     "decompose_wavelength",
     "Roughness",
+    "WAVELENGTH_RTOL",
+    "MAX_PERIOD_BAYS",
 ]
 
 #: Default relative tolerance of the rational approximation of L/lambda.
@@ -298,3 +301,108 @@ class Profile(Roughness):
         x = np.asarray(x, dtype=float)
         ph = np.exp(2j * math.pi * np.multiply.outer(x, p) / P)
         return np.real(ph @ Zp)
+
+
+class Coefficients(Roughness):
+    """A roughness given directly by its coefficients ``Z[n, k + K]`` [m] (paper Eqs. 6-7).
+
+    Used to feed an excitation that is not a profile of its own (the
+    equivalent roughness of paper Eq. 33, the harmonics of a quasi-static
+    deflection, a sweep's unit harmonic) through the solver's roughness input.
+
+    Parameters
+    ----------
+    values : array_like
+        Complex ``(N, 2K+1)`` array: row ``n`` holds the wavenumbers
+        ``(k + n/N) beta0`` for ``k = -K .. K``.
+    sleeper_spacing : float, optional
+        ``L`` [m] the coefficients refer to; needed only to evaluate ``z(x)``
+        and checked against the track where given.
+
+    Notes
+    -----
+    A solver with more harmonics than ``K`` gets the array padded with zeros
+    (exact); one with fewer gets it truncated only if the dropped
+    coefficients are all zero, otherwise an `InputError` says which
+    ``solver.harmonics`` is needed.
+    """
+
+    def __init__(self, values: ArrayLike, sleeper_spacing: float | None = None) -> None:
+        Z = np.array(values, dtype=complex)
+        if Z.ndim != 2 or Z.shape[0] < 1 or Z.shape[1] % 2 != 1:
+            raise InputError(
+                f"roughness coefficients must be an (N, 2K+1) array, got shape {Z.shape}"
+            )
+        if not np.all(np.isfinite(Z)):
+            raise InputError("roughness coefficients must all be finite")
+        if sleeper_spacing is not None:
+            sleeper_spacing = check_positive("track.sleeper_spacing", sleeper_spacing, "m")
+        Z.setflags(write=False)
+        self._Z = Z
+        self.sleeper_spacing = sleeper_spacing
+
+    @property
+    def values(self) -> np.ndarray:
+        """The coefficient array ``Z[n, k + K]`` [m] (read-only)."""
+        return self._Z
+
+    @property
+    def harmonics(self) -> int:
+        """``K`` of the array."""
+        return (self._Z.shape[1] - 1) // 2
+
+    def __repr__(self) -> str:
+        N, cols = self._Z.shape
+        return f"Coefficients(N={N}, K={(cols - 1) // 2}, max|Z|={float(np.abs(self._Z).max()):.3g} m)"
+
+    def __eq__(self, other: object) -> bool:
+        return (
+            isinstance(other, Coefficients)
+            and self.sleeper_spacing == other.sleeper_spacing
+            and self._Z.shape == other._Z.shape
+            and bool(np.array_equal(self._Z, other._Z))
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def _check_spacing(self, sleeper_spacing: float) -> None:
+        if self.sleeper_spacing is not None and not math.isclose(
+            sleeper_spacing, self.sleeper_spacing, rel_tol=1e-12
+        ):
+            raise InputError(
+                f"roughness coefficients refer to L = {self.sleeper_spacing:g} m, track has {sleeper_spacing:g} m"
+            )
+
+    def period_bays(self, sleeper_spacing: float) -> int:
+        self._check_spacing(sleeper_spacing)
+        return int(self._Z.shape[0])
+
+    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
+        self._check_spacing(sleeper_spacing)
+        K = self.harmonics
+        if harmonics == K:
+            return self._Z
+        if harmonics > K:
+            Z = np.zeros((self._Z.shape[0], 2 * harmonics + 1), dtype=complex)
+            Z[:, harmonics - K : harmonics + K + 1] = self._Z
+            return Z
+        dropped = np.concatenate([self._Z[:, : K - harmonics], self._Z[:, K + harmonics + 1 :]], axis=1)
+        if np.any(dropped != 0):
+            k = np.nonzero(np.any(dropped != 0, axis=0))[0]
+            need = int(np.max(np.abs(np.concatenate([np.arange(-K, -harmonics), np.arange(harmonics + 1, K + 1)])[k])))
+            raise InputError(
+                f"roughness coefficients reach order |k| = {need} > solver.harmonics = {harmonics}; raise it"
+            )
+        return self._Z[:, K - harmonics : K + harmonics + 1]
+
+    def __call__(self, x: ArrayLike) -> np.ndarray:
+        """The profile ``z(x)`` [m] of Eq. (6) (real part; needs ``sleeper_spacing``)."""
+        if self.sleeper_spacing is None:
+            raise InputError("roughness coefficients need sleeper_spacing to be evaluated as a profile z(x)")
+        N, _ = self._Z.shape
+        K = self.harmonics
+        beta0 = 2.0 * math.pi / self.sleeper_spacing
+        wn = (np.arange(-K, K + 1)[None, :] + np.arange(N)[:, None] / N) * beta0
+        x = np.asarray(x, dtype=float)
+        ph = np.exp(1j * np.multiply.outer(x, wn.ravel()))
+        return np.real(ph @ self._Z.ravel())

@@ -24,7 +24,6 @@ import io
 import math
 import os
 from dataclasses import dataclass
-from decimal import Decimal
 from functools import lru_cache
 from importlib import resources
 from typing import Any, Iterable
@@ -32,17 +31,20 @@ from typing import Any, Iterable
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..bands import (
+    HALF_BAND,
+    REFERENCE_ROUGHNESS,
+    SNAP_RTOL,
+    band_edges,
+    band_label,
+    band_name,
+    check_wavelengths,
+)
 from ..validation import InputError, check_finite_array, check_positive
 
 __all__ = [
     "REFERENCE_ROUGHNESS",
     "RoughnessSpectrum",
-    "band_number",
-    "band_centre",
-    "band_centres",
-    "band_edges",
-    "nominal_wavelength",
-    "band_label",
     "energy_sum",
     "load_spectrum_preset",
     "available_spectrum_presets",
@@ -52,133 +54,6 @@ __all__ = [
     "write_profile_csv",
     "plot_spectrum",
 ]
-
-#: Reference roughness ``z0`` of the dB levels [m].
-REFERENCE_ROUGHNESS = 1e-6
-
-_R10 = ("1", "1.25", "1.6", "2", "2.5", "3.15", "4", "5", "6.3", "8")
-# Nominal R10 values differ from the exact base-10 centres by < 1 %; 3 % still
-# lies far inside a band (edges at +-12.2 %), so the match is unambiguous.
-_SNAP_RTOL = 0.03
-_HALF_BAND = 10.0 ** (1.0 / 20.0)
-
-
-# ---------------------------------------------------------------------------
-# Bands
-# ---------------------------------------------------------------------------
-
-
-def _band_number_or_none(wavelength: np.ndarray) -> np.ndarray:
-    """Band numbers ``n`` as float array, NaN where not within 3 % of a centre."""
-    n = np.rint(10.0 * np.log10(wavelength))
-    near = np.abs(wavelength / 10.0 ** (n / 10.0) - 1.0) <= _SNAP_RTOL
-    return np.where(near, n, np.nan)
-
-
-def _positive_wavelengths(name: str, wavelength: ArrayLike) -> np.ndarray:
-    lam = check_finite_array(name, wavelength)
-    if np.any(lam <= 0):
-        raise InputError(f"{name} must be > 0 m, got {wavelength!r}")
-    return lam
-
-
-def band_number(wavelength: ArrayLike) -> int | np.ndarray:
-    """Number ``n`` of the 1/3-octave band centred on ``wavelength`` [m].
-
-    The exact centre is ``10^(n/10)`` m; nominal values (e.g. 0.315 cm =
-    0.00315 m for ``n = -25``) are accepted within 3 %.
-
-    Raises
-    ------
-    InputError
-        If a wavelength is not within 3 % of a base-10 band centre.
-    """
-    lam = _positive_wavelengths("wavelength", wavelength)
-    n = _band_number_or_none(lam)
-    if np.any(np.isnan(n)):
-        bad = lam[np.isnan(n)].ravel()[0]
-        raise InputError(
-            f"wavelength {bad:g} m is not a 1/3-octave band centre 10^(n/10) m "
-            "(nor its nominal value within 3 %)"
-        )
-    out = n.astype(int)
-    return int(out) if out.ndim == 0 else out
-
-
-def band_centre(n: ArrayLike) -> float | np.ndarray:
-    """Exact centre wavelength ``10^(n/10)`` [m] of band number ``n``."""
-    c = 10.0 ** (np.asarray(n, dtype=float) / 10.0)
-    return float(c) if c.ndim == 0 else c
-
-
-def band_centres(longest: float = 0.4, shortest: float = 0.00315) -> tuple[float, ...]:
-    """Exact base-10 band centres [m] from ``longest`` to ``shortest`` (inclusive).
-
-    Both limits are band centres (exact or nominal, in m); the default is the
-    EN 15610 / ISO 3095 range 40 cm ... 0.315 cm (22 bands).
-    """
-    n_long = band_number(check_positive("longest", longest, "m"))
-    n_short = band_number(check_positive("shortest", shortest, "m"))
-    if n_short > n_long:
-        raise InputError(f"shortest ({shortest!r} m) must not exceed longest ({longest!r} m)")
-    return tuple(float(10.0 ** (n / 10.0)) for n in range(n_long, n_short - 1, -1))
-
-
-def band_edges(wavelength: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
-    """Edges ``(short, long)`` [m] of the 1/3-octave bands centred on ``wavelength`` [m].
-
-    ``short = c 10^(-1/20)``, ``long = c 10^(+1/20)``, where ``c`` is the exact
-    base-10 centre ``10^(n/10)`` when ``wavelength`` is within 3 % of one
-    (so nominal labels give the exact IEC 61260-1 edges) and ``wavelength``
-    itself otherwise.
-    """
-    lam = _positive_wavelengths("wavelength", wavelength)
-    n = _band_number_or_none(lam)
-    c = np.where(np.isnan(n), lam, 10.0 ** (np.nan_to_num(n) / 10.0))
-    short, long_ = c / _HALF_BAND, c * _HALF_BAND
-    if c.ndim == 0:
-        return float(short), float(long_)
-    return short, long_
-
-
-def _nominal_decimal(n: int) -> Decimal:
-    """Nominal wavelength of band ``n`` in m as an exact decimal."""
-    q, r = divmod(n, 10)
-    return Decimal(_R10[r]).scaleb(q)
-
-
-def nominal_wavelength(wavelength: ArrayLike) -> float | np.ndarray:
-    """Nominal (R10 preferred-number) wavelength [m] of the band containing ``wavelength``.
-
-    E.g. ``10^(-2.5) = 0.0031623`` m gives 0.00315 m.
-    """
-    n = np.atleast_1d(band_number(wavelength))
-    out = np.array([float(_nominal_decimal(int(v))) for v in n.ravel()]).reshape(n.shape)
-    return float(out[0]) if np.ndim(wavelength) == 0 else out
-
-
-def band_label(wavelength: float, unit: str = "cm") -> str:
-    """Nominal label of the band centred on ``wavelength`` [m], in ``unit`` ("m", "cm" or "mm").
-
-    As in EN 15610: ``band_label(0.398)`` is ``"40"`` and
-    ``band_label(0.00316)`` is ``"0.315"`` (cm).
-    """
-    scale = {"m": 0, "cm": 2, "mm": 3}
-    if unit not in scale:
-        raise InputError(f"unit must be one of 'm', 'cm', 'mm', got {unit!r}")
-    n = band_number(wavelength)
-    if not isinstance(n, int):
-        raise InputError("band_label takes a single wavelength")
-    d = _nominal_decimal(n).scaleb(scale[unit]).normalize()
-    return format(d, "f")
-
-
-def _band_name(wavelength: float) -> str:
-    """``"31.5 cm"`` for a standard band, ``"0.3 m"``-style otherwise (for messages)."""
-    try:
-        return f"{band_label(wavelength)} cm"
-    except InputError:
-        return f"{wavelength:g} m"
 
 
 # ---------------------------------------------------------------------------
@@ -295,7 +170,7 @@ class RoughnessSpectrum:
             if target.size == 0:
                 raise InputError("spectrum spans no exact band centre; give wavelength_m")
         else:
-            target = np.sort(np.atleast_1d(_positive_wavelengths("wavelength_m", wavelength_m)))[::-1]
+            target = np.sort(np.atleast_1d(check_wavelengths("wavelength_m", wavelength_m)))[::-1]
         tol = 1e-9
         if target[0] > lam[0] * (1 + tol) or target[-1] < lam[-1] * (1 - tol):
             raise InputError(
@@ -401,7 +276,7 @@ def energy_sum(*spectra: RoughnessSpectrum, source: str | None = None) -> Roughn
         other = np.asarray(s.wavelength_m)
         rel = np.abs(lam[:, None] / other[None, :] - 1.0)
         j = np.argmin(rel, axis=1)
-        match = rel[np.arange(lam.size), j] <= _SNAP_RTOL
+        match = rel[np.arange(lam.size), j] <= SNAP_RTOL
         keep &= match
         energy = energy + np.where(match, 10.0 ** (np.asarray(s.level_db)[j] / 10.0), 0.0)
     if not keep.any():
@@ -545,13 +420,13 @@ def realise_profile(
     for lam, m_all in zip(spectrum.wavelength_m, all_lines):
         if m_all.size == 0:
             raise InputError(
-                f"the {_band_name(lam)} band contains no wavelength P/m of the period "
+                f"the {band_name(lam)} band contains no wavelength P/m of the period "
                 f"P = {p:g} m: lengthen the period (more bays)"
             )
     m_needed = max(int(m_all.max()) for m_all in all_lines)
     if m_needed > n_lines:
         raise InputError(
-            f"n_samples = {n} is too coarse for the {_band_name(spectrum.wavelength_m[-1])} band "
+            f"n_samples = {n} is too coarse for the {band_name(spectrum.wavelength_m[-1])} band "
             f"(Nyquist): its lines need n_samples >= {2 * (m_needed + 1)}"
         )
     amp = np.zeros(n // 2 + 1)
@@ -638,12 +513,12 @@ def analyse_profile(
     n_lines = n // 2 - (1 if n % 2 == 0 else 0)
     nyquist = p / (n / 2.0)
     if band_wavelengths is None:
-        n_hi = math.floor(10.0 * math.log10(p * _HALF_BAND) + 1e-9)
-        n_lo = math.ceil(10.0 * math.log10(nyquist * _HALF_BAND) - 1e-9)
+        n_hi = math.floor(10.0 * math.log10(p * HALF_BAND) + 1e-9)
+        n_lo = math.ceil(10.0 * math.log10(nyquist * HALF_BAND) - 1e-9)
         centres = 10.0 ** (np.arange(n_hi, n_lo - 1, -1) / 10.0)
         explicit = False
     else:
-        centres = np.sort(np.atleast_1d(_positive_wavelengths("band_wavelengths", band_wavelengths)))[::-1]
+        centres = np.sort(np.atleast_1d(check_wavelengths("band_wavelengths", band_wavelengths)))[::-1]
         explicit = True
     if centres.size == 0:
         raise InputError(f"the profile (P = {p:g} m, {n} samples) resolves no complete 1/3-octave band")
@@ -655,15 +530,15 @@ def analyse_profile(
     for c, lo, m in zip(centres, short, lines):
         if m.size == 0:
             if explicit:
-                raise InputError(f"the {_band_name(c)} band holds no line P/m of the period P = {p:g} m")
+                raise InputError(f"the {band_name(c)} band holds no line P/m of the period P = {p:g} m")
             continue
         if explicit and lo < nyquist * (1 - 1e-12):
-            raise InputError(f"the {_band_name(c)} band reaches beyond the Nyquist wavelength {nyquist:g} m")
+            raise InputError(f"the {band_name(c)} band reaches beyond the Nyquist wavelength {nyquist:g} m")
         e = float(ms[m].sum())
         if not explicit and e <= 1e-20 * total:
             continue
         if e <= 0.0:
-            raise InputError(f"the {_band_name(c)} band carries no energy (level -inf dB)")
+            raise InputError(f"the {band_name(c)} band carries no energy (level -inf dB)")
         keep_w.append(float(c))
         keep_l.append(10.0 * math.log10(e / REFERENCE_ROUGHNESS**2))
     if not keep_w:

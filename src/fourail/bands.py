@@ -1,0 +1,303 @@
+"""One-third-octave band arithmetic (frequency and wavelength), dB levels and their references.
+
+Conventions
+-----------
+* Bands follow the IEC 61260-1 base-10 series. Frequency band ``n`` has the
+  exact centre ``10^(n/10)`` Hz (1 kHz is ``n = 30``) and the edges
+  ``10^((n -+ 1/2)/10)`` Hz; a line at ``f`` belongs to the band with
+  ``lower <= f < upper``.
+* Applied to wavelength (EN 15610, ISO 3095): band ``n`` has the exact centre
+  ``lambda_n = 10^(n/10)`` m and the edges ``lambda_n 10^(-1/20)`` (short) and
+  ``lambda_n 10^(+1/20)`` (long); a wavelength belongs to the band with
+  ``short < lambda <= long``. Nominal labels are the R10 preferred numbers
+  (40 cm is band ``n = -4``, 0.315 cm is ``n = -25``).
+* Levels are dB of the mean square (rms) re a reference: ``L = 10
+  log10(x_rms^2 / x_ref^2)`` with 1 N for forces, 1 um for roughness,
+  1e-9 m/s for velocity and 1e-6 m/s^2 for acceleration (ISO 1683). A
+  harmonic of single-sided amplitude ``A`` has ``x_rms^2 = A^2 / 2``.
+"""
+
+from __future__ import annotations
+
+from decimal import Decimal
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .validation import InputError, check_finite_array, check_positive
+
+__all__ = [
+    "REFERENCE_FORCE",
+    "REFERENCE_ROUGHNESS",
+    "REFERENCE_VELOCITY",
+    "REFERENCE_ACCELERATION",
+    "level_db",
+    "frequency_band_centre",
+    "frequency_band_edges",
+    "nominal_frequency",
+    "band_energies",
+    "containing_band_number",
+    "band_number",
+    "band_centre",
+    "band_centres",
+    "band_edges",
+    "nominal_wavelength",
+    "band_label",
+    "band_name",
+    "check_wavelengths",
+    "HALF_BAND",
+    "SNAP_RTOL",
+]
+
+#: Reference force of the dB levels [N].
+REFERENCE_FORCE = 1.0
+#: Reference roughness ``z0`` of the dB levels [m].
+REFERENCE_ROUGHNESS = 1e-6
+#: Reference velocity of vibration levels [m/s] (ISO 1683).
+REFERENCE_VELOCITY = 1e-9
+#: Reference acceleration of vibration levels [m/s^2] (ISO 1683).
+REFERENCE_ACCELERATION = 1e-6
+
+#: Ratio of a band's upper edge to its centre, ``10^(1/20)`` (IEC 61260-1, base 10).
+HALF_BAND = 10.0 ** (1.0 / 20.0)
+Axis = Literal["frequency", "wavelength"]
+
+
+def level_db(mean_square: ArrayLike, reference: float) -> float | np.ndarray:
+    """Level ``10 log10(mean_square / reference^2)`` [dB] of a mean square.
+
+    Parameters
+    ----------
+    mean_square : array_like
+        Mean square ``x_rms^2`` (e.g. N^2 or m^2), >= 0; 0 gives ``-inf``.
+    reference : float
+        Reference value ``x_ref`` in the unit of ``x`` (e.g. `REFERENCE_FORCE`).
+
+    Returns
+    -------
+    float or ndarray
+        The level [dB re ``reference``].
+    """
+    with np.errstate(divide="ignore"):
+        out = 10.0 * np.log10(np.asarray(mean_square, dtype=float) / float(reference) ** 2)
+    return float(out) if out.ndim == 0 else out
+
+
+# ---------------------------------------------------------------------------
+# Frequency bands
+# ---------------------------------------------------------------------------
+
+
+def frequency_band_centre(n: ArrayLike) -> float | np.ndarray:
+    """Exact centre ``10^(n/10)`` [Hz] of frequency band number ``n`` (1 kHz: ``n = 30``)."""
+    c = 10.0 ** (np.asarray(n, dtype=float) / 10.0)
+    return float(c) if c.ndim == 0 else c
+
+def frequency_band_edges(n: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
+    """Edges ``(lower, upper)`` [Hz] of frequency band number ``n`` (IEC 61260-1, base 10)."""
+    c = np.asarray(frequency_band_centre(n))
+    lo, hi = c / HALF_BAND, c * HALF_BAND
+    if c.ndim == 0:
+        return float(lo), float(hi)
+    return lo, hi
+
+def nominal_frequency(frequency_hz: ArrayLike) -> float | np.ndarray:
+    """Nominal (R10 preferred-number) centre [Hz] of the band centred on ``frequency_hz``.
+
+    E.g. ``10^1.5 = 31.62`` Hz gives 31.5 Hz and ``10^3.2 = 1585`` Hz gives
+    1600 Hz. The exact centre must be within 3 % of ``frequency_hz``.
+    """
+    # The base-10 series and its R10 labels are the same for Hz as for m.
+    return nominal_wavelength(frequency_hz)
+
+def containing_band_number(values: np.ndarray, axis: Axis) -> np.ndarray:
+    """Numbers ``n`` of the bands that contain ``values`` (see the module notes for the edge rules).
+
+    Parameters
+    ----------
+    values : ndarray
+        Frequencies [Hz] or wavelengths [m], > 0.
+    axis : {"frequency", "wavelength"}
+        Which edge rule: ``lower <= f < upper`` or ``short < lambda <= long``.
+
+    Returns
+    -------
+    ndarray of int
+    """
+    with np.errstate(divide="ignore"):
+        d = 10.0 * np.log10(values)
+    if axis == "frequency":
+        return np.floor(d + 0.5).astype(int)  # lower <= f < upper
+    return np.ceil(d - 0.5).astype(int)  # short < lambda <= long
+
+def band_energies(
+    values: ArrayLike, mean_square: ArrayLike, axis: Axis
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Energy sum of discrete lines in 1/3-octave bands.
+
+    Parameters
+    ----------
+    values : array_like
+        Line frequencies [Hz] (``axis="frequency"``) or wavelengths [m]
+        (``axis="wavelength"``), > 0.
+    mean_square : array_like
+        Mean square of each line (any unit; e.g. N^2 or m^2), >= 0.
+    axis : {"frequency", "wavelength"}
+        Which band series and which edge rule (see the module notes).
+
+    Returns
+    -------
+    band : ndarray of int
+        Band numbers ``n`` (centre ``10^(n/10)`` Hz or m) of every band that
+        holds at least one line, ascending in frequency or long to short in
+        wavelength.
+    energy : ndarray
+        Sum of ``mean_square`` of the lines in each band.
+    lines : ndarray of int
+        Number of lines in each band.
+    """
+    if axis not in ("frequency", "wavelength"):
+        raise InputError(f"axis must be 'frequency' or 'wavelength', got {axis!r}")
+    v = np.ravel(check_finite_array("values", values))
+    ms = np.ravel(check_finite_array("mean_square", mean_square))
+    if v.shape != ms.shape:
+        raise InputError(f"values and mean_square must have the same length, got {v.size} and {ms.size}")
+    if np.any(v <= 0):
+        raise InputError("line frequencies/wavelengths must be > 0")
+    if np.any(ms < 0):
+        raise InputError("mean squares must be >= 0")
+    if v.size == 0:
+        empty = np.zeros(0)
+        return empty.astype(int), empty, empty.astype(int)
+    n = containing_band_number(v, axis)
+    band, inv = np.unique(n, return_inverse=True)
+    energy = np.bincount(inv, weights=ms, minlength=band.size)
+    lines = np.bincount(inv, minlength=band.size)
+    if axis == "wavelength":
+        band, energy, lines = band[::-1], energy[::-1], lines[::-1]
+    return band, energy, lines
+
+
+# ---------------------------------------------------------------------------
+# Wavelength bands
+# ---------------------------------------------------------------------------
+
+#: R10 preferred numbers of the nominal band labels.
+_R10 = ("1", "1.25", "1.6", "2", "2.5", "3.15", "4", "5", "6.3", "8")
+
+SNAP_RTOL = 0.03
+
+def _band_number_or_none(wavelength: np.ndarray) -> np.ndarray:
+    """Band numbers ``n`` as float array, NaN where not within 3 % of a centre."""
+    n = np.rint(10.0 * np.log10(wavelength))
+    near = np.abs(wavelength / 10.0 ** (n / 10.0) - 1.0) <= SNAP_RTOL
+    return np.where(near, n, np.nan)
+
+def check_wavelengths(name: str, wavelength: ArrayLike) -> np.ndarray:
+    """Wavelengths [m] as a float array; `InputError` naming ``name`` unless all finite and > 0."""
+    lam = check_finite_array(name, wavelength)
+    if np.any(lam <= 0):
+        raise InputError(f"{name} must be > 0 m, got {wavelength!r}")
+    return lam
+
+def band_number(wavelength: ArrayLike) -> int | np.ndarray:
+    """Number ``n`` of the 1/3-octave band centred on ``wavelength`` [m].
+
+    The exact centre is ``10^(n/10)`` m; nominal values (e.g. 0.315 cm =
+    0.00315 m for ``n = -25``) are accepted within 3 %.
+
+    Raises
+    ------
+    InputError
+        If a wavelength is not within 3 % of a base-10 band centre.
+    """
+    lam = check_wavelengths("wavelength", wavelength)
+    n = _band_number_or_none(lam)
+    if np.any(np.isnan(n)):
+        bad = lam[np.isnan(n)].ravel()[0]
+        raise InputError(
+            f"wavelength {bad:g} m is not a 1/3-octave band centre 10^(n/10) m "
+            "(nor its nominal value within 3 %)"
+        )
+    out = n.astype(int)
+    return int(out) if out.ndim == 0 else out
+
+def band_centre(n: ArrayLike) -> float | np.ndarray:
+    """Exact centre wavelength ``10^(n/10)`` [m] of band number ``n``."""
+    c = 10.0 ** (np.asarray(n, dtype=float) / 10.0)
+    return float(c) if c.ndim == 0 else c
+
+def band_centres(longest: float = 0.4, shortest: float = 0.00315) -> tuple[float, ...]:
+    """Exact base-10 band centres [m] from ``longest`` to ``shortest`` (inclusive).
+
+    Both limits are band centres (exact or nominal, in m); the default is the
+    EN 15610 / ISO 3095 range 40 cm ... 0.315 cm (22 bands).
+    """
+    n_long = band_number(check_positive("longest", longest, "m"))
+    n_short = band_number(check_positive("shortest", shortest, "m"))
+    if n_short > n_long:
+        raise InputError(f"shortest ({shortest!r} m) must not exceed longest ({longest!r} m)")
+    return tuple(float(10.0 ** (n / 10.0)) for n in range(n_long, n_short - 1, -1))
+
+def band_edges(wavelength: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
+    """Edges ``(short, long)`` [m] of the 1/3-octave bands centred on ``wavelength`` [m].
+
+    ``short = c 10^(-1/20)``, ``long = c 10^(+1/20)``, where ``c`` is the exact
+    base-10 centre ``10^(n/10)`` when ``wavelength`` is within 3 % of one
+    (so nominal labels give the exact IEC 61260-1 edges) and ``wavelength``
+    itself otherwise.
+    """
+    lam = check_wavelengths("wavelength", wavelength)
+    n = _band_number_or_none(lam)
+    c = np.where(np.isnan(n), lam, 10.0 ** (np.nan_to_num(n) / 10.0))
+    short, long_ = c / HALF_BAND, c * HALF_BAND
+    if c.ndim == 0:
+        return float(short), float(long_)
+    return short, long_
+
+def _nominal_decimal(n: int) -> Decimal:
+    """Nominal wavelength of band ``n`` in m as an exact decimal."""
+    q, r = divmod(n, 10)
+    return Decimal(_R10[r]).scaleb(q)
+
+def nominal_wavelength(wavelength: ArrayLike) -> float | np.ndarray:
+    """Nominal (R10 preferred-number) wavelength [m] of the band containing ``wavelength``.
+
+    E.g. ``10^(-2.5) = 0.0031623`` m gives 0.00315 m.
+    """
+    n = np.atleast_1d(band_number(wavelength))
+    out = np.array([float(_nominal_decimal(int(v))) for v in n.ravel()]).reshape(n.shape)
+    return float(out[0]) if np.ndim(wavelength) == 0 else out
+
+def band_label(wavelength: float, unit: str = "cm") -> str:
+    """Nominal label of the band centred on ``wavelength`` [m], in ``unit`` ("m", "cm" or "mm").
+
+    As in EN 15610: ``band_label(0.398)`` is ``"40"`` and
+    ``band_label(0.00316)`` is ``"0.315"`` (cm).
+    """
+    scale = {"m": 0, "cm": 2, "mm": 3}
+    if unit not in scale:
+        raise InputError(f"unit must be one of 'm', 'cm', 'mm', got {unit!r}")
+    n = band_number(wavelength)
+    if not isinstance(n, int):
+        raise InputError("band_label takes a single wavelength")
+    d = _nominal_decimal(n).scaleb(scale[unit]).normalize()
+    return format(d, "f")
+
+def band_name(wavelength: float) -> str:
+    """``"31.5 cm"`` for a standard band, ``"0.3 m"``-style otherwise (for messages).
+
+    Parameters
+    ----------
+    wavelength : float
+        Band centre [m].
+
+    Returns
+    -------
+    str
+    """
+    try:
+        return f"{band_label(wavelength)} cm"
+    except InputError:
+        return f"{wavelength:g} m"

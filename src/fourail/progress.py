@@ -1,0 +1,119 @@
+"""The one progress display of fourail: a bar on a terminal, a line per 10 % otherwise.
+
+Long library calls take ``progress=`` (``False``, ``True`` or a callable) and
+turn it into a callback with `progress_callback`; the command line passes
+``True`` on anything that may take more than a couple of seconds. The display
+writes to standard error only, never to standard output (which may carry
+JSON).
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+from typing import Any, TextIO
+
+__all__ = ["ProgressBar", "progress_callback"]
+
+
+class ProgressBar:
+    """Progress of ``total`` units of work, shown on ``stream`` (standard error by default).
+
+    On a terminal the line is redrawn in place (``label: 42 % (21/50 unit)``);
+    elsewhere (a log file, CI) one line is written per 10 % step so that the
+    log stays short.
+
+    Parameters
+    ----------
+    label : str
+        What is being done (e.g. ``"sweep"``, ``"simulating"``).
+    total : float
+        Amount of work (e.g. the number of speeds; 1.0 for fractions).
+    unit : str
+        Unit of ``total`` in the display (e.g. ``"speed"``); empty for fractions.
+    stream : file-like, optional
+        Where to write; ``sys.stderr`` by default.
+    """
+
+    def __init__(self, label: str, total: float = 1.0, unit: str = "", stream: TextIO | None = None) -> None:
+        self.label = label
+        self.total = float(total) if total > 0 else 1.0
+        self.unit = unit
+        self.stream = stream if stream is not None else sys.stderr
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self._last_step = -1
+        self._closed = False
+
+    def _text(self, done: float, pct: int) -> str:
+        if self.unit:
+            return f"{self.label}: {pct:3d} % ({done:g}/{self.total:g} {self.unit})"
+        return f"{self.label}: {pct:3d} %"
+
+    def update(self, done: float) -> None:
+        """Show that ``done`` of ``total`` units are finished.
+
+        Parameters
+        ----------
+        done : float
+            Units finished so far (0 ... ``total``).
+        """
+        if self._closed:
+            return
+        frac = min(max(done / self.total, 0.0), 1.0)
+        pct = int(100 * frac)
+        if self.tty:
+            self.stream.write("\r" + self._text(done, pct))
+            if frac >= 1.0:
+                self.stream.write("\n")
+                self._closed = True
+        elif pct // 10 > self._last_step or frac >= 1.0:
+            self.stream.write(self._text(done, pct).replace("  ", " ") + "\n")
+            self._last_step = pct // 10
+            if frac >= 1.0:
+                self._closed = True
+        self.stream.flush()
+
+    def __call__(self, fraction: float) -> None:
+        """Callback form: ``fraction`` of the work (0 ... 1) is finished."""
+        self.update(fraction * self.total)
+
+    def close(self) -> None:
+        """End the display (a terminal line is finished with a newline)."""
+        if not self._closed and self.tty:
+            self.stream.write("\n")
+            self.stream.flush()
+        self._closed = True
+
+    def __enter__(self) -> "ProgressBar":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+
+def progress_callback(
+    progress: bool | Callable[[float], None] | None, label: str, total: float = 1.0, unit: str = ""
+) -> tuple[Callable[[float], None], Callable[[], None]]:
+    """``(report, close)`` for a library call's ``progress`` argument.
+
+    Parameters
+    ----------
+    progress : bool or callable or None
+        ``True``: show a `ProgressBar`; a callable: called with the fraction
+        done (0 ... 1); ``False`` or None: nothing.
+    label, total, unit
+        As for `ProgressBar`.
+
+    Returns
+    -------
+    report : callable
+        ``report(done)`` with ``done`` in units of ``total``.
+    close : callable
+        Ends the display.
+    """
+    if callable(progress):
+        return (lambda done: progress(min(max(done / (total or 1.0), 0.0), 1.0))), (lambda: None)
+    if not progress:
+        return (lambda done: None), (lambda: None)
+    bar = ProgressBar(label, total, unit)
+    return bar.update, bar.close
