@@ -16,11 +16,12 @@ import numpy as np
 import pytest
 
 from fourail.cli import main
+from fourail.reproduce.paper_tables import paper_table2
 from fourail.reproduce import TARGETS, parse_targets
 from fourail.validation import InputError
 
 FIGURES = [f"fig{i:02d}" for i in range(2, 17)]
-PAPER_TABLE2 = {20.0: (1.4, 0.4), 40.0: (2.0, 0.6), 60.0: (2.0, 2.1), 80.0: (3.4, 2.3)}
+PAPER_TABLE2 = paper_table2()
 
 
 @pytest.fixture(scope="module")

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import fourail
+from fourail.reproduce.paper_tables import paper_table2
 from fourail import InputError
 from fourail.solver.moving_roughness import moving_roughness_force
 from fourail.roughness.periodic import Harmonic, HarmonicSum, Profile, decompose_wavelength
@@ -30,7 +31,7 @@ def smooth40(solver40):
 
 
 # paper Table 2: first three components (% of static load) at 20/40/60/80 m/s
-TABLE2 = {20.0: (1.4, 0.4, 0.0), 40.0: (2.0, 0.6, 0.4), 60.0: (2.0, 2.1, 0.4), 80.0: (3.4, 2.3, 0.4)}
+TABLE2 = paper_table2()
 
 
 @pytest.mark.parametrize("speed", sorted(TABLE2))

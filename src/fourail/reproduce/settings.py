@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .paper_tables import paper_table2, paper_table3
+
 __all__ = [
     "ReproductionSettings",
     "SINGLE_SPEEDS",
@@ -33,26 +35,9 @@ MOVING_LOAD_SPEED = 80.0
 #: Amplitude [m] of the harmonic roughness of Figs. 6-11 and 13-16 (10 um = 17 dB re 1 um).
 ROUGHNESS_AMPLITUDE = 10e-6
 
-#: Table 2 of the paper: first three components of the smooth-rail force, % of the static load.
-PAPER_TABLE2 = {
-    20.0: (1.4, 0.4, 0.0),
-    40.0: (2.0, 0.6, 0.4),
-    60.0: (2.0, 2.1, 0.4),
-    80.0: (3.4, 2.3, 0.4),
-}
-
-#: Table 3 of the paper: (wavelength [m], k, N, n) per (frequency [Hz], speed [m/s]); None is "—".
-PAPER_TABLE3 = {
-    (500.0, 20.0): (0.04, 15, 1, 0),
-    (500.0, 40.0): (0.08, 7, 2, 1),
-    (500.0, 80.0): (0.16, 3, 4, 3),
-    (1000.0, 20.0): (0.02, 30, 1, 0),
-    (1000.0, 40.0): (0.04, 15, 1, 0),
-    (1000.0, 80.0): (0.08, 7, 2, 1),
-    (2000.0, 20.0): None,
-    (2000.0, 40.0): (0.02, 30, 1, 0),
-    (2000.0, 80.0): (0.04, 15, 1, 0),
-}
+#: The paper's Tables 2 and 3 (comparison targets, from ``data/paper_tables.toml``).
+PAPER_TABLE2 = paper_table2()
+PAPER_TABLE3 = paper_table3()
 
 
 @dataclass(frozen=True, kw_only=True)
