@@ -95,6 +95,11 @@ class Roughness:
     def __call__(self, x: ArrayLike) -> np.ndarray:
         raise NotImplementedError
 
+    @property
+    def max_height(self) -> float:
+        """An upper bound of ``|z(x)|`` [m] (exact for a single harmonic)."""
+        raise NotImplementedError
+
     def is_smooth(self) -> bool:
         return False
 
@@ -111,6 +116,11 @@ class Smooth(Roughness):
 
     def __call__(self, x: ArrayLike) -> np.ndarray:
         return np.zeros(np.shape(x))
+
+    @property
+    def max_height(self) -> float:
+        """0 m."""
+        return 0.0
 
     def is_smooth(self) -> bool:
         return True
@@ -179,6 +189,11 @@ class Harmonic(Roughness):
     def __call__(self, x: ArrayLike) -> np.ndarray:
         return self.amplitude * np.cos(2 * math.pi * np.asarray(x) / self.wavelength + self.phase)
 
+    @property
+    def max_height(self) -> float:
+        """``|amplitude|`` [m]."""
+        return abs(float(self.amplitude))
+
 
 @dataclass(frozen=True)
 class HarmonicSum(Roughness):
@@ -206,6 +221,11 @@ class HarmonicSum(Roughness):
 
     def __call__(self, x: ArrayLike) -> np.ndarray:
         return sum(h(x) for h in self.harmonics)
+
+    @property
+    def max_height(self) -> float:
+        """Sum of the amplitudes [m] (an upper bound of ``|z|``)."""
+        return float(sum(h.max_height for h in self.harmonics))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -301,6 +321,11 @@ class Profile(Roughness):
         x = np.asarray(x, dtype=float)
         ph = np.exp(2j * math.pi * np.multiply.outer(x, p) / P)
         return np.real(ph @ Zp)
+
+    @property
+    def max_height(self) -> float:
+        """Sum of the line amplitudes ``sum |Z_p|`` [m] (an upper bound of ``|z|``)."""
+        return float(np.sum(np.abs(self.line_coefficients()[1])))
 
 
 class Coefficients(Roughness):
@@ -406,3 +431,8 @@ class Coefficients(Roughness):
         x = np.asarray(x, dtype=float)
         ph = np.exp(1j * np.multiply.outer(x, wn.ravel()))
         return np.real(ph @ self._Z.ravel())
+
+    @property
+    def max_height(self) -> float:
+        """``sum |Z|`` [m] (an upper bound of ``|z|``)."""
+        return float(np.sum(np.abs(self._Z)))
