@@ -67,12 +67,14 @@ Axis = Literal["frequency", "wavelength"]
 def level_db(mean_square: ArrayLike, reference: float) -> float | np.ndarray:
     """Level ``10 log10(mean_square / reference^2)`` [dB] of a mean square.
 
+
     Parameters
     ----------
     mean_square : array_like
         Mean square ``x_rms^2`` (e.g. N^2 or m^2), >= 0; 0 gives ``-inf``.
     reference : float
         Reference value ``x_ref`` in the unit of ``x`` (e.g. `REFERENCE_FORCE`).
+
 
     Returns
     -------
@@ -90,29 +92,70 @@ def level_db(mean_square: ArrayLike, reference: float) -> float | np.ndarray:
 
 
 def frequency_band_centre(n: ArrayLike) -> float | np.ndarray:
-    """Exact centre ``10^(n/10)`` [Hz] of frequency band number ``n`` (1 kHz: ``n = 30``)."""
+    """Exact centre ``10^(n/10)`` [Hz] of frequency band number ``n`` (1 kHz: ``n = 30``).
+
+
+    Parameters
+    ----------
+    n : int or array_like of int
+        Band number(s).
+
+
+    Returns
+    -------
+    float or ndarray
+        Centre frequency [Hz].
+    """
     c = 10.0 ** (np.asarray(n, dtype=float) / 10.0)
     return float(c) if c.ndim == 0 else c
 
+
 def frequency_band_edges(n: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
-    """Edges ``(lower, upper)`` [Hz] of frequency band number ``n`` (IEC 61260-1, base 10)."""
+    """Edges ``(lower, upper)`` [Hz] of frequency band number ``n`` (IEC 61260-1, base 10).
+
+
+    Parameters
+    ----------
+    n : int or array_like of int
+        Band number(s).
+
+
+    Returns
+    -------
+    lower, upper : float or ndarray
+        Band edges [Hz].
+    """
     c = np.asarray(frequency_band_centre(n))
     lo, hi = c / HALF_BAND, c * HALF_BAND
     if c.ndim == 0:
         return float(lo), float(hi)
     return lo, hi
 
+
 def nominal_frequency(frequency_hz: ArrayLike) -> float | np.ndarray:
     """Nominal (R10 preferred-number) centre [Hz] of the band centred on ``frequency_hz``.
 
     E.g. ``10^1.5 = 31.62`` Hz gives 31.5 Hz and ``10^3.2 = 1585`` Hz gives
     1600 Hz. The exact centre must be within 3 % of ``frequency_hz``.
+
+    Parameters
+    ----------
+    frequency_hz : float or array_like
+        Exact (or nominal) band centre(s) [Hz].
+
+
+    Returns
+    -------
+    float or ndarray
+        Nominal centre(s) [Hz].
     """
     # The base-10 series and its R10 labels are the same for Hz as for m.
     return nominal_wavelength(frequency_hz)
 
+
 def containing_band_number(values: np.ndarray, axis: Axis) -> np.ndarray:
     """Numbers ``n`` of the bands that contain ``values`` (see the module notes for the edge rules).
+
 
     Parameters
     ----------
@@ -120,6 +163,7 @@ def containing_band_number(values: np.ndarray, axis: Axis) -> np.ndarray:
         Frequencies [Hz] or wavelengths [m], > 0.
     axis : {"frequency", "wavelength"}
         Which edge rule: ``lower <= f < upper`` or ``short < lambda <= long``.
+
 
     Returns
     -------
@@ -131,10 +175,12 @@ def containing_band_number(values: np.ndarray, axis: Axis) -> np.ndarray:
         return np.floor(d + 0.5).astype(int)  # lower <= f < upper
     return np.ceil(d - 0.5).astype(int)  # short < lambda <= long
 
+
 def band_energies(
     values: ArrayLike, mean_square: ArrayLike, axis: Axis
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Energy sum of discrete lines in 1/3-octave bands.
+
 
     Parameters
     ----------
@@ -145,6 +191,7 @@ def band_energies(
         Mean square of each line (any unit; e.g. N^2 or m^2), >= 0.
     axis : {"frequency", "wavelength"}
         Which band series and which edge rule (see the module notes).
+
 
     Returns
     -------
@@ -188,24 +235,53 @@ _R10 = ("1", "1.25", "1.6", "2", "2.5", "3.15", "4", "5", "6.3", "8")
 
 SNAP_RTOL = 0.03
 
+
 def _band_number_or_none(wavelength: np.ndarray) -> np.ndarray:
     """Band numbers ``n`` as float array, NaN where not within 3 % of a centre."""
     n = np.rint(10.0 * np.log10(wavelength))
     near = np.abs(wavelength / 10.0 ** (n / 10.0) - 1.0) <= SNAP_RTOL
     return np.where(near, n, np.nan)
 
+
 def check_wavelengths(name: str, wavelength: ArrayLike) -> np.ndarray:
-    """Wavelengths [m] as a float array; `InputError` naming ``name`` unless all finite and > 0."""
+    """Wavelengths [m] as a float array; `InputError` naming ``name`` unless all finite and > 0.
+
+
+    Parameters
+    ----------
+    name : str
+        Field name for the message.
+    wavelength : array_like
+        Wavelengths [m].
+
+
+    Returns
+    -------
+    ndarray
+    """
     lam = check_finite_array(name, wavelength)
     if np.any(lam <= 0):
         raise InputError(f"{name} must be > 0 m, got {wavelength!r}")
     return lam
+
 
 def band_number(wavelength: ArrayLike) -> int | np.ndarray:
     """Number ``n`` of the 1/3-octave band centred on ``wavelength`` [m].
 
     The exact centre is ``10^(n/10)`` m; nominal values (e.g. 0.315 cm =
     0.00315 m for ``n = -25``) are accepted within 3 %.
+
+
+    Parameters
+    ----------
+    wavelength : float or array_like
+        Band centre wavelength(s) [m], > 0.
+
+
+    Returns
+    -------
+    int or ndarray of int
+
 
     Raises
     ------
@@ -223,22 +299,51 @@ def band_number(wavelength: ArrayLike) -> int | np.ndarray:
     out = n.astype(int)
     return int(out) if out.ndim == 0 else out
 
+
 def band_centre(n: ArrayLike) -> float | np.ndarray:
-    """Exact centre wavelength ``10^(n/10)`` [m] of band number ``n``."""
+    """Exact centre wavelength ``10^(n/10)`` [m] of band number ``n``.
+
+
+    Parameters
+    ----------
+    n : int or array_like of int
+        Band number(s).
+
+
+    Returns
+    -------
+    float or ndarray
+        Centre wavelength [m].
+    """
     c = 10.0 ** (np.asarray(n, dtype=float) / 10.0)
     return float(c) if c.ndim == 0 else c
+
 
 def band_centres(longest: float = 0.4, shortest: float = 0.00315) -> tuple[float, ...]:
     """Exact base-10 band centres [m] from ``longest`` to ``shortest`` (inclusive).
 
     Both limits are band centres (exact or nominal, in m); the default is the
     EN 15610 / ISO 3095 range 40 cm ... 0.315 cm (22 bands).
+
+    Parameters
+    ----------
+    longest : float
+        Longest band centre [m].
+    shortest : float
+        Shortest band centre [m].
+
+
+    Returns
+    -------
+    tuple of float
+        Centres [m], long to short.
     """
     n_long = band_number(check_positive("longest", longest, "m"))
     n_short = band_number(check_positive("shortest", shortest, "m"))
     if n_short > n_long:
         raise InputError(f"shortest ({shortest!r} m) must not exceed longest ({longest!r} m)")
     return tuple(float(10.0 ** (n / 10.0)) for n in range(n_long, n_short - 1, -1))
+
 
 def band_edges(wavelength: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
     """Edges ``(short, long)`` [m] of the 1/3-octave bands centred on ``wavelength`` [m].
@@ -247,6 +352,17 @@ def band_edges(wavelength: ArrayLike) -> tuple[float | np.ndarray, float | np.nd
     base-10 centre ``10^(n/10)`` when ``wavelength`` is within 3 % of one
     (so nominal labels give the exact IEC 61260-1 edges) and ``wavelength``
     itself otherwise.
+
+    Parameters
+    ----------
+    wavelength : float or array_like
+        Band centre(s) [m], > 0.
+
+
+    Returns
+    -------
+    short, long : float or ndarray
+        Band edges [m].
     """
     lam = check_wavelengths("wavelength", wavelength)
     n = _band_number_or_none(lam)
@@ -256,25 +372,51 @@ def band_edges(wavelength: ArrayLike) -> tuple[float | np.ndarray, float | np.nd
         return float(short), float(long_)
     return short, long_
 
+
 def _nominal_decimal(n: int) -> Decimal:
     """Nominal wavelength of band ``n`` in m as an exact decimal."""
     q, r = divmod(n, 10)
     return Decimal(_R10[r]).scaleb(q)
 
+
 def nominal_wavelength(wavelength: ArrayLike) -> float | np.ndarray:
     """Nominal (R10 preferred-number) wavelength [m] of the band containing ``wavelength``.
 
     E.g. ``10^(-2.5) = 0.0031623`` m gives 0.00315 m.
+
+    Parameters
+    ----------
+    wavelength : float or array_like
+        Band centre(s) [m] (exact or nominal).
+
+
+    Returns
+    -------
+    float or ndarray
+        Nominal wavelength(s) [m].
     """
     n = np.atleast_1d(band_number(wavelength))
     out = np.array([float(_nominal_decimal(int(v))) for v in n.ravel()]).reshape(n.shape)
     return float(out[0]) if np.ndim(wavelength) == 0 else out
+
 
 def band_label(wavelength: float, unit: str = "cm") -> str:
     """Nominal label of the band centred on ``wavelength`` [m], in ``unit`` ("m", "cm" or "mm").
 
     As in EN 15610: ``band_label(0.398)`` is ``"40"`` and
     ``band_label(0.00316)`` is ``"0.315"`` (cm).
+
+    Parameters
+    ----------
+    wavelength : float
+        Band centre [m].
+    unit : {"m", "cm", "mm"}
+        Unit of the label.
+
+
+    Returns
+    -------
+    str
     """
     scale = {"m": 0, "cm": 2, "mm": 3}
     if unit not in scale:
@@ -285,13 +427,16 @@ def band_label(wavelength: float, unit: str = "cm") -> str:
     d = _nominal_decimal(n).scaleb(scale[unit]).normalize()
     return format(d, "f")
 
+
 def band_name(wavelength: float) -> str:
     """``"31.5 cm"`` for a standard band, ``"0.3 m"``-style otherwise (for messages).
+
 
     Parameters
     ----------
     wavelength : float
         Band centre [m].
+
 
     Returns
     -------

@@ -26,14 +26,44 @@ def _is_real_number(value: Any) -> bool:
 
 
 def check_finite(name: str, value: Any) -> float:
-    """Return ``value`` as float if it is a finite real number, else raise `InputError`."""
+    """Return ``value`` as float if it is a finite real number, else raise `InputError`.
+
+
+    Parameters
+    ----------
+    name : str
+        Field name for the message.
+    value : any
+        The value to check.
+
+
+    Returns
+    -------
+    float
+    """
     if not _is_real_number(value) or not math.isfinite(float(value)):
         raise InputError(f"{name} must be a finite real number, got {value!r}")
     return float(value)
 
 
 def check_positive(name: str, value: Any, unit: str = "") -> float:
-    """Return ``value`` as float if it is finite and > 0, else raise `InputError`."""
+    """Return ``value`` as float if it is finite and > 0, else raise `InputError`.
+
+
+    Parameters
+    ----------
+    name : str
+        Field name for the message.
+    value : any
+        The value to check.
+    unit : str
+        Unit shown in the message.
+
+
+    Returns
+    -------
+    float
+    """
     v = check_finite(name, value)
     if v <= 0:
         raise InputError(f"{name} must be > 0{(' ' + unit) if unit else ''}, got {value!r}")
@@ -41,7 +71,23 @@ def check_positive(name: str, value: Any, unit: str = "") -> float:
 
 
 def check_nonnegative(name: str, value: Any, unit: str = "") -> float:
-    """Return ``value`` as float if it is finite and >= 0, else raise `InputError`."""
+    """Return ``value`` as float if it is finite and >= 0, else raise `InputError`.
+
+
+    Parameters
+    ----------
+    name : str
+        Field name for the message.
+    value : any
+        The value to check.
+    unit : str
+        Unit shown in the message.
+
+
+    Returns
+    -------
+    float
+    """
     v = check_finite(name, value)
     if v < 0:
         raise InputError(f"{name} must be >= 0{(' ' + unit) if unit else ''}, got {value!r}")
@@ -49,7 +95,21 @@ def check_nonnegative(name: str, value: Any, unit: str = "") -> float:
 
 
 def check_finite_array(name: str, values: Any) -> np.ndarray:
-    """Return a float array of ``values``, raising `InputError` if any is not finite."""
+    """Return a float array of ``values``, raising `InputError` if any is not finite.
+
+
+    Parameters
+    ----------
+    name : str
+        Field name for the message.
+    values : array_like
+        The values to check.
+
+
+    Returns
+    -------
+    numpy.ndarray
+    """
     try:
         arr = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
@@ -62,6 +122,7 @@ def check_finite_array(name: str, values: Any) -> np.ndarray:
 def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | frozenset[str]) -> None:
     """Raise `InputError` naming any key of ``mapping`` not in ``allowed``.
 
+
     Parameters
     ----------
     section : str
@@ -70,6 +131,7 @@ def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | fro
         The table read from a case file.
     allowed : set of str
         The accepted keys.
+
 
     Raises
     ------

@@ -28,6 +28,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..errors import InputError
+
 __all__ = ["Damping", "DAMPING_KINDS"]
 
 DAMPING_KINDS = ("hysteretic", "constant", "viscous")
@@ -51,13 +53,13 @@ class Damping:
 
     def __post_init__(self) -> None:
         if self.kind not in DAMPING_KINDS:
-            raise ValueError(
-                f"damping: unknown kind {self.kind!r}; accepted: {', '.join(DAMPING_KINDS)}"
+            raise InputError(
+                f"track.damping: unknown kind {self.kind!r}; accepted: {', '.join(DAMPING_KINDS)}"
             )
         f = self.reference_frequency
         if not (isinstance(f, (int, float)) and math.isfinite(f) and f > 0):
-            raise ValueError(
-                f"damping.reference_frequency must be a finite number > 0 Hz, got {f!r}"
+            raise InputError(
+                f"track.damping_reference_frequency must be a finite number > 0 Hz, got {f!r}"
             )
 
     @property
@@ -92,9 +94,26 @@ class Damping:
         """Viscous dashpot coefficient [N s/m] equivalent to ``stiffness, loss_factor``.
 
         Only meaningful for the ``viscous`` kind: ``c = eta*k/omega_ref``.
+
+        Parameters
+        ----------
+        stiffness : float
+            Real stiffness ``k`` [N/m].
+        loss_factor : float
+            Loss factor ``eta`` [-] at the reference frequency.
+
+        Returns
+        -------
+        float
+            Dashpot coefficient [N s/m].
+
+        Raises
+        ------
+        InputError
+            If the kind is not ``viscous``.
         """
         if self.kind != "viscous":
-            raise ValueError(
+            raise InputError(
                 f"damping.kind is {self.kind!r}: only 'viscous' damping maps exactly to dashpots"
             )
         return loss_factor * stiffness / self.reference_omega

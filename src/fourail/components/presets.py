@@ -52,7 +52,19 @@ def _load(name: str) -> dict[str, Any]:
 
 
 def load_preset(name: str) -> dict[str, Any]:
-    """Raw contents of preset `name` (a fresh deep copy)."""
+    """Raw contents of preset `name` (a fresh deep copy).
+
+
+    Parameters
+    ----------
+    name : str
+        Preset name (see `available_presets`).
+
+
+    Returns
+    -------
+    dict
+    """
     import copy
 
     return copy.deepcopy(_load(name))
@@ -70,6 +82,21 @@ _TRACK_KEYS = {
 
 
 def merge_tables(base: dict[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
+    """Deep merge of two tables: values of ``over`` replace those of ``base``, sub-tables merge.
+
+
+    Parameters
+    ----------
+    base : dict
+        The defaults (not modified).
+    over : mapping
+        The overrides.
+
+
+    Returns
+    -------
+    dict
+    """
     out = dict(base)
     for key, value in over.items():
         if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
@@ -104,7 +131,32 @@ def _prefixed(section: str):
 
 
 def track_from_mapping(spec: Mapping[str, Any]) -> Track:
-    """Build a `Track` from a ``[track]`` table (preset plus overrides)."""
+    """Build a `Track` from a ``[track]`` table (preset plus overrides).
+
+
+    Parameters
+    ----------
+    spec : mapping
+        Keys ``preset`` (default ``"paper"``), ``sleeper_spacing`` [m],
+        ``damping`` (``"hysteretic"``, ``"constant"``, ``"viscous"``),
+        ``damping_reference_frequency`` [Hz] and the tables ``rail``
+        (``density`` [kg/m^3], ``youngs_modulus`` [Pa], ``shear_modulus``
+        [Pa], ``loss_factor``, ``area`` [m^2], ``second_moment`` [m^4],
+        ``shear_coefficient``, ``theory``), ``pad`` and ``ballast``
+        (``stiffness`` [N/m], ``loss_factor``) and ``sleeper`` (``mass``
+        [kg]); a key left out takes the preset's value.
+
+
+    Returns
+    -------
+    Track
+
+
+    Raises
+    ------
+    InputError
+        Naming an unknown key or a value out of range.
+    """
     check_keys("track", spec, _TRACK_KEYS)
     preset = spec.get("preset", "paper")
     if not isinstance(preset, str):
@@ -148,12 +200,38 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
 
 
 def track_from_preset(name: str) -> Track:
-    """The track of preset `name`."""
+    """The track of preset `name`.
+
+
+    Parameters
+    ----------
+    name : str
+        Preset name.
+
+
+    Returns
+    -------
+    Track
+    """
     return track_from_mapping({"preset": name})
 
 
 def wheel_from_preset(name: str, position: float = 0.0) -> Wheel:
-    """The wheel of preset `name` at initial position `position` [m]."""
+    """The wheel of preset `name` at initial position `position` [m].
+
+
+    Parameters
+    ----------
+    name : str
+        Preset name.
+    position : float
+        Initial position ``a_l`` [m].
+
+
+    Returns
+    -------
+    Wheel
+    """
     spec = load_preset(name).get("wheel")
     if spec is None:
         raise InputError(f"preset {name!r} has no [wheel] table")
@@ -168,11 +246,13 @@ def wheel_from_preset(name: str, position: float = 0.0) -> Wheel:
 def paper_track(damping: str = "hysteretic") -> Track:
     """The track of the reference paper's Table 1 (with I = 30.55e-6 m^4).
 
+
     Parameters
     ----------
     damping : {"hysteretic", "constant", "viscous"}
         Loss-factor convention (see `fourail.components.damping.Damping`);
         hysteretic ``k(1 + i eta sgn omega)`` by default.
+
 
     Returns
     -------
@@ -187,10 +267,12 @@ def paper_track(damping: str = "hysteretic") -> Track:
 def paper_wheel(position: float = 0.0) -> Wheel:
     """The paper's locomotive wheel: 1350 kg, 100 kN, k_H = 1.4e9 N/m.
 
+
     Parameters
     ----------
     position : float
         Initial position ``a_l`` [m] of the wheel (at ``t = 0``).
+
 
     Returns
     -------
@@ -201,6 +283,7 @@ def paper_wheel(position: float = 0.0) -> Wheel:
 
 def paper_locomotive() -> tuple[Wheel, ...]:
     """The four wheels of the paper's locomotive (Section 4.3).
+
 
     Returns
     -------

@@ -119,7 +119,22 @@ class Spring:
         check_nonnegative("loss_factor", self.loss_factor)
 
     def dynamic(self, omega: ArrayLike, damping: Damping) -> np.ndarray:
-        """Complex stiffness ``k * factor(eta, omega)`` [N/m]."""
+        """Complex stiffness ``k * factor(eta, omega)`` [N/m].
+
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s], any sign.
+        damping : Damping
+            Loss-factor convention.
+
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex stiffness [N/m], the shape of ``omega``.
+        """
         return self.stiffness * damping.factor(self.loss_factor, omega)
 
 
@@ -148,7 +163,22 @@ class DiscreteSupport:
         """Dynamic stiffness of the support seen from the rail [N/m].
 
         ``k_s = k_P (k_B - m_S w^2) / (k_P + k_B - m_S w^2)`` with complex
-        ``k_P``, ``k_B`` from `damping`; ``omega`` in rad/s (any sign).
+        ``k_P``, ``k_B`` from `damping`.
+
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s], any sign.
+        damping : Damping
+            Loss-factor convention of pad and ballast.
+
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex dynamic stiffness [N/m] (force on the rail per downward
+            rail displacement), the shape of ``omega``.
         """
         omega = np.asarray(omega)
         kp = self.pad.dynamic(omega, damping)
@@ -192,6 +222,21 @@ class TabulatedSupport:
         object.__setattr__(self, "values", tuple(complex(v) for v in k))
 
     def stiffness_at(self, omega: ArrayLike) -> np.ndarray:
+        """Dynamic stiffness [N/m] interpolated linearly in the table at ``|omega|``.
+
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s], any sign.
+
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex stiffness [N/m]; conjugated for ``omega < 0`` (real time
+            responses).
+        """
         omega = np.asarray(omega, dtype=float)
         f = np.abs(omega) / (2 * math.pi)
         tab_f = np.asarray(self.frequency)
@@ -200,7 +245,22 @@ class TabulatedSupport:
         return np.where(omega < 0, np.conj(k), k)
 
     def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:  # noqa: ARG002
-        """Dynamic stiffness [N/m] from the table (the damping convention is in the data)."""
+        """Dynamic stiffness [N/m] from the table (the damping convention is in the data).
+
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s], any sign.
+        damping : Damping
+            Not used (present for the common support interface).
+
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex stiffness [N/m].
+        """
         return self.stiffness_at(omega)
 
 
@@ -223,6 +283,28 @@ class FunctionSupport:
     name: str = "user function"
 
     def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:  # noqa: ARG002
+        """Dynamic stiffness [N/m] from the user function.
+
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s], any sign.
+        damping : Damping
+            Not used (the function carries its own damping).
+
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex stiffness [N/m], the shape of ``omega``.
+
+
+        Raises
+        ------
+        InputError
+            If the function returns a non-finite value.
+        """
         omega = np.asarray(omega)
         k = np.asarray(self.function(omega), dtype=complex)
         if k.shape != omega.shape:
@@ -264,11 +346,36 @@ class Track:
         return 2.0 * math.pi / self.sleeper_spacing
 
     def support_stiffness(self, omega: ArrayLike) -> np.ndarray:
-        """Complex dynamic stiffness of one support [N/m] at ``omega`` [rad/s]."""
+        """Complex dynamic stiffness of one support [N/m].
+
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s], any sign.
+
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         return self.support.stiffness(omega, self.damping)
 
     def rail_moduli(self, omega: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-        """Complex ``(E*I, kappa*A*G)`` [N m^2, N] at ``omega`` [rad/s]."""
+        """Complex bending and shear stiffness of the rail with its loss factor.
+
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s], any sign.
+
+
+        Returns
+        -------
+        EI, kGA : numpy.ndarray
+            ``E*I*(1 + i eta ...)`` [N m^2] and ``kappa*A*G*(1 + i eta ...)`` [N].
+        """
         f = self.damping.factor(self.rail.loss_factor, omega)
         return self.rail.bending_stiffness * f, self.rail.shear_stiffness * f
 
@@ -279,6 +386,17 @@ class Track:
         ``spacing / L``, so ``k_s/L`` (and the support mass per length) is
         unchanged: halving the spacing repeatedly tends to the continuously
         supported rail. Only for a `DiscreteSupport`.
+
+
+        Parameters
+        ----------
+        spacing : float
+            New sleeper spacing [m], > 0.
+
+
+        Returns
+        -------
+        Track
         """
         check_positive("track.sleeper_spacing", spacing, "m")
         sup = self.support
@@ -293,7 +411,21 @@ class Track:
         return replace(self, support=scaled, sleeper_spacing=spacing)
 
     def with_damping(self, kind: str, reference_frequency: float | None = None) -> "Track":
-        """Copy of this track with another damping convention."""
+        """Copy of this track with another damping convention.
+
+
+        Parameters
+        ----------
+        kind : {"hysteretic", "constant", "viscous"}
+            The convention (see `Damping`).
+        reference_frequency : float, optional
+            ``f_ref`` [Hz] of the viscous kind; the track's own by default.
+
+
+        Returns
+        -------
+        Track
+        """
         ref = self.damping.reference_frequency if reference_frequency is None else reference_frequency
         return replace(self, damping=Damping(kind=kind, reference_frequency=ref))
 

@@ -97,7 +97,19 @@ class Wheel:
         check_positive("wheel.contact_stiffness", self.contact_stiffness, "N/m")
 
     def wheel_receptance(self, omega: ArrayLike) -> np.ndarray:
-        """Wheel receptance ``g(omega)`` [m/N] (upward per compressive), omega in rad/s != 0."""
+        """Wheel receptance ``g(omega)`` [m/N]: upward wheel displacement per compressive force.
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s], != 0 (the rigid wheel's ``-1/(m omega^2)``
+            is infinite at 0; paper Eq. 11).
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex receptance [m/N].
+        """
         omega = np.asarray(omega, dtype=float)
         if self.receptance is not None:
             return self.receptance(omega)
