@@ -1,4 +1,4 @@
-"""Hertz contact between wheel and rail, and the contact filter of the finite patch.
+"""Hertz contact between wheel and rail: patch semi-axes, approach, constant and stiffness.
 
 Hertz contact
 -------------
@@ -31,22 +31,8 @@ Jenkins et al. (1974), ``delta = G W^{2/3}`` with
 for the paper's wheel, which is probably where the paper's value comes from.
 The difference is recorded here and in the tests, not tuned away.
 
-Contact filter
---------------
-A patch of half-length ``a`` cannot follow roughness of wavelength
-comparable to ``2a``: the roughness that excites the wheel/track system is the
-roughness averaged over the patch. For wavenumber ``k = 2 pi / lambda``
-[rad/m] this module gives the power transfer ``|H(k)|^2`` of
-
-* the one-dimensional filter (roughness the same across the patch width),
-  with the patch-averaging weight either uniform over the elliptical area
-  (``2 J_1(ka)/(ka)``) or the full Hertz pressure (``3 j_1(ka)/(ka)``), and
-* the two-dimensional filter of Remington (1987) and Thompson (1993, 1996) for
-  roughness that is incoherent across the patch width, with its correlation
-  parameter ``alpha``,
-
-their 1/3-octave band attenuations in dB, and their application to a sampled
-periodic profile by FFT.
+The contact filter of the finite patch, which uses these semi-axes, is in
+`fourail.roughness.contact_filter`.
 
 References
 ----------
@@ -55,19 +41,12 @@ H. H. Jenkins et al., "The effect of track and vehicle parameters on
 wheel/rail vertical dynamic forces", Railway Engineering Journal 3 (1974) 2-16.
 S. P. Timoshenko and J. N. Goodier, *Theory of Elasticity*, 3rd ed., 1970,
 Sec. 140 (table of the coefficients ``m`` and ``n``).
-P. J. Remington, "Wheel/rail rolling noise, I: Theoretical analysis",
-J. Acoust. Soc. Am. 81 (1987) 1805-1823.
-D. J. Thompson, "Wheel-rail noise generation, part II: contact filter",
-J. Sound Vib. 161 (1993) 421-446.
-D. J. Thompson, "On the relationship between wheel and rail surface roughness
-and rolling noise", J. Sound Vib. 193 (1996) 149-160.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -81,6 +60,7 @@ def _special():
 
     return special
 
+
 __all__ = [
     "HertzContact",
     "effective_modulus",
@@ -88,15 +68,7 @@ __all__ = [
     "hertz_constant",
     "hertz_stiffness",
     "contact_semi_axes",
-    "contact_filter_transfer",
-    "contact_filter_1d",
-    "contact_filter_2d",
-    "contact_filter_band_db",
-    "apply_contact_filter",
 ]
-
-Weighting = Literal["uniform", "pressure"]
-FilterModel = Literal["1d", "2d"]
 
 
 # ---------------------------------------------------------------------------
@@ -119,6 +91,11 @@ def effective_modulus(youngs_modulus: float = 2.1e11, poisson: float = 0.3) -> f
     float
         ``E* = E / (2 (1 - nu^2))`` [Pa], i.e.
         ``1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2`` with equal materials.
+
+    Raises
+    ------
+    InputError
+        For ``E <= 0`` or ``nu`` outside (-1, 0.5].
     """
     e = check_positive("youngs_modulus", youngs_modulus, "Pa")
     nu = check_finite("poisson", poisson)
@@ -300,10 +277,31 @@ def hertz_constant(
     youngs_modulus: float = 2.1e11,
     poisson: float = 0.3,
 ) -> float:
-    """Hertz constant ``C_H`` [N/m^1.5] in ``F = C_H delta^{3/2}``.
+    """Hertz constant ``C_H`` [N/m^1.5] in ``F = C_H delta^{3/2}`` (independent of the load).
 
-    Parameters are those of `hertz_contact` (radii in m, modulus in Pa); the
-    constant does not depend on the load.
+    Parameters
+    ----------
+    wheel_radius : float
+        Rolling radius of the wheel ``R_w`` [m], > 0.
+    rail_radius : float
+        Transverse (crown) radius of the rail head ``R_r`` [m], > 0.
+    wheel_transverse_radius : float, optional
+        Transverse radius of the wheel tread ``R_wt`` [m]: positive convex,
+        negative concave (then ``|R_wt| > R_r``), ``inf`` (default) flat.
+    youngs_modulus : float, optional
+        Young's modulus of wheel and rail [Pa] (default 2.1e11).
+    poisson : float, optional
+        Poisson's ratio [-] (default 0.3).
+
+    Returns
+    -------
+    float
+        ``C_H`` [N/m^1.5].
+
+    Raises
+    ------
+    InputError
+        For non-positive loads or radii, or a non-convex gap.
     """
     return hertz_contact(
         1.0,
@@ -326,9 +324,35 @@ def hertz_stiffness(
 ) -> float | np.ndarray:
     """Linearised contact stiffness ``k_H = 1.5 C_H^{2/3} W^{1/3}`` [N/m] at load ``W`` [N].
 
-    Parameters are those of `hertz_contact`. This is the tangent stiffness
-    ``dF/d delta`` of ``F = C_H delta^{3/2}`` at the static load, the contact
-    spring of the reference paper (Sec. 2, "linearised Hertz contact spring").
+    This is the tangent stiffness ``dF/d delta`` of ``F = C_H delta^{3/2}`` at
+    the static load, the contact spring of the reference paper (Sec. 2,
+    "linearised Hertz contact spring").
+
+    Parameters
+    ----------
+    load : float or array_like
+        Normal (static wheel) load ``W`` [N], > 0.
+    wheel_radius : float
+        Rolling radius of the wheel ``R_w`` [m], > 0.
+    rail_radius : float
+        Transverse (crown) radius of the rail head ``R_r`` [m], > 0.
+    wheel_transverse_radius : float, optional
+        Transverse radius of the wheel tread ``R_wt`` [m]: positive convex,
+        negative concave (then ``|R_wt| > R_r``), ``inf`` (default) flat.
+    youngs_modulus : float, optional
+        Young's modulus of wheel and rail [Pa] (default 2.1e11).
+    poisson : float, optional
+        Poisson's ratio [-] (default 0.3).
+
+    Returns
+    -------
+    float or ndarray
+        ``k_H`` [N/m], shaped like ``load``.
+
+    Raises
+    ------
+    InputError
+        For non-positive loads or radii, or a non-convex gap.
     """
     return hertz_contact(
         load,
@@ -351,8 +375,33 @@ def contact_semi_axes(
 ) -> tuple[float | np.ndarray, float | np.ndarray]:
     """Semi-axes ``(a, b)`` [m] of the Hertz contact ellipse at load ``W`` [N].
 
-    ``a`` lies along the rail (rolling direction), ``b`` across it. Parameters
-    are those of `hertz_contact`.
+    Parameters
+    ----------
+    load : float or array_like
+        Normal load ``W`` [N], > 0.
+    wheel_radius : float
+        Rolling radius of the wheel ``R_w`` [m], > 0.
+    rail_radius : float
+        Transverse (crown) radius of the rail head ``R_r`` [m], > 0.
+    wheel_transverse_radius : float, optional
+        Transverse radius of the wheel tread ``R_wt`` [m]: positive convex,
+        negative concave (then ``|R_wt| > R_r``), ``inf`` (default) flat.
+    youngs_modulus : float, optional
+        Young's modulus of wheel and rail [Pa] (default 2.1e11).
+    poisson : float, optional
+        Poisson's ratio [-] (default 0.3).
+
+    Returns
+    -------
+    a : float or ndarray
+        Semi-axis along the rail (rolling direction) [m].
+    b : float or ndarray
+        Semi-axis across the rail [m].
+
+    Raises
+    ------
+    InputError
+        For non-positive loads or radii, or a non-convex gap.
     """
     c = hertz_contact(
         load,
@@ -363,299 +412,3 @@ def contact_semi_axes(
         poisson=poisson,
     )
     return c.semi_axis_longitudinal, c.semi_axis_lateral
-
-
-# ---------------------------------------------------------------------------
-# Contact filter
-# ---------------------------------------------------------------------------
-
-
-def _check_wavenumber(wavenumber: ArrayLike) -> np.ndarray:
-    k = check_finite_array("wavenumber", wavenumber)
-    if np.any(k < 0):
-        raise InputError("wavenumber must be >= 0 rad/m")
-    return k
-
-
-def _check_weighting(weighting: str) -> str:
-    if weighting not in ("uniform", "pressure"):
-        raise InputError(f"weighting must be 'uniform' or 'pressure', got {weighting!r}")
-    return weighting
-
-
-def contact_filter_transfer(
-    wavenumber: ArrayLike, half_length: float, *, weighting: Weighting = "uniform"
-) -> np.ndarray:
-    """Amplitude transfer ``H(k)`` (real, signed) of the one-dimensional contact filter.
-
-    Parameters
-    ----------
-    wavenumber : array_like
-        Roughness wavenumber ``k = 2 pi / lambda`` [rad/m], >= 0.
-    half_length : float
-        Semi-axis ``a`` of the contact patch along the rail [m], > 0.
-    weighting : {"uniform", "pressure"}
-        How the roughness is averaged over the patch (see Notes).
-
-    Returns
-    -------
-    ndarray
-        ``H(k)`` [-], with ``H(0) = 1``.
-
-    Notes
-    -----
-    The roughness is taken to be the same across the patch width (perfect
-    lateral correlation) and the effective roughness is a weighted mean over
-    the patch, ``z_eff(x0) = int w(x) z(x0 + x) dx``, so that
-    ``H(k) = int w(x) exp(i k x) dx`` (real, since ``w`` is even).
-
-    * ``"uniform"``: every point of the elliptical area counts equally. The
-      chord of the ellipse at ``x`` is proportional to ``sqrt(1 - x^2/a^2)``,
-      so ``w`` is semi-elliptical and ``H = 2 J_1(ka)/(ka)``. The same form
-      follows from weighting by the Hertz pressure along the centre line,
-      ``p(x, 0) ~ sqrt(1 - x^2/a^2)``. It is the ``alpha -> 0`` limit of the
-      two-dimensional filter (`contact_filter_2d`). At short wavelength
-      ``|H|^2 -> (8/pi) cos^2(ka - 3 pi/4)/(ka)^3``: the band-averaged filter
-      falls as ``4/(pi (ka)^3)``, i.e. 30 dB per decade (9 dB per octave).
-    * ``"pressure"``: weighting by the Hertz pressure
-      ``p ~ sqrt(1 - x^2/a^2 - y^2/b^2)`` integrated across the width, which
-      is parabolic, ``w ~ 1 - x^2/a^2``; then
-      ``H = 3 j_1(ka)/(ka) = 3 (sin ka - ka cos ka)/(ka)^3`` (spherical
-      Bessel function). At short wavelength ``|H|^2 -> 9 cos^2(ka)/(ka)^4``:
-      band-averaged ``9/(2 (ka)^4)``, 40 dB per decade (12 dB per octave).
-    """
-    k = _check_wavenumber(wavenumber)
-    a = check_positive("half_length", half_length, "m")
-    _check_weighting(weighting)
-    x = k * a
-    small = x < 1e-4
-    xs = np.where(small, 1.0, x)
-    if weighting == "uniform":
-        h = 2.0 * _special().j1(xs) / xs
-        h_small = 1.0 - x**2 / 8.0
-    else:
-        h = 3.0 * _special().spherical_jn(1, xs) / xs
-        h_small = 1.0 - x**2 / 10.0
-    return np.where(small, h_small, h)
-
-
-def contact_filter_1d(
-    wavenumber: ArrayLike, half_length: float, *, weighting: Weighting = "uniform"
-) -> np.ndarray:
-    """Power transfer ``|H(k)|^2`` [-] of the one-dimensional contact filter.
-
-    ``wavenumber`` in rad/m (>= 0), ``half_length`` ``a`` in m; see
-    `contact_filter_transfer` for the two weightings and their asymptotes.
-    """
-    return contact_filter_transfer(wavenumber, half_length, weighting=weighting) ** 2
-
-
-def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
-    x, w = np.polynomial.legendre.leggauss(n)
-    return 0.5 * (x + 1.0), 0.5 * w  # nodes and weights on [0, 1]
-
-
-def contact_filter_2d(
-    wavenumber: ArrayLike, half_length: float, half_width: float, alpha: float
-) -> np.ndarray:
-    """Power transfer ``|H(k)|^2`` [-] of the Remington/Thompson two-dimensional filter.
-
-    Parameters
-    ----------
-    wavenumber : array_like
-        Roughness wavenumber along the rail ``k`` [rad/m], >= 0.
-    half_length : float
-        Patch semi-axis along the rail ``a`` [m], > 0.
-    half_width : float
-        Patch semi-axis across the rail ``b`` [m], > 0.
-    alpha : float
-        Lateral correlation parameter [-], > 0: the roughness of wavenumber
-        ``k`` along the rail is spread evenly over lateral wavenumbers
-        ``|k_y| <= alpha k``, i.e. its lateral correlation width is about
-        ``1/(alpha k)`` — proportional to the wavelength.
-
-    Returns
-    -------
-    ndarray
-        ``|H(k)|^2`` [-], equal to 1 at ``k = 0``.
-
-    Notes
-    -----
-    The roughness is averaged uniformly over the elliptical patch, whose
-    two-dimensional transform is ``2 J_1(q)/q`` with
-    ``q = sqrt((k a)^2 + (k_y b)^2)``. Averaging ``|2 J_1(q)/q|^2`` over the
-    band ``|k_y| <= alpha k`` and substituting ``k_y b = k a tan(psi)`` gives
-    the form of Remington (1987) used by Thompson (1993),
-
-    .. math::
-        |H(k)|^2 = \\frac{4}{\\alpha (b/a) (ka)^2}
-        \\int_0^{\\arctan(\\alpha b/a)} J_1^2(ka \\sec\\psi)\\, d\\psi
-        = \\frac{1}{\\beta}\\int_0^{\\beta}
-          \\Big[\\frac{2 J_1(ka\\sqrt{1+t^2})}{ka\\sqrt{1+t^2}}\\Big]^2 dt,
-        \\quad \\beta = \\alpha b / a,
-
-    evaluated here in the second form by Gauss-Legendre quadrature with
-    enough nodes to resolve the oscillation of ``J_1^2``. Limits: ``1`` as
-    ``k -> 0``; the one-dimensional ``|2 J_1(ka)/(ka)|^2`` as
-    ``alpha -> 0``; and at short wavelength
-
-    .. math:: |H(k)|^2 \\to \\frac{4}{\\pi \\sqrt{1 + \\beta^2}\\,(ka)^3},
-
-    a fall of 30 dB per decade (9 dB per octave). The lateral averaging fills
-    in the zeros of the one-dimensional filter; a ripple about the asymptote
-    remains whose relative size decays as ``(ka)^{-1/2}`` and which averages
-    out over a 1/3-octave band.
-    """
-    k = _check_wavenumber(wavenumber)
-    a = check_positive("half_length", half_length, "m")
-    b = check_positive("half_width", half_width, "m")
-    al = check_positive("alpha", alpha)
-    beta = al * b / a
-    x = (k * a).ravel()
-    # |2J1(u)/u|^2 has period ~pi in u; u spans ka .. ka*sqrt(1+beta^2).
-    periods = x * (math.sqrt(1.0 + beta * beta) - 1.0) / math.pi
-    n_nodes = 2 ** np.ceil(np.log2(64.0 + 16.0 * periods)).astype(int)
-    out = np.empty_like(x)
-    for n in np.unique(n_nodes):
-        idx = np.flatnonzero(n_nodes == n)
-        t, w = _gauss_legendre(int(n))
-        root = np.sqrt(1.0 + (beta * t) ** 2)
-        rows = max(1, 2**22 // int(n))  # bound the work array to ~32 MB
-        for start in range(0, idx.size, rows):
-            sel = idx[start : start + rows]
-            u = x[sel, None] * root[None, :]
-            small = u < 1e-4
-            us = np.where(small, 1.0, u)
-            f = np.where(small, 1.0 - u**2 / 8.0, 2.0 * _special().j1(us) / us) ** 2
-            out[sel] = f @ w
-    return out.reshape(k.shape)
-
-
-def _band_wavenumbers(centre_wavelength: np.ndarray, points: int, half_length: float) -> list[np.ndarray]:
-    from ..bands import band_edges
-
-    short, long_ = band_edges(centre_wavelength)
-    out = []
-    for lo, hi in zip(np.atleast_1d(short), np.atleast_1d(long_)):
-        k_lo, k_hi = 2 * math.pi / hi, 2 * math.pi / lo
-        # |H|^2 oscillates with period ~pi/a in k: resolve it within the band.
-        n = max(points, int(math.ceil(16.0 * (k_hi - k_lo) * half_length / math.pi)))
-        edges = np.geomspace(k_lo, k_hi, n + 1)
-        out.append(np.sqrt(edges[:-1] * edges[1:]))
-    return out
-
-
-def contact_filter_band_db(
-    wavelength_m: ArrayLike,
-    half_length: float,
-    *,
-    model: FilterModel = "1d",
-    weighting: Weighting = "uniform",
-    half_width: float | None = None,
-    alpha: float | None = None,
-    points_per_band: int = 64,
-) -> np.ndarray:
-    """Contact-filter attenuation in 1/3-octave wavelength bands [dB].
-
-    Parameters
-    ----------
-    wavelength_m : array_like
-        Band centre wavelengths [m] (IEC 61260-1 base-10 centres or their
-        nominal values; see `fourail.roughness.spectrum.band_edges`).
-    half_length : float
-        Patch semi-axis along the rail ``a`` [m].
-    model : {"1d", "2d"}
-        `contact_filter_1d` (with ``weighting``) or `contact_filter_2d`
-        (needs ``half_width`` [m] and ``alpha`` [-]).
-    points_per_band : int
-        Minimum number of wavenumbers per band; more are used where ``|H|^2``
-        oscillates within the band.
-
-    Returns
-    -------
-    ndarray
-        ``10 log10 <|H|^2>`` [dB] (<= 0), the band mean taken with the
-        roughness energy spread evenly over ``ln k`` within each band (a
-        spectrum flat in its 1/3-octave band level density). Add it to a
-        roughness level to obtain the filtered level.
-    """
-    lam = check_finite_array("wavelength_m", wavelength_m)
-    if np.any(lam <= 0):
-        raise InputError("wavelength_m must be > 0 m")
-    a = check_positive("half_length", half_length, "m")
-    if not isinstance(points_per_band, (int, np.integer)) or points_per_band < 1:
-        raise InputError(f"points_per_band must be an integer >= 1, got {points_per_band!r}")
-    if model == "1d":
-        _check_weighting(weighting)
-
-        def power(k: np.ndarray) -> np.ndarray:
-            return contact_filter_1d(k, a, weighting=weighting)
-
-    elif model == "2d":
-        if half_width is None or alpha is None:
-            raise InputError("model '2d' needs half_width [m] and alpha [-]")
-
-        def power(k: np.ndarray) -> np.ndarray:
-            return contact_filter_2d(k, a, half_width, alpha)
-
-    else:
-        raise InputError(f"model must be '1d' or '2d', got {model!r}")
-    flat = lam.ravel()
-    means = np.array([power(k).mean() for k in _band_wavenumbers(flat, int(points_per_band), a)])
-    return (10.0 * np.log10(means)).reshape(lam.shape)
-
-
-def apply_contact_filter(
-    z: ArrayLike,
-    period_length: float,
-    half_length: float,
-    *,
-    model: FilterModel = "1d",
-    weighting: Weighting = "uniform",
-    half_width: float | None = None,
-    alpha: float | None = None,
-) -> np.ndarray:
-    """Filter a sampled periodic roughness profile by the contact filter (FFT).
-
-    Parameters
-    ----------
-    z : array_like
-        Roughness [m] sampled at ``x_i = x_0 + i * period_length / n`` along
-        the last axis (one period, ``n`` samples, without the repeated end
-        point); leading axes are separate profiles.
-    period_length : float
-        Period ``N L`` [m].
-    half_length : float
-        Patch semi-axis along the rail ``a`` [m].
-    model, weighting, half_width, alpha
-        As in `contact_filter_band_db`.
-
-    Returns
-    -------
-    ndarray
-        Filtered roughness [m], same shape as ``z``. The mean is kept.
-
-    Notes
-    -----
-    Line ``m`` (wavenumber ``2 pi m / (N L)``) is multiplied by the signed
-    ``H(k)`` of `contact_filter_transfer` for ``model="1d"`` (the exact patch
-    average of laterally uniform roughness, phase included) and by
-    ``sqrt(|H|^2)`` of `contact_filter_2d` for ``model="2d"``, which is a
-    statistical (power) filter with no phase of its own.
-    """
-    zz = check_finite_array("z", z)
-    if zz.ndim == 0 or zz.shape[-1] < 2:
-        raise InputError("z must hold at least 2 samples along its last axis")
-    p = check_positive("period_length", period_length, "m")
-    a = check_positive("half_length", half_length, "m")
-    n = zz.shape[-1]
-    k = 2.0 * math.pi * np.arange(n // 2 + 1) / p
-    if model == "1d":
-        h = contact_filter_transfer(k, a, weighting=weighting)
-    elif model == "2d":
-        if half_width is None or alpha is None:
-            raise InputError("model '2d' needs half_width [m] and alpha [-]")
-        h = np.sqrt(contact_filter_2d(k, a, half_width, alpha))
-    else:
-        raise InputError(f"model must be '1d' or '2d', got {model!r}")
-    return np.fft.irfft(np.fft.rfft(zz, axis=-1) * h, n=n, axis=-1)
