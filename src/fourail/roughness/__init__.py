@@ -1,12 +1,33 @@
-"""Railhead roughness: periodic profiles for the solver, 1/3-octave spectra, random realisations.
+"""Railhead roughness: periodic profiles for the solver, 1/3-octave spectra, random realisations, contact filter.
 
-`Smooth`, `Harmonic`, `HarmonicSum` and `Profile` are roughness profiles
-periodic over ``N`` sleeper bays (paper Eqs. 4-8; roughness positive upwards,
-metres); `RoughnessSpectrum` holds levels in 1/3-octave wavelength bands
-(dB re 1 um) and `realise_profile` draws a random periodic profile from one.
+`Smooth`, `Harmonic`, `HarmonicSum`, `Profile` and `Coefficients` are
+roughness profiles periodic over ``N`` sleeper bays (paper Eqs. 4-8;
+roughness positive upwards, metres), each callable as ``z(x)``;
+`RoughnessSpectrum` holds levels in 1/3-octave wavelength bands
+(dB re 1 um), `realise_profile` / `spectrum_realisations` draw random
+periodic profiles from one, and `ContactFilter` applies the contact filter of
+the finite patch (paper Eq. 5).
 """
 
-from .periodic import Coefficients, Harmonic, HarmonicSum, Profile, Roughness, Smooth, decompose_wavelength
+from .contact_filter import (
+    ContactFilter,
+    apply_contact_filter,
+    contact_filter_1d,
+    contact_filter_2d,
+    contact_filter_band_db,
+    contact_filter_transfer,
+)
+from .periodic import (
+    MAX_PERIOD_BAYS,
+    WAVELENGTH_RTOL,
+    Coefficients,
+    Harmonic,
+    HarmonicSum,
+    Profile,
+    Roughness,
+    Smooth,
+    decompose_wavelength,
+)
 from .spectrum import (
     REFERENCE_ROUGHNESS,
     RoughnessSpectrum,
@@ -14,8 +35,8 @@ from .spectrum import (
     available_spectrum_presets,
     energy_sum,
     load_spectrum_preset,
-    realise_profile,
 )
+from .synthesis import realise_profile, spectrum_realisations
 
 __all__ = [
     "Roughness",
@@ -25,11 +46,20 @@ __all__ = [
     "Profile",
     "Coefficients",
     "decompose_wavelength",
+    "WAVELENGTH_RTOL",
+    "MAX_PERIOD_BAYS",
     "REFERENCE_ROUGHNESS",
     "RoughnessSpectrum",
     "energy_sum",
     "load_spectrum_preset",
     "available_spectrum_presets",
     "realise_profile",
+    "spectrum_realisations",
     "analyse_profile",
+    "ContactFilter",
+    "contact_filter_transfer",
+    "contact_filter_1d",
+    "contact_filter_2d",
+    "contact_filter_band_db",
+    "apply_contact_filter",
 ]

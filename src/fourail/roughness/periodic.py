@@ -13,12 +13,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from fractions import Fraction
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..validation import InputError, check_finite, check_finite_array, check_positive
+from ._base import MAX_PERIOD_BAYS, WAVELENGTH_RTOL, Roughness, decompose_wavelength
 
 __all__ = [
     "Smooth",
@@ -31,78 +31,6 @@ __all__ = [
     "WAVELENGTH_RTOL",
     "MAX_PERIOD_BAYS",
 ]
-
-#: Default relative tolerance of the rational approximation of L/lambda.
-WAVELENGTH_RTOL = 1e-6
-#: Default cap on the number of bays N of the roughness period.
-MAX_PERIOD_BAYS = 64
-
-
-def decompose_wavelength(
-    wavelength: float, sleeper_spacing: float, *, rtol: float = WAVELENGTH_RTOL, max_bays: int = MAX_PERIOD_BAYS
-) -> tuple[int, int, int]:
-    """Write ``L/lambda = k + n/N`` with integers ``k >= 0``, ``0 <= n < N`` (paper Eq. 8).
-
-    Parameters
-    ----------
-    wavelength : float
-        Roughness wavelength ``lambda`` [m].
-    sleeper_spacing : float
-        Sleeper spacing ``L`` [m].
-    rtol : float
-        Accepted relative error of ``k + n/N`` against ``L/lambda``.
-    max_bays : int
-        Largest period ``N`` [bays] accepted.
-
-    Returns
-    -------
-    (k, N, n)
-        With ``n/N`` in lowest terms (``n = 0, N = 1`` when ``L/lambda`` is an integer).
-
-    Raises
-    ------
-    InputError
-        If no ``N <= max_bays`` represents ``L/lambda`` within ``rtol``.
-    """
-    lam = check_positive("roughness.wavelength", wavelength, "m")
-    ratio = sleeper_spacing / lam
-    frac = Fraction(ratio).limit_denominator(max_bays)
-    if abs(float(frac) - ratio) > rtol * ratio:
-        raise InputError(
-            f"roughness.wavelength {lam:g} m: L/lambda = {ratio:.10g} has no representation "
-            f"k + n/N with N <= {max_bays} within relative tolerance {rtol:g}; "
-            f"choose a wavelength L/(k + n/N) or raise the cap on N"
-        )
-    k = frac.numerator // frac.denominator
-    rem = frac - k
-    return int(k), int(rem.denominator), int(rem.numerator)
-
-
-class Roughness:
-    """Base of the periodic roughness types.
-
-    Subclasses provide `period_bays(L)` and `coefficients(L, K)`; every
-    roughness is also callable as ``z(x)`` [m] (for time-domain models).
-    """
-
-    def period_bays(self, sleeper_spacing: float) -> int:
-        raise NotImplementedError
-
-    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
-        """Complex ``Z[n, k + K]`` [m] for ``n < N``, ``|k| <= K`` (paper Eq. 7)."""
-        raise NotImplementedError
-
-    def __call__(self, x: ArrayLike) -> np.ndarray:
-        raise NotImplementedError
-
-    @property
-    def max_height(self) -> float:
-        """An upper bound of ``|z(x)|`` [m] (exact for a single harmonic)."""
-        raise NotImplementedError
-
-    def is_smooth(self) -> bool:
-        return False
-
 
 @dataclass(frozen=True)
 class Smooth(Roughness):
@@ -155,7 +83,17 @@ class Harmonic(Roughness):
         check_finite("roughness.phase", self.phase)
 
     def decomposition(self, sleeper_spacing: float) -> tuple[int, int, int]:
-        """``(k, N, n)`` with ``L/lambda = k + n/N``."""
+        """``(k, N, n)`` with ``L/lambda = k + n/N`` (see `decompose_wavelength`).
+
+        Parameters
+        ----------
+        sleeper_spacing : float
+            Sleeper spacing ``L`` [m].
+
+        Returns
+        -------
+        (k, N, n) : tuple of int
+        """
         return decompose_wavelength(self.wavelength, sleeper_spacing, rtol=self.rtol, max_bays=self.max_bays)
 
     def period_bays(self, sleeper_spacing: float) -> int:
@@ -263,21 +201,77 @@ class Profile(Roughness):
 
     @classmethod
     def from_samples(
-        cls, x: ArrayLike, z: ArrayLike, period_bays: int, sleeper_spacing: float, shortest_wavelength: float = 0.02
+        cls,
+        x: ArrayLike,
+        z: ArrayLike,
+        period_bays: int,
+        sleeper_spacing: float,
+        shortest_wavelength: float = 0.02,
+        *,
+        resample: bool = False,
+        interpolation: str = "cubic",
+        n_samples: int | None = None,
     ) -> "Profile":
-        """Profile from samples ``(x, z)`` covering one period ``[0, N L)`` uniformly."""
-        x = check_finite_array("profile x", x)
-        z = check_finite_array("profile z", z)
-        if x.shape != z.shape or x.ndim != 1:
-            raise InputError("profile x and z must be 1-D of equal length")
-        P = period_bays * sleeper_spacing
-        dx = P / x.size
-        expected = np.arange(x.size) * dx + x[0]
-        if abs(x[0]) > 1e-9 * P or np.max(np.abs(x - expected)) > 1e-6 * dx:
-            raise InputError(
-                f"profile x must be uniform samples x_i = i*{dx:.6g} m starting at 0 over one period "
-                f"of {period_bays} bays ({P:g} m)"
-            )
+        """Profile from samples ``(x, z)`` of one period ``N L``.
+
+        Parameters
+        ----------
+        x : array_like
+            Sample positions [m] along the track (``x = 0`` on a sleeper).
+            Without ``resample``: exactly the uniform grid
+            ``x_i = i N L / n``, ``i = 0 .. n-1`` (``n >= 4``, no repeated end
+            point). With ``resample``: any strictly increasing positions
+            within one period ``[x[0], x[0] + N L]``, from any start; a last
+            sample at ``x[0] + N L`` is taken as the repeat of the first and
+            dropped.
+        z : array_like
+            Heights [m] at ``x``, positive upwards.
+        period_bays : int
+            Period ``N`` [bays], >= 1.
+        sleeper_spacing : float
+            Sleeper spacing ``L`` [m], > 0.
+        shortest_wavelength : float
+            Wavelength limit [m] of the profile (see the class notes).
+        resample : bool
+            Accept measured samples off the grid and interpolate them onto
+            the uniform grid (see ``interpolation``). Default False: samples
+            off the grid are refused.
+        interpolation : {"cubic", "linear", "fourier"}
+            Interpolation of the resampling (``resample=True`` only; samples
+            already on the grid are used as they are):
+
+            * ``"cubic"`` (default): periodic cubic spline
+              (``scipy.interpolate.CubicSpline``, ``bc_type="periodic"``). For
+              a smooth profile with largest sample spacing ``h`` (including
+              the gap from the last sample to ``x[0] + N L``) the error of the
+              resampled heights is at most about ``(5/384) h^4 max|z''''|``;
+              for a harmonic of amplitude ``A`` and wavelength ``lambda``,
+              ``(5/384) A (2 pi h / lambda)^4``.
+            * ``"linear"``: piecewise linear, error at most
+              ``(h^2/8) max|z''|``, i.e. ``A (2 pi h / lambda)^2 / 8``.
+            * ``"fourier"``: trigonometric interpolation of uniform samples
+              spaced ``N L / len(x)`` from any ``x[0]`` (the Nyquist line
+              taken as a cosine); exact for a profile without lines at or
+              above the Nyquist order.
+        n_samples : int, optional
+            Grid size of the resampled profile (>= 4). Default: the power of
+            two giving at least four samples per ``shortest_wavelength``.
+
+        Returns
+        -------
+        Profile
+
+        Raises
+        ------
+        InputError
+            For samples off the uniform grid without ``resample`` (the message
+            says so), samples that do not increase or span more than one
+            period, or a bad period, spacing or count.
+        """
+        from ._resample import grid_heights
+
+        z = grid_heights(x, z, period_bays, sleeper_spacing, shortest_wavelength,
+                         resample=resample, interpolation=interpolation, n_samples=n_samples)
         return cls(z=tuple(z), period_bays_=int(period_bays), sleeper_spacing=sleeper_spacing,
                    shortest_wavelength=shortest_wavelength)
 
@@ -315,7 +309,7 @@ class Profile(Roughness):
         return Z
 
     def __call__(self, x: ArrayLike) -> np.ndarray:
-        """The (wavelength-limited) profile at positions ``x`` [m], periodic."""
+        # the wavelength-limited Fourier series of the samples, periodic
         p, Zp = self.line_coefficients()
         P = self.period_bays_ * self.sleeper_spacing
         x = np.asarray(x, dtype=float)
@@ -421,7 +415,7 @@ class Coefficients(Roughness):
         return self._Z[:, K - harmonics : K + harmonics + 1]
 
     def __call__(self, x: ArrayLike) -> np.ndarray:
-        """The profile ``z(x)`` [m] of Eq. (6) (real part; needs ``sleeper_spacing``)."""
+        # the real part of Eq. (6); needs sleeper_spacing
         if self.sleeper_spacing is None:
             raise InputError("roughness coefficients need sleeper_spacing to be evaluated as a profile z(x)")
         N, _ = self._Z.shape

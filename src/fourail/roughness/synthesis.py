@@ -1,0 +1,172 @@
+"""Random periodic roughness profiles with given 1/3-octave band levels.
+
+`realise_profile` draws random-phase samples ``(x, z)`` whose band levels
+reproduce a `RoughnessSpectrum` exactly; `spectrum_realisations` turns them
+into the `Profile` objects the solver and the time-domain model take, one per
+realisation, contact-filtered when asked (paper Eq. 5: the roughness of
+Eq. 4 is the filtered roughness).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..bands import band_edges, band_name
+from ..validation import InputError, check_positive
+from ._lines import default_samples, line_bands
+from .periodic import Profile
+from .spectrum import RoughnessSpectrum
+
+if TYPE_CHECKING:
+    from .contact_filter import ContactFilter
+
+__all__ = ["realise_profile", "spectrum_realisations"]
+
+
+def realise_profile(
+    spectrum: RoughnessSpectrum,
+    period_length: float,
+    n_samples: int | None = None,
+    seed: int | np.random.Generator | None = None,
+    realisations: int = 1,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Random-phase roughness profile, periodic over ``period_length``, with the given band levels.
+
+    Parameters
+    ----------
+    spectrum : RoughnessSpectrum
+        Target band levels [dB re 1 um].
+    period_length : float
+        Period ``P = N L`` [m] (N sleeper bays of spacing L).
+    n_samples : int, optional
+        Samples per period (even). Default: the power of two giving at least
+        four samples per shortest band-edge wavelength.
+    seed : int or numpy.random.Generator, optional
+        Seed of the random phases (reproducible when given).
+    realisations : int
+        Number of independent profiles (phase sets).
+
+    Returns
+    -------
+    x : ndarray, shape (n_samples,)
+        Positions ``x_i = i P / n_samples`` [m] on ``[0, P)``.
+    z : ndarray, shape (n_samples,) or (realisations, n_samples)
+        Roughness [m], positive upwards; 1-D when ``realisations == 1``.
+
+    Raises
+    ------
+    InputError
+        If a band of the spectrum contains no line ``P/m`` (period too short:
+        use more bays), or if the sampling cannot resolve the shortest band
+        (``n_samples`` too small: its lines must lie below the Nyquist line).
+
+    Notes
+    -----
+    Each band's mean square ``z0^2 10^(L/10)`` is shared equally between the
+    lines ``m`` of wavelength ``P/m`` inside the band; line ``m`` gets
+    amplitude ``A_m = sqrt(2 sigma_b^2 / M_b)`` and an independent phase
+    uniform on ``[0, 2 pi)``: ``z(x) = sum_m A_m cos(2 pi m x / P + phi_m)``.
+    The amplitudes are deterministic, so every realisation reproduces the band
+    levels exactly (up to rounding) and only the phases are random.
+    Wavelengths outside the spectrum's bands carry no energy; the mean is 0.
+    """
+    if not isinstance(spectrum, RoughnessSpectrum):
+        raise InputError(f"spectrum must be a RoughnessSpectrum, got {type(spectrum).__name__}")
+    p = check_positive("period_length", period_length, "m")
+    if not isinstance(realisations, (int, np.integer)) or isinstance(realisations, bool) or realisations < 1:
+        raise InputError(f"realisations must be an integer >= 1, got {realisations!r}")
+    short, long_ = band_edges(np.asarray(spectrum.wavelength_m))
+    short, long_ = np.atleast_1d(short), np.atleast_1d(long_)
+    if np.any(short[:-1] < long_[1:] * (1.0 - 1e-12)):
+        raise InputError(
+            "spectrum bands overlap: centres closer than 1/3 octave cannot each own the lines of "
+            "their band; interpolate the spectrum onto 1/3-octave bands first"
+        )
+    if n_samples is None:
+        n = default_samples(p, float(short.min()))
+    else:
+        if not isinstance(n_samples, (int, np.integer)) or isinstance(n_samples, bool) or n_samples < 4:
+            raise InputError(f"n_samples must be an integer >= 4, got {n_samples!r}")
+        n = int(n_samples)
+        if n % 2:
+            raise InputError(f"n_samples must be even, got {n}")
+    n_lines = n // 2 - 1  # lines strictly below the Nyquist line
+    all_lines = line_bands(p, short, long_, None)
+    bands = line_bands(p, short, long_, n_lines)
+    for lam, m_all in zip(spectrum.wavelength_m, all_lines):
+        if m_all.size == 0:
+            raise InputError(
+                f"the {band_name(lam)} band contains no wavelength P/m of the period "
+                f"P = {p:g} m: lengthen the period (more bays)"
+            )
+    m_needed = max(int(m_all.max()) for m_all in all_lines)
+    if m_needed > n_lines:
+        raise InputError(
+            f"n_samples = {n} is too coarse for the {band_name(spectrum.wavelength_m[-1])} band "
+            f"(Nyquist): its lines need n_samples >= {2 * (m_needed + 1)}"
+        )
+    amp = np.zeros(n // 2 + 1)
+    for ms, m in zip(spectrum.mean_square, bands):
+        amp[m] = np.sqrt(2.0 * ms / m.size)
+    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    phase = rng.uniform(0.0, 2.0 * math.pi, size=(int(realisations), n // 2 + 1))
+    coef = 0.5 * n * amp * np.exp(1j * phase)
+    coef[:, 0] = 0.0
+    z = np.fft.irfft(coef, n=n, axis=-1)
+    x = np.arange(n) * (p / n)
+    return x, (z[0] if realisations == 1 else z)
+
+
+def spectrum_realisations(
+    spectrum: RoughnessSpectrum,
+    period_bays: int,
+    sleeper_spacing: float,
+    *,
+    seed: int | np.random.Generator | None = None,
+    realisations: int = 1,
+    shortest_wavelength: float = 0.02,
+    contact_filter: "ContactFilter | None" = None,
+) -> list[Profile]:
+    """Random-phase `Profile` objects with the band levels of ``spectrum``, one per realisation.
+
+    Parameters
+    ----------
+    spectrum : RoughnessSpectrum
+        Target band levels [dB re 1 um].
+    period_bays : int
+        Period ``N`` of the profiles [sleeper bays], >= 1.
+    sleeper_spacing : float
+        Sleeper spacing ``L`` [m] (the period is ``N L``).
+    seed : int or numpy.random.Generator, optional
+        Seed of the random phases; realisation ``i`` uses the ``i``-th row of
+        phases drawn from it, so the first is the profile a single
+        realisation with that seed gives.
+    realisations : int
+        Number of profiles ``R`` >= 1.
+    shortest_wavelength : float
+        Wavelength limit [m] of the profiles (see `Profile`).
+    contact_filter : ContactFilter, optional
+        Applied to the samples by FFT before the profiles are made.
+
+    Returns
+    -------
+    list of Profile
+        ``R`` profiles sampled as `realise_profile` samples them.
+
+    Raises
+    ------
+    InputError
+        For a bad period, count or spectrum (see `realise_profile`).
+    """
+    if not isinstance(period_bays, (int, np.integer)) or isinstance(period_bays, bool) or period_bays < 1:
+        raise InputError(f"roughness.period_bays must be an integer >= 1, got {period_bays!r}")
+    L = check_positive("track.sleeper_spacing", sleeper_spacing, "m")
+    period = period_bays * L
+    x, z = realise_profile(spectrum, period, seed=seed, realisations=realisations)
+    z = np.atleast_2d(z)
+    if contact_filter is not None:
+        z = contact_filter.apply_samples(z, period)
+    return [Profile.from_samples(x, zi, int(period_bays), L, shortest_wavelength) for zi in z]
