@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from fourail.cli import main
-from fourail.roughness.spectrum import load_spectrum_preset, read_profile_csv
+from fourail.io.csv import read_profile_csv
+from fourail.roughness.spectrum import load_spectrum_preset
 
 ISO3095_DB = [
     17.1, 15.0, 13.0, 11.0, 9.0, 7.0, 4.9, 2.9, 0.9, -1.1, -3.2,
@@ -56,7 +57,7 @@ def test_realise_then_analyse_reproduces_the_preset(tmp_path, capsys):
     assert main(args) == 0
     capsys.readouterr()
     x, z = read_profile_csv(out)
-    assert out.read_text().splitlines()[0] == "x_m,z_m"
+    assert [ln for ln in out.read_text().splitlines() if not ln.startswith("#")][0] == "x_m,z_m"
     assert x[0] == 0.0
     assert x.size * (x[1] - x[0]) == pytest.approx(6.0, rel=1e-12)  # 10 bays of 0.6 m, end point not repeated
     # Band levels within 0.5 dB of the input (here to rounding of the CSV's full precision).

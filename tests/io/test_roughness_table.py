@@ -10,11 +10,11 @@ import pytest
 import fourail
 from fourail import bands as fbands
 from fourail.results import bands
-from fourail.components.hertz import (
+from fourail.components.hertz import contact_semi_axes
+from fourail.roughness.contact_filter import (
     contact_filter_1d,
     contact_filter_2d,
     contact_filter_transfer,
-    contact_semi_axes,
 )
 from fourail.roughness.periodic import Harmonic, HarmonicSum, Profile, Smooth
 from fourail.io.roughness_table import (
@@ -125,7 +125,8 @@ def test_contact_filter_acts_on_harmonics_profiles_and_smooth_rails():
 
 def test_profile_file_is_filtered_like_the_realised_spectrum(tmp_path):
     """A profile read from a file gets the same FFT filter as a spectrum realised in the case."""
-    from fourail.roughness.spectrum import realise_profile, write_profile_csv
+    from fourail.io.csv import write_profile_csv
+    from fourail.roughness.synthesis import realise_profile
 
     x, z = realise_profile(load_spectrum_preset("iso3095"), 2 * L, seed=3)
     write_profile_csv(tmp_path / "p.csv", x, z)

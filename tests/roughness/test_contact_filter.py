@@ -180,7 +180,8 @@ def test_filtered_profile_band_levels_drop_by_the_band_attenuation():
     the band mean of a steep |H|^2 by a few tenths of a dB: hence 0.5 dB, and
     0.01 dB where the attenuation is below 1 dB.
     """
-    from fourail.roughness.spectrum import analyse_profile, load_spectrum_preset, realise_profile
+    from fourail.roughness.spectrum import analyse_profile, load_spectrum_preset
+    from fourail.roughness.synthesis import realise_profile
 
     s = load_spectrum_preset("iso3095")
     period = 60.0

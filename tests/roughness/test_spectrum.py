@@ -8,16 +8,15 @@ import numpy as np
 import pytest
 
 from fourail.bands import REFERENCE_ROUGHNESS, band_centres, band_edges, band_label, band_number, nominal_wavelength
+from fourail.io.csv import read_profile_csv, write_profile_csv
 from fourail.roughness.spectrum import (
     RoughnessSpectrum,
     analyse_profile,
     available_spectrum_presets,
     energy_sum,
     load_spectrum_preset,
-    read_profile_csv,
-    realise_profile,
-    write_profile_csv,
 )
+from fourail.roughness.synthesis import realise_profile
 from fourail.validation import InputError
 
 # ISO 3095:2013 Figure 2 / EN 15610:2009 Annex B (2007 TSI limit), dB re 1 um.
@@ -84,7 +83,7 @@ def test_csv_round_trip_keeps_full_precision(tmp_path):
     path = tmp_path / "s.csv"
     s.to_csv(path)
     text = path.read_text()
-    assert text.splitlines()[1] == "wavelength_m,level_db"
+    assert [ln for ln in text.splitlines() if not ln.startswith("#")][0] == "wavelength_m,level_db"
     back = RoughnessSpectrum.from_csv(path)
     assert back == s
 
@@ -263,7 +262,7 @@ def test_profile_csv_round_trip(tmp_path):
     x, z = realise_profile(s, 1.2, seed=3)
     path = tmp_path / "p.csv"
     write_profile_csv(path, x, z)
-    assert path.read_text().splitlines()[0] == "x_m,z_m"
+    assert [ln for ln in path.read_text().splitlines() if not ln.startswith("#")][0] == "x_m,z_m"
     x2, z2 = read_profile_csv(path)
     assert np.array_equal(x, x2) and np.array_equal(z, z2)
 
@@ -272,7 +271,7 @@ def test_plot_spectrum_draws_levels_and_a_frequency_axis():
     import matplotlib
 
     matplotlib.use("Agg")
-    from fourail.roughness.spectrum import plot_spectrum
+    from fourail.plotting.roughness import plot_spectrum
 
     s = load_spectrum_preset("iso3095")
     ax = plot_spectrum(s, speed=40.0)

@@ -7,15 +7,9 @@ import json
 import math
 import sys
 
-from ..roughness.spectrum import (
-    RoughnessSpectrum,
-    analyse_profile,
-    available_spectrum_presets,
-    load_spectrum_preset,
-    read_profile_csv,
-    realise_profile,
-    write_profile_csv,
-)
+from ..io.csv import read_profile_csv, write_profile_csv
+from ..roughness.spectrum import RoughnessSpectrum, analyse_profile, available_spectrum_presets, load_spectrum_preset
+from ..roughness.synthesis import realise_profile
 from ..validation import InputError, check_positive
 
 _EXAMPLES = """\
@@ -28,7 +22,18 @@ examples:
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    """Register ``roughness`` on the ``fourail`` sub-command parser."""
+    """Register ``roughness`` on the ``fourail`` sub-command parser.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The sub-command parsers of ``fourail``.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The ``roughness`` parser.
+    """
     p = subparsers.add_parser(
         "roughness",
         help="1/3-octave roughness spectra and random periodic profiles",
@@ -60,8 +65,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
 
 
 def _spectrum_json(spectrum: RoughnessSpectrum) -> str:
-    bands = [{"wavelength_m": w, "level_db": v} for w, v in zip(spectrum.wavelength_m, spectrum.level_db)]
-    return json.dumps({"bands": bands})
+    return json.dumps({"bands": spectrum.to_dict()["bands"]})
 
 
 def _spectrum_table(spectrum: RoughnessSpectrum) -> str:
@@ -87,7 +91,23 @@ def _period(args: argparse.Namespace, required: bool) -> float | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Execute ``fourail roughness`` for parsed ``args``."""
+    """Execute ``fourail roughness``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Returns
+    -------
+    int
+        Exit code (0).
+
+    Raises
+    ------
+    InputError
+        For bad options or files (reported as a one-line message).
+    """
     if args.analyse is not None:
         if args.realise:
             raise InputError("--analyse and --realise cannot be combined")
@@ -126,10 +146,9 @@ def run(args: argparse.Namespace) -> int:
     if args.out is None:
         raise InputError("--realise needs --out PROFILE.csv")
     x, z = realise_profile(spectrum, period, n_samples=args.samples, seed=args.seed)
-    try:
-        write_profile_csv(args.out, x, z)
-    except OSError as exc:
-        raise InputError(f"cannot write {args.out!r}: {exc.strerror}") from None
+    seed = "unseeded" if args.seed is None else f"seed {args.seed}"
+    write_profile_csv(args.out, x, z, source=f"random-phase realisation of {spectrum.source or 'a spectrum'} "
+                                             f"over {period:g} m ({seed})")
     rms = math.sqrt(float((z**2).mean()))
     summary = {
         "profile": args.out,

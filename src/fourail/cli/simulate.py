@@ -13,10 +13,12 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
-from ..io.case import check_keys
+from ..io.case import TIMEDOMAIN_KEYS, TIMEDOMAIN_SETTINGS_KEYS, load_case, timedomain_options
 from ..validation import InputError
+
+__all__ = ["add_parser", "read_case", "run", "timedomain_options"]
 
 EXAMPLES = """\
 examples:
@@ -31,11 +33,9 @@ case file: as for `fourail run` (damping other than "viscous" is replaced by
                 periods, harmonics
 """
 
-_SETTINGS_KEYS = (
-    "elements_per_bay", "max_frequency", "steps_per_period", "lead_in_time", "fine_lead_in_time",
-    "lead_in_max_frequency", "margin_bays",
-)
-_TD_KEYS = set(_SETTINGS_KEYS) | {"absorbing_bays", "periods", "harmonics"}
+# The [timedomain] table is read by the shared case reader (fourail.io.case).
+_SETTINGS_KEYS = TIMEDOMAIN_SETTINGS_KEYS
+_TD_KEYS = TIMEDOMAIN_KEYS
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -65,28 +65,21 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     return p
 
 
-# -- case reading: the shared case reader plus the [timedomain] table ------------------
-def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | None, int | None]:
-    """``[timedomain]`` table -> (`TimeDomainSettings` keyword arguments, periods, harmonics)."""
-    check_keys("timedomain", td, _TD_KEYS)
-    settings = {k: td[k] for k in _SETTINGS_KEYS if k in td}
-    if "absorbing_bays" in td:
-        from ..timedomain import AbsorbingLayer
-        from ..timedomain.settings import TimeDomainSettings
-
-        layer = TimeDomainSettings().absorbing_layer
-        settings["absorbing_layer"] = AbsorbingLayer(
-            bays=td["absorbing_bays"], mass_damping=layer.mass_damping, stiffness_damping=layer.stiffness_damping
-        )
-    return settings, td.get("periods"), td.get("harmonics")
-
-
+# -- case reading: the shared case reader (fourail.io.case), including [timedomain] ----------
 def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
     """Case for the time-domain model (the default case of ``fourail run`` when `path` is None).
 
-    The case file is read by the shared reader (`fourail.io.case.load_case`);
-    the time-domain model represents only ``viscous`` damping, so another
-    damping convention is replaced by it (keeping its reference frequency).
+    The case file is read by the shared reader (`fourail.io.case.load_case`),
+    ``[timedomain]`` included; the time-domain model represents only
+    ``viscous`` damping, so another damping convention is replaced by it
+    (keeping its reference frequency).
+
+    Parameters
+    ----------
+    path : str or None
+        The case file (TOML); None: the default case.
+    speed : float, optional
+        Replaces ``[motion] speed`` [m/s].
 
     Returns
     -------
@@ -94,9 +87,12 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
         ``track``, ``wheels``, ``speed``, ``roughness`` (a Roughness or None),
         ``settings`` (keyword arguments of `TimeDomainSettings`), ``periods``,
         ``harmonics``, ``notes`` (what was changed).
-    """
-    from ..io.case import load_case
 
+    Raises
+    ------
+    InputError
+        Naming the offending table and key.
+    """
     case = load_case(path, speed=speed)
     notes = []
     track = case.track
@@ -106,15 +102,15 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
             f"{track.damping.reference_frequency:g} Hz): the time-domain model uses exact dashpots"
         )
         track = track.with_damping("viscous")
-    settings, periods, harmonics = timedomain_options(dict(case.timedomain))
+    options = case.timedomain_options
     return {
         "track": track,
         "wheels": list(case.wheels),
         "speed": case.speed,
         "roughness": None if case.roughness.is_smooth() else case.roughness,
-        "settings": settings,
-        "periods": periods,
-        "harmonics": harmonics,
+        "settings": options.settings_kwargs(),
+        "periods": options.periods,
+        "harmonics": options.harmonics,
         "notes": notes,
     }
 

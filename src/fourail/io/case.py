@@ -1,64 +1,84 @@
-"""Case files (TOML) and presets to objects, with validation that names the key.
+"""Case files (TOML) to a `Case`: one reader for every table, with errors that name the key.
 
-A case file has the sections ``[track]`` (optional ``preset``, overrides
-``sleeper_spacing``, ``damping``, ``damping_reference_frequency``,
-``[track.rail]``, ``[track.pad]``, ``[track.sleeper]``, ``[track.ballast]``),
-``[[wheels]]``, ``[motion]``, ``[roughness]`` and ``[solver]``. Every section
-may be omitted and takes the default case's values. Unknown keys are errors.
+A case file has the tables below. Every table may be omitted and takes the
+default case's values (`DEFAULT_CASE`); an unknown key anywhere is an error
+naming it and listing the accepted keys.
+
+``title`` : str
+    Free text, reported with the results.
+``[track]``
+    ``preset`` (default ``"paper"``) and overrides ``sleeper_spacing`` [m],
+    ``damping`` (``"hysteretic"``, ``"viscous"``, ...),
+    ``damping_reference_frequency`` [Hz], ``[track.rail]``, ``[track.pad]``,
+    ``[track.sleeper]``, ``[track.ballast]`` (see
+    `fourail.components.presets.track_from_mapping`).
+``[[wheels]]`` (array of tables; default one wheel at ``x = 0``)
+    ``position`` [m] (default 0; positions along the direction of travel),
+    ``mass`` [kg], ``static_load`` [N] (both default to the preset's wheel),
+    either ``contact_stiffness`` [N/m] (default: the preset's) or
+    ``wheel_radius`` and ``rail_radius`` [m] (linearised Hertz stiffness at the
+    static load, `fourail.components.hertz.hertz_stiffness`), and
+    ``receptance_file`` (CSV ``frequency_hz,real_m_per_n,imag_m_per_n``,
+    relative to the case file; default: rigid wheel mass).
+``[motion]``
+    ``speed`` [m/s], > 0 (default 40).
+``[roughness]``, ``[contact_filter]``
+    See `fourail.io.roughness_table` (default: a smooth rail, no filter).
+``[solver]``
+    ``harmonics`` ``K`` (integer 1..400, default 50), ``rtol`` (receptance
+    quadrature tolerance, 0 < rtol < 0.01, default 1e-8), ``extra_segments``
+    (integer 2..400, default: the method's own).
+``[timedomain]`` (used by ``fourail simulate`` and ``fourail crosscheck``)
+    ``elements_per_bay``, ``max_frequency`` [Hz], ``steps_per_period``,
+    ``lead_in_time`` [s], ``fine_lead_in_time`` [s],
+    ``lead_in_max_frequency`` [Hz], ``margin_bays`` (keyword arguments of
+    `fourail.timedomain.TimeDomainSettings`, defaults there),
+    ``absorbing_bays`` (length of the absorbing end layers [bays], default
+    that of `TimeDomainSettings`), ``periods`` (steady-state periods
+    simulated, integer >= 1, default: the model's) and ``harmonics``
+    (harmonics reported, integer >= 1, default: automatic).
 """
 
 from __future__ import annotations
 
-import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
 from ..components.presets import load_preset, track_from_mapping, track_from_preset, wheel_from_preset
 from ..components.track import Track
-from ..validation import InputError, check_keys, check_positive
 from ..components.wheel import Wheel
+from ..validation import InputError, check_keys, check_positive
+from ._toml import read_toml
 
 __all__ = [
+    "Case",
+    "TimeDomainOptions",
+    "case_from_mapping",
+    "load_case",
+    "timedomain_options",
+    "read_toml",
     "track_from_mapping",
     "track_from_preset",
     "wheel_from_preset",
-    "read_toml",
-    "check_keys",
-    "Case",
-    "case_from_mapping",
-    "load_case",
     "DEFAULT_CASE",
+    "TIMEDOMAIN_SETTINGS_KEYS",
+    "TIMEDOMAIN_KEYS",
 ]
 
-
-def read_toml(path: str | Path) -> dict[str, Any]:
-    """Read a TOML file, turning syntax errors into `InputError`."""
-    path = Path(path)
-    try:
-        with path.open("rb") as fh:
-            return tomllib.load(fh)
-    except FileNotFoundError:
-        raise InputError(f"case file not found: {path}") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: invalid TOML: {exc}") from None
-
-
-
-# ---------------------------------------------------------------------------
-# whole case files
-# ---------------------------------------------------------------------------
 _TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title", "contact_filter", "timedomain"}
 _WHEEL_KEYS = {
     "position", "mass", "static_load", "contact_stiffness", "wheel_radius", "rail_radius",
     "receptance_file",
 }
-_ROUGHNESS_KEYS = {
-    "type", "amplitude", "wavelength", "frequency", "phase", "components", "file", "period_bays",
-    "shortest_wavelength", "preset", "seed", "wavelength_rtol", "max_period_bays", "realisations",
-}
-_ROUGHNESS_TYPES = ("smooth", "harmonic", "harmonics", "profile", "spectrum")
 _SOLVER_KEYS = {"harmonics", "rtol", "extra_segments"}
+#: Keys of ``[timedomain]`` passed to `fourail.timedomain.TimeDomainSettings`.
+TIMEDOMAIN_SETTINGS_KEYS = (
+    "elements_per_bay", "max_frequency", "steps_per_period", "lead_in_time", "fine_lead_in_time",
+    "lead_in_max_frequency", "margin_bays",
+)
+#: All keys of ``[timedomain]``.
+TIMEDOMAIN_KEYS = frozenset(TIMEDOMAIN_SETTINGS_KEYS) | {"absorbing_bays", "periods", "harmonics"}
 
 #: The embedded default case of ``fourail run``: one paper wheel at 40 m/s on a smooth rail.
 DEFAULT_CASE: dict[str, Any] = {
@@ -72,16 +92,83 @@ DEFAULT_CASE: dict[str, Any] = {
 
 
 @dataclass(frozen=True)
-class Case:
-    """A complete interaction case.
+class TimeDomainOptions:
+    """The ``[timedomain]`` table of a case, checked.
 
-    Attributes
+    Parameters
+    ----------
+    settings : tuple of (str, object)
+        Keyword arguments of `fourail.timedomain.TimeDomainSettings` (an
+        ``absorbing_bays`` key becomes ``absorbing_layer``).
+    periods : int or None
+        Steady-state periods to simulate (None: the model's default).
+    harmonics : int or None
+        Harmonics of the fundamental to report (None: automatic).
+    """
+
+    settings: tuple = ()
+    periods: int | None = None
+    harmonics: int | None = None
+
+    def settings_kwargs(self) -> dict[str, Any]:
+        """Keyword arguments of `fourail.timedomain.TimeDomainSettings`.
+
+        Returns
+        -------
+        dict
+        """
+        return dict(self.settings)
+
+
+def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | None, int | None]:
+    """Check a ``[timedomain]`` table (keys in `TIMEDOMAIN_KEYS`, see the module notes).
+
+    Parameters
+    ----------
+    td : mapping
+        The table.
+
+    Returns
+    -------
+    settings : dict
+        Keyword arguments of `fourail.timedomain.TimeDomainSettings`.
+    periods : int or None
+        Steady-state periods to simulate.
+    harmonics : int or None
+        Harmonics to report.
+
+    Raises
+    ------
+    InputError
+        Naming an unknown key, or a bad ``absorbing_bays``.
+    """
+    check_keys("timedomain", td, TIMEDOMAIN_KEYS)
+    settings = {k: td[k] for k in TIMEDOMAIN_SETTINGS_KEYS if k in td}
+    if "absorbing_bays" in td:
+        from ..timedomain.model import AbsorbingLayer
+        from ..timedomain.settings import TimeDomainSettings
+
+        layer = TimeDomainSettings().absorbing_layer
+        settings["absorbing_layer"] = AbsorbingLayer(
+            bays=td["absorbing_bays"], mass_damping=layer.mass_damping, stiffness_damping=layer.stiffness_damping
+        )
+    return settings, td.get("periods"), td.get("harmonics")
+
+
+@dataclass(frozen=True)
+class Case:
+    """A complete interaction case (see the module notes for the case file).
+
+    Parameters
     ----------
     track : Track
+        The track.
     wheels : tuple of Wheel
+        The wheels (positions along the direction of travel).
     speed : float
         Running speed [m/s].
     roughness : Roughness
+        The (first) roughness, contact-filtered.
     harmonics : int
         Truncation ``K``.
     rtol : float
@@ -89,6 +176,13 @@ class Case:
     extra_segments : int or None
         Extra Brillouin-zone segments in the receptance integrals (None: the method's default).
     title : str
+        The case's title.
+    roughness_realisations : tuple of Roughness
+        Every realisation of a spectrum roughness (the first is ``roughness``).
+    timedomain : tuple of (str, object)
+        The raw ``[timedomain]`` table (key, value pairs).
+    timedomain_options : TimeDomainOptions
+        The checked ``[timedomain]`` table.
     """
 
     track: Track
@@ -100,7 +194,12 @@ class Case:
     extra_segments: int | None = None
     title: str = ""
     roughness_realisations: tuple = ()
-    timedomain: tuple = ()  # (key, value) pairs of the [timedomain] settings table
+    timedomain: tuple = ()
+    timedomain_options: TimeDomainOptions = field(default_factory=TimeDomainOptions)
+
+    def __repr__(self) -> str:
+        return (f"Case({self.title or 'untitled'!r}: {len(self.wheels)} wheel(s) at {self.speed:g} m/s, "
+                f"{type(self.roughness).__name__} roughness, K = {self.harmonics})")
 
 
 def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any], folder: Path) -> Wheel:
@@ -120,7 +219,9 @@ def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any]
         kh = spec.get("contact_stiffness", base["contact_stiffness"])
     receptance = None
     if "receptance_file" in spec:
-        receptance = _read_receptance_table(folder / spec["receptance_file"], name)
+        from .csv import read_receptance_table
+
+        receptance = read_receptance_table(folder / spec["receptance_file"], f"{name}.receptance_file")
     try:
         return Wheel(
             position=spec.get("position", 0.0),
@@ -133,106 +234,7 @@ def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any]
         raise InputError(str(exc).replace("wheel.", f"{name}.")) from None
 
 
-def _read_receptance_table(path: Path, name: str):
-    import numpy as np
-
-    from ..components.wheel import TabulatedReceptance
-
-    try:
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    except OSError:
-        raise InputError(f"{name}.receptance_file not found: {path}") from None
-    except ValueError as exc:
-        raise InputError(f"{name}.receptance_file {path}: {exc}") from None
-    if data.shape[1] != 3:
-        raise InputError(f"{name}.receptance_file must have columns frequency_hz,real_m_per_n,imag_m_per_n")
-    return TabulatedReceptance(frequency=tuple(data[:, 0]), receptance=tuple(data[:, 1] + 1j * data[:, 2]))
-
-
-def _roughness_from_mapping(spec: Mapping[str, Any], speed: float, track: Track, folder: Path):
-    from ..roughness import periodic as rg
-
-    check_keys("roughness", spec, _ROUGHNESS_KEYS)
-    kind = spec.get("type", "smooth")
-    if kind not in _ROUGHNESS_TYPES:
-        raise InputError(f"roughness.type must be one of {', '.join(_ROUGHNESS_TYPES)}, got {kind!r}")
-    rtol = spec.get("wavelength_rtol", rg.WAVELENGTH_RTOL)
-    cap = spec.get("max_period_bays", rg.MAX_PERIOD_BAYS)
-    if not isinstance(cap, int) or cap < 1:
-        raise InputError(f"roughness.max_period_bays must be an integer >= 1, got {cap!r}")
-
-    def harmonic(h: Mapping[str, Any], where: str):
-        if "wavelength" in h and "frequency" in h:
-            raise InputError(f"{where}: give wavelength [m] or frequency [Hz], not both")
-        if "frequency" in h:
-            f = check_positive(f"{where}.frequency", h["frequency"], "Hz")
-            lam = speed / f
-        elif "wavelength" in h:
-            lam = h["wavelength"]
-        else:
-            raise InputError(f"{where} needs wavelength [m] or frequency [Hz]")
-        if "amplitude" not in h:
-            raise InputError(f"{where} needs amplitude [m]")
-        return rg.Harmonic(amplitude=h["amplitude"], wavelength=lam, phase=h.get("phase", 0.0),
-                           rtol=rtol, max_bays=cap)
-
-    if kind == "smooth":
-        extra = set(spec) - {"type"}
-        if extra:
-            raise InputError(f"roughness.type = 'smooth' takes no other keys, got {', '.join(sorted(extra))}")
-        return rg.Smooth()
-    if kind == "harmonic":
-        return harmonic(spec, "roughness")
-    if kind == "harmonics":
-        comps = spec.get("components")
-        if not isinstance(comps, list) or not comps:
-            raise InputError("roughness.components must be a non-empty array of tables")
-        hs = []
-        for i, h in enumerate(comps):
-            check_keys(f"roughness.components[{i}]", h, {"amplitude", "wavelength", "frequency", "phase"})
-            hs.append(harmonic(h, f"roughness.components[{i}]"))
-        return rg.HarmonicSum(tuple(hs))
-    N = spec.get("period_bays")
-    if not isinstance(N, int) or N < 1:
-        raise InputError(f"roughness.period_bays must be an integer >= 1, got {N!r}")
-    lam_min = spec.get("shortest_wavelength", 0.02)
-    L = track.sleeper_spacing
-    if kind == "profile":
-        if "file" not in spec:
-            raise InputError("roughness.type = 'profile' needs file (CSV with columns x_m,z_m)")
-        from ..roughness.spectrum import read_profile_csv
-
-        path = folder / spec["file"]
-        if not path.is_file():
-            raise InputError(f"roughness.file not found: {path}")
-        x, z = read_profile_csv(path)
-        return rg.Profile.from_samples(x, z, N, L, lam_min)
-    # spectrum: a seeded random-phase profile with the given band levels
-    from ..roughness.spectrum import RoughnessSpectrum, load_spectrum_preset, realise_profile
-
-    if ("file" in spec) == ("preset" in spec):
-        raise InputError("roughness.type = 'spectrum' needs exactly one of file or preset")
-    spectrum = (
-        load_spectrum_preset(spec["preset"]) if "preset" in spec
-        else RoughnessSpectrum.from_csv(folder / spec["file"])
-    )
-    x, z = realise_profile(spectrum, N * L, seed=spec.get("seed"))
-    return rg.Profile.from_samples(x, z, N, L, lam_min)
-
-
-def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case:
-    """Build a `Case` from a case-file mapping; omitted sections take the default case's values."""
-    check_keys("case", spec, _TOP_KEYS)
-    folder = Path(folder)
-    track = track_from_mapping(spec.get("track", DEFAULT_CASE["track"]))
-    wheel_base = load_preset(spec.get("track", {}).get("preset", "paper")).get("wheel") or load_preset("paper")["wheel"]
-    wheels_spec = spec.get("wheels", DEFAULT_CASE["wheels"])
-    if not isinstance(wheels_spec, list) or not wheels_spec:
-        raise InputError("[[wheels]] must be a non-empty array of tables")
-    wheels = tuple(_wheel_from_mapping(i, w, wheel_base, folder) for i, w in enumerate(wheels_spec))
-    motion = spec.get("motion", DEFAULT_CASE["motion"])
-    check_keys("motion", motion, {"speed"})
-    speed = check_positive("motion.speed", motion.get("speed", DEFAULT_CASE["motion"]["speed"]), "m/s")
+def _solver(spec: Mapping[str, Any]) -> tuple[int, float, int | None]:
     solver = spec.get("solver", DEFAULT_CASE["solver"])
     check_keys("solver", solver, _SOLVER_KEYS)
     K = solver.get("harmonics", 50)
@@ -244,25 +246,76 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     extra = solver.get("extra_segments")
     if extra is not None and (not isinstance(extra, int) or not (2 <= extra <= 400)):
         raise InputError(f"solver.extra_segments must be an integer in 2..400, got {extra!r}")
+    return K, rtol, extra
+
+
+def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case:
+    """Build a `Case` from a case-file mapping; omitted tables take the default case's values.
+
+    Parameters
+    ----------
+    spec : mapping
+        The case file's tables (see the module notes).
+    folder : str or Path
+        Folder that relative file names (``receptance_file``, ``[roughness]
+        file``) refer to: the case file's folder.
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        Naming the offending table and key.
+    """
     from .roughness_table import case_roughness
 
+    check_keys("case", spec, _TOP_KEYS)
+    folder = Path(folder)
+    track = track_from_mapping(spec.get("track", DEFAULT_CASE["track"]))
+    wheel_base = load_preset(spec.get("track", {}).get("preset", "paper")).get("wheel") or load_preset("paper")["wheel"]
+    wheels_spec = spec.get("wheels", DEFAULT_CASE["wheels"])
+    if not isinstance(wheels_spec, list) or not wheels_spec:
+        raise InputError("[[wheels]] must be a non-empty array of tables")
+    wheels = tuple(_wheel_from_mapping(i, w, wheel_base, folder) for i, w in enumerate(wheels_spec))
+    motion = spec.get("motion", DEFAULT_CASE["motion"])
+    check_keys("motion", motion, {"speed"})
+    speed = check_positive("motion.speed", motion.get("speed", DEFAULT_CASE["motion"]["speed"]), "m/s")
+    K, rtol, extra = _solver(spec)
     realised = case_roughness({**spec, "roughness": spec.get("roughness", DEFAULT_CASE["roughness"])},
                               speed=speed, track=track, wheels=wheels, folder=folder)
-    title = spec.get("title", "")
     td = spec.get("timedomain", {})
     if not isinstance(td, Mapping):
         raise InputError("[timedomain] must be a table")
+    settings, periods, n_harm = timedomain_options(td)
     return Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
-                rtol=rtol, extra_segments=extra, title=str(title), roughness_realisations=tuple(realised),
-                timedomain=tuple(sorted(td.items())))
+                rtol=rtol, extra_segments=extra, title=str(spec.get("title", "")),
+                roughness_realisations=tuple(realised), timedomain=tuple(sorted(td.items())),
+                timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm))
 
 
 def load_case(path: str | Path | None = None, *, speed: float | None = None, harmonics: int | None = None) -> Case:
-    """Read a TOML case file (``None``: the embedded default case).
+    """Read a TOML case file (see the module notes for its tables and keys).
 
-    A ``speed`` override replaces ``[motion] speed`` before the roughness is
-    built, so a harmonic given by ``frequency`` keeps that frequency; a
-    ``harmonics`` override replaces ``[solver] harmonics``.
+    Parameters
+    ----------
+    path : str or Path, optional
+        The case file; ``None``: the embedded default case (`DEFAULT_CASE`).
+    speed : float, optional
+        Replaces ``[motion] speed`` [m/s] before the roughness is built, so a
+        harmonic given by ``frequency`` keeps that frequency.
+    harmonics : int, optional
+        Replaces ``[solver] harmonics`` (integer 1..400).
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        With a one-line message naming the file, table and key.
     """
     if path is None:
         spec: dict[str, Any] = dict(DEFAULT_CASE)

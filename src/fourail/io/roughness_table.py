@@ -1,18 +1,48 @@
-"""Roughness of a case file: spectrum realisations and the contact filter.
+"""The ``[roughness]`` and ``[contact_filter]`` tables of a case file, to roughness objects.
 
-A case file may ask for several random realisations of a roughness spectrum
-(``[roughness] type = "spectrum"``, ``realisations = R``) and for the contact
-filter of the finite patch (a ``[contact_filter]`` table). This module turns
-those tables into the `Roughness` objects the solver takes, one per
-realisation, with the filter applied to the roughness before solving, as the
-reference paper's Eq. (5) intends ("roughness expressed in Eq. (4) is
-understood to be the filtered roughness").
+One schema: every key of ``[roughness]`` is checked here, once, and the
+roughness is built here, once per realisation, with the contact filter of
+``[contact_filter]`` applied before solving (paper Eq. 5: "roughness
+expressed in Eq. (4) is understood to be the filtered roughness").
+
+``[roughness]`` keys
+--------------------
+type : "smooth" (default), "harmonic", "harmonics", "profile" or "spectrum"
+    The kind of roughness (`fourail.roughness.Smooth`, `Harmonic`,
+    `HarmonicSum`, `Profile`, or random `Profile` realisations of a
+    `RoughnessSpectrum`). ``"smooth"`` takes no other key.
+amplitude, wavelength, frequency, phase : float
+    ``"harmonic"``: amplitude [m]; wavelength [m] or frequency [Hz] (one of
+    them; a frequency ``f`` gives the wavelength ``speed / f``); phase [rad] at
+    ``x = 0`` (default 0).
+components : array of tables
+    ``"harmonics"``: one ``{amplitude, wavelength | frequency, phase}`` table per harmonic.
+wavelength_rtol : float
+    ``"harmonic(s)"``: relative tolerance of ``L/lambda = k + n/N`` (default
+    `fourail.roughness.WAVELENGTH_RTOL` = 1e-6).
+max_period_bays : int
+    ``"harmonic(s)"``: largest period ``N`` [bays] accepted (default 64).
+file : str
+    ``"profile"``: CSV of one period of samples ``x_m,z_m`` [m] on the uniform
+    grid from ``x = 0`` (see `fourail.io.csv.read_profile_csv`);
+    ``"spectrum"``: CSV ``wavelength_m,level_db``. Relative to the case file.
+preset : str
+    ``"spectrum"``: a shipped spectrum instead of ``file`` (e.g. ``"iso3095"``).
+period_bays : int
+    ``"profile"``, ``"spectrum"``: period ``N`` of the profile [bays], >= 1 (required).
+shortest_wavelength : float
+    ``"profile"``, ``"spectrum"``: wavelength limit [m] of the profile (default 0.02).
+seed : int
+    ``"spectrum"``: seed (>= 0) of the random phases (default: unseeded).
+realisations : int
+    ``"spectrum"``: number ``R`` >= 1 of random realisations (default 1);
+    realisation ``i`` uses the ``i``-th row of phases drawn from ``seed``.
 
 ``[contact_filter]`` keys
 -------------------------
 model : "1d" (default) or "2d"
-    `fourail.components.hertz.contact_filter_1d` or the Remington/Thompson
-    `fourail.components.hertz.contact_filter_2d`.
+    `fourail.roughness.contact_filter_1d` or the Remington/Thompson
+    `fourail.roughness.contact_filter_2d`.
 weighting : "uniform" (default) or "pressure"
     Patch averaging of the one-dimensional filter.
 half_length : float
@@ -28,45 +58,43 @@ alpha : float
     Lateral correlation parameter of the ``"2d"`` filter [-] (required there).
 
 How the filter acts on each roughness type: a sampled profile (``spectrum``,
-``profile``) is filtered line by line by FFT (`fourail.components.hertz.apply_contact_filter`);
-a harmonic's amplitude is multiplied by ``H(2 pi / lambda)`` (a negative
-``H`` of the one-dimensional filter, beyond its first zero, turns the phase by
-``pi``); a smooth rail stays smooth.
+``profile``) is filtered line by line by FFT; a harmonic's amplitude is
+multiplied by ``H(2 pi / lambda)`` (a negative ``H`` of the one-dimensional
+filter, beyond its first zero, turns the phase by ``pi``); a smooth rail
+stays smooth (see `fourail.roughness.ContactFilter.apply`).
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-from numpy.typing import ArrayLike
-
-from . import case as config
-from ..components.hertz import (
-    apply_contact_filter,
-    contact_filter_1d,
-    contact_filter_2d,
-    contact_filter_band_db,
-    contact_filter_transfer,
-    contact_semi_axes,
-)
-from ..roughness.periodic import Harmonic, HarmonicSum, Profile, Roughness, Smooth
 from ..components.track import Track
-from ..validation import InputError, check_finite, check_positive
+from ..roughness.contact_filter import ContactFilter
+from ..roughness.periodic import MAX_PERIOD_BAYS, WAVELENGTH_RTOL, Harmonic, HarmonicSum, Profile, Roughness, Smooth
+from ..validation import InputError, check_finite, check_keys, check_positive
 
 __all__ = [
+    "ROUGHNESS_KEYS",
+    "ROUGHNESS_TYPES",
     "CONTACT_FILTER_KEYS",
     "ContactFilter",
+    "roughness_from_table",
     "contact_filter_from_mapping",
     "roughness_realisations",
     "case_contact_filter",
     "case_roughness",
 ]
 
+#: Keys accepted in ``[roughness]`` (see the module notes).
+ROUGHNESS_KEYS = frozenset({
+    "type", "amplitude", "wavelength", "frequency", "phase", "components", "file", "period_bays",
+    "shortest_wavelength", "preset", "seed", "wavelength_rtol", "max_period_bays", "realisations",
+})
+#: Values of ``[roughness] type``.
+ROUGHNESS_TYPES = ("smooth", "harmonic", "harmonics", "profile", "spectrum")
+_HARMONIC_KEYS = frozenset({"amplitude", "wavelength", "frequency", "phase"})
 #: Keys accepted in ``[contact_filter]``.
 CONTACT_FILTER_KEYS = frozenset({
     "model", "weighting", "half_length", "half_width", "alpha",
@@ -74,95 +102,165 @@ CONTACT_FILTER_KEYS = frozenset({
 })
 _HERTZ_KEYS = frozenset({"rail_radius", "wheel_radius", "wheel_transverse_radius", "load", "youngs_modulus",
                          "poisson"})
-_ROUGHNESS_KEYS = frozenset(config._ROUGHNESS_KEYS) | {"realisations"}
 
 
-@dataclass(frozen=True, kw_only=True)
-class ContactFilter:
-    """The contact filter of a finite patch, ready to apply.
+def _count(spec: Mapping[str, Any], key: str, default: Any, minimum: int = 1) -> Any:
+    """An integer key >= ``minimum`` (booleans refused), or ``default`` when absent."""
+    value = spec.get(key, default)
+    if value is default and value is None:
+        return None
+    if not isinstance(value, int) or isinstance(value, bool) or value < minimum:
+        raise InputError(f"roughness.{key} must be an integer >= {minimum}, got {value!r}")
+    return value
 
-    Attributes
+
+def _harmonic(h: Mapping[str, Any], where: str, speed: float, rtol: float, cap: int) -> Harmonic:
+    if "wavelength" in h and "frequency" in h:
+        raise InputError(f"{where}: give wavelength [m] or frequency [Hz], not both")
+    if "frequency" in h:
+        lam = speed / check_positive(f"{where}.frequency", h["frequency"], "Hz")
+    elif "wavelength" in h:
+        lam = h["wavelength"]
+    else:
+        raise InputError(f"{where} needs wavelength [m] or frequency [Hz]")
+    if "amplitude" not in h:
+        raise InputError(f"{where} needs amplitude [m]")
+    return Harmonic(amplitude=h["amplitude"], wavelength=lam, phase=h.get("phase", 0.0), rtol=rtol, max_bays=cap)
+
+
+def _harmonics(spec: Mapping[str, Any], kind: str, speed: float) -> Roughness:
+    rtol = spec.get("wavelength_rtol", WAVELENGTH_RTOL)
+    cap = _count(spec, "max_period_bays", MAX_PERIOD_BAYS)
+    if kind == "harmonic":
+        return _harmonic(spec, "roughness", speed, rtol, cap)
+    comps = spec.get("components")
+    if not isinstance(comps, list) or not comps:
+        raise InputError("roughness.components must be a non-empty array of tables")
+    hs = []
+    for i, h in enumerate(comps):
+        check_keys(f"roughness.components[{i}]", h, _HARMONIC_KEYS)
+        hs.append(_harmonic(h, f"roughness.components[{i}]", speed, rtol, cap))
+    return HarmonicSum(tuple(hs))
+
+
+def _file(spec: Mapping[str, Any], folder: Path) -> Path:
+    path = folder / spec["file"]
+    if not path.is_file():
+        raise InputError(f"roughness.file not found: {path}")
+    return path
+
+
+def _profile(spec: Mapping[str, Any], sleeper_spacing: float, folder: Path) -> Profile:
+    from .csv import read_profile_csv
+
+    N = _count(spec, "period_bays", None)
+    if N is None:
+        raise InputError("roughness.period_bays must be an integer >= 1, got None")
+    if "file" not in spec:
+        raise InputError("roughness.type = 'profile' needs file (CSV with columns x_m,z_m)")
+    x, z = read_profile_csv(_file(spec, folder))
+    return Profile.from_samples(x, z, N, sleeper_spacing, spec.get("shortest_wavelength", 0.02))
+
+
+def _spectrum(spec: Mapping[str, Any], sleeper_spacing: float, folder: Path, R: int,
+              contact_filter: ContactFilter | None) -> list[Roughness]:
+    from ..roughness.spectrum import RoughnessSpectrum, load_spectrum_preset
+    from ..roughness.synthesis import spectrum_realisations
+
+    N = _count(spec, "period_bays", None)
+    if N is None:
+        raise InputError("roughness.period_bays must be an integer >= 1, got None")
+    if ("file" in spec) == ("preset" in spec):
+        raise InputError("roughness.type = 'spectrum' needs exactly one of file or preset")
+    unused = sorted(set(spec) & (_HARMONIC_KEYS | {"components"}))
+    if unused:
+        raise InputError(f"roughness.type = 'spectrum' does not take {', '.join(unused)}")
+    lam_min = check_positive("roughness.shortest_wavelength", spec.get("shortest_wavelength", 0.02), "m")
+    seed = _count(spec, "seed", None, minimum=0)
+    spectrum = (load_spectrum_preset(spec["preset"]) if "preset" in spec
+                else RoughnessSpectrum.from_csv(_file(spec, folder)))
+    return list(spectrum_realisations(spectrum, N, sleeper_spacing, seed=seed, realisations=R,
+                                      shortest_wavelength=lam_min, contact_filter=contact_filter))
+
+
+def roughness_from_table(
+    spec: Mapping[str, Any],
+    *,
+    speed: float,
+    sleeper_spacing: float,
+    folder: str | Path = ".",
+    contact_filter: ContactFilter | None = None,
+) -> list[Roughness]:
+    """The roughness of a ``[roughness]`` table, one object per realisation, contact-filtered.
+
+    Parameters
     ----------
-    half_length : float
-        Patch semi-axis along the rail ``a`` [m].
-    model : str
-        ``"1d"`` or ``"2d"``.
-    weighting : str
-        ``"uniform"`` or ``"pressure"`` (``"1d"`` only).
-    half_width : float or None
-        Patch semi-axis across the rail ``b`` [m] (``"2d"``).
-    alpha : float or None
-        Lateral correlation parameter [-] (``"2d"``).
-    source : str
-        How ``a`` was obtained (free text).
+    spec : mapping
+        The ``[roughness]`` table (keys in `ROUGHNESS_KEYS`, see the module notes).
+    speed : float
+        Running speed [m/s] (harmonics given by frequency).
+    sleeper_spacing : float
+        Sleeper spacing ``L`` [m] of the track.
+    folder : str or Path
+        Folder of the case file (relative ``file`` paths).
+    contact_filter : ContactFilter, optional
+        Applied to every roughness before it is returned (None: no filter).
+
+    Returns
+    -------
+    list of Roughness
+        ``R`` profiles for ``type = "spectrum"`` with ``realisations = R``,
+        otherwise one roughness.
+
+    Raises
+    ------
+    InputError
+        Naming the offending key (an unknown key once, with the accepted ones).
     """
-
-    half_length: float
-    model: str = "1d"
-    weighting: str = "uniform"
-    half_width: float | None = None
-    alpha: float | None = None
-    source: str = ""
-
-    def __post_init__(self) -> None:
-        check_positive("contact_filter.half_length", self.half_length, "m")
-        if self.model not in ("1d", "2d"):
-            raise InputError(f"contact_filter.model must be '1d' or '2d', got {self.model!r}")
-        if self.weighting not in ("uniform", "pressure"):
-            raise InputError(f"contact_filter.weighting must be 'uniform' or 'pressure', got {self.weighting!r}")
-        if self.model == "2d":
-            if self.half_width is None or self.alpha is None:
-                raise InputError("contact_filter.model = '2d' needs half_width [m] (or Hertz inputs) and alpha [-]")
-            check_positive("contact_filter.half_width", self.half_width, "m")
-            check_positive("contact_filter.alpha", self.alpha)
-
-    def power(self, wavenumber: ArrayLike) -> np.ndarray:
-        """Power transfer ``|H(k)|^2`` [-] at wavenumbers ``k`` [rad/m]."""
-        if self.model == "1d":
-            return contact_filter_1d(wavenumber, self.half_length, weighting=self.weighting)  # type: ignore[arg-type]
-        return contact_filter_2d(wavenumber, self.half_length, self.half_width, self.alpha)  # type: ignore[arg-type]
-
-    def transfer(self, wavenumber: ArrayLike) -> np.ndarray:
-        """Amplitude factor applied to a roughness line of wavenumber ``k`` [rad/m] [-].
-
-        The signed ``H(k)`` of the one-dimensional filter; ``sqrt(|H|^2)`` of the
-        two-dimensional one (a power filter without phase).
-        """
-        if self.model == "1d":
-            return contact_filter_transfer(wavenumber, self.half_length, weighting=self.weighting)  # type: ignore[arg-type]
-        return np.sqrt(self.power(wavenumber))
-
-    def band_db(self, wavelength_m: ArrayLike) -> np.ndarray:
-        """Attenuation in 1/3-octave wavelength bands [dB] (<= 0; see `contact_filter_band_db`)."""
-        return contact_filter_band_db(wavelength_m, self.half_length, model=self.model,  # type: ignore[arg-type]
-                                      weighting=self.weighting, half_width=self.half_width,  # type: ignore[arg-type]
-                                      alpha=self.alpha)
-
-    def apply_samples(self, z: ArrayLike, period_length: float) -> np.ndarray:
-        """Filter sampled periodic profiles (last axis: one period of ``period_length`` [m])."""
-        return apply_contact_filter(z, period_length, self.half_length, model=self.model,  # type: ignore[arg-type]
-                                    weighting=self.weighting, half_width=self.half_width,  # type: ignore[arg-type]
-                                    alpha=self.alpha)
-
-    def apply(self, roughness: Roughness) -> Roughness:
-        """The filtered roughness (same type): profiles by FFT, harmonics by their amplitude."""
-        if isinstance(roughness, Smooth):
-            return roughness
-        if isinstance(roughness, Profile):
-            period = roughness.period_bays_ * roughness.sleeper_spacing
-            z = self.apply_samples(np.asarray(roughness.z), period)
-            return replace(roughness, z=tuple(z))
-        if isinstance(roughness, Harmonic):
-            h = float(self.transfer(2.0 * math.pi / roughness.wavelength))
-            return replace(roughness, amplitude=roughness.amplitude * h)
-        if isinstance(roughness, HarmonicSum):
-            return HarmonicSum(tuple(self.apply(h) for h in roughness.harmonics))
-        raise InputError(f"the contact filter cannot be applied to roughness of type {type(roughness).__name__}")
+    check_keys("roughness", spec, ROUGHNESS_KEYS)
+    R = _count(spec, "realisations", 1)
+    kind = spec.get("type", "smooth")
+    if R > 1 and kind != "spectrum":
+        raise InputError(f"roughness.realisations applies to type = 'spectrum' only, got type = {kind!r}")
+    if kind not in ROUGHNESS_TYPES:
+        raise InputError(f"roughness.type must be one of {', '.join(ROUGHNESS_TYPES)}, got {kind!r}")
+    folder = Path(folder)
+    if kind == "spectrum":
+        return _spectrum(spec, sleeper_spacing, folder, R, contact_filter)
+    _count(spec, "max_period_bays", MAX_PERIOD_BAYS)
+    if kind == "smooth":
+        extra = set(spec) - {"type", "realisations"}
+        if extra:
+            raise InputError(f"roughness.type = 'smooth' takes no other keys, got {', '.join(sorted(extra))}")
+        rough: Roughness = Smooth()
+    elif kind == "profile":
+        rough = _profile(spec, sleeper_spacing, folder)
+    else:
+        rough = _harmonics(spec, kind, speed)
+    return [contact_filter.apply(rough) if contact_filter is not None else rough]
 
 
 def _optional(spec: Mapping[str, Any], key: str, default: Any) -> Any:
     value = spec.get(key, default)
     return default if value is None else value
+
+
+def _check_filter_model(spec: Mapping[str, Any]) -> tuple[str, str, float | None]:
+    model = spec.get("model", "1d")
+    weighting = spec.get("weighting", "uniform")
+    if model not in ("1d", "2d"):
+        raise InputError(f"contact_filter.model must be '1d' or '2d', got {model!r}")
+    if model == "2d" and "weighting" in spec:
+        raise InputError("contact_filter.weighting applies to model = '1d' only")
+    if model == "1d" and ("alpha" in spec or "half_width" in spec):
+        bad = "alpha" if "alpha" in spec else "half_width"
+        raise InputError(f"contact_filter.{bad} applies to model = '2d' only")
+    alpha = spec.get("alpha")
+    if model == "2d":
+        if alpha is None:
+            raise InputError("contact_filter.model = '2d' needs alpha (lateral correlation parameter [-])")
+        alpha = check_positive("contact_filter.alpha", alpha)
+    return model, weighting, alpha
 
 
 def contact_filter_from_mapping(
@@ -185,26 +283,17 @@ def contact_filter_from_mapping(
     rail_radius : float, optional
         Crown radius of the rail head [m] unless ``rail_radius`` is given.
 
+    Returns
+    -------
+    ContactFilter
+
     Raises
     ------
     InputError
         Naming an unknown key, a missing Hertz input or a bad value.
     """
-    config.check_keys("contact_filter", spec, set(CONTACT_FILTER_KEYS))
-    model = spec.get("model", "1d")
-    weighting = spec.get("weighting", "uniform")
-    if model not in ("1d", "2d"):
-        raise InputError(f"contact_filter.model must be '1d' or '2d', got {model!r}")
-    if model == "2d" and "weighting" in spec:
-        raise InputError("contact_filter.weighting applies to model = '1d' only")
-    if model == "1d" and ("alpha" in spec or "half_width" in spec):
-        bad = "alpha" if "alpha" in spec else "half_width"
-        raise InputError(f"contact_filter.{bad} applies to model = '2d' only")
-    alpha = spec.get("alpha")
-    if model == "2d":
-        if alpha is None:
-            raise InputError("contact_filter.model = '2d' needs alpha (lateral correlation parameter [-])")
-        alpha = check_positive("contact_filter.alpha", alpha)
+    check_keys("contact_filter", spec, CONTACT_FILTER_KEYS)
+    model, weighting, alpha = _check_filter_model(spec)
     half_width = spec.get("half_width")
     if "half_length" in spec:
         given = sorted(_HERTZ_KEYS & set(spec))
@@ -215,44 +304,29 @@ def contact_filter_from_mapping(
         a = check_positive("contact_filter.half_length", spec["half_length"], "m")
         if model == "2d" and half_width is None:
             raise InputError("contact_filter.model = '2d' with half_length needs half_width [m] too")
-        source = f"half-length a = {a:g} m (given)"
-    else:
-        load = _optional(spec, "load", wheel_load)
-        rw = _optional(spec, "wheel_radius", wheel_radius)
-        rr = _optional(spec, "rail_radius", rail_radius)
-        for key, value in (("load", load), ("wheel_radius", rw), ("rail_radius", rr)):
-            if value is None:
-                raise InputError(
-                    f"[contact_filter] needs half_length [m], or {key} for the Hertz patch "
-                    "(rail_radius: crown radius of the rail head [m])"
-                )
-        load = check_positive("contact_filter.load", load, "N")
-        rw = check_positive("contact_filter.wheel_radius", rw, "m")
-        rr = check_positive("contact_filter.rail_radius", rr, "m")
-        kwargs = {}
-        for key in ("wheel_transverse_radius", "youngs_modulus", "poisson"):
-            if key in spec:
-                kwargs[key] = check_finite(f"contact_filter.{key}", spec[key])
-        try:
-            a_h, b_h = contact_semi_axes(load, rw, rr, **kwargs)
-        except InputError as exc:
-            raise InputError(f"contact_filter: {exc}") from None
-        a = float(a_h)
-        if half_width is None:
-            half_width = float(b_h)
-        source = (f"Hertz half-length a = {a * 1e3:.4g} mm (W = {load:g} N, R_w = {rw:g} m, "
-                  f"R_r = {rr:g} m)")
+        if half_width is not None:
+            half_width = check_positive("contact_filter.half_width", half_width, "m")
+        return ContactFilter(half_length=a, model=model, weighting=weighting,
+                             half_width=half_width if model == "2d" else None, alpha=alpha,
+                             source=f"half-length a = {a:g} m (given)")
+    load = _optional(spec, "load", wheel_load)
+    rw = _optional(spec, "wheel_radius", wheel_radius)
+    rr = _optional(spec, "rail_radius", rail_radius)
+    for key, value in (("load", load), ("wheel_radius", rw), ("rail_radius", rr)):
+        if value is None:
+            raise InputError(
+                f"[contact_filter] needs half_length [m], or {key} for the Hertz patch "
+                "(rail_radius: crown radius of the rail head [m])"
+            )
+    load = check_positive("contact_filter.load", load, "N")
+    rw = check_positive("contact_filter.wheel_radius", rw, "m")
+    rr = check_positive("contact_filter.rail_radius", rr, "m")
+    hertz = {key: check_finite(f"contact_filter.{key}", spec[key])
+             for key in ("wheel_transverse_radius", "youngs_modulus", "poisson") if key in spec}
     if half_width is not None:
         half_width = check_positive("contact_filter.half_width", half_width, "m")
-    return ContactFilter(half_length=a, model=model, weighting=weighting,
-                         half_width=half_width if model == "2d" else None, alpha=alpha, source=source)
-
-
-def _realisations(spec: Mapping[str, Any]) -> int:
-    r = spec.get("realisations", 1)
-    if not isinstance(r, int) or isinstance(r, bool) or r < 1:
-        raise InputError(f"roughness.realisations must be an integer >= 1, got {r!r}")
-    return r
+    return ContactFilter.from_hertz(load, rw, rr, model=model, weighting=weighting, alpha=alpha,
+                                    half_width=half_width, **hertz)
 
 
 def roughness_realisations(
@@ -266,83 +340,45 @@ def roughness_realisations(
     wheel_radius: float | None = None,
     rail_radius: float | None = None,
 ) -> list[Roughness]:
-    """The roughness of a case, one object per realisation, contact-filtered.
+    """The roughness of a ``[roughness]`` table, one object per realisation, contact-filtered.
 
     Parameters
     ----------
     spec : mapping
-        The ``[roughness]`` table: every key `fourail.io.case.load_case`
-        accepts, plus ``realisations`` (integer >= 1, ``type = "spectrum"``
-        only; default 1).
+        The ``[roughness]`` table (see the module notes).
     contact_filter : mapping or ContactFilter, optional
-        The ``[contact_filter]`` table (see the module notes); ``None`` or an
-        absent table: no filter.
+        The ``[contact_filter]`` table (see the module notes) or a built
+        filter; ``None``: no filter.
     speed : float
         Running speed [m/s] (harmonics given by frequency).
     track : Track
         Gives the sleeper spacing ``L`` [m].
     folder : str or Path
         Folder of the case file (relative ``file`` paths).
-    wheel_load, wheel_radius, rail_radius : float, optional
-        Static wheel load [N], wheel rolling radius [m] and rail-head crown
-        radius [m] for the Hertz patch (see `contact_filter_from_mapping`).
+    wheel_load : float, optional
+        Static wheel load [N] for the Hertz patch (see `contact_filter_from_mapping`).
+    wheel_radius : float, optional
+        Wheel rolling radius [m] for the Hertz patch.
+    rail_radius : float, optional
+        Rail-head crown radius [m] for the Hertz patch.
 
     Returns
     -------
     list of Roughness
-        ``R`` profiles for a spectrum with ``realisations = R`` (realisation
-        ``i`` uses the ``i``-th row of phases drawn from ``seed``, so the
-        first one is the profile a single realisation with that seed gives),
-        otherwise one roughness.
+        See `roughness_from_table`.
 
     Raises
     ------
     InputError
         Naming the offending key.
     """
-    config.check_keys("roughness", spec, set(_ROUGHNESS_KEYS))
-    R = _realisations(spec)
-    kind = spec.get("type", "smooth")
-    if R > 1 and kind != "spectrum":
-        raise InputError(f"roughness.realisations applies to type = 'spectrum' only, got type = {kind!r}")
     if isinstance(contact_filter, ContactFilter) or contact_filter is None:
         filt = contact_filter
     else:
         filt = contact_filter_from_mapping(contact_filter, wheel_load=wheel_load, wheel_radius=wheel_radius,
                                            rail_radius=rail_radius)
-    base = {k: v for k, v in spec.items() if k != "realisations"}
-    if kind != "spectrum":
-        rough = config._roughness_from_mapping(base, speed, track, Path(folder))
-        return [filt.apply(rough) if filt is not None else rough]
-
-    from ..roughness.spectrum import RoughnessSpectrum, load_spectrum_preset, realise_profile
-
-    # The checks of config.py for this type, with the same messages.
-    N = spec.get("period_bays")
-    if not isinstance(N, int) or isinstance(N, bool) or N < 1:
-        raise InputError(f"roughness.period_bays must be an integer >= 1, got {N!r}")
-    if ("file" in spec) == ("preset" in spec):
-        raise InputError("roughness.type = 'spectrum' needs exactly one of file or preset")
-    unused = sorted(set(spec) & {"amplitude", "wavelength", "frequency", "phase", "components"})
-    if unused:
-        raise InputError(f"roughness.type = 'spectrum' does not take {', '.join(unused)}")
-    lam_min = check_positive("roughness.shortest_wavelength", spec.get("shortest_wavelength", 0.02), "m")
-    seed = spec.get("seed")
-    if seed is not None and (not isinstance(seed, int) or isinstance(seed, bool) or seed < 0):
-        raise InputError(f"roughness.seed must be an integer >= 0, got {seed!r}")
-    if "preset" in spec:
-        spectrum = load_spectrum_preset(spec["preset"])
-    else:
-        path = Path(folder) / spec["file"]
-        if not path.is_file():
-            raise InputError(f"roughness.file not found: {path}")
-        spectrum = RoughnessSpectrum.from_csv(path)
-    L = track.sleeper_spacing
-    x, z = realise_profile(spectrum, N * L, seed=seed, realisations=R)
-    z = np.atleast_2d(z)
-    if filt is not None:
-        z = filt.apply_samples(z, N * L)
-    return [Profile.from_samples(x, zi, N, L, lam_min) for zi in z]
+    return roughness_from_table(spec, speed=speed, sleeper_spacing=track.sleeper_spacing, folder=folder,
+                                contact_filter=filt)
 
 
 def case_contact_filter(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> ContactFilter | None:
@@ -352,6 +388,18 @@ def case_contact_filter(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> 
     ``wheel_radius`` and ``rail_radius`` of the first ``[[wheels]]`` table
     when given, and otherwise the ``radius`` of the track preset's wheel;
     keys of ``[contact_filter]`` take precedence.
+
+    Parameters
+    ----------
+    case_spec : mapping
+        The whole case file (its ``[contact_filter]``, ``[[wheels]]`` and
+        ``[track] preset`` are used).
+    wheels : sequence of Wheel
+        The case's wheels (their static loads [N]).
+
+    Returns
+    -------
+    ContactFilter or None
 
     Raises
     ------
@@ -394,11 +442,26 @@ def case_roughness(
     wheels: Sequence[Any],
     folder: str | Path = ".",
 ) -> list[Roughness]:
-    """`roughness_realisations` for a whole case-file mapping.
+    """The roughness realisations of a whole case-file mapping, contact-filtered.
 
-    Takes ``[roughness]`` (default smooth) and ``[contact_filter]`` (optional,
-    see `case_contact_filter`) from ``case_spec``; ``wheels`` are the case's
-    `Wheel` objects (their static loads set the Hertz patch).
+    Parameters
+    ----------
+    case_spec : mapping
+        The case file: its ``[roughness]`` (default smooth) and
+        ``[contact_filter]`` (optional, see `case_contact_filter`).
+    speed : float
+        Running speed [m/s].
+    track : Track
+        Gives the sleeper spacing ``L`` [m].
+    wheels : sequence of Wheel
+        The case's wheels (their static loads set the Hertz patch).
+    folder : str or Path
+        Folder of the case file (relative ``file`` paths).
+
+    Returns
+    -------
+    list of Roughness
+        See `roughness_from_table`.
 
     Raises
     ------

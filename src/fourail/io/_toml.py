@@ -1,0 +1,53 @@
+"""Reading TOML case files, with one-line errors that name the file."""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+from typing import Any
+
+from ..errors import InputError
+
+__all__ = ["read_toml"]
+
+
+def read_toml(path: str | Path) -> dict[str, Any]:
+    """Read a TOML file into a dictionary.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file (UTF-8 TOML).
+
+    Returns
+    -------
+    dict
+        The tables and keys of the file.
+
+    Raises
+    ------
+    InputError
+        With a one-line message naming the file if it does not exist, is a
+        directory, cannot be read, is not UTF-8 text (e.g. a binary file) or
+        is not valid TOML.
+    """
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError(f"case file not found: {path}") from None
+    except IsADirectoryError:
+        raise InputError(f"case file {path} is a directory, not a TOML file") from None
+    except OSError as exc:
+        raise InputError(f"cannot read case file {path}: {exc.strerror or exc}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"case file {path} is not UTF-8 text (byte {exc.start}); is it a binary file?") from None
+    if "\x00" in text:
+        raise InputError(f"case file {path} is not a text file (it contains NUL bytes)")
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        message = " ".join(str(exc).split())
+        raise InputError(f"{path}: invalid TOML: {message}") from None
