@@ -492,9 +492,13 @@ def analyse_profile(
 
 
 def __getattr__(name: str) -> Any:
-    # Temporary: plot_spectrum lived here; it is now fourail.plotting.roughness.plot_spectrum.
+    # Temporary old locations: fourail.plotting.roughness.plot_spectrum, fourail.roughness.synthesis.realise_profile.
     if name == "plot_spectrum":
         from ..plotting.roughness import plot_spectrum
 
         return plot_spectrum
+    if name == "realise_profile":
+        from .synthesis import realise_profile
+
+        return realise_profile
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
