@@ -154,7 +154,7 @@ def _axis_ratio(curvature_ratio: float) -> float:
 class HertzContact:
     """Result of a Hertz contact calculation (see `hertz_contact`).
 
-    Attributes
+    Parameters
     ----------
     load : float or ndarray
         Normal load ``W`` [N].

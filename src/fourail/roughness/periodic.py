@@ -58,7 +58,7 @@ class Smooth(Roughness):
 class Harmonic(Roughness):
     """``z(x) = amplitude * cos(2 pi x / wavelength + phase)``.
 
-    Attributes
+    Parameters
     ----------
     amplitude : float
         Amplitude [m] (10e-6 m is 17 dB re 1 um).
@@ -67,8 +67,16 @@ class Harmonic(Roughness):
         ``N <= max_bays`` within ``rtol``.
     phase : float
         Phase [rad] at ``x = 0``.
-    rtol, max_bays
-        Tolerance and cap of the rational decomposition.
+    rtol : float
+        Relative tolerance of the rational decomposition (default
+        `WAVELENGTH_RTOL`, see `decompose_wavelength`).
+    max_bays : int
+        Largest period ``N`` [bays] accepted (default `MAX_PERIOD_BAYS`).
+
+    Raises
+    ------
+    InputError
+        For a non-finite amplitude or phase or a non-positive wavelength.
     """
 
     amplitude: float
@@ -135,7 +143,18 @@ class Harmonic(Roughness):
 
 @dataclass(frozen=True)
 class HarmonicSum(Roughness):
-    """A sum of harmonics; the period is the least common multiple of theirs."""
+    """A sum of harmonics; the period is the least common multiple of theirs.
+
+    Parameters
+    ----------
+    harmonics : tuple of Harmonic
+        The harmonics, at least one.
+
+    Raises
+    ------
+    InputError
+        For an empty sequence or an item that is not a `Harmonic`.
+    """
 
     harmonics: tuple = field(default_factory=tuple)
 
@@ -170,13 +189,15 @@ class HarmonicSum(Roughness):
 class Profile(Roughness):
     """A sampled profile periodic over ``period_bays`` sleeper bays.
 
-    Attributes
+    Parameters
     ----------
     z : tuple of float
         Heights [m] at ``x_i = i * N L / len(z)``, ``i = 0 .. len(z)-1``
         (uniform samples over one period starting on a sleeper).
-    period_bays : int
-        Period ``N`` [bays].
+    period_bays_ : int
+        Period ``N`` [bays] (the method `period_bays` returns it). Measured
+        samples off this grid (non-uniform, starting at ``x != 0``, with the
+        end point) go through ``Profile.from_samples(..., resample=True)``.
     sleeper_spacing : float
         ``L`` [m] the samples refer to.
     shortest_wavelength : float

@@ -63,7 +63,7 @@ __all__ = [
 class RoughnessSpectrum:
     """A roughness spectrum: levels in 1/3-octave wavelength bands.
 
-    Attributes
+    Parameters
     ----------
     wavelength_m : tuple of float
         Band centre wavelengths [m], > 0, strictly decreasing (long to short).
