@@ -106,7 +106,10 @@ def csv_text(
     buf = io.StringIO()
     buf.write(f"# {title}\n# fourail {__version__}\n")
     if source:
-        buf.write(f"# source: {source}\n")
+        lines = str(source).splitlines() or [""]
+        buf.write(f"# source: {lines[0]}\n")
+        for line in lines[1:]:
+            buf.write(f"#   {line}\n")
     for note in notes:
         for line in str(note).splitlines():
             buf.write(f"# {line}\n")
