@@ -12,6 +12,8 @@ from fourail import bands as fbands
 from fourail.results import bands
 from fourail.roughness.periodic import Harmonic, Profile
 from fourail.io.roughness_table import roughness_realisations
+from fourail import plotting
+from fourail.solver import solve_realisations
 from fourail.solver.interaction import InteractionSolver
 from fourail.roughness.spectrum import RoughnessSpectrum, load_spectrum_preset, realise_profile
 from fourail.validation import InputError
@@ -126,7 +128,7 @@ def test_roughness_harmonic_force_dominates_its_own_band(solver):
 
 def test_force_bands_csv_and_dict(rough, tmp_path):
     fb = bands.force_bands(rough)
-    text = fb.to_csv(tmp_path / "force.csv")
+    text = fb.to_csv(tmp_path / "force.csv").read_text()
     rows = [r for r in text.splitlines() if not r.startswith("#")]
     assert rows[0] == "frequency_hz,nominal_hz,level_db,mean_square_n2,lines"
     assert len(rows) - 1 == len(fb)
@@ -209,7 +211,7 @@ def test_effective_roughness_csv_loads_back_as_a_spectrum(rough, tmp_path):
 def test_realisation_statistics_and_batched_solution(solver):
     spec = {"type": "spectrum", "preset": "iso3095", "period_bays": N, "seed": 5, "realisations": 3}
     rs = roughness_realisations(spec, None, speed=SPEED, track=solver.track)
-    results = bands.solve_realisations(solver, rs)
+    results = solve_realisations(solver, rs)
     one = solver.solve(rs[2])
     assert np.allclose(results[2].coefficients, one.coefficients, rtol=0, atol=1e-9 * np.abs(one.coefficients).max())
     stats = bands.force_band_statistics(results)
@@ -238,12 +240,12 @@ def test_plots_are_written(rough, solver, tmp_path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    ax = bands.plot_effective_roughness(bands.effective_roughness(rough))
+    ax = plotting.plot_effective_roughness(bands.effective_roughness(rough))
     assert len(ax.get_lines()) == 3
     assert ax.get_xlim()[0] > ax.get_xlim()[1]  # long to short
     assert [c.get_xlabel() for c in ax.child_axes] == [f"frequency at {SPEED:g} m/s [Hz]"]
     ax.figure.savefig(tmp_path / "eff.png")
-    ax2 = bands.plot_force_bands(bands.force_bands(rough))
+    ax2 = plotting.plot_force_bands(bands.force_bands(rough))
     ax2.figure.savefig(tmp_path / "force.png")
     assert (tmp_path / "eff.png").stat().st_size > 1000 and (tmp_path / "force.png").stat().st_size > 1000
     plt.close("all")

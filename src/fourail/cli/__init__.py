@@ -25,6 +25,12 @@ _COMMANDS = (
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The parser of ``fourail`` with every sub-command.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     parser = argparse.ArgumentParser(
         prog="fourail",
         description="Wheels rolling on a periodically supported rail: the Fourier-series method.",
@@ -35,7 +41,32 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _non_interactive_plots() -> None:
+    """The command line only writes PNG files: matplotlib's Agg backend, chosen before any figure."""
+    import os
+
+    if "matplotlib" in sys.modules:
+        import matplotlib
+
+        matplotlib.use("Agg")
+    else:
+        os.environ["MPLBACKEND"] = "Agg"  # read by matplotlib when it is imported
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run ``fourail <command> ...``.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        Exit status: 0 on success, 2 on bad input, 1 on a closed pipe, 130 on interrupt.
+    """
+    _non_interactive_plots()
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):

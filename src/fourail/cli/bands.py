@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from .common import atomic_output, print_json, progress, warn
+from .common import atomic_output, plain_csv, print_json, progress, warn
 
 EPILOG = """examples:
   fourail bands                          the default case: one paper wheel at 40 m/s, smooth rail
@@ -53,12 +53,25 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     return p
 
 
-def load_band_case(path: str | None, speed: float | None = None, harmonics: int | None = None):
+def load_band_case(path: str | None, speed: float | None = None, harmonics: int | None = None) -> tuple:
     """Read a case file with its roughness realisations and contact filter.
 
-    Returns ``(case, roughnesses, contact_filter)``: the `Case` (its own
-    ``roughness`` is the first realisation), the list of roughness
-    realisations (contact-filtered) and the `ContactFilter` or ``None``.
+    Parameters
+    ----------
+    path : str or None
+        The TOML case file (None: the embedded default case).
+    speed : float, optional
+        Overrides ``[motion] speed`` [m/s].
+    harmonics : int, optional
+        Overrides ``[solver] harmonics``.
+
+    Returns
+    -------
+    case : Case
+        Its own ``roughness`` is the first realisation.
+    roughnesses : list of Roughness
+        The roughness realisations (contact-filtered).
+    contact_filter : ContactFilter or None
     """
     from ..io.case import DEFAULT_CASE, load_case, read_toml
     from ..io.roughness_table import case_contact_filter
@@ -75,8 +88,20 @@ def _force_rows(force, stats) -> list[dict[str, Any]]:
 
 
 def main(args: argparse.Namespace) -> int:
+    """Run ``fourail bands``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     from ..results import bands
-    from ..solver.interaction import InteractionSolver
+    from ..solver import InteractionSolver, solve_realisations
     from ..validation import InputError
 
     case, roughnesses, filt = load_band_case(args.case, args.speed, args.harmonics)
@@ -89,14 +114,14 @@ def main(args: argparse.Namespace) -> int:
                  f"{R} roughness realisation{'s' if R > 1 else ''} ...")
     solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
                                rtol=case.rtol, extra_segments=case.extra_segments)
-    results = bands.solve_realisations(solver, roughnesses)
+    results = solve_realisations(solver, roughnesses)
     complete = not args.all_bands
     force = [bands.force_bands(r, wheel, complete=complete) for r in results]
     stats = bands.force_band_statistics(force)
     # Realisations of one spectrum share their band levels (only the phases are
     # random), so the actual roughness is averaged in energy for generality.
     effs = [bands.effective_roughness(r, wheel, complete=complete) for r in results]
-    eff = effs[0] if R == 1 else _mean_effective(effs)
+    eff = effs[0] if R == 1 else bands.mean_effective_roughness(effs)
     warnings = _warnings(results)
     for w in warnings:
         warn(w)
@@ -155,46 +180,16 @@ def _warnings(results, convergence_tol: float = 0.01) -> list[str]:
     return out
 
 
-def _mean_effective(effs):
-    """Energy mean of the actual part over realisations; the equivalent part is common to all."""
-    import numpy as np
-
-    from ..results.bands import EffectiveRoughness
-
-    lam = effs[0].wavelength_m
-    if any(e.wavelength_m != lam for e in effs[1:]):
-        from ..validation import InputError
-
-        raise InputError("the roughness realisations do not share their bands")
-    with np.errstate(divide="ignore"):
-        act = 10 * np.log10(np.mean([10 ** (np.asarray(e.actual_db) / 10) for e in effs], axis=0))
-        eq = np.asarray(effs[0].equivalent_db)
-        tot = 10 * np.log10(10 ** (act / 10) + 10 ** (eq / 10))
-    return EffectiveRoughness(
-        wavelength_m=lam, level_db=tuple(tot.tolist()), actual_db=tuple(act.tolist()),
-        equivalent_db=tuple(eq.tolist()), speed=effs[0].speed, wheel=effs[0].wheel,
-        wheel_position=effs[0].wheel_position,
-        source=f"{effs[0].source}; actual part averaged in energy over {len(effs)} realisations",
-    )
-
-
 def _write_outputs(folder: Path, force, stats, eff) -> None:
-    from ..results import bands
-    from ..plotting import core as plotting  # selects a non-interactive backend
+    from .. import plotting
 
-    import numpy as np
-
-    if len(force) == 1:
-        force[0].to_csv(folder / "force_bands.csv")
-        ax = bands.plot_force_bands(force[0])
-    else:
-        stats.to_csv(folder / "force_bands.csv")
-        ax = bands.plot_force_bands(stats)
-    plotting.save(ax.figure, folder / "force_bands.png")
+    bands = force[0] if len(force) == 1 else stats
+    # one "# source:" line, then the column names (the layout of this file)
+    source = bands.source if len(force) == 1 else bands.source()
+    (folder / "force_bands.csv").write_text(plain_csv(bands.table(), comment=f"source: {source}"))
+    plotting.save(bands.plot(), folder / "force_bands.png")
     eff.to_csv(folder / "effective_roughness.csv")
-    fig = bands.plot_effective_roughness(eff).figure
-    with np.errstate(divide="ignore"):  # the frequency axis c/lambda is evaluated at lambda = 0 while drawing
-        plotting.save(fig, folder / "effective_roughness.png")
+    plotting.save(eff.plot(), folder / "effective_roughness.png")
 
 
 def _fmt(v: float | None, width: int = 8) -> str:

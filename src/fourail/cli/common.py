@@ -1,4 +1,4 @@
-"""Helpers shared by the sub-commands: parsing lists, JSON output, atomic output folders."""
+"""Helpers shared by the sub-commands: parsing lists, JSON output, status lines, atomic output folders."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import sys
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator, Sequence
 
 import numpy as np
 
@@ -18,7 +18,19 @@ from ..validation import InputError
 
 
 def parse_floats(name: str, text: str) -> np.ndarray:
-    """``"1,2.5,3"`` -> array; a clear error naming the option otherwise."""
+    """``"1,2.5,3"`` -> array; a clear error naming the option otherwise.
+
+    Parameters
+    ----------
+    name : str
+        The option (for the error message).
+    text : str
+        Comma-separated numbers.
+
+    Returns
+    -------
+    numpy.ndarray
+    """
     try:
         vals = np.array([float(v) for v in text.split(",") if v.strip() != ""])
     except ValueError:
@@ -31,7 +43,17 @@ def parse_floats(name: str, text: str) -> np.ndarray:
 
 
 def parse_orders(text: str) -> np.ndarray:
-    """``"-3:3"`` (inclusive range) or ``"0,1,5"`` -> integer array."""
+    """``"-3:3"`` (inclusive range) or ``"0,1,5"`` -> integer array.
+
+    Parameters
+    ----------
+    text : str
+        The ``--orders`` value.
+
+    Returns
+    -------
+    numpy.ndarray
+    """
     try:
         if ":" in text:
             a, b = text.split(":")
@@ -45,7 +67,17 @@ def parse_orders(text: str) -> np.ndarray:
 
 
 def frequency_grid(args) -> np.ndarray:
-    """Frequencies [Hz] from ``--frequencies`` or ``--fmin/--fmax/--points`` (log-spaced)."""
+    """Frequencies [Hz] from ``--frequencies`` or ``--fmin/--fmax/--points`` (log-spaced).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    numpy.ndarray
+    """
     if args.frequencies is not None:
         return parse_floats("--frequencies", args.frequencies)
     fmin, fmax, n = args.fmin, args.fmax, args.points
@@ -57,22 +89,102 @@ def frequency_grid(args) -> np.ndarray:
 
 
 def print_json(obj: Any) -> None:
-    """Pure JSON on stdout at full double precision."""
+    """Pure JSON on stdout at full double precision.
+
+    Parameters
+    ----------
+    obj : any
+        JSON-ready value (no NaN or infinity).
+    """
     sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False) + "\n")
     sys.stdout.flush()
 
 
 def warn(message: str) -> None:
+    """``fourail: warning: <message>`` on standard error.
+
+    Parameters
+    ----------
+    message : str
+        The warning.
+    """
     print(f"fourail: warning: {message}", file=sys.stderr)
 
 
 def progress(message: str) -> None:
+    """A one-line status message on standard error (standard output may carry JSON).
+
+    Progress bars of long library calls are `fourail.progress`; this is for
+    the messages between the steps of a command.
+
+    Parameters
+    ----------
+    message : str
+        The message.
+    """
     print(message, file=sys.stderr, flush=True)
+
+
+def _plain_cell(value: Any) -> str:
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    return str(value)
+
+
+def plain_csv(columns: Sequence[Any], comment: str | None = None,
+              cell: Callable[[Any], str] | None = None) -> str:
+    """A table of `fourail.export.Column` in the fixed layout of the command's output files.
+
+    The files of ``fourail run --out`` and ``fourail sweep --out`` start with
+    the column names (``fourail bands --out`` with one ``# source:`` line);
+    their readers rely on that layout, so they do not take the longer
+    self-describing header of `fourail.export.write_csv`.
+
+    Parameters
+    ----------
+    columns : sequence of fourail.export.Column
+        The columns (of equal length).
+    comment : str, optional
+        One ``# <comment>`` line before the column names.
+    cell : callable, optional
+        Formats a value (default: ``repr`` of floats, full precision).
+
+    Returns
+    -------
+    str
+    """
+    import csv
+    import io
+
+    fmt = cell or _plain_cell
+    buf = io.StringIO()
+    if comment:
+        buf.write(f"# {comment}\n")
+    wr = csv.writer(buf, lineterminator="\n")
+    wr.writerow([c.name for c in columns])
+    for row in zip(*(c.values for c in columns)):
+        wr.writerow([fmt(v) for v in row])
+    return buf.getvalue()
 
 
 @contextmanager
 def atomic_output(out: str | os.PathLike) -> Iterator[Path]:
-    """Yield a temporary folder whose files move into `out` only if the block succeeds."""
+    """Yield a temporary folder whose files move into `out` only if the block succeeds.
+
+    Parameters
+    ----------
+    out : path-like
+        The output folder (made if needed).
+
+    Yields
+    ------
+    Path
+        The temporary folder, next to `out`.
+    """
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {out} exists and is not a folder")

@@ -21,6 +21,13 @@ displacement at x = c t + d being exp(i 2 pi f t) sum_m r_m exp(-i m 2 pi (c/L) 
 
 
 def add_parser(sub) -> None:
+    """Register ``receptance`` on the ``fourail`` sub-command parser.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The sub-command parsers.
+    """
     import argparse
 
     p = sub.add_parser(
@@ -53,6 +60,18 @@ def _track(args):
 
 
 def main(args) -> int:
+    """Run ``fourail receptance``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     from ..validation import InputError
 
     track = _track(args)
@@ -78,7 +97,7 @@ def main(args) -> int:
                 row = "".join(f"  {abs(alpha[i, j]):22.6e} {math.degrees(np.angle(alpha[i, j])):13.2f}" for j in range(x.size))
                 print(f"{fi:15.4f}{row}")
         if args.plot:
-            from ..plotting import core as plotting
+            from .. import plotting
 
             curves = {f"stationary load at x = {xi:g} m": alpha[:, i] for i, xi in enumerate(x)}
             plotting.save(plotting.plot_receptance(f, curves, title="Stationary point receptance"), args.plot)
@@ -106,7 +125,7 @@ def main(args) -> int:
         for i, fi in enumerate(f):
             print(f"{fi:15.4f}" + "".join(f"{abs(v):14.4e}" for v in r[i]))
     if args.plot:
-        from ..plotting import core as plotting
+        from .. import plotting
 
         curves = {f"r_{m}": r[:, j] for j, m in enumerate(orders)}
         plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s"),

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import json
 import time
+from typing import Any, Callable
 
-from .common import atomic_output, print_json, progress, warn
+from .common import atomic_output, plain_csv, print_json, progress, warn
 
 EPILOG = """examples:
   fourail run                         one paper wheel at 40 m/s on a smooth rail
@@ -15,7 +16,14 @@ EPILOG = """examples:
 """
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: Any) -> None:
+    """Register ``run`` on the ``fourail`` sub-command parser.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The sub-command parsers.
+    """
     import argparse
 
     p = sub.add_parser(
@@ -33,11 +41,25 @@ def add_parser(sub) -> None:
     p.set_defaults(func=main)
 
 
-def solve_case(case, *, existence: bool = False, report=None):
-    """Solve `case`; return ``(result, warnings, timing)``.
+def solve_case(case: Any, *, existence: bool = False,
+               report: Callable[[str], None] | None = None) -> tuple[Any, list[str], dict[str, float]]:
+    """Solve `case`.
 
-    `report`, if given, is called with a progress message once the input has
-    been validated.
+    Parameters
+    ----------
+    case : fourail.io.Case
+        The case.
+    existence : bool
+        Also run the existence/uniqueness check of Eq. (32).
+    report : callable, optional
+        Called with a status message once the input has been validated.
+
+    Returns
+    -------
+    result : InteractionResult
+    warnings : list of str
+    timing : dict
+        Wall seconds: ``receptances``, ``solve`` and ``total``.
     """
     from ..solver.interaction import InteractionSolver
 
@@ -46,7 +68,7 @@ def solve_case(case, *, existence: bool = False, report=None):
                                rtol=case.rtol, extra_segments=case.extra_segments)
     if report is not None:
         report(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
-    result = solver.solve(case.roughness)
+    result = solver.solve(case.roughness, check_existence=existence)
     warnings = result.warnings(check_existence=existence)
     total = time.perf_counter() - t0
     timing = {
@@ -57,7 +79,22 @@ def solve_case(case, *, existence: bool = False, report=None):
     return result, warnings, timing
 
 
-def summary_text(case, result, warnings) -> str:
+def summary_text(case: Any, result: Any, warnings: list[str]) -> str:
+    """The text table of ``fourail run``.
+
+    Parameters
+    ----------
+    case : fourail.io.Case
+        The case (for its title).
+    result : InteractionResult
+        Its solution.
+    warnings : list of str
+        Warnings to list at the end.
+
+    Returns
+    -------
+    str
+    """
     lines = []
     if case.title:
         lines.append(case.title)
@@ -84,22 +121,53 @@ def summary_text(case, result, warnings) -> str:
     return "\n".join(lines)
 
 
-def write_outputs(folder, case, result, warnings, timing) -> None:
-    """Write the standard files of a run into `folder`."""
-    from ..plotting import core as plotting
+def write_outputs(folder: Any, case: Any, result: Any, warnings: list[str], timing: dict[str, float]) -> None:
+    """Write the standard files of a run into `folder`.
+
+    ``result.json`` (the ``--json`` document), ``spectrum.csv``,
+    ``history.csv`` (over the roughness period) and
+    ``equivalent_roughness.csv`` (the tables of `InteractionResult.table`, in
+    the layout of `plain_csv`), and three PNG plots.
+
+    Parameters
+    ----------
+    folder : Path
+        The (temporary) output folder.
+    case : fourail.io.Case
+        The case.
+    result : InteractionResult
+        Its solution.
+    warnings : list of str
+        The warnings listed in ``result.json``.
+    timing : dict
+        Wall seconds listed in ``result.json``.
+    """
+    from .. import plotting
 
     (folder / "result.json").write_text(
         json.dumps(dict(result.to_dict(warnings=warnings), timing_s=timing), indent=2) + "\n"
     )
-    (folder / "spectrum.csv").write_text(result.spectrum_csv())
-    (folder / "history.csv").write_text(result.history_csv(bays=result.period_bays))
-    (folder / "equivalent_roughness.csv").write_text(result.equivalent_roughness_csv())
-    plotting.save(plotting.plot_force_spectrum(result), folder / "force_spectrum.png")
-    plotting.save(plotting.plot_position_history(result, bays=result.period_bays), folder / "position_history.png")
-    plotting.save(plotting.plot_equivalent_roughness(result), folder / "equivalent_roughness.png")
+    (folder / "spectrum.csv").write_text(plain_csv(result.table("spectrum")))
+    (folder / "history.csv").write_text(plain_csv(result.table("history", bays=result.period_bays)))
+    (folder / "equivalent_roughness.csv").write_text(plain_csv(result.table("equivalent_roughness")))
+    plotting.save(result.plot(kind="spectrum"), folder / "force_spectrum.png")
+    plotting.save(result.plot(kind="history", bays=result.period_bays), folder / "position_history.png")
+    plotting.save(result.plot(kind="equivalent_roughness"), folder / "equivalent_roughness.png")
 
 
-def main(args) -> int:
+def main(args: Any) -> int:
+    """Run ``fourail run``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     from ..io.case import load_case
 
     case = load_case(args.case, speed=args.speed, harmonics=args.harmonics)

@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import json
+from typing import Any, Sequence
 
-from .common import atomic_output, frequency_grid, parse_floats, print_json, progress, warn
+from .common import atomic_output, frequency_grid, parse_floats, plain_csv, print_json, progress, warn
 
 EPILOG = """examples:
   fourail sweep                                   the default case, 40 m/s, 300 frequencies 50-3000 Hz
@@ -23,7 +22,14 @@ component on the multiples of c/L.
 """
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: Any) -> None:
+    """Register ``sweep`` on the ``fourail`` sub-command parser.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The sub-command parsers.
+    """
     p = sub.add_parser(
         "sweep", help="force at the excitation frequency over harmonic roughnesses (frequencies x speeds)",
         description="Solve a harmonic roughness at many excitation frequencies and speeds, re-using one "
@@ -48,8 +54,20 @@ def add_parser(sub) -> None:
     p.set_defaults(func=main)
 
 
-def parse_speeds(text: str | None, default: float):
-    """``"40,80"`` or ``"20:80:10"`` (inclusive) -> array of speeds [m/s]."""
+def parse_speeds(text: str | None, default: float) -> Any:
+    """``"40,80"`` or ``"20:80:10"`` (inclusive) -> array of speeds [m/s].
+
+    Parameters
+    ----------
+    text : str or None
+        The ``--speeds`` value; None gives ``[default]``.
+    default : float
+        The case's speed [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+    """
     import numpy as np
 
     from ..validation import InputError
@@ -67,17 +85,43 @@ def parse_speeds(text: str | None, default: float):
     return parse_floats("--speeds", text)
 
 
-def rows_csv(sweeps) -> str:
-    buf = io.StringIO()
-    rows = [r for sw in sweeps for r in sw.to_rows()]
-    w = csv.DictWriter(buf, fieldnames=list(rows[0]))
-    w.writeheader()
-    for r in rows:
-        w.writerow({k: (f"{v:.10g}" if isinstance(v, float) else v) for k, v in r.items()})
-    return buf.getvalue()
+def _cell(value: Any) -> str:
+    return f"{value:.10g}" if isinstance(value, float) else str(value)
 
 
-def main(args) -> int:
+def rows_csv(sweeps: Sequence[Any]) -> str:
+    """``sweep.csv``: the rows of every sweep (`HarmonicSweep.table`), floats to 10 digits.
+
+    Parameters
+    ----------
+    sweeps : sequence of HarmonicSweep
+        The sweeps, one per speed.
+
+    Returns
+    -------
+    str
+    """
+    from ..export import Column
+
+    tables = [sw.table() for sw in sweeps]
+    columns = [Column(c.name, [v for t in tables for v in t[i].values], c.unit, c.description)
+               for i, c in enumerate(tables[0])]
+    return plain_csv(columns, cell=_cell)
+
+
+def main(args: Any) -> int:
+    """Run ``fourail sweep``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     import time
 
     from ..io.case import load_case
@@ -106,11 +150,11 @@ def main(args) -> int:
     doc = {"title": case.title, "timing_s": {"total": elapsed}, "warnings": warnings,
            "sweeps": [sw.to_dict() for sw in sweeps]}
     if args.out:
-        from ..plotting import core as plotting
+        from .. import plotting
 
         with atomic_output(args.out) as tmp:
             (tmp / "sweep.csv").write_text(rows_csv(sweeps))
-            (tmp / "sweep.json").write_text(json.dumps(doc, indent=2) + "\n")
+            (tmp / "sweep.json").write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
             for l in range(len(case.wheels)):
                 name = "sweep.png" if len(case.wheels) == 1 else f"sweep_wheel{l + 1}.png"
                 plotting.save(plotting.plot_sweep(sweeps, wheel=l), tmp / name)

@@ -7,13 +7,13 @@ its single-sided amplitude ``2 |P|`` and phase ``angle(P)`` (so that
 ``P(t) = W + sum_f A_f cos(2 pi f t + phase_f)``). Roughness levels are
 ``L = 20 log10(z_rms / 1 um)``; a harmonic pair ``Z, conj(Z)`` has
 ``z_rms = sqrt(2) |Z|``.
+
+An `InteractionResult` is frozen data filled by the solver when it solves:
+it holds no solver, pickles, and exports without solving again.
 """
 
 from __future__ import annotations
 
-import csv
-import io
-import json
 import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -21,13 +21,17 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..bands import REFERENCE_ROUGHNESS, level_db
 from ..validation import InputError
+from ._export import ResultExport
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..roughness.periodic import Roughness
-    from ..solver.interaction import InteractionSolver
 
-__all__ = ["InteractionResult", "Component"]
+__all__ = ["InteractionResult", "Component", "ILL_CONDITIONED"]
+
+#: Condition number above which the Eq. (32) matrices count as ill-conditioned.
+ILL_CONDITIONED = 1e10
 
 
 @dataclass(frozen=True)
@@ -55,18 +59,29 @@ class Component:
     order: int
 
     def to_dict(self) -> dict[str, float]:
+        """``{"frequency_hz", "amplitude_n", "phase_rad"}`` (the JSON form of ``fourail run``)."""
         return {"frequency_hz": self.frequency_hz, "amplitude_n": self.amplitude_n, "phase_rad": self.phase_rad}
 
 
-@dataclass
-class InteractionResult:
+@dataclass(frozen=True, eq=False)
+class InteractionResult(ResultExport):
     """Solved Fourier coefficients of the wheel/rail forces and what follows from them.
+
+    Made by `fourail.solver.InteractionSolver.solve`; every array is filled at
+    solve time, so the result needs no solver afterwards.
 
     Attributes
     ----------
-    solver : InteractionSolver
-        The factorised solver (track, wheels, speed, K).
+    speed : float
+        Running speed ``c`` [m/s].
+    sleeper_spacing : float
+        ``L`` [m].
+    harmonics : int
+        Truncation ``K``.
+    wheels : tuple of Wheel
+        The wheels, with their initial positions ``a_l`` [m].
     roughness : Roughness
+        The roughness solved for.
     period_bays : int
         ``N``.
     coefficients : numpy.ndarray
@@ -76,36 +91,53 @@ class InteractionResult:
         ``Z[n, k + K]`` [m].
     axle_load : bool
         Whether the moving-axle-load excitation is included.
+    mean_rail_displacement : numpy.ndarray
+        Complex ``(M,)``: mean downward rail displacement at each contact
+        point [m] (Eq. 19, ``sum_m sum_j r^{lj}_m(m Omega0) P^j_{0m}``).
+    equivalent_orders : numpy.ndarray
+        ``k = 1..K`` of the equivalent roughness.
+    equivalent_coefficients : numpy.ndarray
+        Complex ``(M, K)``: roughness ``Z^l_{0k}`` [m] equivalent to the
+        moving-axle-load excitation at each wheel (Eq. 33).
+    truncation : dict or None
+        The truncation check (see `convergence`); None if not made.
+    existence : dict or None
+        The existence/uniqueness check (Eq. 32); None unless asked for.
     """
 
-    solver: "InteractionSolver"
+    speed: float
+    sleeper_spacing: float
+    harmonics: int
+    wheels: tuple
     roughness: "Roughness"
     period_bays: int
     coefficients: np.ndarray
     roughness_coefficients: np.ndarray
     axle_load: bool = True
-    _cache: dict = field(default_factory=dict, repr=False)
+    mean_rail_displacement: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=complex))
+    equivalent_orders: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    equivalent_coefficients: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=complex))
+    truncation: dict | None = None
+    existence: dict | None = None
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __repr__(self) -> str:
+        return (f"InteractionResult({len(self.wheels)} wheel(s), {self.speed:g} m/s, N = {self.period_bays}, "
+                f"K = {self.harmonics}, axle_load={self.axle_load})")
 
     # -- basic properties ---------------------------------------------------
     @property
-    def speed(self) -> float:
-        return self.solver.speed
-
-    @property
-    def harmonics(self) -> int:
-        return self.solver.harmonics
-
-    @property
-    def wheels(self):
-        return self.solver.wheels
+    def positions(self) -> np.ndarray:
+        """Initial wheel positions ``a_l`` [m]."""
+        return np.array([w.position for w in self.wheels])
 
     @property
     def sleeper_passing_frequency(self) -> float:
         """``c/L`` [Hz]."""
-        return self.speed / self.solver.track.sleeper_spacing
+        return self.speed / self.sleeper_spacing
 
     def frequencies(self) -> np.ndarray:
-        """``f[n, k + K] = (k + n/N) c/L`` [Hz]."""
+        """``f[n, k + K] = (k + n/N) c/L`` [Hz], shape ``(N, 2K+1)``."""
         N, K = self.period_bays, self.harmonics
         k = np.arange(-K, K + 1)
         n = np.arange(N)
@@ -119,11 +151,30 @@ class InteractionResult:
 
     # -- spectra --------------------------------------------------------------
     def spectrum(self, wheel: int = 0, *, positive_only: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Force spectrum of `wheel`: ``(frequency_hz, amplitude_n, phase_rad)``, sorted.
+        """Force spectrum of `wheel`, sorted by frequency.
 
-        ``amplitude_n`` is ``2|P|`` for ``f > 0`` (single-sided). With
-        ``positive_only=False`` every solved component is returned with ``|P|``
-        and the ``f = 0`` static term ``W`` first.
+        Parameters
+        ----------
+        wheel : int
+            Wheel index (0-based).
+        positive_only : bool
+            True: the components at ``f > 0`` with their single-sided
+            amplitudes ``2|P|``. False: every solved component (negative
+            frequencies and the ``f = 0`` static term ``W`` included) with ``|P|``.
+
+        Returns
+        -------
+        frequency_hz : numpy.ndarray
+            [Hz], ascending.
+        amplitude_n : numpy.ndarray
+            [N], ``2|P|`` (``|P|`` with ``positive_only=False``).
+        phase_rad : numpy.ndarray
+            ``angle(P)`` [rad], time origin at the wheel's initial position.
+
+        Raises
+        ------
+        InputError
+            If ``wheel`` is not a wheel index.
         """
         l = self._wheel_index(wheel)
         f = self.frequencies().ravel()
@@ -136,7 +187,17 @@ class InteractionResult:
         return f, np.abs(P), np.angle(P)
 
     def components(self, wheel: int = 0) -> list[Component]:
-        """Every solved non-zero-frequency component of `wheel`, ascending in frequency."""
+        """Every solved non-zero-frequency component of `wheel`, ascending in frequency.
+
+        Parameters
+        ----------
+        wheel : int
+            Wheel index (0-based).
+
+        Returns
+        -------
+        list of Component
+        """
         l = self._wheel_index(wheel)
         N, K = self.period_bays, self.harmonics
         f = self.frequencies()
@@ -150,14 +211,40 @@ class InteractionResult:
         return out
 
     def component_at(self, frequency_hz: float, wheel: int = 0) -> Component:
-        """The solved component nearest to `frequency_hz` [Hz]."""
+        """The solved component nearest to `frequency_hz`.
+
+        Parameters
+        ----------
+        frequency_hz : float
+            Frequency [Hz].
+        wheel : int
+            Wheel index (0-based).
+
+        Returns
+        -------
+        Component
+        """
         comps = self.components(wheel)
         i = int(np.argmin([abs(c.frequency_hz - frequency_hz) for c in comps]))
         return comps[i]
 
     # -- time/position histories ---------------------------------------------
     def force_history(self, t: ArrayLike, wheel: int = 0) -> np.ndarray:
-        """Force ``P_l(t)`` [N] at times `t` [s] (Eq. 9), ``t = 0`` at ``x = a_l``."""
+        """Compressive force ``P_l(t)`` [N] (Eq. 9).
+
+        Parameters
+        ----------
+        t : array_like
+            Times [s]; ``t = 0`` when the wheel is at its initial position ``a_l``.
+        wheel : int
+            Wheel index (0-based).
+
+        Returns
+        -------
+        numpy.ndarray
+            Real force [N], of the shape of ``t``; static load included when
+            the result includes the axle load.
+        """
         l = self._wheel_index(wheel)
         t = np.asarray(t, dtype=float)
         w = 2 * math.pi * self.frequencies().ravel()
@@ -166,26 +253,58 @@ class InteractionResult:
         return np.real(np.exp(1j * np.multiply.outer(t, w[nz])) @ P[nz])
 
     def position_history(self, x: ArrayLike, wheel: int = 0) -> np.ndarray:
-        """Force [N] of `wheel` when it is at track positions `x` [m] (``t = (x - a_l)/c``)."""
+        """Force [N] of `wheel` when it is at track positions `x`.
+
+        Parameters
+        ----------
+        x : array_like
+            Positions of the wheel along the track [m] (sleepers at ``x = jL``);
+            ``t = (x - a_l)/c``.
+        wheel : int
+            Wheel index (0-based).
+
+        Returns
+        -------
+        numpy.ndarray
+            Compressive force [N], of the shape of ``x``.
+        """
         l = self._wheel_index(wheel)
         x = np.asarray(x, dtype=float)
-        return self.force_history((x - self.solver.positions[l]) / self.speed, l)
+        return self.force_history((x - self.wheels[l].position) / self.speed, l)
 
     def force_extremes(self, wheel: int = 0, samples_per_bay: int = 400) -> tuple[float, float]:
-        """Minimum and maximum force [N] over one period (``N`` bays)."""
+        """Minimum and maximum force [N] over one period (``N`` bays), sampled.
+
+        Parameters
+        ----------
+        wheel : int
+            Wheel index (0-based).
+        samples_per_bay : int
+            Samples per bay (at least ``8 (2K+1)`` per bay are taken).
+
+        Returns
+        -------
+        tuple of float
+            ``(min, max)`` [N].
+        """
         key = ("ext", wheel, samples_per_bay)
         if key not in self._cache:
             N = self.period_bays
-            L = self.solver.track.sleeper_spacing
             nsamp = max(samples_per_bay * N, 8 * (2 * self.harmonics + 1) * N)
-            t = np.arange(nsamp) * (N * L / self.speed) / nsamp
+            t = np.arange(nsamp) * (N * self.sleeper_spacing / self.speed) / nsamp
             p = self.force_history(t, wheel)
             self._cache[key] = (float(p.min()), float(p.max()))
         return self._cache[key]
 
     # -- displacements -------------------------------------------------------
     def wheel_displacement(self) -> np.ndarray:
-        """Upward wheel displacement coefficients ``g P`` [m], zero for the static term."""
+        """Upward wheel displacement coefficients ``g P`` [m], zero for the static term.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex, of the shape of `coefficients`.
+        """
         out = np.zeros_like(self.coefficients)
         om = 2 * math.pi * self.frequencies()
         for l, w in enumerate(self.wheels):
@@ -198,80 +317,125 @@ class InteractionResult:
 
         From the contact condition (Eq. 14) for every non-static component:
         ``w_R = Z e^{i(k+n/N) beta0 a_l} - g P - P/k_H``; the mean (``n = k = 0``)
-        from Eq. (19): ``sum_m sum_j r^{lj}_m(m Omega0) P^j_{0m}``.
+        from Eq. (19), stored at solve time (`mean_rail_displacement`).
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex, of the shape of `coefficients`.
         """
-        s = self.solver
         K = self.harmonics
-        b0 = s.track.beta0
+        b0 = 2.0 * math.pi / self.sleeper_spacing
         kk = np.arange(-K, K + 1)
         N = self.period_bays
         out = np.zeros_like(self.coefficients)
         g = self.wheel_displacement()
         for l, w in enumerate(self.wheels):
             for n in range(N):
-                z = self.roughness_coefficients[n] * np.exp(1j * (kk + n / N) * b0 * s.positions[l])
+                z = self.roughness_coefficients[n] * np.exp(1j * (kk + n / N) * b0 * w.position)
                 out[n, l] = z - g[n, l] - self.coefficients[n, l] / w.contact_stiffness
-        blk = s.block(0.0)
-        mean = np.einsum("ljm,jm->l", blk.row0, self.coefficients[0])
-        out[0, :, K] = mean
+        out[0, :, K] = self.mean_rail_displacement
         return out
 
     # -- equivalent roughness (Eqs. 33-34) ------------------------------------
     def equivalent_roughness(self, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """Roughness equivalent to the moving-axle-load excitation at `wheel` (Eq. 33).
 
+        Parameters
+        ----------
+        wheel : int
+            Wheel index (0-based).
+
         Returns
         -------
         orders : numpy.ndarray
             ``k = 1..K`` (wavelength ``L/k``).
         Z : numpy.ndarray
-            Complex ``Z^l_{0k}`` [m] (the ``-k`` component is its conjugate).
+            Complex ``Z^l_{0k}`` [m], positive upwards (the ``-k`` component
+            is its conjugate).
         """
         l = self._wheel_index(wheel)
-        s = self.solver
-        keep, rhs = s.axle_load_excitation()
-        z = rhs[l] * np.exp(-1j * keep * s.track.beta0 * s.positions[l])
-        pos = keep > 0
-        return keep[pos], z[pos]
+        return self.equivalent_orders.copy(), self.equivalent_coefficients[l].copy()
 
     def equivalent_roughness_levels(self, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
-        """``(wavelength_m, level_db)`` of the equivalent roughness, ``L = 20 log10(sqrt(2)|Z|/1 um)``."""
+        """Levels of the equivalent roughness (Eq. 33) at its wavelengths ``L/k``.
+
+        Parameters
+        ----------
+        wheel : int
+            Wheel index (0-based).
+
+        Returns
+        -------
+        wavelength_m : numpy.ndarray
+            ``L/k`` [m], long to short.
+        level_db : numpy.ndarray
+            ``20 log10(z_rms / 1 um)`` with ``z_rms = sqrt(2) |Z|`` [dB re 1 um]
+            (``-inf`` where ``Z = 0``).
+        """
         k, z = self.equivalent_roughness(wheel)
-        lam = self.solver.track.sleeper_spacing / k
-        with np.errstate(divide="ignore"):
-            lev = 20 * np.log10(math.sqrt(2) * np.abs(z) / 1e-6)
-        return lam, lev
+        lam = self.sleeper_spacing / k
+        return lam, np.asarray(level_db(2.0 * np.abs(z) ** 2, REFERENCE_ROUGHNESS))
 
     # -- validity -------------------------------------------------------------
     def convergence(self, reduced: int | None = None) -> dict[str, Any]:
-        """Truncation check: change of the dynamic force when ``K`` is reduced.
+        """Truncation check made at solve time: change of the dynamic force when ``K`` is reduced.
 
-        Solves again with the sub-blocks ``|k| <= reduced`` (default
-        ``floor(0.8 K)``; the receptances are reused) and reports, per wheel,
-        the RMS of the change of the common components relative to the RMS
-        of the dynamic force, and the worst over the wheels.
+        The solver solved again with the sub-blocks ``|k| <= K_r`` (default
+        ``floor(0.8 K)``; the receptances reused) and stored, per wheel, the
+        RMS of the change of the common components relative to the RMS of
+        the dynamic force, and the worst over the wheels.
+
+        Parameters
+        ----------
+        reduced : int, optional
+            ``K_r``; must be the one of the stored check (another one needs
+            `fourail.solver.InteractionSolver.truncation_checks`).
+
+        Returns
+        -------
+        dict
+            ``reduced_harmonics``, ``relative_change`` (per wheel) and
+            ``max_relative_change``.
+
+        Raises
+        ------
+        InputError
+            If the result was solved without the check, or for another ``K_r``.
         """
-        K = self.harmonics
-        Kr = int(reduced if reduced is not None else max(1, math.floor(0.8 * K)))
-        small = self.solver.reduced(Kr)
-        cut = slice(K - Kr, K + Kr + 1)
-        # the roughness lines with |k| <= Kr (lines beyond the reduced truncation are dropped)
-        Zr = self.roughness_coefficients[:, cut]
-        res = small.solve(_FixedRoughness(Zr, self.period_bays), axle_load=self.axle_load)
-        fz = self.frequencies()
-        dyn = fz != 0
-        changes = []
-        for l in range(len(self.wheels)):
-            full = self.coefficients[:, l, :]
-            ref = math.sqrt(float(np.sum(np.abs(full[dyn]) ** 2)))
-            diff = res.coefficients[:, l, :] - full[:, cut]
-            d = math.sqrt(float(np.sum(np.abs(diff[dyn[:, cut]]) ** 2)))
-            changes.append(d / ref if ref > 0 else 0.0)
-        return {"reduced_harmonics": Kr, "relative_change": changes, "max_relative_change": max(changes)}
+        if self.truncation is None:
+            raise InputError("this result was solved without the truncation check (check_truncation=False or K = 1)")
+        if reduced is not None and int(reduced) != self.truncation["reduced_harmonics"]:
+            raise InputError(
+                f"the stored truncation check is for K = {self.truncation['reduced_harmonics']}, not {reduced}; "
+                "use InteractionSolver.truncation_checks for another one"
+            )
+        return {k: (list(v) if isinstance(v, list) else v) for k, v in self.truncation.items()}
 
     def warnings(self, *, convergence_tol: float = 0.01, check_existence: bool = False,
-                 existence_points: int = 4) -> list[str]:
-        """Where the linear periodic model is not valid or not converged."""
+                 existence_points: int | None = None) -> list[str]:
+        """Where the linear periodic model is not valid or not converged.
+
+        Parameters
+        ----------
+        convergence_tol : float
+            Largest relative change of the truncation check accepted (for ``K >= 5``).
+        check_existence : bool
+            Also report an ill-conditioned Eq. (32) matrix; needs the result
+            to be solved with ``check_existence=True``.
+        existence_points : int, optional
+            Number of ``sigma`` of that check (must be the stored one).
+
+        Returns
+        -------
+        list of str
+            One sentence per problem (loss of contact, truncation, existence).
+
+        Raises
+        ------
+        InputError
+            If ``check_existence`` is asked but the check was not made at solve time.
+        """
         out = []
         for l, w in enumerate(self.wheels):
             pmin, _ = self.force_extremes(l)
@@ -280,8 +444,8 @@ class InteractionResult:
                     f"wheel {l + 1} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
                     "loss of contact, the linear model is not valid"
                 )
-        if self.harmonics >= 5:
-            conv = self.convergence()
+        if self.harmonics >= 5 and self.truncation is not None:
+            conv = self.truncation
             if conv["max_relative_change"] > convergence_tol:
                 out.append(
                     f"not converged in K: the dynamic force changes by "
@@ -289,88 +453,12 @@ class InteractionResult:
                     f"to K = {self.harmonics}; raise solver.harmonics"
                 )
         if check_existence:
-            ex = self.solver.existence_check(existence_points)
-            if ex["worst_condition_number"] > 1e10:
+            ex = self.existence
+            if ex is None or (existence_points is not None and len(ex["sigma"]) != existence_points):
+                raise InputError("solve with check_existence=True (and these existence_points) to check Eq. (32)")
+            if ex["worst_condition_number"] > ILL_CONDITIONED:
                 out.append(
                     f"existence/uniqueness check (Eq. 32): coefficient matrix ill-conditioned "
                     f"(condition number {ex['worst_condition_number']:.3g}); the periodic solution may not be unique"
                 )
         return out
-
-    # -- export -----------------------------------------------------------------
-    def to_dict(self, *, warnings: list[str] | None = None) -> dict[str, Any]:
-        """JSON-ready summary (the schema of ``fourail run --json``)."""
-        wheels = []
-        for l, w in enumerate(self.wheels):
-            pmin, pmax = self.force_extremes(l)
-            wheels.append({
-                "position_m": w.position,
-                "static_load_n": w.static_load,
-                "min_force_n": pmin,
-                "max_force_n": pmax,
-                "components": [c.to_dict() for c in self.components(l)],
-            })
-        return {
-            "speed_m_s": self.speed,
-            "period_bays": self.period_bays,
-            "harmonics": self.harmonics,
-            "wheels": wheels,
-            "warnings": list(self.warnings() if warnings is None else warnings),
-        }
-
-    def to_json(self, **kwargs) -> str:
-        return json.dumps(self.to_dict(**kwargs), indent=2)
-
-    def spectrum_csv(self) -> str:
-        """CSV of every wheel's spectrum: ``wheel,position_m,frequency_hz,amplitude_n,phase_rad,real_n,imag_n``."""
-        buf = io.StringIO()
-        wr = csv.writer(buf, lineterminator="\n")
-        wr.writerow(["wheel", "position_m", "frequency_hz", "amplitude_n", "phase_rad", "real_n", "imag_n"])
-        for l, w in enumerate(self.wheels):
-            f = self.frequencies().ravel()
-            P = self.coefficients[:, l, :].ravel()
-            o = np.argsort(f, kind="stable")
-            for fi, Pi in zip(f[o], P[o]):
-                if fi < 0:
-                    continue
-                amp = abs(Pi) if fi == 0 else 2 * abs(Pi)
-                wr.writerow([l + 1, repr(w.position), repr(float(fi)), repr(float(amp)),
-                             repr(float(np.angle(Pi))), repr(float(Pi.real)), repr(float(Pi.imag))])
-        return buf.getvalue()
-
-    def history_csv(self, bays: int = 1, samples_per_bay: int = 200) -> str:
-        """CSV of the force position-histories: ``x_m`` and one column per wheel [N]."""
-        L = self.solver.track.sleeper_spacing
-        x = np.arange(bays * samples_per_bay + 1) * L / samples_per_bay
-        cols = [self.position_history(x, l) for l in range(len(self.wheels))]
-        buf = io.StringIO()
-        wr = csv.writer(buf, lineterminator="\n")
-        wr.writerow(["x_m"] + [f"force_wheel{l + 1}_n" for l in range(len(self.wheels))])
-        for i, xi in enumerate(x):
-            wr.writerow([repr(float(xi))] + [repr(float(c[i])) for c in cols])
-        return buf.getvalue()
-
-    def equivalent_roughness_csv(self) -> str:
-        """CSV ``wheel,order,wavelength_m,level_db,real_m,imag_m`` of Eq. (33)."""
-        buf = io.StringIO()
-        wr = csv.writer(buf, lineterminator="\n")
-        wr.writerow(["wheel", "order", "wavelength_m", "level_db", "real_m", "imag_m"])
-        for l in range(len(self.wheels)):
-            k, z = self.equivalent_roughness(l)
-            lam, lev = self.equivalent_roughness_levels(l)
-            for ki, zi, li, vi in zip(k, z, lam, lev):
-                wr.writerow([l + 1, int(ki), repr(float(li)), repr(float(vi)), repr(float(zi.real)), repr(float(zi.imag))])
-        return buf.getvalue()
-
-
-class _FixedRoughness:
-    """Roughness given directly by its coefficient array (internal)."""
-
-    def __init__(self, Z: np.ndarray, N: int) -> None:
-        self._Z, self._N = Z, N
-
-    def period_bays(self, sleeper_spacing: float) -> int:
-        return self._N
-
-    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
-        return self._Z

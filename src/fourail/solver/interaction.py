@@ -24,62 +24,38 @@ so a new roughness at the same speed and track is a triangular solve
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
 from ..arrays import sorted_unique
-from ..receptance.moving import check_speed, quasi_receptance_blocks
-from ..roughness.periodic import Roughness, Smooth
 from ..components.track import FunctionSupport, Track
-from ..validation import InputError, check_positive
 from ..components.wheel import Wheel
+from ..receptance.moving import check_speed
+from ..results.interaction import InteractionResult
+from ..roughness.periodic import Roughness, Smooth
+from ..validation import InputError, check_positive
+from ._blocks import BlockSystem, _Block, _BlockAssembly
+from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
 
-__all__ = ["InteractionSolver", "solve", "DEFAULT_HARMONICS"]
+__all__ = ["InteractionSolver", "solve", "DEFAULT_HARMONICS", "BlockSystem"]
 
 DEFAULT_HARMONICS = 50
 
 
-@dataclass
-class _Block:
-    sigma: float
-    matrix: np.ndarray
-    keep: np.ndarray  # k indices (with k=0 removed for n = 0)
-    axle_rhs: np.ndarray | None  # -sum_j r^{lj}_{-k}(0) W_j, shape (M, len(keep)) for n = 0
-    row0: np.ndarray | None  # r^{lj}_{m}(m Omega0) for k = 0 (mean rail displacement), shape (M, M, 2K+1)
-    lu: tuple | None = None  # LU factorisation, made when the block is solved a third time
-    solves: int = 0
-
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """``A^-1 rhs`` (rhs of shape (n,) or (n, R)).
-
-        The first two solves use ``numpy.linalg.solve`` (a single case or a
-        sweep needs no more, and ``scipy.linalg`` takes a third of a second to
-        import); from the third on, the LU factorisation is kept and re-used.
-        """
-        self.solves += 1
-        if self.lu is None and self.solves <= 2:
-            return np.linalg.solve(self.matrix, rhs)
-        from scipy import linalg
-
-        if self.lu is None:
-            self.lu = linalg.lu_factor(self.matrix, check_finite=False)
-        return linalg.lu_solve(self.lu, rhs, check_finite=False)
-
-
-class InteractionSolver:
+class InteractionSolver(_BlockAssembly):
     """Factorised Fourier-series systems of one track, wheel set and speed.
 
     Parameters
     ----------
     track : Track
-    wheels : sequence of Wheel
+        The track (rail, discrete supports, damping).
+    wheels : Wheel or sequence of Wheel
         Wheels with their initial positions ``a_l`` [m] (wheel at ``a_l + c t``).
     speed : float
-        Running speed ``c`` [m/s].
+        Running speed ``c`` [m/s], below the critical speed of the track.
     harmonics : int
-        Truncation ``K`` (orders ``-K..K`` in every block).
+        Truncation ``K`` (orders ``-K..K`` in every block), 1..400.
     rtol : float
         Quadrature tolerance of the receptances (relative to the static
         deflection scale).
@@ -94,7 +70,7 @@ class InteractionSolver:
     def __init__(
         self,
         track: Track,
-        wheels: Sequence[Wheel],
+        wheels: Sequence[Wheel] | Wheel,
         speed: float,
         harmonics: int = DEFAULT_HARMONICS,
         *,
@@ -102,8 +78,16 @@ class InteractionSolver:
         extra_segments: int | None = None,
         method: str = "auto",
     ) -> None:
+        if isinstance(wheels, Wheel):
+            wheels = [wheels]
+        try:
+            wheels = tuple(wheels)
+        except TypeError:
+            raise InputError(f"wheels must be a Wheel or a sequence of Wheel, got {type(wheels).__name__}") from None
         if not wheels:
             raise InputError("wheels: at least one wheel is needed")
+        if not all(isinstance(w, Wheel) for w in wheels):
+            raise InputError("wheels must be a Wheel or a sequence of Wheel")
         if not isinstance(harmonics, (int, np.integer)) or not (1 <= harmonics <= 400):
             raise InputError(f"solver.harmonics must be an integer in 1..400, got {harmonics!r}")
         self.track = track
@@ -125,6 +109,7 @@ class InteractionSolver:
         self._blocks: dict[float, _Block] = {}
         self._cross_cache: dict[float, np.ndarray] = {}
         self._source: InteractionSolver | None = None  # set by `reduced`
+        self._reduced: dict[int, InteractionSolver] = {}
         self.timing = {"receptances": 0.0, "solve": 0.0}  # wall seconds
 
     # -- geometry --------------------------------------------------------
@@ -135,12 +120,8 @@ class InteractionSolver:
 
     @property
     def orders(self) -> np.ndarray:
+        """The orders ``k = -K..K``."""
         return np.arange(-self.harmonics, self.harmonics + 1)
-
-    def _offsets(self) -> tuple[np.ndarray, np.ndarray]:
-        d = self.positions[:, None] - self.positions[None, :]
-        uniq, inv = sorted_unique(np.round(d, 12), return_inverse=True)
-        return uniq, inv.reshape(d.shape)
 
     # -- blocks -----------------------------------------------------------
     def reduced(self, harmonics: int) -> "InteractionSolver":
@@ -148,170 +129,53 @@ class InteractionSolver:
 
         Its cross receptances are the entries ``|k|, |m| <= harmonics`` of
         this solver's (computed here on first use), so the truncation check
-        costs no receptance evaluation.
-        """
-        if not (1 <= harmonics < self.harmonics):
-            raise InputError(f"reduced harmonics must be in 1..{self.harmonics - 1}, got {harmonics}")
-        small = InteractionSolver(self.track, self.wheels, self.speed, harmonics, rtol=self.rtol,
-                                  extra_segments=self.extra_segments, method=self.method)
-        small._source = self
-        return small
+        costs no receptance evaluation. The reduced solver is kept: asking
+        again for the same ``harmonics`` returns the same object.
 
-    def cross_receptances(self, sigma: float) -> np.ndarray:
-        """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K.
-
-        When the track's response is real in time (hysteretic or viscous
-        damping, no user-function support) the blocks ``sigma`` and ``1 -
-        sigma`` are conjugate mirror images,
-        ``C_{1-sigma}[l, j, k, m] = conj C_sigma[l, j, -1-k, -1-m]``
-        (from ``r_mu(-Omega; d) = conj r_{-mu}(Omega; d)``): one evaluation on
-        the orders ``-K-1..K`` serves both, and the second is taken from the
-        cache.
-        """
-        key = round(float(sigma), 12)
-        if self._source is not None:
-            parent = self._source
-            if key not in parent._cross_cache:
-                parent.block(key)
-            cut = slice(parent.harmonics - self.harmonics, parent.harmonics + self.harmonics + 1)
-            return parent._cross_cache[key][:, :, cut, cut]
-        if key not in self._cross_cache:
-            self._compute_cross([key])
-        return self._cross_cache[key]
-
-    def _compute_cross(self, keys: Sequence[float]) -> None:
-        """Cross receptances of the blocks `keys` (rounded sigmas), evaluated together."""
-        t0 = time.perf_counter()
-        K = self.harmonics
-        uniq, inv = self._offsets()
-        for pair in (False, True):
-            group = [k for k in keys if (self._real_time and k not in (0.0, 0.5)) == pair]
-            if not group:
-                continue
-            k = np.arange(-K - 1, K + 1) if pair else self.orders
-            Es = quasi_receptance_blocks(
-                self.track, self.speed, group, k, offsets=uniq,
-                rtol=self.rtol, extra_segments=self.extra_segments, method=self.method,
-            )
-            # exp(-i (m - k) beta0 a_j) = exp(i k beta0 a_j) exp(-i m beta0 a_j)
-            ph = np.exp(1j * self.track.beta0 * np.outer(self.positions, k))  # (M, n)
-            phase = ph[None, :, :, None] * np.conj(ph)[None, :, None, :]
-            for key, E in zip(group, Es):
-                C = E[inv] * phase
-                if pair:
-                    self._cross_cache[round(1.0 - key, 12)] = np.conj(C[:, :, -2::-1, -2::-1])
-                    C = C[:, :, 1:, 1:]
-                self._cross_cache[key] = C
-        self.timing["receptances"] += time.perf_counter() - t0
-
-    def prepare(self, sigmas: Sequence[float]) -> None:
-        """Factorise the blocks `sigmas` (fractions ``n/N``), their receptances evaluated together.
-
-        Equivalent to calling `block` for each, but the receptance blocks not
-        yet known are computed in one pass (one pole search for all of them),
-        and of each conjugate pair ``sigma``, ``1 - sigma`` only one is
-        evaluated.
-        """
-        keys = sorted({round(float(s), 12) for s in sigmas})
-        for key in keys:
-            if not (0.0 <= key < 1.0):
-                raise InputError(f"block sigma must satisfy 0 <= sigma < 1, got {key!r}")
-        if self._source is None:
-            todo, seen = [], set()
-            for key in keys:
-                if key in self._cross_cache or key in seen:
-                    continue
-                todo.append(key)
-                seen.add(key)
-                if self._real_time:
-                    seen.add(round(1.0 - key, 12))  # comes with its partner
-            if todo:
-                self._compute_cross(todo)
-        elif keys:
-            self._source.prepare(keys)
-        for key in keys:
-            self.block(key)
-
-    def wheel_diagonal(self, sigma: float) -> np.ndarray:
-        """``g^l((k + sigma) Omega0) + 1/k_H^l`` [m/N], shape (M, 2K+1); NaN where omega = 0."""
-        om = (self.orders + sigma) * self.omega0
-        out = np.empty((len(self.wheels), om.size), dtype=complex)
-        nz = om != 0
-        for l, w in enumerate(self.wheels):
-            out[l, nz] = w.wheel_receptance(om[nz]) + w.contact_receptance()
-            out[l, ~nz] = np.nan
-        return out
-
-    def assemble(self, sigma: float, C: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Coefficient matrix of Eq. (22)/(24)/(32) for block ``sigma``.
-
-        Returns the matrix (wheel-major: row ``l*len(keep) + i``), the kept
-        orders ``keep`` and the cross receptances ``C``.
-        """
-        if C is None:
-            C = self.cross_receptances(sigma)
-        K = self.harmonics
-        keep = self.orders if sigma != 0.0 else self.orders[self.orders != 0]
-        idx = keep + K
-        M = len(self.wheels)
-        nk = idx.size
-        A = C[:, :, idx][:, :, :, idx].transpose(0, 2, 1, 3).reshape(M * nk, M * nk).copy()
-        diag = self.wheel_diagonal(sigma)[:, idx].reshape(-1)
-        A[np.arange(M * nk), np.arange(M * nk)] += diag
-        return A, keep, C
-
-    def block(self, sigma: float) -> _Block:
-        """The factorised block of fractional frequency ``sigma = n/N``."""
-        key = round(float(sigma), 12)
-        if key in self._blocks:
-            return self._blocks[key]
-        A, keep, C = self.assemble(key)
-        if not np.all(np.isfinite(A)):
-            raise InputError(
-                f"the block matrix of sigma = {key:g} has non-finite entries (receptances or wheel "
-                "receptance at these frequencies): check the track and wheel data"
-            )
-        axle = row0 = None
-        if key == 0.0:
-            K = self.harmonics
-            # moving-axle-load excitation: -sum_j r^{lj}_{-k}(0) W_j  (column m = 0)
-            axle = -np.einsum("ljk,j->lk", C[:, :, keep + K, K], self.loads)
-            row0 = C[:, :, K, :]
-        blk = _Block(sigma=key, matrix=A, keep=keep, axle_rhs=axle, row0=row0)
-        self._blocks[key] = blk
-        return blk
-
-    def axle_load_excitation(self) -> tuple[np.ndarray, np.ndarray]:
-        """Moving-axle-load excitation of Eq. (20), ``-sum_j r^{lj}_{-k}(0) W_j`` [m].
+        Parameters
+        ----------
+        harmonics : int
+            Truncation ``K_r`` of the reduced solver, ``1 <= K_r < K``.
 
         Returns
         -------
-        orders : numpy.ndarray
-            ``k = -K..K`` without 0.
-        excitation : numpy.ndarray
-            Complex, shape ``(M, 2K)``: the right-hand side of wheel ``l`` at order ``k``.
-        """
-        blk = self.block(0.0)
-        return blk.keep.copy(), blk.axle_rhs.copy()
+        InteractionSolver
 
-    # -- solving ------------------------------------------------------------
-    def solve(self, roughness: Roughness | None = None, *, axle_load: bool = True):
-        """Solve for the force coefficients with roughness `roughness`.
+        Raises
+        ------
+        InputError
+            If ``harmonics`` is out of range.
+        """
+        if not isinstance(harmonics, (int, np.integer)) or not (1 <= harmonics < self.harmonics):
+            raise InputError(f"reduced harmonics must be in 1..{self.harmonics - 1}, got {harmonics}")
+        harmonics = int(harmonics)
+        if harmonics not in self._reduced:
+            small = InteractionSolver(self.track, self.wheels, self.speed, harmonics, rtol=self.rtol,
+                                      extra_segments=self.extra_segments, method=self.method)
+            small._source = self
+            self._reduced[harmonics] = small
+        return self._reduced[harmonics]
+
+    def force_coefficients(
+        self, roughness: Roughness | None = None, *, axle_load: bool = True
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Roughness and force coefficients of a solution, as arrays.
 
         Parameters
         ----------
         roughness : Roughness, optional
             Periodic roughness (default smooth rail).
         axle_load : bool
-            Include the moving-axle-load excitation (Eq. 20). False gives the
-            response to the roughness alone.
+            Include the moving-axle-load excitation (Eq. 20).
 
         Returns
         -------
-        fourail.results.interaction.InteractionResult
+        Z : numpy.ndarray
+            Complex roughness coefficients ``Z[n, k + K]`` [m], shape ``(N, 2K+1)``.
+        P : numpy.ndarray
+            Complex force coefficients ``P[n, l, k + K]`` [N], shape
+            ``(N, M, 2K+1)``; ``P[0, l, K] = W_l`` with the axle load, else 0.
         """
-        from ..results.interaction import InteractionResult
-
         roughness = Smooth() if roughness is None else roughness
         L = self.track.sleeper_spacing
         K = self.harmonics
@@ -322,14 +186,133 @@ class InteractionSolver:
             if n > 0 and not np.any(Z[n]):
                 continue  # a block without excitation has the zero solution (if regular)
             P[n] = self.solve_block(n / N, Z[n][None], axle_load=axle_load and n == 0)[0]
-        if axle_load:
-            P[0, :, K] = self.loads
-        else:
-            P[0, :, K] = 0.0
+        P[0, :, K] = self.loads if axle_load else 0.0
+        return Z, P
+
+    def solve(
+        self,
+        roughness: Roughness | None = None,
+        *,
+        axle_load: bool = True,
+        check_truncation: bool = True,
+        check_existence: bool = False,
+        existence_points: int = 4,
+    ) -> InteractionResult:
+        """Solve for the force coefficients with roughness `roughness`.
+
+        Parameters
+        ----------
+        roughness : Roughness, optional
+            Periodic roughness, positive upwards (default smooth rail).
+        axle_load : bool
+            Include the moving-axle-load excitation (Eq. 20). False gives the
+            response to the roughness alone.
+        check_truncation : bool
+            Also solve with the reduced truncation ``floor(0.8 K)`` (same
+            receptances, smaller blocks) and store the change of the dynamic
+            force in the result (`InteractionResult.convergence`). Skipped
+            for ``K = 1``.
+        check_existence : bool
+            Also run `existence_check` (paper Eq. 32; evaluates the blocks
+            not solved yet) and store it in the result.
+        existence_points : int
+            Values of ``sigma`` of the existence check.
+
+        Returns
+        -------
+        InteractionResult
+            Frozen data: coefficients, mean displacement, equivalent
+            roughness and the checks asked for; it holds no solver.
+        """
+        roughness = Smooth() if roughness is None else roughness
+        Z, P = self.force_coefficients(roughness, axle_load=axle_load)
+        truncation = self.truncation_checks(Z[None], P[None], axle_load=axle_load)[0] if check_truncation else None
+        existence = self.existence_check(existence_points) if check_existence else None
+        return self.build_result(roughness, Z, P, axle_load=axle_load, truncation=truncation, existence=existence)
+
+    def build_result(
+        self,
+        roughness: Roughness,
+        Z: np.ndarray,
+        P: np.ndarray,
+        *,
+        axle_load: bool,
+        truncation: dict[str, Any] | None = None,
+        existence: dict[str, Any] | None = None,
+    ) -> InteractionResult:
+        """The `InteractionResult` of coefficients this solver solved.
+
+        Parameters
+        ----------
+        roughness : Roughness
+            The roughness solved for.
+        Z : numpy.ndarray
+            Its coefficients ``Z[n, k + K]`` [m], shape ``(N, 2K+1)``.
+        P : numpy.ndarray
+            The force coefficients ``P[n, l, k + K]`` [N], shape ``(N, M, 2K+1)``.
+        axle_load : bool
+            Whether ``P`` includes the moving-axle-load excitation.
+        truncation, existence : dict, optional
+            Results of `truncation_checks` and `existence_check` to store.
+
+        Returns
+        -------
+        InteractionResult
+        """
+        blk = self._block(0.0)
+        mean = np.einsum("ljm,jm->l", blk.row0, P[0])  # Eq. (19)
+        keep, rhs = blk.keep, blk.axle_rhs
+        z = rhs * np.exp(-1j * (keep * self.track.beta0)[None, :] * self.positions[:, None])  # Eq. (33)
+        pos = keep > 0
         return InteractionResult(
-            solver=self, roughness=roughness, period_bays=N, coefficients=P,
-            roughness_coefficients=Z, axle_load=axle_load,
+            speed=self.speed, sleeper_spacing=self.track.sleeper_spacing, harmonics=self.harmonics,
+            wheels=self.wheels, roughness=roughness, period_bays=int(Z.shape[0]), coefficients=P,
+            roughness_coefficients=Z, axle_load=axle_load, mean_rail_displacement=mean,
+            equivalent_orders=keep[pos].copy(), equivalent_coefficients=z[:, pos],
+            truncation=truncation, existence=existence,
         )
+
+    def truncation_checks(
+        self, Z: np.ndarray, P: np.ndarray, *, axle_load: bool, reduced: int | None = None
+    ) -> list[dict[str, Any] | None]:
+        """Truncation check of solutions: the change of the dynamic force when ``K`` is reduced.
+
+        The roughness lines with ``|k| <= K_r`` are solved again with the
+        sub-blocks ``|k|, |m| <= K_r`` (the receptances are reused); the
+        relative RMS change of the common components is reported per wheel
+        (see `fourail.solver.checks.truncation_summary`).
+
+        Parameters
+        ----------
+        Z : numpy.ndarray
+            Complex ``(R, N, 2K+1)`` roughness coefficients [m] of ``R`` solutions.
+        P : numpy.ndarray
+            Their force coefficients, ``(R, N, M, 2K+1)`` [N].
+        axle_load : bool
+            Whether ``P`` includes the moving-axle-load excitation.
+        reduced : int, optional
+            ``K_r`` (default ``floor(0.8 K)``).
+
+        Returns
+        -------
+        list of dict or None
+            One summary per solution; None for ``K = 1`` (no reduced truncation).
+        """
+        K = self.harmonics
+        if K < 2 and reduced is None:
+            return [None] * len(Z)
+        Kr = default_reduced_harmonics(K, reduced)
+        small = self.reduced(Kr)
+        R, N = Z.shape[:2]
+        Zr = Z[:, :, K - Kr:K + Kr + 1]
+        Pr = np.zeros((R, N, len(self.wheels), 2 * Kr + 1), dtype=complex)
+        for n in range(N):
+            rows = np.arange(R) if n == 0 else np.nonzero(np.any(Zr[:, n] != 0, axis=1))[0]
+            if rows.size:
+                Pr[rows, n] = small.solve_block(n / N, Zr[rows, n], axle_load=axle_load and n == 0)
+        dynamic = np.ones(Z.shape[1:], dtype=bool)
+        dynamic[0, K] = False
+        return [truncation_summary(P[r], Pr[r], dynamic, Kr) for r in range(R)]
 
     def solve_many(self, Z: np.ndarray, *, axle_load: bool = False) -> np.ndarray:
         """Force coefficients for many roughness inputs of one block at once.
@@ -384,7 +367,7 @@ class InteractionSolver:
             raise InputError(f"roughness coefficients of a block need shape (R, 2K+1 = {2 * K + 1}), got {Z.shape}")
         if axle_load and sigma != 0.0:
             raise InputError("the moving-axle-load excitation belongs to block sigma = 0")
-        blk = self.block(sigma)
+        blk = self._block(sigma)
         t0 = time.perf_counter()
         R, M = Z.shape[0], len(self.wheels)
         kk = blk.keep
@@ -404,11 +387,27 @@ class InteractionSolver:
     def existence_check(self, points: int = 8, *, rtol: float = 1e-6, extra_segments: int | None = None) -> dict:
         """Regularity of the Eq. (32) matrices over ``sigma`` in ``[0, 1)``.
 
-        Returns a dict with the sampled ``sigma``, the smallest singular value
-        and the condition number of each (rows scaled by their diagonal), and
-        their worst values. For ``sigma = 0`` the reduced matrix of Eq. (27)
-        (``k != 0``) is used, the rigid wheel receptance being undefined at 0 Hz.
+        For ``sigma = 0`` the reduced matrix of Eq. (27) (``k != 0``) is used,
+        the rigid wheel receptance being undefined at 0 Hz. Blocks already
+        solved are reused; the others are evaluated together (and in
+        conjugate pairs) with the tolerance ``rtol``.
+
+        Parameters
+        ----------
+        points : int
+            Number of values ``sigma = i / points``.
+        rtol : float
+            Quadrature tolerance of the blocks not solved yet.
+        extra_segments : int, optional
+            Brillouin-zone segments of the blocks not solved yet.
+
+        Returns
+        -------
+        dict
+            See `fourail.solver.checks.regularity_summary`.
         """
+        if not isinstance(points, (int, np.integer)) or points < 1:
+            raise InputError(f"existence check points must be an integer >= 1, got {points!r}")
         sig = np.arange(points) / points
         keys = [round(float(s), 12) for s in sig]
         missing = [k for k in keys if k not in self._blocks]
@@ -418,21 +417,12 @@ class InteractionSolver:
             other = InteractionSolver(self.track, self.wheels, self.speed, self.harmonics,
                                       rtol=rtol, extra_segments=extra_segments, method=self.method)
             other.prepare(missing)
-        smin, cond = [], []
-        for key in keys:
-            A = (self._blocks[key] if key in self._blocks else other.block(key)).matrix
-            d = np.abs(np.diag(A))
-            As = A / d[:, None]
-            sv = np.linalg.svd(As, compute_uv=False)
-            smin.append(float(sv[-1]))
-            cond.append(float(sv[0] / sv[-1]))
-        return {
-            "sigma": sig.tolist(),
-            "smallest_singular_value": smin,
-            "condition_number": cond,
-            "worst_smallest_singular_value": min(smin),
-            "worst_condition_number": max(cond),
-        }
+        matrices = [(self._blocks[k] if k in self._blocks else other._block(k)).matrix for k in keys]
+        return regularity_summary(sig, matrices)
+
+    def __repr__(self) -> str:
+        return (f"InteractionSolver({len(self.wheels)} wheel(s), {self.speed:g} m/s, K = {self.harmonics}, "
+                f"{len(self._blocks)} block(s) assembled)")
 
 
 def solve(
@@ -441,9 +431,27 @@ def solve(
     speed: float,
     roughness: Roughness | None = None,
     harmonics: int = DEFAULT_HARMONICS,
-    **kwargs,
-):
-    """Solve one case: track, wheels, speed, roughness (see `InteractionSolver`)."""
-    if isinstance(wheels, Wheel):
-        wheels = [wheels]
+    **kwargs: Any,
+) -> InteractionResult:
+    """Solve one case: track, wheels, speed, roughness.
+
+    Parameters
+    ----------
+    track : Track
+        The track.
+    wheels : Wheel or sequence of Wheel
+        The wheels with their initial positions [m].
+    speed : float
+        Running speed [m/s].
+    roughness : Roughness, optional
+        Periodic roughness, positive upwards (default smooth rail).
+    harmonics : int
+        Truncation ``K``.
+    **kwargs
+        Passed to `InteractionSolver` (``rtol``, ``extra_segments``, ``method``).
+
+    Returns
+    -------
+    InteractionResult
+    """
     return InteractionSolver(track, wheels, speed, harmonics, **kwargs).solve(roughness)

@@ -25,146 +25,25 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Callable, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..components.track import Track
-from ..validation import InputError, check_finite, check_positive
 from ..components.wheel import Wheel
-
-if TYPE_CHECKING:
-    from .interaction import InteractionSolver
+from ..progress import progress_callback
+from ..results.sweep import CHECK_DROP, HarmonicSweep
+from ..roughness.periodic import Harmonic
+from ..validation import InputError, check_finite, check_positive
+from .interaction import InteractionSolver
 
 __all__ = ["HarmonicSweep", "grid_frequencies", "harmonic_sweep", "sweep_speeds", "block_coefficients",
            "default_frequencies", "TRUNCATION_MARGIN"]
 
 #: Orders kept above the highest excitation order when ``harmonics`` is not given.
 TRUNCATION_MARGIN = 10
-#: Orders dropped in the truncation check (the sweep is also solved with ``K - 5``).
-_CHECK_DROP = 5
-
-
-@dataclass(frozen=True)
-class HarmonicSweep:
-    """Force at the excitation frequency for a set of harmonic roughnesses at one speed.
-
-    Attributes
-    ----------
-    speed : float
-        Running speed ``c`` [m/s].
-    requested_hz : numpy.ndarray
-        Frequencies asked for [Hz].
-    frequency_hz : numpy.ndarray
-        Excitation frequencies solved, ``(k + n/N) c/L`` [Hz] (nearest grid point).
-    order, bays, block : numpy.ndarray
-        ``k``, ``N`` and ``n`` of each frequency (``n/N`` in lowest terms).
-    force : numpy.ndarray
-        Complex force coefficient ``P`` [N] at the excitation frequency per
-        wheel, shape ``(R, M)``: the response to the roughness alone.
-    axle_part : numpy.ndarray
-        Moving-axle-load component [N] at the same frequency, ``(R, M)``
-        (zero except on the multiples of ``c/L``).
-    truncation_change : numpy.ndarray
-        ``|P_K - P_{K-5}| / |P_K|`` per frequency (worst wheel): the
-        truncation check.
-    amplitude, phase : float
-        Roughness amplitude [m] and phase at ``x = 0`` [rad].
-    harmonics : int
-        Truncation ``K``.
-    static_load : numpy.ndarray
-        Static wheel loads ``W`` [N].
-    """
-
-    speed: float
-    requested_hz: np.ndarray
-    frequency_hz: np.ndarray
-    order: np.ndarray
-    bays: np.ndarray
-    block: np.ndarray
-    force: np.ndarray
-    axle_part: np.ndarray
-    truncation_change: np.ndarray
-    amplitude: float
-    phase: float
-    harmonics: int
-    static_load: np.ndarray
-
-    @property
-    def wavelength_m(self) -> np.ndarray:
-        """Roughness wavelengths ``c/f`` [m]."""
-        return self.speed / self.frequency_hz
-
-    def force_amplitude(self, *, total: bool = False) -> np.ndarray:
-        """Single-sided amplitude ``2|P|`` [N], ``(R, M)``; `total` adds the axle-load part."""
-        P = self.force + (self.axle_part if total else 0.0)
-        return 2.0 * np.abs(P)
-
-    def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
-        """``20 log10(2|P| / 1 N)`` [dB re 1 N] of wheel `wheel` (0-based)."""
-        return 20.0 * np.log10(np.maximum(self.force_amplitude(total=total)[:, wheel], 1e-30))
-
-    def contact_loss(self) -> np.ndarray:
-        """Frequencies where the total component alone exceeds the static load (``(R,)`` bool).
-
-        The linear model assumes the wheel stays on the rail: an amplitude
-        ``2|P|`` above ``W`` means the compressive force would turn tensile.
-        """
-        return np.any(self.force_amplitude(total=True) >= self.static_load[None, :], axis=1)
-
-    def warnings(self, tolerance: float = 1e-3) -> list[str]:
-        """Where the linear model or the truncation is not to be trusted."""
-        out = []
-        bad = np.nonzero(self.truncation_change > tolerance)[0]
-        if bad.size:
-            out.append(
-                f"{self.speed:g} m/s: truncation K = {self.harmonics} not converged at {bad.size} frequencies "
-                f"(change up to {np.max(self.truncation_change[bad]):.1e} from K - {_CHECK_DROP}, e.g. "
-                f"{self.frequency_hz[bad[0]]:.1f} Hz); raise solver.harmonics"
-            )
-        loss = np.nonzero(self.contact_loss())[0]
-        if loss.size:
-            out.append(
-                f"{self.speed:g} m/s: the force amplitude exceeds the static load at {loss.size} frequencies "
-                f"(e.g. {self.frequency_hz[loss[0]]:.1f} Hz): loss of contact, the linear model does not hold"
-            )
-        return out
-
-    def to_rows(self) -> list[dict]:
-        """One row per frequency and wheel (for CSV and JSON)."""
-        rows = []
-        amp = self.force_amplitude()
-        tot = self.force_amplitude(total=True)
-        for r in range(self.frequency_hz.size):
-            for w in range(self.force.shape[1]):
-                rows.append({
-                    "speed_m_s": self.speed,
-                    "requested_hz": float(self.requested_hz[r]),
-                    "frequency_hz": float(self.frequency_hz[r]),
-                    "wavelength_m": float(self.wavelength_m[r]),
-                    "order_k": int(self.order[r]),
-                    "bays_N": int(self.bays[r]),
-                    "block_n": int(self.block[r]),
-                    "wheel": w + 1,
-                    "force_amplitude_n": float(amp[r, w]),
-                    "force_phase_rad": float(np.angle(self.force[r, w])),
-                    "force_level_db": float(20.0 * np.log10(max(amp[r, w], 1e-30))),
-                    "total_amplitude_n": float(tot[r, w]),
-                    "truncation_change": float(self.truncation_change[r]),
-                })
-        return rows
-
-    def to_dict(self) -> dict:
-        return {
-            "speed_m_s": self.speed,
-            "harmonics": self.harmonics,
-            "roughness_amplitude_m": self.amplitude,
-            "roughness_phase_rad": self.phase,
-            "warnings": self.warnings(),
-            "rows": self.to_rows(),
-        }
+_CHECK_DROP = CHECK_DROP
 
 
 def grid_frequencies(speed: float, sleeper_spacing: float, frequencies: ArrayLike,
@@ -208,24 +87,43 @@ def grid_frequencies(speed: float, sleeper_spacing: float, frequencies: ArrayLik
     return (k + n / N) * f0, k, N, n
 
 
-def block_coefficients(orders: np.ndarray, sigma: float, harmonics: int, amplitude: float,
+def block_coefficients(orders: ArrayLike, sigma: float, harmonics: int, amplitude: float,
                        phase: float) -> np.ndarray:
     """Roughness coefficients ``Z_{nk}`` [m] of block ``sigma = n/N`` for harmonics of orders `orders`.
 
     ``z = A cos((k + n/N) beta0 x + phi)`` puts ``(A/2) e^{i phi}`` at order
     ``k`` of block ``n`` and its conjugate at order ``-(k + 1)`` of block
-    ``N - n`` (order ``-k`` of block 0 when ``n = 0``). Both lie in the same
-    block when ``sigma`` is 0 or 1/2. The same coefficients as
-    `fourail.roughness.periodic.Harmonic.coefficients`; returns ``(len(orders), 2K+1)``.
+    ``N - n`` (order ``-k`` of block 0 when ``n = 0``); both lie in the same
+    block when ``sigma`` is 0 or 1/2. The coefficients are those of
+    `fourail.roughness.Harmonic` of wavelength ``L/(k + sigma)`` (with its
+    rational decomposition and tolerance).
+
+    Parameters
+    ----------
+    orders : array_like
+        Integer orders ``k`` (``k >= 0``), one harmonic each.
+    sigma : float
+        Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
+    harmonics : int
+        Truncation ``K``.
+    amplitude : float
+        Roughness amplitude ``A`` [m].
+    phase : float
+        Phase ``phi`` at ``x = 0`` [rad].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(orders), 2K+1)``: row ``i`` is block ``sigma`` of the
+        harmonic of order ``orders[i]``.
     """
-    orders = np.asarray(orders, dtype=int)
+    orders = np.atleast_1d(np.asarray(orders, dtype=int))
     Z = np.zeros((orders.size, 2 * harmonics + 1), dtype=complex)
-    rows = np.arange(orders.size)
-    Z[rows, orders + harmonics] += 0.5 * amplitude * np.exp(1j * phase)
-    if sigma == 0.0:
-        Z[rows, -orders + harmonics] += 0.5 * amplitude * np.exp(-1j * phase)
-    elif sigma == 0.5:
-        Z[rows, -orders - 1 + harmonics] += 0.5 * amplitude * np.exp(-1j * phase)
+    for i, k in enumerate(orders):
+        # with L = 1 m the wavelength is 1/(k + sigma) m: only L/lambda matters
+        h = Harmonic(amplitude=amplitude, wavelength=1.0 / (int(k) + float(sigma)), phase=phase)
+        coef = h.coefficients(1.0, harmonics)
+        Z[i] = coef[int(round(float(sigma) * coef.shape[0]))]
     return Z
 
 
@@ -253,15 +151,17 @@ def harmonic_sweep(
     phase: float = 0.0,
     max_bays: int = 8,
     harmonics: int | None = None,
-    solver: "InteractionSolver | None" = None,
-    **solver_options,
+    solver: InteractionSolver | None = None,
+    **solver_options: Any,
 ) -> HarmonicSweep:
     """Force at the excitation frequency for harmonic roughnesses of many frequencies.
 
     Parameters
     ----------
     track : Track
+        The track.
     wheels : Wheel or sequence of Wheel
+        The wheels with their initial positions [m].
     speed : float
         Running speed [m/s].
     frequencies : array_like
@@ -287,8 +187,6 @@ def harmonic_sweep(
     -------
     HarmonicSweep
     """
-    from .interaction import InteractionSolver
-
     wheels = [wheels] if isinstance(wheels, Wheel) else list(wheels)
     speed = check_positive("motion.speed", speed, "m/s")
     check_finite("roughness.amplitude", amplitude)
@@ -327,7 +225,7 @@ def harmonic_sweep(
     axle = np.zeros((R, M), dtype=complex)
     on_f0 = np.nonzero(n == 0)[0]
     if on_f0.size:
-        smooth = solver.solve(None).coefficients[0]  # (M, 2K+1)
+        smooth = solver.force_coefficients(None)[1][0]  # (M, 2K+1)
         axle[on_f0] = smooth[:, k[on_f0] + K].T
     with np.errstate(divide="ignore", invalid="ignore"):
         change = np.max(np.abs(force - coarse) / np.abs(force), axis=1)
@@ -356,7 +254,7 @@ def sweep_speeds(
     *,
     jobs: int = 1,
     progress: bool | Callable[[int, int], None] = False,
-    **options,
+    **options: Any,
 ) -> list[HarmonicSweep]:
     """`harmonic_sweep` at several speeds, optionally in parallel processes.
 
@@ -371,8 +269,8 @@ def sweep_speeds(
         with one BLAS thread each); 1 runs in this process. ``0`` or a
         negative value means one per CPU.
     progress : bool or callable
-        ``True`` shows a progress bar (tqdm) on stderr; a callable receives
-        ``(done, total)`` after each speed.
+        ``True`` shows the progress display of `fourail.progress` on stderr;
+        a callable receives ``(done, total)`` (numbers of speeds) after each speed.
 
     Returns
     -------
@@ -394,8 +292,12 @@ def sweep_speeds(
     if options.get("harmonics") is not None:
         _check_harmonics(int(options["harmonics"]), _highest_order(k, n), f"the frequencies at {slow:g} m/s")
     tasks = [(track, wheels, float(c), frequencies, options) for c in speeds]
-    bar, report = _progress(progress, speeds.size)
-    results: list[HarmonicSweep | None] = [None] * speeds.size
+    total = int(speeds.size)
+    if callable(progress):
+        report, close = (lambda done: progress(done, total)), (lambda: None)
+    else:
+        report, close = progress_callback(progress, "sweep", total, "speed")
+    results: list[HarmonicSweep | None] = [None] * total
     try:
         if jobs == 1:
             for i, t in enumerate(tasks):
@@ -404,8 +306,7 @@ def sweep_speeds(
         else:
             results = _parallel(tasks, jobs, report)
     finally:
-        if bar is not None:
-            bar.close()
+        close()
     return results
 
 
@@ -437,24 +338,20 @@ def _parallel(tasks: list, jobs: int, report: Callable[[int], None]) -> list:
                 os.environ[v] = val
 
 
-def _progress(progress, total: int):
-    """``(bar, report)``: a tqdm bar (or None) and the callback taking the number done."""
-    if callable(progress):
-        return None, lambda done: progress(done, total)
-    if not progress:
-        return None, lambda done: None
-    from tqdm import tqdm
-
-    bar = tqdm(total=total, unit="speed", desc="sweep", leave=False)
-
-    def report(done: int) -> None:
-        bar.update(done - bar.n)
-
-    return bar, report
-
-
 def default_frequencies(fmin: float = 50.0, fmax: float = 3000.0, points: int = 300) -> np.ndarray:
-    """Log-spaced frequencies [Hz] (the range of the paper's Fig. 9)."""
+    """Log-spaced frequencies [Hz] (the range of the paper's Fig. 9).
+
+    Parameters
+    ----------
+    fmin, fmax : float
+        Lowest and highest frequency [Hz], ``0 < fmin < fmax``.
+    points : int
+        Number of frequencies, >= 1.
+
+    Returns
+    -------
+    numpy.ndarray
+    """
     if not (math.isfinite(fmin) and math.isfinite(fmax) and 0 < fmin < fmax) or points < 1:
         raise InputError(f"sweep frequencies need 0 < fmin < fmax and points >= 1, got {fmin}, {fmax}, {points}")
     return np.geomspace(fmin, fmax, int(points))

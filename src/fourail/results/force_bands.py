@@ -1,0 +1,423 @@
+"""The dynamic wheel/rail force in 1/3-octave frequency bands, and its statistics over realisations.
+
+Conventions: force levels in dB re 1 N, ``L_F = 10 log10(F_rms^2 / (1 N)^2)``.
+A solved component pair ``P, conj(P)`` at ``+-f`` (single-sided amplitude
+``2|P|``) has ``F_rms^2 = 2 |P|^2``. The static load (``f = 0``) is not part of
+the dynamic force and is never counted. Bands are those of `fourail.bands`
+(IEC 61260-1 base 10; a line at ``f`` belongs to the band with ``lower <= f <
+upper``); band levels are energy sums of the lines they hold (exact for the
+discrete spectra of the periodic solution).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..bands import HALF_BAND, REFERENCE_FORCE, band_energies, frequency_band_centre, level_db, nominal_frequency
+from ..export import Column, jsonable, write_csv
+from ..validation import InputError, check_positive
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .interaction import InteractionResult
+
+__all__ = ["ForceBands", "ForceBandStatistics", "force_lines", "force_bands", "force_band_statistics"]
+
+_LEVEL_NOTE = "force levels in dB re 1 N of the mean square F_rms^2 (a component 2|P| has F_rms^2 = 2|P|^2)"
+
+
+def _finite_or_none(values: Sequence[float]) -> list[float | None]:
+    return [float(v) if np.isfinite(v) else None for v in values]
+
+
+@dataclass(frozen=True)
+class ForceBands:
+    """Dynamic wheel/rail force in 1/3-octave frequency bands.
+
+    Attributes
+    ----------
+    frequency_hz : tuple of float
+        Exact band centres ``10^(n/10)`` [Hz], ascending.
+    level_db : tuple of float
+        Band levels [dB re 1 N], ``10 log10(F_rms^2 / (1 N)^2)``.
+    mean_square : tuple of float
+        Mean-square force of each band [N^2].
+    lines : tuple of int
+        Number of solved components in each band.
+    speed : float
+        Running speed [m/s].
+    wheel : int
+        Wheel index (0-based).
+    source : str
+        Free text naming the case.
+    """
+
+    frequency_hz: tuple
+    level_db: tuple
+    mean_square: tuple
+    lines: tuple
+    speed: float
+    wheel: int = 0
+    source: str = ""
+
+    def __len__(self) -> int:
+        return len(self.frequency_hz)
+
+    def __repr__(self) -> str:
+        span = f", {self.frequency_hz[0]:.4g}-{self.frequency_hz[-1]:.4g} Hz" if self.frequency_hz else ""
+        return f"ForceBands({len(self)} bands{span}, {self.speed:g} m/s, wheel {self.wheel + 1})"
+
+    def nominal_hz(self) -> list[float]:
+        """Nominal band centres [Hz] (31.5, 40, 50 ... 1000, 1250 ...)."""
+        return [float(v) for v in np.atleast_1d(nominal_frequency(np.asarray(self.frequency_hz)))]
+
+    def total_mean_square(self) -> float:
+        """Mean-square dynamic force over the listed bands [N^2]."""
+        return float(np.sum(self.mean_square))
+
+    def total_level_db(self) -> float:
+        """Overall level of the listed bands [dB re 1 N]."""
+        return float(level_db(self.total_mean_square(), REFERENCE_FORCE))
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: ``{"speed_m_s", "wheel", "source", "bands": [{"frequency_hz", "nominal_hz", "level_db", "lines"}]}``.
+
+        Returns
+        -------
+        dict
+        """
+        return jsonable({
+            "speed_m_s": self.speed,
+            "wheel": self.wheel + 1,
+            "source": self.source,
+            "bands": [
+                {"frequency_hz": f, "nominal_hz": nom, "level_db": lev, "lines": int(n)}
+                for f, nom, lev, n in zip(self.frequency_hz, self.nominal_hz(), self.level_db, self.lines)
+            ],
+        })
+
+    def table(self) -> list[Column]:
+        """The columns of `to_csv`: ``frequency_hz, nominal_hz, level_db, mean_square_n2, lines``.
+
+        Returns
+        -------
+        list of fourail.export.Column
+        """
+        return [
+            Column("frequency_hz", list(self.frequency_hz), "Hz", "exact band centre 10^(n/10)"),
+            Column("nominal_hz", self.nominal_hz(), "Hz", "nominal band centre"),
+            Column("level_db", list(self.level_db), "dB re 1 N", "band level of the dynamic force"),
+            Column("mean_square_n2", list(self.mean_square), "N^2", "mean-square force of the band"),
+            Column("lines", [int(n) for n in self.lines], "-", "solved components in the band"),
+        ]
+
+    def to_csv(self, path: str | os.PathLike) -> Path:
+        """Write `table` as CSV with the self-describing header of `fourail.export`.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+
+        Returns
+        -------
+        Path
+        """
+        return write_csv(path, self.table(), title="dynamic wheel/rail force in 1/3-octave bands",
+                         source=f"{self.source or 'dynamic wheel/rail force'}; speed {self.speed!r} m/s, "
+                                f"wheel {self.wheel + 1}", notes=[_LEVEL_NOTE])
+
+    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
+        """Draw the band levels with `fourail.plotting.plot_force_bands`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure is made when omitted.
+        **kwargs
+            Passed to ``ax.plot``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from .. import plotting
+
+        return plotting.plot_force_bands(self, ax=ax, **kwargs)
+
+
+def force_lines(result: "InteractionResult", wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Frequencies and mean squares of the dynamic force components of ``wheel``.
+
+    Every solved component at ``f > 0`` with ``F_rms^2 = 2 |P|^2`` (its
+    conjugate at ``-f`` is counted in it); ascending in frequency.
+
+    Parameters
+    ----------
+    result : InteractionResult
+        A solved case.
+    wheel : int
+        Wheel index (0-based).
+
+    Returns
+    -------
+    frequency_hz : numpy.ndarray
+        [Hz].
+    mean_square : numpy.ndarray
+        [N^2].
+    """
+    f, amp, _ = result.spectrum(wheel)
+    return f, 0.5 * amp**2  # (2|P|)^2 / 2
+
+
+def _top_frequency(result: "InteractionResult") -> float:
+    """``K c/L`` [Hz]: every line up to it is solved together with its conjugate.
+
+    A line ``(k + n/N) c/L`` with ``k = K`` and ``n > 0`` is solved, but its
+    conjugate at ``-(K + 1) + (N - n)/N`` lies outside the truncation.
+    """
+    return result.harmonics * result.sleeper_passing_frequency
+
+
+def force_bands(
+    result: "InteractionResult",
+    wheel: int = 0,
+    *,
+    complete: bool = True,
+    fmin: float | None = None,
+    fmax: float | None = None,
+) -> ForceBands:
+    """Dynamic force of ``wheel`` in 1/3-octave frequency bands, by energy summation.
+
+    Parameters
+    ----------
+    result : InteractionResult
+        A solved case.
+    wheel : int
+        Wheel index (0-based).
+    complete : bool
+        Keep only bands that lie wholly below the truncation, i.e. whose
+        upper edge is at most ``K c/L`` [Hz]: every line of the band is solved
+        together with its conjugate at ``-f``. With ``False`` every band
+        holding a component is listed, including the lines between ``K c/L``
+        and ``(K + 1) c/L`` (blocks ``n > 0``) whose conjugate lies outside the
+        truncation; they are counted as pairs like all others.
+    fmin, fmax : float, optional
+        Keep only bands whose exact centre lies in ``[fmin, fmax]`` [Hz].
+
+    Returns
+    -------
+    ForceBands
+        Bands that hold at least one component of non-zero amplitude,
+        ascending in frequency.
+
+    Notes
+    -----
+    ``L_F = 10 log10(sum_band 2|P|^2 / (1 N)^2)``: the band's mean-square
+    force, so that by Parseval the energies of the bands sum to the mean
+    square of the part of ``P(t) - W`` they hold, over one period ``N L / c``.
+    """
+    f, ms = force_lines(result, wheel)
+    band, energy, lines = band_energies(f, ms, "frequency")
+    centre = np.asarray(frequency_band_centre(band), dtype=float).reshape(-1)
+    keep = energy > 0.0  # e.g. the n = 0 block of a solution without axle load
+    if complete:
+        keep &= centre * HALF_BAND <= _top_frequency(result) * (1.0 + 1e-12)
+    if fmin is not None:
+        keep &= centre >= check_positive("fmin", fmin, "Hz") * (1.0 - 1e-12)
+    if fmax is not None:
+        keep &= centre <= check_positive("fmax", fmax, "Hz") * (1.0 + 1e-12)
+    w = result.wheels[wheel]
+    return ForceBands(
+        frequency_hz=tuple(float(v) for v in centre[keep]),
+        level_db=tuple(float(v) for v in np.atleast_1d(level_db(energy[keep], REFERENCE_FORCE))),
+        mean_square=tuple(float(v) for v in energy[keep]),
+        lines=tuple(int(v) for v in lines[keep]),
+        speed=float(result.speed),
+        wheel=int(wheel),
+        source=f"dynamic force, wheel {wheel + 1} (a = {w.position:g} m), {result.speed:g} m/s",
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class ForceBandStatistics:
+    """Band levels of the dynamic force over several roughness realisations.
+
+    Attributes
+    ----------
+    frequency_hz : tuple of float
+        Exact band centres [Hz], ascending (bands present in every realisation).
+    levels_db : numpy.ndarray
+        Levels [dB re 1 N], shape ``(realisations, bands)``.
+    speed : float
+        Running speed [m/s].
+    wheel : int
+        Wheel index (0-based).
+    """
+
+    frequency_hz: tuple
+    levels_db: np.ndarray
+    speed: float
+    wheel: int = 0
+
+    def __repr__(self) -> str:
+        return (f"ForceBandStatistics({len(self.frequency_hz)} bands, {self.realisations} realisations, "
+                f"{self.speed:g} m/s, wheel {self.wheel + 1})")
+
+    @property
+    def realisations(self) -> int:
+        """Number of realisations."""
+        return int(self.levels_db.shape[0])
+
+    @property
+    def mean_db(self) -> np.ndarray:
+        """Mean of the band levels over the realisations [dB re 1 N]."""
+        return self.levels_db.mean(axis=0)
+
+    @property
+    def std_db(self) -> np.ndarray:
+        """Sample standard deviation of the band levels (``ddof = 1``) [dB]; 0 for one realisation."""
+        if self.realisations < 2:
+            return np.zeros(self.levels_db.shape[1])
+        return self.levels_db.std(axis=0, ddof=1)
+
+    @property
+    def energy_mean_db(self) -> np.ndarray:
+        """Level of the mean-square force averaged over the realisations [dB re 1 N]."""
+        return np.atleast_1d(level_db(np.mean(10.0 ** (self.levels_db / 10.0), axis=0), REFERENCE_FORCE))
+
+    def _nominal(self) -> list[float]:
+        return [float(v) for v in np.atleast_1d(nominal_frequency(np.asarray(self.frequency_hz)))] \
+            if self.frequency_hz else []
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: ``{"realisations", "bands": [{"frequency_hz", "nominal_hz", "mean_db", "std_db", ...}]}``.
+
+        Returns
+        -------
+        dict
+            Non-finite levels as None.
+        """
+        return jsonable({
+            "speed_m_s": self.speed,
+            "wheel": self.wheel + 1,
+            "realisations": self.realisations,
+            "bands": [
+                {"frequency_hz": float(f), "nominal_hz": float(n), "mean_db": m, "std_db": s,
+                 "energy_mean_db": e, "min_db": lo, "max_db": hi}
+                for f, n, m, s, e, lo, hi in zip(
+                    self.frequency_hz, self._nominal(), _finite_or_none(self.mean_db),
+                    _finite_or_none(self.std_db), _finite_or_none(self.energy_mean_db),
+                    _finite_or_none(self.levels_db.min(axis=0)), _finite_or_none(self.levels_db.max(axis=0)),
+                )
+            ],
+        })
+
+    def table(self) -> list[Column]:
+        """The columns of `to_csv`: ``frequency_hz, nominal_hz, mean_db, std_db, energy_mean_db, min_db, max_db``.
+
+        Returns
+        -------
+        list of fourail.export.Column
+        """
+        lv = self.levels_db
+        db = "dB re 1 N"
+        return [
+            Column("frequency_hz", [float(f) for f in self.frequency_hz], "Hz", "exact band centre 10^(n/10)"),
+            Column("nominal_hz", self._nominal(), "Hz", "nominal band centre"),
+            Column("mean_db", [float(v) for v in self.mean_db], db, "mean of the band levels"),
+            Column("std_db", [float(v) for v in self.std_db], "dB", "sample standard deviation (ddof = 1)"),
+            Column("energy_mean_db", [float(v) for v in self.energy_mean_db], db,
+                   "level of the mean square averaged over the realisations"),
+            Column("min_db", [float(v) for v in lv.min(axis=0)], db, "lowest level of the realisations"),
+            Column("max_db", [float(v) for v in lv.max(axis=0)], db, "highest level of the realisations"),
+        ]
+
+    def source(self) -> str:
+        """What the statistics are of (one line).
+
+        Returns
+        -------
+        str
+        """
+        return (f"dynamic force, wheel {self.wheel + 1}, {self.speed!r} m/s, "
+                f"{self.realisations} roughness realisations; levels re 1 N")
+
+    def to_csv(self, path: str | os.PathLike) -> Path:
+        """Write `table` as CSV with the self-describing header of `fourail.export`.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+
+        Returns
+        -------
+        Path
+        """
+        return write_csv(path, self.table(), title="dynamic wheel/rail force in 1/3-octave bands, statistics",
+                         source=self.source(), notes=[_LEVEL_NOTE])
+
+    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
+        """Draw mean and standard deviation with `fourail.plotting.plot_force_bands`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure is made when omitted.
+        **kwargs
+            Passed to ``ax.errorbar``.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from .. import plotting
+
+        return plotting.plot_force_bands(self, ax=ax, **kwargs)
+
+
+def force_band_statistics(
+    results: Sequence["InteractionResult"] | Sequence[ForceBands],
+    wheel: int = 0,
+    *,
+    complete: bool = True,
+) -> ForceBandStatistics:
+    """Mean and standard deviation of the force band levels over realisations.
+
+    Parameters
+    ----------
+    results : sequence of InteractionResult or of ForceBands
+        One solved case per roughness realisation (same speed); `ForceBands`
+        are used as they are.
+    wheel, complete
+        As in `force_bands` (used for `InteractionResult` input).
+
+    Returns
+    -------
+    ForceBandStatistics
+        Over the bands present in every realisation.
+
+    Raises
+    ------
+    InputError
+        If ``results`` is empty or the realisations differ in speed.
+    """
+    if not results:
+        raise InputError("force_band_statistics needs at least one result")
+    bands = [r if isinstance(r, ForceBands) else force_bands(r, wheel, complete=complete) for r in results]
+    speeds = {round(b.speed, 12) for b in bands}
+    if len(speeds) != 1:
+        raise InputError("force_band_statistics: the realisations must share one speed")
+    common = set(bands[0].frequency_hz)
+    for b in bands[1:]:
+        common &= set(b.frequency_hz)
+    centres = sorted(common)
+    levels = np.array([[b.level_db[b.frequency_hz.index(c)] for c in centres] for b in bands])
+    return ForceBandStatistics(frequency_hz=tuple(centres), levels_db=levels.reshape(len(bands), len(centres)),
+                               speed=bands[0].speed, wheel=bands[0].wheel)

@@ -1,0 +1,264 @@
+"""The result of a harmonic-roughness sweep: the force at the excitation frequency, frequency by frequency.
+
+Made by `fourail.solver.harmonic_sweep` (see there for the method). The force
+is the compressive force coefficient ``P`` [N] (time factor ``exp(+i 2 pi f
+t)``, single-sided amplitude ``2|P|``) of the roughness alone; the
+moving-axle-load component at the same frequency (non-zero only on multiples
+of ``c/L``) is kept separately and the linear total is their sum.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..bands import REFERENCE_FORCE, level_db
+from ..export import Column, jsonable, write_csv
+
+__all__ = ["HarmonicSweep", "CHECK_DROP"]
+
+#: Orders dropped in the truncation check of a sweep (it is also solved with ``K - 5``).
+CHECK_DROP = 5
+
+_ROW_COLUMNS = (
+    ("speed_m_s", "m/s", "running speed c"),
+    ("requested_hz", "Hz", "frequency asked for"),
+    ("frequency_hz", "Hz", "excitation frequency solved, (k + n/N) c/L"),
+    ("wavelength_m", "m", "roughness wavelength c/f"),
+    ("order_k", "-", "k"),
+    ("bays_N", "-", "N (n/N in lowest terms)"),
+    ("block_n", "-", "n"),
+    ("wheel", "-", "wheel number (1-based)"),
+    ("force_amplitude_n", "N", "single-sided amplitude 2|P| of the response to the roughness alone"),
+    ("force_phase_rad", "rad", "phase angle(P)"),
+    ("force_level_db", "dB re 1 N", "20 log10(2|P| / 1 N) (of the amplitude, not the rms)"),
+    ("total_amplitude_n", "N", "2|P + axle-load component| (linear total)"),
+    ("truncation_change", "-", "|P_K - P_(K-5)| / |P_K| (worst wheel)"),
+)
+
+
+@dataclass(frozen=True, eq=False)
+class HarmonicSweep:
+    """Force at the excitation frequency for a set of harmonic roughnesses at one speed.
+
+    Attributes
+    ----------
+    speed : float
+        Running speed ``c`` [m/s].
+    requested_hz : numpy.ndarray
+        Frequencies asked for [Hz].
+    frequency_hz : numpy.ndarray
+        Excitation frequencies solved, ``(k + n/N) c/L`` [Hz] (nearest grid point).
+    order, bays, block : numpy.ndarray
+        ``k``, ``N`` and ``n`` of each frequency (``n/N`` in lowest terms).
+    force : numpy.ndarray
+        Complex force coefficient ``P`` [N] at the excitation frequency per
+        wheel, shape ``(R, M)``: the response to the roughness alone.
+    axle_part : numpy.ndarray
+        Moving-axle-load component [N] at the same frequency, ``(R, M)``
+        (zero except on the multiples of ``c/L``).
+    truncation_change : numpy.ndarray
+        ``|P_K - P_{K-5}| / |P_K|`` per frequency (worst wheel): the
+        truncation check.
+    amplitude, phase : float
+        Roughness amplitude [m] and phase at ``x = 0`` [rad].
+    harmonics : int
+        Truncation ``K``.
+    static_load : numpy.ndarray
+        Static wheel loads ``W`` [N].
+    """
+
+    speed: float
+    requested_hz: np.ndarray
+    frequency_hz: np.ndarray
+    order: np.ndarray
+    bays: np.ndarray
+    block: np.ndarray
+    force: np.ndarray
+    axle_part: np.ndarray
+    truncation_change: np.ndarray
+    amplitude: float
+    phase: float
+    harmonics: int
+    static_load: np.ndarray
+
+    def __repr__(self) -> str:
+        f = self.frequency_hz
+        return (f"HarmonicSweep({self.speed:g} m/s, {f.size} frequencies {f.min():.4g}-{f.max():.4g} Hz, "
+                f"{self.force.shape[1]} wheel(s), K = {self.harmonics})")
+
+    @property
+    def wavelength_m(self) -> np.ndarray:
+        """Roughness wavelengths ``c/f`` [m]."""
+        return self.speed / self.frequency_hz
+
+    def force_amplitude(self, *, total: bool = False) -> np.ndarray:
+        """Single-sided amplitude ``2|P|`` [N], shape ``(R, M)``.
+
+        Parameters
+        ----------
+        total : bool
+            Add the moving-axle-load component to the response to the roughness.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        P = self.force + (self.axle_part if total else 0.0)
+        return 2.0 * np.abs(P)
+
+    def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
+        """``20 log10(2|P| / 1 N)`` [dB re 1 N] of the amplitude (not the rms) of one wheel.
+
+        Parameters
+        ----------
+        wheel : int
+            Wheel index (0-based).
+        total : bool
+            Add the moving-axle-load component.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(R,)``; ``-inf`` for a zero amplitude.
+        """
+        return np.asarray(level_db(self.force_amplitude(total=total)[:, wheel] ** 2, REFERENCE_FORCE))
+
+    def contact_loss(self) -> np.ndarray:
+        """Frequencies where the total component alone exceeds the static load (``(R,)`` bool).
+
+        The linear model assumes the wheel stays on the rail: an amplitude
+        ``2|P|`` above ``W`` means the compressive force would turn tensile.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        return np.any(self.force_amplitude(total=True) >= self.static_load[None, :], axis=1)
+
+    def warnings(self, tolerance: float = 1e-3) -> list[str]:
+        """Where the linear model or the truncation is not to be trusted.
+
+        Parameters
+        ----------
+        tolerance : float
+            Largest `truncation_change` accepted.
+
+        Returns
+        -------
+        list of str
+        """
+        out = []
+        bad = np.nonzero(self.truncation_change > tolerance)[0]
+        if bad.size:
+            out.append(
+                f"{self.speed:g} m/s: truncation K = {self.harmonics} not converged at {bad.size} frequencies "
+                f"(change up to {np.max(self.truncation_change[bad]):.1e} from K - {CHECK_DROP}, e.g. "
+                f"{self.frequency_hz[bad[0]]:.1f} Hz); raise solver.harmonics"
+            )
+        loss = np.nonzero(self.contact_loss())[0]
+        if loss.size:
+            out.append(
+                f"{self.speed:g} m/s: the force amplitude exceeds the static load at {loss.size} frequencies "
+                f"(e.g. {self.frequency_hz[loss[0]]:.1f} Hz): loss of contact, the linear model does not hold"
+            )
+        return out
+
+    def to_rows(self) -> list[dict]:
+        """One row per frequency and wheel (the rows of `to_csv` and `to_dict`).
+
+        Returns
+        -------
+        list of dict
+            Keys: the column names of `table`.
+        """
+        rows = []
+        amp = self.force_amplitude()
+        tot = self.force_amplitude(total=True)
+        lev = np.asarray(level_db(amp**2, REFERENCE_FORCE)).reshape(amp.shape)
+        for r in range(self.frequency_hz.size):
+            for w in range(self.force.shape[1]):
+                rows.append({
+                    "speed_m_s": self.speed,
+                    "requested_hz": float(self.requested_hz[r]),
+                    "frequency_hz": float(self.frequency_hz[r]),
+                    "wavelength_m": float(self.wavelength_m[r]),
+                    "order_k": int(self.order[r]),
+                    "bays_N": int(self.bays[r]),
+                    "block_n": int(self.block[r]),
+                    "wheel": w + 1,
+                    "force_amplitude_n": float(amp[r, w]),
+                    "force_phase_rad": float(np.angle(self.force[r, w])),
+                    "force_level_db": float(lev[r, w]),
+                    "total_amplitude_n": float(tot[r, w]),
+                    "truncation_change": float(self.truncation_change[r]),
+                })
+        return rows
+
+    def table(self) -> list[Column]:
+        """The columns of `to_csv` (one row per frequency and wheel).
+
+        Returns
+        -------
+        list of fourail.export.Column
+        """
+        rows = self.to_rows()
+        return [Column(n, [r[n] for r in rows], u, d) for n, u, d in _ROW_COLUMNS]
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: ``speed_m_s``, ``harmonics``, roughness amplitude and phase, ``warnings``, ``rows``.
+
+        Returns
+        -------
+        dict
+        """
+        return jsonable({
+            "speed_m_s": self.speed,
+            "harmonics": self.harmonics,
+            "roughness_amplitude_m": self.amplitude,
+            "roughness_phase_rad": self.phase,
+            "warnings": self.warnings(),
+            "rows": self.to_rows(),
+        })
+
+    def to_csv(self, path: str | os.PathLike) -> Path:
+        """Write `table` as CSV with the self-describing header of `fourail.export`.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+
+        Returns
+        -------
+        Path
+        """
+        return write_csv(
+            path, self.table(), title="force at the excitation frequency of harmonic roughnesses",
+            source=f"fourail harmonic_sweep, {self.speed:g} m/s, K = {self.harmonics}, roughness amplitude "
+                   f"{self.amplitude!r} m, phase {self.phase!r} rad",
+            notes=["conventions: time factor exp(+i omega t); compressive force positive; roughness "
+                   "z = A cos(2 pi x / lambda + phase), positive upwards, x = 0 on a sleeper"],
+        )
+
+    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
+        """Draw the force level against frequency with `fourail.plotting.plot_sweep`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure is made when omitted.
+        **kwargs
+            Passed to `fourail.plotting.plot_sweep` (``wheel``, ``total``).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from .. import plotting
+
+        return plotting.plot_sweep([self], ax=ax, **kwargs)

@@ -1,0 +1,111 @@
+"""Checks of a solution: convergence in the truncation ``K`` and existence/uniqueness (paper Eq. 32).
+
+Both are filled into `fourail.results.InteractionResult` by the solver when it
+builds the result; the arithmetic is here, the solving in
+`fourail.solver.interaction`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from ..results.interaction import ILL_CONDITIONED
+from ..validation import InputError
+
+__all__ = ["default_reduced_harmonics", "truncation_summary", "regularity_summary", "ILL_CONDITIONED"]
+
+
+def default_reduced_harmonics(harmonics: int, reduced: int | None = None) -> int:
+    """Truncation of the convergence check: ``floor(0.8 K)`` (at least 1) unless given.
+
+    Parameters
+    ----------
+    harmonics : int
+        The truncation ``K`` of the solution.
+    reduced : int, optional
+        The reduced truncation asked for.
+
+    Returns
+    -------
+    int
+        ``K_r`` with ``1 <= K_r < K``.
+
+    Raises
+    ------
+    InputError
+        If no such ``K_r`` exists (``K = 1``) or the one given is out of range.
+    """
+    Kr = int(reduced if reduced is not None else max(1, math.floor(0.8 * harmonics)))
+    if not (1 <= Kr < harmonics):
+        raise InputError(f"reduced harmonics must be in 1..{harmonics - 1}, got {Kr}")
+    return Kr
+
+
+def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarray, Kr: int) -> dict[str, Any]:
+    """Relative RMS change of the dynamic force between truncations ``K`` and ``K_r``.
+
+    Parameters
+    ----------
+    full : numpy.ndarray
+        Complex force coefficients ``P[n, l, k + K]`` [N] of truncation ``K``.
+    reduced : numpy.ndarray
+        The same with truncation ``K_r``, ``P[n, l, k + K_r]`` [N].
+    dynamic : numpy.ndarray
+        Boolean ``(N, 2K+1)``: the components of non-zero frequency.
+    Kr : int
+        ``K_r``.
+
+    Returns
+    -------
+    dict
+        ``reduced_harmonics`` (``K_r``), ``relative_change`` (per wheel: RMS of
+        the change of the common components relative to the RMS of the
+        dynamic force of truncation ``K``) and ``max_relative_change``.
+    """
+    K = (full.shape[-1] - 1) // 2
+    cut = slice(K - Kr, K + Kr + 1)
+    changes = []
+    for l in range(full.shape[1]):
+        f = full[:, l, :]
+        ref = math.sqrt(float(np.sum(np.abs(f[dynamic]) ** 2)))
+        diff = reduced[:, l, :] - f[:, cut]
+        d = math.sqrt(float(np.sum(np.abs(diff[dynamic[:, cut]]) ** 2)))
+        changes.append(d / ref if ref > 0 else 0.0)
+    return {"reduced_harmonics": Kr, "relative_change": changes, "max_relative_change": max(changes)}
+
+
+def regularity_summary(sigma: np.ndarray, matrices: Sequence[np.ndarray]) -> dict[str, Any]:
+    """Smallest singular value and condition number of the Eq. (32) matrices, rows scaled by their diagonal.
+
+    Parameters
+    ----------
+    sigma : numpy.ndarray
+        Fractional frequencies ``n/N`` of the matrices.
+    matrices : sequence of numpy.ndarray
+        The block matrices (for ``sigma = 0`` the reduced matrix of Eq. 27,
+        ``k != 0``).
+
+    Returns
+    -------
+    dict
+        ``sigma``, ``smallest_singular_value`` and ``condition_number`` (lists,
+        one per matrix) and their worst values
+        ``worst_smallest_singular_value``, ``worst_condition_number``.
+    """
+    smin, cond = [], []
+    for A in matrices:
+        d = np.abs(np.diag(A))
+        sv = np.linalg.svd(A / d[:, None], compute_uv=False)
+        smin.append(float(sv[-1]))
+        cond.append(float(sv[0] / sv[-1]))
+    return {
+        "sigma": np.asarray(sigma, dtype=float).tolist(),
+        "smallest_singular_value": smin,
+        "condition_number": cond,
+        "worst_smallest_singular_value": min(smin),
+        "worst_condition_number": max(cond),
+    }
