@@ -1,0 +1,50 @@
+"""Shared fixtures: the paper's track, wheel and locomotive, and solved default cases.
+
+The solved cases are session-scoped: a test must not change them (results
+are frozen data; a solver's caches only grow).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+import fourail
+from fourail.roughness import Harmonic
+from fourail.solver import InteractionSolver
+
+
+@pytest.fixture(scope="session")
+def paper_track():
+    """The track of the paper's Table 1 (hysteretic damping)."""
+    return fourail.paper_track()
+
+
+@pytest.fixture(scope="session")
+def paper_wheel():
+    """The paper's locomotive wheel at ``a = 0``."""
+    return fourail.paper_wheel()
+
+
+@pytest.fixture(scope="session")
+def paper_locomotive():
+    """The four wheels of the paper's locomotive."""
+    return fourail.paper_locomotive()
+
+
+@pytest.fixture(scope="session")
+def default_solver(paper_track, paper_wheel):
+    """One paper wheel at 40 m/s, K = 50 (the default case of ``fourail run``)."""
+    return InteractionSolver(paper_track, paper_wheel, 40.0, 50)
+
+
+@pytest.fixture(scope="session")
+def default_result(default_solver):
+    """The default case solved on a smooth rail."""
+    return default_solver.solve()
+
+
+@pytest.fixture(scope="session")
+def harmonic_result(paper_track, paper_locomotive):
+    """Two locomotive wheels at 40 m/s, K = 20, a 10 um harmonic of L/7.25 (N = 4), existence checked."""
+    solver = InteractionSolver(paper_track, paper_locomotive[:2], 40.0, 20)
+    return solver.solve(Harmonic(amplitude=10e-6, wavelength=0.6 / 7.25), check_existence=True)
