@@ -2,7 +2,8 @@
 
 Prints median wall times of: one wheel on a smooth rail (K = 50, receptances
 included), the four-wheel locomotive, and a new roughness at the same speed
-re-using the factorisations (single solves and many right-hand sides at once).
+re-using the factorisations (single solves, with and without the truncation
+check filled into the result, and many right-hand sides at once).
 Run:
 
     python benchmarks/solver.py [--repeat 3]
@@ -48,7 +49,9 @@ def main() -> None:
     n = 200
     tr = median_time(lambda: [s.solve(h) for _ in range(n)], args.repeat) / n
     print(f"new roughness, same speed (factorisations reused): {1e3 * tr:.3f} ms per solve "
-          f"(one solve() call at a time)")
+          f"(one solve() call at a time, truncation check included)")
+    tq = median_time(lambda: [s.solve(h, check_truncation=False) for _ in range(n)], args.repeat) / n
+    print(f"  the same without the truncation check (check_truncation=False): {1e3 * tq:.3f} ms per solve")
     Z = np.zeros((1000, 1, 101), dtype=complex)
     rng = np.random.default_rng(1)
     Z[:, 0, 51:] = (rng.standard_normal((1000, 50)) + 1j * rng.standard_normal((1000, 50))) * 1e-6

@@ -28,7 +28,18 @@ A case may ask for several roughness realisations and for the contact filter:
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    """Register ``bands`` on the ``fourail`` sub-command parser."""
+    """Register ``bands`` on the ``fourail`` sub-command parser.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The sub-command parsers.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser of ``bands``.
+    """
     p = sub.add_parser(
         "bands",
         help="force levels and total effective roughness in 1/3-octave bands",

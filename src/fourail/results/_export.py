@@ -86,7 +86,26 @@ def _equivalent(result: "InteractionResult") -> list[Column]:
 
 
 def table_columns(result: "InteractionResult", name: str, **options: Any) -> list[Column]:
-    """The columns of table ``name`` of ``result`` (see `InteractionResult.table`)."""
+    """The columns of table ``name`` of ``result`` (see `InteractionResult.table`).
+
+    Parameters
+    ----------
+    result : InteractionResult
+        The solved case.
+    name : {"spectrum", "history", "equivalent_roughness"}
+        Which table.
+    **options
+        For ``history``: ``bays`` and ``samples_per_bay``.
+
+    Returns
+    -------
+    list of fourail.export.Column
+
+    Raises
+    ------
+    InputError
+        If ``name`` is not a table.
+    """
     if name == "spectrum":
         return _spectrum(result, **options)
     if name == "history":
