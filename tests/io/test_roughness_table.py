@@ -9,7 +9,6 @@ import pytest
 
 import fourail
 from fourail import bands as fbands
-from fourail.results import bands
 from fourail.components.hertz import contact_semi_axes
 from fourail.roughness.contact_filter import (
     contact_filter_1d,

@@ -15,7 +15,7 @@ from fourail.io.roughness_table import roughness_realisations
 from fourail import plotting
 from fourail.solver import solve_realisations
 from fourail.solver.interaction import InteractionSolver
-from fourail.roughness.spectrum import RoughnessSpectrum, load_spectrum_preset, realise_profile
+from fourail.roughness import RoughnessSpectrum, load_spectrum_preset, realise_profile
 from fourail.validation import InputError
 
 SPEED = 40.0  # m/s: sleeper-passing frequency 66.7 Hz

@@ -11,6 +11,7 @@ from ._style import mark_sleepers, new_axes, pyplot, save
 from .bands import plot_effective_roughness, plot_force_bands
 from .interaction import plot_equivalent_roughness, plot_force_spectrum, plot_position_history
 from .receptance import plot_receptance
+from .roughness import plot_spectrum
 from .sweep import plot_sweep
 
 __all__ = [
@@ -25,4 +26,5 @@ __all__ = [
     "plot_sweep",
     "plot_force_bands",
     "plot_effective_roughness",
+    "plot_spectrum",
 ]

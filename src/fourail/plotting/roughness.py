@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ..validation import check_positive
+from ._style import new_axes, wavelength_levels
 
 __all__ = ["plot_spectrum"]
 
@@ -64,35 +64,7 @@ def plot_spectrum(
         For a non-positive ``speed``.
     """
     spectra = _spectra(spectrum)
-    if speed is not None:
-        c = check_positive("speed", speed, "m/s")
     if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots()
-    for s in spectra:
-        ax.plot(np.asarray(s.wavelength_m) * 100.0, s.level_db, marker="o", label=getattr(s, "source", "") or None, **kwargs)
-    ax.set_xscale("log")
-    lo, hi = ax.get_xlim()
-    if lo < hi:
-        ax.set_xlim(hi, lo)
-    ax.set_xlabel("wavelength [cm]")
-    ax.set_ylabel("roughness level [dB re 1 µm]")
-    ax.grid(True, which="both", alpha=0.3)
-    if any(getattr(s, "source", "") for s in spectra):
-        ax.legend()
-    if speed is not None:
-
-        def reciprocal(v, scale):
-            # wavelength [cm] <-> frequency [Hz]; matplotlib probes 0 and the
-            # reciprocal is infinite there: no warning
-            v = np.asarray(v, dtype=float)
-            with np.errstate(divide="ignore"):
-                return scale / v
-
-        sec = ax.secondary_xaxis(
-            "top",
-            functions=(lambda lam_cm: reciprocal(lam_cm, 100.0 * c), lambda f: reciprocal(f, 100.0 * c)),
-        )
-        sec.set_xlabel(f"frequency at {c:g} m/s [Hz]")
-    return ax
+        ax = new_axes()
+    curves = [(s.wavelength_m, s.level_db, getattr(s, "source", "")) for s in spectra]
+    return wavelength_levels(ax, curves, speed=speed, **kwargs)

@@ -490,15 +490,3 @@ def analyse_profile(
         raise InputError("the profile carries no energy in any complete band")
     return RoughnessSpectrum(tuple(keep_w), tuple(keep_l), source)
 
-
-def __getattr__(name: str) -> Any:
-    # Temporary old locations: fourail.plotting.roughness.plot_spectrum, fourail.roughness.synthesis.realise_profile.
-    if name == "plot_spectrum":
-        from ..plotting.roughness import plot_spectrum
-
-        return plot_spectrum
-    if name == "realise_profile":
-        from .synthesis import realise_profile
-
-        return realise_profile
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
