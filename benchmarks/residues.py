@@ -18,8 +18,7 @@ import time
 import numpy as np
 
 import fourail
-from fourail.receptance.moving import receptance_block
-from fourail.receptance._residues import residue_block
+from fourail.receptance.moving import receptance_block, residue_block
 
 
 def timed(fn, repeat):

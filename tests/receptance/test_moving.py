@@ -132,7 +132,7 @@ def _direct_integral(track, c, Om, m, d, B=300.0, h=2.5e-4):
     (the integrand is analytic in strips of half-width ~1e-2 rad/m around the
     near-real poles: error ~ exp(-2 pi 1e-2/h) ~ 1e-109).
     """
-    from fourail.receptance.moving import _free_tail
+    from fourail.receptance._kernel import free_rail_tail as _free_tail
 
     start = Om / c - math.ceil((Om / c + B) / h) * h
     beta = start + (np.arange(int(2 * B / h)) + 0.5) * h

@@ -10,8 +10,9 @@ import pytest
 
 import fourail
 from fourail.receptance._beam import BeamProperties, receptance
-from fourail.receptance.moving import _free_tail, receptance_block
-from fourail.receptance._residues import count_zeros, floquet_poles, residue_block
+from fourail.receptance._kernel import free_rail_tail as _free_tail
+from fourail.receptance._floquet import count_zeros, floquet_poles
+from fourail.receptance.moving import receptance_block, residue_block
 
 OFFSETS = (0.0, 3.3, -3.3)
 IDX = np.arange(-3, 4)
@@ -97,7 +98,7 @@ def test_no_floquet_pole_missed(kind, sign, speed):
     sigma = 0.3
     zones = list(range(-40, 41, 7))
     # the zones around the sleeper-resonance poles of kappa, where extra zeros appear
-    from fourail.receptance._floquet import _Branch
+    from fourail.receptance._floquet import Branch as _Branch
 
     for wk in _Branch(track, sign).support_poles():
         uk = (sigma * b0 * speed - wk) / speed
@@ -115,7 +116,7 @@ def test_zeros_near_the_sleeper_resonance_exist():
     """The pitfall is real: zeros near the kappa pole lie off the stationary branches."""
     track = _track("viscous")
     speed, sigma = 40.0, 0.25
-    from fourail.receptance._floquet import _Branch
+    from fourail.receptance._floquet import Branch as _Branch
 
     wk = _Branch(track, 0).support_poles()
     uk = (sigma * track.beta0 * speed - wk) / speed
@@ -174,17 +175,17 @@ def test_newton_steps_suffice(kind, speed, sigma):
     from fourail.receptance import _floquet as R
 
     track = _track(kind)
-    pr = R._Problem(track, speed, sigma)
+    pr = R.Problem(track, speed, sigma)
     b0 = track.beta0
     signs = (1, -1) if kind == "hysteretic" else (0,)
     for half in (1, -1):
         for sign in signs:
-            br = R._Branch(track, sign)
+            br = R.Branch(track, sign)
             seeds = pr.seeds(br, np.arange(-61, 62), half)
             n = seeds.size
             with np.errstate(all="ignore"):
-                a, _ = R._newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int))
-                b, _ = R._newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int),
+                a, _ = R.newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int))
+                b, _ = R.newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int),
                                  iters=30)
             inside = lambda r: r[(np.abs(r.real) < 60 * b0) & (r.imag * half > 1e-12)]  # noqa: E731
             a, b = inside(a), inside(b)

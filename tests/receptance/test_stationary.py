@@ -16,7 +16,7 @@ from scipy.linalg import expm
 
 import fourail
 from fourail import InputError
-from fourail.receptance import stationary as st
+from fourail.receptance import _bay
 from fourail.receptance.continuous import winkler_stationary_receptance
 from fourail.receptance.stationary import floquet_multipliers, stationary_receptance, transfer_receptance
 from fourail.components.track import FunctionSupport, Spring, TabulatedSupport
@@ -184,7 +184,7 @@ def test_segment_formulation_is_exact_not_discretised(track, monkeypatch):
     x = [0.0, 0.13, 0.3, 1.9]
     base = [stationary_receptance(t, w, x) for t in (track, euler_bernoulli(track))]
     for growth in (0.25, 8.0):
-        monkeypatch.setattr(st, "_MAX_GROWTH", growth)
+        monkeypatch.setattr(_bay, "_MAX_GROWTH", growth)
         for t, ref in zip((track, euler_bernoulli(track)), base):
             np.testing.assert_allclose(stationary_receptance(t, w, x), ref, rtol=1e-10)
 

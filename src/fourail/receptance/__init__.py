@@ -2,23 +2,31 @@
 
 Public modules:
 
-* `fourail.receptance.stationary` -- stationary harmonic load: point and
-  transfer receptance at any positions (transfer matrices with Floquet waves;
-  no wavenumber integral) and the Floquet multipliers of a bay.
+* `fourail.receptance.stationary` -- stationary harmonic load: point
+  receptance and the Floquet multipliers of a bay (transfer matrices with
+  Floquet waves; no wavenumber integral).
+* `fourail.receptance.transfer` -- stationary harmonic load: transfer
+  receptance between any positions.
 * `fourail.receptance.moving` -- moving harmonic load: the quasi-receptance
   Fourier coefficients ``r_m(Omega; d)`` of paper Eq. (12), by the Floquet-pole
   residues (fast, pad/sleeper/ballast supports) or the adaptive wavenumber
-  quadrature (reference, any support).
+  quadrature (reference, any support); the speed check and the choice of
+  method.
 * `fourail.receptance.continuous` -- closed forms for a continuously supported
-  beam (checks) and the critical speed.
+  (Winkler) beam (checks) and the one critical speed of a track.
 
-Private modules (`_beam`, `_gauss_kronrod`, `_floquet`, `_contour`,
-`_residues`) hold the kernels of the two moving-load methods.
+Private modules: `_bay` (stationary machinery); `_kernel` (block request,
+lattice integrand, free-rail tail) and `_gauss_kronrod` (the adaptive loop),
+shared by the two moving-load methods; `_quadrature` (reference method);
+`_floquet`, `_contour`, `_residue_sums`, `_residues` (residue method);
+`_beam` (free-rail wavenumber receptance and lattice sums); `_foundation`
+(Winkler foundation models).
 """
 
-from .continuous import winkler_moving_receptance, winkler_stationary_receptance
+from .continuous import critical_speed, winkler_moving_receptance, winkler_stationary_receptance
 from .moving import moving_receptance, quasi_receptance_block, quasi_receptance_blocks, receptance_scale
-from .stationary import floquet_multipliers, stationary_receptance, transfer_receptance
+from .stationary import floquet_multipliers, stationary_receptance
+from .transfer import transfer_receptance
 
 __all__ = [
     "stationary_receptance",
@@ -28,6 +36,7 @@ __all__ = [
     "quasi_receptance_block",
     "quasi_receptance_blocks",
     "receptance_scale",
+    "critical_speed",
     "winkler_stationary_receptance",
     "winkler_moving_receptance",
 ]

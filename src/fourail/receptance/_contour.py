@@ -3,10 +3,12 @@
 With hysteretic damping the moving-load integrand of
 `fourail.receptance._residues` jumps at ``omega = 0`` (``sgn omega`` in the
 loss factors). A short real-axis interval around the jump is integrated
-directly (`_real_parts`, the regularised integrand of
-`fourail.receptance.moving`, adaptive Gauss-Kronrod), and each side is closed
-with a vertical leg to infinity (`_legs`), placed away from the poles
-(`_leg_position`, `_free_poles`). Units: ``u`` in rad/m, receptances in m/N.
+directly (`real_parts`: the regularised integrand of
+`fourail.receptance._kernel` and the adaptive Gauss-Kronrod loop of
+`fourail.receptance._gauss_kronrod`, shared with the reference quadrature),
+and each side is closed with a vertical leg to infinity (`legs`), placed
+away from the poles (`leg_position`, `free_poles`). Units: ``u`` in rad/m,
+receptances in m/N.
 """
 
 from __future__ import annotations
@@ -15,8 +17,11 @@ import math
 
 import numpy as np
 
-from ._floquet import _Branch, _Problem
-from .moving import _WDIFF, _WK, _XK, _Integrand, _indicator, _pole_window, receptance_scale
+from ._floquet import Branch, Problem
+from ._gauss_kronrod import adaptive_gauss_kronrod
+from ._kernel import indicator, lattice_integrand, pole_window, receptance_scale
+
+__all__ = ["legs", "free_poles", "leg_position", "real_parts", "real_contribution"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -30,7 +35,7 @@ def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
     return _GL_CACHE[n]
 
 
-def _legs(pr: _Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
+def legs(pr: Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
           poles: np.ndarray | None = None):
     """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity.
 
@@ -86,7 +91,7 @@ def _padd(*ps: np.ndarray) -> np.ndarray:
                                np.zeros(np.shape(p)[:-1] + (n - np.shape(p)[-1],))], axis=-1) for p in ps)
 
 
-def _free_poles(pr: _Problem, br: _Branch, ks: np.ndarray) -> np.ndarray:
+def free_poles(pr: Problem, br: Branch, ks: np.ndarray) -> np.ndarray:
     """Poles in ``u`` of ``H(u + k beta0, omega(u))`` for the indices `ks`.
 
     Roots of the numerator polynomial of ``D(beta, omega)`` with ``beta = u +
@@ -98,11 +103,14 @@ def _free_poles(pr: _Problem, br: _Branch, ks: np.ndarray) -> np.ndarray:
         return np.zeros(0, complex)
     W = np.array([pr.sigma * pr.W0, -pr.c], dtype=complex)
     W2 = _pmul(W, W)
-    if br.kind == "viscous":  # the rail's damping factor, linear in u
-        f = np.array([1.0 + 1j * br.etar / br.wref * W[0], 1j * br.etar / br.wref * W[1]])
+    # the rail's moduli as polynomials in u: constant on a hysteretic or
+    # constant-damping branch, linear in omega (so in u) for viscous damping
+    at0 = br.moduli(np.asarray(W[0]))
+    if br.kind == "viscous":
+        at1 = br.moduli(np.asarray(W[0] + W[1]))
+        EI, GA = (np.array([a, b - a]) for a, b in zip(at0, at1))
     else:
-        f = np.array([br.factor(br.etar, 0.0)], dtype=complex)
-    EI, GA = br.EI0 * f, br.GA0 * f
+        EI, GA = (np.array([a], dtype=complex) for a in at0)
     kb = ks[:, None] * pr.b0
     B = np.concatenate([kb, np.ones_like(kb)], axis=1)  # u + k beta0, one row per index
     B2 = _pmul(B, B)
@@ -125,7 +133,7 @@ def _free_poles(pr: _Problem, br: _Branch, ks: np.ndarray) -> np.ndarray:
     return np.linalg.eigvals(comp).ravel()
 
 
-def _leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
+def leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
                   clearance: float = 1.5, candidates: int = 17) -> float:
     """Abscissa ``x`` in ``[lo, hi]`` of a vertical leg, chosen away from `poles`.
 
@@ -148,20 +156,9 @@ def _leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
     return float(xs[ok[0]])
 
 
-def _real_parts(track, speed, index, rtol, jobs):
-    """Direct real-axis quadrature over ``u_a <= u <= u_b`` (regularised integrand of `moving`).
-
-    `jobs` lists ``(sigma, u_a, u_b)`` of several blocks, integrated by one
-    adaptive loop (panels of all blocks evaluated together). Each interval
-    is split at the zone boundaries ``u = (n + 1/2) beta0`` and at the jump
-    ``u = sigma beta0``; on segment ``s``, ``q = u + s beta0``. Returns, per
-    job, nodes ``q``, segments, weights ``dq/2pi``, ``X``, ``A`` (as in
-    `moving._Integrand`) and the home data.
-    """
-    f = _Integrand(track, speed, 0.0, index)
-    b0 = f.b0
+def _real_panels(b0: float, jobs):
+    """Initial panels ``(lo, hi, segment, job)`` of the real-axis intervals of `jobs`."""
     lo_l, hi_l, sg_l, bl_l = [], [], [], []
-    sigmas = np.array([j[0] for j in jobs], dtype=float)
     for b, (sigma, u_a, u_b) in enumerate(jobs):
         cuts = [u_a, u_b, sigma * b0]
         cuts += [(n + 0.5) * b0 for n in range(math.floor(u_a / b0) - 1, math.ceil(u_b / b0) + 1)]
@@ -173,44 +170,65 @@ def _real_parts(track, speed, index, rtol, jobs):
             hi_l.append(e[1:])
             sg_l.append(np.full(e.size - 1, s))
             bl_l.append(np.full(e.size - 1, b))
-    lo, hi, seg, blk = (np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(sg_l),
-                        np.concatenate(bl_l))
-    omega_max = (max(abs(int(index.min())), abs(int(index.max()))) + 3) * f.W0
-    window = _pole_window(track, omega_max)
+    return np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(sg_l), np.concatenate(bl_l)
+
+
+#: Panel limit of the real-axis quadrature (a safety valve; a few hundred are typical).
+REAL_AXIS_MAX_PANELS = 20_000
+
+
+def real_parts(track, speed: float, index: np.ndarray, rtol: float, jobs) -> list:
+    """Direct real-axis quadrature over ``u_a <= u <= u_b`` (the regularised integrand of `_kernel`).
+
+    Parameters
+    ----------
+    track : Track
+    speed : float
+        Load speed ``c`` [m/s].
+    index : numpy.ndarray of int
+        Sorted global indices of the columns (shared by the jobs).
+    rtol : float
+        Tolerance relative to `receptance_scale`.
+    jobs : list of (float, float, float)
+        ``(sigma, u_a, u_b)`` of several blocks [-, rad/m, rad/m], integrated
+        by one adaptive loop (panels of all blocks evaluated together). Each
+        interval is split at the zone boundaries ``u = (n + 1/2) beta0`` and at
+        the jump ``u = sigma beta0``; on segment ``s``, ``q = u + s beta0``.
+
+    Returns
+    -------
+    list of tuple
+        Per job ``(q, s, weights dq/2pi, X, A, (uh, fh, dh))`` at the accepted
+        nodes (as `_kernel.lattice_integrand`).
+    """
+    b0 = track.beta0
+    sigmas = np.array([j[0] for j in jobs], dtype=float)
+    lo, hi, seg, blk = _real_panels(b0, jobs)
+    window = pole_window(track, (max(abs(int(index.min())), abs(int(index.max()))) + 3) * (b0 * speed))
     atol = rtol * receptance_scale(track)
-    acc = []
-    panels = 0
-    while lo.size:
-        half = 0.5 * (hi - lo)
-        mid = 0.5 * (hi + lo)
-        q = (mid[:, None] + half[:, None] * _XK[None, :]).ravel()
-        s = np.repeat(seg, _XK.size)
-        bn = np.repeat(blk, _XK.size)
-        f.sigma = sigmas[bn]
-        X, A, home = f(s, q)
-        ind = _indicator(X, A, home, s, index, window).reshape(lo.size, _XK.size, -1)
-        err = np.max(np.abs(np.einsum("pnk,n->pk", ind, _WDIFF)), axis=1) * half / _TWO_PI
-        ok = (err <= 0.25 * atol * (2 * half / b0)) | (panels > 20000)
-        panels += lo.size
-        okn = np.repeat(ok, _XK.size)
-        wt = (half[:, None] * _WK[None, :]).ravel() / _TWO_PI
-        acc.append((q[okn], s[okn], wt[okn], X[okn], A[okn], tuple(h[okn] for h in home), bn[okn]))
-        bad = ~ok
-        lo, hi, seg, blk = (np.concatenate([lo[bad], mid[bad]]), np.concatenate([mid[bad], hi[bad]]),
-                            np.concatenate([seg[bad], seg[bad]]), np.concatenate([blk[bad], blk[bad]]))
-    cat = [np.concatenate([a[i] for a in acc]) for i in (0, 1, 2, 3, 4, 6)]
-    home = [np.concatenate([a[5][i] for a in acc]) for i in range(3)]
+
+    def evaluate(q, tags):
+        s, bn = tags
+        values = lattice_integrand(track, speed, index, sigmas[bn], s, q)
+        return values, indicator(*values, s, index, window)
+
+    res = adaptive_gauss_kronrod(lo, hi, (seg, blk), evaluate, lambda half: 0.25 * atol * (2 * half / b0),
+                                 norm=_TWO_PI, max_panels=REAL_AXIS_MAX_PANELS)
+    (s, bn), (X, A, uh, fh, dh) = res.tags, res.values
     out = []
     for b in range(len(jobs)):
-        m = cat[5] == b
-        out.append((cat[0][m], cat[1][m], cat[2][m], cat[3][m], cat[4][m], tuple(h[m] for h in home)))
+        m = bn == b
+        out.append((res.nodes[m], s[m], res.weights[m], X[m], A[m], (uh[m], fh[m], dh[m])))
     return out
 
 
-def _real_contribution(real, index, rows, cols, ri, ci, b0, ds):
-    """Real-axis part over the segments around ``omega = 0`` (as in `moving`), offsets `ds`.
+def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
+    """Real-axis part over the segments around ``omega = 0``, at the offsets `ds` [m].
 
-    Returns the complex ``(len(ds), len(rows), len(cols))`` contribution [m/N].
+    `real` is one entry of `real_parts`; `index`, `rows`, `cols`, `ri`, `ci`
+    as in `_kernel.BlockSpec` (`rows` may be a subset of the block's rows),
+    `b0` the lattice wavenumber [rad/m]. Returns the complex ``(len(ds),
+    len(rows), len(cols))`` contribution [m/N].
     """
     q, s, wt, X, A, (uh, fh, dh) = real
     D = ds.size

@@ -24,7 +24,7 @@ at the moving-load poles of the equivalent continuously supported rail near
 ``omega = 0`` (high speeds, soft supports). Every seed is refined
 by a quasi-Newton iteration on ``P`` and duplicates are merged; the seeds of
 several blocks (values of ``sigma``) and of both hysteretic branches are
-iterated together (`_find_pole_sets`). `count_zeros` counts the zeros of
+iterated together (`find_pole_sets`). `count_zeros` counts the zeros of
 ``P`` in a rectangle by the argument principle, so that a missed pole can be
 detected (tests).
 """
@@ -39,19 +39,27 @@ from ..components.track import DiscreteSupport, Track
 from ..validation import InputError
 from ._beam import BeamProperties
 
-__all__ = ["floquet_poles", "count_zeros"]
+__all__ = ["Branch", "Problem", "floquet_poles", "count_zeros", "find_pole_sets", "newton", "unique"]
 
 _TWO_PI = 2.0 * math.pi
 
 
-class _Branch:
-    """Analytic form of the track's complex moduli on one side of ``omega = 0``.
+class Branch:
+    """The track's complex moduli and support springs on one side of ``omega = 0``, analytic in ``omega``.
 
     ``sign`` is ``+1`` or ``-1`` for hysteretic damping (the value of
-    ``sgn omega`` continued analytically), ``0`` for the analytic kinds.
+    ``sgn omega`` continued analytically; in a joint Newton iteration of both
+    branches, one sign per point), ``0`` for the analytic kinds. The loss
+    factors come from the track's own `Damping.factor` through
+    `Track.rail_moduli` and `Spring.dynamic`: with hysteretic damping
+    evaluated at ``omega = sign`` (any frequency of the branch's sign gives
+    the branch's factor) and with constant damping once, both being constant
+    along a branch; with viscous damping at the (complex) frequency itself.
+    The support is kept as the numerator and denominator of
+    `DiscreteSupport.stiffness`, ``k_s = N / D_s`` (entire in ``omega``).
     """
 
-    def __init__(self, track: Track, sign: int) -> None:
+    def __init__(self, track: Track, sign) -> None:
         if not isinstance(track.support, DiscreteSupport):
             raise InputError("residue_block needs a DiscreteSupport (pad, sleeper, ballast)")
         self.track = track
@@ -62,44 +70,58 @@ class _Branch:
         self.rhoI = rail.density * rail.second_moment if self.timoshenko else 0.0
         self.L = track.sleeper_spacing
         self.kind = track.damping.kind
-        self.wref = track.damping.reference_omega
         sup = track.support
-        self.kp0, self.etap = sup.pad.stiffness, sup.pad.loss_factor
-        self.kb0, self.etab = sup.ballast.stiffness, sup.ballast.loss_factor
         self.ms = sup.sleeper_mass
-        self.EI0, self.GA0, self.etar = rail.bending_stiffness, rail.shear_stiffness, rail.loss_factor
+        self.EI0, self.GA0 = rail.bending_stiffness, rail.shear_stiffness
+        if self.kind == "viscous":
+            self._fixed = None
+        else:  # constant on the branch: one evaluation
+            at = np.asarray(sign, dtype=float) if self.kind == "hysteretic" else np.asarray(0.0)
+            fixed = (*track.rail_moduli(at), sup.pad.dynamic(at, track.damping),
+                     sup.ballast.dynamic(at, track.damping))
+            # one branch: Python scalars (cheaper than 0-d arrays in the inner loop)
+            self._fixed = tuple(complex(v) for v in fixed) if at.ndim == 0 else fixed
 
-    def factor(self, eta: float, om):
-        if self.kind == "hysteretic":
-            # a scalar (or, in a joint Newton iteration of both branches, one sign per point)
-            return 1.0 + 1j * eta * self.sign
-        if self.kind == "constant":
-            return complex(1.0, eta)
-        return 1.0 + 1j * eta * om / self.wref
+    def with_sign(self, sign) -> "Branch":
+        """The same track on the branch(es) `sign` (a value or one per point; hysteretic only)."""
+        return Branch(self.track, sign) if self.kind == "hysteretic" else self
+
+    def moduli(self, om):
+        """Complex ``(E I, kappa A G)`` [N m^2, N] on the branch at ``om`` [rad/s]."""
+        if self._fixed is None:
+            return self.track.rail_moduli(om)
+        return self._fixed[0], self._fixed[1]
+
+    def springs(self, om):
+        """Complex pad and ballast stiffnesses ``(k_P, k_B)`` [N/m] on the branch at ``om``."""
+        if self._fixed is None:
+            sup = self.track.support
+            return sup.pad.dynamic(om, self.track.damping), sup.ballast.dynamic(om, self.track.damping)
+        return self._fixed[2], self._fixed[3]
 
     def beam(self, om) -> BeamProperties:
+        """`BeamProperties` of the branch at ``om`` [rad/s] (any shape, complex allowed)."""
         bp = BeamProperties.__new__(BeamProperties)
         bp.rhoA, bp.rhoI, bp.timoshenko, bp.L = self.rhoA, self.rhoI, self.timoshenko, self.L
-        f = self.factor(self.etar, om)
-        bp.omega, bp.EI, bp.GA = om, self.EI0 * f, self.GA0 * f
+        bp.omega = om
+        bp.EI, bp.GA = self.moduli(om)
         return bp
 
     def support(self, om):
-        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m]."""
-        kp = self.kp0 * self.factor(self.etap, om)
-        kb = self.kb0 * self.factor(self.etab, om) - self.ms * om * om
+        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m]: the pad and ballast-plus-sleeper in series."""
+        kp, kb = self.springs(om)
+        kb = kb - self.ms * om * om
         return kp * kb, kp + kb
 
     def support_poles(self) -> np.ndarray:
         """Complex ``omega`` where ``D_s = 0`` (sleeper resonance) [rad/s]."""
         if self.kind == "viscous":
-            a = -self.ms
-            b = 1j * (self.kp0 * self.etap + self.kb0 * self.etab) / self.wref
-            c0 = self.kp0 + self.kb0
-            return np.roots([a, b, c0])
-        fp = self.factor(self.etap, 0.0)
-        fb = self.factor(self.etab, 0.0)
-        r = np.sqrt((self.kp0 * fp + self.kb0 * fb) / self.ms)
+            # D_s = k_P(omega) + k_B(omega) - m_S omega^2, both springs linear in omega
+            kp0, kb0 = self.springs(np.asarray(0.0))
+            kp1, kb1 = self.springs(np.asarray(1.0))
+            return np.roots([-self.ms, (kp1 - kp0) + (kb1 - kb0), kp0 + kb0])
+        kp, kb = self.springs(0.0)
+        r = np.sqrt((kp + kb) / self.ms)
         return np.array([r, -r])
 
     def lattice(self, om):
@@ -113,8 +135,7 @@ class _Branch:
         the inner loop of the pole search.
         """
         w2 = om * om
-        f = self.factor(self.etar, om)
-        EI, GA = self.EI0 * f, self.GA0 * f
+        EI, GA = self.moduli(om)
         L = self.L
         if self.timoshenko:
             a = EI * GA
@@ -166,7 +187,7 @@ class _Branch:
         return (-b + d) / (2 * a), (-b - d) / (2 * a)
 
 
-class _Problem:
+class Problem:
     """The block problem at one speed and ``sigma``."""
 
     def __init__(self, track: Track, speed: float, sigma: float) -> None:
@@ -181,11 +202,11 @@ class _Problem:
     def omega(self, u):
         return self.sigma * self.W0 - u * self.c
 
-    def P(self, br: _Branch, u):
+    def P(self, br: Branch, u):
         """The entire dispersion function ``P`` at complex ``u`` [rad/m]."""
         return br.dispersion(self.omega(u), np.cos(u * self.L))[0]
 
-    def dP_du(self, br: _Branch, u, radius: float = 0.5, points: int = 4, parts: bool = False):
+    def dP_du(self, br: Branch, u, radius: float = 0.5, points: int = 4, parts: bool = False):
         """``P'(u)``: analytic ``dP/dC`` and a circle rule for ``dP/domega``.
 
         Four points on a circle of radius 0.5 rad/s: relative error below
@@ -206,7 +227,7 @@ class _Problem:
             return P, dP, d1[..., 0] * d2[..., 0], N[..., 0]
         return P, dP
 
-    def seeds(self, br: _Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
+    def seeds(self, br: Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
         """Starting points for Newton's method in the given zones (integers ``n``).
 
         The roots ``C`` of the quadratic at the frequencies of ``u = (n -+ 1/4)
@@ -269,7 +290,8 @@ class _Problem:
         kp, kb = sup.pad.stiffness, sup.ballast.stiffness
         return kp * kb / (kp + kb)
 
-def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 12):
+
+def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
     """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
 
     All seeds share the track and speed of `pr` and the damping kind of `br`;
@@ -296,8 +318,6 @@ def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 12):
     st[0], st[2], st[3], st[4] = u, sigma, sign, group
     b0, L, c, W0 = pr.b0, pr.L, pr.c, pr.W0
     iL, cap = 1j * L, 0.25 * b0
-    work = _Branch.__new__(_Branch)
-    work.__dict__.update(br.__dict__)
     converged = []
     for it in range(iters):
         n = st.shape[1]
@@ -312,13 +332,12 @@ def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 12):
         if it < 3 or it % 3 == 0:
             # P at omega and omega + h in one evaluation (forward difference in omega)
             h = 1e-7 * (1.0 + np.abs(om))
-            work.sign = np.concatenate([sn, sn])
-            PP, dd = work.dispersion(np.concatenate([om, om + h]), np.concatenate([C, C]))
+            PP, dd = br.with_sign(np.concatenate([sn, sn])).dispersion(np.concatenate([om, om + h]),
+                                                                       np.concatenate([C, C]))
             P, dPdC = PP[:n], dd[:n]
             st[1] = (PP[n:] - P) / h
         else:
-            work.sign = sn
-            P, dPdC = work.dispersion(om, C)
+            P, dPdC = br.with_sign(sn).dispersion(om, C)
         step = P / (dPdC * (-L * Sn) - c * st[1])
         a = np.abs(step)
         finite = np.isfinite(a)
@@ -332,19 +351,19 @@ def _newton(pr: _Problem, br: _Branch, u, sigma, sign, group, iters: int = 12):
         converged.append(st[:, done][[0, 4]])
         st = st[:, ~done]
         if it in (1, 4, 9):
-            st = st[:, _unique_index(st[0], 1e-6 * b0, st[4].real.astype(int))]
+            st = st[:, unique_index(st[0], 1e-6 * b0, st[4].real.astype(int))]
     res = np.concatenate(converged, axis=1)
     roots, groups = res[0], res[1].real.astype(int)
-    keep = _unique_index(roots, 1e-7 * b0, groups)
+    keep = unique_index(roots, 1e-7 * b0, groups)
     return roots[keep], groups[keep]
 
 
-def _unique(u: np.ndarray, tol: float) -> np.ndarray:
+def unique(u: np.ndarray, tol: float) -> np.ndarray:
     """`u` with points closer than `tol` to an earlier one removed (sorted by real part)."""
-    return u[_unique_index(u, tol)]
+    return u[unique_index(u, tol)]
 
 
-def _unique_index(u: np.ndarray, tol: float, group: np.ndarray | None = None) -> np.ndarray:
+def unique_index(u: np.ndarray, tol: float, group: np.ndarray | None = None) -> np.ndarray:
     """Indices into `u` of the points kept by `_unique` (merging only within a `group`)."""
     order = np.argsort(u.real) if group is None else np.lexsort((u.real, group))
     if u.size < 2:
@@ -393,12 +412,12 @@ def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float
     numpy.ndarray
         Complex poles, sorted by real part.
     """
-    pr = _Problem(track, speed, sigma)
-    br = _Branch(track, sign)
-    return _find_pole_sets([(pr, br, u_range, half)])[0]
+    pr = Problem(track, speed, sigma)
+    br = Branch(track, sign)
+    return find_pole_sets([(pr, br, u_range, half)])[0]
 
 
-def _find_pole_sets(requests) -> list[np.ndarray]:
+def find_pole_sets(requests) -> list[np.ndarray]:
     """Poles for several ``(problem, branch, u_range, half)`` requests by one Newton iteration.
 
     The requests share the track and speed (their ``sigma`` and hysteretic
@@ -419,7 +438,7 @@ def _find_pole_sets(requests) -> list[np.ndarray]:
         sgn.append(np.full(n, float(br.sign)))
         grp.append(np.full(n, g))
     with np.errstate(all="ignore"):
-        roots, groups = _newton(pr0, br0, np.concatenate(seeds), np.concatenate(sig),
+        roots, groups = newton(pr0, br0, np.concatenate(seeds), np.concatenate(sig),
                                 np.concatenate(sgn), np.concatenate(grp))
     out = []
     for g, (pr, br, rng, hh) in enumerate(requests):
@@ -439,8 +458,8 @@ def count_zeros(track: Track, speed: float, sigma: float, u_lo: float, u_hi: flo
     [rad/m]; the phase of ``P`` is followed along its boundary with points
     added where it changes by more than 0.3 rad between neighbours.
     """
-    pr = _Problem(track, speed, sigma)
-    br = _Branch(track, sign)
+    pr = Problem(track, speed, sigma)
+    br = Branch(track, sign)
     corners = [complex(u_lo, y_lo), complex(u_hi, y_lo), complex(u_hi, y_hi), complex(u_lo, y_hi)]
     total = 0.0
     for a, b in zip(corners, corners[1:] + corners[:1]):

@@ -1,10 +1,19 @@
-"""Gauss-Kronrod (7, 15) rule on [-1, 1] (the QUADPACK ``qk15`` pair)."""
+"""Adaptive Gauss-Kronrod (7, 15) quadrature (the QUADPACK ``qk15`` pair on [-1, 1]).
+
+`adaptive_gauss_kronrod` is the one adaptive loop of the package: the
+reference moving-load quadrature (`_quadrature`) and the real-axis part of
+the residue method (`_contour`) both use it.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Callable
+
 import numpy as np
 
-__all__ = ["KRONROD_NODES", "KRONROD_WEIGHTS", "GAUSS_WEIGHTS_ON_KRONROD"]
+__all__ = ["KRONROD_NODES", "KRONROD_WEIGHTS", "GAUSS_WEIGHTS_ON_KRONROD", "ERROR_WEIGHTS", "AdaptiveResult",
+           "adaptive_gauss_kronrod"]
 
 _XGK = np.array([
     0.991455371120812639206854697526329,
@@ -41,3 +50,122 @@ _wg_full = np.zeros(8)
 _wg_full[1::2] = _WG  # Gauss nodes are the odd-indexed Kronrod nodes
 #: Gauss-7 weights on the Kronrod nodes (zero on the Kronrod-only nodes).
 GAUSS_WEIGHTS_ON_KRONROD = np.concatenate([_wg_full[:-1], _wg_full[::-1]])
+#: Kronrod minus Gauss weights: their sum with the integrand values estimates a panel's error.
+ERROR_WEIGHTS = KRONROD_WEIGHTS - GAUSS_WEIGHTS_ON_KRONROD
+
+
+@dataclass(frozen=True, eq=False)
+class AdaptiveResult:
+    """Accepted nodes of `adaptive_gauss_kronrod`, in the order they were accepted.
+
+    Attributes
+    ----------
+    nodes : numpy.ndarray
+        Abscissae of the accepted panels (15 per panel).
+    weights : numpy.ndarray
+        Kronrod weights times the panel half-width, divided by ``norm``.
+    tags : tuple of numpy.ndarray
+        The panel tags, repeated for each node.
+    values : tuple of numpy.ndarray
+        What the integrand evaluation returned at the accepted nodes (first
+        axis: nodes).
+    panels : int
+        Accepted panels.
+    error : float
+        Sum of the error estimates of the accepted panels.
+    converged : bool
+        False if panels were accepted above their tolerance because the panel
+        limit was reached.
+    """
+
+    nodes: np.ndarray
+    weights: np.ndarray
+    tags: tuple
+    values: tuple
+    panels: int
+    error: float
+    converged: bool
+
+
+def adaptive_gauss_kronrod(
+    lo: np.ndarray,
+    hi: np.ndarray,
+    tags: tuple,
+    evaluate: Callable[[np.ndarray, tuple], tuple[tuple, np.ndarray]],
+    tolerance: Callable[[np.ndarray], np.ndarray],
+    *,
+    norm: float = 1.0,
+    max_panels: int,
+) -> AdaptiveResult:
+    """Globally adaptive Gauss-Kronrod (7, 15) quadrature of many panels at once.
+
+    Every round evaluates the integrand at the 15 nodes of all pending panels
+    in one call, accepts the panels whose error estimate meets their
+    tolerance and halves the others. The integrand is a vector of functions
+    (the caller's columns); a panel's error is the largest over the
+    caller's indicator functions.
+
+    Parameters
+    ----------
+    lo, hi : numpy.ndarray
+        Initial panel ends (any unit of the abscissa).
+    tags : tuple of numpy.ndarray
+        Per-panel labels (e.g. the segment of each panel), inherited by the
+        halves and passed to `evaluate` per node.
+    evaluate : callable
+        ``evaluate(x, node_tags) -> (values, indicator)``: `values` a tuple
+        of arrays with the nodes on the first axis (kept for the accepted
+        panels), `indicator` an array ``(nodes, n)`` of the functions whose
+        integrals drive the refinement.
+    tolerance : callable
+        ``tolerance(half) -> limit``: accepted error of each panel from its
+        half-width.
+    norm : float
+        The integral is ``sum(weights * f) `` with the weights divided by
+        `norm` (e.g. ``2 pi`` for ``dq / 2 pi``); the error estimate likewise.
+    max_panels : int
+        Once accepting and halving the pending panels would exceed this
+        number, all pending panels are accepted (and `converged` is False
+        if any of them misses its tolerance).
+
+    Returns
+    -------
+    AdaptiveResult
+    """
+    acc_x, acc_w, acc_t, acc_v = [], [], [], []
+    err_total = 0.0
+    n_panels = 0
+    converged = True
+    n = KRONROD_NODES.size
+    while lo.size:
+        half = 0.5 * (hi - lo)
+        mid = 0.5 * (hi + lo)
+        x = (mid[:, None] + half[:, None] * KRONROD_NODES[None, :]).ravel()
+        node_tags = tuple(np.repeat(t, n) for t in tags)
+        values, indicator = evaluate(x, node_tags)
+        ind = indicator.reshape(lo.size, n, -1)
+        err = np.max(np.abs(np.einsum("pnk,n->pk", ind, ERROR_WEIGHTS)), axis=1) * half / norm
+        good = err <= tolerance(half)
+        give_up = n_panels + 2 * lo.size > max_panels
+        if give_up and not np.all(good):
+            converged = False
+        ok = good | give_up
+        n_panels += int(np.count_nonzero(ok))
+        err_total += float(np.sum(err[ok]))
+        okn = np.repeat(ok, n)
+        acc_x.append(x[okn])
+        acc_t.append(tuple(t[okn] for t in node_tags))
+        acc_w.append((half[:, None] * KRONROD_WEIGHTS[None, :]).ravel()[okn] / norm)
+        acc_v.append(tuple(v[okn] for v in values))
+        bad = ~ok
+        lo, hi = np.concatenate([lo[bad], mid[bad]]), np.concatenate([mid[bad], hi[bad]])
+        tags = tuple(np.concatenate([t[bad], t[bad]]) for t in tags)
+    return AdaptiveResult(
+        nodes=np.concatenate(acc_x),
+        weights=np.concatenate(acc_w),
+        tags=tuple(np.concatenate([a[i] for a in acc_t]) for i in range(len(tags))),
+        values=tuple(np.concatenate([a[i] for a in acc_v]) for i in range(len(acc_v[0]))),
+        panels=n_panels,
+        error=err_total,
+        converged=converged,
+    )

@@ -62,7 +62,7 @@ analytic function ``F_+`` for ``u < sigma beta0`` (``omega > 0``) and another,
 the jump (``u_b - u_a`` between ``beta0/2`` and ``1.5 beta0``, its ends at
 ``|omega| >= 80`` rad/s and placed as far as possible from the poles) is
 integrated directly on the real axis with the regularised integrand of
-`moving` (adaptive Gauss-Kronrod; it keeps the near-singular home term of
+`_kernel` (adaptive Gauss-Kronrod; it keeps the near-singular home term of
 ``sigma -> 0`` finite). Beyond it each side is closed on its own side with a
 vertical leg at ``u_a`` (for ``F_+``) or ``u_b`` (for ``F_-``), with the
 signs ``h = +1`` (upper) or ``-1`` (lower):
@@ -74,7 +74,7 @@ signs ``h = +1`` (upper) or ``-1`` (lower):
       + \\int_{u_b}^{u_b + ih\\infty} F_-.
 
 The legs are integrated by Gauss-Legendre on panels ``[2^j, 2^{j+1}]/2`` in
-``t = Im u`` plus a mapped tail (`_legs`); their nodes enter the same matrix
+``t = Im u`` plus a mapped tail (`_contour.legs`); their nodes enter the same matrix
 product as the residues.
 
 *Symmetry.* For ``sigma = 0`` or ``1/2`` the map ``u -> 2 sigma beta0 -
@@ -122,22 +122,20 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike
 
-from ..components.track import Track
-from ._beam import receptance
-from ._contour import _free_poles, _leg_position, _legs, _real_contribution, _real_parts
-from ._floquet import _Branch, _find_pole_sets, _Problem, _unique, count_zeros, floquet_poles
-from .moving import block_arguments
+from ._contour import free_poles, leg_position, legs, real_parts
+from ._floquet import Branch, Problem, count_zeros, find_pole_sets, floquet_poles, unique
+from ._kernel import BlockSpec
+from ._residue_sums import block_sum, half_planes, residues, row_mirror
 
-__all__ = ["residue_block", "residue_blocks", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]
+__all__ = ["evaluate_blocks", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]
 
 _TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True)
 class ResidueInfo:
-    """How a block was evaluated by `residue_block`.
+    """How a block was evaluated by the residue method.
 
     Attributes
     ----------
@@ -165,110 +163,6 @@ class ResidueInfo:
     extra_zones: int = 0
 
 
-def _residues(pr: _Problem, br: _Branch, up: np.ndarray) -> np.ndarray:
-    """``Res_{u_p} w`` with ``w = -(N/L)(C1 - C)(C2 - C)/P``."""
-    _, dP, dd, N = pr.dP_du(br, up, parts=True)
-    return -(N / pr.L) * dd / dP
-
-
-def _columns(pr: _Problem, br: _Branch, u: np.ndarray, index: np.ndarray) -> np.ndarray:
-    """``H(u + k beta0, omega(u))`` for every node (rows) and index ``k`` (columns)."""
-    om = pr.omega(u)
-    bp = br.beam(om[:, None])
-    with np.errstate(all="ignore"):
-        return receptance(bp, u[:, None] + index[None, :] * pr.b0)
-
-
-def _w(pr: _Problem, br: _Branch, u: np.ndarray) -> np.ndarray:
-    om = pr.omega(u)
-    with np.errstate(all="ignore"):
-        C = np.cos(u * pr.L)
-        A1, A2, C1, C2 = br.lattice(om)
-        S = A1 / (C1 - C) + A2 / (C2 - C)
-    N, Ds = br.support(om)
-    kappa = N / (Ds * pr.L)
-    # far from the real axis cos uL overflows and S vanishes exponentially
-    S = np.where(np.abs(np.imag(u)) * pr.L > 600.0, 0.0, S)
-    return -kappa / (1.0 + kappa * S)
-
-
-def residue_block(
-    track: Track,
-    speed: float,
-    sigma: float,
-    rows: ArrayLike,
-    cols: ArrayLike | None = None,
-    offsets: ArrayLike = (0.0,),
-    *,
-    extra_segments: int | None = None,
-    rtol: float = 1e-10,
-    return_info: bool = False,
-):
-    """Block ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)`` by residues.
-
-    Same quantity, arguments and return as
-    `fourail.receptance.moving.receptance_block`.
-
-    Parameters
-    ----------
-    track : Track
-        Must have a `DiscreteSupport` (pad, sleeper, ballast).
-    speed : float
-        Load speed ``c`` [m/s], below the critical speed.
-    sigma : float
-        Fractional frequency ``0 <= sigma < 1`` (``Omega = (m + sigma) Omega0``).
-    rows, cols : array_like of int
-        Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``).
-    offsets : array_like of float
-        Offsets ``d`` [m] of the observation point ahead of the load.
-    extra_segments : int, optional
-        Zones beyond the index range whose poles are kept (remainder
-        ``~ extra_segments^-3``). Default (None): ``max(20, ceil(500 m/s /
-        c))``, doubled while the estimated remainder
-        (`ResidueInfo.truncation_estimate`) exceeds `TRUNCATION_RTOL` = 1e-8
-        of max|E|. Measured on the paper's track (sigma = 0 and 1/4, offsets
-        0 and +-3.3 m), the first choice leaves below 1e-9 of max|r| (8e-10
-        for ``k = -3..3`` at 20-80 m/s, whose edge rows are low frequencies
-        with large receptances; 3e-10 for ``k = -50..50``; 1e-10 at 10 m/s);
-        on other tracks up to 1e-7, which the doubling brings below 1e-8.
-    rtol : float
-        Tolerance (relative to `receptance_scale`) of the real-axis
-        quadrature around ``omega = 0`` (hysteretic damping only).
-    return_info : bool
-        Also return a `ResidueInfo`.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex ``(len(offsets), len(rows), len(cols))`` [m/N].
-    """
-    args = block_arguments(track, speed, sigma, rows, cols, offsets)
-    block, info = _evaluate(track, [args], extra_segments, rtol, return_info)[0]
-    return (block, info) if return_info else block
-
-
-def residue_blocks(
-    track: Track,
-    speed: float,
-    sigmas: ArrayLike,
-    rows: ArrayLike,
-    cols: ArrayLike | None = None,
-    offsets: ArrayLike = (0.0,),
-    *,
-    extra_segments: int | None = None,
-    rtol: float = 1e-10,
-) -> list[np.ndarray]:
-    """`residue_block` for several ``sigma`` at once (same rows, columns, offsets).
-
-    The Floquet poles of every block are found by one Newton iteration over
-    all their seeds, which removes most of the per-block overhead of a sweep.
-    Returns the list of blocks, in the order of `sigmas`.
-    """
-    specs = [block_arguments(track, speed, sigma, rows, cols, offsets)
-             for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float))]
-    return [block for block, _ in _evaluate(track, specs, extra_segments, rtol, False)]
-
-
 #: Truncation tolerance (relative to max|E|) of the default number of extra zones:
 #: blocks whose estimated remainder (`ResidueInfo.truncation_estimate`, an upper
 #: bound, measured 3 to 30 times the actual remainder) exceeds it are evaluated
@@ -277,22 +171,37 @@ TRUNCATION_RTOL = 1e-8
 _MAX_EXTRA_ZONES = 640
 
 
-def _evaluate(track, specs, extra_segments, rtol, return_info) -> list:
-    """``(block, info)`` of every spec (checked block arguments), zones adapted by default.
+def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: float,
+                   return_info: bool) -> list[tuple[np.ndarray, ResidueInfo | None]]:
+    """``(block, info)`` of every spec (same track and speed), zones adapted by default.
 
-    With ``extra_segments=None`` each block starts from ``max(20, ceil(500 m/s
-    / c))`` extra zones, and those whose truncation estimate exceeds
-    `TRUNCATION_RTOL` are evaluated again with twice as many (up to 640).
+    Parameters
+    ----------
+    specs : list of BlockSpec
+        The block requests (their ``sigma`` may differ).
+    extra_segments : int or None
+        Zones kept beyond the index range. None: each block starts from
+        ``max(20, ceil(500 m/s / c))``, and those whose truncation estimate
+        exceeds `TRUNCATION_RTOL` are evaluated again with twice as many (up
+        to 640).
+    rtol : float
+        Tolerance (relative to `receptance_scale`) of the real-axis part.
+    return_info : bool
+        Also compute a `ResidueInfo` per block (both closures at ``d = 0``).
+
+    Returns
+    -------
+    list of (numpy.ndarray, ResidueInfo or None)
+        Complex ``(len(offsets), len(rows), len(cols))`` [m/N] per spec.
     """
-    def gen(spec, zones, info):
-        c, sg, r, cl, off, index, ri, ci = spec
-        return _block_steps(track, c, sg, r, cl, off, index, ri, ci, zones, rtol, info)
+    def gen(spec, zones):
+        return _block_steps(spec, zones, rtol, return_info)
 
-    out = _run_steps([gen(spec, extra_segments, return_info) for spec in specs])
+    out = _run_steps([gen(spec, extra_segments) for spec in specs])
     if extra_segments is None:
         todo = [i for i, (_, est, zones) in enumerate(out) if est > TRUNCATION_RTOL and zones < _MAX_EXTRA_ZONES]
         while todo:
-            again = _run_steps([gen(specs[i], min(2 * out[i][2], _MAX_EXTRA_ZONES), return_info) for i in todo])
+            again = _run_steps([gen(specs[i], min(2 * out[i][2], _MAX_EXTRA_ZONES)) for i in todo])
             for i, res in zip(todo, again):
                 out[i] = res
             todo = [i for i in todo if out[i][1] > TRUNCATION_RTOL and out[i][2] < _MAX_EXTRA_ZONES]
@@ -308,7 +217,7 @@ def _run_steps(gens: list) -> list:
     quadrature), and finally returns its block.
     """
     reqs = [g.send(None) for g in gens]
-    sets = _find_pole_sets([r for rs in reqs for r in rs])
+    sets = find_pole_sets([r for rs in reqs for r in rs])
     out: list = [None] * len(gens)
     jobs, pos = {}, 0
     for i, (g, rs) in enumerate(zip(gens, reqs)):
@@ -319,7 +228,7 @@ def _run_steps(gens: list) -> list:
         pos += len(rs)
     if jobs:
         g0 = next(iter(jobs))
-        parts = _real_parts(*jobs[g0][0], [jobs[i][1] for i in jobs])
+        parts = real_parts(*jobs[g0][0], [jobs[i][1] for i in jobs])
         for i, part in zip(jobs, parts):
             try:
                 gens[i].send(part)
@@ -330,189 +239,152 @@ def _run_steps(gens: list) -> list:
     return out
 
 
-def _block_steps(track, c, sigma, rows, cols, offsets, index, ri, ci, extra_segments, rtol, return_info):
-    """One block as a generator: yields its pole requests, receives the poles, returns the block."""
-    pr = _Problem(track, c, sigma)
-    b0 = pr.b0
-    E_ = max(20, math.ceil(500.0 / c)) if extra_segments is None else int(extra_segments)
-    u_lo = -(int(index.max()) + E_ + 0.5) * b0
-    u_hi = -(int(index.min()) - E_ - 0.5) * b0
-
-    # half planes needed: d >= 0 closes upwards, d < 0 downwards (both for the
-    # closure difference); a single one halves the pole search
-    needed = sorted({1 if d >= 0 else -1 for d in offsets} | ({1, -1} if return_info else set()),
-                    reverse=True)
-    half = needed[0] if len(needed) == 1 else 0
-
-    # pieces: list of (nodes u, weights incl. 1/2pi and orientation, branch, half plane)
+def _pole_pieces(found: np.ndarray, res: np.ndarray, br: Branch, needed: list) -> list:
+    """Pole pieces (weights ``i h Res``) of `found` per needed half plane ``h``."""
     pieces = []
-    n_poles = 0
-    if not pr.hysteretic:
-        br = _Branch(track, 0)
-        shift = 2.0 * sigma * b0
-        # For sigma = 0 or 1/2 the zeros are symmetric about u = sigma beta0, so
-        # only the half u < sigma beta0 is searched and mirrored:
-        # - constant damping: P depends on omega only through omega^2, and
-        #   u -> 2 sigma beta0 - u maps omega to -omega and cos uL to itself, so
-        #   P(2 sigma beta0 - u) = P(u) (the image is in the other half plane,
-        #   so only when both are needed);
-        # - viscous damping gives real time responses: u -> 2 sigma beta0 -
-        #   conj(u) maps omega to -conj(omega) and cos uL to its conjugate, so
-        #   P there is conj P(u) (the image is in the same half plane).
-        mirror = None
-        if sigma in (0.0, 0.5):
-            if track.damping.kind == "constant" and not half:
-                mirror = lambda v: shift - v  # noqa: E731
-            elif track.damping.kind == "viscous":
-                mirror = lambda v: shift - np.conj(v)  # noqa: E731
-        if mirror is None:
-            (up,) = yield [(pr, br, (u_lo, u_hi), half)]
+    for h in needed:
+        sel = np.sign(found.imag) == h
+        pieces.append((found[sel], 1j * h * res[sel], br, h, "pole"))
+    return pieces
+
+
+def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int):
+    """Constant and viscous damping: one analytic integrand, the poles of ``[u_lo, u_hi)`` (a generator).
+
+    For sigma = 0 or 1/2 the zeros are symmetric about ``u = sigma beta0``, so
+    only the half ``u < sigma beta0`` is searched and mirrored:
+    constant damping: ``P`` depends on omega only through omega^2, and ``u ->
+    2 sigma beta0 - u`` maps omega to -omega and cos uL to itself, so
+    ``P(2 sigma beta0 - u) = P(u)`` (the image is in the other half plane, so
+    only when both are needed); viscous damping gives real time responses:
+    ``u -> 2 sigma beta0 - conj(u)`` maps omega to -conj(omega) and cos uL to
+    its conjugate, so ``P`` there is ``conj P(u)`` (same half plane).
+    Returns ``(pieces, number of poles)``.
+    """
+    b0, sigma, kind = pr.b0, pr.sigma, pr.track.damping.kind
+    br = Branch(pr.track, 0)
+    shift = 2.0 * sigma * b0
+    mirror = None
+    if sigma in (0.0, 0.5):
+        if kind == "constant" and not half:
+            mirror = lambda v: shift - v  # noqa: E731
+        elif kind == "viscous":
+            mirror = lambda v: shift - np.conj(v)  # noqa: E731
+    if mirror is None:
+        (up,) = yield [(pr, br, (u_lo, u_hi), half)]
+    else:
+        (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0), half)]
+        up = unique(np.concatenate([part, mirror(part)]), 1e-7 * b0)
+        up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
+    return _pole_pieces(up, residues(pr, br, up), br, needed), up.size
+
+
+def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min: float, a_max: float,
+                       u_lo: float, u_hi: float, half: int):
+    """Pole search of both hysteretic branches (a generator).
+
+    The legs keep clear of the poles of both half planes near the axis (with
+    one half plane needed, the other is searched only around the legs); each
+    branch is searched a little past the end of its residue sum, so that the
+    legs also know the poles just beyond them. For sigma = 0 or 1/2, ``u ->
+    2 sigma beta0 - conj(u)`` maps omega to -conj(omega) and cos uL to
+    conj(cos uL): the poles of ``F_-`` are the mirror images of those of
+    ``F_+`` (same half plane), so only one branch is searched. Returns
+    ``(left, near_l, right, near_r)``: the poles of ``F_+`` and ``F_-``
+    and those of the other half plane near the legs.
+    """
+    win_l = ((u0 - a_max - 12.0, u0 - a_min + 12.0), -half)
+    win_r = ((u0 + a_min - 12.0, u0 + a_max + 12.0), -half)
+    near_l = near_r = np.zeros(0, complex)
+    m = 12.0
+    shift = 2.0 * pr.sigma * pr.b0
+    if pr.sigma in (0.0, 0.5):
+        rng = (min(u_lo, shift - u_hi), u0 - a_min + m)
+        if half:
+            left, near_l = yield [(pr, br_p, rng, half), (pr, br_p, *win_l)]
+            near_r = shift - np.conj(near_l)
         else:
-            (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0), half)]
-            up = _unique(np.concatenate([part, mirror(part)]), 1e-7 * b0)
-            up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
-        res = _residues(pr, br, up)
+            (left,) = yield [(pr, br_p, rng, 0)]
+        right = shift - np.conj(left)
+    elif half:
+        left, near_l, right, near_r = yield [
+            (pr, br_p, (u_lo, u0 - a_min + m), half), (pr, br_p, *win_l),
+            (pr, br_m, (u0 + a_min - m, u_hi), half), (pr, br_m, *win_r)]
+    else:
+        left, right = yield [(pr, br_p, (u_lo, u0 - a_min + m), 0), (pr, br_m, (u0 + a_min - m, u_hi), 0)]
+    return left, near_l, right, near_r
+
+
+def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int):
+    """Hysteretic damping: residues of both branches, vertical legs, real-axis interval (a generator).
+
+    The real-axis interval ``[u_a, u_b]`` around the jump at ``u0 = sigma
+    beta0``: the legs start at ``|omega| >= 80`` rad/s (partial fractions
+    accurate) and are placed as far as possible from the poles of their
+    branch and from the free-rail poles of the columns (nearly on the real
+    axis: ``F`` is regular there, its terms are not). Returns ``(pieces,
+    number of poles, (sigma, u_a, u_b))``.
+    """
+    b0, c, index = pr.b0, pr.c, spec.index
+    u0 = pr.sigma * b0
+    a_min = min(max(0.25 * b0, 80.0 / c), 0.5 * b0)
+    a_max = max(a_min, 0.75 * b0)
+    br_p, br_m = Branch(pr.track, 1), Branch(pr.track, -1)
+    left, near_l, right, near_r = yield from _hysteretic_search(pr, br_p, br_m, u0, a_min, a_max, u_lo, u_hi, half)
+    near_k = index[np.abs(index * b0 + u0) < a_max + 2.5]
+    t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
+    ua = leg_position(np.concatenate([left, near_l, free_poles(pr, br_p, near_k)]), u0 - a_max, u0 - a_min, "hi")
+    ub = leg_position(np.concatenate([right, near_r, free_poles(pr, br_m, near_k)]), u0 + a_min, u0 + a_max, "lo")
+    pieces, n_poles = [], 0
+    for sign, br, found, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua), (-1, br_m, right, (ub, u_hi), ub)):
+        up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
+        res = residues(pr, br, up)
         n_poles += up.size
         for h in needed:
             sel = np.sign(up.imag) == h
             pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
+            nodes, wts = legs(pr, u_leg, h, t_max, poles=found[np.sign(found.imag) == h])
+            fac = -1.0 if sign == 1 else 1.0
+            pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
+    return pieces, n_poles, (pr.sigma, ua, ub)
+
+
+def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool):
+    """One block as a generator: yields its pole requests, receives the poles, returns the block.
+
+    Returns ``((block, info), truncation estimate, extra zones)``.
+    """
+    pr = Problem(spec.track, spec.speed, spec.sigma)
+    b0 = pr.b0
+    zones = max(20, math.ceil(500.0 / spec.speed)) if extra_segments is None else int(extra_segments)
+    u_lo = -(int(spec.index.max()) + zones + 0.5) * b0
+    u_hi = -(int(spec.index.min()) - zones - 0.5) * b0
+    # half planes needed: d >= 0 closes upwards, d < 0 downwards (both for the
+    # closure difference); a single one halves the pole search
+    needed = sorted({1 if d >= 0 else -1 for d in spec.offsets} | ({1, -1} if return_info else set()),
+                    reverse=True)
+    half = needed[0] if len(needed) == 1 else 0
+    if not pr.hysteretic:
+        pieces, n_poles = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half)
         real = None
     else:
-        # Real-axis interval [u0 - a_l, u0 + a_r] around the jump at u0 = sigma beta0.
-        # The legs start at |omega| >= 80 rad/s (partial fractions accurate) and
-        # are placed as far as possible from the poles of their branch.
-        u0 = sigma * b0
-        a_min = min(max(0.25 * b0, 80.0 / c), 0.5 * b0)
-        a_max = max(a_min, 0.75 * b0)
-        # For sigma = 0 or 1/2, u -> 2 sigma beta0 - conj(u) maps omega to
-        # -conj(omega) and cos uL to conj(cos uL): the poles of F_- are the
-        # mirror images of those of F_+ (same half plane), so only one branch
-        # is searched.
-        mirror = sigma in (0.0, 0.5)
-        shift = 2.0 * sigma * b0
-        br_p, br_m = _Branch(track, 1), _Branch(track, -1)
-        # the legs keep clear of the poles of both half planes near the axis
-        # (with one half plane needed, the other is searched only around the
-        # legs) and of the free-rail poles of the columns (nearly on the real
-        # axis): F is regular there, its terms are not
-        win_l = ((u0 - a_max - 12.0, u0 - a_min + 12.0), -half)
-        win_r = ((u0 + a_min - 12.0, u0 + a_max + 12.0), -half)
-        near_l = near_r = np.zeros(0, complex)
-        # each branch is searched a little past the end of its residue sum, so
-        # that the legs also know the poles just beyond them
-        m = 12.0
-        if mirror:
-            rng = (min(u_lo, shift - u_hi), u0 - a_min + m)
-            if half:
-                left, near_l = yield [(pr, br_p, rng, half), (pr, br_p, *win_l)]
-                near_r = shift - np.conj(near_l)
-            else:
-                (left,) = yield [(pr, br_p, rng, 0)]
-            right = shift - np.conj(left)
-        elif half:
-            left, near_l, right, near_r = yield [
-                (pr, br_p, (u_lo, u0 - a_min + m), half), (pr, br_p, *win_l),
-                (pr, br_m, (u0 + a_min - m, u_hi), half), (pr, br_m, *win_r)]
-        else:
-            left, right = yield [(pr, br_p, (u_lo, u0 - a_min + m), 0), (pr, br_m, (u0 + a_min - m, u_hi), 0)]
-        near_k = index[np.abs(index * b0 + u0) < a_max + 2.5]
-        t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
-        ua = _leg_position(np.concatenate([left, near_l, _free_poles(pr, br_p, near_k)]),
-                           u0 - a_max, u0 - a_min, "hi")
-        ub = _leg_position(np.concatenate([right, near_r, _free_poles(pr, br_m, near_k)]),
-                           u0 + a_min, u0 + a_max, "lo")
-        for sign, br, found, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua),
-                                           (-1, br_m, right, (ub, u_hi), ub)):
-            up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
-            res = _residues(pr, br, up)
-            n_poles += up.size
-            for h in needed:
-                sel = np.sign(up.imag) == h
-                pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
-                nodes, wts = _legs(pr, u_leg, h, t_max, poles=found[np.sign(found.imag) == h])
-                fac = -1.0 if sign == 1 else 1.0
-                pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
-        real = yield ((track, c, index, rtol), (sigma, ua, ub))
-
-    # Reality (hysteretic and viscous damping): r_mu(-Omega; d) = conj r_{-mu}(Omega; d),
-    # so for sigma = 0 or 1/2 row k' = -k - 2 sigma is the conjugate mirror of
-    # row k: only rows with k >= k' are assembled when both index sets are closed
-    # under the map.
-    shift_k = int(round(2.0 * sigma))
-    real_time = track.damping.kind in ("hysteretic", "viscous") and sigma in (0.0, 0.5)
-    mirror_rows = (real_time and np.all(np.isin(-rows - shift_k, rows))
-                   and np.all(np.isin(-cols - shift_k, cols)))
-    calc = rows >= -rows - shift_k if mirror_rows else np.ones(rows.size, bool)
-    rc, ric = rows[calc], ri[calc]
-
-    # every pole and leg node of one half plane in one matrix (receptance columns
-    # shared by every offset): E = (Y_r^T diag(coef)) Y_c, one product for all offsets
-    halves = {}
-    tail_terms = []
-    for h in needed:
-        sel = [p for p in pieces if p[3] == h and p[0].size]
-        if not sel:
-            halves[h] = None
-            continue
-        u = np.concatenate([p[0] for p in sel])
-        Y = np.concatenate([_columns(pr, p[2], p[0], index) for p in sel])
-        # pole terms: wts; leg terms: wts * w (and the free-rail term wts on the diagonal)
-        wpole = np.concatenate([p[1] * _w(pr, p[2], p[0]) if p[4] == "leg" else p[1] for p in sel])
-        wfree = np.concatenate([p[1] if p[4] == "leg" else np.zeros(p[0].size, complex) for p in sel])
-        halves[h] = (u, Y, wpole, wfree, np.any(wfree != 0))
-        # truncation estimate: the poles of the outermost zone on either side,
-        # each term bounded by |w| max_k |y_k| max_m |y_m| (|exp(i u d)| <= 1 in
-        # its closing half plane); the zones beyond add about E times as much
-        pole = np.concatenate([np.full(p[0].size, p[4] == "pole") for p in sel])
-        outer = pole & ((u.real < u_lo + b0) | (u.real >= u_hi - b0))
-        if np.any(outer):
-            Yo = np.abs(Y[outer])
-            tail_terms.append(float(np.sum(np.abs(wpole[outer]) * Yo[:, ri].max(axis=1) * Yo[:, ci].max(axis=1))))
-
-    def assemble(h: int, ds: np.ndarray) -> np.ndarray:
-        """Rows `calc` of the blocks of offsets `ds` (all closed in half plane `h`)."""
-        E = np.zeros((ds.size, rc.size, cols.size), dtype=complex)
-        rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
-        if halves[h] is not None:
-            u, Y, wpole, wfree, has_free = halves[h]
-            nu = np.exp(1j * ds[:, None] * u[None, :])  # exp(i u d), (D, P)
-            left = (wpole[None, :] * nu)[:, None, :] * Y[:, ric].T[None]  # (D, R, P)
-            E += (left.reshape(-1, u.size) @ Y[:, ci]).reshape(E.shape)
-            E *= rho[:, ric][:, :, None]
-            if has_free:
-                free = ((wfree[None, :] * nu) @ Y) * rho  # (D, n_index)
-                ii, jj = np.nonzero(rc[:, None] == cols[None, :])
-                E[:, ii, jj] += free[:, ci[jj]]
-        if real is not None:
-            E += _real_contribution(real, index, rc, cols, ric, ci, b0, ds)
-        return E
-
-    def full(h: int, ds: np.ndarray) -> np.ndarray:
-        part = assemble(h, ds)
-        if not mirror_rows:
-            return part
-        out = np.empty((ds.size, rows.size, cols.size), dtype=complex)
-        out[:, calc] = part
-        pos_r = np.searchsorted(rc, -rows[~calc] - shift_k) if np.all(np.diff(rc) > 0) else \
-            np.array([int(np.nonzero(rc == v)[0][0]) for v in -rows[~calc] - shift_k])
-        order = np.argsort(cols)
-        pos_c = order[np.searchsorted(cols, -cols - shift_k, sorter=order)]
-        out[:, ~calc] = np.conj(part[:, pos_r][:, :, pos_c])
-        return out
-
-    out = np.zeros((offsets.size, rows.size, cols.size), dtype=complex)
+        pieces, n_poles, job = yield from _hysteretic_steps(pr, spec, u_lo, u_hi, needed, half)
+        real = yield ((spec.track, spec.speed, spec.index, rtol), job)
+    halves, tail_terms = half_planes(pr, spec, pieces, needed, u_lo, u_hi)
+    mirror = row_mirror(spec)
+    offsets = spec.offsets
+    out = np.zeros((offsets.size, spec.rows.size, spec.cols.size), dtype=complex)
     for h in (1, -1):
         sel = np.nonzero((offsets >= 0) if h == 1 else (offsets < 0))[0]
         if sel.size:
-            out[sel] = full(h, offsets[sel].astype(float))
-    truncation = E_ * max(tail_terms, default=0.0) / max(float(np.max(np.abs(out))), 1e-300)
+            out[sel] = block_sum(spec, halves[h], real, mirror, offsets[sel].astype(float))
+    truncation = zones * max(tail_terms, default=0.0) / max(float(np.max(np.abs(out))), 1e-300)
     info = None
     if return_info:
         zero = np.zeros(1)
-        Eu, El = full(1, zero)[0], full(-1, zero)[0]
-        diff = float(np.max(np.abs(Eu - El)) / np.max(np.abs(Eu)))
-        legs = sum(p[0].size for p in pieces if p[4] == "leg")
-        info = ResidueInfo(poles=n_poles, leg_nodes=legs,
-                           real_nodes=0 if real is None else int(real[0].size),
-                           closure_difference=diff, truncation_estimate=truncation, extra_zones=E_)
-    return (out, info), truncation, E_
+        Eu, El = (block_sum(spec, halves[h], real, mirror, zero)[0] for h in (1, -1))
+        legs_n = sum(p[0].size for p in pieces if p[4] == "leg")
+        info = ResidueInfo(poles=n_poles, leg_nodes=legs_n, real_nodes=0 if real is None else int(real[0].size),
+                           closure_difference=float(np.max(np.abs(Eu - El)) / np.max(np.abs(Eu))),
+                           truncation_estimate=truncation, extra_zones=zones)
+    return (out, info), truncation, zones

@@ -49,7 +49,7 @@ convention is needed).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from functools import lru_cache
 from typing import Callable
 
 import numpy as np
@@ -57,8 +57,9 @@ from numpy.polynomial import Polynomial
 from numpy.typing import ArrayLike
 
 from ..components.damping import Damping
-from ..components.track import DiscreteSupport, Rail, Track
+from ..components.track import Rail, Track
 from ..validation import InputError, check_finite_array, check_positive
+from ._foundation import RationalFoundation, loss_polynomial, track_foundation
 
 __all__ = [
     "RationalFoundation",
@@ -67,108 +68,8 @@ __all__ = [
     "winkler_stationary_receptance",
     "winkler_moving_receptance",
     "winkler_critical_speed",
+    "critical_speed",
 ]
-
-
-# ---------------------------------------------------------------------------
-# foundation models
-# ---------------------------------------------------------------------------
-@dataclass(frozen=True, kw_only=True)
-class RationalFoundation:
-    """Foundation stiffness per length as a ratio of polynomials in ``omega``.
-
-    ``k_f(omega) = sum_i numerator[i] omega^i / sum_i denominator[i] omega^i``
-    [N/m^2], ``omega`` in rad/s.
-
-    Attributes
-    ----------
-    numerator : tuple of complex
-        Coefficients in increasing powers of ``omega`` [N/m^2 (s/rad)^i].
-    denominator : tuple of complex
-        Coefficients in increasing powers of ``omega`` [(s/rad)^i]; default 1.
-    static_stiffness : float
-        Real static stiffness per length ``k_f(0)`` used for the critical
-        speed [N/m^2]; default ``Re(numerator[0]/denominator[0])``.
-    """
-
-    numerator: tuple
-    denominator: tuple = (1.0,)
-    static_stiffness: float | None = None
-
-    def __post_init__(self) -> None:
-        num = np.asarray(self.numerator, dtype=complex)
-        den = np.asarray(self.denominator, dtype=complex)
-        if num.ndim != 1 or den.ndim != 1 or num.size == 0 or den.size == 0:
-            raise InputError("foundation.numerator and foundation.denominator must be non-empty 1-D")
-        if not (np.all(np.isfinite(num)) and np.all(np.isfinite(den))):
-            raise InputError("foundation coefficients must be finite")
-        if den[0] == 0:
-            raise InputError("foundation.denominator[0] must be non-zero (finite static stiffness)")
-        object.__setattr__(self, "numerator", tuple(complex(v) for v in num))
-        object.__setattr__(self, "denominator", tuple(complex(v) for v in den))
-        k0 = (num[0] / den[0]).real if self.static_stiffness is None else self.static_stiffness
-        k0 = check_positive("foundation.static_stiffness", k0, "N/m^2")
-        object.__setattr__(self, "static_stiffness", k0)
-
-    def __call__(self, omega: ArrayLike) -> np.ndarray:
-        """Complex ``k_f(omega)`` [N/m^2] at ``omega`` [rad/s]."""
-        omega = np.asarray(omega)
-        return Polynomial(self.numerator)(omega) / Polynomial(self.denominator)(omega)
-
-    def polynomials(self) -> tuple[Polynomial, Polynomial]:
-        """``(numerator, denominator)`` as :class:`numpy.polynomial.Polynomial` in ``omega``."""
-        return Polynomial(self.numerator), Polynomial(self.denominator)
-
-
-def _loss_polynomial(damping: Damping, loss_factor: float) -> Polynomial:
-    """``factor(eta, omega)`` as a polynomial in omega (constant or viscous damping)."""
-    if damping.kind == "constant":
-        return Polynomial([1.0 + 1j * loss_factor])
-    if damping.kind == "viscous":
-        return Polynomial([1.0, 1j * loss_factor / damping.reference_omega])
-    raise InputError(
-        "damping.kind must be 'constant' or 'viscous' for a moving load on a Winkler beam: "
-        "hysteretic loss factors (sgn omega) are not analytic in omega, so the residue "
-        "method does not apply"
-    )
-
-
-def track_foundation(track: Track) -> RationalFoundation:
-    """Continuous foundation ``k_f = k_s / L`` of a discretely supported track.
-
-    Parameters
-    ----------
-    track : Track
-        A track with a :class:`~fourail.components.track.DiscreteSupport` (pad, sleeper
-        mass, ballast) and ``constant`` or ``viscous`` damping.
-
-    Returns
-    -------
-    RationalFoundation
-        ``k_f(omega) = k_P (k_B - m_S omega^2) / (L (k_P + k_B - m_S omega^2))``
-        with complex ``k_P``, ``k_B`` [N/m^2].
-
-    Raises
-    ------
-    InputError
-        For other support types or hysteretic damping (use
-        ``lambda w: track.support_stiffness(w) / track.sleeper_spacing`` with
-        :func:`winkler_stationary_receptance` then).
-    """
-    sup = track.support
-    if not isinstance(sup, DiscreteSupport):
-        raise InputError("track_foundation needs a DiscreteSupport (pad, sleeper mass, ballast)")
-    kp = sup.pad.stiffness * _loss_polynomial(track.damping, sup.pad.loss_factor)
-    kb = sup.ballast.stiffness * _loss_polynomial(track.damping, sup.ballast.loss_factor)
-    kb = kb - Polynomial([0.0, 0.0, sup.sleeper_mass])
-    num = kp * kb
-    den = (kp + kb) * track.sleeper_spacing
-    k0 = sup.pad.stiffness * sup.ballast.stiffness / (sup.pad.stiffness + sup.ballast.stiffness)
-    return RationalFoundation(
-        numerator=tuple(num.coef),
-        denominator=tuple(den.coef),
-        static_stiffness=k0 / track.sleeper_spacing,
-    )
 
 
 # ---------------------------------------------------------------------------
@@ -371,13 +272,46 @@ def winkler_critical_speed(rail: Rail, static_stiffness: float) -> float:
     return float(phase_speed(np.array(0.5 * (lo + hi))))
 
 
+@lru_cache(maxsize=64)
+def critical_speed(track: Track) -> float:
+    """Critical speed [m/s] of a track: the lowest phase velocity of its free waves.
+
+    A load moving at or above this speed radiates waves that are not damped
+    out ahead of it, and the steady periodic solution of the moving-load
+    problem does not exist (the wavenumber integrand acquires real poles in
+    the undamped limit). The track is represented by the equivalent
+    continuously supported, undamped rail, foundation ``k_f = Re k_s(0) /
+    L``, whose critical speed is `winkler_critical_speed` (closed form for
+    Euler-Bernoulli, minimum of the phase speed for Timoshenko); the
+    discretely supported track's value differs from it by the support
+    discreteness only. This is the one critical speed of the package: the
+    moving-load methods check their speed against it.
+
+    Parameters
+    ----------
+    track : Track
+        Any support (its static stiffness ``Re k_s(0)`` [N/m] is used).
+
+    Returns
+    -------
+    float
+        [m/s].
+
+    Raises
+    ------
+    InputError
+        If the static support stiffness is not positive.
+    """
+    return winkler_critical_speed(track.rail, track.static_support_stiffness() / track.sleeper_spacing)
+
+
 def _moving_polynomials(
     rail: Rail, damping: Damping, foundation: RationalFoundation, big_omega: float, speed: float, ell: float
 ) -> tuple[Polynomial, Polynomial]:
     """``(N, P)`` with ``1/D(beta, Omega - beta c) = N(t)/P(t)``, ``t = beta*ell``."""
     beta = Polynomial([0.0, 1.0 / ell])
     om = big_omega - speed * beta
-    fac = _loss_polynomial(damping, rail.loss_factor)(om)
+    fac = loss_polynomial(damping, rail.loss_factor)(om)
     num_f, den_f = foundation.polynomials()
     kn, kd = num_f(om), den_f(om)
     ra = rail.mass_per_length * om**2
@@ -453,7 +387,7 @@ def winkler_moving_receptance(
     """
     if not isinstance(foundation, RationalFoundation):
         raise InputError("foundation must be a RationalFoundation (polynomial ratio in omega)")
-    _loss_polynomial(damping, 0.0)  # rejects hysteretic damping
+    loss_polynomial(damping, 0.0)  # rejects hysteretic damping
     om = _check_1d("Omega", Omega)
     d = _check_1d("offset", offset)
     c = check_positive("speed", speed, "m/s")

@@ -29,80 +29,67 @@ kappa S)``. One set of quadrature nodes therefore serves every
 ``(Omega, m)`` pair and every offset ``d``, and the block is one matrix
 product.
 
-Quadrature: adaptive Gauss-Kronrod (7, 15) on panels of every segment, all
-segments refined together; panels are split at ``omega_s = 0`` (where the
-hysteretic loss term changes sign). The one singular point, ``q = 0`` with
-``omega = 0`` (moving static load on the free beam), is removed analytically:
-on every segment the home term (``beta = q``) is kept out of the lattice sum
-and the combinations ``w``, ``w a_h``, ``a_h (1 + w a_h)`` are evaluated in
-forms that stay finite (see `_Integrand`). The free-beam term beyond the segments used is added from
-its asymptotic expansion; the coupled term beyond them decays like ``n^-4``
-and is controlled by the number of extra segments.
+Two independent methods evaluate a block, and this module chooses between
+them (`quasi_receptance_blocks`, ``method``):
+
+* the reference quadrature (`receptance_block`, private module
+  `_quadrature`, any support): adaptive Gauss-Kronrod (7, 15) on panels of
+  every segment, all segments refined together; panels are split at
+  ``omega_s = 0`` (where the hysteretic loss term changes sign). The one
+  singular point, ``q = 0`` with ``omega = 0`` (moving static load on the
+  free beam), is removed analytically: on every segment the home term
+  (``beta = q``) is kept out of the lattice sum and the combinations ``w``,
+  ``w a_h``, ``a_h (1 + w a_h)`` are evaluated in forms that stay finite
+  (`_kernel.lattice_integrand`). The free-beam term beyond the segments used
+  is added from its asymptotic expansion; the coupled term beyond them
+  decays like ``n^-4`` and is controlled by the number of extra segments;
+* the Floquet-pole residues (`residue_block`, private modules `_residues`,
+  `_contour`, `_floquet`; pad/sleeper/ballast supports), some 40 times
+  faster and more accurate.
+
+Both share only the physics of `_kernel` (the block request `BlockSpec`,
+the integrand, the free-rail tail) and the adaptive loop of `_gauss_kronrod`.
+Units: speed [m/s], ``Omega`` [rad/s], offsets [m], receptances [m/N].
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
-
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..arrays import sorted_unique
-from ..components.track import Track
+from ..components.track import DiscreteSupport, Track
 from ..validation import InputError, check_finite_array, check_positive
-from ._beam import BeamProperties, dynamic_stiffness, lattice_sum_without_home, receptance
-from .critical import critical_speed
-from ._gauss_kronrod import GAUSS_WEIGHTS_ON_KRONROD, KRONROD_NODES, KRONROD_WEIGHTS
+from ._kernel import BlockSpec, receptance_scale
+from ._quadrature import QuadratureInfo, quadrature_block
+from ._residues import TRUNCATION_RTOL, ResidueInfo
+from ._residues import evaluate_blocks
+from .continuous import critical_speed
 
-__all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block", "QuadratureInfo",
-           "receptance_scale"]
-
-_XK = KRONROD_NODES
-_WK = KRONROD_WEIGHTS
-_WDIFF = KRONROD_WEIGHTS - GAUSS_WEIGHTS_ON_KRONROD
-
-
-@dataclass(frozen=True)
-class QuadratureInfo:
-    """How a receptance block was integrated.
-
-    Attributes
-    ----------
-    panels : int
-        Accepted Gauss-Kronrod panels over all segments.
-    nodes : int
-        Integrand evaluations (nodes) used in the final sums.
-    segments : int
-        Brillouin-zone segments integrated.
-    error_estimate : float
-        Sum of the panel error estimates [m/N] (an upper-bound-like estimate of
-        the absolute error of the largest entries).
-    converged : bool
-        False if the refinement stopped at the panel limit before meeting the
-        tolerance.
-    """
-
-    panels: int
-    nodes: int
-    segments: int
-    error_estimate: float
-    converged: bool
-
-
-def receptance_scale(track: Track) -> float:
-    """Static deflection of the equivalent continuously supported rail [m/N].
-
-    ``beta_w/(2 k_f)`` with ``k_f = k_s(0)/L`` and ``beta_w = (k_f/(4EI))^(1/4)``:
-    the magnitude against which quadrature tolerances are set.
-    """
-    kf = track.static_support_stiffness() / track.sleeper_spacing
-    bw = (kf / (4.0 * track.rail.bending_stiffness)) ** 0.25
-    return bw / (2.0 * kf)
+__all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block",
+           "residue_block", "residue_blocks", "QuadratureInfo", "ResidueInfo", "TRUNCATION_RTOL",
+           "receptance_scale", "check_speed", "block_spec"]
 
 
 def check_speed(track: Track, speed: float) -> float:
-    """Return `speed` [m/s] if ``0 < speed <`` the track's critical speed, else raise `InputError`."""
+    """Check a load speed against the track's critical speed.
+
+    Parameters
+    ----------
+    track : Track
+    speed : float
+        Load speed [m/s].
+
+    Returns
+    -------
+    float
+        `speed` [m/s].
+
+    Raises
+    ------
+    InputError
+        Unless ``0 < speed <`` `fourail.receptance.continuous.critical_speed` (no
+        steady periodic solution exists at or above it).
+    """
     c = check_positive("speed", speed, "m/s")
     ccr = critical_speed(track)
     if c >= ccr:
@@ -113,205 +100,33 @@ def check_speed(track: Track, speed: float) -> float:
     return c
 
 
-class _Integrand:
-    """Evaluates the factorised integrand at nodes ``(segment, q)``.
+def block_spec(track: Track, speed: float, sigma: float, rows: ArrayLike, cols: ArrayLike | None = None,
+               offsets: ArrayLike = (0.0,)) -> BlockSpec:
+    """The checked request for a block (speed below the critical speed, ``0 <= sigma < 1``).
 
-    On segment ``s`` the *home* term of the lattice (``beta = q``) is the
-    column of global index ``k = s``. It is the only term that can become
-    singular (``q -> 0`` with ``omega_s -> 0``: the free rail under a moving
-    static load) or nearly so, so it is always kept apart from the lattice
-    sum: with ``D_h = D(q, omega_s)`` and ``S_r = S - 1/D_h``,
+    Parameters
+    ----------
+    track : Track
+    speed : float
+        Load speed ``c`` [m/s].
+    sigma : float
+        Fractional frequency.
+    rows, cols : array_like of int
+        Row and column indices (``cols`` defaults to ``rows``).
+    offsets : array_like of float
+        Offsets ``d`` [m] ahead of the load.
 
-    ``w = -kappa D_h / den``, ``w a_h = -kappa / den``,
-    ``a_h (1 + w a_h) = (1 + kappa S_r) / den``, ``den = D_h (1 + kappa S_r) + kappa``,
+    Returns
+    -------
+    BlockSpec
 
-    all finite and free of cancellation.
+    Raises
+    ------
+    InputError
+        For a speed at or above the critical speed, ``sigma`` outside
+        ``[0, 1)`` or a non-finite offset.
     """
-
-    def __init__(self, track: Track, speed: float, sigma: float, index: np.ndarray):
-        self.track = track
-        self.c = speed
-        self.sigma = sigma
-        self.L = track.sleeper_spacing
-        self.b0 = track.beta0
-        self.W0 = self.b0 * speed
-        self.index = index  # sorted global row/column indices
-
-    def omega(self, s: np.ndarray, q: np.ndarray) -> np.ndarray:
-        return (s + self.sigma) * self.W0 - q * self.c
-
-    def home_column(self, s: np.ndarray) -> np.ndarray:
-        """Position of global index ``s`` in `index` for each node (-1 if absent)."""
-        u = np.searchsorted(self.index, s)
-        u = np.clip(u, 0, self.index.size - 1)
-        return np.where(self.index[u] == s, u, -1)
-
-    def __call__(self, s: np.ndarray, q: np.ndarray):
-        """Return ``X, A, home`` at the nodes.
-
-        ``X[i, u] = w a_{k_u - s}`` and ``A[i, u] = a_{k_u - s}`` except in the
-        home column ``u_h`` (global index ``s``), where ``X = w a_h`` and
-        ``A = 0``; ``home = (u_h, w a_h, a_h (1 + w a_h))`` carries the rest.
-        """
-        om = self.omega(s, q)
-        bp = BeamProperties(self.track, om)
-        kappa = self.track.support_stiffness(om) / self.L
-        n = self.index[None, :] - s[:, None]
-        beta = q[:, None] + n * self.b0
-        bp2 = bp.with_arrays(om[:, None], bp.EI[:, None], bp.GA[:, None])
-        uh = self.home_column(s)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            A = receptance(bp2, beta)
-        Dh = dynamic_stiffness(bp, q)
-        Sr = lattice_sum_without_home(bp, q)
-        den = Dh * (1.0 + kappa * Sr) + kappa
-        w = -kappa * Dh / den
-        fh = -kappa / den
-        dh = (1.0 + kappa * Sr) / den
-        X = w[:, None] * A
-        has = uh >= 0
-        rows = np.nonzero(has)[0]
-        X[rows, uh[has]] = fh[has]
-        A[rows, uh[has]] = 0.0
-        return X, A, (uh, fh, dh)
-
-
-def _indicator(X, A, home, s, index, window):
-    """Functions whose panel integrals drive the refinement.
-
-    ``w a_n^2 + a_n`` (the diagonal entries) and ``w a_n a_{n+1}`` (the first
-    off-diagonal), with the regularised values in the home column, for the
-    columns within `window` of each node's home index ``k = s``: the free-rail
-    poles of ``a_n`` lie there (``|q + n beta0|`` equal to a free wavenumber),
-    the Floquet poles of ``w`` are common to all columns, and farther columns
-    are smooth.
-    """
-    uh, fh, dh = home
-    U = A.shape[1]
-    rel = np.arange(-window, window + 1)
-    centre = np.searchsorted(index, s)  # position of k = s (or where it would be)
-    cols = centre[:, None] + rel[None, :]
-    valid = (cols >= 0) & (cols < U)
-    cols = np.clip(cols, 0, U - 1)
-    Xg = np.take_along_axis(X, cols, axis=1)
-    Ag = np.take_along_axis(A, cols, axis=1)
-    I1 = Xg * Ag + Ag
-    I2 = Xg[:, :-1] * Ag[:, 1:]
-    has = np.nonzero(uh >= 0)[0]
-    w0 = window
-    I1[has, w0] = dh[has]
-    # a_{h-1} w a_h and w a_h a_{h+1}
-    I2[has, w0] = fh[has] * Ag[has, w0 + 1]
-    I2[has, w0 - 1] = fh[has] * Ag[has, w0 - 1]
-    I1 = np.where(valid, I1, 0.0)
-    I2 = np.where(valid[:, :-1] & valid[:, 1:], I2, 0.0)
-    return np.concatenate([I1, I2], axis=1)
-
-
-def _pole_window(track: Track, omega_max: float) -> int:
-    """Number of lattice indices around the home term that can hold free-rail poles."""
-    rail = track.rail
-    b_eb = (rail.density * rail.area * omega_max**2 / rail.bending_stiffness) ** 0.25
-    c_shear = math.sqrt(rail.shear_coefficient * rail.shear_modulus / rail.density)
-    b = max(1.5 * b_eb, 1.2 * omega_max / c_shear)
-    return int(math.ceil(b / track.beta0)) + 3
-
-
-def _initial_panels(segments: np.ndarray, integrand: _Integrand, per_zone: int, split_zero: bool):
-    b0 = integrand.b0
-    lo_list, hi_list, seg_list = [], [], []
-    edges = np.linspace(-0.5 * b0, 0.5 * b0, per_zone + 1)
-    for s in segments:
-        e = edges
-        if split_zero:
-            qz = (s + integrand.sigma) * b0  # omega_s(qz) = 0
-            if -0.5 * b0 < qz < 0.5 * b0 and not np.any(np.isclose(e, qz, rtol=0, atol=1e-12 * b0)):
-                e = np.sort(np.append(e, qz))
-        lo_list.append(e[:-1])
-        hi_list.append(e[1:])
-        seg_list.append(np.full(e.size - 1, s))
-    return np.concatenate(lo_list), np.concatenate(hi_list), np.concatenate(seg_list)
-
-
-def _tail_integrals(B: float, d: float, nmax: int) -> np.ndarray:
-    """``J_n = int_B^inf exp(i beta d) beta^-n dbeta`` for n = 1..nmax (B > 0)."""
-    J = np.zeros(nmax + 1, dtype=complex)
-    if d == 0.0:
-        for n in range(2, nmax + 1):
-            J[n] = B ** (1 - n) / (n - 1)
-        return J
-    from scipy.special import sici
-
-    si, ci = sici(B * abs(d))
-    J[1] = -ci + 1j * math.copysign(1.0, d) * (0.5 * math.pi - si)
-    e = np.exp(1j * B * d)
-    for n in range(2, nmax + 1):
-        J[n] = e * B ** (1 - n) / (n - 1) + 1j * d / (n - 1) * J[n - 1]
-    return J
-
-
-def _tail_nodes(n: int = 48) -> tuple[np.ndarray, np.ndarray]:
-    x, w = np.polynomial.legendre.leggauss(n)
-    return 0.5 * (x + 1.0), 0.5 * w
-
-
-_TAIL_NODES = _tail_nodes()
-
-
-def _free_tail(track: Track, speed: float, Omega: float, beta_lo: float, beta_hi: float, d: float) -> complex:
-    """``(1/2pi) int H(beta, Omega - beta c) e^{i beta d}`` over beta > beta_hi and beta < beta_lo.
-
-    From the large-``|beta|`` expansion of the free-rail receptance, with the
-    moduli evaluated at the cut-off frequency (exact for hysteretic and
-    constant damping, whose factor is constant on each tail). With viscous
-    damping the loss term grows along the tail; at ``d = 0`` the tail is then
-    integrated numerically in ``t = B/beta`` (a smooth integrand on (0, 1]).
-    """
-    rail = track.rail
-    rhoA = rail.density * rail.area
-    c = speed
-    total = 0.0 + 0.0j
-    if track.damping.kind == "viscous" and d == 0.0:
-        t, wq = _TAIL_NODES
-        for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
-            beta = sign * B / t
-            bp = BeamProperties(track, Omega - beta * c)
-            total += np.sum(wq * receptance(bp, beta) * B / t**2)
-        return total / (2.0 * math.pi)
-    for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
-        om = Omega - sign * B * c
-        EI, GA = track.rail_moduli(np.array(om))
-        EI, GA = complex(EI), complex(GA)
-        J = _tail_integrals(B, sign * d, 4)
-        if rail.theory == "timoshenko":
-            rhoI = rail.density * rail.second_moment
-            C = GA - rhoA * c * c
-            D1 = 2.0 * rhoA * Omega * c * sign  # coefficient of beta' (beta = sign*beta')
-            D0 = -rhoA * Omega**2 - GA * GA / (EI - rhoI * c * c)
-            total += J[2] / C - D1 / C**2 * J[3] + (D1 * D1 - D0 * C) / C**3 * J[4]
-        else:
-            total += J[4] / EI
-    return total / (2.0 * math.pi)
-
-
-def block_arguments(track: Track, speed: float, sigma: float, rows: ArrayLike, cols: ArrayLike | None,
-                    offsets: ArrayLike):
-    """Checked arguments of a receptance block and the union of its indices.
-
-    Returns ``(c, sigma, rows, cols, offsets, index, ri, ci)``: speed [m/s],
-    fractional frequency, integer row and column indices, offsets [m], the
-    sorted union ``index`` of rows and columns and the positions ``ri``,
-    ``ci`` of rows and columns in it.
-    """
-    c = check_speed(track, speed)
-    sigma = float(sigma)
-    if not (0.0 <= sigma < 1.0):
-        raise InputError(f"sigma must satisfy 0 <= sigma < 1, got {sigma!r}")
-    rows = np.atleast_1d(np.asarray(rows, dtype=int))
-    cols = rows if cols is None else np.atleast_1d(np.asarray(cols, dtype=int))
-    offsets = check_finite_array("offset", np.atleast_1d(offsets))
-    index = sorted_unique(np.concatenate([rows, cols]))
-    return c, sigma, rows, cols, offsets, index, np.searchsorted(index, rows), np.searchsorted(index, cols)
+    return BlockSpec.build(track, check_speed(track, speed), sigma, rows, cols, offsets)
 
 
 def receptance_block(
@@ -327,7 +142,9 @@ def receptance_block(
     max_panels: int = 200_000,
     return_info: bool = False,
 ):
-    """Block of quasi-receptances ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)``.
+    """Block of quasi-receptances ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)`` by quadrature.
+
+    The reference method: adaptive wavenumber quadrature, any support.
 
     Parameters
     ----------
@@ -359,103 +176,109 @@ def receptance_block(
         Complex array of shape ``(len(offsets), len(rows), len(cols))`` [m/N]:
         downward rail displacement at ``c t + d`` per unit downward load,
         coefficient of ``exp(i (Omega - (m_j - k_i) Omega0) t)``.
+
+    Raises
+    ------
+    InputError
+        For a speed at or above the critical speed, ``sigma`` outside
+        ``[0, 1)`` or a non-finite offset.
     """
-    c, sigma, rows, cols, offsets, index, ri, ci = block_arguments(track, speed, sigma, rows, cols, offsets)
-    f = _Integrand(track, c, sigma, index)
-    smin, smax = int(index.min()) - extra_segments, int(index.max()) + extra_segments
-    segments = np.arange(smin, smax + 1)
-    split = track.damping.kind == "hysteretic" or sigma == 0.0
-    lo, hi, seg = _initial_panels(segments, f, 4, split)
-    omega_max = (max(abs(smin), abs(smax)) + 1.5) * f.W0
-    window = _pole_window(track, omega_max)
-    atol = rtol * receptance_scale(track)
-    b0 = f.b0
-    acc_q, acc_w, acc_s, acc_X, acc_A, acc_h = [], [], [], [], [], []
-    err_total = 0.0
-    converged = True
-    n_panels = 0
-    while lo.size:
-        half = 0.5 * (hi - lo)
-        mid = 0.5 * (hi + lo)
-        q = (mid[:, None] + half[:, None] * _XK[None, :]).ravel()
-        s = np.repeat(seg, _XK.size)
-        X, A, home = f(s, q)
-        ind = _indicator(X, A, home, s, index, window)
-        P = lo.size
-        ind = ind.reshape(P, _XK.size, -1)
-        err = np.max(np.abs(np.einsum("pnk,n->pk", ind, _WDIFF)), axis=1) * half / (2 * math.pi)
-        limit = 0.25 * atol * (2 * half / b0)
-        ok = (err <= limit) | (n_panels + 2 * lo.size > max_panels)
-        if np.any(~ok) and n_panels + 2 * lo.size > max_panels:
-            converged = False
-        n_panels += int(np.count_nonzero(ok))
-        err_total += float(np.sum(err[ok]))
-        okn = np.repeat(ok, _XK.size)
-        acc_q.append(q[okn])
-        acc_s.append(s[okn])
-        acc_w.append((half[:, None] * _WK[None, :]).ravel()[okn] / (2 * math.pi))
-        acc_X.append(X[okn])
-        acc_A.append(A[okn])
-        acc_h.append(tuple(h[okn] for h in home))
-        bad = ~ok
-        lo, hi, seg = (
-            np.concatenate([lo[bad], mid[bad]]),
-            np.concatenate([mid[bad], hi[bad]]),
-            np.concatenate([seg[bad], seg[bad]]),
-        )
-    q = np.concatenate(acc_q)
-    s = np.concatenate(acc_s)
-    wt = np.concatenate(acc_w)
-    X = np.concatenate(acc_X)
-    A = np.concatenate(acc_A)
-    uh, fh, dh = (np.concatenate([h[i] for h in acc_h]) for i in range(3))
-    del acc_X, acc_A
-    out = np.zeros((offsets.size, rows.size, cols.size), dtype=complex)
-    diag_pairs = [(i, j) for j, m in enumerate(cols) for i in np.nonzero(rows == m)[0]]
-    # nodes whose home column is one of the requested columns
-    col_of = {int(m): j for j, m in enumerate(cols)}
-    hn = np.nonzero(uh >= 0)[0]
-    hcol = np.array([col_of.get(int(v), -1) for v in s[hn]], dtype=int) if hn.size else np.zeros(0, int)
-    hn, hcol = hn[hcol >= 0], hcol[hcol >= 0]
-    order = np.argsort(hcol, kind="stable")
-    hn, hcol = hn[order], hcol[order]
-    starts = np.nonzero(np.r_[True, hcol[1:] != hcol[:-1]])[0] if hn.size else np.zeros(0, int)
-    # the phase exp(i (q + (k - s) beta0) d) factorises into a per-node part
-    # exp(i (q - s beta0) d) and a per-index part exp(i k beta0 d)
-    XW = X[:, ri] * wt[:, None]
-    Aci = A[:, ci]
-    Aw = A * wt[:, None]
-    if hn.size:
-        # home column: w a_k a_h = (w a_h) a_k for k != h, and a_h (1 + w a_h) for k = h
-        v0 = A[hn] * (wt[hn] * fh[hn])[:, None]
-        v0[np.arange(hn.size), uh[hn]] = wt[hn] * dh[hn]
-        v0 = v0[:, ri]
-    for t, d in enumerate(offsets):
-        nu = np.exp(1j * (q - s * b0) * d)
-        rho = np.exp(1j * index * b0 * d)
-        E = (XW.T * nu[None, :]) @ Aci
-        free = rho * (nu @ Aw)
-        if hn.size:
-            sums = np.add.reduceat(v0 * nu[hn, None], starts, axis=0)
-            E[:, hcol[starts]] += sums.T
-        E *= rho[ri][:, None]
-        for i, j in diag_pairs:
-            m = cols[j]
-            u = ci[j]
-            E[i, j] += free[u]
-            Om = (m + sigma) * f.W0
-            beta_hi = (m - smin + 0.5) * b0
-            beta_lo = (m - smax - 0.5) * b0
-            E[i, j] += _free_tail(track, c, Om, beta_lo, beta_hi, d)
-        out[t] = E
-    info = QuadratureInfo(
-        panels=n_panels,
-        nodes=int(q.size),
-        segments=int(segments.size),
-        error_estimate=err_total,
-        converged=converged,
-    )
+    spec = block_spec(track, speed, sigma, rows, cols, offsets)
+    out, info = quadrature_block(spec, rtol=rtol, extra_segments=extra_segments, max_panels=max_panels)
     return (out, info) if return_info else out
+
+
+def residue_block(
+    track: Track,
+    speed: float,
+    sigma: float,
+    rows: ArrayLike,
+    cols: ArrayLike | None = None,
+    offsets: ArrayLike = (0.0,),
+    *,
+    extra_segments: int | None = None,
+    rtol: float = 1e-10,
+    return_info: bool = False,
+):
+    """Block ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)`` by Floquet-pole residues.
+
+    Same quantity and return as `receptance_block`, by contour integration
+    (see `fourail.receptance._residues`).
+
+    Parameters
+    ----------
+    track : Track
+        Must have a `DiscreteSupport` (pad, sleeper, ballast).
+    speed : float
+        Load speed ``c`` [m/s], below the critical speed.
+    sigma : float
+        Fractional frequency ``0 <= sigma < 1`` (``Omega = (m + sigma) Omega0``).
+    rows, cols : array_like of int
+        Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``).
+    offsets : array_like of float
+        Offsets ``d`` [m] of the observation point ahead of the load.
+    extra_segments : int, optional
+        Zones beyond the index range whose poles are kept (remainder
+        ``~ extra_segments^-3``). Default (None): ``max(20, ceil(500 m/s /
+        c))``, doubled while the estimated remainder
+        (`ResidueInfo.truncation_estimate`) exceeds `TRUNCATION_RTOL` = 1e-8
+        of max|E|. Measured on the paper's track (sigma = 0 and 1/4, offsets
+        0 and +-3.3 m), the first choice leaves below 1e-9 of max|r| (8e-10
+        for ``k = -3..3`` at 20-80 m/s, whose edge rows are low frequencies
+        with large receptances; 3e-10 for ``k = -50..50``; 1e-10 at 10 m/s);
+        on other tracks up to 1e-7, which the doubling brings below 1e-8.
+    rtol : float
+        Tolerance (relative to `receptance_scale`) of the real-axis
+        quadrature around ``omega = 0`` (hysteretic damping only).
+    return_info : bool
+        Also return a `ResidueInfo`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(offsets), len(rows), len(cols))`` [m/N].
+
+    Raises
+    ------
+    InputError
+        As `receptance_block`, and for a support other than `DiscreteSupport`.
+    """
+    spec = block_spec(track, speed, sigma, rows, cols, offsets)
+    block, info = evaluate_blocks([spec], extra_segments, rtol, return_info)[0]
+    return (block, info) if return_info else block
+
+
+def residue_blocks(
+    track: Track,
+    speed: float,
+    sigmas: ArrayLike,
+    rows: ArrayLike,
+    cols: ArrayLike | None = None,
+    offsets: ArrayLike = (0.0,),
+    *,
+    extra_segments: int | None = None,
+    rtol: float = 1e-10,
+) -> list[np.ndarray]:
+    """`residue_block` for several ``sigma`` at once (same rows, columns, offsets).
+
+    The Floquet poles of every block are found by one Newton iteration over
+    all their seeds, which removes most of the per-block overhead of a sweep.
+
+    Parameters
+    ----------
+    track, speed, rows, cols, offsets, extra_segments, rtol
+        As `residue_block`.
+    sigmas : array_like of float
+        Fractional frequencies, each ``0 <= sigma < 1``.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        The blocks, in the order of `sigmas`.
+    """
+    specs = [block_spec(track, speed, sigma, rows, cols, offsets)
+             for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float))]
+    return [block for block, _ in evaluate_blocks(specs, extra_segments, rtol, False)]
 
 
 def quasi_receptance_block(
@@ -497,16 +320,12 @@ def quasi_receptance_blocks(
     method: str = "auto",
 ) -> list[np.ndarray]:
     """`quasi_receptance_block` for several ``sigma`` (the residue method evaluates them together)."""
-    from ..components.track import DiscreteSupport
-
     if method not in ("auto", "residues", "quadrature"):
         raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
     if method == "auto":
         method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
     sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
     if method == "residues":
-        from ._residues import residue_blocks
-
         return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(rtol, 1e-10),
                               extra_segments=extra_segments)
     return [receptance_block(track, speed, sg, rows, cols, offsets, rtol=rtol,

@@ -1,0 +1,173 @@
+"""Sums of the residue method: pole and leg terms of each half plane as one matrix product.
+
+A *piece* is ``(u, weights, branch, h, kind)``: nodes ``u`` [rad/m] in half
+plane ``h`` (``+1`` upper, ``-1`` lower), with ``kind`` ``"pole"``
+(weights ``i h Res w``, including the orientation) or ``"leg"`` (quadrature
+weights of a vertical leg, divided by ``2 pi``). Per half plane, all nodes
+form one matrix of free-rail receptance columns ``Y[p, k] = H(u_p + k
+beta0, omega(u_p))`` [m^2/N], so the block of every offset ``d`` is ``E =
+(Y_r^T diag(coef exp(i u d))) Y_c`` with the index phases ``exp(i k beta0 d)``.
+See `fourail.receptance._residues` for the derivation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._beam import receptance
+from ._contour import real_contribution
+from ._floquet import Branch, Problem
+from ._kernel import BlockSpec
+
+__all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum"]
+
+
+def residues(pr: Problem, br: Branch, up: np.ndarray) -> np.ndarray:
+    """``Res_{u_p} w`` with ``w = -(N/L)(C1 - C)(C2 - C)/P`` at the poles `up` [rad/m]."""
+    _, dP, dd, N = pr.dP_du(br, up, parts=True)
+    return -(N / pr.L) * dd / dP
+
+
+def _columns(pr: Problem, br: Branch, u: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``H(u + k beta0, omega(u))`` for every node (rows) and index ``k`` (columns)."""
+    om = pr.omega(u)
+    bp = br.beam(om[:, None])
+    with np.errstate(all="ignore"):
+        return receptance(bp, u[:, None] + index[None, :] * pr.b0)
+
+
+def _w(pr: Problem, br: Branch, u: np.ndarray) -> np.ndarray:
+    """``w = -kappa/(1 + kappa S)`` at complex `u` (the leg nodes)."""
+    om = pr.omega(u)
+    with np.errstate(all="ignore"):
+        C = np.cos(u * pr.L)
+        A1, A2, C1, C2 = br.lattice(om)
+        S = A1 / (C1 - C) + A2 / (C2 - C)
+    N, Ds = br.support(om)
+    kappa = N / (Ds * pr.L)
+    # far from the real axis cos uL overflows and S vanishes exponentially
+    S = np.where(np.abs(np.imag(u)) * pr.L > 600.0, 0.0, S)
+    return -kappa / (1.0 + kappa * S)
+
+
+@dataclass(frozen=True, eq=False)
+class HalfPlane:
+    """The nodes of one half plane: ``u``, columns ``Y``, pole/leg weights and free-term weights."""
+
+    u: np.ndarray
+    Y: np.ndarray
+    wpole: np.ndarray
+    wfree: np.ndarray
+    has_free: bool
+
+
+def half_planes(pr: Problem, spec: BlockSpec, pieces: list, needed: list, u_lo: float, u_hi: float):
+    """`HalfPlane` (or None) per needed half plane, and the outermost-zone term bounds.
+
+    The truncation estimate uses the poles of the outermost zone on either
+    side, each term bounded by ``|w| max_k |y_k| max_m |y_m|`` (``|exp(i u
+    d)| <= 1`` in its closing half plane); the caller multiplies by the
+    number of zones.
+
+    Returns
+    -------
+    (dict, list of float)
+    """
+    b0 = pr.b0
+    halves = {}
+    tail_terms = []
+    for h in needed:
+        sel = [p for p in pieces if p[3] == h and p[0].size]
+        if not sel:
+            halves[h] = None
+            continue
+        u = np.concatenate([p[0] for p in sel])
+        Y = np.concatenate([_columns(pr, p[2], p[0], spec.index) for p in sel])
+        # pole terms: wts; leg terms: wts * w (and the free-rail term wts on the diagonal)
+        wpole = np.concatenate([p[1] * _w(pr, p[2], p[0]) if p[4] == "leg" else p[1] for p in sel])
+        wfree = np.concatenate([p[1] if p[4] == "leg" else np.zeros(p[0].size, complex) for p in sel])
+        halves[h] = HalfPlane(u, Y, wpole, wfree, bool(np.any(wfree != 0)))
+        pole = np.concatenate([np.full(p[0].size, p[4] == "pole") for p in sel])
+        outer = pole & ((u.real < u_lo + b0) | (u.real >= u_hi - b0))
+        if np.any(outer):
+            Yo = np.abs(Y[outer])
+            tail_terms.append(float(np.sum(np.abs(wpole[outer]) * Yo[:, spec.ri].max(axis=1)
+                                           * Yo[:, spec.ci].max(axis=1))))
+    return halves, tail_terms
+
+
+@dataclass(frozen=True, eq=False)
+class RowMirror:
+    """Rows assembled (`calc`) and, if `active`, how the others follow by conjugation."""
+
+    active: bool
+    calc: np.ndarray
+    shift_k: int
+
+
+def row_mirror(spec: BlockSpec) -> RowMirror:
+    """Which rows must be assembled.
+
+    Reality (hysteretic and viscous damping): ``r_mu(-Omega; d) = conj
+    r_{-mu}(Omega; d)``, so for ``sigma`` = 0 or 1/2 row ``k' = -k - 2
+    sigma`` is the conjugate mirror of row ``k``: only rows with ``k >= k'``
+    are assembled when both index sets are closed under the map.
+    """
+    rows, cols, sigma = spec.rows, spec.cols, spec.sigma
+    shift_k = int(round(2.0 * sigma))
+    real_time = spec.track.damping.kind in ("hysteretic", "viscous") and sigma in (0.0, 0.5)
+    active = bool(real_time and np.all(np.isin(-rows - shift_k, rows)) and np.all(np.isin(-cols - shift_k, cols)))
+    calc = rows >= -rows - shift_k if active else np.ones(rows.size, bool)
+    return RowMirror(active, calc, shift_k)
+
+
+def _assemble(spec: BlockSpec, half: HalfPlane | None, real, mirror: RowMirror, ds: np.ndarray) -> np.ndarray:
+    """Rows `mirror.calc` of the blocks of offsets `ds` (all closed in the half plane of `half`)."""
+    b0, index, cols, ci = spec.track.beta0, spec.index, spec.cols, spec.ci
+    rc, ric = spec.rows[mirror.calc], spec.ri[mirror.calc]
+    E = np.zeros((ds.size, rc.size, cols.size), dtype=complex)
+    rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
+    if half is not None:
+        u, Y = half.u, half.Y
+        nu = np.exp(1j * ds[:, None] * u[None, :])  # exp(i u d), (D, P)
+        left = (half.wpole[None, :] * nu)[:, None, :] * Y[:, ric].T[None]  # (D, R, P)
+        E += (left.reshape(-1, u.size) @ Y[:, ci]).reshape(E.shape)
+        E *= rho[:, ric][:, :, None]
+        if half.has_free:
+            free = ((half.wfree[None, :] * nu) @ Y) * rho  # (D, n_index)
+            ii, jj = np.nonzero(rc[:, None] == cols[None, :])
+            E[:, ii, jj] += free[:, ci[jj]]
+    if real is not None:
+        E += real_contribution(real, index, rc, cols, ric, ci, b0, ds)
+    return E
+
+
+def block_sum(spec: BlockSpec, half: HalfPlane | None, real, mirror: RowMirror, ds: np.ndarray) -> np.ndarray:
+    """The full ``(len(ds), rows, cols)`` block [m/N] of offsets `ds` closed in one half plane.
+
+    Parameters
+    ----------
+    spec : BlockSpec
+    half : HalfPlane or None
+        The pole and leg nodes of the closing half plane.
+    real : tuple or None
+        The real-axis part (`_contour.real_parts` entry), hysteretic damping.
+    mirror : RowMirror
+    ds : numpy.ndarray
+        Offsets [m].
+    """
+    part = _assemble(spec, half, real, mirror, ds)
+    if not mirror.active:
+        return part
+    rows, cols, calc, shift_k = spec.rows, spec.cols, mirror.calc, mirror.shift_k
+    rc = rows[calc]
+    out = np.empty((ds.size, rows.size, cols.size), dtype=complex)
+    out[:, calc] = part
+    pos_r = np.searchsorted(rc, -rows[~calc] - shift_k) if np.all(np.diff(rc) > 0) else \
+        np.array([int(np.nonzero(rc == v)[0][0]) for v in -rows[~calc] - shift_k])
+    order = np.argsort(cols)
+    pos_c = order[np.searchsorted(cols, -cols - shift_k, sorter=order)]
+    out[:, ~calc] = np.conj(part[:, pos_r][:, :, pos_c])
+    return out

@@ -1,0 +1,71 @@
+"""Transfer receptance of the infinite periodically supported rail (stationary harmonic load).
+
+The downward displacement at any position per unit downward harmonic load
+at any other position, from the exact bay machinery of
+`fourail.receptance._bay` (no wavenumber integral). Conventions as in
+`fourail.receptance.stationary`: ``omega`` in rad/s (any sign, including
+0), positions in m with ``x = 0`` on a sleeper, time factor
+``exp(+i omega t)``, displacement and load positive downwards.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..components.track import Track
+from ..validation import InputError
+from ._bay import BaySolver, check_omega, check_positions, response
+
+__all__ = ["transfer_receptance"]
+
+
+def transfer_receptance(
+    track: Track, omega: ArrayLike, x_response: ArrayLike, x_load: ArrayLike
+) -> np.ndarray:
+    """Transfer receptance of the infinite periodically supported rail.
+
+    Parameters
+    ----------
+    track : Track
+        Rail on discrete supports at ``x = j*L``.
+    omega : array_like
+        Radian frequencies [rad/s], scalar or 1-D, any sign, including 0.
+    x_response, x_load : array_like
+        Response and load positions [m] (any bay, negative allowed),
+        broadcast against each other to a 1-D array of pairs.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(len(omega), n_pairs)`` [m/N]: downward displacement
+        at ``x_response`` per unit downward harmonic force ``exp(i omega t)``
+        at ``x_load``.
+
+    Raises
+    ------
+    InputError
+        If a frequency or position is not finite, or the track is lossless
+        in a pass band (see the module notes).
+
+    Notes
+    -----
+    Solves the frequency-domain form of paper Eqs. (1a)-(1b) with the
+    discrete support forces exactly; see the module documentation for the
+    method.
+    """
+    w = check_omega(omega)
+    xr = check_positions("x_response", x_response)
+    xl = check_positions("x_load", x_load)
+    try:
+        xr, xl = np.broadcast_arrays(xr, xl)
+    except ValueError:
+        raise InputError(
+            f"x_response and x_load must broadcast together, got {xr.shape} and {xl.shape}"
+        ) from None
+    solver = BaySolver(track, w)
+    spacing = track.sleeper_spacing
+    out = np.empty((w.size, xr.size), dtype=complex)
+    for i, (a, b) in enumerate(zip(xr / spacing, xl / spacing)):
+        out[:, i] = response(solver, float(a), float(b))
+    return out * solver.beam.scale
