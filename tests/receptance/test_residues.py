@@ -282,3 +282,19 @@ def test_viscous_mirror_blocks_match_quadrature(speed, sigma):
     ref = receptance_block(track, speed, sigma, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
     E = residue_block(track, speed, sigma, IDX, IDX, OFFSETS)
     assert np.all(_rel_err(E, ref) < 2e-9)
+
+
+@pytest.mark.parametrize("kind", ["hysteretic", "constant", "viscous"])
+def test_branch_is_the_tracks_own_stiffness(kind):
+    """On the real axis a Floquet branch gives the track's moduli and support stiffness, N/D_s = k_s."""
+    from fourail.receptance._floquet import Branch
+
+    track = _track(kind)
+    for sign, om in ((1, np.array([3.0, 250.0, 6000.0])), (-1, np.array([-3.0, -250.0, -6000.0]))):
+        br = Branch(track, sign if kind == "hysteretic" else 0)
+        N, Ds = br.support(om)
+        np.testing.assert_allclose(N / Ds, track.support_stiffness(om), rtol=1e-14)
+        EI, GA = br.moduli(om)
+        EI_t, GA_t = track.rail_moduli(om)
+        np.testing.assert_allclose(np.broadcast_to(EI, om.shape), EI_t, rtol=1e-15)
+        np.testing.assert_allclose(np.broadcast_to(GA, om.shape), GA_t, rtol=1e-15)

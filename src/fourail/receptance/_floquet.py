@@ -364,7 +364,7 @@ def unique(u: np.ndarray, tol: float) -> np.ndarray:
 
 
 def unique_index(u: np.ndarray, tol: float, group: np.ndarray | None = None) -> np.ndarray:
-    """Indices into `u` of the points kept by `_unique` (merging only within a `group`)."""
+    """Indices into `u` of the points kept by `unique` (merging only within a `group`)."""
     order = np.argsort(u.real) if group is None else np.lexsort((u.real, group))
     if u.size < 2:
         return order
@@ -454,9 +454,29 @@ def count_zeros(track: Track, speed: float, sigma: float, u_lo: float, u_hi: flo
                 y_lo: float, y_hi: float, sign: int = 0, points: int = 4000) -> int:
     """Number of zeros of the entire dispersion function in a rectangle (argument principle).
 
-    The rectangle is ``u_lo <= Re u <= u_hi``, ``y_lo <= Im u <= y_hi``
-    [rad/m]; the phase of ``P`` is followed along its boundary with points
-    added where it changes by more than 0.3 rad between neighbours.
+    The phase of ``P`` is followed along the boundary with points added
+    where it changes by more than 0.3 rad between neighbours.
+
+    Parameters
+    ----------
+    track : Track
+    speed : float
+        Load speed [m/s].
+    sigma : float
+        Fractional frequency, ``omega(u) = sigma Omega0 - u c``.
+    u_lo, u_hi : float
+        Range of ``Re u`` [rad/m].
+    y_lo, y_hi : float
+        Range of ``Im u`` [rad/m].
+    sign : int
+        Hysteretic branch (``+1``/``-1``), ``0`` for the analytic kinds.
+    points : int
+        Initial points per side.
+
+    Returns
+    -------
+    int
+        Zeros inside the rectangle.
     """
     pr = Problem(track, speed, sigma)
     br = Branch(track, sign)

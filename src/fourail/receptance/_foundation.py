@@ -61,7 +61,18 @@ class RationalFoundation:
         object.__setattr__(self, "static_stiffness", k0)
 
     def __call__(self, omega: ArrayLike) -> np.ndarray:
-        """Complex ``k_f(omega)`` [N/m^2] at ``omega`` [rad/s]."""
+        """Complex foundation stiffness.
+
+        Parameters
+        ----------
+        omega : array_like
+            Radian frequency [rad/s] (complex allowed).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``k_f(omega)`` [N/m^2].
+        """
         omega = np.asarray(omega)
         return Polynomial(self.numerator)(omega) / Polynomial(self.denominator)(omega)
 

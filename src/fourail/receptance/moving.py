@@ -295,13 +295,40 @@ def quasi_receptance_block(
 ) -> np.ndarray:
     """The block of `receptance_block` by the best available method.
 
-    ``method``: ``"residues"`` (Floquet-pole residues,
-    `fourail.receptance._residues.residue_block`; pad/sleeper/ballast supports,
-    some 40 times faster and more accurate), ``"quadrature"``
-    (`receptance_block`; any support) or ``"auto"`` (residues where they
-    apply). ``extra_segments=None`` takes each method's default (24 for the
-    quadrature; ``max(20, ceil(500 m/s / c))`` for residues, doubled while
-    the estimated remainder exceeds 1e-8 of the block).
+    Parameters
+    ----------
+    track : Track
+    speed : float
+        Load speed ``c`` [m/s], below the critical speed.
+    sigma : float
+        Fractional frequency ``0 <= sigma < 1``: column ``j`` is at
+        ``Omega = (m_j + sigma) Omega0`` [rad/s].
+    rows, cols : array_like of int
+        Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``).
+    offsets : array_like of float
+        Offsets ``d`` [m] of the observation point ahead of the load.
+    rtol : float
+        Quadrature tolerance relative to `receptance_scale` (the residue
+        method uses at most 1e-10 for its real-axis part).
+    extra_segments : int, optional
+        None takes each method's default (24 for the quadrature; ``max(20,
+        ceil(500 m/s / c))`` for residues, doubled while the estimated
+        remainder exceeds 1e-8 of the block).
+    method : {"auto", "residues", "quadrature"}
+        ``"residues"`` (`residue_block`; pad/sleeper/ballast supports, some 40
+        times faster and more accurate), ``"quadrature"`` (`receptance_block`;
+        any support) or ``"auto"`` (residues where they apply).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(offsets), len(rows), len(cols))`` [m/N], as `receptance_block`.
+
+    Raises
+    ------
+    InputError
+        For an unknown `method`, a speed at or above the critical speed,
+        ``sigma`` outside ``[0, 1)`` or a non-finite offset.
     """
     return quasi_receptance_blocks(track, speed, [sigma], rows, cols, offsets, rtol=rtol,
                                    extra_segments=extra_segments, method=method)[0]
@@ -319,7 +346,25 @@ def quasi_receptance_blocks(
     extra_segments: int | None = None,
     method: str = "auto",
 ) -> list[np.ndarray]:
-    """`quasi_receptance_block` for several ``sigma`` (the residue method evaluates them together)."""
+    """`quasi_receptance_block` for several ``sigma`` (the residue method evaluates them together).
+
+    Parameters
+    ----------
+    track, speed, rows, cols, offsets, rtol, extra_segments, method
+        As `quasi_receptance_block`.
+    sigmas : array_like of float
+        Fractional frequencies, each ``0 <= sigma < 1``.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        One block per ``sigma``, in the order of `sigmas`.
+
+    Raises
+    ------
+    InputError
+        As `quasi_receptance_block`.
+    """
     if method not in ("auto", "residues", "quadrature"):
         raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
     if method == "auto":
