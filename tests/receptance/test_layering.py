@@ -2,7 +2,7 @@
 
 The two moving-load methods are tested against each other, so they must be
 independent: the reference quadrature (`_quadrature`) and the residue method
-(`_residues`, `_residue_sums`, `_contour`, `_floquet`) do not import each other,
+(`_residues`, `_residue_sums`, `_contour`, `_pole_search`, `_floquet`) do not import each other,
 and share only `_kernel`, `_gauss_kronrod` and `_beam`. Private modules never
 import a public module of the package (in particular not the dispatcher
 `moving`), and the package's imports form no cycle.
@@ -18,7 +18,7 @@ import fourail.receptance
 PACKAGE = Path(fourail.receptance.__file__).parent
 NAME = "fourail.receptance"
 REFERENCE = {"_quadrature"}
-FAST = {"_residues", "_residue_sums", "_contour", "_floquet"}
+FAST = {"_residues", "_residue_sums", "_contour", "_pole_search", "_floquet"}
 
 
 def _imports(path: Path) -> set[str]:

@@ -11,7 +11,7 @@ import pytest
 import fourail
 from fourail.receptance._beam import BeamProperties, receptance
 from fourail.receptance._kernel import free_rail_tail as _free_tail
-from fourail.receptance._floquet import count_zeros, floquet_poles
+from fourail.receptance._pole_search import count_zeros, floquet_poles
 from fourail.receptance.moving import receptance_block, residue_block
 
 OFFSETS = (0.0, 3.3, -3.3)
@@ -173,6 +173,7 @@ def test_slow_load_needs_more_zones(kind):
 def test_newton_steps_suffice(kind, speed, sigma):
     """The default number of Newton steps finds the same poles as many more steps."""
     from fourail.receptance import _floquet as R
+    from fourail.receptance._pole_search import newton
 
     track = _track(kind)
     pr = R.Problem(track, speed, sigma)
@@ -184,8 +185,8 @@ def test_newton_steps_suffice(kind, speed, sigma):
             seeds = pr.seeds(br, np.arange(-61, 62), half)
             n = seeds.size
             with np.errstate(all="ignore"):
-                a, _ = R.newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int))
-                b, _ = R.newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int),
+                a, _ = newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int))
+                b, _ = newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int),
                                  iters=30)
             inside = lambda r: r[(np.abs(r.real) < 60 * b0) & (r.imag * half > 1e-12)]  # noqa: E731
             a, b = inside(a), inside(b)

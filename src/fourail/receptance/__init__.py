@@ -18,13 +18,23 @@ Public modules:
 Private modules: `_bay` (stationary machinery); `_kernel` (block request,
 lattice integrand, free-rail tail) and `_gauss_kronrod` (the adaptive loop),
 shared by the two moving-load methods; `_quadrature` (reference method);
-`_floquet`, `_contour`, `_residue_sums`, `_residues` (residue method);
+`_floquet`, `_pole_search`, `_contour`, `_residue_sums`, `_residues`
+(residue method);
 `_beam` (free-rail wavenumber receptance and lattice sums); `_foundation`
 (Winkler foundation models).
 """
 
-from .continuous import critical_speed, winkler_moving_receptance, winkler_stationary_receptance
-from .moving import moving_receptance, quasi_receptance_block, quasi_receptance_blocks, receptance_scale
+from .continuous import (
+    critical_speed,
+    winkler_moving_receptance,
+    winkler_stationary_receptance,
+)
+from .moving import (
+    moving_receptance,
+    quasi_receptance_block,
+    quasi_receptance_blocks,
+    receptance_scale,
+)
 from .stationary import floquet_multipliers, stationary_receptance
 from .transfer import transfer_receptance
 

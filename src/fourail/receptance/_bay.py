@@ -104,6 +104,23 @@ def _support_stiffness(track: Track, omega: np.ndarray) -> np.ndarray:
 
 
 def beam_data(track: Track, omega: np.ndarray) -> _Beam:
+    """Non-dimensional beam data of the track at the frequencies `omega`.
+
+    Parameters
+    ----------
+    track : Track
+    omega : numpy.ndarray
+        Radian frequencies [rad/s], 1-D.
+
+    Returns
+    -------
+    _Beam
+
+    Raises
+    ------
+    InputError
+        If the support stiffness is not finite at some frequency.
+    """
     rail = track.rail
     spacing = track.sleeper_spacing
     ei0 = rail.bending_stiffness
@@ -181,7 +198,20 @@ def _double(k: np.ndarray) -> np.ndarray:
 
 
 def segment_stiffness(beam: _Beam, length: float) -> np.ndarray:
-    """Exact non-dimensional dynamic stiffness (n, 4, 4) of a segment of ``length`` (units of L)."""
+    """Exact non-dimensional dynamic stiffness (n, 4, 4) of a segment.
+
+    Parameters
+    ----------
+    beam : _Beam
+        From `beam_data`.
+    length : float
+        Segment length in units of ``L``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(n, 4, 4)``: end forces ``f = K u`` of the end displacements ``[w, psi]``.
+    """
     n = beam.omega.size
     out = np.empty((n, 4, 4), dtype=complex)
     need = beam.growth * length / _MAX_GROWTH
@@ -206,6 +236,25 @@ def solvents(k_bay: np.ndarray, support: np.ndarray, omega: np.ndarray) -> tuple
     ``A0 = K21``, ``A1 = K11 + K22 + S``, ``A2 = K12``; ``Y`` that of
     ``A2 + A1 Y + A0 Y^2 = 0``. Cyclic reduction (Bini and Meini) converges
     when no Floquet multiplier lies on the unit circle.
+
+    Parameters
+    ----------
+    k_bay : numpy.ndarray
+        Non-dimensional bay stiffness ``(n, 4, 4)``.
+    support : numpy.ndarray
+        Non-dimensional support stiffness ``k_s L^3 / EI0`` per frequency.
+    omega : numpy.ndarray
+        Radian frequencies [rad/s] (for the error message).
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        ``X`` and ``Y``, complex ``(n, 2, 2)``.
+
+    Raises
+    ------
+    InputError
+        If a Floquet multiplier lies on the unit circle (lossless pass band).
     """
     a0 = k_bay[:, 2:, :2].copy()
     a2 = k_bay[:, :2, 2:].copy()
@@ -261,6 +310,22 @@ def solvents(k_bay: np.ndarray, support: np.ndarray, omega: np.ndarray) -> tuple
 # input checks and responses
 # ---------------------------------------------------------------------------
 def check_omega(omega: ArrayLike) -> np.ndarray:
+    """Radian frequencies [rad/s] as a finite 1-D array.
+
+    Parameters
+    ----------
+    omega : array_like
+        Scalar or 1-D [rad/s].
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InputError
+        If not finite or not at most 1-D.
+    """
     w = check_finite_array("omega", omega)
     if w.ndim > 1:
         raise InputError(f"omega must be a scalar or 1-D array of rad/s, got shape {w.shape}")
@@ -268,6 +333,24 @@ def check_omega(omega: ArrayLike) -> np.ndarray:
 
 
 def check_positions(name: str, x: ArrayLike) -> np.ndarray:
+    """Positions [m] as a finite 1-D array.
+
+    Parameters
+    ----------
+    name : str
+        Field name for the error message.
+    x : array_like
+        Scalar or 1-D [m].
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InputError
+        If not finite or not at most 1-D.
+    """
     v = check_finite_array(name, x)
     if v.ndim > 1:
         raise InputError(f"{name} must be a scalar or 1-D array of m, got shape {v.shape}")
@@ -275,7 +358,14 @@ def check_positions(name: str, x: ArrayLike) -> np.ndarray:
 
 
 class BaySolver:
-    """Shared per-call data: beam, bay stiffness, solvents and segment cache."""
+    """Shared per-call data: beam, bay stiffness, solvents and segment cache.
+
+    Parameters
+    ----------
+    track : Track
+    omega : numpy.ndarray
+        Radian frequencies [rad/s], 1-D.
+    """
 
     def __init__(self, track: Track, omega: np.ndarray):
         self.beam = beam_data(track, omega)
@@ -290,13 +380,36 @@ class BaySolver:
         self.s[:, 0, 0] = self.beam.support
 
     def segment(self, length: float) -> np.ndarray:
+        """Non-dimensional stiffness of a segment of `length` (units of ``L``), cached.
+
+        Parameters
+        ----------
+        length : float
+            Segment length in units of ``L``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex ``(n, 4, 4)``.
+        """
         key = float(length)
         if key not in self._cache:
             self._cache[key] = segment_stiffness(self.beam, key)
         return self._cache[key]
 
     def load_nodes(self, xi0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Nodal displacements (n, 2) at x = 0, the load point, x = L for a unit load at ``xi0``."""
+        """Nodal displacements ``(n, 2)`` at x = 0, the load point and x = L for a unit load.
+
+        Parameters
+        ----------
+        xi0 : float
+            Load position in the bay, in units of ``L`` (``0 <= xi0 < 1``).
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            Non-dimensional ``[w, psi]`` at the three nodes.
+        """
         if xi0 not in self._loads:
             self._loads[xi0] = self._solve_load(xi0)
         return self._loads[xi0]
@@ -322,7 +435,20 @@ class BaySolver:
         return u[:, :2], u[:, 2:4], u[:, 4:]
 
     def interior(self, left: np.ndarray, right: np.ndarray, a: float, b: float) -> np.ndarray:
-        """Vertical displacement at distance ``a`` right of a node, ``b`` left of the next."""
+        """Vertical displacement at distance `a` right of a node, `b` left of the next.
+
+        Parameters
+        ----------
+        left, right : numpy.ndarray
+            Non-dimensional nodal displacements ``(n, 2)`` of the two nodes.
+        a, b : float
+            Distances in units of ``L``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Non-dimensional ``w`` per frequency.
+        """
         kc, kd = self.segment(a), self.segment(b)
         mat = kc[:, 2:, 2:] + kd[:, :2, :2]
         rhs = -(np.einsum("nij,nj->ni", kc[:, 2:, :2], left) + np.einsum("nij,nj->ni", kd[:, :2, 2:], right))
@@ -345,7 +471,19 @@ def _snap(xi: float) -> tuple[int, float]:
 
 
 def response(solver: BaySolver, xr: float, xl: float) -> np.ndarray:
-    """Non-dimensional w~ at ``xr`` for a unit load at ``xl`` (both in units of L)."""
+    """Non-dimensional ``w`` at `xr` for a unit load at `xl`.
+
+    Parameters
+    ----------
+    solver : BaySolver
+    xr, xl : float
+        Response and load positions in units of ``L``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, one value per frequency (times ``solver.beam.scale`` gives m/N).
+    """
     j0, xi0 = _snap(xl)
     shift = float(j0)
     u0, ua, u1 = solver.load_nodes(xi0)

@@ -69,7 +69,15 @@ class BeamProperties:
         self.L = track.sleeper_spacing
 
     def with_arrays(self, omega: np.ndarray, EI: np.ndarray, GA: np.ndarray) -> "BeamProperties":
-        """Copy with the same rail constants and other frequency arrays (e.g. reshaped or masked)."""
+        """Copy with the same rail constants and other frequency arrays (e.g. reshaped or masked).
+
+        Parameters
+        ----------
+        omega : numpy.ndarray
+            Radian frequency [rad/s].
+        EI, GA : numpy.ndarray
+            Complex ``E I`` [N m^2] and ``kappa A G`` [N] at `omega`.
+        """
         out = BeamProperties.__new__(BeamProperties)
         out.rhoA, out.rhoI, out.timoshenko, out.L = self.rhoA, self.rhoI, self.timoshenko, self.L
         out.omega, out.EI, out.GA = omega, EI, GA
@@ -77,7 +85,15 @@ class BeamProperties:
 
 
 def receptance(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
-    """Free-rail wavenumber receptance ``H = 1/D(beta, omega)`` [m^2/N] (one division)."""
+    """Free-rail wavenumber receptance ``H = 1/D(beta, omega)`` [m^2/N] (one division).
+
+    Parameters
+    ----------
+    bp : BeamProperties
+        Rail constants and complex moduli at ``omega``.
+    beta : numpy.ndarray
+        Wavenumber [rad/m], broadcast against ``bp.omega``.
+    """
     w2 = bp.omega**2
     b2 = beta * beta
     if not bp.timoshenko:
@@ -91,7 +107,12 @@ def receptance(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
 def dynamic_stiffness(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
     """Free-rail dynamic stiffness ``D(beta, omega)`` [N/m^2].
 
-    ``beta`` [rad/m] broadcasts against ``bp.omega``.
+    Parameters
+    ----------
+    bp : BeamProperties
+        Rail constants and complex moduli at ``omega``.
+    beta : numpy.ndarray
+        Wavenumber [rad/m], broadcast against ``bp.omega``.
     """
     w2 = bp.omega**2
     b2 = beta * beta
@@ -243,6 +264,13 @@ def lattice_sum_without_home(bp: BeamProperties, q: np.ndarray) -> np.ndarray:
     Evaluated without subtracting the (possibly singular) ``n = 0`` term, so it
     stays accurate as ``q -> 0`` and ``omega -> 0`` together (the moving
     static load).
+
+    Parameters
+    ----------
+    bp : BeamProperties
+        Rail constants and complex moduli at ``omega``.
+    q : numpy.ndarray
+        Wavenumber [rad/m], broadcast against ``bp.omega``.
     """
     q = np.asarray(q, dtype=float)
     out = np.empty(q.shape, dtype=complex)

@@ -53,6 +53,25 @@ def legs(pr: Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
     panel edges at ``t_p -+ d 2^j`` (``j >= -2``), so that no panel is wider
     than its distance to the pole: with strongly damped supports the zeros
     near the sleeper resonance can lie next to the leg well off the axis.
+
+    Parameters
+    ----------
+    pr : Problem
+    u0 : float
+        Abscissa of the leg [rad/m].
+    direction : int
+        ``+1`` (upwards) or ``-1`` (downwards).
+    t_max : float
+        End of the panelled part [rad/m]; beyond it a mapped tail.
+    nodes : int
+        Gauss-Legendre nodes per panel.
+    poles : numpy.ndarray, optional
+        Poles of the integrand in the leg's half plane [rad/m].
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        Complex nodes [rad/m] and weights.
     """
     x, wg = _gauss_legendre(nodes)
     edges = [np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])]
@@ -97,6 +116,18 @@ def free_poles(pr: Problem, br: Branch, ks: np.ndarray) -> np.ndarray:
     Roots of the numerator polynomial of ``D(beta, omega)`` with ``beta = u +
     k beta0`` and ``omega = sigma Omega0 - u c`` (coefficients in ascending
     powers of ``u``), all indices at once as eigenvalues of companion matrices.
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    ks : numpy.ndarray of int
+        Lattice indices.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex poles [rad/m] of all indices.
     """
     ks = np.asarray(ks, dtype=float)
     if ks.size == 0:
@@ -143,6 +174,24 @@ def leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
     `candidates` equally spaced values, the one nearest to the jump
     (`jump_side`: ``"lo"`` or ``"hi"`` end) with clearance at least
     `clearance` [rad/m] (or 0.9 of the best available) is taken.
+
+    Parameters
+    ----------
+    poles : numpy.ndarray
+        Complex poles to keep clear of [rad/m].
+    lo, hi : float
+        Admissible range [rad/m].
+    jump_side : {"lo", "hi"}
+        The end of the range next to the jump at ``omega = 0``.
+    clearance : float
+        Wanted clearance [rad/m].
+    candidates : int
+        Equally spaced candidate positions.
+
+    Returns
+    -------
+    float
+        [rad/m].
     """
     xs = np.linspace(lo, hi, candidates)
     if jump_side == "hi":
@@ -225,10 +274,21 @@ def real_parts(track, speed: float, index: np.ndarray, rtol: float, jobs) -> lis
 def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
     """Real-axis part over the segments around ``omega = 0``, at the offsets `ds` [m].
 
-    `real` is one entry of `real_parts`; `index`, `rows`, `cols`, `ri`, `ci`
-    as in `_kernel.BlockSpec` (`rows` may be a subset of the block's rows),
-    `b0` the lattice wavenumber [rad/m]. Returns the complex ``(len(ds),
-    len(rows), len(cols))`` contribution [m/N].
+    Parameters
+    ----------
+    real : tuple
+        One entry of `real_parts`.
+    index, rows, cols, ri, ci : numpy.ndarray of int
+        As in `_kernel.BlockSpec` (`rows`, `ri` may be a subset of the block's rows).
+    b0 : float
+        Lattice wavenumber [rad/m].
+    ds : numpy.ndarray
+        Offsets [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(ds), len(rows), len(cols))`` contribution [m/N].
     """
     q, s, wt, X, A, (uh, fh, dh) = real
     D = ds.size

@@ -13,25 +13,10 @@ receptance in partial fractions, ``kappa = N/(L D_s)`` the support stiffness
 per bay; units rad/m for ``u``, see the `residues` docstring for the
 derivation).
 
-*Finding them.* For a fixed frequency ``P = 0`` is a quadratic in ``C``; its
-two roots at two frequencies per zone give seeds ``u = +-arccos(C)/L + n
-beta0`` (only the sign in the wanted half plane when one closure is
-needed), and extra seeds are placed around the poles of ``kappa``
-(``D_s(omega) = 0``, the sleeper resonance), where ``1 + kappa S`` has zeros
-that the stationary dispersion relation alone misses (rings, and the roots
-of the quadratic at complex frequencies, for heavily damped supports), and
-at the moving-load poles of the equivalent continuously supported rail near
-``omega = 0`` (high speeds, soft supports). Every seed is refined
-by a quasi-Newton iteration on ``P`` and duplicates are merged; the seeds of
-several blocks (values of ``sigma``) and of both hysteretic branches are
-iterated together (`find_pole_sets`). `count_zeros` counts the zeros of
-``P`` in a rectangle by the argument principle, so that a missed pole can be
-detected (tests).
+The search for the zeros is in `fourail.receptance._pole_search`.
 """
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 
@@ -39,9 +24,7 @@ from ..components.track import DiscreteSupport, Track
 from ..validation import InputError
 from ._beam import BeamProperties
 
-__all__ = ["Branch", "Problem", "floquet_poles", "count_zeros", "find_pole_sets", "newton", "unique"]
-
-_TWO_PI = 2.0 * math.pi
+__all__ = ["Branch", "Problem"]
 
 
 class Branch:
@@ -83,24 +66,52 @@ class Branch:
             self._fixed = tuple(complex(v) for v in fixed) if at.ndim == 0 else fixed
 
     def with_sign(self, sign) -> "Branch":
-        """The same track on the branch(es) `sign` (a value or one per point; hysteretic only)."""
+        """The same track on other hysteretic branch(es) (other kinds: this branch).
+
+        Parameters
+        ----------
+        sign : int or numpy.ndarray
+            ``+1``/``-1``, one value or one per point.
+
+        Returns
+        -------
+        Branch
+        """
         return Branch(self.track, sign) if self.kind == "hysteretic" else self
 
     def moduli(self, om):
-        """Complex ``(E I, kappa A G)`` [N m^2, N] on the branch at ``om`` [rad/s]."""
+        """Complex ``(E I, kappa A G)`` [N m^2, N] on the branch.
+
+        Parameters
+        ----------
+        om : array_like
+            Radian frequency [rad/s] (complex allowed).
+        """
         if self._fixed is None:
             return self.track.rail_moduli(om)
         return self._fixed[0], self._fixed[1]
 
     def springs(self, om):
-        """Complex pad and ballast stiffnesses ``(k_P, k_B)`` [N/m] on the branch at ``om``."""
+        """Complex pad and ballast stiffnesses ``(k_P, k_B)`` [N/m] on the branch.
+
+        Parameters
+        ----------
+        om : array_like
+            Radian frequency [rad/s] (complex allowed).
+        """
         if self._fixed is None:
             sup = self.track.support
             return sup.pad.dynamic(om, self.track.damping), sup.ballast.dynamic(om, self.track.damping)
         return self._fixed[2], self._fixed[3]
 
     def beam(self, om) -> BeamProperties:
-        """`BeamProperties` of the branch at ``om`` [rad/s] (any shape, complex allowed)."""
+        """`BeamProperties` of the branch (any shape, complex ``omega`` allowed).
+
+        Parameters
+        ----------
+        om : array_like
+            Radian frequency [rad/s] (complex allowed).
+        """
         bp = BeamProperties.__new__(BeamProperties)
         bp.rhoA, bp.rhoI, bp.timoshenko, bp.L = self.rhoA, self.rhoI, self.timoshenko, self.L
         bp.omega = om
@@ -108,7 +119,13 @@ class Branch:
         return bp
 
     def support(self, om):
-        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m]: the pad and ballast-plus-sleeper in series."""
+        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m]: pad and ballast-plus-sleeper in series.
+
+        Parameters
+        ----------
+        om : array_like
+            Radian frequency [rad/s] (complex allowed).
+        """
         kp, kb = self.springs(om)
         kb = kb - self.ms * om * om
         return kp * kb, kp + kb
@@ -133,6 +150,11 @@ class Branch:
         coefficients of ``H`` in ``beta^2``, ``C_i = cos b_i L`` and ``A_i =
         c_i (L / 2 b_i) sin b_i L``. Written with few array operations: it is
         the inner loop of the pole search.
+
+        Parameters
+        ----------
+        om : array_like
+            Radian frequency [rad/s] (complex allowed).
         """
         w2 = om * om
         EI, GA = self.moduli(om)
@@ -164,7 +186,17 @@ class Branch:
         return A1, A2, 0.5 * (e1 + i1), 0.5 * (e2 + i2)
 
     def dispersion(self, om, C, parts: bool = False):
-        """Entire dispersion function ``P(C, omega)`` and ``dP/dC`` (and ``C1 - C``, ``C2 - C``, ``N``)."""
+        """Entire dispersion function ``P(C, omega)`` and ``dP/dC``.
+
+        Parameters
+        ----------
+        om : array_like
+            Radian frequency [rad/s] (complex allowed).
+        C : array_like
+            ``cos uL``.
+        parts : bool
+            Also return ``C1 - C``, ``C2 - C`` and ``N``.
+        """
         A1, A2, C1, C2 = self.lattice(om)
         N, Ds = self.support(om)
         NL = N / self.L
@@ -176,7 +208,13 @@ class Branch:
         return P, dP
 
     def quadratic_roots(self, om):
-        """The two roots ``C`` of ``P(C, omega) = 0`` at fixed ``omega``."""
+        """The two roots ``C`` of ``P(C, omega) = 0`` at fixed ``omega``.
+
+        Parameters
+        ----------
+        om : array_like
+            Radian frequency [rad/s] (complex allowed).
+        """
         A1, A2, C1, C2 = self.lattice(om)
         N, Ds = self.support(om)
         NL = N / self.L
@@ -200,10 +238,24 @@ class Problem:
         self.hysteretic = track.damping.kind == "hysteretic"
 
     def omega(self, u):
+        """``omega(u) = sigma Omega0 - u c`` [rad/s].
+
+        Parameters
+        ----------
+        u : array_like
+            Wavenumbers [rad/m] (complex allowed).
+        """
         return self.sigma * self.W0 - u * self.c
 
     def P(self, br: Branch, u):
-        """The entire dispersion function ``P`` at complex ``u`` [rad/m]."""
+        """The entire dispersion function ``P``.
+
+        Parameters
+        ----------
+        br : Branch
+        u : array_like
+            Complex wavenumbers [rad/m].
+        """
         return br.dispersion(self.omega(u), np.cos(u * self.L))[0]
 
     def dP_du(self, br: Branch, u, radius: float = 0.5, points: int = 4, parts: bool = False):
@@ -213,6 +265,18 @@ class Problem:
         2e-12 (measured against twelve points, paper track, 20-80 m/s).
         Returns ``(P, P')``, with `parts` also ``(C1 - C)(C2 - C)`` and ``N``
         at `u` (for the residues).
+
+        Parameters
+        ----------
+        br : Branch
+        u : array_like
+            Complex wavenumbers [rad/m].
+        radius : float
+            Radius of the circle in ``omega`` [rad/s].
+        points : int
+            Points on the circle.
+        parts : bool
+            Also return the residue factors.
         """
         om = self.omega(u)
         C = np.cos(u * self.L)
@@ -238,6 +302,14 @@ class Problem:
         continuously supported Euler-Bernoulli rail with rings around them
         (near ``omega = 0``, where at high speed or on soft supports ``P`` has
         zeros that neither the stationary branches nor the rings reach).
+
+        Parameters
+        ----------
+        br : Branch
+        zones : numpy.ndarray of int
+            Zones ``n`` (``u`` near ``n beta0``).
+        half : int
+            ``+1``/``-1``: seeds for that half plane only; ``0``: both.
         """
         b0, L = self.b0, self.L
         lo, hi = (zones.min() - 0.5) * b0, (zones.max() + 0.5) * b0
@@ -289,209 +361,3 @@ class Problem:
         sup = self.track.support
         kp, kb = sup.pad.stiffness, sup.ballast.stiffness
         return kp * kb / (kp + kb)
-
-
-def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
-    """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
-
-    All seeds share the track and speed of `pr` and the damping kind of `br`;
-    ``sigma`` (fractional frequency, ``omega = sigma Omega0 - u c``) and
-    ``sign`` (hysteretic branch) are per seed, so the poles of several blocks
-    and both branches are found by one set of array operations per step.
-    Duplicates are merged within each ``group``. Returns ``(roots, groups)``.
-
-    Seeds still moving after `iters` steps are dropped: on the paper's
-    track every root inside the range is reached within 12 steps by some
-    seed, and the later arrivals are duplicates or lie outside the range
-    (measured: the same 400 pole sets with 12 and with 30 steps for all
-    damping kinds, both beam theories, 10-150 m/s, five values of sigma and
-    both half planes; the tests repeat part of this and the
-    argument-principle count checks that nothing is missed).
-
-    ``dP/du = -L sin(uL) dP/dC - c dP/domega``: ``dP/dC`` is exact at every
-    step, ``dP/domega`` (a forward difference) is refreshed on the first
-    three steps and every third step after (a quasi-Newton iteration).
-    """
-    u = np.asarray(u, dtype=complex)
-    # state, one column per seed: u, dP/domega, sigma, branch sign, group
-    st = np.empty((5, u.size), dtype=complex)
-    st[0], st[2], st[3], st[4] = u, sigma, sign, group
-    b0, L, c, W0 = pr.b0, pr.L, pr.c, pr.W0
-    iL, cap = 1j * L, 0.25 * b0
-    converged = []
-    for it in range(iters):
-        n = st.shape[1]
-        if n == 0:
-            break
-        u = st[0]
-        sg, sn = st[2].real, st[3].real
-        om = sg * W0 - u * c
-        e = np.exp(iL * u)
-        ei = 1.0 / e
-        C, Sn = 0.5 * (e + ei), -0.5j * (e - ei)
-        if it < 3 or it % 3 == 0:
-            # P at omega and omega + h in one evaluation (forward difference in omega)
-            h = 1e-7 * (1.0 + np.abs(om))
-            PP, dd = br.with_sign(np.concatenate([sn, sn])).dispersion(np.concatenate([om, om + h]),
-                                                                       np.concatenate([C, C]))
-            P, dPdC = PP[:n], dd[:n]
-            st[1] = (PP[n:] - P) / h
-        else:
-            P, dPdC = br.with_sign(sn).dispersion(om, C)
-        step = P / (dPdC * (-L * Sn) - c * st[1])
-        a = np.abs(step)
-        finite = np.isfinite(a)
-        if not finite.all():
-            st, step, a = st[:, finite], step[finite], a[finite]
-        big = a > cap
-        if big.any():
-            step = np.where(big, step * (cap / np.where(big, a, 1.0)), step)
-        st[0] -= step
-        done = a < 1e-12 * (1.0 + np.abs(st[0]))
-        converged.append(st[:, done][[0, 4]])
-        st = st[:, ~done]
-        if it in (1, 4, 9):
-            st = st[:, unique_index(st[0], 1e-6 * b0, st[4].real.astype(int))]
-    res = np.concatenate(converged, axis=1)
-    roots, groups = res[0], res[1].real.astype(int)
-    keep = unique_index(roots, 1e-7 * b0, groups)
-    return roots[keep], groups[keep]
-
-
-def unique(u: np.ndarray, tol: float) -> np.ndarray:
-    """`u` with points closer than `tol` to an earlier one removed (sorted by real part)."""
-    return u[unique_index(u, tol)]
-
-
-def unique_index(u: np.ndarray, tol: float, group: np.ndarray | None = None) -> np.ndarray:
-    """Indices into `u` of the points kept by `unique` (merging only within a `group`)."""
-    order = np.argsort(u.real) if group is None else np.lexsort((u.real, group))
-    if u.size < 2:
-        return order
-    u = u[order]
-    g = None if group is None else group[order]
-    keep = np.ones(u.size, bool)
-    # compare with the next few neighbours in the (group, real part) order
-    for shift in range(1, 9):
-        if shift >= u.size:
-            break
-        near = np.abs(u[shift:] - u[:-shift]) < tol
-        close_re = np.abs(u[shift:].real - u[:-shift].real) < tol
-        if g is not None:
-            same = g[shift:] == g[:-shift]
-            near &= same
-            close_re &= same
-        keep[shift:][near & keep[:-shift]] = False
-        if not np.any(close_re):
-            break
-    return order[keep]
-
-
-def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float, float],
-                  sign: int = 0, half: int = 0) -> np.ndarray:
-    """Zeros of ``1 + kappa S`` (Floquet poles) with ``Re u`` in `u_range` [rad/m].
-
-    Parameters
-    ----------
-    track : Track
-    speed : float
-        Load speed [m/s].
-    sigma : float
-        Fractional frequency, ``omega(u) = sigma Omega0 - u c``.
-    u_range : (float, float)
-        Range of ``Re u`` [rad/m].
-    sign : int
-        ``+1``/``-1``: the hysteretic loss sign continued analytically; ``0``
-        for constant and viscous damping.
-    half : int
-        ``+1`` or ``-1``: search only the upper or lower half plane (what one
-        closure needs); ``0``: both.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex poles, sorted by real part.
-    """
-    pr = Problem(track, speed, sigma)
-    br = Branch(track, sign)
-    return find_pole_sets([(pr, br, u_range, half)])[0]
-
-
-def find_pole_sets(requests) -> list[np.ndarray]:
-    """Poles for several ``(problem, branch, u_range, half)`` requests by one Newton iteration.
-
-    The requests share the track and speed (their ``sigma`` and hysteretic
-    branch may differ); the seeds of all are refined together, which costs one
-    set of array operations per step instead of one per request.
-    """
-    if not requests:
-        return []
-    pr0, br0 = requests[0][0], requests[0][1]
-    b0 = pr0.b0
-    seeds, sig, sgn, grp = [], [], [], []
-    for g, (pr, br, rng, hh) in enumerate(requests):
-        zones = np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
-        with np.errstate(all="ignore"):
-            seeds.append(pr.seeds(br, zones, hh))
-        n = seeds[-1].size
-        sig.append(np.full(n, pr.sigma))
-        sgn.append(np.full(n, float(br.sign)))
-        grp.append(np.full(n, g))
-    with np.errstate(all="ignore"):
-        roots, groups = newton(pr0, br0, np.concatenate(seeds), np.concatenate(sig),
-                                np.concatenate(sgn), np.concatenate(grp))
-    out = []
-    for g, (pr, br, rng, hh) in enumerate(requests):
-        sel = (groups == g) & (np.abs(roots.imag) > 1e-12) & (roots.real >= rng[0]) & (roots.real < rng[1])
-        if hh:
-            sel &= roots.imag * hh > 0
-        r = roots[sel]
-        out.append(r[np.argsort(r.real)])
-    return out
-
-
-def count_zeros(track: Track, speed: float, sigma: float, u_lo: float, u_hi: float,
-                y_lo: float, y_hi: float, sign: int = 0, points: int = 4000) -> int:
-    """Number of zeros of the entire dispersion function in a rectangle (argument principle).
-
-    The phase of ``P`` is followed along the boundary with points added
-    where it changes by more than 0.3 rad between neighbours.
-
-    Parameters
-    ----------
-    track : Track
-    speed : float
-        Load speed [m/s].
-    sigma : float
-        Fractional frequency, ``omega(u) = sigma Omega0 - u c``.
-    u_lo, u_hi : float
-        Range of ``Re u`` [rad/m].
-    y_lo, y_hi : float
-        Range of ``Im u`` [rad/m].
-    sign : int
-        Hysteretic branch (``+1``/``-1``), ``0`` for the analytic kinds.
-    points : int
-        Initial points per side.
-
-    Returns
-    -------
-    int
-        Zeros inside the rectangle.
-    """
-    pr = Problem(track, speed, sigma)
-    br = Branch(track, sign)
-    corners = [complex(u_lo, y_lo), complex(u_hi, y_lo), complex(u_hi, y_hi), complex(u_lo, y_hi)]
-    total = 0.0
-    for a, b in zip(corners, corners[1:] + corners[:1]):
-        t = np.linspace(0.0, 1.0, points)
-        for _ in range(30):
-            z = a + (b - a) * t
-            with np.errstate(all="ignore"):
-                ph = np.angle(pr.P(br, z))
-            dph = np.angle(np.exp(1j * np.diff(ph)))
-            bad = np.abs(dph) > 0.3
-            if not np.any(bad):
-                break
-            t = np.sort(np.concatenate([t, 0.5 * (t[:-1][bad] + t[1:][bad])]))
-        total += float(np.sum(dph))
-    return int(round(total / _TWO_PI))

@@ -21,7 +21,12 @@ from numpy.typing import ArrayLike
 from ..arrays import sorted_unique
 from ..components.track import Track
 from ..validation import InputError, check_finite_array
-from ._beam import BeamProperties, dynamic_stiffness, lattice_sum_without_home, receptance
+from ._beam import (
+    BeamProperties,
+    dynamic_stiffness,
+    lattice_sum_without_home,
+    receptance,
+)
 
 __all__ = ["BlockSpec", "receptance_scale", "lattice_integrand", "indicator", "pole_window", "free_rail_tail"]
 

@@ -18,7 +18,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._gauss_kronrod import AdaptiveResult, adaptive_gauss_kronrod
-from ._kernel import BlockSpec, free_rail_tail, indicator, lattice_integrand, pole_window, receptance_scale
+from ._kernel import (
+    BlockSpec,
+    free_rail_tail,
+    indicator,
+    lattice_integrand,
+    pole_window,
+    receptance_scale,
+)
 
 __all__ = ["QuadratureInfo", "quadrature_block"]
 

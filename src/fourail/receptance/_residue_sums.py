@@ -25,7 +25,20 @@ __all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "b
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray) -> np.ndarray:
-    """``Res_{u_p} w`` with ``w = -(N/L)(C1 - C)(C2 - C)/P`` at the poles `up` [rad/m]."""
+    """``Res_{u_p} w`` with ``w = -(N/L)(C1 - C)(C2 - C)/P``.
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    up : numpy.ndarray
+        Floquet poles [rad/m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex residues [rad/m].
+    """
     _, dP, dd, N = pr.dP_du(br, up, parts=True)
     return -(N / pr.L) * dd / dP
 
@@ -71,6 +84,17 @@ def half_planes(pr: Problem, spec: BlockSpec, pieces: list, needed: list, u_lo: 
     d)| <= 1`` in its closing half plane); the caller multiplies by the
     number of zones.
 
+    Parameters
+    ----------
+    pr : Problem
+    spec : BlockSpec
+    pieces : list of tuple
+        Pole and leg pieces (see the module docstring).
+    needed : list of int
+        Half planes needed (``+1``, ``-1``).
+    u_lo, u_hi : float
+        Range of ``Re u`` of the residue sum [rad/m].
+
     Returns
     -------
     (dict, list of float)
@@ -114,6 +138,14 @@ def row_mirror(spec: BlockSpec) -> RowMirror:
     r_{-mu}(Omega; d)``, so for ``sigma`` = 0 or 1/2 row ``k' = -k - 2
     sigma`` is the conjugate mirror of row ``k``: only rows with ``k >= k'``
     are assembled when both index sets are closed under the map.
+
+    Parameters
+    ----------
+    spec : BlockSpec
+
+    Returns
+    -------
+    RowMirror
     """
     rows, cols, sigma = spec.rows, spec.cols, spec.sigma
     shift_k = int(round(2.0 * sigma))

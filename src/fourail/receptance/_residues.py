@@ -100,7 +100,7 @@ block therefore estimates its remainder as ``E`` times a bound of the terms of
 the outermost zone (measured 3 to 30 times the actual remainder) and is
 evaluated again with twice the zones while the estimate exceeds 1e-8.
 
-*Finding the poles* (`fourail.receptance._floquet`): Newton's method on
+*Finding the poles* (`fourail.receptance._floquet`, `_pole_search`): Newton's method on
 ``P`` from seeds on the stationary dispersion relation and around the
 sleeper-resonance poles of ``kappa``, the seeds of every block of a sweep
 and of both hysteretic branches in one iteration. The residue is
@@ -124,8 +124,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._contour import free_poles, leg_position, legs, real_parts
-from ._floquet import Branch, Problem, count_zeros, find_pole_sets, floquet_poles, unique
+from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
+from ._pole_search import count_zeros, find_pole_sets, floquet_poles, unique
 from ._residue_sums import block_sum, half_planes, residues, row_mirror
 
 __all__ = ["evaluate_blocks", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]

@@ -49,8 +49,8 @@ convention is needed).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from functools import lru_cache
-from typing import Callable
 
 import numpy as np
 from numpy.polynomial import Polynomial

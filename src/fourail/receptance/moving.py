@@ -44,7 +44,7 @@ them (`quasi_receptance_blocks`, ``method``):
   is added from its asymptotic expansion; the coupled term beyond them
   decays like ``n^-4`` and is controlled by the number of extra segments;
 * the Floquet-pole residues (`residue_block`, private modules `_residues`,
-  `_contour`, `_floquet`; pad/sleeper/ballast supports), some 40 times
+  `_residue_sums`, `_contour`, `_pole_search`, `_floquet`; pad/sleeper/ballast supports), some 40 times
   faster and more accurate.
 
 Both share only the physics of `_kernel` (the block request `BlockSpec`,
@@ -61,8 +61,7 @@ from ..components.track import DiscreteSupport, Track
 from ..validation import InputError, check_finite_array, check_positive
 from ._kernel import BlockSpec, receptance_scale
 from ._quadrature import QuadratureInfo, quadrature_block
-from ._residues import TRUNCATION_RTOL, ResidueInfo
-from ._residues import evaluate_blocks
+from ._residues import TRUNCATION_RTOL, ResidueInfo, evaluate_blocks
 from .continuous import critical_speed
 
 __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block",
