@@ -10,8 +10,9 @@ import pytest
 
 import fourail
 from fourail.receptance._beam import BeamProperties, receptance
-from fourail.receptance.moving import _free_tail, receptance_block
-from fourail.receptance._residues import count_zeros, floquet_poles, residue_block
+from fourail.receptance._kernel import free_rail_tail as _free_tail
+from fourail.receptance._pole_search import count_zeros, floquet_poles
+from fourail.receptance.moving import receptance_block, residue_block
 
 OFFSETS = (0.0, 3.3, -3.3)
 IDX = np.arange(-3, 4)
@@ -97,7 +98,7 @@ def test_no_floquet_pole_missed(kind, sign, speed):
     sigma = 0.3
     zones = list(range(-40, 41, 7))
     # the zones around the sleeper-resonance poles of kappa, where extra zeros appear
-    from fourail.receptance._floquet import _Branch
+    from fourail.receptance._floquet import Branch as _Branch
 
     for wk in _Branch(track, sign).support_poles():
         uk = (sigma * b0 * speed - wk) / speed
@@ -115,7 +116,7 @@ def test_zeros_near_the_sleeper_resonance_exist():
     """The pitfall is real: zeros near the kappa pole lie off the stationary branches."""
     track = _track("viscous")
     speed, sigma = 40.0, 0.25
-    from fourail.receptance._floquet import _Branch
+    from fourail.receptance._floquet import Branch as _Branch
 
     wk = _Branch(track, 0).support_poles()
     uk = (sigma * track.beta0 * speed - wk) / speed
@@ -172,19 +173,20 @@ def test_slow_load_needs_more_zones(kind):
 def test_newton_steps_suffice(kind, speed, sigma):
     """The default number of Newton steps finds the same poles as many more steps."""
     from fourail.receptance import _floquet as R
+    from fourail.receptance._pole_search import newton
 
     track = _track(kind)
-    pr = R._Problem(track, speed, sigma)
+    pr = R.Problem(track, speed, sigma)
     b0 = track.beta0
     signs = (1, -1) if kind == "hysteretic" else (0,)
     for half in (1, -1):
         for sign in signs:
-            br = R._Branch(track, sign)
+            br = R.Branch(track, sign)
             seeds = pr.seeds(br, np.arange(-61, 62), half)
             n = seeds.size
             with np.errstate(all="ignore"):
-                a, _ = R._newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int))
-                b, _ = R._newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int),
+                a, _ = newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int))
+                b, _ = newton(pr, br, seeds, np.full(n, sigma), np.full(n, float(sign)), np.zeros(n, int),
                                  iters=30)
             inside = lambda r: r[(np.abs(r.real) < 60 * b0) & (r.imag * half > 1e-12)]  # noqa: E731
             a, b = inside(a), inside(b)
@@ -281,3 +283,19 @@ def test_viscous_mirror_blocks_match_quadrature(speed, sigma):
     ref = receptance_block(track, speed, sigma, IDX, IDX, OFFSETS, rtol=1e-9, extra_segments=60)
     E = residue_block(track, speed, sigma, IDX, IDX, OFFSETS)
     assert np.all(_rel_err(E, ref) < 2e-9)
+
+
+@pytest.mark.parametrize("kind", ["hysteretic", "constant", "viscous"])
+def test_branch_is_the_tracks_own_stiffness(kind):
+    """On the real axis a Floquet branch gives the track's moduli and support stiffness, N/D_s = k_s."""
+    from fourail.receptance._floquet import Branch
+
+    track = _track(kind)
+    for sign, om in ((1, np.array([3.0, 250.0, 6000.0])), (-1, np.array([-3.0, -250.0, -6000.0]))):
+        br = Branch(track, sign if kind == "hysteretic" else 0)
+        N, Ds = br.support(om)
+        np.testing.assert_allclose(N / Ds, track.support_stiffness(om), rtol=1e-14)
+        EI, GA = br.moduli(om)
+        EI_t, GA_t = track.rail_moduli(om)
+        np.testing.assert_allclose(np.broadcast_to(EI, om.shape), EI_t, rtol=1e-15)
+        np.testing.assert_allclose(np.broadcast_to(GA, om.shape), GA_t, rtol=1e-15)
