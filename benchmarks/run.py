@@ -40,7 +40,7 @@ import numpy as np  # noqa: E402
 
 import fourail  # noqa: E402
 from fourail.components.presets import load_preset  # noqa: E402
-from fourail.receptance._residues import residue_block  # noqa: E402
+from fourail.receptance.moving import residue_block  # noqa: E402
 from fourail.solver.interaction import InteractionSolver  # noqa: E402
 from fourail.solver.sweep import default_frequencies, harmonic_sweep  # noqa: E402
 

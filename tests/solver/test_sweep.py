@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import fourail
-from fourail.receptance._residues import residue_block, residue_blocks
+from fourail.receptance.moving import residue_block, residue_blocks
 from fourail.roughness.periodic import Harmonic
 from fourail.solver.interaction import InteractionSolver
 from fourail.solver.sweep import block_coefficients, grid_frequencies, harmonic_sweep, sweep_speeds
