@@ -4,12 +4,13 @@ import numpy as np
 import pytest
 
 import fourail
-from fourail.timedomain import AbsorbingLayer, HarmonicRoughness, TimeDomainSettings, simulate
+from fourail.roughness import Harmonic
+from fourail.timedomain import AbsorbingLayer, TimeDomainSettings, simulate
 
 TRACK = fourail.paper_track(damping="viscous")
 # a standing wheel at mid-span; the roughness under it is faded in over 5 ms, which sets the
 # wheel and track vibrating, then the system is autonomous for 20 ms
-ROUGH = HarmonicRoughness(amplitude=20e-6, wavelength=1.0)
+ROUGH = Harmonic(amplitude=20e-6, wavelength=1.0)
 WHEEL = fourail.paper_wheel(position=0.3)
 
 

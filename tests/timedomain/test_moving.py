@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 import fourail
+from fourail.roughness import Harmonic
 from fourail.timedomain import (
     AbsorbingLayer,
-    HarmonicRoughness,
     SimulationError,
     TimeDomainSettings,
     simulate,
@@ -70,7 +70,7 @@ SHORT = TimeDomainSettings(
 
 
 def _pair(amplitude):
-    rough = HarmonicRoughness(amplitude=amplitude, wavelength=10.0 / 300.0)
+    rough = Harmonic(amplitude=amplitude, wavelength=10.0 / 300.0)
     lin = simulate(TRACK, WHEEL, 10.0, roughness=rough, contact="linear", periods=1, settings=SHORT)
     hz = simulate(TRACK, WHEEL, 10.0, roughness=rough, contact="hertz", periods=1, settings=SHORT)
     return lin, hz
@@ -158,7 +158,7 @@ def test_settings_are_validated():
 
 def test_energy_guard_stops_a_run_that_gains_energy():
     """A run whose track energy exceeds the limit stops with a message naming the energy."""
-    rough = HarmonicRoughness(amplitude=20e-6, wavelength=10.0 / 300.0)
+    rough = Harmonic(amplitude=20e-6, wavelength=10.0 / 300.0)
     with pytest.raises(SimulationError, match="energy"):
         simulate(TRACK, WHEEL, 10.0, roughness=rough, periods=1, settings=replace(SHORT, energy_limit=1.0001))
 
@@ -177,7 +177,7 @@ def test_linear_contact_response_is_linear_in_the_roughness():
     static load whose history is subtracted.)
     """
     def force(amplitude):
-        rough = None if amplitude == 0 else HarmonicRoughness(amplitude=amplitude, wavelength=0.0713, phase=0.4)
+        rough = None if amplitude == 0 else Harmonic(amplitude=amplitude, wavelength=0.0713, phase=0.4)
         res = simulate(TRACK, WHEEL, 10.0, roughness=rough, fundamental_frequency=10.0 / 0.6, periods=1, settings=SHORT)
         return res.contact_force[0]
 
@@ -195,7 +195,7 @@ def test_local_influence_table_equals_full_solves(positions):
     which exercises the Gauss-Seidel iteration over the wheels.
     """
     wheels = [fourail.paper_wheel(position=a) for a in positions]
-    rough = HarmonicRoughness(amplitude=5e-6, wavelength=10.0 / 300.0)
+    rough = Harmonic(amplitude=5e-6, wavelength=10.0 / 300.0)
     runs = [
         simulate(TRACK, wheels, 10.0, roughness=rough, contact="hertz", periods=1, settings=replace(SHORT, influence_tolerance=tol))
         for tol in (1e-15, 0.0)
@@ -206,15 +206,15 @@ def test_local_influence_table_equals_full_solves(positions):
 
 
 def test_sampled_profile_gives_the_same_run_as_the_harmonic_it_samples():
-    """A PeriodicProfile (Fourier interpolation) of a sampled harmonic reproduces the harmonic exactly,
+    """A Profile of a sampled harmonic reproduces the harmonic exactly (trigonometric interpolation),
     so the runs agree to round-off (1e-9 of the dynamic force); its period (2 bays) sets the fundamental.
     """
-    from fourail.timedomain import PeriodicProfile
+    from fourail.roughness import Profile
 
-    harmonic = HarmonicRoughness(amplitude=3e-6, wavelength=0.08, phase=0.3)  # L/lambda = 7.5: N = 2
+    harmonic = Harmonic(amplitude=3e-6, wavelength=0.08, phase=0.3)  # L/lambda = 7.5: N = 2
     n = 64
     x = np.arange(n) * 1.2 / n
-    profile = PeriodicProfile(x=x, z=harmonic(x), period=1.2, interpolation="fourier")
+    profile = Profile.from_samples(x, harmonic(x), period_bays=2, sleeper_spacing=0.6)
     runs = [simulate(TRACK, WHEEL, 10.0, roughness=r, periods=1, settings=SHORT) for r in (harmonic, profile)]
     assert runs[0].fundamental_frequency == runs[1].fundamental_frequency == pytest.approx(10.0 / 1.2)
     p_h, p_p = (r.contact_force[0] for r in runs)

@@ -25,13 +25,13 @@ import numpy as np
 
 from ..validation import InputError, check_positive
 
-__all__ = ["CONTACT_LAWS", "LinearContact", "HertzContact", "make_contact"]
+__all__ = ["CONTACT_LAWS", "LinearLaw", "HertzLaw", "make_contact"]
 
 CONTACT_LAWS = ("linear", "hertz")
 
 
 @dataclass(frozen=True)
-class LinearContact:
+class LinearLaw:
     """Linear contact spring ``P = k_H delta`` (tension allowed: the wheel never leaves the rail).
 
     Attributes
@@ -46,25 +46,70 @@ class LinearContact:
         check_positive("contact_stiffness", self.stiffness, "N/m")
 
     def force(self, delta: np.ndarray) -> np.ndarray:
-        """Contact force [N] at compression `delta` [m]."""
+        """Contact force [N] at compression `delta` [m].
+
+        Parameters
+        ----------
+        delta : numpy.ndarray
+            Compression (approach) [m], positive pressing wheel and rail together.
+
+        Returns
+        -------
+        numpy.ndarray
+            Compressive force ``k_H delta`` [N] (negative, tensile, for ``delta < 0``).
+        """
         return self.stiffness * np.asarray(delta)
 
     def static_compression(self, load: float) -> float:
-        """Compression ``delta_0 = W / k_H`` [m] under the static load `load` [N]."""
+        """Compression under a static load.
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load ``W`` [N].
+
+        Returns
+        -------
+        float
+            ``delta_0 = W / k_H`` [m].
+        """
         return load / self.stiffness
 
     def solve(self, e: float, flexibility: float) -> float:
-        """Force ``P`` [N] with ``P = F(e - flexibility P)``.
+        """Force ``P`` [N] with ``P = k_H (e - flexibility P)``.
 
-        `e` [m] is the compression the contact would have at ``P = 0``,
-        `flexibility` [m/N] the displacement of the contact point pair per
-        unit force (rail, element bubble and wheel in series).
+        Parameters
+        ----------
+        e : float
+            Compression [m] the contact would have at ``P = 0``.
+        flexibility : float
+            Displacement [m/N] of the contact point pair per unit force (rail,
+            element bubble and wheel in series), >= 0.
+
+        Returns
+        -------
+        float
+            Contact force [N] (tensile, negative, when ``e < 0``).
         """
         return e / (1.0 / self.stiffness + flexibility)
 
+    def stored_energy(self, force: float) -> float:
+        """Strain energy [J] of the contact spring carrying `force` [N]: ``P^2 / (2 k_H)``.
+
+        Parameters
+        ----------
+        force : float
+            Contact force ``P`` [N].
+
+        Returns
+        -------
+        float
+        """
+        return 0.5 * force * force / self.stiffness
+
 
 @dataclass(frozen=True)
-class HertzContact:
+class HertzLaw:
     """Nonlinear Hertz contact ``P = C_H delta^(3/2)`` for ``delta > 0``, else 0.
 
     Attributes
@@ -79,23 +124,61 @@ class HertzContact:
         check_positive("hertz coefficient", self.coefficient, "N/m^1.5")
 
     @classmethod
-    def from_linearised(cls, stiffness: float, load: float) -> "HertzContact":
-        """Hertz law whose tangent stiffness at `load` [N] equals `stiffness` [N/m].
+    def from_linearised(cls, stiffness: float, load: float) -> "HertzLaw":
+        """Hertz law whose tangent stiffness at `load` equals `stiffness`.
 
         ``k_H = dP/d delta = 1.5 C_H^(2/3) W^(1/3)``, i.e.
         ``C_H = (2 k_H / 3)^(3/2) / sqrt(W)``.
+
+        Parameters
+        ----------
+        stiffness : float
+            Linearised contact stiffness ``k_H`` [N/m], > 0.
+        load : float
+            Static load ``W`` [N], > 0, at which the tangent stiffness is ``k_H``.
+
+        Returns
+        -------
+        HertzLaw
+
+        Raises
+        ------
+        InputError
+            If `stiffness` or `load` is not a finite number > 0.
         """
         check_positive("contact_stiffness", stiffness, "N/m")
         check_positive("static_load", load, "N")
         return cls((2.0 * stiffness / 3.0) ** 1.5 / math.sqrt(load))
 
     def force(self, delta: np.ndarray) -> np.ndarray:
-        """Contact force [N] at compression `delta` [m] (zero when ``delta <= 0``)."""
+        """Contact force at a compression.
+
+        Parameters
+        ----------
+        delta : numpy.ndarray
+            Compression (approach) [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``C_H max(delta, 0)^1.5`` [N] (zero when ``delta <= 0``: loss of contact).
+        """
         d = np.maximum(np.asarray(delta, dtype=float), 0.0)
         return self.coefficient * d**1.5
 
     def static_compression(self, load: float) -> float:
-        """Compression ``(W / C_H)^(2/3)`` [m] under the static load `load` [N]."""
+        """Compression under a static load.
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load ``W`` [N].
+
+        Returns
+        -------
+        float
+            ``(W / C_H)^(2/3)`` [m].
+        """
         return (load / self.coefficient) ** (2.0 / 3.0)
 
     def solve(self, e: float, flexibility: float) -> float:
@@ -105,6 +188,18 @@ class HertzContact:
         is increasing and convex on ``d >= 0``, so Newton's method started at
         ``d = e`` (where ``phi >= 0``) converges monotonically from above.
         ``e <= 0`` means loss of contact: ``P = 0``.
+
+        Parameters
+        ----------
+        e : float
+            Compression [m] the contact would have at ``P = 0``.
+        flexibility : float
+            Displacement [m/N] of the contact point pair per unit force, >= 0.
+
+        Returns
+        -------
+        float
+            Contact force [N], >= 0.
         """
         if e <= 0.0:
             return 0.0
@@ -124,11 +219,46 @@ class HertzContact:
                 break
         return c * d**1.5
 
+    def stored_energy(self, force: float) -> float:
+        """Strain energy [J] of the Hertz contact carrying `force` [N]: ``0.4 C_H delta^2.5``.
 
-def make_contact(law: str, stiffness: float, load: float) -> LinearContact | HertzContact:
-    """Contact law ``law`` ('linear' or 'hertz') with linearised stiffness `stiffness` [N/m] at `load` [N]."""
+        Parameters
+        ----------
+        force : float
+            Contact force ``P`` [N]; a negative value counts as 0.
+
+        Returns
+        -------
+        float
+        """
+        p = max(force, 0.0)
+        return 0.4 * self.coefficient * (p / self.coefficient) ** (5.0 / 3.0)
+
+
+def make_contact(law: str, stiffness: float, load: float) -> LinearLaw | HertzLaw:
+    """The contact law named `law` with a given linearised stiffness.
+
+    Parameters
+    ----------
+    law : {"linear", "hertz"}
+        Contact law.
+    stiffness : float
+        Linearised contact stiffness ``k_H`` [N/m] (the tangent stiffness at
+        `load` for Hertz contact).
+    load : float
+        Static wheel load ``W`` [N].
+
+    Returns
+    -------
+    LinearLaw or HertzLaw
+
+    Raises
+    ------
+    InputError
+        For an unknown `law` or a stiffness or load that is not > 0.
+    """
     if law == "linear":
-        return LinearContact(stiffness)
+        return LinearLaw(stiffness)
     if law == "hertz":
-        return HertzContact.from_linearised(stiffness, load)
+        return HertzLaw.from_linearised(stiffness, load)
     raise InputError(f"contact must be one of {', '.join(CONTACT_LAWS)}, got {law!r}")

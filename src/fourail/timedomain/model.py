@@ -184,21 +184,30 @@ class TrackModel:
         self.track = track
         self.undamped = bool(undamped)
         self.layer = layer
+        self.support = support
         L = track.sleeper_spacing
-        rail = track.rail
         self.sleeper_spacing = L
         self.elements_per_bay = elements_per_bay
         self.bays = bays
         self.first_sleeper = int(first_sleeper)
         self.h = L / elements_per_bay
-        n_el = bays * elements_per_bay
-        n_nodes = n_el + 1
+        n_nodes = bays * elements_per_bay + 1
         self.x_nodes = (self.first_sleeper + np.arange(n_nodes) / elements_per_bay) * L
         self.x_left = float(self.x_nodes[0])
         self.x_right = float(self.x_nodes[-1])
+        self._number_dofs(n_nodes)
+        s_el, s_sl = self._layer_grading()
+        self.layer_weight = s_el
+        K, M, C = self._rail_matrices(s_el)
+        K, M, C = self._add_supports(K, M, C, s_sl)
+        self.K = K.tocsr()
+        self.M = M.tocsr()
+        self.C = C.tocsr()
 
-        # DOF numbering node by node (w, psi, then the sleeper under it): bandwidth 4.
-        is_sleeper = (np.arange(n_nodes) % elements_per_bay) == 0
+    # -- assembly ------------------------------------------------------------
+    def _number_dofs(self, n_nodes: int) -> None:
+        """DOF numbering node by node (w, psi, then the sleeper under it): bandwidth 4."""
+        is_sleeper = (np.arange(n_nodes) % self.elements_per_bay) == 0
         per_node = 2 + is_sleeper.astype(int)
         start = np.concatenate([[0], np.cumsum(per_node)[:-1]])
         self.w_dof = start
@@ -206,54 +215,59 @@ class TrackModel:
         self.sleeper_node = np.flatnonzero(is_sleeper)
         self.sleeper_dof = start[is_sleeper] + 2
         self.n_dof = int(per_node.sum())
+        self.element_dofs = np.stack(
+            [self.w_dof[:-1], self.psi_dof[:-1], self.w_dof[1:], self.psi_dof[1:]], axis=1
+        )
 
+    def _layer_grading(self) -> tuple[np.ndarray, np.ndarray]:
+        """Layer weights ``s = (d/D)^2`` of every element centre and every sleeper (0 outside the layers)."""
+        layer = self.layer
+        n_el = self.x_nodes.size - 1
+        if layer.bays == 0 or self.undamped:
+            return np.zeros(n_el), np.zeros(self.sleeper_node.size)
+        depth_len = layer.bays * self.sleeper_spacing
+        x_mid = 0.5 * (self.x_nodes[:-1] + self.x_nodes[1:])
+        d = np.maximum(self.x_left + depth_len - x_mid, x_mid - (self.x_right - depth_len))
+        s_el = np.clip(d / depth_len, 0.0, 1.0) ** 2
+        xs = self.x_nodes[self.sleeper_node]
+        ds = np.maximum(self.x_left + depth_len - xs, xs - (self.x_right - depth_len))
+        s_sl = np.clip(ds / depth_len, 0.0, 1.0) ** 2
+        return s_el, s_sl
+
+    def _rail_matrices(self, s_el: np.ndarray) -> tuple[sp.coo_matrix, sp.coo_matrix, sp.coo_matrix]:
+        """Stiffness, mass and damping of the rail elements (rail loss factor and layer damping)."""
+        rail = self.track.rail
+        layer = self.layer
         self.bending_stiffness = rail.bending_stiffness
         self.shear_stiffness = None if rail.theory == "euler-bernoulli" else rail.shear_stiffness
         self.phi = shear_parameter(self.bending_stiffness, self.shear_stiffness, self.h)
         rotary = 0.0 if rail.theory == "euler-bernoulli" else rail.density * rail.second_moment
         ke = element_stiffness(self.bending_stiffness, self.shear_stiffness, self.h)
         me = element_mass(rail.mass_per_length, rotary, self.bending_stiffness, self.shear_stiffness, self.h)
-
-        edofs = np.stack(
-            [self.w_dof[:-1], self.psi_dof[:-1], self.w_dof[1:], self.psi_dof[1:]], axis=1
-        )
-        self.element_dofs = edofs
+        edofs = self.element_dofs
+        n_el = edofs.shape[0]
         rows = np.repeat(edofs, 4, axis=1).ravel()
         cols = np.tile(edofs, (1, 4)).ravel()
-
-        # layer grading: depth of each element centre into the nearer layer
-        x_mid = 0.5 * (self.x_nodes[:-1] + self.x_nodes[1:])
-        depth_len = layer.bays * L
-        if layer.bays > 0 and not self.undamped:
-            d = np.maximum(self.x_left + depth_len - x_mid, x_mid - (self.x_right - depth_len))
-            s_el = np.clip(d / depth_len, 0.0, 1.0) ** 2
-            xs = self.x_nodes[self.sleeper_node]
-            ds = np.maximum(self.x_left + depth_len - xs, xs - (self.x_right - depth_len))
-            s_sl = np.clip(ds / depth_len, 0.0, 1.0) ** 2
-        else:
-            s_el = np.zeros(n_el)
-            s_sl = np.zeros(self.sleeper_node.size)
-        self.layer_weight = s_el
-
-        if self.undamped:
-            rail_c = 0.0
-        else:
-            rail_c = track.damping.dashpot(1.0, rail.loss_factor)  # eta_R / omega_ref [s]
+        rail_c = 0.0 if self.undamped else self.track.damping.dashpot(1.0, rail.loss_factor)  # eta_R / omega_ref [s]
         c_el = (rail_c + s_el * layer.stiffness_damping)[:, None] * ke.ravel()[None, :]
         c_el = c_el + (s_el * layer.mass_damping)[:, None] * me.ravel()[None, :]
-
         n = self.n_dof
         K = sp.coo_matrix((np.tile(ke.ravel(), n_el), (rows, cols)), shape=(n, n))
         M = sp.coo_matrix((np.tile(me.ravel(), n_el), (rows, cols)), shape=(n, n))
         C = sp.coo_matrix((c_el.ravel(), (rows, cols)), shape=(n, n))
+        return K, M, C
 
-        # supports: pad between rail w and sleeper, ballast from sleeper to ground
+    def _add_supports(self, K, M, C, s_sl: np.ndarray) -> tuple:
+        """Pad between rail ``w`` and sleeper, ballast from sleeper to ground, sleeper mass and layer damping."""
+        support = self.support
+        damping = self.track.damping
+        n = self.n_dof
         kp, kb = support.pad.stiffness, support.ballast.stiffness
         if self.undamped:
             cp = cb = 0.0
         else:
-            cp = track.damping.dashpot(kp, support.pad.loss_factor)
-            cb = track.damping.dashpot(kb, support.ballast.loss_factor)
+            cp = damping.dashpot(kp, support.pad.loss_factor)
+            cb = damping.dashpot(kb, support.ballast.loss_factor)
         rw = self.w_dof[self.sleeper_node]
         rs = self.sleeper_dof
         pr = np.concatenate([rw, rw, rs, rs, rs])
@@ -268,11 +282,8 @@ class TrackModel:
         ms = support.sleeper_mass
         M = M + sp.coo_matrix((ms * ones, (rs, rs)), shape=(n, n))
         if not self.undamped:
-            C = C + sp.coo_matrix((layer.mass_damping * s_sl * ms, (rs, rs)), shape=(n, n))
-        self.K = K.tocsr()
-        self.M = M.tocsr()
-        self.C = C.tocsr()
-        self.support = support
+            C = C + sp.coo_matrix((self.layer.mass_damping * s_sl * ms, (rs, rs)), shape=(n, n))
+        return K, M, C
 
     # -- geometry ------------------------------------------------------------
     def locate(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

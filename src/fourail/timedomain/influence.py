@@ -1,0 +1,117 @@
+"""The track's response in one time step to a unit contact force, from a table for one bay.
+
+The Newmark step solves ``S x = f`` with the effective matrix
+``S = K + 4 M / dt^2 + 2 C / dt``; a contact force enters as a unit load
+vector ``n`` times the (unknown) force, so the step needs ``S^-1 n`` for the
+element under each wheel. It is precomputed for the elements of one bay and
+shifted by whole bays (the track is periodic outside the absorbing layers).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .model import BandedSPD, TrackModel
+
+__all__ = ["Influence"]
+
+
+class Influence:
+    """``S^-1 n``: the track's response in one time step to a unit load in any element.
+
+    Because ``S^-1`` decays within a few metres (faster the smaller the
+    time step), the response is taken from a table computed for one bay of
+    the uniform region and shifted to the element's bay, truncated where it
+    falls below `tol` relative to its peak. When the table cannot be used
+    (tolerance 0, or a window that would reach into an absorbing layer) the
+    whole model is solved instead.
+
+    Parameters
+    ----------
+    model : TrackModel
+        The finite track.
+    solver : BandedSPD
+        Factor of the effective matrix ``S = K + 4 M / dt^2 + 2 C / dt``.
+    tol : float
+        Relative truncation level of the table (0: always solve the whole model).
+    elements_needed : numpy.ndarray
+        Elements the wheels pass while this factor is in use.
+    """
+
+    def __init__(self, model: TrackModel, solver: BandedSPD, tol: float, elements_needed: np.ndarray) -> None:
+        self.model = model
+        self.solver = solver
+        epb = model.elements_per_bay
+        self.epb = epb
+        self.dofs_per_bay = 2 * epb + 1
+        self.local = False
+        if tol <= 0:
+            return
+        # uniform region: elements and sleepers outside the absorbing layers
+        uniform = model.layer_weight == 0.0
+        n_el = uniform.size
+        ref_bay = model.bays // 2
+        e0 = ref_bay * epb
+        if not np.all(uniform[e0 : e0 + epb]):
+            return
+        nodes = np.arange(e0, e0 + epb + 1)
+        cols = np.concatenate([model.w_dof[nodes], model.psi_dof[nodes]])
+        rhs = np.zeros((model.n_dof, cols.size))
+        rhs[cols, np.arange(cols.size)] = 1.0
+        g = solver.solve(rhs)
+        # how far the columns reach before falling below tol (relative to their peak)
+        reach = 0
+        for c in range(cols.size):
+            mag = np.abs(g[model.w_dof, c]) + np.abs(g[model.psi_dof, c])
+            big = np.flatnonzero(mag > tol * mag.max())
+            reach = max(reach, int(big.max() - nodes[0]), int(nodes[-1] - big.min()))
+        radius = reach + 2
+        lo_node = e0 - radius
+        hi_node = e0 + epb + radius
+        if lo_node < 0 or hi_node >= model.x_nodes.size:
+            return
+        # the reference bay and every element on the wheels' path must have their window
+        # inside the uniform region (outside the absorbing layers)
+        el = np.unique(np.append(np.ravel(elements_needed), e0))
+        win_lo = el - (e0 - lo_node) - (el % epb)
+        win_hi = win_lo + (hi_node - lo_node)
+        if win_lo.min() < 0 or win_hi.max() >= n_el:
+            return
+        uniform_prefix = np.concatenate([[0], np.cumsum(~uniform)])
+        if np.any(uniform_prefix[win_hi] - uniform_prefix[win_lo] > 0):
+            return
+        self.lo_dof = int(model.w_dof[lo_node])
+        self.hi_dof = int(model.w_dof[hi_node])  # exclusive: DOFs of nodes lo_node..hi_node-1
+        self.ref_bay = ref_bay
+        col_index = {int(d): i for i, d in enumerate(cols)}
+        self.table = []
+        for q in range(epb):
+            ed = model.element_dofs[e0 + q]
+            gq = g[self.lo_dof : self.hi_dof][:, [col_index[int(d)] for d in ed]]
+            self.table.append(np.ascontiguousarray(gq))
+        self.local = True
+
+    def column(self, element: int, values: np.ndarray) -> tuple[int, np.ndarray]:
+        """Response to a unit load distributed by `values` on the DOFs of `element`.
+
+        Parameters
+        ----------
+        element : int
+            Element index.
+        values : numpy.ndarray, shape (4,)
+            Consistent load vector of the unit load on the element's DOFs.
+
+        Returns
+        -------
+        lo : int
+            First DOF of the response.
+        g : numpy.ndarray
+            ``S^-1 n`` on DOFs ``lo .. lo + len(g) - 1`` (zero elsewhere).
+        """
+        if self.local:
+            q = element % self.epb
+            shift = (element // self.epb - self.ref_bay) * self.dofs_per_bay
+            return self.lo_dof + shift, self.table[q] @ values
+        f = np.zeros(self.model.n_dof)
+        f[self.model.element_dofs[element]] = values
+        return 0, self.solver.solve(f)
