@@ -5,6 +5,7 @@ import json
 import pytest
 
 from fourail.cli import main
+from fourail.export import read_csv_rows
 
 FAST = """
 [motion]
@@ -53,8 +54,8 @@ def test_speed_option_and_output_files(case, tmp_path, capsys):
     assert main(["simulate", str(case), "--speed", "30", "--contact", "hertz", "--out", str(out_dir)]) == 0
     text = capsys.readouterr().out
     assert "30 m/s" in text and "hertz" in text
-    header = (out_dir / "timedomain_history.csv").read_text().splitlines()[0]
-    assert header.startswith("time_s,x1_m,force1_n")
+    header, _ = read_csv_rows(out_dir / "timedomain_history.csv")
+    assert ",".join(header).startswith("time_s,x1_m,force1_n")
     summary = json.loads((out_dir / "timedomain_harmonics.json").read_text())
     assert summary["speed_m_s"] == 30.0 and summary["contact"] == "hertz"
 
@@ -117,8 +118,8 @@ def test_result_plot_and_csv(tmp_path):
     assert len(ax.lines) == 1
     x, p = res.position_history(0)
     assert x[0] == pytest.approx(0.0) and x[-1] == pytest.approx(1.2)
-    rows = res.to_csv(tmp_path / "h.csv").read_text().splitlines()
-    assert len(rows) == 1 + res.time.size - res.window_start
+    header, rows = read_csv_rows(res.to_csv(tmp_path / "h.csv"))
+    assert len(rows) == res.time.size - res.window_start
 
 
 def test_default_harmonics_reach_past_the_roughness_frequency(tmp_path, capsys):

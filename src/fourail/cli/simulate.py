@@ -39,7 +39,18 @@ _TD_KEYS = set(_SETTINGS_KEYS) | {"absorbing_bays", "periods", "harmonics"}
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Register ``simulate`` on the `subparsers` of the ``fourail`` parser."""
+    """Register ``simulate`` on the `subparsers` of the ``fourail`` parser.
+
+    Parameters
+    ----------
+    subparsers : argparse subparsers action
+        Of the ``fourail`` parser.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The ``simulate`` parser.
+    """
     p = subparsers.add_parser(
         "simulate",
         help="time-domain simulation (finite elements, Newmark) of wheels rolling over the track",
@@ -120,7 +131,21 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
 
 
 def _highest_roughness_frequency(roughness, track, speed: float) -> float:
-    """Highest frequency [Hz] at which the roughness excites the wheel (0 for a smooth rail)."""
+    """Highest frequency [Hz] at which the roughness excites the wheel (0 for a smooth rail).
+
+    Parameters
+    ----------
+    roughness : fourail roughness or None
+        The roughness (its coefficients up to order 400).
+    track : Track
+        For the sleeper spacing ``L``.
+    speed : float
+        ``c`` [m/s].
+
+    Returns
+    -------
+    float
+    """
     if roughness is None:
         return 0.0
     import numpy as np
@@ -133,27 +158,19 @@ def _highest_roughness_frequency(roughness, track, speed: float) -> float:
     return float(f[Z != 0].max()) if np.any(Z) else 0.0
 
 
-class _Progress:
-    def __init__(self, stream: Any) -> None:
-        self.stream = stream
-        self.tty = hasattr(stream, "isatty") and stream.isatty()
-        self.last = -1
-
-    def __call__(self, fraction: float) -> None:
-        pct = int(100 * fraction)
-        if self.tty:
-            self.stream.write(f"\rsimulating: {pct:3d} %")
-            if fraction >= 1.0:
-                self.stream.write("\n")
-            self.stream.flush()
-        elif pct // 10 > self.last // 10 or fraction >= 1.0:
-            self.stream.write(f"simulating: {pct} %\n")
-            self.stream.flush()
-        self.last = pct
-
-
 def run(args: argparse.Namespace) -> int:
-    """Run ``fourail simulate``; returns the exit code."""
+    """Run ``fourail simulate``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options (``case``, ``speed``, ``contact``, ``harmonics``, ``out``, ``json``).
+
+    Returns
+    -------
+    int
+        Exit code: 0, or 1 when the time-domain run stops (`SimulationError`).
+    """
     from ..timedomain import SimulationError, TimeDomainSettings, simulate
 
     case = read_case(args.case, args.speed)
@@ -180,7 +197,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         result = simulate(
             case["track"], case["wheels"], speed, roughness=roughness, contact=args.contact,
-            periods=case["periods"], settings=settings, progress=_Progress(sys.stderr),
+            periods=case["periods"], settings=settings, progress=True,
         )
     except SimulationError as exc:
         print(f"fourail: error: {exc}", file=sys.stderr)

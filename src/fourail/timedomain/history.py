@@ -7,7 +7,6 @@ time (lead-in) and the analysis window is ``0 <= t <= t_end``.
 
 from __future__ import annotations
 
-import csv
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -275,8 +274,33 @@ class TimeDomainResult:
         return self.positions[l, self.window], self.contact_force[l, self.window]
 
     # -- export -------------------------------------------------------------
+    def __repr__(self) -> str:
+        f1 = "none" if self.fundamental_frequency is None else f"{self.fundamental_frequency:.6g} Hz"
+        return (
+            f"TimeDomainResult({len(self.wheels)} wheel(s), {self.speed:g} m/s, {self.contact} contact, "
+            f"f1 = {f1}, {self.periods} period(s), {self.time.size - 1} steps, fine step {self.time_step:.4g} s, "
+            f"{self.dofs} DOFs, {len(self.warnings)} warning(s))"
+        )
+
     def to_dict(self, n_harmonics: int = 8, fundamental_frequency: float | None = None) -> dict[str, Any]:
-        """JSON-ready summary: per wheel the force range and harmonics (``fourail run --json`` format)."""
+        """JSON-ready summary: per wheel the force range and harmonics (``fourail simulate --json`` format).
+
+        Parameters
+        ----------
+        n_harmonics : int
+            Harmonics ``f1 .. n_harmonics f1`` reported per wheel (none for a standing wheel).
+        fundamental_frequency : float, optional
+            ``f1`` [Hz]; defaults to the run's.
+
+        Returns
+        -------
+        dict
+            ``speed_m_s``, ``contact``, ``fundamental_frequency_hz``,
+            ``time_step_s``, ``dofs``, ``runtime_s``, ``wheels`` (position,
+            static load, force range [N], loss-of-contact fraction and
+            components: single-sided amplitude ``2|P~|`` [N], phase [rad]) and
+            ``warnings``.
+        """
         comps = self.harmonics(fundamental_frequency, n_harmonics) if self.speed > 0 else [[] for _ in self.wheels]
         warnings = list(self.warnings)
         f_top = max((c.frequency_hz for cs in comps for c in cs), default=0.0)
@@ -311,42 +335,61 @@ class TimeDomainResult:
         }
 
     def to_csv(self, path: str | Path, window_only: bool = True) -> Path:
-        """Write the histories to `path` (one row per time step, columns per wheel)."""
-        path = Path(path)
+        """Write the histories as a CSV table (one row per time step, columns per wheel).
+
+        Written by `fourail.export.write_csv`: ``#`` header lines with the
+        run and the unit and convention of every column, then the table.
+
+        Parameters
+        ----------
+        path : str or Path
+            File to write.
+        window_only : bool
+            Only the analysis window ``t >= 0`` (default) or the whole run
+            including the lead-in.
+
+        Returns
+        -------
+        Path
+            The path written.
+        """
+        from ..export import Column, write_csv
+
         sl = self.window if window_only else slice(None)
-        m = len(self.wheels)
-        header = ["time_s"]
-        for l in range(m):
-            header += [
-                f"x{l + 1}_m", f"force{l + 1}_n", f"wheel_disp{l + 1}_m_up",
-                f"rail_disp{l + 1}_m_down", f"roughness{l + 1}_m_up",
+        columns = [Column("time_s", self.time[sl].tolist(), "s", "time; t = 0 when every wheel is at its position")]
+        for l in range(len(self.wheels)):
+            n = l + 1
+            columns += [
+                Column(f"x{n}_m", self.positions[l, sl].tolist(), "m", f"position of wheel {n}"),
+                Column(f"force{n}_n", self.contact_force[l, sl].tolist(), "N",
+                       f"wheel/rail contact force of wheel {n}, compressive positive"),
+                Column(f"wheel_disp{n}_m_up", self.wheel_displacement[l, sl].tolist(), "m",
+                       f"displacement of wheel {n}, positive upwards"),
+                Column(f"rail_disp{n}_m_down", self.rail_displacement[l, sl].tolist(), "m",
+                       f"rail displacement under wheel {n}, positive downwards"),
+                Column(f"roughness{n}_m_up", self.roughness[l, sl].tolist(), "m",
+                       f"roughness under wheel {n} as applied (faded in during the lead-in), positive upwards"),
             ]
-        cols = [self.time[sl]]
-        for l in range(m):
-            cols += [
-                self.positions[l, sl], self.contact_force[l, sl], self.wheel_displacement[l, sl],
-                self.rail_displacement[l, sl], self.roughness[l, sl],
-            ]
-        with path.open("w", newline="") as fh:
-            writer = csv.writer(fh)
-            writer.writerow(header)
-            writer.writerows(np.column_stack(cols).tolist())
-        return path
+        return write_csv(path, columns, title="Time-domain histories (fourail.timedomain)", source=repr(self),
+                         notes=[f"warning: {w}" for w in self.warnings])
 
     def plot(self, ax: Any = None, wheels: Sequence[int] | None = None) -> Any:
-        """Contact force against position over the analysis window, sleepers marked.
+        """Contact force against wheel position over the analysis window.
 
-        Returns the matplotlib axes (created when `ax` is None).
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure is made when None.
+        wheels : sequence of int, optional
+            Wheels (0-based) to draw; default all.
+
+        Returns
+        -------
+        matplotlib Axes
         """
-        import matplotlib.pyplot as plt
+        from ..plotting.timedomain import plot_contact_force
 
-        if ax is None:
-            _, ax = plt.subplots()
         idx = range(len(self.wheels)) if wheels is None else [self._wheel_indices(w)[0] for w in wheels]
-        for l in idx:
-            x, p = self.position_history(l)
-            ax.plot(x, p / 1e3, label=f"wheel {l + 1} (a = {self.wheels[l].position:g} m)")
-        ax.set_xlabel("wheel position x [m]")
-        ax.set_ylabel("contact force P [kN]")
-        ax.legend()
-        return ax
+        curves = [self.position_history(l) for l in idx]
+        labels = [f"wheel {l + 1} (a = {self.wheels[l].position:g} m)" for l in idx]
+        return plot_contact_force([x for x, _ in curves], [p for _, p in curves], labels, ax=ax)
