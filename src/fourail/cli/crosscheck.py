@@ -2,11 +2,7 @@
 
 from __future__ import annotations
 
-import math
 import sys
-import time
-
-import numpy as np
 
 from .common import print_json, progress
 
@@ -29,6 +25,13 @@ force by several per cent (measured: 8th harmonic at 80 m/s, 62% with 10,
 
 
 def add_parser(sub) -> None:
+    """Register ``crosscheck`` on the sub-command parsers `sub` of ``fourail``.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        Of the ``fourail`` parser.
+    """
     import argparse
 
     p = sub.add_parser(
@@ -45,87 +48,51 @@ def add_parser(sub) -> None:
 
 
 def crosscheck(case, *, threshold: float = 1e-3, report=None) -> dict:
-    """Run `case` by both methods with viscous damping; return the comparison dictionary."""
-    from dataclasses import replace
+    """Run a case file's case by both methods (`fourail.crosscheck.crosscheck`); the comparison as a dict.
 
-    from ..solver.interaction import InteractionSolver
-    from ..timedomain import TimeDomainSettings, simulate
+    Parameters
+    ----------
+    case : fourail.io.case.Case
+        The case (its ``[timedomain]`` table sets the time-domain settings and periods).
+    threshold : float
+        Components below this fraction of the wheel's largest are left out, in (0, 1).
+    report : callable, optional
+        Receives progress lines; the time-domain run then shows the progress display.
+
+    Returns
+    -------
+    dict
+        The ``fourail crosscheck --json`` document (`fourail.crosscheck.CrossCheck.to_dict`).
+    """
+    from ..crosscheck import crosscheck as compare
+    from ..timedomain import TimeDomainSettings
     from ..validation import InputError
+    from .simulate import timedomain_options
 
     if not (0 < threshold < 1):
         raise InputError(f"--threshold must be in (0, 1), got {threshold!r}")
-    track = case.track if case.track.damping.kind == "viscous" else case.track.with_damping("viscous")
-    case = replace(case, track=track)
-    L = track.sleeper_spacing
-    t0 = time.perf_counter()
-    fs = InteractionSolver(track, case.wheels, case.speed, case.harmonics,
-                           rtol=case.rtol, extra_segments=case.extra_segments).solve(case.roughness)
-    t_fs = time.perf_counter() - t0
-    N = fs.period_bays
-    f1 = case.speed / (N * L)
-    fmax = 8 * case.speed / L
-    Z = fs.roughness_coefficients
-    if np.any(Z):
-        kk = np.arange(-fs.harmonics, fs.harmonics + 1)
-        fz = (kk[None, :] + np.arange(N)[:, None] / N) * case.speed / L
-        fmax = max(fmax, 1.2 * float(np.max(np.abs(fz[Z != 0]))))
-    n_harm = int(math.floor(fmax / f1 + 1e-9))
-    if report:
-        report(f"Fourier series: {t_fs:.2f} s; time-domain model up to {n_harm} x {f1:.4g} Hz ...")
-    from .simulate import timedomain_options
-
     options, periods, _ = timedomain_options(dict(case.timedomain))
-    settings = TimeDomainSettings(**({"elements_per_bay": 20} | options))
-    t1 = time.perf_counter()
-    td = simulate(track, case.wheels, case.speed, roughness=None if case.roughness.is_smooth() else case.roughness,
-                  contact="linear", fundamental_frequency=f1, settings=settings, periods=periods,
-                  progress=_progress_printer() if report else None)
-    t_td = time.perf_counter() - t1
-    harm = td.harmonics(f1, n_harm)
-    wheels = []
-    for l, w in enumerate(case.wheels):
-        comps_fs = {round(c.frequency_hz / f1): c for c in fs.components(l)}
-        biggest = max((c.amplitude_n for c in comps_fs.values()), default=0.0)
-        rows = []
-        for c_td in harm[l]:
-            m = round(c_td.frequency_hz / f1)
-            c_fs = comps_fs.get(m)
-            if c_fs is None or c_fs.amplitude_n < threshold * biggest:
-                continue
-            p_fs = 0.5 * c_fs.amplitude_n * np.exp(1j * c_fs.phase_rad)
-            p_td = c_td.amplitude
-            rows.append({
-                "frequency_hz": c_fs.frequency_hz,
-                "fourier_amplitude_n": c_fs.amplitude_n,
-                "timedomain_amplitude_n": c_td.amplitude_n,
-                "fourier_phase_rad": c_fs.phase_rad,
-                "timedomain_phase_rad": c_td.phase_rad,
-                "relative_difference": float(abs(p_td - p_fs) / abs(p_fs)),
-            })
-        rows.sort(key=lambda r: r["frequency_hz"])
-        wheels.append({"position_m": w.position, "components": rows})
-    return {
-        "speed_m_s": case.speed,
-        "damping": "viscous",
-        "reference_frequency_hz": track.damping.reference_frequency,
-        "fundamental_frequency_hz": f1,
-        "timing_s": {"fourier": t_fs, "timedomain": t_td},
-        "wheels": wheels,
-    }
-
-
-class _progress_printer:
-    def __init__(self) -> None:
-        self.last = -1
-
-    def __call__(self, fraction: float) -> None:
-        pct = int(100 * fraction)
-        if pct // 10 > self.last // 10 or fraction >= 1.0:
-            print(f"time-domain model: {pct} %", file=sys.stderr, flush=True)
-        self.last = pct
+    result = compare(
+        case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics, periods=periods,
+        settings=TimeDomainSettings(**options), rtol=case.rtol, extra_segments=case.extra_segments,
+        log=report, progress=bool(report),
+    )
+    return result.to_dict(threshold)
 
 
 def main(args) -> int:
+    """Run ``fourail crosscheck``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options (``case``, ``speed``, ``json``, ``threshold``).
+
+    Returns
+    -------
+    int
+        Exit code: 0, or 1 when the time-domain run stops.
+    """
     from ..io.case import load_case
     from ..timedomain import SimulationError
 

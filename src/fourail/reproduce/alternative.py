@@ -12,12 +12,14 @@ from __future__ import annotations
 import numpy as np
 
 from .. import paper_track
+from ..bands import REFERENCE_ROUGHNESS, level_db
 from ..receptance.stationary import stationary_receptance
 from ..solver.interaction import InteractionSolver
 from .cases import Cases
-from .checks import AGREES, DIFFERS, INFO, PARTLY, Check, _fmt, _spec, dip_depth, peak_prominence
+from .figures import dip_depth, dynamic_spectrum as _spec, peak_prominence
 from .settings import PAPER_TABLE2, SINGLE_SPEEDS, TABLE2_SPEEDS
 from .tables import first_components
+from .verdicts import AGREES, DIFFERS, INFO, PARTLY, Check, join_values as _fmt
 
 __all__ = ["alternative_checks", "alternative_table2", "damping_convention_check"]
 
@@ -83,7 +85,7 @@ def alternative_checks(cases: Cases) -> list[Check]:
                      "loss-factor convention k(1 + i eta sgn omega) with the ballast's eta_B = 1 as a reason a "
                      "slowly moving load need not reproduce the static deflection."))
     L = cases.sleeper_spacing
-    lev = 20 * np.log10(np.sqrt(2) * np.abs(W * a[K + 1:]) / 1e-6)
+    lev = level_db(2.0 * np.abs(W * a[K + 1:]) ** 2, REFERENCE_ROUGHNESS)  # z_rms^2 = 2 |Z|^2
     out.append(Check("Fig. 2 (alternative)", "Equivalent roughness with the static-deflection harmonics, "
                      "Z_k = -a_k W (the same at every speed)", "0.3 / 0.6 m > 0 dB; +3 dB at 0.3 m for 80 m/s",
                      f"{lev[0]:.1f} dB at {L:g} m, {lev[1]:.1f} dB at {L / 2:g} m, {lev[2]:.1f} dB at {L / 3:.2g} m",

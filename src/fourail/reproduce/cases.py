@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
 from fractions import Fraction
 from typing import Callable
 
@@ -20,85 +19,16 @@ from numpy.typing import ArrayLike
 from .. import paper_track, paper_wheel
 from ..components.presets import load_preset
 from ..receptance.stationary import stationary_receptance
-from ..roughness.periodic import Harmonic, Roughness
+from ..roughness.periodic import Coefficients, Harmonic
 from ..solver.interaction import InteractionSolver
+from ..solver.sweep import HarmonicSweep, harmonic_sweep
 from .settings import ROUGHNESS_AMPLITUDE, ReproductionSettings
 
-__all__ = ["Cases", "Sweep", "WHEEL_SETS", "CoefficientRoughness"]
+__all__ = ["Cases", "WHEEL_SETS"]
 
 #: Wheel sets: one locomotive wheel at a = 0, the front bogie's two wheels (0, -3.3 m), or the
 #: locomotive's four wheels (Sec. 4.3).
 WHEEL_SETS = ("single", "bogie", "locomotive")
-
-
-class CoefficientRoughness(Roughness):
-    """A roughness given directly by its coefficients ``Z[n, k + K]`` [m] (paper Eq. 6).
-
-    Used to feed an alternative excitation (the quasi-static deflection
-    harmonics of `Cases.quasi_static`) through the solver's roughness input.
-
-    Parameters
-    ----------
-    coefficients : numpy.ndarray
-        Complex ``(N, 2K+1)`` array.
-    """
-
-    def __init__(self, coefficients: np.ndarray) -> None:
-        self._Z = np.asarray(coefficients, dtype=complex)
-
-    def period_bays(self, sleeper_spacing: float) -> int:
-        return int(self._Z.shape[0])
-
-    def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
-        K = (self._Z.shape[1] - 1) // 2
-        if K != harmonics:
-            raise ValueError(f"coefficients were built for K = {K}, solver has K = {harmonics}")
-        return self._Z
-
-    def __call__(self, x: ArrayLike) -> np.ndarray:
-        raise NotImplementedError("CoefficientRoughness is a solver input, not a profile")
-
-
-@dataclass(frozen=True)
-class Sweep:
-    """Component of the force at the excitation frequency over a grid of harmonic roughnesses.
-
-    Attributes
-    ----------
-    speed : float
-        [m/s].
-    wheel_set : str
-        ``"single"`` or ``"locomotive"``.
-    bays : int
-        ``N`` of the grid ``f = (k + n/N) c/L``.
-    frequency_hz : numpy.ndarray
-        Excitation frequencies [Hz], ascending.
-    order, block : numpy.ndarray
-        ``k`` and ``n`` of each frequency.
-    roughness_part : numpy.ndarray
-        Complex force coefficient ``P`` [N] at the excitation frequency per
-        wheel, ``(R, M)``, roughness excitation alone (amplitude ``2|P|``).
-    axle_part : numpy.ndarray
-        The moving-axle-load component at the same frequency, ``(R, M)``
-        (non-zero only on the multiples of ``c/L``); the total is the sum.
-    amplitude : float
-        Roughness amplitude [m].
-    """
-
-    speed: float
-    wheel_set: str
-    bays: int
-    frequency_hz: np.ndarray
-    order: np.ndarray
-    block: np.ndarray
-    roughness_part: np.ndarray
-    axle_part: np.ndarray
-    amplitude: float
-
-    def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
-        """Level ``20 log10(2|P| / 1 N)`` [dB re 1 N] of the component at the excitation frequency."""
-        P = self.roughness_part[:, wheel] + (self.axle_part[:, wheel] if total else 0.0)
-        return 20.0 * np.log10(np.maximum(2.0 * np.abs(P), 1e-30))
 
 
 class Cases:
@@ -119,7 +49,7 @@ class Cases:
         self._solvers: dict[tuple[float, str], InteractionSolver] = {}
         self._built: dict[tuple[float, str], set[float]] = {}
         self._results: dict[tuple, object] = {}
-        self._sweeps: dict[tuple, Sweep] = {}
+        self._sweeps: dict[tuple, HarmonicSweep] = {}
         self._existence: dict[tuple, dict] = {}
         self.block_seconds = 0.0
         self.blocks_built = 0
@@ -193,40 +123,78 @@ class Cases:
 
     # -- sweeps -----------------------------------------------------------------
     def sweep_grid(self, speed: float, bays: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Excitation frequencies ``(k + n/N) c/L`` [Hz] within the sweep range, with ``k`` and ``n``."""
+        """Excitation frequencies ``(k + n/N) c/L`` [Hz] of a sweep, with ``k`` and ``n``.
+
+        Every frequency up to ``sweep_max_frequency`` whose highest order
+        (``k``, or ``k + 1`` for the conjugate image of a block ``n > 0``)
+        stays `sweep_order_margin` below the truncation ``K``.
+
+        Parameters
+        ----------
+        speed : float
+            ``c`` [m/s].
+        bays : int
+            ``N`` of the grid.
+
+        Returns
+        -------
+        frequency_hz, k, n : numpy.ndarray
+            Ascending in frequency.
+        """
         s = self.settings
         f0 = float(speed) / self.sleeper_spacing
         kmax = s.harmonics - s.sweep_order_margin
         k, n = np.meshgrid(np.arange(0, kmax + 1), np.arange(bays), indexing="ij")
         k, n = k.ravel(), n.ravel()
         f = (k + n / bays) * f0
-        sel = (f > 0) & (f <= s.sweep_max_frequency * (1 + 1e-12))
+        sel = (f > 0) & (f <= s.sweep_max_frequency * (1 + 1e-12)) & (k + (n > 0) <= kmax)
         order = np.argsort(f[sel])
         return f[sel][order], k[sel][order], n[sel][order]
 
-    def sweep(self, speed: float, wheel_set: str = "single", bays: int | None = None) -> Sweep:
-        """The component at the excitation frequency for every frequency of the grid (Figs. 9, 13-16)."""
+    def sweep(self, speed: float, wheel_set: str = "single", bays: int | None = None) -> HarmonicSweep:
+        """The component at the excitation frequency for every frequency of the grid (Figs. 9, 13-16).
+
+        Parameters
+        ----------
+        speed : float
+            ``c`` [m/s].
+        wheel_set : str
+            One of `WHEEL_SETS`.
+        bays : int, optional
+            ``N`` of the grid (default ``settings.sweep_bays``).
+
+        Returns
+        -------
+        HarmonicSweep
+            From `fourail.solver.sweep.harmonic_sweep` with the cached solver,
+            10 um roughness; ``order``, ``block`` and ``bays`` in lowest terms
+            (``grid_block`` gives ``n`` on the ``N = bays`` grid).
+        """
         bays = self.settings.sweep_bays if bays is None else int(bays)
         key = (float(speed), wheel_set, bays)
-        if key in self._sweeps:
-            return self._sweeps[key]
-        L, K = self.sleeper_spacing, self.settings.harmonics
-        f, k, n = self.sweep_grid(speed, bays)
-        Z = np.zeros((f.size, bays, 2 * K + 1), dtype=complex)
-        for r, (kk, nn) in enumerate(zip(k, n)):
-            rough = Harmonic(amplitude=ROUGHNESS_AMPLITUDE, wavelength=L / (kk + nn / bays), phase=0.0)
-            Zr = rough.coefficients(L, K)
-            step = bays // Zr.shape[0]
-            Z[r, ::step] = Zr
-        solver = self.factorise(speed, wheel_set, np.arange(bays) / bays)
-        P = solver.solve_many(Z, axle_load=False)  # (R, N, M, 2K+1)
-        rough_part = P[np.arange(f.size), n, :, k + K]
-        smooth = self.smooth(speed, wheel_set)
-        axle = np.where((n == 0)[:, None], smooth.coefficients[0][:, k + K].T, 0.0)
-        sw = Sweep(speed=float(speed), wheel_set=wheel_set, bays=bays, frequency_hz=f, order=k, block=n,
-                   roughness_part=rough_part, axle_part=axle, amplitude=ROUGHNESS_AMPLITUDE)
-        self._sweeps[key] = sw
-        return sw
+        if key not in self._sweeps:
+            f, _, _ = self.sweep_grid(speed, bays)
+            solver = self.factorise(speed, wheel_set, np.arange(bays) / bays)
+            self._sweeps[key] = harmonic_sweep(self.track, solver.wheels, float(speed), f,
+                                               amplitude=ROUGHNESS_AMPLITUDE, max_bays=bays, solver=solver)
+        return self._sweeps[key]
+
+    @staticmethod
+    def grid_block(sweep: HarmonicSweep, bays: int) -> np.ndarray:
+        """Block ``n`` of every frequency of `sweep` on the grid of ``N = bays`` (``n/N`` not reduced).
+
+        Parameters
+        ----------
+        sweep : HarmonicSweep
+            A sweep on that grid.
+        bays : int
+            ``N``.
+
+        Returns
+        -------
+        numpy.ndarray of int
+        """
+        return np.asarray(sweep.block) * (bays // np.asarray(sweep.bays))
 
     # -- the errata's alternative ----------------------------------------------
     def static_deflection_harmonics(self, samples: int = 1024) -> np.ndarray:
@@ -257,7 +225,7 @@ class Cases:
             Z = (-W * self.static_deflection_harmonics())[None, :].copy()
             Z[0, K] = 0.0
             solver = self.factorise(speed, "single", [0.0])
-            self._results[key] = solver.solve(CoefficientRoughness(Z), axle_load=False)
+            self._results[key] = solver.solve(Coefficients(Z), axle_load=False)
         return self._results[key]
 
     # -- existence (Eq. 32) ---------------------------------------------------------

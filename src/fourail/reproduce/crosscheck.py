@@ -9,16 +9,14 @@ phase, time origin at the wheel's initial position).
 
 from __future__ import annotations
 
-import time
 from typing import Callable
 
 import numpy as np
 
 from .. import paper_track
 from ..roughness.periodic import Harmonic
-from ..solver.interaction import InteractionSolver
 from .cases import Cases
-from .checks import AGREES, DIFFERS, Check
+from .verdicts import AGREES, DIFFERS, Check
 from .settings import ROUGHNESS_AMPLITUDE
 
 __all__ = ["CROSSCHECK_CASES", "crosscheck_checks", "run_crosscheck"]
@@ -37,54 +35,73 @@ TOLERANCE = 0.02
 
 
 def run_crosscheck(cases: Cases, log: Callable[[str], None] = lambda m: None) -> list[dict]:
-    """Run every case of `CROSSCHECK_CASES` with both methods; one dict per case."""
-    from ..timedomain import HarmonicRoughness, SimulationError, TimeDomainSettings, simulate
+    """Run every case of `CROSSCHECK_CASES` with both methods (`fourail.crosscheck.crosscheck`).
+
+    Parameters
+    ----------
+    cases : Cases
+        The reproduction's cases (wheel sets and solver resolution).
+    log : callable
+        Receives one line per case.
+
+    Returns
+    -------
+    list of dict
+        Per case ``label``, ``speed``, ``harmonics``, ``elements_per_bay`` and
+        either ``error`` (the time-domain run stopped) or
+        ``max_relative_difference``, ``amplitudes`` (per wheel the
+        single-sided amplitudes ``2|P|`` [N] of both methods),
+        ``seconds_fourier``, ``seconds_timedomain`` and ``warnings``.
+    """
+    from ..crosscheck import crosscheck
+    from ..timedomain import SimulationError, TimeDomainSettings
 
     track = paper_track(damping="viscous")
     L = track.sleeper_spacing
+    s = cases.settings
     rows = []
     for label, ws, speed, fexc, epb, nh in CROSSCHECK_CASES:
-        wheels = cases.wheels(ws)
         f1 = speed / L
-        t0 = time.perf_counter()
-        solver = InteractionSolver(track, wheels, speed, cases.settings.harmonics,
-                                   rtol=cases.settings.rtol, extra_segments=cases.settings.extra_segments)
         rough = None if fexc is None else Harmonic(amplitude=ROUGHNESS_AMPLITUDE, wavelength=speed / fexc)
-        fs = solver.solve(rough)
-        t_fs = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        td_rough = None if fexc is None else HarmonicRoughness(amplitude=ROUGHNESS_AMPLITUDE, wavelength=speed / fexc)
         # the waves behind a fast wheel are long: a longer model at 80 m/s keeps the end reflections small
         settings = TimeDomainSettings(elements_per_bay=epb, max_frequency=max(3000.0, 1.5 * nh * f1),
                                       margin_bays=20 if speed < 60 else 50)
         try:
-            td = simulate(track, wheels, speed, roughness=td_rough, fundamental_frequency=f1, periods=10,
-                          settings=settings)
+            cc = crosscheck(track, cases.wheels(ws), speed, rough, harmonics=s.harmonics, n_harmonics=nh,
+                            fundamental_frequency=f1, periods=10, settings=settings, rtol=s.rtol,
+                            extra_segments=s.extra_segments)
         except SimulationError as exc:
             rows.append({"label": label, "error": str(exc), "speed": speed, "harmonics": nh,
                          "elements_per_bay": epb})
             log(f"    time-domain cross-check '{label}': time-domain run stopped: {exc}")
             continue
-        t_td = time.perf_counter() - t0
-        harm = td.harmonics(f1, nh)
-        K = cases.settings.harmonics
-        worst, amp = 0.0, []
-        for l in range(len(wheels)):
-            p_fs = np.array([fs.coefficients[0, l, K + k] for k in range(1, nh + 1)])
-            p_td = np.array([c.amplitude for c in harm[l]])
-            scale = float(np.abs(p_fs).max())
-            worst = max(worst, float(np.abs(p_td - p_fs).max()) / scale)
-            amp.append((2 * np.abs(p_fs), 2 * np.abs(p_td)))
+        worst = cc.max_relative_difference()
+        amp = [(2 * np.abs(p_fs), 2 * np.abs(p_td)) for p_fs, p_td in zip(cc.fourier, cc.timedomain)]
         rows.append({"label": label, "speed": speed, "harmonics": nh, "elements_per_bay": epb,
                      "max_relative_difference": worst, "amplitudes": amp,
-                     "seconds_fourier": t_fs, "seconds_timedomain": t_td, "warnings": list(td.warnings)})
-        log(f"    time-domain cross-check '{label}': {100 * worst:.2f} % ({t_fs:.0f} s Fourier, {t_td:.0f} s "
-            "time domain)")
+                     "seconds_fourier": cc.seconds_fourier, "seconds_timedomain": cc.seconds_timedomain,
+                     "warnings": list(cc.warnings)})
+        log(f"    time-domain cross-check '{label}': {100 * worst:.2f} % ({cc.seconds_fourier:.0f} s Fourier, "
+            f"{cc.seconds_timedomain:.0f} s time domain)")
     return rows
 
 
 def crosscheck_checks(cases: Cases, log: Callable[[str], None] = lambda m: None) -> list[Check]:
-    """The cross-check as report rows."""
+    """The cross-check as report rows.
+
+    Parameters
+    ----------
+    cases : Cases
+        The reproduction's cases.
+    log : callable
+        Receives progress lines.
+
+    Returns
+    -------
+    list of Check
+        One per case of `CROSSCHECK_CASES`: agrees when the largest complex
+        difference is below `TOLERANCE` of the largest harmonic.
+    """
     out = []
     for r in run_crosscheck(cases, log):
         if "error" in r:

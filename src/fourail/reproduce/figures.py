@@ -14,13 +14,15 @@ from typing import Callable
 
 import numpy as np
 
-from ..solver.moving_roughness import moving_roughness_force
+from ..bands import level_db
 from ..receptance.moving import moving_receptance
 from ..receptance.stationary import stationary_receptance
+from ..solver.moving_roughness import moving_roughness_force
 from .cases import Cases
 from .settings import FOUR_WHEEL_SPEED, MOVING_LOAD_SPEED, ROUGHNESS_AMPLITUDE, SINGLE_SPEEDS
 
-__all__ = ["Series", "FigureData", "FIGURES", "local_extrema", "receptance_features", "db"]
+__all__ = ["Series", "FigureData", "FIGURES", "local_extrema", "receptance_features", "db", "dynamic_spectrum",
+           "peak_prominence", "dip_depth"]
 
 #: Upper frequency [Hz] of the force-spectrum plots.
 SPECTRUM_MAX_FREQUENCY = 3000.0
@@ -31,8 +33,97 @@ MOVING_ORDERS = np.arange(-20, 21)
 
 
 def db(amplitude: np.ndarray, reference: float = 1.0) -> np.ndarray:
-    """``20 log10(|amplitude| / reference)`` [dB], floored at -300 dB."""
-    return 20.0 * np.log10(np.maximum(np.abs(amplitude) / reference, 1e-15))
+    """Level of an amplitude, ``20 log10(|amplitude| / reference)`` [dB], floored at -300 dB.
+
+    Parameters
+    ----------
+    amplitude : array_like
+        Amplitudes (e.g. ``2|P|`` [N]).
+    reference : float
+        Reference in the unit of `amplitude` (1 N for forces).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Level [dB re `reference`] (`fourail.bands.level_db` of the amplitude squared).
+    """
+    ratio = np.maximum(np.abs(amplitude) / reference, 1e-15)
+    return level_db(ratio * ratio, 1.0)
+
+
+def dynamic_spectrum(result, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Dynamic force spectrum of a solved case, zero components dropped.
+
+    Parameters
+    ----------
+    result : InteractionResult
+        A solved case.
+    wheel : int
+        Wheel index.
+
+    Returns
+    -------
+    f : numpy.ndarray
+        Frequencies [Hz] of the components above 1e-9 of the static load.
+    level : numpy.ndarray
+        Their levels [dB re 1 N] of the single-sided amplitude ``2|P|``.
+    """
+    f, a, _ = result.spectrum(wheel)
+    keep = a > 1e-9 * result.wheels[wheel].static_load
+    return f[keep], db(a[keep])
+
+
+def peak_prominence(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
+                    context: tuple[float, float]) -> tuple[float, float]:
+    """Highest level in a band and how far it stands above the lowest level on each side.
+
+    Parameters
+    ----------
+    f, lev : numpy.ndarray
+        Frequencies [Hz] and levels [dB].
+    band : (float, float)
+        Band [Hz] searched for the peak.
+    context : (float, float)
+        Range [Hz] over which the minima on either side are taken.
+
+    Returns
+    -------
+    frequency : float
+        Of the highest level in `band` [Hz] (NaN if the band is empty).
+    prominence : float
+        The smaller of the two drops [dB]; a monotonic slope gives 0.
+    """
+    inb = (f >= band[0]) & (f <= band[1])
+    if not np.any(inb):
+        return math.nan, math.nan
+    i = np.nonzero(inb)[0][np.argmax(lev[inb])]
+    left = (f >= context[0]) & (f < f[i])
+    right = (f > f[i]) & (f <= context[1])
+    if not np.any(left) or not np.any(right):
+        return float(f[i]), 0.0
+    return float(f[i]), float(max(0.0, min(lev[i] - lev[left].min(), lev[i] - lev[right].min())))
+
+
+def dip_depth(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
+              context: tuple[float, float]) -> tuple[float, float]:
+    """Lowest level in a band and how far [dB] it lies below the highest level on each side.
+
+    Parameters
+    ----------
+    f, lev : numpy.ndarray
+        Frequencies [Hz] and levels [dB].
+    band : (float, float)
+        Band [Hz] searched for the dip.
+    context : (float, float)
+        Range [Hz] over which the maxima on either side are taken.
+
+    Returns
+    -------
+    frequency : float
+    depth : float
+        [dB].
+    """
+    return peak_prominence(f, -lev, band, context)
 
 
 @dataclass
@@ -318,12 +409,13 @@ def fig09(cases: Cases) -> FigureData:
                     "or at mid-span).",
                     ["model", "speed_m_s", "frequency_hz", "amplitude_n", "level_db_re_1n",
                      "total_amplitude_n", "k", "n", "N"])
+    bays = cases.settings.sweep_bays
     for c in (40.0, 80.0):
         sw = cases.sweep(c, "single")
-        a = 2 * np.abs(sw.roughness_part[:, 0])
-        tot = 2 * np.abs(sw.roughness_part[:, 0] + sw.axle_part[:, 0])
-        for fi, ai, ti, k, n in zip(sw.frequency_hz, a, tot, sw.order, sw.block):
-            fd.rows.append(["moving wheel", c, float(fi), float(ai), float(db(ai)), float(ti), int(k), int(n), sw.bays])
+        a = 2 * np.abs(sw.force[:, 0])
+        tot = 2 * np.abs(sw.force[:, 0] + sw.axle_part[:, 0])
+        for fi, ai, ti, k, n in zip(sw.frequency_hz, a, tot, sw.order, cases.grid_block(sw, bays)):
+            fd.rows.append(["moving wheel", c, float(fi), float(ai), float(db(ai)), float(ti), int(k), int(n), bays])
         fd.series.append(Series(f"moving wheel, {_speed_label(c)}", sw.frequency_hz, db(a), f"{c:g}"))
     L = cases.sleeper_spacing
     f = np.linspace(5.0, cases.settings.sweep_max_frequency, 1200)
@@ -369,13 +461,13 @@ def _four_wheel_sweep(cases: Cases, name: str, wheel: int) -> FigureData:
                     "at the same frequencies for reference.",
                     ["case", "frequency_hz", "amplitude_n", "level_db_re_1n", "total_amplitude_n"])
     for label, s, l in (("four wheels", sw, wheel), ("single wheel", ref, 0)):
-        a = 2 * np.abs(s.roughness_part[:, l])
-        tot = 2 * np.abs(s.roughness_part[:, l] + s.axle_part[:, l])
+        a = 2 * np.abs(s.force[:, l])
+        tot = 2 * np.abs(s.force[:, l] + s.axle_part[:, l])
         fd.rows.extend([label, float(fi), float(ai), float(db(ai)), float(ti)]
                        for fi, ai, ti in zip(s.frequency_hz, a, tot))
     fd.series.append(Series(f"{WHEEL_NAMES[wheel]} wheel of four", sw.frequency_hz,
-                            db(2 * np.abs(sw.roughness_part[:, wheel])), f"wheel{wheel + 1}"))
-    fd.series.append(Series("single wheel (Fig. 9)", ref.frequency_hz, db(2 * np.abs(ref.roughness_part[:, 0])),
+                            db(2 * np.abs(sw.force[:, wheel])), f"wheel{wheel + 1}"))
+    fd.series.append(Series("single wheel (Fig. 9)", ref.frequency_hz, db(2 * np.abs(ref.force[:, 0])),
                             "reference"))
     fd.meta["wheel"] = wheel
     return fd

@@ -7,7 +7,7 @@ from collections import Counter
 
 from .. import __version__
 from .cases import Cases
-from .checks import AGREES, DIFFERS, INFO, PARTLY, Check
+from .verdicts import AGREES, DIFFERS, INFO, PARTLY, Check
 
 __all__ = ["write_report"]
 
@@ -24,7 +24,27 @@ def _md(text: str) -> str:
 
 def write_report(groups: dict, figures: dict, tables: dict, cases: Cases, timing: dict, total: float,
                  *, crosscheck: bool) -> str:
-    """The Markdown text of the validation report."""
+    """The Markdown text of the validation report.
+
+    Parameters
+    ----------
+    groups : dict
+        Section title -> list of `Check` (from `run_checks`).
+    figures, tables : dict
+        The figures' and tables' data by name.
+    cases : Cases
+        The solved cases (settings and block statistics).
+    timing : dict
+        Seconds per target.
+    total : float
+        Total run time [s].
+    crosscheck : bool
+        Whether the time-domain cross-check was run.
+
+    Returns
+    -------
+    str
+    """
     s = cases.settings
     lines = [
         "# Validation: fourail against the reference paper",
@@ -82,7 +102,7 @@ def write_report(groups: dict, figures: dict, tables: dict, cases: Cases, timing
                   "Not run for this report (`fourail reproduce --crosscheck` runs it: the cases of "
                   "`fourail.reproduce.crosscheck.CROSSCHECK_CASES`, about a minute). The independent time-domain "
                   "model is `fourail.timedomain` (`fourail simulate` on the command line); its own comparisons with "
-                  "the Fourier-series harmonics are in `tests/test_timedomain_*.py` and `benchmarks/timedomain.py`.",
+                  "the Fourier-series harmonics are in `tests/timedomain/`, `tests/test_crosscheck.py` and `benchmarks/timedomain.py`.",
                   ""]
     lines += ["## Run time per target", "", "| Target | Seconds |", "|---|---|"]
     lines += [f"| {k} | {v:.1f} |" for k, v in timing.items()]

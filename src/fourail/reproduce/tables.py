@@ -6,11 +6,14 @@ import csv
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from ..roughness.periodic import decompose_wavelength
 from .cases import Cases
 from .settings import PAPER_TABLE2, PAPER_TABLE3, TABLE2_SPEEDS, TABLE3_FREQUENCIES, TABLE3_SPEEDS
+from .verdicts import AGREES, DIFFERS, PARTLY, Check, join_values as _fmt
 
-__all__ = ["TableData", "table2", "table3", "TABLES", "first_components"]
+__all__ = ["TableData", "table2", "table3", "TABLES", "first_components", "checks_table2", "table3_check"]
 
 
 @dataclass
@@ -98,3 +101,55 @@ def table3(cases: Cases) -> TableData:
 
 
 TABLES = {"table2": table2, "table3": table3}
+
+
+# -- the checks of the tables -----------------------------------------------------------
+def checks_table2(cases: Cases, tables: dict) -> list[Check]:
+    out = []
+    t2: TableData = tables["table2"]
+    for col in (1, 2, 3):
+        ours = [r[3] for r in t2.rows if r[1] == col]
+        paper = [PAPER_TABLE2[c][col - 1] for c in TABLE2_SPEEDS]
+        if col < 3:
+            ok = [abs(o - p) <= 0.15 * p + 0.05 for o, p in zip(ours, paper)]
+            rel = [100 * (o - p) / p for o, p in zip(ours, paper)]
+            out.append(Check("Table 2", f"Component {col} (at {col} c/L) of the smooth-rail force, % of the static "
+                             "load, 20 / 40 / 60 / 80 m/s", _fmt(paper), _fmt(ours, "{:.2f}") + " (relative "
+                             + _fmt(rel, "{:+.0f}") + " %)", AGREES if all(ok) else (PARTLY if any(ok) else DIFFERS),
+                             "|ours - paper| <= 15 % of the paper's value + 0.05 (half its last printed digit)",
+                             (f"Ours are higher at every speed ({min(rel):+.0f} to {max(rel):+.0f} %). "
+                              if all(r > 0 for r in rel) else "")
+                             + ("The static-deflection variant is compared in the alternative section."
+                                if col == 1 else "")))
+        else:
+            ok = [abs(o - p) <= 0.15 * p + 0.05 for o, p in zip(ours, paper)]
+            out.append(Check("Table 2", "Component 3 (at 3 c/L), % of the static load, 20 / 40 / 60 / 80 m/s",
+                             _fmt(paper), _fmt(ours, "{:.2f}"), AGREES if all(ok) else DIFFERS,
+                             "same tolerance",
+                             "The paper's identical 0.4 % at 200, 300 and 400 Hz is flagged in the errata. Our third "
+                             f"component is largest at {TABLE2_SPEEDS[int(np.argmax(ours))]:g} m/s "
+                             f"({3 * TABLE2_SPEEDS[int(np.argmax(ours))] / cases.sleeper_spacing:.0f} Hz)."))
+    comps = {c: first_components(cases.smooth(c)) for c in TABLE2_SPEEDS}
+    dom = {c: comps[c][0][1] / max(comps[c][1][1], comps[c][2][1]) for c in TABLE2_SPEEDS}
+    r21 = {c: comps[c][1][1] / comps[c][0][1] for c in TABLE2_SPEEDS}
+    ok = dom[20.0] > 1.5 and r21[60.0] >= 0.8
+    out.append(Check("Table 2", "Below 40 m/s the component at the sleeper-passing frequency is dominant; at higher "
+                     "speeds the second can be as strong as the first (its frequency lies in the receptance "
+                     "minimum B, 200-300 Hz)", "",
+                     "first / largest other: " + _fmt(dom.values(), "{:.1f}") + "; second / first: "
+                     + _fmt(r21.values(), "{:.2f}") + " (20 / 40 / 60 / 80 m/s); second component at "
+                     + _fmt([comps[c][1][0] for c in TABLE2_SPEEDS], "{:.0f}") + " Hz",
+                     AGREES if ok else DIFFERS,
+                     "first > 1.5 x the others at 20 m/s and second >= 0.8 x first at 60 m/s",
+                     f"At 40 m/s the largest other component is {100 / dom[40.0]:.0f} % of the first."))
+    return out
+
+
+
+def table3_check(tables: dict) -> list[Check]:
+    t3: TableData = tables["table3"]
+    agree = [r for r in t3.rows if r[5] == "yes"]
+    return [Check("Table 3", "Wavelengths and (k, N, n) of Eq. (8) for 500 / 1000 / 2000 Hz at 20 / 40 / 80 m/s "
+                  "('—' for 2000 Hz at 20 m/s: k = 60 > K)", "9 entries",
+                  f"{len(agree)} of {len(t3.rows)} entries identical", AGREES if len(agree) == len(t3.rows) else DIFFERS,
+                  "exact (k, N, n) from fourail.roughness.periodic.decompose_wavelength")]
