@@ -1,7 +1,7 @@
 """Benchmark: Fourier-series solver against the time-domain model on the same case.
 
 Runs the default case (one paper wheel, smooth rail) with viscous damping by
-both methods through `fourail crosscheck`, checks that they agree on the
+both methods through `fourail.crosscheck.crosscheck`, checks that they agree on the
 first 8 harmonics, and prints both wall times and their ratio. The Fourier
 side is timed warm (median of 7 solves, receptances included; the first,
 cold call also pays for imports and caches); `benchmarks/run.py` reports the
@@ -16,7 +16,7 @@ import argparse
 import statistics
 import time
 
-from fourail.cli.crosscheck import crosscheck
+from fourail.crosscheck import crosscheck
 from fourail.io.case import load_case
 from fourail.solver.interaction import InteractionSolver
 
@@ -29,10 +29,11 @@ def main() -> None:
     from dataclasses import replace
 
     case = replace(load_case(None, speed=args.speed), harmonics=args.harmonics)
-    out = crosscheck(case)
-    comps = out["wheels"][0]["components"][:8]
+    result = crosscheck(case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics,
+                        rtol=case.rtol, extra_segments=case.extra_segments)
+    comps = result.components(0)[:8]
     worst = max(c["relative_difference"] for c in comps)
-    t_cold, t_td = out["timing_s"]["fourier"], out["timing_s"]["timedomain"]
+    t_cold, t_td = result.seconds_fourier, result.seconds_timedomain
     track = case.track.with_damping("viscous")
     ts = []
     for _ in range(7):

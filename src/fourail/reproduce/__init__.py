@@ -6,10 +6,13 @@
 Markdown, and ``validation.md``, which puts each result the paper states next
 to the computed one.
 
-Modules: `settings` (resolution, the paper's published numbers), `cases`
-(the cached solvers and sweeps), `figures` (numbers of each figure),
-`plots` (matplotlib, lazily), `tables`, `checks` (the paper's statements
-tested), `crosscheck` (time-domain model), `report` (Markdown), `run`.
+Modules: `settings` (resolution, the paper's published numbers, read by
+`paper_tables`), `cases` (the cached solvers and sweeps), `figures` (numbers
+of each figure), `plots` (hands them to `fourail.plotting.paper`), `tables`
+(and their checks), `verdicts` (`Check` and the verdict vocabulary),
+`checks_smooth` and `checks` (the paper's statements tested; `run_checks`),
+`alternative` (the errata's hypothesis), `crosscheck` (time-domain model,
+through `fourail.crosscheck`), `report` (Markdown), `run`.
 """
 
 from .run import TARGETS, parse_targets, reproduce

@@ -35,6 +35,17 @@ def alternative_table2(cases: Cases) -> list[tuple[float, list[float], list[floa
 
 
 def alternative_checks(cases: Cases) -> list[Check]:
+    """The errata's hypothesis (static-deflection excitation) checked as a labelled alternative.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    list of Check
+    """
     out = []
     rows = alternative_table2(cases)
     for col in (0, 1, 2):

@@ -78,7 +78,22 @@ class Cases:
         return self._solvers[key]
 
     def factorise(self, speed: float, wheel_set: str, sigmas: ArrayLike) -> InteractionSolver:
-        """Build the blocks ``sigma`` [fractions of c/L] of a solver, reporting progress."""
+        """Build the blocks ``sigma`` [fractions of c/L] of a solver, reporting progress.
+
+        Parameters
+        ----------
+        speed : float
+            ``c`` [m/s].
+        wheel_set : str
+            One of `WHEEL_SETS`.
+        sigmas : array_like
+            Blocks ``n/N`` needed.
+
+        Returns
+        -------
+        InteractionSolver
+            The cached solver with those blocks built.
+        """
         solver = self.solver(speed, wheel_set)
         built = self._built[(float(speed), wheel_set)]
         todo = sorted({round(float(s), 12) for s in np.atleast_1d(sigmas)} - built)
@@ -98,7 +113,19 @@ class Cases:
 
     # -- single cases -----------------------------------------------------------
     def smooth(self, speed: float, wheel_set: str = "single"):
-        """Smooth railhead: the moving-axle-load excitation alone (Figs. 2, 4, 5, 12; Table 2)."""
+        """Smooth railhead: the moving-axle-load excitation alone (Figs. 2, 4, 5, 12; Table 2).
+
+        Parameters
+        ----------
+        speed : float
+            ``c`` [m/s].
+        wheel_set : str
+            One of `WHEEL_SETS`.
+
+        Returns
+        -------
+        InteractionResult
+        """
         key = ("smooth", float(speed), wheel_set)
         if key not in self._results:
             solver = self.factorise(speed, wheel_set, [0.0])
@@ -106,11 +133,39 @@ class Cases:
         return self._results[key]
 
     def harmonic_roughness(self, speed: float, frequency_hz: float) -> Harmonic:
-        """``z = 10 um cos(2 pi x / lambda)``, ``lambda = c/f``, ``x = 0`` on a sleeper (Sec. 4.2.2)."""
+        """``z = 10 um cos(2 pi x / lambda)``, ``lambda = c/f``, ``x = 0`` on a sleeper (Sec. 4.2.2).
+
+        Parameters
+        ----------
+        speed : float
+            ``c`` [m/s].
+        frequency_hz : float
+            Excitation frequency ``f`` [Hz].
+
+        Returns
+        -------
+        Harmonic
+        """
         return Harmonic(amplitude=ROUGHNESS_AMPLITUDE, wavelength=float(speed) / float(frequency_hz), phase=0.0)
 
     def harmonic(self, speed: float, frequency_hz: float, *, axle_load: bool = True, wheel_set: str = "single"):
-        """Harmonic roughness of excitation frequency `frequency_hz` [Hz] at `speed` [m/s] (Figs. 6-11)."""
+        """Harmonic roughness of excitation frequency `frequency_hz` [Hz] at `speed` [m/s] (Figs. 6-11).
+
+        Parameters
+        ----------
+        speed : float
+            ``c`` [m/s].
+        frequency_hz : float
+            Excitation frequency [Hz].
+        axle_load : bool
+            Include the moving-axle-load excitation.
+        wheel_set : str
+            One of `WHEEL_SETS`.
+
+        Returns
+        -------
+        InteractionResult
+        """
         key = ("harmonic", float(speed), float(frequency_hz), axle_load, wheel_set)
         if key not in self._results:
             rough = self.harmonic_roughness(speed, frequency_hz)
@@ -204,6 +259,16 @@ class Cases:
         standing at ``x`` in the bay; a load moving without dynamic
         amplification deflects the rail under it by ``W sum_k a_k exp(i k
         beta0 c t)``.
+
+        Parameters
+        ----------
+        samples : int
+            Load positions per bay.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex ``a_k`` [m/N], ``k = -K..K``.
         """
         key = ("static_harmonics", samples)
         if key not in self._results:
@@ -217,7 +282,17 @@ class Cases:
     def quasi_static(self, speed: float):
         """ALTERNATIVE (errata hypothesis, not the method): single wheel, smooth rail, with the
         moving-axle-load excitation ``-r_{-k}(0) W`` of Eq. (20) replaced by the static-deflection
-        harmonics ``-a_k W`` (no dynamic amplification of the moving static load)."""
+        harmonics ``-a_k W`` (no dynamic amplification of the moving static load).
+
+        Parameters
+        ----------
+        speed : float
+            ``c`` [m/s].
+
+        Returns
+        -------
+        InteractionResult
+        """
         key = ("quasi_static", float(speed))
         if key not in self._results:
             K = self.settings.harmonics
@@ -230,7 +305,20 @@ class Cases:
 
     # -- existence (Eq. 32) ---------------------------------------------------------
     def existence(self, speed: float, wheel_set: str = "single") -> dict:
-        """Eq. (32) check of a solver: all its built blocks, or `existence_points` values of sigma."""
+        """Eq. (32) check of a solver: all its built blocks, or `existence_points` values of sigma.
+
+        Parameters
+        ----------
+        speed : float
+            ``c`` [m/s].
+        wheel_set : str
+            One of `WHEEL_SETS`.
+
+        Returns
+        -------
+        dict
+            As `InteractionSolver.existence_check`.
+        """
         key = (float(speed), wheel_set)
         if key not in self._existence:
             solver = self.solver(speed, wheel_set)

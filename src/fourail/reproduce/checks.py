@@ -38,6 +38,19 @@ def _exc_component(result, f):
 
 
 def checks_fig06_08(cases: Cases, figures: dict) -> list[Check]:
+    """The paper's statements on the spectra with harmonic roughness (Figs. 6-8, Sec. 4.2.2).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+    figures : dict
+        The figures' data (`FigureData`) by name.
+
+    Returns
+    -------
+    list of Check
+    """
     out = []
     worst = 0.0
     widths, peak_ok, amp, failed = {}, [], {}, []
@@ -115,6 +128,19 @@ def checks_fig06_08(cases: Cases, figures: dict) -> list[Check]:
 
 
 def checks_fig09(cases: Cases, figures: dict) -> list[Check]:
+    """The paper's statements on the component at the excitation frequency (Fig. 9), moving-roughness model included.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+    figures : dict
+        The figures' data (`FigureData`) by name.
+
+    Returns
+    -------
+    list of Check
+    """
     out = []
     sw40, sw80 = cases.sweep(40.0), cases.sweep(80.0)
     f40, l40 = sw40.frequency_hz, sw40.level_db(0)
@@ -200,6 +226,17 @@ def checks_fig09(cases: Cases, figures: dict) -> list[Check]:
 
 
 def checks_fig10_11(cases: Cases) -> list[Check]:
+    """The paper's statements on the roughness-induced position-histories (Figs. 10-11).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    list of Check
+    """
     out = []
     L = cases.sleeper_spacing
     x = np.linspace(0.0, L, 2401)
@@ -234,6 +271,19 @@ def checks_fig10_11(cases: Cases) -> list[Check]:
 
 
 def checks_four(cases: Cases, figures: dict) -> list[Check]:
+    """The paper's statements on the four wheels (Figs. 12-16) and the stop band (Sec. 4.3.2).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+    figures : dict
+        The figures' data (`FigureData`) by name.
+
+    Returns
+    -------
+    list of Check
+    """
     out = []
     from .settings import FOUR_WHEEL_SPEED as c
 
@@ -326,6 +376,17 @@ def checks_four(cases: Cases, figures: dict) -> list[Check]:
 
 
 def checks_existence(cases: Cases) -> list[Check]:
+    """The existence and uniqueness condition (Eq. 32) for every solved case.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    list of Check
+    """
     rows, worst = [], 0.0
     for speed, ws in cases.solved_keys():
         ex = cases.existence(speed, ws)
@@ -337,6 +398,17 @@ def checks_existence(cases: Cases) -> list[Check]:
 
 
 def checks_numerics(cases: Cases) -> list[Check]:
+    """The truncation check of the smooth-rail cases (K against 0.8 K).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    list of Check
+    """
     rows = []
     worst = 0.0
     for speed, ws in cases.solved_keys():
@@ -351,7 +423,24 @@ def checks_numerics(cases: Cases) -> list[Check]:
 
 def run_checks(cases: Cases, figures: dict, tables: dict, *, crosscheck: bool = False,
                log: Callable[[str], None] = lambda m: None) -> dict:
-    """All checks, grouped by section title (an ordered dict of lists of `Check`)."""
+    """All checks of the paper's statements, grouped by section.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases.
+    figures, tables : dict
+        The figures' and tables' data by name (every figure and table).
+    crosscheck : bool
+        Also run the time-domain cross-check (about a minute).
+    log : callable
+        Receives progress lines.
+
+    Returns
+    -------
+    dict
+        Section title -> list of `Check`, in report order.
+    """
     groups = {}
     steps = [
         ("Fig. 2 and Sec. 4.1: equivalent roughness", lambda: checks_fig02(cases, figures)),

@@ -16,6 +16,19 @@ __all__ = ["checks_fig02", "checks_fig03", "checks_fig04", "checks_fig05"]
 
 
 def checks_fig02(cases: Cases, figures: dict) -> list[Check]:
+    """The paper's statements on the equivalent roughness of the moving axle load (Fig. 2, Sec. 4.1).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+    figures : dict
+        The figures' data (`FigureData`) by name.
+
+    Returns
+    -------
+    list of Check
+    """
     out = []
     L = cases.sleeper_spacing
     z = cases.harmonic_roughness(40.0, 1000.0).coefficients(L, cases.settings.harmonics)
@@ -80,6 +93,19 @@ def checks_fig02(cases: Cases, figures: dict) -> list[Check]:
 
 
 def checks_fig03(cases: Cases, figures: dict) -> list[Check]:
+    """The paper's statements on the receptances (Fig. 3): lettered features, pinned-pinned, moving load.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+    figures : dict
+        The figures' data (`FigureData`) by name.
+
+    Returns
+    -------
+    list of Check
+    """
     fd: FigureData = figures["fig03"]
     feats = fd.meta["features"]
     letters = feats["letters"]
@@ -141,6 +167,19 @@ def checks_fig03(cases: Cases, figures: dict) -> list[Check]:
 
 
 def checks_fig04(cases: Cases, figures: dict) -> list[Check]:
+    """The paper's statements on the smooth-rail force spectra (Fig. 4).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+    figures : dict
+        The figures' data (`FigureData`) by name.
+
+    Returns
+    -------
+    list of Check
+    """
     out = []
     sp = {c: dynamic_spectrum(cases.smooth(c)) for c in SINGLE_SPEEDS}
     proms = {c: peak_prominence(*sp[c], (800.0, 1400.0), (300.0, 2000.0)) for c in SINGLE_SPEEDS}
@@ -193,6 +232,17 @@ def checks_fig04(cases: Cases, figures: dict) -> list[Check]:
 
 
 def checks_fig05(cases: Cases) -> list[Check]:
+    """The paper's statement on the smooth-rail position-histories (Fig. 5).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    list of Check
+    """
     L = cases.sleeper_spacing
     x = np.linspace(0.0, L, 1201)
     pos = []

@@ -164,6 +164,18 @@ class FigureData:
     meta: dict = field(default_factory=dict)
 
     def write_csv(self, folder: Path) -> Path:
+        """Write the figure's table as ``<folder>/<name>.csv`` (header line, then rows; floats to 10 digits).
+
+        Parameters
+        ----------
+        folder : Path
+            Output folder.
+
+        Returns
+        -------
+        Path
+            The file written.
+        """
         path = Path(folder) / f"{self.name}.csv"
         with path.open("w", newline="") as fh:
             wr = csv.writer(fh, lineterminator="\n")
@@ -179,7 +191,17 @@ def _speed_label(c: float) -> str:
 
 # -- Fig. 2 ------------------------------------------------------------------------
 def fig02(cases: Cases) -> FigureData:
-    """Fig. 2: equivalent roughness levels (Eq. 33) at 20, 40 and 80 m/s."""
+    """Fig. 2: equivalent roughness levels (Eq. 33) at 20, 40 and 80 m/s.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig02", "Roughness levels equivalent to the moving axle load excitation (Eq. 33), "
                     "one wheel at 20, 40 and 80 m/s.",
                     ["speed_m_s", "order_k", "wavelength_m", "level_db_re_1um"])
@@ -262,7 +284,17 @@ def moving_load_curves(cases: Cases, speed: float = MOVING_LOAD_SPEED,
 
 
 def fig03(cases: Cases) -> FigureData:
-    """Fig. 3: stationary and moving-load (80 m/s) point receptances, contact spring and wheel."""
+    """Fig. 3: stationary and moving-load (80 m/s) point receptances, contact spring and wheel.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig03", "Displacement-to-force ratio at the loading point for a stationary load and a load "
                     f"moving at {MOVING_LOAD_SPEED:g} m/s, with the contact-spring and wheel receptances.",
                     ["curve", "frequency_hz", "magnitude_m_per_n", "real_m_per_n", "imag_m_per_n"])
@@ -311,7 +343,17 @@ _SPECTRUM_HEADER = ["speed_m_s", "frequency_hz", "amplitude_n", "level_db_re_1n"
 
 
 def fig04(cases: Cases) -> FigureData:
-    """Fig. 4: smooth-rail force spectra at 20, 40 and 80 m/s."""
+    """Fig. 4: smooth-rail force spectra at 20, 40 and 80 m/s.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig04", "Wheel/rail force spectrum, one wheel at 20, 40 and 80 m/s, smooth railhead.",
                     list(_SPECTRUM_HEADER))
     for c in SINGLE_SPEEDS:
@@ -341,17 +383,47 @@ def _feasible(cases: Cases, speed: float, frequency: float) -> bool:
 
 
 def fig06(cases: Cases) -> FigureData:
-    """Fig. 6: force spectra, 10 um roughness at the wavelength of 500 Hz."""
+    """Fig. 6: force spectra, 10 um roughness at the wavelength of 500 Hz.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _harmonic_spectrum(cases, "fig06", 500.0)
 
 
 def fig07(cases: Cases) -> FigureData:
-    """Fig. 7: force spectra, 10 um roughness at the wavelength of 1000 Hz."""
+    """Fig. 7: force spectra, 10 um roughness at the wavelength of 1000 Hz.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _harmonic_spectrum(cases, "fig07", 1000.0)
 
 
 def fig08(cases: Cases) -> FigureData:
-    """Fig. 8: force spectra, 10 um roughness at the wavelength of 2000 Hz (40, 80 m/s)."""
+    """Fig. 8: force spectra, 10 um roughness at the wavelength of 2000 Hz (40, 80 m/s).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _harmonic_spectrum(cases, "fig08", 2000.0)
 
 
@@ -362,7 +434,17 @@ def _history_x(cases: Cases, bays: int = 1) -> np.ndarray:
 
 
 def fig05(cases: Cases) -> FigureData:
-    """Fig. 5: smooth-rail force position-histories over one bay."""
+    """Fig. 5: smooth-rail force position-histories over one bay.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig05", "Wheel/rail force position-history over a sleeper bay, one wheel at 20, 40 and "
                     "80 m/s, smooth railhead (sleepers at x = 0 and 0.6 m).",
                     ["speed_m_s", "x_m", "force_n", "dynamic_force_n"])
@@ -392,18 +474,48 @@ def _roughness_history(cases: Cases, name: str, frequency: float) -> FigureData:
 
 
 def fig10(cases: Cases) -> FigureData:
-    """Fig. 10: roughness-only force position-histories, 1000 Hz."""
+    """Fig. 10: roughness-only force position-histories, 1000 Hz.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _roughness_history(cases, "fig10", 1000.0)
 
 
 def fig11(cases: Cases) -> FigureData:
-    """Fig. 11: roughness-only force position-histories, 2000 Hz."""
+    """Fig. 11: roughness-only force position-histories, 2000 Hz.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _roughness_history(cases, "fig11", 2000.0)
 
 
 # -- Fig. 9: sweep with the moving-roughness model -------------------------------------
 def fig09(cases: Cases) -> FigureData:
-    """Fig. 9: component at the excitation frequency vs frequency, 40 and 80 m/s, with the moving-roughness model."""
+    """Fig. 9: component at the excitation frequency vs frequency, 40 and 80 m/s, with the moving-roughness model.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig09", "Force component at the excitation frequency, one wheel at 40 and 80 m/s, sinusoidal "
                     "railhead of amplitude 10 um, with the moving-roughness model (wheel standing above a sleeper "
                     "or at mid-span).",
@@ -434,7 +546,17 @@ WHEEL_NAMES = ("first", "second", "third", "fourth")
 
 
 def fig12(cases: Cases) -> FigureData:
-    """Fig. 12: four wheels at 40 m/s, smooth rail, position-histories over the observation bay."""
+    """Fig. 12: four wheels at 40 m/s, smooth rail, position-histories over the observation bay.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     c = FOUR_WHEEL_SPEED
     fd = FigureData("fig12", f"Wheel/rail force position-histories of the locomotive's four wheels at {c:g} m/s over "
                     "the same (observation) sleeper bay, smooth railhead; the single wheel of Fig. 5 for reference.",
@@ -474,22 +596,62 @@ def _four_wheel_sweep(cases: Cases, name: str, wheel: int) -> FigureData:
 
 
 def fig13(cases: Cases) -> FigureData:
-    """Fig. 13: first wheel of four, component at the excitation frequency."""
+    """Fig. 13: first wheel of four, component at the excitation frequency.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _four_wheel_sweep(cases, "fig13", 0)
 
 
 def fig14(cases: Cases) -> FigureData:
-    """Fig. 14: second wheel of four, component at the excitation frequency."""
+    """Fig. 14: second wheel of four, component at the excitation frequency.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _four_wheel_sweep(cases, "fig14", 1)
 
 
 def fig15(cases: Cases) -> FigureData:
-    """Fig. 15: third wheel of four, component at the excitation frequency."""
+    """Fig. 15: third wheel of four, component at the excitation frequency.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _four_wheel_sweep(cases, "fig15", 2)
 
 
 def fig16(cases: Cases) -> FigureData:
-    """Fig. 16: fourth wheel of four, component at the excitation frequency."""
+    """Fig. 16: fourth wheel of four, component at the excitation frequency.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _four_wheel_sweep(cases, "fig16", 3)
 
 

@@ -23,6 +23,16 @@ TARGETS = tuple(FIGURES) + tuple(TABLES) + ("validation",)
 def parse_targets(text: str | Iterable[str] | None) -> list[str]:
     """Targets from ``"fig4,table2"`` (``fig4`` = ``fig04``); None or empty: all.
 
+    Parameters
+    ----------
+    text : str, iterable of str or None
+        Comma-separated names or a list of names.
+
+    Returns
+    -------
+    list of str
+        Names from `TARGETS`, in their order.
+
     Raises
     ------
     InputError

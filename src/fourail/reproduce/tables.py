@@ -28,6 +28,18 @@ class TableData:
     labels: list = field(default_factory=list)  # Markdown column titles (default: the CSV header)
 
     def write(self, folder: Path) -> list[Path]:
+        """Write ``<name>.csv`` and ``<name>.md`` into `folder`.
+
+        Parameters
+        ----------
+        folder : Path
+            Output folder.
+
+        Returns
+        -------
+        list of Path
+            The two files.
+        """
         folder = Path(folder)
         csv_path = folder / f"{self.name}.csv"
         with csv_path.open("w", newline="") as fh:
@@ -40,6 +52,7 @@ class TableData:
         return [csv_path, md_path]
 
     def markdown(self) -> str:
+        """The table as Markdown (title, header, rows, notes)."""
         def cell(v):
             if isinstance(v, float):
                 return f"{v:#.3g}" if abs(v) < 100 else f"{v:.0f}"
@@ -57,13 +70,37 @@ class TableData:
 
 
 def first_components(result, count: int = 3) -> list:
-    """The first `count` dynamic components of wheel 0 (multiples of c/L) as (frequency [Hz], % of W)."""
+    """The first `count` dynamic components of wheel 0 (multiples of c/L).
+
+    Parameters
+    ----------
+    result : InteractionResult
+        A solved case.
+    count : int
+        Number of components.
+
+    Returns
+    -------
+    list of (float, float)
+        ``(frequency [Hz], single-sided amplitude in % of the static load W)``.
+    """
     W = result.wheels[0].static_load
     comps = [c for c in result.components(0) if c.block == 0][:count]
     return [(c.frequency_hz, 100.0 * c.amplitude_n / W) for c in comps]
 
 
 def table2(cases: Cases) -> TableData:
+    """Table 2: the first three smooth-rail force components [% of W] at 20-80 m/s, next to the paper's.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases.
+
+    Returns
+    -------
+    TableData
+    """
     t = TableData("table2", "Table 2. First three components of the smooth-rail wheel/rail force, % of the static load",
                   ["speed_m_s", "component", "frequency_hz", "fourail_percent", "paper_percent",
                    "relative_difference_percent"],
@@ -80,6 +117,17 @@ def table2(cases: Cases) -> TableData:
 
 
 def table3(cases: Cases) -> TableData:
+    """Table 3: wavelength and (k, N, n) of Eq. (8) for the excitation frequencies and speeds.
+
+    Parameters
+    ----------
+    cases : Cases
+        For the sleeper spacing and the truncation ``K``.
+
+    Returns
+    -------
+    TableData
+    """
     K = cases.settings.harmonics
     L = cases.sleeper_spacing
     t = TableData("table3", "Table 3. Wavelength and (k, N, n) of Eq. (8), L/lambda = k + n/N",
@@ -105,6 +153,19 @@ TABLES = {"table2": table2, "table3": table3}
 
 # -- the checks of the tables -----------------------------------------------------------
 def checks_table2(cases: Cases, tables: dict) -> list[Check]:
+    """The paper's Table 2 and its statements on the smooth-rail components.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+    tables : dict
+        The tables' data (`TableData`) by name.
+
+    Returns
+    -------
+    list of Check
+    """
     out = []
     t2: TableData = tables["table2"]
     for col in (1, 2, 3):
@@ -147,6 +208,17 @@ def checks_table2(cases: Cases, tables: dict) -> list[Check]:
 
 
 def table3_check(tables: dict) -> list[Check]:
+    """Table 3: every (k, N, n) of Eq. (8) against the paper's.
+
+    Parameters
+    ----------
+    tables : dict
+        The tables' data by name (``table3``).
+
+    Returns
+    -------
+    list of Check
+    """
     t3: TableData = tables["table3"]
     agree = [r for r in t3.rows if r[5] == "yes"]
     return [Check("Table 3", "Wavelengths and (k, N, n) of Eq. (8) for 500 / 1000 / 2000 Hz at 20 / 40 / 80 m/s "

@@ -236,6 +236,18 @@ class TimeDomainResult:
         ``floor(n/2)`` whole periods of ``1/f1`` (needs ``n >= 2``), and the
         largest difference is returned relative to the largest harmonic,
         maximised over the wheels.
+
+        Parameters
+        ----------
+        fundamental_frequency : float, optional
+            ``f1`` [Hz]; defaults to the run's.
+        n_harmonics : int
+            Harmonics compared.
+
+        Returns
+        -------
+        float
+            The relative change.
         """
         f1 = self.fundamental_frequency if fundamental_frequency is None else fundamental_frequency
         if f1 is None:
@@ -258,18 +270,51 @@ class TimeDomainResult:
         return worst
 
     def force_range(self, wheel: int) -> tuple[float, float]:
-        """``(min, max)`` contact force [N] of `wheel` in the analysis window."""
+        """``(min, max)`` contact force [N] of `wheel` in the analysis window.
+
+        Parameters
+        ----------
+        wheel : int
+            Wheel index.
+
+        Returns
+        -------
+        (float, float)
+        """
         (l,) = self._wheel_indices(wheel)
         p = self.contact_force[l, self.window]
         return float(p.min()), float(p.max())
 
     def loss_of_contact(self, wheel: int) -> float:
-        """Fraction of the analysis window in which `wheel` has lost contact (``P = 0``)."""
+        """Fraction of the analysis window in which `wheel` has lost contact (``P = 0``).
+
+        Parameters
+        ----------
+        wheel : int
+            Wheel index.
+
+        Returns
+        -------
+        float
+        """
         (l,) = self._wheel_indices(wheel)
         return float(np.mean(self.contact_force[l, self.window] <= 0.0))
 
     def position_history(self, wheel: int) -> tuple[np.ndarray, np.ndarray]:
-        """``(x, P)``: wheel position [m] and contact force [N] over the analysis window."""
+        """Wheel position and contact force over the analysis window.
+
+        Parameters
+        ----------
+        wheel : int
+            Wheel index.
+
+        Returns
+        -------
+        x : numpy.ndarray
+            Position [m].
+        P : numpy.ndarray
+            Compressive contact force [N].
+        """
         (l,) = self._wheel_indices(wheel)
         return self.positions[l, self.window], self.contact_force[l, self.window]
 

@@ -339,6 +339,18 @@ class TrackModel:
         return BandedSPD(self.K).solve(f)
 
     def energy(self, u: np.ndarray, v: np.ndarray) -> float:
-        """Kinetic plus strain energy [J] of the track (rail, pads, sleepers, ballast)."""
+        """Kinetic plus strain energy [J] of the track (rail, pads, sleepers, ballast).
+
+        Parameters
+        ----------
+        u : numpy.ndarray
+            Displacement of every DOF [m, rad].
+        v : numpy.ndarray
+            Velocity of every DOF.
+
+        Returns
+        -------
+        float
+        """
         return 0.5 * float(v @ (self.M @ v) + u @ (self.K @ u))
 

@@ -146,7 +146,17 @@ class TimeDomainSettings:
 
     @classmethod
     def fine(cls, **overrides: object) -> "TimeDomainSettings":
-        """Settings for components near the pinned-pinned frequency: 20 elements per bay, 40 steps per period."""
+        """Settings for components near the pinned-pinned frequency: 20 elements per bay, 40 steps per period.
+
+        Parameters
+        ----------
+        **overrides
+            Further fields of `TimeDomainSettings`.
+
+        Returns
+        -------
+        TimeDomainSettings
+        """
         values: dict[str, object] = {"elements_per_bay": 20, "steps_per_period": 40}
         values.update(overrides)
         return cls(**values)  # type: ignore[arg-type]
