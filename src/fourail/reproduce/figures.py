@@ -14,13 +14,15 @@ from typing import Callable
 
 import numpy as np
 
-from ..solver.moving_roughness import moving_roughness_force
+from ..bands import level_db
 from ..receptance.moving import moving_receptance
 from ..receptance.stationary import stationary_receptance
+from ..solver.moving_roughness import moving_roughness_force
 from .cases import Cases
 from .settings import FOUR_WHEEL_SPEED, MOVING_LOAD_SPEED, ROUGHNESS_AMPLITUDE, SINGLE_SPEEDS
 
-__all__ = ["Series", "FigureData", "FIGURES", "local_extrema", "receptance_features", "db"]
+__all__ = ["Series", "FigureData", "FIGURES", "local_extrema", "receptance_features", "db", "dynamic_spectrum",
+           "peak_prominence", "dip_depth"]
 
 #: Upper frequency [Hz] of the force-spectrum plots.
 SPECTRUM_MAX_FREQUENCY = 3000.0
@@ -31,8 +33,97 @@ MOVING_ORDERS = np.arange(-20, 21)
 
 
 def db(amplitude: np.ndarray, reference: float = 1.0) -> np.ndarray:
-    """``20 log10(|amplitude| / reference)`` [dB], floored at -300 dB."""
-    return 20.0 * np.log10(np.maximum(np.abs(amplitude) / reference, 1e-15))
+    """Level of an amplitude, ``20 log10(|amplitude| / reference)`` [dB], floored at -300 dB.
+
+    Parameters
+    ----------
+    amplitude : array_like
+        Amplitudes (e.g. ``2|P|`` [N]).
+    reference : float
+        Reference in the unit of `amplitude` (1 N for forces).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Level [dB re `reference`] (`fourail.bands.level_db` of the amplitude squared).
+    """
+    ratio = np.maximum(np.abs(amplitude) / reference, 1e-15)
+    return level_db(ratio * ratio, 1.0)
+
+
+def dynamic_spectrum(result, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Dynamic force spectrum of a solved case, zero components dropped.
+
+    Parameters
+    ----------
+    result : InteractionResult
+        A solved case.
+    wheel : int
+        Wheel index.
+
+    Returns
+    -------
+    f : numpy.ndarray
+        Frequencies [Hz] of the components above 1e-9 of the static load.
+    level : numpy.ndarray
+        Their levels [dB re 1 N] of the single-sided amplitude ``2|P|``.
+    """
+    f, a, _ = result.spectrum(wheel)
+    keep = a > 1e-9 * result.wheels[wheel].static_load
+    return f[keep], db(a[keep])
+
+
+def peak_prominence(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
+                    context: tuple[float, float]) -> tuple[float, float]:
+    """Highest level in a band and how far it stands above the lowest level on each side.
+
+    Parameters
+    ----------
+    f, lev : numpy.ndarray
+        Frequencies [Hz] and levels [dB].
+    band : (float, float)
+        Band [Hz] searched for the peak.
+    context : (float, float)
+        Range [Hz] over which the minima on either side are taken.
+
+    Returns
+    -------
+    frequency : float
+        Of the highest level in `band` [Hz] (NaN if the band is empty).
+    prominence : float
+        The smaller of the two drops [dB]; a monotonic slope gives 0.
+    """
+    inb = (f >= band[0]) & (f <= band[1])
+    if not np.any(inb):
+        return math.nan, math.nan
+    i = np.nonzero(inb)[0][np.argmax(lev[inb])]
+    left = (f >= context[0]) & (f < f[i])
+    right = (f > f[i]) & (f <= context[1])
+    if not np.any(left) or not np.any(right):
+        return float(f[i]), 0.0
+    return float(f[i]), float(max(0.0, min(lev[i] - lev[left].min(), lev[i] - lev[right].min())))
+
+
+def dip_depth(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
+              context: tuple[float, float]) -> tuple[float, float]:
+    """Lowest level in a band and how far [dB] it lies below the highest level on each side.
+
+    Parameters
+    ----------
+    f, lev : numpy.ndarray
+        Frequencies [Hz] and levels [dB].
+    band : (float, float)
+        Band [Hz] searched for the dip.
+    context : (float, float)
+        Range [Hz] over which the maxima on either side are taken.
+
+    Returns
+    -------
+    frequency : float
+    depth : float
+        [dB].
+    """
+    return peak_prominence(f, -lev, band, context)
 
 
 @dataclass
@@ -73,6 +164,18 @@ class FigureData:
     meta: dict = field(default_factory=dict)
 
     def write_csv(self, folder: Path) -> Path:
+        """Write the figure's table as ``<folder>/<name>.csv`` (header line, then rows; floats to 10 digits).
+
+        Parameters
+        ----------
+        folder : Path
+            Output folder.
+
+        Returns
+        -------
+        Path
+            The file written.
+        """
         path = Path(folder) / f"{self.name}.csv"
         with path.open("w", newline="") as fh:
             wr = csv.writer(fh, lineterminator="\n")
@@ -88,7 +191,17 @@ def _speed_label(c: float) -> str:
 
 # -- Fig. 2 ------------------------------------------------------------------------
 def fig02(cases: Cases) -> FigureData:
-    """Fig. 2: equivalent roughness levels (Eq. 33) at 20, 40 and 80 m/s."""
+    """Fig. 2: equivalent roughness levels (Eq. 33) at 20, 40 and 80 m/s.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig02", "Roughness levels equivalent to the moving axle load excitation (Eq. 33), "
                     "one wheel at 20, 40 and 80 m/s.",
                     ["speed_m_s", "order_k", "wavelength_m", "level_db_re_1um"])
@@ -171,7 +284,17 @@ def moving_load_curves(cases: Cases, speed: float = MOVING_LOAD_SPEED,
 
 
 def fig03(cases: Cases) -> FigureData:
-    """Fig. 3: stationary and moving-load (80 m/s) point receptances, contact spring and wheel."""
+    """Fig. 3: stationary and moving-load (80 m/s) point receptances, contact spring and wheel.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig03", "Displacement-to-force ratio at the loading point for a stationary load and a load "
                     f"moving at {MOVING_LOAD_SPEED:g} m/s, with the contact-spring and wheel receptances.",
                     ["curve", "frequency_hz", "magnitude_m_per_n", "real_m_per_n", "imag_m_per_n"])
@@ -220,7 +343,17 @@ _SPECTRUM_HEADER = ["speed_m_s", "frequency_hz", "amplitude_n", "level_db_re_1n"
 
 
 def fig04(cases: Cases) -> FigureData:
-    """Fig. 4: smooth-rail force spectra at 20, 40 and 80 m/s."""
+    """Fig. 4: smooth-rail force spectra at 20, 40 and 80 m/s.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig04", "Wheel/rail force spectrum, one wheel at 20, 40 and 80 m/s, smooth railhead.",
                     list(_SPECTRUM_HEADER))
     for c in SINGLE_SPEEDS:
@@ -250,17 +383,47 @@ def _feasible(cases: Cases, speed: float, frequency: float) -> bool:
 
 
 def fig06(cases: Cases) -> FigureData:
-    """Fig. 6: force spectra, 10 um roughness at the wavelength of 500 Hz."""
+    """Fig. 6: force spectra, 10 um roughness at the wavelength of 500 Hz.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _harmonic_spectrum(cases, "fig06", 500.0)
 
 
 def fig07(cases: Cases) -> FigureData:
-    """Fig. 7: force spectra, 10 um roughness at the wavelength of 1000 Hz."""
+    """Fig. 7: force spectra, 10 um roughness at the wavelength of 1000 Hz.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _harmonic_spectrum(cases, "fig07", 1000.0)
 
 
 def fig08(cases: Cases) -> FigureData:
-    """Fig. 8: force spectra, 10 um roughness at the wavelength of 2000 Hz (40, 80 m/s)."""
+    """Fig. 8: force spectra, 10 um roughness at the wavelength of 2000 Hz (40, 80 m/s).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _harmonic_spectrum(cases, "fig08", 2000.0)
 
 
@@ -271,7 +434,17 @@ def _history_x(cases: Cases, bays: int = 1) -> np.ndarray:
 
 
 def fig05(cases: Cases) -> FigureData:
-    """Fig. 5: smooth-rail force position-histories over one bay."""
+    """Fig. 5: smooth-rail force position-histories over one bay.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig05", "Wheel/rail force position-history over a sleeper bay, one wheel at 20, 40 and "
                     "80 m/s, smooth railhead (sleepers at x = 0 and 0.6 m).",
                     ["speed_m_s", "x_m", "force_n", "dynamic_force_n"])
@@ -301,29 +474,60 @@ def _roughness_history(cases: Cases, name: str, frequency: float) -> FigureData:
 
 
 def fig10(cases: Cases) -> FigureData:
-    """Fig. 10: roughness-only force position-histories, 1000 Hz."""
+    """Fig. 10: roughness-only force position-histories, 1000 Hz.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _roughness_history(cases, "fig10", 1000.0)
 
 
 def fig11(cases: Cases) -> FigureData:
-    """Fig. 11: roughness-only force position-histories, 2000 Hz."""
+    """Fig. 11: roughness-only force position-histories, 2000 Hz.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _roughness_history(cases, "fig11", 2000.0)
 
 
 # -- Fig. 9: sweep with the moving-roughness model -------------------------------------
 def fig09(cases: Cases) -> FigureData:
-    """Fig. 9: component at the excitation frequency vs frequency, 40 and 80 m/s, with the moving-roughness model."""
+    """Fig. 9: component at the excitation frequency vs frequency, 40 and 80 m/s, with the moving-roughness model.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     fd = FigureData("fig09", "Force component at the excitation frequency, one wheel at 40 and 80 m/s, sinusoidal "
                     "railhead of amplitude 10 um, with the moving-roughness model (wheel standing above a sleeper "
                     "or at mid-span).",
                     ["model", "speed_m_s", "frequency_hz", "amplitude_n", "level_db_re_1n",
                      "total_amplitude_n", "k", "n", "N"])
+    bays = cases.settings.sweep_bays
     for c in (40.0, 80.0):
         sw = cases.sweep(c, "single")
-        a = 2 * np.abs(sw.roughness_part[:, 0])
-        tot = 2 * np.abs(sw.roughness_part[:, 0] + sw.axle_part[:, 0])
-        for fi, ai, ti, k, n in zip(sw.frequency_hz, a, tot, sw.order, sw.block):
-            fd.rows.append(["moving wheel", c, float(fi), float(ai), float(db(ai)), float(ti), int(k), int(n), sw.bays])
+        a = 2 * np.abs(sw.force[:, 0])
+        tot = 2 * np.abs(sw.force[:, 0] + sw.axle_part[:, 0])
+        for fi, ai, ti, k, n in zip(sw.frequency_hz, a, tot, sw.order, cases.grid_block(sw, bays)):
+            fd.rows.append(["moving wheel", c, float(fi), float(ai), float(db(ai)), float(ti), int(k), int(n), bays])
         fd.series.append(Series(f"moving wheel, {_speed_label(c)}", sw.frequency_hz, db(a), f"{c:g}"))
     L = cases.sleeper_spacing
     f = np.linspace(5.0, cases.settings.sweep_max_frequency, 1200)
@@ -342,7 +546,17 @@ WHEEL_NAMES = ("first", "second", "third", "fourth")
 
 
 def fig12(cases: Cases) -> FigureData:
-    """Fig. 12: four wheels at 40 m/s, smooth rail, position-histories over the observation bay."""
+    """Fig. 12: four wheels at 40 m/s, smooth rail, position-histories over the observation bay.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     c = FOUR_WHEEL_SPEED
     fd = FigureData("fig12", f"Wheel/rail force position-histories of the locomotive's four wheels at {c:g} m/s over "
                     "the same (observation) sleeper bay, smooth railhead; the single wheel of Fig. 5 for reference.",
@@ -369,35 +583,75 @@ def _four_wheel_sweep(cases: Cases, name: str, wheel: int) -> FigureData:
                     "at the same frequencies for reference.",
                     ["case", "frequency_hz", "amplitude_n", "level_db_re_1n", "total_amplitude_n"])
     for label, s, l in (("four wheels", sw, wheel), ("single wheel", ref, 0)):
-        a = 2 * np.abs(s.roughness_part[:, l])
-        tot = 2 * np.abs(s.roughness_part[:, l] + s.axle_part[:, l])
+        a = 2 * np.abs(s.force[:, l])
+        tot = 2 * np.abs(s.force[:, l] + s.axle_part[:, l])
         fd.rows.extend([label, float(fi), float(ai), float(db(ai)), float(ti)]
                        for fi, ai, ti in zip(s.frequency_hz, a, tot))
     fd.series.append(Series(f"{WHEEL_NAMES[wheel]} wheel of four", sw.frequency_hz,
-                            db(2 * np.abs(sw.roughness_part[:, wheel])), f"wheel{wheel + 1}"))
-    fd.series.append(Series("single wheel (Fig. 9)", ref.frequency_hz, db(2 * np.abs(ref.roughness_part[:, 0])),
+                            db(2 * np.abs(sw.force[:, wheel])), f"wheel{wheel + 1}"))
+    fd.series.append(Series("single wheel (Fig. 9)", ref.frequency_hz, db(2 * np.abs(ref.force[:, 0])),
                             "reference"))
     fd.meta["wheel"] = wheel
     return fd
 
 
 def fig13(cases: Cases) -> FigureData:
-    """Fig. 13: first wheel of four, component at the excitation frequency."""
+    """Fig. 13: first wheel of four, component at the excitation frequency.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _four_wheel_sweep(cases, "fig13", 0)
 
 
 def fig14(cases: Cases) -> FigureData:
-    """Fig. 14: second wheel of four, component at the excitation frequency."""
+    """Fig. 14: second wheel of four, component at the excitation frequency.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _four_wheel_sweep(cases, "fig14", 1)
 
 
 def fig15(cases: Cases) -> FigureData:
-    """Fig. 15: third wheel of four, component at the excitation frequency."""
+    """Fig. 15: third wheel of four, component at the excitation frequency.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _four_wheel_sweep(cases, "fig15", 2)
 
 
 def fig16(cases: Cases) -> FigureData:
-    """Fig. 16: fourth wheel of four, component at the excitation frequency."""
+    """Fig. 16: fourth wheel of four, component at the excitation frequency.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction (shared solvers and sweeps).
+
+    Returns
+    -------
+    FigureData
+    """
     return _four_wheel_sweep(cases, "fig16", 3)
 
 
