@@ -67,11 +67,11 @@ def crosscheck(case, *, threshold: float = 1e-3, report=None) -> dict:
     from ..crosscheck import crosscheck as compare
     from ..timedomain import TimeDomainSettings
     from ..validation import InputError
-    from .simulate import timedomain_options
 
     if not (0 < threshold < 1):
         raise InputError(f"--threshold must be in (0, 1), got {threshold!r}")
-    options, periods, _ = timedomain_options(dict(case.timedomain))
+    td = case.timedomain_options
+    options, periods = td.settings_kwargs(), td.periods
     result = compare(
         case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics, periods=periods,
         settings=TimeDomainSettings(**options), rtol=case.rtol, extra_segments=case.extra_segments,

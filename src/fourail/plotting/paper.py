@@ -54,7 +54,7 @@ FIGSIZE = (7.2, 4.4)
 
 
 def _plt():
-    from .core import pyplot
+    from ._style import pyplot
 
     return pyplot()
 
@@ -94,7 +94,7 @@ def _freq_axis(ax, fmax: float) -> None:
 
 
 def _sleepers(ax, L: float, x1: float) -> None:
-    from .core import mark_sleepers
+    from ._style import mark_sleepers
 
     mark_sleepers(ax, 0.0, x1, L)
     pad = 0.015 * x1  # keeps the sleeper lines at the ends visible

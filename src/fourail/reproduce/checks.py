@@ -27,7 +27,7 @@ from .checks_smooth import checks_fig02, checks_fig03, checks_fig04, checks_fig0
 from .figures import db, dynamic_spectrum, local_extrema
 from .settings import ROUGHNESS_AMPLITUDE, SINGLE_SPEEDS
 from .tables import checks_table2, table3_check
-from .verdicts import AGREES, DIFFERS, INFO, PARTLY, Check, join_values as _fmt
+from .verdicts import AGREES, DIFFERS, PARTLY, Check, join_values as _fmt
 
 __all__ = ["run_checks"]
 

@@ -46,7 +46,7 @@ def draw(fd: FigureData, path: Path, sleeper_spacing: float) -> Path:
         The file written.
     """
     from ..plotting import paper
-    from ..plotting.core import save
+    from ..plotting import save
 
     name = fd.name
     if name in ("fig06", "fig07", "fig08"):
