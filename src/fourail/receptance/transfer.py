@@ -15,7 +15,8 @@ from numpy.typing import ArrayLike
 
 from ..components.track import Track
 from ..validation import InputError
-from ._bay import BaySolver, check_omega, check_positions, response
+from ._bay import check_omega, check_positions
+from ._loaded_bay import BaySolver, response
 
 __all__ = ["transfer_receptance"]
 

@@ -16,7 +16,7 @@ from ..bands import REFERENCE_ROUGHNESS, level_db
 from ..receptance.stationary import stationary_receptance
 from ..solver.interaction import InteractionSolver
 from .cases import Cases
-from .figures import dip_depth, dynamic_spectrum as _spec, peak_prominence
+from .features import dip_depth, dynamic_spectrum as _spec, peak_prominence
 from .settings import PAPER_TABLE2, SINGLE_SPEEDS, TABLE2_SPEEDS
 from .tables import first_components
 from .verdicts import AGREES, DIFFERS, INFO, PARTLY, Check, join_values as _fmt

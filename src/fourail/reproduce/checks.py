@@ -24,7 +24,7 @@ from .alternative import alternative_checks
 from .cases import Cases
 from .crosscheck import crosscheck_checks
 from .checks_smooth import checks_fig02, checks_fig03, checks_fig04, checks_fig05
-from .figures import db, dynamic_spectrum, local_extrema
+from .features import db, dynamic_spectrum, local_extrema
 from .settings import ROUGHNESS_AMPLITUDE, SINGLE_SPEEDS
 from .tables import checks_table2, table3_check
 from .verdicts import AGREES, DIFFERS, PARTLY, Check, join_values as _fmt

@@ -8,7 +8,8 @@ import numpy as np
 
 from ..bands import REFERENCE_ROUGHNESS, level_db
 from .cases import Cases
-from .figures import PAPER_FEATURES, FigureData, db, dip_depth, dynamic_spectrum, peak_prominence
+from .features import PAPER_FEATURES, db, dip_depth, dynamic_spectrum, peak_prominence
+from .figure_data import FigureData
 from .settings import SINGLE_SPEEDS
 from .verdicts import AGREES, DIFFERS, INFO, PARTLY, Check, join_values as _fmt
 

@@ -6,183 +6,25 @@ table written as ``figNN.csv`` next to the PNG.
 
 from __future__ import annotations
 
-import csv
-import math
-from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
-from ..bands import level_db
 from ..receptance.moving import moving_receptance
 from ..receptance.stationary import stationary_receptance
 from ..solver.moving_roughness import moving_roughness_force
 from .cases import Cases
-from .settings import FOUR_WHEEL_SPEED, MOVING_LOAD_SPEED, ROUGHNESS_AMPLITUDE, SINGLE_SPEEDS
+from .features import db, local_extrema, receptance_features
+from .figure_data import FigureData, Series, history_positions
+from .figures_four import fig12, fig13, fig14, fig15, fig16
+from .settings import MOVING_LOAD_SPEED, ROUGHNESS_AMPLITUDE, SINGLE_SPEEDS
 
-__all__ = ["Series", "FigureData", "FIGURES", "local_extrema", "receptance_features", "db", "dynamic_spectrum",
-           "peak_prominence", "dip_depth"]
+__all__ = ["FIGURES", "fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"]
 
 #: Upper frequency [Hz] of the force-spectrum plots.
 SPECTRUM_MAX_FREQUENCY = 3000.0
-#: Samples per bay of the position histories.
-HISTORY_SAMPLES = 600
 #: Orders m of the time-varying moving-load receptance sum (Fig. 3).
 MOVING_ORDERS = np.arange(-20, 21)
-
-
-def db(amplitude: np.ndarray, reference: float = 1.0) -> np.ndarray:
-    """Level of an amplitude, ``20 log10(|amplitude| / reference)`` [dB], floored at -300 dB.
-
-    Parameters
-    ----------
-    amplitude : array_like
-        Amplitudes (e.g. ``2|P|`` [N]).
-    reference : float
-        Reference in the unit of `amplitude` (1 N for forces).
-
-    Returns
-    -------
-    numpy.ndarray or float
-        Level [dB re `reference`] (`fourail.bands.level_db` of the amplitude squared).
-    """
-    ratio = np.maximum(np.abs(amplitude) / reference, 1e-15)
-    return level_db(ratio * ratio, 1.0)
-
-
-def dynamic_spectrum(result, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Dynamic force spectrum of a solved case, zero components dropped.
-
-    Parameters
-    ----------
-    result : InteractionResult
-        A solved case.
-    wheel : int
-        Wheel index.
-
-    Returns
-    -------
-    f : numpy.ndarray
-        Frequencies [Hz] of the components above 1e-9 of the static load.
-    level : numpy.ndarray
-        Their levels [dB re 1 N] of the single-sided amplitude ``2|P|``.
-    """
-    f, a, _ = result.spectrum(wheel)
-    keep = a > 1e-9 * result.wheels[wheel].static_load
-    return f[keep], db(a[keep])
-
-
-def peak_prominence(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
-                    context: tuple[float, float]) -> tuple[float, float]:
-    """Highest level in a band and how far it stands above the lowest level on each side.
-
-    Parameters
-    ----------
-    f, lev : numpy.ndarray
-        Frequencies [Hz] and levels [dB].
-    band : (float, float)
-        Band [Hz] searched for the peak.
-    context : (float, float)
-        Range [Hz] over which the minima on either side are taken.
-
-    Returns
-    -------
-    frequency : float
-        Of the highest level in `band` [Hz] (NaN if the band is empty).
-    prominence : float
-        The smaller of the two drops [dB]; a monotonic slope gives 0.
-    """
-    inb = (f >= band[0]) & (f <= band[1])
-    if not np.any(inb):
-        return math.nan, math.nan
-    i = np.nonzero(inb)[0][np.argmax(lev[inb])]
-    left = (f >= context[0]) & (f < f[i])
-    right = (f > f[i]) & (f <= context[1])
-    if not np.any(left) or not np.any(right):
-        return float(f[i]), 0.0
-    return float(f[i]), float(max(0.0, min(lev[i] - lev[left].min(), lev[i] - lev[right].min())))
-
-
-def dip_depth(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
-              context: tuple[float, float]) -> tuple[float, float]:
-    """Lowest level in a band and how far [dB] it lies below the highest level on each side.
-
-    Parameters
-    ----------
-    f, lev : numpy.ndarray
-        Frequencies [Hz] and levels [dB].
-    band : (float, float)
-        Band [Hz] searched for the dip.
-    context : (float, float)
-        Range [Hz] over which the maxima on either side are taken.
-
-    Returns
-    -------
-    frequency : float
-    depth : float
-        [dB].
-    """
-    return peak_prominence(f, -lev, band, context)
-
-
-@dataclass
-class Series:
-    """One curve: `x`, `y` and the key of its line style (``"20"``, ``"wheel1"``, ...)."""
-
-    label: str
-    x: np.ndarray
-    y: np.ndarray
-    style: str
-
-
-@dataclass
-class FigureData:
-    """The numbers of one figure.
-
-    Attributes
-    ----------
-    name : str
-        ``"fig02"`` ... ``"fig16"``.
-    caption : str
-        The paper's caption (what is drawn).
-    header : list of str
-        Columns of the CSV (SI units in the names).
-    rows : list of list
-        CSV rows.
-    series : list of Series
-        Curves of the plot.
-    meta : dict
-        Figure-specific extras (marked frequencies, notes).
-    """
-
-    name: str
-    caption: str
-    header: list
-    rows: list = field(default_factory=list)
-    series: list = field(default_factory=list)
-    meta: dict = field(default_factory=dict)
-
-    def write_csv(self, folder: Path) -> Path:
-        """Write the figure's table as ``<folder>/<name>.csv`` (header line, then rows; floats to 10 digits).
-
-        Parameters
-        ----------
-        folder : Path
-            Output folder.
-
-        Returns
-        -------
-        Path
-            The file written.
-        """
-        path = Path(folder) / f"{self.name}.csv"
-        with path.open("w", newline="") as fh:
-            wr = csv.writer(fh, lineterminator="\n")
-            wr.writerow(self.header)
-            for row in self.rows:
-                wr.writerow([f"{v:.10g}" if isinstance(v, float) else v for v in row])
-        return path
 
 
 def _speed_label(c: float) -> str:
@@ -215,50 +57,6 @@ def fig02(cases: Cases) -> FigureData:
 
 
 # -- Fig. 3 ------------------------------------------------------------------------
-def local_extrema(f: np.ndarray, y: np.ndarray) -> list[tuple[float, str]]:
-    """Interior local maxima/minima of ``|y|`` on the grid `f`: ``(frequency, "peak"|"dip")``,
-    refined by a parabola through the three points in ``(log f, log |y|)``."""
-    a = np.log(np.abs(y))
-    lf = np.log(f)
-    out = []
-    for i in range(1, len(f) - 1):
-        kind = "peak" if a[i] > a[i - 1] and a[i] >= a[i + 1] else ("dip" if a[i] < a[i - 1] and a[i] <= a[i + 1] else None)
-        if kind is None:
-            continue
-        x0, x1, x2 = lf[i - 1: i + 2]
-        y0, y1, y2 = a[i - 1: i + 2]
-        den = (x0 - x1) * (x0 - x2) * (x1 - x2)
-        A = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / den
-        B = (x2 ** 2 * (y0 - y1) + x1 ** 2 * (y2 - y0) + x0 ** 2 * (y1 - y2)) / den
-        xv = -B / (2 * A) if A != 0 else x1
-        out.append((float(np.exp(np.clip(xv, x0, x2))), kind))
-    return out
-
-
-#: Features of Fig. 3 the paper's text names: letter -> (kind, stated frequency [Hz], text).
-PAPER_FEATURES = {
-    "B": ("dip", 266.0, "receptance minimum (peak stiffness) in 200-300 Hz, 266 Hz quoted"),
-    "C": ("peak", 500.0, "low stiffness (high receptance) near 500 Hz"),
-    "D": ("peak", 1070.0, "first pinned-pinned frequency, about 1070 Hz"),
-    "F": ("peak", 2750.0, "second pinned-pinned frequency, 2500-3000 Hz"),
-}
-
-
-def receptance_features(f: np.ndarray, sleeper: np.ndarray, mid: np.ndarray) -> dict:
-    """Extrema of the stationary receptances and the ones matching the paper's lettered features.
-
-    Returns ``{"extrema": [(curve, frequency, kind)], "letters": {letter: (curve, frequency, kind)}}``;
-    a letter is matched to the extremum of the stated kind nearest (in log frequency) to the stated
-    frequency, D on the mid-span curve (the pinned-pinned mode has its antinode there).
-    """
-    ext = [("sleeper", fr, k) for fr, k in local_extrema(f, sleeper)] + \
-          [("mid-span", fr, k) for fr, k in local_extrema(f, mid)]
-    letters = {}
-    for letter, (kind, f_paper, _) in PAPER_FEATURES.items():
-        cand = [e for e in ext if e[2] == kind and (letter != "D" or e[0] == "mid-span")]
-        if cand:
-            letters[letter] = min(cand, key=lambda e: abs(math.log(e[1] / f_paper)))
-    return {"extrema": sorted(ext, key=lambda e: e[1]), "letters": letters}
 
 
 def moving_load_curves(cases: Cases, speed: float = MOVING_LOAD_SPEED,
@@ -428,11 +226,6 @@ def fig08(cases: Cases) -> FigureData:
 
 
 # -- histories ---------------------------------------------------------------------
-def _history_x(cases: Cases, bays: int = 1) -> np.ndarray:
-    L = cases.sleeper_spacing
-    return np.linspace(0.0, bays * L, bays * HISTORY_SAMPLES + 1)
-
-
 def fig05(cases: Cases) -> FigureData:
     """Fig. 5: smooth-rail force position-histories over one bay.
 
@@ -448,7 +241,7 @@ def fig05(cases: Cases) -> FigureData:
     fd = FigureData("fig05", "Wheel/rail force position-history over a sleeper bay, one wheel at 20, 40 and "
                     "80 m/s, smooth railhead (sleepers at x = 0 and 0.6 m).",
                     ["speed_m_s", "x_m", "force_n", "dynamic_force_n"])
-    x = _history_x(cases)
+    x = history_positions(cases)
     for c in SINGLE_SPEEDS:
         res = cases.smooth(c)
         p = res.position_history(x, 0)
@@ -463,7 +256,7 @@ def _roughness_history(cases: Cases, name: str, frequency: float) -> FigureData:
     fd = FigureData(name, f"Dynamic wheel/rail force position-history due to a sinusoidal railhead of amplitude "
                     f"10 um at the wavelength of {frequency:g} Hz (moving-axle-load part subtracted).",
                     ["speed_m_s", "x_m", "dynamic_force_n"])
-    x = _history_x(cases)
+    x = history_positions(cases)
     fd.meta["excitation_hz"] = frequency
     fd.meta["speeds"] = speeds
     for c in speeds:
@@ -541,118 +334,6 @@ def fig09(cases: Cases) -> FigureData:
     return fd
 
 
-# -- four wheels --------------------------------------------------------------------------
-WHEEL_NAMES = ("first", "second", "third", "fourth")
-
-
-def fig12(cases: Cases) -> FigureData:
-    """Fig. 12: four wheels at 40 m/s, smooth rail, position-histories over the observation bay.
-
-    Parameters
-    ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-
-    Returns
-    -------
-    FigureData
-    """
-    c = FOUR_WHEEL_SPEED
-    fd = FigureData("fig12", f"Wheel/rail force position-histories of the locomotive's four wheels at {c:g} m/s over "
-                    "the same (observation) sleeper bay, smooth railhead; the single wheel of Fig. 5 for reference.",
-                    ["wheel", "position_a_m", "x_m", "force_n"])
-    x = _history_x(cases)
-    res = cases.smooth(c, "locomotive")
-    for l, w in enumerate(res.wheels):
-        p = res.position_history(x, l)
-        fd.rows.extend([l + 1, w.position, float(xi), float(pi)] for xi, pi in zip(x, p))
-        fd.series.append(Series(f"{WHEEL_NAMES[l]} wheel (a = {w.position:g} m)", x, p / 1e3, f"wheel{l + 1}"))
-    single = cases.smooth(c).position_history(x, 0)
-    fd.rows.extend(["single", 0.0, float(xi), float(pi)] for xi, pi in zip(x, single))
-    fd.series.append(Series("single wheel (Fig. 5)", x, single / 1e3, "reference"))
-    return fd
-
-
-def _four_wheel_sweep(cases: Cases, name: str, wheel: int) -> FigureData:
-    c = FOUR_WHEEL_SPEED
-    bays = cases.settings.four_wheel_bays
-    sw = cases.sweep(c, "locomotive", bays)
-    ref = cases.sweep(c, "single", bays)
-    fd = FigureData(name, f"Force component at the excitation frequency of the {WHEEL_NAMES[wheel]} wheel of four "
-                    f"moving at {c:g} m/s, sinusoidal railhead of amplitude 10 um (roughness part); the single wheel "
-                    "at the same frequencies for reference.",
-                    ["case", "frequency_hz", "amplitude_n", "level_db_re_1n", "total_amplitude_n"])
-    for label, s, l in (("four wheels", sw, wheel), ("single wheel", ref, 0)):
-        a = 2 * np.abs(s.force[:, l])
-        tot = 2 * np.abs(s.force[:, l] + s.axle_part[:, l])
-        fd.rows.extend([label, float(fi), float(ai), float(db(ai)), float(ti)]
-                       for fi, ai, ti in zip(s.frequency_hz, a, tot))
-    fd.series.append(Series(f"{WHEEL_NAMES[wheel]} wheel of four", sw.frequency_hz,
-                            db(2 * np.abs(sw.force[:, wheel])), f"wheel{wheel + 1}"))
-    fd.series.append(Series("single wheel (Fig. 9)", ref.frequency_hz, db(2 * np.abs(ref.force[:, 0])),
-                            "reference"))
-    fd.meta["wheel"] = wheel
-    return fd
-
-
-def fig13(cases: Cases) -> FigureData:
-    """Fig. 13: first wheel of four, component at the excitation frequency.
-
-    Parameters
-    ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-
-    Returns
-    -------
-    FigureData
-    """
-    return _four_wheel_sweep(cases, "fig13", 0)
-
-
-def fig14(cases: Cases) -> FigureData:
-    """Fig. 14: second wheel of four, component at the excitation frequency.
-
-    Parameters
-    ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-
-    Returns
-    -------
-    FigureData
-    """
-    return _four_wheel_sweep(cases, "fig14", 1)
-
-
-def fig15(cases: Cases) -> FigureData:
-    """Fig. 15: third wheel of four, component at the excitation frequency.
-
-    Parameters
-    ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-
-    Returns
-    -------
-    FigureData
-    """
-    return _four_wheel_sweep(cases, "fig15", 2)
-
-
-def fig16(cases: Cases) -> FigureData:
-    """Fig. 16: fourth wheel of four, component at the excitation frequency.
-
-    Parameters
-    ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-
-    Returns
-    -------
-    FigureData
-    """
-    return _four_wheel_sweep(cases, "fig16", 3)
 
 
 #: Figure builders by name.

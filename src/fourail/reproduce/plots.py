@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .figures import FigureData
+from .figure_data import FigureData
 
 __all__ = ["draw", "TITLES"]
 

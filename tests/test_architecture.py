@@ -1,0 +1,149 @@
+"""The package layout: layers follow the data flow, private names stay inside their package, sizes stay small.
+
+The layers (highest first) are declared once, in ``pyproject.toml``
+(``[tool.importlinter]``), and checked here with import-linter, function-level
+(lazy) imports included.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SRC = ROOT / "src" / "fourail"
+
+#: Longest function [lines, docstring excluded] and module [lines] the layout allows.
+MAX_FUNCTION_LINES = 100
+MAX_MODULE_LINES = 500
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for p in sorted(SRC.rglob("*.py")):
+        parts = list(p.relative_to(SRC.parent).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts = parts[:-1]
+        out[".".join(parts)] = p
+    return out
+
+
+MODULES = _modules()
+
+
+def _is_package(name: str) -> bool:
+    return MODULES[name].name == "__init__.py"
+
+
+def _package_of(name: str) -> str:
+    """``fourail.receptance`` for ``fourail.receptance._floquet``; ``fourail`` for top-level modules."""
+    parts = name.split(".")
+    if _is_package(name):
+        return ".".join(parts[:2]) if len(parts) > 1 else parts[0]
+    return ".".join(parts[:2]) if len(parts) > 2 else parts[0]
+
+
+def _type_checking_nodes(tree: ast.AST) -> set[int]:
+    """ids of the import nodes under ``if TYPE_CHECKING:`` (annotations only, never executed)."""
+    out: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+            out.update(id(n) for stmt in node.body for n in ast.walk(stmt))
+    return out
+
+
+def _imports(name: str, runtime_only: bool = False):
+    """``(line, imported module, imported name or None)`` of every import in module ``name``.
+
+    ``runtime_only`` leaves out the imports under ``if TYPE_CHECKING:``.
+    """
+    tree = ast.parse(MODULES[name].read_text(encoding="utf-8"))
+    here = name.split(".") if _is_package(name) else name.split(".")[:-1]
+    skip = _type_checking_nodes(tree) if runtime_only else set()
+    for node in ast.walk(tree):
+        if id(node) in skip:
+            continue
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = here[: len(here) - (node.level - 1)]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            if not target.startswith("fourail"):
+                continue
+            for alias in node.names:
+                sub = f"{target}.{alias.name}"
+                if sub in MODULES:
+                    yield node.lineno, sub, None
+                else:
+                    yield node.lineno, target, alias.name
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.startswith("fourail"):
+                    yield node.lineno, alias.name, None
+
+
+def test_layers_contract_is_kept():
+    """No import (lazy ones included) goes from a lower layer to a higher one or between siblings."""
+    pytest.importorskip("importlinter")
+    from importlinter.cli import lint_imports
+
+    assert lint_imports(config_filename=str(ROOT / "pyproject.toml")) == 0
+
+
+def _private_parts(module: str) -> list[str]:
+    return [p for p in module.split(".") if p.startswith("_")]
+
+
+@pytest.mark.parametrize("name", sorted(MODULES))
+def test_no_private_name_crosses_a_package_boundary(name):
+    """A ``_module`` or ``_name`` is used only inside the package that defines it."""
+    pkg = _package_of(name)
+    bad = []
+    for line, target, imported in _imports(name):
+        if target not in MODULES:
+            continue
+        if _package_of(target) == pkg:
+            continue
+        dunder = imported is not None and imported.startswith("__") and imported.endswith("__")
+        if _private_parts(target) or (imported is not None and imported.startswith("_") and not dunder):
+            bad.append(f"line {line}: {target}{'.' + imported if imported else ''}")
+    assert not bad, f"{name} uses private names of another package: {bad}"
+
+
+@pytest.mark.parametrize("name", sorted(n for n in MODULES if n.rsplit(".", 1)[-1].startswith("_") and not _is_package(n)))
+def test_private_modules_do_not_import_public_ones_of_their_package(name):
+    """Inside a package, public modules import private ones, never the reverse."""
+    pkg = _package_of(name)
+    bad = [
+        f"line {line}: {target}"
+        for line, target, _ in _imports(name, runtime_only=True)
+        if target in MODULES
+        and _package_of(target) == pkg
+        and target != pkg
+        and not _private_parts(target[len(pkg):])
+    ]
+    assert not bad, f"private module {name} imports public modules of {pkg}: {bad}"
+
+
+def _function_lengths(path: Path):
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            start = body[0].lineno
+            if isinstance(body[0], ast.Expr) and isinstance(getattr(body[0], "value", None), ast.Constant) and isinstance(body[0].value.value, str):
+                start = body[1].lineno if len(body) > 1 else body[0].end_lineno
+            yield node.name, node.lineno, node.end_lineno - start + 1
+
+
+@pytest.mark.parametrize("name", sorted(MODULES))
+def test_functions_and_modules_stay_small(name):
+    """No function body over ~100 lines, no module over ~500 lines."""
+    path = MODULES[name]
+    lines = len(path.read_text(encoding="utf-8").splitlines())
+    assert lines <= MAX_MODULE_LINES, f"{name} has {lines} lines (limit {MAX_MODULE_LINES})"
+    long = [f"{fn} (line {ln}): {n} lines" for fn, ln, n in _function_lengths(path) if n > MAX_FUNCTION_LINES]
+    assert not long, f"{name}: functions over {MAX_FUNCTION_LINES} lines: {long}"
