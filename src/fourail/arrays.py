@@ -13,6 +13,18 @@ def sorted_unique(values: ArrayLike, return_inverse: bool = False):
     (15-30 ms, on the path of every first solve). With `return_inverse`,
     returns ``(unique, inverse)`` with ``unique[inverse]`` equal to the
     flattened input.
+
+    Parameters
+    ----------
+    values : array_like
+        Values to sort (flattened).
+    return_inverse : bool
+        Also return the indices of ``unique`` that rebuild the input.
+
+    Returns
+    -------
+    unique : numpy.ndarray
+    inverse : numpy.ndarray of int, only with ``return_inverse``
     """
     flat = np.asarray(values).ravel()
     order = np.argsort(flat, kind="stable")

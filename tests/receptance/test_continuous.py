@@ -18,8 +18,8 @@ import fourail
 from fourail import InputError
 from fourail.receptance.continuous import (
     RationalFoundation,
-    _lower_closure,
     _moving_polynomials,
+    _trim,
     track_foundation,
     winkler_critical_speed,
     winkler_moving_receptance,
@@ -155,6 +155,19 @@ def test_moving_residues_match_numerical_integral(kind, theory):
         scale = abs(winkler_moving_receptance(rail, tr.damping, fnd, om, c, 0.0)[0, 0])
         assert change < 1e-12 * scale  # the reference has converged
         assert abs(got - ref) < 1e-11 * scale, (f, c, d, got, ref)
+
+
+def _lower_closure(rail, damping, foundation, big_omega, speed):
+    """``r(Omega; 0)`` from the lower-half-plane closure (valid since the integrand is O(beta^-2)).
+
+    Test oracle: the library closes in the upper half plane for d >= 0.
+    """
+    ell = (rail.bending_stiffness / foundation.static_stiffness) ** 0.25
+    numer, p = _moving_polynomials(rail, damping, foundation, big_omega, speed, ell)
+    p = _trim(p)
+    roots = p.roots()
+    lower = roots.imag < 0
+    return complex(-1j * np.sum(numer(roots[lower]) / p.deriv()(roots[lower])) / ell)
 
 
 @pytest.mark.parametrize("theory", ["timoshenko", "euler-bernoulli"])

@@ -8,12 +8,32 @@ from fourail.timedomain.elements import (
     element_bubble_flexibility,
     element_mass,
     element_stiffness,
-    element_stiffness_by_quadrature,
     shape_functions,
     shear_parameter,
 )
 
 RAIL = fourail.paper_track(damping="viscous").rail
+
+# 5-point Gauss-Legendre rule on [0, 1]: exact for the element's polynomials (degree <= 9).
+_GX, _GW = np.polynomial.legendre.leggauss(5)
+_GX, _GW = 0.5 * (_GX + 1.0), 0.5 * _GW
+
+
+def element_stiffness_by_quadrature(bending_stiffness, shear_stiffness, length):
+    """Stiffness from the strain energy of the shape functions (test oracle of `element_stiffness`).
+
+    ``K = int EI psi'^T psi' + kappa G A gamma^T gamma dx`` with ``gamma = w' - psi``.
+    For Euler-Bernoulli (``shear_stiffness=None``) ``psi = w'``.
+    """
+    h = float(length)
+    phi = shear_parameter(bending_stiffness, shear_stiffness, h)
+    nw, dnw, npsi, dnpsi = shape_functions(_GX, h, phi)
+    wq = _GW * h
+    k = bending_stiffness * np.einsum("q,qi,qj->ij", wq, dnpsi, dnpsi)
+    if shear_stiffness is not None:
+        g = dnw - npsi
+        k += shear_stiffness * np.einsum("q,qi,qj->ij", wq, g, g)
+    return k
 EI, GA = RAIL.bending_stiffness, RAIL.shear_stiffness
 
 

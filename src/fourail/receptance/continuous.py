@@ -424,17 +424,3 @@ def winkler_moving_receptance(
             else:
                 out[i, j] = -1j * np.sum(res[~upper] * np.exp(1j * kb[~upper])) / ell
     return out
-
-
-def _lower_closure(
-    rail: Rail, damping: Damping, foundation: RationalFoundation, big_omega: float, speed: float
-) -> complex:
-    """``r(Omega; 0)`` from the lower-half-plane closure (valid since the integrand is O(beta^-2))."""
-    ell = (rail.bending_stiffness / foundation.static_stiffness) ** 0.25
-    numer, p = _moving_polynomials(rail, damping, foundation, big_omega, speed, ell)
-    p = _trim(p)
-    roots = p.roots()
-    lower = roots.imag < 0
-    return complex(-1j * np.sum(numer(roots[lower]) / p.deriv()(roots[lower])) / ell)
-
-

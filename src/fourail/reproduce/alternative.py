@@ -25,7 +25,19 @@ __all__ = ["alternative_checks", "alternative_table2", "damping_convention_check
 
 
 def alternative_table2(cases: Cases) -> list[tuple[float, list[float], list[float]]]:
-    """``(speed, quasi-static %, method %)`` of the first three components at the Table 2 speeds."""
+    """``(speed, quasi-static %, method %)`` of the first three components at the Table 2 speeds.
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction.
+
+    Returns
+    -------
+    list of (float, list of float, list of float)
+        Speed [m/s], the components [% of the static load] with the quasi-static
+        excitation and with the moving-load receptances.
+    """
     out = []
     for c in TABLE2_SPEEDS:
         qs = [v for _, v in first_components(cases.quasi_static(c))]
@@ -112,6 +124,17 @@ def damping_convention_check(cases: Cases, kind: str = "constant") -> Check:
     Tests the errata's remark that the convention ``k(1 + i eta sgn omega)`` makes the slowly moving
     static load differ from the static deflection: with `kind` the ratio ``|r_{-k}(0)| / |a_k|`` and the
     first three smooth-rail components are computed again (``a_k`` with the same convention).
+
+    Parameters
+    ----------
+    cases : Cases
+        The solved cases of the reproduction.
+    kind : {"constant", "viscous"}
+        The damping convention to compare with.
+
+    Returns
+    -------
+    Check
     """
     track = paper_track().with_damping(kind)
     s = cases.settings

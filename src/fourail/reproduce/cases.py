@@ -56,7 +56,17 @@ class Cases:
 
     # -- wheel sets and solvers ---------------------------------------------
     def wheels(self, wheel_set: str = "single") -> list:
-        """The wheels of `wheel_set` (paper Sec. 4: 1350 kg, 100 kN, k_H = 1.4e9 N/m)."""
+        """The wheels of `wheel_set` (paper Sec. 4: 1350 kg, 100 kN, k_H = 1.4e9 N/m).
+
+        Parameters
+        ----------
+        wheel_set : {"single", "bogie", "locomotive"}
+            One wheel at 0, the front bogie (0, -3.3 m) or the four wheels.
+
+        Returns
+        -------
+        list of Wheel
+        """
         if wheel_set == "single":
             return [paper_wheel(position=0.0)]
         if wheel_set in ("locomotive", "bogie"):
@@ -66,7 +76,19 @@ class Cases:
         raise ValueError(f"unknown wheel set {wheel_set!r}")
 
     def solver(self, speed: float, wheel_set: str = "single") -> InteractionSolver:
-        """The (cached) solver of `speed` [m/s] and `wheel_set`."""
+        """The (cached) solver of `speed` [m/s] and `wheel_set`.
+
+        Parameters
+        ----------
+        speed : float
+            Wheel speed [m/s].
+        wheel_set : {"single", "bogie", "locomotive"}
+            See `wheels`.
+
+        Returns
+        -------
+        InteractionSolver
+        """
         key = (float(speed), wheel_set)
         if key not in self._solvers:
             s = self.settings

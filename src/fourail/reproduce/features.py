@@ -106,8 +106,21 @@ def dip_depth(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
     return peak_prominence(f, -lev, band, context)
 
 def local_extrema(f: np.ndarray, y: np.ndarray) -> list[tuple[float, str]]:
-    """Interior local maxima/minima of ``|y|`` on the grid `f`: ``(frequency, "peak"|"dip")``,
-    refined by a parabola through the three points in ``(log f, log |y|)``."""
+    """Interior local maxima/minima of ``|y|`` on the grid `f`: ``(frequency, "peak"|"dip")``.
+
+    Each is refined by a parabola through the three points in ``(log f, log |y|)``.
+
+    Parameters
+    ----------
+    f : numpy.ndarray
+        Frequencies [Hz], increasing, > 0.
+    y : numpy.ndarray
+        Values on the grid (any unit; complex allowed: ``|y|`` is used).
+
+    Returns
+    -------
+    list of (float, str)
+    """
     a = np.log(np.abs(y))
     lf = np.log(f)
     out = []
@@ -138,6 +151,19 @@ def receptance_features(f: np.ndarray, sleeper: np.ndarray, mid: np.ndarray) -> 
     Returns ``{"extrema": [(curve, frequency, kind)], "letters": {letter: (curve, frequency, kind)}}``;
     a letter is matched to the extremum of the stated kind nearest (in log frequency) to the stated
     frequency, D on the mid-span curve (the pinned-pinned mode has its antinode there).
+
+    Parameters
+    ----------
+    f : numpy.ndarray
+        Frequencies [Hz].
+    sleeper : numpy.ndarray
+        Stationary point receptance above a sleeper [m/N] on the grid.
+    mid : numpy.ndarray
+        Stationary point receptance at mid-span [m/N] on the grid.
+
+    Returns
+    -------
+    dict
     """
     ext = [("sleeper", fr, k) for fr, k in local_extrema(f, sleeper)] + \
           [("mid-span", fr, k) for fr, k in local_extrema(f, mid)]

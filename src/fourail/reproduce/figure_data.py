@@ -16,7 +16,17 @@ HISTORY_SAMPLES = 600
 
 @dataclass
 class Series:
-    """One curve: `x`, `y` and the key of its line style (``"20"``, ``"wheel1"``, ...)."""
+    """One curve of a figure.
+
+    Attributes
+    ----------
+    label : str
+        Legend text.
+    x, y : numpy.ndarray
+        The curve's abscissae and ordinates (units as the figure's axes).
+    style : str
+        Key of its line style (``"20"``, ``"wheel1"``, ...).
+    """
 
     label: str
     x: np.ndarray

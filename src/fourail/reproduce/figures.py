@@ -61,9 +61,28 @@ def fig02(cases: Cases) -> FigureData:
 
 def moving_load_curves(cases: Cases, speed: float = MOVING_LOAD_SPEED,
                        f_min: float = 10.0, f_max: float = 5000.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Displacement-to-force ratio at a moving harmonic load [m/N] at the instant it passes
-    a sleeper (``t = 0``: ``sum_m r_m``) and mid-span (``t = L/2c``: ``sum_m (-1)^m r_m``),
-    orders ``m = -20..20``, on the grid ``(j + n/N) c/L`` within ``[f_min, f_max]``."""
+    """Displacement-to-force ratio at a moving harmonic load [m/N] passing a sleeper and mid-span.
+
+    At the instant the load passes a sleeper (``t = 0``: ``sum_m r_m``) and
+    mid-span (``t = L/2c``: ``sum_m (-1)^m r_m``), orders ``m = -20..20``, on
+    the grid ``(j + n/N) c/L`` within ``[f_min, f_max]``.
+
+    Parameters
+    ----------
+    cases : Cases
+        The reproduction's cases (track and settings).
+    speed : float
+        Load speed [m/s].
+    f_min, f_max : float
+        Frequency range [Hz].
+
+    Returns
+    -------
+    f : numpy.ndarray
+        Frequencies [Hz].
+    sleeper, mid : numpy.ndarray
+        Complex ratios [m/N] at the two instants.
+    """
     s = cases.settings
     f0 = speed / cases.sleeper_spacing
     N = s.receptance_bays

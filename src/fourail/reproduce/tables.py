@@ -18,7 +18,23 @@ __all__ = ["TableData", "table2", "table3", "TABLES", "first_components", "check
 
 @dataclass
 class TableData:
-    """A table: CSV columns/rows and a Markdown rendering."""
+    """A table: CSV columns/rows and a Markdown rendering.
+
+    Attributes
+    ----------
+    name : str
+        File stem (``"table2"``).
+    title : str
+        Heading of the Markdown table.
+    header : list of str
+        CSV column names (SI units in the names).
+    rows : list of list
+        The rows.
+    notes : list of str
+        Lines written under the Markdown table.
+    labels : list of str
+        Markdown column titles (the CSV header when empty).
+    """
 
     name: str
     title: str

@@ -45,6 +45,19 @@ def shear_parameter(bending_stiffness: float, shear_stiffness: float | None, len
     """Shear parameter ``phi = 12 EI / (kappa G A h^2)`` [-] of an element of length `length` [m].
 
     ``shear_stiffness=None`` (Euler-Bernoulli) gives ``phi = 0``.
+
+    Parameters
+    ----------
+    bending_stiffness : float
+        ``E I`` [N m^2].
+    shear_stiffness : float or None
+        ``kappa G A`` [N]; None for an Euler-Bernoulli beam.
+    length : float
+        Element length ``h`` [m].
+
+    Returns
+    -------
+    float
     """
     if shear_stiffness is None:
         return 0.0
@@ -135,25 +148,6 @@ def element_stiffness(bending_stiffness: float, shear_stiffness: float | None, l
             [6.0 * h, (2.0 - phi) * h * h, -6.0 * h, (4.0 + phi) * h * h],
         ]
     )
-
-
-def element_stiffness_by_quadrature(
-    bending_stiffness: float, shear_stiffness: float | None, length: float
-) -> np.ndarray:
-    """Stiffness from the strain energy of the shape functions (check of `element_stiffness`).
-
-    ``K = int EI psi'^T psi' + kappa G A gamma^T gamma dx`` with ``gamma = w' - psi``.
-    For Euler-Bernoulli (``shear_stiffness=None``) ``psi = w'``.
-    """
-    h = float(length)
-    phi = shear_parameter(bending_stiffness, shear_stiffness, h)
-    nw, dnw, npsi, dnpsi = shape_functions(_GX, h, phi)
-    wq = _GW * h
-    k = bending_stiffness * np.einsum("q,qi,qj->ij", wq, dnpsi, dnpsi)
-    if shear_stiffness is not None:
-        g = dnw - npsi
-        k += shear_stiffness * np.einsum("q,qi,qj->ij", wq, g, g)
-    return k
 
 
 def element_mass(

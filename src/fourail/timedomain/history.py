@@ -55,6 +55,25 @@ def fourier_coefficients(t: np.ndarray, y: np.ndarray, f1: float, orders: np.nda
     rectangle rule is used (exact for the trigonometric interpolant of a
     periodic signal), otherwise the trapezoidal rule with the last partial
     step interpolated linearly.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Uniform sample times [s].
+    y : numpy.ndarray
+        Samples of the signal (any unit), last axis along ``t``.
+    f1 : float
+        Fundamental frequency [Hz].
+    orders : numpy.ndarray of int
+        Harmonic orders ``m``.
+    periods : int
+        Number of fundamental periods averaged over.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex coefficients (two-sided: a harmonic of amplitude ``A`` gives
+        ``A/2`` at ``+m`` and ``-m``).
     """
     dt = t[1] - t[0]
     T = periods / f1

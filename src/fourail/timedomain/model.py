@@ -116,7 +116,13 @@ def _to_upper_banded(a: sp.spmatrix, bandwidth: int) -> np.ndarray:
 
 
 class BandedSPD:
-    """Cholesky factor of a symmetric positive definite banded matrix, factorised once."""
+    """Cholesky factor of a symmetric positive definite banded matrix, factorised once.
+
+    Parameters
+    ----------
+    a : scipy.sparse matrix
+        The symmetric positive definite matrix (only its upper triangle is read).
+    """
 
     def __init__(self, a: sp.spmatrix) -> None:
         coo = sp.triu(a, format="coo")
@@ -124,7 +130,18 @@ class BandedSPD:
         self._factor = cholesky_banded(_to_upper_banded(a, self.bandwidth), lower=False)
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """Solve ``A x = rhs`` for one or several right-hand sides (columns)."""
+        """Solve ``A x = rhs`` for one or several right-hand sides (columns).
+
+        Parameters
+        ----------
+        rhs : numpy.ndarray
+            Right-hand side(s), shape ``(n,)`` or ``(n, k)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``x``, the shape of ``rhs``.
+        """
         x, info = lapack.dpbtrs(self._factor, rhs, lower=0)
         if info != 0:  # pragma: no cover - only for malformed input
             raise ValueError(f"banded Cholesky solve failed (info = {info})")
@@ -289,6 +306,17 @@ class TrackModel:
     def locate(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Element index and local coordinate ``xi`` of the positions `x` [m].
 
+        Parameters
+        ----------
+        x : numpy.ndarray
+            Positions along the rail [m].
+
+        Returns
+        -------
+        element : numpy.ndarray of int
+        xi : numpy.ndarray
+            Local coordinate in [0, 1].
+
         Raises
         ------
         InputError
@@ -306,6 +334,11 @@ class TrackModel:
 
     def load_vectors(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Consistent load vectors of unit downward point loads at `x` [m].
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            Positions along the rail [m].
 
         Returns
         -------
@@ -326,13 +359,38 @@ class TrackModel:
         return self.element_dofs[e], values, bubble
 
     def rail_displacement(self, u: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """Rail displacement [m, downwards] at positions `x` from the nodal vector `u` (no bubble)."""
+        """Rail displacement [m, downwards] at positions `x` from the nodal vector `u` (no bubble).
+
+        Parameters
+        ----------
+        u : numpy.ndarray
+            Nodal displacement vector [m, rad].
+        x : numpy.ndarray
+            Positions along the rail [m].
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         dofs, values, _ = self.load_vectors(x)
         return np.einsum("ij,ij->i", values, u[dofs])
 
     # -- linear algebra --------------------------------------------------------
     def static_solution(self, x: np.ndarray, loads: np.ndarray) -> np.ndarray:
-        """Static displacement vector [m] under downward point loads `loads` [N] at `x` [m]."""
+        """Static displacement vector [m] under downward point loads `loads` [N] at `x` [m].
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            Positions along the rail [m].
+        loads : numpy.ndarray
+            Downward point loads [N], one per position.
+
+        Returns
+        -------
+        numpy.ndarray
+            Nodal displacement vector [m, rad].
+        """
         dofs, values, _ = self.load_vectors(x)
         f = np.zeros(self.n_dof)
         np.add.at(f, dofs.ravel(), (values * np.asarray(loads, dtype=float)[:, None]).ravel())
