@@ -32,7 +32,7 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["Column", "csv_text", "write_csv", "write_text", "jsonable", "read_csv_rows"]
+__all__ = ["Column", "csv_text", "write_csv", "write_text", "jsonable", "read_csv_rows", "read_csv_columns"]
 
 
 @dataclass(frozen=True)
@@ -59,7 +59,7 @@ class Column:
     description: str = ""
 
 
-def _cell(value: Any) -> str:
+def _cell(value: Any, float_format: str | None = None) -> str:
     if value is None:
         return ""
     if isinstance(value, (bool, np.bool_)):
@@ -68,7 +68,9 @@ def _cell(value: Any) -> str:
         return str(int(value))
     if isinstance(value, (float, np.floating)):
         v = float(value)
-        return repr(v) if math.isfinite(v) else ("nan" if math.isnan(v) else ("inf" if v > 0 else "-inf"))
+        if not math.isfinite(v):
+            return "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf")
+        return format(v, float_format) if float_format else repr(v)
     if isinstance(value, (complex, np.complexfloating)):
         raise InputError("complex values must be written as separate real and imaginary columns")
     return str(value)
@@ -80,6 +82,7 @@ def csv_text(
     title: str,
     source: str = "",
     notes: Iterable[str] = (),
+    float_format: str | None = None,
 ) -> str:
     """The CSV text of ``columns`` with the self-describing header (see the module notes).
 
@@ -93,6 +96,9 @@ def csv_text(
         What produced the numbers (e.g. the case title or the function).
     notes : iterable of str
         Further header lines (conventions, warnings).
+    float_format : str, optional
+        `format` specification of floats (e.g. ``".10g"``); ``repr`` (exact
+        round trip) by default.
 
     Returns
     -------
@@ -119,7 +125,7 @@ def csv_text(
     wr = csv.writer(buf, lineterminator="\n")
     wr.writerow([c.name for c in columns])
     for row in zip(*(c.values for c in columns)):
-        wr.writerow([_cell(v) for v in row])
+        wr.writerow([_cell(v, float_format) for v in row])
     return buf.getvalue()
 
 
@@ -158,6 +164,7 @@ def write_csv(
     title: str,
     source: str = "",
     notes: Iterable[str] = (),
+    float_format: str | None = None,
 ) -> Path:
     """Write ``columns`` as a CSV file with the self-describing header.
 
@@ -165,7 +172,7 @@ def write_csv(
     ----------
     path : path-like
         File to write.
-    columns, title, source, notes
+    columns, title, source, notes, float_format
         As for `csv_text`.
 
     Returns
@@ -173,7 +180,7 @@ def write_csv(
     Path
         The path written.
     """
-    return write_text(path, csv_text(columns, title=title, source=source, notes=notes))
+    return write_text(path, csv_text(columns, title=title, source=source, notes=notes, float_format=float_format))
 
 
 def read_csv_rows(path: str | os.PathLike) -> tuple[list[str], list[list[str]]]:
@@ -210,6 +217,38 @@ def read_csv_rows(path: str | os.PathLike) -> tuple[list[str], list[list[str]]]:
     if not rows:
         return [], []
     return rows[0], rows[1:]
+
+
+def read_csv_columns(path: str | os.PathLike) -> dict[str, np.ndarray]:
+    """The columns of a CSV file written by fourail (``#`` lines skipped), by name.
+
+    Parameters
+    ----------
+    path : path-like
+        The file.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Float arrays for numeric columns (empty cells as NaN), string arrays
+        otherwise.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or its rows differ in length.
+    """
+    header, rows = read_csv_rows(path)
+    if any(len(r) != len(header) for r in rows):
+        raise InputError(f"{path}: rows differ in length from the header ({len(header)} columns)")
+    out: dict[str, np.ndarray] = {}
+    for i, name in enumerate(header):
+        cells = [r[i] for r in rows]
+        try:
+            out[name] = np.array([float(c) if c != "" else math.nan for c in cells])
+        except ValueError:
+            out[name] = np.array(cells)
+    return out
 
 
 def jsonable(value: Any) -> Any:

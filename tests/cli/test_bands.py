@@ -60,9 +60,10 @@ def test_json_lists_force_statistics_and_effective_roughness(case, capsys, tmp_p
     back = RoughnessSpectrum.from_csv(out / "effective_roughness.csv")
     assert np.allclose(back.level_db, [b["level_db"] for b in eff], rtol=0, atol=1e-12)
     assert "40 m/s" in back.source and "wheel 1" in back.source
-    rows = (out / "force_bands.csv").read_text().splitlines()
-    assert rows[1] == "frequency_hz,nominal_hz,mean_db,std_db,energy_mean_db,min_db,max_db"
-    assert len(rows) == 2 + len(fb)
+    text = (out / "force_bands.csv").read_text()
+    rows = [ln for ln in text.splitlines() if not ln.startswith("#")]
+    assert rows[0] == "frequency_hz,nominal_hz,mean_db,std_db,energy_mean_db,min_db,max_db"
+    assert len(rows) == 1 + len(fb) and "# source: " in text
     for name in ("force_bands.png", "effective_roughness.png"):
         assert (out / name).stat().st_size > 1000
 

@@ -30,8 +30,9 @@ def test_sweep_out_folder(tmp_path, capsys):
     assert main(["sweep", "--speeds", "30,60", "--points", "8", "--jobs", "1", "--no-progress",
                  "--out", str(out)]) == 0
     assert {p.name for p in out.iterdir()} == {"sweep.csv", "sweep.json", "sweep.png"}
-    lines = (out / "sweep.csv").read_text().splitlines()
+    lines = [ln for ln in (out / "sweep.csv").read_text().splitlines() if not ln.startswith("#")]
     assert len(lines) == 1 + 2 * 8 and lines[0].startswith("speed_m_s,requested_hz,frequency_hz")
+    assert "# column frequency_hz [Hz]" in (out / "sweep.csv").read_text()
     text = capsys.readouterr().out
     assert "30 m/s" in text and "60 m/s" in text
 

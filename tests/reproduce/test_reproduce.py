@@ -32,9 +32,13 @@ def out(tmp_path_factory) -> Path:
     return folder
 
 
+def _data_lines(path: Path) -> list[str]:
+    """The lines of a CSV file without its ``#`` header (title, version, source, units)."""
+    return [ln for ln in path.read_text().splitlines() if not ln.startswith("#")]
+
+
 def _rows(path: Path) -> list[dict]:
-    with path.open() as fh:
-        return list(csv.DictReader(fh))
+    return list(csv.DictReader(_data_lines(path)))
 
 
 def _numbers(rows: list[dict], column: str) -> np.ndarray:
@@ -55,17 +59,18 @@ def test_every_figure_and_table_is_written(out):
 
 def test_csv_numbers_are_finite(out):
     for name in FIGURES:
-        with (out / "out" / f"{name}.csv").open() as fh:
-            reader = csv.reader(fh)
-            header = next(reader)
-            for row in reader:
-                assert len(row) == len(header)
-                for value in row:
-                    try:
-                        v = float(value)
-                    except ValueError:
-                        continue  # labels
-                    assert math.isfinite(v), (name, row)
+        text = (out / "out" / f"{name}.csv").read_text()
+        assert text.startswith(f"# {name}: ") and "# column " in text  # self-describing header
+        reader = csv.reader(_data_lines(out / "out" / f"{name}.csv"))
+        header = next(reader)
+        for row in reader:
+            assert len(row) == len(header)
+            for value in row:
+                try:
+                    v = float(value)
+                except ValueError:
+                    continue  # labels
+                assert math.isfinite(v), (name, row)
 
 
 def test_pinned_pinned_frequency_in_fig03(out):

@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from .common import atomic_output, plain_csv, print_json, progress, warn
+from .common import atomic_output, print_json, progress, warn
 
 EPILOG = """examples:
   fourail bands                          the default case: one paper wheel at 40 m/s, smooth rail
@@ -195,9 +195,7 @@ def _write_outputs(folder: Path, force, stats, eff) -> None:
     from .. import plotting
 
     bands = force[0] if len(force) == 1 else stats
-    # one "# source:" line, then the column names (the layout of this file)
-    source = bands.source if len(force) == 1 else bands.source()
-    (folder / "force_bands.csv").write_text(plain_csv(bands.table(), comment=f"source: {source}"))
+    bands.to_csv(folder / "force_bands.csv")
     plotting.save(bands.plot(), folder / "force_bands.png")
     eff.to_csv(folder / "effective_roughness.csv")
     plotting.save(eff.plot(), folder / "effective_roughness.png")

@@ -10,7 +10,7 @@ import sys
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Callable, Iterator, Sequence
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -123,52 +123,6 @@ def progress(message: str) -> None:
         The message.
     """
     print(message, file=sys.stderr, flush=True)
-
-
-def _plain_cell(value: Any) -> str:
-    if isinstance(value, (bool, np.bool_)):
-        return "true" if value else "false"
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, np.floating)):
-        return repr(float(value))
-    return str(value)
-
-
-def plain_csv(columns: Sequence[Any], comment: str | None = None,
-              cell: Callable[[Any], str] | None = None) -> str:
-    """A table of `fourail.export.Column` in the fixed layout of the command's output files.
-
-    The files of ``fourail run --out`` and ``fourail sweep --out`` start with
-    the column names (``fourail bands --out`` with one ``# source:`` line);
-    their readers rely on that layout, so they do not take the longer
-    self-describing header of `fourail.export.write_csv`.
-
-    Parameters
-    ----------
-    columns : sequence of fourail.export.Column
-        The columns (of equal length).
-    comment : str, optional
-        One ``# <comment>`` line before the column names.
-    cell : callable, optional
-        Formats a value (default: ``repr`` of floats, full precision).
-
-    Returns
-    -------
-    str
-    """
-    import csv
-    import io
-
-    fmt = cell or _plain_cell
-    buf = io.StringIO()
-    if comment:
-        buf.write(f"# {comment}\n")
-    wr = csv.writer(buf, lineterminator="\n")
-    wr.writerow([c.name for c in columns])
-    for row in zip(*(c.values for c in columns)):
-        wr.writerow([fmt(v) for v in row])
-    return buf.getvalue()
 
 
 @contextmanager

@@ -6,7 +6,7 @@ import json
 import time
 from typing import Any, Callable
 
-from .common import atomic_output, plain_csv, print_json, progress, warn
+from .common import atomic_output, print_json, progress, warn
 
 EPILOG = """examples:
   fourail run                         one paper wheel at 40 m/s on a smooth rail
@@ -127,7 +127,7 @@ def write_outputs(folder: Any, case: Any, result: Any, warnings: list[str], timi
     ``result.json`` (the ``--json`` document), ``spectrum.csv``,
     ``history.csv`` (over the roughness period) and
     ``equivalent_roughness.csv`` (the tables of `InteractionResult.table`, in
-    the layout of `plain_csv`), and three PNG plots.
+    the self-describing header of `fourail.export`), and three PNG plots.
 
     Parameters
     ----------
@@ -147,9 +147,9 @@ def write_outputs(folder: Any, case: Any, result: Any, warnings: list[str], timi
     (folder / "result.json").write_text(
         json.dumps(dict(result.to_dict(warnings=warnings), timing_s=timing), indent=2) + "\n"
     )
-    (folder / "spectrum.csv").write_text(plain_csv(result.table("spectrum")))
-    (folder / "history.csv").write_text(plain_csv(result.table("history", bays=result.period_bays)))
-    (folder / "equivalent_roughness.csv").write_text(plain_csv(result.table("equivalent_roughness")))
+    result.to_csv(folder / "spectrum.csv", "spectrum")
+    result.to_csv(folder / "history.csv", "history", bays=result.period_bays)
+    result.to_csv(folder / "equivalent_roughness.csv", "equivalent_roughness")
     plotting.save(result.plot(kind="spectrum"), folder / "force_spectrum.png")
     plotting.save(result.plot(kind="history", bays=result.period_bays), folder / "position_history.png")
     plotting.save(result.plot(kind="equivalent_roughness"), folder / "equivalent_roughness.png")

@@ -6,7 +6,7 @@ import argparse
 import json
 from typing import Any, Sequence
 
-from .common import atomic_output, frequency_grid, parse_floats, plain_csv, print_json, progress, warn
+from .common import atomic_output, frequency_grid, parse_floats, print_json, progress, warn
 
 EPILOG = """examples:
   fourail sweep                                   the default case, 40 m/s, 300 frequencies 50-3000 Hz
@@ -85,12 +85,8 @@ def parse_speeds(text: str | None, default: float) -> Any:
     return parse_floats("--speeds", text)
 
 
-def _cell(value: Any) -> str:
-    return f"{value:.10g}" if isinstance(value, float) else str(value)
-
-
 def rows_csv(sweeps: Sequence[Any]) -> str:
-    """``sweep.csv``: the rows of every sweep (`HarmonicSweep.table`), floats to 10 digits.
+    """``sweep.csv``: the rows of every sweep (`HarmonicSweep.table`), with the header of `fourail.export`.
 
     Parameters
     ----------
@@ -106,7 +102,11 @@ def rows_csv(sweeps: Sequence[Any]) -> str:
     tables = [sw.table() for sw in sweeps]
     columns = [Column(c.name, [v for t in tables for v in t[i].values], c.unit, c.description)
                for i, c in enumerate(tables[0])]
-    return plain_csv(columns, cell=_cell)
+    from ..export import csv_text
+
+    speeds = ", ".join(f"{sw.speed:g}" for sw in sweeps)
+    return csv_text(columns, title="force at the excitation frequency of harmonic roughnesses",
+                    source=f"fourail sweep at {speeds} m/s, K = {sweeps[0].harmonics}")
 
 
 def main(args: Any) -> int:

@@ -62,7 +62,7 @@ def _special():
 
 
 __all__ = [
-    "HertzContact",
+    "HertzSolution",
     "effective_modulus",
     "hertz_contact",
     "hertz_constant",
@@ -151,7 +151,7 @@ def _axis_ratio(curvature_ratio: float) -> float:
 
 
 @dataclass(frozen=True)
-class HertzContact:
+class HertzSolution:
     """Result of a Hertz contact calculation (see `hertz_contact`).
 
     Parameters
@@ -189,7 +189,7 @@ def hertz_contact(
     wheel_transverse_radius: float = math.inf,
     youngs_modulus: float = 2.1e11,
     poisson: float = 0.3,
-) -> HertzContact:
+) -> HertzSolution:
     """Full Hertz solution for a wheel on a rail head.
 
     Parameters
@@ -211,7 +211,7 @@ def hertz_contact(
 
     Returns
     -------
-    HertzContact
+    HertzSolution
         ``C_H``, ``k_H``, ``delta``, semi-axes and peak pressure.
 
     Raises
@@ -258,7 +258,7 @@ def hertz_contact(
     def out(v: np.ndarray) -> float | np.ndarray:
         return float(v) if np.ndim(v) == 0 else v
 
-    return HertzContact(
+    return HertzSolution(
         load=out(w),
         constant=c_h,
         stiffness=out(k_h),

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-__all__ = ["Series", "FigureData", "history_positions", "HISTORY_SAMPLES"]
+from ..export import Column, write_csv
+
+__all__ = ["Series", "FigureData", "history_positions", "unit_of", "HISTORY_SAMPLES"]
 
 #: Samples per bay of the position histories.
 HISTORY_SAMPLES = 600
@@ -61,7 +62,7 @@ class FigureData:
     meta: dict = field(default_factory=dict)
 
     def write_csv(self, folder: Path) -> Path:
-        """Write the figure's table as ``<folder>/<name>.csv`` (header line, then rows; floats to 10 digits).
+        """Write the figure's table as ``<folder>/<name>.csv`` (`fourail.export` header; floats to 10 digits).
 
         Parameters
         ----------
@@ -73,13 +74,18 @@ class FigureData:
         Path
             The file written.
         """
-        path = Path(folder) / f"{self.name}.csv"
-        with path.open("w", newline="") as fh:
-            wr = csv.writer(fh, lineterminator="\n")
-            wr.writerow(self.header)
-            for row in self.rows:
-                wr.writerow([f"{v:.10g}" if isinstance(v, float) else v for v in row])
-        return path
+        return write_csv(Path(folder) / f"{self.name}.csv", self.columns(), title=f"{self.name}: {self.caption}",
+                         source="fourail reproduce (the reference paper's figure)", float_format=".10g")
+
+    def columns(self) -> list[Column]:
+        """The table as `fourail.export.Column` (units read from the column-name suffixes).
+
+        Returns
+        -------
+        list of Column
+        """
+        rows = list(self.rows)
+        return [Column(name, [r[i] for r in rows], unit_of(name)) for i, name in enumerate(self.header)]
 
 
 def history_positions(cases, bays: int = 1) -> np.ndarray:
@@ -99,3 +105,26 @@ def history_positions(cases, bays: int = 1) -> np.ndarray:
     """
     L = cases.sleeper_spacing
     return np.linspace(0.0, bays * L, bays * HISTORY_SAMPLES + 1)
+
+
+#: Units of the column-name suffixes of the reproduction's tables.
+_SUFFIX_UNITS = (("_hz", "Hz"), ("_m_s", "m/s"), ("_m_n", "m/N"), ("_db_re_1n", "dB re 1 N"), ("_db", "dB"),
+                 ("_n", "N"), ("_m", "m"), ("_rad", "rad"), ("_percent", "%"), ("_s", "s"))
+
+
+def unit_of(name: str) -> str:
+    """Unit [SI] of a table column from its name's suffix (``frequency_hz`` -> ``Hz``), ``-`` if none.
+
+    Parameters
+    ----------
+    name : str
+        Column name.
+
+    Returns
+    -------
+    str
+    """
+    for suffix, unit in _SUFFIX_UNITS:
+        if name.endswith(suffix):
+            return unit
+    return "-"

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from ..export import Column, write_csv
 from ..roughness.periodic import decompose_wavelength
+from .figure_data import unit_of
+from .paper_tables import PAPER_TABLES_SOURCE
 from .cases import Cases
 from .settings import PAPER_TABLE2, PAPER_TABLE3, TABLE2_SPEEDS, TABLE3_FREQUENCIES, TABLE3_SPEEDS
 from .verdicts import AGREES, DIFFERS, PARTLY, Check, join_values as _fmt
@@ -57,12 +59,10 @@ class TableData:
             The two files.
         """
         folder = Path(folder)
-        csv_path = folder / f"{self.name}.csv"
-        with csv_path.open("w", newline="") as fh:
-            wr = csv.writer(fh, lineterminator="\n")
-            wr.writerow(self.header)
-            for row in self.rows:
-                wr.writerow([f"{v:.12g}" if isinstance(v, float) else v for v in row])
+        rows = list(self.rows)
+        columns = [Column(name, [r[i] for r in rows], unit_of(name)) for i, name in enumerate(self.header)]
+        csv_path = write_csv(folder / f"{self.name}.csv", columns, title=self.title,
+                             source=f"fourail reproduce; {PAPER_TABLES_SOURCE}", notes=self.notes, float_format=".12g")
         md_path = folder / f"{self.name}.md"
         md_path.write_text(self.markdown() + "\n")
         return [csv_path, md_path]
