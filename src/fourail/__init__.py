@@ -21,6 +21,7 @@ solver -> results -> plotting / io -> command line:
 `fourail.results`         `InteractionResult`, sweeps, 1/3-octave bands
 `fourail.timedomain`      the independent finite-element time-domain model
 `fourail.io`              case files (TOML) and CSV inputs
+`fourail.crosscheck`      Fourier series against the time-domain model
 `fourail.plotting`        every figure (``ax=None`` in, Axes out)
 `fourail.reproduce`       every table and figure of the reference paper
 ========================  ==================================================
@@ -62,6 +63,7 @@ _LAZY = {
     "Harmonic": "fourail.roughness",
     "HarmonicSum": "fourail.roughness",
     "Profile": "fourail.roughness",
+    "Coefficients": "fourail.roughness",
     "RoughnessSpectrum": "fourail.roughness",
     # solver and results
     "InteractionSolver": "fourail.solver",
@@ -69,6 +71,7 @@ _LAZY = {
     "harmonic_sweep": "fourail.solver",
     "sweep_speeds": "fourail.solver",
     "InteractionResult": "fourail.results",
+    "HarmonicSweep": "fourail.results",
     # case files
     "Case": "fourail.io",
     "load_case": "fourail.io",
