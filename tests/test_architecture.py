@@ -147,3 +147,15 @@ def test_functions_and_modules_stay_small(name):
     assert lines <= MAX_MODULE_LINES, f"{name} has {lines} lines (limit {MAX_MODULE_LINES})"
     long = [f"{fn} (line {ln}): {n} lines" for fn, ln, n in _function_lengths(path) if n > MAX_FUNCTION_LINES]
     assert not long, f"{name}: functions over {MAX_FUNCTION_LINES} lines: {long}"
+
+
+@pytest.mark.parametrize("package", sorted(n for n in MODULES if _is_package(n)))
+def test_no_exported_name_is_also_a_submodule(package):
+    """A lazily exported name never equals a submodule's name (importing the submodule would shadow it)."""
+    import importlib
+    import pkgutil
+
+    mod = importlib.import_module(package)
+    subs = {info.name for info in pkgutil.iter_modules(mod.__path__)}
+    clash = subs & set(getattr(mod, "__all__", ()))
+    assert not clash, f"{package} exports {sorted(clash)}, which are also submodules"

@@ -10,20 +10,38 @@ stiffness; `paper_track`, `paper_wheel` and `paper_locomotive` the reference
 paper's components.
 """
 
-from .damping import DAMPING_KINDS, Damping
-from .hertz import contact_semi_axes, effective_modulus, hertz_constant, hertz_contact, hertz_stiffness
-from .presets import (
-    available_presets,
-    load_preset,
-    paper_locomotive,
-    paper_track,
-    paper_wheel,
-    track_from_mapping,
-    track_from_preset,
-    wheel_from_preset,
-)
-from .track import DiscreteSupport, FunctionSupport, Rail, Spring, Support, TabulatedSupport, Track
-from .wheel import TabulatedReceptance, Wheel
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Public name -> submodule that defines it (imported on first use).
+_EXPORTS = {
+    "DAMPING_KINDS": "damping",
+    "Damping": "damping",
+    "contact_semi_axes": "hertz",
+    "effective_modulus": "hertz",
+    "hertz_constant": "hertz",
+    "hertz_contact": "hertz",
+    "hertz_stiffness": "hertz",
+    "available_presets": "presets",
+    "load_preset": "presets",
+    "paper_locomotive": "presets",
+    "paper_track": "presets",
+    "paper_wheel": "presets",
+    "track_from_mapping": "presets",
+    "track_from_preset": "presets",
+    "wheel_from_preset": "presets",
+    "DiscreteSupport": "track",
+    "FunctionSupport": "track",
+    "Rail": "track",
+    "Spring": "track",
+    "Support": "track",
+    "TabulatedSupport": "track",
+    "Track": "track",
+    "TabulatedReceptance": "wheel",
+    "Wheel": "wheel",
+}
 
 __all__ = [
     "DAMPING_KINDS",
@@ -51,3 +69,16 @@ __all__ = [
     "paper_wheel",
     "paper_locomotive",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

@@ -7,10 +7,25 @@ reader for every table); `fourail.io.roughness_table` turns the
 tables.
 """
 
-from ._toml import read_toml
-from .case import DEFAULT_CASE, Case, TimeDomainOptions, case_from_mapping, load_case
-from .csv import read_profile_csv, read_receptance_table, write_profile_csv
-from .roughness_table import case_roughness, roughness_from_table
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Public name -> submodule that defines it (imported on first use).
+_EXPORTS = {
+    "read_toml": "_toml",
+    "DEFAULT_CASE": "case",
+    "Case": "case",
+    "TimeDomainOptions": "case",
+    "case_from_mapping": "case",
+    "load_case": "case",
+    "read_profile_csv": "csv",
+    "read_receptance_table": "csv",
+    "write_profile_csv": "csv",
+    "case_roughness": "roughness_table",
+    "roughness_from_table": "roughness_table",
+}
 
 __all__ = [
     "Case",
@@ -25,3 +40,16 @@ __all__ = [
     "roughness_from_table",
     "case_roughness",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

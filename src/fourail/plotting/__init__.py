@@ -7,12 +7,26 @@ imported lazily and the backend is never set here (the command line picks
 importing the packages that make them.
 """
 
-from ._style import mark_sleepers, new_axes, pyplot, save
-from .bands import plot_effective_roughness, plot_force_bands
-from .interaction import plot_equivalent_roughness, plot_force_spectrum, plot_position_history
-from .receptance import plot_receptance
-from .roughness import plot_spectrum
-from .sweep import plot_sweep
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Public name -> submodule that defines it (imported on first use).
+_EXPORTS = {
+    "mark_sleepers": "_style",
+    "new_axes": "_style",
+    "pyplot": "_style",
+    "save": "_style",
+    "plot_effective_roughness": "bands",
+    "plot_force_bands": "bands",
+    "plot_equivalent_roughness": "interaction",
+    "plot_force_spectrum": "interaction",
+    "plot_position_history": "interaction",
+    "plot_receptance": "receptance",
+    "plot_spectrum": "roughness",
+    "plot_sweep": "sweep",
+}
 
 __all__ = [
     "pyplot",
@@ -28,3 +42,16 @@ __all__ = [
     "plot_effective_roughness",
     "plot_spectrum",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

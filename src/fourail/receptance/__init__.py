@@ -24,19 +24,24 @@ shared by the two moving-load methods; `_quadrature` (reference method);
 (Winkler foundation models).
 """
 
-from .continuous import (
-    critical_speed,
-    winkler_moving_receptance,
-    winkler_stationary_receptance,
-)
-from .moving import (
-    moving_receptance,
-    quasi_receptance_block,
-    quasi_receptance_blocks,
-    receptance_scale,
-)
-from .stationary import floquet_multipliers, stationary_receptance
-from .transfer import transfer_receptance
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Public name -> submodule that defines it (imported on first use).
+_EXPORTS = {
+    "critical_speed": "continuous",
+    "winkler_moving_receptance": "continuous",
+    "winkler_stationary_receptance": "continuous",
+    "moving_receptance": "moving",
+    "quasi_receptance_block": "moving",
+    "quasi_receptance_blocks": "moving",
+    "receptance_scale": "moving",
+    "floquet_multipliers": "stationary",
+    "stationary_receptance": "stationary",
+    "transfer_receptance": "transfer",
+}
 
 __all__ = [
     "stationary_receptance",
@@ -50,3 +55,16 @@ __all__ = [
     "winkler_stationary_receptance",
     "winkler_moving_receptance",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

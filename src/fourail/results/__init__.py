@@ -8,17 +8,24 @@ the 1/3-octave band outputs `ForceBands`, `ForceBandStatistics` and
 ``plot(ax=None)`` (through `fourail.plotting`).
 """
 
-from .bands import (
-    EffectiveRoughness,
-    ForceBands,
-    ForceBandStatistics,
-    effective_roughness,
-    force_band_statistics,
-    force_bands,
-    mean_effective_roughness,
-)
-from .interaction import Component, InteractionResult
-from .sweep import HarmonicSweep
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Public name -> submodule that defines it (imported on first use).
+_EXPORTS = {
+    "EffectiveRoughness": "bands",
+    "ForceBands": "bands",
+    "ForceBandStatistics": "bands",
+    "effective_roughness": "bands",
+    "force_band_statistics": "bands",
+    "force_bands": "bands",
+    "mean_effective_roughness": "bands",
+    "Component": "interaction",
+    "InteractionResult": "interaction",
+    "HarmonicSweep": "sweep",
+}
 
 __all__ = [
     "InteractionResult",
@@ -32,3 +39,16 @@ __all__ = [
     "effective_roughness",
     "mean_effective_roughness",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

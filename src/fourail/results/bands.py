@@ -1,20 +1,20 @@
 """1/3-octave band outputs of a solved interaction: force levels and the total effective roughness.
 
-The force bands live in `fourail.results.force_bands`, the effective
-roughness in `fourail.results.effective_roughness`; this module gathers
+The force bands live in `fourail.results.band_forces`, the effective
+roughness in `fourail.results.band_roughness`; this module gathers
 both. The band plots are `fourail.plotting.plot_force_bands` and
 `fourail.plotting.plot_effective_roughness`, solving several realisations is
 `fourail.solver.solve_realisations`.
 """
 
-from .effective_roughness import (
+from .band_roughness import (
     EffectiveRoughness,
     effective_roughness,
     equivalent_roughness_lines,
     mean_effective_roughness,
     roughness_lines,
 )
-from .force_bands import ForceBands, ForceBandStatistics, force_band_statistics, force_bands, force_lines
+from .band_forces import ForceBands, ForceBandStatistics, force_band_statistics, force_bands, force_lines
 
 __all__ = [
     "ForceBands",

@@ -9,34 +9,37 @@ periodic profiles from one, and `ContactFilter` applies the contact filter of
 the finite patch (paper Eq. 5).
 """
 
-from .contact_filter import (
-    ContactFilter,
-    apply_contact_filter,
-    contact_filter_1d,
-    contact_filter_2d,
-    contact_filter_band_db,
-    contact_filter_transfer,
-)
-from .periodic import (
-    MAX_PERIOD_BAYS,
-    WAVELENGTH_RTOL,
-    Coefficients,
-    Harmonic,
-    HarmonicSum,
-    Profile,
-    Roughness,
-    Smooth,
-    decompose_wavelength,
-)
-from .spectrum import (
-    REFERENCE_ROUGHNESS,
-    RoughnessSpectrum,
-    analyse_profile,
-    available_spectrum_presets,
-    energy_sum,
-    load_spectrum_preset,
-)
-from .synthesis import realise_profile, spectrum_realisations
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Public name -> submodule that defines it (imported on first use).
+_EXPORTS = {
+    "ContactFilter": "contact_filter",
+    "apply_contact_filter": "contact_filter",
+    "contact_filter_1d": "contact_filter",
+    "contact_filter_2d": "contact_filter",
+    "contact_filter_band_db": "contact_filter",
+    "contact_filter_transfer": "contact_filter",
+    "MAX_PERIOD_BAYS": "periodic",
+    "WAVELENGTH_RTOL": "periodic",
+    "Coefficients": "periodic",
+    "Harmonic": "periodic",
+    "HarmonicSum": "periodic",
+    "Profile": "periodic",
+    "Roughness": "periodic",
+    "Smooth": "periodic",
+    "decompose_wavelength": "periodic",
+    "REFERENCE_ROUGHNESS": "spectrum",
+    "RoughnessSpectrum": "spectrum",
+    "analyse_profile": "spectrum",
+    "available_spectrum_presets": "spectrum",
+    "energy_sum": "spectrum",
+    "load_spectrum_preset": "spectrum",
+    "realise_profile": "synthesis",
+    "spectrum_realisations": "synthesis",
+}
 
 __all__ = [
     "Roughness",
@@ -63,3 +66,16 @@ __all__ = [
     "contact_filter_band_db",
     "apply_contact_filter",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

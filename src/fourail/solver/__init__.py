@@ -10,10 +10,24 @@ harmonic-roughness sweeps over frequency (and speed);
 comparison.
 """
 
-from .interaction import DEFAULT_HARMONICS, BlockSystem, InteractionSolver, solve
-from .moving_roughness import moving_roughness_force
-from .realisations import solve_realisations
-from .sweep import default_frequencies, grid_frequencies, harmonic_sweep, sweep_speeds
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Public name -> submodule that defines it (imported on first use).
+_EXPORTS = {
+    "DEFAULT_HARMONICS": "interaction",
+    "BlockSystem": "interaction",
+    "InteractionSolver": "interaction",
+    "solve": "interaction",
+    "moving_roughness_force": "moving_roughness",
+    "solve_realisations": "realisations",
+    "default_frequencies": "sweep",
+    "grid_frequencies": "sweep",
+    "harmonic_sweep": "sweep",
+    "sweep_speeds": "sweep",
+}
 
 __all__ = [
     "DEFAULT_HARMONICS",
@@ -27,3 +41,16 @@ __all__ = [
     "default_frequencies",
     "moving_roughness_force",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))
