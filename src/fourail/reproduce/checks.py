@@ -18,6 +18,7 @@ from typing import Callable
 
 import numpy as np
 
+from ..bands import level_db
 from ..receptance.stationary import floquet_multipliers, stationary_receptance
 from ..solver.moving_roughness import moving_roughness_force
 from .alternative import alternative_checks
@@ -352,7 +353,7 @@ def checks_four(cases: Cases, figures: dict) -> list[Check]:
                                     ballast=replace(sup.ballast, loss_factor=1e-4)))
     fq = np.linspace(100.0, 1000.0, 1801)
     lam = floquet_multipliers(light, 2 * np.pi * fq)
-    decay = -20 * np.log10(np.abs(lam).max(axis=1))
+    decay = -level_db(np.abs(lam).max(axis=1) ** 2, 1.0)  # dB per bay of the least-decaying wave
     stop = decay > 0.1
     edges = np.nonzero(np.diff(stop.astype(int)))[0]
     bands = []

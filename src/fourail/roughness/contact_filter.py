@@ -38,7 +38,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..bands import band_edges
+from ..bands import band_edges, level_db
 from ..components.hertz import contact_semi_axes
 from ..validation import InputError, check_finite_array, check_positive
 from ._contact_transfer import (
@@ -143,7 +143,7 @@ def contact_filter_band_db(
         raise InputError(f"model must be '1d' or '2d', got {model!r}")
     flat = lam.ravel()
     means = np.array([power(k).mean() for k in _band_wavenumbers(flat, int(points_per_band), a)])
-    return (10.0 * np.log10(means)).reshape(lam.shape)
+    return np.reshape(level_db(means, 1.0), lam.shape)
 
 
 def apply_contact_filter(
