@@ -32,10 +32,8 @@ first use, so ``import fourail`` itself imports neither scipy nor matplotlib.
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
-
 from .errors import FourailWarning, InputError, SimulationError
+from .lazy import lazy_exports
 
 __version__ = "0.1.0"
 
@@ -83,14 +81,4 @@ _LAZY = {
 __all__ = ["FourailWarning", "InputError", "SimulationError", "__version__", *_LAZY]
 
 
-def __getattr__(name: str) -> Any:
-    module = _LAZY.get(name)
-    if module is None:
-        raise AttributeError(f"module 'fourail' has no attribute {name!r}")
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_exports(__name__, _LAZY, globals())

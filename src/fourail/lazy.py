@@ -1,0 +1,51 @@
+"""Lazy (PEP 562) re-exports for the package ``__init__`` modules of fourail.
+
+A package lists which submodule defines each public name; the submodule is
+imported on first access of one of its names, so ``import fourail.solver``
+costs nothing until a name is used and a command imports only what it uses.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable, Mapping
+from typing import Any
+
+__all__ = ["lazy_exports"]
+
+
+def lazy_exports(
+    package: str, exports: Mapping[str, str], namespace: dict[str, Any]
+) -> tuple[Callable[[str], Any], Callable[[], list[str]]]:
+    """Module ``__getattr__`` and ``__dir__`` serving ``exports`` lazily.
+
+    Parameters
+    ----------
+    package : str
+        The package's ``__name__``.
+    exports : mapping of str to str
+        Public name -> module that defines it: a submodule name relative to
+        ``package`` (``"interaction"``) or an absolute module name
+        (``"fourail.solver"``).
+    namespace : dict
+        The package's ``globals()``; a name is cached there on first access.
+
+    Returns
+    -------
+    __getattr__, __dir__ : callable
+        To be assigned to the package's ``__getattr__`` and ``__dir__``.
+    """
+
+    def __getattr__(name: str) -> Any:
+        module = exports.get(name)
+        if module is None:
+            raise AttributeError(f"module {package!r} has no attribute {name!r}")
+        target = module if module.startswith("fourail") else f"{package}.{module}"
+        value = getattr(importlib.import_module(target), name)
+        namespace[name] = value
+        return value
+
+    def __dir__() -> list[str]:
+        return sorted(set(namespace) | set(exports))
+
+    return __getattr__, __dir__
