@@ -35,6 +35,9 @@ def build_parser() -> argparse.ArgumentParser:
         prog="fourail",
         description="Wheels rolling on a periodically supported rail: the Fourier-series method.",
     )
+    from .. import __version__
+
+    parser.add_argument("--version", action="version", version=f"fourail {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in _COMMANDS:
         importlib.import_module(f"{__name__}.{name}").add_parser(sub)
