@@ -60,3 +60,14 @@ def test_public_names_resolve():
     for name in ("solve", "InteractionSolver", "harmonic_sweep", "Harmonic", "Smooth", "Profile",
                  "load_case", "paper_track", "paper_wheel", "paper_locomotive"):
         assert name in fourail.__all__
+
+
+def test_old_readme_import_paths_keep_working():
+    """The paths of the README before the package layout still give the same objects."""
+    import fourail
+    from fourail.roughness import Harmonic
+    from fourail.solver import InteractionSolver
+    from fourail.sweep import harmonic_sweep, sweep_speeds
+
+    assert InteractionSolver is fourail.InteractionSolver and Harmonic is fourail.Harmonic
+    assert harmonic_sweep is fourail.harmonic_sweep and sweep_speeds is fourail.sweep_speeds
