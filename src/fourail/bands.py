@@ -32,6 +32,7 @@ __all__ = [
     "REFERENCE_ROUGHNESS",
     "REFERENCE_VELOCITY",
     "REFERENCE_ACCELERATION",
+    "FORCE_LEVEL_CONVENTION",
     "level_db",
     "frequency_band_centre",
     "frequency_band_edges",
@@ -52,6 +53,9 @@ __all__ = [
 
 #: Reference force of the dB levels [N].
 REFERENCE_FORCE = 1.0
+#: The one definition of every force level of fourail (stated in its CSV and JSON outputs).
+FORCE_LEVEL_CONVENTION = ("force levels in dB of the rms re 1 N: 20 log10(F_rms / 1 N), F_rms = 2|P| / sqrt(2) "
+                          "for a harmonic component of single-sided (peak) amplitude 2|P| [N]")
 #: Reference roughness ``z0`` of the dB levels [m].
 REFERENCE_ROUGHNESS = 1e-6
 #: Reference velocity of vibration levels [m/s] (ISO 1683).

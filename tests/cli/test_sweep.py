@@ -21,7 +21,10 @@ def test_sweep_json(capsys):
     assert np.all(np.abs(f - req) <= 0.5 * (40 / 0.6) / 8 + 1e-9)
     for r in rows:
         assert r["bays_N"] <= 8 and r["force_amplitude_n"] > 0
-        assert abs(r["force_level_db"] - 20 * np.log10(r["force_amplitude_n"])) < 1e-9
+        # dB of the rms re 1 N: 20 log10(2|P| / sqrt(2)), 3.01 dB below the former peak level 20 log10(2|P|)
+        assert abs(r["force_level_db_rms"] - (20 * np.log10(r["force_amplitude_n"]) - 20 * np.log10(np.sqrt(2)))) < 1e-9
+        assert "force_level_db" not in r
+    assert "rms" in doc["force_level_convention"] and "rms" in sw["force_level_convention"]
     assert doc["timing_s"]["total"] > 0
 
 

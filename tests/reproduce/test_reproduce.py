@@ -120,8 +120,8 @@ def test_fig09_moving_wheel_near_moving_roughness_far_from_pinned_pinned(out):
     rows = _rows(out / "out" / "fig09.csv")
     wheel = [r for r in rows if r["model"] == "moving wheel" and float(r["speed_m_s"]) == 40]
     mr = [r for r in rows if r["model"] == "moving roughness, wheel above a sleeper"]
-    fw, lw = _numbers(wheel, "frequency_hz"), _numbers(wheel, "level_db_re_1n")
-    fm, lm = _numbers(mr, "frequency_hz"), _numbers(mr, "level_db_re_1n")
+    fw, lw = _numbers(wheel, "frequency_hz"), _numbers(wheel, "level_db_peak_re_1n")
+    fm, lm = _numbers(mr, "frequency_hz"), _numbers(mr, "level_db_peak_re_1n")
     sel = (fw > 150) & (fw < 800)
     assert np.all(np.abs(lw[sel] - np.interp(fw[sel], fm, lm)) < 6.0)
     assert np.all((lw > 0) & (lw < 120))

@@ -45,7 +45,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
         help="force levels and total effective roughness in 1/3-octave bands",
         description=(
             "Solve a case and print the dynamic wheel/rail force in 1/3-octave frequency bands "
-            "(dB re 1 N; mean and standard deviation over roughness realisations) and the total "
+            "(dB of the rms re 1 N; mean and standard deviation over roughness realisations) and the total "
             "effective roughness (actual contact-filtered roughness + the roughness equivalent to "
             "the moving axle load, dB re 1 um) in 1/3-octave wavelength bands."
         ),
@@ -111,6 +111,7 @@ def main(args: argparse.Namespace) -> int:
     int
         Exit status 0.
     """
+    from ..bands import FORCE_LEVEL_CONVENTION
     from ..results import bands
     from ..solver import InteractionSolver, solve_realisations
     from ..validation import InputError
@@ -149,6 +150,7 @@ def main(args: argparse.Namespace) -> int:
             "model": filt.model, "half_length_m": filt.half_length, "weighting": filt.weighting,
             "half_width_m": filt.half_width, "alpha": filt.alpha, "source": filt.source,
         },
+        "force_level_convention": FORCE_LEVEL_CONVENTION,
         "force_bands": _force_rows(force, stats),
         "effective_roughness": eff.to_dict()["bands"],
         "warnings": warnings,
@@ -216,7 +218,7 @@ def _text(s: dict[str, Any], filt) -> str:
     )
     lines.append(f"contact filter: {'none' if filt is None else f'{filt.model}, {filt.source}'}")
     lines.append("")
-    lines.append("dynamic wheel/rail force, 1/3-octave bands [dB re 1 N]")
+    lines.append("dynamic wheel/rail force, 1/3-octave band levels of the rms [dB re 1 N]")
     many = s["realisations"] > 1
     head = f"{'band [Hz]':>10} {'mean' if many else 'level':>8}"
     lines.append(head + (f" {'s.d.':>6} {'min':>8} {'max':>8}" if many else ""))

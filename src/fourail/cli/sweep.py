@@ -17,7 +17,9 @@ EPILOG = """examples:
 Each frequency is moved to the nearest (k + n/N) c/L with N <= --max-bays (the
 frequencies solved are listed); the roughness is z = A cos(2 pi x c/f) with x = 0
 on a sleeper. The case's own [roughness] is not used. The force is the response to
-the roughness alone (2|P|, dB re 1 N); total_amplitude_n adds the moving-axle-load
+the roughness alone: force_amplitude_n is the peak amplitude 2|P| [N] and
+force_level_db_rms its level in dB of the rms re 1 N, 20 log10(2|P|/sqrt(2)),
+as every force level of fourail; total_amplitude_n adds the moving-axle-load
 component on the multiples of c/L.
 """
 
@@ -105,8 +107,11 @@ def rows_csv(sweeps: Sequence[Any]) -> str:
     from ..export import csv_text
 
     speeds = ", ".join(f"{sw.speed:g}" for sw in sweeps)
+    from ..bands import FORCE_LEVEL_CONVENTION
+
     return csv_text(columns, title="force at the excitation frequency of harmonic roughnesses",
-                    source=f"fourail sweep at {speeds} m/s, K = {sweeps[0].harmonics}")
+                    source=f"fourail sweep at {speeds} m/s, K = {sweeps[0].harmonics}",
+                    notes=[FORCE_LEVEL_CONVENTION])
 
 
 def main(args: Any) -> int:
@@ -147,7 +152,10 @@ def main(args: Any) -> int:
     warnings = [w for sw in sweeps for w in sw.warnings()]
     for w in warnings:
         warn(w)
-    doc = {"title": case.title, "timing_s": {"total": elapsed}, "warnings": warnings,
+    from ..bands import FORCE_LEVEL_CONVENTION
+
+    doc = {"title": case.title, "force_level_convention": FORCE_LEVEL_CONVENTION,
+           "timing_s": {"total": elapsed}, "warnings": warnings,
            "sweeps": [sw.to_dict() for sw in sweeps]}
     if args.out:
         from .. import plotting
@@ -166,8 +174,8 @@ def main(args: Any) -> int:
     print(f"{len(freqs)} frequencies x {speeds.size} speed(s) in {elapsed:.2f} s "
           f"(max N = {args.max_bays}, roughness amplitude {args.amplitude:g} um)")
     for sw in sweeps:
-        lev = sw.level_db(0)
+        lev = sw.level_db_rms(0)
         i = int(lev.argmax())
         print(f"  {sw.speed:g} m/s, K = {sw.harmonics}: wheel 1 force {lev.min():.1f} to {lev.max():.1f} dB re 1 N "
-              f"(maximum at {sw.frequency_hz[i]:.1f} Hz)")
+              f"rms (maximum {sw.force_amplitude()[i, 0]:.4g} N peak at {sw.frequency_hz[i]:.1f} Hz)")
     return 0

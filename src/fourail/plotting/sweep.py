@@ -34,7 +34,7 @@ def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: 
     sweeps = list(sweeps)
     for sw in sweeps:
         order = np.argsort(sw.frequency_hz)
-        lev = np.asarray(sw.level_db(wheel, total=total), dtype=float)
+        lev = np.asarray(sw.level_db_rms(wheel, total=total), dtype=float)
         lev = np.where(np.isfinite(lev), lev, np.nan)  # a zero amplitude is left out of the line
         ax.semilogx(sw.frequency_hz[order], lev[order], lw=1, label=f"{sw.speed:g} m/s")
     amp0 = sweeps[0].amplitude if sweeps else 0.0

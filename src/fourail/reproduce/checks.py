@@ -144,8 +144,8 @@ def checks_fig09(cases: Cases, figures: dict) -> list[Check]:
     """
     out = []
     sw40, sw80 = cases.sweep(40.0), cases.sweep(80.0)
-    f40, l40 = sw40.frequency_hz, sw40.level_db(0)
-    f80, l80 = sw80.frequency_hz, sw80.level_db(0)
+    f40, l40 = sw40.frequency_hz, sw40.level_db_rms(0)
+    f80, l80 = sw80.frequency_hz, sw80.level_db_rms(0)
     # receptance correspondence below pinned-pinned
     fd3 = figures["fig03"]
     ext_rec = fd3.meta["features"]["extrema"]
@@ -328,10 +328,10 @@ def checks_four(cases: Cases, figures: dict) -> list[Check]:
     f = sw.frequency_hz
     lows, peaks, highs = [], [], []
     for l in range(4):
-        d = sw.level_db(l) - sr.level_db(0)
+        d = sw.level_db_rms(l) - sr.level_db_rms(0)
         lows.append(float(np.abs(d[f < 600]).max()))
         highs.append(float(np.abs(d[f > 600]).max()))
-        lev = 10 ** (sw.level_db(l) / 20)
+        lev = 10 ** (sw.level_db_rms(l) / 20)
         ex = [fr for fr, k in local_extrema(f, lev) if k == "peak" and fr > 600]
         peaks.append(sum(1 for fr in ex if np.interp(fr, f, d) >= 3.0))
     holds = [lo < 2.0 and n >= 3 for lo, n in zip(lows, peaks)]

@@ -9,7 +9,14 @@ import numpy as np
 
 from ..export import Column, write_csv
 
-__all__ = ["Series", "FigureData", "history_positions", "unit_of", "HISTORY_SAMPLES"]
+__all__ = ["Series", "FigureData", "history_positions", "unit_of", "HISTORY_SAMPLES", "PEAK_LEVEL_SUFFIX",
+           "PEAK_LEVEL_NOTE"]
+
+#: Column-name suffix of the force levels of the paper's figures (of the peak amplitude, not the rms).
+PEAK_LEVEL_SUFFIX = "_db_peak_re_1n"
+#: Added to the caption of every figure with such a column.
+PEAK_LEVEL_NOTE = ("Force levels as in the paper's figures: dB re 1 N of the peak amplitude 2|P|, "
+                   "20 log10(2|P| / 1 N), 3.01 dB above the rms level of fourail's other outputs.")
 
 #: Samples per bay of the position histories.
 HISTORY_SAMPLES = 600
@@ -61,6 +68,10 @@ class FigureData:
     series: list = field(default_factory=list)
     meta: dict = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        if any(name.endswith(PEAK_LEVEL_SUFFIX) for name in self.header) and PEAK_LEVEL_NOTE not in self.caption:
+            self.caption = f"{self.caption} {PEAK_LEVEL_NOTE}"
+
     def write_csv(self, folder: Path) -> Path:
         """Write the figure's table as ``<folder>/<name>.csv`` (`fourail.export` header; floats to 10 digits).
 
@@ -108,7 +119,8 @@ def history_positions(cases, bays: int = 1) -> np.ndarray:
 
 
 #: Units of the column-name suffixes of the reproduction's tables.
-_SUFFIX_UNITS = (("_hz", "Hz"), ("_m_s", "m/s"), ("_m_n", "m/N"), ("_db_re_1n", "dB re 1 N"), ("_db", "dB"),
+_SUFFIX_UNITS = (("_hz", "Hz"), ("_m_s", "m/s"), ("_m_n", "m/N"), (PEAK_LEVEL_SUFFIX, "dB re 1 N (peak 2|P|)"),
+                 ("_db_re_1n", "dB re 1 N"), ("_db", "dB"),
                  ("_n", "N"), ("_m", "m"), ("_rad", "rad"), ("_percent", "%"), ("_s", "s"))
 
 

@@ -156,7 +156,7 @@ def _spectrum_rows(fd: FigureData, label_key: float, res, include_static: bool) 
     fd.series.append(Series(_speed_label(label_key), f[sel], db(a[sel]), f"{label_key:g}"))
 
 
-_SPECTRUM_HEADER = ["speed_m_s", "frequency_hz", "amplitude_n", "level_db_re_1n", "percent_of_static_load", "phase_rad"]
+_SPECTRUM_HEADER = ["speed_m_s", "frequency_hz", "amplitude_n", "level_db_peak_re_1n", "percent_of_static_load", "phase_rad"]
 
 
 def fig04(cases: Cases) -> FigureData:
@@ -331,7 +331,7 @@ def fig09(cases: Cases) -> FigureData:
     fd = FigureData("fig09", "Force component at the excitation frequency, one wheel at 40 and 80 m/s, sinusoidal "
                     "railhead of amplitude 10 um, with the moving-roughness model (wheel standing above a sleeper "
                     "or at mid-span).",
-                    ["model", "speed_m_s", "frequency_hz", "amplitude_n", "level_db_re_1n",
+                    ["model", "speed_m_s", "frequency_hz", "amplitude_n", "level_db_peak_re_1n",
                      "total_amplitude_n", "k", "n", "N"])
     bays = cases.settings.sweep_bays
     for c in (40.0, 80.0):

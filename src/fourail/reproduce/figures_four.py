@@ -49,7 +49,7 @@ def _four_wheel_sweep(cases: Cases, name: str, wheel: int) -> FigureData:
     fd = FigureData(name, f"Force component at the excitation frequency of the {WHEEL_NAMES[wheel]} wheel of four "
                     f"moving at {c:g} m/s, sinusoidal railhead of amplitude 10 um (roughness part); the single wheel "
                     "at the same frequencies for reference.",
-                    ["case", "frequency_hz", "amplitude_n", "level_db_re_1n", "total_amplitude_n"])
+                    ["case", "frequency_hz", "amplitude_n", "level_db_peak_re_1n", "total_amplitude_n"])
     for label, s, l in (("four wheels", sw, wheel), ("single wheel", ref, 0)):
         a = 2 * np.abs(s.force[:, l])
         tot = 2 * np.abs(s.force[:, l] + s.axle_part[:, l])

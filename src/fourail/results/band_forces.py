@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..bands import HALF_BAND, REFERENCE_FORCE, band_energies, frequency_band_centre, level_db, nominal_frequency
+from ..bands import FORCE_LEVEL_CONVENTION, HALF_BAND, REFERENCE_FORCE, band_energies, frequency_band_centre, level_db, nominal_frequency
 from ..export import Column, jsonable, write_csv
 from ..validation import InputError, check_positive
 
@@ -28,7 +28,8 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["ForceBands", "ForceBandStatistics", "force_lines", "force_bands", "force_band_statistics"]
 
-_LEVEL_NOTE = "force levels in dB re 1 N of the mean square F_rms^2 (a component 2|P| has F_rms^2 = 2|P|^2)"
+_LEVEL_NOTE = (FORCE_LEVEL_CONVENTION + "; a band level is 10 log10 of the sum of F_rms^2 = 2|P|^2 over the band's "
+               "components")
 
 
 def _finite_or_none(values: Sequence[float]) -> list[float | None]:
@@ -95,6 +96,7 @@ class ForceBands:
             "speed_m_s": self.speed,
             "wheel": self.wheel + 1,
             "source": self.source,
+            "force_level_convention": FORCE_LEVEL_CONVENTION,
             "bands": [
                 {"frequency_hz": f, "nominal_hz": nom, "level_db": lev, "lines": int(n)}
                 for f, nom, lev, n in zip(self.frequency_hz, self.nominal_hz(), self.level_db, self.lines)
@@ -111,7 +113,7 @@ class ForceBands:
         return [
             Column("frequency_hz", list(self.frequency_hz), "Hz", "exact band centre 10^(n/10)"),
             Column("nominal_hz", self.nominal_hz(), "Hz", "nominal band centre"),
-            Column("level_db", list(self.level_db), "dB re 1 N", "band level of the dynamic force"),
+            Column("level_db", list(self.level_db), "dB re 1 N", "rms band level of the dynamic force"),
             Column("mean_square_n2", list(self.mean_square), "N^2", "mean-square force of the band"),
             Column("lines", [int(n) for n in self.lines], "-", "solved components in the band"),
         ]
@@ -307,6 +309,7 @@ class ForceBandStatistics:
             "speed_m_s": self.speed,
             "wheel": self.wheel + 1,
             "realisations": self.realisations,
+            "force_level_convention": FORCE_LEVEL_CONVENTION,
             "bands": [
                 {"frequency_hz": float(f), "nominal_hz": float(n), "mean_db": m, "std_db": s,
                  "energy_mean_db": e, "min_db": lo, "max_db": hi}
@@ -326,7 +329,7 @@ class ForceBandStatistics:
         list of fourail.export.Column
         """
         lv = self.levels_db
-        db = "dB re 1 N"
+        db = "dB re 1 N (rms)"
         return [
             Column("frequency_hz", [float(f) for f in self.frequency_hz], "Hz", "exact band centre 10^(n/10)"),
             Column("nominal_hz", self._nominal(), "Hz", "nominal band centre"),

@@ -5,6 +5,11 @@ is the compressive force coefficient ``P`` [N] (time factor ``exp(+i 2 pi f
 t)``, single-sided amplitude ``2|P|``) of the roughness alone; the
 moving-axle-load component at the same frequency (non-zero only on multiples
 of ``c/L``) is kept separately and the linear total is their sum.
+
+Force levels follow the one convention of fourail: dB of the rms re 1 N,
+``L_F = 20 log10(F_rms / 1 N)`` with ``F_rms = 2|P| / sqrt(2)`` for a harmonic
+component (`fourail.bands.FORCE_LEVEL_CONVENTION`); the peak amplitude ``2|P|`` [N] is given
+beside it.
 """
 
 from __future__ import annotations
@@ -14,9 +19,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import warnings
+
 import numpy as np
 
-from ..bands import REFERENCE_FORCE, level_db
+from ..bands import FORCE_LEVEL_CONVENTION, REFERENCE_FORCE, level_db
+from ..errors import FourailWarning
 from ..export import Column, jsonable, write_csv
 
 __all__ = ["HarmonicSweep", "CHECK_DROP"]
@@ -35,7 +43,7 @@ _ROW_COLUMNS = (
     ("wheel", "-", "wheel number (1-based)"),
     ("force_amplitude_n", "N", "single-sided amplitude 2|P| of the response to the roughness alone"),
     ("force_phase_rad", "rad", "phase angle(P)"),
-    ("force_level_db", "dB re 1 N", "20 log10(2|P| / 1 N) (of the amplitude, not the rms)"),
+    ("force_level_db_rms", "dB re 1 N", "rms level 20 log10(sqrt(2)|P| / 1 N) = 20 log10(2|P| / 1 N) - 3.01 dB"),
     ("total_amplitude_n", "N", "2|P + axle-load component| (linear total)"),
     ("truncation_change", "-", "|P_K - P_(K-5)| / |P_K| (worst wheel)"),
 )
@@ -111,8 +119,8 @@ class HarmonicSweep:
         P = self.force + (self.axle_part if total else 0.0)
         return 2.0 * np.abs(P)
 
-    def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
-        """``20 log10(2|P| / 1 N)`` [dB re 1 N] of the amplitude (not the rms) of one wheel.
+    def level_db_rms(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
+        """Force level ``20 log10(F_rms / 1 N)`` [dB re 1 N, rms] of one wheel, ``F_rms = 2|P| / sqrt(2)``.
 
         Parameters
         ----------
@@ -126,6 +134,28 @@ class HarmonicSweep:
         numpy.ndarray
             ``(R,)``; ``-inf`` for a zero amplitude.
         """
+        return np.asarray(level_db(0.5 * self.force_amplitude(total=total)[:, wheel] ** 2, REFERENCE_FORCE))
+
+    def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
+        """Deprecated: the peak level ``20 log10(2|P| / 1 N)``; use `level_db_rms` (3.01 dB lower).
+
+        Kept with its former meaning so that no script changes silently; it
+        warns (`fourail.errors.FourailWarning`).
+
+        Parameters
+        ----------
+        wheel : int
+            Wheel index (0-based).
+        total : bool
+            Add the moving-axle-load component.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(R,)`` peak levels [dB re 1 N]; ``-inf`` for a zero amplitude.
+        """
+        warnings.warn("HarmonicSweep.level_db is the peak level 20 log10(2|P|) and is deprecated: force levels "
+                      "are dB of the rms (level_db_rms, 3.01 dB lower)", FourailWarning, stacklevel=2)
         return np.asarray(level_db(self.force_amplitude(total=total)[:, wheel] ** 2, REFERENCE_FORCE))
 
     def contact_loss(self) -> np.ndarray:
@@ -179,7 +209,7 @@ class HarmonicSweep:
         rows = []
         amp = self.force_amplitude()
         tot = self.force_amplitude(total=True)
-        lev = np.asarray(level_db(amp**2, REFERENCE_FORCE)).reshape(amp.shape)
+        lev = np.asarray(level_db(0.5 * amp**2, REFERENCE_FORCE)).reshape(amp.shape)  # rms: F_rms^2 = 2|P|^2
         for r in range(self.frequency_hz.size):
             for w in range(self.force.shape[1]):
                 rows.append({
@@ -193,7 +223,7 @@ class HarmonicSweep:
                     "wheel": w + 1,
                     "force_amplitude_n": float(amp[r, w]),
                     "force_phase_rad": float(np.angle(self.force[r, w])),
-                    "force_level_db": float(lev[r, w]),
+                    "force_level_db_rms": float(lev[r, w]),
                     "total_amplitude_n": float(tot[r, w]),
                     "truncation_change": float(self.truncation_change[r]),
                 })
@@ -210,7 +240,8 @@ class HarmonicSweep:
         return [Column(n, [r[n] for r in rows], u, d) for n, u, d in _ROW_COLUMNS]
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``speed_m_s``, ``harmonics``, roughness amplitude and phase, ``warnings``, ``rows``.
+        """JSON-ready: ``speed_m_s``, ``harmonics``, roughness amplitude and phase, ``force_level_convention``,
+        ``warnings``, ``rows``.
 
         Returns
         -------
@@ -221,6 +252,7 @@ class HarmonicSweep:
             "harmonics": self.harmonics,
             "roughness_amplitude_m": self.amplitude,
             "roughness_phase_rad": self.phase,
+            "force_level_convention": FORCE_LEVEL_CONVENTION,
             "warnings": self.warnings(),
             "rows": self.to_rows(),
         })
@@ -242,7 +274,8 @@ class HarmonicSweep:
             source=f"fourail harmonic_sweep, {self.speed:g} m/s, K = {self.harmonics}, roughness amplitude "
                    f"{self.amplitude!r} m, phase {self.phase!r} rad",
             notes=["conventions: time factor exp(+i omega t); compressive force positive; roughness "
-                   "z = A cos(2 pi x / lambda + phase), positive upwards, x = 0 on a sleeper"],
+                   "z = A cos(2 pi x / lambda + phase), positive upwards, x = 0 on a sleeper",
+                   FORCE_LEVEL_CONVENTION],
         )
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
