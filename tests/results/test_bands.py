@@ -243,7 +243,7 @@ def test_plots_are_written(rough, solver, tmp_path):
     ax = plotting.plot_effective_roughness(bands.effective_roughness(rough))
     assert len(ax.get_lines()) == 3
     assert ax.get_xlim()[0] > ax.get_xlim()[1]  # long to short
-    assert [c.get_xlabel() for c in ax.child_axes] == [f"frequency at {SPEED:g} m/s [Hz]"]
+    assert [c.get_xlabel() for c in ax.child_axes] == [f"Frequency at {SPEED:g} m/s [Hz]"]  # capitalised (one style)
     ax.figure.savefig(tmp_path / "eff.png")
     ax2 = plotting.plot_force_bands(bands.force_bands(rough))
     ax2.figure.savefig(tmp_path / "force.png")

@@ -157,7 +157,7 @@ def main(args: argparse.Namespace) -> int:
     }
     if args.out:
         with atomic_output(args.out) as tmp:
-            _write_outputs(tmp, force, stats, eff)
+            _write_outputs(tmp, force, stats, eff, case.title or None)
         if not args.json:
             progress(f"wrote band levels to {args.out}")
     if args.json:
@@ -193,14 +193,14 @@ def _warnings(results, convergence_tol: float = 0.01) -> list[str]:
     return out
 
 
-def _write_outputs(folder: Path, force, stats, eff) -> None:
+def _write_outputs(folder: Path, force, stats, eff, title: str | None = None) -> None:
     from .. import plotting
 
     bands = force[0] if len(force) == 1 else stats
     bands.to_csv(folder / "force_bands.csv")
-    plotting.save(bands.plot(), folder / "force_bands.png")
+    plotting.save(bands.plot(title=title), folder / "force_bands.png")
     eff.to_csv(folder / "effective_roughness.csv")
-    plotting.save(eff.plot(), folder / "effective_roughness.png")
+    plotting.save(eff.plot(title=title), folder / "effective_roughness.png")
 
 
 def _fmt(v: float | None, width: int = 8) -> str:

@@ -59,6 +59,13 @@ def _track(args):
     return track
 
 
+def _case_title(args) -> str | None:
+    """The title of the case file given (None for the preset track)."""
+    from ..io.case import load_case
+
+    return load_case(args.case).title if args.case else None
+
+
 def main(args) -> int:
     """Run ``fourail receptance``.
 
@@ -100,7 +107,8 @@ def main(args) -> int:
             from .. import plotting
 
             curves = {f"stationary load at x = {xi:g} m": alpha[:, i] for i, xi in enumerate(x)}
-            plotting.save(plotting.plot_receptance(f, curves, title="Stationary point receptance"), args.plot)
+            plotting.save(plotting.plot_receptance(f, curves, title="Stationary point receptance",
+                                                   case_title=_case_title(args)), args.plot)
         return 0
     from ..receptance.moving import moving_receptance
 
@@ -128,6 +136,8 @@ def main(args) -> int:
         from .. import plotting
 
         curves = {f"r_{m}": r[:, j] for j, m in enumerate(orders)}
-        plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s"),
-                      args.plot)
+        plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s, "
+                                               f"offset d = {args.offset:g} m",
+                                               ylabel="Moving-load receptance |r_m| [m/N]",
+                                               case_title=_case_title(args)), args.plot)
     return 0

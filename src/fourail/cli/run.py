@@ -150,9 +150,10 @@ def write_outputs(folder: Any, case: Any, result: Any, warnings: list[str], timi
     result.to_csv(folder / "spectrum.csv", "spectrum")
     result.to_csv(folder / "history.csv", "history", bays=result.period_bays)
     result.to_csv(folder / "equivalent_roughness.csv", "equivalent_roughness")
-    plotting.save(result.plot(kind="spectrum"), folder / "force_spectrum.png")
-    plotting.save(result.plot(kind="history", bays=result.period_bays), folder / "position_history.png")
-    plotting.save(result.plot(kind="equivalent_roughness"), folder / "equivalent_roughness.png")
+    title = case.title or None
+    plotting.save(result.plot(kind="spectrum", title=title), folder / "force_spectrum.png")
+    plotting.save(result.plot(kind="history", bays=result.period_bays, title=title), folder / "position_history.png")
+    plotting.save(result.plot(kind="equivalent_roughness", title=title), folder / "equivalent_roughness.png")
 
 
 def main(args: Any) -> int:

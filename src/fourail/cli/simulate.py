@@ -123,6 +123,7 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
         "periods": options.periods,
         "harmonics": options.harmonics,
         "notes": notes,
+        "title": case.title,
     }
 
 
@@ -152,6 +153,19 @@ def _highest_roughness_frequency(roughness, track, speed: float) -> float:
     k = np.arange(-400, 401)
     f = np.abs(k[None, :] + np.arange(N)[:, None] / N) * speed / L
     return float(f[Z != 0].max()) if np.any(Z) else 0.0
+
+
+def _plot(result, case: dict, path: Path) -> None:
+    """``contact_force.png``: the contact force of every wheel over the analysis window."""
+    from .. import plotting
+    from ..plotting.timedomain import plot_contact_force
+
+    curves = [result.position_history(l) for l in range(len(result.wheels))]
+    labels = [f"wheel {l + 1} (a = {w.position:g} m)" for l, w in enumerate(result.wheels)]
+    ax = plot_contact_force([x for x, _ in curves], [p for _, p in curves], labels,
+                            sleeper_spacing=case["track"].sleeper_spacing, speed=result.speed,
+                            title=case.get("title") or None)
+    plotting.save(ax, path)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -208,7 +222,9 @@ def run(args: argparse.Namespace) -> int:
         out.mkdir(parents=True, exist_ok=True)
         result.to_csv(out / "timedomain_history.csv")
         (out / "timedomain_harmonics.json").write_text(json.dumps(summary, indent=2) + "\n")
-        print(f"wrote {out / 'timedomain_history.csv'} and {out / 'timedomain_harmonics.json'}", file=sys.stderr)
+        _plot(result, case, out / "contact_force.png")
+        print(f"wrote {out / 'timedomain_history.csv'}, {out / 'timedomain_harmonics.json'} and "
+              f"{out / 'contact_force.png'}", file=sys.stderr)
     if args.json:
         payload = {
             "speed_m_s": summary["speed_m_s"],

@@ -1,4 +1,14 @@
-"""Shared helpers of the plots: axes creation, saving, sleeper marks, level-against-wavelength axes.
+"""The one figure style of fourail: axes, titles, legends, curve styles, ticks, floors, saving.
+
+Every PNG of the command line and of ``fourail reproduce`` is drawn with these
+helpers: figures of `FIGSIZE` with constrained layout and a grid; labels
+capitalised with their unit in brackets; the case title above the figure's
+own title (`set_title`); legends outside the data (`legend_outside`);
+curves that may coincide told apart by colour, line style and marker
+(`curve_style`); discrete spectra as stems (`stems`); levels cut at a floor
+relative to the largest one (`level_floor`) so that numerical noise does not
+stretch the axis; tick labels chosen so that they never overlap
+(`wavelength_ticks`, `band_ticks`).
 
 matplotlib is imported on first use and the backend is never set here: the
 command line picks ``Agg``; a script or notebook keeps its own.
@@ -7,14 +17,28 @@ command line picks ``Agg``; a script or notebook keeps its own.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 import numpy as np
 
-from ..validation import check_positive
 
 #: Smallest amplitude drawn on logarithmic force axes [N] (display floor only).
 AMPLITUDE_FLOOR = 1e-6
+#: Size of a one-panel figure [inch] (the reproduced paper figures' size).
+FIGSIZE = (7.2, 4.4)
+#: Font size of panel titles [pt].
+TITLE_SIZE = 10.5
+#: Dynamic range drawn below the largest level [dB]: lower levels are numerical noise for the plots.
+FLOOR_DB = 60.0
+#: Styles of successive curves: colour, line style and marker all differ, so coinciding curves stay visible.
+CURVE_STYLES = (
+    {"color": "C0", "ls": "-", "marker": "o", "lw": 1.6},
+    {"color": "C1", "ls": "--", "marker": "s", "lw": 1.6},
+    {"color": "C3", "ls": "-.", "marker": "^", "lw": 1.6},
+    {"color": "C2", "ls": ":", "marker": "D", "lw": 2.2},
+    {"color": "C4", "ls": (0, (5, 1, 1, 1, 1, 1)), "marker": "v", "lw": 1.4},
+    {"color": "C5", "ls": (0, (1, 1)), "marker": "x", "lw": 1.4},
+)
 
 
 def pyplot() -> Any:
@@ -29,8 +53,8 @@ def pyplot() -> Any:
     return plt
 
 
-def new_axes(ax: Any = None, figsize: tuple[float, float] = (7.0, 4.2)) -> Any:
-    """``ax`` itself, or the Axes of a new figure when ``ax`` is None.
+def new_axes(ax: Any = None, figsize: tuple[float, float] = FIGSIZE) -> Any:
+    """``ax`` itself, or the gridded Axes of a new figure (constrained layout) when ``ax`` is None.
 
     Parameters
     ----------
@@ -46,7 +70,209 @@ def new_axes(ax: Any = None, figsize: tuple[float, float] = (7.0, 4.2)) -> Any:
     if ax is not None:
         return ax
     _, ax = pyplot().subplots(figsize=figsize, constrained_layout=True)
+    ax.grid(True, which="both", alpha=0.3)
     return ax
+
+
+def curve_style(i: int, *, marker: bool = True, line: bool = True) -> dict:
+    """Colour, line style and marker of the `i`-th curve (`CURVE_STYLES`, cycled).
+
+    Parameters
+    ----------
+    i : int
+        Index of the curve (0-based).
+    marker : bool
+        Keep the marker (drawn hollow, small, on a subset of points by `markevery`).
+    line : bool
+        Keep the line (``False``: markers only).
+
+    Returns
+    -------
+    dict
+        Keyword arguments of ``ax.plot``.
+    """
+    st = dict(CURVE_STYLES[i % len(CURVE_STYLES)])
+    if not line:
+        st["ls"] = "none"
+    if marker:
+        st.update(ms=4, mfc="none", mew=1.0)
+    else:
+        st.pop("marker")
+    return st
+
+
+def set_title(ax: Any, what: str, case_title: str | None = None) -> Any:
+    """Title of a panel: the case's title (when given) above what is drawn.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        The panel.
+    what : str
+        What the panel shows (e.g. "Wheel/rail force spectrum, 40 m/s").
+    case_title : str, optional
+        The case's ``title``.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    text = f"{case_title}\n{what}" if case_title else what
+    ax.set_title(text, fontsize=TITLE_SIZE)
+    return ax
+
+
+def legend_outside(ax: Any, where: str = "right", **kwargs: Any) -> Any:
+    """A legend outside the data: right of the axes, or below them (``where="below"``).
+
+    Nothing is drawn when no artist has a label.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        The panel.
+    where : {"right", "below"}
+        Side of the axes.
+    **kwargs
+        Passed to ``ax.legend`` (e.g. ``title``, ``ncol``).
+
+    Returns
+    -------
+    matplotlib.legend.Legend or None
+    """
+    if not ax.get_legend_handles_labels()[0]:
+        return None
+    opts = {"fontsize": "small", "frameon": False}
+    if where == "below":
+        opts.update(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=3)
+    else:
+        opts.update(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    opts.update(kwargs)
+    return ax.legend(**opts)
+
+
+def level_floor(levels: Any, below: float = FLOOR_DB) -> float:
+    """The lowest level drawn: `below` dB under the largest finite level (``-inf`` when there is none).
+
+    Parameters
+    ----------
+    levels : array_like
+        Levels [dB], any shape; non-finite values are ignored.
+    below : float
+        Dynamic range kept [dB].
+
+    Returns
+    -------
+    float
+    """
+    lev = np.asarray(levels, dtype=float)
+    lev = lev[np.isfinite(lev)]
+    return float(lev.max() - below) if lev.size else -np.inf
+
+
+def stems(ax: Any, x: Any, y: Any, base: float, style: dict, label: str | None = None) -> Any:
+    """A discrete spectrum: a marker at every ``(x, y)`` on a thin stem from `base`.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        The panel.
+    x, y : array_like
+        Frequencies and values of the components (in the axes' units).
+    base : float
+        Where the stems start (the bottom of the axis, e.g. a floor).
+    style : dict
+        `curve_style` of the spectrum (colour, marker).
+    label : str, optional
+        Legend entry.
+
+    Returns
+    -------
+    matplotlib.lines.Line2D
+        The markers.
+    """
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    ax.vlines(x, base, y, colors=style.get("color"), lw=0.7, alpha=0.6, linestyles=style.get("ls", "-"))
+    (line,) = ax.plot(x, y, ls="none", marker=style.get("marker", "o"), ms=3.5, mfc="none", mew=0.9,
+                      color=style.get("color"), label=label)
+    return line
+
+
+def _tick_step(count: int, most: int, steps: tuple[int, ...]) -> int:
+    """The smallest of `steps` leaving at most `most` of `count` ticks labelled."""
+    for step in steps:
+        if count <= most * step:
+            return step
+    return steps[-1]
+
+
+def band_ticks(axis: Any, centres: Any, labels: Any, band_numbers: Any, most: int = 9) -> Any:
+    """Ticks at 1/3-octave band centres, labelled with their nominal values, thinned so that labels do not overlap.
+
+    Every band centre gets a tick; the labelled ones are the bands whose number
+    is a multiple of a step of 1, 3 (octaves), 6 or 9 bands.
+
+    Parameters
+    ----------
+    axis : matplotlib XAxis
+        The axis (log scale).
+    centres : array_like
+        Band centres in the axis' unit.
+    labels : sequence of str
+        Their nominal labels.
+    band_numbers : array_like of int
+        Band numbers (``10 log10`` of the centre frequency, or of the
+        wavelength's band), which choose the labelled bands.
+    most : int
+        Most labels.
+
+    Returns
+    -------
+    matplotlib axis
+    """
+    from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter, NullLocator
+
+    centres = np.asarray(centres, dtype=float)
+    numbers = np.asarray(band_numbers, dtype=int)
+    step = _tick_step(centres.size, most, (1, 3, 6, 9, 12, 30))
+    keep = numbers % step == 0
+    axis.set_major_locator(FixedLocator(centres[keep]))
+    axis.set_major_formatter(FixedFormatter([lab for lab, k in zip(labels, keep) if k]))
+    axis.set_minor_locator(FixedLocator(centres[~keep]) if (~keep).any() else NullLocator())
+    axis.set_minor_formatter(NullFormatter())
+    return axis
+
+
+def wavelength_ticks(axis: Any, spacing: float, shortest: float, scale: float = 1.0) -> Any:
+    """Ticks at the wavelengths ``L/k`` of a sleeper spacing, a few per decade, labelled ``"L/k"`` values.
+
+    Readable for any sleeper spacing: the labelled orders are 1, 2, 3, 5, 10,
+    20, 30, 50, 100, ... down to `shortest`; the others have no label.
+
+    Parameters
+    ----------
+    axis : matplotlib XAxis
+        The wavelength axis (log scale).
+    spacing : float
+        Sleeper spacing ``L`` [m].
+    shortest : float
+        Shortest wavelength drawn [m].
+    scale : float
+        Axis unit per metre (100 for an axis in cm).
+
+    Returns
+    -------
+    matplotlib axis
+    """
+    from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter
+
+    orders = [k * 10**d for d in range(6) for k in (1, 2, 3, 5)]
+    orders = [k for k in orders if spacing / k >= shortest * (1 - 1e-9)]
+    ticks = [spacing / k * scale for k in orders]
+    axis.set_major_locator(FixedLocator(ticks))
+    axis.set_major_formatter(FixedFormatter([f"{t:.3g}" for t in ticks]))
+    axis.set_minor_formatter(NullFormatter())
+    return axis
 
 
 def save(fig: Any, path: str | Path, dpi: int = 150) -> Path:
@@ -102,51 +328,4 @@ def mark_sleepers(ax: Any, x0: float, x1: float, spacing: float) -> Any:
             transform=ax.get_xaxis_transform(), label="sleeper", zorder=5)
     pad = 0.03 * (x1 - x0)
     ax.set_xlim(x0 - pad, x1 + pad)
-    return ax
-
-
-def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, str]], speed: float | None = None,
-                      **kwargs: Any) -> Any:
-    """Roughness levels [dB re 1 um] against wavelength [cm], long to short (log axis).
-
-    Parameters
-    ----------
-    ax : matplotlib Axes
-        Axes to draw on.
-    curves : iterable of (wavelength_m, level_db, label)
-        One line each (markers at the band centres).
-    speed : float, optional
-        Running speed ``c`` [m/s]: adds a secondary axis of frequency ``c/lambda`` [Hz].
-    **kwargs
-        Passed to ``ax.plot``.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-    """
-    labelled = False
-    for lam, lev, label in curves:
-        ax.plot(np.asarray(lam) * 100.0, lev, marker="o", label=label or None, **kwargs)
-        labelled = labelled or bool(label)
-    ax.set_xscale("log")
-    lo, hi = ax.get_xlim()
-    if lo < hi:
-        ax.set_xlim(hi, lo)
-    ax.set_xlabel("wavelength [cm]")
-    ax.set_ylabel("roughness level [dB re 1 µm]")
-    ax.grid(True, which="both", alpha=0.3)
-    if labelled:
-        ax.legend()
-    if speed is not None:
-        c = check_positive("speed", speed, "m/s")
-
-        def reciprocal(v: Any, scale: float) -> np.ndarray:
-            # wavelength [cm] <-> frequency [Hz]; matplotlib probes 0, where it is infinite
-            with np.errstate(divide="ignore"):
-                return scale / np.asarray(v, dtype=float)
-
-        sec = ax.secondary_xaxis(
-            "top", functions=(lambda lam_cm: reciprocal(lam_cm, 100.0 * c), lambda f: reciprocal(f, 100.0 * c)),
-        )
-        sec.set_xlabel(f"frequency at {c:g} m/s [Hz]")
     return ax

@@ -1,7 +1,10 @@
 """Plots of the 1/3-octave band outputs: force band levels and the total effective roughness.
 
 They take `fourail.results.ForceBands`, `ForceBandStatistics` and
-`EffectiveRoughness` (or objects with the same attributes).
+`EffectiveRoughness` (or objects with the same attributes). Force levels are
+dB of the rms re 1 N; bands without a level (empty, or more than
+`fourail.plotting._style.FLOOR_DB` below the largest band: numerical noise)
+are left out, and no line is drawn across them.
 """
 
 from __future__ import annotations
@@ -10,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from ._style import new_axes, wavelength_levels
+from ._levels import frequency_band_axis, frequency_band_numbers, wavelength_levels, with_gaps
+from ._style import curve_style, legend_outside, level_floor, new_axes, set_title
 
 __all__ = ["plot_force_bands", "plot_effective_roughness"]
 
@@ -19,8 +23,8 @@ _PARTS = {"total": ("level_db", "total effective roughness"),
           "equivalent": ("equivalent_db", "equivalent roughness of the moving axle load")}
 
 
-def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = True) -> Any:
-    """Total effective roughness (and its parts) [dB re 1 um] against wavelength, long to short.
+def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = True, title: str | None = None) -> Any:
+    """Total effective roughness (and its parts) [dB re 1 µm] against wavelength, long to short.
 
     Parameters
     ----------
@@ -31,6 +35,8 @@ def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = Tr
         Axes to draw on; a new figure is made when omitted.
     parts : bool
         Also draw the actual and the equivalent roughness.
+    title : str, optional
+        The case's title, drawn above the panel's own.
 
     Returns
     -------
@@ -42,31 +48,25 @@ def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = Tr
     The equivalent roughness is drawn as markers only: it exists in the bands
     holding a wavelength ``L/k`` and nowhere between them.
     """
-    from matplotlib.ticker import NullFormatter
-
-    where = f"{effective.speed:g} m/s, wheel {effective.wheel + 1} (a = {effective.wheel_position:g} m)"
     lam = np.asarray(effective.wavelength_m, dtype=float)
     curves, styles = [], []
-    for part in ("total", "actual", "equivalent") if parts else ("total",):
+    for i, part in enumerate(("total", "actual", "equivalent") if parts else ("total",)):
         attr, name = _PARTS[part]
         lev = np.asarray(getattr(effective, attr), dtype=float)
         ok = np.isfinite(lev)
         if part != "total" and not ok.any():
             continue
-        curves.append((lam[ok], lev[ok], f"{name}, {where}"))
-        styles.append({"total": "-", "actual": "--", "equivalent": "none"}[part])
+        curves.append((lam[ok], lev[ok], name))
+        styles.append(curve_style(i, line=part != "equivalent"))
     ax = new_axes(ax)
-    ax = wavelength_levels(ax, curves, speed=effective.speed)
-    for line, style in zip(ax.get_lines()[-len(curves):], styles):
-        line.set_linestyle(style)  # equivalent: discrete lines at L/k, no level between them
-    for axis in [ax.xaxis] + [c.xaxis for c in ax.child_axes]:
-        axis.set_minor_formatter(NullFormatter())  # decade labels only: the minor ones overlap
-    ax.legend(fontsize="small")
+    wavelength_levels(ax, curves, speed=effective.speed, styles=styles)
+    set_title(ax, f"Total effective roughness, {effective.speed:g} m/s, wheel {effective.wheel + 1} "
+                  f"(a = {effective.wheel_position:g} m)", title)
     return ax
 
 
-def plot_force_bands(bands: Any, ax: Any = None, **kwargs: Any) -> Any:
-    """Force band levels [dB re 1 N] against band centre frequency [Hz] (log axis).
+def plot_force_bands(bands: Any, ax: Any = None, title: str | None = None, **kwargs: Any) -> Any:
+    """Force band levels [dB re 1 N, rms] against band centre frequency [Hz] (log axis, band-centre ticks).
 
     Parameters
     ----------
@@ -75,6 +75,8 @@ def plot_force_bands(bands: Any, ax: Any = None, **kwargs: Any) -> Any:
         error bars of one standard deviation.
     ax : matplotlib Axes, optional
         Axes to draw on; a new figure is made when omitted.
+    title : str, optional
+        The case's title, drawn above the panel's own.
     **kwargs
         Passed to ``ax.plot`` (``ax.errorbar`` for statistics).
 
@@ -83,16 +85,26 @@ def plot_force_bands(bands: Any, ax: Any = None, **kwargs: Any) -> Any:
     matplotlib.axes.Axes
     """
     ax = new_axes(ax)
-    f = np.asarray(bands.frequency_hz)
-    if hasattr(bands, "levels_db"):
-        ax.errorbar(f, bands.mean_db, yerr=bands.std_db, marker="o", capsize=3,
-                    label=f"mean ± 1 s.d. of {bands.realisations} realisations", **kwargs)
-        ax.legend(fontsize="small")
+    f = np.asarray(bands.frequency_hz, dtype=float)
+    many = hasattr(bands, "levels_db")
+    lev = np.asarray(bands.mean_db if many else bands.level_db, dtype=float)
+    floor = level_floor(lev)
+    keep = np.isfinite(lev) & (lev >= floor)
+    numbers = frequency_band_numbers(f[keep]) if f.size else np.array([], dtype=int)
+    x, y = with_gaps(f[keep], lev[keep], numbers)
+    st = {**curve_style(0), **kwargs}
+    if many:
+        _, yerr = with_gaps(f[keep], np.asarray(bands.std_db, dtype=float)[keep], numbers)
+        ax.errorbar(x, y, yerr=yerr, capsize=3, label=f"mean ± 1 s.d. of {bands.realisations} realisations", **st)
     else:
-        ax.plot(f, bands.level_db, marker="o", **kwargs)
-    ax.set_xscale("log")
-    ax.set_xlabel("1/3-octave band centre frequency [Hz]")
-    ax.set_ylabel("force level [dB re 1 N]")
-    ax.set_title(f"Dynamic wheel/rail force, {bands.speed:g} m/s")
-    ax.grid(True, which="both", alpha=0.3)
+        ax.plot(x, y, label="dynamic force", **st)
+    frequency_band_axis(ax, f[keep])
+    if keep.any():
+        ax.set_ylim(bottom=max(floor, float(np.min(lev[keep]))) - 5.0)
+    ax.set_ylabel("Force level [dB re 1 N, rms]")
+    dropped = int(np.count_nonzero(~keep))
+    what = f"Dynamic wheel/rail force in 1/3-octave bands, {bands.speed:g} m/s, wheel {bands.wheel + 1}"
+    set_title(ax, what, title)
+    legend_outside(ax, title=f"{dropped} band(s) below the floor not drawn" if dropped else None,
+                   title_fontsize="small")
     return ax

@@ -3,8 +3,9 @@
 Each takes any object with the reading methods of
 `fourail.results.InteractionResult` (``spectrum``, ``position_history``,
 ``equivalent_roughness_levels``, ``wheels``, ``speed``, ``sleeper_spacing``).
-Frequencies in Hz, forces in N (kN for histories), roughness in dB re 1 um
-against wavelength, long to short.
+Frequencies in Hz, forces in N (kN for histories), roughness in dB re 1 µm
+against wavelength, long to short. The force spectrum is discrete: its
+components are drawn as stems with markers, never joined by lines.
 """
 
 from __future__ import annotations
@@ -13,7 +14,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ._style import AMPLITUDE_FLOOR, mark_sleepers, new_axes
+from ._style import (FLOOR_DB, curve_style, legend_outside, mark_sleepers, new_axes, set_title, stems,
+                     wavelength_ticks)
 
 __all__ = ["plot_force_spectrum", "plot_position_history", "plot_equivalent_roughness"]
 
@@ -25,8 +27,12 @@ def _label(result: Any, labels: Sequence[str] | None, i: int, l: int, text: str)
 
 
 def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: Any = None,
-                        labels: Sequence[str] | None = None, fmax: float | None = None) -> Any:
-    """Single-sided amplitudes ``2|P|`` [N] of the dynamic force against frequency [Hz] (log-log).
+                        labels: Sequence[str] | None = None, fmax: float | None = None,
+                        title: str | None = None) -> Any:
+    """Single-sided amplitudes ``2|P|`` [N] of the dynamic force against frequency [Hz] (log-log stems).
+
+    Components more than `fourail.plotting._style.FLOOR_DB` below the largest
+    one are not drawn (numerical noise).
 
     Parameters
     ----------
@@ -40,31 +46,39 @@ def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: An
         Legend labels, one per wheel drawn (default: the wheel and its position).
     fmax : float, optional
         Highest frequency drawn [Hz].
+    title : str, optional
+        The case's title, drawn above the panel's own.
 
     Returns
     -------
     matplotlib.axes.Axes
     """
     ax = new_axes(ax)
-    wheels = range(len(result.wheels)) if wheels is None else wheels
-    for i, l in enumerate(wheels):
+    wheels = list(range(len(result.wheels)) if wheels is None else wheels)
+    spectra = []
+    for l in wheels:
         f, a, _ = result.spectrum(l)
-        if fmax is not None:
-            f, a = f[f <= fmax], a[f <= fmax]
+        sel = (f > 0) & (f <= (np.inf if fmax is None else fmax))
+        spectra.append((f[sel], a[sel]))
+    top = max((float(a.max()) for _, a in spectra if a.size), default=0.0)
+    floor = top * 10.0 ** (-FLOOR_DB / 20.0) if top > 0 else 1e-6
+    for i, (l, (f, a)) in enumerate(zip(wheels, spectra)):
+        keep = a >= floor
         lab = _label(result, labels, i, l, f"wheel {l + 1} (a = {result.wheels[l].position:g} m)")
-        ax.loglog(f, np.maximum(a, AMPLITUDE_FLOOR), marker=".", ms=3, lw=1, label=lab)
+        stems(ax, f[keep], a[keep], floor, curve_style(i), label=lab)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_ylim(bottom=floor)
     ax.set_xlabel("Frequency [Hz]")
     ax.set_ylabel("Force amplitude 2|P| [N]")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.set_title(f"Wheel/rail force spectrum, {result.speed:g} m/s")
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend()
+    set_title(ax, f"Wheel/rail force spectrum (discrete components), {result.speed:g} m/s", title)
+    legend_outside(ax)
     return ax
 
 
 def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | None = None, ax: Any = None,
                           labels: Sequence[str] | None = None, samples_per_bay: int = 300,
-                          dynamic_only: bool = False) -> Any:
+                          dynamic_only: bool = False, title: str | None = None) -> Any:
     """Force [kN] of each wheel against its position along the track, sleepers marked.
 
     Parameters
@@ -83,6 +97,8 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
         Points per bay.
     dynamic_only : bool
         Subtract the static load.
+    title : str, optional
+        The case's title, drawn above the panel's own.
 
     Returns
     -------
@@ -92,23 +108,30 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
     L = result.sleeper_spacing
     x = np.linspace(0.0, bays * L, bays * samples_per_bay + 1)
     wheels = range(len(result.wheels)) if wheels is None else wheels
+    every = max(1, samples_per_bay // 5)
     for i, l in enumerate(wheels):
         p = result.position_history(x, l)
         if dynamic_only:
             p = p - result.wheels[l].static_load
-        ax.plot(x, p / 1e3, lw=1.2, label=_label(result, labels, i, l, f"wheel {l + 1}"))
+        # coinciding histories stay visible: colour, dashes and (staggered) markers differ
+        ax.plot(x, p / 1e3, markevery=(i * every // 4, every), label=_label(result, labels, i, l, f"wheel {l + 1}"),
+                **curve_style(i))
     mark_sleepers(ax, x[0], x[-1], L)
-    ax.set_xlabel("Position of the wheel along the track x [m] (sleepers at x = jL)")
+    ax.set_xlabel(f"Position of the wheel along the track x [m] (sleepers at x = jL, L = {L:g} m)")
     ax.set_ylabel("Dynamic force [kN]" if dynamic_only else "Wheel/rail force [kN]")
-    ax.set_title(f"Wheel/rail force position-history, {result.speed:g} m/s")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize="small")
+    set_title(ax, f"Wheel/rail force position-history, {result.speed:g} m/s", title)
+    legend_outside(ax)
     return ax
 
 
 def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, ax: Any = None,
-                              labels: Sequence[str] | None = None, min_wavelength: float = 0.01) -> Any:
-    """Equivalent roughness levels (paper Eq. 33) [dB re 1 um] against wavelength, long to short.
+                              labels: Sequence[str] | None = None, min_wavelength: float = 0.01,
+                              title: str | None = None) -> Any:
+    """Equivalent roughness levels (paper Eq. 33) [dB re 1 µm] against wavelength ``L/k``, long to short.
+
+    The levels exist only at the wavelengths ``L/k``: markers on thin lines.
+    The wavelength ticks are ``L/k`` for k = 1, 2, 3, 5, 10, ... whatever the
+    sleeper spacing ``L``.
 
     Parameters
     ----------
@@ -122,6 +145,8 @@ def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, 
         Legend labels, one per wheel drawn.
     min_wavelength : float
         Shortest wavelength drawn [m].
+    title : str, optional
+        The case's title, drawn above the panel's own.
 
     Returns
     -------
@@ -129,15 +154,17 @@ def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, 
     """
     ax = new_axes(ax)
     wheels = range(len(result.wheels)) if wheels is None else wheels
+    L = result.sleeper_spacing
     for i, l in enumerate(wheels):
         lam, lev = result.equivalent_roughness_levels(l)
         sel = lam >= min_wavelength
-        ax.semilogx(lam[sel], lev[sel], marker="o", ms=3, lw=1, label=_label(result, labels, i, l, f"wheel {l + 1}"))
-    ax.invert_xaxis()
-    ax.set_xlabel("Wavelength [m]")
+        ax.plot(lam[sel], lev[sel], label=_label(result, labels, i, l, f"wheel {l + 1}"),
+                **{**curve_style(i), "lw": 0.9})
+    ax.set_xscale("log")
+    ax.set_xlim(L * 1.15, min_wavelength / 1.15)
+    wavelength_ticks(ax.xaxis, L, min_wavelength)
+    ax.set_xlabel(f"Wavelength L/k [m] (L = {L:g} m), long to short")
     ax.set_ylabel("Equivalent roughness level [dB re 1 µm]")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.set_title(f"Roughness equivalent to the moving axle load, {result.speed:g} m/s")
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend()
+    set_title(ax, f"Roughness equivalent to the moving axle load, {result.speed:g} m/s", title)
+    legend_outside(ax)
     return ax

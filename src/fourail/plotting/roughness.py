@@ -1,4 +1,4 @@
-"""Plots of roughness spectra: band levels [dB re 1 um] against wavelength, long to short.
+"""Plots of roughness spectra: band levels [dB re 1 µm] against wavelength, long to short.
 
 Duck-typed: the functions take any object with ``wavelength_m`` and
 ``level_db`` (and optionally ``source``), so this module does not depend on
@@ -13,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from ._style import new_axes, wavelength_levels
+from ._levels import wavelength_levels
+from ._style import new_axes
 
 __all__ = ["plot_spectrum"]
 
@@ -35,14 +36,14 @@ def plot_spectrum(
     speed: float | None = None,
     **kwargs: Any,
 ) -> Any:
-    """Plot band levels [dB re 1 um] against wavelength, long to short.
+    """Plot band levels [dB re 1 µm] against wavelength, long to short.
 
     Parameters
     ----------
     spectrum : spectrum-like or iterable of them
         Spectra to draw, one line each: any object with ``wavelength_m``
         (band centres [m], long to short), ``level_db`` (band levels
-        [dB re 1 um]) and optionally ``source`` (the line's label), e.g. a
+        [dB re 1 µm]) and optionally ``source`` (the line's label), e.g. a
         `fourail.roughness.RoughnessSpectrum`; or a pair of arrays
         ``(wavelength_m, level_db)``.
     ax : matplotlib Axes, optional

@@ -6,25 +6,28 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ._style import new_axes
+from ._style import curve_style, legend_outside, new_axes, set_title
 
 __all__ = ["plot_sweep"]
 
 
-def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: bool = False) -> Any:
-    """Force level at the excitation frequency [dB re 1 N] against frequency [Hz], one line per speed.
+def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: bool = False,
+               title: str | None = None) -> Any:
+    """Force level at the excitation frequency [dB re 1 N, rms] against frequency [Hz], one line per speed.
 
     Parameters
     ----------
     sweeps : sequence of HarmonicSweep
         Sweep results (`fourail.results.HarmonicSweep` or alike: ``speed``,
-        ``frequency_hz``, ``level_db(wheel, total=)``, ``amplitude``).
+        ``frequency_hz``, ``level_db_rms(wheel, total=)``, ``amplitude``).
     wheel : int
         Wheel index (0-based).
     ax : matplotlib Axes, optional
         Axes to draw on; a new figure is made when omitted.
     total : bool
         Add the moving-axle-load component on the multiples of ``c/L``.
+    title : str, optional
+        The case's title, drawn above the panel's own.
 
     Returns
     -------
@@ -32,16 +35,19 @@ def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: 
     """
     ax = new_axes(ax)
     sweeps = list(sweeps)
-    for sw in sweeps:
+    for i, sw in enumerate(sweeps):
         order = np.argsort(sw.frequency_hz)
         lev = np.asarray(sw.level_db_rms(wheel, total=total), dtype=float)
         lev = np.where(np.isfinite(lev), lev, np.nan)  # a zero amplitude is left out of the line
-        ax.semilogx(sw.frequency_hz[order], lev[order], lw=1, label=f"{sw.speed:g} m/s")
+        every = max(1, order.size // 12)
+        ax.semilogx(sw.frequency_hz[order], lev[order], label=f"{sw.speed:g} m/s",
+                    markevery=(i * every // max(len(sweeps), 1), every), **curve_style(i))
     amp0 = sweeps[0].amplitude if sweeps else 0.0
+    speeds = ", ".join(f"{sw.speed:g}" for sw in sweeps)
     ax.set_xlabel("Excitation frequency [Hz]")
-    ax.set_ylabel("Force level [dB re 1 N]")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.set_title(f"Force at the excitation frequency, roughness amplitude {amp0 * 1e6:g} um, wheel {wheel + 1}")
-    if len(sweeps) > 1:
-        ax.legend()
+    ax.set_ylabel("Force level [dB re 1 N, rms]")
+    part = "total force" if total else "force due to the roughness"
+    set_title(ax, f"Harmonic roughness of amplitude {amp0 * 1e6:g} µm: {part} at the excitation frequency,\n"
+                  f"wheel {wheel + 1}, {speeds} m/s", title)
+    legend_outside(ax, title="speed")
     return ax

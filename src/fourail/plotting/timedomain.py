@@ -6,6 +6,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from ._style import curve_style, legend_outside, mark_sleepers, new_axes, set_title
+
 __all__ = ["plot_contact_force"]
 
 
@@ -14,8 +16,12 @@ def plot_contact_force(
     forces: Sequence[np.ndarray],
     labels: Sequence[str] | None = None,
     ax: Any = None,
+    *,
+    sleeper_spacing: float | None = None,
+    speed: float | None = None,
+    title: str | None = None,
 ) -> Any:
-    """Contact force [kN] against wheel position [m], one line per wheel.
+    """Contact force [kN] against wheel position [m], one line per wheel (distinct styles), sleepers marked.
 
     Parameters
     ----------
@@ -27,19 +33,32 @@ def plot_contact_force(
         Legend entry of each wheel.
     ax : matplotlib Axes, optional
         Axes to draw on; a new figure is made when None.
+    sleeper_spacing : float, optional
+        ``L`` [m]: sleepers ``x = jL`` are marked.
+    speed : float, optional
+        Running speed [m/s], named in the panel title.
+    title : str, optional
+        The case's title, drawn above the panel's own.
 
     Returns
     -------
     matplotlib Axes
     """
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots()
+    ax = new_axes(ax)
     labels = list(labels) if labels is not None else [f"wheel {l + 1}" for l in range(len(positions))]
-    for x, p, label in zip(positions, forces, labels):
-        ax.plot(x, np.asarray(p) / 1e3, label=label)
-    ax.set_xlabel("wheel position x [m]")
-    ax.set_ylabel("contact force P [kN]")
-    ax.legend()
+    lo, hi = np.inf, -np.inf
+    for i, (x, p, label) in enumerate(zip(positions, forces, labels)):
+        x = np.asarray(x, dtype=float)
+        every = max(1, x.size // 8)
+        ax.plot(x, np.asarray(p) / 1e3, label=label, markevery=(i * every // 4, every), **curve_style(i))
+        if x.size:
+            lo, hi = min(lo, float(x.min())), max(hi, float(x.max()))
+    if sleeper_spacing is not None and np.isfinite(lo) and hi > lo:
+        mark_sleepers(ax, lo, hi, sleeper_spacing)
+    ax.set_xlabel("Wheel position x [m]" + (f" (sleepers at x = jL, L = {sleeper_spacing:g} m)"
+                                            if sleeper_spacing is not None else ""))
+    ax.set_ylabel("Contact force P [kN]")
+    what = "Wheel/rail contact force, time-domain model" + (f", {speed:g} m/s" if speed is not None else "")
+    set_title(ax, what, title)
+    legend_outside(ax)
     return ax

@@ -1,0 +1,167 @@
+"""Axes of 1/3-octave band levels: against wavelength (long to short) or frequency, band-centre ticks.
+
+Bands missing from a spectrum (empty bands, or levels below the floor of
+`fourail.plotting._style.level_floor`) leave a gap in the line: no line is
+drawn across them.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Iterable
+
+import numpy as np
+
+from ..bands import band_label, band_number, nominal_frequency
+from ..errors import InputError
+from ..validation import check_positive
+from ._style import band_ticks, curve_style, legend_outside, level_floor
+
+__all__ = ["with_gaps", "frequency_band_numbers", "wavelength_band_numbers", "wavelength_levels",
+           "frequency_band_axis"]
+
+
+def with_gaps(x: Any, y: Any, numbers: Any) -> tuple[np.ndarray, np.ndarray]:
+    """``x, y`` with a NaN point between bands whose numbers are not consecutive (a gap in the line).
+
+    Parameters
+    ----------
+    x, y : array_like
+        Band centres and levels, in band order.
+    numbers : array_like of int
+        Band numbers of the points.
+
+    Returns
+    -------
+    x, y : numpy.ndarray
+    """
+    x, y, n = (np.asarray(v, dtype=float) for v in (x, y, numbers))
+    if x.size < 2:
+        return x, y
+    cut = np.nonzero(np.abs(np.diff(n)) > 1.5)[0] + 1
+    return np.insert(x, cut, np.nan), np.insert(y, cut, np.nan)
+
+
+def frequency_band_numbers(frequency_hz: Any) -> np.ndarray:
+    """Band numbers ``round(10 log10 f)`` of 1/3-octave band centres [Hz].
+
+    Parameters
+    ----------
+    frequency_hz : array_like
+        Band centres [Hz] (exact or nominal).
+
+    Returns
+    -------
+    numpy.ndarray of int
+    """
+    return np.rint(10.0 * np.log10(np.asarray(frequency_hz, dtype=float))).astype(int)
+
+
+def wavelength_band_numbers(wavelength_m: Any) -> np.ndarray | None:
+    """Band numbers of 1/3-octave wavelength band centres [m], or None when they are not band centres.
+
+    Parameters
+    ----------
+    wavelength_m : array_like
+        Wavelengths [m].
+
+    Returns
+    -------
+    numpy.ndarray of int or None
+    """
+    lam = np.atleast_1d(np.asarray(wavelength_m, dtype=float))
+    if lam.size == 0:
+        return None
+    try:
+        return np.atleast_1d(band_number(lam)).astype(int)
+    except InputError:
+        return None
+
+
+def _floored(lev: np.ndarray, floor: float) -> np.ndarray:
+    return np.where(np.isfinite(lev) & (lev >= floor), lev, np.nan)
+
+
+def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, str]], speed: float | None = None,
+                      styles: Iterable[dict] | None = None, **kwargs: Any) -> Any:
+    """Band levels [dB re 1 µm] against wavelength [cm], long to short, ticks at band centres.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        Axes to draw on.
+    curves : iterable of (wavelength_m, level_db, label)
+        One line each (markers at the band centres; gaps across missing bands).
+    speed : float, optional
+        Running speed ``c`` [m/s]: adds a secondary axis of frequency ``c/lambda`` [Hz].
+    styles : iterable of dict, optional
+        ``ax.plot`` keywords per curve (default `curve_style`).
+    **kwargs
+        Passed to ``ax.plot``.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    from matplotlib.ticker import NullFormatter
+
+    curves = [(np.asarray(lam, dtype=float), np.asarray(lev, dtype=float), label) for lam, lev, label in curves]
+    styles = list(styles) if styles is not None else [curve_style(i) for i in range(len(curves))]
+    floor = level_floor(np.concatenate([lev for _, lev, _ in curves]) if curves else [])
+    ticks: dict[int, float] = {}
+    for (lam, lev, label), st in zip(curves, styles):
+        numbers = wavelength_band_numbers(lam)
+        x, y = lam * 100.0, _floored(lev, floor)
+        if numbers is not None:
+            ticks.update(zip(numbers.tolist(), lam.tolist()))
+            x, y = with_gaps(x, y, numbers)
+        ax.plot(x, y, label=label or None, **{**st, **kwargs})
+    ax.set_xscale("log")
+    xs = np.concatenate([lam for lam, _, _ in curves]) * 100.0 if curves else np.array([])
+    if xs.size:
+        ax.set_xlim(xs.max() * 1.15, xs.min() / 1.15)
+    if ticks:
+        n = sorted(ticks, reverse=True)
+        band_ticks(ax.xaxis, [ticks[k] * 100.0 for k in n], [band_label(ticks[k], "cm") for k in n], n)
+    ax.set_xlabel("Wavelength [cm] (1/3-octave band centres)" if ticks else "Wavelength [cm]")
+    ax.set_ylabel("Roughness level [dB re 1 µm]")
+    ax.grid(True, which="both", alpha=0.3)
+    legend_outside(ax)
+    if speed is not None:
+        c = check_positive("speed", speed, "m/s")
+
+        def reciprocal(v: Any, scale: float) -> np.ndarray:
+            # wavelength [cm] <-> frequency [Hz]; matplotlib probes 0, where it is infinite
+            with np.errstate(divide="ignore"):
+                return scale / np.asarray(v, dtype=float)
+
+        sec = ax.secondary_xaxis(
+            "top", functions=(lambda lam_cm: reciprocal(lam_cm, 100.0 * c), lambda f: reciprocal(f, 100.0 * c)),
+        )
+        sec.xaxis.set_minor_formatter(NullFormatter())
+        sec.set_xlabel(f"Frequency at {c:g} m/s [Hz]")
+    return ax
+
+
+def frequency_band_axis(ax: Any, frequency_hz: Any) -> Any:
+    """Log frequency axis with ticks at the band centres, labelled with their nominal values.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        Axes drawn on.
+    frequency_hz : array_like
+        Band centres [Hz] of the data.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    f = np.asarray(frequency_hz, dtype=float)
+    ax.set_xscale("log")
+    if f.size:
+        numbers = frequency_band_numbers(f)
+        nominal = np.atleast_1d(nominal_frequency(f))
+        band_ticks(ax.xaxis, f, [f"{v:g}" for v in nominal], numbers)
+        ax.set_xlim(f.min() / 1.15, f.max() * 1.15)
+    ax.set_xlabel("1/3-octave band centre frequency [Hz]")
+    return ax
