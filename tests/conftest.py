@@ -48,3 +48,23 @@ def harmonic_result(paper_track, paper_locomotive):
     """Two locomotive wheels at 40 m/s, K = 20, a 10 um harmonic of L/7.25 (N = 4), existence checked."""
     solver = InteractionSolver(paper_track, paper_locomotive[:2], 40.0, 20)
     return solver.solve(Harmonic(amplitude=10e-6, wavelength=0.6 / 7.25), check_existence=True)
+
+
+@pytest.fixture(scope="session")
+def quick_reproduction(tmp_path_factory):
+    """One ``fourail reproduce --quick`` for the whole session (about a minute), every figure checked when saved.
+
+    Returns ``(folder, problems)``: the output folder (``out/`` and
+    ``docs/validation.md`` in it) and, per PNG written, the problems found
+    by `tests.figure_checks.figure_problems` (unlabelled axes, overlapping
+    tick labels).
+    """
+    from fourail.cli import main
+
+    from .figure_checks import recording_saves
+
+    folder = tmp_path_factory.mktemp("reproduction")
+    docs = folder / "docs" / "validation.md"
+    with pytest.MonkeyPatch.context() as mp, recording_saves(mp) as problems:
+        assert main(["reproduce", "--quick", "--out", str(folder / "out"), "--docs", str(docs)]) == 0
+    return folder, problems

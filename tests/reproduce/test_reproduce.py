@@ -25,11 +25,9 @@ PAPER_TABLE2 = paper_table2()
 
 
 @pytest.fixture(scope="module")
-def out(tmp_path_factory) -> Path:
-    folder = tmp_path_factory.mktemp("reproduction")
-    docs = folder / "docs" / "validation.md"
-    assert main(["reproduce", "--quick", "--out", str(folder / "out"), "--docs", str(docs)]) == 0
-    return folder
+def out(quick_reproduction) -> Path:
+    """The session's one reduced reproduction (shared with tests/plotting/test_figures.py)."""
+    return quick_reproduction[0]
 
 
 def _data_lines(path: Path) -> list[str]:

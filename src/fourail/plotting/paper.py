@@ -49,8 +49,7 @@ STYLES: dict[str, dict] = {
     "reference": dict(color="0.6", ls="-", lw=3.0, alpha=0.55, zorder=1),
 }
 
-FIGSIZE = (7.2, 4.4)
-
+from ._style import FIGSIZE, TITLE_SIZE, legend_outside, wavelength_ticks
 
 
 def _plt():
@@ -76,7 +75,7 @@ def paper_axes(title: str | None = None, figsize: tuple[float, float] = FIGSIZE)
     plt = _plt()
     fig, ax = plt.subplots(figsize=figsize, constrained_layout=True)
     if title is not None:
-        ax.set_title(title, fontsize=10.5)
+        ax.set_title(title, fontsize=TITLE_SIZE)
     ax.grid(True, which="both", alpha=0.3)
     return ax
 
@@ -99,7 +98,12 @@ def _sleepers(ax, L: float, x1: float) -> None:
     mark_sleepers(ax, 0.0, x1, L)
     pad = 0.015 * x1  # keeps the sleeper lines at the ends visible
     ax.set_xlim(-pad, x1 + pad)
-    ax.set_xlabel("Wheel position x along the track [m] (sleepers at x = 0 and 0.6 m)")
+    ax.set_xlabel(f"Wheel position x along the track [m] (sleepers at x = 0 and {L:g} m)")
+
+
+def _mark(ax, f: float, label: str | None) -> None:
+    """A vertical line at frequency `f` [Hz], named in the legend (never written over the curves)."""
+    ax.axvline(f, color="0.4", lw=0.8, ls=(0, (1, 2)), zorder=0, label=label)
 
 
 def plot_equivalent_roughness_levels(series: Sequence[Any], ax: Any = None) -> Any:
@@ -118,15 +122,14 @@ def plot_equivalent_roughness_levels(series: Sequence[Any], ax: Any = None) -> A
     """
     ax = paper_axes() if ax is None else ax
     _lines(ax, series, marker="o", semilog="x")
-    ax.invert_xaxis()
-    ticks = [0.6, 0.3, 0.2, 0.1, 0.05, 0.03, 0.02, 0.012]
-    ax.set_xticks(ticks)
-    ax.set_xticklabels([f"{t:g}" for t in ticks])
-    ax.minorticks_off()
+    longest = max(float(np.max(s.x)) for s in series)  # k = 1: the sleeper spacing
+    shortest = min(float(np.min(s.x)) for s in series)
+    ax.set_xlim(longest * 1.1, shortest / 1.1)
+    wavelength_ticks(ax.xaxis, longest, shortest)
     ax.axhline(0.0, color="0.3", lw=0.8)
     ax.set_xlabel("Wavelength [m] (L/k, long to short)")
     ax.set_ylabel("Equivalent roughness level [dB re 1 µm]")
-    ax.legend(title="wheel speed")
+    legend_outside(ax, title="wheel speed")
     return ax
 
 
@@ -155,12 +158,12 @@ def plot_receptances(series: Sequence[Any], letters: dict | None = None, ax: Any
     for letter, (curve, f, kind) in (letters or {}).items():
         ax.axvline(f, color="0.35", lw=0.8, ls=(0, (1, 2)), zorder=0)
         ax.text(f, 1.4e-12, f" {letter}\n {f:.0f} Hz", fontsize=8, va="bottom", ha="left", color="0.2")
-    ax.legend(fontsize=7.5, loc="upper right", ncol=2)
+    legend_outside(ax, where="below", fontsize=7.5, bbox_to_anchor=(0.5, -0.14))
     return ax
 
 
 def plot_spectra(series: Sequence[Any], excitation_hz: float | None = None, ax: Any = None) -> Any:
-    """Force spectra [dB re 1 N] against frequency [Hz], 0-3000 Hz (paper Fig. 4).
+    """Force spectra [dB re 1 N, peak 2|P|] against frequency [Hz], 0-3000 Hz (paper Fig. 4).
 
     Parameters
     ----------
@@ -178,19 +181,17 @@ def plot_spectra(series: Sequence[Any], excitation_hz: float | None = None, ax: 
     ax = paper_axes() if ax is None else ax
     _lines(ax, series, marker=".")
     _freq_axis(ax, 3000.0)
-    ax.set_ylabel("Force amplitude 2|P| [dB re 1 N]")
+    ax.set_ylabel("Force amplitude 2|P| [dB re 1 N, peak]")
     if excitation_hz:
-        ax.axvline(excitation_hz, color="0.4", lw=0.8, ls=(0, (1, 2)), zorder=0)
-        ax.annotate(f"excitation {excitation_hz:g} Hz", (excitation_hz, 0.03), xycoords=("data", "axes fraction"),
-                    xytext=(4, 0), textcoords="offset points", fontsize=8, color="0.3")
+        _mark(ax, excitation_hz, f"excitation {excitation_hz:g} Hz")
     lo = min(np.min(s.y[s.x > 0]) for s in series)
     hi = max(np.max(s.y) for s in series)
     ax.set_ylim(max(lo - 5, -20.0), hi + 6)
-    ax.legend(title="wheel speed")
+    legend_outside(ax, title="wheel speed")
     return ax
 
 
-def plot_spectrum_panels(series: Sequence[Any], excitation_hz: float, title: str) -> Any:
+def plot_spectrum_panels(series: Sequence[Any], excitation_hz: float, title: str, note: str | None = None) -> Any:
     """Force spectra, one panel per speed (paper Figs. 6-8).
 
     The discrete spectra of a harmonic railhead interleave the blocks
@@ -204,6 +205,8 @@ def plot_spectrum_panels(series: Sequence[Any], excitation_hz: float, title: str
         Roughness excitation frequency [Hz], marked in every panel.
     title : str
         Figure title.
+    note : str, optional
+        Why a case is not drawn (below the title).
 
     Returns
     -------
@@ -217,20 +220,19 @@ def plot_spectrum_panels(series: Sequence[Any], excitation_hz: float, title: str
     hi = max(np.max(s.y) for s in series)
     for ax, s in zip(axes, series):
         ax.plot(s.x, s.y, label=s.label, marker=".", ms=3, **STYLES.get(s.style, {}))
-        ax.axvline(excitation_hz, color="0.4", lw=0.8, ls=(0, (1, 2)), zorder=0)
+        _mark(ax, excitation_hz, f"excitation {excitation_hz:g} Hz")
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8.5)
+        legend_outside(ax, fontsize=8.5)
         ax.set_ylim(max(lo - 5, -20.0), hi + 6)
-    axes[0].annotate(f"excitation {excitation_hz:g} Hz", (excitation_hz, 0.06), xycoords=("data", "axes fraction"),
-                     xytext=(4, 0), textcoords="offset points", fontsize=8, color="0.3")
     axes[-1].set_xlim(0.0, 3000.0)
     axes[-1].set_xlabel("Frequency [Hz]")
-    fig.supylabel("Force amplitude 2|P| [dB re 1 N]", fontsize=10)
-    fig.suptitle(title, fontsize=10.5)
+    fig.supylabel("Force amplitude 2|P| [dB re 1 N, peak]", fontsize=10)
+    fig.suptitle(title + (f"\n{note}" if note else ""), fontsize=TITLE_SIZE if not note else 9.0)
     return fig
 
 
-def plot_histories(series: Sequence[Any], sleeper_spacing: float, dynamic: bool = False, ax: Any = None) -> Any:
+def plot_histories(series: Sequence[Any], sleeper_spacing: float, dynamic: bool = False, ax: Any = None,
+                   note: str | None = None) -> Any:
     """Force position-histories [kN] over one sleeper bay, sleepers and mid-span marked (paper Figs. 5, 10-12).
 
     Parameters
@@ -243,6 +245,8 @@ def plot_histories(series: Sequence[Any], sleeper_spacing: float, dynamic: bool 
         The histories are dynamic forces (static load subtracted).
     ax : matplotlib Axes, optional
         Axes to draw on.
+    note : str, optional
+        Why a case is not drawn (the legend's title).
 
     Returns
     -------
@@ -252,19 +256,17 @@ def plot_histories(series: Sequence[Any], sleeper_spacing: float, dynamic: bool 
     L = sleeper_spacing
     _lines(ax, series)
     _sleepers(ax, L, L)
-    ax.axvline(0.5 * L, color="0.75", lw=0.8, ls="--")
-    ax.annotate("mid-span", (0.5 * L, 0.02), xycoords=("data", "axes fraction"), xytext=(3, 0),
-                textcoords="offset points", fontsize=8, color="0.4")
+    ax.axvline(0.5 * L, color="0.75", lw=0.8, ls="--", label=f"mid-span x = {0.5 * L:g} m")
     ax.set_ylabel("Dynamic wheel/rail force [kN]" if dynamic else "Wheel/rail force [kN]")
     # below the axes: the histories fill the whole frame (Figs. 10-11 oscillate over the full height)
     entries = len(ax.get_legend_handles_labels()[0])
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4 if entries <= 4 else 3,
-              frameon=False)
+    legend_outside(ax, where="below", fontsize=8, bbox_to_anchor=(0.5, -0.16), ncol=4 if entries <= 4 else 3,
+                   title=note, title_fontsize=8)
     return ax
 
 
 def plot_excitation_sweep(series: Sequence[Any], ax: Any = None) -> Any:
-    """Force component at the excitation frequency [dB re 1 N] against frequency [Hz] (paper Fig. 9).
+    """Force component at the excitation frequency [dB re 1 N, peak 2|P|] against frequency [Hz] (paper Fig. 9).
 
     Parameters
     ----------
@@ -280,8 +282,8 @@ def plot_excitation_sweep(series: Sequence[Any], ax: Any = None) -> Any:
     ax = paper_axes() if ax is None else ax
     _lines(ax, series)
     _freq_axis(ax, max(s.x.max() for s in series))
-    ax.set_ylabel("Component at the excitation frequency [dB re 1 N]")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.set_ylabel("Component at the excitation frequency [dB re 1 N, peak]")
+    legend_outside(ax, where="below", fontsize=8, ncol=2)
     return ax
 
 
@@ -302,9 +304,7 @@ def plot_four_wheel_sweep(series: Sequence[Any], ax: Any = None) -> Any:
     ax = paper_axes() if ax is None else ax
     _lines(ax, series, marker=".")
     _freq_axis(ax, max(s.x.max() for s in series))
-    ax.axvline(600.0, color="0.4", lw=0.8, ls=(0, (1, 2)))
-    ax.annotate("600 Hz", (600.0, 0.03), xycoords=("data", "axes fraction"), xytext=(3, 0),
-                textcoords="offset points", fontsize=8, color="0.3")
-    ax.set_ylabel("Component at the excitation frequency [dB re 1 N]")
-    ax.legend(fontsize=8, loc="lower right")
+    _mark(ax, 600.0, "600 Hz")
+    ax.set_ylabel("Component at the excitation frequency [dB re 1 N, peak]")
+    legend_outside(ax, where="below", fontsize=8, ncol=3)
     return ax

@@ -186,9 +186,20 @@ def _harmonic_spectrum(cases: Cases, name: str, frequency: float) -> FigureData:
     fd.meta["excitation_hz"] = frequency
     fd.meta["speeds"] = speeds
     fd.meta["skipped"] = [c for c in SINGLE_SPEEDS if c not in speeds]
+    fd.meta["note"] = _skipped_note(cases, fd.meta["skipped"], frequency)
     for c in speeds:
         _spectrum_rows(fd, c, cases.harmonic(c, frequency), include_static=True)
     return fd
+
+
+def _skipped_note(cases: Cases, skipped: list, frequency: float) -> str | None:
+    """Why the speeds `skipped` are not drawn (None when none is)."""
+    if not skipped:
+        return None
+    L, K = cases.sleeper_spacing, cases.settings.harmonics
+    parts = [f"{c:g} m/s not drawn: its wavelength c/f = {100 * c / frequency:.3g} cm needs roughness orders "
+             f"|k| > K = {K} (shorter than L/K = {100 * L / K:.3g} cm; Table 3's \"—\")" for c in skipped]
+    return "; ".join(parts)
 
 
 def _feasible(cases: Cases, speed: float, frequency: float) -> bool:
@@ -278,6 +289,8 @@ def _roughness_history(cases: Cases, name: str, frequency: float) -> FigureData:
     x = history_positions(cases)
     fd.meta["excitation_hz"] = frequency
     fd.meta["speeds"] = speeds
+    fd.meta["skipped"] = [c for c in SINGLE_SPEEDS if c not in speeds]
+    fd.meta["note"] = _skipped_note(cases, fd.meta["skipped"], frequency)
     for c in speeds:
         p = cases.harmonic(c, frequency, axle_load=False).position_history(x, 0)
         fd.rows.extend([c, float(xi), float(pi)] for xi, pi in zip(x, p))

@@ -50,7 +50,8 @@ def draw(fd: FigureData, path: Path, sleeper_spacing: float) -> Path:
 
     name = fd.name
     if name in ("fig06", "fig07", "fig08"):
-        return save(paper.plot_spectrum_panels(fd.series, fd.meta.get("excitation_hz"), TITLES[name]), path)
+        return save(paper.plot_spectrum_panels(fd.series, fd.meta.get("excitation_hz"), TITLES[name],
+                                               note=fd.meta.get("note")), path)
     ax = paper.paper_axes(TITLES.get(name, name))
     if name == "fig02":
         paper.plot_equivalent_roughness_levels(fd.series, ax=ax)
@@ -59,7 +60,8 @@ def draw(fd: FigureData, path: Path, sleeper_spacing: float) -> Path:
     elif name == "fig04":
         paper.plot_spectra(fd.series, fd.meta.get("excitation_hz"), ax=ax)
     elif name in ("fig05", "fig10", "fig11", "fig12"):
-        paper.plot_histories(fd.series, sleeper_spacing, dynamic=name in ("fig10", "fig11"), ax=ax)
+        paper.plot_histories(fd.series, sleeper_spacing, dynamic=name in ("fig10", "fig11"), ax=ax,
+                             note=fd.meta.get("note"))
     elif name == "fig09":
         paper.plot_excitation_sweep(fd.series, ax=ax)
     else:
