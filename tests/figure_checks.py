@@ -53,8 +53,27 @@ def _shown_tick_labels(axis, renderer):
     return labels
 
 
+def _clipped_texts(fig, renderer) -> list[str]:
+    """Titles, axis labels and legends that reach outside the figure (cut off in the PNG)."""
+    frame = fig.bbox
+    items = [("suptitle", fig._suptitle)] if getattr(fig, "_suptitle", None) is not None else []
+    for ax in fig.axes:
+        items += [("title", ax.title), ("x label", ax.xaxis.label), ("y label", ax.yaxis.label)]
+        if ax.get_legend() is not None:
+            items.append(("legend", ax.get_legend()))
+    out = []
+    for what, artist in items:
+        if not artist.get_visible() or (hasattr(artist, "get_text") and not artist.get_text()):
+            continue
+        box = artist.get_window_extent(renderer)
+        if box.x0 < frame.x0 - 1 or box.x1 > frame.x1 + 1 or box.y0 < frame.y0 - 1 or box.y1 > frame.y1 + 1:
+            out.append(f"{what} cut off by the figure's edge")
+    return out
+
+
 def figure_problems(fig) -> list[str]:
-    """What is wrong with a figure: an axis with tick labels but no label with a [unit], overlapping tick labels.
+    """What is wrong with a figure: an axis with tick labels but no label with a [unit], overlapping tick labels,
+    a title, axis label or legend cut off by the figure's edge.
 
     Parameters
     ----------
@@ -70,6 +89,7 @@ def figure_problems(fig) -> list[str]:
     renderer = fig.canvas.get_renderer()
     problems = []
     fallback = {"x": fig.get_supxlabel(), "y": fig.get_supylabel()}
+    problems.extend(_clipped_texts(fig, renderer))
     for ax in _all_axes(fig):
         if not ax.get_visible() or not ax.axison:
             continue

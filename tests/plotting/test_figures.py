@@ -204,5 +204,5 @@ def test_receptance_phase_unwrapped_and_math_legend():
     phase = ap.get_lines()[0].get_ydata()
     assert np.max(np.abs(np.diff(phase))) < 30.0 and phase[-1] == pytest.approx(-720.0)
     assert [t.get_text() for t in am.get_legend().get_texts()] == ["$r_{-2}$"]
-    assert am.get_ylabel().startswith("Moving-load receptance |r_m|")
+    assert am.get_ylabel().startswith("Moving-load receptance")
     plotting.pyplot().close(am.figure)

@@ -138,6 +138,6 @@ def main(args) -> int:
         curves = {f"r_{m}": r[:, j] for j, m in enumerate(orders)}
         plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s, "
                                                f"offset d = {args.offset:g} m",
-                                               ylabel="Moving-load receptance |r_m| [m/N]",
+                                               ylabel="Moving-load receptance $|r_m|$ [m/N]",
                                                case_title=_case_title(args)), args.plot)
     return 0

@@ -82,7 +82,7 @@ def _floored(lev: np.ndarray, floor: float) -> np.ndarray:
 
 
 def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, str]], speed: float | None = None,
-                      styles: Iterable[dict] | None = None, **kwargs: Any) -> Any:
+                      styles: Iterable[dict] | None = None, legend: str = "right", **kwargs: Any) -> Any:
     """Band levels [dB re 1 µm] against wavelength [cm], long to short, ticks at band centres.
 
     Parameters
@@ -95,6 +95,8 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
         Running speed ``c`` [m/s]: adds a secondary axis of frequency ``c/lambda`` [Hz].
     styles : iterable of dict, optional
         ``ax.plot`` keywords per curve (default `curve_style`).
+    legend : {"right", "below"}
+        Side of the axes for the legend (`fourail.plotting._style.legend_outside`).
     **kwargs
         Passed to ``ax.plot``.
 
@@ -102,7 +104,7 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
     -------
     matplotlib.axes.Axes
     """
-    from matplotlib.ticker import NullFormatter
+    from matplotlib.ticker import FuncFormatter, NullFormatter
 
     curves = [(np.asarray(lam, dtype=float), np.asarray(lev, dtype=float), label) for lam, lev, label in curves]
     styles = list(styles) if styles is not None else [curve_style(i) for i in range(len(curves))]
@@ -125,7 +127,7 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
     ax.set_xlabel("Wavelength [cm] (1/3-octave band centres)" if ticks else "Wavelength [cm]")
     ax.set_ylabel("Roughness level [dB re 1 µm]")
     ax.grid(True, which="both", alpha=0.3)
-    legend_outside(ax)
+    legend_outside(ax, where=legend)
     if speed is not None:
         c = check_positive("speed", speed, "m/s")
 
@@ -137,6 +139,7 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
         sec = ax.secondary_xaxis(
             "top", functions=(lambda lam_cm: reciprocal(lam_cm, 100.0 * c), lambda f: reciprocal(f, 100.0 * c)),
         )
+        sec.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
         sec.xaxis.set_minor_formatter(NullFormatter())
         sec.set_xlabel(f"Frequency at {c:g} m/s [Hz]")
     return ax

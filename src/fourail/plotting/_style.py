@@ -16,6 +16,7 @@ command line picks ``Agg``; a script or notebook keeps its own.
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +29,8 @@ AMPLITUDE_FLOOR = 1e-6
 FIGSIZE = (7.2, 4.4)
 #: Font size of panel titles [pt].
 TITLE_SIZE = 10.5
+#: Longest line of a panel title [characters] (longer ones are wrapped).
+TITLE_WIDTH = 72
 #: Dynamic range drawn below the largest level [dB]: lower levels are numerical noise for the plots.
 FLOOR_DB = 60.0
 #: Styles of successive curves: colour, line style and marker all differ, so coinciding curves stay visible.
@@ -117,8 +120,8 @@ def set_title(ax: Any, what: str, case_title: str | None = None) -> Any:
     -------
     matplotlib.axes.Axes
     """
-    text = f"{case_title}\n{what}" if case_title else what
-    ax.set_title(text, fontsize=TITLE_SIZE)
+    lines = [textwrap.fill(line, TITLE_WIDTH) for line in ([case_title] if case_title else []) + what.split("\n")]
+    ax.set_title("\n".join(lines), fontsize=TITLE_SIZE)
     return ax
 
 
@@ -206,7 +209,7 @@ def _tick_step(count: int, most: int, steps: tuple[int, ...]) -> int:
     return steps[-1]
 
 
-def band_ticks(axis: Any, centres: Any, labels: Any, band_numbers: Any, most: int = 9) -> Any:
+def band_ticks(axis: Any, centres: Any, labels: Any, band_numbers: Any, most: int = 12) -> Any:
     """Ticks at 1/3-octave band centres, labelled with their nominal values, thinned so that labels do not overlap.
 
     Every band centre gets a tick; the labelled ones are the bands whose number

@@ -59,7 +59,7 @@ def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = Tr
         curves.append((lam[ok], lev[ok], name))
         styles.append(curve_style(i, line=part != "equivalent"))
     ax = new_axes(ax)
-    wavelength_levels(ax, curves, speed=effective.speed, styles=styles)
+    wavelength_levels(ax, curves, speed=effective.speed, styles=styles, legend="below")
     set_title(ax, f"Total effective roughness, {effective.speed:g} m/s, wheel {effective.wheel + 1} "
                   f"(a = {effective.wheel_position:g} m)", title)
     return ax

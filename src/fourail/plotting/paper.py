@@ -10,6 +10,7 @@ Figure.
 
 from __future__ import annotations
 
+import textwrap
 from typing import Any, Sequence
 
 import numpy as np
@@ -227,6 +228,7 @@ def plot_spectrum_panels(series: Sequence[Any], excitation_hz: float, title: str
     axes[-1].set_xlim(0.0, 3000.0)
     axes[-1].set_xlabel("Frequency [Hz]")
     fig.supylabel("Force amplitude 2|P| [dB re 1 N, peak]", fontsize=10)
+    note = textwrap.fill(note, 110) if note else None
     fig.suptitle(title + (f"\n{note}" if note else ""), fontsize=TITLE_SIZE if not note else 9.0)
     return fig
 
@@ -261,7 +263,7 @@ def plot_histories(series: Sequence[Any], sleeper_spacing: float, dynamic: bool 
     # below the axes: the histories fill the whole frame (Figs. 10-11 oscillate over the full height)
     entries = len(ax.get_legend_handles_labels()[0])
     legend_outside(ax, where="below", fontsize=8, bbox_to_anchor=(0.5, -0.16), ncol=4 if entries <= 4 else 3,
-                   title=note, title_fontsize=8)
+                   title=textwrap.fill(note, 120) if note else None, title_fontsize=8)
     return ax
 
 
@@ -282,7 +284,7 @@ def plot_excitation_sweep(series: Sequence[Any], ax: Any = None) -> Any:
     ax = paper_axes() if ax is None else ax
     _lines(ax, series)
     _freq_axis(ax, max(s.x.max() for s in series))
-    ax.set_ylabel("Component at the excitation frequency [dB re 1 N, peak]")
+    ax.set_ylabel("Excitation component 2|P| [dB re 1 N, peak]")
     legend_outside(ax, where="below", fontsize=8, ncol=2)
     return ax
 
@@ -305,6 +307,6 @@ def plot_four_wheel_sweep(series: Sequence[Any], ax: Any = None) -> Any:
     _lines(ax, series, marker=".")
     _freq_axis(ax, max(s.x.max() for s in series))
     _mark(ax, 600.0, "600 Hz")
-    ax.set_ylabel("Component at the excitation frequency [dB re 1 N, peak]")
+    ax.set_ylabel("Excitation component 2|P| [dB re 1 N, peak]")
     legend_outside(ax, where="below", fontsize=8, ncol=3)
     return ax
