@@ -23,8 +23,6 @@ from typing import Any
 import numpy as np
 
 
-#: Smallest amplitude drawn on logarithmic force axes [N] (display floor only).
-AMPLITUDE_FLOOR = 1e-6
 #: Size of a one-panel figure [inch] (the reproduced paper figures' size).
 FIGSIZE = (7.2, 4.4)
 #: Font size of panel titles [pt].
