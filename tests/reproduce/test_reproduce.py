@@ -25,11 +25,9 @@ PAPER_TABLE2 = paper_table2()
 
 
 @pytest.fixture(scope="module")
-def out(tmp_path_factory) -> Path:
-    folder = tmp_path_factory.mktemp("reproduction")
-    docs = folder / "docs" / "validation.md"
-    assert main(["reproduce", "--quick", "--out", str(folder / "out"), "--docs", str(docs)]) == 0
-    return folder
+def out(quick_reproduction) -> Path:
+    """The session's one reduced reproduction (shared with tests/plotting/test_figures.py)."""
+    return quick_reproduction[0]
 
 
 def _data_lines(path: Path) -> list[str]:
@@ -120,8 +118,8 @@ def test_fig09_moving_wheel_near_moving_roughness_far_from_pinned_pinned(out):
     rows = _rows(out / "out" / "fig09.csv")
     wheel = [r for r in rows if r["model"] == "moving wheel" and float(r["speed_m_s"]) == 40]
     mr = [r for r in rows if r["model"] == "moving roughness, wheel above a sleeper"]
-    fw, lw = _numbers(wheel, "frequency_hz"), _numbers(wheel, "level_db_re_1n")
-    fm, lm = _numbers(mr, "frequency_hz"), _numbers(mr, "level_db_re_1n")
+    fw, lw = _numbers(wheel, "frequency_hz"), _numbers(wheel, "level_db_peak_re_1n")
+    fm, lm = _numbers(mr, "frequency_hz"), _numbers(mr, "level_db_peak_re_1n")
     sel = (fw > 150) & (fw < 800)
     assert np.all(np.abs(lw[sel] - np.interp(fw[sel], fm, lm)) < 6.0)
     assert np.all((lw > 0) & (lw < 120))

@@ -156,7 +156,7 @@ def _spectrum_rows(fd: FigureData, label_key: float, res, include_static: bool) 
     fd.series.append(Series(_speed_label(label_key), f[sel], db(a[sel]), f"{label_key:g}"))
 
 
-_SPECTRUM_HEADER = ["speed_m_s", "frequency_hz", "amplitude_n", "level_db_re_1n", "percent_of_static_load", "phase_rad"]
+_SPECTRUM_HEADER = ["speed_m_s", "frequency_hz", "amplitude_n", "level_db_peak_re_1n", "percent_of_static_load", "phase_rad"]
 
 
 def fig04(cases: Cases) -> FigureData:
@@ -186,9 +186,20 @@ def _harmonic_spectrum(cases: Cases, name: str, frequency: float) -> FigureData:
     fd.meta["excitation_hz"] = frequency
     fd.meta["speeds"] = speeds
     fd.meta["skipped"] = [c for c in SINGLE_SPEEDS if c not in speeds]
+    fd.meta["note"] = _skipped_note(cases, fd.meta["skipped"], frequency)
     for c in speeds:
         _spectrum_rows(fd, c, cases.harmonic(c, frequency), include_static=True)
     return fd
+
+
+def _skipped_note(cases: Cases, skipped: list, frequency: float) -> str | None:
+    """Why the speeds `skipped` are not drawn (None when none is)."""
+    if not skipped:
+        return None
+    L, K = cases.sleeper_spacing, cases.settings.harmonics
+    parts = [f"{c:g} m/s not drawn: its wavelength c/f = {100 * c / frequency:.3g} cm needs roughness orders "
+             f"|k| > K = {K} (shorter than L/K = {100 * L / K:.3g} cm; Table 3's \"—\")" for c in skipped]
+    return "; ".join(parts)
 
 
 def _feasible(cases: Cases, speed: float, frequency: float) -> bool:
@@ -278,6 +289,8 @@ def _roughness_history(cases: Cases, name: str, frequency: float) -> FigureData:
     x = history_positions(cases)
     fd.meta["excitation_hz"] = frequency
     fd.meta["speeds"] = speeds
+    fd.meta["skipped"] = [c for c in SINGLE_SPEEDS if c not in speeds]
+    fd.meta["note"] = _skipped_note(cases, fd.meta["skipped"], frequency)
     for c in speeds:
         p = cases.harmonic(c, frequency, axle_load=False).position_history(x, 0)
         fd.rows.extend([c, float(xi), float(pi)] for xi, pi in zip(x, p))
@@ -331,7 +344,7 @@ def fig09(cases: Cases) -> FigureData:
     fd = FigureData("fig09", "Force component at the excitation frequency, one wheel at 40 and 80 m/s, sinusoidal "
                     "railhead of amplitude 10 um, with the moving-roughness model (wheel standing above a sleeper "
                     "or at mid-span).",
-                    ["model", "speed_m_s", "frequency_hz", "amplitude_n", "level_db_re_1n",
+                    ["model", "speed_m_s", "frequency_hz", "amplitude_n", "level_db_peak_re_1n",
                      "total_amplitude_n", "k", "n", "N"])
     bays = cases.settings.sweep_bays
     for c in (40.0, 80.0):
