@@ -11,10 +11,12 @@ from .common import frequency_grid, parse_floats, parse_orders, print_json, prog
 EPILOG = """examples:
   fourail receptance --frequencies 100,500,1070 --positions 0,0.3 --json
   fourail receptance --fmin 10 --fmax 5000 --points 400 --plot fig3.png
+  fourail receptance --force-at 0.3 --positions 0,1.2,3 --frequencies 0,500 --json
   fourail receptance --speed 40 --orders=-3:3 --offset=0 --frequencies 0,500 --json
 
 Stationary: alpha(x, f) [m/N], downward rail displacement per unit downward
-load at x (time factor exp(+i omega t)). Moving (with --speed): r_m(f; d) of
+load at x (time factor exp(+i omega t)); with --force-at X the transfer
+receptance alpha(x, X, f) at each --positions x of a load at X. Moving (with --speed): r_m(f; d) of
 a unit load exp(i 2 pi f t) at x = c t (over a sleeper at t = 0), the
 displacement at x = c t + d being exp(i 2 pi f t) sum_m r_m exp(-i m 2 pi (c/L) t).
 """
@@ -41,6 +43,8 @@ def add_parser(sub) -> None:
     p.add_argument("--fmax", type=float, default=5000.0, help="highest frequency [Hz] (default 5000)")
     p.add_argument("--points", type=int, default=200, help="points of the log grid (default 200)")
     p.add_argument("--positions", help="comma-separated load positions [m] (default 0 and L/2)")
+    p.add_argument("--force-at", type=float, dest="force_at",
+                   help="load position X [m]: transfer receptance at --positions (default: point receptance)")
     p.add_argument("--speed", type=float, help="load speed [m/s]: moving-load quasi-receptances")
     p.add_argument("--orders", default="-3:3", help="orders m, e.g. -3:3 or 0,1,2 (moving load)")
     p.add_argument("--offset", type=float, default=0.0, help="observation offset d [m] ahead of the load")
@@ -81,10 +85,11 @@ def main(args) -> int:
         from ..receptance.stationary import stationary_receptance
 
         x = parse_floats("--positions", args.positions) if args.positions else np.array([0.0, 0.5 * L])
-        alpha = stationary_receptance(track, 2 * math.pi * f, x)
+        alpha = stationary_receptance(track, 2 * math.pi * f, x, load_position=args.force_at)
         if args.json:
             print_json({
                 "frequency_hz": f.tolist(),
+                "force_position_m": None if args.force_at is None else float(args.force_at),
                 "curves": [
                     {"position_m": float(xi), "real": alpha[:, i].real.tolist(), "imag": alpha[:, i].imag.tolist()}
                     for i, xi in enumerate(x)
@@ -99,11 +104,14 @@ def main(args) -> int:
         if args.plot:
             from .. import plotting
 
-            curves = {f"stationary load at x = {xi:g} m": alpha[:, i] for i, xi in enumerate(x)}
+            where = "" if args.force_at is None else f", load at {args.force_at:g} m"
+            curves = {f"response at x = {xi:g} m{where}": alpha[:, i] for i, xi in enumerate(x)}
             plotting.save(plotting.plot_receptance(f, curves, title="Stationary point receptance"), args.plot)
         return 0
     from ..receptance.moving import moving_receptance
 
+    if args.force_at is not None:
+        raise InputError("--force-at applies to stationary receptances (without --speed)")
     if args.positions:
         raise InputError("--positions applies to stationary receptances; with --speed use --offset")
     orders = parse_orders(args.orders)

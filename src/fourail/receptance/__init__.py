@@ -40,11 +40,15 @@ _EXPORTS = {
     "floquet_multipliers": "stationary",
     "stationary_receptance": "stationary",
     "transfer_receptance": "transfer",
+    "transfer_mobility": "transfer",
+    "transfer_accelerance": "transfer",
 }
 
 __all__ = [
     "stationary_receptance",
     "transfer_receptance",
+    "transfer_mobility",
+    "transfer_accelerance",
     "floquet_multipliers",
     "moving_receptance",
     "quasi_receptance_block",

@@ -18,7 +18,7 @@ from ..validation import InputError
 from ._bay import check_omega, check_positions
 from ._loaded_bay import BaySolver, response
 
-__all__ = ["transfer_receptance"]
+__all__ = ["transfer_receptance", "transfer_mobility", "transfer_accelerance"]
 
 
 def transfer_receptance(
@@ -70,3 +70,63 @@ def transfer_receptance(
     for i, (a, b) in enumerate(zip(xr / spacing, xl / spacing)):
         out[:, i] = response(solver, float(a), float(b))
     return out * solver.beam.scale
+
+
+def transfer_mobility(
+    track: Track, omega: ArrayLike, x_response: ArrayLike, x_load: ArrayLike
+) -> np.ndarray:
+    """Transfer mobility ``i omega alpha`` of the infinite periodically supported rail.
+
+    Parameters
+    ----------
+    track : Track
+        Rail on discrete supports at ``x = j*L``.
+    omega : array_like
+        Radian frequencies [rad/s], scalar or 1-D, any sign (0 gives 0).
+    x_response, x_load : array_like
+        Response and load positions [m], broadcast together to 1-D pairs.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(len(omega), n_pairs)`` [m/(N s)]: downward rail
+        velocity at ``x_response`` per unit downward harmonic force
+        ``exp(i omega t)`` at ``x_load``.
+
+    Raises
+    ------
+    InputError
+        As `transfer_receptance`.
+    """
+    w = check_omega(omega)
+    return 1j * w[:, None] * transfer_receptance(track, w, x_response, x_load)
+
+
+def transfer_accelerance(
+    track: Track, omega: ArrayLike, x_response: ArrayLike, x_load: ArrayLike
+) -> np.ndarray:
+    """Transfer accelerance ``-omega^2 alpha`` of the infinite periodically supported rail.
+
+    Parameters
+    ----------
+    track : Track
+        Rail on discrete supports at ``x = j*L``.
+    omega : array_like
+        Radian frequencies [rad/s], scalar or 1-D, any sign (0 gives 0).
+    x_response, x_load : array_like
+        Response and load positions [m], broadcast together to 1-D pairs.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(len(omega), n_pairs)`` [m/(N s^2)]: downward rail
+        acceleration at ``x_response`` per unit downward harmonic force
+        ``exp(i omega t)`` at ``x_load``.
+
+    Raises
+    ------
+    InputError
+        As `transfer_receptance`.
+    """
+    w = check_omega(omega)
+    return -(w[:, None] ** 2) * transfer_receptance(track, w, x_response, x_load)

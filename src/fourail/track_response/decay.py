@@ -1,0 +1,305 @@
+"""Track decay rate by the procedure of EN 15461, and the decay of the propagating Floquet wave.
+
+EN 15461 procedure, applied to the computed track: the accelerometer is at
+the middle of bay 0 (``x_a = L/2``), the force at ``x_a + x_n`` with ``x_n``
+the 29 distances of the standard's Figure 2 (`EN15461_POSITIONS_BAYS`,
+in sleeper bays). For each one-third-octave band the band magnitude
+``|A(x_n)|`` is the RMS of the narrow-band transfer mobility over the band
+(``frequencies_per_band`` frequencies at the midpoints of equal
+sub-intervals of the band, IEC 61260-1 base-10 edges), and
+
+.. math::
+    DR = \\frac{4.343}{\\sum_n |A(x_n)|^2/|A(x_0)|^2\\,\\Delta x_n}\\quad[\\mathrm{dB/m}],
+
+with the intervals ``Delta x_0 = (x_1 - x_0)/2``, ``Delta x_n = (x_{n+1} -
+x_{n-1})/2`` and ``Delta x_N = (x_N - x_{N-1})/2`` (they add up to
+``x_max``). A response that does not decay gives the floor ``DR_min =
+4.343/x_max``; a band is *suitable* when ``DR >= 2 DR_min``, and meets the
+far-field rule when the level at ``x_max`` is at least 10 dB below that at
+``x_0``.
+
+Beside it, the decay of the propagating wave: ``-20 log10 |lambda| / L``
+[dB/m] with ``lambda`` the Floquet multiplier of the least-decaying wave
+(`fourail.receptance.floquet_multipliers`), averaged over the same
+frequencies of each band.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..bands import frequency_band_edges, nominal_frequency
+from ..components.track import Track
+from ..export import Column, write_csv
+from ..receptance.stationary import floquet_multipliers
+from ..receptance.transfer import transfer_mobility
+from ..validation import InputError
+from .limits import iso3095_decay_limits
+
+__all__ = ["EN15461_POSITIONS_BAYS", "DB_PER_NEPER_POWER", "decay_intervals", "decay_rate",
+           "DecayRates", "track_decay_rates"]
+
+#: The force positions of EN 15461 (Figure 2), in sleeper bays from the accelerometer.
+EN15461_POSITIONS_BAYS = (0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0, 3.5, 4.0, 5.0,
+                          6.0, 7.0, 8.0, 10.0, 12.0, 16.0, 20.0, 24.0, 30.0, 36.0, 42.0, 48.0, 54.0, 66.0)
+
+#: ``10 log10(e)``: the constant 4.343 of the EN 15461 formula [dB].
+DB_PER_NEPER_POWER = 10.0 / math.log(10.0)
+
+
+def decay_intervals(x: ArrayLike) -> np.ndarray:
+    """The EN 15461 intervals ``Delta x_n`` [m] of positions `x` (half the distance to each neighbour).
+
+    Parameters
+    ----------
+    x : array_like
+        Increasing distances from the accelerometer [m], ``x[0] = 0``, at least two.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``Delta x_n`` [m]; they add up to ``x[-1] - x[0]``.
+
+    Raises
+    ------
+    InputError
+        Unless `x` has at least two strictly increasing finite values.
+    """
+    x = np.asarray(x, dtype=float)
+    if x.ndim != 1 or x.size < 2 or not np.all(np.isfinite(x)) or np.any(np.diff(x) <= 0):
+        raise InputError("decay positions must be at least two strictly increasing finite distances in m")
+    gaps = np.diff(x)
+    out = np.zeros(x.size)
+    out[:-1] += gaps / 2
+    out[1:] += gaps / 2
+    return out
+
+
+def decay_rate(x: ArrayLike, ratio: ArrayLike) -> np.ndarray:
+    """``DR = 4.343 / sum_n ratio_n Delta x_n`` [dB/m] (EN 15461).
+
+    Parameters
+    ----------
+    x : array_like
+        Distances [m] from the accelerometer, increasing, ``x[0] = 0``.
+    ratio : array_like
+        ``|A(x_n)|^2 / |A(x_0)|^2``, shape ``(..., len(x))``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Decay rates [dB/m], shape ``ratio.shape[:-1]``.
+    """
+    dx = decay_intervals(x)
+    return DB_PER_NEPER_POWER / (np.asarray(ratio, dtype=float) @ dx)
+
+
+@dataclass(frozen=True, eq=False)
+class DecayRates:
+    """Track decay rates per one-third-octave band (EN 15461), with the Floquet-wave decay.
+
+    Attributes
+    ----------
+    band_numbers : numpy.ndarray
+        Band numbers ``n`` (centre ``10^(n/10)`` Hz).
+    nominal_hz : numpy.ndarray
+        Nominal band centres [Hz].
+    positions_m : numpy.ndarray
+        Force positions ``x_n`` [m] from the accelerometer (middle of bay 0).
+    band_levels_db : numpy.ndarray
+        ``10 log10(|A(x_n)|^2/|A(x_0)|^2)`` [dB], shape ``(bands, positions)``.
+    decay_rate_db_per_m : numpy.ndarray
+        EN 15461 decay rate [dB/m] per band.
+    floquet_db_per_m : numpy.ndarray
+        Decay of the propagating Floquet wave [dB/m], band mean.
+    minimum_measurable_db_per_m : float
+        ``DR_min = 4.343 / x_max`` [dB/m].
+    frequencies_per_band : int
+        Narrow-band frequencies averaged per band.
+    limits_db_per_m : tuple
+        ISO 3095 vertical limit [dB/m] per band, None where unknown.
+    title : str
+        What was computed (track description).
+    """
+
+    band_numbers: np.ndarray
+    nominal_hz: np.ndarray
+    positions_m: np.ndarray
+    band_levels_db: np.ndarray
+    decay_rate_db_per_m: np.ndarray
+    floquet_db_per_m: np.ndarray
+    minimum_measurable_db_per_m: float
+    frequencies_per_band: int
+    limits_db_per_m: tuple
+    title: str = "track decay rate"
+
+    def __repr__(self) -> str:
+        return (f"DecayRates({len(self.nominal_hz)} bands {self.nominal_hz[0]:g}-{self.nominal_hz[-1]:g} Hz, "
+                f"{len(self.positions_m)} positions, DR_min = {self.minimum_measurable_db_per_m:.3f} dB/m)")
+
+    @property
+    def suitable(self) -> np.ndarray:
+        """``DR >= 2 DR_min`` per band (the rate is not set by the length measured)."""
+        return self.decay_rate_db_per_m >= 2.0 * self.minimum_measurable_db_per_m
+
+    @property
+    def far_field(self) -> np.ndarray:
+        """Level at ``x_max`` at least 10 dB below that at ``x_0``, per band."""
+        return self.band_levels_db[:, -1] <= -10.0
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON form of ``fourail decay --json``.
+
+        Returns
+        -------
+        dict
+            ``bands`` (``frequency_hz``, ``decay_rate_db_per_m``, ``suitable``,
+            ``far_field``, ``floquet_decay_db_per_m``, ``iso3095_limit_db_per_m``),
+            ``positions_m``, ``minimum_measurable_db_per_m``, ``frequencies_per_band``.
+        """
+        bands = [{"frequency_hz": float(f), "decay_rate_db_per_m": float(dr), "suitable": bool(s),
+                  "far_field": bool(ff), "floquet_decay_db_per_m": float(fl), "iso3095_limit_db_per_m": lim}
+                 for f, dr, s, ff, fl, lim in zip(self.nominal_hz, self.decay_rate_db_per_m, self.suitable,
+                                                  self.far_field, self.floquet_db_per_m, self.limits_db_per_m)]
+        return {"bands": bands, "positions_m": [float(x) for x in self.positions_m],
+                "minimum_measurable_db_per_m": float(self.minimum_measurable_db_per_m),
+                "frequencies_per_band": int(self.frequencies_per_band)}
+
+    def table(self) -> list[Column]:
+        """The per-band table as CSV columns.
+
+        Returns
+        -------
+        list of Column
+        """
+        return [
+            Column("frequency_hz", [float(f) for f in self.nominal_hz], "Hz", "nominal one-third-octave centre"),
+            Column("decay_rate_db_per_m", [float(v) for v in self.decay_rate_db_per_m], "dB/m", "EN 15461"),
+            Column("floquet_decay_db_per_m", [float(v) for v in self.floquet_db_per_m], "dB/m",
+                   "-20 log10|lambda|/L of the propagating wave, band mean"),
+            Column("suitable", [bool(v) for v in self.suitable], "-", "DR >= 2 DR_min"),
+            Column("far_field", [bool(v) for v in self.far_field], "-", "level at x_max <= level at x_0 - 10 dB"),
+            Column("iso3095_limit_db_per_m", list(self.limits_db_per_m), "dB/m",
+                   "ISO 3095 vertical minimum (empty: unknown)"),
+        ]
+
+    def to_csv(self, path: str | os.PathLike) -> Path:
+        """Write the per-band table with the fourail CSV header.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+
+        Returns
+        -------
+        Path
+        """
+        notes = [f"accelerometer at mid-span of bay 0; {len(self.positions_m)} force positions, "
+                 f"x_max = {self.positions_m[-1]:g} m; DR_min = {self.minimum_measurable_db_per_m:.4f} dB/m",
+                 f"band magnitude: RMS of the transfer mobility over {self.frequencies_per_band} frequencies"]
+        return write_csv(path, self.table(), title=self.title, source="fourail.track_response.track_decay_rates",
+                         notes=notes)
+
+    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
+        """Decay rates against band in the standard's form (`fourail.plotting.plot_decay_rates`).
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on.
+        **kwargs
+            Passed on to the plot function.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from ..plotting.track_response import plot_decay_rates
+
+        return plot_decay_rates(self, ax=ax, **kwargs)
+
+
+def _check_bands(fmin: float, fmax: float, per_band: int) -> np.ndarray:
+    if not (math.isfinite(fmin) and math.isfinite(fmax) and 0 < fmin <= fmax):
+        raise InputError(f"decay bands need 0 < fmin <= fmax [Hz], got fmin={fmin!r}, fmax={fmax!r}")
+    if not isinstance(per_band, (int, np.integer)) or per_band < 1:
+        raise InputError(f"frequencies_per_band must be a positive integer, got {per_band!r}")
+    n = np.arange(math.ceil(10 * math.log10(fmin) - 0.15), math.floor(10 * math.log10(fmax) + 0.15) + 1)
+    if n.size == 0:
+        raise InputError(f"no one-third-octave band between {fmin:g} and {fmax:g} Hz")
+    return n
+
+
+def track_decay_rates(
+    track: Track,
+    *,
+    fmin: float = 50.0,
+    fmax: float = 5000.0,
+    frequencies_per_band: int = 24,
+    positions_bays: ArrayLike = EN15461_POSITIONS_BAYS,
+    progress: Callable[[float], None] | None = None,
+) -> DecayRates:
+    """EN 15461 decay rates of `track` per one-third-octave band, and the Floquet-wave decay.
+
+    Parameters
+    ----------
+    track : Track
+        The periodic track (its damping convention applies).
+    fmin, fmax : float
+        Bands whose centres lie in ``[fmin, fmax]`` [Hz] (nominal centres
+        accepted, e.g. 50 and 5000).
+    frequencies_per_band : int
+        Narrow-band frequencies per band (midpoints of equal sub-intervals);
+        the default 24 changes no rate of the paper track by more than
+        0.3 % against 96 (see ``docs/track_response.md``).
+    positions_bays : array_like
+        Force distances from the accelerometer [sleeper bays], increasing
+        from 0 (default: the 29 positions of EN 15461).
+    progress : callable, optional
+        Called with the fraction done (0..1) after each band.
+
+    Returns
+    -------
+    DecayRates
+
+    Raises
+    ------
+    InputError
+        For an empty band range, a bad `frequencies_per_band` or positions
+        not increasing from 0.
+    """
+    n = _check_bands(float(fmin), float(fmax), frequencies_per_band)
+    pos = np.asarray(positions_bays, dtype=float)
+    if pos.ndim != 1 or pos.size < 2 or pos[0] != 0.0:
+        raise InputError("positions_bays must start at 0 and hold at least two positions [bays]")
+    L = track.sleeper_spacing
+    x = pos * L
+    decay_intervals(x)  # checks the order
+    lo, hi = frequency_band_edges(n)
+    frac = (np.arange(frequencies_per_band) + 0.5) / frequencies_per_band
+    levels = np.empty((n.size, x.size))
+    floquet = np.empty(n.size)
+    for i in range(n.size):
+        f = lo[i] + (hi[i] - lo[i]) * frac
+        w = 2 * math.pi * f
+        y = transfer_mobility(track, w, 0.5 * L, 0.5 * L + x)
+        ms = np.mean(np.abs(y) ** 2, axis=0)
+        levels[i] = 10 * np.log10(ms / ms[0])
+        lam = np.abs(floquet_multipliers(track, w)[:, -1])
+        floquet[i] = float(np.mean(-20 * np.log10(lam) / L))
+        if progress is not None:
+            progress((i + 1) / n.size)
+    rates = decay_rate(x, 10 ** (levels / 10))
+    nominal = np.asarray(nominal_frequency(10.0 ** (n / 10.0)), dtype=float)
+    table = iso3095_decay_limits()
+    limits = tuple(table.get(float(f)) for f in nominal)
+    return DecayRates(n, nominal, x, levels, rates, floquet, DB_PER_NEPER_POWER / x[-1], int(frequencies_per_band),
+                      limits, title=f"EN 15461 track decay rate, sleeper spacing {L:g} m")
