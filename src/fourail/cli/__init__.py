@@ -20,6 +20,8 @@ _COMMANDS = (
     "simulate",
     "crosscheck",
     "bands",
+    "decay",
+    "passby",
     "reproduce",
 )
 

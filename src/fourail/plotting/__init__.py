@@ -25,6 +25,9 @@ _EXPORTS = {
     "plot_receptance": "receptance",
     "plot_spectrum": "roughness",
     "plot_sweep": "sweep",
+    "plot_decay_rates": "track_response",
+    "plot_passby_bands": "track_response",
+    "plot_passby_history": "track_response",
 }
 
 __all__ = [
@@ -40,6 +43,9 @@ __all__ = [
     "plot_force_bands",
     "plot_effective_roughness",
     "plot_spectrum",
+    "plot_decay_rates",
+    "plot_passby_history",
+    "plot_passby_bands",
 ]
 
 

@@ -1,0 +1,462 @@
+"""Pass-by responses at fixed points from a solved Fourier-series interaction.
+
+Wheel ``l`` is at ``a_l + c t`` and carries ``P_l(t) = sum_n sum_m
+P[n, l, m] exp(i (m + sigma_n) Omega0 t)`` (``sigma_n = n/N``, ``Omega0 =
+2 pi c/L``). By the quasi-receptance of paper Eq. (12), the downward rail
+displacement at the fixed point ``x`` is (``docs/theory.md``, "Pass-by
+responses at fixed points")
+
+.. math::
+    w(x, t) = \\mathrm{Re} \\sum_{l,n,k} e^{i (k + \\sigma_n) \\beta_0 (a_l + c t)}
+      \\sum_m r_{m-k}((m + \\sigma_n)\\Omega_0; d_l)\\, e^{-i (m + \\sigma_n) \\beta_0 a_l} P[n, l, m],
+    \\qquad d_l = x - a_l - c t,
+
+with ``beta0 = 2 pi/L``; the blocks ``r_{m-k}`` come from
+`fourail.receptance.moving.quasi_receptance_blocks` at the offsets ``d_l``
+(response orders ``k`` from ``-K - extra_orders`` to ``K + extra_orders``).
+A wheel farther than ``margin_bays`` sleeper bays from the point
+contributes nothing (its field has decayed below ~1e-9 of the static one
+on the paper track for the 30-bay default). The sleeper at ``x_j = jL`` is a
+linear time-invariant system driven by ``w(x_j, t)``: with complex
+stiffnesses of the track's damping convention ``k_P(omega)``,
+``k_B(omega)`` and sleeper mass ``m_S``,
+
+.. math::
+    w_S = \\frac{k_P}{k_P + k_B - m_S\\omega^2} w_R,\\quad F_P = k_P (w_R - w_S),\\quad F_B = k_B w_S,
+
+applied on the FFT of the whole (decaying) history, zero-padded to twice its
+length. Forces are total (elastic and damping) and positive in compression,
+displacements positive downwards, SI units.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..bands import REFERENCE_ACCELERATION, REFERENCE_VELOCITY, frequency_band_edges, level_db, nominal_frequency
+from ..components.track import DiscreteSupport, Track
+from ..export import Column, write_csv
+from ..receptance.moving import quasi_receptance_blocks
+from ..validation import InputError
+
+__all__ = ["PassBy", "passby", "fixed_point_displacement"]
+
+_CHUNK = 400  # offsets per block evaluation (memory: CHUNK x rows x cols complex)
+
+
+def _check_points(result: Any, track: Track, positions: ArrayLike, sleepers: ArrayLike,
+                  margin_bays: float) -> tuple[np.ndarray, np.ndarray]:
+    if len(result.wheels) == 0:
+        raise InputError("passby needs a case with at least one wheel ([[wheels]])")
+    L = track.sleeper_spacing
+    if abs(L - result.sleeper_spacing) > 1e-12 * L:
+        raise InputError(f"track sleeper spacing {L:g} m differs from the result's {result.sleeper_spacing:g} m")
+    x = np.atleast_1d(np.asarray(positions, dtype=float))
+    j = np.atleast_1d(np.asarray(sleepers))
+    a = result.positions
+    lo, hi = a.min() - 1000 * L, a.max() + 1000 * L
+    if x.ndim != 1 or not np.all(np.isfinite(x)) or np.any((x < lo) | (x > hi)):
+        raise InputError(f"--positions must be finite rail positions in m within {lo:g} .. {hi:g} m "
+                         "(1000 sleeper bays around the wheels)")
+    if j.size and (not np.all(np.isfinite(j.astype(float))) or np.any(j != np.round(j))):
+        raise InputError(f"--sleepers must be integer sleeper indices j (x = jL), got {j.tolist()}")
+    j = j.astype(int)
+    if j.size and np.any((j * L < lo) | (j * L > hi)):
+        raise InputError(f"--sleepers must be within {math.ceil(lo / L)} .. {math.floor(hi / L)} "
+                         "(1000 sleeper bays around the wheels)")
+    if not isinstance(track.support, DiscreteSupport) and j.size:
+        raise InputError("--sleepers needs a pad/sleeper/ballast support ([track.pad], [track.sleeper], [track.ballast])")
+    if not (math.isfinite(margin_bays) and margin_bays >= 2):
+        raise InputError(f"margin_bays must be >= 2 sleeper bays, got {margin_bays!r}")
+    return x, j
+
+
+def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLike, *, margin_bays: float = 30.0,
+                             extra_orders: int = 8,
+                             progress: Callable[[float], None] | None = None) -> np.ndarray:
+    """Downward rail displacement [m] at fixed points `x` at times `t` from a solved interaction.
+
+    Parameters
+    ----------
+    track : Track
+        The track the interaction was solved on.
+    result : InteractionResult
+        The solved interaction (wheel ``l`` at ``a_l + c t``).
+    x : array_like
+        Fixed rail positions [m], 1-D.
+    t : array_like
+        Times [s] (the solver's time), 1-D.
+    margin_bays : float
+        Wheels farther than this many bays from a point are left out.
+    extra_orders : int
+        Response orders beyond ``+-K`` kept.
+    progress : callable, optional
+        Called with the fraction done (0..1).
+
+    Returns
+    -------
+    numpy.ndarray
+        Real, shape ``(len(x), len(t))`` [m], static deflection included
+        when the result includes the axle load.
+    """
+    L, c, K, N = result.sleeper_spacing, result.speed, result.harmonics, result.period_bays
+    b0 = 2 * math.pi / L
+    x = np.atleast_1d(np.asarray(x, dtype=float))
+    t = np.atleast_1d(np.asarray(t, dtype=float))
+    a = result.positions
+    m = np.arange(-K, K + 1)
+    k = np.arange(-K - extra_orders, K + extra_orders + 1)
+    d = x[:, None, None] - a[None, :, None] - c * t[None, None, :]  # (X, l, T)
+    near = np.abs(d) <= margin_bays * L
+    key = np.round(d[near] / L * 2**20)  # offsets snapped to L/2^20 (< 1e-6 m) to share blocks
+    uniq, inv = np.unique(key, return_inverse=True)
+    du = uniq * L / 2**20
+    sig = np.arange(N) / N
+    Q = result.coefficients * np.exp(-1j * (m[None, None, :] + sig[:, None, None]) * b0 * a[None, :, None])
+    V = np.zeros((N, len(a), du.size, k.size), dtype=complex)
+    nchunks = max(1, math.ceil(du.size / _CHUNK))
+    for ic in range(nchunks):
+        sl = slice(ic * _CHUNK, min((ic + 1) * _CHUNK, du.size))
+        blocks = quasi_receptance_blocks(track, c, sig, k, m, du[sl])
+        for n, E in enumerate(blocks):
+            V[n, :, sl] = np.einsum("dkm,lm->ldk", E, Q[n])
+        if progress is not None:
+            progress((ic + 1) / nchunks)
+    out = np.zeros(d.shape, dtype=complex)
+    ix, il, it = np.nonzero(near)
+    phase_base = b0 * (a[il] + c * t[it])
+    for n in range(N):
+        ph = np.exp(1j * (k[None, :] + sig[n]) * phase_base[:, None])
+        out[ix, il, it] += np.einsum("pk,pk->p", ph, V[n, il, inv])
+    return out.real.sum(axis=1)
+
+
+def _support_responses(track: Track, w: np.ndarray, dt: float) -> dict[str, np.ndarray]:
+    """Sleeper displacement, pad and ballast force histories of rail displacement histories `w` (rows)."""
+    n = w.shape[-1]
+    nfft = 2 * n
+    W = np.fft.fft(w, nfft, axis=-1)
+    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
+    sup = track.support
+    kp, kb = sup.pad.dynamic(om, track.damping), sup.ballast.dynamic(om, track.damping)
+    T = kp / (kp + kb - sup.sleeper_mass * om**2)
+    back = lambda H: np.fft.ifft(H * W, axis=-1)[..., :n].real  # noqa: E731
+    return {"sleeper_displacement": back(T), "pad_force": back(kp * (1 - T)), "ballast_force": back(kb * T),
+            "sleeper_velocity": back(1j * om * T), "sleeper_acceleration": back(-(om**2) * T)}
+
+
+def _derivatives(w: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    n = w.shape[-1]
+    W = np.fft.fft(w, 2 * n, axis=-1)
+    om = 2 * math.pi * np.fft.fftfreq(2 * n, dt)
+    return (np.fft.ifft(1j * om * W, axis=-1)[..., :n].real, np.fft.ifft(-(om**2) * W, axis=-1)[..., :n].real)
+
+
+def _band_mean_squares(y: np.ndarray, dt: float, bands: np.ndarray) -> np.ndarray:
+    """Mean square over the record per band (Parseval on the rfft), shape ``(rows, bands)``."""
+    n = y.shape[-1]
+    Y = np.fft.rfft(y, axis=-1)
+    f = np.fft.rfftfreq(n, dt)
+    e = 2 * np.abs(Y) ** 2 * dt / n
+    e[..., 0] /= 2
+    lo, hi = frequency_band_edges(bands)
+    T = n * dt
+    return np.stack([e[..., (f >= l) & (f < h)].sum(axis=-1) / T for l, h in zip(lo, hi)], axis=-1)
+
+
+@dataclass(frozen=True, eq=False)
+class PassBy:
+    """Track responses at fixed points during a pass-by.
+
+    Attributes
+    ----------
+    time_s : numpy.ndarray
+        Times [s] (the solver's time: wheel ``l`` at ``a_l + c t``).
+    speed : float
+        ``c`` [m/s].
+    wheel_positions_m : numpy.ndarray
+        ``a_l`` [m].
+    static_loads_n : numpy.ndarray
+        ``W_l`` [N].
+    rail_x_m : numpy.ndarray
+        Rail observation points [m].
+    rail_displacement, rail_velocity, rail_acceleration : numpy.ndarray
+        ``(len(rail_x_m), len(time_s))`` [m, m/s, m/s^2], downwards positive.
+    sleeper_index : numpy.ndarray
+        Sleeper indices ``j`` (``x = jL``).
+    sleeper_x_m : numpy.ndarray
+        ``jL`` [m].
+    pad_force, ballast_force : numpy.ndarray
+        ``(len(sleeper_index), len(time_s))`` [N], total, compression positive.
+    sleeper_displacement, sleeper_velocity, sleeper_acceleration : numpy.ndarray
+        [m, m/s, m/s^2], downwards positive.
+    static_pad_force, static_ballast_force : numpy.ndarray
+        Peak static (c -> 0) forces [N] per sleeper: the static influence
+        line of the loads, maximised over the pass.
+    band_numbers : numpy.ndarray
+        One-third-octave band numbers of the band levels.
+    warnings : tuple of str
+        Validity notes.
+    """
+
+    time_s: np.ndarray
+    speed: float
+    wheel_positions_m: np.ndarray
+    static_loads_n: np.ndarray
+    rail_x_m: np.ndarray
+    rail_displacement: np.ndarray
+    rail_velocity: np.ndarray
+    rail_acceleration: np.ndarray
+    sleeper_index: np.ndarray
+    sleeper_x_m: np.ndarray
+    pad_force: np.ndarray
+    ballast_force: np.ndarray
+    sleeper_displacement: np.ndarray
+    sleeper_velocity: np.ndarray
+    sleeper_acceleration: np.ndarray
+    static_pad_force: np.ndarray
+    static_ballast_force: np.ndarray
+    band_numbers: np.ndarray
+    warnings: tuple = ()
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __repr__(self) -> str:
+        return (f"PassBy({len(self.wheel_positions_m)} wheel(s) at {self.speed:g} m/s, {len(self.rail_x_m)} rail "
+                f"point(s), {len(self.sleeper_index)} sleeper(s), {len(self.time_s)} samples)")
+
+    @property
+    def band_hz(self) -> np.ndarray:
+        """Nominal band centres [Hz] of the band levels."""
+        return np.asarray(nominal_frequency(10.0 ** (self.band_numbers / 10.0)), dtype=float)
+
+    def passage_times(self, x: float) -> np.ndarray:
+        """Times [s] at which each wheel passes `x`.
+
+        Parameters
+        ----------
+        x : float
+            Rail position [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(x - a_l)/c`` per wheel [s].
+        """
+        return (float(x) - self.wheel_positions_m) / self.speed
+
+    def band_levels(self, quantity: str, index: int = 0) -> np.ndarray:
+        """One-third-octave levels of a velocity or acceleration over the record [dB].
+
+        Parameters
+        ----------
+        quantity : {"rail_velocity", "rail_acceleration", "sleeper_velocity", "sleeper_acceleration"}
+            Velocities in dB re 1e-9 m/s, accelerations in dB re 1e-6 m/s^2 (ISO 1683).
+        index : int
+            Rail point or sleeper index in this result.
+
+        Returns
+        -------
+        numpy.ndarray
+            Levels of the rms over the whole record (duration ``time_s[-1] - time_s[0]``).
+        """
+        if quantity not in ("rail_velocity", "rail_acceleration", "sleeper_velocity", "sleeper_acceleration"):
+            raise InputError(f"band quantity must be rail_/sleeper_velocity or _acceleration, got {quantity!r}")
+        key = ("bands", quantity)
+        if key not in self._cache:
+            dt = float(self.time_s[1] - self.time_s[0])
+            ms = _band_mean_squares(getattr(self, quantity), dt, self.band_numbers)
+            ref = REFERENCE_VELOCITY if quantity.endswith("velocity") else REFERENCE_ACCELERATION
+            self._cache[key] = level_db(ms, ref)
+        return self._cache[key][index]
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON form of ``fourail passby --json``.
+
+        Returns
+        -------
+        dict
+            ``time_s``, ``rail`` (per point: histories, peaks, rms, band levels),
+            ``sleepers`` (per sleeper: forces, displacement, acceleration,
+            peaks and dynamic amplification over the static peak), ``warnings``.
+        """
+        fin = lambda v: [float(x) if np.isfinite(x) else None for x in v]  # noqa: E731
+        rail = [{"x_m": float(x), "displacement_m": self.rail_displacement[i].tolist(),
+                 "velocity_m_s": self.rail_velocity[i].tolist(),
+                 "acceleration_m_s2": self.rail_acceleration[i].tolist(),
+                 "peak_displacement_m": float(self.rail_displacement[i].max()),
+                 "rms_velocity_m_s": float(np.sqrt(np.mean(self.rail_velocity[i] ** 2))),
+                 "peak_acceleration_m_s2": float(np.abs(self.rail_acceleration[i]).max()),
+                 "velocity_band_db": fin(self.band_levels("rail_velocity", i)),
+                 "acceleration_band_db": fin(self.band_levels("rail_acceleration", i))}
+                for i, x in enumerate(self.rail_x_m)]
+        sl = [{"index": int(j), "x_m": float(x), "pad_force_n": self.pad_force[i].tolist(),
+               "ballast_force_n": self.ballast_force[i].tolist(),
+               "sleeper_displacement_m": self.sleeper_displacement[i].tolist(),
+               "sleeper_acceleration_m_s2": self.sleeper_acceleration[i].tolist(),
+               "peak_pad_force_n": float(self.pad_force[i].max()),
+               "peak_ballast_force_n": float(self.ballast_force[i].max()),
+               "static_peak_ballast_force_n": float(self.static_ballast_force[i]),
+               "ballast_force_amplification": float(self.ballast_force[i].max() / self.static_ballast_force[i]),
+               "pad_force_amplification": float(self.pad_force[i].max() / self.static_pad_force[i]),
+               "sleeper_acceleration_band_db": fin(self.band_levels("sleeper_acceleration", i))}
+              for i, (j, x) in enumerate(zip(self.sleeper_index, self.sleeper_x_m))]
+        return {"time_s": self.time_s.tolist(), "speed_m_s": float(self.speed),
+                "band_hz": self.band_hz.tolist(), "rail": rail, "sleepers": sl, "warnings": list(self.warnings)}
+
+    def table(self) -> list[Column]:
+        """The histories as CSV columns (one per point and quantity).
+
+        Returns
+        -------
+        list of Column
+        """
+        cols = [Column("time_s", self.time_s.tolist(), "s", "solver time: wheel l at a_l + c t")]
+        for i, x in enumerate(self.rail_x_m):
+            cols.append(Column(f"rail_displacement_{i}_m", self.rail_displacement[i].tolist(), "m",
+                               f"rail at x = {x:g} m, downwards positive"))
+            cols.append(Column(f"rail_acceleration_{i}_m_s2", self.rail_acceleration[i].tolist(), "m/s^2",
+                               f"rail at x = {x:g} m, downwards positive"))
+        for i, j in enumerate(self.sleeper_index):
+            for name, unit in (("pad_force", "N"), ("ballast_force", "N"), ("sleeper_displacement", "m")):
+                cols.append(Column(f"{name}_{j}_{'n' if unit == 'N' else 'm'}", getattr(self, name)[i].tolist(),
+                                   unit, f"sleeper j = {j}; forces total, compression positive"))
+        return cols
+
+    def to_csv(self, path: str | os.PathLike) -> Path:
+        """Write the histories with the fourail CSV header.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+
+        Returns
+        -------
+        Path
+        """
+        return write_csv(path, self.table(), title=f"pass-by responses at {self.speed:g} m/s",
+                         source="fourail.track_response.passby", notes=self.warnings)
+
+    def plot(self, ax: Any = None, quantity: str = "rail_displacement", index: int = 0) -> Any:
+        """A history with the wheel passages marked (`fourail.plotting.plot_passby_history`).
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on.
+        quantity : str
+            ``"rail_displacement"``, ``"ballast_force"`` or ``"pad_force"``.
+        index : int
+            Rail point or sleeper index.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from ..plotting.track_response import plot_passby_history
+
+        return plot_passby_history(self, quantity, index, ax=ax)
+
+
+def _static_peaks(track: Track, result: Any, xj: np.ndarray, t: np.ndarray, margin_bays: float) -> np.ndarray:
+    """Peak over `t` of the static (c -> 0) support force ``k_s sum_l W_l alpha(x_j, a_l + c t; 0)`` [N]."""
+    from ..receptance.transfer import transfer_receptance
+
+    L = track.sleeper_spacing
+    u = np.linspace(0.0, margin_bays * L, int(64 * margin_bays) + 1)
+    g = transfer_receptance(track, [0.0], 0.0, u)[0].real  # alpha(0, u; 0), even in u
+    ks = float(np.real(track.support_stiffness(np.array([0.0]))[0]))
+    W = np.array([w.static_load for w in result.wheels]) if result.axle_load else np.zeros(len(result.wheels))
+    s = np.abs(result.positions[None, :, None] + result.speed * t[None, None, :] - xj[:, None, None])
+    line = np.where(s <= u[-1], np.interp(s, u, g), 0.0)
+    return ks * np.einsum("l,jlt->jt", W, line).max(axis=-1)
+
+
+def passby(
+    track: Track,
+    result: Any,
+    positions: ArrayLike = (),
+    sleepers: ArrayLike = (),
+    *,
+    samples_per_bay: int | None = None,
+    margin_bays: float = 30.0,
+    extra_orders: int = 8,
+    fmin: float = 20.0,
+    fmax: float = 5000.0,
+    progress: Callable[[float], None] | None = None,
+) -> PassBy:
+    """Rail, pad, sleeper and ballast responses at fixed points over a whole pass-by.
+
+    Parameters
+    ----------
+    track : Track
+        The track the interaction was solved on (same sleeper spacing).
+    result : InteractionResult
+        A solved interaction (any wheels, roughness, speed).
+    positions : array_like
+        Rail observation points [m] (within 1000 bays of the wheels).
+    sleepers : array_like of int
+        Sleeper indices ``j`` (sleeper at ``x = jL``).
+    samples_per_bay : int, optional
+        Time samples per ``L/c``; default ``4 (K + extra_orders) + 4``, so the
+        highest order is sampled at least four times per period.
+    margin_bays : float
+        The record starts when the first wheel is this many bays ahead of
+        the first point and ends when the last is as far past the last
+        point; a wheel beyond it contributes nothing.
+    extra_orders : int
+        Response orders kept beyond ``+-K``.
+    fmin, fmax : float
+        Range [Hz] of the one-third-octave band levels.
+    progress : callable, optional
+        Called with the fraction done (0..1).
+
+    Returns
+    -------
+    PassBy
+
+    Raises
+    ------
+    InputError
+        For a result without wheels, positions or sleepers outside the
+        modelled range, sleepers on a support without a sleeper.
+    """
+    x, j = _check_points(result, track, positions, sleepers, float(margin_bays))
+    if x.size + j.size == 0:
+        raise InputError("passby needs at least one --positions point or --sleepers index")
+    L, c, K = track.sleeper_spacing, result.speed, result.harmonics
+    spb = int(samples_per_bay) if samples_per_bay is not None else 4 * (K + extra_orders) + 4
+    if spb < 8:
+        raise InputError(f"samples_per_bay must be >= 8, got {samples_per_bay!r}")
+    xj = j * L
+    pts = np.concatenate([x, xj])
+    a = result.positions
+    dt = L / (c * spb)
+    t0 = (pts.min() - margin_bays * L - a.max()) / c
+    t1 = (pts.max() + margin_bays * L - a.min()) / c
+    t = t0 + dt * np.arange(int(math.ceil((t1 - t0) / dt)) + 1)
+    w = fixed_point_displacement(track, result, pts, t, margin_bays=margin_bays, extra_orders=extra_orders,
+                                 progress=progress)
+    vel, acc = _derivatives(w[: x.size], dt)
+    if j.size:
+        sup = _support_responses(track, w[x.size:], dt)
+        static = _static_peaks(track, result, xj, t, margin_bays)
+    else:
+        sup = {k: np.zeros((0, t.size)) for k in ("sleeper_displacement", "pad_force", "ballast_force",
+                                                  "sleeper_velocity", "sleeper_acceleration")}
+        static = np.zeros(0)
+    n_lo = math.ceil(10 * math.log10(fmin) - 0.15)
+    n_hi = min(math.floor(10 * math.log10(fmax) + 0.15), math.floor(10 * math.log10(0.5 / dt / 1.12)))
+    notes = []
+    if spb < 2 * (K + extra_orders) + 2:
+        notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")
+    return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, w[: x.size], vel, acc, j, xj,
+                  sup["pad_force"], sup["ballast_force"], sup["sleeper_displacement"], sup["sleeper_velocity"],
+                  sup["sleeper_acceleration"], static, static, np.arange(n_lo, n_hi + 1), tuple(notes))
