@@ -455,6 +455,9 @@ def passby(
     n_lo = math.ceil(10 * math.log10(fmin) - 0.15)
     n_hi = min(math.floor(10 * math.log10(fmax) + 0.15), math.floor(10 * math.log10(0.5 / dt / 1.12)))
     notes = []
+    if track.damping.kind == "hysteretic":
+        notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
+                     "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
     if spb < 2 * (K + extra_orders) + 2:
         notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")
     return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, w[: x.size], vel, acc, j, xj,
