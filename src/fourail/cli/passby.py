@@ -62,14 +62,12 @@ def main(args: argparse.Namespace) -> int:
     from ..io.case import load_case
     from ..progress import progress_callback
     from ..solver.interaction import solve
-    from ..track_response.passby import passby
-    from ..validation import InputError
+    from ..track_response.fixed_points import check_points, passby
 
     case = load_case(args.case)
-    if not case.wheels:
-        raise InputError("passby needs a case with at least one wheel ([[wheels]])")
     x = parse_floats("--positions", args.positions) if args.positions.strip() else []
     j = parse_floats("--sleepers", args.sleepers) if args.sleepers.strip() else []
+    check_points(case.track, [w.position for w in case.wheels], x, j)
     progress(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = solve(case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics)
     report, close = progress_callback(not args.json, "pass-by responses")

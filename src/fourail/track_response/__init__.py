@@ -7,7 +7,7 @@ Public modules:
   propagating Floquet wave (`track_decay_rates`, `DecayRates`).
 * `fourail.track_response.limits` -- the ISO 3095 minimum vertical limits
   (data file ``fourail/data/iso3095_decay_limits.csv`` with its source).
-* `fourail.track_response.passby` -- rail, pad, sleeper and ballast
+* `fourail.track_response.fixed_points` -- rail, pad, sleeper and ballast
   responses at fixed points during a pass-by, from a solved
   `fourail.results.InteractionResult` (`passby`, `PassBy`).
 """
@@ -23,8 +23,8 @@ _EXPORTS = {
     "decay_rate": "decay",
     "track_decay_rates": "decay",
     "iso3095_decay_limits": "limits",
-    "PassBy": "passby",
-    "passby": "passby",
+    "PassBy": "fixed_points",
+    "passby": "fixed_points",
 }
 
 __all__ = list(_EXPORTS)

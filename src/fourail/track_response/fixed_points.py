@@ -46,21 +46,44 @@ from ..export import Column, write_csv
 from ..receptance.moving import quasi_receptance_blocks
 from ..validation import InputError
 
-__all__ = ["PassBy", "passby", "fixed_point_displacement"]
+__all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points"]
 
 _CHUNK = 400  # offsets per block evaluation (memory: CHUNK x rows x cols complex)
 
 
-def _check_points(result: Any, track: Track, positions: ArrayLike, sleepers: ArrayLike,
-                  margin_bays: float) -> tuple[np.ndarray, np.ndarray]:
-    if len(result.wheels) == 0:
+def check_points(track: Track, wheel_positions: ArrayLike, positions: ArrayLike, sleepers: ArrayLike,
+                 margin_bays: float = 30.0) -> tuple[np.ndarray, np.ndarray]:
+    """Check pass-by observation points against the modelled range (1000 bays around the wheels).
+
+    Parameters
+    ----------
+    track : Track
+        The track.
+    wheel_positions : array_like
+        Initial wheel positions ``a_l`` [m] (at least one).
+    positions : array_like
+        Rail points [m].
+    sleepers : array_like of int
+        Sleeper indices ``j``.
+    margin_bays : float
+        Record margin [bays], at least 2.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(positions [m], sleeper indices)``.
+
+    Raises
+    ------
+    InputError
+        Naming ``--positions``, ``--sleepers`` or the wheels.
+    """
+    a = np.atleast_1d(np.asarray(wheel_positions, dtype=float))
+    if a.size == 0:
         raise InputError("passby needs a case with at least one wheel ([[wheels]])")
     L = track.sleeper_spacing
-    if abs(L - result.sleeper_spacing) > 1e-12 * L:
-        raise InputError(f"track sleeper spacing {L:g} m differs from the result's {result.sleeper_spacing:g} m")
     x = np.atleast_1d(np.asarray(positions, dtype=float))
     j = np.atleast_1d(np.asarray(sleepers))
-    a = result.positions
     lo, hi = a.min() - 1000 * L, a.max() + 1000 * L
     if x.ndim != 1 or not np.all(np.isfinite(x)) or np.any((x < lo) | (x > hi)):
         raise InputError(f"--positions must be finite rail positions in m within {lo:g} .. {hi:g} m "
@@ -342,7 +365,7 @@ class PassBy:
         Path
         """
         return write_csv(path, self.table(), title=f"pass-by responses at {self.speed:g} m/s",
-                         source="fourail.track_response.passby", notes=self.warnings)
+                         source="fourail.track_response.fixed_points", notes=self.warnings)
 
     def plot(self, ax: Any = None, quantity: str = "rail_displacement", index: int = 0) -> Any:
         """A history with the wheel passages marked (`fourail.plotting.plot_passby_history`).
@@ -428,7 +451,10 @@ def passby(
         For a result without wheels, positions or sleepers outside the
         modelled range, sleepers on a support without a sleeper.
     """
-    x, j = _check_points(result, track, positions, sleepers, float(margin_bays))
+    if abs(track.sleeper_spacing - result.sleeper_spacing) > 1e-12 * track.sleeper_spacing:
+        raise InputError(f"track sleeper spacing {track.sleeper_spacing:g} m differs from the result's "
+                         f"{result.sleeper_spacing:g} m")
+    x, j = check_points(track, result.positions, positions, sleepers, float(margin_bays))
     if x.size + j.size == 0:
         raise InputError("passby needs at least one --positions point or --sleepers index")
     L, c, K = track.sleeper_spacing, result.speed, result.harmonics

@@ -1,0 +1,88 @@
+"""Pass-by responses at fixed points: equilibrium of the support reaction, the quasi-static limit, bad input."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+import fourail
+from fourail.cli import main
+from fourail.receptance.transfer import transfer_receptance
+from fourail.track_response.fixed_points import passby
+from fourail.validation import InputError
+
+L, W = 0.6, 100e3
+
+
+def _eb(track):
+    return dataclasses.replace(track, rail=dataclasses.replace(track.rail, theory="euler-bernoulli"))
+
+
+@pytest.fixture(scope="module")
+def eb_pass():
+    tr = _eb(fourail.paper_track("viscous"))
+    res = fourail.InteractionSolver(tr, fourail.paper_wheel(), speed=40.0, harmonics=6).solve()
+    return tr, passby(tr, res, [0.3], [0, 1])
+
+
+def test_equilibrium_of_the_ballast_force(eb_pass):
+    """int F_B dt over the pass = L W / c (the mean support reaction carries the load): 1e-5 (Euler-Bernoulli rail)."""
+    _, p = eb_pass
+    dt = p.time_s[1] - p.time_s[0]
+    for i in range(2):
+        assert p.ballast_force[i].sum() * dt == pytest.approx(L * W / 40.0, rel=1e-5)
+        assert p.pad_force[i].sum() * dt == pytest.approx(L * W / 40.0, rel=1e-5)
+
+
+def test_sleepers_differ_by_the_passage_time(eb_pass):
+    """Sleeper 1 sees what sleeper 0 saw L/c earlier (smooth rail, one wheel): 1e-6 of the peak."""
+    _, p = eb_pass
+    shift = round((L / 40.0) / (p.time_s[1] - p.time_s[0]))
+    f0, f1 = p.ballast_force
+    np.testing.assert_allclose(f1[shift:], f0[:-shift], atol=1e-6 * f0.max())
+
+
+def test_dynamic_amplification_and_passages(eb_pass):
+    """Peak ballast force a few per cent above the static influence-line peak; rail peak at the passage."""
+    _, p = eb_pass
+    amp = p.ballast_force[0].max() / p.static_ballast_force[0]
+    assert 1.0 < amp < 1.2
+    t_peak = p.time_s[np.argmax(p.rail_displacement[0])]
+    assert abs(t_peak - p.passage_times(0.3)[0]) < 0.2 * L / 40.0
+
+
+def test_quasi_static_limit():
+    """c -> 0 (2 m/s): rail displacement at mid-span is the static influence line W alpha(x, a + ct; 0) within 1 %."""
+    tr = fourail.paper_track("viscous")
+    res = fourail.InteractionSolver(tr, fourail.paper_wheel(), speed=2.0, harmonics=4).solve()
+    p = passby(tr, res, [0.3], [], margin_bays=12, samples_per_bay=16)
+    ref = W * transfer_receptance(tr, [0.0], 0.3, 2.0 * p.time_s)[0].real
+    np.testing.assert_allclose(p.rail_displacement[0], ref, atol=1e-2 * ref.max())
+
+
+def test_bad_input():
+    tr = fourail.paper_track("viscous")
+    res = fourail.InteractionSolver(tr, fourail.paper_wheel(), speed=40.0, harmonics=2).solve()
+    with pytest.raises(InputError, match="--positions"):
+        passby(tr, res, [1e6], [])
+    with pytest.raises(InputError, match="--sleepers"):
+        passby(tr, res, [], [0.5])
+    with pytest.raises(InputError, match="--sleepers"):
+        passby(tr, res, [], [100000])
+
+
+def test_cli_passby_json_and_errors(tmp_path, capsys):
+    case = tmp_path / "c.toml"
+    case.write_text('[track]\ndamping = "viscous"\n[motion]\nspeed = 40.0\n[solver]\nharmonics = 3\n')
+    assert main(["passby", str(case), "--positions", "0,0.3", "--sleepers", "0", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [r["x_m"] for r in data["rail"]] == [0.0, 0.3]
+    assert len(data["rail"][0]["displacement_m"]) == len(data["time_s"])
+    s = data["sleepers"][0]
+    assert s["index"] == 0 and s["peak_ballast_force_n"] == pytest.approx(max(s["ballast_force_n"]))
+    assert main(["passby", str(case), "--positions", "1e9"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("fourail: error:") and "--positions" in err[0]
