@@ -86,3 +86,21 @@ def test_cli_passby_json_and_errors(tmp_path, capsys):
     assert main(["passby", str(case), "--positions", "1e9"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("fourail: error:") and "--positions" in err[0]
+
+
+@pytest.mark.parametrize("damping", ["hysteretic", "viscous", "constant"])
+def test_contracted_fields_equal_the_contracted_blocks(damping):
+    """quasi_receptance_fields = quasi_receptance_blocks @ weights (rounding: 1e-12), every damping and sigma."""
+    from fourail.receptance.fields import quasi_receptance_fields
+    from fourail.receptance.moving import quasi_receptance_blocks
+
+    tr = fourail.paper_track(damping)
+    m, k = np.arange(-4, 5), np.arange(-7, 8)
+    d = np.array([-3.1, -0.2, 0.0, 0.25, 2.0])
+    sig = [0.0, 0.5, 0.3]
+    rng = np.random.default_rng(3)
+    w = rng.normal(size=(3, m.size, 2)) + 1j * rng.normal(size=(3, m.size, 2))
+    for E, F, wi in zip(quasi_receptance_blocks(tr, 40.0, sig, k, m, d),
+                        quasi_receptance_fields(tr, 40.0, sig, k, m, d, w), w):
+        ref = E @ wi
+        np.testing.assert_allclose(F, ref, rtol=0, atol=1e-12 * np.abs(ref).max())

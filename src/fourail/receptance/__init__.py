@@ -12,6 +12,8 @@ Public modules:
   residues (fast, pad/sleeper/ballast supports) or the adaptive wavenumber
   quadrature (reference, any support); the speed check and the choice of
   method.
+* `fourail.receptance.fields` -- the moving-load blocks contracted with load
+  amplitudes at many offsets (the response field around passing wheels).
 * `fourail.receptance.continuous` -- closed forms for a continuously supported
   (Winkler) beam (checks) and the one critical speed of a track.
 
@@ -37,6 +39,7 @@ _EXPORTS = {
     "quasi_receptance_block": "moving",
     "quasi_receptance_blocks": "moving",
     "receptance_scale": "moving",
+    "quasi_receptance_fields": "fields",
     "floquet_multipliers": "stationary",
     "stationary_receptance": "stationary",
     "transfer_receptance": "transfer",
@@ -53,6 +56,7 @@ __all__ = [
     "moving_receptance",
     "quasi_receptance_block",
     "quasi_receptance_blocks",
+    "quasi_receptance_fields",
     "receptance_scale",
     "critical_speed",
     "winkler_stationary_receptance",

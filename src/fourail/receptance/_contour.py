@@ -315,3 +315,42 @@ def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
     ii, jj = np.nonzero(rows[:, None] == cols[None, :])
     E[:, ii, jj] += free[:, ci[jj]] * rho[:, ci[jj]]
     return E
+
+
+def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weights):
+    """`real_contribution` contracted with `weights` over the columns, without forming the block.
+
+    Parameters
+    ----------
+    real, index, rows, cols, ri, ci, b0, ds
+        As `real_contribution`.
+    weights : numpy.ndarray
+        Complex ``(len(cols), q)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(ds), len(rows), q)`` [m/N times the unit of `weights`].
+    """
+    q, s, wt, X, A, (uh, fh, dh) = real
+    nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
+    rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
+    wn = wt[None, :] * nu
+    aw = A[:, ci] @ weights  # (Q, q)
+    wa = (wn[:, :, None] * aw[None]).transpose(1, 0, 2).reshape(q.size, -1)  # (Q, D q)
+    E = (X[:, ri].T @ wa).reshape(ri.size, ds.size, -1).transpose(1, 0, 2)  # (D, R, q)
+    free = wn @ A  # (D, n_index)
+    hn = np.nonzero(uh >= 0)[0]
+    order = np.argsort(cols)
+    pos = order[np.clip(np.searchsorted(cols, s[hn], sorter=order), 0, cols.size - 1)]
+    jh = np.where(cols[pos] == s[hn], pos, -1)
+    hn, jh = hn[jh >= 0], jh[jh >= 0]
+    if hn.size:
+        V = A[hn][:, ri][None] * (wt[hn] * fh[hn])[None, :, None] * nu[:, hn][:, :, None]  # (D, H, R)
+        same = rows[None, :] == s[hn][:, None]
+        V = np.where(same[None], (wt[hn] * dh[hn])[None, :, None] * nu[:, hn][:, :, None], V)
+        E += np.swapaxes(V, 1, 2) @ weights[jh]
+    E *= rho[:, ri][:, :, None]
+    ii, jj = np.nonzero(rows[:, None] == cols[None, :])
+    E[:, ii, :] += (free[:, ci[jj]] * rho[:, ci[jj]])[:, :, None] * weights[jj][None]
+    return E

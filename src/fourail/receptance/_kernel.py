@@ -50,6 +50,10 @@ class BlockSpec:
         Sorted union of `rows` and `cols`.
     ri, ci : numpy.ndarray of int
         Positions of `rows` and `cols` in `index`.
+    weights : numpy.ndarray or None
+        Complex ``(len(cols), q)``: when given, the residue method returns
+        the contracted block ``sum_j E[d][i, j] weights[j, :]`` of shape
+        ``(len(offsets), len(rows), q)`` instead of the block.
     """
 
     track: Track
@@ -61,6 +65,7 @@ class BlockSpec:
     index: np.ndarray
     ri: np.ndarray
     ci: np.ndarray
+    weights: np.ndarray | None = None
 
     @classmethod
     def build(cls, track: Track, speed: float, sigma: float, rows: ArrayLike, cols: ArrayLike | None,

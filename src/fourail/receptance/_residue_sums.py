@@ -17,11 +17,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._beam import receptance
-from ._contour import real_contribution
+from ._contour import real_contribution, real_contribution_contracted
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 
-__all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum"]
+__all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum", "contracted_sum"]
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray) -> np.ndarray:
@@ -202,4 +202,45 @@ def block_sum(spec: BlockSpec, half: HalfPlane | None, real, mirror: RowMirror, 
     order = np.argsort(cols)
     pos_c = order[np.searchsorted(cols, -cols - shift_k, sorter=order)]
     out[:, ~calc] = np.conj(part[:, pos_r][:, :, pos_c])
+    return out
+
+
+def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray) -> np.ndarray:
+    """``sum_j E[d][i, j] spec.weights[j, :]`` of offsets `ds` closed in one half plane, block never formed.
+
+    Parameters
+    ----------
+    spec : BlockSpec
+        With `weights` ``(len(cols), q)``.
+    half : HalfPlane or None
+        The pole and leg nodes of the closing half plane.
+    real : tuple or None
+        The real-axis part, hysteretic damping.
+    ds : numpy.ndarray
+        Offsets [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(ds), len(rows), q)``.
+    """
+    b0, index, rows, cols, ri, ci, wts = (spec.track.beta0, spec.index, spec.rows, spec.cols, spec.ri, spec.ci,
+                                         spec.weights)
+    out = np.zeros((ds.size, rows.size, wts.shape[1]), dtype=complex)
+    rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])
+    if half is not None:
+        u, Y = half.u, half.Y
+        nu = np.exp(1j * ds[:, None] * u[None, :])
+        yw = Y[:, ci] @ wts  # (P, q)
+        wy = (half.wpole[None, :] * nu)[:, :, None] * yw[None]  # (D, P, q)
+        P = u.size
+        # one matrix product (R, P) @ (P, D q)
+        out += (Y[:, ri].T @ wy.transpose(1, 0, 2).reshape(P, -1)).reshape(ri.size, ds.size, -1).transpose(1, 0, 2)
+        out *= rho[:, ri][:, :, None]
+        if half.has_free:
+            free = ((half.wfree[None, :] * nu) @ Y) * rho
+            ii, jj = np.nonzero(rows[:, None] == cols[None, :])
+            out[:, ii, :] += free[:, ci[jj]][:, :, None] * wts[jj][None]
+    if real is not None:
+        out += real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, wts)
     return out

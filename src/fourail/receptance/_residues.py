@@ -127,7 +127,7 @@ from ._contour import free_poles, leg_position, legs, real_parts
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 from ._pole_search import count_zeros, find_pole_sets, floquet_poles, unique
-from ._residue_sums import block_sum, half_planes, residues, row_mirror
+from ._residue_sums import block_sum, contracted_sum, half_planes, residues, row_mirror
 
 __all__ = ["evaluate_blocks", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]
 
@@ -374,12 +374,21 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
     halves, tail_terms = half_planes(pr, spec, pieces, needed, u_lo, u_hi)
     mirror = row_mirror(spec)
     offsets = spec.offsets
-    out = np.zeros((offsets.size, spec.rows.size, spec.cols.size), dtype=complex)
+    width = spec.cols.size if spec.weights is None else spec.weights.shape[1]
+    out = np.zeros((offsets.size, spec.rows.size, width), dtype=complex)
     for h in (1, -1):
         sel = np.nonzero((offsets >= 0) if h == 1 else (offsets < 0))[0]
-        if sel.size:
+        if sel.size and spec.weights is None:
             out[sel] = block_sum(spec, halves[h], real, mirror, offsets[sel].astype(float))
-    truncation = zones * max(tail_terms, default=0.0) / max(float(np.max(np.abs(out))), 1e-300)
+        elif sel.size:
+            out[sel] = contracted_sum(spec, halves[h], real, offsets[sel].astype(float))
+    if spec.weights is None:
+        scale = float(np.max(np.abs(out)))
+    else:  # contracted: the block's own scale, from its entries at the offset nearest the load
+        h0 = needed[0]
+        d0 = np.array([0.0 if h0 == 1 else -1e-9])
+        scale = float(np.max(np.abs(block_sum(spec, halves[h0], real, mirror, d0))))
+    truncation = zones * max(tail_terms, default=0.0) / max(scale, 1e-300)
     info = None
     if return_info:
         zero = np.zeros(1)

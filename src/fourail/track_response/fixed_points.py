@@ -12,7 +12,7 @@ responses at fixed points")
     \\qquad d_l = x - a_l - c t,
 
 with ``beta0 = 2 pi/L``; the blocks ``r_{m-k}`` come from
-`fourail.receptance.moving.quasi_receptance_blocks` at the offsets ``d_l``
+`fourail.receptance.fields.quasi_receptance_fields` at the offsets ``d_l``
 (response orders ``k`` from ``-K - extra_orders`` to ``K + extra_orders``).
 A wheel farther than ``margin_bays`` sleeper bays from the point
 contributes nothing (its field has decayed below ~1e-9 of the static one
@@ -43,12 +43,12 @@ from numpy.typing import ArrayLike
 from ..bands import REFERENCE_ACCELERATION, REFERENCE_VELOCITY, frequency_band_edges, level_db, nominal_frequency
 from ..components.track import DiscreteSupport, Track
 from ..export import Column, write_csv
-from ..receptance.moving import quasi_receptance_blocks
+from ..receptance.fields import quasi_receptance_fields
 from ..validation import InputError
 
 __all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points"]
 
-_CHUNK = 400  # offsets per block evaluation (memory: CHUNK x rows x cols complex)
+_CHUNK = 2000  # offsets per field evaluation (memory: CHUNK x poles x wheels complex)
 
 
 def check_points(track: Track, wheel_positions: ArrayLike, positions: ArrayLike, sleepers: ArrayLike,
@@ -147,17 +147,19 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     nchunks = max(1, math.ceil(du.size / _CHUNK))
     for ic in range(nchunks):
         sl = slice(ic * _CHUNK, min((ic + 1) * _CHUNK, du.size))
-        blocks = quasi_receptance_blocks(track, c, sig, k, m, du[sl])
-        for n, E in enumerate(blocks):
-            V[n, :, sl] = np.einsum("dkm,lm->ldk", E, Q[n])
+        fields = quasi_receptance_fields(track, c, sig, k, m, du[sl], np.swapaxes(Q, 1, 2))
+        for n, F in enumerate(fields):
+            V[n, :, sl] = F.transpose(2, 0, 1)
         if progress is not None:
             progress((ic + 1) / nchunks)
+    # b0 (a_l + c t) = b0 (x - d_l): the phase splits into a factor of the offset and one of the point
     out = np.zeros(d.shape, dtype=complex)
     ix, il, it = np.nonzero(near)
-    phase_base = b0 * (a[il] + c * t[it])
     for n in range(N):
-        ph = np.exp(1j * (k[None, :] + sig[n]) * phase_base[:, None])
-        out[ix, il, it] += np.einsum("pk,pk->p", ph, V[n, il, inv])
+        kk = k + sig[n]
+        G = V[n] * np.exp(-1j * b0 * np.multiply.outer(du, kk))[None]  # (l, D, R)
+        S = G @ np.exp(1j * b0 * np.multiply.outer(kk, x))  # (l, D, X)
+        out[ix, il, it] += S[il, inv, ix]
     return out.real.sum(axis=1)
 
 

@@ -1,0 +1,83 @@
+"""Response fields of moving harmonic loads with given amplitudes: quasi-receptance blocks contracted over the loads.
+
+``F[d][i, q] = sum_j r_{m_j - k_i}((m_j + sigma) Omega0; d) weights[j, q]``:
+the response orders ``k_i`` at offsets ``d`` [m] ahead of loads of
+amplitudes ``weights`` [N] at the frequencies ``(m_j + sigma) Omega0``
+(conventions of `fourail.receptance.moving`). The residue method contracts
+the load columns before the offsets enter, so many offsets (a fixed point
+seen from passing wheels) cost ``offsets x rows x poles x q`` rather than
+``offsets x rows x poles x cols``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..components.track import DiscreteSupport, Track
+from ..validation import InputError
+from ._residues import evaluate_blocks
+from .moving import block_spec, quasi_receptance_blocks
+
+__all__ = ["quasi_receptance_fields"]
+
+
+def quasi_receptance_fields(
+    track: Track,
+    speed: float,
+    sigmas: ArrayLike,
+    rows: ArrayLike,
+    cols: ArrayLike,
+    offsets: ArrayLike,
+    weights: ArrayLike,
+    *,
+    rtol: float = 1e-8,
+    extra_segments: int | None = None,
+    method: str = "auto",
+) -> list[np.ndarray]:
+    """Blocks contracted with force coefficients: ``F[d][i, q] = sum_j E[d][i, j] weights[s, j, q]``.
+
+    The response field at many offsets of moving harmonic loads with given
+    coefficients, without forming the ``(offsets, rows, cols)`` blocks
+    (the residue method contracts the columns before the offsets enter:
+    cost ``offsets x rows x poles x q`` instead of ``... x cols``).
+
+    Parameters
+    ----------
+    track, speed, rows, cols, offsets, rtol, extra_segments, method
+        As `quasi_receptance_blocks`.
+    sigmas : array_like of float
+        Fractional frequencies, each ``0 <= sigma < 1``.
+    weights : array_like
+        Complex ``(len(sigmas), len(cols), q)``: the load amplitudes [N] of
+        the columns ``Omega = (m_j + sigma) Omega0`` for each of ``q`` sets.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Complex ``(len(offsets), len(rows), q)`` [m] per ``sigma``.
+
+    Raises
+    ------
+    InputError
+        As `quasi_receptance_blocks`, and for weights of the wrong shape.
+    """
+    sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
+    cols = np.atleast_1d(np.asarray(cols, dtype=int))
+    w = np.asarray(weights, dtype=complex)
+    if w.ndim != 3 or w.shape[:2] != (sigmas.size, cols.size):
+        raise InputError(f"weights must have shape (len(sigmas), len(cols), q) = ({sigmas.size}, {cols.size}, q), "
+                         f"got {w.shape}")
+    if method not in ("auto", "residues", "quadrature"):
+        raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
+    if method == "auto":
+        method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
+    if method == "quadrature":
+        blocks = quasi_receptance_blocks(track, speed, sigmas, rows, cols, offsets, rtol=rtol,
+                                         extra_segments=extra_segments, method=method)
+        return [E @ w[i] for i, E in enumerate(blocks)]
+    specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, offsets), weights=w[i])
+             for i, sg in enumerate(sigmas)]
+    return [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False)]
