@@ -153,6 +153,11 @@ class TimeDomainResult:
     energy : numpy.ndarray or None, shape (n,)
         Total mechanical energy [J] (track, wheels, contact springs, and the
         potential ``W w_W`` of the wheel loads), if recorded.
+    field : dict or None
+        With ``settings.record_field_from``: ``time`` (n,) [s], ``shift``
+        (n,) bays rolled, ``rail_w`` (n, nodes) and ``sleeper_w``,
+        ``sleeper_v`` (n, sleepers) [m, m/s, down]; node ``i`` is at
+        ``rail_x0[i] + shift L`` and sleeper ``i`` at ``sleeper_x0[i] + shift L``.
     """
 
     time: np.ndarray
@@ -175,6 +180,7 @@ class TimeDomainResult:
     layer_entrance_displacement: np.ndarray | None = None
     energy: np.ndarray | None = None
     mesh_frequency: float | None = None
+    field: dict | None = None
 
     # -- selection --------------------------------------------------------
     @property

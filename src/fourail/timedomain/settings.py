@@ -72,6 +72,10 @@ class TimeDomainSettings:
         Graded damping layer at both ends of the model.
     undamped : bool
         Drop all damping of track and layer (for checks of the integrator).
+    record_field_from : float or None
+        Record the rail displacement at every node and the sleeper
+        displacements and velocities at each step with ``t >=`` this time
+        [s] (`TimeDomainResult.field`); None (default) records nothing.
     record_energy : bool
         Record the total mechanical energy at every step (track, wheels,
         contact springs and the wheel loads' potential; costs two sparse
@@ -137,6 +141,7 @@ class TimeDomainSettings:
     absorbing_layer: AbsorbingLayer = field(default_factory=lambda: AbsorbingLayer(bays=25, mass_damping=300.0, stiffness_damping=3e-5))
     undamped: bool = False
     record_energy: bool = False
+    record_field_from: float | None = None
     check_every: int = 100
     energy_limit: float = 1e3
     reflection_tolerance: float = 0.01
@@ -174,6 +179,8 @@ class TimeDomainSettings:
         _positive_int("settings.margin_bays", self.margin_bays, 0)
         if not isinstance(self.absorbing_layer, AbsorbingLayer):
             raise InputError("settings.absorbing_layer must be an AbsorbingLayer")
+        if self.record_field_from is not None:
+            _number("settings.record_field_from", self.record_field_from, -math.inf)
         _positive_int("settings.check_every", self.check_every)
         _number("settings.energy_limit", self.energy_limit, 1.0)
         _number("settings.reflection_tolerance", self.reflection_tolerance, 0.0)

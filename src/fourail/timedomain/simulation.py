@@ -158,6 +158,14 @@ def _check_inputs(track: Track, wheels: Any, speed: float, roughness: Any, conta
     return settings, wheels, c
 
 
+def _field_arrays(model: TrackModel, rec: dict) -> dict:
+    """The recorded field as arrays, with the node and sleeper positions at zero shift [m]."""
+    out = {k: np.array(v) for k, v in rec.items()}
+    out["rail_x0"] = model.x_nodes.copy()
+    out["sleeper_x0"] = model.x_nodes[model.sleeper_node].copy()
+    return out
+
+
 def simulate(
     track: Track,
     wheels: Wheel | Sequence[Wheel],
@@ -274,6 +282,7 @@ def simulate(
         layer_entrance_displacement=hist.probe,
         energy=hist.energy,
         mesh_frequency=(c * model.elements_per_bay / L) if c > 0 else None,
+        field=None if hist.field is None else _field_arrays(model, hist.field),
     )
     warnings.extend(result_warnings(result))
     return result

@@ -94,6 +94,9 @@ class History:
         Rail displacement [m, down] at the entrances of the two absorbing layers.
     energy : numpy.ndarray or None, shape (n,)
         Total mechanical energy [J], if recorded.
+    field : dict or None
+        With ``settings.record_field_from``: lists ``time``, ``shift`` (bays
+        rolled), ``rail_w`` (every rail node), ``sleeper_w``, ``sleeper_v``.
     runtime_s : float
         Wall-clock time of the stepping [s].
     """
@@ -104,6 +107,7 @@ class History:
     probe: np.ndarray
     energy: np.ndarray | None
     runtime_s: float = 0.0
+    field: dict | None = None
 
 
 def static_start(
@@ -318,6 +322,15 @@ def _check_step(stepper: _Stepper, t: np.ndarray, n1: int, energy_limit: float, 
             )
 
 
+def _record_field(rec: dict, model: TrackModel, stepper: "_Stepper", time: float, bays: int) -> None:
+    """Append the rail node displacements and the sleeper states at one instant."""
+    rec["time"].append(time)
+    rec["shift"].append(bays)
+    rec["rail_w"].append(stepper.u[model.w_dof].copy())
+    rec["sleeper_w"].append(stepper.u[model.sleeper_dof].copy())
+    rec["sleeper_v"].append(stepper.v[model.sleeper_dof].copy())
+
+
 def run_steps(
     model: TrackModel,
     wheels: WheelSet,
@@ -381,6 +394,9 @@ def run_steps(
         hist.energy[0] = stepper.energy(0)
     energy_limit = settings.energy_limit * max(e_scale, 1e-300)
     bubble, shift = path.bubble, path.shift
+    rec_from = settings.record_field_from
+    if rec_from is not None:
+        hist.field = {"time": [], "shift": [], "rail_w": [], "sleeper_w": [], "sleeper_v": []}
     report_every = max(1, n_steps // 50)
     clock = _time.perf_counter()
     for k in range(n_steps):
@@ -403,6 +419,8 @@ def run_steps(
                 wfree[l] + sum(flex[l][j] * pf[j] for j in range(n_w)) + bubble[l, n1] * pf[l]
             )
         hist.probe[:, n1] = stepper.u[probe_dofs]
+        if rec_from is not None and t[n1] >= rec_from:
+            _record_field(hist.field, model, stepper, float(t[n1]), int(shift[n1]))
         if hist.energy is not None:
             hist.energy[n1] = stepper.energy(n1)
         _check_step(stepper, t, n1, energy_limit, e_scale)
