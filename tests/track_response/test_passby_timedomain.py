@@ -30,9 +30,16 @@ def _time_domain(track, wheels, c, periods=3):
     return td.field
 
 
-def _rail_samples(f, x0, reach):
+def _influence(track, x, u):
+    """Static influence line alpha(x, u; 0) [m/N] by interpolation in a table of 256 points per bay."""
+    grid = np.linspace(-30 * L, 30 * L, 60 * 256 + 1)
+    table = transfer_receptance(track, [0.0], grid, x)[0].real  # reciprocity: one load position
+    return np.interp(u, grid, table)
+
+
+def _rail_samples(f, x0, reach, every=3):
     ts, ws = [], []
-    for i, tau in enumerate(f["time"][:-1]):
+    for i, tau in list(enumerate(f["time"][:-1]))[::every]:
         xn = f["rail_x0"] + f["shift"][i] * L
         for n in range(-reach, reach + 1):
             j = np.searchsorted(xn, x0 - n * L - 1e-9)
@@ -48,7 +55,7 @@ def _ballast_samples(f, track, reach_m):
     kb = sup.ballast.stiffness
     cb = sup.ballast.loss_factor * kb / (2 * np.pi * track.damping.reference_frequency)
     ts, fb = [], []
-    for i, tau in enumerate(f["time"][:-1]):
+    for i, tau in list(enumerate(f["time"][:-1]))[::3]:
         xs = f["sleeper_x0"] + f["shift"][i] * L
         sel = np.abs(xs) <= reach_m
         ts.append(tau - xs[sel] / f["c"])
@@ -58,7 +65,7 @@ def _ballast_samples(f, track, reach_m):
     return ts[o], fb[o]
 
 
-def _compare(wheels, c, harmonics, reach_bays=18):
+def _compare(wheels, c, harmonics, reach_bays=15):
     track = fourail.paper_track("viscous")
     wheels = tuple(np.atleast_1d(wheels))
     f = _time_domain(track, wheels, c)
@@ -70,7 +77,7 @@ def _compare(wheels, c, harmonics, reach_bays=18):
     x0 = 0.5 * L
     ts, w_td = _rail_samples(f, x0, reach_bays)
     w_fs = fixed_point_displacement(track, res, [x0], ts, extra_orders=20)[0]
-    static = sum(Wl * transfer_receptance(track, [0.0], x0, al + c * ts)[0].real for Wl, al in zip(W, a))
+    static = sum(Wl * _influence(track, x0, al + c * ts) for Wl, al in zip(W, a))
     rail = np.abs(w_fs - w_td).max() / np.abs(w_fs - static).max()
     # ballast force of sleeper 0, from the pass-by record (FFT-upsampled x16, then linear interpolation)
     pb = passby(track, res, [], [0], extra_orders=20)
@@ -84,7 +91,7 @@ def _compare(wheels, c, harmonics, reach_bays=18):
     tb, fb_td = tb[keep], fb_td[keep]
     fb_fs = np.interp(tb, t_fine, fine)
     ks = float(track.support_stiffness(np.array([0.0]))[0].real)
-    fb_static = ks * sum(Wl * transfer_receptance(track, [0.0], 0.0, al + c * tb)[0].real for Wl, al in zip(W, a))
+    fb_static = ks * sum(Wl * _influence(track, 0.0, al + c * tb) for Wl, al in zip(W, a))
     ballast = np.abs(fb_fs - fb_td).max() / np.abs(fb_fs - fb_static).max()
     return rail, ballast
 

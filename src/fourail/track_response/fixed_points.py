@@ -396,7 +396,7 @@ def _static_peaks(track: Track, result: Any, xj: np.ndarray, t: np.ndarray, marg
 
     L = track.sleeper_spacing
     u = np.linspace(0.0, margin_bays * L, int(64 * margin_bays) + 1)
-    g = transfer_receptance(track, [0.0], 0.0, u)[0].real  # alpha(0, u; 0), even in u
+    g = transfer_receptance(track, [0.0], u, 0.0)[0].real  # alpha(u, 0; 0) = alpha(0, u; 0) (reciprocity), even in u
     ks = float(np.real(track.support_stiffness(np.array([0.0]))[0]))
     W = np.array([w.static_load for w in result.wheels]) if result.axle_load else np.zeros(len(result.wheels))
     s = np.abs(result.positions[None, :, None] + result.speed * t[None, None, :] - xj[:, None, None])
