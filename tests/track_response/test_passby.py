@@ -104,3 +104,18 @@ def test_contracted_fields_equal_the_contracted_blocks(damping):
                         quasi_receptance_fields(tr, 40.0, sig, k, m, d, w), w):
         ref = E @ wi
         np.testing.assert_allclose(F, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+
+
+def test_cli_passby_out_writes_csv_and_plots(tmp_path, capsys):
+    from fourail.export import read_csv_columns
+
+    case = tmp_path / "c.toml"
+    case.write_text('[track]\ndamping = "viscous"\n[motion]\nspeed = 40.0\n[solver]\nharmonics = 2\n')
+    out = tmp_path / "pb"
+    assert main(["passby", str(case), "--positions", "0.3", "--sleepers", "0", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "peak ballast force" in text
+    cols = read_csv_columns(out / "passby.csv")
+    assert "time_s" in cols and "ballast_force_0_n" in cols
+    for name in ("rail_displacement.png", "ballast_force.png", "bands.png"):
+        assert (out / name).stat().st_size > 0
