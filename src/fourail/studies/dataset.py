@@ -1,0 +1,223 @@
+"""The study's `xarray.Dataset` and its netCDF (h5netcdf) and zarr files.
+
+Dimensions: one per swept key (``mode = "product"``; the dimension is named
+by the dotted key, e.g. ``motion.speed``) or one ``point`` dimension with a
+coordinate per key (``mode = "zip"``), then the outputs' own dimensions
+(``wheel``, ``block``, ``order``, ``frequency_band``, ``equivalent_order``).
+Every variable and coordinate carries ``units``; the Dataset's attributes
+carry the fourail version, the study (JSON, with the base case) and the
+conventions. ``status`` is 1 for a solved point and -1 for a failed one,
+whose ``error`` holds the message (its values are NaN).
+
+netCDF has no complex type: a complex variable ``x`` is stored as ``x_real``
+and ``x_imag`` (attribute ``complex_part``); zarr stores it natively.
+`open_study` reads either back to the same Dataset. Files are written to a
+temporary name next to the target and renamed when complete, so a file with
+the target's name is always complete.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from ..validation import InputError
+from .outputs import StudyShape, get_output, variables_of
+from .spec import KEY_UNITS, StudySpec, label
+
+__all__ = ["build_dataset", "write_study", "open_study", "study_format", "CONVENTIONS"]
+
+CONVENTIONS = ("SI units; time factor exp(+i omega t); wheel/rail force positive downwards (compressive), "
+               "roughness positive upwards; x = 0 on a sleeper; harmonic amplitudes single-sided 2|P|; "
+               "levels dB of the rms (force re 1 N, roughness re 1 um)")
+
+
+def _coord_values(values: Sequence[Any]) -> np.ndarray:
+    labels = [label(v) for v in values]
+    if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in labels):
+        return np.asarray(labels, dtype=float if any(isinstance(v, float) for v in labels) else np.int64)
+    return np.asarray([str(v) for v in labels], dtype=str)
+
+
+def _sweep_coords(spec: StudySpec) -> tuple[tuple[str, ...], dict[str, Any]]:
+    from xarray import Variable
+
+    coords = {}
+    if not spec.sweep:
+        return ("point",), {"point": Variable(("point",), np.array([0]), {"long_name": "the base case"})}
+    if spec.mode == "zip":
+        dims = ("point",)
+        coords["point"] = Variable(dims, np.arange(spec.shape[0]), {"long_name": "point of the zipped sweep"})
+        for key, vals in spec.sweep:
+            coords[key] = Variable(dims, _coord_values(vals), {"units": KEY_UNITS.get(key, ""), "case_key": key})
+        return dims, coords
+    dims = spec.keys
+    for key, vals in spec.sweep:
+        coords[key] = Variable((key,), _coord_values(vals), {"units": KEY_UNITS.get(key, ""), "case_key": key})
+    return dims, coords
+
+
+def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.ndarray], status: np.ndarray,
+                  errors: Sequence[str]) -> Any:
+    """Assemble the Dataset from flat per-point arrays.
+
+    Parameters
+    ----------
+    spec : StudySpec
+        The study.
+    shape : StudyShape
+        Output dimension sizes.
+    values : mapping
+        Variable name -> array ``(points, *own dims)`` in flat C order of ``spec.shape``.
+    status : numpy.ndarray
+        ``(points,)``: 1 solved, -1 failed.
+    errors : sequence of str
+        Message per point (``""`` if solved).
+
+    Returns
+    -------
+    xarray.Dataset
+    """
+    import xarray as xr
+
+    from .. import __version__
+
+    dims, coords = _sweep_coords(spec)
+    grid = spec.shape
+    for name in spec.outputs:
+        for dim, (vals, attrs) in get_output(name).coords(shape).items():
+            coords[dim] = xr.Variable((dim,), np.asarray(vals), dict(attrs))
+    data = {}
+    for name, var in variables_of(spec.outputs, shape).items():
+        arr = np.asarray(values[name]).reshape(grid + np.asarray(values[name]).shape[1:])
+        data[name] = xr.Variable(dims + var.dims, arr.astype(var.dtype),
+                                 {"units": var.units, "long_name": var.description})
+    data["status"] = xr.Variable(dims, np.asarray(status, dtype=np.int8).reshape(grid),
+                                 {"units": "1", "long_name": "1: solved, -1: failed (see error), 0: not computed"})
+    data["error"] = xr.Variable(dims, np.asarray(list(errors), dtype=str).reshape(grid),
+                                {"long_name": "error message of a failed point"})
+    attrs = {"title": spec.title, "fourail_version": __version__, "conventions": CONVENTIONS,
+             "study": json.dumps(spec.to_dict(), sort_keys=True), "base_case": json.dumps(spec.base, sort_keys=True),
+             "sweep_mode": spec.mode, "outputs": ",".join(spec.outputs), "source": "fourail study"}
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def study_format(path: str | os.PathLike) -> str:
+    """``"netcdf"`` for ``.nc``, ``"zarr"`` for ``.zarr``.
+
+    Parameters
+    ----------
+    path : path-like
+        Output file name.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        For any other suffix.
+    """
+    suffix = Path(path).suffix.lower()
+    if suffix in (".nc", ".nc4", ".netcdf"):
+        return "netcdf"
+    if suffix == ".zarr":
+        return "zarr"
+    raise InputError(f"--out must end in .nc (netCDF) or .zarr, got {str(path)!r}")
+
+
+def _split_complex(ds: Any) -> Any:
+    out = ds.copy()
+    for name in list(ds.data_vars):
+        if np.iscomplexobj(ds[name].values):
+            v = ds[name]
+            for part, arr in (("real", v.real), ("imag", v.imag)):
+                out[f"{name}_{part}"] = arr.assign_attrs({**v.attrs, "complex_part": part, "complex_of": name})
+            out = out.drop_vars(name)
+    return out
+
+
+def _join_complex(ds: Any) -> Any:
+    out = ds
+    for name in list(ds.data_vars):
+        if ds[name].attrs.get("complex_part") == "real":
+            base = ds[name].attrs["complex_of"]
+            attrs = {k: v for k, v in ds[name].attrs.items() if k not in ("complex_part", "complex_of")}
+            joined = (ds[name] + 1j * ds[f"{base}_imag"]).assign_attrs(attrs)
+            out = out.drop_vars([name, f"{base}_imag"]).assign({base: joined})
+    return out
+
+
+def _replace(tmp: Path, path: Path) -> None:
+    """Move a finished temporary file or folder onto `path` (the old one removed only after)."""
+    if path.is_dir() and not path.is_symlink():
+        old = path.with_name(path.name + ".old")
+        shutil.rmtree(old, ignore_errors=True)
+        os.replace(path, old)
+        os.replace(tmp, path)
+        shutil.rmtree(old, ignore_errors=True)
+    else:
+        os.replace(tmp, path)
+
+
+def write_study(ds: Any, path: str | os.PathLike) -> Path:
+    """Write a study Dataset to netCDF (``.nc``, h5netcdf) or zarr (``.zarr``), atomically.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        From `build_dataset` / `fourail.study`.
+    path : path-like
+        Target file (``.nc``) or folder (``.zarr``).
+
+    Returns
+    -------
+    Path
+    """
+    path = Path(path)
+    fmt = study_format(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.writing")
+    shutil.rmtree(tmp, ignore_errors=True) if tmp.is_dir() else tmp.unlink(missing_ok=True)
+    try:
+        if fmt == "netcdf":
+            _split_complex(ds).to_netcdf(tmp, engine="h5netcdf")
+        else:
+            ds.to_zarr(tmp, mode="w", consolidated=True, zarr_format=3)
+        _replace(tmp, path)
+    finally:
+        if tmp.is_dir():
+            shutil.rmtree(tmp, ignore_errors=True)
+        elif tmp.exists():
+            tmp.unlink()
+    return path
+
+
+def open_study(path: str | os.PathLike) -> Any:
+    """Read a study file written by `write_study` (complex variables rejoined), into memory.
+
+    Parameters
+    ----------
+    path : path-like
+        A ``.nc`` file or ``.zarr`` folder.
+
+    Returns
+    -------
+    xarray.Dataset
+    """
+    import xarray as xr
+
+    path = Path(path)
+    if not path.exists():
+        raise InputError(f"study file not found: {path}")
+    if study_format(path) == "netcdf":
+        with xr.open_dataset(path, engine="h5netcdf") as ds:
+            return _join_complex(ds.load())
+    with xr.open_zarr(path, consolidated=True) as ds:
+        return ds.load()

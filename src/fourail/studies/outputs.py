@@ -1,0 +1,357 @@
+"""Output variables of a study: a registry of named outputs, each a set of Dataset variables.
+
+An output (`Output`) declares its variables (dimensions of their own beyond
+the study's swept dimensions, dtype, units, description) for a `StudyShape`
+known before any work starts, and computes them at one point from the solved
+`fourail.results.InteractionResult`. Padding (fewer wheels, a shorter period
+or a smaller ``K`` at some points than the largest) is NaN.
+
+Register another output with `register_output`; an unknown name is refused
+with the list of known ones (`check_outputs`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, Mapping, Sequence
+
+import numpy as np
+
+from ..validation import InputError
+
+__all__ = ["Output", "Variable", "StudyShape", "Point", "register_output", "available_outputs",
+           "check_outputs", "get_output", "FREQUENCY_BANDS"]
+
+#: 1/3-octave frequency band numbers of ``force_bands`` (centre ``10^(n/10)`` Hz: 10 Hz .. 10 kHz).
+FREQUENCY_BANDS = tuple(range(10, 41))
+
+
+@dataclass(frozen=True)
+class StudyShape:
+    """Sizes of the output dimensions over every point of a study (the largest of each).
+
+    Parameters
+    ----------
+    wheels : int
+        Largest number of wheels ``M``.
+    blocks : int
+        Largest roughness period ``N`` [bays] (blocks ``n = 0..N-1``).
+    harmonics : int
+        Largest truncation ``K``.
+    """
+
+    wheels: int
+    blocks: int
+    harmonics: int
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One Dataset variable of an output.
+
+    Parameters
+    ----------
+    name : str
+        Variable name.
+    dims : tuple of str
+        Its own dimensions (after the study's swept dimensions).
+    units : str
+        Units (``"1"``: dimensionless; ``"dB re 1 N"`` etc. for levels).
+    description : str
+        What it holds, with its sign convention.
+    dtype : str
+        ``"float64"`` or ``"complex128"``.
+    """
+
+    name: str
+    dims: tuple
+    units: str
+    description: str
+    dtype: str = "float64"
+
+
+@dataclass(frozen=True)
+class Point:
+    """What an output sees of one solved point.
+
+    Parameters
+    ----------
+    case : Case
+        The point's case.
+    result : InteractionResult
+        Its solution.
+    solver : InteractionSolver
+        The solver (shared by the points of the same track, wheels and speed).
+    """
+
+    case: Any
+    result: Any
+    solver: Any
+
+
+@dataclass(frozen=True)
+class Output:
+    """A named study output.
+
+    Parameters
+    ----------
+    name : str
+        The name used in ``outputs = [...]``.
+    variables : callable
+        ``variables(shape: StudyShape) -> list of Variable``.
+    compute : callable
+        ``compute(point: Point, shape: StudyShape) -> {variable name: numpy array}``
+        with the shapes of the variables' own dimensions.
+    coords : callable
+        ``coords(shape) -> {dimension: (values, attrs)}`` of the output's own dimensions.
+    """
+
+    name: str
+    variables: Callable[[StudyShape], list]
+    compute: Callable[[Point, StudyShape], dict]
+    coords: Callable[[StudyShape], dict]
+
+
+_REGISTRY: dict[str, Output] = {}
+
+
+def register_output(output: Output) -> Output:
+    """Add an output to the registry (replacing one of the same name).
+
+    Parameters
+    ----------
+    output : Output
+        The output.
+
+    Returns
+    -------
+    Output
+        The same output (usable as a decorator's result).
+    """
+    _REGISTRY[output.name] = output
+    return output
+
+
+def available_outputs() -> list[str]:
+    """Names of the registered outputs.
+
+    Returns
+    -------
+    list of str
+    """
+    return sorted(_REGISTRY)
+
+
+def get_output(name: str) -> Output:
+    """The registered output `name`.
+
+    Parameters
+    ----------
+    name : str
+        Output name.
+
+    Returns
+    -------
+    Output
+
+    Raises
+    ------
+    InputError
+        Listing the known outputs.
+    """
+    if name not in _REGISTRY:
+        raise InputError(f"outputs: unknown output {name!r}; known: {', '.join(available_outputs())}")
+    return _REGISTRY[name]
+
+
+def check_outputs(names: Any) -> tuple[str, ...]:
+    """Check ``outputs = [...]``: a non-empty array of known names, none twice.
+
+    Parameters
+    ----------
+    names : any
+        The value of ``outputs``.
+
+    Returns
+    -------
+    tuple of str
+    """
+    if isinstance(names, str):
+        names = [names]
+    if not isinstance(names, (list, tuple)) or not names:
+        raise InputError(f"outputs must be a non-empty array of names; known: {', '.join(available_outputs())}")
+    for n in names:
+        get_output(str(n))
+    if len(set(names)) != len(names):
+        raise InputError("outputs: a name is given twice")
+    return tuple(str(n) for n in names)
+
+
+def _wheel_coord(shape: StudyShape) -> dict[str, tuple]:
+    return {"wheel": (np.arange(1, shape.wheels + 1), {"long_name": "wheel number (1-based, case order)"})}
+
+
+# -- force_components ----------------------------------------------------------
+def _force_variables(shape: StudyShape) -> list[Variable]:
+    return [
+        Variable("force", ("wheel", "block", "order"), "N",
+                 "complex wheel/rail force coefficient P[n, l, k] (compressive positive, time factor "
+                 "exp(+i (k + n/N) Omega0 t)); P[0, l, 0] = static load", "complex128"),
+        Variable("force_amplitude", ("wheel", "block", "order"), "N",
+                 "single-sided amplitude 2|P| of each force component (|P| at n = k = 0)"),
+        Variable("component_frequency", ("block", "order"), "Hz",
+                 "frequency (k + n/N) c/L of each component"),
+        Variable("period_bays", (), "1", "roughness period N [bays] of the point"),
+    ]
+
+
+def _force_compute(point: Point, shape: StudyShape) -> dict[str, np.ndarray]:
+    r = point.result
+    N, K, M = r.period_bays, r.harmonics, len(r.wheels)
+    Kmax = shape.harmonics
+    P = np.full((shape.wheels, shape.blocks, 2 * Kmax + 1), np.nan + 0j)
+    P[:M, :N, Kmax - K:Kmax + K + 1] = np.transpose(r.coefficients, (1, 0, 2))
+    amp = 2.0 * np.abs(P)
+    amp[:, 0, Kmax] *= 0.5
+    f0 = r.speed / r.sleeper_spacing
+    freq = np.full((shape.blocks, 2 * Kmax + 1), np.nan)
+    k = np.arange(-K, K + 1)
+    freq[:N, Kmax - K:Kmax + K + 1] = (k[None, :] + np.arange(N)[:, None] / N) * f0
+    return {"force": P, "force_amplitude": amp, "component_frequency": freq, "period_bays": np.float64(N)}
+
+
+def _force_coords(shape: StudyShape) -> dict[str, tuple]:
+    return {
+        **_wheel_coord(shape),
+        "block": (np.arange(shape.blocks), {"long_name": "block n of the N-bay period (fraction n/N)"}),
+        "order": (np.arange(-shape.harmonics, shape.harmonics + 1), {"long_name": "harmonic order k"}),
+    }
+
+
+register_output(Output("force_components", _force_variables, _force_compute, _force_coords))
+
+
+# -- force_bands ---------------------------------------------------------------
+def _band_variables(shape: StudyShape) -> list[Variable]:
+    return [Variable("force_band_level", ("wheel", "frequency_band"), "dB re 1 N",
+                     "dynamic force in 1/3-octave bands, 10 log10(mean square / 1 N^2); NaN: no "
+                     "component in the band or band not wholly below K c/L")]
+
+
+def _band_compute(point: Point, shape: StudyShape) -> dict[str, np.ndarray]:
+    from ..results.band_forces import force_bands
+
+    r = point.result
+    out = np.full((shape.wheels, len(FREQUENCY_BANDS)), np.nan)
+    index = {b: i for i, b in enumerate(FREQUENCY_BANDS)}
+    for l in range(len(r.wheels)):
+        fb = force_bands(r, l)
+        for centre, level in zip(fb.frequency_hz, fb.level_db):
+            i = index.get(int(round(10.0 * np.log10(centre))))
+            if i is not None:
+                out[l, i] = level
+    return {"force_band_level": out}
+
+
+def _band_coords(shape: StudyShape) -> dict[str, tuple]:
+    from ..bands import frequency_band_centre
+
+    centres = np.asarray(frequency_band_centre(np.array(FREQUENCY_BANDS)), dtype=float)
+    return {**_wheel_coord(shape),
+            "frequency_band": (centres, {"units": "Hz", "long_name": "exact 1/3-octave band centre 10^(n/10)"})}
+
+
+register_output(Output("force_bands", _band_variables, _band_compute, _band_coords))
+
+
+# -- equivalent_roughness ------------------------------------------------------
+def _eq_variables(shape: StudyShape) -> list[Variable]:
+    return [
+        Variable("equivalent_roughness", ("wheel", "equivalent_order"), "m",
+                 "complex roughness Z_0k equivalent to the moving axle load (Eq. 33), positive upwards, "
+                 "at wavelength L/k", "complex128"),
+        Variable("equivalent_roughness_level", ("wheel", "equivalent_order"), "dB re 1 um",
+                 "20 log10(sqrt(2)|Z_0k| / 1 um) of the equivalent roughness at wavelength L/k"),
+    ]
+
+
+def _eq_compute(point: Point, shape: StudyShape) -> dict[str, np.ndarray]:
+    r = point.result
+    M, K = len(r.wheels), r.harmonics
+    Z = np.full((shape.wheels, shape.harmonics), np.nan + 0j)
+    lev = np.full((shape.wheels, shape.harmonics), np.nan)
+    for l in range(M):
+        _, z = r.equivalent_roughness(l)
+        Z[l, :K] = z
+        lev[l, :K] = r.equivalent_roughness_levels(l)[1]
+    return {"equivalent_roughness": Z, "equivalent_roughness_level": lev}
+
+
+def _eq_coords(shape: StudyShape) -> dict[str, tuple]:
+    return {**_wheel_coord(shape),
+            "equivalent_order": (np.arange(1, shape.harmonics + 1),
+                                 {"long_name": "order k of the equivalent roughness (wavelength L/k)"})}
+
+
+register_output(Output("equivalent_roughness", _eq_variables, _eq_compute, _eq_coords))
+
+
+def study_shape(cases: Sequence[Any]) -> StudyShape:
+    """The largest wheels, period and ``K`` over the points' cases.
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        Every point's case.
+
+    Returns
+    -------
+    StudyShape
+    """
+    M = max(len(c.wheels) for c in cases)
+    N = max(c.roughness.period_bays(c.track.sleeper_spacing) for c in cases)
+    K = max(c.harmonics for c in cases)
+    return StudyShape(wheels=M, blocks=N, harmonics=K)
+
+
+def empty_values(names: Sequence[str], shape: StudyShape) -> dict[str, np.ndarray]:
+    """NaN arrays of every variable of the outputs `names` at one point (a failed point's values).
+
+    Parameters
+    ----------
+    names : sequence of str
+        Output names.
+    shape : StudyShape
+        The study's shape.
+
+    Returns
+    -------
+    dict
+    """
+    sizes = {"wheel": shape.wheels, "block": shape.blocks, "order": 2 * shape.harmonics + 1,
+             "frequency_band": len(FREQUENCY_BANDS), "equivalent_order": shape.harmonics}
+    out = {}
+    for name in names:
+        for coord_dim, (vals, _) in get_output(name).coords(shape).items():
+            sizes[coord_dim] = len(vals)
+        for v in get_output(name).variables(shape):
+            out[v.name] = np.full(tuple(sizes[d] for d in v.dims), np.nan, dtype=v.dtype)
+    return out
+
+
+def variables_of(names: Sequence[str], shape: StudyShape) -> Mapping[str, Variable]:
+    """Every variable of the outputs `names`.
+
+    Parameters
+    ----------
+    names : sequence of str
+        Output names.
+    shape : StudyShape
+        The study's shape.
+
+    Returns
+    -------
+    dict
+        Variable name -> `Variable`.
+    """
+    return {v.name: v for n in names for v in get_output(n).variables(shape)}

@@ -1,0 +1,219 @@
+"""Running a study: tasks on any `concurrent.futures.Executor`, a resumable checkpoint, the Dataset.
+
+`study` (exported as ``fourail.study``) checks the whole study first (every
+point's case, `fourail.studies.spec.StudySpec.cases`), groups the points into
+tasks (`fourail.studies.tasks.make_tasks`), runs them in this process
+(``executor=None``) or on the executor given (a local process pool,
+``dask.distributed.Client(...).get_executor()``, ``mpi4py.futures``, ...)
+and returns the `xarray.Dataset` of `fourail.studies.dataset.build_dataset`.
+
+With ``checkpoint=DIR`` every finished task is saved at once to ``DIR`` (one
+``.npz`` file per task, written to a temporary name and renamed), next to
+``study.json`` (the study it belongs to). Running again with the same
+checkpoint skips the points found there: an interrupted study (Ctrl-C, a
+killed worker, a lost node) resumes without recomputing finished points. A
+task whose worker died is not recorded; its points are reported as missing
+(`IncompleteStudy`), to be computed by the next run.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import uuid
+from concurrent.futures import FIRST_COMPLETED, Executor, wait
+from pathlib import Path
+from typing import Any, Callable, Mapping, Sequence
+
+import numpy as np
+
+from ..validation import InputError
+from .dataset import build_dataset
+from .outputs import StudyShape, empty_values, study_shape
+from .spec import StudySpec, study_from_mapping
+from .tasks import make_tasks, run_task
+
+__all__ = ["study", "run_study", "IncompleteStudy"]
+
+
+class IncompleteStudy(InputError):
+    """Some points were not computed (a worker died); the checkpoint keeps the others."""
+
+
+def _checkpoint_open(folder: Path, spec: StudySpec, shape: StudyShape) -> dict[int, tuple]:
+    """Read a checkpoint (made if missing): flat point -> (status, error, values)."""
+    meta = {"study": spec.to_dict(), "shape": [shape.wheels, shape.blocks, shape.harmonics]}
+    marker = json.dumps(meta, sort_keys=True, default=str)
+    folder.mkdir(parents=True, exist_ok=True)
+    info = folder / "study.json"
+    if info.exists():
+        if info.read_text(encoding="utf-8") != marker:
+            raise InputError(f"checkpoint {folder} belongs to another study; delete it or use another --out")
+    else:
+        tmp = folder / f".study.json.{uuid.uuid4().hex}"
+        tmp.write_text(marker, encoding="utf-8")
+        os.replace(tmp, info)
+    done: dict[int, tuple] = {}
+    for part in sorted(folder.glob("part-*.npz")):
+        try:
+            with np.load(part, allow_pickle=False) as z:
+                names = [k[2:] for k in z.files if k.startswith("v_")]
+                vals = {n: z[f"v_{n}"] for n in names}
+                for j, p in enumerate(z["points"]):
+                    done[int(p)] = (int(z["status"][j]), str(z["errors"][j]), {n: vals[n][j] for n in names})
+        except (OSError, ValueError, KeyError):
+            part.unlink(missing_ok=True)  # unreadable part: its points are computed again
+    return done
+
+
+def _checkpoint_save(folder: Path, out: Mapping[str, Any]) -> None:
+    name = f"part-{int(out['points'][0]):08d}-{uuid.uuid4().hex[:8]}"
+    tmp = folder / f".{name}.npz"
+    arrays = {"points": out["points"], "status": out["status"], "errors": out["errors"]}
+    arrays.update({f"v_{k}": v for k, v in out["values"].items()})
+    with open(tmp, "wb") as fh:
+        np.savez(fh, **arrays)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, folder / f"{name}.npz")
+
+
+def _run_tasks(tasks: list, executor: Executor | None, record: Callable[[Mapping[str, Any]], None]) -> list:
+    """Run every task; returns the tasks that failed as a whole (e.g. their worker died)."""
+    if executor is None:
+        for t in tasks:
+            record(run_task(t))
+        return []
+    pending = {executor.submit(run_task, t): t for t in tasks}
+    lost = []
+    try:
+        while pending:
+            finished, _ = wait(list(pending), return_when=FIRST_COMPLETED)
+            for fut in finished:
+                task = pending.pop(fut)
+                try:
+                    out = fut.result()
+                except Exception as exc:  # the worker, not the point, failed
+                    lost.append((task, f"{type(exc).__name__}: {exc}"))
+                    continue
+                record(out)
+    finally:
+        for fut in pending:
+            fut.cancel()
+    return lost
+
+
+def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: str | os.PathLike | None = None,
+              progress: bool | Callable[[float], None] = False, points_per_task: int | None = None,
+              blas_threads: int | None = 1) -> Any:
+    """Run a checked study (see the module notes).
+
+    Parameters
+    ----------
+    spec : StudySpec
+        The study (e.g. `fourail.studies.load_study`).
+    executor : concurrent.futures.Executor, optional
+        Runs the tasks (None: in this process, one after the other).
+    checkpoint : path-like, optional
+        Folder of finished tasks; points found there are not computed again.
+    progress : bool or callable
+        ``True``: a progress bar of points on stderr; a callable receives the fraction done.
+    points_per_task : int, optional
+        Largest number of points per task (default: every point of the same solver).
+    blas_threads : int or None
+        BLAS threads in each worker of an executor (threadpoolctl); None leaves them.
+
+    Returns
+    -------
+    xarray.Dataset
+
+    Raises
+    ------
+    IncompleteStudy
+        If a task's worker failed; the other points are in the checkpoint.
+    """
+    from ..progress import progress_callback
+
+    cases = spec.cases()  # every input error before any work
+    shape = study_shape(cases)
+    folder = None if checkpoint is None else Path(checkpoint)
+    done = {} if folder is None else _checkpoint_open(folder, spec, shape)
+    todo = [i for i in range(spec.size) if i not in done]
+    tasks = make_tasks(cases, todo, spec.outputs, shape, points_per_task=points_per_task,
+                       blas_threads=None if executor is None else blas_threads)
+    report, close = progress_callback(progress, "study", spec.size, "point")
+    report(len(done))
+
+    def record(out: Mapping[str, Any]) -> None:
+        if folder is not None:
+            _checkpoint_save(folder, out)
+        for j, p in enumerate(out["points"]):
+            done[int(p)] = (int(out["status"][j]), str(out["errors"][j]),
+                            {k: v[j] for k, v in out["values"].items()})
+        report(len(done))
+
+    try:
+        lost = _run_tasks(tasks, executor, record)
+    finally:
+        close()
+    if lost:
+        missing = sum(len(t.points) for t, _ in lost)
+        raise IncompleteStudy(f"{missing} of {spec.size} points were not computed ({lost[0][1]}); "
+                              "run again with the same checkpoint (--resume) to compute them")
+    blank = empty_values(spec.outputs, shape)
+    values = {k: np.stack([done[i][2][k] for i in range(spec.size)]) for k in blank}
+    status = np.array([done[i][0] for i in range(spec.size)], dtype=np.int8)
+    errors = [done[i][1] for i in range(spec.size)]
+    return build_dataset(spec, shape, values, status, errors)
+
+
+def study(base_case: Mapping[str, Any] | str | os.PathLike | None, sweep: Mapping[str, Any] | Sequence,
+          outputs: Sequence[str] = ("force_components",), executor: Executor | None = None, *,
+          mode: str = "product", checkpoint: str | os.PathLike | None = None,
+          progress: bool | Callable[[float], None] = False, points_per_task: int | None = None,
+          blas_threads: int | None = 1) -> Any:
+    """A parameter study: the base case with dotted case keys swept, as a labelled `xarray.Dataset`.
+
+    Parameters
+    ----------
+    base_case : mapping, path or None
+        The base case: the tables of a case file (`fourail.io.case`), a case
+        file's path, or None for the embedded default case.
+    sweep : mapping or sequence of (str, values)
+        Dotted case key -> values: an array, ``{"start", "stop", "num",
+        "scale"}`` or ``{"range": [first, last]}`` (as ``[sweep]`` of a study
+        file, `fourail.studies.spec`), e.g. ``{"motion.speed": [40, 80],
+        "track.pad.stiffness": {"start": 1e8, "stop": 1e9, "num": 4, "scale": "log"}}``.
+    outputs : sequence of str
+        Output names (`fourail.studies.available_outputs`).
+    executor : concurrent.futures.Executor, optional
+        Runs the tasks; None: this process.
+    mode : {"product", "zip"}
+        Every combination (one dimension per key) or paired arrays (one dimension ``point``).
+    checkpoint : path-like, optional
+        Resumable folder of finished tasks (see the module notes).
+    progress : bool or callable
+        Progress bar of points (``True``) or a callable receiving the fraction done.
+    points_per_task : int, optional
+        Largest number of points per task.
+    blas_threads : int or None
+        BLAS threads per executor worker.
+
+    Returns
+    -------
+    xarray.Dataset
+        One dimension per swept key (coordinates with ``units``), the
+        outputs' variables, ``status`` and ``error`` per point; the study and
+        fourail version in ``attrs``.
+    """
+    folder = "."
+    if base_case is None or isinstance(base_case, Mapping):
+        table: dict[str, Any] = {} if base_case is None else {"base": dict(base_case)}
+    else:
+        table = {"case": Path(base_case).name}
+        folder = str(Path(base_case).parent)
+    sw = dict(sweep.items() if isinstance(sweep, Mapping) else sweep)
+    table.update({"sweep": {**sw, "mode": mode}, "outputs": list(outputs)})
+    spec = study_from_mapping(table, folder)
+    return run_study(spec, executor, checkpoint=checkpoint, progress=progress,
+                     points_per_task=points_per_task, blas_threads=blas_threads)
