@@ -76,6 +76,8 @@ _LAZY = {
     # time domain
     "simulate": "fourail.timedomain",
     "TimeDomainSettings": "fourail.timedomain",
+    # parameter studies (needs the extra fourail[study])
+    "study": "fourail.studies",
 }
 
 __all__ = ["FourailWarning", "InputError", "SimulationError", "__version__", *_LAZY]

@@ -21,6 +21,7 @@ _COMMANDS = (
     "crosscheck",
     "bands",
     "reproduce",
+    "study",
 )
 
 

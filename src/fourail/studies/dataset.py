@@ -99,7 +99,7 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
                                  {"units": var.units, "long_name": var.description})
     data["status"] = xr.Variable(dims, np.asarray(status, dtype=np.int8).reshape(grid),
                                  {"units": "1", "long_name": "1: solved, -1: failed (see error), 0: not computed"})
-    data["error"] = xr.Variable(dims, np.asarray(list(errors), dtype=str).reshape(grid),
+    data["error"] = xr.Variable(dims, np.asarray(list(errors), dtype=object).reshape(grid),
                                 {"long_name": "error message of a failed point"})
     attrs = {"title": spec.title, "fourail_version": __version__, "conventions": CONVENTIONS,
              "study": json.dumps(spec.to_dict(), sort_keys=True), "base_case": json.dumps(spec.base, sort_keys=True),
@@ -144,12 +144,15 @@ def _split_complex(ds: Any) -> Any:
 
 
 def _join_complex(ds: Any) -> Any:
+    import xarray as xr
+
     out = ds
     for name in list(ds.data_vars):
         if ds[name].attrs.get("complex_part") == "real":
             base = ds[name].attrs["complex_of"]
             attrs = {k: v for k, v in ds[name].attrs.items() if k not in ("complex_part", "complex_of")}
-            joined = (ds[name] + 1j * ds[f"{base}_imag"]).assign_attrs(attrs)
+            data = ds[name].values + 1j * ds[f"{base}_imag"].values
+            joined = xr.Variable(ds[name].dims, data, attrs)
             out = out.drop_vars([name, f"{base}_imag"]).assign({base: joined})
     return out
 
@@ -189,7 +192,7 @@ def write_study(ds: Any, path: str | os.PathLike) -> Path:
         if fmt == "netcdf":
             _split_complex(ds).to_netcdf(tmp, engine="h5netcdf")
         else:
-            ds.to_zarr(tmp, mode="w", consolidated=True, zarr_format=3)
+            ds.to_zarr(tmp, mode="w", consolidated=False, zarr_format=3)
         _replace(tmp, path)
     finally:
         if tmp.is_dir():
@@ -219,5 +222,5 @@ def open_study(path: str | os.PathLike) -> Any:
     if study_format(path) == "netcdf":
         with xr.open_dataset(path, engine="h5netcdf") as ds:
             return _join_complex(ds.load())
-    with xr.open_zarr(path, consolidated=True) as ds:
+    with xr.open_zarr(path, consolidated=False) as ds:
         return ds.load()

@@ -105,7 +105,7 @@ def _run_tasks(tasks: list, executor: Executor | None, record: Callable[[Mapping
 
 def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: str | os.PathLike | None = None,
               progress: bool | Callable[[float], None] = False, points_per_task: int | None = None,
-              blas_threads: int | None = 1) -> Any:
+              blas_threads: int | None = 1, cases: Sequence[Any] | None = None) -> Any:
     """Run a checked study (see the module notes).
 
     Parameters
@@ -122,6 +122,8 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
         Largest number of points per task (default: every point of the same solver).
     blas_threads : int or None
         BLAS threads in each worker of an executor (threadpoolctl); None leaves them.
+    cases : sequence of Case, optional
+        ``spec.cases()`` if already built (checked).
 
     Returns
     -------
@@ -134,7 +136,7 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
     """
     from ..progress import progress_callback
 
-    cases = spec.cases()  # every input error before any work
+    cases = spec.cases() if cases is None else list(cases)  # every input error before any work
     shape = study_shape(cases)
     folder = None if checkpoint is None else Path(checkpoint)
     done = {} if folder is None else _checkpoint_open(folder, spec, shape)

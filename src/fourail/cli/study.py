@@ -1,0 +1,162 @@
+"""``fourail study``: a parameter study from a study file, on a local process pool or a Dask cluster."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, Iterator
+
+from .common import progress, warn
+
+EPILOG = """examples:
+  fourail study study.toml                          summary on stdout (local pool, one worker per CPU)
+  fourail study study.toml --out study.nc           netCDF (h5netcdf); study.zarr for zarr
+  fourail study study.toml --out study.zarr --resume      continue an interrupted run
+  fourail study study.toml --scheduler tcp://10.0.0.5:8786 --out study.zarr
+  fourail study study.toml --scheduler-file ~/scheduler.json --out study.nc
+
+study.toml:
+  case = "case.toml"                 # or a [base] table with the tables of a case file
+  outputs = ["force_components", "force_bands", "equivalent_roughness"]
+  [sweep]
+  "motion.speed" = [20, 40, 60, 80]
+  "track.pad.stiffness" = {start = 1e8, stop = 1e9, num = 10, scale = "log"}
+  "roughness.seed" = {range = [1, 100]}
+  "wheels" = ["single", "locomotive"]
+  # mode = "zip"                     # pair arrays of equal length instead of every combination
+
+Finished points are kept in OUT.partial/ until the file is complete; --resume computes only the rest.
+"""
+
+
+def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Register ``study`` on the ``fourail`` sub-command parser.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The sub-command parsers.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser of ``study``.
+    """
+    p = sub.add_parser(
+        "study",
+        help="parameter study: any case key swept, results as netCDF/zarr (local pool or Dask)",
+        description=("Run a base case over swept case keys (full factorial or zipped) and write one labelled "
+                     "dataset (xarray; netCDF or zarr) with a dimension per swept key."),
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("study", help="TOML study file")
+    p.add_argument("--jobs", type=int, default=0,
+                   help="local worker processes (default 0: one per CPU; 1: in this process)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler address, e.g. tcp://host:8786")
+    where.add_argument("--scheduler-file", metavar="F", help="Dask scheduler file (dask-jobqueue, dask-mpi, ...)")
+    p.add_argument("--connect-timeout", type=float, default=10.0,
+                   help="seconds to wait for the Dask scheduler (default 10)")
+    p.add_argument("--out", metavar="FILE", help="write study.nc (netCDF) or study.zarr")
+    p.add_argument("--resume", action="store_true", help="continue the interrupted run of --out")
+    p.add_argument("--points-per-task", type=int, help="largest number of points per task (default: a whole group)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    p.set_defaults(func=main)
+    return p
+
+
+@contextmanager
+def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
+    """The executor of the options: Dask, a spawned local pool, or None (this process)."""
+    from ..validation import InputError
+
+    if args.scheduler or args.scheduler_file:
+        if not (0 < args.connect_timeout <= 600):
+            raise InputError(f"--connect-timeout must be in (0, 600] s, got {args.connect_timeout:g}")
+        try:
+            from distributed import Client
+        except ImportError:
+            raise InputError("--scheduler needs dask.distributed: pip install 'fourail[study]'") from None
+        target = args.scheduler or args.scheduler_file
+        if args.scheduler_file and not Path(args.scheduler_file).is_file():
+            raise InputError(f"--scheduler-file {args.scheduler_file}: file not found")
+        try:
+            # the user's distributed configuration (TLS security included) applies unchanged
+            if args.scheduler:
+                client = Client(args.scheduler, timeout=args.connect_timeout)
+            else:
+                client = Client(scheduler_file=args.scheduler_file, timeout=args.connect_timeout)
+        except (OSError, TimeoutError, ValueError) as exc:
+            message = " ".join(str(exc).split()) or type(exc).__name__
+            raise InputError(f"cannot reach the Dask scheduler {target} within {args.connect_timeout:g} s "
+                             f"({message[:200]})") from None
+        try:
+            yield client.get_executor()
+        finally:
+            client.close()
+        return
+    jobs = args.jobs if args.jobs > 0 else (os.cpu_count() or 1)
+    jobs = min(jobs, points)
+    if jobs <= 1:
+        yield None
+        return
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
+        yield pool
+
+
+def main(args: argparse.Namespace) -> int:
+    """Run ``fourail study``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
+    from ..studies.dataset import study_format, write_study
+    from ..studies.run import run_study
+    from ..studies.spec import load_study
+    from ..validation import InputError
+
+    spec = load_study(args.study)
+    out = Path(args.out) if args.out else None
+    checkpoint = None
+    if out is not None:
+        study_format(out)
+        checkpoint = out.with_name(out.name + ".partial")
+        if checkpoint.exists() and not args.resume:
+            raise InputError(f"an interrupted run of {out} exists ({checkpoint}): use --resume, or delete it")
+    elif args.resume:
+        raise InputError("--resume needs --out (the interrupted run's file)")
+    if args.points_per_task is not None and args.points_per_task < 1:
+        raise InputError(f"--points-per-task must be >= 1, got {args.points_per_task}")
+    try:
+        cases = spec.cases()  # every bad key or value before any connection or work
+    except InputError as exc:
+        raise InputError(f"{args.study}: {exc}") from None
+    with _executor(args, spec.size) as executor:
+        progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}")
+        ds = run_study(spec, executor, checkpoint=checkpoint, progress=not args.no_progress,
+                       points_per_task=args.points_per_task, cases=cases)
+    failed = int((ds["status"].values < 0).sum())
+    if failed:
+        first = next(e for e in ds["error"].values.ravel() if e)
+        warn(f"{failed} of {spec.size} points failed (see the error variable); first: {first}")
+    if out is not None:
+        write_study(ds, out)
+        shutil.rmtree(checkpoint, ignore_errors=True)
+        progress(f"wrote {out}")
+    else:
+        print(ds)
+    return 0
