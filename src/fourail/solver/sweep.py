@@ -254,6 +254,7 @@ def sweep_speeds(
     *,
     jobs: int = 1,
     progress: bool | Callable[[int, int], None] = False,
+    executor: Any = None,
     **options: Any,
 ) -> list[HarmonicSweep]:
     """`harmonic_sweep` at several speeds, optionally in parallel processes.
@@ -271,6 +272,10 @@ def sweep_speeds(
     progress : bool or callable
         ``True`` shows the progress display of `fourail.progress` on stderr;
         a callable receives ``(done, total)`` (numbers of speeds) after each speed.
+    executor : concurrent.futures.Executor, optional
+        Runs one task per speed instead of `jobs` (a process pool, a Dask
+        ``Client.get_executor()``, ``mpi4py.futures``, ...); each task limits
+        its BLAS threads to one with threadpoolctl when that is installed.
 
     Returns
     -------
@@ -299,7 +304,9 @@ def sweep_speeds(
         report, close = progress_callback(progress, "sweep", total, "speed")
     results: list[HarmonicSweep | None] = [None] * total
     try:
-        if jobs == 1:
+        if executor is not None:
+            results = _on_executor(executor, tasks, report)
+        elif jobs == 1:
             for i, t in enumerate(tasks):
                 results[i] = _sweep_task(t)
                 report(i + 1)
@@ -308,6 +315,26 @@ def sweep_speeds(
     finally:
         close()
     return results
+
+
+def _limited_sweep_task(args: tuple) -> HarmonicSweep:
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # optional: only the study extra installs it
+        return _sweep_task(args)
+    with threadpool_limits(limits=1):
+        return _sweep_task(args)
+
+
+def _on_executor(executor: Any, tasks: list, report: Callable[[int], None]) -> list:
+    from concurrent.futures import as_completed
+
+    futures = {executor.submit(_limited_sweep_task, t): i for i, t in enumerate(tasks)}
+    out = [None] * len(tasks)
+    for done, fut in enumerate(as_completed(futures), start=1):
+        out[futures[fut]] = fut.result()
+        report(done)
+    return out
 
 
 def _parallel(tasks: list, jobs: int, report: Callable[[int], None]) -> list:
