@@ -1,0 +1,89 @@
+"""``fourail study``: bad input is one line and exit 2 before any work; a dead scheduler fails fast."""
+
+from __future__ import annotations
+
+import socket
+import time
+
+import pytest
+
+from fourail.cli import main
+
+pytest.importorskip("xarray")
+
+GOOD = '''outputs = ["equivalent_roughness"]
+[base.solver]
+harmonics = 10
+[sweep]
+"motion.speed" = [30.0, 50.0]
+'''
+
+
+def _run(tmp_path, text, *options, capsys):
+    (tmp_path / "study.toml").write_text(text, encoding="utf-8")
+    code = main(["study", str(tmp_path / "study.toml"), "--no-progress", *options])
+    return code, capsys.readouterr()
+
+
+@pytest.mark.parametrize("sweep, message", [
+    ('"motion.sped" = [40.0]', "unknown key in [motion]: sped"),
+    ('"motion.speed" = []', "sweep 'motion.speed': the list of values is empty"),
+    ('"track.pad.stiffness" = {start = 1e8, stop = 1e9, num = 0}', "num must be an integer >= 1, got 0"),
+    ('"roughness.seed" = {range = [3, 1]}', "empty"),
+])
+def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, sweep, message):
+    code, cap = _run(tmp_path, f"[sweep]\n{sweep}\n", "--out", str(tmp_path / "s.nc"), capsys=capsys)
+    assert code == 2
+    lines = cap.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("fourail: error: ") and message in lines[0]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study.toml"]  # nothing written
+
+
+def test_bad_output_name_and_suffix(tmp_path, capsys):
+    code, cap = _run(tmp_path, 'outputs = ["noise"]\n', capsys=capsys)
+    assert code == 2 and "known: equivalent_roughness, force_bands, force_components" in cap.err
+    code, cap = _run(tmp_path, GOOD, "--out", str(tmp_path / "s.csv"), capsys=capsys)
+    assert code == 2 and ".nc (netCDF) or .zarr" in cap.err
+
+
+def test_scheduler_that_does_not_answer(tmp_path, capsys):
+    with socket.socket() as s:  # a free local port nobody listens on
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    start = time.monotonic()
+    code, cap = _run(tmp_path, GOOD, "--scheduler", f"tcp://127.0.0.1:{port}", "--connect-timeout", "2",
+                     "--out", str(tmp_path / "s.zarr"), capsys=capsys)
+    assert code == 2 and time.monotonic() - start < 30
+    lines = cap.err.strip().splitlines()
+    assert len(lines) == 1 and f"cannot reach the Dask scheduler tcp://127.0.0.1:{port}" in lines[0]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study.toml"]
+
+
+def test_missing_scheduler_file(tmp_path, capsys):
+    code, cap = _run(tmp_path, GOOD, "--scheduler-file", str(tmp_path / "none.json"), capsys=capsys)
+    assert code == 2 and "file not found" in cap.err
+
+
+def test_summary_and_file(tmp_path, capsys):
+    code, cap = _run(tmp_path, GOOD, "--jobs", "1", capsys=capsys)
+    assert code == 0 and "motion.speed" in cap.out and "equivalent_roughness_level" in cap.out
+    code, cap = _run(tmp_path, GOOD, "--jobs", "1", "--out", str(tmp_path / "s.nc"), capsys=capsys)
+    assert code == 0 and (tmp_path / "s.nc").is_file() and not (tmp_path / "s.nc.partial").exists()
+    from fourail.studies import open_study
+
+    ds = open_study(tmp_path / "s.nc")
+    # the file holds what the library gives for the same case
+    import numpy as np
+
+    import fourail
+
+    r = fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 50.0, 10).solve()
+    lev = ds["equivalent_roughness_level"].sel({"wheel": 1, "motion.speed": 50.0}).values
+    np.testing.assert_allclose(lev, r.equivalent_roughness_levels(0)[1], rtol=0, atol=1e-9)
+    code, cap = _run(tmp_path, GOOD, "--out", str(tmp_path / "s.nc"), "--jobs", "1", capsys=capsys)
+    assert code == 0  # a complete file is replaced
+
+
+def test_resume_needs_out(tmp_path, capsys):
+    code, cap = _run(tmp_path, GOOD, "--resume", capsys=capsys)
+    assert code == 2 and "--resume needs --out" in cap.err
