@@ -65,7 +65,8 @@ def test_interrupted_study_resumes_without_recomputing(serial_study, tmp_path):
 def test_lost_worker_leaves_the_missing_points_to_the_next_run(serial_study, tmp_path):
     spec, ck = _spec(), tmp_path / "ck"
     with pytest.raises(IncompleteStudy, match="6 of 12 points were not computed"):
-        run_study(spec, CountingExecutor(fail_after=6), checkpoint=ck, blas_threads=None)
+        run_study(spec, CountingExecutor(fail_after=6), checkpoint=ck, blas_threads=None,
+                  points_per_task=3)  # one task per group
     ex = CountingExecutor()
     resumed = run_study(spec, ex, checkpoint=ck, blas_threads=None)  # as in the serial run
     assert len(ex.points) == 6

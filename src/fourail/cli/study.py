@@ -95,20 +95,20 @@ def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
             raise InputError(f"cannot reach the Dask scheduler {target} within {args.connect_timeout:g} s "
                              f"({message[:200]})") from None
         try:
-            yield client.get_executor()
+            yield client.get_executor(), len(client.scheduler_info().get("workers", {})) or None
         finally:
             client.close()
         return
     jobs = args.jobs if args.jobs > 0 else (os.cpu_count() or 1)
     jobs = min(jobs, points)
     if jobs <= 1:
-        yield None
+        yield None, None
         return
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
     with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
-        yield pool
+        yield pool, jobs
 
 
 def main(args: argparse.Namespace) -> int:
@@ -145,10 +145,10 @@ def main(args: argparse.Namespace) -> int:
         cases = spec.cases()  # every bad key or value before any connection or work
     except InputError as exc:
         raise InputError(f"{args.study}: {exc}") from None
-    with _executor(args, spec.size) as executor:
+    with _executor(args, spec.size) as (executor, workers):
         progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}")
         ds = run_study(spec, executor, checkpoint=checkpoint, progress=not args.no_progress,
-                       points_per_task=args.points_per_task, cases=cases)
+                       points_per_task=args.points_per_task, cases=cases, workers=workers)
     failed = int((ds["status"].values < 0).sum())
     if failed:
         first = next(e for e in ds["error"].values.ravel() if e)

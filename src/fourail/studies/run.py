@@ -31,7 +31,7 @@ from ..validation import InputError
 from .dataset import build_dataset
 from .outputs import StudyShape, empty_values, study_shape
 from .spec import StudySpec, study_from_mapping
-from .tasks import make_tasks, run_task
+from .tasks import groups_per_task, make_tasks, run_task
 
 __all__ = ["study", "run_study", "IncompleteStudy"]
 
@@ -105,7 +105,8 @@ def _run_tasks(tasks: list, executor: Executor | None, record: Callable[[Mapping
 
 def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: str | os.PathLike | None = None,
               progress: bool | Callable[[float], None] = False, points_per_task: int | None = None,
-              blas_threads: int | None = 1, cases: Sequence[Any] | None = None) -> Any:
+              blas_threads: int | None = 1, cases: Sequence[Any] | None = None,
+              workers: int | None = None, task_seconds: float = 0.1) -> Any:
     """Run a checked study (see the module notes).
 
     Parameters
@@ -124,6 +125,13 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
         BLAS threads in each worker of an executor (threadpoolctl); None leaves them.
     cases : sequence of Case, optional
         ``spec.cases()`` if already built (checked).
+    workers : int, optional
+        Workers of the executor (for packing quick groups into tasks; see below).
+    task_seconds : float
+        Smallest wanted task time [s]. With an executor and no
+        `points_per_task`, the first group runs here, timed, and the other
+        groups are packed so that a task takes about this long (at least
+        ``2 * workers`` tasks kept).
 
     Returns
     -------
@@ -141,8 +149,8 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
     folder = None if checkpoint is None else Path(checkpoint)
     done = {} if folder is None else _checkpoint_open(folder, spec, shape)
     todo = [i for i in range(spec.size) if i not in done]
-    tasks = make_tasks(cases, todo, spec.outputs, shape, points_per_task=points_per_task,
-                       blas_threads=None if executor is None else blas_threads)
+    threads = None if executor is None else blas_threads
+    tasks = make_tasks(cases, todo, spec.outputs, shape, points_per_task=points_per_task, blas_threads=threads)
     report, close = progress_callback(progress, "study", spec.size, "point")
     report(len(done))
 
@@ -155,6 +163,12 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
         report(len(done))
 
     try:
+        if executor is not None and points_per_task is None and len(tasks) > 2:
+            first = run_task(tasks[0])  # timed here: how many quick groups make a task worth sending
+            record(first)
+            g = groups_per_task(tasks[0], first["seconds"], len(tasks) - 1, target=task_seconds, workers=workers)
+            rest = [i for t in tasks[1:] for i in t.points]
+            tasks = make_tasks(cases, rest, spec.outputs, shape, blas_threads=threads, groups_per_task=g)
         lost = _run_tasks(tasks, executor, record)
     finally:
         close()

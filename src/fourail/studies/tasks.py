@@ -73,8 +73,9 @@ def solver_key(case: Any) -> bytes:
 
 
 def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str], shape: StudyShape, *,
-               points_per_task: int | None = None, blas_threads: int | None = 1) -> list[Task]:
-    """Group the points `todo` by solver and split the groups into tasks.
+               points_per_task: int | None = None, blas_threads: int | None = 1,
+               groups_per_task: int = 1) -> list[Task]:
+    """Group the points `todo` by solver and split (or pack) the groups into tasks.
 
     Parameters
     ----------
@@ -90,6 +91,9 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
         Largest number of points per task (default: a whole group).
     blas_threads : int or None
         BLAS threads per worker.
+    groups_per_task : int
+        Whole groups packed into one task (when groups are too quick to be
+        worth a task each; ignored with `points_per_task`).
 
     Returns
     -------
@@ -98,15 +102,46 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
     groups: dict[bytes, list[int]] = {}
     for i in todo:
         groups.setdefault(solver_key(cases[i]), []).append(int(i))
-    size = None if points_per_task is None else max(1, int(points_per_task))
-    tasks = []
-    for members in groups.values():
-        step = size or len(members)
-        for j in range(0, len(members), step):
-            part = tuple(members[j:j + step])
-            tasks.append(Task(len(tasks), part, tuple(cases[i] for i in part), tuple(outputs), shape,
-                              blas_threads))
-    return tasks
+    parts: list[list[int]] = []
+    if points_per_task is not None:
+        size = max(1, int(points_per_task))
+        parts = [m[j:j + size] for m in groups.values() for j in range(0, len(m), size)]
+    else:
+        members = list(groups.values())
+        g = max(1, int(groups_per_task))
+        parts = [sum(members[j:j + g], []) for j in range(0, len(members), g)]
+    return [Task(n, tuple(p), tuple(cases[i] for i in p), tuple(outputs), shape, blas_threads)
+            for n, p in enumerate(parts)]
+
+
+def groups_per_task(first: Task, seconds: float, groups_left: int, *, target: float = 0.1,
+                    workers: int | None = None) -> int:
+    """Groups to pack per task so that each takes about ``target`` seconds, from a timed first task.
+
+    Parameters
+    ----------
+    first : Task
+        A task of one group, already run.
+    seconds : float
+        Its wall time [s].
+    groups_left : int
+        Groups still to run.
+    target : float
+        Smallest wanted task time [s] (Dask's per-task overhead is ~1 ms; a
+        process pool's less; 0.1 s keeps it below 1 %).
+    workers : int, optional
+        Workers of the executor: at least ``2 * workers`` tasks are kept
+        (when there are that many groups) so that none idles.
+
+    Returns
+    -------
+    int
+    """
+    per_group = max(seconds, 1e-6)
+    g = max(1, int(np.ceil(target / per_group)))
+    if workers:
+        g = min(g, max(1, groups_left // (2 * int(workers))))
+    return g
 
 
 def _solve_points(task: Task) -> dict[str, Any]:
@@ -114,10 +149,12 @@ def _solve_points(task: Task) -> dict[str, Any]:
 
     values = {name: [] for name in empty_values(task.outputs, task.shape)}
     status, errors = [], []
-    solver = None
+    solver, key = None, None
     for case in task.cases:
         try:
-            if solver is None:
+            if solver is None or solver_key(case) != key:  # packed tasks hold several groups, in turn
+                solver = None
+                key = solver_key(case)
                 solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
                                            rtol=case.rtol, extra_segments=case.extra_segments)
             result = solver.solve(case.roughness)
