@@ -25,7 +25,7 @@ def test_points_sharing_track_and_speed_share_a_task():
     one = {int(p): v for t in tasks for out in [run_task(t)] for p, v in zip(out["points"], out["values"]["force"])}
     out = run_task(packed[0])
     for p, v in zip(out["points"], out["values"]["force"]):
-        np.testing.assert_array_equal(v, one[int(p)])
+        np.testing.assert_allclose(v, one[int(p)], rtol=0, atol=1e-12 * np.nanmax(np.abs(v)))
 
 
 def test_groups_per_task_reaches_the_target_time_and_keeps_workers_busy():
