@@ -31,8 +31,8 @@ import numpy as np  # noqa: E402
 import fourail  # noqa: E402
 from fourail.io.case import case_from_mapping  # noqa: E402
 
-BASE = {"solver": {"harmonics": 30},
-        "roughness": {"type": "spectrum", "preset": "iso3095", "period_bays": 2, "shortest_wavelength": 0.03}}
+BASE = {"solver": {"harmonics": 50},
+        "roughness": {"type": "spectrum", "preset": "iso3095", "period_bays": 4, "shortest_wavelength": 0.02}}
 
 
 def sweep(n_speeds: int, n_pads: int, n_seeds: int) -> dict:
@@ -73,6 +73,8 @@ def main() -> None:
     args = parser.parse_args()
     print(f"load average before: {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}, cpus: {os.cpu_count()}")
     shape = (2, 2, 4)
+    direct(1, 1, 1)
+    fourail.study(BASE, {"roughness.seed": [1]})  # imports xarray once (~1 s), not a per-point cost
     t_direct = timed(lambda: direct(*shape), args.repeat)
     t_study = timed(lambda: fourail.study(BASE, sweep(*shape), ["force_components"]), args.repeat)
     n = int(np.prod(shape))
@@ -83,9 +85,9 @@ def main() -> None:
     times = {}
     for workers in (1, 2):
         with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-            fourail.study(BASE, {"roughness.seed": [1]}, executor=pool)  # start the workers
+            list(pool.map(abs, range(2 * workers)))  # start the workers
             times[workers] = timed(lambda: fourail.study(BASE, big, ["force_components", "force_bands"],
-                                                         executor=pool), args.repeat)
+                                                         executor=pool, workers=workers), args.repeat)
     print(f"scaling: 64 points, 1 worker {times[1]:.2f} s, 2 workers {times[2]:.2f} s, "
           f"speed-up {times[1] / times[2]:.2f}x (target >= 1.6x)")
     print(f"load average after: {os.getloadavg()[0]:.2f}")

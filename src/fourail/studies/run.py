@@ -187,7 +187,7 @@ def study(base_case: Mapping[str, Any] | str | os.PathLike | None, sweep: Mappin
           outputs: Sequence[str] = ("force_components",), executor: Executor | None = None, *,
           mode: str = "product", checkpoint: str | os.PathLike | None = None,
           progress: bool | Callable[[float], None] = False, points_per_task: int | None = None,
-          blas_threads: int | None = 1) -> Any:
+          blas_threads: int | None = 1, workers: int | None = None) -> Any:
     """A parameter study: the base case with dotted case keys swept, as a labelled `xarray.Dataset`.
 
     Parameters
@@ -214,6 +214,9 @@ def study(base_case: Mapping[str, Any] | str | os.PathLike | None, sweep: Mappin
         Largest number of points per task.
     blas_threads : int or None
         BLAS threads per executor worker.
+    workers : int, optional
+        Workers of the executor, if known (quick groups are packed into
+        tasks of about 0.1 s, keeping at least two tasks per worker).
 
     Returns
     -------
@@ -232,4 +235,4 @@ def study(base_case: Mapping[str, Any] | str | os.PathLike | None, sweep: Mappin
     table.update({"sweep": {**sw, "mode": mode}, "outputs": list(outputs)})
     spec = study_from_mapping(table, folder)
     return run_study(spec, executor, checkpoint=checkpoint, progress=progress,
-                     points_per_task=points_per_task, blas_threads=blas_threads)
+                     points_per_task=points_per_task, blas_threads=blas_threads, workers=workers)
