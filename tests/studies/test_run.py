@@ -120,3 +120,22 @@ def test_sweep_speeds_takes_an_executor(paper_track, paper_wheel):
     for a, b in zip(serial, pooled):
         assert a.speed == b.speed
         np.testing.assert_allclose(b.force, a.force, rtol=1e-12)
+
+
+@pytest.mark.slow
+def test_full_size_study_serial_pool_and_dask_agree(tmp_path):
+    """The 12-point study at the case-file defaults (K = 50, 0.02 m profile over 4 bays)."""
+    distributed = pytest.importorskip("distributed")
+    base = {"roughness": {"type": "spectrum", "preset": "iso3095", "period_bays": 4}}
+    serial = fourail.study(base, SWEEP, OUTPUTS)
+    with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        pooled = fourail.study(base, SWEEP, OUTPUTS, executor=pool, workers=2)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        dasked = fourail.study(base, SWEEP, OUTPUTS, executor=client.get_executor(), workers=2)
+    assert_same_numbers(serial, pooled)
+    assert_same_numbers(serial, dasked)
+    from fourail.studies import open_study, write_study
+
+    xr.testing.assert_identical(open_study(write_study(dasked, tmp_path / "s.nc")),
+                                open_study(write_study(dasked, tmp_path / "s.zarr")))
