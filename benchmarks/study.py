@@ -9,8 +9,9 @@
    workers (one BLAS thread each). Target on a 2-core machine: >= 1.6x.
 
 Run from the repository root: ``python benchmarks/study.py [--repeat 3]``.
-The machine's load average is printed with the figures (the speed-up needs
-two idle cores).
+Each figure is the shortest of `--repeat` runs; the machine's load average is
+printed with the figures, and the speed-up of a pure CPU loop on the same
+pools as a control (the speed-up needs two idle cores).
 """
 
 from __future__ import annotations
@@ -22,7 +23,6 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import argparse  # noqa: E402
 import multiprocessing  # noqa: E402
-import statistics  # noqa: E402
 import time  # noqa: E402
 from concurrent.futures import ProcessPoolExecutor  # noqa: E402
 
@@ -58,18 +58,27 @@ def direct(n_speeds: int, n_pads: int, n_seeds: int) -> list:
     return out
 
 
+def burn(n: int) -> int:
+    """Pure-Python CPU load: the control of what two processes get from this machine right now."""
+    s = 0
+    for i in range(n):
+        s += i * i
+    return s
+
+
 def timed(fn, repeat: int) -> float:
+    """Shortest wall time of `repeat` runs [s] (the least disturbed by other load on the machine)."""
     times = []
     for _ in range(repeat):
         t = time.perf_counter()
         fn()
         times.append(time.perf_counter() - t)
-    return statistics.median(times)
+    return min(times)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
     print(f"load average before: {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}, cpus: {os.cpu_count()}")
     shape = (2, 2, 4)
@@ -82,14 +91,16 @@ def main() -> None:
           f"overhead {100 * (t_study / t_direct - 1):+.1f} % (target <= +10 %)")
     ctx = multiprocessing.get_context("spawn")
     big = sweep(4, 4, 4)
-    times = {}
+    times, control = {}, {}
     for workers in (1, 2):
         with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
             list(pool.map(abs, range(2 * workers)))  # start the workers
             times[workers] = timed(lambda: fourail.study(BASE, big, ["force_components", "force_bands"],
                                                          executor=pool, workers=workers), args.repeat)
+            control[workers] = timed(lambda: list(pool.map(burn, [2_000_000] * 8)), args.repeat)
     print(f"scaling: 64 points, 1 worker {times[1]:.2f} s, 2 workers {times[2]:.2f} s, "
-          f"speed-up {times[1] / times[2]:.2f}x (target >= 1.6x)")
+          f"speed-up {times[1] / times[2]:.2f}x (target >= 1.6x); a CPU-bound control on the same pools: "
+          f"{control[1] / control[2]:.2f}x")
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 
