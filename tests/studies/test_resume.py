@@ -110,15 +110,18 @@ def _cli(*args: str, cwd: Path) -> subprocess.Popen:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def _kill_after_first_part(tmp_path: Path, out: str, jobs: str) -> None:
+def _kill_after_first_part(tmp_path: Path, out: str, jobs: str, sig: int = signal.SIGKILL) -> None:
     proc = _cli("study", "study.toml", "--out", out, "--jobs", jobs, "--no-progress", "--points-per-task", "1",
                 cwd=tmp_path)
     partial = tmp_path / f"{out}.partial"
     deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and len(list(partial.glob("part-*.npz"))) < 2 and proc.poll() is None:
+    while time.monotonic() < deadline and not list(partial.glob("part-*.npz")) and proc.poll() is None:
         time.sleep(0.02)
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
+    assert proc.poll() is None, "the study ended before it could be interrupted"
+    os.kill(proc.pid, sig)
+    code = proc.wait()
+    if sig == signal.SIGINT:  # Ctrl-C: a one-line message, exit status 130
+        assert code == 130 and "fourail: interrupted" in proc.stderr.read()
     assert not (tmp_path / out).exists()  # never a file that looks complete but is not
 
 
@@ -128,21 +131,23 @@ def _finish(tmp_path: Path, out: str, jobs: str):
     assert 0 < kept
     refused = _cli("study", "study.toml", "--out", out, cwd=tmp_path)
     assert refused.wait() == 2 and "--resume" in refused.stderr.read()
-    done = _cli("study", "study.toml", "--out", out, "--jobs", jobs, "--no-progress", "--resume", cwd=tmp_path)
+    done = _cli("study", "study.toml", "--out", out, "--jobs", jobs, "--no-progress", "--resume",
+                "--points-per-task", "1", cwd=tmp_path)
     assert done.wait() == 0, done.stderr.read()
     assert not partial.exists()
     return open_study(tmp_path / out), kept
 
 
-@pytest.mark.parametrize("out", ["s.zarr", "s.nc"])
-def test_killed_command_resumes(tmp_path, out):
-    _study_file(tmp_path, seeds=2, speeds="[30.0]")
-    _kill_after_first_part(tmp_path, out, "1")
+@pytest.mark.parametrize("out, sig", [("s.zarr", signal.SIGINT), ("s.nc", signal.SIGKILL)])
+def test_killed_command_resumes(tmp_path, out, sig):
+    _study_file(tmp_path, seeds=8, speeds="[30.0]")
+    _kill_after_first_part(tmp_path, out, "1", sig)
     resumed, kept = _finish(tmp_path, out, "1")
-    full = _cli("study", "study.toml", "--out", "full" + Path(out).suffix, "--jobs", "1", "--no-progress",
-                cwd=tmp_path)
-    assert full.wait() == 0
-    xr.testing.assert_identical(resumed, open_study(tmp_path / ("full" + Path(out).suffix)))
+    from fourail.studies import load_study
+
+    # the uninterrupted run with the same split (one point per task) gives the same numbers bit for bit
+    full = run_study(load_study(tmp_path / "study.toml"), None, points_per_task=1)
+    xr.testing.assert_identical(resumed, full)
 
 
 @pytest.mark.slow
@@ -151,7 +156,8 @@ def test_killed_command_resumes_full(tmp_path):
     _kill_after_first_part(tmp_path, "s.zarr", "2")
     resumed, kept = _finish(tmp_path, "s.zarr", "2")
     assert int((resumed["status"] == 1).sum()) == 32
-    proc = _cli("study", "study.toml", "--out", "full.zarr", "--jobs", "2", "--no-progress", cwd=tmp_path)
+    proc = _cli("study", "study.toml", "--out", "full.zarr", "--jobs", "2", "--no-progress", "--points-per-task", "1",
+                cwd=tmp_path)
     assert proc.wait() == 0
     full = open_study(tmp_path / "full.zarr")
     for name in ("force", "force_band_level"):
