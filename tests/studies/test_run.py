@@ -139,3 +139,23 @@ def test_full_size_study_serial_pool_and_dask_agree(tmp_path):
 
     xr.testing.assert_identical(open_study(write_study(dasked, tmp_path / "s.nc")),
                                 open_study(write_study(dasked, tmp_path / "s.zarr")))
+
+
+def test_wheel_sets_are_padded_and_zip_mode_pairs_values(tmp_path):
+    base = {"solver": {"harmonics": 10}}
+    ds = fourail.study(base, {"wheels": ["single", "locomotive"]}, ["equivalent_roughness"])
+    assert dict(ds.sizes)["wheel"] == 4 and list(ds["wheels"].values) == ["single", "locomotive"]
+    lev = ds["equivalent_roughness_level"]
+    assert np.all(np.isnan(lev.sel(wheels="single", wheel=[2, 3, 4])))
+    assert np.all(np.isfinite(lev.sel(wheels="locomotive")))
+    # the other wheels change the first wheel's response (coupling through the rail), but not by much
+    d = np.abs(lev.sel(wheels="locomotive", wheel=1).values - lev.sel(wheels="single", wheel=1).values)
+    assert 0 < np.max(d) < 20
+    from fourail.studies import open_study, write_study
+
+    xr.testing.assert_identical(open_study(write_study(ds, tmp_path / "w.nc")), ds)
+    zipped = fourail.study(base, {"motion.speed": [30.0, 50.0], "track.sleeper.mass": [120.0, 160.0]},
+                           ["equivalent_roughness"], mode="zip")
+    assert zipped["equivalent_roughness_level"].dims[0] == "point" and dict(zipped.sizes)["point"] == 2
+    assert list(zipped["track.sleeper.mass"].values) == [120.0, 160.0]
+    assert zipped["track.sleeper.mass"].attrs["units"] == "kg"
