@@ -3,7 +3,8 @@
 1. Overhead: a serial study against the direct library calls a user would
    write for the same points (one `InteractionSolver` per track and speed,
    one `solve` per roughness realisation, the force coefficients kept).
-   Target: at most 10 % more time per point.
+   Target: at most 10 % more time per point (wall time, and the process's
+   CPU time, which other load on the machine disturbs less).
 2. Scaling: a 64-point study (4 speeds x 4 pad stiffnesses x 4 roughness
    seeds: 16 tasks of 4 points) on a spawned process pool of one and of two
    workers (one BLAS thread each). Target on a 2-core machine: >= 1.6x.
@@ -66,13 +67,13 @@ def burn(n: int) -> int:
     return s
 
 
-def timed(fn, repeat: int) -> float:
-    """Shortest wall time of `repeat` runs [s] (the least disturbed by other load on the machine)."""
+def timed(fn, repeat: int, clock=time.perf_counter) -> float:
+    """Shortest time of `repeat` runs [s] (the least disturbed by other load on the machine)."""
     times = []
     for _ in range(repeat):
-        t = time.perf_counter()
+        t = clock()
         fn()
-        times.append(time.perf_counter() - t)
+        times.append(clock() - t)
     return min(times)
 
 
@@ -84,11 +85,13 @@ def main() -> None:
     shape = (2, 2, 4)
     direct(1, 1, 1)
     fourail.study(BASE, {"roughness.seed": [1]})  # imports xarray once (~1 s), not a per-point cost
-    t_direct = timed(lambda: direct(*shape), args.repeat)
-    t_study = timed(lambda: fourail.study(BASE, sweep(*shape), ["force_components"]), args.repeat)
     n = int(np.prod(shape))
-    print(f"overhead: {n} points, direct {t_direct / n * 1e3:.1f} ms/point, study {t_study / n * 1e3:.1f} ms/point, "
-          f"overhead {100 * (t_study / t_direct - 1):+.1f} % (target <= +10 %)")
+    for name, clock in (("wall", time.perf_counter), ("cpu", time.process_time)):
+        t_direct = timed(lambda: direct(*shape), args.repeat, clock)
+        t_study = timed(lambda: fourail.study(BASE, sweep(*shape), ["force_components"]), args.repeat, clock)
+        print(f"overhead ({name} time): {n} points, direct {t_direct / n * 1e3:.1f} ms/point, "
+              f"study {t_study / n * 1e3:.1f} ms/point, overhead {100 * (t_study / t_direct - 1):+.1f} % "
+              "(target <= +10 %)")
     ctx = multiprocessing.get_context("spawn")
     big = sweep(4, 4, 4)
     times, control = {}, {}
