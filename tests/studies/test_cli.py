@@ -5,6 +5,7 @@ from __future__ import annotations
 import socket
 import time
 
+import numpy as np
 import pytest
 
 from fourail.cli import main
@@ -87,3 +88,18 @@ def test_summary_and_file(tmp_path, capsys):
 def test_resume_needs_out(tmp_path, capsys):
     code, cap = _run(tmp_path, GOOD, "--resume", capsys=capsys)
     assert code == 2 and "--resume needs --out" in cap.err
+
+
+def test_scheduler_address_runs_on_dask(tmp_path, capsys):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:
+        code, cap = _run(tmp_path, GOOD, "--scheduler", cluster.scheduler_address, "--out",
+                         str(tmp_path / "d.zarr"), capsys=capsys)
+    assert code == 0, cap.err
+    code, cap = _run(tmp_path, GOOD, "--jobs", "1", "--out", str(tmp_path / "s.zarr"), capsys=capsys)
+    from fourail.studies import open_study
+
+    a, b = open_study(tmp_path / "d.zarr"), open_study(tmp_path / "s.zarr")
+    lev_a, lev_b = a["equivalent_roughness_level"].values, b["equivalent_roughness_level"].values
+    np.testing.assert_allclose(lev_a, lev_b, rtol=0, atol=1e-10)
