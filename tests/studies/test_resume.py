@@ -143,11 +143,12 @@ def test_killed_command_resumes(tmp_path, out, sig):
     _study_file(tmp_path, seeds=8, speeds="[30.0]")
     _kill_after_first_part(tmp_path, out, "1", sig)
     resumed, kept = _finish(tmp_path, out, "1")
-    from fourail.studies import load_study
-
-    # the uninterrupted run with the same split (one point per task) gives the same numbers bit for bit
-    full = run_study(load_study(tmp_path / "study.toml"), None, points_per_task=1)
-    xr.testing.assert_identical(resumed, full)
+    # the uninterrupted command with the same split (one point per task) gives the same numbers bit for bit
+    name = "full" + Path(out).suffix
+    full = _cli("study", "study.toml", "--out", name, "--jobs", "1", "--no-progress", "--points-per-task", "1",
+                cwd=tmp_path)
+    assert full.wait() == 0
+    xr.testing.assert_identical(resumed, open_study(tmp_path / name))
 
 
 @pytest.mark.slow
