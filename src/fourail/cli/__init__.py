@@ -23,6 +23,7 @@ _COMMANDS = (
     "decay",
     "passby",
     "reproduce",
+    "study",
 )
 
 

@@ -1,0 +1,204 @@
+"""Splitting a study into tasks and running one task (in this process or in any worker).
+
+Points whose cases share the track, wheels, speed and solver settings share
+one `fourail.solver.InteractionSolver`, so its receptance blocks and their
+factorisations are computed once for all of them (only the roughness
+differs). Each such group is one task (a receptance block costs 0.1-1 s,
+well above the per-task overhead of a process pool or of Dask); a group of
+more than ``points_per_task`` points is split into several tasks, which run
+in parallel at the price of computing the blocks once per task.
+
+`run_task` is a module-level function of plain data in, plain data out
+(NumPy arrays and strings), so any `concurrent.futures.Executor` can run it,
+including remote Dask workers; it limits the BLAS threads of the worker with
+threadpoolctl (environment variables do not reach remote workers).
+"""
+
+from __future__ import annotations
+
+import pickle
+import time
+import traceback
+from dataclasses import dataclass
+from typing import Any, Sequence
+
+import numpy as np
+
+from .outputs import Point, StudyShape, empty_values, get_output
+
+__all__ = ["Task", "make_tasks", "run_task"]
+
+
+@dataclass(frozen=True)
+class Task:
+    """Points solved together with one solver.
+
+    Parameters
+    ----------
+    index : int
+        Task number.
+    points : tuple of int
+        Flat point indices (C order of the study's shape).
+    cases : tuple of Case
+        Their cases (same track, wheels, speed and solver settings).
+    outputs : tuple of str
+        Output names.
+    shape : StudyShape
+        Output dimension sizes.
+    blas_threads : int or None
+        BLAS threads inside the worker (None: leave as they are).
+    """
+
+    index: int
+    points: tuple
+    cases: tuple
+    outputs: tuple
+    shape: StudyShape
+    blas_threads: int | None = 1
+
+
+def solver_key(case: Any) -> bytes:
+    """What decides a point's solver: track, wheels, speed, ``K``, quadrature settings.
+
+    Parameters
+    ----------
+    case : Case
+        A point's case.
+
+    Returns
+    -------
+    bytes
+    """
+    return pickle.dumps((case.track, case.wheels, case.speed, case.harmonics, case.rtol, case.extra_segments))
+
+
+def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str], shape: StudyShape, *,
+               points_per_task: int | None = None, blas_threads: int | None = 1,
+               groups_per_task: int = 1) -> list[Task]:
+    """Group the points `todo` by solver and split (or pack) the groups into tasks.
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        Every point's case (flat index).
+    todo : sequence of int
+        Points still to compute.
+    outputs : sequence of str
+        Output names.
+    shape : StudyShape
+        Output dimension sizes.
+    points_per_task : int, optional
+        Largest number of points per task (default: a whole group).
+    blas_threads : int or None
+        BLAS threads per worker.
+    groups_per_task : int
+        Whole groups packed into one task (when groups are too quick to be
+        worth a task each; ignored with `points_per_task`).
+
+    Returns
+    -------
+    list of Task
+    """
+    groups: dict[bytes, list[int]] = {}
+    for i in todo:
+        groups.setdefault(solver_key(cases[i]), []).append(int(i))
+    parts: list[list[int]] = []
+    if points_per_task is not None:
+        size = max(1, int(points_per_task))
+        parts = [m[j:j + size] for m in groups.values() for j in range(0, len(m), size)]
+    else:
+        members = list(groups.values())
+        g = max(1, int(groups_per_task))
+        parts = [sum(members[j:j + g], []) for j in range(0, len(members), g)]
+    return [Task(n, tuple(p), tuple(cases[i] for i in p), tuple(outputs), shape, blas_threads)
+            for n, p in enumerate(parts)]
+
+
+def groups_per_task(first: Task, seconds: float, groups_left: int, *, target: float = 0.1,
+                    workers: int | None = None) -> int:
+    """Groups to pack per task so that each takes about ``target`` seconds, from a timed first task.
+
+    Parameters
+    ----------
+    first : Task
+        A task of one group, already run.
+    seconds : float
+        Its wall time [s].
+    groups_left : int
+        Groups still to run.
+    target : float
+        Smallest wanted task time [s] (Dask's per-task overhead is ~1 ms; a
+        process pool's less; 0.1 s keeps it below 1 %).
+    workers : int, optional
+        Workers of the executor: at least ``2 * workers`` tasks are kept
+        (when there are that many groups) so that none idles.
+
+    Returns
+    -------
+    int
+    """
+    per_group = max(seconds, 1e-6)
+    g = max(1, int(np.ceil(target / per_group)))
+    if workers:
+        g = min(g, max(1, groups_left // (2 * int(workers))))
+    return g
+
+
+def _solve_points(task: Task) -> dict[str, Any]:
+    from ..solver.interaction import InteractionSolver
+
+    values = {name: [] for name in empty_values(task.outputs, task.shape)}
+    status, errors = [], []
+    solver, key = None, None
+    for case in task.cases:
+        try:
+            if solver is None or solver_key(case) != key:  # packed tasks hold several groups, in turn
+                solver = None
+                key = solver_key(case)
+                solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
+                                           rtol=case.rtol, extra_segments=case.extra_segments)
+            result = solver.solve(case.roughness)
+            point = Point(case=case, result=result, solver=solver)
+            got = {}
+            for name in task.outputs:
+                got.update(get_output(name).compute(point, task.shape))
+            status.append(1)
+            errors.append("")
+        except Exception as exc:  # a failed point is recorded and does not stop the others
+            got = empty_values(task.outputs, task.shape)
+            status.append(-1)
+            last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
+            where = f" ({last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last else ""
+            errors.append(f"{type(exc).__name__}: {exc}{where}")
+        for k in values:
+            values[k].append(np.asarray(got[k]))
+    return {"points": np.asarray(task.points, dtype=np.int64), "status": np.asarray(status, dtype=np.int8),
+            "errors": np.asarray(errors, dtype=str),
+            "values": {k: np.stack(v) for k, v in values.items()}}
+
+
+def run_task(task: Task) -> dict[str, Any]:
+    """Solve the points of one task.
+
+    Parameters
+    ----------
+    task : Task
+        The task.
+
+    Returns
+    -------
+    dict
+        ``points`` (flat indices), ``status`` (1 solved, -1 failed),
+        ``errors`` (message per point, ``""`` if solved), ``values``
+        (variable -> array with a leading point axis), ``seconds`` (wall time).
+    """
+    start = time.perf_counter()
+    if task.blas_threads is None:
+        out = _solve_points(task)
+    else:
+        from threadpoolctl import threadpool_limits
+
+        with threadpool_limits(limits=int(task.blas_threads)):
+            out = _solve_points(task)
+    out["seconds"] = time.perf_counter() - start
+    return out
