@@ -19,6 +19,11 @@ __all__ = [
     "ReceptanceFallbackWarning",
     "InputDroppedWarning",
     "MemoryEstimateWarning",
+    "WarningMessage",
+    "warning_message",
+    "issue",
+    "warnings_json",
+    "noted_warnings",
 ]
 
 
@@ -56,3 +61,133 @@ class InputDroppedWarning(FourailWarning):
 
 class MemoryEstimateWarning(FourailWarning):
     """The requested computation needs much memory or time."""
+
+
+class WarningMessage(str):
+    """The text of a warning (a `str`) that carries its `FourailWarning` category.
+
+    Results list their warnings as `WarningMessage` objects: they compare and
+    print as their text, and `to_dict` gives the JSON form.
+
+    Parameters
+    ----------
+    message : str
+        The warning's one-sentence text.
+    category : type
+        A subclass of `FourailWarning` (default the base class).
+    """
+
+    category: type
+
+    def __new__(cls, message: str, category: type = FourailWarning) -> "WarningMessage":
+        if not (isinstance(category, type) and issubclass(category, FourailWarning)):
+            raise TypeError(f"category must be a FourailWarning subclass, got {category!r}")
+        obj = super().__new__(cls, message)
+        obj.category = category
+        return obj
+
+    def to_dict(self) -> dict[str, str]:
+        """JSON form: ``{"category": <class name>, "message": <text>}``.
+
+        Returns
+        -------
+        dict
+        """
+        return {"category": self.category.__name__, "message": str(self)}
+
+
+def warning_message(message: str, category: type = FourailWarning) -> WarningMessage:
+    """A `WarningMessage` (keeps the category of a message that already has one).
+
+    Parameters
+    ----------
+    message : str
+        The text (or a `WarningMessage`).
+    category : type
+        Category of a plain string.
+
+    Returns
+    -------
+    WarningMessage
+    """
+    if isinstance(message, WarningMessage):
+        return message
+    return WarningMessage(str(message), category)
+
+
+def issue(message: str, category: type = FourailWarning, stacklevel: int = 2) -> WarningMessage:
+    """Issue a fourail warning with `warnings.warn` and return it as a `WarningMessage`.
+
+    Parameters
+    ----------
+    message : str
+        The text (a `WarningMessage` keeps its own category).
+    category : type
+        A subclass of `FourailWarning`.
+    stacklevel : int
+        As for `warnings.warn`, counted from the caller of `issue`.
+
+    Returns
+    -------
+    WarningMessage
+    """
+    import warnings
+
+    msg = warning_message(message, category)
+    warnings.warn(str(msg), msg.category, stacklevel=stacklevel + 1)
+    return msg
+
+
+def warnings_json(messages) -> list[dict[str, str]]:
+    """The JSON form of a list of warnings (plain strings get the base category).
+
+    Parameters
+    ----------
+    messages : iterable of str
+        `WarningMessage` objects or plain strings.
+
+    Returns
+    -------
+    list of dict
+        ``{"category", "message"}`` per warning.
+    """
+    return [warning_message(m).to_dict() for m in messages]
+
+
+class noted_warnings:
+    """Context manager: record the warnings of a block, re-issue them after it, keep the fourail ones.
+
+    Used by the solvers to list in a result the `FourailWarning` issued while
+    it was computed (e.g. by the receptances) without hiding them from the
+    caller: every warning is issued again, under the caller's filters, when
+    the block ends.
+
+    Examples
+    --------
+    >>> with noted_warnings() as notes:
+    ...     pass
+    >>> notes
+    []
+    """
+
+    def __init__(self) -> None:
+        self.notes: list[WarningMessage] = []
+
+    def __enter__(self) -> list[WarningMessage]:
+        import warnings
+
+        self._ctx = warnings.catch_warnings(record=True)
+        self._caught = self._ctx.__enter__()
+        warnings.simplefilter("always")
+        return self.notes
+
+    def __exit__(self, *exc) -> None:
+        import warnings
+
+        self._ctx.__exit__(*exc)
+        for w in self._caught:
+            if isinstance(w.category, type) and issubclass(w.category, FourailWarning):
+                msg = WarningMessage(str(w.message), w.category)
+                if msg not in self.notes:
+                    self.notes.append(msg)
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)

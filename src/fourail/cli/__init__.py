@@ -7,6 +7,7 @@ Each sub-command lives in its own module exposing ``add_parser(subparsers)``
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import sys
 
@@ -53,6 +54,36 @@ def _non_interactive_plots() -> None:
         os.environ["MPLBACKEND"] = "Agg"  # read by matplotlib when it is imported
 
 
+@contextlib.contextmanager
+def _warnings_once():
+    """Print every `FourailWarning` of a command once, as ``fourail: warning: <text>`` on stderr.
+
+    Other warnings keep Python's display; the library's warnings are issued
+    with `warnings.warn` (and listed in the results' JSON), so a message seen
+    in several results or solves of one command is printed once.
+    """
+    import warnings
+
+    from ..errors import FourailWarning
+
+    seen: set[str] = set()
+    shown = warnings.showwarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if isinstance(category, type) and issubclass(category, FourailWarning):
+            text = str(message)
+            if text not in seen:
+                seen.add(text)
+                print(f"fourail: warning: {text}", file=sys.stderr, flush=True)
+            return
+        shown(message, category, filename, lineno, file, line)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", FourailWarning)
+        warnings.showwarning = show
+        yield
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run ``fourail <command> ...``.
 
@@ -73,9 +104,15 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(args.func(args) or 0)
+        with _warnings_once():
+            return int(args.func(args) or 0)
     except InputError as exc:
         print(f"fourail: error: {exc}", file=sys.stderr)
+        return 2
+    except (FileNotFoundError, IsADirectoryError, NotADirectoryError, PermissionError) as exc:
+        # a file named on the command line that cannot be read or written
+        name = f" {exc.filename}" if exc.filename else ""
+        print(f"fourail: error: cannot access{name}: {exc.strerror or exc}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         # output piped into a program that stopped reading (e.g. head)

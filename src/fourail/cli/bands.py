@@ -7,7 +7,8 @@ import math
 from pathlib import Path
 from typing import Any
 
-from .common import atomic_output, print_json, progress, warn
+from ..errors import ContactLossWarning, TruncationWarning, WarningMessage, issue, warnings_json
+from .common import atomic_output, print_json, progress
 
 EPILOG = """examples:
   fourail bands                          the default case: one paper wheel at 40 m/s, smooth rail
@@ -133,9 +134,7 @@ def main(args: argparse.Namespace) -> int:
     # random), so the actual roughness is averaged in energy for generality.
     effs = [bands.effective_roughness(r, wheel, complete=complete) for r in results]
     eff = effs[0] if R == 1 else bands.mean_effective_roughness(effs)
-    warnings = _warnings(results)
-    for w in warnings:
-        warn(w)
+    warnings = [issue(w) for w in _warnings(results)]  # printed once by `fourail.cli.main`
 
     summary = {
         "title": case.title,
@@ -151,7 +150,7 @@ def main(args: argparse.Namespace) -> int:
         },
         "force_bands": _force_rows(force, stats),
         "effective_roughness": eff.to_dict()["bands"],
-        "warnings": warnings,
+        "warnings": warnings_json(warnings),
     }
     if args.out:
         with atomic_output(args.out) as tmp:
@@ -174,8 +173,9 @@ def _warnings(results, convergence_tol: float = 0.01) -> list[str]:
             pmin, _ = r.force_extremes(l)
             if pmin <= 0:
                 where = f"realisation {i}, " if R > 1 else ""
-                out.append(f"{where}wheel {l + 1} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
-                           "loss of contact, the linear model is not valid")
+                out.append(WarningMessage(
+                    f"{where}wheel {l + 1} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
+                    "loss of contact, the linear model is not valid", ContactLossWarning))
     first = results[0]
     if first.harmonics >= 5:
         conv = first.convergence()
@@ -183,11 +183,14 @@ def _warnings(results, convergence_tol: float = 0.01) -> list[str]:
         if math.isinf(change):
             # A profile whose shortest wavelength needs all K orders cannot be
             # solved with fewer: the check would need a larger K.
-            out.append(f"truncation not checked: the roughness needs more than K = {conv['reduced_harmonics']} "
-                       "orders; compare with a larger solver.harmonics")
+            out.append(WarningMessage(
+                f"truncation not checked: the roughness needs more than K = {conv['reduced_harmonics']} "
+                "orders; compare with a larger solver.harmonics", TruncationWarning))
         elif change > convergence_tol:
-            out.append(f"not converged in K: the dynamic force changes by {100 * change:.2g}% (RMS) from "
-                       f"K = {conv['reduced_harmonics']} to K = {first.harmonics}; raise solver.harmonics")
+            out.append(WarningMessage(
+                f"not converged in K: the dynamic force changes by {100 * change:.2g}% (RMS) from "
+                f"K = {conv['reduced_harmonics']} to K = {first.harmonics}; raise solver.harmonics",
+                TruncationWarning))
     return out
 
 
@@ -236,6 +239,7 @@ def _text(s: dict[str, Any], filt) -> str:
             f"{_fmt(b['level_db'])} {_fmt(b['actual_db'])} {_fmt(b['equivalent_db'])}"
         )
     if s["warnings"]:
+        n = len(s["warnings"])
         lines.append("")
-        lines.extend(f"warning: {w}" for w in s["warnings"])
+        lines.append(f"{n} warning{'s' if n > 1 else ''} (printed on standard error)")
     return "\n".join(lines)

@@ -125,9 +125,79 @@ def progress(message: str) -> None:
     print(message, file=sys.stderr, flush=True)
 
 
+def _cannot_write(option: str, path: Path, exc: OSError) -> InputError:
+    """The one-line error of an output that cannot be written."""
+    return InputError(f"{option} {path}: cannot write there ({exc.strerror or exc}); choose a writable folder")
+
+
+def check_output_file(option: str, path: str | os.PathLike) -> Path:
+    """Check, before any computation, that a file can be written at `path`.
+
+    Parameters
+    ----------
+    option : str
+        The option naming the file (for the message), e.g. ``"--plot"``.
+    path : path-like
+        The file to be written.
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    InputError
+        If its folder does not exist or is not writable, or `path` is a folder.
+    """
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    if path.is_dir():
+        raise InputError(f"{option} {path} is a folder; give a file name")
+    if not folder.is_dir():
+        raise InputError(f"{option} {path}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise InputError(f"{option} {path}: not writable; choose a writable folder")
+    return path
+
+
+@contextmanager
+def atomic_file(option: str, path: str | os.PathLike) -> Iterator[Path]:
+    """Yield a temporary file name that replaces `path` only if the block succeeds.
+
+    Parameters
+    ----------
+    option : str
+        The option naming the file (for messages).
+    path : path-like
+        The file to be written (its folder must exist).
+
+    Yields
+    ------
+    Path
+        The temporary file, in the folder of `path` (same filesystem) and
+        with its suffix.
+    """
+    path = check_output_file(option, path)
+    try:
+        fd, name = tempfile.mkstemp(prefix=".fourail-", suffix=path.suffix, dir=path.parent)
+    except OSError as exc:
+        raise _cannot_write(option, path, exc) from None
+    os.close(fd)
+    tmp = Path(name)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
 @contextmanager
 def atomic_output(out: str | os.PathLike) -> Iterator[Path]:
     """Yield a temporary folder whose files move into `out` only if the block succeeds.
+
+    The temporary folder is made inside `out` when it exists (so on the same
+    filesystem even when `out` is a mount point) and next to it otherwise;
+    nothing is left in `out` when the block fails or is interrupted.
 
     Parameters
     ----------
@@ -137,18 +207,46 @@ def atomic_output(out: str | os.PathLike) -> Iterator[Path]:
     Yields
     ------
     Path
-        The temporary folder, next to `out`.
+        The temporary folder.
+
+    Raises
+    ------
+    InputError
+        If `out` is a file or cannot be written.
     """
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {out} exists and is not a folder")
-    parent = out.resolve().parent
-    parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=".fourail-", dir=parent))
+    try:
+        if out.is_dir():
+            tmp = Path(tempfile.mkdtemp(prefix=".fourail-", dir=out))
+        else:
+            parent = out.resolve().parent
+            parent.mkdir(parents=True, exist_ok=True)
+            tmp = Path(tempfile.mkdtemp(prefix=".fourail-", dir=parent))
+    except OSError as exc:
+        raise _cannot_write("--out", out, exc) from None
     try:
         yield tmp
-        out.mkdir(parents=True, exist_ok=True)
-        for f in tmp.iterdir():
-            os.replace(f, out / f.name)
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+            for f in tmp.iterdir():
+                _move(f, out / f.name)
+        except OSError as exc:
+            raise _cannot_write("--out", out, exc) from None
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _move(src: Path, dst: Path) -> None:
+    """``os.replace``, copying when `src` and `dst` are on different filesystems (EXDEV)."""
+    import errno
+
+    try:
+        os.replace(src, dst)
+    except OSError as exc:
+        if exc.errno != errno.EXDEV:
+            raise
+        part = dst.with_name(f".{dst.name}.part")
+        shutil.copy2(src, part)
+        os.replace(part, dst)

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from .common import frequency_grid, parse_floats, parse_orders, print_json, progress
+from .common import atomic_file, check_output_file, frequency_grid, parse_floats, parse_orders, print_json, progress
 
 EPILOG = """examples:
   fourail receptance --frequencies 100,500,1070 --positions 0,0.3 --json
@@ -74,6 +74,8 @@ def main(args) -> int:
     """
     from ..validation import InputError
 
+    if args.plot:
+        check_output_file("--plot", args.plot)  # before the computation
     track = _track(args)
     f = frequency_grid(args)
     L = track.sleeper_spacing
@@ -100,7 +102,8 @@ def main(args) -> int:
             from .. import plotting
 
             curves = {f"stationary load at x = {xi:g} m": alpha[:, i] for i, xi in enumerate(x)}
-            plotting.save(plotting.plot_receptance(f, curves, title="Stationary point receptance"), args.plot)
+            with atomic_file("--plot", args.plot) as tmp:
+                plotting.save(plotting.plot_receptance(f, curves, title="Stationary point receptance"), tmp)
         return 0
     from ..receptance.moving import moving_receptance
 
@@ -128,6 +131,7 @@ def main(args) -> int:
         from .. import plotting
 
         curves = {f"r_{m}": r[:, j] for j, m in enumerate(orders)}
-        plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s"),
-                      args.plot)
+        with atomic_file("--plot", args.plot) as tmp:
+            plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s"),
+                          tmp)
     return 0

@@ -117,7 +117,7 @@ def summary_text(case: Any, result: Any, warnings: list[str]) -> str:
             )
     if warnings:
         lines.append("")
-        lines.extend(f"warning: {w}" for w in warnings)
+        lines.append(f"{len(warnings)} warning{'s' if len(warnings) > 1 else ''} (printed on standard error)")
     return "\n".join(lines)
 
 
@@ -173,8 +173,7 @@ def main(args: Any) -> int:
     case = load_case(args.case, speed=args.speed, harmonics=args.harmonics)
     result, warnings, timing = solve_case(case, existence=args.existence,
                                           report=None if args.json else progress)
-    for w in warnings:
-        warn(w)
+    # the warnings were issued by the solver; `fourail.cli.main` prints each once on stderr
     if args.out:
         with atomic_output(args.out) as tmp:
             write_outputs(tmp, case, result, warnings, timing)

@@ -17,6 +17,7 @@ from typing import Any
 
 from ..io.case import TIMEDOMAIN_KEYS, TIMEDOMAIN_SETTINGS_KEYS, load_case, timedomain_options
 from ..validation import InputError
+from .common import atomic_output
 
 __all__ = ["add_parser", "read_case", "run", "timedomain_options"]
 
@@ -205,9 +206,9 @@ def run(args: argparse.Namespace) -> int:
     )
     if args.out:
         out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        result.to_csv(out / "timedomain_history.csv")
-        (out / "timedomain_harmonics.json").write_text(json.dumps(summary, indent=2) + "\n")
+        with atomic_output(out) as tmp:
+            result.to_csv(tmp / "timedomain_history.csv")
+            (tmp / "timedomain_harmonics.json").write_text(json.dumps(summary, indent=2) + "\n")
         print(f"wrote {out / 'timedomain_history.csv'} and {out / 'timedomain_harmonics.json'}", file=sys.stderr)
     if args.json:
         payload = {

@@ -6,7 +6,8 @@ import argparse
 import json
 from typing import Any, Sequence
 
-from .common import atomic_output, frequency_grid, parse_floats, print_json, progress, warn
+from ..errors import warnings_json
+from .common import atomic_output, frequency_grid, parse_floats, print_json, progress
 
 EPILOG = """examples:
   fourail sweep                                   the default case, 40 m/s, 300 frequencies 50-3000 Hz
@@ -144,10 +145,8 @@ def main(args: Any) -> int:
         rtol=case.rtol, extra_segments=case.extra_segments,
     )
     elapsed = time.perf_counter() - t0
-    warnings = [w for sw in sweeps for w in sw.warnings()]
-    for w in warnings:
-        warn(w)
-    doc = {"title": case.title, "timing_s": {"total": elapsed}, "warnings": warnings,
+    warnings = [w for sw in sweeps for w in sw.warnings()]  # issued by the sweep, printed once by main
+    doc = {"title": case.title, "timing_s": {"total": elapsed}, "warnings": warnings_json(warnings),
            "sweeps": [sw.to_dict() for sw in sweeps]}
     if args.out:
         from .. import plotting

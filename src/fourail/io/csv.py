@@ -9,6 +9,7 @@ columns with units) and reads back exactly.
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 
@@ -71,8 +72,8 @@ def read_profile_csv(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     InputError
-        If the file cannot be read, a data row is not two numbers, or there
-        are fewer than 4 rows.
+        If the file cannot be read, a data row is not two finite numbers,
+        ``x`` does not increase from row to row, or there are fewer than 4 rows.
     """
     name = os.fspath(path)
     lines = _data_lines(path, "profile file")
@@ -86,6 +87,10 @@ def read_profile_csv(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
         values = _numbers(ln)
         if values is None or len(values) < 2:
             raise InputError(f"{name}: every data row must be two numbers x_m,z_m (row {i}: {ln!r})")
+        if not all(math.isfinite(v) for v in values[:2]):
+            raise InputError(f"{name}: x_m and z_m must be finite numbers (row {i}: {ln!r})")
+        if rows and not values[0] > rows[-1][0]:
+            raise InputError(f"{name}: x_m must increase from row to row (row {i}: {ln!r} after x_m = {rows[-1][0]:g})")
         rows.append(values[:2])
     if len(rows) < 4:
         raise InputError(f"{name}: needs at least 4 rows of x_m,z_m")

@@ -199,9 +199,14 @@ def find_pole_sets(requests) -> list[np.ndarray]:
     b0 = pr0.b0
     seeds, sig, sgn, grp = [], [], [], []
     for g, (pr, br, rng, hh) in enumerate(requests):
-        zones = np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
-        with np.errstate(all="ignore"):
-            seeds.append(pr.seeds(br, zones, hh))
+        if not rng[1] > rng[0]:
+            # an empty range (e.g. the far branch of a block whose index range
+            # lies wholly on one side of omega = 0, above ~27 c/L): no poles
+            seeds.append(np.zeros(0, complex))
+        else:
+            zones = np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
+            with np.errstate(all="ignore"):
+                seeds.append(pr.seeds(br, zones, hh))
         n = seeds[-1].size
         sig.append(np.full(n, pr.sigma))
         sgn.append(np.full(n, float(br.sign)))

@@ -14,10 +14,13 @@ from .figures import FIGURES
 from .settings import ReproductionSettings
 from .tables import TABLES
 
-__all__ = ["TARGETS", "parse_targets", "reproduce"]
+__all__ = ["TARGETS", "INCOMPLETE_MARKER", "parse_targets", "reproduce"]
 
 #: Everything `reproduce` can write, in order.
 TARGETS = tuple(FIGURES) + tuple(TABLES) + ("validation",)
+
+#: File in the output folder of a reproduction that has not finished (partial files).
+INCOMPLETE_MARKER = "INCOMPLETE.txt"
 
 
 def parse_targets(text: str | Iterable[str] | None) -> list[str]:
@@ -101,6 +104,10 @@ def reproduce(
     targets = parse_targets(None if targets is None else list(targets))
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    # written first and removed last: a run that stops early (interrupt,
+    # error) leaves its partial files marked as such
+    marker = out / INCOMPLETE_MARKER
+    marker.write_text("fourail reproduce did not finish: the files in this folder are partial; run it again.\n")
     cases = Cases(settings, log)
     t_start = time.perf_counter()
     log(f"fourail reproduce: {settings.describe()}")
@@ -145,6 +152,7 @@ def reproduce(
             docs.parent.mkdir(parents=True, exist_ok=True)
             docs.write_text(text)
             files.append(docs)
+    marker.unlink(missing_ok=True)
     total = time.perf_counter() - t_start
     log(f"fourail reproduce: {len(files)} files in {out} ({total:.0f} s; {cases.blocks_built} blocks factorised "
         f"in {cases.block_seconds:.0f} s)")

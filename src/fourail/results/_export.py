@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..errors import warnings_json
 from ..export import Column, jsonable, write_csv
 from ..validation import InputError
 
@@ -130,7 +131,8 @@ class ResultExport:
         -------
         dict
             ``speed_m_s``, ``period_bays``, ``harmonics``, ``wheels`` (position,
-            static load, force extremes and components of each) and ``warnings``.
+            static load, force extremes and components of each) and ``warnings``
+            (``{"category": <FourailWarning subclass name>, "message": <text>}`` each).
         """
         wheels = []
         for l, w in enumerate(self.wheels):
@@ -147,7 +149,7 @@ class ResultExport:
             "period_bays": self.period_bays,
             "harmonics": self.harmonics,
             "wheels": wheels,
-            "warnings": list(self.warnings() if warnings is None else warnings),
+            "warnings": warnings_json(self.warnings() if warnings is None else warnings),
         })
 
     def to_json(self, **kwargs: Any) -> str:

@@ -22,6 +22,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..bands import REFERENCE_ROUGHNESS, level_db
+from ..errors import (ContactLossWarning, ExistenceWarning, TruncationWarning, WarningMessage,
+                      warning_message)
 from ..validation import InputError
 from ._export import ResultExport
 
@@ -103,6 +105,9 @@ class InteractionResult(ResultExport):
         The truncation check (see `convergence`); None if not made.
     existence : dict or None
         The existence/uniqueness check (Eq. 32); None unless asked for.
+    notes : tuple of WarningMessage
+        Warnings noted while solving that the result cannot recompute
+        (receptance fallback, roughness dropped, memory); listed by `warnings`.
     """
 
     speed: float
@@ -119,6 +124,7 @@ class InteractionResult(ResultExport):
     equivalent_coefficients: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=complex))
     truncation: dict | None = None
     existence: dict | None = None
+    notes: tuple = ()
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __repr__(self) -> str:
@@ -428,8 +434,11 @@ class InteractionResult(ResultExport):
 
         Returns
         -------
-        list of str
-            One sentence per problem (loss of contact, truncation, existence).
+        list of WarningMessage
+            One sentence per problem (a `str` carrying its category:
+            `ContactLossWarning`, `TruncationWarning`, `ExistenceWarning`),
+            then those noted at solve time (`notes`, e.g. a receptance
+            fallback or dropped roughness).
 
         Raises
         ------
@@ -440,25 +449,24 @@ class InteractionResult(ResultExport):
         for l, w in enumerate(self.wheels):
             pmin, _ = self.force_extremes(l)
             if pmin <= 0:
-                out.append(
+                out.append(WarningMessage(
                     f"wheel {l + 1} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
-                    "loss of contact, the linear model is not valid"
-                )
+                    "loss of contact, the linear model is not valid", ContactLossWarning))
         if self.harmonics >= 5 and self.truncation is not None:
             conv = self.truncation
             if conv["max_relative_change"] > convergence_tol:
-                out.append(
+                out.append(WarningMessage(
                     f"not converged in K: the dynamic force changes by "
                     f"{100 * conv['max_relative_change']:.2g}% (RMS) from K = {conv['reduced_harmonics']} "
-                    f"to K = {self.harmonics}; raise solver.harmonics"
-                )
+                    f"to K = {self.harmonics}; raise solver.harmonics", TruncationWarning))
         if check_existence:
             ex = self.existence
             if ex is None or (existence_points is not None and len(ex["sigma"]) != existence_points):
                 raise InputError("solve with check_existence=True (and these existence_points) to check Eq. (32)")
             if ex["worst_condition_number"] > ILL_CONDITIONED:
-                out.append(
+                out.append(WarningMessage(
                     f"existence/uniqueness check (Eq. 32): coefficient matrix ill-conditioned "
-                    f"(condition number {ex['worst_condition_number']:.3g}); the periodic solution may not be unique"
-                )
+                    f"(condition number {ex['worst_condition_number']:.3g}); the periodic solution may not be unique",
+                    ExistenceWarning))
+        out.extend(warning_message(m) for m in self.notes)
         return out

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from ..bands import REFERENCE_FORCE, level_db
+from ..errors import ContactLossWarning, TruncationWarning, WarningMessage, warnings_json
 from ..export import Column, jsonable, write_csv
 
 __all__ = ["HarmonicSweep", "CHECK_DROP"]
@@ -155,17 +156,16 @@ class HarmonicSweep:
         out = []
         bad = np.nonzero(self.truncation_change > tolerance)[0]
         if bad.size:
-            out.append(
+            out.append(WarningMessage(
                 f"{self.speed:g} m/s: truncation K = {self.harmonics} not converged at {bad.size} frequencies "
                 f"(change up to {np.max(self.truncation_change[bad]):.1e} from K - {CHECK_DROP}, e.g. "
-                f"{self.frequency_hz[bad[0]]:.1f} Hz); raise solver.harmonics"
-            )
+                f"{self.frequency_hz[bad[0]]:.1f} Hz); raise solver.harmonics", TruncationWarning))
         loss = np.nonzero(self.contact_loss())[0]
         if loss.size:
-            out.append(
+            out.append(WarningMessage(
                 f"{self.speed:g} m/s: the force amplitude exceeds the static load at {loss.size} frequencies "
-                f"(e.g. {self.frequency_hz[loss[0]]:.1f} Hz): loss of contact, the linear model does not hold"
-            )
+                f"(e.g. {self.frequency_hz[loss[0]]:.1f} Hz): loss of contact, the linear model does not hold",
+                ContactLossWarning))
         return out
 
     def to_rows(self) -> list[dict]:
@@ -221,7 +221,7 @@ class HarmonicSweep:
             "harmonics": self.harmonics,
             "roughness_amplitude_m": self.amplitude,
             "roughness_phase_rad": self.phase,
-            "warnings": self.warnings(),
+            "warnings": warnings_json(self.warnings()),
             "rows": self.to_rows(),
         })
 

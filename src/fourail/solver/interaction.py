@@ -34,6 +34,7 @@ from ..components.wheel import Wheel
 from ..receptance.moving import check_speed
 from ..results.interaction import InteractionResult
 from ..roughness.periodic import Roughness, Smooth
+from ..errors import issue, noted_warnings
 from ..validation import InputError, check_positive
 from ._blocks import BlockSystem, _Block, _BlockAssembly
 from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
@@ -111,6 +112,14 @@ class InteractionSolver(_BlockAssembly):
         self._source: InteractionSolver | None = None  # set by `reduced`
         self._reduced: dict[int, InteractionSolver] = {}
         self.timing = {"receptances": 0.0, "solve": 0.0}  # wall seconds
+        self._notes: list = []  # FourailWarning messages issued while computing (receptances, ...)
+
+    def _note(self, notes) -> list:
+        """Add `notes` to the warnings noted by this solver (once each) and return them all."""
+        for n in notes:
+            if n not in self._notes:
+                self._notes.append(n)
+        return self._notes
 
     # -- geometry --------------------------------------------------------
     @property
@@ -225,10 +234,16 @@ class InteractionSolver(_BlockAssembly):
             roughness and the checks asked for; it holds no solver.
         """
         roughness = Smooth() if roughness is None else roughness
-        Z, P = self.force_coefficients(roughness, axle_load=axle_load)
-        truncation = self.truncation_checks(Z[None], P[None], axle_load=axle_load)[0] if check_truncation else None
-        existence = self.existence_check(existence_points) if check_existence else None
-        return self.build_result(roughness, Z, P, axle_load=axle_load, truncation=truncation, existence=existence)
+        with noted_warnings() as noted:
+            Z, P = self.force_coefficients(roughness, axle_load=axle_load)
+            truncation = self.truncation_checks(Z[None], P[None], axle_load=axle_load)[0] if check_truncation else None
+            existence = self.existence_check(existence_points) if check_existence else None
+        result = self.build_result(roughness, Z, P, axle_load=axle_load, truncation=truncation, existence=existence,
+                                   notes=noted)
+        for w in result.warnings(check_existence=check_existence):
+            if w not in result.notes:
+                issue(w, stacklevel=2)
+        return result
 
     def build_result(
         self,
@@ -239,6 +254,7 @@ class InteractionSolver(_BlockAssembly):
         axle_load: bool,
         truncation: dict[str, Any] | None = None,
         existence: dict[str, Any] | None = None,
+        notes: list | tuple = (),
     ) -> InteractionResult:
         """The `InteractionResult` of coefficients this solver solved.
 
@@ -254,6 +270,9 @@ class InteractionSolver(_BlockAssembly):
             Whether ``P`` includes the moving-axle-load excitation.
         truncation, existence : dict, optional
             Results of `truncation_checks` and `existence_check` to store.
+        notes : sequence of WarningMessage
+            Warnings issued while solving (added to those of every earlier
+            solve of this solver: its receptances are shared).
 
         Returns
         -------
@@ -269,7 +288,7 @@ class InteractionSolver(_BlockAssembly):
             wheels=self.wheels, roughness=roughness, period_bays=int(Z.shape[0]), coefficients=P,
             roughness_coefficients=Z, axle_load=axle_load, mean_rail_displacement=mean,
             equivalent_orders=keep[pos].copy(), equivalent_coefficients=z[:, pos],
-            truncation=truncation, existence=existence,
+            truncation=truncation, existence=existence, notes=tuple(self._note(notes)),
         )
 
     def truncation_checks(

@@ -32,6 +32,7 @@ from numpy.typing import ArrayLike
 
 from ..components.track import Track
 from ..components.wheel import Wheel
+from ..errors import issue
 from ..progress import progress_callback
 from ..results.sweep import CHECK_DROP, HarmonicSweep
 from ..roughness.periodic import Harmonic
@@ -230,12 +231,15 @@ def harmonic_sweep(
     with np.errstate(divide="ignore", invalid="ignore"):
         change = np.max(np.abs(force - coarse) / np.abs(force), axis=1)
     change = np.where(np.isfinite(change), change, 0.0)
-    return HarmonicSweep(
+    sweep = HarmonicSweep(
         speed=float(speed), requested_hz=np.atleast_1d(np.asarray(frequencies, dtype=float)),
         frequency_hz=fq, order=k, bays=N, block=n, force=force, axle_part=axle,
         truncation_change=change, amplitude=float(amplitude), phase=float(phase), harmonics=K,
         static_load=solver.loads.copy(),
     )
+    for w in sweep.warnings():
+        issue(w, stacklevel=2)
+    return sweep
 
 
 def _sweep_task(args: tuple) -> HarmonicSweep:
@@ -329,6 +333,9 @@ def _parallel(tasks: list, jobs: int, report: Callable[[int], None]) -> list:
             for done, fut in enumerate(as_completed(futures), start=1):
                 out[futures[fut]] = fut.result()
                 report(done)
+        for sw in out:  # issued in the workers; issued again here, where the caller sees them
+            for w in sw.warnings():
+                issue(w, stacklevel=3)
         return out
     finally:
         for v, val in saved.items():
