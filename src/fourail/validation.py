@@ -18,6 +18,8 @@ __all__ = [
     "check_finite",
     "check_finite_array",
     "check_keys",
+    "check_wheel_spacing",
+    "MIN_WHEEL_SPACING",
 ]
 
 
@@ -147,3 +149,41 @@ def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | fro
             f"unknown key{'s' if len(unknown) > 1 else ''} in [{section}]: "
             f"{', '.join(unknown)}; accepted: {', '.join(sorted(allowed))}"
         )
+
+
+#: Smallest distance between two wheels on the rail [m]: wheel centres closer
+#: than this (far less than any railway wheel's diameter, 0.6-1.25 m) are not
+#: two wheels but a mistyped position.
+MIN_WHEEL_SPACING = 0.1
+
+
+def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
+    """Return the wheel positions as an array if no two are closer than `MIN_WHEEL_SPACING`.
+
+    Parameters
+    ----------
+    name : str
+        Field name for the message (e.g. ``"wheels"``).
+    positions : array_like
+        Initial wheel positions ``a_l`` [m].
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InputError
+        Naming the two wheels (1-based) and their distance.
+    """
+    pos = check_finite_array(f"{name} positions", positions).ravel()
+    order = np.argsort(pos, kind="stable")
+    gaps = np.diff(pos[order])
+    if gaps.size and float(np.min(gaps)) < MIN_WHEEL_SPACING:
+        i = int(np.argmin(gaps))
+        a, b = sorted((int(order[i]) + 1, int(order[i + 1]) + 1))
+        raise InputError(
+            f"{name}: wheels {a} and {b} are {float(gaps[i]):.3g} m apart; wheel positions must be at least "
+            f"{MIN_WHEEL_SPACING:g} m apart (two wheels cannot be closer than their diameter)"
+        )
+    return pos

@@ -6,7 +6,8 @@ import json
 import time
 from typing import Any, Callable
 
-from .common import atomic_output, print_json, progress, warn
+from ..errors import InputDroppedWarning, issue
+from .common import atomic_output, print_json, progress
 
 EPILOG = """examples:
   fourail run                         one paper wheel at 40 m/s on a smooth rail
@@ -70,6 +71,11 @@ def solve_case(case: Any, *, existence: bool = False,
         report(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = solver.solve(case.roughness, check_existence=existence)
     warnings = result.warnings(check_existence=existence)
+    if case.timedomain:
+        keys = ", ".join(k for k, _ in case.timedomain)
+        warnings.append(issue(
+            f"[timedomain] ({keys}) is used by fourail simulate and crosscheck only; fourail run ignores it",
+            InputDroppedWarning))
     total = time.perf_counter() - t0
     timing = {
         "receptances": solver.timing["receptances"],

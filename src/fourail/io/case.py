@@ -48,7 +48,7 @@ from typing import Any, Mapping
 from ..components.presets import load_preset, track_from_mapping, track_from_preset, wheel_from_preset
 from ..components.track import Track
 from ..components.wheel import Wheel
-from ..validation import InputError, check_keys, check_positive
+from ..validation import InputError, check_keys, check_positive, check_wheel_spacing
 from ._toml import read_toml
 
 __all__ = [
@@ -279,6 +279,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     if not isinstance(wheels_spec, list) or not wheels_spec:
         raise InputError("[[wheels]] must be a non-empty array of tables")
     wheels = tuple(_wheel_from_mapping(i, w, wheel_base, folder) for i, w in enumerate(wheels_spec))
+    check_wheel_spacing("[[wheels]] position", [w.position for w in wheels])
     motion = spec.get("motion", DEFAULT_CASE["motion"])
     check_keys("motion", motion, {"speed"})
     speed = check_positive("motion.speed", motion.get("speed", DEFAULT_CASE["motion"]["speed"]), "m/s")
@@ -323,6 +324,9 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None, har
     else:
         spec = read_toml(path)
         folder = Path(path).parent
+        if not spec:
+            raise InputError(f"case file {path} is empty (no table or key); give at least one table, "
+                             "e.g. [motion] speed = 40.0, or run without a case file for the default case")
     if speed is not None:
         spec = dict(spec)
         spec["motion"] = dict(spec.get("motion", {}), speed=speed)

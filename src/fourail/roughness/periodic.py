@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..errors import InputDroppedWarning, issue
 from ..validation import InputError, check_finite, check_finite_array, check_positive
 from ._base import MAX_PERIOD_BAYS, WAVELENGTH_RTOL, Roughness, decompose_wavelength
 
@@ -31,6 +32,10 @@ __all__ = [
     "WAVELENGTH_RTOL",
     "MAX_PERIOD_BAYS",
 ]
+
+#: `Profile` warns (`InputDroppedWarning`) when the lines its wavelength limit removes
+#: carry more than this fraction of its rms.
+DROPPED_RMS_WARNING = 1e-3
 
 @dataclass(frozen=True)
 class Smooth(Roughness):
@@ -314,8 +319,42 @@ class Profile(Roughness):
         keep = (np.abs(p) <= pmax) & (p != 0) & (np.abs(p) < z.size // 2)
         return p[keep], Zf[keep]
 
+    def dropped_content(self) -> tuple[float, float]:
+        """What the wavelength limit removes: ``(rms fraction, shortest wavelength [m])``.
+
+        The fraction is the rms of the lines shorter than
+        ``shortest_wavelength`` relative to the rms of all lines (0 if none);
+        the wavelength is the shortest of those lines above 1e-6 of the
+        largest line (``inf`` if none).
+
+        Returns
+        -------
+        tuple of float
+        """
+        z = np.asarray(self.z)
+        P = self.period_bays_ * self.sleeper_spacing
+        Zf = np.fft.fft(z) / z.size
+        p = np.fft.fftfreq(z.size, d=1.0 / z.size).astype(int)
+        pmax = int(math.floor(P / self.shortest_wavelength + 1e-9))
+        a2 = np.abs(Zf) ** 2
+        a2[p == 0] = 0.0
+        total = float(np.sum(a2))
+        gone = np.abs(p) > pmax
+        if total == 0.0 or not np.any(gone):
+            return 0.0, math.inf
+        big = gone & (a2 > 1e-12 * float(np.max(a2)))
+        shortest = P / float(np.max(np.abs(p[big]))) if np.any(big) else math.inf
+        return math.sqrt(float(np.sum(a2[gone])) / total), shortest
+
     def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
         N = self.period_bays(sleeper_spacing)
+        fraction, shortest = self.dropped_content()
+        if fraction > DROPPED_RMS_WARNING:
+            issue(
+                f"roughness profile: {100 * fraction:.3g} % of its rms lies at wavelengths from "
+                f"{self.shortest_wavelength:g} m down to {shortest:.3g} m, shorter than roughness.shortest_wavelength "
+                f"= {self.shortest_wavelength:g} m, and is not used; lower shortest_wavelength (and raise "
+                "solver.harmonics) to keep it", InputDroppedWarning)
         p, Zp = self.line_coefficients()
         n = np.mod(p, N)
         k = (p - n) // N

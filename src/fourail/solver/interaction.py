@@ -28,14 +28,13 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ..arrays import sorted_unique
 from ..components.track import FunctionSupport, Track
 from ..components.wheel import Wheel
 from ..receptance.moving import check_speed
 from ..results.interaction import InteractionResult
 from ..roughness.periodic import Roughness, Smooth
 from ..errors import issue, noted_warnings
-from ..validation import InputError, check_positive
+from ..validation import InputError, check_positive, check_wheel_spacing
 from ._blocks import BlockSystem, _Block, _BlockAssembly
 from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
 
@@ -99,10 +98,7 @@ class InteractionSolver(_BlockAssembly):
         self.rtol = rtol
         self.extra_segments = extra_segments
         self.method = method
-        pos = np.array([w.position for w in self.wheels])
-        if sorted_unique(np.round(pos, 9)).size != pos.size:
-            raise InputError("wheels: two wheels have the same position")
-        self.positions = pos
+        self.positions = check_wheel_spacing("wheels", [w.position for w in self.wheels])
         self.loads = np.array([w.static_load for w in self.wheels])
         # time responses are real: r_mu(-Omega) = conj r_{-mu}(Omega) (see cross_receptances)
         self._real_time = (track.damping.kind in ("hysteretic", "viscous")

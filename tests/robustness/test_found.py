@@ -1,0 +1,246 @@
+"""Regressions of the edge failures found by trying fourail as a new user would (issue 12, "Found").
+
+Each test is named after the failure it guards against: before the fix the
+command crashed, printed a traceback, wrote partial output or returned a
+number without a word; now it gives the right number or one line and exit 2.
+"""
+
+from __future__ import annotations
+
+import errno
+import math
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import fourail
+from fourail.cli import main
+from fourail.errors import InputDroppedWarning, InputError
+from fourail.receptance.moving import moving_receptance
+
+
+def run_cli(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    assert "Traceback" not in err
+    return code, out, err
+
+
+# -- 2: a frequency above ~27 c/L lost its whole pole range ---------------------------------------
+
+def test_receptance_above_27_sleeper_passing_orders_does_not_crash(capsys):
+    code, out, err = run_cli(capsys, "receptance", "--speed", 40, "--frequencies", 1950, "--json")
+    assert code == 0
+    import json
+
+    d = json.loads(out)
+    r = np.array(d["real"]) + 1j * np.array(d["imag"])
+    assert r.shape == (1, 7) and np.all(np.isfinite(r))
+
+
+@pytest.mark.parametrize("speed, f_hz", [(40.0, 1950.0), (80.0, 5000.0)])
+def test_residues_far_from_omega_zero_agree_with_quadrature(paper_track, speed, f_hz):
+    """The block's index range lies wholly on the omega > 0 side: F_- has no poles in it."""
+    w = [2 * math.pi * f_hz]
+    res = moving_receptance(paper_track, speed, w, range(-3, 4))
+    quad = moving_receptance(paper_track, speed, w, range(-3, 4), method="quadrature", rtol=1e-11,
+                             extra_segments=60)
+    assert np.max(np.abs(res - quad)) < 1e-7 * np.max(np.abs(quad))
+
+
+# -- 3: --out on another filesystem than its parent; a read-only --out ------------------------------
+
+def test_out_on_a_mount_point_does_not_fail_with_exdev(tmp_path, monkeypatch, capsys):
+    """A rename into `out` from outside it fails with EXDEV, as when `out` is a volume root."""
+    out = tmp_path / "mnt"
+    out.mkdir()
+    real_replace = os.replace
+
+    def replace(src, dst):
+        if Path(out) not in Path(src).resolve().parents:
+            raise OSError(errno.EXDEV, "Invalid cross-device link")
+        real_replace(src, dst)
+
+    monkeypatch.setattr(os, "replace", replace)
+    code, _, _ = run_cli(capsys, "run", "--harmonics", 5, "--out", out)
+    assert code == 0
+    names = {p.name for p in out.iterdir()}
+    assert {"result.json", "force_spectrum.png"} <= names
+    assert not any(p.name.startswith(".fourail-") for p in out.iterdir())
+
+
+def test_out_move_falls_back_to_copy_across_devices(tmp_path, monkeypatch):
+    from fourail.cli.common import _move
+
+    src, dst = tmp_path / "a.txt", tmp_path / "b.txt"
+    src.write_text("x")
+    real_replace = os.replace
+    calls = []
+
+    def replace(a, b):
+        calls.append(b)
+        if len(calls) == 1:
+            raise OSError(errno.EXDEV, "Invalid cross-device link")
+        real_replace(a, b)
+
+    monkeypatch.setattr(os, "replace", replace)
+    _move(src, dst)
+    assert dst.read_text() == "x" and not (tmp_path / ".b.txt.part").exists()
+
+
+def test_read_only_out_is_one_line_not_a_traceback(tmp_path, monkeypatch, capsys):
+    import tempfile
+
+    def refuse(*a, **k):
+        raise PermissionError(errno.EACCES, "Permission denied")
+
+    monkeypatch.setattr(tempfile, "mkdtemp", refuse)
+    code, _, err = run_cli(capsys, "run", "--harmonics", 5, "--out", tmp_path / "ro")
+    assert code == 2 and err.strip().splitlines()[-1].startswith("fourail: error: --out")
+    assert "Permission denied" in err and not (tmp_path / "ro").exists()
+
+
+# -- 4: tracebacks instead of one line --------------------------------------------------------------
+
+@pytest.mark.parametrize("content, key", [
+    (b"\x80\x81\xfe\xff" * 10, "UTF-8"),
+    ('[track]\ndamping = "viscus"\n', "track.damping"),
+    ("[track]\ndamping = 5\n", "track.damping"),
+    ('[track]\ndamping = "viscous"\ndamping_reference_frequency = -10\n', "damping_reference_frequency"),
+], ids=["binary", "damping viscus", "damping 5", "negative reference frequency"])
+def test_bad_case_file_is_one_line_naming_the_key(tmp_path, capsys, content, key):
+    p = tmp_path / "case.toml"
+    p.write_bytes(content if isinstance(content, bytes) else content.encode())
+    code, out, err = run_cli(capsys, "run", p)
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and key in err
+
+
+def test_directory_as_case_file_is_one_line(tmp_path, capsys):
+    code, _, err = run_cli(capsys, "run", tmp_path)
+    assert code == 2 and "directory" in err and len(err.strip().splitlines()) == 1
+
+
+def test_damping_kind_error_is_an_input_error():
+    with pytest.raises(InputError, match="viscus"):
+        fourail.paper_track().with_damping("viscus")
+
+
+def test_plot_into_a_missing_folder_is_refused_before_computing(capsys):
+    code, out, err = run_cli(capsys, "receptance", "--frequencies", 100, "--plot", "/missing/dir/x.png")
+    assert code == 2 and out == "" and "--plot" in err and "does not exist" in err
+
+
+def test_plot_file_written_atomically(tmp_path, capsys):
+    code, _, _ = run_cli(capsys, "receptance", "--frequencies", "100,200", "--plot", tmp_path / "r.png")
+    assert code == 0 and [p.name for p in tmp_path.iterdir()] == ["r.png"]
+
+
+def _profile(tmp_path, x, z, name="p.csv"):
+    p = tmp_path / name
+    p.write_text("x_m,z_m\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in zip(x, z)))
+    return p
+
+
+def test_unsorted_profile_csv_names_the_row(tmp_path, capsys):
+    x = np.arange(0.0, 1.2, 0.01)[::-1]
+    code, _, err = run_cli(capsys, "roughness", "--analyse", _profile(tmp_path, x, 1e-6 * np.sin(x)))
+    assert code == 2 and "row 2" in err and "increase" in err and "period_length" not in err
+
+
+def test_nan_in_profile_csv_names_the_row(tmp_path, capsys):
+    x = np.arange(0.0, 1.2, 0.01)
+    z = 1e-6 * np.sin(40 * x)
+    z[7] = np.nan
+    code, _, err = run_cli(capsys, "roughness", "--analyse", _profile(tmp_path, x, z))
+    assert code == 2 and "row 8" in err and "array(" not in err
+
+
+# -- 5: silent truncation of the input --------------------------------------------------------------
+
+def test_roughness_below_shortest_wavelength_is_not_dropped_silently():
+    L, N = 0.6, 2
+    n = 512
+    x = np.arange(n) * N * L / n
+    z = 10e-6 * np.sin(2 * np.pi * x / 0.6) + 3e-6 * np.sin(2 * np.pi * 80 * x / (N * L))  # 1.5 cm line
+    prof = fourail.roughness.Profile.from_samples(x, z, N, L)
+    frac, shortest = prof.dropped_content()
+    # rms fraction of the 3 um line among 10 and 3 um lines
+    assert frac == pytest.approx(3.0 / math.hypot(10.0, 3.0), rel=1e-9)
+    assert shortest == pytest.approx(N * L / 80)
+    solver = fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 40.0, 40)
+    with pytest.warns(InputDroppedWarning, match="shortest_wavelength"):
+        res = solver.solve(prof)
+    assert any(w.category is InputDroppedWarning for w in res.warnings())
+    assert res.to_dict()["warnings"][-1]["category"] == "InputDroppedWarning"
+    # a profile resolved within the limit says nothing
+    kept = fourail.roughness.Profile.from_samples(x, z, N, L, shortest_wavelength=0.01)
+    assert kept.dropped_content()[0] < 1e-12
+
+
+# -- 7: other -------------------------------------------------------------------------------------
+
+def test_empty_case_file_is_refused_not_run_as_the_default(tmp_path, capsys):
+    p = tmp_path / "empty.toml"
+    p.write_text("# nothing here\n")
+    code, out, err = run_cli(capsys, "run", p)
+    assert code == 2 and out == "" and "empty" in err
+
+
+def test_two_wheels_a_nanometre_apart_are_refused(tmp_path, capsys):
+    p = tmp_path / "c.toml"
+    p.write_text("[[wheels]]\nposition = 0.0\n[[wheels]]\nposition = 1e-9\n")
+    code, _, err = run_cli(capsys, "run", p)
+    assert code == 2 and "wheels 1 and 2" in err
+    with pytest.raises(InputError, match="at least"):
+        fourail.InteractionSolver(fourail.paper_track(), [fourail.paper_wheel(), fourail.paper_wheel(position=1e-9)],
+                                  40.0, 5)
+
+
+def test_timedomain_keys_under_run_are_reported(tmp_path, capsys):
+    p = tmp_path / "c.toml"
+    p.write_text("[solver]\nharmonics = 5\n[timedomain]\nperiods = 3\n")
+    code, out, err = run_cli(capsys, "run", p, "--json")
+    import json
+
+    assert code == 0 and "[timedomain]" in err
+    assert json.loads(out)["warnings"][-1]["category"] == "InputDroppedWarning"
+
+
+def test_interrupted_reproduce_leaves_a_marker(tmp_path, monkeypatch):
+    from fourail.reproduce import run as rrun
+
+    def boom(cases):
+        raise KeyboardInterrupt
+
+    name = next(iter(rrun.FIGURES))
+    monkeypatch.setitem(rrun.FIGURES, name, boom)
+    with pytest.raises(KeyboardInterrupt):
+        rrun.reproduce(tmp_path, [name], progress=None)
+    assert (tmp_path / rrun.INCOMPLETE_MARKER).exists()
+
+
+def test_plotting_leaves_the_users_backend():
+    import subprocess
+    import sys
+
+    code = ("import matplotlib; matplotlib.use('svg'); import fourail, numpy as np; "
+            "from fourail import plotting; plotting.plot_receptance(np.array([1.0, 2.0]), "
+            "{'a': np.array([1e-9, 2e-9])}); print(matplotlib.get_backend())")
+    env = dict(os.environ)
+    env.pop("MPLBACKEND", None)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
+    assert out.stdout.strip() == "svg"
+
+
+def test_cli_prints_each_warning_once(tmp_path, capsys):
+    p = tmp_path / "c.toml"
+    p.write_text('[solver]\nharmonics = 20\n[roughness]\ntype = "harmonic"\namplitude = 400e-6\nfrequency = 700.0\n')
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        code, out, err = run_cli(capsys, "run", p)
+    assert code == 0
+    assert err.count("loss of contact") == 1 and "loss of contact" not in out
