@@ -29,6 +29,10 @@ __all__ = ["floquet_poles", "count_zeros", "find_pole_sets", "newton", "unique"]
 
 _TWO_PI = 2.0 * math.pi
 
+#: Newton seeds still moving after the last step but by less than this
+#: (relative to ``1 + |u|``) are taken as roots located to the rounding noise of ``P``.
+NOISE_LIMITED_STEP = 1e-8
+
 
 def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
     """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
@@ -63,9 +67,9 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
         Newton steps.
     """
     u = np.asarray(u, dtype=complex)
-    # state, one column per seed: u, dP/domega, sigma, branch sign, group
-    st = np.empty((5, u.size), dtype=complex)
-    st[0], st[2], st[3], st[4] = u, sigma, sign, group
+    # state, one column per seed: u, dP/domega, sigma, branch sign, group, |last step|
+    st = np.empty((6, u.size), dtype=complex)
+    st[0], st[2], st[3], st[4], st[5] = u, sigma, sign, group, np.inf
     b0, L, c, W0 = pr.b0, pr.L, pr.c, pr.W0
     iL, cap = 1j * L, 0.25 * b0
     converged = []
@@ -97,11 +101,18 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
         if big.any():
             step = np.where(big, step * (cap / np.where(big, a, 1.0)), step)
         st[0] -= step
+        st[5] = a
         done = a < 1e-12 * (1.0 + np.abs(st[0]))
         converged.append(st[:, done][[0, 4]])
         st = st[:, ~done]
         if it in (1, 4, 9):
             st = st[:, unique_index(st[0], 1e-6 * b0, st[4].real.astype(int))]
+    if st.shape[1]:
+        # roots whose position is limited by the rounding noise of P (near
+        # omega = 0 at creeping speeds the partial fractions cancel to ~1e-9
+        # of their terms): the last step is tiny but never below 1e-12
+        close = st[5].real < NOISE_LIMITED_STEP * (1.0 + np.abs(st[0]))
+        converged.append(st[:, close][[0, 4]])
     res = np.concatenate(converged, axis=1)
     roots, groups = res[0], res[1].real.astype(int)
     keep = unique_index(roots, 1e-7 * b0, groups)
