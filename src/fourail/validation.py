@@ -182,6 +182,8 @@ def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
     if gaps.size and float(np.min(gaps)) < MIN_WHEEL_SPACING:
         i = int(np.argmin(gaps))
         a, b = sorted((int(order[i]) + 1, int(order[i + 1]) + 1))
+        if gaps[i] == 0:
+            raise InputError(f"{name}: wheels {a} and {b} have the same position")
         raise InputError(
             f"{name}: wheels {a} and {b} are {float(gaps[i]):.3g} m apart; wheel positions must be at least "
             f"{MIN_WHEEL_SPACING:g} m apart (two wheels cannot be closer than their diameter)"

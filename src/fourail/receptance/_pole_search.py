@@ -111,8 +111,14 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
         # roots whose position is limited by the rounding noise of P (near
         # omega = 0 at creeping speeds the partial fractions cancel to ~1e-9
         # of their terms): the last step is tiny but never below 1e-12
-        close = st[5].real < NOISE_LIMITED_STEP * (1.0 + np.abs(st[0]))
-        converged.append(st[:, close][[0, 4]])
+        # (only those that are not a root found to full accuracy already)
+        cand = st[:, st[5].real < NOISE_LIMITED_STEP * (1.0 + np.abs(st[0]))][[0, 4]]
+        if cand.shape[1]:
+            full = np.concatenate(converged, axis=1)
+            if full.shape[1]:
+                near = (np.abs(cand[0][:, None] - full[0][None, :]) < 1e-6 * b0) & (cand[1][:, None] == full[1][None, :])
+                cand = cand[:, ~near.any(axis=1)]
+            converged.append(cand)
     res = np.concatenate(converged, axis=1)
     roots, groups = res[0], res[1].real.astype(int)
     keep = unique_index(roots, 1e-7 * b0, groups)

@@ -123,6 +123,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._completeness import complete_poles
 from ._contour import free_poles, leg_position, legs, real_parts
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
@@ -154,6 +155,9 @@ class ResidueInfo:
         ``extra_zones`` times the bound of the outermost zone's terms.
     extra_zones : int
         Zones kept beyond the index range on either side.
+    fallback : bool
+        The poles failed the completeness guard (`_completeness`) and the
+        block was computed by the quadrature.
     """
 
     poles: int
@@ -162,6 +166,7 @@ class ResidueInfo:
     closure_difference: float
     truncation_estimate: float = math.nan
     extra_zones: int = 0
+    fallback: bool = False
 
 
 #: Truncation tolerance (relative to max|E|) of the default number of extra zones:
@@ -193,7 +198,9 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
     Returns
     -------
     list of (numpy.ndarray, ResidueInfo or None)
-        Complex ``(len(offsets), len(rows), len(cols))`` [m/N] per spec.
+        Complex ``(len(offsets), len(rows), len(cols))`` [m/N] per spec;
+        ``(None, None)`` for a block whose poles fail the completeness guard
+        (`fourail.receptance._completeness`).
     """
     def gen(spec, zones):
         return _block_steps(spec, zones, rtol, return_info)
@@ -206,6 +213,7 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
             for i, res in zip(todo, again):
                 out[i] = res
             todo = [i for i in todo if out[i][1] > TRUNCATION_RTOL and out[i][2] < _MAX_EXTRA_ZONES]
+    # (None, None): the poles failed the completeness guard (the caller evaluates it otherwise)
     return [res[0] for res in out]
 
 
@@ -277,7 +285,9 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
         (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0), half)]
         up = unique(np.concatenate([part, mirror(part)]), 1e-7 * b0)
         up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
-    return _pole_pieces(up, residues(pr, br, up), br, needed), up.size
+    up, complete, _ = complete_poles(pr, br, u_lo, u_hi, up, needed)
+    up = up[(up.real >= u_lo) & (up.real < u_hi)]
+    return _pole_pieces(up, residues(pr, br, up), br, needed), up.size, complete
 
 
 def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min: float, a_max: float,
@@ -336,9 +346,12 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
     ua = leg_position(np.concatenate([left, near_l, free_poles(pr, br_p, near_k)]), u0 - a_max, u0 - a_min, "hi")
     ub = leg_position(np.concatenate([right, near_r, free_poles(pr, br_m, near_k)]), u0 + a_min, u0 + a_max, "lo")
-    pieces, n_poles = [], 0
+    pieces, n_poles, complete = [], 0, True
     for sign, br, found, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua), (-1, br_m, right, (ub, u_hi), ub)):
         up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
+        up, ok, _ = complete_poles(pr, br, rng[0], rng[1], up, needed)
+        up = up[(up.real >= rng[0]) & (up.real < rng[1])]
+        complete &= ok
         res = residues(pr, br, up)
         n_poles += up.size
         for h in needed:
@@ -347,7 +360,7 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
             nodes, wts = legs(pr, u_leg, h, t_max, poles=found[np.sign(found.imag) == h])
             fac = -1.0 if sign == 1 else 1.0
             pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
-    return pieces, n_poles, (pr.sigma, ua, ub)
+    return pieces, n_poles, complete, (pr.sigma, ua, ub)
 
 
 def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool):
@@ -366,11 +379,13 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
                     reverse=True)
     half = needed[0] if len(needed) == 1 else 0
     if not pr.hysteretic:
-        pieces, n_poles = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half)
+        pieces, n_poles, complete = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half)
         real = None
     else:
-        pieces, n_poles, job = yield from _hysteretic_steps(pr, spec, u_lo, u_hi, needed, half)
+        pieces, n_poles, complete, job = yield from _hysteretic_steps(pr, spec, u_lo, u_hi, needed, half)
         real = yield ((spec.track, spec.speed, spec.index, rtol), job)
+    if not complete:
+        return (None, None), 0.0, zones  # evaluated by the quadrature (`evaluate_blocks`)
     halves, tail_terms = half_planes(pr, spec, pieces, needed, u_lo, u_hi)
     mirror = row_mirror(spec)
     offsets = spec.offsets

@@ -54,10 +54,13 @@ Units: speed [m/s], ``Omega`` [rad/s], offsets [m], receptances [m/N].
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..components.track import DiscreteSupport, Track
+from ..errors import ReceptanceFallbackWarning, issue
 from ..validation import InputError, check_finite_array, check_positive
 from ._kernel import BlockSpec, receptance_scale
 from ._quadrature import QuadratureInfo, quadrature_block
@@ -243,8 +246,23 @@ def residue_block(
         As `receptance_block`, and for a support other than `DiscreteSupport`.
     """
     spec = block_spec(track, speed, sigma, rows, cols, offsets)
-    block, info = evaluate_blocks([spec], extra_segments, rtol, return_info)[0]
+    block, info = _guarded(spec, evaluate_blocks([spec], extra_segments, rtol, return_info)[0], extra_segments)
     return (block, info) if return_info else block
+
+
+def _guarded(spec: BlockSpec, result: tuple, extra_segments: int | None) -> tuple:
+    """``(block, info)`` of the residue method, or of the quadrature if its poles failed the guard."""
+    if result[0] is not None:
+        return result
+    issue(f"moving-load receptances at {spec.speed:g} m/s, sigma = {spec.sigma:.6g}: the Floquet poles found do "
+          "not pass the completeness guard (argument-principle count per zone, pole accuracy); the block was "
+          "computed by the wavenumber quadrature instead (slower, same quantity)", ReceptanceFallbackWarning,
+          stacklevel=4)
+    # creeping loads need more segments than the quadrature's default 24 (0.1-0.3 m/s,
+    # viscous damping: 2e-8 of max|r| left with 24, 4e-10 with 200)
+    zones = min(400, max(24, math.ceil(20.0 / spec.speed))) if extra_segments is None else extra_segments
+    block, _ = quadrature_block(spec, rtol=1e-10, extra_segments=zones)
+    return block, ResidueInfo(poles=0, leg_nodes=0, real_nodes=0, closure_difference=float("nan"), fallback=True)
 
 
 def residue_blocks(
@@ -277,7 +295,8 @@ def residue_blocks(
     """
     specs = [block_spec(track, speed, sigma, rows, cols, offsets)
              for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float))]
-    return [block for block, _ in evaluate_blocks(specs, extra_segments, rtol, False)]
+    return [_guarded(spec, res, extra_segments)[0]
+            for spec, res in zip(specs, evaluate_blocks(specs, extra_segments, rtol, False))]
 
 
 def quasi_receptance_block(

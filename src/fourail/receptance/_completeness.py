@@ -1,0 +1,197 @@
+"""Completeness guard of the residue method: are all the Floquet poles of a closure found?
+
+The residue sum of a closure is right only if it holds *every* zero of the
+entire dispersion function ``P`` (`_floquet`) in its half plane within the
+kept range of ``Re u``. Newton's method from seeds cannot promise that (at
+creeping speeds it lost the two poles of the central zone, and the closure
+difference did not see it: the poles of the two half planes are mirror
+images, so both closures missed theirs). The guard counts the zeros of ``P``
+by the argument principle, independently of the seeds, in one rectangle per
+zone and compares with the poles found there:
+
+* zone ``n``: ``Re u`` in ``[(n - 1/2) beta0, (n + 1/2) beta0)`` clipped to
+  the range of the residue sum, ``Im u`` from 0 to ``h Y_n`` (``h = +-1``
+  the half plane); ``Y_n`` is the largest of ``beta0``, 1.5 times the
+  largest ``|Im u|`` of the poles found in the zone and 1.5 times that of
+  the two roots of the quadratic in ``cos uL`` at the zone's centre
+  frequency (where the zone's poles lie when ``omega`` varies little over
+  it), capped at ``100/L`` (``cos uL`` stays far from overflow);
+* the phase of ``P`` is followed along the four sides with 16 points per
+  side, doubled on a side until no step exceeds 1 rad (up to 4096);
+* a zone whose count differs from the poles found in its rectangle is
+  searched again from a 6 x 6 grid of seeds (`repair`), and a block whose
+  zones still disagree is evaluated by the quadrature instead
+  (`fourail.errors.ReceptanceFallbackWarning`).
+
+The poles must also be located to better than ``1e-10 (1 + |u|)``: a pole
+limited by the rounding noise of ``P`` (`_pole_search.NOISE_LIMITED_STEP`)
+gives a residue of uncertain accuracy, and the block is evaluated by the
+quadrature too (`pole_accuracy`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._floquet import Branch, Problem
+from ._pole_search import newton, unique
+
+__all__ = ["zone_edges", "count_in_zones", "found_in_zones", "repair", "pole_accuracy", "complete_poles"]
+
+_EDGE_SHIFT = 0.0137
+_START_POINTS = 16
+_MAX_POINTS = 4096
+_MAX_PHASE_STEP = 1.0
+#: Newton step at a pole accepted as "located", relative to ``1 + |u|``.
+POLE_STEP_RTOL = 1e-10
+
+
+def zone_edges(pr: Problem, lo: float, hi: float, poles: np.ndarray | None = None) -> np.ndarray:
+    """Edges of the zones within ``[lo, hi]`` [rad/m], about ``(n + 1/2) beta0`` apart.
+
+    Each inner edge is placed within ``+-0.15 beta0`` of ``(n + 1/2 +
+    0.0137) beta0`` as far as possible from the real parts of `poles` (the
+    phase of ``P`` turns fast on a side passing close to a zero), and off
+    the half-integers, where ``omega = 0`` for ``sigma = 1/2`` (the partial
+    fractions are 0/0 there: ``P`` is regular, its formula is not).
+    """
+    b0 = pr.b0
+    inner = (np.arange(np.ceil(lo / b0 - 0.5) - 1, np.floor(hi / b0 - 0.5) + 2) + 0.5 + _EDGE_SHIFT) * b0
+    if poles is not None and poles.size:
+        re = np.sort(poles.real)
+        cand = inner[:, None] + np.linspace(-0.15, 0.15, 13)[None, :] * b0
+        k = np.clip(np.searchsorted(re, cand), 1, re.size - 1) if re.size > 1 else np.zeros(cand.shape, int)
+        dist = np.minimum(np.abs(cand - re[k - 1 if re.size > 1 else k]), np.abs(cand - re[k]))
+        inner = cand[np.arange(inner.size), np.argmax(dist, axis=1)]
+    inner = inner[(inner > lo) & (inner < hi)]
+    return np.concatenate([[lo], inner, [hi]])
+
+
+def _heights(pr: Problem, br: Branch, edges: np.ndarray, found: np.ndarray) -> np.ndarray:
+    """Height ``Y_n`` [rad/m] of each zone's rectangle (see the module notes)."""
+    L, b0 = pr.L, pr.b0
+    centre = 0.5 * (edges[:-1] + edges[1:])
+    with np.errstate(all="ignore"):
+        C = np.stack(br.quadratic_roots(pr.omega(centre) + 0j))
+        th = np.abs(np.arccos(C + 0j).imag) / L
+    yq = np.nan_to_num(np.max(th, axis=0), nan=0.0, posinf=0.0)
+    yf = np.zeros(centre.size)
+    if found.size:
+        zone = np.searchsorted(edges, found.real, side="right") - 1
+        ok = (zone >= 0) & (zone < centre.size)
+        np.maximum.at(yf, zone[ok], np.abs(found.imag[ok]))
+    return np.minimum(np.maximum.reduce([np.full(centre.size, b0), 1.5 * yq, 1.5 * yf]), 100.0 / L)
+
+
+def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved."""
+    total = np.zeros(a.size)
+    resolved = np.zeros(a.size, bool)
+    todo = np.arange(a.size)
+    n = _START_POINTS
+    while todo.size and n <= _MAX_POINTS:
+        t = np.linspace(0.0, 1.0, n)
+        z = a[todo, None] + (b - a)[todo, None] * t[None, :]
+        with np.errstate(all="ignore"):
+            ph = np.angle(pr.P(br, z))
+        dph = np.angle(np.exp(1j * np.diff(ph, axis=1)))
+        good = np.all(np.abs(dph) <= _MAX_PHASE_STEP, axis=1) & np.all(np.isfinite(dph), axis=1)
+        total[todo[good]] = np.sum(dph[good], axis=1)
+        resolved[todo[good]] = True
+        todo = todo[~good]
+        n *= 2
+    return total, resolved
+
+
+def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int) -> np.ndarray:
+    """Zeros of ``P`` in each zone's rectangle of half plane `h` (argument principle); -1 if unresolved."""
+    lo, hi = edges[:-1] + 0j, edges[1:] + 0j
+    top = 1j * h * heights
+    # counter-clockwise for h = +1: bottom, right, top, left
+    a = np.concatenate([lo, hi, hi + top, lo + top])
+    b = np.concatenate([hi, hi + top, lo + top, lo])
+    phase, ok = _winding(pr, br, a, b)
+    Z = lo.size
+    turns = h * phase.reshape(4, Z).sum(axis=0) / (2.0 * np.pi)
+    count = np.rint(turns).astype(int)
+    bad = ~ok.reshape(4, Z).all(axis=0) | (np.abs(turns - count) > 0.1)
+    count[bad] = -1
+    return count
+
+
+def found_in_zones(edges: np.ndarray, heights: np.ndarray, poles: np.ndarray, h: int) -> np.ndarray:
+    """Poles of half plane `h` inside each zone's rectangle."""
+    sel = poles[np.sign(poles.imag) == h]
+    zone = np.searchsorted(edges, sel.real, side="right") - 1
+    ok = (zone >= 0) & (zone < heights.size)
+    ok[ok] &= np.abs(sel.imag[ok]) < heights[zone[ok]]
+    return np.bincount(zone[ok], minlength=heights.size)
+
+
+def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zones: np.ndarray, h: int,
+           poles: np.ndarray) -> np.ndarray:
+    """`poles` with the zeros Newton's method finds from a 6 x 6 grid of seeds in each of `zones`."""
+    g = (np.arange(6) + 0.5) / 6.0
+    seeds = []
+    for i in zones:
+        re = edges[i] + (edges[i + 1] - edges[i]) * g
+        im = h * heights[i] * g
+        seeds.append((re[:, None] + 1j * im[None, :]).ravel())
+    u = np.concatenate(seeds)
+    with np.errstate(all="ignore"):
+        roots, _ = newton(pr, br, u, np.full(u.size, pr.sigma), np.full(u.size, float(br.sign)),
+                          np.zeros(u.size), iters=40)
+    roots = roots[(np.sign(roots.imag) == h) & (roots.real >= edges[0]) & (roots.real < edges[-1])]
+    return unique(np.concatenate([poles, roots]), 1e-7 * pr.b0)
+
+
+def pole_accuracy(pr: Problem, br: Branch, poles: np.ndarray) -> float:
+    """Largest Newton step ``|P/P'|`` at `poles`, relative to ``1 + |u|`` (0 for none)."""
+    if poles.size == 0:
+        return 0.0
+    with np.errstate(all="ignore"):
+        P, dP = pr.dP_du(br, poles)
+        step = np.abs(P / dP) / (1.0 + np.abs(poles))
+    return float(np.max(np.where(np.isfinite(step), step, np.inf)))
+
+
+def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray,
+                   needed: list) -> tuple[np.ndarray, bool, int]:
+    """Check (and repair) the poles of ``[lo, hi)`` for the half planes `needed`.
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    lo, hi : float
+        Range of ``Re u`` of the residue sum [rad/m].
+    poles : numpy.ndarray
+        The poles found (any half plane).
+    needed : list of int
+        Half planes of the closures (``+1``, ``-1``).
+
+    Returns
+    -------
+    poles : numpy.ndarray
+        The poles, with those the repair found added.
+    complete : bool
+        Whether every zone's count agrees and every pole is located to
+        `POLE_STEP_RTOL`.
+    added : int
+        Poles added by the repair.
+    """
+    if not hi > lo:
+        return poles, True, 0
+    n0 = poles.size
+    edges = zone_edges(pr, lo, hi, poles)
+    complete = True
+    for h in needed:
+        heights = _heights(pr, br, edges, poles[np.sign(poles.imag) == h])
+        counted = count_in_zones(pr, br, edges, heights, h)
+        bad = np.nonzero(counted != found_in_zones(edges, heights, poles, h))[0]
+        if bad.size:
+            poles = repair(pr, br, edges, heights, bad, h, poles)
+            complete &= bool(np.all(counted[bad] == found_in_zones(edges, heights, poles, h)[bad]))
+    sel = poles[(poles.real >= lo) & (poles.real < hi)]
+    complete &= pole_accuracy(pr, br, sel[np.isin(np.sign(sel.imag), needed)]) <= POLE_STEP_RTOL
+    return np.sort_complex(poles), complete, poles.size - n0
