@@ -39,9 +39,13 @@ from ._pole_search import newton, unique
 __all__ = ["zone_edges", "count_in_zones", "found_in_zones", "repair", "pole_accuracy", "complete_poles"]
 
 _EDGE_SHIFT = 0.0137
-_START_POINTS = 16
+_START_POINTS = 9
+#: First points per beta0 of a side's length (P turns about twice per zone along the real axis).
+_POINTS_PER_ZONE = 8
+#: Zones counted together in one rectangle.
+_GROUP = 8
 _MAX_POINTS = 4096
-_MAX_PHASE_STEP = 1.0
+_MAX_PHASE_STEP = 1.5
 #: Newton step at a pole accepted as "located", relative to ``1 + |u|``.
 POLE_STEP_RTOL = 1e-10
 
@@ -83,34 +87,54 @@ def _heights(pr: Problem, br: Branch, edges: np.ndarray, found: np.ndarray) -> n
     return np.minimum(np.maximum.reduce([np.full(centre.size, b0), 1.5 * yq, 1.5 * yf]), 100.0 / L)
 
 
-def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved."""
-    total = np.zeros(a.size)
-    resolved = np.zeros(a.size, bool)
-    todo = np.arange(a.size)
-    n = _START_POINTS
-    while todo.size and n <= _MAX_POINTS:
-        t = np.linspace(0.0, 1.0, n)
-        z = a[todo, None] + (b - a)[todo, None] * t[None, :]
+def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved.
+
+    Each segment starts with ``n0`` equally spaced points; an interval whose
+    phase step exceeds `_MAX_PHASE_STEP` is halved (locally, only the new
+    points evaluated) until none does, or down to ``1/_MAX_POINTS`` of the
+    segment.
+    """
+    seg = np.repeat(np.arange(a.size), n0)
+    start = np.cumsum(n0) - n0
+    t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
+    with np.errstate(all="ignore"):
+        ph = np.angle(pr.P(br, a[seg] + (b - a)[seg] * t))
+    resolved = np.ones(a.size, bool)
+    for _ in range(int(np.log2(_MAX_POINTS)) + 2):
+        same = seg[1:] == seg[:-1]
+        dph = np.angle(np.exp(1j * (ph[1:] - ph[:-1])))
+        bad = same & ~(np.abs(dph) <= _MAX_PHASE_STEP)
+        bad &= (t[1:] - t[:-1]) > 1.0 / _MAX_POINTS
+        if not bad.any():
+            break
+        i = np.nonzero(bad)[0]
+        tm = 0.5 * (t[i] + t[i + 1])
+        sm = seg[i]
         with np.errstate(all="ignore"):
-            ph = np.angle(pr.P(br, z))
-        dph = np.angle(np.exp(1j * np.diff(ph, axis=1)))
-        good = np.all(np.abs(dph) <= _MAX_PHASE_STEP, axis=1) & np.all(np.isfinite(dph), axis=1)
-        total[todo[good]] = np.sum(dph[good], axis=1)
-        resolved[todo[good]] = True
-        todo = todo[~good]
-        n *= 2
+            pm = np.angle(pr.P(br, a[sm] + (b - a)[sm] * tm))
+        # insert the midpoints after their left neighbours
+        t, seg, ph = (np.insert(arr, i + 1, new) for arr, new in ((t, tm), (seg, sm), (ph, pm)))
+    same = seg[1:] == seg[:-1]
+    dph = np.where(same, np.angle(np.exp(1j * (ph[1:] - ph[:-1]))), 0.0)
+    unresolved = same & ~(np.abs(dph) <= _MAX_PHASE_STEP)
+    resolved[seg[1:][unresolved]] = False
+    total = np.bincount(seg[1:], weights=np.nan_to_num(dph), minlength=a.size)
     return total, resolved
 
 
 def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int) -> np.ndarray:
-    """Zeros of ``P`` in each zone's rectangle of half plane `h` (argument principle); -1 if unresolved."""
+    """Zeros of ``P`` in each rectangle ``[edges[i], edges[i+1]] x [0, h heights[i]]`` (argument principle).
+
+    -1 where the phase could not be followed (a zero on or very near a side).
+    """
     lo, hi = edges[:-1] + 0j, edges[1:] + 0j
     top = 1j * h * heights
     # counter-clockwise for h = +1: bottom, right, top, left
     a = np.concatenate([lo, hi, hi + top, lo + top])
     b = np.concatenate([hi, hi + top, lo + top, lo])
-    phase, ok = _winding(pr, br, a, b)
+    per = np.ceil(_POINTS_PER_ZONE * np.abs(b - a) / pr.b0).astype(int)
+    phase, ok = _winding(pr, br, a, b, np.maximum(per, _START_POINTS))
     Z = lo.size
     turns = h * phase.reshape(4, Z).sum(axis=0) / (2.0 * np.pi)
     count = np.rint(turns).astype(int)
@@ -130,11 +154,13 @@ def found_in_zones(edges: np.ndarray, heights: np.ndarray, poles: np.ndarray, h:
 
 def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zones: np.ndarray, h: int,
            poles: np.ndarray) -> np.ndarray:
-    """`poles` with the zeros Newton's method finds from a 6 x 6 grid of seeds in each of `zones`."""
+    """`poles` with the zeros Newton's method finds from a grid of seeds (6 x 6 per ``beta0``) in each of `zones`."""
     g = (np.arange(6) + 0.5) / 6.0
     seeds = []
     for i in zones:
-        re = edges[i] + (edges[i + 1] - edges[i]) * g
+        width = edges[i + 1] - edges[i]
+        nre = 6 * max(1, int(np.ceil(width / pr.b0 - 1e-9)))
+        re = edges[i] + width * (np.arange(nre) + 0.5) / nre
         im = h * heights[i] * g
         seeds.append((re[:, None] + 1j * im[None, :]).ravel())
     u = np.concatenate(seeds)
@@ -183,10 +209,14 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     if not hi > lo:
         return poles, True, 0
     n0 = poles.size
-    edges = zone_edges(pr, lo, hi, poles)
+    zones = zone_edges(pr, lo, hi, poles)
+    # rectangles of `_GROUP` zones, as high as their highest zone
+    cut = np.unique(np.r_[np.arange(0, zones.size - 1, _GROUP), zones.size - 1])
+    edges = zones[cut]
     complete = True
     for h in needed:
-        heights = _heights(pr, br, edges, poles[np.sign(poles.imag) == h])
+        zh = _heights(pr, br, zones, poles[np.sign(poles.imag) == h])
+        heights = np.maximum.reduceat(zh, cut[:-1])
         counted = count_in_zones(pr, br, edges, heights, h)
         bad = np.nonzero(counted != found_in_zones(edges, heights, poles, h))[0]
         if bad.size:
