@@ -1,0 +1,122 @@
+"""The completeness guard of the fast (residue) receptances, against the quadrature.
+
+Issue 12, Found 1: at creeping speeds with constant or viscous damping the
+residue method lost the Floquet poles of the central zone (their Newton
+iterations stopped at the rounding noise of P) and returned r_0(0) 64 % off
+(constant) or 3.3e-13 instead of 9.55e-9 m/N (viscous), with no warning;
+`ResidueInfo.closure_difference` missed it. Now the poles are kept, and the
+guard (argument-principle count per group of zones, `_completeness`) checks
+that none is missing: it repairs, or falls back to the quadrature with a
+`ReceptanceFallbackWarning`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import fourail
+from fourail.errors import ReceptanceFallbackWarning
+from fourail.receptance import _completeness as completeness
+from fourail.receptance import _pole_search as pole_search
+from fourail.receptance._floquet import Branch, Problem
+from fourail.receptance.moving import moving_receptance
+
+ORDERS = range(-3, 4)
+
+
+def _reference(track, speed, omega):
+    # creeping loads: the quadrature needs more than its default 24 segments
+    # (0.1-0.3 m/s, viscous: 2e-8 of max|r| with 24, 4e-10 with 200)
+    zones = min(400, max(24, math.ceil(20.0 / speed)))
+    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=1e-10, extra_segments=zones)
+
+
+@pytest.mark.parametrize("kind", ["viscous", "constant"])
+def test_creeping_speed_receptances_are_not_silently_wrong(kind):
+    """The reproduction of the issue: 0.1 m/s, r_m(0) against the quadrature."""
+    track = fourail.paper_track().with_damping(kind, *((100.0,) if kind == "viscous" else ()))
+    res = moving_receptance(track, 0.1, [0.0], ORDERS)
+    ref = _reference(track, 0.1, [0.0])
+    assert abs(ref[0, 3]) == pytest.approx(9.549e-9 if kind == "viscous" else 7.559e-9, rel=1e-3)
+    assert np.max(np.abs(res - ref)) < 1e-8 * np.max(np.abs(ref))
+
+
+def test_guard_finds_the_poles_newton_lost(monkeypatch):
+    """With the old stopping rule (noise-limited roots dropped) the guard sees the missing zone and repairs it."""
+    track = fourail.paper_track().with_damping("viscous", 100.0)
+    b0 = track.beta0
+    pr, br = Problem(track, 0.1, 0.0), Branch(track, 0)
+    monkeypatch.setattr(pole_search, "NOISE_LIMITED_STEP", 0.0)
+    found = pole_search.find_pole_sets([(pr, br, (-20 * b0, 20 * b0), 0)])[0]
+    assert not np.any(np.abs(found.real) < 0.5 * b0)  # the central zone's four poles are lost
+    poles, complete, added = completeness.complete_poles(pr, br, -20 * b0, 20 * b0, found, [1, -1])
+    assert added >= 1 or not complete
+    # the argument principle counts them independently of the seeds
+    edges = completeness.zone_edges(pr, -0.5 * b0, 0.5 * b0)
+    assert completeness.count_in_zones(pr, br, edges, np.full(edges.size - 1, b0), 1).sum() == 2
+
+
+def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
+    """A pole set the guard cannot complete gives the quadrature's block and a ReceptanceFallbackWarning."""
+    track = fourail.paper_track(damping="constant")
+    monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles: poles)
+    real_find = pole_search.find_pole_sets
+
+    def lose_one(requests):  # drop the first pole of every request
+        return [p[1:] for p in real_find(requests)]
+
+    import fourail.receptance._residues as residues
+
+    monkeypatch.setattr(residues, "find_pole_sets", lose_one)
+    with pytest.warns(ReceptanceFallbackWarning, match="completeness guard"):
+        got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
+    ref = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS, method="quadrature", rtol=1e-10)
+    assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
+
+
+def _random_track(rng):
+    base = fourail.paper_track()
+    sup = base.support
+    kind = rng.choice(["hysteretic", "constant", "viscous"])
+    pad = dataclasses.replace(sup.pad, stiffness=sup.pad.stiffness * 10 ** rng.uniform(-0.7, 0.7),
+                              loss_factor=rng.uniform(0.05, 0.4))
+    ballast = dataclasses.replace(sup.ballast, stiffness=sup.ballast.stiffness * 10 ** rng.uniform(-0.7, 0.7),
+                                  loss_factor=rng.uniform(0.2, 1.5))
+    mass = sup.sleeper_mass * 10 ** rng.uniform(-0.4, 0.4)
+    track = dataclasses.replace(base, support=dataclasses.replace(sup, pad=pad, ballast=ballast, sleeper_mass=mass))
+    args = (float(rng.uniform(20.0, 500.0)),) if kind == "viscous" else ()
+    return track.with_damping(str(kind), *args), str(kind)
+
+
+def _check_random_case(seed: int) -> dict:
+    rng = np.random.default_rng(seed)
+    track, kind = _random_track(rng)
+    speed = float(10 ** rng.uniform(math.log10(0.05), 0.0))  # 0.05-1 m/s
+    f = float(rng.choice([0.0, rng.uniform(0.0, 2000.0)]))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        res = moving_receptance(track, speed, [2 * math.pi * f], ORDERS)
+    fired = any(issubclass(w.category, ReceptanceFallbackWarning) for w in caught)
+    ref = _reference(track, speed, [2 * math.pi * f])
+    err = float(np.max(np.abs(res - ref)) / np.max(np.abs(ref)))
+    return {"seed": seed, "kind": kind, "speed": speed, "f": f, "error": err, "fired": fired}
+
+
+@pytest.mark.parametrize("seed", [3, 11, 12])
+def test_random_track_and_creeping_speed_residues_agree_or_guard_fires(seed):
+    r = _check_random_case(seed)
+    assert r["error"] < 1e-8 or r["fired"], r
+
+
+@pytest.mark.slow
+def test_500_random_tracks_speeds_and_dampings():
+    out = [_check_random_case(seed) for seed in range(1000, 1500)]
+    bad = [r for r in out if not (r["error"] < 1e-8 or r["fired"])]
+    kinds = {k: sum(r["kind"] == k for r in out) for k in ("hysteretic", "constant", "viscous")}
+    assert not bad, (bad[:5], len(bad), kinds)
+    assert min(kinds.values()) > 100
