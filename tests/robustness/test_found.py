@@ -20,6 +20,7 @@ import fourail
 from fourail.cli import main
 from fourail.errors import InputDroppedWarning, InputError
 from fourail.receptance.moving import moving_receptance
+from fourail.roughness import Profile
 
 
 def run_cli(capsys, *argv):
@@ -166,7 +167,7 @@ def test_roughness_below_shortest_wavelength_is_not_dropped_silently():
     n = 512
     x = np.arange(n) * N * L / n
     z = 10e-6 * np.sin(2 * np.pi * x / 0.6) + 3e-6 * np.sin(2 * np.pi * 80 * x / (N * L))  # 1.5 cm line
-    prof = fourail.roughness.Profile.from_samples(x, z, N, L)
+    prof = Profile.from_samples(x, z, N, L)
     frac, shortest = prof.dropped_content()
     # rms fraction of the 3 um line among 10 and 3 um lines
     assert frac == pytest.approx(3.0 / math.hypot(10.0, 3.0), rel=1e-9)
@@ -177,7 +178,7 @@ def test_roughness_below_shortest_wavelength_is_not_dropped_silently():
     assert any(w.category is InputDroppedWarning for w in res.warnings())
     assert res.to_dict()["warnings"][-1]["category"] == "InputDroppedWarning"
     # a profile resolved within the limit says nothing
-    kept = fourail.roughness.Profile.from_samples(x, z, N, L, shortest_wavelength=0.01)
+    kept = Profile.from_samples(x, z, N, L, shortest_wavelength=0.01)
     assert kept.dropped_content()[0] < 1e-12
 
 
@@ -244,3 +245,49 @@ def test_cli_prints_each_warning_once(tmp_path, capsys):
         code, out, err = run_cli(capsys, "run", p)
     assert code == 0
     assert err.count("loss of contact") == 1 and "loss of contact" not in out
+
+
+# -- 6: memory without a guard --------------------------------------------------------------------
+
+def test_solve_needing_16_gb_is_refused_before_it_starts(monkeypatch, tmp_path, capsys):
+    from fourail.resources import estimate_solve
+
+    est = estimate_solve(20, 200)
+    assert 14e9 < est.memory_bytes < 18e9  # the issue measured 15.5 GB
+    # memory grows as (N (2K+1))^2: N = 20, K = 400 is about four times that (the issue's ~64 GB)
+    assert estimate_solve(20, 400).memory_bytes / est.memory_bytes == pytest.approx(4.0, rel=0.01)
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "8GB")
+    p = tmp_path / "big.toml"
+    p.write_text('[solver]\nharmonics = 200\n[roughness]\ntype = "spectrum"\npreset = "iso3095"\n'
+                 "period_bays = 20\nseed = 1\nshortest_wavelength = 0.004\n")
+    import time
+
+    t0 = time.perf_counter()
+    code, out, err = run_cli(capsys, "run", p, "--out", tmp_path / "out")
+    assert code == 2 and time.perf_counter() - t0 < 20
+    last = err.strip().splitlines()[-1]
+    assert last.startswith("fourail: error:") and "16.5 GB" in last and "8 GB" in last
+    assert "solver.harmonics" in last and "period_bays" in last
+    assert not (tmp_path / "out").exists()
+
+
+def test_memory_limit_setting(monkeypatch):
+    from fourail.resources import memory_limit, physical_memory
+
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "500MB")
+    assert memory_limit() == 5e8
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "none")
+    assert memory_limit() == math.inf
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "lots")
+    with pytest.raises(InputError, match="FOURAIL_MEMORY_LIMIT"):
+        memory_limit()
+    monkeypatch.delenv("FOURAIL_MEMORY_LIMIT")
+    assert memory_limit() == pytest.approx(0.5 * physical_memory())
+
+
+def test_harmonic_roughness_with_a_long_period_is_not_refused(monkeypatch):
+    """Only the excited blocks count: one harmonic of period 64 bays solves one block."""
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "150MB")  # all 64 blocks of K = 20 would need 1.8 GB
+    solver = fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 40.0, 20)
+    res = solver.solve(fourail.Harmonic(amplitude=1e-6, wavelength=0.6 / (7 + 1 / 64)))
+    assert res.period_bays == 64

@@ -33,7 +33,7 @@ from ..components.wheel import Wheel
 from ..receptance.moving import check_speed
 from ..results.interaction import InteractionResult
 from ..roughness.periodic import Roughness, Smooth
-from ..errors import issue, noted_warnings
+from ..errors import MemoryEstimateWarning, issue, noted_warnings
 from ..validation import InputError, check_positive, check_wheel_spacing
 from ._blocks import BlockSystem, _Block, _BlockAssembly
 from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
@@ -110,11 +110,39 @@ class InteractionSolver(_BlockAssembly):
         self.timing = {"receptances": 0.0, "solve": 0.0}  # wall seconds
         self._notes: list = []  # FourailWarning messages issued while computing (receptances, ...)
 
+    def check_resources(self, blocks: int) -> Any:
+        """Estimate memory and time of `blocks` blocks (`fourail.resources`); refuse above the limit.
+
+        Above a quarter of the limit or a minute: a `MemoryEstimateWarning`.
+
+        Parameters
+        ----------
+        blocks : int
+            Blocks (values of ``n/N``) with excitation.
+
+        Returns
+        -------
+        fourail.resources.ResourceEstimate
+
+        Raises
+        ------
+        InputError
+            If the memory estimate exceeds the limit (nothing is computed).
+        """
+        from ..resources import check_resources, estimate_solve, format_bytes, memory_limit
+
+        est = estimate_solve(blocks, self.harmonics, len(self.wheels))
+        limit = memory_limit()
+        check_resources(est, limit)
+        if est.memory_bytes > 0.25 * limit or est.seconds > 60.0:
+            issue(f"this solve ({blocks} excited blocks of K = {self.harmonics}) needs about "
+                  f"{format_bytes(est.memory_bytes)} of memory and of the order of {est.seconds:.0f} s",
+                  MemoryEstimateWarning, stacklevel=3)
+        return est
+
     def _note(self, notes) -> list:
         """Add `notes` to the warnings noted by this solver (once each) and return them all."""
-        for n in notes:
-            if n not in self._notes:
-                self._notes.append(n)
+        self._notes.extend(n for n in dict.fromkeys(notes) if n not in self._notes)
         return self._notes
 
     # -- geometry --------------------------------------------------------
@@ -186,6 +214,7 @@ class InteractionSolver(_BlockAssembly):
         K = self.harmonics
         N = roughness.period_bays(L)
         Z = roughness.coefficients(L, K)  # (N, 2K+1)
+        self.check_resources(1 + int(np.count_nonzero(np.any(Z[1:] != 0, axis=1))))
         P = np.zeros((N, len(self.wheels), 2 * K + 1), dtype=complex)
         for n in range(N):
             if n > 0 and not np.any(Z[n]):
@@ -236,9 +265,8 @@ class InteractionSolver(_BlockAssembly):
             existence = self.existence_check(existence_points) if check_existence else None
         result = self.build_result(roughness, Z, P, axle_load=axle_load, truncation=truncation, existence=existence,
                                    notes=noted)
-        for w in result.warnings(check_existence=check_existence):
-            if w not in result.notes:
-                issue(w, stacklevel=2)
+        for w in [w for w in result.warnings(check_existence=check_existence) if w not in result.notes]:
+            issue(w, stacklevel=2)
         return result
 
     def build_result(

@@ -1,0 +1,174 @@
+"""Resource estimate of a Fourier-series solve, and the limit above which fourail refuses to start.
+
+Measured on the reference machine (one wheel, K = 50-100, N = 2-8 sleeper
+bays of a broad-band profile): the peak memory of `InteractionSolver.solve`
+grows as ``(N (2K+1))^2``, about 256 bytes times that square (16 complex
+numbers per entry; 174 MB for N = 8, K = 50 and 656 MB for N = 8, K = 100;
+the issue's 15.5 GB for N = 20, K = 200 is 16.5 GB by this rule), and little
+with the number of wheels M (+7 % for M = 2); the time grows about as ``N K``
+(roughly 15 ms per unit of ``N K`` with the receptances, 6 s for N = 8, K =
+50 on a loaded two-core machine).
+
+The limit is `memory_limit`: the environment variable ``FOURAIL_MEMORY_LIMIT``
+(bytes, or with a unit: ``"8GB"``, ``"500MB"``; ``"0"`` or ``"none"``
+switches the check off), by default half of the machine's physical memory.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from dataclasses import dataclass
+
+from .errors import InputError
+
+__all__ = ["ResourceEstimate", "estimate_solve", "memory_limit", "physical_memory", "check_resources",
+           "BYTES_PER_ENTRY", "SECONDS_PER_NK", "DEFAULT_FRACTION"]
+
+#: Peak bytes per entry of ``(N (2K+1))^2`` (measured, see the module notes).
+BYTES_PER_ENTRY = 256.0
+#: Seconds per unit of ``N K`` (measured, order of magnitude only).
+SECONDS_PER_NK = 0.015
+#: Default limit: this fraction of the physical memory.
+DEFAULT_FRACTION = 0.5
+
+_UNITS = {"": 1, "b": 1, "kb": 1e3, "mb": 1e6, "gb": 1e9, "tb": 1e12, "kib": 2**10, "mib": 2**20, "gib": 2**30,
+          "tib": 2**40, "k": 1e3, "m": 1e6, "g": 1e9, "t": 1e12}
+
+
+@dataclass(frozen=True)
+class ResourceEstimate:
+    """Estimated peak memory and time of a solve.
+
+    Attributes
+    ----------
+    memory_bytes : float
+        Peak memory [bytes].
+    seconds : float
+        Wall time [s] (order of magnitude).
+    period_bays : int
+        ``N``.
+    harmonics : int
+        ``K``.
+    wheels : int
+        ``M``.
+    """
+
+    memory_bytes: float
+    seconds: float
+    period_bays: int
+    harmonics: int
+    wheels: int
+
+    def __repr__(self) -> str:
+        return (f"ResourceEstimate(N={self.period_bays}, K={self.harmonics}, M={self.wheels}: "
+                f"{format_bytes(self.memory_bytes)}, ~{self.seconds:.3g} s)")
+
+
+def format_bytes(n: float) -> str:
+    """``16.5 GB``-style text of a byte count.
+
+    Parameters
+    ----------
+    n : float
+        Bytes.
+
+    Returns
+    -------
+    str
+    """
+    for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
+        if n >= size:
+            return f"{n / size:.3g} {unit}"
+    return f"{n:.0f} B"
+
+
+def estimate_solve(period_bays: int, harmonics: int, wheels: int = 1) -> ResourceEstimate:
+    """Peak memory and time of solving ``N`` blocks of truncation ``K`` for ``M`` wheels.
+
+    Parameters
+    ----------
+    period_bays : int
+        Roughness period ``N`` [sleeper bays].
+    harmonics : int
+        Truncation ``K``.
+    wheels : int
+        Number of wheels ``M``.
+
+    Returns
+    -------
+    ResourceEstimate
+    """
+    N, K, M = int(period_bays), int(harmonics), int(wheels)
+    size = float(N * (2 * K + 1))
+    memory = BYTES_PER_ENTRY * size * size * (1.0 + 0.07 * (M - 1)) + 50e6
+    return ResourceEstimate(memory, SECONDS_PER_NK * N * K * (1.0 + 0.3 * (M - 1)), N, K, M)
+
+
+def physical_memory() -> float | None:
+    """Physical memory of the machine [bytes], or None if unknown.
+
+    Returns
+    -------
+    float or None
+    """
+    try:
+        return float(os.sysconf("SC_PAGE_SIZE")) * float(os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def memory_limit() -> float:
+    """The memory limit [bytes] of a solve (``inf``: no limit); see the module notes.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InputError
+        If ``FOURAIL_MEMORY_LIMIT`` is not a size.
+    """
+    text = os.environ.get("FOURAIL_MEMORY_LIMIT", "").strip().lower()
+    if text in ("0", "none", "off", "inf"):
+        return math.inf
+    if text:
+        m = re.fullmatch(r"([0-9]*\.?[0-9]+(?:e[+-]?[0-9]+)?)\s*([a-z]*)", text)
+        if not m or m.group(2) not in _UNITS or float(m.group(1)) <= 0:
+            raise InputError(f"FOURAIL_MEMORY_LIMIT must be a size like 8GB, 500MB or 4e9 (or none), got {text!r}")
+        return float(m.group(1)) * _UNITS[m.group(2)]
+    phys = physical_memory()
+    return math.inf if phys is None else DEFAULT_FRACTION * phys
+
+
+def check_resources(estimate: ResourceEstimate, limit: float | None = None) -> ResourceEstimate:
+    """Refuse a solve whose memory estimate exceeds the limit, with a one-line message saying what to change.
+
+    Parameters
+    ----------
+    estimate : ResourceEstimate
+        From `estimate_solve`.
+    limit : float, optional
+        Memory limit [bytes]; default `memory_limit`.
+
+    Returns
+    -------
+    ResourceEstimate
+        `estimate`, if it is within the limit.
+
+    Raises
+    ------
+    InputError
+        Naming N, K, the estimate, the limit and what to change.
+    """
+    limit = memory_limit() if limit is None else float(limit)
+    if estimate.memory_bytes > limit:
+        N, K = estimate.period_bays, estimate.harmonics
+        raise InputError(
+            f"this solve (N = {N} sleeper bays, K = {K}) would need about {format_bytes(estimate.memory_bytes)} "
+            f"of memory (limit {format_bytes(limit)}); memory grows as (N (2K+1))^2: lower "
+            f"solver.harmonics or roughness.period_bays, or raise FOURAIL_MEMORY_LIMIT"
+        )
+    return estimate
