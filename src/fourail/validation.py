@@ -20,6 +20,7 @@ __all__ = [
     "check_keys",
     "check_wheel_spacing",
     "MIN_WHEEL_SPACING",
+    "MAX_WHEEL_POSITION",
 ]
 
 
@@ -155,6 +156,9 @@ def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | fro
 #: than this (far less than any railway wheel's diameter, 0.6-1.25 m) are not
 #: two wheels but a mistyped position.
 MIN_WHEEL_SPACING = 0.1
+#: Largest distance of a wheel from ``x = 0`` [m] (a 10 km train); beyond it the
+#: phases ``exp(i k beta0 a)`` lose their digits.
+MAX_WHEEL_POSITION = 1e4
 
 
 def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
@@ -174,9 +178,13 @@ def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
     Raises
     ------
     InputError
-        Naming the two wheels (1-based) and their distance.
+        Naming the two wheels (1-based) and their distance, or a position
+        beyond `MAX_WHEEL_POSITION`.
     """
     pos = check_finite_array(f"{name} positions", positions).ravel()
+    if pos.size and float(np.max(np.abs(pos))) > MAX_WHEEL_POSITION:
+        raise InputError(f"{name}: wheel positions must be within +-{MAX_WHEEL_POSITION:g} m of x = 0, "
+                         f"got {float(pos[np.argmax(np.abs(pos))]):g} m")
     order = np.argsort(pos, kind="stable")
     gaps = np.diff(pos[order])
     if gaps.size and float(np.min(gaps)) < MIN_WHEEL_SPACING:

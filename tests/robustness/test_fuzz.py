@@ -1,0 +1,94 @@
+"""Property-based fuzzing (hypothesis) of case files, CSV inputs and command-line arguments.
+
+Contract (`fuzz.run_hostile`): success with finite numbers, or exit 2 with a
+one-line ``fourail: error: ...``; never a traceback, never partial output.
+The default run checks a few dozen examples of each kind; ``-m slow`` runs
+more than 10 000 in all (the count is written to docs/robustness.md).
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from . import fuzz
+
+QUICK = settings(max_examples=12, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+SLOW = settings(max_examples=2600, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+
+
+def _case(example: tuple[bytes, bool]) -> None:
+    data, out = example  # --out (PNG figures: slow) in one example of eight
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fuzz.run_hostile("case file", ["run", "case.toml", "--harmonics", "3", "--json"]
+                         + (["--out", "OUT/run"] if out else []), {"case.toml": data})
+
+
+def _profile(data: bytes) -> None:
+    fuzz.run_hostile("profile CSV", ["roughness", "--analyse", "p.csv", "--json"], {"p.csv": data})
+
+
+def _spectrum(data: bytes) -> None:
+    fuzz.run_hostile("spectrum CSV", ["roughness", "--file", "s.csv", "--json"], {"s.csv": data})
+
+
+def _cli(argv: list[str]) -> None:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fuzz.run_hostile("CLI arguments", argv)
+
+
+@QUICK
+@given(st.tuples(fuzz.case_texts(), st.integers(0, 7).map(lambda i: i == 0)))
+def test_hostile_case_files(data):
+    _case(data)
+
+
+@QUICK
+@given(fuzz.csv_texts("x_m,z_m"))
+def test_hostile_profile_csv(data):
+    _profile(data)
+
+
+@QUICK
+@given(fuzz.csv_texts("wavelength_m,level_db"))
+def test_hostile_spectrum_csv(data):
+    _spectrum(data)
+
+
+@QUICK
+@given(fuzz.cli_arguments())
+def test_hostile_cli_arguments(argv):
+    _cli(argv)
+
+
+@pytest.mark.slow
+@SLOW
+@given(st.tuples(fuzz.case_texts(), st.integers(0, 7).map(lambda i: i == 0)))
+def test_hostile_case_files_many(data):
+    _case(data)
+
+
+@pytest.mark.slow
+@SLOW
+@given(fuzz.csv_texts("x_m,z_m"))
+def test_hostile_profile_csv_many(data):
+    _profile(data)
+
+
+@pytest.mark.slow
+@SLOW
+@given(fuzz.csv_texts("wavelength_m,level_db"))
+def test_hostile_spectrum_csv_many(data):
+    _spectrum(data)
+
+
+@pytest.mark.slow
+@SLOW
+@given(fuzz.cli_arguments())
+def test_hostile_cli_arguments_many(argv):
+    _cli(argv)
