@@ -40,12 +40,15 @@ __all__ = ["zone_edges", "count_in_zones", "found_in_zones", "repair", "pole_acc
 
 _EDGE_SHIFT = 0.0137
 _START_POINTS = 9
+#: Points around the projection of a pole near the real axis, in units of its ``|Im u|``.
+_AROUND_POLE = np.array([-4.0, -2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 4.0])
 #: First points per beta0 of a side's length (P turns about twice per zone along the real axis).
 _POINTS_PER_ZONE = 8
 #: Zones counted together in one rectangle.
-_GROUP = 8
+_GROUP = 1
 _MAX_POINTS = 4096
 _MAX_PHASE_STEP = 1.5
+_MAX_RELATIVE_CHANGE = 0.5
 #: Newton step at a pole accepted as "located", relative to ``1 + |u|``.
 POLE_STEP_RTOL = 1e-10
 
@@ -87,46 +90,78 @@ def _heights(pr: Problem, br: Branch, edges: np.ndarray, found: np.ndarray) -> n
     return np.minimum(np.maximum.reduce([np.full(centre.size, b0), 1.5 * yq, 1.5 * yf]), 100.0 / L)
 
 
-def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved.
-
-    Each segment starts with ``n0`` equally spaced points; an interval whose
-    phase step exceeds `_MAX_PHASE_STEP` is halved (locally, only the new
-    points evaluated) until none does, or down to ``1/_MAX_POINTS`` of the
-    segment.
-    """
+def _initial_points(a: np.ndarray, b: np.ndarray, n0: np.ndarray, near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(segment, t)`` of the first points: ``n0`` equally spaced per segment, and, on the real axis,
+    points around the projection of each pole of `near` (spacing ``|Im u_p|``), where the phase turns by
+    about pi over a length ``2 |Im u_p|`` (a coarse grid could step over it the wrong way)."""
     seg = np.repeat(np.arange(a.size), n0)
     start = np.cumsum(n0) - n0
     t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
+    flat = np.nonzero((a.imag == 0) & (b.imag == 0))[0]
+    if near.size and flat.size:
+        lo, hi = np.minimum(a[flat].real, b[flat].real), np.maximum(a[flat].real, b[flat].real)
+        x = (near.real[:, None] + np.abs(near.imag)[:, None] * _AROUND_POLE[None, :]).ravel()
+        k = np.searchsorted(lo, x, side="right") - 1
+        ok = (k >= 0) & (x < hi[np.clip(k, 0, None)])
+        sk = flat[k[ok]]
+        tx = (x[ok] - a[sk].real) / (b[sk].real - a[sk].real)
+        seg, t = np.concatenate([seg, sk]), np.concatenate([t, tx])
+        order = np.lexsort((t, seg))
+        seg, t = seg[order], t[order]
+    return seg, t
+
+
+def _unresolved(seg: np.ndarray, val: np.ndarray) -> np.ndarray:
+    """Intervals whose phase step is not safe: above `_MAX_PHASE_STEP`, or ``|P|`` changing by more
+    than half its smaller end value (a zero close to the side: the phase may turn the other way
+    between the samples), or non-finite."""
+    same = seg[1:] == seg[:-1]
     with np.errstate(all="ignore"):
-        ph = np.angle(pr.P(br, a[seg] + (b - a)[seg] * t))
+        dph = np.angle(val[1:] / val[:-1])
+        small = np.minimum(np.abs(val[1:]), np.abs(val[:-1]))
+        jump = np.abs(val[1:] - val[:-1]) > _MAX_RELATIVE_CHANGE * small
+    return same & (~(np.abs(dph) <= _MAX_PHASE_STEP) | jump)
+
+
+def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarray,
+             near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved.
+
+    Each segment starts with `_initial_points`; an interval whose phase step
+    exceeds `_MAX_PHASE_STEP` is halved (locally, only the new points
+    evaluated) until none does (`_unresolved`), or down to ``1/_MAX_POINTS``
+    of the segment.
+    """
+    seg, t = _initial_points(a, b, n0, near)
+    with np.errstate(all="ignore"):
+        val = pr.P(br, a[seg] + (b - a)[seg] * t)
     resolved = np.ones(a.size, bool)
-    for _ in range(int(np.log2(_MAX_POINTS)) + 2):
-        same = seg[1:] == seg[:-1]
-        dph = np.angle(np.exp(1j * (ph[1:] - ph[:-1])))
-        bad = same & ~(np.abs(dph) <= _MAX_PHASE_STEP)
-        bad &= (t[1:] - t[:-1]) > 1.0 / _MAX_POINTS
+    for _ in range(int(np.log2(_MAX_POINTS)) + 8):
+        bad = _unresolved(seg, val) & ((t[1:] - t[:-1]) > 1.0 / _MAX_POINTS)
         if not bad.any():
             break
         i = np.nonzero(bad)[0]
         tm = 0.5 * (t[i] + t[i + 1])
         sm = seg[i]
         with np.errstate(all="ignore"):
-            pm = np.angle(pr.P(br, a[sm] + (b - a)[sm] * tm))
+            vm = pr.P(br, a[sm] + (b - a)[sm] * tm)
         # insert the midpoints after their left neighbours
-        t, seg, ph = (np.insert(arr, i + 1, new) for arr, new in ((t, tm), (seg, sm), (ph, pm)))
+        t, seg, val = (np.insert(arr, i + 1, new) for arr, new in ((t, tm), (seg, sm), (val, vm)))
     same = seg[1:] == seg[:-1]
-    dph = np.where(same, np.angle(np.exp(1j * (ph[1:] - ph[:-1]))), 0.0)
-    unresolved = same & ~(np.abs(dph) <= _MAX_PHASE_STEP)
-    resolved[seg[1:][unresolved]] = False
+    with np.errstate(all="ignore"):
+        dph = np.where(same, np.angle(val[1:] / val[:-1]), 0.0)
+    resolved[seg[1:][_unresolved(seg, val)]] = False
     total = np.bincount(seg[1:], weights=np.nan_to_num(dph), minlength=a.size)
     return total, resolved
 
 
-def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int) -> np.ndarray:
+def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
+                   near: np.ndarray | None = None) -> np.ndarray:
     """Zeros of ``P`` in each rectangle ``[edges[i], edges[i+1]] x [0, h heights[i]]`` (argument principle).
 
-    -1 where the phase could not be followed (a zero on or very near a side).
+    -1 where the phase could not be followed (a zero on or very near a
+    side). `near`: known zeros close to the real axis (any half plane),
+    resolved on it by extra points.
     """
     lo, hi = edges[:-1] + 0j, edges[1:] + 0j
     top = 1j * h * heights
@@ -134,7 +169,8 @@ def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarr
     a = np.concatenate([lo, hi, hi + top, lo + top])
     b = np.concatenate([hi, hi + top, lo + top, lo])
     per = np.ceil(_POINTS_PER_ZONE * np.abs(b - a) / pr.b0).astype(int)
-    phase, ok = _winding(pr, br, a, b, np.maximum(per, _START_POINTS))
+    near = np.zeros(0, complex) if near is None else near[np.abs(near.imag) < 0.5 * pr.b0]
+    phase, ok = _winding(pr, br, a, b, np.maximum(per, _START_POINTS), near)
     Z = lo.size
     turns = h * phase.reshape(4, Z).sum(axis=0) / (2.0 * np.pi)
     count = np.rint(turns).astype(int)
@@ -217,7 +253,7 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     for h in needed:
         zh = _heights(pr, br, zones, poles[np.sign(poles.imag) == h])
         heights = np.maximum.reduceat(zh, cut[:-1])
-        counted = count_in_zones(pr, br, edges, heights, h)
+        counted = count_in_zones(pr, br, edges, heights, h, poles)
         bad = np.nonzero(counted != found_in_zones(edges, heights, poles, h))[0]
         if bad.size:
             poles = repair(pr, br, edges, heights, bad, h, poles)
