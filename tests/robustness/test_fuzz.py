@@ -92,3 +92,9 @@ def test_hostile_spectrum_csv_many(data):
 @given(fuzz.cli_arguments())
 def test_hostile_cli_arguments_many(argv):
     _cli(argv)
+
+
+def test_found_by_fuzzing_a_speed_of_1e_minus_300_is_refused_not_a_memory_error():
+    """``receptance --speed 1e-300`` asked for 5e302 zones (ValueError: Maximum allowed size exceeded)."""
+    code, _, err = fuzz.run_hostile("CLI arguments", ["receptance", "--speed", "1e-300", "--frequencies", "100"])
+    assert code == 2 and "at least 0.01 m/s" in err

@@ -69,7 +69,12 @@ from .continuous import critical_speed
 
 __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block",
            "residue_block", "residue_blocks", "QuadratureInfo", "ResidueInfo", "TRUNCATION_RTOL",
-           "receptance_scale", "check_speed", "block_spec"]
+           "receptance_scale", "check_speed", "block_spec", "MIN_SPEED"]
+
+
+#: Slowest load speed accepted [m/s]: the residue method keeps ``500 m/s / c``
+#: zones on either side (10 000 at 0.05 m/s), the quadrature as many segments.
+MIN_SPEED = 0.01
 
 
 def check_speed(track: Track, speed: float) -> float:
@@ -89,10 +94,15 @@ def check_speed(track: Track, speed: float) -> float:
     Raises
     ------
     InputError
-        Unless ``0 < speed <`` `fourail.receptance.continuous.critical_speed` (no
-        steady periodic solution exists at or above it).
+        Unless `MIN_SPEED` ``<= speed <`` `fourail.receptance.continuous.critical_speed`
+        (no steady periodic solution exists at or above it).
     """
     c = check_positive("speed", speed, "m/s")
+    if c < MIN_SPEED:
+        raise InputError(
+            f"speed must be at least {MIN_SPEED:g} m/s, got {c:g} m/s: the number of wavenumber zones grows as "
+            "1/c; for a load this slow use the stationary receptance (fourail receptance without --speed)"
+        )
     ccr = critical_speed(track)
     if c >= ccr:
         raise InputError(
