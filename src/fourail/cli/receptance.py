@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from .common import frequency_grid, parse_floats, parse_orders, print_json, progress
+from .common import atomic_file, check_output_file, frequency_grid, parse_floats, parse_orders, print_json, progress
 
 EPILOG = """examples:
   fourail receptance --frequencies 100,500,1070 --positions 0,0.3 --json
@@ -85,6 +85,8 @@ def main(args) -> int:
     """
     from ..validation import InputError
 
+    if args.plot:
+        check_output_file("--plot", args.plot)  # before the computation
     track = _track(args)
     f = frequency_grid(args)
     L = track.sleeper_spacing
@@ -114,7 +116,8 @@ def main(args) -> int:
             where = "" if args.force_at is None else f", load at {args.force_at:g} m"
             curves = {f"response at x = {xi:g} m{where}": alpha[:, i] for i, xi in enumerate(x)}
             title = "Stationary point receptance" if args.force_at is None else "Stationary transfer receptance"
-            plotting.save(plotting.plot_receptance(f, curves, title=title, case_title=_case_title(args)), args.plot)
+            with atomic_file("--plot", args.plot) as tmp:
+                plotting.save(plotting.plot_receptance(f, curves, title=title, case_title=_case_title(args)), tmp)
         return 0
     from ..receptance.moving import moving_receptance
 
@@ -144,8 +147,9 @@ def main(args) -> int:
         from .. import plotting
 
         curves = {f"r_{m}": r[:, j] for j, m in enumerate(orders)}
-        plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s, "
-                                               f"offset d = {args.offset:g} m",
-                                               ylabel="Moving-load receptance $|r_m|$ [m/N]",
-                                               case_title=_case_title(args)), args.plot)
+        with atomic_file("--plot", args.plot) as tmp:
+            plotting.save(plotting.plot_receptance(f, curves, title=f"Moving-load quasi-receptance, {args.speed:g} m/s, "
+                                                   f"offset d = {args.offset:g} m",
+                                                   ylabel="Moving-load receptance $|r_m|$ [m/N]",
+                                                   case_title=_case_title(args)), tmp)
     return 0

@@ -6,7 +6,8 @@ import json
 import time
 from typing import Any, Callable
 
-from .common import atomic_output, print_json, progress, warn
+from ..errors import InputDroppedWarning, issue
+from .common import atomic_output, print_json, progress
 
 EPILOG = """examples:
   fourail run                         one paper wheel at 40 m/s on a smooth rail
@@ -70,6 +71,11 @@ def solve_case(case: Any, *, existence: bool = False,
         report(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = solver.solve(case.roughness, check_existence=existence)
     warnings = result.warnings(check_existence=existence)
+    if case.timedomain:
+        keys = ", ".join(k for k, _ in case.timedomain)
+        warnings.append(issue(
+            f"[timedomain] ({keys}) is used by fourail simulate and crosscheck only; fourail run ignores it",
+            InputDroppedWarning))
     total = time.perf_counter() - t0
     timing = {
         "receptances": solver.timing["receptances"],
@@ -117,7 +123,7 @@ def summary_text(case: Any, result: Any, warnings: list[str]) -> str:
             )
     if warnings:
         lines.append("")
-        lines.extend(f"warning: {w}" for w in warnings)
+        lines.append(f"{len(warnings)} warning{'s' if len(warnings) > 1 else ''} (printed on standard error)")
     return "\n".join(lines)
 
 
@@ -174,8 +180,7 @@ def main(args: Any) -> int:
     case = load_case(args.case, speed=args.speed, harmonics=args.harmonics)
     result, warnings, timing = solve_case(case, existence=args.existence,
                                           report=None if args.json else progress)
-    for w in warnings:
-        warn(w)
+    # the warnings were issued by the solver; `fourail.cli.main` prints each once on stderr
     if args.out:
         with atomic_output(args.out) as tmp:
             write_outputs(tmp, case, result, warnings, timing)

@@ -17,6 +17,7 @@ from typing import Any
 
 from ..io.case import TIMEDOMAIN_KEYS, TIMEDOMAIN_SETTINGS_KEYS, load_case, timedomain_options
 from ..validation import InputError
+from .common import atomic_output
 
 __all__ = ["add_parser", "read_case", "run", "timedomain_options"]
 
@@ -219,10 +220,10 @@ def run(args: argparse.Namespace) -> int:
     )
     if args.out:
         out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        result.to_csv(out / "timedomain_history.csv")
-        (out / "timedomain_harmonics.json").write_text(json.dumps(summary, indent=2) + "\n")
-        _plot(result, case, out / "contact_force.png")
+        with atomic_output(out) as tmp:
+            result.to_csv(tmp / "timedomain_history.csv")
+            (tmp / "timedomain_harmonics.json").write_text(json.dumps(summary, indent=2) + "\n")
+            _plot(result, case, tmp / "contact_force.png")
         print(f"wrote {out / 'timedomain_history.csv'}, {out / 'timedomain_harmonics.json'} and "
               f"{out / 'contact_force.png'}", file=sys.stderr)
     if args.json:

@@ -54,10 +54,13 @@ Units: speed [m/s], ``Omega`` [rad/s], offsets [m], receptances [m/N].
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..components.track import DiscreteSupport, Track
+from ..errors import ReceptanceFallbackWarning, issue
 from ..validation import InputError, check_finite_array, check_positive
 from ._kernel import BlockSpec, receptance_scale
 from ._quadrature import QuadratureInfo, quadrature_block
@@ -66,7 +69,12 @@ from .continuous import critical_speed
 
 __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block",
            "residue_block", "residue_blocks", "QuadratureInfo", "ResidueInfo", "TRUNCATION_RTOL",
-           "receptance_scale", "check_speed", "block_spec"]
+           "receptance_scale", "check_speed", "block_spec", "MIN_SPEED"]
+
+
+#: Slowest load speed accepted [m/s]: the residue method keeps ``500 m/s / c``
+#: zones on either side (10 000 at 0.05 m/s), the quadrature as many segments.
+MIN_SPEED = 0.01
 
 
 def check_speed(track: Track, speed: float) -> float:
@@ -86,10 +94,15 @@ def check_speed(track: Track, speed: float) -> float:
     Raises
     ------
     InputError
-        Unless ``0 < speed <`` `fourail.receptance.continuous.critical_speed` (no
-        steady periodic solution exists at or above it).
+        Unless `MIN_SPEED` ``<= speed <`` `fourail.receptance.continuous.critical_speed`
+        (no steady periodic solution exists at or above it).
     """
     c = check_positive("speed", speed, "m/s")
+    if c < MIN_SPEED:
+        raise InputError(
+            f"speed must be at least {MIN_SPEED:g} m/s, got {c:g} m/s: the number of wavenumber zones grows as "
+            "1/c; for a load this slow use the stationary receptance (fourail receptance without --speed)"
+        )
     ccr = critical_speed(track)
     if c >= ccr:
         raise InputError(
@@ -243,8 +256,23 @@ def residue_block(
         As `receptance_block`, and for a support other than `DiscreteSupport`.
     """
     spec = block_spec(track, speed, sigma, rows, cols, offsets)
-    block, info = evaluate_blocks([spec], extra_segments, rtol, return_info)[0]
+    block, info = _guarded(spec, evaluate_blocks([spec], extra_segments, rtol, return_info)[0], extra_segments)
     return (block, info) if return_info else block
+
+
+def _guarded(spec: BlockSpec, result: tuple, extra_segments: int | None) -> tuple:
+    """``(block, info)`` of the residue method, or of the quadrature if its poles failed the guard."""
+    if result[0] is not None:
+        return result
+    issue(f"moving-load receptances at {spec.speed:g} m/s, sigma = {spec.sigma:.6g}: the Floquet poles found do "
+          "not pass the completeness guard (argument-principle count per zone, pole accuracy); the block was "
+          "computed by the wavenumber quadrature instead (slower, same quantity)", ReceptanceFallbackWarning,
+          stacklevel=4)
+    # creeping loads need more segments than the quadrature's default 24 (0.1-0.3 m/s,
+    # viscous damping: 2e-8 of max|r| left with 24, 4e-10 with 200)
+    zones = min(400, max(24, math.ceil(20.0 / spec.speed))) if extra_segments is None else extra_segments
+    block, _ = quadrature_block(spec, rtol=1e-10, extra_segments=zones)
+    return block, ResidueInfo(poles=0, leg_nodes=0, real_nodes=0, closure_difference=float("nan"), fallback=True)
 
 
 def residue_blocks(
@@ -277,7 +305,8 @@ def residue_blocks(
     """
     specs = [block_spec(track, speed, sigma, rows, cols, offsets)
              for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float))]
-    return [block for block, _ in evaluate_blocks(specs, extra_segments, rtol, False)]
+    return [_guarded(spec, res, extra_segments)[0]
+            for spec, res in zip(specs, evaluate_blocks(specs, extra_segments, rtol, False))]
 
 
 def quasi_receptance_block(

@@ -24,7 +24,7 @@ import warnings
 import numpy as np
 
 from ..bands import FORCE_LEVEL_CONVENTION, REFERENCE_FORCE, level_db
-from ..errors import FourailWarning
+from ..errors import ContactLossWarning, FourailWarning, TruncationWarning, WarningMessage, warnings_json
 from ..export import Column, jsonable, write_csv
 
 __all__ = ["HarmonicSweep", "CHECK_DROP"]
@@ -185,17 +185,16 @@ class HarmonicSweep:
         out = []
         bad = np.nonzero(self.truncation_change > tolerance)[0]
         if bad.size:
-            out.append(
+            out.append(WarningMessage(
                 f"{self.speed:g} m/s: truncation K = {self.harmonics} not converged at {bad.size} frequencies "
                 f"(change up to {np.max(self.truncation_change[bad]):.1e} from K - {CHECK_DROP}, e.g. "
-                f"{self.frequency_hz[bad[0]]:.1f} Hz); raise solver.harmonics"
-            )
+                f"{self.frequency_hz[bad[0]]:.1f} Hz); raise solver.harmonics", TruncationWarning))
         loss = np.nonzero(self.contact_loss())[0]
         if loss.size:
-            out.append(
+            out.append(WarningMessage(
                 f"{self.speed:g} m/s: the force amplitude exceeds the static load at {loss.size} frequencies "
-                f"(e.g. {self.frequency_hz[loss[0]]:.1f} Hz): loss of contact, the linear model does not hold"
-            )
+                f"(e.g. {self.frequency_hz[loss[0]]:.1f} Hz): loss of contact, the linear model does not hold",
+                ContactLossWarning))
         return out
 
     def to_rows(self) -> list[dict]:
@@ -253,7 +252,7 @@ class HarmonicSweep:
             "roughness_amplitude_m": self.amplitude,
             "roughness_phase_rad": self.phase,
             "force_level_convention": FORCE_LEVEL_CONVENTION,
-            "warnings": self.warnings(),
+            "warnings": warnings_json(self.warnings()),
             "rows": self.to_rows(),
         })
 

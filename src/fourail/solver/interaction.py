@@ -28,13 +28,13 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ..arrays import sorted_unique
 from ..components.track import FunctionSupport, Track
 from ..components.wheel import Wheel
 from ..receptance.moving import check_speed
 from ..results.interaction import InteractionResult
 from ..roughness.periodic import Roughness, Smooth
-from ..validation import InputError, check_positive
+from ..errors import MemoryEstimateWarning, issue, noted_warnings
+from ..validation import InputError, check_positive, check_wheel_spacing
 from ._blocks import BlockSystem, _Block, _BlockAssembly
 from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
 
@@ -98,10 +98,7 @@ class InteractionSolver(_BlockAssembly):
         self.rtol = rtol
         self.extra_segments = extra_segments
         self.method = method
-        pos = np.array([w.position for w in self.wheels])
-        if sorted_unique(np.round(pos, 9)).size != pos.size:
-            raise InputError("wheels: two wheels have the same position")
-        self.positions = pos
+        self.positions = check_wheel_spacing("wheels", [w.position for w in self.wheels])
         self.loads = np.array([w.static_load for w in self.wheels])
         # time responses are real: r_mu(-Omega) = conj r_{-mu}(Omega) (see cross_receptances)
         self._real_time = (track.damping.kind in ("hysteretic", "viscous")
@@ -111,6 +108,42 @@ class InteractionSolver(_BlockAssembly):
         self._source: InteractionSolver | None = None  # set by `reduced`
         self._reduced: dict[int, InteractionSolver] = {}
         self.timing = {"receptances": 0.0, "solve": 0.0}  # wall seconds
+        self._notes: list = []  # FourailWarning messages issued while computing (receptances, ...)
+
+    def check_resources(self, blocks: int) -> Any:
+        """Estimate memory and time of `blocks` blocks (`fourail.resources`); refuse above the limit.
+
+        Above a quarter of the limit or a minute: a `MemoryEstimateWarning`.
+
+        Parameters
+        ----------
+        blocks : int
+            Blocks (values of ``n/N``) with excitation.
+
+        Returns
+        -------
+        fourail.resources.ResourceEstimate
+
+        Raises
+        ------
+        InputError
+            If the memory estimate exceeds the limit (nothing is computed).
+        """
+        from ..resources import check_resources, estimate_solve, format_bytes, memory_limit
+
+        est = estimate_solve(blocks, self.harmonics, len(self.wheels))
+        limit = memory_limit()
+        check_resources(est, limit)
+        if est.memory_bytes > 0.25 * limit or est.seconds > 60.0:
+            issue(f"this solve ({blocks} excited blocks of K = {self.harmonics}) needs about "
+                  f"{format_bytes(est.memory_bytes)} of memory and of the order of {est.seconds:.0f} s",
+                  MemoryEstimateWarning, stacklevel=3)
+        return est
+
+    def _note(self, notes) -> list:
+        """Add `notes` to the warnings noted by this solver (once each) and return them all."""
+        self._notes.extend(n for n in dict.fromkeys(notes) if n not in self._notes)
+        return self._notes
 
     # -- geometry --------------------------------------------------------
     @property
@@ -181,6 +214,7 @@ class InteractionSolver(_BlockAssembly):
         K = self.harmonics
         N = roughness.period_bays(L)
         Z = roughness.coefficients(L, K)  # (N, 2K+1)
+        self.check_resources(1 + int(np.count_nonzero(np.any(Z[1:] != 0, axis=1))))
         P = np.zeros((N, len(self.wheels), 2 * K + 1), dtype=complex)
         for n in range(N):
             if n > 0 and not np.any(Z[n]):
@@ -225,10 +259,15 @@ class InteractionSolver(_BlockAssembly):
             roughness and the checks asked for; it holds no solver.
         """
         roughness = Smooth() if roughness is None else roughness
-        Z, P = self.force_coefficients(roughness, axle_load=axle_load)
-        truncation = self.truncation_checks(Z[None], P[None], axle_load=axle_load)[0] if check_truncation else None
-        existence = self.existence_check(existence_points) if check_existence else None
-        return self.build_result(roughness, Z, P, axle_load=axle_load, truncation=truncation, existence=existence)
+        with noted_warnings() as noted:
+            Z, P = self.force_coefficients(roughness, axle_load=axle_load)
+            truncation = self.truncation_checks(Z[None], P[None], axle_load=axle_load)[0] if check_truncation else None
+            existence = self.existence_check(existence_points) if check_existence else None
+        result = self.build_result(roughness, Z, P, axle_load=axle_load, truncation=truncation, existence=existence,
+                                   notes=noted)
+        for w in [w for w in result.warnings(check_existence=check_existence) if w not in result.notes]:
+            issue(w, stacklevel=2)
+        return result
 
     def build_result(
         self,
@@ -239,6 +278,7 @@ class InteractionSolver(_BlockAssembly):
         axle_load: bool,
         truncation: dict[str, Any] | None = None,
         existence: dict[str, Any] | None = None,
+        notes: list | tuple = (),
     ) -> InteractionResult:
         """The `InteractionResult` of coefficients this solver solved.
 
@@ -254,6 +294,9 @@ class InteractionSolver(_BlockAssembly):
             Whether ``P`` includes the moving-axle-load excitation.
         truncation, existence : dict, optional
             Results of `truncation_checks` and `existence_check` to store.
+        notes : sequence of WarningMessage
+            Warnings issued while solving (added to those of every earlier
+            solve of this solver: its receptances are shared).
 
         Returns
         -------
@@ -269,7 +312,7 @@ class InteractionSolver(_BlockAssembly):
             wheels=self.wheels, roughness=roughness, period_bays=int(Z.shape[0]), coefficients=P,
             roughness_coefficients=Z, axle_load=axle_load, mean_rail_displacement=mean,
             equivalent_orders=keep[pos].copy(), equivalent_coefficients=z[:, pos],
-            truncation=truncation, existence=existence,
+            truncation=truncation, existence=existence, notes=tuple(self._note(notes)),
         )
 
     def truncation_checks(
