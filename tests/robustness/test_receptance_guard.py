@@ -64,6 +64,7 @@ def test_guard_finds_the_poles_newton_lost(monkeypatch):
 def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
     """A pole set the guard cannot complete gives the quadrature's block and a ReceptanceFallbackWarning."""
     track = fourail.paper_track(damping="constant")
+    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "always")  # 40 m/s: above the automatic guard's speed
     monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles: poles)
     real_find = pole_search.find_pole_sets
 
@@ -77,6 +78,21 @@ def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
         got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
     ref = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS, method="quadrature", rtol=1e-10)
     assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
+
+
+def test_guard_policy_runs_below_its_speed_or_when_asked(monkeypatch):
+    """auto: guard below GUARD_SPEED only; always / never override; anything else is an input error."""
+    from fourail import InputError
+
+    monkeypatch.delenv("FOURAIL_RECEPTANCE_GUARD", raising=False)
+    assert completeness.guard_active(0.1) and not completeness.guard_active(40.0)
+    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "always")
+    assert completeness.guard_active(40.0)
+    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "never")
+    assert not completeness.guard_active(0.1)
+    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "sometimes")
+    with pytest.raises(InputError, match="FOURAIL_RECEPTANCE_GUARD"):
+        completeness.guard_active(1.0)
 
 
 def _random_track(rng):

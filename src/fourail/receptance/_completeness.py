@@ -27,6 +27,14 @@ The poles must also be located to better than ``1e-10 (1 + |u|)``: a pole
 limited by the rounding noise of ``P`` (`_pole_search.NOISE_LIMITED_STEP`)
 gives a residue of uncertain accuracy, and the block is evaluated by the
 quadrature too (`pole_accuracy`).
+
+When the guard runs (`guard_active`): ``FOURAIL_RECEPTANCE_GUARD=always``
+runs it on every block, ``never`` on none, and the default ``auto`` below
+`GUARD_SPEED` (creeping speeds, where the zones are narrow, the partial
+fractions of ``P`` cancel near ``omega = 0`` and the poles were found to be
+lost). At ordinary speeds the seeded search has been checked against the
+quadrature on random tracks, and the guard would cost about half of a
+single-wheel solve (`benchmarks/guard.py`).
 """
 
 from __future__ import annotations
@@ -36,7 +44,8 @@ import numpy as np
 from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
 
-__all__ = ["zone_edges", "count_in_zones", "found_in_zones", "repair", "pole_accuracy", "complete_poles"]
+__all__ = ["zone_edges", "count_in_zones", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
+           "GUARD_SPEED"]
 
 _EDGE_SHIFT = 0.0137
 _START_POINTS = 9
@@ -51,6 +60,36 @@ _MAX_PHASE_STEP = 1.5
 _MAX_RELATIVE_CHANGE = 0.5
 #: Newton step at a pole accepted as "located", relative to ``1 + |u|``.
 POLE_STEP_RTOL = 1e-10
+#: Speed [m/s] below which the ``auto`` policy runs the guard.
+GUARD_SPEED = 5.0
+_GUARD_MODES = ("auto", "always", "never")
+
+
+def guard_active(speed: float) -> bool:
+    """Whether the completeness guard runs for a block at ``speed`` (see the module notes).
+
+    Parameters
+    ----------
+    speed : float
+        Load speed [m/s].
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    InputError
+        If ``FOURAIL_RECEPTANCE_GUARD`` is not one of auto, always, never.
+    """
+    import os
+
+    mode = os.environ.get("FOURAIL_RECEPTANCE_GUARD", "auto").strip().lower() or "auto"
+    if mode not in _GUARD_MODES:
+        from ..errors import InputError
+
+        raise InputError(f"FOURAIL_RECEPTANCE_GUARD must be one of {', '.join(_GUARD_MODES)}, got {mode!r}")
+    return mode == "always" or (mode == "auto" and speed < GUARD_SPEED)
 
 
 def zone_edges(pr: Problem, lo: float, hi: float, poles: np.ndarray | None = None) -> np.ndarray:
@@ -242,7 +281,7 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     added : int
         Poles added by the repair.
     """
-    if not hi > lo:
+    if not hi > lo or not guard_active(pr.c):
         return poles, True, 0
     n0 = poles.size
     zones = zone_edges(pr, lo, hi, poles)

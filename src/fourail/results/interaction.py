@@ -418,6 +418,19 @@ class InteractionResult(ResultExport):
             )
         return {k: (list(v) if isinstance(v, list) else v) for k, v in self.truncation.items()}
 
+    def _surely_in_contact(self, wheel: int) -> bool:
+        """True when ``W_l - sum |P~|`` over the dynamic components is > 0 (the force cannot reach 0).
+
+        A cheap bound that spares the sampled `force_extremes` in the usual
+        case; only when it fails is the history evaluated.
+        """
+        if not self.axle_load:
+            return False
+        P = self.coefficients[:, wheel, :]
+        static = float(np.real(P[0, self.harmonics]))
+        dynamic = float(np.sum(np.abs(P))) - abs(static)
+        return static - dynamic > 0.0
+
     def warnings(self, *, convergence_tol: float = 0.01, check_existence: bool = False,
                  existence_points: int | None = None) -> list[str]:
         """Where the linear periodic model is not valid or not converged.
@@ -447,6 +460,8 @@ class InteractionResult(ResultExport):
         """
         out = []
         for l, w in enumerate(self.wheels):
+            if self._surely_in_contact(l):
+                continue
             pmin, _ = self.force_extremes(l)
             if pmin <= 0:
                 out.append(WarningMessage(
