@@ -140,3 +140,20 @@ def test_500_random_tracks_speeds_and_dampings():
     kinds = {k: sum(r["kind"] == k for r in out) for k in ("hysteretic", "constant", "viscous")}
     assert not bad, (bad[:5], len(bad), kinds)
     assert min(kinds.values()) > 100
+
+
+def test_a_receptance_fallback_is_listed_in_the_sweep_warnings(monkeypatch):
+    """A block the guard sends to the quadrature appears in HarmonicSweep.warnings() (and its JSON)."""
+    from fourail import harmonic_sweep
+
+    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "always")
+    monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles: poles)
+    real_find = pole_search.find_pole_sets
+    import fourail.receptance._residues as residues
+
+    monkeypatch.setattr(residues, "find_pole_sets", lambda requests: [p[1:] for p in real_find(requests)])
+    with pytest.warns(ReceptanceFallbackWarning):
+        sw = harmonic_sweep(fourail.paper_track(damping="constant"), fourail.paper_wheel(), 40.0, [500.0],
+                            harmonics=20)
+    assert any(w.category is ReceptanceFallbackWarning for w in sw.warnings())
+    assert any(d["category"] == "ReceptanceFallbackWarning" for d in sw.to_dict()["warnings"])

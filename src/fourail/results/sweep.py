@@ -78,6 +78,9 @@ class HarmonicSweep:
         Truncation ``K``.
     static_load : numpy.ndarray
         Static wheel loads ``W`` [N].
+    notes : tuple of WarningMessage
+        Warnings issued while the sweep was computed (e.g. a receptance
+        block evaluated by the quadrature after the completeness guard).
     """
 
     speed: float
@@ -93,6 +96,7 @@ class HarmonicSweep:
     phase: float
     harmonics: int
     static_load: np.ndarray
+    notes: tuple = ()
 
     def __repr__(self) -> str:
         f = self.frequency_hz
@@ -195,6 +199,7 @@ class HarmonicSweep:
                 f"{self.speed:g} m/s: the force amplitude exceeds the static load at {loss.size} frequencies "
                 f"(e.g. {self.frequency_hz[loss[0]]:.1f} Hz): loss of contact, the linear model does not hold",
                 ContactLossWarning))
+        out.extend(w for w in self.notes if w not in out)
         return out
 
     def to_rows(self) -> list[dict]:

@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike
 
 from ..components.track import Track
 from ..components.wheel import Wheel
-from ..errors import issue
+from ..errors import issue, noted_warnings
 from ..progress import progress_callback
 from ..results.sweep import CHECK_DROP, HarmonicSweep
 from ..roughness.periodic import Harmonic
@@ -213,21 +213,22 @@ def harmonic_sweep(
     force_u = np.zeros((U, M), dtype=complex)
     coarse_u = np.zeros((U, M), dtype=complex)
     keys = np.round(un / uN, 12)
-    solver.prepare(np.unique(keys))  # every receptance block in one pass
-    for key in np.unique(keys):
-        idx = np.nonzero(keys == key)[0]
-        for s, KK, P_out in ((solver, K, force_u), (check, K - _CHECK_DROP, coarse_u)):
-            Z = block_coefficients(uk[idx], float(key), KK, amplitude, phase)
-            P = s.solve_block(float(key), Z)  # (R_b, M, 2KK+1)
-            P_out[idx] = P[np.arange(idx.size), :, uk[idx] + KK]
     back = np.ravel(back)
-    force, coarse = force_u[back], coarse_u[back]
     R = fq.size
     axle = np.zeros((R, M), dtype=complex)
     on_f0 = np.nonzero(n == 0)[0]
-    if on_f0.size:
-        smooth = solver.force_coefficients(None)[1][0]  # (M, 2K+1)
-        axle[on_f0] = smooth[:, k[on_f0] + K].T
+    with noted_warnings() as noted:  # e.g. a receptance fallback: listed in the sweep's warnings
+        solver.prepare(np.unique(keys))  # every receptance block in one pass
+        for key in np.unique(keys):
+            idx = np.nonzero(keys == key)[0]
+            for s, KK, P_out in ((solver, K, force_u), (check, K - _CHECK_DROP, coarse_u)):
+                Z = block_coefficients(uk[idx], float(key), KK, amplitude, phase)
+                P = s.solve_block(float(key), Z)  # (R_b, M, 2KK+1)
+                P_out[idx] = P[np.arange(idx.size), :, uk[idx] + KK]
+        if on_f0.size:
+            smooth = solver.force_coefficients(None)[1][0]  # (M, 2K+1)
+            axle[on_f0] = smooth[:, k[on_f0] + K].T
+    force, coarse = force_u[back], coarse_u[back]
     with np.errstate(divide="ignore", invalid="ignore"):
         change = np.max(np.abs(force - coarse) / np.abs(force), axis=1)
     change = np.where(np.isfinite(change), change, 0.0)
@@ -235,10 +236,11 @@ def harmonic_sweep(
         speed=float(speed), requested_hz=np.atleast_1d(np.asarray(frequencies, dtype=float)),
         frequency_hz=fq, order=k, bays=N, block=n, force=force, axle_part=axle,
         truncation_change=change, amplitude=float(amplitude), phase=float(phase), harmonics=K,
-        static_load=solver.loads.copy(),
+        static_load=solver.loads.copy(), notes=tuple(noted),
     )
     for w in sweep.warnings():
-        issue(w, stacklevel=2)
+        if w not in sweep.notes:
+            issue(w, stacklevel=2)
     return sweep
 
 
