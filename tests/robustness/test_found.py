@@ -291,3 +291,16 @@ def test_harmonic_roughness_with_a_long_period_is_not_refused(monkeypatch):
     solver = fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 40.0, 20)
     res = solver.solve(fourail.Harmonic(amplitude=1e-6, wavelength=0.6 / (7 + 1 / 64)))
     assert res.period_bays == 64
+
+
+def test_found_by_fuzzing_a_key_where_a_table_belongs_with_an_override(tmp_path, capsys):
+    """``solver = 0.0`` with ``--harmonics`` (and ``motion = 5`` with ``--speed``): one line naming the table."""
+    from fourail.cli import main
+
+    for text, args, table in (("solver = 0.0\n", ["--harmonics", "10"], "[solver]"),
+                              ("motion = 5\n", ["--speed", "30"], "[motion]")):
+        case = tmp_path / "case.toml"
+        case.write_text(text)
+        assert main(["run", str(case), *args]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("fourail: error:") and table in err and len(err.strip().splitlines()) == 1

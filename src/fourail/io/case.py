@@ -296,6 +296,14 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
                 timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm))
 
 
+def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:
+    """The table ``[name]`` of a case (empty when absent); `InputError` when it is not a table."""
+    value = spec.get(name, {})
+    if not isinstance(value, Mapping):
+        raise InputError(f"[{name}] must be a table, got {type(value).__name__} {value!r}")
+    return value
+
+
 def load_case(path: str | Path | None = None, *, speed: float | None = None, harmonics: int | None = None) -> Case:
     """Read a TOML case file (see the module notes for its tables and keys).
 
@@ -329,10 +337,10 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None, har
                              "e.g. [motion] speed = 40.0, or run without a case file for the default case")
     if speed is not None:
         spec = dict(spec)
-        spec["motion"] = dict(spec.get("motion", {}), speed=speed)
+        spec["motion"] = dict(_table(spec, "motion"), speed=speed)
     if harmonics is not None:
         if not isinstance(harmonics, int) or not (1 <= harmonics <= 400):
             raise InputError(f"--harmonics must be an integer in 1..400, got {harmonics!r}")
         spec = dict(spec)
-        spec["solver"] = dict(spec.get("solver", {}), harmonics=harmonics)
+        spec["solver"] = dict(_table(spec, "solver"), harmonics=harmonics)
     return case_from_mapping(spec, folder)
