@@ -16,7 +16,8 @@ from hypothesis import strategies as st
 
 from . import fuzz
 
-QUICK = settings(max_examples=8, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+QUICK = settings(max_examples=8, deadline=None, database=None, derandomize=True,
+                 suppress_health_check=list(HealthCheck))
 SLOW = settings(max_examples=2600, deadline=None, database=None, suppress_health_check=list(HealthCheck))
 
 
