@@ -5,6 +5,8 @@ CSV file fourail writes has the same form::
 
     # <title>
     # fourail <version>
+    # command: <the command line>            (files of the fourail commands)
+    # case: {<the resolved case, compact JSON>}  (files of the fourail commands)
     # source: <what produced the numbers>
     # <note> ...
     # column <name> [<unit>]: <description>
@@ -15,12 +17,19 @@ Lines starting with ``#`` are comments; `read_csv_rows` (and any CSV reader
 told to skip them, e.g. ``numpy.loadtxt(comments="#")``) reads the rest.
 Numbers are written with ``repr`` (round-trip exact); complex values must be
 split into real and imaginary columns by the caller.
+
+The ``# case:`` line is the resolved case-file tables as one line of JSON
+(`fourail.io.resolved`): ``json.loads(line[len(CASE_PREFIX):])`` gives them
+back and `fourail.io.case_from_mapping` of them the same case. The commands
+add it (and ``"case"``, ``"fourail_version"`` to their JSON files) with
+`stamp_case`.
 """
 
 from __future__ import annotations
 
 import csv
 import io
+import json
 import math
 import os
 from collections.abc import Iterable, Mapping, Sequence
@@ -32,7 +41,11 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["Column", "csv_text", "write_csv", "write_text", "jsonable", "read_csv_rows", "read_csv_columns"]
+__all__ = ["Column", "csv_text", "write_csv", "write_text", "jsonable", "read_csv_rows", "read_csv_columns",
+           "CASE_PREFIX", "case_line", "stamp_case"]
+
+#: Start of the header line of a CSV file that carries the resolved case.
+CASE_PREFIX = "# case: "
 
 
 @dataclass(frozen=True)
@@ -283,3 +296,82 @@ def jsonable(value: Any) -> Any:
     if isinstance(value, Path):
         return str(value)
     return value
+
+
+def case_line(case: Mapping[str, Any], command: str | None = None) -> str:
+    """The header lines ``# command: ...`` (when given) and ``# case: {...}`` of a CSV file.
+
+    Parameters
+    ----------
+    case : mapping
+        The resolved case-file tables (`fourail.io.resolved.resolved_case`).
+    command : str, optional
+        The command line that produced the file.
+
+    Returns
+    -------
+    str
+        One or two lines, each ending in a newline; the case is compact JSON
+        on one line.
+    """
+    text = CASE_PREFIX + json.dumps(jsonable(case), separators=(",", ":"), allow_nan=False) + "\n"
+    if command:
+        text = f"# command: {' '.join(str(command).splitlines())}\n" + text
+    return text
+
+
+def _stamp_csv(text: str, case: Mapping[str, Any] | None, command: str | None) -> str:
+    from . import __version__
+
+    lines = [ln for ln in text.splitlines(keepends=True)
+             if not (ln.startswith(CASE_PREFIX) or ln.startswith("# command: "))]
+    at = 0
+    for i, ln in enumerate(lines[:2]):
+        if ln.startswith("# fourail "):
+            at = i + 1
+    if case is not None:
+        head = case_line(case, command)
+    else:
+        head = f"# command: {' '.join(str(command).splitlines())}\n" if command else ""
+    if not at:
+        head = f"# fourail {__version__}\n" + head
+    return "".join(lines[:at]) + head + "".join(lines[at:])
+
+
+def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command: str | None = None) -> Path:
+    """Add the resolved case (and the fourail version, the command) to a CSV or JSON file in place.
+
+    A CSV file gets the lines of `case_line` after its ``# fourail <version>``
+    line (at the top when it has none), replacing earlier ones; a JSON object
+    gets the keys ``fourail_version``, ``command`` and ``case`` first. Other
+    files are left as they are.
+
+    Parameters
+    ----------
+    path : path-like
+        The file.
+    case : mapping or None
+        The resolved case-file tables (None: a command without a case file;
+        only the version and the command are added).
+    command : str, optional
+        The command line.
+
+    Returns
+    -------
+    Path
+    """
+    from . import __version__
+
+    p = Path(path)
+    suffix = p.suffix.lower()
+    if suffix == ".csv":
+        write_text(p, _stamp_csv(p.read_text(encoding="utf-8"), case, command))
+    elif suffix == ".json":
+        doc = json.loads(p.read_text(encoding="utf-8"))
+        if isinstance(doc, dict):
+            head = {"fourail_version": __version__, "command": command,
+                    "case": None if case is None else jsonable(case)}
+            head = {k: v for k, v in head.items() if v is not None}
+            doc = head | {k: v for k, v in doc.items() if k not in head}
+            write_text(p, json.dumps(doc, indent=2, allow_nan=False) + "\n")
+    return p

@@ -43,7 +43,7 @@ def test_json_lists_force_statistics_and_effective_roughness(case, capsys, tmp_p
     out = tmp_path / "bands"
     assert main(["bands", case(2), "--json", "--out", str(out)]) == 0
     data = json.loads(capsys.readouterr().out)  # pure JSON on stdout
-    assert data["realisations"] == 2 and data["speed_m_s"] == 40.0 and data["wheel"] == 1
+    assert data["realisations"] == 2 and data["speed_m_s"] == 40.0 and data["wheel"] == 0
     a, _ = contact_semi_axes(100e3, 0.575, 0.3)  # preset wheel load and radius
     assert data["contact_filter"]["half_length_m"] == pytest.approx(a, rel=1e-12)
     fb = data["force_bands"]
@@ -59,7 +59,7 @@ def test_json_lists_force_statistics_and_effective_roughness(case, capsys, tmp_p
     # files: the total loads back as a spectrum, with speed and wheel in its source
     back = RoughnessSpectrum.from_csv(out / "effective_roughness.csv")
     assert np.allclose(back.level_db, [b["level_db"] for b in eff], rtol=0, atol=1e-12)
-    assert "40 m/s" in back.source and "wheel 1" in back.source
+    assert "40 m/s" in back.source and "wheel 0" in back.source
     text = (out / "force_bands.csv").read_text()
     rows = [ln for ln in text.splitlines() if not ln.startswith("#")]
     assert rows[0] == "frequency_hz,nominal_hz,mean_db,std_db,energy_mean_db,min_db,max_db"
@@ -84,7 +84,7 @@ def test_table_of_one_realisation(case, capsys):
     [
         ([], "alpha = 0.5\n", "contact_filter.alpha applies to model = '2d' only"),
         ([], "half_lenght = 0.008\n", "unknown key in [contact_filter]: half_lenght"),
-        (["--wheel", "2"], "", "--wheel must be in 1..1"),
+        (["--wheel", "1"], "", "--wheel must be in 0..0"),
     ],
 )
 def test_bad_input_exits_with_a_one_line_message(case, capsys, args, extra, message):

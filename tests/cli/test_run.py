@@ -85,11 +85,11 @@ def test_run_case_file_and_out_folder(tmp_path, capsys):
     assert names == {"result.json", "spectrum.csv", "history.csv", "equivalent_roughness.csv",
                      "force_spectrum.png", "position_history.png", "equivalent_roughness.png"}
     spec = read_csv_columns(out / "spectrum.csv")
-    sel = (spec["wheel"] == 1) & np.isclose(spec["frequency_hz"], 500.0)
+    sel = (spec["wheel"] == 0) & np.isclose(spec["frequency_hz"], 500.0)
     assert sel.sum() == 1 and spec["amplitude_n"][sel][0] > 1000
     hist = read_csv_columns(out / "history.csv")
-    assert "# column force_wheel1_n [N]" in (out / "history.csv").read_text()
-    assert np.all(np.isfinite(hist["force_wheel1_n"])) and hist["x_m"][-1] == pytest.approx(1.2)
+    assert "# column force_wheel0_n [N]" in (out / "history.csv").read_text()
+    assert np.all(np.isfinite(hist["force_wheel0_n"])) and hist["x_m"][-1] == pytest.approx(1.2)
     assert (out / "force_spectrum.png").stat().st_size > 10_000
 
 

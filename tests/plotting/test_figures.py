@@ -121,10 +121,10 @@ def test_sweep_figures(tmp_path, checked, capsys):
     case = _case(tmp_path, TWO_WHEELS.format(L=0.6, a2=-1.5))
     assert main(["sweep", case, "--points", "6", "--fmax", "1000", "--no-progress", "--out",
                  str(tmp_path / "one")]) == 0
-    names = ["sweep_wheel1.png", "sweep_wheel2.png"]
+    names = ["sweep_wheel0.png", "sweep_wheel1.png"]
     _assert_clean(checked, names)
     _titled(checked, names)
-    text = " ".join(checked.texts["sweep_wheel1.png"])
+    text = " ".join(checked.texts["sweep_wheel0.png"])
     assert "40 m/s" in text and "10 µm" in text and " um" not in text
 
 

@@ -134,7 +134,7 @@ def test_force_bands_csv_and_dict(rough, tmp_path):
     assert len(rows) - 1 == len(fb)
     assert float(rows[1].split(",")[2]) == fb.level_db[0]
     d = fb.to_dict()
-    assert d["speed_m_s"] == SPEED and d["wheel"] == 1
+    assert d["speed_m_s"] == SPEED and d["wheel"] == 0
     assert [b["nominal_hz"] for b in d["bands"]][:2] == [31.5, 63.0]
 
 
@@ -197,7 +197,7 @@ def test_effective_roughness_csv_loads_back_as_a_spectrum(rough, tmp_path):
     back = RoughnessSpectrum.from_csv(path)
     assert back.wavelength_m == eff.wavelength_m
     assert back.level_db == eff.level_db
-    assert "40 m/s" in back.source and "wheel 1" in back.source
+    assert "40 m/s" in back.source and "wheel 0" in back.source
     header = [ln for ln in path.read_text().splitlines() if not ln.startswith("#")][0]
     assert header == "wavelength_m,level_db,actual_db,equivalent_db"
     assert eff.to_dict()["bands"][0]["actual_db"] is None  # 63 cm: no actual roughness (null in JSON)

@@ -79,7 +79,7 @@ def test_summary_and_file(tmp_path, capsys):
     import fourail
 
     r = fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 50.0, 10).solve()
-    lev = ds["equivalent_roughness_level"].sel({"wheel": 1, "motion.speed": 50.0}).values
+    lev = ds["equivalent_roughness_level"].sel({"wheel": 0, "motion.speed": 50.0}).values
     np.testing.assert_allclose(lev, r.equivalent_roughness_levels(0)[1], rtol=0, atol=1e-9)
     code, cap = _run(tmp_path, GOOD, "--out", str(tmp_path / "s.nc"), "--jobs", "1", capsys=capsys)
     assert code == 0  # a complete file is replaced

@@ -72,7 +72,7 @@ def test_study_physics(serial_study):
     eq = ds["equivalent_roughness"].values
     np.testing.assert_allclose(eq[:, :, 1:], eq[:, :, :1].repeat(2, axis=2), rtol=1e-10, atol=0)
     # a stiffer pad raises the sleeper-passing force component (parametric excitation) at both speeds
-    amp = ds["force_amplitude"].sel(block=0, order=1, wheel=1).isel({"roughness.seed": 0})
+    amp = ds["force_amplitude"].sel(block=0, order=1, wheel=0).isel({"roughness.seed": 0})
     lo, hi = amp.sel({"track.pad.stiffness": 2e8}).values, amp.sel({"track.pad.stiffness": 8e8}).values
     assert np.all(hi > lo)
     # band energies add up to the dynamic mean square (Parseval over the complete bands)
@@ -146,10 +146,10 @@ def test_wheel_sets_are_padded_and_zip_mode_pairs_values(tmp_path):
     ds = fourail.study(base, {"wheels": ["single", "locomotive"]}, ["equivalent_roughness"])
     assert dict(ds.sizes)["wheel"] == 4 and list(ds["wheels"].values) == ["single", "locomotive"]
     lev = ds["equivalent_roughness_level"]
-    assert np.all(np.isnan(lev.sel(wheels="single", wheel=[2, 3, 4])))
+    assert np.all(np.isnan(lev.sel(wheels="single", wheel=[1, 2, 3])))
     assert np.all(np.isfinite(lev.sel(wheels="locomotive")))
     # the other wheels change the first wheel's response (coupling through the rail), but not by much
-    d = np.abs(lev.sel(wheels="locomotive", wheel=1).values - lev.sel(wheels="single", wheel=1).values)
+    d = np.abs(lev.sel(wheels="locomotive", wheel=0).values - lev.sel(wheels="single", wheel=0).values)
     assert 0 < np.max(d) < 20
     from fourail.studies import open_study, write_study
 

@@ -104,8 +104,12 @@ def main(argv: list[str] | None = None) -> int:
         Exit status: 0 on success, 2 on bad input, 1 on a closed pipe, 130 on interrupt.
     """
     _non_interactive_plots()
+    import shlex
+
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
+    args.command_line = " ".join(["fourail", *(shlex.quote(str(a)) for a in argv)])
     if not getattr(args, "func", None):
         parser.print_help()
         return 2

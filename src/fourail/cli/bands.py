@@ -56,7 +56,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("case", nargs="?", help="TOML case file (default: the embedded default case)")
     p.add_argument("--speed", type=float, help="running speed [m/s], overrides [motion] speed")
     p.add_argument("--harmonics", type=int, help="truncation K, overrides [solver] harmonics")
-    p.add_argument("--wheel", type=int, default=1, help="wheel number, 1-based (default 1)")
+    p.add_argument("--wheel", type=int, default=0, help="wheel index, from 0 in the order of [[wheels]] (default 0)")
     p.add_argument("--all-bands", action="store_true",
                    help="also list bands only partly inside the truncation (K c/L, L/(K+1))")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
@@ -118,9 +118,9 @@ def main(args: argparse.Namespace) -> int:
     from ..validation import InputError
 
     case, roughnesses, filt = load_band_case(args.case, args.speed, args.harmonics)
-    wheel = args.wheel - 1
+    wheel = args.wheel
     if not (0 <= wheel < len(case.wheels)):
-        raise InputError(f"--wheel must be in 1..{len(case.wheels)}, got {args.wheel}")
+        raise InputError(f"--wheel must be in 0..{len(case.wheels) - 1} (wheels from 0 in [[wheels]] order), got {args.wheel}")
     R = len(roughnesses)
     if not args.json:
         progress(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics}, "
@@ -140,7 +140,7 @@ def main(args: argparse.Namespace) -> int:
     summary = {
         "title": case.title,
         "speed_m_s": case.speed,
-        "wheel": wheel + 1,
+        "wheel": wheel,
         "position_m": case.wheels[wheel].position,
         "harmonics": case.harmonics,
         "period_bays": results[0].period_bays,
@@ -176,7 +176,7 @@ def _warnings(results, convergence_tol: float = 0.01) -> list[str]:
             if pmin <= 0:
                 where = f"realisation {i}, " if R > 1 else ""
                 out.append(WarningMessage(
-                    f"{where}wheel {l + 1} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
+                    f"{where}wheel {l} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
                     "loss of contact, the linear model is not valid", ContactLossWarning))
     first = results[0]
     if first.harmonics >= 5:

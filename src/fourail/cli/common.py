@@ -250,3 +250,146 @@ def _move(src: Path, dst: Path) -> None:
         part = dst.with_name(f".{dst.name}.part")
         shutil.copy2(src, part)
         os.replace(part, dst)
+
+
+#: Suffixes that make ``--out`` one file rather than a folder (the rule of every command).
+FILE_SUFFIXES = (".json", ".csv", ".png", ".nc", ".zarr")
+
+
+def out_help(files: dict[str, str]) -> str:
+    """The ``--out`` help text of a command writing `files` (primary file name per suffix).
+
+    Parameters
+    ----------
+    files : dict of str to str
+        Suffix (``".json"``, ...) to the file the command writes for it.
+
+    Returns
+    -------
+    str
+    """
+    names = ", ".join(files.values())
+    return (f"a folder (made if needed) for all the files ({names}, ...), or one file by its suffix: "
+            f"{' '.join('FILE' + s for s in files)}")
+
+
+def out_target(out: str | os.PathLike | None, files: dict[str, str], command: str) -> tuple[str, Path] | None:
+    """Where ``--out`` writes: ``("dir", folder)`` or ``("file", path)``; checked before any computation.
+
+    ``--out`` ending in one of `FILE_SUFFIXES` (and not an existing folder)
+    names one file, which must be a suffix the command writes; anything
+    else names a folder for all the command's files.
+
+    Parameters
+    ----------
+    out : path-like or None
+        The ``--out`` value.
+    files : dict of str to str
+        Suffix to the file the command writes for it.
+    command : str
+        The command (for the message).
+
+    Returns
+    -------
+    tuple or None
+        None without ``--out``.
+
+    Raises
+    ------
+    InputError
+        If the suffix is not one the command writes, or the file cannot be written.
+    """
+    if not out:
+        return None
+    path = Path(out)
+    suffix = path.suffix.lower()
+    if path.is_dir() or suffix not in FILE_SUFFIXES:
+        if path.exists() and not path.is_dir():
+            raise InputError(f"--out {path} exists and is not a folder")
+        return "dir", path
+    if suffix not in files:
+        raise InputError(f"--out {path}: fourail {command} writes no {suffix} file; give a folder or a file "
+                         f"ending in {', '.join(files)}")
+    return "file", check_output_file("--out", path)
+
+
+@contextmanager
+def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str, *,
+              case: Any = None, command_line: str | None = None) -> Iterator[Path | None]:
+    """Yield a temporary folder for all the command's files; then put them where ``--out`` says.
+
+    After the block every CSV and JSON file gets the resolved case, the
+    fourail version and the command line (`fourail.export.stamp_case`);
+    then the folder's files move into ``--out`` (a folder), or the one file
+    of its suffix becomes ``--out`` (a file). Nothing is written if the
+    block fails. Yields None (and writes nothing) without ``--out``.
+
+    Parameters
+    ----------
+    out : path-like or None
+        The ``--out`` value (see `out_target`).
+    files : dict of str to str
+        Suffix to the file the command writes for it.
+    command : str
+        The command (for messages).
+    case : fourail.io.Case, optional
+        Its resolved tables (`Case.spec`) go into the files.
+    command_line : str, optional
+        The command line, recorded in the files.
+
+    Yields
+    ------
+    Path or None
+    """
+    from ..export import stamp_case
+
+    target = out_target(out, files, command)
+    if target is None:
+        yield None
+        return
+    kind, path = target
+    spec = None if case is None else case.spec
+
+    def stamp(folder: Path) -> None:
+        for f in sorted(folder.iterdir()):
+            stamp_case(f, spec, command_line)
+
+    if kind == "dir":
+        with atomic_output(path) as tmp:
+            yield tmp
+            stamp(tmp)
+        return
+    name = files[path.suffix.lower()]
+    with atomic_file("--out", path) as final:
+        folder = final.parent / ".all"
+        folder.mkdir()
+        try:
+            yield folder
+            stamp(folder)
+            _move(folder / name, final)
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
+
+
+def with_inputs(doc: dict[str, Any], case: Any = None, command_line: str | None = None) -> dict[str, Any]:
+    """`doc` (a command's JSON document) with ``fourail_version``, ``command`` and ``case`` first.
+
+    Parameters
+    ----------
+    doc : dict
+        The document.
+    case : fourail.io.Case, optional
+        Its resolved tables (`Case.spec`) become ``case``.
+    command_line : str, optional
+        Becomes ``command``.
+
+    Returns
+    -------
+    dict
+    """
+    from .. import __version__
+
+    head = {"fourail_version": __version__, "command": command_line,
+            "case": None if case is None else case.spec}
+    head = {k: v for k, v in head.items() if v is not None}
+    return head | {k: v for k, v in doc.items() if k not in head}

@@ -7,13 +7,24 @@ import time
 from typing import Any, Callable
 
 from ..errors import InputDroppedWarning, issue
-from .common import atomic_output, print_json, progress
+from .common import out_help, out_target, print_json, progress, with_inputs, write_out
+
+#: The file ``fourail run --out FILE.<suffix>`` writes, per suffix.
+FILES = {".json": "result.json", ".csv": "spectrum.csv", ".png": "force_spectrum.png"}
+#: Components listed per wheel in the text table.
+LISTED = 8
 
 EPILOG = """examples:
   fourail run                         one paper wheel at 40 m/s on a smooth rail
   fourail run case.toml --speed 80    a case file at another speed
   fourail run case.toml --json        machine-readable result on stdout
   fourail run case.toml --out results CSV/JSON files and PNG plots in results/
+  fourail run case.toml --out a.json  only result.json, as a.json
+  fourail run results/result.json     the same case again (every output carries it)
+
+--out DIR writes every file into DIR (made if needed); --out FILE.json, FILE.csv
+or FILE.png writes only that file (result.json, spectrum.csv, force_spectrum.png).
+Wheels are numbered from 0 in the order of [[wheels]], as in the library.
 """
 
 
@@ -36,7 +47,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--speed", type=float, help="running speed [m/s], overrides [motion] speed")
     p.add_argument("--harmonics", type=int, help="truncation K, overrides [solver] harmonics")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
-    p.add_argument("--out", help="write CSV, JSON and PNG files to this folder")
+    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
     p.add_argument("--existence", action="store_true",
                    help="also run the existence/uniqueness check of Eq. (32) over sigma in [0, 1)")
     p.set_defaults(func=main)
@@ -70,7 +81,7 @@ def solve_case(case: Any, *, existence: bool = False,
     if report is not None:
         report(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = solver.solve(case.roughness, check_existence=existence)
-    warnings = result.warnings(check_existence=existence)
+    warnings = list(case.notes) + result.warnings(check_existence=existence)
     if case.timedomain:
         keys = ", ".join(k for k, _ in case.timedomain)
         warnings.append(issue(
@@ -108,13 +119,18 @@ def summary_text(case: Any, result: Any, warnings: list[str]) -> str:
         f"speed {result.speed:g} m/s, sleeper-passing frequency {result.sleeper_passing_frequency:.4g} Hz, "
         f"roughness period N = {result.period_bays} bays, K = {result.harmonics}"
     )
+    if result.existence is not None:
+        lines.append(existence_text(result.existence))
     for l, w in enumerate(result.wheels):
         pmin, pmax = result.force_extremes(l)
         lines.append("")
-        lines.append(f"wheel {l + 1}: position {w.position:g} m, static load {w.static_load:.6g} N")
+        lines.append(f"wheel {l}: position {w.position:g} m, static load {w.static_load:.6g} N")
         lines.append(f"  force min {pmin:.6g} N, max {pmax:.6g} N")
-        comps = sorted(result.components(l), key=lambda c: -c.amplitude_n)[:8]
+        every = result.components(l)
+        comps = sorted(every, key=lambda c: -c.amplitude_n)[:LISTED]
         comps.sort(key=lambda c: c.frequency_hz)
+        shown = f"the {len(comps)} largest of {len(every)}" if len(comps) < len(every) else f"all {len(every)}"
+        lines.append(f"  {shown} components (single-sided amplitude 2|P|); all in spectrum.csv (--out) or --json")
         lines.append(f"  {'frequency [Hz]':>15} {'amplitude [N]':>14} {'% of static':>12} {'phase [rad]':>12}")
         for c in comps:
             lines.append(
@@ -125,6 +141,64 @@ def summary_text(case: Any, result: Any, warnings: list[str]) -> str:
         lines.append("")
         lines.append(f"{len(warnings)} warning{'s' if len(warnings) > 1 else ''} (printed on standard error)")
     return "\n".join(lines)
+
+
+def existence_text(existence: dict[str, Any]) -> str:
+    """The outcome of the existence/uniqueness check (paper Eq. 32) in one line.
+
+    Parameters
+    ----------
+    existence : dict
+        `InteractionResult.existence`.
+
+    Returns
+    -------
+    str
+    """
+    from ..results.interaction import ILL_CONDITIONED
+
+    worst = existence["worst_condition_number"]
+    n = len(existence["sigma"])
+    verdict = ("passed: the periodic solution exists and is unique" if worst <= ILL_CONDITIONED
+               else "FAILED: ill-conditioned, the periodic solution may not be unique")
+    return (f"existence/uniqueness check (Eq. 32) over {n} values of sigma in [0, 1): {verdict} "
+            f"(worst condition number {worst:.3g}, limit {ILL_CONDITIONED:.0e})")
+
+
+def result_document(case: Any, result: Any, warnings: list[str], timing: dict[str, float],
+                    command_line: str | None = None) -> dict[str, Any]:
+    """The ``--json`` document and ``result.json`` of ``fourail run``: inputs, result and checks.
+
+    Parameters
+    ----------
+    case : fourail.io.Case
+        The case (its resolved tables become ``case``).
+    result : InteractionResult
+        Its solution.
+    warnings : list of str
+        The warnings.
+    timing : dict
+        Wall seconds.
+    command_line : str, optional
+        Recorded as ``command``.
+
+    Returns
+    -------
+    dict
+        ``fourail_version``, ``command``, ``case``, then `InteractionResult.to_dict`,
+        ``existence`` (when checked: ``passed``, ``worst_condition_number``,
+        ``limit`` and the per-sigma values) and ``timing_s``.
+    """
+    from ..export import jsonable
+    from ..results.interaction import ILL_CONDITIONED
+
+    doc = dict(result.to_dict(warnings=warnings))
+    if result.existence is not None:
+        ex = result.existence
+        doc["existence"] = jsonable({"passed": ex["worst_condition_number"] <= ILL_CONDITIONED,
+                                     "limit": ILL_CONDITIONED, **ex})
+    doc["timing_s"] = timing
+    return with_inputs(doc, case, command_line)
 
 
 def write_outputs(folder: Any, case: Any, result: Any, warnings: list[str], timing: dict[str, float]) -> None:
@@ -150,9 +224,7 @@ def write_outputs(folder: Any, case: Any, result: Any, warnings: list[str], timi
     """
     from .. import plotting
 
-    (folder / "result.json").write_text(
-        json.dumps(dict(result.to_dict(warnings=warnings), timing_s=timing), indent=2) + "\n"
-    )
+    (folder / "result.json").write_text(json.dumps(result_document(case, result, warnings, timing), indent=2) + "\n")
     result.to_csv(folder / "spectrum.csv", "spectrum")
     result.to_csv(folder / "history.csv", "history", bays=result.period_bays)
     result.to_csv(folder / "equivalent_roughness.csv", "equivalent_roughness")
@@ -177,17 +249,19 @@ def main(args: Any) -> int:
     """
     from ..io.case import load_case
 
+    out_target(args.out, FILES, "run")  # before the computation
     case = load_case(args.case, speed=args.speed, harmonics=args.harmonics)
     result, warnings, timing = solve_case(case, existence=args.existence,
                                           report=None if args.json else progress)
     # the warnings were issued by the solver; `fourail.cli.main` prints each once on stderr
+    line = getattr(args, "command_line", None)
     if args.out:
-        with atomic_output(args.out) as tmp:
+        with write_out(args.out, FILES, "run", case=case, command_line=line) as tmp:
             write_outputs(tmp, case, result, warnings, timing)
         if not args.json:
             progress(f"wrote results to {args.out}")
     if args.json:
-        print_json(dict(result.to_dict(warnings=warnings), timing_s=timing))
+        print_json(result_document(case, result, warnings, timing, line))
     else:
         print(summary_text(case, result, warnings))
     return 0

@@ -162,7 +162,7 @@ def _plot(result, case: dict, path: Path) -> None:
     from ..plotting.timedomain import plot_contact_force
 
     curves = [result.position_history(l) for l in range(len(result.wheels))]
-    labels = [f"wheel {l + 1} (a = {w.position:g} m)" for l, w in enumerate(result.wheels)]
+    labels = [f"wheel {l} (a = {w.position:g} m)" for l, w in enumerate(result.wheels)]
     ax = plot_contact_force([x for x, _ in curves], [p for _, p in curves], labels,
                             sleeper_spacing=case["track"].sleeper_spacing, speed=result.speed,
                             title=case.get("title") or None)

@@ -163,7 +163,7 @@ def main(args: Any) -> int:
             (tmp / "sweep.csv").write_text(rows_csv(sweeps))
             (tmp / "sweep.json").write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
             for l in range(len(case.wheels)):
-                name = "sweep.png" if len(case.wheels) == 1 else f"sweep_wheel{l + 1}.png"
+                name = "sweep.png" if len(case.wheels) == 1 else f"sweep_wheel{l}.png"
                 plotting.save(plotting.plot_sweep(sweeps, wheel=l, title=case.title or None), tmp / name)
         if not args.json:
             progress(f"wrote results to {args.out}")

@@ -183,6 +183,13 @@ class Case:
         The raw ``[timedomain]`` table (key, value pairs).
     timedomain_options : TimeDomainOptions
         The checked ``[timedomain]`` table.
+    spec : dict
+        The resolved case-file tables (every default filled in, file names
+        absolute; `fourail.io.resolved.resolved_case`): what the outputs
+        carry, and `case_from_mapping` of it gives this case again.
+    notes : tuple of WarningMessage
+        Warnings issued while reading (e.g. a resampled profile), listed in
+        the results of the commands.
     """
 
     track: Track
@@ -196,6 +203,8 @@ class Case:
     roughness_realisations: tuple = ()
     timedomain: tuple = ()
     timedomain_options: TimeDomainOptions = field(default_factory=TimeDomainOptions)
+    spec: dict = field(default_factory=dict, repr=False, compare=False)
+    notes: tuple = ()
 
     def __repr__(self) -> str:
         return (f"Case({self.title or 'untitled'!r}: {len(self.wheels)} wheel(s) at {self.speed:g} m/s, "
@@ -284,16 +293,23 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     check_keys("motion", motion, {"speed"})
     speed = check_positive("motion.speed", motion.get("speed", DEFAULT_CASE["motion"]["speed"]), "m/s")
     K, rtol, extra = _solver(spec)
-    realised = case_roughness({**spec, "roughness": spec.get("roughness", DEFAULT_CASE["roughness"])},
-                              speed=speed, track=track, wheels=wheels, folder=folder)
+    from ..errors import noted_warnings
+    from .resolved import resolved_case
+
+    with noted_warnings() as notes:
+        realised = case_roughness({**spec, "roughness": spec.get("roughness", DEFAULT_CASE["roughness"])},
+                                  speed=speed, track=track, wheels=wheels, folder=folder)
     td = spec.get("timedomain", {})
     if not isinstance(td, Mapping):
         raise InputError("[timedomain] must be a table")
     settings, periods, n_harm = timedomain_options(td)
-    return Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
+    case = Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
                 rtol=rtol, extra_segments=extra, title=str(spec.get("title", "")),
                 roughness_realisations=tuple(realised), timedomain=tuple(sorted(td.items())),
-                timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm))
+                timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm),
+                notes=tuple(notes))
+    object.__setattr__(case, "spec", resolved_case(spec, case, folder))
+    return case
 
 
 def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:
@@ -311,6 +327,9 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None, har
     ----------
     path : str or Path, optional
         The case file; ``None``: the embedded default case (`DEFAULT_CASE`).
+        A ``.json`` or ``.csv`` output file of fourail is read for the
+        resolved case it carries (`fourail.io.resolved.case_from_output`), so
+        ``fourail run out/result.json`` repeats a computation.
     speed : float, optional
         Replaces ``[motion] speed`` [m/s] before the roughness is built, so a
         harmonic given by ``frequency`` keeps that frequency.
@@ -329,6 +348,10 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None, har
     if path is None:
         spec: dict[str, Any] = dict(DEFAULT_CASE)
         folder = Path(".")
+    elif Path(path).suffix.lower() in (".json", ".csv"):
+        from .resolved import case_from_output
+
+        spec, folder = case_from_output(path), Path(path).parent
     else:
         spec = read_toml(path)
         folder = Path(path).parent

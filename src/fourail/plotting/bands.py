@@ -60,7 +60,7 @@ def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = Tr
         styles.append(curve_style(i, line=part != "equivalent"))
     ax = new_axes(ax)
     wavelength_levels(ax, curves, speed=effective.speed, styles=styles, legend="below")
-    set_title(ax, f"Total effective roughness, {effective.speed:g} m/s, wheel {effective.wheel + 1} "
+    set_title(ax, f"Total effective roughness, {effective.speed:g} m/s, wheel {effective.wheel} "
                   f"(a = {effective.wheel_position:g} m)", title)
     return ax
 
@@ -103,7 +103,7 @@ def plot_force_bands(bands: Any, ax: Any = None, title: str | None = None, **kwa
         ax.set_ylim(bottom=max(floor, float(np.min(lev[keep]))) - 5.0)
     ax.set_ylabel("Force level [dB re 1 N, rms]")
     dropped = int(np.count_nonzero(~keep))
-    what = f"Dynamic wheel/rail force in 1/3-octave bands, {bands.speed:g} m/s, wheel {bands.wheel + 1}"
+    what = f"Dynamic wheel/rail force in 1/3-octave bands, {bands.speed:g} m/s, wheel {bands.wheel}"
     set_title(ax, what, title)
     legend_outside(ax, title=f"{dropped} band(s) below the floor not drawn" if dropped else None,
                    title_fontsize="small")

@@ -64,7 +64,7 @@ def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: An
     floor = top * 10.0 ** (-FLOOR_DB / 20.0) if top > 0 else 1e-6
     for i, (l, (f, a)) in enumerate(zip(wheels, spectra)):
         keep = a >= floor
-        lab = _label(result, labels, i, l, f"wheel {l + 1} (a = {result.wheels[l].position:g} m)")
+        lab = _label(result, labels, i, l, f"wheel {l} (a = {result.wheels[l].position:g} m)")
         stems(ax, f[keep], a[keep], floor, curve_style(i), label=lab)
     ax.set_xscale("log")
     ax.set_yscale("log")
@@ -114,7 +114,7 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
         if dynamic_only:
             p = p - result.wheels[l].static_load
         # coinciding histories stay visible: colour, dashes and (staggered) markers differ
-        ax.plot(x, p / 1e3, markevery=(i * every // 4, every), label=_label(result, labels, i, l, f"wheel {l + 1}"),
+        ax.plot(x, p / 1e3, markevery=(i * every // 4, every), label=_label(result, labels, i, l, f"wheel {l}"),
                 **curve_style(i))
     mark_sleepers(ax, x[0], x[-1], L)
     ax.set_xlabel(f"Position of the wheel along the track x [m] (sleepers at x = jL, L = {L:g} m)")
@@ -158,7 +158,7 @@ def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, 
     for i, l in enumerate(wheels):
         lam, lev = result.equivalent_roughness_levels(l)
         sel = lam >= min_wavelength
-        ax.plot(lam[sel], lev[sel], label=_label(result, labels, i, l, f"wheel {l + 1}"),
+        ax.plot(lam[sel], lev[sel], label=_label(result, labels, i, l, f"wheel {l}"),
                 **{**curve_style(i), "lw": 0.9})
     ax.set_xscale("log")
     ax.set_xlim(L * 1.15, min_wavelength / 1.15)

@@ -48,6 +48,6 @@ def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: 
     ax.set_ylabel("Force level [dB re 1 N, rms]")
     part = "total force" if total else "force due to the roughness"
     set_title(ax, f"Harmonic roughness of amplitude {amp0 * 1e6:g} µm: {part} at the excitation frequency, "
-                  f"wheel {wheel + 1}, {speeds} m/s", title)
+                  f"wheel {wheel}, {speeds} m/s", title)
     legend_outside(ax, title="speed")
     return ax

@@ -24,7 +24,12 @@ _CONVENTIONS = (
 #: title and notes of each table
 TABLES: dict[str, tuple[str, tuple[str, ...]]] = {
     "spectrum": ("wheel/rail force spectrum (Fourier-series solution)",
-                 _CONVENTIONS + ("amplitude_n is the single-sided amplitude 2|P| for f > 0 and W for f = 0",)),
+                 _CONVENTIONS + (
+                     "P(t) = sum over all f (negative f included) of P~ exp(i 2 pi f t): real_n, imag_n are "
+                     "the two-sided coefficient P~ at f (the one at -f is its conjugate);",
+                     "amplitude_n = 2|P~| is the single-sided amplitude for f > 0 (P(t) = W + sum_f>0 "
+                     "amplitude_n cos(2 pi f t + phase_rad)), and W for f = 0",
+                     "wheels numbered from 0 in the order of [[wheels]] (the library's wheel index)")),
     "history": ("wheel/rail force against the position of the wheel along the track", _CONVENTIONS
                 + ("sleepers at x = jL, x = 0 on a sleeper",)),
     "equivalent_roughness": ("roughness equivalent to the moving axle load (paper Eq. 33)",
@@ -43,17 +48,17 @@ def _spectrum(result: "InteractionResult") -> list[Column]:
             if fi < 0:
                 continue
             amp = abs(Pi) if fi == 0 else 2 * abs(Pi)
-            for name, v in zip(cols, (l + 1, w.position, float(fi), float(amp), float(np.angle(Pi)),
+            for name, v in zip(cols, (l, w.position, float(fi), float(amp), float(np.angle(Pi)),
                                       float(Pi.real), float(Pi.imag))):
                 cols[name].append(v)
     meta = {
-        "wheel": ("-", "wheel number (1-based)"),
+        "wheel": ("-", "wheel index (0-based, order of [[wheels]])"),
         "position_m": ("m", "initial position a_l of the wheel"),
-        "frequency_hz": ("Hz", "frequency (k + n/N) c/L"),
-        "amplitude_n": ("N", "single-sided amplitude 2|P| (|P| = W at f = 0)"),
-        "phase_rad": ("rad", "phase angle(P)"),
-        "real_n": ("N", "real part of the coefficient P"),
-        "imag_n": ("N", "imaginary part of the coefficient P"),
+        "frequency_hz": ("Hz", "frequency f = (k + n/N) c/L >= 0"),
+        "amplitude_n": ("N", "single-sided amplitude 2|P~| for f > 0 (|P~| = W at f = 0)"),
+        "phase_rad": ("rad", "phase angle(P~)"),
+        "real_n": ("N", "real part of the two-sided coefficient P~ at +f (not halved, not doubled)"),
+        "imag_n": ("N", "imaginary part of the two-sided coefficient P~ at +f"),
     }
     return [Column(k, v, *meta[k]) for k, v in cols.items()]
 
@@ -68,8 +73,8 @@ def _history(result: "InteractionResult", bays: int = 1, samples_per_bay: int = 
     cols = [Column("x_m", [float(v) for v in x], "m", "position of the wheel along the track")]
     for l in range(len(result.wheels)):
         p = result.position_history(x, l)
-        cols.append(Column(f"force_wheel{l + 1}_n", [float(v) for v in p], "N",
-                           f"compressive force of wheel {l + 1} at x"))
+        cols.append(Column(f"force_wheel{l}_n", [float(v) for v in p], "N",
+                           f"compressive force of wheel {l} (0-based) at x"))
     return cols
 
 
@@ -78,9 +83,9 @@ def _equivalent(result: "InteractionResult") -> list[Column]:
     for l in range(len(result.wheels)):
         k, z = result.equivalent_roughness(l)
         lam, lev = result.equivalent_roughness_levels(l)
-        rows.extend((l + 1, int(ki), float(li), float(vi), float(zi.real), float(zi.imag))
+        rows.extend((l, int(ki), float(li), float(vi), float(zi.real), float(zi.imag))
                     for ki, zi, li, vi in zip(k, z, lam, lev))
-    names = [("wheel", "-", "wheel number (1-based)"), ("order", "-", "order k (wavelength L/k)"),
+    names = [("wheel", "-", "wheel index (0-based, order of [[wheels]])"), ("order", "-", "order k (wavelength L/k)"),
              ("wavelength_m", "m", "wavelength L/k"), ("level_db", "dB re 1 um", "20 log10(sqrt(2)|Z| / 1 um)"),
              ("real_m", "m", "real part of Z_0k"), ("imag_m", "m", "imaginary part of Z_0k")]
     return [Column(n, [r[i] for r in rows], u, d) for i, (n, u, d) in enumerate(names)]
@@ -130,14 +135,16 @@ class ResultExport:
         Returns
         -------
         dict
-            ``speed_m_s``, ``period_bays``, ``harmonics``, ``wheels`` (position,
-            static load, force extremes and components of each) and ``warnings``
+            ``speed_m_s``, ``period_bays``, ``harmonics``, ``wheels`` (index
+            ``wheel`` from 0, position, static load, force extremes and
+            components of each; amplitudes single-sided ``2|P~|``) and ``warnings``
             (``{"category": <FourailWarning subclass name>, "message": <text>}`` each).
         """
         wheels = []
         for l, w in enumerate(self.wheels):
             pmin, pmax = self.force_extremes(l)
             wheels.append({
+                "wheel": l,
                 "position_m": w.position,
                 "static_load_n": w.static_load,
                 "min_force_n": pmin,

@@ -71,7 +71,7 @@ class ForceBands:
 
     def __repr__(self) -> str:
         span = f", {self.frequency_hz[0]:.4g}-{self.frequency_hz[-1]:.4g} Hz" if self.frequency_hz else ""
-        return f"ForceBands({len(self)} bands{span}, {self.speed:g} m/s, wheel {self.wheel + 1})"
+        return f"ForceBands({len(self)} bands{span}, {self.speed:g} m/s, wheel {self.wheel})"
 
     def nominal_hz(self) -> list[float]:
         """Nominal band centres [Hz] (31.5, 40, 50 ... 1000, 1250 ...)."""
@@ -94,7 +94,7 @@ class ForceBands:
         """
         return jsonable({
             "speed_m_s": self.speed,
-            "wheel": self.wheel + 1,
+            "wheel": self.wheel,
             "source": self.source,
             "force_level_convention": FORCE_LEVEL_CONVENTION,
             "bands": [
@@ -132,7 +132,7 @@ class ForceBands:
         """
         return write_csv(path, self.table(), title="dynamic wheel/rail force in 1/3-octave bands",
                          source=f"{self.source or 'dynamic wheel/rail force'}; speed {self.speed!r} m/s, "
-                                f"wheel {self.wheel + 1}", notes=[_LEVEL_NOTE])
+                                f"wheel {self.wheel}", notes=[_LEVEL_NOTE])
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
         """Draw the band levels with `fourail.plotting.plot_force_bands`.
@@ -242,7 +242,7 @@ def force_bands(
         lines=tuple(int(v) for v in lines[keep]),
         speed=float(result.speed),
         wheel=int(wheel),
-        source=f"dynamic force, wheel {wheel + 1} (a = {w.position:g} m), {result.speed:g} m/s",
+        source=f"dynamic force, wheel {wheel} (a = {w.position:g} m), {result.speed:g} m/s",
     )
 
 
@@ -269,7 +269,7 @@ class ForceBandStatistics:
 
     def __repr__(self) -> str:
         return (f"ForceBandStatistics({len(self.frequency_hz)} bands, {self.realisations} realisations, "
-                f"{self.speed:g} m/s, wheel {self.wheel + 1})")
+                f"{self.speed:g} m/s, wheel {self.wheel})")
 
     @property
     def realisations(self) -> int:
@@ -307,7 +307,7 @@ class ForceBandStatistics:
         """
         return jsonable({
             "speed_m_s": self.speed,
-            "wheel": self.wheel + 1,
+            "wheel": self.wheel,
             "realisations": self.realisations,
             "force_level_convention": FORCE_LEVEL_CONVENTION,
             "bands": [
@@ -348,7 +348,7 @@ class ForceBandStatistics:
         -------
         str
         """
-        return (f"dynamic force, wheel {self.wheel + 1}, {self.speed!r} m/s, "
+        return (f"dynamic force, wheel {self.wheel}, {self.speed!r} m/s, "
                 f"{self.realisations} roughness realisations; levels re 1 N")
 
     def to_csv(self, path: str | os.PathLike) -> Path:

@@ -189,7 +189,7 @@ class EffectiveRoughness:
                                  f"{names[part]}, {self._where()}")
 
     def _where(self) -> str:
-        return f"{self.speed:g} m/s, wheel {self.wheel + 1} (a = {self.wheel_position:g} m)"
+        return f"{self.speed:g} m/s, wheel {self.wheel} (a = {self.wheel_position:g} m)"
 
     def __repr__(self) -> str:
         span = f", {self.wavelength_m[0]:.3g}-{self.wavelength_m[-1]:.3g} m" if self.wavelength_m else ""
@@ -205,7 +205,7 @@ class EffectiveRoughness:
         """
         return jsonable({
             "speed_m_s": self.speed,
-            "wheel": self.wheel + 1,
+            "wheel": self.wheel,
             "source": self.source,
             "bands": [
                 {"wavelength_m": w, "level_db": t, "actual_db": a, "equivalent_db": e}

@@ -465,7 +465,7 @@ class InteractionResult(ResultExport):
             pmin, _ = self.force_extremes(l)
             if pmin <= 0:
                 out.append(WarningMessage(
-                    f"wheel {l + 1} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
+                    f"wheel {l} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
                     "loss of contact, the linear model is not valid", ContactLossWarning))
         if self.harmonics >= 5 and self.truncation is not None:
             conv = self.truncation

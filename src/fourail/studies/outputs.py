@@ -188,7 +188,7 @@ def check_outputs(names: Any) -> tuple[str, ...]:
 
 
 def _wheel_coord(shape: StudyShape) -> dict[str, tuple]:
-    return {"wheel": (np.arange(1, shape.wheels + 1), {"long_name": "wheel number (1-based, case order)"})}
+    return {"wheel": (np.arange(shape.wheels), {"long_name": "wheel index (0-based, case order)"})}
 
 
 # -- force_components ----------------------------------------------------------

@@ -111,7 +111,7 @@ def result_warnings(result: TimeDomainResult) -> list[str]:
         for l in range(len(result.wheels)):
             frac = result.loss_of_contact(l)
             if frac > 0:
-                out.append(f"wheel {l + 1}: loss of contact during {100 * frac:.3g} % of the analysis window")
+                out.append(f"wheel {l}: loss of contact during {100 * frac:.3g} % of the analysis window")
     if result.speed > 0 and result.periods >= 2:
         change = result.steady_state_change(result.fundamental_frequency, 8)
         if change > 0.01:

@@ -428,7 +428,7 @@ class TimeDomainResult:
         sl = self.window if window_only else slice(None)
         columns = [Column("time_s", self.time[sl].tolist(), "s", "time; t = 0 when every wheel is at its position")]
         for l in range(len(self.wheels)):
-            n = l + 1
+            n = l
             columns += [
                 Column(f"x{n}_m", self.positions[l, sl].tolist(), "m", f"position of wheel {n}"),
                 Column(f"force{n}_n", self.contact_force[l, sl].tolist(), "N",
@@ -461,5 +461,5 @@ class TimeDomainResult:
 
         idx = range(len(self.wheels)) if wheels is None else [self._wheel_indices(w)[0] for w in wheels]
         curves = [self.position_history(l) for l in idx]
-        labels = [f"wheel {l + 1} (a = {self.wheels[l].position:g} m)" for l in idx]
+        labels = [f"wheel {l} (a = {self.wheels[l].position:g} m)" for l in idx]
         return plot_contact_force([x for x, _ in curves], [p for _, p in curves], labels, ax=ax)

@@ -1,0 +1,139 @@
+"""The resolved case: a case file with every default filled in, carried by every output.
+
+`resolved_case` turns the tables of a case file (after the command-line
+overrides) into the same tables with every value the reader used written
+out: the track preset merged with its overrides, each wheel's mass, load and
+contact stiffness, the speed, the solver settings, and file names made
+absolute. It is TOML-equivalent JSON: `fourail.io.case_from_mapping` of it
+gives the same `Case`, and so the same result, from any folder.
+
+Every JSON file fourail's commands write carries it as ``"case"`` (with
+``"fourail_version"``); every CSV file as one header line
+``# case: {...}`` (compact JSON, see `fourail.export`). `case_from_output`
+reads it back from either.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from ..components.presets import load_preset, merge_tables
+from ..validation import InputError
+
+__all__ = ["resolved_case", "case_from_output"]
+
+#: Keys naming a file relative to the case file, per table.
+_FILE_KEYS = {"roughness": ("file",), "wheels": ("receptance_file",)}
+
+
+def _absolute(value: Any, folder: Path) -> str:
+    return str((folder / str(value)).resolve())
+
+
+def _track(spec: Mapping[str, Any], track: Any) -> dict[str, Any]:
+    preset = spec.get("preset", "paper")
+    merged = merge_tables(load_preset(preset).get("track", {}), {k: v for k, v in spec.items() if k != "preset"})
+    merged = {"preset": preset, **merged}
+    merged["damping"] = track.damping.kind
+    merged["damping_reference_frequency"] = float(track.damping.reference_frequency)
+    return merged
+
+
+def _wheel(spec: Mapping[str, Any], wheel: Any, folder: Path) -> dict[str, Any]:
+    out = dict(spec)
+    out.update(position=float(wheel.position), mass=float(wheel.mass), static_load=float(wheel.static_load))
+    if "wheel_radius" not in spec:  # Hertz radii are kept as given: the contact filter may use them
+        out["contact_stiffness"] = float(wheel.contact_stiffness)
+    for key in _FILE_KEYS["wheels"]:
+        if key in out:
+            out[key] = _absolute(out[key], folder)
+    return out
+
+
+def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike = ".") -> dict[str, Any]:
+    """The resolved case-file tables of `case` (see the module notes).
+
+    Parameters
+    ----------
+    spec : mapping
+        The case file's tables, command-line overrides applied.
+    case : fourail.io.Case
+        The case built from them.
+    folder : path-like
+        The case file's folder (relative file names refer to it).
+
+    Returns
+    -------
+    dict
+        Tables ``title``, ``track``, ``wheels``, ``motion``, ``roughness``,
+        ``solver`` and, when given, ``contact_filter`` and ``timedomain``;
+        JSON-ready and TOML-equivalent (no None values).
+    """
+    folder = Path(folder)
+    out: dict[str, Any] = {"title": case.title}
+    out["track"] = _track(spec.get("track", {}), case.track)
+    wheels_spec = spec.get("wheels") or [{} for _ in case.wheels]
+    out["wheels"] = [_wheel(s, w, folder) for s, w in zip(wheels_spec, case.wheels)]
+    out["motion"] = {"speed": float(case.speed)}
+    rough = dict(spec.get("roughness", {"type": "smooth"}))
+    rough.setdefault("type", "smooth")
+    for key in _FILE_KEYS["roughness"]:
+        if key in rough:
+            rough[key] = _absolute(rough[key], folder)
+    out["roughness"] = rough
+    for name in ("contact_filter", "timedomain"):
+        if spec.get(name):
+            out[name] = dict(spec[name])
+    solver = {"harmonics": int(case.harmonics), "rtol": float(case.rtol)}
+    if case.extra_segments is not None:
+        solver["extra_segments"] = int(case.extra_segments)
+    out["solver"] = solver
+    return out
+
+
+def case_from_output(path: str | os.PathLike) -> dict[str, Any]:
+    """The resolved case stored in an output file of fourail (JSON ``"case"`` or CSV ``# case:`` line).
+
+    Parameters
+    ----------
+    path : path-like
+        A ``.json`` file with a top-level ``"case"`` or a ``.csv`` file with a
+        ``# case: {...}`` header line.
+
+    Returns
+    -------
+    dict
+        The case-file tables (give them to `fourail.io.case_from_mapping`).
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or carries no case.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read {p}: {getattr(exc, 'strerror', None) or exc}") from None
+    if p.suffix.lower() == ".json":
+        try:
+            doc = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise InputError(f"{p}: not valid JSON ({exc.msg}, line {exc.lineno})") from None
+        case = doc.get("case") if isinstance(doc, Mapping) else None
+    else:
+        from ..export import CASE_PREFIX
+
+        lines = [ln[len(CASE_PREFIX):] for ln in text.splitlines() if ln.startswith(CASE_PREFIX)]
+        try:
+            case = json.loads(lines[0]) if lines else None
+        except json.JSONDecodeError as exc:
+            raise InputError(f"{p}: the '{CASE_PREFIX.strip()}' line is not valid JSON ({exc.msg})") from None
+    if not isinstance(case, Mapping):
+        raise InputError(f"{p} carries no case (a fourail output file has a \"case\" key or a "
+                         f"'{CASE_PREFIX.strip()}' header line)")
+    return dict(case)
