@@ -22,6 +22,7 @@ import numpy as np
 
 from .components.track import Track
 from .components.wheel import Wheel
+from .errors import DampingConversionWarning, WarningMessage, issue, warnings_json
 from .validation import InputError
 
 __all__ = ["CrossCheck", "crosscheck", "default_harmonics"]
@@ -54,7 +55,11 @@ class CrossCheck:
     elements_per_bay : int
         Rail elements per sleeper bay of the time-domain model.
     warnings : tuple of str
-        Warnings of the time-domain run.
+        Warnings: the damping conversion (`DampingConversionWarning`, when
+        the track's damping was not viscous) and those of the time-domain run.
+    damping : str
+        The damping both methods used (``"viscous"``, or e.g. ``"viscous
+        (converted from hysteretic)"``).
     """
 
     speed: float
@@ -68,6 +73,7 @@ class CrossCheck:
     seconds_timedomain: float
     elements_per_bay: int
     warnings: tuple = field(default_factory=tuple)
+    damping: str = "viscous"
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -151,13 +157,13 @@ class CrossCheck:
         """
         return {
             "speed_m_s": self.speed,
-            "damping": "viscous",
+            "damping": self.damping,
             "reference_frequency_hz": self.reference_frequency,
             "fundamental_frequency_hz": self.fundamental_frequency,
             "timing_s": {"fourier": self.seconds_fourier, "timedomain": self.seconds_timedomain},
-            "wheels": [{"position_m": a, "components": self.components(l, threshold)}
+            "wheels": [{"wheel": l, "position_m": a, "components": self.components(l, threshold)}
                        for l, a in enumerate(self.positions)],
-            "warnings": list(self.warnings),
+            "warnings": warnings_json(self.warnings),
         }
 
     def to_csv(self, path: str | os.PathLike) -> Path:
@@ -176,12 +182,12 @@ class CrossCheck:
         from .export import Column, write_csv
 
         M, n = self.fourier.shape
-        wheel = np.repeat(np.arange(1, M + 1), n)
+        wheel = np.repeat(np.arange(M), n)
         pos = np.repeat(np.asarray(self.positions, dtype=float), n)
         f = np.tile(self.frequency_hz, M)
         fs, td = self.fourier.ravel(), self.timedomain.ravel()
         columns = [
-            Column("wheel", wheel.tolist(), "-", "wheel number (1 = first)"),
+            Column("wheel", wheel.tolist(), "-", "wheel index (0-based, order of [[wheels]])"),
             Column("position_m", pos.tolist(), "m", "wheel position a at t = 0"),
             Column("frequency_hz", f.tolist(), "Hz", "harmonic m f1 of the fundamental frequency"),
             Column("fourier_amplitude_n", (2 * np.abs(fs)).tolist(), "N", "Fourier series, single-sided amplitude 2|P|"),
@@ -191,9 +197,42 @@ class CrossCheck:
             Column("relative_difference", self.relative_difference().ravel().tolist(), "-",
                    "|P_td - P_fs| / |P_fs| of the complex amplitudes"),
         ]
-        notes = ["viscous damping k(1 + i eta omega/omega_ref), linear contact; time origin at each wheel's position"]
+        notes = [f"{self.damping} damping k(1 + i eta omega/omega_ref), f_ref = {self.reference_frequency:g} Hz, "
+                 "linear contact; time origin at each wheel's position"]
         return write_csv(path, columns, title="Cross-check: Fourier series vs time domain (fourail.crosscheck)",
                          source=repr(self), notes=notes + [f"warning: {w}" for w in self.warnings])
+
+
+def viscous_track(track: Track) -> tuple[Track, WarningMessage | None]:
+    """`track` with ``viscous`` damping, and the warning saying so when its damping was another one.
+
+    The time-domain model represents only viscous damping
+    ``k(1 + i eta omega/omega_ref)`` (exact dashpots), equal to the
+    hysteretic ``k(1 + i eta sgn omega)`` at the reference frequency
+    ``f_ref`` only: below it the damping is smaller, above it larger.
+
+    Parameters
+    ----------
+    track : Track
+        The case's track.
+
+    Returns
+    -------
+    track : Track
+        With ``viscous`` damping (the same reference frequency).
+    warning : WarningMessage or None
+        A `DampingConversionWarning` naming the reference frequency and how
+        to change it; None when the damping was already viscous. Not issued.
+    """
+    kind = track.damping.kind
+    if kind == "viscous":
+        return track, None
+    f_ref = track.damping.reference_frequency
+    message = (f"damping converted: the case's '{kind}' damping is replaced by 'viscous' k(1 + i eta f/f_ref) "
+               f"with f_ref = {f_ref:g} Hz (equal to '{kind}' only at f_ref; lower below, higher above), as the "
+               "time-domain model has exact dashpots only; set [track] damping_reference_frequency to the "
+               "frequency of interest, or damping = \"viscous\" to solve both ways with the same damping")
+    return track.with_damping("viscous"), WarningMessage(message, DampingConversionWarning)
 
 
 def default_harmonics(result: Any, speed: float, sleeper_spacing: float, fundamental_frequency: float) -> int:
@@ -302,8 +341,10 @@ def crosscheck(
     from .solver.interaction import InteractionSolver
     from .timedomain import TimeDomainSettings, simulate
 
-    if track.damping.kind != "viscous":
-        track = track.with_damping("viscous")
+    original = track.damping.kind
+    track, converted = viscous_track(track)
+    if converted is not None:
+        issue(converted)
     wheels = [wheels] if isinstance(wheels, Wheel) else list(wheels)
     L = track.sleeper_spacing
     options = {k: v for k, v in (("rtol", rtol), ("extra_segments", extra_segments)) if v is not None}
@@ -326,5 +367,6 @@ def crosscheck(
         speed=float(speed), fundamental_frequency=f1, reference_frequency=track.damping.reference_frequency,
         positions=tuple(w.position for w in wheels), fourier=p_fs, timedomain=p_td, fourier_largest=largest,
         seconds_fourier=t_fs, seconds_timedomain=t_td, elements_per_bay=settings.elements_per_bay,
-        warnings=tuple(td.warnings),
+        warnings=((converted,) if converted is not None else ()) + tuple(td.warnings),
+        damping="viscous" if converted is None else f"viscous (converted from {original})",
     )

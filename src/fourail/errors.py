@@ -63,6 +63,14 @@ class MemoryEstimateWarning(FourailWarning):
     """The requested computation needs much memory or time."""
 
 
+class DampingConversionWarning(FourailWarning):
+    """The case's damping convention was replaced by another one the method can represent (e.g. viscous)."""
+
+
+class ResampledInputWarning(FourailWarning):
+    """Input data were interpolated onto the grid the method needs (e.g. a measured profile)."""
+
+
 class WarningMessage(str):
     """The text of a warning (a `str`) that carries its `FourailWarning` category.
 

@@ -338,7 +338,8 @@ def _stamp_csv(text: str, case: Mapping[str, Any] | None, command: str | None) -
     return "".join(lines[:at]) + head + "".join(lines[at:])
 
 
-def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command: str | None = None) -> Path:
+def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command: str | None = None,
+               notes: Iterable[str] = ()) -> Path:
     """Add the resolved case (and the fourail version, the command) to a CSV or JSON file in place.
 
     A CSV file gets the lines of `case_line` after its ``# fourail <version>``
@@ -355,6 +356,9 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
         only the version and the command are added).
     command : str, optional
         The command line.
+    notes : iterable of str
+        Warnings added to a CSV header as ``# warning: <text>`` lines (after
+        the case line); a JSON file lists its own warnings.
 
     Returns
     -------
@@ -365,7 +369,13 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
     p = Path(path)
     suffix = p.suffix.lower()
     if suffix == ".csv":
-        write_text(p, _stamp_csv(p.read_text(encoding="utf-8"), case, command))
+        text = _stamp_csv(p.read_text(encoding="utf-8"), case, command)
+        extra = "".join(f"# warning: {' '.join(str(n).splitlines())}\n" for n in notes)
+        if extra:
+            at = text.index(CASE_PREFIX) if case is not None else 0
+            at = text.index("\n", at) + 1 if case is not None else at
+            text = text[:at] + extra + text[at:]
+        write_text(p, text)
     elif suffix == ".json":
         doc = json.loads(p.read_text(encoding="utf-8"))
         if isinstance(doc, dict):

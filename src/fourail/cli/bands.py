@@ -8,7 +8,10 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ContactLossWarning, TruncationWarning, WarningMessage, issue, warnings_json
-from .common import atomic_output, print_json, progress
+from .common import out_help, out_target, print_json, progress, with_inputs, write_out
+
+#: The file ``fourail bands --out FILE.<suffix>`` writes, per suffix.
+FILES = {".json": "bands.json", ".csv": "force_bands.csv", ".png": "force_bands.png"}
 
 EPILOG = """examples:
   fourail bands                          the default case: one paper wheel at 40 m/s, smooth rail
@@ -25,6 +28,14 @@ A case may ask for several roughness realisations and for the contact filter:
   realisations = 8
   [contact_filter]
   rail_radius = 0.3        # Hertz patch for the wheel load and radius (or half_length = ...)
+
+Force bands that hold no component, or lie more than 60 dB below the largest
+band (numerical noise), are not given a level: the table marks them, the JSON
+lists them under omitted_bands and force_bands.csv names them in its header.
+
+--out DIR writes bands.json, force_bands.csv, effective_roughness.csv and the
+two PNG plots into DIR; --out FILE.json, FILE.csv or FILE.png writes only
+bands.json, force_bands.csv or force_bands.png.
 """
 
 
@@ -60,7 +71,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--all-bands", action="store_true",
                    help="also list bands only partly inside the truncation (K c/L, L/(K+1))")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
-    p.add_argument("--out", metavar="DIR", help="write CSV files and PNG plots to this folder")
+    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
     p.set_defaults(func=main)
     return p
 
@@ -117,6 +128,7 @@ def main(args: argparse.Namespace) -> int:
     from ..solver import InteractionSolver, solve_realisations
     from ..validation import InputError
 
+    out_target(args.out, FILES, "bands")  # before the computation
     case, roughnesses, filt = load_band_case(args.case, args.speed, args.harmonics)
     wheel = args.wheel
     if not (0 <= wheel < len(case.wheels)):
@@ -135,7 +147,8 @@ def main(args: argparse.Namespace) -> int:
     # random), so the actual roughness is averaged in energy for generality.
     effs = [bands.effective_roughness(r, wheel, complete=complete) for r in results]
     eff = effs[0] if R == 1 else bands.mean_effective_roughness(effs)
-    warnings = [issue(w) for w in _warnings(results)]  # printed once by `fourail.cli.main`
+    warnings = list(case.notes) + [issue(w) for w in _warnings(results)]  # printed once by `fourail.cli.main`
+    listed = force[0] if R == 1 else stats
 
     summary = {
         "title": case.title,
@@ -151,11 +164,18 @@ def main(args: argparse.Namespace) -> int:
         },
         "force_level_convention": FORCE_LEVEL_CONVENTION,
         "force_bands": _force_rows(force, stats),
+        "omitted_force_bands": listed.omitted_dicts(),
+        "omitted_force_bands_note": listed.omitted_note(),
         "effective_roughness": eff.to_dict()["bands"],
         "warnings": warnings_json(warnings),
     }
+    line = getattr(args, "command_line", None)
+    summary = with_inputs(summary, case, line)
     if args.out:
-        with atomic_output(args.out) as tmp:
+        import json
+
+        with write_out(args.out, FILES, "bands", case=case, command_line=line) as tmp:
+            (tmp / "bands.json").write_text(json.dumps(summary, indent=2, allow_nan=False) + "\n")
             _write_outputs(tmp, force, stats, eff, case.title or None)
         if not args.json:
             progress(f"wrote band levels to {args.out}")
@@ -225,11 +245,24 @@ def _text(s: dict[str, Any], filt) -> str:
     many = s["realisations"] > 1
     head = f"{'band [Hz]':>10} {'mean' if many else 'level':>8}"
     lines.append(head + (f" {'s.d.':>6} {'min':>8} {'max':>8}" if many else ""))
-    for b in s["force_bands"]:
-        row = f"{b['nominal_hz']:>10g} {_fmt(b['mean_db'] if many else b['level_db'])}"
+    rows = [(b["nominal_hz"], b) for b in s["force_bands"]]
+    rows += [(b["nominal_hz"], None) for b in s["omitted_force_bands"]]
+    reasons = {b["nominal_hz"]: b for b in s["omitted_force_bands"]}
+    for nominal, b in sorted(rows, key=lambda r: r[0]):
+        if b is None:
+            o = reasons[nominal]
+            why = o["reason"] + (f", {o['level_db']:.1f} dB" if o["level_db"] is not None else "")
+            lines.append(f"{nominal:>10g} {'-':>8}  ({why}: no level)")
+            continue
+        row = f"{nominal:>10g} {_fmt(b['mean_db'] if many else b['level_db'])}"
         if many:
             row += f" {_fmt(b['std_db'], 6)} {_fmt(b['min_db'])} {_fmt(b['max_db'])}"
         lines.append(row)
+    if s["omitted_force_bands"]:
+        from ..results.band_forces import LEVEL_FLOOR_DB
+
+        lines.append(f"  (-: empty = no solved component in the band; below floor = more than {LEVEL_FLOOR_DB:g} dB "
+                     "below the largest band, numerical noise)")
     lines.append("")
     lines.append("total effective roughness = actual (+) equivalent to the moving axle load [dB re 1 um]")
     lines.append(f"{'band [cm]':>10} {'f [Hz]':>8} {'total':>8} {'actual':>8} {'equiv.':>8}")

@@ -315,7 +315,7 @@ def out_target(out: str | os.PathLike | None, files: dict[str, str], command: st
 
 @contextmanager
 def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str, *,
-              case: Any = None, command_line: str | None = None) -> Iterator[Path | None]:
+              case: Any = None, command_line: str | None = None, notes: Any = ()) -> Iterator[Path | None]:
     """Yield a temporary folder for all the command's files; then put them where ``--out`` says.
 
     After the block every CSV and JSON file gets the resolved case, the
@@ -336,6 +336,9 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
         Its resolved tables (`Case.spec`) go into the files.
     command_line : str, optional
         The command line, recorded in the files.
+    notes : iterable of str
+        Warnings to state in every CSV header (``# warning: ...``), e.g. a
+        damping conversion.
 
     Yields
     ------
@@ -352,7 +355,7 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
 
     def stamp(folder: Path) -> None:
         for f in sorted(folder.iterdir()):
-            stamp_case(f, spec, command_line)
+            stamp_case(f, spec, command_line, notes=notes)
 
     if kind == "dir":
         with atomic_output(path) as tmp:

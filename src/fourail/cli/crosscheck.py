@@ -3,15 +3,22 @@
 from __future__ import annotations
 
 import sys
+from typing import Any
 
-from .common import print_json, progress
+from .common import out_help, out_target, print_json, progress, with_inputs, write_out
+
+#: The file ``fourail crosscheck --out FILE.<suffix>`` writes, per suffix.
+FILES = {".json": "crosscheck.json", ".csv": "crosscheck.csv"}
 
 EPILOG = """examples:
   fourail crosscheck                  the default case (one paper wheel, 40 m/s, smooth rail)
   fourail crosscheck case.toml --json
 
 Both methods run the case with viscous damping (k(1 + i eta omega/omega_ref),
-exact dashpots in the time domain) and linear contact. For each wheel the
+exact dashpots in the time domain) and linear contact. A case with other
+damping (the default: hysteretic) is converted to viscous at its reference
+frequency f_ref ([track] damping_reference_frequency, default 1000 Hz), equal
+to it only at f_ref; the output says so (a DampingConversionWarning). For each wheel the
 leading non-zero components (amplitude above 0.1% of the largest) up to
 max(8 c/L, 1.2 x the highest roughness frequency) are compared;
 relative_difference = |P_td - P_fs| / |P_fs| of the complex amplitudes.
@@ -21,6 +28,9 @@ uses 20 elements per bay unless told otherwise: near the pinned-pinned
 frequency 10 elements per bay shift the FE resonance enough to change the
 force by several per cent (measured: 8th harmonic at 80 m/s, 62% with 10,
 0.7% with 20 elements per bay).
+
+--out DIR writes crosscheck.json and crosscheck.csv into DIR; --out FILE.json
+or FILE.csv writes only that file.
 """
 
 
@@ -44,6 +54,7 @@ def add_parser(sub) -> None:
     p.add_argument("--json", action="store_true", help="print the comparison as JSON on stdout")
     p.add_argument("--threshold", type=float, default=1e-3,
                    help="compare components above this fraction of the largest (default 1e-3)")
+    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
     p.set_defaults(func=main)
 
 
@@ -62,7 +73,26 @@ def crosscheck(case, *, threshold: float = 1e-3, report=None) -> dict:
     Returns
     -------
     dict
-        The ``fourail crosscheck --json`` document (`fourail.crosscheck.CrossCheck.to_dict`).
+        The comparison (`fourail.crosscheck.CrossCheck.to_dict`), without the inputs.
+    """
+    return compare_case(case, threshold=threshold, report=report).to_dict(threshold)
+
+
+def compare_case(case: Any, *, threshold: float = 1e-3, report: Any = None) -> Any:
+    """Run a case file's case by both methods (`fourail.crosscheck.crosscheck`).
+
+    Parameters
+    ----------
+    case : fourail.io.case.Case
+        The case (its ``[timedomain]`` table sets the time-domain settings and periods).
+    threshold : float
+        Components below this fraction of the wheel's largest are left out, in (0, 1).
+    report : callable, optional
+        Receives progress lines; the time-domain run then shows the progress display.
+
+    Returns
+    -------
+    fourail.crosscheck.CrossCheck
     """
     from ..crosscheck import crosscheck as compare
     from ..timedomain import TimeDomainSettings
@@ -77,7 +107,7 @@ def crosscheck(case, *, threshold: float = 1e-3, report=None) -> dict:
         settings=TimeDomainSettings(**options), rtol=case.rtol, extra_segments=case.extra_segments,
         log=report, progress=bool(report),
     )
-    return result.to_dict(threshold)
+    return result
 
 
 def main(args) -> int:
@@ -96,19 +126,32 @@ def main(args) -> int:
     from ..io.case import load_case
     from ..timedomain import SimulationError
 
+    import json
+
+    out_target(args.out, FILES, "crosscheck")  # before the computation
     case = load_case(args.case, speed=args.speed)
     try:
-        out = crosscheck(case, threshold=args.threshold, report=progress)
+        cc = compare_case(case, threshold=args.threshold, report=progress)
     except SimulationError as exc:
         print(f"fourail: error: time-domain model: {exc}", file=sys.stderr)
         return 1
+    line = getattr(args, "command_line", None)
+    out = with_inputs(cc.to_dict(args.threshold), case, line)
+    if args.out:
+        with write_out(args.out, FILES, "crosscheck", case=case, command_line=line) as tmp:
+            (tmp / "crosscheck.json").write_text(json.dumps(out, indent=2, allow_nan=False) + "\n")
+            cc.to_csv(tmp / "crosscheck.csv")
+        progress(f"wrote {args.out}")
     if args.json:
         print_json(out)
         return 0
-    print(f"speed {out['speed_m_s']:g} m/s, viscous damping (f_ref = {out['reference_frequency_hz']:g} Hz), "
+    print(f"speed {out['speed_m_s']:g} m/s, {out['damping']} damping (f_ref = {out['reference_frequency_hz']:g} Hz), "
           f"linear contact; Fourier {out['timing_s']['fourier']:.2f} s, time domain {out['timing_s']['timedomain']:.2f} s")
+    for w in out["warnings"]:
+        if w["category"] == "DampingConversionWarning":
+            print(f"NOTE: {w['message']}")
     for w in out["wheels"]:
-        print(f"\nwheel at a = {w['position_m']:g} m")
+        print(f"\nwheel {w['wheel']} at a = {w['position_m']:g} m")
         print(f"  {'f [Hz]':>10} {'Fourier [N]':>12} {'time dom. [N]':>14} {'phase FS':>9} {'phase TD':>9} {'rel. diff':>10}")
         for c in w["components"]:
             print(f"  {c['frequency_hz']:10.3f} {c['fourier_amplitude_n']:12.2f} {c['timedomain_amplitude_n']:14.2f} "

@@ -17,7 +17,10 @@ from typing import Any
 
 from ..io.case import TIMEDOMAIN_KEYS, TIMEDOMAIN_SETTINGS_KEYS, load_case, timedomain_options
 from ..validation import InputError
-from .common import atomic_output
+from .common import out_help, out_target, with_inputs, write_out
+
+#: The file ``fourail simulate --out FILE.<suffix>`` writes, per suffix.
+FILES = {".json": "timedomain_harmonics.json", ".csv": "timedomain_history.csv", ".png": "contact_force.png"}
 
 __all__ = ["add_parser", "read_case", "run", "timedomain_options"]
 
@@ -27,8 +30,15 @@ examples:
   fourail simulate case.toml --contact hertz --json
   fourail simulate --speed 80 --out results/
 
-case file: as for `fourail run` (damping other than "viscous" is replaced by
-"viscous" with its reference frequency), plus
+case file: as for `fourail run`, plus the [timedomain] table. Damping other
+than "viscous" is replaced by "viscous" k(1 + i eta f/f_ref) with the case's
+reference frequency ([track] damping_reference_frequency, default 1000 Hz): the
+two agree only at f_ref. The result says so (a DampingConversionWarning in the
+JSON, the CSV header, the figure title and the printed output).
+
+--out DIR writes timedomain_history.csv, timedomain_harmonics.json and
+contact_force.png into DIR; --out FILE.csv, FILE.json or FILE.png only that file.
+
   [timedomain]  elements_per_bay, max_frequency [Hz], steps_per_period, lead_in_time [s],
                 fine_lead_in_time [s], lead_in_max_frequency [Hz], margin_bays, absorbing_bays,
                 periods, harmonics
@@ -66,7 +76,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("case", nargs="?", help="case file (TOML); default: the paper's single wheel")
     p.add_argument("--contact", choices=("linear", "hertz"), default="linear", help="contact law (default linear)")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
-    p.add_argument("--out", metavar="DIR", help="write histories (CSV) and harmonics (JSON) to DIR")
+    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
     p.add_argument("--speed", type=float, metavar="C", help="wheel speed [m/s], overrides [motion] speed")
     p.add_argument(
         "--harmonics", type=int, metavar="K",
@@ -98,22 +108,19 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
     dict
         ``track``, ``wheels``, ``speed``, ``roughness`` (a Roughness or None),
         ``settings`` (keyword arguments of `TimeDomainSettings`), ``periods``,
-        ``harmonics``, ``notes`` (what was changed).
+        ``harmonics``, ``notes`` (what was changed: `WarningMessage`, e.g. a
+        `DampingConversionWarning`), ``title`` and ``case`` (the `Case`).
 
     Raises
     ------
     InputError
         Naming the offending table and key.
     """
+    from ..crosscheck import viscous_track
+
     case = load_case(path, speed=speed)
-    notes = []
-    track = case.track
-    if track.damping.kind != "viscous":
-        notes.append(
-            f"damping '{track.damping.kind}' replaced by 'viscous' (reference frequency "
-            f"{track.damping.reference_frequency:g} Hz): the time-domain model uses exact dashpots"
-        )
-        track = track.with_damping("viscous")
+    track, converted = viscous_track(case.track)
+    notes = list(case.notes) + ([converted] if converted is not None else [])
     options = case.timedomain_options
     return {
         "track": track,
@@ -125,6 +132,7 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
         "harmonics": options.harmonics,
         "notes": notes,
         "title": case.title,
+        "case": case,
     }
 
 
@@ -156,7 +164,7 @@ def _highest_roughness_frequency(roughness, track, speed: float) -> float:
     return float(f[Z != 0].max()) if np.any(Z) else 0.0
 
 
-def _plot(result, case: dict, path: Path) -> None:
+def _plot(result, case: dict, path: Path, damping: str = "") -> None:
     """``contact_force.png``: the contact force of every wheel over the analysis window."""
     from .. import plotting
     from ..plotting.timedomain import plot_contact_force
@@ -165,7 +173,7 @@ def _plot(result, case: dict, path: Path) -> None:
     labels = [f"wheel {l} (a = {w.position:g} m)" for l, w in enumerate(result.wheels)]
     ax = plot_contact_force([x for x, _ in curves], [p for _, p in curves], labels,
                             sleeper_spacing=case["track"].sleeper_spacing, speed=result.speed,
-                            title=case.get("title") or None)
+                            title=" - ".join(t for t in (case.get("title"), damping) if t) or None)
     plotting.save(ax, path)
 
 
@@ -184,10 +192,17 @@ def run(args: argparse.Namespace) -> int:
     """
     from ..timedomain import SimulationError, TimeDomainSettings, simulate
 
+    from ..errors import issue, warnings_json
+
+    out_target(args.out, FILES, "simulate")  # before the computation
     case = read_case(args.case, args.speed)
     speed = case["speed"]
     for note in case["notes"]:
-        print(f"fourail simulate: {note}", file=sys.stderr)
+        issue(note)  # printed once on stderr by `fourail.cli.main`, and listed in the result
+    td = case["track"].damping
+    converted = [n for n in case["notes"] if "damping converted" in n]
+    damping = (f"{case['case'].track.damping.kind} damping converted to viscous at f_ref = "
+               f"{td.reference_frequency:g} Hz" if converted else f"viscous damping, f_ref = {td.reference_frequency:g} Hz")
     n_harm = case["harmonics"] if args.harmonics is None else args.harmonics
     if n_harm is not None and (not isinstance(n_harm, int) or isinstance(n_harm, bool) or n_harm < 1):
         raise InputError(f"harmonics must be an integer >= 1, got {n_harm!r}")
@@ -214,21 +229,27 @@ def run(args: argparse.Namespace) -> int:
         print(f"fourail: error: {exc}", file=sys.stderr)
         return 1
     summary = result.to_dict(n_harmonics=n_harm)
+    summary["damping"] = {"kind": "viscous", "reference_frequency_hz": td.reference_frequency,
+                          "converted": bool(converted)}
+    summary["warnings"] = warnings_json(case["notes"]) + warnings_json(summary["warnings"])
+    line = getattr(args, "command_line", None)
+    summary = with_inputs(summary, case["case"], line)
     print(
         f"{result.dofs} DOFs, {result.time.size - 1} steps of {result.time_step:.4g} s, {result.runtime_s:.2f} s",
         file=sys.stderr,
     )
     if args.out:
-        out = Path(args.out)
-        with atomic_output(out) as tmp:
+        with write_out(args.out, FILES, "simulate", case=case["case"], command_line=line,
+                       notes=[str(n) for n in case["notes"]]) as tmp:
             result.to_csv(tmp / "timedomain_history.csv")
             (tmp / "timedomain_harmonics.json").write_text(json.dumps(summary, indent=2) + "\n")
-            _plot(result, case, tmp / "contact_force.png")
-        print(f"wrote {out / 'timedomain_history.csv'}, {out / 'timedomain_harmonics.json'} and "
-              f"{out / 'contact_force.png'}", file=sys.stderr)
+            _plot(result, case, tmp / "contact_force.png", damping)
+        print(f"wrote {args.out}", file=sys.stderr)
     if args.json:
         payload = {
+            **{k: summary[k] for k in ("fourail_version", "command", "case") if k in summary},
             "speed_m_s": summary["speed_m_s"],
+            "damping": summary["damping"],
             "contact": summary["contact"],
             "fundamental_frequency_hz": summary["fundamental_frequency_hz"],
             "wheels": [
@@ -241,10 +262,13 @@ def run(args: argparse.Namespace) -> int:
         json.dump(payload, sys.stdout, indent=2)
         sys.stdout.write("\n")
         return 0
-    print(f"speed {speed:g} m/s, {args.contact} contact, fundamental {result.fundamental_frequency:.6g} Hz")
-    for w in summary["wheels"]:
+    print(f"speed {speed:g} m/s, {args.contact} contact, {damping}, "
+          f"fundamental {result.fundamental_frequency:.6g} Hz")
+    for note in converted:
+        print(f"NOTE: {note}")
+    for l, w in enumerate(summary["wheels"]):
         print(
-            f"wheel at a = {w['position_m']:g} m: W = {w['static_load_n'] / 1e3:g} kN, "
+            f"wheel {l} at a = {w['position_m']:g} m: W = {w['static_load_n'] / 1e3:g} kN, "
             f"P = {w['min_force_n'] / 1e3:.4g} .. {w['max_force_n'] / 1e3:.4g} kN"
         )
         print("  frequency [Hz]   amplitude [N]   % of W   phase [rad]")
@@ -254,5 +278,5 @@ def run(args: argparse.Namespace) -> int:
                 f" {c['phase_rad']:13.4f}"
             )
     for msg in summary["warnings"]:
-        print(f"warning: {msg}")
+        print(f"warning: {msg['message'] if isinstance(msg, dict) else msg}")
     return 0

@@ -7,7 +7,10 @@ import json
 from typing import Any, Sequence
 
 from ..errors import warnings_json
-from .common import atomic_output, frequency_grid, parse_floats, print_json, progress
+from .common import frequency_grid, out_help, out_target, parse_floats, print_json, progress, with_inputs, write_out
+
+#: The file ``fourail sweep --out FILE.<suffix>`` writes, per suffix (the PNG of wheel 0).
+FILES = {".json": "sweep.json", ".csv": "sweep.csv", ".png": "sweep.png"}
 
 EPILOG = """examples:
   fourail sweep                                   the default case, 40 m/s, 300 frequencies 50-3000 Hz
@@ -22,6 +25,10 @@ the roughness alone: force_amplitude_n is the peak amplitude 2|P| [N] and
 force_level_db_rms its level in dB of the rms re 1 N, 20 log10(2|P|/sqrt(2)),
 as every force level of fourail; total_amplitude_n adds the moving-axle-load
 component on the multiples of c/L.
+
+--out DIR writes sweep.csv, sweep.json and sweep.png (sweep_wheel<l>.png per
+wheel l = 0, 1, ... with several wheels) into DIR; --out FILE.csv, FILE.json or
+FILE.png writes only that file (the PNG of wheel 0).
 """
 
 
@@ -53,7 +60,7 @@ def add_parser(sub: Any) -> None:
                    help="worker processes over speeds (default: 2 for several speeds, 1 for one)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
-    p.add_argument("--out", metavar="DIR", help="write sweep.csv, sweep.json and sweep.png to this folder")
+    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
     p.set_defaults(func=main)
 
 
@@ -134,6 +141,7 @@ def main(args: Any) -> int:
     from ..solver.sweep import sweep_speeds
     from ..validation import InputError
 
+    out_target(args.out, FILES, "sweep")  # before the computation
     case = load_case(args.case, harmonics=args.harmonics)
     speeds = parse_speeds(args.speeds, case.speed)
     freqs = frequency_grid(args)
@@ -153,13 +161,15 @@ def main(args: Any) -> int:
     warnings = [w for sw in sweeps for w in sw.warnings()]  # issued by the sweep, printed once by main
     from ..bands import FORCE_LEVEL_CONVENTION
 
-    doc = {"title": case.title, "force_level_convention": FORCE_LEVEL_CONVENTION,
-           "timing_s": {"total": elapsed}, "warnings": warnings_json(warnings),
-           "sweeps": [sw.to_dict() for sw in sweeps]}
+    line = getattr(args, "command_line", None)
+    doc = with_inputs({"title": case.title, "force_level_convention": FORCE_LEVEL_CONVENTION,
+                       "timing_s": {"total": elapsed}, "warnings": warnings_json(warnings),
+                       "sweeps": [sw.to_dict() for sw in sweeps]}, case, line)
     if args.out:
         from .. import plotting
 
-        with atomic_output(args.out) as tmp:
+        files = FILES if len(case.wheels) == 1 else dict(FILES, **{".png": "sweep_wheel0.png"})
+        with write_out(args.out, files, "sweep", case=case, command_line=line) as tmp:
             (tmp / "sweep.csv").write_text(rows_csv(sweeps))
             (tmp / "sweep.json").write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
             for l in range(len(case.wheels)):
@@ -175,6 +185,6 @@ def main(args: Any) -> int:
     for sw in sweeps:
         lev = sw.level_db_rms(0)
         i = int(lev.argmax())
-        print(f"  {sw.speed:g} m/s, K = {sw.harmonics}: wheel 1 force {lev.min():.1f} to {lev.max():.1f} dB re 1 N "
+        print(f"  {sw.speed:g} m/s, K = {sw.harmonics}: wheel 0 force {lev.min():.1f} to {lev.max():.1f} dB re 1 N "
               f"rms (maximum {sw.force_amplitude()[i, 0]:.4g} N peak at {sw.frequency_hz[i]:.1f} Hz)")
     return 0

@@ -7,6 +7,14 @@ the dynamic force and is never counted. Bands are those of `fourail.bands`
 (IEC 61260-1 base 10; a line at ``f`` belongs to the band with ``lower <= f <
 upper``); band levels are energy sums of the lines they hold (exact for the
 discrete spectra of the periodic solution).
+
+A band between the lowest and the highest band listed that holds no
+component, or whose level is more than `LEVEL_FLOOR_DB` below the largest
+band (the level of the numerical noise of the solution, e.g. -45 dB re 1 N
+beside 60 dB bands), is not listed as a level: it is recorded in
+`ForceBands.omitted` with its reason (``"empty"`` or ``"below floor"``), and
+every output (CSV header, JSON, the ``fourail bands`` table) names it. The
+floor is the one the figures use.
 """
 
 from __future__ import annotations
@@ -26,7 +34,10 @@ from ..validation import InputError, check_positive
 if TYPE_CHECKING:  # pragma: no cover
     from .interaction import InteractionResult
 
-__all__ = ["ForceBands", "ForceBandStatistics", "force_lines", "force_bands", "force_band_statistics"]
+__all__ = ["ForceBands", "ForceBandStatistics", "force_lines", "force_bands", "force_band_statistics",
+           "LEVEL_FLOOR_DB"]
+
+from ._band_floor import LEVEL_FLOOR_DB, above_floor, omitted_dicts, omitted_note
 
 _LEVEL_NOTE = (FORCE_LEVEL_CONVENTION + "; a band level is 10 log10 of the sum of F_rms^2 = 2|P|^2 over the band's "
                "components")
@@ -56,6 +67,11 @@ class ForceBands:
         Wheel index (0-based).
     source : str
         Free text naming the case.
+    omitted : tuple of (float, str, float or None)
+        Bands within the listed range that are not listed: exact centre
+        [Hz], reason (``"empty"``: no solved component; ``"below floor"``:
+        more than `LEVEL_FLOOR_DB` below the largest band) and level [dB re
+        1 N] (None when empty).
     """
 
     frequency_hz: tuple
@@ -65,6 +81,25 @@ class ForceBands:
     speed: float
     wheel: int = 0
     source: str = ""
+    omitted: tuple = ()
+
+    def omitted_dicts(self) -> list[dict[str, Any]]:
+        """The `omitted` bands as ``{"frequency_hz", "nominal_hz", "reason", "level_db"}``.
+
+        Returns
+        -------
+        list of dict
+        """
+        return omitted_dicts(self.omitted)
+
+    def omitted_note(self) -> str:
+        """One line naming the omitted bands (empty when none).
+
+        Returns
+        -------
+        str
+        """
+        return omitted_note(self.omitted)
 
     def __len__(self) -> int:
         return len(self.frequency_hz)
@@ -101,6 +136,8 @@ class ForceBands:
                 {"frequency_hz": f, "nominal_hz": nom, "level_db": lev, "lines": int(n)}
                 for f, nom, lev, n in zip(self.frequency_hz, self.nominal_hz(), self.level_db, self.lines)
             ],
+            "omitted_bands": self.omitted_dicts(),
+            "level_floor_db_below_largest": LEVEL_FLOOR_DB,
         })
 
     def table(self) -> list[Column]:
@@ -132,7 +169,8 @@ class ForceBands:
         """
         return write_csv(path, self.table(), title="dynamic wheel/rail force in 1/3-octave bands",
                          source=f"{self.source or 'dynamic wheel/rail force'}; speed {self.speed!r} m/s, "
-                                f"wheel {self.wheel}", notes=[_LEVEL_NOTE])
+                                f"wheel {self.wheel}",
+                         notes=[_LEVEL_NOTE, self.omitted_note() or "bands not listed: none"])
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
         """Draw the band levels with `fourail.plotting.plot_force_bands`.
@@ -215,8 +253,9 @@ def force_bands(
     Returns
     -------
     ForceBands
-        Bands that hold at least one component of non-zero amplitude,
-        ascending in frequency.
+        Bands that hold at least one component of non-zero amplitude and
+        are at most `LEVEL_FLOOR_DB` below the largest band, ascending in
+        frequency; the other bands of their range in `ForceBands.omitted`.
 
     Notes
     -----
@@ -235,6 +274,7 @@ def force_bands(
     if fmax is not None:
         keep &= centre <= check_positive("fmax", fmax, "Hz") * (1.0 + 1e-12)
     w = result.wheels[wheel]
+    keep, omitted = above_floor(band, energy, keep)
     return ForceBands(
         frequency_hz=tuple(float(v) for v in centre[keep]),
         level_db=tuple(float(v) for v in np.atleast_1d(level_db(energy[keep], REFERENCE_FORCE))),
@@ -243,6 +283,7 @@ def force_bands(
         speed=float(result.speed),
         wheel=int(wheel),
         source=f"dynamic force, wheel {wheel} (a = {w.position:g} m), {result.speed:g} m/s",
+        omitted=omitted,
     )
 
 
@@ -260,12 +301,35 @@ class ForceBandStatistics:
         Running speed [m/s].
     wheel : int
         Wheel index (0-based).
+    omitted : tuple of (float, str, float or None)
+        Bands not listed (as in `ForceBands.omitted`; reason ``"not in every
+        realisation"`` for a band listed in some realisations only; the level
+        is that of the first realisation omitting it).
     """
 
     frequency_hz: tuple
     levels_db: np.ndarray
     speed: float
     wheel: int = 0
+    omitted: tuple = ()
+
+    def omitted_dicts(self) -> list[dict[str, Any]]:
+        """The `omitted` bands as ``{"frequency_hz", "nominal_hz", "reason", "level_db"}``.
+
+        Returns
+        -------
+        list of dict
+        """
+        return omitted_dicts(self.omitted)
+
+    def omitted_note(self) -> str:
+        """One line naming the omitted bands (empty when none).
+
+        Returns
+        -------
+        str
+        """
+        return omitted_note(self.omitted)
 
     def __repr__(self) -> str:
         return (f"ForceBandStatistics({len(self.frequency_hz)} bands, {self.realisations} realisations, "
@@ -319,6 +383,8 @@ class ForceBandStatistics:
                     _finite_or_none(self.levels_db.min(axis=0)), _finite_or_none(self.levels_db.max(axis=0)),
                 )
             ],
+            "omitted_bands": self.omitted_dicts(),
+            "level_floor_db_below_largest": LEVEL_FLOOR_DB,
         })
 
     def table(self) -> list[Column]:
@@ -364,7 +430,7 @@ class ForceBandStatistics:
         Path
         """
         return write_csv(path, self.table(), title="dynamic wheel/rail force in 1/3-octave bands, statistics",
-                         source=self.source(), notes=[_LEVEL_NOTE])
+                         source=self.source(), notes=[_LEVEL_NOTE, self.omitted_note() or "bands not listed: none"])
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
         """Draw mean and standard deviation with `fourail.plotting.plot_force_bands`.
@@ -422,5 +488,13 @@ def force_band_statistics(
         common &= set(b.frequency_hz)
     centres = sorted(common)
     levels = np.array([[b.level_db[b.frequency_hz.index(c)] for c in centres] for b in bands])
+    omitted: dict[float, tuple] = {}
+    for b in bands:
+        for entry in b.omitted:
+            omitted.setdefault(entry[0], entry)
+    for b in bands:
+        for c in set(b.frequency_hz) - common:
+            omitted.setdefault(c, (c, "not in every realisation", None))
     return ForceBandStatistics(frequency_hz=tuple(centres), levels_db=levels.reshape(len(bands), len(centres)),
-                               speed=bands[0].speed, wheel=bands[0].wheel)
+                               speed=bands[0].speed, wheel=bands[0].wheel,
+                               omitted=tuple(omitted[c] for c in sorted(omitted)))
