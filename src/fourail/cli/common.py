@@ -273,7 +273,8 @@ def out_help(files: dict[str, str]) -> str:
             f"{' '.join('FILE' + s for s in files)}")
 
 
-def out_target(out: str | os.PathLike | None, files: dict[str, str], command: str) -> tuple[str, Path] | None:
+def out_target(out: str | os.PathLike | None, files: dict[str, str], command: str,
+               option: str = "--out") -> tuple[str, Path] | None:
     """Where ``--out`` writes: ``("dir", folder)`` or ``("file", path)``; checked before any computation.
 
     ``--out`` ending in one of `FILE_SUFFIXES` (and not an existing folder)
@@ -288,6 +289,8 @@ def out_target(out: str | os.PathLike | None, files: dict[str, str], command: st
         Suffix to the file the command writes for it.
     command : str
         The command (for the message).
+    option : str
+        The option (for the message).
 
     Returns
     -------
@@ -305,17 +308,18 @@ def out_target(out: str | os.PathLike | None, files: dict[str, str], command: st
     suffix = path.suffix.lower()
     if path.is_dir() or suffix not in FILE_SUFFIXES:
         if path.exists() and not path.is_dir():
-            raise InputError(f"--out {path} exists and is not a folder")
+            raise InputError(f"{option} {path} exists and is not a folder")
         return "dir", path
     if suffix not in files:
-        raise InputError(f"--out {path}: fourail {command} writes no {suffix} file; give a folder or a file "
+        raise InputError(f"{option} {path}: fourail {command} writes no {suffix} file; give a folder or a file "
                          f"ending in {', '.join(files)}")
-    return "file", check_output_file("--out", path)
+    return "file", check_output_file(option, path)
 
 
 @contextmanager
 def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str, *,
-              case: Any = None, command_line: str | None = None, notes: Any = ()) -> Iterator[Path | None]:
+              case: Any = None, command_line: str | None = None, notes: Any = (),
+              option: str = "--out") -> Iterator[Path | None]:
     """Yield a temporary folder for all the command's files; then put them where ``--out`` says.
 
     After the block every CSV and JSON file gets the resolved case, the
@@ -339,6 +343,8 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
     notes : iterable of str
         Warnings to state in every CSV header (``# warning: ...``), e.g. a
         damping conversion.
+    option : str
+        The option (for messages).
 
     Yields
     ------
@@ -346,7 +352,7 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
     """
     from ..export import stamp_case
 
-    target = out_target(out, files, command)
+    target = out_target(out, files, command, option)
     if target is None:
         yield None
         return
@@ -363,7 +369,7 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
             stamp(tmp)
         return
     name = files[path.suffix.lower()]
-    with atomic_file("--out", path) as final:
+    with atomic_file(option, path) as final:
         folder = final.parent / ".all"
         folder.mkdir()
         try:

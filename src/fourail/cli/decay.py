@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 
-from .common import atomic_output, print_json, progress
+from .common import out_help, out_target, print_json, progress, with_inputs, write_out
+
+#: The file ``fourail decay --out FILE.<suffix>`` writes, per suffix.
+FILES = {".json": "decay_rates.json", ".csv": "decay_rates.csv", ".png": "decay_rates.png"}
 
 EPILOG = """examples:
   fourail decay --json
@@ -15,8 +18,9 @@ standard (0 ... 66 sleeper bays), band magnitude the RMS of the transfer
 mobility over each one-third-octave band, DR = 4.343 / sum |A_n/A_0|^2 dx_n
 [dB/m]. A band is suitable when DR >= 2 DR_min (DR_min = 4.343/x_max); the
 far-field rule asks the last position to be 10 dB below the first. Also the
-decay of the propagating Floquet wave. --out writes decay_rates.csv and
-decay_rates.png.
+decay of the propagating Floquet wave. --out DIR writes decay_rates.json,
+decay_rates.csv and decay_rates.png into DIR; --out FILE.json, FILE.csv or
+FILE.png only that file.
 """
 
 
@@ -42,7 +46,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
                    help="narrow-band frequencies averaged per band (default 24)")
     p.add_argument("--damping", choices=("hysteretic", "constant", "viscous"), help="override the damping convention")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
-    p.add_argument("--out", help="folder for decay_rates.csv and decay_rates.png")
+    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
     p.set_defaults(func=main)
     return p
 
@@ -60,22 +64,29 @@ def main(args: argparse.Namespace) -> int:
     int
         Exit status 0.
     """
-    from ..io.case import load_case, track_from_preset
+    from ..io.case import load_case
     from ..track_response.decay import track_decay_rates
 
-    track = load_case(args.case).track if args.case else track_from_preset("paper")
+    import json
+
+    out_target(args.out, FILES, "decay")  # before the computation
+    case = load_case(args.case)  # without a file: the default case, whose track is the preset 'paper'
+    track = case.track
     if args.damping:
         track = track.with_damping(args.damping)
     rates = track_decay_rates(track, fmin=args.fmin, fmax=args.fmax, frequencies_per_band=args.per_band)
+    line = getattr(args, "command_line", None)
+    doc = with_inputs(rates.to_dict(), case, line)
     if args.out:
         from .. import plotting
 
-        with atomic_output(args.out) as tmp:
+        with write_out(args.out, FILES, "decay", case=case, command_line=line) as tmp:
+            (tmp / "decay_rates.json").write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
             rates.to_csv(tmp / "decay_rates.csv")
             plotting.save(rates.plot(), tmp / "decay_rates.png")
         progress(f"wrote decay rates to {args.out}")
     if args.json:
-        print_json(rates.to_dict())
+        print_json(doc)
         return 0
     print(f"{rates!r}")
     print(f"{'band [Hz]':>10} {'DR [dB/m]':>10} {'Floquet':>9} {'suitable':>9} {'far field':>10} {'ISO 3095':>9}")

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 
-from .common import atomic_output, parse_floats, print_json, progress
+from .common import out_help, out_target, parse_floats, print_json, progress, with_inputs, write_out
+
+#: The file ``fourail passby --out FILE.<suffix>`` writes, per suffix.
+FILES = {".json": "passby.json", ".csv": "passby.csv", ".png": "bands.png"}
 
 EPILOG = """examples:
   fourail passby case.toml --positions 0,0.3 --sleepers 0 --json
@@ -15,8 +18,10 @@ Time histories over the whole pass (first wheel 30 bays ahead to last wheel
 Fourier-series solution: rail displacement/velocity/acceleration at each
 --positions x [m], rail-pad force, sleeper displacement/acceleration and
 ballast force of each --sleepers j (x = jL). Displacements positive down,
-forces total (elastic + damping) and positive in compression. --out writes
-passby.csv and PNG plots (histories with the wheel passages marked, bands).
+forces total (elastic + damping) and positive in compression. --out DIR writes
+passby.json, passby.csv and PNG plots (histories with the wheel passages
+marked, bands.png) into DIR; --out FILE.json, FILE.csv or FILE.png only that
+file (the PNG: bands.png).
 """
 
 
@@ -41,7 +46,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--extra-orders", type=int, default=8, dest="extra_orders",
                    help="response orders kept beyond +-K (default 8)")
     p.add_argument("--json", action="store_true", help="print JSON on stdout")
-    p.add_argument("--out", help="folder for passby.csv and the PNG plots")
+    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
     p.set_defaults(func=main)
     return p
 
@@ -64,6 +69,9 @@ def main(args: argparse.Namespace) -> int:
     from ..solver.interaction import solve
     from ..track_response.fixed_points import check_points, passby
 
+    import json
+
+    out_target(args.out, FILES, "passby")  # before the computation
     case = load_case(args.case)
     x = parse_floats("--positions", args.positions) if args.positions.strip() else []
     j = parse_floats("--sleepers", args.sleepers) if args.sleepers.strip() else []
@@ -75,10 +83,13 @@ def main(args: argparse.Namespace) -> int:
         pb = passby(case.track, result, x, j, extra_orders=args.extra_orders, progress=report)
     finally:
         close()
+    line = getattr(args, "command_line", None)
+    data = with_inputs(pb.to_dict(), case, line)
     if args.out:
         from .. import plotting
 
-        with atomic_output(args.out) as tmp:
+        with write_out(args.out, FILES, "passby", case=case, command_line=line) as tmp:
+            (tmp / "passby.json").write_text(json.dumps(data, indent=2, allow_nan=False) + "\n")
             pb.to_csv(tmp / "passby.csv")
             if pb.rail_x_m.size:
                 plotting.save(pb.plot(quantity="rail_displacement"), tmp / "rail_displacement.png")
@@ -86,7 +97,6 @@ def main(args: argparse.Namespace) -> int:
                 plotting.save(pb.plot(quantity="ballast_force"), tmp / "ballast_force.png")
             plotting.save(plotting.plot_passby_bands(pb), tmp / "bands.png")
         progress(f"wrote pass-by responses to {args.out}")
-    data = pb.to_dict()
     if args.json:
         print_json(data)
         return 0

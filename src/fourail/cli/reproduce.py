@@ -37,7 +37,9 @@ def add_parser(sub) -> None:
                     "the paper's stated results next to the computed one. Progress goes to standard error.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("--out", default=DEFAULT_OUT, help=f"output folder (default: ./{DEFAULT_OUT})")
+    p.add_argument("--out", metavar="DIR", default=DEFAULT_OUT,
+                   help=f"output folder (default: ./{DEFAULT_OUT}); the figures and tables are many files, so "
+                        "--out is always a folder here")
     p.add_argument("--only", help="comma-separated targets, e.g. fig4,fig9,table2 (default: all)")
     p.add_argument("--quick", action="store_true",
                    help="reduced resolution (K = 40, coarse sweeps, looser quadrature) for a quick look or a test")
@@ -77,9 +79,13 @@ def main(args) -> int:
             raise InputError("--docs needs the validation target (drop --only or add 'validation' to it)")
         docs = Path(args.docs)
     settings = ReproductionSettings.reduced() if args.quick else ReproductionSettings.full()
+    from .common import FILE_SUFFIXES
+
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {out} exists and is not a folder")
+    if not out.is_dir() and out.suffix.lower() in FILE_SUFFIXES:
+        raise InputError(f"--out {out}: fourail reproduce writes many files; give a folder, not a {out.suffix} file")
     result = reproduce(out, targets, settings, docs=docs, crosscheck=args.crosscheck)
     print(f"wrote {len(result['files'])} files to {out} in {result['seconds']:.0f} s"
           + (f"; validation report also in {docs}" if docs else ""))

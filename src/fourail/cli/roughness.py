@@ -11,6 +11,10 @@ from ..io.csv import read_profile_csv, write_profile_csv
 from ..roughness.spectrum import RoughnessSpectrum, analyse_profile, available_spectrum_presets, load_spectrum_preset
 from ..roughness.synthesis import realise_profile
 from ..validation import InputError, check_positive
+from .common import out_help, out_target, with_inputs, write_out
+
+#: The file ``fourail roughness --realise --out FILE.<suffix>`` writes, per suffix.
+FILES = {".csv": "profile.csv", ".json": "profile.json"}
 
 _EXAMPLES = """\
 examples:
@@ -18,6 +22,9 @@ examples:
   fourail roughness --file rail.csv
   fourail roughness --preset iso3095 --realise --period-bays 20 --seed 1 --out profile.csv
   fourail roughness --analyse profile.csv --period-bays 20 --json
+
+--realise --out DIR writes profile.csv and profile.json into DIR; --out FILE.csv
+(or FILE.json) writes only that file.
 """
 
 
@@ -59,7 +66,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     p.add_argument("--sleeper-spacing", type=float, default=0.6, metavar="L", help="sleeper spacing [m] (0.6)")
     p.add_argument("--seed", type=int, metavar="S", help="seed of the random phases")
     p.add_argument("--samples", type=int, metavar="n", help="samples per period (default: automatic)")
-    p.add_argument("--out", metavar="PROFILE.csv", help="file the realised profile is written to")
+    p.add_argument("--out", metavar="DIR|FILE",
+                   help="where --realise writes the profile: " + out_help(FILES))
     p.set_defaults(func=run)
     return p
 
@@ -144,25 +152,31 @@ def run(args: argparse.Namespace) -> int:
 
     period = _period(args, required=True)
     if args.out is None:
-        raise InputError("--realise needs --out PROFILE.csv")
+        raise InputError("--realise needs --out PROFILE.csv (or a folder)")
     x, z = realise_profile(spectrum, period, n_samples=args.samples, seed=args.seed)
     seed = "unseeded" if args.seed is None else f"seed {args.seed}"
-    write_profile_csv(args.out, x, z, source=f"random-phase realisation of {spectrum.source or 'a spectrum'} "
-                                             f"over {period:g} m ({seed})")
     rms = math.sqrt(float((z**2).mean()))
+    target = out_target(args.out, FILES, "roughness")
+    profile = str(target[1] / FILES[".csv"]) if target[0] == "dir" else args.out
     summary = {
-        "profile": args.out,
+        "profile": profile,
         "period_length_m": period,
         "n_samples": int(x.size),
         "sample_spacing_m": float(x[1] - x[0]),
         "rms_m": rms,
         "seed": args.seed,
     }
+    line = getattr(args, "command_line", None)
+    with write_out(args.out, FILES, "roughness", command_line=line) as tmp:
+        write_profile_csv(tmp / FILES[".csv"], x, z,
+                          source=f"random-phase realisation of {spectrum.source or 'a spectrum'} "
+                                 f"over {period:g} m ({seed})")
+        (tmp / FILES[".json"]).write_text(json.dumps(with_inputs(summary, None, line), indent=2) + "\n")
     if args.json:
         print(json.dumps(summary))
     else:
         print(
-            f"wrote {args.out}: {x.size} samples over {period:g} m "
+            f"wrote {profile}: {x.size} samples over {period:g} m "
             f"(spacing {x[1] - x[0]:.4g} m), z_rms = {rms * 1e6:.3f} um",
             file=sys.stdout,
         )

@@ -61,7 +61,9 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     where.add_argument("--scheduler-file", metavar="F", help="Dask scheduler file (dask-jobqueue, dask-mpi, ...)")
     p.add_argument("--connect-timeout", type=float, default=10.0,
                    help="seconds to wait for the Dask scheduler (default 10)")
-    p.add_argument("--out", metavar="FILE", help="write study.nc (netCDF) or study.zarr")
+    p.add_argument("--out", metavar="DIR|FILE",
+                   help="a folder (made if needed) for study.nc, or one file by its suffix: FILE.nc (netCDF) "
+                        "FILE.zarr")
     p.add_argument("--resume", action="store_true", help="continue the interrupted run of --out")
     p.add_argument("--points-per-task", type=int, help="largest number of points per task (default: a whole group)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
@@ -111,6 +113,22 @@ def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
         yield pool, jobs
 
 
+def _out_file(out: str | None) -> Path | None:
+    """The study file of ``--out``: FILE.nc / FILE.zarr as given, a folder (the same rule as every command) + study.nc."""
+    from ..validation import InputError
+    from .common import FILE_SUFFIXES
+
+    if not out:
+        return None
+    path = Path(out)
+    if path.suffix.lower() in (".nc", ".zarr") or (path.suffix.lower() in FILE_SUFFIXES and not path.is_dir()):
+        return path  # study_format refuses the suffixes a study does not write
+    if path.exists() and not path.is_dir():
+        raise InputError(f"--out {path} exists and is not a folder")
+    path.mkdir(parents=True, exist_ok=True)
+    return path / "study.nc"
+
+
 def main(args: argparse.Namespace) -> int:
     """Run ``fourail study``.
 
@@ -130,7 +148,7 @@ def main(args: argparse.Namespace) -> int:
     from ..validation import InputError
 
     spec = load_study(args.study)
-    out = Path(args.out) if args.out else None
+    out = _out_file(args.out)
     checkpoint = None
     if out is not None:
         study_format(out)
