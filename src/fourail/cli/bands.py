@@ -174,7 +174,7 @@ def main(args: argparse.Namespace) -> int:
     if args.out:
         import json
 
-        with write_out(args.out, FILES, "bands", case=case, command_line=line) as tmp:
+        with write_out(args.out, FILES, "bands", case=case, command_line=line, notes=warnings) as tmp:
             (tmp / "bands.json").write_text(json.dumps(summary, indent=2, allow_nan=False) + "\n")
             _write_outputs(tmp, force, stats, eff, case.title or None)
         if not args.json:

@@ -256,7 +256,7 @@ def main(args: Any) -> int:
     # the warnings were issued by the solver; `fourail.cli.main` prints each once on stderr
     line = getattr(args, "command_line", None)
     if args.out:
-        with write_out(args.out, FILES, "run", case=case, command_line=line) as tmp:
+        with write_out(args.out, FILES, "run", case=case, command_line=line, notes=warnings) as tmp:
             write_outputs(tmp, case, result, warnings, timing)
         if not args.json:
             progress(f"wrote results to {args.out}")

@@ -169,7 +169,7 @@ def main(args: Any) -> int:
         from .. import plotting
 
         files = FILES if len(case.wheels) == 1 else dict(FILES, **{".png": "sweep_wheel0.png"})
-        with write_out(args.out, files, "sweep", case=case, command_line=line) as tmp:
+        with write_out(args.out, files, "sweep", case=case, command_line=line, notes=warnings) as tmp:
             (tmp / "sweep.csv").write_text(rows_csv(sweeps))
             (tmp / "sweep.json").write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
             for l in range(len(case.wheels)):

@@ -30,6 +30,20 @@ preset : str
     ``"spectrum"``: a shipped spectrum instead of ``file`` (e.g. ``"iso3095"``).
 period_bays : int
     ``"profile"``, ``"spectrum"``: period ``N`` of the profile [bays], >= 1 (required).
+resample : bool or str
+    ``"profile"``: what to do with measured samples that are not exactly the
+    uniform grid ``x_i = i N L / n`` from ``x = 0`` (they include the end
+    point ``x = N L``, start at ``x != 0`` or are not exactly uniform).
+    ``false`` (default): refused, with an error saying so. ``"cubic"`` (or
+    ``true``): interpolated onto the uniform grid of the period by a
+    periodic cubic spline (``scipy.interpolate.CubicSpline``,
+    ``bc_type="periodic"``, the sample at ``x[0] + N L`` taken as the repeat
+    of the first); ``"linear"``: periodic piecewise-linear interpolation;
+    ``"fourier"``: trigonometric interpolation of uniform samples from any
+    start. The grid has the power of two of samples giving at least four per
+    ``shortest_wavelength``. A resampled profile is recorded by a
+    `fourail.errors.ResampledInputWarning` in the results; samples already
+    on the grid are used as they are.
 shortest_wavelength : float
     ``"profile"``, ``"spectrum"``: wavelength limit [m] of the profile (default 0.02).
 seed : int
@@ -90,8 +104,13 @@ __all__ = [
 #: Keys accepted in ``[roughness]`` (see the module notes).
 ROUGHNESS_KEYS = frozenset({
     "type", "amplitude", "wavelength", "frequency", "phase", "components", "file", "period_bays",
-    "shortest_wavelength", "preset", "seed", "wavelength_rtol", "max_period_bays", "realisations",
+    "shortest_wavelength", "preset", "seed", "wavelength_rtol", "max_period_bays", "realisations", "resample",
 })
+#: Values of ``[roughness] resample`` (``true`` is ``"cubic"``, ``false`` refuses samples off the grid).
+RESAMPLE_METHODS = ("cubic", "linear", "fourier")
+_RESAMPLE_TEXT = {"cubic": "a periodic cubic spline (scipy CubicSpline, bc_type='periodic')",
+                  "linear": "periodic piecewise-linear interpolation",
+                  "fourier": "trigonometric (Fourier) interpolation"}
 #: Values of ``[roughness] type``.
 ROUGHNESS_TYPES = ("smooth", "harmonic", "harmonics", "profile", "spectrum")
 _HARMONIC_KEYS = frozenset({"amplitude", "wavelength", "frequency", "phase"})
@@ -158,8 +177,57 @@ def _profile(spec: Mapping[str, Any], sleeper_spacing: float, folder: Path) -> P
         raise InputError("roughness.period_bays must be an integer >= 1, got None")
     if "file" not in spec:
         raise InputError("roughness.type = 'profile' needs file (CSV with columns x_m,z_m)")
-    x, z = read_profile_csv(_file(spec, folder))
-    return Profile.from_samples(x, z, N, sleeper_spacing, spec.get("shortest_wavelength", 0.02))
+    path = _file(spec, folder)
+    x, z = read_profile_csv(path)
+    method = _resample_method(spec)
+    lam = spec.get("shortest_wavelength", 0.02)
+    try:
+        return Profile.from_samples(x, z, N, sleeper_spacing, lam)
+    except InputError as exc:
+        if method is None or "uniform samples" not in str(exc):
+            if "resample" in str(exc):
+                why = str(exc).split("; pass resample")[0]
+                raise InputError(f"roughness.file {path.name}: {why}; set [roughness] resample = \"cubic\" "
+                                 "(or \"linear\", \"fourier\") to interpolate measured samples onto that grid "
+                                 "(see docs/cases.md)") from None
+            raise
+    profile = Profile.from_samples(x, z, N, sleeper_spacing, lam, resample=True, interpolation=method)
+    from ..errors import ResampledInputWarning, issue
+
+    P = N * sleeper_spacing
+    issue(f"roughness.file {path.name}: {x.size} samples from x = {x[0]:g} to {x[-1]:g} m "
+          f"({_off_grid_reason(x, P)}) resampled onto the uniform grid of {len(profile.z)} points over "
+          f"{N} bays ({P:g} m) by {_RESAMPLE_TEXT[method]} ([roughness] resample = {method!r})",
+          ResampledInputWarning)
+    return profile
+
+
+def _resample_method(spec: Mapping[str, Any]) -> str | None:
+    """``[roughness] resample`` as an interpolation name, or None (refuse samples off the grid)."""
+    value = spec.get("resample", False)
+    if value is True:
+        return "cubic"
+    if value is False:
+        return None
+    if value not in RESAMPLE_METHODS:
+        raise InputError(f"roughness.resample must be true, false or one of {', '.join(RESAMPLE_METHODS)}, "
+                         f"got {value!r}")
+    return value
+
+
+def _off_grid_reason(x: Any, period: float) -> str:
+    """Why samples are not the uniform grid from 0: end point, start, spacing."""
+    import numpy as np
+
+    reasons = []
+    if abs(x[-1] - x[0] - period) <= 1e-9 * period:
+        reasons.append("the end point x = N L included")
+    if abs(x[0]) > 1e-9 * period:
+        reasons.append(f"starting at x = {x[0]:g} m, not 0")
+    d = np.diff(x)
+    if np.ptp(d) > 1e-6 * np.mean(d):
+        reasons.append(f"spacing {d.min():.4g} to {d.max():.4g} m, not uniform")
+    return "; ".join(reasons) or "not on the grid"
 
 
 def _spectrum(spec: Mapping[str, Any], sleeper_spacing: float, folder: Path, R: int,
