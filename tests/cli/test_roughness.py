@@ -69,7 +69,10 @@ def test_realise_then_analyse_reproduces_the_preset(tmp_path, capsys):
     # Same seed, same file; the table form of the analysis prints all bands.
     out2 = tmp_path / "again.csv"
     assert main([*args[:-1], str(out2)]) == 0
-    assert out2.read_text() == out.read_text()
+    def data(p):  # the files name the command line that wrote them (and so their own name)
+        return [ln for ln in p.read_text().splitlines() if not ln.startswith("# command:")]
+
+    assert data(out2) == data(out)
     capsys.readouterr()
     assert main(["roughness", "--analyse", str(out)]) == 0
     assert "0.315" in capsys.readouterr().out

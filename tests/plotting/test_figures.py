@@ -135,15 +135,23 @@ def test_bands_figures(tmp_path, checked, capsys):
     _titled(checked, names)
 
 
-def test_receptance_figures(tmp_path, checked, capsys):
+def test_receptance_stationary_figure(tmp_path, checked, capsys):
     case = _case(tmp_path, TWO_WHEELS.format(L=0.6, a2=-1.5))
     assert main(["receptance", case, "--fmin", "50", "--fmax", "2000", "--points", "30",
                  "--plot", str(tmp_path / "stationary.png")]) == 0
+    assert (tmp_path / "stationary.png").read_bytes()[:4] == b"\x89PNG"
+    _assert_clean(checked, ["receptance.png"])  # drawn as receptance.png, written as the --plot file
+    _titled(checked, ["receptance.png"])
+
+
+def test_receptance_moving_figure(tmp_path, checked, capsys):
+    case = _case(tmp_path, TWO_WHEELS.format(L=0.6, a2=-1.5))
     assert main(["receptance", case, "--speed", "40", "--orders=-2:2", "--fmin", "100", "--fmax", "1500",
-                 "--points", "12", "--plot", str(tmp_path / "moving.png")]) == 0
-    _assert_clean(checked, ["stationary.png", "moving.png"])
-    _titled(checked, ["stationary.png", "moving.png"])
-    assert "$r_{-2}$" in checked.texts["moving.png"]
+                 "--points", "12", "--out", str(tmp_path / "moving.png")]) == 0
+    assert (tmp_path / "moving.png").read_bytes()[:4] == b"\x89PNG"
+    _assert_clean(checked, ["receptance.png"])
+    _titled(checked, ["receptance.png"])
+    assert "$r_{-2}$" in checked.texts["receptance.png"]
 
 
 def test_simulate_figure(tmp_path, checked, capsys):

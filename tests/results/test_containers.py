@@ -157,7 +157,7 @@ def test_every_to_csv_has_a_header_with_units(containers, tmp_path):
         path = res.to_csv(tmp_path / f"{table}.csv", table=table)
         _check_csv(path, res.table(table))
     names, rows = read_csv_rows(tmp_path / "spectrum.csv")
-    amp = [float(r[names.index("amplitude_n")]) for r in rows if r[0] == "1"]
+    amp = [float(r[names.index("amplitude_n")]) for r in rows if r[0] == "0"]  # wheels from 0
     f, a, _ = res.spectrum(0)
     np.testing.assert_allclose(amp[1:], a, rtol=1e-14)  # the first row is the static load at f = 0
     for name in ("sweep", "bands", "statistics", "effective"):

@@ -106,11 +106,6 @@ ROUGHNESS_KEYS = frozenset({
     "type", "amplitude", "wavelength", "frequency", "phase", "components", "file", "period_bays",
     "shortest_wavelength", "preset", "seed", "wavelength_rtol", "max_period_bays", "realisations", "resample",
 })
-#: Values of ``[roughness] resample`` (``true`` is ``"cubic"``, ``false`` refuses samples off the grid).
-RESAMPLE_METHODS = ("cubic", "linear", "fourier")
-_RESAMPLE_TEXT = {"cubic": "a periodic cubic spline (scipy CubicSpline, bc_type='periodic')",
-                  "linear": "periodic piecewise-linear interpolation",
-                  "fourier": "trigonometric (Fourier) interpolation"}
 #: Values of ``[roughness] type``.
 ROUGHNESS_TYPES = ("smooth", "harmonic", "harmonics", "profile", "spectrum")
 _HARMONIC_KEYS = frozenset({"amplitude", "wavelength", "frequency", "phase"})
@@ -170,64 +165,14 @@ def _file(spec: Mapping[str, Any], folder: Path) -> Path:
 
 
 def _profile(spec: Mapping[str, Any], sleeper_spacing: float, folder: Path) -> Profile:
-    from .csv import read_profile_csv
+    from .profile_table import profile_from_table
 
     N = _count(spec, "period_bays", None)
     if N is None:
         raise InputError("roughness.period_bays must be an integer >= 1, got None")
     if "file" not in spec:
         raise InputError("roughness.type = 'profile' needs file (CSV with columns x_m,z_m)")
-    path = _file(spec, folder)
-    x, z = read_profile_csv(path)
-    method = _resample_method(spec)
-    lam = spec.get("shortest_wavelength", 0.02)
-    try:
-        return Profile.from_samples(x, z, N, sleeper_spacing, lam)
-    except InputError as exc:
-        if method is None or "uniform samples" not in str(exc):
-            if "resample" in str(exc):
-                why = str(exc).split("; pass resample")[0]
-                raise InputError(f"roughness.file {path.name}: {why}; set [roughness] resample = \"cubic\" "
-                                 "(or \"linear\", \"fourier\") to interpolate measured samples onto that grid "
-                                 "(see docs/cases.md)") from None
-            raise
-    profile = Profile.from_samples(x, z, N, sleeper_spacing, lam, resample=True, interpolation=method)
-    from ..errors import ResampledInputWarning, issue
-
-    P = N * sleeper_spacing
-    issue(f"roughness.file {path.name}: {x.size} samples from x = {x[0]:g} to {x[-1]:g} m "
-          f"({_off_grid_reason(x, P)}) resampled onto the uniform grid of {len(profile.z)} points over "
-          f"{N} bays ({P:g} m) by {_RESAMPLE_TEXT[method]} ([roughness] resample = {method!r})",
-          ResampledInputWarning)
-    return profile
-
-
-def _resample_method(spec: Mapping[str, Any]) -> str | None:
-    """``[roughness] resample`` as an interpolation name, or None (refuse samples off the grid)."""
-    value = spec.get("resample", False)
-    if value is True:
-        return "cubic"
-    if value is False:
-        return None
-    if value not in RESAMPLE_METHODS:
-        raise InputError(f"roughness.resample must be true, false or one of {', '.join(RESAMPLE_METHODS)}, "
-                         f"got {value!r}")
-    return value
-
-
-def _off_grid_reason(x: Any, period: float) -> str:
-    """Why samples are not the uniform grid from 0: end point, start, spacing."""
-    import numpy as np
-
-    reasons = []
-    if abs(x[-1] - x[0] - period) <= 1e-9 * period:
-        reasons.append("the end point x = N L included")
-    if abs(x[0]) > 1e-9 * period:
-        reasons.append(f"starting at x = {x[0]:g} m, not 0")
-    d = np.diff(x)
-    if np.ptp(d) > 1e-6 * np.mean(d):
-        reasons.append(f"spacing {d.min():.4g} to {d.max():.4g} m, not uniform")
-    return "; ".join(reasons) or "not on the grid"
+    return profile_from_table(spec, N, sleeper_spacing, _file(spec, folder))
 
 
 def _spectrum(spec: Mapping[str, Any], sleeper_spacing: float, folder: Path, R: int,
