@@ -55,7 +55,7 @@ def test_speed_option_and_output_files(case, tmp_path, capsys):
     text = capsys.readouterr().out
     assert "30 m/s" in text and "hertz" in text
     header, _ = read_csv_rows(out_dir / "timedomain_history.csv")
-    assert ",".join(header).startswith("time_s,x1_m,force1_n")
+    assert ",".join(header).startswith("time_s,x0_m,force0_n")  # wheels from 0
     summary = json.loads((out_dir / "timedomain_harmonics.json").read_text())
     assert summary["speed_m_s"] == 30.0 and summary["contact"] == "hertz"
 

@@ -221,9 +221,13 @@ def _write_outputs(folder: Path, force, stats, eff, title: str | None = None) ->
 
     bands = force[0] if len(force) == 1 else stats
     bands.to_csv(folder / "force_bands.csv")
-    plotting.save(bands.plot(title=title), folder / "force_bands.png")
+    from .common import wanted
+
+    if wanted(folder, "force_bands.png"):
+        plotting.save(bands.plot(title=title), folder / "force_bands.png")
     eff.to_csv(folder / "effective_roughness.csv")
-    plotting.save(eff.plot(title=title), folder / "effective_roughness.png")
+    if wanted(folder, "effective_roughness.png"):
+        plotting.save(eff.plot(title=title), folder / "effective_roughness.png")
 
 
 def _fmt(v: float | None, width: int = 8) -> str:

@@ -254,6 +254,28 @@ def _move(src: Path, dst: Path) -> None:
 
 #: Suffixes that make ``--out`` one file rather than a folder (the rule of every command).
 FILE_SUFFIXES = (".json", ".csv", ".png", ".nc", ".zarr")
+#: Temporary folders of `write_out` for one file: folder -> the one file name wanted.
+_ONE_FILE: dict[Path, str] = {}
+
+
+def wanted(folder: Path, name: str) -> bool:
+    """Whether the file `name` is to be written into the `write_out` folder `folder`.
+
+    With ``--out FILE.<suffix>`` only the command's file of that suffix is
+    kept, so the others (e.g. figures) need not be drawn.
+
+    Parameters
+    ----------
+    folder : Path
+        The folder `write_out` yielded.
+    name : str
+        A file name of the command.
+
+    Returns
+    -------
+    bool
+    """
+    return _ONE_FILE.get(folder, name) == name
 
 
 def out_help(files: dict[str, str]) -> str:
@@ -372,11 +394,13 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
     with atomic_file(option, path) as final:
         folder = final.parent / ".all"
         folder.mkdir()
+        _ONE_FILE[folder] = name
         try:
             yield folder
             stamp(folder)
             _move(folder / name, final)
         finally:
+            _ONE_FILE.pop(folder, None)
             shutil.rmtree(folder, ignore_errors=True)
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import out_help, out_target, print_json, progress, with_inputs, write_out
+from .common import out_help, out_target, print_json, progress, wanted, with_inputs, write_out
 
 #: The file ``fourail decay --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "decay_rates.json", ".csv": "decay_rates.csv", ".png": "decay_rates.png"}
@@ -83,7 +83,8 @@ def main(args: argparse.Namespace) -> int:
         with write_out(args.out, FILES, "decay", case=case, command_line=line) as tmp:
             (tmp / "decay_rates.json").write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
             rates.to_csv(tmp / "decay_rates.csv")
-            plotting.save(rates.plot(), tmp / "decay_rates.png")
+            if wanted(tmp, "decay_rates.png"):
+                plotting.save(rates.plot(), tmp / "decay_rates.png")
         progress(f"wrote decay rates to {args.out}")
     if args.json:
         print_json(doc)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import out_help, out_target, parse_floats, print_json, progress, with_inputs, write_out
+from .common import out_help, out_target, parse_floats, print_json, progress, wanted, with_inputs, write_out
 
 #: The file ``fourail passby --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "passby.json", ".csv": "passby.csv", ".png": "bands.png"}
@@ -91,11 +91,12 @@ def main(args: argparse.Namespace) -> int:
         with write_out(args.out, FILES, "passby", case=case, command_line=line) as tmp:
             (tmp / "passby.json").write_text(json.dumps(data, indent=2, allow_nan=False) + "\n")
             pb.to_csv(tmp / "passby.csv")
-            if pb.rail_x_m.size:
+            if pb.rail_x_m.size and wanted(tmp, "rail_displacement.png"):
                 plotting.save(pb.plot(quantity="rail_displacement"), tmp / "rail_displacement.png")
-            if pb.sleeper_index.size:
+            if pb.sleeper_index.size and wanted(tmp, "ballast_force.png"):
                 plotting.save(pb.plot(quantity="ballast_force"), tmp / "ballast_force.png")
-            plotting.save(plotting.plot_passby_bands(pb), tmp / "bands.png")
+            if wanted(tmp, "bands.png"):
+                plotting.save(plotting.plot_passby_bands(pb), tmp / "bands.png")
         progress(f"wrote pass-by responses to {args.out}")
     if args.json:
         print_json(data)

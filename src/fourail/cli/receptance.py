@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from .common import (frequency_grid, out_help, out_target, parse_floats, parse_orders, print_json, progress,
-                     with_inputs, write_out)
+                     wanted, with_inputs, write_out)
 
 #: The file ``fourail receptance --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "receptance.json", ".csv": "receptance.csv", ".png": "receptance.png"}
@@ -181,8 +181,9 @@ def main(args) -> int:
             write_csv(tmp / "receptance.csv", cols, title=plot["title"].lower(),
                       source="fourail receptance", notes=["time factor exp(+i omega t); displacement and load "
                                                           "positive downwards"])
-            plotting.save(plotting.plot_receptance(f, plot["curves"], title=plot["title"],
-                                                   case_title=case.title if args.case else None,
-                                                   **({"ylabel": plot["ylabel"]} if "ylabel" in plot else {})),
-                          tmp / "receptance.png")
+            if wanted(tmp, "receptance.png"):
+                plotting.save(plotting.plot_receptance(f, plot["curves"], title=plot["title"],
+                                                       case_title=case.title if args.case else None,
+                                                       **({"ylabel": plot["ylabel"]} if "ylabel" in plot else {})),
+                              tmp / "receptance.png")
     return 0

@@ -228,10 +228,14 @@ def write_outputs(folder: Any, case: Any, result: Any, warnings: list[str], timi
     result.to_csv(folder / "spectrum.csv", "spectrum")
     result.to_csv(folder / "history.csv", "history", bays=result.period_bays)
     result.to_csv(folder / "equivalent_roughness.csv", "equivalent_roughness")
+    from .common import wanted
+
     title = case.title or None
-    plotting.save(result.plot(kind="spectrum", title=title), folder / "force_spectrum.png")
-    plotting.save(result.plot(kind="history", bays=result.period_bays, title=title), folder / "position_history.png")
-    plotting.save(result.plot(kind="equivalent_roughness", title=title), folder / "equivalent_roughness.png")
+    for name, kind, options in (("force_spectrum.png", "spectrum", {}),
+                                ("position_history.png", "history", {"bays": result.period_bays}),
+                                ("equivalent_roughness.png", "equivalent_roughness", {})):
+        if wanted(folder, name):
+            plotting.save(result.plot(kind=kind, title=title, **options), folder / name)
 
 
 def main(args: Any) -> int:

@@ -17,7 +17,7 @@ from typing import Any
 
 from ..io.case import TIMEDOMAIN_KEYS, TIMEDOMAIN_SETTINGS_KEYS, load_case, timedomain_options
 from ..validation import InputError
-from .common import out_help, out_target, with_inputs, write_out
+from .common import out_help, out_target, wanted, with_inputs, write_out
 
 #: The file ``fourail simulate --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "timedomain_harmonics.json", ".csv": "timedomain_history.csv", ".png": "contact_force.png"}
@@ -243,7 +243,8 @@ def run(args: argparse.Namespace) -> int:
                        notes=[str(n) for n in case["notes"]]) as tmp:
             result.to_csv(tmp / "timedomain_history.csv")
             (tmp / "timedomain_harmonics.json").write_text(json.dumps(summary, indent=2) + "\n")
-            _plot(result, case, tmp / "contact_force.png", damping)
+            if wanted(tmp, "contact_force.png"):
+                _plot(result, case, tmp / "contact_force.png", damping)
         print(f"wrote {args.out}", file=sys.stderr)
     if args.json:
         payload = {

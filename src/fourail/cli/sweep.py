@@ -7,7 +7,7 @@ import json
 from typing import Any, Sequence
 
 from ..errors import warnings_json
-from .common import frequency_grid, out_help, out_target, parse_floats, print_json, progress, with_inputs, write_out
+from .common import frequency_grid, out_help, wanted, out_target, parse_floats, print_json, progress, with_inputs, write_out
 
 #: The file ``fourail sweep --out FILE.<suffix>`` writes, per suffix (the PNG of wheel 0).
 FILES = {".json": "sweep.json", ".csv": "sweep.csv", ".png": "sweep.png"}
@@ -174,7 +174,8 @@ def main(args: Any) -> int:
             (tmp / "sweep.json").write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
             for l in range(len(case.wheels)):
                 name = "sweep.png" if len(case.wheels) == 1 else f"sweep_wheel{l}.png"
-                plotting.save(plotting.plot_sweep(sweeps, wheel=l, title=case.title or None), tmp / name)
+                if wanted(tmp, name):
+                    plotting.save(plotting.plot_sweep(sweeps, wheel=l, title=case.title or None), tmp / name)
         if not args.json:
             progress(f"wrote results to {args.out}")
     if args.json:
