@@ -178,7 +178,7 @@ def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
     Raises
     ------
     InputError
-        Naming the two wheels (1-based) and their distance, or a position
+        Naming the two wheels (from 0) and their distance, or a position
         beyond `MAX_WHEEL_POSITION`.
     """
     pos = check_finite_array(f"{name} positions", positions).ravel()
@@ -189,7 +189,7 @@ def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
     gaps = np.diff(pos[order])
     if gaps.size and float(np.min(gaps)) < MIN_WHEEL_SPACING:
         i = int(np.argmin(gaps))
-        a, b = sorted((int(order[i]) + 1, int(order[i + 1]) + 1))
+        a, b = sorted((int(order[i]), int(order[i + 1])))
         if gaps[i] == 0:
             raise InputError(f"{name}: wheels {a} and {b} have the same position")
         raise InputError(

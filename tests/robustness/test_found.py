@@ -195,7 +195,7 @@ def test_two_wheels_a_nanometre_apart_are_refused(tmp_path, capsys):
     p = tmp_path / "c.toml"
     p.write_text("[[wheels]]\nposition = 0.0\n[[wheels]]\nposition = 1e-9\n")
     code, _, err = run_cli(capsys, "run", p)
-    assert code == 2 and "wheels 1 and 2" in err
+    assert code == 2 and "wheels 0 and 1" in err  # numbered from 0, as [[wheels]] errors (wheels[0])
     with pytest.raises(InputError, match="at least"):
         fourail.InteractionSolver(fourail.paper_track(), [fourail.paper_wheel(), fourail.paper_wheel(position=1e-9)],
                                   40.0, 5)
