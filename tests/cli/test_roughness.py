@@ -25,7 +25,7 @@ def _json(capsys) -> dict:
 def test_preset_json_lists_bands_long_to_short(capsys):
     assert main(["roughness", "--preset", "iso3095", "--json"]) == 0
     data = _json(capsys)
-    assert list(data) == ["bands"]
+    assert list(data) == ["fourail_version", "command", "bands"]  # the inputs, then the spectrum
     lam = [b["wavelength_m"] for b in data["bands"]]
     assert lam == sorted(lam, reverse=True)
     assert [b["level_db"] for b in data["bands"]] == ISO3095_DB
@@ -48,7 +48,8 @@ def test_file_spectrum(tmp_path, capsys):
     p.write_text("# source: test rail\nwavelength_m,level_db\n0.1,3.5\n0.05,-1.25\n")
     assert main(["roughness", "--file", str(p), "--json"]) == 0
     data = _json(capsys)
-    assert data == {"bands": [{"wavelength_m": 0.1, "level_db": 3.5}, {"wavelength_m": 0.05, "level_db": -1.25}]}
+    assert data["bands"] == [{"wavelength_m": 0.1, "level_db": 3.5}, {"wavelength_m": 0.05, "level_db": -1.25}]
+    assert data["command"] == f"fourail roughness --file {p} --json"
 
 
 def test_realise_then_analyse_reproduces_the_preset(tmp_path, capsys):

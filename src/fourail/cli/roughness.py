@@ -72,8 +72,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     return p
 
 
-def _spectrum_json(spectrum: RoughnessSpectrum) -> str:
-    return json.dumps({"bands": spectrum.to_dict()["bands"]})
+def _spectrum_json(spectrum: RoughnessSpectrum, command_line: str | None = None) -> str:
+    return json.dumps(with_inputs({"bands": spectrum.to_dict()["bands"]}, None, command_line))
 
 
 def _spectrum_table(spectrum: RoughnessSpectrum) -> str:
@@ -130,7 +130,7 @@ def run(args: argparse.Namespace) -> int:
                 f"the profile's {x.size} samples spaced {x[1] - x[0]:g} m"
             )
         spectrum = analyse_profile(x, z, period, source=f"band levels of {args.analyse}")
-        print(_spectrum_json(spectrum) if args.json else _spectrum_table(spectrum))
+        print(_spectrum_json(spectrum, getattr(args, "command_line", None)) if args.json else _spectrum_table(spectrum))
         return 0
 
     if args.preset is not None:
@@ -147,7 +147,7 @@ def run(args: argparse.Namespace) -> int:
         for name in ("out", "seed", "samples"):
             if getattr(args, name) is not None:
                 raise InputError(f"--{name} is used only with --realise")
-        print(_spectrum_json(spectrum) if args.json else _spectrum_table(spectrum))
+        print(_spectrum_json(spectrum, getattr(args, "command_line", None)) if args.json else _spectrum_table(spectrum))
         return 0
 
     period = _period(args, required=True)
@@ -173,7 +173,7 @@ def run(args: argparse.Namespace) -> int:
                                  f"over {period:g} m ({seed})")
         (tmp / FILES[".json"]).write_text(json.dumps(with_inputs(summary, None, line), indent=2) + "\n")
     if args.json:
-        print(json.dumps(summary))
+        print(json.dumps(with_inputs(summary, None, line)))
     else:
         print(
             f"wrote {profile}: {x.size} samples over {period:g} m "
