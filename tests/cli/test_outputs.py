@@ -189,11 +189,17 @@ def test_bands_notes_empty_bands_of_the_smooth_rail(tmp_path, capsys):
     assert [(b["nominal_hz"], b["reason"]) for b in doc["omitted_force_bands"]] == [
         (80.0, "empty"), (100.0, "empty"), (160.0, "empty")]
     assert doc["case"]["solver"]["harmonics"] == 20
+    # equivalent roughness lines at L/k = 0.6, 0.3, 0.2, ... m: none in the 50, 40 and 25 cm bands
+    from fourail.bands import band_label
+
+    assert [band_label(b["wavelength_m"]) for b in doc["omitted_effective_roughness_bands"]] == ["50", "40", "25"]
     assert main(["bands", "--harmonics", "20", "--out", str(out)]) == 0
     text = capsys.readouterr().out
     assert "80        -  (empty: no level)" in text
     head = [ln for ln in (out / "force_bands.csv").read_text().splitlines() if ln.startswith("#")]
     assert any("bands not listed: 80 Hz (empty), 100 Hz (empty), 160 Hz (empty)" in ln for ln in head)
+    eff = (out / "effective_roughness.csv").read_text()
+    assert "# bands not listed: 50 cm, 40 cm, 25 cm (empty: no roughness line in the band)" in eff
     assert json.loads((out / "bands.json").read_text())["omitted_force_bands"] == doc["omitted_force_bands"]
 
 

@@ -167,6 +167,7 @@ def main(args: argparse.Namespace) -> int:
         "omitted_force_bands": listed.omitted_dicts(),
         "omitted_force_bands_note": listed.omitted_note(),
         "effective_roughness": eff.to_dict()["bands"],
+        "omitted_effective_roughness_bands": eff.to_dict()["omitted_bands"],
         "warnings": warnings_json(warnings),
     }
     line = getattr(args, "command_line", None)
@@ -272,11 +273,14 @@ def _text(s: dict[str, Any], filt) -> str:
     lines.append(f"{'band [cm]':>10} {'f [Hz]':>8} {'total':>8} {'actual':>8} {'equiv.':>8}")
     from ..bands import band_label
 
-    for b in s["effective_roughness"]:
-        lines.append(
-            f"{band_label(b['wavelength_m']):>10} {s['speed_m_s'] / b['wavelength_m']:8.1f} "
-            f"{_fmt(b['level_db'])} {_fmt(b['actual_db'])} {_fmt(b['equivalent_db'])}"
-        )
+    rows = [(b["wavelength_m"], b) for b in s["effective_roughness"]]
+    rows += [(b["wavelength_m"], None) for b in s["omitted_effective_roughness_bands"]]
+    for lam, b in sorted(rows, key=lambda r: -r[0]):
+        head = f"{band_label(lam):>10} {s['speed_m_s'] / lam:8.1f}"
+        if b is None:
+            lines.append(f"{head} {'-':>8}  (empty: no roughness line in the band)")
+            continue
+        lines.append(f"{head} {_fmt(b['level_db'])} {_fmt(b['actual_db'])} {_fmt(b['equivalent_db'])}")
     if s["warnings"]:
         n = len(s["warnings"])
         lines.append("")

@@ -114,6 +114,10 @@ class EffectiveRoughness:
         Initial position of the wheel ``a_l`` [m].
     source : str
         Description written into the CSV header.
+    omitted : tuple of float
+        Exact centres [m] of the bands between the longest and the shortest
+        listed that hold no roughness line (e.g. the 50 and 40 cm bands of
+        ``L = 0.6 m`` on a smooth rail: no ``L/k`` there); named in every output.
     """
 
     wavelength_m: tuple
@@ -124,6 +128,7 @@ class EffectiveRoughness:
     wheel: int = 0
     wheel_position: float = 0.0
     source: str = ""
+    omitted: tuple = ()
 
     def __len__(self) -> int:
         return len(self.wavelength_m)
@@ -212,7 +217,22 @@ class EffectiveRoughness:
                 for w, t, a, e in zip(self.wavelength_m, self.level_db, _finite_or_none(self.actual_db),
                                       _finite_or_none(self.equivalent_db))
             ],
+            "omitted_bands": [{"wavelength_m": w, "reason": "empty"} for w in self.omitted],
         })
+
+    def omitted_note(self) -> str:
+        """One line naming the bands not listed (empty: no roughness line), or saying there are none.
+
+        Returns
+        -------
+        str
+        """
+        if not self.omitted:
+            return "bands not listed: none"
+        from ..bands import band_label
+
+        names = ", ".join(f"{band_label(w)} cm" for w in self.omitted)
+        return f"bands not listed: {names} (empty: no roughness line in the band)"
 
     def table(self) -> list[Column]:
         """The columns of `to_csv`: ``wavelength_m, level_db, actual_db, equivalent_db`` (long to short).
@@ -251,7 +271,7 @@ class EffectiveRoughness:
             path, self.table(), title="total effective roughness in 1/3-octave wavelength bands",
             source=f"{self.source or 'total effective roughness'}, {self._where()}",
             notes=["level_db = actual_db (+) equivalent_db (energy sum), dB re 1 um of z_rms; "
-                   "roughness positive upwards"],
+                   "roughness positive upwards", self.omitted_note()],
         )
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
@@ -360,7 +380,7 @@ def effective_roughness(
         e_a = np.where(e_a > 1e-20 * e_a.sum(), e_a, 0.0) if e_a.size else e_a
         act = dict(zip(np.asarray(b_a).tolist(), e_a.tolist()))
     bands = sorted(set(eq) | set(act), reverse=True)
-    rows = []
+    rows, kept = [], []
     for b in bands:
         centre = 10.0 ** (b / 10.0)
         short_edge = centre / HALF_BAND
@@ -374,6 +394,7 @@ def effective_roughness(
         if ea + ee <= 0.0:
             continue
         rows.append((centre, ea, ee))
+        kept.append(b)
     if not rows:
         raise InputError("no band carries effective roughness (check longest/shortest)")
     arr = np.array(rows)
@@ -388,6 +409,7 @@ def effective_roughness(
         wheel=int(wheel),
         wheel_position=float(w.position),
         source="total effective roughness (actual + equivalent to the moving axle load)",
+        omitted=tuple(10.0 ** (b / 10.0) for b in range(max(kept) - 1, min(kept), -1) if b not in kept),
     )
 
 
@@ -422,4 +444,5 @@ def mean_effective_roughness(effective: Sequence[EffectiveRoughness]) -> Effecti
         equivalent_db=tuple(eq.tolist()), speed=effs[0].speed, wheel=effs[0].wheel,
         wheel_position=effs[0].wheel_position,
         source=f"{effs[0].source}; actual part averaged in energy over {len(effs)} realisations",
+        omitted=effs[0].omitted,
     )
