@@ -64,7 +64,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="TOML case file (default: the embedded default case)")
+    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (default: the embedded default case)")
     p.add_argument("--speed", type=float, help="running speed [m/s], overrides [motion] speed")
     p.add_argument("--harmonics", type=int, help="truncation K, overrides [solver] harmonics")
     p.add_argument("--wheel", type=int, default=0, help="wheel index, from 0 in the order of [[wheels]] (default 0)")

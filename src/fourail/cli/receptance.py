@@ -45,7 +45,7 @@ def add_parser(sub) -> None:
         description="Receptances of the rail on periodic discrete supports.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="TOML case file (its [track]); default the preset 'paper'")
+    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (its [track]); default the preset 'paper'")
     p.add_argument("--frequencies", help="comma-separated frequencies [Hz]")
     p.add_argument("--fmin", type=float, default=10.0, help="lowest frequency [Hz] of a log grid (default 10)")
     p.add_argument("--fmax", type=float, default=5000.0, help="highest frequency [Hz] (default 5000)")

@@ -73,7 +73,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="case file (TOML); default: the paper's single wheel")
+    p.add_argument("case", nargs="?", help="case file (TOML, or a .json/.csv output of fourail that carries one); default: the paper's single wheel")
     p.add_argument("--contact", choices=("linear", "hertz"), default="linear", help="contact law (default linear)")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
     p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))

@@ -46,7 +46,7 @@ def add_parser(sub: Any) -> None:
                     "factorised block per fractional frequency n/N.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="TOML case file (default: the embedded default case)")
+    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (default: the embedded default case)")
     p.add_argument("--speeds", help="speeds [m/s]: 40,80 or a range 20:80:10 (default: the case's speed)")
     p.add_argument("--frequencies", help="comma-separated excitation frequencies [Hz]")
     p.add_argument("--fmin", type=float, default=50.0, help="lowest frequency [Hz] (default 50)")
