@@ -302,6 +302,7 @@ def test_simulate_states_the_damping_conversion_and_follows_the_out_rule(tmp_pat
     assert "f_ref = 1000 Hz" in conv["message"] and "damping_reference_frequency" in conv["message"]
     assert doc["damping"] == {"kind": "viscous", "reference_frequency_hz": 1000.0, "converted": True}
     assert doc["case"]["track"]["damping"] == "hysteretic"
+    assert [w["wheel"] for w in doc["wheels"]] == [0]
     one = tmp_path / "history.csv"
     assert main(["simulate", str(case), "--out", str(one)]) == 0
     text = capsys.readouterr().out

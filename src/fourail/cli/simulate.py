@@ -229,6 +229,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"fourail: error: {exc}", file=sys.stderr)
         return 1
     summary = result.to_dict(n_harmonics=n_harm)
+    summary["wheels"] = [{"wheel": l, **w} for l, w in enumerate(summary["wheels"])]
     summary["damping"] = {"kind": "viscous", "reference_frequency_hz": td.reference_frequency,
                           "converted": bool(converted)}
     summary["warnings"] = warnings_json(case["notes"]) + warnings_json(summary["warnings"])
@@ -254,7 +255,8 @@ def run(args: argparse.Namespace) -> int:
             "contact": summary["contact"],
             "fundamental_frequency_hz": summary["fundamental_frequency_hz"],
             "wheels": [
-                {k: w[k] for k in ("position_m", "static_load_n", "min_force_n", "max_force_n", "components")}
+                {k: w[k] for k in ("wheel", "position_m", "static_load_n", "min_force_n", "max_force_n",
+                                   "components")}
                 | {"loss_of_contact_fraction": w["loss_of_contact_fraction"]}
                 for w in summary["wheels"]
             ],

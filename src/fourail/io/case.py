@@ -303,13 +303,14 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     if not isinstance(td, Mapping):
         raise InputError("[timedomain] must be a table")
     settings, periods, n_harm = timedomain_options(td)
+    from dataclasses import replace
+
     case = Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
                 rtol=rtol, extra_segments=extra, title=str(spec.get("title", "")),
                 roughness_realisations=tuple(realised), timedomain=tuple(sorted(td.items())),
                 timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm),
                 notes=tuple(notes))
-    object.__setattr__(case, "spec", resolved_case(spec, case, folder))
-    return case
+    return replace(case, spec=resolved_case(spec, case, folder))
 
 
 def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:
