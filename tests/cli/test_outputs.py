@@ -343,3 +343,33 @@ def test_study_and_reproduce_follow_the_out_rule(tmp_path, capsys):
     assert (tmp_path / "folder").is_dir()
     assert main(["reproduce", "--out", str(tmp_path / "r.png")]) == 2
     assert "give a folder" in capsys.readouterr().err
+
+
+def test_passby_follows_the_out_rule(tmp_path, capsys):
+    case = tmp_path / "case.toml"
+    case.write_text("[solver]\nharmonics = 6\n")
+    argv = ["passby", str(case), "--positions", "0.3", "--sleepers", "", "--extra-orders", "2"]
+    assert main([*argv, "--out", str(tmp_path / "all")]) == 0
+    assert {"passby.json", "passby.csv", "bands.png"} <= set(os.listdir(tmp_path / "all"))
+    assert main([*argv, "--out", str(tmp_path / "p.json")]) == 0
+    doc = json.loads((tmp_path / "p.json").read_text())
+    assert doc["case"]["solver"]["harmonics"] == 6 and doc["command"].startswith("fourail passby")
+    assert _data(tmp_path / "p.json") == _data(tmp_path / "all" / "passby.json")
+    assert sorted(os.listdir(tmp_path)) == ["all", "case.toml", "p.json"]
+
+
+def test_crosscheck_states_the_damping_conversion_and_follows_the_out_rule(tmp_path, capsys):
+    case = tmp_path / "case.toml"
+    case.write_text(SIM + "[solver]\nharmonics = 12\n")
+    assert main(["crosscheck", str(case), "--out", str(tmp_path / "all")]) == 0
+    text = capsys.readouterr().out
+    assert "viscous (converted from hysteretic) damping (f_ref = 1000 Hz)" in text and "NOTE: damping converted" in text
+    doc = json.loads((tmp_path / "all" / "crosscheck.json").read_text())
+    assert doc["damping"] == "viscous (converted from hysteretic)" and doc["reference_frequency_hz"] == 1000.0
+    assert [w["category"] for w in doc["warnings"]].count("DampingConversionWarning") == 1
+    csv = (tmp_path / "all" / "crosscheck.csv").read_text()
+    assert "# warning: damping converted" in csv and csv.count(CASE_PREFIX) == 1
+    assert [w["wheel"] for w in doc["wheels"]] == [0]
+    assert main(["crosscheck", str(case), "--out", str(tmp_path / "one.csv")]) == 0
+    assert read_csv_columns(tmp_path / "one.csv")["wheel"].tolist() == read_csv_columns(
+        tmp_path / "all" / "crosscheck.csv")["wheel"].tolist()
