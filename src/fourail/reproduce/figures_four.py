@@ -34,7 +34,7 @@ def fig12(cases: Cases) -> FigureData:
     res = cases.smooth(c, "locomotive")
     for l, w in enumerate(res.wheels):
         p = res.position_history(x, l)
-        fd.rows.extend([l + 1, w.position, float(xi), float(pi)] for xi, pi in zip(x, p))
+        fd.rows.extend([l, w.position, float(xi), float(pi)] for xi, pi in zip(x, p))  # wheels from 0
         fd.series.append(Series(f"{WHEEL_NAMES[l]} wheel (a = {w.position:g} m)", x, p / 1e3, f"wheel{l + 1}"))
     single = cases.smooth(c).position_history(x, 0)
     fd.rows.extend(["single", 0.0, float(xi), float(pi)] for xi, pi in zip(x, single))
