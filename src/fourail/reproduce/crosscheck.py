@@ -114,7 +114,7 @@ def crosscheck_checks(cases: Cases, log: Callable[[str], None] = lambda m: None)
             "Time domain", f"{r['label']}: harmonics 1..{r['harmonics']} of c/L, Fourier series vs time stepping "
             f"({r['elements_per_bay']} elements per bay)", "",
             f"largest complex difference {100 * r['max_relative_difference']:.2f} % of the largest harmonic; "
-            f"largest harmonic (no. {k + 1}, wheel 1) {fs[k]:.1f} N vs {td[k]:.1f} N; run time "
+            f"largest harmonic (no. {k + 1}, wheel 0) {fs[k]:.1f} N vs {td[k]:.1f} N; run time "
             f"{r['seconds_fourier']:.0f} s vs {r['seconds_timedomain']:.0f} s"
             + (f"; time-domain warnings: {'; '.join(r['warnings'])}" if r["warnings"] else ""),
             AGREES if r["max_relative_difference"] < TOLERANCE else DIFFERS,
