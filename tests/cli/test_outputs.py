@@ -373,3 +373,15 @@ def test_crosscheck_states_the_damping_conversion_and_follows_the_out_rule(tmp_p
     assert main(["crosscheck", str(case), "--out", str(tmp_path / "one.csv")]) == 0
     assert read_csv_columns(tmp_path / "one.csv")["wheel"].tolist() == read_csv_columns(
         tmp_path / "all" / "crosscheck.csv")["wheel"].tolist()
+
+
+def test_bands_of_a_case_read_back_from_its_output_are_the_same(tmp_path, capsys):
+    case = tmp_path / "case.toml"
+    case.write_text('[roughness]\ntype = "harmonic"\namplitude = 1e-5\nwavelength = 0.05\n'
+                    '[contact_filter]\nrail_radius = 0.3\n[solver]\nharmonics = 14\n')
+    first = _run_json(capsys, "bands", str(case), "--json")
+    assert first["contact_filter"]["model"] == "1d"  # the Hertz patch of the wheel load and radii
+    (tmp_path / "bands.json").write_text(json.dumps(first))
+    again = _run_json(capsys, "bands", str(tmp_path / "bands.json"), "--json")
+    assert again["force_bands"] == first["force_bands"] and again["contact_filter"] == first["contact_filter"]
+    assert again["case"] == first["case"]

@@ -96,12 +96,11 @@ def load_band_case(path: str | None, speed: float | None = None, harmonics: int 
         The roughness realisations (contact-filtered).
     contact_filter : ContactFilter or None
     """
-    from ..io.case import DEFAULT_CASE, load_case, read_toml
+    from ..io.case import load_case
     from ..io.roughness_table import case_contact_filter
 
     case = load_case(path, speed=speed, harmonics=harmonics)
-    spec = dict(DEFAULT_CASE) if path is None else read_toml(path)
-    filt = case_contact_filter(spec, case.wheels)
+    filt = case_contact_filter(case.spec, case.wheels)  # the resolved tables: also for a case read from an output
     return case, list(case.roughness_realisations), filt
 
 
