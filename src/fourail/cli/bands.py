@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ContactLossWarning, TruncationWarning, WarningMessage, issue, warnings_json
-from .common import out_help, out_target, print_json, progress, with_inputs, write_out
+from .common import CASE_HELP, out_help, out_target, print_json, progress, with_inputs, write_out
 
 #: The file ``fourail bands --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "bands.json", ".csv": "force_bands.csv", ".png": "force_bands.png"}
@@ -64,7 +64,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (default: the embedded default case)")
+    p.add_argument("case", nargs="?", help=CASE_HELP + " (default: the embedded default case)")
     p.add_argument("--speed", type=float, help="running speed [m/s], overrides [motion] speed")
     p.add_argument("--harmonics", type=int, help="truncation K, overrides [solver] harmonics")
     p.add_argument("--wheel", type=int, default=0, help="wheel index, from 0 in the order of [[wheels]] (default 0)")
@@ -131,7 +131,8 @@ def main(args: argparse.Namespace) -> int:
     case, roughnesses, filt = load_band_case(args.case, args.speed, args.harmonics)
     wheel = args.wheel
     if not (0 <= wheel < len(case.wheels)):
-        raise InputError(f"--wheel must be in 0..{len(case.wheels) - 1} (wheels from 0 in [[wheels]] order), got {args.wheel}")
+        raise InputError(f"--wheel must be in 0..{len(case.wheels) - 1} (wheels from 0 in [[wheels]] order), "
+                         f"got {args.wheel}")
     R = len(roughnesses)
     if not args.json:
         progress(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics}, "

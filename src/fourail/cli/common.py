@@ -252,6 +252,8 @@ def _move(src: Path, dst: Path) -> None:
         os.replace(part, dst)
 
 
+#: Help text of the case argument of the commands.
+CASE_HELP = "TOML case file, or a .json/.csv output of fourail that carries one"
 #: Suffixes that make ``--out`` one file rather than a folder (the rule of every command).
 FILE_SUFFIXES = (".json", ".csv", ".png", ".nc", ".zarr")
 #: Temporary folders of `write_out` for one file: folder -> the one file name wanted.

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from typing import Any
 
-from .common import out_help, out_target, print_json, progress, with_inputs, write_out
+from .common import CASE_HELP, out_help, out_target, print_json, progress, with_inputs, write_out
 
 #: The file ``fourail crosscheck --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "crosscheck.json", ".csv": "crosscheck.csv"}
@@ -49,7 +49,7 @@ def add_parser(sub) -> None:
         description="Run a case by both methods (viscous damping, linear contact) and compare the force components.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (default: the default case of fourail run)")
+    p.add_argument("case", nargs="?", help=CASE_HELP + " (default: the default case of fourail run)")
     p.add_argument("--speed", type=float, help="running speed [m/s], overrides [motion] speed")
     p.add_argument("--json", action="store_true", help="print the comparison as JSON on stdout")
     p.add_argument("--threshold", type=float, default=1e-3,

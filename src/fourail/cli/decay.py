@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import out_help, out_target, print_json, progress, wanted, with_inputs, write_out
+from .common import CASE_HELP, out_help, out_target, print_json, progress, wanted, with_inputs, write_out
 
 #: The file ``fourail decay --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "decay_rates.json", ".csv": "decay_rates.csv", ".png": "decay_rates.png"}
@@ -39,7 +39,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p = sub.add_parser("decay", help="EN 15461 track decay rates against the ISO 3095 limits",
                        description="Track decay rate per one-third-octave band (EN 15461) of the modelled track.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (its [track]); default the preset 'paper'")
+    p.add_argument("case", nargs="?", help=CASE_HELP + " (its [track]); default the preset 'paper'")
     p.add_argument("--fmin", type=float, default=50.0, help="lowest band centre [Hz] (default 50)")
     p.add_argument("--fmax", type=float, default=5000.0, help="highest band centre [Hz] (default 5000)")
     p.add_argument("--per-band", type=int, default=24, dest="per_band",

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from .common import out_help, out_target, parse_floats, print_json, progress, wanted, with_inputs, write_out
+from .common import (CASE_HELP, out_help, out_target, parse_floats, print_json, progress, wanted, with_inputs,
+                     write_out)
 
 #: The file ``fourail passby --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "passby.json", ".csv": "passby.csv", ".png": "bands.png"}
@@ -40,7 +41,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p = sub.add_parser("passby", help="track responses at fixed points during a pass-by",
                        description="Rail, pad, sleeper and ballast responses at fixed points as the wheels pass.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("case", help="TOML case file, or a .json/.csv output of fourail that carries one (track, wheels, speed, roughness)")
+    p.add_argument("case", help=CASE_HELP + " (track, wheels, speed, roughness)")
     p.add_argument("--positions", default="0.3", help="comma-separated rail points x [m] (default 0.3)")
     p.add_argument("--sleepers", default="0", help="comma-separated sleeper indices j, x = jL (default 0)")
     p.add_argument("--extra-orders", type=int, default=8, dest="extra_orders",

@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 
-from .common import (frequency_grid, out_help, out_target, parse_floats, parse_orders, print_json, progress,
-                     wanted, with_inputs, write_out)
+from .common import (CASE_HELP, frequency_grid, out_help, out_target, parse_floats, parse_orders, print_json,
+                     progress, wanted, with_inputs, write_out)
 
 #: The file ``fourail receptance --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "receptance.json", ".csv": "receptance.csv", ".png": "receptance.png"}
@@ -45,7 +45,7 @@ def add_parser(sub) -> None:
         description="Receptances of the rail on periodic discrete supports.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (its [track]); default the preset 'paper'")
+    p.add_argument("case", nargs="?", help=CASE_HELP + " (its [track]); default the preset 'paper'")
     p.add_argument("--frequencies", help="comma-separated frequencies [Hz]")
     p.add_argument("--fmin", type=float, default=10.0, help="lowest frequency [Hz] of a log grid (default 10)")
     p.add_argument("--fmax", type=float, default=5000.0, help="highest frequency [Hz] (default 5000)")
@@ -123,7 +123,8 @@ def _moving(args, track, f: np.ndarray) -> tuple:
         cols += [Column(f"real_r{m}_m_per_n", r[:, j].real.tolist(), "m/N", f"real part of r_m, m = {m}"),
                  Column(f"imag_r{m}_m_per_n", r[:, j].imag.tolist(), "m/N", f"imaginary part of r_m, m = {m}")]
     curves = {f"r_{m}": r[:, j] for j, m in enumerate(orders)}
-    plot = {"curves": curves, "title": f"Moving-load quasi-receptance, {args.speed:g} m/s, offset d = {args.offset:g} m",
+    plot = {"curves": curves,
+            "title": f"Moving-load quasi-receptance, {args.speed:g} m/s, offset d = {args.offset:g} m",
             "ylabel": "Moving-load receptance $|r_m|$ [m/N]"}
     return doc, cols, plot, r, orders
 

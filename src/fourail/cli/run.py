@@ -7,7 +7,7 @@ import time
 from typing import Any, Callable
 
 from ..errors import InputDroppedWarning, issue
-from .common import out_help, out_target, print_json, progress, with_inputs, write_out
+from .common import CASE_HELP, out_help, out_target, print_json, progress, with_inputs, write_out
 
 #: The file ``fourail run --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "result.json", ".csv": "spectrum.csv", ".png": "force_spectrum.png"}
@@ -43,7 +43,7 @@ def add_parser(sub: Any) -> None:
         description="Solve the steady-state wheel/rail interaction of a case file by the Fourier-series method.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (default: the embedded default case)")
+    p.add_argument("case", nargs="?", help=CASE_HELP + " (default: the embedded default case)")
     p.add_argument("--speed", type=float, help="running speed [m/s], overrides [motion] speed")
     p.add_argument("--harmonics", type=int, help="truncation K, overrides [solver] harmonics")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")

@@ -17,7 +17,7 @@ from typing import Any
 
 from ..io.case import TIMEDOMAIN_KEYS, TIMEDOMAIN_SETTINGS_KEYS, load_case, timedomain_options
 from ..validation import InputError
-from .common import out_help, out_target, wanted, with_inputs, write_out
+from .common import CASE_HELP, out_help, out_target, wanted, with_inputs, write_out
 
 #: The file ``fourail simulate --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "timedomain_harmonics.json", ".csv": "timedomain_history.csv", ".png": "contact_force.png"}
@@ -73,7 +73,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="case file (TOML, or a .json/.csv output of fourail that carries one); default: the paper's single wheel")
+    p.add_argument("case", nargs="?", help=CASE_HELP + "; default: the paper's single wheel")
     p.add_argument("--contact", choices=("linear", "hertz"), default="linear", help="contact law (default linear)")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
     p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
@@ -201,8 +201,9 @@ def run(args: argparse.Namespace) -> int:
         issue(note)  # printed once on stderr by `fourail.cli.main`, and listed in the result
     td = case["track"].damping
     converted = [n for n in case["notes"] if "damping converted" in n]
-    damping = (f"{case['case'].track.damping.kind} damping converted to viscous at f_ref = "
-               f"{td.reference_frequency:g} Hz" if converted else f"viscous damping, f_ref = {td.reference_frequency:g} Hz")
+    f_ref = f"f_ref = {td.reference_frequency:g} Hz"
+    damping = (f"{case['case'].track.damping.kind} damping converted to viscous at {f_ref}" if converted
+               else f"viscous damping, {f_ref}")
     n_harm = case["harmonics"] if args.harmonics is None else args.harmonics
     if n_harm is not None and (not isinstance(n_harm, int) or isinstance(n_harm, bool) or n_harm < 1):
         raise InputError(f"harmonics must be an integer >= 1, got {n_harm!r}")

@@ -114,7 +114,7 @@ def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
 
 
 def _out_file(out: str | None) -> Path | None:
-    """The study file of ``--out``: FILE.nc / FILE.zarr as given, a folder (the same rule as every command) + study.nc."""
+    """The study file of ``--out``: FILE.nc / FILE.zarr as given; a folder (as for every command) gets study.nc."""
     from ..validation import InputError
     from .common import FILE_SUFFIXES
 

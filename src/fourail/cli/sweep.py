@@ -7,7 +7,8 @@ import json
 from typing import Any, Sequence
 
 from ..errors import warnings_json
-from .common import frequency_grid, out_help, wanted, out_target, parse_floats, print_json, progress, with_inputs, write_out
+from .common import (CASE_HELP, frequency_grid, out_help, out_target, parse_floats, print_json, progress, wanted,
+                     with_inputs, write_out)
 
 #: The file ``fourail sweep --out FILE.<suffix>`` writes, per suffix (the PNG of wheel 0).
 FILES = {".json": "sweep.json", ".csv": "sweep.csv", ".png": "sweep.png"}
@@ -46,7 +47,7 @@ def add_parser(sub: Any) -> None:
                     "factorised block per fractional frequency n/N.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("case", nargs="?", help="TOML case file, or a .json/.csv output of fourail that carries one (default: the embedded default case)")
+    p.add_argument("case", nargs="?", help=CASE_HELP + " (default: the embedded default case)")
     p.add_argument("--speeds", help="speeds [m/s]: 40,80 or a range 20:80:10 (default: the case's speed)")
     p.add_argument("--frequencies", help="comma-separated excitation frequencies [Hz]")
     p.add_argument("--fmin", type=float, default=50.0, help="lowest frequency [Hz] (default 50)")
