@@ -303,6 +303,8 @@ def test_simulate_states_the_damping_conversion_and_follows_the_out_rule(tmp_pat
     assert doc["damping"] == {"kind": "viscous", "reference_frequency_hz": 1000.0, "converted": True}
     assert doc["case"]["track"]["damping"] == "hysteretic"
     assert [w["wheel"] for w in doc["wheels"]] == [0]
+    settings = doc["timedomain_settings"]  # the resolved solver settings, defaults included
+    assert settings["elements_per_bay"] == 5 and settings["steps_per_period"] >= 1
     one = tmp_path / "history.csv"
     assert main(["simulate", str(case), "--out", str(one)]) == 0
     text = capsys.readouterr().out

@@ -233,6 +233,11 @@ def run(args: argparse.Namespace) -> int:
     summary["wheels"] = [{"wheel": l, **w} for l, w in enumerate(summary["wheels"])]
     summary["damping"] = {"kind": "viscous", "reference_frequency_hz": td.reference_frequency,
                           "converted": bool(converted)}
+    from dataclasses import asdict
+
+    from ..export import jsonable
+
+    summary["timedomain_settings"] = jsonable(asdict(settings))  # every setting used, defaults included
     summary["warnings"] = warnings_json(case["notes"]) + warnings_json(summary["warnings"])
     line = getattr(args, "command_line", None)
     summary = with_inputs(summary, case["case"], line)
@@ -253,6 +258,7 @@ def run(args: argparse.Namespace) -> int:
             **{k: summary[k] for k in ("fourail_version", "command", "case") if k in summary},
             "speed_m_s": summary["speed_m_s"],
             "damping": summary["damping"],
+            "timedomain_settings": summary["timedomain_settings"],
             "contact": summary["contact"],
             "fundamental_frequency_hz": summary["fundamental_frequency_hz"],
             "wheels": [
