@@ -78,7 +78,8 @@ def main(args: argparse.Namespace) -> int:
     j = parse_floats("--sleepers", args.sleepers) if args.sleepers.strip() else []
     check_points(case.track, [w.position for w in case.wheels], x, j)
     progress(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
-    result = solve(case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics)
+    result = solve(case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics,
+                   rtol=case.rtol, extra_segments=case.extra_segments)
     report, close = progress_callback(not args.json, "pass-by responses")
     try:
         pb = passby(case.track, result, x, j, extra_orders=args.extra_orders, progress=report)
