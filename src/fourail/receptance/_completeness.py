@@ -257,7 +257,7 @@ def pole_accuracy(pr: Problem, br: Branch, poles: np.ndarray) -> float:
 
 
 def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray,
-                   needed: list) -> tuple[np.ndarray, bool, int]:
+                   needed: list, force: bool = False) -> tuple[np.ndarray, bool, int]:
     """Check (and repair) the poles of ``[lo, hi)`` for the half planes `needed`.
 
     Parameters
@@ -270,6 +270,9 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
         The poles found (any half plane).
     needed : list of int
         Half planes of the closures (``+1``, ``-1``).
+    force : bool
+        Check whatever `guard_active` says (poles carried from a
+        neighbouring problem, `_continuation`).
 
     Returns
     -------
@@ -281,7 +284,7 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     added : int
         Poles added by the repair.
     """
-    if not hi > lo or not guard_active(pr.c):
+    if not hi > lo or not (force or guard_active(pr.c)):
         return poles, True, 0
     n0 = poles.size
     zones = zone_edges(pr, lo, hi, poles)

@@ -34,7 +34,7 @@ _TWO_PI = 2.0 * math.pi
 NOISE_LIMITED_STEP = 1e-8
 
 
-def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
+def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12, half=None):
     """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
 
     All seeds share the track and speed of `pr` and the damping kind of `br`;
@@ -65,11 +65,17 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
         Per seed: fractional frequency, hysteretic branch sign, group number.
     iters : int
         Newton steps.
+    half : array_like, optional
+        Per seed ``+1``/``-1``: a step that would cross the real axis out of
+        that half plane is replaced by one to half the height (keeps a start
+        next to a pole of its own half plane from jumping to the mirror-like
+        pole just across the axis; used by the continuation); ``0``: free.
     """
     u = np.asarray(u, dtype=complex)
-    # state, one column per seed: u, dP/domega, sigma, branch sign, group, |last step|
-    st = np.empty((6, u.size), dtype=complex)
+    # state, one column per seed: u, dP/domega, sigma, branch sign, group, |last step|, half plane
+    st = np.empty((7, u.size), dtype=complex)
     st[0], st[2], st[3], st[4], st[5] = u, sigma, sign, group, np.inf
+    st[6] = 0.0 if half is None else half
     b0, L, c, W0 = pr.b0, pr.L, pr.c, pr.W0
     iL, cap = 1j * L, 0.25 * b0
     converged = []
@@ -100,6 +106,14 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
         big = a > cap
         if big.any():
             step = np.where(big, step * (cap / np.where(big, a, 1.0)), step)
+        if half is not None:
+            hh = st[6].real
+            new = st[0] - step
+            cross = hh * new.imag <= 0.0
+            cross &= hh != 0.0
+            if cross.any():
+                step = np.where(cross, step.real + 0.5j * st[0].imag, step)
+                a = np.abs(step)
         st[0] -= step
         st[5] = a
         done = a < 1e-12 * (1.0 + np.abs(st[0]))
@@ -202,7 +216,7 @@ def find_pole_sets(requests) -> list[np.ndarray]:
     Parameters
     ----------
     requests : list of tuple
-        ``(Problem, Branch, (u_min, u_max), half)``: range of ``Re u`` [rad/m]
+        ``(Problem, Branch, (u_min, u_max), half[, guarded])``: range of ``Re u`` [rad/m]
         and half plane (``+1``, ``-1`` or ``0`` for both).
 
     Returns
@@ -215,7 +229,7 @@ def find_pole_sets(requests) -> list[np.ndarray]:
     pr0, br0 = requests[0][0], requests[0][1]
     b0 = pr0.b0
     seeds, sig, sgn, grp = [], [], [], []
-    for g, (pr, br, rng, hh) in enumerate(requests):
+    for g, (pr, br, rng, hh, *_) in enumerate(requests):
         if not rng[1] > rng[0]:
             # an empty range (e.g. the far branch of a block whose index range
             # lies wholly on one side of omega = 0, above ~27 c/L): no poles
@@ -232,7 +246,7 @@ def find_pole_sets(requests) -> list[np.ndarray]:
         roots, groups = newton(pr0, br0, np.concatenate(seeds), np.concatenate(sig),
                                 np.concatenate(sgn), np.concatenate(grp))
     out = []
-    for g, (pr, br, rng, hh) in enumerate(requests):
+    for g, (pr, br, rng, hh, *_) in enumerate(requests):
         sel = (groups == g) & (np.abs(roots.imag) > 1e-12) & (roots.real >= rng[0]) & (roots.real < rng[1])
         if hh:
             sel &= roots.imag * hh > 0

@@ -124,6 +124,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._completeness import complete_poles
+from ._continuation import PoleSet, block_key, continue_pole_sets, record
 from ._contour import free_poles, leg_position, legs, real_parts
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
@@ -178,7 +179,8 @@ _MAX_EXTRA_ZONES = 640
 
 
 def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: float,
-                   return_info: bool) -> list[tuple[np.ndarray, ResidueInfo | None]]:
+                    return_info: bool, carried: PoleSet | None = None,
+                    into: PoleSet | None = None) -> list[tuple[np.ndarray, ResidueInfo | None]]:
     """``(block, info)`` of every spec (same track and speed), zones adapted by default.
 
     Parameters
@@ -194,6 +196,12 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
         Tolerance (relative to `receptance_scale`) of the real-axis part.
     return_info : bool
         Also compute a `ResidueInfo` per block (both closures at ``d = 0``).
+    carried : PoleSet, optional
+        Poles of a neighbouring problem: the search starts from them
+        (`_continuation`), every such block is checked by the completeness
+        guard, and a block that fails it is searched again from the seeds.
+    into : PoleSet, optional
+        Receives the poles of every block evaluated (for the next point).
 
     Returns
     -------
@@ -202,34 +210,76 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
         ``(None, None)`` for a block whose poles fail the completeness guard
         (`fourail.receptance._completeness`).
     """
-    def gen(spec, zones):
-        return _block_steps(spec, zones, rtol, return_info)
-
-    out = _run_steps([gen(spec, extra_segments) for spec in specs])
-    if extra_segments is None:
-        todo = [i for i, (_, est, zones) in enumerate(out) if est > TRUNCATION_RTOL and zones < _MAX_EXTRA_ZONES]
-        while todo:
-            again = _run_steps([gen(specs[i], min(2 * out[i][2], _MAX_EXTRA_ZONES)) for i in todo])
-            for i, res in zip(todo, again):
-                out[i] = res
-            todo = [i for i in todo if out[i][1] > TRUNCATION_RTOL and out[i][2] < _MAX_EXTRA_ZONES]
+    out, records = _evaluate(specs, list(range(len(specs))), extra_segments, rtol, return_info, carried)
+    if carried is not None:
+        carried.stats["continued"] += len(specs)
+        carried.stats["repaired"] += sum(sum(p.size for _, p in rec[2]) for rec in records)
+        failed = [i for i, res in enumerate(out) if res[0][0] is None]
+        if failed:  # the continuation lost a pole the repair did not recover: the full seeded search
+            carried.stats["reseeded"] += len(failed)
+            again, rec_again = _evaluate(specs, failed, extra_segments, rtol, return_info, None)
+            for j, i in enumerate(failed):
+                out[i], records[i] = again[j], rec_again[j]
+    if into is not None:
+        for spec, res, (reqs, sets, extras) in zip(specs, out, records):
+            if res[0][0] is None:
+                continue
+            key = block_key(spec.sigma)
+            before = carried.blocks.get(key) if carried is not None else None
+            into.blocks[key] = record(reqs, sets, extras, before)
     # (None, None): the poles failed the completeness guard (the caller evaluates it otherwise)
     return [res[0] for res in out]
 
 
-def _run_steps(gens: list) -> list:
+def _evaluate(specs: list[BlockSpec], which: list[int], extra_segments: int | None, rtol: float,
+              return_info: bool, carried: PoleSet | None) -> tuple[list, list]:
+    """Blocks `which` of `specs`: ``(results, records)`` with the zones doubled while needed."""
+    force = carried is not None
+    starts = [carried.nearest(specs[i].sigma) if force else None for i in which]
+    records: list = [None] * len(which)
+
+    def run(sel: list[int], zones: list) -> list:
+        extras = {j: [] for j in sel}
+        gens = [_block_steps(specs[which[j]], z, rtol, return_info, force, extras[j]) for j, z in zip(sel, zones)]
+        res, reqsets = _run_steps(gens, [starts[j] for j in sel] if force else None)
+        for j, (reqs, sets) in zip(sel, reqsets):
+            records[j] = (reqs, sets, extras[j])
+        return res
+
+    out = run(list(range(len(which))), [extra_segments] * len(which))
+    if extra_segments is None:
+        todo = [i for i, (_, est, zones) in enumerate(out) if est > TRUNCATION_RTOL and zones < _MAX_EXTRA_ZONES]
+        while todo:
+            again = run(todo, [min(2 * out[i][2], _MAX_EXTRA_ZONES) for i in todo])
+            for i, res in zip(todo, again):
+                out[i] = res
+            todo = [i for i in todo if out[i][1] > TRUNCATION_RTOL and out[i][2] < _MAX_EXTRA_ZONES]
+    return out, records
+
+
+def _run_steps(gens: list, carried: list | None = None) -> tuple[list, list]:
     """Drive `_block_steps` generators through their two joint stages.
 
     Each generator first yields its pole requests (all searched by one
-    Newton iteration), then, with hysteretic damping, its real-axis
+    Newton iteration, from the seeds or, with `carried` (per generator a
+    tuple of `_continuation.Carried` or None), from the poles of a
+    neighbouring problem), then, with hysteretic damping, its real-axis
     interval around ``omega = 0`` (all integrated by one adaptive
-    quadrature), and finally returns its block.
+    quadrature), and finally returns its block. Returns the results and,
+    per generator, its requests and their poles.
     """
     reqs = [g.send(None) for g in gens]
-    sets = find_pole_sets([r for rs in reqs for r in rs])
+    flat = [r for rs in reqs for r in rs]
+    if carried is None:
+        sets = find_pole_sets(flat)
+    else:
+        per = [c[j] if c is not None and len(c) == len(rs) else None
+               for rs, c in zip(reqs, carried) for j in range(len(rs))]
+        sets = continue_pole_sets(flat, per)
     out: list = [None] * len(gens)
-    jobs, pos = {}, 0
+    jobs, pos, reqsets = {}, 0, []
     for i, (g, rs) in enumerate(zip(gens, reqs)):
+        reqsets.append((rs, sets[pos:pos + len(rs)]))
         try:
             jobs[i] = g.send(sets[pos:pos + len(rs)])  # (sigma, u_a, u_b) of the real-axis part
         except StopIteration as stop:
@@ -245,7 +295,7 @@ def _run_steps(gens: list) -> list:
                 out[i] = stop.value
             else:  # pragma: no cover - two stages only
                 raise RuntimeError("residue block asked for a third stage")
-    return out
+    return out, reqsets
 
 
 def _pole_pieces(found: np.ndarray, res: np.ndarray, br: Branch, needed: list) -> list:
@@ -257,7 +307,8 @@ def _pole_pieces(found: np.ndarray, res: np.ndarray, br: Branch, needed: list) -
     return pieces
 
 
-def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int):
+def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int,
+                    force: bool = False, extras: list | None = None):
     """Constant and viscous damping: one analytic integrand, the poles of ``[u_lo, u_hi)`` (a generator).
 
     For sigma = 0 or 1/2 the zeros are symmetric about ``u = sigma beta0``, so
@@ -285,7 +336,11 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
         (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0), half)]
         up = unique(np.concatenate([part, mirror(part)]), 1e-7 * b0)
         up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
-    up, complete, _ = complete_poles(pr, br, u_lo, u_hi, up, needed)
+    before = up
+    up, complete, added = complete_poles(pr, br, u_lo, u_hi, up, needed, force)
+    if added and extras is not None:  # the repair's poles (and their mirror images) for the next point
+        new = up[~np.isin(up, before)]
+        extras.append((0.0, new if mirror is None else np.concatenate([new, mirror(new)])))
     up = up[(up.real >= u_lo) & (up.real < u_hi)]
     return _pole_pieces(up, residues(pr, br, up), br, needed), up.size, complete
 
@@ -312,21 +367,22 @@ def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min
     if pr.sigma in (0.0, 0.5):
         rng = (min(u_lo, shift - u_hi), u0 - a_min + m)
         if half:
-            left, near_l = yield [(pr, br_p, rng, half), (pr, br_p, *win_l)]
+            left, near_l = yield [(pr, br_p, rng, half), (pr, br_p, *win_l, False)]
             near_r = shift - np.conj(near_l)
         else:
             (left,) = yield [(pr, br_p, rng, 0)]
         right = shift - np.conj(left)
     elif half:
         left, near_l, right, near_r = yield [
-            (pr, br_p, (u_lo, u0 - a_min + m), half), (pr, br_p, *win_l),
-            (pr, br_m, (u0 + a_min - m, u_hi), half), (pr, br_m, *win_r)]
+            (pr, br_p, (u_lo, u0 - a_min + m), half), (pr, br_p, *win_l, False),
+            (pr, br_m, (u0 + a_min - m, u_hi), half), (pr, br_m, *win_r, False)]
     else:
         left, right = yield [(pr, br_p, (u_lo, u0 - a_min + m), 0), (pr, br_m, (u0 + a_min - m, u_hi), 0)]
     return left, near_l, right, near_r
 
 
-def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int):
+def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int,
+                      force: bool = False, extras: list | None = None):
     """Hysteretic damping: residues of both branches, vertical legs, real-axis interval (a generator).
 
     The real-axis interval ``[u_a, u_b]`` around the jump at ``u0 = sigma
@@ -349,7 +405,12 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     pieces, n_poles, complete = [], 0, True
     for sign, br, found, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua), (-1, br_m, right, (ub, u_hi), ub)):
         up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
-        up, ok, _ = complete_poles(pr, br, rng[0], rng[1], up, needed)
+        before = up
+        up, ok, added = complete_poles(pr, br, rng[0], rng[1], up, needed, force)
+        if added and extras is not None:  # the repair's poles, on the branch that was searched
+            new = up[~np.isin(up, before)]
+            mirrored = pr.sigma in (0.0, 0.5) and sign == -1
+            extras.append((1.0, 2.0 * pr.sigma * b0 - np.conj(new)) if mirrored else (float(sign), new))
         up = up[(up.real >= rng[0]) & (up.real < rng[1])]
         complete &= ok
         res = residues(pr, br, up)
@@ -363,7 +424,8 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     return pieces, n_poles, complete, (pr.sigma, ua, ub)
 
 
-def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool):
+def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool,
+                 force: bool = False, extras: list | None = None):
     """One block as a generator: yields its pole requests, receives the poles, returns the block.
 
     Returns ``((block, info), truncation estimate, extra zones)``.
@@ -379,10 +441,11 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
                     reverse=True)
     half = needed[0] if len(needed) == 1 else 0
     if not pr.hysteretic:
-        pieces, n_poles, complete = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half)
+        pieces, n_poles, complete = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half, force, extras)
         real = None
     else:
-        pieces, n_poles, complete, job = yield from _hysteretic_steps(pr, spec, u_lo, u_hi, needed, half)
+        pieces, n_poles, complete, job = yield from _hysteretic_steps(pr, spec, u_lo, u_hi, needed, half, force,
+                                                                    extras)
         real = yield ((spec.track, spec.speed, spec.index, rtol), job)
     if not complete:
         return (None, None), 0.0, zones  # evaluated by the quadrature (`evaluate_blocks`)

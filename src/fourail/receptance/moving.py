@@ -62,6 +62,7 @@ from numpy.typing import ArrayLike
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..validation import InputError, check_finite_array, check_positive
+from ._continuation import PoleSet
 from ._kernel import BlockSpec, receptance_scale
 from ._quadrature import QuadratureInfo, quadrature_block
 from ._residues import TRUNCATION_RTOL, ResidueInfo, evaluate_blocks
@@ -69,7 +70,7 @@ from .continuous import critical_speed
 
 __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block",
            "residue_block", "residue_blocks", "QuadratureInfo", "ResidueInfo", "TRUNCATION_RTOL",
-           "receptance_scale", "check_speed", "block_spec", "MIN_SPEED"]
+           "receptance_scale", "check_speed", "block_spec", "MIN_SPEED", "PoleSet"]
 
 
 #: Slowest load speed accepted [m/s]: the residue method keeps ``500 m/s / c``
@@ -285,6 +286,8 @@ def residue_blocks(
     *,
     extra_segments: int | None = None,
     rtol: float = 1e-10,
+    poles: PoleSet | None = None,
+    found: PoleSet | None = None,
 ) -> list[np.ndarray]:
     """`residue_block` for several ``sigma`` at once (same rows, columns, offsets).
 
@@ -297,6 +300,17 @@ def residue_blocks(
         As `residue_block`.
     sigmas : array_like of float
         Fractional frequencies, each ``0 <= sigma < 1``.
+    poles : PoleSet, optional
+        The poles of a neighbouring problem (another speed, support, track
+        or ``sigma``): Newton's method starts from them (predicted from the
+        last two points) instead of the seeds. Every block so evaluated is
+        checked by the argument-principle count per zone whatever
+        ``FOURAIL_RECEPTANCE_GUARD`` says; a zone that disagrees is repaired
+        and a block that still disagrees is searched again from the seeds.
+        The blocks agree with an isolated evaluation to the accuracy of the
+        poles (measured below 1e-12 of max|r|, `benchmarks/continuation.py`).
+    found : PoleSet, optional
+        Receives the poles of every block evaluated (for the next point).
 
     Returns
     -------
@@ -306,7 +320,7 @@ def residue_blocks(
     specs = [block_spec(track, speed, sigma, rows, cols, offsets)
              for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float))]
     return [_guarded(spec, res, extra_segments)[0]
-            for spec, res in zip(specs, evaluate_blocks(specs, extra_segments, rtol, False))]
+            for spec, res in zip(specs, evaluate_blocks(specs, extra_segments, rtol, False, poles, found))]
 
 
 def quasi_receptance_block(
@@ -373,6 +387,8 @@ def quasi_receptance_blocks(
     rtol: float = 1e-8,
     extra_segments: int | None = None,
     method: str = "auto",
+    poles: PoleSet | None = None,
+    found: PoleSet | None = None,
 ) -> list[np.ndarray]:
     """`quasi_receptance_block` for several ``sigma`` (the residue method evaluates them together).
 
@@ -382,6 +398,8 @@ def quasi_receptance_blocks(
         As `quasi_receptance_block`.
     sigmas : array_like of float
         Fractional frequencies, each ``0 <= sigma < 1``.
+    poles, found : PoleSet, optional
+        Pole continuation (residue method only), as in `residue_blocks`.
 
     Returns
     -------
@@ -400,7 +418,7 @@ def quasi_receptance_blocks(
     sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
     if method == "residues":
         return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(rtol, 1e-10),
-                              extra_segments=extra_segments)
+                              extra_segments=extra_segments, poles=poles, found=found)
     return [receptance_block(track, speed, sg, rows, cols, offsets, rtol=rtol,
                              extra_segments=24 if extra_segments is None else extra_segments)
             for sg in sigmas]

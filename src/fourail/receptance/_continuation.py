@@ -1,0 +1,254 @@
+"""Pole continuation: the Floquet poles of one problem as starting points for a neighbouring one.
+
+The poles of ``P`` (`_floquet`) move continuously with the speed, the
+support parameters and ``sigma``. A `PoleSet` keeps, for every block
+evaluated (key: ``sigma`` rounded to 12 digits), the poles each of its pole
+requests returned (range of ``Re u``, half plane, hysteretic branch) and
+those of the point before. A later evaluation given the set
+(`continue_pole_sets`) starts Newton's method from the predicted poles
+(linear extrapolation from the last two points, ``u + (u - u_prev)``, where
+a pole has a predecessor; the pole itself otherwise) instead of the seeds,
+and seeds only the zones of its range the carried set did not cover.
+
+The continuation never trusts itself: every block evaluated from a carried
+set is checked by the completeness guard (`_completeness.complete_poles`,
+argument-principle count per zone, whatever ``FOURAIL_RECEPTANCE_GUARD``
+says), a zone that disagrees is repaired, and a block that still disagrees
+is evaluated again with the full seeded search (and, failing that, by the
+quadrature). Requests that the guard does not check (the poles of the other
+half plane near the legs, used only to place them) are always seeded.
+Units: ``u`` in rad/m.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._pole_search import find_pole_sets, newton, unique_index
+
+__all__ = ["PoleSet", "Carried", "continue_pole_sets", "block_key", "record"]
+
+#: Largest step of the predictor relative to ``beta0``: a pole that moved more
+#: between the last two points is started from where it was.
+_MAX_PREDICTED_STEP = 0.2
+
+
+def block_key(sigma: float) -> float:
+    """Key of a block in a `PoleSet` (``sigma`` rounded to 12 digits)."""
+    return round(float(sigma), 12)
+
+
+@dataclass(frozen=True, eq=False)
+class Carried:
+    """The poles one pole request returned, and their predecessors.
+
+    Attributes
+    ----------
+    lo, hi : float
+        Range of ``Re u`` searched [rad/m].
+    half : int
+        Half plane searched (``+1``, ``-1``, ``0`` both).
+    sign : float
+        Hysteretic branch sign (0 for the analytic kinds).
+    poles : numpy.ndarray
+        Complex poles [rad/m].
+    previous : numpy.ndarray
+        The same poles at the point before (NaN where unknown).
+    """
+
+    lo: float
+    hi: float
+    half: int
+    sign: float
+    poles: np.ndarray
+    previous: np.ndarray
+
+    def predicted(self) -> np.ndarray:
+        """Starting points: ``u + (u - u_prev)`` where the step is known and small, else ``u``."""
+        step = self.poles - self.previous
+        ok = np.isfinite(step)
+        return np.where(ok, self.poles + np.where(ok, step, 0.0), self.poles)
+
+
+@dataclass(eq=False)
+class PoleSet:
+    """Floquet poles of evaluated residue blocks, to start the search of a neighbouring problem.
+
+    Returned by `fourail.receptance.moving.residue_blocks` (``return_poles``)
+    and kept by `fourail.solver.InteractionSolver` (its ``poles``); given to
+    a later evaluation (``poles=``), it replaces the seeded pole search by a
+    continuation that is checked zone by zone (see the module notes).
+
+    Attributes
+    ----------
+    blocks : dict
+        ``sigma`` (rounded) -> tuple of `Carried`, one per pole request.
+    stats : dict
+        Counters of the evaluations that used this set as their start:
+        ``continued`` blocks, ``repaired`` zones' poles added by the guard,
+        ``reseeded`` blocks searched again from the seeds.
+    """
+
+    blocks: dict = field(default_factory=dict)
+    stats: dict = field(default_factory=lambda: {"continued": 0, "repaired": 0, "reseeded": 0})
+
+    def __repr__(self) -> str:
+        n = sum(c.poles.size for entry in self.blocks.values() for c in entry)
+        return f"PoleSet({len(self.blocks)} block(s), {n} poles)"
+
+    def merged(self, other: "PoleSet") -> "PoleSet":
+        """This set with the blocks of `other` added (those of `other` win).
+
+        Parameters
+        ----------
+        other : PoleSet
+
+        Returns
+        -------
+        PoleSet
+        """
+        out = PoleSet(dict(self.blocks), dict(self.stats))
+        out.blocks.update(other.blocks)
+        for k, v in other.stats.items():
+            out.stats[k] = out.stats.get(k, 0) + v
+        return out
+
+    def nearest(self, sigma: float) -> tuple | None:
+        """The carried requests of the block nearest in ``sigma`` (None if the set is empty).
+
+        Parameters
+        ----------
+        sigma : float
+            Fractional frequency of the block wanted.
+
+        Returns
+        -------
+        tuple of Carried or None
+        """
+        if not self.blocks:
+            return None
+        key = block_key(sigma)
+        if key in self.blocks:
+            return self.blocks[key]
+        best = min(self.blocks, key=lambda k: min(abs(k - key), 1.0 - abs(k - key)))
+        return self.blocks[best]
+
+
+def _request_parts(req) -> tuple:
+    pr, br, rng, hh = req[:4]
+    guarded = req[4] if len(req) > 4 else True
+    return pr, br, rng, hh, guarded
+
+
+def continue_pole_sets(requests: list, carried: list) -> list[np.ndarray]:
+    """`find_pole_sets` started from carried poles where a request has a matching `Carried`.
+
+    Parameters
+    ----------
+    requests : list of tuple
+        ``(Problem, Branch, (u_min, u_max), half[, guarded])`` as for
+        `find_pole_sets` (same track and speed); ``guarded`` False marks a
+        request whose poles the completeness guard does not check (always
+        seeded).
+    carried : list of Carried or None
+        Per request: the poles of the neighbouring problem (None: seeded).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        The poles of each request, sorted by real part.
+    """
+    if not requests:
+        return []
+    pr0, br0 = requests[0][0], requests[0][1]
+    b0 = pr0.b0
+    seeded = []  # (request index, sub-range) searched from the seeds
+    starts, sig, sgn, grp = [], [], [], []
+    for g, (req, car) in enumerate(zip(requests, carried)):
+        pr, br, rng, hh, guarded = _request_parts(req)
+        if not rng[1] > rng[0]:
+            continue
+        if car is None or not guarded or car.half != hh or car.sign != float(br.sign):
+            seeded.append((g, rng))
+            continue
+        u = car.predicted()
+        keep = (u.real >= rng[0] - b0) & (u.real < rng[1] + b0)
+        starts.append(u[keep])
+        if rng[0] < car.lo:
+            seeded.append((g, (rng[0], min(car.lo + 0.5 * b0, rng[1]))))
+        if rng[1] > car.hi:
+            seeded.append((g, (max(car.hi - 0.5 * b0, rng[0]), rng[1])))
+        n = starts[-1].size
+        sig.append(np.full(n, pr.sigma))
+        sgn.append(np.full(n, float(br.sign)))
+        grp.append(np.full(n, g))
+    found: list[list[np.ndarray]] = [[] for _ in requests]
+    if starts:
+        u = np.concatenate(starts)
+        # one group per start: the correspondence start -> root is kept
+        with np.errstate(all="ignore"):
+            roots, idx = newton(pr0, br0, u, np.concatenate(sig), np.concatenate(sgn), np.arange(u.size),
+                                half=np.sign(u.imag))
+        owner = np.concatenate(grp)[idx]
+        for g in np.unique(owner):
+            found[int(g)].append(roots[owner == g])
+    if seeded:
+        sub = [(requests[g][0], requests[g][1], rng, requests[g][3]) for g, rng in seeded]
+        for (g, _), poles in zip(seeded, find_pole_sets(sub)):
+            found[g].append(poles)
+    out = []
+    for g, req in enumerate(requests):
+        pr, br, rng, hh, _ = _request_parts(req)
+        r = np.concatenate(found[g]) if found[g] else np.zeros(0, complex)
+        sel = (np.abs(r.imag) > 1e-12) & (r.real >= rng[0]) & (r.real < rng[1])
+        if hh:
+            sel &= r.imag * hh > 0
+        r = r[sel]
+        r = r[unique_index(r, 1e-7 * b0)]  # two starts on one root: one pole (the guard counts)
+        out.append(r[np.argsort(r.real)])
+    return out
+
+
+def record(requests: list, sets: list, extras: list, before: tuple | None) -> tuple:
+    """The `Carried` entries of one block from its requests, their poles and the guard's additions.
+
+    `extras` holds ``(branch sign, poles)`` added by the repair; each pole goes
+    to the first request of its branch whose range and half plane hold it.
+    `before`: the block's carried entries at the previous point (their poles
+    become the predecessors of the nearest new ones).
+    """
+    entries = []
+    for j, (req, poles) in enumerate(zip(requests, sets)):
+        pr, br, rng, hh, _ = _request_parts(req)
+        add = [p[(p.real >= rng[0]) & (p.real < rng[1]) & ((hh == 0) | (p.imag * hh > 0))]
+               for s, p in extras if s == float(br.sign)]
+        allp = np.concatenate([poles, *add]) if add else poles
+        if add:
+            allp = allp[unique_index(allp, 1e-7 * pr.b0)]
+            allp = allp[np.argsort(allp.real)]
+        prev = np.full(allp.size, np.nan + 0j)
+        if before is not None and j < len(before) and before[j].sign == float(br.sign) and before[j].half == hh:
+            prev = _predecessors(allp, before[j].poles, pr.b0)
+        entries.append(Carried(float(rng[0]), float(rng[1]), int(hh), float(br.sign), allp, prev))
+    return tuple(entries)
+
+
+def _predecessors(new: np.ndarray, old: np.ndarray, b0: float) -> np.ndarray:
+    """For each pole of `new` the nearest of `old` if within `_MAX_PREDICTED_STEP` ``beta0`` (else NaN)."""
+    out = np.full(new.size, np.nan + 0j)
+    if not new.size or not old.size:
+        return out
+    order = np.argsort(old.real)
+    o = old[order]
+    k = np.searchsorted(o.real, new.real)
+    best = np.full(new.size, np.inf)
+    for shift in range(-6, 7):
+        j = np.clip(k + shift, 0, o.size - 1)
+        d = np.abs(new - o[j])
+        better = d < best
+        best = np.where(better, d, best)
+        out = np.where(better, o[j], out)
+    out[best > _MAX_PREDICTED_STEP * b0] = np.nan
+    return out
