@@ -44,20 +44,19 @@ import numpy as np
 from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
 
-__all__ = ["zone_edges", "count_in_zones", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
+__all__ = ["zone_edges", "count_in_zones", "count_total", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
            "GUARD_SPEED"]
 
 _EDGE_SHIFT = 0.0137
 _START_POINTS = 9
-#: Points around the projection of a pole near the real axis, in units of its ``|Im u|``.
-_AROUND_POLE = np.array([-4.0, -2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 4.0])
 #: First points per beta0 of a side's length (P turns about twice per zone along the real axis).
 _POINTS_PER_ZONE = 8
 #: Zones counted together in one rectangle.
 _GROUP = 1
 _MAX_POINTS = 4096
 _MAX_PHASE_STEP = 1.5
-_MAX_RELATIVE_CHANGE = 0.5
+#: Largest change of ``ln |P|`` between neighbouring points (a zero close to the side).
+_MAX_LOG_CHANGE = 1.0
 #: Newton step at a pole accepted as "located", relative to ``1 + |u|``.
 POLE_STEP_RTOL = 1e-10
 #: Speed [m/s] below which the ``auto`` policy runs the guard.
@@ -129,69 +128,140 @@ def _heights(pr: Problem, br: Branch, edges: np.ndarray, found: np.ndarray) -> n
     return np.minimum(np.maximum.reduce([np.full(centre.size, b0), 1.5 * yq, 1.5 * yf]), 100.0 / L)
 
 
-def _initial_points(a: np.ndarray, b: np.ndarray, n0: np.ndarray, near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``(segment, t)`` of the first points: ``n0`` equally spaced per segment, and, on the real axis,
-    points around the projection of each pole of `near` (spacing ``|Im u_p|``), where the phase turns by
-    about pi over a length ``2 |Im u_p|`` (a coarse grid could step over it the wrong way)."""
-    seg = np.repeat(np.arange(a.size), n0)
-    start = np.cumsum(n0) - n0
-    t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
-    flat = np.nonzero((a.imag == 0) & (b.imag == 0))[0]
-    if near.size and flat.size:
-        lo, hi = np.minimum(a[flat].real, b[flat].real), np.maximum(a[flat].real, b[flat].real)
-        x = (near.real[:, None] + np.abs(near.imag)[:, None] * _AROUND_POLE[None, :]).ravel()
-        k = np.searchsorted(lo, x, side="right") - 1
-        ok = (k >= 0) & (x < hi[np.clip(k, 0, None)])
-        sk = flat[k[ok]]
-        tx = (x[ok] - a[sk].real) / (b[sk].real - a[sk].real)
-        seg, t = np.concatenate([seg, sk]), np.concatenate([t, tx])
-        order = np.lexsort((t, seg))
-        seg, t = seg[order], t[order]
-    return seg, t
-
-
-def _unresolved(seg: np.ndarray, val: np.ndarray) -> np.ndarray:
-    """Intervals whose phase step is not safe: above `_MAX_PHASE_STEP`, or ``|P|`` changing by more
-    than half its smaller end value (a zero close to the side: the phase may turn the other way
-    between the samples), or non-finite."""
-    same = seg[1:] == seg[:-1]
-    with np.errstate(all="ignore"):
-        dph = np.angle(val[1:] / val[:-1])
-        small = np.minimum(np.abs(val[1:]), np.abs(val[:-1]))
-        jump = np.abs(val[1:] - val[:-1]) > _MAX_RELATIVE_CHANGE * small
-    return same & (~(np.abs(dph) <= _MAX_PHASE_STEP) | jump)
-
-
 def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarray,
              near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved.
 
-    Each segment starts with `_initial_points`; an interval whose phase step
-    exceeds `_MAX_PHASE_STEP` is halved (locally, only the new points
-    evaluated) until none does (`_unresolved`), or down to ``1/_MAX_POINTS``
-    of the segment.
+    On the real-axis segments the known zeros `near` (within ``beta0/2`` of
+    the segment) are divided out: ``G = P / prod (u - u_p)`` varies slowly
+    where ``P`` turns by about pi over ``2 |Im u_p|``, and the phase change
+    of each factor along a straight segment is exact, ``arg((b - u_p)/(a -
+    u_p))``, so ``arg P = arg G + sum arg(u - u_p)`` with no extra points.
+    Each segment starts with ``n0`` equally spaced points; an interval whose
+    phase step is not safe (`_unsafe`) is halved, only the unsafe intervals
+    being carried to the next pass (only their midpoints evaluated), until
+    none is left or down to ``1/_MAX_POINTS`` of the segment.
     """
-    seg, t = _initial_points(a, b, n0, near)
-    with np.errstate(all="ignore"):
-        val = pr.P(br, a[seg] + (b - a)[seg] * t)
+    seg = np.repeat(np.arange(a.size), n0)
+    start = np.cumsum(n0) - n0
+    t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
+    D, exact = _deflation(pr, a, b, near)
+
+    def G(sg, tt):
+        z = a[sg] + (b - a)[sg] * tt
+        with np.errstate(all="ignore"):
+            v = pr.P(br, z)
+            if D is not None:
+                fac = np.prod(np.where(np.isnan(D[sg]), 1.0, z[:, None] - D[sg]), axis=1)
+                v = v / fac
+        return v
+
+    val = G(seg, t)
+    same = seg[1:] == seg[:-1]
+    # the intervals: segment, ends (t) and values at both ends
+    s_, ta, tb, va, vb = seg[1:][same], t[:-1][same], t[1:][same], val[:-1][same], val[1:][same]
+    total = exact.copy()
     resolved = np.ones(a.size, bool)
     for _ in range(int(np.log2(_MAX_POINTS)) + 8):
-        bad = _unresolved(seg, val) & ((t[1:] - t[:-1]) > 1.0 / _MAX_POINTS)
-        if not bad.any():
-            break
-        i = np.nonzero(bad)[0]
-        tm = 0.5 * (t[i] + t[i + 1])
-        sm = seg[i]
+        bad = _unsafe(va, vb)
+        small = (tb - ta) <= 1.0 / _MAX_POINTS
+        done = ~bad | small
         with np.errstate(all="ignore"):
-            vm = pr.P(br, a[sm] + (b - a)[sm] * tm)
-        # insert the midpoints after their left neighbours
-        t, seg, val = (np.insert(arr, i + 1, new) for arr, new in ((t, tm), (seg, sm), (val, vm)))
-    same = seg[1:] == seg[:-1]
-    with np.errstate(all="ignore"):
-        dph = np.where(same, np.angle(val[1:] / val[:-1]), 0.0)
-    resolved[seg[1:][_unresolved(seg, val)]] = False
-    total = np.bincount(seg[1:], weights=np.nan_to_num(dph), minlength=a.size)
+            dph = np.angle(vb[done] / va[done])
+        total += np.bincount(s_[done], weights=np.nan_to_num(dph), minlength=a.size)
+        resolved[s_[bad & small]] = False
+        keep = ~done
+        if not keep.any():
+            break
+        s_, ta, tb, va, vb = s_[keep], ta[keep], tb[keep], va[keep], vb[keep]
+        tm = 0.5 * (ta + tb)
+        vm = G(s_, tm)
+        s_, ta, tb = np.concatenate([s_, s_]), np.concatenate([ta, tm]), np.concatenate([tm, tb])
+        va, vb = np.concatenate([va, vm]), np.concatenate([vm, vb])
+    else:
+        resolved[s_] = False
     return total, resolved
+
+
+def _deflation(pr: Problem, a: np.ndarray, b: np.ndarray, near: np.ndarray) -> tuple:
+    """Known zeros divided out on each real-axis segment (NaN-padded rows) and their exact phase changes."""
+    exact = np.zeros(a.size)
+    flat = np.nonzero((a.imag == 0) & (b.imag == 0))[0]
+    if not near.size or not flat.size:
+        return None, exact
+    lo = np.minimum(a[flat].real, b[flat].real) - 0.5 * pr.b0
+    hi = np.maximum(a[flat].real, b[flat].real) + 0.5 * pr.b0
+    order = np.argsort(near.real)
+    nr = near[order]
+    i0 = np.searchsorted(nr.real, lo)
+    i1 = np.searchsorted(nr.real, hi)
+    width = int(np.max(i1 - i0, initial=0))
+    if width == 0:
+        return None, exact
+    D = np.full((a.size, width), np.nan + 0j)
+    k = i0[:, None] + np.arange(width)[None, :]
+    ok = k < i1[:, None]
+    rows = np.where(ok, nr[np.clip(k, 0, nr.size - 1)], np.nan + 0j)
+    D[flat] = rows
+    with np.errstate(all="ignore"):
+        ph = np.angle((b[flat][:, None] - rows) / (a[flat][:, None] - rows))
+    exact[flat] = np.sum(np.where(ok, ph, 0.0), axis=1)
+    return D, exact
+
+
+def _unsafe(va: np.ndarray, vb: np.ndarray) -> np.ndarray:
+    """Intervals whose phase step is not safe: above `_MAX_PHASE_STEP`, or ``ln |P|`` changing by
+    more than `_MAX_LOG_CHANGE` (a zero close to the side: the phase may turn the other way between
+    the samples), or non-finite."""
+    with np.errstate(all="ignore"):
+        ratio = vb / va
+        dph = np.angle(ratio)
+        jump = ~(np.abs(np.log(np.abs(ratio))) <= _MAX_LOG_CHANGE)
+    return ~(np.abs(dph) <= _MAX_PHASE_STEP) | jump
+
+
+def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
+                near: np.ndarray | None = None) -> int:
+    """Zeros of ``P`` in the union of the zones' rectangles (argument principle; -1 if unresolved).
+
+    The boundary of the union is the real axis from ``edges[0]`` to
+    ``edges[-1]``, the outer vertical sides, the tops of the rectangles and
+    the vertical steps between neighbouring tops: the inner vertical sides of
+    `count_in_zones` cancel and are not evaluated (about half its points).
+    The sum of the zones' counts, so equal to the number of poles found in
+    the zones exactly when none is missing (every pole found is a zero).
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    edges : numpy.ndarray
+        Zone edges [rad/m].
+    heights : numpy.ndarray
+        Height of each zone's rectangle [rad/m].
+    h : int
+        Half plane (``+1``, ``-1``).
+    near : numpy.ndarray, optional
+        Known zeros close to the real axis (resolved on it by extra points).
+
+    Returns
+    -------
+    int
+    """
+    lo, hi = edges[:-1] + 0j, edges[1:] + 0j
+    top = 1j * h * heights
+    inner = edges[1:-1] + 0j
+    # counter-clockwise for h = +1: bottom, right side, tops (right to left) with their steps, left side
+    a = np.concatenate([lo, [hi[-1]], hi + top, inner + 1j * h * heights[1:], [lo[0] + top[0]]])
+    b = np.concatenate([hi, [hi[-1] + top[-1]], lo + top, inner + 1j * h * heights[:-1], [lo[0]]])
+    nz = np.abs(b - a) > 0
+    a, b = a[nz], b[nz]
+    per = np.ceil(14 * np.abs(b - a) / pr.b0).astype(int)
+    near = np.zeros(0, complex) if near is None else near[np.abs(near.imag) < 0.5 * pr.b0]
+    phase, ok = _winding(pr, br, a, b, np.maximum(per, _START_POINTS), near)
+    turns = h * float(np.sum(phase)) / (2.0 * np.pi)
+    count = int(np.rint(turns))
+    return count if ok.all() and abs(turns - count) <= 0.1 else -1
 
 
 def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
@@ -295,6 +365,8 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     for h in needed:
         zh = _heights(pr, br, zones, poles[np.sign(poles.imag) == h])
         heights = np.maximum.reduceat(zh, cut[:-1])
+        if count_total(pr, br, edges, heights, h, poles) == int(found_in_zones(edges, heights, poles, h).sum()):
+            continue  # none missing: the zones need not be counted one by one
         counted = count_in_zones(pr, br, edges, heights, h, poles)
         bad = np.nonzero(counted != found_in_zones(edges, heights, poles, h))[0]
         if bad.size:
