@@ -142,7 +142,7 @@ def _request_parts(req) -> tuple:
     return pr, br, rng, hh, guarded
 
 
-def continue_pole_sets(requests: list, carried: list) -> list[np.ndarray]:
+def continue_pole_sets(requests: list, carried: list) -> tuple[list[np.ndarray], list[np.ndarray]]:
     """`find_pole_sets` started from carried poles where a request has a matching `Carried`.
 
     Parameters
@@ -157,15 +157,19 @@ def continue_pole_sets(requests: list, carried: list) -> list[np.ndarray]:
 
     Returns
     -------
-    list of numpy.ndarray
+    poles : list of numpy.ndarray
         The poles of each request, sorted by real part.
+    origins : list of numpy.ndarray
+        For each pole the carried pole its Newton iteration started from
+        (NaN for the poles found from seeds): the predecessors of the next
+        prediction.
     """
     if not requests:
-        return []
+        return [], []
     pr0, br0 = requests[0][0], requests[0][1]
     b0 = pr0.b0
     seeded = []  # (request index, sub-range) searched from the seeds
-    starts, sig, sgn, grp = [], [], [], []
+    starts, origin, sig, sgn, grp = [], [], [], [], []
     for g, (req, car) in enumerate(zip(requests, carried)):
         pr, br, rng, hh, guarded = _request_parts(req)
         if not rng[1] > rng[0]:
@@ -176,6 +180,7 @@ def continue_pole_sets(requests: list, carried: list) -> list[np.ndarray]:
         u = car.predicted()
         keep = (u.real >= rng[0] - b0) & (u.real < rng[1] + b0)
         starts.append(u[keep])
+        origin.append(car.poles[keep])
         if rng[0] < car.lo:
             seeded.append((g, (rng[0], min(car.lo + 0.5 * b0, rng[1]))))
         if rng[1] > car.hi:
@@ -185,6 +190,7 @@ def continue_pole_sets(requests: list, carried: list) -> list[np.ndarray]:
         sgn.append(np.full(n, float(br.sign)))
         grp.append(np.full(n, g))
     found: list[list[np.ndarray]] = [[] for _ in requests]
+    came: list[list[np.ndarray]] = [[] for _ in requests]
     if starts:
         u = np.concatenate(starts)
         # one group per start: the correspondence start -> root is kept
@@ -192,63 +198,51 @@ def continue_pole_sets(requests: list, carried: list) -> list[np.ndarray]:
             roots, idx = newton(pr0, br0, u, np.concatenate(sig), np.concatenate(sgn), np.arange(u.size),
                                 half=np.sign(u.imag))
         owner = np.concatenate(grp)[idx]
+        orig = np.concatenate(origin)[idx]
         for g in np.unique(owner):
             found[int(g)].append(roots[owner == g])
+            came[int(g)].append(orig[owner == g])
     if seeded:
         sub = [(requests[g][0], requests[g][1], rng, requests[g][3]) for g, rng in seeded]
         for (g, _), poles in zip(seeded, find_pole_sets(sub)):
             found[g].append(poles)
-    out = []
+            came[g].append(np.full(poles.size, np.nan + 0j))
+    out, origins = [], []
     for g, req in enumerate(requests):
         pr, br, rng, hh, _ = _request_parts(req)
         r = np.concatenate(found[g]) if found[g] else np.zeros(0, complex)
+        o = np.concatenate(came[g]) if came[g] else np.zeros(0, complex)
         sel = (np.abs(r.imag) > 1e-12) & (r.real >= rng[0]) & (r.real < rng[1])
         if hh:
             sel &= r.imag * hh > 0
-        r = r[sel]
-        r = r[unique_index(r, 1e-7 * b0)]  # two starts on one root: one pole (the guard counts)
-        out.append(r[np.argsort(r.real)])
-    return out
+        r, o = r[sel], o[sel]
+        keep = unique_index(r, 1e-7 * b0)  # two starts on one root: one pole (the guard counts)
+        r, o = r[keep], o[keep]
+        order = np.argsort(r.real)
+        out.append(r[order])
+        origins.append(o[order])
+    return out, origins
 
 
-def record(requests: list, sets: list, extras: list, before: tuple | None) -> tuple:
+def record(requests: list, sets: list, extras: list, origins: list | None) -> tuple:
     """The `Carried` entries of one block from its requests, their poles and the guard's additions.
 
     `extras` holds ``(branch sign, poles)`` added by the repair; each pole goes
-    to the first request of its branch whose range and half plane hold it.
-    `before`: the block's carried entries at the previous point (their poles
-    become the predecessors of the nearest new ones).
+    to the first request of its branch whose range and half plane hold it
+    (with no predecessor). `origins`: per request the carried pole each
+    pole's Newton iteration started from (None: no predecessors).
     """
     entries = []
     for j, (req, poles) in enumerate(zip(requests, sets)):
         pr, br, rng, hh, _ = _request_parts(req)
         add = [p[(p.real >= rng[0]) & (p.real < rng[1]) & ((hh == 0) | (p.imag * hh > 0))]
                for s, p in extras if s == float(br.sign)]
+        prev = origins[j] if origins is not None else np.full(poles.size, np.nan + 0j)
         allp = np.concatenate([poles, *add]) if add else poles
         if add:
-            allp = allp[unique_index(allp, 1e-7 * pr.b0)]
-            allp = allp[np.argsort(allp.real)]
-        prev = np.full(allp.size, np.nan + 0j)
-        if before is not None and j < len(before) and before[j].sign == float(br.sign) and before[j].half == hh:
-            prev = _predecessors(allp, before[j].poles, pr.b0)
+            prev = np.concatenate([prev, *(np.full(p.size, np.nan + 0j) for p in add)])
+            keep = unique_index(allp, 1e-7 * pr.b0)
+            allp, prev = allp[keep], prev[keep]
+        prev = np.where(np.abs(allp - prev) < _MAX_PREDICTED_STEP * pr.b0, prev, np.nan)
         entries.append(Carried(float(rng[0]), float(rng[1]), int(hh), float(br.sign), allp, prev))
     return tuple(entries)
-
-
-def _predecessors(new: np.ndarray, old: np.ndarray, b0: float) -> np.ndarray:
-    """For each pole of `new` the nearest of `old` if within `_MAX_PREDICTED_STEP` ``beta0`` (else NaN)."""
-    out = np.full(new.size, np.nan + 0j)
-    if not new.size or not old.size:
-        return out
-    order = np.argsort(old.real)
-    o = old[order]
-    k = np.searchsorted(o.real, new.real)
-    best = np.full(new.size, np.inf)
-    for shift in range(-6, 7):
-        j = np.clip(k + shift, 0, o.size - 1)
-        d = np.abs(new - o[j])
-        better = d < best
-        best = np.where(better, d, best)
-        out = np.where(better, o[j], out)
-    out[best > _MAX_PREDICTED_STEP * b0] = np.nan
-    return out

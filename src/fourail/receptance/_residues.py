@@ -213,7 +213,7 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
     out, records = _evaluate(specs, list(range(len(specs))), extra_segments, rtol, return_info, carried)
     if carried is not None:
         carried.stats["continued"] += len(specs)
-        carried.stats["repaired"] += sum(sum(p.size for _, p in rec[2]) for rec in records)
+        carried.stats["repaired"] += sum(sum(p.size for _, p in rec[3]) for rec in records)
         failed = [i for i, res in enumerate(out) if res[0][0] is None]
         if failed:  # the continuation lost a pole the repair did not recover: the full seeded search
             carried.stats["reseeded"] += len(failed)
@@ -221,12 +221,10 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
             for j, i in enumerate(failed):
                 out[i], records[i] = again[j], rec_again[j]
     if into is not None:
-        for spec, res, (reqs, sets, extras) in zip(specs, out, records):
+        for spec, res, (reqs, sets, origins, extras) in zip(specs, out, records):
             if res[0][0] is None:
                 continue
-            key = block_key(spec.sigma)
-            before = carried.blocks.get(key) if carried is not None else None
-            into.blocks[key] = record(reqs, sets, extras, before)
+            into.blocks[block_key(spec.sigma)] = record(reqs, sets, extras, origins)
     # (None, None): the poles failed the completeness guard (the caller evaluates it otherwise)
     return [res[0] for res in out]
 
@@ -242,8 +240,8 @@ def _evaluate(specs: list[BlockSpec], which: list[int], extra_segments: int | No
         extras = {j: [] for j in sel}
         gens = [_block_steps(specs[which[j]], z, rtol, return_info, force, extras[j]) for j, z in zip(sel, zones)]
         res, reqsets = _run_steps(gens, [starts[j] for j in sel] if force else None)
-        for j, (reqs, sets) in zip(sel, reqsets):
-            records[j] = (reqs, sets, extras[j])
+        for j, (reqs, sets, origins) in zip(sel, reqsets):
+            records[j] = (reqs, sets, origins, extras[j])
         return res
 
     out = run(list(range(len(which))), [extra_segments] * len(which))
@@ -271,15 +269,15 @@ def _run_steps(gens: list, carried: list | None = None) -> tuple[list, list]:
     reqs = [g.send(None) for g in gens]
     flat = [r for rs in reqs for r in rs]
     if carried is None:
-        sets = find_pole_sets(flat)
+        sets, origins = find_pole_sets(flat), None
     else:
         per = [c[j] if c is not None and len(c) == len(rs) else None
                for rs, c in zip(reqs, carried) for j in range(len(rs))]
-        sets = continue_pole_sets(flat, per)
+        sets, origins = continue_pole_sets(flat, per)
     out: list = [None] * len(gens)
     jobs, pos, reqsets = {}, 0, []
     for i, (g, rs) in enumerate(zip(gens, reqs)):
-        reqsets.append((rs, sets[pos:pos + len(rs)]))
+        reqsets.append((rs, sets[pos:pos + len(rs)], None if origins is None else origins[pos:pos + len(rs)]))
         try:
             jobs[i] = g.send(sets[pos:pos + len(rs)])  # (sigma, u_a, u_b) of the real-axis part
         except StopIteration as stop:

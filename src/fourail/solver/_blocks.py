@@ -123,7 +123,7 @@ class _BlockAssembly:
     Needs the attributes ``track``, ``wheels``, ``speed``, ``harmonics``,
     ``rtol``, ``extra_segments``, ``method``, ``positions``, ``loads``,
     ``orders``, ``omega0``, ``_real_time``, ``_blocks``, ``_cross_cache``,
-    ``_source`` and ``timing`` set by `InteractionSolver`.
+    ``_source``, ``_start_poles``, ``poles`` and ``timing`` set by `InteractionSolver`.
     """
 
     track: "Track"
@@ -168,6 +168,7 @@ class _BlockAssembly:
             Es = quasi_receptance_blocks(
                 self.track, self.speed, group, k, offsets=uniq,
                 rtol=self.rtol, extra_segments=self.extra_segments, method=self.method,
+                poles=self._start_poles, found=self.poles,
             )
             # exp(-i (m - k) beta0 a_j) = exp(i k beta0 a_j) exp(-i m beta0 a_j)
             ph = np.exp(1j * self.track.beta0 * np.outer(self.positions, k))  # (M, n)

@@ -30,7 +30,7 @@ import numpy as np
 
 from ..components.track import FunctionSupport, Track
 from ..components.wheel import Wheel
-from ..receptance.moving import check_speed
+from ..receptance.moving import PoleSet, check_speed
 from ..results.interaction import InteractionResult
 from ..roughness.periodic import Roughness, Smooth
 from ..errors import MemoryEstimateWarning, issue, noted_warnings
@@ -65,6 +65,19 @@ class InteractionSolver(_BlockAssembly):
     method : {"auto", "residues", "quadrature"}
         How the moving-load receptance blocks are computed (see
         `fourail.receptance.moving.quasi_receptance_block`).
+    poles : PoleSet, optional
+        The Floquet poles of a neighbouring problem (the ``poles`` of the
+        solver of the previous speed, support or track of a chain): the
+        residue blocks start their pole search from them, each block checked
+        by the completeness guard (`fourail.receptance.moving.residue_blocks`).
+        The results agree with a solver without them to the accuracy of the
+        poles (1e-12 of max|r| measured, `benchmarks/continuation.py`).
+
+    Attributes
+    ----------
+    poles : PoleSet
+        The Floquet poles of the residue blocks this solver has evaluated
+        (for the next solver of a chain).
     """
 
     def __init__(
@@ -77,6 +90,7 @@ class InteractionSolver(_BlockAssembly):
         rtol: float = 1e-8,
         extra_segments: int | None = None,
         method: str = "auto",
+        poles: PoleSet | None = None,
     ) -> None:
         if isinstance(wheels, Wheel):
             wheels = [wheels]
@@ -109,6 +123,10 @@ class InteractionSolver(_BlockAssembly):
         self._reduced: dict[int, InteractionSolver] = {}
         self.timing = {"receptances": 0.0, "solve": 0.0}  # wall seconds
         self._notes: list = []  # FourailWarning messages issued while computing (receptances, ...)
+        if poles is not None and not isinstance(poles, PoleSet):
+            raise InputError(f"poles must be a PoleSet (the poles of another solver), got {type(poles).__name__}")
+        self._start_poles = poles
+        self.poles = PoleSet()
 
     def check_resources(self, blocks: int) -> Any:
         """Estimate memory and time of `blocks` blocks (`fourail.resources`); refuse above the limit.
