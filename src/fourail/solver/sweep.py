@@ -182,12 +182,21 @@ def harmonic_sweep(
     solver : InteractionSolver, optional
         Re-use the factorised blocks of this solver (same track, wheels, speed).
     **solver_options
-        Passed to `InteractionSolver` (``rtol``, ``extra_segments``, ``method``).
+        Passed to `InteractionSolver` (``rtol``, ``extra_segments``, ``method``,
+        ``poles``: the Floquet poles of a neighbouring problem to start from).
 
     Returns
     -------
     HarmonicSweep
     """
+    return _harmonic_sweep(track, wheels, speed, frequencies, amplitude=amplitude, phase=phase, max_bays=max_bays,
+                           harmonics=harmonics, solver=solver, **solver_options)[0]
+
+
+def _harmonic_sweep(track: Track, wheels, speed: float, frequencies: ArrayLike, *, amplitude: float = 10e-6,
+                    phase: float = 0.0, max_bays: int = 8, harmonics: int | None = None,
+                    solver: InteractionSolver | None = None, **solver_options: Any) -> tuple:
+    """`harmonic_sweep` and the solver it used (whose ``poles`` start the next speed of a chain)."""
     wheels = [wheels] if isinstance(wheels, Wheel) else list(wheels)
     speed = check_positive("motion.speed", speed, "m/s")
     check_finite("roughness.amplitude", amplitude)
@@ -240,13 +249,22 @@ def harmonic_sweep(
     )
     for w in sweep.warnings():
         if w not in sweep.notes:
-            issue(w, stacklevel=2)
-    return sweep
+            issue(w, stacklevel=3)
+    return sweep, solver
 
 
-def _sweep_task(args: tuple) -> HarmonicSweep:
-    track, wheels, speed, frequencies, options = args
-    return harmonic_sweep(track, wheels, speed, frequencies, **options)
+def _chain(track: Track, wheels: list, speeds: list, frequencies: ArrayLike, options: dict, continuation: bool):
+    """The sweeps of a chain of speeds (a generator), each solver started from the poles of the one before."""
+    poles = None
+    for c in speeds:
+        sweep, solver = _harmonic_sweep(track, wheels, c, frequencies, poles=poles, **options)
+        poles = solver.poles if continuation else None
+        yield sweep
+
+
+def _sweep_task(args: tuple) -> list[HarmonicSweep]:
+    """The sweeps of one chain of speeds (a task of `sweep_speeds`)."""
+    return list(_chain(*args))
 
 
 _THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
@@ -261,6 +279,7 @@ def sweep_speeds(
     jobs: int = 1,
     progress: bool | Callable[[int, int], None] = False,
     executor: Any = None,
+    continuation: bool = True,
     **options: Any,
 ) -> list[HarmonicSweep]:
     """`harmonic_sweep` at several speeds, optionally in parallel processes.
@@ -279,9 +298,16 @@ def sweep_speeds(
         ``True`` shows the progress display of `fourail.progress` on stderr;
         a callable receives ``(done, total)`` (numbers of speeds) after each speed.
     executor : concurrent.futures.Executor, optional
-        Runs one task per speed instead of `jobs` (a process pool, a Dask
+        Runs the tasks (chains of speeds) instead of `jobs` (a process pool, a Dask
         ``Client.get_executor()``, ``mpi4py.futures``, ...); each task limits
         its BLAS threads to one with threadpoolctl when that is installed.
+    continuation : bool
+        Start the pole search of each speed from the Floquet poles of the
+        speed before (`InteractionSolver` ``poles``), each block checked by
+        the completeness guard; the speeds are then run as contiguous chains
+        (one in this process, a few per worker). The forces agree with
+        isolated solves to 1e-8 of the largest dynamic component
+        (`benchmarks/continuation.py`).
 
     Returns
     -------
@@ -302,28 +328,48 @@ def sweep_speeds(
     _, k, _, n = grid_frequencies(slow, track.sleeper_spacing, frequencies, options.get("max_bays", 8))
     if options.get("harmonics") is not None:
         _check_harmonics(int(options["harmonics"]), _highest_order(k, n), f"the frequencies at {slow:g} m/s")
-    tasks = [(track, wheels, float(c), frequencies, options) for c in speeds]
     total = int(speeds.size)
+    # contiguous chains of speeds: one in this process, about four per worker otherwise
+    chains = 1 if (jobs == 1 and executor is None) else min(total, 4 * max(jobs, 2))
+    if not continuation:
+        chains = total
+    bounds = np.linspace(0, total, chains + 1).round().astype(int)
+    parts = [list(range(a, b)) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
+    tasks = [(track, wheels, [float(speeds[i]) for i in p], frequencies, options, continuation) for p in parts]
     if callable(progress):
         report, close = (lambda done: progress(done, total)), (lambda: None)
     else:
         report, close = progress_callback(progress, "sweep", total, "speed")
     results: list[HarmonicSweep | None] = [None] * total
+    sizes = [len(p) for p in parts]
     try:
         if executor is not None:
-            results = _on_executor(executor, tasks, report)
+            chunks = _on_executor(executor, tasks, report, sizes)
         elif jobs == 1:
-            for i, t in enumerate(tasks):
-                results[i] = _sweep_task(t)
-                report(i + 1)
+            chunks, done = [], 0
+            for t in tasks:
+                chunks.append(_chain_in_process(t, report, done))
+                done += len(t[2])
         else:
-            results = _parallel(tasks, jobs, report)
+            chunks = _parallel(tasks, jobs, report, sizes)
     finally:
         close()
+    for p, chunk in zip(parts, chunks):
+        for i, sw in zip(p, chunk):
+            results[i] = sw
     return results
 
 
-def _limited_sweep_task(args: tuple) -> HarmonicSweep:
+def _chain_in_process(task: tuple, report: Callable[[int], None], done: int) -> list[HarmonicSweep]:
+    """`_sweep_task` in this process, reporting after every speed."""
+    out = []
+    for sweep in _chain(*task):
+        out.append(sweep)
+        report(done + len(out))
+    return out
+
+
+def _limited_sweep_task(args: tuple) -> list[HarmonicSweep]:
     try:
         from threadpoolctl import threadpool_limits
     except ImportError:  # optional: only the study extra installs it
@@ -332,18 +378,20 @@ def _limited_sweep_task(args: tuple) -> HarmonicSweep:
         return _sweep_task(args)
 
 
-def _on_executor(executor: Any, tasks: list, report: Callable[[int], None]) -> list:
+def _on_executor(executor: Any, tasks: list, report: Callable[[int], None], sizes: list) -> list:
     from concurrent.futures import as_completed
 
     futures = {executor.submit(_limited_sweep_task, t): i for i, t in enumerate(tasks)}
     out = [None] * len(tasks)
-    for done, fut in enumerate(as_completed(futures), start=1):
+    done = 0
+    for fut in as_completed(futures):
         out[futures[fut]] = fut.result()
+        done += sizes[futures[fut]]
         report(done)
     return out
 
 
-def _parallel(tasks: list, jobs: int, report: Callable[[int], None]) -> list:
+def _parallel(tasks: list, jobs: int, report: Callable[[int], None], sizes: list) -> list:
     import multiprocessing
     import pickle
     from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -359,12 +407,15 @@ def _parallel(tasks: list, jobs: int, report: Callable[[int], None]) -> list:
         out = [None] * len(tasks)
         with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
             futures = {pool.submit(_sweep_task, t): i for i, t in enumerate(tasks)}
-            for done, fut in enumerate(as_completed(futures), start=1):
+            done = 0
+            for fut in as_completed(futures):
                 out[futures[fut]] = fut.result()
+                done += sizes[futures[fut]]
                 report(done)
-        for sw in out:  # issued in the workers; issued again here, where the caller sees them
-            for w in sw.warnings():
-                issue(w, stacklevel=3)
+        for chunk in out:  # issued in the workers; issued again here, where the caller sees them
+            for sw in chunk:
+                for w in sw.warnings():
+                    issue(w, stacklevel=3)
         return out
     finally:
         for v, val in saved.items():
