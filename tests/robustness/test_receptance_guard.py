@@ -65,7 +65,7 @@ def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
     """A pole set the guard cannot complete gives the quadrature's block and a ReceptanceFallbackWarning."""
     track = fourail.paper_track(damping="constant")
     monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "always")  # 40 m/s: above the automatic guard's speed
-    monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles: poles)
+    monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles, *more: poles)
     real_find = pole_search.find_pole_sets
 
     def lose_one(requests):  # drop the first pole of every request
@@ -147,7 +147,7 @@ def test_a_receptance_fallback_is_listed_in_the_sweep_warnings(monkeypatch):
     from fourail import harmonic_sweep
 
     monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "always")
-    monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles: poles)
+    monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles, *more: poles)
     real_find = pole_search.find_pole_sets
     import fourail.receptance._residues as residues
 

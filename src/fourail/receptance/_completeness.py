@@ -44,13 +44,16 @@ import numpy as np
 from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
 
-__all__ = ["zone_edges", "count_in_zones", "count_total", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
+__all__ = ["zone_edges", "count_in_zones", "count_total", "zone_counts", "counted_all", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
            "GUARD_SPEED"]
 
 _EDGE_SHIFT = 0.0137
 _START_POINTS = 9
 #: First points per beta0 of a side's length (P turns about twice per zone along the real axis).
 _POINTS_PER_ZONE = 8
+#: The same for `count_total` and `zone_counts` (only unsafe intervals refined there: a denser start
+#: is cheaper than refining; the phase turns by about 4 pi per zone along the tops).
+_POINTS_PER_SIDE_ZONE = 10
 #: Zones counted together in one rectangle.
 _GROUP = 1
 _MAX_POINTS = 4096
@@ -221,7 +224,7 @@ def _unsafe(va: np.ndarray, vb: np.ndarray) -> np.ndarray:
 
 
 def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
-                near: np.ndarray | None = None) -> int:
+                near: np.ndarray | None = None, kept: dict | None = None) -> int:
     """Zeros of ``P`` in the union of the zones' rectangles (argument principle; -1 if unresolved).
 
     The boundary of the union is the real axis from ``edges[0]`` to
@@ -243,25 +246,76 @@ def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray,
         Half plane (``+1``, ``-1``).
     near : numpy.ndarray, optional
         Known zeros close to the real axis (resolved on it by extra points).
+    kept : dict, optional
+        Receives the phase change and resolution of every side (for
+        `zone_counts`, which then evaluates only the inner vertical sides).
 
     Returns
     -------
     int
     """
+    Z = edges.size - 1
     lo, hi = edges[:-1] + 0j, edges[1:] + 0j
     top = 1j * h * heights
     inner = edges[1:-1] + 0j
-    # counter-clockwise for h = +1: bottom, right side, tops (right to left) with their steps, left side
+    # counter-clockwise for h = +1: bottoms, right side, tops (right to left), the steps between tops
+    # (inner edge i from the height of zone i to that of zone i - 1), left side
     a = np.concatenate([lo, [hi[-1]], hi + top, inner + 1j * h * heights[1:], [lo[0] + top[0]]])
     b = np.concatenate([hi, [hi[-1] + top[-1]], lo + top, inner + 1j * h * heights[:-1], [lo[0]]])
     nz = np.abs(b - a) > 0
-    a, b = a[nz], b[nz]
-    per = np.ceil(14 * np.abs(b - a) / pr.b0).astype(int)
     near = np.zeros(0, complex) if near is None else near[np.abs(near.imag) < 0.5 * pr.b0]
-    phase, ok = _winding(pr, br, a, b, np.maximum(per, _START_POINTS), near)
+    phase, ok = np.zeros(a.size), np.ones(a.size, bool)
+    per = np.ceil(_POINTS_PER_SIDE_ZONE * np.abs(b[nz] - a[nz]) / pr.b0).astype(int)
+    phase[nz], ok[nz] = _winding(pr, br, a[nz], b[nz], np.maximum(per, _START_POINTS), near)
+    if kept is not None:
+        kept.update(phase=phase, ok=ok, Z=Z, near=near)
     turns = h * float(np.sum(phase)) / (2.0 * np.pi)
     count = int(np.rint(turns))
     return count if ok.all() and abs(turns - count) <= 0.1 else -1
+
+
+def zone_counts(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int, kept: dict) -> np.ndarray:
+    """`count_in_zones` from the sides `count_total` evaluated (`kept`) and the inner vertical sides.
+
+    At inner edge ``i`` the side from 0 to the lower of the two heights is
+    evaluated here; the rest of the taller zone's side is the step of
+    `count_total`. -1 where a side was not resolved.
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    edges : numpy.ndarray
+        Zone edges [rad/m].
+    heights : numpy.ndarray
+        Zone heights [rad/m].
+    h : int
+        Half plane.
+    kept : dict
+        Filled by `count_total` for the same zones.
+
+    Returns
+    -------
+    numpy.ndarray of int
+    """
+    Z, phase, ok = kept["Z"], kept["phase"], kept["ok"]
+    bottom, right_out, tops = phase[:Z], phase[Z], phase[Z + 1:2 * Z + 1]
+    steps, left_out = phase[2 * Z + 1:3 * Z], phase[3 * Z]
+    okb, okt, oks = ok[:Z], ok[Z + 1:2 * Z + 1], ok[2 * Z + 1:3 * Z]
+    m = np.minimum(heights[:-1], heights[1:])
+    e = edges[1:-1] + 0j
+    V, okv = np.zeros(Z - 1), np.ones(Z - 1, bool)
+    if Z > 1:
+        per = np.ceil(_POINTS_PER_SIDE_ZONE * m / pr.b0).astype(int)
+        V, okv = _winding(pr, br, e, e + 1j * h * m, np.maximum(per, _START_POINTS), kept["near"])
+    # right side of zone i - 1 and left side of zone i at inner edge i (see the docstring)
+    right = np.concatenate([V + np.where(heights[:-1] > heights[1:], steps, 0.0), [right_out]])
+    left = np.concatenate([[left_out], -V + np.where(heights[1:] > heights[:-1], steps, 0.0)])
+    turns = h * (bottom + right + tops + left) / (2.0 * np.pi)
+    count = np.rint(turns).astype(int)
+    good = okb & okt & np.concatenate([okv & oks, [ok[Z]]]) & np.concatenate([[ok[3 * Z]], okv & oks])
+    count[~good | (np.abs(turns - count) > 0.1)] = -1
+    return count
 
 
 def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
@@ -298,8 +352,25 @@ def found_in_zones(edges: np.ndarray, heights: np.ndarray, poles: np.ndarray, h:
 
 
 def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zones: np.ndarray, h: int,
-           poles: np.ndarray) -> np.ndarray:
-    """`poles` with the zeros Newton's method finds from a grid of seeds (6 x 6 per ``beta0``) in each of `zones`."""
+           poles: np.ndarray, counted: np.ndarray | None = None) -> np.ndarray:
+    """`poles` with the zeros Newton's method finds in each of `zones` (rectangles of `count_in_zones`).
+
+    First from the seeds of the seeded search in those zones (12 steps);
+    then, in the zones that still hold fewer than `counted` (all of them
+    when `counted` is None), from a grid of 6 x 6 seeds per ``beta0`` (40
+    steps).
+    """
+    poles = unique(poles, 1e-7 * pr.b0)
+    if counted is not None:
+        ns = np.unique(np.rint(0.5 * (edges[zones] + edges[zones + 1]) / pr.b0).astype(int))
+        with np.errstate(all="ignore"):
+            u = pr.seeds(br, ns, h)
+            roots, _ = newton(pr, br, u, np.full(u.size, pr.sigma), np.full(u.size, float(br.sign)),
+                              np.zeros(u.size))
+        poles = _merge(pr, edges, h, poles, roots)
+        zones = zones[found_in_zones(edges, heights, poles, h)[zones] < counted[zones]]
+        if not zones.size:
+            return poles
     g = (np.arange(6) + 0.5) / 6.0
     seeds = []
     for i in zones:
@@ -312,6 +383,11 @@ def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zone
     with np.errstate(all="ignore"):
         roots, _ = newton(pr, br, u, np.full(u.size, pr.sigma), np.full(u.size, float(br.sign)),
                           np.zeros(u.size), iters=40)
+    return _merge(pr, edges, h, poles, roots)
+
+
+def _merge(pr: Problem, edges: np.ndarray, h: int, poles: np.ndarray, roots: np.ndarray) -> np.ndarray:
+    """`poles` and the `roots` of half plane `h` within the edges, duplicates merged."""
     roots = roots[(np.sign(roots.imag) == h) & (roots.real >= edges[0]) & (roots.real < edges[-1])]
     return unique(np.concatenate([poles, roots]), 1e-7 * pr.b0)
 
@@ -324,6 +400,32 @@ def pole_accuracy(pr: Problem, br: Branch, poles: np.ndarray) -> float:
         P, dP = pr.dP_du(br, poles)
         step = np.abs(P / dP) / (1.0 + np.abs(poles))
     return float(np.max(np.where(np.isfinite(step), step, np.inf)))
+
+
+def counted_all(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray, h: int) -> bool:
+    """Whether `poles` are all the zeros of half plane `h` in the zones of ``[lo, hi)`` (one count, no repair).
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    lo, hi : float
+        Range of ``Re u`` [rad/m].
+    poles : numpy.ndarray
+        The poles found there.
+    h : int
+        Half plane (``+1``, ``-1``).
+
+    Returns
+    -------
+    bool
+    """
+    if not hi > lo:
+        return True
+    edges = zone_edges(pr, lo, hi, poles)
+    sel = poles[np.sign(poles.imag) == h]
+    heights = _heights(pr, br, edges, sel)
+    return count_total(pr, br, edges, heights, h, poles) == int(found_in_zones(edges, heights, sel, h).sum())
 
 
 def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray,
@@ -365,12 +467,13 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     for h in needed:
         zh = _heights(pr, br, zones, poles[np.sign(poles.imag) == h])
         heights = np.maximum.reduceat(zh, cut[:-1])
-        if count_total(pr, br, edges, heights, h, poles) == int(found_in_zones(edges, heights, poles, h).sum()):
+        kept: dict = {}
+        if count_total(pr, br, edges, heights, h, poles, kept) == int(found_in_zones(edges, heights, poles, h).sum()):
             continue  # none missing: the zones need not be counted one by one
-        counted = count_in_zones(pr, br, edges, heights, h, poles)
+        counted = zone_counts(pr, br, edges, heights, h, kept)
         bad = np.nonzero(counted != found_in_zones(edges, heights, poles, h))[0]
         if bad.size:
-            poles = repair(pr, br, edges, heights, bad, h, poles)
+            poles = repair(pr, br, edges, heights, bad, h, poles, counted)
             complete &= bool(np.all(counted[bad] == found_in_zones(edges, heights, poles, h)[bad]))
     sel = poles[(poles.real >= lo) & (poles.real < hi)]
     complete &= pole_accuracy(pr, br, sel[np.isin(np.sign(sel.imag), needed)]) <= POLE_STEP_RTOL

@@ -16,16 +16,20 @@ argument-principle count per zone, whatever ``FOURAIL_RECEPTANCE_GUARD``
 says), a zone that disagrees is repaired, and a block that still disagrees
 is evaluated again with the full seeded search (and, failing that, by the
 quadrature). Requests that the guard does not check (the poles of the other
-half plane near the legs, used only to place them) are always seeded.
+half plane near the legs, used only to place them) are continued too and
+counted on their own (`_completeness.counted_all`); where the count differs
+they are searched again from the seeds.
 Units: ``u`` in rad/m.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from ._completeness import counted_all
 from ._pole_search import find_pole_sets, newton, unique_index
 
 __all__ = ["PoleSet", "Carried", "continue_pole_sets", "block_key", "record"]
@@ -33,6 +37,8 @@ __all__ = ["PoleSet", "Carried", "continue_pole_sets", "block_key", "record"]
 #: Largest step of the predictor relative to ``beta0``: a pole that moved more
 #: between the last two points is started from where it was.
 _MAX_PREDICTED_STEP = 0.2
+#: Poles that moved more than this (relative to ``beta0``) at the last step: their zones are seeded too.
+_FAST_STEP = 0.03
 
 
 def block_key(sigma: float) -> float:
@@ -174,13 +180,21 @@ def continue_pole_sets(requests: list, carried: list) -> tuple[list[np.ndarray],
         pr, br, rng, hh, guarded = _request_parts(req)
         if not rng[1] > rng[0]:
             continue
-        if car is None or not guarded or car.half != hh or car.sign != float(br.sign):
+        if car is None or car.half != hh or car.sign != float(br.sign):
             seeded.append((g, rng))
             continue
         u = car.predicted()
         keep = (u.real >= rng[0] - b0) & (u.real < rng[1] + b0)
-        starts.append(u[keep])
-        origin.append(car.poles[keep])
+        fast = _fast_zones(car, b0)
+        zones = np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
+        with np.errstate(all="ignore"):
+            # the seeds where zeros are dense and move fast (sleeper resonance, omega = 0), and
+            # where poles moved fast at the last step (the prediction may be poor) the zones' own
+            extra = pr.seeds(br, zones, hh, stationary=False)
+            if fast.size:
+                extra = np.concatenate([extra, pr.seeds(br, fast, hh)])
+        starts.append(np.concatenate([u[keep], extra]))
+        origin.append(np.concatenate([car.poles[keep], np.full(extra.size, np.nan + 0j)]))
         if rng[0] < car.lo:
             seeded.append((g, (rng[0], min(car.lo + 0.5 * b0, rng[1]))))
         if rng[1] > car.hi:
@@ -202,6 +216,15 @@ def continue_pole_sets(requests: list, carried: list) -> tuple[list[np.ndarray],
         for g in np.unique(owner):
             found[int(g)].append(roots[owner == g])
             came[int(g)].append(orig[owner == g])
+    for g, req in enumerate(requests):  # the unguarded requests continued: counted here
+        pr, br, rng, hh, guarded = _request_parts(req)
+        if guarded or not found[g] or not hh:
+            continue
+        r = np.concatenate(found[g])
+        r = r[(r.real >= rng[0]) & (r.real < rng[1]) & (r.imag * hh > 0)]
+        if not counted_all(pr, br, rng[0], rng[1], r[unique_index(r, 1e-7 * b0)], hh):
+            found[g], came[g] = [], []
+            seeded = [(j, sub) for j, sub in seeded if j != g] + [(g, rng)]
     if seeded:
         sub = [(requests[g][0], requests[g][1], rng, requests[g][3]) for g, rng in seeded]
         for (g, _), poles in zip(seeded, find_pole_sets(sub)):
@@ -222,6 +245,13 @@ def continue_pole_sets(requests: list, carried: list) -> tuple[list[np.ndarray],
         out.append(r[order])
         origins.append(o[order])
     return out, origins
+
+
+def _fast_zones(car: Carried, b0: float) -> np.ndarray:
+    """Zones ``n`` (``u`` near ``n beta0``) holding a pole that moved by more than `_FAST_STEP` ``beta0``."""
+    step = np.abs(car.poles - car.previous)
+    fast = car.poles[np.isfinite(step) & (step > _FAST_STEP * b0)]
+    return np.unique(np.rint(fast.real / b0).astype(int))
 
 
 def record(requests: list, sets: list, extras: list, origins: list | None) -> tuple:
