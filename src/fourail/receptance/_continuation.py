@@ -32,13 +32,46 @@ import numpy as np
 from ._completeness import counted_all
 from ._pole_search import find_pole_sets, newton, unique_index
 
-__all__ = ["PoleSet", "Carried", "continue_pole_sets", "block_key", "record"]
+__all__ = ["PoleSet", "Carried", "continue_pole_sets", "block_key", "record", "continuation_active"]
 
 #: Largest step of the predictor relative to ``beta0``: a pole that moved more
 #: between the last two points is started from where it was.
 _MAX_PREDICTED_STEP = 0.2
+_CONTINUATION_MODES = ("auto", "always", "never")
 #: Poles that moved more than this (relative to ``beta0``) at the last step: their zones are seeded too.
 _FAST_STEP = 0.03
+
+
+def continuation_active() -> bool:
+    """Whether chains (`sweep_speeds`, `fourail study`) carry the Floquet poles from one point to the next.
+
+    ``FOURAIL_POLE_CONTINUATION=always`` turns it on, ``never`` or ``auto``
+    (the default) leave it off: a continued block is always checked by the
+    completeness guard, and on this machine the guard and the continued
+    Newton iteration together cost more than the seeded search they replace
+    (1.2-2 times the isolated solve in the 31-point chains of
+    `benchmarks/continuation.py`, 1.2 times at 0.5-5 m/s where the guard
+    runs anyway; docs/performance.md). ``auto`` is kept for a future cheaper
+    check. `fourail.solver.InteractionSolver` ``poles`` and
+    `sweep_speeds` ``continuation=True`` use it whatever this says.
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    InputError
+        If ``FOURAIL_POLE_CONTINUATION`` is not one of auto, always, never.
+    """
+    import os
+
+    mode = os.environ.get("FOURAIL_POLE_CONTINUATION", "auto").strip().lower() or "auto"
+    if mode not in _CONTINUATION_MODES:
+        from ..errors import InputError
+
+        raise InputError(f"FOURAIL_POLE_CONTINUATION must be one of {', '.join(_CONTINUATION_MODES)}, got {mode!r}")
+    return mode == "always"
 
 
 def block_key(sigma: float) -> float:

@@ -62,7 +62,7 @@ from numpy.typing import ArrayLike
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..validation import InputError, check_finite_array, check_positive
-from ._continuation import PoleSet
+from ._continuation import PoleSet, continuation_active
 from ._kernel import BlockSpec, receptance_scale
 from ._quadrature import QuadratureInfo, quadrature_block
 from ._residues import TRUNCATION_RTOL, ResidueInfo, evaluate_blocks
@@ -70,7 +70,8 @@ from .continuous import critical_speed
 
 __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block",
            "residue_block", "residue_blocks", "QuadratureInfo", "ResidueInfo", "TRUNCATION_RTOL",
-           "receptance_scale", "check_speed", "block_spec", "MIN_SPEED", "PoleSet"]
+           "receptance_scale", "check_speed", "block_spec", "MIN_SPEED", "PoleSet",
+           "continuation_active"]
 
 
 #: Slowest load speed accepted [m/s]: the residue method keeps ``500 m/s / c``

@@ -66,18 +66,10 @@ class InteractionSolver(_BlockAssembly):
         How the moving-load receptance blocks are computed (see
         `fourail.receptance.moving.quasi_receptance_block`).
     poles : PoleSet, optional
-        The Floquet poles of a neighbouring problem (the ``poles`` of the
-        solver of the previous speed, support or track of a chain): the
-        residue blocks start their pole search from them, each block checked
-        by the completeness guard (`fourail.receptance.moving.residue_blocks`).
-        The results agree with a solver without them to the accuracy of the
-        poles (1e-12 of max|r| measured, `benchmarks/continuation.py`).
-
-    Attributes
-    ----------
-    poles : PoleSet
-        The Floquet poles of the residue blocks this solver has evaluated
-        (for the next solver of a chain).
+        Start the pole search from the Floquet poles of a neighbouring problem
+        (the attribute ``poles`` of the previous solver of a chain, which holds
+        the poles of every residue block evaluated), each block checked by the
+        completeness guard (`fourail.receptance.moving.residue_blocks`).
     """
 
     def __init__(
@@ -109,9 +101,7 @@ class InteractionSolver(_BlockAssembly):
         self.speed = check_positive("motion.speed", speed, "m/s")
         check_speed(track, self.speed)
         self.harmonics = int(harmonics)
-        self.rtol = rtol
-        self.extra_segments = extra_segments
-        self.method = method
+        self.rtol, self.extra_segments, self.method = rtol, extra_segments, method
         self.positions = check_wheel_spacing("wheels", [w.position for w in self.wheels])
         self.loads = np.array([w.static_load for w in self.wheels])
         # time responses are real: r_mu(-Omega) = conj r_{-mu}(Omega) (see cross_receptances)
@@ -124,9 +114,8 @@ class InteractionSolver(_BlockAssembly):
         self.timing = {"receptances": 0.0, "solve": 0.0}  # wall seconds
         self._notes: list = []  # FourailWarning messages issued while computing (receptances, ...)
         if poles is not None and not isinstance(poles, PoleSet):
-            raise InputError(f"poles must be a PoleSet (the poles of another solver), got {type(poles).__name__}")
-        self._start_poles = poles
-        self.poles = PoleSet()
+            raise InputError(f"poles must be a PoleSet (another solver's poles), got {type(poles).__name__}")
+        self._start_poles, self.poles = poles, PoleSet()
 
     def check_resources(self, blocks: int) -> Any:
         """Estimate memory and time of `blocks` blocks (`fourail.resources`); refuse above the limit.
@@ -149,8 +138,7 @@ class InteractionSolver(_BlockAssembly):
         """
         from ..resources import check_resources, estimate_solve, format_bytes, memory_limit
 
-        est = estimate_solve(blocks, self.harmonics, len(self.wheels))
-        limit = memory_limit()
+        est, limit = estimate_solve(blocks, self.harmonics, len(self.wheels)), memory_limit()
         check_resources(est, limit)
         if est.memory_bytes > 0.25 * limit or est.seconds > 60.0:
             issue(f"this solve ({blocks} excited blocks of K = {self.harmonics}) needs about "
@@ -158,12 +146,10 @@ class InteractionSolver(_BlockAssembly):
                   MemoryEstimateWarning, stacklevel=3)
         return est
 
-    def _note(self, notes) -> list:
-        """Add `notes` to the warnings noted by this solver (once each) and return them all."""
+    def _note(self, notes) -> list:  # the warnings noted by this solver, `notes` added (once each)
         self._notes.extend(n for n in dict.fromkeys(notes) if n not in self._notes)
         return self._notes
 
-    # -- geometry --------------------------------------------------------
     @property
     def omega0(self) -> float:
         """Sleeper-passing radian frequency ``Omega0 = 2 pi c / L`` [rad/s]."""
@@ -174,7 +160,6 @@ class InteractionSolver(_BlockAssembly):
         """The orders ``k = -K..K``."""
         return np.arange(-self.harmonics, self.harmonics + 1)
 
-    # -- blocks -----------------------------------------------------------
     def reduced(self, harmonics: int) -> "InteractionSolver":
         """Solver of truncation ``harmonics < K`` whose blocks are sub-blocks of this one's.
 
@@ -444,7 +429,6 @@ class InteractionSolver(_BlockAssembly):
         self.timing["solve"] += time.perf_counter() - t0
         return out
 
-    # -- existence and uniqueness (Eq. 32) -----------------------------------
     def existence_check(self, points: int = 8, *, rtol: float = 1e-6, extra_segments: int | None = None) -> dict:
         """Regularity of the Eq. (32) matrices over ``sigma`` in ``[0, 1)``.
 
@@ -472,11 +456,9 @@ class InteractionSolver(_BlockAssembly):
         sig = np.arange(points) / points
         keys = [round(float(s), 12) for s in sig]
         missing = [k for k in keys if k not in self._blocks]
-        other = None
-        if missing:
-            # the blocks not solved yet, evaluated together (and in conjugate pairs)
-            other = InteractionSolver(self.track, self.wheels, self.speed, self.harmonics,
-                                      rtol=rtol, extra_segments=extra_segments, method=self.method)
+        other = InteractionSolver(self.track, self.wheels, self.speed, self.harmonics, rtol=rtol,
+                                  extra_segments=extra_segments, method=self.method) if missing else None
+        if other is not None:  # the blocks not solved yet, evaluated together (and in conjugate pairs)
             other.prepare(missing)
         matrices = [(self._blocks[k] if k in self._blocks else other._block(k)).matrix for k in keys]
         return regularity_summary(sig, matrices)

@@ -37,6 +37,7 @@ from ..progress import progress_callback
 from ..results.sweep import CHECK_DROP, HarmonicSweep
 from ..roughness.periodic import Harmonic
 from ..validation import InputError, check_finite, check_positive
+from ..receptance.moving import continuation_active
 from .interaction import InteractionSolver
 
 __all__ = ["HarmonicSweep", "grid_frequencies", "harmonic_sweep", "sweep_speeds", "block_coefficients",
@@ -253,12 +254,14 @@ def _harmonic_sweep(track: Track, wheels, speed: float, frequencies: ArrayLike, 
     return sweep, solver
 
 
-def _chain(track: Track, wheels: list, speeds: list, frequencies: ArrayLike, options: dict, continuation: bool):
+def _chain(track: Track, wheels: list, speeds: list, frequencies: ArrayLike, options: dict,
+           continuation: bool | None):
     """The sweeps of a chain of speeds (a generator), each solver started from the poles of the one before."""
-    poles = None
+    solver = None
     for c in speeds:
+        use = continuation_active() if continuation is None else continuation
+        poles = solver.poles if (use and solver is not None) else None
         sweep, solver = _harmonic_sweep(track, wheels, c, frequencies, poles=poles, **options)
-        poles = solver.poles if continuation else None
         yield sweep
 
 
@@ -279,7 +282,7 @@ def sweep_speeds(
     jobs: int = 1,
     progress: bool | Callable[[int, int], None] = False,
     executor: Any = None,
-    continuation: bool = True,
+    continuation: bool | None = None,
     **options: Any,
 ) -> list[HarmonicSweep]:
     """`harmonic_sweep` at several speeds, optionally in parallel processes.
@@ -301,13 +304,16 @@ def sweep_speeds(
         Runs the tasks (chains of speeds) instead of `jobs` (a process pool, a Dask
         ``Client.get_executor()``, ``mpi4py.futures``, ...); each task limits
         its BLAS threads to one with threadpoolctl when that is installed.
-    continuation : bool
+    continuation : bool, optional
         Start the pole search of each speed from the Floquet poles of the
         speed before (`InteractionSolver` ``poles``), each block checked by
-        the completeness guard; the speeds are then run as contiguous chains
-        (one in this process, a few per worker). The forces agree with
-        isolated solves to 1e-8 of the largest dynamic component
-        (`benchmarks/continuation.py`).
+        the completeness guard. None (default): as
+        `fourail.receptance.moving.continuation_active` says
+        (``FOURAIL_POLE_CONTINUATION``; off unless ``always``: on this
+        machine the check costs more than the search it saves). The speeds
+        run as contiguous chains (one in this process, a few per worker)
+        unless False. The forces agree with isolated solves to 1e-8 of the
+        largest dynamic component (`benchmarks/continuation.py`).
 
     Returns
     -------
@@ -331,7 +337,7 @@ def sweep_speeds(
     total = int(speeds.size)
     # contiguous chains of speeds: one in this process, about four per worker otherwise
     chains = 1 if (jobs == 1 and executor is None) else min(total, 4 * max(jobs, 2))
-    if not continuation:
+    if continuation is False:
         chains = total
     bounds = np.linspace(0, total, chains + 1).round().astype(int)
     parts = [list(range(a, b)) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]

@@ -12,7 +12,8 @@ Points are taken in the C order of the study's shape, so consecutive groups
 of a task differ in the fastest-varying swept key: each solver of a task
 after the first starts its Floquet-pole search from the poles of the one
 before (pole continuation, `fourail.solver.InteractionSolver` ``poles``;
-checked per block by the completeness guard).
+checked per block by the completeness guard), where
+`fourail.receptance.moving.continuation_active` says so.
 
 `run_task` is a module-level function of plain data in, plain data out
 (NumPy arrays and strings), so any `concurrent.futures.Executor` can run it,
@@ -151,6 +152,7 @@ def groups_per_task(first: Task, seconds: float, groups_left: int, *, target: fl
 
 
 def _solve_points(task: Task) -> dict[str, Any]:
+    from ..receptance.moving import continuation_active
     from ..solver.interaction import InteractionSolver
 
     values = {name: [] for name in empty_values(task.outputs, task.shape)}
@@ -161,7 +163,7 @@ def _solve_points(task: Task) -> dict[str, Any]:
             if solver is None or solver_key(case) != key:  # packed tasks hold several groups, in turn
                 # the groups follow the study's C order: neighbours along its fastest-varying swept
                 # key, so each solver starts its pole search from the poles of the one before
-                poles = None if solver is None else solver.poles
+                poles = None if solver is None or not continuation_active() else solver.poles
                 solver = None
                 key = solver_key(case)
                 solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
