@@ -225,8 +225,7 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
             if res[0][0] is None:
                 continue
             into.blocks[block_key(spec.sigma)] = record(reqs, sets, extras, origins)
-    # (None, None): the poles failed the completeness guard (the caller evaluates it otherwise)
-    return [res[0] for res in out]
+    return [res[0] for res in out]  # (None, None): failed the guard (the caller evaluates it otherwise)
 
 
 def _evaluate(specs: list[BlockSpec], which: list[int], extra_segments: int | None, rtol: float,
@@ -400,17 +399,10 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
     ua = leg_position(np.concatenate([left, near_l, free_poles(pr, br_p, near_k)]), u0 - a_max, u0 - a_min, "hi")
     ub = leg_position(np.concatenate([right, near_r, free_poles(pr, br_m, near_k)]), u0 + a_min, u0 + a_max, "lo")
-    pieces, n_poles, complete = [], 0, True
-    for sign, br, found, rng, u_leg in ((1, br_p, left, (u_lo, ua), ua), (-1, br_m, right, (ub, u_hi), ub)):
-        up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
-        before = up
-        up, ok, added = complete_poles(pr, br, rng[0], rng[1], up, needed, force)
-        if added and extras is not None:  # the repair's poles, on the branch that was searched
-            new = up[~np.isin(up, before)]
-            mirrored = pr.sigma in (0.0, 0.5) and sign == -1
-            extras.append((1.0, 2.0 * pr.sigma * b0 - np.conj(new)) if mirrored else (float(sign), new))
-        up = up[(up.real >= rng[0]) & (up.real < rng[1])]
-        complete &= ok
+    checked, complete = _checked_branches(pr, br_p, br_m, left, right, (u_lo, ua), (ub, u_hi), needed, force,
+                                          extras)
+    pieces, n_poles = [], 0
+    for sign, br, found, up, u_leg in ((1, br_p, left, checked[0], ua), (-1, br_m, right, checked[1], ub)):
         res = residues(pr, br, up)
         n_poles += up.size
         for h in needed:
@@ -420,6 +412,37 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
             fac = -1.0 if sign == 1 else 1.0
             pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
     return pieces, n_poles, complete, (pr.sigma, ua, ub)
+
+
+def _checked_branches(pr: Problem, br_p: Branch, br_m: Branch, left: np.ndarray, right: np.ndarray,
+                      rng_l: tuple, rng_r: tuple, needed: list, force: bool, extras: list | None) -> tuple:
+    """The poles of both residue ranges after the completeness guard, and whether it passed.
+
+    For sigma = 0 or 1/2 the poles of ``F_-`` are the mirror images of those of ``F_+`` (``u -> 2 sigma
+    beta0 - conj(u)``, same half plane, exactly): one check of ``F_+`` over both ranges covers both.
+    """
+    shift = 2.0 * pr.sigma * pr.b0
+    if pr.sigma in (0.0, 0.5):
+        lo, hi = min(rng_l[0], shift - rng_r[1]), max(rng_l[1], shift - rng_r[0])
+        cands = unique(np.concatenate([left, shift - np.conj(right)]), 1e-7 * pr.b0)
+        up = np.sort_complex(cands[(cands.real >= lo) & (cands.real < hi)])
+        before = up
+        up, ok, added = complete_poles(pr, br_p, lo, hi, up, needed, force)
+        if added and extras is not None:  # the repair's poles, on the branch that was searched
+            extras.append((1.0, up[~np.isin(up, before)]))
+        image = shift - np.conj(up)
+        return ((up[(up.real >= rng_l[0]) & (up.real < rng_l[1])],
+                 np.sort_complex(image[(image.real >= rng_r[0]) & (image.real < rng_r[1])])), ok)
+    out, complete = [], True
+    for sign, br, found, rng in ((1, br_p, left, rng_l), (-1, br_m, right, rng_r)):
+        up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
+        before = up
+        up, ok, added = complete_poles(pr, br, rng[0], rng[1], up, needed, force)
+        if added and extras is not None:
+            extras.append((float(sign), up[~np.isin(up, before)]))
+        out.append(up[(up.real >= rng[0]) & (up.real < rng[1])])
+        complete &= ok
+    return tuple(out), complete
 
 
 def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool,
