@@ -327,17 +327,17 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
             mirror = lambda v: shift - v  # noqa: E731
         elif kind == "viscous":
             mirror = lambda v: shift - np.conj(v)  # noqa: E731
-    if mirror is None:
-        (up,) = yield [(pr, br, (u_lo, u_hi), half)]
-    else:
-        (part,) = yield [(pr, br, (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0), half)]
-        up = unique(np.concatenate([part, mirror(part)]), 1e-7 * b0)
-        up = np.sort_complex(up[(up.real >= u_lo) & (up.real < u_hi)])
-    before = up
-    up, complete, added = complete_poles(pr, br, u_lo, u_hi, up, needed, force)
+    # the range searched and checked; with a mirror only the part up to sigma beta0 (the rest is its image)
+    lo, hi = (u_lo, u_hi) if mirror is None else (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0)
+    (up,) = yield [(pr, br, (lo, hi), half)]
+    before = np.sort_complex(up)
+    up, complete, added = complete_poles(pr, br, lo, hi, before, needed, force)
     if added and extras is not None:  # the repair's poles (and their mirror images) for the next point
         new = up[~np.isin(up, before)]
         extras.append((0.0, new if mirror is None else np.concatenate([new, mirror(new)])))
+    if mirror is not None:
+        up = unique(np.concatenate([up, mirror(up)]), 1e-7 * b0)
+        up = np.sort_complex(up)
     up = up[(up.real >= u_lo) & (up.real < u_hi)]
     return _pole_pieces(up, residues(pr, br, up), br, needed), up.size, complete
 
