@@ -16,9 +16,8 @@ argument-principle count per zone, whatever ``FOURAIL_RECEPTANCE_GUARD``
 says), a zone that disagrees is repaired, and a block that still disagrees
 is evaluated again with the full seeded search (and, failing that, by the
 quadrature). Requests that the guard does not check (the poles of the other
-half plane near the legs, used only to place them) are continued too and
-counted on their own (`_completeness.counted_all`); where the count differs
-they are searched again from the seeds.
+half plane near the legs, used only to place them) are searched from their
+seeds as in the seeded search, in the same Newton iteration.
 Units: ``u`` in rad/m.
 """
 
@@ -29,8 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._completeness import counted_all
-from ._pole_search import find_pole_sets, newton, unique_index
+from ._pole_search import newton, unique_index
 
 __all__ = ["PoleSet", "Carried", "continue_pole_sets", "block_key", "record", "continuation_active"]
 
@@ -207,62 +205,57 @@ def continue_pole_sets(requests: list, carried: list) -> tuple[list[np.ndarray],
         return [], []
     pr0, br0 = requests[0][0], requests[0][1]
     b0 = pr0.b0
-    seeded = []  # (request index, sub-range) searched from the seeds
-    starts, origin, sig, sgn, grp = [], [], [], [], []
+    # one Newton iteration for everything: the carried poles (one group each, so that the start of every
+    # root is known), and the seeds of the parts searched as in the seeded search (one group per request)
+    starts, origin, sgrp, seeds, qgrp = [], [], [], [], []
     for g, (req, car) in enumerate(zip(requests, carried)):
         pr, br, rng, hh, guarded = _request_parts(req)
         if not rng[1] > rng[0]:
             continue
-        if car is None or car.half != hh or car.sign != float(br.sign):
-            seeded.append((g, rng))
-            continue
-        u = car.predicted()
-        keep = (u.real >= rng[0] - b0) & (u.real < rng[1] + b0)
-        fast = _fast_zones(car, b0)
-        zones = np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
-        with np.errstate(all="ignore"):
-            # the seeds where zeros are dense and move fast (sleeper resonance, omega = 0), and
-            # where poles moved fast at the last step (the prediction may be poor) the zones' own
-            extra = pr.seeds(br, zones, hh, stationary=False)
-            if fast.size:
-                extra = np.concatenate([extra, pr.seeds(br, fast, hh)])
-        starts.append(np.concatenate([u[keep], extra]))
-        origin.append(np.concatenate([car.poles[keep], np.full(extra.size, np.nan + 0j)]))
-        if rng[0] < car.lo:
-            seeded.append((g, (rng[0], min(car.lo + 0.5 * b0, rng[1]))))
-        if rng[1] > car.hi:
-            seeded.append((g, (max(car.hi - 0.5 * b0, rng[0]), rng[1])))
-        n = starts[-1].size
-        sig.append(np.full(n, pr.sigma))
-        sgn.append(np.full(n, float(br.sign)))
-        grp.append(np.full(n, g))
+        parts = []
+        if car is None or not guarded or car.half != hh or car.sign != float(br.sign):
+            parts.append(rng)  # nothing to start from, or not checked by the guard (the legs' windows)
+        else:
+            u = car.predicted()
+            keep = (u.real >= rng[0] - b0) & (u.real < rng[1] + b0)
+            starts.append(u[keep])
+            origin.append(car.poles[keep])
+            sgrp.append(np.full(int(keep.sum()), g))
+            with np.errstate(all="ignore"):
+                # where zeros are dense and move fast (sleeper resonance, omega = 0) their seeds too, and in
+                # the zones whose poles moved fast at the last step (the prediction may be poor) the zone's
+                seeds.append(pr.seeds(br, _zones(rng, b0), hh, stationary=False))
+                fast = _fast_zones(car, b0)
+                if fast.size:
+                    seeds.append(pr.seeds(br, fast, hh))
+            qgrp.extend([g] * (len(seeds) - len(qgrp)))
+            if rng[0] < car.lo:
+                parts.append((rng[0], min(car.lo + 0.5 * b0, rng[1])))
+            if rng[1] > car.hi:
+                parts.append((max(car.hi - 0.5 * b0, rng[0]), rng[1]))
+        for part in parts:
+            with np.errstate(all="ignore"):
+                seeds.append(pr.seeds(br, _zones(part, b0), hh))
+            qgrp.append(g)
     found: list[list[np.ndarray]] = [[] for _ in requests]
     came: list[list[np.ndarray]] = [[] for _ in requests]
-    if starts:
-        u = np.concatenate(starts)
-        # one group per start: the correspondence start -> root is kept
+    u0 = np.concatenate(starts) if starts else np.zeros(0, complex)
+    n0 = u0.size
+    useeds = np.concatenate(seeds) if seeds else np.zeros(0, complex)
+    owner = np.concatenate([*sgrp, *(np.full(q.size, g) for q, g in zip(seeds, qgrp))]).astype(int)
+    if owner.size:
+        u = np.concatenate([u0, useeds])
+        sig = np.array([requests[g][0].sigma for g in range(len(requests))])[owner]
+        sgn = np.array([float(requests[g][1].sign) for g in range(len(requests))])[owner]
+        group = np.concatenate([np.arange(n0), n0 + owner[n0:]])
+        half = np.concatenate([np.sign(u0.imag), np.zeros(useeds.size)])
         with np.errstate(all="ignore"):
-            roots, idx = newton(pr0, br0, u, np.concatenate(sig), np.concatenate(sgn), np.arange(u.size),
-                                half=np.sign(u.imag))
-        owner = np.concatenate(grp)[idx]
-        orig = np.concatenate(origin)[idx]
-        for g in np.unique(owner):
-            found[int(g)].append(roots[owner == g])
-            came[int(g)].append(orig[owner == g])
-    for g, req in enumerate(requests):  # the unguarded requests continued: counted here
-        pr, br, rng, hh, guarded = _request_parts(req)
-        if guarded or not found[g] or not hh:
-            continue
-        r = np.concatenate(found[g])
-        r = r[(r.real >= rng[0]) & (r.real < rng[1]) & (r.imag * hh > 0)]
-        if not counted_all(pr, br, rng[0], rng[1], r[unique_index(r, 1e-7 * b0)], hh):
-            found[g], came[g] = [], []
-            seeded = [(j, sub) for j, sub in seeded if j != g] + [(g, rng)]
-    if seeded:
-        sub = [(requests[g][0], requests[g][1], rng, requests[g][3]) for g, rng in seeded]
-        for (g, _), poles in zip(seeded, find_pole_sets(sub)):
-            found[g].append(poles)
-            came[g].append(np.full(poles.size, np.nan + 0j))
+            roots, idx = newton(pr0, br0, u, sig, sgn, group, half=half)
+        who = np.where(idx < n0, owner[np.minimum(idx, max(n0 - 1, 0))] if n0 else 0, idx - n0)
+        orig = np.where(idx < n0, np.concatenate([*origin, [np.nan]])[np.minimum(idx, n0)], np.nan + 0j)
+        for g in np.unique(who):
+            found[int(g)].append(roots[who == g])
+            came[int(g)].append(orig[who == g])
     out, origins = [], []
     for g, req in enumerate(requests):
         pr, br, rng, hh, _ = _request_parts(req)
@@ -278,6 +271,11 @@ def continue_pole_sets(requests: list, carried: list) -> tuple[list[np.ndarray],
         out.append(r[order])
         origins.append(o[order])
     return out, origins
+
+
+def _zones(rng: tuple, b0: float) -> np.ndarray:
+    """The zones ``n`` searched for a range of ``Re u`` (as `find_pole_sets`)."""
+    return np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
 
 
 def _fast_zones(car: Carried, b0: float) -> np.ndarray:
