@@ -16,11 +16,24 @@ zone and compares with the poles found there:
   the two roots of the quadratic in ``cos uL`` at the zone's centre
   frequency (where the zone's poles lie when ``omega`` varies little over
   it), capped at ``100/L`` (``cos uL`` stays far from overflow);
-* the phase of ``P`` is followed along the four sides with 16 points per
-  side, doubled on a side until no step exceeds 1 rad (up to 4096);
+* the zones are first counted together, along the boundary of the union of
+  their rectangles (real axis, outer sides, tops and the steps between
+  neighbouring tops, `count_total`); only where that total differs from
+  the poles found are the inner vertical sides added for a count per zone
+  (`zone_counts`, reusing the sides already evaluated);
+* the phase of ``P`` is followed with 10 points per ``beta0`` of a side
+  (at least 9), and only the intervals where it is not safe (a phase step
+  above 1.5 rad, or ``ln |P|`` changing by more than 1: a zero close to
+  the side) are halved, up to 1/4096 of the side; on the real axis the
+  known zeros within ``beta0/2`` are divided out and their phase added
+  exactly (`_winding`);
+* with a mirror symmetry of the zeros (hysteretic branches for ``sigma``
+  = 0 and 1/2, viscous damping, constant damping with both half planes) only
+  one side of it is counted;
 * a zone whose count differs from the poles found in its rectangle is
-  searched again from a 6 x 6 grid of seeds (`repair`), and a block whose
-  zones still disagree is evaluated by the quadrature instead
+  searched again from the seeds of the seeded search in that zone, then from
+  a 6 x 6 grid of seeds (`repair`), and a block whose zones still disagree
+  is evaluated by the quadrature instead
   (`fourail.errors.ReceptanceFallbackWarning`).
 
 The poles must also be located to better than ``1e-10 (1 + |u|)``: a pole
@@ -33,8 +46,11 @@ runs it on every block, ``never`` on none, and the default ``auto`` below
 `GUARD_SPEED` (creeping speeds, where the zones are narrow, the partial
 fractions of ``P`` cancel near ``omega = 0`` and the poles were found to be
 lost). At ordinary speeds the seeded search has been checked against the
-quadrature on random tracks, and the guard would cost about half of a
-single-wheel solve (`benchmarks/guard.py`).
+quadrature on random tracks, and the guard costs 14-19 % of a single-wheel
+solve with hysteretic damping, 29-37 % with constant or viscous damping
+(`benchmarks/guard.py`; it was 50-65 % before the total count and the local
+refinement). Blocks whose poles were carried from a neighbouring problem
+(`_continuation`) are always checked.
 """
 
 from __future__ import annotations
