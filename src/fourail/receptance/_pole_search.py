@@ -79,6 +79,7 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12, half
     b0, L, c, W0 = pr.b0, pr.L, pr.c, pr.W0
     iL, cap = 1j * L, 0.25 * b0
     converged = []
+    branches: dict = {}  # one branch per sign, made once (a branch of per-point signs costs ~0.3 ms)
     for it in range(iters):
         n = st.shape[1]
         if n == 0:
@@ -92,12 +93,12 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12, half
         if it < 3 or it % 3 == 0:
             # P at omega and omega + h in one evaluation (forward difference in omega)
             h = 1e-7 * (1.0 + np.abs(om))
-            PP, dd = br.with_sign(np.concatenate([sn, sn])).dispersion(np.concatenate([om, om + h]),
-                                                                       np.concatenate([C, C]))
+            PP, dd = _branch(br, np.concatenate([sn, sn]), branches).dispersion(np.concatenate([om, om + h]),
+                                                                                np.concatenate([C, C]))
             P, dPdC = PP[:n], dd[:n]
             st[1] = (PP[n:] - P) / h
         else:
-            P, dPdC = br.with_sign(sn).dispersion(om, C)
+            P, dPdC = _branch(br, sn, branches).dispersion(om, C)
         step = P / (dPdC * (-L * Sn) - c * st[1])
         a = np.abs(step)
         finite = np.isfinite(a)
@@ -137,6 +138,29 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12, half
     roots, groups = res[0], res[1].real.astype(int)
     keep = unique_index(roots, 1e-7 * b0, groups)
     return roots[keep], groups[keep]
+
+
+def _branch(br: Branch, signs: np.ndarray, cache: dict) -> Branch:
+    """`br` on the branch(es) `signs`: a cached single-sign branch when all agree."""
+    if br.kind != "hysteretic":
+        return br
+    first = signs[0] if signs.size else 1.0
+    if signs.size and np.all(signs == first):
+        key = float(first)
+        if key not in cache:
+            cache[key] = br.with_sign(key)
+        return cache[key]
+    for key in (1.0, -1.0):
+        if key not in cache:
+            cache[key] = br.with_sign(key)
+    # both branches: the per-point moduli picked from the two single-sign ones
+    plus, minus = cache[1.0], cache[-1.0]
+    out = Branch.__new__(Branch)
+    out.__dict__.update(plus.__dict__)
+    out.sign = signs
+    pos = signs > 0
+    out._fixed = tuple(np.where(pos, a, b) for a, b in zip(plus._fixed, minus._fixed))
+    return out
 
 
 def unique(u: np.ndarray, tol: float) -> np.ndarray:
