@@ -7,8 +7,12 @@ requests returned (range of ``Re u``, half plane, hysteretic branch) and
 those of the point before. A later evaluation given the set
 (`continue_pole_sets`) starts Newton's method from the predicted poles
 (linear extrapolation from the last two points, ``u + (u - u_prev)``, where
-a pole has a predecessor; the pole itself otherwise) instead of the seeds,
-and seeds only the zones of its range the carried set did not cover.
+a pole has a predecessor, i.e. equal steps assumed: a poor prediction costs
+only Newton steps or a repair; the pole itself otherwise), each start kept
+in its half plane. Seeds of the seeded search are kept where zeros are
+dense and move fast (around the sleeper resonance and near ``omega = 0``),
+in the zones whose poles moved more than `_FAST_STEP` ``beta0`` at the last
+step, and in the zones the carried set did not cover.
 
 The continuation never trusts itself: every block evaluated from a carried
 set is checked by the completeness guard (`_completeness.complete_poles`,
@@ -45,11 +49,10 @@ def continuation_active() -> bool:
 
     ``FOURAIL_POLE_CONTINUATION=always`` turns it on, ``never`` or ``auto``
     (the default) leave it off: a continued block is always checked by the
-    completeness guard, and on this machine the guard and the continued
-    Newton iteration together cost more than the seeded search they replace
-    (1.2-2 times the isolated solve in the 31-point chains of
-    `benchmarks/continuation.py`, 1.2 times at 0.5-5 m/s where the guard
-    runs anyway; docs/performance.md). ``auto`` is kept for a future cheaper
+    completeness guard, and the guard and the continued Newton iteration
+    together cost more than the seeded search they replace (1.1-1.4 times
+    the isolated solve in the 31-point chains of `benchmarks/continuation.py`,
+    1.2 times at 0.5-5 m/s where the guard runs anyway; docs/performance.md). ``auto`` is kept for a future cheaper
     check. `fourail.solver.InteractionSolver` ``poles`` and
     `sweep_speeds` ``continuation=True`` use it whatever this says.
 
@@ -113,8 +116,8 @@ class Carried:
 class PoleSet:
     """Floquet poles of evaluated residue blocks, to start the search of a neighbouring problem.
 
-    Returned by `fourail.receptance.moving.residue_blocks` (``return_poles``)
-    and kept by `fourail.solver.InteractionSolver` (its ``poles``); given to
+    Filled by `fourail.receptance.moving.residue_blocks` (``found=``) and
+    kept by `fourail.solver.InteractionSolver` (its ``poles``); given to
     a later evaluation (``poles=``), it replaces the seeded pole search by a
     continuation that is checked zone by zone (see the module notes).
 
@@ -134,23 +137,6 @@ class PoleSet:
     def __repr__(self) -> str:
         n = sum(c.poles.size for entry in self.blocks.values() for c in entry)
         return f"PoleSet({len(self.blocks)} block(s), {n} poles)"
-
-    def merged(self, other: "PoleSet") -> "PoleSet":
-        """This set with the blocks of `other` added (those of `other` win).
-
-        Parameters
-        ----------
-        other : PoleSet
-
-        Returns
-        -------
-        PoleSet
-        """
-        out = PoleSet(dict(self.blocks), dict(self.stats))
-        out.blocks.update(other.blocks)
-        for k, v in other.stats.items():
-            out.stats[k] = out.stats.get(k, 0) + v
-        return out
 
     def nearest(self, sigma: float) -> tuple | None:
         """The carried requests of the block nearest in ``sigma`` (None if the set is empty).
@@ -289,8 +275,8 @@ def record(requests: list, sets: list, extras: list, origins: list | None) -> tu
     """The `Carried` entries of one block from its requests, their poles and the guard's additions.
 
     `extras` holds ``(branch sign, poles)`` added by the repair; each pole goes
-    to the first request of its branch whose range and half plane hold it
-    (with no predecessor). `origins`: per request the carried pole each
+    to the requests of its branch whose range and half plane hold it (with no
+    predecessor). `origins`: per request the carried pole each
     pole's Newton iteration started from (None: no predecessors).
     """
     entries = []

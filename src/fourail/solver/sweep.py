@@ -254,13 +254,11 @@ def _harmonic_sweep(track: Track, wheels, speed: float, frequencies: ArrayLike, 
     return sweep, solver
 
 
-def _chain(track: Track, wheels: list, speeds: list, frequencies: ArrayLike, options: dict,
-           continuation: bool | None):
+def _chain(track: Track, wheels: list, speeds: list, frequencies: ArrayLike, options: dict, continuation: bool):
     """The sweeps of a chain of speeds (a generator), each solver started from the poles of the one before."""
     solver = None
     for c in speeds:
-        use = continuation_active() if continuation is None else continuation
-        poles = solver.poles if (use and solver is not None) else None
+        poles = solver.poles if (continuation and solver is not None) else None
         sweep, solver = _harmonic_sweep(track, wheels, c, frequencies, poles=poles, **options)
         yield sweep
 
@@ -337,7 +335,9 @@ def sweep_speeds(
     total = int(speeds.size)
     # contiguous chains of speeds: one in this process, about four per worker otherwise
     chains = 1 if (jobs == 1 and executor is None) else min(total, 4 * max(jobs, 2))
-    if continuation is False:
+    if continuation is None:
+        continuation = continuation_active()
+    if not continuation:
         chains = total
     bounds = np.linspace(0, total, chains + 1).round().astype(int)
     parts = [list(range(a, b)) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
