@@ -159,3 +159,16 @@ def test_wheel_sets_are_padded_and_zip_mode_pairs_values(tmp_path):
     assert zipped["equivalent_roughness_level"].dims[0] == "point" and dict(zipped.sizes)["point"] == 2
     assert list(zipped["track.sleeper.mass"].values) == [120.0, 160.0]
     assert zipped["track.sleeper.mass"].attrs["units"] == "kg"
+
+
+def test_study_with_pole_continuation_gives_the_same_numbers(serial_study, monkeypatch):
+    """FOURAIL_POLE_CONTINUATION=always: each group of a task starts from the poles of the one before."""
+    from fourail.receptance import _residues
+
+    calls = []
+    real = _residues.continue_pole_sets
+    monkeypatch.setattr(_residues, "continue_pole_sets", lambda *a: calls.append(1) or real(*a))
+    monkeypatch.setenv("FOURAIL_POLE_CONTINUATION", "always")
+    continued = fourail.study(BASE, SWEEP, OUTPUTS)
+    assert calls  # the groups were chained
+    assert_same_numbers(serial_study, continued, rtol=1e-8)
