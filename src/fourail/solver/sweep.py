@@ -34,10 +34,10 @@ from ..components.track import Track
 from ..components.wheel import Wheel
 from ..errors import issue, noted_warnings
 from ..progress import progress_callback
+from ..receptance.moving import continuation_active
 from ..results.sweep import CHECK_DROP, HarmonicSweep
 from ..roughness.periodic import Harmonic
 from ..validation import InputError, check_finite, check_positive
-from ..receptance.moving import continuation_active
 from .interaction import InteractionSolver
 
 __all__ = ["HarmonicSweep", "grid_frequencies", "harmonic_sweep", "sweep_speeds", "block_coefficients",
