@@ -50,7 +50,7 @@ def continuation_active() -> bool:
     ``FOURAIL_POLE_CONTINUATION=always`` turns it on, ``never`` or ``auto``
     (the default) leave it off: a continued block is always checked by the
     completeness guard, and the guard and the continued Newton iteration
-    together cost more than the seeded search they replace (1.1-1.4 times
+    together cost more than the seeded search they replace (1.1-1.5 times
     the isolated solve in the 31-point chains of `benchmarks/continuation.py`,
     1.2 times at 0.5-5 m/s where the guard runs anyway; docs/performance.md). ``auto`` is kept for a future cheaper
     check. `fourail.solver.InteractionSolver` ``poles`` and
