@@ -151,3 +151,29 @@ def test_continuation_policy_and_bad_input(monkeypatch):
         continuation_active()
     with pytest.raises(InputError, match="poles must be a PoleSet"):
         fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 40.0, 5, poles=[1.0])
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_guard_catches_a_deleted_pole_on_random_tracks(seed, monkeypatch):
+    """Any one pole removed from a complete set: the count sees it (repair off), and the repair restores it."""
+    import math
+
+    from fourail.receptance import _completeness as completeness
+    from fourail.receptance._floquet import Branch, Problem
+    from fourail.receptance._pole_search import find_pole_sets
+
+    rng = np.random.default_rng(seed)
+    track = _random_track(rng)
+    speed = min(10 ** rng.uniform(math.log10(5.0), math.log10(120.0)),
+                0.9 * fourail.receptance.continuous.critical_speed(track))
+    pr = Problem(track, speed, float(rng.uniform()))
+    br = Branch(track, 1 if track.damping.kind == "hysteretic" else 0)
+    lo, hi, h = -30.5 * track.beta0, 0.0, int(rng.choice([1, -1]))
+    poles = find_pole_sets([(pr, br, (lo, hi), h)])[0]
+    lost = np.delete(poles, int(rng.integers(poles.size)))
+    with monkeypatch.context() as m:
+        m.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles, *more: poles)
+        assert not completeness.complete_poles(pr, br, lo, hi, lost, [h], True)[1]
+    got, ok, added = completeness.complete_poles(pr, br, lo, hi, lost, [h], True)
+    assert ok and added >= 1
+    assert _same_poles(np.sort_complex(got[np.sign(got.imag) == h]), np.sort_complex(poles), 1e-6 * track.beta0)

@@ -157,9 +157,10 @@ def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarr
     of each factor along a straight segment is exact, ``arg((b - u_p)/(a -
     u_p))``, so ``arg P = arg G + sum arg(u - u_p)`` with no extra points.
     Each segment starts with ``n0`` equally spaced points; an interval whose
-    phase step is not safe (`_unsafe`) is halved, only the unsafe intervals
-    being carried to the next pass (only their midpoints evaluated), until
-    none is left or down to ``1/_MAX_POINTS`` of the segment.
+    phase step is not safe (`_unsafe`) is cut in four, only the unsafe
+    intervals being carried to the next pass (only their new points
+    evaluated), until none is left or down to ``1/_MAX_POINTS`` of the
+    segment.
     """
     seg = np.repeat(np.arange(a.size), n0)
     start = np.cumsum(n0) - n0
@@ -181,7 +182,7 @@ def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarr
     s_, ta, tb, va, vb = seg[1:][same], t[:-1][same], t[1:][same], val[:-1][same], val[1:][same]
     total = exact.copy()
     resolved = np.ones(a.size, bool)
-    for _ in range(int(np.log2(_MAX_POINTS)) + 8):
+    for _ in range(int(np.log2(_MAX_POINTS)) // 2 + 8):
         bad = _unsafe(va, vb)
         small = (tb - ta) <= 1.0 / _MAX_POINTS
         done = ~bad | small
@@ -193,10 +194,13 @@ def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarr
         if not keep.any():
             break
         s_, ta, tb, va, vb = s_[keep], ta[keep], tb[keep], va[keep], vb[keep]
-        tm = 0.5 * (ta + tb)
-        vm = G(s_, tm)
-        s_, ta, tb = np.concatenate([s_, s_]), np.concatenate([ta, tm]), np.concatenate([tm, tb])
-        va, vb = np.concatenate([va, vm]), np.concatenate([vm, vb])
+        # each unsafe interval in four (fewer passes: each costs about 0.15 ms of overhead)
+        n = s_.size
+        tq = ta[None, :] + (tb - ta)[None, :] * np.array([0.25, 0.5, 0.75])[:, None]
+        vq = G(np.tile(s_, 3), tq.ravel()).reshape(3, n)
+        s_ = np.tile(s_, 4)
+        ta, tb = np.concatenate([ta, tq.ravel()]), np.concatenate([tq.ravel(), tb])
+        va, vb = np.concatenate([va, vq.ravel()]), np.concatenate([vq.ravel(), vb])
     else:
         resolved[s_] = False
     return total, resolved
