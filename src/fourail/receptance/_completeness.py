@@ -16,11 +16,24 @@ zone and compares with the poles found there:
   the two roots of the quadratic in ``cos uL`` at the zone's centre
   frequency (where the zone's poles lie when ``omega`` varies little over
   it), capped at ``100/L`` (``cos uL`` stays far from overflow);
-* the phase of ``P`` is followed along the four sides with 16 points per
-  side, doubled on a side until no step exceeds 1 rad (up to 4096);
+* the zones are first counted together, along the boundary of the union of
+  their rectangles (real axis, outer sides, tops and the steps between
+  neighbouring tops, `count_total`); only where that total differs from
+  the poles found are the inner vertical sides added for a count per zone
+  (`zone_counts`, reusing the sides already evaluated);
+* the phase of ``P`` is followed with 10 points per ``beta0`` of a side
+  (at least 9), and only the intervals where it is not safe (a phase step
+  above 1.5 rad, or ``ln |P|`` changing by more than 1: a zero close to
+  the side) are halved, up to 1/4096 of the side; on the real axis the
+  known zeros within ``beta0/2`` are divided out and their phase added
+  exactly (`_winding`);
+* with a mirror symmetry of the zeros (hysteretic branches for ``sigma``
+  = 0 and 1/2, viscous damping, constant damping with both half planes) only
+  one side of it is counted;
 * a zone whose count differs from the poles found in its rectangle is
-  searched again from a 6 x 6 grid of seeds (`repair`), and a block whose
-  zones still disagree is evaluated by the quadrature instead
+  searched again from the seeds of the seeded search in that zone, then from
+  a 6 x 6 grid of seeds (`repair`), and a block whose zones still disagree
+  is evaluated by the quadrature instead
   (`fourail.errors.ReceptanceFallbackWarning`).
 
 The poles must also be located to better than ``1e-10 (1 + |u|)``: a pole
@@ -33,8 +46,11 @@ runs it on every block, ``never`` on none, and the default ``auto`` below
 `GUARD_SPEED` (creeping speeds, where the zones are narrow, the partial
 fractions of ``P`` cancel near ``omega = 0`` and the poles were found to be
 lost). At ordinary speeds the seeded search has been checked against the
-quadrature on random tracks, and the guard would cost about half of a
-single-wheel solve (`benchmarks/guard.py`).
+quadrature on random tracks, and the guard costs 14-19 % of a single-wheel
+solve with hysteretic damping, 29-37 % with constant or viscous damping
+(`benchmarks/guard.py`; it was 50-65 % before the total count and the local
+refinement). Blocks whose poles were carried from a neighbouring problem
+(`_continuation`) are always checked.
 """
 
 from __future__ import annotations
@@ -44,20 +60,22 @@ import numpy as np
 from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
 
-__all__ = ["zone_edges", "count_in_zones", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
+__all__ = ["zone_edges", "count_in_zones", "count_total", "zone_counts", "counted_all", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
            "GUARD_SPEED"]
 
 _EDGE_SHIFT = 0.0137
 _START_POINTS = 9
-#: Points around the projection of a pole near the real axis, in units of its ``|Im u|``.
-_AROUND_POLE = np.array([-4.0, -2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 4.0])
 #: First points per beta0 of a side's length (P turns about twice per zone along the real axis).
 _POINTS_PER_ZONE = 8
+#: The same for `count_total` and `zone_counts` (only unsafe intervals refined there: a denser start
+#: is cheaper than refining; the phase turns by about 4 pi per zone along the tops).
+_POINTS_PER_SIDE_ZONE = 10
 #: Zones counted together in one rectangle.
 _GROUP = 1
 _MAX_POINTS = 4096
 _MAX_PHASE_STEP = 1.5
-_MAX_RELATIVE_CHANGE = 0.5
+#: Largest change of ``ln |P|`` between neighbouring points (a zero close to the side).
+_MAX_LOG_CHANGE = 1.0
 #: Newton step at a pole accepted as "located", relative to ``1 + |u|``.
 POLE_STEP_RTOL = 1e-10
 #: Speed [m/s] below which the ``auto`` policy runs the guard.
@@ -129,69 +147,195 @@ def _heights(pr: Problem, br: Branch, edges: np.ndarray, found: np.ndarray) -> n
     return np.minimum(np.maximum.reduce([np.full(centre.size, b0), 1.5 * yq, 1.5 * yf]), 100.0 / L)
 
 
-def _initial_points(a: np.ndarray, b: np.ndarray, n0: np.ndarray, near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``(segment, t)`` of the first points: ``n0`` equally spaced per segment, and, on the real axis,
-    points around the projection of each pole of `near` (spacing ``|Im u_p|``), where the phase turns by
-    about pi over a length ``2 |Im u_p|`` (a coarse grid could step over it the wrong way)."""
-    seg = np.repeat(np.arange(a.size), n0)
-    start = np.cumsum(n0) - n0
-    t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
-    flat = np.nonzero((a.imag == 0) & (b.imag == 0))[0]
-    if near.size and flat.size:
-        lo, hi = np.minimum(a[flat].real, b[flat].real), np.maximum(a[flat].real, b[flat].real)
-        x = (near.real[:, None] + np.abs(near.imag)[:, None] * _AROUND_POLE[None, :]).ravel()
-        k = np.searchsorted(lo, x, side="right") - 1
-        ok = (k >= 0) & (x < hi[np.clip(k, 0, None)])
-        sk = flat[k[ok]]
-        tx = (x[ok] - a[sk].real) / (b[sk].real - a[sk].real)
-        seg, t = np.concatenate([seg, sk]), np.concatenate([t, tx])
-        order = np.lexsort((t, seg))
-        seg, t = seg[order], t[order]
-    return seg, t
-
-
-def _unresolved(seg: np.ndarray, val: np.ndarray) -> np.ndarray:
-    """Intervals whose phase step is not safe: above `_MAX_PHASE_STEP`, or ``|P|`` changing by more
-    than half its smaller end value (a zero close to the side: the phase may turn the other way
-    between the samples), or non-finite."""
-    same = seg[1:] == seg[:-1]
-    with np.errstate(all="ignore"):
-        dph = np.angle(val[1:] / val[:-1])
-        small = np.minimum(np.abs(val[1:]), np.abs(val[:-1]))
-        jump = np.abs(val[1:] - val[:-1]) > _MAX_RELATIVE_CHANGE * small
-    return same & (~(np.abs(dph) <= _MAX_PHASE_STEP) | jump)
-
-
 def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarray,
              near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved.
 
-    Each segment starts with `_initial_points`; an interval whose phase step
-    exceeds `_MAX_PHASE_STEP` is halved (locally, only the new points
-    evaluated) until none does (`_unresolved`), or down to ``1/_MAX_POINTS``
-    of the segment.
+    On the real-axis segments the known zeros `near` (within ``beta0/2`` of
+    the segment) are divided out: ``G = P / prod (u - u_p)`` varies slowly
+    where ``P`` turns by about pi over ``2 |Im u_p|``, and the phase change
+    of each factor along a straight segment is exact, ``arg((b - u_p)/(a -
+    u_p))``, so ``arg P = arg G + sum arg(u - u_p)`` with no extra points.
+    Each segment starts with ``n0`` equally spaced points; an interval whose
+    phase step is not safe (`_unsafe`) is cut in four, only the unsafe
+    intervals being carried to the next pass (only their new points
+    evaluated), until none is left or down to ``1/_MAX_POINTS`` of the
+    segment.
     """
-    seg, t = _initial_points(a, b, n0, near)
-    with np.errstate(all="ignore"):
-        val = pr.P(br, a[seg] + (b - a)[seg] * t)
-    resolved = np.ones(a.size, bool)
-    for _ in range(int(np.log2(_MAX_POINTS)) + 8):
-        bad = _unresolved(seg, val) & ((t[1:] - t[:-1]) > 1.0 / _MAX_POINTS)
-        if not bad.any():
-            break
-        i = np.nonzero(bad)[0]
-        tm = 0.5 * (t[i] + t[i + 1])
-        sm = seg[i]
+    seg = np.repeat(np.arange(a.size), n0)
+    start = np.cumsum(n0) - n0
+    t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
+    D, exact = _deflation(pr, a, b, near)
+
+    def G(sg, tt):
+        z = a[sg] + (b - a)[sg] * tt
         with np.errstate(all="ignore"):
-            vm = pr.P(br, a[sm] + (b - a)[sm] * tm)
-        # insert the midpoints after their left neighbours
-        t, seg, val = (np.insert(arr, i + 1, new) for arr, new in ((t, tm), (seg, sm), (val, vm)))
+            v = pr.P(br, z)
+            if D is not None:
+                fac = np.prod(np.where(np.isnan(D[sg]), 1.0, z[:, None] - D[sg]), axis=1)
+                v = v / fac
+        return v
+
+    val = G(seg, t)
     same = seg[1:] == seg[:-1]
-    with np.errstate(all="ignore"):
-        dph = np.where(same, np.angle(val[1:] / val[:-1]), 0.0)
-    resolved[seg[1:][_unresolved(seg, val)]] = False
-    total = np.bincount(seg[1:], weights=np.nan_to_num(dph), minlength=a.size)
+    # the intervals: segment, ends (t) and values at both ends
+    s_, ta, tb, va, vb = seg[1:][same], t[:-1][same], t[1:][same], val[:-1][same], val[1:][same]
+    total = exact.copy()
+    resolved = np.ones(a.size, bool)
+    for _ in range(int(np.log2(_MAX_POINTS)) // 2 + 8):
+        bad = _unsafe(va, vb)
+        small = (tb - ta) <= 1.0 / _MAX_POINTS
+        done = ~bad | small
+        with np.errstate(all="ignore"):
+            dph = np.angle(vb[done] / va[done])
+        total += np.bincount(s_[done], weights=np.nan_to_num(dph), minlength=a.size)
+        resolved[s_[bad & small]] = False
+        keep = ~done
+        if not keep.any():
+            break
+        s_, ta, tb, va, vb = s_[keep], ta[keep], tb[keep], va[keep], vb[keep]
+        # each unsafe interval in four (fewer passes: each costs about 0.15 ms of overhead)
+        n = s_.size
+        tq = ta[None, :] + (tb - ta)[None, :] * np.array([0.25, 0.5, 0.75])[:, None]
+        vq = G(np.tile(s_, 3), tq.ravel()).reshape(3, n)
+        s_ = np.tile(s_, 4)
+        ta, tb = np.concatenate([ta, tq.ravel()]), np.concatenate([tq.ravel(), tb])
+        va, vb = np.concatenate([va, vq.ravel()]), np.concatenate([vq.ravel(), vb])
+    else:
+        resolved[s_] = False
     return total, resolved
+
+
+def _deflation(pr: Problem, a: np.ndarray, b: np.ndarray, near: np.ndarray) -> tuple:
+    """Known zeros divided out on each real-axis segment (NaN-padded rows) and their exact phase changes."""
+    exact = np.zeros(a.size)
+    flat = np.nonzero((a.imag == 0) & (b.imag == 0))[0]
+    if not near.size or not flat.size:
+        return None, exact
+    lo = np.minimum(a[flat].real, b[flat].real) - 0.5 * pr.b0
+    hi = np.maximum(a[flat].real, b[flat].real) + 0.5 * pr.b0
+    order = np.argsort(near.real)
+    nr = near[order]
+    i0 = np.searchsorted(nr.real, lo)
+    i1 = np.searchsorted(nr.real, hi)
+    width = int(np.max(i1 - i0, initial=0))
+    if width == 0:
+        return None, exact
+    D = np.full((a.size, width), np.nan + 0j)
+    k = i0[:, None] + np.arange(width)[None, :]
+    ok = k < i1[:, None]
+    rows = np.where(ok, nr[np.clip(k, 0, nr.size - 1)], np.nan + 0j)
+    D[flat] = rows
+    with np.errstate(all="ignore"):
+        ph = np.angle((b[flat][:, None] - rows) / (a[flat][:, None] - rows))
+    exact[flat] = np.sum(np.where(ok, ph, 0.0), axis=1)
+    return D, exact
+
+
+def _unsafe(va: np.ndarray, vb: np.ndarray) -> np.ndarray:
+    """Intervals whose phase step is not safe: above `_MAX_PHASE_STEP`, or ``ln |P|`` changing by
+    more than `_MAX_LOG_CHANGE` (a zero close to the side: the phase may turn the other way between
+    the samples), or non-finite."""
+    with np.errstate(all="ignore"):
+        ratio = vb / va
+        dph = np.angle(ratio)
+        jump = ~(np.abs(np.log(np.abs(ratio))) <= _MAX_LOG_CHANGE)
+    return ~(np.abs(dph) <= _MAX_PHASE_STEP) | jump
+
+
+def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
+                near: np.ndarray | None = None, kept: dict | None = None) -> int:
+    """Zeros of ``P`` in the union of the zones' rectangles (argument principle; -1 if unresolved).
+
+    The boundary of the union is the real axis from ``edges[0]`` to
+    ``edges[-1]``, the outer vertical sides, the tops of the rectangles and
+    the vertical steps between neighbouring tops: the inner vertical sides of
+    `count_in_zones` cancel and are not evaluated (about half its points).
+    The sum of the zones' counts, so equal to the number of poles found in
+    the zones exactly when none is missing (every pole found is a zero).
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    edges : numpy.ndarray
+        Zone edges [rad/m].
+    heights : numpy.ndarray
+        Height of each zone's rectangle [rad/m].
+    h : int
+        Half plane (``+1``, ``-1``).
+    near : numpy.ndarray, optional
+        Known zeros close to the real axis (resolved on it by extra points).
+    kept : dict, optional
+        Receives the phase change and resolution of every side (for
+        `zone_counts`, which then evaluates only the inner vertical sides).
+
+    Returns
+    -------
+    int
+    """
+    Z = edges.size - 1
+    lo, hi = edges[:-1] + 0j, edges[1:] + 0j
+    top = 1j * h * heights
+    inner = edges[1:-1] + 0j
+    # counter-clockwise for h = +1: bottoms, right side, tops (right to left), the steps between tops
+    # (inner edge i from the height of zone i to that of zone i - 1), left side
+    a = np.concatenate([lo, [hi[-1]], hi + top, inner + 1j * h * heights[1:], [lo[0] + top[0]]])
+    b = np.concatenate([hi, [hi[-1] + top[-1]], lo + top, inner + 1j * h * heights[:-1], [lo[0]]])
+    nz = np.abs(b - a) > 0
+    near = np.zeros(0, complex) if near is None else near[np.abs(near.imag) < 0.5 * pr.b0]
+    phase, ok = np.zeros(a.size), np.ones(a.size, bool)
+    per = np.ceil(_POINTS_PER_SIDE_ZONE * np.abs(b[nz] - a[nz]) / pr.b0).astype(int)
+    phase[nz], ok[nz] = _winding(pr, br, a[nz], b[nz], np.maximum(per, _START_POINTS), near)
+    if kept is not None:
+        kept.update(phase=phase, ok=ok, Z=Z, near=near)
+    turns = h * float(np.sum(phase)) / (2.0 * np.pi)
+    count = int(np.rint(turns))
+    return count if ok.all() and abs(turns - count) <= 0.1 else -1
+
+
+def zone_counts(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int, kept: dict) -> np.ndarray:
+    """`count_in_zones` from the sides `count_total` evaluated (`kept`) and the inner vertical sides.
+
+    At inner edge ``i`` the side from 0 to the lower of the two heights is
+    evaluated here; the rest of the taller zone's side is the step of
+    `count_total`. -1 where a side was not resolved.
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    edges : numpy.ndarray
+        Zone edges [rad/m].
+    heights : numpy.ndarray
+        Zone heights [rad/m].
+    h : int
+        Half plane.
+    kept : dict
+        Filled by `count_total` for the same zones.
+
+    Returns
+    -------
+    numpy.ndarray of int
+    """
+    Z, phase, ok = kept["Z"], kept["phase"], kept["ok"]
+    bottom, right_out, tops = phase[:Z], phase[Z], phase[Z + 1:2 * Z + 1]
+    steps, left_out = phase[2 * Z + 1:3 * Z], phase[3 * Z]
+    okb, okt, oks = ok[:Z], ok[Z + 1:2 * Z + 1], ok[2 * Z + 1:3 * Z]
+    m = np.minimum(heights[:-1], heights[1:])
+    e = edges[1:-1] + 0j
+    V, okv = np.zeros(Z - 1), np.ones(Z - 1, bool)
+    if Z > 1:
+        per = np.ceil(_POINTS_PER_SIDE_ZONE * m / pr.b0).astype(int)
+        V, okv = _winding(pr, br, e, e + 1j * h * m, np.maximum(per, _START_POINTS), kept["near"])
+    # right side of zone i - 1 and left side of zone i at inner edge i (see the docstring)
+    right = np.concatenate([V + np.where(heights[:-1] > heights[1:], steps, 0.0), [right_out]])
+    left = np.concatenate([[left_out], -V + np.where(heights[1:] > heights[:-1], steps, 0.0)])
+    turns = h * (bottom + right + tops + left) / (2.0 * np.pi)
+    count = np.rint(turns).astype(int)
+    good = okb & okt & np.concatenate([okv & oks, [ok[Z]]]) & np.concatenate([[ok[3 * Z]], okv & oks])
+    count[~good | (np.abs(turns - count) > 0.1)] = -1
+    return count
 
 
 def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
@@ -228,8 +372,25 @@ def found_in_zones(edges: np.ndarray, heights: np.ndarray, poles: np.ndarray, h:
 
 
 def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zones: np.ndarray, h: int,
-           poles: np.ndarray) -> np.ndarray:
-    """`poles` with the zeros Newton's method finds from a grid of seeds (6 x 6 per ``beta0``) in each of `zones`."""
+           poles: np.ndarray, counted: np.ndarray | None = None) -> np.ndarray:
+    """`poles` with the zeros Newton's method finds in each of `zones` (rectangles of `count_in_zones`).
+
+    First from the seeds of the seeded search in those zones (12 steps);
+    then, in the zones that still hold fewer than `counted` (all of them
+    when `counted` is None), from a grid of 6 x 6 seeds per ``beta0`` (40
+    steps).
+    """
+    poles = unique(poles, 1e-7 * pr.b0)
+    if counted is not None:
+        ns = np.unique(np.rint(0.5 * (edges[zones] + edges[zones + 1]) / pr.b0).astype(int))
+        with np.errstate(all="ignore"):
+            u = pr.seeds(br, ns, h)
+            roots, _ = newton(pr, br, u, np.full(u.size, pr.sigma), np.full(u.size, float(br.sign)),
+                              np.zeros(u.size))
+        poles = _merge(pr, edges, h, poles, roots)
+        zones = zones[found_in_zones(edges, heights, poles, h)[zones] < counted[zones]]
+        if not zones.size:
+            return poles
     g = (np.arange(6) + 0.5) / 6.0
     seeds = []
     for i in zones:
@@ -242,6 +403,11 @@ def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zone
     with np.errstate(all="ignore"):
         roots, _ = newton(pr, br, u, np.full(u.size, pr.sigma), np.full(u.size, float(br.sign)),
                           np.zeros(u.size), iters=40)
+    return _merge(pr, edges, h, poles, roots)
+
+
+def _merge(pr: Problem, edges: np.ndarray, h: int, poles: np.ndarray, roots: np.ndarray) -> np.ndarray:
+    """`poles` and the `roots` of half plane `h` within the edges, duplicates merged."""
     roots = roots[(np.sign(roots.imag) == h) & (roots.real >= edges[0]) & (roots.real < edges[-1])]
     return unique(np.concatenate([poles, roots]), 1e-7 * pr.b0)
 
@@ -256,8 +422,34 @@ def pole_accuracy(pr: Problem, br: Branch, poles: np.ndarray) -> float:
     return float(np.max(np.where(np.isfinite(step), step, np.inf)))
 
 
+def counted_all(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray, h: int) -> bool:
+    """Whether `poles` are all the zeros of half plane `h` in the zones of ``[lo, hi)`` (one count, no repair).
+
+    Parameters
+    ----------
+    pr : Problem
+    br : Branch
+    lo, hi : float
+        Range of ``Re u`` [rad/m].
+    poles : numpy.ndarray
+        The poles found there.
+    h : int
+        Half plane (``+1``, ``-1``).
+
+    Returns
+    -------
+    bool
+    """
+    if not hi > lo:
+        return True
+    edges = zone_edges(pr, lo, hi, poles)
+    sel = poles[np.sign(poles.imag) == h]
+    heights = _heights(pr, br, edges, sel)
+    return count_total(pr, br, edges, heights, h, poles) == int(found_in_zones(edges, heights, sel, h).sum())
+
+
 def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray,
-                   needed: list) -> tuple[np.ndarray, bool, int]:
+                   needed: list, force: bool = False) -> tuple[np.ndarray, bool, int]:
     """Check (and repair) the poles of ``[lo, hi)`` for the half planes `needed`.
 
     Parameters
@@ -270,6 +462,9 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
         The poles found (any half plane).
     needed : list of int
         Half planes of the closures (``+1``, ``-1``).
+    force : bool
+        Check whatever `guard_active` says (poles carried from a
+        neighbouring problem, `_continuation`).
 
     Returns
     -------
@@ -281,7 +476,7 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     added : int
         Poles added by the repair.
     """
-    if not hi > lo or not guard_active(pr.c):
+    if not hi > lo or not (force or guard_active(pr.c)):
         return poles, True, 0
     n0 = poles.size
     zones = zone_edges(pr, lo, hi, poles)
@@ -292,10 +487,13 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     for h in needed:
         zh = _heights(pr, br, zones, poles[np.sign(poles.imag) == h])
         heights = np.maximum.reduceat(zh, cut[:-1])
-        counted = count_in_zones(pr, br, edges, heights, h, poles)
+        kept: dict = {}
+        if count_total(pr, br, edges, heights, h, poles, kept) == int(found_in_zones(edges, heights, poles, h).sum()):
+            continue  # none missing: the zones need not be counted one by one
+        counted = zone_counts(pr, br, edges, heights, h, kept)
         bad = np.nonzero(counted != found_in_zones(edges, heights, poles, h))[0]
         if bad.size:
-            poles = repair(pr, br, edges, heights, bad, h, poles)
+            poles = repair(pr, br, edges, heights, bad, h, poles, counted)
             complete &= bool(np.all(counted[bad] == found_in_zones(edges, heights, poles, h)[bad]))
     sel = poles[(poles.real >= lo) & (poles.real < hi)]
     complete &= pole_accuracy(pr, br, sel[np.isin(np.sign(sel.imag), needed)]) <= POLE_STEP_RTOL
