@@ -1,0 +1,92 @@
+"""Sphinx configuration of the fourail documentation site.
+
+Build (from the repository root)::
+
+    .venv/bin/pip install -e '.[docs]'
+    .venv/bin/sphinx-build -W --keep-going -b html docs docs/_build/html
+
+The gallery (`examples/plot_*.py`) is executed by sphinx-gallery during the
+build; ``FOURAIL_EXAMPLES_QUICK=1`` makes the long examples use their reduced
+settings, ``-D plot_gallery=0`` shows the code without running it.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))  # the checkout's own fourail, installed or not
+os.environ.setdefault("MPLBACKEND", "Agg")  # the site is built without a display
+
+import fourail  # noqa: E402
+
+project = "fourail"
+author = "the fourail developers"
+copyright = "the fourail developers"
+release = version = fourail.__version__
+
+extensions = [
+    "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
+    "sphinx.ext.intersphinx",
+    "sphinx.ext.mathjax",
+    "numpydoc",
+    "myst_parser",
+    "sphinx_gallery.gen_gallery",
+]
+
+source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+root_doc = "index"
+exclude_patterns = ["_build", "**/sg_execution_times.rst", "auto_examples/*.ipynb", "auto_examples/*.py",
+                    "auto_examples/*.zip", "auto_examples/*.md5"]
+templates_path = ["_templates"]
+
+# Markdown pages (the engineering notes stay plain Markdown): headings get anchors for links.
+myst_enable_extensions = ["colon_fence", "deflist"]
+myst_heading_anchors = 3
+
+# API reference: one page per public name, written by autosummary from the docstrings (numpydoc).
+autosummary_generate = True
+autosummary_imported_members = True
+autodoc_default_options = {"members": False}
+autodoc_typehints = "none"  # the numpydoc Parameters sections give the types and units
+numpydoc_show_class_members = False  # the class template lists the members itself
+numpydoc_class_members_toctree = False
+numpydoc_xref_param_type = False
+
+intersphinx_mapping = {
+    "python": ("https://docs.python.org/3", None),
+    "numpy": ("https://numpy.org/doc/stable/", None),
+    "matplotlib": ("https://matplotlib.org/stable/", None),
+}
+intersphinx_timeout = 5
+
+# Gallery: every examples/plot_*.py runs in the build and shows its code, output and figures.
+sphinx_gallery_conf = {
+    "examples_dirs": str(ROOT / "examples"),
+    "gallery_dirs": "auto_examples",
+    "filename_pattern": r"/plot_",
+    "ignore_pattern": r"__init__\.py",
+    "within_subsection_order": "FileNameSortKey",
+    "download_all_examples": False,
+    "remove_config_comments": True,
+    "abort_on_example_error": False,
+    "only_warn_on_example_error": False,
+    "matplotlib_animations": False,
+    "capture_repr": (),
+    "reset_modules": ("matplotlib",),
+    "show_memory": False,
+    "write_computation_times": False,
+}
+
+html_theme = "pydata_sphinx_theme"
+html_title = f"fourail {release}"
+html_theme_options = {
+    "navigation_with_keys": False,
+    "show_toc_level": 2,
+    "secondary_sidebar_items": ["page-toc"],
+}
+html_show_sourcelink = False
+html_static_path: list[str] = []
