@@ -1,0 +1,51 @@
+"""
+Pass-by: what the track feels
+=============================
+
+As a train passes, a point on the rail and a sleeper see the wheel loads
+arrive and leave. From a solved interaction, ``fourail.track_response.passby``
+gives at fixed points the rail displacement, velocity and acceleration, the
+rail-pad force and, for each chosen sleeper, its motion and the ballast force
+(total elastic + damping force, positive in compression) over the whole pass,
+with 1/3-octave levels. This example passes the paper's four-wheel
+locomotive at 40 m/s over a rail with a 5 um harmonic roughness at 500 Hz.
+
+``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) samples the
+pass at 40 points per bay up to 1.25 kHz and starts and ends it 10 bays from
+the wheels (default: the sampling the solution needs up to 5 kHz, 30 bays).
+"""
+
+import os
+
+import fourail
+from fourail.plotting import plot_passby_bands, save
+from fourail.track_response import passby
+
+track = fourail.paper_track()
+wheels = fourail.paper_locomotive()
+roughness = fourail.Harmonic(amplitude=5e-6, wavelength=40.0 / 500.0)
+result = fourail.solve(track, wheels, 40.0, roughness, harmonics=30)
+quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
+sampling = dict(samples_per_bay=40, margin_bays=10.0, fmax=1250.0) if quick else {}
+pb = passby(track, result, positions=[0.3], sleepers=[0], **sampling)  # mid-span x = 0.3 m; sleeper j = 0
+print(pb)
+data = pb.to_dict()
+rail, sleeper = data["rail"][0], data["sleepers"][0]
+print(f"rail at x = 0.3 m: peak displacement {1e3 * rail['peak_displacement_m']:.3f} mm, "
+      f"rms velocity {1e3 * rail['rms_velocity_m_s']:.2f} mm/s")
+print(f"sleeper 0: peak ballast force {sleeper['peak_ballast_force_n'] / 1e3:.1f} kN "
+      f"({sleeper['ballast_force_amplification']:.3f} x the static {sleeper['static_peak_ballast_force_n'] / 1e3:.1f} kN)")
+
+# %%
+# The rail displacement at mid-span and the ballast force under sleeper 0
+# during the pass: the four wheels (two bogies) are marked.
+
+save(pb.plot(quantity="rail_displacement"), "passby_rail_displacement.png")
+save(pb.plot(quantity="ballast_force"), "passby_ballast_force.png")
+
+# %%
+# 1/3-octave velocity levels over the pass (dB re 1e-9 m/s) of the rail and
+# the sleeper. The roughness line at 500 Hz stands out in both; above it the
+# sleeper, isolated by the pad, moves far less than the rail.
+
+save(plot_passby_bands(pb), "passby_bands.png")
