@@ -13,6 +13,7 @@ settings, ``-D plot_gallery=0`` shows the code without running it.
 from __future__ import annotations
 
 import os
+import shutil
 import sys
 from pathlib import Path
 
@@ -22,6 +23,14 @@ os.environ.setdefault("MPLBACKEND", "Agg")  # the site is built without a displa
 
 import fourail  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).parent / "_ext"))
+
+# The examples run in a scratch copy of examples/ (their figures and tables are
+# written to the working folder), so a build leaves the source tree as it was.
+GALLERY_SOURCE = Path(__file__).parent / "_build" / "examples"
+shutil.rmtree(GALLERY_SOURCE, ignore_errors=True)
+shutil.copytree(ROOT / "examples", GALLERY_SOURCE, ignore=shutil.ignore_patterns("__pycache__"))
+
 project = "fourail"
 author = "the fourail developers"
 copyright = "the fourail developers"
@@ -30,7 +39,6 @@ release = version = fourail.__version__
 extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
-    "sphinx.ext.intersphinx",
     "sphinx.ext.mathjax",
     "numpydoc",
     "myst_parser",
@@ -56,16 +64,11 @@ numpydoc_show_class_members = False  # the class template lists the members itse
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 
-intersphinx_mapping = {
-    "python": ("https://docs.python.org/3", None),
-    "numpy": ("https://numpy.org/doc/stable/", None),
-    "matplotlib": ("https://matplotlib.org/stable/", None),
-}
-intersphinx_timeout = 5
+# No intersphinx: the site builds offline, from a clean clone, with warnings as errors.
 
 # Gallery: every examples/plot_*.py runs in the build and shows its code, output and figures.
 sphinx_gallery_conf = {
-    "examples_dirs": str(ROOT / "examples"),
+    "examples_dirs": str(GALLERY_SOURCE),
     "gallery_dirs": "auto_examples",
     "filename_pattern": r"/plot_",
     "ignore_pattern": r"__init__\.py",
@@ -76,6 +79,7 @@ sphinx_gallery_conf = {
     "only_warn_on_example_error": False,
     "matplotlib_animations": False,
     "capture_repr": (),
+    "image_scrapers": ("gallery_png.png_scraper",),
     "reset_modules": ("matplotlib",),
     "show_memory": False,
     "write_computation_times": False,
