@@ -58,7 +58,6 @@ myst_heading_anchors = 3
 # API reference: one page per public name, written by autosummary from the docstrings (numpydoc).
 autosummary_generate = True
 autosummary_imported_members = True
-autodoc_default_options = {"members": False}
 autodoc_typehints = "none"  # the numpydoc Parameters sections give the types and units
 numpydoc_show_class_members = False  # the class template lists the members itself
 numpydoc_class_members_toctree = False
@@ -94,3 +93,22 @@ html_theme_options = {
 }
 html_show_sourcelink = False
 html_static_path: list[str] = []
+
+
+def _no_type_docstring(app, what, name, obj, options, lines) -> None:
+    """A constant without its own doc comment shows its value only, not the docstring of its type (tuple, float)."""
+    type_doc = " ".join((type(obj).__doc__ or "").split())
+    text = " ".join(" ".join(lines).split())
+    if what in ("data", "attribute") and text and type_doc and text in type_doc:
+        lines.clear()
+
+
+def setup(app) -> None:
+    """Connect the docstring hook.
+
+    Parameters
+    ----------
+    app : sphinx.application.Sphinx
+        The application.
+    """
+    app.connect("autodoc-process-docstring", _no_type_docstring, priority=100)  # before numpydoc

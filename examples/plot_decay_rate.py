@@ -10,7 +10,7 @@ the periodic track and applies the standard's formula; it also gives the
 decay of the propagating (Floquet) wave, which the standard's value
 approaches at high frequency.
 
-``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) uses 6
+``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) uses 4
 frequencies per band instead of the default 24.
 """
 
@@ -21,7 +21,7 @@ from fourail.plotting import save
 from fourail.track_response import track_decay_rates
 
 quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
-per_band = 6 if quick else 24
+per_band = 4 if quick else 24
 track = fourail.paper_track()
 rates = track_decay_rates(track, fmin=50.0, fmax=5000.0, frequencies_per_band=per_band)
 print(rates)

@@ -11,8 +11,9 @@ with 1/3-octave levels. This example passes the paper's four-wheel
 locomotive at 40 m/s over a rail with a 5 um harmonic roughness at 500 Hz.
 
 ``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) samples the
-pass at 40 points per bay up to 1.25 kHz and starts and ends it 10 bays from
-the wheels (default: the sampling the solution needs up to 5 kHz, 30 bays).
+pass at 24 points per bay, gives bands up to 630 Hz and starts and ends it 10
+bays from the wheels (default: the sampling the solution needs up to 5 kHz,
+30 bays).
 """
 
 import os
@@ -26,7 +27,7 @@ wheels = fourail.paper_locomotive()
 roughness = fourail.Harmonic(amplitude=5e-6, wavelength=40.0 / 500.0)
 result = fourail.solve(track, wheels, 40.0, roughness, harmonics=30)
 quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
-sampling = dict(samples_per_bay=40, margin_bays=10.0, fmax=1250.0) if quick else {}
+sampling = dict(samples_per_bay=24, margin_bays=10.0, fmax=630.0) if quick else {}
 pb = passby(track, result, positions=[0.3], sleepers=[0], **sampling)  # mid-span x = 0.3 m; sleeper j = 0
 print(pb)
 data = pb.to_dict()
@@ -45,7 +46,8 @@ save(pb.plot(quantity="ballast_force"), "passby_ballast_force.png")
 
 # %%
 # 1/3-octave velocity levels over the pass (dB re 1e-9 m/s) of the rail and
-# the sleeper. The roughness line at 500 Hz stands out in both; above it the
-# sleeper, isolated by the pad, moves far less than the rail.
+# the sleeper. The roughness line at 500 Hz stands out in both; above it (with
+# the full settings, up to 5 kHz) the sleeper, isolated by the pad, moves far
+# less than the rail.
 
 save(plot_passby_bands(pb), "passby_bands.png")
