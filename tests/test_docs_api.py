@@ -31,7 +31,7 @@ API = ROOT / "docs" / "api"
 NO_PAGE = {
     "fourail.cli": "the command line, documented in docs/guide/commands.md and by --help",
     "fourail.sweep": "the older import path of fourail.solver's sweeps (same objects)",
-    "fourail.arrays": "array helpers of the solver and receptances, no __all__",
+    "fourail.arrays": "small array functions of the solver and receptances, no __all__",
     "fourail.lazy": "the lazy-export machinery of the package __init__ modules",
 }
 
