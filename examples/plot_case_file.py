@@ -13,6 +13,8 @@ data/soft_pad_track.toml`` gives the same result at the command line.
 
 from pathlib import Path
 
+import numpy as np
+
 import fourail
 from fourail import plotting
 
@@ -38,13 +40,21 @@ for w in result.warnings():
 plotting.save(result.plot(kind="spectrum", title=case.title), "case_file_spectrum.png")
 
 # %%
-# The same case on the paper's track (pads of 3.5e8 N/m): the stiffer pads
-# couple the sleepers to the rail more strongly and change the force at 600 Hz.
+# The same wheel, speed and roughness on the paper's track (pads of 3.5e8 N/m,
+# its own rail and sleepers): the contact force against the wheel position
+# over two bays, drawn on the library's axes with the sleepers marked.
 
 paper = fourail.solve(fourail.paper_track(), case.wheels, case.speed, case.roughness, harmonics=case.harmonics)
-ax = result.plot(kind="history", bays=2, labels=["soft pads"], title=case.title)
-paper.plot(kind="history", bays=2, ax=ax, labels=["paper track"])
-ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
 print(f"force at 600 Hz: soft pads {result.component_at(600.0).amplitude_n:.0f} N, "
       f"paper track {paper.component_at(600.0).amplitude_n:.0f} N")
+L = case.track.sleeper_spacing
+x = np.linspace(0.0, 2 * L, 801)  # wheel positions over two bays [m]
+ax = plotting.new_axes()
+for res, label, style in ((result, "soft pads (this case)", "-"), (paper, "paper track", "--")):
+    ax.plot(x, res.position_history(x, 0) / 1e3, style, label=label)
+plotting.mark_sleepers(ax, 0.0, 2 * L, L)
+ax.set_xlabel("wheel position x [m]")
+ax.set_ylabel("contact force P [kN]")
+ax.set_title(case.title)
+ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
 plotting.save(ax, "case_file_history.png")

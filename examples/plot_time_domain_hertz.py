@@ -23,9 +23,8 @@ about 20 s.
 import os
 
 import fourail
+from fourail import plotting
 from fourail.crosscheck import crosscheck
-from fourail.plotting import save
-from fourail.plotting.timedomain import plot_contact_force
 
 quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
 if quick:
@@ -64,12 +63,18 @@ large = fourail.Harmonic(amplitude=120e-6, wavelength=wavelength)
 linear = fourail.solve(track, wheel, speed, large, harmonics=20)
 hertz = fourail.simulate(track, wheel, speed, roughness=large, contact="hertz", settings=settings, periods=periods)
 x, p_hertz = hertz.position_history(0)
+last = x >= x[-1] - linear.period_bays * track.sleeper_spacing  # the last roughness period (2 bays)
+x, p_hertz = x[last], p_hertz[last]
 p_linear = linear.position_history(x, 0)
 print(f"Fourier series, linear contact: {p_linear.min() / 1e3:.1f} to {p_linear.max() / 1e3:.1f} kN")
 print(f"time domain, Hertz contact:     {p_hertz.min() / 1e3:.1f} to {p_hertz.max() / 1e3:.1f} kN, "
       f"off the rail {100 * hertz.loss_of_contact(0):.0f} % of the time")
-ax = plot_contact_force([x, x], [p_linear, p_hertz],
-                        ["Fourier series, linear contact", "time domain, Hertz contact"],
-                        sleeper_spacing=track.sleeper_spacing, speed=speed,
-                        title="120 um roughness at 250 Hz, paper track (viscous damping)")
-save(ax, "hertz_contact.png")
+ax = plotting.new_axes()
+ax.plot(x, p_linear / 1e3, "-", label="Fourier series, linear contact")
+ax.plot(x, p_hertz / 1e3, "--", label="time domain, Hertz contact")
+plotting.mark_sleepers(ax, x[0], x[-1], track.sleeper_spacing)
+ax.set_xlabel("wheel position x [m]")
+ax.set_ylabel("contact force P [kN]")
+ax.set_title("120 um roughness at 250 Hz, 20 m/s, paper track (viscous damping)")
+ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+plotting.save(ax, "hertz_contact.png")
