@@ -64,6 +64,12 @@ numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 
 # No intersphinx: the site builds offline, from a clean clone, with warnings as errors.
+# Every cross-reference must resolve (nitpicky), except private base classes shown by
+# "Bases:" and two functions of fourail.receptance.continuous that the package does
+# not export (named in the docstring of winkler_moving_receptance).
+nitpicky = True
+nitpick_ignore_regex = [("py:class", r"fourail(\.\w+)*\._\w+(\.\w+)*")]
+nitpick_ignore = [("py:func", "track_foundation"), ("py:func", "winkler_critical_speed")]
 
 # Gallery: every examples/plot_*.py runs in the build and shows its code, output and figures.
 sphinx_gallery_conf = {
