@@ -10,14 +10,19 @@ the site (the site build itself runs with warnings as errors in CI):
   as the very object documented in its package;
 - every public package or module directly below ``fourail`` has a page, or is
   one of the few named here with the reason it has none;
-- every Markdown page in ``docs/`` is named in a toctree of ``docs/index.md``.
+- every Markdown page in ``docs/`` is named in a toctree of ``docs/index.md``;
+- the site build command of the README is the one CI runs;
+- the code of the quickstart page runs as written.
 """
 
 from __future__ import annotations
 
 import importlib
+import os
 import pkgutil
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -128,3 +133,17 @@ def test_ci_builds_the_site_with_the_readme_command():
     assert "sphinx-build -W" in command and "docs docs/_build/html" in command
     assert command in (ROOT / ".ci" / "run").read_text(encoding="utf-8")
     assert "/docs/_build/" in (ROOT / ".gitignore").read_text(encoding="utf-8")
+
+
+def test_the_quickstart_code_runs_on_its_case_file(tmp_path):
+    """The first case in five minutes: its case file and its two Python blocks, as written on the page."""
+    text = (ROOT / "docs" / "guide" / "quickstart.md").read_text(encoding="utf-8")
+    (tmp_path / "case.toml").write_text(re.search(r"```toml\n(.*?)```", text, re.S).group(1), encoding="utf-8")
+    code = "\n".join(re.findall(r"```python\n(.*?)```", text, re.S)) + "\nprint(rough)\n"
+    env = dict(os.environ, MPLBACKEND="Agg", OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1")
+    run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                         timeout=300)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert run.stdout.count("InteractionResult(1 wheel(s), 40 m/s, N = 2, K = 50") == 2  # L/lambda = 7.5: N = 2
+    assert "frequency_hz=500.0" in run.stdout and (tmp_path / "history.png").stat().st_size > 10_000
+    assert (tmp_path / "spectrum.csv").read_text(encoding="utf-8").startswith("# ")
