@@ -7,7 +7,7 @@ own folder (a scratch copy of ``examples/``) as working folder, and with the
 warning filters restored after it. `fourail.plotting.save` is wrapped by
 `tests.figure_checks.recording_saves`, so every figure is checked for
 unit-labelled axes, overlapping tick labels and clipped text just before it
-is written. The report (JSON) gives per script its PNG files with their
+is written (from the rendering the checks drew, `write_rendered`). The report (JSON) gives per script its PNG files with their
 problems, the `FourailWarning` categories issued, the CPU seconds, and the
 traceback if it failed.
 """
@@ -24,6 +24,38 @@ import warnings
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+
+
+def write_rendered(fig, path, dpi: int = 150) -> Path:
+    """Write the figure's last rendering (the one the checks drew) as PNG, and close it.
+
+    Stands in for the drawing inside `fourail.plotting.save` during the runs,
+    which would render every figure a second time; the library's own `save`
+    is tested with the command line's figures.
+
+    Parameters
+    ----------
+    fig : matplotlib Figure, Axes or array of Axes
+        What to save (an Axes stands for its figure).
+    path : str or Path
+        The PNG file.
+    dpi : int
+        Unused (the rendering has the figure's own resolution).
+
+    Returns
+    -------
+    Path
+    """
+    import matplotlib.image
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    if isinstance(fig, (list, tuple, np.ndarray)):
+        fig = np.ravel(fig)[0]
+    fig = fig if hasattr(fig, "savefig") else fig.figure
+    matplotlib.image.imsave(path, np.asarray(fig.canvas.buffer_rgba()))
+    plt.close(fig)
+    return Path(path)
 
 
 def run_one(script: str) -> dict:
@@ -43,29 +75,26 @@ def run_one(script: str) -> dict:
     import pytest
 
     from fourail.errors import FourailWarning
+    from fourail.plotting import _style
     from tests.figure_checks import recording_saves
-
-    import fourail.plotting as plotting
 
     out: dict = {"error": None}
     cwd, argv, path = os.getcwd(), sys.argv, list(sys.path)
     t0 = time.process_time()
-    with pytest.MonkeyPatch.context() as mp, recording_saves(mp) as found, \
-            warnings.catch_warnings(record=True) as caught:
-        # the checks draw each figure at its own dpi; the file itself is written at 60 dpi to save time
-        checked_save = plotting.save
-        mp.setattr(plotting, "save", lambda fig, path, dpi=150: checked_save(fig, path, dpi=60))
-        warnings.simplefilter("always")
-        os.chdir(Path(script).parent)
-        sys.argv = [script]
-        try:
-            runpy.run_path(script, run_name="__main__")
-        except BaseException:  # noqa: BLE001 - reported per script, the others still run
-            out["error"] = traceback.format_exc()
-        finally:
-            os.chdir(cwd)
-            sys.argv, sys.path[:] = argv, path
-            plt.close("all")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(_style, "save", write_rendered)  # wrapped by the checks below: one rendering per figure
+        with recording_saves(mp) as found, warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            os.chdir(Path(script).parent)
+            sys.argv = [script]
+            try:
+                runpy.run_path(script, run_name="__main__")
+            except BaseException:  # noqa: BLE001 - reported per script, the others still run
+                out["error"] = traceback.format_exc()
+            finally:
+                os.chdir(cwd)
+                sys.argv, sys.path[:] = argv, path
+                plt.close("all")
     out["cpu_s"] = time.process_time() - t0
     out["figures"] = dict(found)
     out["warnings"] = sorted({w.category.__name__ for w in caught if issubclass(w.category, FourailWarning)})

@@ -5,7 +5,8 @@ copy of ``examples/`` with ``FOURAIL_EXAMPLES_QUICK=1`` (the reduced settings
 each long example describes), through `run_example`, which checks every
 figure saved with `fourail.plotting.save` (`tests.figure_checks`: x and y
 labels with a unit in brackets, no overlapping tick labels, no title, label
-or legend cut off by the figure's edge). The site build runs the same scripts
+or legend cut off by the figure's edge) and writes the PNG from the rendering
+the checks drew. The site build runs the same scripts
 again for the gallery (sphinx-gallery).
 """
 
