@@ -1,0 +1,350 @@
+"""Wear of one traffic cycle from the Fourier-series forces, with the factorised blocks kept.
+
+Bookkeeping
+-----------
+The roughness is periodic over ``N`` bays:
+``z(x) = sum_n sum_k Z[n, k] exp(i (k + n/N) beta0 x)``, ``beta0 = 2 pi/L``,
+the global line index ``q = k N + n`` (wavelength ``N L / |q|``). The force
+of wheel ``l`` (at ``x = a_l + c t``) when its contact is at ``x`` is
+``N_l(x) = sum P[n, l, k] exp(i (k + n/N) beta0 (x - a_l))``: its line
+``q`` has the coefficient ``P[n, l, k] exp(-i (k + n/N) beta0 a_l)``. Every
+wheel of every pass wears the whole (periodic) rail; the depth of one cycle
+``H[n, k]`` is the sum over the traffic entries (times their passes) and
+wheels, and the rail loses it: ``Z <- Z - H`` (the uniform line ``q = 0``
+is removed and counted as mean wear).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from ..components.track import Track
+from ..components.wheel import Wheel
+from ..solver.interaction import InteractionSolver
+from ..validation import InputError, check_positive
+from .wear import WearLaw
+
+__all__ = ["Traffic", "GrowthModel", "LINEAR_CONTACT_RANGE"]
+
+#: Largest ``|N - W| / W`` for which the linearised contact spring is trusted
+#: (the Hertz stiffness grows as ``N^(1/3)``: 6 % at 1.2 W).
+LINEAR_CONTACT_RANGE = 0.2
+
+
+@dataclass(frozen=True)
+class Traffic:
+    """One entry of the traffic that wears the rail: a wheel set at a speed, so many passes per cycle.
+
+    Parameters
+    ----------
+    wheels : tuple of Wheel
+        The wheels on the rail (one per axle) with their positions [m].
+    speed : float
+        Running speed [m/s], > 0.
+    passes : float
+        Passes of this wheel set per traffic cycle, > 0.
+    label : str
+        Name reported with the results.
+
+    Raises
+    ------
+    InputError
+        Naming ``traffic.<field>`` and its accepted range.
+    """
+
+    wheels: tuple
+    speed: float
+    passes: float = 1.0
+    label: str = ""
+
+    def __post_init__(self) -> None:
+        if isinstance(self.wheels, Wheel):
+            object.__setattr__(self, "wheels", (self.wheels,))
+        object.__setattr__(self, "wheels", tuple(self.wheels))
+        if not self.wheels or not all(isinstance(w, Wheel) for w in self.wheels):
+            raise InputError("traffic.wheels must be a non-empty sequence of Wheel")
+        check_positive("traffic.speed", self.speed, "m/s")
+        check_positive("traffic.passes", self.passes, "per cycle")
+
+    @property
+    def axles(self) -> int:
+        """Wheels (axles) on the rail per pass."""
+        return len(self.wheels)
+
+
+class GrowthModel:
+    """Factorised interaction systems of every traffic entry and the wear law, on one roughness period.
+
+    Parameters
+    ----------
+    track : Track
+        The track.
+    traffic : Traffic or sequence of Traffic
+        The passes of one traffic cycle.
+    wear : WearLaw
+        The wear law.
+    period_bays : int
+        Roughness period ``N`` [bays], 1..400.
+    harmonics : int
+        Truncation ``K`` of every solver.
+    rtol : float
+        Receptance quadrature tolerance.
+
+    Notes
+    -----
+    The blocks of all ``N`` values of ``sigma = n/N`` are assembled once
+    (`InteractionSolver.prepare`) and their LU factorisations kept: every
+    later solve is a pair of triangular solves.
+    """
+
+    def __init__(self, track: Track, traffic: Traffic | Sequence[Traffic], wear: WearLaw, period_bays: int,
+                 harmonics: int = 50, *, rtol: float = 1e-8) -> None:
+        traffic = (traffic,) if isinstance(traffic, Traffic) else tuple(traffic)
+        if not traffic:
+            raise InputError("traffic: at least one [[traffic]] entry with passes > 0 is needed")
+        if not all(isinstance(t, Traffic) for t in traffic):
+            raise InputError("traffic must be a Traffic or a sequence of Traffic")
+        if not isinstance(wear, WearLaw):
+            raise InputError("wear must be a WearLaw")
+        if not isinstance(period_bays, (int, np.integer)) or isinstance(period_bays, bool) \
+                or not (1 <= period_bays <= 400):
+            raise InputError(f"growth period_bays must be a whole number of bays in 1..400, got {period_bays!r}")
+        self.track, self.traffic, self.wear = track, traffic, wear
+        self.period_bays, self.harmonics = int(period_bays), int(harmonics)
+        t0 = time.perf_counter()
+        self.solvers = tuple(InteractionSolver(track, t.wheels, t.speed, harmonics, rtol=rtol) for t in traffic)
+        N = self.period_bays
+        for s in self.solvers:
+            s.prepare([n / N for n in range(N)])
+        self.timing = {"factorise": time.perf_counter() - t0, "solve": 0.0, "wear": 0.0}
+        K = self.harmonics
+        self.q = np.arange(-K, K + 1)[None, :] * N + np.arange(N)[:, None]  # (N, 2K+1) global line index
+        self.samples = 1 << max(4, math.ceil(math.log2(4 * N * (K + 1))))
+        self._idx = self.q % self.samples
+        self.paired = np.abs(self.q) <= K * N  # lines with their conjugate partner in the array
+        self.kept = self.paired.copy()
+        self.kept[0, K] = False  # the uniform line: mean wear
+        self._wavenumber = self.q * self.track.beta0 / N
+        self._kernel_cache: dict = {}
+        self._raw_cache: dict = {}
+
+    # -- geometry ---------------------------------------------------------
+    @property
+    def period_length(self) -> float:
+        """``N L`` [m]."""
+        return self.period_bays * self.track.sleeper_spacing
+
+    @property
+    def wavenumbers(self) -> np.ndarray:
+        """``(k + n/N) beta0`` [rad/m] of ``Z[n, k + K]``, shape ``(N, 2K+1)``."""
+        return self._wavenumber.copy()
+
+    @property
+    def axles_per_cycle(self) -> float:
+        """Axle (wheel) passes of one traffic cycle."""
+        return float(sum(t.passes * t.axles for t in self.traffic))
+
+    def positions(self) -> np.ndarray:
+        """Sample points ``x_j = j N L / J`` [m] of one period."""
+        return np.arange(self.samples) * self.period_length / self.samples
+
+    def to_samples(self, C: np.ndarray) -> np.ndarray:
+        """Real samples at `positions` of the series with line coefficients ``C[..., n, k + K]``.
+
+        Lines without their conjugate partner in the array (``|q| > K N``)
+        are left out, so the series of a real signal is real.
+
+        Parameters
+        ----------
+        C : numpy.ndarray
+            Complex ``(..., N, 2K+1)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(..., J)`` real.
+        """
+        F = np.zeros(C.shape[:-2] + (self.samples,), dtype=complex)
+        F[..., self._idx] = np.where(self.paired, C, 0.0)
+        return np.real(np.fft.ifft(F, axis=-1)) * self.samples
+
+    def to_lines(self, h: np.ndarray) -> tuple[np.ndarray, float]:
+        """Line coefficients ``H[n, k + K]`` of the samples `h` (kept lines only) and their mean.
+
+        Parameters
+        ----------
+        h : numpy.ndarray
+            ``(J,)`` real samples at `positions`.
+
+        Returns
+        -------
+        H : numpy.ndarray
+            Complex ``(N, 2K+1)``; zero on the uniform line and on lines
+            without their conjugate partner in the array.
+        mean : float
+            The uniform part.
+        """
+        F = np.fft.fft(h) / self.samples
+        return np.where(self.kept, F[self._idx], 0.0), float(F[0].real)
+
+    # -- forces and wear --------------------------------------------------
+    def force_lines(self, i: int, Z: np.ndarray) -> np.ndarray:
+        """Force of every wheel of traffic entry `i` by contact position: line coefficients ``(M, N, 2K+1)`` [N].
+
+        Parameters
+        ----------
+        i : int
+            Traffic entry.
+        Z : numpy.ndarray
+            Roughness coefficients ``(N, 2K+1)`` [m].
+
+        Returns
+        -------
+        numpy.ndarray
+            ``P[n, l, k] exp(-i (k + n/N) beta0 a_l)`` arranged ``[l, n, k]``.
+        """
+        s = self.solvers[i]
+        t0 = time.perf_counter()
+        P = s.solve_many(np.asarray(Z, dtype=complex)[None], axle_load=True)[0]  # (N, M, 2K+1)
+        self.timing["solve"] += time.perf_counter() - t0
+        ph = np.exp(-1j * self._wavenumber[None] * s.positions[:, None, None])
+        return P.transpose(1, 0, 2) * ph
+
+    def cycle_wear(self, Z: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
+        """Depth one traffic cycle removes, by the full (nonlinear) wear law.
+
+        Parameters
+        ----------
+        Z : numpy.ndarray
+            Roughness coefficients ``(N, 2K+1)`` [m], positive upwards.
+
+        Returns
+        -------
+        H : numpy.ndarray
+            Depth coefficients ``(N, 2K+1)`` [m] (positive: removed); the
+            new roughness is ``Z - H``.
+        mean : float
+            Uniform depth of the cycle [m] (not in ``H``).
+        force_range : numpy.ndarray
+            ``(min, max)`` of ``N / W`` over every wheel and the period.
+        """
+        H = np.zeros((self.period_bays, 2 * self.harmonics + 1), dtype=complex)
+        mean, lo, hi = 0.0, np.inf, -np.inf
+        for i, t in enumerate(self.traffic):
+            forces = self.to_samples(self.force_lines(i, Z))  # (M, J)
+            t0 = time.perf_counter()
+            for w, f in zip(t.wheels, forces):
+                lo, hi = min(lo, float(f.min()) / w.static_load), max(hi, float(f.max()) / w.static_load)
+                if self.wear.scale == 0.0:
+                    continue
+                Hl, m = self.to_lines(self.wear.depth(f, self.period_length, w.static_load))
+                H += t.passes * Hl
+                mean += t.passes * m
+            self.timing["wear"] += time.perf_counter() - t0
+        return H, mean, np.array([lo, hi])
+
+    # -- the linear map -----------------------------------------------------
+    def _kernels(self, i: int, about: str) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Sleeper-periodic depth sensitivities of each wheel of entry `i`: lines ``j = -2K..2K`` of ``s_T``, ``s_N``."""
+        key = (i, about)
+        if key not in self._kernel_cache:
+            t = self.traffic[i]
+            K, N = self.harmonics, self.period_bays
+            if about == "static":
+                ref = np.array([np.full(self.samples, w.static_load) for w in t.wheels])
+            else:
+                ref = self.to_samples(self.force_lines(i, np.zeros((N, 2 * K + 1), dtype=complex)))
+            j = (np.arange(-2 * K, 2 * K + 1) * N) % self.samples
+            out = []
+            for w, f in zip(t.wheels, ref):
+                sT, sN = self.wear.sensitivities(f, self.period_length, w.static_load)
+                out.append((np.fft.fft(sT)[j] / self.samples, np.fft.fft(sN)[j] / self.samples))
+            self._kernel_cache[key] = out
+        return self._kernel_cache[key]
+
+    def _raw_block(self, n: int, about: str) -> tuple[np.ndarray, np.ndarray]:
+        """``B`` and ``c`` of block `n` on all orders ``-K..K``, before the conjugate symmetrisation."""
+        key = (n, about)
+        if key in self._raw_cache:
+            return self._raw_cache[key]
+        K, N = self.harmonics, self.period_bays
+        orders = np.arange(-K, K + 1)
+        beta = self._wavenumber[n]
+        toe = orders[:, None] - orders[None, :] + 2 * K  # Toeplitz index k - m
+        B = np.zeros((2 * K + 1, 2 * K + 1), dtype=complex)
+        c = np.zeros(2 * K + 1, dtype=complex)
+        for i, (t, s) in enumerate(zip(self.traffic, self.solvers)):
+            t0 = time.perf_counter()
+            X = s.solve_block(n / N, np.eye(2 * K + 1))  # X[k_in, l, k_out]: force per unit roughness line
+            ax = s.solve_block(0.0, np.zeros((1, 2 * K + 1)), axle_load=True)[0] if n == 0 else None
+            self.timing["solve"] += time.perf_counter() - t0
+            for l, (w, (sT, sN)) in enumerate(zip(s.wheels, self._kernels(i, about))):
+                D = sT[toe] * self.wear.tangential_factor(beta, w.static_load)[None, :] + sN[toe]
+                D *= self.wear.filter_transfer(beta, w.static_load)[:, None]
+                D *= np.exp(-1j * beta * s.positions[l])[None, :]  # force by contact position
+                B -= t.passes * (D @ np.where(self.paired[n][:, None], X[:, l, :].T, 0.0))
+                if ax is not None:
+                    dyn = ax[l].copy()
+                    dyn[K] = 0.0
+                    c -= t.passes * (D @ dyn)
+        self._raw_cache[key] = (B, c)
+        return B, c
+
+    def linear_block(self, n: int, *, about: str = "smooth") -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """The linearised map of block ``n`` over one traffic cycle: ``dZ_n = B Z_n + c`` per cycle.
+
+        Parameters
+        ----------
+        n : int
+            Block ``0 <= n < N`` (``sigma = n/N``).
+        about : {"smooth", "static"}
+            Linearise the wear law about the force of the smooth rail
+            (sleeper-periodic, moving axle load included: exact to first
+            order in the roughness) or about the static load ``W``
+            (``dh_k/dN_k = (h0/W) [1/(1 + i k l) - 1/3]``).
+
+        Returns
+        -------
+        orders : numpy.ndarray
+            The orders ``k`` of the block's lines (``k = 0`` removed for ``n = 0``).
+        B : numpy.ndarray
+            Complex square matrix: change of the roughness lines per cycle per
+            roughness line (see docs/theory.md).
+        c : numpy.ndarray or None
+            The change per cycle of a smooth rail (moving-axle-load part), block 0 only.
+        """
+        if not (isinstance(n, (int, np.integer)) and 0 <= n < self.period_bays):
+            raise InputError(f"block n must be an integer in 0..{self.period_bays - 1}, got {n!r}")
+        if about not in ("smooth", "static"):
+            raise InputError(f"growth linearisation must be 'smooth' or 'static', got {about!r}")
+        K, N = self.harmonics, self.period_bays
+        orders = np.arange(-K, K + 1)
+        B, c = self._raw_block(n, about)
+        # the rail's roughness is real: block n and its mirror N - n (lines -q) are one real pattern;
+        # its wear is the mean of the two blocks' maps (the truncation at +-K differs between them)
+        m = (N - n) % N
+        Bm, cm = self._raw_block(m, about)
+        mirror = (-orders - (1 if n else 0)) + K  # line -q of block m for each order of block n
+        ok = (mirror >= 0) & (mirror <= 2 * K)
+        Bs, cs = B.copy(), c.copy()
+        sel = np.nonzero(ok)[0]
+        Bs[np.ix_(sel, sel)] = 0.5 * (B[np.ix_(sel, sel)] + np.conj(Bm[np.ix_(mirror[sel], mirror[sel])]))
+        cs[sel] = 0.5 * (c[sel] + np.conj(cm[mirror[sel]]))
+        keep = np.abs(self.q[n]) <= K * N
+        if n == 0:
+            keep &= orders != 0
+        return orders[keep], Bs[np.ix_(keep, keep)], (cs[keep] if n == 0 else None)
+
+    def mean_depth_per_cycle(self) -> float:
+        """Uniform depth [m] one cycle removes from a smooth rail, linearised (``sum_t p_t sum_l h0(W_l)``)."""
+        return float(sum(t.passes * sum(self.wear.mean_depth(w.static_load) for w in t.wheels)
+                         for t in self.traffic))
+
+    def __repr__(self) -> str:
+        return (f"GrowthModel({len(self.traffic)} traffic entr{'y' if len(self.traffic) == 1 else 'ies'}, "
+                f"N = {self.period_bays} bays, K = {self.harmonics}, {self.wear!r})")

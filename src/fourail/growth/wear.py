@@ -1,0 +1,297 @@
+"""The wear law: depth one wheel removes from the rail head, from its normal force along the track.
+
+Frictional-power (Archard-type) wear: at a point of the rail under the
+contact patch the depth grows at ``dh/dt = k_w tau v_slip`` with the
+tangential traction ``tau = f_T p`` (full slip, traction coefficient
+``f_T``) and the slip velocity ``v_slip = xi0 c`` (steady longitudinal
+creepage ``xi0``). The patch passes a point in ``2a/c``, so the depth along
+the patch centre line is ``h = k_w xi0 int tau dx = k_w xi0 T 3/(4 b)`` for
+the Hertz pressure of a tangential force ``T`` on a patch of lateral
+semi-axis ``b`` (``int p dx = 3 N / (4 b)`` on the centre line).
+
+``b`` grows as ``N^(1/3)`` (Hertz), so the steady law ``T = f_T N`` gives
+``h ∝ N^(2/3)``. With the non-steady tangential response the tangential
+force relaxes over the length ``l`` behind the normal force along the
+wheel's path (wheels move towards ``+x``):
+``l dT/dx + T = f_T N(x)``, i.e. ``T_k = f_T N_k / (1 + i k l)`` at
+wavenumber ``k`` (roughness and forces as ``exp(+i k x)``). Linearised about
+the static load ``W``, the depth varies as
+``dh/h0 = (dN/W) [1/(1 + i k l) - 1/3]`` (``l = 0``: the steady ``2/3``).
+Where the contact is lost (``N <= 0``) there is no wear.
+
+Units: forces [N], lengths [m], ``k_w`` [1/Pa] (depth per frictional work
+per area), creepage and traction coefficient [-].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..components.hertz import contact_semi_axes
+from ..roughness.contact_filter import ContactFilter
+from ..validation import InputError, check_finite, check_positive
+
+__all__ = ["WearLaw", "DEFAULT_RAIL_RADIUS", "DEFAULT_WHEEL_RADIUS", "DEFAULT_WEAR_COEFFICIENT"]
+
+#: Rolling radius of the paper wheel [m] (the preset's ``[wheel] radius``).
+DEFAULT_WHEEL_RADIUS = 0.575
+#: Crown radius of the rail head [m] (UIC 60 head, 300 mm).
+DEFAULT_RAIL_RADIUS = 0.3
+#: Default wear coefficient ``k_w`` [1/Pa]: about 1.3 mm mean depth per million passes of
+#: a 100 kN wheel at creepage 0.003 and traction coefficient 0.3.
+DEFAULT_WEAR_COEFFICIENT = 1e-13
+
+
+def _non_negative(name: str, value: float, unit: str = "") -> float:
+    v = check_finite(name, value)
+    if v < 0:
+        raise InputError(f"{name} must be >= 0{' ' + unit if unit else ''}, got {value!r}")
+    return float(v)
+
+
+@dataclass(frozen=True, kw_only=True)
+class WearLaw:
+    """Frictional-power wear of the rail head under a rolling wheel (see the module notes).
+
+    Parameters
+    ----------
+    wear_coefficient : float
+        ``k_w`` [1/Pa], >= 0: depth rate per frictional power per area.
+    creepage : float
+        Steady longitudinal creepage ``xi0`` [-], >= 0 (traction or braking).
+    traction_coefficient : float
+        ``f_T`` [-], >= 0: tangential force ``T = f_T N`` (full slip: the
+        friction coefficient).
+    relaxation_length : float or None
+        ``l`` [m], >= 0, of the non-steady tangential response; None: the
+        Hertz semi-axis ``a`` along the rail at the static load; 0: steady.
+    wheel_radius, rail_radius : float
+        Rolling radius of the wheel and crown radius of the rail head [m]
+        (the Hertz patch).
+    contact_filter : bool
+        Smooth the depth profile by the contact patch (the one-dimensional
+        uniform filter of half-length ``a`` at the static load).
+
+    Raises
+    ------
+    InputError
+        Naming the field (``wear.<name>``) and its accepted range.
+    """
+
+    wear_coefficient: float = DEFAULT_WEAR_COEFFICIENT
+    creepage: float = 0.003
+    traction_coefficient: float = 0.3
+    relaxation_length: float | None = None
+    wheel_radius: float = DEFAULT_WHEEL_RADIUS
+    rail_radius: float = DEFAULT_RAIL_RADIUS
+    contact_filter: bool = True
+
+    def __post_init__(self) -> None:
+        _non_negative("wear.wear_coefficient", self.wear_coefficient, "1/Pa")
+        _non_negative("wear.creepage", self.creepage)
+        _non_negative("wear.traction_coefficient", self.traction_coefficient)
+        if self.relaxation_length is not None:
+            _non_negative("wear.relaxation_length", self.relaxation_length, "m")
+        check_positive("wear.wheel_radius", self.wheel_radius, "m")
+        check_positive("wear.rail_radius", self.rail_radius, "m")
+        if not isinstance(self.contact_filter, bool):
+            raise InputError(f"wear.contact_filter must be true or false, got {self.contact_filter!r}")
+
+    @property
+    def scale(self) -> float:
+        """``k_w f_T xi0`` [1/Pa]; zero when any of the three is zero (no wear)."""
+        return self.wear_coefficient * self.traction_coefficient * self.creepage
+
+    def semi_axes(self, load: float) -> tuple[float, float]:
+        """Hertz semi-axes ``(a, b)`` [m] along and across the rail at normal load `load` [N] > 0.
+
+        Parameters
+        ----------
+        load : float
+            Normal force [N].
+
+        Returns
+        -------
+        tuple of float
+        """
+        a, b = contact_semi_axes(load, self.wheel_radius, self.rail_radius)
+        return float(a), float(b)
+
+    def relaxation(self, load: float) -> float:
+        """The relaxation length ``l`` [m] used at static load `load` [N].
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load [N].
+
+        Returns
+        -------
+        float
+            ``relaxation_length``, or the Hertz ``a`` when it is None.
+        """
+        return self.semi_axes(load)[0] if self.relaxation_length is None else float(self.relaxation_length)
+
+    def mean_depth(self, load: float) -> float:
+        """Depth [m] one wheel of static load `load` [N] removes on a smooth rail: ``k_w f_T xi0 3 W/(4 b(W))``.
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load ``W`` [N].
+
+        Returns
+        -------
+        float
+        """
+        return self.scale * 3.0 * load / (4.0 * self.semi_axes(load)[1])
+
+    def filter_transfer(self, wavenumber: ArrayLike, load: float) -> np.ndarray:
+        """Contact-patch smoothing of the depth at `wavenumber` [rad/m] (1 without the filter).
+
+        Parameters
+        ----------
+        wavenumber : array_like
+            Wavenumbers [rad/m] (the sign is ignored).
+        load : float
+            Static wheel load [N] (patch half-length ``a``).
+
+        Returns
+        -------
+        numpy.ndarray
+            Real amplitude factor [-].
+        """
+        k = np.abs(np.asarray(wavenumber, dtype=float))
+        if not self.contact_filter:
+            return np.ones_like(k)
+        return np.asarray(ContactFilter(half_length=self.semi_axes(load)[0]).transfer(k), dtype=float)
+
+    def linear_transfer(self, wavenumber: ArrayLike, load: float) -> np.ndarray:
+        """``dh_k / dN_k`` [m/N]: depth coefficient per force coefficient at `wavenumber`, linearised.
+
+        ``(h0/W) [1/(1 + i k l) - 1/3] H(k)`` with ``h0 = mean_depth(W)`` and
+        ``H`` the contact-patch smoothing; force compressive positive, depth
+        positive for material removed, both as ``exp(+i k x)``.
+
+        Parameters
+        ----------
+        wavenumber : array_like
+            Wavenumbers ``k`` [rad/m] along the direction of travel.
+        load : float
+            Static wheel load ``W`` [N].
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex [m/N].
+        """
+        k = np.asarray(wavenumber, dtype=float)
+        ell = self.relaxation(load)
+        tangential = 1.0 if ell == 0.0 else 1.0 / (1.0 + 1j * k * ell)
+        return (self.mean_depth(load) / load) * (tangential - 1.0 / 3.0) * self.filter_transfer(k, load)
+
+    def depth(self, force: ArrayLike, period_length: float, load: float) -> np.ndarray:
+        """Depth [m] one wheel removes along one period, from its force at evenly spaced points.
+
+        ``h = k_w xi0 3 T / (4 b(N))`` with ``b(N) = b(W) (N/W)^(1/3)``,
+        ``T`` the tangential force relaxed over ``l`` (steady ``f_T N`` for
+        ``l = 0``), no wear where ``N <= 0``, then smoothed by the patch.
+
+        Parameters
+        ----------
+        force : array_like
+            Compressive normal force [N] at ``x_j = j P / n`` (last axis: one period).
+        period_length : float
+            Period ``P`` [m].
+        load : float
+            Static wheel load ``W`` [N] (patch size at which ``b`` is scaled and the filter taken).
+
+        Returns
+        -------
+        numpy.ndarray
+            Depth [m] at the same points (positive: material removed).
+        """
+        N = np.asarray(force, dtype=float)
+        if self.scale == 0.0:
+            return np.zeros_like(N)
+        n = N.shape[-1]
+        contact = N > 0.0
+        Nc = np.where(contact, N, 0.0)
+        k = 2.0 * math.pi * np.fft.fftfreq(n, d=period_length / n)
+        ell = self.relaxation(load)
+        if ell == 0.0:
+            T = self.traction_coefficient * Nc
+        else:
+            T = np.fft.ifft(np.fft.fft(self.traction_coefficient * Nc, axis=-1) / (1.0 + 1j * k * ell), axis=-1).real
+        b0 = self.semi_axes(load)[1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            b = b0 * np.cbrt(Nc / load)
+            h = np.where(contact, self.wear_coefficient * self.creepage * 3.0 * T / (4.0 * b), 0.0)
+        if self.contact_filter:
+            h = np.fft.ifft(np.fft.fft(h, axis=-1) * self.filter_transfer(k, load), axis=-1).real
+        return h
+
+    def tangential_factor(self, wavenumber: ArrayLike, load: float) -> np.ndarray:
+        """``T_k / N_k`` [-]: the relaxed tangential force per normal force at `wavenumber` [rad/m].
+
+        ``f_T / (1 + i k l)`` (wheels moving towards ``+x``); ``f_T`` for ``l = 0``.
+
+        Parameters
+        ----------
+        wavenumber : array_like
+            Wavenumbers ``k`` [rad/m].
+        load : float
+            Static wheel load [N] (``l`` defaults to the patch's ``a`` there).
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex [-].
+        """
+        k = np.asarray(wavenumber, dtype=float)
+        ell = self.relaxation(load)
+        if ell == 0.0:
+            return np.full(k.shape, complex(self.traction_coefficient))
+        return self.traction_coefficient / (1.0 + 1j * k * ell)
+
+    def sensitivities(self, force: ArrayLike, period_length: float, load: float) -> tuple[np.ndarray, np.ndarray]:
+        """Derivatives of the unsmoothed depth at a reference force history: ``dh = s_T dT + s_N dN``.
+
+        With ``h = kappa T N^(-1/3)``, ``kappa = k_w xi0 3 W^(1/3) / (4 b(W))``:
+        ``s_T = kappa N0^(-1/3)`` and ``s_N = -(kappa/3) T0 N0^(-4/3)``, zero
+        where ``N0 <= 0`` (no contact). A constant ``N0 = W`` gives the
+        static linearisation ``dh_k/dN_k = (h0/W) [1/(1 + i k l) - 1/3]``.
+
+        Parameters
+        ----------
+        force : array_like
+            Reference compressive force ``N0`` [N] at ``x_j = j P / n``.
+        period_length : float
+            Period ``P`` [m].
+        load : float
+            Static wheel load ``W`` [N].
+
+        Returns
+        -------
+        s_T, s_N : numpy.ndarray
+            Real samples [m/N] at the same points.
+        """
+        N0 = np.asarray(force, dtype=float)
+        n = N0.shape[-1]
+        contact = N0 > 0.0
+        Nc = np.where(contact, N0, 0.0)
+        k = 2.0 * math.pi * np.fft.fftfreq(n, d=period_length / n)
+        T0 = np.fft.ifft(np.fft.fft(Nc, axis=-1) * self.tangential_factor(k, load), axis=-1).real
+        kappa = self.wear_coefficient * self.creepage * 3.0 * load ** (1.0 / 3.0) / (4.0 * self.semi_axes(load)[1])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = np.where(contact, np.cbrt(1.0 / np.where(contact, Nc, 1.0)), 0.0)
+        return kappa * r, -(kappa / 3.0) * T0 * r ** 4
+
+    def __repr__(self) -> str:
+        ell = "a" if self.relaxation_length is None else f"{self.relaxation_length:g} m"
+        return (f"WearLaw(k_w={self.wear_coefficient:g} 1/Pa, creepage={self.creepage:g}, "
+                f"f_T={self.traction_coefficient:g}, relaxation={ell})")
