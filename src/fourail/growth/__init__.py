@@ -24,6 +24,7 @@ _EXPORTS = {
     "GrowthRates": "results",
     "GrowthEvolution": "results",
     "evolve": "evolution",
+    "roughness_lines": "evolution",
 }
 
 __all__ = list(_EXPORTS)

@@ -132,6 +132,8 @@ class GrowthModel:
         self._wavenumber = self.q * self.track.beta0 / N
         self._kernel_cache: dict = {}
         self._raw_cache: dict = {}
+        self._operators: dict = {}
+        self._axles: dict = {}
 
     # -- geometry ---------------------------------------------------------
     @property
@@ -210,10 +212,31 @@ class GrowthModel:
         """
         s = self.solvers[i]
         t0 = time.perf_counter()
-        P = s.solve_many(np.asarray(Z, dtype=complex)[None], axle_load=True)[0]  # (N, M, 2K+1)
+        P = np.einsum("nk,nklm->nlm", np.asarray(Z, dtype=complex), self._operator(i))
+        P[0] += self._axle(i)
         self.timing["solve"] += time.perf_counter() - t0
         ph = np.exp(-1j * self._wavenumber[None] * s.positions[:, None, None])
         return P.transpose(1, 0, 2) * ph
+
+    def _operator(self, i: int) -> np.ndarray:
+        """Force coefficients per unit roughness line of entry `i`, every block: ``X[n, k_in, l, k_out]`` [N/m].
+
+        Made once from the kept LU factorisations (one triangular solve per
+        block with the ``2K+1`` unit lines as right-hand sides), so a new
+        roughness costs one matrix product per block.
+        """
+        if i not in self._operators:
+            s, N, K = self.solvers[i], self.period_bays, self.harmonics
+            t0 = time.perf_counter()
+            self._operators[i] = np.stack([s.solve_block(n / N, np.eye(2 * K + 1)) for n in range(N)])
+            self._axles[i] = s.solve_block(0.0, np.zeros((1, 2 * K + 1)), axle_load=True)[0]
+            self.timing["solve"] += time.perf_counter() - t0
+        return self._operators[i]
+
+    def _axle(self, i: int) -> np.ndarray:
+        """Block-0 force coefficients of entry `i` on a smooth rail (static load included), ``(M, 2K+1)`` [N]."""
+        self._operator(i)
+        return self._axles[i]
 
     def cycle_wear(self, Z: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
         """Depth one traffic cycle removes, by the full (nonlinear) wear law.
@@ -279,10 +302,8 @@ class GrowthModel:
         B = np.zeros((2 * K + 1, 2 * K + 1), dtype=complex)
         c = np.zeros(2 * K + 1, dtype=complex)
         for i, (t, s) in enumerate(zip(self.traffic, self.solvers)):
-            t0 = time.perf_counter()
-            X = s.solve_block(n / N, np.eye(2 * K + 1))  # X[k_in, l, k_out]: force per unit roughness line
-            ax = s.solve_block(0.0, np.zeros((1, 2 * K + 1)), axle_load=True)[0] if n == 0 else None
-            self.timing["solve"] += time.perf_counter() - t0
+            X = self._operator(i)[n]  # X[k_in, l, k_out]: force per unit roughness line
+            ax = self._axle(i) if n == 0 else None
             for l, (w, (sT, sN)) in enumerate(zip(s.wheels, self._kernels(i, about))):
                 D = sT[toe] * self.wear.tangential_factor(beta, w.static_load)[None, :] + sN[toe]
                 D *= self.wear.filter_transfer(beta, w.static_load)[:, None]

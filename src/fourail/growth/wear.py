@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -44,6 +45,12 @@ DEFAULT_RAIL_RADIUS = 0.3
 #: Default wear coefficient ``k_w`` [1/Pa]: about 1.3 mm mean depth per million passes of
 #: a 100 kN wheel at creepage 0.003 and traction coefficient 0.3.
 DEFAULT_WEAR_COEFFICIENT = 1e-13
+
+
+@lru_cache(maxsize=256)
+def _semi_axes(load: float, wheel_radius: float, rail_radius: float) -> tuple[float, float]:
+    a, b = contact_semi_axes(load, wheel_radius, rail_radius)
+    return float(a), float(b)
 
 
 def _non_negative(name: str, value: float, unit: str = "") -> float:
@@ -118,8 +125,7 @@ class WearLaw:
         -------
         tuple of float
         """
-        a, b = contact_semi_axes(load, self.wheel_radius, self.rail_radius)
-        return float(a), float(b)
+        return _semi_axes(float(load), float(self.wheel_radius), float(self.rail_radius))
 
     def relaxation(self, load: float) -> float:
         """The relaxation length ``l`` [m] used at static load `load` [N].

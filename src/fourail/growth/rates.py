@@ -1,0 +1,120 @@
+"""Growth rates: eigenvalues of the linearised wear map of one traffic cycle, block by block.
+
+Per block ``n`` the roughness lines change per cycle by ``dZ_n = B_n Z_n (+ c)``
+(`GrowthModel.linear_block`); over many cycles (the wear of one pass is
+tiny) a pattern ``Z_n = v`` with ``B_n v = lambda v`` grows as
+``exp(Re(lambda) p)`` after ``p`` cycles. The rate in dB per million axle
+passes is ``20 log10(e) Re(lambda) 10^6 / A`` with ``A`` the axle passes of a
+cycle. Each eigenvector is assigned the wavelength of its largest line;
+only positive wavenumbers are reported (the negative ones are the same
+real patterns).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..solver.moving_roughness import moving_roughness_force
+from .model import GrowthModel
+from .results import GrowthRates
+
+__all__ = ["growth_rates", "moving_roughness_rates", "DB_PER_NEPER"]
+
+#: dB per neper of amplitude, ``20 log10(e)``.
+DB_PER_NEPER = 20.0 / math.log(10.0)
+
+
+def moving_roughness_rates(model: GrowthModel, wavenumber: ArrayLike, position: float = 0.0) -> np.ndarray:
+    """Classical moving-roughness growth rate [dB per million wheel passes] of the same wear law.
+
+    A single wheel (the first of the first traffic entry) held at
+    ``position`` over a stationary track, the roughness moving under it at
+    the entry's speed: ``P = Z / (g + 1/k_H + alpha(x0, omega))`` at
+    ``omega = k c``; the wear law linearised about the static load,
+    ``dZ = -(dh/dN) P`` per pass, no moving axle load, no other wheel.
+
+    Parameters
+    ----------
+    model : GrowthModel
+        Track, traffic and wear law.
+    wavenumber : array_like
+        Wavenumbers ``k`` [rad/m], > 0.
+    position : float
+        Wheel position in the bay [m] (0: above a sleeper).
+
+    Returns
+    -------
+    numpy.ndarray
+        Rates [dB per 10^6 passes of that wheel].
+    """
+    k = np.asarray(wavenumber, dtype=float)
+    t = model.traffic[0]
+    w = t.wheels[0]
+    f = k * t.speed / (2 * math.pi)
+    P = moving_roughness_force(model.track, w, f, 1.0, position)
+    lam = -model.wear.linear_transfer(k, w.static_load) * P
+    return DB_PER_NEPER * lam.real * 1e6
+
+
+def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = False) -> GrowthRates:
+    """Growth rates of every block of the model's period (eigenvalues of the linearised map).
+
+    Parameters
+    ----------
+    model : GrowthModel
+        Factorised systems, traffic and wear law.
+    about : {"smooth", "static"}
+        Linearisation of the wear law (see `GrowthModel.linear_block`).
+    vectors : bool
+        Keep the eigenvectors (their line coefficients) in the result.
+
+    Returns
+    -------
+    GrowthRates
+        Rate, wavelength, frequency at the first entry's speed and block
+        of every eigenpair with a positive wavenumber, the moving-roughness
+        rates at the same wavenumbers (sleeper and mid-span), the wear pattern
+        of a smooth rail and the mean wear.
+    """
+    t0 = time.perf_counter()
+    solve0 = model.timing["solve"]
+    N, L, K = model.period_bays, model.track.sleeper_spacing, model.harmonics
+    rows: list[tuple] = []
+    vecs = []
+    smooth = None
+    for n in range(N):
+        orders, B, c = model.linear_block(n, about=about)
+        lam, V = np.linalg.eig(B)
+        dom = np.argmax(np.abs(V), axis=0)
+        beta = (orders[dom] + n / N) * model.track.beta0
+        for i in np.nonzero(beta > 0)[0]:
+            rows.append((float(beta[i]), n, int(orders[dom[i]]), complex(lam[i])))
+            if vectors:
+                vecs.append((n, orders.copy(), V[:, i].copy()))
+        if c is not None:
+            smooth = (orders.copy(), c.copy())
+    order = np.argsort([r[0] for r in rows], kind="stable")
+    beta = np.array([rows[i][0] for i in order])
+    lam = np.array([rows[i][3] for i in order])
+    per = 1e6 / model.axles_per_cycle
+    speed = model.traffic[0].speed
+    mr = {"sleeper": moving_roughness_rates(model, beta, 0.0),
+          "midspan": moving_roughness_rates(model, beta, 0.5 * L)}
+    so, sc = smooth
+    pos = so > 0
+    return GrowthRates(
+        wavelength_m=2 * math.pi / beta, frequency_hz=beta * speed / (2 * math.pi),
+        rate_db_per_million_passes=DB_PER_NEPER * lam.real * per, eigenvalues=lam,
+        block=np.array([rows[i][1] for i in order]), order=np.array([rows[i][2] for i in order]),
+        moving_roughness=mr, speed=speed, period_bays=N, sleeper_spacing=L, harmonics=K,
+        smooth_rail_wavelength_m=L / so[pos], smooth_rail_depth_m_per_million=2 * np.abs(sc[pos]) * per,
+        mean_wear_mm_per_million_passes=model.mean_depth_per_cycle() * per * 1e3,
+        axles_per_cycle=model.axles_per_cycle, linearisation=about,
+        eigenvectors=tuple(vecs[i] for i in order) if vectors else (),
+        timing_s={"rates": time.perf_counter() - t0, "solves": model.timing["solve"] - solve0,
+                  "factorise": model.timing["factorise"]},
+    )

@@ -1,0 +1,290 @@
+"""Result containers of the growth computations: rates (linearised) and evolution (nonlinear)."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import warnings_json
+from ..export import Column, jsonable, write_csv
+
+__all__ = ["GrowthRates", "GrowthEvolution"]
+
+_RATE_NOTE = ("rate: 20 log10 of the amplitude growth per 10^6 axle passes (positive: grows); "
+              "roughness positive upwards, wear z <- z - h")
+
+
+@dataclass(frozen=True, eq=False)
+class GrowthRates:
+    """Growth (positive) or decay rate of every roughness pattern of the period, from the linearised wear map.
+
+    Attributes
+    ----------
+    wavelength_m, frequency_hz : numpy.ndarray
+        Wavelength [m] of each pattern's largest line and its frequency [Hz]
+        at `speed` (ascending wavenumber).
+    rate_db_per_million_passes : numpy.ndarray
+        ``20 log10(e) Re(lambda) 10^6 / A`` [dB per 10^6 axle passes].
+    eigenvalues : numpy.ndarray
+        Complex ``lambda`` [1 per traffic cycle].
+    block, order : numpy.ndarray
+        Block ``n`` and order ``k`` of the largest line (wavenumber ``(k + n/N) 2 pi/L``).
+    moving_roughness : dict
+        ``"sleeper"`` and ``"midspan"``: classical moving-roughness rates at
+        the same wavenumbers [dB per 10^6 passes of one wheel].
+    speed : float
+        Speed [m/s] of the frequencies (the first traffic entry).
+    period_bays, harmonics : int
+        ``N`` and ``K``.
+    sleeper_spacing : float
+        ``L`` [m].
+    smooth_rail_wavelength_m, smooth_rail_depth_m_per_million : numpy.ndarray
+        The sleeper-periodic pattern a smooth rail wears into: wavelengths
+        ``L/k`` [m] and single-sided depth amplitudes [m per 10^6 axle passes].
+    mean_wear_mm_per_million_passes : float
+        Uniform wear [mm per 10^6 axle passes].
+    axles_per_cycle : float
+        Axle passes of one traffic cycle.
+    linearisation : str
+        ``"smooth"`` or ``"static"``.
+    eigenvectors : tuple
+        ``(n, orders, vector)`` per pattern when asked for.
+    timing_s : dict
+        Wall-clock seconds (``rates``, ``solves`` among them, ``factorise`` of the model).
+    """
+
+    wavelength_m: np.ndarray
+    frequency_hz: np.ndarray
+    rate_db_per_million_passes: np.ndarray
+    eigenvalues: np.ndarray
+    block: np.ndarray
+    order: np.ndarray
+    moving_roughness: dict
+    speed: float
+    period_bays: int
+    sleeper_spacing: float
+    harmonics: int
+    smooth_rail_wavelength_m: np.ndarray
+    smooth_rail_depth_m_per_million: np.ndarray
+    mean_wear_mm_per_million_passes: float
+    axles_per_cycle: float = 1.0
+    linearisation: str = "smooth"
+    eigenvectors: tuple = ()
+    timing_s: dict = field(default_factory=dict)
+
+    def fastest(self, shortest: float = 0.0) -> dict[str, float]:
+        """The fastest-growing pattern with a wavelength >= `shortest` [m].
+
+        Parameters
+        ----------
+        shortest : float
+            Shortest wavelength considered [m].
+
+        Returns
+        -------
+        dict
+            ``wavelength_m``, ``frequency_hz``, ``rate_db_per_million_passes``, ``block``, ``order``.
+        """
+        ok = np.nonzero(self.wavelength_m >= shortest)[0]
+        i = ok[np.argmax(self.rate_db_per_million_passes[ok])]
+        return {"wavelength_m": float(self.wavelength_m[i]), "frequency_hz": float(self.frequency_hz[i]),
+                "rate_db_per_million_passes": float(self.rate_db_per_million_passes[i]),
+                "block": int(self.block[i]), "order": int(self.order[i])}
+
+    def __repr__(self) -> str:
+        f = self.fastest()
+        return (f"GrowthRates({self.wavelength_m.size} patterns, N = {self.period_bays}, fastest "
+                f"{f['rate_db_per_million_passes']:.3g} dB/1e6 passes at {f['wavelength_m'] * 1e3:.4g} mm "
+                f"({f['frequency_hz']:.4g} Hz at {self.speed:g} m/s))")
+
+    def rows(self) -> list[dict[str, float]]:
+        """One dict per pattern: ``wavelength_m``, ``frequency_hz``, ``rate_db_per_million_passes``, ``block``, ``order``.
+
+        Returns
+        -------
+        list of dict
+        """
+        return [{"wavelength_m": float(w), "frequency_hz": float(f), "rate_db_per_million_passes": float(r),
+                 "block": int(n), "order": int(k)}
+                for w, f, r, n, k in zip(self.wavelength_m, self.frequency_hz, self.rate_db_per_million_passes,
+                                         self.block, self.order)]
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: ``growth_rates``, ``fastest``, ``moving_roughness``, ``mean_wear_mm_per_million_passes``, ...
+
+        Returns
+        -------
+        dict
+        """
+        return jsonable({
+            "growth_rates": self.rows(), "fastest": self.fastest(), "speed_m_s": self.speed,
+            "period_bays": self.period_bays, "harmonics": self.harmonics, "linearisation": self.linearisation,
+            "moving_roughness": {k: [float(v) for v in r] for k, r in self.moving_roughness.items()},
+            "smooth_rail_pattern": [{"wavelength_m": float(w), "depth_m_per_million_passes": float(d)}
+                                    for w, d in zip(self.smooth_rail_wavelength_m,
+                                                    self.smooth_rail_depth_m_per_million)],
+            "mean_wear_mm_per_million_passes": self.mean_wear_mm_per_million_passes,
+            "timing_s": dict(self.timing_s),
+        })
+
+    def to_csv(self, path: str | os.PathLike) -> Path:
+        """Write the rates (and the moving-roughness rates) with the self-describing header.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+
+        Returns
+        -------
+        Path
+        """
+        cols = [
+            Column("wavelength_m", [float(v) for v in self.wavelength_m], "m", "wavelength of the largest line"),
+            Column("frequency_hz", [float(v) for v in self.frequency_hz], "Hz", f"c/wavelength at {self.speed:g} m/s"),
+            Column("rate_db_per_million_passes", [float(v) for v in self.rate_db_per_million_passes],
+                   "dB/1e6 axle passes", "moving wheels, linearised wear map"),
+            Column("block_n", [int(v) for v in self.block], "-", "block n (sigma = n/N)"),
+            Column("order_k", [int(v) for v in self.order], "-", "order k"),
+        ]
+        for key, r in self.moving_roughness.items():
+            cols.append(Column(f"moving_roughness_{key}_db_per_million", [float(v) for v in r],
+                               "dB/1e6 wheel passes", f"classical moving roughness, wheel at {key}"))
+        return write_csv(path, cols, title="roughness growth rates", notes=(_RATE_NOTE,))
+
+    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
+        """Rate against wavelength with `fourail.plotting.plot_growth_rates`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on.
+        **kwargs
+            Passed on (``title``).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from ..plotting.growth import plot_growth_rates
+
+        return plot_growth_rates(self, ax=ax, **kwargs)
+
+
+@dataclass(frozen=True, eq=False)
+class GrowthEvolution:
+    """Roughness after given numbers of traffic cycles, by the full wear law pass group by pass group.
+
+    Attributes
+    ----------
+    cycles : tuple of float
+        Traffic cycles done at each output (the first is 0).
+    axle_passes : tuple of float
+        The same in axle passes.
+    coefficients : tuple of numpy.ndarray
+        Roughness coefficients ``Z[n, k + K]`` [m] at each output.
+    spectra : tuple of RoughnessSpectrum
+        One-third-octave levels [dB re 1 um] at each output (None where the profile is smooth).
+    force_range : tuple of numpy.ndarray
+        ``(min, max)`` of ``N/W`` over the wheels at each output.
+    mean_wear_m : tuple of float
+        Uniform depth removed [m] at each output.
+    period_length : float
+        ``N L`` [m].
+    updates : int
+        Pass groups of the whole run.
+    warnings_list : tuple of WarningMessage
+        Loss of contact, roughness beyond the linear contact range.
+    timing_s : dict
+        Wall-clock seconds (``total``, ``solves``, ``wear``).
+    """
+
+    cycles: tuple
+    axle_passes: tuple
+    coefficients: tuple
+    spectra: tuple
+    force_range: tuple
+    mean_wear_m: tuple
+    period_length: float
+    updates: int
+    warnings_list: tuple = ()
+    timing_s: dict = field(default_factory=dict)
+
+    def __repr__(self) -> str:
+        return (f"GrowthEvolution({len(self.cycles)} outputs up to {self.axle_passes[-1]:.3g} axle passes, "
+                f"{self.updates} updates, {len(self.warnings_list)} warning(s))")
+
+    def warnings(self) -> list[str]:
+        """The warnings noted during the evolution.
+
+        Returns
+        -------
+        list of WarningMessage
+        """
+        return list(self.warnings_list)
+
+    @property
+    def mean_wear_mm_per_million_passes(self) -> float:
+        """Uniform wear rate over the run [mm per 10^6 axle passes] (NaN for a run of no passes)."""
+        p = self.axle_passes[-1]
+        return float(self.mean_wear_m[-1] / p * 1e9) if p > 0 else float("nan")
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: ``evolution`` (``passes``, ``bands``, force range), mean wear, timing, warnings.
+
+        Returns
+        -------
+        dict
+        """
+        ev = []
+        for c, p, s, fr in zip(self.cycles, self.axle_passes, self.spectra, self.force_range):
+            bands = [] if s is None else [{"wavelength_m": float(w), "level_db": float(v)}
+                                          for w, v in zip(s.wavelength_m, s.level_db)]
+            ev.append({"cycles": float(c), "passes": float(p), "bands": bands,
+                       "force_min_over_static": float(fr[0]), "force_max_over_static": float(fr[1])})
+        return jsonable({"evolution": ev, "mean_wear_mm_per_million_passes": self.mean_wear_mm_per_million_passes,
+                         "updates": self.updates, "timing_s": dict(self.timing_s),
+                         "warnings": warnings_json(self.warnings_list)})
+
+    def to_csv(self, path: str | os.PathLike) -> Path:
+        """Write the band levels after each output (one column per output) with the self-describing header.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+
+        Returns
+        -------
+        Path
+        """
+        bands = sorted({float(w) for s in self.spectra if s is not None for w in s.wavelength_m}, reverse=True)
+        cols = [Column("wavelength_m", bands, "m", "1/3-octave band centre")]
+        for p, s in zip(self.axle_passes, self.spectra):
+            lev = {} if s is None else dict(zip((float(w) for w in s.wavelength_m), s.level_db))
+            cols.append(Column(f"level_db_after_{p:.6g}_passes", [float(lev.get(b, float("nan"))) for b in bands],
+                               "dB re 1 um", f"roughness level after {p:.6g} axle passes"))
+        return write_csv(path, cols, title="roughness spectra during growth",
+                         notes=("levels 20 log10(z_rms / 1 um) per band; NaN: no line in the band",))
+
+    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
+        """Spectra after each output with `fourail.plotting.plot_growth_spectra`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on.
+        **kwargs
+            Passed on (``title``).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from ..plotting.growth import plot_growth_spectra
+
+        return plot_growth_spectra(self, ax=ax, **kwargs)

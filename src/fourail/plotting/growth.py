@@ -1,0 +1,73 @@
+"""Plots of roughness growth: rate against wavelength, and spectra after given numbers of passes."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ._style import curve_style, legend_outside, new_axes, set_title
+
+__all__ = ["plot_growth_rates", "plot_growth_spectra"]
+
+
+def plot_growth_rates(rates: Any, ax: Any = None, *, title: str | None = None) -> Any:
+    """Growth rate [dB per 10^6 axle passes] against wavelength [m], moving wheels and moving roughness.
+
+    Parameters
+    ----------
+    rates : GrowthRates
+        Or alike: ``wavelength_m``, ``rate_db_per_million_passes``, ``moving_roughness`` (dict of arrays).
+    ax : matplotlib Axes, optional
+        Axes to draw on; a new figure is made when omitted.
+    title : str, optional
+        The case's title.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    ax = new_axes(ax)
+    lam = np.asarray(rates.wavelength_m, dtype=float)
+    ax.semilogx(lam, rates.rate_db_per_million_passes, label="moving wheels (eigenvalues)",
+                **curve_style(0, line=False))
+    for i, (key, r) in enumerate(rates.moving_roughness.items()):
+        o = np.argsort(lam)
+        ax.semilogx(lam[o], np.asarray(r)[o], label=f"moving roughness, wheel at {key}",
+                    **curve_style(i + 1, marker=False))
+    ax.axhline(0.0, color="0.5", linewidth=0.8)
+    ax.set_xlabel("roughness wavelength [m]")
+    ax.set_ylabel("growth rate [dB per 10^6 axle passes]")
+    set_title(ax, "roughness growth rate", title)
+    legend_outside(ax)
+    return ax
+
+
+def plot_growth_spectra(evolution: Any, ax: Any = None, *, title: str | None = None) -> Any:
+    """One-third-octave roughness spectra [dB re 1 um] after each output number of passes.
+
+    Parameters
+    ----------
+    evolution : GrowthEvolution
+        Or alike: ``spectra`` (RoughnessSpectrum or None each), ``axle_passes``.
+    ax : matplotlib Axes, optional
+        Axes to draw on; a new figure is made when omitted.
+    title : str, optional
+        The case's title.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    ax = new_axes(ax)
+    for i, (p, s) in enumerate(zip(evolution.axle_passes, evolution.spectra)):
+        if s is None:
+            continue
+        ax.semilogx(np.asarray(s.wavelength_m), np.asarray(s.level_db), label=f"after {p:.3g} axle passes",
+                    **curve_style(i))
+    ax.invert_xaxis()
+    ax.set_xlabel("roughness wavelength [m]")
+    ax.set_ylabel("roughness level [dB re 1 um]")
+    set_title(ax, "roughness spectrum during growth", title)
+    legend_outside(ax)
+    return ax
