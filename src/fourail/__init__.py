@@ -76,6 +76,12 @@ _LAZY = {
     # time domain
     "simulate": "fourail.timedomain",
     "TimeDomainSettings": "fourail.timedomain",
+    # roughness growth by wear
+    "WearLaw": "fourail.growth",
+    "Traffic": "fourail.growth",
+    "GrowthModel": "fourail.growth",
+    "growth_rates": "fourail.growth",
+    "evolve": "fourail.growth",
     # parameter studies (needs the extra fourail[study])
     "study": "fourail.studies",
 }
