@@ -22,6 +22,7 @@ _COMMANDS = (
     "crosscheck",
     "bands",
     "decay",
+    "growth",
     "passby",
     "reproduce",
     "study",

@@ -37,6 +37,8 @@ naming it and listing the accepted keys.
     that of `TimeDomainSettings`), ``periods`` (steady-state periods
     simulated, integer >= 1, default: the model's) and ``harmonics``
     (harmonics reported, integer >= 1, default: automatic).
+``[wear]``, ``[[traffic]]`` (used by ``fourail growth``)
+    See `fourail.io.growth_table`.
 """
 
 from __future__ import annotations
@@ -66,7 +68,8 @@ __all__ = [
     "TIMEDOMAIN_KEYS",
 ]
 
-_TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title", "contact_filter", "timedomain"}
+_TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title", "contact_filter", "timedomain",
+             "wear", "traffic"}
 _WHEEL_KEYS = {
     "position", "mass", "static_load", "contact_stiffness", "wheel_radius", "rail_radius",
     "receptance_file",
@@ -183,6 +186,8 @@ class Case:
         The raw ``[timedomain]`` table (key, value pairs).
     timedomain_options : TimeDomainOptions
         The checked ``[timedomain]`` table.
+    growth : GrowthSetup
+        ``[wear]`` and ``[[traffic]]`` (`fourail.io.growth_table`).
     """
 
     track: Track
@@ -196,6 +201,7 @@ class Case:
     roughness_realisations: tuple = ()
     timedomain: tuple = ()
     timedomain_options: TimeDomainOptions = field(default_factory=TimeDomainOptions)
+    growth: Any = None
 
     def __repr__(self) -> str:
         return (f"Case({self.title or 'untitled'!r}: {len(self.wheels)} wheel(s) at {self.speed:g} m/s, "
@@ -290,10 +296,14 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     if not isinstance(td, Mapping):
         raise InputError("[timedomain] must be a table")
     settings, periods, n_harm = timedomain_options(td)
+    from .growth_table import growth_setup
+
+    growth = growth_setup(spec, wheels, speed)
     return Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
                 rtol=rtol, extra_segments=extra, title=str(spec.get("title", "")),
                 roughness_realisations=tuple(realised), timedomain=tuple(sorted(td.items())),
-                timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm))
+                timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm),
+                growth=growth)
 
 
 def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:

@@ -25,6 +25,8 @@ _EXPORTS = {
     "plot_receptance": "receptance",
     "plot_spectrum": "roughness",
     "plot_sweep": "sweep",
+    "plot_growth_rates": "growth",
+    "plot_growth_spectra": "growth",
     "plot_decay_rates": "track_response",
     "plot_passby_bands": "track_response",
     "plot_passby_history": "track_response",
@@ -46,6 +48,8 @@ __all__ = [
     "plot_decay_rates",
     "plot_passby_history",
     "plot_passby_bands",
+    "plot_growth_rates",
+    "plot_growth_spectra",
 ]
 
 

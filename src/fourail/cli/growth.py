@@ -1,0 +1,139 @@
+"""``fourail growth``: roughness growth by wear — rates of the linearised map and the nonlinear evolution."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from typing import Any
+
+from .common import atomic_output, print_json, progress
+
+EPILOG = """examples:
+  fourail growth case.toml --rates --json      growth rate of every pattern of the period
+  fourail growth case.toml --passes 1e6 --updates 100 --out growth/
+
+The case's [wear] table sets the wear law (k_w, creepage, traction coefficient,
+relaxation length) and [[traffic]] the passes of one traffic cycle (default: the
+case's wheels at its speed). Rates are dB per 10^6 axle passes of the linearised
+map; the evolution applies the full wear law in --updates pass groups to the
+case's [roughness] (the initial profile). --out writes growth_rates.csv/.png and,
+for the evolution, growth_spectra.csv/.png and growth.json.
+"""
+
+
+def add_parser(sub: Any) -> None:
+    """Register ``growth`` on the ``fourail`` sub-command parser.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The sub-command parsers.
+    """
+    p = sub.add_parser("growth", help="roughness and corrugation growth by wear, pass after pass",
+                       description="Growth rates and evolution of the rail roughness by frictional-power wear.",
+                       epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("case", nargs="?", help="TOML case file (default: the embedded default case)")
+    p.add_argument("--rates", action="store_true", help="growth rates only (no evolution)")
+    p.add_argument("--passes", type=float, default=1e6, help="axle passes of the evolution (default 1e6)")
+    p.add_argument("--updates", type=int, default=100, help="pass groups (re-solves) of the evolution (default 100)")
+    p.add_argument("--harmonics", type=int, help="truncation K, overrides [solver] harmonics")
+    p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
+    p.add_argument("--out", help="write CSV, JSON and PNG files to this folder")
+    p.set_defaults(func=main)
+
+
+def _model(case: Any) -> tuple[Any, str]:
+    from ..growth.model import GrowthModel
+    from ..validation import InputError
+
+    setup = case.growth
+    L = case.track.sleeper_spacing
+    Nr = case.roughness.period_bays(L)
+    N = setup.period_bays or Nr
+    if N % Nr:
+        raise InputError(f"wear.period_bays = {N} must be a multiple of the roughness period ({Nr} bays)")
+    return GrowthModel(case.track, setup.traffic, setup.wear, N, case.harmonics, rtol=case.rtol), setup.linearisation
+
+
+def main(args: argparse.Namespace) -> int:
+    """Run ``fourail growth``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
+    from ..errors import warnings_json
+    from ..growth.evolution import evolve
+    from ..growth.rates import growth_rates
+    from ..io.case import load_case
+    from ..progress import progress_callback
+    from ..validation import InputError
+
+    t0 = time.perf_counter()
+    case = load_case(args.case, harmonics=args.harmonics)
+    if not args.passes >= 0 or args.passes == float("inf"):
+        raise InputError(f"--passes must be a finite number >= 0, got {args.passes!r}")
+    model, about = _model(case)
+    progress(f"growth: {len(model.traffic)} traffic entr{'y' if len(model.traffic) == 1 else 'ies'}, "
+             f"N = {model.period_bays} bays, K = {model.harmonics}, {model.wear!r}")
+    rates = growth_rates(model, about=about)
+    out: dict[str, Any] = {"title": case.title, **rates.to_dict()}
+    evo = None
+    if not args.rates:
+        cycles = args.passes / model.axles_per_cycle
+        report, close = progress_callback(True, "growth", 1.0)
+        try:
+            evo = evolve(model, case.roughness, cycles, args.updates,
+                         outputs=[0.0, cycles / 10, cycles / 3, cycles], progress=report)
+        finally:
+            close()
+        d = evo.to_dict()
+        out["evolution"] = d["evolution"]
+        out["mean_wear_mm_per_million_passes"] = d["mean_wear_mm_per_million_passes"]
+        out["warnings"] = d["warnings"]
+    else:
+        out["warnings"] = warnings_json(())
+    out["timing_s"] = {**rates.timing_s, **({"evolution": evo.timing_s} if evo else {}),
+                       "total": time.perf_counter() - t0}
+    _write(args, rates, evo, out)
+    if args.json:
+        print_json(out)
+        return 0
+    _print(rates, evo)
+    return 0
+
+
+def _write(args: argparse.Namespace, rates: Any, evo: Any, out: dict) -> None:
+    if not args.out:
+        return
+    import json
+
+    from .. import plotting
+    from ..export import write_text
+
+    with atomic_output(args.out) as tmp:
+        rates.to_csv(tmp / "growth_rates.csv")
+        plotting.save(rates.plot().figure, tmp / "growth_rates.png")
+        if evo is not None:
+            evo.to_csv(tmp / "growth_spectra.csv")
+            plotting.save(evo.plot().figure, tmp / "growth_spectra.png")
+        write_text(tmp / "growth.json", json.dumps(out, indent=2, allow_nan=False) + "\n")
+    progress(f"wrote growth results to {args.out}")
+
+
+def _print(rates: Any, evo: Any) -> None:
+    f = rates.fastest()
+    print(repr(rates))
+    print(f"fastest growth: {f['rate_db_per_million_passes']:.3g} dB per 10^6 axle passes at "
+          f"{f['wavelength_m'] * 1e3:.4g} mm ({f['frequency_hz']:.4g} Hz at {rates.speed:g} m/s)")
+    print(f"mean wear: {rates.mean_wear_mm_per_million_passes:.4g} mm per 10^6 axle passes")
+    if evo is not None:
+        print(repr(evo))
+        for w in evo.warnings():
+            print(f"warning: {w}")

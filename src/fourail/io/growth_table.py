@@ -1,0 +1,126 @@
+"""The ``[wear]`` and ``[[traffic]]`` tables of a case file, read into `fourail.growth` objects.
+
+``[wear]``
+    ``wear_coefficient`` [1/Pa] (>= 0, default `DEFAULT_WEAR_COEFFICIENT`),
+    ``creepage`` [-] (>= 0, default 0.003), ``traction_coefficient`` [-]
+    (>= 0, default 0.3), ``relaxation_length`` [m] (>= 0; default the Hertz
+    semi-axis ``a``; 0: steady), ``wheel_radius`` and ``rail_radius`` [m]
+    (Hertz patch; default 0.575 and 0.3), ``contact_filter`` (bool, default
+    true), ``period_bays`` (roughness period of the growth computation, a
+    whole number of bays 1..400 that the roughness's period divides;
+    default the roughness's period),
+    ``linearisation`` (``"smooth"`` or ``"static"``).
+``[[traffic]]`` (array of tables; default: the case's wheels at its speed, one pass)
+    ``passes`` (passes per traffic cycle, > 0, required), ``speed`` [m/s]
+    (default the case's), ``positions`` [m] (wheel positions; default the
+    case's [[wheels]], the other wheel data those of the case's first
+    wheel), ``label``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Any, Mapping
+
+from ..growth.model import Traffic
+from ..growth.wear import WearLaw
+from ..validation import InputError, check_keys, check_positive
+
+__all__ = ["GrowthSetup", "growth_setup", "WEAR_KEYS", "TRAFFIC_KEYS"]
+
+WEAR_KEYS = frozenset({"wear_coefficient", "creepage", "traction_coefficient", "relaxation_length",
+                       "wheel_radius", "rail_radius", "contact_filter", "period_bays", "linearisation"})
+TRAFFIC_KEYS = frozenset({"passes", "speed", "positions", "label"})
+
+
+@dataclass(frozen=True)
+class GrowthSetup:
+    """The growth inputs of a case.
+
+    Parameters
+    ----------
+    wear : WearLaw
+        The wear law.
+    traffic : tuple of Traffic
+        The traffic of one cycle.
+    period_bays : int or None
+        Roughness period of the computation [bays] (None: the roughness's).
+    linearisation : str
+        ``"smooth"`` or ``"static"``.
+    """
+
+    wear: WearLaw
+    traffic: tuple
+    period_bays: int | None = None
+    linearisation: str = "smooth"
+
+
+def _wear(spec: Mapping[str, Any]) -> tuple[WearLaw, int | None, str]:
+    check_keys("wear", spec, WEAR_KEYS)
+    kw = {k: spec[k] for k in WEAR_KEYS - {"period_bays", "linearisation"} if k in spec}
+    for k, v in kw.items():
+        if k != "contact_filter" and (isinstance(v, bool) or not isinstance(v, (int, float))):
+            raise InputError(f"wear.{k} must be a number, got {v!r}")
+    law = WearLaw(**kw)
+    nb = spec.get("period_bays")
+    if nb is not None and (isinstance(nb, bool) or not isinstance(nb, int) or not 1 <= nb <= 400):
+        raise InputError(f"wear.period_bays must be a whole number of bays in 1..400, got {nb!r}")
+    lin = spec.get("linearisation", "smooth")
+    if lin not in ("smooth", "static"):
+        raise InputError(f"wear.linearisation must be 'smooth' or 'static', got {lin!r}")
+    return law, nb, lin
+
+
+def _traffic(i: int, spec: Mapping[str, Any], wheels: tuple, speed: float) -> Traffic:
+    name = f"traffic[{i}]"
+    if not isinstance(spec, Mapping):
+        raise InputError(f"[[traffic]] entry {i} must be a table")
+    check_keys(name, spec, TRAFFIC_KEYS)
+    if "passes" not in spec:
+        raise InputError(f"{name}.passes is required: passes per traffic cycle, > 0")
+    passes = spec["passes"]
+    if isinstance(passes, bool) or not isinstance(passes, (int, float)) or not passes > 0:
+        raise InputError(f"{name}.passes must be a number > 0 (passes per traffic cycle), got {passes!r}")
+    v = check_positive(f"{name}.speed", spec.get("speed", speed), "m/s")
+    ws = wheels
+    if "positions" in spec:
+        pos = spec["positions"]
+        if not isinstance(pos, list) or not pos or not all(isinstance(p, (int, float)) for p in pos):
+            raise InputError(f"{name}.positions must be a non-empty list of wheel positions [m]")
+        ws = tuple(replace(wheels[0], position=float(p)) for p in pos)
+    return Traffic(ws, v, float(passes), str(spec.get("label", "")))
+
+
+def growth_setup(spec: Mapping[str, Any], wheels: tuple, speed: float) -> GrowthSetup:
+    """Read ``[wear]`` and ``[[traffic]]`` of a case mapping (both may be absent).
+
+    Parameters
+    ----------
+    spec : mapping
+        The case file's tables.
+    wheels : tuple of Wheel
+        The case's wheels.
+    speed : float
+        The case's speed [m/s].
+
+    Returns
+    -------
+    GrowthSetup
+
+    Raises
+    ------
+    InputError
+        Naming the table and key.
+    """
+    wear = spec.get("wear", {})
+    if not isinstance(wear, Mapping):
+        raise InputError(f"[wear] must be a table, got {type(wear).__name__}")
+    law, nb, lin = _wear(wear)
+    tr = spec.get("traffic")
+    if tr is None:
+        traffic = (Traffic(tuple(wheels), speed, 1.0, "case"),)
+    else:
+        if not isinstance(tr, list) or not tr:
+            raise InputError("[[traffic]] must be a non-empty array of tables, each with passes > 0")
+        traffic = tuple(_traffic(i, t, tuple(wheels), speed) for i, t in enumerate(tr))
+    return GrowthSetup(law, traffic, nb, lin)
