@@ -10,6 +10,7 @@ import pytest
 
 import fourail.components.presets as presets
 import fourail.io.case as case
+import fourail.io.growth_table as growth_table
 import fourail.io.roughness_table as roughness_table
 from fourail import validation
 from fourail.io import load_case
@@ -48,6 +49,21 @@ CASES = [
     harmonics = 20
     [timedomain]
     elements_per_bay = 10
+    [wear]
+    wear_coefficient = 1e-13
+    creepage = 0.003
+    traction_coefficient = 0.3
+    relaxation_length = 0.0
+    wheel_radius = 0.46
+    rail_radius = 0.3
+    contact_filter = true
+    period_bays = 4
+    linearisation = "static"
+    [[traffic]]
+    passes = 2
+    speed = 40.0
+    positions = [0.0, -3.3]
+    label = "two wheels"
     """,
     """
     [roughness]
@@ -92,7 +108,7 @@ def accepted(tmp_path_factory) -> dict[str, set[str]]:
         seen.setdefault(_table_name(section), set()).update(allowed)
         return original(section, mapping, allowed)
 
-    modules = (case, roughness_table, presets)
+    modules = (case, roughness_table, presets, growth_table)
     saved = {m: m.check_keys for m in modules}
     try:
         for m in modules:

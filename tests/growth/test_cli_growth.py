@@ -1,0 +1,77 @@
+"""``fourail growth``: JSON of the rates and the evolution, and one-line errors naming the key."""
+
+from __future__ import annotations
+
+import json
+import textwrap
+
+import pytest
+
+from fourail.cli import main
+
+CASE = """
+[[wheels]]
+position = 0.0
+[solver]
+harmonics = 8
+[roughness]
+type = "harmonics"
+components = [{amplitude = 1e-6, wavelength = 0.26666666666666666}]
+[wear]
+period_bays = 4
+{extra}
+[[traffic]]
+passes = {passes}
+"""
+
+
+def _run(tmp_path, capsys, extra="", passes="1", *argv):
+    case = tmp_path / "case.toml"
+    case.write_text(textwrap.dedent(CASE.replace("{extra}", extra).replace("{passes}", passes)))
+    code = main(["growth", str(case), *argv])
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_growth_json_rates_and_evolution(tmp_path, capsys):
+    code, out, _ = _run(tmp_path, capsys, "", "1", "--passes", "1e5", "--updates", "10", "--json",
+                        "--out", str(tmp_path / "g"))
+    assert code == 0
+    d = json.loads(out)
+    rates = [r["rate_db_per_million_passes"] for r in d["growth_rates"]]
+    assert d["fastest"]["rate_db_per_million_passes"] == max(rates)
+    for r in d["growth_rates"]:  # frequency at the running speed fixes the wavelength
+        assert r["frequency_hz"] * r["wavelength_m"] == pytest.approx(40.0)
+    assert [e["passes"] for e in d["evolution"]][0] == 0 and d["evolution"][-1]["passes"] == pytest.approx(1e5)
+    # the 3/8 in L/2.25 (N = 4) is the roughness: its band is in the first spectrum
+    assert d["evolution"][0]["bands"]
+    assert d["mean_wear_mm_per_million_passes"] > 0
+    for f in ("growth_rates.csv", "growth_rates.png", "growth_spectra.csv", "growth_spectra.png", "growth.json"):
+        assert (tmp_path / "g" / f).is_file()
+
+
+@pytest.mark.parametrize("extra, passes, key", [
+    ("wear_coefficient = -1e-13", "1", "wear.wear_coefficient"),
+    ("creepage = -0.01", "1", "wear.creepage"),
+    ("", "0", "traffic[0].passes"),
+    ("period_bays_ = 3", "1", "period_bays_"),
+    ("linearisation = 'x'", "1", "wear.linearisation"),
+])
+def test_growth_bad_input_one_line(tmp_path, capsys, extra, passes, key):
+    text = CASE.replace("period_bays = 4\n", "" if "period_bays_" in extra else "period_bays = 4\n")
+    case = tmp_path / "case.toml"
+    case.write_text(textwrap.dedent(text.replace("{extra}", extra).replace("{passes}", passes)))
+    code = main(["growth", str(case), "--rates"])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert key in err and len(err.strip().splitlines()) == 1
+
+
+def test_growth_period_not_multiple_of_roughness(tmp_path, capsys):
+    code, _, err = _run(tmp_path, capsys, "", "1", "--rates")
+    assert code == 0
+    case = tmp_path / "case.toml"
+    case.write_text(case.read_text().replace("period_bays = 4", "period_bays = 6"))
+    assert main(["growth", str(case), "--rates"]) == 2
+    err = capsys.readouterr().err
+    assert "wear.period_bays" in err and len(err.strip().splitlines()) == 1
