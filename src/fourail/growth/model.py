@@ -261,13 +261,14 @@ class GrowthModel:
         for i, t in enumerate(self.traffic):
             forces = self.to_samples(self.force_lines(i, Z))  # (M, J)
             t0 = time.perf_counter()
-            for w, f in zip(t.wheels, forces):
-                lo, hi = min(lo, float(f.min()) / w.static_load), max(hi, float(f.max()) / w.static_load)
-                if self.wear.scale == 0.0:
-                    continue
-                Hl, m = self.to_lines(self.wear.depth(f, self.period_length, w.static_load))
-                H += t.passes * Hl
-                mean += t.passes * m
+            loads = np.array([w.static_load for w in t.wheels])
+            lo, hi = min(lo, float((forces.min(axis=1) / loads).min())), max(hi, float((forces.max(axis=1) / loads).max()))
+            if self.wear.scale != 0.0:
+                for W in np.unique(loads):  # wheels of one load together
+                    h = self.wear.depth(forces[loads == W], self.period_length, float(W)).sum(axis=0)
+                    Hl, m = self.to_lines(h)
+                    H += t.passes * Hl
+                    mean += t.passes * m
             self.timing["wear"] += time.perf_counter() - t0
         return H, mean, np.array([lo, hi])
 
