@@ -212,7 +212,9 @@ class GrowthModel:
         """
         s = self.solvers[i]
         t0 = time.perf_counter()
-        P = np.einsum("nk,nklm->nlm", np.asarray(Z, dtype=complex), self._operator(i))
+        X = self._operator(i)
+        P = np.matmul(np.asarray(Z, dtype=complex)[:, None, :], X.reshape(X.shape[0], X.shape[1], -1))
+        P = P.reshape(X.shape[0], X.shape[2], X.shape[3])
         P[0] += self._axle(i)
         self.timing["solve"] += time.perf_counter() - t0
         ph = np.exp(-1j * self._wavenumber[None] * s.positions[:, None, None])
@@ -254,15 +256,18 @@ class GrowthModel:
         mean : float
             Uniform depth of the cycle [m] (not in ``H``).
         force_range : numpy.ndarray
-            ``(min, max)`` of ``N / W`` over every wheel and the period.
+            ``(min, max)`` of ``N / W`` over every wheel and the period, then
+            the largest rms of the dynamic force ``N - W`` of a wheel [N].
         """
         H = np.zeros((self.period_bays, 2 * self.harmonics + 1), dtype=complex)
-        mean, lo, hi = 0.0, np.inf, -np.inf
+        mean, lo, hi, rms = 0.0, np.inf, -np.inf, 0.0
         for i, t in enumerate(self.traffic):
             forces = self.to_samples(self.force_lines(i, Z))  # (M, J)
             t0 = time.perf_counter()
             loads = np.array([w.static_load for w in t.wheels])
-            lo, hi = min(lo, float((forces.min(axis=1) / loads).min())), max(hi, float((forces.max(axis=1) / loads).max()))
+            lo = min(lo, float((forces.min(axis=1) / loads).min()))
+            hi = max(hi, float((forces.max(axis=1) / loads).max()))
+            rms = max(rms, float(np.sqrt(np.mean((forces - loads[:, None]) ** 2, axis=1)).max()))
             if self.wear.scale != 0.0:
                 for W in np.unique(loads):  # wheels of one load together
                     h = self.wear.depth(forces[loads == W], self.period_length, float(W)).sum(axis=0)
@@ -270,7 +275,7 @@ class GrowthModel:
                     H += t.passes * Hl
                     mean += t.passes * m
             self.timing["wear"] += time.perf_counter() - t0
-        return H, mean, np.array([lo, hi])
+        return H, mean, np.array([lo, hi, rms])
 
     # -- the linear map -----------------------------------------------------
     def _kernels(self, i: int, about: str) -> list[tuple[np.ndarray, np.ndarray]]:

@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from ..bands import REFERENCE_FORCE, level_db
 from ..errors import warnings_json
 from ..export import Column, jsonable, write_csv
 
@@ -190,7 +191,8 @@ class GrowthEvolution:
     spectra : tuple of RoughnessSpectrum
         One-third-octave levels [dB re 1 um] at each output (None where the profile is smooth).
     force_range : tuple of numpy.ndarray
-        ``(min, max)`` of ``N/W`` over the wheels at each output.
+        ``(min, max)`` of ``N/W`` over the wheels at each output, then the
+        largest rms dynamic force ``N - W`` of a wheel [N].
     mean_wear_m : tuple of float
         Uniform depth removed [m] at each output.
     period_length : float
@@ -234,7 +236,10 @@ class GrowthEvolution:
         return float(self.mean_wear_m[-1] / p * 1e9) if p > 0 else float("nan")
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``evolution`` (``passes``, ``bands``, force range), mean wear, timing, warnings.
+        """JSON-ready: ``evolution`` (``passes``, ``bands``, force range and level), mean wear, timing, warnings.
+
+        ``dynamic_force_level_db`` is the level of the rms dynamic force of
+        the wheel with the largest one [dB re 1 N].
 
         Returns
         -------
@@ -245,7 +250,8 @@ class GrowthEvolution:
             bands = [] if s is None else [{"wavelength_m": float(w), "level_db": float(v)}
                                           for w, v in zip(s.wavelength_m, s.level_db)]
             ev.append({"cycles": float(c), "passes": float(p), "bands": bands,
-                       "force_min_over_static": float(fr[0]), "force_max_over_static": float(fr[1])})
+                       "force_min_over_static": float(fr[0]), "force_max_over_static": float(fr[1]),
+                       "dynamic_force_level_db": float(level_db(fr[2] ** 2, REFERENCE_FORCE)) if fr[2] > 0 else None})
         return jsonable({"evolution": ev, "mean_wear_mm_per_million_passes": self.mean_wear_mm_per_million_passes,
                          "updates": self.updates, "timing_s": dict(self.timing_s),
                          "warnings": warnings_json(self.warnings_list)})
