@@ -46,7 +46,9 @@ def test_growth_json_rates_and_evolution(tmp_path, capsys):
     # the 3/8 in L/2.25 (N = 4) is the roughness: its band is in the first spectrum
     assert d["evolution"][0]["bands"]
     assert d["mean_wear_mm_per_million_passes"] > 0
-    for f in ("growth_rates.csv", "growth_rates.png", "growth_spectra.csv", "growth_spectra.png", "growth.json"):
+    assert d["fastest_pattern"][0]["relative_amplitude"] == 1.0
+    for f in ("growth_rates.csv", "growth_rates.png", "growth_spectra.csv", "growth_spectra.png", "growth.json",
+              "growth_profiles.csv"):
         assert (tmp_path / "g" / f).is_file()
 
 
@@ -75,3 +77,13 @@ def test_growth_period_not_multiple_of_roughness(tmp_path, capsys):
     assert main(["growth", str(case), "--rates"]) == 2
     err = capsys.readouterr().err
     assert "wear.period_bays" in err and len(err.strip().splitlines()) == 1
+
+
+def test_growth_profile_not_on_whole_bays(tmp_path, capsys):
+    """A measured profile whose samples do not span its period of whole bays: one line, exit 2."""
+    (tmp_path / "p.csv").write_text("x_m,z_m\n" + "".join(f"{i / 100},{1e-6 * (i % 7)}\n" for i in range(100)))
+    case = tmp_path / "case.toml"
+    case.write_text('[roughness]\ntype = "profile"\nfile = "p.csv"\nperiod_bays = 2\n[solver]\nharmonics = 8\n')
+    assert main(["growth", str(case), "--rates"]) == 2
+    err = capsys.readouterr().err
+    assert "period of 2 bays" in err and len(err.strip().splitlines()) == 1

@@ -155,3 +155,36 @@ def test_bad_input_names_the_key(paper_track, paper_wheel):
     m = GrowthModel(paper_track, Traffic((paper_wheel,), 40.0), WearLaw(), 4, 5)
     with pytest.raises(InputError, match="period_bays"):
         roughness_lines(m, Harmonic(amplitude=1e-6, wavelength=0.6 / 1.2))
+
+
+def test_containers_export_and_plot(model, tmp_path):
+    """Rates and evolution: one-line repr, JSON-ready dict, CSV read back, plots with labelled axes."""
+    import json
+
+    from fourail import plotting
+    from fourail.export import read_csv_columns
+
+    from ..figure_checks import figure_problems
+
+    rates = growth_rates(model)
+    ev = evolve(model, _rough(model), 1e5, 4, outputs=[5e4, 1e5])
+    for obj in (rates, ev):
+        assert "\n" not in repr(obj)
+        json.dumps(obj.to_dict(), allow_nan=False)
+    cols = read_csv_columns(rates.to_csv(tmp_path / "rates.csv"))
+    np.testing.assert_allclose(cols["rate_db_per_million_passes"], rates.rate_db_per_million_passes, rtol=1e-9)
+    cols = read_csv_columns(ev.to_csv(tmp_path / "spectra.csv"))
+    assert len(cols) == 1 + len(ev.axle_passes) == 4
+    cols = read_csv_columns(ev.profiles_to_csv(tmp_path / "profiles.csv"))
+    np.testing.assert_allclose(cols[next(k for k in cols if k.startswith("z_m_after_0"))], ev.profiles[0], atol=1e-15)
+    for obj in (rates, ev):
+        ax = obj.plot()
+        assert not figure_problems(ax.figure)
+        plotting.pyplot().close(ax.figure)
+    # the initial profile is the roughness itself
+    np.testing.assert_allclose(ev.profiles[0], _rough_samples(model), atol=1e-15)
+
+
+def _rough_samples(model):
+    x = model.positions()
+    return 1e-6 * np.cos(2 * np.pi * x / (0.6 / 2.25))

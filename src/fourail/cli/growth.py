@@ -17,7 +17,7 @@ relaxation length) and [[traffic]] the passes of one traffic cycle (default: the
 case's wheels at its speed). Rates are dB per 10^6 axle passes of the linearised
 map; the evolution applies the full wear law in --updates pass groups to the
 case's [roughness] (the initial profile). --out writes growth_rates.csv/.png and,
-for the evolution, growth_spectra.csv/.png and growth.json.
+for the evolution, growth_spectra.csv/.png and growth_profiles.csv; growth.json.
 """
 
 
@@ -122,6 +122,7 @@ def _write(args: argparse.Namespace, rates: Any, evo: Any, out: dict) -> None:
         plotting.save(rates.plot().figure, tmp / "growth_rates.png")
         if evo is not None:
             evo.to_csv(tmp / "growth_spectra.csv")
+            evo.profiles_to_csv(tmp / "growth_profiles.csv")
             plotting.save(evo.plot().figure, tmp / "growth_spectra.png")
         write_text(tmp / "growth.json", json.dumps(out, indent=2, allow_nan=False) + "\n")
     progress(f"wrote growth results to {args.out}")

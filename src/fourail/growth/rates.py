@@ -60,6 +60,14 @@ def moving_roughness_rates(model: GrowthModel, wavenumber: ArrayLike, position: 
     return DB_PER_NEPER * lam.real * 1e6
 
 
+def _content(model: GrowthModel, n: int, orders: np.ndarray, v: np.ndarray, lines: int = 6) -> tuple:
+    """The largest lines of an eigenvector: ``(wavelength [m], signed wavenumber [rad/m], |v_k| / max |v|)``."""
+    a = np.abs(v) / np.abs(v).max()
+    top = np.argsort(-a)[:lines]
+    beta = (orders[top] + n / model.period_bays) * model.track.beta0
+    return tuple((float(2 * math.pi / abs(b)), float(b), float(x)) for b, x in zip(beta, a[top]))
+
+
 def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = False) -> GrowthRates:
     """Growth rates of every block of the model's period (eigenvalues of the linearised map).
 
@@ -86,6 +94,7 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
     rows: list[tuple] = []
     vecs = []
     smooth = None
+    best = (-np.inf, None)
     for n in range(N):
         orders, B, c = model.linear_block(n, about=about)
         lam, V = np.linalg.eig(B)
@@ -93,6 +102,8 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
         beta = (orders[dom] + n / N) * model.track.beta0
         for i in np.nonzero(beta > 0)[0]:
             rows.append((float(beta[i]), n, int(orders[dom[i]]), complex(lam[i])))
+            if lam[i].real > best[0]:
+                best = (float(lam[i].real), _content(model, n, orders, V[:, i]))
             if vectors:
                 vecs.append((n, orders.copy(), V[:, i].copy()))
         if c is not None:
@@ -114,7 +125,7 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
         smooth_rail_wavelength_m=L / so[pos], smooth_rail_depth_m_per_million=2 * np.abs(sc[pos]) * per,
         mean_wear_mm_per_million_passes=model.mean_depth_per_cycle() * per * 1e3,
         axles_per_cycle=model.axles_per_cycle, linearisation=about,
-        eigenvectors=tuple(vecs[i] for i in order) if vectors else (),
+        eigenvectors=tuple(vecs[i] for i in order) if vectors else (), fastest_pattern=best[1] or (),
         timing_s={"rates": time.perf_counter() - t0, "solves": model.timing["solve"] - solve0,
                   "factorise": model.timing["factorise"]},
     )

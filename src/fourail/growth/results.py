@@ -54,6 +54,10 @@ class GrowthRates:
         ``"smooth"`` or ``"static"``.
     eigenvectors : tuple
         ``(n, orders, vector)`` per pattern when asked for.
+    fastest_pattern : tuple
+        Wavelength content of the fastest-growing pattern: ``(wavelength [m],
+        signed wavenumber [rad/m], relative amplitude)`` of its largest lines
+        (the moving-axle-load coupling mixes a wavelength with its sleeper sidebands).
     timing_s : dict
         Wall-clock seconds (``rates``, ``solves`` among them, ``factorise`` of the model).
     """
@@ -75,6 +79,7 @@ class GrowthRates:
     axles_per_cycle: float = 1.0
     linearisation: str = "smooth"
     eigenvectors: tuple = ()
+    fastest_pattern: tuple = ()
     timing_s: dict = field(default_factory=dict)
 
     def fastest(self, shortest: float = 0.0) -> dict[str, float]:
@@ -128,6 +133,8 @@ class GrowthRates:
             "smooth_rail_pattern": [{"wavelength_m": float(w), "depth_m_per_million_passes": float(d)}
                                     for w, d in zip(self.smooth_rail_wavelength_m,
                                                     self.smooth_rail_depth_m_per_million)],
+            "fastest_pattern": [{"wavelength_m": w, "wavenumber_rad_per_m": k, "relative_amplitude": a}
+                                for w, k, a in self.fastest_pattern],
             "mean_wear_mm_per_million_passes": self.mean_wear_mm_per_million_passes,
             "timing_s": dict(self.timing_s),
         })
@@ -203,6 +210,10 @@ class GrowthEvolution:
         Loss of contact, roughness beyond the linear contact range.
     timing_s : dict
         Wall-clock seconds (``total``, ``solves``, ``wear``).
+    positions : numpy.ndarray
+        Sample points ``x`` [m] of one period (sleepers at ``x = jL``).
+    profiles : tuple of numpy.ndarray
+        Roughness [m] at `positions` at each output (positive upwards).
     """
 
     cycles: tuple
@@ -215,6 +226,8 @@ class GrowthEvolution:
     updates: int
     warnings_list: tuple = ()
     timing_s: dict = field(default_factory=dict)
+    positions: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    profiles: tuple = ()
 
     def __repr__(self) -> str:
         return (f"GrowthEvolution({len(self.cycles)} outputs up to {self.axle_passes[-1]:.3g} axle passes, "
@@ -276,6 +289,28 @@ class GrowthEvolution:
                                "dB re 1 um", f"roughness level after {p:.6g} axle passes"))
         return write_csv(path, cols, title="roughness spectra during growth",
                          notes=("levels 20 log10(z_rms / 1 um) per band; NaN: no line in the band",))
+
+    def profiles_to_csv(self, path: str | os.PathLike, every: int = 1) -> Path:
+        """Write the roughness profile at each output (one column per output) with the self-describing header.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+        every : int
+            Keep every ``every``-th sample point (>= 1).
+
+        Returns
+        -------
+        Path
+        """
+        step = max(1, int(every))
+        cols = [Column("x_m", [float(v) for v in self.positions[::step]], "m", "position along the rail")]
+        for p, z in zip(self.axle_passes, self.profiles):
+            cols.append(Column(f"z_m_after_{p:.6g}_passes", [float(v) for v in z[::step]], "m",
+                               f"roughness after {p:.6g} axle passes (positive upwards, mean wear removed)"))
+        return write_csv(path, cols, title="roughness profiles during growth",
+                         notes=("sleepers at x = jL, x = 0 on a sleeper",))
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
         """Spectra after each output with `fourail.plotting.plot_growth_spectra`.
