@@ -7,7 +7,10 @@ tiny) a pattern ``Z_n = v`` with ``B_n v = lambda v`` grows as
 passes is ``20 log10(e) Re(lambda) 10^6 / A`` with ``A`` the axle passes of a
 cycle. Each eigenvector is assigned the wavelength of its largest line;
 only positive wavenumbers are reported (the negative ones are the same
-real patterns).
+real patterns). The map of block ``N - n`` is the conjugate mirror of that
+of block ``n`` (`GrowthModel.linear_block`), so only the blocks
+``n <= N/2`` are decomposed: a pattern of block ``n`` dominated by a negative
+wavenumber ``-q`` is reported as the pattern of block ``N - n`` at ``+q``.
 """
 
 from __future__ import annotations
@@ -95,17 +98,25 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
     vecs = []
     smooth = None
     best = (-np.inf, None)
-    for n in range(N):
+    for n in range(N // 2 + 1):
         orders, B, c = model.linear_block(n, about=about)
         lam, V = np.linalg.eig(B)
         dom = np.argmax(np.abs(V), axis=0)
         beta = (orders[dom] + n / N) * model.track.beta0
-        for i in np.nonzero(beta > 0)[0]:
-            rows.append((float(beta[i]), n, int(orders[dom[i]]), complex(lam[i])))
+        m = (N - n) % N
+        for i in range(lam.size):
+            if beta[i] > 0:
+                entry = (n, orders, V[:, i], float(beta[i]), int(orders[dom[i]]))
+            elif m != n:  # the conjugate mirror: block N - n, lines -q, eigenvalue conj(lambda)
+                mo = -orders - 1
+                entry = (m, mo, np.conj(V[:, i]), float(-beta[i]), int(mo[dom[i]]))
+            else:
+                continue  # a self-mirror block: the pattern of -q is the conjugate of one of +q
+            rows.append((entry[3], entry[0], entry[4], complex(lam[i] if entry[0] == n else np.conj(lam[i]))))
             if lam[i].real > best[0]:
-                best = (float(lam[i].real), _content(model, n, orders, V[:, i]))
+                best = (float(lam[i].real), _content(model, entry[0], entry[1], entry[2]))
             if vectors:
-                vecs.append((n, orders.copy(), V[:, i].copy()))
+                vecs.append((entry[0], entry[1].copy(), entry[2].copy()))
         if c is not None:
             smooth = (orders.copy(), c.copy())
     order = np.argsort([r[0] for r in rows], kind="stable")
