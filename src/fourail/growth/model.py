@@ -259,8 +259,9 @@ class GrowthModel:
             ``(min, max)`` of ``N / W`` over every wheel and the period, then
             the largest rms of the dynamic force ``N - W`` of a wheel [N].
         """
-        H = np.zeros((self.period_bays, 2 * self.harmonics + 1), dtype=complex)
-        mean, lo, hi, rms = 0.0, np.inf, -np.inf, 0.0
+        spectrum = np.zeros(self.samples, dtype=complex)
+        lo, hi, rms = np.inf, -np.inf, 0.0
+        k = 2.0 * math.pi * np.fft.fftfreq(self.samples, d=self.period_length / self.samples)
         for i, t in enumerate(self.traffic):
             forces = self.to_samples(self.force_lines(i, Z))  # (M, J)
             t0 = time.perf_counter()
@@ -269,12 +270,13 @@ class GrowthModel:
             hi = max(hi, float((forces.max(axis=1) / loads).max()))
             rms = max(rms, float(np.sqrt(np.mean((forces - loads[:, None]) ** 2, axis=1)).max()))
             if self.wear.scale != 0.0:
-                for W in np.unique(loads):  # wheels of one load together
-                    h = self.wear.depth(forces[loads == W], self.period_length, float(W)).sum(axis=0)
-                    Hl, m = self.to_lines(h)
-                    H += t.passes * Hl
-                    mean += t.passes * m
+                for W in np.unique(loads):  # wheels of one load together: one patch filter
+                    h = self.wear.depth(forces[loads == W], self.period_length, float(W), smooth=False).sum(axis=0)
+                    spectrum += t.passes * np.fft.fft(h) * self.wear.filter_transfer(k, float(W))
             self.timing["wear"] += time.perf_counter() - t0
+        spectrum /= self.samples
+        H = np.where(self.kept, spectrum[self._idx], 0.0)
+        mean = float(spectrum[0].real)
         return H, mean, np.array([lo, hi, rms])
 
     # -- the linear map -----------------------------------------------------

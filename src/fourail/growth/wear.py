@@ -200,7 +200,7 @@ class WearLaw:
         tangential = 1.0 if ell == 0.0 else 1.0 / (1.0 + 1j * k * ell)
         return (self.mean_depth(load) / load) * (tangential - 1.0 / 3.0) * self.filter_transfer(k, load)
 
-    def depth(self, force: ArrayLike, period_length: float, load: float) -> np.ndarray:
+    def depth(self, force: ArrayLike, period_length: float, load: float, *, smooth: bool = True) -> np.ndarray:
         """Depth [m] one wheel removes along one period, from its force at evenly spaced points.
 
         ``h = k_w xi0 3 T / (4 b(N))`` with ``b(N) = b(W) (N/W)^(1/3)``,
@@ -215,6 +215,9 @@ class WearLaw:
             Period ``P`` [m].
         load : float
             Static wheel load ``W`` [N] (patch size at which ``b`` is scaled and the filter taken).
+        smooth : bool
+            Apply the patch smoothing (when `contact_filter` is set); False
+            leaves it to the caller (`filter_transfer`).
 
         Returns
         -------
@@ -227,18 +230,18 @@ class WearLaw:
         n = N.shape[-1]
         contact = N > 0.0
         Nc = np.where(contact, N, 0.0)
-        k = 2.0 * math.pi * np.fft.fftfreq(n, d=period_length / n)
+        k = 2.0 * math.pi * np.fft.rfftfreq(n, d=period_length / n)
         ell = self.relaxation(load)
         if ell == 0.0:
             T = self.traction_coefficient * Nc
         else:
-            T = np.fft.ifft(np.fft.fft(self.traction_coefficient * Nc, axis=-1) / (1.0 + 1j * k * ell), axis=-1).real
+            T = np.fft.irfft(np.fft.rfft(self.traction_coefficient * Nc, axis=-1) / (1.0 + 1j * k * ell), n, axis=-1)
         b0 = self.semi_axes(load)[1]
         with np.errstate(divide="ignore", invalid="ignore"):
             b = b0 * np.cbrt(Nc / load)
             h = np.where(contact, self.wear_coefficient * self.creepage * 3.0 * T / (4.0 * b), 0.0)
-        if self.contact_filter:
-            h = np.fft.ifft(np.fft.fft(h, axis=-1) * self.filter_transfer(k, load), axis=-1).real
+        if self.contact_filter and smooth:
+            h = np.fft.irfft(np.fft.rfft(h, axis=-1) * self.filter_transfer(k, load), n, axis=-1)
         return h
 
     def tangential_factor(self, wavenumber: ArrayLike, load: float) -> np.ndarray:
