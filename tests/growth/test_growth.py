@@ -188,3 +188,30 @@ def test_containers_export_and_plot(model, tmp_path):
 def _rough_samples(model):
     x = model.positions()
     return 1e-6 * np.cos(2 * np.pi * x / (0.6 / 2.25))
+
+
+def test_warnings_loss_of_contact_and_linear_range(paper_track, paper_wheel):
+    """No warning for a small roughness; larger ones are flagged (linear contact range, then loss of contact)."""
+    from fourail.errors import ContactLossWarning
+
+    m = GrowthModel(paper_track, Traffic((paper_wheel,), 40.0), WearLaw(), 4, 8)
+    rough = [evolve(m, Harmonic(amplitude=a, wavelength=0.6 / 2.25), 10.0, 1) for a in (1e-6, 1e-4, 4e-4)]
+    assert rough[0].warnings() == []
+    assert "linear contact range" in rough[1].warnings()[0]
+    assert rough[2].warnings()[0].category is ContactLossWarning
+
+
+def test_traffic_cycle_is_the_sum_of_its_entries(paper_track, two_wheels):
+    """Two entries with 2 and 3 passes: the map of a cycle is 2 B_A + 3 B_B; rates are per axle pass."""
+    law = WearLaw()
+    a, b = Traffic(two_wheels, 40.0, 2.0), Traffic(two_wheels[:1], 60.0, 3.0)
+    mix = GrowthModel(paper_track, [a, b], law, N, K)
+    ma = GrowthModel(paper_track, Traffic(two_wheels, 40.0, 1.0), law, N, K)
+    mb = GrowthModel(paper_track, Traffic(two_wheels[:1], 60.0, 1.0), law, N, K)
+    for n in (0, 1, 2):
+        o, B, c = mix.linear_block(n)
+        _, Ba, ca = ma.linear_block(n)
+        _, Bb, cb = mb.linear_block(n)
+        np.testing.assert_allclose(B, 2 * Ba + 3 * Bb, rtol=1e-12, atol=1e-12 * np.abs(B).max())
+    assert mix.axles_per_cycle == 2 * 2 + 3 * 1
+    assert growth_rates(mix).mean_wear_mm_per_million_passes == pytest.approx(law.mean_depth(1e5) * 1e9)
