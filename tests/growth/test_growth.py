@@ -7,7 +7,6 @@ import math
 import numpy as np
 import pytest
 
-import fourail
 from fourail.errors import InputError
 from fourail.growth import GrowthModel, Traffic, WearLaw, evolve, growth_rates
 from fourail.growth.evolution import roughness_lines
@@ -96,7 +95,7 @@ def _eigen_run(model, updates, cycles):
 
 def test_evolution_follows_eigen_prediction(model):
     """Small roughness, small pass groups: amplitude ratio = exp(Re(lambda) P) within 1e-3; groups converge."""
-    orders, B, _ = model.linear_block(1)
+    _, B, _ = model.linear_block(1)
     lam = np.linalg.eigvals(B)
     cycles = 1.0 / lam.real.max()  # one neper of growth
     r200, l1 = _eigen_run(model, 500, cycles)
@@ -209,9 +208,11 @@ def test_traffic_cycle_is_the_sum_of_its_entries(paper_track, two_wheels):
     ma = GrowthModel(paper_track, Traffic(two_wheels, 40.0, 1.0), law, N, K)
     mb = GrowthModel(paper_track, Traffic(two_wheels[:1], 60.0, 1.0), law, N, K)
     for n in (0, 1, 2):
-        o, B, c = mix.linear_block(n)
+        _, B, c = mix.linear_block(n)
         _, Ba, ca = ma.linear_block(n)
         _, Bb, cb = mb.linear_block(n)
         np.testing.assert_allclose(B, 2 * Ba + 3 * Bb, rtol=1e-12, atol=1e-12 * np.abs(B).max())
+        if n == 0:  # the smooth-rail pattern adds up too
+            np.testing.assert_allclose(c, 2 * ca + 3 * cb, rtol=1e-12, atol=1e-12 * np.abs(c).max())
     assert mix.axles_per_cycle == 2 * 2 + 3 * 1
     assert growth_rates(mix).mean_wear_mm_per_million_passes == pytest.approx(law.mean_depth(1e5) * 1e9)

@@ -303,7 +303,7 @@ class GrowthModel:
         key = (n, about)
         if key in self._raw_cache:
             return self._raw_cache[key]
-        K, N = self.harmonics, self.period_bays
+        K = self.harmonics
         orders = np.arange(-K, K + 1)
         beta = self._wavenumber[n]
         toe = orders[:, None] - orders[None, :] + 2 * K  # Toeplitz index k - m
