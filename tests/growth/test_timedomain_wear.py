@@ -23,7 +23,7 @@ from fourail.timedomain import TimeDomainSettings, simulate
 N, K, SPEED = 2, 20, 40.0
 
 
-def _compare(elements_per_bay: int, lead_in: float, periods: int | None):
+def _compare(elements_per_bay: int, lead_in: float, periods: int | None, max_frequency: float = 3000.0):
     track = fourail.paper_track().with_damping("viscous")
     wheel = fourail.paper_wheel()
     rough = Harmonic(amplitude=1e-6, wavelength=0.6 / 1.5)  # 100 Hz at 40 m/s, N = 2
@@ -31,7 +31,8 @@ def _compare(elements_per_bay: int, lead_in: float, periods: int | None):
     model = GrowthModel(track, Traffic((wheel,), SPEED), law, N, K)
     H, mean, _ = model.cycle_wear(roughness_lines(model, rough))
     td = simulate(track, wheel, SPEED, roughness=rough, contact="hertz", periods=periods,
-                  settings=TimeDomainSettings(elements_per_bay=elements_per_bay, lead_in_time=lead_in))
+                  settings=TimeDomainSettings(elements_per_bay=elements_per_bay, lead_in_time=lead_in,
+                                              max_frequency=max_frequency))
     x, P = td.position_history(0)
     period = model.period_length
     n = int(round(period / (x[1] - x[0])))
@@ -48,12 +49,13 @@ def _compare(elements_per_bay: int, lead_in: float, periods: int | None):
 
 
 def test_one_pass_wear_against_timedomain_short_run():
-    """Short run (10 elements per bay, 2 periods, 2 s lead-in): mean wear within 1e-4, the dynamic lines within 1 %.
+    """Short run (10 elements per bay, time step for 1.5 kHz, 2 periods, 2 s lead-in): mean wear within 1e-4,
+    the dynamic lines within 1 %.
 
     The lead-in must let the wheel/track transient die out: with 1 s the
     roughness line is still 1-3 % off.
     """
-    dmean, rms, rough = _compare(10, 2.0, 2)
+    dmean, rms, rough = _compare(10, 2.0, 2, 1500.0)
     assert abs(dmean) < 1e-4
     assert rms < 0.01 and rough < 0.01
 
