@@ -34,15 +34,15 @@ def _run(tmp_path, capsys, extra="", passes="1", *argv):
 
 
 def test_growth_json_rates_and_evolution(tmp_path, capsys):
-    code, out, _ = _run(tmp_path, capsys, "", "1", "--passes", "1e5", "--updates", "10", "--json",
-                        "--out", str(tmp_path / "g"))
+    code, out, _ = _run(tmp_path, capsys, "", "1", "--passes", "1e5", "--updates", "10", "--at", "5e4,1e5",
+                        "--json", "--out", str(tmp_path / "g"))
     assert code == 0
     d = json.loads(out)
     rates = [r["rate_db_per_million_passes"] for r in d["growth_rates"]]
     assert d["fastest"]["rate_db_per_million_passes"] == max(rates)
     for r in d["growth_rates"]:  # frequency at the running speed fixes the wavelength
         assert r["frequency_hz"] * r["wavelength_m"] == pytest.approx(40.0)
-    assert [e["passes"] for e in d["evolution"]][0] == 0 and d["evolution"][-1]["passes"] == pytest.approx(1e5)
+    assert [e["passes"] for e in d["evolution"]] == pytest.approx([0.0, 5e4, 1e5])
     # the 3/8 in L/2.25 (N = 4) is the roughness: its band is in the first spectrum
     assert d["evolution"][0]["bands"]
     assert d["mean_wear_mm_per_million_passes"] > 0
@@ -50,6 +50,11 @@ def test_growth_json_rates_and_evolution(tmp_path, capsys):
     for f in ("growth_rates.csv", "growth_rates.png", "growth_spectra.csv", "growth_spectra.png", "growth.json",
               "growth_profiles.csv"):
         assert (tmp_path / "g" / f).is_file()
+
+
+def test_growth_at_outside_the_run(tmp_path, capsys):
+    code, _, err = _run(tmp_path, capsys, "", "1", "--passes", "1e5", "--at", "2e5")
+    assert code == 2 and "--at" in err and len(err.strip().splitlines()) == 1
 
 
 @pytest.mark.parametrize("extra, passes, key", [

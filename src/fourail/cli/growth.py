@@ -6,11 +6,12 @@ import argparse
 import time
 from typing import Any
 
-from .common import atomic_output, print_json, progress
+from .common import atomic_output, parse_floats, print_json, progress
 
 EPILOG = """examples:
   fourail growth case.toml --rates --json      growth rate of every pattern of the period
   fourail growth case.toml --passes 1e6 --updates 100 --out growth/
+  fourail growth case.toml --passes 2e6 --at 5e5,1e6,2e6 --json
 
 The case's [wear] table sets the wear law (k_w, creepage, traction coefficient,
 relaxation length) and [[traffic]] the passes of one traffic cycle (default: the
@@ -36,6 +37,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--rates", action="store_true", help="growth rates only (no evolution)")
     p.add_argument("--passes", type=float, default=1e6, help="axle passes of the evolution (default 1e6)")
     p.add_argument("--updates", type=int, default=100, help="pass groups (re-solves) of the evolution (default 100)")
+    p.add_argument("--at", help="axle passes at which the profile and spectrum are kept, comma-separated "
+                                "(default: a tenth, a third and all of --passes)")
     p.add_argument("--harmonics", type=int, help="truncation K, overrides [solver] harmonics")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
     p.add_argument("--out", help="write CSV, JSON and PNG files to this folder")
@@ -79,6 +82,11 @@ def main(args: argparse.Namespace) -> int:
     case = load_case(args.case, harmonics=args.harmonics)
     if not args.passes >= 0 or args.passes == float("inf"):
         raise InputError(f"--passes must be a finite number >= 0, got {args.passes!r}")
+    at = [args.passes / 10, args.passes / 3, args.passes]
+    if args.at is not None:
+        at = [float(v) for v in parse_floats("--at", args.at)]
+        if min(at) < 0 or max(at) > args.passes:
+            raise InputError(f"--at must lie in 0..--passes = {args.passes:g} axle passes, got {args.at!r}")
     model, about = _model(case)
     progress(f"growth: {len(model.traffic)} traffic entr{'y' if len(model.traffic) == 1 else 'ies'}, "
              f"N = {model.period_bays} bays, K = {model.harmonics}, {model.wear!r}")
@@ -87,10 +95,11 @@ def main(args: argparse.Namespace) -> int:
     evo = None
     if not args.rates:
         cycles = args.passes / model.axles_per_cycle
+        apc = model.axles_per_cycle
         report, close = progress_callback(True, "growth", 1.0)
         try:
             evo = evolve(model, case.roughness, cycles, args.updates,
-                         outputs=[0.0, cycles / 10, cycles / 3, cycles], progress=report)
+                         outputs=[0.0, *(min(p / apc, cycles) for p in at)], progress=report)
         finally:
             close()
         d = evo.to_dict()
