@@ -24,7 +24,7 @@ from typing import Any, Mapping
 
 from ..growth.model import Traffic
 from ..growth.wear import WearLaw
-from ..validation import InputError, check_keys, check_positive
+from ..validation import InputError, check_keys, check_positive, check_wheel_spacing
 
 __all__ = ["GrowthSetup", "growth_setup", "WEAR_KEYS", "TRAFFIC_KEYS"]
 
@@ -85,9 +85,14 @@ def _traffic(i: int, spec: Mapping[str, Any], wheels: tuple, speed: float) -> Tr
     ws = wheels
     if "positions" in spec:
         pos = spec["positions"]
-        if not isinstance(pos, list) or not pos or not all(isinstance(p, (int, float)) for p in pos):
+        if not isinstance(pos, list) or not pos or not all(isinstance(p, (int, float)) and not isinstance(p, bool)
+                                                           for p in pos):
             raise InputError(f"{name}.positions must be a non-empty list of wheel positions [m]")
-        ws = tuple(replace(wheels[0], position=float(p)) for p in pos)
+        try:
+            ws = tuple(replace(wheels[0], position=float(p)) for p in pos)
+        except InputError as exc:
+            raise InputError(f"{name}.positions: {exc}") from None
+        check_wheel_spacing(f"{name}.positions", [w.position for w in ws])
     return Traffic(ws, v, float(passes), str(spec.get("label", "")))
 
 
