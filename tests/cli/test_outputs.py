@@ -245,6 +245,7 @@ COMMANDS = {
     "decay": (["decay", "--fmin", "1000", "--fmax", "1000", "--per-band", "2"], {".json", ".csv", ".png"},
               (".csv",)),
     "receptance": (["receptance", "--frequencies", "100,500"], {".json", ".csv", ".png"}, (".json",)),
+    "growth": (["growth", "--rates", "--harmonics", "4"], {".json", ".csv", ".png"}, (".json", ".csv")),
     "roughness": (["roughness", "--preset", "iso3095", "--realise", "--period-bays", "4", "--seed", "1"],
                   {".json", ".csv"}, (".csv",)),
 }

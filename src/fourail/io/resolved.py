@@ -85,9 +85,11 @@ def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike 
         if key in rough:
             rough[key] = _absolute(rough[key], folder)
     out["roughness"] = rough
-    for name in ("contact_filter", "timedomain"):
+    for name in ("contact_filter", "timedomain", "wear"):
         if spec.get(name):
             out[name] = dict(spec[name])
+    if spec.get("traffic"):
+        out["traffic"] = [dict(entry) for entry in spec["traffic"]]
     solver = {"harmonics": int(case.harmonics), "rtol": float(case.rtol)}
     if case.extra_segments is not None:
         solver["extra_segments"] = int(case.extra_segments)
