@@ -39,6 +39,7 @@ TASKS = {
     "plot_decay_rate.py": ["track_decay_rates"],
     "plot_passby.py": ["passby"],
     "plot_study.py": ["fourail.study"],
+    "plot_roughness_growth.py": ["growth_rates", "evolve"],
 }
 
 

@@ -6,6 +6,7 @@ from typing import Any
 
 import numpy as np
 
+from ._levels import wavelength_levels
 from ._style import curve_style, legend_outside, new_axes, set_title
 
 __all__ = ["plot_growth_rates", "plot_growth_spectra"]
@@ -36,15 +37,15 @@ def plot_growth_rates(rates: Any, ax: Any = None, *, title: str | None = None) -
         ax.semilogx(lam[o], np.asarray(r)[o], label=f"moving roughness, wheel at {key}",
                     **curve_style(i + 1, marker=False))
     ax.axhline(0.0, color="0.5", linewidth=0.8)
-    ax.set_xlabel("roughness wavelength [m]")
-    ax.set_ylabel("growth rate [dB per 10^6 axle passes]")
+    ax.set_xlabel("Roughness wavelength [m]")
+    ax.set_ylabel("Growth rate [dB per 10^6 axle passes]")
     set_title(ax, "roughness growth rate", title)
     legend_outside(ax)
     return ax
 
 
 def plot_growth_spectra(evolution: Any, ax: Any = None, *, title: str | None = None) -> Any:
-    """One-third-octave roughness spectra [dB re 1 um] after each output number of passes.
+    """One-third-octave roughness spectra [dB re 1 µm] after each output number of passes, long to short.
 
     Parameters
     ----------
@@ -60,14 +61,8 @@ def plot_growth_spectra(evolution: Any, ax: Any = None, *, title: str | None = N
     matplotlib.axes.Axes
     """
     ax = new_axes(ax)
-    for i, (p, s) in enumerate(zip(evolution.axle_passes, evolution.spectra)):
-        if s is None:
-            continue
-        ax.semilogx(np.asarray(s.wavelength_m), np.asarray(s.level_db), label=f"after {p:.3g} axle passes",
-                    **curve_style(i))
-    ax.invert_xaxis()
-    ax.set_xlabel("roughness wavelength [m]")
-    ax.set_ylabel("roughness level [dB re 1 um]")
+    curves = [(np.asarray(s.wavelength_m), np.asarray(s.level_db), f"after {p:,.0f} axle passes")
+              for p, s in zip(evolution.axle_passes, evolution.spectra) if s is not None]
+    wavelength_levels(ax, curves)
     set_title(ax, "roughness spectrum during growth", title)
-    legend_outside(ax)
     return ax

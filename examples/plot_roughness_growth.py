@@ -1,0 +1,78 @@
+"""
+Roughness and corrugation growth by wear
+========================================
+
+Rail roughness is not fixed: every wheel that rolls over the rail with some
+creepage wears it, and where the wear varies along the rail in step with
+the roughness the roughness grows (or is worn away). fourail predicts this
+with the wheels of the Fourier-series solution moving over the discrete
+supports, so the moving-axle-load excitation and the coupling between
+wheels are part of it. The wear law is frictional power (depth rate
+``k_w τ v_slip``) with a steady creepage ``ξ0`` and a traction coefficient
+``f_T``; the method is in the theory page (Section 9) and the physics of the
+paper track in :doc:`../growth`.
+
+First the growth rates: one pass of the traffic, linearised, is an affine
+map of the roughness coefficients, and its eigenvalues give the rate at
+which each roughness pattern grows, in dB per 10^6 axle passes. The same
+wear law applied to the classical moving-roughness model (a stationary
+wheel on a stationary track, the roughness pulled through the contact) is
+drawn beside it.
+
+``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) truncates
+at ``K = 20`` instead of 50 (wavelengths down to 30 mm instead of 12 mm) and
+runs the evolution in 10 pass groups instead of 50.
+"""
+
+import os
+
+import fourail
+from fourail.growth import GrowthModel, Traffic, WearLaw, evolve, growth_rates
+from fourail.plotting import save
+from fourail.roughness import Profile, load_spectrum_preset, realise_profile
+
+quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
+K = 20 if quick else 50
+updates = 10 if quick else 50
+N = 20  # roughness period: 20 sleeper bays (12 m)
+track = fourail.paper_track()
+wheel = fourail.paper_wheel()
+# The default relaxation length of the tangential force is the Hertz
+# semi-axis a along the rail (the tangential force lags a fast change of the
+# normal force); relaxation_length=0 makes the tangential force follow at once.
+for relaxation in (0.0, None):
+    law = WearLaw(wear_coefficient=1e-13, creepage=0.003, traction_coefficient=0.3,
+                  relaxation_length=relaxation)
+    model = GrowthModel(track, Traffic((wheel,), 40.0), law, N, K)
+    rates = growth_rates(model)
+    fast = rates.fastest()
+    print(law)
+    print(f"  fastest growth {fast['rate_db_per_million_passes']:.1f} dB per 10^6 passes at "
+          f"{fast['wavelength_m'] * 1e3:.1f} mm ({fast['frequency_hz']:.0f} Hz at 40 m/s)")
+print(f"mean wear {rates.mean_wear_mm_per_million_passes:.2f} mm per 10^6 axle passes")
+ax = rates.plot()
+ax.set_title("Paper track and wheel, 40 m/s, relaxation length a")
+save(ax, "growth_rates.png")
+
+# %%
+# With the steady tangential force (relaxation length 0) a band near 1.1 kHz
+# grows fast; the lag of the tangential force suppresses it.
+#
+# The evolution applies the full (nonlinear) wear law to a measured or
+# realised profile, pass group by pass group, re-solving the interaction
+# each time with the factorised systems kept. Here the initial profile is
+# a random-phase realisation of the ISO 3095 limit spectrum over the 12 m
+# period, kept down to the shortest wavelength the truncation resolves
+# (``L / K``: the library warns that the shorter part is not used), and
+# 10^6 axle passes are run.
+
+L = track.sleeper_spacing
+x, z = realise_profile(load_spectrum_preset("iso3095"), N * L, seed=3)
+initial = Profile.from_samples(x, z, N, L, shortest_wavelength=L / K)
+evolution = evolve(model, initial, cycles=1e6, updates=updates, outputs=[2e5, 1e6])
+print(evolution)
+for w in evolution.warnings():
+    print("warning:", w)
+ax = evolution.plot()
+ax.set_title("Roughness spectra after 0, 2e5 and 1e6 axle passes")
+save(ax, "growth_spectra.png")
