@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import InputError
 from ._levels import wavelength_levels
 from ._style import new_axes
 
@@ -52,7 +53,8 @@ def plot_spectrum(
         Running speed ``c`` [m/s]: adds a secondary axis of frequency
         ``f = c / lambda`` [Hz].
     **kwargs
-        Passed to ``ax.plot``.
+        Passed to ``ax.plot``; ``label`` (a string, or one per spectrum)
+        replaces the spectra's ``source`` as the line labels.
 
     Returns
     -------
@@ -62,10 +64,15 @@ def plot_spectrum(
     Raises
     ------
     InputError
-        For a non-positive ``speed``.
+        For a non-positive ``speed``, or a list of labels not one per spectrum.
     """
     spectra = _spectra(spectrum)
     if ax is None:
         ax = new_axes()
-    curves = [(s.wavelength_m, s.level_db, getattr(s, "source", "")) for s in spectra]
+    label = kwargs.pop("label", None)
+    labels = [label] * len(spectra) if isinstance(label, str) or label is None else list(label)
+    if len(labels) != len(spectra):
+        raise InputError(f"label: one label per spectrum ({len(spectra)}), got {len(labels)}")
+    curves = [(s.wavelength_m, s.level_db, getattr(s, "source", "") if lab is None else lab)
+              for s, lab in zip(spectra, labels)]
     return wavelength_levels(ax, curves, speed=speed, **kwargs)
