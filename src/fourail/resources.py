@@ -9,9 +9,18 @@ with the number of wheels M (+7 % for M = 2); the time grows about as ``N K``
 (roughly 15 ms per unit of ``N K`` with the receptances, 6 s for N = 8, K =
 50 on a loaded two-core machine).
 
+Random roughness synthesis (`fourail.roughness.synthesis`) keeps, at its
+peak, about `BYTES_PER_SYNTHESIS_SAMPLE` bytes per sample and realisation
+plus as much again per sample for the first profile (measured 111-114 B per
+sample for one realisation of 2-4 M samples, 57 B per sample and realisation
+for eight); `estimate_synthesis` and `check_memory` refuse it before any
+array is made.
+
 The limit is `memory_limit`: the environment variable ``FOURAIL_MEMORY_LIMIT``
 (bytes, or with a unit: ``"8GB"``, ``"500MB"``; ``"0"`` or ``"none"``
-switches the check off), by default half of the machine's physical memory.
+switches the check off), by default half of the memory available to the
+process: the least of the machine's physical memory, the control group's
+``memory.max`` and the address-space limit (``ulimit -v``).
 """
 
 from __future__ import annotations
@@ -23,15 +32,18 @@ from dataclasses import dataclass
 
 from .errors import InputError
 
-__all__ = ["ResourceEstimate", "estimate_solve", "memory_limit", "physical_memory", "check_resources",
-           "BYTES_PER_ENTRY", "SECONDS_PER_NK", "DEFAULT_FRACTION"]
+__all__ = ["ResourceEstimate", "estimate_solve", "memory_limit", "physical_memory", "available_memory",
+           "check_resources", "check_memory", "estimate_synthesis", "format_bytes",
+           "BYTES_PER_ENTRY", "SECONDS_PER_NK", "DEFAULT_FRACTION", "BYTES_PER_SYNTHESIS_SAMPLE"]
 
 #: Peak bytes per entry of ``(N (2K+1))^2`` (measured, see the module notes).
 BYTES_PER_ENTRY = 256.0
 #: Seconds per unit of ``N K`` (measured, order of magnitude only).
 SECONDS_PER_NK = 0.015
-#: Default limit: this fraction of the physical memory.
+#: Default limit: this fraction of the memory available to the process (`available_memory`).
 DEFAULT_FRACTION = 0.5
+#: Peak bytes per sample and realisation of a random roughness synthesis (measured, see the module notes).
+BYTES_PER_SYNTHESIS_SAMPLE = 64.0
 
 _UNITS = {"": 1, "b": 1, "kb": 1e3, "mb": 1e6, "gb": 1e9, "tb": 1e12, "kib": 2**10, "mib": 2**20, "gib": 2**30,
           "tib": 2**40, "k": 1e3, "m": 1e6, "g": 1e9, "t": 1e12}
@@ -119,6 +131,44 @@ def physical_memory() -> float | None:
         return None
 
 
+def _cgroup_memory() -> float | None:
+    """``memory.max`` of the process's control group (v2) or ``memory.limit_in_bytes`` (v1) [bytes]."""
+    for path in ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"):
+        try:
+            with open(path, encoding="ascii") as fh:
+                text = fh.read().strip()
+        except OSError:
+            continue
+        if text.isdigit() and 0 < int(text) < 2**60:
+            return float(text)
+    return None
+
+
+def _address_space_limit() -> float | None:
+    """The soft address-space limit (``ulimit -v``) [bytes], or None when unlimited or unknown."""
+    try:
+        import resource
+    except ImportError:  # not on every platform
+        return None
+    try:
+        soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+    except (ValueError, OSError):
+        return None
+    return None if soft in (resource.RLIM_INFINITY, -1) or soft <= 0 else float(soft)
+
+
+def available_memory() -> float | None:
+    """Memory available to this process [bytes]: the least of physical memory, cgroup and ``ulimit -v`` limits.
+
+    Returns
+    -------
+    float or None
+        None if none of them is known.
+    """
+    known = [m for m in (physical_memory(), _cgroup_memory(), _address_space_limit()) if m is not None]
+    return min(known) if known else None
+
+
 def memory_limit() -> float:
     """The memory limit [bytes] of a solve (``inf``: no limit); see the module notes.
 
@@ -139,8 +189,8 @@ def memory_limit() -> float:
         if not m or m.group(2) not in _UNITS or float(m.group(1)) <= 0:
             raise InputError(f"FOURAIL_MEMORY_LIMIT must be a size like 8GB, 500MB or 4e9 (or none), got {text!r}")
         return float(m.group(1)) * _UNITS[m.group(2)]
-    phys = physical_memory()
-    return math.inf if phys is None else DEFAULT_FRACTION * phys
+    avail = available_memory()
+    return math.inf if avail is None else DEFAULT_FRACTION * avail
 
 
 def check_resources(estimate: ResourceEstimate, limit: float | None = None) -> ResourceEstimate:
@@ -172,3 +222,54 @@ def check_resources(estimate: ResourceEstimate, limit: float | None = None) -> R
             f"solver.harmonics or roughness.period_bays, or raise FOURAIL_MEMORY_LIMIT"
         )
     return estimate
+
+
+def estimate_synthesis(n_samples: int, realisations: int = 1) -> float:
+    """Peak memory [bytes] of synthesising `realisations` random profiles of `n_samples` samples each.
+
+    Parameters
+    ----------
+    n_samples : int
+        Samples per period.
+    realisations : int
+        Number of profiles.
+
+    Returns
+    -------
+    float
+        ``BYTES_PER_SYNTHESIS_SAMPLE n (R + 1)`` (see the module notes).
+    """
+    return BYTES_PER_SYNTHESIS_SAMPLE * float(n_samples) * (float(realisations) + 1.0)
+
+
+def check_memory(what: str, memory_bytes: float, change: str, limit: float | None = None) -> float:
+    """Refuse a computation whose memory estimate exceeds the limit, with one line saying what to change.
+
+    Parameters
+    ----------
+    what : str
+        The computation, e.g. ``"the roughness synthesis (N = 10^8 bays)"``.
+    memory_bytes : float
+        Its estimated peak memory [bytes].
+    change : str
+        What the user can lower, naming the key, e.g. ``"lower roughness.period_bays"``.
+    limit : float, optional
+        Memory limit [bytes]; default `memory_limit`.
+
+    Returns
+    -------
+    float
+        `memory_bytes`, if it is within the limit.
+
+    Raises
+    ------
+    InputError
+        Naming the computation, the estimate, the limit and what to change.
+    """
+    limit = memory_limit() if limit is None else float(limit)
+    if not memory_bytes <= limit:
+        raise InputError(
+            f"{what} would need about {format_bytes(memory_bytes)} of memory (limit {format_bytes(limit)}): "
+            f"{change}, or raise FOURAIL_MEMORY_LIMIT"
+        )
+    return memory_bytes

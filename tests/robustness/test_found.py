@@ -272,7 +272,8 @@ def test_solve_needing_16_gb_is_refused_before_it_starts(monkeypatch, tmp_path, 
 
 
 def test_memory_limit_setting(monkeypatch):
-    from fourail.resources import memory_limit, physical_memory
+    from fourail import resources
+    from fourail.resources import available_memory, memory_limit, physical_memory
 
     monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "500MB")
     assert memory_limit() == 5e8
@@ -282,7 +283,12 @@ def test_memory_limit_setting(monkeypatch):
     with pytest.raises(InputError, match="FOURAIL_MEMORY_LIMIT"):
         memory_limit()
     monkeypatch.delenv("FOURAIL_MEMORY_LIMIT")
-    assert memory_limit() == pytest.approx(0.5 * physical_memory())
+    assert memory_limit() == pytest.approx(0.5 * available_memory())
+    assert available_memory() <= physical_memory()
+    # an address-space limit (ulimit -v) below the physical memory sets the default limit
+    monkeypatch.setattr(resources, "_address_space_limit", lambda: 6e9)
+    monkeypatch.setattr(resources, "_cgroup_memory", lambda: None)
+    assert memory_limit() == pytest.approx(0.5 * min(6e9, physical_memory()))
 
 
 def test_harmonic_roughness_with_a_long_period_is_not_refused(monkeypatch):

@@ -99,3 +99,41 @@ def test_found_by_fuzzing_a_speed_of_1e_minus_300_is_refused_not_a_memory_error(
     """``receptance --speed 1e-300`` asked for 5e302 zones (ValueError: Maximum allowed size exceeded)."""
     code, _, err = fuzz.run_hostile("CLI arguments", ["receptance", "--speed", "1e-300", "--frequencies", "100"])
     assert code == 2 and "at least 0.01 m/s" in err
+
+
+def test_found_by_fuzzing_a_spectrum_over_a_huge_period_is_refused_before_synthesis(monkeypatch):
+    """``type = "spectrum"`` with ``period_bays = 100000`` (or many realisations) synthesised tens of GB of
+    samples before any memory check (MemoryError in the band-line lists under ``ulimit -v``; the kernel's
+    OOM killer at 24 GB without it): now refused in one line naming the key and the estimate."""
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "2GB")
+    for key in ("period_bays = 100000", "period_bays = 8\nrealisations = 1000000000"):
+        case = f'[roughness]\ntype = "spectrum"\npreset = "iso3095"\n{key}\n'.encode()
+        code, _, err = fuzz.run_hostile("case file", ["run", "case.toml", "--harmonics", "3", "--json"],
+                                        {"case.toml": case})
+        assert code == 2 and "roughness synthesis" in err and "limit 2 GB" in err
+        assert "roughness.period_bays or roughness.realisations" in err
+
+
+def test_the_synthesis_memory_estimate_bounds_the_measured_peak():
+    """`fourail.resources.estimate_synthesis` is an upper bound of the traced peak, within a factor 3
+    (one and four realisations; samples: the power of two giving four per shortest band edge)."""
+    import math
+    import tracemalloc
+
+    import numpy as np
+
+    from fourail.bands import band_edges
+    from fourail.resources import estimate_synthesis
+    from fourail.roughness.spectrum import load_spectrum_preset
+    from fourail.roughness.synthesis import spectrum_realisations
+
+    spectrum = load_spectrum_preset("iso3095")
+    shortest = float(np.min(band_edges(np.asarray(spectrum.wavelength_m))[0]))
+    for N, R in ((64, 1), (16, 4)):
+        n = 2 ** math.ceil(math.log2(4 * N * 0.6 / shortest))
+        tracemalloc.start()
+        profiles = spectrum_realisations(spectrum, N, 0.6, seed=1, realisations=R)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        assert len(profiles) == R
+        assert estimate_synthesis(n, R) / 3 < peak < estimate_synthesis(n, R), (N, R, peak, n)

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..bands import band_edges, band_name
+from ..resources import check_memory, estimate_synthesis
 from ..validation import InputError, check_positive
 from ._lines import default_samples, line_bands
 from .periodic import Profile
@@ -60,8 +61,10 @@ def realise_profile(
     ------
     InputError
         If a band of the spectrum contains no line ``P/m`` (period too short:
-        use more bays), or if the sampling cannot resolve the shortest band
-        (``n_samples`` too small: its lines must lie below the Nyquist line).
+        use more bays), if the sampling cannot resolve the shortest band
+        (``n_samples`` too small: its lines must lie below the Nyquist line),
+        or if the synthesis would need more memory than
+        `fourail.resources.memory_limit` (checked before any array is made).
 
     Notes
     -----
@@ -85,14 +88,13 @@ def realise_profile(
             "spectrum bands overlap: centres closer than 1/3 octave cannot each own the lines of "
             "their band; interpolate the spectrum onto 1/3-octave bands first"
         )
-    if n_samples is None:
-        n = default_samples(p, float(short.min()))
-    else:
+    if n_samples is not None:
         if not isinstance(n_samples, (int, np.integer)) or isinstance(n_samples, bool) or n_samples < 4:
             raise InputError(f"n_samples must be an integer >= 4, got {n_samples!r}")
-        n = int(n_samples)
-        if n % 2:
-            raise InputError(f"n_samples must be even, got {n}")
+        if n_samples % 2:
+            raise InputError(f"n_samples must be even, got {n_samples}")
+    n = _synthesis_samples(p, spectrum, int(realisations), n_samples,
+                          "lower period_length (a shorter period), n_samples or realisations")
     n_lines = n // 2 - 1  # lines strictly below the Nyquist line
     all_lines = line_bands(p, short, long_, None)
     bands = line_bands(p, short, long_, n_lines)
@@ -118,6 +120,50 @@ def realise_profile(
     z = np.fft.irfft(coef, n=n, axis=-1)
     x = np.arange(n) * (p / n)
     return x, (z[0] if realisations == 1 else z)
+
+
+def _synthesis_samples(period_length: float, spectrum: RoughnessSpectrum, realisations: int,
+                      n_samples: int | None, change: str) -> int:
+    """Samples per period of a synthesis, after checking its memory against the limit.
+
+    Parameters
+    ----------
+    period_length : float
+        Period ``P`` [m].
+    spectrum : RoughnessSpectrum
+        The spectrum (its shortest band edge sets the default sampling).
+    realisations : int
+        Number of profiles ``R``.
+    n_samples : int or None
+        Samples asked for (None: `default_samples`).
+    change : str
+        What to lower, naming the keys, for the message.
+
+    Returns
+    -------
+    int
+        The samples per period ``n``.
+
+    Raises
+    ------
+    InputError
+        When `fourail.resources.estimate_synthesis` of ``max(n, P / lambda_min)``
+        samples (the band lines are listed up to ``P / lambda_min`` whatever
+        ``n``) and ``R`` realisations exceeds `fourail.resources.memory_limit`.
+    """
+    short, _ = band_edges(np.asarray(spectrum.wavelength_m))
+    shortest = float(np.min(np.atleast_1d(short)))
+    needed = 4.0 * period_length / shortest
+    if not math.isfinite(needed) or needed > 2.0**62:
+        needed = math.inf
+    n = int(n_samples) if n_samples is not None else (default_samples(period_length, shortest)
+                                                        if math.isfinite(needed) else 0)
+    size = max(float(n), needed / 4.0)
+    check_memory(
+        f"the roughness synthesis ({realisations} realisation(s) of a {period_length:g} m period, "
+        f"{size:.3g} samples each)",
+        estimate_synthesis(size, realisations), change)
+    return n
 
 
 def spectrum_realisations(
@@ -165,6 +211,10 @@ def spectrum_realisations(
         raise InputError(f"roughness.period_bays must be an integer >= 1, got {period_bays!r}")
     L = check_positive("track.sleeper_spacing", sleeper_spacing, "m")
     period = period_bays * L
+    if (isinstance(spectrum, RoughnessSpectrum) and isinstance(realisations, (int, np.integer))
+            and not isinstance(realisations, bool) and realisations >= 1):
+        _synthesis_samples(period, spectrum, int(realisations), None,
+                          "lower roughness.period_bays or roughness.realisations")
     x, z = realise_profile(spectrum, period, seed=seed, realisations=realisations)
     z = np.atleast_2d(z)
     if contact_filter is not None:
