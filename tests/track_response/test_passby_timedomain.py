@@ -25,8 +25,9 @@ L = 0.6
 
 
 def _time_domain(track, wheels, c, periods=3):
+    # a fixed 2 s lead-in: its transient is far below the 1 % compared (the automatic one costs 3-4 times more)
     td = simulate(track, wheels, c, periods=periods,
-                  settings=TimeDomainSettings(record_field_from=(periods - 1) * L / c))
+                  settings=TimeDomainSettings(lead_in_time=2.0, record_field_from=(periods - 1) * L / c))
     return td.field
 
 

@@ -15,6 +15,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from ..validation import InputError
+from .leadin import LeadIn
 
 __all__ = ["ForceComponent", "TimeDomainResult"]
 
@@ -158,6 +159,10 @@ class TimeDomainResult:
         (n,) bays rolled, ``rail_w`` (n, nodes) and ``sleeper_w``,
         ``sleeper_v`` (n, sleepers) [m, m/s, down]; node ``i`` is at
         ``rail_x0[i] + shift L`` and sleeper ``i`` at ``sleeper_x0[i] + shift L``.
+    lead_in : LeadIn or None
+        How long the lead-in was (coarse and fine parts), whether it was
+        chosen by convergence, and the transient estimated to be left in
+        the window's harmonics (`fourail.timedomain.leadin`).
     """
 
     time: np.ndarray
@@ -181,6 +186,7 @@ class TimeDomainResult:
     energy: np.ndarray | None = None
     mesh_frequency: float | None = None
     field: dict | None = None
+    lead_in: LeadIn | None = None
 
     # -- selection --------------------------------------------------------
     @property
@@ -346,10 +352,14 @@ class TimeDomainResult:
     # -- export -------------------------------------------------------------
     def __repr__(self) -> str:
         f1 = "none" if self.fundamental_frequency is None else f"{self.fundamental_frequency:.6g} Hz"
+        li = self.lead_in
+        lead = "" if li is None else (f"lead-in {li.time_s:.3g} s" + (" (converged), " if li.automatic and li.converged
+                                                                      else " (not converged), " if li.automatic
+                                                                      else ", "))
         return (
             f"TimeDomainResult({len(self.wheels)} wheel(s), {self.speed:g} m/s, {self.contact} contact, "
             f"f1 = {f1}, {self.periods} period(s), {self.time.size - 1} steps, fine step {self.time_step:.4g} s, "
-            f"{self.dofs} DOFs, {len(self.warnings)} warning(s))"
+            f"{self.dofs} DOFs, {lead}{len(self.warnings)} warning(s))"
         )
 
     def to_dict(self, n_harmonics: int = 8, fundamental_frequency: float | None = None) -> dict[str, Any]:
@@ -366,7 +376,7 @@ class TimeDomainResult:
         -------
         dict
             ``speed_m_s``, ``contact``, ``fundamental_frequency_hz``,
-            ``time_step_s``, ``dofs``, ``runtime_s``, ``wheels`` (position,
+            ``time_step_s``, ``dofs``, ``runtime_s``, ``lead_in`` (`LeadIn.to_dict`), ``wheels`` (position,
             static load, force range [N], loss-of-contact fraction and
             components: single-sided amplitude ``2|P~|`` [N], phase [rad]) and
             ``warnings``.
@@ -400,6 +410,7 @@ class TimeDomainResult:
             "time_step_s": self.time_step,
             "dofs": self.dofs,
             "runtime_s": self.runtime_s,
+            "lead_in": None if self.lead_in is None else self.lead_in.to_dict(),
             "wheels": wheels,
             "warnings": warnings,
         }

@@ -47,13 +47,26 @@ class TimeDomainSettings:
         Time steps per period of `max_frequency`. The Newmark average
         acceleration rule lengthens a period by about ``(2 pi / n)^2 / 12``
         (0.8 % at ``f_max`` for n = 20, 0.09 % at ``f_max / 3``).
-    lead_in_time : float
+    lead_in_time : float or None
         Time [s] the wheels roll before the analysis window (which starts at
-        t = 0), for the start-up transient to decay. With ``viscous``
-        damping the low-frequency modes of wheel and track (40-80 Hz for the
-        paper's track) are lightly damped (about 2 % of critical, time
-        constant ~0.3 s): for the paper's wheel at 40 m/s the first harmonic
-        is 0.2 % off after 1 s and within 1e-4 after 2 s.
+        t = 0), for the start-up transient to decay. None (default): chosen
+        by convergence for a moving load (`fourail.timedomain.leadin`): the
+        lead-in is stepped one period ``1/f1`` at a time, first with the
+        coarse and then with the fine time step, until the estimated
+        transient left in the force harmonics is at most `lead_in_tolerance`
+        of the largest harmonic; 2 s for a standing wheel. A number fixes it
+        (the run then only checks the two halves of the window). With
+        ``viscous`` damping the low-frequency modes of wheel and track
+        (40-80 Hz for the paper's track) are lightly damped (about 2 % of
+        critical, time constant ~0.3 s): a fixed 2 s lead-in left 0.4 N
+        (20 %) in the 1.8 N component at 33 Hz of two paper wheels on a
+        500 Hz roughness at 40 m/s.
+    lead_in_tolerance : float
+        Automatic lead-in: largest estimated transient left in the harmonics
+        of the window, relative to the largest harmonic (default 1e-4).
+    max_lead_in_time : float
+        Automatic lead-in: longest lead-in [s]; a run that has not converged
+        by then goes on with a warning naming the estimate.
     fine_lead_in_time : float
         The last part [s] of the lead-in, stepped with the fine time step
         (for the high-frequency response to settle after the switch).
@@ -62,7 +75,8 @@ class TimeDomainSettings:
         lead-in (time step ``1 / (steps_per_period * lead_in_max_frequency)``).
     ramp_fraction : float
         Fraction of the coarse lead-in (of the fine one if there is no coarse
-        part) over which the roughness is faded in (half-cosine), in [0, 1].
+        part) over which the roughness is faded in (half-cosine), in [0, 1];
+        with the automatic lead-in, of `leadin.RAMP_BASE_TIME` (2 s).
     margin_bays : int
         Track [bays] between the wheels and each absorbing layer. The model
         follows the wheels: whenever they have rolled one bay, the state is
@@ -133,7 +147,9 @@ class TimeDomainSettings:
     elements_per_bay: int = 20
     max_frequency: float = 3000.0
     steps_per_period: int = 20
-    lead_in_time: float = 2.0
+    lead_in_time: float | None = None
+    lead_in_tolerance: float = 1e-4
+    max_lead_in_time: float = 10.0
     fine_lead_in_time: float = 0.1
     lead_in_max_frequency: float = 300.0
     ramp_fraction: float = 0.5
@@ -170,7 +186,10 @@ class TimeDomainSettings:
         _positive_int("settings.elements_per_bay", self.elements_per_bay)
         _number("settings.max_frequency", self.max_frequency, 0.0)
         _positive_int("settings.steps_per_period", self.steps_per_period, 4)
-        _number("settings.lead_in_time", self.lead_in_time, 0.0, low_inclusive=True)
+        if self.lead_in_time is not None:
+            _number("settings.lead_in_time", self.lead_in_time, 0.0, low_inclusive=True)
+        _number("settings.lead_in_tolerance", self.lead_in_tolerance, 0.0)
+        _number("settings.max_lead_in_time", self.max_lead_in_time, 0.0)
         _number("settings.fine_lead_in_time", self.fine_lead_in_time, 0.0, low_inclusive=True)
         _number("settings.lead_in_max_frequency", self.lead_in_max_frequency, 0.0)
         _number("settings.ramp_fraction", self.ramp_fraction, 0.0, low_inclusive=True)

@@ -40,8 +40,9 @@ from .guards import layer_probe_dofs, reflection_warnings, result_warnings
 from .history import TimeDomainResult
 from .model import TrackModel, check_track
 from .settings import TimeDomainSettings
-from .stepping import ContactPath, WheelSet, run_steps, static_start
-from .timegrid import TimeGrid, ramp, time_grid
+from .leadin import COARSE_FACTOR, NOISE_FRACTION, RAMP_BASE_TIME, LeadIn, PeriodMonitor, monitor_span
+from .stepping import ContactPath, Run, WheelSet, run_steps, static_start
+from .timegrid import _moving_steps, fundamental, ramp, time_grid
 
 __all__ = ["simulate", "build_model"]
 
@@ -105,11 +106,12 @@ def _heights(roughness: Any, x: np.ndarray) -> np.ndarray:
     return z.reshape(x.shape)
 
 
-def _contact_path(model: TrackModel, x: np.ndarray, grid: TimeGrid, speed: float, z: np.ndarray) -> ContactPath:
-    """Elements, shape functions and bubble flexibility under the wheels at positions `x` (M, n)."""
-    t = grid.time
+def _contact_path(model: TrackModel, x: np.ndarray, t: np.ndarray, t_start: float, speed: float,
+                  z: np.ndarray) -> ContactPath:
+    """Elements, shape functions and bubble flexibility under the wheels at positions `x` (M, n) at instants `t`
+    of a run that started at `t_start`."""
     L = model.sleeper_spacing
-    shift = np.floor(speed * (t - t[0]) / L + 1e-9).astype(int)
+    shift = np.floor(speed * (t - t_start) / L + 1e-9).astype(int)
     x_model = x - (shift * L)[None, :]  # positions in the model, which moves on by whole bays
     element, xi = model.locate(x_model.ravel())
     element = element.reshape(x.shape)
@@ -158,11 +160,13 @@ def _check_inputs(track: Track, wheels: Any, speed: float, roughness: Any, conta
     return settings, wheels, c
 
 
-def _field_arrays(model: TrackModel, rec: dict) -> dict:
-    """The recorded field as arrays, with the node and sleeper positions at zero shift [m]."""
+def _field_arrays(model: TrackModel, rec: dict, t_offset: float = 0.0, x_offset: float = 0.0) -> dict:
+    """The recorded field as arrays, with the node and sleeper positions at zero shift [m]
+    (times and positions moved by `t_offset`, `x_offset` to the run's time origin)."""
     out = {k: np.array(v) for k, v in rec.items()}
-    out["rail_x0"] = model.x_nodes.copy()
-    out["sleeper_x0"] = model.x_nodes[model.sleeper_node].copy()
+    out["time"] = out["time"] - t_offset
+    out["rail_x0"] = model.x_nodes - x_offset
+    out["sleeper_x0"] = model.x_nodes[model.sleeper_node] - x_offset
     return out
 
 
@@ -220,7 +224,8 @@ def simulate(
     Returns
     -------
     TimeDomainResult
-        Histories over the lead-in and the analysis window ``t >= 0``.
+        Histories over the lead-in and the analysis window ``t >= 0``; its
+        `lead_in` says how long the lead-in was and whether it converged.
 
     Raises
     ------
@@ -234,9 +239,17 @@ def simulate(
     -----
     The run starts from the static deflection under the wheels, convected at
     speed ``c`` (velocity ``-c dw/dx``), with the wheels in static contact;
-    the roughness is faded in during the lead-in.
+    the roughness is faded in during the lead-in. With the automatic lead-in
+    (``settings.lead_in_time`` None, `fourail.timedomain.leadin`) the run is
+    stepped forward one period ``1/f1`` at a time until it has converged,
+    and its time is then counted from the start of the window; as track and
+    roughness repeat every period (``c / f1 = N L``), this is the run that
+    starts at ``a_l - c T_lead``.
     """
     settings, wheels, c = _check_inputs(track, wheels, speed, roughness, contact, settings)
+    if settings.lead_in_time is None and c > 0:
+        return _simulate_converged(track, wheels, c, roughness, contact, fundamental_frequency, periods,
+                                   duration, settings, progress)
     L = track.sleeper_spacing
     grid = time_grid(c, L, roughness, fundamental_frequency, periods, duration, settings)
     t = grid.time
@@ -245,44 +258,164 @@ def simulate(
     model = build_model(track, x[:, 0], settings)
     weight = ramp(t, float(t[0]), settings.ramp_fraction * grid.ramp_length)
     z = _heights(roughness, x) * weight[None, :]
-    path = _contact_path(model, x, grid, c, z)
-    laws = [make_contact(contact, w.contact_stiffness, w.static_load) for w in wheels]
-    wheel_set = WheelSet(mass=np.array([w.mass for w in wheels]), load=np.array([w.static_load for w in wheels]),
-                         laws=laws)
-    start = _start(model, wheels, laws, x, path, c, roughness, float(weight[0]))
-    k_h = np.array([w.contact_stiffness for w in wheels])
-    zmax = float(np.max(np.abs(z))) if z.size else 0.0
-    e_scale = float(np.sum(0.5 * wheel_set.load * start[4] + 0.5 * k_h * zmax**2))
+    path = _contact_path(model, x, t, float(t[0]), c, z)
+    laws, wheel_set, start, e_scale = _wheel_start(model, wheels, contact, x, path, c, roughness, z,
+                                                   float(weight[0]))
     probe_dofs = layer_probe_dofs(model)
     report, close = progress_callback(progress, "simulating")
     try:
         hist = run_steps(model, wheel_set, path, t, start, settings, probe_dofs, e_scale, report)
     finally:
         close()
-    warnings = reflection_warnings(model, settings, c, hist.rail_displacement, hist.probe,
-                                   grid.window_start, grid.coarse_steps)
+    fine = grid.coarse_steps
+    lead = LeadIn(time_s=float(-t[0]), coarse_time_s=float(t[fine] - t[0]),
+                  fine_time_s=float(-t[fine]) if grid.window_start > fine else 0.0, automatic=False)
+    return _result(model, wheels, c, contact, t, x, z, hist, grid.fundamental_frequency, grid.periods,
+                   grid.window_start, fine, grid.time_step, settings, lead)
+
+
+def _wheel_start(model: TrackModel, wheels: tuple, contact: str, x: np.ndarray, path: ContactPath, c: float,
+                 roughness: Any, z: np.ndarray, ramp0: float) -> tuple:
+    """Contact laws, the wheel set, the initial state and the reference energy of the energy guard."""
+    laws = [make_contact(contact, w.contact_stiffness, w.static_load) for w in wheels]
+    wheel_set = WheelSet(mass=np.array([w.mass for w in wheels]), load=np.array([w.static_load for w in wheels]),
+                         laws=laws)
+    start = _start(model, wheels, laws, x, path, c, roughness, ramp0)
+    k_h = np.array([w.contact_stiffness for w in wheels])
+    zmax = float(np.max(np.abs(z))) if z.size else 0.0
+    e_scale = float(np.sum(0.5 * wheel_set.load * start[4] + 0.5 * k_h * zmax**2))
+    return laws, wheel_set, start, e_scale
+
+
+def _result(model: TrackModel, wheels: tuple, c: float, contact: str, t: np.ndarray, x: np.ndarray,
+            z: np.ndarray, hist: Any, f1: float | None, periods: int, window_start: int, fine_start: int,
+            dt: float, settings: TimeDomainSettings, lead: LeadIn, x_offset: float = 0.0,
+            t_offset: float = 0.0) -> TimeDomainResult:
+    """The result of a finished run (times `t` and positions `x` counted from the window's start)."""
+    warnings = reflection_warnings(model, settings, c, hist.rail_displacement, hist.probe, window_start, fine_start)
+    if not lead.converged:
+        warnings.append(
+            f"the start-up transient left in the force harmonics is estimated at {100 * lead.transient_estimate:.3g} % "
+            f"of the largest (tolerance {100 * (lead.tolerance or 0):.3g} %) after the longest lead-in, "
+            f"settings.max_lead_in_time = {settings.max_lead_in_time:g} s: raise it or the damping"
+        )
     result = TimeDomainResult(
-        time=t,
-        positions=x,
-        contact_force=hist.force,
-        wheel_displacement=hist.wheel_displacement,
-        rail_displacement=hist.rail_displacement,
-        roughness=z,
-        wheels=wheels,
-        speed=c,
-        contact=contact,
-        fundamental_frequency=grid.fundamental_frequency,
-        periods=grid.periods,
-        window_start=grid.window_start,
-        time_step=grid.time_step,
-        dofs=model.n_dof,
-        model_extent=(model.x_left, model.x_right),
-        runtime_s=hist.runtime_s,
-        warnings=warnings,
-        layer_entrance_displacement=hist.probe,
-        energy=hist.energy,
-        mesh_frequency=(c * model.elements_per_bay / L) if c > 0 else None,
-        field=None if hist.field is None else _field_arrays(model, hist.field),
+        time=t, positions=x, contact_force=hist.force, wheel_displacement=hist.wheel_displacement,
+        rail_displacement=hist.rail_displacement, roughness=z, wheels=wheels, speed=c, contact=contact,
+        fundamental_frequency=f1, periods=periods, window_start=window_start, time_step=dt, dofs=model.n_dof,
+        model_extent=(model.x_left - x_offset, model.x_right - x_offset), runtime_s=hist.runtime_s,
+        warnings=warnings, layer_entrance_displacement=hist.probe, energy=hist.energy,
+        mesh_frequency=(c * model.elements_per_bay / model.sleeper_spacing) if c > 0 else None,
+        field=None if hist.field is None else _field_arrays(model, hist.field, t_offset, x_offset),
+        lead_in=lead,
     )
     warnings.extend(result_warnings(result))
     return result
+
+
+class _PeriodStepper:
+    """Steps a run one period ``1/f1`` at a time from ``t = 0`` (the automatic lead-in, then the window)."""
+
+    def __init__(self, model: TrackModel, wheels: tuple, contact: str, c: float, roughness: Any, f1: float,
+                 n_first: int, settings: TimeDomainSettings) -> None:
+        self.model, self.c, self.roughness, self.period = model, c, roughness, 1.0 / f1
+        self.pos0 = np.array([w.position for w in wheels])
+        self.ramp_len = settings.ramp_fraction * RAMP_BASE_TIME
+        self.k = 0
+        t, x, z, path = self.chunk(n_first)
+        z_full = _heights(roughness, x)  # one whole period of the profile: its largest height
+        laws, wheel_set, start, e_scale = _wheel_start(model, wheels, contact, x, path, c, roughness, z_full, 0.0)
+        self.run = Run(model, wheel_set, path, start, settings, layer_probe_dofs(model), e_scale)
+        self.pieces = [(t[:1], z[:, :1])]
+        self.steps = 0
+
+    def chunk(self, n: int) -> tuple:
+        """Instants, positions, applied roughness and path of period `k` in `n` equal steps."""
+        t = self.k * self.period + (self.period / n) * np.arange(n + 1)
+        x = self.pos0[:, None] + self.c * t[None, :]
+        z = _heights(self.roughness, x) * ramp(t, 0.0, self.ramp_len)[None, :]
+        return t, x, z, _contact_path(self.model, x, t, 0.0, self.c, z)
+
+    def step(self, n: int, record_from: float | None = None) -> np.ndarray:
+        """Step one period in `n` steps; the contact forces (M, n) at its instants after the first."""
+        t, _, z, path = self.chunk(n)
+        force = self.run.advance(t, path, None, record_from)
+        self.pieces.append((t[1:], z[:, 1:]))
+        self.k += 1
+        self.steps += n
+        return force
+
+    def converge(self, n: int, orders: int, settings: TimeDomainSettings, min_periods: int,
+                 max_steps: int, tol: float) -> tuple[bool, float, int]:
+        """Step periods of `n` steps until the transient estimate is within the tolerance, or the budget ends.
+
+        Returns ``(converged, estimate, periods compared)``.
+        """
+        monitor = PeriodMonitor(orders, monitor_span(self.period))
+        done, est = 0, float("inf")
+        while True:
+            if self.steps + n > max_steps or (self.k + 1) * self.period > settings.max_lead_in_time + 1e-12:
+                return False, est, len(monitor.differences)
+            start = self.k * self.period
+            force = self.step(n)
+            done += 1
+            if start >= self.ramp_len - 1e-12:
+                monitor.add(force)
+                est = monitor.estimate(NOISE_FRACTION * tol)
+            if done >= min_periods and est <= tol:
+                return True, est, len(monitor.differences)
+
+
+def _simulate_converged(track: Track, wheels: tuple, c: float, roughness: Any, contact: str,
+                        fundamental_frequency: float | None, periods: int | None, duration: float | None,
+                        settings: TimeDomainSettings, progress: Any) -> TimeDomainResult:
+    """`simulate` with the lead-in chosen by convergence (`fourail.timedomain.leadin`)."""
+    if duration is not None:
+        raise InputError("duration is only for speed = 0; give periods for a moving load")
+    rec = settings.record_field_from
+    if rec is not None and rec < 0:
+        raise InputError(f"settings.record_field_from must be >= 0 s (in the window) with the automatic lead-in, "
+                         f"got {rec!r}; set settings.lead_in_time to record during the lead-in")
+    L = track.sleeper_spacing
+    f1 = fundamental(c, L, roughness, fundamental_frequency)
+    dt, periods, n_window, _, _, _ = _moving_steps(c, L, f1, periods, settings)
+    n_fine = n_window // periods
+    dt_coarse = 1.0 / (settings.steps_per_period * settings.lead_in_max_frequency)
+    n_coarse = int(math.ceil(1.0 / (f1 * dt_coarse) - 1e-9)) if dt_coarse > dt else 0
+    min_fine = max(1, int(math.ceil(settings.fine_lead_in_time * f1 - 1e-9)))
+    if n_window + min_fine * n_fine > settings.max_steps:
+        raise InputError(
+            f"the run would take at least {n_window + min_fine * n_fine} time steps, more than settings.max_steps = "
+            f"{settings.max_steps}: reduce periods, raise the speed, or lower settings.max_frequency"
+        )
+    model = build_model(track, np.array([w.position for w in wheels]), settings)
+    runner = _PeriodStepper(model, wheels, contact, c, roughness, f1, n_coarse or n_fine, settings)
+    report, close = progress_callback(progress, "simulating")
+    try:
+        budget = settings.max_steps - n_window
+        ok_c, n_c = True, 0
+        if n_coarse:
+            ok_c, _, n_c = runner.converge(n_coarse, int(settings.lead_in_max_frequency / f1), settings, 1,
+                                           budget - min_fine * n_fine, COARSE_FACTOR * settings.lead_in_tolerance)
+        coarse_periods, fine_start = runner.k, runner.steps
+        report(0.5)
+        ok, est, n_f = runner.converge(n_fine, int(settings.max_frequency / f1), settings, min_fine, budget,
+                                       settings.lead_in_tolerance)
+        if not ok and runner.k - coarse_periods < min_fine:  # the budget ended in the coarse part
+            for _ in range(min_fine - (runner.k - coarse_periods)):
+                runner.step(n_fine)
+        t_w, window_start = runner.k / f1, runner.steps
+        report(0.8)
+        for _ in range(periods):
+            runner.step(n_fine, None if rec is None else t_w + rec)
+        report(1.0)
+    finally:
+        close()
+    t = np.concatenate([p[0] for p in runner.pieces]) - t_w
+    z = np.concatenate([p[1] for p in runner.pieces], axis=1)
+    x = runner.pos0[:, None] + c * t[None, :]
+    lead = LeadIn(time_s=t_w, coarse_time_s=coarse_periods / f1, fine_time_s=(runner.k - periods - coarse_periods) / f1,
+                  automatic=True, converged=bool(ok and ok_c), transient_estimate=float(est),
+                  tolerance=settings.lead_in_tolerance, periods_compared=n_c + n_f)
+    return _result(model, wheels, c, contact, t, x, z, runner.run.history(), f1, periods, window_start,
+                   fine_start, dt, settings, lead, x_offset=c * t_w, t_offset=t_w)

@@ -27,7 +27,7 @@ from .influence import Influence
 from .model import BandedSPD, TrackModel
 from .settings import TimeDomainSettings
 
-__all__ = ["ContactPath", "History", "WheelSet", "static_start", "run_steps"]
+__all__ = ["ContactPath", "History", "Run", "WheelSet", "static_start", "run_steps"]
 
 
 @dataclass(frozen=True)
@@ -331,6 +331,118 @@ def _record_field(rec: dict, model: TrackModel, stepper: "_Stepper", time: float
     rec["sleeper_v"].append(stepper.v[model.sleeper_dof].copy())
 
 
+class Run:
+    """A run in progress, advanced segment by segment: the stepper state and the recorded histories.
+
+    Parameters
+    ----------
+    model : TrackModel
+        The finite track.
+    wheels : WheelSet
+        Masses, loads and contact laws.
+    path : ContactPath
+        The wheels' path; only its first instant is used here (the start).
+    start : tuple
+        ``(u, v, ww, vw, wc0)`` at the first instant (see `run_steps`).
+    settings : TimeDomainSettings
+        Influence tolerance, energy checks and recording.
+    probe_dofs : sequence of int
+        DOFs whose displacement is recorded (the layer entrances).
+    e_scale : float
+        Reference energy [J] of the energy guard.
+    """
+
+    def __init__(self, model: TrackModel, wheels: WheelSet, path: ContactPath,
+                 start: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+                 settings: TimeDomainSettings, probe_dofs: Sequence[int], e_scale: float) -> None:
+        u, v, ww, vw, wc0 = start
+        self.model, self.wheels, self.settings = model, wheels, settings
+        self.probe_dofs = probe_dofs
+        self.e_scale = e_scale
+        self.energy_limit = settings.energy_limit * max(e_scale, 1e-300)
+        self.stepper = _Stepper(model, wheels, path, settings)
+        self.stepper.start(u, v, ww, vw)
+        self.chunks: list[tuple] = [(
+            wheels.load[:, None].astype(float), np.asarray(ww, dtype=float)[:, None],
+            np.asarray(wc0, dtype=float)[:, None], u[probe_dofs][:, None],
+            np.array([self.stepper.energy(0)]) if settings.record_energy else None,
+        )]
+        self.field: dict | None = None
+        if settings.record_field_from is not None:
+            self.field = {"time": [], "shift": [], "rail_w": [], "sleeper_w": [], "sleeper_v": []}
+        self.runtime_s = 0.0
+
+    def advance(self, t: np.ndarray, path: ContactPath, progress: Callable[[float], None] | None = None,
+                record_from: float | None = None) -> np.ndarray:
+        """Step from the current instant ``t[0]`` through ``t[1:]`` along `path` (columns aligned with `t`).
+
+        Parameters
+        ----------
+        t : numpy.ndarray
+            Instants [s], ``t[0]`` the current one (already recorded).
+        path : ContactPath
+            The wheels' path at the instants `t`; its ``shift`` counts bays
+            from the start of the run.
+        progress : callable, optional
+            Called with the completed fraction of this segment about every 2 % of its steps.
+        record_from : float, optional
+            Record the field (``settings.record_field_from`` set) at instants ``>=`` this.
+
+        Returns
+        -------
+        numpy.ndarray, shape (M, len(t) - 1)
+            The contact forces [N] at ``t[1:]``.
+        """
+        stepper, model, wheels = self.stepper, self.model, self.wheels
+        stepper.path = path
+        n_steps = t.size - 1
+        n_w = wheels.count
+        force, wdisp, rdisp = (np.empty((n_w, n_steps)) for _ in range(3))
+        probe = np.zeros((2, n_steps))
+        energy = np.full(n_steps, np.nan) if self.settings.record_energy else None
+        bubble, shift = path.bubble, path.shift
+        report_every = max(1, n_steps // 50)
+        clock = _time.perf_counter()
+        for k in range(n_steps):
+            n1 = k + 1
+            step = t[n1] - t[k]
+            if not abs(step - stepper.dt) <= 1e-9 * step:  # new time step: factorise once for this segment
+                stepper.factorise(step, path.element[:, n1 : _segment_end(t, n1, step) + 1])
+            moved = shift[n1] - shift[k]
+            if moved:
+                stepper.shift(moved)
+            x0 = stepper.free_step()
+            cols, wfree, flex = stepper.contact_flexibility(n1, x0)
+            wpred = stepper.contact_forces(n1, wfree, flex)
+            stepper.correct(x0, cols, wpred)
+            pf = stepper.pf
+            for l in range(n_w):
+                force[l, k] = pf[l]
+                wdisp[l, k] = stepper.ww[l]
+                rdisp[l, k] = wfree[l] + sum(flex[l][j] * pf[j] for j in range(n_w)) + bubble[l, n1] * pf[l]
+            probe[:, k] = stepper.u[self.probe_dofs]
+            if self.field is not None and record_from is not None and t[n1] >= record_from:
+                _record_field(self.field, model, stepper, float(t[n1]), int(shift[n1]))
+            if energy is not None:
+                energy[k] = stepper.energy(n1)
+            _check_step(stepper, t, n1, self.energy_limit, self.e_scale)
+            if progress is not None and (n1 % report_every == 0 or n1 == n_steps):
+                progress(n1 / n_steps)
+        self.runtime_s += _time.perf_counter() - clock
+        self.chunks.append((force, wdisp, rdisp, probe, energy))
+        return force
+
+    def history(self) -> History:
+        """The histories recorded so far, over every instant stepped through."""
+        parts = list(zip(*self.chunks))
+        return History(
+            force=np.concatenate(parts[0], axis=1), wheel_displacement=np.concatenate(parts[1], axis=1),
+            rail_displacement=np.concatenate(parts[2], axis=1), probe=np.concatenate(parts[3], axis=1),
+            energy=None if parts[4][0] is None else np.concatenate(parts[4]),
+            runtime_s=self.runtime_s, field=self.field,
+        )
+
+
 def run_steps(
     model: TrackModel,
     wheels: WheelSet,
@@ -359,7 +471,7 @@ def run_steps(
         displacement [m, up] and velocity, rail displacement under the wheels
         [m, down] at ``t[0]``.
     settings : TimeDomainSettings
-        Influence tolerance, energy checks and recording.
+        Influence tolerance, energy checks and recording (from ``settings.record_field_from``).
     probe_dofs : sequence of int
         DOFs whose displacement is recorded (the layer entrances).
     e_scale : float
@@ -376,55 +488,6 @@ def run_steps(
     SimulationError
         If a force becomes non-finite or the track energy exceeds the limit.
     """
-    u, v, ww, vw, wc0 = start
-    n_steps = t.size - 1
-    n_w = wheels.count
-    hist = History(
-        force=np.empty((n_w, n_steps + 1)), wheel_displacement=np.empty((n_w, n_steps + 1)),
-        rail_displacement=np.empty((n_w, n_steps + 1)), probe=np.zeros((2, n_steps + 1)),
-        energy=np.full(n_steps + 1, np.nan) if settings.record_energy else None,
-    )
-    hist.force[:, 0] = wheels.load
-    hist.wheel_displacement[:, 0] = ww
-    hist.rail_displacement[:, 0] = wc0
-    hist.probe[:, 0] = u[probe_dofs]
-    stepper = _Stepper(model, wheels, path, settings)
-    stepper.start(u, v, ww, vw)
-    if hist.energy is not None:
-        hist.energy[0] = stepper.energy(0)
-    energy_limit = settings.energy_limit * max(e_scale, 1e-300)
-    bubble, shift = path.bubble, path.shift
-    rec_from = settings.record_field_from
-    if rec_from is not None:
-        hist.field = {"time": [], "shift": [], "rail_w": [], "sleeper_w": [], "sleeper_v": []}
-    report_every = max(1, n_steps // 50)
-    clock = _time.perf_counter()
-    for k in range(n_steps):
-        n1 = k + 1
-        step = t[n1] - t[k]
-        if not abs(step - stepper.dt) <= 1e-9 * step:  # new time step: factorise once for this segment
-            stepper.factorise(step, path.element[:, n1 : _segment_end(t, n1, step) + 1])
-        moved = shift[n1] - shift[k]
-        if moved:
-            stepper.shift(moved)
-        x0 = stepper.free_step()
-        cols, wfree, flex = stepper.contact_flexibility(n1, x0)
-        wpred = stepper.contact_forces(n1, wfree, flex)
-        stepper.correct(x0, cols, wpred)
-        pf = stepper.pf
-        for l in range(n_w):
-            hist.force[l, n1] = pf[l]
-            hist.wheel_displacement[l, n1] = stepper.ww[l]
-            hist.rail_displacement[l, n1] = (
-                wfree[l] + sum(flex[l][j] * pf[j] for j in range(n_w)) + bubble[l, n1] * pf[l]
-            )
-        hist.probe[:, n1] = stepper.u[probe_dofs]
-        if rec_from is not None and t[n1] >= rec_from:
-            _record_field(hist.field, model, stepper, float(t[n1]), int(shift[n1]))
-        if hist.energy is not None:
-            hist.energy[n1] = stepper.energy(n1)
-        _check_step(stepper, t, n1, energy_limit, e_scale)
-        if progress is not None and (n1 % report_every == 0 or n1 == n_steps):
-            progress(n1 / n_steps)
-    hist.runtime_s = _time.perf_counter() - clock
-    return hist
+    run = Run(model, wheels, path, start, settings, probe_dofs, e_scale)
+    run.advance(t, path, progress, settings.record_field_from)
+    return run.history()

@@ -18,7 +18,7 @@ import numpy as np
 from ..validation import InputError
 from .settings import TimeDomainSettings
 
-__all__ = ["TimeGrid", "roughness_period", "time_grid", "ramp"]
+__all__ = ["TimeGrid", "roughness_period", "time_grid", "ramp", "fundamental", "fixed_lead_in", "STANDING_LEAD_IN"]
 
 
 def roughness_period(roughness: Any, sleeper_spacing: float) -> int:
@@ -90,6 +90,45 @@ class TimeGrid:
         return float((t[self.coarse_steps] - t[0]) if self.coarse_steps else (t[self.window_start] - t[0]))
 
 
+#: Lead-in [s] of a standing wheel when `TimeDomainSettings.lead_in_time` is None.
+STANDING_LEAD_IN = 2.0
+
+
+def fixed_lead_in(settings: TimeDomainSettings) -> float:
+    """The fixed lead-in [s]: `settings.lead_in_time`, or `STANDING_LEAD_IN` when it is None.
+
+    Parameters
+    ----------
+    settings : TimeDomainSettings
+
+    Returns
+    -------
+    float
+    """
+    return STANDING_LEAD_IN if settings.lead_in_time is None else float(settings.lead_in_time)
+
+
+def fundamental(speed: float, sleeper_spacing: float, roughness: Any, fundamental_frequency: float | None) -> float:
+    """The fundamental frequency ``f1`` [Hz] of a moving run: given, or ``c / (N L)`` from the roughness period.
+
+    Parameters
+    ----------
+    speed : float
+        ``c`` [m/s], > 0.
+    sleeper_spacing : float
+        ``L`` [m].
+    roughness : fourail roughness, callable or None
+        Its period ``N`` [bays].
+    fundamental_frequency : float or None
+        ``f1`` [Hz] when given (checked).
+
+    Returns
+    -------
+    float
+    """
+    return _fundamental(speed, sleeper_spacing, roughness, fundamental_frequency)
+
+
 def _fundamental(speed: float, sleeper_spacing: float, roughness: Any, fundamental_frequency: float | None) -> float:
     if fundamental_frequency is None:
         return speed / (roughness_period(roughness, sleeper_spacing) * sleeper_spacing)
@@ -109,7 +148,7 @@ def _moving_steps(speed: float, L: float, f1: float, periods: int | None, settin
     if not isinstance(periods, int) or isinstance(periods, bool) or periods < 1:
         raise InputError(f"periods must be an integer >= 1, got {periods!r}")
     n_window = periods * steps_per_f1
-    lead = settings.lead_in_time
+    lead = fixed_lead_in(settings)
     dt_coarse = 1.0 / (settings.steps_per_period * settings.lead_in_max_frequency)
     if dt_coarse <= dt:
         n_fine_lead = int(math.ceil(lead / dt - 1e-9))
@@ -172,7 +211,7 @@ def time_grid(
             raise InputError(f"duration must be a finite number > 0 s when speed = 0, got {duration!r}")
         dt = 1.0 / (settings.steps_per_period * settings.max_frequency)
         n_window = int(math.ceil(duration / dt))
-        n_fine_lead = int(math.ceil(settings.lead_in_time / dt - 1e-9))
+        n_fine_lead = int(math.ceil(fixed_lead_in(settings) / dt - 1e-9))
         n_coarse, coarse_len, periods = 0, 0.0, 0
     n_total = n_coarse + n_fine_lead + n_window
     if n_total > settings.max_steps:
