@@ -94,3 +94,30 @@ def test_cli_receptance_force_at(capsys):
     ref = transfer_receptance(fourail.paper_track(), 2 * np.pi * np.array([0.0, 500.0]), 1.2, 0.3)[:, 0]
     assert data["force_position_m"] == 0.3
     np.testing.assert_allclose(data["curves"][0]["real"], ref.real, rtol=1e-12)
+
+
+def test_iso3095_limits_are_read_with_their_source_and_compared_per_band(capsys):
+    """The data file's vertical limits (ISO 3095:2013 Figure 3, 250 Hz-5 kHz) reach the JSON and the plot:
+    no limit below 250 Hz (null), the 800 Hz value on the log-log line from 630 Hz to 1 kHz, and
+    ``meets_iso3095_limit`` is the comparison of the computed rate with the limit."""
+    from importlib import resources
+
+    from fourail.track_response.limits import iso3095_decay_limits
+
+    header = (resources.files("fourail") / "data" / "iso3095_decay_limits.csv").read_text(encoding="utf-8")
+    assert "ISO 3095:2013" in header and "Figure 3" in header and "phonometry" in header
+    lim = iso3095_decay_limits()
+    assert sorted(lim) == [250, 315, 400, 500, 630, 800, 1000, 1250, 1600, 2000, 2500, 3150, 4000, 5000]
+    assert lim[800] == pytest.approx(lim[630] * (lim[1000] / lim[630]) ** 0.5, abs=0.005)
+    assert main(["decay", "--json", "--per-band", "4"]) == 0
+    bands = json.loads(capsys.readouterr().out)["bands"]
+    for b in bands:
+        if b["frequency_hz"] < 250:
+            assert b["iso3095_limit_db_per_m"] is None and b["meets_iso3095_limit"] is None
+        else:
+            assert b["iso3095_limit_db_per_m"] == lim[b["frequency_hz"]]
+            assert b["meets_iso3095_limit"] == (b["decay_rate_db_per_m"] >= b["iso3095_limit_db_per_m"])
+    rates = track_decay_rates(fourail.paper_track(), frequencies_per_band=4)
+    ax = rates.plot()
+    labels = [ln.get_label() for ln in ax.get_lines()]
+    assert "ISO 3095 minimum (vertical)" in labels and ax.get_yscale() == "log"

@@ -150,6 +150,17 @@ class DecayRates:
         return self.decay_rate_db_per_m >= 2.0 * self.minimum_measurable_db_per_m
 
     @property
+    def meets_limits(self) -> tuple:
+        """Per band: the rate is at least the ISO 3095 vertical limit (True/False), None where there is no limit.
+
+        Returns
+        -------
+        tuple of bool or None
+        """
+        return tuple(None if lim is None else bool(dr >= lim)
+                     for dr, lim in zip(self.decay_rate_db_per_m, self.limits_db_per_m))
+
+    @property
     def far_field(self) -> np.ndarray:
         """Level at ``x_max`` at least 10 dB below that at ``x_0``, per band."""
         return self.band_levels_db[:, -1] <= -10.0
@@ -161,13 +172,16 @@ class DecayRates:
         -------
         dict
             ``bands`` (``frequency_hz``, ``decay_rate_db_per_m``, ``suitable``,
-            ``far_field``, ``floquet_decay_db_per_m``, ``iso3095_limit_db_per_m``),
+            ``far_field``, ``floquet_decay_db_per_m``, ``iso3095_limit_db_per_m``,
+            ``meets_iso3095_limit``: null where the standard sets no limit),
             ``positions_m``, ``minimum_measurable_db_per_m``, ``frequencies_per_band``.
         """
         bands = [{"frequency_hz": float(f), "decay_rate_db_per_m": float(dr), "suitable": bool(s),
-                  "far_field": bool(ff), "floquet_decay_db_per_m": float(fl), "iso3095_limit_db_per_m": lim}
-                 for f, dr, s, ff, fl, lim in zip(self.nominal_hz, self.decay_rate_db_per_m, self.suitable,
-                                                  self.far_field, self.floquet_db_per_m, self.limits_db_per_m)]
+                  "far_field": bool(ff), "floquet_decay_db_per_m": float(fl), "iso3095_limit_db_per_m": lim,
+                  "meets_iso3095_limit": ok}
+                 for f, dr, s, ff, fl, lim, ok in zip(self.nominal_hz, self.decay_rate_db_per_m, self.suitable,
+                                                      self.far_field, self.floquet_db_per_m, self.limits_db_per_m,
+                                                      self.meets_limits)]
         return {"bands": bands, "positions_m": [float(x) for x in self.positions_m],
                 "minimum_measurable_db_per_m": float(self.minimum_measurable_db_per_m),
                 "frequencies_per_band": int(self.frequencies_per_band)}
