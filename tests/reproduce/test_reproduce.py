@@ -135,6 +135,26 @@ def test_validation_report_is_complete(out):
     assert "| Table 3 |" in text and "agrees" in text
 
 
+def test_validation_report_has_the_track_response_section(out):
+    """Decay rates per band against the ISO 3095 limits (the verdict column is the comparison of the two
+    numbers), the stop band above the pinned-pinned band, and the pass-by equilibrium."""
+    text = (out / "docs" / "validation.md").read_text()
+    assert "## What the track feels: decay rates and pass-by" in text
+    rows = {}
+    for line in text.splitlines():
+        m = re.fullmatch(r"\| (\d+) \| ([\d.]+) \| ([\d.]+) \| ([\d.]+|-) \| (yes|no|-) \|", line)
+        if m:
+            rows[int(m.group(1))] = (float(m.group(2)), m.group(4), m.group(5))
+    assert sorted(rows)[0] == 50 and sorted(rows)[-1] == 5000 and len(rows) == 21
+    for f, (dr, lim, ok) in rows.items():
+        assert (lim == "-") == (f < 250) and (ok == "-") == (lim == "-")
+        if lim != "-":
+            assert ok == ("yes" if dr >= float(lim) else "no"), f
+    assert rows[315][0] > 10 * rows[1000][0]  # stop band on the pads against the pinned-pinned band
+    m = re.search(r"int F_B dt / \(L W / c\) - 1 = (\S+) ", text)
+    assert m and abs(float(m.group(1))) < 1e-3
+
+
 def test_parse_targets_aliases_and_errors():
     assert parse_targets("fig4, table2") == ["fig04", "table2"]
     assert parse_targets("Fig.9,fig09") == ["fig09"]

@@ -12,89 +12,14 @@ influence line ``k sum_l W_l alpha(x, a_l + ct; 0)``.
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 import fourail
-from fourail.receptance.transfer import transfer_receptance
-from fourail.timedomain import simulate
-from fourail.timedomain.settings import TimeDomainSettings
-from fourail.track_response.fixed_points import fixed_point_displacement, passby
-
-L = 0.6
+from fourail.reproduce.track_checks import passby_against_timedomain
 
 
-def _time_domain(track, wheels, c, periods=3):
-    # a fixed 2 s lead-in: its transient is far below the 1 % compared (the automatic one costs 3-4 times more)
-    td = simulate(track, wheels, c, periods=periods,
-                  settings=TimeDomainSettings(lead_in_time=2.0, record_field_from=(periods - 1) * L / c))
-    return td.field
-
-
-def _influence(track, x, u):
-    """Static influence line alpha(x, u; 0) [m/N] by interpolation in a table of 256 points per bay."""
-    grid = np.linspace(-30 * L, 30 * L, 60 * 256 + 1)
-    table = transfer_receptance(track, [0.0], grid, x)[0].real  # reciprocity: one load position
-    return np.interp(u, grid, table)
-
-
-def _rail_samples(f, x0, reach, every=3):
-    ts, ws = [], []
-    for i, tau in list(enumerate(f["time"][:-1]))[::every]:
-        xn = f["rail_x0"] + f["shift"][i] * L
-        for n in range(-reach, reach + 1):
-            j = np.searchsorted(xn, x0 - n * L - 1e-9)
-            if j < xn.size and abs(xn[j] - (x0 - n * L)) < 1e-9:
-                ts.append(tau + n * L / f["c"])
-                ws.append(f["rail_w"][i, j])
-    o = np.argsort(ts)
-    return np.asarray(ts)[o], np.asarray(ws)[o]
-
-
-def _ballast_samples(f, track, reach_m):
-    sup = track.support
-    kb = sup.ballast.stiffness
-    cb = sup.ballast.loss_factor * kb / (2 * np.pi * track.damping.reference_frequency)
-    ts, fb = [], []
-    for i, tau in list(enumerate(f["time"][:-1]))[::3]:
-        xs = f["sleeper_x0"] + f["shift"][i] * L
-        sel = np.abs(xs) <= reach_m
-        ts.append(tau - xs[sel] / f["c"])
-        fb.append(kb * f["sleeper_w"][i, sel] + cb * f["sleeper_v"][i, sel])
-    ts, fb = np.concatenate(ts), np.concatenate(fb)
-    o = np.argsort(ts)
-    return ts[o], fb[o]
-
-
-def _compare(wheels, c, harmonics, reach_bays=15):
-    track = fourail.paper_track("viscous")
-    wheels = tuple(np.atleast_1d(wheels))
-    f = _time_domain(track, wheels, c)
-    f["c"] = c
-    res = fourail.InteractionSolver(track, wheels, speed=c, harmonics=harmonics).solve()
-    W = np.array([w.static_load for w in wheels])
-    a = res.positions
-    # rail at mid-span x0 = L/2 (a node of the mesh)
-    x0 = 0.5 * L
-    ts, w_td = _rail_samples(f, x0, reach_bays)
-    w_fs = fixed_point_displacement(track, res, [x0], ts, extra_orders=20)[0]
-    static = sum(Wl * _influence(track, x0, al + c * ts) for Wl, al in zip(W, a))
-    rail = np.abs(w_fs - w_td).max() / np.abs(w_fs - static).max()
-    # ballast force of sleeper 0, from the pass-by record (FFT-upsampled x16, then linear interpolation)
-    pb = passby(track, res, [], [0], extra_orders=20)
-    up = 16
-    n = pb.time_s.size
-    spec = np.fft.rfft(pb.ballast_force[0], 2 * n)
-    fine = np.fft.irfft(spec, 2 * n * up)[: n * up] * up
-    t_fine = pb.time_s[0] + np.arange(n * up) * (pb.time_s[1] - pb.time_s[0]) / up
-    tb, fb_td = _ballast_samples(f, track, reach_bays * L)
-    keep = (tb > t_fine[0]) & (tb < t_fine[-1])
-    tb, fb_td = tb[keep], fb_td[keep]
-    fb_fs = np.interp(tb, t_fine, fine)
-    ks = float(track.support_stiffness(np.array([0.0]))[0].real)
-    fb_static = ks * sum(Wl * _influence(track, 0.0, al + c * tb) for Wl, al in zip(W, a))
-    ballast = np.abs(fb_fs - fb_td).max() / np.abs(fb_fs - fb_static).max()
-    return rail, ballast
+def _compare(wheels, c, harmonics):
+    return passby_against_timedomain(wheels, c, harmonics)
 
 
 def test_one_wheel_40_m_s_against_time_domain():

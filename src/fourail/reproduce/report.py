@@ -104,6 +104,9 @@ def write_report(groups: dict, figures: dict, tables: dict, cases: Cases, timing
                   "model is `fourail.timedomain` (`fourail simulate` on the command line); its own comparisons with "
                   "the Fourier-series harmonics are in `tests/timedomain/`, `tests/test_crosscheck.py` and `benchmarks/timedomain.py`.",
                   ""]
+    from .track_checks import track_response_lines
+
+    lines += track_response_lines(quick=s.quick, crosscheck=crosscheck)
     lines += ["## Run time per target", "", "| Target | Seconds |", "|---|---|"]
     lines += [f"| {k} | {v:.1f} |" for k, v in timing.items()]
     lines += ["", "Targets are computed in order and share the factorised blocks, so the first target that needs a "
