@@ -36,7 +36,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--max-frequency", type=float, default=defaults.max_frequency, help="highest frequency of interest [Hz]"
     )
-    p.add_argument("--lead-in", type=float, default=defaults.lead_in_time, help="lead-in time [s]")
+    p.add_argument("--lead-in", type=float, default=defaults.lead_in_time,
+                   help="fixed lead-in time [s] (default: chosen by convergence)")
     p.add_argument("--contact", choices=("linear", "hertz"), default="linear")
     p.add_argument("--wheels", type=int, choices=(1, 4), default=1, help="1 wheel or the 4-wheel locomotive")
     p.add_argument("--json", action="store_true", help="print the harmonics as JSON")
@@ -76,7 +77,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     print(
         f"model: {res.dofs} DOFs, {args.elements_per_bay} elements per bay; "
-        f"{res.time.size - 1} steps (fine step {res.time_step:.4g} s), lead-in {args.lead_in:g} s, "
+        f"{res.time.size - 1} steps (fine step {res.time_step:.4g} s), lead-in {res.lead_in.time_s:.3g} s "
+        f"({'automatic' if res.lead_in.automatic else 'fixed'}, {res.lead_in.fine_time_s:.3g} s fine), "
         f"window {args.bays} bays"
     )
     print(f"run time: {total:.2f} s total, {res.runtime_s:.2f} s time stepping "

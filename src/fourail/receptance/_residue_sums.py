@@ -230,15 +230,15 @@ def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray
     rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])
     if half is not None:
         u, Y = half.u, half.Y
-        nu = np.exp(1j * ds[:, None] * u[None, :])
+        nu_t = np.exp(1j * u[:, None] * ds[None, :])  # (P, D)
         yw = Y[:, ci] @ wts  # (P, q)
-        wy = (half.wpole[None, :] * nu)[:, :, None] * yw[None]  # (D, P, q)
+        wy = (half.wpole[:, None] * nu_t)[:, :, None] * yw[:, None, :]  # (P, D, q), contiguous
         P = u.size
         # one matrix product (R, P) @ (P, D q)
-        out += (Y[:, ri].T @ wy.transpose(1, 0, 2).reshape(P, -1)).reshape(ri.size, ds.size, -1).transpose(1, 0, 2)
+        out += (Y[:, ri].T @ wy.reshape(P, -1)).reshape(ri.size, ds.size, -1).transpose(1, 0, 2)
         out *= rho[:, ri][:, :, None]
         if half.has_free:
-            free = ((half.wfree[None, :] * nu) @ Y) * rho
+            free = ((half.wfree[:, None] * nu_t).T @ Y) * rho
             ii, jj = np.nonzero(rows[:, None] == cols[None, :])
             out[:, ii, :] += free[:, ci[jj]][:, :, None] * wts[jj][None]
     if real is not None:

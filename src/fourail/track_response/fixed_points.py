@@ -395,7 +395,11 @@ def _static_peaks(track: Track, result: Any, xj: np.ndarray, t: np.ndarray, marg
     from ..receptance.transfer import transfer_receptance
 
     L = track.sleeper_spacing
-    u = np.linspace(0.0, margin_bays * L, int(64 * margin_bays) + 1)
+    # 64 points per bay where the line carries the peak (the first 8 bays), 8 beyond, where it has decayed
+    near = min(float(margin_bays), 8.0)
+    u = np.linspace(0.0, near * L, int(64 * near) + 1)
+    if margin_bays > near:
+        u = np.concatenate([u, np.linspace(near * L, margin_bays * L, int(8 * (margin_bays - near)) + 1)[1:]])
     g = transfer_receptance(track, [0.0], u, 0.0)[0].real  # alpha(u, 0; 0) = alpha(0, u; 0) (reciprocity), even in u
     ks = float(np.real(track.support_stiffness(np.array([0.0]))[0]))
     W = np.array([w.static_load for w in result.wheels]) if result.axle_load else np.zeros(len(result.wheels))
