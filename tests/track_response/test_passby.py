@@ -37,6 +37,21 @@ def test_equilibrium_of_the_ballast_force(eb_pass):
         assert p.pad_force[i].sum() * dt == pytest.approx(L * W / 40.0, rel=1e-5)
 
 
+def test_equilibrium_on_the_timoshenko_rail_with_the_kink_of_the_truncated_orders_restored():
+    """Timoshenko rail (shear kink at each sleeper): int F_B dt = L W / c to 1e-5 (2.9e-4 before the truncated
+    response orders' share of the kink was restored), and no longer falling as 1/M with the orders kept
+    (the remaining ~3e-6 is shared with the Euler-Bernoulli rail)."""
+    track = fourail.paper_track("viscous")
+    res = fourail.InteractionSolver(track, [fourail.paper_wheel()], speed=40.0, harmonics=10).solve()
+    errors = []
+    for extra in (8, 20):
+        p = passby(track, res, [], [0], extra_orders=extra)
+        dt = p.time_s[1] - p.time_s[0]
+        errors.append(p.ballast_force[0].sum() * dt / (L * W / 40.0) - 1.0)
+    assert max(abs(e) for e in errors) < 1e-5, errors
+    assert abs(errors[0] - errors[1]) < 2e-6, errors  # 1.2e-4 apart without the restored kink
+
+
 def test_sleepers_differ_by_the_passage_time(eb_pass):
     """Sleeper 1 sees what sleeper 0 saw L/c earlier (smooth rail, one wheel): 1e-6 of the peak."""
     _, p = eb_pass

@@ -163,6 +163,50 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     return out.real.sum(axis=1)
 
 
+def _support_kink_tail(track: Track, orders: int) -> float:
+    """``T_M`` [m]: the truncated response orders' share of a unit slope jump at a sleeper (negative; 0 for
+    Euler-Bernoulli).
+
+    A Timoshenko rail's slope jumps by ``J = F_s / (kappa G A)`` at a sleeper
+    carrying the pad force ``F_s``. Seen at a fixed offset from a load, the
+    response is a series in the load's position ``s`` in the bay whose
+    coefficients of a unit jump are ``-1 / (L (beta0 k)^2)``; at the sleeper
+    itself the terms beyond ``|k| <= M`` sum to
+    ``T_M = -(2 / (L beta0^2)) psi_1(M + 1)`` (trigamma), about ``-L / (2 pi^2 M)``:
+    the truncated series misses ``T_M J`` there. (With a roughness period of
+    ``N`` bays the orders are ``k + n/N``; the tail changes by ``O(1/M^2)`` of
+    itself, below 1e-3 of it for ``M >= 20``.)
+    """
+    if track.rail.theory != "timoshenko":
+        return 0.0
+    from scipy.special import polygamma
+
+    L = track.sleeper_spacing
+    b0 = 2 * math.pi / L
+    return -2.0 / (L * b0**2) * float(polygamma(1, orders + 1))
+
+
+def _sleeper_point_correction(track: Track, w: np.ndarray, dt: float, orders: int) -> np.ndarray:
+    """Rail displacement at sleepers with the truncated orders' share of the shear kink restored.
+
+    ``w = w_M + T_M J`` with ``J = K_s(omega) w / (kappa G A)`` and ``K_s`` the
+    pad force per rail displacement (`_support_kink_tail`): per frequency
+    ``w = w_M / (1 - T_M K_s / (kappa G A))``.
+    """
+    tail = _support_kink_tail(track, orders)
+    if tail == 0.0 or w.size == 0:
+        return w
+    n = w.shape[-1]
+    nfft = 2 * n
+    W = np.fft.fft(w, nfft, axis=-1)
+    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
+    sup, rail = track.support, track.rail
+    kp, kb = sup.pad.dynamic(om, track.damping), sup.ballast.dynamic(om, track.damping)
+    ks = kp * (kb - sup.sleeper_mass * om**2) / (kp + kb - sup.sleeper_mass * om**2)
+    kga = rail.shear_coefficient * rail.shear_modulus * rail.area
+    return np.fft.ifft(W / (1.0 - tail * ks / kga), axis=-1)[..., :n].real
+
+
 def _support_responses(track: Track, w: np.ndarray, dt: float) -> dict[str, np.ndarray]:
     """Sleeper displacement, pad and ballast force histories of rail displacement histories `w` (rows)."""
     n = w.shape[-1]
@@ -476,6 +520,9 @@ def passby(
     t = t0 + dt * np.arange(int(math.ceil((t1 - t0) / dt)) + 1)
     w = fixed_point_displacement(track, result, pts, t, margin_bays=margin_bays, extra_orders=extra_orders,
                                  progress=progress)
+    # at a sleeper the Timoshenko rail kinks: restore the truncated orders' share of the kink
+    on = np.flatnonzero(np.abs(pts / L - np.round(pts / L)) < 1e-9)
+    w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders)
     vel, acc = _derivatives(w[: x.size], dt)
     if j.size:
         sup = _support_responses(track, w[x.size:], dt)
