@@ -37,6 +37,7 @@ def test_json_output_schema(case, capsys):
     assert "simulating" in out.err  # progress on stderr
     assert data["speed_m_s"] == 20.0
     assert isinstance(data["warnings"], list)
+    assert data["lead_in"]["automatic"] is False and data["lead_in"]["time_s"] == pytest.approx(0.02, abs=1e-3)
     (wheel,) = data["wheels"]
     assert wheel["position_m"] == 0.0 and wheel["static_load_n"] == 100e3
     assert wheel["min_force_n"] < 100e3 < wheel["max_force_n"]

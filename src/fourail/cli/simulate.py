@@ -214,7 +214,11 @@ def run(args: argparse.Namespace) -> int:
         print(f"fourail: error: {exc}", file=sys.stderr)
         return 1
     summary = result.to_dict(n_harmonics=n_harm)
+    lead = result.lead_in
     print(
+        f"{result.dofs} DOFs, {result.time.size - 1} steps of {result.time_step:.4g} s, {result.runtime_s:.2f} s; "
+        f"lead-in {lead.time_s:.3g} s ({'converged' if lead.converged else 'NOT converged'})"
+        if lead is not None and lead.automatic else
         f"{result.dofs} DOFs, {result.time.size - 1} steps of {result.time_step:.4g} s, {result.runtime_s:.2f} s",
         file=sys.stderr,
     )
@@ -236,6 +240,7 @@ def run(args: argparse.Namespace) -> int:
                 | {"loss_of_contact_fraction": w["loss_of_contact_fraction"]}
                 for w in summary["wheels"]
             ],
+            "lead_in": summary["lead_in"],
             "warnings": summary["warnings"],
         }
         json.dump(payload, sys.stdout, indent=2)
