@@ -155,9 +155,9 @@ def _synthesis_samples(period_length: float, spectrum: RoughnessSpectrum, realis
     shortest = float(np.min(np.atleast_1d(short)))
     needed = 4.0 * period_length / shortest
     if not math.isfinite(needed) or needed > 2.0**62:
-        needed = math.inf
-    n = int(n_samples) if n_samples is not None else (default_samples(period_length, shortest)
-                                                        if math.isfinite(needed) else 0)
+        raise InputError(f"the roughness synthesis over a {period_length:g} m period would need more than 2^62 "
+                         f"samples: {change}")
+    n = int(n_samples) if n_samples is not None else default_samples(period_length, shortest)
     size = max(float(n), needed / 4.0)
     check_memory(
         f"the roughness synthesis ({realisations} realisation(s) of a {period_length:g} m period, "
