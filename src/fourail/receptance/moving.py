@@ -417,6 +417,11 @@ def _split_frequency(omega: np.ndarray, W0: float) -> tuple[np.ndarray, np.ndarr
     return j.astype(int), np.round(sigma, 12)
 
 
+#: Peak bytes per distinct fractional frequency of `moving_receptance` with 7 orders (measured with
+#: tracemalloc: 534 kB each for 500 log-spaced frequencies at 40 m/s), scaled with the orders beyond 7.
+BYTES_PER_MOVING_GROUP = 6.0e5
+
+
 def moving_receptance(
     track: Track,
     speed: float,
@@ -461,6 +466,12 @@ def moving_receptance(
         orders = orders.astype(int)
     W0 = track.beta0 * c
     j, sigma = _split_frequency(omega, W0)
+    from ..resources import check_memory
+
+    groups = np.unique(sigma).size
+    check_memory(f"the moving-load receptance at {omega.size} frequencies ({groups} fractional parts)",
+                 BYTES_PER_MOVING_GROUP * groups * max(1.0, orders.size / 7.0),
+                 "use fewer frequencies (e.g. fewer --points) or orders")
     out = np.empty((omega.size, orders.size), dtype=complex)
     for sg in np.unique(sigma):
         sel = np.nonzero(sigma == sg)[0]

@@ -14,11 +14,16 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..components.track import Track
+from ..resources import check_memory
 from ..validation import InputError
 from ._bay import check_omega, check_positions
 from ._loaded_bay import BaySolver, response
 
 __all__ = ["transfer_receptance", "transfer_mobility", "transfer_accelerance"]
+
+
+#: Peak bytes per frequency of the bay solver (measured with tracemalloc: 2.7-2.8 kB).
+BYTES_PER_FREQUENCY = 3000.0
 
 
 def transfer_receptance(
@@ -64,6 +69,8 @@ def transfer_receptance(
         raise InputError(
             f"x_response and x_load must broadcast together, got {xr.shape} and {xl.shape}"
         ) from None
+    check_memory(f"the transfer receptance at {w.size} frequencies", BYTES_PER_FREQUENCY * w.size
+                 + 16.0 * w.size * xr.size, "use fewer frequencies (e.g. fewer --points)")
     solver = BaySolver(track, w)
     spacing = track.sleeper_spacing
     out = np.empty((w.size, xr.size), dtype=complex)
