@@ -28,8 +28,9 @@ def test_one_wheel_40_m_s_against_time_domain():
     assert rail < 0.01 and ballast < 0.01, (rail, ballast)
 
 
-LOCO_80 = pytest.mark.xfail(strict=False, reason="measured 1.29 % (rail) and 1.70 % (ballast) at K = 30; "
-                            "1.13 % and 1.47 % at K = 40 with 40 extra orders: not yet within 1 %")
+LOCO_80 = pytest.mark.xfail(strict=False, reason="measured 1.29 % (rail) and 1.70 % (ballast) at K = 30 with a fixed 2 s "
+                            "lead-in and 25 margin bays; 1.13-1.16 % and 1.45-1.48 % with the automatic lead-in, "
+                            "50 margin bays, a 40-element 40-step mesh or K = 50 with 40 extra orders: not within 1 %")
 
 
 @pytest.mark.slow
