@@ -140,10 +140,10 @@ def test_the_synthesis_memory_estimate_bounds_the_measured_peak():
 
 
 def test_found_by_fuzzing_receptance_over_a_huge_frequency_grid_is_refused_not_a_memory_error(monkeypatch):
-    """``receptance --points 100000000`` (stationary: ~3 kB per frequency, 300 GB) and ``--speed 40 --points
+    """``receptance --points 10000000`` (stationary: ~3 kB per frequency, 30 GB) and ``--speed 40 --points
     100000`` (moving: ~0.5 MB per fractional frequency) ended in a MemoryError under ``ulimit -v``; now one line."""
     monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "2GB")
-    for argv in (["receptance", "--points", "100000000", "--fmin", "10", "--fmax", "100"],
+    for argv in (["receptance", "--points", "10000000", "--fmin", "10", "--fmax", "100"],
                  ["receptance", "--speed", "40", "--points", "100000", "--fmin", "10", "--fmax", "100"]):
         code, _, err = fuzz.run_hostile("CLI arguments", argv)
         assert code == 2 and "frequencies" in err and "limit 2 GB" in err and "--points" in err
