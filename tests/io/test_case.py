@@ -116,3 +116,17 @@ def test_wheel_receptance_table(tmp_path):
     with pytest.raises(InputError, match="must have columns frequency_hz,real_m_per_n,imag_m_per_n"):
         read_receptance_table(path)
     assert fourail.io.load_case is load_case
+
+
+def test_the_automatic_lead_in_is_set_from_the_case_file(tmp_path):
+    """``lead_in_tolerance`` and ``max_lead_in_time`` reach the time-domain settings; bad values name the key."""
+    from fourail.timedomain import TimeDomainSettings
+
+    path = tmp_path / "case.toml"
+    path.write_text("[timedomain]\nlead_in_tolerance = 1e-3\nmax_lead_in_time = 4.0\n")
+    kw = load_case(path).timedomain_options.settings_kwargs()
+    assert kw == {"lead_in_tolerance": 1e-3, "max_lead_in_time": 4.0}
+    settings = TimeDomainSettings(**kw)
+    assert settings.lead_in_time is None and settings.lead_in_tolerance == 1e-3 and settings.max_lead_in_time == 4.0
+    with pytest.raises(InputError, match="lead_in_tolerance"):
+        TimeDomainSettings(lead_in_tolerance=-1.0)

@@ -30,7 +30,7 @@ naming it and listing the accepted keys.
     (integer 2..400, default: the method's own).
 ``[timedomain]`` (used by ``fourail simulate`` and ``fourail crosscheck``)
     ``elements_per_bay``, ``max_frequency`` [Hz], ``steps_per_period``,
-    ``lead_in_time`` [s], ``fine_lead_in_time`` [s],
+    ``lead_in_time`` [s], ``fine_lead_in_time`` [s], ``lead_in_tolerance``, ``max_lead_in_time`` [s],
     ``lead_in_max_frequency`` [Hz], ``margin_bays`` (keyword arguments of
     `fourail.timedomain.TimeDomainSettings`, defaults there),
     ``absorbing_bays`` (length of the absorbing end layers [bays], default
@@ -78,7 +78,7 @@ _SOLVER_KEYS = {"harmonics", "rtol", "extra_segments"}
 #: Keys of ``[timedomain]`` passed to `fourail.timedomain.TimeDomainSettings`.
 TIMEDOMAIN_SETTINGS_KEYS = (
     "elements_per_bay", "max_frequency", "steps_per_period", "lead_in_time", "fine_lead_in_time",
-    "lead_in_max_frequency", "margin_bays",
+    "lead_in_max_frequency", "margin_bays", "lead_in_tolerance", "max_lead_in_time",
 )
 #: All keys of ``[timedomain]``.
 TIMEDOMAIN_KEYS = frozenset(TIMEDOMAIN_SETTINGS_KEYS) | {"absorbing_bays", "periods", "harmonics"}

@@ -46,6 +46,8 @@ from ..export import Column, write_csv
 from ..receptance.fields import quasi_receptance_fields
 from ..validation import InputError
 
+from ._support import _sleeper_point_correction, _static_peaks, _support_responses
+
 __all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points"]
 
 _CHUNK = 2000  # offsets per field evaluation (memory: CHUNK x poles x wheels complex)
@@ -161,20 +163,6 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
         S = G @ np.exp(1j * b0 * np.multiply.outer(kk, x))  # (l, D, X)
         out[ix, il, it] += S[il, inv, ix]
     return out.real.sum(axis=1)
-
-
-def _support_responses(track: Track, w: np.ndarray, dt: float) -> dict[str, np.ndarray]:
-    """Sleeper displacement, pad and ballast force histories of rail displacement histories `w` (rows)."""
-    n = w.shape[-1]
-    nfft = 2 * n
-    W = np.fft.fft(w, nfft, axis=-1)
-    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
-    sup = track.support
-    kp, kb = sup.pad.dynamic(om, track.damping), sup.ballast.dynamic(om, track.damping)
-    T = kp / (kp + kb - sup.sleeper_mass * om**2)
-    back = lambda H: np.fft.ifft(H * W, axis=-1)[..., :n].real  # noqa: E731
-    return {"sleeper_displacement": back(T), "pad_force": back(kp * (1 - T)), "ballast_force": back(kb * T),
-            "sleeper_velocity": back(1j * om * T), "sleeper_acceleration": back(-(om**2) * T)}
 
 
 def _derivatives(w: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -390,20 +378,6 @@ class PassBy:
         return plot_passby_history(self, quantity, index, ax=ax)
 
 
-def _static_peaks(track: Track, result: Any, xj: np.ndarray, t: np.ndarray, margin_bays: float) -> np.ndarray:
-    """Peak over `t` of the static (c -> 0) support force ``k_s sum_l W_l alpha(x_j, a_l + c t; 0)`` [N]."""
-    from ..receptance.transfer import transfer_receptance
-
-    L = track.sleeper_spacing
-    u = np.linspace(0.0, margin_bays * L, int(64 * margin_bays) + 1)
-    g = transfer_receptance(track, [0.0], u, 0.0)[0].real  # alpha(u, 0; 0) = alpha(0, u; 0) (reciprocity), even in u
-    ks = float(np.real(track.support_stiffness(np.array([0.0]))[0]))
-    W = np.array([w.static_load for w in result.wheels]) if result.axle_load else np.zeros(len(result.wheels))
-    s = np.abs(result.positions[None, :, None] + result.speed * t[None, None, :] - xj[:, None, None])
-    line = np.where(s <= u[-1], np.interp(s, u, g), 0.0)
-    return ks * np.einsum("l,jlt->jt", W, line).max(axis=-1)
-
-
 def passby(
     track: Track,
     result: Any,
@@ -472,6 +446,9 @@ def passby(
     t = t0 + dt * np.arange(int(math.ceil((t1 - t0) / dt)) + 1)
     w = fixed_point_displacement(track, result, pts, t, margin_bays=margin_bays, extra_orders=extra_orders,
                                  progress=progress)
+    # at a sleeper the Timoshenko rail kinks: restore the truncated orders' share of the kink
+    on = np.flatnonzero(np.abs(pts / L - np.round(pts / L)) < 1e-9)
+    w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders)
     vel, acc = _derivatives(w[: x.size], dt)
     if j.size:
         sup = _support_responses(track, w[x.size:], dt)
