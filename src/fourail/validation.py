@@ -17,6 +17,7 @@ __all__ = [
     "check_nonnegative",
     "check_finite",
     "check_finite_array",
+    "check_integer_array",
     "check_keys",
     "check_wheel_spacing",
     "MIN_WHEEL_SPACING",
@@ -120,6 +121,33 @@ def check_finite_array(name: str, values: Any) -> np.ndarray:
     if not np.all(np.isfinite(arr)):
         raise InputError(f"{name} must all be finite, got {values!r}")
     return arr
+
+
+def check_integer_array(name: str, values: Any) -> np.ndarray:
+    """Return an int array of ``values``, raising `InputError` unless every value is a whole number.
+
+    Parameters
+    ----------
+    name : str
+        Field name for the message.
+    values : array_like
+        The values to check (integers, or floats with whole values).
+
+    Returns
+    -------
+    numpy.ndarray
+        At least one-dimensional, integer dtype.
+    """
+    arr = np.atleast_1d(np.asarray(values))
+    if np.issubdtype(arr.dtype, np.integer):
+        return arr
+    try:
+        whole = np.all(np.isfinite(arr)) and np.all(arr == np.round(arr))
+    except TypeError:
+        whole = False
+    if not whole:
+        raise InputError(f"{name} must be integers, got {values!r}")
+    return arr.astype(int)
 
 
 def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | frozenset[str]) -> None:

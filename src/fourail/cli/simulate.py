@@ -177,6 +177,26 @@ def _plot(result, case: dict, path: Path, damping: str = "") -> None:
     plotting.save(ax, path)
 
 
+def _json_payload(summary: dict) -> dict:
+    """The ``--json`` document of ``fourail simulate`` from the result summary."""
+    return {
+        **{k: summary[k] for k in ("fourail_version", "command", "case") if k in summary},
+        "speed_m_s": summary["speed_m_s"],
+        "damping": summary["damping"],
+        "timedomain_settings": summary["timedomain_settings"],
+        "contact": summary["contact"],
+        "fundamental_frequency_hz": summary["fundamental_frequency_hz"],
+        "wheels": [
+            {k: w[k] for k in ("wheel", "position_m", "static_load_n", "min_force_n", "max_force_n",
+                               "components")}
+            | {"loss_of_contact_fraction": w["loss_of_contact_fraction"]}
+            for w in summary["wheels"]
+        ],
+        "lead_in": summary["lead_in"],
+        "warnings": summary["warnings"],
+    }
+
+
 def run(args: argparse.Namespace) -> int:
     """Run ``fourail simulate``.
 
@@ -258,22 +278,7 @@ def run(args: argparse.Namespace) -> int:
                 _plot(result, case, tmp / "contact_force.png", damping)
         print(f"wrote {args.out}", file=sys.stderr)
     if args.json:
-        payload = {
-            **{k: summary[k] for k in ("fourail_version", "command", "case") if k in summary},
-            "speed_m_s": summary["speed_m_s"],
-            "damping": summary["damping"],
-            "timedomain_settings": summary["timedomain_settings"],
-            "contact": summary["contact"],
-            "fundamental_frequency_hz": summary["fundamental_frequency_hz"],
-            "wheels": [
-                {k: w[k] for k in ("wheel", "position_m", "static_load_n", "min_force_n", "max_force_n",
-                                   "components")}
-                | {"loss_of_contact_fraction": w["loss_of_contact_fraction"]}
-                for w in summary["wheels"]
-            ],
-            "lead_in": summary["lead_in"],
-            "warnings": summary["warnings"],
-        }
+        payload = _json_payload(summary)
         json.dump(payload, sys.stdout, indent=2)
         sys.stdout.write("\n")
         return 0

@@ -61,7 +61,8 @@ from numpy.typing import ArrayLike
 
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
-from ..validation import InputError, check_finite_array, check_positive
+from ..resources import check_memory
+from ..validation import InputError, check_finite_array, check_integer_array, check_positive
 from ._continuation import PoleSet, continuation_active
 from ._kernel import BlockSpec, receptance_scale
 from ._quadrature import QuadratureInfo, quadrature_block
@@ -436,8 +437,7 @@ def _split_frequency(omega: np.ndarray, W0: float) -> tuple[np.ndarray, np.ndarr
     return j.astype(int), np.round(sigma, 12)
 
 
-#: Peak bytes per distinct fractional frequency of `moving_receptance` with 7 orders (measured with
-#: tracemalloc: 534 kB each for 500 log-spaced frequencies at 40 m/s), scaled with the orders beyond 7.
+#: Peak bytes per fractional frequency of `moving_receptance`, 7 orders (tracemalloc: 534 kB, 500 at 40 m/s).
 BYTES_PER_MOVING_GROUP = 6.0e5
 
 
@@ -478,15 +478,9 @@ def moving_receptance(
     """
     c = check_speed(track, speed)
     omega = check_finite_array("frequency", np.atleast_1d(omega))
-    orders = np.atleast_1d(np.asarray(orders))
-    if not np.issubdtype(orders.dtype, np.integer):
-        if np.any(orders != np.round(orders)):
-            raise InputError(f"orders must be integers, got {orders!r}")
-        orders = orders.astype(int)
+    orders = check_integer_array("orders", orders)
     W0 = track.beta0 * c
     j, sigma = _split_frequency(omega, W0)
-    from ..resources import check_memory
-
     groups = np.unique(sigma).size
     check_memory(f"the moving-load receptance at {omega.size} frequencies ({groups} fractional parts)",
                  BYTES_PER_MOVING_GROUP * groups * max(1.0, orders.size / 7.0),
