@@ -85,8 +85,11 @@ def growth_lines(quick: bool = False) -> list[str]:
     for name, found in long_f.items():
         if len(found) > 1:
             text = ", ".join(f"{c:g} m/s: {g['wavelength_m']:.3g} m at {g['frequency_hz']:.3g} Hz" for c, g in found)
-            lines += [f"Fastest long-wavelength pattern of one wheel, relaxation {name}: {text} "
-                      "(a mechanism of constant frequency moves its wavelength in proportion to the speed).", ""]
+            fr = [g["frequency_hz"] for _, g in found]
+            verdict = (f"the frequency stays within {100 * (max(fr) / min(fr) - 1):.0f} % while the wavelength "
+                       "follows the speed: a mechanism of constant frequency" if max(fr) < 1.1 * min(fr) else
+                       "the frequency changes with the speed: not a mechanism of constant frequency")
+            lines += [f"Fastest long-wavelength pattern of one wheel, relaxation {name}: {text} ({verdict}).", ""]
     lines += ["Checks of the method (tests in `tests/growth`): zero wear coefficient, creepage or traction leave the "
               "profile unchanged bit for bit; relaxation 0 equals the steady law; the nonlinear evolution follows "
               "the eigenvalue prediction (within 1e-3 from 500 pass groups per neper, first order in the group "
