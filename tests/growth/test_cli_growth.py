@@ -92,3 +92,19 @@ def test_growth_profile_not_on_whole_bays(tmp_path, capsys):
     assert main(["growth", str(case), "--rates"]) == 2
     err = capsys.readouterr().err
     assert "period of 2 bays" in err and len(err.strip().splitlines()) == 1
+
+
+def test_growth_of_a_smooth_rail_resolves_wavelengths_between_the_sleeper_harmonics(tmp_path, capsys):
+    """Without ``[wear] period_bays`` a 1-bay roughness period is repeated to 20 bays (lines every L/20 in k)."""
+    case = tmp_path / "case.toml"
+    case.write_text("[solver]\nharmonics = 6\n")
+    assert main(["growth", str(case), "--rates", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["period_bays"] == 20
+    waves = sorted({round(r["wavelength_m"], 9) for r in d["growth_rates"]})
+    assert len(waves) > 6 * 20 // 2  # not only the sleeper harmonics L/k
+    case.write_text("[solver]\nharmonics = 6\n[wear]\nperiod_bays = 1\n")
+    assert main(["growth", str(case), "--rates", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["period_bays"] == 1
+    assert all(abs(0.6 / r["wavelength_m"] - round(0.6 / r["wavelength_m"])) < 1e-9 for r in d["growth_rates"])

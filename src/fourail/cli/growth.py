@@ -8,6 +8,9 @@ from typing import Any
 
 from .common import CASE_HELP, out_help, out_target, parse_floats, print_json, progress, wanted, with_inputs, write_out
 
+#: Shortest default period [bays] of the growth computation (``[wear] period_bays`` not given).
+MIN_DEFAULT_PERIOD_BAYS = 20
+
 #: The file ``fourail growth --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "growth.json", ".csv": "growth_rates.csv", ".png": "growth_rates.png"}
 
@@ -57,7 +60,9 @@ def _model(case: Any) -> tuple[Any, str]:
     setup = case.growth
     L = case.track.sleeper_spacing
     Nr = case.roughness.period_bays(L)
-    N = setup.period_bays or Nr
+    # default: the roughness's period, made at least MIN_DEFAULT_PERIOD_BAYS long (a smooth or
+    # sleeper-periodic rail would otherwise give the sleeper harmonics L/k only)
+    N = setup.period_bays or Nr * -(-MIN_DEFAULT_PERIOD_BAYS // Nr)
     if N % Nr:
         raise InputError(f"wear.period_bays = {N} must be a multiple of the roughness period ({Nr} bays)")
     return GrowthModel(case.track, setup.traffic, setup.wear, N, case.harmonics, rtol=case.rtol), setup.linearisation

@@ -8,7 +8,8 @@
     (Hertz patch; default 0.575 and 0.3), ``contact_filter`` (bool, default
     true), ``period_bays`` (roughness period of the growth computation, a
     whole number of bays 1..400 that the roughness's period divides;
-    default the roughness's period),
+    default the roughness's period, repeated to at least 20 bays so that
+    the rates have a fine wavenumber grid),
     ``linearisation`` (``"smooth"`` or ``"static"``).
 ``[[traffic]]`` (array of tables; default: the case's wheels at its speed, one pass)
     ``passes`` (passes per traffic cycle, > 0, required), ``speed`` [m/s]
