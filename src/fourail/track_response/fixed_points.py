@@ -15,8 +15,10 @@ with ``beta0 = 2 pi/L``; the blocks ``r_{m-k}`` come from
 `fourail.receptance.fields.quasi_receptance_fields` at the offsets ``d_l``
 (response orders ``k`` from ``-K - extra_orders`` to ``K + extra_orders``).
 A wheel farther than ``margin_bays`` sleeper bays from the point
-contributes nothing (its field has decayed below ~1e-9 of the static one
-on the paper track for the 30-bay default). The sleeper at ``x_j = jL`` is a
+contributes its far field in closed form (`fourail.track_response._tail`):
+the exponentially decaying part has fallen below ~1e-9 of the static
+deflection at the 30-bay default, and with hysteretic damping the slow
+``1/d`` tail of the jump of the receptance at ``omega = 0`` remains. The sleeper at ``x_j = jL`` is a
 linear time-invariant system driven by ``w(x_j, t)``: with complex
 stiffnesses of the track's damping convention ``k_P(omega)``,
 ``k_B(omega)`` and sleeper mass ``m_S``,
@@ -47,6 +49,7 @@ from ..receptance.fields import quasi_receptance_fields
 from ..validation import InputError
 
 from ._support import _sleeper_point_correction, _static_peaks, _support_responses
+from ._tail import far_field
 
 __all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points"]
 
@@ -119,7 +122,8 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     t : array_like
         Times [s] (the solver's time), 1-D.
     margin_bays : float
-        Wheels farther than this many bays from a point are left out.
+        Wheels farther than this many bays from a point contribute their
+        closed-form far field (the hysteretic ``1/d`` tail) instead of the series.
     extra_orders : int
         Response orders beyond ``+-K`` kept.
     progress : callable, optional
@@ -162,7 +166,7 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
         G = V[n] * np.exp(-1j * b0 * np.multiply.outer(du, kk))[None]  # (l, D, R)
         S = G @ np.exp(1j * b0 * np.multiply.outer(kk, x))  # (l, D, X)
         out[ix, il, it] += S[il, inv, ix]
-    return out.real.sum(axis=1)
+    return out.real.sum(axis=1) + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
 
 
 def _derivatives(w: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -409,7 +413,7 @@ def passby(
     margin_bays : float
         The record starts when the first wheel is this many bays ahead of
         the first point and ends when the last is as far past the last
-        point; a wheel beyond it contributes nothing.
+        point; a wheel beyond it contributes its closed-form far field.
     extra_orders : int
         Response orders kept beyond ``+-K``.
     fmin, fmax : float
