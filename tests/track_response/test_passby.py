@@ -134,3 +134,25 @@ def test_cli_passby_out_writes_csv_and_plots(tmp_path, capsys):
     assert "time_s" in cols and "ballast_force_0_n" in cols
     for name in ("rail_displacement.png", "ballast_force.png", "bands.png"):
         assert (out / name).stat().st_size > 0
+
+
+@pytest.mark.parametrize("damping, method", [("hysteretic", "residues"), ("viscous", "residues"),
+                                             ("constant", "residues"), ("constant", "quadrature")])
+def test_row_contracted_fields_equal_the_contracted_fields(damping, method):
+    """row_weights: sum_i rw[i, x] exp(-i k_i beta0 d) F[d][i, q] formed at the poles equals it formed from the
+    fields (rounding: 1e-12), every damping, sigma = 0, 1/2 and 0.3, offsets on both sides (and the quadrature path)."""
+    from fourail.receptance.fields import quasi_receptance_fields
+
+    tr = fourail.paper_track(damping)
+    m, k = np.arange(-3, 4), np.arange(-6, 7)
+    d = np.array([-2.9, -0.1, 0.0, 0.35, 1.7])
+    sig = [0.0, 0.5, 0.3]
+    rng = np.random.default_rng(5)
+    w = rng.normal(size=(3, m.size, 2)) + 1j * rng.normal(size=(3, m.size, 2))
+    rw = rng.normal(size=(3, k.size, 3)) + 1j * rng.normal(size=(3, k.size, 3))
+    ph = np.exp(-1j * np.multiply.outer(d, k * tr.beta0))[:, :, None]
+    kw = dict(method=method, rtol=1e-10)
+    for F, G, r in zip(quasi_receptance_fields(tr, 40.0, sig, k, m, d, w, **kw),
+                       quasi_receptance_fields(tr, 40.0, sig, k, m, d, w, row_weights=rw, **kw), rw):
+        ref = np.einsum("diq,ix->dxq", F * ph, r)
+        np.testing.assert_allclose(G, ref, rtol=0, atol=1e-12 * np.abs(ref).max())

@@ -54,6 +54,11 @@ class BlockSpec:
         Complex ``(len(cols), q)``: when given, the residue method returns
         the contracted block ``sum_j E[d][i, j] weights[j, :]`` of shape
         ``(len(offsets), len(rows), q)`` instead of the block.
+    row_weights : numpy.ndarray or None
+        Complex ``(len(rows), X)``, with `weights`: the rows are contracted
+        too, with their index phases removed, ``sum_i row_weights[i, x]
+        exp(-i k_i beta0 d) sum_j E[d][i, j] weights[j, :]``, shape
+        ``(len(offsets), X, q)`` (the cost falls from rows to ``X`` per node).
     """
 
     track: Track
@@ -66,6 +71,7 @@ class BlockSpec:
     ri: np.ndarray
     ci: np.ndarray
     weights: np.ndarray | None = None
+    row_weights: np.ndarray | None = None
 
     @classmethod
     def build(cls, track: Track, speed: float, sigma: float, rows: ArrayLike, cols: ArrayLike | None,

@@ -224,6 +224,8 @@ def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray
     numpy.ndarray
         Complex ``(len(ds), len(rows), q)``.
     """
+    if spec.row_weights is not None:
+        return _row_contracted_sum(spec, half, real, ds)
     b0, index, rows, cols, ri, ci, wts = (spec.track.beta0, spec.index, spec.rows, spec.cols, spec.ri, spec.ci,
                                          spec.weights)
     out = np.zeros((ds.size, rows.size, wts.shape[1]), dtype=complex)
@@ -243,4 +245,33 @@ def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray
             out[:, ii, :] += free[:, ci[jj]][:, :, None] * wts[jj][None]
     if real is not None:
         out += real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, wts)
+    return out
+
+
+def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray) -> np.ndarray:
+    """`contracted_sum` with the rows contracted too (`BlockSpec.row_weights`, index phases removed).
+
+    ``out[d, x, q] = sum_i rw[i, x] exp(-i k_i beta0 d) F[d, i, q]``: the row
+    phase ``exp(i k_i beta0 d)`` of every term cancels, so the rows meet the
+    nodes before the offsets do, ``Z[p, x] = sum_i Y[p, k_i] rw[i, x]``, and
+    each offset costs ``nodes x X x q`` instead of ``nodes x rows x q``.
+    """
+    b0, index, rows, cols, ri, ci, wts, rw = (spec.track.beta0, spec.index, spec.rows, spec.cols, spec.ri,
+                                             spec.ci, spec.weights, spec.row_weights)
+    nx, nq = rw.shape[1], wts.shape[1]
+    out = np.zeros((ds.size, nx, nq), dtype=complex)
+    if half is not None:
+        u, Y = half.u, half.Y
+        nu_t = np.exp(1j * np.multiply.outer(ds, u))  # (D, P)
+        Z = Y[:, ri] @ rw  # (P, X)
+        yw = Y[:, ci] @ wts  # (P, q)
+        node = half.wpole[:, None, None] * Z[:, :, None] * yw[:, None, :]  # (P, X, q)
+        if half.has_free:  # the diagonal rows k_i = m_j: free term y_m exp(i (u + k beta0) d)
+            ii, jj = np.nonzero(rows[:, None] == cols[None, :])
+            node = node + half.wfree[:, None, None] * np.einsum("pi,ix,iq->pxq", Y[:, ci[jj]], rw[ii], wts[jj])
+        out += (nu_t @ node.reshape(u.size, -1)).reshape(ds.size, nx, nq)
+    if real is not None:
+        E = real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, wts)  # (D, R, q)
+        E *= np.exp(-1j * np.multiply.outer(ds, rows * b0))[:, :, None]
+        out += np.einsum("drq,rx->dxq", E, rw)
     return out

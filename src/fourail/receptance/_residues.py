@@ -474,7 +474,8 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
     mirror = row_mirror(spec)
     offsets = spec.offsets
     width = spec.cols.size if spec.weights is None else spec.weights.shape[1]
-    out = np.zeros((offsets.size, spec.rows.size, width), dtype=complex)
+    height = spec.rows.size if spec.row_weights is None else spec.row_weights.shape[1]
+    out = np.zeros((offsets.size, height, width), dtype=complex)
     for h in (1, -1):
         sel = np.nonzero((offsets >= 0) if h == 1 else (offsets < 0))[0]
         if sel.size and spec.weights is None:

@@ -36,6 +36,7 @@ def quasi_receptance_fields(
     rtol: float = 1e-8,
     extra_segments: int | None = None,
     method: str = "auto",
+    row_weights: ArrayLike | None = None,
 ) -> list[np.ndarray]:
     """Blocks contracted with force coefficients: ``F[d][i, q] = sum_j E[d][i, j] weights[s, j, q]``.
 
@@ -53,11 +54,17 @@ def quasi_receptance_fields(
     weights : array_like
         Complex ``(len(sigmas), len(cols), q)``: the load amplitudes [N] of
         the columns ``Omega = (m_j + sigma) Omega0`` for each of ``q`` sets.
+    row_weights : array_like, optional
+        Complex ``(len(sigmas), len(rows), X)``: the rows contracted too,
+        with their index phases removed: ``G[d][x, q] = sum_i
+        row_weights[s, i, x] exp(-i k_i beta0 d) F[d][i, q]`` (the field
+        seen at ``X`` fixed points; cost ``offsets x X x poles x q``).
 
     Returns
     -------
     list of numpy.ndarray
-        Complex ``(len(offsets), len(rows), q)`` [m] per ``sigma``.
+        Complex ``(len(offsets), len(rows), q)`` [m] per ``sigma``
+        (``(len(offsets), X, q)`` with `row_weights`).
 
     Raises
     ------
@@ -74,10 +81,20 @@ def quasi_receptance_fields(
         raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
     if method == "auto":
         method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
+    rk = np.atleast_1d(np.asarray(rows, dtype=int))
+    rw = None if row_weights is None else np.asarray(row_weights, dtype=complex)
+    if rw is not None and (rw.ndim != 3 or rw.shape[:2] != (sigmas.size, rk.size)):
+        raise InputError(f"row_weights must have shape (len(sigmas), len(rows), X) = ({sigmas.size}, {rk.size}, X), "
+                         f"got {rw.shape}")
     if method == "quadrature":
         blocks = quasi_receptance_blocks(track, speed, sigmas, rows, cols, offsets, rtol=rtol,
                                          extra_segments=extra_segments, method=method)
-        return [E @ w[i] for i, E in enumerate(blocks)]
-    specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, offsets), weights=w[i])
+        out = [E @ w[i] for i, E in enumerate(blocks)]
+        if rw is None:
+            return out
+        ph = np.exp(-1j * np.multiply.outer(np.atleast_1d(np.asarray(offsets, dtype=float)), rk * track.beta0))
+        return [np.einsum("diq,ix->dxq", F * ph[:, :, None], rw[i]) for i, F in enumerate(out)]
+    specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, offsets), weights=w[i],
+                                 row_weights=None if rw is None else rw[i])
              for i, sg in enumerate(sigmas)]
     return [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False)]

@@ -149,23 +149,22 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     du = uniq * L / 2**20
     sig = np.arange(N) / N
     Q = result.coefficients * np.exp(-1j * (m[None, None, :] + sig[:, None, None]) * b0 * a[None, :, None])
-    V = np.zeros((N, len(a), du.size, k.size), dtype=complex)
+    # b0 (a_l + c t) = b0 (x - d_l): the phase of order k splits into exp(i (k + sigma) b0 x), contracted with
+    # the rows before the offsets enter, and exp(-i (k + sigma) b0 d), whose integer part cancels the rows' own
+    # index phase (`quasi_receptance_fields` with `row_weights`)
+    rw = np.exp(1j * b0 * np.multiply.outer(k[None, :] + sig[:, None], x))  # (N, R, X)
+    S = np.zeros((du.size, x.size, len(a)), dtype=complex)
     nchunks = max(1, math.ceil(du.size / _CHUNK))
     for ic in range(nchunks):
         sl = slice(ic * _CHUNK, min((ic + 1) * _CHUNK, du.size))
-        fields = quasi_receptance_fields(track, c, sig, k, m, du[sl], np.swapaxes(Q, 1, 2))
+        fields = quasi_receptance_fields(track, c, sig, k, m, du[sl], np.swapaxes(Q, 1, 2), row_weights=rw)
         for n, F in enumerate(fields):
-            V[n, :, sl] = F.transpose(2, 0, 1)
+            S[sl] += F * np.exp(-1j * sig[n] * b0 * du[sl])[:, None, None]
         if progress is not None:
             progress((ic + 1) / nchunks)
-    # b0 (a_l + c t) = b0 (x - d_l): the phase splits into a factor of the offset and one of the point
     out = np.zeros(d.shape, dtype=complex)
     ix, il, it = np.nonzero(near)
-    for n in range(N):
-        kk = k + sig[n]
-        G = V[n] * np.exp(-1j * b0 * np.multiply.outer(du, kk))[None]  # (l, D, R)
-        S = G @ np.exp(1j * b0 * np.multiply.outer(kk, x))  # (l, D, X)
-        out[ix, il, it] += S[il, inv, ix]
+    out[ix, il, it] = S[inv, ix, il]
     return out.real.sum(axis=1) + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
 
 
