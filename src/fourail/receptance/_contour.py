@@ -21,7 +21,8 @@ from ._floquet import Branch, Problem
 from ._gauss_kronrod import adaptive_gauss_kronrod
 from ._kernel import indicator, lattice_integrand, pole_window, receptance_scale
 
-__all__ = ["legs", "free_poles", "leg_position", "real_parts", "real_contribution"]
+__all__ = ["legs", "free_poles", "leg_position", "real_parts", "real_contribution", "real_contribution_contracted",
+           "real_contribution_row_contracted"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -354,3 +355,37 @@ def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weight
     ii, jj = np.nonzero(rows[:, None] == cols[None, :])
     E[:, ii, :] += (free[:, ci[jj]] * rho[:, ci[jj]])[:, :, None] * weights[jj][None]
     return E
+
+
+def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, weights, row_weights):
+    """`real_contribution_contracted` with the rows contracted too, their index phases removed.
+
+    Parameters
+    ----------
+    real, index, rows, cols, ri, ci, b0, ds, weights
+        As `real_contribution_contracted`.
+    row_weights : numpy.ndarray
+        Complex ``(len(rows), X)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(ds), X, q)``: ``sum_i row_weights[i, x] exp(-i k_i b0 d) E[d, i, q]``.
+    """
+    q, s, wt, X, A, (uh, fh, dh) = real
+    nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
+    wn = wt[None, :] * nu
+    node = (X[:, ri] @ row_weights)[:, :, None] * (A[:, ci] @ weights)[:, None, :]  # (Q, X, q)
+    ii, jj = np.nonzero(rows[:, None] == cols[None, :])
+    node = node + np.einsum("ni,ix,iq->nxq", A[:, ci[jj]], row_weights[ii], weights[jj])
+    out = (wn @ node.reshape(q.size, -1)).reshape(ds.size, row_weights.shape[1], weights.shape[1])
+    hn = np.nonzero(uh >= 0)[0]
+    order = np.argsort(cols)
+    pos = order[np.clip(np.searchsorted(cols, s[hn], sorter=order), 0, cols.size - 1)]
+    jh = np.where(cols[pos] == s[hn], pos, -1)
+    hn, jh = hn[jh >= 0], jh[jh >= 0]
+    if hn.size:
+        same = rows[None, :] == s[hn][:, None]
+        coef = np.where(same, (wt[hn] * dh[hn])[:, None], A[hn][:, ri] * (wt[hn] * fh[hn])[:, None])  # (H, R)
+        out += np.einsum("dh,hx,hq->dxq", nu[:, hn], coef @ row_weights, weights[jh])
+    return out

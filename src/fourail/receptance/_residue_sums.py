@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._beam import receptance
-from ._contour import real_contribution, real_contribution_contracted
+from ._contour import real_contribution, real_contribution_contracted, real_contribution_row_contracted
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 
@@ -271,7 +271,5 @@ def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.nd
             node = node + half.wfree[:, None, None] * np.einsum("pi,ix,iq->pxq", Y[:, ci[jj]], rw[ii], wts[jj])
         out += (nu_t @ node.reshape(u.size, -1)).reshape(ds.size, nx, nq)
     if real is not None:
-        E = real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, wts)  # (D, R, q)
-        E *= np.exp(-1j * np.multiply.outer(ds, rows * b0))[:, :, None]
-        out += np.einsum("drq,rx->dxq", E, rw)
+        out += real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, wts, rw)
     return out
