@@ -6,7 +6,9 @@ amplitudes ``weights`` [N] at the frequencies ``(m_j + sigma) Omega0``
 (conventions of `fourail.receptance.moving`). The residue method contracts
 the load columns before the offsets enter, so many offsets (a fixed point
 seen from passing wheels) cost ``offsets x rows x poles x q`` rather than
-``offsets x rows x poles x cols``.
+``offsets x rows x poles x cols``. With ``row_weights`` the rows are
+contracted at the poles too (their index phases removed): ``offsets x X x
+poles x q`` for ``X`` fixed points.
 """
 
 from __future__ import annotations
