@@ -156,3 +156,33 @@ def test_row_contracted_fields_equal_the_contracted_fields(damping, method):
                        quasi_receptance_fields(tr, 40.0, sig, k, m, d, w, row_weights=rw, **kw), rw):
         ref = np.einsum("diq,ix->dxq", F * ph, r)
         np.testing.assert_allclose(G, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+
+
+@pytest.mark.parametrize("rows_contracted", [False, True])
+def test_fields_of_a_block_failing_the_guard_come_from_the_quadrature(monkeypatch, rows_contracted):
+    """A block whose poles fail the completeness guard ((None, None)) is computed by the quadrature with a
+    ReceptanceFallbackWarning, as the blocks are: the same fields as the residues (two methods: 1e-7 of the
+    largest), never None."""
+    import fourail.receptance.fields as fields_module
+    from fourail.errors import ReceptanceFallbackWarning
+
+    tr = fourail.paper_track("hysteretic")
+    m, k = np.arange(-3, 4), np.arange(-6, 7)
+    d = np.array([-1.3, 0.0, 0.4])
+    sig = [0.0, 0.3]
+    rng = np.random.default_rng(7)
+    w = rng.normal(size=(2, m.size, 2)) + 1j * rng.normal(size=(2, m.size, 2))
+    kw = {"row_weights": rng.normal(size=(2, k.size, 2)) + 0j} if rows_contracted else {}
+    good = fields_module.quasi_receptance_fields(tr, 40.0, sig, k, m, d, w, **kw)
+    real = fields_module.evaluate_blocks
+
+    def losing_the_second(specs, *args, **kwargs):
+        out = real(specs, *args, **kwargs)
+        return [(None, None) if s.sigma == 0.3 else res for s, res in zip(specs, out)]
+
+    monkeypatch.setattr(fields_module, "evaluate_blocks", losing_the_second)
+    with pytest.warns(ReceptanceFallbackWarning, match="sigma = 0.3"):
+        again = fields_module.quasi_receptance_fields(tr, 40.0, sig, k, m, d, w, **kw)
+    for F, G in zip(good, again):
+        assert G is not None
+        np.testing.assert_allclose(G, F, rtol=0, atol=1e-7 * np.abs(F).max())

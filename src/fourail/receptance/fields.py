@@ -14,11 +14,13 @@ poles x q`` for ``X`` fixed points.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..components.track import DiscreteSupport, Track
+from ..errors import ReceptanceFallbackWarning, issue
 from ..validation import InputError
 from ._residues import evaluate_blocks
 from .moving import block_spec, quasi_receptance_blocks
@@ -89,14 +91,32 @@ def quasi_receptance_fields(
         raise InputError(f"row_weights must have shape (len(sigmas), len(rows), X) = ({sigmas.size}, {rk.size}, X), "
                          f"got {rw.shape}")
     if method == "quadrature":
-        blocks = quasi_receptance_blocks(track, speed, sigmas, rows, cols, offsets, rtol=rtol,
-                                         extra_segments=extra_segments, method=method)
-        out = [E @ w[i] for i, E in enumerate(blocks)]
-        if rw is None:
-            return out
-        ph = np.exp(-1j * np.multiply.outer(np.atleast_1d(np.asarray(offsets, dtype=float)), rk * track.beta0))
-        return [np.einsum("diq,ix->dxq", F * ph[:, :, None], rw[i]) for i, F in enumerate(out)]
+        return _quadrature_fields(track, speed, sigmas, rk, cols, offsets, w, rw, rtol, extra_segments)
     specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, offsets), weights=w[i],
                                  row_weights=None if rw is None else rw[i])
              for i, sg in enumerate(sigmas)]
-    return [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False)]
+    out = [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False)]
+    failed = [i for i, F in enumerate(out) if F is None]
+    if failed:  # poles that failed the completeness guard: the wavenumber quadrature, as for the blocks
+        issue(f"moving-load fields at {speed:g} m/s, sigma = {', '.join(f'{sigmas[i]:.6g}' for i in failed)}: the "
+              "Floquet poles found do not pass the completeness guard; computed by the wavenumber quadrature "
+              "instead (slower, same quantity)", ReceptanceFallbackWarning, stacklevel=3)
+        zones = min(400, max(24, math.ceil(20.0 / speed))) if extra_segments is None else extra_segments
+        again = _quadrature_fields(track, speed, sigmas[failed], rk, cols, offsets, w[failed],
+                                   None if rw is None else rw[failed], 1e-10, zones)
+        for j, i in enumerate(failed):
+            out[i] = again[j]
+    return out
+
+
+def _quadrature_fields(track: Track, speed: float, sigmas: np.ndarray, rk: np.ndarray, cols: np.ndarray,
+                       offsets: ArrayLike, w: np.ndarray, rw: np.ndarray | None, rtol: float,
+                       extra_segments: int | None) -> list[np.ndarray]:
+    """The fields of `quasi_receptance_fields` from the quadrature's blocks (contracted after)."""
+    blocks = quasi_receptance_blocks(track, speed, sigmas, rk, cols, offsets, rtol=rtol,
+                                     extra_segments=extra_segments, method="quadrature")
+    out = [E @ w[i] for i, E in enumerate(blocks)]
+    if rw is None:
+        return out
+    ph = np.exp(-1j * np.multiply.outer(np.atleast_1d(np.asarray(offsets, dtype=float)), rk * track.beta0))
+    return [np.einsum("diq,ix->dxq", F * ph[:, :, None], rw[i]) for i, F in enumerate(out)]
