@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike
 
 from ..components.hertz import contact_semi_axes
 from ..roughness.contact_filter import ContactFilter
-from ..validation import InputError, check_finite, check_positive
+from ..validation import InputError, check_nonnegative, check_positive
 
 __all__ = ["WearLaw", "DEFAULT_RAIL_RADIUS", "DEFAULT_WHEEL_RADIUS", "DEFAULT_WEAR_COEFFICIENT"]
 
@@ -51,13 +51,6 @@ DEFAULT_WEAR_COEFFICIENT = 1e-13
 def _semi_axes(load: float, wheel_radius: float, rail_radius: float) -> tuple[float, float]:
     a, b = contact_semi_axes(load, wheel_radius, rail_radius)
     return float(a), float(b)
-
-
-def _non_negative(name: str, value: float, unit: str = "") -> float:
-    v = check_finite(name, value)
-    if v < 0:
-        raise InputError(f"{name} must be >= 0{' ' + unit if unit else ''}, got {value!r}")
-    return float(v)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -98,11 +91,11 @@ class WearLaw:
     contact_filter: bool = True
 
     def __post_init__(self) -> None:
-        _non_negative("wear.wear_coefficient", self.wear_coefficient, "1/Pa")
-        _non_negative("wear.creepage", self.creepage)
-        _non_negative("wear.traction_coefficient", self.traction_coefficient)
+        check_nonnegative("wear.wear_coefficient", self.wear_coefficient, "1/Pa")
+        check_nonnegative("wear.creepage", self.creepage)
+        check_nonnegative("wear.traction_coefficient", self.traction_coefficient)
         if self.relaxation_length is not None:
-            _non_negative("wear.relaxation_length", self.relaxation_length, "m")
+            check_nonnegative("wear.relaxation_length", self.relaxation_length, "m")
         check_positive("wear.wheel_radius", self.wheel_radius, "m")
         check_positive("wear.rail_radius", self.rail_radius, "m")
         if not isinstance(self.contact_filter, bool):
