@@ -19,6 +19,8 @@ Conventions
 
 from __future__ import annotations
 
+import math
+
 from decimal import Decimal
 from typing import Literal
 
@@ -36,6 +38,7 @@ __all__ = [
     "level_db",
     "frequency_band_centre",
     "frequency_band_edges",
+    "frequency_band_numbers",
     "nominal_frequency",
     "band_energies",
     "containing_band_number",
@@ -134,6 +137,26 @@ def frequency_band_edges(n: ArrayLike) -> tuple[float | np.ndarray, float | np.n
     if c.ndim == 0:
         return float(lo), float(hi)
     return lo, hi
+
+
+def frequency_band_numbers(fmin: float, fmax: float) -> np.ndarray:
+    """Numbers ``n`` of the one-third-octave bands whose nominal centres lie in ``[fmin, fmax]`` [Hz].
+
+    A band counts when its exact centre ``10^(n/10)`` is within 0.15 of a
+    band number of the limits, so nominal limits (50 Hz for the exact
+    50.12 Hz) select their own band.
+
+    Parameters
+    ----------
+    fmin, fmax : float
+        Lowest and highest band centre [Hz], ``0 < fmin``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Consecutive integer band numbers (1 kHz: ``n = 30``), empty if none.
+    """
+    return np.arange(math.ceil(10 * math.log10(fmin) - 0.15), math.floor(10 * math.log10(fmax) + 0.15) + 1)
 
 
 def nominal_frequency(frequency_hz: ArrayLike) -> float | np.ndarray:

@@ -249,3 +249,12 @@ def test_plots_are_written(rough, solver, tmp_path):
     ax2.figure.savefig(tmp_path / "force.png")
     assert (tmp_path / "eff.png").stat().st_size > 1000 and (tmp_path / "force.png").stat().st_size > 1000
     plt.close("all")
+
+
+def test_band_numbers_between_nominal_limits_include_their_own_bands():
+    """50 Hz to 5 kHz are the 21 bands n = 17..37 (nominal limits select the bands of exact 50.1 and 5012 Hz)."""
+    n = fbands.frequency_band_numbers(50.0, 5000.0)
+    assert n.tolist() == list(range(17, 38))
+    assert fbands.nominal_frequency(fbands.frequency_band_centre(n[[0, -1]])).tolist() == [50.0, 5000.0]
+    assert fbands.frequency_band_numbers(1000.0, 1000.0).tolist() == [30]
+    assert fbands.frequency_band_numbers(1050.0, 1200.0).size == 0  # between 1000 and 1250 Hz

@@ -35,7 +35,7 @@ from typing import Any, Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..bands import frequency_band_edges, nominal_frequency
+from ..bands import frequency_band_edges, frequency_band_numbers, nominal_frequency
 from ..components.track import Track
 from ..export import Column, write_csv
 from ..receptance.stationary import floquet_multipliers
@@ -246,7 +246,7 @@ def _check_bands(fmin: float, fmax: float, per_band: int) -> np.ndarray:
         raise InputError(f"decay bands need 0 < fmin <= fmax [Hz], got fmin={fmin!r}, fmax={fmax!r}")
     if not isinstance(per_band, (int, np.integer)) or per_band < 1:
         raise InputError(f"frequencies_per_band must be a positive integer, got {per_band!r}")
-    n = np.arange(math.ceil(10 * math.log10(fmin) - 0.15), math.floor(10 * math.log10(fmax) + 0.15) + 1)
+    n = frequency_band_numbers(fmin, fmax)
     if n.size == 0:
         raise InputError(f"no one-third-octave band between {fmin:g} and {fmax:g} Hz")
     return n

@@ -42,7 +42,8 @@ from typing import Any, Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..bands import REFERENCE_ACCELERATION, REFERENCE_VELOCITY, frequency_band_edges, level_db, nominal_frequency
+from ..bands import (REFERENCE_ACCELERATION, REFERENCE_VELOCITY, frequency_band_edges, frequency_band_numbers, level_db,
+                     nominal_frequency)
 from ..components.track import DiscreteSupport, Track
 from ..export import Column, write_csv
 from ..receptance.fields import quasi_receptance_fields
@@ -460,8 +461,8 @@ def passby(
         sup = {k: np.zeros((0, t.size)) for k in ("sleeper_displacement", "pad_force", "ballast_force",
                                                   "sleeper_velocity", "sleeper_acceleration")}
         static = np.zeros(0)
-    n_lo = math.ceil(10 * math.log10(fmin) - 0.15)
-    n_hi = min(math.floor(10 * math.log10(fmax) + 0.15), math.floor(10 * math.log10(0.5 / dt / 1.12)))
+    bands = frequency_band_numbers(fmin, fmax)
+    bands = bands[bands <= math.floor(10 * math.log10(0.5 / dt / 1.12))]  # below the Nyquist frequency
     notes = []
     if track.damping.kind == "hysteretic":
         notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
@@ -470,4 +471,4 @@ def passby(
         notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")
     return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, w[: x.size], vel, acc, j, xj,
                   sup["pad_force"], sup["ballast_force"], sup["sleeper_displacement"], sup["sleeper_velocity"],
-                  sup["sleeper_acceleration"], static, static, np.arange(n_lo, n_hi + 1), tuple(notes))
+                  sup["sleeper_acceleration"], static, static, bands, tuple(notes))
