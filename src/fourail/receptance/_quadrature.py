@@ -27,7 +27,7 @@ from ._kernel import (
     receptance_scale,
 )
 
-__all__ = ["QuadratureInfo", "quadrature_block"]
+__all__ = ["QuadratureInfo", "quadrature_block", "fallback_segments"]
 
 
 @dataclass(frozen=True)
@@ -171,3 +171,23 @@ def quadrature_block(spec: BlockSpec, *, rtol: float = 1e-8, extra_segments: int
     info = QuadratureInfo(panels=res.panels, nodes=int(res.nodes.size), segments=smax - smin + 1,
                           error_estimate=res.error, converged=res.converged)
     return out, info
+
+
+def fallback_segments(speed: float, extra_segments: int | None) -> int:
+    """Extra segments of the wavenumber quadrature that stands in for a block whose poles failed the guard.
+
+    Creeping loads need more than the quadrature's default 24 (0.1-0.3 m/s,
+    viscous damping: 2e-8 of max|r| left with 24, 4e-10 with 200).
+
+    Parameters
+    ----------
+    speed : float
+        Load speed [m/s].
+    extra_segments : int or None
+        The caller's setting (kept when given).
+
+    Returns
+    -------
+    int
+    """
+    return min(400, max(24, math.ceil(20.0 / speed))) if extra_segments is None else extra_segments

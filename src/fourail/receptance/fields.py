@@ -14,7 +14,6 @@ poles x q`` for ``X`` fixed points.
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -22,6 +21,7 @@ from numpy.typing import ArrayLike
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..validation import InputError
+from ._quadrature import fallback_segments
 from ._residues import evaluate_blocks
 from .moving import block_spec, quasi_receptance_blocks
 
@@ -101,9 +101,8 @@ def quasi_receptance_fields(
         issue(f"moving-load fields at {speed:g} m/s, sigma = {', '.join(f'{sigmas[i]:.6g}' for i in failed)}: the "
               "Floquet poles found do not pass the completeness guard; computed by the wavenumber quadrature "
               "instead (slower, same quantity)", ReceptanceFallbackWarning, stacklevel=3)
-        zones = min(400, max(24, math.ceil(20.0 / speed))) if extra_segments is None else extra_segments
         again = _quadrature_fields(track, speed, sigmas[failed], rk, cols, offsets, w[failed],
-                                   None if rw is None else rw[failed], 1e-10, zones)
+                                   None if rw is None else rw[failed], 1e-10, fallback_segments(speed, extra_segments))
         for j, i in enumerate(failed):
             out[i] = again[j]
     return out

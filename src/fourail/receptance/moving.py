@@ -54,8 +54,6 @@ Units: speed [m/s], ``Omega`` [rad/s], offsets [m], receptances [m/N].
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -65,7 +63,7 @@ from ..resources import check_memory
 from ..validation import InputError, check_finite_array, check_integer_array, check_positive
 from ._continuation import PoleSet, continuation_active
 from ._kernel import BlockSpec, receptance_scale
-from ._quadrature import QuadratureInfo, quadrature_block
+from ._quadrature import QuadratureInfo, fallback_segments, quadrature_block
 from ._residues import TRUNCATION_RTOL, ResidueInfo, evaluate_blocks
 from .continuous import critical_speed
 
@@ -271,10 +269,7 @@ def _guarded(spec: BlockSpec, result: tuple, extra_segments: int | None) -> tupl
           "not pass the completeness guard (argument-principle count per zone, pole accuracy); the block was "
           "computed by the wavenumber quadrature instead (slower, same quantity)", ReceptanceFallbackWarning,
           stacklevel=4)
-    # creeping loads need more segments than the quadrature's default 24 (0.1-0.3 m/s,
-    # viscous damping: 2e-8 of max|r| left with 24, 4e-10 with 200)
-    zones = min(400, max(24, math.ceil(20.0 / spec.speed))) if extra_segments is None else extra_segments
-    block, _ = quadrature_block(spec, rtol=1e-10, extra_segments=zones)
+    block, _ = quadrature_block(spec, rtol=1e-10, extra_segments=fallback_segments(spec.speed, extra_segments))
     return block, ResidueInfo(poles=0, leg_nodes=0, real_nodes=0, closure_difference=float("nan"), fallback=True)
 
 
