@@ -45,7 +45,8 @@ def default_reduced_harmonics(harmonics: int, reduced: int | None = None) -> int
     return Kr
 
 
-def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarray, Kr: int) -> dict[str, Any]:
+def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarray, Kr: int,
+                       driven: np.ndarray | None = None) -> dict[str, Any]:
     """Relative RMS change of the dynamic force between truncations ``K`` and ``K_r``.
 
     Parameters
@@ -58,13 +59,29 @@ def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarra
         Boolean ``(N, 2K+1)``: the components of non-zero frequency.
     Kr : int
         ``K_r``.
+    driven : numpy.ndarray, optional
+        Boolean ``(N, 2K+1)``: the orders where the roughness itself has a
+        component (default none).
 
     Returns
     -------
     dict
         ``reduced_harmonics`` (``K_r``), ``relative_change`` (per wheel: RMS of
-        the change of the common components relative to the RMS of the
+        the difference of the two dynamic forces relative to the RMS of the
         dynamic force of truncation ``K``) and ``max_relative_change``.
+
+    Notes
+    -----
+    The difference is the change of the coefficients on the common orders
+    ``|k| <= K_r`` and, beyond them, the whole coefficient of truncation
+    ``K`` on the orders the roughness does not drive (`driven` false): the
+    parametric lines that the reduced truncation cannot carry at all, which
+    stand for the force the truncation ``K`` itself leaves out beyond
+    ``K``. Comparing the common orders only missed them and reported a
+    truncated force as converged (e.g. 0.05 % for a force 0.9 % off; the
+    roughness must lie within ``|k| <= K``, so beyond ``K`` only such lines
+    are lost). The orders beyond ``K_r`` that the roughness drives are not
+    counted: they would measure the reduced roughness, not the truncation.
     """
     K = (full.shape[-1] - 1) // 2
     cut = slice(K - Kr, K + Kr + 1)
@@ -72,8 +89,14 @@ def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarra
     for l in range(full.shape[1]):
         f = full[:, l, :]
         ref = math.sqrt(float(np.sum(np.abs(f[dynamic]) ** 2)))
-        diff = reduced[:, l, :] - f[:, cut]
-        d = math.sqrt(float(np.sum(np.abs(diff[dynamic[:, cut]]) ** 2)))
+        diff = f.copy()
+        diff[:, cut] -= reduced[:, l, :]
+        keep = dynamic.copy()
+        if driven is not None:
+            outer = np.ones(keep.shape, dtype=bool)
+            outer[:, cut] = False
+            keep &= ~(outer & driven)
+        d = math.sqrt(float(np.sum(np.abs(diff[keep]) ** 2)))
         changes.append(d / ref if ref > 0 else 0.0)
     return {"reduced_harmonics": Kr, "relative_change": changes, "max_relative_change": max(changes)}
 

@@ -358,7 +358,7 @@ class InteractionSolver(_BlockAssembly):
                 Pr[rows, n] = small.solve_block(n / N, Zr[rows, n], axle_load=axle_load and n == 0)
         dynamic = np.ones(Z.shape[1:], dtype=bool)
         dynamic[0, K] = False
-        return [truncation_summary(P[r], Pr[r], dynamic, Kr) for r in range(R)]
+        return [truncation_summary(P[r], Pr[r], dynamic, Kr, Z[r] != 0) for r in range(R)]
 
     def solve_many(self, Z: np.ndarray, *, axle_load: bool = False) -> np.ndarray:
         """Force coefficients for many roughness inputs of one block at once.
