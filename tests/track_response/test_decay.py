@@ -121,3 +121,16 @@ def test_iso3095_limits_are_read_with_their_source_and_compared_per_band(capsys)
     ax = rates.plot()
     labels = [ln.get_label() for ln in ax.get_lines()]
     assert "ISO 3095 minimum (vertical)" in labels and ax.get_yscale() == "log"
+
+
+def test_cli_decay_table_names_the_bands_below_the_iso3095_limit(capsys):
+    """The printed table marks each band against the limit and lists those below it (the JSON's comparison)."""
+    assert main(["decay", "--per-band", "4"]) == 0
+    text = capsys.readouterr().out
+    assert main(["decay", "--json", "--per-band", "4"]) == 0
+    bands = json.loads(capsys.readouterr().out)["bands"]
+    below = [f"{b['frequency_hz']:g}" for b in bands if b["meets_iso3095_limit"] is False]
+    assert below  # the paper track is below the limit in some bands (docs/validation.md)
+    assert f"in {len(below)} band(s): {', '.join(below)} Hz" in text
+    rows = {line.split()[0]: line.split()[-1] for line in text.splitlines() if line[:10].strip().isdigit()}
+    assert all(rows[f] == "NO" for f in below) and rows["50"] == "-"

@@ -90,9 +90,19 @@ def main(args: argparse.Namespace) -> int:
         print_json(doc)
         return 0
     print(f"{rates!r}")
-    print(f"{'band [Hz]':>10} {'DR [dB/m]':>10} {'Floquet':>9} {'suitable':>9} {'far field':>10} {'ISO 3095':>9}")
+    print(f"{'band [Hz]':>10} {'DR [dB/m]':>10} {'Floquet':>9} {'suitable':>9} {'far field':>10} {'ISO 3095':>9}"
+          f"  {'meets':>5}")
+    below = []
     for b in rates.to_dict()["bands"]:
         lim = "-" if b["iso3095_limit_db_per_m"] is None else f"{b['iso3095_limit_db_per_m']:.2f}"
+        meets = b.get("meets_iso3095_limit")
+        mark = "-" if meets is None else ("yes" if meets else "NO")
+        if meets is False:
+            below.append(f"{b['frequency_hz']:g}")
         print(f"{b['frequency_hz']:10g} {b['decay_rate_db_per_m']:10.3f} {b['floquet_decay_db_per_m']:9.3f} "
-              f"{str(b['suitable']):>9} {str(b['far_field']):>10} {lim:>9}")
+              f"{str(b['suitable']):>9} {str(b['far_field']):>10} {lim:>9}  {mark:>5}")
+    if below:
+        print(f"below the ISO 3095 minimum vertical decay rate in {len(below)} band(s): {', '.join(below)} Hz")
+    else:
+        print("at or above the ISO 3095 minimum vertical decay rate in every band that has a limit")
     return 0
