@@ -52,3 +52,16 @@ def test_rough_rail_estimate_tracks_the_error():
     est, err = r.convergence()["max_relative_change"], _error(r, ref)
     assert 2e-3 < err < 2e-2
     assert 0.5 * err < est < 2.0 * err, (est, err)
+
+
+def test_truncation_warning_gives_the_size_of_the_dynamic_force():
+    """At creeping speed the relative change is large but the force tiny: the warning says both (RMS as the history's)."""
+    track, wheel = fourail.paper_track(), fourail.paper_wheel()
+    with pytest.warns(fourail.errors.TruncationWarning) as caught:
+        r = fourail.InteractionSolver(track, wheel, 0.5, 20).solve()
+    text = str(caught[0].message)
+    t = np.linspace(0.0, 0.6 / 0.5, 4001)[:-1]
+    rms = float(np.std(r.force_history(t)))
+    shown = float(text.split("(dynamic force ")[1].split(" N RMS")[0])
+    assert shown == pytest.approx(rms, rel=5e-3)  # printed to 3 digits
+    assert "% of the static load" in text
