@@ -172,3 +172,21 @@ def test_study_with_pole_continuation_gives_the_same_numbers(serial_study, monke
     continued = fourail.study(BASE, SWEEP, OUTPUTS)
     assert calls  # the groups were chained
     assert_same_numbers(serial_study, continued, rtol=1e-8)
+
+
+def test_point_warnings_are_kept_per_point_and_issued_once(serial_study, tmp_path):
+    """Every point drops the roughness below 5 cm: each point's ``warnings`` says so, in a pool as in this
+    process, and the study issues the warning once with the number of points (not once per point)."""
+    from fourail.errors import InputDroppedWarning
+    from fourail.studies import open_study, write_study
+
+    assert all(w.startswith("InputDroppedWarning: ") for w in serial_study["warnings"].values.ravel())
+    sweep = {"motion.speed": [30.0, 60.0]}
+    ctx = multiprocessing.get_context("spawn")
+    with pytest.warns(InputDroppedWarning) as caught, ProcessPoolExecutor(max_workers=2, mp_context=ctx) as pool:
+        pooled = fourail.study(BASE, sweep, ["force_bands"], executor=pool)
+    dropped = [w for w in caught if issubclass(w.category, InputDroppedWarning)]
+    assert len(dropped) == 1 and "(2 of 2 points" in str(dropped[0].message)
+    assert all("InputDroppedWarning: roughness profile" in w for w in pooled["warnings"].values)
+    back = open_study(write_study(pooled, tmp_path / "w.nc"))
+    assert list(back["warnings"].values) == list(pooled["warnings"].values)

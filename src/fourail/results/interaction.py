@@ -25,6 +25,7 @@ from ..bands import REFERENCE_ROUGHNESS, level_db
 from ..errors import (ContactLossWarning, ExistenceWarning, TruncationWarning, WarningMessage,
                       warning_message)
 from ..validation import InputError
+from ._sizes import dynamic_size
 from ._export import ResultExport
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -418,22 +419,6 @@ class InteractionResult(ResultExport):
             )
         return {k: (list(v) if isinstance(v, list) else v) for k, v in self.truncation.items()}
 
-    def _dynamic_size(self, wheel: int) -> str:
-        """`` (wheel l: dynamic force RMS x N, y % of the static load)`` for the truncation warning.
-
-        The relative change alone does not say whether the force is worth
-        converging (at creeping speeds the dynamic force may be 1e-5 of the load).
-        """
-        P = self.coefficients[:, wheel, :].copy()
-        P[0, self.harmonics] = 0.0  # the static term
-        rms = float(np.sqrt(np.sum(np.abs(P) ** 2)))  # every line of both signs: |P|^2 each
-        where = f"wheel {wheel}: " if len(self.wheels) > 1 else ""
-        text = f" ({where}dynamic force {rms:.3g} N RMS"
-        W = self.wheels[wheel].static_load
-        if self.axle_load and W > 0:
-            text += f", {100 * rms / W:.2g} % of the static load"
-        return text + ")"
-
     def _surely_in_contact(self, wheel: int) -> bool:
         """True when ``W_l - sum |P~|`` over the dynamic components is > 0 (the force cannot reach 0).
 
@@ -490,7 +475,7 @@ class InteractionResult(ResultExport):
                 out.append(WarningMessage(
                     f"not converged in K: the dynamic force changes by "
                     f"{100 * conv['max_relative_change']:.2g}% (RMS) from K = {conv['reduced_harmonics']} "
-                    f"to K = {self.harmonics}{self._dynamic_size(l)}; raise solver.harmonics", TruncationWarning))
+                    f"to K = {self.harmonics}{dynamic_size(self, l)}; raise solver.harmonics", TruncationWarning))
         if check_existence:
             ex = self.existence
             if ex is None or (existence_points is not None and len(ex["sigma"]) != existence_points):

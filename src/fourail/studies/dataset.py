@@ -63,7 +63,7 @@ def _sweep_coords(spec: StudySpec) -> tuple[tuple[str, ...], dict[str, Any]]:
 
 
 def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.ndarray], status: np.ndarray,
-                  errors: Sequence[str]) -> Any:
+                  errors: Sequence[str], warnings: Sequence[str] | None = None) -> Any:
     """Assemble the Dataset from flat per-point arrays.
 
     Parameters
@@ -78,6 +78,8 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
         ``(points,)``: 1 solved, -1 failed.
     errors : sequence of str
         Message per point (``""`` if solved).
+    warnings : sequence of str, optional
+        The fourail warnings of each point (``Category: message`` lines, ``""`` if none).
 
     Returns
     -------
@@ -101,6 +103,9 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
                                  {"units": "1", "long_name": "1: solved, -1: failed (see error), 0: not computed"})
     data["error"] = xr.Variable(dims, np.asarray(list(errors), dtype=object).reshape(grid),
                                 {"long_name": "error message of a failed point"})
+    noted = [""] * len(errors) if warnings is None else list(warnings)
+    data["warnings"] = xr.Variable(dims, np.asarray(noted, dtype=object).reshape(grid),
+                                   {"long_name": "fourail warnings of the point (Category: message, one per line)"})
     attrs = {"title": spec.title, "fourail_version": __version__, "conventions": CONVENTIONS,
              "study": json.dumps(spec.to_dict(), sort_keys=True), "base_case": json.dumps(spec.base, sort_keys=True),
              "sweep_mode": spec.mode, "outputs": ",".join(spec.outputs), "source": "fourail study"}

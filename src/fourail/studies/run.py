@@ -59,8 +59,10 @@ def _checkpoint_open(folder: Path, spec: StudySpec, shape: StudyShape) -> dict[i
             with np.load(part, allow_pickle=False) as z:
                 names = [k[2:] for k in z.files if k.startswith("v_")]
                 vals = {n: z[f"v_{n}"] for n in names}
+                noted = z["warnings"] if "warnings" in z.files else np.full(len(z["points"]), "")
                 for j, p in enumerate(z["points"]):
-                    done[int(p)] = (int(z["status"][j]), str(z["errors"][j]), {n: vals[n][j] for n in names})
+                    done[int(p)] = (int(z["status"][j]), str(z["errors"][j]), {n: vals[n][j] for n in names},
+                                    str(noted[j]))
         except (OSError, ValueError, KeyError):
             part.unlink(missing_ok=True)  # unreadable part: its points are computed again
     return done
@@ -69,7 +71,8 @@ def _checkpoint_open(folder: Path, spec: StudySpec, shape: StudyShape) -> dict[i
 def _checkpoint_save(folder: Path, out: Mapping[str, Any]) -> None:
     name = f"part-{int(out['points'][0]):08d}-{uuid.uuid4().hex[:8]}"
     tmp = folder / f".{name}.npz"
-    arrays = {"points": out["points"], "status": out["status"], "errors": out["errors"]}
+    arrays = {"points": out["points"], "status": out["status"], "errors": out["errors"],
+              "warnings": out["warnings"]}
     arrays.update({f"v_{k}": v for k, v in out["values"].items()})
     with open(tmp, "wb") as fh:
         np.savez(fh, **arrays)
@@ -168,7 +171,7 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
             _checkpoint_save(folder, out)
         for j, p in enumerate(out["points"]):
             done[int(p)] = (int(out["status"][j]), str(out["errors"][j]),
-                            {k: v[j] for k, v in out["values"].items()})
+                            {k: v[j] for k, v in out["values"].items()}, str(out["warnings"][j]))
         report(len(done))
 
     try:
@@ -189,7 +192,30 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
     values = {k: np.stack([done[i][2][k] for i in range(spec.size)]) for k in blank}
     status = np.array([done[i][0] for i in range(spec.size)], dtype=np.int8)
     errors = [done[i][1] for i in range(spec.size)]
-    return build_dataset(spec, shape, values, status, errors)
+    noted = [done[i][3] for i in range(spec.size)]
+    _issue_once(noted)
+    return build_dataset(spec, shape, values, status, errors, noted)
+
+
+def _issue_once(noted: Sequence[str]) -> None:
+    """Issue each distinct warning of the points once, with the number of points it concerns.
+
+    The points' warnings were recorded where they were solved (in this
+    process or a worker), not shown there; the dataset's ``warnings``
+    variable keeps them per point.
+    """
+    from .. import errors
+
+    counts: dict[str, int] = {}
+    for text in noted:
+        for line in filter(None, text.split("\n")):
+            counts[line] = counts.get(line, 0) + 1
+    for line, n in counts.items():
+        name, _, message = line.partition(": ")
+        category = getattr(errors, name, errors.FourailWarning)
+        if not (isinstance(category, type) and issubclass(category, errors.FourailWarning)):
+            category = errors.FourailWarning
+        errors.issue(f"{message} ({n} of {len(noted)} points; see the warnings variable)", category, stacklevel=3)
 
 
 def study(base_case: Mapping[str, Any] | str | os.PathLike | None, sweep: Mapping[str, Any] | Sequence,

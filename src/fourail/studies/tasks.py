@@ -26,6 +26,7 @@ from __future__ import annotations
 import pickle
 import time
 import traceback
+import warnings
 from dataclasses import dataclass
 from typing import Any, Sequence
 
@@ -152,40 +153,85 @@ def groups_per_task(first: Task, seconds: float, groups_left: int, *, target: fl
 
 
 def _solve_points(task: Task) -> dict[str, Any]:
-    from ..receptance.moving import continuation_active
-    from ..solver.interaction import InteractionSolver
-
     values = {name: [] for name in empty_values(task.outputs, task.shape)}
-    status, errors = [], []
+    status, errors, noted = [], [], []
     solver, key = None, None
     for case in task.cases:
-        try:
-            if solver is None or solver_key(case) != key:  # packed tasks hold several groups, in turn
-                # the groups follow the study's C order: neighbours along its fastest-varying swept
-                # key, so each solver starts its pole search from the poles of the one before
-                poles = None if solver is None or not continuation_active() else solver.poles
-                solver = None
-                key = solver_key(case)
-                solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
-                                           rtol=case.rtol, extra_segments=case.extra_segments, poles=poles)
-            result = solver.solve(case.roughness)
-            point = Point(case=case, result=result, solver=solver)
-            got = {}
-            for name in task.outputs:
-                got.update(get_output(name).compute(point, task.shape))
-            status.append(1)
-            errors.append("")
-        except Exception as exc:  # a failed point is recorded and does not stop the others
-            got = empty_values(task.outputs, task.shape)
-            status.append(-1)
-            last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
-            where = f" ({last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last else ""
-            errors.append(f"{type(exc).__name__}: {exc}{where}")
+        with _point_warnings() as caught:
+            got, ok, error, solver, key, listed = _solve_point(task, case, solver, key)
+        status.append(ok)
+        errors.append(error)
+        noted.append(caught.text(listed))
         for k in values:
             values[k].append(np.asarray(got[k]))
     return {"points": np.asarray(task.points, dtype=np.int64), "status": np.asarray(status, dtype=np.int8),
-            "errors": np.asarray(errors, dtype=str),
+            "errors": np.asarray(errors, dtype=str), "warnings": np.asarray(noted, dtype=str),
             "values": {k: np.stack(v) for k, v in values.items()}}
+
+
+class _Caught(list):
+    """The fourail warnings of one point, as ``Category: message`` lines (`text`)."""
+
+    def text(self, listed: Sequence = ()) -> str:
+        """The warnings issued and those the result lists (`listed`), each once, one per line."""
+        lines: list[str] = []
+        for category, message in [(w.category, w.message) for w in self] + [(m.category, m) for m in listed]:
+            line = f"{category.__name__}: {message}"
+            if line not in lines:
+                lines.append(line)
+        return "\n".join(lines)
+
+
+class _point_warnings:
+    """Record the `FourailWarning` issued while one point is solved; show the others as usual."""
+
+    def __enter__(self) -> _Caught:
+        from ..errors import FourailWarning
+
+        self._cm = warnings.catch_warnings(record=True)
+        self._log = self._cm.__enter__()
+        warnings.simplefilter("always", FourailWarning)
+        self._base = FourailWarning
+        self.caught = _Caught()
+        return self.caught
+
+    def __exit__(self, *exc) -> None:
+        self._cm.__exit__(*exc)
+        for w in self._log:
+            if issubclass(w.category, self._base):
+                self.caught.append(w)
+            else:
+                warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+
+
+def _solve_point(task: Task, case: Any, solver: Any, key: Any) -> tuple:
+    """One point: ``(values, status, error, solver, solver key, the result's warnings)``.
+
+    A failure is recorded (status -1 and its message), not raised.
+    """
+    from ..receptance.moving import continuation_active
+    from ..solver.interaction import InteractionSolver
+
+    try:
+        if solver is None or solver_key(case) != key:  # packed tasks hold several groups, in turn
+            # the groups follow the study's C order: neighbours along its fastest-varying swept
+            # key, so each solver starts its pole search from the poles of the one before
+            poles = None if solver is None or not continuation_active() else solver.poles
+            solver = None
+            key = solver_key(case)
+            solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
+                                       rtol=case.rtol, extra_segments=case.extra_segments, poles=poles)
+        result = solver.solve(case.roughness)
+        point = Point(case=case, result=result, solver=solver)
+        got = {}
+        for name in task.outputs:
+            got.update(get_output(name).compute(point, task.shape))
+        return got, 1, "", solver, key, result.warnings()
+    except Exception as exc:  # a failed point is recorded and does not stop the others
+        last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
+        where = f" ({last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last else ""
+        error = f"{type(exc).__name__}: {exc}{where}"
+        return empty_values(task.outputs, task.shape), -1, error, solver, key, []
 
 
 def run_task(task: Task) -> dict[str, Any]:
@@ -200,8 +246,10 @@ def run_task(task: Task) -> dict[str, Any]:
     -------
     dict
         ``points`` (flat indices), ``status`` (1 solved, -1 failed),
-        ``errors`` (message per point, ``""`` if solved), ``values``
-        (variable -> array with a leading point axis), ``seconds`` (wall time).
+        ``errors`` (message per point, ``""`` if solved), ``warnings``
+        (per point the fourail warnings issued or listed by its result,
+        ``Category: message`` lines, ``""`` if none), ``values`` (variable ->
+        array with a leading point axis), ``seconds`` (wall time).
     """
     start = time.perf_counter()
     if task.blas_threads is None:
