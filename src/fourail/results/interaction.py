@@ -22,11 +22,16 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..bands import REFERENCE_ROUGHNESS, level_db
-from ..errors import (ContactLossWarning, ExistenceWarning, TruncationWarning, WarningMessage,
-                      warning_message)
+from ..errors import (
+    ContactLossWarning,
+    ExistenceWarning,
+    TruncationWarning,
+    WarningMessage,
+    warning_message,
+)
 from ..validation import InputError
-from ._sizes import dynamic_size
 from ._export import ResultExport
+from ._sizes import dynamic_size
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..roughness.periodic import Roughness
