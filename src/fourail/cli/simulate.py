@@ -173,7 +173,8 @@ def _plot(result, case: dict, path: Path, damping: str = "") -> None:
     labels = [f"wheel {l} (a = {w.position:g} m)" for l, w in enumerate(result.wheels)]
     ax = plot_contact_force([x for x, _ in curves], [p for _, p in curves], labels,
                             sleeper_spacing=case["track"].sleeper_spacing, speed=result.speed,
-                            title=" - ".join(t for t in (case.get("title"), damping) if t) or None)
+                            title=" - ".join(t for t in (case.get("title"), damping) if t) or None,
+                            what=f"Wheel/rail contact force, time-domain model, {result.speed:g} m/s")
     plotting.save(ax, path)
 
 

@@ -14,7 +14,7 @@ import numpy as np
 from ..bands import band_label, band_number, nominal_frequency
 from ..errors import InputError
 from ..validation import check_positive
-from ._style import band_ticks, curve_style, legend_outside, level_floor
+from ._style import band_ticks, curve_style, legend_outside, level_floor, next_curve
 
 __all__ = ["with_gaps", "frequency_band_numbers", "wavelength_band_numbers", "wavelength_levels",
            "frequency_band_axis"]
@@ -94,7 +94,8 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
     speed : float, optional
         Running speed ``c`` [m/s]: adds a secondary axis of frequency ``c/lambda`` [Hz].
     styles : iterable of dict, optional
-        ``ax.plot`` keywords per curve (default `curve_style`).
+        ``ax.plot`` keywords per curve (default `curve_style`, continuing
+        after the curves already on `ax`).
     legend : {"right", "below"}
         Side of the axes for the legend (`fourail.plotting._style.legend_outside`).
     **kwargs
@@ -107,7 +108,8 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
     from matplotlib.ticker import FuncFormatter, NullFormatter
 
     curves = [(np.asarray(lam, dtype=float), np.asarray(lev, dtype=float), label) for lam, lev, label in curves]
-    styles = list(styles) if styles is not None else [curve_style(i) for i in range(len(curves))]
+    i0 = next_curve(ax)
+    styles = list(styles) if styles is not None else [curve_style(i0 + i) for i in range(len(curves))]
     floor = level_floor(np.concatenate([lev for _, lev, _ in curves]) if curves else [])
     ticks: dict[int, float] = {}
     for (lam, lev, label), st in zip(curves, styles):

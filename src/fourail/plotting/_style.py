@@ -10,6 +10,11 @@ relative to the largest one (`level_floor`) so that numerical noise does not
 stretch the axis; tick labels chosen so that they never overlap
 (`wavelength_ticks`, `band_ticks`).
 
+Several results drawn on one Axes stay apart: every curve carries the
+`CURVE_GID` tag, and a plot function starts its styles after the curves
+already there (`next_curve`); marks that belong to the axes rather than to a
+result (sleepers, standard limits) are drawn once per axes (`already_drawn`).
+
 matplotlib is imported on first use and the backend is never set here: the
 command line picks ``Agg``; a script or notebook keeps its own.
 """
@@ -40,6 +45,10 @@ CURVE_STYLES = (
     {"color": "C4", "ls": (0, (5, 1, 1, 1, 1, 1)), "marker": "v", "lw": 1.4},
     {"color": "C5", "ls": (0, (1, 1)), "marker": "x", "lw": 1.4},
 )
+#: ``gid`` of every data curve fourail draws (counted by `next_curve`).
+CURVE_GID = "fourail-curve"
+#: ``gid`` of the sleeper marks of `mark_sleepers`.
+SLEEPER_GID = "fourail-sleepers"
 
 
 def pyplot() -> Any:
@@ -90,9 +99,9 @@ def curve_style(i: int, *, marker: bool = True, line: bool = True) -> dict:
     Returns
     -------
     dict
-        Keyword arguments of ``ax.plot``.
+        Keyword arguments of ``ax.plot`` (with ``gid`` = `CURVE_GID`).
     """
-    st = dict(CURVE_STYLES[i % len(CURVE_STYLES)])
+    st = dict(CURVE_STYLES[i % len(CURVE_STYLES)], gid=CURVE_GID)
     if not line:
         st["ls"] = "none"
     if marker:
@@ -100,6 +109,41 @@ def curve_style(i: int, *, marker: bool = True, line: bool = True) -> dict:
     else:
         st.pop("marker")
     return st
+
+
+def next_curve(ax: Any) -> int:
+    """Index of the next `curve_style` on `ax`: the number of fourail curves already drawn there.
+
+    A second result drawn on the same Axes thus takes the next colour, line
+    style and marker instead of repeating the first one's.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        The panel.
+
+    Returns
+    -------
+    int
+    """
+    return sum(1 for line in ax.get_lines() if line.get_gid() == CURVE_GID)
+
+
+def already_drawn(ax: Any, gid: str) -> bool:
+    """Whether a mark tagged `gid` is already on `ax` (then it is not drawn again, nor its legend entry).
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+        The panel.
+    gid : str
+        The mark's tag (matplotlib ``gid``).
+
+    Returns
+    -------
+    bool
+    """
+    return any(a.get_gid() == gid for a in (*ax.get_lines(), *ax.collections))
 
 
 def set_title(ax: Any, what: str, case_title: str | None = None) -> Any:
@@ -195,7 +239,7 @@ def stems(ax: Any, x: Any, y: Any, base: float, style: dict, label: str | None =
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     ax.vlines(x, base, y, colors=style.get("color"), lw=0.7, alpha=0.6, linestyles=style.get("ls", "-"))
     (line,) = ax.plot(x, y, ls="none", marker=style.get("marker", "o"), ms=3.5, mfc="none", mew=0.9,
-                      color=style.get("color"), label=label)
+                      color=style.get("color"), label=label, gid=CURVE_GID)
     return line
 
 
@@ -307,6 +351,10 @@ def mark_sleepers(ax: Any, x0: float, x1: float, spacing: float) -> Any:
     """Sleepers ``j*spacing`` within ``[x0, x1]``: dashed lines and triangles on the axis, labelled once.
 
     The x-range is padded by 3% so that sleepers at the ends stay visible.
+    Drawn again on the same Axes (a second history), only sleepers not yet
+    marked are added, without a second legend entry, and the x-range grows
+    to hold both. A sleeper within ``1e-9`` spacings of an end (rounding of
+    ``x0 = j*spacing``) is marked.
 
     Parameters
     ----------
@@ -321,12 +369,19 @@ def mark_sleepers(ax: Any, x0: float, x1: float, spacing: float) -> Any:
     -------
     matplotlib.axes.Axes
     """
+    marks = [line for line in ax.get_lines() if line.get_gid() == SLEEPER_GID]
+    known = np.concatenate([np.asarray(m.get_xdata(), dtype=float) for m in marks]) if marks else np.array([])
     j0, j1 = int(np.ceil(x0 / spacing - 1e-9)), int(np.floor(x1 / spacing + 1e-9))
     xs = np.arange(j0, j1 + 1) * spacing
+    xs = xs[~np.any(np.isclose(xs[:, None], known[None, :], rtol=0.0, atol=1e-9 * spacing), axis=1)]
     for x in xs:
         ax.axvline(x, color="0.45", lw=0.9, ls="--", zorder=0)
-    ax.plot(xs, np.zeros_like(xs), marker="^", ms=9, color="0.3", ls="none", clip_on=False,
-            transform=ax.get_xaxis_transform(), label="sleeper", zorder=5)
+    ax.plot(xs, np.zeros_like(xs), marker="^", ms=9, color="0.3", ls="none", clip_on=False, gid=SLEEPER_GID,
+            transform=ax.get_xaxis_transform(), label="_sleeper" if marks else "sleeper", zorder=5)
     pad = 0.03 * (x1 - x0)
-    ax.set_xlim(x0 - pad, x1 + pad)
+    lo, hi = x0 - pad, x1 + pad
+    if marks:
+        old = ax.get_xlim()
+        lo, hi = min(lo, old[0]), max(hi, old[1])
+    ax.set_xlim(lo, hi)
     return ax

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from ._levels import frequency_band_axis, frequency_band_numbers, wavelength_levels, with_gaps
-from ._style import curve_style, legend_outside, level_floor, new_axes, set_title
+from ._style import curve_style, legend_outside, level_floor, new_axes, next_curve, set_title
 
 __all__ = ["plot_force_bands", "plot_effective_roughness"]
 
@@ -23,7 +23,8 @@ _PARTS = {"total": ("level_db", "total effective roughness"),
           "equivalent": ("equivalent_db", "equivalent roughness of the moving axle load")}
 
 
-def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = True, title: str | None = None) -> Any:
+def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = True, title: str | None = None,
+                             label: str | None = None) -> Any:
     """Total effective roughness (and its parts) [dB re 1 µm] against wavelength, long to short.
 
     Parameters
@@ -37,6 +38,9 @@ def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = Tr
         Also draw the actual and the equivalent roughness.
     title : str, optional
         The case's title, drawn above the panel's own.
+    label : str, optional
+        Name of this case in the legend (``"<label>: total effective
+        roughness"``, ...), to tell cases drawn on one Axes apart.
 
     Returns
     -------
@@ -48,6 +52,8 @@ def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = Tr
     The equivalent roughness is drawn as markers only: it exists in the bands
     holding a wavelength ``L/k`` and nowhere between them.
     """
+    ax = new_axes(ax)
+    i0 = next_curve(ax)
     lam = np.asarray(effective.wavelength_m, dtype=float)
     curves, styles = [], []
     for i, part in enumerate(("total", "actual", "equivalent") if parts else ("total",)):
@@ -56,9 +62,8 @@ def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = Tr
         ok = np.isfinite(lev)
         if part != "total" and not ok.any():
             continue
-        curves.append((lam[ok], lev[ok], name))
-        styles.append(curve_style(i, line=part != "equivalent"))
-    ax = new_axes(ax)
+        curves.append((lam[ok], lev[ok], f"{label}: {name}" if label else name))
+        styles.append(curve_style(i0 + len(styles), line=part != "equivalent"))
     wavelength_levels(ax, curves, speed=effective.speed, styles=styles, legend="below")
     set_title(ax, f"Total effective roughness, {effective.speed:g} m/s, wheel {effective.wheel} "
                   f"(a = {effective.wheel_position:g} m)", title)
@@ -78,7 +83,9 @@ def plot_force_bands(bands: Any, ax: Any = None, title: str | None = None, **kwa
     title : str, optional
         The case's title, drawn above the panel's own.
     **kwargs
-        Passed to ``ax.plot`` (``ax.errorbar`` for statistics).
+        Passed to ``ax.plot`` (``ax.errorbar`` for statistics); ``label``
+        names the case in the legend (default ``"dynamic force"``), to tell
+        cases drawn on one Axes apart.
 
     Returns
     -------
@@ -92,12 +99,14 @@ def plot_force_bands(bands: Any, ax: Any = None, title: str | None = None, **kwa
     keep = np.isfinite(lev) & (lev >= floor)
     numbers = frequency_band_numbers(f[keep]) if f.size else np.array([], dtype=int)
     x, y = with_gaps(f[keep], lev[keep], numbers)
-    st = {**curve_style(0), **kwargs}
+    label = kwargs.pop("label", None)
+    st = {**curve_style(next_curve(ax)), **kwargs}
     if many:
         _, yerr = with_gaps(f[keep], np.asarray(bands.std_db, dtype=float)[keep], numbers)
-        ax.errorbar(x, y, yerr=yerr, capsize=3, label=f"mean ± 1 s.d. of {bands.realisations} realisations", **st)
+        what = f"mean ± 1 s.d. of {bands.realisations} realisations"
+        ax.errorbar(x, y, yerr=yerr, capsize=3, label=f"{label}: {what}" if label else what, **st)
     else:
-        ax.plot(x, y, label="dynamic force", **st)
+        ax.plot(x, y, label=label or "dynamic force", **st)
     frequency_band_axis(ax, f[keep])
     if keep.any():
         ax.set_ylim(bottom=max(floor, float(np.min(lev[keep]))) - 5.0)

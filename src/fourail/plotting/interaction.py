@@ -6,6 +6,10 @@ Each takes any object with the reading methods of
 Frequencies in Hz, forces in N (kN for histories), roughness in dB re 1 µm
 against wavelength, long to short. The force spectrum is discrete: its
 components are drawn as stems with markers, never joined by lines.
+
+Several results drawn on one Axes are told apart: each call continues the
+curve styles after those already drawn, and ``label`` names the result in
+the legend (sleepers are marked once per Axes).
 """
 
 from __future__ import annotations
@@ -14,21 +18,24 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ._style import (FLOOR_DB, curve_style, legend_outside, mark_sleepers, new_axes, set_title, stems,
-                     wavelength_ticks)
+from ._style import (FLOOR_DB, curve_style, legend_outside, mark_sleepers, new_axes, next_curve, set_title,
+                     stems, wavelength_ticks)
 
 __all__ = ["plot_force_spectrum", "plot_position_history", "plot_equivalent_roughness"]
 
 
-def _label(result: Any, labels: Sequence[str] | None, i: int, l: int, text: str) -> str | None:
+def _label(result: Any, labels: Sequence[str] | None, i: int, l: int, text: str, label: str | None = None) -> str | None:
+    """Legend entry of wheel `l` (the `i`-th drawn): ``labels[i]``, else `label` (and the wheel), else `text`."""
     if labels:
         return labels[i]
+    if label:
+        return f"{label}, {text}" if len(result.wheels) > 1 else label
     return text if len(result.wheels) > 1 else None
 
 
 def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: Any = None,
                         labels: Sequence[str] | None = None, fmax: float | None = None,
-                        title: str | None = None) -> Any:
+                        title: str | None = None, label: str | None = None) -> Any:
     """Single-sided amplitudes ``2|P|`` [N] of the dynamic force against frequency [Hz] (log-log stems).
 
     Components more than `fourail.plotting._style.FLOOR_DB` below the largest
@@ -48,6 +55,9 @@ def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: An
         Highest frequency drawn [Hz].
     title : str, optional
         The case's title, drawn above the panel's own.
+    label : str, optional
+        Name of the result in the legend (with several wheels:
+        ``"<label>, wheel l ..."``), to tell results drawn on one Axes apart.
 
     Returns
     -------
@@ -62,13 +72,14 @@ def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: An
         spectra.append((f[sel], a[sel]))
     top = max((float(a.max()) for _, a in spectra if a.size), default=0.0)
     floor = top * 10.0 ** (-FLOOR_DB / 20.0) if top > 0 else 1e-6
+    i0 = next_curve(ax)
     for i, (l, (f, a)) in enumerate(zip(wheels, spectra)):
         keep = a >= floor
-        lab = _label(result, labels, i, l, f"wheel {l} (a = {result.wheels[l].position:g} m)")
-        stems(ax, f[keep], a[keep], floor, curve_style(i), label=lab)
+        lab = _label(result, labels, i, l, f"wheel {l} (a = {result.wheels[l].position:g} m)", label)
+        stems(ax, f[keep], a[keep], floor, curve_style(i0 + i), label=lab)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_ylim(bottom=floor)
+    ax.set_ylim(bottom=min(floor, ax.get_ylim()[0]) if i0 else floor)  # a second result keeps the first's stems
     ax.set_xlabel("Frequency [Hz]")
     ax.set_ylabel("Force amplitude 2|P| [N]")
     set_title(ax, f"Wheel/rail force spectrum (discrete components), {result.speed:g} m/s", title)
@@ -78,7 +89,7 @@ def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: An
 
 def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | None = None, ax: Any = None,
                           labels: Sequence[str] | None = None, samples_per_bay: int = 300,
-                          dynamic_only: bool = False, title: str | None = None) -> Any:
+                          dynamic_only: bool = False, title: str | None = None, label: str | None = None) -> Any:
     """Force [kN] of each wheel against its position along the track, sleepers marked.
 
     Parameters
@@ -99,6 +110,9 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
         Subtract the static load.
     title : str, optional
         The case's title, drawn above the panel's own.
+    label : str, optional
+        Name of the result in the legend (with several wheels:
+        ``"<label>, wheel l ..."``), to tell results drawn on one Axes apart.
 
     Returns
     -------
@@ -109,13 +123,15 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
     x = np.linspace(0.0, bays * L, bays * samples_per_bay + 1)
     wheels = range(len(result.wheels)) if wheels is None else wheels
     every = max(1, samples_per_bay // 5)
+    i0 = next_curve(ax)
     for i, l in enumerate(wheels):
         p = result.position_history(x, l)
         if dynamic_only:
             p = p - result.wheels[l].static_load
         # coinciding histories stay visible: colour, dashes and (staggered) markers differ
-        ax.plot(x, p / 1e3, markevery=(i * every // 4, every), label=_label(result, labels, i, l, f"wheel {l}"),
-                **curve_style(i))
+        j = i0 + i
+        ax.plot(x, p / 1e3, markevery=(j * every // 4 % every, every),
+                label=_label(result, labels, i, l, f"wheel {l}", label), **curve_style(j))
     mark_sleepers(ax, x[0], x[-1], L)
     ax.set_xlabel(f"Position of the wheel along the track x [m] (sleepers at x = jL, L = {L:g} m)")
     ax.set_ylabel("Dynamic force [kN]" if dynamic_only else "Wheel/rail force [kN]")
@@ -126,7 +142,7 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
 
 def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, ax: Any = None,
                               labels: Sequence[str] | None = None, min_wavelength: float = 0.01,
-                              title: str | None = None) -> Any:
+                              title: str | None = None, label: str | None = None) -> Any:
     """Equivalent roughness levels (paper Eq. 33) [dB re 1 µm] against wavelength ``L/k``, long to short.
 
     The levels exist only at the wavelengths ``L/k``: markers on thin lines.
@@ -147,6 +163,9 @@ def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, 
         Shortest wavelength drawn [m].
     title : str, optional
         The case's title, drawn above the panel's own.
+    label : str, optional
+        Name of the result in the legend (with several wheels:
+        ``"<label>, wheel l ..."``), to tell results drawn on one Axes apart.
 
     Returns
     -------
@@ -155,11 +174,12 @@ def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, 
     ax = new_axes(ax)
     wheels = range(len(result.wheels)) if wheels is None else wheels
     L = result.sleeper_spacing
+    i0 = next_curve(ax)
     for i, l in enumerate(wheels):
         lam, lev = result.equivalent_roughness_levels(l)
         sel = lam >= min_wavelength
-        ax.plot(lam[sel], lev[sel], label=_label(result, labels, i, l, f"wheel {l}"),
-                **{**curve_style(i), "lw": 0.9})
+        ax.plot(lam[sel], lev[sel], label=_label(result, labels, i, l, f"wheel {l}", label),
+                **{**curve_style(i0 + i), "lw": 0.9})
     ax.set_xscale("log")
     ax.set_xlim(L * 1.15, min_wavelength / 1.15)
     wavelength_ticks(ax.xaxis, L, min_wavelength)

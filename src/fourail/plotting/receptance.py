@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from ._style import FIGSIZE, curve_style, legend_outside, pyplot, set_title
+from ._style import FIGSIZE, curve_style, legend_outside, next_curve, pyplot, set_title
 
 __all__ = ["plot_receptance", "math_label"]
 
@@ -64,8 +64,9 @@ def plot_receptance(frequency_hz: np.ndarray, curves: dict[str, np.ndarray], ax:
                                         gridspec_kw={"height_ratios": [2, 1]})
     else:
         am, ap = ax
+    i0 = next_curve(am)
     for i, (lab, val) in enumerate(curves.items()):
-        st = curve_style(i)
+        st = curve_style(i0 + i)
         every = max(1, np.size(frequency_hz) // 10)
         val = np.asarray(val)
         am.loglog(frequency_hz, np.abs(val), label=math_label(lab), markevery=(i * every // 6, every), **st)

@@ -1,7 +1,7 @@
 """Plots of roughness spectra: band levels [dB re 1 µm] against wavelength, long to short.
 
 Duck-typed: the functions take any object with ``wavelength_m`` and
-``level_db`` (and optionally ``source``), so this module does not depend on
+``level_db`` (and optionally ``name`` and ``source``), so this module does not depend on
 `fourail.roughness`. matplotlib is imported only when a figure is made; the
 backend is never set here.
 """
@@ -17,7 +17,7 @@ from ..errors import InputError
 from ._levels import wavelength_levels
 from ._style import new_axes
 
-__all__ = ["plot_spectrum"]
+__all__ = ["plot_spectrum", "legend_name"]
 
 
 def _spectra(spectrum: Any) -> list[Any]:
@@ -29,6 +29,37 @@ def _spectra(spectrum: Any) -> list[Any]:
         return [SimpleNamespace(wavelength_m=items[0], level_db=items[1], source="")]
     return [s if hasattr(s, "wavelength_m") else SimpleNamespace(wavelength_m=s[0], level_db=s[1], source="")
             for s in items]
+
+
+#: Longest legend label taken from a spectrum's ``source`` [characters] (a long label squeezes the axes away).
+LABEL_WIDTH = 40
+
+
+def legend_name(spectrum: Any) -> str:
+    """Legend label of a spectrum: its ``name``, else the first line of its ``source`` cut to `LABEL_WIDTH`.
+
+    The full source stays in the spectrum (and in its CSV and JSON outputs);
+    the legend needs a name short enough to leave room for the axes.
+
+    Parameters
+    ----------
+    spectrum : spectrum-like
+        Any object with optional ``name`` and ``source`` strings.
+
+    Returns
+    -------
+    str
+        Possibly empty.
+    """
+    name = str(getattr(spectrum, "name", "") or "").strip()
+    if name:
+        return name
+    lines = str(getattr(spectrum, "source", "") or "").strip().splitlines()
+    first = lines[0].strip() if lines else ""
+    if len(first) <= LABEL_WIDTH:
+        return first
+    cut = first[:LABEL_WIDTH].rsplit(" ", 1)[0].rstrip(" ,;:(")
+    return cut + "…"
 
 
 def plot_spectrum(
@@ -44,7 +75,8 @@ def plot_spectrum(
     spectrum : spectrum-like or iterable of them
         Spectra to draw, one line each: any object with ``wavelength_m``
         (band centres [m], long to short), ``level_db`` (band levels
-        [dB re 1 µm]) and optionally ``source`` (the line's label), e.g. a
+        [dB re 1 µm]) and optionally ``name`` or ``source`` (the line's
+        label, see `legend_name`), e.g. a
         `fourail.roughness.RoughnessSpectrum`; or a pair of arrays
         ``(wavelength_m, level_db)``.
     ax : matplotlib Axes, optional
@@ -54,7 +86,7 @@ def plot_spectrum(
         ``f = c / lambda`` [Hz].
     **kwargs
         Passed to ``ax.plot``; ``label`` (a string, or one per spectrum)
-        replaces the spectra's ``source`` as the line labels.
+        replaces the spectra's names as the line labels.
 
     Returns
     -------
@@ -73,6 +105,6 @@ def plot_spectrum(
     labels = [label] * len(spectra) if isinstance(label, str) or label is None else list(label)
     if len(labels) != len(spectra):
         raise InputError(f"label: one label per spectrum ({len(spectra)}), got {len(labels)}")
-    curves = [(s.wavelength_m, s.level_db, getattr(s, "source", "") if lab is None else lab)
+    curves = [(s.wavelength_m, s.level_db, legend_name(s) if lab is None else lab)
               for s, lab in zip(spectra, labels)]
     return wavelength_levels(ax, curves, speed=speed, **kwargs)

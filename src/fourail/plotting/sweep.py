@@ -6,13 +6,13 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ._style import curve_style, legend_outside, new_axes, set_title
+from ._style import curve_style, legend_outside, new_axes, next_curve, set_title
 
 __all__ = ["plot_sweep"]
 
 
 def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: bool = False,
-               title: str | None = None) -> Any:
+               title: str | None = None, label: str | None = None) -> Any:
     """Force level at the excitation frequency [dB re 1 N, rms] against frequency [Hz], one line per speed.
 
     Parameters
@@ -28,6 +28,9 @@ def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: 
         Add the moving-axle-load component on the multiples of ``c/L``.
     title : str, optional
         The case's title, drawn above the panel's own.
+    label : str, optional
+        Name of these sweeps in the legend (``"<label>, 40 m/s"``), to tell
+        cases drawn on one Axes apart.
 
     Returns
     -------
@@ -35,13 +38,15 @@ def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: 
     """
     ax = new_axes(ax)
     sweeps = list(sweeps)
+    i0 = next_curve(ax)
     for i, sw in enumerate(sweeps):
         order = np.argsort(sw.frequency_hz)
         lev = np.asarray(sw.level_db_rms(wheel, total=total), dtype=float)
         lev = np.where(np.isfinite(lev), lev, np.nan)  # a zero amplitude is left out of the line
         every = max(1, order.size // 12)
-        ax.semilogx(sw.frequency_hz[order], lev[order], label=f"{sw.speed:g} m/s",
-                    markevery=(i * every // max(len(sweeps), 1), every), **curve_style(i))
+        name = f"{label}, {sw.speed:g} m/s" if label else f"{sw.speed:g} m/s"
+        ax.semilogx(sw.frequency_hz[order], lev[order], label=name,
+                    markevery=(i * every // max(len(sweeps), 1), every), **curve_style(i0 + i))
     amp0 = sweeps[0].amplitude if sweeps else 0.0
     speeds = ", ".join(f"{sw.speed:g}" for sw in sweeps)
     ax.set_xlabel("Excitation frequency [Hz]")

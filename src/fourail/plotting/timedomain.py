@@ -6,7 +6,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ._style import curve_style, legend_outside, mark_sleepers, new_axes, set_title
+from ._style import curve_style, legend_outside, mark_sleepers, new_axes, next_curve, set_title
 
 __all__ = ["plot_contact_force"]
 
@@ -20,8 +20,13 @@ def plot_contact_force(
     sleeper_spacing: float | None = None,
     speed: float | None = None,
     title: str | None = None,
+    what: str | None = None,
 ) -> Any:
     """Contact force [kN] against wheel position [m], one line per wheel (distinct styles), sleepers marked.
+
+    Histories of any model can be drawn (e.g. the time-domain model's and the
+    Fourier-series method's on one Axes): each call continues the curve
+    styles after those already on the Axes, and the sleepers are marked once.
 
     Parameters
     ----------
@@ -39,6 +44,9 @@ def plot_contact_force(
         Running speed [m/s], named in the panel title.
     title : str, optional
         The case's title, drawn above the panel's own.
+    what : str, optional
+        The panel's own title (default ``"Wheel/rail contact force"`` and the
+        speed, when given), e.g. naming the model that computed the histories.
 
     Returns
     -------
@@ -47,10 +55,12 @@ def plot_contact_force(
     ax = new_axes(ax)
     labels = list(labels) if labels is not None else [f"wheel {l + 1}" for l in range(len(positions))]
     lo, hi = np.inf, -np.inf
+    i0 = next_curve(ax)
     for i, (x, p, label) in enumerate(zip(positions, forces, labels)):
         x = np.asarray(x, dtype=float)
         every = max(1, x.size // 8)
-        ax.plot(x, np.asarray(p) / 1e3, label=label, markevery=(i * every // 4, every), **curve_style(i))
+        j = i0 + i
+        ax.plot(x, np.asarray(p) / 1e3, label=label, markevery=(j * every // 4 % every, every), **curve_style(j))
         if x.size:
             lo, hi = min(lo, float(x.min())), max(hi, float(x.max()))
     if sleeper_spacing is not None and np.isfinite(lo) and hi > lo:
@@ -58,7 +68,8 @@ def plot_contact_force(
     ax.set_xlabel("Wheel position x [m]" + (f" (sleepers at x = jL, L = {sleeper_spacing:g} m)"
                                             if sleeper_spacing is not None else ""))
     ax.set_ylabel("Contact force P [kN]")
-    what = "Wheel/rail contact force, time-domain model" + (f", {speed:g} m/s" if speed is not None else "")
+    if what is None:
+        what = "Wheel/rail contact force" + (f", {speed:g} m/s" if speed is not None else "")
     set_title(ax, what, title)
     legend_outside(ax)
     return ax

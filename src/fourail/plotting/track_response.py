@@ -10,13 +10,36 @@ from typing import Any
 
 import numpy as np
 
-from ._style import new_axes
+from ..bands import nominal_frequency
+from ._levels import frequency_band_numbers
+from ._style import CURVE_GID, already_drawn, curve_style, new_axes, next_curve
 
 __all__ = ["plot_decay_rates", "plot_passby_history", "plot_passby_bands"]
 
 
-def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True) -> Any:
+#: ``gid`` of the ISO 3095 limit and of the ``DR_min`` line (drawn once per axes).
+_LIMIT_GID, _DRMIN_GID = "fourail-iso3095-limit", "fourail-decay-minimum"
+#: ``gid`` of the wheel-passage lines of a pass-by history (drawn once per passage time and axes).
+_PASSAGE_GID = "fourail-passage"
+
+
+def _band_ticks(ax: Any) -> None:
+    """Ticks at every band of the decay curves on `ax` (x = band number), labelled with the nominal centres."""
+    numbers = sorted({int(round(v)) for line in ax.get_lines() if line.get_gid() == CURVE_GID
+                      for v in np.asarray(line.get_xdata(), dtype=float) if np.isfinite(v)})
+    ax.set_xticks(numbers)
+    ax.set_xticklabels([f"{nominal_frequency(10.0 ** (n / 10.0)):g}" for n in numbers], rotation=90)
+
+
+def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True, label: str | None = None,
+                     **kwargs: Any) -> Any:
     """Decay rate [dB/m] per one-third-octave band in the standard's form: log rate axis, bands equidistant.
+
+    Several tracks can be drawn on one Axes: each call takes the next colour,
+    line style and marker (`fourail.plotting._style.next_curve`), its legend
+    entries are named by `label`, and the ISO 3095 limit and the ``DR_min``
+    line are drawn once per Axes. The x axis is the band number
+    ``round(10 log10 f)``, so tracks computed over different bands line up.
 
     Parameters
     ----------
@@ -26,7 +49,12 @@ def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True) -> Any
     ax : matplotlib Axes, optional
         Axes to draw on; a new figure is made when omitted.
     floquet : bool
-        Also draw the decay of the propagating Floquet wave.
+        Also draw the decay of the propagating Floquet wave (same colour, thin, no marker).
+    label : str, optional
+        Legend entry of this track's decay rate (its Floquet wave is
+        ``"<label>: propagating Floquet wave"``); default ``"EN 15461 decay rate"``.
+    **kwargs
+        Styling passed to ``ax.plot`` of the decay rate (e.g. ``color``, ``ls``, ``marker``).
 
     Returns
     -------
@@ -34,17 +62,22 @@ def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True) -> Any
     """
     ax = new_axes(ax)
     f = np.asarray(rates.nominal_hz, dtype=float)
-    i = np.arange(f.size)
-    ax.plot(i, rates.decay_rate_db_per_m, "o-", label="EN 15461 decay rate")
+    x = frequency_band_numbers(f) if f.size else np.array([], dtype=int)
+    style = {**curve_style(next_curve(ax)), **kwargs}
+    (line,) = ax.plot(x, rates.decay_rate_db_per_m, label=label or "EN 15461 decay rate", **style)
     if floquet:
-        ax.plot(i, rates.floquet_db_per_m, "s--", ms=4, label="propagating Floquet wave")
+        ax.plot(x, rates.floquet_db_per_m, color=line.get_color(), ls="--", lw=1.0,
+                label=f"{label}: propagating Floquet wave" if label else "propagating Floquet wave")
     lim = np.array([np.nan if v is None else v for v in rates.limits_db_per_m], dtype=float)
-    if np.isfinite(lim).any():
-        ax.step(i, lim, where="mid", color="k", lw=1.5, label="ISO 3095 minimum (vertical)")
-    ax.axhline(rates.minimum_measurable_db_per_m, color="0.5", ls=":", label="DR_min = 4.343/x_max")
+    if np.isfinite(lim).any() and not already_drawn(ax, _LIMIT_GID):
+        ax.step(x, lim, where="mid", color="k", lw=1.5, label="ISO 3095 minimum (vertical)", gid=_LIMIT_GID)
+    drmin = float(rates.minimum_measurable_db_per_m)
+    if not any(ln.get_gid() == _DRMIN_GID and np.isclose(ln.get_ydata()[0], drmin) for ln in ax.get_lines()):
+        first = not already_drawn(ax, _DRMIN_GID)
+        ax.axhline(drmin, color="0.5", ls=":", gid=_DRMIN_GID,
+                   label="DR_min = 4.343/x_max" if first else f"DR_min = {drmin:.3g} dB/m")
     ax.set_yscale("log")
-    ax.set_xticks(i)
-    ax.set_xticklabels([f"{v:g}" for v in f], rotation=90)
+    _band_ticks(ax)
     ax.set_xlabel("one-third-octave band [Hz]")
     ax.set_ylabel("decay rate [dB/m]")
     ax.grid(True, which="both", alpha=0.3)
@@ -52,8 +85,13 @@ def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True) -> Any
     return ax
 
 
-def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index: int = 0, ax: Any = None) -> Any:
+def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index: int = 0, ax: Any = None, *,
+                        label: str | None = None, **kwargs: Any) -> Any:
     """A pass-by time history with the wheel passages marked.
+
+    Several pass-bys can be drawn on one Axes: each call takes the next
+    curve style, `label` names it in the legend, and a wheel passage already
+    marked is not marked again.
 
     Parameters
     ----------
@@ -66,6 +104,10 @@ def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index:
         Which rail point or sleeper.
     ax : matplotlib Axes, optional
         Axes to draw on.
+    label : str, optional
+        Legend entry of this history (default: none, and no legend).
+    **kwargs
+        Styling passed to ``ax.plot`` (e.g. ``color``, ``ls``).
 
     Returns
     -------
@@ -73,23 +115,28 @@ def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index:
     """
     ax = new_axes(ax)
     t = np.asarray(passby.time_s)
+    style = {**curve_style(next_curve(ax), marker=False), "lw": 0.8, **kwargs}
     if quantity == "rail_displacement":
         x = float(passby.rail_x_m[index])
-        ax.plot(t, 1e3 * np.asarray(passby.rail_displacement[index]), lw=0.8)
+        ax.plot(t, 1e3 * np.asarray(passby.rail_displacement[index]), label=label, **style)
         ax.set_ylabel(f"rail displacement at x = {x:g} m [mm, down +]")
     else:
         x = float(passby.sleeper_x_m[index])
         data = passby.ballast_force if quantity == "ballast_force" else passby.pad_force
-        ax.plot(t, 1e-3 * np.asarray(data[index]), lw=0.8)
+        ax.plot(t, 1e-3 * np.asarray(data[index]), label=label, **style)
         ax.set_ylabel(f"{quantity.replace('_', ' ')}, sleeper at {x:g} m [kN, compression +]")
+    marked = [float(ln.get_xdata()[0]) for ln in ax.get_lines() if ln.get_gid() == _PASSAGE_GID]
     for tp in passby.passage_times(x):
-        ax.axvline(tp, color="0.5", ls="--", lw=0.8)
+        if not np.any(np.isclose(tp, marked, rtol=0.0, atol=1e-9 * max(1.0, abs(tp)))):
+            ax.axvline(tp, color="0.5", ls="--", lw=0.8, gid=_PASSAGE_GID)
     ax.set_xlabel("time t [s] (wheel l at a_l + c t; dashed: wheel passages)")
     ax.grid(True, alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
     return ax
 
 
-def plot_passby_bands(passby: Any, ax: Any = None) -> Any:
+def plot_passby_bands(passby: Any, ax: Any = None, *, label: str | None = None) -> Any:
     """One-third-octave velocity levels of the rail points and sleepers during the pass [dB re 1e-9 m/s].
 
     Parameters
@@ -98,6 +145,9 @@ def plot_passby_bands(passby: Any, ax: Any = None) -> Any:
         ``band_hz`` and ``band_levels("rail_velocity" | "sleeper_velocity", i)``.
     ax : matplotlib Axes, optional
         Axes to draw on.
+    label : str, optional
+        Name of this pass-by in the legend (``"<label>: rail at x = ..."``),
+        to tell pass-bys drawn on one Axes apart.
 
     Returns
     -------
@@ -106,10 +156,13 @@ def plot_passby_bands(passby: Any, ax: Any = None) -> Any:
     ax = new_axes(ax)
     f = np.asarray(passby.band_hz, dtype=float)
     i = np.arange(f.size)
+    pre, k = (f"{label}: " if label else ""), next_curve(ax)
     for j, x in enumerate(passby.rail_x_m):
-        ax.plot(i, passby.band_levels("rail_velocity", j), "o-", ms=3, label=f"rail at x = {x:g} m")
+        ax.plot(i, passby.band_levels("rail_velocity", j), label=f"{pre}rail at x = {x:g} m", **curve_style(k))
+        k += 1
     for j, x in enumerate(passby.sleeper_x_m):
-        ax.plot(i, passby.band_levels("sleeper_velocity", j), "s--", ms=3, label=f"sleeper at {x:g} m")
+        ax.plot(i, passby.band_levels("sleeper_velocity", j), label=f"{pre}sleeper at {x:g} m", **curve_style(k))
+        k += 1
     ax.set_xticks(i[::2])
     ax.set_xticklabels([f"{v:g}" for v in f[::2]], rotation=90)
     ax.set_xlabel("one-third-octave band [Hz]")

@@ -9,13 +9,13 @@ from ..validation import InputError
 __all__ = ["parse_spectrum_text"]
 
 
-def parse_spectrum_text(text: str, name: str) -> tuple[list[float], list[float], list[str]]:
-    """Wavelengths [m], levels [dB] and ``# source:`` comments of a spectrum CSV text.
+def parse_spectrum_text(text: str, name: str) -> tuple[list[float], list[float], list[str], list[str]]:
+    """Wavelengths [m], levels [dB], ``# source:`` and ``# name:`` comments of a spectrum CSV text.
 
     ``#`` lines are comments; the first other line must be the header
     ``wavelength_m,level_db``; ``name`` prefixes the error messages.
     """
-    comments, rows = [], []
+    comments, names, rows = [], [], []
     for line in text.splitlines():
         s = line.strip()
         if not s:
@@ -24,6 +24,8 @@ def parse_spectrum_text(text: str, name: str) -> tuple[list[float], list[float],
             c = s[1:].strip()
             if c.lower().startswith("source:"):
                 comments.append(c[7:].strip())
+            elif c.lower().startswith("name:"):
+                names.append(c[5:].strip())
             continue
         rows.append(s)
     if not rows:
@@ -41,4 +43,4 @@ def parse_spectrum_text(text: str, name: str) -> tuple[list[float], list[float],
             raise InputError(f"{name}: data row {i} is not two numbers: {','.join(rec)!r}") from None
     if not lam:
         raise InputError(f"{name}: no data rows")
-    return lam, lev, comments
+    return lam, lev, comments, names

@@ -57,8 +57,6 @@ __all__ = [
 ]
 
 
-
-
 @dataclass(frozen=True)
 class RoughnessSpectrum:
     """A roughness spectrum: levels in 1/3-octave wavelength bands.
@@ -70,12 +68,16 @@ class RoughnessSpectrum:
     level_db : tuple of float
         Band levels [dB re 1 um], ``10 log10(z_rms^2 / (1 um)^2)``.
     source : str
-        Where the numbers come from (free text).
+        Where the numbers come from (free text, kept in full in the outputs).
+    name : str
+        Short name of the spectrum, its legend label in plots (e.g.
+        ``"ISO 3095:2013 limit"``; default: the start of `source`).
     """
 
     wavelength_m: tuple
     level_db: tuple
     source: str = ""
+    name: str = ""
 
     def __post_init__(self) -> None:
         lam = np.atleast_1d(check_finite_array("spectrum.wavelength_m", self.wavelength_m))
@@ -91,6 +93,8 @@ class RoughnessSpectrum:
             raise InputError("spectrum.wavelength_m must be strictly decreasing (long to short)")
         if not isinstance(self.source, str):
             raise InputError(f"spectrum.source must be a string, got {self.source!r}")
+        if not isinstance(self.name, str) or "\n" in self.name:
+            raise InputError(f"spectrum.name must be a one-line string, got {self.name!r}")
         object.__setattr__(self, "wavelength_m", tuple(float(v) for v in lam))
         object.__setattr__(self, "level_db", tuple(float(v) for v in lev))
 
@@ -160,12 +164,14 @@ class RoughnessSpectrum:
         -------
         dict
             ``{"bands": [{"wavelength_m": ..., "level_db": ...}, ...], "source": ...}``
-            (wavelengths in m, long to short; levels in dB re 1 um).
+            (wavelengths in m, long to short; levels in dB re 1 um), and
+            ``"name"`` when the spectrum has one.
         """
-        return {
+        out = {
             "bands": [{"wavelength_m": w, "level_db": v} for w, v in zip(self.wavelength_m, self.level_db)],
             "source": self.source,
         }
+        return out | ({"name": self.name} if self.name else {})
 
     # -- operations ------------------------------------------------------------
 
@@ -220,13 +226,15 @@ class RoughnessSpectrum:
         else:
             # np.interp needs increasing abscissae: use -log10(lambda).
             levels = np.interp(-np.log10(target), -np.log10(lam), np.asarray(self.level_db))
-        return RoughnessSpectrum(tuple(target), tuple(levels), self.source)
+        return RoughnessSpectrum(tuple(target), tuple(levels), self.source, self.name)
 
     # -- export and plot -------------------------------------------------------
 
     def __repr__(self) -> str:
         first = self.source.splitlines()[0] if self.source else ""
         src = f", source={(first[:40] + '...') if len(first) > 43 else first!r}" if first else ""
+        if self.name:
+            src = f", {self.name!r}"
         return (f"RoughnessSpectrum({len(self)} bands, {self.wavelength_m[0]:g} .. {self.wavelength_m[-1]:g} m, "
                 f"total {self.total_level_db():.1f} dB re 1 um{src})")
 
@@ -259,8 +267,9 @@ class RoughnessSpectrum:
             Column("wavelength_m", self.wavelength_m, "m", "band centre wavelength, long to short"),
             Column("level_db", self.level_db, "dB re 1 um", "band level 10 log10(z_rms^2 / (1 um)^2)"),
         ]
+        notes = [f"source: {ln}" for ln in lines[1:]] + ([f"name: {self.name}"] if self.name else [])
         return write_csv(path, columns, title="roughness spectrum in 1/3-octave wavelength bands",
-                         source=lines[0] if lines else "", notes=[f"source: {ln}" for ln in lines[1:]])
+                         source=lines[0] if lines else "", notes=notes)
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
         """Plot the band levels against wavelength (see `fourail.plotting.roughness.plot_spectrum`).
@@ -316,10 +325,10 @@ class RoughnessSpectrum:
 
     @classmethod
     def _from_text(cls, text: str, name: str, source: str | None) -> "RoughnessSpectrum":
-        lam, lev, comments = parse_spectrum_text(text, name)
+        lam, lev, comments, names = parse_spectrum_text(text, name)
         order = np.argsort(lam)[::-1]
         src = source if source is not None else "\n".join(comments)
-        return cls(tuple(np.asarray(lam)[order]), tuple(np.asarray(lev)[order]), src)
+        return cls(tuple(np.asarray(lam)[order]), tuple(np.asarray(lev)[order]), src, names[0] if names else "")
 
 
 def energy_sum(*spectra: RoughnessSpectrum, source: str | None = None) -> RoughnessSpectrum:
@@ -364,8 +373,8 @@ def energy_sum(*spectra: RoughnessSpectrum, source: str | None = None) -> Roughn
     if not keep.any():
         raise InputError("the spectra have no band in common")
     src = source if source is not None else " + ".join(s.source or "unnamed" for s in spectra)
-    return RoughnessSpectrum(tuple(lam[keep]), tuple(level_db(energy[keep], 1.0)), src)
-
+    name = " + ".join(s.name for s in spectra) if all(s.name for s in spectra) else ""
+    return RoughnessSpectrum(tuple(lam[keep]), tuple(level_db(energy[keep], 1.0)), src, name)
 
 
 _PRESET_PREFIX = "roughness_"
@@ -406,8 +415,6 @@ def load_spectrum_preset(name: str) -> RoughnessSpectrum:
         raise InputError(f"unknown roughness preset {name!r}; available: {', '.join(names)}")
     path = resources.files("fourail") / "data" / f"{_PRESET_PREFIX}{name}.csv"
     return RoughnessSpectrum._from_text(path.read_text(encoding="utf-8"), f"preset {name}", None)
-
-
 
 
 def analyse_profile(

@@ -454,7 +454,8 @@ class TimeDomainResult:
         return write_csv(path, columns, title="Time-domain histories (fourail.timedomain)", source=repr(self),
                          notes=[f"warning: {w}" for w in self.warnings])
 
-    def plot(self, ax: Any = None, wheels: Sequence[int] | None = None) -> Any:
+    def plot(self, ax: Any = None, wheels: Sequence[int] | None = None, *, label: str | None = None,
+             **kwargs: Any) -> Any:
         """Contact force against wheel position over the analysis window.
 
         Parameters
@@ -463,6 +464,12 @@ class TimeDomainResult:
             Axes to draw on; a new figure is made when None.
         wheels : sequence of int, optional
             Wheels (0-based) to draw; default all.
+        label : str, optional
+            Name of this run in the legend (``"<label>, wheel l"`` with
+            several wheels), to tell runs drawn on one Axes apart.
+        **kwargs
+            Passed to `fourail.plotting.timedomain.plot_contact_force`
+            (``labels``, ``sleeper_spacing``, ``title``, ``what``).
 
         Returns
         -------
@@ -472,5 +479,10 @@ class TimeDomainResult:
 
         idx = range(len(self.wheels)) if wheels is None else [self._wheel_indices(w)[0] for w in wheels]
         curves = [self.position_history(l) for l in idx]
-        labels = [f"wheel {l} (a = {self.wheels[l].position:g} m)" for l in idx]
-        return plot_contact_force([x for x, _ in curves], [p for _, p in curves], labels, ax=ax)
+        names = [f"wheel {l} (a = {self.wheels[l].position:g} m)" for l in idx]
+        if label:
+            names = [f"{label}, {n}" for n in names] if len(self.wheels) > 1 else [label]
+        kwargs.setdefault("labels", names)
+        kwargs.setdefault("speed", self.speed)
+        kwargs.setdefault("what", f"Wheel/rail contact force, time-domain model, {self.speed:g} m/s")
+        return plot_contact_force([x for x, _ in curves], [p for _, p in curves], ax=ax, **kwargs)
