@@ -12,6 +12,7 @@ import fourail.components.presets as presets
 import fourail.io.case as case
 import fourail.io.growth_table as growth_table
 import fourail.io.roughness_table as roughness_table
+import fourail.io.sweep_table as sweep_table
 from fourail import validation
 from fourail.io import load_case
 
@@ -59,6 +60,14 @@ CASES = [
     contact_filter = true
     period_bays = 4
     linearisation = "static"
+    [sweep]
+    speeds = [30.0, 40.0]
+    fmin = 100.0
+    fmax = 1000.0
+    points = 20
+    amplitude = 1e-5
+    max_bays = 4
+    harmonics = 40
     [[traffic]]
     passes = 2
     speed = 40.0
@@ -77,6 +86,10 @@ CASES = [
     [[wheels]]
     wheel_radius = 0.46
     rail_radius = 0.3
+    [sweep]
+    frequencies = [500.0]
+    [timedomain]
+    contact = "hertz"
     """,
 ]
 
@@ -108,7 +121,7 @@ def accepted(tmp_path_factory) -> dict[str, set[str]]:
         seen.setdefault(_table_name(section), set()).update(allowed)
         return original(section, mapping, allowed)
 
-    modules = (case, roughness_table, presets, growth_table)
+    modules = (case, roughness_table, presets, growth_table, sweep_table)
     saved = {m: m.check_keys for m in modules}
     try:
         for m in modules:
@@ -140,5 +153,5 @@ def test_every_accepted_key_is_documented(accepted):
 def test_the_reference_reaches_every_reader(accepted):
     """The recorded tables include every table of a case file (so the two tests above cover them all)."""
     for table in ("case", "track", "track.rail", "track.pad", "track.sleeper", "track.ballast", "wheels",
-                  "motion", "roughness", "roughness.components", "contact_filter", "solver", "timedomain"):
+                  "motion", "roughness", "roughness.components", "contact_filter", "solver", "timedomain", "sweep"):
         assert table in accepted, table

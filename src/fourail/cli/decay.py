@@ -70,10 +70,10 @@ def main(args: argparse.Namespace) -> int:
     import json
 
     out_target(args.out, FILES, "decay")  # before the computation
-    case = load_case(args.case)  # without a file: the default case, whose track is the preset 'paper'
+    # without a file: the default case, whose track is the preset 'paper'; --damping goes into the case
+    # (and so into the resolved case the outputs carry)
+    case = load_case(args.case, overrides={"track": {"damping": args.damping}} if args.damping else None)
     track = case.track
-    if args.damping:
-        track = track.with_damping(args.damping)
     rates = track_decay_rates(track, fmin=args.fmin, fmax=args.fmax, frequencies_per_band=args.per_band)
     line = getattr(args, "command_line", None)
     doc = with_inputs(rates.to_dict(), case, line)

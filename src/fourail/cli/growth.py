@@ -65,7 +65,9 @@ def _model(case: Any) -> tuple[Any, str]:
     N = setup.period_bays or Nr * -(-MIN_DEFAULT_PERIOD_BAYS // Nr)
     if N % Nr:
         raise InputError(f"wear.period_bays = {N} must be a multiple of the roughness period ({Nr} bays)")
-    return GrowthModel(case.track, setup.traffic, setup.wear, N, case.harmonics, rtol=case.rtol), setup.linearisation
+    model = GrowthModel(case.track, setup.traffic, setup.wear, N, case.harmonics, rtol=case.rtol,
+                        extra_segments=case.extra_segments)
+    return model, setup.linearisation
 
 
 def main(args: argparse.Namespace) -> int:

@@ -66,14 +66,13 @@ def add_parser(sub) -> None:
 def _track(args):
     from ..io.case import load_case
 
-    case = load_case(args.case)  # without a file: the default case, whose track is the preset 'paper'
-    track = case.track
-    if args.damping:
-        track = track.with_damping(args.damping)
-    return track, case
+    # without a file: the default case, whose track is the preset 'paper'; --damping goes into the case
+    # (and so into the resolved case the outputs carry)
+    case = load_case(args.case, overrides={"track": {"damping": args.damping}} if args.damping else None)
+    return case.track, case
 
 
-def _stationary(args, track, f: np.ndarray) -> tuple:
+def _stationary(args, track, f: np.ndarray, case=None) -> tuple:
     """JSON document, CSV columns and plot arguments of the stationary receptance."""
     from ..export import Column
     from ..receptance.stationary import stationary_receptance
@@ -102,8 +101,9 @@ def _stationary(args, track, f: np.ndarray) -> tuple:
     return doc, cols, {"curves": curves, "title": title}, alpha, x
 
 
-def _moving(args, track, f: np.ndarray) -> tuple:
-    """JSON document, CSV columns and plot arguments of the moving-load receptance."""
+def _moving(args, track, f: np.ndarray, case) -> tuple:
+    """JSON document, CSV columns and plot arguments of the moving-load receptance (the case's [solver] rtol and
+    extra_segments set the wavenumber quadrature)."""
     from ..export import Column
     from ..receptance.moving import moving_receptance
     from ..validation import InputError
@@ -115,7 +115,8 @@ def _moving(args, track, f: np.ndarray) -> tuple:
     orders = parse_orders(args.orders)
     if not args.json:
         progress(f"moving-load receptances at {args.speed:g} m/s for {f.size} frequencies ...")
-    r = moving_receptance(track, args.speed, 2 * math.pi * f, orders, args.offset)
+    r = moving_receptance(track, args.speed, 2 * math.pi * f, orders, args.offset, rtol=case.rtol,
+                          extra_segments=case.extra_segments)
     doc = {"frequency_hz": f.tolist(), "speed_m_s": float(args.speed), "offset_m": float(args.offset),
            "orders": orders.tolist(), "real": r.real.tolist(), "imag": r.imag.tolist()}
     cols = [Column("frequency_hz", f.tolist(), "Hz", "frequency of the moving load")]
@@ -154,7 +155,7 @@ def main(args) -> int:
     track, case = _track(args)
     f = frequency_grid(args)
     moving = args.speed is not None
-    doc, cols, plot, values, where = (_moving if moving else _stationary)(args, track, f)
+    doc, cols, plot, values, where = (_moving if moving else _stationary)(args, track, f, case)
     line = getattr(args, "command_line", None)
     doc = with_inputs(doc, case, line)
     if args.json:

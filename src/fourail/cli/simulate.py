@@ -41,7 +41,11 @@ contact_force.png into DIR; --out FILE.csv, FILE.json or FILE.png only that file
 
   [timedomain]  elements_per_bay, max_frequency [Hz], steps_per_period, lead_in_time [s],
                 fine_lead_in_time [s], lead_in_max_frequency [Hz], margin_bays, absorbing_bays,
-                periods, harmonics
+                periods, harmonics, contact ("linear" or "hertz")
+
+--speed, --contact and --harmonics replace the case's [motion] speed and
+[timedomain] contact and harmonics; the outputs carry the case with the values
+used, so `fourail simulate out/timedomain_harmonics.json` repeats the run.
 """
 
 # The [timedomain] table is read by the shared case reader (fourail.io.case).
@@ -74,7 +78,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("case", nargs="?", help=CASE_HELP + "; default: the paper's single wheel")
-    p.add_argument("--contact", choices=("linear", "hertz"), default="linear", help="contact law (default linear)")
+    p.add_argument("--contact", choices=("linear", "hertz"),
+                   help="contact law (default: [timedomain] contact, else linear)")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
     p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
     p.add_argument("--speed", type=float, metavar="C", help="wheel speed [m/s], overrides [motion] speed")
@@ -88,7 +93,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 
 # -- case reading: the shared case reader (fourail.io.case), including [timedomain] ----------
-def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
+def read_case(path: str | None, speed: float | None = None,
+              overrides: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
     """Case for the time-domain model (the default case of ``fourail run`` when `path` is None).
 
     The case file is read by the shared reader (`fourail.io.case.load_case`),
@@ -102,13 +108,15 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
         The case file (TOML); None: the default case.
     speed : float, optional
         Replaces ``[motion] speed`` [m/s].
+    overrides : dict, optional
+        Table -> keys replacing the case's (`fourail.io.case.load_case`).
 
     Returns
     -------
     dict
         ``track``, ``wheels``, ``speed``, ``roughness`` (a Roughness or None),
         ``settings`` (keyword arguments of `TimeDomainSettings`), ``periods``,
-        ``harmonics``, ``notes`` (what was changed: `WarningMessage`, e.g. a
+        ``harmonics``, ``contact``, ``notes`` (what was changed: `WarningMessage`, e.g. a
         `DampingConversionWarning`), ``title`` and ``case`` (the `Case`).
 
     Raises
@@ -118,7 +126,7 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
     """
     from ..crosscheck import viscous_track
 
-    case = load_case(path, speed=speed)
+    case = load_case(path, speed=speed, overrides=overrides)
     track, converted = viscous_track(case.track)
     notes = list(case.notes) + ([converted] if converted is not None else [])
     options = case.timedomain_options
@@ -130,6 +138,7 @@ def read_case(path: str | None, speed: float | None = None) -> dict[str, Any]:
         "settings": options.settings_kwargs(),
         "periods": options.periods,
         "harmonics": options.harmonics,
+        "contact": options.contact,
         "notes": notes,
         "title": case.title,
         "case": case,
@@ -216,8 +225,9 @@ def run(args: argparse.Namespace) -> int:
     from ..errors import issue, warnings_json
 
     out_target(args.out, FILES, "simulate")  # before the computation
-    case = read_case(args.case, args.speed)
-    speed = case["speed"]
+    given = {k: v for k, v in (("contact", args.contact), ("harmonics", args.harmonics)) if v is not None}
+    case = read_case(args.case, args.speed, overrides={"timedomain": given} if given else None)
+    speed, contact = case["speed"], case["contact"]
     for note in case["notes"]:
         issue(note)  # printed once on stderr by `fourail.cli.main`, and listed in the result
     td = case["track"].damping
@@ -225,7 +235,7 @@ def run(args: argparse.Namespace) -> int:
     f_ref = f"f_ref = {td.reference_frequency:g} Hz"
     damping = (f"{case['case'].track.damping.kind} damping converted to viscous at {f_ref}" if converted
                else f"viscous damping, {f_ref}")
-    n_harm = case["harmonics"] if args.harmonics is None else args.harmonics
+    n_harm = case["harmonics"]
     if n_harm is not None and (not isinstance(n_harm, int) or isinstance(n_harm, bool) or n_harm < 1):
         raise InputError(f"harmonics must be an integer >= 1, got {n_harm!r}")
     settings = TimeDomainSettings(**case["settings"])
@@ -238,13 +248,13 @@ def run(args: argparse.Namespace) -> int:
             fz = _highest_roughness_frequency(roughness, case["track"], speed)
             n_harm = max(8, int(math.ceil(1.5 * fz / f1)))
     print(
-        f"fourail simulate: {len(case['wheels'])} wheel(s) at {speed:g} m/s, {args.contact} contact, "
+        f"fourail simulate: {len(case['wheels'])} wheel(s) at {speed:g} m/s, {contact} contact, "
         f"{'smooth rail' if roughness is None else type(roughness).__name__.lower() + ' roughness'}",
         file=sys.stderr,
     )
     try:
         result = simulate(
-            case["track"], case["wheels"], speed, roughness=roughness, contact=args.contact,
+            case["track"], case["wheels"], speed, roughness=roughness, contact=contact,
             periods=case["periods"], settings=settings, progress=True,
         )
     except SimulationError as exc:
@@ -283,7 +293,7 @@ def run(args: argparse.Namespace) -> int:
         json.dump(payload, sys.stdout, indent=2)
         sys.stdout.write("\n")
         return 0
-    print(f"speed {speed:g} m/s, {args.contact} contact, {damping}, "
+    print(f"speed {speed:g} m/s, {contact} contact, {damping}, "
           f"fundamental {result.fundamental_frequency:.6g} Hz")
     for note in converted:
         print(f"NOTE: {note}")

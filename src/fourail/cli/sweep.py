@@ -6,6 +6,8 @@ import argparse
 import json
 from typing import Any, Sequence
 
+import numpy as np
+
 from ..errors import warnings_json
 from .common import (CASE_HELP, frequency_grid, out_help, out_target, parse_floats, print_json, progress, wanted,
                      with_inputs, write_out)
@@ -21,7 +23,11 @@ EPILOG = """examples:
 
 Each frequency is moved to the nearest (k + n/N) c/L with N <= --max-bays (the
 frequencies solved are listed); the roughness is z = A cos(2 pi x c/f) with x = 0
-on a sleeper. The case's own [roughness] is not used. The force is the response to
+on a sleeper. The case's own [roughness] is not used, nor [solver] harmonics (K
+grows with the frequency). The sweep is the case's [sweep] table (speeds,
+frequencies or fmin/fmax/points, amplitude [m], max_bays, harmonics), each
+option given here replacing its value; the outputs carry the table with the
+values used, so `fourail sweep out/sweep.json` repeats the sweep. The force is the response to
 the roughness alone: force_amplitude_n is the peak amplitude 2|P| [N] and
 force_level_db_rms its level in dB of the rms re 1 N, 20 log10(2|P|/sqrt(2)),
 as every force level of fourail; total_amplitude_n adds the moving-axle-load
@@ -48,13 +54,14 @@ def add_parser(sub: Any) -> None:
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("case", nargs="?", help=CASE_HELP + " (default: the embedded default case)")
-    p.add_argument("--speeds", help="speeds [m/s]: 40,80 or a range 20:80:10 (default: the case's speed)")
+    p.add_argument("--speeds", help="speeds [m/s]: 40,80 or a range 20:80:10 (default: [sweep] speeds, "
+                                    "else the case's speed)")
     p.add_argument("--frequencies", help="comma-separated excitation frequencies [Hz]")
-    p.add_argument("--fmin", type=float, default=50.0, help="lowest frequency [Hz] (default 50)")
-    p.add_argument("--fmax", type=float, default=3000.0, help="highest frequency [Hz] (default 3000)")
-    p.add_argument("--points", type=int, default=300, help="log-spaced frequencies (default 300)")
-    p.add_argument("--max-bays", type=int, default=8, help="largest roughness period N of the grid (default 8)")
-    p.add_argument("--amplitude", type=float, default=10.0, help="roughness amplitude [um] (default 10)")
+    p.add_argument("--fmin", type=float, help="lowest frequency [Hz] (default 50)")
+    p.add_argument("--fmax", type=float, help="highest frequency [Hz] (default 3000)")
+    p.add_argument("--points", type=int, help="log-spaced frequencies (default 300)")
+    p.add_argument("--max-bays", type=int, help="largest roughness period N of the grid (default 8)")
+    p.add_argument("--amplitude", type=float, help="roughness amplitude [um] (default 10)")
     p.add_argument("--harmonics", type=int,
                    help="truncation K (default: the highest excitation order + 10 at each speed)")
     p.add_argument("--jobs", type=int, default=None,
@@ -94,6 +101,55 @@ def parse_speeds(text: str | None, default: float) -> Any:
             raise InputError(f"--speeds range needs 0 < start <= stop and step > 0, got {text!r}")
         return np.arange(a, b + 0.5 * st, st)
     return parse_floats("--speeds", text)
+
+
+def sweep_overrides(args: Any) -> dict[str, Any]:
+    """The ``[sweep]`` keys the command-line options replace (checked here, so that errors name the option).
+
+    ``--frequencies`` replaces a log grid of the case and ``--fmin``,
+    ``--fmax`` or ``--points`` replace its frequency list (None removes a key).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    dict
+        Keys of `fourail.io.sweep_table` (``amplitude`` in m).
+
+    Raises
+    ------
+    InputError
+        For a bad option value.
+    """
+    from ..validation import InputError
+
+    out: dict[str, Any] = {}
+    if args.speeds is not None:
+        out["speeds"] = [float(v) for v in parse_speeds(args.speeds, 0.0)]
+    if args.frequencies is not None:
+        out.update(frequencies=[float(v) for v in parse_floats("--frequencies", args.frequencies)],
+                   fmin=None, fmax=None, points=None)
+    grid = {k: getattr(args, k) for k in ("fmin", "fmax", "points") if getattr(args, k) is not None}
+    if grid:
+        if args.frequencies is not None:
+            raise InputError("give either --frequencies or --fmin/--fmax/--points, not both")
+        filled = {"fmin": 50.0, "fmax": 3000.0, "points": 300, **grid}
+        frequency_grid(argparse.Namespace(frequencies=None, **filled))  # the options' own checks
+        out.update(grid, frequencies=None)
+    if args.amplitude is not None:
+        if not (args.amplitude > 0 and np.isfinite(args.amplitude)):
+            raise InputError(f"--amplitude must be positive [um], got {args.amplitude:g}")
+        out["amplitude"] = args.amplitude * 1e-6
+    if args.max_bays is not None:
+        if not (1 <= args.max_bays <= 64):
+            raise InputError(f"--max-bays must be an integer in 1..64, got {args.max_bays}")
+        out["max_bays"] = args.max_bays
+    if args.harmonics is not None:
+        out["harmonics"] = args.harmonics
+    return out
 
 
 def rows_csv(sweeps: Sequence[Any]) -> str:
@@ -140,22 +196,17 @@ def main(args: Any) -> int:
 
     from ..io.case import load_case
     from ..solver.sweep import sweep_speeds
-    from ..validation import InputError
 
     out_target(args.out, FILES, "sweep")  # before the computation
-    case = load_case(args.case, harmonics=args.harmonics)
-    speeds = parse_speeds(args.speeds, case.speed)
-    freqs = frequency_grid(args)
-    if not (args.amplitude > 0):
-        raise InputError(f"--amplitude must be positive [um], got {args.amplitude:g}")
-    if not (1 <= args.max_bays <= 64):
-        raise InputError(f"--max-bays must be an integer in 1..64, got {args.max_bays}")
+    case = load_case(args.case, overrides={"sweep": sweep_overrides(args)})
+    setup = case.sweep
+    speeds, freqs = np.asarray(setup.speeds, dtype=float), setup.frequency_hz()
     jobs = args.jobs if args.jobs is not None else (2 if speeds.size > 1 else 1)
     t0 = time.perf_counter()
     sweeps = sweep_speeds(
         case.track, case.wheels, speeds, freqs, jobs=jobs,
         progress=not (args.no_progress or args.json),
-        amplitude=args.amplitude * 1e-6, max_bays=args.max_bays, harmonics=args.harmonics,
+        amplitude=setup.amplitude, max_bays=setup.max_bays, harmonics=setup.harmonics,
         rtol=case.rtol, extra_segments=case.extra_segments,
     )
     elapsed = time.perf_counter() - t0
@@ -183,7 +234,7 @@ def main(args: Any) -> int:
         print_json(doc)
         return 0
     print(f"{len(freqs)} frequencies x {speeds.size} speed(s) in {elapsed:.2f} s "
-          f"(max N = {args.max_bays}, roughness amplitude {args.amplitude:g} um)")
+          f"(max N = {setup.max_bays}, roughness amplitude {setup.amplitude * 1e6:g} um)")
     for sw in sweeps:
         lev = sw.level_db_rms(0)
         i = int(lev.argmax())

@@ -94,6 +94,8 @@ class GrowthModel:
         Truncation ``K`` of every solver.
     rtol : float
         Receptance quadrature tolerance.
+    extra_segments : int, optional
+        Extra Brillouin-zone segments of the receptance integrals (None: the method's default).
 
     Notes
     -----
@@ -103,7 +105,7 @@ class GrowthModel:
     """
 
     def __init__(self, track: Track, traffic: Traffic | Sequence[Traffic], wear: WearLaw, period_bays: int,
-                 harmonics: int = 50, *, rtol: float = 1e-8) -> None:
+                 harmonics: int = 50, *, rtol: float = 1e-8, extra_segments: int | None = None) -> None:
         traffic = (traffic,) if isinstance(traffic, Traffic) else tuple(traffic)
         if not traffic:
             raise InputError("traffic: at least one [[traffic]] entry with passes > 0 is needed")
@@ -117,7 +119,8 @@ class GrowthModel:
         self.track, self.traffic, self.wear = track, traffic, wear
         self.period_bays, self.harmonics = int(period_bays), int(harmonics)
         t0 = time.perf_counter()
-        self.solvers = tuple(InteractionSolver(track, t.wheels, t.speed, harmonics, rtol=rtol) for t in traffic)
+        self.solvers = tuple(InteractionSolver(track, t.wheels, t.speed, harmonics, rtol=rtol,
+                                               extra_segments=extra_segments) for t in traffic)
         N = self.period_bays
         for s in self.solvers:
             s.prepare([n / N for n in range(N)])

@@ -35,10 +35,15 @@ naming it and listing the accepted keys.
     `fourail.timedomain.TimeDomainSettings`, defaults there),
     ``absorbing_bays`` (length of the absorbing end layers [bays], default
     that of `TimeDomainSettings`), ``periods`` (steady-state periods
-    simulated, integer >= 1, default: the model's) and ``harmonics``
-    (harmonics reported, integer >= 1, default: automatic).
+    simulated, integer >= 1, default: the model's), ``harmonics``
+    (harmonics reported, integer >= 1, default: automatic) and ``contact``
+    (contact law of ``fourail simulate``, ``"linear"`` or ``"hertz"``,
+    default ``"linear"``; ``fourail crosscheck`` is linear).
 ``[wear]``, ``[[traffic]]`` (used by ``fourail growth``)
     See `fourail.io.growth_table`.
+``[sweep]`` (used by ``fourail sweep``)
+    Speeds, frequencies and amplitude of the harmonic-roughness sweep, see
+    `fourail.io.sweep_table`.
 """
 
 from __future__ import annotations
@@ -69,7 +74,7 @@ __all__ = [
 ]
 
 _TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title", "contact_filter", "timedomain",
-             "wear", "traffic"}
+             "wear", "traffic", "sweep"}
 _WHEEL_KEYS = {
     "position", "mass", "static_load", "contact_stiffness", "wheel_radius", "rail_radius",
     "receptance_file",
@@ -81,7 +86,9 @@ TIMEDOMAIN_SETTINGS_KEYS = (
     "lead_in_max_frequency", "margin_bays", "lead_in_tolerance", "max_lead_in_time",
 )
 #: All keys of ``[timedomain]``.
-TIMEDOMAIN_KEYS = frozenset(TIMEDOMAIN_SETTINGS_KEYS) | {"absorbing_bays", "periods", "harmonics"}
+TIMEDOMAIN_KEYS = frozenset(TIMEDOMAIN_SETTINGS_KEYS) | {"absorbing_bays", "periods", "harmonics", "contact"}
+#: Contact laws of ``[timedomain] contact``.
+CONTACT_LAWS = ("linear", "hertz")
 
 #: The embedded default case of ``fourail run``: one paper wheel at 40 m/s on a smooth rail.
 DEFAULT_CASE: dict[str, Any] = {
@@ -107,11 +114,14 @@ class TimeDomainOptions:
         Steady-state periods to simulate (None: the model's default).
     harmonics : int or None
         Harmonics of the fundamental to report (None: automatic).
+    contact : {"linear", "hertz"}
+        Contact law of ``fourail simulate``.
     """
 
     settings: tuple = ()
     periods: int | None = None
     harmonics: int | None = None
+    contact: str = "linear"
 
     def settings_kwargs(self) -> dict[str, Any]:
         """Keyword arguments of `fourail.timedomain.TimeDomainSettings`.
@@ -195,6 +205,8 @@ class Case:
         the results of the commands.
     growth : GrowthSetup
         ``[wear]`` and ``[[traffic]]`` (`fourail.io.growth_table`).
+    sweep : SweepSetup or None
+        ``[sweep]`` (`fourail.io.sweep_table`), None when the case has none.
     """
 
     track: Track
@@ -211,6 +223,7 @@ class Case:
     spec: dict = field(default_factory=dict, repr=False, compare=False)
     notes: tuple = ()
     growth: Any = None
+    sweep: Any = None
 
     def __repr__(self) -> str:
         return (f"Case({self.title or 'untitled'!r}: {len(self.wheels)} wheel(s) at {self.speed:g} m/s, "
@@ -309,16 +322,22 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     if not isinstance(td, Mapping):
         raise InputError("[timedomain] must be a table")
     settings, periods, n_harm = timedomain_options(td)
+    contact = td.get("contact", "linear")
+    if contact not in CONTACT_LAWS:
+        raise InputError(f"timedomain.contact must be one of {', '.join(map(repr, CONTACT_LAWS))}, got {contact!r}")
     from dataclasses import replace
 
     from .growth_table import growth_setup
 
     growth = growth_setup(spec, wheels, speed)
+    from .sweep_table import sweep_setup
+
+    sweep = sweep_setup(_table(spec, "sweep"), speed) if "sweep" in spec else None
     case = Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
                 rtol=rtol, extra_segments=extra, title=str(spec.get("title", "")),
                 roughness_realisations=tuple(realised), timedomain=tuple(sorted(td.items())),
-                timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm),
-                notes=tuple(notes), growth=growth)
+                timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm, contact),
+                notes=tuple(notes), growth=growth, sweep=sweep)
     return replace(case, spec=resolved_case(spec, case, folder))
 
 
@@ -330,7 +349,8 @@ def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:
     return value
 
 
-def load_case(path: str | Path | None = None, *, speed: float | None = None, harmonics: int | None = None) -> Case:
+def load_case(path: str | Path | None = None, *, speed: float | None = None, harmonics: int | None = None,
+              overrides: Mapping[str, Mapping[str, Any]] | None = None) -> Case:
     """Read a TOML case file (see the module notes for its tables and keys).
 
     Parameters
@@ -345,6 +365,12 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None, har
         harmonic given by ``frequency`` keeps that frequency.
     harmonics : int, optional
         Replaces ``[solver] harmonics`` (integer 1..400).
+    overrides : mapping, optional
+        Table name -> keys replacing those of the table (a None value
+        removes the key; a table not in the case is added), e.g.
+        ``{"track": {"damping": "viscous"}}``: the command-line options that
+        replace case values, so that the resolved case (`Case.spec`) is the
+        case solved and an output read back repeats the computation.
 
     Returns
     -------
@@ -376,4 +402,12 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None, har
             raise InputError(f"--harmonics must be an integer in 1..400, got {harmonics!r}")
         spec = dict(spec)
         spec["solver"] = dict(_table(spec, "solver"), harmonics=harmonics)
+    for name, keys in (overrides or {}).items():
+        table = dict(_table(spec, name))
+        for key, value in keys.items():
+            if value is None:
+                table.pop(key, None)
+            else:
+                table[key] = value
+        spec = {**spec, name: table}
     return case_from_mapping(spec, folder)

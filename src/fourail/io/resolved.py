@@ -70,7 +70,8 @@ def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike 
     -------
     dict
         Tables ``title``, ``track``, ``wheels``, ``motion``, ``roughness``,
-        ``solver`` and, when given, ``contact_filter`` and ``timedomain``;
+        ``solver`` and, when given, ``contact_filter``, ``timedomain``,
+        ``wear``, ``traffic`` and ``sweep`` (every value filled in);
         JSON-ready and TOML-equivalent (no None values).
     """
     folder = Path(folder)
@@ -90,6 +91,8 @@ def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike 
             out[name] = dict(spec[name])
     if spec.get("traffic"):
         out["traffic"] = [dict(entry) for entry in spec["traffic"]]
+    if getattr(case, "sweep", None) is not None:
+        out["sweep"] = case.sweep.to_table()
     solver = {"harmonics": int(case.harmonics), "rtol": float(case.rtol)}
     if case.extra_segments is not None:
         solver["extra_segments"] = int(case.extra_segments)
