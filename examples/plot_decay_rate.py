@@ -47,6 +47,7 @@ soft = track_decay_rates(soft_pads, fmin=50.0, fmax=5000.0, frequencies_per_band
 print(f"{'band [Hz]':>9} {'paper pads':>11} {'soft pads':>10}  [dB/m]")
 for f, a, b in zip(rates.nominal_hz, rates.decay_rate_db_per_m, soft.decay_rate_db_per_m):
     print(f"{f:9g} {a:11.2f} {b:10.2f}")
-ax = soft.plot()
-ax.set_title("Soft pads (1.2e8 N/m)")
+ax = rates.plot(label="paper pads (3.5e8 N/m)", floquet=False)
+soft.plot(ax=ax, label="soft pads (1.2e8 N/m)", floquet=False)  # next colour; the limits are drawn once
+ax.set_title("Paper pads and soft pads")
 save(ax, "decay_rates_soft_pads.png")

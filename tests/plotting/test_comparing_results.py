@@ -103,7 +103,7 @@ def test_contact_force_title_comes_from_the_data():
     plot_contact_force([x], [1e5 + 2e3 * np.sin(x)], ["other"], ax=ax, sleeper_spacing=0.6, speed=40.0,
                        what="Two models compared", title="Case A")
     assert ax.get_title() == "Case A\nTwo models compared"
-    assert sorted(_legend(ax)) == ["Fourier series", "other", "sleeper"]
+    assert _legend(ax) == ["Fourier series", "other", "sleeper"]  # the marks after the results
     assert _styles_differ(*_curves(ax))
     pyplot().close(ax.figure)
 

@@ -170,7 +170,7 @@ def set_title(ax: Any, what: str, case_title: str | None = None) -> Any:
 def legend_outside(ax: Any, where: str = "right", **kwargs: Any) -> Any:
     """A legend outside the data: right of the axes, or below them (``where="below"``).
 
-    Nothing is drawn when no artist has a label.
+    Nothing is drawn when no artist has a label; the sleeper marks come last.
 
     Parameters
     ----------
@@ -185,9 +185,13 @@ def legend_outside(ax: Any, where: str = "right", **kwargs: Any) -> Any:
     -------
     matplotlib.legend.Legend or None
     """
-    if not ax.get_legend_handles_labels()[0]:
+    handles, labels = ax.get_legend_handles_labels()
+    if not handles:
         return None
-    opts = {"fontsize": "small", "frameon": False}
+    # the marks of the axes (sleepers) after the results, however many results were drawn
+    order = sorted(range(len(handles)), key=lambda i: handles[i].get_gid() == SLEEPER_GID)
+    opts = {"fontsize": "small", "frameon": False,
+            "handles": [handles[i] for i in order], "labels": [labels[i] for i in order]}
     if where == "below":
         opts.update(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=3)
     else:
