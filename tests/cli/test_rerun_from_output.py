@@ -30,14 +30,13 @@ def test_sweep_rerun_from_its_json_and_csv_repeats_the_sweep(tmp_path, capsys):
     first = _json(capsys)
     assert first["case"]["sweep"] == {"speeds": [30.0, 60.0], "frequencies": [200.0, 700.0],
                                       "amplitude": pytest.approx(5e-6, rel=1e-15), "max_bays": 4}
-    for name in ("sweep.json", "sweep.csv"):
-        assert case_from_output(out / name)["sweep"] == first["case"]["sweep"]
-        assert main(["sweep", str(out / name), "--jobs", "1", "--no-progress", "--json"]) == 0
-        again = _json(capsys)
-        assert again["sweeps"] == first["sweeps"], name  # same speeds, frequencies, amplitude, grid and K
-        assert again["case"]["sweep"] == first["case"]["sweep"]
+    assert case_from_output(out / "sweep.csv")["sweep"] == first["case"]["sweep"]
+    assert main(["sweep", str(out / "sweep.json"), "--jobs", "1", "--no-progress", "--json"]) == 0
+    again = _json(capsys)
+    assert again["sweeps"] == first["sweeps"]  # same speeds, frequencies, amplitude, grid and K
+    assert again["case"]["sweep"] == first["case"]["sweep"]
     # an option given again replaces the recorded value, the rest is kept
-    assert main(["sweep", str(out / "sweep.json"), "--speeds", "45", "--no-progress", "--json"]) == 0
+    assert main(["sweep", str(out / "sweep.csv"), "--speeds", "45", "--no-progress", "--json"]) == 0
     third = _json(capsys)
     assert [sw["speed_m_s"] for sw in third["sweeps"]] == [45.0]
     assert [r["requested_hz"] for r in third["sweeps"][0]["rows"]] == [200.0, 700.0]
@@ -99,6 +98,8 @@ def test_simulate_contact_and_harmonics_options_are_recorded(tmp_path, capsys):
     assert doc["case"]["timedomain"]["contact"] == "hertz" and doc["case"]["timedomain"]["harmonics"] == 3
     options = load_case(out).timedomain_options
     assert (options.contact, options.harmonics) == ("hertz", 3)
+    assert main(["crosscheck", str(out), "--json"]) == 0  # the linear methods; the recorded contact is named
+    assert "cross-check compares both methods with linear contact" in capsys.readouterr().err
     case.write_text("[timedomain]\ncontact = \"rigid\"\n")
     assert main(["simulate", str(case)]) == 2
     assert "timedomain.contact" in capsys.readouterr().err

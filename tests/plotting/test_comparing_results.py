@@ -192,3 +192,39 @@ def test_other_helpers_name_the_result_and_continue_the_styles():
     iso.plot(ax=ax, label="rail B")
     assert _legend(ax) == ["rail A", "rail B"] and _styles_differ(*_curves(ax))
     pyplot().close(ax.figure)
+
+
+def test_passby_histories_and_effective_roughness_are_named_and_passages_marked_once():
+    from types import SimpleNamespace
+
+    from fourail import plotting
+
+    t = np.linspace(0.0, 0.1, 101)
+
+    def passby(scale):
+        return SimpleNamespace(time_s=t, rail_x_m=np.array([0.3]), sleeper_x_m=np.array([0.0]),
+                               rail_displacement=[scale * 1e-3 * np.exp(-((t - 0.05) / 0.01) ** 2)],
+                               passage_times=lambda x: np.array([0.05]), band_hz=np.array([100.0, 125.0]),
+                               band_levels=lambda what, j: np.array([80.0, 82.0]) * scale)
+
+    ax = plotting.plot_passby_history(passby(1.0), label="paper pads")
+    plotting.plot_passby_history(passby(1.5), ax=ax, label="soft pads")
+    assert _legend(ax) == ["paper pads", "soft pads"] and _styles_differ(*_curves(ax))
+    assert sum(1 for ln in ax.get_lines() if ln.get_gid() == "fourail-passage") == 1  # same passage: one line
+    pyplot().close(ax.figure)
+    ax = plotting.plot_passby_bands(passby(1.0), label="A")
+    plotting.plot_passby_bands(passby(1.1), ax=ax, label="B")
+    assert _legend(ax) == ["A: rail at x = 0.3 m", "A: sleeper at 0 m", "B: rail at x = 0.3 m", "B: sleeper at 0 m"]
+    assert len({ln.get_color() for ln in _curves(ax)}) == 4
+    pyplot().close(ax.figure)
+
+    lam = 10.0 ** (np.array([-10, -11, -12]) / 10.0)
+    eff = SimpleNamespace(wavelength_m=lam, level_db=np.array([5.0, 4.0, 3.0]), actual_db=np.array([4.0, 3.0, 2.0]),
+                          equivalent_db=np.full(3, np.nan), speed=40.0, wheel=0, wheel_position=0.0)
+    ax = plotting.plot_effective_roughness(eff, label="40 m/s")
+    plotting.plot_effective_roughness(eff, ax=ax, label="again")
+    texts = _legend(ax)
+    assert texts == ["40 m/s: total effective roughness", "40 m/s: actual roughness",
+                     "again: total effective roughness", "again: actual roughness"]
+    assert len({ln.get_color() for ln in _curves(ax)}) == 4
+    pyplot().close(ax.figure)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from typing import Any
 
-from .common import CASE_HELP, out_help, out_target, print_json, progress, with_inputs, write_out
+from .common import CASE_HELP, out_help, out_target, print_json, progress, warn, with_inputs, write_out
 
 #: The file ``fourail crosscheck --out FILE.<suffix>`` writes, per suffix.
 FILES = {".json": "crosscheck.json", ".csv": "crosscheck.csv"}
@@ -130,6 +130,9 @@ def main(args) -> int:
 
     out_target(args.out, FILES, "crosscheck")  # before the computation
     case = load_case(args.case, speed=args.speed)
+    if case.timedomain_options.contact != "linear":
+        warn(f"[timedomain] contact = {case.timedomain_options.contact!r} is used by fourail simulate; the "
+             "cross-check compares both methods with linear contact")
     try:
         cc = compare_case(case, threshold=args.threshold, report=progress)
     except SimulationError as exc:
