@@ -155,6 +155,11 @@ def test_force_bands_take_a_label_and_the_next_style():
     ax = plotting.plot_force_bands(a, label="40 m/s")
     plotting.plot_force_bands(b, ax=ax, label="80 m/s")
     assert _legend(ax) == ["40 m/s", "80 m/s"] and _styles_differ(*_curves(ax))
+    stats = SimpleNamespace(frequency_hz=tuple(centres), levels_db=None, mean_db=(105.0, 107.0, 110.0),
+                            std_db=(1.0, 1.5, 1.0), realisations=4, speed=60.0, wheel=0)
+    plotting.plot_force_bands(stats, ax=ax, label="60 m/s")  # error bars: one curve, its caps not counted
+    assert _legend(ax)[2] == "60 m/s: mean ± 1 s.d. of 4 realisations"
+    assert len(_curves(ax)) == 3 and len({ln.get_color() for ln in _curves(ax)}) == 3
     pyplot().close(ax.figure)
 
 

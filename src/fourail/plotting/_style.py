@@ -189,7 +189,7 @@ def legend_outside(ax: Any, where: str = "right", **kwargs: Any) -> Any:
     if not handles:
         return None
     # the marks of the axes (sleepers) after the results, however many results were drawn
-    order = sorted(range(len(handles)), key=lambda i: handles[i].get_gid() == SLEEPER_GID)
+    order = sorted(range(len(handles)), key=lambda i: getattr(handles[i], "get_gid", lambda: None)() == SLEEPER_GID)
     opts = {"fontsize": "small", "frameon": False,
             "handles": [handles[i] for i in order], "labels": [labels[i] for i in order]}
     if where == "below":

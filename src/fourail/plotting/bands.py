@@ -104,7 +104,9 @@ def plot_force_bands(bands: Any, ax: Any = None, title: str | None = None, **kwa
     if many:
         _, yerr = with_gaps(f[keep], np.asarray(bands.std_db, dtype=float)[keep], numbers)
         what = f"mean ± 1 s.d. of {bands.realisations} realisations"
-        ax.errorbar(x, y, yerr=yerr, capsize=3, label=f"{label}: {what}" if label else what, **st)
+        gid = st.pop("gid", None)  # the data line only, not its caps (`next_curve` counts results)
+        bars = ax.errorbar(x, y, yerr=yerr, capsize=3, label=f"{label}: {what}" if label else what, **st)
+        bars.lines[0].set_gid(gid)
     else:
         ax.plot(x, y, label=label or "dynamic force", **st)
     frequency_band_axis(ax, f[keep])
