@@ -22,16 +22,16 @@ EPILOG = """examples:
   fourail sweep --frequencies 500,1000,2000 --json
 
 Each frequency is moved to the nearest (k + n/N) c/L with N <= --max-bays (the
-frequencies solved are listed); the roughness is z = A cos(2 pi x c/f) with x = 0
-on a sleeper. The case's own [roughness] is not used, nor [solver] harmonics (K
-grows with the frequency). The sweep is the case's [sweep] table (speeds,
-frequencies or fmin/fmax/points, amplitude [m], max_bays, harmonics), each
-option given here replacing its value; the outputs carry the table with the
-values used, so `fourail sweep out/sweep.json` repeats the sweep. The force is the response to
-the roughness alone: force_amplitude_n is the peak amplitude 2|P| [N] and
-force_level_db_rms its level in dB of the rms re 1 N, 20 log10(2|P|/sqrt(2)),
-as every force level of fourail; total_amplitude_n adds the moving-axle-load
-component on the multiples of c/L.
+frequencies solved are listed); the roughness is z = A cos(2 pi f x / c) with
+x = 0 on a sleeper. The case's own [roughness] is not used, nor [solver]
+harmonics (K grows with the frequency). The sweep is the case's [sweep] table
+(speeds, frequencies or fmin/fmax/points, amplitude [m], max_bays, harmonics),
+each option given here replacing its value; the outputs carry the table with
+the values used, so `fourail sweep out/sweep.json` repeats the sweep. The force
+is the response to the roughness alone: force_amplitude_n is the peak amplitude
+2|P| [N] and force_level_db_rms its level in dB of the rms re 1 N,
+20 log10(2|P|/sqrt(2)), as every force level of fourail; total_amplitude_n adds
+the moving-axle-load component on the multiples of c/L.
 
 --out DIR writes sweep.csv, sweep.json and sweep.png (sweep_wheel<l>.png per
 wheel l = 0, 1, ... with several wheels) into DIR; --out FILE.csv, FILE.json or
