@@ -163,7 +163,7 @@ def test_force_bands_take_a_label_and_the_next_style():
     pyplot().close(ax.figure)
 
 
-def test_other_helpers_name_the_result_and_continue_the_styles():
+def test_other_plot_functions_name_the_result_and_continue_the_styles():
     """Sweeps, growth rates and spectra, receptances, roughness spectra: named by ``label``, next style."""
     from types import SimpleNamespace
 
