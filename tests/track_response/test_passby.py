@@ -37,19 +37,42 @@ def test_equilibrium_of_the_ballast_force(eb_pass):
         assert p.pad_force[i].sum() * dt == pytest.approx(L * W / 40.0, rel=1e-5)
 
 
-def test_equilibrium_on_the_timoshenko_rail_with_the_kink_of_the_truncated_orders_restored():
-    """Timoshenko rail (shear kink at each sleeper): int F_B dt = L W / c to 1e-5 (2.9e-4 before the truncated
-    response orders' share of the kink was restored), and no longer falling as 1/M with the orders kept
-    (the remaining ~3e-6 is shared with the Euler-Bernoulli rail)."""
+@pytest.fixture(scope="module")
+def timoshenko_k10():
     track = fourail.paper_track("viscous")
-    res = fourail.InteractionSolver(track, [fourail.paper_wheel()], speed=40.0, harmonics=10).solve()
+    return track, fourail.InteractionSolver(track, [fourail.paper_wheel()], speed=40.0, harmonics=10).solve()
+
+
+def test_equilibrium_on_the_timoshenko_rail(timoshenko_k10):
+    """Timoshenko rail: int F_B dt and int F_P dt of two sleepers = L W / c to 1e-6 (measured <= 2.6e-7), with
+    8 and 20 extra response orders alike (5e-8 apart; 1.2e-4 apart before the truncated orders' share of the
+    kink at the sleeper was restored, 2.9e-4 off). The record runs 150 bays either side: the rail still rings
+    when a 30-bay record ends (waves of 120-180 Hz at 2e-4..8e-4 of the peak, decaying ~0.6 dB/m), whose
+    missing integral is 3e-6 of the ballast and 3e-5 of the pad impulse there, 2e-7 at 150 bays."""
+    track, res = timoshenko_k10
     errors = []
     for extra in (8, 20):
-        p = passby(track, res, [], [0], extra_orders=extra)
+        p = passby(track, res, [], [0, 3], extra_orders=extra, margin_bays=150)
         dt = p.time_s[1] - p.time_s[0]
-        errors.append(p.ballast_force[0].sum() * dt / (L * W / 40.0) - 1.0)
-    assert max(abs(e) for e in errors) < 1e-5, errors
-    assert abs(errors[0] - errors[1]) < 2e-6, errors  # 1.2e-4 apart without the restored kink
+        for force in (p.ballast_force, p.pad_force):
+            errors.append(force.sum(axis=1) * dt / (L * W / 40.0) - 1.0)
+    errors = np.array(errors)
+    assert np.abs(errors).max() < 1e-6, errors
+    assert np.abs(errors[:2] - errors[2:]).max() < 3e-7, errors
+
+
+def test_the_cusp_under_the_wheel_does_not_alias_into_the_support_forces(timoshenko_k10):
+    """The Timoshenko rail's shear cusp under the wheel (dw/dt jumps by -c P/(kappa G A) as it passes) is taken
+    out of the sampled record before the support filter: int F_B dt no longer depends on the time step
+    (38 and 152 samples per bay: 1.7e-7 apart, 5.6e-6 = (dt_38^2 - dt_152^2) c W/(12 kappa G A) / (L W/(c k_s))
+    before), nor does the ballast force history (2.5e-5 of its peak apart at the common instants, 3.0e-4 before)."""
+    track, res = timoshenko_k10
+    coarse, fine = (passby(track, res, [], [0], samples_per_bay=spb) for spb in (38, 152))
+    impulse = [p.ballast_force[0].sum() * (p.time_s[1] - p.time_s[0]) / (L * W / 40.0) for p in (coarse, fine)]
+    assert abs(impulse[0] - impulse[1]) < 5e-7, impulse
+    np.testing.assert_allclose(coarse.time_s, fine.time_s[::4], rtol=0, atol=1e-12)
+    peak = fine.ballast_force[0].max()
+    assert np.abs(coarse.ballast_force[0] - fine.ballast_force[0][::4]).max() < 1e-4 * peak
 
 
 def test_sleepers_differ_by_the_passage_time(eb_pass):

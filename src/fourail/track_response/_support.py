@@ -1,5 +1,6 @@
 """The support at a sleeper seen from the rail displacement there: sleeper, pad and ballast responses,
-the shear kink of a Timoshenko rail that the truncated response orders miss, and the static peak force.
+the shear kink of a Timoshenko rail that the truncated response orders miss, the shear cusp under each
+passing wheel, and the static peak force.
 
 Conventions as `fourail.track_response.fixed_points`: displacements positive
 downwards, forces total (elastic and damping) and positive in compression.
@@ -40,33 +41,86 @@ def _support_kink_tail(track: Track, orders: int) -> float:
     return -2.0 / (L * b0**2) * float(polygamma(1, orders + 1))
 
 
-def _sleeper_point_correction(track: Track, w: np.ndarray, dt: float, orders: int) -> np.ndarray:
+def _load_point_cusps(track: Track, result: Any, x: np.ndarray, t: np.ndarray) -> tuple:
+    """The shear cusp of a Timoshenko rail under each wheel passing each point, for `_spectrum`.
+
+    Under a wheel the rail's slope jumps by ``-P_l / (kappa G A)`` (the shear
+    force jumps by the compressive wheel force; the rotation is continuous),
+    so the history at ``x`` has, when wheel ``l`` passes (``t_p = (x - a_l)/c``),
+    the jump ``Delta = -c P_l(t_p) / (kappa G A)`` [m/s] of ``dw/dt`` (a peak:
+    ``d = x - a_l - ct`` falls through 0). Empty for an Euler-Bernoulli rail.
+
+    Returns
+    -------
+    tuple
+        ``(rows, tau [s] from t[0], Delta [m/s], alpha [1/s])``.
+    """
+    c = float(result.speed)
+    alpha = 2 * math.pi * c / track.sleeper_spacing  # the subtracted cusp decays within L/(2 pi)
+    tp = (x[:, None] - result.positions[None, :]) / c  # (X, l)
+    inside = (tp > t[0]) & (tp < t[-1])
+    if track.rail.theory != "timoshenko" or not inside.any():
+        return np.zeros(0, dtype=int), np.zeros(0), np.zeros(0), alpha
+    rail = track.rail
+    kga = rail.shear_coefficient * rail.shear_modulus * rail.area
+    rows, wheels = np.nonzero(inside)
+    P = np.array([result.force_history(tp[r, l], wheel=int(l)) for r, l in zip(rows, wheels)], dtype=float)
+    return rows, tp[rows, wheels] - t[0], -c * P / kga, alpha
+
+
+def _spectrum(w: np.ndarray, dt: float, cusps: tuple | None, nfft: int) -> tuple[np.ndarray, np.ndarray]:
+    """FFT over `nfft` points of the records `w` (rows) without the aliasing of their cusps, and the
+    angular frequencies [rad/s].
+
+    A cusp (jump ``Delta`` of ``dw/dt`` at ``tau``) has a spectrum falling only
+    like ``omega^-2``, which sampling folds into every bin (at ``omega = 0``
+    the rectangle rule then misses ``(dt^2/2) B_2(theta) Delta`` of ``int w dt``,
+    ``theta`` the cusp's place in its step). With the cusp function
+    ``k(t) = -(Delta/(2 alpha)) e^{-alpha |t - tau|}`` (the same jump, smooth
+    elsewhere) the spectrum is ``FFT(w - k) + K/dt``, ``K(omega) = -Delta
+    e^{-i omega tau}/(alpha^2 + omega^2)`` its exact transform: the smooth
+    rest aliases like ``omega^-4``.
+    """
+    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
+    if cusps is None or cusps[0].size == 0:
+        return np.fft.fft(w, nfft, axis=-1), om
+    rows, tau, delta, alpha = cusps
+    tn = dt * np.arange(w.shape[-1])
+    k = np.zeros(w.shape)
+    K = np.zeros(w.shape[:-1] + (nfft,), dtype=complex)
+    for r, ta, de in zip(rows, tau, delta):
+        k[r] -= de / (2 * alpha) * np.exp(-alpha * np.abs(tn - ta))
+        K[r] -= de * np.exp(-1j * om * ta) / (alpha**2 + om**2) / dt
+    return np.fft.fft(w - k, nfft, axis=-1) + K, om
+
+
+def _sleeper_point_correction(track: Track, w: np.ndarray, dt: float, orders: int,
+                              cusps: tuple | None = None) -> np.ndarray:
     """Rail displacement at sleepers with the truncated orders' share of the shear kink restored.
 
     ``w = w_M + T_M J`` with ``J = K_s(omega) w / (kappa G A)`` and ``K_s`` the
     pad force per rail displacement (`_support_kink_tail`): per frequency
-    ``w = w_M / (1 - T_M K_s / (kappa G A))``.
+    ``w = w_M / (1 - T_M K_s / (kappa G A))``, i.e. ``w_M`` plus the filtered
+    ``T_M K_s/(kappa G A - T_M K_s) w_M`` (on the spectrum of `_spectrum`, so
+    the cusps under the wheels do not alias into it).
     """
     tail = _support_kink_tail(track, orders)
     if tail == 0.0 or w.size == 0:
         return w
     n = w.shape[-1]
-    nfft = 2 * n
-    W = np.fft.fft(w, nfft, axis=-1)
-    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
+    W, om = _spectrum(w, dt, cusps, 2 * n)
     sup, rail = track.support, track.rail
     kp, kb = sup.pad.dynamic(om, track.damping), sup.ballast.dynamic(om, track.damping)
     ks = kp * (kb - sup.sleeper_mass * om**2) / (kp + kb - sup.sleeper_mass * om**2)
     kga = rail.shear_coefficient * rail.shear_modulus * rail.area
-    return np.fft.ifft(W / (1.0 - tail * ks / kga), axis=-1)[..., :n].real
+    return w + np.fft.ifft(W * (tail * ks / (kga - tail * ks)), axis=-1)[..., :n].real
 
 
-def _support_responses(track: Track, w: np.ndarray, dt: float) -> dict[str, np.ndarray]:
-    """Sleeper displacement, pad and ballast force histories of rail displacement histories `w` (rows)."""
+def _support_responses(track: Track, w: np.ndarray, dt: float, cusps: tuple | None = None) -> dict[str, np.ndarray]:
+    """Sleeper displacement, pad and ballast force histories of rail displacement histories `w` (rows), filtered
+    on the spectrum of `_spectrum` (the rail's cusps under the wheels removed from its aliasing)."""
     n = w.shape[-1]
-    nfft = 2 * n
-    W = np.fft.fft(w, nfft, axis=-1)
-    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
+    W, om = _spectrum(w, dt, cusps, 2 * n)
     sup = track.support
     kp, kb = sup.pad.dynamic(om, track.damping), sup.ballast.dynamic(om, track.damping)
     T = kp / (kp + kb - sup.sleeper_mass * om**2)

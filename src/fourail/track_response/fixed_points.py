@@ -49,7 +49,7 @@ from ..export import Column, write_csv
 from ..receptance.fields import quasi_receptance_fields
 from ..validation import InputError
 
-from ._support import _sleeper_point_correction, _static_peaks, _support_responses
+from ._support import _load_point_cusps, _sleeper_point_correction, _static_peaks, _support_responses
 from ._tail import far_field
 
 __all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points"]
@@ -452,10 +452,10 @@ def passby(
                                  progress=progress)
     # at a sleeper the Timoshenko rail kinks: restore the truncated orders' share of the kink
     on = np.flatnonzero(np.abs(pts / L - np.round(pts / L)) < 1e-9)
-    w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders)
+    w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders, _load_point_cusps(track, result, pts[on], t))
     vel, acc = _derivatives(w[: x.size], dt)
     if j.size:
-        sup = _support_responses(track, w[x.size:], dt)
+        sup = _support_responses(track, w[x.size:], dt, _load_point_cusps(track, result, xj, t))
         static = _static_peaks(track, result, xj, t, margin_bays)
     else:
         sup = {k: np.zeros((0, t.size)) for k in ("sleeper_displacement", "pad_force", "ballast_force",
