@@ -64,15 +64,16 @@ def test_equilibrium_on_the_timoshenko_rail(timoshenko_k10):
 def test_the_cusp_under_the_wheel_does_not_alias_into_the_support_forces(timoshenko_k10):
     """The Timoshenko rail's shear cusp under the wheel (dw/dt jumps by -c P/(kappa G A) as it passes) is taken
     out of the sampled record before the support filter: int F_B dt no longer depends on the time step
-    (38 and 152 samples per bay: 1.7e-7 apart, 5.6e-6 = (dt_38^2 - dt_152^2) c W/(12 kappa G A) / (L W/(c k_s))
-    before), nor does the ballast force history (2.5e-5 of its peak apart at the common instants, 3.0e-4 before)."""
+    (38 and 152 samples per bay, 100-bay records: 6e-8 apart; 5.6e-6 = (dt_38^2 - dt_152^2) c W/(12 kappa G A)
+    / (L W/(c k_s)) before), nor does the ballast force history (1.0e-5 of its peak apart at the common
+    instants, 3.0e-4 before)."""
     track, res = timoshenko_k10
-    coarse, fine = (passby(track, res, [], [0], samples_per_bay=spb) for spb in (38, 152))
+    coarse, fine = (passby(track, res, [], [0], samples_per_bay=spb, margin_bays=100) for spb in (38, 152))
     impulse = [p.ballast_force[0].sum() * (p.time_s[1] - p.time_s[0]) / (L * W / 40.0) for p in (coarse, fine)]
-    assert abs(impulse[0] - impulse[1]) < 5e-7, impulse
+    assert abs(impulse[0] - impulse[1]) < 3e-7, impulse
     np.testing.assert_allclose(coarse.time_s, fine.time_s[::4], rtol=0, atol=1e-12)
     peak = fine.ballast_force[0].max()
-    assert np.abs(coarse.ballast_force[0] - fine.ballast_force[0][::4]).max() < 1e-4 * peak
+    assert np.abs(coarse.ballast_force[0] - fine.ballast_force[0][::4]).max() < 5e-5 * peak
 
 
 def test_sleepers_differ_by_the_passage_time(eb_pass):

@@ -48,31 +48,47 @@ def test_far_field_tends_to_the_static_jump_over_d(one_wheel):
     assert not far_field(viscous, res, np.array([0.3]), d[None, None, :], 30 * L).any()
 
 
-def _crossing_steps(p, margin_bays: float) -> list[float]:
+def _crossing_steps(t, w, x, positions, margin_bays: float) -> list[float]:
     """Step at each instant a wheel crosses |d| = margin: the difference across it less its neighbours' mean."""
     steps = []
-    for i, x in enumerate(p.rail_x_m):
-        w = p.rail_displacement[i]
-        for a in p.wheel_positions_m:
-            for side in (1, -1):
-                k = int(np.searchsorted(p.time_s, (x - a - side * margin_bays * L) / C)) - 1
-                if 2 <= k < w.size - 3:
-                    dw = np.diff(w[k - 2:k + 4])
-                    steps.append(abs(dw[2] - 0.5 * (dw[1] + dw[3])) / w.max())
+    for a in positions:
+        for side in (1, -1):
+            k = int(np.searchsorted(t, (x - a - side * margin_bays * L) / C)) - 1
+            if 2 <= k < w.size - 3:
+                dw = np.diff(w[k - 2:k + 4])
+                steps.append(abs(dw[2] - 0.5 * (dw[1] + dw[3])) / w.max())
     return steps
 
 
-def test_history_is_continuous_where_wheels_cross_the_window():
-    """Two wheels: no step where a wheel enters or leaves the 30-bay window (< 1e-4 of the peak, measured 2.4e-6; 1.5e-2
-    when the far field was left out), and the quiet tails vary smoothly (largest sample-to-sample change
-    where no wheel is within 10 bays below 1e-3 of the peak: measured 5.8e-4, the slope of the tail at 16
-    samples per bay, against 1.5e-2 without the far field)."""
+@pytest.fixture(scope="module")
+def two_wheels():
     tr = fourail.paper_track()
     wheels = [fourail.paper_wheel(position=0.0), fourail.paper_wheel(position=-2.5)]
-    res = fourail.InteractionSolver(tr, wheels, speed=C, harmonics=4).solve()
-    p = passby(tr, res, [0.3], [], samples_per_bay=16)
-    steps = _crossing_steps(p, 30.0)
+    return tr, fourail.InteractionSolver(tr, wheels, speed=C, harmonics=4).solve()
+
+
+def test_history_is_continuous_where_wheels_cross_the_window(two_wheels):
+    """Two wheels, the series cut at 30 bays: no step where a wheel enters or leaves the window (< 1e-4 of the
+    peak, measured 2.4e-6; 1.5e-2 when the far field was left out), and the quiet tails vary smoothly
+    (largest sample-to-sample change where no wheel is within 10 bays below 1e-3 of the peak: measured
+    5.8e-4, the slope of the tail at 16 samples per bay, against 1.5e-2 without the far field)."""
+    tr, res = two_wheels
+    a = res.positions
+    t = (0.3 - 30 * L - a.max()) / C + L / (16 * C) * np.arange(16 * 63 + 1)
+    w = fixed_point_displacement(tr, res, [0.3], t, margin_bays=30)[0]
+    steps = _crossing_steps(t, w, 0.3, a, 30.0)
     assert len(steps) == 2 and max(steps) < 1e-4, steps  # rear wheel entering, front wheel leaving
-    w = p.rail_displacement[0]
-    far = np.all(np.abs(p.wheel_positions_m[:, None] + C * p.time_s[None, :] - 0.3) > 10 * L, axis=0)
+    far = np.all(np.abs(a[:, None] + C * t[None, :] - 0.3) > 10 * L, axis=0)
     assert np.abs(np.diff(w))[far[1:]].max() < 1e-3 * w.max(), np.abs(np.diff(w))[far[1:]].max() / w.max()
+
+
+def test_a_short_record_shows_what_a_long_one_shows(two_wheels):
+    """A pass-by record has every wheel from the series at every sample, so a 10-bay record is the 30-bay one
+    at its instants (1e-9 of the peak): no wheel enters or leaves a window (the 10-bay record had steps of
+    7e-4 and 1.5e-3 of the peak where a wheel crossed it, with only the 1/d tail beyond)."""
+    tr, res = two_wheels
+    short, long = (passby(tr, res, [0.3], [], samples_per_bay=16, margin_bays=m) for m in (10, 30))
+    shift = 20 * 16
+    np.testing.assert_allclose(short.time_s, long.time_s[shift:shift + short.time_s.size], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(short.rail_displacement[0], long.rail_displacement[0][shift:shift + short.time_s.size],
+                               rtol=0, atol=1e-9 * long.rail_displacement[0].max())

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ..components.track import Track
+from ..components.track import DiscreteSupport, Track
 
 __all__: list[str] = []
 
@@ -127,6 +127,29 @@ def _support_responses(track: Track, w: np.ndarray, dt: float, cusps: tuple | No
     back = lambda H: np.fft.ifft(H * W, axis=-1)[..., :n].real  # noqa: E731
     return {"sleeper_displacement": back(T), "pad_force": back(kp * (1 - T)), "ballast_force": back(kb * T),
             "sleeper_velocity": back(1j * om * T), "sleeper_acceleration": back(-(om**2) * T)}
+
+
+def _filter_lead(track: Track, dt: float, limit: float) -> tuple[int, int]:
+    """Samples ``(before, after)`` by which the records at sleepers are extended for the support filters.
+
+    The filters act on a finite record; started from rest on a rail that
+    still rings (the waves the wheels radiate), the sleeper would answer with
+    its own transient. It decays at ``gamma = omega_n eta / 2``, ``omega_n =
+    sqrt((k_P + k_B)/m_S)`` and ``eta`` the loss factor of ``k_P + k_B`` there,
+    so the record is extended by ``ln(1e6)/gamma`` (at most `limit` [s]):
+    before it for causal (viscous) damping, on both sides otherwise.
+    """
+    sup = track.support
+    if not isinstance(sup, DiscreteSupport):
+        return 0, 0
+    kp, kb = float(np.real(sup.pad.stiffness)), float(np.real(sup.ballast.stiffness))
+    wn = math.sqrt((kp + kb) / sup.sleeper_mass)
+    k = complex(sup.pad.dynamic(np.array([wn]), track.damping)[0] + sup.ballast.dynamic(np.array([wn]),
+                                                                                        track.damping)[0])
+    gamma = 0.5 * wn * abs(k.imag) / k.real
+    lead = limit if gamma <= 0 else min(limit, math.log(1e6) / gamma)
+    n = int(math.ceil(lead / dt))
+    return n, (0 if track.damping.kind == "viscous" else n)
 
 
 def _static_peaks(track: Track, result: Any, xj: np.ndarray, t: np.ndarray, margin_bays: float) -> np.ndarray:

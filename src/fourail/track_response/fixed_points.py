@@ -14,11 +14,13 @@ responses at fixed points")
 with ``beta0 = 2 pi/L``; the blocks ``r_{m-k}`` come from
 `fourail.receptance.fields.quasi_receptance_fields` at the offsets ``d_l``
 (response orders ``k`` from ``-K - extra_orders`` to ``K + extra_orders``).
-A wheel farther than ``margin_bays`` sleeper bays from the point
-contributes its far field in closed form (`fourail.track_response._tail`):
-the exponentially decaying part has fallen below ~1e-9 of the static
-deflection at the 30-bay default, and with hysteretic damping the slow
-``1/d`` tail of the jump of the receptance at ``omega = 0`` remains. The sleeper at ``x_j = jL`` is a
+In a pass-by record every wheel's field comes from the series at every
+sample: the waves the wheels radiate as they pass the sleepers decay only
+at the track's decay rate (at 80 m/s the rear bogie of the paper
+locomotive still gives ~1 % of the peak dynamic response 30 bays away).
+`fixed_point_displacement` can cut the series at ``margin_bays`` (a wheel
+beyond it then contributes only the closed-form ``1/d`` tail of hysteretic
+damping, `fourail.track_response._tail`). The sleeper at ``x_j = jL`` is a
 linear time-invariant system driven by ``w(x_j, t)``: with complex
 stiffnesses of the track's damping convention ``k_P(omega)``,
 ``k_B(omega)`` and sleeper mass ``m_S``,
@@ -49,7 +51,7 @@ from ..export import Column, write_csv
 from ..receptance.fields import quasi_receptance_fields
 from ..validation import InputError
 
-from ._support import _load_point_cusps, _sleeper_point_correction, _static_peaks, _support_responses
+from ._support import _filter_lead, _load_point_cusps, _sleeper_point_correction, _static_peaks, _support_responses
 from ._tail import far_field
 
 __all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points"]
@@ -107,7 +109,8 @@ def check_points(track: Track, wheel_positions: ArrayLike, positions: ArrayLike,
     return x, j
 
 
-def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLike, *, margin_bays: float = 30.0,
+def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLike, *,
+                             margin_bays: float | None = None,
                              extra_orders: int = 8,
                              progress: Callable[[float], None] | None = None) -> np.ndarray:
     """Downward rail displacement [m] at fixed points `x` at times `t` from a solved interaction.
@@ -122,9 +125,13 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
         Fixed rail positions [m], 1-D.
     t : array_like
         Times [s] (the solver's time), 1-D.
-    margin_bays : float
-        Wheels farther than this many bays from a point contribute their
-        closed-form far field (the hysteretic ``1/d`` tail) instead of the series.
+    margin_bays : float, optional
+        None (default): every wheel from the series at every offset. A
+        number: wheels farther than this many bays from a point contribute
+        only the closed-form far field of hysteretic damping (its ``1/d``
+        tail) instead of the series, which leaves out the waves they radiate
+        (decaying at the track decay rate; ~1 % of the peak dynamic part
+        of the paper locomotive at 30 bays and 80 m/s).
     extra_orders : int
         Response orders beyond ``+-K`` kept.
     progress : callable, optional
@@ -144,7 +151,7 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     m = np.arange(-K, K + 1)
     k = np.arange(-K - extra_orders, K + extra_orders + 1)
     d = x[:, None, None] - a[None, :, None] - c * t[None, None, :]  # (X, l, T)
-    near = np.abs(d) <= margin_bays * L
+    near = np.ones(d.shape, dtype=bool) if margin_bays is None else np.abs(d) <= margin_bays * L
     key = np.round(d[near] / L * 2**20)  # offsets snapped to L/2^20 (< 1e-6 m) to share blocks
     uniq, inv = np.unique(key, return_inverse=True)
     du = uniq * L / 2**20
@@ -166,7 +173,8 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     out = np.zeros(d.shape, dtype=complex)
     ix, il, it = np.nonzero(near)
     out[ix, il, it] = S[inv, ix, il]
-    return out.real.sum(axis=1) + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
+    w = out.real.sum(axis=1)
+    return w if margin_bays is None else w + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
 
 
 def _derivatives(w: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -413,7 +421,8 @@ def passby(
     margin_bays : float
         The record starts when the first wheel is this many bays ahead of
         the first point and ends when the last is as far past the last
-        point; a wheel beyond it contributes its closed-form far field.
+        point; every wheel's field comes from the series throughout (no wheel
+        enters or leaves a window during the record).
     extra_orders : int
         Response orders kept beyond ``+-K``.
     fmin, fmax : float
@@ -447,15 +456,20 @@ def passby(
     dt = L / (c * spb)
     t0 = (pts.min() - margin_bays * L - a.max()) / c
     t1 = (pts.max() + margin_bays * L - a.min()) / c
-    t = t0 + dt * np.arange(int(math.ceil((t1 - t0) / dt)) + 1)
-    w = fixed_point_displacement(track, result, pts, t, margin_bays=margin_bays, extra_orders=extra_orders,
-                                 progress=progress)
+    n = int(math.ceil((t1 - t0) / dt)) + 1
+    t = t0 + dt * np.arange(n)
+    # the filters (kink, support, derivatives) see the record extended by the support's memory, then cut back
+    before, after = _filter_lead(track, dt, 2 * margin_bays * L / c)
+    te = t0 + dt * np.arange(-before, n + after)
+    w = fixed_point_displacement(track, result, pts, te, extra_orders=extra_orders, progress=progress)
     # at a sleeper the Timoshenko rail kinks: restore the truncated orders' share of the kink
     on = np.flatnonzero(np.abs(pts / L - np.round(pts / L)) < 1e-9)
-    w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders, _load_point_cusps(track, result, pts[on], t))
-    vel, acc = _derivatives(w[: x.size], dt)
+    w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders, _load_point_cusps(track, result, pts[on], te))
+    cut = slice(before, before + n)
+    vel, acc = (h[:, cut] for h in _derivatives(w[: x.size], dt))
     if j.size:
-        sup = _support_responses(track, w[x.size:], dt, _load_point_cusps(track, result, xj, t))
+        sup = {k: h[:, cut] for k, h in
+               _support_responses(track, w[x.size:], dt, _load_point_cusps(track, result, xj, te)).items()}
         static = _static_peaks(track, result, xj, t, margin_bays)
     else:
         sup = {k: np.zeros((0, t.size)) for k in ("sleeper_displacement", "pad_force", "ballast_force",
@@ -469,6 +483,7 @@ def passby(
                      "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
     if spb < 2 * (K + extra_orders) + 2:
         notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")
+    w = w[:, cut]
     return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, w[: x.size], vel, acc, j, xj,
                   sup["pad_force"], sup["ballast_force"], sup["sleeper_displacement"], sup["sleeper_velocity"],
                   sup["sleeper_acceleration"], static, static, bands, tuple(notes))
