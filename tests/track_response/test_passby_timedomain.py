@@ -6,7 +6,7 @@ displacement and velocity of every sleeper (``settings.record_field_from``).
 The steady state repeats every bay, ``w(x + L, t + L/c) = w(x, t)``, so that
 field holds the whole fixed-point history: ``w(x0, tau + nL/c) = w(x0 - nL, tau)``
 and ``F_B(x_j, tau) = F_B(0, tau - x_j/c)``, within the 25 bays the model keeps
-around the wheels. The dynamic part is the response minus the static
+around the wheels (compared over +-15 bays of the field). The dynamic part is the response minus the static
 influence line ``k sum_l W_l alpha(x, a_l + ct; 0)``.
 """
 
@@ -28,16 +28,12 @@ def test_one_wheel_40_m_s_against_time_domain():
     assert rail < 0.01 and ballast < 0.01, (rail, ballast)
 
 
-LOCO_80 = pytest.mark.xfail(strict=False, reason="measured 1.29 % (rail) and 1.70 % (ballast) at K = 30 with a fixed 2 s "
-                            "lead-in and 25 margin bays; 1.13-1.16 % and 1.45-1.48 % with the automatic lead-in, "
-                            "50 margin bays, a 40-element 40-step mesh or K = 50 with 40 extra orders: not within 1 %")
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("vehicle, c", [("wheel", 40.0), ("wheel", 80.0), ("locomotive", 40.0),
-                                        pytest.param("locomotive", 80.0, marks=LOCO_80)])
+@pytest.mark.parametrize("vehicle, c", [("wheel", 40.0), ("wheel", 80.0), ("locomotive", 40.0), ("locomotive", 80.0)])
 def test_against_time_domain(vehicle, c):
-    """One wheel and the four-wheel locomotive at 40 and 80 m/s: within 1 % of the peak dynamic parts."""
+    """One wheel and the four-wheel locomotive at 40 and 80 m/s: within 1 % of the peak dynamic parts (the
+    locomotive at 80 m/s: 0.58 % / 0.11 %, 1.13 % / 1.47 % while the pass-by cut every wheel's series at 30
+    bays and so left out the waves the rear bogie radiates, 1.1 % of the peak 30-36 bays away)."""
     wheels = fourail.paper_wheel() if vehicle == "wheel" else fourail.paper_locomotive()
     rail, ballast = _compare(wheels, c, harmonics=30)
     assert rail < 0.01 and ballast < 0.01, (rail, ballast)

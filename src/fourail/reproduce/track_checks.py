@@ -6,7 +6,8 @@ Three groups of numbers for the paper's track (Table 1):
   the decay of the propagating Floquet wave and the ISO 3095 vertical limits
   (`fourail.track_response.track_decay_rates`);
 * the pass-by equilibrium ``int F_B dt = L W / c`` of one sleeper under one
-  paper wheel at 40 m/s (viscous damping, smooth rail; `fourail.track_response.passby`);
+  paper wheel at 40 m/s (viscous damping, smooth rail, records of 150 and 30
+  bays either side; `fourail.track_response.passby`);
 * with ``--crosscheck``: the pass-by at a fixed mid-span point and the ballast
   force of a sleeper against the time-domain model, which has every sleeper
   explicit (`passby_against_timedomain`): the largest difference relative to
@@ -78,7 +79,9 @@ def passby_against_timedomain(wheels: Any, c: float, harmonics: int, *, reach_ba
     Paper track with viscous damping on both sides, smooth rail. The time
     domain records its last period ``L/c`` of steady state (every rail node,
     every sleeper); as the steady state repeats every bay that period holds
-    the whole fixed-point history within `reach_bays` of the wheels.
+    the whole fixed-point history within `reach_bays` of the wheels. The
+    Fourier side has every wheel's field from the series at every instant
+    (`fixed_point_displacement` without a cut, `passby`).
 
     Parameters
     ----------
@@ -167,12 +170,15 @@ def _equilibrium_lines() -> list[str]:
     track = paper_track("viscous")
     wheel = paper_wheel()
     res = InteractionSolver(track, [wheel], speed=40.0, harmonics=10).solve()
-    pb = passby(track, res, [], [0])
-    impulse = float(np.sum(pb.ballast_force[0]) * (pb.time_s[1] - pb.time_s[0]))
-    ratio = impulse / (track.sleeper_spacing * wheel.static_load / 40.0) - 1.0
+    ratios = []
+    for margin in (30, 150):
+        pb = passby(track, res, [], [0], margin_bays=margin)
+        impulse = float(np.sum(pb.ballast_force[0]) * (pb.time_s[1] - pb.time_s[0]))
+        ratios.append(impulse / (track.sleeper_spacing * wheel.static_load / 40.0) - 1.0)
     return [f"Pass-by equilibrium, one paper wheel at 40 m/s, smooth rail, viscous damping, K = 10, sleeper 0 "
-            f"({track.rail.theory} rail): int F_B dt / (L W / c) - 1 = {ratio:.2g} "
-            "(the mean support reaction carries the static load; docs/track_response.md).", ""]
+            f"({track.rail.theory} rail): int F_B dt / (L W / c) - 1 = {ratios[1]:.2g} over a record of 150 bays "
+            f"either side ({ratios[0]:.2g} over the default 30, which leaves out the waves still ringing beyond "
+            "its ends; the mean support reaction carries the static load; docs/track_response.md).", ""]
 
 
 def track_response_lines(*, quick: bool, crosscheck: bool, log: Callable[[str], None] = lambda m: None) -> list[str]:
