@@ -299,3 +299,18 @@ def test_branch_is_the_tracks_own_stiffness(kind):
         EI_t, GA_t = track.rail_moduli(om)
         np.testing.assert_allclose(np.broadcast_to(EI, om.shape), EI_t, rtol=1e-15)
         np.testing.assert_allclose(np.broadcast_to(GA, om.shape), GA_t, rtol=1e-15)
+
+
+def test_decayed_product_leaves_out_only_decayed_nodes():
+    """Far from the load the nodes that have decayed are dropped per block of offsets: the product equals the full
+    exp(i d u) @ node to rounding (1e-14 of its largest value), on either half plane, with half the nodes
+    decaying at 2-40 /m and offsets to 40 m (where they are below 1e-17 of the largest term)."""
+    import fourail.receptance._residue_sums as rs
+
+    rng = np.random.default_rng(11)
+    for h in (1.0, -1.0):
+        u = rng.uniform(-60, 60, 200) + 1j * h * np.concatenate([rng.uniform(1e-3, 0.5, 100), rng.uniform(2, 40, 100)])
+        node = (rng.normal(size=(200, 6)) + 1j * rng.normal(size=(200, 6))) * rng.uniform(0.1, 10, (200, 1))
+        ds = h * rng.uniform(0, 40, 3000)
+        full = np.exp(1j * np.multiply.outer(ds, u)) @ node
+        np.testing.assert_allclose(rs._decayed_product(u, node, ds), full, rtol=0, atol=1e-14 * np.abs(full).max())

@@ -262,14 +262,41 @@ def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.nd
     out = np.zeros((ds.size, nx, nq), dtype=complex)
     if half is not None:
         u, Y = half.u, half.Y
-        nu_t = np.exp(1j * np.multiply.outer(ds, u))  # (D, P)
         Z = Y[:, ri] @ rw  # (P, X)
         yw = Y[:, ci] @ wts  # (P, q)
         node = half.wpole[:, None, None] * Z[:, :, None] * yw[:, None, :]  # (P, X, q)
         if half.has_free:  # the diagonal rows k_i = m_j: free term y_m exp(i (u + k beta0) d)
             ii, jj = np.nonzero(rows[:, None] == cols[None, :])
             node = node + half.wfree[:, None, None] * np.einsum("pi,ix,iq->pxq", Y[:, ci[jj]], rw[ii], wts[jj])
-        out += (nu_t @ node.reshape(u.size, -1)).reshape(ds.size, nx, nq)
+        out += _decayed_product(u, node.reshape(u.size, -1), ds).reshape(ds.size, nx, nq)
     if real is not None:
         out += real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, wts, rw)
+    return out
+
+
+_NEGLIGIBLE = 1e-17  # terms below this fraction of the largest node weight are left out of a block of offsets
+_BLOCK = 512  # offsets per block of `_decayed_product`
+
+
+def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndarray:
+    """``exp(i ds u^T) @ node`` without the nodes that have decayed at the offsets.
+
+    In its closing half plane ``|exp(i u d)| = exp(-Im(u) d) <= 1``; over a
+    block of offsets (sorted by ``|d|``) its largest value is at one end of
+    the block, so a node whose term stays below `_NEGLIGIBLE` of the largest
+    node weight there is dropped for the whole block (far from the load only
+    the weakly decaying, propagating waves remain: about half of the nodes
+    at 30 bays on the paper track).
+    """
+    if ds.size <= _BLOCK:
+        return np.exp(1j * np.multiply.outer(ds, u)) @ node
+    size = np.log(np.max(np.abs(node), axis=1) + 1e-300)
+    floor = float(size.max()) + float(np.log(_NEGLIGIBLE))
+    order = np.argsort(np.abs(ds), kind="stable")
+    out = np.empty((ds.size, node.shape[1]), dtype=complex)
+    for start in range(0, ds.size, _BLOCK):
+        idx = order[start:start + _BLOCK]
+        d = ds[idx]
+        keep = size + np.maximum(-u.imag * d.min(), -u.imag * d.max()) >= floor
+        out[idx] = np.exp(1j * np.multiply.outer(d, u[keep])) @ node[keep]
     return out
