@@ -92,3 +92,15 @@ def test_a_short_record_shows_what_a_long_one_shows(two_wheels):
     np.testing.assert_allclose(short.time_s, long.time_s[shift:shift + short.time_s.size], rtol=0, atol=1e-12)
     np.testing.assert_allclose(short.rail_displacement[0], long.rail_displacement[0][shift:shift + short.time_s.size],
                                rtol=0, atol=1e-9 * long.rail_displacement[0].max())
+
+
+def test_the_record_ends_do_not_spike_the_velocity(two_wheels):
+    """With hysteretic damping a record begins and ends inside the 1/d tails (w there 2.8 % of the peak); the
+    derivatives are taken on the record extended by the support's memory, so its ends are not abrupt steps:
+    the velocity in the first and last bay stays below 5 % of its peak (measured 0.5 %; 40 % when the FFT
+    derivative met the bare record's ends, 5 times the peak for the gallery's locomotive at K = 30)."""
+    tr, res = two_wheels
+    p = passby(tr, res, [0.3], [], samples_per_bay=16)
+    v = np.abs(p.rail_velocity[0])
+    assert abs(p.rail_displacement[0][0]) > 5e-3 * p.rail_displacement[0].max()  # the record starts in the tail
+    assert max(v[:16].max(), v[-16:].max()) < 0.05 * v[32:-32].max()
