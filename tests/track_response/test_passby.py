@@ -76,6 +76,17 @@ def test_the_cusp_under_the_wheel_does_not_alias_into_the_support_forces(timoshe
     assert np.abs(coarse.ballast_force[0] - fine.ballast_force[0][::4]).max() < 5e-5 * peak
 
 
+def test_the_record_end_does_not_spike_the_acceleration(timoshenko_k10):
+    """Viscous damping: the rail still rings when the record ends (1e-2 of the peak acceleration), and the FFT
+    derivatives see the record extended by two bays, so its last bay is no louder than the two before it
+    (0.72 against 1.0 % of the peak; 18.5 % when the derivative met the record's abrupt end)."""
+    track, res = timoshenko_k10
+    p = passby(track, res, [0.3], [])
+    spb = round(L / (40.0 * (p.time_s[1] - p.time_s[0])))
+    acc = np.abs(p.rail_acceleration[0])
+    assert acc[-spb:].max() < 1.5 * acc[-3 * spb:-spb].max(), (acc[-spb:].max(), acc[-3 * spb:-spb].max())
+
+
 def test_sleepers_differ_by_the_passage_time(eb_pass):
     """Sleeper 1 sees what sleeper 0 saw L/c earlier (smooth rail, one wheel): 1e-6 of the peak."""
     _, p = eb_pass

@@ -129,19 +129,22 @@ def _support_responses(track: Track, w: np.ndarray, dt: float, cusps: tuple | No
             "sleeper_velocity": back(1j * om * T), "sleeper_acceleration": back(-(om**2) * T)}
 
 
-def _filter_lead(track: Track, dt: float, limit: float) -> tuple[int, int]:
-    """Samples ``(before, after)`` by which the records at sleepers are extended for the support filters.
+def _filter_lead(track: Track, dt: float, limit: float, bay: float) -> tuple[int, int]:
+    """Samples ``(before, after)`` by which the records are extended for the filters (support, derivatives).
 
     The filters act on a finite record; started from rest on a rail that
     still rings (the waves the wheels radiate), the sleeper would answer with
     its own transient. It decays at ``gamma = omega_n eta / 2``, ``omega_n =
     sqrt((k_P + k_B)/m_S)`` and ``eta`` the loss factor of ``k_P + k_B`` there,
-    so the record is extended by ``ln(1e6)/gamma`` (at most `limit` [s]):
-    before it for causal (viscous) damping, on both sides otherwise.
+    so the record is extended by ``ln(1e6)/gamma`` (at most `limit` [s])
+    before it, and as much after it for the non-causal (hysteretic,
+    constant) damping; for causal (viscous) damping two bays (`bay` = ``L/c``
+    [s]) after it, so that the FFT derivatives do not meet an abrupt end.
     """
     sup = track.support
+    tail = int(math.ceil(2 * bay / dt))
     if not isinstance(sup, DiscreteSupport):
-        return 0, 0
+        return tail, tail
     kp, kb = float(np.real(sup.pad.stiffness)), float(np.real(sup.ballast.stiffness))
     wn = math.sqrt((kp + kb) / sup.sleeper_mass)
     k = complex(sup.pad.dynamic(np.array([wn]), track.damping)[0] + sup.ballast.dynamic(np.array([wn]),
@@ -149,7 +152,7 @@ def _filter_lead(track: Track, dt: float, limit: float) -> tuple[int, int]:
     gamma = 0.5 * wn * abs(k.imag) / k.real
     lead = limit if gamma <= 0 else min(limit, math.log(1e6) / gamma)
     n = int(math.ceil(lead / dt))
-    return n, (0 if track.damping.kind == "viscous" else n)
+    return max(n, tail), (tail if track.damping.kind == "viscous" else max(n, tail))
 
 
 def _static_peaks(track: Track, result: Any, xj: np.ndarray, t: np.ndarray, margin_bays: float) -> np.ndarray:

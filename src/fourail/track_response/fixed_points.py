@@ -459,7 +459,7 @@ def passby(
     n = int(math.ceil((t1 - t0) / dt)) + 1
     t = t0 + dt * np.arange(n)
     # the filters (kink, support, derivatives) see the record extended by the support's memory, then cut back
-    before, after = _filter_lead(track, dt, 2 * margin_bays * L / c)
+    before, after = _filter_lead(track, dt, 2 * margin_bays * L / c, L / c)
     te = t0 + dt * np.arange(-before, n + after)
     w = fixed_point_displacement(track, result, pts, te, extra_orders=extra_orders, progress=progress)
     # at a sleeper the Timoshenko rail kinks: restore the truncated orders' share of the kink
