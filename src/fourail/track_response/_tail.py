@@ -24,7 +24,10 @@ tail. As a function of ``y = 1/d`` the tail is analytic on each side (its
 singularities ``y = -1/s`` lie beyond ``1/(0.75 margin)``), so it is
 evaluated at Chebyshev nodes in ``y`` and interpolated. With ``constant``
 or ``viscous`` damping the receptance is smooth at ``omega = 0`` and the
-far field decays exponentially: it is zero here.
+quasi-static far field decays exponentially: it is zero here. (Neither
+covers the waves the wheels radiate as they pass the sleepers, which decay
+at the track decay rate; `passby` therefore takes every wheel from the
+series, and this far field serves `fixed_point_displacement` with a cut.)
 """
 
 from __future__ import annotations
