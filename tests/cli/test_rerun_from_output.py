@@ -136,3 +136,35 @@ def test_growth_and_moving_receptance_use_the_case_solver_settings(tmp_path, cap
     assert main(["receptance", str(case), "--speed", "40", "--frequencies", "200", "--orders", "0", "--json"]) == 0
     capsys.readouterr()
     assert calls == [(1e-6, 7)]
+
+
+def test_passby_uses_the_case_solver_settings_and_its_plot_takes_a_label(tmp_path, capsys, monkeypatch):
+    """[solver] rtol and extra_segments reach the pass-by's receptance fields; PassBy.plot(label=) names the curve."""
+    import fourail.track_response.fixed_points as fixed_points
+
+    case = tmp_path / "case.toml"
+    case.write_text("[track]\ndamping = \"viscous\"\n[solver]\nharmonics = 6\nrtol = 1e-6\nextra_segments = 7\n")
+    calls = []
+    original = fixed_points.quasi_receptance_fields
+
+    def record(*args, **kwargs):
+        calls.append((kwargs.get("rtol"), kwargs.get("extra_segments")))
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(fixed_points, "quasi_receptance_fields", record)
+    assert main(["passby", str(case), "--positions", "0.3", "--json"]) == 0
+    capsys.readouterr()
+    assert calls and all(c == (1e-6, 7) for c in calls)
+
+    import matplotlib.pyplot as plt
+
+    import fourail
+
+    track = fourail.paper_track(damping="viscous")
+    res = fourail.InteractionSolver(track, fourail.paper_wheel(), 40.0, 6).solve()
+    pb = fixed_points.passby(track, res, [0.3], [], samples_per_bay=16)
+    ax = pb.plot(label="soft pad")
+    pb.plot(ax=ax, label="stiff pad")
+    labels = ax.get_legend_handles_labels()[1]
+    assert "soft pad" in labels and "stiff pad" in labels
+    plt.close(ax.figure)

@@ -82,7 +82,8 @@ def main(args: argparse.Namespace) -> int:
                    rtol=case.rtol, extra_segments=case.extra_segments)
     report, close = progress_callback(not args.json, "pass-by responses")
     try:
-        pb = passby(case.track, result, x, j, extra_orders=args.extra_orders, progress=report)
+        pb = passby(case.track, result, x, j, extra_orders=args.extra_orders, rtol=case.rtol,
+                    extra_segments=case.extra_segments, progress=report)
     finally:
         close()
     line = getattr(args, "command_line", None)

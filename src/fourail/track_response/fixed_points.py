@@ -111,7 +111,7 @@ def check_points(track: Track, wheel_positions: ArrayLike, positions: ArrayLike,
 
 def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLike, *,
                              margin_bays: float | None = None,
-                             extra_orders: int = 8,
+                             extra_orders: int = 8, rtol: float = 1e-8, extra_segments: int | None = None,
                              progress: Callable[[float], None] | None = None) -> np.ndarray:
     """Downward rail displacement [m] at fixed points `x` at times `t` from a solved interaction.
 
@@ -134,6 +134,8 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
         of the paper locomotive at 30 bays and 80 m/s).
     extra_orders : int
         Response orders beyond ``+-K`` kept.
+    rtol, extra_segments :
+        Accuracy of the receptance fields (`quasi_receptance_fields`; the case's ``[solver]`` keys).
     progress : callable, optional
         Called with the fraction done (0..1).
 
@@ -165,7 +167,8 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     nchunks = max(1, math.ceil(du.size / _CHUNK))
     for ic in range(nchunks):
         sl = slice(ic * _CHUNK, min((ic + 1) * _CHUNK, du.size))
-        fields = quasi_receptance_fields(track, c, sig, k, m, du[sl], np.swapaxes(Q, 1, 2), row_weights=rw)
+        fields = quasi_receptance_fields(track, c, sig, k, m, du[sl], np.swapaxes(Q, 1, 2), row_weights=rw,
+                                         rtol=rtol, extra_segments=extra_segments)
         for n, F in enumerate(fields):
             S[sl] += F * np.exp(-1j * sig[n] * b0 * du[sl])[:, None, None]
         if progress is not None:
@@ -369,7 +372,7 @@ class PassBy:
         return write_csv(path, self.table(), title=f"pass-by responses at {self.speed:g} m/s",
                          source="fourail.track_response.fixed_points", notes=self.warnings)
 
-    def plot(self, ax: Any = None, quantity: str = "rail_displacement", index: int = 0) -> Any:
+    def plot(self, ax: Any = None, quantity: str = "rail_displacement", index: int = 0, **kwargs: Any) -> Any:
         """A history with the wheel passages marked (`fourail.plotting.plot_passby_history`).
 
         Parameters
@@ -380,6 +383,8 @@ class PassBy:
             ``"rail_displacement"``, ``"ballast_force"`` or ``"pad_force"``.
         index : int
             Rail point or sleeper index.
+        **kwargs
+            ``label=`` and line styling (several pass-bys on one Axes).
 
         Returns
         -------
@@ -387,7 +392,7 @@ class PassBy:
         """
         from ..plotting.track_response import plot_passby_history
 
-        return plot_passby_history(self, quantity, index, ax=ax)
+        return plot_passby_history(self, quantity, index, ax=ax, **kwargs)
 
 
 def passby(
@@ -401,6 +406,8 @@ def passby(
     extra_orders: int = 8,
     fmin: float = 20.0,
     fmax: float = 5000.0,
+    rtol: float = 1e-8,
+    extra_segments: int | None = None,
     progress: Callable[[float], None] | None = None,
 ) -> PassBy:
     """Rail, pad, sleeper and ballast responses at fixed points over a whole pass-by.
@@ -427,6 +434,8 @@ def passby(
         Response orders kept beyond ``+-K``.
     fmin, fmax : float
         Range [Hz] of the one-third-octave band levels.
+    rtol, extra_segments :
+        Accuracy of the receptance fields (the case's ``[solver]`` keys).
     progress : callable, optional
         Called with the fraction done (0..1).
 
@@ -461,7 +470,8 @@ def passby(
     # the filters (kink, support, derivatives) see the record extended by the support's memory, then cut back
     before, after = _filter_lead(track, dt, 2 * margin_bays * L / c, L / c)
     te = t0 + dt * np.arange(-before, n + after)
-    w = fixed_point_displacement(track, result, pts, te, extra_orders=extra_orders, progress=progress)
+    w = fixed_point_displacement(track, result, pts, te, extra_orders=extra_orders, rtol=rtol,
+                                 extra_segments=extra_segments, progress=progress)
     # at a sleeper the Timoshenko rail kinks: restore the truncated orders' share of the kink
     on = np.flatnonzero(np.abs(pts / L - np.round(pts / L)) < 1e-9)
     w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders, _load_point_cusps(track, result, pts[on], te))
