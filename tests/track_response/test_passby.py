@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import warnings
 
 import numpy as np
 import pytest
@@ -221,3 +222,22 @@ def test_fields_of_a_block_failing_the_guard_come_from_the_quadrature(monkeypatc
     for F, G in zip(good, again):
         assert G is not None
         np.testing.assert_allclose(G, F, rtol=0, atol=1e-7 * np.abs(F).max())
+
+
+def test_hysteretic_odd_part_does_not_vanish_at_creeping_speed():
+    """docs/theory.md §8: the hysteretic field around a moving static load has an odd, 1/d part that does not
+    depend on the speed: the rail ahead of the wheel is lifted 6x more than with constant damping, at 1 and 5 m/s
+    alike; a record too coarse for any band of 20 Hz-5 kHz says so instead of failing."""
+    lows = {}
+    for kind, c in (("hysteretic", 5.0), ("hysteretic", 1.0), ("constant", 5.0)):
+        track = fourail.paper_track(damping=kind)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", fourail.errors.TruncationWarning)
+            res = fourail.InteractionSolver(track, fourail.paper_wheel(), c, 10).solve()
+        pb = passby(track, res, [0.3], [], samples_per_bay=16)
+        lows[kind, c] = float(pb.rail_displacement.min())
+        if c == 1.0:  # 16 samples per bay at 1 m/s: Nyquist 13 Hz
+            assert pb.band_numbers.size == 0 and any("Nyquist" in n for n in pb.warnings)
+            assert pb.to_dict()["rail"][0]["velocity_band_db"] == []
+    assert lows["hysteretic", 1.0] == pytest.approx(lows["hysteretic", 5.0], rel=1e-3)
+    assert lows["hysteretic", 5.0] < 5.0 * lows["constant", 5.0] < 0.0

@@ -44,11 +44,13 @@ from typing import Any, Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..bands import (REFERENCE_ACCELERATION, REFERENCE_VELOCITY, frequency_band_edges, frequency_band_numbers, level_db,
+from ..bands import (REFERENCE_ACCELERATION, REFERENCE_VELOCITY, frequency_band_numbers, level_db,
                      nominal_frequency)
 from ..components.track import DiscreteSupport, Track
 from ..export import Column, write_csv
 from ..receptance.fields import quasi_receptance_fields
+from ._signals import band_mean_squares as _band_mean_squares
+from ._signals import derivatives as _derivatives
 from ..validation import InputError
 
 from ._support import _filter_lead, _load_point_cusps, _sleeper_point_correction, _static_peaks, _support_responses
@@ -178,25 +180,6 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     out[ix, il, it] = S[inv, ix, il]
     w = out.real.sum(axis=1)
     return w if margin_bays is None else w + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
-
-
-def _derivatives(w: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    n = w.shape[-1]
-    W = np.fft.fft(w, 2 * n, axis=-1)
-    om = 2 * math.pi * np.fft.fftfreq(2 * n, dt)
-    return (np.fft.ifft(1j * om * W, axis=-1)[..., :n].real, np.fft.ifft(-(om**2) * W, axis=-1)[..., :n].real)
-
-
-def _band_mean_squares(y: np.ndarray, dt: float, bands: np.ndarray) -> np.ndarray:
-    """Mean square over the record per band (Parseval on the rfft), shape ``(rows, bands)``."""
-    n = y.shape[-1]
-    Y = np.fft.rfft(y, axis=-1)
-    f = np.fft.rfftfreq(n, dt)
-    e = 2 * np.abs(Y) ** 2 * dt / n
-    e[..., 0] /= 2
-    lo, hi = frequency_band_edges(bands)
-    T = n * dt
-    return np.stack([e[..., (f >= l) & (f < h)].sum(axis=-1) / T for l, h in zip(lo, hi)], axis=-1)
 
 
 @dataclass(frozen=True, eq=False)
@@ -485,9 +468,10 @@ def passby(
         sup = {k: np.zeros((0, t.size)) for k in ("sleeper_displacement", "pad_force", "ballast_force",
                                                   "sleeper_velocity", "sleeper_acceleration")}
         static = np.zeros(0)
-    bands = frequency_band_numbers(fmin, fmax)
-    bands = bands[bands <= math.floor(10 * math.log10(0.5 / dt / 1.12))]  # below the Nyquist frequency
-    notes = []
+    asked = frequency_band_numbers(fmin, fmax)
+    bands = asked[asked <= math.floor(10 * math.log10(0.5 / dt / 1.12))]  # below the Nyquist frequency
+    notes = [] if bands.size == asked.size else [
+        f"no band levels above {0.5 / dt:.4g} Hz (the record's Nyquist frequency); raise samples_per_bay"]
     if track.damping.kind == "hysteretic":
         notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
                      "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
