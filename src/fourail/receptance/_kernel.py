@@ -283,22 +283,88 @@ def _tail_integrals(B: float, d: float, nmax: int) -> np.ndarray:
     return J
 
 
-def _tail_nodes(n: int = 48) -> tuple[np.ndarray, np.ndarray]:
+def _tail_nodes(n: int = 16, octaves: int = 48) -> tuple[np.ndarray, np.ndarray]:
+    """Composite Gauss-Legendre rule on ``(0, 1]`` graded geometrically towards 0.
+
+    Panels ``[2^-(k+1), 2^-k]``, ``k = 0..octaves-1``, with `n` nodes each: a
+    pole at distance ``a`` from ``t = 0`` (the viscous loss term of the rail
+    overtaking its stiffness, ``a ~ eta B c/omega_ref``) is resolved to
+    rounding for any ``a`` above ``2^-octaves``; the part below it is
+    ``O(4^-octaves)`` of the tail.
+    """
     x, w = np.polynomial.legendre.leggauss(n)
-    return 0.5 * (x + 1.0), 0.5 * w
+    lo = 2.0 ** -np.arange(1, octaves + 1, dtype=float)
+    half = 0.5 * lo  # panel [lo, 2 lo] has half-width lo/2
+    t = (lo * 1.5)[:, None] + half[:, None] * x[None, :]
+    return t.ravel(), (half[:, None] * w[None, :]).ravel()
 
 
 _TAIL_NODES = _tail_nodes()
+
+
+def _viscous_tail(track: Track, speed: float, Omega: float, B: float, sign: float) -> complex:
+    """``int H(beta, Omega - beta c) dbeta`` over ``sign*beta > B`` at ``d = 0``, numerically in ``t = B/|beta|``.
+
+    The panels are split at the ``t`` where ``omega = 0`` (the loss term
+    changes sign there, so the integrand's smoothness scale changes).
+    """
+    t, wq = _TAIL_NODES
+    tz = B * speed / (sign * Omega) if sign * Omega > B * speed else 0.0
+    if 0.0 < tz < 1.0:
+        # map each geometric panel rule onto (0, tz] and (tz, 1]
+        t = np.concatenate([tz * t, tz + (1.0 - tz) * t])
+        wq = np.concatenate([tz * wq, (1.0 - tz) * wq])
+    beta = sign * B / t
+    bp = BeamProperties(track, Omega - beta * speed)
+    return complex(np.sum(wq * receptance(bp, beta) * B / t**2))
+
+
+def _expanded_tail(track: Track, speed: float, Omega: float, B: float, sign: float, d: float) -> complex:
+    """``int H e^{i beta d} dbeta`` over ``sign*beta > B`` from the large-``|beta|`` expansion of ``H``.
+
+    The moduli are constant on each piece of the tail: for hysteretic
+    damping the tail is cut where ``omega = Omega - beta c`` changes sign
+    (``beta = Omega/c``, inside the tail at creeping speeds: the loss term
+    of the rail flips there); for constant damping there is one piece; for
+    viscous damping (``d != 0``) the moduli are frozen at the cut-off.
+    """
+    rail = track.rail
+    rhoA, c = rail.density * rail.area, speed
+    cuts = [B]
+    if track.damping.kind == "hysteretic" and sign * Omega > B * c:
+        cuts.append(sign * Omega / c)
+    total = 0.0 + 0.0j
+    for k, a in enumerate(cuts):
+        inside = 2.0 * a if k == len(cuts) - 1 else 0.5 * (a + cuts[k + 1])  # a wavenumber on the piece
+        om = Omega - sign * (a if k == 0 else inside) * c
+        EI, GA = track.rail_moduli(np.array(om))
+        EI, GA = complex(EI), complex(GA)
+        J = _tail_integrals(a, sign * d, 4)
+        if k + 1 < len(cuts):
+            J = J - _tail_integrals(cuts[k + 1], sign * d, 4)
+        if rail.theory == "timoshenko":
+            rhoI = rail.density * rail.second_moment
+            C = GA - rhoA * c * c
+            D1 = 2.0 * rhoA * Omega * c * sign  # coefficient of beta' (beta = sign*beta')
+            D0 = -rhoA * Omega**2 - GA * GA / (EI - rhoI * c * c)
+            total += J[2] / C - D1 / C**2 * J[3] + (D1 * D1 - D0 * C) / C**3 * J[4]
+        else:
+            total += J[4] / EI
+    return total
 
 
 def free_rail_tail(track: Track, speed: float, Omega: float, beta_lo: float, beta_hi: float, d: float) -> complex:
     """``(1/2pi) int H(beta, Omega - beta c) e^{i beta d}`` over beta > beta_hi and beta < beta_lo.
 
     From the large-``|beta|`` expansion of the free-rail receptance, with the
-    moduli evaluated at the cut-off frequency (exact for hysteretic and
-    constant damping, whose factor is constant on each tail). With viscous
-    damping the loss term grows along the tail; at ``d = 0`` the tail is then
-    integrated numerically in ``t = B/beta`` (a smooth integrand on (0, 1]).
+    moduli constant on each piece of the tail (exact for hysteretic and
+    constant damping: the hysteretic tail is cut at ``beta = Omega/c``, where
+    ``omega = Omega - beta c`` and with it the sign of the rail's loss term
+    change; at creeping speeds that point lies inside the tail). With
+    viscous damping the loss term grows along the tail; at ``d = 0`` the tail
+    is then integrated numerically in ``t = B/beta`` on panels graded
+    geometrically towards ``t = 0``; at ``d != 0`` the moduli are frozen at
+    the cut-off frequency.
 
     Parameters
     ----------
@@ -317,28 +383,11 @@ def free_rail_tail(track: Track, speed: float, Omega: float, beta_lo: float, bet
     complex
         [m/N].
     """
-    rail = track.rail
-    rhoA = rail.density * rail.area
-    c = speed
+    viscous = track.damping.kind == "viscous" and d == 0.0
     total = 0.0 + 0.0j
-    if track.damping.kind == "viscous" and d == 0.0:
-        t, wq = _TAIL_NODES
-        for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
-            beta = sign * B / t
-            bp = BeamProperties(track, Omega - beta * c)
-            total += np.sum(wq * receptance(bp, beta) * B / t**2)
-        return total / (2.0 * math.pi)
     for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
-        om = Omega - sign * B * c
-        EI, GA = track.rail_moduli(np.array(om))
-        EI, GA = complex(EI), complex(GA)
-        J = _tail_integrals(B, sign * d, 4)
-        if rail.theory == "timoshenko":
-            rhoI = rail.density * rail.second_moment
-            C = GA - rhoA * c * c
-            D1 = 2.0 * rhoA * Omega * c * sign  # coefficient of beta' (beta = sign*beta')
-            D0 = -rhoA * Omega**2 - GA * GA / (EI - rhoI * c * c)
-            total += J[2] / C - D1 / C**2 * J[3] + (D1 * D1 - D0 * C) / C**3 * J[4]
+        if viscous:
+            total += _viscous_tail(track, speed, Omega, B, sign)
         else:
-            total += J[4] / EI
+            total += _expanded_tail(track, speed, Omega, B, sign, d)
     return total / (2.0 * math.pi)
