@@ -91,6 +91,35 @@ def test_hysteretic_moving_static_load_differs_from_static_deflection():
     assert abs(series - static) / abs(static) > 0.01
 
 
+@pytest.mark.parametrize("kind", ["hysteretic", "constant"])
+def test_creeping_speed_r0_to_second_order_in_c(kind):
+    """Omega = 2 pi 1500 Hz, c = 0.4 and 0.2 m/s: both methods against the stationary bay average.
+
+    r_0 is even in c. For damping analytic in omega (constant) r_0(c) =
+    r_0^stat + a c^2 + O(c^4), r_0^stat the bay average of the stationary
+    point receptance alpha(x, x; Omega). The hysteretic loss sgn(omega) is not
+    analytic: beyond beta = Omega/c the rail is loaded at omega = Omega - beta c
+    < 0 and its loss term flips, which adds the free-rail term (1/2 pi)
+    int_{Omega/c}^inf [H(1 - i eta) - H(1 + i eta)] dbeta = i eta c/(pi (1 +
+    eta^2) Omega kappa A G) + O(c^2) (H ~ 1/(kappa A G beta^2) there). The
+    extrapolation (4 r(c/2) - r(c))/3 removes a c^2 and leaves r_0^stat + d1 c/3;
+    d1 c/3 is 4e-7 of r_0 here, 400 times the tolerance.
+    """
+    track = TRACK.with_damping(kind)
+    Om, c = 2 * math.pi * 1500.0, 0.4
+    x, w = np.polynomial.legendre.leggauss(48)
+    xs = 0.5 * L * (x + 1.0)
+    stat = np.sum(0.5 * w * stationary_receptance(track, np.array([Om]), xs)[0])
+    eta, GA = track.rail.loss_factor, track.rail.shear_stiffness
+    d1 = 1j * eta / (math.pi * (1.0 + eta**2) * Om * GA) if kind == "hysteretic" else 0.0
+    for method, extra in (("residues", {}), ("quadrature", {"rtol": 1e-10, "extra_segments": 400})):
+        r = [moving_receptance(track, v, [Om], [0], method=method, **extra)[0, 0] for v in (c, c / 2)]
+        ext = (4.0 * r[1] - r[0]) / 3.0
+        assert abs(ext - stat - d1 * c / 3.0) < 1e-9 * abs(stat), method
+    if kind == "hysteretic":
+        assert abs(d1 * c / 3.0) > 3e-7 * abs(stat)
+
+
 @pytest.mark.parametrize("factor", [1.0, 0.5])
 def test_continuous_support_limit(factor):
     """Shrinking L with k_s/L fixed, r_0 -> moving-load receptance of a Winkler beam, r_m != 0 -> 0.
