@@ -8,6 +8,14 @@ iterations stopped at the rounding noise of P) and returned r_0(0) 64 % off
 guard (argument-principle count per group of zones, `_completeness`) checks
 that none is missing: it repairs, or falls back to the quadrature with a
 `ReceptanceFallbackWarning`.
+
+The remaining differences at creeping speeds and high frequencies (1e-8 to
+5e-6 of max|r| with every pole count right) were the quadrature's: its
+free-rail tail froze the rail's hysteretic loss at the cut-off, but at
+creeping speeds the tail holds ``beta = Omega/c`` where ``omega = Omega -
+beta c`` changes sign; with viscous damping the 48-node tail rule missed the
+loss term overtaking the stiffness; and the reference kept too few segments
+at high frequencies (see ``docs/validation.md``).
 """
 
 from __future__ import annotations
@@ -30,10 +38,10 @@ ORDERS = range(-3, 4)
 
 
 def _reference(track, speed, omega):
-    # creeping loads: the quadrature needs more than its default 24 segments
-    # (0.1-0.3 m/s, viscous: 2e-8 of max|r| with 24, 4e-10 with 200)
-    zones = min(400, max(24, math.ceil(20.0 / speed)))
-    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=1e-10, extra_segments=zones)
+    # the quadrature's coupled remainder beyond its segments falls like E^-3 and grows with the
+    # frequency (|r| falls), at any speed: 1800 Hz, 1.4e-7 of max|r| with the default 24 segments,
+    # 2.6e-9 with 100, 5e-11 with 400; against 1600 segments, 800 leave below 5e-10 here
+    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=1e-10, extra_segments=800)
 
 
 @pytest.mark.parametrize("kind", ["viscous", "constant"])
@@ -123,17 +131,15 @@ def _check_random_case(seed: int) -> dict:
     return {"seed": seed, "kind": kind, "speed": speed, "f": f, "error": err, "fired": fired}
 
 
-@pytest.mark.parametrize("seed", [3, 11, 12])
+@pytest.mark.parametrize("seed", [3, 11, 12, 1013])
 def test_random_track_and_creeping_speed_residues_agree_or_guard_fires(seed):
+    """Seed 1013 (hysteretic, 0.24 m/s, 1140 Hz): the quadrature's free-rail tail missed the flip of the
+    rail's loss term at beta = Omega/c and made the quadrature 7e-7 of max|r| off, not the residues."""
     r = _check_random_case(seed)
     assert r["error"] < 1e-8 or r["fired"], r
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason=(
-    "open: at creeping speeds and high frequencies (0.1-1 m/s, 600-1800 Hz, all damping kinds) the residues "
-    "differ from a converged quadrature by 1e-8 to 5e-6 of max|r| with every zone's pole count right "
-    "(measured: 500 cases, seeds 1000-1499; e.g. seeds 1000, 1013, 1041); the guard does not see it"))
 def test_500_random_tracks_speeds_and_dampings():
     out = [_check_random_case(seed) for seed in range(1000, 1500)]
     bad = [r for r in out if not (r["error"] < 1e-8 or r["fired"])]

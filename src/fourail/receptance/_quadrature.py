@@ -27,7 +27,10 @@ from ._kernel import (
     receptance_scale,
 )
 
-__all__ = ["QuadratureInfo", "quadrature_block", "fallback_segments"]
+__all__ = ["QuadratureInfo", "quadrature_block", "fallback_segments", "FALLBACK_SEGMENTS"]
+
+#: Extra segments of the quadrature that replaces a block failing the completeness guard.
+FALLBACK_SEGMENTS = 200
 
 
 @dataclass(frozen=True)
@@ -176,13 +179,16 @@ def quadrature_block(spec: BlockSpec, *, rtol: float = 1e-8, extra_segments: int
 def fallback_segments(speed: float, extra_segments: int | None) -> int:
     """Extra segments of the wavenumber quadrature that stands in for a block whose poles failed the guard.
 
-    Creeping loads need more than the quadrature's default 24 (0.1-0.3 m/s,
-    viscous damping: 2e-8 of max|r| left with 24, 4e-10 with 200).
+    The coupled remainder beyond the segments falls like ``E^-3`` and, relative
+    to max|r|, grows with the frequency (the receptances fall), at any speed:
+    measured on random tracks at 0.1-10 m/s, 1800 Hz, 1.4e-7 of max|r| with
+    the default 24 segments, 2e-8 with 50, 2.6e-9 with 100, 3.5e-10 with 200
+    (500 Hz: 1e-8, 1.5e-9, 2e-10, 2e-11). The fallback keeps 200.
 
     Parameters
     ----------
     speed : float
-        Load speed [m/s].
+        Load speed [m/s] (unused: the remainder does not depend on it).
     extra_segments : int or None
         The caller's setting (kept when given).
 
@@ -190,4 +196,4 @@ def fallback_segments(speed: float, extra_segments: int | None) -> int:
     -------
     int
     """
-    return min(400, max(24, math.ceil(20.0 / speed))) if extra_segments is None else extra_segments
+    return FALLBACK_SEGMENTS if extra_segments is None else extra_segments
