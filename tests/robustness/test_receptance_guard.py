@@ -84,7 +84,7 @@ def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
     monkeypatch.setattr(residues, "find_pole_sets", lose_one)
     with pytest.warns(ReceptanceFallbackWarning, match="completeness guard"):
         got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
-    ref = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS, method="quadrature", rtol=1e-10)
+    ref = _reference(track, 40.0, [2 * math.pi * 300.0])  # 24 segments: 3e-8 of max|r| off here
     assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
 
 
@@ -137,6 +137,35 @@ def test_random_track_and_creeping_speed_residues_agree_or_guard_fires(seed):
     rail's loss term at beta = Omega/c and made the quadrature 7e-7 of max|r| off, not the residues."""
     r = _check_random_case(seed)
     assert r["error"] < 1e-8 or r["fired"], r
+
+
+def test_a_pole_beside_a_sleeper_resonance_does_not_overflow_its_residue():
+    """Seed 1357 (constant damping, 0.25 m/s, Omega = 0): one Floquet pole sits next to the pole of kappa at
+    the heavily damped sleeper resonance, |Im u| L = 345; (N/L) dd overflowed before the division by dP and
+    the whole block came back NaN, with no warning. Now finite and equal to the quadrature."""
+    r = _check_random_case(1357)
+    assert r["kind"] == "constant" and r["f"] == 0.0 and not r["fired"]
+    assert r["error"] < 1e-10, r
+
+
+def test_a_block_that_is_not_finite_falls_back_to_the_quadrature(monkeypatch):
+    """Should a pole term still overflow, the block is the quadrature's, with a ReceptanceFallbackWarning."""
+    import fourail.receptance._residues as residues
+
+    real_residues = residues.residues
+
+    def one_nan(pr, br, up):
+        res = real_residues(pr, br, up)
+        res[0] = complex("nan")
+        return res
+
+    monkeypatch.setattr(residues, "residues", one_nan)
+    track = fourail.paper_track(damping="constant")
+    with pytest.warns(ReceptanceFallbackWarning, match="completeness guard"):
+        got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
+    ref = _reference(track, 40.0, [2 * math.pi * 300.0])  # 24 segments: 3e-8 of max|r| off here
+    assert np.all(np.isfinite(got))
+    assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
 
 
 @pytest.mark.slow

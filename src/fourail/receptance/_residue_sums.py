@@ -40,7 +40,9 @@ def residues(pr: Problem, br: Branch, up: np.ndarray) -> np.ndarray:
         Complex residues [rad/m].
     """
     _, dP, dd, N = pr.dP_du(br, up, parts=True)
-    return -(N / pr.L) * dd / dP
+    # dd and dP both grow like cos(u L)^2: far from the real axis (|Im u| L ~ 350, poles next to a
+    # sleeper-resonance pole of kappa at creeping speeds) their product with N overflows, their ratio does not
+    return -(N / pr.L) * (dd / dP)
 
 
 def _columns(pr: Problem, br: Branch, u: np.ndarray, index: np.ndarray) -> np.ndarray:

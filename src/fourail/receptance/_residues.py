@@ -482,19 +482,19 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
             out[sel] = block_sum(spec, halves[h], real, mirror, offsets[sel].astype(float))
         elif sel.size:
             out[sel] = contracted_sum(spec, halves[h], real, offsets[sel].astype(float))
+    if not np.isfinite(out).all():  # an overflowed pole term: evaluated by the quadrature, as a failed guard
+        return (None, None), 0.0, zones
     if spec.weights is None:
         scale = float(np.max(np.abs(out)))
     else:  # contracted: the block's own scale, from its entries at the offset nearest the load
-        h0 = needed[0]
-        d0 = np.array([0.0 if h0 == 1 else -1e-9])
-        scale = float(np.max(np.abs(block_sum(spec, halves[h0], real, mirror, d0))))
+        d0 = np.array([0.0 if needed[0] == 1 else -1e-9])
+        scale = float(np.max(np.abs(block_sum(spec, halves[needed[0]], real, mirror, d0))))
     truncation = zones * max(tail_terms, default=0.0) / max(scale, 1e-300)
     info = None
     if return_info:
-        zero = np.zeros(1)
-        Eu, El = (block_sum(spec, halves[h], real, mirror, zero)[0] for h in (1, -1))
-        legs_n = sum(p[0].size for p in pieces if p[4] == "leg")
-        info = ResidueInfo(poles=n_poles, leg_nodes=legs_n, real_nodes=0 if real is None else int(real[0].size),
+        Eu, El = (block_sum(spec, halves[h], real, mirror, np.zeros(1))[0] for h in (1, -1))
+        info = ResidueInfo(poles=n_poles, leg_nodes=sum(p[0].size for p in pieces if p[4] == "leg"),
+                           real_nodes=0 if real is None else int(real[0].size),
                            closure_difference=float(np.max(np.abs(Eu - El)) / np.max(np.abs(Eu))),
                            truncation_estimate=truncation, extra_zones=zones)
     return (out, info), truncation, zones
