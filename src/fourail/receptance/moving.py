@@ -266,8 +266,8 @@ def _guarded(spec: BlockSpec, result: tuple, extra_segments: int | None) -> tupl
     if result[0] is not None:
         return result
     issue(f"moving-load receptances at {spec.speed:g} m/s, sigma = {spec.sigma:.6g}: the Floquet poles found do "
-          "not pass the completeness guard (argument-principle count per zone, pole accuracy); the block was "
-          "computed by the wavenumber quadrature instead (slower, same quantity)", ReceptanceFallbackWarning,
+          "not pass the completeness guard (argument-principle count per zone, pole accuracy, finite terms); the "
+          "block was computed by the wavenumber quadrature instead (slower, same quantity)", ReceptanceFallbackWarning,
           stacklevel=4)
     block, _ = quadrature_block(spec, rtol=1e-10, extra_segments=fallback_segments(spec.speed, extra_segments))
     return block, ResidueInfo(poles=0, leg_nodes=0, real_nodes=0, closure_difference=float("nan"), fallback=True)
