@@ -15,7 +15,7 @@ free-rail tail froze the rail's hysteretic loss at the cut-off, but at
 creeping speeds the tail holds ``beta = Omega/c`` where ``omega = Omega -
 beta c`` changes sign; with viscous damping the 48-node tail rule missed the
 loss term overtaking the stiffness; and the reference kept too few segments
-at high frequencies (see ``docs/validation.md``).
+at high frequencies (see ``docs/theory.md``, Section 7).
 """
 
 from __future__ import annotations
