@@ -40,8 +40,9 @@ ORDERS = range(-3, 4)
 def _reference(track, speed, omega):
     # the quadrature's coupled remainder beyond its segments falls like E^-3 and grows with the
     # frequency (|r| falls), at any speed: 1800 Hz, 1.4e-7 of max|r| with the default 24 segments,
-    # 2.6e-9 with 100, 5e-11 with 400; against 1600 segments, 800 leave below 5e-10 here
-    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=1e-10, extra_segments=800)
+    # 2.6e-9 with 100, 5e-11 with 400; its tolerance is relative to the static scale, so at high
+    # frequencies rtol = 1e-10 leaves up to 4e-9 of max|r| (1690 Hz), 1e-12 leaves 1e-10, at no extra cost
+    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=1e-12, extra_segments=800)
 
 
 @pytest.mark.parametrize("kind", ["viscous", "constant"])
