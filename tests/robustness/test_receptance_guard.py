@@ -37,12 +37,13 @@ from fourail.receptance.moving import moving_receptance
 ORDERS = range(-3, 4)
 
 
-def _reference(track, speed, omega):
+def _reference(track, speed, omega, rtol=1e-12):
     # the quadrature's coupled remainder beyond its segments falls like E^-3 and grows with the
     # frequency (|r| falls), at any speed: 1800 Hz, 1.4e-7 of max|r| with the default 24 segments,
     # 2.6e-9 with 100, 5e-11 with 400; its tolerance is relative to the static scale, so at high
     # frequencies rtol = 1e-10 leaves up to 4e-9 of max|r| (1690 Hz), 1e-12 leaves 1e-10, at no extra cost
-    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=1e-12, extra_segments=800)
+    # (at ordinary speeds rtol = 1e-12 is slow: there 1e-10 leaves 4e-10 of max|r|, 40 m/s, 300 Hz)
+    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=rtol, extra_segments=800)
 
 
 @pytest.mark.parametrize("kind", ["viscous", "constant"])
@@ -85,7 +86,7 @@ def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
     monkeypatch.setattr(residues, "find_pole_sets", lose_one)
     with pytest.warns(ReceptanceFallbackWarning, match="completeness guard"):
         got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
-    ref = _reference(track, 40.0, [2 * math.pi * 300.0])  # 24 segments: 3e-8 of max|r| off here
+    ref = _reference(track, 40.0, [2 * math.pi * 300.0], 1e-10)  # 24 segments: 3e-8 of max|r| off
     assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
 
 
@@ -164,7 +165,7 @@ def test_a_block_that_is_not_finite_falls_back_to_the_quadrature(monkeypatch):
     track = fourail.paper_track(damping="constant")
     with pytest.warns(ReceptanceFallbackWarning, match="completeness guard"):
         got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
-    ref = _reference(track, 40.0, [2 * math.pi * 300.0])  # 24 segments: 3e-8 of max|r| off here
+    ref = _reference(track, 40.0, [2 * math.pi * 300.0], 1e-10)  # 24 segments: 3e-8 of max|r| off
     assert np.all(np.isfinite(got))
     assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
 
