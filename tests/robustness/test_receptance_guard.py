@@ -8,6 +8,14 @@ iterations stopped at the rounding noise of P) and returned r_0(0) 64 % off
 guard (argument-principle count per group of zones, `_completeness`) checks
 that none is missing: it repairs, or falls back to the quadrature with a
 `ReceptanceFallbackWarning`.
+
+The remaining differences at creeping speeds and high frequencies (1e-8 to
+5e-6 of max|r| with every pole count right) were the quadrature's: its
+free-rail tail froze the rail's hysteretic loss at the cut-off, but at
+creeping speeds the tail holds ``beta = Omega/c`` where ``omega = Omega -
+beta c`` changes sign; with viscous damping the 48-node tail rule missed the
+loss term overtaking the stiffness; and the reference kept too few segments
+at high frequencies (see ``docs/theory.md``, Section 7).
 """
 
 from __future__ import annotations
@@ -29,11 +37,13 @@ from fourail.receptance.moving import moving_receptance
 ORDERS = range(-3, 4)
 
 
-def _reference(track, speed, omega):
-    # creeping loads: the quadrature needs more than its default 24 segments
-    # (0.1-0.3 m/s, viscous: 2e-8 of max|r| with 24, 4e-10 with 200)
-    zones = min(400, max(24, math.ceil(20.0 / speed)))
-    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=1e-10, extra_segments=zones)
+def _reference(track, speed, omega, rtol=1e-12):
+    # the quadrature's coupled remainder beyond its segments falls like E^-3 and grows with the
+    # frequency (|r| falls), at any speed: 1800 Hz, 1.4e-7 of max|r| with the default 24 segments,
+    # 2.6e-9 with 100, 5e-11 with 400; its tolerance is relative to the static scale, so at high
+    # frequencies rtol = 1e-10 leaves up to 4e-9 of max|r| (1690 Hz), 1e-12 leaves 1e-10, at no extra cost
+    # (at ordinary speeds rtol = 1e-12 is slow: there 1e-10 leaves 4e-10 of max|r|, 40 m/s, 300 Hz)
+    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=rtol, extra_segments=800)
 
 
 @pytest.mark.parametrize("kind", ["viscous", "constant"])
@@ -76,7 +86,7 @@ def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
     monkeypatch.setattr(residues, "find_pole_sets", lose_one)
     with pytest.warns(ReceptanceFallbackWarning, match="completeness guard"):
         got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
-    ref = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS, method="quadrature", rtol=1e-10)
+    ref = _reference(track, 40.0, [2 * math.pi * 300.0], 1e-10)  # 24 segments: 3e-8 of max|r| off
     assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
 
 
@@ -123,17 +133,44 @@ def _check_random_case(seed: int) -> dict:
     return {"seed": seed, "kind": kind, "speed": speed, "f": f, "error": err, "fired": fired}
 
 
-@pytest.mark.parametrize("seed", [3, 11, 12])
+@pytest.mark.parametrize("seed", [3, 11, 12, 1013])
 def test_random_track_and_creeping_speed_residues_agree_or_guard_fires(seed):
+    """Seed 1013 (hysteretic, 0.24 m/s, 1140 Hz): the quadrature's free-rail tail missed the flip of the
+    rail's loss term at beta = Omega/c and made the quadrature 7e-7 of max|r| off, not the residues."""
     r = _check_random_case(seed)
     assert r["error"] < 1e-8 or r["fired"], r
 
 
+def test_a_pole_beside_a_sleeper_resonance_does_not_overflow_its_residue():
+    """Seed 1357 (constant damping, 0.25 m/s, Omega = 0): one Floquet pole sits next to the pole of kappa at
+    the heavily damped sleeper resonance, |Im u| L = 345; (N/L) dd overflowed before the division by dP and
+    the whole block came back NaN, with no warning. Now finite and equal to the quadrature."""
+    r = _check_random_case(1357)
+    assert r["kind"] == "constant" and r["f"] == 0.0 and not r["fired"]
+    assert r["error"] < 1e-10, r
+
+
+def test_a_block_that_is_not_finite_falls_back_to_the_quadrature(monkeypatch):
+    """Should a pole term still overflow, the block is the quadrature's, with a ReceptanceFallbackWarning."""
+    import fourail.receptance._residues as residues
+
+    real_residues = residues.residues
+
+    def one_nan(pr, br, up):
+        res = real_residues(pr, br, up)
+        res[0] = complex("nan")
+        return res
+
+    monkeypatch.setattr(residues, "residues", one_nan)
+    track = fourail.paper_track(damping="constant")
+    with pytest.warns(ReceptanceFallbackWarning, match="completeness guard"):
+        got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
+    ref = _reference(track, 40.0, [2 * math.pi * 300.0], 1e-10)  # 24 segments: 3e-8 of max|r| off
+    assert np.all(np.isfinite(got))
+    assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
+
+
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason=(
-    "open: at creeping speeds and high frequencies (0.1-1 m/s, 600-1800 Hz, all damping kinds) the residues "
-    "differ from a converged quadrature by 1e-8 to 5e-6 of max|r| with every zone's pole count right "
-    "(measured: 500 cases, seeds 1000-1499; e.g. seeds 1000, 1013, 1041); the guard does not see it"))
 def test_500_random_tracks_speeds_and_dampings():
     out = [_check_random_case(seed) for seed in range(1000, 1500)]
     bad = [r for r in out if not (r["error"] < 1e-8 or r["fired"])]
