@@ -74,7 +74,7 @@ __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_bloc
 
 
 #: Slowest load speed accepted [m/s]: the residue method keeps ``500 m/s / c``
-#: zones on either side (10 000 at 0.05 m/s), the quadrature as many segments.
+#: zones on either side (10 000 at 0.05 m/s, 50 000 at this limit).
 MIN_SPEED = 0.01
 
 
