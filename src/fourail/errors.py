@@ -168,7 +168,14 @@ class noted_warnings:
     Used by the solvers to list in a result the `FourailWarning` issued while
     it was computed (e.g. by the receptances) without hiding them from the
     caller: every warning is issued again, under the caller's filters, when
-    the block ends.
+    the block ends. With ``reissue=False`` the fourail warnings are only
+    noted (a study's worker: the study issues each once for all its points);
+    the others are still issued again.
+
+    Parameters
+    ----------
+    reissue : bool
+        Issue the fourail warnings again after the block (default True).
 
     Examples
     --------
@@ -178,8 +185,9 @@ class noted_warnings:
     []
     """
 
-    def __init__(self) -> None:
+    def __init__(self, reissue: bool = True) -> None:
         self.notes: list[WarningMessage] = []
+        self.reissue = reissue
 
     def __enter__(self) -> list[WarningMessage]:
         import warnings
@@ -198,4 +206,6 @@ class noted_warnings:
                 msg = WarningMessage(str(w.message), w.category)
                 if msg not in self.notes:
                     self.notes.append(msg)
+                if not self.reissue:
+                    continue
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)

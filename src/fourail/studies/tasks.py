@@ -26,12 +26,12 @@ from __future__ import annotations
 import pickle
 import time
 import traceback
-import warnings
 from dataclasses import dataclass
 from typing import Any, Sequence
 
 import numpy as np
 
+from ..errors import noted_warnings
 from .outputs import Point, StudyShape, empty_values, get_output
 
 __all__ = ["Task", "make_tasks", "run_task"]
@@ -157,11 +157,11 @@ def _solve_points(task: Task) -> dict[str, Any]:
     status, errors, noted = [], [], []
     solver, key = None, None
     for case in task.cases:
-        with _point_warnings() as caught:
+        with noted_warnings(reissue=False) as caught:  # the study issues them once for all its points
             got, ok, error, solver, key, listed = _solve_point(task, case, solver, key)
         status.append(ok)
         errors.append(error)
-        noted.append(caught.text(listed))
+        noted.append(_lines(caught, listed))
         for k in values:
             values[k].append(np.asarray(got[k]))
     return {"points": np.asarray(task.points, dtype=np.int64), "status": np.asarray(status, dtype=np.int8),
@@ -169,39 +169,14 @@ def _solve_points(task: Task) -> dict[str, Any]:
             "values": {k: np.stack(v) for k, v in values.items()}}
 
 
-class _Caught(list):
-    """The fourail warnings of one point, as ``Category: message`` lines (`text`)."""
-
-    def text(self, listed: Sequence = ()) -> str:
-        """The warnings issued and those the result lists (`listed`), each once, one per line."""
-        lines: list[str] = []
-        for category, message in [(w.category, w.message) for w in self] + [(m.category, m) for m in listed]:
-            line = f"{category.__name__}: {message}"
-            if line not in lines:
-                lines.append(line)
-        return "\n".join(lines)
-
-
-class _point_warnings:
-    """Record the `FourailWarning` issued while one point is solved; show the others as usual."""
-
-    def __enter__(self) -> _Caught:
-        from ..errors import FourailWarning
-
-        self._cm = warnings.catch_warnings(record=True)
-        self._log = self._cm.__enter__()
-        warnings.simplefilter("always", FourailWarning)
-        self._base = FourailWarning
-        self.caught = _Caught()
-        return self.caught
-
-    def __exit__(self, *exc) -> None:
-        self._cm.__exit__(*exc)
-        for w in self._log:
-            if issubclass(w.category, self._base):
-                self.caught.append(w)
-            else:
-                warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+def _lines(*messages: Sequence) -> str:
+    """Each `WarningMessage` once, as ``Category: message`` lines."""
+    lines: list[str] = []
+    for m in (m for group in messages for m in group):
+        line = f"{m.category.__name__}: {m}"
+        if line not in lines:
+            lines.append(line)
+    return "\n".join(lines)
 
 
 def _solve_point(task: Task, case: Any, solver: Any, key: Any) -> tuple:
