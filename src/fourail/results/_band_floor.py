@@ -30,6 +30,30 @@ def omitted_note(omitted: tuple) -> str:
             f"{LEVEL_FLOOR_DB:g} dB below the largest band (numerical noise, not a level)")
 
 
+class OmittedBands:
+    """The two views of a band result's ``omitted`` bands (``(centre_hz, reason, level_db or None)`` tuples)."""
+
+    omitted: tuple = ()
+
+    def omitted_dicts(self) -> list[dict[str, Any]]:
+        """The `omitted` bands as ``{"frequency_hz", "nominal_hz", "reason", "level_db"}``.
+
+        Returns
+        -------
+        list of dict
+        """
+        return omitted_dicts(self.omitted)
+
+    def omitted_note(self) -> str:
+        """One line naming the omitted bands (empty when none).
+
+        Returns
+        -------
+        str
+        """
+        return omitted_note(self.omitted)
+
+
 def above_floor(band: np.ndarray, energy: np.ndarray, keep: np.ndarray) -> tuple[np.ndarray, tuple]:
     """`keep` without the bands below the floor; the empty and below-floor bands of the kept range."""
     if not np.any(keep):

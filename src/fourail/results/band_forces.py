@@ -37,7 +37,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["ForceBands", "ForceBandStatistics", "force_lines", "force_bands", "force_band_statistics",
            "LEVEL_FLOOR_DB"]
 
-from ._band_floor import LEVEL_FLOOR_DB, above_floor, omitted_dicts, omitted_note
+from ._band_floor import LEVEL_FLOOR_DB, OmittedBands, above_floor
 
 _LEVEL_NOTE = (FORCE_LEVEL_CONVENTION + "; a band level is 10 log10 of the sum of F_rms^2 = 2|P|^2 over the band's "
                "components")
@@ -48,7 +48,7 @@ def _finite_or_none(values: Sequence[float]) -> list[float | None]:
 
 
 @dataclass(frozen=True)
-class ForceBands:
+class ForceBands(OmittedBands):
     """Dynamic wheel/rail force in 1/3-octave frequency bands.
 
     Attributes
@@ -82,24 +82,6 @@ class ForceBands:
     wheel: int = 0
     source: str = ""
     omitted: tuple = ()
-
-    def omitted_dicts(self) -> list[dict[str, Any]]:
-        """The `omitted` bands as ``{"frequency_hz", "nominal_hz", "reason", "level_db"}``.
-
-        Returns
-        -------
-        list of dict
-        """
-        return omitted_dicts(self.omitted)
-
-    def omitted_note(self) -> str:
-        """One line naming the omitted bands (empty when none).
-
-        Returns
-        -------
-        str
-        """
-        return omitted_note(self.omitted)
 
     def __len__(self) -> int:
         return len(self.frequency_hz)
@@ -288,7 +270,7 @@ def force_bands(
 
 
 @dataclass(frozen=True, eq=False)
-class ForceBandStatistics:
+class ForceBandStatistics(OmittedBands):
     """Band levels of the dynamic force over several roughness realisations.
 
     Attributes
@@ -312,24 +294,6 @@ class ForceBandStatistics:
     speed: float
     wheel: int = 0
     omitted: tuple = ()
-
-    def omitted_dicts(self) -> list[dict[str, Any]]:
-        """The `omitted` bands as ``{"frequency_hz", "nominal_hz", "reason", "level_db"}``.
-
-        Returns
-        -------
-        list of dict
-        """
-        return omitted_dicts(self.omitted)
-
-    def omitted_note(self) -> str:
-        """One line naming the omitted bands (empty when none).
-
-        Returns
-        -------
-        str
-        """
-        return omitted_note(self.omitted)
 
     def __repr__(self) -> str:
         return (f"ForceBandStatistics({len(self.frequency_hz)} bands, {self.realisations} realisations, "
