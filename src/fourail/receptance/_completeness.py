@@ -59,6 +59,7 @@ import numpy as np
 
 from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
+from ._policy import policy
 
 __all__ = ["zone_edges", "count_in_zones", "count_total", "zone_counts", "counted_all", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
            "GUARD_SPEED"]
@@ -100,13 +101,7 @@ def guard_active(speed: float) -> bool:
     InputError
         If ``FOURAIL_RECEPTANCE_GUARD`` is not one of auto, always, never.
     """
-    import os
-
-    mode = os.environ.get("FOURAIL_RECEPTANCE_GUARD", "auto").strip().lower() or "auto"
-    if mode not in _GUARD_MODES:
-        from ..errors import InputError
-
-        raise InputError(f"FOURAIL_RECEPTANCE_GUARD must be one of {', '.join(_GUARD_MODES)}, got {mode!r}")
+    mode = policy("FOURAIL_RECEPTANCE_GUARD", _GUARD_MODES)
     return mode == "always" or (mode == "auto" and speed < GUARD_SPEED)
 
 

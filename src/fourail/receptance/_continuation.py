@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._pole_search import newton, unique_index
+from ._policy import policy
 
 __all__ = ["PoleSet", "Carried", "continue_pole_sets", "block_key", "record", "continuation_active"]
 
@@ -65,14 +66,7 @@ def continuation_active() -> bool:
     InputError
         If ``FOURAIL_POLE_CONTINUATION`` is not one of auto, always, never.
     """
-    import os
-
-    mode = os.environ.get("FOURAIL_POLE_CONTINUATION", "auto").strip().lower() or "auto"
-    if mode not in _CONTINUATION_MODES:
-        from ..errors import InputError
-
-        raise InputError(f"FOURAIL_POLE_CONTINUATION must be one of {', '.join(_CONTINUATION_MODES)}, got {mode!r}")
-    return mode == "always"
+    return policy("FOURAIL_POLE_CONTINUATION", _CONTINUATION_MODES) == "always"
 
 
 def block_key(sigma: float) -> float:
