@@ -85,17 +85,16 @@ def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarra
     """
     K = (full.shape[-1] - 1) // 2
     cut = slice(K - Kr, K + Kr + 1)
+    keep = dynamic.copy()  # the orders beyond K_r that the roughness drives are not counted (Notes)
+    if driven is not None:
+        keep[:, :K - Kr] &= ~driven[:, :K - Kr]
+        keep[:, K + Kr + 1:] &= ~driven[:, K + Kr + 1:]
     changes = []
     for l in range(full.shape[1]):
         f = full[:, l, :]
         ref = math.sqrt(float(np.sum(np.abs(f[dynamic]) ** 2)))
         diff = f.copy()
         diff[:, cut] -= reduced[:, l, :]
-        keep = dynamic.copy()
-        if driven is not None:
-            outer = np.ones(keep.shape, dtype=bool)
-            outer[:, cut] = False
-            keep &= ~(outer & driven)
         d = math.sqrt(float(np.sum(np.abs(diff[keep]) ** 2)))
         changes.append(d / ref if ref > 0 else 0.0)
     return {"reduced_harmonics": Kr, "relative_change": changes, "max_relative_change": max(changes)}
