@@ -388,3 +388,12 @@ def test_bands_of_a_case_read_back_from_its_output_are_the_same(tmp_path, capsys
     again = _run_json(capsys, "bands", str(tmp_path / "bands.json"), "--json")
     assert again["force_bands"] == first["force_bands"] and again["contact_filter"] == first["contact_filter"]
     assert again["case"] == first["case"]
+
+
+def test_bands_reports_loss_of_contact(tmp_path, capsys):
+    """0.2 mm of 6 cm roughness lifts the wheel: `bands` names the wheel and the tensile force, once."""
+    case = tmp_path / "loss.toml"
+    case.write_text("[roughness]\ntype = \"harmonic\"\namplitude = 2e-4\nwavelength = 0.06\n[solver]\nharmonics = 20\n")
+    assert main(["bands", str(case), "--json"]) == 0
+    found = [w for w in json.loads(capsys.readouterr().out)["warnings"] if w["category"] == "ContactLossWarning"]
+    assert len(found) == 1 and found[0]["message"].startswith("wheel 0 (a = 0 m): minimum contact force -")

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 from typing import Any
 
@@ -188,32 +187,14 @@ def main(args: argparse.Namespace) -> int:
 
 
 def _warnings(results, convergence_tol: float = 0.01) -> list[str]:
-    """Loss of contact in any realisation; truncation check on the first one."""
+    """Loss of contact in any realisation; truncation check on the first one (`InteractionResult.warnings`)."""
     out = []
     R = len(results)
     for i, r in enumerate(results, start=1):
-        for l, w in enumerate(r.wheels):
-            pmin, _ = r.force_extremes(l)
-            if pmin <= 0:
-                where = f"realisation {i}, " if R > 1 else ""
-                out.append(WarningMessage(
-                    f"{where}wheel {l} (a = {w.position:g} m): minimum contact force {pmin:.4g} N <= 0: "
-                    "loss of contact, the linear model is not valid", ContactLossWarning))
-    first = results[0]
-    if first.harmonics >= 5:
-        conv = first.convergence()
-        change = conv["max_relative_change"]
-        if math.isinf(change):
-            # A profile whose shortest wavelength needs all K orders cannot be
-            # solved with fewer: the check would need a larger K.
-            out.append(WarningMessage(
-                f"truncation not checked: the roughness needs more than K = {conv['reduced_harmonics']} "
-                "orders; compare with a larger solver.harmonics", TruncationWarning))
-        elif change > convergence_tol:
-            out.append(WarningMessage(
-                f"not converged in K: the dynamic force changes by {100 * change:.2g}% (RMS) from "
-                f"K = {conv['reduced_harmonics']} to K = {first.harmonics}; raise solver.harmonics",
-                TruncationWarning))
+        where = f"realisation {i}, " if R > 1 else ""
+        out += [WarningMessage(where + m, ContactLossWarning)
+                for m in r.warnings(convergence_tol=convergence_tol) if m.category is ContactLossWarning]
+    out += [m for m in results[0].warnings(convergence_tol=convergence_tol) if m.category is TruncationWarning]
     return out
 
 
