@@ -105,6 +105,19 @@ def test_simulate_contact_and_harmonics_options_are_recorded(tmp_path, capsys):
     assert "timedomain.contact" in capsys.readouterr().err
 
 
+def _record_settings(monkeypatch, module, name: str) -> list:
+    """Replace ``module.name`` by a wrapper that records the ``(rtol, extra_segments)`` of every call."""
+    calls = []
+    original = getattr(module, name)
+
+    def record(*args, **kwargs):
+        calls.append((kwargs.get("rtol"), kwargs.get("extra_segments")))
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(module, name, record)
+    return calls
+
+
 def test_growth_and_moving_receptance_use_the_case_solver_settings(tmp_path, capsys, monkeypatch):
     """[solver] extra_segments reaches the growth model's solvers; rtol and extra_segments the moving receptance."""
     import fourail.receptance.moving as moving
@@ -125,14 +138,7 @@ def test_growth_and_moving_receptance_use_the_case_solver_settings(tmp_path, cap
     capsys.readouterr()
     assert seen and all(s == (1e-6, 7) for s in seen)
 
-    calls = []
-    original = moving.moving_receptance
-
-    def record(*args, **kwargs):
-        calls.append((kwargs.get("rtol"), kwargs.get("extra_segments")))
-        return original(*args, **kwargs)
-
-    monkeypatch.setattr(moving, "moving_receptance", record)
+    calls = _record_settings(monkeypatch, moving, "moving_receptance")
     assert main(["receptance", str(case), "--speed", "40", "--frequencies", "200", "--orders", "0", "--json"]) == 0
     capsys.readouterr()
     assert calls == [(1e-6, 7)]
@@ -144,14 +150,7 @@ def test_passby_uses_the_case_solver_settings_and_its_plot_takes_a_label(tmp_pat
 
     case = tmp_path / "case.toml"
     case.write_text("[track]\ndamping = \"viscous\"\n[solver]\nharmonics = 6\nrtol = 1e-6\nextra_segments = 7\n")
-    calls = []
-    original = fixed_points.quasi_receptance_fields
-
-    def record(*args, **kwargs):
-        calls.append((kwargs.get("rtol"), kwargs.get("extra_segments")))
-        return original(*args, **kwargs)
-
-    monkeypatch.setattr(fixed_points, "quasi_receptance_fields", record)
+    calls = _record_settings(monkeypatch, fixed_points, "quasi_receptance_fields")
     assert main(["passby", str(case), "--positions", "0.3", "--json"]) == 0
     capsys.readouterr()
     assert calls and all(c == (1e-6, 7) for c in calls)
