@@ -164,8 +164,27 @@ def _number(text: str) -> float | None:
         return None
 
 
+def _normal(value):
+    """`value` with the ``[solver]`` keys that newer versions write at their defaults removed."""
+    if isinstance(value, dict):
+        out = {k: _normal(v) for k, v in value.items()}
+        if "harmonics" in out and "rtol" in out:
+            for key, default in SOLVER_DEFAULTS.items():
+                if out.get(key) == default:
+                    out.pop(key)
+        return out
+    if isinstance(value, (list, tuple)):
+        return [_normal(v) for v in value]
+    return value
+
+
+#: ``[solver]`` keys an older version did not write, and their default.
+SOLVER_DEFAULTS = {"method": "auto", "guard": "auto"}
+
+
 def _diff(a, b, where: str, worst: list) -> list[str]:
     """Differences of two JSON values; the largest relative difference of numbers goes to ``worst``."""
+    a, b = _normal(a), _normal(b)
     if isinstance(a, dict) and isinstance(b, dict):
         bad = []
         keys = set(a) | set(b)
@@ -248,7 +267,12 @@ def _compare_file(old: Path, new: Path) -> tuple[list[str], float]:
                     bad.append(f"{old.name}:{v} differs")
             return bad, worst[0]
     if old.suffix == ".md":
-        return ([] if old.read_text() == new.read_text() else [f"{old.name} differs"]), 0.0
+        import re
+
+        timings = re.compile(r"(Run time: |computed in )[0-9.]+ s")
+        rows = re.compile(r"^\| ((?:fig|table)[0-9]+) \| [0-9.]+ \|$", re.M)  # seconds per target
+        a, b = (rows.sub(r"| \1 | ? |", timings.sub(r"\1? s", p.read_text())) for p in (old, new))
+        return ([] if a == b else [f"{old.name} differs"]), 0.0
     return [], 0.0
 
 

@@ -42,7 +42,7 @@ import fourail  # noqa: E402
 from fourail.components.presets import load_preset  # noqa: E402
 from fourail.receptance.moving import residue_block  # noqa: E402
 from fourail.solver.interaction import InteractionSolver  # noqa: E402
-from fourail.solver.sweep import default_frequencies, harmonic_sweep  # noqa: E402
+from fourail.solver.sweep import default_frequencies, sweep_frequencies  # noqa: E402
 
 ROWS: list[tuple] = []
 
@@ -123,9 +123,9 @@ def sweeps(repeat: int) -> None:
     f0 = 40.0 / track.sleeper_spacing
     # 100 frequencies (k + n/2) c/L from 1 to 50.5 c/L (66.7-3367 Hz): blocks 0 and 1/2
     f100 = np.arange(2, 102) / 2 * f0
-    t, sw = median_time(lambda: harmonic_sweep(track, wheel, 40.0, f100, max_bays=2, harmonics=60), repeat)
-    tight = harmonic_sweep(track, wheel, 40.0, f100, max_bays=2, harmonics=60, extra_segments=80, rtol=1e-11)
-    ref = harmonic_sweep(track, wheel, 40.0, f100, max_bays=2, harmonics=90, extra_segments=80, rtol=1e-11)
+    t, sw = median_time(lambda: sweep_frequencies(track, wheel, 40.0, f100, max_bays=2, harmonics=60), repeat)
+    tight = sweep_frequencies(track, wheel, 40.0, f100, max_bays=2, harmonics=60, extra_segments=80, rtol=1e-11)
+    ref = sweep_frequencies(track, wheel, 40.0, f100, max_bays=2, harmonics=90, extra_segments=80, rtol=1e-11)
     err = float(np.max(np.abs(sw.force - tight.force) / np.abs(tight.force)))
     trunc = float(np.max(np.abs(sw.force - ref.force) / np.abs(ref.force)))
     report("100 harmonic-roughness frequencies, 40 m/s, K = 60 (N <= 2)", t * 1e3, 50.0, "ms",
@@ -134,14 +134,14 @@ def sweeps(repeat: int) -> None:
     f = default_frequencies(50.0, 3000.0, 300)
 
     def fig9():
-        return [harmonic_sweep(track, wheel, c, f, max_bays=8) for c in (40.0, 80.0)]
+        return [sweep_frequencies(track, wheel, c, f, max_bays=8) for c in (40.0, 80.0)]
 
     t, out = median_time(fig9, max(3, repeat // 2))
     errs, truncs = [], []
     for sw in out:
-        tight = harmonic_sweep(track, wheel, sw.speed, f, max_bays=8, harmonics=sw.harmonics,
+        tight = sweep_frequencies(track, wheel, sw.speed, f, max_bays=8, harmonics=sw.harmonics,
                                extra_segments=80, rtol=1e-11)
-        ref = harmonic_sweep(track, wheel, sw.speed, f, max_bays=8, harmonics=sw.harmonics + 30,
+        ref = sweep_frequencies(track, wheel, sw.speed, f, max_bays=8, harmonics=sw.harmonics + 30,
                              extra_segments=80, rtol=1e-11)
         errs.append(float(np.max(np.abs(sw.force - tight.force) / np.abs(tight.force))))
         truncs.append(float(np.max(np.abs(sw.force - ref.force) / np.abs(ref.force))))

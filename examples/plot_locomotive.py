@@ -15,7 +15,7 @@ from fourail import plotting
 track = fourail.paper_track()
 wheels = fourail.paper_locomotive()
 print("wheel positions [m]:", [w.position for w in wheels])
-roughness = fourail.Harmonic(amplitude=10e-6, wavelength=40.0 / 500.0)  # 500 Hz at 40 m/s
+roughness = fourail.roughness.Harmonic(amplitude=10e-6, wavelength=40.0 / 500.0)  # 500 Hz at 40 m/s
 four = fourail.solve(track, wheels, 40.0, roughness, harmonics=40)
 one = fourail.solve(track, wheels[0], 40.0, roughness, harmonics=40)
 print(four)

@@ -24,7 +24,7 @@ from fourail.track_response import passby
 
 track = fourail.paper_track()
 wheels = fourail.paper_locomotive()
-roughness = fourail.Harmonic(amplitude=5e-6, wavelength=40.0 / 500.0)
+roughness = fourail.roughness.Harmonic(amplitude=5e-6, wavelength=40.0 / 500.0)
 result = fourail.solve(track, wheels, 40.0, roughness, harmonics=30)
 quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
 sampling = dict(samples_per_bay=24, margin_bays=10.0, fmax=630.0) if quick else {}

@@ -24,7 +24,7 @@ quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
 track, wheel = fourail.paper_track(), fourail.paper_wheel()
 frequencies = np.geomspace(100.0, 3000.0, 16 if quick else 120)  # Hz
 speeds = [20.0, 40.0, 80.0]  # m/s
-sweeps = fourail.sweep_speeds(track, wheel, speeds, frequencies, amplitude=1e-6)
+sweeps = fourail.solver.sweep_speeds(track, wheel, speeds, frequencies, amplitude=1e-6)
 for sw in sweeps:
     level = sw.level_db_rms(0)
     i = int(level.argmax())

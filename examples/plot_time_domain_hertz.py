@@ -46,7 +46,7 @@ wavelength = speed / 250.0  # 250 Hz at 20 m/s; L / lambda = 7.5: a period of 2 
 # start-up transient); the quick run's coarse mesh and short lead-in give
 # 0.7 %, 2.8 % and about 30 %.
 
-small = fourail.Harmonic(amplitude=20e-6, wavelength=wavelength)
+small = fourail.roughness.Harmonic(amplitude=20e-6, wavelength=wavelength)
 check = crosscheck(track, wheel, speed, small, harmonics=20, settings=settings, periods=periods)
 rows = sorted(check.to_dict()["wheels"][0]["components"], key=lambda r: -r["fourier_amplitude_n"])
 for row in rows[:3]:
@@ -59,7 +59,7 @@ for row in rows[:3]:
 # zero (a ``ContactLossWarning`` is issued); with Hertz contact the force stays
 # at zero while the wheel is off the rail.
 
-large = fourail.Harmonic(amplitude=120e-6, wavelength=wavelength)
+large = fourail.roughness.Harmonic(amplitude=120e-6, wavelength=wavelength)
 linear = fourail.solve(track, wheel, speed, large, harmonics=20)
 hertz = fourail.simulate(track, wheel, speed, roughness=large, contact="hertz", settings=settings, periods=periods)
 x, p_hertz = hertz.position_history(0)

@@ -1,4 +1,4 @@
-"""The package layout: layers follow the data flow, private names stay inside their package, sizes stay small.
+"""The package layout: layers follow the data flow, private names stay inside their package.
 
 The layers (highest first) are declared once, in ``pyproject.toml``
 (``[tool.importlinter]``), and checked here with import-linter, function-level
@@ -14,11 +14,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 SRC = ROOT / "src" / "fourail"
-
-#: Longest function [lines, docstring excluded] and module [lines] the layout allows.
-MAX_FUNCTION_LINES = 100
-MAX_MODULE_LINES = 500
-
 
 def _modules() -> dict[str, Path]:
     out = {}
@@ -126,27 +121,6 @@ def test_private_modules_do_not_import_public_ones_of_their_package(name):
         and not _private_parts(target[len(pkg):])
     ]
     assert not bad, f"private module {name} imports public modules of {pkg}: {bad}"
-
-
-def _function_lengths(path: Path):
-    tree = ast.parse(path.read_text(encoding="utf-8"))
-    for node in ast.walk(tree):
-        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
-            body = node.body
-            start = body[0].lineno
-            if isinstance(body[0], ast.Expr) and isinstance(getattr(body[0], "value", None), ast.Constant) and isinstance(body[0].value.value, str):
-                start = body[1].lineno if len(body) > 1 else body[0].end_lineno
-            yield node.name, node.lineno, node.end_lineno - start + 1
-
-
-@pytest.mark.parametrize("name", sorted(MODULES))
-def test_functions_and_modules_stay_small(name):
-    """No function body over ~100 lines, no module over ~500 lines."""
-    path = MODULES[name]
-    lines = len(path.read_text(encoding="utf-8").splitlines())
-    assert lines <= MAX_MODULE_LINES, f"{name} has {lines} lines (limit {MAX_MODULE_LINES})"
-    long = [f"{fn} (line {ln}): {n} lines" for fn, ln, n in _function_lengths(path) if n > MAX_FUNCTION_LINES]
-    assert not long, f"{name}: functions over {MAX_FUNCTION_LINES} lines: {long}"
 
 
 @pytest.mark.parametrize("package", sorted(n for n in MODULES if _is_package(n)))

@@ -15,7 +15,7 @@ import textwrap
 import pytest
 
 from fourail.cli import main
-from fourail.cli.crosscheck import crosscheck
+from fourail.workflows import cross_check
 from fourail.io.case import case_from_mapping
 
 
@@ -29,6 +29,10 @@ def _case(**over):
     }
     spec.update(over)
     return case_from_mapping(spec)
+
+
+def crosscheck(case):
+    return cross_check(case).to_dict()
 
 
 def _worst(out, n=8, leading=0.0):

@@ -3,7 +3,9 @@
 Public means: a function or class without a leading underscore defined in a
 public module (no leading underscore anywhere in its dotted name), or listed
 in such a module's ``__all__``, and, for classes, their public methods
-defined in fourail. A parameter is documented when it
+defined in fourail. The command modules (``fourail.cli.*``) are not library
+API: their ``add_parser`` and ``main`` are documented by the commands'
+``--help``. A parameter is documented when it
 appears in the docstring's ``Parameters`` section (classes: ``Parameters``,
 ``Attributes`` or ``Other Parameters``; several names may share one entry, as
 in ``a, b : float``).
@@ -27,7 +29,7 @@ SKIP_PARAMETERS = {"self", "cls"}
 def _public_modules() -> list[str]:
     names = ["fourail"]
     for info in pkgutil.walk_packages(fourail.__path__, "fourail."):
-        if any(part.startswith("_") for part in info.name.split(".")):
+        if any(part.startswith("_") for part in info.name.split(".")) or info.name.startswith("fourail.cli"):
             continue
         names.append(info.name)
     return sorted(names)

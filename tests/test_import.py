@@ -19,8 +19,8 @@ dt = time.perf_counter() - t0
 heavy = sorted({m.split('.')[0] for m in sys.modules if m.split('.')[0] in ('scipy', 'matplotlib', 'numpy')})
 after_api = None
 if len(sys.argv) > 1:
-    track = fourail.paper_track()
-    result = fourail.solve(track, [fourail.paper_wheel()], speed=40.0, harmonics=10)
+    case = fourail.Case(fourail.paper_track(), fourail.paper_wheel(), 40.0, solver=fourail.SolverSettings(10))
+    result = fourail.solve(case)
     after_api = sorted({m.split('.')[0] for m in sys.modules if m.split('.')[0] in ('matplotlib', 'tqdm')})
 print(json.dumps({"seconds": dt, "heavy": heavy, "after_solve": after_api}))
 """
@@ -52,22 +52,28 @@ def test_solving_a_case_does_not_import_matplotlib():
 
 
 def test_public_names_resolve():
-    """Every name ``import fourail`` advertises resolves (lazily) to an object."""
+    """Every name ``import fourail`` advertises resolves (lazily) to an object; ``dir`` lists exactly them."""
     import fourail
 
     missing = [name for name in fourail.__all__ if getattr(fourail, name, None) is None]
     assert not missing
-    for name in ("solve", "InteractionSolver", "harmonic_sweep", "Harmonic", "Smooth", "Profile",
-                 "load_case", "paper_track", "paper_wheel", "paper_locomotive"):
+    for name in ("Case", "load_case", "SolverSettings", "solve", "sweep", "compute_bands", "compute_receptance",
+                 "compute_decay_rates", "compute_passby", "compute_growth_rates", "evolve_roughness", "simulate",
+                 "cross_check", "study", "InteractionSolver", "paper_track", "paper_wheel", "paper_locomotive"):
         assert name in fourail.__all__
+    assert sorted(dir(fourail)) == sorted(fourail.__all__)
+    for leaked in ("annotations", "lazy", "lazy_exports", "errors"):
+        assert leaked not in dir(fourail)
 
 
-def test_old_readme_import_paths_keep_working():
-    """The paths of the README before the package layout still give the same objects."""
+def test_workflows_are_the_functions_the_commands_call():
+    """The top-level workflow names are those of `fourail.workflows`; there is no `fourail.sweep` module."""
+    import importlib.util
+
     import fourail
-    from fourail.roughness import Harmonic
-    from fourail.solver import InteractionSolver
-    from fourail.sweep import harmonic_sweep, sweep_speeds
+    import fourail.workflows as workflows
 
-    assert InteractionSolver is fourail.InteractionSolver and Harmonic is fourail.Harmonic
-    assert harmonic_sweep is fourail.harmonic_sweep and sweep_speeds is fourail.sweep_speeds
+    for name in workflows.__all__:
+        assert getattr(fourail, name) is getattr(workflows, name)
+    assert importlib.util.find_spec("fourail.sweep") is None
+    assert importlib.util.find_spec("fourail.crosscheck") is None

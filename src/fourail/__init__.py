@@ -10,24 +10,13 @@ wheel/rail force positive downwards (compressive), roughness positive upwards;
 supports at ``x = j*L`` with ``x = 0`` on a sleeper; hysteretic damping
 ``k(1 + i*eta*sgn(omega))`` by default.
 
-The package follows the data flow components -> receptance | roughness ->
-solver -> results -> plotting / io -> command line:
-
-========================  ==================================================
-`fourail.components`      damping, rail, supports, track, wheel, Hertz, presets
-`fourail.receptance`      stationary and moving-load receptances of the track
-`fourail.roughness`       periodic roughness profiles, 1/3-octave spectra
-`fourail.solver`          `InteractionSolver`, `solve`, harmonic sweeps
-`fourail.results`         `InteractionResult`, sweeps, 1/3-octave bands
-`fourail.timedomain`      the independent finite-element time-domain model
-`fourail.io`              case files (TOML) and CSV inputs
-`fourail.crosscheck`      Fourier series against the time-domain model
-`fourail.plotting`        every figure (``ax=None`` in, Axes out)
-`fourail.reproduce`       every table and figure of the reference paper
-========================  ==================================================
-
-The names below are importable from ``fourail`` directly; they are loaded on
-first use, so ``import fourail`` itself imports neither scipy nor matplotlib.
+One function per task (`fourail.workflows`) takes a `Case` and returns the
+result the command line prints: `solve`, `sweep`, `compute_bands`,
+`compute_receptance`, `compute_decay_rates`, `compute_passby`,
+`compute_growth_rates`, `evolve_roughness`, `simulate`, `cross_check`, and
+`study` for parameter studies. The names below are importable from
+``fourail`` directly; they are loaded on first use, so ``import fourail``
+itself imports neither scipy nor matplotlib.
 """
 
 from __future__ import annotations
@@ -38,6 +27,22 @@ from .lazy import lazy_exports
 __version__ = "0.1.0"
 
 _LAZY = {
+    # the case and its numerical settings
+    "Case": "fourail.io",
+    "load_case": "fourail.io",
+    "SolverSettings": "fourail.settings",
+    # one function per task
+    "solve": "fourail.workflows",
+    "sweep": "fourail.workflows",
+    "compute_bands": "fourail.workflows",
+    "compute_receptance": "fourail.workflows",
+    "compute_decay_rates": "fourail.workflows",
+    "compute_passby": "fourail.workflows",
+    "compute_growth_rates": "fourail.workflows",
+    "evolve_roughness": "fourail.workflows",
+    "simulate": "fourail.workflows",
+    "cross_check": "fourail.workflows",
+    "study": "fourail.studies",
     # components
     "Damping": "fourail.components",
     "Rail": "fourail.components",
@@ -52,41 +57,19 @@ _LAZY = {
     "paper_track": "fourail.components",
     "paper_wheel": "fourail.components",
     "paper_locomotive": "fourail.components",
-    # receptance
+    # receptances, the solver and its result
     "stationary_receptance": "fourail.receptance",
     "transfer_receptance": "fourail.receptance",
     "moving_receptance": "fourail.receptance",
-    # roughness
-    "Smooth": "fourail.roughness",
-    "Harmonic": "fourail.roughness",
-    "HarmonicSum": "fourail.roughness",
-    "Profile": "fourail.roughness",
-    "Coefficients": "fourail.roughness",
-    "RoughnessSpectrum": "fourail.roughness",
-    # solver and results
     "InteractionSolver": "fourail.solver",
-    "solve": "fourail.solver",
-    "harmonic_sweep": "fourail.solver",
-    "sweep_speeds": "fourail.solver",
     "InteractionResult": "fourail.results",
-    "HarmonicSweep": "fourail.results",
-    # case files
-    "Case": "fourail.io",
-    "load_case": "fourail.io",
-    # time domain
-    "simulate": "fourail.timedomain",
+    "RoughnessSpectrum": "fourail.roughness",
+    # settings of the time-domain model and of wear
     "TimeDomainSettings": "fourail.timedomain",
-    # roughness growth by wear
     "WearLaw": "fourail.growth",
     "Traffic": "fourail.growth",
-    "GrowthModel": "fourail.growth",
-    "growth_rates": "fourail.growth",
-    "evolve": "fourail.growth",
-    # parameter studies (needs the extra fourail[study])
-    "study": "fourail.studies",
 }
 
 __all__ = ["FourailWarning", "InputError", "SimulationError", "__version__", *_LAZY]
 
-
-__getattr__, __dir__ = lazy_exports(__name__, _LAZY, globals())
+__getattr__, __dir__ = lazy_exports(__name__, _LAZY, globals(), public=__all__)

@@ -27,7 +27,9 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .validation import InputError, check_finite_array, check_positive
+from .errors import InputError
+
+from .validation import check_finite_array, check_positive
 
 __all__ = [
     "REFERENCE_FORCE",

@@ -370,7 +370,8 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
     suffix = p.suffix.lower()
     if suffix == ".csv":
         text = _stamp_csv(p.read_text(encoding="utf-8"), case, command)
-        extra = "".join(f"# warning: {' '.join(str(n).splitlines())}\n" for n in notes)
+        said = dict.fromkeys(" ".join(str(n).splitlines()) for n in notes)
+        extra = "".join(f"# warning: {n}\n" for n in said if f"# {n}\n" not in text and f"# warning: {n}\n" not in text)
         if extra:
             at = text.index(CASE_PREFIX) if case is not None else 0
             at = text.index("\n", at) + 1 if case is not None else at

@@ -8,14 +8,14 @@ costs nothing until a name is used and a command imports only what it uses.
 from __future__ import annotations
 
 import importlib
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 __all__ = ["lazy_exports"]
 
 
 def lazy_exports(
-    package: str, exports: Mapping[str, str], namespace: dict[str, Any]
+    package: str, exports: Mapping[str, str], namespace: dict[str, Any], public: Sequence[str] | None = None
 ) -> tuple[Callable[[str], Any], Callable[[], list[str]]]:
     """Module ``__getattr__`` and ``__dir__`` serving ``exports`` lazily.
 
@@ -29,6 +29,8 @@ def lazy_exports(
         (``"fourail.solver"``).
     namespace : dict
         The package's ``globals()``; a name is cached there on first access.
+    public : sequence of str, optional
+        What ``dir()`` lists (default: the package's ``__all__``, else `exports`).
 
     Returns
     -------
@@ -46,6 +48,7 @@ def lazy_exports(
         return value
 
     def __dir__() -> list[str]:
-        return sorted(set(namespace) | set(exports))
+        names = public if public is not None else namespace.get("__all__", exports)
+        return sorted(set(names) | set(exports))
 
     return __getattr__, __dir__

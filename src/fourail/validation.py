@@ -9,10 +9,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .errors import InputError
+from . import errors as _errors
 
 __all__ = [
-    "InputError",
     "check_positive",
     "check_nonnegative",
     "check_finite",
@@ -46,7 +45,7 @@ def check_finite(name: str, value: Any) -> float:
     float
     """
     if not _is_real_number(value) or not math.isfinite(float(value)):
-        raise InputError(f"{name} must be a finite real number, got {value!r}")
+        raise _errors.InputError(f"{name} must be a finite real number, got {value!r}")
     return float(value)
 
 
@@ -70,7 +69,7 @@ def check_positive(name: str, value: Any, unit: str = "") -> float:
     """
     v = check_finite(name, value)
     if v <= 0:
-        raise InputError(f"{name} must be > 0{(' ' + unit) if unit else ''}, got {value!r}")
+        raise _errors.InputError(f"{name} must be > 0{(' ' + unit) if unit else ''}, got {value!r}")
     return v
 
 
@@ -94,7 +93,7 @@ def check_nonnegative(name: str, value: Any, unit: str = "") -> float:
     """
     v = check_finite(name, value)
     if v < 0:
-        raise InputError(f"{name} must be >= 0{(' ' + unit) if unit else ''}, got {value!r}")
+        raise _errors.InputError(f"{name} must be >= 0{(' ' + unit) if unit else ''}, got {value!r}")
     return v
 
 
@@ -117,9 +116,9 @@ def check_finite_array(name: str, values: Any) -> np.ndarray:
     try:
         arr = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
-        raise InputError(f"{name} must be real numbers, got {values!r}") from None
+        raise _errors.InputError(f"{name} must be real numbers, got {values!r}") from None
     if not np.all(np.isfinite(arr)):
-        raise InputError(f"{name} must all be finite, got {values!r}")
+        raise _errors.InputError(f"{name} must all be finite, got {values!r}")
     return arr
 
 
@@ -146,7 +145,7 @@ def check_integer_array(name: str, values: Any) -> np.ndarray:
     except TypeError:
         whole = False
     if not whole:
-        raise InputError(f"{name} must be integers, got {values!r}")
+        raise _errors.InputError(f"{name} must be integers, got {values!r}")
     return arr.astype(int)
 
 
@@ -171,10 +170,10 @@ def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | fro
         the accepted keys.
     """
     if not isinstance(mapping, Mapping):
-        raise InputError(f"[{section}] must be a table, got {type(mapping).__name__}")
+        raise _errors.InputError(f"[{section}] must be a table, got {type(mapping).__name__}")
     unknown = sorted(set(mapping) - set(allowed))
     if unknown:
-        raise InputError(
+        raise _errors.InputError(
             f"unknown key{'s' if len(unknown) > 1 else ''} in [{section}]: "
             f"{', '.join(unknown)}; accepted: {', '.join(sorted(allowed))}"
         )
@@ -211,7 +210,7 @@ def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
     """
     pos = check_finite_array(f"{name} positions", positions).ravel()
     if pos.size and float(np.max(np.abs(pos))) > MAX_WHEEL_POSITION:
-        raise InputError(f"{name}: wheel positions must be within +-{MAX_WHEEL_POSITION:g} m of x = 0, "
+        raise _errors.InputError(f"{name}: wheel positions must be within +-{MAX_WHEEL_POSITION:g} m of x = 0, "
                          f"got {float(pos[np.argmax(np.abs(pos))]):g} m")
     order = np.argsort(pos, kind="stable")
     gaps = np.diff(pos[order])
@@ -219,8 +218,8 @@ def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
         i = int(np.argmin(gaps))
         a, b = sorted((int(order[i]), int(order[i + 1])))
         if gaps[i] == 0:
-            raise InputError(f"{name}: wheels {a} and {b} have the same position")
-        raise InputError(
+            raise _errors.InputError(f"{name}: wheels {a} and {b} have the same position")
+        raise _errors.InputError(
             f"{name}: wheels {a} and {b} are {float(gaps[i]):.3g} m apart; wheel positions must be at least "
             f"{MIN_WHEEL_SPACING:g} m apart (two wheels cannot be closer than their diameter)"
         )

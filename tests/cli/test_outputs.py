@@ -59,7 +59,7 @@ def _run_json(capsys, *argv):
 def _solve(case):
     from fourail.solver import InteractionSolver
 
-    return InteractionSolver(case.track, case.wheels, case.speed, case.harmonics, rtol=case.rtol).solve(case.roughness)
+    return InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
 
 
 # -- the resolved case in every output -------------------------------------------------
@@ -88,7 +88,8 @@ def test_csv_case_line_is_one_line_of_json(two_wheel_run):
     lines = (out / "spectrum.csv").read_text().splitlines()
     assert lines[1].startswith("# fourail ") and lines[2].startswith("# command: fourail run")
     assert lines[3].startswith(CASE_PREFIX)
-    assert json.loads(lines[3][len(CASE_PREFIX):])["solver"] == {"harmonics": 14, "rtol": 1e-8}
+    assert json.loads(lines[3][len(CASE_PREFIX):])["solver"] == {"harmonics": 14, "rtol": 1e-8, "method": "auto",
+                                                                 "guard": "auto"}
     # the resampling of the profile is stated in the files' headers and the JSON warnings
     assert any(ln.startswith("# warning: roughness.file profile.csv") and "cubic spline" in ln for ln in lines)
     warnings = json.loads((out / "result.json").read_text())["warnings"]
@@ -321,7 +322,7 @@ def test_simulate_states_the_damping_conversion_and_follows_the_out_rule(tmp_pat
 
 def test_viscous_conversion_agrees_with_the_hysteretic_damping_at_f_ref():
     from fourail import paper_track
-    from fourail.crosscheck import viscous_track
+    from fourail.workflows.timedomain import viscous_track
     from fourail.errors import DampingConversionWarning
 
     track = paper_track().with_damping("hysteretic", reference_frequency=250.0)

@@ -105,13 +105,21 @@ def test_simulate_contact_and_harmonics_options_are_recorded(tmp_path, capsys):
     assert "timedomain.contact" in capsys.readouterr().err
 
 
+def _settings_of(args, kwargs) -> tuple:
+    """``(rtol, extra_segments)`` of the `SolverSettings` among the arguments of a call."""
+    from fourail.settings import SolverSettings
+
+    s = next((a for a in (*args, *kwargs.values()) if isinstance(a, SolverSettings)), None)
+    return (None, None) if s is None else (s.rtol, s.extra_segments)
+
+
 def _record_settings(monkeypatch, module, name: str) -> list:
     """Replace ``module.name`` by a wrapper that records the ``(rtol, extra_segments)`` of every call."""
     calls = []
     original = getattr(module, name)
 
     def record(*args, **kwargs):
-        calls.append((kwargs.get("rtol"), kwargs.get("extra_segments")))
+        calls.append(_settings_of(args, kwargs))
         return original(*args, **kwargs)
 
     monkeypatch.setattr(module, name, record)
@@ -130,7 +138,7 @@ def test_growth_and_moving_receptance_use_the_case_solver_settings(tmp_path, cap
     init = InteractionSolver.__init__
 
     def spy(self, *args, **kwargs):
-        seen.append((kwargs.get("rtol"), kwargs.get("extra_segments")))
+        seen.append(_settings_of(args, kwargs))
         init(self, *args, **kwargs)
 
     monkeypatch.setattr(InteractionSolver, "__init__", spy)

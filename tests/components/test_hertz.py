@@ -15,7 +15,7 @@ from fourail.components.hertz import (
     hertz_contact,
     hertz_stiffness,
 )
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 E_STAR = effective_modulus(2.1e11, 0.3)
 

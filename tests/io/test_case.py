@@ -10,7 +10,7 @@ from fourail.io import roughness_table
 from fourail.io.case import Case, case_from_mapping, load_case
 from fourail.io.csv import read_profile_csv, read_receptance_table, write_profile_csv
 from fourail.roughness import Harmonic
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 HARMONIC = {"type": "harmonic", "amplitude": 10e-6, "wavelength": 0.08}
 

@@ -13,6 +13,7 @@ import fourail.io.case as case
 import fourail.io.growth_table as growth_table
 import fourail.io.roughness_table as roughness_table
 import fourail.io.sweep_table as sweep_table
+from fourail import settings as fsettings
 from fourail import validation
 from fourail.io import load_case
 
@@ -121,7 +122,7 @@ def accepted(tmp_path_factory) -> dict[str, set[str]]:
         seen.setdefault(_table_name(section), set()).update(allowed)
         return original(section, mapping, allowed)
 
-    modules = (case, roughness_table, presets, growth_table, sweep_table)
+    modules = (case, roughness_table, presets, growth_table, sweep_table, fsettings)
     saved = {m: m.check_keys for m in modules}
     try:
         for m in modules:

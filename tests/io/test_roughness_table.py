@@ -23,7 +23,7 @@ from fourail.io.roughness_table import (
     roughness_realisations,
 )
 from fourail.roughness.spectrum import load_spectrum_preset
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 TRACK = fourail.paper_track()
 L = TRACK.sleeper_spacing

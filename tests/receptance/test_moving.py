@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from fourail.settings import SolverSettings
 import fourail
 from fourail import InputError
 from fourail.receptance._beam import BeamProperties, dynamic_stiffness, lattice_sum
@@ -112,8 +113,9 @@ def test_creeping_speed_r0_to_second_order_in_c(kind):
     stat = np.sum(0.5 * w * stationary_receptance(track, np.array([Om]), xs)[0])
     eta, GA = track.rail.loss_factor, track.rail.shear_stiffness
     d1 = 1j * eta / (math.pi * (1.0 + eta**2) * Om * GA) if kind == "hysteretic" else 0.0
-    for method, extra in (("residues", {}), ("quadrature", {"rtol": 1e-10, "extra_segments": 400})):
-        r = [moving_receptance(track, v, [Om], [0], method=method, **extra)[0, 0] for v in (c, c / 2)]
+    for settings in (SolverSettings(), SolverSettings(method="quadrature", rtol=1e-10, extra_segments=400)):
+        method = settings.method
+        r = [moving_receptance(track, v, [Om], [0], settings=settings)[0, 0] for v in (c, c / 2)]
         ext = (4.0 * r[1] - r[0]) / 3.0
         assert abs(ext - stat - d1 * c / 3.0) < 1e-9 * abs(stat), method
     if kind == "hysteretic":

@@ -18,7 +18,7 @@ import pytest
 from fourail.cli import main
 from fourail.reproduce.paper_tables import paper_table2
 from fourail.reproduce import TARGETS, parse_targets
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 FIGURES = [f"fig{i:02d}" for i in range(2, 17)]
 PAPER_TABLE2 = paper_table2()

@@ -16,7 +16,7 @@ from fourail import plotting
 from fourail.solver import solve_realisations
 from fourail.solver.interaction import InteractionSolver
 from fourail.roughness import RoughnessSpectrum, load_spectrum_preset, realise_profile
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 SPEED = 40.0  # m/s: sleeper-passing frequency 66.7 Hz
 K = 30  # enough for a profile limited to 2 cm (k <= 0.6/0.02 = 30)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import gc
 import json
 import pickle
@@ -22,8 +24,8 @@ from fourail.results import (
     force_band_statistics,
     force_bands,
 )
-from fourail.solver import BlockSystem, InteractionSolver, harmonic_sweep
-from fourail.validation import InputError
+from fourail.solver import BlockSystem, InteractionSolver, sweep_frequencies
+from fourail.errors import InputError
 
 
 def _holds_a_solver(obj, depth=4) -> bool:
@@ -42,7 +44,7 @@ def _holds_a_solver(obj, depth=4) -> bool:
 
 def test_result_holds_no_solver_pickles_and_round_trips(paper_track, paper_wheel):
     solver = InteractionSolver(paper_track, paper_wheel, 40.0, 20)
-    result = solver.solve(fourail.Harmonic(amplitude=1e-5, wavelength=0.6 / 3.5))
+    result = solver.solve(fourail.roughness.Harmonic(amplitude=1e-5, wavelength=0.6 / 3.5))
     before = result.to_dict()
     mean = result.rail_displacement()[0, 0, 20]
     k, z = result.equivalent_roughness(0)
@@ -85,11 +87,15 @@ def test_stored_truncation_check_is_the_solver_s(default_solver, default_result)
 
 def test_existence_check_only_when_asked(default_result, harmonic_result):
     assert default_result.existence is None
-    with pytest.raises(InputError, match="check_existence=True"):
-        default_result.warnings(check_existence=True)
+    assert not any("existence" in w for w in default_result.warnings())
     ex = harmonic_result.existence
-    assert len(ex["sigma"]) == 4 and ex["worst_condition_number"] < 1e8
-    assert not any("existence" in w for w in harmonic_result.warnings(check_existence=True))
+    assert len(ex.sigma) == 4 and ex.worst_condition_number < 1e8 and ex.passed
+    assert ex.to_dict()["passed"] and ex.to_dict()["limit"] == ex.limit
+    assert not any("existence" in w for w in harmonic_result.warnings())
+    failed = dataclasses.replace(ex, condition_number=(1e12,) * 4)
+    assert not failed.passed and "FAILED" in failed.describe()
+    worse = dataclasses.replace(harmonic_result, existence=failed)
+    assert any(w.category.__name__ == "ExistenceWarning" for w in worse.warnings())
 
 
 def test_single_wheel_and_bad_wheels(paper_track, paper_wheel):
@@ -120,7 +126,7 @@ def containers(paper_track, paper_wheel, harmonic_result):
     spec = {"type": "spectrum", "preset": "iso3095", "period_bays": 2, "seed": 1, "realisations": 2}
     rs = roughness_realisations(spec, None, speed=40.0, track=paper_track)
     results = solve_realisations(solver, rs)
-    sweep = harmonic_sweep(paper_track, paper_wheel, 40.0, [200.0, 500.0, 900.0], harmonics=25)
+    sweep = sweep_frequencies(paper_track, paper_wheel, 40.0, [200.0, 500.0, 900.0], harmonics=25)
     assert load_spectrum_preset("iso3095") is not None
     return {
         "result": harmonic_result,

@@ -19,7 +19,7 @@ from fourail.solver import InteractionSolver
 @pytest.fixture(scope="module")
 def at_1000_hz(paper_track, paper_wheel):
     """10 µm roughness of wavelength L/15 = 0.04 m at 40 m/s: the excitation is at 1000 Hz, a band centre."""
-    sweep = fourail.harmonic_sweep(paper_track, paper_wheel, 40.0, [1000.0], amplitude=10e-6)
+    sweep = fourail.solver.sweep_frequencies(paper_track, paper_wheel, 40.0, [1000.0], amplitude=10e-6)
     result = InteractionSolver(paper_track, paper_wheel, 40.0, 30).solve(Harmonic(amplitude=10e-6, wavelength=0.04))
     return sweep, result
 

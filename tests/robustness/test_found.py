@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fourail.settings import SolverSettings
 import fourail
 from fourail.cli import main
 from fourail.errors import InputDroppedWarning, InputError
@@ -47,8 +48,8 @@ def test_residues_far_from_omega_zero_agree_with_quadrature(paper_track, speed, 
     """The block's index range lies wholly on the omega > 0 side: F_- has no poles in it."""
     w = [2 * math.pi * f_hz]
     res = moving_receptance(paper_track, speed, w, range(-3, 4))
-    quad = moving_receptance(paper_track, speed, w, range(-3, 4), method="quadrature", rtol=1e-11,
-                             extra_segments=60)
+    quad = moving_receptance(paper_track, speed, w, range(-3, 4),
+                             settings=SolverSettings(method="quadrature", rtol=1e-11, extra_segments=60))
     assert np.max(np.abs(res - quad)) < 1e-7 * np.max(np.abs(quad))
 
 
@@ -74,7 +75,7 @@ def test_out_on_a_mount_point_does_not_fail_with_exdev(tmp_path, monkeypatch, ca
 
 
 def test_out_move_falls_back_to_copy_across_devices(tmp_path, monkeypatch):
-    from fourail.cli.common import _move
+    from fourail.outputs import _move
 
     src, dst = tmp_path / "a.txt", tmp_path / "b.txt"
     src.write_text("x")
@@ -295,7 +296,7 @@ def test_harmonic_roughness_with_a_long_period_is_not_refused(monkeypatch):
     """Only the excited blocks count: one harmonic of period 64 bays solves one block."""
     monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "150MB")  # all 64 blocks of K = 20 would need 1.8 GB
     solver = fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 40.0, 20)
-    res = solver.solve(fourail.Harmonic(amplitude=1e-6, wavelength=0.6 / (7 + 1 / 64)))
+    res = solver.solve(fourail.roughness.Harmonic(amplitude=1e-6, wavelength=0.6 / (7 + 1 / 64)))
     assert res.period_bays == 64
 
 

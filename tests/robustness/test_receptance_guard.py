@@ -33,6 +33,7 @@ from fourail.receptance import _completeness as completeness
 from fourail.receptance import _pole_search as pole_search
 from fourail.receptance._floquet import Branch, Problem
 from fourail.receptance.moving import moving_receptance
+from fourail.settings import GUARD_SPEED, SolverSettings
 
 ORDERS = range(-3, 4)
 
@@ -43,7 +44,8 @@ def _reference(track, speed, omega, rtol=1e-12):
     # 2.6e-9 with 100, 5e-11 with 400; its tolerance is relative to the static scale, so at high
     # frequencies rtol = 1e-10 leaves up to 4e-9 of max|r| (1690 Hz), 1e-12 leaves 1e-10, at no extra cost
     # (at ordinary speeds rtol = 1e-12 is slow: there 1e-10 leaves 4e-10 of max|r|, 40 m/s, 300 Hz)
-    return moving_receptance(track, speed, omega, ORDERS, method="quadrature", rtol=rtol, extra_segments=800)
+    return moving_receptance(track, speed, omega, ORDERS,
+                             settings=SolverSettings(method="quadrature", rtol=rtol, extra_segments=800))
 
 
 @pytest.mark.parametrize("kind", ["viscous", "constant"])
@@ -64,7 +66,7 @@ def test_guard_finds_the_poles_newton_lost(monkeypatch):
     monkeypatch.setattr(pole_search, "NOISE_LIMITED_STEP", 0.0)
     found = pole_search.find_pole_sets([(pr, br, (-20 * b0, 20 * b0), 0)])[0]
     assert not np.any(np.abs(found.real) < 0.5 * b0)  # the central zone's four poles are lost
-    poles, complete, added = completeness.complete_poles(pr, br, -20 * b0, 20 * b0, found, [1, -1])
+    poles, complete, added = completeness.complete_poles(pr, br, -20 * b0, 20 * b0, found, [1, -1], True)
     assert added >= 1 or not complete
     # the argument principle counts them independently of the seeds
     edges = completeness.zone_edges(pr, -0.5 * b0, 0.5 * b0)
@@ -74,7 +76,6 @@ def test_guard_finds_the_poles_newton_lost(monkeypatch):
 def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
     """A pole set the guard cannot complete gives the quadrature's block and a ReceptanceFallbackWarning."""
     track = fourail.paper_track(damping="constant")
-    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "always")  # 40 m/s: above the automatic guard's speed
     monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles, *more: poles)
     real_find = pole_search.find_pole_sets
 
@@ -85,24 +86,22 @@ def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
 
     monkeypatch.setattr(residues, "find_pole_sets", lose_one)
     with pytest.warns(ReceptanceFallbackWarning, match="completeness guard"):
-        got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS)
+        # 40 m/s: above the automatic guard's speed
+        got = moving_receptance(track, 40.0, [2 * math.pi * 300.0], ORDERS, settings=SolverSettings(guard="always"))
     ref = _reference(track, 40.0, [2 * math.pi * 300.0], 1e-10)  # 24 segments: 3e-8 of max|r| off
     assert np.max(np.abs(got - ref)) < 1e-8 * np.max(np.abs(ref))
 
 
-def test_guard_policy_runs_below_its_speed_or_when_asked(monkeypatch):
+def test_guard_setting_runs_below_its_speed_or_when_asked():
     """auto: guard below GUARD_SPEED only; always / never override; anything else is an input error."""
     from fourail import InputError
 
-    monkeypatch.delenv("FOURAIL_RECEPTANCE_GUARD", raising=False)
-    assert completeness.guard_active(0.1) and not completeness.guard_active(40.0)
-    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "always")
-    assert completeness.guard_active(40.0)
-    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "never")
-    assert not completeness.guard_active(0.1)
-    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "sometimes")
-    with pytest.raises(InputError, match="FOURAIL_RECEPTANCE_GUARD"):
-        completeness.guard_active(1.0)
+    auto = SolverSettings()
+    assert auto.guard_on(0.1) and not auto.guard_on(40.0) and not auto.guard_on(GUARD_SPEED)
+    assert SolverSettings(guard="always").guard_on(40.0)
+    assert not SolverSettings(guard="never").guard_on(0.1)
+    with pytest.raises(InputError, match="solver.guard must be one of 'auto', 'always', 'never'"):
+        SolverSettings(guard="sometimes")
 
 
 def _random_track(rng):
@@ -181,16 +180,15 @@ def test_500_random_tracks_speeds_and_dampings():
 
 def test_a_receptance_fallback_is_listed_in_the_sweep_warnings(monkeypatch):
     """A block the guard sends to the quadrature appears in HarmonicSweep.warnings() (and its JSON)."""
-    from fourail import harmonic_sweep
+    from fourail.solver import sweep_frequencies
 
-    monkeypatch.setenv("FOURAIL_RECEPTANCE_GUARD", "always")
     monkeypatch.setattr(completeness, "repair", lambda pr, br, edges, heights, zones, h, poles, *more: poles)
     real_find = pole_search.find_pole_sets
     import fourail.receptance._residues as residues
 
     monkeypatch.setattr(residues, "find_pole_sets", lambda requests: [p[1:] for p in real_find(requests)])
     with pytest.warns(ReceptanceFallbackWarning):
-        sw = harmonic_sweep(fourail.paper_track(damping="constant"), fourail.paper_wheel(), 40.0, [500.0],
-                            harmonics=20)
+        sw = sweep_frequencies(fourail.paper_track(damping="constant"), fourail.paper_wheel(), 40.0, [500.0],
+                            harmonics=20, settings=SolverSettings(guard="always"))
     assert any(w.category is ReceptanceFallbackWarning for w in sw.warnings())
     assert any(d["category"] == "ReceptanceFallbackWarning" for d in sw.to_dict()["warnings"])

@@ -16,7 +16,7 @@ from fourail.roughness.contact_filter import (
     contact_filter_band_db,
     contact_filter_transfer,
 )
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 
 # ---------------------------------------------------------------------------

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from fourail.roughness import Harmonic, Profile
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 L = 0.6
 N = 2  # L / 0.08 = 7.5: period 2 bays

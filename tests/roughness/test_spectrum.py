@@ -17,7 +17,7 @@ from fourail.roughness.spectrum import (
     load_spectrum_preset,
 )
 from fourail.roughness.synthesis import realise_profile
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 # ISO 3095:2013 Figure 2 / EN 15610:2009 Annex B (2007 TSI limit), dB re 1 um.
 ISO3095_LABELS_CM = [

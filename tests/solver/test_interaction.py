@@ -235,7 +235,7 @@ def test_four_wheels_front_wheel_nearly_single_wheel():
     d_rear = np.abs(r4.spectrum(1)[1][:3] - a1).max()
     assert d_rear > d_front
     ex = s4.existence_check(points=2)
-    assert ex["worst_condition_number"] < 1e8
+    assert ex.worst_condition_number < 1e8
 
 
 def test_loss_of_contact_is_reported(solver40):
@@ -248,8 +248,8 @@ def test_loss_of_contact_is_reported(solver40):
 def test_existence_condition_holds_for_the_paper_case(solver40):
     """Eq. (32): the block matrices are regular for sigma in [0, 1)."""
     ex = solver40.existence_check(points=4)
-    assert min(ex["smallest_singular_value"]) > 1e-6
-    assert ex["worst_condition_number"] < 1e6
+    assert min(ex.smallest_singular_value) > 1e-6 and ex.passed
+    assert ex.worst_condition_number < 1e6
 
 
 def test_continuous_support_limit_gives_no_axle_load_excitation():

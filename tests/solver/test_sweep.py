@@ -9,8 +9,8 @@ import fourail
 from fourail.receptance.moving import residue_block, residue_blocks
 from fourail.roughness.periodic import Harmonic
 from fourail.solver.interaction import InteractionSolver
-from fourail.solver.sweep import block_coefficients, grid_frequencies, harmonic_sweep, sweep_speeds
-from fourail.validation import InputError
+from fourail.solver.sweep import block_coefficients, grid_frequencies, sweep_frequencies, sweep_speeds
+from fourail.errors import InputError
 
 TRACK = fourail.paper_track()
 L = TRACK.sleeper_spacing
@@ -42,7 +42,7 @@ def test_block_coefficients_are_those_of_harmonic(sigma):
 def test_sweep_equals_full_solves(speed):
     wheel = fourail.paper_wheel()
     f = np.array([60.0, 1.5 * speed / L, 333.0, 1070.0, 2500.0])
-    sw = harmonic_sweep(TRACK, wheel, speed, f, harmonics=50)
+    sw = sweep_frequencies(TRACK, wheel, speed, f, harmonics=50)
     for r in range(f.size):
         h = Harmonic(amplitude=10e-6, wavelength=speed / sw.frequency_hz[r])
         res = InteractionSolver(TRACK, [wheel], speed, 50).solve(h, axle_load=False)
@@ -59,7 +59,7 @@ def test_sweep_equals_full_solves(speed):
 def test_sweep_two_wheels_and_truncation_check():
     wheels = [fourail.paper_wheel(0.0), fourail.paper_wheel(-2.5)]
     f = np.geomspace(80.0, 1500.0, 12)
-    sw = harmonic_sweep(TRACK, wheels, 40.0, f, max_bays=4)
+    sw = sweep_frequencies(TRACK, wheels, 40.0, f, max_bays=4)
     assert sw.force.shape == (12, 2)
     assert np.all(sw.bays <= 4)
     assert sw.harmonics == int(np.max(sw.order + (sw.block > 0))) + 10
@@ -72,7 +72,7 @@ def test_sweep_two_wheels_and_truncation_check():
 
 
 def test_sweep_flags_loss_of_contact():
-    sw = harmonic_sweep(TRACK, fourail.paper_wheel(), 40.0, [1070.0], amplitude=2e-3, harmonics=30)
+    sw = sweep_frequencies(TRACK, fourail.paper_wheel(), 40.0, [1070.0], amplitude=2e-3, harmonics=30)
     assert sw.contact_loss()[0]
     assert any("loss of contact" in w for w in sw.warnings())
 
@@ -80,11 +80,11 @@ def test_sweep_flags_loss_of_contact():
 def test_sweep_errors_name_the_field():
     w = fourail.paper_wheel()
     with pytest.raises(InputError, match="frequencies"):
-        harmonic_sweep(TRACK, w, 40.0, [100.0, -5.0])
+        sweep_frequencies(TRACK, w, 40.0, [100.0, -5.0])
     with pytest.raises(InputError, match="max_bays"):
-        harmonic_sweep(TRACK, w, 40.0, [100.0], max_bays=0)
+        sweep_frequencies(TRACK, w, 40.0, [100.0], max_bays=0)
     with pytest.raises(InputError, match="solver.harmonics"):
-        harmonic_sweep(TRACK, w, 40.0, [2000.0], harmonics=20)
+        sweep_frequencies(TRACK, w, 40.0, [2000.0], harmonics=20)
     with pytest.raises(InputError, match="speeds"):
         sweep_speeds(TRACK, w, [40.0, 0.0], [100.0])
 
@@ -146,8 +146,8 @@ def test_sweep_speeds_progress_bar(capsys):
 def test_sweep_reuses_a_given_solver():
     w = fourail.paper_wheel()
     s = InteractionSolver(TRACK, [w], 40.0, 30)
-    a = harmonic_sweep(TRACK, w, 40.0, [200.0, 700.0], solver=s)
-    b = harmonic_sweep(TRACK, w, 40.0, [200.0, 700.0], harmonics=30)
+    a = sweep_frequencies(TRACK, w, 40.0, [200.0, 700.0], solver=s)
+    b = sweep_frequencies(TRACK, w, 40.0, [200.0, 700.0], harmonics=30)
     np.testing.assert_allclose(a.force, b.force, rtol=1e-12)
     with pytest.raises(InputError, match="same track, wheels and speed"):
-        harmonic_sweep(TRACK, w, 50.0, [200.0], solver=s)
+        sweep_frequencies(TRACK, w, 50.0, [200.0], solver=s)

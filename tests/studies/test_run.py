@@ -114,9 +114,9 @@ def test_a_failed_point_is_recorded_and_the_others_solved():
 
 def test_sweep_speeds_takes_an_executor(paper_track, paper_wheel):
     ctx = multiprocessing.get_context("spawn")
-    serial = fourail.sweep_speeds(paper_track, paper_wheel, [40.0, 60.0], [300.0, 700.0])
+    serial = fourail.solver.sweep_speeds(paper_track, paper_wheel, [40.0, 60.0], [300.0, 700.0])
     with ProcessPoolExecutor(max_workers=2, mp_context=ctx) as pool:
-        pooled = fourail.sweep_speeds(paper_track, paper_wheel, [40.0, 60.0], [300.0, 700.0], executor=pool)
+        pooled = fourail.solver.sweep_speeds(paper_track, paper_wheel, [40.0, 60.0], [300.0, 700.0], executor=pool)
     for a, b in zip(serial, pooled):
         assert a.speed == b.speed
         np.testing.assert_allclose(b.force, a.force, rtol=1e-12)
@@ -159,19 +159,6 @@ def test_wheel_sets_are_padded_and_zip_mode_pairs_values(tmp_path):
     assert zipped["equivalent_roughness_level"].dims[0] == "point" and dict(zipped.sizes)["point"] == 2
     assert list(zipped["track.sleeper.mass"].values) == [120.0, 160.0]
     assert zipped["track.sleeper.mass"].attrs["units"] == "kg"
-
-
-def test_study_with_pole_continuation_gives_the_same_numbers(serial_study, monkeypatch):
-    """FOURAIL_POLE_CONTINUATION=always: each group of a task starts from the poles of the one before."""
-    from fourail.receptance import _residues
-
-    calls = []
-    real = _residues.continue_pole_sets
-    monkeypatch.setattr(_residues, "continue_pole_sets", lambda *a: calls.append(1) or real(*a))
-    monkeypatch.setenv("FOURAIL_POLE_CONTINUATION", "always")
-    continued = fourail.study(BASE, SWEEP, OUTPUTS)
-    assert calls  # the groups were chained
-    assert_same_numbers(serial_study, continued, rtol=1e-8)
 
 
 def test_point_warnings_are_kept_per_point_and_issued_once(serial_study, tmp_path):

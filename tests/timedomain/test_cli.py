@@ -94,15 +94,16 @@ def test_bad_case_exits_with_a_one_line_message(tmp_path, capsys, text, message)
 
 def test_case_file_damping_is_replaced_by_viscous_with_a_note(tmp_path):
     """The time-domain model represents only viscous damping: other conventions are replaced, and said so."""
-    from fourail.cli.simulate import read_case
+    from fourail import load_case
+    from fourail.workflows.timedomain import viscous_track
 
     path = tmp_path / "c.toml"
     path.write_text('[track]\ndamping = "hysteretic"\ndamping_reference_frequency = 500.0\n')
-    case = read_case(str(path))
-    assert case["track"].damping.kind == "viscous"
-    assert case["track"].damping.reference_frequency == 500.0
-    assert case["notes"] and "viscous" in case["notes"][0]
-    assert read_case(None)["track"].damping.kind == "viscous"
+    track, note = viscous_track(load_case(path).track)
+    assert track.damping.kind == "viscous"
+    assert track.damping.reference_frequency == 500.0
+    assert note is not None and "viscous" in note
+    assert viscous_track(track) == (track, None)
 
 
 def test_result_plot_and_csv(tmp_path):

@@ -15,7 +15,7 @@ import pytest
 import fourail
 from fourail.roughness import Harmonic
 from fourail.timedomain import TimeDomainSettings, simulate
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 TRACK = fourail.paper_track(damping="viscous")
 WHEELS = [fourail.paper_wheel(position=0.0), fourail.paper_wheel(position=-3.3)]
@@ -94,11 +94,11 @@ def test_two_wheel_component_at_f1_within_the_tolerance_of_the_fourier_series():
     1.9 N component at f1 = 33.3 Hz, which carries the slow transient (the fixed 2 s lead-in gave 1.47 N
     against 1.95 N), agrees with the Fourier series (K = 50) within the lead-in tolerance times the
     largest harmonic (measured 1e-6 of it, 0.1 % of the component)."""
-    from fourail.crosscheck import crosscheck
+    from fourail import Case, cross_check
 
     rough = Harmonic(amplitude=1e-5, wavelength=0.08)
-    cc = crosscheck(TRACK, WHEELS, 40.0, roughness=rough, harmonics=50, n_harmonics=16)
+    cc = cross_check(Case(TRACK, WHEELS, 40.0, rough), n_harmonics=16)
     largest = np.max(np.abs(cc.fourier))
     tol = TimeDomainSettings().lead_in_tolerance
     assert np.all(np.abs(cc.timedomain[:, 0] - cc.fourier[:, 0]) <= tol * largest)
-    assert not any("transient" in w for w in cc.warnings)
+    assert not any("transient" in w for w in cc.warnings())

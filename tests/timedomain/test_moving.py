@@ -13,7 +13,7 @@ from fourail.timedomain import (
     TimeDomainSettings,
     simulate,
 )
-from fourail.validation import InputError
+from fourail.errors import InputError
 from tests.timedomain.test_static import infinite_beam_deflection
 
 TRACK = fourail.paper_track(damping="viscous")

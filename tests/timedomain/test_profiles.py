@@ -5,7 +5,7 @@ import pytest
 
 from fourail.roughness import Harmonic, Profile
 from fourail.timedomain import roughness_period
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 L = 0.6
 

@@ -14,7 +14,7 @@ from fourail.receptance.stationary import stationary_receptance
 from fourail.receptance.transfer import transfer_accelerance, transfer_mobility, transfer_receptance
 from fourail.track_response.decay import (EN15461_POSITIONS_BAYS, decay_intervals, decay_rate,
                                           track_decay_rates)
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 
 @pytest.fixture(scope="module")

@@ -9,11 +9,12 @@ import warnings
 import numpy as np
 import pytest
 
+from fourail.settings import SolverSettings
 import fourail
 from fourail.cli import main
 from fourail.receptance.transfer import transfer_receptance
 from fourail.track_response.fixed_points import passby
-from fourail.validation import InputError
+from fourail.errors import InputError
 
 L, W = 0.6, 100e3
 
@@ -187,7 +188,7 @@ def test_row_contracted_fields_equal_the_contracted_fields(damping, method):
     w = rng.normal(size=(3, m.size, 2)) + 1j * rng.normal(size=(3, m.size, 2))
     rw = rng.normal(size=(3, k.size, 3)) + 1j * rng.normal(size=(3, k.size, 3))
     ph = np.exp(-1j * np.multiply.outer(d, k * tr.beta0))[:, :, None]
-    kw = dict(method=method, rtol=1e-10)
+    kw = dict(settings=SolverSettings(method=method, rtol=1e-10))
     for F, G, r in zip(quasi_receptance_fields(tr, 40.0, sig, k, m, d, w, **kw),
                        quasi_receptance_fields(tr, 40.0, sig, k, m, d, w, row_weights=rw, **kw), rw):
         ref = np.einsum("diq,ix->dxq", F * ph, r)
@@ -237,7 +238,7 @@ def test_hysteretic_odd_part_does_not_vanish_at_creeping_speed():
         pb = passby(track, res, [0.3], [], samples_per_bay=16)
         lows[kind, c] = float(pb.rail_displacement.min())
         if c == 1.0:  # 16 samples per bay at 1 m/s: Nyquist 13 Hz
-            assert pb.band_numbers.size == 0 and any("Nyquist" in n for n in pb.warnings)
+            assert pb.band_numbers.size == 0 and any("Nyquist" in n for n in pb.notes)
             assert pb.to_dict()["rail"][0]["velocity_band_db"] == []
     assert lows["hysteretic", 1.0] == pytest.approx(lows["hysteretic", 5.0], rel=1e-3)
     assert lows["hysteretic", 5.0] < 5.0 * lows["constant", 5.0] < 0.0

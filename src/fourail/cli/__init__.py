@@ -11,7 +11,7 @@ import contextlib
 import importlib
 import sys
 
-from ..validation import InputError
+from ..errors import InputError
 
 _COMMANDS = (
     "run",

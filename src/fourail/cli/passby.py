@@ -4,11 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import (CASE_HELP, out_help, out_target, parse_floats, print_json, progress, wanted, with_inputs,
-                     write_out)
-
-#: The file ``fourail passby --out FILE.<suffix>`` writes, per suffix.
-FILES = {".json": "passby.json", ".csv": "passby.csv", ".png": "bands.png"}
+from .common import CASE_HELP, add_output_options, check_out, finish, parse_floats, progress
 
 EPILOG = """examples:
   fourail passby case.toml --positions 0,0.3 --sleepers 0 --json
@@ -26,18 +22,10 @@ file (the PNG: bands.png).
 """
 
 
-def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    """Register ``passby`` on the ``fourail`` sub-command parser.
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register ``passby`` on the ``fourail`` sub-command parser."""
+    from ..track_response.fixed_points import PassBy
 
-    Parameters
-    ----------
-    sub : argparse._SubParsersAction
-        The sub-command parsers.
-
-    Returns
-    -------
-    argparse.ArgumentParser
-    """
     p = sub.add_parser("passby", help="track responses at fixed points during a pass-by",
                        description="Rail, pad, sleeper and ballast responses at fixed points as the wheels pass.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -46,70 +34,24 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--sleepers", default="0", help="comma-separated sleeper indices j, x = jL (default 0)")
     p.add_argument("--extra-orders", type=int, default=8, dest="extra_orders",
                    help="response orders kept beyond +-K (default 8)")
-    p.add_argument("--json", action="store_true", help="print JSON on stdout")
-    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
+    add_output_options(p, PassBy.FILES)
     p.set_defaults(func=main)
-    return p
 
 
 def main(args: argparse.Namespace) -> int:
-    """Run ``fourail passby``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options.
-
-    Returns
-    -------
-    int
-        Exit status 0.
-    """
+    """Run ``fourail passby``."""
     from ..io.case import load_case
     from ..progress import progress_callback
-    from ..solver.interaction import solve
-    from ..track_response.fixed_points import check_points, passby
+    from ..track_response.fixed_points import PassBy
+    from ..workflows import compute_passby
 
-    import json
-
-    out_target(args.out, FILES, "passby")  # before the computation
+    check_out(args.out, PassBy.FILES, "passby")  # before the computation
     case = load_case(args.case)
     x = parse_floats("--positions", args.positions) if args.positions.strip() else []
     j = parse_floats("--sleepers", args.sleepers) if args.sleepers.strip() else []
-    check_points(case.track, [w.position for w in case.wheels], x, j)
-    progress(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
-    result = solve(case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics,
-                   rtol=case.rtol, extra_segments=case.extra_segments)
     report, close = progress_callback(not args.json, "pass-by responses")
     try:
-        pb = passby(case.track, result, x, j, extra_orders=args.extra_orders, rtol=case.rtol,
-                    extra_segments=case.extra_segments, progress=report)
+        pb = compute_passby(case, x, j, extra_orders=args.extra_orders, report=progress, progress=report)
     finally:
         close()
-    line = getattr(args, "command_line", None)
-    data = with_inputs(pb.to_dict(), case, line)
-    if args.out:
-        from .. import plotting
-
-        with write_out(args.out, FILES, "passby", case=case, command_line=line) as tmp:
-            (tmp / "passby.json").write_text(json.dumps(data, indent=2, allow_nan=False) + "\n")
-            pb.to_csv(tmp / "passby.csv")
-            if pb.rail_x_m.size and wanted(tmp, "rail_displacement.png"):
-                plotting.save(pb.plot(quantity="rail_displacement"), tmp / "rail_displacement.png")
-            if pb.sleeper_index.size and wanted(tmp, "ballast_force.png"):
-                plotting.save(pb.plot(quantity="ballast_force"), tmp / "ballast_force.png")
-            if wanted(tmp, "bands.png"):
-                plotting.save(plotting.plot_passby_bands(pb), tmp / "bands.png")
-        progress(f"wrote pass-by responses to {args.out}")
-    if args.json:
-        print_json(data)
-        return 0
-    print(repr(pb))
-    for r in data["rail"]:
-        print(f"rail x = {r['x_m']:g} m: peak displacement {r['peak_displacement_m']:.4e} m, "
-              f"rms velocity {r['rms_velocity_m_s']:.4e} m/s, peak |acceleration| {r['peak_acceleration_m_s2']:.4e} m/s^2")
-    for s in data["sleepers"]:
-        print(f"sleeper {s['index']} (x = {s['x_m']:g} m): peak pad force {s['peak_pad_force_n']:.1f} N, "
-              f"peak ballast force {s['peak_ballast_force_n']:.1f} N "
-              f"(x {s['ballast_force_amplification']:.3f} of the static {s['static_peak_ballast_force_n']:.1f} N)")
-    return 0
+    return finish(args, pb)

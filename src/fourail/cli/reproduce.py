@@ -70,7 +70,7 @@ def main(args) -> int:
         ``--out`` that is not a folder.
     """
     from ..reproduce import ReproductionSettings, parse_targets, reproduce
-    from ..validation import InputError
+    from ..errors import InputError
 
     targets = parse_targets(args.only)
     docs = None
@@ -79,7 +79,7 @@ def main(args) -> int:
             raise InputError("--docs needs the validation target (drop --only or add 'validation' to it)")
         docs = Path(args.docs)
     settings = ReproductionSettings.reduced() if args.quick else ReproductionSettings.full()
-    from .common import FILE_SUFFIXES
+    from ..outputs import FILE_SUFFIXES
 
     out = Path(args.out)
     if out.exists() and not out.is_dir():

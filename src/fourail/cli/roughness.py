@@ -10,8 +10,10 @@ import sys
 from ..io.csv import read_profile_csv, write_profile_csv
 from ..roughness.spectrum import RoughnessSpectrum, analyse_profile, available_spectrum_presets, load_spectrum_preset
 from ..roughness.synthesis import realise_profile
-from ..validation import InputError, check_positive
-from .common import out_help, out_target, with_inputs, write_out
+from ..errors import InputError
+from ..validation import check_positive
+from ..outputs import check_out, with_inputs, write_out
+from .common import out_help
 
 #: The file ``fourail roughness --realise --out FILE.<suffix>`` writes, per suffix.
 FILES = {".csv": "profile.csv", ".json": "profile.json"}
@@ -156,7 +158,7 @@ def run(args: argparse.Namespace) -> int:
     x, z = realise_profile(spectrum, period, n_samples=args.samples, seed=args.seed)
     seed = "unseeded" if args.seed is None else f"seed {args.seed}"
     rms = math.sqrt(float((z**2).mean()))
-    target = out_target(args.out, FILES, "roughness")
+    target = check_out(args.out, FILES, "roughness")
     profile = str(target[1] / FILES[".csv"]) if target[0] == "dir" else args.out
     summary = {
         "profile": profile,

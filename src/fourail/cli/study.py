@@ -74,7 +74,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
 @contextmanager
 def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
     """The executor of the options: Dask, a spawned local pool, or None (this process)."""
-    from ..validation import InputError
+    from ..errors import InputError
 
     if args.scheduler or args.scheduler_file:
         if not (0 < args.connect_timeout <= 600):
@@ -115,8 +115,8 @@ def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
 
 def _out_file(out: str | None) -> Path | None:
     """The study file of ``--out``: FILE.nc / FILE.zarr as given; a folder (as for every command) gets study.nc."""
-    from ..validation import InputError
-    from .common import FILE_SUFFIXES
+    from ..errors import InputError
+    from ..outputs import FILE_SUFFIXES
 
     if not out:
         return None
@@ -145,7 +145,7 @@ def main(args: argparse.Namespace) -> int:
     from ..studies.dataset import study_format, write_study
     from ..studies.run import run_study
     from ..studies.spec import load_study
-    from ..validation import InputError
+    from ..errors import InputError
 
     spec = load_study(args.study)
     out = _out_file(args.out)

@@ -3,17 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
-from ..errors import warnings_json
-from .common import (CASE_HELP, frequency_grid, out_help, out_target, parse_floats, print_json, progress, wanted,
-                     with_inputs, write_out)
-
-#: The file ``fourail sweep --out FILE.<suffix>`` writes, per suffix (the PNG of wheel 0).
-FILES = {".json": "sweep.json", ".csv": "sweep.csv", ".png": "sweep.png"}
+from .common import CASE_HELP, add_output_options, check_out, finish, frequency_grid, parse_floats
 
 EPILOG = """examples:
   fourail sweep                                   the default case, 40 m/s, 300 frequencies 50-3000 Hz
@@ -40,13 +34,9 @@ FILE.png writes only that file (the PNG of wheel 0).
 
 
 def add_parser(sub: Any) -> None:
-    """Register ``sweep`` on the ``fourail`` sub-command parser.
+    """Register ``sweep`` on the ``fourail`` sub-command parser."""
+    from ..results.sweep import SpeedSweep
 
-    Parameters
-    ----------
-    sub : argparse._SubParsersAction
-        The sub-command parsers.
-    """
     p = sub.add_parser(
         "sweep", help="force at the excitation frequency over harmonic roughnesses (frequencies x speeds)",
         description="Solve a harmonic roughness at many excitation frequencies and speeds, re-using one "
@@ -67,8 +57,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--jobs", type=int, default=None,
                    help="worker processes over speeds (default: 2 for several speeds, 1 for one)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--json", action="store_true", help="print JSON on stdout")
-    p.add_argument("--out", metavar="DIR|FILE", help=out_help(FILES))
+    add_output_options(p, SpeedSweep.FILES)
     p.set_defaults(func=main)
 
 
@@ -88,7 +77,7 @@ def parse_speeds(text: str | None, default: float) -> Any:
     """
     import numpy as np
 
-    from ..validation import InputError
+    from ..errors import InputError
 
     if text is None:
         return np.array([default])
@@ -124,7 +113,7 @@ def sweep_overrides(args: Any) -> dict[str, Any]:
     InputError
         For a bad option value.
     """
-    from ..validation import InputError
+    from ..errors import InputError
 
     out: dict[str, Any] = {}
     if args.speeds is not None:
@@ -152,92 +141,13 @@ def sweep_overrides(args: Any) -> dict[str, Any]:
     return out
 
 
-def rows_csv(sweeps: Sequence[Any]) -> str:
-    """``sweep.csv``: the rows of every sweep (`HarmonicSweep.table`), with the header of `fourail.export`.
-
-    Parameters
-    ----------
-    sweeps : sequence of HarmonicSweep
-        The sweeps, one per speed.
-
-    Returns
-    -------
-    str
-    """
-    from ..export import Column
-
-    tables = [sw.table() for sw in sweeps]
-    columns = [Column(c.name, [v for t in tables for v in t[i].values], c.unit, c.description)
-               for i, c in enumerate(tables[0])]
-    from ..export import csv_text
-
-    speeds = ", ".join(f"{sw.speed:g}" for sw in sweeps)
-    from ..bands import FORCE_LEVEL_CONVENTION
-
-    return csv_text(columns, title="force at the excitation frequency of harmonic roughnesses",
-                    source=f"fourail sweep at {speeds} m/s, K = {sweeps[0].harmonics}",
-                    notes=[FORCE_LEVEL_CONVENTION])
-
-
 def main(args: Any) -> int:
-    """Run ``fourail sweep``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options.
-
-    Returns
-    -------
-    int
-        Exit status 0.
-    """
-    import time
-
+    """Run ``fourail sweep``."""
     from ..io.case import load_case
-    from ..solver.sweep import sweep_speeds
+    from ..results.sweep import SpeedSweep
+    from ..workflows import sweep
 
-    out_target(args.out, FILES, "sweep")  # before the computation
+    check_out(args.out, SpeedSweep.FILES, "sweep")  # before the computation
     case = load_case(args.case, overrides={"sweep": sweep_overrides(args)})
-    setup = case.sweep
-    speeds, freqs = np.asarray(setup.speeds, dtype=float), setup.frequency_hz()
-    jobs = args.jobs if args.jobs is not None else (2 if speeds.size > 1 else 1)
-    t0 = time.perf_counter()
-    sweeps = sweep_speeds(
-        case.track, case.wheels, speeds, freqs, jobs=jobs,
-        progress=not (args.no_progress or args.json),
-        amplitude=setup.amplitude, max_bays=setup.max_bays, harmonics=setup.harmonics,
-        rtol=case.rtol, extra_segments=case.extra_segments,
-    )
-    elapsed = time.perf_counter() - t0
-    warnings = [w for sw in sweeps for w in sw.warnings()]  # issued by the sweep, printed once by main
-    from ..bands import FORCE_LEVEL_CONVENTION
-
-    line = getattr(args, "command_line", None)
-    doc = with_inputs({"title": case.title, "force_level_convention": FORCE_LEVEL_CONVENTION,
-                       "timing_s": {"total": elapsed}, "warnings": warnings_json(warnings),
-                       "sweeps": [sw.to_dict() for sw in sweeps]}, case, line)
-    if args.out:
-        from .. import plotting
-
-        files = FILES if len(case.wheels) == 1 else dict(FILES, **{".png": "sweep_wheel0.png"})
-        with write_out(args.out, files, "sweep", case=case, command_line=line, notes=warnings) as tmp:
-            (tmp / "sweep.csv").write_text(rows_csv(sweeps))
-            (tmp / "sweep.json").write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
-            for l in range(len(case.wheels)):
-                name = "sweep.png" if len(case.wheels) == 1 else f"sweep_wheel{l}.png"
-                if wanted(tmp, name):
-                    plotting.save(plotting.plot_sweep(sweeps, wheel=l, title=case.title or None), tmp / name)
-        if not args.json:
-            progress(f"wrote results to {args.out}")
-    if args.json:
-        print_json(doc)
-        return 0
-    print(f"{len(freqs)} frequencies x {speeds.size} speed(s) in {elapsed:.2f} s "
-          f"(max N = {setup.max_bays}, roughness amplitude {setup.amplitude * 1e6:g} um)")
-    for sw in sweeps:
-        lev = sw.level_db_rms(0)
-        i = int(lev.argmax())
-        print(f"  {sw.speed:g} m/s, K = {sw.harmonics}: wheel 0 force {lev.min():.1f} to {lev.max():.1f} dB re 1 N "
-              f"rms (maximum {sw.force_amplitude()[i, 0]:.4g} N peak at {sw.frequency_hz[i]:.1f} Hz)")
-    return 0
+    result = sweep(case, jobs=args.jobs, progress=not (args.no_progress or args.json))
+    return finish(args, result)

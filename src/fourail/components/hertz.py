@@ -51,7 +51,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..validation import InputError, check_finite, check_finite_array, check_positive
+from ..errors import InputError
+
+from ..validation import check_finite, check_finite_array, check_positive
 
 
 def _special():

@@ -15,7 +15,9 @@ from functools import lru_cache
 from importlib import resources
 from typing import Any
 
-from ..validation import InputError, check_keys
+from ..errors import InputError
+
+from ..validation import check_keys
 from .damping import Damping
 from .track import DiscreteSupport, Rail, Spring, Track
 from .wheel import Wheel

@@ -22,7 +22,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .damping import Damping
-from ..validation import InputError, check_finite_array, check_nonnegative, check_positive
+from ..errors import InputError
+from ..validation import check_finite_array, check_nonnegative, check_positive
 
 __all__ = [
     "Rail",

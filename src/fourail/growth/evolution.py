@@ -18,7 +18,8 @@ import numpy as np
 from ..errors import ContactLossWarning, FourailWarning, WarningMessage
 from ..roughness.periodic import Roughness
 from ..roughness.spectrum import analyse_profile
-from ..validation import InputError, check_finite
+from ..errors import InputError
+from ..validation import check_finite
 from .model import LINEAR_CONTACT_RANGE, GrowthModel
 from .results import GrowthEvolution
 

@@ -25,8 +25,10 @@ import numpy as np
 
 from ..components.track import Track
 from ..components.wheel import Wheel
+from ..settings import SolverSettings
 from ..solver.interaction import InteractionSolver
-from ..validation import InputError, check_positive
+from ..errors import InputError
+from ..validation import check_positive
 from .wear import WearLaw
 
 __all__ = ["Traffic", "GrowthModel", "LINEAR_CONTACT_RANGE"]
@@ -92,10 +94,8 @@ class GrowthModel:
         Roughness period ``N`` [bays], 1..400.
     harmonics : int
         Truncation ``K`` of every solver.
-    rtol : float
-        Receptance quadrature tolerance.
-    extra_segments : int, optional
-        Extra Brillouin-zone segments of the receptance integrals (None: the method's default).
+    settings : SolverSettings, optional
+        Receptance method and tolerances (its ``harmonics`` is replaced by `harmonics`).
 
     Notes
     -----
@@ -105,7 +105,7 @@ class GrowthModel:
     """
 
     def __init__(self, track: Track, traffic: Traffic | Sequence[Traffic], wear: WearLaw, period_bays: int,
-                 harmonics: int = 50, *, rtol: float = 1e-8, extra_segments: int | None = None) -> None:
+                 harmonics: int = 50, *, settings: SolverSettings | None = None) -> None:
         traffic = (traffic,) if isinstance(traffic, Traffic) else tuple(traffic)
         if not traffic:
             raise InputError("traffic: at least one [[traffic]] entry with passes > 0 is needed")
@@ -119,8 +119,8 @@ class GrowthModel:
         self.track, self.traffic, self.wear = track, traffic, wear
         self.period_bays, self.harmonics = int(period_bays), int(harmonics)
         t0 = time.perf_counter()
-        self.solvers = tuple(InteractionSolver(track, t.wheels, t.speed, harmonics, rtol=rtol,
-                                               extra_segments=extra_segments) for t in traffic)
+        self.solvers = tuple(InteractionSolver(track, t.wheels, t.speed, harmonics, settings=settings)
+                             for t in traffic)
         N = self.period_bays
         for s in self.solvers:
             s.prepare([n / N for n in range(N)])

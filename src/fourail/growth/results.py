@@ -5,13 +5,14 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
 from ..bands import REFERENCE_FORCE, level_db
 from ..errors import warnings_json
 from ..export import Column, jsonable, write_csv
+from ..outputs import Inputs, Outputs, write_json
 
 __all__ = ["GrowthRates", "GrowthEvolution"]
 
@@ -20,7 +21,7 @@ _RATE_NOTE = ("rate: 20 log10 of the amplitude growth per 10^6 axle passes (posi
 
 
 @dataclass(frozen=True, eq=False)
-class GrowthRates:
+class GrowthRates(Outputs):
     """Growth (positive) or decay rate of every roughness pattern of the period, from the linearised wear map.
 
     Attributes
@@ -60,6 +61,8 @@ class GrowthRates:
         (the moving-axle-load coupling mixes a wavelength with its sleeper sidebands).
     timing_s : dict
         Wall-clock seconds (``rates``, ``solves`` among them, ``factorise`` of the model).
+    inputs : Inputs or None
+        The case (`fourail.compute_growth_rates`).
     """
 
     wavelength_m: np.ndarray
@@ -81,6 +84,52 @@ class GrowthRates:
     eigenvectors: tuple = ()
     fastest_pattern: tuple = ()
     timing_s: dict = field(default_factory=dict)
+    inputs: Inputs | None = field(default=None, repr=False)
+
+    FILES = {".json": "growth.json", ".csv": "growth_rates.csv", ".png": "growth_rates.png"}
+    COMMAND = "growth"
+
+    def warnings(self) -> list:
+        """None of their own (the case's are listed with their files)."""
+        return []
+
+    def text(self) -> str:
+        """The summary ``fourail growth --rates`` prints."""
+        f = self.fastest()
+        return "\n".join([
+            repr(self),
+            f"fastest growth: {f['rate_db_per_million_passes']:.3g} dB per 10^6 axle passes at "
+            f"{f['wavelength_m'] * 1e3:.4g} mm ({f['frequency_hz']:.4g} Hz at {self.speed:g} m/s)",
+            f"mean wear: {self.mean_wear_mm_per_million_passes:.4g} mm per 10^6 axle passes"])
+
+    def document_dict(self) -> dict[str, Any]:
+        """``growth.json`` of the rates alone: the case's ``title``, `to_dict` and ``warnings``."""
+        return {"title": "" if self.inputs is None else self.inputs.title, **self.to_dict(),
+                "warnings": warnings_json(())}
+
+    def document(self, command: str | None = None) -> dict[str, Any]:
+        """`document_dict` with the version, command and case first.
+
+        Parameters
+        ----------
+        command : str, optional
+            The command line to record.
+
+        Returns
+        -------
+        dict
+        """
+        from ..outputs import with_inputs
+
+        return with_inputs(self.document_dict(), None if self.inputs is None else self.inputs.case, command)
+
+    def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
+        self.to_csv(folder / "growth_rates.csv")
+        if wanted("growth_rates.png"):
+            from .. import plotting
+
+            plotting.save(self.plot().figure, folder / "growth_rates.png")
+        write_json(folder / "growth.json", self.document_dict())
 
     def fastest(self, shortest: float = 0.0) -> dict[str, float]:
         """The fastest-growing pattern with a wavelength >= `shortest` [m].
@@ -184,7 +233,7 @@ class GrowthRates:
 
 
 @dataclass(frozen=True, eq=False)
-class GrowthEvolution:
+class GrowthEvolution(Outputs):
     """Roughness after given numbers of traffic cycles, by the full wear law pass group by pass group.
 
     Attributes
@@ -214,7 +263,14 @@ class GrowthEvolution:
         Sample points ``x`` [m] of one period (sleepers at ``x = jL``).
     profiles : tuple of numpy.ndarray
         Roughness [m] at `positions` at each output (positive upwards).
+    rates : GrowthRates or None
+        The growth rates of the linearised map of the same model (`fourail.evolve_roughness`).
+    inputs : Inputs or None
+        The case.
     """
+
+    FILES = {".json": "growth.json", ".csv": "growth_rates.csv", ".png": "growth_rates.png"}
+    COMMAND = "growth"
 
     cycles: tuple
     axle_passes: tuple
@@ -228,6 +284,51 @@ class GrowthEvolution:
     timing_s: dict = field(default_factory=dict)
     positions: np.ndarray = field(default_factory=lambda: np.zeros(0))
     profiles: tuple = ()
+    rates: GrowthRates | None = None
+    inputs: Inputs | None = field(default=None, repr=False)
+
+    def document_dict(self) -> dict[str, Any]:
+        """``growth.json``: the case's ``title``, the rates (`GrowthRates.to_dict`) and the evolution."""
+        d = self.to_dict()
+        rates = {} if self.rates is None else self.rates.to_dict()
+        timing = {**rates.get("timing_s", {}), "evolution": d["timing_s"]}
+        return {"title": "" if self.inputs is None else self.inputs.title, **rates, "evolution": d["evolution"],
+                "mean_wear_mm_per_million_passes": d["mean_wear_mm_per_million_passes"], "warnings": d["warnings"],
+                "timing_s": timing}
+
+    def document(self, command: str | None = None) -> dict[str, Any]:
+        """`document_dict` with the version, command and case first.
+
+        Parameters
+        ----------
+        command : str, optional
+            The command line to record.
+
+        Returns
+        -------
+        dict
+        """
+        from ..outputs import with_inputs
+
+        return with_inputs(self.document_dict(), None if self.inputs is None else self.inputs.case, command)
+
+    def text(self) -> str:
+        """The summary ``fourail growth`` prints: the rates, then the evolution and its warnings."""
+        lines = [] if self.rates is None else [self.rates.text()]
+        lines.append(repr(self))
+        lines += [f"warning: {w}" for w in self.warnings()]
+        return "\n".join(lines)
+
+    def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
+        from .. import plotting
+
+        if self.rates is not None:
+            self.rates._write_files(folder, wanted)
+        self.to_csv(folder / "growth_spectra.csv")
+        self.profiles_to_csv(folder / "growth_profiles.csv")
+        if wanted("growth_spectra.png"):
+            plotting.save(self.plot().figure, folder / "growth_spectra.png")
+        write_json(folder / "growth.json", self.document_dict())
 
     def __repr__(self) -> str:
         return (f"GrowthEvolution({len(self.cycles)} outputs up to {self.axle_passes[-1]:.3g} axle passes, "

@@ -34,7 +34,8 @@ from numpy.typing import ArrayLike
 
 from ..components.hertz import contact_semi_axes
 from ..roughness.contact_filter import ContactFilter
-from ..validation import InputError, check_nonnegative, check_positive
+from ..errors import InputError
+from ..validation import check_nonnegative, check_positive
 
 __all__ = ["WearLaw", "DEFAULT_RAIL_RADIUS", "DEFAULT_WHEEL_RADIUS", "DEFAULT_WEAR_COEFFICIENT"]
 

@@ -25,9 +25,10 @@ naming it and listing the accepted keys.
 ``[roughness]``, ``[contact_filter]``
     See `fourail.io.roughness_table` (default: a smooth rail, no filter).
 ``[solver]``
-    ``harmonics`` ``K`` (integer 1..400, default 50), ``rtol`` (receptance
-    quadrature tolerance, 0 < rtol < 0.01, default 1e-8), ``extra_segments``
-    (integer 2..400, default: the method's own).
+    `fourail.SolverSettings`: ``harmonics`` ``K`` (integer 1..400, default
+    50), ``rtol`` (receptance quadrature tolerance, 0 < rtol < 0.01, default
+    1e-8), ``extra_segments`` (integer 2..400, default: the method's own),
+    ``method`` and ``guard``.
 ``[timedomain]`` (used by ``fourail simulate`` and ``fourail crosscheck``)
     ``elements_per_bay``, ``max_frequency`` [Hz], ``steps_per_period``,
     ``lead_in_time`` [s], ``fine_lead_in_time`` [s], ``lead_in_tolerance``, ``max_lead_in_time`` [s],
@@ -55,7 +56,9 @@ from typing import Any, Mapping
 from ..components.presets import load_preset, track_from_mapping, track_from_preset, wheel_from_preset
 from ..components.track import Track
 from ..components.wheel import Wheel
-from ..validation import InputError, check_keys, check_positive, check_wheel_spacing
+from ..settings import SolverSettings
+from ..errors import InputError
+from ..validation import check_keys, check_positive, check_wheel_spacing
 from ._toml import read_toml
 
 __all__ = [
@@ -79,7 +82,6 @@ _WHEEL_KEYS = {
     "position", "mass", "static_load", "contact_stiffness", "wheel_radius", "rail_radius",
     "receptance_file",
 }
-_SOLVER_KEYS = {"harmonics", "rtol", "extra_segments"}
 #: Keys of ``[timedomain]`` passed to `fourail.timedomain.TimeDomainSettings`.
 TIMEDOMAIN_SETTINGS_KEYS = (
     "elements_per_bay", "max_frequency", "steps_per_period", "lead_in_time", "fine_lead_in_time",
@@ -116,12 +118,15 @@ class TimeDomainOptions:
         Harmonics of the fundamental to report (None: automatic).
     contact : {"linear", "hertz"}
         Contact law of ``fourail simulate``.
+    table : tuple of (str, object)
+        The ``[timedomain]`` table as given (key, value pairs).
     """
 
     settings: tuple = ()
     periods: int | None = None
     harmonics: int | None = None
     contact: str = "linear"
+    table: tuple = ()
 
     def settings_kwargs(self) -> dict[str, Any]:
         """Keyword arguments of `fourail.timedomain.TimeDomainSettings`.
@@ -170,30 +175,27 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
 
 @dataclass(frozen=True)
 class Case:
-    """A complete interaction case (see the module notes for the case file).
+    """A complete interaction case: what every workflow of `fourail` takes.
+
+    Read from a case file by `load_case` (see the module notes), or built
+    from components: ``Case(paper_track(), paper_wheel(), 40.0, Harmonic(...))``.
 
     Parameters
     ----------
     track : Track
         The track.
-    wheels : tuple of Wheel
+    wheels : Wheel or tuple of Wheel
         The wheels (positions along the direction of travel).
     speed : float
         Running speed [m/s].
-    roughness : Roughness
-        The (first) roughness, contact-filtered.
-    harmonics : int
-        Truncation ``K``.
-    rtol : float
-        Receptance quadrature tolerance.
-    extra_segments : int or None
-        Extra Brillouin-zone segments in the receptance integrals (None: the method's default).
+    roughness : Roughness, optional
+        The (first) roughness, contact-filtered (default: a smooth rail).
+    solver : SolverSettings
+        Truncation ``K``, receptance method and tolerances.
     title : str
         The case's title.
     roughness_realisations : tuple of Roughness
-        Every realisation of a spectrum roughness (the first is ``roughness``).
-    timedomain : tuple of (str, object)
-        The raw ``[timedomain]`` table (key, value pairs).
+        Every realisation of a spectrum roughness (default: ``roughness``).
     timedomain_options : TimeDomainOptions
         The checked ``[timedomain]`` table.
     spec : dict
@@ -202,28 +204,47 @@ class Case:
         carry, and `case_from_mapping` of it gives this case again.
     notes : tuple of WarningMessage
         Warnings issued while reading (e.g. a resampled profile), listed in
-        the results of the commands.
-    growth : GrowthSetup
+        the results of the workflows.
+    growth : GrowthSetup or None
         ``[wear]`` and ``[[traffic]]`` (`fourail.io.growth_table`).
     sweep : SweepSetup or None
-        ``[sweep]`` (`fourail.io.sweep_table`), None when the case has none.
+        ``[sweep]`` (`fourail.io.sweep_table`).
+    contact_filter : ContactFilter or None
+        ``[contact_filter]`` (already applied to the roughness).
     """
 
     track: Track
     wheels: tuple
     speed: float
-    roughness: Any
-    harmonics: int = 50
-    rtol: float = 1e-8
-    extra_segments: int | None = None
+    roughness: Any = None
+    solver: SolverSettings = field(default_factory=SolverSettings)
     title: str = ""
     roughness_realisations: tuple = ()
-    timedomain: tuple = ()
     timedomain_options: TimeDomainOptions = field(default_factory=TimeDomainOptions)
     spec: dict = field(default_factory=dict, repr=False, compare=False)
     notes: tuple = ()
     growth: Any = None
     sweep: Any = None
+    contact_filter: Any = None
+
+    def __post_init__(self) -> None:
+        from ..roughness.periodic import Smooth
+
+        wheels = (self.wheels,) if isinstance(self.wheels, Wheel) else tuple(self.wheels)
+        if not wheels or not all(isinstance(w, Wheel) for w in wheels):
+            raise InputError("case wheels must be a Wheel or a non-empty sequence of Wheel")
+        object.__setattr__(self, "wheels", wheels)
+        if not isinstance(self.solver, SolverSettings):
+            raise InputError(f"case solver must be a SolverSettings, got {type(self.solver).__name__}")
+        if self.roughness is None:
+            object.__setattr__(self, "roughness", Smooth())
+        if not self.roughness_realisations:
+            object.__setattr__(self, "roughness_realisations", (self.roughness,))
+
+    @property
+    def harmonics(self) -> int:
+        """The truncation ``K`` (``solver.harmonics``)."""
+        return self.solver.harmonics
 
     def __repr__(self) -> str:
         return (f"Case({self.title or 'untitled'!r}: {len(self.wheels)} wheel(s) at {self.speed:g} m/s, "
@@ -262,19 +283,8 @@ def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any]
         raise InputError(str(exc).replace("wheel.", f"{name}.")) from None
 
 
-def _solver(spec: Mapping[str, Any]) -> tuple[int, float, int | None]:
-    solver = spec.get("solver", DEFAULT_CASE["solver"])
-    check_keys("solver", solver, _SOLVER_KEYS)
-    K = solver.get("harmonics", 50)
-    if not isinstance(K, int) or isinstance(K, bool) or not (1 <= K <= 400):
-        raise InputError(f"solver.harmonics must be an integer in 1..400, got {K!r}")
-    rtol = check_positive("solver.rtol", solver.get("rtol", 1e-8))
-    if rtol >= 1e-2:
-        raise InputError(f"solver.rtol must be < 0.01, got {rtol!r}")
-    extra = solver.get("extra_segments")
-    if extra is not None and (not isinstance(extra, int) or not (2 <= extra <= 400)):
-        raise InputError(f"solver.extra_segments must be an integer in 2..400, got {extra!r}")
-    return K, rtol, extra
+def _solver(spec: Mapping[str, Any]) -> SolverSettings:
+    return SolverSettings.from_table(_table(spec, "solver") if "solver" in spec else DEFAULT_CASE["solver"])
 
 
 def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case:
@@ -311,7 +321,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     motion = spec.get("motion", DEFAULT_CASE["motion"])
     check_keys("motion", motion, {"speed"})
     speed = check_positive("motion.speed", motion.get("speed", DEFAULT_CASE["motion"]["speed"]), "m/s")
-    K, rtol, extra = _solver(spec)
+    settings = _solver(spec)
     from ..errors import noted_warnings
     from .resolved import resolved_case
 
@@ -321,7 +331,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     td = spec.get("timedomain", {})
     if not isinstance(td, Mapping):
         raise InputError("[timedomain] must be a table")
-    settings, periods, n_harm = timedomain_options(td)
+    td_settings, periods, n_harm = timedomain_options(td)
     contact = td.get("contact", "linear")
     if contact not in CONTACT_LAWS:
         raise InputError(f"timedomain.contact must be one of {', '.join(map(repr, CONTACT_LAWS))}, got {contact!r}")
@@ -333,11 +343,13 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     from .sweep_table import sweep_setup
 
     sweep = sweep_setup(_table(spec, "sweep"), speed) if "sweep" in spec else None
-    case = Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], harmonics=K,
-                rtol=rtol, extra_segments=extra, title=str(spec.get("title", "")),
-                roughness_realisations=tuple(realised), timedomain=tuple(sorted(td.items())),
-                timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods, n_harm, contact),
-                notes=tuple(notes), growth=growth, sweep=sweep)
+    from .roughness_table import case_contact_filter
+
+    case = Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], solver=settings,
+                title=str(spec.get("title", "")), roughness_realisations=tuple(realised),
+                timedomain_options=TimeDomainOptions(tuple(sorted(td_settings.items())), periods, n_harm, contact,
+                                                     tuple(sorted(td.items()))),
+                notes=tuple(notes), growth=growth, sweep=sweep, contact_filter=case_contact_filter(spec, wheels))
     return replace(case, spec=resolved_case(spec, case, folder))
 
 

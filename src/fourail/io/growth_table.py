@@ -25,7 +25,8 @@ from typing import Any, Mapping
 
 from ..growth.model import Traffic
 from ..growth.wear import WearLaw
-from ..validation import InputError, check_keys, check_positive, check_wheel_spacing
+from ..errors import InputError
+from ..validation import check_keys, check_positive, check_wheel_spacing
 
 __all__ = ["GrowthSetup", "growth_setup", "WEAR_KEYS", "TRAFFIC_KEYS"]
 

@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from ..roughness.periodic import Profile
-from ..validation import InputError
+from ..errors import InputError
 
 __all__ = ["RESAMPLE_METHODS", "profile_from_table"]
 

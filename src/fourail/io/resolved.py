@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from ..components.presets import load_preset, merge_tables
-from ..validation import InputError
+from ..errors import InputError
 
 __all__ = ["resolved_case", "case_from_output"]
 
@@ -93,10 +93,7 @@ def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike 
         out["traffic"] = [dict(entry) for entry in spec["traffic"]]
     if getattr(case, "sweep", None) is not None:
         out["sweep"] = case.sweep.to_table()
-    solver = {"harmonics": int(case.harmonics), "rtol": float(case.rtol)}
-    if case.extra_segments is not None:
-        solver["extra_segments"] = int(case.extra_segments)
-    out["solver"] = solver
+    out["solver"] = case.solver.to_table()
     return out
 
 

@@ -87,7 +87,8 @@ from typing import Any
 from ..components.track import Track
 from ..roughness.contact_filter import ContactFilter
 from ..roughness.periodic import MAX_PERIOD_BAYS, WAVELENGTH_RTOL, Harmonic, HarmonicSum, Profile, Roughness, Smooth
-from ..validation import InputError, check_finite, check_keys, check_positive
+from ..errors import InputError
+from ..validation import check_finite, check_keys, check_positive
 
 __all__ = [
     "ROUGHNESS_KEYS",

@@ -30,7 +30,9 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..validation import InputError, check_keys, check_positive
+from ..errors import InputError
+
+from ..validation import check_keys, check_positive
 
 __all__ = ["SWEEP_KEYS", "SweepSetup", "sweep_setup"]
 

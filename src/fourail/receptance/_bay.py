@@ -69,7 +69,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..components.track import Track
-from ..validation import InputError, check_finite_array
+from ..errors import InputError
+from ..validation import check_finite_array
 
 __all__ = ["beam_data", "segment_stiffness", "solvents", "check_omega", "check_positions"]
 

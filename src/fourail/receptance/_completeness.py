@@ -41,16 +41,13 @@ limited by the rounding noise of ``P`` (`_pole_search.NOISE_LIMITED_STEP`)
 gives a residue of uncertain accuracy, and the block is evaluated by the
 quadrature too (`pole_accuracy`).
 
-When the guard runs (`guard_active`): ``FOURAIL_RECEPTANCE_GUARD=always``
-runs it on every block, ``never`` on none, and the default ``auto`` below
-`GUARD_SPEED` (creeping speeds, where the zones are narrow, the partial
-fractions of ``P`` cancel near ``omega = 0`` and the poles were found to be
-lost). At ordinary speeds the seeded search has been checked against the
-quadrature on random tracks, and the guard costs 14-19 % of a single-wheel
-solve with hysteretic damping, 29-37 % with constant or viscous damping
-(`benchmarks/guard.py`; it was 50-65 % before the total count and the local
-refinement). Blocks whose poles were carried from a neighbouring problem
-(`_continuation`) are always checked.
+When the guard runs is a setting (`fourail.SolverSettings.guard`): on every
+block, on none, or by default below `fourail.settings.GUARD_SPEED`
+(creeping speeds, where the zones are narrow, the partial fractions of ``P``
+cancel near ``omega = 0`` and the poles were found to be lost). At ordinary
+speeds the seeded search has been checked against the quadrature on random
+tracks, and the guard costs 14-19 % of a single-wheel solve with hysteretic
+damping, 29-37 % with constant or viscous damping (`benchmarks/guard.py`).
 """
 
 from __future__ import annotations
@@ -59,10 +56,9 @@ import numpy as np
 
 from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
-from ._policy import policy
 
-__all__ = ["zone_edges", "count_in_zones", "count_total", "zone_counts", "counted_all", "found_in_zones", "repair", "pole_accuracy", "complete_poles", "guard_active",
-           "GUARD_SPEED"]
+__all__ = ["zone_edges", "count_in_zones", "count_total", "zone_counts", "counted_all", "found_in_zones", "repair",
+           "pole_accuracy", "complete_poles"]
 
 _EDGE_SHIFT = 0.0137
 _START_POINTS = 9
@@ -79,30 +75,6 @@ _MAX_PHASE_STEP = 1.5
 _MAX_LOG_CHANGE = 1.0
 #: Newton step at a pole accepted as "located", relative to ``1 + |u|``.
 POLE_STEP_RTOL = 1e-10
-#: Speed [m/s] below which the ``auto`` policy runs the guard.
-GUARD_SPEED = 5.0
-_GUARD_MODES = ("auto", "always", "never")
-
-
-def guard_active(speed: float) -> bool:
-    """Whether the completeness guard runs for a block at ``speed`` (see the module notes).
-
-    Parameters
-    ----------
-    speed : float
-        Load speed [m/s].
-
-    Returns
-    -------
-    bool
-
-    Raises
-    ------
-    InputError
-        If ``FOURAIL_RECEPTANCE_GUARD`` is not one of auto, always, never.
-    """
-    mode = policy("FOURAIL_RECEPTANCE_GUARD", _GUARD_MODES)
-    return mode == "always" or (mode == "auto" and speed < GUARD_SPEED)
 
 
 def zone_edges(pr: Problem, lo: float, hi: float, poles: np.ndarray | None = None) -> np.ndarray:
@@ -444,7 +416,7 @@ def counted_all(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray
 
 
 def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray,
-                   needed: list, force: bool = False) -> tuple[np.ndarray, bool, int]:
+                   needed: list, guard: bool) -> tuple[np.ndarray, bool, int]:
     """Check (and repair) the poles of ``[lo, hi)`` for the half planes `needed`.
 
     Parameters
@@ -457,9 +429,8 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
         The poles found (any half plane).
     needed : list of int
         Half planes of the closures (``+1``, ``-1``).
-    force : bool
-        Check whatever `guard_active` says (poles carried from a
-        neighbouring problem, `_continuation`).
+    guard : bool
+        Whether to check at all (`fourail.SolverSettings.guard_on`).
 
     Returns
     -------
@@ -471,7 +442,7 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     added : int
         Poles added by the repair.
     """
-    if not hi > lo or not (force or guard_active(pr.c)):
+    if not hi > lo or not guard:
         return poles, True, 0
     n0 = poles.size
     zones = zone_edges(pr, lo, hi, poles)

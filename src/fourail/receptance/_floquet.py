@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..components.track import DiscreteSupport, Track
-from ..validation import InputError
+from ..errors import InputError
 from ._beam import BeamProperties
 
 __all__ = ["Branch", "Problem"]
@@ -291,7 +291,7 @@ class Problem:
             return P, dP, d1[..., 0] * d2[..., 0], N[..., 0]
         return P, dP
 
-    def seeds(self, br: Branch, zones: np.ndarray, half: int = 0, stationary: bool = True) -> np.ndarray:
+    def seeds(self, br: Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
         """Starting points for Newton's method in the given zones (integers ``n``).
 
         The roots ``C`` of the quadratic at the frequencies of ``u = (n -+ 1/4)
@@ -310,11 +310,6 @@ class Problem:
             Zones ``n`` (``u`` near ``n beta0``).
         half : int
             ``+1``/``-1``: seeds for that half plane only; ``0``: both.
-        stationary : bool
-            Include the two real-axis frequencies per zone (False: only the
-            seeds around the sleeper resonance and near ``omega = 0``, where
-            the zeros are dense and move fast; the pole continuation adds
-            them to its carried poles).
         """
         b0, L = self.b0, self.L
         lo, hi = (zones.min() - 0.5) * b0, (zones.max() + 0.5) * b0
@@ -322,7 +317,7 @@ class Problem:
         # and, near the poles of kappa (sleeper resonance), complex ones
         # omega(u_c + i y): with a heavily damped support the extra zeros of
         # 1 + kappa S lie far off the real axis, where real-axis seeds miss them
-        uc = [np.concatenate([zones - 0.25, zones + 0.25]) * b0] if stationary else [np.zeros(0)]
+        uc = [np.concatenate([zones - 0.25, zones + 0.25]) * b0]
         extra = []
         for wk in br.support_poles():
             uk = (self.sigma * self.W0 - wk) / self.c

@@ -15,7 +15,8 @@ from numpy.typing import ArrayLike
 
 from ..components.damping import Damping
 from ..components.track import DiscreteSupport, Track
-from ..validation import InputError, check_positive
+from ..errors import InputError
+from ..validation import check_positive
 
 __all__ = ["RationalFoundation", "track_foundation", "loss_polynomial"]
 

@@ -20,7 +20,8 @@ from numpy.typing import ArrayLike
 
 from ..arrays import sorted_unique
 from ..components.track import Track
-from ..validation import InputError, check_finite_array
+from ..errors import InputError
+from ..validation import check_finite_array
 from ._beam import (
     BeamProperties,
     dynamic_stiffness,

@@ -34,7 +34,7 @@ _TWO_PI = 2.0 * math.pi
 NOISE_LIMITED_STEP = 1e-8
 
 
-def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12, half=None):
+def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
     """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
 
     All seeds share the track and speed of `pr` and the damping kind of `br`;
@@ -65,17 +65,11 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12, half
         Per seed: fractional frequency, hysteretic branch sign, group number.
     iters : int
         Newton steps.
-    half : array_like, optional
-        Per seed ``+1``/``-1``: a step that would cross the real axis out of
-        that half plane is replaced by one to half the height (keeps a start
-        next to a pole of its own half plane from jumping to the mirror-like
-        pole just across the axis; used by the continuation); ``0``: free.
     """
     u = np.asarray(u, dtype=complex)
-    # state, one column per seed: u, dP/domega, sigma, branch sign, group, |last step|, half plane
-    st = np.empty((7, u.size), dtype=complex)
+    # state, one column per seed: u, dP/domega, sigma, branch sign, group, |last step|
+    st = np.empty((6, u.size), dtype=complex)
     st[0], st[2], st[3], st[4], st[5] = u, sigma, sign, group, np.inf
-    st[6] = 0.0 if half is None else half
     b0, L, c, W0 = pr.b0, pr.L, pr.c, pr.W0
     iL, cap = 1j * L, 0.25 * b0
     converged = []
@@ -107,14 +101,6 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12, half
         big = a > cap
         if big.any():
             step = np.where(big, step * (cap / np.where(big, a, 1.0)), step)
-        if half is not None:
-            hh = st[6].real
-            new = st[0] - step
-            cross = hh * new.imag <= 0.0
-            cross &= hh != 0.0
-            if cross.any():
-                step = np.where(cross, step.real + 0.5j * st[0].imag, step)
-                a = np.abs(step)
         st[0] -= step
         st[5] = a
         done = a < 1e-12 * (1.0 + np.abs(st[0]))

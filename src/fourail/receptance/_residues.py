@@ -124,7 +124,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._completeness import complete_poles
-from ._continuation import PoleSet, block_key, continue_pole_sets, record
 from ._contour import free_poles, leg_position, legs, real_parts
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
@@ -179,8 +178,7 @@ _MAX_EXTRA_ZONES = 640
 
 
 def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: float,
-                    return_info: bool, carried: PoleSet | None = None,
-                    into: PoleSet | None = None) -> list[tuple[np.ndarray, ResidueInfo | None]]:
+                    return_info: bool, guard: bool = False) -> list[tuple[np.ndarray, ResidueInfo | None]]:
     """``(block, info)`` of every spec (same track and speed), zones adapted by default.
 
     Parameters
@@ -196,54 +194,20 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
         Tolerance (relative to `receptance_scale`) of the real-axis part.
     return_info : bool
         Also compute a `ResidueInfo` per block (both closures at ``d = 0``).
-    carried : PoleSet, optional
-        Poles of a neighbouring problem: the search starts from them
-        (`_continuation`), every such block is checked by the completeness
-        guard, and a block that fails it is searched again from the seeds.
-    into : PoleSet, optional
-        Receives the poles of every block evaluated (for the next point).
+    guard : bool
+        Check the poles with the completeness guard (`_completeness`).
 
     Returns
     -------
     list of (numpy.ndarray, ResidueInfo or None)
         Complex ``(len(offsets), len(rows), len(cols))`` [m/N] per spec;
         ``(None, None)`` for a block whose poles fail the completeness guard
-        (`fourail.receptance._completeness`).
+        (the caller evaluates it otherwise).
     """
-    out, records = _evaluate(specs, list(range(len(specs))), extra_segments, rtol, return_info, carried)
-    if carried is not None:
-        carried.stats["continued"] += len(specs)
-        carried.stats["repaired"] += sum(sum(p.size for _, p in rec[3]) for rec in records)
-        failed = [i for i, res in enumerate(out) if res[0][0] is None]
-        if failed:  # the continuation lost a pole the repair did not recover: the full seeded search
-            carried.stats["reseeded"] += len(failed)
-            again, rec_again = _evaluate(specs, failed, extra_segments, rtol, return_info, None)
-            for j, i in enumerate(failed):
-                out[i], records[i] = again[j], rec_again[j]
-    if into is not None:
-        for spec, res, (reqs, sets, origins, extras) in zip(specs, out, records):
-            if res[0][0] is None:
-                continue
-            into.blocks[block_key(spec.sigma)] = record(reqs, sets, extras, origins)
-    return [res[0] for res in out]  # (None, None): failed the guard (the caller evaluates it otherwise)
-
-
-def _evaluate(specs: list[BlockSpec], which: list[int], extra_segments: int | None, rtol: float,
-              return_info: bool, carried: PoleSet | None) -> tuple[list, list]:
-    """Blocks `which` of `specs`: ``(results, records)`` with the zones doubled while needed."""
-    force = carried is not None
-    starts = [carried.nearest(specs[i].sigma) if force else None for i in which]
-    records: list = [None] * len(which)
-
     def run(sel: list[int], zones: list) -> list:
-        extras = {j: [] for j in sel}
-        gens = [_block_steps(specs[which[j]], z, rtol, return_info, force, extras[j]) for j, z in zip(sel, zones)]
-        res, reqsets = _run_steps(gens, [starts[j] for j in sel] if force else None)
-        for j, (reqs, sets, origins) in zip(sel, reqsets):
-            records[j] = (reqs, sets, origins, extras[j])
-        return res
+        return _run_steps([_block_steps(specs[j], z, rtol, return_info, guard) for j, z in zip(sel, zones)])
 
-    out = run(list(range(len(which))), [extra_segments] * len(which))
+    out = run(list(range(len(specs))), [extra_segments] * len(specs))
     if extra_segments is None:
         todo = [i for i, (_, est, zones) in enumerate(out) if est > TRUNCATION_RTOL and zones < _MAX_EXTRA_ZONES]
         while todo:
@@ -251,32 +215,22 @@ def _evaluate(specs: list[BlockSpec], which: list[int], extra_segments: int | No
             for i, res in zip(todo, again):
                 out[i] = res
             todo = [i for i in todo if out[i][1] > TRUNCATION_RTOL and out[i][2] < _MAX_EXTRA_ZONES]
-    return out, records
+    return [res[0] for res in out]
 
 
-def _run_steps(gens: list, carried: list | None = None) -> tuple[list, list]:
+def _run_steps(gens: list) -> list:
     """Drive `_block_steps` generators through their two joint stages.
 
     Each generator first yields its pole requests (all searched by one
-    Newton iteration, from the seeds or, with `carried` (per generator a
-    tuple of `_continuation.Carried` or None), from the poles of a
-    neighbouring problem), then, with hysteretic damping, its real-axis
-    interval around ``omega = 0`` (all integrated by one adaptive
-    quadrature), and finally returns its block. Returns the results and,
-    per generator, its requests and their poles.
+    Newton iteration from the seeds), then, with hysteretic damping, its
+    real-axis interval around ``omega = 0`` (all integrated by one adaptive
+    quadrature), and finally returns its block.
     """
     reqs = [g.send(None) for g in gens]
-    flat = [r for rs in reqs for r in rs]
-    if carried is None:
-        sets, origins = find_pole_sets(flat), None
-    else:
-        per = [c[j] if c is not None and len(c) == len(rs) else None
-               for rs, c in zip(reqs, carried) for j in range(len(rs))]
-        sets, origins = continue_pole_sets(flat, per)
+    sets = find_pole_sets([r for rs in reqs for r in rs])
     out: list = [None] * len(gens)
-    jobs, pos, reqsets = {}, 0, []
+    jobs, pos = {}, 0
     for i, (g, rs) in enumerate(zip(gens, reqs)):
-        reqsets.append((rs, sets[pos:pos + len(rs)], None if origins is None else origins[pos:pos + len(rs)]))
         try:
             jobs[i] = g.send(sets[pos:pos + len(rs)])  # (sigma, u_a, u_b) of the real-axis part
         except StopIteration as stop:
@@ -292,7 +246,7 @@ def _run_steps(gens: list, carried: list | None = None) -> tuple[list, list]:
                 out[i] = stop.value
             else:  # pragma: no cover - two stages only
                 raise RuntimeError("residue block asked for a third stage")
-    return out, reqsets
+    return out
 
 
 def _pole_pieces(found: np.ndarray, res: np.ndarray, br: Branch, needed: list) -> list:
@@ -305,7 +259,7 @@ def _pole_pieces(found: np.ndarray, res: np.ndarray, br: Branch, needed: list) -
 
 
 def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int,
-                    force: bool = False, extras: list | None = None):
+                    guard: bool):
     """Constant and viscous damping: one analytic integrand, the poles of ``[u_lo, u_hi)`` (a generator).
 
     For sigma = 0 or 1/2 the zeros are symmetric about ``u = sigma beta0``, so
@@ -330,11 +284,7 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
     # the range searched and checked; with a mirror only the part up to sigma beta0 (the rest is its image)
     lo, hi = (u_lo, u_hi) if mirror is None else (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0)
     (up,) = yield [(pr, br, (lo, hi), half)]
-    before = np.sort_complex(up)
-    up, complete, added = complete_poles(pr, br, lo, hi, before, needed, force)
-    if added and extras is not None:  # the repair's poles (and their mirror images) for the next point
-        new = up[~np.isin(up, before)]
-        extras.append((0.0, new if mirror is None else np.concatenate([new, mirror(new)])))
+    up, complete, _ = complete_poles(pr, br, lo, hi, np.sort_complex(up), needed, guard)
     if mirror is not None:
         up = unique(np.concatenate([up, mirror(up)]), 1e-7 * b0)
         up = np.sort_complex(up)
@@ -379,7 +329,7 @@ def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min
 
 
 def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int,
-                      force: bool = False, extras: list | None = None):
+                      guard: bool):
     """Hysteretic damping: residues of both branches, vertical legs, real-axis interval (a generator).
 
     The real-axis interval ``[u_a, u_b]`` around the jump at ``u0 = sigma
@@ -399,8 +349,7 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
     ua = leg_position(np.concatenate([left, near_l, free_poles(pr, br_p, near_k)]), u0 - a_max, u0 - a_min, "hi")
     ub = leg_position(np.concatenate([right, near_r, free_poles(pr, br_m, near_k)]), u0 + a_min, u0 + a_max, "lo")
-    checked, complete = _checked_branches(pr, br_p, br_m, left, right, (u_lo, ua), (ub, u_hi), needed, force,
-                                          extras)
+    checked, complete = _checked_branches(pr, br_p, br_m, left, right, (u_lo, ua), (ub, u_hi), needed, guard)
     pieces, n_poles = [], 0
     for sign, br, found, up, u_leg in ((1, br_p, left, checked[0], ua), (-1, br_m, right, checked[1], ub)):
         res = residues(pr, br, up)
@@ -415,7 +364,7 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
 
 
 def _checked_branches(pr: Problem, br_p: Branch, br_m: Branch, left: np.ndarray, right: np.ndarray,
-                      rng_l: tuple, rng_r: tuple, needed: list, force: bool, extras: list | None) -> tuple:
+                      rng_l: tuple, rng_r: tuple, needed: list, guard: bool) -> tuple:
     """The poles of both residue ranges after the completeness guard, and whether it passed.
 
     For sigma = 0 or 1/2 the poles of ``F_-`` are the mirror images of those of ``F_+`` (``u -> 2 sigma
@@ -426,27 +375,20 @@ def _checked_branches(pr: Problem, br_p: Branch, br_m: Branch, left: np.ndarray,
         lo, hi = min(rng_l[0], shift - rng_r[1]), max(rng_l[1], shift - rng_r[0])
         cands = unique(np.concatenate([left, shift - np.conj(right)]), 1e-7 * pr.b0)
         up = np.sort_complex(cands[(cands.real >= lo) & (cands.real < hi)])
-        before = up
-        up, ok, added = complete_poles(pr, br_p, lo, hi, up, needed, force)
-        if added and extras is not None:  # the repair's poles, on the branch that was searched
-            extras.append((1.0, up[~np.isin(up, before)]))
+        up, ok, _ = complete_poles(pr, br_p, lo, hi, up, needed, guard)
         image = shift - np.conj(up)
         return ((up[(up.real >= rng_l[0]) & (up.real < rng_l[1])],
                  np.sort_complex(image[(image.real >= rng_r[0]) & (image.real < rng_r[1])])), ok)
     out, complete = [], True
     for sign, br, found, rng in ((1, br_p, left, rng_l), (-1, br_m, right, rng_r)):
         up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
-        before = up
-        up, ok, added = complete_poles(pr, br, rng[0], rng[1], up, needed, force)
-        if added and extras is not None:
-            extras.append((float(sign), up[~np.isin(up, before)]))
+        up, ok, _ = complete_poles(pr, br, rng[0], rng[1], up, needed, guard)
         out.append(up[(up.real >= rng[0]) & (up.real < rng[1])])
         complete &= ok
     return tuple(out), complete
 
 
-def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool,
-                 force: bool = False, extras: list | None = None):
+def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool, guard: bool):
     """One block as a generator: yields its pole requests, receives the poles, returns the block.
 
     Returns ``((block, info), truncation estimate, extra zones)``.
@@ -462,11 +404,10 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
                     reverse=True)
     half = needed[0] if len(needed) == 1 else 0
     if not pr.hysteretic:
-        pieces, n_poles, complete = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half, force, extras)
+        pieces, n_poles, complete = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half, guard)
         real = None
     else:
-        pieces, n_poles, complete, job = yield from _hysteretic_steps(pr, spec, u_lo, u_hi, needed, half, force,
-                                                                    extras)
+        pieces, n_poles, complete, job = yield from _hysteretic_steps(pr, spec, u_lo, u_hi, needed, half, guard)
         real = yield ((spec.track, spec.speed, spec.index, rtol), job)
     if not complete:
         return (None, None), 0.0, zones  # evaluated by the quadrature (`evaluate_blocks`)

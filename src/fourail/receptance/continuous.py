@@ -58,7 +58,8 @@ from numpy.typing import ArrayLike
 
 from ..components.damping import Damping
 from ..components.track import Rail, Track
-from ..validation import InputError, check_finite_array, check_positive
+from ..errors import InputError
+from ..validation import check_finite_array, check_positive
 from ._foundation import RationalFoundation, loss_polynomial, track_foundation
 
 __all__ = [

@@ -20,10 +20,11 @@ from numpy.typing import ArrayLike
 
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
-from ..validation import InputError
+from ..settings import SolverSettings
+from ..errors import InputError
 from ._quadrature import fallback_segments
 from ._residues import evaluate_blocks
-from .moving import block_spec, quasi_receptance_blocks
+from .moving import block_spec, receptance_block
 
 __all__ = ["quasi_receptance_fields"]
 
@@ -36,10 +37,8 @@ def quasi_receptance_fields(
     cols: ArrayLike,
     offsets: ArrayLike,
     weights: ArrayLike,
+    settings: SolverSettings | None = None,
     *,
-    rtol: float = 1e-8,
-    extra_segments: int | None = None,
-    method: str = "auto",
     row_weights: ArrayLike | None = None,
 ) -> list[np.ndarray]:
     """Blocks contracted with force coefficients: ``F[d][i, q] = sum_j E[d][i, j] weights[s, j, q]``.
@@ -51,8 +50,8 @@ def quasi_receptance_fields(
 
     Parameters
     ----------
-    track, speed, rows, cols, offsets, rtol, extra_segments, method
-        As `quasi_receptance_blocks`.
+    track, speed, rows, cols, offsets, settings
+        As `fourail.receptance.moving.quasi_receptance_block`.
     sigmas : array_like of float
         Fractional frequencies, each ``0 <= sigma < 1``.
     weights : array_like
@@ -81,8 +80,8 @@ def quasi_receptance_fields(
     if w.ndim != 3 or w.shape[:2] != (sigmas.size, cols.size):
         raise InputError(f"weights must have shape (len(sigmas), len(cols), q) = ({sigmas.size}, {cols.size}, q), "
                          f"got {w.shape}")
-    if method not in ("auto", "residues", "quadrature"):
-        raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
+    s = SolverSettings() if settings is None else settings
+    method, rtol, extra_segments = s.method, s.rtol, s.extra_segments
     if method == "auto":
         method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
     rk = np.atleast_1d(np.asarray(rows, dtype=int))
@@ -95,7 +94,8 @@ def quasi_receptance_fields(
     specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, offsets), weights=w[i],
                                  row_weights=None if rw is None else rw[i])
              for i, sg in enumerate(sigmas)]
-    out = [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False)]
+    guard = s.guard_on(specs[0].speed) if specs else False
+    out = [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False, guard)]
     failed = [i for i, F in enumerate(out) if F is None]
     if failed:  # poles that failed the completeness guard: the wavenumber quadrature, as for the blocks
         issue(f"moving-load fields at {speed:g} m/s, sigma = {', '.join(f'{sigmas[i]:.6g}' for i in failed)}: the "
@@ -112,8 +112,9 @@ def _quadrature_fields(track: Track, speed: float, sigmas: np.ndarray, rk: np.nd
                        offsets: ArrayLike, w: np.ndarray, rw: np.ndarray | None, rtol: float,
                        extra_segments: int | None) -> list[np.ndarray]:
     """The fields of `quasi_receptance_fields` from the quadrature's blocks (contracted after)."""
-    blocks = quasi_receptance_blocks(track, speed, sigmas, rk, cols, offsets, rtol=rtol,
-                                     extra_segments=extra_segments, method="quadrature")
+    segments = 24 if extra_segments is None else extra_segments
+    blocks = [receptance_block(track, speed, sg, rk, cols, offsets, rtol=rtol, extra_segments=segments)
+              for sg in sigmas]
     out = [E @ w[i] for i, E in enumerate(blocks)]
     if rw is None:
         return out

@@ -60,8 +60,9 @@ from numpy.typing import ArrayLike
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..resources import check_memory
-from ..validation import InputError, check_finite_array, check_integer_array, check_positive
-from ._continuation import PoleSet, continuation_active
+from ..settings import SolverSettings
+from ..errors import InputError
+from ..validation import check_finite_array, check_integer_array, check_positive
 from ._kernel import BlockSpec, receptance_scale
 from ._quadrature import QuadratureInfo, fallback_segments, quadrature_block
 from ._residues import TRUNCATION_RTOL, ResidueInfo, evaluate_blocks
@@ -69,8 +70,7 @@ from .continuous import critical_speed
 
 __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block",
            "residue_block", "residue_blocks", "QuadratureInfo", "ResidueInfo", "TRUNCATION_RTOL",
-           "receptance_scale", "check_speed", "block_spec", "MIN_SPEED", "PoleSet",
-           "continuation_active"]
+           "receptance_scale", "check_speed", "block_spec", "MIN_SPEED"]
 
 
 #: Slowest load speed accepted [m/s]: the residue method keeps ``500 m/s / c``
@@ -211,6 +211,7 @@ def residue_block(
     *,
     extra_segments: int | None = None,
     rtol: float = 1e-10,
+    guard: str = "auto",
     return_info: bool = False,
 ):
     """Block ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)`` by Floquet-pole residues.
@@ -243,6 +244,8 @@ def residue_block(
     rtol : float
         Tolerance (relative to `receptance_scale`) of the real-axis
         quadrature around ``omega = 0`` (hysteretic damping only).
+    guard : {"auto", "always", "never"}
+        When the completeness guard runs (`fourail.SolverSettings.guard`).
     return_info : bool
         Also return a `ResidueInfo`.
 
@@ -257,7 +260,9 @@ def residue_block(
         As `receptance_block`, and for a support other than `DiscreteSupport`.
     """
     spec = block_spec(track, speed, sigma, rows, cols, offsets)
-    block, info = _guarded(spec, evaluate_blocks([spec], extra_segments, rtol, return_info)[0], extra_segments)
+    guarded = SolverSettings(guard=guard).guard_on(spec.speed)
+    block, info = _guarded(spec, evaluate_blocks([spec], extra_segments, rtol, return_info, guarded)[0],
+                           extra_segments)
     return (block, info) if return_info else block
 
 
@@ -283,8 +288,7 @@ def residue_blocks(
     *,
     extra_segments: int | None = None,
     rtol: float = 1e-10,
-    poles: PoleSet | None = None,
-    found: PoleSet | None = None,
+    guard: str = "auto",
 ) -> list[np.ndarray]:
     """`residue_block` for several ``sigma`` at once (same rows, columns, offsets).
 
@@ -293,21 +297,10 @@ def residue_blocks(
 
     Parameters
     ----------
-    track, speed, rows, cols, offsets, extra_segments, rtol
+    track, speed, rows, cols, offsets, extra_segments, rtol, guard
         As `residue_block`.
     sigmas : array_like of float
         Fractional frequencies, each ``0 <= sigma < 1``.
-    poles : PoleSet, optional
-        The poles of a neighbouring problem (another speed, support, track
-        or ``sigma``): Newton's method starts from them (predicted from the
-        last two points) instead of the seeds. Every block so evaluated is
-        checked by the argument-principle count per zone whatever
-        ``FOURAIL_RECEPTANCE_GUARD`` says; a zone that disagrees is repaired
-        and a block that still disagrees is searched again from the seeds.
-        The blocks agree with an isolated evaluation to the accuracy of the
-        poles (measured below 1e-12 of max|r|, `benchmarks/continuation.py`).
-    found : PoleSet, optional
-        Receives the poles of every block evaluated (for the next point).
 
     Returns
     -------
@@ -316,8 +309,9 @@ def residue_blocks(
     """
     specs = [block_spec(track, speed, sigma, rows, cols, offsets)
              for sigma in np.atleast_1d(np.asarray(sigmas, dtype=float))]
+    guarded = SolverSettings(guard=guard).guard_on(specs[0].speed) if specs else False
     return [_guarded(spec, res, extra_segments)[0]
-            for spec, res in zip(specs, evaluate_blocks(specs, extra_segments, rtol, False, poles, found))]
+            for spec, res in zip(specs, evaluate_blocks(specs, extra_segments, rtol, False, guarded))]
 
 
 def quasi_receptance_block(
@@ -327,12 +321,9 @@ def quasi_receptance_block(
     rows: ArrayLike,
     cols: ArrayLike | None = None,
     offsets: ArrayLike = (0.0,),
-    *,
-    rtol: float = 1e-8,
-    extra_segments: int | None = None,
-    method: str = "auto",
+    settings: SolverSettings | None = None,
 ) -> np.ndarray:
-    """The block of `receptance_block` by the best available method.
+    """The block of `receptance_block` by the method `settings` choose.
 
     Parameters
     ----------
@@ -346,17 +337,11 @@ def quasi_receptance_block(
         Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``).
     offsets : array_like of float
         Offsets ``d`` [m] of the observation point ahead of the load.
-    rtol : float
-        Quadrature tolerance relative to `receptance_scale` (the residue
-        method uses at most 1e-10 for its real-axis part).
-    extra_segments : int, optional
-        None takes each method's default (24 for the quadrature; ``max(20,
-        ceil(500 m/s / c))`` for residues, doubled while the estimated
-        remainder exceeds 1e-8 of the block).
-    method : {"auto", "residues", "quadrature"}
-        ``"residues"`` (`residue_block`; pad/sleeper/ballast supports, some 40
-        times faster and more accurate), ``"quadrature"`` (`receptance_block`;
-        any support) or ``"auto"`` (residues where they apply).
+    settings : SolverSettings, optional
+        ``method`` (``"residues"``: `residue_block`, pad/sleeper/ballast
+        supports, some 40 times faster and more accurate; ``"quadrature"``:
+        `receptance_block`, any support; ``"auto"``: residues where they
+        apply), ``rtol``, ``extra_segments`` and ``guard``.
 
     Returns
     -------
@@ -366,11 +351,10 @@ def quasi_receptance_block(
     Raises
     ------
     InputError
-        For an unknown `method`, a speed at or above the critical speed,
-        ``sigma`` outside ``[0, 1)`` or a non-finite offset.
+        For a speed at or above the critical speed, ``sigma`` outside
+        ``[0, 1)`` or a non-finite offset.
     """
-    return quasi_receptance_blocks(track, speed, [sigma], rows, cols, offsets, rtol=rtol,
-                                   extra_segments=extra_segments, method=method)[0]
+    return quasi_receptance_blocks(track, speed, [sigma], rows, cols, offsets, settings)[0]
 
 
 def quasi_receptance_blocks(
@@ -380,44 +364,32 @@ def quasi_receptance_blocks(
     rows: ArrayLike,
     cols: ArrayLike | None = None,
     offsets: ArrayLike = (0.0,),
-    *,
-    rtol: float = 1e-8,
-    extra_segments: int | None = None,
-    method: str = "auto",
-    poles: PoleSet | None = None,
-    found: PoleSet | None = None,
+    settings: SolverSettings | None = None,
 ) -> list[np.ndarray]:
     """`quasi_receptance_block` for several ``sigma`` (the residue method evaluates them together).
 
     Parameters
     ----------
-    track, speed, rows, cols, offsets, rtol, extra_segments, method
+    track, speed, rows, cols, offsets, settings
         As `quasi_receptance_block`.
     sigmas : array_like of float
         Fractional frequencies, each ``0 <= sigma < 1``.
-    poles, found : PoleSet, optional
-        Pole continuation (residue method only), as in `residue_blocks`.
 
     Returns
     -------
     list of numpy.ndarray
         One block per ``sigma``, in the order of `sigmas`.
-
-    Raises
-    ------
-    InputError
-        As `quasi_receptance_block`.
     """
-    if method not in ("auto", "residues", "quadrature"):
-        raise InputError(f"solver.method must be 'auto', 'residues' or 'quadrature', got {method!r}")
+    s = SolverSettings() if settings is None else settings
+    method = s.method
     if method == "auto":
         method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
     sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
     if method == "residues":
-        return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(rtol, 1e-10),
-                              extra_segments=extra_segments, poles=poles, found=found)
-    return [receptance_block(track, speed, sg, rows, cols, offsets, rtol=rtol,
-                             extra_segments=24 if extra_segments is None else extra_segments)
+        return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(s.rtol, 1e-10),
+                              extra_segments=s.extra_segments, guard=s.guard)
+    return [receptance_block(track, speed, sg, rows, cols, offsets, rtol=s.rtol,
+                             extra_segments=24 if s.extra_segments is None else s.extra_segments)
             for sg in sigmas]
 
 
@@ -442,10 +414,7 @@ def moving_receptance(
     omega: ArrayLike,
     orders: ArrayLike,
     offset: float = 0.0,
-    *,
-    rtol: float = 1e-8,
-    extra_segments: int | None = None,
-    method: str = "auto",
+    settings: SolverSettings | None = None,
 ) -> np.ndarray:
     """Quasi-receptance coefficients ``r_m(Omega; d)`` of paper Eq. (12).
 
@@ -460,8 +429,8 @@ def moving_receptance(
         Orders ``m``.
     offset : float
         Observation point ``d`` [m] ahead of the load (negative: behind).
-    rtol, extra_segments, method
-        See `quasi_receptance_block`.
+    settings : SolverSettings, optional
+        Method and tolerances (`quasi_receptance_block`).
 
     Returns
     -------
@@ -485,9 +454,7 @@ def moving_receptance(
         sel = np.nonzero(sigma == sg)[0]
         cols = np.unique(j[sel])
         rows = np.unique((cols[:, None] - orders[None, :]).ravel())
-        E = quasi_receptance_block(
-            track, c, float(sg), rows, cols, (offset,), rtol=rtol, extra_segments=extra_segments, method=method
-        )[0]
+        E = quasi_receptance_block(track, c, float(sg), rows, cols, (offset,), settings)[0]
         for i in sel:
             jc = np.searchsorted(cols, j[i])
             ir = np.searchsorted(rows, j[i] - orders)

@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..components.track import Track
-from ..validation import InputError
+from ..errors import InputError
 from ._bay import beam_data, check_omega, segment_stiffness, solvents
 from .transfer import transfer_receptance
 

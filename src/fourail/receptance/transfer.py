@@ -15,7 +15,7 @@ from numpy.typing import ArrayLike
 
 from ..components.track import Track
 from ..resources import check_memory
-from ..validation import InputError
+from ..errors import InputError
 from ._bay import check_omega, check_positions
 from ._loaded_bay import BaySolver, response
 

@@ -146,7 +146,7 @@ def damping_convention_check(cases: Cases, kind: str = "constant") -> Check:
     W = wheel[0].static_load
     ratios, comps = [], []
     for c in TABLE2_SPEEDS:
-        solver = InteractionSolver(track, wheel, c, K, rtol=s.rtol, extra_segments=s.extra_segments)
+        solver = InteractionSolver(track, wheel, c, settings=s.solver)
         res = solver.solve()
         keep, rhs = solver.axle_load_excitation()
         r = -rhs[0] / W

@@ -21,7 +21,7 @@ from ..components.presets import load_preset
 from ..receptance.stationary import stationary_receptance
 from ..roughness.periodic import Coefficients, Harmonic
 from ..solver.interaction import InteractionSolver
-from ..solver.sweep import HarmonicSweep, harmonic_sweep
+from ..solver.sweep import HarmonicSweep, sweep_frequencies
 from .settings import ROUGHNESS_AMPLITUDE, ReproductionSettings
 
 __all__ = ["Cases", "WHEEL_SETS"]
@@ -92,10 +92,8 @@ class Cases:
         key = (float(speed), wheel_set)
         if key not in self._solvers:
             s = self.settings
-            self._solvers[key] = InteractionSolver(
-                self.track, self.wheels(wheel_set), float(speed), s.harmonics,
-                rtol=s.rtol, extra_segments=s.extra_segments,
-            )
+            self._solvers[key] = InteractionSolver(self.track, self.wheels(wheel_set), float(speed),
+                                                   settings=s.solver)
             self._built[key] = set()
         return self._solvers[key]
 
@@ -243,7 +241,7 @@ class Cases:
         Returns
         -------
         HarmonicSweep
-            From `fourail.solver.sweep.harmonic_sweep` with the cached solver,
+            From `fourail.solver.sweep.sweep_frequencies` with the cached solver,
             10 um roughness; ``order``, ``block`` and ``bays`` in lowest terms
             (``grid_block`` gives ``n`` on the ``N = bays`` grid).
         """
@@ -252,7 +250,7 @@ class Cases:
         if key not in self._sweeps:
             f, _, _ = self.sweep_grid(speed, bays)
             solver = self.factorise(speed, wheel_set, np.arange(bays) / bays)
-            self._sweeps[key] = harmonic_sweep(self.track, solver.wheels, float(speed), f,
+            self._sweeps[key] = sweep_frequencies(self.track, solver.wheels, float(speed), f,
                                                amplitude=ROUGHNESS_AMPLITUDE, max_bays=bays, solver=solver)
         return self._sweeps[key]
 

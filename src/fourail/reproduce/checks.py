@@ -391,8 +391,8 @@ def checks_existence(cases: Cases) -> list[Check]:
     rows, worst = [], 0.0
     for speed, ws in cases.solved_keys():
         ex = cases.existence(speed, ws)
-        worst = max(worst, ex["worst_condition_number"])
-        rows.append(f"{speed:g} m/s {ws}: {len(ex['sigma'])} sigma, cond <= {ex['worst_condition_number']:.2g}")
+        worst = max(worst, ex.worst_condition_number)
+        rows.append(f"{speed:g} m/s {ws}: {len(ex.sigma)} sigma, cond <= {ex.worst_condition_number:.2g}")
     return [Check("Sec. 2.7", "The existence and uniqueness condition (Eq. 32) holds for all cases studied", "holds",
                   "; ".join(rows), AGREES if worst < 1e10 else DIFFERS,
                   "coefficient matrices (rows scaled by their diagonal) regular: condition number < 1e10")]

@@ -35,7 +35,7 @@ TOLERANCE = 0.02
 
 
 def run_crosscheck(cases: Cases, log: Callable[[str], None] = lambda m: None) -> list[dict]:
-    """Run every case of `CROSSCHECK_CASES` with both methods (`fourail.crosscheck.crosscheck`).
+    """Run every case of `CROSSCHECK_CASES` with both methods (`fourail.cross_check`).
 
     Parameters
     ----------
@@ -53,8 +53,9 @@ def run_crosscheck(cases: Cases, log: Callable[[str], None] = lambda m: None) ->
         single-sided amplitudes ``2|P|`` [N] of both methods),
         ``seconds_fourier``, ``seconds_timedomain`` and ``warnings``.
     """
-    from ..crosscheck import crosscheck
-    from ..timedomain import SimulationError, TimeDomainSettings
+    from ..io.case import Case, TimeDomainOptions
+    from ..timedomain import SimulationError
+    from ..workflows import cross_check
 
     track = paper_track(damping="viscous")
     L = track.sleeper_spacing
@@ -64,12 +65,12 @@ def run_crosscheck(cases: Cases, log: Callable[[str], None] = lambda m: None) ->
         f1 = speed / L
         rough = None if fexc is None else Harmonic(amplitude=ROUGHNESS_AMPLITUDE, wavelength=speed / fexc)
         # the waves behind a fast wheel are long: a longer model at 80 m/s keeps the end reflections small
-        settings = TimeDomainSettings(elements_per_bay=epb, max_frequency=max(3000.0, 1.5 * nh * f1),
-                                      margin_bays=20 if speed < 60 else 50)
+        settings = {"elements_per_bay": epb, "max_frequency": max(3000.0, 1.5 * nh * f1),
+                    "margin_bays": 20 if speed < 60 else 50}
+        case = Case(track, cases.wheels(ws), speed, rough, solver=s.solver,
+                    timedomain_options=TimeDomainOptions(tuple(sorted(settings.items())), periods=10))
         try:
-            cc = crosscheck(track, cases.wheels(ws), speed, rough, harmonics=s.harmonics, n_harmonics=nh,
-                            fundamental_frequency=f1, periods=10, settings=settings, rtol=s.rtol,
-                            extra_segments=s.extra_segments)
+            cc = cross_check(case, n_harmonics=nh, fundamental_frequency=f1)
         except SimulationError as exc:
             rows.append({"label": label, "error": str(exc), "speed": speed, "harmonics": nh,
                          "elements_per_bay": epb})
@@ -80,7 +81,7 @@ def run_crosscheck(cases: Cases, log: Callable[[str], None] = lambda m: None) ->
         rows.append({"label": label, "speed": speed, "harmonics": nh, "elements_per_bay": epb,
                      "max_relative_difference": worst, "amplitudes": amp,
                      "seconds_fourier": cc.seconds_fourier, "seconds_timedomain": cc.seconds_timedomain,
-                     "warnings": list(cc.warnings)})
+                     "warnings": cc.warnings()})
         log(f"    time-domain cross-check '{label}': {100 * worst:.2f} % ({cc.seconds_fourier:.0f} s Fourier, "
             f"{cc.seconds_timedomain:.0f} s time domain)")
     return rows

@@ -93,8 +93,7 @@ def moving_load_curves(cases: Cases, speed: float = MOVING_LOAD_SPEED,
     sig = np.round((f / f0) % 1.0 * N).astype(int) % N
     for i, nn in enumerate(np.unique(sig)):
         sel = sig == nn
-        r[sel] = moving_receptance(cases.track, speed, 2 * np.pi * f[sel], MOVING_ORDERS,
-                                   rtol=s.rtol, extra_segments=s.extra_segments)
+        r[sel] = moving_receptance(cases.track, speed, 2 * np.pi * f[sel], MOVING_ORDERS, settings=s.solver)
         cases.log(f"  moving-load receptance {speed:g} m/s, sigma = {nn}/{N} ({i + 1}/{N})")
     sign = (-1.0) ** MOVING_ORDERS
     return f, r.sum(axis=1), (r * sign[None, :]).sum(axis=1)

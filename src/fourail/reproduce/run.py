@@ -8,7 +8,7 @@ import time
 from pathlib import Path
 from typing import Callable, Iterable
 
-from ..validation import InputError
+from ..errors import InputError
 from .cases import Cases
 from .figures import FIGURES
 from .settings import ReproductionSettings

@@ -6,6 +6,8 @@ computation reads them.
 
 from __future__ import annotations
 
+from ..settings import SolverSettings
+
 from dataclasses import dataclass
 
 from .paper_tables import paper_table2, paper_table3
@@ -94,6 +96,11 @@ class ReproductionSettings:
         """``--quick``: fewer harmonics, looser quadrature, coarse sweeps."""
         return cls(quick=True, harmonics=40, rtol=1e-6, extra_segments=12, sweep_bays=4,
                    receptance_bays=4, existence_points=1)
+
+    @property
+    def solver(self) -> SolverSettings:
+        """The solver settings of this resolution."""
+        return SolverSettings(harmonics=self.harmonics, rtol=self.rtol, extra_segments=self.extra_segments)
 
     def describe(self) -> str:
         """One line for reports and progress output."""

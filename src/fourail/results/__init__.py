@@ -22,6 +22,7 @@ _EXPORTS = {
     "force_bands": "bands",
     "mean_effective_roughness": "bands",
     "Component": "interaction",
+    "Existence": "interaction",
     "InteractionResult": "interaction",
     "HarmonicSweep": "sweep",
 }
@@ -29,6 +30,7 @@ _EXPORTS = {
 __all__ = [
     "InteractionResult",
     "Component",
+    "Existence",
     "HarmonicSweep",
     "ForceBands",
     "ForceBandStatistics",

@@ -23,21 +23,21 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from ..bands import FORCE_LEVEL_CONVENTION, HALF_BAND, REFERENCE_FORCE, band_energies, frequency_band_centre, level_db, nominal_frequency
 from ..export import Column, jsonable, write_csv
-from ..validation import InputError, check_positive
+from ..errors import InputError
+from ..validation import check_positive
 
-if TYPE_CHECKING:  # pragma: no cover
-    from .interaction import InteractionResult
 
 __all__ = ["ForceBands", "ForceBandStatistics", "force_lines", "force_bands", "force_band_statistics",
            "LEVEL_FLOOR_DB"]
 
 from ._band_floor import LEVEL_FLOOR_DB, OmittedBands, above_floor
+from .interaction import InteractionResult
 
 _LEVEL_NOTE = (FORCE_LEVEL_CONVENTION + "; a band level is 10 log10 of the sum of F_rms^2 = 2|P|^2 over the band's "
                "components")
@@ -173,7 +173,7 @@ class ForceBands(OmittedBands):
         return plotting.plot_force_bands(self, ax=ax, **kwargs)
 
 
-def force_lines(result: "InteractionResult", wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
+def force_lines(result: InteractionResult, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """Frequencies and mean squares of the dynamic force components of ``wheel``.
 
     Every solved component at ``f > 0`` with ``F_rms^2 = 2 |P|^2`` (its
@@ -197,7 +197,7 @@ def force_lines(result: "InteractionResult", wheel: int = 0) -> tuple[np.ndarray
     return f, 0.5 * amp**2  # (2|P|)^2 / 2
 
 
-def _top_frequency(result: "InteractionResult") -> float:
+def _top_frequency(result: InteractionResult) -> float:
     """``K c/L`` [Hz]: every line up to it is solved together with its conjugate.
 
     A line ``(k + n/N) c/L`` with ``k = K`` and ``n > 0`` is solved, but its
@@ -207,7 +207,7 @@ def _top_frequency(result: "InteractionResult") -> float:
 
 
 def force_bands(
-    result: "InteractionResult",
+    result: InteractionResult,
     wheel: int = 0,
     *,
     complete: bool = True,
@@ -416,7 +416,7 @@ class ForceBandStatistics(OmittedBands):
 
 
 def force_band_statistics(
-    results: Sequence["InteractionResult"] | Sequence[ForceBands],
+    results: Sequence[InteractionResult] | Sequence[ForceBands],
     wheel: int = 0,
     *,
     complete: bool = True,

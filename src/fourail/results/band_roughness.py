@@ -24,17 +24,17 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from ..bands import HALF_BAND, REFERENCE_ROUGHNESS, band_energies, band_number, containing_band_number, level_db
 from ..export import Column, jsonable, write_csv
 from ..roughness.spectrum import RoughnessSpectrum
-from ..validation import InputError, check_positive
+from ..errors import InputError
+from ..validation import check_positive
+from .interaction import InteractionResult
 
-if TYPE_CHECKING:  # pragma: no cover
-    from .interaction import InteractionResult
 
 __all__ = ["EffectiveRoughness", "effective_roughness", "mean_effective_roughness", "roughness_lines",
            "equivalent_roughness_lines"]
@@ -44,7 +44,7 @@ def _finite_or_none(values: Sequence[float]) -> list[float | None]:
     return [float(v) if np.isfinite(v) else None for v in values]
 
 
-def roughness_lines(result: "InteractionResult") -> tuple[np.ndarray, np.ndarray]:
+def roughness_lines(result: InteractionResult) -> tuple[np.ndarray, np.ndarray]:
     """Wavelengths [m] and mean squares [m^2] of the roughness the solver was given.
 
     Line ``Z[n, k]`` has wavenumber ``(k + n/N) 2 pi / L``; each line of
@@ -72,7 +72,7 @@ def roughness_lines(result: "InteractionResult") -> tuple[np.ndarray, np.ndarray
     return lam[order], ms[order]
 
 
-def equivalent_roughness_lines(result: "InteractionResult", wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
+def equivalent_roughness_lines(result: InteractionResult, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """Wavelengths ``L/k`` [m] and mean squares ``2 |Z_0k|^2`` [m^2] of Eq. (33), long to short.
 
     Parameters
@@ -293,7 +293,7 @@ class EffectiveRoughness:
         return plotting.plot_effective_roughness(self, ax=ax, **kwargs)
 
 
-def _shortest_complete(result: "InteractionResult", profile_limit: bool = True) -> float:
+def _shortest_complete(result: InteractionResult, profile_limit: bool = True) -> float:
     """Shortest wavelength [m] down to which every roughness line is in the solution."""
     L = result.sleeper_spacing
     limit = L / (result.harmonics + 1)  # the first order not solved
@@ -312,7 +312,7 @@ def _spectrum_energy(spectrum: RoughnessSpectrum) -> dict[int, float]:
 
 
 def effective_roughness(
-    result: "InteractionResult",
+    result: InteractionResult,
     wheel: int = 0,
     *,
     actual: RoughnessSpectrum | Sequence[RoughnessSpectrum] | None = None,

@@ -14,9 +14,12 @@ it holds no solver, pickles, and exports without solving again.
 
 from __future__ import annotations
 
+import json
 import math
+import os
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from pathlib import Path
+from typing import Any, Callable
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -28,18 +31,64 @@ from ..errors import (
     TruncationWarning,
     WarningMessage,
     warning_message,
+    warnings_json,
 )
-from ..validation import InputError
-from ._export import ResultExport
+from ..export import Column, jsonable, write_csv
+from ..outputs import Inputs, Outputs, write_json
+from ..roughness.periodic import Roughness
+from ..errors import InputError
 from ._sizes import dynamic_size
 
-if TYPE_CHECKING:  # pragma: no cover
-    from ..roughness.periodic import Roughness
-
-__all__ = ["InteractionResult", "Component", "ILL_CONDITIONED"]
+__all__ = ["InteractionResult", "Component", "Existence", "ILL_CONDITIONED"]
 
 #: Condition number above which the Eq. (32) matrices count as ill-conditioned.
 ILL_CONDITIONED = 1e10
+
+
+@dataclass(frozen=True)
+class Existence:
+    """The existence and uniqueness check of the periodic solution (paper Eq. 32) and its verdict.
+
+    Attributes
+    ----------
+    sigma : tuple of float
+        Fractional frequencies ``n/N`` of the matrices checked.
+    smallest_singular_value, condition_number : tuple of float
+        Per matrix, with its rows scaled by their diagonal (for ``sigma = 0``
+        the reduced matrix of Eq. 27, ``k != 0``).
+    limit : float
+        Condition number above which a matrix counts as ill-conditioned.
+    """
+
+    sigma: tuple
+    smallest_singular_value: tuple
+    condition_number: tuple
+    limit: float = ILL_CONDITIONED
+
+    @property
+    def worst_condition_number(self) -> float:
+        """The largest condition number."""
+        return max(self.condition_number)
+
+    @property
+    def passed(self) -> bool:
+        """Whether every matrix is regular: the periodic solution exists and is unique."""
+        return self.worst_condition_number <= self.limit
+
+    def describe(self) -> str:
+        """The outcome in one line."""
+        verdict = ("passed: the periodic solution exists and is unique" if self.passed
+                   else "FAILED: ill-conditioned, the periodic solution may not be unique")
+        return (f"existence/uniqueness check (Eq. 32) over {len(self.sigma)} values of sigma in [0, 1): {verdict} "
+                f"(worst condition number {self.worst_condition_number:.3g}, limit {self.limit:.0e})")
+
+    def to_dict(self) -> dict[str, Any]:
+        """``passed``, ``limit``, the per-matrix values and their worst."""
+        return {"passed": self.passed, "limit": self.limit, "sigma": list(self.sigma),
+                "smallest_singular_value": list(self.smallest_singular_value),
+                "condition_number": list(self.condition_number),
+                "worst_smallest_singular_value": min(self.smallest_singular_value),
+                "worst_condition_number": self.worst_condition_number}
 
 
 @dataclass(frozen=True)
@@ -72,7 +121,7 @@ class Component:
 
 
 @dataclass(frozen=True, eq=False)
-class InteractionResult(ResultExport):
+class InteractionResult(Outputs):
     """Solved Fourier coefficients of the wheel/rail forces and what follows from them.
 
     Made by `fourail.solver.InteractionSolver.solve`; every array is filled at
@@ -109,18 +158,25 @@ class InteractionResult(ResultExport):
         moving-axle-load excitation at each wheel (Eq. 33).
     truncation : dict or None
         The truncation check (see `convergence`); None if not made.
-    existence : dict or None
+    existence : Existence or None
         The existence/uniqueness check (Eq. 32); None unless asked for.
     notes : tuple of WarningMessage
         Warnings noted while solving that the result cannot recompute
         (receptance fallback, roughness dropped, memory); listed by `warnings`.
+    timing_s : dict
+        Wall seconds of the solution (``receptances``, ``solve``, ``total``).
+    inputs : Inputs or None
+        The case it was solved for (`fourail.solve`), carried into its files.
     """
+
+    FILES = {".json": "result.json", ".csv": "spectrum.csv", ".png": "force_spectrum.png"}
+    COMMAND = "run"
 
     speed: float
     sleeper_spacing: float
     harmonics: int
     wheels: tuple
-    roughness: "Roughness"
+    roughness: Roughness
     period_bays: int
     coefficients: np.ndarray
     roughness_coefficients: np.ndarray
@@ -129,8 +185,10 @@ class InteractionResult(ResultExport):
     equivalent_orders: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     equivalent_coefficients: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=complex))
     truncation: dict | None = None
-    existence: dict | None = None
+    existence: Existence | None = None
     notes: tuple = ()
+    timing_s: dict = field(default_factory=dict, compare=False)
+    inputs: Inputs | None = field(default=None, compare=False, repr=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __repr__(self) -> str:
@@ -437,34 +495,24 @@ class InteractionResult(ResultExport):
         dynamic = float(np.sum(np.abs(P))) - abs(static)
         return static - dynamic > 0.0
 
-    def warnings(self, *, convergence_tol: float = 0.01, check_existence: bool = False,
-                 existence_points: int | None = None) -> list[str]:
+    def warnings(self, *, convergence_tol: float = 0.01) -> list[str]:
         """Where the linear periodic model is not valid or not converged.
 
         Parameters
         ----------
         convergence_tol : float
             Largest relative change of the truncation check accepted (for ``K >= 5``).
-        check_existence : bool
-            Also report an ill-conditioned Eq. (32) matrix; needs the result
-            to be solved with ``check_existence=True``.
-        existence_points : int, optional
-            Number of ``sigma`` of that check (must be the stored one).
 
         Returns
         -------
         list of WarningMessage
-            One sentence per problem (a `str` carrying its category:
-            `ContactLossWarning`, `TruncationWarning`, `ExistenceWarning`),
-            then those noted at solve time (`notes`, e.g. a receptance
-            fallback or dropped roughness).
-
-        Raises
-        ------
-        InputError
-            If ``check_existence`` is asked but the check was not made at solve time.
+            The warnings of reading the case (`inputs`), then one sentence per
+            problem (a `str` carrying its category: `ContactLossWarning`,
+            `TruncationWarning`, `ExistenceWarning` when the existence check
+            was made and failed), then those noted at solve time (`notes`,
+            e.g. a receptance fallback or dropped roughness).
         """
-        out = []
+        out = [] if self.inputs is None else [warning_message(m) for m in self.inputs.notes]
         for l, w in enumerate(self.wheels):
             if self._surely_in_contact(l):
                 continue
@@ -481,14 +529,283 @@ class InteractionResult(ResultExport):
                     f"not converged in K: the dynamic force changes by "
                     f"{100 * conv['max_relative_change']:.2g}% (RMS) from K = {conv['reduced_harmonics']} "
                     f"to K = {self.harmonics}{dynamic_size(self, l)}; raise solver.harmonics", TruncationWarning))
-        if check_existence:
-            ex = self.existence
-            if ex is None or (existence_points is not None and len(ex["sigma"]) != existence_points):
-                raise InputError("solve with check_existence=True (and these existence_points) to check Eq. (32)")
-            if ex["worst_condition_number"] > ILL_CONDITIONED:
-                out.append(WarningMessage(
-                    f"existence/uniqueness check (Eq. 32): coefficient matrix ill-conditioned "
-                    f"(condition number {ex['worst_condition_number']:.3g}); the periodic solution may not be unique",
-                    ExistenceWarning))
-        out.extend(warning_message(m) for m in self.notes)
+        if self.existence is not None and not self.existence.passed:
+            out.append(WarningMessage(
+                f"existence/uniqueness check (Eq. 32): coefficient matrix ill-conditioned "
+                f"(condition number {self.existence.worst_condition_number:.3g}); the periodic solution may not "
+                "be unique", ExistenceWarning))
+        out.extend(m for m in (warning_message(m) for m in self.notes) if m not in out)
         return out
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready summary (the schema of ``fourail run --json``); never solves.
+
+        Returns
+        -------
+        dict
+            ``speed_m_s``, ``period_bays``, ``harmonics``, ``wheels`` (index
+            ``wheel`` from 0, position, static load, force extremes and
+            components of each; amplitudes single-sided ``2|P~|``), ``warnings``
+            (``{"category": <FourailWarning subclass name>, "message": <text>}`` each),
+            ``existence`` (when checked, `Existence.to_dict`) and ``timing_s`` (when known).
+        """
+        wheels = []
+        for l, w in enumerate(self.wheels):
+            pmin, pmax = self.force_extremes(l)
+            wheels.append({
+                "wheel": l,
+                "position_m": w.position,
+                "static_load_n": w.static_load,
+                "min_force_n": pmin,
+                "max_force_n": pmax,
+                "components": [c.to_dict() for c in self.components(l)],
+            })
+        doc = {
+            "speed_m_s": self.speed,
+            "period_bays": self.period_bays,
+            "harmonics": self.harmonics,
+            "wheels": wheels,
+            "warnings": warnings_json(self.warnings()),
+        }
+        if self.existence is not None:
+            doc["existence"] = self.existence.to_dict()
+        if self.timing_s:
+            doc["timing_s"] = dict(self.timing_s)
+        return jsonable(doc)
+
+    def to_json(self, **kwargs: Any) -> str:
+        """`to_dict` as indented JSON text.
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to `to_dict`.
+
+        Returns
+        -------
+        str
+        """
+        return json.dumps(self.to_dict(**kwargs), indent=2)
+
+    def table(self, name: str = "spectrum", **options: Any) -> list[Column]:
+        """The columns of one of the result's tables.
+
+        Parameters
+        ----------
+        name : {"spectrum", "history", "equivalent_roughness"}
+            ``spectrum``: every wheel's components at ``f >= 0`` (``wheel,
+            position_m, frequency_hz, amplitude_n, phase_rad, real_n,
+            imag_n``); ``history``: the force position-histories (``x_m`` and
+            ``force_wheel<l>_n``); ``equivalent_roughness``: Eq. (33)
+            (``wheel, order, wavelength_m, level_db, real_m, imag_m``).
+        **options
+            For ``history``: ``bays`` (default 1) and ``samples_per_bay`` (200).
+
+        Returns
+        -------
+        list of fourail.export.Column
+        """
+        return table_columns(self, name, **options)
+
+    def to_csv(self, path: str | os.PathLike, table: str = "spectrum", **options: Any) -> Path:
+        """Write one table (see `table`) as CSV with the self-describing header of `fourail.export`.
+
+        Parameters
+        ----------
+        path : path-like
+            File to write.
+        table : {"spectrum", "history", "equivalent_roughness"}
+            Which table.
+        **options
+            Passed to `table`.
+
+        Returns
+        -------
+        Path
+            The path written.
+        """
+        title, notes = TABLES[table] if table in TABLES else (None, ())
+        cols = self.table(table, **options)
+        source = (f"fourail Fourier-series solution, {len(self.wheels)} wheel(s), {self.speed:g} m/s, "
+                  f"N = {self.period_bays}, K = {self.harmonics}")
+        return write_csv(path, cols, title=title, source=source, notes=notes)
+
+    def plot(self, ax: Any = None, kind: str = "spectrum", **kwargs: Any) -> Any:
+        """Draw the result with `fourail.plotting`.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Axes to draw on; a new figure is made when omitted.
+        kind : {"spectrum", "history", "equivalent_roughness"}
+            `fourail.plotting.plot_force_spectrum`, `plot_position_history`
+            or `plot_equivalent_roughness`.
+        **kwargs
+            Passed to the plot function.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        from .. import plotting
+
+        funcs = {"spectrum": plotting.plot_force_spectrum, "history": plotting.plot_position_history,
+                 "equivalent_roughness": plotting.plot_equivalent_roughness}
+        if kind not in funcs:
+            raise InputError(f"plot kind must be one of {', '.join(funcs)}, got {kind!r}")
+        return funcs[kind](self, ax=ax, **kwargs)
+
+    def text(self, listed: int = 8) -> str:
+        """The table ``fourail run`` prints: per wheel the force extremes and the largest components.
+
+        Parameters
+        ----------
+        listed : int
+            Components listed per wheel (the largest).
+
+        Returns
+        -------
+        str
+        """
+        lines = [self.inputs.title] if self.inputs is not None and self.inputs.title else []
+        lines.append(
+            f"speed {self.speed:g} m/s, sleeper-passing frequency {self.sleeper_passing_frequency:.4g} Hz, "
+            f"roughness period N = {self.period_bays} bays, K = {self.harmonics}")
+        if self.existence is not None:
+            lines.append(self.existence.describe())
+        for l, w in enumerate(self.wheels):
+            pmin, pmax = self.force_extremes(l)
+            lines += ["", f"wheel {l}: position {w.position:g} m, static load {w.static_load:.6g} N",
+                      f"  force min {pmin:.6g} N, max {pmax:.6g} N"]
+            every = self.components(l)
+            comps = sorted(sorted(every, key=lambda c: -c.amplitude_n)[:listed], key=lambda c: c.frequency_hz)
+            shown = f"the {len(comps)} largest of {len(every)}" if len(comps) < len(every) else f"all {len(every)}"
+            lines.append(f"  {shown} components (single-sided amplitude 2|P|); all in spectrum.csv (--out) or --json")
+            lines.append(f"  {'frequency [Hz]':>15} {'amplitude [N]':>14} {'% of static':>12} {'phase [rad]':>12}")
+            lines += [f"  {c.frequency_hz:15.4f} {c.amplitude_n:14.6g} {100 * c.amplitude_n / w.static_load:12.4f} "
+                      f"{c.phase_rad:12.4f}" for c in comps]
+        n = len(self.warnings())
+        if n:
+            lines += ["", f"{n} warning{'s' if n > 1 else ''} (printed on standard error)"]
+        return "\n".join(lines)
+
+    def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
+        """``result.json``, ``spectrum.csv``, ``history.csv`` (over the roughness period),
+        ``equivalent_roughness.csv`` and their three figures."""
+        write_json(folder / "result.json", self.to_dict())
+        self.to_csv(folder / "spectrum.csv", "spectrum")
+        self.to_csv(folder / "history.csv", "history", bays=self.period_bays)
+        self.to_csv(folder / "equivalent_roughness.csv", "equivalent_roughness")
+        from .. import plotting
+
+        title = (self.inputs.title if self.inputs else "") or None
+        for name, kind, options in (("force_spectrum.png", "spectrum", {}),
+                                    ("position_history.png", "history", {"bays": self.period_bays}),
+                                    ("equivalent_roughness.png", "equivalent_roughness", {})):
+            if wanted(name):
+                plotting.save(self.plot(kind=kind, title=title, **options), folder / name)
+
+
+_CONVENTIONS = (
+    "conventions: SI units; time factor exp(+i omega t); compressive wheel/rail force positive; "
+    "t = 0 when the wheel is at its initial position",
+)
+
+#: title and notes of each table
+TABLES: dict[str, tuple[str, tuple[str, ...]]] = {
+    "spectrum": ("wheel/rail force spectrum (Fourier-series solution)",
+                 _CONVENTIONS + (
+                     "P(t) = sum over all f (negative f included) of P~ exp(i 2 pi f t): real_n, imag_n are "
+                     "the two-sided coefficient P~ at f (the one at -f is its conjugate);",
+                     "amplitude_n = 2|P~| is the single-sided amplitude for f > 0 (P(t) = W + sum_f>0 "
+                     "amplitude_n cos(2 pi f t + phase_rad)), and W for f = 0",
+                     "wheels numbered from 0 in the order of [[wheels]] (the library's wheel index)")),
+    "history": ("wheel/rail force against the position of the wheel along the track", _CONVENTIONS
+                + ("sleepers at x = jL, x = 0 on a sleeper",)),
+    "equivalent_roughness": ("roughness equivalent to the moving axle load (paper Eq. 33)",
+                             ("roughness positive upwards; level_db = 20 log10(sqrt(2)|Z| / 1 um)",)),
+}
+
+
+def _spectrum(result: InteractionResult) -> list[Column]:
+    cols: dict[str, list] = {k: [] for k in ("wheel", "position_m", "frequency_hz", "amplitude_n", "phase_rad",
+                                            "real_n", "imag_n")}
+    f = result.frequencies().ravel()
+    o = np.argsort(f, kind="stable")
+    for l, w in enumerate(result.wheels):
+        P = result.coefficients[:, l, :].ravel()
+        for fi, Pi in zip(f[o], P[o]):
+            if fi < 0:
+                continue
+            amp = abs(Pi) if fi == 0 else 2 * abs(Pi)
+            for name, v in zip(cols, (l, w.position, float(fi), float(amp), float(np.angle(Pi)),
+                                      float(Pi.real), float(Pi.imag))):
+                cols[name].append(v)
+    meta = {
+        "wheel": ("-", "wheel index (0-based, order of [[wheels]])"),
+        "position_m": ("m", "initial position a_l of the wheel"),
+        "frequency_hz": ("Hz", "frequency f = (k + n/N) c/L >= 0"),
+        "amplitude_n": ("N", "single-sided amplitude 2|P~| for f > 0 (|P~| = W at f = 0)"),
+        "phase_rad": ("rad", "phase angle(P~)"),
+        "real_n": ("N", "real part of the two-sided coefficient P~ at +f (not halved, not doubled)"),
+        "imag_n": ("N", "imaginary part of the two-sided coefficient P~ at +f"),
+    }
+    return [Column(k, v, *meta[k]) for k, v in cols.items()]
+
+
+def _history(result: InteractionResult, bays: int = 1, samples_per_bay: int = 200) -> list[Column]:
+    if not isinstance(bays, (int, np.integer)) or bays < 1:
+        raise InputError(f"history bays must be an integer >= 1, got {bays!r}")
+    if not isinstance(samples_per_bay, (int, np.integer)) or samples_per_bay < 1:
+        raise InputError(f"history samples_per_bay must be an integer >= 1, got {samples_per_bay!r}")
+    L = result.sleeper_spacing
+    x = np.arange(bays * samples_per_bay + 1) * L / samples_per_bay
+    cols = [Column("x_m", [float(v) for v in x], "m", "position of the wheel along the track")]
+    for l in range(len(result.wheels)):
+        p = result.position_history(x, l)
+        cols.append(Column(f"force_wheel{l}_n", [float(v) for v in p], "N",
+                           f"compressive force of wheel {l} (0-based) at x"))
+    return cols
+
+
+def _equivalent(result: InteractionResult) -> list[Column]:
+    rows: list[tuple] = []
+    for l in range(len(result.wheels)):
+        k, z = result.equivalent_roughness(l)
+        lam, lev = result.equivalent_roughness_levels(l)
+        rows.extend((l, int(ki), float(li), float(vi), float(zi.real), float(zi.imag))
+                    for ki, zi, li, vi in zip(k, z, lam, lev))
+    names = [("wheel", "-", "wheel index (0-based, order of [[wheels]])"), ("order", "-", "order k (wavelength L/k)"),
+             ("wavelength_m", "m", "wavelength L/k"), ("level_db", "dB re 1 um", "20 log10(sqrt(2)|Z| / 1 um)"),
+             ("real_m", "m", "real part of Z_0k"), ("imag_m", "m", "imaginary part of Z_0k")]
+    return [Column(n, [r[i] for r in rows], u, d) for i, (n, u, d) in enumerate(names)]
+
+
+def table_columns(result: InteractionResult, name: str, **options: Any) -> list[Column]:
+    """The columns of table ``name`` of ``result`` (see `InteractionResult.table`).
+
+    Parameters
+    ----------
+    result : InteractionResult
+        The solved case.
+    name : {"spectrum", "history", "equivalent_roughness"}
+        Which table.
+    **options
+        For ``history``: ``bays`` and ``samples_per_bay``.
+
+    Returns
+    -------
+    list of fourail.export.Column
+
+    Raises
+    ------
+    InputError
+        If ``name`` is not a table.
+    """
+    if name == "spectrum":
+        return _spectrum(result, **options)
+    if name == "history":
+        return _history(result, **options)
+    if name == "equivalent_roughness":
+        return _equivalent(result, **options)
+    raise InputError(f"table must be one of {', '.join(TABLES)}, got {name!r}")

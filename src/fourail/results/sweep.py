@@ -1,6 +1,6 @@
 """The result of a harmonic-roughness sweep: the force at the excitation frequency, frequency by frequency.
 
-Made by `fourail.solver.harmonic_sweep` (see there for the method). The force
+Made by `fourail.solver.sweep_frequencies` (see there for the method). The force
 is the compressive force coefficient ``P`` [N] (time factor ``exp(+i 2 pi f
 t)``, single-sided amplitude ``2|P|``) of the roughness alone; the
 moving-axle-load component at the same frequency (non-zero only on multiples
@@ -15,19 +15,19 @@ beside it.
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
-from pathlib import Path
-from typing import Any
-
 import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
 
 import numpy as np
 
 from ..bands import FORCE_LEVEL_CONVENTION, REFERENCE_FORCE, level_db
 from ..errors import ContactLossWarning, FourailWarning, TruncationWarning, WarningMessage, warnings_json
-from ..export import Column, jsonable, write_csv
+from ..export import Column, csv_text, jsonable, write_csv
+from ..outputs import Inputs, Outputs, write_json
 
-__all__ = ["HarmonicSweep", "CHECK_DROP"]
+__all__ = ["HarmonicSweep", "SpeedSweep", "CHECK_DROP"]
 
 #: Orders dropped in the truncation check of a sweep (it is also solved with ``K - 5``).
 CHECK_DROP = 5
@@ -275,7 +275,7 @@ class HarmonicSweep:
         """
         return write_csv(
             path, self.table(), title="force at the excitation frequency of harmonic roughnesses",
-            source=f"fourail harmonic_sweep, {self.speed:g} m/s, K = {self.harmonics}, roughness amplitude "
+            source=f"fourail sweep_frequencies, {self.speed:g} m/s, K = {self.harmonics}, roughness amplitude "
                    f"{self.amplitude!r} m, phase {self.phase!r} rad",
             notes=["conventions: time factor exp(+i omega t); compressive force positive; roughness "
                    "z = A cos(2 pi x / lambda + phase), positive upwards, x = 0 on a sleeper",
@@ -299,3 +299,75 @@ class HarmonicSweep:
         from .. import plotting
 
         return plotting.plot_sweep([self], ax=ax, **kwargs)
+
+
+@dataclass(frozen=True, eq=False)
+class SpeedSweep(Outputs):
+    """Harmonic-roughness sweeps of one case at several speeds (``fourail sweep``; `fourail.sweep`).
+
+    Attributes
+    ----------
+    sweeps : tuple of HarmonicSweep
+        One per speed, in the order of the speeds.
+    seconds : float
+        Wall time of the sweeps [s].
+    inputs : Inputs or None
+        The case (its ``[sweep]`` table gives the speeds, frequencies and amplitude).
+    """
+
+    sweeps: tuple
+    seconds: float = 0.0
+    inputs: Inputs | None = field(default=None, repr=False)
+
+    FILES = {".json": "sweep.json", ".csv": "sweep.csv", ".png": "sweep.png"}
+    COMMAND = "sweep"
+
+    def __repr__(self) -> str:
+        return (f"SpeedSweep({len(self.sweeps)} speed(s) {', '.join(f'{s.speed:g}' for s in self.sweeps)} m/s, "
+                f"{self.sweeps[0].frequency_hz.size} frequencies)")
+
+    def warnings(self) -> list:
+        """The warnings of every sweep."""
+        return [w for sw in self.sweeps for w in sw.warnings()]
+
+    def to_dict(self) -> dict[str, Any]:
+        """``title``, ``force_level_convention``, ``timing_s``, ``warnings`` and ``sweeps`` (`HarmonicSweep.to_dict`)."""
+        return {"title": "" if self.inputs is None else self.inputs.title,
+                "force_level_convention": FORCE_LEVEL_CONVENTION, "timing_s": {"total": self.seconds},
+                "warnings": warnings_json(self.warnings()), "sweeps": [sw.to_dict() for sw in self.sweeps]}
+
+    def table(self) -> list[Column]:
+        """The rows of every sweep (`HarmonicSweep.table`), one table."""
+        tables = [sw.table() for sw in self.sweeps]
+        return [Column(c.name, [v for t in tables for v in t[i].values], c.unit, c.description)
+                for i, c in enumerate(tables[0])]
+
+    def text(self) -> str:
+        """The summary ``fourail sweep`` prints."""
+        first = self.sweeps[0]
+        lines = [f"{first.frequency_hz.size} frequencies x {len(self.sweeps)} speed(s) in {self.seconds:.2f} s "
+                 f"(max N = {int(first.bays.max())}, roughness amplitude {first.amplitude * 1e6:g} um)"]
+        for sw in self.sweeps:
+            lev = sw.level_db_rms(0)
+            i = int(lev.argmax())
+            lines.append(f"  {sw.speed:g} m/s, K = {sw.harmonics}: wheel 0 force {lev.min():.1f} to {lev.max():.1f} "
+                         f"dB re 1 N rms (maximum {sw.force_amplitude()[i, 0]:.4g} N peak at "
+                         f"{sw.frequency_hz[i]:.1f} Hz)")
+        return "\n".join(lines)
+
+    def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
+        from .. import plotting
+
+        speeds = ", ".join(f"{sw.speed:g}" for sw in self.sweeps)
+        (folder / "sweep.csv").write_text(csv_text(
+            self.table(), title="force at the excitation frequency of harmonic roughnesses",
+            source=f"fourail sweep at {speeds} m/s, K = {self.sweeps[0].harmonics}", notes=[FORCE_LEVEL_CONVENTION]))
+        write_json(folder / "sweep.json", self.to_dict())
+        wheels = self.sweeps[0].force.shape[1]
+        title = (self.inputs.title if self.inputs else "") or None
+        names = ["sweep.png"] if wheels == 1 else [f"sweep_wheel{l}.png" for l in range(wheels)]
+        if wheels > 1 and wanted("sweep.png") and not wanted(names[0]):
+            names = ["sweep.png"]  # out = FILE.png: the figure of wheel 0
+        for l, name in enumerate(names):
+            if wanted(name):
+                plotting.save(plotting.plot_sweep(list(self.sweeps), wheel=l, title=title), folder / name)

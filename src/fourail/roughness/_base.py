@@ -10,7 +10,9 @@ from fractions import Fraction
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..validation import InputError, check_positive
+from ..errors import InputError
+
+from ..validation import check_positive
 
 __all__ = ["Roughness", "decompose_wavelength", "WAVELENGTH_RTOL", "MAX_PERIOD_BAYS"]
 

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from ..validation import InputError
+from ..errors import InputError
 
 __all__ = ["check_samples", "line_bands", "line_mean_squares", "default_samples"]
 

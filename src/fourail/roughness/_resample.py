@@ -6,7 +6,9 @@ import math
 
 import numpy as np
 
-from ..validation import InputError, check_finite_array, check_positive
+from ..errors import InputError
+
+from ..validation import check_finite_array, check_positive
 from ._lines import default_samples
 
 __all__ = ["INTERPOLATIONS", "grid_heights", "resample_periodic"]

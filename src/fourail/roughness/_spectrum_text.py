@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import csv
 
-from ..validation import InputError
+from ..errors import InputError
 
 __all__ = ["parse_spectrum_text"]
 

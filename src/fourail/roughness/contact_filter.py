@@ -40,7 +40,8 @@ from numpy.typing import ArrayLike
 
 from ..bands import band_edges, level_db
 from ..components.hertz import contact_semi_axes
-from ..validation import InputError, check_finite_array, check_positive
+from ..errors import InputError
+from ..validation import check_finite_array, check_positive
 from ._contact_transfer import (
     Weighting,
     _check_weighting,

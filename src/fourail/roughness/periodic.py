@@ -18,7 +18,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputDroppedWarning, issue
-from ..validation import InputError, check_finite, check_finite_array, check_positive
+from ..errors import InputError
+from ..validation import check_finite, check_finite_array, check_positive
 from ._base import MAX_PERIOD_BAYS, WAVELENGTH_RTOL, Roughness, decompose_wavelength
 
 __all__ = [

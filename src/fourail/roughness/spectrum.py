@@ -43,7 +43,8 @@ from ..bands import (
     check_wavelengths,
     level_db,
 )
-from ..validation import InputError, check_finite_array, check_positive
+from ..errors import InputError
+from ..validation import check_finite_array, check_positive
 from ._lines import check_samples, line_bands, line_mean_squares
 from ._spectrum_text import parse_spectrum_text
 

@@ -10,19 +10,18 @@ Eq. 4 is the filtered roughness).
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..bands import band_edges, band_name
 from ..resources import check_memory, estimate_synthesis
-from ..validation import InputError, check_positive
+from ..errors import InputError
+from ..validation import check_positive
 from ._lines import default_samples, line_bands
 from .periodic import Profile
 from .spectrum import RoughnessSpectrum
+from .contact_filter import ContactFilter
 
-if TYPE_CHECKING:
-    from .contact_filter import ContactFilter
 
 __all__ = ["realise_profile", "spectrum_realisations"]
 

@@ -4,7 +4,7 @@
 and speed once; every `InteractionSolver.solve` with a new roughness is then a
 triangular solve, and returns an `fourail.results.InteractionResult` filled
 with everything it reports. `solve_realisations` solves many roughness
-realisations at once; `harmonic_sweep` and `sweep_speeds` run
+realisations at once; `sweep_frequencies` and `sweep_speeds` run
 harmonic-roughness sweeps over frequency (and speed);
 `moving_roughness_force` is the classical moving-roughness model kept for
 comparison.
@@ -16,25 +16,21 @@ from ..lazy import lazy_exports
 
 #: Public name -> submodule that defines it (imported on first use).
 _EXPORTS = {
-    "DEFAULT_HARMONICS": "interaction",
     "BlockSystem": "interaction",
     "InteractionSolver": "interaction",
-    "solve": "interaction",
     "moving_roughness_force": "moving_roughness",
     "solve_realisations": "realisations",
     "default_frequencies": "sweep",
     "grid_frequencies": "sweep",
-    "harmonic_sweep": "sweep",
+    "sweep_frequencies": "sweep",
     "sweep_speeds": "sweep",
 }
 
 __all__ = [
-    "DEFAULT_HARMONICS",
     "InteractionSolver",
     "BlockSystem",
-    "solve",
     "solve_realisations",
-    "harmonic_sweep",
+    "sweep_frequencies",
     "sweep_speeds",
     "grid_frequencies",
     "default_frequencies",

@@ -13,8 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from ..results.interaction import ILL_CONDITIONED
-from ..validation import InputError
+from ..results.interaction import ILL_CONDITIONED, Existence
+from ..errors import InputError
 
 __all__ = ["default_reduced_harmonics", "truncation_summary", "regularity_summary", "ILL_CONDITIONED"]
 
@@ -100,7 +100,7 @@ def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarra
     return {"reduced_harmonics": Kr, "relative_change": changes, "max_relative_change": max(changes)}
 
 
-def regularity_summary(sigma: np.ndarray, matrices: Sequence[np.ndarray]) -> dict[str, Any]:
+def regularity_summary(sigma: np.ndarray, matrices: Sequence[np.ndarray]) -> Existence:
     """Smallest singular value and condition number of the Eq. (32) matrices, rows scaled by their diagonal.
 
     Parameters
@@ -113,10 +113,7 @@ def regularity_summary(sigma: np.ndarray, matrices: Sequence[np.ndarray]) -> dic
 
     Returns
     -------
-    dict
-        ``sigma``, ``smallest_singular_value`` and ``condition_number`` (lists,
-        one per matrix) and their worst values
-        ``worst_smallest_singular_value``, ``worst_condition_number``.
+    Existence
     """
     smin, cond = [], []
     for A in matrices:
@@ -124,10 +121,4 @@ def regularity_summary(sigma: np.ndarray, matrices: Sequence[np.ndarray]) -> dic
         sv = np.linalg.svd(A / d[:, None], compute_uv=False)
         smin.append(float(sv[-1]))
         cond.append(float(sv[0] / sv[-1]))
-    return {
-        "sigma": np.asarray(sigma, dtype=float).tolist(),
-        "smallest_singular_value": smin,
-        "condition_number": cond,
-        "worst_smallest_singular_value": min(smin),
-        "worst_condition_number": max(cond),
-    }
+    return Existence(tuple(np.asarray(sigma, dtype=float).tolist()), tuple(smin), tuple(cond))

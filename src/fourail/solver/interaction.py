@@ -24,26 +24,120 @@ so a new roughness at the same speed and track is a triangular solve
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass, replace
 from typing import Any, Sequence
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from ..components.track import FunctionSupport, Track
 from ..components.wheel import Wheel
-from ..receptance.moving import PoleSet, check_speed
-from ..results.interaction import InteractionResult
-from ..roughness.periodic import Roughness, Smooth
 from ..errors import MemoryEstimateWarning, issue, noted_warnings
-from ..validation import InputError, check_positive, check_wheel_spacing
-from ._blocks import BlockSystem, _Block, _BlockAssembly
+from ..receptance.moving import check_speed, quasi_receptance_blocks
+from ..results.interaction import Existence, InteractionResult
+from ..roughness.periodic import Roughness, Smooth
+from ..settings import SolverSettings
+from ..errors import InputError
+from ..validation import check_positive, check_wheel_spacing
 from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
 
-__all__ = ["InteractionSolver", "solve", "DEFAULT_HARMONICS", "BlockSystem"]
-
-DEFAULT_HARMONICS = 50
+__all__ = ["InteractionSolver", "BlockSystem"]
 
 
-class InteractionSolver(_BlockAssembly):
+
+
+@dataclass(frozen=True)
+class BlockSystem:
+    """The coefficient matrix of one block (paper Eqs. 22, 24 and 32), read-only.
+
+    Attributes
+    ----------
+    sigma : float
+        Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
+    matrix : numpy.ndarray
+        Complex ``(M * len(orders), M * len(orders))`` matrix [m/N],
+        wheel-major (row ``l * len(orders) + i`` is wheel ``l``, order
+        ``orders[i]``).
+    orders : numpy.ndarray
+        The orders ``k`` the block solves for (``k = 0`` removed for
+        ``sigma = 0``, where ``P_00 = W``).
+    """
+
+    sigma: float
+    matrix: np.ndarray
+    orders: np.ndarray
+
+    def __repr__(self) -> str:
+        n = self.matrix.shape[0]
+        return f"BlockSystem(sigma={self.sigma:g}, {n}x{n}, orders {int(self.orders[0])}..{int(self.orders[-1])})"
+
+
+def _read_only(a: np.ndarray) -> np.ndarray:
+    v = a.view()
+    v.setflags(write=False)
+    return v
+
+
+@dataclass
+class _Block:
+    sigma: float
+    matrix: np.ndarray
+    keep: np.ndarray  # k indices (with k=0 removed for n = 0)
+    axle_rhs: np.ndarray | None  # -sum_j r^{lj}_{-k}(0) W_j, shape (M, len(keep)) for n = 0
+    row0: np.ndarray | None  # r^{lj}_{m}(m Omega0) for k = 0 (mean rail displacement), shape (M, M, 2K+1)
+    lu: tuple | None = None  # LU factorisation, made when the block is solved a third time
+    solves: int = 0
+
+    def public(self) -> BlockSystem:
+        """The read-only public view of this block."""
+        return BlockSystem(sigma=self.sigma, matrix=_read_only(self.matrix), orders=_read_only(self.keep))
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        """``A^-1 rhs`` (rhs of shape (n,) or (n, R)).
+
+        The first two solves use ``numpy.linalg.solve`` (a single case or a
+        sweep needs no more, and ``scipy.linalg`` takes a third of a second to
+        import); from the third on, the LU factorisation is kept and re-used.
+        """
+        self.solves += 1
+        if self.lu is None and self.solves <= 2:
+            return np.linalg.solve(self.matrix, rhs)
+        from scipy import linalg
+
+        if self.lu is None:
+            self.lu = linalg.lu_factor(self.matrix, check_finite=False)
+        return linalg.lu_solve(self.lu, rhs, check_finite=False)
+
+
+def assemble_matrix(C: np.ndarray, diagonal: np.ndarray, keep: np.ndarray, harmonics: int) -> np.ndarray:
+    """Matrix of Eq. (22)/(24): cross receptances ``C`` on the kept orders plus the wheel diagonal.
+
+    Parameters
+    ----------
+    C : numpy.ndarray
+        ``C[l, j, k, m]`` [m/N], orders ``-K..K``.
+    diagonal : numpy.ndarray
+        ``g^l + 1/k_H^l`` [m/N], shape ``(M, 2K+1)``.
+    keep : numpy.ndarray
+        Orders kept.
+    harmonics : int
+        ``K``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Wheel-major matrix (row ``l*len(keep) + i``).
+    """
+    idx = keep + harmonics
+    M = C.shape[0]
+    nk = idx.size
+    A = C[:, :, idx][:, :, :, idx].transpose(0, 2, 1, 3).reshape(M * nk, M * nk).copy()
+    A[np.arange(M * nk), np.arange(M * nk)] += diagonal[:, idx].reshape(-1)
+    return A
+
+
+
+class InteractionSolver:
     """Factorised Fourier-series systems of one track, wheel set and speed.
 
     Parameters
@@ -54,22 +148,11 @@ class InteractionSolver(_BlockAssembly):
         Wheels with their initial positions ``a_l`` [m] (wheel at ``a_l + c t``).
     speed : float
         Running speed ``c`` [m/s], below the critical speed of the track.
-    harmonics : int
-        Truncation ``K`` (orders ``-K..K`` in every block), 1..400.
-    rtol : float
-        Quadrature tolerance of the receptances (relative to the static
-        deflection scale).
-    extra_segments : int or None
-        Brillouin-zone segments beyond ``+-K`` in the receptance integrals
-        (None: the method's default).
-    method : {"auto", "residues", "quadrature"}
-        How the moving-load receptance blocks are computed (see
-        `fourail.receptance.moving.quasi_receptance_block`).
-    poles : PoleSet, optional
-        Start the pole search from the Floquet poles of a neighbouring problem
-        (the attribute ``poles`` of the previous solver of a chain, which holds
-        the poles of every residue block evaluated), each block checked by the
-        completeness guard (`fourail.receptance.moving.residue_blocks`).
+    harmonics : int, optional
+        Truncation ``K`` (orders ``-K..K`` in every block), 1..400; replaces
+        ``settings.harmonics``.
+    settings : SolverSettings, optional
+        Truncation, receptance method and tolerances (default: `SolverSettings()`).
     """
 
     def __init__(
@@ -77,12 +160,9 @@ class InteractionSolver(_BlockAssembly):
         track: Track,
         wheels: Sequence[Wheel] | Wheel,
         speed: float,
-        harmonics: int = DEFAULT_HARMONICS,
+        harmonics: int | None = None,
         *,
-        rtol: float = 1e-8,
-        extra_segments: int | None = None,
-        method: str = "auto",
-        poles: PoleSet | None = None,
+        settings: SolverSettings | None = None,
     ) -> None:
         if isinstance(wheels, Wheel):
             wheels = [wheels]
@@ -94,14 +174,14 @@ class InteractionSolver(_BlockAssembly):
             raise InputError("wheels: at least one wheel is needed")
         if not all(isinstance(w, Wheel) for w in wheels):
             raise InputError("wheels must be a Wheel or a sequence of Wheel")
-        if not isinstance(harmonics, (int, np.integer)) or not (1 <= harmonics <= 400):
-            raise InputError(f"solver.harmonics must be an integer in 1..400, got {harmonics!r}")
+        if settings is not None and not isinstance(settings, SolverSettings):
+            raise InputError(f"settings must be a SolverSettings, got {type(settings).__name__}")
+        self.settings = (settings or SolverSettings()).with_harmonics(harmonics)
         self.track = track
         self.wheels = tuple(wheels)
         self.speed = check_positive("motion.speed", speed, "m/s")
         check_speed(track, self.speed)
-        self.harmonics = int(harmonics)
-        self.rtol, self.extra_segments, self.method = rtol, extra_segments, method
+        self.harmonics = self.settings.harmonics
         self.positions = check_wheel_spacing("wheels", [w.position for w in self.wheels])
         self.loads = np.array([w.static_load for w in self.wheels])
         # time responses are real: r_mu(-Omega) = conj r_{-mu}(Omega) (see cross_receptances)
@@ -113,9 +193,6 @@ class InteractionSolver(_BlockAssembly):
         self._reduced: dict[int, InteractionSolver] = {}
         self.timing = {"receptances": 0.0, "solve": 0.0}  # wall seconds
         self._notes: list = []  # FourailWarning messages issued while computing (receptances, ...)
-        if poles is not None and not isinstance(poles, PoleSet):
-            raise InputError(f"poles must be a PoleSet (another solver's poles), got {type(poles).__name__}")
-        self._start_poles, self.poles = poles, PoleSet()
 
     def check_resources(self, blocks: int) -> Any:
         """Estimate memory and time of `blocks` blocks (`fourail.resources`); refuse above the limit.
@@ -149,6 +226,196 @@ class InteractionSolver(_BlockAssembly):
     def _note(self, notes) -> list:  # the warnings noted by this solver, `notes` added (once each)
         self._notes.extend(n for n in dict.fromkeys(notes) if n not in self._notes)
         return self._notes
+
+    def _offsets(self) -> tuple[np.ndarray, np.ndarray]:
+        d = self.positions[:, None] - self.positions[None, :]
+        uniq, inv = sorted_unique(np.round(d, 12), return_inverse=True)
+        return uniq, inv.reshape(d.shape)
+
+    def cross_receptances(self, sigma: float) -> np.ndarray:
+        """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K.
+
+        When the track's response is real in time (hysteretic or viscous
+        damping, no user-function support) the blocks ``sigma`` and ``1 -
+        sigma`` are conjugate mirror images,
+        ``C_{1-sigma}[l, j, k, m] = conj C_sigma[l, j, -1-k, -1-m]``
+        (from ``r_mu(-Omega; d) = conj r_{-mu}(Omega; d)``): one evaluation on
+        the orders ``-K-1..K`` serves both, and the second is taken from the
+        cache.
+        
+        Parameters
+        ----------
+        sigma : float
+            Fractional frequency ``n/N`` of the block.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex ``(M, M, 2K+1, 2K+1)``.
+        """
+        key = round(float(sigma), 12)
+        if self._source is not None:
+            parent = self._source
+            if key not in parent._cross_cache:
+                parent.block(key)
+            cut = slice(parent.harmonics - self.harmonics, parent.harmonics + self.harmonics + 1)
+            return parent._cross_cache[key][:, :, cut, cut]
+        if key not in self._cross_cache:
+            self._compute_cross([key])
+        return self._cross_cache[key]
+
+    def _compute_cross(self, keys: Sequence[float]) -> None:
+        """Cross receptances of the blocks `keys` (rounded sigmas), evaluated together."""
+        t0 = time.perf_counter()
+        K = self.harmonics
+        uniq, inv = self._offsets()
+        for pair in (False, True):
+            group = [k for k in keys if (self._real_time and k not in (0.0, 0.5)) == pair]
+            if not group:
+                continue
+            k = np.arange(-K - 1, K + 1) if pair else self.orders
+            Es = quasi_receptance_blocks(self.track, self.speed, group, k, offsets=uniq, settings=self.settings)
+            # exp(-i (m - k) beta0 a_j) = exp(i k beta0 a_j) exp(-i m beta0 a_j)
+            ph = np.exp(1j * self.track.beta0 * np.outer(self.positions, k))  # (M, n)
+            phase = ph[None, :, :, None] * np.conj(ph)[None, :, None, :]
+            for key, E in zip(group, Es):
+                C = E[inv] * phase
+                if pair:
+                    self._cross_cache[round(1.0 - key, 12)] = np.conj(C[:, :, -2::-1, -2::-1])
+                    C = C[:, :, 1:, 1:]
+                self._cross_cache[key] = C
+        self.timing["receptances"] += time.perf_counter() - t0
+
+    def prepare(self, sigmas: Sequence[float]) -> None:
+        """Factorise the blocks `sigmas` (fractions ``n/N``), their receptances evaluated together.
+
+        Equivalent to calling `block` for each, but the receptance blocks not
+        yet known are computed in one pass (one pole search for all of them),
+        and of each conjugate pair ``sigma``, ``1 - sigma`` only one is
+        evaluated.
+
+        Parameters
+        ----------
+        sigmas : sequence of float
+            Fractional frequencies ``n/N``, each in ``[0, 1)``.
+
+        Raises
+        ------
+        InputError
+            If a ``sigma`` is outside ``[0, 1)``.
+        """
+        keys = sorted({round(float(s), 12) for s in sigmas})
+        for key in keys:
+            if not (0.0 <= key < 1.0):
+                raise InputError(f"block sigma must satisfy 0 <= sigma < 1, got {key!r}")
+        if self._source is None:
+            todo, seen = [], set()
+            for key in keys:
+                if key in self._cross_cache or key in seen:
+                    continue
+                todo.append(key)
+                seen.add(key)
+                if self._real_time:
+                    seen.add(round(1.0 - key, 12))  # comes with its partner
+            if todo:
+                self._compute_cross(todo)
+        elif keys:
+            self._source.prepare(keys)
+        for key in keys:
+            self._block(key)
+
+    def wheel_diagonal(self, sigma: float) -> np.ndarray:
+        """``g^l((k + sigma) Omega0) + 1/k_H^l`` [m/N], shape (M, 2K+1); NaN where omega = 0.
+
+        Parameters
+        ----------
+        sigma : float
+            Fractional frequency ``n/N`` of the block.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        om = (self.orders + sigma) * self.omega0
+        out = np.empty((len(self.wheels), om.size), dtype=complex)
+        nz = om != 0
+        for l, w in enumerate(self.wheels):
+            out[l, nz] = w.wheel_receptance(om[nz]) + w.contact_receptance()
+            out[l, ~nz] = np.nan
+        return out
+
+    def assemble(self, sigma: float, C: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Coefficient matrix of Eq. (22)/(24)/(32) for block ``sigma``.
+
+        Parameters
+        ----------
+        sigma : float
+            Fractional frequency ``n/N`` of the block.
+        C : numpy.ndarray, optional
+            Its cross receptances (`cross_receptances`), computed when omitted.
+
+        Returns
+        -------
+        matrix : numpy.ndarray
+            Wheel-major: row ``l*len(keep) + i``.
+        keep : numpy.ndarray
+            The kept orders (``k = 0`` removed for ``sigma = 0``).
+        C : numpy.ndarray
+            The cross receptances.
+        """
+        if C is None:
+            C = self.cross_receptances(sigma)
+        keep = self.orders if sigma != 0.0 else self.orders[self.orders != 0]
+        return assemble_matrix(C, self.wheel_diagonal(sigma), keep, self.harmonics), keep, C
+
+    def _block(self, sigma: float) -> _Block:
+        """The (private) block of ``sigma``, assembled on first use."""
+        key = round(float(sigma), 12)
+        if key in self._blocks:
+            return self._blocks[key]
+        A, keep, C = self.assemble(key)
+        if not np.all(np.isfinite(A)):
+            raise InputError(
+                f"the block matrix of sigma = {key:g} has non-finite entries (receptances or wheel "
+                "receptance at these frequencies): check the track and wheel data"
+            )
+        axle = row0 = None
+        if key == 0.0:
+            K = self.harmonics
+            # moving-axle-load excitation: -sum_j r^{lj}_{-k}(0) W_j  (column m = 0)
+            axle = -np.einsum("ljk,j->lk", C[:, :, keep + K, K], self.loads)
+            row0 = C[:, :, K, :]
+        blk = _Block(sigma=key, matrix=A, keep=keep, axle_rhs=axle, row0=row0)
+        self._blocks[key] = blk
+        return blk
+
+    def block(self, sigma: float) -> BlockSystem:
+        """The coefficient matrix of block ``sigma = n/N`` (assembled on first use), read-only.
+
+        Parameters
+        ----------
+        sigma : float
+            Fractional frequency ``n/N``, ``0 <= sigma < 1``.
+
+        Returns
+        -------
+        BlockSystem
+            ``sigma``, the matrix and the orders it solves for.
+        """
+        return self._block(sigma).public()
+
+    def axle_load_excitation(self) -> tuple[np.ndarray, np.ndarray]:
+        """Moving-axle-load excitation of Eq. (20), ``-sum_j r^{lj}_{-k}(0) W_j`` [m].
+
+        Returns
+        -------
+        orders : numpy.ndarray
+            ``k = -K..K`` without 0.
+        excitation : numpy.ndarray
+            Complex, shape ``(M, 2K)``: the right-hand side of wheel ``l`` at order ``k``.
+        """
+        blk = self._block(0.0)
+        return blk.keep.copy(), blk.axle_rhs.copy()
 
     @property
     def omega0(self) -> float:
@@ -186,8 +453,7 @@ class InteractionSolver(_BlockAssembly):
             raise InputError(f"reduced harmonics must be in 1..{self.harmonics - 1}, got {harmonics}")
         harmonics = int(harmonics)
         if harmonics not in self._reduced:
-            small = InteractionSolver(self.track, self.wheels, self.speed, harmonics, rtol=self.rtol,
-                                      extra_segments=self.extra_segments, method=self.method)
+            small = InteractionSolver(self.track, self.wheels, self.speed, harmonics, settings=self.settings)
             small._source = self
             self._reduced[harmonics] = small
         return self._reduced[harmonics]
@@ -268,7 +534,7 @@ class InteractionSolver(_BlockAssembly):
             existence = self.existence_check(existence_points) if check_existence else None
         result = self.build_result(roughness, Z, P, axle_load=axle_load, truncation=truncation, existence=existence,
                                    notes=noted)
-        for w in [w for w in result.warnings(check_existence=check_existence) if w not in result.notes]:
+        for w in [w for w in result.warnings() if w not in result.notes]:
             issue(w, stacklevel=2)
         return result
 
@@ -280,7 +546,7 @@ class InteractionSolver(_BlockAssembly):
         *,
         axle_load: bool,
         truncation: dict[str, Any] | None = None,
-        existence: dict[str, Any] | None = None,
+        existence: Existence | None = None,
         notes: list | tuple = (),
     ) -> InteractionResult:
         """The `InteractionResult` of coefficients this solver solved.
@@ -429,35 +695,35 @@ class InteractionSolver(_BlockAssembly):
         self.timing["solve"] += time.perf_counter() - t0
         return out
 
-    def existence_check(self, points: int = 8, *, rtol: float = 1e-6, extra_segments: int | None = None) -> dict:
+    def existence_check(self, points: int = 8, settings: SolverSettings | None = None) -> Existence:
         """Regularity of the Eq. (32) matrices over ``sigma`` in ``[0, 1)``.
 
         For ``sigma = 0`` the reduced matrix of Eq. (27) (``k != 0``) is used,
         the rigid wheel receptance being undefined at 0 Hz. Blocks already
         solved are reused; the others are evaluated together (and in
-        conjugate pairs) with the tolerance ``rtol``.
+        conjugate pairs) with `settings`.
 
         Parameters
         ----------
         points : int
             Number of values ``sigma = i / points``.
-        rtol : float
-            Quadrature tolerance of the blocks not solved yet.
-        extra_segments : int, optional
-            Brillouin-zone segments of the blocks not solved yet.
+        settings : SolverSettings, optional
+            Of the blocks not solved yet (default: this solver's, with
+            ``rtol = 1e-6`` and the methods' own extra segments).
 
         Returns
         -------
-        dict
-            See `fourail.solver.checks.regularity_summary`.
+        fourail.results.Existence
         """
         if not isinstance(points, (int, np.integer)) or points < 1:
             raise InputError(f"existence check points must be an integer >= 1, got {points!r}")
         sig = np.arange(points) / points
         keys = [round(float(s), 12) for s in sig]
         missing = [k for k in keys if k not in self._blocks]
-        other = InteractionSolver(self.track, self.wheels, self.speed, self.harmonics, rtol=rtol,
-                                  extra_segments=extra_segments, method=self.method) if missing else None
+        if settings is None:
+            settings = replace(self.settings, rtol=1e-6, extra_segments=None)
+        other = InteractionSolver(self.track, self.wheels, self.speed, self.harmonics,
+                                  settings=settings) if missing else None
         if other is not None:  # the blocks not solved yet, evaluated together (and in conjugate pairs)
             other.prepare(missing)
         matrices = [(self._blocks[k] if k in self._blocks else other._block(k)).matrix for k in keys]
@@ -466,35 +732,3 @@ class InteractionSolver(_BlockAssembly):
     def __repr__(self) -> str:
         return (f"InteractionSolver({len(self.wheels)} wheel(s), {self.speed:g} m/s, K = {self.harmonics}, "
                 f"{len(self._blocks)} block(s) assembled)")
-
-
-def solve(
-    track: Track,
-    wheels: Sequence[Wheel] | Wheel,
-    speed: float,
-    roughness: Roughness | None = None,
-    harmonics: int = DEFAULT_HARMONICS,
-    **kwargs: Any,
-) -> InteractionResult:
-    """Solve one case: track, wheels, speed, roughness.
-
-    Parameters
-    ----------
-    track : Track
-        The track.
-    wheels : Wheel or sequence of Wheel
-        The wheels with their initial positions [m].
-    speed : float
-        Running speed [m/s].
-    roughness : Roughness, optional
-        Periodic roughness, positive upwards (default smooth rail).
-    harmonics : int
-        Truncation ``K``.
-    **kwargs
-        Passed to `InteractionSolver` (``rtol``, ``extra_segments``, ``method``).
-
-    Returns
-    -------
-    InteractionResult
-    """
-    return InteractionSolver(track, wheels, speed, harmonics, **kwargs).solve(roughness)

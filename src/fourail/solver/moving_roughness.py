@@ -21,7 +21,8 @@ from numpy.typing import ArrayLike
 
 from ..receptance.stationary import stationary_receptance
 from ..components.track import Track
-from ..validation import InputError, check_finite_array
+from ..errors import InputError
+from ..validation import check_finite_array
 from ..components.wheel import Wheel
 
 __all__ = ["moving_roughness_force"]

@@ -8,7 +8,7 @@ import numpy as np
 
 from ..results.interaction import InteractionResult
 from ..roughness.periodic import Roughness
-from ..validation import InputError
+from ..errors import InputError
 from .interaction import InteractionSolver
 
 __all__ = ["solve_realisations"]

@@ -34,13 +34,14 @@ from ..components.track import Track
 from ..components.wheel import Wheel
 from ..errors import issue, noted_warnings
 from ..progress import progress_callback
-from ..receptance.moving import continuation_active
 from ..results.sweep import CHECK_DROP, HarmonicSweep
 from ..roughness.periodic import Harmonic
-from ..validation import InputError, check_finite, check_positive
+from ..settings import SolverSettings
+from ..errors import InputError
+from ..validation import check_finite, check_positive
 from .interaction import InteractionSolver
 
-__all__ = ["HarmonicSweep", "grid_frequencies", "harmonic_sweep", "sweep_speeds", "block_coefficients",
+__all__ = ["HarmonicSweep", "grid_frequencies", "sweep_frequencies", "sweep_speeds", "block_coefficients",
            "default_frequencies", "TRUNCATION_MARGIN"]
 
 #: Orders kept above the highest excitation order when ``harmonics`` is not given.
@@ -143,7 +144,7 @@ def _check_harmonics(K: int, kmax: int, where: str) -> None:
         )
 
 
-def harmonic_sweep(
+def sweep_frequencies(
     track: Track,
     wheels: Sequence[Wheel] | Wheel,
     speed: float,
@@ -153,8 +154,8 @@ def harmonic_sweep(
     phase: float = 0.0,
     max_bays: int = 8,
     harmonics: int | None = None,
+    settings: SolverSettings | None = None,
     solver: InteractionSolver | None = None,
-    **solver_options: Any,
 ) -> HarmonicSweep:
     """Force at the excitation frequency for harmonic roughnesses of many frequencies.
 
@@ -179,25 +180,17 @@ def harmonic_sweep(
         hysteretic or viscous damping).
     harmonics : int, optional
         Truncation ``K``; default: the highest excitation order plus
-        `TRUNCATION_MARGIN`. Must exceed every excitation order by at least 5.
+        `TRUNCATION_MARGIN` (``settings.harmonics`` is not used). Must exceed
+        every excitation order by at least 5.
+    settings : SolverSettings, optional
+        Receptance method and tolerances.
     solver : InteractionSolver, optional
         Re-use the factorised blocks of this solver (same track, wheels, speed).
-    **solver_options
-        Passed to `InteractionSolver` (``rtol``, ``extra_segments``, ``method``,
-        ``poles``: the Floquet poles of a neighbouring problem to start from).
 
     Returns
     -------
     HarmonicSweep
     """
-    return _harmonic_sweep(track, wheels, speed, frequencies, amplitude=amplitude, phase=phase, max_bays=max_bays,
-                           harmonics=harmonics, solver=solver, **solver_options)[0]
-
-
-def _harmonic_sweep(track: Track, wheels, speed: float, frequencies: ArrayLike, *, amplitude: float = 10e-6,
-                    phase: float = 0.0, max_bays: int = 8, harmonics: int | None = None,
-                    solver: InteractionSolver | None = None, **solver_options: Any) -> tuple:
-    """`harmonic_sweep` and the solver it used (whose ``poles`` start the next speed of a chain)."""
     wheels = [wheels] if isinstance(wheels, Wheel) else list(wheels)
     speed = check_positive("motion.speed", speed, "m/s")
     check_finite("roughness.amplitude", amplitude)
@@ -213,7 +206,7 @@ def _harmonic_sweep(track: Track, wheels, speed: float, frequencies: ArrayLike, 
         K = kmax + TRUNCATION_MARGIN if harmonics is None else int(harmonics)
     _check_harmonics(K, kmax, f"{np.max(fq):.1f} Hz at {speed:g} m/s")
     if solver is None:
-        solver = InteractionSolver(track, wheels, speed, K, **solver_options)
+        solver = InteractionSolver(track, wheels, speed, K, settings=settings)
     check = solver.reduced(K - _CHECK_DROP)
     M = len(solver.wheels)
     # requested frequencies that fall on the same grid point are solved once
@@ -250,22 +243,14 @@ def _harmonic_sweep(track: Track, wheels, speed: float, frequencies: ArrayLike, 
     )
     for w in sweep.warnings():
         if w not in sweep.notes:
-            issue(w, stacklevel=3)
-    return sweep, solver
-
-
-def _chain(track: Track, wheels: list, speeds: list, frequencies: ArrayLike, options: dict, continuation: bool):
-    """The sweeps of a chain of speeds (a generator), each solver started from the poles of the one before."""
-    solver = None
-    for c in speeds:
-        poles = solver.poles if (continuation and solver is not None) else None
-        sweep, solver = _harmonic_sweep(track, wheels, c, frequencies, poles=poles, **options)
-        yield sweep
+            issue(w, stacklevel=2)
+    return sweep
 
 
 def _sweep_task(args: tuple) -> list[HarmonicSweep]:
-    """The sweeps of one chain of speeds (a task of `sweep_speeds`)."""
-    return list(_chain(*args))
+    """The sweeps of a list of speeds (a task of `sweep_speeds`)."""
+    track, wheels, speeds, frequencies, options = args
+    return [sweep_frequencies(track, wheels, c, frequencies, **options) for c in speeds]
 
 
 _THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
@@ -280,15 +265,14 @@ def sweep_speeds(
     jobs: int = 1,
     progress: bool | Callable[[int, int], None] = False,
     executor: Any = None,
-    continuation: bool | None = None,
     **options: Any,
 ) -> list[HarmonicSweep]:
-    """`harmonic_sweep` at several speeds, optionally in parallel processes.
+    """`sweep_frequencies` at several speeds, optionally in parallel processes.
 
     Parameters
     ----------
     track, wheels, frequencies, **options
-        As in `harmonic_sweep` (the frequencies are the same at every speed).
+        As in `sweep_frequencies` (the frequencies are the same at every speed).
     speeds : array_like
         Running speeds [m/s].
     jobs : int
@@ -302,16 +286,6 @@ def sweep_speeds(
         Runs the tasks (chains of speeds) instead of `jobs` (a process pool, a Dask
         ``Client.get_executor()``, ``mpi4py.futures``, ...); each task limits
         its BLAS threads to one with threadpoolctl when that is installed.
-    continuation : bool, optional
-        Start the pole search of each speed from the Floquet poles of the
-        speed before (`InteractionSolver` ``poles``), each block checked by
-        the completeness guard. None (default): as
-        `fourail.receptance.moving.continuation_active` says
-        (``FOURAIL_POLE_CONTINUATION``; off unless ``always``: on this
-        machine the check costs more than the search it saves). The speeds
-        run as contiguous chains (one in this process, a few per worker)
-        unless False. The forces agree with isolated solves to 1e-8 of the
-        largest dynamic component (`benchmarks/continuation.py`).
 
     Returns
     -------
@@ -333,15 +307,8 @@ def sweep_speeds(
     if options.get("harmonics") is not None:
         _check_harmonics(int(options["harmonics"]), _highest_order(k, n), f"the frequencies at {slow:g} m/s")
     total = int(speeds.size)
-    # contiguous chains of speeds: one in this process, about four per worker otherwise
-    chains = 1 if (jobs == 1 and executor is None) else min(total, 4 * max(jobs, 2))
-    if continuation is None:
-        continuation = continuation_active()
-    if not continuation:
-        chains = total
-    bounds = np.linspace(0, total, chains + 1).round().astype(int)
-    parts = [list(range(a, b)) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
-    tasks = [(track, wheels, [float(speeds[i]) for i in p], frequencies, options, continuation) for p in parts]
+    parts = [[i] for i in range(total)]
+    tasks = [(track, wheels, [float(speeds[i]) for i in p], frequencies, options) for p in parts]
     if callable(progress):
         report, close = (lambda done: progress(done, total)), (lambda: None)
     else:
@@ -368,10 +335,8 @@ def sweep_speeds(
 
 def _chain_in_process(task: tuple, report: Callable[[int], None], done: int) -> list[HarmonicSweep]:
     """`_sweep_task` in this process, reporting after every speed."""
-    out = []
-    for sweep in _chain(*task):
-        out.append(sweep)
-        report(done + len(out))
+    out = _sweep_task(task)
+    report(done + len(out))
     return out
 
 

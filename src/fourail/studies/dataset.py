@@ -26,7 +26,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from ..validation import InputError
+from ..errors import InputError
 from .outputs import StudyShape, get_output, variables_of
 from .spec import KEY_UNITS, StudySpec, label
 

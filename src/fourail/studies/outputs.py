@@ -17,7 +17,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
-from ..validation import InputError
+from ..errors import InputError
 
 __all__ = ["Output", "Variable", "StudyShape", "Point", "register_output", "available_outputs",
            "check_outputs", "get_output", "FREQUENCY_BANDS"]

@@ -27,7 +27,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
-from ..validation import InputError
+from ..errors import InputError
 from .dataset import build_dataset
 from .outputs import StudyShape, empty_values, study_shape
 from .spec import StudySpec, study_from_mapping
@@ -106,10 +106,6 @@ def _run_tasks(tasks: list, executor: Executor | None, record: Callable[[Mapping
     return lost
 
 
-#: Groups per task of a study run in this process with pole continuation (its chains).
-_CHAIN_GROUPS = 16
-
-
 def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: str | os.PathLike | None = None,
               progress: bool | Callable[[float], None] = False, points_per_task: int | None = None,
               blas_threads: int | None = 1, cases: Sequence[Any] | None = None,
@@ -156,13 +152,8 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
     folder = None if checkpoint is None else Path(checkpoint)
     done = {} if folder is None else _checkpoint_open(folder, spec, shape)
     todo = [i for i in range(spec.size) if i not in done]
-    from ..receptance.moving import continuation_active
-
     threads = None if executor is None else blas_threads
-    # in this process with pole continuation: chains of up to 16 groups per task (one checkpoint each)
-    chain = _CHAIN_GROUPS if executor is None and points_per_task is None and continuation_active() else 1
-    tasks = make_tasks(cases, todo, spec.outputs, shape, points_per_task=points_per_task, blas_threads=threads,
-                       groups_per_task=chain)
+    tasks = make_tasks(cases, todo, spec.outputs, shape, points_per_task=points_per_task, blas_threads=threads)
     report, close = progress_callback(progress, "study", spec.size, "point")
     report(len(done))
 

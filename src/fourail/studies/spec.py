@@ -42,7 +42,8 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from ..io.case import DEFAULT_CASE, Case, case_from_mapping, read_toml
-from ..validation import InputError, check_keys
+from ..errors import InputError
+from ..validation import check_keys
 
 __all__ = ["StudySpec", "load_study", "study_from_mapping", "sweep_values", "set_dotted",
            "WHEEL_SETS", "KEY_UNITS"]

@@ -8,13 +8,6 @@ well above the per-task overhead of a process pool or of Dask); a group of
 more than ``points_per_task`` points is split into several tasks, which run
 in parallel at the price of computing the blocks once per task.
 
-Points are taken in the C order of the study's shape, so consecutive groups
-of a task differ in the fastest-varying swept key: each solver of a task
-after the first starts its Floquet-pole search from the poles of the one
-before (pole continuation, `fourail.solver.InteractionSolver` ``poles``;
-checked per block by the completeness guard), where
-`fourail.receptance.moving.continuation_active` says so.
-
 `run_task` is a module-level function of plain data in, plain data out
 (NumPy arrays and strings), so any `concurrent.futures.Executor` can run it,
 including remote Dask workers; it limits the BLAS threads of the worker with
@@ -77,7 +70,7 @@ def solver_key(case: Any) -> bytes:
     -------
     bytes
     """
-    return pickle.dumps((case.track, case.wheels, case.speed, case.harmonics, case.rtol, case.extra_segments))
+    return pickle.dumps((case.track, case.wheels, case.speed, case.solver))
 
 
 def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str], shape: StudyShape, *,
@@ -184,18 +177,13 @@ def _solve_point(task: Task, case: Any, solver: Any, key: Any) -> tuple:
 
     A failure is recorded (status -1 and its message), not raised.
     """
-    from ..receptance.moving import continuation_active
     from ..solver.interaction import InteractionSolver
 
     try:
         if solver is None or solver_key(case) != key:  # packed tasks hold several groups, in turn
-            # the groups follow the study's C order: neighbours along its fastest-varying swept
-            # key, so each solver starts its pole search from the poles of the one before
-            poles = None if solver is None or not continuation_active() else solver.poles
             solver = None
             key = solver_key(case)
-            solver = InteractionSolver(case.track, case.wheels, case.speed, case.harmonics,
-                                       rtol=case.rtol, extra_segments=case.extra_segments, poles=poles)
+            solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
         result = solver.solve(case.roughness)
         point = Point(case=case, result=result, solver=solver)
         got = {}

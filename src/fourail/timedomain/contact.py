@@ -23,7 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..validation import InputError, check_positive
+from ..errors import InputError
+
+from ..validation import check_positive
 
 __all__ = ["CONTACT_LAWS", "LinearLaw", "HertzLaw", "make_contact"]
 

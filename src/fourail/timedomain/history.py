@@ -10,14 +10,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..validation import InputError
+from ..outputs import Inputs, Outputs, write_json
+from ..errors import InputError
 from .leadin import LeadIn
 
-__all__ = ["ForceComponent", "TimeDomainResult"]
+__all__ = ["ForceComponent", "TimeDomainResult", "Simulation"]
 
 
 @dataclass(frozen=True)
@@ -486,3 +487,100 @@ class TimeDomainResult:
         kwargs.setdefault("speed", self.speed)
         kwargs.setdefault("what", f"Wheel/rail contact force, time-domain model, {self.speed:g} m/s")
         return plot_contact_force([x for x, _ in curves], [p for _, p in curves], ax=ax, **kwargs)
+
+
+@dataclass(frozen=True, eq=False)
+class Simulation(Outputs):
+    """A case run by the time-domain model (``fourail simulate``; `fourail.simulate`).
+
+    Attributes
+    ----------
+    result : TimeDomainResult
+        The histories of the run.
+    harmonics : int
+        Harmonics of the fundamental reported (`to_dict`).
+    damping : dict
+        ``kind`` (``"viscous"``), ``reference_frequency_hz`` and ``converted``
+        (the case's damping was another kind, replaced by viscous damping).
+    settings : dict
+        Every setting of `fourail.timedomain.TimeDomainSettings` used.
+    sleeper_spacing : float or None
+        ``L`` [m] of the track (marks of the figure).
+    notes : tuple of WarningMessage
+        The damping conversion, the warnings of reading the case.
+    inputs : Inputs or None
+        The case.
+    """
+
+    result: TimeDomainResult
+    harmonics: int
+    damping: dict
+    settings: dict
+    sleeper_spacing: float | None = None
+    notes: tuple = ()
+    inputs: Inputs | None = field(default=None, repr=False)
+
+    FILES = {".json": "timedomain_harmonics.json", ".csv": "timedomain_history.csv", ".png": "contact_force.png"}
+    COMMAND = "simulate"
+
+    def __repr__(self) -> str:
+        return f"Simulation({self.result!r})"
+
+    @property
+    def damping_text(self) -> str:
+        """The damping in words."""
+        f_ref = f"f_ref = {self.damping['reference_frequency_hz']:g} Hz"
+        if self.damping["converted"]:
+            return f"{self.damping['from']} damping converted to viscous at {f_ref}"
+        return f"viscous damping, {f_ref}"
+
+    def warnings(self) -> list:
+        """The damping conversion and the warnings of the run."""
+        from ..errors import warning_message
+
+        return list(self.notes) + [warning_message(w) for w in self.result.warnings if w not in self.notes]
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready (`TimeDomainResult.to_dict` with `harmonics`, the wheel index, damping, settings, warnings)."""
+        from ..errors import warnings_json
+
+        d = self.result.to_dict(n_harmonics=self.harmonics)
+        d["wheels"] = [{"wheel": l, **w} for l, w in enumerate(d["wheels"])]
+        d["damping"] = {k: v for k, v in self.damping.items() if k != "from"}
+        d["timedomain_settings"] = dict(self.settings)
+        d["warnings"] = warnings_json(self.notes) + warnings_json(d["warnings"])
+        return d
+
+    def text(self) -> str:
+        """The summary ``fourail simulate`` prints: the force range and harmonics of each wheel."""
+        r = self.result
+        d = self.to_dict()
+        lines = [f"speed {r.speed:g} m/s, {r.contact} contact, {self.damping_text}, "
+                 f"fundamental {r.fundamental_frequency:.6g} Hz"]
+        lines += [f"NOTE: {n}" for n in self.notes if "damping converted" in str(n)]
+        for l, w in enumerate(d["wheels"]):
+            lines.append(f"wheel {l} at a = {w['position_m']:g} m: W = {w['static_load_n'] / 1e3:g} kN, "
+                         f"P = {w['min_force_n'] / 1e3:.4g} .. {w['max_force_n'] / 1e3:.4g} kN")
+            lines.append("  frequency [Hz]   amplitude [N]   % of W   phase [rad]")
+            lines += [f"  {c['frequency_hz']:14.4f} {c['amplitude_n']:15.2f} "
+                      f"{100 * c['amplitude_n'] / w['static_load_n']:8.3f} {c['phase_rad']:13.4f}"
+                      for c in w["components"]]
+        lines += [f"warning: {m['message']}" for m in d["warnings"]]
+        return "\n".join(lines)
+
+    def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
+        from .. import plotting
+        from ..plotting.timedomain import plot_contact_force
+
+        r = self.result
+        r.to_csv(folder / "timedomain_history.csv")
+        write_json(folder / "timedomain_harmonics.json", self.to_dict())
+        if wanted("contact_force.png"):
+            curves = [r.position_history(l) for l in range(len(r.wheels))]
+            labels = [f"wheel {l} (a = {w.position:g} m)" for l, w in enumerate(r.wheels)]
+            title = " - ".join(t for t in ((self.inputs.title if self.inputs else ""), self.damping_text) if t)
+            ax = plot_contact_force([x for x, _ in curves], [p for _, p in curves], labels,
+                                    sleeper_spacing=self.sleeper_spacing, speed=r.speed,
+                                    title=title or None,
+                                    what=f"Wheel/rail contact force, time-domain model, {r.speed:g} m/s")
+            plotting.save(ax, folder / "contact_force.png")

@@ -29,7 +29,7 @@ import scipy.sparse as sp
 from scipy.linalg import cholesky_banded, lapack
 
 from ..components.track import DiscreteSupport, Track
-from ..validation import InputError
+from ..errors import InputError
 from .elements import (
     element_bubble_flexibility,
     element_mass,

@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..errors import SimulationError
-from ..validation import InputError
+from ..errors import InputError
 from .model import AbsorbingLayer
 
 __all__ = ["TimeDomainSettings", "SimulationError"]

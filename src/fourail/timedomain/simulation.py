@@ -33,7 +33,8 @@ import numpy as np
 from ..components.track import Track
 from ..components.wheel import Wheel
 from ..progress import progress_callback
-from ..validation import InputError, check_nonnegative
+from ..errors import InputError
+from ..validation import check_nonnegative
 from .contact import CONTACT_LAWS, make_contact
 from .elements import element_bubble_flexibility, shape_functions
 from .guards import layer_probe_dofs, reflection_warnings, result_warnings

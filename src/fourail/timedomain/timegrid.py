@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from ..validation import InputError
+from ..errors import InputError
 from .settings import TimeDomainSettings
 
 __all__ = ["TimeGrid", "roughness_period", "time_grid", "ramp", "fundamental", "fixed_lead_in", "STANDING_LEAD_IN"]

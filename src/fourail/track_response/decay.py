@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
@@ -38,9 +38,10 @@ from numpy.typing import ArrayLike
 from ..bands import frequency_band_edges, frequency_band_numbers, nominal_frequency
 from ..components.track import Track
 from ..export import Column, write_csv
+from ..outputs import Inputs, Outputs, write_json
 from ..receptance.stationary import floquet_multipliers
 from ..receptance.transfer import transfer_mobility
-from ..validation import InputError
+from ..errors import InputError
 from .limits import iso3095_decay_limits
 
 __all__ = ["EN15461_POSITIONS_BAYS", "DB_PER_NEPER_POWER", "decay_intervals", "decay_rate",
@@ -102,7 +103,7 @@ def decay_rate(x: ArrayLike, ratio: ArrayLike) -> np.ndarray:
 
 
 @dataclass(frozen=True, eq=False)
-class DecayRates:
+class DecayRates(Outputs):
     """Track decay rates per one-third-octave band (EN 15461), with the Floquet-wave decay.
 
     Attributes
@@ -127,7 +128,12 @@ class DecayRates:
         ISO 3095 vertical limit [dB/m] per band, None where unknown.
     title : str
         What was computed (track description).
+    inputs : Inputs or None
+        The case (`fourail.compute_decay_rates`).
     """
+
+    FILES = {".json": "decay_rates.json", ".csv": "decay_rates.csv", ".png": "decay_rates.png"}
+    COMMAND = "decay"
 
     band_numbers: np.ndarray
     nominal_hz: np.ndarray
@@ -139,6 +145,7 @@ class DecayRates:
     frequencies_per_band: int
     limits_db_per_m: tuple
     title: str = "track decay rate"
+    inputs: Inputs | None = field(default=None, repr=False)
 
     def __repr__(self) -> str:
         return (f"DecayRates({len(self.nominal_hz)} bands {self.nominal_hz[0]:g}-{self.nominal_hz[-1]:g} Hz, "
@@ -185,6 +192,35 @@ class DecayRates:
         return {"bands": bands, "positions_m": [float(x) for x in self.positions_m],
                 "minimum_measurable_db_per_m": float(self.minimum_measurable_db_per_m),
                 "frequencies_per_band": int(self.frequencies_per_band)}
+
+    def warnings(self) -> list:
+        """None of its own (the case's are listed with its files)."""
+        return []
+
+    def text(self) -> str:
+        """The table ``fourail decay`` prints: rate per band against the ISO 3095 minimum."""
+        lines = [repr(self), f"{'band [Hz]':>10} {'DR [dB/m]':>10} {'Floquet':>9} {'suitable':>9} "
+                             f"{'far field':>10} {'ISO 3095':>9}  {'meets':>5}"]
+        below = []
+        for b in self.to_dict()["bands"]:
+            lim = "-" if b["iso3095_limit_db_per_m"] is None else f"{b['iso3095_limit_db_per_m']:.2f}"
+            meets = b.get("meets_iso3095_limit")
+            mark = "-" if meets is None else ("yes" if meets else "NO")
+            if meets is False:
+                below.append(f"{b['frequency_hz']:g}")
+            lines.append(f"{b['frequency_hz']:10g} {b['decay_rate_db_per_m']:10.3f} {b['floquet_decay_db_per_m']:9.3f} "
+                         f"{str(b['suitable']):>9} {str(b['far_field']):>10} {lim:>9}  {mark:>5}")
+        lines.append(f"below the ISO 3095 minimum vertical decay rate in {len(below)} band(s): {', '.join(below)} Hz"
+                     if below else "at or above the ISO 3095 minimum vertical decay rate in every band that has a limit")
+        return "\n".join(lines)
+
+    def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
+        write_json(folder / "decay_rates.json", self.to_dict())
+        self.to_csv(folder / "decay_rates.csv")
+        if wanted("decay_rates.png"):
+            from .. import plotting
+
+            plotting.save(self.plot(), folder / "decay_rates.png")
 
     def table(self) -> list[Column]:
         """The per-band table as CSV columns.

@@ -48,10 +48,12 @@ from ..bands import (REFERENCE_ACCELERATION, REFERENCE_VELOCITY, frequency_band_
                      nominal_frequency)
 from ..components.track import DiscreteSupport, Track
 from ..export import Column, write_csv
+from ..outputs import Inputs, Outputs, write_json
+from ..settings import SolverSettings
 from ..receptance.fields import quasi_receptance_fields
 from ._signals import band_mean_squares as _band_mean_squares
 from ._signals import derivatives as _derivatives
-from ..validation import InputError
+from ..errors import InputError
 
 from ._support import _filter_lead, _load_point_cusps, _sleeper_point_correction, _static_peaks, _support_responses
 from ._tail import far_field
@@ -113,7 +115,7 @@ def check_points(track: Track, wheel_positions: ArrayLike, positions: ArrayLike,
 
 def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLike, *,
                              margin_bays: float | None = None,
-                             extra_orders: int = 8, rtol: float = 1e-8, extra_segments: int | None = None,
+                             extra_orders: int = 8, settings: SolverSettings | None = None,
                              progress: Callable[[float], None] | None = None) -> np.ndarray:
     """Downward rail displacement [m] at fixed points `x` at times `t` from a solved interaction.
 
@@ -136,8 +138,8 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
         of the paper locomotive at 30 bays and 80 m/s).
     extra_orders : int
         Response orders beyond ``+-K`` kept.
-    rtol, extra_segments :
-        Accuracy of the receptance fields (`quasi_receptance_fields`; the case's ``[solver]`` keys).
+    settings : SolverSettings, optional
+        Method and accuracy of the receptance fields (`quasi_receptance_fields`; the case's ``[solver]``).
     progress : callable, optional
         Called with the fraction done (0..1).
 
@@ -169,8 +171,8 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     nchunks = max(1, math.ceil(du.size / _CHUNK))
     for ic in range(nchunks):
         sl = slice(ic * _CHUNK, min((ic + 1) * _CHUNK, du.size))
-        fields = quasi_receptance_fields(track, c, sig, k, m, du[sl], np.swapaxes(Q, 1, 2), row_weights=rw,
-                                         rtol=rtol, extra_segments=extra_segments)
+        fields = quasi_receptance_fields(track, c, sig, k, m, du[sl], np.swapaxes(Q, 1, 2), settings,
+                                         row_weights=rw)
         for n, F in enumerate(fields):
             S[sl] += F * np.exp(-1j * sig[n] * b0 * du[sl])[:, None, None]
         if progress is not None:
@@ -183,7 +185,7 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
 
 
 @dataclass(frozen=True, eq=False)
-class PassBy:
+class PassBy(Outputs):
     """Track responses at fixed points during a pass-by.
 
     Attributes
@@ -213,9 +215,14 @@ class PassBy:
         line of the loads, maximised over the pass.
     band_numbers : numpy.ndarray
         One-third-octave band numbers of the band levels.
-    warnings : tuple of str
+    notes : tuple of str
         Validity notes.
+    inputs : Inputs or None
+        The case (`fourail.compute_passby`).
     """
+
+    FILES = {".json": "passby.json", ".csv": "passby.csv", ".png": "bands.png"}
+    COMMAND = "passby"
 
     time_s: np.ndarray
     speed: float
@@ -235,7 +242,8 @@ class PassBy:
     static_pad_force: np.ndarray
     static_ballast_force: np.ndarray
     band_numbers: np.ndarray
-    warnings: tuple = ()
+    notes: tuple = ()
+    inputs: Inputs | None = field(default=None, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __repr__(self) -> str:
@@ -319,7 +327,8 @@ class PassBy:
                "sleeper_acceleration_band_db": fin(self.band_levels("sleeper_acceleration", i))}
               for i, (j, x) in enumerate(zip(self.sleeper_index, self.sleeper_x_m))]
         return {"time_s": self.time_s.tolist(), "speed_m_s": float(self.speed),
-                "band_hz": self.band_hz.tolist(), "rail": rail, "sleepers": sl, "warnings": list(self.warnings)}
+                "band_hz": self.band_hz.tolist(), "rail": rail, "sleepers": sl,
+                "warnings": [str(w) for w in self.warnings()]}
 
     def table(self) -> list[Column]:
         """The histories as CSV columns (one per point and quantity).
@@ -353,7 +362,37 @@ class PassBy:
         Path
         """
         return write_csv(path, self.table(), title=f"pass-by responses at {self.speed:g} m/s",
-                         source="fourail.track_response.fixed_points", notes=self.warnings)
+                         source="fourail.track_response.fixed_points", notes=self.notes)
+
+    def warnings(self) -> list:
+        """The warnings of the case, then the validity notes of the pass-by."""
+        inputs = [] if self.inputs is None else [str(n) for n in self.inputs.notes]
+        return inputs + [n for n in self.notes if n not in inputs]
+
+    def text(self) -> str:
+        """The summary ``fourail passby`` prints: peaks per rail point and sleeper."""
+        data = self.to_dict()
+        lines = [repr(self)]
+        lines += [f"rail x = {r['x_m']:g} m: peak displacement {r['peak_displacement_m']:.4e} m, "
+                  f"rms velocity {r['rms_velocity_m_s']:.4e} m/s, peak |acceleration| "
+                  f"{r['peak_acceleration_m_s2']:.4e} m/s^2" for r in data["rail"]]
+        lines += [f"sleeper {s['index']} (x = {s['x_m']:g} m): peak pad force {s['peak_pad_force_n']:.1f} N, "
+                  f"peak ballast force {s['peak_ballast_force_n']:.1f} N "
+                  f"(x {s['ballast_force_amplification']:.3f} of the static {s['static_peak_ballast_force_n']:.1f} N)"
+                  for s in data["sleepers"]]
+        return "\n".join(lines)
+
+    def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
+        from .. import plotting
+
+        write_json(folder / "passby.json", self.to_dict())
+        self.to_csv(folder / "passby.csv")
+        if self.rail_x_m.size and wanted("rail_displacement.png"):
+            plotting.save(self.plot(quantity="rail_displacement"), folder / "rail_displacement.png")
+        if self.sleeper_index.size and wanted("ballast_force.png"):
+            plotting.save(self.plot(quantity="ballast_force"), folder / "ballast_force.png")
+        if wanted("bands.png"):
+            plotting.save(plotting.plot_passby_bands(self), folder / "bands.png")
 
     def plot(self, ax: Any = None, quantity: str = "rail_displacement", index: int = 0, **kwargs: Any) -> Any:
         """A history with the wheel passages marked (`fourail.plotting.plot_passby_history`).
@@ -389,8 +428,7 @@ def passby(
     extra_orders: int = 8,
     fmin: float = 20.0,
     fmax: float = 5000.0,
-    rtol: float = 1e-8,
-    extra_segments: int | None = None,
+    settings: SolverSettings | None = None,
     progress: Callable[[float], None] | None = None,
 ) -> PassBy:
     """Rail, pad, sleeper and ballast responses at fixed points over a whole pass-by.
@@ -417,8 +455,8 @@ def passby(
         Response orders kept beyond ``+-K``.
     fmin, fmax : float
         Range [Hz] of the one-third-octave band levels.
-    rtol, extra_segments :
-        Accuracy of the receptance fields (the case's ``[solver]`` keys).
+    settings : SolverSettings, optional
+        Method and accuracy of the receptance fields (the case's ``[solver]``).
     progress : callable, optional
         Called with the fraction done (0..1).
 
@@ -453,8 +491,8 @@ def passby(
     # the filters (kink, support, derivatives) see the record extended by the support's memory, then cut back
     before, after = _filter_lead(track, dt, 2 * margin_bays * L / c, L / c)
     te = t0 + dt * np.arange(-before, n + after)
-    w = fixed_point_displacement(track, result, pts, te, extra_orders=extra_orders, rtol=rtol,
-                                 extra_segments=extra_segments, progress=progress)
+    w = fixed_point_displacement(track, result, pts, te, extra_orders=extra_orders, settings=settings,
+                                 progress=progress)
     # at a sleeper the Timoshenko rail kinks: restore the truncated orders' share of the kink
     on = np.flatnonzero(np.abs(pts / L - np.round(pts / L)) < 1e-9)
     w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders, _load_point_cusps(track, result, pts[on], te))

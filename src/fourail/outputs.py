@@ -1,0 +1,390 @@
+"""The files of a result: one folder of files, or the one file its suffix names, written atomically.
+
+Every result a workflow of `fourail.workflows` returns has ``write(out)``:
+``out`` is a folder (made if needed) that receives all the result's files,
+or a file name ending in one of the result's suffixes (``.json``, ``.csv``,
+``.png``, ...) that receives only that file. Nothing is written if anything
+fails, and every CSV and JSON file carries the fourail version, the command
+line (when given) and the resolved case (`fourail.export.stamp_case`), and
+every CSV file the result's warnings (``# warning: ...`` lines).
+"""
+
+from __future__ import annotations
+
+import errno
+import json
+import os
+import shutil
+import tempfile
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, ClassVar, Iterator
+
+from .errors import InputError
+
+__all__ = ["Inputs", "Outputs", "FILE_SUFFIXES", "check_out", "check_output_file", "write_out", "with_inputs",
+           "write_json", "atomic_file"]
+
+#: Suffixes that make ``out`` one file rather than a folder.
+FILE_SUFFIXES = (".json", ".csv", ".png", ".nc", ".zarr")
+
+
+@dataclass(frozen=True)
+class Inputs:
+    """What a result was computed from, carried into its files.
+
+    Parameters
+    ----------
+    case : dict
+        The resolved case-file tables (`fourail.io.Case.spec`; empty for a
+        case built from components).
+    title : str
+        The case's title.
+    notes : tuple of WarningMessage
+        Warnings issued while reading the case (listed with the result's own).
+    """
+
+    case: dict
+    title: str = ""
+    notes: tuple = ()
+
+    @classmethod
+    def of(cls, case: Any) -> Inputs:
+        """The inputs of a case.
+
+        Parameters
+        ----------
+        case : fourail.io.Case
+            The case.
+
+        Returns
+        -------
+        Inputs
+        """
+        return cls(dict(case.spec), case.title, tuple(case.notes))
+
+
+class Outputs:
+    """What the result containers of the workflows share: their JSON document and their files.
+
+    A container sets `FILES` (suffix -> the file ``write`` makes for
+    ``out = FILE.<suffix>``), `COMMAND` (the command it answers, for
+    messages), an ``inputs`` attribute (`Inputs` or None), ``to_dict()``,
+    ``warnings()`` and ``_write_files(folder, wanted)``, which writes every
+    file whose name ``wanted`` accepts (its JSON file ``to_dict()``: the
+    version, command and case are added to it afterwards).
+    """
+
+    FILES: ClassVar[dict[str, str]] = {}
+    COMMAND: ClassVar[str] = ""
+
+    def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
+        raise NotImplementedError
+
+    def _all_warnings(self) -> list:
+        inputs = getattr(self, "inputs", None)
+        own = list(self.warnings())  # type: ignore[attr-defined]
+        read = [] if inputs is None else [n for n in inputs.notes if n not in own]
+        return read + own
+
+    def document(self, command: str | None = None) -> dict[str, Any]:
+        """The JSON document of the result: ``fourail_version``, ``command``, ``case``, then `to_dict`.
+
+        Parameters
+        ----------
+        command : str, optional
+            The command line to record.
+
+        Returns
+        -------
+        dict
+        """
+        inputs = getattr(self, "inputs", None)
+        return with_inputs(self.to_dict(), None if inputs is None else inputs.case, command)  # type: ignore[attr-defined]
+
+    def write(self, out: str | os.PathLike, *, command: str | None = None) -> Path:
+        """Write the result's files into the folder `out`, or only the file `out` names by its suffix.
+
+        Parameters
+        ----------
+        out : path-like
+            A folder (made if needed), or a file ending in one of `FILES`.
+        command : str, optional
+            The command line recorded in the files.
+
+        Returns
+        -------
+        Path
+            `out`.
+
+        Raises
+        ------
+        InputError
+            For a suffix the result does not write, or an output that cannot be written.
+        """
+        inputs = getattr(self, "inputs", None)
+        notes = [str(w) for w in self._all_warnings()]
+        with write_out(out, self.FILES, self.COMMAND, case=None if inputs is None else (inputs.case or None),
+                       command_line=command, notes=notes) as folder:
+            self._write_files(folder, lambda name: _wanted(folder, name))
+        return Path(out)
+
+
+def write_json(path: Path, doc: Any) -> None:
+    """`doc` as indented JSON (no NaN or infinity) in `path`.
+
+    Parameters
+    ----------
+    path : Path
+        The file.
+    doc : any
+        JSON-ready value.
+    """
+    path.write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n", encoding="utf-8")
+
+
+def with_inputs(doc: dict[str, Any], case: dict | None = None, command_line: str | None = None) -> dict[str, Any]:
+    """`doc` with ``fourail_version``, ``command`` and ``case`` first (those that are given).
+
+    Parameters
+    ----------
+    doc : dict
+        A JSON document.
+    case : dict, optional
+        The resolved case.
+    command_line : str, optional
+        The command line.
+
+    Returns
+    -------
+    dict
+    """
+    from . import __version__
+
+    head = {"fourail_version": __version__, "command": command_line, "case": case}
+    head = {k: v for k, v in head.items() if v is not None}
+    return head | {k: v for k, v in doc.items() if k not in head}
+
+
+def _cannot_write(option: str, path: Path, exc: OSError) -> InputError:
+    return InputError(f"{option} {path}: cannot write there ({exc.strerror or exc}); choose a writable folder")
+
+
+def check_output_file(option: str, path: str | os.PathLike) -> Path:
+    """Check, before any computation, that a file can be written at `path`.
+
+    Parameters
+    ----------
+    option : str
+        The option naming the file (for the message), e.g. ``"--out"``.
+    path : path-like
+        The file to be written.
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    InputError
+        If its folder does not exist or is not writable, or `path` is a folder.
+    """
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    if path.is_dir():
+        raise InputError(f"{option} {path} is a folder; give a file name")
+    if not folder.is_dir():
+        raise InputError(f"{option} {path}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise InputError(f"{option} {path}: not writable; choose a writable folder")
+    return path
+
+
+@contextmanager
+def atomic_file(option: str, path: str | os.PathLike) -> Iterator[Path]:
+    """Yield a temporary file name that replaces `path` only if the block succeeds (same filesystem).
+
+    Parameters
+    ----------
+    option : str
+        The option naming the file (for messages).
+    path : path-like
+        The file to be written (its folder must exist).
+
+    Yields
+    ------
+    Path
+    """
+    path = check_output_file(option, path)
+    try:
+        folder = Path(tempfile.mkdtemp(prefix=".fourail-", dir=path.parent))
+    except OSError as exc:
+        raise _cannot_write(option, path, exc) from None
+    tmp = folder / path.name
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+        folder.rmdir()
+
+
+@contextmanager
+def _atomic_folder(out: str | os.PathLike, option: str) -> Iterator[Path]:
+    """Yield a temporary folder whose files move into `out` only if the block succeeds.
+
+    The folder is made inside `out` when it exists (the same filesystem even
+    when `out` is a mount point) and next to it otherwise.
+    """
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{option} {out} exists and is not a folder")
+    try:
+        if out.is_dir():
+            tmp = Path(tempfile.mkdtemp(prefix=".fourail-", dir=out))
+        else:
+            parent = out.resolve().parent
+            parent.mkdir(parents=True, exist_ok=True)
+            tmp = Path(tempfile.mkdtemp(prefix=".fourail-", dir=parent))
+    except OSError as exc:
+        raise _cannot_write(option, out, exc) from None
+    try:
+        yield tmp
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+            for f in tmp.iterdir():
+                _move(f, out / f.name)
+        except OSError as exc:
+            raise _cannot_write(option, out, exc) from None
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _move(src: Path, dst: Path) -> None:
+    """``os.replace``, copying when `src` and `dst` are on different filesystems (EXDEV)."""
+    try:
+        os.replace(src, dst)
+    except OSError as exc:
+        if exc.errno != errno.EXDEV:
+            raise
+        part = dst.with_name(f".{dst.name}.part")
+        shutil.copy2(src, part)
+        os.replace(part, dst)
+
+
+#: Temporary folders of `write_out` for one file: folder -> the one file name wanted.
+_ONE_FILE: dict[Path, str] = {}
+
+
+def _wanted(folder: Path, name: str) -> bool:
+    """Whether the file `name` is to be written into the `write_out` folder `folder` (all, or the one asked for)."""
+    return _ONE_FILE.get(folder, name) == name
+
+
+def check_out(out: str | os.PathLike | None, files: dict[str, str], command: str,
+              option: str = "--out") -> tuple[str, Path] | None:
+    """Where `out` writes: ``("dir", folder)`` or ``("file", path)``; checked before any computation.
+
+    `out` ending in one of `FILE_SUFFIXES` (and not an existing folder) names
+    one file, which must be a suffix in `files`; anything else names a
+    folder for all the files.
+
+    Parameters
+    ----------
+    out : path-like or None
+        The output.
+    files : dict of str to str
+        Suffix to the file written for it.
+    command : str
+        The command (for the message).
+    option : str
+        The option (for the message).
+
+    Returns
+    -------
+    tuple or None
+        None without `out`.
+
+    Raises
+    ------
+    InputError
+        If the suffix is not one of `files`, or the file cannot be written.
+    """
+    if not out:
+        return None
+    path = Path(out)
+    suffix = path.suffix.lower()
+    if path.is_dir() or suffix not in FILE_SUFFIXES:
+        if path.exists() and not path.is_dir():
+            raise InputError(f"{option} {path} exists and is not a folder")
+        return "dir", path
+    if suffix not in files:
+        raise InputError(f"{option} {path}: fourail {command} writes no {suffix} file; give a folder or a file "
+                         f"ending in {', '.join(files)}")
+    return "file", check_output_file(option, path)
+
+
+@contextmanager
+def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str, *,
+              case: dict | None = None, command_line: str | None = None, notes: Any = (),
+              option: str = "--out") -> Iterator[Path | None]:
+    """Yield a temporary folder for all the files; then put them where `out` says.
+
+    After the block every CSV and JSON file gets the resolved `case`, the
+    fourail version and the command line, every CSV file the `notes` as
+    ``# warning:`` lines (`fourail.export.stamp_case`); then the folder's
+    files move into `out` (a folder), or the one file of its suffix becomes
+    `out` (a file). Nothing is written if the block fails. Yields None (and
+    writes nothing) without `out`.
+
+    Parameters
+    ----------
+    out : path-like or None
+        The output (see `check_out`).
+    files : dict of str to str
+        Suffix to the file written for it.
+    command : str
+        The command (for messages).
+    case : dict, optional
+        The resolved case-file tables.
+    command_line : str, optional
+        The command line, recorded in the files.
+    notes : iterable of str
+        Warnings to state in every CSV header.
+    option : str
+        The option (for messages).
+
+    Yields
+    ------
+    Path or None
+    """
+    from .export import stamp_case
+
+    target = check_out(out, files, command, option)
+    if target is None:
+        yield None
+        return
+    kind, path = target
+
+    def stamp(folder: Path) -> None:
+        for f in sorted(folder.iterdir()):
+            stamp_case(f, case, command_line, notes=notes)
+
+    if kind == "dir":
+        with _atomic_folder(path, option) as tmp:
+            yield tmp
+            stamp(tmp)
+        return
+    name = files[path.suffix.lower()]
+    with atomic_file(option, path) as final:
+        folder = final.parent / ".all"
+        folder.mkdir()
+        _ONE_FILE[folder] = name
+        try:
+            yield folder
+            stamp(folder)
+            _move(folder / name, final)
+        finally:
+            _ONE_FILE.pop(folder, None)
+            shutil.rmtree(folder, ignore_errors=True)

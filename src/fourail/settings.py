@@ -1,0 +1,134 @@
+"""The numerical settings of the Fourier-series solution: one frozen object, the ``[solver]`` table."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, replace
+from typing import Any
+
+from .errors import InputError
+
+from .validation import check_keys, check_positive
+
+__all__ = ["SolverSettings", "METHODS", "GUARD_MODES", "GUARD_SPEED", "MAX_HARMONICS"]
+
+#: How the moving-load receptance blocks are computed.
+METHODS = ("auto", "residues", "quadrature")
+#: When the completeness guard of the residue method runs.
+GUARD_MODES = ("auto", "always", "never")
+#: Speed [m/s] below which the ``auto`` guard runs (creeping speeds, where poles were found to be lost).
+GUARD_SPEED = 5.0
+#: Largest truncation ``K``.
+MAX_HARMONICS = 400
+
+
+@dataclass(frozen=True)
+class SolverSettings:
+    """Numerical settings of a solution, as the ``[solver]`` table of a case file.
+
+    Parameters
+    ----------
+    harmonics : int
+        Truncation ``K``: orders ``-K..K`` in every block, 1..400.
+    rtol : float
+        Tolerance of the receptance quadratures relative to the static
+        deflection scale of the track, ``0 < rtol < 0.01`` (the residue method
+        uses at most 1e-10 for its real-axis part).
+    extra_segments : int or None
+        Brillouin-zone segments beyond ``+-K`` in the receptance integrals,
+        2..2000; None: each method's default (24 for the quadrature; for the
+        residues ``max(20, ceil(500 m/s / c))``, doubled while the estimated
+        remainder exceeds 1e-8 of the block).
+    method : {"auto", "residues", "quadrature"}
+        Moving-load receptance blocks by Floquet-pole residues
+        (pad/sleeper/ballast supports), by the reference wavenumber
+        quadrature (any support), or ``"auto"``: residues where they apply.
+    guard : {"auto", "always", "never"}
+        The completeness guard of the residue method (an argument-principle
+        count of the poles per zone, `fourail.receptance`): on every block,
+        on none, or ``"auto"``: below `GUARD_SPEED`.
+    """
+
+    harmonics: int = 50
+    rtol: float = 1e-8
+    extra_segments: int | None = None
+    method: str = "auto"
+    guard: str = "auto"
+
+    def __post_init__(self) -> None:
+        K = self.harmonics
+        if not _is_int(K) or not 1 <= K <= MAX_HARMONICS:
+            raise InputError(f"solver.harmonics must be an integer in 1..{MAX_HARMONICS}, got {K!r}")
+        rtol = check_positive("solver.rtol", self.rtol)
+        if rtol >= 1e-2:
+            raise InputError(f"solver.rtol must be < 0.01, got {self.rtol!r}")
+        extra = self.extra_segments
+        if extra is not None and (not _is_int(extra) or not 2 <= extra <= 2000):
+            raise InputError(f"solver.extra_segments must be an integer in 2..2000, got {extra!r}")
+        for key, value, modes in (("method", self.method, METHODS), ("guard", self.guard, GUARD_MODES)):
+            if value not in modes:
+                raise InputError(f"solver.{key} must be one of {', '.join(map(repr, modes))}, got {value!r}")
+        object.__setattr__(self, "harmonics", int(K))
+        object.__setattr__(self, "rtol", float(rtol))
+        object.__setattr__(self, "extra_segments", None if extra is None else int(extra))
+
+    @classmethod
+    def from_table(cls, table: Mapping[str, Any]) -> SolverSettings:
+        """The settings of a ``[solver]`` table (omitted keys take the defaults).
+
+        Parameters
+        ----------
+        table : mapping
+            Keys of `SolverSettings`.
+
+        Returns
+        -------
+        SolverSettings
+
+        Raises
+        ------
+        InputError
+            Naming an unknown key or a value out of range.
+        """
+        if not isinstance(table, Mapping):
+            raise InputError(f"[solver] must be a table, got {type(table).__name__}")
+        check_keys("solver", table, set(cls.__dataclass_fields__))
+        return cls(**table)
+
+    def to_table(self) -> dict[str, Any]:
+        """The ``[solver]`` table of these settings (``extra_segments`` left out when None)."""
+        return {k: v for k, v in asdict(self).items() if v is not None}
+
+    def with_harmonics(self, harmonics: int | None) -> SolverSettings:
+        """These settings with another truncation ``K``.
+
+        Parameters
+        ----------
+        harmonics : int or None
+            The truncation (None: these settings unchanged).
+
+        Returns
+        -------
+        SolverSettings
+        """
+        return self if harmonics is None or harmonics == self.harmonics else replace(self, harmonics=harmonics)
+
+    def guard_on(self, speed: float) -> bool:
+        """Whether the completeness guard runs for a load at `speed`.
+
+        Parameters
+        ----------
+        speed : float
+            Load speed [m/s].
+
+        Returns
+        -------
+        bool
+        """
+        return self.guard == "always" or (self.guard == "auto" and speed < GUARD_SPEED)
+
+
+def _is_int(value: Any) -> bool:
+    import numpy as np
+
+    return isinstance(value, (int, np.integer)) and not isinstance(value, bool)

@@ -1,0 +1,127 @@
+"""Roughness growth by wear: the growth rates of the linearised map and the evolution pass group by pass group."""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import replace
+from typing import Callable, Sequence
+
+from ..growth.results import GrowthEvolution, GrowthRates
+from ..io.case import Case
+from ..outputs import Inputs
+from ..errors import InputError
+from ._case import as_case, report_to
+
+__all__ = ["compute_growth_rates", "evolve_roughness", "growth_model", "MIN_DEFAULT_PERIOD_BAYS"]
+
+#: Shortest default period [bays] of the growth computation (``[wear] period_bays`` not given).
+MIN_DEFAULT_PERIOD_BAYS = 20
+
+
+def growth_model(case: Case):
+    """The `fourail.growth.GrowthModel` of a case's ``[wear]`` and ``[[traffic]]``, and its linearisation.
+
+    Without ``[wear] period_bays`` the period is the roughness's, repeated to
+    at least `MIN_DEFAULT_PERIOD_BAYS` bays (a smooth or sleeper-periodic rail
+    would otherwise give the sleeper harmonics ``L/k`` only).
+
+    Parameters
+    ----------
+    case : Case
+        The case.
+
+    Returns
+    -------
+    model : GrowthModel
+    linearisation : {"smooth", "static"}
+    """
+    from ..growth.model import GrowthModel
+
+    setup = case.growth
+    Nr = case.roughness.period_bays(case.track.sleeper_spacing)
+    N = setup.period_bays or Nr * -(-MIN_DEFAULT_PERIOD_BAYS // Nr)
+    if N % Nr:
+        raise InputError(f"wear.period_bays = {N} must be a multiple of the roughness period ({Nr} bays)")
+    model = GrowthModel(case.track, setup.traffic, setup.wear, N, case.harmonics, settings=case.solver)
+    return model, setup.linearisation
+
+
+def _describe(model) -> str:
+    n = len(model.traffic)
+    return (f"growth: {n} traffic entr{'y' if n == 1 else 'ies'}, N = {model.period_bays} bays, "
+            f"K = {model.harmonics}, {model.wear!r}")
+
+
+def compute_growth_rates(case: Case | str | os.PathLike | None = None, *,
+                         report: Callable[[str], None] | None = None) -> GrowthRates:
+    """Growth rate of every roughness pattern of the period under the case's traffic and wear law.
+
+    Rates are dB per 10^6 axle passes of the linearised wear map
+    (``fourail growth --rates``); ``[wear]`` sets the wear law and
+    ``[[traffic]]`` the passes of one traffic cycle (default: the case's
+    wheels at its speed).
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case, a case file, or None for the default case.
+    report : callable, optional
+        Receives a status line once the model is built.
+
+    Returns
+    -------
+    GrowthRates
+    """
+    from ..growth.rates import growth_rates
+
+    case = as_case(case)
+    model, about = growth_model(case)
+    report_to(report)(_describe(model))
+    return replace(growth_rates(model, about=about), inputs=Inputs.of(case))
+
+
+def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: float = 1e6, updates: int = 100,
+                     at: Sequence[float] | None = None, report: Callable[[str], None] | None = None,
+                     progress: Callable[[float], None] | None = None) -> GrowthEvolution:
+    """Evolve the case's roughness by the full wear law over `passes` axle passes (``fourail growth``).
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case (its ``[roughness]`` is the initial profile), a case file, or None.
+    passes : float
+        Axle passes of the run, finite and >= 0.
+    updates : int
+        Pass groups (re-solves), >= 1.
+    at : sequence of float, optional
+        Axle passes at which the profile and spectrum are kept, in
+        ``0..passes`` (default: a tenth, a third and all of `passes`; the
+        start is always kept).
+    report : callable, optional
+        Receives a status line once the model is built.
+    progress : callable, optional
+        Called with the fraction done after every update.
+
+    Returns
+    -------
+    GrowthEvolution
+        With the growth rates of the same model (``rates``).
+    """
+    from ..growth.evolution import evolve
+    from ..growth.rates import growth_rates
+
+    if not (isinstance(passes, (int, float)) and passes >= 0 and math.isfinite(passes)):
+        raise InputError(f"--passes must be a finite number >= 0, got {passes!r}")
+    at = [passes / 10, passes / 3, passes] if at is None else [float(v) for v in at]
+    if at and (min(at) < 0 or max(at) > passes):
+        raise InputError(f"--at must lie in 0..--passes = {passes:g} axle passes, got {at!r}")
+    case = as_case(case)
+    model, about = growth_model(case)
+    report_to(report)(_describe(model))
+    rates = replace(growth_rates(model, about=about), inputs=Inputs.of(case))
+    apc = model.axles_per_cycle
+    cycles = passes / apc
+    evo = evolve(model, case.roughness, cycles, updates, outputs=[0.0, *(min(p / apc, cycles) for p in at)],
+                 progress=progress)
+    return replace(evo, rates=rates, inputs=Inputs.of(case))

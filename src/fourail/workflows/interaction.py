@@ -1,0 +1,153 @@
+"""The contact-force workflows: a case solved, swept over speeds and frequencies, and in bands."""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import replace
+from typing import Any, Callable
+
+from ..errors import InputDroppedWarning, WarningMessage, issue
+from ..io.case import Case
+from ..outputs import Inputs
+from ..results.bands import BandLevels, band_levels
+from ..results.interaction import InteractionResult
+from ..results.sweep import SpeedSweep
+from ..errors import InputError
+from ._case import as_case, report_to
+
+__all__ = ["solve", "sweep", "compute_bands"]
+
+CaseLike = Case | str | os.PathLike | None
+
+
+def solve(case: CaseLike = None, *, existence: bool = False,
+          report: Callable[[str], None] | None = None) -> InteractionResult:
+    """Solve a case: the wheel/rail force coefficients of the Fourier series (``fourail run``).
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case, a case file, or None for the default case.
+    existence : bool
+        Also run the existence and uniqueness check of the periodic solution
+        (paper Eq. 32) over 4 values of ``sigma``; its verdict is
+        ``result.existence.passed``.
+    report : callable, optional
+        Receives a status line once the input is checked.
+
+    Returns
+    -------
+    InteractionResult
+        With the case (``inputs``) and the wall times (``timing_s``); its
+        warnings (loss of contact, truncation, existence, the case's) are issued.
+    """
+    from ..solver.interaction import InteractionSolver
+
+    case = as_case(case)
+    t0 = time.perf_counter()
+    solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
+    report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
+    result = solver.solve(case.roughness, check_existence=existence)
+    notes = result.notes
+    if case.timedomain_options.table:
+        keys = ", ".join(k for k, _ in case.timedomain_options.table)
+        notes += (issue(f"[timedomain] ({keys}) is used by fourail simulate and crosscheck only; fourail run "
+                        "ignores it", InputDroppedWarning),)
+    timing = {"receptances": solver.timing["receptances"], "solve": solver.timing["solve"],
+              "total": time.perf_counter() - t0}
+    return replace(result, notes=notes, timing_s=timing, inputs=Inputs.of(case))
+
+
+def sweep(case: CaseLike = None, *, jobs: int | None = None, progress: bool | Callable[[int, int], None] = False,
+          executor: Any = None) -> SpeedSweep:
+    """Force at the excitation frequency of harmonic roughnesses over frequencies and speeds (``fourail sweep``).
+
+    The speeds, frequencies, roughness amplitude, largest period and
+    truncation are the case's ``[sweep]`` table (`fourail.io.sweep_table`;
+    change them with `fourail.Case.with_tables`); the case's own roughness is
+    not used. Each frequency is moved to the nearest ``(k + n/N) c/L`` with
+    ``N <= max_bays``.
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case, a case file, or None for the default case.
+    jobs : int, optional
+        Worker processes over the speeds (default: 2 for several speeds, 1 for one).
+    progress : bool or callable
+        A progress display on stderr, or a callable receiving ``(done, total)`` speeds.
+    executor : concurrent.futures.Executor, optional
+        Runs the speeds instead of `jobs` (e.g. a Dask client's executor).
+
+    Returns
+    -------
+    SpeedSweep
+    """
+    import numpy as np
+
+    from ..io.sweep_table import sweep_setup
+    from ..solver.sweep import sweep_speeds
+
+    case = as_case(case)
+    setup = case.sweep if case.sweep is not None else sweep_setup({}, case.speed)
+    speeds = np.asarray(setup.speeds, dtype=float)
+    jobs = jobs if jobs is not None else (2 if speeds.size > 1 else 1)
+    t0 = time.perf_counter()
+    sweeps = sweep_speeds(case.track, case.wheels, speeds, setup.frequency_hz(), jobs=jobs, progress=progress,
+                          executor=executor, amplitude=setup.amplitude, max_bays=setup.max_bays,
+                          harmonics=setup.harmonics, settings=case.solver)
+    return SpeedSweep(tuple(sweeps), time.perf_counter() - t0, Inputs.of(case))
+
+
+def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = False,
+                  report: Callable[[str], None] | None = None) -> BandLevels:
+    """Force levels and total effective roughness in 1/3-octave bands over the roughness realisations (``fourail bands``).
+
+    Every realisation of the case's roughness (``[roughness] realisations``)
+    is solved with one factorised solver; the force levels are dB of the rms
+    re 1 N, their mean, standard deviation and range over the realisations;
+    the total effective roughness (actual, contact-filtered, plus the
+    roughness equivalent to the moving axle load) is dB re 1 um.
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case, a case file, or None for the default case.
+    wheel : int
+        Wheel index (0-based, order of ``[[wheels]]``).
+    all_bands : bool
+        Also list bands only partly inside the truncation (``K c/L``, ``L/(K+1)``).
+    report : callable, optional
+        Receives a status line once the input is checked.
+
+    Returns
+    -------
+    BandLevels
+        Its warnings (loss of contact in any realisation, the truncation
+        check of the first, the case's) are issued.
+    """
+    from ..errors import ContactLossWarning, TruncationWarning
+    from ..solver.interaction import InteractionSolver
+    from ..solver.realisations import solve_realisations
+
+    case = as_case(case)
+    if not isinstance(wheel, int) or not (0 <= wheel < len(case.wheels)):
+        raise InputError(f"--wheel must be in 0..{len(case.wheels) - 1} (wheels from 0 in [[wheels]] order), "
+                         f"got {wheel}")
+    roughnesses = list(case.roughness_realisations)
+    R = len(roughnesses)
+    report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics}, "
+                      f"{R} roughness realisation{'s' if R > 1 else ''} ...")
+    solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
+    results = solve_realisations(solver, roughnesses)
+    notes = []
+    for i, r in enumerate(results, start=1):  # loss of contact in any realisation, truncation of the first
+        where = f"realisation {i}, " if R > 1 else ""
+        notes += [WarningMessage(where + m, ContactLossWarning) for m in r.warnings()
+                  if m.category is ContactLossWarning]
+    notes += [m for m in results[0].warnings() if m.category is TruncationWarning]
+    for m in notes:
+        issue(m)
+    return band_levels(results, wheel, complete=not all_bands, contact_filter=case.contact_filter,
+                       notes=tuple(notes), inputs=Inputs.of(case))

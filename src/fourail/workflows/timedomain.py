@@ -1,0 +1,245 @@
+"""The independent time-domain model on a case, alone and against the Fourier-series solution.
+
+The time-domain model represents only ``viscous`` damping ``k(1 + i eta
+omega/omega_ref)`` (exact dashpots); another damping convention of the case
+is replaced by it with the case's reference frequency, and the result says so
+(a `fourail.errors.DampingConversionWarning`).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from dataclasses import asdict
+from typing import Any, Callable
+
+import numpy as np
+
+from ..components.track import Track
+from ..errors import DampingConversionWarning, InputDroppedWarning, WarningMessage, issue
+from ..export import jsonable
+from ..io.case import Case
+from ..outputs import Inputs
+from ..results.crosscheck import CrossCheck
+from ..timedomain.history import Simulation
+from ..errors import InputError
+from ._case import as_case, report_to
+
+__all__ = ["simulate", "cross_check", "viscous_track", "reported_harmonics"]
+
+
+def viscous_track(track: Track) -> tuple[Track, WarningMessage | None]:
+    """`track` with ``viscous`` damping, and the warning saying so when its damping was another one (not issued).
+
+    Viscous damping equals the hysteretic ``k(1 + i eta sgn omega)`` at the
+    reference frequency ``f_ref`` only: below it the damping is smaller,
+    above it larger.
+
+    Parameters
+    ----------
+    track : Track
+        The case's track.
+
+    Returns
+    -------
+    track : Track
+        With ``viscous`` damping (the same reference frequency).
+    warning : WarningMessage or None
+        A `DampingConversionWarning` naming ``f_ref`` and how to change it;
+        None when the damping was already viscous.
+    """
+    kind = track.damping.kind
+    if kind == "viscous":
+        return track, None
+    f_ref = track.damping.reference_frequency
+    message = (f"damping converted: the case's '{kind}' damping is replaced by 'viscous' k(1 + i eta f/f_ref) "
+               f"with f_ref = {f_ref:g} Hz (equal to '{kind}' only at f_ref; lower below, higher above), as the "
+               "time-domain model has exact dashpots only; set [track] damping_reference_frequency to the "
+               "frequency of interest, or damping = \"viscous\" to solve both ways with the same damping")
+    return track.with_damping("viscous"), WarningMessage(message, DampingConversionWarning)
+
+
+def reported_harmonics(roughness: Any, speed: float, sleeper_spacing: float, fundamental_frequency: float) -> int:
+    """Harmonics of ``f1`` a time-domain run reports: up to ``max(8 c/L, 1.5 x the highest roughness frequency)``.
+
+    Parameters
+    ----------
+    roughness : Roughness or None
+        The roughness (its lines up to order 400).
+    speed : float
+        ``c`` [m/s].
+    sleeper_spacing : float
+        ``L`` [m].
+    fundamental_frequency : float
+        ``f1`` [Hz].
+
+    Returns
+    -------
+    int
+        ``floor(f_max / f1)``.
+    """
+    fmax = 8 * speed / sleeper_spacing
+    if roughness is not None:
+        Z = roughness.coefficients(sleeper_spacing, 400)
+        if np.any(Z):
+            N = Z.shape[0]
+            f = (np.arange(-400, 401)[None, :] + np.arange(N)[:, None] / N) * speed / sleeper_spacing
+            fmax = max(fmax, 1.5 * float(np.max(np.abs(f[Z != 0]))))
+    return int(math.floor(fmax / fundamental_frequency + 1e-9))
+
+
+def _timedomain_setup(case: Case) -> tuple:
+    """The viscous track, the damping conversion note, the checked time-domain settings and periods."""
+    from ..timedomain.settings import TimeDomainSettings
+
+    track, converted = viscous_track(case.track)
+    if converted is not None:
+        issue(converted)
+    options = case.timedomain_options
+    return track, converted, TimeDomainSettings(**options.settings_kwargs()), options.periods
+
+
+def simulate(case: Case | str | os.PathLike | None = None, *, contact: str | None = None,
+             harmonics: int | None = None, report: Callable[[str], None] | None = None,
+             progress: bool | Callable[[float], None] | None = None) -> Simulation:
+    """Run a case by the independent finite-element time-domain model (``fourail simulate``).
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case (its ``[timedomain]`` table sets the mesh, time step,
+        lead-in, periods, reported harmonics and contact law), a case file,
+        or None for the default case.
+    contact : {"linear", "hertz"}, optional
+        Contact law (default: ``[timedomain] contact``, else linear).
+    harmonics : int, optional
+        Harmonics of the fundamental reported (default: ``[timedomain]
+        harmonics``, else `reported_harmonics`).
+    report : callable, optional
+        Receives status lines (what runs, then the size and time of the run).
+    progress : bool or callable, optional
+        Progress of the run (as for `fourail.timedomain.simulate`).
+
+    Returns
+    -------
+    Simulation
+
+    Raises
+    ------
+    SimulationError
+        If the time-domain run stops (instability, reflections).
+    """
+    from ..timedomain.simulation import simulate as run
+
+    case = as_case(case)
+    track, converted, settings, periods = _timedomain_setup(case)
+    options = case.timedomain_options
+    contact = contact or options.contact
+    n = options.harmonics if harmonics is None else harmonics
+    if n is not None and (not isinstance(n, int) or isinstance(n, bool) or n < 1):
+        raise InputError(f"harmonics must be an integer >= 1, got {n!r}")
+    roughness = None if case.roughness.is_smooth() else case.roughness
+    say = report_to(report)
+    say(f"fourail simulate: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, {contact} contact, "
+        f"{'smooth rail' if roughness is None else type(roughness).__name__.lower() + ' roughness'}")
+    result = run(track, list(case.wheels), case.speed, roughness=roughness, contact=contact, periods=periods,
+                 settings=settings, progress=progress)
+    if n is None:
+        L = track.sleeper_spacing
+        n = reported_harmonics(roughness, case.speed, L, result.fundamental_frequency)
+    lead = result.lead_in
+    size = f"{result.dofs} DOFs, {result.time.size - 1} steps of {result.time_step:.4g} s, {result.runtime_s:.2f} s"
+    say(f"{size}; lead-in {lead.time_s:.3g} s ({'converged' if lead.converged else 'NOT converged'})"
+        if lead is not None and lead.automatic else size)
+    damping = {"kind": "viscous", "reference_frequency_hz": track.damping.reference_frequency,
+               "converted": converted is not None, "from": case.track.damping.kind}
+    notes = tuple(case.notes) + ((converted,) if converted is not None else ())
+    return Simulation(result, int(n), damping, jsonable(asdict(settings)), track.sleeper_spacing, notes,
+                      Inputs.of(case))
+
+
+def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: float = 1e-3,
+                n_harmonics: int | None = None, fundamental_frequency: float | None = None,
+                report: Callable[[str], None] | None = None,
+                progress: bool | Callable[[float], None] | None = None) -> CrossCheck:
+    """Solve a case by the Fourier series and by the time-domain model, and compare the force harmonics.
+
+    Both use viscous damping (converted if the case has another kind) and a
+    linear contact spring; the time-domain settings and periods are the
+    case's ``[timedomain]`` table (``fourail crosscheck``).
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case (rigid wheels), a case file, or None for the default case.
+    threshold : float
+        Components below this fraction of a wheel's largest are not listed, in (0, 1).
+    n_harmonics : int, optional
+        Harmonics ``f1 .. n f1`` compared (default `reported_harmonics`).
+    fundamental_frequency : float, optional
+        ``f1`` [Hz] (default ``c / (N L)``, ``N`` the roughness period).
+    report : callable, optional
+        Receives a status line between the two solutions.
+    progress : bool or callable, optional
+        Progress of the time-domain run.
+
+    Returns
+    -------
+    CrossCheck
+
+    Raises
+    ------
+    SimulationError
+        If the time-domain run stops.
+    """
+    from ..solver.interaction import InteractionSolver
+    from ..timedomain.simulation import simulate as run
+
+    if not (0 < threshold < 1):
+        raise InputError(f"--threshold must be in (0, 1), got {threshold!r}")
+    case = as_case(case)
+    track, converted, settings, periods = _timedomain_setup(case)
+    wheels = list(case.wheels)
+    L = track.sleeper_spacing
+    t0 = time.perf_counter()
+    fs = InteractionSolver(track, wheels, case.speed, settings=case.solver).solve(case.roughness)
+    t_fs = time.perf_counter() - t0
+    f1 = case.speed / (fs.period_bays * L) if fundamental_frequency is None else float(fundamental_frequency)
+    smooth = case.roughness.is_smooth()
+    n = reported_harmonics(None if smooth else case.roughness, case.speed, L, f1) if n_harmonics is None \
+        else int(n_harmonics)
+    report_to(report)(f"Fourier series: {t_fs:.2f} s; time-domain model up to {n} x {f1:.4g} Hz ...")
+    t1 = time.perf_counter()
+    td = run(track, wheels, case.speed, roughness=None if smooth else case.roughness, contact="linear",
+             fundamental_frequency=f1, settings=settings, periods=periods, progress=progress)
+    t_td = time.perf_counter() - t1
+    p_td = np.array([[c.amplitude for c in comps] for comps in td.harmonics(f1, n)], dtype=complex)
+    p_fs, largest = _fourier_harmonics(fs, f1, n)
+    original = case.track.damping.kind
+    dropped = ()
+    if case.timedomain_options.contact != "linear":
+        dropped = (issue(f"[timedomain] contact = {case.timedomain_options.contact!r} is used by fourail simulate; "
+                         "the cross-check compares both methods with linear contact", InputDroppedWarning),)
+    return CrossCheck(
+        speed=float(case.speed), fundamental_frequency=f1, reference_frequency=track.damping.reference_frequency,
+        positions=tuple(w.position for w in wheels), fourier=p_fs, timedomain=p_td, fourier_largest=largest,
+        seconds_fourier=t_fs, seconds_timedomain=t_td, elements_per_bay=settings.elements_per_bay,
+        notes=tuple(case.notes) + ((converted,) if converted is not None else ()) + dropped + tuple(td.warnings),
+        damping="viscous" if converted is None else f"viscous (converted from {original})",
+        threshold=threshold, inputs=Inputs.of(case),
+    )
+
+
+def _fourier_harmonics(result: Any, f1: float, n: int) -> tuple[np.ndarray, tuple]:
+    """Coefficients at ``m f1``, ``m = 1..n`` (NaN where not solved), and the largest ``2|P|`` per wheel."""
+    P = np.asarray(result.coefficients)  # (N, M, 2K+1)
+    f = result.frequencies()
+    M = P.shape[1]
+    out = np.full((M, n), np.nan, dtype=complex)
+    positive = f > 0
+    m = np.rint(f / f1).astype(int)
+    for nn, kk in zip(*np.nonzero(positive & (m >= 1) & (m <= n))):
+        out[:, m[nn, kk] - 1] = P[nn, :, kk]
+    largest = tuple(float(2.0 * np.abs(P[:, l][positive]).max()) if np.any(positive) else 0.0 for l in range(M))
+    return out, largest

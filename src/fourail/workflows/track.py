@@ -1,0 +1,80 @@
+"""What the track feels: the EN 15461 decay rates and the responses of rail and supports during a pass-by."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import replace
+from typing import Callable, Sequence
+
+from ..io.case import Case
+from ..outputs import Inputs
+from ..track_response.decay import DecayRates
+from ..track_response.fixed_points import PassBy
+from ._case import as_case, report_to
+
+__all__ = ["compute_decay_rates", "compute_passby"]
+
+
+def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: float = 50.0, fmax: float = 5000.0,
+                        per_band: int = 24) -> DecayRates:
+    """Track decay rates per one-third-octave band (EN 15461) of the case's track (``fourail decay``).
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case (its track), a case file, or None for the default case.
+    fmin, fmax : float
+        Bands whose centres lie in ``[fmin, fmax]`` [Hz].
+    per_band : int
+        Narrow-band frequencies averaged per band.
+
+    Returns
+    -------
+    DecayRates
+        With each band marked against the ISO 3095 minimum.
+    """
+    from ..track_response.decay import track_decay_rates
+
+    case = as_case(case)
+    rates = track_decay_rates(case.track, fmin=fmin, fmax=fmax, frequencies_per_band=per_band)
+    return replace(rates, inputs=Inputs.of(case))
+
+
+def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequence[float] = (0.3,),
+                   sleepers: Sequence[int] = (0,), *, extra_orders: int = 8,
+                   report: Callable[[str], None] | None = None,
+                   progress: Callable[[float], None] | None = None) -> PassBy:
+    """Rail, pad, sleeper and ballast responses at fixed points as the case's wheels pass (``fourail passby``).
+
+    The interaction is solved first (`fourail.solve`); the responses are
+    its series evaluated at the fixed points over the pass.
+
+    Parameters
+    ----------
+    case : Case, path or None
+        The case, a case file, or None for the default case.
+    positions : sequence of float
+        Rail points ``x`` [m].
+    sleepers : sequence of int
+        Sleeper indices ``j`` (``x = jL``).
+    extra_orders : int
+        Response orders kept beyond ``+-K``.
+    report : callable, optional
+        Receives a status line once the input is checked.
+    progress : callable, optional
+        Called with the fraction of the pass-by evaluated (0..1).
+
+    Returns
+    -------
+    PassBy
+    """
+    from ..solver.interaction import InteractionSolver
+    from ..track_response.fixed_points import check_points, passby
+
+    case = as_case(case)
+    check_points(case.track, [w.position for w in case.wheels], positions, sleepers)
+    report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
+    result = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
+    pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders, settings=case.solver,
+                progress=progress)
+    return replace(pb, inputs=Inputs.of(case))
