@@ -91,7 +91,7 @@ harmonics = 20
     "study.toml": """
 outputs = ["force_components", "force_bands", "equivalent_roughness"]
 [base.solver]
-harmonics = 10
+harmonics = 20
 [base.roughness]
 type = "spectrum"
 preset = "iso3095"

@@ -13,6 +13,7 @@ from typing import Callable
 
 import numpy as np
 
+from ..lines import single_sided
 from .. import paper_track
 from ..roughness.periodic import Harmonic
 from .cases import Cases
@@ -77,7 +78,7 @@ def run_crosscheck(cases: Cases, log: Callable[[str], None] = lambda m: None) ->
             log(f"    time-domain cross-check '{label}': time-domain run stopped: {exc}")
             continue
         worst = cc.max_relative_difference()
-        amp = [(2 * np.abs(p_fs), 2 * np.abs(p_td)) for p_fs, p_td in zip(cc.fourier, cc.timedomain)]
+        amp = [(single_sided(p_fs), single_sided(p_td)) for p_fs, p_td in zip(cc.fourier, cc.timedomain)]
         rows.append({"label": label, "speed": speed, "harmonics": nh, "elements_per_bay": epb,
                      "max_relative_difference": worst, "amplitudes": amp,
                      "seconds_fourier": cc.seconds_fourier, "seconds_timedomain": cc.seconds_timedomain,

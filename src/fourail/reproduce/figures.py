@@ -348,8 +348,8 @@ def fig09(cases: Cases) -> FigureData:
     bays = cases.settings.sweep_bays
     for c in (40.0, 80.0):
         sw = cases.sweep(c, "single")
-        a = 2 * np.abs(sw.force[:, 0])
-        tot = 2 * np.abs(sw.force[:, 0] + sw.axle_part[:, 0])
+        a = sw.force_amplitude()[:, 0]
+        tot = sw.force_amplitude(total=True)[:, 0]
         for fi, ai, ti, k, n in zip(sw.frequency_hz, a, tot, sw.order, cases.grid_block(sw, bays)):
             fd.rows.append(["moving wheel", c, float(fi), float(ai), float(db(ai)), float(ti), int(k), int(n), bays])
         fd.series.append(Series(f"moving wheel, {_speed_label(c)}", sw.frequency_hz, db(a), f"{c:g}"))

@@ -51,13 +51,13 @@ def _four_wheel_sweep(cases: Cases, name: str, wheel: int) -> FigureData:
                     "at the same frequencies for reference.",
                     ["case", "frequency_hz", "amplitude_n", "level_db_peak_re_1n", "total_amplitude_n"])
     for label, s, l in (("four wheels", sw, wheel), ("single wheel", ref, 0)):
-        a = 2 * np.abs(s.force[:, l])
-        tot = 2 * np.abs(s.force[:, l] + s.axle_part[:, l])
+        a = s.force_amplitude()[:, l]
+        tot = s.force_amplitude(total=True)[:, l]
         fd.rows.extend([label, float(fi), float(ai), float(db(ai)), float(ti)]
                        for fi, ai, ti in zip(s.frequency_hz, a, tot))
     fd.series.append(Series(f"{WHEEL_NAMES[wheel]} wheel of four", sw.frequency_hz,
-                            db(2 * np.abs(sw.force[:, wheel])), f"wheel{wheel + 1}"))
-    fd.series.append(Series("single wheel (Fig. 9)", ref.frequency_hz, db(2 * np.abs(ref.force[:, 0])),
+                            db(sw.force_amplitude()[:, wheel]), f"wheel{wheel + 1}"))
+    fd.series.append(Series("single wheel (Fig. 9)", ref.frequency_hz, db(ref.force_amplitude()[:, 0]),
                             "reference"))
     fd.meta["wheel"] = wheel
     return fd

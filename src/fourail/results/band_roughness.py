@@ -30,6 +30,7 @@ import numpy as np
 
 from ..bands import HALF_BAND, REFERENCE_ROUGHNESS, band_energies, band_number, containing_band_number, level_db
 from ..export import Column, jsonable, write_csv
+from ..lines import line_orders
 from ..roughness.spectrum import RoughnessSpectrum
 from ..errors import InputError
 from ..validation import check_positive
@@ -64,7 +65,7 @@ def roughness_lines(result: InteractionResult) -> tuple[np.ndarray, np.ndarray]:
     Z = np.asarray(result.roughness_coefficients)
     N, nk = Z.shape
     K = (nk - 1) // 2
-    nu = np.arange(-K, K + 1)[None, :] + np.arange(N)[:, None] / N
+    nu = line_orders(N, K)
     sel = nu > 0
     lam = result.sleeper_spacing / nu[sel]
     ms = 2.0 * np.abs(Z[sel]) ** 2

@@ -19,6 +19,7 @@ from typing import Any, Callable
 import numpy as np
 
 from ..errors import warnings_json
+from ..lines import single_sided
 from ..outputs import Inputs, Outputs, write_json
 from ..errors import InputError
 
@@ -125,13 +126,13 @@ class CrossCheck(Outputs):
         rows = []
         f = self.frequency_hz
         for m, (p_fs, p_td) in enumerate(zip(self.fourier[wheel], self.timedomain[wheel])):
-            amp = 2.0 * abs(p_fs)
+            amp = float(single_sided(p_fs))
             if not math.isfinite(amp) or amp < threshold * self.fourier_largest[wheel]:
                 continue
             rows.append({
                 "frequency_hz": float(f[m]),
                 "fourier_amplitude_n": float(amp),
-                "timedomain_amplitude_n": float(2.0 * abs(p_td)),
+                "timedomain_amplitude_n": float(single_sided(p_td)),
                 "fourier_phase_rad": float(np.angle(p_fs)),
                 "timedomain_phase_rad": float(np.angle(p_td)),
                 "relative_difference": float(abs(p_td - p_fs) / abs(p_fs)),
@@ -201,9 +202,9 @@ class CrossCheck(Outputs):
             Column("wheel", wheel.tolist(), "-", "wheel index (0-based, order of [[wheels]])"),
             Column("position_m", pos.tolist(), "m", "wheel position a at t = 0"),
             Column("frequency_hz", f.tolist(), "Hz", "harmonic m f1 of the fundamental frequency"),
-            Column("fourier_amplitude_n", (2 * np.abs(fs)).tolist(), "N", "Fourier series, single-sided amplitude 2|P|"),
+            Column("fourier_amplitude_n", single_sided(fs).tolist(), "N", "Fourier series, single-sided amplitude 2|P|"),
             Column("fourier_phase_rad", np.angle(fs).tolist(), "rad", "Fourier series, phase of P"),
-            Column("timedomain_amplitude_n", (2 * np.abs(td)).tolist(), "N", "time domain, single-sided amplitude 2|P|"),
+            Column("timedomain_amplitude_n", single_sided(td).tolist(), "N", "time domain, single-sided amplitude 2|P|"),
             Column("timedomain_phase_rad", np.angle(td).tolist(), "rad", "time domain, phase of P"),
             Column("relative_difference", self.relative_difference().ravel().tolist(), "-",
                    "|P_td - P_fs| / |P_fs| of the complex amplitudes"),

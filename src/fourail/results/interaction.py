@@ -24,6 +24,7 @@ from typing import Any, Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..lines import line_orders, single_sided
 from ..bands import REFERENCE_ROUGHNESS, level_db
 from ..errors import (
     ContactLossWarning,
@@ -208,10 +209,11 @@ class InteractionResult(Outputs):
 
     def frequencies(self) -> np.ndarray:
         """``f[n, k + K] = (k + n/N) c/L`` [Hz], shape ``(N, 2K+1)``."""
-        N, K = self.period_bays, self.harmonics
-        k = np.arange(-K, K + 1)
-        n = np.arange(N)
-        return (k[None, :] + n[:, None] / N) * self.sleeper_passing_frequency
+        return line_orders(self.period_bays, self.harmonics) * self.sleeper_passing_frequency
+
+    def amplitudes(self) -> np.ndarray:
+        """Single-sided amplitudes ``2|P[n, l, k + K]|`` [N], shape ``(N, M, 2K+1)`` (``W`` at ``f = 0``)."""
+        return single_sided(self.coefficients, line_orders(self.period_bays, self.harmonics)[:, None, :])
 
     def _wheel_index(self, wheel: int) -> int:
         M = len(self.wheels)
@@ -253,7 +255,7 @@ class InteractionResult(Outputs):
         f, P = f[order], P[order]
         if positive_only:
             sel = f > 0
-            return f[sel], 2.0 * np.abs(P[sel]), np.angle(P[sel])
+            return f[sel], single_sided(P[sel]), np.angle(P[sel])
         return f, np.abs(P), np.angle(P)
 
     def components(self, wheel: int = 0) -> list[Component]:
@@ -271,12 +273,13 @@ class InteractionResult(Outputs):
         l = self._wheel_index(wheel)
         N, K = self.period_bays, self.harmonics
         f = self.frequencies()
+        amp = self.amplitudes()[:, l, :]
         out = []
         for n in range(N):
             for i, k in enumerate(range(-K, K + 1)):
                 if f[n, i] > 0:
                     P = self.coefficients[n, l, i]
-                    out.append(Component(float(f[n, i]), float(2 * abs(P)), float(np.angle(P)), n, k))
+                    out.append(Component(float(f[n, i]), float(amp[n, i]), float(np.angle(P)), n, k))
         out.sort(key=lambda c: c.frequency_hz)
         return out
 
@@ -732,12 +735,12 @@ def _spectrum(result: InteractionResult) -> list[Column]:
                                             "real_n", "imag_n")}
     f = result.frequencies().ravel()
     o = np.argsort(f, kind="stable")
+    amps = result.amplitudes()
     for l, w in enumerate(result.wheels):
         P = result.coefficients[:, l, :].ravel()
-        for fi, Pi in zip(f[o], P[o]):
+        for fi, Pi, amp in zip(f[o], P[o], amps[:, l, :].ravel()[o]):
             if fi < 0:
                 continue
-            amp = abs(Pi) if fi == 0 else 2 * abs(Pi)
             for name, v in zip(cols, (l, w.position, float(fi), float(amp), float(np.angle(Pi)),
                                       float(Pi.real), float(Pi.imag))):
                 cols[name].append(v)

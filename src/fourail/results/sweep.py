@@ -25,6 +25,7 @@ import numpy as np
 from ..bands import FORCE_LEVEL_CONVENTION, REFERENCE_FORCE, level_db
 from ..errors import ContactLossWarning, FourailWarning, TruncationWarning, WarningMessage, warnings_json
 from ..export import Column, csv_text, jsonable, write_csv
+from ..lines import single_sided
 from ..outputs import Inputs, Outputs, write_json
 
 __all__ = ["HarmonicSweep", "SpeedSweep", "CHECK_DROP"]
@@ -120,8 +121,7 @@ class HarmonicSweep:
         -------
         numpy.ndarray
         """
-        P = self.force + (self.axle_part if total else 0.0)
-        return 2.0 * np.abs(P)
+        return single_sided(self.force + (self.axle_part if total else 0.0))
 
     def level_db_rms(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
         """Force level ``20 log10(F_rms / 1 N)`` [dB re 1 N, rms] of one wheel, ``F_rms = 2|P| / sqrt(2)``.

@@ -19,6 +19,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import InputDroppedWarning, issue
 from ..errors import InputError
+from ..lines import line_orders
 from ..validation import check_finite, check_finite_array, check_positive
 from ._base import MAX_PERIOD_BAYS, WAVELENGTH_RTOL, Roughness, decompose_wavelength
 
@@ -482,7 +483,7 @@ class Coefficients(Roughness):
         N, _ = self._Z.shape
         K = self.harmonics
         beta0 = 2.0 * math.pi / self.sleeper_spacing
-        wn = (np.arange(-K, K + 1)[None, :] + np.arange(N)[:, None] / N) * beta0
+        wn = line_orders(N, K) * beta0
         x = np.asarray(x, dtype=float)
         ph = np.exp(1j * np.multiply.outer(x, wn.ravel()))
         return np.real(ph @ self._Z.ravel())

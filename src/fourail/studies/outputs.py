@@ -211,12 +211,10 @@ def _force_compute(point: Point, shape: StudyShape) -> dict[str, np.ndarray]:
     Kmax = shape.harmonics
     P = np.full((shape.wheels, shape.blocks, 2 * Kmax + 1), np.nan + 0j)
     P[:M, :N, Kmax - K:Kmax + K + 1] = np.transpose(r.coefficients, (1, 0, 2))
-    amp = 2.0 * np.abs(P)
-    amp[:, 0, Kmax] *= 0.5
-    f0 = r.speed / r.sleeper_spacing
+    amp = np.full(P.shape, np.nan)
+    amp[:M, :N, Kmax - K:Kmax + K + 1] = np.transpose(r.amplitudes(), (1, 0, 2))
     freq = np.full((shape.blocks, 2 * Kmax + 1), np.nan)
-    k = np.arange(-K, K + 1)
-    freq[:N, Kmax - K:Kmax + K + 1] = (k[None, :] + np.arange(N)[:, None] / N) * f0
+    freq[:N, Kmax - K:Kmax + K + 1] = r.frequencies()
     return {"force": P, "force_amplitude": amp, "component_frequency": freq, "period_bays": np.float64(N)}
 
 

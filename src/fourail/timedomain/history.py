@@ -14,6 +14,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
+from ..lines import single_sided
 from ..outputs import Inputs, Outputs, write_json
 from ..errors import InputError
 from .leadin import LeadIn
@@ -254,8 +255,8 @@ class TimeDomainResult:
         for l in self._wheel_indices(wheel):
             coef = fourier_coefficients(t, self.contact_force[l, self.window], f1, orders, periods)
             comps = []
-            for m, p in zip(orders, coef):
-                amp = abs(p) if m == 0 else 2.0 * abs(p)
+            amps = single_sided(np.asarray(coef), orders)
+            for m, p, amp in zip(orders, coef, amps):
                 comps.append(ForceComponent(float(m * f1), complex(p), float(amp), float(np.angle(p))))
             out.append(comps)
         return out

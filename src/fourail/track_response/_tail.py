@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 from numpy.polynomial import chebyshev
 
+from ..lines import line_orders
 from ..components.track import Track
 from ..receptance.transfer import transfer_receptance
 
@@ -90,7 +91,7 @@ def far_field(track: Track, result: Any, x: np.ndarray, d: np.ndarray, margin: f
         return out
     L, K, N = result.sleeper_spacing, result.harmonics, result.period_bays
     b0 = 2 * math.pi / L
-    order = (np.arange(-K, K + 1)[None, :] + (np.arange(N) / N)[:, None])  # (N, 2K+1)
+    order = line_orders(N, K)
     keep = np.abs(order) <= _ORDERS
     kappa = order[keep] * b0
     P = result.coefficients[:, :, :].transpose(1, 0, 2)[:, keep]  # (l, J)

@@ -20,6 +20,7 @@ from ..components.track import Track
 from ..errors import DampingConversionWarning, InputDroppedWarning, WarningMessage, issue
 from ..export import jsonable
 from ..io.case import Case
+from ..lines import line_orders
 from ..outputs import Inputs
 from ..results.crosscheck import CrossCheck
 from ..timedomain.history import Simulation
@@ -83,8 +84,7 @@ def reported_harmonics(roughness: Any, speed: float, sleeper_spacing: float, fun
     if roughness is not None:
         Z = roughness.coefficients(sleeper_spacing, 400)
         if np.any(Z):
-            N = Z.shape[0]
-            f = (np.arange(-400, 401)[None, :] + np.arange(N)[:, None] / N) * speed / sleeper_spacing
+            f = line_orders(Z.shape[0], 400) * speed / sleeper_spacing
             fmax = max(fmax, 1.5 * float(np.max(np.abs(f[Z != 0]))))
     return int(math.floor(fmax / fundamental_frequency + 1e-9))
 
@@ -241,5 +241,6 @@ def _fourier_harmonics(result: Any, f1: float, n: int) -> tuple[np.ndarray, tupl
     m = np.rint(f / f1).astype(int)
     for nn, kk in zip(*np.nonzero(positive & (m >= 1) & (m <= n))):
         out[:, m[nn, kk] - 1] = P[nn, :, kk]
-    largest = tuple(float(2.0 * np.abs(P[:, l][positive]).max()) if np.any(positive) else 0.0 for l in range(M))
+    amp = result.amplitudes()
+    largest = tuple(float(amp[:, l][positive].max()) if np.any(positive) else 0.0 for l in range(M))
     return out, largest
