@@ -1,4 +1,9 @@
-"""One-third-octave band arithmetic (frequency and wavelength), dB levels and their references.
+"""One-third-octave band arithmetic, dB levels and their references.
+
+One API serves frequency [Hz] and wavelength [m] bands, which share the
+base-10 series: `band_number`, `band_numbers`, `band_centre`, `band_edges`,
+`nominal`; only the edge rule of a line (`containing_band_number`,
+`band_energies`) and the centimetre labels (`band_label`) differ.
 
 Conventions
 -----------
@@ -38,17 +43,13 @@ __all__ = [
     "REFERENCE_ACCELERATION",
     "FORCE_LEVEL_CONVENTION",
     "level_db",
-    "frequency_band_centre",
-    "frequency_band_edges",
-    "frequency_band_numbers",
-    "nominal_frequency",
+    "band_number",
+    "band_numbers",
+    "band_centre",
+    "band_edges",
+    "nominal",
     "band_energies",
     "containing_band_number",
-    "band_number",
-    "band_centre",
-    "band_centres",
-    "band_edges",
-    "nominal_wavelength",
     "band_label",
     "band_name",
     "check_wavelengths",
@@ -100,86 +101,24 @@ def level_db(mean_square: ArrayLike, reference: float) -> float | np.ndarray:
 # ---------------------------------------------------------------------------
 
 
-def frequency_band_centre(n: ArrayLike) -> float | np.ndarray:
-    """Exact centre ``10^(n/10)`` [Hz] of frequency band number ``n`` (1 kHz: ``n = 30``).
-
-
-    Parameters
-    ----------
-    n : int or array_like of int
-        Band number(s).
-
-
-    Returns
-    -------
-    float or ndarray
-        Centre frequency [Hz].
-    """
-    c = 10.0 ** (np.asarray(n, dtype=float) / 10.0)
-    return float(c) if c.ndim == 0 else c
-
-
-def frequency_band_edges(n: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
-    """Edges ``(lower, upper)`` [Hz] of frequency band number ``n`` (IEC 61260-1, base 10).
-
-
-    Parameters
-    ----------
-    n : int or array_like of int
-        Band number(s).
-
-
-    Returns
-    -------
-    lower, upper : float or ndarray
-        Band edges [Hz].
-    """
-    c = np.asarray(frequency_band_centre(n))
-    lo, hi = c / HALF_BAND, c * HALF_BAND
-    if c.ndim == 0:
-        return float(lo), float(hi)
-    return lo, hi
-
-
-def frequency_band_numbers(fmin: float, fmax: float) -> np.ndarray:
-    """Numbers ``n`` of the one-third-octave bands whose nominal centres lie in ``[fmin, fmax]`` [Hz].
+def band_numbers(lo: float, hi: float) -> np.ndarray:
+    """Numbers ``n`` of the bands whose centres lie in ``[lo, hi]`` (Hz or m).
 
     A band counts when its exact centre ``10^(n/10)`` is within 0.15 of a
     band number of the limits, so nominal limits (50 Hz for the exact
-    50.12 Hz) select their own band.
+    50.12 Hz, 0.315 cm) select their own band.
 
     Parameters
     ----------
-    fmin, fmax : float
-        Lowest and highest band centre [Hz], ``0 < fmin``.
+    lo, hi : float
+        Lowest and highest band centre [Hz or m], ``0 < lo``.
 
     Returns
     -------
     numpy.ndarray
-        Consecutive integer band numbers (1 kHz: ``n = 30``), empty if none.
+        Consecutive integer band numbers, ascending (1 kHz and 1 km: ``n = 30``), empty if none.
     """
-    return np.arange(math.ceil(10 * math.log10(fmin) - 0.15), math.floor(10 * math.log10(fmax) + 0.15) + 1)
-
-
-def nominal_frequency(frequency_hz: ArrayLike) -> float | np.ndarray:
-    """Nominal (R10 preferred-number) centre [Hz] of the band centred on ``frequency_hz``.
-
-    E.g. ``10^1.5 = 31.62`` Hz gives 31.5 Hz and ``10^3.2 = 1585`` Hz gives
-    1600 Hz. The exact centre must be within 3 % of ``frequency_hz``.
-
-    Parameters
-    ----------
-    frequency_hz : float or array_like
-        Exact (or nominal) band centre(s) [Hz].
-
-
-    Returns
-    -------
-    float or ndarray
-        Nominal centre(s) [Hz].
-    """
-    # The base-10 series and its R10 labels are the same for Hz as for m.
-    return nominal_wavelength(frequency_hz)
+    return np.arange(math.ceil(10 * math.log10(lo) - 0.15), math.floor(10 * math.log10(hi) + 0.15) + 1)
 
 
 def containing_band_number(values: np.ndarray, axis: Axis) -> np.ndarray:
@@ -330,70 +269,39 @@ def band_number(wavelength: ArrayLike) -> int | np.ndarray:
 
 
 def band_centre(n: ArrayLike) -> float | np.ndarray:
-    """Exact centre wavelength ``10^(n/10)`` [m] of band number ``n``.
-
+    """Exact centre ``10^(n/10)`` [Hz or m] of band number ``n`` (1 kHz: ``n = 30``; 40 cm: ``n = -4``).
 
     Parameters
     ----------
     n : int or array_like of int
         Band number(s).
 
-
     Returns
     -------
     float or ndarray
-        Centre wavelength [m].
     """
     c = 10.0 ** (np.asarray(n, dtype=float) / 10.0)
     return float(c) if c.ndim == 0 else c
 
 
-def band_centres(longest: float = 0.4, shortest: float = 0.00315) -> tuple[float, ...]:
-    """Exact base-10 band centres [m] from ``longest`` to ``shortest`` (inclusive).
+def band_edges(centre: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
+    """Edges ``(lower, upper)`` [Hz or m] of the 1/3-octave bands centred on `centre`.
 
-    Both limits are band centres (exact or nominal, in m); the default is the
-    EN 15610 / ISO 3095 range 40 cm ... 0.315 cm (22 bands).
-
-    Parameters
-    ----------
-    longest : float
-        Longest band centre [m].
-    shortest : float
-        Shortest band centre [m].
-
-
-    Returns
-    -------
-    tuple of float
-        Centres [m], long to short.
-    """
-    n_long = band_number(check_positive("longest", longest, "m"))
-    n_short = band_number(check_positive("shortest", shortest, "m"))
-    if n_short > n_long:
-        raise InputError(f"shortest ({shortest!r} m) must not exceed longest ({longest!r} m)")
-    return tuple(float(10.0 ** (n / 10.0)) for n in range(n_long, n_short - 1, -1))
-
-
-def band_edges(wavelength: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
-    """Edges ``(short, long)`` [m] of the 1/3-octave bands centred on ``wavelength`` [m].
-
-    ``short = c 10^(-1/20)``, ``long = c 10^(+1/20)``, where ``c`` is the exact
-    base-10 centre ``10^(n/10)`` when ``wavelength`` is within 3 % of one
-    (so nominal labels give the exact IEC 61260-1 edges) and ``wavelength``
-    itself otherwise.
+    ``lower = c 10^(-1/20)``, ``upper = c 10^(+1/20)``, where ``c`` is the
+    exact base-10 centre ``10^(n/10)`` when `centre` is within 3 % of one
+    (so nominal labels give the exact IEC 61260-1 edges) and `centre`
+    itself otherwise. For wavelengths the edges are ``(short, long)``.
 
     Parameters
     ----------
-    wavelength : float or array_like
-        Band centre(s) [m], > 0.
-
+    centre : float or array_like
+        Band centre(s) [Hz or m], > 0.
 
     Returns
     -------
-    short, long : float or ndarray
-        Band edges [m].
+    lower, upper : float or ndarray
     """
-    lam = check_wavelengths("wavelength", wavelength)
+    lam = check_wavelengths("centre", centre)
     n = _band_number_or_none(lam)
     c = np.where(np.isnan(n), lam, 10.0 ** (np.nan_to_num(n) / 10.0))
     short, long_ = c / HALF_BAND, c * HALF_BAND
@@ -408,25 +316,24 @@ def _nominal_decimal(n: int) -> Decimal:
     return Decimal(_R10[r]).scaleb(q)
 
 
-def nominal_wavelength(wavelength: ArrayLike) -> float | np.ndarray:
-    """Nominal (R10 preferred-number) wavelength [m] of the band containing ``wavelength``.
+def nominal(centre: ArrayLike) -> float | np.ndarray:
+    """Nominal (R10 preferred-number) value of the band centred on `centre` [Hz or m].
 
-    E.g. ``10^(-2.5) = 0.0031623`` m gives 0.00315 m.
+    E.g. ``10^1.5 = 31.62`` Hz gives 31.5 Hz, ``10^(-2.5) = 0.0031623`` m
+    gives 0.00315 m. The exact centre must be within 3 % of `centre`.
 
     Parameters
     ----------
-    wavelength : float or array_like
-        Band centre(s) [m] (exact or nominal).
-
+    centre : float or array_like
+        Band centre(s), exact or nominal.
 
     Returns
     -------
     float or ndarray
-        Nominal wavelength(s) [m].
     """
-    n = np.atleast_1d(band_number(wavelength))
+    n = np.atleast_1d(band_number(centre))
     out = np.array([float(_nominal_decimal(int(v))) for v in n.ravel()]).reshape(n.shape)
-    return float(out[0]) if np.ndim(wavelength) == 0 else out
+    return float(out[0]) if np.ndim(centre) == 0 else out
 
 
 def band_label(wavelength: float, unit: str = "cm") -> str:

@@ -50,12 +50,12 @@ def test_single_force_line_lands_in_its_band_with_its_level():
     band, energy, lines = fbands.band_energies([100.0], [0.5 * 1000.0**2], "frequency")
     assert band.tolist() == [20] and lines.tolist() == [1]
     assert 10 * np.log10(energy[0]) == pytest.approx(20 * np.log10(1000 / math.sqrt(2)), abs=1e-12)
-    lo, hi = fbands.frequency_band_edges(20)
+    lo, hi = fbands.band_edges(fbands.band_centre(20))
     assert lo == pytest.approx(89.125, rel=1e-4) and hi == pytest.approx(112.20, rel=1e-4)
     # just inside either edge: the lower edge belongs to the band, the upper one to the next
     band, _, _ = fbands.band_energies([lo * (1 + 1e-9), hi * (1 - 1e-9), hi * (1 + 1e-9)], [1, 1, 1], "frequency")
     assert band.tolist() == [20, 21]
-    assert fbands.nominal_frequency(fbands.frequency_band_centre(15)) == 31.5
+    assert fbands.nominal(fbands.band_centre(15)) == 31.5
 
 
 def test_equivalent_roughness_lines_are_assigned_to_the_bands_containing_them(smooth):
@@ -222,7 +222,7 @@ def test_realisation_statistics_and_batched_solution(solver):
     # random phases change how the periodic track mixes the lines: the band levels scatter
     assert stats.std_db.max() > 0.5
     # the sleeper-passing band is set by the axle load, hardly by the roughness phases
-    assert stats.std_db[stats.frequency_hz.index(fbands.frequency_band_centre(18))] < 0.2
+    assert stats.std_db[stats.frequency_hz.index(fbands.band_centre(18))] < 0.2
     d = stats.to_dict()
     assert d["realisations"] == 3 and len(d["bands"]) == len(stats.frequency_hz)
     with pytest.raises(InputError):
@@ -253,8 +253,8 @@ def test_plots_are_written(rough, solver, tmp_path):
 
 def test_band_numbers_between_nominal_limits_include_their_own_bands():
     """50 Hz to 5 kHz are the 21 bands n = 17..37 (nominal limits select the bands of exact 50.1 and 5012 Hz)."""
-    n = fbands.frequency_band_numbers(50.0, 5000.0)
+    n = fbands.band_numbers(50.0, 5000.0)
     assert n.tolist() == list(range(17, 38))
-    assert fbands.nominal_frequency(fbands.frequency_band_centre(n[[0, -1]])).tolist() == [50.0, 5000.0]
-    assert fbands.frequency_band_numbers(1000.0, 1000.0).tolist() == [30]
-    assert fbands.frequency_band_numbers(1050.0, 1200.0).size == 0  # between 1000 and 1250 Hz
+    assert fbands.nominal(fbands.band_centre(n[[0, -1]])).tolist() == [50.0, 5000.0]
+    assert fbands.band_numbers(1000.0, 1000.0).tolist() == [30]
+    assert fbands.band_numbers(1050.0, 1200.0).size == 0  # between 1000 and 1250 Hz

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from fourail.bands import REFERENCE_ROUGHNESS, band_centres, band_edges, band_label, band_number, nominal_wavelength
+from fourail.bands import REFERENCE_ROUGHNESS, band_centre, band_edges, band_label, band_number, band_numbers, nominal
 from fourail.io.csv import read_profile_csv, write_profile_csv
 from fourail.roughness.spectrum import (
     RoughnessSpectrum,
@@ -35,6 +35,11 @@ ISO3095_DB = [
 # ---------------------------------------------------------------------------
 
 
+def band_centres(longest: float = 0.4, shortest: float = 0.00315) -> tuple:
+    """Exact band centres [m] from `longest` to `shortest`: the EN 15610 range by default."""
+    return tuple(np.asarray(band_centre(band_numbers(shortest, longest)))[::-1].tolist())
+
+
 def test_band_centres_and_edges_follow_the_base_10_formula():
     """Centres 10^(n/10) m for n = -4 ... -25; edges 10^(+-1/20) x centre; contiguous bands."""
     c = np.array(band_centres())
@@ -53,10 +58,10 @@ def test_nominal_labels_are_those_of_en_15610():
     assert [band_label(w) for w in c] == ISO3095_LABELS_CM
     assert band_label(c[0], "mm") == "400" and band_label(c[-1], "m") == "0.00315"
     # Nominal values map back to the same band and to the exact edges.
-    nominal = [float(s) / 100 for s in ISO3095_LABELS_CM]
-    assert list(band_number(nominal)) == list(range(-4, -26, -1))
-    assert band_edges(nominal)[0] == pytest.approx(band_edges(c)[0], rel=1e-14)
-    assert nominal_wavelength(10**-2.5) == 0.00315
+    labels = [float(s) / 100 for s in ISO3095_LABELS_CM]
+    assert list(band_number(labels)) == list(range(-4, -26, -1))
+    assert band_edges(labels)[0] == pytest.approx(band_edges(c)[0], rel=1e-14)
+    assert nominal(10**-2.5) == 0.00315
     with pytest.raises(InputError, match="band centre"):
         band_number(0.0036)  # between bands
 
@@ -126,8 +131,8 @@ def test_energy_sum_of_wheel_and_rail_roughness():
     same = energy_sum(rail, rail)
     assert np.array(same.level_db) - np.array(rail.level_db) == pytest.approx(10 * math.log10(2), abs=1e-12)
     # Nominal-valued centres match exact ones.
-    nominal = RoughnessSpectrum(tuple(float(nominal_wavelength(w)) for w in c), rail.level_db)
-    assert len(energy_sum(rail, nominal)) == len(c)
+    labelled = RoughnessSpectrum(tuple(float(nominal(w)) for w in c), rail.level_db)
+    assert len(energy_sum(rail, labelled)) == len(c)
     with pytest.raises(InputError, match="no band in common"):
         energy_sum(RoughnessSpectrum((1.0,), (0.0,)), RoughnessSpectrum((0.01,), (0.0,)))
 

@@ -11,12 +11,12 @@ from typing import Any, Iterable
 
 import numpy as np
 
-from ..bands import band_label, band_number, nominal_frequency
+from ..bands import band_label, band_number, nominal
 from ..errors import InputError
 from ..validation import check_positive
 from ._style import band_ticks, curve_style, legend_outside, level_floor, next_curve
 
-__all__ = ["with_gaps", "frequency_band_numbers", "wavelength_band_numbers", "wavelength_levels",
+__all__ = ["with_gaps", "band_numbers_or_none", "wavelength_levels",
            "frequency_band_axis"]
 
 
@@ -41,7 +41,7 @@ def with_gaps(x: Any, y: Any, numbers: Any) -> tuple[np.ndarray, np.ndarray]:
     return np.insert(x, cut, np.nan), np.insert(y, cut, np.nan)
 
 
-def frequency_band_numbers(frequency_hz: Any) -> np.ndarray:
+def band_number(frequency_hz: Any) -> np.ndarray:
     """Band numbers ``round(10 log10 f)`` of 1/3-octave band centres [Hz].
 
     Parameters
@@ -56,7 +56,7 @@ def frequency_band_numbers(frequency_hz: Any) -> np.ndarray:
     return np.rint(10.0 * np.log10(np.asarray(frequency_hz, dtype=float))).astype(int)
 
 
-def wavelength_band_numbers(wavelength_m: Any) -> np.ndarray | None:
+def band_numbers_or_none(wavelength_m: Any) -> np.ndarray | None:
     """Band numbers of 1/3-octave wavelength band centres [m], or None when they are not band centres.
 
     Parameters
@@ -113,7 +113,7 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
     floor = level_floor(np.concatenate([lev for _, lev, _ in curves]) if curves else [])
     ticks: dict[int, float] = {}
     for (lam, lev, label), st in zip(curves, styles):
-        numbers = wavelength_band_numbers(lam)
+        numbers = band_numbers_or_none(lam)
         x, y = lam * 100.0, _floored(lev, floor)
         if numbers is not None:
             ticks.update(zip(numbers.tolist(), lam.tolist()))
@@ -164,9 +164,9 @@ def frequency_band_axis(ax: Any, frequency_hz: Any) -> Any:
     f = np.asarray(frequency_hz, dtype=float)
     ax.set_xscale("log")
     if f.size:
-        numbers = frequency_band_numbers(f)
-        nominal = np.atleast_1d(nominal_frequency(f))
-        band_ticks(ax.xaxis, f, [f"{v:g}" for v in nominal], numbers)
+        numbers = band_number(f)
+        labels = np.atleast_1d(nominal(f))
+        band_ticks(ax.xaxis, f, [f"{v:g}" for v in labels], numbers)
         ax.set_xlim(f.min() / 1.15, f.max() * 1.15)
     ax.set_xlabel("1/3-octave band centre frequency [Hz]")
     return ax

@@ -13,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from ._levels import frequency_band_axis, frequency_band_numbers, wavelength_levels, with_gaps
+from ..bands import band_number
+from ._levels import frequency_band_axis, wavelength_levels, with_gaps
 from ._style import curve_style, legend_outside, level_floor, new_axes, next_curve, set_title
 
 __all__ = ["plot_force_bands", "plot_effective_roughness"]
@@ -97,7 +98,7 @@ def plot_force_bands(bands: Any, ax: Any = None, title: str | None = None, **kwa
     lev = np.asarray(bands.mean_db if many else bands.level_db, dtype=float)
     floor = level_floor(lev)
     keep = np.isfinite(lev) & (lev >= floor)
-    numbers = frequency_band_numbers(f[keep]) if f.size else np.array([], dtype=int)
+    numbers = band_number(f[keep]) if f.size else np.array([], dtype=int)
     x, y = with_gaps(f[keep], lev[keep], numbers)
     label = kwargs.pop("label", None)
     st = {**curve_style(next_curve(ax)), **kwargs}

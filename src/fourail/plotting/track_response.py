@@ -10,8 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from ..bands import nominal_frequency
-from ._levels import frequency_band_numbers
+from ..bands import band_number, nominal
 from ._style import CURVE_GID, already_drawn, curve_style, new_axes, next_curve
 
 __all__ = ["plot_decay_rates", "plot_passby_history", "plot_passby_bands"]
@@ -28,7 +27,7 @@ def _band_ticks(ax: Any) -> None:
     numbers = sorted({int(round(v)) for line in ax.get_lines() if line.get_gid() == CURVE_GID
                       for v in np.asarray(line.get_xdata(), dtype=float) if np.isfinite(v)})
     ax.set_xticks(numbers)
-    ax.set_xticklabels([f"{nominal_frequency(10.0 ** (n / 10.0)):g}" for n in numbers], rotation=90)
+    ax.set_xticklabels([f"{nominal(10.0 ** (n / 10.0)):g}" for n in numbers], rotation=90)
 
 
 def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True, label: str | None = None,
@@ -62,7 +61,7 @@ def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True, label:
     """
     ax = new_axes(ax)
     f = np.asarray(rates.nominal_hz, dtype=float)
-    x = frequency_band_numbers(f) if f.size else np.array([], dtype=int)
+    x = band_number(f) if f.size else np.array([], dtype=int)
     style = {**curve_style(next_curve(ax)), **kwargs}
     (line,) = ax.plot(x, rates.decay_rate_db_per_m, label=label or "EN 15461 decay rate", **style)
     if floquet:

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from ..bands import REFERENCE_FORCE, frequency_band_centre, level_db, nominal_frequency
+from ..bands import REFERENCE_FORCE, band_centre, level_db, nominal
 
 #: Bands more than this many dB below the largest band are numerical noise, not levels [dB].
 LEVEL_FLOOR_DB = 60.0
@@ -15,9 +15,9 @@ LEVEL_FLOOR_DB = 60.0
 def omitted_dicts(omitted: tuple) -> list[dict[str, Any]]:
     if not omitted:
         return []
-    nominal = np.atleast_1d(nominal_frequency(np.array([c for c, _, _ in omitted])))
+    labels = np.atleast_1d(nominal(np.array([c for c, _, _ in omitted])))
     return [{"frequency_hz": float(c), "nominal_hz": float(n), "reason": r, "level_db": lev}
-            for (c, r, lev), n in zip(omitted, nominal)]
+            for (c, r, lev), n in zip(omitted, labels)]
 
 
 def omitted_note(omitted: tuple) -> str:
@@ -68,7 +68,7 @@ def above_floor(band: np.ndarray, energy: np.ndarray, keep: np.ndarray) -> tuple
     for n in range(lo, hi + 1):
         if n in low_bands:
             lev = float(level_db(by_band[n], REFERENCE_FORCE))
-            omitted.append((float(frequency_band_centre(n)), "below floor", lev))
+            omitted.append((float(band_centre(n)), "below floor", lev))
         elif n not in kept:
-            omitted.append((float(frequency_band_centre(n)), "empty", None))
+            omitted.append((float(band_centre(n)), "empty", None))
     return keep & ~low, tuple(omitted)

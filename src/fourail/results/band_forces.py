@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from ..bands import FORCE_LEVEL_CONVENTION, HALF_BAND, REFERENCE_FORCE, band_energies, frequency_band_centre, level_db, nominal_frequency
+from ..bands import FORCE_LEVEL_CONVENTION, HALF_BAND, REFERENCE_FORCE, band_energies, band_centre, level_db, nominal
 from ..export import Column, jsonable, write_csv
 from ..errors import InputError
 from ..validation import check_positive
@@ -92,7 +92,7 @@ class ForceBands(OmittedBands):
 
     def nominal_hz(self) -> list[float]:
         """Nominal band centres [Hz] (31.5, 40, 50 ... 1000, 1250 ...)."""
-        return [float(v) for v in np.atleast_1d(nominal_frequency(np.asarray(self.frequency_hz)))]
+        return [float(v) for v in np.atleast_1d(nominal(np.asarray(self.frequency_hz)))]
 
     def total_mean_square(self) -> float:
         """Mean-square dynamic force over the listed bands [N^2]."""
@@ -247,7 +247,7 @@ def force_bands(
     """
     f, ms = force_lines(result, wheel)
     band, energy, lines = band_energies(f, ms, "frequency")
-    centre = np.asarray(frequency_band_centre(band), dtype=float).reshape(-1)
+    centre = np.asarray(band_centre(band), dtype=float).reshape(-1)
     keep = energy > 0.0  # e.g. the n = 0 block of a solution without axle load
     if complete:
         keep &= centre * HALF_BAND <= _top_frequency(result) * (1.0 + 1e-12)
@@ -322,7 +322,7 @@ class ForceBandStatistics(OmittedBands):
         return np.atleast_1d(level_db(np.mean(10.0 ** (self.levels_db / 10.0), axis=0), REFERENCE_FORCE))
 
     def _nominal(self) -> list[float]:
-        return [float(v) for v in np.atleast_1d(nominal_frequency(np.asarray(self.frequency_hz)))] \
+        return [float(v) for v in np.atleast_1d(nominal(np.asarray(self.frequency_hz)))] \
             if self.frequency_hz else []
 
     def to_dict(self) -> dict[str, Any]:

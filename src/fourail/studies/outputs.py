@@ -252,9 +252,9 @@ def _band_compute(point: Point, shape: StudyShape) -> dict[str, np.ndarray]:
 
 
 def _band_coords(shape: StudyShape) -> dict[str, tuple]:
-    from ..bands import frequency_band_centre
+    from ..bands import band_centre
 
-    centres = np.asarray(frequency_band_centre(np.array(FREQUENCY_BANDS)), dtype=float)
+    centres = np.asarray(band_centre(np.array(FREQUENCY_BANDS)), dtype=float)
     return {**_wheel_coord(shape),
             "frequency_band": (centres, {"units": "Hz", "long_name": "exact 1/3-octave band centre 10^(n/10)"})}
 

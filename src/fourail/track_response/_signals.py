@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from ..bands import frequency_band_edges
+from ..bands import band_centre, band_edges
 
 __all__ = ["derivatives", "band_mean_squares"]
 
@@ -29,6 +29,6 @@ def band_mean_squares(y: np.ndarray, dt: float, bands: np.ndarray) -> np.ndarray
     f = np.fft.rfftfreq(n, dt)
     e = 2 * np.abs(Y) ** 2 * dt / n
     e[..., 0] /= 2
-    lo, hi = frequency_band_edges(bands)
+    lo, hi = band_edges(band_centre(bands))
     T = n * dt
     return np.stack([e[..., (f >= l) & (f < h)].sum(axis=-1) / T for l, h in zip(lo, hi)], axis=-1)

@@ -35,7 +35,7 @@ from typing import Any, Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..bands import frequency_band_edges, frequency_band_numbers, nominal_frequency
+from ..bands import band_centre, band_edges, band_numbers, nominal
 from ..components.track import Track
 from ..export import Column, write_csv
 from ..outputs import Inputs, Outputs, write_json
@@ -282,7 +282,7 @@ def _check_bands(fmin: float, fmax: float, per_band: int) -> np.ndarray:
         raise InputError(f"decay bands need 0 < fmin <= fmax [Hz], got fmin={fmin!r}, fmax={fmax!r}")
     if not isinstance(per_band, (int, np.integer)) or per_band < 1:
         raise InputError(f"frequencies_per_band must be a positive integer, got {per_band!r}")
-    n = frequency_band_numbers(fmin, fmax)
+    n = band_numbers(fmin, fmax)
     if n.size == 0:
         raise InputError(f"no one-third-octave band between {fmin:g} and {fmax:g} Hz")
     return n
@@ -333,7 +333,7 @@ def track_decay_rates(
     L = track.sleeper_spacing
     x = pos * L
     decay_intervals(x)  # checks the order
-    lo, hi = frequency_band_edges(n)
+    lo, hi = band_edges(band_centre(n))
     frac = (np.arange(frequencies_per_band) + 0.5) / frequencies_per_band
     levels = np.empty((n.size, x.size))
     floquet = np.empty(n.size)
@@ -348,8 +348,8 @@ def track_decay_rates(
         if progress is not None:
             progress((i + 1) / n.size)
     rates = decay_rate(x, 10 ** (levels / 10))
-    nominal = np.asarray(nominal_frequency(10.0 ** (n / 10.0)), dtype=float)
+    nominal_hz = np.asarray(nominal(10.0 ** (n / 10.0)), dtype=float)
     table = iso3095_decay_limits()
-    limits = tuple(table.get(float(f)) for f in nominal)
-    return DecayRates(n, nominal, x, levels, rates, floquet, DB_PER_NEPER_POWER / x[-1], int(frequencies_per_band),
+    limits = tuple(table.get(float(f)) for f in nominal_hz)
+    return DecayRates(n, nominal_hz, x, levels, rates, floquet, DB_PER_NEPER_POWER / x[-1], int(frequencies_per_band),
                       limits, title=f"EN 15461 track decay rate, sleeper spacing {L:g} m")

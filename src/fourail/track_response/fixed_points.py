@@ -44,8 +44,8 @@ from typing import Any, Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..bands import (REFERENCE_ACCELERATION, REFERENCE_VELOCITY, frequency_band_numbers, level_db,
-                     nominal_frequency)
+from ..bands import (REFERENCE_ACCELERATION, REFERENCE_VELOCITY, band_numbers, level_db,
+                     nominal)
 from ..components.track import DiscreteSupport, Track
 from ..export import Column, write_csv
 from ..outputs import Inputs, Outputs, write_json
@@ -253,7 +253,7 @@ class PassBy(Outputs):
     @property
     def band_hz(self) -> np.ndarray:
         """Nominal band centres [Hz] of the band levels."""
-        return np.asarray(nominal_frequency(10.0 ** (self.band_numbers / 10.0)), dtype=float)
+        return np.asarray(nominal(10.0 ** (self.band_numbers / 10.0)), dtype=float)
 
     def passage_times(self, x: float) -> np.ndarray:
         """Times [s] at which each wheel passes `x`.
@@ -506,7 +506,7 @@ def passby(
         sup = {k: np.zeros((0, t.size)) for k in ("sleeper_displacement", "pad_force", "ballast_force",
                                                   "sleeper_velocity", "sleeper_acceleration")}
         static = np.zeros(0)
-    asked = frequency_band_numbers(fmin, fmax)
+    asked = band_numbers(fmin, fmax)
     bands = asked[asked <= math.floor(10 * math.log10(0.5 / dt / 1.12))]  # below the Nyquist frequency
     notes = [] if bands.size == asked.size else [
         f"no band levels above {0.5 / dt:.4g} Hz (the record's Nyquist frequency); raise samples_per_bay"]
