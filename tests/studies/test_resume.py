@@ -31,7 +31,7 @@ class CountingExecutor(Executor):
 
     def submit(self, fn, /, *args, **kwargs):
         fut: Future = Future()
-        task = args[0]
+        task = args[1]  # fourail.pool submits (func, task, blas_threads)
         if self.fail_after is not None and len(self.points) >= self.fail_after:
             fut.set_exception(RuntimeError("worker lost"))  # as a killed worker reports it
             return fut

@@ -101,16 +101,11 @@ def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
         finally:
             client.close()
         return
-    jobs = args.jobs if args.jobs > 0 else (os.cpu_count() or 1)
-    jobs = min(jobs, points)
-    if jobs <= 1:
-        yield None, None
-        return
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
+    from ..pool import local_pool
 
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
-        yield pool, jobs
+    jobs = min(args.jobs if args.jobs > 0 else (os.cpu_count() or 1), points)
+    with local_pool(jobs, points) as pool:
+        yield pool, (jobs if pool is not None else None)
 
 
 def _out_file(out: str | None) -> Path | None:

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 import os
+import pickle
 from typing import Any, Callable, Sequence
 
 import numpy as np
@@ -33,6 +34,7 @@ from numpy.typing import ArrayLike
 from ..components.track import Track
 from ..components.wheel import Wheel
 from ..errors import issue, noted_warnings
+from ..pool import local_pool, run_tasks
 from ..progress import progress_callback
 from ..results.sweep import CHECK_DROP, HarmonicSweep
 from ..roughness.periodic import Harmonic
@@ -253,9 +255,6 @@ def _sweep_task(args: tuple) -> list[HarmonicSweep]:
     return [sweep_frequencies(track, wheels, c, frequencies, **options) for c in speeds]
 
 
-_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
-
-
 def sweep_speeds(
     track: Track,
     wheels: Sequence[Wheel] | Wheel,
@@ -276,14 +275,14 @@ def sweep_speeds(
     speeds : array_like
         Running speeds [m/s].
     jobs : int
-        Worker processes (``concurrent.futures.ProcessPoolExecutor``, spawned
-        with one BLAS thread each); 1 runs in this process. ``0`` or a
-        negative value means one per CPU.
+        Worker processes (`fourail.pool.local_pool`, spawned with one BLAS
+        thread each); 1 runs in this process. ``0`` or a negative value means
+        one per CPU.
     progress : bool or callable
         ``True`` shows the progress display of `fourail.progress` on stderr;
         a callable receives ``(done, total)`` (numbers of speeds) after each speed.
     executor : concurrent.futures.Executor, optional
-        Runs the tasks (chains of speeds) instead of `jobs` (a process pool, a Dask
+        Runs the speeds instead of `jobs` (a process pool, a Dask
         ``Client.get_executor()``, ``mpi4py.futures``, ...); each task limits
         its BLAS threads to one with threadpoolctl when that is installed.
 
@@ -314,86 +313,28 @@ def sweep_speeds(
     else:
         report, close = progress_callback(progress, "sweep", total, "speed")
     results: list[HarmonicSweep | None] = [None] * total
-    sizes = [len(p) for p in parts]
+
+    def done(i: int, chunk: list) -> None:
+        for j, sw in zip(parts[i], chunk):
+            results[j] = sw
+        report(sum(r is not None for r in results))
+
     try:
-        if executor is not None:
-            chunks = _on_executor(executor, tasks, report, sizes)
-        elif jobs == 1:
-            chunks, done = [], 0
-            for t in tasks:
-                chunks.append(_chain_in_process(t, report, done))
-                done += len(t[2])
-        else:
-            chunks = _parallel(tasks, jobs, report, sizes)
+        if executor is None and jobs > 1:
+            try:
+                pickle.dumps(tasks[0])
+            except Exception as exc:  # e.g. a FunctionSupport holding a lambda
+                raise InputError(f"jobs > 1 needs a track and wheels that can be pickled ({exc}); use jobs = 1") \
+                    from None
+        with local_pool(jobs if executor is None else 1, total) as pool:
+            run_tasks(_sweep_task, tasks, executor or pool, on_result=done)
     finally:
         close()
-    for p, chunk in zip(parts, chunks):
-        for i, sw in zip(p, chunk):
-            results[i] = sw
+    if executor is not None or jobs > 1:  # issued in the workers; issued again here, where the caller sees them
+        for sw in results:
+            for w in sw.warnings():
+                issue(w, stacklevel=2)
     return results
-
-
-def _chain_in_process(task: tuple, report: Callable[[int], None], done: int) -> list[HarmonicSweep]:
-    """`_sweep_task` in this process, reporting after every speed."""
-    out = _sweep_task(task)
-    report(done + len(out))
-    return out
-
-
-def _limited_sweep_task(args: tuple) -> list[HarmonicSweep]:
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:  # optional: only the study extra installs it
-        return _sweep_task(args)
-    with threadpool_limits(limits=1):
-        return _sweep_task(args)
-
-
-def _on_executor(executor: Any, tasks: list, report: Callable[[int], None], sizes: list) -> list:
-    from concurrent.futures import as_completed
-
-    futures = {executor.submit(_limited_sweep_task, t): i for i, t in enumerate(tasks)}
-    out = [None] * len(tasks)
-    done = 0
-    for fut in as_completed(futures):
-        out[futures[fut]] = fut.result()
-        done += sizes[futures[fut]]
-        report(done)
-    return out
-
-
-def _parallel(tasks: list, jobs: int, report: Callable[[int], None], sizes: list) -> list:
-    import multiprocessing
-    import pickle
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-
-    try:
-        pickle.dumps(tasks[0])
-    except Exception as exc:  # e.g. a FunctionSupport holding a lambda
-        raise InputError(f"jobs > 1 needs a track and wheels that can be pickled ({exc}); use jobs = 1") from None
-    saved = {v: os.environ.get(v) for v in _THREAD_VARIABLES}
-    os.environ.update({v: "1" for v in _THREAD_VARIABLES})  # inherited by the spawned workers
-    try:
-        ctx = multiprocessing.get_context("spawn")
-        out = [None] * len(tasks)
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
-            futures = {pool.submit(_sweep_task, t): i for i, t in enumerate(tasks)}
-            done = 0
-            for fut in as_completed(futures):
-                out[futures[fut]] = fut.result()
-                done += sizes[futures[fut]]
-                report(done)
-        for chunk in out:  # issued in the workers; issued again here, where the caller sees them
-            for sw in chunk:
-                for w in sw.warnings():
-                    issue(w, stacklevel=3)
-        return out
-    finally:
-        for v, val in saved.items():
-            if val is None:
-                os.environ.pop(v, None)
-            else:
-                os.environ[v] = val
 
 
 def default_frequencies(fmin: float = 50.0, fmax: float = 3000.0, points: int = 300) -> np.ndarray:

@@ -21,13 +21,14 @@ from __future__ import annotations
 import json
 import os
 import uuid
-from concurrent.futures import FIRST_COMPLETED, Executor, wait
+from concurrent.futures import Executor
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
 from ..errors import InputError
+from ..pool import run_tasks
 from .dataset import build_dataset
 from .outputs import StudyShape, empty_values, study_shape
 from .spec import StudySpec, study_from_mapping
@@ -81,29 +82,12 @@ def _checkpoint_save(folder: Path, out: Mapping[str, Any]) -> None:
     os.replace(tmp, folder / f"{name}.npz")
 
 
-def _run_tasks(tasks: list, executor: Executor | None, record: Callable[[Mapping[str, Any]], None]) -> list:
-    """Run every task; returns the tasks that failed as a whole (e.g. their worker died)."""
-    if executor is None:
-        for t in tasks:
-            record(run_task(t))
-        return []
-    pending = {executor.submit(run_task, t): t for t in tasks}
-    lost = []
-    try:
-        while pending:
-            finished, _ = wait(list(pending), return_when=FIRST_COMPLETED)
-            for fut in finished:
-                task = pending.pop(fut)
-                try:
-                    out = fut.result()
-                except Exception as exc:  # the worker, not the point, failed
-                    lost.append((task, f"{type(exc).__name__}: {exc}"))
-                    continue
-                record(out)
-    finally:
-        for fut in pending:
-            fut.cancel()
-    return lost
+def _run_tasks(tasks: list, executor: Executor | None, record: Callable[[Mapping[str, Any]], None],
+               blas_threads: int | None) -> list:
+    """Run every task; returns ``(task, message)`` of the tasks that failed as a whole (e.g. their worker died)."""
+    failed = run_tasks(run_task, tasks, executor, on_result=lambda i, out: record(out), blas_threads=blas_threads,
+                       keep_going=True)
+    return [(tasks[i], f"{type(exc).__name__}: {exc}") for i, exc in failed]
 
 
 def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: str | os.PathLike | None = None,
@@ -152,8 +136,7 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
     folder = None if checkpoint is None else Path(checkpoint)
     done = {} if folder is None else _checkpoint_open(folder, spec, shape)
     todo = [i for i in range(spec.size) if i not in done]
-    threads = None if executor is None else blas_threads
-    tasks = make_tasks(cases, todo, spec.outputs, shape, points_per_task=points_per_task, blas_threads=threads)
+    tasks = make_tasks(cases, todo, spec.outputs, shape, points_per_task=points_per_task)
     report, close = progress_callback(progress, "study", spec.size, "point")
     report(len(done))
 
@@ -171,8 +154,8 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
             record(first)
             g = groups_per_task(tasks[0], first["seconds"], len(tasks) - 1, target=task_seconds, workers=workers)
             rest = [i for t in tasks[1:] for i in t.points]
-            tasks = make_tasks(cases, rest, spec.outputs, shape, blas_threads=threads, groups_per_task=g)
-        lost = _run_tasks(tasks, executor, record)
+            tasks = make_tasks(cases, rest, spec.outputs, shape, groups_per_task=g)
+        lost = _run_tasks(tasks, executor, record, blas_threads)
     finally:
         close()
     if lost:

@@ -9,9 +9,9 @@ more than ``points_per_task`` points is split into several tasks, which run
 in parallel at the price of computing the blocks once per task.
 
 `run_task` is a module-level function of plain data in, plain data out
-(NumPy arrays and strings), so any `concurrent.futures.Executor` can run it,
-including remote Dask workers; it limits the BLAS threads of the worker with
-threadpoolctl (environment variables do not reach remote workers).
+(NumPy arrays and strings), so any `concurrent.futures.Executor` can run it
+(`fourail.pool.run_tasks`), including remote Dask workers. Each point is
+solved by `fourail.solve`, the function of ``fourail run``.
 """
 
 from __future__ import annotations
@@ -46,8 +46,6 @@ class Task:
         Output names.
     shape : StudyShape
         Output dimension sizes.
-    blas_threads : int or None
-        BLAS threads inside the worker (None: leave as they are).
     """
 
     index: int
@@ -55,7 +53,6 @@ class Task:
     cases: tuple
     outputs: tuple
     shape: StudyShape
-    blas_threads: int | None = 1
 
 
 def solver_key(case: Any) -> bytes:
@@ -74,8 +71,7 @@ def solver_key(case: Any) -> bytes:
 
 
 def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str], shape: StudyShape, *,
-               points_per_task: int | None = None, blas_threads: int | None = 1,
-               groups_per_task: int = 1) -> list[Task]:
+               points_per_task: int | None = None, groups_per_task: int = 1) -> list[Task]:
     """Group the points `todo` by solver and split (or pack) the groups into tasks.
 
     Parameters
@@ -90,8 +86,6 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
         Output dimension sizes.
     points_per_task : int, optional
         Largest number of points per task (default: a whole group).
-    blas_threads : int or None
-        BLAS threads per worker.
     groups_per_task : int
         Whole groups packed into one task (when groups are too quick to be
         worth a task each; ignored with `points_per_task`).
@@ -111,7 +105,7 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
         members = list(groups.values())
         g = max(1, int(groups_per_task))
         parts = [sum(members[j:j + g], []) for j in range(0, len(members), g)]
-    return [Task(n, tuple(p), tuple(cases[i] for i in p), tuple(outputs), shape, blas_threads)
+    return [Task(n, tuple(p), tuple(cases[i] for i in p), tuple(outputs), shape)
             for n, p in enumerate(parts)]
 
 
@@ -178,13 +172,14 @@ def _solve_point(task: Task, case: Any, solver: Any, key: Any) -> tuple:
     A failure is recorded (status -1 and its message), not raised.
     """
     from ..solver.interaction import InteractionSolver
+    from ..workflows import solve
 
     try:
         if solver is None or solver_key(case) != key:  # packed tasks hold several groups, in turn
             solver = None
             key = solver_key(case)
             solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
-        result = solver.solve(case.roughness)
+        result = solve(case, solver=solver)  # the points of a group share the solver's factorisations
         point = Point(case=case, result=result, solver=solver)
         got = {}
         for name in task.outputs:
@@ -215,12 +210,6 @@ def run_task(task: Task) -> dict[str, Any]:
         array with a leading point axis), ``seconds`` (wall time).
     """
     start = time.perf_counter()
-    if task.blas_threads is None:
-        out = _solve_points(task)
-    else:
-        from threadpoolctl import threadpool_limits
-
-        with threadpool_limits(limits=int(task.blas_threads)):
-            out = _solve_points(task)
+    out = _solve_points(task)
     out["seconds"] = time.perf_counter() - start
     return out

@@ -21,8 +21,8 @@ __all__ = ["solve", "sweep", "compute_bands"]
 CaseLike = Case | str | os.PathLike | None
 
 
-def solve(case: CaseLike = None, *, existence: bool = False,
-          report: Callable[[str], None] | None = None) -> InteractionResult:
+def solve(case: CaseLike = None, *, existence: bool = False, report: Callable[[str], None] | None = None,
+          solver: Any = None) -> InteractionResult:
     """Solve a case: the wheel/rail force coefficients of the Fourier series (``fourail run``).
 
     Parameters
@@ -35,6 +35,10 @@ def solve(case: CaseLike = None, *, existence: bool = False,
         ``result.existence.passed``.
     report : callable, optional
         Receives a status line once the input is checked.
+    solver : InteractionSolver, optional
+        A solver of the same track, wheels, speed and settings whose
+        factorised blocks are reused (points of a study that differ only in
+        their roughness).
 
     Returns
     -------
@@ -46,7 +50,11 @@ def solve(case: CaseLike = None, *, existence: bool = False,
 
     case = as_case(case)
     t0 = time.perf_counter()
-    solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
+    if solver is None:
+        solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
+    elif not (solver.track == case.track and solver.wheels == case.wheels and solver.speed == case.speed
+              and solver.settings == case.solver):
+        raise InputError("solver: the solver given must be of the case's track, wheels, speed and [solver] settings")
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = solver.solve(case.roughness, check_existence=existence)
     notes = result.notes

@@ -1,0 +1,121 @@
+"""The one engine that runs independent tasks: in this process, on a local process pool or on any executor.
+
+Harmonic sweeps over speeds (`fourail.solver.sweep_speeds`) and parameter
+studies (`fourail.study`) both hand their tasks to `run_tasks`. A local pool
+(`local_pool`) spawns its workers with one BLAS thread each (the tasks are
+numpy-bound, and a worker per core with threaded BLAS oversubscribes the
+machine); on another executor (Dask, mpi4py) each task limits its BLAS threads
+with threadpoolctl when that is installed (environment variables do not reach
+remote workers).
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import FIRST_COMPLETED, Executor, wait
+from contextlib import contextmanager
+from typing import Any, Callable, Iterator, Sequence
+
+__all__ = ["local_pool", "run_tasks", "THREAD_VARIABLES"]
+
+#: Environment variables that set the BLAS threads of a spawned worker.
+THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@contextmanager
+def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
+    """A spawned process pool of ``min(jobs, tasks)`` workers with one BLAS thread each; None for one worker.
+
+    Parameters
+    ----------
+    jobs : int
+        Worker processes; 0 or negative: one per CPU.
+    tasks : int
+        Number of tasks (no more workers than tasks).
+
+    Yields
+    ------
+    concurrent.futures.ProcessPoolExecutor or None
+    """
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    jobs = int(min(jobs if jobs > 0 else (os.cpu_count() or 1), max(tasks, 1)))
+    if jobs <= 1:
+        yield None
+        return
+    saved = {v: os.environ.get(v) for v in THREAD_VARIABLES}
+    os.environ.update({v: "1" for v in THREAD_VARIABLES})  # inherited by the workers as they are spawned
+    try:
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
+            yield pool
+    finally:
+        for v, val in saved.items():
+            if val is None:
+                os.environ.pop(v, None)
+            else:
+                os.environ[v] = val
+
+
+def _limited(func: Callable[[Any], Any], task: Any, threads: int | None) -> Any:
+    """``func(task)`` with at most `threads` BLAS threads (threadpoolctl, when installed)."""
+    if threads is None:
+        return func(task)
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # optional: the study extra installs it
+        return func(task)
+    with threadpool_limits(limits=int(threads)):
+        return func(task)
+
+
+def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Executor | None = None, *,
+              on_result: Callable[[int, Any], None] | None = None, blas_threads: int | None = 1,
+              keep_going: bool = False) -> list[tuple[int, BaseException]]:
+    """Run ``func(task)`` for every task; each result goes to ``on_result(index, result)`` as it is done.
+
+    Parameters
+    ----------
+    func : callable
+        A module-level function (it is pickled for a process pool).
+    tasks : sequence
+        Its arguments, one per task.
+    executor : concurrent.futures.Executor, optional
+        Runs the tasks (None: this process, in order).
+    on_result : callable, optional
+        Receives the task's index and result, in the order they finish.
+    blas_threads : int or None
+        BLAS threads of each task on an executor (None: leave them).
+    keep_going : bool
+        A task that raises is recorded and the others go on (True), or its
+        exception is raised at once, the tasks not started cancelled (False).
+
+    Returns
+    -------
+    list of (int, BaseException)
+        The tasks that raised (with `keep_going`).
+    """
+    report = on_result or (lambda i, r: None)
+    failed: list[tuple[int, BaseException]] = []
+    if executor is None:
+        for i, t in enumerate(tasks):
+            report(i, func(t))
+        return failed
+    pending = {executor.submit(_limited, func, t, blas_threads): i for i, t in enumerate(tasks)}
+    try:
+        while pending:
+            done, _ = wait(list(pending), return_when=FIRST_COMPLETED)
+            for fut in done:
+                i = pending.pop(fut)
+                try:
+                    result = fut.result()
+                except Exception as exc:  # the task or its worker failed
+                    if not keep_going:
+                        raise
+                    failed.append((i, exc))
+                    continue
+                report(i, result)
+    finally:
+        for fut in pending:
+            fut.cancel()
+    return failed
