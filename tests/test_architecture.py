@@ -133,3 +133,32 @@ def test_no_exported_name_is_also_a_submodule(package):
     subs = {info.name for info in pkgutil.iter_modules(mod.__path__)}
     clash = subs & set(getattr(mod, "__all__", ()))
     assert not clash, f"{package} exports {sorted(clash)}, which are also submodules"
+
+
+def test_no_import_circle():
+    """No module imports (at module level or inside functions, ``TYPE_CHECKING`` ones included) form a circle."""
+    graph = {name: {t for _, t, _ in _imports(name) if t in MODULES and t != name
+                    and not name.startswith(t + ".")}  # a package's own parents are imported anyway
+             for name in MODULES}
+    state: dict[str, int] = {}
+    circles: list[list[str]] = []
+
+    def visit(node: str, path: list[str]) -> None:
+        state[node] = 1
+        for nxt in sorted(graph[node]):
+            if state.get(nxt) == 1:
+                circles.append(path[path.index(nxt):] + [nxt])
+            elif nxt not in state:
+                visit(nxt, path + [nxt])
+        state[node] = 2
+
+    for name in sorted(MODULES):
+        if name not in state:
+            visit(name, [name])
+    assert not circles, f"import circles: {[' -> '.join(c) for c in circles[:5]]}"
+
+
+def test_no_type_checking_imports():
+    """Annotations name real imports: no ``if TYPE_CHECKING:`` block hides an import circle."""
+    users = [name for name, path in MODULES.items() if "TYPE_CHECKING" in path.read_text(encoding="utf-8")]
+    assert not users, f"modules with TYPE_CHECKING imports: {users}"

@@ -246,6 +246,31 @@ class Case:
         """The truncation ``K`` (``solver.harmonics``)."""
         return self.solver.harmonics
 
+    def with_tables(self, **tables: Mapping[str, Any] | Any) -> Case:
+        """This case with case-file tables replaced, read again (as `load_case` ``overrides``).
+
+        Parameters
+        ----------
+        **tables
+            Table name -> keys replacing those of the table (a None value
+            removes a key), e.g. ``with_tables(motion={"speed": 60.0})``;
+            a value that is not a table (``title``) replaces the entry.
+
+        Returns
+        -------
+        Case
+
+        Raises
+        ------
+        InputError
+            For a case built from components (it has no case-file tables:
+            change its fields with `dataclasses.replace`), or a bad key.
+        """
+        if not self.spec:
+            raise InputError("this case was built from components, not read from a case file: change its fields "
+                             "with dataclasses.replace")
+        return case_from_mapping(_overridden(self.spec, tables))
+
     def __repr__(self) -> str:
         return (f"Case({self.title or 'untitled'!r}: {len(self.wheels)} wheel(s) at {self.speed:g} m/s, "
                 f"{type(self.roughness).__name__} roughness, K = {self.harmonics})")
@@ -414,12 +439,21 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None, har
             raise InputError(f"--harmonics must be an integer in 1..400, got {harmonics!r}")
         spec = dict(spec)
         spec["solver"] = dict(_table(spec, "solver"), harmonics=harmonics)
-    for name, keys in (overrides or {}).items():
+    return case_from_mapping(_overridden(spec, overrides or {}), folder)
+
+
+def _overridden(spec: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, Any]:
+    """`spec` with the keys of each table in `overrides` replaced (None removes a key)."""
+    spec = dict(spec)
+    for name, keys in overrides.items():
+        if not isinstance(keys, Mapping):
+            spec[name] = keys
+            continue
         table = dict(_table(spec, name))
         for key, value in keys.items():
             if value is None:
                 table.pop(key, None)
             else:
                 table[key] = value
-        spec = {**spec, name: table}
-    return case_from_mapping(spec, folder)
+        spec[name] = table
+    return spec

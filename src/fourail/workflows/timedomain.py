@@ -225,7 +225,8 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
         speed=float(case.speed), fundamental_frequency=f1, reference_frequency=track.damping.reference_frequency,
         positions=tuple(w.position for w in wheels), fourier=p_fs, timedomain=p_td, fourier_largest=largest,
         seconds_fourier=t_fs, seconds_timedomain=t_td, elements_per_bay=settings.elements_per_bay,
-        notes=tuple(case.notes) + ((converted,) if converted is not None else ()) + dropped + tuple(td.warnings),
+        notes=tuple(dict.fromkeys((*case.notes, *((converted,) if converted is not None else ()), *dropped,
+                                   *fs.warnings(), *td.warnings))),
         damping="viscous" if converted is None else f"viscous (converted from {original})",
         threshold=threshold, inputs=Inputs.of(case),
     )

@@ -77,4 +77,5 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     result = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
     pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders, settings=case.solver,
                 progress=progress)
-    return replace(pb, inputs=Inputs.of(case))
+    solved = tuple(str(w) for w in result.warnings())  # the interaction's own (truncation, contact loss)
+    return replace(pb, notes=solved + tuple(n for n in pb.notes if n not in solved), inputs=Inputs.of(case))
