@@ -119,3 +119,17 @@ def test_with_tables_replaces_case_keys(case_file):
     built = fourail.Case(read.track, read.wheels, 40.0)
     with pytest.raises(fourail.InputError, match="built from components"):
         built.with_tables(motion={"speed": 60.0})
+
+
+def test_outputs_of_a_case_built_from_components_repeat_it(tmp_path):
+    """The tables of a component-built case go into its files, and reading them back gives the same forces."""
+    rough = fourail.roughness.Harmonic(amplitude=1e-5, wavelength=0.08)
+    case = fourail.Case(fourail.paper_track(damping="viscous"), fourail.paper_wheel(), 40.0, rough,
+                        fourail.SolverSettings(harmonics=10))
+    result = fourail.solve(case)
+    result.write(tmp_path / "out")
+    again = fourail.solve(fourail.load_case(tmp_path / "out" / "result.json"))
+    np.testing.assert_array_equal(again.coefficients, result.coefficients)
+    profile = fourail.roughness.Profile(tuple(np.linspace(0, 1e-6, 64)), 1, 0.6)
+    with pytest.warns(fourail.FourailWarning, match="cannot carry all of it"):
+        fourail.Case(fourail.paper_track(), fourail.paper_wheel(), 40.0, profile)

@@ -8,6 +8,7 @@ costs nothing until a name is used and a command imports only what it uses.
 from __future__ import annotations
 
 import importlib
+import importlib.util
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
@@ -41,6 +42,8 @@ def lazy_exports(
     def __getattr__(name: str) -> Any:
         module = exports.get(name)
         if module is None:
+            if not name.startswith("_") and importlib.util.find_spec(f"{package}.{name}") is not None:
+                return importlib.import_module(f"{package}.{name}")  # a subpackage: fourail.roughness.Harmonic
             raise AttributeError(f"module {package!r} has no attribute {name!r}")
         target = module if module.startswith("fourail") else f"{package}.{module}"
         value = getattr(importlib.import_module(target), name)

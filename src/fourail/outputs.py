@@ -51,7 +51,7 @@ class Inputs:
 
     @classmethod
     def of(cls, case: Any) -> Inputs:
-        """The inputs of a case.
+        """The inputs of a case (for a case built from components, the tables that can describe it).
 
         Parameters
         ----------

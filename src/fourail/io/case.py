@@ -198,10 +198,11 @@ class Case:
         Every realisation of a spectrum roughness (default: ``roughness``).
     timedomain_options : TimeDomainOptions
         The checked ``[timedomain]`` table.
-    spec : dict
+    spec : dict, optional
         The resolved case-file tables (every default filled in, file names
         absolute; `fourail.io.resolved.resolved_case`): what the outputs
-        carry, and `case_from_mapping` of it gives this case again.
+        carry, and `case_from_mapping` of it gives this case again. Default:
+        the tables of the components (`fourail.io.resolved.tables_of_components`).
     notes : tuple of WarningMessage
         Warnings issued while reading (e.g. a resampled profile), listed in
         the results of the workflows.
@@ -221,7 +222,7 @@ class Case:
     title: str = ""
     roughness_realisations: tuple = ()
     timedomain_options: TimeDomainOptions = field(default_factory=TimeDomainOptions)
-    spec: dict = field(default_factory=dict, repr=False, compare=False)
+    spec: dict | None = field(default=None, repr=False, compare=False)
     notes: tuple = ()
     growth: Any = None
     sweep: Any = None
@@ -240,6 +241,19 @@ class Case:
             object.__setattr__(self, "roughness", Smooth())
         if not self.roughness_realisations:
             object.__setattr__(self, "roughness_realisations", (self.roughness,))
+        if self.spec is None:
+            from .resolved import tables_of_components
+
+            tables, missing = tables_of_components(self)
+            object.__setattr__(self, "spec", tables)
+            object.__setattr__(self, "_built", True)
+            if missing:
+                from ..errors import InputDroppedWarning, issue
+
+                why = "; ".join(missing)
+                object.__setattr__(self, "notes", tuple(self.notes) + (issue(
+                    f"the case's outputs cannot carry all of it ({why}): they do not repeat the computation",
+                    InputDroppedWarning, stacklevel=4),))
 
     @property
     def harmonics(self) -> int:
@@ -266,7 +280,7 @@ class Case:
             For a case built from components (it has no case-file tables:
             change its fields with `dataclasses.replace`), or a bad key.
         """
-        if not self.spec:
+        if getattr(self, "_built", False):
             raise InputError("this case was built from components, not read from a case file: change its fields "
                              "with dataclasses.replace")
         return case_from_mapping(_overridden(self.spec, tables))
@@ -370,7 +384,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     sweep = sweep_setup(_table(spec, "sweep"), speed) if "sweep" in spec else None
     from .roughness_table import case_contact_filter
 
-    case = Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], solver=settings,
+    case = Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], solver=settings, spec={},
                 title=str(spec.get("title", "")), roughness_realisations=tuple(realised),
                 timedomain_options=TimeDomainOptions(tuple(sorted(td_settings.items())), periods, n_harm, contact,
                                                      tuple(sorted(td.items()))),

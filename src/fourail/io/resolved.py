@@ -24,7 +24,7 @@ from typing import Any
 from ..components.presets import load_preset, merge_tables
 from ..errors import InputError
 
-__all__ = ["resolved_case", "case_from_output"]
+__all__ = ["resolved_case", "case_from_output", "tables_of_components"]
 
 #: Keys naming a file relative to the case file, per table.
 _FILE_KEYS = {"roughness": ("file",), "wheels": ("receptance_file",)}
@@ -139,3 +139,64 @@ def case_from_output(path: str | os.PathLike) -> dict[str, Any]:
         raise InputError(f"{p} carries no case (a fourail output file has a \"case\" key or a "
                          f"'{CASE_PREFIX.strip()}' header line)")
     return dict(case)
+
+
+def tables_of_components(case: Any) -> tuple[dict[str, Any], list[str]]:
+    """The case-file tables of a case built from components, as far as tables can say it.
+
+    A track on pad/sleeper/ballast supports, rigid wheels, a smooth rail or
+    harmonic roughness and the solver settings have tables; what has none (a
+    tabulated support or wheel receptance, a measured profile, a spectrum
+    realisation) is left out and named in the notes.
+
+    Parameters
+    ----------
+    case : fourail.io.Case
+        The case.
+
+    Returns
+    -------
+    tables : dict
+        As `resolved_case` (empty when the track has no table).
+    notes : list of str
+        What has no table.
+    """
+    from dataclasses import asdict
+
+    from ..components.track import DiscreteSupport
+    from ..roughness.periodic import Harmonic, HarmonicSum, Smooth
+
+    t = case.track
+    if not isinstance(t.support, DiscreteSupport):
+        return {}, [f"the {type(t.support).__name__} of the track has no case-file table"]
+    sup = t.support
+    out: dict[str, Any] = {"title": case.title, "track": {
+        "preset": "paper", "sleeper_spacing": float(t.sleeper_spacing), "rail": asdict(t.rail),
+        "pad": {"stiffness": float(sup.pad.stiffness), "loss_factor": float(sup.pad.loss_factor)},
+        "sleeper": {"mass": float(sup.sleeper_mass)},
+        "ballast": {"stiffness": float(sup.ballast.stiffness), "loss_factor": float(sup.ballast.loss_factor)},
+        "damping": t.damping.kind, "damping_reference_frequency": float(t.damping.reference_frequency)}}
+    notes = []
+    wheels = []
+    for i, w in enumerate(case.wheels):
+        if w.receptance is not None:
+            notes.append(f"wheels[{i}]: a tabulated wheel receptance has no case-file table (give receptance_file)")
+        wheels.append({"position": float(w.position), "mass": float(w.mass), "static_load": float(w.static_load),
+                       "contact_stiffness": float(w.contact_stiffness)})
+    out["wheels"] = wheels
+    out["motion"] = {"speed": float(case.speed)}
+    r = case.roughness
+
+    def harmonic(h: Harmonic) -> dict[str, Any]:
+        return {"amplitude": float(h.amplitude), "wavelength": float(h.wavelength), "phase": float(h.phase)}
+
+    if isinstance(r, Smooth):
+        out["roughness"] = {"type": "smooth"}
+    elif isinstance(r, Harmonic):
+        out["roughness"] = {"type": "harmonic", **harmonic(r)}
+    elif isinstance(r, HarmonicSum):
+        out["roughness"] = {"type": "harmonics", "components": [harmonic(h) for h in r.harmonics]}
+    else:
+        notes.append(f"a {type(r).__name__} roughness has no case-file table (give [roughness] file or spectrum)")
+    out["solver"] = case.solver.to_table()
+    return out, notes
