@@ -130,6 +130,6 @@ def test_outputs_of_a_case_built_from_components_repeat_it(tmp_path):
     result.write(tmp_path / "out")
     again = fourail.solve(fourail.load_case(tmp_path / "out" / "result.json"))
     np.testing.assert_array_equal(again.coefficients, result.coefficients)
-    profile = fourail.roughness.Profile(tuple(np.linspace(0, 1e-6, 64)), 1, 0.6)
+    profile = fourail.roughness.Profile(z=tuple(np.linspace(0, 1e-6, 64)), period_bays_=1, sleeper_spacing=0.6)
     with pytest.warns(fourail.FourailWarning, match="cannot carry all of it"):
         fourail.Case(fourail.paper_track(), fourail.paper_wheel(), 40.0, profile)
