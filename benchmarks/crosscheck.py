@@ -1,7 +1,7 @@
 """Benchmark: Fourier-series solver against the time-domain model on the same case.
 
 Runs the default case (one paper wheel, smooth rail) with viscous damping by
-both methods through `fourail.crosscheck.crosscheck`, checks that they agree on the
+both methods through `fourail.cross_check`, checks that they agree on the
 first 8 harmonics, and prints both wall times and their ratio. The Fourier
 side is timed warm (median of 7 solves, receptances included; the first,
 cold call also pays for imports and caches); `benchmarks/run.py` reports the
@@ -16,7 +16,7 @@ import argparse
 import statistics
 import time
 
-from fourail.crosscheck import crosscheck
+from fourail import cross_check
 from fourail.io.case import load_case
 from fourail.solver.interaction import InteractionSolver
 
@@ -26,11 +26,8 @@ def main() -> None:
     ap.add_argument("--speed", type=float, default=40.0)
     ap.add_argument("--harmonics", type=int, default=50)
     args = ap.parse_args()
-    from dataclasses import replace
-
-    case = replace(load_case(None, speed=args.speed), harmonics=args.harmonics)
-    result = crosscheck(case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics,
-                        rtol=case.rtol, extra_segments=case.extra_segments)
+    case = load_case(None, speed=args.speed, harmonics=args.harmonics)
+    result = cross_check(case)
     comps = result.components(0)[:8]
     worst = max(c["relative_difference"] for c in comps)
     t_cold, t_td = result.seconds_fourier, result.seconds_timedomain

@@ -2,7 +2,7 @@
 
 The guard (`fourail.receptance._completeness.complete_poles`: argument-principle
 count of the Floquet poles per group of zones, repair, pole accuracy) runs in
-every residue block. This prints, per damping kind and speed, the CPU time of
+every residue block here (``SolverSettings(guard="always")``). This prints, per damping kind and speed, the CPU time of
 one single-wheel smooth-rail solve (K = 50, receptances included, a new
 solver each time) and the CPU time spent in the guard within it (minimum over
 the repeats; CPU time, so that other processes on the machine matter less).
@@ -40,7 +40,8 @@ def measure(kind: str, speed: float, K: int, repeat: int) -> tuple[float, float]
         for _ in range(repeat):
             spent[0] = 0.0
             c0 = time.process_time()
-            fourail.InteractionSolver(track, fourail.paper_wheel(), speed, K).solve()
+            fourail.InteractionSolver(track, fourail.paper_wheel(), speed, K,
+                                      settings=fourail.SolverSettings(guard="always")).solve()
             total = time.process_time() - c0
             if total < best[0]:
                 best = (total, spent[0])

@@ -18,6 +18,7 @@ import time
 import numpy as np
 
 import fourail
+from fourail.settings import SolverSettings
 from fourail.receptance.moving import quasi_receptance_block, receptance_block
 
 
@@ -46,7 +47,7 @@ def main() -> None:
     for method in ("residues", "quadrature"):
         for label, rows in (("solver block 101 x 101 (|m-k| <= 100)", cols),
                             ("all |mu| <= 100 at 101 frequencies", rows_full)):
-            t, E = timed(lambda: quasi_receptance_block(track, args.speed, 0.0, rows, cols, method=method)[0],
+            t, E = timed(lambda: quasi_receptance_block(track, args.speed, 0.0, rows, cols, settings=SolverSettings(method=method))[0],
                          args.repeat)
             sub = ref[np.searchsorted(rows_full, rows)]
             err = np.max(np.abs(E - sub)) / scale

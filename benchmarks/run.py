@@ -39,6 +39,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 import fourail  # noqa: E402
+from fourail.settings import SolverSettings
 from fourail.components.presets import load_preset  # noqa: E402
 from fourail.receptance.moving import residue_block  # noqa: E402
 from fourail.solver.interaction import InteractionSolver  # noqa: E402
@@ -82,8 +83,8 @@ def single_and_four(repeat: int) -> None:
     E = residue_block(track, 40.0, 0.0, idx)
     block_err = float(np.max(np.abs(E - Eref)) / np.max(np.abs(Eref)))
     t, res = median_time(lambda: InteractionSolver(track, [wheel], 40.0, 50).solve(), repeat)
-    tight = InteractionSolver(track, [wheel], 40.0, 50, extra_segments=80, rtol=1e-11).solve()
-    ref = InteractionSolver(track, [wheel], 40.0, 80, extra_segments=80, rtol=1e-11).solve()
+    tight = InteractionSolver(track, [wheel], 40.0, 50, settings=SolverSettings(extra_segments=80, rtol=1e-11)).solve()
+    ref = InteractionSolver(track, [wheel], 40.0, 80, settings=SolverSettings(extra_segments=80, rtol=1e-11)).solve()
     err = force_error(res.coefficients, tight.coefficients, 50, 50)
     trunc = force_error(res.coefficients, ref.coefficients, 50, 80)
     report("single wheel, smooth rail, K = 50, 40 m/s (receptances incl.)", t * 1e3, 20.0, "ms",
@@ -92,8 +93,8 @@ def single_and_four(repeat: int) -> None:
     pos = load_preset("paper")["locomotive"]["positions"]
     wheels = [fourail.paper_wheel(a) for a in pos]
     t, res = median_time(lambda: InteractionSolver(track, wheels, 40.0, 50).solve(), max(3, repeat // 2))
-    tight = InteractionSolver(track, wheels, 40.0, 50, extra_segments=80, rtol=1e-11).solve()
-    ref = InteractionSolver(track, wheels, 40.0, 80, extra_segments=80, rtol=1e-11).solve()
+    tight = InteractionSolver(track, wheels, 40.0, 50, settings=SolverSettings(extra_segments=80, rtol=1e-11)).solve()
+    ref = InteractionSolver(track, wheels, 40.0, 80, settings=SolverSettings(extra_segments=80, rtol=1e-11)).solve()
     err = force_error(res.coefficients, tight.coefficients, 50, 50)
     trunc = force_error(res.coefficients, ref.coefficients, 50, 80)
     report("four-wheel locomotive, N = 1, K = 50, 40 m/s", t * 1e3, 60.0, "ms",
@@ -124,8 +125,8 @@ def sweeps(repeat: int) -> None:
     # 100 frequencies (k + n/2) c/L from 1 to 50.5 c/L (66.7-3367 Hz): blocks 0 and 1/2
     f100 = np.arange(2, 102) / 2 * f0
     t, sw = median_time(lambda: sweep_frequencies(track, wheel, 40.0, f100, max_bays=2, harmonics=60), repeat)
-    tight = sweep_frequencies(track, wheel, 40.0, f100, max_bays=2, harmonics=60, extra_segments=80, rtol=1e-11)
-    ref = sweep_frequencies(track, wheel, 40.0, f100, max_bays=2, harmonics=90, extra_segments=80, rtol=1e-11)
+    tight = sweep_frequencies(track, wheel, 40.0, f100, max_bays=2, harmonics=60, settings=SolverSettings(extra_segments=80, rtol=1e-11))
+    ref = sweep_frequencies(track, wheel, 40.0, f100, max_bays=2, harmonics=90, settings=SolverSettings(extra_segments=80, rtol=1e-11))
     err = float(np.max(np.abs(sw.force - tight.force) / np.abs(tight.force)))
     trunc = float(np.max(np.abs(sw.force - ref.force) / np.abs(ref.force)))
     report("100 harmonic-roughness frequencies, 40 m/s, K = 60 (N <= 2)", t * 1e3, 50.0, "ms",
@@ -140,9 +141,9 @@ def sweeps(repeat: int) -> None:
     errs, truncs = [], []
     for sw in out:
         tight = sweep_frequencies(track, wheel, sw.speed, f, max_bays=8, harmonics=sw.harmonics,
-                               extra_segments=80, rtol=1e-11)
+                               settings=SolverSettings(extra_segments=80, rtol=1e-11))
         ref = sweep_frequencies(track, wheel, sw.speed, f, max_bays=8, harmonics=sw.harmonics + 30,
-                             extra_segments=80, rtol=1e-11)
+                             settings=SolverSettings(extra_segments=80, rtol=1e-11))
         errs.append(float(np.max(np.abs(sw.force - tight.force) / np.abs(tight.force))))
         truncs.append(float(np.max(np.abs(sw.force - ref.force) / np.abs(ref.force))))
     Ks = "/".join(str(sw.harmonics) for sw in out)
@@ -157,7 +158,7 @@ def timedomain_ratio() -> None:
     track = fourail.paper_track().with_damping("viscous")
     wheel = fourail.paper_wheel()
     f1 = 40.0 / track.sleeper_spacing
-    ref = InteractionSolver(track, [wheel], 40.0, 80, extra_segments=60).solve().coefficients[0, 0, 81:89]
+    ref = InteractionSolver(track, [wheel], 40.0, 80, settings=SolverSettings(extra_segments=60)).solve().coefficients[0, 0, 81:89]
     K = 16
     t_fs, fs = median_time(lambda: InteractionSolver(track, [wheel], 40.0, K).solve(), 7)
     p_fs = fs.coefficients[0, 0, K + 1:K + 9]
