@@ -31,7 +31,7 @@ print(f"wheel {wheel.mass:g} kg, {wheel.static_load / 1e3:g} kN, Hertz k_H = {wh
 # component at the roughness frequency dominates the spectrum, the moving
 # axle load adds the sleeper-passing harmonics ``k c/L`` (50 Hz steps here).
 
-result = fourail.solve(case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics)
+result = fourail.solve(case)
 print(result)
 top = max(result.components(0), key=lambda c: c.amplitude_n)
 print(f"largest dynamic component: {top.amplitude_n:.0f} N at {top.frequency_hz:.1f} Hz")
@@ -40,11 +40,14 @@ for w in result.warnings():
 plotting.save(result.plot(kind="spectrum", title=case.title), "case_file_spectrum.png")
 
 # %%
-# The same wheel, speed and roughness on the paper's track (pads of 3.5e8 N/m,
-# its own rail and sleepers): the contact force against the wheel position
-# over two bays, drawn on the library's axes with the sleepers marked.
+# The same wheel, speed, roughness and truncation on the paper's track (pads
+# of 3.5e8 N/m, its own rail and sleepers), a case built from components:
+# the contact force against the wheel position over two bays, drawn on the
+# library's axes with the sleepers marked.
 
-paper = fourail.solve(fourail.paper_track(), case.wheels, case.speed, case.roughness, harmonics=case.harmonics)
+paper_case = fourail.Case(fourail.paper_track(), case.wheels, case.speed, case.roughness, solver=case.solver,
+                          title="paper track")
+paper = fourail.solve(paper_case)
 print(f"force at 600 Hz: soft pads {result.component_at(600.0).amplitude_n:.0f} N, "
       f"paper track {paper.component_at(600.0).amplitude_n:.0f} N")
 L = case.track.sleeper_spacing

@@ -8,7 +8,9 @@ noise. EN 15461 defines it from the point and transfer receptances measured
 at a set of positions along the rail. fourail computes those receptances on
 the periodic track and applies the standard's formula; it also gives the
 decay of the propagating (Floquet) wave, which the standard's value
-approaches at high frequency.
+approaches at high frequency. ``fourail.compute_decay_rates(case)`` is
+``fourail decay``: ``fourail.track_response.track_decay_rates`` of the
+case's track, each band marked against the ISO 3095 minimum.
 
 ``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) uses 4
 frequencies per band instead of the default 24.
@@ -18,12 +20,11 @@ import os
 
 import fourail
 from fourail.plotting import save
-from fourail.track_response import track_decay_rates
 
 quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
 per_band = 4 if quick else 24
-track = fourail.paper_track()
-rates = track_decay_rates(track, fmin=50.0, fmax=5000.0, frequencies_per_band=per_band)
+case = fourail.load_case()  # the default case: the paper track (Table 1)
+rates = fourail.compute_decay_rates(case, fmin=50.0, fmax=5000.0, per_band=per_band)
 print(rates)
 for band in rates.to_dict()["bands"][::3]:
     print(f"{band['frequency_hz']:6g} Hz  {band['decay_rate_db_per_m']:6.2f} dB/m  "
@@ -37,13 +38,11 @@ save(ax, "decay_rates_paper.png")
 # The stop band of the rail on its pads (250-400 Hz) decays fastest; near the
 # pinned-pinned frequency (about 1 kHz) the rate has a local minimum. Softer
 # pads (1.2e8 N/m instead of 3.5e8 N/m) couple the rail less to the sleepers:
-# the stop band moves down and above it the vibration travels further.
+# the stop band moves down and above it the vibration travels further. The
+# soft pads are one case-file key changed, ``[track.pad] stiffness``.
 
-import dataclasses
-
-support = dataclasses.replace(track.support, pad=dataclasses.replace(track.support.pad, stiffness=1.2e8))
-soft_pads = dataclasses.replace(track, support=support)
-soft = track_decay_rates(soft_pads, fmin=50.0, fmax=5000.0, frequencies_per_band=per_band)
+soft_pads = fourail.load_case(overrides={"track": {"pad": {"stiffness": 1.2e8}}})  # N/m; the loss factor stays the paper's
+soft = fourail.compute_decay_rates(soft_pads, fmin=50.0, fmax=5000.0, per_band=per_band)
 print(f"{'band [Hz]':>9} {'paper pads':>11} {'soft pads':>10}  [dB/m]")
 for f, a, b in zip(rates.nominal_hz, rates.decay_rate_db_per_m, soft.decay_rate_db_per_m):
     print(f"{f:9g} {a:11.2f} {b:10.2f}")

@@ -14,7 +14,7 @@ import fourail
 from fourail import plotting
 
 case = fourail.load_case()  # the embedded default case (or load_case("case.toml"))
-result = fourail.solve(case.track, case.wheels, case.speed, case.roughness, harmonics=case.harmonics)
+result = fourail.solve(case)  # the Fourier-series solution: an InteractionResult
 print(result)
 print(f"sleeper-passing frequency c/L = {result.sleeper_passing_frequency:.2f} Hz")
 
@@ -47,3 +47,12 @@ plotting.save(result.plot(kind="history", bays=2, title=case.title), "default_hi
 # part of the total effective roughness (see the bands example).
 
 plotting.save(result.plot(kind="equivalent_roughness", title=case.title), "default_equivalent_roughness.png")
+
+# %%
+# The files of ``fourail run --out``: ``result.write(folder)`` writes them
+# all (``result.json``, the CSV tables, the figures), ``result.write(file)``
+# only the one its suffix names. Each carries the fourail version and the
+# resolved case, so ``fourail run default_result.json`` solves it again.
+
+result.write("default_result.json")
+print(result.text())  # what ``fourail run`` prints

@@ -13,30 +13,33 @@ that excites the wheel and rail. Two parts add up (in energy):
 
 The sum is the *total effective roughness*. The force they cause is given in
 1/3-octave bands (dB of the rms re 1 N), as mean and standard deviation over
-the realisations. This is what ``fourail bands`` prints.
+the realisations. ``fourail.compute_bands(case)`` computes both for every
+roughness realisation of a case; it is what ``fourail bands`` prints.
 """
 
 import fourail
 from fourail.plotting import save
-from fourail.results import effective_roughness, force_band_statistics, force_bands, mean_effective_roughness
 from fourail.roughness import load_spectrum_preset, spectrum_realisations
-from fourail.solver import solve_realisations
 
 track, wheel, speed = fourail.paper_track(), fourail.paper_wheel(), 40.0
 iso = load_spectrum_preset("iso3095")
 profiles = spectrum_realisations(iso, 4, track.sleeper_spacing, seed=1, realisations=3, shortest_wavelength=0.02)
+title = "Paper track, ISO 3095 roughness, 3 realisations"
+case = fourail.Case(track, wheel, speed, profiles[0], roughness_realisations=tuple(profiles),
+                    solver=fourail.SolverSettings(harmonics=40), title=title)
 
 # %%
 # One solver, three realisations: the receptance blocks are computed and
-# factorised once, each realisation is then a pair of triangular solves.
+# factorised once, each realisation is then a pair of triangular solves. The
+# force bands of each realisation are ``levels.forces``, their mean and
+# standard deviation ``levels.statistics``.
 
-solver = fourail.InteractionSolver(track, wheel, speed, harmonics=40)
-results = solve_realisations(solver, profiles)
-stats = force_band_statistics([force_bands(r, 0) for r in results])
-print(stats)
+levels = fourail.compute_bands(case)
+print(levels)
+stats = levels.statistics
 for band in stats.to_dict()["bands"][:: 3]:
     print(f"{band['nominal_hz']:7g} Hz  {band['mean_db']:6.1f} dB re 1 N  (s.d. {band['std_db']:.1f} dB)")
-save(stats.plot(title="Paper track, ISO 3095 roughness, 3 realisations"), "force_bands.png")
+save(stats.plot(title=title), "force_bands.png")
 
 # %%
 # The total effective roughness (energy mean over the realisations) with its
@@ -45,6 +48,6 @@ save(stats.plot(title="Paper track, ISO 3095 roughness, 3 realisations"), "force
 # load is the total; at shorter wavelengths it lies 10 to 40 dB below the
 # ISO 3095 roughness, which then sets the total.
 
-total = mean_effective_roughness([effective_roughness(r, 0) for r in results])
+total = levels.effective_roughness
 print(total)
-save(total.plot(title="Paper track, ISO 3095 roughness, 3 realisations"), "effective_roughness.png")
+save(total.plot(title=title), "effective_roughness.png")

@@ -11,13 +11,15 @@ compares each wheel's force at 500 Hz with that of a single wheel.
 
 import fourail
 from fourail import plotting
+from fourail.roughness import Harmonic
 
 track = fourail.paper_track()
 wheels = fourail.paper_locomotive()
 print("wheel positions [m]:", [w.position for w in wheels])
-roughness = fourail.roughness.Harmonic(amplitude=10e-6, wavelength=40.0 / 500.0)  # 500 Hz at 40 m/s
-four = fourail.solve(track, wheels, 40.0, roughness, harmonics=40)
-one = fourail.solve(track, wheels[0], 40.0, roughness, harmonics=40)
+roughness = Harmonic(amplitude=10e-6, wavelength=40.0 / 500.0)  # 500 Hz at 40 m/s
+settings = fourail.SolverSettings(harmonics=40)  # truncation K = 40
+four = fourail.solve(fourail.Case(track, wheels, 40.0, roughness, solver=settings))
+one = fourail.solve(fourail.Case(track, wheels[0], 40.0, roughness, solver=settings))
 print(four)
 
 # %%

@@ -55,8 +55,10 @@ plotting.save(ax, "measured_spectrum.png")
 # The contact force over the measured stretch at 40 m/s. ``K`` must reach the
 # 2 cm wavelength: ``L/(K+1) < 0.02 m`` needs ``K >= 30``.
 
-result = fourail.solve(fourail.paper_track(), fourail.paper_wheel(), 40.0, profile, harmonics=40)
+case = fourail.Case(fourail.paper_track(), fourail.paper_wheel(), 40.0, profile,
+                    solver=fourail.SolverSettings(harmonics=40), title="Measured roughness, 40 m/s")
+result = fourail.solve(case)
 pmin, pmax = result.force_extremes(0)
 print(result)
 print(f"contact force between {pmin / 1e3:.1f} and {pmax / 1e3:.1f} kN over {N} bays")
-plotting.save(result.plot(kind="history", bays=N, title="Measured roughness, 40 m/s"), "measured_history.png")
+plotting.save(result.plot(kind="history", bays=N, title=case.title), "measured_history.png")

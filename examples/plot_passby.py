@@ -3,8 +3,9 @@ Pass-by: what the track feels
 =============================
 
 As a train passes, a point on the rail and a sleeper see the wheel loads
-arrive and leave. From a solved interaction, ``fourail.track_response.passby``
-gives at fixed points the rail displacement, velocity and acceleration, the
+arrive and leave. ``fourail.compute_passby(case, positions, sleepers)``
+(``fourail passby``) solves the interaction and gives at fixed points the
+rail displacement, velocity and acceleration, the
 rail-pad force and, for each chosen sleeper, its motion and the ballast force
 (total elastic + damping force, positive in compression) over the whole pass,
 with 1/3-octave levels. This example passes the paper's four-wheel
@@ -13,22 +14,27 @@ locomotive at 40 m/s over a rail with a 5 um harmonic roughness at 500 Hz.
 ``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) samples the
 pass at 24 points per bay, gives bands up to 630 Hz and starts and ends it 10
 bays from the wheels (default: the sampling the solution needs up to 5 kHz,
-30 bays).
+30 bays): those options belong to ``fourail.track_response.passby``, which
+evaluates a solved interaction (``fourail.solve(case)``) at the fixed
+points, the step that ``compute_passby`` runs with its defaults.
 """
 
 import os
 
 import fourail
 from fourail.plotting import plot_passby_bands, save
+from fourail.roughness import Harmonic
 from fourail.track_response import passby
 
-track = fourail.paper_track()
-wheels = fourail.paper_locomotive()
-roughness = fourail.roughness.Harmonic(amplitude=5e-6, wavelength=40.0 / 500.0)
-result = fourail.solve(track, wheels, 40.0, roughness, harmonics=30)
+roughness = Harmonic(amplitude=5e-6, wavelength=40.0 / 500.0)  # 500 Hz at 40 m/s
+case = fourail.Case(fourail.paper_track(), fourail.paper_locomotive(), 40.0, roughness,
+                    solver=fourail.SolverSettings(harmonics=30), title="Paper locomotive, 5 um roughness at 500 Hz")
 quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
-sampling = dict(samples_per_bay=24, margin_bays=10.0, fmax=630.0) if quick else {}
-pb = passby(track, result, positions=[0.3], sleepers=[0], **sampling)  # mid-span x = 0.3 m; sleeper j = 0
+if quick:
+    pb = passby(case.track, fourail.solve(case), positions=[0.3], sleepers=[0], settings=case.solver,
+                samples_per_bay=24, margin_bays=10.0, fmax=630.0)
+else:
+    pb = fourail.compute_passby(case, positions=[0.3], sleepers=[0])  # mid-span x = 0.3 m; sleeper j = 0
 print(pb)
 data = pb.to_dict()
 rail, sleeper = data["rail"][0], data["sleepers"][0]

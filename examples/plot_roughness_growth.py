@@ -17,7 +17,10 @@ map of the roughness coefficients, and its eigenvalues give the rate at
 which each roughness pattern grows, in dB per 10^6 axle passes. The same
 wear law applied to the classical moving-roughness model (a stationary
 wheel on a stationary track, the roughness pulled through the contact) is
-drawn beside it.
+drawn beside it. ``fourail.compute_growth_rates(case)`` is ``fourail growth
+--rates``, ``fourail.evolve_roughness(case)`` is ``fourail growth``; the
+wear law and the traffic are the case's ``[wear]`` and ``[[traffic]]``
+tables (``fourail.io.growth_table``), here built in Python.
 
 ``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) truncates
 at ``K = 20`` instead of 50 (wavelengths down to 30 mm instead of 12 mm) and
@@ -27,7 +30,8 @@ runs the evolution in 10 pass groups instead of 50.
 import os
 
 import fourail
-from fourail.growth import GrowthModel, Traffic, WearLaw, evolve, growth_rates
+from fourail.growth import Traffic, WearLaw
+from fourail.io.growth_table import GrowthSetup
 from fourail.plotting import save
 from fourail.roughness import Profile, load_spectrum_preset, realise_profile
 
@@ -37,14 +41,22 @@ updates = 10 if quick else 50
 N = 20  # roughness period: 20 sleeper bays (12 m)
 track = fourail.paper_track()
 wheel = fourail.paper_wheel()
+traffic = (Traffic((wheel,), 40.0),)  # one wheel at 40 m/s, one pass per traffic cycle
+
+
+def growth_case(law, roughness=None):
+    """The paper wheel at 40 m/s wearing the paper track by `law`, period N bays, truncation K."""
+    return fourail.Case(track, wheel, 40.0, roughness, solver=fourail.SolverSettings(harmonics=K),
+                        growth=GrowthSetup(wear=law, traffic=traffic, period_bays=N))
+
+
 # The default relaxation length of the tangential force is the Hertz
 # semi-axis a along the rail (the tangential force lags a fast change of the
 # normal force); relaxation_length=0 makes the tangential force follow at once.
 for relaxation in (0.0, None):
     law = WearLaw(wear_coefficient=1e-13, creepage=0.003, traction_coefficient=0.3,
                   relaxation_length=relaxation)
-    model = GrowthModel(track, Traffic((wheel,), 40.0), law, N, K)
-    rates = growth_rates(model)
+    rates = fourail.compute_growth_rates(growth_case(law))
     fast = rates.fastest()
     print(law)
     print(f"  fastest growth {fast['rate_db_per_million_passes']:.1f} dB per 10^6 passes at "
@@ -69,7 +81,7 @@ save(ax, "growth_rates.png")
 L = track.sleeper_spacing
 x, z = realise_profile(load_spectrum_preset("iso3095"), N * L, seed=3)
 initial = Profile.from_samples(x, z, N, L, shortest_wavelength=L / K)
-evolution = evolve(model, initial, cycles=1e6, updates=updates, outputs=[2e5, 1e6])
+evolution = fourail.evolve_roughness(growth_case(law, initial), passes=1e6, updates=updates, at=[2e5, 1e6])
 print(evolution)
 for w in evolution.warnings():
     print("warning:", w)

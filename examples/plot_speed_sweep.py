@@ -9,6 +9,11 @@ component at ``f``. The frequencies are grouped by their roughness period
 (``L f / c = k + n/N``), so each group shares one set of factorised block
 systems. Force levels are dB of the rms re 1 N, ``20 log10(F_rms / 1 N)``.
 
+``fourail.sweep(case)`` is ``fourail sweep``: the speeds, frequencies and
+amplitude are the case's ``[sweep]`` table (here built in Python with
+``fourail.io.sweep_table.sweep_setup``, which checks it as the case-file
+reader does), and it runs ``fourail.solver.sweep_speeds`` over the speeds.
+
 ``FOURAIL_EXAMPLES_QUICK=1`` (the test suite and the site build) uses 16
 frequencies instead of 120.
 """
@@ -19,12 +24,16 @@ import numpy as np
 
 import fourail
 from fourail import plotting
+from fourail.io.sweep_table import sweep_setup
 
 quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
-track, wheel = fourail.paper_track(), fourail.paper_wheel()
 frequencies = np.geomspace(100.0, 3000.0, 16 if quick else 120)  # Hz
-speeds = [20.0, 40.0, 80.0]  # m/s
-sweeps = fourail.solver.sweep_speeds(track, wheel, speeds, frequencies, amplitude=1e-6)
+table = {"speeds": [20.0, 40.0, 80.0], "frequencies": frequencies.tolist(), "amplitude": 1e-6}  # m/s, Hz, m
+case = fourail.Case(fourail.paper_track(), fourail.paper_wheel(), 40.0, sweep=sweep_setup(table, 40.0),
+                    title="Paper track and wheel, 1 um harmonic roughness")
+result = fourail.sweep(case, jobs=1)  # jobs=2: the speeds in two worker processes
+print(result)
+sweeps = result.sweeps  # one HarmonicSweep per speed
 for sw in sweeps:
     level = sw.level_db_rms(0)
     i = int(level.argmax())
@@ -38,5 +47,5 @@ for sw in sweeps:
 # (about 1 kHz on this track) the curves part: there the discrete supports
 # matter and the wheel sees the bay pass at a rate that depends on the speed.
 
-ax = plotting.plot_sweep(sweeps, wheel=0, title="Paper track and wheel, 1 um harmonic roughness")
+ax = plotting.plot_sweep(sweeps, wheel=0, title=case.title)
 plotting.save(ax, "speed_sweep.png")

@@ -24,44 +24,56 @@ import os
 
 import fourail
 from fourail import plotting
-from fourail.crosscheck import crosscheck
+from fourail.io import TimeDomainOptions
+from fourail.roughness import Harmonic
 
 quick = os.environ.get("FOURAIL_EXAMPLES_QUICK") == "1"
 if quick:
-    settings = fourail.TimeDomainSettings(elements_per_bay=6, max_frequency=1000.0, lead_in_time=0.02,
-                                          lead_in_max_frequency=1000.0, margin_bays=10)
+    mesh = dict(elements_per_bay=6, max_frequency=1000.0, lead_in_time=0.02, lead_in_max_frequency=1000.0,
+                margin_bays=10)
     periods = 2
 else:
-    settings = fourail.TimeDomainSettings(elements_per_bay=20, max_frequency=3000.0, lead_in_time=0.3)
+    mesh = dict(elements_per_bay=20, max_frequency=3000.0, lead_in_time=0.3)
     periods = 4
+# the [timedomain] table of a case: keyword arguments of fourail.TimeDomainSettings and the periods run
+timedomain = TimeDomainOptions(settings=tuple(sorted(mesh.items())), periods=periods)
 track = fourail.paper_track().with_damping("viscous")  # dashpots c = eta k / omega_ref, f_ref = 1 kHz
 wheel = fourail.paper_wheel()
 speed = 20.0
 wavelength = speed / 250.0  # 250 Hz at 20 m/s; L / lambda = 7.5: a period of 2 bays
 
+
+def case_with(amplitude):
+    """The wheel at 20 m/s on a harmonic roughness of `amplitude` [m], K = 20."""
+    return fourail.Case(track, wheel, speed, Harmonic(amplitude=amplitude, wavelength=wavelength),
+                        solver=fourail.SolverSettings(harmonics=20), timedomain_options=timedomain,
+                        title=f"{amplitude * 1e6:g} um roughness at 250 Hz, 20 m/s")
+
+
 # %%
 # A 20 um roughness: the three largest force components of both methods
-# (linear contact). With the full settings they differ by 0.0 %, 0.1 % and
-# 4.4 % (the 33 Hz component, the roughness period, still carries some of the
-# start-up transient); the quick run's coarse mesh and short lead-in give
-# 0.7 %, 2.8 % and about 30 %.
+# (linear contact), by ``fourail.cross_check`` (``fourail crosscheck``). With
+# the full settings they differ by 0.0 %, 0.1 % and 4.4 % (the 33 Hz
+# component, the roughness period, still carries some of the start-up
+# transient); the quick run's coarse mesh and short lead-in give 0.7 %, 2.8 %
+# and about 30 %.
 
-small = fourail.roughness.Harmonic(amplitude=20e-6, wavelength=wavelength)
-check = crosscheck(track, wheel, speed, small, harmonics=20, settings=settings, periods=periods)
-rows = sorted(check.to_dict()["wheels"][0]["components"], key=lambda r: -r["fourier_amplitude_n"])
+check = fourail.cross_check(case_with(20e-6))
+rows = sorted(check.components(0), key=lambda r: -r["fourier_amplitude_n"])
 for row in rows[:3]:
     print(f"{row['frequency_hz']:7.1f} Hz  Fourier {row['fourier_amplitude_n']:8.0f} N  "
           f"time domain {row['timedomain_amplitude_n']:8.0f} N  difference {100 * row['relative_difference']:.1f} %")
 
 # %%
 # A 120 um roughness: the Fourier series (linear contact) against the
-# time-domain model with Hertz contact. The linear solution goes far below
-# zero (a ``ContactLossWarning`` is issued); with Hertz contact the force stays
-# at zero while the wheel is off the rail.
+# time-domain model with Hertz contact (``fourail simulate --contact
+# hertz``). The linear solution goes far below zero (a
+# ``ContactLossWarning`` is issued); with Hertz contact the force stays at
+# zero while the wheel is off the rail.
 
-large = fourail.roughness.Harmonic(amplitude=120e-6, wavelength=wavelength)
-linear = fourail.solve(track, wheel, speed, large, harmonics=20)
-hertz = fourail.simulate(track, wheel, speed, roughness=large, contact="hertz", settings=settings, periods=periods)
+large = case_with(120e-6)
+linear = fourail.solve(large)
+hertz = fourail.simulate(large, contact="hertz").result  # the TimeDomainResult of the run
 x, p_hertz = hertz.position_history(0)
 last = x >= x[-1] - linear.period_bays * track.sleeper_spacing  # the last roughness period (2 bays)
 x, p_hertz = x[last], p_hertz[last]
@@ -75,6 +87,6 @@ ax.plot(x, p_hertz / 1e3, "--", label="time domain, Hertz contact")
 plotting.mark_sleepers(ax, x[0], x[-1], track.sleeper_spacing)
 ax.set_xlabel("wheel position x [m]")
 ax.set_ylabel("contact force P [kN]")
-ax.set_title("120 um roughness at 250 Hz, 20 m/s")
+ax.set_title(large.title)
 ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
 plotting.save(ax, "hertz_contact.png")
