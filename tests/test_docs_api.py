@@ -35,7 +35,6 @@ API = ROOT / "docs" / "api"
 #: Public modules directly below fourail without an API page, and why.
 NO_PAGE = {
     "fourail.cli": "the command line, documented in docs/guide/commands.md and by --help",
-    "fourail.sweep": "the older import path of fourail.solver's sweeps (same objects)",
     "fourail.arrays": "small array functions of the solver and receptances, no __all__",
     "fourail.lazy": "the lazy-export machinery of the package __init__ modules",
 }
