@@ -3,27 +3,24 @@
 Public modules:
 
 * `fourail.receptance.stationary` -- stationary harmonic load: point
-  receptance and the Floquet multipliers of a bay (transfer matrices with
-  Floquet waves; no wavenumber integral).
+  receptance and the Floquet multipliers of a bay (no wavenumber integral).
 * `fourail.receptance.transfer` -- stationary harmonic load: transfer
-  receptance between any positions.
-* `fourail.receptance.moving` -- moving harmonic load: the quasi-receptance
-  Fourier coefficients ``r_m(Omega; d)`` of paper Eq. (12), by the Floquet-pole
-  residues (fast, pad/sleeper/ballast supports) or the adaptive wavenumber
-  quadrature (reference, any support); the speed check and the choice of
-  method.
-* `fourail.receptance.fields` -- the moving-load blocks contracted with load
+  receptance, mobility and accelerance between any positions.
+* `fourail.receptance.moving` -- moving harmonic load: the quasi-receptances
+  ``r_m(Omega; d)`` of paper Eq. (12), by Floquet-pole residues (fast,
+  pad/sleeper/ballast supports) or wavenumber quadrature (reference, any
+  support).
+* `fourail.receptance.fields` -- moving-load blocks contracted with load
   amplitudes at many offsets (the response field around passing wheels).
 * `fourail.receptance.continuous` -- closed forms for a continuously supported
   (Winkler) beam (checks) and the one critical speed of a track.
 
-Private modules: `_bay` (stationary machinery); `_kernel` (block request,
-lattice integrand, free-rail tail) and `_gauss_kronrod` (the adaptive loop),
-shared by the two moving-load methods; `_quadrature` (reference method);
-`_floquet`, `_pole_search`, `_contour`, `_residue_sums`, `_residues`
-(residue method);
-`_beam` (free-rail wavenumber receptance and lattice sums); `_foundation`
-(Winkler foundation models).
+Private modules: `_bay`, `_loaded_bay` (stationary); `_kernel`,
+`_gauss_kronrod` (shared by the two moving-load methods); `_quadrature`
+(reference method); `_floquet`, `_pole_search`, `_completeness`, `_contour`,
+`_residue_sums`, `_residues` (residue method); `_beam` (free rail and its
+lattice sums); `_foundation` (Winkler foundations). Derivations:
+``docs/theory.md`` Sections 2-4 and 7.
 """
 
 from __future__ import annotations

@@ -1,63 +1,25 @@
 """Bay machinery of the stationary receptances: segment stiffness and Floquet solvents.
 
-Used by `fourail.receptance.stationary` and, through `_loaded_bay`, by
-`fourail.receptance.transfer`.
+Each rail segment is represented by its exact 4x4 dynamic stiffness (paper
+Eqs. 1a-1b in the frequency domain); a support adds ``k_s(omega)`` to the
+vertical degree of freedom of its node (force ``-k_s w(jL)`` on the rail).
+The nodal vector ``u_j = [w(jL), psi(jL)]`` of a right-decaying Floquet wave
+obeys ``u_{j+1} = X u_j``, ``X`` the minimal solvent of ``K21 + (K11 + K22 +
+S) X + K12 X^2 = 0`` (``K_ab`` the 2x2 blocks of the bay stiffness, ``S =
+diag(k_s, 0)``); ``Y`` (``u_{j-1} = Y u_j``) solves the mirrored equation.
+Both come from cyclic reduction, which works with the bay stiffness (bounded
+at high frequency) and never inverts a transfer matrix growing like
+``exp(beta L)``.
 
-The route needs no wavenumber integral. Each rail segment between two
-nodes is represented by its exact 4x4 dynamic stiffness matrix (the
-frequency-domain solution of paper Eqs. 1a-1b, Timoshenko or
-Euler-Bernoulli); the supports at ``x = j*L`` add ``k_s(omega)`` to the
-vertical degree of freedom of their node. Waves in the periodic rail are
-Floquet waves: the nodal displacement vector ``u_j = [w(jL), psi(jL)]``
-of a wave that decays to the right obeys ``u_{j+1} = X u_j``, where the
-2x2 matrix ``X`` (eigenvalues ``|lambda| < 1``) is the minimal solvent of
-the quadratic matrix equation
-
-.. math:: K_{21} + (K_{11} + K_{22} + S) X + K_{12} X^2 = 0
-
-(``K_ab`` the 2x2 blocks of the bay dynamic stiffness, ``S = diag(k_s, 0)``).
-The left-decaying solvent ``Y`` (``u_{j-1} = Y u_j``) solves the mirrored
-equation. Both are found together by cyclic reduction, which converges
-quadratically and works directly with the bay stiffness, whose entries stay
-bounded at high frequency; no transfer matrix with entries growing like
-``exp(beta*L)`` is ever inverted or diagonalised. The semi-infinite track on
-either side of the loaded bay then acts on the bay's end nodes with the
-stiffnesses ``K11 + K12 X`` (right) and ``K22 + K21 Y`` (left), and the
-loaded bay, split at the load point, is a 6x6 linear system per frequency.
-
-Conventions
------------
-SI units; ``omega`` in rad/s (any sign, including 0); time factor
-``exp(+i*omega*t)``; displacement ``w`` and load positive downwards;
-supports at ``x = j*L`` with ``x = 0`` on a sleeper; a support acts on the
-rail with the force ``-k_s(omega) * w(jL)``; rail moduli and support
-stiffness are the complex values of :meth:`fourail.components.track.Track.rail_moduli`
-and :meth:`fourail.components.track.Track.support_stiffness`, so the damping
-convention of the track applies. Internal forces: shear force
-``Q = kappa*A*G*(w' - psi)`` and bending moment ``M = E*I*psi'``; a downward
-point force ``F`` at ``x0`` makes ``Q`` jump by ``-F``.
-
-Numerical notes
----------------
-The dynamic stiffness of a segment of length ``l`` is obtained from the
-matrix exponential of the (non-dimensional) first-order state matrix over a
-sub-segment short enough that no wave grows by more than ``e^2`` across it,
-followed by repeated condensation of the middle node of two identical
-sub-segments (doubling). This is exact (no discretisation error) and
-remains well conditioned at 5-10 kHz and at ``omega = 0``, where the
-closed-form hyperbolic-trigonometric dynamic stiffness suffers cancellation.
-
-The formulation works with one bay as the periodic cell. When the supports
-are very soft compared with the bending stiffness of a bay (decay length
-``l_d`` of the rail many bays long, e.g. a continuous-support limit with
-millimetre spacing), the Floquet problem approaches that of the free beam
-and rounding errors grow roughly like ``1e-16 (l_d/L)^4``; for ordinary
-tracks (``l_d ~ 1-2 L``) this is immaterial.
-
-A track with no losses has Floquet waves with ``|lambda| = 1`` in its
-pass bands; the steady response of the infinite track is then not defined
-by decay, and an `InputError` is raised (give the rail or the supports a
-loss factor > 0).
+Quantities are non-dimensional with the spacing ``L`` and the real bending
+stiffness ``EI0``; shear force ``Q = kappa A G (w' - psi)``, moment ``M = E I
+psi'``. A segment's stiffness comes from the matrix exponential over
+sub-segments across which no wave grows by more than ``e^2``, then repeated
+condensation of two identical halves: exact, and well conditioned from
+``omega = 0`` (where the closed-form hyperbolic stiffness cancels) to
+5-10 kHz. With supports very soft against a bay's bending stiffness (decay
+length ``l_d`` of many bays) rounding grows like ``1e-16 (l_d/L)^4``;
+immaterial for ordinary tracks (``l_d ~ 1-2 L``).
 """
 
 from __future__ import annotations
@@ -84,12 +46,7 @@ _CR_MAX_ITER = 80
 # ---------------------------------------------------------------------------
 @dataclass(frozen=True)
 class _Beam:
-    """Frequency-dependent beam data, non-dimensionalised with the spacing ``L``.
-
-    Lengths are in units of ``L``, displacements ``w/L``, forces ``Q L^2/EI0``,
-    moments ``M L/EI0`` and stiffnesses accordingly (``EI0`` the real bending
-    stiffness).
-    """
+    """Non-dimensional beam data: lengths in ``L``, ``w/L``, forces ``Q L^2/EI0``, moments ``M L/EI0``."""
 
     omega: np.ndarray  # (n,) rad/s
     state: np.ndarray  # (n, 4, 4) state matrix d/dxi [w~, psi, Q~, M~]
@@ -104,23 +61,7 @@ def _support_stiffness(track: Track, omega: np.ndarray) -> np.ndarray:
 
 
 def beam_data(track: Track, omega: np.ndarray) -> _Beam:
-    """Non-dimensional beam data of the track at the frequencies `omega`.
-
-    Parameters
-    ----------
-    track : Track
-    omega : numpy.ndarray
-        Radian frequencies [rad/s], 1-D.
-
-    Returns
-    -------
-    _Beam
-
-    Raises
-    ------
-    InputError
-        If the support stiffness is not finite at some frequency.
-    """
+    """Non-dimensional beam data of the track at the 1-D frequencies `omega` [rad/s]."""
     rail = track.rail
     spacing = track.sleeper_spacing
     ei0 = rail.bending_stiffness
@@ -145,13 +86,7 @@ def beam_data(track: Track, omega: np.ndarray) -> _Beam:
 
 
 def _expm(a: np.ndarray) -> np.ndarray:
-    """Matrix exponential of a stack (n, 4, 4) by scaling, Taylor series and squaring.
-
-    Each matrix is scaled by ``2^-s`` to a 1-norm <= 1/2, where a degree-18
-    Taylor polynomial is accurate to below 1e-22 relative, then squared
-    ``s`` times. Vectorised over the stack (``scipy.linalg.expm`` loops over
-    it in Python).
-    """
+    """Matrix exponential of a stack ``(n, 4, 4)``: scaled to 1-norm <= 1/2, degree-18 Taylor, squared (vectorised)."""
     norm = np.max(np.sum(np.abs(a), axis=-2), axis=-1)
     squarings = np.maximum(0, np.ceil(np.log2(np.maximum(norm, 1e-300) / 0.5))).astype(int)
     scaled = a * (0.5 ** squarings)[:, None, None]
@@ -166,11 +101,7 @@ def _expm(a: np.ndarray) -> np.ndarray:
 
 
 def _stiffness_from_transfer(phi: np.ndarray) -> np.ndarray:
-    """Dynamic stiffness ``f = K u`` of a segment from its transfer matrix.
-
-    State ``[w, psi, Q, M]``; end generalised forces are ``-[Q, M](0)`` at the
-    left end and ``+[Q, M](l)`` at the right end.
-    """
+    """Dynamic stiffness ``f = K u`` of a segment from its transfer matrix (state ``[w, psi, Q, M]``)."""
     p11, p12 = phi[:, :2, :2], phi[:, :2, 2:]
     p21, p22 = phi[:, 2:, :2], phi[:, 2:, 2:]
     inv12 = np.linalg.inv(p12)
@@ -198,20 +129,7 @@ def _double(k: np.ndarray) -> np.ndarray:
 
 
 def segment_stiffness(beam: _Beam, length: float) -> np.ndarray:
-    """Exact non-dimensional dynamic stiffness (n, 4, 4) of a segment.
-
-    Parameters
-    ----------
-    beam : _Beam
-        From `beam_data`.
-    length : float
-        Segment length in units of ``L``.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex ``(n, 4, 4)``: end forces ``f = K u`` of the end displacements ``[w, psi]``.
-    """
+    """Exact non-dimensional dynamic stiffness ``(n, 4, 4)`` of a segment of `length` (units of ``L``)."""
     n = beam.omega.size
     out = np.empty((n, 4, 4), dtype=complex)
     need = beam.growth * length / _MAX_GROWTH
@@ -230,32 +148,7 @@ def segment_stiffness(beam: _Beam, length: float) -> np.ndarray:
 # Floquet solvents by cyclic reduction
 # ---------------------------------------------------------------------------
 def solvents(k_bay: np.ndarray, support: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Right- and left-decaying Floquet propagators ``X``, ``Y`` (n, 2, 2).
-
-    ``X`` is the minimal solvent of ``A0 + A1 X + A2 X^2 = 0`` with
-    ``A0 = K21``, ``A1 = K11 + K22 + S``, ``A2 = K12``; ``Y`` that of
-    ``A2 + A1 Y + A0 Y^2 = 0``. Cyclic reduction (Bini and Meini) converges
-    when no Floquet multiplier lies on the unit circle.
-
-    Parameters
-    ----------
-    k_bay : numpy.ndarray
-        Non-dimensional bay stiffness ``(n, 4, 4)``.
-    support : numpy.ndarray
-        Non-dimensional support stiffness ``k_s L^3 / EI0`` per frequency.
-    omega : numpy.ndarray
-        Radian frequencies [rad/s] (for the error message).
-
-    Returns
-    -------
-    (numpy.ndarray, numpy.ndarray)
-        ``X`` and ``Y``, complex ``(n, 2, 2)``.
-
-    Raises
-    ------
-    InputError
-        If a Floquet multiplier lies on the unit circle (lossless pass band).
-    """
+    """Right- and left-decaying Floquet propagators ``X``, ``Y`` ``(n, 2, 2)`` by cyclic reduction (Bini and Meini)."""
     a0 = k_bay[:, 2:, :2].copy()
     a2 = k_bay[:, :2, 2:].copy()
     a1 = k_bay[:, :2, :2] + k_bay[:, 2:, 2:]
@@ -310,22 +203,7 @@ def solvents(k_bay: np.ndarray, support: np.ndarray, omega: np.ndarray) -> tuple
 # input checks and responses
 # ---------------------------------------------------------------------------
 def check_omega(omega: ArrayLike) -> np.ndarray:
-    """Radian frequencies [rad/s] as a finite 1-D array.
-
-    Parameters
-    ----------
-    omega : array_like
-        Scalar or 1-D [rad/s].
-
-    Returns
-    -------
-    numpy.ndarray
-
-    Raises
-    ------
-    InputError
-        If not finite or not at most 1-D.
-    """
+    """Radian frequencies [rad/s] as a finite 1-D array (`InputError` otherwise)."""
     w = check_finite_array("omega", omega)
     if w.ndim > 1:
         raise InputError(f"omega must be a scalar or 1-D array of rad/s, got shape {w.shape}")
@@ -333,24 +211,7 @@ def check_omega(omega: ArrayLike) -> np.ndarray:
 
 
 def check_positions(name: str, x: ArrayLike) -> np.ndarray:
-    """Positions [m] as a finite 1-D array.
-
-    Parameters
-    ----------
-    name : str
-        Field name for the error message.
-    x : array_like
-        Scalar or 1-D [m].
-
-    Returns
-    -------
-    numpy.ndarray
-
-    Raises
-    ------
-    InputError
-        If not finite or not at most 1-D.
-    """
+    """Positions [m] as a finite 1-D array (`InputError` naming `name` otherwise)."""
     v = check_finite_array(name, x)
     if v.ndim > 1:
         raise InputError(f"{name} must be a scalar or 1-D array of m, got shape {v.shape}")

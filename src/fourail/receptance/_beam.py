@@ -1,29 +1,11 @@
-"""Free-rail dynamic stiffness in the wavenumber domain and its lattice sum.
+"""Free-rail dynamic stiffness in the wavenumber domain and its lattice sum (``docs/theory.md`` Section 2).
 
-For a field ``w = W exp(i*beta*x + i*omega*t)`` (``w`` downward) of the
-free Timoshenko rail (paper Eqs. 1a-1b without supports), eliminating the
-rotation gives the dynamic stiffness per unit length
-
-.. math::
-    D(\\beta,\\omega) = -\\rho A\\omega^2 + \\kappa A G^*\\beta^2
-        \\frac{E^*I\\beta^2 - \\rho I\\omega^2}{E^*I\\beta^2 + \\kappa A G^* - \\rho I\\omega^2},
-
-so that a distributed load ``Q exp(i beta x + i omega t)`` [N/m] gives
-``W = H Q`` with ``H = 1/D`` [m^2/N]. Euler-Bernoulli: ``D = E^*I beta^4 -
-rho A omega^2``. ``E^*`` and ``kappa A G^*`` carry the track's damping
-convention at ``omega``.
-
-The lattice sum ``S(q, omega) = sum_n H(q + n beta0, omega)``, ``beta0 =
-2 pi/L``, has a closed form: with ``H`` written as partial fractions
-``sum_i c_i/(beta^2 - X_i)``,
-
-.. math::
-    \\sum_n \\frac{1}{(q+n\\beta_0)^2 - b^2}
-      = \\frac{L}{2b}\\,\\frac{\\sin bL}{\\cos bL - \\cos qL},
-
-valid for complex ``q`` and ``b``. At small ``|omega|`` the partial fractions
-cancel badly, so there the static lattice sums (``csc^2``, ``csc^4``) plus a
-rapidly converging direct correction are used instead.
+``D(beta, omega)`` of the free Timoshenko or Euler-Bernoulli rail, with the
+complex moduli of the track's damping convention, for a field ``W exp(i (beta
+x + omega t))``; ``H = 1/D`` [m^2/N]. The lattice sum ``S(q, omega) = sum_n
+H(q + n beta0, omega)`` is evaluated in closed form from the partial
+fractions of ``H`` in ``beta^2``, and below ``|omega| = 50`` rad/s, where they
+cancel, from the static sums (Hurwitz zeta) plus a direct correction.
 """
 
 from __future__ import annotations
@@ -48,14 +30,7 @@ _N_DIRECT = 40
 
 
 class BeamProperties:
-    """Rail constants and complex moduli at an array of frequencies.
-
-    Parameters
-    ----------
-    track : Track
-    omega : numpy.ndarray
-        Radian frequency [rad/s] (any shape; any sign).
-    """
+    """Rail constants and complex moduli at an array of frequencies ``omega`` [rad/s] (any shape, any sign)."""
 
     __slots__ = ("rhoA", "rhoI", "EI", "GA", "omega", "timoshenko", "L")
 
@@ -69,15 +44,7 @@ class BeamProperties:
         self.L = track.sleeper_spacing
 
     def with_arrays(self, omega: np.ndarray, EI: np.ndarray, GA: np.ndarray) -> "BeamProperties":
-        """Copy with the same rail constants and other frequency arrays (e.g. reshaped or masked).
-
-        Parameters
-        ----------
-        omega : numpy.ndarray
-            Radian frequency [rad/s].
-        EI, GA : numpy.ndarray
-            Complex ``E I`` [N m^2] and ``kappa A G`` [N] at `omega`.
-        """
+        """Copy with the same rail constants and other arrays ``omega``, ``EI``, ``GA`` (e.g. reshaped or masked)."""
         out = BeamProperties.__new__(BeamProperties)
         out.rhoA, out.rhoI, out.timoshenko, out.L = self.rhoA, self.rhoI, self.timoshenko, self.L
         out.omega, out.EI, out.GA = omega, EI, GA
@@ -85,15 +52,7 @@ class BeamProperties:
 
 
 def receptance(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
-    """Free-rail wavenumber receptance ``H = 1/D(beta, omega)`` [m^2/N] (one division).
-
-    Parameters
-    ----------
-    bp : BeamProperties
-        Rail constants and complex moduli at ``omega``.
-    beta : numpy.ndarray
-        Wavenumber [rad/m], broadcast against ``bp.omega``.
-    """
+    """Free-rail wavenumber receptance ``H = 1/D(beta, bp.omega)`` [m^2/N] (one division)."""
     w2 = bp.omega**2
     b2 = beta * beta
     if not bp.timoshenko:
@@ -105,15 +64,7 @@ def receptance(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
 
 
 def dynamic_stiffness(bp: BeamProperties, beta: np.ndarray) -> np.ndarray:
-    """Free-rail dynamic stiffness ``D(beta, omega)`` [N/m^2].
-
-    Parameters
-    ----------
-    bp : BeamProperties
-        Rail constants and complex moduli at ``omega``.
-    beta : numpy.ndarray
-        Wavenumber [rad/m], broadcast against ``bp.omega``.
-    """
+    """Free-rail dynamic stiffness ``D(beta, bp.omega)`` [N/m^2]."""
     w2 = bp.omega**2
     b2 = beta * beta
     if not bp.timoshenko:
@@ -129,14 +80,7 @@ _ZETA_DIRECT = 16
 
 
 def hurwitz_zeta(s: int, a: ArrayLike) -> np.ndarray:
-    """Hurwitz zeta ``zeta(s, a) = sum_{n >= 0} (n + a)^-s`` for integer ``s >= 2`` and real ``a >= 1/2``.
-
-    The first 16 terms are summed directly and the rest by the
-    Euler-Maclaurin formula with the Bernoulli numbers up to ``B_12``
-    (remainder below 1e-16 relative for ``s = 2, 4``; checked against
-    ``scipy.special.zeta`` in the tests). Numpy only, so that importing the
-    solver does not import ``scipy.special``.
-    """
+    """``sum_{n >= 0} (n + a)^-s``, ``s >= 2``, ``a >= 1/2``: 16 terms plus Euler-Maclaurin (numpy only)."""
     a = np.asarray(a, dtype=float)
     n = np.arange(_ZETA_DIRECT)
     direct = np.sum((a[..., None] + n) ** (-float(s)), axis=-1)
@@ -152,11 +96,7 @@ def hurwitz_zeta(s: int, a: ArrayLike) -> np.ndarray:
 
 
 def _static_sums(q: np.ndarray, L: float, without_home: bool) -> tuple[np.ndarray, np.ndarray]:
-    """``sum_n (q+n b0)^-2`` and ``sum_n (q+n b0)^-4`` (optionally without n = 0).
-
-    The sums without the ``n = 0`` term are evaluated with the Hurwitz zeta
-    function and need real ``|q| < b0/2``.
-    """
+    """``sum_n (q+n b0)^-2`` and ``^-4``; without ``n = 0`` by the Hurwitz zeta, for real ``|q| < b0/2``."""
     u = 0.5 * L * q
     h2 = (0.5 * L) ** 2
     if without_home:
@@ -169,11 +109,7 @@ def _static_sums(q: np.ndarray, L: float, without_home: bool) -> tuple[np.ndarra
 
 
 def _static_route(bp: BeamProperties, q: np.ndarray, without_home: bool) -> np.ndarray:
-    """Lattice sum by static closed form plus direct correction (small |omega|).
-
-    For real ``q`` the ``n = 0`` term is kept apart (``S = H(q) + sum_{n != 0}``)
-    so that no ``1/q^4`` cancellation occurs as ``q -> 0``.
-    """
+    """Lattice sum by the static closed form plus a direct correction (small ``|omega|``)."""
     q = np.asarray(q)
     if np.iscomplexobj(q) and np.any(np.imag(q) != 0):
         if without_home:
@@ -238,15 +174,7 @@ def _partial_fraction_route(bp: BeamProperties, q: np.ndarray) -> np.ndarray:
 
 
 def lattice_sum(bp: BeamProperties, q: np.ndarray) -> np.ndarray:
-    """``S(q, omega) = sum_n H(q + n*beta0, omega)`` [m^2/N].
-
-    Parameters
-    ----------
-    bp : BeamProperties
-        Rail at the frequencies ``bp.omega`` [rad/s].
-    q : numpy.ndarray
-        Wavenumber [rad/m], same shape as ``bp.omega`` (real or complex).
-    """
+    """``S(q, omega) = sum_n H(q + n*beta0, omega)`` [m^2/N], ``q`` real or complex, shaped as ``bp.omega``."""
     q = np.asarray(q)
     out = np.empty(np.broadcast(q, bp.omega).shape, dtype=complex)
     small = np.abs(bp.omega) < _SMALL_OMEGA
@@ -259,19 +187,7 @@ def lattice_sum(bp: BeamProperties, q: np.ndarray) -> np.ndarray:
 
 
 def lattice_sum_without_home(bp: BeamProperties, q: np.ndarray) -> np.ndarray:
-    """``sum_{n != 0} H(q + n*beta0, omega)`` for real ``|q| <= beta0/2`` [m^2/N].
-
-    Evaluated without subtracting the (possibly singular) ``n = 0`` term, so it
-    stays accurate as ``q -> 0`` and ``omega -> 0`` together (the moving
-    static load).
-
-    Parameters
-    ----------
-    bp : BeamProperties
-        Rail constants and complex moduli at ``omega``.
-    q : numpy.ndarray
-        Wavenumber [rad/m], broadcast against ``bp.omega``.
-    """
+    """``sum_{n != 0} H(q + n*beta0, omega)`` [m^2/N], real ``|q| <= beta0/2``, accurate as ``q, omega -> 0``."""
     q = np.asarray(q, dtype=float)
     out = np.empty(q.shape, dtype=complex)
     small = np.abs(bp.omega) < _SMALL_OMEGA

@@ -1,53 +1,36 @@
 """Completeness guard of the residue method: are all the Floquet poles of a closure found?
 
-The residue sum of a closure is right only if it holds *every* zero of the
-entire dispersion function ``P`` (`_floquet`) in its half plane within the
-kept range of ``Re u``. Newton's method from seeds cannot promise that (at
-creeping speeds it lost the two poles of the central zone, and the closure
-difference did not see it: the poles of the two half planes are mirror
-images, so both closures missed theirs). The guard counts the zeros of ``P``
-by the argument principle, independently of the seeds, in one rectangle per
-zone and compares with the poles found there:
+The residue sum is right only if it holds every zero of ``P`` (`_floquet`) in
+its half plane within the kept range of ``Re u``. Seeded Newton iteration
+cannot promise that, and the closure difference does not see a miss (the
+poles of the two half planes are mirror images, so both closures miss
+theirs). The guard counts the zeros by the argument principle, independently
+of the seeds:
 
-* zone ``n``: ``Re u`` in ``[(n - 1/2) beta0, (n + 1/2) beta0)`` clipped to
-  the range of the residue sum, ``Im u`` from 0 to ``h Y_n`` (``h = +-1``
-  the half plane); ``Y_n`` is the largest of ``beta0``, 1.5 times the
-  largest ``|Im u|`` of the poles found in the zone and 1.5 times that of
-  the two roots of the quadratic in ``cos uL`` at the zone's centre
-  frequency (where the zone's poles lie when ``omega`` varies little over
-  it), capped at ``100/L`` (``cos uL`` stays far from overflow);
-* the zones are first counted together, along the boundary of the union of
-  their rectangles (real axis, outer sides, tops and the steps between
-  neighbouring tops, `count_total`); only where that total differs from
-  the poles found are the inner vertical sides added for a count per zone
-  (`zone_counts`, reusing the sides already evaluated);
-* the phase of ``P`` is followed with 10 points per ``beta0`` of a side
-  (at least 9), and only the intervals where it is not safe (a phase step
-  above 1.5 rad, or ``ln |P|`` changing by more than 1: a zero close to
-  the side) are halved, up to 1/4096 of the side; on the real axis the
-  known zeros within ``beta0/2`` are divided out and their phase added
-  exactly (`_winding`);
-* with a mirror symmetry of the zeros (hysteretic branches for ``sigma``
-  = 0 and 1/2, viscous damping, constant damping with both half planes) only
-  one side of it is counted;
-* a zone whose count differs from the poles found in its rectangle is
-  searched again from the seeds of the seeded search in that zone, then from
-  a 6 x 6 grid of seeds (`repair`), and a block whose zones still disagree
-  is evaluated by the quadrature instead
+* zone ``n``: ``Re u`` in ``[(n - 1/2) beta0, (n + 1/2) beta0)``, the edges
+  moved away from the poles and off the half-integers (``omega = 0`` there for
+  ``sigma = 1/2``: the partial fractions are 0/0); ``Im u`` from 0 to ``h
+  Y_n``, ``Y_n`` the largest of ``beta0`` and 1.5 times the largest ``|Im
+  u|`` of the zone's poles and of the roots of the quadratic in ``cos uL`` at
+  its centre, capped at ``100/L``;
+* the zones are counted together along the boundary of their union
+  (`count_total`), and one by one (`zone_counts`) only where the total
+  differs from the poles found;
+* the phase of ``P`` is followed with 10 points per ``beta0`` (at least 9);
+  intervals with a phase step above 1.5 rad or ``ln |P|`` changing by more
+  than 1 (a zero close to the side) are refined, down to 1/4096 of a side;
+  on the real axis the known zeros within ``beta0/2`` are divided out and
+  their phase added exactly;
+* a zone that disagrees is searched again (`repair`: its seeds, then a 6 x 6
+  grid); a block whose zones still disagree, or whose poles are not located
+  to `POLE_STEP_RTOL` (`pole_accuracy`), is evaluated by the quadrature
   (`fourail.errors.ReceptanceFallbackWarning`).
 
-The poles must also be located to better than ``1e-10 (1 + |u|)``: a pole
-limited by the rounding noise of ``P`` (`_pole_search.NOISE_LIMITED_STEP`)
-gives a residue of uncertain accuracy, and the block is evaluated by the
-quadrature too (`pole_accuracy`).
-
-When the guard runs is a setting (`fourail.SolverSettings.guard`): on every
-block, on none, or by default below `fourail.settings.GUARD_SPEED`
-(creeping speeds, where the zones are narrow, the partial fractions of ``P``
-cancel near ``omega = 0`` and the poles were found to be lost). At ordinary
-speeds the seeded search has been checked against the quadrature on random
-tracks, and the guard costs 14-19 % of a single-wheel solve with hysteretic
-damping, 29-37 % with constant or viscous damping (`benchmarks/guard.py`).
+When it runs is `fourail.SolverSettings.guard` (by default below
+`fourail.settings.GUARD_SPEED`: creeping speeds, where the zones are narrow
+and ``P`` cancels near ``omega = 0``). It costs 14-19 % of a single-wheel
+solve with hysteretic damping, 29-37 % with constant or viscous damping
+(`benchmarks/guard.py`).
 """
 
 from __future__ import annotations
@@ -78,14 +61,7 @@ POLE_STEP_RTOL = 1e-10
 
 
 def zone_edges(pr: Problem, lo: float, hi: float, poles: np.ndarray | None = None) -> np.ndarray:
-    """Edges of the zones within ``[lo, hi]`` [rad/m], about ``(n + 1/2) beta0`` apart.
-
-    Each inner edge is placed within ``+-0.15 beta0`` of ``(n + 1/2 +
-    0.0137) beta0`` as far as possible from the real parts of `poles` (the
-    phase of ``P`` turns fast on a side passing close to a zero), and off
-    the half-integers, where ``omega = 0`` for ``sigma = 1/2`` (the partial
-    fractions are 0/0 there: ``P`` is regular, its formula is not).
-    """
+    """Zone edges within ``[lo, hi]`` [rad/m], inner ones within ``+-0.15 beta0`` of ``(n + 0.5137) beta0``."""
     b0 = pr.b0
     inner = (np.arange(np.ceil(lo / b0 - 0.5) - 1, np.floor(hi / b0 - 0.5) + 2) + 0.5 + _EDGE_SHIFT) * b0
     if poles is not None and poles.size:
@@ -116,19 +92,7 @@ def _heights(pr: Problem, br: Branch, edges: np.ndarray, found: np.ndarray) -> n
 
 def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarray,
              near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved.
-
-    On the real-axis segments the known zeros `near` (within ``beta0/2`` of
-    the segment) are divided out: ``G = P / prod (u - u_p)`` varies slowly
-    where ``P`` turns by about pi over ``2 |Im u_p|``, and the phase change
-    of each factor along a straight segment is exact, ``arg((b - u_p)/(a -
-    u_p))``, so ``arg P = arg G + sum arg(u - u_p)`` with no extra points.
-    Each segment starts with ``n0`` equally spaced points; an interval whose
-    phase step is not safe (`_unsafe`) is cut in four, only the unsafe
-    intervals being carried to the next pass (only their new points
-    evaluated), until none is left or down to ``1/_MAX_POINTS`` of the
-    segment.
-    """
+    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved."""
     seg = np.repeat(np.arange(a.size), n0)
     start = np.cumsum(n0) - n0
     t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
@@ -200,9 +164,7 @@ def _deflation(pr: Problem, a: np.ndarray, b: np.ndarray, near: np.ndarray) -> t
 
 
 def _unsafe(va: np.ndarray, vb: np.ndarray) -> np.ndarray:
-    """Intervals whose phase step is not safe: above `_MAX_PHASE_STEP`, or ``ln |P|`` changing by
-    more than `_MAX_LOG_CHANGE` (a zero close to the side: the phase may turn the other way between
-    the samples), or non-finite."""
+    """Intervals with a phase step over `_MAX_PHASE_STEP`, ``ln |P|`` changing by over `_MAX_LOG_CHANGE`, or NaN."""
     with np.errstate(all="ignore"):
         ratio = vb / va
         dph = np.angle(ratio)
@@ -212,35 +174,7 @@ def _unsafe(va: np.ndarray, vb: np.ndarray) -> np.ndarray:
 
 def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
                 near: np.ndarray | None = None, kept: dict | None = None) -> int:
-    """Zeros of ``P`` in the union of the zones' rectangles (argument principle; -1 if unresolved).
-
-    The boundary of the union is the real axis from ``edges[0]`` to
-    ``edges[-1]``, the outer vertical sides, the tops of the rectangles and
-    the vertical steps between neighbouring tops: the inner vertical sides of
-    `count_in_zones` cancel and are not evaluated (about half its points).
-    The sum of the zones' counts, so equal to the number of poles found in
-    the zones exactly when none is missing (every pole found is a zero).
-
-    Parameters
-    ----------
-    pr : Problem
-    br : Branch
-    edges : numpy.ndarray
-        Zone edges [rad/m].
-    heights : numpy.ndarray
-        Height of each zone's rectangle [rad/m].
-    h : int
-        Half plane (``+1``, ``-1``).
-    near : numpy.ndarray, optional
-        Known zeros close to the real axis (resolved on it by extra points).
-    kept : dict, optional
-        Receives the phase change and resolution of every side (for
-        `zone_counts`, which then evaluates only the inner vertical sides).
-
-    Returns
-    -------
-    int
-    """
+    """Zeros of ``P`` in the union of the zones' rectangles (-1 if unresolved); `kept` receives the sides evaluated."""
     Z = edges.size - 1
     lo, hi = edges[:-1] + 0j, edges[1:] + 0j
     top = 1j * h * heights
@@ -262,29 +196,7 @@ def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray,
 
 
 def zone_counts(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int, kept: dict) -> np.ndarray:
-    """`count_in_zones` from the sides `count_total` evaluated (`kept`) and the inner vertical sides.
-
-    At inner edge ``i`` the side from 0 to the lower of the two heights is
-    evaluated here; the rest of the taller zone's side is the step of
-    `count_total`. -1 where a side was not resolved.
-
-    Parameters
-    ----------
-    pr : Problem
-    br : Branch
-    edges : numpy.ndarray
-        Zone edges [rad/m].
-    heights : numpy.ndarray
-        Zone heights [rad/m].
-    h : int
-        Half plane.
-    kept : dict
-        Filled by `count_total` for the same zones.
-
-    Returns
-    -------
-    numpy.ndarray of int
-    """
+    """`count_in_zones` from the sides `count_total` kept plus the inner vertical sides (-1 where unresolved)."""
     Z, phase, ok = kept["Z"], kept["phase"], kept["ok"]
     bottom, right_out, tops = phase[:Z], phase[Z], phase[Z + 1:2 * Z + 1]
     steps, left_out = phase[2 * Z + 1:3 * Z], phase[3 * Z]
@@ -295,7 +207,7 @@ def zone_counts(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray,
     if Z > 1:
         per = np.ceil(_POINTS_PER_SIDE_ZONE * m / pr.b0).astype(int)
         V, okv = _winding(pr, br, e, e + 1j * h * m, np.maximum(per, _START_POINTS), kept["near"])
-    # right side of zone i - 1 and left side of zone i at inner edge i (see the docstring)
+    # at inner edge i: right side of zone i - 1, left side of zone i (up to the lower height, plus the step)
     right = np.concatenate([V + np.where(heights[:-1] > heights[1:], steps, 0.0), [right_out]])
     left = np.concatenate([[left_out], -V + np.where(heights[1:] > heights[:-1], steps, 0.0)])
     turns = h * (bottom + right + tops + left) / (2.0 * np.pi)
@@ -307,12 +219,7 @@ def zone_counts(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray,
 
 def count_in_zones(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
                    near: np.ndarray | None = None) -> np.ndarray:
-    """Zeros of ``P`` in each rectangle ``[edges[i], edges[i+1]] x [0, h heights[i]]`` (argument principle).
-
-    -1 where the phase could not be followed (a zero on or very near a
-    side). `near`: known zeros close to the real axis (any half plane),
-    resolved on it by extra points.
-    """
+    """Zeros of ``P`` in each rectangle ``[edges[i], edges[i+1]] x [0, h heights[i]]`` (-1 where unresolved)."""
     lo, hi = edges[:-1] + 0j, edges[1:] + 0j
     top = 1j * h * heights
     # counter-clockwise for h = +1: bottom, right, top, left
@@ -340,13 +247,7 @@ def found_in_zones(edges: np.ndarray, heights: np.ndarray, poles: np.ndarray, h:
 
 def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zones: np.ndarray, h: int,
            poles: np.ndarray, counted: np.ndarray | None = None) -> np.ndarray:
-    """`poles` with the zeros Newton's method finds in each of `zones` (rectangles of `count_in_zones`).
-
-    First from the seeds of the seeded search in those zones (12 steps);
-    then, in the zones that still hold fewer than `counted` (all of them
-    when `counted` is None), from a grid of 6 x 6 seeds per ``beta0`` (40
-    steps).
-    """
+    """`poles` with the zeros found in `zones`: their seeds, then where short of `counted` a grid."""
     poles = unique(poles, 1e-7 * pr.b0)
     if counted is not None:
         ns = np.unique(np.rint(0.5 * (edges[zones] + edges[zones + 1]) / pr.b0).astype(int))
@@ -390,23 +291,7 @@ def pole_accuracy(pr: Problem, br: Branch, poles: np.ndarray) -> float:
 
 
 def counted_all(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray, h: int) -> bool:
-    """Whether `poles` are all the zeros of half plane `h` in the zones of ``[lo, hi)`` (one count, no repair).
-
-    Parameters
-    ----------
-    pr : Problem
-    br : Branch
-    lo, hi : float
-        Range of ``Re u`` [rad/m].
-    poles : numpy.ndarray
-        The poles found there.
-    h : int
-        Half plane (``+1``, ``-1``).
-
-    Returns
-    -------
-    bool
-    """
+    """Whether `poles` are all the zeros of half plane `h` in the zones of ``[lo, hi)`` (one count, no repair)."""
     if not hi > lo:
         return True
     edges = zone_edges(pr, lo, hi, poles)
@@ -417,31 +302,7 @@ def counted_all(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray
 
 def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray,
                    needed: list, guard: bool) -> tuple[np.ndarray, bool, int]:
-    """Check (and repair) the poles of ``[lo, hi)`` for the half planes `needed`.
-
-    Parameters
-    ----------
-    pr : Problem
-    br : Branch
-    lo, hi : float
-        Range of ``Re u`` of the residue sum [rad/m].
-    poles : numpy.ndarray
-        The poles found (any half plane).
-    needed : list of int
-        Half planes of the closures (``+1``, ``-1``).
-    guard : bool
-        Whether to check at all (`fourail.SolverSettings.guard_on`).
-
-    Returns
-    -------
-    poles : numpy.ndarray
-        The poles, with those the repair found added.
-    complete : bool
-        Whether every zone's count agrees and every pole is located to
-        `POLE_STEP_RTOL`.
-    added : int
-        Poles added by the repair.
-    """
+    """Check and repair the poles of ``[lo, hi)`` for the half planes `needed`: ``(poles, complete, added)``."""
     if not hi > lo or not guard:
         return poles, True, 0
     n0 = poles.size

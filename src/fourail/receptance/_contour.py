@@ -1,14 +1,17 @@
-"""Contour pieces of the residue evaluation: vertical legs and the real-axis part around ``omega = 0``.
+"""Contour pieces of the residue method: vertical legs and the real-axis part around ``omega = 0``.
 
-With hysteretic damping the moving-load integrand of
-`fourail.receptance._residues` jumps at ``omega = 0`` (``sgn omega`` in the
-loss factors). A short real-axis interval around the jump is integrated
-directly (`real_parts`: the regularised integrand of
-`fourail.receptance._kernel` and the adaptive Gauss-Kronrod loop of
-`fourail.receptance._gauss_kronrod`, shared with the reference quadrature),
-and each side is closed with a vertical leg to infinity (`legs`), placed
-away from the poles (`leg_position`, `free_poles`). Units: ``u`` in rad/m,
-receptances in m/N.
+With hysteretic damping the integrand jumps at ``omega = 0``. A short
+real-axis interval around the jump is integrated directly (`real_parts`: the
+regularised integrand of `_kernel`, the loop of `_gauss_kronrod`), and each
+side is closed by a vertical leg (`legs`) placed away from the poles
+(`leg_position`, `free_poles`). A leg's integrand decays like ``t^-2`` beyond
+``|u0 + k beta0|``: Gauss-Legendre on panels doubling from 0.5 to ``t_max``
+(the power of 2 at or above the largest ``|k| beta0``) plus a mapped tail is
+exact to rounding (paper track, K = 50: 2e-14 of max|r| against ``t_max =
+2^14``, 4e-9 at 128; 7 nodes per panel leave 1e-9). Poles closer to the leg
+than their height get panel edges around them (strongly damped supports put
+zeros next to the leg well off the axis). Units: ``u`` in rad/m, receptances
+in m/N.
 """
 
 from __future__ import annotations
@@ -38,42 +41,7 @@ def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
 
 def legs(pr: Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
           poles: np.ndarray | None = None):
-    """Nodes ``u0 + i h t`` and weights (including ``i h dt``) of a vertical leg to infinity.
-
-    The integrand decays like ``t^-2`` beyond ``|u0 + k beta0|``, a scale that
-    differs from column to column, so ``t`` is split into panels growing by a
-    factor 2 (Gauss-Legendre on each) from ``0.5`` to `t_max`, and the rest is
-    mapped by ``t = t_max/(1 - tau)``. With `t_max` the power of 2 at or
-    above the largest ``|k| beta0`` of the block (the caller's choice) the
-    legs are exact to rounding: measured on the paper's track (K = 50), the
-    block changes by 2e-14 of max|r| between ``t_max = 512`` and ``2^14``
-    rad/m, by 3e-11 at 256 and 4e-9 at 128; 7 nodes per panel leave 1e-9.
-
-    `poles` (of the integrand, in the leg's half plane): a pole at height
-    ``t_p`` closer to the leg than ``t_p`` (horizontal distance ``d``) gets
-    panel edges at ``t_p -+ d 2^j`` (``j >= -2``), so that no panel is wider
-    than its distance to the pole: with strongly damped supports the zeros
-    near the sleeper resonance can lie next to the leg well off the axis.
-
-    Parameters
-    ----------
-    pr : Problem
-    u0 : float
-        Abscissa of the leg [rad/m].
-    direction : int
-        ``+1`` (upwards) or ``-1`` (downwards).
-    t_max : float
-        End of the panelled part [rad/m]; beyond it a mapped tail.
-    nodes : int
-        Gauss-Legendre nodes per panel.
-    poles : numpy.ndarray, optional
-        Poles of the integrand in the leg's half plane [rad/m].
-
-    Returns
-    -------
-    (numpy.ndarray, numpy.ndarray)
-        Complex nodes [rad/m] and weights.
-    """
+    """Nodes ``u0 + i h t`` and weights (with ``i h dt``) of a vertical leg, panels refined near `poles`."""
     x, wg = _gauss_legendre(nodes)
     edges = [np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])]
     if poles is not None and poles.size:
@@ -112,24 +80,7 @@ def _padd(*ps: np.ndarray) -> np.ndarray:
 
 
 def free_poles(pr: Problem, br: Branch, ks: np.ndarray) -> np.ndarray:
-    """Poles in ``u`` of ``H(u + k beta0, omega(u))`` for the indices `ks`.
-
-    Roots of the numerator polynomial of ``D(beta, omega)`` with ``beta = u +
-    k beta0`` and ``omega = sigma Omega0 - u c`` (coefficients in ascending
-    powers of ``u``), all indices at once as eigenvalues of companion matrices.
-
-    Parameters
-    ----------
-    pr : Problem
-    br : Branch
-    ks : numpy.ndarray of int
-        Lattice indices.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex poles [rad/m] of all indices.
-    """
+    """Poles in ``u`` of ``H(u + k beta0, omega(u))`` for the indices `ks` (companion-matrix roots)."""
     ks = np.asarray(ks, dtype=float)
     if ks.size == 0:
         return np.zeros(0, complex)
@@ -167,33 +118,7 @@ def free_poles(pr: Problem, br: Branch, ks: np.ndarray) -> np.ndarray:
 
 def leg_position(poles: np.ndarray, lo: float, hi: float, jump_side: str,
                   clearance: float = 1.5, candidates: int = 17) -> float:
-    """Abscissa ``x`` in ``[lo, hi]`` of a vertical leg, chosen away from `poles`.
-
-    The clearance of ``x`` is the smallest ``hypot(Re p - x, Im p / 4)``
-    over the poles ``p`` (both half planes; a pole high above the axis
-    matters less, as the leg's integrand is largest near the axis). Of
-    `candidates` equally spaced values, the one nearest to the jump
-    (`jump_side`: ``"lo"`` or ``"hi"`` end) with clearance at least
-    `clearance` [rad/m] (or 0.9 of the best available) is taken.
-
-    Parameters
-    ----------
-    poles : numpy.ndarray
-        Complex poles to keep clear of [rad/m].
-    lo, hi : float
-        Admissible range [rad/m].
-    jump_side : {"lo", "hi"}
-        The end of the range next to the jump at ``omega = 0``.
-    clearance : float
-        Wanted clearance [rad/m].
-    candidates : int
-        Equally spaced candidate positions.
-
-    Returns
-    -------
-    float
-        [rad/m].
-    """
+    """Leg abscissa in ``[lo, hi]`` nearest the jump with clearance ``hypot(Re p - x, Im p / 4) >= clearance``."""
     xs = np.linspace(lo, hi, candidates)
     if jump_side == "hi":
         xs = xs[::-1]
@@ -228,29 +153,7 @@ REAL_AXIS_MAX_PANELS = 20_000
 
 
 def real_parts(track, speed: float, index: np.ndarray, rtol: float, jobs) -> list:
-    """Direct real-axis quadrature over ``u_a <= u <= u_b`` (the regularised integrand of `_kernel`).
-
-    Parameters
-    ----------
-    track : Track
-    speed : float
-        Load speed ``c`` [m/s].
-    index : numpy.ndarray of int
-        Sorted global indices of the columns (shared by the jobs).
-    rtol : float
-        Tolerance relative to `receptance_scale`.
-    jobs : list of (float, float, float)
-        ``(sigma, u_a, u_b)`` of several blocks [-, rad/m, rad/m], integrated
-        by one adaptive loop (panels of all blocks evaluated together). Each
-        interval is split at the zone boundaries ``u = (n + 1/2) beta0`` and at
-        the jump ``u = sigma beta0``; on segment ``s``, ``q = u + s beta0``.
-
-    Returns
-    -------
-    list of tuple
-        Per job ``(q, s, weights dq/2pi, X, A, (uh, fh, dh))`` at the accepted
-        nodes (as `_kernel.lattice_integrand`).
-    """
+    """Real-axis quadrature of the jobs ``(sigma, u_a, u_b)``: per job ``(q, s, dq/2pi, X, A, (uh, fh, dh))``."""
     b0 = track.beta0
     sigmas = np.array([j[0] for j in jobs], dtype=float)
     lo, hi, seg, blk = _real_panels(b0, jobs)
@@ -273,24 +176,7 @@ def real_parts(track, speed: float, index: np.ndarray, rtol: float, jobs) -> lis
 
 
 def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
-    """Real-axis part over the segments around ``omega = 0``, at the offsets `ds` [m].
-
-    Parameters
-    ----------
-    real : tuple
-        One entry of `real_parts`.
-    index, rows, cols, ri, ci : numpy.ndarray of int
-        As in `_kernel.BlockSpec` (`rows`, `ri` may be a subset of the block's rows).
-    b0 : float
-        Lattice wavenumber [rad/m].
-    ds : numpy.ndarray
-        Offsets [m].
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex ``(len(ds), len(rows), len(cols))`` contribution [m/N].
-    """
+    """Real-axis part ``(len(ds), len(rows), len(cols))`` [m/N] of one `real_parts` entry at the offsets `ds` [m]."""
     q, s, wt, X, A, (uh, fh, dh) = real
     D = ds.size
     nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
@@ -319,20 +205,7 @@ def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
 
 
 def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weights):
-    """`real_contribution` contracted with `weights` over the columns, without forming the block.
-
-    Parameters
-    ----------
-    real, index, rows, cols, ri, ci, b0, ds
-        As `real_contribution`.
-    weights : numpy.ndarray
-        Complex ``(len(cols), q)``.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex ``(len(ds), len(rows), q)`` [m/N times the unit of `weights`].
-    """
+    """`real_contribution` contracted with `weights` ``(len(cols), q)`` over the columns, block never formed."""
     q, s, wt, X, A, (uh, fh, dh) = real
     nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
     rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
@@ -358,20 +231,7 @@ def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weight
 
 
 def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, weights, row_weights):
-    """`real_contribution_contracted` with the rows contracted too, their index phases removed.
-
-    Parameters
-    ----------
-    real, index, rows, cols, ri, ci, b0, ds, weights
-        As `real_contribution_contracted`.
-    row_weights : numpy.ndarray
-        Complex ``(len(rows), X)``.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex ``(len(ds), X, q)``: ``sum_i row_weights[i, x] exp(-i k_i b0 d) E[d, i, q]``.
-    """
+    """`real_contribution_contracted` with the rows contracted by `row_weights` too, index phases removed."""
     q, s, wt, X, A, (uh, fh, dh) = real
     nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
     wn = wt[None, :] * nu

@@ -1,19 +1,18 @@
-"""Floquet poles of the moving-load integrand: the zeros of ``1 + kappa S``.
+"""Floquet poles of the moving-load integrand: the zeros of ``1 + kappa S`` as those of an entire function.
 
-With ``Omega = (m + sigma) Omega0`` and ``u`` the wavenumber of the
-integral of `fourail.receptance._residues` (``omega(u) = sigma Omega0 - u c``),
-the poles of the integrand are the zeros of the entire function
+With ``omega(u) = sigma Omega0 - u c`` (``u`` [rad/m], the wavenumber of the
+integral of `_residues`), the lattice sum in partial fractions ``S =
+A_1/(C_1 - C) + A_2/(C_2 - C)``, ``C = cos uL``, ``C_i = cos b_i L``, ``A_i =
+c_i (L/2 b_i) sin b_i L`` (``b_i^2`` the roots of the free-rail dispersion
+relation in ``beta^2``, ``c_i`` the partial-fraction coefficients of ``H``),
+and ``kappa = N/(L D_s)`` (``N = k_P (k_B - m_S omega^2)``, ``D_s = k_P + k_B -
+m_S omega^2``), the poles are the zeros of
 
 .. math::
-    P(u) = D_s (C_1 - C)(C_2 - C) + \\frac{N}{L}\\,[A_1 (C_2 - C) + A_2 (C_1 - C)],
-    \\qquad C = \\cos uL,
+    P(u) = D_s (C_1 - C)(C_2 - C) + \\frac{N}{L}\\,[A_1 (C_2 - C) + A_2 (C_1 - C)].
 
-(the lattice sum ``S = A_1/(C_1 - C) + A_2/(C_2 - C)`` of the free-rail
-receptance in partial fractions, ``kappa = N/(L D_s)`` the support stiffness
-per bay; units rad/m for ``u``, see the `residues` docstring for the
-derivation).
-
-The search for the zeros is in `fourail.receptance._pole_search`.
+`Branch` holds the moduli and springs on one side of ``omega = 0``, `Problem`
+the block at one speed and ``sigma``; the search is in `_pole_search`.
 """
 
 from __future__ import annotations
@@ -28,19 +27,7 @@ __all__ = ["Branch", "Problem"]
 
 
 class Branch:
-    """The track's complex moduli and support springs on one side of ``omega = 0``, analytic in ``omega``.
-
-    ``sign`` is ``+1`` or ``-1`` for hysteretic damping (the value of
-    ``sgn omega`` continued analytically; in a joint Newton iteration of both
-    branches, one sign per point), ``0`` for the analytic kinds. The loss
-    factors come from the track's own `Damping.factor` through
-    `Track.rail_moduli` and `Spring.dynamic`: with hysteretic damping
-    evaluated at ``omega = sign`` (any frequency of the branch's sign gives
-    the branch's factor) and with constant damping once, both being constant
-    along a branch; with viscous damping at the (complex) frequency itself.
-    The support is kept as the numerator and denominator of
-    `DiscreteSupport.stiffness`, ``k_s = N / D_s`` (entire in ``omega``).
-    """
+    """The track's complex moduli and support ``k_s = N/D_s`` on one side of ``omega = 0`` (`sign`)."""
 
     def __init__(self, track: Track, sign) -> None:
         if not isinstance(track.support, DiscreteSupport):
@@ -66,52 +53,24 @@ class Branch:
             self._fixed = tuple(complex(v) for v in fixed) if at.ndim == 0 else fixed
 
     def with_sign(self, sign) -> "Branch":
-        """The same track on other hysteretic branch(es) (other kinds: this branch).
-
-        Parameters
-        ----------
-        sign : int or numpy.ndarray
-            ``+1``/``-1``, one value or one per point.
-
-        Returns
-        -------
-        Branch
-        """
+        """The same track on other hysteretic branch(es), one sign or one per point (other kinds: this branch)."""
         return Branch(self.track, sign) if self.kind == "hysteretic" else self
 
     def moduli(self, om):
-        """Complex ``(E I, kappa A G)`` [N m^2, N] on the branch.
-
-        Parameters
-        ----------
-        om : array_like
-            Radian frequency [rad/s] (complex allowed).
-        """
+        """Complex ``(E I, kappa A G)`` [N m^2, N] on the branch at `om` [rad/s] (complex allowed)."""
         if self._fixed is None:
             return self.track.rail_moduli(om)
         return self._fixed[0], self._fixed[1]
 
     def springs(self, om):
-        """Complex pad and ballast stiffnesses ``(k_P, k_B)`` [N/m] on the branch.
-
-        Parameters
-        ----------
-        om : array_like
-            Radian frequency [rad/s] (complex allowed).
-        """
+        """Complex pad and ballast stiffnesses ``(k_P, k_B)`` [N/m] on the branch at `om` [rad/s]."""
         if self._fixed is None:
             sup = self.track.support
             return sup.pad.dynamic(om, self.track.damping), sup.ballast.dynamic(om, self.track.damping)
         return self._fixed[2], self._fixed[3]
 
     def beam(self, om) -> BeamProperties:
-        """`BeamProperties` of the branch (any shape, complex ``omega`` allowed).
-
-        Parameters
-        ----------
-        om : array_like
-            Radian frequency [rad/s] (complex allowed).
-        """
+        """`BeamProperties` of the branch at `om` [rad/s] (any shape, complex allowed)."""
         bp = BeamProperties.__new__(BeamProperties)
         bp.rhoA, bp.rhoI, bp.timoshenko, bp.L = self.rhoA, self.rhoI, self.timoshenko, self.L
         bp.omega = om
@@ -119,13 +78,7 @@ class Branch:
         return bp
 
     def support(self, om):
-        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m]: pad and ballast-plus-sleeper in series.
-
-        Parameters
-        ----------
-        om : array_like
-            Radian frequency [rad/s] (complex allowed).
-        """
+        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m] at `om`: pad and ballast-plus-sleeper in series."""
         kp, kb = self.springs(om)
         kb = kb - self.ms * om * om
         return kp * kb, kp + kb
@@ -142,20 +95,7 @@ class Branch:
         return np.array([r, -r])
 
     def lattice(self, om):
-        """``(A1, A2, C1, C2)``: ``S = A1/(C1 - C) + A2/(C2 - C)``, ``C = cos uL``.
-
-        ``b_i^2 = X_i`` are the roots of the free-rail dispersion relation
-        (Timoshenko: ``EI GA X^2 - omega^2 (GA rho I + rho A EI) X - rho A
-        omega^2 (GA - rho I omega^2) = 0``), ``c_i`` the partial-fraction
-        coefficients of ``H`` in ``beta^2``, ``C_i = cos b_i L`` and ``A_i =
-        c_i (L / 2 b_i) sin b_i L``. Written with few array operations: it is
-        the inner loop of the pole search.
-
-        Parameters
-        ----------
-        om : array_like
-            Radian frequency [rad/s] (complex allowed).
-        """
+        """``(A1, A2, C1, C2)`` of ``S = A1/(C1 - C) + A2/(C2 - C)`` at `om` (few array operations: the inner loop)."""
         w2 = om * om
         EI, GA = self.moduli(om)
         L = self.L
@@ -186,17 +126,7 @@ class Branch:
         return A1, A2, 0.5 * (e1 + i1), 0.5 * (e2 + i2)
 
     def dispersion(self, om, C, parts: bool = False):
-        """Entire dispersion function ``P(C, omega)`` and ``dP/dC``.
-
-        Parameters
-        ----------
-        om : array_like
-            Radian frequency [rad/s] (complex allowed).
-        C : array_like
-            ``cos uL``.
-        parts : bool
-            Also return ``C1 - C``, ``C2 - C`` and ``N``.
-        """
+        """Entire dispersion function ``P(C, omega)`` and ``dP/dC`` (`parts`: also ``C1 - C``, ``C2 - C`` and ``N``)."""
         A1, A2, C1, C2 = self.lattice(om)
         N, Ds = self.support(om)
         NL = N / self.L
@@ -208,13 +138,7 @@ class Branch:
         return P, dP
 
     def quadratic_roots(self, om):
-        """The two roots ``C`` of ``P(C, omega) = 0`` at fixed ``omega``.
-
-        Parameters
-        ----------
-        om : array_like
-            Radian frequency [rad/s] (complex allowed).
-        """
+        """The two roots ``C`` of ``P(C, omega) = 0`` at fixed `om`."""
         A1, A2, C1, C2 = self.lattice(om)
         N, Ds = self.support(om)
         NL = N / self.L
@@ -238,46 +162,15 @@ class Problem:
         self.hysteretic = track.damping.kind == "hysteretic"
 
     def omega(self, u):
-        """``omega(u) = sigma Omega0 - u c`` [rad/s].
-
-        Parameters
-        ----------
-        u : array_like
-            Wavenumbers [rad/m] (complex allowed).
-        """
+        """``omega(u) = sigma Omega0 - u c`` [rad/s] at wavenumbers `u` [rad/m]."""
         return self.sigma * self.W0 - u * self.c
 
     def P(self, br: Branch, u):
-        """The entire dispersion function ``P``.
-
-        Parameters
-        ----------
-        br : Branch
-        u : array_like
-            Complex wavenumbers [rad/m].
-        """
+        """The entire dispersion function ``P`` at complex wavenumbers `u` [rad/m]."""
         return br.dispersion(self.omega(u), np.cos(u * self.L))[0]
 
     def dP_du(self, br: Branch, u, radius: float = 0.5, points: int = 4, parts: bool = False):
-        """``P'(u)``: analytic ``dP/dC`` and a circle rule for ``dP/domega``.
-
-        Four points on a circle of radius 0.5 rad/s: relative error below
-        2e-12 (measured against twelve points, paper track, 20-80 m/s).
-        Returns ``(P, P')``, with `parts` also ``(C1 - C)(C2 - C)`` and ``N``
-        at `u` (for the residues).
-
-        Parameters
-        ----------
-        br : Branch
-        u : array_like
-            Complex wavenumbers [rad/m].
-        radius : float
-            Radius of the circle in ``omega`` [rad/s].
-        points : int
-            Points on the circle.
-        parts : bool
-            Also return the residue factors.
-        """
+        """``(P, P')`` at `u`: exact ``dP/dC``, circle rule for ``dP/domega`` (4 points, 0.5 rad/s: 2e-12 relative)."""
         om = self.omega(u)
         C = np.cos(u * self.L)
         z = radius * np.exp(2j * np.pi * np.arange(points) / points)
@@ -292,31 +185,11 @@ class Problem:
         return P, dP
 
     def seeds(self, br: Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
-        """Starting points for Newton's method in the given zones (integers ``n``).
-
-        The roots ``C`` of the quadratic at the frequencies of ``u = (n -+ 1/4)
-        beta0`` give ``u = +-arccos(C)/L`` shifted into the zone (of the two
-        signs only the one in half plane `half` when it is ``+1`` or ``-1``).
-        Added: rings of points around the poles of ``kappa`` (sleeper
-        resonance), and the four poles of the moving load on the equivalent
-        continuously supported Euler-Bernoulli rail with rings around them
-        (near ``omega = 0``, where at high speed or on soft supports ``P`` has
-        zeros that neither the stationary branches nor the rings reach).
-
-        Parameters
-        ----------
-        br : Branch
-        zones : numpy.ndarray of int
-            Zones ``n`` (``u`` near ``n beta0``).
-        half : int
-            ``+1``/``-1``: seeds for that half plane only; ``0``: both.
-        """
+        """Newton seeds in `zones` (``u`` near ``n beta0``), in half plane `half` if +-1 (see `_pole_search`)."""
         b0, L = self.b0, self.L
         lo, hi = (zones.min() - 0.5) * b0, (zones.max() + 0.5) * b0
-        # frequencies omega(u_c) of the quadratic: two per zone on the real axis,
-        # and, near the poles of kappa (sleeper resonance), complex ones
-        # omega(u_c + i y): with a heavily damped support the extra zeros of
-        # 1 + kappa S lie far off the real axis, where real-axis seeds miss them
+        # frequencies of the quadratic: two per zone on the real axis, and complex ones near the poles of kappa
+        # (a heavily damped support puts zeros of 1 + kappa S far off the axis, out of reach of real seeds)
         uc = [np.concatenate([zones - 0.25, zones + 0.25]) * b0]
         extra = []
         for wk in br.support_poles():

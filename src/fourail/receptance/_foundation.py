@@ -1,9 +1,4 @@
-"""Foundation models of the Winkler closed forms: rational foundation stiffness, loss polynomials.
-
-See `fourail.receptance.continuous` (which exports `RationalFoundation` and
-`track_foundation`). Units: ``omega`` in rad/s, foundation stiffness per
-length in N/m^2.
-"""
+"""Foundation models of the Winkler closed forms of `fourail.receptance.continuous` (which exports the public ones)."""
 
 from __future__ import annotations
 
@@ -29,7 +24,7 @@ class RationalFoundation:
     """Foundation stiffness per length as a ratio of polynomials in ``omega``.
 
     ``k_f(omega) = sum_i numerator[i] omega^i / sum_i denominator[i] omega^i``
-    [N/m^2], ``omega`` in rad/s.
+    [N/m^2], ``omega`` in rad/s; calling it evaluates ``k_f``.
 
     Attributes
     ----------
@@ -62,18 +57,7 @@ class RationalFoundation:
         object.__setattr__(self, "static_stiffness", k0)
 
     def __call__(self, omega: ArrayLike) -> np.ndarray:
-        """Complex foundation stiffness.
-
-        Parameters
-        ----------
-        omega : array_like
-            Radian frequency [rad/s] (complex allowed).
-
-        Returns
-        -------
-        numpy.ndarray
-            ``k_f(omega)`` [N/m^2].
-        """
+        """Complex ``k_f(omega)`` [N/m^2] at radian frequencies ``omega`` [rad/s] (complex allowed)."""
         omega = np.asarray(omega)
         return Polynomial(self.numerator)(omega) / Polynomial(self.denominator)(omega)
 
@@ -83,24 +67,7 @@ class RationalFoundation:
 
 
 def loss_polynomial(damping: Damping, loss_factor: float) -> Polynomial:
-    """``damping.factor(loss_factor, omega)`` as a polynomial in omega [rad/s].
-
-    Parameters
-    ----------
-    damping : Damping
-        ``constant`` or ``viscous`` (analytic in omega).
-    loss_factor : float
-        Loss factor ``eta`` [-].
-
-    Returns
-    -------
-    numpy.polynomial.Polynomial
-
-    Raises
-    ------
-    InputError
-        For hysteretic damping.
-    """
+    """``damping.factor(loss_factor, omega)`` as a polynomial in omega [rad/s]; `InputError` for hysteretic damping."""
     if damping.kind == "constant":
         return Polynomial([1.0 + 1j * loss_factor])
     if damping.kind == "viscous":
@@ -118,21 +85,17 @@ def track_foundation(track: Track) -> RationalFoundation:
     Parameters
     ----------
     track : Track
-        A track with a :class:`~fourail.components.track.DiscreteSupport` (pad, sleeper
-        mass, ballast) and ``constant`` or ``viscous`` damping.
+        A track with a :class:`~fourail.components.track.DiscreteSupport` (pad,
+        sleeper mass, ballast) and ``constant`` or ``viscous`` damping (else
+        `InputError`; with hysteretic damping use ``lambda w:
+        track.support_stiffness(w) / track.sleeper_spacing`` and
+        :func:`winkler_stationary_receptance`).
 
     Returns
     -------
     RationalFoundation
         ``k_f(omega) = k_P (k_B - m_S omega^2) / (L (k_P + k_B - m_S omega^2))``
-        with complex ``k_P``, ``k_B`` [N/m^2].
-
-    Raises
-    ------
-    InputError
-        For other support types or hysteretic damping (use
-        ``lambda w: track.support_stiffness(w) / track.sleeper_spacing`` with
-        :func:`winkler_stationary_receptance` then).
+        with complex ``k_P``, ``k_B`` [N/m].
     """
     sup = track.support
     if not isinstance(sup, DiscreteSupport):

@@ -1,8 +1,15 @@
 """Adaptive Gauss-Kronrod (7, 15) quadrature (the QUADPACK ``qk15`` pair on [-1, 1]).
 
-`adaptive_gauss_kronrod` is the one adaptive loop of the package: the
-reference moving-load quadrature (`_quadrature`) and the real-axis part of
-the residue method (`_contour`) both use it.
+The one adaptive loop of the package, used by the reference moving-load
+quadrature (`_quadrature`) and the real-axis part of the residue method
+(`_contour`). Each round evaluates ``evaluate(x, node_tags) -> (values,
+indicator)`` at the 15 nodes of all pending panels at once (``values``: arrays
+with the nodes on the first axis, kept for the accepted panels;
+``indicator``: ``(nodes, n)`` functions driving the refinement), accepts the
+panels whose error (largest over the indicators) meets
+``tolerance(half_width)`` and halves the others. Past ``max_panels`` all
+pending panels are accepted and the result is marked not converged. Weights
+and errors are divided by ``norm`` (e.g. ``2 pi`` for ``dq / 2 pi``).
 """
 
 from __future__ import annotations
@@ -56,27 +63,7 @@ ERROR_WEIGHTS = KRONROD_WEIGHTS - GAUSS_WEIGHTS_ON_KRONROD
 
 @dataclass(frozen=True, eq=False)
 class AdaptiveResult:
-    """Accepted nodes of `adaptive_gauss_kronrod`, in the order they were accepted.
-
-    Attributes
-    ----------
-    nodes : numpy.ndarray
-        Abscissae of the accepted panels (15 per panel).
-    weights : numpy.ndarray
-        Kronrod weights times the panel half-width, divided by ``norm``.
-    tags : tuple of numpy.ndarray
-        The panel tags, repeated for each node.
-    values : tuple of numpy.ndarray
-        What the integrand evaluation returned at the accepted nodes (first
-        axis: nodes).
-    panels : int
-        Accepted panels.
-    error : float
-        Sum of the error estimates of the accepted panels.
-    converged : bool
-        False if panels were accepted above their tolerance because the panel
-        limit was reached.
-    """
+    """Accepted nodes, weights, per-node tags and values of `adaptive_gauss_kronrod`, panel count and error sum."""
 
     nodes: np.ndarray
     weights: np.ndarray
@@ -97,41 +84,7 @@ def adaptive_gauss_kronrod(
     norm: float = 1.0,
     max_panels: int,
 ) -> AdaptiveResult:
-    """Globally adaptive Gauss-Kronrod (7, 15) quadrature of many panels at once.
-
-    Every round evaluates the integrand at the 15 nodes of all pending panels
-    in one call, accepts the panels whose error estimate meets their
-    tolerance and halves the others. The integrand is a vector of functions
-    (the caller's columns); a panel's error is the largest over the
-    caller's indicator functions.
-
-    Parameters
-    ----------
-    lo, hi : numpy.ndarray
-        Initial panel ends (any unit of the abscissa).
-    tags : tuple of numpy.ndarray
-        Per-panel labels (e.g. the segment of each panel), inherited by the
-        halves and passed to `evaluate` per node.
-    evaluate : callable
-        ``evaluate(x, node_tags) -> (values, indicator)``: `values` a tuple
-        of arrays with the nodes on the first axis (kept for the accepted
-        panels), `indicator` an array ``(nodes, n)`` of the functions whose
-        integrals drive the refinement.
-    tolerance : callable
-        ``tolerance(half) -> limit``: accepted error of each panel from its
-        half-width.
-    norm : float
-        The integral is ``sum(weights * f) `` with the weights divided by
-        `norm` (e.g. ``2 pi`` for ``dq / 2 pi``); the error estimate likewise.
-    max_panels : int
-        Once accepting and halving the pending panels would exceed this
-        number, all pending panels are accepted (and `converged` is False
-        if any of them misses its tolerance).
-
-    Returns
-    -------
-    AdaptiveResult
-    """
+    """Globally adaptive Gauss-Kronrod (7, 15) quadrature of many panels ``[lo, hi]`` at once (see the module)."""
     acc_x, acc_w, acc_t, acc_v = [], [], [], []
     err_total = 0.0
     n_panels = 0

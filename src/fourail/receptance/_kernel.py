@@ -1,13 +1,13 @@
 """Physics shared by the two moving-load methods: block request, lattice integrand, free-rail tail.
 
-Both the reference quadrature (`fourail.receptance._quadrature`) and the
-real-axis part of the residue method (`fourail.receptance._contour`) integrate
-the factorised integrand of `fourail.receptance.moving` (see its docstring):
-on segment ``s`` at the Brillouin-zone wavenumber ``q`` [rad/m] the
-frequency is ``omega_s = (s + sigma) Omega0 - q c`` [rad/s] and the entries
-are ``w a_{k-s}`` and ``a_{k-s}`` with ``a_n = H(q + n beta0, omega_s)``
-[m^2/N], ``w = -kappa/(1 + kappa S)``, ``kappa = k_s(omega_s)/L``.
-Everything here is a pure function of immutable inputs.
+On segment ``s`` at the Brillouin-zone wavenumber ``q`` [rad/m] the frequency
+is ``omega_s = (s + sigma) Omega0 - q c`` and the integrand entries are
+``w a_{k-s}`` and ``a_{k-s}``, ``a_n = H(q + n beta0, omega_s)`` [m^2/N],
+``w = -kappa/(1 + kappa S)``, ``kappa = k_s(omega_s)/L``. The home term
+(``beta = q``, column ``k = s``), singular as ``q -> 0`` with ``omega_s -> 0``,
+is kept out of the lattice sum and combined in forms that stay finite; the
+free-rail term beyond the integrated segments comes from its large-``|beta|``
+expansion. Both are derived in ``docs/theory.md`` Section 3.1.
 """
 
 from __future__ import annotations
@@ -34,33 +34,7 @@ __all__ = ["BlockSpec", "receptance_scale", "lattice_integrand", "indicator", "p
 
 @dataclass(frozen=True, eq=False)
 class BlockSpec:
-    """A checked request for the block ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)``.
-
-    Attributes
-    ----------
-    track : Track
-    speed : float
-        Load speed ``c`` [m/s] (checked against the critical speed by the caller).
-    sigma : float
-        Fractional frequency, ``0 <= sigma < 1``.
-    rows, cols : numpy.ndarray of int
-        Indices ``k_i`` and ``m_j``.
-    offsets : numpy.ndarray of float
-        Offsets ``d`` [m] of the observation point ahead of the load.
-    index : numpy.ndarray of int
-        Sorted union of `rows` and `cols`.
-    ri, ci : numpy.ndarray of int
-        Positions of `rows` and `cols` in `index`.
-    weights : numpy.ndarray or None
-        Complex ``(len(cols), q)``: when given, the residue method returns
-        the contracted block ``sum_j E[d][i, j] weights[j, :]`` of shape
-        ``(len(offsets), len(rows), q)`` instead of the block.
-    row_weights : numpy.ndarray or None
-        Complex ``(len(rows), X)``, with `weights`: the rows are contracted
-        too, with their index phases removed, ``sum_i row_weights[i, x]
-        exp(-i k_i beta0 d) sum_j E[d][i, j] weights[j, :]``, shape
-        ``(len(offsets), X, q)`` (the cost falls from rows to ``X`` per node).
-    """
+    """Checked request for a block of `quasi_receptance_block` (`index`: union of `rows`, `cols`, at `ri`, `ci`)."""
 
     track: Track
     speed: float
@@ -77,29 +51,7 @@ class BlockSpec:
     @classmethod
     def build(cls, track: Track, speed: float, sigma: float, rows: ArrayLike, cols: ArrayLike | None,
               offsets: ArrayLike) -> "BlockSpec":
-        """Check the block arguments and form the union of the indices.
-
-        Parameters
-        ----------
-        track : Track
-        speed : float
-            Load speed [m/s], already checked by the caller.
-        sigma : float
-            Fractional frequency ``0 <= sigma < 1``.
-        rows, cols : array_like of int
-            Row and column indices (`cols` None: the rows).
-        offsets : array_like of float
-            Offsets [m].
-
-        Returns
-        -------
-        BlockSpec
-
-        Raises
-        ------
-        InputError
-            If `sigma` is outside ``[0, 1)`` or an offset is not finite.
-        """
+        """Check the block arguments (``0 <= sigma < 1``, finite offsets) and form the union of the indices."""
         sigma = float(sigma)
         if not (0.0 <= sigma < 1.0):
             raise InputError(f"sigma must satisfy 0 <= sigma < 1, got {sigma!r}")
@@ -144,39 +96,7 @@ def _home_column(index: np.ndarray, s: np.ndarray) -> np.ndarray:
 
 
 def lattice_integrand(track: Track, speed: float, index: np.ndarray, sigma, s: np.ndarray, q: np.ndarray):
-    """The factorised integrand at nodes ``(segment s, wavenumber q)``.
-
-    On segment ``s`` the *home* term of the lattice (``beta = q``) is the
-    column of global index ``k = s``. It is the only term that can become
-    singular (``q -> 0`` with ``omega_s -> 0``: the free rail under a moving
-    static load) or nearly so, so it is kept apart from the lattice sum:
-    with ``D_h = D(q, omega_s)`` and ``S_r = S - 1/D_h``,
-    ``w = -kappa D_h / den``, ``w a_h = -kappa / den``,
-    ``a_h (1 + w a_h) = (1 + kappa S_r) / den``, ``den = D_h (1 + kappa S_r) + kappa``,
-    all finite and free of cancellation.
-
-    Parameters
-    ----------
-    track : Track
-    speed : float
-        Load speed ``c`` [m/s].
-    index : numpy.ndarray of int
-        Sorted global indices ``k`` of the columns.
-    sigma : float or numpy.ndarray
-        Fractional frequency (one value, or one per node).
-    s : numpy.ndarray of int
-        Segment of each node.
-    q : numpy.ndarray
-        Wavenumber of each node in the Brillouin zone [rad/m].
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        ``(X, A, uh, fh, dh)``: ``X[i, u] = w a_{k_u - s}`` and ``A[i, u] =
-        a_{k_u - s}`` [m^2/N] except in the home column ``uh`` (-1 if the
-        node's ``s`` is not in `index`), where ``X = w a_h`` and ``A = 0``;
-        ``fh = w a_h`` and ``dh = a_h (1 + w a_h)`` per node.
-    """
+    """Integrand ``(X, A, uh, fh, dh)`` at nodes ``(s, q)``: ``w a``, ``a`` per column, home column regularised."""
     om = (s + sigma) * (track.beta0 * speed) - q * speed
     bp = BeamProperties(track, om)
     kappa = track.support_stiffness(om) / track.sleeper_spacing
@@ -201,31 +121,7 @@ def lattice_integrand(track: Track, speed: float, index: np.ndarray, sigma, s: n
 
 
 def indicator(X, A, uh, fh, dh, s: np.ndarray, index: np.ndarray, window: int) -> np.ndarray:
-    """Functions whose panel integrals drive the refinement of both quadratures.
-
-    ``w a_n^2 + a_n`` (the diagonal entries) and ``w a_n a_{n+1}`` (the first
-    off-diagonal), with the regularised values in the home column, for the
-    columns within `window` of each node's home index ``k = s``: the free-rail
-    poles of ``a_n`` lie there (``|q + n beta0|`` equal to a free wavenumber),
-    the Floquet poles of ``w`` are common to all columns, and farther columns
-    are smooth.
-
-    Parameters
-    ----------
-    X, A, uh, fh, dh : numpy.ndarray
-        The output of `lattice_integrand`.
-    s : numpy.ndarray of int
-        Segment of each node.
-    index : numpy.ndarray of int
-        Sorted global column indices.
-    window : int
-        Half-width of the column window (`pole_window`).
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex ``(nodes, 4 window + 1)`` [m^2/N].
-    """
+    """Refinement functions: ``w a_n^2 + a_n`` and ``w a_n a_{n+1}`` for the columns within `window` of home."""
     U = A.shape[1]
     rel = np.arange(-window, window + 1)
     centre = np.searchsorted(index, s)  # position of k = s (or where it would be)
@@ -248,18 +144,7 @@ def indicator(X, A, uh, fh, dh, s: np.ndarray, index: np.ndarray, window: int) -
 
 
 def pole_window(track: Track, omega_max: float) -> int:
-    """Number of lattice indices around the home term that can hold free-rail poles.
-
-    Parameters
-    ----------
-    track : Track
-    omega_max : float
-        Largest ``|omega|`` [rad/s] of the nodes.
-
-    Returns
-    -------
-    int
-    """
+    """Number of lattice indices around the home term that can hold free-rail poles for ``|omega| <= omega_max``."""
     rail = track.rail
     b_eb = (rail.density * rail.area * omega_max**2 / rail.bending_stiffness) ** 0.25
     c_shear = math.sqrt(rail.shear_coefficient * rail.shear_modulus / rail.density)
@@ -285,14 +170,7 @@ def _tail_integrals(B: float, d: float, nmax: int) -> np.ndarray:
 
 
 def _tail_nodes(n: int = 16, octaves: int = 48) -> tuple[np.ndarray, np.ndarray]:
-    """Composite Gauss-Legendre rule on ``(0, 1]`` graded geometrically towards 0.
-
-    Panels ``[2^-(k+1), 2^-k]``, ``k = 0..octaves-1``, with `n` nodes each: a
-    pole at distance ``a`` from ``t = 0`` (the viscous loss term of the rail
-    overtaking its stiffness, ``a ~ eta B c/omega_ref``) is resolved to
-    rounding for any ``a`` above ``2^-octaves``; the part below it is
-    ``O(4^-octaves)`` of the tail.
-    """
+    """Gauss-Legendre rule on ``(0, 1]``, `n` nodes on each of `octaves` panels halving towards 0."""
     x, w = np.polynomial.legendre.leggauss(n)
     lo = 2.0 ** -np.arange(1, octaves + 1, dtype=float)
     half = 0.5 * lo  # panel [lo, 2 lo] has half-width lo/2
@@ -304,11 +182,7 @@ _TAIL_NODES = _tail_nodes()
 
 
 def _viscous_tail(track: Track, speed: float, Omega: float, B: float, sign: float) -> complex:
-    """``int H(beta, Omega - beta c) dbeta`` over ``sign*beta > B`` at ``d = 0``, numerically in ``t = B/|beta|``.
-
-    The panels are split at the ``t`` where ``omega = 0`` (the loss term
-    changes sign there, so the integrand's smoothness scale changes).
-    """
+    """``int H(beta, Omega - beta c) dbeta`` over ``sign*beta > B`` at ``d = 0``, numerically in ``t = B/|beta|``."""
     t, wq = _TAIL_NODES
     tz = B * speed / (sign * Omega) if sign * Omega > B * speed else 0.0
     if 0.0 < tz < 1.0:
@@ -321,14 +195,7 @@ def _viscous_tail(track: Track, speed: float, Omega: float, B: float, sign: floa
 
 
 def _expanded_tail(track: Track, speed: float, Omega: float, B: float, sign: float, d: float) -> complex:
-    """``int H e^{i beta d} dbeta`` over ``sign*beta > B`` from the large-``|beta|`` expansion of ``H``.
-
-    The moduli are constant on each piece of the tail: for hysteretic
-    damping the tail is cut where ``omega = Omega - beta c`` changes sign
-    (``beta = Omega/c``, inside the tail at creeping speeds: the loss term
-    of the rail flips there); for constant damping there is one piece; for
-    viscous damping (``d != 0``) the moduli are frozen at the cut-off.
-    """
+    """``int H e^{i beta d} dbeta`` over ``sign*beta > B`` by the large-``|beta|`` expansion."""
     rail = track.rail
     rhoA, c = rail.density * rail.area, speed
     cuts = [B]
@@ -355,35 +222,7 @@ def _expanded_tail(track: Track, speed: float, Omega: float, B: float, sign: flo
 
 
 def free_rail_tail(track: Track, speed: float, Omega: float, beta_lo: float, beta_hi: float, d: float) -> complex:
-    """``(1/2pi) int H(beta, Omega - beta c) e^{i beta d}`` over beta > beta_hi and beta < beta_lo.
-
-    From the large-``|beta|`` expansion of the free-rail receptance, with the
-    moduli constant on each piece of the tail (exact for hysteretic and
-    constant damping: the hysteretic tail is cut at ``beta = Omega/c``, where
-    ``omega = Omega - beta c`` and with it the sign of the rail's loss term
-    change; at creeping speeds that point lies inside the tail). With
-    viscous damping the loss term grows along the tail; at ``d = 0`` the tail
-    is then integrated numerically in ``t = B/beta`` on panels graded
-    geometrically towards ``t = 0``; at ``d != 0`` the moduli are frozen at
-    the cut-off frequency.
-
-    Parameters
-    ----------
-    track : Track
-    speed : float
-        Load speed ``c`` [m/s].
-    Omega : float
-        Load frequency [rad/s].
-    beta_lo, beta_hi : float
-        Ends of the integrated wavenumber range [rad/m], ``beta_lo < 0 < beta_hi``.
-    d : float
-        Offset of the observation point ahead of the load [m].
-
-    Returns
-    -------
-    complex
-        [m/N].
-    """
+    """``(1/2pi) int H(beta, Omega - beta c) e^{i beta d} dbeta`` over ``beta > beta_hi`` and ``beta < beta_lo``."""
     viscous = track.damping.kind == "viscous" and d == 0.0
     total = 0.0 + 0.0j
     for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):

@@ -1,11 +1,9 @@
-"""The loaded bay of the stationary transfer receptance: the semi-infinite track on both sides, split at the load.
+"""The loaded bay of the stationary transfer receptance, between the semi-infinite tracks on either side.
 
-The track on either side of the loaded bay acts on the bay's end nodes with
-the stiffnesses ``K11 + K12 X`` (right) and ``K22 + K21 Y`` (left) of the
-Floquet solvents (`_bay.solvents`); the loaded bay, split at the load point,
-is a 6x6 linear system per frequency. Conventions as in `_bay`: SI units,
-``omega`` in rad/s, displacement and load positive downwards, supports at
-``x = j*L``.
+The track on either side acts on the bay's end nodes with the stiffnesses
+``K11 + K12 X`` (right) and ``K22 + K21 Y`` (left) of the solvents of `_bay`;
+the loaded bay, split at the load point, is a 6x6 linear system per
+frequency. Positions in units of ``L``; conventions of `_bay`.
 """
 
 from __future__ import annotations
@@ -25,14 +23,7 @@ _NODE_SNAP = 1e-10
 
 
 class BaySolver:
-    """Shared per-call data: beam, bay stiffness, solvents and segment cache.
-
-    Parameters
-    ----------
-    track : Track
-    omega : numpy.ndarray
-        Radian frequencies [rad/s], 1-D.
-    """
+    """Per-call data at the frequencies `omega`: beam, bay stiffness, solvents, and caches of segments and loads."""
 
     def __init__(self, track: Track, omega: np.ndarray):
         self.beam = beam_data(track, omega)
@@ -47,36 +38,14 @@ class BaySolver:
         self.s[:, 0, 0] = self.beam.support
 
     def segment(self, length: float) -> np.ndarray:
-        """Non-dimensional stiffness of a segment of `length` (units of ``L``), cached.
-
-        Parameters
-        ----------
-        length : float
-            Segment length in units of ``L``.
-
-        Returns
-        -------
-        numpy.ndarray
-            Complex ``(n, 4, 4)``.
-        """
+        """Non-dimensional stiffness ``(n, 4, 4)`` of a segment of `length` (units of ``L``), cached."""
         key = float(length)
         if key not in self._cache:
             self._cache[key] = segment_stiffness(self.beam, key)
         return self._cache[key]
 
     def load_nodes(self, xi0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Nodal displacements ``(n, 2)`` at x = 0, the load point and x = L for a unit load.
-
-        Parameters
-        ----------
-        xi0 : float
-            Load position in the bay, in units of ``L`` (``0 <= xi0 < 1``).
-
-        Returns
-        -------
-        tuple of numpy.ndarray
-            Non-dimensional ``[w, psi]`` at the three nodes.
-        """
+        """Nodal ``[w, psi]`` ``(n, 2)`` at 0, the load point `xi0` (``0 <= xi0 < 1``) and 1 for a unit load, cached."""
         if xi0 not in self._loads:
             self._loads[xi0] = self._solve_load(xi0)
         return self._loads[xi0]
@@ -102,20 +71,7 @@ class BaySolver:
         return u[:, :2], u[:, 2:4], u[:, 4:]
 
     def interior(self, left: np.ndarray, right: np.ndarray, a: float, b: float) -> np.ndarray:
-        """Vertical displacement at distance `a` right of a node, `b` left of the next.
-
-        Parameters
-        ----------
-        left, right : numpy.ndarray
-            Non-dimensional nodal displacements ``(n, 2)`` of the two nodes.
-        a, b : float
-            Distances in units of ``L``.
-
-        Returns
-        -------
-        numpy.ndarray
-            Non-dimensional ``w`` per frequency.
-        """
+        """Vertical displacement at distance `a` right of a node and `b` left of the next (units of ``L``)."""
         kc, kd = self.segment(a), self.segment(b)
         mat = kc[:, 2:, 2:] + kd[:, :2, :2]
         rhs = -(np.einsum("nij,nj->ni", kc[:, 2:, :2], left) + np.einsum("nij,nj->ni", kd[:, :2, 2:], right))
@@ -138,19 +94,7 @@ def _snap(xi: float) -> tuple[int, float]:
 
 
 def response(solver: BaySolver, xr: float, xl: float) -> np.ndarray:
-    """Non-dimensional ``w`` at `xr` for a unit load at `xl`.
-
-    Parameters
-    ----------
-    solver : BaySolver
-    xr, xl : float
-        Response and load positions in units of ``L``.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex, one value per frequency (times ``solver.beam.scale`` gives m/N).
-    """
+    """Non-dimensional ``w`` per frequency at `xr` for a unit load at `xl` (units of ``L``)."""
     j0, xi0 = _snap(xl)
     shift = float(j0)
     u0, ua, u1 = solver.load_nodes(xi0)

@@ -1,19 +1,18 @@
 """Finding the Floquet poles: Newton's method on the entire dispersion function of `_floquet`.
 
-*Finding them.* For a fixed frequency ``P = 0`` is a quadratic in ``C``; its
-two roots at two frequencies per zone give seeds ``u = +-arccos(C)/L + n
-beta0`` (only the sign in the wanted half plane when one closure is
-needed), and extra seeds are placed around the poles of ``kappa``
-(``D_s(omega) = 0``, the sleeper resonance), where ``1 + kappa S`` has zeros
-that the stationary dispersion relation alone misses (rings, and the roots
-of the quadratic at complex frequencies, for heavily damped supports), and
-at the moving-load poles of the equivalent continuously supported rail near
-``omega = 0`` (high speeds, soft supports). Every seed is refined
-by a quasi-Newton iteration on ``P`` and duplicates are merged; the seeds of
-several blocks (values of ``sigma``) and of both hysteretic branches are
-iterated together (`find_pole_sets`). `count_zeros` counts the zeros of
-``P`` in a rectangle by the argument principle, so that a missed pole can be
-detected (tests).
+Seeds: the two roots ``C`` of the quadratic ``P = 0`` at two frequencies per
+zone, ``u = +-arccos(C)/L + n beta0`` (one sign when one half plane is
+needed); rings around the poles of ``kappa`` (sleeper resonance) and roots of
+the quadratic at complex frequencies there (zeros far off the axis for
+heavily damped supports); the moving-load poles of the equivalent
+continuously supported rail near ``omega = 0`` (high speeds, soft supports).
+The seeds of several blocks and of both hysteretic branches are refined by
+one quasi-Newton iteration (``dP/domega`` refreshed on the first three steps
+and every third after) and duplicates merged (`find_pole_sets`). Seeds still
+moving after 12 steps are dropped: on the paper's track the same 400 pole
+sets come out with 30 steps (all damping kinds, both beam theories,
+10-150 m/s), and the completeness guard checks that nothing is missed.
+`count_zeros` counts the zeros in a rectangle by the argument principle.
 """
 
 from __future__ import annotations
@@ -35,37 +34,7 @@ NOISE_LIMITED_STEP = 1e-8
 
 
 def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
-    """Refine seeds to zeros of ``P``, each seed with its own ``sigma``, branch sign and group.
-
-    All seeds share the track and speed of `pr` and the damping kind of `br`;
-    ``sigma`` (fractional frequency, ``omega = sigma Omega0 - u c``) and
-    ``sign`` (hysteretic branch) are per seed, so the poles of several blocks
-    and both branches are found by one set of array operations per step.
-    Duplicates are merged within each ``group``. Returns ``(roots, groups)``.
-
-    Seeds still moving after `iters` steps are dropped: on the paper's
-    track every root inside the range is reached within 12 steps by some
-    seed, and the later arrivals are duplicates or lie outside the range
-    (measured: the same 400 pole sets with 12 and with 30 steps for all
-    damping kinds, both beam theories, 10-150 m/s, five values of sigma and
-    both half planes; the tests repeat part of this and the
-    argument-principle count checks that nothing is missed).
-
-    ``dP/du = -L sin(uL) dP/dC - c dP/domega``: ``dP/dC`` is exact at every
-    step, ``dP/domega`` (a forward difference) is refreshed on the first
-    three steps and every third step after (a quasi-Newton iteration).
-
-    Parameters
-    ----------
-    pr : Problem
-    br : Branch
-    u : array_like
-        Complex seeds [rad/m].
-    sigma, sign, group : array_like
-        Per seed: fractional frequency, hysteretic branch sign, group number.
-    iters : int
-        Newton steps.
-    """
+    """Refine seeds `u` [rad/m] to zeros of ``P``, each with its own ``sigma``, sign and group."""
     u = np.asarray(u, dtype=complex)
     # state, one column per seed: u, dP/domega, sigma, branch sign, group, |last step|
     st = np.empty((6, u.size), dtype=complex)
@@ -109,10 +78,8 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
         if it in (1, 4, 9):
             st = st[:, unique_index(st[0], 1e-6 * b0, st[4].real.astype(int))]
     if st.shape[1]:
-        # roots whose position is limited by the rounding noise of P (near
-        # omega = 0 at creeping speeds the partial fractions cancel to ~1e-9
-        # of their terms): the last step is tiny but never below 1e-12
-        # (only those that are not a root found to full accuracy already)
+        # roots limited by the rounding noise of P (near omega = 0 at creeping speeds the partial fractions
+        # cancel to ~1e-9): tiny last step, never below 1e-12; kept unless already found to full accuracy
         cand = st[:, st[5].real < NOISE_LIMITED_STEP * (1.0 + np.abs(st[0]))][[0, 4]]
         if cand.shape[1]:
             full = np.concatenate(converged, axis=1)
@@ -150,15 +117,7 @@ def _branch(br: Branch, signs: np.ndarray, cache: dict) -> Branch:
 
 
 def unique(u: np.ndarray, tol: float) -> np.ndarray:
-    """`u` with points closer than `tol` to an earlier one removed (sorted by real part).
-
-    Parameters
-    ----------
-    u : numpy.ndarray
-        Complex points.
-    tol : float
-        Merging distance (unit of `u`).
-    """
+    """`u` without the points closer than `tol` to an earlier one (sorted by real part)."""
     return u[unique_index(u, tol)]
 
 
@@ -188,52 +147,14 @@ def unique_index(u: np.ndarray, tol: float, group: np.ndarray | None = None) -> 
 
 def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float, float],
                   sign: int = 0, half: int = 0) -> np.ndarray:
-    """Zeros of ``1 + kappa S`` (Floquet poles) with ``Re u`` in `u_range` [rad/m].
-
-    Parameters
-    ----------
-    track : Track
-    speed : float
-        Load speed [m/s].
-    sigma : float
-        Fractional frequency, ``omega(u) = sigma Omega0 - u c``.
-    u_range : (float, float)
-        Range of ``Re u`` [rad/m].
-    sign : int
-        ``+1``/``-1``: the hysteretic loss sign continued analytically; ``0``
-        for constant and viscous damping.
-    half : int
-        ``+1`` or ``-1``: search only the upper or lower half plane (what one
-        closure needs); ``0``: both.
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex poles, sorted by real part.
-    """
+    """Zeros of ``1 + kappa S`` with ``Re u`` in `u_range` [rad/m] on branch `sign`, in half plane `half` (0: both)."""
     pr = Problem(track, speed, sigma)
     br = Branch(track, sign)
     return find_pole_sets([(pr, br, u_range, half)])[0]
 
 
 def find_pole_sets(requests) -> list[np.ndarray]:
-    """Poles for several ``(problem, branch, u_range, half)`` requests by one Newton iteration.
-
-    The requests share the track and speed (their ``sigma`` and hysteretic
-    branch may differ); the seeds of all are refined together, which costs one
-    set of array operations per step instead of one per request.
-
-    Parameters
-    ----------
-    requests : list of tuple
-        ``(Problem, Branch, (u_min, u_max), half[, guarded])``: range of ``Re u`` [rad/m]
-        and half plane (``+1``, ``-1`` or ``0`` for both).
-
-    Returns
-    -------
-    list of numpy.ndarray
-        The poles of each request, sorted by real part.
-    """
+    """Poles of several ``(problem, branch, u_range, half[, guarded])`` requests (one track, speed) at once."""
     if not requests:
         return []
     pr0, br0 = requests[0][0], requests[0][1]
@@ -267,32 +188,7 @@ def find_pole_sets(requests) -> list[np.ndarray]:
 
 def count_zeros(track: Track, speed: float, sigma: float, u_lo: float, u_hi: float,
                 y_lo: float, y_hi: float, sign: int = 0, points: int = 4000) -> int:
-    """Number of zeros of the entire dispersion function in a rectangle (argument principle).
-
-    The phase of ``P`` is followed along the boundary with points added
-    where it changes by more than 0.3 rad between neighbours.
-
-    Parameters
-    ----------
-    track : Track
-    speed : float
-        Load speed [m/s].
-    sigma : float
-        Fractional frequency, ``omega(u) = sigma Omega0 - u c``.
-    u_lo, u_hi : float
-        Range of ``Re u`` [rad/m].
-    y_lo, y_hi : float
-        Range of ``Im u`` [rad/m].
-    sign : int
-        Hysteretic branch (``+1``/``-1``), ``0`` for the analytic kinds.
-    points : int
-        Initial points per side.
-
-    Returns
-    -------
-    int
-        Zeros inside the rectangle.
-    """
+    """Zeros of ``P`` in ``[u_lo, u_hi] x [y_lo, y_hi]`` [rad/m] by the argument principle (on branch `sign`)."""
     pr = Problem(track, speed, sigma)
     br = Branch(track, sign)
     corners = [complex(u_lo, y_lo), complex(u_hi, y_lo), complex(u_hi, y_hi), complex(u_lo, y_hi)]

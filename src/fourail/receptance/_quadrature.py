@@ -1,13 +1,10 @@
 """Reference moving-load method: adaptive wavenumber quadrature of a receptance block.
 
-Integrates the factorised integrand of `fourail.receptance.moving` (see its
-docstring) over ``2 E + 1`` Brillouin-zone segments beyond the index range
-by `fourail.receptance._gauss_kronrod.adaptive_gauss_kronrod`, all segments
-refined together, panels split at ``omega_s = 0`` (where the hysteretic loss
-term changes sign); adds the free-rail term beyond the segments from its
-asymptotic expansion (`fourail.receptance._kernel.free_rail_tail`). Works
-for any support. Independent of the residue method (`_residues`,
-`_contour`, `_floquet`), against which it is tested.
+Any support. The segments of the index range and ``extra_segments`` beyond it
+on either side are refined together (`_gauss_kronrod`), panels split at
+``omega_s = 0``; the free-rail term beyond them is `_kernel.free_rail_tail`
+(``docs/theory.md`` Section 3.1). Independent of the residue method, against
+which it is tested.
 """
 
 from __future__ import annotations
@@ -29,7 +26,8 @@ from ._kernel import (
 
 __all__ = ["QuadratureInfo", "quadrature_block", "fallback_segments", "FALLBACK_SEGMENTS"]
 
-#: Extra segments of the quadrature that replaces a block failing the completeness guard.
+#: Extra segments of the quadrature that replaces a block failing the completeness guard (the coupled remainder
+#: depends on the frequency, not the speed: 3.5e-10 of max|r| at 1800 Hz, ``docs/theory.md`` Section 3.1).
 FALLBACK_SEGMENTS = 200
 
 
@@ -42,15 +40,14 @@ class QuadratureInfo:
     panels : int
         Accepted Gauss-Kronrod panels over all segments.
     nodes : int
-        Integrand evaluations (nodes) used in the final sums.
+        Integrand evaluations used in the final sums.
     segments : int
         Brillouin-zone segments integrated.
     error_estimate : float
-        Sum of the panel error estimates [m/N] (an upper-bound-like estimate of
-        the absolute error of the largest entries).
+        Sum of the panel error estimates [m/N] (about the absolute error of the
+        largest entries).
     converged : bool
-        False if the refinement stopped at the panel limit before meeting the
-        tolerance.
+        False if the refinement stopped at the panel limit.
     """
 
     panels: int
@@ -96,11 +93,7 @@ def _integrate(spec: BlockSpec, smin: int, smax: int, rtol: float, max_panels: i
 
 
 def _home_groups(spec: BlockSpec, s: np.ndarray, uh: np.ndarray):
-    """Nodes whose home column is a requested column, grouped by that column.
-
-    Returns ``(hn, hcol, starts)``: node numbers, their column positions
-    (sorted) and the start of each group.
-    """
+    """Nodes whose home column is a requested column, grouped by it: ``(nodes, columns, group starts)``."""
     cols = spec.cols
     col_of = {int(m): j for j, m in enumerate(cols)}
     hn = np.nonzero(uh >= 0)[0]
@@ -151,23 +144,7 @@ def _assemble(spec: BlockSpec, res: AdaptiveResult, smin: int, smax: int) -> np.
 
 def quadrature_block(spec: BlockSpec, *, rtol: float = 1e-8, extra_segments: int = 24,
                      max_panels: int = 200_000) -> tuple[np.ndarray, QuadratureInfo]:
-    """The block of `spec` by adaptive quadrature (see `fourail.receptance.moving.receptance_block`).
-
-    Parameters
-    ----------
-    spec : BlockSpec
-    rtol : float
-        Tolerance relative to `receptance_scale`.
-    extra_segments : int
-        Brillouin-zone segments integrated beyond the index range.
-    max_panels : int
-        Safety limit on the number of panels.
-
-    Returns
-    -------
-    (numpy.ndarray, QuadratureInfo)
-        Complex ``(len(offsets), len(rows), len(cols))`` [m/N] and how it was integrated.
-    """
+    """The block of `spec` by adaptive quadrature, and its `QuadratureInfo`."""
     smin, smax = int(spec.index.min()) - extra_segments, int(spec.index.max()) + extra_segments
     res = _integrate(spec, smin, smax, rtol, max_panels)
     out = _assemble(spec, res, smin, smax)
@@ -177,23 +154,5 @@ def quadrature_block(spec: BlockSpec, *, rtol: float = 1e-8, extra_segments: int
 
 
 def fallback_segments(speed: float, extra_segments: int | None) -> int:
-    """Extra segments of the wavenumber quadrature that stands in for a block whose poles failed the guard.
-
-    The coupled remainder beyond the segments falls like ``E^-3`` and, relative
-    to max|r|, grows with the frequency (the receptances fall), at any speed:
-    measured on random tracks at 0.1-10 m/s, 1800 Hz, 1.4e-7 of max|r| with
-    the default 24 segments, 2e-8 with 50, 2.6e-9 with 100, 3.5e-10 with 200
-    (500 Hz: 1e-8, 1.5e-9, 2e-10, 2e-11). The fallback keeps 200.
-
-    Parameters
-    ----------
-    speed : float
-        Load speed [m/s] (unused: the remainder does not depend on it).
-    extra_segments : int or None
-        The caller's setting (kept when given).
-
-    Returns
-    -------
-    int
-    """
+    """Extra segments of the quadrature standing in for a block whose poles failed the guard."""
     return FALLBACK_SEGMENTS if extra_segments is None else extra_segments

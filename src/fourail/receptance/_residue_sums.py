@@ -1,13 +1,11 @@
 """Sums of the residue method: pole and leg terms of each half plane as one matrix product.
 
 A *piece* is ``(u, weights, branch, h, kind)``: nodes ``u`` [rad/m] in half
-plane ``h`` (``+1`` upper, ``-1`` lower), with ``kind`` ``"pole"``
-(weights ``i h Res w``, including the orientation) or ``"leg"`` (quadrature
-weights of a vertical leg, divided by ``2 pi``). Per half plane, all nodes
-form one matrix of free-rail receptance columns ``Y[p, k] = H(u_p + k
-beta0, omega(u_p))`` [m^2/N], so the block of every offset ``d`` is ``E =
-(Y_r^T diag(coef exp(i u d))) Y_c`` with the index phases ``exp(i k beta0 d)``.
-See `fourail.receptance._residues` for the derivation.
+plane ``h`` (``+1`` upper, ``-1`` lower), ``kind`` ``"pole"`` (weights ``i h
+Res w``) or ``"leg"`` (leg quadrature weights over ``2 pi``). Per half plane
+all nodes form one matrix ``Y[p, k] = H(u_p + k beta0, omega(u_p))``
+[m^2/N], so the block of every offset ``d`` is ``(Y_r^T diag(coef exp(i u
+d))) Y_c`` times the index phases ``exp(i k beta0 d)``.
 """
 
 from __future__ import annotations
@@ -25,20 +23,7 @@ __all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "b
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray) -> np.ndarray:
-    """``Res_{u_p} w`` with ``w = -(N/L)(C1 - C)(C2 - C)/P``.
-
-    Parameters
-    ----------
-    pr : Problem
-    br : Branch
-    up : numpy.ndarray
-        Floquet poles [rad/m].
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex residues [rad/m].
-    """
+    """``Res_{u_p} w`` [rad/m] at the Floquet poles `up`, ``w = -(N/L)(C1 - C)(C2 - C)/P``."""
     _, dP, dd, N = pr.dP_du(br, up, parts=True)
     # dd and dP both grow like cos(u L)^2: far from the real axis (|Im u| L ~ 350, poles next to a
     # sleeper-resonance pole of kappa at creeping speeds) their product with N overflows, their ratio does not
@@ -79,28 +64,7 @@ class HalfPlane:
 
 
 def half_planes(pr: Problem, spec: BlockSpec, pieces: list, needed: list, u_lo: float, u_hi: float):
-    """`HalfPlane` (or None) per needed half plane, and the outermost-zone term bounds.
-
-    The truncation estimate uses the poles of the outermost zone on either
-    side, each term bounded by ``|w| max_k |y_k| max_m |y_m|`` (``|exp(i u
-    d)| <= 1`` in its closing half plane); the caller multiplies by the
-    number of zones.
-
-    Parameters
-    ----------
-    pr : Problem
-    spec : BlockSpec
-    pieces : list of tuple
-        Pole and leg pieces (see the module docstring).
-    needed : list of int
-        Half planes needed (``+1``, ``-1``).
-    u_lo, u_hi : float
-        Range of ``Re u`` of the residue sum [rad/m].
-
-    Returns
-    -------
-    (dict, list of float)
-    """
+    """`HalfPlane` (or None) per needed half plane, and the outermost zones' pole-term bounds (truncation estimate)."""
     b0 = pr.b0
     halves = {}
     tail_terms = []
@@ -134,21 +98,7 @@ class RowMirror:
 
 
 def row_mirror(spec: BlockSpec) -> RowMirror:
-    """Which rows must be assembled.
-
-    Reality (hysteretic and viscous damping): ``r_mu(-Omega; d) = conj
-    r_{-mu}(Omega; d)``, so for ``sigma`` = 0 or 1/2 row ``k' = -k - 2
-    sigma`` is the conjugate mirror of row ``k``: only rows with ``k >= k'``
-    are assembled when both index sets are closed under the map.
-
-    Parameters
-    ----------
-    spec : BlockSpec
-
-    Returns
-    -------
-    RowMirror
-    """
+    """Rows to assemble: for ``sigma`` = 0 or 1/2 with real responses row ``-k - 2 sigma`` is the conjugate of ``k``."""
     rows, cols, sigma = spec.rows, spec.cols, spec.sigma
     shift_k = int(round(2.0 * sigma))
     real_time = spec.track.damping.kind in ("hysteretic", "viscous") and sigma in (0.0, 0.5)
@@ -179,19 +129,7 @@ def _assemble(spec: BlockSpec, half: HalfPlane | None, real, mirror: RowMirror, 
 
 
 def block_sum(spec: BlockSpec, half: HalfPlane | None, real, mirror: RowMirror, ds: np.ndarray) -> np.ndarray:
-    """The full ``(len(ds), rows, cols)`` block [m/N] of offsets `ds` closed in one half plane.
-
-    Parameters
-    ----------
-    spec : BlockSpec
-    half : HalfPlane or None
-        The pole and leg nodes of the closing half plane.
-    real : tuple or None
-        The real-axis part (`_contour.real_parts` entry), hysteretic damping.
-    mirror : RowMirror
-    ds : numpy.ndarray
-        Offsets [m].
-    """
+    """The full ``(len(ds), rows, cols)`` block [m/N] at the offsets `ds`, closed in the half plane of `half`."""
     part = _assemble(spec, half, real, mirror, ds)
     if not mirror.active:
         return part
@@ -208,24 +146,7 @@ def block_sum(spec: BlockSpec, half: HalfPlane | None, real, mirror: RowMirror, 
 
 
 def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray) -> np.ndarray:
-    """``sum_j E[d][i, j] spec.weights[j, :]`` of offsets `ds` closed in one half plane, block never formed.
-
-    Parameters
-    ----------
-    spec : BlockSpec
-        With `weights` ``(len(cols), q)``.
-    half : HalfPlane or None
-        The pole and leg nodes of the closing half plane.
-    real : tuple or None
-        The real-axis part, hysteretic damping.
-    ds : numpy.ndarray
-        Offsets [m].
-
-    Returns
-    -------
-    numpy.ndarray
-        Complex ``(len(ds), len(rows), q)``.
-    """
+    """``sum_j E[d][i, j] spec.weights[j, :]`` at the offsets `ds`, closed in one half plane, block never formed."""
     if spec.row_weights is not None:
         return _row_contracted_sum(spec, half, real, ds)
     b0, index, rows, cols, ri, ci, wts = (spec.track.beta0, spec.index, spec.rows, spec.cols, spec.ri, spec.ci,
@@ -251,13 +172,7 @@ def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray
 
 
 def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray) -> np.ndarray:
-    """`contracted_sum` with the rows contracted too (`BlockSpec.row_weights`, index phases removed).
-
-    ``out[d, x, q] = sum_i rw[i, x] exp(-i k_i beta0 d) F[d, i, q]``: the row
-    phase ``exp(i k_i beta0 d)`` of every term cancels, so the rows meet the
-    nodes before the offsets do, ``Z[p, x] = sum_i Y[p, k_i] rw[i, x]``, and
-    each offset costs ``nodes x X x q`` instead of ``nodes x rows x q``.
-    """
+    """`contracted_sum` with the rows contracted too: they meet the nodes before the offsets (``nodes x X x q``)."""
     b0, index, rows, cols, ri, ci, wts, rw = (spec.track.beta0, spec.index, spec.rows, spec.cols, spec.ri,
                                              spec.ci, spec.weights, spec.row_weights)
     nx, nq = rw.shape[1], wts.shape[1]
@@ -281,15 +196,7 @@ _BLOCK = 512  # offsets per block of `_decayed_product`
 
 
 def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndarray:
-    """``exp(i ds u^T) @ node`` without the nodes that have decayed at the offsets.
-
-    In its closing half plane ``|exp(i u d)| = exp(-Im(u) d) <= 1``; over a
-    block of offsets (sorted by ``|d|``) its largest value is at one end of
-    the block, so a node whose term stays below `_NEGLIGIBLE` of the largest
-    node weight there is dropped for the whole block (far from the load only
-    the weakly decaying, propagating waves remain: about half of the nodes
-    at 30 bays on the paper track).
-    """
+    """``exp(i ds u^T) @ node`` without the nodes decayed below `_NEGLIGIBLE` over each block of offsets."""
     if ds.size <= _BLOCK:
         return np.exp(1j * np.multiply.outer(ds, u)) @ node
     size = np.log(np.max(np.abs(node), axis=1) + 1e-300)

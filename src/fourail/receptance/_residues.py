@@ -1,119 +1,37 @@
-"""Moving-load quasi-receptance blocks by Floquet-pole residues.
+"""Moving-load quasi-receptance blocks by Floquet-pole residues (``docs/theory.md`` Section 7).
 
-Same quantity as `fourail.receptance.moving.receptance_block`, evaluated by
-contour integration instead of adaptive quadrature.
+With ``Omega = (m + sigma) Omega0`` and ``u = q - s beta0`` the segment
+integrals of Section 3.1 join into one over the real ``u`` line,
+``E[k, m] = (1/2 pi) int F_km du``, ``F_km = w x_k y_m + delta_km y_m
+e^{i(u + k beta0) d}``, ``x_k = H(u + k beta0, omega) e^{i(u + k beta0) d}``,
+``y_m = H(u + m beta0, omega)``, ``omega(u) = sigma Omega0 - u c``. The
+free-rail poles cancel and those of ``kappa`` are not poles of ``w``, so the
+only poles are the zeros of ``1 + kappa S`` (`_floquet`, `_pole_search`), each
+a rank-one term ``Res_p(w) x_k y_m``.
 
-Derivation
-----------
-With ``Omega = (m + sigma) Omega0`` and ``u = q - s beta0`` (``q`` in the
-Brillouin zone, ``s`` the segment), the segment integrals of
-``docs/theory.md`` Section 3.1 join into one integral over the whole real
-``u`` line (units: ``u`` in rad/m, receptances in m/N):
-
-.. math::
-    E[k, m] = \\frac{1}{2\\pi}\\int_{-\\infty}^{\\infty} F_{km}(u)\\,du,\\qquad
-    F_{km} = w\\,x_k\\,y_m + \\delta_{km}\\,y_m e^{i(u + k\\beta_0)d},
-
-    x_k = H(u + k\\beta_0, \\omega)\\,e^{i(u + k\\beta_0) d},\\quad
-    y_m = H(u + m\\beta_0, \\omega),\\quad
-    w = -\\frac{\\kappa}{1 + \\kappa S(u, \\omega)},\\quad
-    \\omega(u) = \\sigma\\Omega_0 - u c,
-
-with ``H`` the free-rail receptance, ``S`` its lattice sum and ``kappa =
-k_s(omega)/L`` (downward displacement per downward load, time factor
-``exp(+i omega t)``, as in `moving`).
-
-*Analytic structure.* For ``constant`` and ``viscous`` damping every factor
-is meromorphic in ``u``. At a pole of ``H(u + k beta0)`` the lattice sum has
-the same pole, so ``w x_k`` stays finite: the off-diagonal ``w x_k y_m`` is
-analytic there, and on the diagonal the pole of ``w x_k y_k`` cancels that of
-the free term. The poles of ``kappa`` (sleeper resonance) are not poles of
-``w`` (``w -> -1/S``). The only poles of ``F`` are therefore the *Floquet
-poles*, the zeros of ``1 + kappa S``. Writing the lattice sum in partial
-fractions, ``S = A_1/(C_1 - C) + A_2/(C_2 - C)`` with ``C = cos uL``,
-``C_i = cos b_i L``, ``A_i = c_i (L/2b_i) sin b_i L`` (``b_i^2`` the roots of
-the free-rail dispersion relation in ``beta^2``), and ``kappa = N/(L D_s)``
-(``N = k_P(k_B - m_S omega^2)``, ``D_s = k_P + k_B - m_S omega^2``),
-
-.. math::
-    P(u) = D_s (C_1 - C)(C_2 - C) + \\frac{N}{L}\\,[A_1 (C_2 - C) + A_2 (C_1 - C)]
-
-is entire in ``u`` (symmetric in the two partial fractions, no poles at the
-sleeper resonance) and its zeros are the Floquet poles; ``w = -(N/L)(C_1 -
-C)(C_2 - C)/P``. Each simple zero ``u_p`` gives the rank-one residue
-``Res_p(w) x_k(u_p) y_m(u_p)``.
-
-*Closure.* ``F`` decays like ``u^-2`` in every direction of the half plane
-where ``exp(i u d)`` does not grow, so for ``d >= 0`` the line is closed in
-the upper half plane and ``E = i sum_{Im u_p > 0} Res_p``; for ``d < 0`` in
-the lower half plane, ``E = -i sum_{Im u_p < 0} Res_p``. At ``d = 0`` both
-closures are valid and use disjoint pole sets; their difference is an error
-estimate (`ResidueInfo.closure_difference`). Exception: with ``viscous``
-damping the rail's loss grows like ``omega`` and puts a further cluster of
-poles at ``Im u ~ -omega_ref/(eta_R c)`` (about -1.6e4 rad/m at 40 m/s),
-which the search does not reach. The upper closure does not need them, the
-lower one (``d < 0``) sees them damped by ``exp(-|Im u| |d|)`` (negligible
-for ``|d|`` above a few millimetres); only the closure difference at
-``d = 0`` is then not an error estimate.
-
-*Hysteretic damping.* The loss factors carry ``sgn omega``, so ``F`` is one
-analytic function ``F_+`` for ``u < sigma beta0`` (``omega > 0``) and another,
-``F_-``, for ``u > sigma beta0``. A short interval ``[u_a, u_b]`` around
-the jump (``u_b - u_a`` between ``beta0/2`` and ``1.5 beta0``, its ends at
-``|omega| >= 80`` rad/s and placed as far as possible from the poles) is
-integrated directly on the real axis with the regularised integrand of
-`_kernel` (adaptive Gauss-Kronrod; it keeps the near-singular home term of
-``sigma -> 0`` finite). Beyond it each side is closed on its own side with a
-vertical leg at ``u_a`` (for ``F_+``) or ``u_b`` (for ``F_-``), with the
-signs ``h = +1`` (upper) or ``-1`` (lower):
-
-.. math::
-    \\int_{-\\infty}^{u_a} F_+ = 2\\pi i h \\sum_{\\mathrm{Re}\\,u_p<u_a} \\mathrm{Res}
-      - \\int_{u_a}^{u_a + ih\\infty} F_+,\\qquad
-    \\int_{u_b}^{\\infty} F_- = 2\\pi i h \\sum_{\\mathrm{Re}\\,u_p>u_b} \\mathrm{Res}
-      + \\int_{u_b}^{u_b + ih\\infty} F_-.
-
-The legs are integrated by Gauss-Legendre on panels ``[2^j, 2^{j+1}]/2`` in
-``t = Im u`` plus a mapped tail (`_contour.legs`); their nodes enter the same matrix
-product as the residues.
-
-*Symmetry.* For ``sigma = 0`` or ``1/2`` the map ``u -> 2 sigma beta0 -
-conj(u)`` sends ``omega`` to ``-conj(omega)`` and ``cos uL`` to its
-conjugate, so the poles of ``F_-`` are the mirror images of those of ``F_+``
-(hysteretic); with constant damping ``P(2 sigma beta0 - u) = P(u)``. Only
-half of the poles are searched in these cases.
-
-*Truncation.* Poles are kept with ``Re u_p`` inside the range of the
-segments integrated by `receptance_block` with the same ``extra_segments``
-(``u`` from ``-(k_max + E + 1/2) beta0`` to ``-(k_min - E - 1/2) beta0``).
-Every neglected residue is of order ``|n|^-4`` (``x_k y_m`` both decay like
-``(u + k beta0)^-2``), so the remainder falls like ``E^-3``. Measured on the
-paper's track (``K = 50``, against ``E = 80``): ``E = 8, 12, 16, 20, 30``
-leave 3.8e-9, 1.1e-9, 4.3e-10, 2.7e-10, 6.4e-11 of max|r| at 40 m/s and
-1.0e-8, 2.7e-9, 9.9e-10, 4.5e-10, 1.1e-10 at 20 m/s; small blocks, whose
-edge rows are low frequencies, need a few more (``k = -3..3``: 3.3e-9 with
-``E = 16``, 8e-10 with 20). Slow loads need more zones; the default ``E =
-max(20, ceil(500 m/s / c))`` keeps the remainder below 1e-9 of max|r|
-(10 m/s: 1.1e-10 with ``E = 40``; 5 m/s: 1.3e-11 with ``E = 80``). Other
-tracks (soft or heavily damped ballast, light sleepers) can leave more: each
-block therefore estimates its remainder as ``E`` times a bound of the terms of
-the outermost zone (measured 3 to 30 times the actual remainder) and is
-evaluated again with twice the zones while the estimate exceeds 1e-8.
-
-*Finding the poles* (`fourail.receptance._floquet`, `_pole_search`): Newton's method on
-``P`` from seeds on the stationary dispersion relation and around the
-sleeper-resonance poles of ``kappa``, the seeds of every block of a sweep
-and of both hysteretic branches in one iteration. The residue is
-``-(N/L)(C_1 - C)(C_2 - C)/P'(u_p)`` with ``P'`` evaluated from the analytic
-``dP/dC`` and a trapezoidal circle rule for ``dP/domega``. The legs and the
-real-axis part are in `fourail.receptance._contour`.
-
-*Evaluation.* Per half plane, all poles and leg nodes form one matrix of
-receptance columns, so the block of every offset is one matrix product
-(offsets enter as phases). For ``sigma`` = 0 or 1/2 with hysteretic or
-viscous damping, ``r_mu(-Omega; d) = conj r_{-mu}(Omega; d)`` makes row
-``-k - 2 sigma`` the conjugate of row ``k``: only half the rows are assembled.
-Only the half planes the offsets need are searched (``d >= 0``: upper).
+* Closure: for ``d >= 0`` upwards, ``E = i sum_{Im u_p > 0} Res``; for
+  ``d < 0`` downwards, with ``-i``. At ``d = 0`` the two use disjoint poles
+  and their difference is an error estimate
+  (`ResidueInfo.closure_difference`), except with viscous damping, whose
+  far cluster of poles at ``Im u ~ -omega_ref/(eta_R c)`` is not searched
+  (the upper closure does not need it; below, ``exp(-|Im u| |d|)`` damps it).
+* Hysteretic damping: ``F_+`` for ``u < sigma beta0`` (``omega > 0``),
+  ``F_-`` beyond. A real-axis interval ``[u_a, u_b]`` around the jump (ends
+  at ``|omega| >= 80`` rad/s, away from the poles) is integrated directly,
+  and each side is closed on its own by a vertical leg at ``u_a`` or ``u_b``
+  (`_contour`), whose nodes enter the same matrix product as the residues.
+* Symmetry: for ``sigma`` = 0 or 1/2 the zeros are mirror images under ``u ->
+  2 sigma beta0 - conj(u)`` (hysteretic branches, viscous; same half plane)
+  or ``u -> 2 sigma beta0 - u`` (constant; other half plane, used when both
+  are needed), so only half of them are searched.
+* Truncation: poles with ``Re u`` within ``E`` zones of the index range; the
+  remainder falls like ``E^-3`` (paper track, K = 50, 40 m/s: 2.7e-10 of
+  max|r| with ``E = 20``). Each block bounds it by ``E`` times its
+  outermost-zone terms (3 to 30 times the actual remainder) and is evaluated
+  again with twice the zones while the bound exceeds `TRUNCATION_RTOL`.
+* A block whose poles fail the completeness guard (`_completeness`), or that
+  is not finite, comes back as None for the caller to evaluate by the
+  quadrature.
 """
 
 from __future__ import annotations
@@ -143,21 +61,19 @@ class ResidueInfo:
     ----------
     poles : int
         Floquet poles used (both half planes, all branches).
-    leg_nodes : int
-        Quadrature nodes on the vertical legs (hysteretic damping only).
-    real_nodes : int
-        Real-axis quadrature nodes around ``omega = 0`` (hysteretic only).
+    leg_nodes, real_nodes : int
+        Quadrature nodes on the vertical legs and on the real axis around
+        ``omega = 0`` (hysteretic damping only).
     closure_difference : float
-        ``max |E_upper - E_lower|`` at ``d = 0`` relative to ``max |E|``
-        (both closures; NaN if not computed).
+        ``max |E_upper - E_lower|`` at ``d = 0`` relative to ``max |E|`` (NaN
+        if not computed).
     truncation_estimate : float
-        Estimated remainder of the neglected zones relative to ``max |E|``:
-        ``extra_zones`` times the bound of the outermost zone's terms.
+        Estimated remainder of the neglected zones relative to ``max |E|``.
     extra_zones : int
         Zones kept beyond the index range on either side.
     fallback : bool
-        The poles failed the completeness guard (`_completeness`) and the
-        block was computed by the quadrature.
+        The poles failed the completeness guard and the block was computed by
+        the quadrature.
     """
 
     poles: int
@@ -169,41 +85,15 @@ class ResidueInfo:
     fallback: bool = False
 
 
-#: Truncation tolerance (relative to max|E|) of the default number of extra zones:
-#: blocks whose estimated remainder (`ResidueInfo.truncation_estimate`, an upper
-#: bound, measured 3 to 30 times the actual remainder) exceeds it are evaluated
-#: again with twice the zones.
+#: With the default zones, a block whose estimated remainder (`ResidueInfo.truncation_estimate`, relative to
+#: max|E|; 3 to 30 times the actual one) exceeds this is evaluated again with twice the zones.
 TRUNCATION_RTOL = 1e-8
 _MAX_EXTRA_ZONES = 640
 
 
 def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: float,
                     return_info: bool, guard: bool = False) -> list[tuple[np.ndarray, ResidueInfo | None]]:
-    """``(block, info)`` of every spec (same track and speed), zones adapted by default.
-
-    Parameters
-    ----------
-    specs : list of BlockSpec
-        The block requests (their ``sigma`` may differ).
-    extra_segments : int or None
-        Zones kept beyond the index range. None: each block starts from
-        ``max(20, ceil(500 m/s / c))``, and those whose truncation estimate
-        exceeds `TRUNCATION_RTOL` are evaluated again with twice as many (up
-        to 640).
-    rtol : float
-        Tolerance (relative to `receptance_scale`) of the real-axis part.
-    return_info : bool
-        Also compute a `ResidueInfo` per block (both closures at ``d = 0``).
-    guard : bool
-        Check the poles with the completeness guard (`_completeness`).
-
-    Returns
-    -------
-    list of (numpy.ndarray, ResidueInfo or None)
-        Complex ``(len(offsets), len(rows), len(cols))`` [m/N] per spec;
-        ``(None, None)`` for a block whose poles fail the completeness guard
-        (the caller evaluates it otherwise).
-    """
+    """``(block, info)`` per spec (one track and speed), ``(None, None)`` where the guard failed."""
     def run(sel: list[int], zones: list) -> list:
         return _run_steps([_block_steps(specs[j], z, rtol, return_info, guard) for j, z in zip(sel, zones)])
 
@@ -219,13 +109,7 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
 
 
 def _run_steps(gens: list) -> list:
-    """Drive `_block_steps` generators through their two joint stages.
-
-    Each generator first yields its pole requests (all searched by one
-    Newton iteration from the seeds), then, with hysteretic damping, its
-    real-axis interval around ``omega = 0`` (all integrated by one adaptive
-    quadrature), and finally returns its block.
-    """
+    """Drive `_block_steps` generators: one pole search for all, then one real-axis quadrature (hysteretic)."""
     reqs = [g.send(None) for g in gens]
     sets = find_pole_sets([r for rs in reqs for r in rs])
     out: list = [None] * len(gens)
@@ -260,18 +144,7 @@ def _pole_pieces(found: np.ndarray, res: np.ndarray, br: Branch, needed: list) -
 
 def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int,
                     guard: bool):
-    """Constant and viscous damping: one analytic integrand, the poles of ``[u_lo, u_hi)`` (a generator).
-
-    For sigma = 0 or 1/2 the zeros are symmetric about ``u = sigma beta0``, so
-    only the half ``u < sigma beta0`` is searched and mirrored:
-    constant damping: ``P`` depends on omega only through omega^2, and ``u ->
-    2 sigma beta0 - u`` maps omega to -omega and cos uL to itself, so
-    ``P(2 sigma beta0 - u) = P(u)`` (the image is in the other half plane, so
-    only when both are needed); viscous damping gives real time responses:
-    ``u -> 2 sigma beta0 - conj(u)`` maps omega to -conj(omega) and cos uL to
-    its conjugate, so ``P`` there is ``conj P(u)`` (same half plane).
-    Returns ``(pieces, number of poles)``.
-    """
+    """Constant and viscous damping: the poles of ``[u_lo, u_hi)``, half of them mirrored if possible."""
     b0, sigma, kind = pr.b0, pr.sigma, pr.track.damping.kind
     br = Branch(pr.track, 0)
     shift = 2.0 * sigma * b0
@@ -294,18 +167,7 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
 
 def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min: float, a_max: float,
                        u_lo: float, u_hi: float, half: int):
-    """Pole search of both hysteretic branches (a generator).
-
-    The legs keep clear of the poles of both half planes near the axis (with
-    one half plane needed, the other is searched only around the legs); each
-    branch is searched a little past the end of its residue sum, so that the
-    legs also know the poles just beyond them. For sigma = 0 or 1/2, ``u ->
-    2 sigma beta0 - conj(u)`` maps omega to -conj(omega) and cos uL to
-    conj(cos uL): the poles of ``F_-`` are the mirror images of those of
-    ``F_+`` (same half plane), so only one branch is searched. Returns
-    ``(left, near_l, right, near_r)``: the poles of ``F_+`` and ``F_-``
-    and those of the other half plane near the legs.
-    """
+    """Pole search of both hysteretic branches, a little past each range, and the other half plane's near the legs."""
     win_l = ((u0 - a_max - 12.0, u0 - a_min + 12.0), -half)
     win_r = ((u0 + a_min - 12.0, u0 + a_max + 12.0), -half)
     near_l = near_r = np.zeros(0, complex)
@@ -330,15 +192,7 @@ def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min
 
 def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int,
                       guard: bool):
-    """Hysteretic damping: residues of both branches, vertical legs, real-axis interval (a generator).
-
-    The real-axis interval ``[u_a, u_b]`` around the jump at ``u0 = sigma
-    beta0``: the legs start at ``|omega| >= 80`` rad/s (partial fractions
-    accurate) and are placed as far as possible from the poles of their
-    branch and from the free-rail poles of the columns (nearly on the real
-    axis: ``F`` is regular there, its terms are not). Returns ``(pieces,
-    number of poles, (sigma, u_a, u_b))``.
-    """
+    """Hysteretic damping: residues of both branches, legs and the real-axis interval (a generator)."""
     b0, c, index = pr.b0, pr.c, spec.index
     u0 = pr.sigma * b0
     a_min = min(max(0.25 * b0, 80.0 / c), 0.5 * b0)
@@ -365,11 +219,7 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
 
 def _checked_branches(pr: Problem, br_p: Branch, br_m: Branch, left: np.ndarray, right: np.ndarray,
                       rng_l: tuple, rng_r: tuple, needed: list, guard: bool) -> tuple:
-    """The poles of both residue ranges after the completeness guard, and whether it passed.
-
-    For sigma = 0 or 1/2 the poles of ``F_-`` are the mirror images of those of ``F_+`` (``u -> 2 sigma
-    beta0 - conj(u)``, same half plane, exactly): one check of ``F_+`` over both ranges covers both.
-    """
+    """The poles of both residue ranges after the completeness guard (one check if mirrored), and whether it passed."""
     shift = 2.0 * pr.sigma * pr.b0
     if pr.sigma in (0.0, 0.5):
         lo, hi = min(rng_l[0], shift - rng_r[1]), max(rng_l[1], shift - rng_r[0])
@@ -389,10 +239,7 @@ def _checked_branches(pr: Problem, br_p: Branch, br_m: Branch, left: np.ndarray,
 
 
 def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool, guard: bool):
-    """One block as a generator: yields its pole requests, receives the poles, returns the block.
-
-    Returns ``((block, info), truncation estimate, extra zones)``.
-    """
+    """One block as a generator: yields pole requests, receives poles, returns ``((block, info), estimate, zones)``."""
     pr = Problem(spec.track, spec.speed, spec.sigma)
     b0 = pr.b0
     zones = max(20, math.ceil(500.0 / spec.speed)) if extra_segments is None else int(extra_segments)

@@ -1,50 +1,32 @@
 """Closed-form receptances of a rail on a continuous (Winkler) foundation.
 
-These are the continuous-support limits against which the periodic-track
-receptances are checked: a Timoshenko (or Euler-Bernoulli) beam on a
-foundation of complex dynamic stiffness per unit length ``k_f(omega)``
-[N/m^2]; for a discretely supported track the limit is ``k_f = k_s / L``.
-
-Conventions
------------
-SI units; radian frequencies [rad/s]; time factor ``exp(+i*omega*t)``;
-displacement and load positive downwards. For a field
-``exp(i*beta*x) * exp(i*omega*t)`` the beam equations (paper Eqs. 1a-1b,
-complex ``EI``, ``kappa*A*G``) plus the foundation give the dynamic
-stiffness in wavenumber ``beta`` [rad/m]
+The continuous-support limits against which the periodic-track receptances
+are checked, and the critical speed of a track: a Timoshenko (or
+Euler-Bernoulli) beam on a foundation of complex dynamic stiffness per unit
+length ``k_f(omega)`` [N/m^2] (for a discretely supported track
+``k_f = k_s / L``). SI units, time factor ``exp(+i omega t)``, displacement
+and load positive downwards. For a field ``exp(i (beta x + omega t))`` the
+dynamic stiffness is
 
 .. math::
 
     D(\\beta, \\omega) = \\frac{P(\\beta, \\omega)}{EI\\beta^2 + \\kappa AG - \\rho I\\omega^2},\\quad
     P = EI\\,\\kappa AG\\,\\beta^4
         + \\beta^2\\,[EI(k_f - \\rho A\\omega^2) - \\kappa AG\\,\\rho I\\omega^2]
-        + (k_f - \\rho A\\omega^2)(\\kappa AG - \\rho I\\omega^2),
+        + (k_f - \\rho A\\omega^2)(\\kappa AG - \\rho I\\omega^2)
 
-and for Euler-Bernoulli ``D = EI beta^4 - rho A omega^2 + k_f``. A unit
-point load at ``x = 0`` gives ``w(x) = (1/2 pi) int exp(i beta x) / D d beta``.
-
-A unit load ``exp(i Omega t)`` moving at ``x = c t`` (``c > 0``, towards
-``+x``) gives, at ``x = c t + d``, the steady displacement
-``exp(i Omega t) r(Omega; d)`` with
-
-.. math:: r(\\Omega; d) = \\frac{1}{2\\pi}\\int_{-\\infty}^{\\infty}
-          \\frac{e^{i\\beta d}}{D(\\beta, \\Omega - \\beta c)}\\,d\\beta .
-
-Both integrals are evaluated by residues. For ``d > 0`` the contour closes
-in the upper half plane (poles with ``Im beta > 0``), for ``d < 0`` in the
-lower one; for ``d = 0`` the integrand decays like ``1/beta^2``
-(Timoshenko) or ``1/beta^4`` (Euler-Bernoulli) so either closure is
-valid and the two agree; the upper one is used.
-
-For the moving load the substitution ``omega = Omega - beta c`` must keep
-``1/D`` a rational function of ``beta``; that requires loss factors that are
-analytic in ``omega`` (``constant`` or ``viscous`` damping) and a foundation
-stiffness that is a ratio of polynomials in ``omega``
-(:class:`RationalFoundation`). Hysteretic damping, ``1 + i eta sgn(omega)``,
-switches sign at ``beta = Omega/c`` on the real axis; the residue method
-does not apply and :func:`winkler_moving_receptance` raises `InputError`
-(split the integral at ``beta = Omega/c`` and integrate numerically if that
-convention is needed).
+(Euler-Bernoulli: ``D = EI beta^4 - rho A omega^2 + k_f``). A unit load
+``exp(i Omega t)`` moving at ``x = c t`` gives at ``x = c t + d`` the
+displacement ``exp(i Omega t) r(Omega; d)`` with
+``r = (1/2 pi) int exp(i beta d) / D(beta, Omega - beta c) dbeta``; the
+stationary load is ``c = 0``, ``d = x``. The integrals are evaluated by
+residues, closed upwards for ``d >= 0`` and downwards for ``d < 0``: from the
+roots of ``P`` in ``beta^2`` (stationary), or from the companion-matrix roots
+of the polynomial in ``beta (EI/k_f(0))^(-1/4)`` refined by Newton steps
+(moving). The moving load needs ``1/D`` rational in ``beta``: loss factors
+analytic in ``omega`` (``constant`` or ``viscous`` damping) and a
+`RationalFoundation`; with hysteretic damping (``sgn omega`` switches at
+``beta = Omega/c``) it raises `InputError`.
 """
 
 from __future__ import annotations
@@ -94,18 +76,17 @@ def winkler_wavenumber_stiffness(
     ----------
     rail : Rail
     damping : Damping
-        Convention for the rail loss factor.
+        Convention of the rail loss factor.
     foundation : callable
         ``omega -> k_f`` [rad/s -> N/m^2], complex.
-    beta : array_like
-        Wavenumber [rad/m] of the field ``exp(i beta x)``.
-    omega : array_like
-        Radian frequency [rad/s], broadcast against ``beta``.
+    beta, omega : array_like
+        Wavenumber [rad/m] of the field ``exp(i beta x)`` and radian frequency
+        [rad/s], broadcast together.
 
     Returns
     -------
     numpy.ndarray
-        ``D`` such that ``D * W = F`` for ``w = W exp(i(beta x + omega t))``.
+        ``D`` such that ``D W = F`` for ``w = W exp(i (beta x + omega t))``.
     """
     beta = np.asarray(beta)
     omega = np.asarray(omega)
@@ -131,7 +112,7 @@ _REAL_ROOT = (
 
 
 def _upper(beta: np.ndarray) -> np.ndarray:
-    """Choose the square root with positive imaginary part."""
+    """The square root with positive imaginary part."""
     return np.where(beta.imag < 0, -beta, beta)
 
 
@@ -149,14 +130,9 @@ def winkler_stationary_receptance(
 
     Parameters
     ----------
-    rail : Rail
-        Timoshenko or Euler-Bernoulli rail.
-    damping : Damping
-        Convention for the rail loss factor (any kind: only real ``omega``
-        is used).
-    foundation : callable
-        ``omega -> k_f(omega)`` [rad/s -> N/m^2], complex, e.g.
-        ``lambda w: track.support_stiffness(w) / track.sleeper_spacing``.
+    rail, damping, foundation : As `winkler_wavenumber_stiffness`.
+        Any damping kind; for a track, e.g. ``foundation = lambda w:
+        track.support_stiffness(w) / track.sleeper_spacing``.
     omega : array_like
         Radian frequencies [rad/s], scalar or 1-D, any sign, including 0.
     x : array_like
@@ -172,18 +148,8 @@ def winkler_stationary_receptance(
     Raises
     ------
     InputError
-        If inputs are not finite, or a wavenumber is real (no losses and a
-        propagating wave), where the decaying solution is not defined.
-
-    Notes
-    -----
-    ``P(beta) = a (beta^2 - s1)(beta^2 - s2)`` with roots ``s1, s2`` in
-    ``beta^2``; with ``beta_j = sqrt(s_j)``, ``Im beta_j > 0``:
-    ``w(x) = i sum_j N(s_j) exp(i beta_j |x|) / (2 a beta_j (s_j - s_k))``,
-    ``N(s) = EI s + kappa A G - rho I omega^2`` (Timoshenko), and
-    ``w(x) = i sum exp(i beta |x|)/(4 EI beta^3)`` over the two roots of
-    ``beta^4 = (rho A omega^2 - k_f)/EI`` in the upper half plane
-    (Euler-Bernoulli).
+        If a wavenumber is real (no losses and a propagating wave): the
+        decaying solution is not defined.
     """
     w = _check_1d("omega", omega)
     xs = np.abs(_check_1d("x", x))
@@ -228,19 +194,21 @@ def winkler_stationary_receptance(
 def winkler_critical_speed(rail: Rail, static_stiffness: float) -> float:
     """Critical speed [m/s] of the undamped beam on a static Winkler foundation.
 
-    The lowest speed ``c`` at which the undamped dispersion relation
-    ``D(beta, c beta) = 0`` (real moduli, foundation ``k_f(0)``) has a real
-    root ``beta``: a constant load moving at ``c`` then resonates with a
-    free wave whose phase speed equals ``c``, and no bounded steady solution
-    exists for the undamped beam. Euler-Bernoulli: ``(4 k EI / (rho A)^2)^(1/4)``;
-    Timoshenko: the minimum over ``beta`` of the phase speed of the lowest
-    branch.
+    The lowest speed ``c`` at which ``D(beta, c beta) = 0`` (real moduli,
+    foundation ``k_f(0)``) has a real root: the load then resonates with a free
+    wave of phase speed ``c``. Euler-Bernoulli: ``(4 k EI / (rho A)^2)^(1/4)``;
+    Timoshenko: the minimum over ``beta`` of the phase speed of the lowest branch.
 
     Parameters
     ----------
     rail : Rail
     static_stiffness : float
         Foundation stiffness per length ``k_f(0)`` [N/m^2], > 0.
+
+    Returns
+    -------
+    float
+        [m/s].
     """
     k = check_positive("static_stiffness", static_stiffness, "N/m^2")
     ei, ra = rail.bending_stiffness, rail.mass_per_length
@@ -277,31 +245,21 @@ def winkler_critical_speed(rail: Rail, static_stiffness: float) -> float:
 def critical_speed(track: Track) -> float:
     """Critical speed [m/s] of a track: the lowest phase velocity of its free waves.
 
-    A load moving at or above this speed radiates waves that are not damped
-    out ahead of it, and the steady periodic solution of the moving-load
-    problem does not exist (the wavenumber integrand acquires real poles in
-    the undamped limit). The track is represented by the equivalent
-    continuously supported, undamped rail, foundation ``k_f = Re k_s(0) /
-    L``, whose critical speed is `winkler_critical_speed` (closed form for
-    Euler-Bernoulli, minimum of the phase speed for Timoshenko); the
-    discretely supported track's value differs from it by the support
-    discreteness only. This is the one critical speed of the package: the
-    moving-load methods check their speed against it.
+    At or above it the steady periodic solution of the moving-load problem does
+    not exist; the moving-load functions check their speed against it. It is
+    `winkler_critical_speed` of the equivalent continuously supported, undamped
+    rail on ``k_f = Re k_s(0) / L`` (the sleeper mass left out on purpose,
+    ``docs/theory.md`` Section 3.2).
 
     Parameters
     ----------
     track : Track
-        Any support (its static stiffness ``Re k_s(0)`` [N/m] is used).
+        Any support.
 
     Returns
     -------
     float
         [m/s].
-
-    Raises
-    ------
-    InputError
-        If the static support stiffness is not positive.
     """
     return winkler_critical_speed(track.rail, track.static_support_stiffness() / track.sleeper_spacing)
 
@@ -346,45 +304,32 @@ def winkler_moving_receptance(
     Parameters
     ----------
     rail : Rail
-        Timoshenko or Euler-Bernoulli rail.
     damping : Damping
-        ``constant`` or ``viscous`` (analytic in omega); it sets the rail
-        loss factor's frequency dependence (the foundation carries its own).
+        ``constant`` or ``viscous`` (analytic in omega): the frequency dependence
+        of the rail loss factor (the foundation carries its own).
     foundation : RationalFoundation
-        ``k_f(omega)`` [N/m^2] as a ratio of polynomials, e.g.
-        :func:`track_foundation`.
+        ``k_f(omega)`` [N/m^2], e.g. :func:`track_foundation`.
     Omega : array_like
         Load frequencies [rad/s], scalar or 1-D, any sign, including 0.
     speed : float
-        Load speed ``c`` [m/s] towards ``+x``; ``0 < c < c_cr`` with ``c_cr``
-        from :func:`winkler_critical_speed` at ``foundation.static_stiffness``.
+        Load speed ``c`` [m/s] towards ``+x``, below
+        :func:`winkler_critical_speed` at ``foundation.static_stiffness``.
     offset : array_like
-        Observation point relative to the load, ``d`` [m] (``d > 0`` ahead
-        of the load), scalar or 1-D.
+        Observation point relative to the load, ``d`` [m] (``d > 0`` ahead),
+        scalar or 1-D.
 
     Returns
     -------
     numpy.ndarray
-        Complex, shape ``(len(Omega), len(offset))`` [m/N]: ``r(Omega; d)``,
-        the downward displacement at ``x = c t + d`` divided by the downward
-        load ``exp(i Omega t)`` at ``x = c t``.
+        Complex, shape ``(len(Omega), len(offset))`` [m/N]: ``r(Omega; d)``, the
+        downward displacement at ``x = c t + d`` per unit downward load
+        ``exp(i Omega t)`` at ``x = c t``.
 
     Raises
     ------
     InputError
-        Hysteretic damping; ``speed`` not in ``(0, c_cr)``; a pole on the
-        real ``beta`` axis; non-finite input.
-
-    Notes
-    -----
-    ``r = (1/2 pi) int exp(i beta d) N(beta)/P(beta) d beta`` with
-    polynomials ``N``, ``P`` in ``beta`` obtained by substituting
-    ``omega = Omega - beta c`` into ``D`` and clearing the foundation's
-    denominator. By residues, ``r = i sum_{Im beta_p > 0} N/P' exp(i beta_p d)``
-    for ``d >= 0`` and ``r = -i sum_{Im beta_p < 0} ...`` for ``d < 0``.
-    The roots are found as companion-matrix eigenvalues of the polynomial in
-    the scaled wavenumber ``beta * ell`` (``ell = (EI/k_f(0))^(1/4)``) and
-    refined by Newton steps.
+        For hysteretic damping, a speed at or above the critical speed, or a
+        pole on the real ``beta`` axis (an undamped wave travelling with the load).
     """
     if not isinstance(foundation, RationalFoundation):
         raise InputError("foundation must be a RationalFoundation (polynomial ratio in omega)")

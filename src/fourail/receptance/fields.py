@@ -1,14 +1,9 @@
 """Response fields of moving harmonic loads with given amplitudes: quasi-receptance blocks contracted over the loads.
 
-``F[d][i, q] = sum_j r_{m_j - k_i}((m_j + sigma) Omega0; d) weights[j, q]``:
-the response orders ``k_i`` at offsets ``d`` [m] ahead of loads of
-amplitudes ``weights`` [N] at the frequencies ``(m_j + sigma) Omega0``
-(conventions of `fourail.receptance.moving`). The residue method contracts
-the load columns before the offsets enter, so many offsets (a fixed point
-seen from passing wheels) cost ``offsets x rows x poles x q`` rather than
-``offsets x rows x poles x cols``. With ``row_weights`` the rows are
-contracted at the poles too (their index phases removed): ``offsets x X x
-poles x q`` for ``X`` fixed points.
+The residue method contracts the load columns before the offsets enter, so
+many offsets (a fixed point seen from passing wheels) cost ``offsets x rows x
+poles x q`` rather than ``offsets x rows x poles x cols``. Conventions of
+`fourail.receptance.moving`.
 """
 
 from __future__ import annotations
@@ -41,38 +36,26 @@ def quasi_receptance_fields(
     *,
     row_weights: ArrayLike | None = None,
 ) -> list[np.ndarray]:
-    """Blocks contracted with force coefficients: ``F[d][i, q] = sum_j E[d][i, j] weights[s, j, q]``.
-
-    The response field at many offsets of moving harmonic loads with given
-    coefficients, without forming the ``(offsets, rows, cols)`` blocks
-    (the residue method contracts the columns before the offsets enter:
-    cost ``offsets x rows x poles x q`` instead of ``... x cols``).
+    """Blocks contracted with load amplitudes: ``F[d][i, q] = sum_j E[d][i, j] weights[s, j, q]``.
 
     Parameters
     ----------
-    track, speed, rows, cols, offsets, settings
-        As `fourail.receptance.moving.quasi_receptance_block`.
+    track, speed, rows, cols, offsets, settings : As `fourail.receptance.moving.quasi_receptance_block`.
     sigmas : array_like of float
         Fractional frequencies, each ``0 <= sigma < 1``.
     weights : array_like
         Complex ``(len(sigmas), len(cols), q)``: the load amplitudes [N] of
         the columns ``Omega = (m_j + sigma) Omega0`` for each of ``q`` sets.
     row_weights : array_like, optional
-        Complex ``(len(sigmas), len(rows), X)``: the rows contracted too,
-        with their index phases removed: ``G[d][x, q] = sum_i
-        row_weights[s, i, x] exp(-i k_i beta0 d) F[d][i, q]`` (the field
-        seen at ``X`` fixed points; cost ``offsets x X x poles x q``).
+        Complex ``(len(sigmas), len(rows), X)``: the rows contracted too, with
+        their index phases removed, ``G[d][x, q] = sum_i row_weights[s, i, x]
+        exp(-i k_i beta0 d) F[d][i, q]`` (the field at ``X`` fixed points).
 
     Returns
     -------
     list of numpy.ndarray
         Complex ``(len(offsets), len(rows), q)`` [m] per ``sigma``
         (``(len(offsets), X, q)`` with `row_weights`).
-
-    Raises
-    ------
-    InputError
-        As `quasi_receptance_blocks`, and for weights of the wrong shape.
     """
     sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
     cols = np.atleast_1d(np.asarray(cols, dtype=int))
@@ -111,7 +94,7 @@ def quasi_receptance_fields(
 def _quadrature_fields(track: Track, speed: float, sigmas: np.ndarray, rk: np.ndarray, cols: np.ndarray,
                        offsets: ArrayLike, w: np.ndarray, rw: np.ndarray | None, rtol: float,
                        extra_segments: int | None) -> list[np.ndarray]:
-    """The fields of `quasi_receptance_fields` from the quadrature's blocks (contracted after)."""
+    """The fields of `quasi_receptance_fields` from the quadrature's blocks."""
     segments = 24 if extra_segments is None else extra_segments
     blocks = [receptance_block(track, speed, sg, rk, cols, offsets, rtol=rtol, extra_segments=segments)
               for sg in sigmas]

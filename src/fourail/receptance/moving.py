@@ -1,54 +1,21 @@
 """Moving-load quasi-receptances of the periodically supported rail (paper Eq. 12).
 
-A unit downward load ``exp(i*Omega*t)`` moves at ``x = c*t`` (over a sleeper
-at ``t = 0``). In steady state the downward rail displacement at
-``x = c*t + d`` is
+A unit downward load ``exp(i Omega t)`` moves at ``x = c t`` (``c > 0``, over
+a sleeper at ``t = 0``). In steady state the downward rail displacement at
+``x = c t + d`` is
 
 .. math::
     w(ct + d, t) = e^{i\\Omega t} \\sum_m r_m(\\Omega; d)\\, e^{-i m \\Omega_0 t},
     \\qquad \\Omega_0 = 2\\pi c / L.
 
-Derivation (see ``docs/theory.md``): Fourier-transforming the load in space,
-each wavenumber ``beta`` is a travelling load at frequency ``omega = Omega -
-beta*c``; by Floquet's theorem and Poisson summation over the supports its
-response has wavenumbers ``beta + n*beta0`` with amplitudes
-
-.. math::
-    A_n = H_n\\,\\delta_{n0} - \\frac{\\kappa H_n H_0}{1 + \\kappa S},\\quad
-    \\kappa = k_s(\\omega)/L,\\; H_n = H(\\beta + n\\beta_0, \\omega),\\;
-    S = \\sum_n H_n,
-
-and ``r_m = (1/2 pi) int A_{-m}(beta) exp(i (beta - m beta0) d) dbeta``.
-Writing ``Omega = (j + sigma) Omega0`` and ``beta = q + p beta0`` with ``q``
-in the Brillouin zone, the integrand of a whole block
-``E[k, m] = r_{m-k}((m + sigma) Omega0; d)`` on segment ``s = j - p``
-factorises: ``E[k, m] = sum_s int dq/(2 pi) [w a_{k-s} a_{m-s} e^{i(q+(k-s)
-beta0) d} + delta_{km} a_{m-s} e^{...}]`` with ``a_n = H(q + n beta0,
-omega_s)``, ``omega_s = (s + sigma) Omega0 - q c`` and ``w = -kappa/(1 +
-kappa S)``. One set of quadrature nodes therefore serves every
-``(Omega, m)`` pair and every offset ``d``, and the block is one matrix
-product.
-
-Two independent methods evaluate a block, and this module chooses between
-them (`quasi_receptance_blocks`, ``method``):
-
-* the reference quadrature (`receptance_block`, private module
-  `_quadrature`, any support): adaptive Gauss-Kronrod (7, 15) on panels of
-  every segment, all segments refined together; panels are split at
-  ``omega_s = 0`` (where the hysteretic loss term changes sign). The one
-  singular point, ``q = 0`` with ``omega = 0`` (moving static load on the
-  free beam), is removed analytically: on every segment the home term
-  (``beta = q``) is kept out of the lattice sum and the combinations ``w``,
-  ``w a_h``, ``a_h (1 + w a_h)`` are evaluated in forms that stay finite
-  (`_kernel.lattice_integrand`). The free-beam term beyond the segments used
-  is added from its asymptotic expansion; the coupled term beyond them
-  decays like ``n^-4`` and is controlled by the number of extra segments;
-* the Floquet-pole residues (`residue_block`, private modules `_residues`,
-  `_residue_sums`, `_contour`, `_pole_search`, `_floquet`; pad/sleeper/ballast supports), some 40 times
-  faster and more accurate.
-
-Both share only the physics of `_kernel` (the block request `BlockSpec`,
-the integrand, the free-rail tail) and the adaptive loop of `_gauss_kronrod`.
+The functions return blocks ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma)
+Omega0; d)`` (rows ``k_i``, columns ``m_j``, fractional frequency
+``0 <= sigma < 1``), the form the solver needs. Two independent methods
+evaluate them: Floquet-pole residues (`residue_block`; pad/sleeper/ballast
+supports, some 40 times faster and more accurate) and adaptive wavenumber
+quadrature (`receptance_block`; any support, the reference);
+`quasi_receptance_block` chooses by the solver settings. Derivation, the
+regularised home term and the truncation: ``docs/theory.md`` Sections 3 and 7.
 Units: speed [m/s], ``Omega`` [rad/s], offsets [m], receptances [m/N].
 """
 
@@ -79,7 +46,7 @@ MIN_SPEED = 0.01
 
 
 def check_speed(track: Track, speed: float) -> float:
-    """Check a load speed against the track's critical speed.
+    """Check a load speed against `MIN_SPEED` and the track's critical speed.
 
     Parameters
     ----------
@@ -115,29 +82,15 @@ def check_speed(track: Track, speed: float) -> float:
 
 def block_spec(track: Track, speed: float, sigma: float, rows: ArrayLike, cols: ArrayLike | None = None,
                offsets: ArrayLike = (0.0,)) -> BlockSpec:
-    """The checked request for a block (speed below the critical speed, ``0 <= sigma < 1``).
+    """The checked request (a `BlockSpec`) for a block of `quasi_receptance_block`.
 
     Parameters
     ----------
-    track : Track
-    speed : float
-        Load speed ``c`` [m/s].
-    sigma : float
-        Fractional frequency.
-    rows, cols : array_like of int
-        Row and column indices (``cols`` defaults to ``rows``).
-    offsets : array_like of float
-        Offsets ``d`` [m] ahead of the load.
+    track, speed, sigma, rows, cols, offsets : As `quasi_receptance_block`.
 
     Returns
     -------
     BlockSpec
-
-    Raises
-    ------
-    InputError
-        For a speed at or above the critical speed, ``sigma`` outside
-        ``[0, 1)`` or a non-finite offset.
     """
     return BlockSpec.build(track, check_speed(track, speed), sigma, rows, cols, offsets)
 
@@ -155,29 +108,16 @@ def receptance_block(
     max_panels: int = 200_000,
     return_info: bool = False,
 ):
-    """Block of quasi-receptances ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)`` by quadrature.
-
-    The reference method: adaptive wavenumber quadrature, any support.
+    """Block of quasi-receptances by adaptive wavenumber quadrature (the reference method, any support).
 
     Parameters
     ----------
-    track : Track
-    speed : float
-        Load speed ``c`` [m/s], ``0 < c <`` critical speed.
-    sigma : float
-        Fractional frequency ``0 <= sigma < 1``: column ``j`` is at
-        ``Omega = (m_j + sigma) * Omega0`` [rad/s], ``Omega0 = 2 pi c/L``.
-    rows, cols : array_like of int
-        Integer indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``); the
-        order of entry ``(i, j)`` is ``m_j - k_i``.
-    offsets : array_like of float
-        Offsets ``d`` [m] of the observation point ahead of the load.
+    track, speed, sigma, rows, cols, offsets : As `quasi_receptance_block`.
     rtol : float
-        Quadrature tolerance relative to `receptance_scale` (the static
-        deflection of the equivalent continuously supported rail).
+        Quadrature tolerance relative to `receptance_scale`.
     extra_segments : int
-        Brillouin-zone segments beyond the index range that are integrated;
-        the neglected remainder decays like ``extra_segments^-3``.
+        Brillouin-zone segments integrated beyond the index range (neglected
+        remainder ``~ extra_segments^-3``).
     max_panels : int
         Safety limit on the number of panels.
     return_info : bool
@@ -185,16 +125,9 @@ def receptance_block(
 
     Returns
     -------
-    numpy.ndarray
-        Complex array of shape ``(len(offsets), len(rows), len(cols))`` [m/N]:
-        downward rail displacement at ``c t + d`` per unit downward load,
-        coefficient of ``exp(i (Omega - (m_j - k_i) Omega0) t)``.
-
-    Raises
-    ------
-    InputError
-        For a speed at or above the critical speed, ``sigma`` outside
-        ``[0, 1)`` or a non-finite offset.
+    numpy.ndarray or (numpy.ndarray, QuadratureInfo)
+        The block of `quasi_receptance_block`, complex
+        ``(len(offsets), len(rows), len(cols))`` [m/N].
     """
     spec = block_spec(track, speed, sigma, rows, cols, offsets)
     out, info = quadrature_block(spec, rtol=rtol, extra_segments=extra_segments, max_panels=max_panels)
@@ -214,36 +147,21 @@ def residue_block(
     guard: str = "auto",
     return_info: bool = False,
 ):
-    """Block ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)`` by Floquet-pole residues.
-
-    Same quantity and return as `receptance_block`, by contour integration
-    (see `fourail.receptance._residues`).
+    """Block of quasi-receptances by Floquet-pole residues (contour integration).
 
     Parameters
     ----------
-    track : Track
-        Must have a `DiscreteSupport` (pad, sleeper, ballast).
-    speed : float
-        Load speed ``c`` [m/s], below the critical speed.
-    sigma : float
-        Fractional frequency ``0 <= sigma < 1`` (``Omega = (m + sigma) Omega0``).
-    rows, cols : array_like of int
-        Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``).
-    offsets : array_like of float
-        Offsets ``d`` [m] of the observation point ahead of the load.
+    track, speed, sigma, rows, cols, offsets : As `quasi_receptance_block`.
+        The support must be a `DiscreteSupport` (pad, sleeper, ballast).
     extra_segments : int, optional
         Zones beyond the index range whose poles are kept (remainder
-        ``~ extra_segments^-3``). Default (None): ``max(20, ceil(500 m/s /
-        c))``, doubled while the estimated remainder
-        (`ResidueInfo.truncation_estimate`) exceeds `TRUNCATION_RTOL` = 1e-8
-        of max|E|. Measured on the paper's track (sigma = 0 and 1/4, offsets
-        0 and +-3.3 m), the first choice leaves below 1e-9 of max|r| (8e-10
-        for ``k = -3..3`` at 20-80 m/s, whose edge rows are low frequencies
-        with large receptances; 3e-10 for ``k = -50..50``; 1e-10 at 10 m/s);
-        on other tracks up to 1e-7, which the doubling brings below 1e-8.
+        ``~ extra_segments^-3``). Default: ``max(20, ceil(500 m/s / c))``,
+        doubled while the estimated remainder
+        (`ResidueInfo.truncation_estimate`) exceeds `TRUNCATION_RTOL` of max|E|
+        (below 1e-9 of max|r| on the paper's track with the first choice).
     rtol : float
-        Tolerance (relative to `receptance_scale`) of the real-axis
-        quadrature around ``omega = 0`` (hysteretic damping only).
+        Tolerance (relative to `receptance_scale`) of the real-axis quadrature
+        around ``omega = 0`` (hysteretic damping only).
     guard : {"auto", "always", "never"}
         When the completeness guard runs (`fourail.SolverSettings.guard`).
     return_info : bool
@@ -251,13 +169,8 @@ def residue_block(
 
     Returns
     -------
-    numpy.ndarray
-        Complex ``(len(offsets), len(rows), len(cols))`` [m/N].
-
-    Raises
-    ------
-    InputError
-        As `receptance_block`, and for a support other than `DiscreteSupport`.
+    numpy.ndarray or (numpy.ndarray, ResidueInfo)
+        As `receptance_block`.
     """
     spec = block_spec(track, speed, sigma, rows, cols, offsets)
     guarded = SolverSettings(guard=guard).guard_on(spec.speed)
@@ -290,15 +203,11 @@ def residue_blocks(
     rtol: float = 1e-10,
     guard: str = "auto",
 ) -> list[np.ndarray]:
-    """`residue_block` for several ``sigma`` at once (same rows, columns, offsets).
-
-    The Floquet poles of every block are found by one Newton iteration over
-    all their seeds, which removes most of the per-block overhead of a sweep.
+    """`residue_block` for several ``sigma`` at once, the poles of all blocks found by one Newton iteration.
 
     Parameters
     ----------
-    track, speed, rows, cols, offsets, extra_segments, rtol, guard
-        As `residue_block`.
+    track, speed, rows, cols, offsets, extra_segments, rtol, guard : As `residue_block`.
     sigmas : array_like of float
         Fractional frequencies, each ``0 <= sigma < 1``.
 
@@ -323,36 +232,39 @@ def quasi_receptance_block(
     offsets: ArrayLike = (0.0,),
     settings: SolverSettings | None = None,
 ) -> np.ndarray:
-    """The block of `receptance_block` by the method `settings` choose.
+    """Block ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega0; d)`` of quasi-receptances.
 
     Parameters
     ----------
     track : Track
     speed : float
-        Load speed ``c`` [m/s], below the critical speed.
+        Load speed ``c`` [m/s], `MIN_SPEED` ``<= c <`` the critical speed.
     sigma : float
         Fractional frequency ``0 <= sigma < 1``: column ``j`` is at
-        ``Omega = (m_j + sigma) Omega0`` [rad/s].
+        ``Omega = (m_j + sigma) Omega0`` [rad/s], ``Omega0 = 2 pi c / L``.
     rows, cols : array_like of int
-        Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``).
+        Indices ``k_i`` and ``m_j`` (``cols`` defaults to ``rows``); entry
+        ``(i, j)`` is of order ``m_j - k_i``.
     offsets : array_like of float
-        Offsets ``d`` [m] of the observation point ahead of the load.
+        Offsets ``d`` [m] of the observation point ahead of the load (negative:
+        behind).
     settings : SolverSettings, optional
-        ``method`` (``"residues"``: `residue_block`, pad/sleeper/ballast
-        supports, some 40 times faster and more accurate; ``"quadrature"``:
-        `receptance_block`, any support; ``"auto"``: residues where they
-        apply), ``rtol``, ``extra_segments`` and ``guard``.
+        ``method`` (``"residues"``: `residue_block`; ``"quadrature"``:
+        `receptance_block`; ``"auto"``: residues where they apply), ``rtol``,
+        ``extra_segments`` and ``guard``.
 
     Returns
     -------
     numpy.ndarray
-        Complex ``(len(offsets), len(rows), len(cols))`` [m/N], as `receptance_block`.
+        Complex ``(len(offsets), len(rows), len(cols))`` [m/N]: downward rail
+        displacement at ``c t + d`` per unit downward load, coefficient of
+        ``exp(i (Omega - (m_j - k_i) Omega0) t)``.
 
     Raises
     ------
     InputError
-        For a speed at or above the critical speed, ``sigma`` outside
-        ``[0, 1)`` or a non-finite offset.
+        For a speed outside the range above, ``sigma`` outside ``[0, 1)`` or a
+        non-finite offset.
     """
     return quasi_receptance_blocks(track, speed, [sigma], rows, cols, offsets, settings)[0]
 
@@ -370,8 +282,7 @@ def quasi_receptance_blocks(
 
     Parameters
     ----------
-    track, speed, rows, cols, offsets, settings
-        As `quasi_receptance_block`.
+    track, speed, rows, cols, offsets, settings : As `quasi_receptance_block`.
     sigmas : array_like of float
         Fractional frequencies, each ``0 <= sigma < 1``.
 
@@ -416,21 +327,17 @@ def moving_receptance(
     offset: float = 0.0,
     settings: SolverSettings | None = None,
 ) -> np.ndarray:
-    """Quasi-receptance coefficients ``r_m(Omega; d)`` of paper Eq. (12).
+    """Quasi-receptance coefficients ``r_m(Omega; d)`` of paper Eq. (12) at given frequencies and orders.
 
     Parameters
     ----------
-    track : Track
-    speed : float
-        Load speed ``c`` [m/s], below the critical speed.
+    track, speed, settings : As `quasi_receptance_block`.
     omega : array_like
         Load frequencies ``Omega`` [rad/s] (any sign, 0 = moving static load).
     orders : array_like of int
         Orders ``m``.
     offset : float
         Observation point ``d`` [m] ahead of the load (negative: behind).
-    settings : SolverSettings, optional
-        Method and tolerances (`quasi_receptance_block`).
 
     Returns
     -------

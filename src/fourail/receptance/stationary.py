@@ -1,22 +1,16 @@
 """Receptance of the infinite periodically supported rail to a stationary harmonic load.
 
 `stationary_receptance` (point receptance, or the response at several
-positions to one load) and `floquet_multipliers` (of the bay's Floquet
-waves); the transfer receptance between any positions is in
-`fourail.receptance.transfer`. No wavenumber integral: exact bay dynamic
-stiffness matrices and Floquet waves by cyclic reduction (see
-`fourail.receptance._bay` for the method and its numerical notes).
+positions to one load) and `floquet_multipliers`; the transfer receptance
+between any positions is in `fourail.receptance.transfer`. Exact bay dynamic
+stiffness and Floquet waves by cyclic reduction, no wavenumber integral
+(``docs/theory.md`` Section 4).
 
-Conventions
------------
 SI units; ``omega`` in rad/s (any sign, including 0); time factor
-``exp(+i*omega*t)``; displacement ``w`` and load positive downwards;
-supports at ``x = j*L`` with ``x = 0`` on a sleeper; rail moduli and support
-stiffness are the complex values of
-:meth:`fourail.components.track.Track.rail_moduli` and
-:meth:`fourail.components.track.Track.support_stiffness`, so the damping
-convention of the track applies. A track with no losses in a pass band
-raises `InputError`.
+``exp(+i omega t)``; displacement and load positive downwards; supports at
+``x = j L`` with ``x = 0`` on a sleeper; the track's damping convention
+applies. A track without losses in a pass band raises `InputError` (the
+steady response of the infinite track is not defined there).
 """
 
 from __future__ import annotations
@@ -33,12 +27,11 @@ __all__ = ["stationary_receptance", "transfer_receptance", "floquet_multipliers"
 
 
 def floquet_multipliers(track: Track, omega: ArrayLike) -> np.ndarray:
-    """Floquet multipliers ``lambda`` of the two right-decaying waves.
+    """Floquet multipliers ``lambda`` of the two right-decaying waves of a bay.
 
     Parameters
     ----------
     track : Track
-        The periodic track.
     omega : array_like
         Radian frequencies [rad/s], any sign.
 
@@ -48,11 +41,6 @@ def floquet_multipliers(track: Track, omega: ArrayLike) -> np.ndarray:
         Complex, shape ``(len(omega), 2)``: ``u_{j+1} = lambda u_j`` for each
         wave, ``|lambda| < 1``, sorted by increasing ``|lambda|``. The
         left-decaying waves have the same multipliers towards ``-x``.
-
-    Raises
-    ------
-    InputError
-        If ``omega`` is not finite, or the track is lossless in a pass band.
     """
     w = check_omega(omega)
     beam = beam_data(track, w)
@@ -70,14 +58,13 @@ def stationary_receptance(
     Parameters
     ----------
     track : Track
-        Rail (Timoshenko or Euler-Bernoulli) on discrete supports at
-        ``x = j*L`` (``x = 0`` on a sleeper); any support type.
+        Rail (Timoshenko or Euler-Bernoulli) on any support type.
     omega : array_like
-        Radian frequencies [rad/s], scalar or 1-D, any sign, including 0
-        (the static flexibility). Loss factors enter by the track's damping
-        convention (hysteretic: ``alpha(-omega) = conj(alpha(omega))``).
+        Radian frequencies [rad/s], scalar or 1-D, any sign, including 0 (the
+        static flexibility). Hysteretic damping gives
+        ``alpha(-omega) = conj(alpha(omega))``.
     x : array_like
-        Response positions [m], scalar or 1-D, anywhere along the rail.
+        Response positions [m], scalar or 1-D.
     load_position : float, optional
         Position of the load [m]. Default: the load is at each response
         position (point receptance ``alpha(x, omega)``).
@@ -86,14 +73,7 @@ def stationary_receptance(
     -------
     numpy.ndarray
         Complex, shape ``(len(omega), len(x))`` [m/N]: downward rail
-        displacement per unit downward harmonic load, time factor
-        ``exp(+i omega t)``.
-
-    Raises
-    ------
-    InputError
-        If ``omega``, ``x`` or ``load_position`` is not finite, or the track
-        has no losses in a pass band.
+        displacement per unit downward harmonic load.
 
     Examples
     --------

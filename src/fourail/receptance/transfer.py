@@ -1,11 +1,10 @@
 """Transfer receptance of the infinite periodically supported rail (stationary harmonic load).
 
-The downward displacement at any position per unit downward harmonic load
-at any other position, from the exact bay machinery of
-`fourail.receptance._bay` (no wavenumber integral). Conventions as in
-`fourail.receptance.stationary`: ``omega`` in rad/s (any sign, including
-0), positions in m with ``x = 0`` on a sleeper, time factor
-``exp(+i omega t)``, displacement and load positive downwards.
+The downward displacement at any position per unit downward harmonic load at
+any other position, with its mobility and accelerance, from the exact bay
+solution of `_loaded_bay` (no wavenumber integral). Conventions as in
+`fourail.receptance.stationary`; a track without losses in a pass band raises
+`InputError`.
 """
 
 from __future__ import annotations
@@ -34,7 +33,6 @@ def transfer_receptance(
     Parameters
     ----------
     track : Track
-        Rail on discrete supports at ``x = j*L``.
     omega : array_like
         Radian frequencies [rad/s], scalar or 1-D, any sign, including 0.
     x_response, x_load : array_like
@@ -47,18 +45,6 @@ def transfer_receptance(
         Complex, shape ``(len(omega), n_pairs)`` [m/N]: downward displacement
         at ``x_response`` per unit downward harmonic force ``exp(i omega t)``
         at ``x_load``.
-
-    Raises
-    ------
-    InputError
-        If a frequency or position is not finite, or the track is lossless
-        in a pass band (see the module notes).
-
-    Notes
-    -----
-    Solves the frequency-domain form of paper Eqs. (1a)-(1b) with the
-    discrete support forces exactly; see the module documentation for the
-    method.
     """
     w = check_omega(omega)
     xr = check_positions("x_response", x_response)
@@ -86,24 +72,13 @@ def transfer_mobility(
 
     Parameters
     ----------
-    track : Track
-        Rail on discrete supports at ``x = j*L``.
-    omega : array_like
-        Radian frequencies [rad/s], scalar or 1-D, any sign (0 gives 0).
-    x_response, x_load : array_like
-        Response and load positions [m], broadcast together to 1-D pairs.
+    track, omega, x_response, x_load : As `transfer_receptance`.
 
     Returns
     -------
     numpy.ndarray
-        Complex, shape ``(len(omega), n_pairs)`` [m/(N s)]: downward rail
-        velocity at ``x_response`` per unit downward harmonic force
-        ``exp(i omega t)`` at ``x_load``.
-
-    Raises
-    ------
-    InputError
-        As `transfer_receptance`.
+        Complex, shape ``(len(omega), n_pairs)`` [m/(N s)]: downward rail velocity
+        per unit downward force (0 at ``omega = 0``).
     """
     w = check_omega(omega)
     return 1j * w[:, None] * transfer_receptance(track, w, x_response, x_load)
@@ -116,24 +91,13 @@ def transfer_accelerance(
 
     Parameters
     ----------
-    track : Track
-        Rail on discrete supports at ``x = j*L``.
-    omega : array_like
-        Radian frequencies [rad/s], scalar or 1-D, any sign (0 gives 0).
-    x_response, x_load : array_like
-        Response and load positions [m], broadcast together to 1-D pairs.
+    track, omega, x_response, x_load : As `transfer_receptance`.
 
     Returns
     -------
     numpy.ndarray
         Complex, shape ``(len(omega), n_pairs)`` [m/(N s^2)]: downward rail
-        acceleration at ``x_response`` per unit downward harmonic force
-        ``exp(i omega t)`` at ``x_load``.
-
-    Raises
-    ------
-    InputError
-        As `transfer_receptance`.
+        acceleration per unit downward force (0 at ``omega = 0``).
     """
     w = check_omega(omega)
     return -(w[:, None] ** 2) * transfer_receptance(track, w, x_response, x_load)
