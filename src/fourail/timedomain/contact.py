@@ -1,19 +1,12 @@
 """Wheel/rail contact laws: linear spring and nonlinear Hertz with loss of contact.
 
-Sign conventions
-----------------
-The contact compression (approach) of wheel ``l`` is
-
-``delta = z(x_l) - w_R(x_l) - w_W``
-
-with the roughness ``z`` [m] positive upwards, the rail displacement at the
-contact point ``w_R`` [m] positive downwards and the wheel displacement
-``w_W`` [m] positive upwards, measured from the position in which the
-undeformed wheel touches the undeformed, smooth rail. The compressive
-contact force ``P`` [N] (positive pushing the rail down and the wheel up)
-is ``P = k_H delta`` for the linear spring, which is paper Eq. (2)
-``w_R + w_W + delta_0 + (P - W)/k_H = z`` with ``delta_0 = W / k_H``, and
-``P = C_H max(delta, 0)^(3/2)`` for Hertz contact.
+The compression (approach) of wheel ``l`` is ``delta = z(x_l) - w_R(x_l) -
+w_W``: roughness ``z`` positive upwards, rail displacement at the contact
+``w_R`` positive downwards, wheel displacement ``w_W`` positive upwards, from
+the position in which the undeformed wheel touches the undeformed smooth
+rail. The compressive force ``P`` [N] is ``k_H delta`` for the linear spring
+(paper Eq. 2, ``w_R + w_W + delta_0 + (P - W)/k_H = z`` with ``delta_0 = W /
+k_H``) and ``C_H max(delta, 0)^(3/2)`` for Hertz contact.
 """
 
 from __future__ import annotations
@@ -48,7 +41,7 @@ class LinearLaw:
         check_positive("contact_stiffness", self.stiffness, "N/m")
 
     def force(self, delta: np.ndarray) -> np.ndarray:
-        """Contact force [N] at compression `delta` [m].
+        """Compressive contact force ``k_H delta`` [N] (tensile, negative, for ``delta < 0``).
 
         Parameters
         ----------
@@ -58,27 +51,25 @@ class LinearLaw:
         Returns
         -------
         numpy.ndarray
-            Compressive force ``k_H delta`` [N] (negative, tensile, for ``delta < 0``).
         """
         return self.stiffness * np.asarray(delta)
 
     def static_compression(self, load: float) -> float:
-        """Compression under a static load.
+        """Compression ``W / k_H`` [m] under a static load.
 
         Parameters
         ----------
         load : float
-            Static wheel load ``W`` [N].
+            ``W`` [N].
 
         Returns
         -------
         float
-            ``delta_0 = W / k_H`` [m].
         """
         return load / self.stiffness
 
     def solve(self, e: float, flexibility: float) -> float:
-        """Force ``P`` [N] with ``P = k_H (e - flexibility P)``.
+        """Force ``P`` [N] with ``P = k_H (e - flexibility P)`` (tensile, negative, when ``e < 0``).
 
         Parameters
         ----------
@@ -91,12 +82,11 @@ class LinearLaw:
         Returns
         -------
         float
-            Contact force [N] (tensile, negative, when ``e < 0``).
         """
         return e / (1.0 / self.stiffness + flexibility)
 
     def stored_energy(self, force: float) -> float:
-        """Strain energy [J] of the contact spring carrying `force` [N]: ``P^2 / (2 k_H)``.
+        """Strain energy [J] ``P^2 / (2 k_H)`` of the contact spring.
 
         Parameters
         ----------
@@ -127,81 +117,64 @@ class HertzLaw:
 
     @classmethod
     def from_linearised(cls, stiffness: float, load: float) -> "HertzLaw":
-        """Hertz law whose tangent stiffness at `load` equals `stiffness`.
-
-        ``k_H = dP/d delta = 1.5 C_H^(2/3) W^(1/3)``, i.e.
-        ``C_H = (2 k_H / 3)^(3/2) / sqrt(W)``.
+        """Hertz law whose tangent stiffness at `load` is `stiffness`: ``C_H = (2 k_H / 3)^(3/2) / sqrt(W)``.
 
         Parameters
         ----------
         stiffness : float
             Linearised contact stiffness ``k_H`` [N/m], > 0.
         load : float
-            Static load ``W`` [N], > 0, at which the tangent stiffness is ``k_H``.
+            Static load ``W`` [N], > 0.
 
         Returns
         -------
         HertzLaw
-
-        Raises
-        ------
-        InputError
-            If `stiffness` or `load` is not a finite number > 0.
         """
         check_positive("contact_stiffness", stiffness, "N/m")
         check_positive("static_load", load, "N")
         return cls((2.0 * stiffness / 3.0) ** 1.5 / math.sqrt(load))
 
     def force(self, delta: np.ndarray) -> np.ndarray:
-        """Contact force at a compression.
+        """Contact force ``C_H max(delta, 0)^1.5`` [N] (zero when ``delta <= 0``: loss of contact).
 
         Parameters
         ----------
-        delta : numpy.ndarray
-            Compression (approach) [m].
+        delta : As `LinearLaw.force`.
 
         Returns
         -------
         numpy.ndarray
-            ``C_H max(delta, 0)^1.5`` [N] (zero when ``delta <= 0``: loss of contact).
         """
         d = np.maximum(np.asarray(delta, dtype=float), 0.0)
         return self.coefficient * d**1.5
 
     def static_compression(self, load: float) -> float:
-        """Compression under a static load.
+        """Compression ``(W / C_H)^(2/3)`` [m] under a static load.
 
         Parameters
         ----------
-        load : float
-            Static wheel load ``W`` [N].
+        load : As `LinearLaw.static_compression`.
 
         Returns
         -------
         float
-            ``(W / C_H)^(2/3)`` [m].
         """
         return (load / self.coefficient) ** (2.0 / 3.0)
 
     def solve(self, e: float, flexibility: float) -> float:
-        """Force ``P`` [N] with ``P = C_H max(e - flexibility P, 0)^(3/2)``.
+        """Force ``P`` [N], >= 0, with ``P = C_H max(e - flexibility P, 0)^(3/2)``.
 
-        Solved for the compression ``d``: ``phi(d) = d + f C_H d^1.5 - e = 0``
-        is increasing and convex on ``d >= 0``, so Newton's method started at
-        ``d = e`` (where ``phi >= 0``) converges monotonically from above.
-        ``e <= 0`` means loss of contact: ``P = 0``.
+        ``phi(d) = d + f C_H d^1.5 - e`` is increasing and convex for ``d >= 0``, so
+        Newton's method from ``d = e`` converges monotonically; ``e <= 0`` is loss
+        of contact.
 
         Parameters
         ----------
-        e : float
-            Compression [m] the contact would have at ``P = 0``.
-        flexibility : float
-            Displacement [m/N] of the contact point pair per unit force, >= 0.
+        e, flexibility : As `LinearLaw.solve`.
 
         Returns
         -------
         float
-            Contact force [N], >= 0.
         """
         if e <= 0.0:
             return 0.0
@@ -222,7 +195,7 @@ class HertzLaw:
         return c * d**1.5
 
     def stored_energy(self, force: float) -> float:
-        """Strain energy [J] of the Hertz contact carrying `force` [N]: ``0.4 C_H delta^2.5``.
+        """Strain energy [J] ``0.4 C_H delta^2.5`` of the Hertz contact.
 
         Parameters
         ----------
@@ -243,21 +216,14 @@ def make_contact(law: str, stiffness: float, load: float) -> LinearLaw | HertzLa
     Parameters
     ----------
     law : {"linear", "hertz"}
-        Contact law.
     stiffness : float
-        Linearised contact stiffness ``k_H`` [N/m] (the tangent stiffness at
-        `load` for Hertz contact).
+        ``k_H`` [N/m] (for Hertz contact the tangent stiffness at `load`).
     load : float
         Static wheel load ``W`` [N].
 
     Returns
     -------
     LinearLaw or HertzLaw
-
-    Raises
-    ------
-    InputError
-        For an unknown `law` or a stiffness or load that is not > 0.
     """
     if law == "linear":
         return LinearLaw(stiffness)

@@ -1,24 +1,13 @@
 """Beam finite elements for the rail: exact-stiffness Timoshenko and Euler-Bernoulli.
 
-The Timoshenko element uses interdependent interpolation (IIE): the
-displacement ``w`` and the bending rotation ``psi`` are interpolated by the
-exact homogeneous static solutions of the Timoshenko equations (cubic ``w``,
-quadratic ``psi``, constant shear). The element is free of shear locking and
-its stiffness matrix is exact for static loads at the nodes. With the shear
-parameter ``phi = 12 EI / (kappa G A h^2)`` set to zero it reduces to the
-Hermite-cubic Euler-Bernoulli element.
-
-Conventions
------------
-* Element degrees of freedom ``(w1, psi1, w2, psi2)``; ``w`` [m] positive
-  downwards, ``psi`` [rad] the rotation of the cross-section due to bending,
-  with the shear strain ``gamma = dw/dx - psi`` (paper Eqs. 1a-b).
-* Local coordinate ``xi = (x - x1)/h`` in [0, 1].
-
-References
-----------
-Friedman, Z. and Kosmatka, J. B. (1993). An improved two-node Timoshenko beam
-finite element. Computers & Structures 47(3), 473-481.
+The Timoshenko element uses interdependent interpolation: ``w`` and the
+bending rotation ``psi`` are interpolated by the exact homogeneous static
+solutions (cubic ``w``, quadratic ``psi``, constant shear), so it is free of
+shear locking and exact for nodal loads; with the shear parameter ``phi = 12
+EI / (kappa G A h^2) = 0`` it is the Hermite-cubic Euler-Bernoulli element
+(Friedman and Kosmatka 1993, Computers & Structures 47(3), 473-481). Element
+DOFs ``(w1, psi1, w2, psi2)``, ``w`` [m] positive downwards, shear strain
+``dw/dx - psi`` (paper Eqs. 1a-b); local coordinate ``xi = (x - x1)/h``.
 """
 
 from __future__ import annotations
@@ -42,16 +31,14 @@ _GW = 0.5 * _GW
 
 
 def shear_parameter(bending_stiffness: float, shear_stiffness: float | None, length: float) -> float:
-    """Shear parameter ``phi = 12 EI / (kappa G A h^2)`` [-] of an element of length `length` [m].
-
-    ``shear_stiffness=None`` (Euler-Bernoulli) gives ``phi = 0``.
+    """Shear parameter ``phi = 12 EI / (kappa G A h^2)`` [-] of an element.
 
     Parameters
     ----------
     bending_stiffness : float
         ``E I`` [N m^2].
     shear_stiffness : float or None
-        ``kappa G A`` [N]; None for an Euler-Bernoulli beam.
+        ``kappa G A`` [N]; None for Euler-Bernoulli (``phi = 0``).
     length : float
         Element length ``h`` [m].
 
@@ -65,7 +52,9 @@ def shear_parameter(bending_stiffness: float, shear_stiffness: float | None, len
 
 
 def shape_functions(xi: ArrayLike, length: float, phi: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Interdependent shape functions of the element and their x-derivatives.
+    """Interdependent shape functions ``(nw, dnw, npsi, dnpsi)`` of the element, each ``(n, 4)``.
+
+    ``w(xi) = nw @ u_e``, ``dw/dx = dnw @ u_e``, ``psi = npsi @ u_e``, ``dpsi/dx = dnpsi @ u_e``.
 
     Parameters
     ----------
@@ -78,9 +67,7 @@ def shape_functions(xi: ArrayLike, length: float, phi: float) -> tuple[np.ndarra
 
     Returns
     -------
-    nw, dnw, npsi, dnpsi : numpy.ndarray
-        Shape ``(n, 4)``: ``w(xi) = nw @ u_e``, ``dw/dx = dnw @ u_e`` [-],
-        ``psi(xi) = npsi @ u_e``, ``dpsi/dx = dnpsi @ u_e`` [1/m].
+    tuple of numpy.ndarray
     """
     x = np.atleast_1d(np.asarray(xi, dtype=float))
     h = float(length)
@@ -126,16 +113,15 @@ def shape_functions(xi: ArrayLike, length: float, phi: float) -> tuple[np.ndarra
 
 
 def element_stiffness(bending_stiffness: float, shear_stiffness: float | None, length: float) -> np.ndarray:
-    """Exact static stiffness matrix (4x4) of a Timoshenko (or Euler-Bernoulli) element [N/m, N, N m].
+    """Exact static stiffness matrix ``(4, 4)`` [N/m, N, N m] of a Timoshenko (or Euler-Bernoulli) element.
 
     Parameters
     ----------
-    bending_stiffness : float
-        ``EI`` [N m^2].
-    shear_stiffness : float or None
-        ``kappa G A`` [N]; None for Euler-Bernoulli.
-    length : float
-        Element length ``h`` [m].
+    bending_stiffness, shear_stiffness, length : As `shear_parameter`.
+
+    Returns
+    -------
+    numpy.ndarray
     """
     h = float(length)
     phi = shear_parameter(bending_stiffness, shear_stiffness, h)
@@ -157,10 +143,7 @@ def element_mass(
     shear_stiffness: float | None,
     length: float,
 ) -> np.ndarray:
-    """Consistent mass matrix (4x4) with rotary inertia [kg, kg m, kg m^2].
-
-    ``M = int rho A nw^T nw + rho I npsi^T npsi dx`` with the interdependent
-    shape functions (exact Gauss quadrature).
+    """Consistent mass matrix ``(4, 4)`` [kg, kg m, kg m^2] with rotary inertia (exact quadrature).
 
     Parameters
     ----------
@@ -168,8 +151,11 @@ def element_mass(
         ``rho A`` [kg/m].
     rotary_inertia : float
         ``rho I`` [kg m]; 0 drops rotary inertia (Euler-Bernoulli).
-    bending_stiffness, shear_stiffness, length
-        As for `element_stiffness` (they fix the shape functions).
+    bending_stiffness, shear_stiffness, length : As `shear_parameter`.
+
+    Returns
+    -------
+    numpy.ndarray
     """
     h = float(length)
     phi = shear_parameter(bending_stiffness, shear_stiffness, h)
@@ -184,31 +170,21 @@ def element_mass(
 def element_bubble_flexibility(
     xi: ArrayLike, bending_stiffness: float, shear_stiffness: float | None, length: float
 ) -> np.ndarray:
-    """Static flexibility [m/N] of the clamped element under a point load at ``xi``.
+    """Flexibility ``b(xi)`` [m/N] of the element clamped at both nodes under a point load at ``xi``.
 
-    The exact static displacement under a point load ``P`` inside an element
-    is the shape-function interpolation of the nodal displacements (which the
-    consistent load vector ``nw^T P`` makes exact) plus the displacement of
-    the element clamped at both nodes, ``b(xi) P``. For the Timoshenko beam
-    the clamped element deflects by shear as well as bending, so ``b`` is
-    what a cubic interpolation misses of the kink of ``w`` under the load:
-    about ``h xi (1-xi) / (kappa G A)``, i.e. 6e-11 m/N at mid-element
-    for a UIC60 rail and h = 6 cm (8 % of the paper's contact flexibility).
-
-    Computed by splitting the element at the load point into two exact
-    elements clamped at their outer ends and condensing onto the load point.
+    Added to the shape-function interpolation it gives the exact static displacement under the load:
+    the shear kink a cubic misses, about ``h xi (1 - xi) / (kappa G A)`` (6e-11 m/N mid-element for UIC60
+    and h = 6 cm, 8 % of the paper's contact flexibility); 0 at the nodes.
 
     Parameters
     ----------
     xi : array_like
         Local coordinates of the load in [0, 1].
-    bending_stiffness, shear_stiffness, length
-        As for `element_stiffness`.
+    bending_stiffness, shear_stiffness, length : As `shear_parameter`.
 
     Returns
     -------
     numpy.ndarray
-        ``b(xi)`` >= 0 [m/N], 0 at the nodes.
     """
     x = np.clip(np.atleast_1d(np.asarray(xi, dtype=float)), 0.0, 1.0)
     h = float(length)

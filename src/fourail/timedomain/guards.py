@@ -13,17 +13,15 @@ __all__ = ["layer_probe_dofs", "reflection_warnings", "result_warnings"]
 
 
 def layer_probe_dofs(model: TrackModel) -> np.ndarray:
-    """Displacement DOFs of the rail nodes at the entrances of the two absorbing layers.
+    """Displacement DOFs of the rail nodes at the entrances of the rear and the front absorbing layer.
 
     Parameters
     ----------
     model : TrackModel
-        The finite track.
 
     Returns
     -------
     numpy.ndarray of int, shape (2,)
-        DOF of the rear and of the front entrance.
     """
     layer_len = model.layer.bays * model.sleeper_spacing
     probe_nodes = np.array(
@@ -42,39 +40,26 @@ def reflection_warnings(
     window_start: int,
     coarse_steps: int,
 ) -> list[str]:
-    """Estimate how much of the waves reaching the model ends could reflect back to the wheels.
+    """A warning if waves reaching the model ends could reflect back to the wheels above half the tolerance.
 
-    Upper bound: the reflected wave is not attenuated on its way back.
-    Only the waves that reached the layers during the fine lead-in and the
-    window count (earlier ones, such as the start-up transient, have been
-    absorbed or have died out by the window).
+    A bound (no attenuation on the way back) from the waves reaching the layers
+    in the fine lead-in and the window; `SimulationError` above the tolerance.
 
     Parameters
     ----------
     model : TrackModel
-        The finite track (its absorbing layer).
     settings : TimeDomainSettings
-        ``layer_reflection`` and ``reflection_tolerance``.
     speed : float
         ``c`` [m/s] (no check for a standing wheel).
-    rail_displacement : numpy.ndarray, shape (M, n)
-        Rail displacement under the wheels [m].
-    probe : numpy.ndarray, shape (2, n)
-        Rail displacement at the layer entrances [m].
-    window_start : int
-        Index of ``t = 0``.
-    coarse_steps : int
-        Number of coarse lead-in steps.
+    rail_displacement, probe : numpy.ndarray
+        Rail displacement [m] under the wheels ``(M, n)`` and at the layer
+        entrances ``(2, n)``.
+    window_start, coarse_steps : int
+        Index of ``t = 0`` and number of coarse lead-in steps.
 
     Returns
     -------
     list of str
-        A warning when the estimate exceeds half the tolerance.
-
-    Raises
-    ------
-    SimulationError
-        When the estimate exceeds ``settings.reflection_tolerance``.
     """
     if model.layer.bays == 0 or settings.undamped or speed <= 0:
         return []
@@ -95,12 +80,11 @@ def reflection_warnings(
 
 
 def result_warnings(result: TimeDomainResult) -> list[str]:
-    """Loss of contact (Hertz contact) and a start-up transient left in the window.
+    """Warnings of a finished run: loss of contact (Hertz contact), start-up transient left in the window.
 
     Parameters
     ----------
     result : TimeDomainResult
-        The finished run.
 
     Returns
     -------

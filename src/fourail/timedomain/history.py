@@ -1,8 +1,8 @@
 """Result of a time-domain run: histories per wheel and their force harmonics.
 
-Time origin: ``t = 0`` is the instant at which wheel ``l`` is at its
-``position`` ``a_l`` (``x_l(t) = a_l + c t``). The run starts at negative
-time (lead-in) and the analysis window is ``0 <= t <= t_end``.
+``t = 0`` is the instant at which wheel ``l`` is at its ``position`` ``a_l``
+(``x_l(t) = a_l + c t``); the run starts at negative time (lead-in) and the
+analysis window is ``0 <= t <= t_end``.
 """
 
 from __future__ import annotations
@@ -23,10 +23,7 @@ __all__ = ["ForceComponent", "TimeDomainResult", "Simulation"]
 
 @dataclass(frozen=True)
 class ForceComponent:
-    """One harmonic of a wheel/rail force.
-
-    The force is ``P(t) = sum over +-omega of P~ exp(i omega t)``, so that a
-    component at ``f > 0`` contributes ``2 |P~| cos(2 pi f t + angle(P~))``.
+    """One harmonic of a wheel/rail force ``P(t) = sum_{+-omega} P~ exp(i omega t)``.
 
     Attributes
     ----------
@@ -35,7 +32,8 @@ class ForceComponent:
     amplitude : complex
         Complex amplitude ``P~`` [N] (time origin: wheel at its ``position``).
     amplitude_n : float
-        Single-sided amplitude ``2 |P~|`` [N] (``|P~|`` for the mean, ``f = 0``).
+        Single-sided amplitude ``2 |P~|`` [N] (``|P~|`` for the mean): the
+        component is ``2 |P~| cos(2 pi f t + angle(P~))``.
     phase_rad : float
         ``angle(P~)`` [rad].
     """
@@ -51,31 +49,24 @@ class ForceComponent:
 
 
 def fourier_coefficients(t: np.ndarray, y: np.ndarray, f1: float, orders: np.ndarray, periods: int) -> np.ndarray:
-    """``(1/T) int_0^T y(t) exp(-i 2 pi m f1 t) dt`` over ``T = periods / f1`` from ``t = t[0]``.
+    """Two-sided coefficients ``(1/T) int_0^T y exp(-i 2 pi m f1 t) dt``, ``T = periods / f1``, from ``t[0]``.
 
-    Samples are assumed uniform; when ``T`` is a whole number of steps the
-    rectangle rule is used (exact for the trigonometric interpolant of a
-    periodic signal), otherwise the trapezoidal rule with the last partial
-    step interpolated linearly.
+    Rectangle rule when ``T`` is a whole number of steps (exact for the
+    trigonometric interpolant), else trapezoidal with the last partial step
+    interpolated. A harmonic of amplitude ``A`` gives ``A/2`` at ``+m`` and ``-m``.
 
     Parameters
     ----------
-    t : numpy.ndarray
-        Uniform sample times [s].
-    y : numpy.ndarray
-        Samples of the signal (any unit), last axis along ``t``.
+    t, y : numpy.ndarray
+        Uniform sample times [s] and samples (any unit, last axis along ``t``).
     f1 : float
         Fundamental frequency [Hz].
     orders : numpy.ndarray of int
-        Harmonic orders ``m``.
     periods : int
-        Number of fundamental periods averaged over.
 
     Returns
     -------
     numpy.ndarray
-        Complex coefficients (two-sided: a harmonic of amplitude ``A`` gives
-        ``A/2`` at ``+m`` and ``-m``).
     """
     dt = t[1] - t[0]
     T = periods / f1
@@ -101,25 +92,20 @@ def fourier_coefficients(t: np.ndarray, y: np.ndarray, f1: float, orders: np.nda
 
 @dataclass(frozen=True, eq=False)
 class TimeDomainResult:
-    """Histories of a time-domain run.
+    """Histories of a time-domain run (``M`` wheels, ``n`` instants).
 
     Attributes
     ----------
     time : numpy.ndarray, shape (n,)
         Time [s]; ``t = 0`` when every wheel is at its ``position``.
-    positions : numpy.ndarray, shape (M, n)
-        Wheel positions ``x_l = a_l + c t`` [m].
-    contact_force : numpy.ndarray, shape (M, n)
-        Compressive wheel/rail force ``P`` [N].
-    wheel_displacement : numpy.ndarray, shape (M, n)
-        Wheel displacement [m], positive upwards, zero where the undeformed
-        wheel touches the undeformed smooth rail.
-    rail_displacement : numpy.ndarray, shape (M, n)
-        Rail displacement under each wheel [m], positive downwards (including
-        the local element flexibility).
+    positions, contact_force : numpy.ndarray, shape (M, n)
+        Wheel positions ``a_l + c t`` [m] and compressive contact forces [N].
+    wheel_displacement, rail_displacement : numpy.ndarray, shape (M, n)
+        Wheel displacement [m, up; 0 where the undeformed wheel touches the
+        undeformed smooth rail] and rail displacement under it [m, down; with
+        the element flexibility].
     roughness : numpy.ndarray, shape (M, n)
-        Roughness under each wheel as applied [m], positive upwards (faded in
-        during the lead-in).
+        Roughness under each wheel as applied [m, up] (faded in).
     wheels : tuple of Wheel
     speed : float
         ``c`` [m/s].
@@ -127,43 +113,29 @@ class TimeDomainResult:
         ``"linear"`` or ``"hertz"``.
     fundamental_frequency : float or None
         Frequency [Hz] whose whole periods fill the analysis window.
-    periods : int
-        Number of those periods in the window.
-    window_start : int
-        Index of ``t = 0`` in `time`.
-    time_step : float
-        [s].
-    dofs : int
-        Number of degrees of freedom of the model.
+    periods, window_start, dofs : int
+        Those periods in the window, index of ``t = 0``, DOFs of the model.
+    time_step, runtime_s : float
+        Fine time step and wall-clock time of the stepping [s].
     model_extent : tuple of float
         ``(x_left, x_right)`` of the model rail [m].
-    runtime_s : float
-        Wall-clock time of the time stepping [s].
     warnings : list of str
     layer_entrance_displacement : numpy.ndarray, shape (2, n)
-        Rail displacement [m, downwards] at the entrance of the rear and the
-        front absorbing layer (which follow the wheels), a monitor of the
-        waves that reach the model ends.
+        Rail displacement [m, down] at the rear and the front layer entrance.
     mesh_frequency : float or None
-        Element-passing frequency ``c elements_per_bay / L`` [Hz]. The mesh
-        is periodic with the element length, so the moving load on it
-        excites a small spurious component at this frequency and couples
-        each component at ``f`` to ``f - mesh_frequency`` (with 5 elements
-        per bay the paper's 5th harmonic at 40 m/s is 15 % off; with 10 the
-        8th at 80 m/s is 60 % off, mostly in phase, through its coupling to
-        the large 2nd). Keep the analysed frequencies below half of it.
+        Element-passing frequency ``c elements_per_bay / L`` [Hz]: the mesh
+        couples a component at ``f`` to ``f - mesh_frequency`` (with 10
+        elements the 8th harmonic at 80 m/s is 60 % off); keep the analysed
+        frequencies below half of it.
     energy : numpy.ndarray or None, shape (n,)
-        Total mechanical energy [J] (track, wheels, contact springs, and the
-        potential ``W w_W`` of the wheel loads), if recorded.
+        Total mechanical energy [J] (with the loads' potential ``W w_W``).
     field : dict or None
-        With ``settings.record_field_from``: ``time`` (n,) [s], ``shift``
-        (n,) bays rolled, ``rail_w`` (n, nodes) and ``sleeper_w``,
-        ``sleeper_v`` (n, sleepers) [m, m/s, down]; node ``i`` is at
-        ``rail_x0[i] + shift L`` and sleeper ``i`` at ``sleeper_x0[i] + shift L``.
+        With ``settings.record_field_from``: ``time`` (n,) [s], ``shift`` (n,)
+        bays, ``rail_w`` (n, nodes), ``sleeper_w``, ``sleeper_v`` (n, sleepers)
+        [m, m/s, down]; node ``i`` at ``rail_x0[i] + shift L``, sleeper ``i``
+        at ``sleeper_x0[i] + shift L``.
     lead_in : LeadIn or None
-        How long the lead-in was (coarse and fine parts), whether it was
-        chosen by convergence, and the transient estimated to be left in
-        the window's harmonics (`fourail.timedomain.leadin`).
+        How long the lead-in was and whether it converged.
     """
 
     time: np.ndarray
@@ -213,27 +185,26 @@ class TimeDomainResult:
         include_mean: bool = False,
         periods: int | None = None,
     ) -> list[list[ForceComponent]]:
-        """Force harmonics per wheel from whole periods of the analysis window.
+        """Force harmonics ``result[l][k]`` per wheel from whole periods of the window.
+
+        Components above half the `mesh_frequency` carry a mesh artefact.
 
         Parameters
         ----------
         fundamental_frequency : float, optional
             ``f1`` [Hz], e.g. ``c / (N L)``; defaults to the run's.
         n_harmonics : int
-            Components at ``f1, 2 f1, ..., n_harmonics f1`` are returned.
+            Components at ``f1, 2 f1, ..., n_harmonics f1``.
         wheel : int, optional
-            Only this wheel (still returned as a one-element list).
+            Only this wheel (still a one-element list).
         include_mean : bool
-            Also return the mean force (``f = 0``) first.
-            Components above half the `mesh_frequency` carry a mesh artefact.
+            Also the mean force (``f = 0``), first.
         periods : int, optional
-            Number of periods used, starting at ``t = 0``; default: all whole
-            periods of ``1/f1`` in the window.
+            Periods used from ``t = 0``; default all whole periods in the window.
 
         Returns
         -------
         list of list of ForceComponent
-            ``result[l][k]``: wheel ``l``, component ``k``.
         """
         f1 = self.fundamental_frequency if fundamental_frequency is None else fundamental_frequency
         if f1 is None or not (isinstance(f1, (int, float)) and math.isfinite(f1) and f1 > 0):
@@ -261,25 +232,18 @@ class TimeDomainResult:
         return out
 
     def steady_state_change(self, fundamental_frequency: float | None = None, n_harmonics: int = 8) -> float:
-        """Change of the harmonics between the two halves of the analysis window.
+        """Largest change of the harmonics between the two halves of the window, relative to the largest.
 
-        A measure of the start-up transient left in the harmonics: the
-        harmonics are computed over the first and over the last
-        ``floor(n/2)`` whole periods of ``1/f1`` (needs ``n >= 2``), and the
-        largest difference is returned relative to the largest harmonic,
-        maximised over the wheels.
+        The harmonics over the first and the last ``floor(n/2)`` of the ``n >= 2``
+        whole periods, maximised over the wheels: the start-up transient left.
 
         Parameters
         ----------
-        fundamental_frequency : float, optional
-            ``f1`` [Hz]; defaults to the run's.
-        n_harmonics : int
-            Harmonics compared.
+        fundamental_frequency, n_harmonics : As `harmonics`.
 
         Returns
         -------
         float
-            The relative change.
         """
         f1 = self.fundamental_frequency if fundamental_frequency is None else fundamental_frequency
         if f1 is None:
@@ -302,12 +266,11 @@ class TimeDomainResult:
         return worst
 
     def force_range(self, wheel: int) -> tuple[float, float]:
-        """``(min, max)`` contact force [N] of `wheel` in the analysis window.
+        """``(min, max)`` contact force [N] of wheel `wheel` in the analysis window.
 
         Parameters
         ----------
         wheel : int
-            Wheel index.
 
         Returns
         -------
@@ -318,12 +281,11 @@ class TimeDomainResult:
         return float(p.min()), float(p.max())
 
     def loss_of_contact(self, wheel: int) -> float:
-        """Fraction of the analysis window in which `wheel` has lost contact (``P = 0``).
+        """Fraction of the analysis window in which wheel `wheel` has lost contact (``P = 0``).
 
         Parameters
         ----------
         wheel : int
-            Wheel index.
 
         Returns
         -------
@@ -333,19 +295,15 @@ class TimeDomainResult:
         return float(np.mean(self.contact_force[l, self.window] <= 0.0))
 
     def position_history(self, wheel: int) -> tuple[np.ndarray, np.ndarray]:
-        """Wheel position and contact force over the analysis window.
+        """Position [m] and compressive contact force [N] of wheel `wheel` over the analysis window.
 
         Parameters
         ----------
         wheel : int
-            Wheel index.
 
         Returns
         -------
-        x : numpy.ndarray
-            Position [m].
-        P : numpy.ndarray
-            Compressive contact force [N].
+        (numpy.ndarray, numpy.ndarray)
         """
         (l,) = self._wheel_indices(wheel)
         return self.positions[l, self.window], self.contact_force[l, self.window]
@@ -364,23 +322,20 @@ class TimeDomainResult:
         )
 
     def to_dict(self, n_harmonics: int = 8, fundamental_frequency: float | None = None) -> dict[str, Any]:
-        """JSON-ready summary: per wheel the force range and harmonics (``fourail simulate --json`` format).
+        """JSON-ready summary in the ``fourail simulate --json`` format.
+
+        ``speed_m_s``, ``contact``, ``fundamental_frequency_hz``, ``time_step_s``,
+        ``dofs``, ``runtime_s``, ``lead_in``, ``wheels`` (position, static load,
+        force range [N], loss-of-contact fraction, components ``2|P~|`` [N] and
+        phase [rad]) and ``warnings``.
 
         Parameters
         ----------
-        n_harmonics : int
-            Harmonics ``f1 .. n_harmonics f1`` reported per wheel (none for a standing wheel).
-        fundamental_frequency : float, optional
-            ``f1`` [Hz]; defaults to the run's.
+        n_harmonics, fundamental_frequency : As `harmonics`.
 
         Returns
         -------
         dict
-            ``speed_m_s``, ``contact``, ``fundamental_frequency_hz``,
-            ``time_step_s``, ``dofs``, ``runtime_s``, ``lead_in`` (`LeadIn.to_dict`), ``wheels`` (position,
-            static load, force range [N], loss-of-contact fraction and
-            components: single-sided amplitude ``2|P~|`` [N], phase [rad]) and
-            ``warnings``.
         """
         comps = self.harmonics(fundamental_frequency, n_harmonics) if self.speed > 0 else [[] for _ in self.wheels]
         warnings = list(self.warnings)
@@ -417,23 +372,17 @@ class TimeDomainResult:
         }
 
     def to_csv(self, path: str | Path, window_only: bool = True) -> Path:
-        """Write the histories as a CSV table (one row per time step, columns per wheel).
-
-        Written by `fourail.export.write_csv`: ``#`` header lines with the
-        run and the unit and convention of every column, then the table.
+        """Write the histories as a CSV table (`fourail.export.write_csv`) and return its path.
 
         Parameters
         ----------
         path : str or Path
-            File to write.
         window_only : bool
-            Only the analysis window ``t >= 0`` (default) or the whole run
-            including the lead-in.
+            Only the analysis window ``t >= 0``, or the whole run.
 
         Returns
         -------
         Path
-            The path written.
         """
         from ..export import Column, write_csv
 
@@ -462,15 +411,13 @@ class TimeDomainResult:
         Parameters
         ----------
         ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when None.
+            A new figure when None.
         wheels : sequence of int, optional
-            Wheels (0-based) to draw; default all.
+            Wheels to draw; default all.
         label : str, optional
-            Name of this run in the legend (``"<label>, wheel l"`` with
-            several wheels), to tell runs drawn on one Axes apart.
+            Name of this run in the legend (to tell runs on one Axes apart).
         **kwargs
-            Passed to `fourail.plotting.timedomain.plot_contact_force`
-            (``labels``, ``sleeper_spacing``, ``title``, ``what``).
+            Passed to `fourail.plotting.timedomain.plot_contact_force`.
 
         Returns
         -------
@@ -496,16 +443,15 @@ class Simulation(Outputs):
     Attributes
     ----------
     result : TimeDomainResult
-        The histories of the run.
     harmonics : int
         Harmonics of the fundamental reported (`to_dict`).
     damping : dict
         ``kind`` (``"viscous"``), ``reference_frequency_hz`` and ``converted``
-        (the case's damping was another kind, replaced by viscous damping).
+        (the case's damping was of another kind).
     settings : dict
-        Every setting of `fourail.timedomain.TimeDomainSettings` used.
+        Every `fourail.timedomain.TimeDomainSettings` field used.
     sleeper_spacing : float or None
-        ``L`` [m] of the track (marks of the figure).
+        ``L`` [m] (marks of the figure).
     notes : tuple of WarningMessage
         The damping conversion, the warnings of reading the case.
     inputs : Inputs or None

@@ -1,10 +1,11 @@
 """The track's response in one time step to a unit contact force, from a table for one bay.
 
-The Newmark step solves ``S x = f`` with the effective matrix
-``S = K + 4 M / dt^2 + 2 C / dt``; a contact force enters as a unit load
-vector ``n`` times the (unknown) force, so the step needs ``S^-1 n`` for the
-element under each wheel. It is precomputed for the elements of one bay and
-shifted by whole bays (the track is periodic outside the absorbing layers).
+A Newmark step solves ``S x = f``, ``S = K + 4 M / dt^2 + 2 C / dt``; a
+contact force enters as a unit load vector ``n`` times the unknown force, so
+each step needs ``S^-1 n`` under each wheel. ``S^-1`` decays within a few
+metres: it is computed for the elements of one bay of the uniform region,
+truncated below a tolerance relative to its peak, and shifted by whole bays
+(the track is periodic outside the absorbing layers).
 """
 
 from __future__ import annotations
@@ -17,23 +18,15 @@ __all__ = ["Influence"]
 
 
 class Influence:
-    """``S^-1 n``: the track's response in one time step to a unit load in any element.
-
-    Because ``S^-1`` decays within a few metres (faster the smaller the
-    time step), the response is taken from a table computed for one bay of
-    the uniform region and shifted to the element's bay, truncated where it
-    falls below `tol` relative to its peak. When the table cannot be used
-    (tolerance 0, or a window that would reach into an absorbing layer) the
-    whole model is solved instead.
+    """``S^-1 n`` for a unit load in any element (the whole model solved where the table cannot serve).
 
     Parameters
     ----------
     model : TrackModel
-        The finite track.
     solver : BandedSPD
-        Factor of the effective matrix ``S = K + 4 M / dt^2 + 2 C / dt``.
+        Factor of ``S``.
     tol : float
-        Relative truncation level of the table (0: always solve the whole model).
+        Relative truncation level of the table (0: always the whole model).
     elements_needed : numpy.ndarray
         Elements the wheels pass while this factor is in use.
     """
@@ -92,21 +85,17 @@ class Influence:
         self.local = True
 
     def column(self, element: int, values: np.ndarray) -> tuple[int, np.ndarray]:
-        """Response to a unit load distributed by `values` on the DOFs of `element`.
+        """Response ``(lo, g)``, ``g = S^-1 n`` on DOFs ``lo ..``, to a unit load distributed by `values` on `element`.
 
         Parameters
         ----------
         element : int
-            Element index.
         values : numpy.ndarray, shape (4,)
-            Consistent load vector of the unit load on the element's DOFs.
+            Consistent load vector on the element's DOFs.
 
         Returns
         -------
-        lo : int
-            First DOF of the response.
-        g : numpy.ndarray
-            ``S^-1 n`` on DOFs ``lo .. lo + len(g) - 1`` (zero elsewhere).
+        (int, numpy.ndarray)
         """
         if self.local:
             q = element % self.epb

@@ -1,22 +1,16 @@
 """The lead-in of a run chosen by convergence: successive periods of the contact forces compared.
 
-With ``settings.lead_in_time = None`` (the default) a moving run steps its
-lead-in one period ``1/f1`` of the steady state at a time, first with the
-coarse time step, then with the fine one, and after each period compares
-the Fourier coefficients of the contact forces over that period with those
-over the previous one. In the steady state they are equal; the start-up
-transient (and the one left by the switch from the coarse to the fine
-step) makes them differ by ``D_k``, which decays geometrically, ``D_k ~
-q^k``, at the rate of the least damped mode of the wheel/track system. The
-transient left in the coefficients of period ``k`` is then
-``sum_{j > k} D_j = D_k q / (1 - q)``; each phase ends when this estimate,
-relative to the largest harmonic of the period, is at most
-``settings.lead_in_tolerance`` (the coarse part: `COARSE_FACTOR` times it,
-as the switch to the fine step leaves a transient of the size of the coarse
-step's discretisation error, 0.1-0.5 % of the largest harmonic, which the
-fine part then lets decay). The ratio ``q`` is taken over spans of
-``span`` periods (maxima of ``D`` over the last span and the one before), as
-the transient beats with the period when several modes decay together.
+With ``settings.lead_in_time = None`` a moving run steps its lead-in one
+period ``1/f1`` at a time, first with the coarse time step, then with the
+fine one, and compares the Fourier coefficients of the contact forces with
+those of the previous period. Their difference ``D_k`` decays geometrically,
+``D_k ~ q^k``, at the rate of the least damped mode, so the transient left
+is ``sum_{j > k} D_j = D_k q / (1 - q)``. Each phase ends when this, relative
+to the largest harmonic, is at most ``settings.lead_in_tolerance`` (the
+coarse one at `COARSE_FACTOR` times it: the switch of step leaves a
+transient of the coarse step's error, 0.1-0.5 %, which the fine part lets
+decay). ``q`` is taken over spans of periods (maxima of ``D`` over the last
+span and the one before), as the transient beats when modes decay together.
 """
 
 from __future__ import annotations
@@ -43,21 +37,17 @@ class LeadIn:
 
     Attributes
     ----------
-    time_s : float
-        Lead-in before ``t = 0`` [s] (coarse and fine parts).
-    coarse_time_s : float
-        Its coarse-step part [s].
-    fine_time_s : float
-        Its fine-step part [s].
+    time_s, coarse_time_s, fine_time_s : float
+        Lead-in before ``t = 0`` [s], and its coarse- and fine-step parts.
     automatic : bool
         Chosen by convergence (`settings.lead_in_time` None) or fixed.
     converged : bool
-        The estimated transient is within the tolerance (True for a fixed lead-in: not assessed).
+        The estimated transient is within the tolerance (True if fixed).
     transient_estimate : float
-        Estimated start-up transient left in the force harmonics of the
-        window, relative to the largest harmonic (nan for a fixed lead-in).
+        Estimated transient left in the window's force harmonics, relative to
+        the largest (nan if fixed).
     tolerance : float or None
-        `settings.lead_in_tolerance` (None for a fixed lead-in).
+        `settings.lead_in_tolerance` (None if fixed).
     periods_compared : int
         Periods of ``1/f1`` compared (coarse and fine).
     """
@@ -72,12 +62,7 @@ class LeadIn:
     periods_compared: int = 0
 
     def to_dict(self) -> dict:
-        """JSON-ready fields (``transient_estimate`` None when not assessed).
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready fields (``transient_estimate`` None when not assessed)."""
         est = self.transient_estimate
         return {"time_s": self.time_s, "coarse_time_s": self.coarse_time_s, "fine_time_s": self.fine_time_s,
                 "automatic": self.automatic, "converged": self.converged,
@@ -86,12 +71,11 @@ class LeadIn:
 
 
 def monitor_span(period: float) -> int:
-    """Periods per span of the ratio estimate: 3 for periods under 0.1 s, else 1.
+    """Periods per span of the ratio estimate: 3 for a period ``1/f1`` [s] under 0.1 s, else 1.
 
     Parameters
     ----------
     period : float
-        ``1/f1`` [s].
 
     Returns
     -------
@@ -101,7 +85,7 @@ def monitor_span(period: float) -> int:
 
 
 class PeriodMonitor:
-    """Fourier coefficients of successive periods and the transient they leave (see the module notes).
+    """Fourier coefficients of successive periods and the transient they leave (see the module).
 
     Parameters
     ----------
@@ -119,12 +103,12 @@ class PeriodMonitor:
         self.scale = 0.0
 
     def add(self, force: np.ndarray) -> None:
-        """Add one whole period of contact forces [N], shape (M, n) of uniform samples.
+        """Add one whole period of contact forces.
 
         Parameters
         ----------
         force : numpy.ndarray
-            The forces at the ``n`` instants of one period (one of its ends only).
+            Forces [N] ``(M, n)`` at ``n`` uniform instants of one period (one end only).
         """
         n = force.shape[1]
         coef = np.fft.rfft(force, axis=1)[:, : min(self.orders, n // 2 - 1) + 1] / n
@@ -139,8 +123,7 @@ class PeriodMonitor:
         Parameters
         ----------
         floor : float
-            Relative difference below which the period counts as converged
-            whatever the decay ratio.
+            Relative difference below which the period counts as converged.
 
         Returns
         -------

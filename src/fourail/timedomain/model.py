@@ -1,22 +1,15 @@
 """Finite-element model of a finite length of the discretely supported track.
 
-The rail is meshed with `elements_per_bay` beam elements per sleeper bay, so
-that there is a node on every sleeper. Each sleeper is a rigid mass ``m_S``
-with one vertical degree of freedom, tied to the rail node above it by the
-rail pad (spring ``k_P`` and dashpot ``c_P``) and to the ground by the
-ballast (``k_B``, ``c_B``). Both rail ends are free. Towards each end the
-model has an absorbing layer: Rayleigh damping ``s(d) (alpha M + beta K)``
-graded quadratically with the depth ``d`` into the layer, so that waves
-leaving the analysed region are dissipated instead of reflected.
-
-Conventions
------------
-* Rail and sleeper displacements [m] positive downwards; ``psi`` [rad] is the
-  bending rotation (paper Eqs. 1a-b).
-* Supports at ``x = j L`` (``x = 0`` on a sleeper).
-* ``viscous`` damping (``k (1 + i eta omega/omega_ref)``) maps to a dashpot
-  ``c = eta k / omega_ref`` in parallel with each spring; for the rail both
-  ``E`` and ``G`` carry it, i.e. ``C_rail = (eta_R / omega_ref) K_rail``.
+The rail has `elements_per_bay` beam elements per bay, a node on every
+sleeper. Each sleeper is a rigid mass ``m_S`` with one vertical DOF, tied to
+the rail node above by the pad (spring ``k_P``, dashpot ``c_P``) and to the
+ground by the ballast (``k_B``, ``c_B``); the rail ends are free. Towards each
+end an absorbing layer adds Rayleigh damping graded with the depth into it,
+so that waves leaving the analysed region are dissipated, not reflected.
+Displacements [m] positive downwards, ``psi`` [rad] the bending rotation,
+supports at ``x = j L``. ``viscous`` damping ``k (1 + i eta omega/omega_ref)``
+is a dashpot ``c = eta k / omega_ref`` beside each spring; for the rail
+``C_rail = (eta_R / omega_ref) K_rail``.
 """
 
 from __future__ import annotations
@@ -43,20 +36,16 @@ __all__ = ["AbsorbingLayer", "TrackModel", "check_track"]
 
 @dataclass(frozen=True, kw_only=True)
 class AbsorbingLayer:
-    """Graded Rayleigh damping at both ends of the finite track.
-
-    In a layer of `bays` sleeper bays the damping matrix of every rail element
-    and sleeper gets ``s (alpha M + beta K)`` with ``s = (d / D)^2``, ``d`` the
-    depth of the element centre into the layer and ``D`` the layer length.
+    """Graded Rayleigh damping ``s (alpha M + beta K)``, ``s = (d / D)^2`` at depth ``d`` into a layer ``D`` long.
 
     Attributes
     ----------
     bays : int
         Layer length in sleeper bays (0: no layer, reflecting free ends).
     mass_damping : float
-        ``alpha`` [1/s] at the end of the track (absorbs the slow, low-frequency waves).
+        ``alpha`` [1/s] at the end of the track (slow, low-frequency waves).
     stiffness_damping : float
-        ``beta`` [s] at the end of the track (absorbs the fast, high-frequency waves).
+        ``beta`` [s] at the end of the track (fast, high-frequency waves).
     """
 
     bays: int = 25
@@ -73,24 +62,18 @@ class AbsorbingLayer:
 
 
 def check_track(track: Track, undamped: bool = False) -> DiscreteSupport:
-    """Check that `track` can be represented exactly in the time domain.
+    """The support of `track` if it can be represented exactly in the time domain (else `InputError`).
 
     Parameters
     ----------
     track : Track
-        Track with a `DiscreteSupport` and, unless `undamped`, ``viscous`` damping.
+        A `DiscreteSupport` and, unless `undamped`, ``viscous`` damping.
     undamped : bool
         Drop all damping (then the damping kind does not matter).
 
     Returns
     -------
     DiscreteSupport
-        The support of `track`.
-
-    Raises
-    ------
-    InputError
-        If the support is tabulated or a function, or the damping kind is not ``viscous``.
     """
     if not isinstance(track, Track):
         raise InputError(f"track must be a fourail.Track, got {type(track).__name__}")
@@ -121,7 +104,7 @@ class BandedSPD:
     Parameters
     ----------
     a : scipy.sparse matrix
-        The symmetric positive definite matrix (only its upper triangle is read).
+        The matrix (only its upper triangle is read).
     """
 
     def __init__(self, a: sp.spmatrix) -> None:
@@ -130,17 +113,15 @@ class BandedSPD:
         self._factor = cholesky_banded(_to_upper_banded(a, self.bandwidth), lower=False)
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """Solve ``A x = rhs`` for one or several right-hand sides (columns).
+        """``x`` with ``A x = rhs``, the shape of `rhs` (``(n,)`` or ``(n, k)``).
 
         Parameters
         ----------
         rhs : numpy.ndarray
-            Right-hand side(s), shape ``(n,)`` or ``(n, k)``.
 
         Returns
         -------
         numpy.ndarray
-            ``x``, the shape of ``rhs``.
         """
         x, info = lapack.dpbtrs(self._factor, rhs, lower=0)
         if info != 0:  # pragma: no cover - only for malformed input
@@ -154,15 +135,13 @@ class TrackModel:
     Parameters
     ----------
     track : Track
-        Track parameters (rail, discrete support, sleeper spacing, damping).
     first_sleeper : int
         Index ``j0`` of the sleeper at the left end (``x = j0 L``).
     bays : int
-        Number of sleeper bays of the model (``bays + 1`` sleepers).
+        Sleeper bays of the model (``bays + 1`` sleepers), the layers included.
     elements_per_bay : int
-        Rail elements per bay (element length ``h = L / elements_per_bay``).
+        Rail elements per bay (length ``h = L / elements_per_bay``).
     absorbing_layer : AbsorbingLayer
-        Damping layer at each end (its bays are part of `bays`).
     undamped : bool
         Drop all damping (track and layer), e.g. to check energy conservation.
 
@@ -170,13 +149,11 @@ class TrackModel:
     ----------
     x_nodes : numpy.ndarray
         Rail node positions [m].
-    w_dof, psi_dof : numpy.ndarray
-        Global DOF index of ``w`` and ``psi`` at every rail node.
-    sleeper_dof : numpy.ndarray
-        DOF index of every sleeper; sleeper ``i`` sits under rail node ``sleeper_node[i]``.
+    w_dof, psi_dof, sleeper_dof : numpy.ndarray
+        DOF indices of ``w`` and ``psi`` at every rail node and of every sleeper
+        (sleeper ``i`` under rail node ``sleeper_node[i]``).
     M, C, K : scipy.sparse.csr_matrix
-        Mass [kg], damping [N s/m] and stiffness [N/m] matrices (rotational
-        entries in the consistent units).
+        Mass [kg], damping [N s/m] and stiffness [N/m] matrices.
     """
 
     def __init__(
@@ -304,23 +281,16 @@ class TrackModel:
 
     # -- geometry ------------------------------------------------------------
     def locate(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Element index and local coordinate ``xi`` of the positions `x` [m].
+        """Element indices and local coordinates ``xi`` in [0, 1] of positions on the rail (else `InputError`).
 
         Parameters
         ----------
         x : numpy.ndarray
-            Positions along the rail [m].
+            Positions [m].
 
         Returns
         -------
-        element : numpy.ndarray of int
-        xi : numpy.ndarray
-            Local coordinate in [0, 1].
-
-        Raises
-        ------
-        InputError
-            If a position lies outside the rail.
+        (numpy.ndarray of int, numpy.ndarray)
         """
         x = np.atleast_1d(np.asarray(x, dtype=float))
         if np.any(x < self.x_left) or np.any(x > self.x_right):
@@ -333,7 +303,11 @@ class TrackModel:
         return e, s - e
 
     def load_vectors(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Consistent load vectors of unit downward point loads at `x` [m].
+        """``(dofs, values, bubble)`` of unit downward point loads, shapes ``(n, 4)``, ``(n, 4)``, ``(n,)``.
+
+        The rail displacement at ``x[i]`` is ``values[i] @ u[dofs[i]]``, a load ``P``
+        there enters as ``values[i] * P`` on ``dofs[i]``, and ``bubble`` [m/N] is the
+        flexibility of the clamped element under it (`elements.element_bubble_flexibility`).
 
         Parameters
         ----------
@@ -342,16 +316,7 @@ class TrackModel:
 
         Returns
         -------
-        dofs : numpy.ndarray, shape (n, 4)
-            Global DOFs of the element under each load.
-        values : numpy.ndarray, shape (n, 4)
-            Shape-function values: the rail displacement at ``x[i]`` read from
-            the nodes is ``values[i] @ u[dofs[i]]``, and a load ``P`` at ``x[i]``
-            enters as ``values[i] * P`` on ``dofs[i]``.
-        bubble : numpy.ndarray, shape (n,)
-            Local flexibility [m/N] of the clamped element under the load, to be
-            added to the contact flexibility (see
-            `fourail.timedomain.elements.element_bubble_flexibility`).
+        tuple of numpy.ndarray
         """
         e, xi = self.locate(x)
         values = shape_functions(xi, self.h, self.phi)[0]
@@ -359,14 +324,11 @@ class TrackModel:
         return self.element_dofs[e], values, bubble
 
     def rail_displacement(self, u: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """Rail displacement [m, downwards] at positions `x` from the nodal vector `u` (no bubble).
+        """Rail displacement [m, down] at positions `x` [m] from a nodal vector `u` (no bubble).
 
         Parameters
         ----------
-        u : numpy.ndarray
-            Nodal displacement vector [m, rad].
-        x : numpy.ndarray
-            Positions along the rail [m].
+        u, x : numpy.ndarray
 
         Returns
         -------
@@ -377,19 +339,15 @@ class TrackModel:
 
     # -- linear algebra --------------------------------------------------------
     def static_solution(self, x: np.ndarray, loads: np.ndarray) -> np.ndarray:
-        """Static displacement vector [m] under downward point loads `loads` [N] at `x` [m].
+        """Static nodal displacement vector [m, rad] under downward point loads `loads` [N] at `x` [m].
 
         Parameters
         ----------
-        x : numpy.ndarray
-            Positions along the rail [m].
-        loads : numpy.ndarray
-            Downward point loads [N], one per position.
+        x, loads : numpy.ndarray
 
         Returns
         -------
         numpy.ndarray
-            Nodal displacement vector [m, rad].
         """
         dofs, values, _ = self.load_vectors(x)
         f = np.zeros(self.n_dof)
@@ -397,14 +355,11 @@ class TrackModel:
         return BandedSPD(self.K).solve(f)
 
     def energy(self, u: np.ndarray, v: np.ndarray) -> float:
-        """Kinetic plus strain energy [J] of the track (rail, pads, sleepers, ballast).
+        """Kinetic plus strain energy [J] of the track for displacements `u` and velocities `v` of every DOF.
 
         Parameters
         ----------
-        u : numpy.ndarray
-            Displacement of every DOF [m, rad].
-        v : numpy.ndarray
-            Velocity of every DOF.
+        u, v : numpy.ndarray
 
         Returns
         -------

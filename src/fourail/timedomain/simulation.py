@@ -1,26 +1,13 @@
 """Wheels rolling at constant speed over the finite-element track: `simulate`.
 
-Method
-------
-Newmark average-acceleration rule (trapezoidal, unconditionally stable,
-no numerical damping) on ``M u'' + C u' + K u = sum_l n_l(t) P_l(t)``, with
-``n_l`` the consistent load vector of a unit downward load at the contact
-point ``x_l = a_l + c t`` of wheel ``l``, and for each wheel the rigid-mass
-equation ``m_W w_W'' = P - W`` (paper Eq. 1c, ``w_W`` upwards).
-
-The effective matrix ``S = K + 4 M / dt^2 + 2 C / dt`` of the track does not
-depend on the wheel positions; it is factorised once per time step size
-(banded Cholesky, bandwidth 4 with the DOFs numbered node by node). The
-steps are in `stepping`, the response to a unit contact force in
-`influence`, the time instants in `timegrid` and the checks of a finished
-run in `guards`.
-
-The model follows the wheels: when they have rolled one bay the state
-vectors are shifted by one bay's DOFs (the track is periodic), the rear bay
-is dropped and an undisturbed bay is added ahead. The lead-in is stepped
-first with a coarse time step (`lead_in_max_frequency`), then with the fine
-one; the analysis window ``t >= 0`` is a whole number of periods of the
-fundamental frequency, each a whole number of fine steps.
+Newmark average acceleration (trapezoidal: unconditionally stable, no
+numerical damping) on ``M u'' + C u' + K u = sum_l n_l(t) P_l(t)``, ``n_l``
+the consistent load vector of a unit downward load at ``x_l = a_l + c t``,
+with ``m_W w_W'' = P - W`` for each wheel (paper Eq. 1c, ``w_W`` upwards).
+The effective matrix ``S = K + 4 M / dt^2 + 2 C / dt`` does not depend on the
+wheel positions and is factorised once per time step size (banded Cholesky,
+bandwidth 4). When the wheels have rolled one bay the state is shifted by
+one bay's DOFs, the rear bay dropped and an undisturbed one added ahead.
 """
 
 from __future__ import annotations
@@ -64,20 +51,14 @@ def _check_wheels(wheels: Wheel | Sequence[Wheel]) -> tuple[Wheel, ...]:
 
 
 def build_model(track: Track, start_positions: np.ndarray, settings: TimeDomainSettings) -> TrackModel:
-    """Finite track around the wheels at their start.
-
-    The rail extends `settings.margin_bays` beyond the outermost wheels on
-    each side (one more bay ahead, since the model is moved on by whole
-    bays), plus the absorbing layers.
+    """Finite track around the wheels at their start: `settings.margin_bays` and a layer on either side.
 
     Parameters
     ----------
     track : Track
-        Track with a `DiscreteSupport` and viscous damping.
     start_positions : numpy.ndarray
         Wheel positions [m] at the first instant.
     settings : TimeDomainSettings
-        Mesh, margin and absorbing layer.
 
     Returns
     -------
@@ -109,8 +90,7 @@ def _heights(roughness: Any, x: np.ndarray) -> np.ndarray:
 
 def _contact_path(model: TrackModel, x: np.ndarray, t: np.ndarray, t_start: float, speed: float,
                   z: np.ndarray) -> ContactPath:
-    """Elements, shape functions and bubble flexibility under the wheels at positions `x` (M, n) at instants `t`
-    of a run that started at `t_start`."""
+    """Elements, shape functions and bubble flexibility under the wheels at `x` (M, n) and instants `t`."""
     L = model.sleeper_spacing
     shift = np.floor(speed * (t - t_start) / L + 1e-9).astype(int)
     x_model = x - (shift * L)[None, :]  # positions in the model, which moves on by whole bays
@@ -162,8 +142,7 @@ def _check_inputs(track: Track, wheels: Any, speed: float, roughness: Any, conta
 
 
 def _field_arrays(model: TrackModel, rec: dict, t_offset: float = 0.0, x_offset: float = 0.0) -> dict:
-    """The recorded field as arrays, with the node and sleeper positions at zero shift [m]
-    (times and positions moved by `t_offset`, `x_offset` to the run's time origin)."""
+    """The recorded field as arrays, times and node and sleeper positions moved to the run's origin."""
     out = {k: np.array(v) for k, v in rec.items()}
     out["time"] = out["time"] - t_offset
     out["rail_x0"] = model.x_nodes - x_offset
@@ -186,66 +165,50 @@ def simulate(
 ) -> TimeDomainResult:
     """Simulate wheels rolling at constant speed over the discretely supported rail.
 
+    The run starts from the convected static deflection, fades the roughness
+    in during the lead-in, and counts ``t = 0`` from the start of the analysis
+    window (with an automatic lead-in of ``T`` the run started at ``a_l - c T``:
+    track and roughness repeat every period ``1/f1``).
+
     Parameters
     ----------
     track : Track
-        Track with a `DiscreteSupport` and ``viscous`` damping (the only kind
-        that maps exactly to dashpots; see `fourail.Damping`).
+        With a `DiscreteSupport` and ``viscous`` damping (the one kind that maps
+        exactly to dashpots).
     wheels : Wheel or sequence of Wheel
         Rigid wheels; wheel ``l`` is at ``x = position_l + c t``.
     speed : float
         ``c`` [m/s], >= 0 (0 needs `duration`).
     roughness : fourail roughness or callable, optional
-        Railhead roughness ``z(x)`` [m -> m], positive upwards: any
-        `fourail.roughness` type (`Harmonic`, `HarmonicSum`, `Profile`,
-        `Coefficients`, `Smooth`; its ``period_bays(L)`` sets the default
+        Railhead roughness ``z(x)`` [m -> m], positive upwards: a
+        `fourail.roughness` type (its ``period_bays(L)`` sets the default
         fundamental frequency) or a vectorised callable (then give
         `fundamental_frequency`); None for a smooth rail.
     contact : {"linear", "hertz"}
-        Linear spring ``k_H`` (never separates) or Hertz ``C_H delta^1.5``
-        with the same tangent stiffness at the static load, with loss of
-        contact.
+        Linear spring ``k_H`` (never separates) or Hertz ``C_H delta^1.5`` with
+        the same tangent stiffness at the static load, with loss of contact.
     fundamental_frequency : float, optional
-        ``f1`` [Hz] of the steady state; default ``c / (N L)`` with ``N``
-        the roughness period in bays (1 for a smooth rail). The time step is
-        chosen so that ``1 / f1`` is a whole number of steps.
+        ``f1`` [Hz] of the steady state; default ``c / (N L)``, ``N`` the
+        roughness period in bays.
     periods : int, optional
         Periods of ``1/f1`` in the analysis window (default: enough for 10
         bays, at least 2).
     duration : float, optional
-        Analysis window [s] when ``speed = 0`` (then the whole lead-in uses
-        the fine time step; roughness under the standing wheels is faded in).
+        Analysis window [s] when ``speed = 0``.
     settings : TimeDomainSettings, optional
-        Mesh, time step, lead-in, absorbing layer and run guards.
     progress : bool or callable, optional
         ``True`` shows the `fourail.progress` display on standard error; a
-        callable is called with the completed fraction (0..1) about every 2 %
-        of the steps.
+        callable gets the completed fraction (0..1) about every 2 % of the steps.
 
     Returns
     -------
     TimeDomainResult
-        Histories over the lead-in and the analysis window ``t >= 0``; its
-        `lead_in` says how long the lead-in was and whether it converged.
 
     Raises
     ------
-    InputError
-        For invalid input (field and accepted range named).
     SimulationError
         If the run produces non-finite values, its energy grows beyond the
         limit, or reflections from the model ends could reach the wheels.
-
-    Notes
-    -----
-    The run starts from the static deflection under the wheels, convected at
-    speed ``c`` (velocity ``-c dw/dx``), with the wheels in static contact;
-    the roughness is faded in during the lead-in. With the automatic lead-in
-    (``settings.lead_in_time`` None, `fourail.timedomain.leadin`) the run is
-    stepped forward one period ``1/f1`` at a time until it has converged,
-    and its time is then counted from the start of the window; as track and
-    roughness repeat every period (``c / f1 = N L``), this is the run that
-    starts at ``a_l - c T_lead``.
     """
     settings, wheels, c = _check_inputs(track, wheels, speed, roughness, contact, settings)
     if settings.lead_in_time is None and c > 0:
@@ -348,10 +311,7 @@ class _PeriodStepper:
 
     def converge(self, n: int, orders: int, settings: TimeDomainSettings, min_periods: int,
                  max_steps: int, tol: float) -> tuple[bool, float, int]:
-        """Step periods of `n` steps until the transient estimate is within the tolerance, or the budget ends.
-
-        Returns ``(converged, estimate, periods compared)``.
-        """
+        """Step periods of `n` steps until the estimate is within `tol` or the budget ends."""
         monitor = PeriodMonitor(orders, monitor_span(self.period))
         done, est = 0, float("inf")
         while True:

@@ -1,15 +1,12 @@
 """Newmark time stepping of the track with the wheels' contact forces solved implicitly.
 
-Each step: the track is advanced without contact forces (one banded solve
-with the effective matrix ``S = K + 4 M / dt^2 + 2 C / dt``), the response
-``S^-1 n_l`` to a unit contact force at every wheel is added with the contact
-forces as unknowns, and those solve ``M`` scalar equations (linear, or Hertz
-with Newton's method and Gauss-Seidel coupling between wheels) at the new
-time level. The rail displacement at a contact point is read with the same
-shape functions that distribute the force, plus the static flexibility of
-the clamped element under the load (the ``bubble``), which acts in series
-with the contact spring. When the wheels have rolled one bay the state is
-shifted by one bay's DOFs (the track is periodic).
+Each step advances the track without contact forces (one banded solve),
+adds the responses to unit contact forces at the wheels (`influence`) with
+the forces as unknowns, and solves for them at the new time level (linear,
+or Hertz by Newton's method, wheels coupled by Gauss-Seidel). The rail
+displacement at a contact point is read with the shape functions that
+distribute the force, plus the clamped-element flexibility (the ``bubble``)
+in series with the contact spring.
 """
 
 from __future__ import annotations
@@ -32,16 +29,14 @@ __all__ = ["ContactPath", "History", "Run", "WheelSet", "static_start", "run_ste
 
 @dataclass(frozen=True)
 class ContactPath:
-    """Where each wheel is in the model at every time instant (arrays of shape ``(M, n, ...)``).
+    """Where each wheel is in the model at every instant.
 
     Attributes
     ----------
-    element : numpy.ndarray of int, shape (M, n)
-        Element under the wheel.
+    element, dofs : numpy.ndarray of int
+        Element under the wheel ``(M, n)`` and its DOFs ``(M, n, 4)``.
     values : numpy.ndarray, shape (M, n, 4)
         Shape-function values (the consistent load vector of a unit load).
-    dofs : numpy.ndarray of int, shape (M, n, 4)
-        DOFs of that element.
     bubble : numpy.ndarray, shape (M, n)
         Flexibility [m/N] of the clamped element under the load.
     roughness : numpy.ndarray, shape (M, n)
@@ -64,10 +59,8 @@ class WheelSet:
 
     Attributes
     ----------
-    mass : numpy.ndarray
-        Wheel masses ``m_W`` [kg].
-    load : numpy.ndarray
-        Static loads ``W`` [N].
+    mass, load : numpy.ndarray
+        Wheel masses ``m_W`` [kg] and static loads ``W`` [N].
     laws : list
         Contact law of each wheel (`LinearLaw` or `HertzLaw`).
     """
@@ -84,19 +77,19 @@ class WheelSet:
 
 @dataclass
 class History:
-    """Histories recorded during the run (one column per time instant).
+    """Histories recorded during the run (one column per instant).
 
     Attributes
     ----------
     force, wheel_displacement, rail_displacement : numpy.ndarray, shape (M, n)
-        Contact force [N], wheel displacement [m, up], rail displacement under the wheel [m, down].
+        Contact force [N], wheel displacement [m, up], rail displacement under
+        the wheel [m, down].
     probe : numpy.ndarray, shape (2, n)
-        Rail displacement [m, down] at the entrances of the two absorbing layers.
+        Rail displacement [m, down] at the entrances of the absorbing layers.
     energy : numpy.ndarray or None, shape (n,)
         Total mechanical energy [J], if recorded.
     field : dict or None
-        With ``settings.record_field_from``: lists ``time``, ``shift`` (bays
-        rolled), ``rail_w`` (every rail node), ``sleeper_w``, ``sleeper_v``.
+        Lists ``time``, ``shift``, ``rail_w``, ``sleeper_w``, ``sleeper_v``.
     runtime_s : float
         Wall-clock time of the stepping [s].
     """
@@ -113,28 +106,22 @@ class History:
 def static_start(
     model: TrackModel, x_model: np.ndarray, load: np.ndarray, speed: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Static deflection under the wheels, convected at the wheel speed.
+    """Static deflection under the wheels, convected at the wheel speed (velocity ``-c du/dx``).
 
     Parameters
     ----------
     model : TrackModel
-        The finite track.
-    x_model : numpy.ndarray, shape (M,)
-        Wheel positions in the model [m].
-    load : numpy.ndarray, shape (M,)
-        Static loads [N].
+    x_model, load : numpy.ndarray, shape (M,)
+        Wheel positions in the model [m] and static loads [N].
     speed : float
-        ``c`` [m/s]; the velocity is ``-c dw/dx`` of the static deflection
-        moving with the wheels (central difference).
+        ``c`` [m/s].
 
     Returns
     -------
     u, v : numpy.ndarray
         Displacement [m] and velocity [m/s] of every DOF.
-    wc : numpy.ndarray, shape (M,)
-        Rail displacement under each wheel [m, down] (including the bubble).
-    dwc : numpy.ndarray, shape (M,)
-        Its rate of change [m/s] as the wheels move.
+    wc, dwc : numpy.ndarray, shape (M,)
+        Rail displacement under each wheel [m, down, with the bubble] and its rate [m/s].
     """
     ks = BandedSPD(model.K)
 
@@ -176,7 +163,7 @@ class _Stepper:
         self.load_max = float(np.max(wheels.load))
 
     def start(self, u: np.ndarray, v: np.ndarray, ww: np.ndarray, vw: np.ndarray) -> None:
-        """Initial state: track `u`, `v`; wheel displacement `ww` [m, up] and velocity `vw`; static forces."""
+        """Initial state: track `u`, `v`; wheel displacement `ww` [m, up], velocity `vw`; static forces."""
         self.u, self.v = u, v
         self.acc = -BandedSPD(self.model.M).solve(self.model.C @ v)
         self.pf = [float(p) for p in self.wheels.load]
@@ -201,11 +188,7 @@ class _Stepper:
             arr[-s:] = 0.0
 
     def free_step(self) -> np.ndarray:
-        """Newmark predictors and the step without contact forces: ``u_new - u~``.
-
-        ``u~ = u + dt v + dt^2/4 a``, ``v~ = v + dt/2 a``; then
-        ``S (u_new - u~) = f - K u~ - C v~``.
-        """
+        """Newmark predictors ``u~``, ``v~`` and the step without contact forces, ``u_new - u~``."""
         dt, ut, vt, tmp = self.dt, self.ut, self.vt, self.tmp
         np.multiply(self.v, dt, out=ut)
         ut += self.u
@@ -216,13 +199,7 @@ class _Stepper:
         return self.solver.solve(self.KC @ self.pq)
 
     def contact_flexibility(self, n1: int, x0: np.ndarray) -> tuple[list, list, list]:
-        """Responses to unit contact forces and the rail displacement they cause under every wheel.
-
-        Returns ``(cols, wfree, flex)``: ``cols[j] = (lo, g)`` the response to
-        a unit force at wheel ``j``, ``wfree[l]`` the rail displacement under
-        wheel ``l`` without contact forces, ``flex[l][j]`` the rail
-        displacement at wheel ``l`` per unit force at wheel ``j``.
-        """
+        """``(cols, wfree, flex)``: responses to unit forces, free rail displacement and coupling at the wheels."""
         n_w = self.wheels.count
         elem_dofs, values, element = self.path.dofs, self.path.values, self.path.element
         cols = []
@@ -336,20 +313,9 @@ class Run:
 
     Parameters
     ----------
-    model : TrackModel
-        The finite track.
-    wheels : WheelSet
-        Masses, loads and contact laws.
+    model, wheels, start, settings, probe_dofs, e_scale : As `run_steps`.
     path : ContactPath
-        The wheels' path; only its first instant is used here (the start).
-    start : tuple
-        ``(u, v, ww, vw, wc0)`` at the first instant (see `run_steps`).
-    settings : TimeDomainSettings
-        Influence tolerance, energy checks and recording.
-    probe_dofs : sequence of int
-        DOFs whose displacement is recorded (the layer entrances).
-    e_scale : float
-        Reference energy [J] of the energy guard.
+        The wheels' path; only its first instant is used here.
     """
 
     def __init__(self, model: TrackModel, wheels: WheelSet, path: ContactPath,
@@ -374,24 +340,22 @@ class Run:
 
     def advance(self, t: np.ndarray, path: ContactPath, progress: Callable[[float], None] | None = None,
                 record_from: float | None = None) -> np.ndarray:
-        """Step from the current instant ``t[0]`` through ``t[1:]`` along `path` (columns aligned with `t`).
+        """Step from the current instant ``t[0]`` through ``t[1:]``: the contact forces [N] ``(M, len(t) - 1)``.
 
         Parameters
         ----------
         t : numpy.ndarray
             Instants [s], ``t[0]`` the current one (already recorded).
         path : ContactPath
-            The wheels' path at the instants `t`; its ``shift`` counts bays
-            from the start of the run.
+            The wheels' path at `t`; its ``shift`` counts bays from the start.
         progress : callable, optional
-            Called with the completed fraction of this segment about every 2 % of its steps.
+            Gets the completed fraction of this segment about every 2 % of it.
         record_from : float, optional
-            Record the field (``settings.record_field_from`` set) at instants ``>=`` this.
+            Record the field (with ``settings.record_field_from``) from this time.
 
         Returns
         -------
-        numpy.ndarray, shape (M, len(t) - 1)
-            The contact forces [N] at ``t[1:]``.
+        numpy.ndarray
         """
         stepper, model, wheels = self.stepper, self.model, self.wheels
         stepper.path = path
@@ -454,39 +418,29 @@ def run_steps(
     e_scale: float,
     progress: Callable[[float], None] | None = None,
 ) -> History:
-    """Step the model through the instants `t`.
+    """Step the model through the instants `t` (`SimulationError` for a non-finite force or excess energy).
 
     Parameters
     ----------
     model : TrackModel
-        The finite track.
     wheels : WheelSet
-        Masses, loads and contact laws.
     path : ContactPath
-        The wheels' elements, shape functions and roughness at every instant.
     t : numpy.ndarray
         Instants [s].
     start : tuple
-        ``(u, v, ww, vw, wc0)``: track displacement and velocity, wheel
-        displacement [m, up] and velocity, rail displacement under the wheels
-        [m, down] at ``t[0]``.
+        ``(u, v, ww, vw, wc0)`` at ``t[0]``: track displacement and velocity,
+        wheel displacement [m, up] and velocity, rail under the wheels [m, down].
     settings : TimeDomainSettings
-        Influence tolerance, energy checks and recording (from ``settings.record_field_from``).
     probe_dofs : sequence of int
-        DOFs whose displacement is recorded (the layer entrances).
+        DOFs recorded (the layer entrances).
     e_scale : float
         Reference energy [J] of the energy guard.
     progress : callable, optional
-        Called with the completed fraction about every 2 % of the steps.
+        Gets the completed fraction about every 2 % of the steps.
 
     Returns
     -------
     History
-
-    Raises
-    ------
-    SimulationError
-        If a force becomes non-finite or the track energy exceeds the limit.
     """
     run = Run(model, wheels, path, start, settings, probe_dofs, e_scale)
     run.advance(t, path, progress, settings.record_field_from)

@@ -1,10 +1,9 @@
 """The time instants of a run: coarse lead-in, fine lead-in and the analysis window.
 
-The analysis window ``t >= 0`` is a whole number of periods of the
-fundamental frequency ``f1``, each a whole number of fine time steps; the
-lead-in before it is stepped first with a coarse step (`lead_in_max_frequency`),
-then with the fine one. The roughness is faded in over the start of the
-lead-in (half-cosine ramp).
+The window ``t >= 0`` is a whole number of periods of the fundamental
+frequency ``f1``, each a whole number of fine time steps; the lead-in before
+it is stepped first with a coarse step (`lead_in_max_frequency`), then with
+the fine one, the roughness faded in over its start.
 """
 
 from __future__ import annotations
@@ -22,28 +21,20 @@ __all__ = ["TimeGrid", "roughness_period", "time_grid", "ramp", "fundamental", "
 
 
 def roughness_period(roughness: Any, sleeper_spacing: float) -> int:
-    """Number of bays ``N`` after which track and roughness repeat together.
+    """Number of bays ``N`` [bays] after which track and roughness repeat together.
 
     Parameters
     ----------
     roughness : fourail roughness, callable or None
-        None for a smooth rail (``N = 1``); any object with a
-        ``period_bays(L)`` method (every `fourail.roughness` type) gives its
-        own period.
+        Anything with ``period_bays(L)`` (every `fourail.roughness` type); a
+        plain callable raises `InputError` (give the fundamental frequency);
+        None: a smooth rail, ``N = 1``.
     sleeper_spacing : float
         ``L`` [m].
 
     Returns
     -------
     int
-        ``N`` [bays].
-
-    Raises
-    ------
-    InputError
-        For a plain callable without ``period_bays`` (give the fundamental
-        frequency explicitly instead), or when the roughness has no period
-        of a whole number of bays.
     """
     if roughness is None:
         return 1
@@ -64,16 +55,14 @@ class TimeGrid:
     ----------
     time : numpy.ndarray
         Instants [s]: coarse lead-in, fine lead-in, analysis window ``t >= 0``.
-    window_start : int
-        Index of ``t = 0`` in `time`.
+    window_start, coarse_steps : int
+        Index of ``t = 0`` in `time`; number of coarse lead-in steps.
     time_step : float
         Fine time step [s].
     fundamental_frequency : float or None
         ``f1`` [Hz] (None for a standing wheel).
     periods : int
         Periods of ``1/f1`` in the window (0 for a standing wheel).
-    coarse_steps : int
-        Number of coarse lead-in steps.
     """
 
     time: np.ndarray
@@ -113,14 +102,7 @@ def fundamental(speed: float, sleeper_spacing: float, roughness: Any, fundamenta
 
     Parameters
     ----------
-    speed : float
-        ``c`` [m/s], > 0.
-    sleeper_spacing : float
-        ``L`` [m].
-    roughness : fourail roughness, callable or None
-        Its period ``N`` [bays].
-    fundamental_frequency : float or None
-        ``f1`` [Hz] when given (checked).
+    speed, sleeper_spacing, roughness, fundamental_frequency : As `time_grid`.
 
     Returns
     -------
@@ -169,7 +151,7 @@ def time_grid(
     duration: float | None,
     settings: TimeDomainSettings,
 ) -> TimeGrid:
-    """The time instants of a run.
+    """The time instants of a run (`InputError` beyond ``settings.max_steps`` steps).
 
     Parameters
     ----------
@@ -178,25 +160,18 @@ def time_grid(
     sleeper_spacing : float
         ``L`` [m].
     roughness : fourail roughness, callable or None
-        Sets the default fundamental frequency ``c / (N L)``.
+        Sets the default ``f1 = c / (N L)`` (`roughness_period`).
     fundamental_frequency : float or None
-        ``f1`` [Hz]; default from the roughness period.
+        ``f1`` [Hz]; default from the roughness.
     periods : int or None
         Periods of ``1/f1`` in the window (default: enough for 10 bays, >= 2).
     duration : float or None
         Window [s] for ``speed = 0`` (required then, refused otherwise).
     settings : TimeDomainSettings
-        Time step, lead-in and the step-count guard.
 
     Returns
     -------
     TimeGrid
-
-    Raises
-    ------
-    InputError
-        For an invalid `fundamental_frequency`, `periods` or `duration`, or
-        when the run would take more than ``settings.max_steps`` steps.
     """
     if speed > 0:
         if duration is not None:
@@ -228,21 +203,18 @@ def time_grid(
 
 
 def ramp(t: np.ndarray, t0: float, duration: float) -> np.ndarray:
-    """Half-cosine fade-in from 0 at `t0` to 1 at ``t0 + duration``.
+    """Half-cosine weights in [0, 1] fading in from 0 at `t0` to 1 at ``t0 + duration``.
 
     Parameters
     ----------
     t : numpy.ndarray
         Instants [s].
-    t0 : float
-        Start of the ramp [s].
-    duration : float
-        Ramp length [s]; <= 0 gives 1 everywhere.
+    t0, duration : float
+        Start and length [s] of the ramp; ``duration <= 0`` gives 1 everywhere.
 
     Returns
     -------
     numpy.ndarray
-        Weights in [0, 1], shape of `t`.
     """
     if duration <= 0:
         return np.ones_like(t)
