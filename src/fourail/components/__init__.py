@@ -1,13 +1,12 @@
 """Components of the wheel/track system: damping, rail, supports, track, wheel, Hertz contact, presets.
 
-Frozen, keyword-only dataclasses with SI units (see each class's attributes):
-`Rail` (Timoshenko or Euler-Bernoulli beam), `Spring`, `DiscreteSupport`
-(pad, sleeper, ballast), `TabulatedSupport` and `FunctionSupport` (a
-support's dynamic stiffness given as data or a function), `Track`, `Wheel`
-(rigid mass or `TabulatedReceptance`) and `Damping` (the loss-factor
-convention). `hertz_stiffness` and friends give the linearised contact
-stiffness; `paper_track`, `paper_wheel` and `paper_locomotive` the reference
-paper's components.
+Frozen, keyword-only dataclasses in SI units: `Rail` (Timoshenko or
+Euler-Bernoulli beam), `Spring`, `DiscreteSupport` (pad, sleeper, ballast),
+`TabulatedSupport` and `FunctionSupport` (a support's dynamic stiffness as
+data or a function), `Track`, `Wheel` (rigid mass or `TabulatedReceptance`)
+and `Damping` (the loss-factor convention); `hertz_stiffness` and friends
+give the linearised contact stiffness, `paper_track`, `paper_wheel` and
+`paper_locomotive` the reference paper's components.
 """
 
 from __future__ import annotations

@@ -1,22 +1,20 @@
 """Damping conventions: how a loss factor turns a real stiffness into a complex one.
 
-Time factor is :math:`e^{+i\\omega t}` throughout fourail. A spring of real
-stiffness ``k`` and loss factor ``eta`` has the complex dynamic stiffness
-``k * factor(eta, omega)`` with
+With the time factor :math:`e^{+i\\omega t}` a spring of real stiffness ``k``
+and loss factor ``eta`` has the complex dynamic stiffness ``k *
+factor(eta, omega)`` with
 
 ``hysteretic`` (default)
-    ``1 + i*eta*sgn(omega)``. The only choice of the three for which the
-    responses at ``+omega`` and ``-omega`` are complex conjugates, so that time
-    responses are real. At ``omega = 0`` the loss term vanishes (``sgn 0 = 0``):
-    the static stiffness is real.
+    ``1 + i*eta*sgn(omega)``: the one kind whose responses at ``+omega`` and
+    ``-omega`` are complex conjugates (real time responses); the static
+    stiffness is real (``sgn 0 = 0``).
 ``constant``
-    ``1 + i*eta`` for every ``omega``, including negative and zero frequency.
-    Responses at ``-omega`` are then not the conjugates of those at ``+omega``.
+    ``1 + i*eta`` at every ``omega``, negative and zero included (responses
+    at ``-omega`` are not the conjugates of those at ``+omega``).
 ``viscous``
-    ``1 + i*eta*omega/omega_ref``: a dashpot of coefficient
-    ``eta*k/omega_ref`` [N s/m] in parallel with the spring. It equals the
-    hysteretic value at ``omega = omega_ref`` and can be represented exactly
-    by a time-domain model.
+    ``1 + i*eta*omega/omega_ref``: a dashpot ``eta*k/omega_ref`` [N s/m]
+    beside the spring, equal to the hysteretic value at ``omega_ref`` and
+    exact in a time-domain model.
 """
 
 from __future__ import annotations
@@ -44,8 +42,8 @@ class Damping:
     kind : {"hysteretic", "constant", "viscous"}
         See the module documentation.
     reference_frequency : float
-        Frequency ``f_ref`` [Hz] at which a ``viscous`` element has the loss
-        factor it is given (``omega_ref = 2*pi*f_ref``). Unused by the other kinds.
+        ``f_ref`` [Hz] at which a ``viscous`` element has the loss factor it is
+        given (``omega_ref = 2*pi*f_ref``); unused by the other kinds.
     """
 
     kind: Literal["hysteretic", "constant", "viscous"] = "hysteretic"
@@ -68,20 +66,19 @@ class Damping:
         return 2.0 * math.pi * self.reference_frequency
 
     def factor(self, loss_factor: float, omega: ArrayLike) -> np.ndarray:
-        """Complex factor multiplying a real stiffness.
+        """Complex factor multiplying a real stiffness (``1 + i*eta*sgn(omega)`` for the default kind).
 
         Parameters
         ----------
         loss_factor : float
             Loss factor ``eta`` [-], ``>= 0``.
         omega : array_like
-            Radian frequency [rad/s]; may be negative (complex-valued allowed
-            only for ``constant`` and ``viscous``, which are analytic in omega).
+            Radian frequency [rad/s], any sign (complex only for ``constant`` and
+            ``viscous``, which are analytic in omega).
 
         Returns
         -------
         numpy.ndarray
-            ``1 + i*eta*sgn(omega)``, ``1 + i*eta`` or ``1 + i*eta*omega/omega_ref``.
         """
         omega = np.asarray(omega)
         if self.kind == "hysteretic":
@@ -91,9 +88,7 @@ class Damping:
         return 1.0 + 1j * loss_factor * omega / self.reference_omega
 
     def dashpot(self, stiffness: float, loss_factor: float) -> float:
-        """Viscous dashpot coefficient [N s/m] equivalent to ``stiffness, loss_factor``.
-
-        Only meaningful for the ``viscous`` kind: ``c = eta*k/omega_ref``.
+        """Viscous dashpot coefficient ``c = eta*k/omega_ref`` [N s/m] (the ``viscous`` kind only, else `InputError`).
 
         Parameters
         ----------
@@ -105,12 +100,6 @@ class Damping:
         Returns
         -------
         float
-            Dashpot coefficient [N s/m].
-
-        Raises
-        ------
-        InputError
-            If the kind is not ``viscous``.
         """
         if self.kind != "viscous":
             raise InputError(

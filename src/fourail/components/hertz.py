@@ -1,38 +1,29 @@
 """Hertz contact between wheel and rail: patch semi-axes, approach, constant and stiffness.
 
-Hertz contact
--------------
-Two elastic bodies of the same material touch at a point. In the rolling
-direction ``x`` the wheel has its rolling radius ``R_w`` and the rail is
-straight (infinite longitudinal radius); across the rail (``y``) the rail head
-has its crown radius ``R_r`` and the wheel tread its transverse profile
-radius (flat, i.e. infinite, by default). The gap between the undeformed
-surfaces is ``h = A x^2 + B y^2`` with
+Two elastic bodies of the same material touch at a point. Along the rail
+(``x``) the wheel has its rolling radius ``R_w`` and the rail is straight;
+across it (``y``) the rail head has its crown radius ``R_r`` and the wheel
+tread its transverse radius (flat by default). The gap is ``h = A x^2 + B
+y^2`` with
 
 .. math:: A = \\frac{1}{2 R_w}, \\qquad B = \\frac{1}{2}\\Big(\\frac{1}{R_r} + \\frac{1}{R_{w,t}}\\Big),
 
-and full Hertz theory (Johnson 1985, Sec. 4.2) gives an elliptical patch with
-semi-axes ``a`` (along ``x``) and ``b`` (along ``y``), the approach
-``delta`` and ``F = C_H delta^{3/2}``. The eccentricity equation is solved by
-root finding on the complete elliptic integrals, written in Carlson's
-symmetric form (``scipy.special.elliprf``/``elliprd``) so that the nearly
-circular and the very slender limits are both free of cancellation:
-``K(m) = R_F(0, 1-m, 1)``, ``K(m) - E(m) = (m/3) R_D(0, 1-m, 1)`` and
-``E(m)/(1-m) - K(m) = (m/3) R_D(0, 1, 1-m)``.
+and Hertz theory (Johnson 1985, Sec. 4.2) gives an elliptical patch with
+semi-axes ``a`` (along ``x``) and ``b`` (along ``y``), the approach ``delta``
+and ``F = C_H delta^{3/2}``. The elliptic integrals are written in Carlson's
+symmetric form (``scipy.special.elliprf``/``elliprd``), free of cancellation
+in the nearly circular and the very slender limits: ``K(m) = R_F(0, 1-m,
+1)``, ``K(m) - E(m) = (m/3) R_D(0, 1-m, 1)``, ``E(m)/(1-m) - K(m) = (m/3)
+R_D(0, 1, 1-m)``.
 
-For the reference paper's wheel (``R_w = 0.575`` m, ``W = 100`` kN) on a rail
-with a 0.3 m crown radius, steel ``E = 2.1e11`` Pa, ``nu = 0.3``, these
-functions give ``C_H = 1.00e11 N/m^1.5`` and ``k_H = 1.50e9 N/m``
-(``a = 7.98`` mm, ``b = 5.18`` mm, ``p0 = 1.16`` GPa). The paper states
-``k_H = 1.4e9 N/m`` without giving the rail radius; full Hertz theory gives
-that value for a crown radius of about 0.185 m. The empirical formula of
-Jenkins et al. (1974), ``delta = G W^{2/3}`` with
-``G = 4.57e-8 R_w^{-0.149} m/N^{2/3}``, gives ``k_H = 1.5 W^{1/3}/G = 1.40e9 N/m``
-for the paper's wheel, which is probably where the paper's value comes from.
-The difference is recorded here and in the tests, not tuned away.
-
-The contact filter of the finite patch, which uses these semi-axes, is in
-`fourail.roughness.contact_filter`.
+For the reference paper's wheel (``R_w = 0.575`` m, ``W = 100`` kN) on a
+0.3 m crown radius, steel ``E = 2.1e11`` Pa, ``nu = 0.3``, they give ``C_H =
+1.00e11 N/m^1.5`` and ``k_H = 1.50e9 N/m`` (``a = 7.98`` mm, ``b = 5.18`` mm,
+``p0 = 1.16`` GPa). The paper's ``k_H = 1.4e9 N/m`` (rail radius not given)
+corresponds to a crown radius of about 0.185 m; the empirical formula of
+Jenkins et al. (1974), ``delta = G W^{2/3}``, ``G = 4.57e-8 R_w^{-0.149}
+m/N^{2/3}``, gives ``k_H = 1.5 W^{1/3}/G = 1.40e9 N/m``, probably its origin.
+The contact filter of the finite patch is `fourail.roughness.contact_filter`.
 
 References
 ----------
@@ -79,7 +70,7 @@ __all__ = [
 
 
 def effective_modulus(youngs_modulus: float = 2.1e11, poisson: float = 0.3) -> float:
-    """Contact modulus ``E*`` [Pa] of two bodies of the same material.
+    """Contact modulus ``E* = E / (2 (1 - nu^2))`` [Pa] of two bodies of the same material.
 
     Parameters
     ----------
@@ -91,13 +82,6 @@ def effective_modulus(youngs_modulus: float = 2.1e11, poisson: float = 0.3) -> f
     Returns
     -------
     float
-        ``E* = E / (2 (1 - nu^2))`` [Pa], i.e.
-        ``1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2`` with equal materials.
-
-    Raises
-    ------
-    InputError
-        For ``E <= 0`` or ``nu`` outside (-1, 0.5].
     """
     e = check_positive("youngs_modulus", youngs_modulus, "Pa")
     nu = check_finite("poisson", poisson)
@@ -130,11 +114,7 @@ def _curvatures(wheel_radius: float, rail_radius: float, wheel_transverse_radius
 
 
 def _axis_ratio(curvature_ratio: float) -> float:
-    """Minor/major semi-axis ratio ``g = b/a <= 1`` for curvature ratio ``B/A >= 1``.
-
-    Solves ``B/A = R_D(0, 1, g^2) / R_D(0, g^2, 1)``, which is Johnson's
-    ``((a/b)^2 E(e) - K(e)) / (K(e) - E(e))`` with ``e^2 = 1 - g^2``.
-    """
+    """Semi-axis ratio ``g = b/a <= 1`` solving ``B/A = R_D(0, 1, g^2) / R_D(0, g^2, 1)`` for ``B/A >= 1``."""
     if curvature_ratio <= 1.0 + 1e-14:
         return 1.0
 
@@ -166,10 +146,9 @@ class HertzSolution:
         Linearised stiffness ``k_H = dF/d delta = 1.5 C_H^{2/3} W^{1/3}`` [N/m].
     deflection : float or ndarray
         Mutual approach ``delta = (W / C_H)^{2/3}`` [m].
-    semi_axis_longitudinal : float or ndarray
-        Semi-axis ``a`` of the contact ellipse in the rolling direction [m].
-    semi_axis_lateral : float or ndarray
-        Semi-axis ``b`` across the rail [m].
+    semi_axis_longitudinal, semi_axis_lateral : float or ndarray
+        Semi-axes ``a`` (rolling direction) and ``b`` (across the rail) of the
+        contact ellipse [m].
     max_pressure : float or ndarray
         Peak pressure ``p0 = 3 W / (2 pi a b)`` [Pa].
     """
@@ -201,31 +180,25 @@ def hertz_contact(
     wheel_radius : float
         Rolling radius of the wheel ``R_w`` [m], > 0.
     rail_radius : float
-        Transverse (crown) radius of the rail head ``R_r`` [m], > 0; the rail
-        is straight along its length.
+        Transverse (crown) radius of the rail head ``R_r`` [m], > 0 (the rail is
+        straight along its length).
     wheel_transverse_radius : float, optional
         Transverse radius of the wheel tread ``R_wt`` [m]: positive convex,
         negative concave (then ``|R_wt| > R_r``), ``inf`` (default) flat.
     youngs_modulus : float, optional
-        Young's modulus of wheel and rail [Pa] (default 2.1e11).
+        Young's modulus of wheel and rail [Pa].
     poisson : float, optional
-        Poisson's ratio [-] (default 0.3).
+        Poisson's ratio [-].
 
     Returns
     -------
     HertzSolution
-        ``C_H``, ``k_H``, ``delta``, semi-axes and peak pressure.
-
-    Raises
-    ------
-    InputError
-        For non-positive loads or radii, or a non-convex gap.
 
     Notes
     -----
     With ``A'`` the smaller and ``B'`` the larger relative curvature and
-    ``g = b'/a' <= 1`` the ratio of the semi-axes lying along them (the major
-    axis lies along the direction of smaller curvature),
+    ``g = b'/a' <= 1`` the ratio of the semi-axes along them (the major axis
+    lies along the smaller curvature),
 
     .. math::
         \\frac{B'}{A'} = \\frac{R_D(0,1,g^2)}{R_D(0,g^2,1)}, \\quad
@@ -283,27 +256,11 @@ def hertz_constant(
 
     Parameters
     ----------
-    wheel_radius : float
-        Rolling radius of the wheel ``R_w`` [m], > 0.
-    rail_radius : float
-        Transverse (crown) radius of the rail head ``R_r`` [m], > 0.
-    wheel_transverse_radius : float, optional
-        Transverse radius of the wheel tread ``R_wt`` [m]: positive convex,
-        negative concave (then ``|R_wt| > R_r``), ``inf`` (default) flat.
-    youngs_modulus : float, optional
-        Young's modulus of wheel and rail [Pa] (default 2.1e11).
-    poisson : float, optional
-        Poisson's ratio [-] (default 0.3).
+    wheel_radius, rail_radius, wheel_transverse_radius, youngs_modulus, poisson : As `hertz_contact`.
 
     Returns
     -------
     float
-        ``C_H`` [N/m^1.5].
-
-    Raises
-    ------
-    InputError
-        For non-positive loads or radii, or a non-convex gap.
     """
     return hertz_contact(
         1.0,
@@ -326,35 +283,17 @@ def hertz_stiffness(
 ) -> float | np.ndarray:
     """Linearised contact stiffness ``k_H = 1.5 C_H^{2/3} W^{1/3}`` [N/m] at load ``W`` [N].
 
-    This is the tangent stiffness ``dF/d delta`` of ``F = C_H delta^{3/2}`` at
-    the static load, the contact spring of the reference paper (Sec. 2,
-    "linearised Hertz contact spring").
+    The tangent stiffness ``dF/d delta`` at the static load: the contact spring
+    of the reference paper (Sec. 2, "linearised Hertz contact spring").
 
     Parameters
     ----------
-    load : float or array_like
-        Normal (static wheel) load ``W`` [N], > 0.
-    wheel_radius : float
-        Rolling radius of the wheel ``R_w`` [m], > 0.
-    rail_radius : float
-        Transverse (crown) radius of the rail head ``R_r`` [m], > 0.
-    wheel_transverse_radius : float, optional
-        Transverse radius of the wheel tread ``R_wt`` [m]: positive convex,
-        negative concave (then ``|R_wt| > R_r``), ``inf`` (default) flat.
-    youngs_modulus : float, optional
-        Young's modulus of wheel and rail [Pa] (default 2.1e11).
-    poisson : float, optional
-        Poisson's ratio [-] (default 0.3).
+    load, wheel_radius, rail_radius, wheel_transverse_radius, youngs_modulus, poisson : As `hertz_contact`.
 
     Returns
     -------
     float or ndarray
-        ``k_H`` [N/m], shaped like ``load``.
-
-    Raises
-    ------
-    InputError
-        For non-positive loads or radii, or a non-convex gap.
+        Shaped like `load`.
     """
     return hertz_contact(
         load,
@@ -375,35 +314,15 @@ def contact_semi_axes(
     youngs_modulus: float = 2.1e11,
     poisson: float = 0.3,
 ) -> tuple[float | np.ndarray, float | np.ndarray]:
-    """Semi-axes ``(a, b)`` [m] of the Hertz contact ellipse at load ``W`` [N].
+    """Semi-axes ``(a, b)`` [m] of the Hertz contact ellipse along and across the rail at load ``W`` [N].
 
     Parameters
     ----------
-    load : float or array_like
-        Normal load ``W`` [N], > 0.
-    wheel_radius : float
-        Rolling radius of the wheel ``R_w`` [m], > 0.
-    rail_radius : float
-        Transverse (crown) radius of the rail head ``R_r`` [m], > 0.
-    wheel_transverse_radius : float, optional
-        Transverse radius of the wheel tread ``R_wt`` [m]: positive convex,
-        negative concave (then ``|R_wt| > R_r``), ``inf`` (default) flat.
-    youngs_modulus : float, optional
-        Young's modulus of wheel and rail [Pa] (default 2.1e11).
-    poisson : float, optional
-        Poisson's ratio [-] (default 0.3).
+    load, wheel_radius, rail_radius, wheel_transverse_radius, youngs_modulus, poisson : As `hertz_contact`.
 
     Returns
     -------
-    a : float or ndarray
-        Semi-axis along the rail (rolling direction) [m].
-    b : float or ndarray
-        Semi-axis across the rail [m].
-
-    Raises
-    ------
-    InputError
-        For non-positive loads or radii, or a non-convex gap.
+    a, b : float or ndarray
     """
     c = hertz_contact(
         load,

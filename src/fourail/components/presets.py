@@ -54,14 +54,11 @@ def _load(name: str) -> dict[str, Any]:
 
 
 def load_preset(name: str) -> dict[str, Any]:
-    """Raw contents of preset `name` (a fresh deep copy).
-
+    """Raw contents of preset `name` (see `available_presets`), a fresh deep copy.
 
     Parameters
     ----------
     name : str
-        Preset name (see `available_presets`).
-
 
     Returns
     -------
@@ -84,16 +81,12 @@ _TRACK_KEYS = {
 
 
 def merge_tables(base: dict[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
-    """Deep merge of two tables: values of ``over`` replace those of ``base``, sub-tables merge.
-
+    """Deep merge of two tables: values of `over` replace those of `base` (not modified), sub-tables merge.
 
     Parameters
     ----------
     base : dict
-        The defaults (not modified).
     over : mapping
-        The overrides.
-
 
     Returns
     -------
@@ -133,8 +126,7 @@ def _prefixed(section: str):
 
 
 def track_from_mapping(spec: Mapping[str, Any]) -> Track:
-    """Build a `Track` from a ``[track]`` table (preset plus overrides).
-
+    """Build a `Track` from a ``[track]`` table (preset plus overrides; `InputError` naming a bad key or value).
 
     Parameters
     ----------
@@ -142,22 +134,15 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
         Keys ``preset`` (default ``"paper"``), ``sleeper_spacing`` [m],
         ``damping`` (``"hysteretic"``, ``"constant"``, ``"viscous"``),
         ``damping_reference_frequency`` [Hz] and the tables ``rail``
-        (``density`` [kg/m^3], ``youngs_modulus`` [Pa], ``shear_modulus``
-        [Pa], ``loss_factor``, ``area`` [m^2], ``second_moment`` [m^4],
+        (``density`` [kg/m^3], ``youngs_modulus`` [Pa], ``shear_modulus`` [Pa],
+        ``loss_factor``, ``area`` [m^2], ``second_moment`` [m^4],
         ``shear_coefficient``, ``theory``), ``pad`` and ``ballast``
-        (``stiffness`` [N/m], ``loss_factor``) and ``sleeper`` (``mass``
-        [kg]); a key left out takes the preset's value.
-
+        (``stiffness`` [N/m], ``loss_factor``) and ``sleeper`` (``mass`` [kg]);
+        a key left out takes the preset's value.
 
     Returns
     -------
     Track
-
-
-    Raises
-    ------
-    InputError
-        Naming an unknown key or a value out of range.
     """
     check_keys("track", spec, _TRACK_KEYS)
     preset = spec.get("preset", "paper")
@@ -204,12 +189,9 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
 def track_from_preset(name: str) -> Track:
     """The track of preset `name`.
 
-
     Parameters
     ----------
     name : str
-        Preset name.
-
 
     Returns
     -------
@@ -219,16 +201,12 @@ def track_from_preset(name: str) -> Track:
 
 
 def wheel_from_preset(name: str, position: float = 0.0) -> Wheel:
-    """The wheel of preset `name` at initial position `position` [m].
-
+    """The wheel of preset `name` at initial position `position` ``a_l`` [m].
 
     Parameters
     ----------
     name : str
-        Preset name.
     position : float
-        Initial position ``a_l`` [m].
-
 
     Returns
     -------
@@ -248,33 +226,28 @@ def wheel_from_preset(name: str, position: float = 0.0) -> Wheel:
 def paper_track(damping: str = "hysteretic") -> Track:
     """The track of the reference paper's Table 1 (with I = 30.55e-6 m^4).
 
+    UIC60 rail (Timoshenko) on pads 3.5e8 N/m (eta 0.25), half sleepers 162 kg,
+    ballast 50e6 N/m (eta 1.0), sleeper spacing 0.6 m.
 
     Parameters
     ----------
     damping : {"hysteretic", "constant", "viscous"}
-        Loss-factor convention (see `fourail.components.damping.Damping`);
-        hysteretic ``k(1 + i eta sgn omega)`` by default.
-
+        Loss-factor convention (`fourail.components.damping.Damping`).
 
     Returns
     -------
     Track
-        UIC60 rail (Timoshenko) on pads 3.5e8 N/m (eta 0.25), half sleepers
-        162 kg, ballast 50e6 N/m (eta 1.0), sleeper spacing 0.6 m.
     """
     track = track_from_preset("paper")
     return track if damping == "hysteretic" else track.with_damping(damping)
 
 
 def paper_wheel(position: float = 0.0) -> Wheel:
-    """The paper's locomotive wheel: 1350 kg, 100 kN, k_H = 1.4e9 N/m.
-
+    """The paper's locomotive wheel (1350 kg, 100 kN, k_H = 1.4e9 N/m) at `position` ``a_l`` [m] at ``t = 0``.
 
     Parameters
     ----------
     position : float
-        Initial position ``a_l`` [m] of the wheel (at ``t = 0``).
-
 
     Returns
     -------
@@ -284,14 +257,14 @@ def paper_wheel(position: float = 0.0) -> Wheel:
 
 
 def paper_locomotive() -> tuple[Wheel, ...]:
-    """The four wheels of the paper's locomotive (Section 4.3).
+    """The four wheels of the paper's locomotive (Section 4.3), first wheel first.
 
+    Paper wheels at ``a = 0, -3.3, -10, -13.3`` m (wheelbase 3.3 m, bogie
+    centres 10 m apart).
 
     Returns
     -------
     tuple of Wheel
-        Paper wheels at ``a = 0, -3.3, -10, -13.3`` m (wheelbase 3.3 m, bogie
-        centres 10 m apart), first wheel first.
     """
     positions = load_preset("paper")["locomotive"]["positions"]
     return tuple(paper_wheel(float(a)) for a in positions)

@@ -1,15 +1,12 @@
 """Track components: rail, discrete supports, and the periodic track.
 
-Conventions
------------
-* SI units throughout; frequencies ``omega`` in rad/s unless a name says Hz.
-* Time factor :math:`e^{+i\\omega t}`.
-* Rail displacement ``w`` positive downwards; the rail is an infinite
-  Timoshenko (or Euler-Bernoulli) beam on supports at ``x = j*L``, with
-  ``x = 0`` on a sleeper.
-* A support acts on the rail with the force ``-k_s(omega) * w(jL)``
-  (``k_s`` the complex dynamic stiffness of the support seen from the rail).
-* Loss factors enter through :class:`fourail.components.damping.Damping`.
+SI units, ``omega`` in rad/s unless a name says Hz, time factor
+:math:`e^{+i\\omega t}`. Rail displacement ``w`` positive downwards; the rail
+is an infinite Timoshenko (or Euler-Bernoulli) beam on supports at ``x =
+j*L``, ``x = 0`` on a sleeper, each acting on the rail with the force
+``-k_s(omega) * w(jL)`` (``k_s`` the complex dynamic stiffness of the support
+seen from the rail). Loss factors enter through
+:class:`fourail.components.damping.Damping`.
 """
 
 from __future__ import annotations
@@ -120,8 +117,7 @@ class Spring:
         check_nonnegative("loss_factor", self.loss_factor)
 
     def dynamic(self, omega: ArrayLike, damping: Damping) -> np.ndarray:
-        """Complex stiffness ``k * factor(eta, omega)`` [N/m].
-
+        """Complex stiffness ``k * factor(eta, omega)`` [N/m], the shape of `omega`.
 
         Parameters
         ----------
@@ -130,11 +126,9 @@ class Spring:
         damping : Damping
             Loss-factor convention.
 
-
         Returns
         -------
         numpy.ndarray
-            Complex stiffness [N/m], the shape of ``omega``.
         """
         return self.stiffness * damping.factor(self.loss_factor, omega)
 
@@ -146,11 +140,11 @@ class DiscreteSupport:
     Attributes
     ----------
     pad : Spring
-        Rail pad (between rail and sleeper) [N/m].
+        Rail pad (between rail and sleeper).
     sleeper_mass : float
         Mass of the (half-)sleeper ``m_S`` [kg].
     ballast : Spring
-        Ballast (between sleeper and ground) [N/m].
+        Ballast (between sleeper and ground).
     """
 
     pad: Spring
@@ -161,25 +155,15 @@ class DiscreteSupport:
         check_positive("sleeper.mass", self.sleeper_mass, "kg")
 
     def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:
-        """Dynamic stiffness of the support seen from the rail [N/m].
-
-        ``k_s = k_P (k_B - m_S w^2) / (k_P + k_B - m_S w^2)`` with complex
-        ``k_P``, ``k_B`` from `damping`.
-
+        """Complex dynamic stiffness ``k_s = k_P (k_B - m_S w^2) / (k_P + k_B - m_S w^2)`` [N/m] seen from the rail.
 
         Parameters
         ----------
-        omega : array_like
-            Radian frequency [rad/s], any sign.
-        damping : Damping
-            Loss-factor convention of pad and ballast.
-
+        omega, damping : As `Spring.dynamic`.
 
         Returns
         -------
         numpy.ndarray
-            Complex dynamic stiffness [N/m] (force on the rail per downward
-            rail displacement), the shape of ``omega``.
         """
         omega = np.asarray(omega)
         kp = self.pad.dynamic(omega, damping)
@@ -189,13 +173,12 @@ class DiscreteSupport:
 
 @dataclass(frozen=True, kw_only=True)
 class TabulatedSupport:
-    """Support given as a table of complex dynamic stiffness vs frequency.
+    """Support given as a table of complex dynamic stiffness against frequency.
 
-    Values between table points are interpolated linearly in real and
-    imaginary parts; outside the table the end values are held. At negative
-    frequency the conjugate of the value at ``|f|`` is used, so time responses
-    stay real. The table must start at 0 Hz with a real value (the static
-    stiffness).
+    Interpolated linearly in real and imaginary parts, the end values held
+    outside the table, the conjugate of the value at ``|f|`` at negative
+    frequency (real time responses). The table starts at 0 Hz with a real value
+    (the static stiffness).
 
     Attributes
     ----------
@@ -223,20 +206,16 @@ class TabulatedSupport:
         object.__setattr__(self, "values", tuple(complex(v) for v in k))
 
     def stiffness_at(self, omega: ArrayLike) -> np.ndarray:
-        """Dynamic stiffness [N/m] interpolated linearly in the table at ``|omega|``.
-
+        """Complex stiffness [N/m] interpolated in the table at ``|omega|``, conjugated for ``omega < 0``.
 
         Parameters
         ----------
         omega : array_like
             Radian frequency [rad/s], any sign.
 
-
         Returns
         -------
         numpy.ndarray
-            Complex stiffness [N/m]; conjugated for ``omega < 0`` (real time
-            responses).
         """
         omega = np.asarray(omega, dtype=float)
         f = np.abs(omega) / (2 * math.pi)
@@ -246,21 +225,15 @@ class TabulatedSupport:
         return np.where(omega < 0, np.conj(k), k)
 
     def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:  # noqa: ARG002
-        """Dynamic stiffness [N/m] from the table (the damping convention is in the data).
-
+        """Complex stiffness [N/m] from the table (`damping` unused: the convention is in the data).
 
         Parameters
         ----------
-        omega : array_like
-            Radian frequency [rad/s], any sign.
-        damping : Damping
-            Not used (present for the common support interface).
-
+        omega, damping : As `Spring.dynamic`.
 
         Returns
         -------
         numpy.ndarray
-            Complex stiffness [N/m].
         """
         return self.stiffness_at(omega)
 
@@ -269,13 +242,11 @@ class TabulatedSupport:
 class FunctionSupport:
     """Support given by a user function ``k_s(omega)`` [N/m] of radian frequency.
 
-    The function must accept a numpy array of ``omega`` [rad/s] (any sign)
-    and return the complex dynamic stiffness of the same shape.
-
     Attributes
     ----------
     function : callable
-        ``omega -> k_s`` [rad/s -> N/m].
+        ``omega -> k_s`` [rad/s -> N/m]: takes an array of ``omega`` (any sign)
+        and returns the complex dynamic stiffness of the same shape.
     name : str
         A label for printing.
     """
@@ -284,27 +255,15 @@ class FunctionSupport:
     name: str = "user function"
 
     def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:  # noqa: ARG002
-        """Dynamic stiffness [N/m] from the user function.
-
+        """Complex stiffness [N/m] from the user function (`damping` unused; non-finite values raise `InputError`).
 
         Parameters
         ----------
-        omega : array_like
-            Radian frequency [rad/s], any sign.
-        damping : Damping
-            Not used (the function carries its own damping).
-
+        omega, damping : As `Spring.dynamic`.
 
         Returns
         -------
         numpy.ndarray
-            Complex stiffness [N/m], the shape of ``omega``.
-
-
-        Raises
-        ------
-        InputError
-            If the function returns a non-finite value.
         """
         omega = np.asarray(omega)
         k = np.asarray(self.function(omega), dtype=complex)
@@ -347,14 +306,12 @@ class Track:
         return 2.0 * math.pi / self.sleeper_spacing
 
     def support_stiffness(self, omega: ArrayLike) -> np.ndarray:
-        """Complex dynamic stiffness of one support [N/m].
-
+        """Complex dynamic stiffness [N/m] of one support, with the track's damping convention.
 
         Parameters
         ----------
         omega : array_like
             Radian frequency [rad/s], any sign.
-
 
         Returns
         -------
@@ -363,19 +320,16 @@ class Track:
         return self.support.stiffness(omega, self.damping)
 
     def rail_moduli(self, omega: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-        """Complex bending and shear stiffness of the rail with its loss factor.
-
+        """Complex bending stiffness ``E I`` [N m^2] and shear stiffness ``kappa A G`` [N] with the rail's loss factor.
 
         Parameters
         ----------
         omega : array_like
             Radian frequency [rad/s], any sign.
 
-
         Returns
         -------
         EI, kGA : numpy.ndarray
-            ``E*I*(1 + i eta ...)`` [N m^2] and ``kappa*A*G*(1 + i eta ...)`` [N].
         """
         f = self.damping.factor(self.rail.loss_factor, omega)
         return self.rail.bending_stiffness * f, self.rail.shear_stiffness * f
@@ -383,17 +337,15 @@ class Track:
     def with_sleeper_spacing(self, spacing: float) -> "Track":
         """Copy with support spacing `spacing` [m] and the same support per unit length.
 
-        Pad and ballast stiffnesses and the sleeper mass are scaled by
-        ``spacing / L``, so ``k_s/L`` (and the support mass per length) is
-        unchanged: halving the spacing repeatedly tends to the continuously
-        supported rail. Only for a `DiscreteSupport`.
-
+        Pad and ballast stiffnesses and the sleeper mass are scaled by ``spacing /
+        L``, so ``k_s/L`` and the support mass per length are unchanged: halving the
+        spacing repeatedly tends to the continuously supported rail. Only for a
+        `DiscreteSupport`.
 
         Parameters
         ----------
         spacing : float
             New sleeper spacing [m], > 0.
-
 
         Returns
         -------
@@ -414,14 +366,12 @@ class Track:
     def with_damping(self, kind: str, reference_frequency: float | None = None) -> "Track":
         """Copy of this track with another damping convention.
 
-
         Parameters
         ----------
         kind : {"hysteretic", "constant", "viscous"}
             The convention (see `Damping`).
         reference_frequency : float, optional
             ``f_ref`` [Hz] of the viscous kind; the track's own by default.
-
 
         Returns
         -------

@@ -1,12 +1,10 @@
 """Wheels: rigid unsprung masses (or tabulated receptance) with a linear contact spring.
 
-Conventions
------------
-* Wheel displacement positive *upwards* (paper Eq. 1c); wheel/rail force
-  ``P`` positive when compressive.
-* Wheel receptance ``g(omega)``: upward wheel displacement per unit
-  compressive contact force, time factor :math:`e^{+i\\omega t}`. A rigid mass
-  has ``g = -1/(m*omega^2)`` (paper Eq. 11), undefined at ``omega = 0``.
+Wheel displacement positive *upwards* (paper Eq. 1c), wheel/rail force ``P``
+positive when compressive. The wheel receptance ``g(omega)`` is the upward
+wheel displacement per unit compressive contact force (time factor
+:math:`e^{+i\\omega t}`); a rigid mass has ``g = -1/(m*omega^2)`` (paper Eq.
+11), undefined at ``omega = 0``.
 """
 
 from __future__ import annotations
@@ -26,10 +24,10 @@ __all__ = ["Wheel", "TabulatedReceptance"]
 
 @dataclass(frozen=True, kw_only=True)
 class TabulatedReceptance:
-    """Wheel receptance from a table of complex values vs frequency (e.g. an FE model).
+    """Wheel receptance from a table of complex values against frequency (e.g. an FE model).
 
-    Linear interpolation in real and imaginary parts; conjugate at negative
-    frequency. Frequencies outside the table are an error (no extrapolation).
+    Interpolated linearly in real and imaginary parts, conjugate at negative
+    frequency; frequencies outside the table are an error.
 
     Attributes
     ----------
@@ -99,18 +97,17 @@ class Wheel:
         check_positive("wheel.contact_stiffness", self.contact_stiffness, "N/m")
 
     def wheel_receptance(self, omega: ArrayLike) -> np.ndarray:
-        """Wheel receptance ``g(omega)`` [m/N]: upward wheel displacement per compressive force.
+        """Wheel receptance ``g(omega)`` [m/N], complex: upward wheel displacement per compressive force.
 
         Parameters
         ----------
         omega : array_like
-            Radian frequency [rad/s], != 0 (the rigid wheel's ``-1/(m omega^2)``
-            is infinite at 0; paper Eq. 11).
+            Radian frequency [rad/s], != 0 (the rigid wheel's ``-1/(m omega^2)`` is
+            infinite at 0).
 
         Returns
         -------
         numpy.ndarray
-            Complex receptance [m/N].
         """
         omega = np.asarray(omega, dtype=float)
         if self.receptance is not None:
