@@ -19,6 +19,8 @@ __all__ = [
     "ReceptanceFallbackWarning",
     "InputDroppedWarning",
     "MemoryEstimateWarning",
+    "DampingConversionWarning",
+    "ResampledInputWarning",
     "WarningMessage",
     "warning_message",
     "issue",

@@ -29,17 +29,17 @@ RUNNER = Path(__file__).with_name("run_example.py")
 
 #: The tasks the gallery must cover: example -> the public names it must use for it.
 TASKS = {
-    "plot_default_case.py": ["load_case", "solve"],
+    "plot_default_case.py": ["load_case", "fourail.solve("],
     "plot_case_file.py": ["load_case", "soft_pad_track.toml"],
     "plot_measured_roughness.py": ["read_profile_csv", "Profile.from_samples"],
-    "plot_speed_sweep.py": ["sweep_speeds", "plot_sweep"],
-    "plot_effective_roughness.py": ["effective_roughness", "force_bands"],
+    "plot_speed_sweep.py": ["fourail.sweep(", "plot_sweep"],
+    "plot_effective_roughness.py": ["fourail.compute_bands("],
     "plot_locomotive.py": ["paper_locomotive"],
-    "plot_time_domain_hertz.py": ["simulate", 'contact="hertz"', "crosscheck"],
-    "plot_decay_rate.py": ["track_decay_rates"],
-    "plot_passby.py": ["passby"],
+    "plot_time_domain_hertz.py": ["fourail.simulate(", 'contact="hertz"', "fourail.cross_check("],
+    "plot_decay_rate.py": ["fourail.compute_decay_rates("],
+    "plot_passby.py": ["fourail.compute_passby("],
     "plot_study.py": ["fourail.study"],
-    "plot_roughness_growth.py": ["growth_rates", "evolve"],
+    "plot_roughness_growth.py": ["fourail.compute_growth_rates(", "fourail.evolve_roughness("],
 }
 
 

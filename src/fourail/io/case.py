@@ -128,6 +128,30 @@ class TimeDomainOptions:
     contact: str = "linear"
     table: tuple = ()
 
+    @classmethod
+    def of(cls, settings: Any = None, *, periods: int | None = None, harmonics: int | None = None,
+           contact: str = "linear") -> TimeDomainOptions:
+        """The options of a `fourail.timedomain.TimeDomainSettings` (for a case built from components).
+
+        Parameters
+        ----------
+        settings : TimeDomainSettings, optional
+            Mesh, time step, lead-in (default: the model's).
+        periods, harmonics, contact
+            As the attributes.
+
+        Returns
+        -------
+        TimeDomainOptions
+        """
+        from dataclasses import fields
+
+        kwargs = {} if settings is None else {f.name: getattr(settings, f.name) for f in fields(settings)}
+        if contact not in CONTACT_LAWS:
+            raise InputError(f"timedomain.contact must be one of {', '.join(map(repr, CONTACT_LAWS))}, "
+                             f"got {contact!r}")
+        return cls(tuple(sorted(kwargs.items())), periods, harmonics, contact)
+
     def settings_kwargs(self) -> dict[str, Any]:
         """Keyword arguments of `fourail.timedomain.TimeDomainSettings`.
 
@@ -195,7 +219,8 @@ class Case:
     title : str
         The case's title.
     roughness_realisations : tuple of Roughness
-        Every realisation of a spectrum roughness (default: ``roughness``).
+        Every realisation of a spectrum roughness, the first being
+        ``roughness`` (empty: the one roughness; `realisations` gives them).
     timedomain_options : TimeDomainOptions
         The checked ``[timedomain]`` table.
     spec : dict, optional
@@ -237,10 +262,13 @@ class Case:
         object.__setattr__(self, "wheels", wheels)
         if not isinstance(self.solver, SolverSettings):
             raise InputError(f"case solver must be a SolverSettings, got {type(self.solver).__name__}")
+        given = tuple(self.roughness_realisations)
         if self.roughness is None:
-            object.__setattr__(self, "roughness", Smooth())
-        if not self.roughness_realisations:
-            object.__setattr__(self, "roughness_realisations", (self.roughness,))
+            object.__setattr__(self, "roughness", given[0] if given else Smooth())
+        if given and given[0] is not self.roughness:
+            raise InputError("case roughness_realisations must start with the case's roughness (give both, or "
+                             "roughness_realisations alone)")
+        object.__setattr__(self, "roughness_realisations", given if len(given) > 1 else ())
         if self.spec is None:
             from .resolved import tables_of_components
 
@@ -254,6 +282,11 @@ class Case:
                 object.__setattr__(self, "notes", tuple(self.notes) + (issue(
                     f"the case's outputs cannot carry all of it ({why}): they do not repeat the computation",
                     InputDroppedWarning, stacklevel=4),))
+
+    @property
+    def realisations(self) -> tuple:
+        """Every roughness realisation (``roughness`` alone unless the case asks for several)."""
+        return self.roughness_realisations or (self.roughness,)
 
     @property
     def harmonics(self) -> int:

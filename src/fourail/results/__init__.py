@@ -25,6 +25,10 @@ _EXPORTS = {
     "Existence": "interaction",
     "InteractionResult": "interaction",
     "HarmonicSweep": "sweep",
+    "SpeedSweep": "sweep",
+    "BandLevels": "bands",
+    "Receptances": "receptance",
+    "CrossCheck": "crosscheck",
 }
 
 __all__ = [
@@ -32,6 +36,10 @@ __all__ = [
     "Component",
     "Existence",
     "HarmonicSweep",
+    "SpeedSweep",
+    "BandLevels",
+    "Receptances",
+    "CrossCheck",
     "ForceBands",
     "ForceBandStatistics",
     "EffectiveRoughness",

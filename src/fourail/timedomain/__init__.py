@@ -29,7 +29,7 @@ upwards; ``t = 0`` when wheel ``l`` is at its ``position``; harmonics
 """
 
 from .contact import HertzLaw, LinearLaw
-from .history import ForceComponent, TimeDomainResult
+from .history import ForceComponent, Simulation, TimeDomainResult
 from .model import AbsorbingLayer, TrackModel
 from .settings import SimulationError, TimeDomainSettings
 from .simulation import simulate
@@ -42,6 +42,7 @@ __all__ = [
     "LinearLaw",
     "SimulationError",
     "TimeDomainResult",
+    "Simulation",
     "TimeDomainSettings",
     "TrackModel",
     "roughness_period",

@@ -38,7 +38,9 @@ def growth_model(case: Case):
     """
     from ..growth.model import GrowthModel
 
-    setup = case.growth
+    from ..io.growth_table import growth_setup
+
+    setup = case.growth if case.growth is not None else growth_setup({}, case.wheels, case.speed)
     Nr = case.roughness.period_bays(case.track.sleeper_spacing)
     N = setup.period_bays or Nr * -(-MIN_DEFAULT_PERIOD_BAYS // Nr)
     if N % Nr:

@@ -143,7 +143,7 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
     if not isinstance(wheel, int) or not (0 <= wheel < len(case.wheels)):
         raise InputError(f"--wheel must be in 0..{len(case.wheels) - 1} (wheels from 0 in [[wheels]] order), "
                          f"got {wheel}")
-    roughnesses = list(case.roughness_realisations)
+    roughnesses = list(case.realisations)
     R = len(roughnesses)
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics}, "
                       f"{R} roughness realisation{'s' if R > 1 else ''} ...")

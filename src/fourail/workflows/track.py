@@ -41,7 +41,8 @@ def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: f
 
 
 def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequence[float] = (0.3,),
-                   sleepers: Sequence[int] = (0,), *, extra_orders: int = 8,
+                   sleepers: Sequence[int] = (0,), *, extra_orders: int = 8, samples_per_bay: int | None = None,
+                   margin_bays: float = 30.0, fmin: float = 20.0, fmax: float = 5000.0,
                    report: Callable[[str], None] | None = None,
                    progress: Callable[[float], None] | None = None) -> PassBy:
     """Rail, pad, sleeper and ballast responses at fixed points as the case's wheels pass (``fourail passby``).
@@ -59,6 +60,13 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
         Sleeper indices ``j`` (``x = jL``).
     extra_orders : int
         Response orders kept beyond ``+-K``.
+    samples_per_bay : int, optional
+        Time samples per ``L/c`` (default ``4 (K + extra_orders) + 4``).
+    margin_bays : float
+        The record runs from the first wheel this many bays ahead of the
+        first point to the last wheel as far past the last point.
+    fmin, fmax : float
+        Range [Hz] of the one-third-octave band levels.
     report : callable, optional
         Receives a status line once the input is checked.
     progress : callable, optional
@@ -75,7 +83,7 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     check_points(case.track, [w.position for w in case.wheels], positions, sleepers)
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
-    pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders, settings=case.solver,
-                progress=progress)
+    pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders, samples_per_bay=samples_per_bay,
+                margin_bays=margin_bays, fmin=fmin, fmax=fmax, settings=case.solver, progress=progress)
     solved = tuple(str(w) for w in result.warnings())  # the interaction's own (truncation, contact loss)
     return replace(pb, notes=solved + tuple(n for n in pb.notes if n not in solved), inputs=Inputs.of(case))
