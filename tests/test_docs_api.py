@@ -146,3 +146,15 @@ def test_the_quickstart_code_runs_on_its_case_file(tmp_path):
     assert run.stdout.count("InteractionResult(1 wheel(s), 40 m/s, N = 2, K = 50") == 2  # L/lambda = 7.5: N = 2
     assert "frequency_hz=500.0" in run.stdout and (tmp_path / "history.png").stat().st_size > 10_000
     assert (tmp_path / "spectrum.csv").read_text(encoding="utf-8").startswith("# ")
+
+
+def test_the_library_guide_snippets_run(tmp_path):
+    """Every Python block of the library guide runs as written, each in a fresh interpreter."""
+    text = (ROOT / "docs" / "guide" / "library.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    assert len(blocks) >= 8
+    env = dict(os.environ, MPLBACKEND="Agg", OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1")
+    for i, code in enumerate(blocks):
+        run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                             timeout=300)
+        assert run.returncode == 0, f"block {i}:\n{code}\n{run.stderr[-2000:]}"
