@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from ._floquet import Branch, Problem
-from ._gauss_kronrod import adaptive_gauss_kronrod
+from ._gauss_kronrod import KRONROD_NODES, adaptive_gauss_kronrod
 from ._kernel import indicator, lattice_integrand, pole_window, receptance_scale
 
 __all__ = ["legs", "free_poles", "leg_position", "real_parts", "real_contribution", "real_contribution_contracted",
@@ -39,11 +39,22 @@ def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
     return _GL_CACHE[n]
 
 
+#: Offset [m] beyond which the legs get panels graded towards ``t = 0`` (``exp(-t |d|)`` decays within ``1/|d|``).
+LEG_GRADING_OFFSET = 4.0
+
+
 def legs(pr: Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
-          poles: np.ndarray | None = None):
-    """Nodes ``u0 + i h t`` and weights (with ``i h dt``) of a vertical leg, panels refined near `poles`."""
+          poles: np.ndarray | None = None, reach: float = 0.0):
+    """Nodes ``u0 + i h t`` and weights (with ``i h dt``) of a vertical leg, panels refined near `poles`.
+
+    Offsets up to `reach` [m] weight the leg by ``exp(-t |d|)``: beyond
+    `LEG_GRADING_OFFSET` the first panel ``[0, 0.5]`` is graded by halving
+    down to ``1/(8 reach)``.
+    """
     x, wg = _gauss_legendre(nodes)
     edges = [np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])]
+    if reach > LEG_GRADING_OFFSET:
+        edges.append(0.5 * 2.0 ** -np.arange(1, math.ceil(math.log2(4.0 * reach)) + 1))
     if poles is not None and poles.size:
         tp = np.abs(poles.imag)
         d = np.abs(poles.real - u0)
@@ -175,13 +186,85 @@ def real_parts(track, speed: float, index: np.ndarray, rtol: float, jobs) -> lis
     return out
 
 
+def _panel_integrals(omega: np.ndarray) -> np.ndarray:
+    """``I[g, j] = int_{-1}^{1} l_j(x) exp(i omega_g x) dx`` of the Lagrange basis on the 15 Kronrod nodes.
+
+    Exact for the interpolating polynomial at any ``omega``: Gauss-Legendre
+    with 64 nodes for ``|omega| <= 40`` (degree 127), beyond it the finite
+    sum of integration by parts ``sum_m (-1)^m [l^(m) e^{i omega x}]_{-1}^{1}
+    / (i omega)^(m+1)`` (its terms fall like ``14/|omega|``).
+    """
+    out = np.empty(omega.shape + (KRONROD_NODES.size,), dtype=complex)
+    mid = np.abs(omega) <= 40.0
+    if mid.any():
+        xg, wg, lg, _, _ = _filon_tables()
+        out[mid] = (wg[None, :] * np.exp(1j * omega[mid][:, None] * xg[None, :])) @ lg
+    big = ~mid
+    if big.any():
+        _, _, _, d_plus, d_minus = _filon_tables()
+        w = omega[big]
+        m = np.arange(KRONROD_NODES.size)
+        fac = ((-1.0) ** m)[None, :] / (1j * w[:, None]) ** (m + 1)[None, :]
+        out[big] = (fac * np.exp(1j * w)[:, None]) @ d_plus - (fac * np.exp(-1j * w)[:, None]) @ d_minus
+    return out
+
+
+_FILON: list = []
+
+
+def _filon_tables() -> tuple:
+    """Gauss-Legendre nodes, weights and Lagrange values of the Kronrod basis; its derivatives at -+1."""
+    if not _FILON:
+        xk = KRONROD_NODES
+        xg, wg = np.polynomial.legendre.leggauss(64)
+        bw = np.array([1.0 / np.prod(xk[j] - np.delete(xk, j)) for j in range(xk.size)])
+        t = bw[None, :] / (xg[:, None] - xk[None, :])  # no Gauss-Legendre node is a Kronrod node
+        lg = t / t.sum(axis=1, keepdims=True)
+        coef = np.linalg.solve(np.vander(xk, xk.size, increasing=True), np.eye(xk.size))
+        d_plus, d_minus = np.zeros((xk.size, xk.size)), np.zeros((xk.size, xk.size))
+        for j in range(xk.size):
+            p = np.polynomial.Polynomial(coef[:, j])
+            for m in range(xk.size):
+                d_plus[m, j], d_minus[m, j] = p(1.0), p(-1.0)
+                p = p.deriv()
+        _FILON.append((xg, wg, lg, d_plus, d_minus))
+    return _FILON[0]
+
+
+def phase_weights(u: np.ndarray, wt: np.ndarray, ds: np.ndarray) -> np.ndarray:
+    """``(len(ds), len(u))`` weights of ``int g(u) exp(i u d) du`` on the accepted Kronrod panels.
+
+    The nodes `u` come in panels of 15 (`_gauss_kronrod`); where a panel's
+    half-width ``h`` times ``|d|`` exceeds 1 the weights are those of the
+    interpolating polynomial times the exact phase (a Filon-type rule, so the
+    phase needs no nodes of its own however far the offset); elsewhere they
+    are the Kronrod weights times ``exp(i u d)``.
+    """
+    ds = np.atleast_1d(np.asarray(ds, dtype=float))
+    W = wt[None, :] * np.exp(1j * ds[:, None] * u[None, :])
+    if u.size == 0:
+        return W
+    P = u.size // KRONROD_NODES.size
+    uu, ww = u.reshape(P, -1), wt.reshape(P, -1)
+    half = (uu[:, -1] - uu[:, 0]) / (2.0 * KRONROD_NODES[-1])
+    om = ds[:, None] * half[None, :]
+    far = np.abs(om) > 1.0
+    if far.any():
+        dd, pp = np.nonzero(far)
+        scale = 0.5 * ww.sum(axis=1)  # the half-width over the norm
+        I = _panel_integrals(om[dd, pp])
+        W3 = W.reshape(ds.size, P, -1)
+        W3[dd, pp] = (scale[pp] * np.exp(1j * ds[dd] * uu[pp, KRONROD_NODES.size // 2]))[:, None] * I
+        W = W3.reshape(ds.size, -1)
+    return W
+
+
 def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
     """Real-axis part ``(len(ds), len(rows), len(cols))`` [m/N] of one `real_parts` entry at the offsets `ds` [m]."""
     q, s, wt, X, A, (uh, fh, dh) = real
     D = ds.size
-    nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
+    wn = phase_weights(q - s * b0, wt, ds)  # (D, Q): weights times exp(i u d)
     rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
-    wn = wt[None, :] * nu
     left = wn[:, None, :] * X[:, ri].T[None]  # (D, R, Q)
     E = (left.reshape(-1, q.size) @ A[:, ci]).reshape(D, rows.size, cols.size)
     free = wn @ A  # (D, n_index)
@@ -192,9 +275,9 @@ def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
     jh = np.where(cols[pos] == s[hn], pos, -1)
     hn, jh = hn[jh >= 0], jh[jh >= 0]
     if hn.size:
-        V = A[hn][:, ri][None] * (wt[hn] * fh[hn])[None, :, None] * nu[:, hn][:, :, None]  # (D, H, R)
+        V = A[hn][:, ri][None] * fh[hn][None, :, None] * wn[:, hn][:, :, None]  # (D, H, R)
         same = rows[None, :] == s[hn][:, None]
-        V = np.where(same[None], (wt[hn] * dh[hn])[None, :, None] * nu[:, hn][:, :, None], V)
+        V = np.where(same[None], dh[hn][None, :, None] * wn[:, hn][:, :, None], V)
         M = np.zeros((hn.size, cols.size))
         M[np.arange(hn.size), jh] = 1.0
         E += np.swapaxes(V, 1, 2) @ M
@@ -207,9 +290,8 @@ def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
 def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weights):
     """`real_contribution` contracted with `weights` ``(len(cols), q)`` over the columns, block never formed."""
     q, s, wt, X, A, (uh, fh, dh) = real
-    nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
+    wn = phase_weights(q - s * b0, wt, ds)  # (D, Q)
     rho = np.exp(1j * ds[:, None] * (index * b0)[None, :])  # (D, n_index)
-    wn = wt[None, :] * nu
     aw = A[:, ci] @ weights  # (Q, q)
     wa = (wn[:, :, None] * aw[None]).transpose(1, 0, 2).reshape(q.size, -1)  # (Q, D q)
     E = (X[:, ri].T @ wa).reshape(ri.size, ds.size, -1).transpose(1, 0, 2)  # (D, R, q)
@@ -220,9 +302,9 @@ def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weight
     jh = np.where(cols[pos] == s[hn], pos, -1)
     hn, jh = hn[jh >= 0], jh[jh >= 0]
     if hn.size:
-        V = A[hn][:, ri][None] * (wt[hn] * fh[hn])[None, :, None] * nu[:, hn][:, :, None]  # (D, H, R)
+        V = A[hn][:, ri][None] * fh[hn][None, :, None] * wn[:, hn][:, :, None]  # (D, H, R)
         same = rows[None, :] == s[hn][:, None]
-        V = np.where(same[None], (wt[hn] * dh[hn])[None, :, None] * nu[:, hn][:, :, None], V)
+        V = np.where(same[None], dh[hn][None, :, None] * wn[:, hn][:, :, None], V)
         E += np.swapaxes(V, 1, 2) @ weights[jh]
     E *= rho[:, ri][:, :, None]
     ii, jj = np.nonzero(rows[:, None] == cols[None, :])
@@ -233,8 +315,7 @@ def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weight
 def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, weights, row_weights):
     """`real_contribution_contracted` with the rows contracted by `row_weights` too, index phases removed."""
     q, s, wt, X, A, (uh, fh, dh) = real
-    nu = np.exp(1j * ds[:, None] * (q - s * b0)[None, :])  # (D, Q)
-    wn = wt[None, :] * nu
+    wn = phase_weights(q - s * b0, wt, ds)  # (D, Q)
     node = (X[:, ri] @ row_weights)[:, :, None] * (A[:, ci] @ weights)[:, None, :]  # (Q, X, q)
     ii, jj = np.nonzero(rows[:, None] == cols[None, :])
     node = node + np.einsum("ni,ix,iq->nxq", A[:, ci[jj]], row_weights[ii], weights[jj])
@@ -246,6 +327,6 @@ def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, we
     hn, jh = hn[jh >= 0], jh[jh >= 0]
     if hn.size:
         same = rows[None, :] == s[hn][:, None]
-        coef = np.where(same, (wt[hn] * dh[hn])[:, None], A[hn][:, ri] * (wt[hn] * fh[hn])[:, None])  # (H, R)
-        out += np.einsum("dh,hx,hq->dxq", nu[:, hn], coef @ row_weights, weights[jh])
+        coef = np.where(same, dh[hn][:, None], A[hn][:, ri] * fh[hn][:, None])  # (H, R)
+        out += np.einsum("dh,hx,hq->dxq", wn[:, hn], coef @ row_weights, weights[jh])
     return out

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._contour import phase_weights
 from ._gauss_kronrod import AdaptiveResult, adaptive_gauss_kronrod
 from ._kernel import (
     BlockSpec,
@@ -115,22 +116,23 @@ def _assemble(spec: BlockSpec, res: AdaptiveResult, smin: int, smax: int) -> np.
     diag_pairs = [(i, j) for j, m in enumerate(cols) for i in np.nonzero(rows == m)[0]]
     hn, hcol, starts = _home_groups(spec, s, uh)
     # the phase exp(i (q + (k - s) beta0) d) factorises into a per-node part
-    # exp(i (q - s beta0) d) and a per-index part exp(i k beta0 d)
-    XW = X[:, ri] * wt[:, None]
+    # exp(i (q - s beta0) d), integrated exactly with the panels' interpolants
+    # (`_contour.phase_weights`), and a per-index part exp(i k beta0 d)
+    Xr = X[:, ri]
     Aci = A[:, ci]
-    Aw = A * wt[:, None]
     if hn.size:
         # home column: w a_k a_h = (w a_h) a_k for k != h, and a_h (1 + w a_h) for k = h
-        v0 = A[hn] * (wt[hn] * fh[hn])[:, None]
-        v0[np.arange(hn.size), uh[hn]] = wt[hn] * dh[hn]
+        v0 = A[hn] * fh[hn][:, None]
+        v0[np.arange(hn.size), uh[hn]] = dh[hn]
         v0 = v0[:, ri]
+    u = q - s * b0
     for t, d in enumerate(offsets):
-        nu = np.exp(1j * (q - s * b0) * d)
+        wn = phase_weights(u, wt, np.array([d]))[0]
         rho = np.exp(1j * index * b0 * d)
-        E = (XW.T * nu[None, :]) @ Aci
-        free = rho * (nu @ Aw)
+        E = (Xr.T * wn[None, :]) @ Aci
+        free = rho * (wn @ A)
         if hn.size:
-            sums = np.add.reduceat(v0 * nu[hn, None], starts, axis=0)
+            sums = np.add.reduceat(v0 * wn[hn, None], starts, axis=0)
             E[:, hcol[starts]] += sums.T
         E *= rho[ri][:, None]
         for i, j in diag_pairs:

@@ -211,7 +211,9 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
         for h in needed:
             sel = np.sign(up.imag) == h
             pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
-            nodes, wts = legs(pr, u_leg, h, t_max, poles=found[np.sign(found.imag) == h])
+            side = spec.offsets[(spec.offsets >= 0) if h == 1 else (spec.offsets < 0)]
+            reach = float(np.max(np.abs(side))) if side.size else 0.0
+            nodes, wts = legs(pr, u_leg, h, t_max, poles=found[np.sign(found.imag) == h], reach=reach)
             fac = -1.0 if sign == 1 else 1.0
             pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
     return pieces, n_poles, complete, (pr.sigma, ua, ub)
