@@ -1,12 +1,7 @@
 """Railhead roughness: periodic profiles for the solver, 1/3-octave spectra, random realisations, contact filter.
 
-`Smooth`, `Harmonic`, `HarmonicSum`, `Profile` and `Coefficients` are
-roughness profiles periodic over ``N`` sleeper bays (paper Eqs. 4-8;
-roughness positive upwards, metres), each callable as ``z(x)``;
-`RoughnessSpectrum` holds levels in 1/3-octave wavelength bands
-(dB re 1 um), `realise_profile` / `spectrum_realisations` draw random
-periodic profiles from one, and `ContactFilter` applies the contact filter of
-the finite patch (paper Eq. 5).
+The profiles (`Smooth`, `Harmonic`, `HarmonicSum`, `Profile`, `Coefficients`; paper Eqs. 4-8) are periodic
+over ``N`` sleeper bays, in metres, positive upwards; `RoughnessSpectrum` levels are in dB re 1 um.
 """
 
 from __future__ import annotations

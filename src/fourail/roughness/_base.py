@@ -29,24 +29,17 @@ def decompose_wavelength(
 
     Parameters
     ----------
-    wavelength : float
-        Roughness wavelength ``lambda`` [m].
-    sleeper_spacing : float
-        Sleeper spacing ``L`` [m].
+    wavelength, sleeper_spacing : float
+        Roughness wavelength ``lambda`` and sleeper spacing ``L`` [m].
     rtol : float
         Accepted relative error of ``k + n/N`` against ``L/lambda``.
     max_bays : int
-        Largest period ``N`` [bays] accepted.
+        Largest period ``N`` [bays]; `InputError` if none up to it is within ``rtol``.
 
     Returns
     -------
-    (k, N, n)
-        With ``n/N`` in lowest terms (``n = 0, N = 1`` when ``L/lambda`` is an integer).
-
-    Raises
-    ------
-    InputError
-        If no ``N <= max_bays`` represents ``L/lambda`` within ``rtol``.
+    (k, N, n) : tuple of int
+        ``n/N`` in lowest terms (``n = 0, N = 1`` when ``L/lambda`` is an integer).
     """
     lam = check_positive("roughness.wavelength", wavelength, "m")
     ratio = sleeper_spacing / lam
@@ -63,15 +56,10 @@ def decompose_wavelength(
 
 
 class Roughness:
-    """Base of the periodic roughness types.
-
-    Subclasses provide `period_bays(L)` and `coefficients(L, K)`; every
-    roughness is also callable as ``z(x)`` [m] (for time-domain models) and
-    gives an upper bound of its height, `max_height`.
-    """
+    """Base of the periodic roughness types: callable as ``z(x)`` [m], with `period_bays` and `coefficients`."""
 
     def period_bays(self, sleeper_spacing: float) -> int:
-        """Period ``N`` of the roughness in sleeper bays (paper Eq. 8).
+        """Period ``N`` [bays]: the smallest ``N >= 1`` with ``z(x + N L) = z(x)`` (paper Eq. 8).
 
         Parameters
         ----------
@@ -81,52 +69,29 @@ class Roughness:
         Returns
         -------
         int
-            The smallest ``N >= 1`` with ``z(x + N L) = z(x)``.
-
-        Raises
-        ------
-        InputError
-            If the roughness has no period of at most its cap of bays, or
-            refers to another sleeper spacing.
+            ``N``; `InputError` if it exceeds the cap of bays or the roughness refers to another ``L``.
         """
         raise NotImplementedError
 
     def coefficients(self, sleeper_spacing: float, harmonics: int) -> np.ndarray:
-        """Complex ``Z[n, k + K]`` [m] for ``n < N``, ``|k| <= K`` (paper Eq. 7).
+        """Complex coefficients ``Z[n, k + K]`` [m], ``n < N``, ``|k| <= K`` (paper Eqs. 6-7).
 
         Parameters
         ----------
         sleeper_spacing : float
             Sleeper spacing ``L`` [m].
         harmonics : int
-            Truncation ``K`` of the solver.
+            Truncation ``K`` of the solver; a roughness needing orders beyond it raises `InputError`.
 
         Returns
         -------
         ndarray, shape (N, 2K+1)
-            Row ``n`` holds the coefficients of the wavenumbers
-            ``(k + n/N) 2 pi / L``, ``k = -K .. K`` (Eq. 6).
-
-        Raises
-        ------
-        InputError
-            If the roughness needs harmonic orders beyond ``K``.
+            Row ``n`` holds the wavenumbers ``(k + n/N) 2 pi / L``, ``k = -K .. K`` (Eq. 6).
         """
         raise NotImplementedError
 
     def __call__(self, x: ArrayLike) -> np.ndarray:
-        """Roughness ``z(x)`` [m], positive upwards, at positions ``x`` [m] (``x = 0`` on a sleeper).
-
-        Parameters
-        ----------
-        x : array_like
-            Positions [m].
-
-        Returns
-        -------
-        ndarray
-            Heights [m], shaped like ``x``.
-        """
+        """Heights ``z(x)`` [m], positive upwards, shaped like ``x`` [m] (``x = 0`` on a sleeper)."""
         raise NotImplementedError
 
     @property

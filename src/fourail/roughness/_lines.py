@@ -1,8 +1,4 @@
-"""Lines of a periodic profile and the 1/3-octave bands they fall in (shared by spectrum and synthesis).
-
-A profile periodic over ``P`` is made of lines ``m = 1, 2, ...`` of
-wavelength ``P/m``; the mean square of line ``m`` is ``2 |Z_m|^2``.
-"""
+"""Lines ``m`` of a profile periodic over ``P`` (wavelength ``P/m``, mean square ``2 |Z_m|^2``) and their bands."""
 
 from __future__ import annotations
 
@@ -32,9 +28,7 @@ def line_bands(
 
 
 def default_samples(period_length: float, shortest_edge: float) -> int:
-    """Samples per period: a power of two with at least 4 per shortest wavelength ``shortest_edge`` [m]."""
-    # At least 4 samples per shortest wavelength in the spectrum (twice the
-    # Nyquist rate), rounded up to a power of two for the FFT.
+    """Samples per period: a power of two, at least 4 (twice Nyquist) per shortest wavelength ``shortest_edge``."""
     return int(2 ** math.ceil(math.log2(4.0 * period_length / shortest_edge)))
 
 

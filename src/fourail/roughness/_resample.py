@@ -53,13 +53,7 @@ def _fourier(x: np.ndarray, z: np.ndarray, period: float, n: int) -> np.ndarray:
 
 
 def resample_periodic(x: np.ndarray, z: np.ndarray, period: float, n: int, interpolation: str) -> np.ndarray:
-    """Heights at ``x_i = i period / n``, ``i < n``, of the periodic interpolant of the samples ``(x, z)``.
-
-    ``x`` must increase strictly and cover at most one period (a last sample
-    at ``x[0] + period`` is taken as the repeat of the first and dropped);
-    see `fourail.roughness.Profile.from_samples` for the interpolations and
-    their errors.
-    """
+    """Heights at ``i period / n``, ``i < n``, of the periodic interpolant of ``(x, z)`` (`Profile.from_samples`)."""
     if interpolation not in INTERPOLATIONS:
         raise InputError(f"profile interpolation must be one of {', '.join(INTERPOLATIONS)}, got {interpolation!r}")
     x, z = _one_period(x, z, period)

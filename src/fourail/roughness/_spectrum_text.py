@@ -10,11 +10,7 @@ __all__ = ["parse_spectrum_text"]
 
 
 def parse_spectrum_text(text: str, name: str) -> tuple[list[float], list[float], list[str], list[str]]:
-    """Wavelengths [m], levels [dB], ``# source:`` and ``# name:`` comments of a spectrum CSV text.
-
-    ``#`` lines are comments; the first other line must be the header
-    ``wavelength_m,level_db``; ``name`` prefixes the error messages.
-    """
+    """Wavelengths [m], levels [dB], ``# source:`` and ``# name:`` comments of a spectrum CSV text."""
     comments, names, rows = [], [], []
     for line in text.splitlines():
         s = line.strip()

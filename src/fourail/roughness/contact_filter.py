@@ -1,32 +1,19 @@
 """The contact filter of a finite wheel/rail contact patch.
 
-A patch of half-length ``a`` cannot follow roughness of wavelength
-comparable to ``2a``: the roughness that excites the wheel/track system is the
-roughness averaged over the patch (paper Eq. 5: "roughness expressed in
-Eq. (4) is understood to be the filtered roughness"). For wavenumber
-``k = 2 pi / lambda`` [rad/m] this module gives the power transfer
-``|H(k)|^2`` of
-
-* the one-dimensional filter (roughness the same across the patch width),
-  with the patch-averaging weight either uniform over the elliptical area
-  (``2 J_1(ka)/(ka)``) or the full Hertz pressure (``3 j_1(ka)/(ka)``), and
-* the two-dimensional filter of Remington (1987) and Thompson (1993, 1996) for
-  roughness that is incoherent across the patch width, with its correlation
-  parameter ``alpha``,
-
-their 1/3-octave band attenuations in dB, their application to a sampled
-periodic profile by FFT, and `ContactFilter`, which applies one of them to a
-`fourail.roughness` object. The patch semi-axes follow from Hertz theory
-(`fourail.components.hertz.contact_semi_axes`, `ContactFilter.from_hertz`).
+The roughness exciting the wheel/track system is the roughness averaged over the patch (paper Eq. 5).
+With roughness the same across the patch width (1-D filter), ``H(k) = int w(x) exp(i k x) dx`` for the
+patch weight ``w``: ``"uniform"`` (the elliptical area, or the Hertz pressure on the centre line),
+``H = 2 J_1(ka)/(ka)``, band mean ``|H|^2 -> 4/(pi (ka)^3)`` (30 dB per decade); ``"pressure"`` (the
+Hertz pressure integrated across the width), ``H = 3 j_1(ka)/(ka)``, band mean ``9/(2 (ka)^4)`` (40 dB
+per decade). The 2-D filter of Remington (1987) and Thompson (1993, 1996), for roughness incoherent
+across the width, fills in the zeros of the 1-D filter, tends to it as ``alpha -> 0`` and to
+``4/(pi sqrt(1 + beta^2) (ka)^3)``, ``beta = alpha b/a``, at short wavelength.
 
 References
 ----------
-P. J. Remington, "Wheel/rail rolling noise, I: Theoretical analysis",
-J. Acoust. Soc. Am. 81 (1987) 1805-1823.
-D. J. Thompson, "Wheel-rail noise generation, part II: contact filter",
-J. Sound Vib. 161 (1993) 421-446.
-D. J. Thompson, "On the relationship between wheel and rail surface roughness
-and rolling noise", J. Sound Vib. 193 (1996) 149-160.
+P. J. Remington, "Wheel/rail rolling noise, I: Theoretical analysis", J. Acoust. Soc. Am. 81 (1987) 1805-1823.
+D. J. Thompson, "Wheel-rail noise generation, part II: contact filter", J. Sound Vib. 161 (1993) 421-446;
+"On the relationship between wheel and rail surface roughness and rolling noise", 193 (1996) 149-160.
 """
 
 from __future__ import annotations
@@ -85,41 +72,28 @@ def contact_filter_band_db(
     alpha: float | None = None,
     points_per_band: int = 64,
 ) -> np.ndarray:
-    """Contact-filter attenuation in 1/3-octave wavelength bands [dB].
+    """Contact-filter attenuation ``10 log10 <|H|^2>`` [dB] (<= 0) in 1/3-octave wavelength bands.
 
     Parameters
     ----------
     wavelength_m : array_like
-        Band centre wavelengths [m] (IEC 61260-1 base-10 centres or their
-        nominal values; see `fourail.bands.band_edges`).
+        Band centre wavelengths [m] (exact base-10 or nominal, see `fourail.bands.band_edges`).
     half_length : float
         Patch semi-axis along the rail ``a`` [m].
     model : {"1d", "2d"}
-        `contact_filter_1d` (with ``weighting``) or `contact_filter_2d`
-        (needs ``half_width`` [m] and ``alpha`` [-]).
+        `contact_filter_1d` (with ``weighting``) or `contact_filter_2d` (with ``half_width``, ``alpha``).
     weighting : {"uniform", "pressure"}
         Patch averaging of the ``"1d"`` filter (see `contact_filter_transfer`).
-    half_width : float, optional
-        Patch semi-axis across the rail ``b`` [m] (``"2d"`` only, required there).
-    alpha : float, optional
-        Lateral correlation parameter [-] (``"2d"`` only, required there).
+    half_width, alpha : float, optional
+        Patch semi-axis across the rail ``b`` [m] and lateral correlation [-]; ``"2d"`` only, required there.
     points_per_band : int
-        Minimum number of wavenumbers per band; more are used where ``|H|^2``
-        oscillates within the band.
+        Minimum number of wavenumbers per band (more where ``|H|^2`` oscillates within it).
 
     Returns
     -------
     ndarray
-        ``10 log10 <|H|^2>`` [dB] (<= 0), the band mean taken with the
-        roughness energy spread evenly over ``ln k`` within each band (a
-        spectrum flat in its 1/3-octave band level density). Add it to a
-        roughness level to obtain the filtered level.
-
-    Raises
-    ------
-    InputError
-        For non-positive wavelengths or half-length, an unknown model or
-        weighting, or a ``"2d"`` model without ``half_width`` and ``alpha``.
+        Band means with the energy spread evenly over ``ln k``, shaped like ``wavelength_m``; add them
+        to roughness levels to get the filtered levels.
     """
     lam = check_finite_array("wavelength_m", wavelength_m)
     if np.any(lam <= 0):
@@ -157,45 +131,24 @@ def apply_contact_filter(
     half_width: float | None = None,
     alpha: float | None = None,
 ) -> np.ndarray:
-    """Filter a sampled periodic roughness profile by the contact filter (FFT).
+    """Filter sampled periodic roughness profiles by the contact filter (FFT); the mean is kept.
+
+    Line ``m`` (``k = 2 pi m / P``) is multiplied by the signed ``H(k)`` of `contact_filter_transfer`
+    (``"1d"``) or by ``sqrt(|H|^2)`` of `contact_filter_2d` (``"2d"``, a power filter without phase).
 
     Parameters
     ----------
     z : array_like
-        Roughness [m] sampled at ``x_i = x_0 + i * period_length / n`` along
-        the last axis (one period, ``n`` samples, without the repeated end
-        point); leading axes are separate profiles.
+        Roughness [m], one period of ``n >= 2`` uniform samples (no repeated end point) along the last
+        axis; leading axes are separate profiles.
     period_length : float
-        Period ``N L`` [m].
-    half_length : float
-        Patch semi-axis along the rail ``a`` [m].
-    model : {"1d", "2d"}
-        The one-dimensional (signed amplitude) or two-dimensional (power)
-        filter.
-    weighting : {"uniform", "pressure"}
-        Patch averaging of the ``"1d"`` filter.
-    half_width : float, optional
-        Patch semi-axis across the rail ``b`` [m] (``"2d"`` only, required there).
-    alpha : float, optional
-        Lateral correlation parameter [-] (``"2d"`` only, required there).
+        Period ``P = N L`` [m].
+    half_length, model, weighting, half_width, alpha : As `contact_filter_band_db`.
 
     Returns
     -------
     ndarray
-        Filtered roughness [m], same shape as ``z``. The mean is kept.
-
-    Raises
-    ------
-    InputError
-        For fewer than 2 samples, non-positive lengths or an unknown model.
-
-    Notes
-    -----
-    Line ``m`` (wavenumber ``2 pi m / (N L)``) is multiplied by the signed
-    ``H(k)`` of `contact_filter_transfer` for ``model="1d"`` (the exact patch
-    average of laterally uniform roughness, phase included) and by
-    ``sqrt(|H|^2)`` of `contact_filter_2d` for ``model="2d"``, which is a
-    statistical (power) filter with no phase of its own.
+        Filtered roughness [m], shaped like ``z``.
     """
     zz = check_finite_array("z", z)
     if zz.ndim == 0 or zz.shape[-1] < 2:
@@ -223,21 +176,12 @@ class ContactFilter:
     ----------
     half_length : float
         Patch semi-axis along the rail ``a`` [m], > 0.
-    model : {"1d", "2d"}
-        `contact_filter_1d` / `contact_filter_transfer` or `contact_filter_2d`.
-    weighting : {"uniform", "pressure"}
-        Patch averaging of the ``"1d"`` filter.
-    half_width : float or None
-        Patch semi-axis across the rail ``b`` [m] (``"2d"``, required there).
-    alpha : float or None
-        Lateral correlation parameter [-] (``"2d"``, required there).
+    model, weighting : str
+        ``"1d"`` (`contact_filter_transfer`; ``weighting`` ``"uniform"``/``"pressure"``) or ``"2d"``.
+    half_width, alpha : float or None
+        Patch semi-axis across the rail ``b`` [m] and lateral correlation [-] (``"2d"``, required there).
     source : str
         How ``a`` was obtained (free text).
-
-    Raises
-    ------
-    InputError
-        Naming the field (``contact_filter.<name>``) and its accepted range.
     """
 
     half_length: float
@@ -272,38 +216,24 @@ class ContactFilter:
         half_width: float | None = None,
         **hertz: float,
     ) -> "ContactFilter":
-        """The filter of the Hertz patch of a wheel on a rail head.
+        """The filter of the Hertz patch of a wheel on a rail head (``half_length`` the Hertz ``a``).
 
         Parameters
         ----------
         load : float
             Static wheel load ``W`` [N], > 0.
-        wheel_radius : float
-            Wheel rolling radius ``R_w`` [m], > 0.
-        rail_radius : float
-            Crown radius of the rail head ``R_r`` [m], > 0.
-        model : {"1d", "2d"}
-            Filter model.
-        weighting : {"uniform", "pressure"}
-            Patch averaging of the ``"1d"`` filter.
-        alpha : float, optional
-            Lateral correlation parameter [-] (``"2d"``).
+        wheel_radius, rail_radius : float
+            Wheel rolling radius ``R_w`` and rail-head crown radius ``R_r`` [m], > 0.
+        model, weighting, alpha : As the fields of `ContactFilter`.
         half_width : float, optional
-            Patch semi-axis across the rail [m] (``"2d"``); default: the Hertz ``b``.
+            Patch semi-axis across the rail [m] (``"2d"``); default the Hertz ``b``.
         **hertz : float
-            ``wheel_transverse_radius`` [m], ``youngs_modulus`` [Pa],
-            ``poisson`` [-] of `fourail.components.hertz.hertz_contact`.
+            ``wheel_transverse_radius`` [m], ``youngs_modulus`` [Pa], ``poisson`` [-] of
+            `fourail.components.hertz.hertz_contact`.
 
         Returns
         -------
         ContactFilter
-            With ``half_length`` the Hertz semi-axis ``a`` along the rail.
-
-        Raises
-        ------
-        InputError
-            For bad Hertz inputs (message prefixed ``contact_filter:``) or
-            filter fields.
         """
         try:
             a_h, b_h = contact_semi_axes(load, wheel_radius, rail_radius, **hertz)
@@ -322,67 +252,57 @@ class ContactFilter:
 
         Parameters
         ----------
-        wavenumber : array_like
-            Wavenumbers ``k`` [rad/m], >= 0.
+        wavenumber : As `contact_filter_transfer`.
 
         Returns
         -------
         ndarray
-            ``|H(k)|^2`` [-].
         """
         if self.model == "1d":
             return contact_filter_1d(wavenumber, self.half_length, weighting=self.weighting)  # type: ignore[arg-type]
         return contact_filter_2d(wavenumber, self.half_length, self.half_width, self.alpha)  # type: ignore[arg-type]
 
     def transfer(self, wavenumber: ArrayLike) -> np.ndarray:
-        """Amplitude factor [-] applied to a roughness line of wavenumber ``k``.
+        """Amplitude factor [-] of a roughness line of wavenumber ``k``.
 
         Parameters
         ----------
-        wavenumber : array_like
-            Wavenumbers ``k`` [rad/m], >= 0.
+        wavenumber : As `contact_filter_transfer`.
 
         Returns
         -------
         ndarray
-            The signed ``H(k)`` of the one-dimensional filter; ``sqrt(|H|^2)``
-            of the two-dimensional one (a power filter without phase).
+            Signed ``H(k)`` of the 1-D filter; ``sqrt(|H|^2)`` of the 2-D one (no phase).
         """
         if self.model == "1d":
             return contact_filter_transfer(wavenumber, self.half_length, weighting=self.weighting)  # type: ignore[arg-type]
         return np.sqrt(self.power(wavenumber))
 
     def band_db(self, wavelength_m: ArrayLike) -> np.ndarray:
-        """Attenuation in 1/3-octave wavelength bands [dB] (<= 0; see `contact_filter_band_db`).
+        """Attenuation [dB] (<= 0) in 1/3-octave wavelength bands (see `contact_filter_band_db`).
 
         Parameters
         ----------
-        wavelength_m : array_like
-            Band centre wavelengths [m].
+        wavelength_m : As `contact_filter_band_db`.
 
         Returns
         -------
         ndarray
-            ``10 log10 <|H|^2>`` [dB] per band.
         """
         return contact_filter_band_db(wavelength_m, self.half_length, model=self.model,  # type: ignore[arg-type]
                                       weighting=self.weighting, half_width=self.half_width,  # type: ignore[arg-type]
                                       alpha=self.alpha)
 
     def apply_samples(self, z: ArrayLike, period_length: float) -> np.ndarray:
-        """Filter sampled periodic profiles by FFT (see `apply_contact_filter`).
+        """Filter sampled periodic profiles [m] by FFT, keeping their shape (see `apply_contact_filter`).
 
         Parameters
         ----------
-        z : array_like
-            Roughness [m]; the last axis holds one period of uniform samples.
-        period_length : float
-            Period [m].
+        z, period_length : As `apply_contact_filter`.
 
         Returns
         -------
         ndarray
-            Filtered roughness [m], same shape as ``z``.
         """
         return apply_contact_filter(z, period_length, self.half_length, model=self.model,  # type: ignore[arg-type]
                                     weighting=self.weighting, half_width=self.half_width,  # type: ignore[arg-type]
@@ -394,20 +314,12 @@ class ContactFilter:
         Parameters
         ----------
         roughness : Roughness
-            `Smooth` (returned unchanged), `Profile` (filtered line by line by
-            FFT), `Harmonic` (amplitude times ``H(2 pi / lambda)``; a negative
-            ``H`` of the one-dimensional filter turns the phase by ``pi``) or
-            `HarmonicSum` (each harmonic).
+            `Smooth` (unchanged), `Profile` (filtered by FFT), `Harmonic` (amplitude times
+            ``H(2 pi / lambda)``, possibly negative) or `HarmonicSum` (each harmonic).
 
         Returns
         -------
         Roughness
-            The filtered roughness.
-
-        Raises
-        ------
-        InputError
-            For another roughness type.
         """
         if isinstance(roughness, Smooth):
             return roughness

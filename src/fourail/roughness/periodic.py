@@ -1,12 +1,8 @@
 """Railhead roughness periodic over N sleeper bays, in the form of paper Eqs. (4)-(8).
 
-Conventions
------------
-* ``z(x)`` [m] positive upwards; ``x = 0`` on a sleeper.
-* ``z(x) = sum_{n=0}^{N-1} sum_k Z[n, k] exp(i (k + n/N) beta0 x)`` with
-  ``beta0 = 2 pi/L`` (Eq. 6): ``Z[n, k]`` is the paper's ``Z~_nk = Z_{kN+n}``.
-* The contact patch filters out wavelengths shorter than about 2 cm (Eq. 5);
-  profiles are truncated there (``shortest_wavelength``).
+``z(x)`` [m] is positive upwards, ``x = 0`` on a sleeper, and
+``z(x) = sum_{n<N} sum_k Z[n, k] exp(i (k + n/N) beta0 x)``, ``beta0 = 2 pi/L`` (Eq. 6), with ``Z[n, k]``
+the paper's ``Z~_nk = Z_{kN+n}``; profiles stop at ``shortest_wavelength``, about 2 cm (Eq. 5).
 """
 
 from __future__ import annotations
@@ -67,23 +63,12 @@ class Harmonic(Roughness):
 
     Parameters
     ----------
-    amplitude : float
-        Amplitude [m] (10e-6 m is 17 dB re 1 um).
+    amplitude, phase : float
+        Amplitude [m] (10e-6 m is 17 dB re 1 um) and phase [rad] at ``x = 0``.
     wavelength : float
-        Wavelength [m]; ``L/wavelength`` must be ``k + n/N`` (Eq. 8) with
-        ``N <= max_bays`` within ``rtol``.
-    phase : float
-        Phase [rad] at ``x = 0``.
-    rtol : float
-        Relative tolerance of the rational decomposition (default
-        `WAVELENGTH_RTOL`, see `decompose_wavelength`).
-    max_bays : int
-        Largest period ``N`` [bays] accepted (default `MAX_PERIOD_BAYS`).
-
-    Raises
-    ------
-    InputError
-        For a non-finite amplitude or phase or a non-positive wavelength.
+        Wavelength [m]; ``L/wavelength`` must be ``k + n/N`` (Eq. 8) with ``N <= max_bays`` within ``rtol``.
+    rtol, max_bays : float, int
+        Tolerance and cap of bays of the decomposition (see `decompose_wavelength`).
     """
 
     amplitude: float
@@ -156,11 +141,6 @@ class HarmonicSum(Roughness):
     ----------
     harmonics : tuple of Harmonic
         The harmonics, at least one.
-
-    Raises
-    ------
-    InputError
-        For an empty sequence or an item that is not a `Harmonic`.
     """
 
     harmonics: tuple = field(default_factory=tuple)
@@ -199,17 +179,12 @@ class Profile(Roughness):
     Parameters
     ----------
     z : tuple of float
-        Heights [m] at ``x_i = i * N L / len(z)``, ``i = 0 .. len(z)-1``
-        (uniform samples over one period starting on a sleeper).
-    period_bays_ : int
-        Period ``N`` [bays] (the method `period_bays` returns it). Measured
-        samples off this grid (non-uniform, starting at ``x != 0``, with the
-        end point) go through ``Profile.from_samples(..., resample=True)``.
-    sleeper_spacing : float
-        ``L`` [m] the samples refer to.
+        Heights [m] at ``x_i = i N L / len(z)``, ``i < len(z)`` (uniform over one period from a sleeper);
+        measured samples off this grid go through ``Profile.from_samples(..., resample=True)``.
+    period_bays_, sleeper_spacing : int, float
+        Period ``N`` [bays] (returned by the method `period_bays`) and the ``L`` [m] the samples refer to.
     shortest_wavelength : float
-        Wavelengths shorter than this [m] are removed (contact-patch limit,
-        paper Eq. 5; 0.02 m by default).
+        Wavelengths shorter than this [m] are removed (contact-patch limit, paper Eq. 5).
     """
 
     z: tuple
@@ -244,57 +219,27 @@ class Profile(Roughness):
 
         Parameters
         ----------
-        x : array_like
-            Sample positions [m] along the track (``x = 0`` on a sleeper).
-            Without ``resample``: exactly the uniform grid
-            ``x_i = i N L / n``, ``i = 0 .. n-1`` (``n >= 4``, no repeated end
-            point). With ``resample``: any strictly increasing positions
-            within one period ``[x[0], x[0] + N L]``, from any start; a last
-            sample at ``x[0] + N L`` is taken as the repeat of the first and
-            dropped.
-        z : array_like
-            Heights [m] at ``x``, positive upwards.
-        period_bays : int
-            Period ``N`` [bays], >= 1.
-        sleeper_spacing : float
-            Sleeper spacing ``L`` [m], > 0.
+        x, z : array_like
+            Positions [m] (``x = 0`` on a sleeper) and heights [m], positive upwards. Without ``resample``,
+            ``x`` is the grid ``x_i = i N L / n``, ``i < n``, ``n >= 4``; with it, any strictly increasing
+            positions within one period (a last sample at ``x[0] + N L`` repeats the first and is dropped).
+        period_bays, sleeper_spacing : int, float
+            Period ``N`` [bays], >= 1, and sleeper spacing ``L`` [m], > 0.
         shortest_wavelength : float
-            Wavelength limit [m] of the profile (see the class notes).
+            Wavelength limit [m] (see `Profile`).
         resample : bool
-            Accept measured samples off the grid and interpolate them onto
-            the uniform grid (see ``interpolation``). Default False: samples
-            off the grid are refused.
+            Interpolate samples off the grid onto it (default False: they are refused).
         interpolation : {"cubic", "linear", "fourier"}
-            Interpolation of the resampling (``resample=True`` only; samples
-            already on the grid are used as they are):
-
-            * ``"cubic"`` (default): periodic cubic spline
-              (``scipy.interpolate.CubicSpline``, ``bc_type="periodic"``). For
-              a smooth profile with largest sample spacing ``h`` (including
-              the gap from the last sample to ``x[0] + N L``) the error of the
-              resampled heights is at most about ``(5/384) h^4 max|z''''|``;
-              for a harmonic of amplitude ``A`` and wavelength ``lambda``,
-              ``(5/384) A (2 pi h / lambda)^4``.
-            * ``"linear"``: piecewise linear, error at most
-              ``(h^2/8) max|z''|``, i.e. ``A (2 pi h / lambda)^2 / 8``.
-            * ``"fourier"``: trigonometric interpolation of uniform samples
-              spaced ``N L / len(x)`` from any ``x[0]`` (the Nyquist line
-              taken as a cosine); exact for a profile without lines at or
-              above the Nyquist order.
+            Resampling. For a harmonic of amplitude ``A``, wavelength ``lambda``, largest sample spacing ``h``
+            (the gap to ``x[0] + N L`` included): periodic cubic spline, error <= ``(5/384) A (2 pi h/lambda)^4``
+            (``(5/384) h^4 max|z''''|``); linear, ``A (2 pi h/lambda)^2 / 8``; ``"fourier"``, trigonometric
+            interpolation of uniform samples from any ``x[0]``, exact without lines at or above Nyquist.
         n_samples : int, optional
-            Grid size of the resampled profile (>= 4). Default: the power of
-            two giving at least four samples per ``shortest_wavelength``.
+            Size of the resampled grid (>= 4); default: a power of two, at least 4 per ``shortest_wavelength``.
 
         Returns
         -------
         Profile
-
-        Raises
-        ------
-        InputError
-            For samples off the uniform grid without ``resample`` (the message
-            says so), samples that do not increase or span more than one
-            period, or a bad period, spacing or count.
         """
         from ._resample import grid_heights
 
@@ -311,7 +256,12 @@ class Profile(Roughness):
         return self.period_bays_
 
     def line_coefficients(self) -> tuple[np.ndarray, np.ndarray]:
-        """Indices ``p`` and complex ``Z_p`` [m] of Eq. (4), after the wavelength limit."""
+        """Indices ``p`` and complex ``Z_p`` [m] of the lines of Eq. (4), after the wavelength limit.
+
+        Returns
+        -------
+        (ndarray of int, ndarray of complex)
+        """
         z = np.asarray(self.z)
         N = self.period_bays_
         P = N * self.sleeper_spacing
@@ -322,16 +272,13 @@ class Profile(Roughness):
         return p[keep], Zf[keep]
 
     def dropped_content(self) -> tuple[float, float]:
-        """What the wavelength limit removes: ``(rms fraction, shortest wavelength [m])``.
-
-        The fraction is the rms of the lines shorter than
-        ``shortest_wavelength`` relative to the rms of all lines (0 if none);
-        the wavelength is the shortest of those lines above 1e-6 of the
-        largest line (``inf`` if none).
+        """What the wavelength limit removes.
 
         Returns
         -------
-        tuple of float
+        (float, float)
+            The rms of the removed lines relative to all lines (0 if none), and the shortest removed wavelength [m]
+            among lines above 1e-6 of the largest (``inf`` if none).
         """
         z = np.asarray(self.z)
         P = self.period_bays_ * self.sleeper_spacing
@@ -387,25 +334,16 @@ class Profile(Roughness):
 class Coefficients(Roughness):
     """A roughness given directly by its coefficients ``Z[n, k + K]`` [m] (paper Eqs. 6-7).
 
-    Used to feed an excitation that is not a profile of its own (the
-    equivalent roughness of paper Eq. 33, the harmonics of a quasi-static
-    deflection, a sweep's unit harmonic) through the solver's roughness input.
+    For an excitation that is not a profile (paper Eq. 33's equivalent roughness, a quasi-static
+    deflection, a sweep's unit harmonic). A solver with more harmonics than ``K`` pads the array with
+    zeros; one with fewer truncates it if the dropped coefficients are zero (else `InputError`).
 
     Parameters
     ----------
     values : array_like
-        Complex ``(N, 2K+1)`` array: row ``n`` holds the wavenumbers
-        ``(k + n/N) beta0`` for ``k = -K .. K``.
+        Complex ``(N, 2K+1)`` array; row ``n`` holds the wavenumbers ``(k + n/N) beta0``, ``k = -K .. K``.
     sleeper_spacing : float, optional
-        ``L`` [m] the coefficients refer to; needed only to evaluate ``z(x)``
-        and checked against the track where given.
-
-    Notes
-    -----
-    A solver with more harmonics than ``K`` gets the array padded with zeros
-    (exact); one with fewer gets it truncated only if the dropped
-    coefficients are all zero, otherwise an `InputError` says which
-    ``solver.harmonics`` is needed.
+        ``L`` [m] the coefficients refer to, checked against the track; needed to evaluate ``z(x)``.
     """
 
     def __init__(self, values: ArrayLike, sleeper_spacing: float | None = None) -> None:

@@ -1,23 +1,10 @@
 """Roughness spectra in 1/3-octave wavelength bands: the spectrum object, presets, profile analysis.
 
-Random profiles with given band levels are drawn in `fourail.roughness.synthesis`;
-spectra are drawn by `fourail.plotting.roughness.plot_spectrum`.
-
-Conventions
------------
-* Wavelengths ``lambda`` in m, listed from long to short (EN 15610 practice).
-* Band levels in dB re 1 um: ``L = 10 log10(z_rms^2 / z0^2)``, ``z0 = 1e-6`` m,
-  where ``z_rms^2`` is the mean-square roughness carried by the band (a
-  harmonic of amplitude 10 um has ``z_rms^2 = 50 um^2`` and ``L = 17`` dB).
-* Bands follow the IEC 61260-1 base-10 series applied to wavelength: band
-  ``n`` has the exact centre ``lambda_n = 10^(n/10)`` m and the edges
-  ``lambda_n 10^(-1/20)`` (short) and ``lambda_n 10^(+1/20)`` (long); its
-  nominal label is the R10 preferred number (40 cm is band ``n = -4``,
-  0.315 cm is ``n = -25``). A wavelength ``lambda`` belongs to the band whose
-  edges satisfy ``short < lambda <= long``.
-* A profile periodic over ``P = N L`` is made of lines ``m = 1, 2, ...`` of
-  wavelength ``P/m``; the mean square of line ``m`` is ``2 |Z_m|^2`` with
-  ``Z_m`` the complex Fourier coefficient ``(1/n) sum_i z_i exp(-2 pi i m i/n)``.
+Wavelengths [m] are listed long to short (EN 15610 practice); band levels are in dB re 1 um,
+``10 log10(z_rms^2 / z0^2)``, ``z0 = 1e-6`` m, with ``z_rms^2`` the band's mean square (a harmonic of
+amplitude 10 um: 50 um^2, 17 dB). Bands are the IEC 61260-1 base-10 series on wavelength (`fourail.bands`;
+band ``n`` is centred on ``10^(n/10)`` m and holds ``short < lambda <= long``). A profile of period ``P``
+has lines ``m`` of wavelength ``P/m``, mean square ``2 |Z_m|^2``, ``Z_m = (1/n) sum_i z_i exp(-2 pi i m i/n)``.
 """
 
 from __future__ import annotations
@@ -67,12 +54,10 @@ class RoughnessSpectrum:
     wavelength_m : tuple of float
         Band centre wavelengths [m], > 0, strictly decreasing (long to short).
     level_db : tuple of float
-        Band levels [dB re 1 um], ``10 log10(z_rms^2 / (1 um)^2)``.
-    source : str
-        Where the numbers come from (free text, kept in full in the outputs).
-    name : str
-        Short name of the spectrum, its legend label in plots (e.g.
-        ``"ISO 3095:2013 limit"``; default: the start of `source`).
+        Band levels [dB re 1 um].
+    source, name : str
+        Where the numbers come from (free text, kept in full in the outputs), and a short one-line
+        name, the legend label in plots (e.g. ``"ISO 3095:2013 limit"``; default: the start of `source`).
     """
 
     wavelength_m: tuple
@@ -118,7 +103,7 @@ class RoughnessSpectrum:
         return level_db(self.total_mean_square(), REFERENCE_ROUGHNESS)
 
     def frequency(self, speed: float) -> np.ndarray:
-        """Band centre frequencies ``f = c / lambda`` [Hz].
+        """Band centre frequencies ``f = c / lambda`` [Hz], one per band.
 
         Parameters
         ----------
@@ -128,13 +113,12 @@ class RoughnessSpectrum:
         Returns
         -------
         ndarray
-            Frequencies [Hz], one per band (low to high).
         """
         c = check_positive("speed", speed, "m/s")
         return c / np.asarray(self.wavelength_m)
 
     def labels(self, unit: str = "cm") -> list[str]:
-        """Nominal band labels (see `fourail.bands.band_label`); non-standard centres print as ``%g``.
+        """Nominal band labels (see `fourail.bands.band_label`), long to short; other centres print as ``%g``.
 
         Parameters
         ----------
@@ -144,7 +128,6 @@ class RoughnessSpectrum:
         Returns
         -------
         list of str
-            One label per band, long to short.
         """
         scales = {"m": 1.0, "cm": 100.0, "mm": 1000.0}
         if unit not in scales:
@@ -164,8 +147,7 @@ class RoughnessSpectrum:
         Returns
         -------
         dict
-            ``{"bands": [{"wavelength_m": ..., "level_db": ...}, ...], "source": ...}``
-            (wavelengths in m, long to short; levels in dB re 1 um), and
+            ``{"bands": [{"wavelength_m": ..., "level_db": ...}, ...], "source": ...}``, long to short, and
             ``"name"`` when the spectrum has one.
         """
         out = {
@@ -183,8 +165,7 @@ class RoughnessSpectrum:
         ----------
         other : RoughnessSpectrum
             The spectrum to add (e.g. the wheel roughness to the rail's).
-        source : str, optional
-            Source text of the result (default: the two sources joined by ``+``).
+        source : As `energy_sum`.
 
         Returns
         -------
@@ -193,20 +174,18 @@ class RoughnessSpectrum:
         return energy_sum(self, other, source=source)
 
     def interpolate(self, wavelength_m: ArrayLike | None = None) -> "RoughnessSpectrum":
-        """Levels at other wavelengths, linear in dB against ``log10(lambda)``.
+        """Levels at other wavelengths, linear in dB against ``log10(lambda)`` (no energy redistribution).
 
         Parameters
         ----------
         wavelength_m : array_like, optional
-            Target wavelengths [m], within the range of the spectrum (no
-            extrapolation). Default: the exact base-10 band centres within it.
+            Target wavelengths [m] within the spectrum's range (no extrapolation); default the exact
+            base-10 band centres within it.
 
         Returns
         -------
         RoughnessSpectrum
-            Levels at the targets, sorted long to short. This interpolates a
-            level density (dB per band); it does not redistribute energy
-            between bands of different widths.
+            Sorted long to short.
         """
         lam = np.asarray(self.wavelength_m)
         if wavelength_m is None:
@@ -240,26 +219,17 @@ class RoughnessSpectrum:
                 f"total {self.total_level_db():.1f} dB re 1 um{src})")
 
     def to_csv(self, path: str | os.PathLike) -> Path:
-        """Write the spectrum as CSV ``wavelength_m,level_db`` (long to short, full precision).
+        """Write the spectrum as CSV ``wavelength_m,level_db``, with the header of `fourail.export.write_csv`.
 
-        The file has the self-describing header of `fourail.export.write_csv`
-        (``#`` comment lines: title, version, ``# source: ...`` and the
-        columns with their units); `from_csv` reads it back exactly.
+        Long to short, at full precision: `from_csv` reads the file back exactly.
 
         Parameters
         ----------
         path : path-like
-            File to write.
 
         Returns
         -------
         Path
-            The path written.
-
-        Raises
-        ------
-        InputError
-            If the file cannot be written.
         """
         from ..export import Column, write_csv
 
@@ -278,15 +248,13 @@ class RoughnessSpectrum:
         Parameters
         ----------
         ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
+            Axes to draw on (default: a new figure).
         **kwargs
-            Passed to `plot_spectrum` (``speed`` [m/s] adds a frequency axis;
-            the rest goes to ``ax.plot``).
+            Passed to `plot_spectrum` (``speed`` [m/s] adds a frequency axis; the rest goes to ``ax.plot``).
 
         Returns
         -------
         matplotlib.axes.Axes
-            The axes drawn on.
         """
         from ..plotting.roughness import plot_spectrum
 
@@ -294,26 +262,18 @@ class RoughnessSpectrum:
 
     @classmethod
     def from_csv(cls, path: str | os.PathLike, source: str | None = None) -> "RoughnessSpectrum":
-        """Read a CSV with header ``wavelength_m,level_db``.
+        """Read a CSV with header ``wavelength_m,level_db``; rows in any order are sorted long to short.
 
         Parameters
         ----------
         path : path-like
-            The file. Lines starting with ``#`` are comments; ``# source: ...``
-            lines give the source. Rows may come in any order; they are sorted
-            long to short.
+            The file; ``#`` lines are comments, ``# source: ...`` lines give the source.
         source : str, optional
             Source text of the result, replacing the file's ``# source:`` lines.
 
         Returns
         -------
         RoughnessSpectrum
-
-        Raises
-        ------
-        InputError
-            If the file cannot be read, lacks the header or has a row that is
-            not two numbers.
         """
         try:
             with open(path, encoding="utf-8") as fh:
@@ -333,28 +293,20 @@ class RoughnessSpectrum:
 
 
 def energy_sum(*spectra: RoughnessSpectrum, source: str | None = None) -> RoughnessSpectrum:
-    """Energy sum of spectra band by band: ``10 log10(sum 10^(L_i/10))`` [dB].
+    """Energy sum of spectra band by band, ``10 log10(sum 10^(L_i/10))`` [dB] (e.g. wheel + rail roughness).
 
-    E.g. wheel + rail roughness gives the total roughness (incoherent
-    addition). The result holds the bands common to all spectra; bands match
-    when their centres agree within 3 % (1/3-octave centres are 26 % apart).
+    The result holds the bands common to all: centres within 3 % (1/3-octave centres are 26 % apart).
 
     Parameters
     ----------
     *spectra : RoughnessSpectrum
-        The spectra to add.
+        The spectra to add, at least one.
     source : str, optional
         Source text of the result (default: the sources joined by ``+``).
 
     Returns
     -------
     RoughnessSpectrum
-        The summed levels [dB re 1 um] on the common bands.
-
-    Raises
-    ------
-    InputError
-        If fewer than one spectrum is given or the spectra share no band.
     """
     if not spectra:
         raise InputError("energy_sum needs at least one spectrum")
@@ -405,11 +357,6 @@ def load_spectrum_preset(name: str) -> RoughnessSpectrum:
     Returns
     -------
     RoughnessSpectrum
-
-    Raises
-    ------
-    InputError
-        If ``name`` is not one of `available_spectrum_presets`.
     """
     names = available_spectrum_presets()
     if name not in names:
@@ -426,36 +373,24 @@ def analyse_profile(
     band_wavelengths: ArrayLike | None = None,
     source: str = "",
 ) -> RoughnessSpectrum:
-    """1/3-octave band levels of a sampled periodic profile, by FFT.
+    """1/3-octave band levels ``10 log10(sum_m 2|Z_m|^2 / z0^2)`` [dB re 1 um] of a sampled periodic profile.
 
     Parameters
     ----------
-    x : array_like
-        Sample positions [m], evenly spaced by ``period_length / n``.
-    z : array_like
-        Roughness [m] at ``x`` (one period).
+    x, z : array_like
+        Positions [m], evenly spaced by ``period_length / n``, and roughness [m] over one period.
     period_length : float
         Period ``P`` [m] of the profile.
     band_wavelengths : array_like, optional
-        Band centres [m] to report. Default: every base-10 band that holds at
-        least one line ``P/m`` and lies wholly above the Nyquist wavelength
-        ``2 P / n``, omitting bands whose energy is below ``1e-20`` of the
-        profile's mean square (rounding noise of bands the profile does not
-        excite).
+        Band centres [m] to report; each must hold a line ``P/m`` and lie above the Nyquist wavelength
+        ``2 P / n``. Default: every such base-10 band, omitting those below ``1e-20`` of the profile's
+        mean square (rounding noise).
     source : str
         Source text of the result.
 
     Returns
     -------
     RoughnessSpectrum
-        Band levels ``10 log10(sum_m 2|Z_m|^2 / z0^2)`` [dB re 1 um] over the
-        lines ``P/m`` in each band.
-
-    Raises
-    ------
-    InputError
-        For unevenly sampled input, or a requested band that holds no line or
-        reaches beyond the Nyquist wavelength.
     """
     xx = check_finite_array("x", x)
     zz = check_finite_array("z", z)

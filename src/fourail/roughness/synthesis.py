@@ -1,10 +1,9 @@
 """Random periodic roughness profiles with given 1/3-octave band levels.
 
-`realise_profile` draws random-phase samples ``(x, z)`` whose band levels
-reproduce a `RoughnessSpectrum` exactly; `spectrum_realisations` turns them
-into the `Profile` objects the solver and the time-domain model take, one per
-realisation, contact-filtered when asked (paper Eq. 5: the roughness of
-Eq. 4 is the filtered roughness).
+A band's mean square ``sigma_b^2`` is shared equally by its ``M_b`` lines of wavelength ``P/m``:
+``z(x) = sum_m A_m cos(2 pi m x / P + phi_m)``, ``A_m = sqrt(2 sigma_b^2 / M_b)``, phases independent and
+uniform on ``[0, 2 pi)``. Only the phases are random: each realisation has the band levels exactly.
+`realise_profile` gives the samples, `spectrum_realisations` the `Profile` objects.
 """
 
 from __future__ import annotations
@@ -33,47 +32,29 @@ def realise_profile(
     seed: int | np.random.Generator | None = None,
     realisations: int = 1,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Random-phase roughness profile, periodic over ``period_length``, with the given band levels.
+    """Random-phase roughness samples, periodic over ``period_length``, with the band levels of ``spectrum``.
 
     Parameters
     ----------
     spectrum : RoughnessSpectrum
-        Target band levels [dB re 1 um].
+        Target band levels [dB re 1 um]; each band must hold a line ``P/m`` (else use more bays).
     period_length : float
-        Period ``P = N L`` [m] (N sleeper bays of spacing L).
+        Period ``P = N L`` [m].
     n_samples : int, optional
-        Samples per period (even). Default: the power of two giving at least
-        four samples per shortest band-edge wavelength.
+        Samples per period, even, with the shortest band's lines below Nyquist; default: the power of two
+        with at least four samples per shortest band-edge wavelength.
     seed : int or numpy.random.Generator, optional
         Seed of the random phases (reproducible when given).
     realisations : int
-        Number of independent profiles (phase sets).
+        Number of independent profiles (phase sets); the memory needed is checked against
+        `fourail.resources.memory_limit` before any array is made.
 
     Returns
     -------
     x : ndarray, shape (n_samples,)
         Positions ``x_i = i P / n_samples`` [m] on ``[0, P)``.
     z : ndarray, shape (n_samples,) or (realisations, n_samples)
-        Roughness [m], positive upwards; 1-D when ``realisations == 1``.
-
-    Raises
-    ------
-    InputError
-        If a band of the spectrum contains no line ``P/m`` (period too short:
-        use more bays), if the sampling cannot resolve the shortest band
-        (``n_samples`` too small: its lines must lie below the Nyquist line),
-        or if the synthesis would need more memory than
-        `fourail.resources.memory_limit` (checked before any array is made).
-
-    Notes
-    -----
-    Each band's mean square ``z0^2 10^(L/10)`` is shared equally between the
-    lines ``m`` of wavelength ``P/m`` inside the band; line ``m`` gets
-    amplitude ``A_m = sqrt(2 sigma_b^2 / M_b)`` and an independent phase
-    uniform on ``[0, 2 pi)``: ``z(x) = sum_m A_m cos(2 pi m x / P + phi_m)``.
-    The amplitudes are deterministic, so every realisation reproduces the band
-    levels exactly (up to rounding) and only the phases are random.
-    Wavelengths outside the spectrum's bands carry no energy; the mean is 0.
+        Roughness [m], positive upwards, zero mean; 1-D when ``realisations == 1``.
     """
     if not isinstance(spectrum, RoughnessSpectrum):
         raise InputError(f"spectrum must be a RoughnessSpectrum, got {type(spectrum).__name__}")
@@ -123,33 +104,7 @@ def realise_profile(
 
 def _synthesis_samples(period_length: float, spectrum: RoughnessSpectrum, realisations: int,
                       n_samples: int | None, change: str) -> int:
-    """Samples per period of a synthesis, after checking its memory against the limit.
-
-    Parameters
-    ----------
-    period_length : float
-        Period ``P`` [m].
-    spectrum : RoughnessSpectrum
-        The spectrum (its shortest band edge sets the default sampling).
-    realisations : int
-        Number of profiles ``R``.
-    n_samples : int or None
-        Samples asked for (None: `default_samples`).
-    change : str
-        What to lower, naming the keys, for the message.
-
-    Returns
-    -------
-    int
-        The samples per period ``n``.
-
-    Raises
-    ------
-    InputError
-        When `fourail.resources.estimate_synthesis` of ``max(n, P / lambda_min)``
-        samples (the band lines are listed up to ``P / lambda_min`` whatever
-        ``n``) and ``R`` realisations exceeds `fourail.resources.memory_limit`.
-    """
+    """Samples per period of a synthesis, after checking its memory (lines to ``P / lambda_min``)."""
     short, _ = band_edges(np.asarray(spectrum.wavelength_m))
     shortest = float(np.min(np.atleast_1d(short)))
     needed = 4.0 * period_length / shortest
@@ -179,32 +134,21 @@ def spectrum_realisations(
 
     Parameters
     ----------
-    spectrum : RoughnessSpectrum
-        Target band levels [dB re 1 um].
-    period_bays : int
-        Period ``N`` of the profiles [sleeper bays], >= 1.
-    sleeper_spacing : float
-        Sleeper spacing ``L`` [m] (the period is ``N L``).
-    seed : int or numpy.random.Generator, optional
-        Seed of the random phases; realisation ``i`` uses the ``i``-th row of
-        phases drawn from it, so the first is the profile a single
-        realisation with that seed gives.
+    spectrum, seed : As `realise_profile`.
+        Realisation ``i`` uses the ``i``-th row of phases drawn from ``seed`` (the first is the profile
+        of a single realisation with that seed).
+    period_bays, sleeper_spacing : int, float
+        Period ``N`` [sleeper bays], >= 1, and sleeper spacing ``L`` [m]: the period is ``N L``.
     realisations : int
         Number of profiles ``R`` >= 1.
     shortest_wavelength : float
         Wavelength limit [m] of the profiles (see `Profile`).
     contact_filter : ContactFilter, optional
-        Applied to the samples by FFT before the profiles are made.
+        Applied to the samples (FFT) before the profiles are made.
 
     Returns
     -------
     list of Profile
-        ``R`` profiles sampled as `realise_profile` samples them.
-
-    Raises
-    ------
-    InputError
-        For a bad period, count or spectrum (see `realise_profile`).
     """
     if not isinstance(period_bays, (int, np.integer)) or isinstance(period_bays, bool) or period_bays < 1:
         raise InputError(f"roughness.period_bays must be an integer >= 1, got {period_bays!r}")
