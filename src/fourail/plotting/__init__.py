@@ -1,10 +1,11 @@
 """Every matplotlib call of fourail.
 
-Plot functions take ``ax=None``, create a figure only when none is given and
-return the Axes they drew on (`plot_receptance`: its two Axes); matplotlib is
-imported lazily and the backend is never set here (the command line picks
-``Agg``). They take arrays or result objects by their attributes, never
-importing the packages that make them.
+Plot functions take ``ax=None`` (a figure is made only when none is given) and return the Axes they drew
+on (`plot_receptance`: its two Axes). ``title`` is the case's title, drawn above the panel's own;
+``label`` names the result in the legend, so that results drawn on one Axes, each continuing the curve
+styles after those already there, stay apart; ``**style`` goes to ``ax.plot``. They read arrays or result
+objects by their attributes, never importing the packages that make them; matplotlib is imported lazily
+and the backend is never set here (the command line picks ``Agg``).
 """
 
 from __future__ import annotations

@@ -1,9 +1,4 @@
-"""Axes of 1/3-octave band levels: against wavelength (long to short) or frequency, band-centre ticks.
-
-Bands missing from a spectrum (empty bands, or levels below the floor of
-`fourail.plotting._style.level_floor`) leave a gap in the line: no line is
-drawn across them.
-"""
+"""Axes of 1/3-octave band levels against wavelength (long to short) or frequency; missing bands leave a gap."""
 
 from __future__ import annotations
 
@@ -21,19 +16,7 @@ __all__ = ["with_gaps", "band_numbers_or_none", "wavelength_levels",
 
 
 def with_gaps(x: Any, y: Any, numbers: Any) -> tuple[np.ndarray, np.ndarray]:
-    """``x, y`` with a NaN point between bands whose numbers are not consecutive (a gap in the line).
-
-    Parameters
-    ----------
-    x, y : array_like
-        Band centres and levels, in band order.
-    numbers : array_like of int
-        Band numbers of the points.
-
-    Returns
-    -------
-    x, y : numpy.ndarray
-    """
+    """``x, y`` with a NaN point between bands whose numbers are not consecutive (a gap in the line)."""
     x, y, n = (np.asarray(v, dtype=float) for v in (x, y, numbers))
     if x.size < 2:
         return x, y
@@ -42,32 +25,12 @@ def with_gaps(x: Any, y: Any, numbers: Any) -> tuple[np.ndarray, np.ndarray]:
 
 
 def band_number(frequency_hz: Any) -> np.ndarray:
-    """Band numbers ``round(10 log10 f)`` of 1/3-octave band centres [Hz].
-
-    Parameters
-    ----------
-    frequency_hz : array_like
-        Band centres [Hz] (exact or nominal).
-
-    Returns
-    -------
-    numpy.ndarray of int
-    """
+    """Band numbers ``round(10 log10 f)`` of 1/3-octave band centres [Hz] (exact or nominal)."""
     return np.rint(10.0 * np.log10(np.asarray(frequency_hz, dtype=float))).astype(int)
 
 
 def band_numbers_or_none(wavelength_m: Any) -> np.ndarray | None:
-    """Band numbers of 1/3-octave wavelength band centres [m], or None when they are not band centres.
-
-    Parameters
-    ----------
-    wavelength_m : array_like
-        Wavelengths [m].
-
-    Returns
-    -------
-    numpy.ndarray of int or None
-    """
+    """Band numbers of 1/3-octave wavelength band centres [m], or None when they are not band centres."""
     lam = np.atleast_1d(np.asarray(wavelength_m, dtype=float))
     if lam.size == 0:
         return None
@@ -83,28 +46,7 @@ def _floored(lev: np.ndarray, floor: float) -> np.ndarray:
 
 def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, str]], speed: float | None = None,
                       styles: Iterable[dict] | None = None, legend: str = "right", **kwargs: Any) -> Any:
-    """Band levels [dB re 1 µm] against wavelength [cm], long to short, ticks at band centres.
-
-    Parameters
-    ----------
-    ax : matplotlib Axes
-        Axes to draw on.
-    curves : iterable of (wavelength_m, level_db, label)
-        One line each (markers at the band centres; gaps across missing bands).
-    speed : float, optional
-        Running speed ``c`` [m/s]: adds a secondary axis of frequency ``c/lambda`` [Hz].
-    styles : iterable of dict, optional
-        ``ax.plot`` keywords per curve (default `curve_style`, continuing
-        after the curves already on `ax`).
-    legend : {"right", "below"}
-        Side of the axes for the legend (`fourail.plotting._style.legend_outside`).
-    **kwargs
-        Passed to ``ax.plot``.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-    """
+    """Curves ``(wavelength_m, level_db, label)`` [dB re 1 µm] against wavelength [cm] (``speed``: frequency axis)."""
     from matplotlib.ticker import FuncFormatter, NullFormatter
 
     curves = [(np.asarray(lam, dtype=float), np.asarray(lev, dtype=float), label) for lam, lev, label in curves]
@@ -148,19 +90,7 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
 
 
 def frequency_band_axis(ax: Any, frequency_hz: Any) -> Any:
-    """Log frequency axis with ticks at the band centres, labelled with their nominal values.
-
-    Parameters
-    ----------
-    ax : matplotlib Axes
-        Axes drawn on.
-    frequency_hz : array_like
-        Band centres [Hz] of the data.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-    """
+    """Log frequency axis with ticks at the band centres [Hz], labelled with their nominal values."""
     f = np.asarray(frequency_hz, dtype=float)
     ax.set_xscale("log")
     if f.size:

@@ -1,22 +1,8 @@
 """The one figure style of fourail: axes, titles, legends, curve styles, ticks, floors, saving.
 
-Every PNG of the command line and of ``fourail reproduce`` is drawn with these
-helpers: figures of `FIGSIZE` with constrained layout and a grid; labels
-capitalised with their unit in brackets; the case title above the figure's
-own title (`set_title`); legends outside the data (`legend_outside`);
-curves that may coincide told apart by colour, line style and marker
-(`curve_style`); discrete spectra as stems (`stems`); levels cut at a floor
-relative to the largest one (`level_floor`) so that numerical noise does not
-stretch the axis; tick labels chosen so that they never overlap
-(`wavelength_ticks`, `band_ticks`).
-
-Several results drawn on one Axes stay apart: every curve carries the
-`CURVE_GID` tag, and a plot function starts its styles after the curves
-already there (`next_curve`); marks that belong to the axes rather than to a
-result (sleepers, standard limits) are drawn once per axes (`already_drawn`).
-
-matplotlib is imported on first use and the backend is never set here: the
-command line picks ``Agg``; a script or notebook keeps its own.
+Figures of `FIGSIZE` with constrained layout and a grid; the case title above the panel's own; legends
+outside the data; successive curves differ in colour, line style and marker, and a plot continues after
+the `CURVE_GID` curves already on its Axes; marks of the axes (sleepers, limits) are drawn once.
 """
 
 from __future__ import annotations
@@ -69,7 +55,6 @@ def new_axes(ax: Any = None, figsize: tuple[float, float] = FIGSIZE) -> Any:
     Parameters
     ----------
     ax : matplotlib Axes, optional
-        Axes to draw on.
     figsize : tuple of float
         Size of a new figure [inch].
 
@@ -85,22 +70,7 @@ def new_axes(ax: Any = None, figsize: tuple[float, float] = FIGSIZE) -> Any:
 
 
 def curve_style(i: int, *, marker: bool = True, line: bool = True) -> dict:
-    """Colour, line style and marker of the `i`-th curve (`CURVE_STYLES`, cycled).
-
-    Parameters
-    ----------
-    i : int
-        Index of the curve (0-based).
-    marker : bool
-        Keep the marker (drawn hollow, small, on a subset of points by `markevery`).
-    line : bool
-        Keep the line (``False``: markers only).
-
-    Returns
-    -------
-    dict
-        Keyword arguments of ``ax.plot`` (with ``gid`` = `CURVE_GID`).
-    """
+    """``ax.plot`` keywords of the ``i``-th curve (`CURVE_STYLES`, cycled; hollow markers, ``gid`` `CURVE_GID`)."""
     st = dict(CURVE_STYLES[i % len(CURVE_STYLES)], gid=CURVE_GID)
     if not line:
         st["ls"] = "none"
@@ -112,79 +82,24 @@ def curve_style(i: int, *, marker: bool = True, line: bool = True) -> dict:
 
 
 def next_curve(ax: Any) -> int:
-    """Index of the next `curve_style` on `ax`: the number of fourail curves already drawn there.
-
-    A second result drawn on the same Axes thus takes the next colour, line
-    style and marker instead of repeating the first one's.
-
-    Parameters
-    ----------
-    ax : matplotlib Axes
-        The panel.
-
-    Returns
-    -------
-    int
-    """
+    """Index of the next `curve_style` on ``ax``: the number of fourail curves already drawn there."""
     return sum(1 for line in ax.get_lines() if line.get_gid() == CURVE_GID)
 
 
 def already_drawn(ax: Any, gid: str) -> bool:
-    """Whether a mark tagged `gid` is already on `ax` (then it is not drawn again, nor its legend entry).
-
-    Parameters
-    ----------
-    ax : matplotlib Axes
-        The panel.
-    gid : str
-        The mark's tag (matplotlib ``gid``).
-
-    Returns
-    -------
-    bool
-    """
+    """Whether a mark tagged ``gid`` is on ``ax`` already (then it and its legend entry are not drawn again)."""
     return any(a.get_gid() == gid for a in (*ax.get_lines(), *ax.collections))
 
 
 def set_title(ax: Any, what: str, case_title: str | None = None) -> Any:
-    """Title of a panel: the case's title (when given) above what is drawn.
-
-    Parameters
-    ----------
-    ax : matplotlib Axes
-        The panel.
-    what : str
-        What the panel shows (e.g. "Wheel/rail force spectrum, 40 m/s").
-    case_title : str, optional
-        The case's ``title``.
-
-    Returns
-    -------
-    matplotlib.axes.Axes
-    """
+    """Title of a panel: the case's title (when given) above what is drawn, wrapped at `TITLE_WIDTH`."""
     lines = [textwrap.fill(line, TITLE_WIDTH) for line in ([case_title] if case_title else []) + what.split("\n")]
     ax.set_title("\n".join(lines), fontsize=TITLE_SIZE)
     return ax
 
 
 def legend_outside(ax: Any, where: str = "right", **kwargs: Any) -> Any:
-    """A legend outside the data: right of the axes, or below them (``where="below"``).
-
-    Nothing is drawn when no artist has a label; the sleeper marks come last.
-
-    Parameters
-    ----------
-    ax : matplotlib Axes
-        The panel.
-    where : {"right", "below"}
-        Side of the axes.
-    **kwargs
-        Passed to ``ax.legend`` (e.g. ``title``, ``ncol``).
-
-    Returns
-    -------
-    matplotlib.legend.Legend or None
-    """
+    """A legend right of the axes or below them (``where="below"``), sleepers last; None without labels."""
     handles, labels = ax.get_legend_handles_labels()
     if not handles:
         return None
@@ -201,45 +116,14 @@ def legend_outside(ax: Any, where: str = "right", **kwargs: Any) -> Any:
 
 
 def level_floor(levels: Any, below: float = FLOOR_DB) -> float:
-    """The lowest level drawn: `below` dB under the largest finite level (``-inf`` when there is none).
-
-    Parameters
-    ----------
-    levels : array_like
-        Levels [dB], any shape; non-finite values are ignored.
-    below : float
-        Dynamic range kept [dB].
-
-    Returns
-    -------
-    float
-    """
+    """The lowest level drawn: ``below`` dB under the largest finite level (``-inf`` when there is none)."""
     lev = np.asarray(levels, dtype=float)
     lev = lev[np.isfinite(lev)]
     return float(lev.max() - below) if lev.size else -np.inf
 
 
 def stems(ax: Any, x: Any, y: Any, base: float, style: dict, label: str | None = None) -> Any:
-    """A discrete spectrum: a marker at every ``(x, y)`` on a thin stem from `base`.
-
-    Parameters
-    ----------
-    ax : matplotlib Axes
-        The panel.
-    x, y : array_like
-        Frequencies and values of the components (in the axes' units).
-    base : float
-        Where the stems start (the bottom of the axis, e.g. a floor).
-    style : dict
-        `curve_style` of the spectrum (colour, marker).
-    label : str, optional
-        Legend entry.
-
-    Returns
-    -------
-    matplotlib.lines.Line2D
-        The markers.
-    """
+    """A discrete spectrum: a marker at every ``(x, y)`` on a thin stem from ``base``; returns the markers."""
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     ax.vlines(x, base, y, colors=style.get("color"), lw=0.7, alpha=0.6, linestyles=style.get("ls", "-"))
     (line,) = ax.plot(x, y, ls="none", marker=style.get("marker", "o"), ms=3.5, mfc="none", mew=0.9,
@@ -256,29 +140,7 @@ def _tick_step(count: int, most: int, steps: tuple[int, ...]) -> int:
 
 
 def band_ticks(axis: Any, centres: Any, labels: Any, band_numbers: Any, most: int = 12) -> Any:
-    """Ticks at 1/3-octave band centres, labelled with their nominal values, thinned so that labels do not overlap.
-
-    Every band centre gets a tick; the labelled ones are the bands whose number
-    is a multiple of a step of 1, 3 (octaves), 6 or 9 bands.
-
-    Parameters
-    ----------
-    axis : matplotlib XAxis
-        The axis (log scale).
-    centres : array_like
-        Band centres in the axis' unit.
-    labels : sequence of str
-        Their nominal labels.
-    band_numbers : array_like of int
-        Band numbers (``10 log10`` of the centre frequency, or of the
-        wavelength's band), which choose the labelled bands.
-    most : int
-        Most labels.
-
-    Returns
-    -------
-    matplotlib axis
-    """
+    """Ticks at band centres, labelled (nominal) where the band number is a multiple of 1, 3, 6, 9 ... bands."""
     from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter, NullLocator
 
     centres = np.asarray(centres, dtype=float)
@@ -293,26 +155,7 @@ def band_ticks(axis: Any, centres: Any, labels: Any, band_numbers: Any, most: in
 
 
 def wavelength_ticks(axis: Any, spacing: float, shortest: float, scale: float = 1.0) -> Any:
-    """Ticks at the wavelengths ``L/k`` of a sleeper spacing, a few per decade, labelled ``"L/k"`` values.
-
-    Readable for any sleeper spacing: the labelled orders are 1, 2, 3, 5, 10,
-    20, 30, 50, 100, ... down to `shortest`; the others have no label.
-
-    Parameters
-    ----------
-    axis : matplotlib XAxis
-        The wavelength axis (log scale).
-    spacing : float
-        Sleeper spacing ``L`` [m].
-    shortest : float
-        Shortest wavelength drawn [m].
-    scale : float
-        Axis unit per metre (100 for an axis in cm).
-
-    Returns
-    -------
-    matplotlib axis
-    """
+    """Ticks at wavelengths ``L/k``, ``k`` = 1, 2, 3, 5, 10, 20, ... to ``shortest`` (``scale``: axis unit per m)."""
     from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter
 
     orders = [k * 10**d for d in range(6) for k in (1, 2, 3, 5)]
@@ -325,14 +168,13 @@ def wavelength_ticks(axis: Any, spacing: float, shortest: float, scale: float = 
 
 
 def save(fig: Any, path: str | Path, dpi: int = 150) -> Path:
-    """Save a figure as PNG at `path` and close it.
+    """Save a figure as PNG at ``path`` and close it.
 
     Parameters
     ----------
     fig : matplotlib Figure, Axes or array of Axes
         What to save (an Axes stands for its figure).
     path : str or Path
-        The PNG file.
     dpi : int
         Resolution [dots per inch].
 
@@ -352,13 +194,10 @@ def save(fig: Any, path: str | Path, dpi: int = 150) -> Path:
 
 
 def mark_sleepers(ax: Any, x0: float, x1: float, spacing: float) -> Any:
-    """Sleepers ``j*spacing`` within ``[x0, x1]``: dashed lines and triangles on the axis, labelled once.
+    """Sleepers ``j * spacing`` within ``[x0, x1]``: dashed lines and triangles on the axis, labelled once.
 
-    The x-range is padded by 3% so that sleepers at the ends stay visible.
-    Drawn again on the same Axes (a second history), only sleepers not yet
-    marked are added, without a second legend entry, and the x-range grows
-    to hold both. A sleeper within ``1e-9`` spacings of an end (rounding of
-    ``x0 = j*spacing``) is marked.
+    The x-range is padded by 3 % so that end sleepers stay visible; drawn again on the same Axes, only
+    sleepers not yet marked are added, and the x-range grows to hold both.
 
     Parameters
     ----------

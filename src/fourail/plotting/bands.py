@@ -1,10 +1,8 @@
 """Plots of the 1/3-octave band outputs: force band levels and the total effective roughness.
 
-They take `fourail.results.ForceBands`, `ForceBandStatistics` and
-`EffectiveRoughness` (or objects with the same attributes). Force levels are
-dB of the rms re 1 N; bands without a level (empty, or more than
-`fourail.plotting._style.FLOOR_DB` below the largest band: numerical noise)
-are left out, and no line is drawn across them.
+They take `fourail.results.ForceBands`, `ForceBandStatistics` and `EffectiveRoughness` (or alike).
+Force levels are dB of the rms re 1 N; bands without a level (empty, or more than `FLOOR_DB` below the
+largest: numerical noise) are left out, and no line is drawn across them.
 """
 
 from __future__ import annotations
@@ -28,30 +26,21 @@ def plot_effective_roughness(effective: Any, ax: Any = None, *, parts: bool = Tr
                              label: str | None = None) -> Any:
     """Total effective roughness (and its parts) [dB re 1 µm] against wavelength, long to short.
 
+    A secondary axis gives the frequency ``c / lambda`` [Hz]; the equivalent roughness is drawn as markers
+    only, since it exists only in the bands holding a wavelength ``L/k``.
+
     Parameters
     ----------
     effective : EffectiveRoughness
-        The band levels (``wavelength_m``, ``level_db``, ``actual_db``,
-        ``equivalent_db``, ``speed``, ``wheel``, ``wheel_position``).
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
+        ``wavelength_m``, ``level_db``, ``actual_db``, ``equivalent_db``, ``speed``, ``wheel``,
+        ``wheel_position``.
     parts : bool
         Also draw the actual and the equivalent roughness.
-    title : str, optional
-        The case's title, drawn above the panel's own.
-    label : str, optional
-        Name of this case in the legend (``"<label>: total effective
-        roughness"``, ...), to tell cases drawn on one Axes apart.
+    ax, title, label : As `plot_force_spectrum`.
 
     Returns
     -------
     matplotlib.axes.Axes
-        With a secondary axis of frequency ``c / lambda`` [Hz] at the running speed.
-
-    Notes
-    -----
-    The equivalent roughness is drawn as markers only: it exists in the bands
-    holding a wavelength ``L/k`` and nowhere between them.
     """
     ax = new_axes(ax)
     i0 = next_curve(ax)
@@ -77,16 +66,11 @@ def plot_force_bands(bands: Any, ax: Any = None, title: str | None = None, **kwa
     Parameters
     ----------
     bands : ForceBands or ForceBandStatistics
-        Band levels of one case; statistics are drawn as the mean level with
-        error bars of one standard deviation.
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
-    title : str, optional
-        The case's title, drawn above the panel's own.
+        Band levels of one case; statistics are drawn as the mean with error bars of one standard deviation.
+    ax, title : As `plot_force_spectrum`.
     **kwargs
-        Passed to ``ax.plot`` (``ax.errorbar`` for statistics); ``label``
-        names the case in the legend (default ``"dynamic force"``), to tell
-        cases drawn on one Axes apart.
+        Passed to ``ax.plot`` (``ax.errorbar`` for statistics); ``label`` names the case in the legend
+        (default ``"dynamic force"``).
 
     Returns
     -------

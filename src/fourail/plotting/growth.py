@@ -19,13 +19,7 @@ def plot_growth_rates(rates: Any, ax: Any = None, *, title: str | None = None, l
     ----------
     rates : GrowthRates
         Or alike: ``wavelength_m``, ``rate_db_per_million_passes``, ``moving_roughness`` (dict of arrays).
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
-    title : str, optional
-        The case's title.
-    label : str, optional
-        Name of this case in the legend (``"<label>: moving wheels ..."``),
-        to tell cases drawn on one Axes apart.
+    ax, title, label : As `plot_force_spectrum`.
 
     Returns
     -------
@@ -51,18 +45,13 @@ def plot_growth_rates(rates: Any, ax: Any = None, *, title: str | None = None, l
 
 def plot_growth_spectra(evolution: Any, ax: Any = None, *, title: str | None = None,
                         label: str | None = None) -> Any:
-    """One-third-octave roughness spectra [dB re 1 µm] after each output number of passes, long to short.
+    """1/3-octave roughness spectra [dB re 1 µm] after each output number of passes, long to short.
 
     Parameters
     ----------
     evolution : GrowthEvolution
         Or alike: ``spectra`` (RoughnessSpectrum or None each), ``axle_passes``.
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
-    title : str, optional
-        The case's title.
-    label : str, optional
-        Name of this case in the legend (``"<label>: after n axle passes"``).
+    ax, title, label : As `plot_force_spectrum`.
 
     Returns
     -------

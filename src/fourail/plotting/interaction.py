@@ -1,15 +1,8 @@
 """Plots of a solved interaction: force spectrum, force position-history, equivalent roughness.
 
-Each takes any object with the reading methods of
-`fourail.results.InteractionResult` (``spectrum``, ``position_history``,
-``equivalent_roughness_levels``, ``wheels``, ``speed``, ``sleeper_spacing``).
-Frequencies in Hz, forces in N (kN for histories), roughness in dB re 1 µm
-against wavelength, long to short. The force spectrum is discrete: its
-components are drawn as stems with markers, never joined by lines.
-
-Several results drawn on one Axes are told apart: each call continues the
-curve styles after those already drawn, and ``label`` names the result in
-the legend (sleepers are marked once per Axes).
+Each takes any object with the reading methods of `fourail.results.InteractionResult` (``spectrum``,
+``position_history``, ``equivalent_roughness_levels``, ``wheels``, ``speed``, ``sleeper_spacing``).
+The force spectrum is discrete: its components are drawn as stems, never joined by lines.
 """
 
 from __future__ import annotations
@@ -38,26 +31,22 @@ def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: An
                         title: str | None = None, label: str | None = None) -> Any:
     """Single-sided amplitudes ``2|P|`` [N] of the dynamic force against frequency [Hz] (log-log stems).
 
-    Components more than `fourail.plotting._style.FLOOR_DB` below the largest
-    one are not drawn (numerical noise).
+    Components more than `fourail.plotting._style.FLOOR_DB` below the largest are not drawn (numerical noise).
 
     Parameters
     ----------
     result : InteractionResult
-        The solved case.
     wheels : sequence of int, optional
         Wheel indices (0-based) to draw; default all.
     ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
+        Axes to draw on; default a new figure.
     labels : sequence of str, optional
         Legend labels, one per wheel drawn (default: the wheel and its position).
     fmax : float, optional
         Highest frequency drawn [Hz].
-    title : str, optional
-        The case's title, drawn above the panel's own.
-    label : str, optional
-        Name of the result in the legend (with several wheels:
-        ``"<label>, wheel l ..."``), to tell results drawn on one Axes apart.
+    title, label : str, optional
+        The case's title, drawn above the panel's own, and the result's name in the legend (with several
+        wheels ``"<label>, wheel l ..."``), to tell results drawn on one Axes apart.
 
     Returns
     -------
@@ -94,25 +83,13 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
 
     Parameters
     ----------
-    result : InteractionResult
-        The solved case.
+    result, wheels, ax, labels, title, label : As `plot_force_spectrum`.
     bays : int
         Number of sleeper bays drawn, from ``x = 0``.
-    wheels : sequence of int, optional
-        Wheel indices (0-based) to draw; default all.
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
-    labels : sequence of str, optional
-        Legend labels, one per wheel drawn.
     samples_per_bay : int
         Points per bay.
     dynamic_only : bool
         Subtract the static load.
-    title : str, optional
-        The case's title, drawn above the panel's own.
-    label : str, optional
-        Name of the result in the legend (with several wheels:
-        ``"<label>, wheel l ..."``), to tell results drawn on one Axes apart.
 
     Returns
     -------
@@ -143,29 +120,15 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
 def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, ax: Any = None,
                               labels: Sequence[str] | None = None, min_wavelength: float = 0.01,
                               title: str | None = None, label: str | None = None) -> Any:
-    """Equivalent roughness levels (paper Eq. 33) [dB re 1 µm] against wavelength ``L/k``, long to short.
+    """Equivalent roughness levels (paper Eq. 33) [dB re 1 µm] at the wavelengths ``L/k``, long to short.
 
-    The levels exist only at the wavelengths ``L/k``: markers on thin lines.
-    The wavelength ticks are ``L/k`` for k = 1, 2, 3, 5, 10, ... whatever the
-    sleeper spacing ``L``.
+    Markers on thin lines; the wavelength ticks are ``L/k`` for k = 1, 2, 3, 5, 10, ... whatever ``L``.
 
     Parameters
     ----------
-    result : InteractionResult
-        The solved case.
-    wheels : sequence of int, optional
-        Wheel indices (0-based) to draw; default all.
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
-    labels : sequence of str, optional
-        Legend labels, one per wheel drawn.
+    result, wheels, ax, labels, title, label : As `plot_force_spectrum`.
     min_wavelength : float
         Shortest wavelength drawn [m].
-    title : str, optional
-        The case's title, drawn above the panel's own.
-    label : str, optional
-        Name of the result in the legend (with several wheels:
-        ``"<label>, wheel l ..."``), to tell results drawn on one Axes apart.
 
     Returns
     -------

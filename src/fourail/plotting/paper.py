@@ -1,11 +1,8 @@
 """Plots of the reference paper's figures (used by `fourail.reproduce`; matplotlib imported on use).
 
-The functions draw curves given as *series*: objects with ``label``, ``x``,
-``y`` (arrays) and ``style`` (a key of `STYLES`), as the reproduction's
-figure data hold them. Each takes ``ax=None`` (a new figure of `FIGSIZE` is
-made when none is given) and returns the Axes it drew on, except
-`plot_spectrum_panels`, which draws one panel per series and returns the
-Figure.
+Curves come as *series*: objects with ``label``, ``x``, ``y`` (arrays) and ``style`` (a key of `STYLES`),
+as the reproduction's figure data hold them. Each function draws on ``ax`` (default: a new figure of
+`FIGSIZE`) and returns it, except `plot_spectrum_panels`, which returns a Figure of one panel per series.
 """
 
 from __future__ import annotations
@@ -65,13 +62,12 @@ def paper_axes(title: str | None = None, figsize: tuple[float, float] = FIGSIZE)
     Parameters
     ----------
     title : str, optional
-        Panel title.
     figsize : (float, float)
         Figure size [inch].
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
     """
     plt = _plt()
     fig, ax = plt.subplots(figsize=figsize, constrained_layout=True)
@@ -115,11 +111,11 @@ def plot_equivalent_roughness_levels(series: Sequence[Any], ax: Any = None) -> A
     series : sequence
         One curve per speed (``x`` wavelength [m], ``y`` level [dB]).
     ax : matplotlib Axes, optional
-        Axes to draw on.
+        Axes to draw on (default: `paper_axes`).
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
     """
     ax = paper_axes() if ax is None else ax
     _lines(ax, series, marker="o", semilog="x")
@@ -143,12 +139,11 @@ def plot_receptances(series: Sequence[Any], letters: dict | None = None, ax: Any
         Curves (``x`` frequency [Hz], ``y`` magnitude [m/N]).
     letters : dict, optional
         ``{letter: (curve, frequency [Hz], kind)}`` marked by a vertical line.
-    ax : matplotlib Axes, optional
-        Axes to draw on.
+    ax : As `plot_equivalent_roughness_levels`.
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
     """
     ax = paper_axes() if ax is None else ax
     _lines(ax, series, semilog="xy")
@@ -172,12 +167,11 @@ def plot_spectra(series: Sequence[Any], excitation_hz: float | None = None, ax: 
         One spectrum per speed (``x`` frequency [Hz], ``y`` level of ``2|P|`` [dB re 1 N]).
     excitation_hz : float, optional
         Roughness excitation frequency [Hz], marked.
-    ax : matplotlib Axes, optional
-        Axes to draw on.
+    ax : As `plot_equivalent_roughness_levels`.
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
     """
     ax = paper_axes() if ax is None else ax
     _lines(ax, series, marker=".")
@@ -193,25 +187,18 @@ def plot_spectra(series: Sequence[Any], excitation_hz: float | None = None, ax: 
 
 
 def plot_spectrum_panels(series: Sequence[Any], excitation_hz: float, title: str, note: str | None = None) -> Any:
-    """Force spectra, one panel per speed (paper Figs. 6-8).
-
-    The discrete spectra of a harmonic railhead interleave the blocks
-    ``n/N``, which a single panel of three speeds makes hard to read.
+    """Force spectra, one panel per speed (paper Figs. 6-8): the blocks ``n/N`` of three speeds interleave.
 
     Parameters
     ----------
-    series : sequence
-        One spectrum per speed (``x`` frequency [Hz], ``y`` level [dB re 1 N]).
-    excitation_hz : float
-        Roughness excitation frequency [Hz], marked in every panel.
+    series, excitation_hz : As `plot_spectra` (``excitation_hz`` required, marked in every panel).
     title : str
-        Figure title.
     note : str, optional
         Why a case is not drawn (below the title).
 
     Returns
     -------
-    matplotlib Figure
+    matplotlib.figure.Figure
     """
     plt = _plt()
     n = len(series)
@@ -245,14 +232,13 @@ def plot_histories(series: Sequence[Any], sleeper_spacing: float, dynamic: bool 
         ``L`` [m].
     dynamic : bool
         The histories are dynamic forces (static load subtracted).
-    ax : matplotlib Axes, optional
-        Axes to draw on.
+    ax : As `plot_equivalent_roughness_levels`.
     note : str, optional
         Why a case is not drawn (the legend's title).
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
     """
     ax = paper_axes() if ax is None else ax
     L = sleeper_spacing
@@ -274,12 +260,11 @@ def plot_excitation_sweep(series: Sequence[Any], ax: Any = None) -> Any:
     ----------
     series : sequence
         Curves (``x`` frequency [Hz], ``y`` level [dB re 1 N]).
-    ax : matplotlib Axes, optional
-        Axes to draw on.
+    ax : As `plot_equivalent_roughness_levels`.
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
     """
     ax = paper_axes() if ax is None else ax
     _lines(ax, series)
@@ -294,14 +279,11 @@ def plot_four_wheel_sweep(series: Sequence[Any], ax: Any = None) -> Any:
 
     Parameters
     ----------
-    series : sequence
-        Curves (``x`` frequency [Hz], ``y`` level [dB re 1 N]).
-    ax : matplotlib Axes, optional
-        Axes to draw on.
+    series, ax : As `plot_excitation_sweep`.
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
     """
     ax = paper_axes() if ax is None else ax
     _lines(ax, series, marker=".")

@@ -18,7 +18,6 @@ def math_label(label: str) -> str:
     Parameters
     ----------
     label : str
-        Curve label.
 
     Returns
     -------
@@ -38,21 +37,16 @@ def plot_receptance(frequency_hz: np.ndarray, curves: dict[str, np.ndarray], ax:
     frequency_hz : numpy.ndarray
         Frequencies [Hz].
     curves : dict of str to numpy.ndarray
-        Label -> complex receptances [m/N] at `frequency_hz` (time factor
-        ``exp(+i omega t)``, displacement and force positive downwards);
-        labels such as ``"r_-2"`` are drawn as math text ``r_{-2}``.
+        Label -> complex receptances [m/N] (time factor ``exp(+i omega t)``, displacement and force
+        positive downwards); labels such as ``"r_-2"`` are drawn as math text.
     ax : pair of matplotlib Axes, optional
-        ``(magnitude_axes, phase_axes)`` to draw on; a new figure with two
-        panels sharing the frequency axis is made when omitted.
-    title : str, optional
-        Title of the magnitude panel.
+        ``(magnitude, phase)`` Axes; default a new figure of two panels sharing the frequency axis.
+    title, case_title : str, optional
+        Title of the magnitude panel, and the case's title above it.
     marks : dict of str to float, optional
-        Label -> frequency [Hz] drawn as a vertical line (named in the legend,
-        not written over the curves).
+        Label -> frequency [Hz] drawn as a vertical line, named in the legend.
     ylabel : str
-        Label of the magnitude axis (e.g. ``"Moving-load receptance |r_m| [m/N]"``).
-    case_title : str, optional
-        The case's title, drawn above `title`.
+        Label of the magnitude axis.
 
     Returns
     -------

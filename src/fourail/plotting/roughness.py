@@ -1,9 +1,6 @@
 """Plots of roughness spectra: band levels [dB re 1 µm] against wavelength, long to short.
 
-Duck-typed: the functions take any object with ``wavelength_m`` and
-``level_db`` (and optionally ``name`` and ``source``), so this module does not depend on
-`fourail.roughness`. matplotlib is imported only when a figure is made; the
-backend is never set here.
+Duck-typed: any object with ``wavelength_m`` and ``level_db`` (optionally ``name``, ``source``) will do.
 """
 
 from __future__ import annotations
@@ -38,9 +35,6 @@ LABEL_WIDTH = 40
 def legend_name(spectrum: Any) -> str:
     """Legend label of a spectrum: its ``name``, else the first line of its ``source`` cut to `LABEL_WIDTH`.
 
-    The full source stays in the spectrum (and in its CSV and JSON outputs);
-    the legend needs a name short enough to leave room for the axes.
-
     Parameters
     ----------
     spectrum : spectrum-like
@@ -73,30 +67,18 @@ def plot_spectrum(
     Parameters
     ----------
     spectrum : spectrum-like or iterable of them
-        Spectra to draw, one line each: any object with ``wavelength_m``
-        (band centres [m], long to short), ``level_db`` (band levels
-        [dB re 1 µm]) and optionally ``name`` or ``source`` (the line's
-        label, see `legend_name`), e.g. a
-        `fourail.roughness.RoughnessSpectrum`; or a pair of arrays
-        ``(wavelength_m, level_db)``.
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
+        One line each: an object with ``wavelength_m`` (band centres [m], long to short), ``level_db``
+        [dB re 1 µm] and optionally ``name`` or ``source`` (see `legend_name`), e.g. a
+        `fourail.roughness.RoughnessSpectrum`; or a pair of arrays ``(wavelength_m, level_db)``.
+    ax : As `plot_force_spectrum`.
     speed : float, optional
-        Running speed ``c`` [m/s]: adds a secondary axis of frequency
-        ``f = c / lambda`` [Hz].
+        Running speed ``c`` [m/s], > 0: adds a secondary axis of frequency ``c / lambda`` [Hz].
     **kwargs
-        Passed to ``ax.plot``; ``label`` (a string, or one per spectrum)
-        replaces the spectra's names as the line labels.
+        Passed to ``ax.plot``; ``label`` (a string, or one per spectrum) replaces the spectra's names.
 
     Returns
     -------
     matplotlib.axes.Axes
-        The axes drawn on.
-
-    Raises
-    ------
-    InputError
-        For a non-positive ``speed``, or a list of labels not one per spectrum.
     """
     spectra = _spectra(spectrum)
     if ax is None:

@@ -18,19 +18,12 @@ def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: 
     Parameters
     ----------
     sweeps : sequence of HarmonicSweep
-        Sweep results (`fourail.results.HarmonicSweep` or alike: ``speed``,
-        ``frequency_hz``, ``level_db_rms(wheel, total=)``, ``amplitude``).
+        Or alike: ``speed``, ``frequency_hz``, ``level_db_rms(wheel, total=)``, ``amplitude``.
     wheel : int
         Wheel index (0-based).
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
     total : bool
         Add the moving-axle-load component on the multiples of ``c/L``.
-    title : str, optional
-        The case's title, drawn above the panel's own.
-    label : str, optional
-        Name of these sweeps in the legend (``"<label>, 40 m/s"``), to tell
-        cases drawn on one Axes apart.
+    ax, title, label : As `plot_force_spectrum` (``label`` gives ``"<label>, 40 m/s"``).
 
     Returns
     -------

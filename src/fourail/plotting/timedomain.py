@@ -22,35 +22,27 @@ def plot_contact_force(
     title: str | None = None,
     what: str | None = None,
 ) -> Any:
-    """Contact force [kN] against wheel position [m], one line per wheel (distinct styles), sleepers marked.
+    """Contact force [kN] against wheel position [m], one line per wheel, sleepers marked.
 
-    Histories of any model can be drawn (e.g. the time-domain model's and the
-    Fourier-series method's on one Axes): each call continues the curve
-    styles after those already on the Axes, and the sleepers are marked once.
+    Histories of any model can share an Axes (e.g. the time-domain model's and the Fourier-series method's).
 
     Parameters
     ----------
-    positions : sequence of numpy.ndarray
-        Wheel positions ``x`` [m], one array per wheel.
-    forces : sequence of numpy.ndarray
-        Compressive contact force ``P`` [N] at those positions, one array per wheel.
+    positions, forces : sequence of numpy.ndarray
+        Wheel positions ``x`` [m] and compressive contact force ``P`` [N] there, one array per wheel.
     labels : sequence of str, optional
         Legend entry of each wheel.
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when None.
+    ax, title : As `plot_force_spectrum`.
     sleeper_spacing : float, optional
         ``L`` [m]: sleepers ``x = jL`` are marked.
     speed : float, optional
         Running speed [m/s], named in the panel title.
-    title : str, optional
-        The case's title, drawn above the panel's own.
     what : str, optional
-        The panel's own title (default ``"Wheel/rail contact force"`` and the
-        speed, when given), e.g. naming the model that computed the histories.
+        The panel's own title (default ``"Wheel/rail contact force"`` and the speed), e.g. naming the model.
 
     Returns
     -------
-    matplotlib Axes
+    matplotlib.axes.Axes
     """
     ax = new_axes(ax)
     labels = list(labels) if labels is not None else [f"wheel {l + 1}" for l in range(len(positions))]

@@ -1,7 +1,6 @@
 """Plots of what the track feels: EN 15461 decay rates and pass-by histories and band spectra.
 
-They take `fourail.track_response.DecayRates` and `fourail.track_response.PassBy`
-(or objects with the same attributes), never importing the package that makes them.
+They take `fourail.track_response.DecayRates` and `fourail.track_response.PassBy` (or alike).
 """
 
 from __future__ import annotations
@@ -32,28 +31,21 @@ def _band_ticks(ax: Any) -> None:
 
 def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True, label: str | None = None,
                      **kwargs: Any) -> Any:
-    """Decay rate [dB/m] per one-third-octave band in the standard's form: log rate axis, bands equidistant.
+    """Decay rate [dB/m] per 1/3-octave band in the standard's form: log rate axis, bands equidistant.
 
-    Several tracks can be drawn on one Axes: each call takes the next colour,
-    line style and marker (`fourail.plotting._style.next_curve`), its legend
-    entries are named by `label`, and the ISO 3095 limit and the ``DR_min``
-    line are drawn once per Axes. The x axis is the band number
-    ``round(10 log10 f)``, so tracks computed over different bands line up.
+    The x axis is the band number ``round(10 log10 f)``, so tracks computed over different bands line up;
+    the ISO 3095 limit and the ``DR_min`` line are drawn once per Axes.
 
     Parameters
     ----------
     rates : DecayRates
-        ``nominal_hz``, ``decay_rate_db_per_m``, ``floquet_db_per_m``,
-        ``limits_db_per_m``, ``minimum_measurable_db_per_m``.
-    ax : matplotlib Axes, optional
-        Axes to draw on; a new figure is made when omitted.
+        ``nominal_hz``, ``decay_rate_db_per_m``, ``floquet_db_per_m``, ``limits_db_per_m``,
+        ``minimum_measurable_db_per_m``.
     floquet : bool
         Also draw the decay of the propagating Floquet wave (same colour, thin, no marker).
-    label : str, optional
-        Legend entry of this track's decay rate (its Floquet wave is
-        ``"<label>: propagating Floquet wave"``); default ``"EN 15461 decay rate"``.
+    ax, label : As `plot_force_spectrum` (default label ``"EN 15461 decay rate"``).
     **kwargs
-        Styling passed to ``ax.plot`` of the decay rate (e.g. ``color``, ``ls``, ``marker``).
+        Style passed to ``ax.plot`` of the decay rate (e.g. ``color``, ``ls``, ``marker``).
 
     Returns
     -------
@@ -86,27 +78,20 @@ def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True, label:
 
 def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index: int = 0, ax: Any = None, *,
                         label: str | None = None, **kwargs: Any) -> Any:
-    """A pass-by time history with the wheel passages marked.
-
-    Several pass-bys can be drawn on one Axes: each call takes the next
-    curve style, `label` names it in the legend, and a wheel passage already
-    marked is not marked again.
+    """A pass-by time history with the wheel passages marked (once per Axes).
 
     Parameters
     ----------
     passby : PassBy
         ``time_s``, ``rail_x_m``, ``sleeper_x_m``, ``passage_times(x)`` and the histories.
     quantity : str
-        ``"rail_displacement"`` (at ``rail_x_m[index]``, drawn in mm) or
-        ``"ballast_force"`` / ``"pad_force"`` (of sleeper ``index``, drawn in kN).
+        ``"rail_displacement"`` (at ``rail_x_m[index]``, in mm, positive down) or ``"ballast_force"`` /
+        ``"pad_force"`` (of sleeper ``index``, in kN, positive in compression).
     index : int
         Which rail point or sleeper.
-    ax : matplotlib Axes, optional
-        Axes to draw on.
-    label : str, optional
-        Legend entry of this history (default: none, and no legend).
+    ax, label : As `plot_force_spectrum` (no label: no legend).
     **kwargs
-        Styling passed to ``ax.plot`` (e.g. ``color``, ``ls``).
+        Style passed to ``ax.plot``.
 
     Returns
     -------
@@ -136,17 +121,13 @@ def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index:
 
 
 def plot_passby_bands(passby: Any, ax: Any = None, *, label: str | None = None) -> Any:
-    """One-third-octave velocity levels of the rail points and sleepers during the pass [dB re 1e-9 m/s].
+    """1/3-octave velocity levels [dB re 1e-9 m/s] of the rail points and sleepers during the pass.
 
     Parameters
     ----------
     passby : PassBy
         ``band_hz`` and ``band_levels("rail_velocity" | "sleeper_velocity", i)``.
-    ax : matplotlib Axes, optional
-        Axes to draw on.
-    label : str, optional
-        Name of this pass-by in the legend (``"<label>: rail at x = ..."``),
-        to tell pass-bys drawn on one Axes apart.
+    ax, label : As `plot_force_spectrum`.
 
     Returns
     -------
