@@ -1,15 +1,9 @@
 """What the track feels: EN 15461 decay rates and pass-by responses at fixed points.
 
-Public modules:
-
-* `fourail.track_response.decay` -- the EN 15461 track decay rate per
-  one-third-octave band from the transfer mobility, with the decay of the
-  propagating Floquet wave (`track_decay_rates`, `DecayRates`).
-* `fourail.track_response.limits` -- the ISO 3095 minimum vertical limits
-  (data file ``fourail/data/iso3095_decay_limits.csv`` with its source).
-* `fourail.track_response.fixed_points` -- rail, pad, sleeper and ballast
-  responses at fixed points during a pass-by, from a solved
-  `fourail.results.InteractionResult` (`passby`, `PassBy`).
+`decay`: the EN 15461 decay rate per 1/3-octave band and the decay of the propagating Floquet wave
+(`track_decay_rates`, `DecayRates`); `limits`: the ISO 3095 minimum vertical limits; `fixed_points`:
+rail, pad, sleeper and ballast responses at fixed points during a pass-by of a solved interaction
+(`passby`, `PassBy`). Derivations: ``docs/theory.md`` Section 8; results: ``docs/track_response.md``.
 """
 
 from __future__ import annotations

@@ -12,8 +12,7 @@ __all__ = ["derivatives", "band_mean_squares"]
 
 
 def derivatives(w: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """First and second time derivatives of records `w` (last axis, step `dt` [s]) by FFT, zero-padded to twice
-    the length (no wrap-around of the record's ends)."""
+    """First and second time derivatives of records ``w`` (last axis, step ``dt``) by zero-padded FFT."""
     n = w.shape[-1]
     W = np.fft.fft(w, 2 * n, axis=-1)
     om = 2 * math.pi * np.fft.fftfreq(2 * n, dt)
@@ -21,7 +20,7 @@ def derivatives(w: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 def band_mean_squares(y: np.ndarray, dt: float, bands: np.ndarray) -> np.ndarray:
-    """Mean square over the record per band (Parseval on the rfft), shape ``(rows, bands)`` (no bands: 0 columns)."""
+    """Mean square over the record per band (Parseval on the rfft), shape ``(rows, bands)``."""
     n = y.shape[-1]
     if not np.size(bands):
         return np.zeros(y.shape[:-1] + (0,))

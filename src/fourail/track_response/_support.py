@@ -1,9 +1,6 @@
-"""The support at a sleeper seen from the rail displacement there: sleeper, pad and ballast responses,
-the shear kink of a Timoshenko rail that the truncated response orders miss, the shear cusp under each
-passing wheel, and the static peak force.
-
-Conventions as `fourail.track_response.fixed_points`: displacements positive
-downwards, forces total (elastic and damping) and positive in compression.
+"""The support at a sleeper seen from the rail displacement there (sleeper, pad, ballast), the Timoshenko
+rail's shear kink at a sleeper and cusp under each wheel, and the static peak force; ``docs/theory.md``
+Section 8 (displacements positive downwards, forces total and positive in compression).
 """
 
 from __future__ import annotations
@@ -19,19 +16,7 @@ __all__: list[str] = []
 
 
 def _support_kink_tail(track: Track, orders: int) -> float:
-    """``T_M`` [m]: the truncated response orders' share of a unit slope jump at a sleeper (negative; 0 for
-    Euler-Bernoulli).
-
-    A Timoshenko rail's slope jumps by ``J = F_s / (kappa G A)`` at a sleeper
-    carrying the pad force ``F_s``. Seen at a fixed offset from a load, the
-    response is a series in the load's position ``s`` in the bay whose
-    coefficients of a unit jump are ``-1 / (L (beta0 k)^2)``; at the sleeper
-    itself the terms beyond ``|k| <= M`` sum to
-    ``T_M = -(2 / (L beta0^2)) psi_1(M + 1)`` (trigamma), about ``-L / (2 pi^2 M)``:
-    the truncated series misses ``T_M J`` there. (With a roughness period of
-    ``N`` bays the orders are ``k + n/N``; the tail changes by ``O(1/M^2)`` of
-    itself, below 1e-3 of it for ``M >= 20``.)
-    """
+    """``T_M`` [m]: the truncated orders' share of a unit slope jump at a sleeper (0 for Euler-Bernoulli)."""
     if track.rail.theory != "timoshenko":
         return 0.0
     from scipy.special import polygamma
@@ -42,19 +27,7 @@ def _support_kink_tail(track: Track, orders: int) -> float:
 
 
 def _load_point_cusps(track: Track, result: Any, x: np.ndarray, t: np.ndarray) -> tuple:
-    """The shear cusp of a Timoshenko rail under each wheel passing each point, for `_spectrum`.
-
-    Under a wheel the rail's slope jumps by ``-P_l / (kappa G A)`` (the shear
-    force jumps by the compressive wheel force; the rotation is continuous),
-    so the history at ``x`` has, when wheel ``l`` passes (``t_p = (x - a_l)/c``),
-    the jump ``Delta = -c P_l(t_p) / (kappa G A)`` [m/s] of ``dw/dt`` (a peak:
-    ``d = x - a_l - ct`` falls through 0). Empty for an Euler-Bernoulli rail.
-
-    Returns
-    -------
-    tuple
-        ``(rows, tau [s] from t[0], Delta [m/s], alpha [1/s])``.
-    """
+    """``(rows, tau [s] from t[0], Delta [m/s], alpha [1/s])`` of the shear cusps under the wheels."""
     c = float(result.speed)
     alpha = 2 * math.pi * c / track.sleeper_spacing  # the subtracted cusp decays within L/(2 pi)
     tp = (x[:, None] - result.positions[None, :]) / c  # (X, l)
@@ -69,18 +42,7 @@ def _load_point_cusps(track: Track, result: Any, x: np.ndarray, t: np.ndarray) -
 
 
 def _spectrum(w: np.ndarray, dt: float, cusps: tuple | None, nfft: int) -> tuple[np.ndarray, np.ndarray]:
-    """FFT over `nfft` points of the records `w` (rows) without the aliasing of their cusps, and the
-    angular frequencies [rad/s].
-
-    A cusp (jump ``Delta`` of ``dw/dt`` at ``tau``) has a spectrum falling only
-    like ``omega^-2``, which sampling folds into every bin (at ``omega = 0``
-    the rectangle rule then misses ``(dt^2/2) B_2(theta) Delta`` of ``int w dt``,
-    ``theta`` the cusp's place in its step). With the cusp function
-    ``k(t) = -(Delta/(2 alpha)) e^{-alpha |t - tau|}`` (the same jump, smooth
-    elsewhere) the spectrum is ``FFT(w - k) + K/dt``, ``K(omega) = -Delta
-    e^{-i omega tau}/(alpha^2 + omega^2)`` its exact transform: the smooth
-    rest aliases like ``omega^-4``.
-    """
+    """FFT over ``nfft`` points of the records without the aliasing of their cusps, and the angular frequencies."""
     om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
     if cusps is None or cusps[0].size == 0:
         return np.fft.fft(w, nfft, axis=-1), om
@@ -96,14 +58,7 @@ def _spectrum(w: np.ndarray, dt: float, cusps: tuple | None, nfft: int) -> tuple
 
 def _sleeper_point_correction(track: Track, w: np.ndarray, dt: float, orders: int,
                               cusps: tuple | None = None) -> np.ndarray:
-    """Rail displacement at sleepers with the truncated orders' share of the shear kink restored.
-
-    ``w = w_M + T_M J`` with ``J = K_s(omega) w / (kappa G A)`` and ``K_s`` the
-    pad force per rail displacement (`_support_kink_tail`): per frequency
-    ``w = w_M / (1 - T_M K_s / (kappa G A))``, i.e. ``w_M`` plus the filtered
-    ``T_M K_s/(kappa G A - T_M K_s) w_M`` (on the spectrum of `_spectrum`, so
-    the cusps under the wheels do not alias into it).
-    """
+    """Rail displacement at sleepers with the truncated orders' share of the shear kink restored."""
     tail = _support_kink_tail(track, orders)
     if tail == 0.0 or w.size == 0:
         return w
@@ -117,8 +72,7 @@ def _sleeper_point_correction(track: Track, w: np.ndarray, dt: float, orders: in
 
 
 def _support_responses(track: Track, w: np.ndarray, dt: float, cusps: tuple | None = None) -> dict[str, np.ndarray]:
-    """Sleeper displacement, pad and ballast force histories of rail displacement histories `w` (rows), filtered
-    on the spectrum of `_spectrum` (the rail's cusps under the wheels removed from its aliasing)."""
+    """Sleeper displacement, velocity, acceleration, pad and ballast forces of rail displacement records ``w``."""
     n = w.shape[-1]
     W, om = _spectrum(w, dt, cusps, 2 * n)
     sup = track.support
@@ -130,17 +84,7 @@ def _support_responses(track: Track, w: np.ndarray, dt: float, cusps: tuple | No
 
 
 def _filter_lead(track: Track, dt: float, limit: float, bay: float) -> tuple[int, int]:
-    """Samples ``(before, after)`` by which the records are extended for the filters (support, derivatives).
-
-    The filters act on a finite record; started from rest on a rail that
-    still rings (the waves the wheels radiate), the sleeper would answer with
-    its own transient. It decays at ``gamma = omega_n eta / 2``, ``omega_n =
-    sqrt((k_P + k_B)/m_S)`` and ``eta`` the loss factor of ``k_P + k_B`` there,
-    so the record is extended by ``ln(1e6)/gamma`` (at most `limit` [s])
-    before it, and as much after it for the non-causal (hysteretic,
-    constant) damping; for causal (viscous) damping two bays (`bay` = ``L/c``
-    [s]) after it, so that the FFT derivatives do not meet an abrupt end.
-    """
+    """Samples ``(before, after)`` that extend the records until the sleeper's own transient has decayed."""
     sup = track.support
     tail = int(math.ceil(2 * bay / dt))
     if not isinstance(sup, DiscreteSupport):
@@ -156,7 +100,7 @@ def _filter_lead(track: Track, dt: float, limit: float, bay: float) -> tuple[int
 
 
 def _static_peaks(track: Track, result: Any, xj: np.ndarray, t: np.ndarray, margin_bays: float) -> np.ndarray:
-    """Peak over `t` of the static (c -> 0) support force ``k_s sum_l W_l alpha(x_j, a_l + c t; 0)`` [N]."""
+    """Peak over ``t`` of the static (c -> 0) support force ``k_s sum_l W_l alpha(x_j, a_l + c t; 0)`` [N]."""
     from ..receptance.transfer import transfer_receptance
 
     L = track.sleeper_spacing

@@ -1,33 +1,8 @@
-"""The far field of a passing wheel at a fixed point: the slow tail of hysteretic damping, in closed form.
+"""The far field of a passing wheel at a fixed point: the ``1/d`` tail of hysteretic damping in closed form.
 
-With hysteretic damping (loss factors ``eta sgn omega``) the track's
-receptance jumps at ``omega = 0``: ``alpha(x, x'; 0+) - alpha(x, x'; 0-) =
-2 i Im alpha(x, x'; 0+)``. The impulse response therefore falls only like
-``g(x, x'; tau) ~ -Im alpha(x, x'; 0+) / (pi tau)`` (the next jump, of
-``d^2 alpha/d omega^2``, gives ``tau^-3``), and a wheel at ``a_l + ct`` with
-the compressive force ``P_l`` leaves at ``x``, ``|d| = |x - a_l - ct|`` far
-(``docs/theory.md`` Section 8, "The far field")
-
-.. math::
-    w_l(x, d) = \\frac{1}{\\pi} \\int \\mathrm{Im}\\,\\alpha(x, x + s; 0^+)\\,
-        \\frac{P_l(x + s)}{d + s}\\, ds,
-
-``P_l(x')`` the force when the wheel is at ``x'`` [N], downward
-displacement [m] (negative ahead of the wheel, ``d > 0``, positive behind).
-The kernel is the static influence line's imaginary part: it decays like
-the static line (5e-5 of its peak at 10 bays on the paper track), so the
-integral runs over ``|s| <= min(12 L, 0.75 margin)`` by Gauss-Legendre
-panels between its kinks (the load point and the sleepers). Of the force
-the orders ``|m + sigma| <= 2`` are kept: the kernel's transform falls like
-``(kappa L)^-2`` beyond, so the higher orders' share is below 1e-4 of the
-tail. As a function of ``y = 1/d`` the tail is analytic on each side (its
-singularities ``y = -1/s`` lie beyond ``1/(0.75 margin)``), so it is
-evaluated at Chebyshev nodes in ``y`` and interpolated. With ``constant``
-or ``viscous`` damping the receptance is smooth at ``omega = 0`` and the
-quasi-static far field decays exponentially: it is zero here. (Neither
-covers the waves the wheels radiate as they pass the sleepers, which decay
-at the track decay rate; `passby` therefore takes every wheel from the
-series, and this far field serves `fixed_point_displacement` with a cut.)
+``w_l(x, d) = (1/pi) int Im alpha(x, x + s; 0+) P_l(x + s) / (d + s) ds`` (``docs/theory.md`` Section 8,
+"The far field"), by Gauss-Legendre panels in ``s`` and Chebyshev interpolation in ``y = 1/d``; zero for
+``constant`` and ``viscous`` damping, whose quasi-static field decays exponentially.
 """
 
 from __future__ import annotations
@@ -67,24 +42,7 @@ def _kernel(track: Track, x: float, reach: float) -> tuple[np.ndarray, np.ndarra
 
 
 def far_field(track: Track, result: Any, x: np.ndarray, d: np.ndarray, margin: float) -> np.ndarray:
-    """The closed-form far field [m] of every wheel at offsets ``|d| > margin``, zero elsewhere.
-
-    Parameters
-    ----------
-    track : Track
-    result : InteractionResult
-    x : numpy.ndarray
-        Points [m], ``(X,)``.
-    d : numpy.ndarray
-        Offsets ``x - a_l - ct`` [m], ``(X, wheels, T)``.
-    margin : float
-        Near-field reach [m] (the series covers ``|d| <= margin``).
-
-    Returns
-    -------
-    numpy.ndarray
-        Real ``(X, wheels, T)`` [m], downwards positive.
-    """
+    """The far field [m], downwards, ``(X, wheels, T)``, of every wheel at ``|d| > margin`` (zero elsewhere)."""
     out = np.zeros(d.shape)
     far = np.abs(d) > margin
     if track.damping.kind != "hysteretic" or not far.any():

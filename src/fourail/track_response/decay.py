@@ -1,27 +1,12 @@
 """Track decay rate by the procedure of EN 15461, and the decay of the propagating Floquet wave.
 
-EN 15461 procedure, applied to the computed track: the accelerometer is at
-the middle of bay 0 (``x_a = L/2``), the force at ``x_a + x_n`` with ``x_n``
-the 29 distances of the standard's Figure 2 (`EN15461_POSITIONS_BAYS`,
-in sleeper bays). For each one-third-octave band the band magnitude
-``|A(x_n)|`` is the RMS of the narrow-band transfer mobility over the band
-(``frequencies_per_band`` frequencies at the midpoints of equal
-sub-intervals of the band, IEC 61260-1 base-10 edges), and
-
-.. math::
-    DR = \\frac{4.343}{\\sum_n |A(x_n)|^2/|A(x_0)|^2\\,\\Delta x_n}\\quad[\\mathrm{dB/m}],
-
-with the intervals ``Delta x_0 = (x_1 - x_0)/2``, ``Delta x_n = (x_{n+1} -
-x_{n-1})/2`` and ``Delta x_N = (x_N - x_{N-1})/2`` (they add up to
-``x_max``). A response that does not decay gives the floor ``DR_min =
-4.343/x_max``; a band is *suitable* when ``DR >= 2 DR_min``, and meets the
-far-field rule when the level at ``x_max`` is at least 10 dB below that at
-``x_0``.
-
-Beside it, the decay of the propagating wave: ``-20 log10 |lambda| / L``
-[dB/m] with ``lambda`` the Floquet multiplier of the least-decaying wave
-(`fourail.receptance.floquet_multipliers`), averaged over the same
-frequencies of each band.
+The accelerometer is at the middle of bay 0, the force at the 29 distances ``x_n`` of the standard's
+Figure 2 (`EN15461_POSITIONS_BAYS`); per 1/3-octave band, ``|A(x_n)|`` is the RMS of the transfer
+mobility over ``frequencies_per_band`` frequencies at the midpoints of equal sub-intervals, and
+``DR = 4.343 / sum_n (|A(x_n)|^2/|A(x_0)|^2) Delta x_n`` [dB/m] (`decay_intervals`). A response that does
+not decay gives ``DR_min = 4.343/x_max``; a band is *suitable* when ``DR >= 2 DR_min`` and in the far
+field when the level at ``x_max`` is 10 dB below that at ``x_0``. Beside it, ``-20 log10 |lambda| / L``
+[dB/m] of the least-decaying Floquet multiplier, band mean (``docs/theory.md`` Section 8).
 """
 
 from __future__ import annotations
@@ -56,22 +41,16 @@ DB_PER_NEPER_POWER = 10.0 / math.log(10.0)
 
 
 def decay_intervals(x: ArrayLike) -> np.ndarray:
-    """The EN 15461 intervals ``Delta x_n`` [m] of positions `x` (half the distance to each neighbour).
+    """The EN 15461 intervals ``Delta x_n`` [m], half the distance to each neighbour (sum ``x[-1] - x[0]``).
 
     Parameters
     ----------
     x : array_like
-        Increasing distances from the accelerometer [m], ``x[0] = 0``, at least two.
+        At least two strictly increasing distances from the accelerometer [m], ``x[0] = 0``.
 
     Returns
     -------
     numpy.ndarray
-        ``Delta x_n`` [m]; they add up to ``x[-1] - x[0]``.
-
-    Raises
-    ------
-    InputError
-        Unless `x` has at least two strictly increasing finite values.
     """
     x = np.asarray(x, dtype=float)
     if x.ndim != 1 or x.size < 2 or not np.all(np.isfinite(x)) or np.any(np.diff(x) <= 0):
@@ -88,15 +67,14 @@ def decay_rate(x: ArrayLike, ratio: ArrayLike) -> np.ndarray:
 
     Parameters
     ----------
-    x : array_like
-        Distances [m] from the accelerometer, increasing, ``x[0] = 0``.
+    x : As `decay_intervals`.
     ratio : array_like
         ``|A(x_n)|^2 / |A(x_0)|^2``, shape ``(..., len(x))``.
 
     Returns
     -------
     numpy.ndarray
-        Decay rates [dB/m], shape ``ratio.shape[:-1]``.
+        Shape ``ratio.shape[:-1]``.
     """
     dx = decay_intervals(x)
     return DB_PER_NEPER_POWER / (np.asarray(ratio, dtype=float) @ dx)
@@ -104,32 +82,26 @@ def decay_rate(x: ArrayLike, ratio: ArrayLike) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class DecayRates(Outputs):
-    """Track decay rates per one-third-octave band (EN 15461), with the Floquet-wave decay.
+    """Track decay rates per 1/3-octave band (EN 15461), with the Floquet-wave decay.
 
     Attributes
     ----------
-    band_numbers : numpy.ndarray
-        Band numbers ``n`` (centre ``10^(n/10)`` Hz).
-    nominal_hz : numpy.ndarray
-        Nominal band centres [Hz].
+    band_numbers, nominal_hz : numpy.ndarray
+        Band numbers ``n`` (centre ``10^(n/10)`` Hz) and nominal band centres [Hz].
     positions_m : numpy.ndarray
         Force positions ``x_n`` [m] from the accelerometer (middle of bay 0).
     band_levels_db : numpy.ndarray
         ``10 log10(|A(x_n)|^2/|A(x_0)|^2)`` [dB], shape ``(bands, positions)``.
-    decay_rate_db_per_m : numpy.ndarray
-        EN 15461 decay rate [dB/m] per band.
-    floquet_db_per_m : numpy.ndarray
-        Decay of the propagating Floquet wave [dB/m], band mean.
+    decay_rate_db_per_m, floquet_db_per_m : numpy.ndarray
+        EN 15461 decay rate and band-mean decay of the propagating Floquet wave [dB/m] per band.
     minimum_measurable_db_per_m : float
         ``DR_min = 4.343 / x_max`` [dB/m].
     frequencies_per_band : int
         Narrow-band frequencies averaged per band.
     limits_db_per_m : tuple
         ISO 3095 vertical limit [dB/m] per band, None where unknown.
-    title : str
-        What was computed (track description).
-    inputs : Inputs or None
-        The case (`fourail.compute_decay_rates`).
+    title, inputs : str, Inputs or None
+        What was computed (track description), and the case (`fourail.compute_decay_rates`).
     """
 
     FILES = {".json": "decay_rates.json", ".csv": "decay_rates.csv", ".png": "decay_rates.png"}
@@ -158,12 +130,7 @@ class DecayRates(Outputs):
 
     @property
     def meets_limits(self) -> tuple:
-        """Per band: the rate is at least the ISO 3095 vertical limit (True/False), None where there is no limit.
-
-        Returns
-        -------
-        tuple of bool or None
-        """
+        """Per band: the rate is at least the ISO 3095 vertical limit (True/False), None without a limit."""
         return tuple(None if lim is None else bool(dr >= lim)
                      for dr, lim in zip(self.decay_rate_db_per_m, self.limits_db_per_m))
 
@@ -178,10 +145,9 @@ class DecayRates(Outputs):
         Returns
         -------
         dict
-            ``bands`` (``frequency_hz``, ``decay_rate_db_per_m``, ``suitable``,
-            ``far_field``, ``floquet_decay_db_per_m``, ``iso3095_limit_db_per_m``,
-            ``meets_iso3095_limit``: null where the standard sets no limit),
-            ``positions_m``, ``minimum_measurable_db_per_m``, ``frequencies_per_band``.
+            ``bands`` (``frequency_hz``, ``decay_rate_db_per_m``, ``suitable``, ``far_field``,
+            ``floquet_decay_db_per_m``, ``iso3095_limit_db_per_m``, ``meets_iso3095_limit``: null without a
+            limit), ``positions_m``, ``minimum_measurable_db_per_m``, ``frequencies_per_band``.
         """
         bands = [{"frequency_hz": float(f), "decay_rate_db_per_m": float(dr), "suitable": bool(s),
                   "far_field": bool(ff), "floquet_decay_db_per_m": float(fl), "iso3095_limit_db_per_m": lim,
@@ -246,7 +212,6 @@ class DecayRates(Outputs):
         Parameters
         ----------
         path : path-like
-            File to write.
 
         Returns
         -------
@@ -263,10 +228,7 @@ class DecayRates(Outputs):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on.
-        **kwargs
-            Passed on to the plot function.
+        ax, **kwargs : As `fourail.plotting.plot_decay_rates`.
 
         Returns
         -------
@@ -297,34 +259,25 @@ def track_decay_rates(
     positions_bays: ArrayLike = EN15461_POSITIONS_BAYS,
     progress: Callable[[float], None] | None = None,
 ) -> DecayRates:
-    """EN 15461 decay rates of `track` per one-third-octave band, and the Floquet-wave decay.
+    """EN 15461 decay rates of ``track`` per 1/3-octave band, and the Floquet-wave decay.
 
     Parameters
     ----------
     track : Track
         The periodic track (its damping convention applies).
     fmin, fmax : float
-        Bands whose centres lie in ``[fmin, fmax]`` [Hz] (nominal centres
-        accepted, e.g. 50 and 5000).
+        Bands whose centres lie in ``[fmin, fmax]`` [Hz] (nominal centres accepted, e.g. 50 and 5000).
     frequencies_per_band : int
-        Narrow-band frequencies per band (midpoints of equal sub-intervals);
-        the default 24 changes no rate of the paper track by more than
-        0.3 % against 96 (see ``docs/track_response.md``).
+        Narrow-band frequencies per band; the default 24 changes no rate of the paper track by more than
+        0.3 % against 96 (``docs/track_response.md``).
     positions_bays : array_like
-        Force distances from the accelerometer [sleeper bays], increasing
-        from 0 (default: the 29 positions of EN 15461).
+        Force distances from the accelerometer [sleeper bays], increasing from 0 (default: EN 15461's 29).
     progress : callable, optional
         Called with the fraction done (0..1) after each band.
 
     Returns
     -------
     DecayRates
-
-    Raises
-    ------
-    InputError
-        For an empty band range, a bad `frequencies_per_band` or positions
-        not increasing from 0.
     """
     n = _check_bands(float(fmin), float(fmax), frequencies_per_band)
     pos = np.asarray(positions_bays, dtype=float)

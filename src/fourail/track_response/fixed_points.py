@@ -1,36 +1,12 @@
 """Pass-by responses at fixed points from a solved Fourier-series interaction.
 
-Wheel ``l`` is at ``a_l + c t`` and carries ``P_l(t) = sum_n sum_m
-P[n, l, m] exp(i (m + sigma_n) Omega0 t)`` (``sigma_n = n/N``, ``Omega0 =
-2 pi c/L``). By the quasi-receptance of paper Eq. (12), the downward rail
-displacement at the fixed point ``x`` is (``docs/theory.md``, "Pass-by
-responses at fixed points")
-
-.. math::
-    w(x, t) = \\mathrm{Re} \\sum_{l,n,k} e^{i (k + \\sigma_n) \\beta_0 (a_l + c t)}
-      \\sum_m r_{m-k}((m + \\sigma_n)\\Omega_0; d_l)\\, e^{-i (m + \\sigma_n) \\beta_0 a_l} P[n, l, m],
-    \\qquad d_l = x - a_l - c t,
-
-with ``beta0 = 2 pi/L``; the blocks ``r_{m-k}`` come from
-`fourail.receptance.fields.quasi_receptance_fields` at the offsets ``d_l``
-(response orders ``k`` from ``-K - extra_orders`` to ``K + extra_orders``).
-In a pass-by record every wheel's field comes from the series at every
-sample: the waves the wheels radiate as they pass the sleepers decay only
-at the track's decay rate (at 80 m/s the rear bogie of the paper
-locomotive still gives ~1 % of the peak dynamic response 30 bays away).
-`fixed_point_displacement` can cut the series at ``margin_bays`` (a wheel
-beyond it then contributes only the closed-form ``1/d`` tail of hysteretic
-damping, `fourail.track_response._tail`). The sleeper at ``x_j = jL`` is a
-linear time-invariant system driven by ``w(x_j, t)``: with complex
-stiffnesses of the track's damping convention ``k_P(omega)``,
-``k_B(omega)`` and sleeper mass ``m_S``,
-
-.. math::
-    w_S = \\frac{k_P}{k_P + k_B - m_S\\omega^2} w_R,\\quad F_P = k_P (w_R - w_S),\\quad F_B = k_B w_S,
-
-applied on the FFT of the whole (decaying) history, zero-padded to twice its
-length. Forces are total (elastic and damping) and positive in compression,
-displacements positive downwards, SI units.
+The downward rail displacement at a fixed point ``x`` sums the quasi-receptances of paper Eq. (12) at
+the wheels' offsets ``d_l = x - a_l - c t`` (`fourail.receptance.fields.quasi_receptance_fields`), every
+wheel from the series at every sample (the waves radiated as the wheels pass the sleepers decay only at
+the track decay rate). The sleeper ``x_j = jL`` is driven by ``w(x_j, t)``:
+``w_S = k_P w_R / (k_P + k_B - m_S omega^2)``, ``F_P = k_P (w_R - w_S)``, ``F_B = k_B w_S``. Displacements
+positive downwards, forces total (elastic and damping) and positive in compression, SI units
+(``docs/theory.md`` Section 8).
 """
 
 from __future__ import annotations
@@ -69,26 +45,17 @@ def check_points(track: Track, wheel_positions: ArrayLike, positions: ArrayLike,
 
     Parameters
     ----------
-    track : Track
-        The track.
-    wheel_positions : array_like
-        Initial wheel positions ``a_l`` [m] (at least one).
-    positions : array_like
-        Rail points [m].
-    sleepers : array_like of int
-        Sleeper indices ``j``.
+    track, wheel_positions : Track, array_like
+        The track, and the initial wheel positions ``a_l`` [m] (at least one).
+    positions, sleepers : array_like
+        Rail points [m] and sleeper indices ``j`` (integers).
     margin_bays : float
         Record margin [bays], at least 2.
 
     Returns
     -------
-    tuple of numpy.ndarray
-        ``(positions [m], sleeper indices)``.
-
-    Raises
-    ------
-    InputError
-        Naming ``--positions``, ``--sleepers`` or the wheels.
+    (numpy.ndarray, numpy.ndarray)
+        Positions [m] and sleeper indices; `InputError` names ``--positions``, ``--sleepers`` or the wheels.
     """
     a = np.atleast_1d(np.asarray(wheel_positions, dtype=float))
     if a.size == 0:
@@ -117,7 +84,7 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
                              margin_bays: float | None = None,
                              extra_orders: int = 8, settings: SolverSettings | None = None,
                              progress: Callable[[float], None] | None = None) -> np.ndarray:
-    """Downward rail displacement [m] at fixed points `x` at times `t` from a solved interaction.
+    """Downward rail displacement [m] at fixed points ``x`` at times ``t`` from a solved interaction.
 
     Parameters
     ----------
@@ -125,29 +92,22 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
         The track the interaction was solved on.
     result : InteractionResult
         The solved interaction (wheel ``l`` at ``a_l + c t``).
-    x : array_like
-        Fixed rail positions [m], 1-D.
-    t : array_like
-        Times [s] (the solver's time), 1-D.
+    x, t : array_like
+        Fixed rail positions [m] and times [s] (the solver's time), 1-D.
     margin_bays : float, optional
-        None (default): every wheel from the series at every offset. A
-        number: wheels farther than this many bays from a point contribute
-        only the closed-form far field of hysteretic damping (its ``1/d``
-        tail) instead of the series, which leaves out the waves they radiate
-        (decaying at the track decay rate; ~1 % of the peak dynamic part
-        of the paper locomotive at 30 bays and 80 m/s).
+        None (default): every wheel from the series. A number: wheels farther than this many bays give only
+        the ``1/d`` far field of hysteretic damping, without their radiated waves (~1 % at 30 bays, 80 m/s).
     extra_orders : int
         Response orders beyond ``+-K`` kept.
     settings : SolverSettings, optional
-        Method and accuracy of the receptance fields (`quasi_receptance_fields`; the case's ``[solver]``).
+        Method and accuracy of the receptance fields (the case's ``[solver]``).
     progress : callable, optional
         Called with the fraction done (0..1).
 
     Returns
     -------
     numpy.ndarray
-        Real, shape ``(len(x), len(t))`` [m], static deflection included
-        when the result includes the axle load.
+        Real, ``(len(x), len(t))`` [m], with the static deflection when the result includes the axle load.
     """
     L, c, K, N = result.sleeper_spacing, result.speed, result.harmonics, result.period_bays
     b0 = 2 * math.pi / L
@@ -194,31 +154,24 @@ class PassBy(Outputs):
         Times [s] (the solver's time: wheel ``l`` at ``a_l + c t``).
     speed : float
         ``c`` [m/s].
-    wheel_positions_m : numpy.ndarray
-        ``a_l`` [m].
-    static_loads_n : numpy.ndarray
-        ``W_l`` [N].
+    wheel_positions_m, static_loads_n : numpy.ndarray
+        ``a_l`` [m] and ``W_l`` [N].
     rail_x_m : numpy.ndarray
         Rail observation points [m].
     rail_displacement, rail_velocity, rail_acceleration : numpy.ndarray
         ``(len(rail_x_m), len(time_s))`` [m, m/s, m/s^2], downwards positive.
-    sleeper_index : numpy.ndarray
-        Sleeper indices ``j`` (``x = jL``).
-    sleeper_x_m : numpy.ndarray
-        ``jL`` [m].
+    sleeper_index, sleeper_x_m : numpy.ndarray
+        Sleeper indices ``j`` and positions ``jL`` [m].
     pad_force, ballast_force : numpy.ndarray
         ``(len(sleeper_index), len(time_s))`` [N], total, compression positive.
     sleeper_displacement, sleeper_velocity, sleeper_acceleration : numpy.ndarray
         [m, m/s, m/s^2], downwards positive.
     static_pad_force, static_ballast_force : numpy.ndarray
-        Peak static (c -> 0) forces [N] per sleeper: the static influence
-        line of the loads, maximised over the pass.
+        Peak static (c -> 0) forces [N] per sleeper over the pass.
     band_numbers : numpy.ndarray
-        One-third-octave band numbers of the band levels.
-    notes : tuple of str
-        Validity notes.
-    inputs : Inputs or None
-        The case (`fourail.compute_passby`).
+        1/3-octave band numbers of the band levels.
+    notes, inputs : tuple of str, Inputs or None
+        Validity notes, and the case (`fourail.compute_passby`).
     """
 
     FILES = {".json": "passby.json", ".csv": "passby.csv", ".png": "bands.png"}
@@ -256,7 +209,7 @@ class PassBy(Outputs):
         return np.asarray(nominal(10.0 ** (self.band_numbers / 10.0)), dtype=float)
 
     def passage_times(self, x: float) -> np.ndarray:
-        """Times [s] at which each wheel passes `x`.
+        """Times ``(x - a_l)/c`` [s] at which each wheel passes ``x``.
 
         Parameters
         ----------
@@ -266,12 +219,11 @@ class PassBy(Outputs):
         Returns
         -------
         numpy.ndarray
-            ``(x - a_l)/c`` per wheel [s].
         """
         return (float(x) - self.wheel_positions_m) / self.speed
 
     def band_levels(self, quantity: str, index: int = 0) -> np.ndarray:
-        """One-third-octave levels of a velocity or acceleration over the record [dB].
+        """1/3-octave levels [dB] of the rms of a velocity or acceleration over the whole record.
 
         Parameters
         ----------
@@ -283,7 +235,6 @@ class PassBy(Outputs):
         Returns
         -------
         numpy.ndarray
-            Levels of the rms over the whole record (duration ``time_s[-1] - time_s[0]``).
         """
         if quantity not in ("rail_velocity", "rail_acceleration", "sleeper_velocity", "sleeper_acceleration"):
             raise InputError(f"band quantity must be rail_/sleeper_velocity or _acceleration, got {quantity!r}")
@@ -301,9 +252,8 @@ class PassBy(Outputs):
         Returns
         -------
         dict
-            ``time_s``, ``rail`` (per point: histories, peaks, rms, band levels),
-            ``sleepers`` (per sleeper: forces, displacement, acceleration,
-            peaks and dynamic amplification over the static peak), ``warnings``.
+            ``time_s``, ``rail`` (per point: histories, peaks, rms, band levels), ``sleepers`` (per sleeper:
+            forces, displacement, acceleration, peaks, amplification over the static peak), ``warnings``.
         """
         fin = lambda v: [float(x) if np.isfinite(x) else None for x in v]  # noqa: E731
         rail = [{"x_m": float(x), "displacement_m": self.rail_displacement[i].tolist(),
@@ -355,7 +305,6 @@ class PassBy(Outputs):
         Parameters
         ----------
         path : path-like
-            File to write.
 
         Returns
         -------
@@ -399,14 +348,7 @@ class PassBy(Outputs):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on.
-        quantity : str
-            ``"rail_displacement"``, ``"ballast_force"`` or ``"pad_force"``.
-        index : int
-            Rail point or sleeper index.
-        **kwargs
-            ``label=`` and line styling (several pass-bys on one Axes).
+        ax, quantity, index, **kwargs : As `fourail.plotting.plot_passby_history`.
 
         Returns
         -------
@@ -439,36 +381,23 @@ def passby(
         The track the interaction was solved on (same sleeper spacing).
     result : InteractionResult
         A solved interaction (any wheels, roughness, speed).
-    positions : array_like
-        Rail observation points [m] (within 1000 bays of the wheels).
-    sleepers : array_like of int
-        Sleeper indices ``j`` (sleeper at ``x = jL``).
+    positions, sleepers : array_like
+        Rail observation points [m] and sleeper indices ``j`` (``x = jL``), within 1000 bays of the wheels;
+        sleepers need a support with sleepers (pad, sleeper, ballast).
     samples_per_bay : int, optional
-        Time samples per ``L/c``; default ``4 (K + extra_orders) + 4``, so the
-        highest order is sampled at least four times per period.
+        Time samples per ``L/c``; default ``4 (K + extra_orders) + 4`` (the highest order four times per period).
     margin_bays : float
-        The record starts when the first wheel is this many bays ahead of
-        the first point and ends when the last is as far past the last
-        point; every wheel's field comes from the series throughout (no wheel
-        enters or leaves a window during the record).
+        The record starts when the first wheel is this many bays ahead of the first point and ends when the
+        last is as far past the last point.
     extra_orders : int
         Response orders kept beyond ``+-K``.
     fmin, fmax : float
-        Range [Hz] of the one-third-octave band levels.
-    settings : SolverSettings, optional
-        Method and accuracy of the receptance fields (the case's ``[solver]``).
-    progress : callable, optional
-        Called with the fraction done (0..1).
+        Range [Hz] of the 1/3-octave band levels.
+    settings, progress : As `fixed_point_displacement`.
 
     Returns
     -------
     PassBy
-
-    Raises
-    ------
-    InputError
-        For a result without wheels, positions or sleepers outside the
-        modelled range, sleepers on a support without a sleeper.
     """
     if abs(track.sleeper_spacing - result.sleeper_spacing) > 1e-12 * track.sleeper_spacing:
         raise InputError(f"track sleeper spacing {track.sleeper_spacing:g} m differs from the result's "

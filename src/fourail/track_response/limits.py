@@ -1,8 +1,6 @@
 """ISO 3095 minimum limits of the vertical track decay rate, read from ``fourail/data/iso3095_decay_limits.csv``.
 
-The data file names its source (edition and figure of the standard) and the
-status of every value; an empty cell is an unknown limit and reads as None.
-Units: band centres in Hz (nominal), limits in dB/m.
+The file names its source and the status of every value; an empty cell is an unknown limit (None).
 """
 
 from __future__ import annotations
@@ -20,8 +18,7 @@ def iso3095_decay_limits() -> dict[float, float | None]:
     Returns
     -------
     dict of float to float or None
-        Nominal one-third-octave centre [Hz] -> minimum vertical decay rate
-        [dB/m], None where the data file gives no value.
+        Nominal 1/3-octave centre [Hz] -> minimum vertical decay rate [dB/m], None where unknown.
     """
     text = (resources.files("fourail") / "data" / _FILE).read_text(encoding="utf-8")
     out: dict[float, float | None] = {}
@@ -33,7 +30,7 @@ def iso3095_decay_limits() -> dict[float, float | None]:
 
 
 def limit_at(nominal_hz: float) -> float | None:
-    """The vertical limit [dB/m] of the band with nominal centre `nominal_hz`, or None.
+    """The vertical limit [dB/m] of the band with nominal centre ``nominal_hz`` [Hz], or None.
 
     Parameters
     ----------
@@ -43,6 +40,6 @@ def limit_at(nominal_hz: float) -> float | None:
     Returns
     -------
     float or None
-        The limit, None outside the tabulated bands or where it is unknown.
+        None outside the tabulated bands or where unknown.
     """
     return iso3095_decay_limits().get(float(nominal_hz))
