@@ -1,10 +1,8 @@
 """The errata's hypothesis, as an explicitly labelled alternative (never the default).
 
-Hypothesis: the paper's Fig. 4 shape and Table 2's first column are closer to
-what one gets when the moving-axle-load excitation ``-r_{-k}(0) W`` of Eq. (20)
-is replaced by the harmonics ``-a_k W`` of the static deflection under a load
-standing at each point of the bay (no dynamic amplification of the moving
-static load). `Cases.quasi_static` solves that variant with the same blocks.
+Hypothesis: the paper's Fig. 4 shape and Table 2's first column are closer to what one gets when the
+moving-axle-load excitation ``-r_{-k}(0) W`` of Eq. (20) is replaced by the harmonics ``-a_k W`` of the
+static deflection (no dynamic amplification of the moving static load); `Cases.quasi_static` solves it.
 """
 
 from __future__ import annotations
@@ -30,13 +28,11 @@ def alternative_table2(cases: Cases) -> list[tuple[float, list[float], list[floa
     Parameters
     ----------
     cases : Cases
-        The solved cases of the reproduction.
 
     Returns
     -------
     list of (float, list of float, list of float)
-        Speed [m/s], the components [% of the static load] with the quasi-static
-        excitation and with the moving-load receptances.
+        Speed [m/s]; components [% of the static load] with the quasi-static excitation and with the method.
     """
     out = []
     for c in TABLE2_SPEEDS:
@@ -52,7 +48,6 @@ def alternative_checks(cases: Cases) -> list[Check]:
     Parameters
     ----------
     cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
 
     Returns
     -------
@@ -121,14 +116,13 @@ def alternative_checks(cases: Cases) -> list[Check]:
 def damping_convention_check(cases: Cases, kind: str = "constant") -> Check:
     """Moving static load and Table 2 with the loss factors as ``k(1 + i eta)`` at all frequencies.
 
-    Tests the errata's remark that the convention ``k(1 + i eta sgn omega)`` makes the slowly moving
-    static load differ from the static deflection: with `kind` the ratio ``|r_{-k}(0)| / |a_k|`` and the
-    first three smooth-rail components are computed again (``a_k`` with the same convention).
+    Tests the errata's remark that ``k(1 + i eta sgn omega)`` makes the slowly moving static load differ from
+    the static deflection: the ratio ``|r_{-k}(0)| / |a_k|`` and the first three smooth-rail components are
+    computed again with the convention ``kind`` (``a_k`` too).
 
     Parameters
     ----------
     cases : Cases
-        The solved cases of the reproduction.
     kind : {"constant", "viscous"}
         The damping convention to compare with.
 

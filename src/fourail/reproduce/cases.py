@@ -1,9 +1,8 @@
 """The solved cases of the reproduction, computed once and shared by figures, tables and checks.
 
-`Cases` keeps one `fourail.solver.interaction.InteractionSolver` per (speed, wheel set),
-so that every roughness at that speed reuses the factorised blocks: the
-excitation-frequency sweeps are laid on the grid ``(k + n/N) c/L``, where all
-frequencies with the same ``n/N`` share one block.
+`Cases` keeps one `fourail.solver.interaction.InteractionSolver` per (speed, wheel set), so that every
+roughness at that speed reuses its factorised blocks: the sweeps lie on the grid ``(k + n/N) c/L``,
+where all frequencies with the same ``n/N`` share one block.
 """
 
 from __future__ import annotations
@@ -56,7 +55,7 @@ class Cases:
 
     # -- wheel sets and solvers ---------------------------------------------
     def wheels(self, wheel_set: str = "single") -> list:
-        """The wheels of `wheel_set` (paper Sec. 4: 1350 kg, 100 kN, k_H = 1.4e9 N/m).
+        """The wheels of ``wheel_set`` (paper Sec. 4: 1350 kg, 100 kN, k_H = 1.4e9 N/m).
 
         Parameters
         ----------
@@ -76,14 +75,12 @@ class Cases:
         raise ValueError(f"unknown wheel set {wheel_set!r}")
 
     def solver(self, speed: float, wheel_set: str = "single") -> InteractionSolver:
-        """The (cached) solver of `speed` [m/s] and `wheel_set`.
+        """The cached solver of ``speed`` and ``wheel_set``.
 
         Parameters
         ----------
-        speed : float
-            Wheel speed [m/s].
-        wheel_set : {"single", "bogie", "locomotive"}
-            See `wheels`.
+        speed, wheel_set : float, str
+            Wheel speed ``c`` [m/s] and one of `WHEEL_SETS` (see `wheels`).
 
         Returns
         -------
@@ -98,21 +95,17 @@ class Cases:
         return self._solvers[key]
 
     def factorise(self, speed: float, wheel_set: str, sigmas: ArrayLike) -> InteractionSolver:
-        """Build the blocks ``sigma`` [fractions of c/L] of a solver, reporting progress.
+        """The cached solver with the blocks ``sigmas`` built (progress reported).
 
         Parameters
         ----------
-        speed : float
-            ``c`` [m/s].
-        wheel_set : str
-            One of `WHEEL_SETS`.
+        speed, wheel_set : As `solver`.
         sigmas : array_like
-            Blocks ``n/N`` needed.
+            Blocks ``n/N`` [fractions of c/L] needed.
 
         Returns
         -------
         InteractionSolver
-            The cached solver with those blocks built.
         """
         solver = self.solver(speed, wheel_set)
         built = self._built[(float(speed), wheel_set)]
@@ -137,10 +130,7 @@ class Cases:
 
         Parameters
         ----------
-        speed : float
-            ``c`` [m/s].
-        wheel_set : str
-            One of `WHEEL_SETS`.
+        speed, wheel_set : As `solver`.
 
         Returns
         -------
@@ -157,10 +147,8 @@ class Cases:
 
         Parameters
         ----------
-        speed : float
-            ``c`` [m/s].
-        frequency_hz : float
-            Excitation frequency ``f`` [Hz].
+        speed, frequency_hz : float
+            Wheel speed ``c`` [m/s] and excitation frequency ``f`` [Hz].
 
         Returns
         -------
@@ -169,18 +157,14 @@ class Cases:
         return Harmonic(amplitude=ROUGHNESS_AMPLITUDE, wavelength=float(speed) / float(frequency_hz), phase=0.0)
 
     def harmonic(self, speed: float, frequency_hz: float, *, axle_load: bool = True, wheel_set: str = "single"):
-        """Harmonic roughness of excitation frequency `frequency_hz` [Hz] at `speed` [m/s] (Figs. 6-11).
+        """Harmonic roughness of excitation frequency ``frequency_hz`` at ``speed`` (Figs. 6-11).
 
         Parameters
         ----------
-        speed : float
-            ``c`` [m/s].
-        frequency_hz : float
-            Excitation frequency [Hz].
+        speed, frequency_hz : As `harmonic_roughness`.
         axle_load : bool
             Include the moving-axle-load excitation.
-        wheel_set : str
-            One of `WHEEL_SETS`.
+        wheel_set : As `solver`.
 
         Returns
         -------
@@ -198,23 +182,20 @@ class Cases:
 
     # -- sweeps -----------------------------------------------------------------
     def sweep_grid(self, speed: float, bays: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Excitation frequencies ``(k + n/N) c/L`` [Hz] of a sweep, with ``k`` and ``n``.
+        """Excitation frequencies ``(k + n/N) c/L`` [Hz] of a sweep, ascending, with ``k`` and ``n``.
 
-        Every frequency up to ``sweep_max_frequency`` whose highest order
-        (``k``, or ``k + 1`` for the conjugate image of a block ``n > 0``)
-        stays `sweep_order_margin` below the truncation ``K``.
+        Up to ``sweep_max_frequency``, with the highest order (``k``, or ``k + 1`` for the conjugate of a block
+        ``n > 0``) ``sweep_order_margin`` below ``K``.
 
         Parameters
         ----------
-        speed : float
-            ``c`` [m/s].
+        speed : As `solver`.
         bays : int
             ``N`` of the grid.
 
         Returns
         -------
         frequency_hz, k, n : numpy.ndarray
-            Ascending in frequency.
         """
         s = self.settings
         f0 = float(speed) / self.sleeper_spacing
@@ -231,19 +212,14 @@ class Cases:
 
         Parameters
         ----------
-        speed : float
-            ``c`` [m/s].
-        wheel_set : str
-            One of `WHEEL_SETS`.
+        speed, wheel_set : As `solver`.
         bays : int, optional
             ``N`` of the grid (default ``settings.sweep_bays``).
 
         Returns
         -------
         HarmonicSweep
-            From `fourail.solver.sweep.sweep_frequencies` with the cached solver,
-            10 um roughness; ``order``, ``block`` and ``bays`` in lowest terms
-            (``grid_block`` gives ``n`` on the ``N = bays`` grid).
+            10 um roughness; ``order``, ``block``, ``bays`` in lowest terms (`grid_block`: ``n`` on the grid).
         """
         bays = self.settings.sweep_bays if bays is None else int(bays)
         key = (float(speed), wheel_set, bays)
@@ -256,14 +232,12 @@ class Cases:
 
     @staticmethod
     def grid_block(sweep: HarmonicSweep, bays: int) -> np.ndarray:
-        """Block ``n`` of every frequency of `sweep` on the grid of ``N = bays`` (``n/N`` not reduced).
+        """Block ``n`` of every frequency of ``sweep`` on the grid of ``N = bays`` (``n/N`` not reduced).
 
         Parameters
         ----------
-        sweep : HarmonicSweep
-            A sweep on that grid.
-        bays : int
-            ``N``.
+        sweep, bays : HarmonicSweep, int
+            A sweep on that grid, and its ``N``.
 
         Returns
         -------
@@ -275,10 +249,7 @@ class Cases:
     def static_deflection_harmonics(self, samples: int = 1024) -> np.ndarray:
         """Fourier coefficients ``a_k`` [m/N], ``k = -K..K``, of the static point receptance ``alpha(x, x; 0)``.
 
-        ``alpha(x, x; 0)`` is the rail deflection under a unit static load
-        standing at ``x`` in the bay; a load moving without dynamic
-        amplification deflects the rail under it by ``W sum_k a_k exp(i k
-        beta0 c t)``.
+        A load moving without dynamic amplification deflects the rail under it by ``W sum_k a_k exp(i k beta0 c t)``.
 
         Parameters
         ----------
@@ -288,7 +259,6 @@ class Cases:
         Returns
         -------
         numpy.ndarray
-            Complex ``a_k`` [m/N], ``k = -K..K``.
         """
         key = ("static_harmonics", samples)
         if key not in self._results:
@@ -300,14 +270,11 @@ class Cases:
         return self._results[key]
 
     def quasi_static(self, speed: float):
-        """ALTERNATIVE (errata hypothesis, not the method): single wheel, smooth rail, with the
-        moving-axle-load excitation ``-r_{-k}(0) W`` of Eq. (20) replaced by the static-deflection
-        harmonics ``-a_k W`` (no dynamic amplification of the moving static load).
+        """Errata hypothesis, not the method: one wheel, smooth rail, excitation ``-a_k W`` for ``-r_{-k}(0) W`` (Eq. 20).
 
         Parameters
         ----------
-        speed : float
-            ``c`` [m/s].
+        speed : As `solver`.
 
         Returns
         -------
@@ -329,15 +296,11 @@ class Cases:
 
         Parameters
         ----------
-        speed : float
-            ``c`` [m/s].
-        wheel_set : str
-            One of `WHEEL_SETS`.
+        speed, wheel_set : As `solver`.
 
         Returns
         -------
-        dict
-            As `InteractionSolver.existence_check`.
+        The result of `InteractionSolver.existence_check`.
         """
         key = (float(speed), wheel_set)
         if key not in self._existence:

@@ -1,13 +1,9 @@
 """The paper's stated results, each computed and compared (the content of ``validation.md``).
 
-Every check states the paper's claim, the paper's number (if any), ours,
-and a verdict from a criterion fixed in the code before comparing (written
-into the check so the reader can judge it): nothing here is tuned to the
-paper. Where we differ, the note gives the cause only if it was tested
-(e.g. by the errata's alternative excitation in `fourail.reproduce.alternative`).
-The checks of the smooth-rail figures are in `checks_smooth`, those of the
-tables in `tables`, of the alternative in `alternative` and of the
-time-domain cross-check in `crosscheck`; `run_checks` runs them all.
+Every check states the paper's claim, the paper's number (if any), ours, and a verdict from a criterion
+fixed in the code before comparing and written into the check: nothing is tuned to the paper. A note
+gives the cause of a difference only if it was tested (e.g. by `fourail.reproduce.alternative`). The
+smooth-rail figures are checked in `checks_smooth`, the tables in `tables`; `run_checks` runs them all.
 """
 
 from __future__ import annotations
@@ -43,10 +39,7 @@ def checks_fig06_08(cases: Cases, figures: dict) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-    figures : dict
-        The figures' data (`FigureData`) by name.
+    cases, figures : As `run_checks`.
 
     Returns
     -------
@@ -129,14 +122,11 @@ def checks_fig06_08(cases: Cases, figures: dict) -> list[Check]:
 
 
 def checks_fig09(cases: Cases, figures: dict) -> list[Check]:
-    """The paper's statements on the component at the excitation frequency (Fig. 9), moving-roughness model included.
+    """The paper's statements on the component at the excitation frequency (Fig. 9), moving roughness included.
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-    figures : dict
-        The figures' data (`FigureData`) by name.
+    cases, figures : As `run_checks`.
 
     Returns
     -------
@@ -231,8 +221,7 @@ def checks_fig10_11(cases: Cases) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `run_checks`.
 
     Returns
     -------
@@ -276,10 +265,7 @@ def checks_four(cases: Cases, figures: dict) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-    figures : dict
-        The figures' data (`FigureData`) by name.
+    cases, figures : As `run_checks`.
 
     Returns
     -------
@@ -381,8 +367,7 @@ def checks_existence(cases: Cases) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `run_checks`.
 
     Returns
     -------
@@ -403,8 +388,7 @@ def checks_numerics(cases: Cases) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `run_checks`.
 
     Returns
     -------
@@ -429,9 +413,8 @@ def run_checks(cases: Cases, figures: dict, tables: dict, *, crosscheck: bool = 
     Parameters
     ----------
     cases : Cases
-        The solved cases.
     figures, tables : dict
-        The figures' and tables' data by name (every figure and table).
+        The figures' (`FigureData`) and tables' (`TableData`) data by name, every figure and table.
     crosscheck : bool
         Also run the time-domain cross-check (about a minute).
     log : callable

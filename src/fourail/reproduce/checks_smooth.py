@@ -21,10 +21,7 @@ def checks_fig02(cases: Cases, figures: dict) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-    figures : dict
-        The figures' data (`FigureData`) by name.
+    cases, figures : As `checks.run_checks`.
 
     Returns
     -------
@@ -98,10 +95,7 @@ def checks_fig03(cases: Cases, figures: dict) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-    figures : dict
-        The figures' data (`FigureData`) by name.
+    cases, figures : As `checks.run_checks`.
 
     Returns
     -------
@@ -172,10 +166,7 @@ def checks_fig04(cases: Cases, figures: dict) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-    figures : dict
-        The figures' data (`FigureData`) by name.
+    cases, figures : As `checks.run_checks`.
 
     Returns
     -------
@@ -237,8 +228,7 @@ def checks_fig05(cases: Cases) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `checks.run_checks`.
 
     Returns
     -------

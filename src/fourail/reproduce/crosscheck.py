@@ -1,10 +1,8 @@
 """Cross-check of the Fourier-series results against the independent time-domain model.
 
-The time-domain model (`fourail.timedomain`) steps a finite-element track
-with dashpots, so both methods use the track with ``viscous`` damping here
-(loss factors matched at 1 kHz), not the paper's hysteretic damping. The
-harmonics of the steady-state force are compared, complex (amplitude and
-phase, time origin at the wheel's initial position).
+The time-domain model (`fourail.timedomain`) steps a finite-element track with dashpots, so both methods
+use the track with ``viscous`` damping here (loss factors matched at 1 kHz). The harmonics of the
+steady-state force are compared, complex (time origin at the wheel's initial position).
 """
 
 from __future__ import annotations
@@ -48,10 +46,8 @@ def run_crosscheck(cases: Cases, log: Callable[[str], None] = lambda m: None) ->
     Returns
     -------
     list of dict
-        Per case ``label``, ``speed``, ``harmonics``, ``elements_per_bay`` and
-        either ``error`` (the time-domain run stopped) or
-        ``max_relative_difference``, ``amplitudes`` (per wheel the
-        single-sided amplitudes ``2|P|`` [N] of both methods),
+        Per case ``label``, ``speed``, ``harmonics``, ``elements_per_bay`` and either ``error`` or
+        ``max_relative_difference``, ``amplitudes`` (per wheel ``2|P|`` [N] of both methods),
         ``seconds_fourier``, ``seconds_timedomain`` and ``warnings``.
     """
     from ..io.case import Case, TimeDomainOptions
@@ -89,20 +85,15 @@ def run_crosscheck(cases: Cases, log: Callable[[str], None] = lambda m: None) ->
 
 
 def crosscheck_checks(cases: Cases, log: Callable[[str], None] = lambda m: None) -> list[Check]:
-    """The cross-check as report rows.
+    """The cross-check as report rows: agrees below `TOLERANCE` of the largest harmonic.
 
     Parameters
     ----------
-    cases : Cases
-        The reproduction's cases.
-    log : callable
-        Receives progress lines.
+    cases, log : As `run_crosscheck`.
 
     Returns
     -------
     list of Check
-        One per case of `CROSSCHECK_CASES`: agrees when the largest complex
-        difference is below `TOLERANCE` of the largest harmonic.
     """
     out = []
     for r in run_crosscheck(cases, log):

@@ -1,7 +1,4 @@
-"""Features of computed spectra and receptances that the checks compare with the paper's statements.
-
-Levels in dB re 1 N (or re 1 m/N for receptances) through `fourail.bands.level_db`.
-"""
+"""Features of computed spectra and receptances that the checks compare with the paper's statements."""
 
 from __future__ import annotations
 
@@ -16,39 +13,34 @@ __all__ = ["db", "dynamic_spectrum", "peak_prominence", "dip_depth", "local_extr
 
 
 def db(amplitude: np.ndarray, reference: float = 1.0) -> np.ndarray:
-    """Level of an amplitude, ``20 log10(|amplitude| / reference)`` [dB], floored at -300 dB.
+    """Level ``20 log10(|amplitude| / reference)`` [dB] (`fourail.bands.level_db`), floored at -300 dB.
 
     Parameters
     ----------
     amplitude : array_like
         Amplitudes (e.g. ``2|P|`` [N]).
     reference : float
-        Reference in the unit of `amplitude` (1 N for forces).
+        Reference in the unit of ``amplitude``.
 
     Returns
     -------
     numpy.ndarray or float
-        Level [dB re `reference`] (`fourail.bands.level_db` of the amplitude squared).
     """
     ratio = np.maximum(np.abs(amplitude) / reference, 1e-15)
     return level_db(ratio * ratio, 1.0)
 
 def dynamic_spectrum(result, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Dynamic force spectrum of a solved case, zero components dropped.
+    """Frequencies [Hz] and levels of ``2|P|`` [dB re 1 N] of the components above 1e-9 of the static load.
 
     Parameters
     ----------
     result : InteractionResult
-        A solved case.
     wheel : int
         Wheel index.
 
     Returns
     -------
-    f : numpy.ndarray
-        Frequencies [Hz] of the components above 1e-9 of the static load.
-    level : numpy.ndarray
-        Their levels [dB re 1 N] of the single-sided amplitude ``2|P|``.
+    f, level : numpy.ndarray
     """
     f, a, _ = result.spectrum(wheel)
     keep = a > 1e-9 * result.wheels[wheel].static_load
@@ -56,23 +48,19 @@ def dynamic_spectrum(result, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
 
 def peak_prominence(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
                     context: tuple[float, float]) -> tuple[float, float]:
-    """Highest level in a band and how far it stands above the lowest level on each side.
+    """Frequency [Hz] of the highest level in ``band`` and its prominence [dB], the smaller drop to either side.
 
     Parameters
     ----------
     f, lev : numpy.ndarray
         Frequencies [Hz] and levels [dB].
-    band : (float, float)
-        Band [Hz] searched for the peak.
-    context : (float, float)
-        Range [Hz] over which the minima on either side are taken.
+    band, context : (float, float)
+        Band [Hz] searched, and range [Hz] of the minima on either side.
 
     Returns
     -------
-    frequency : float
-        Of the highest level in `band` [Hz] (NaN if the band is empty).
-    prominence : float
-        The smaller of the two drops [dB]; a monotonic slope gives 0.
+    frequency, prominence : float
+        NaN frequency for an empty band; a monotonic slope has prominence 0.
     """
     inb = (f >= band[0]) & (f <= band[1])
     if not np.any(inb):
@@ -86,40 +74,30 @@ def peak_prominence(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
 
 def dip_depth(f: np.ndarray, lev: np.ndarray, band: tuple[float, float],
               context: tuple[float, float]) -> tuple[float, float]:
-    """Lowest level in a band and how far [dB] it lies below the highest level on each side.
+    """Frequency [Hz] of the lowest level in ``band`` and its depth [dB] below the highest level on either side.
 
     Parameters
     ----------
-    f, lev : numpy.ndarray
-        Frequencies [Hz] and levels [dB].
-    band : (float, float)
-        Band [Hz] searched for the dip.
-    context : (float, float)
-        Range [Hz] over which the maxima on either side are taken.
+    f, lev, band, context : As `peak_prominence`.
 
     Returns
     -------
-    frequency : float
-    depth : float
-        [dB].
+    frequency, depth : float
     """
     return peak_prominence(f, -lev, band, context)
 
 def local_extrema(f: np.ndarray, y: np.ndarray) -> list[tuple[float, str]]:
-    """Interior local maxima/minima of ``|y|`` on the grid `f`: ``(frequency, "peak"|"dip")``.
-
-    Each is refined by a parabola through the three points in ``(log f, log |y|)``.
+    """Interior local maxima and minima of ``|y|``, refined by a parabola in ``(log f, log |y|)``.
 
     Parameters
     ----------
-    f : numpy.ndarray
-        Frequencies [Hz], increasing, > 0.
-    y : numpy.ndarray
-        Values on the grid (any unit; complex allowed: ``|y|`` is used).
+    f, y : numpy.ndarray
+        Frequencies [Hz], increasing, > 0, and values on them (complex allowed).
 
     Returns
     -------
     list of (float, str)
+        ``(frequency, "peak" | "dip")``.
     """
     a = np.log(np.abs(y))
     lf = np.log(f)
@@ -148,22 +126,18 @@ PAPER_FEATURES = {
 def receptance_features(f: np.ndarray, sleeper: np.ndarray, mid: np.ndarray) -> dict:
     """Extrema of the stationary receptances and the ones matching the paper's lettered features.
 
-    Returns ``{"extrema": [(curve, frequency, kind)], "letters": {letter: (curve, frequency, kind)}}``;
-    a letter is matched to the extremum of the stated kind nearest (in log frequency) to the stated
-    frequency, D on the mid-span curve (the pinned-pinned mode has its antinode there).
+    A letter takes the extremum of the stated kind nearest in log frequency to the stated one, D on the
+    mid-span curve (the pinned-pinned mode has its antinode there).
 
     Parameters
     ----------
-    f : numpy.ndarray
-        Frequencies [Hz].
-    sleeper : numpy.ndarray
-        Stationary point receptance above a sleeper [m/N] on the grid.
-    mid : numpy.ndarray
-        Stationary point receptance at mid-span [m/N] on the grid.
+    f, sleeper, mid : numpy.ndarray
+        Frequencies [Hz] and point receptances [m/N] above a sleeper and at mid-span.
 
     Returns
     -------
     dict
+        ``{"extrema": [(curve, frequency, kind)], "letters": {letter: (curve, frequency, kind)}}``.
     """
     ext = [("sleeper", fr, k) for fr, k in local_extrema(f, sleeper)] + \
           [("mid-span", fr, k) for fr, k in local_extrema(f, mid)]

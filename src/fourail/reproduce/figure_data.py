@@ -28,12 +28,10 @@ class Series:
 
     Attributes
     ----------
-    label : str
-        Legend text.
+    label, style : str
+        Legend text, and key of its line style (``"20"``, ``"wheel1"``, ...).
     x, y : numpy.ndarray
         The curve's abscissae and ordinates (units as the figure's axes).
-    style : str
-        Key of its line style (``"20"``, ``"wheel1"``, ...).
     """
 
     label: str
@@ -47,14 +45,10 @@ class FigureData:
 
     Attributes
     ----------
-    name : str
-        ``"fig02"`` ... ``"fig16"``.
-    caption : str
-        The paper's caption (what is drawn).
-    header : list of str
-        Columns of the CSV (SI units in the names).
-    rows : list of list
-        CSV rows.
+    name, caption : str
+        ``"fig02"`` ... ``"fig16"``, and the paper's caption (what is drawn).
+    header, rows : list
+        CSV column names (SI units in the names) and rows.
     series : list of Series
         Curves of the plot.
     meta : dict
@@ -78,12 +72,10 @@ class FigureData:
         Parameters
         ----------
         folder : Path
-            Output folder.
 
         Returns
         -------
         Path
-            The file written.
         """
         return write_csv(Path(folder) / f"{self.name}.csv", self.columns(), title=f"{self.name}: {self.caption}",
                          source="fourail reproduce (the reference paper's figure)", float_format=".10g")
@@ -100,19 +92,18 @@ class FigureData:
 
 
 def history_positions(cases, bays: int = 1) -> np.ndarray:
-    """Wheel positions ``x`` [m] of the position-history figures: ``bays`` bays from a sleeper.
+    """Wheel positions ``x`` [m] of the position-history figures: ``bays * HISTORY_SAMPLES + 1`` from a sleeper.
 
     Parameters
     ----------
     cases : Cases
-        The reproduction's cases (for the sleeper spacing ``L``).
+        For the sleeper spacing ``L``.
     bays : int
         Number of bays.
 
     Returns
     -------
     numpy.ndarray
-        ``bays * HISTORY_SAMPLES + 1`` positions from 0 to ``bays * L``.
     """
     L = cases.sleeper_spacing
     return np.linspace(0.0, bays * L, bays * HISTORY_SAMPLES + 1)
@@ -125,12 +116,11 @@ _SUFFIX_UNITS = (("_hz", "Hz"), ("_m_s", "m/s"), ("_m_n", "m/N"), (PEAK_LEVEL_SU
 
 
 def unit_of(name: str) -> str:
-    """Unit [SI] of a table column from its name's suffix (``frequency_hz`` -> ``Hz``), ``-`` if none.
+    """Unit of a table column from its name's suffix (``frequency_hz`` -> ``Hz``), ``-`` if none.
 
     Parameters
     ----------
     name : str
-        Column name.
 
     Returns
     -------

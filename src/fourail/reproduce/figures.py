@@ -1,7 +1,7 @@
 """Numbers of the paper's Figs. 2-16 (no plotting here; see `fourail.reproduce.plots`).
 
-Each ``figNN(cases)`` returns a `FigureData`: the curves to draw and a long
-table written as ``figNN.csv`` next to the PNG.
+Each ``figNN(cases)`` returns a `FigureData`: the curves to draw and a long table written as
+``figNN.csv`` next to the PNG.
 """
 
 from __future__ import annotations
@@ -61,16 +61,14 @@ def fig02(cases: Cases) -> FigureData:
 
 def moving_load_curves(cases: Cases, speed: float = MOVING_LOAD_SPEED,
                        f_min: float = 10.0, f_max: float = 5000.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Displacement-to-force ratio at a moving harmonic load [m/N] passing a sleeper and mid-span.
+    """Displacement-to-force ratio [m/N] under a moving harmonic load as it passes a sleeper and mid-span.
 
-    At the instant the load passes a sleeper (``t = 0``: ``sum_m r_m``) and
-    mid-span (``t = L/2c``: ``sum_m (-1)^m r_m``), orders ``m = -20..20``, on
-    the grid ``(j + n/N) c/L`` within ``[f_min, f_max]``.
+    ``sum_m r_m`` at ``t = 0`` and ``sum_m (-1)^m r_m`` at ``t = L/2c``, ``m = -20..20``, on the grid
+    ``(j + n/N) c/L`` within ``[f_min, f_max]``.
 
     Parameters
     ----------
-    cases : Cases
-        The reproduction's cases (track and settings).
+    cases : As `fig02`.
     speed : float
         Load speed [m/s].
     f_min, f_max : float
@@ -78,10 +76,8 @@ def moving_load_curves(cases: Cases, speed: float = MOVING_LOAD_SPEED,
 
     Returns
     -------
-    f : numpy.ndarray
-        Frequencies [Hz].
-    sleeper, mid : numpy.ndarray
-        Complex ratios [m/N] at the two instants.
+    f, sleeper, mid : numpy.ndarray
+        Frequencies [Hz] and the complex ratios [m/N] at the two instants.
     """
     s = cases.settings
     f0 = speed / cases.sleeper_spacing
@@ -104,8 +100,7 @@ def fig03(cases: Cases) -> FigureData:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------
@@ -163,8 +158,7 @@ def fig04(cases: Cases) -> FigureData:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------
@@ -214,8 +208,7 @@ def fig06(cases: Cases) -> FigureData:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------
@@ -229,8 +222,7 @@ def fig07(cases: Cases) -> FigureData:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------
@@ -244,8 +236,7 @@ def fig08(cases: Cases) -> FigureData:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------
@@ -260,8 +251,7 @@ def fig05(cases: Cases) -> FigureData:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------
@@ -302,8 +292,7 @@ def fig10(cases: Cases) -> FigureData:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------
@@ -317,8 +306,7 @@ def fig11(cases: Cases) -> FigureData:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------
@@ -329,12 +317,11 @@ def fig11(cases: Cases) -> FigureData:
 
 # -- Fig. 9: sweep with the moving-roughness model -------------------------------------
 def fig09(cases: Cases) -> FigureData:
-    """Fig. 9: component at the excitation frequency vs frequency, 40 and 80 m/s, with the moving-roughness model.
+    """Fig. 9: component at the excitation frequency, 40 and 80 m/s, with the moving-roughness model.
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
+    cases : As `fig02`.
 
     Returns
     -------

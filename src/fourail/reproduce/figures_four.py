@@ -20,7 +20,6 @@ def fig12(cases: Cases) -> FigureData:
     Parameters
     ----------
     cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
 
     Returns
     -------
@@ -68,7 +67,6 @@ def fig13(cases: Cases) -> FigureData:
     Parameters
     ----------
     cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
 
     Returns
     -------
@@ -82,7 +80,6 @@ def fig14(cases: Cases) -> FigureData:
     Parameters
     ----------
     cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
 
     Returns
     -------
@@ -96,7 +93,6 @@ def fig15(cases: Cases) -> FigureData:
     Parameters
     ----------
     cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
 
     Returns
     -------
@@ -110,7 +106,6 @@ def fig16(cases: Cases) -> FigureData:
     Parameters
     ----------
     cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
 
     Returns
     -------

@@ -1,15 +1,9 @@
 """The generated section of the validation report on roughness growth by wear (`fourail.growth`).
 
-What the wear model gives on the reference track, computed when the report
-is written: the fastest-growing roughness patterns of the linearised wear
-map for one wheel at 20, 40 and 80 m/s and the four-wheel locomotive at
-40 m/s, with the steady tangential force (relaxation length 0) and with the
-default relaxation length (the Hertz semi-axis ``a``), beside the classical
-moving-roughness rate of the same wear law. No value is compared with a
-target: the physics (the phase of the force relative to the roughness, band
-by band) is discussed in ``docs/growth.md``; the checks of the method
-(nulls, linear against nonlinear, one pass against the force history of
-``fourail run`` and of the time-domain model) are tests in ``tests/growth``.
+The fastest-growing patterns of the linearised wear map on the reference track (one wheel at 20, 40 and
+80 m/s, the locomotive at 40 m/s), with relaxation length 0 and the default (the Hertz ``a``), beside the
+moving-roughness rate of the same wear law. No value is compared with a target: the physics is in
+``docs/growth.md``, the checks of the method are tests in ``tests/growth``.
 """
 
 from __future__ import annotations
@@ -45,8 +39,7 @@ def growth_lines(quick: bool = False) -> list[str]:
     Parameters
     ----------
     quick : bool
-        Truncation ``K = 20`` and only 40 m/s (instead of ``K = 50`` and 20,
-        40, 80 m/s).
+        ``K = 20`` and 40 m/s only (instead of ``K = 50`` and 20, 40, 80 m/s).
 
     Returns
     -------

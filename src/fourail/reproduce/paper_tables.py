@@ -1,7 +1,4 @@
-"""The reference paper's Tables 2 and 3, read from ``data/paper_tables.toml`` (with their source).
-
-These are comparison targets only: nothing in the computation reads them.
-"""
+"""The reference paper's Tables 2 and 3 from ``data/paper_tables.toml``: comparison targets, read by no computation."""
 
 from __future__ import annotations
 

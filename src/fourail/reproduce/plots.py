@@ -29,21 +29,19 @@ TITLES = {
 
 
 def draw(fd: FigureData, path: Path, sleeper_spacing: float) -> Path:
-    """Draw the figure `fd` and save it as PNG.
+    """Draw the figure ``fd`` (``fig02`` ... ``fig16``) and save it as PNG.
 
     Parameters
     ----------
     fd : FigureData
-        The figure's numbers (``fig02`` ... ``fig16``).
+        The figure's numbers.
     path : Path
-        PNG file to write.
     sleeper_spacing : float
         ``L`` [m] (sleepers marked in the position-histories).
 
     Returns
     -------
     Path
-        The file written.
     """
     from ..plotting import paper
     from ..plotting import save

@@ -34,10 +34,8 @@ def write_report(groups: dict, figures: dict, tables: dict, cases: Cases, timing
         The figures' and tables' data by name.
     cases : Cases
         The solved cases (settings and block statistics).
-    timing : dict
-        Seconds per target.
-    total : float
-        Total run time [s].
+    timing, total : dict, float
+        Seconds per target, and in all.
     crosscheck : bool
         Whether the time-domain cross-check was run.
 
@@ -119,7 +117,7 @@ def write_report(groups: dict, figures: dict, tables: dict, cases: Cases, timing
 
 
 def _robustness_lines() -> list[str]:
-    """What the slow robustness tests check and what their last full runs measured (not rerun by this command)."""
+    """What the slow robustness tests check and last measured (not rerun by this command)."""
     return [
         "## Robustness (slow tests, not rerun by this command)", "",
         "- Hostile-input fuzzing (`pytest -m slow tests/robustness/test_fuzz.py`, hypothesis): 10 400 generated "

@@ -29,17 +29,12 @@ def parse_targets(text: str | Iterable[str] | None) -> list[str]:
     Parameters
     ----------
     text : str, iterable of str or None
-        Comma-separated names or a list of names.
+        Comma-separated names or a list of names; an unknown name raises `InputError`.
 
     Returns
     -------
     list of str
         Names from `TARGETS`, in their order.
-
-    Raises
-    ------
-    InputError
-        On an unknown name.
     """
     if text is None:
         return list(TARGETS)
@@ -79,8 +74,7 @@ def reproduce(
     Parameters
     ----------
     out : path
-        Folder for ``figNN.png``/``figNN.csv``, ``tableN.csv``/``tableN.md``
-        and ``validation.md`` (created if needed).
+        Folder (created if needed) for ``figNN.png``/``.csv``, ``tableN.csv``/``.md`` and ``validation.md``.
     targets : iterable of str, optional
         Names from `TARGETS` (default all).
     settings : ReproductionSettings, optional

@@ -1,7 +1,6 @@
 """Resolution settings of a reproduction and the reference paper's published numbers.
 
-The published numbers are the *comparison targets* only: nothing in the
-computation reads them.
+The published numbers are comparison targets only: nothing in the computation reads them.
 """
 
 from __future__ import annotations
@@ -52,27 +51,17 @@ class ReproductionSettings:
         Reduced resolution for a quick look or a test.
     harmonics : int
         Truncation ``K`` of the Fourier series (the paper uses 50).
-    rtol : float
-        Quadrature tolerance of the moving-load receptances.
-    extra_segments : int
-        Brillouin-zone segments beyond ``+-K`` in the receptance integrals.
-    sweep_bays : int
-        ``N`` of the excitation-frequency grid ``(k + n/N) c/L`` of Fig. 9:
-        every frequency with the same ``n/N`` reuses one factorised block.
-    four_wheel_bays : int
-        ``N`` of the grid of Figs. 13-16 (1 in the paper: multiples of the
-        sleeper-passing frequency, a single block).
-    receptance_bays : int
-        ``N`` of the frequency grid ``(j + n/N) c/L`` of Fig. 3's moving-load
-        curves (one receptance block per ``n/N``).
+    rtol, extra_segments : float, int
+        Quadrature tolerance and Brillouin-zone segments beyond ``+-K`` of the moving-load receptances.
+    sweep_bays, four_wheel_bays, receptance_bays : int
+        ``N`` of the frequency grids ``(k + n/N) c/L`` of Fig. 9, Figs. 13-16 (1 in the paper) and Fig. 3's
+        moving-load curves: all frequencies with the same ``n/N`` share one factorised block.
     sweep_max_frequency : float
         Highest excitation frequency [Hz] of the sweeps.
     sweep_order_margin : int
-        The sweeps stop ``sweep_order_margin`` orders below ``K`` (harmonics
-        at the truncation edge are not converged).
+        The sweeps stop this many orders below ``K`` (harmonics at the truncation edge are not converged).
     existence_points : int
-        Values of ``sigma`` sampled in the Eq. (32) check of the cases whose
-        blocks are not all factorised anyway.
+        Values of ``sigma`` sampled in the Eq. (32) check of cases whose blocks are not all factorised.
     """
 
     quick: bool = False

@@ -20,18 +20,14 @@ __all__ = ["TableData", "table2", "table3", "TABLES", "first_components", "check
 
 @dataclass
 class TableData:
-    """A table: CSV columns/rows and a Markdown rendering.
+    """A table: CSV columns and rows, and a Markdown rendering.
 
     Attributes
     ----------
-    name : str
-        File stem (``"table2"``).
-    title : str
-        Heading of the Markdown table.
-    header : list of str
-        CSV column names (SI units in the names).
-    rows : list of list
-        The rows.
+    name, title : str
+        File stem (``"table2"``) and heading of the Markdown table.
+    header, rows : list
+        CSV column names (SI units in the names) and rows.
     notes : list of str
         Lines written under the Markdown table.
     labels : list of str
@@ -46,17 +42,15 @@ class TableData:
     labels: list = field(default_factory=list)  # Markdown column titles (default: the CSV header)
 
     def write(self, folder: Path) -> list[Path]:
-        """Write ``<name>.csv`` and ``<name>.md`` into `folder`.
+        """Write ``<name>.csv`` and ``<name>.md`` into ``folder``.
 
         Parameters
         ----------
         folder : Path
-            Output folder.
 
         Returns
         -------
         list of Path
-            The two files.
         """
         folder = Path(folder)
         rows = list(self.rows)
@@ -86,19 +80,18 @@ class TableData:
 
 
 def first_components(result, count: int = 3) -> list:
-    """The first `count` dynamic components of wheel 0 (multiples of c/L).
+    """The first ``count`` dynamic components of wheel 0 (multiples of c/L).
 
     Parameters
     ----------
     result : InteractionResult
-        A solved case.
     count : int
         Number of components.
 
     Returns
     -------
     list of (float, float)
-        ``(frequency [Hz], single-sided amplitude in % of the static load W)``.
+        ``(frequency [Hz], single-sided amplitude [% of the static load])``.
     """
     W = result.wheels[0].static_load
     comps = [c for c in result.components(0) if c.block == 0][:count]
@@ -111,7 +104,6 @@ def table2(cases: Cases) -> TableData:
     Parameters
     ----------
     cases : Cases
-        The solved cases.
 
     Returns
     -------
@@ -138,7 +130,6 @@ def table3(cases: Cases) -> TableData:
     Parameters
     ----------
     cases : Cases
-        For the sleeper spacing and the truncation ``K``.
 
     Returns
     -------
@@ -173,10 +164,7 @@ def checks_table2(cases: Cases, tables: dict) -> list[Check]:
 
     Parameters
     ----------
-    cases : Cases
-        The solved cases of the reproduction (shared solvers and sweeps).
-    tables : dict
-        The tables' data (`TableData`) by name.
+    cases, tables : As `checks.run_checks`.
 
     Returns
     -------
@@ -228,8 +216,7 @@ def table3_check(tables: dict) -> list[Check]:
 
     Parameters
     ----------
-    tables : dict
-        The tables' data by name (``table3``).
+    tables : As `checks.run_checks`.
 
     Returns
     -------

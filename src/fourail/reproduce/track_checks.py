@@ -1,20 +1,10 @@
 """Generated section of ``validation.md``: what the track feels (decay rates, pass-by equilibrium, time domain).
 
-Three groups of numbers for the paper's track (Table 1):
-
-* EN 15461 decay rates per one-third-octave band (hysteretic damping), with
-  the decay of the propagating Floquet wave and the ISO 3095 vertical limits
-  (`fourail.track_response.track_decay_rates`);
-* the pass-by equilibrium ``int F_B dt = L W / c`` of one sleeper under one
-  paper wheel at 40 m/s (viscous damping, smooth rail, records of 150 and 30
-  bays either side; `fourail.track_response.passby`);
-* with ``--crosscheck``: the pass-by at a fixed mid-span point and the ballast
-  force of a sleeper against the time-domain model, which has every sleeper
-  explicit (`passby_against_timedomain`): the largest difference relative to
-  the peak dynamic part (response minus the static influence line).
-
-``--quick`` uses 8 frequencies per band (24 otherwise) and, for the time
-domain, only the one-wheel 40 m/s case at K = 20.
+For the paper's track (Table 1): EN 15461 decay rates per 1/3-octave band with the propagating Floquet
+wave and the ISO 3095 limits (`fourail.track_response.track_decay_rates`); the pass-by equilibrium
+``int F_B dt = L W / c`` of one sleeper under one wheel at 40 m/s (`fourail.track_response.passby`); with
+``--crosscheck``, the pass-by against the time-domain model (`passby_against_timedomain`). ``--quick``
+uses 8 frequencies per band (24 otherwise) and only the first time-domain case at K = 20.
 """
 
 from __future__ import annotations
@@ -76,17 +66,13 @@ def passby_against_timedomain(wheels: Any, c: float, harmonics: int, *, reach_ba
                               extra_orders: int = 20, settings: Any = None, periods: int = 3) -> tuple[float, float]:
     """Pass-by responses against the time-domain model: largest differences relative to the peak dynamic parts.
 
-    Paper track with viscous damping on both sides, smooth rail. The time
-    domain records its last period ``L/c`` of steady state (every rail node,
-    every sleeper); as the steady state repeats every bay that period holds
-    the whole fixed-point history within `reach_bays` of the wheels. The
-    Fourier side has every wheel's field from the series at every instant
-    (`fixed_point_displacement` without a cut, `passby`).
+    Paper track with viscous damping, smooth rail. The time domain records its last period ``L/c`` of steady
+    state, which holds the whole fixed-point history within ``reach_bays``; the Fourier side evaluates each
+    wheel's field from the series at every instant.
 
     Parameters
     ----------
     wheels : Wheel or sequence of Wheel
-        The wheels.
     c : float
         Speed [m/s].
     harmonics : int
@@ -96,16 +82,15 @@ def passby_against_timedomain(wheels: Any, c: float, harmonics: int, *, reach_ba
     extra_orders : int
         Response orders beyond ``+-K`` of the pass-by.
     settings : TimeDomainSettings, optional
-        Time-domain settings (its ``record_field_from`` is set here; default: a
-        fixed 2 s lead-in, whose transient is far below the 1 % compared).
+        Time-domain settings (``record_field_from`` is set here; default a 2 s lead-in).
     periods : int
         Periods ``L/c`` of the time-domain window.
 
     Returns
     -------
     (float, float)
-        Rail displacement at mid-span and ballast force of sleeper 0:
-        ``max |FS - TD| / max |FS - static|``.
+        ``max |FS - TD| / max |FS - static|`` of the rail displacement at mid-span and the ballast force of
+        sleeper 0.
     """
     from dataclasses import replace
 

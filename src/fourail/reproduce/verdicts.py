@@ -22,16 +22,12 @@ class Check:
         Where the paper states it (``"Fig. 2"``, ``"Table 2"``, ...).
     statement : str
         The paper's claim, quoted or closely paraphrased.
-    paper : str
-        The paper's number(s), or "" if qualitative.
-    ours : str
-        fourail's number(s).
+    paper, ours : str
+        The paper's number(s) ("" if qualitative) and fourail's.
     verdict : str
         `AGREES`, `DIFFERS`, `PARTLY` or `INFO`.
-    criterion : str
-        The test applied.
-    note : str
-        Cause of a difference (tested), or context.
+    criterion, note : str
+        The test applied, and the cause of a difference (tested) or context.
     """
 
     section: str
@@ -44,16 +40,14 @@ class Check:
 
 
 def join_values(values: Iterable, fmt: str = "{:.1f}", sep: str = " / ") -> str:
-    """The values formatted with `fmt` and joined by `sep` (``"1.4 / 2.0 / 2.9"``).
+    """The values formatted with ``fmt`` and joined by ``sep`` (``"1.4 / 2.0 / 2.9"``).
 
     Parameters
     ----------
     values : iterable
-        Numbers (or anything `fmt` accepts).
-    fmt : str
-        Format of one value.
-    sep : str
-        Separator.
+        Numbers (or anything ``fmt`` accepts).
+    fmt, sep : str
+        Format of one value, and separator.
 
     Returns
     -------
