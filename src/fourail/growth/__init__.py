@@ -1,13 +1,10 @@
 """Roughness and corrugation growth by wear, pass after pass, with the factorised block systems reused.
 
-`WearLaw` is the frictional-power wear law (creepage, traction coefficient,
-wear coefficient, non-steady tangential response); `Traffic` one wheel set
-at one speed with its passes per cycle; `GrowthModel` keeps the factorised
-systems of every traffic entry on one roughness period and gives the wear
-of a cycle. `growth_rates` linearises one cycle into an affine map of the
-roughness coefficients, block by block, and returns its eigenvalues as
-growth rates (`GrowthRates`); `evolve` applies the full wear law pass group
-by pass group (`GrowthEvolution`).
+`WearLaw` (frictional-power wear), `Traffic` (a wheel set at a speed, its passes per cycle) and
+`GrowthModel` (the factorised systems of every traffic entry on one roughness period, the wear of a
+cycle); `growth_rates` gives the eigenvalues of the linearised map of one cycle (`GrowthRates`), `evolve`
+applies the full wear law pass group by pass group (`GrowthEvolution`). Theory: ``docs/theory.md``
+Section 9; results: ``docs/growth.md``.
 """
 
 from __future__ import annotations

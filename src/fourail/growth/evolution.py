@@ -1,11 +1,8 @@
 """Nonlinear evolution of the roughness: the full wear law, pass group by pass group, factorisations kept.
 
-Each update solves the interaction of every traffic entry with the current
-roughness (triangular solves of the kept LU factors), evaluates the wear
-law on the force along the period (contact loss, ``N^(2/3)``, relaxation,
-patch smoothing) and removes ``g`` times the depth of one cycle, ``g`` the
-cycles of the group: an explicit (Euler) step in the number of passes,
-converging as ``g`` is reduced.
+Each update solves every traffic entry with the current roughness, evaluates the wear law on the force
+along the period and removes ``g`` times the depth of one cycle, ``g`` the cycles of the group: an
+explicit (Euler) step in the number of passes, converging as ``g`` is reduced.
 """
 
 from __future__ import annotations
@@ -27,25 +24,19 @@ __all__ = ["evolve", "roughness_lines"]
 
 
 def roughness_lines(model: GrowthModel, roughness: Roughness | np.ndarray | None) -> np.ndarray:
-    """Coefficients ``Z[n, k + K]`` [m] of `roughness` on the model's period.
+    """Coefficients ``Z[n, k + K]`` [m] of ``roughness`` on the model's period.
 
     Parameters
     ----------
     model : GrowthModel
         Its period ``N`` and truncation ``K``.
     roughness : Roughness, array or None
-        A periodic roughness whose period divides ``N`` bays, an ``(N, 2K+1)``
-        array, or None (smooth).
+        A periodic roughness whose period divides ``N`` bays, an ``(N, 2K+1)`` array, or None (smooth).
 
     Returns
     -------
     numpy.ndarray
         Complex ``(N, 2K+1)``; lines without their conjugate partner set to 0.
-
-    Raises
-    ------
-    InputError
-        If the roughness period is not a divisor of the model's ``N`` bays.
     """
     N, K = model.period_bays, model.harmonics
     if roughness is None:
@@ -98,21 +89,19 @@ def evolve(
     outputs: Sequence[float] | None = None,
     progress: Callable[[float], None] | None = None,
 ) -> GrowthEvolution:
-    """Evolve the roughness over `cycles` traffic cycles in `updates` pass groups.
+    """Evolve the roughness over ``cycles`` traffic cycles in ``updates`` pass groups.
 
     Parameters
     ----------
     model : GrowthModel
-        Factorised systems, traffic and wear law.
     initial : Roughness, array or None
         Initial roughness (see `roughness_lines`).
     cycles : float
         Traffic cycles to run (a cycle is each entry's passes once), >= 0.
     updates : int
-        Pass groups (re-solves), >= 1; group ``g = cycles / updates``.
+        Pass groups (re-solves), >= 1; each is ``cycles / updates`` cycles.
     outputs : sequence of float, optional
-        Cycle counts at which the profile is kept (rounded to the nearest
-        update); default: the start and the end.
+        Cycle counts at which the profile is kept (rounded to the nearest update); default the start and end.
     progress : callable, optional
         Called with the fraction done after every update.
 

@@ -1,17 +1,10 @@
 """Wear of one traffic cycle from the Fourier-series forces, with the factorised blocks kept.
 
-Bookkeeping
------------
-The roughness is periodic over ``N`` bays:
-``z(x) = sum_n sum_k Z[n, k] exp(i (k + n/N) beta0 x)``, ``beta0 = 2 pi/L``,
-the global line index ``q = k N + n`` (wavelength ``N L / |q|``). The force
-of wheel ``l`` (at ``x = a_l + c t``) when its contact is at ``x`` is
-``N_l(x) = sum P[n, l, k] exp(i (k + n/N) beta0 (x - a_l))``: its line
-``q`` has the coefficient ``P[n, l, k] exp(-i (k + n/N) beta0 a_l)``. Every
-wheel of every pass wears the whole (periodic) rail; the depth of one cycle
-``H[n, k]`` is the sum over the traffic entries (times their passes) and
-wheels, and the rail loses it: ``Z <- Z - H`` (the uniform line ``q = 0``
-is removed and counted as mean wear).
+The roughness is periodic over ``N`` bays, ``Z[n, k]`` on the line ``q = k N + n`` (wavelength
+``N L / |q|``); wheel ``l``'s force by contact position has the lines
+``P[n, l, k] exp(-i (k + n/N) beta0 a_l)``. One cycle removes the depth ``H`` summed over the traffic
+entries (times their passes) and wheels, ``Z <- Z - H``; the uniform line ``q = 0`` is mean wear
+(``docs/theory.md`` Section 9, "Lines and wheels").
 """
 
 from __future__ import annotations
@@ -46,17 +39,10 @@ class Traffic:
     ----------
     wheels : tuple of Wheel
         The wheels on the rail (one per axle) with their positions [m].
-    speed : float
-        Running speed [m/s], > 0.
-    passes : float
-        Passes of this wheel set per traffic cycle, > 0.
+    speed, passes : float
+        Running speed [m/s] and passes of this wheel set per traffic cycle, > 0.
     label : str
         Name reported with the results.
-
-    Raises
-    ------
-    InputError
-        Naming ``traffic.<field>`` and its accepted range.
     """
 
     wheels: tuple
@@ -82,26 +68,21 @@ class Traffic:
 class GrowthModel:
     """Factorised interaction systems of every traffic entry and the wear law, on one roughness period.
 
+    The blocks of all ``N`` values of ``sigma = n/N`` are factorised once and kept: every later solve is a
+    pair of triangular solves.
+
     Parameters
     ----------
     track : Track
-        The track.
     traffic : Traffic or sequence of Traffic
         The passes of one traffic cycle.
     wear : WearLaw
-        The wear law.
     period_bays : int
         Roughness period ``N`` [bays], 1..400.
     harmonics : int
         Truncation ``K`` of every solver.
     settings : SolverSettings, optional
-        Receptance method and tolerances (its ``harmonics`` is replaced by `harmonics`).
-
-    Notes
-    -----
-    The blocks of all ``N`` values of ``sigma = n/N`` are assembled once
-    (`InteractionSolver.prepare`) and their LU factorisations kept: every
-    later solve is a pair of triangular solves.
+        Receptance method and tolerances (its ``harmonics`` is replaced by ``harmonics``).
     """
 
     def __init__(self, track: Track, traffic: Traffic | Sequence[Traffic], wear: WearLaw, period_bays: int,
@@ -161,8 +142,7 @@ class GrowthModel:
     def to_samples(self, C: np.ndarray) -> np.ndarray:
         """Real samples at `positions` of the series with line coefficients ``C[..., n, k + K]``.
 
-        Lines without their conjugate partner in the array (``|q| > K N``)
-        are left out, so the series of a real signal is real.
+        Lines without their conjugate partner (``|q| > K N``) are left out, so the series of a real signal is real.
 
         Parameters
         ----------
@@ -172,14 +152,14 @@ class GrowthModel:
         Returns
         -------
         numpy.ndarray
-            ``(..., J)`` real.
+            Real ``(..., J)``.
         """
         F = np.zeros(C.shape[:-2] + (self.samples,), dtype=complex)
         F[..., self._idx] = np.where(self.paired, C, 0.0)
         return np.real(np.fft.ifft(F, axis=-1)) * self.samples
 
     def to_lines(self, h: np.ndarray) -> tuple[np.ndarray, float]:
-        """Line coefficients ``H[n, k + K]`` of the samples `h` (kept lines only) and their mean.
+        """Line coefficients ``H[n, k + K]`` of the samples ``h`` and their mean.
 
         Parameters
         ----------
@@ -189,8 +169,7 @@ class GrowthModel:
         Returns
         -------
         H : numpy.ndarray
-            Complex ``(N, 2K+1)``; zero on the uniform line and on lines
-            without their conjugate partner in the array.
+            Complex ``(N, 2K+1)``, zero on the uniform line and on lines without their conjugate partner.
         mean : float
             The uniform part.
         """
@@ -199,7 +178,7 @@ class GrowthModel:
 
     # -- forces and wear --------------------------------------------------
     def force_lines(self, i: int, Z: np.ndarray) -> np.ndarray:
-        """Force of every wheel of traffic entry `i` by contact position: line coefficients ``(M, N, 2K+1)`` [N].
+        """Force [N] of every wheel of traffic entry ``i`` by contact position, as line coefficients ``[l, n, k]``.
 
         Parameters
         ----------
@@ -211,7 +190,7 @@ class GrowthModel:
         Returns
         -------
         numpy.ndarray
-            ``P[n, l, k] exp(-i (k + n/N) beta0 a_l)`` arranged ``[l, n, k]``.
+            ``P[n, l, k] exp(-i (k + n/N) beta0 a_l)``, shape ``(M, N, 2K+1)``.
         """
         s = self.solvers[i]
         t0 = time.perf_counter()
@@ -224,12 +203,7 @@ class GrowthModel:
         return P.transpose(1, 0, 2) * ph
 
     def _operator(self, i: int) -> np.ndarray:
-        """Force coefficients per unit roughness line of entry `i`, every block: ``X[n, k_in, l, k_out]`` [N/m].
-
-        Made once from the kept LU factorisations (one triangular solve per
-        block with the ``2K+1`` unit lines as right-hand sides), so a new
-        roughness costs one matrix product per block.
-        """
+        """Force coefficients per unit roughness line of entry ``i``, ``X[n, k_in, l, k_out]`` [N/m], made once."""
         if i not in self._operators:
             s, N, K = self.solvers[i], self.period_bays, self.harmonics
             t0 = time.perf_counter()
@@ -239,7 +213,7 @@ class GrowthModel:
         return self._operators[i]
 
     def _axle(self, i: int) -> np.ndarray:
-        """Block-0 force coefficients of entry `i` on a smooth rail (static load included), ``(M, 2K+1)`` [N]."""
+        """Block-0 force coefficients of entry ``i`` on a smooth rail (static load included), ``(M, 2K+1)`` [N]."""
         self._operator(i)
         return self._axles[i]
 
@@ -254,13 +228,11 @@ class GrowthModel:
         Returns
         -------
         H : numpy.ndarray
-            Depth coefficients ``(N, 2K+1)`` [m] (positive: removed); the
-            new roughness is ``Z - H``.
+            Depth coefficients ``(N, 2K+1)`` [m] (positive: removed); the new roughness is ``Z - H``.
         mean : float
             Uniform depth of the cycle [m] (not in ``H``).
         force_range : numpy.ndarray
-            ``(min, max)`` of ``N / W`` over every wheel and the period, then
-            the largest rms of the dynamic force ``N - W`` of a wheel [N].
+            ``(min, max)`` of ``N / W`` over every wheel and the period, then the largest rms of ``N - W`` [N].
         """
         spectrum = np.zeros(self.samples, dtype=complex)
         lo, hi, rms = np.inf, -np.inf, 0.0
@@ -328,25 +300,22 @@ class GrowthModel:
         return B, c
 
     def linear_block(self, n: int, *, about: str = "smooth") -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-        """The linearised map of block ``n`` over one traffic cycle: ``dZ_n = B Z_n + c`` per cycle.
+        """The linearised map of block ``n`` over one traffic cycle, ``dZ_n = B Z_n + c`` (``docs/theory.md`` Section 9).
 
         Parameters
         ----------
         n : int
             Block ``0 <= n < N`` (``sigma = n/N``).
         about : {"smooth", "static"}
-            Linearise the wear law about the force of the smooth rail
-            (sleeper-periodic, moving axle load included: exact to first
-            order in the roughness) or about the static load ``W``
-            (``dh_k/dN_k = (h0/W) [1/(1 + i k l) - 1/3]``).
+            Linearise about the force of the smooth rail (sleeper-periodic, moving axle load included: exact to
+            first order in the roughness) or about the static load ``W``.
 
         Returns
         -------
         orders : numpy.ndarray
             The orders ``k`` of the block's lines (``k = 0`` removed for ``n = 0``).
         B : numpy.ndarray
-            Complex square matrix: change of the roughness lines per cycle per
-            roughness line (see docs/theory.md).
+            Complex square matrix: change of the roughness lines per cycle per roughness line.
         c : numpy.ndarray or None
             The change per cycle of a smooth rail (moving-axle-load part), block 0 only.
         """

@@ -1,16 +1,9 @@
 """Growth rates: eigenvalues of the linearised wear map of one traffic cycle, block by block.
 
-Per block ``n`` the roughness lines change per cycle by ``dZ_n = B_n Z_n (+ c)``
-(`GrowthModel.linear_block`); over many cycles (the wear of one pass is
-tiny) a pattern ``Z_n = v`` with ``B_n v = lambda v`` grows as
-``exp(Re(lambda) p)`` after ``p`` cycles. The rate in dB per million axle
-passes is ``20 log10(e) Re(lambda) 10^6 / A`` with ``A`` the axle passes of a
-cycle. Each eigenvector is assigned the wavelength of its largest line;
-only positive wavenumbers are reported (the negative ones are the same
-real patterns). The map of block ``N - n`` is the conjugate mirror of that
-of block ``n`` (`GrowthModel.linear_block`), so only the blocks
-``n <= N/2`` are decomposed: a pattern of block ``n`` dominated by a negative
-wavenumber ``-q`` is reported as the pattern of block ``N - n`` at ``+q``.
+A pattern ``B_n v = lambda v`` of block ``n`` (`GrowthModel.linear_block`) grows as ``exp(Re(lambda) p)``
+after ``p`` cycles: ``20 log10(e) Re(lambda) 10^6 / A`` dB per million axle passes, ``A`` the axle passes
+of a cycle, reported at the wavelength of its largest line and positive wavenumbers only. Block ``N - n``
+is the conjugate mirror of block ``n``, so only ``n <= N/2`` are decomposed (``docs/theory.md`` Section 9).
 """
 
 from __future__ import annotations
@@ -32,18 +25,15 @@ DB_PER_NEPER = 20.0 / math.log(10.0)
 
 
 def moving_roughness_rates(model: GrowthModel, wavenumber: ArrayLike, position: float = 0.0) -> np.ndarray:
-    """Classical moving-roughness growth rate [dB per million wheel passes] of the same wear law.
+    """Classical moving-roughness growth rate [dB per million passes of one wheel] of the same wear law.
 
-    A single wheel (the first of the first traffic entry) held at
-    ``position`` over a stationary track, the roughness moving under it at
-    the entry's speed: ``P = Z / (g + 1/k_H + alpha(x0, omega))`` at
-    ``omega = k c``; the wear law linearised about the static load,
-    ``dZ = -(dh/dN) P`` per pass, no moving axle load, no other wheel.
+    The first wheel of the first traffic entry held at ``position`` over a stationary track, the roughness
+    moving under it at the entry's speed; the wear law linearised about the static load, no moving axle
+    load, no other wheel.
 
     Parameters
     ----------
     model : GrowthModel
-        Track, traffic and wear law.
     wavenumber : array_like
         Wavenumbers ``k`` [rad/m], > 0.
     position : float
@@ -52,7 +42,6 @@ def moving_roughness_rates(model: GrowthModel, wavenumber: ArrayLike, position: 
     Returns
     -------
     numpy.ndarray
-        Rates [dB per 10^6 passes of that wheel].
     """
     k = np.asarray(wavenumber, dtype=float)
     t = model.traffic[0]
@@ -77,7 +66,6 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
     Parameters
     ----------
     model : GrowthModel
-        Factorised systems, traffic and wear law.
     about : {"smooth", "static"}
         Linearisation of the wear law (see `GrowthModel.linear_block`).
     vectors : bool
@@ -86,10 +74,6 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
     Returns
     -------
     GrowthRates
-        Rate, wavelength, frequency at the first entry's speed and block
-        of every eigenpair with a positive wavenumber, the moving-roughness
-        rates at the same wavenumbers (sleeper and mid-span), the wear pattern
-        of a smooth rail and the mean wear.
     """
     t0 = time.perf_counter()
     solve0 = model.timing["solve"]

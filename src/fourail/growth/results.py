@@ -27,8 +27,7 @@ class GrowthRates(Outputs):
     Attributes
     ----------
     wavelength_m, frequency_hz : numpy.ndarray
-        Wavelength [m] of each pattern's largest line and its frequency [Hz]
-        at `speed` (ascending wavenumber).
+        Wavelength [m] of each pattern's largest line and its frequency [Hz] at `speed` (ascending wavenumber).
     rate_db_per_million_passes : numpy.ndarray
         ``20 log10(e) Re(lambda) 10^6 / A`` [dB per 10^6 axle passes].
     eigenvalues : numpy.ndarray
@@ -36,31 +35,25 @@ class GrowthRates(Outputs):
     block, order : numpy.ndarray
         Block ``n`` and order ``k`` of the largest line (wavenumber ``(k + n/N) 2 pi/L``).
     moving_roughness : dict
-        ``"sleeper"`` and ``"midspan"``: classical moving-roughness rates at
-        the same wavenumbers [dB per 10^6 passes of one wheel].
-    speed : float
-        Speed [m/s] of the frequencies (the first traffic entry).
+        ``"sleeper"``, ``"midspan"``: moving-roughness rates at the same wavenumbers [dB per 10^6 wheel passes].
+    speed, sleeper_spacing : float
+        Speed [m/s] of the frequencies (the first traffic entry) and ``L`` [m].
     period_bays, harmonics : int
         ``N`` and ``K``.
-    sleeper_spacing : float
-        ``L`` [m].
     smooth_rail_wavelength_m, smooth_rail_depth_m_per_million : numpy.ndarray
-        The sleeper-periodic pattern a smooth rail wears into: wavelengths
-        ``L/k`` [m] and single-sided depth amplitudes [m per 10^6 axle passes].
-    mean_wear_mm_per_million_passes : float
-        Uniform wear [mm per 10^6 axle passes].
-    axles_per_cycle : float
-        Axle passes of one traffic cycle.
+        The sleeper-periodic pattern a smooth rail wears into: wavelengths ``L/k`` [m] and single-sided depth
+        amplitudes [m per 10^6 axle passes].
+    mean_wear_mm_per_million_passes, axles_per_cycle : float
+        Uniform wear [mm per 10^6 axle passes], and axle passes of one traffic cycle.
     linearisation : str
         ``"smooth"`` or ``"static"``.
     eigenvectors : tuple
         ``(n, orders, vector)`` per pattern when asked for.
     fastest_pattern : tuple
-        Wavelength content of the fastest-growing pattern: ``(wavelength [m],
-        signed wavenumber [rad/m], relative amplitude)`` of its largest lines
-        (the moving-axle-load coupling mixes a wavelength with its sleeper sidebands).
+        ``(wavelength [m], signed wavenumber [rad/m], relative amplitude)`` of the largest lines of the
+        fastest-growing pattern (the moving axle load mixes a wavelength with its sleeper sidebands).
     timing_s : dict
-        Wall-clock seconds (``rates``, ``solves`` among them, ``factorise`` of the model).
+        Wall-clock seconds (``rates``, ``solves``, ``factorise``).
     inputs : Inputs or None
         The case (`fourail.compute_growth_rates`).
     """
@@ -132,7 +125,7 @@ class GrowthRates(Outputs):
         write_json(folder / "growth.json", self.document_dict())
 
     def fastest(self, shortest: float = 0.0) -> dict[str, float]:
-        """The fastest-growing pattern with a wavelength >= `shortest` [m].
+        """The fastest-growing pattern with a wavelength >= ``shortest`` [m].
 
         Parameters
         ----------
@@ -157,7 +150,7 @@ class GrowthRates(Outputs):
                 f"({f['frequency_hz']:.4g} Hz at {self.speed:g} m/s))")
 
     def rows(self) -> list[dict[str, float]]:
-        """One dict per pattern: ``wavelength_m``, ``frequency_hz``, ``rate_db_per_million_passes``, ``block``, ``order``.
+        """One dict per pattern, with the keys of `fastest`.
 
         Returns
         -------
@@ -194,7 +187,6 @@ class GrowthRates(Outputs):
         Parameters
         ----------
         path : path-like
-            File to write.
 
         Returns
         -------
@@ -218,10 +210,7 @@ class GrowthRates(Outputs):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on.
-        **kwargs
-            Passed on (``title``).
+        ax, **kwargs : As `fourail.plotting.plot_growth_rates` (``title``, ``label``).
 
         Returns
         -------
@@ -238,17 +227,14 @@ class GrowthEvolution(Outputs):
 
     Attributes
     ----------
-    cycles : tuple of float
-        Traffic cycles done at each output (the first is 0).
-    axle_passes : tuple of float
-        The same in axle passes.
+    cycles, axle_passes : tuple of float
+        Traffic cycles and axle passes done at each output (the first is 0).
     coefficients : tuple of numpy.ndarray
         Roughness coefficients ``Z[n, k + K]`` [m] at each output.
     spectra : tuple of RoughnessSpectrum
-        One-third-octave levels [dB re 1 um] at each output (None where the profile is smooth).
+        1/3-octave levels [dB re 1 um] at each output (None where the profile is smooth).
     force_range : tuple of numpy.ndarray
-        ``(min, max)`` of ``N/W`` over the wheels at each output, then the
-        largest rms dynamic force ``N - W`` of a wheel [N].
+        ``(min, max)`` of ``N/W`` over the wheels at each output, then the largest rms of ``N - W`` [N].
     mean_wear_m : tuple of float
         Uniform depth removed [m] at each output.
     period_length : float
@@ -262,11 +248,9 @@ class GrowthEvolution(Outputs):
     positions : numpy.ndarray
         Sample points ``x`` [m] of one period (sleepers at ``x = jL``).
     profiles : tuple of numpy.ndarray
-        Roughness [m] at `positions` at each output (positive upwards).
-    rates : GrowthRates or None
-        The growth rates of the linearised map of the same model (`fourail.evolve_roughness`).
-    inputs : Inputs or None
-        The case.
+        Roughness [m], positive upwards, at `positions` at each output.
+    rates, inputs : GrowthRates or None, Inputs or None
+        The growth rates of the same model (`fourail.evolve_roughness`), and the case.
     """
 
     FILES = {".json": "growth.json", ".csv": "growth_rates.csv", ".png": "growth_rates.png"}
@@ -301,8 +285,7 @@ class GrowthEvolution(Outputs):
 
         Parameters
         ----------
-        command : str, optional
-            The command line to record.
+        command : As `GrowthRates.document`.
 
         Returns
         -------
@@ -350,10 +333,7 @@ class GrowthEvolution(Outputs):
         return float(self.mean_wear_m[-1] / p * 1e9) if p > 0 else float("nan")
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``evolution`` (``passes``, ``bands``, force range and level), mean wear, timing, warnings.
-
-        ``dynamic_force_level_db`` is the level of the rms dynamic force of
-        the wheel with the largest one [dB re 1 N].
+        """JSON-ready: ``evolution`` (passes, bands, force range, dynamic force level [dB re 1 N]), mean wear, timing, warnings.
 
         Returns
         -------
@@ -376,7 +356,6 @@ class GrowthEvolution(Outputs):
         Parameters
         ----------
         path : path-like
-            File to write.
 
         Returns
         -------
@@ -397,7 +376,6 @@ class GrowthEvolution(Outputs):
         Parameters
         ----------
         path : path-like
-            File to write.
         every : int
             Keep every ``every``-th sample point (>= 1).
 
@@ -418,10 +396,7 @@ class GrowthEvolution(Outputs):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on.
-        **kwargs
-            Passed on (``title``).
+        ax, **kwargs : As `fourail.plotting.plot_growth_spectra` (``title``, ``label``).
 
         Returns
         -------

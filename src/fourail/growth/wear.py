@@ -1,26 +1,10 @@
 """The wear law: depth one wheel removes from the rail head, from its normal force along the track.
 
-Frictional-power (Archard-type) wear: at a point of the rail under the
-contact patch the depth grows at ``dh/dt = k_w tau v_slip`` with the
-tangential traction ``tau = f_T p`` (full slip, traction coefficient
-``f_T``) and the slip velocity ``v_slip = xi0 c`` (steady longitudinal
-creepage ``xi0``). The patch passes a point in ``2a/c``, so the depth along
-the patch centre line is ``h = k_w xi0 int tau dx = k_w xi0 T 3/(4 b)`` for
-the Hertz pressure of a tangential force ``T`` on a patch of lateral
-semi-axis ``b`` (``int p dx = 3 N / (4 b)`` on the centre line).
-
-``b`` grows as ``N^(1/3)`` (Hertz), so the steady law ``T = f_T N`` gives
-``h ∝ N^(2/3)``. With the non-steady tangential response the tangential
-force relaxes over the length ``l`` behind the normal force along the
-wheel's path (wheels move towards ``+x``):
-``l dT/dx + T = f_T N(x)``, i.e. ``T_k = f_T N_k / (1 + i k l)`` at
-wavenumber ``k`` (roughness and forces as ``exp(+i k x)``). Linearised about
-the static load ``W``, the depth varies as
-``dh/h0 = (dN/W) [1/(1 + i k l) - 1/3]`` (``l = 0``: the steady ``2/3``).
-Where the contact is lost (``N <= 0``) there is no wear.
-
-Units: forces [N], lengths [m], ``k_w`` [1/Pa] (depth per frictional work
-per area), creepage and traction coefficient [-].
+Frictional-power (Archard-type) wear, ``dh/dt = k_w tau v_slip`` with ``tau = f_T p`` (full slip) and
+``v_slip = xi0 c``: along the patch centre line ``h = k_w xi0 T 3/(4 b)``, ``b ∝ N^(1/3)`` (Hertz), so
+``h ∝ N^(2/3)`` for ``T = f_T N``. The tangential force relaxes over ``l`` behind the normal force
+(wheels move towards ``+x``): ``T_k = f_T N_k / (1 + i k l)`` for lines ``exp(+i k x)``. No wear where
+the contact is lost (``N <= 0``). Forces [N], lengths [m], ``k_w`` [1/Pa]; ``docs/theory.md`` Section 9.
 """
 
 from __future__ import annotations
@@ -50,6 +34,7 @@ DEFAULT_WEAR_COEFFICIENT = 1e-13
 
 @lru_cache(maxsize=256)
 def _semi_axes(load: float, wheel_radius: float, rail_radius: float) -> tuple[float, float]:
+    """Hertz semi-axes ``(a, b)`` [m], cached."""
     a, b = contact_semi_axes(load, wheel_radius, rail_radius)
     return float(a), float(b)
 
@@ -65,22 +50,14 @@ class WearLaw:
     creepage : float
         Steady longitudinal creepage ``xi0`` [-], >= 0 (traction or braking).
     traction_coefficient : float
-        ``f_T`` [-], >= 0: tangential force ``T = f_T N`` (full slip: the
-        friction coefficient).
+        ``f_T`` [-], >= 0: tangential force ``T = f_T N`` (full slip: the friction coefficient).
     relaxation_length : float or None
-        ``l`` [m], >= 0, of the non-steady tangential response; None: the
-        Hertz semi-axis ``a`` along the rail at the static load; 0: steady.
+        ``l`` [m], >= 0, of the non-steady tangential response; None: the Hertz ``a`` at the static load;
+        0: steady.
     wheel_radius, rail_radius : float
-        Rolling radius of the wheel and crown radius of the rail head [m]
-        (the Hertz patch).
+        Rolling radius of the wheel and crown radius of the rail head [m] (the Hertz patch).
     contact_filter : bool
-        Smooth the depth profile by the contact patch (the one-dimensional
-        uniform filter of half-length ``a`` at the static load).
-
-    Raises
-    ------
-    InputError
-        Naming the field (``wear.<name>``) and its accepted range.
+        Smooth the depth by the patch (the 1-D uniform filter of half-length ``a`` at the static load).
     """
 
     wear_coefficient: float = DEFAULT_WEAR_COEFFICIENT
@@ -108,12 +85,12 @@ class WearLaw:
         return self.wear_coefficient * self.traction_coefficient * self.creepage
 
     def semi_axes(self, load: float) -> tuple[float, float]:
-        """Hertz semi-axes ``(a, b)`` [m] along and across the rail at normal load `load` [N] > 0.
+        """Hertz semi-axes ``(a, b)`` [m] along and across the rail.
 
         Parameters
         ----------
         load : float
-            Normal force [N].
+            Normal force [N], > 0.
 
         Returns
         -------
@@ -122,7 +99,7 @@ class WearLaw:
         return _semi_axes(float(load), float(self.wheel_radius), float(self.rail_radius))
 
     def relaxation(self, load: float) -> float:
-        """The relaxation length ``l`` [m] used at static load `load` [N].
+        """The relaxation length ``l`` [m] at a static load: ``relaxation_length``, or the Hertz ``a`` when None.
 
         Parameters
         ----------
@@ -132,12 +109,11 @@ class WearLaw:
         Returns
         -------
         float
-            ``relaxation_length``, or the Hertz ``a`` when it is None.
         """
         return self.semi_axes(load)[0] if self.relaxation_length is None else float(self.relaxation_length)
 
     def mean_depth(self, load: float) -> float:
-        """Depth [m] one wheel of static load `load` [N] removes on a smooth rail: ``k_w f_T xi0 3 W/(4 b(W))``.
+        """Depth ``h0 = k_w f_T xi0 3 W/(4 b(W))`` [m] one wheel removes on a smooth rail.
 
         Parameters
         ----------
@@ -151,19 +127,15 @@ class WearLaw:
         return self.scale * 3.0 * load / (4.0 * self.semi_axes(load)[1])
 
     def filter_transfer(self, wavenumber: ArrayLike, load: float) -> np.ndarray:
-        """Contact-patch smoothing of the depth at `wavenumber` [rad/m] (1 without the filter).
+        """Real contact-patch smoothing factor [-] of the depth (1 without the filter).
 
         Parameters
         ----------
-        wavenumber : array_like
-            Wavenumbers [rad/m] (the sign is ignored).
-        load : float
-            Static wheel load [N] (patch half-length ``a``).
+        wavenumber, load : As `linear_transfer` (the sign of ``wavenumber`` is ignored; ``load`` sets ``a``).
 
         Returns
         -------
         numpy.ndarray
-            Real amplitude factor [-].
         """
         k = np.abs(np.asarray(wavenumber, dtype=float))
         if not self.contact_filter:
@@ -171,11 +143,10 @@ class WearLaw:
         return np.asarray(ContactFilter(half_length=self.semi_axes(load)[0]).transfer(k), dtype=float)
 
     def linear_transfer(self, wavenumber: ArrayLike, load: float) -> np.ndarray:
-        """``dh_k / dN_k`` [m/N]: depth coefficient per force coefficient at `wavenumber`, linearised.
+        """``dh_k / dN_k = (h0/W) [1/(1 + i k l) - 1/3] H(k)`` [m/N]: depth per force coefficient, linearised.
 
-        ``(h0/W) [1/(1 + i k l) - 1/3] H(k)`` with ``h0 = mean_depth(W)`` and
-        ``H`` the contact-patch smoothing; force compressive positive, depth
-        positive for material removed, both as ``exp(+i k x)``.
+        ``H`` is the patch smoothing; force compressive positive, depth positive for material removed, both as
+        ``exp(+i k x)``.
 
         Parameters
         ----------
@@ -187,7 +158,6 @@ class WearLaw:
         Returns
         -------
         numpy.ndarray
-            Complex [m/N].
         """
         k = np.asarray(wavenumber, dtype=float)
         ell = self.relaxation(load)
@@ -195,11 +165,10 @@ class WearLaw:
         return (self.mean_depth(load) / load) * (tangential - 1.0 / 3.0) * self.filter_transfer(k, load)
 
     def depth(self, force: ArrayLike, period_length: float, load: float, *, smooth: bool = True) -> np.ndarray:
-        """Depth [m] one wheel removes along one period, from its force at evenly spaced points.
+        """Depth [m] (positive: removed) one wheel takes along one period, from its force at evenly spaced points.
 
-        ``h = k_w xi0 3 T / (4 b(N))`` with ``b(N) = b(W) (N/W)^(1/3)``,
-        ``T`` the tangential force relaxed over ``l`` (steady ``f_T N`` for
-        ``l = 0``), no wear where ``N <= 0``, then smoothed by the patch.
+        ``h = k_w xi0 3 T / (4 b(N))``, ``b(N) = b(W) (N/W)^(1/3)``, ``T`` relaxed over ``l``, no wear where
+        ``N <= 0``, then smoothed by the patch.
 
         Parameters
         ----------
@@ -210,13 +179,11 @@ class WearLaw:
         load : float
             Static wheel load ``W`` [N] (patch size at which ``b`` is scaled and the filter taken).
         smooth : bool
-            Apply the patch smoothing (when `contact_filter` is set); False
-            leaves it to the caller (`filter_transfer`).
+            Apply the patch smoothing (when `contact_filter` is set); False leaves it to `filter_transfer`.
 
         Returns
         -------
         numpy.ndarray
-            Depth [m] at the same points (positive: material removed).
         """
         N = np.asarray(force, dtype=float)
         if self.scale == 0.0:
@@ -239,21 +206,15 @@ class WearLaw:
         return h
 
     def tangential_factor(self, wavenumber: ArrayLike, load: float) -> np.ndarray:
-        """``T_k / N_k`` [-]: the relaxed tangential force per normal force at `wavenumber` [rad/m].
-
-        ``f_T / (1 + i k l)`` (wheels moving towards ``+x``); ``f_T`` for ``l = 0``.
+        """``T_k / N_k = f_T / (1 + i k l)`` [-], the relaxed tangential per normal force (``f_T`` for ``l = 0``).
 
         Parameters
         ----------
-        wavenumber : array_like
-            Wavenumbers ``k`` [rad/m].
-        load : float
-            Static wheel load [N] (``l`` defaults to the patch's ``a`` there).
+        wavenumber, load : As `linear_transfer` (``l`` defaults to the patch's ``a`` at ``load``).
 
         Returns
         -------
         numpy.ndarray
-            Complex [-].
         """
         k = np.asarray(wavenumber, dtype=float)
         ell = self.relaxation(load)
@@ -262,26 +223,18 @@ class WearLaw:
         return self.traction_coefficient / (1.0 + 1j * k * ell)
 
     def sensitivities(self, force: ArrayLike, period_length: float, load: float) -> tuple[np.ndarray, np.ndarray]:
-        """Derivatives of the unsmoothed depth at a reference force history: ``dh = s_T dT + s_N dN``.
+        """Derivatives ``s_T``, ``s_N`` [m/N] of the unsmoothed depth at a reference force: ``dh = s_T dT + s_N dN``.
 
-        With ``h = kappa T N^(-1/3)``, ``kappa = k_w xi0 3 W^(1/3) / (4 b(W))``:
-        ``s_T = kappa N0^(-1/3)`` and ``s_N = -(kappa/3) T0 N0^(-4/3)``, zero
-        where ``N0 <= 0`` (no contact). A constant ``N0 = W`` gives the
-        static linearisation ``dh_k/dN_k = (h0/W) [1/(1 + i k l) - 1/3]``.
+        With ``h = kappa T N^(-1/3)``: ``s_T = kappa N0^(-1/3)``, ``s_N = -(kappa/3) T0 N0^(-4/3)``, zero where
+        ``N0 <= 0`` (``docs/theory.md`` Section 9).
 
         Parameters
         ----------
-        force : array_like
-            Reference compressive force ``N0`` [N] at ``x_j = j P / n``.
-        period_length : float
-            Period ``P`` [m].
-        load : float
-            Static wheel load ``W`` [N].
+        force, period_length, load : As `depth` (``force`` the reference ``N0``).
 
         Returns
         -------
         s_T, s_N : numpy.ndarray
-            Real samples [m/N] at the same points.
         """
         N0 = np.asarray(force, dtype=float)
         n = N0.shape[-1]
