@@ -162,7 +162,43 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
         up = unique(np.concatenate([up, mirror(up)]), 1e-7 * b0)
         up = np.sort_complex(up)
     up = up[(up.real >= u_lo) & (up.real < u_hi)]
-    return _pole_pieces(up, residues(pr, br, up), br, needed), up.size, complete
+    circle = _viscous_cluster(pr, br, needed)
+    if circle is not None:  # its poles are summed by the circle, not one by one
+        up = up[np.abs(up - circle[0]) >= circle[1]]
+    pieces = _pole_pieces(up, residues(pr, br, up), br, needed)
+    if circle is not None:
+        pieces.append(circle[2])
+    return pieces, up.size, complete
+
+
+#: Nodes of the trapezoidal rule on the circle around the viscous rail's accumulation point.
+CLUSTER_NODES = 96
+
+
+def _viscous_cluster(pr: Problem, br: Branch, needed: list):
+    """``(centre, radius, piece)`` of the circle around the accumulation point of the viscous rail's poles, or None.
+
+    With viscous damping the rail's moduli ``E (1 + i eta omega/omega_ref)`` and
+    ``G (...)`` vanish at ``omega* = i omega_ref/eta``, i.e. at ``u* = (sigma
+    Omega0 - omega*)/c`` in the lower half plane: there every lattice term
+    loses its stiffness and the zeros of ``1 + kappa S`` accumulate (at
+    distances ~ ``(n beta0)^-4`` for zone ``n``). The pole search does not
+    reach them, but they carry ``exp(-|Im u*| |d|)``: the field within
+    ``1/|Im u*|`` of the load (mm at ordinary speeds) needs them. Their sum is
+    the integral over a circle of radius ``|Im u*|/2`` around ``u*``
+    (trapezoidal rule, the integrand analytic on it), clockwise as the
+    lower closure.
+    """
+    eta = pr.track.rail.loss_factor
+    if pr.track.damping.kind != "viscous" or eta <= 0.0 or -1 not in needed:
+        return None
+    centre = (pr.sigma * pr.W0 - 1j * pr.track.damping.reference_omega / eta) / pr.c
+    radius = 0.5 * abs(centre.imag)
+    theta = 2.0 * math.pi * np.arange(CLUSTER_NODES) / CLUSTER_NODES
+    ring = np.exp(1j * theta)
+    nodes = centre + radius * ring
+    weights = -1j * radius * ring / CLUSTER_NODES  # (1/2 pi) du, clockwise
+    return centre, radius, (nodes, weights, br, -1, "leg")
 
 
 def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min: float, a_max: float,

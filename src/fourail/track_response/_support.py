@@ -41,19 +41,68 @@ def _load_point_cusps(track: Track, result: Any, x: np.ndarray, t: np.ndarray) -
     return rows, tp[rows, wheels] - t[0], -c * P / kga, alpha
 
 
+def _cusp_kernels(shape: tuple, dt: float, cusps: tuple | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``k``, ``k'`` and the regular part of ``k''`` at the samples: ``k = -(Delta/2 alpha) exp(-alpha |t - tau|)``
+    has each wheel's slope jump ``Delta`` at its passage ``tau`` (and ``k'' = regular + Delta delta(t - tau)``)."""
+    k, k1, k2 = np.zeros(shape), np.zeros(shape), np.zeros(shape)
+    if cusps is None or cusps[0].size == 0:
+        return k, k1, k2
+    rows, tau, delta, alpha = cusps
+    tn = dt * np.arange(shape[-1])
+    for r, ta, de in zip(rows, tau, delta):
+        e = np.exp(-alpha * np.abs(tn - ta))
+        k[r] -= de / (2 * alpha) * e
+        k1[r] += 0.5 * de * np.sign(tn - ta) * e
+        k2[r] -= 0.5 * alpha * de * e
+    return k, k1, k2
+
+
+def _spectra(w: np.ndarray, dt: float, cusps: tuple | None, nfft: int) -> tuple:
+    """``(FFT(w - k), K, k', omega)``: the records without their cusp kernels (``C^1`` at the passages), the
+    kernels' continuous transforms (``-Delta exp(-i omega tau) / (alpha^2 + omega^2) / dt``) and derivatives."""
+    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
+    k, k1, _ = _cusp_kernels(w.shape, dt, cusps)
+    K = np.zeros(w.shape[:-1] + (nfft,), dtype=complex)
+    if cusps is not None and cusps[0].size:
+        rows, tau, delta, alpha = cusps
+        for r, ta, de in zip(rows, tau, delta):
+            K[r] -= de * np.exp(-1j * om * ta) / (alpha**2 + om**2) / dt
+    return np.fft.fft(w - k, nfft, axis=-1), K, k1, om
+
+
 def _spectrum(w: np.ndarray, dt: float, cusps: tuple | None, nfft: int) -> tuple[np.ndarray, np.ndarray]:
     """FFT over ``nfft`` points of the records without the aliasing of their cusps, and the angular frequencies."""
-    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
-    if cusps is None or cusps[0].size == 0:
-        return np.fft.fft(w, nfft, axis=-1), om
-    rows, tau, delta, alpha = cusps
-    tn = dt * np.arange(w.shape[-1])
-    k = np.zeros(w.shape)
-    K = np.zeros(w.shape[:-1] + (nfft,), dtype=complex)
-    for r, ta, de in zip(rows, tau, delta):
-        k[r] -= de / (2 * alpha) * np.exp(-alpha * np.abs(tn - ta))
-        K[r] -= de * np.exp(-1j * om * ta) / (alpha**2 + om**2) / dt
-    return np.fft.fft(w - k, nfft, axis=-1) + K, om
+    smooth, K, _, om = _spectra(w, dt, cusps, nfft)
+    return smooth + K, om
+
+
+def _filtered(H: np.ndarray, smooth: np.ndarray, K: np.ndarray, k1: np.ndarray, om: np.ndarray, n: int,
+              slope: complex) -> np.ndarray:
+    """The records through the filter ``H(omega)``: its part ``slope i omega`` acts on the cusp kernels in closed
+    form (a filter growing like ``omega`` turns the slope jump into a jump, which a series would ring at), the rest
+    by FFT."""
+    rest = np.fft.ifft(H * smooth + (H - slope * 1j * om) * K, axis=-1)[..., :n].real
+    return rest + (slope * k1).real if slope else rest
+
+
+def _growth(H: Any, omega: float = 1e9) -> complex:
+    """``lim H(omega) / (i omega)``: the part of a filter that grows like ``omega`` (a dashpot), 0 if none."""
+    value = complex(H(np.array([omega]))[0] / (1j * omega))
+    return value if abs(value) > 1e-9 * abs(complex(H(np.array([omega]))[0])) / omega else 0.0
+
+
+def _rail_derivatives(w: np.ndarray, dt: float, cusps: tuple | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Velocity and acceleration of rail displacement records, the cusps under the wheels in closed form.
+
+    The velocity jumps by ``Delta`` at each passage and the acceleration carries ``Delta delta(t - tau)``
+    there: the samples hold the jump exactly and the acceleration's regular part (the impulse has no sample).
+    """
+    n = w.shape[-1]
+    smooth, _, _, om = _spectra(w, dt, cusps, 2 * n)
+    _, k1, k2 = _cusp_kernels(w.shape, dt, cusps)
+    v = np.fft.ifft(1j * om * smooth, axis=-1)[..., :n].real + k1
+    a = np.fft.ifft(-(om**2) * smooth, axis=-1)[..., :n].real + k2
+    return v, a
 
 
 def _sleeper_point_correction(track: Track, w: np.ndarray, dt: float, orders: int,
@@ -72,15 +121,28 @@ def _sleeper_point_correction(track: Track, w: np.ndarray, dt: float, orders: in
 
 
 def _support_responses(track: Track, w: np.ndarray, dt: float, cusps: tuple | None = None) -> dict[str, np.ndarray]:
-    """Sleeper displacement, velocity, acceleration, pad and ballast forces of rail displacement records ``w``."""
+    """Sleeper displacement, velocity, acceleration, pad and ballast forces of rail displacement records ``w``.
+
+    A dashpot (viscous damping) passes the rail velocity's jump at a passage to the pad force and the sleeper
+    acceleration: those filters act on the cusp kernels in closed form (`_filtered`).
+    """
     n = w.shape[-1]
-    W, om = _spectrum(w, dt, cusps, 2 * n)
-    sup = track.support
-    kp, kb = sup.pad.dynamic(om, track.damping), sup.ballast.dynamic(om, track.damping)
-    T = kp / (kp + kb - sup.sleeper_mass * om**2)
-    back = lambda H: np.fft.ifft(H * W, axis=-1)[..., :n].real  # noqa: E731
-    return {"sleeper_displacement": back(T), "pad_force": back(kp * (1 - T)), "ballast_force": back(kb * T),
-            "sleeper_velocity": back(1j * om * T), "sleeper_acceleration": back(-(om**2) * T)}
+    smooth, K, k1, om = _spectra(w, dt, cusps, 2 * n)
+    sup, damping = track.support, track.damping
+    filters = {
+        "sleeper_displacement": lambda o: _T(sup, damping, o),
+        "pad_force": lambda o: sup.pad.dynamic(o, damping) * (1 - _T(sup, damping, o)),
+        "ballast_force": lambda o: sup.ballast.dynamic(o, damping) * _T(sup, damping, o),
+        "sleeper_velocity": lambda o: 1j * o * _T(sup, damping, o),
+        "sleeper_acceleration": lambda o: -(o**2) * _T(sup, damping, o),
+    }
+    return {name: _filtered(H(om), smooth, K, k1, om, n, _growth(H)) for name, H in filters.items()}
+
+
+def _T(sup: Any, damping: Any, om: np.ndarray) -> np.ndarray:
+    """Sleeper over rail displacement ``k_p / (k_p + k_b - m omega^2)``."""
+    kp, kb = sup.pad.dynamic(om, damping), sup.ballast.dynamic(om, damping)
+    return kp / (kp + kb - sup.sleeper_mass * om**2)
 
 
 def _filter_lead(track: Track, dt: float, limit: float, bay: float) -> tuple[int, int]:

@@ -28,10 +28,10 @@ from ..outputs import Inputs, Outputs, write_json
 from ..settings import SolverSettings
 from ..receptance.fields import quasi_receptance_fields
 from ._signals import band_mean_squares as _band_mean_squares
-from ._signals import derivatives as _derivatives
 from ..errors import InputError
 
-from ._support import _filter_lead, _load_point_cusps, _sleeper_point_correction, _static_peaks, _support_responses
+from ._support import (_filter_lead, _load_point_cusps, _rail_derivatives, _sleeper_point_correction, _static_peaks,
+                       _support_responses)
 from ._tail import far_field
 
 __all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points"]
@@ -426,7 +426,7 @@ def passby(
     on = np.flatnonzero(np.abs(pts / L - np.round(pts / L)) < 1e-9)
     w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders, _load_point_cusps(track, result, pts[on], te))
     cut = slice(before, before + n)
-    vel, acc = (h[:, cut] for h in _derivatives(w[: x.size], dt))
+    vel, acc = (h[:, cut] for h in _rail_derivatives(w[: x.size], dt, _load_point_cusps(track, result, x, te)))
     if j.size:
         sup = {k: h[:, cut] for k, h in
                _support_responses(track, w[x.size:], dt, _load_point_cusps(track, result, xj, te)).items()}
