@@ -31,26 +31,16 @@ def omitted_note(omitted: tuple) -> str:
 
 
 class OmittedBands:
-    """The two views of a band result's ``omitted`` bands (``(centre_hz, reason, level_db or None)`` tuples)."""
+    """The two views of a band result's ``omitted`` bands (``(centre_hz, reason, level_db or None)``)."""
 
     omitted: tuple = ()
 
     def omitted_dicts(self) -> list[dict[str, Any]]:
-        """The `omitted` bands as ``{"frequency_hz", "nominal_hz", "reason", "level_db"}``.
-
-        Returns
-        -------
-        list of dict
-        """
+        """The omitted bands as ``{"frequency_hz", "nominal_hz", "reason", "level_db"}``."""
         return omitted_dicts(self.omitted)
 
     def omitted_note(self) -> str:
-        """One line naming the omitted bands (empty when none).
-
-        Returns
-        -------
-        str
-        """
+        """One line naming the omitted bands (empty when none)."""
         return omitted_note(self.omitted)
 
 

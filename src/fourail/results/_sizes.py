@@ -10,24 +10,7 @@ __all__ = ["dynamic_size"]
 
 
 def dynamic_size(result: Any, wheel: int) -> str:
-    """`` (wheel l: dynamic force RMS x N, y % of the static load)``.
-
-    The relative change of a truncation check alone does not say whether
-    the force is worth converging (at creeping speeds the dynamic force may
-    be 1e-5 of the load). The RMS is that of the real history, ``sqrt(sum
-    |P|^2)`` over every line of both signs except the static term.
-
-    Parameters
-    ----------
-    result : InteractionResult
-        The solved result.
-    wheel : int
-        Wheel index (0-based).
-
-    Returns
-    -------
-    str
-    """
+    """`` (wheel l: dynamic force RMS x N, y % of the static load)``: RMS of ``P`` without the static term."""
     P = result.coefficients[:, wheel, :].copy()
     P[0, result.harmonics] = 0.0  # the static term
     rms = float(np.sqrt(np.sum(np.abs(P) ** 2)))

@@ -1,20 +1,10 @@
-"""The dynamic wheel/rail force in 1/3-octave frequency bands, and its statistics over realisations.
+"""The dynamic wheel/rail force in 1/3-octave bands, and its statistics over roughness realisations.
 
-Conventions: force levels in dB re 1 N, ``L_F = 10 log10(F_rms^2 / (1 N)^2)``.
-A solved component pair ``P, conj(P)`` at ``+-f`` (single-sided amplitude
-``2|P|``) has ``F_rms^2 = 2 |P|^2``. The static load (``f = 0``) is not part of
-the dynamic force and is never counted. Bands are those of `fourail.bands`
-(IEC 61260-1 base 10; a line at ``f`` belongs to the band with ``lower <= f <
-upper``); band levels are energy sums of the lines they hold (exact for the
-discrete spectra of the periodic solution).
-
-A band between the lowest and the highest band listed that holds no
-component, or whose level is more than `LEVEL_FLOOR_DB` below the largest
-band (the level of the numerical noise of the solution, e.g. -45 dB re 1 N
-beside 60 dB bands), is not listed as a level: it is recorded in
-`ForceBands.omitted` with its reason (``"empty"`` or ``"below floor"``), and
-every output (CSV header, JSON, the ``fourail bands`` table) names it. The
-floor is the one the figures use.
+Force levels are dB re 1 N of the rms, ``L_F = 10 log10(F_rms^2 / (1 N)^2)``; a component pair ``P, conj(P)``
+at ``+-f`` has ``F_rms^2 = 2 |P|^2``, and the static load (``f = 0``) is never counted. A band level is the
+energy sum of the lines it holds (bands of `fourail.bands`: a line at ``f`` belongs to ``lower <= f < upper``).
+A band of the listed range that is empty or more than `LEVEL_FLOOR_DB` below the largest (numerical noise)
+is not listed but recorded in ``omitted`` with its reason, and every output names it.
 """
 
 from __future__ import annotations
@@ -49,14 +39,14 @@ def _finite_or_none(values: Sequence[float]) -> list[float | None]:
 
 @dataclass(frozen=True)
 class ForceBands(OmittedBands):
-    """Dynamic wheel/rail force in 1/3-octave frequency bands.
+    """Dynamic wheel/rail force in 1/3-octave bands.
 
     Attributes
     ----------
     frequency_hz : tuple of float
         Exact band centres ``10^(n/10)`` [Hz], ascending.
     level_db : tuple of float
-        Band levels [dB re 1 N], ``10 log10(F_rms^2 / (1 N)^2)``.
+        Band levels [dB re 1 N].
     mean_square : tuple of float
         Mean-square force of each band [N^2].
     lines : tuple of int
@@ -68,10 +58,8 @@ class ForceBands(OmittedBands):
     source : str
         Free text naming the case.
     omitted : tuple of (float, str, float or None)
-        Bands within the listed range that are not listed: exact centre
-        [Hz], reason (``"empty"``: no solved component; ``"below floor"``:
-        more than `LEVEL_FLOOR_DB` below the largest band) and level [dB re
-        1 N] (None when empty).
+        Bands of the listed range not listed: exact centre [Hz], reason (``"empty"``, ``"below floor"``)
+        and level [dB re 1 N] (None when empty).
     """
 
     frequency_hz: tuple
@@ -103,7 +91,7 @@ class ForceBands(OmittedBands):
         return float(level_db(self.total_mean_square(), REFERENCE_FORCE))
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``{"speed_m_s", "wheel", "source", "bands": [{"frequency_hz", "nominal_hz", "level_db", "lines"}]}``.
+        """JSON-ready: ``speed_m_s``, ``wheel``, ``source``, ``bands`` and the omitted bands.
 
         Returns
         -------
@@ -160,7 +148,7 @@ class ForceBands(OmittedBands):
         Parameters
         ----------
         ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
+            Axes to draw on; a new figure when omitted.
         **kwargs
             Passed to ``ax.plot``.
 
@@ -174,10 +162,7 @@ class ForceBands(OmittedBands):
 
 
 def force_lines(result: InteractionResult, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Frequencies and mean squares of the dynamic force components of ``wheel``.
-
-    Every solved component at ``f > 0`` with ``F_rms^2 = 2 |P|^2`` (its
-    conjugate at ``-f`` is counted in it); ascending in frequency.
+    """Frequencies and mean squares ``2 |P|^2`` of the components of `wheel` at ``f > 0``, ascending.
 
     Parameters
     ----------
@@ -188,21 +173,15 @@ def force_lines(result: InteractionResult, wheel: int = 0) -> tuple[np.ndarray, 
 
     Returns
     -------
-    frequency_hz : numpy.ndarray
-        [Hz].
-    mean_square : numpy.ndarray
-        [N^2].
+    frequency_hz, mean_square : numpy.ndarray
+        [Hz] and [N^2].
     """
     f, amp, _ = result.spectrum(wheel)
     return f, 0.5 * amp**2  # (2|P|)^2 / 2
 
 
 def _top_frequency(result: InteractionResult) -> float:
-    """``K c/L`` [Hz]: every line up to it is solved together with its conjugate.
-
-    A line ``(k + n/N) c/L`` with ``k = K`` and ``n > 0`` is solved, but its
-    conjugate at ``-(K + 1) + (N - n)/N`` lies outside the truncation.
-    """
+    """``K c/L`` [Hz]: above it a solved line ``k = K, n > 0`` has its conjugate outside the truncation."""
     return result.harmonics * result.sleeper_passing_frequency
 
 
@@ -214,7 +193,7 @@ def force_bands(
     fmin: float | None = None,
     fmax: float | None = None,
 ) -> ForceBands:
-    """Dynamic force of ``wheel`` in 1/3-octave frequency bands, by energy summation.
+    """Dynamic force of `wheel` in 1/3-octave bands, by energy summation (Parseval over one period).
 
     Parameters
     ----------
@@ -223,27 +202,16 @@ def force_bands(
     wheel : int
         Wheel index (0-based).
     complete : bool
-        Keep only bands that lie wholly below the truncation, i.e. whose
-        upper edge is at most ``K c/L`` [Hz]: every line of the band is solved
-        together with its conjugate at ``-f``. With ``False`` every band
-        holding a component is listed, including the lines between ``K c/L``
-        and ``(K + 1) c/L`` (blocks ``n > 0``) whose conjugate lies outside the
-        truncation; they are counted as pairs like all others.
+        Keep only the bands whose upper edge is at most ``K c/L`` [Hz], where every line is solved with its
+        conjugate; False also lists the lines up to ``(K + 1) c/L`` (counted as pairs too).
     fmin, fmax : float, optional
-        Keep only bands whose exact centre lies in ``[fmin, fmax]`` [Hz].
+        Keep only the bands whose exact centre lies in ``[fmin, fmax]`` [Hz].
 
     Returns
     -------
     ForceBands
-        Bands that hold at least one component of non-zero amplitude and
-        are at most `LEVEL_FLOOR_DB` below the largest band, ascending in
-        frequency; the other bands of their range in `ForceBands.omitted`.
-
-    Notes
-    -----
-    ``L_F = 10 log10(sum_band 2|P|^2 / (1 N)^2)``: the band's mean-square
-    force, so that by Parseval the energies of the bands sum to the mean
-    square of the part of ``P(t) - W`` they hold, over one period ``N L / c``.
+        The bands with a non-zero component, at most `LEVEL_FLOOR_DB` below the largest; the others of
+        their range in ``omitted``.
     """
     f, ms = force_lines(result, wheel)
     band, energy, lines = band_energies(f, ms, "frequency")
@@ -276,7 +244,7 @@ class ForceBandStatistics(OmittedBands):
     Attributes
     ----------
     frequency_hz : tuple of float
-        Exact band centres [Hz], ascending (bands present in every realisation).
+        Exact band centres [Hz], ascending (the bands of every realisation).
     levels_db : numpy.ndarray
         Levels [dB re 1 N], shape ``(realisations, bands)``.
     speed : float
@@ -284,9 +252,7 @@ class ForceBandStatistics(OmittedBands):
     wheel : int
         Wheel index (0-based).
     omitted : tuple of (float, str, float or None)
-        Bands not listed (as in `ForceBands.omitted`; reason ``"not in every
-        realisation"`` for a band listed in some realisations only; the level
-        is that of the first realisation omitting it).
+        As `ForceBands.omitted`, plus reason ``"not in every realisation"``.
     """
 
     frequency_hz: tuple
@@ -326,12 +292,11 @@ class ForceBandStatistics(OmittedBands):
             if self.frequency_hz else []
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``{"realisations", "bands": [{"frequency_hz", "nominal_hz", "mean_db", "std_db", ...}]}``.
+        """JSON-ready: ``realisations`` and per band ``mean_db``, ``std_db``, ... (non-finite levels as None).
 
         Returns
         -------
         dict
-            Non-finite levels as None.
         """
         return jsonable({
             "speed_m_s": self.speed,
@@ -372,7 +337,7 @@ class ForceBandStatistics(OmittedBands):
         ]
 
     def source(self) -> str:
-        """What the statistics are of (one line).
+        """What the statistics are of, in one line.
 
         Returns
         -------
@@ -402,7 +367,7 @@ class ForceBandStatistics(OmittedBands):
         Parameters
         ----------
         ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
+            Axes to draw on; a new figure when omitted.
         **kwargs
             Passed to ``ax.errorbar``.
 
@@ -421,25 +386,18 @@ def force_band_statistics(
     *,
     complete: bool = True,
 ) -> ForceBandStatistics:
-    """Mean and standard deviation of the force band levels over realisations.
+    """Mean and standard deviation of the force band levels over realisations (one speed).
 
     Parameters
     ----------
     results : sequence of InteractionResult or of ForceBands
-        One solved case per roughness realisation (same speed); `ForceBands`
-        are used as they are.
-    wheel, complete
-        As in `force_bands` (used for `InteractionResult` input).
+        One solved case, or its bands, per roughness realisation.
+    wheel, complete : As `force_bands` (for `InteractionResult` input).
 
     Returns
     -------
     ForceBandStatistics
         Over the bands present in every realisation.
-
-    Raises
-    ------
-    InputError
-        If ``results`` is empty or the realisations differ in speed.
     """
     if not results:
         raise InputError("force_band_statistics needs at least one result")

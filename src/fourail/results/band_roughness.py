@@ -1,21 +1,10 @@
 """The total effective roughness of a solved case in 1/3-octave wavelength bands.
 
-Conventions
------------
-* Wavelength bands and roughness levels are those of `fourail.bands`:
-  centres ``10^(n/10)`` m, a line at ``lambda`` belongs to the band with
-  ``short < lambda <= long``, levels ``10 log10(z_rms^2 / (1 um)^2)``.
-* Band levels are energy sums: the mean squares of all lines in a band are
-  added. The roughness equivalent to the moving axle load (paper Eq. 33) has
-  lines only at ``L/k`` (0.6, 0.3, 0.2, 0.15 ... m for ``L = 0.6`` m); each
-  line is assigned to the band containing it, so some bands (e.g. 50, 40
-  and 25 cm) hold no equivalent roughness at all, while a short-wavelength
-  band holds several lines.
-* The total effective roughness is the energy sum, band by band, of the
-  actual (contact-filtered) roughness and the equivalent roughness. Where the
-  two share a line (``n = 0`` lines of the roughness, at ``L/k``) they are
-  added in energy, not coherently: this is the incoherent addition used by
-  moving-roughness rolling-noise models, which take a band spectrum.
+Bands and levels are those of `fourail.bands` (a line at ``lambda`` belongs to ``short < lambda <= long``,
+levels dB re 1 um of the rms). Band levels are energy sums. The roughness equivalent to the moving axle
+load (paper Eq. 33) has lines only at ``L/k``, so some bands hold none (e.g. 50, 40 and 25 cm for
+``L = 0.6`` m). The total is the energy sum, band by band, of the actual (contact-filtered) and the
+equivalent roughness, incoherent where they share a line, as band-spectrum rolling-noise models take it.
 """
 
 from __future__ import annotations
@@ -46,12 +35,10 @@ def _finite_or_none(values: Sequence[float]) -> list[float | None]:
 
 
 def roughness_lines(result: InteractionResult) -> tuple[np.ndarray, np.ndarray]:
-    """Wavelengths [m] and mean squares [m^2] of the roughness the solver was given.
+    """Wavelengths [m] and mean squares ``2 |Z|^2`` [m^2] of the roughness solved for, long to short.
 
-    Line ``Z[n, k]`` has wavenumber ``(k + n/N) 2 pi / L``; each line of
-    positive wavenumber, with its conjugate, carries ``2 |Z|^2``. Sorted long
-    to short. This is the roughness after any contact filter applied to the
-    profile and after its wavelength limit.
+    The roughness after any contact filter and the profile's wavelength limit; line ``Z[n, k]`` has
+    wavenumber ``(k + n/N) 2 pi / L``.
 
     Parameters
     ----------
@@ -99,26 +86,19 @@ class EffectiveRoughness:
     ----------
     wavelength_m : tuple of float
         Exact band centres [m], long to short (bands with energy only).
-    level_db : tuple of float
-        Total effective roughness [dB re 1 um]: energy sum of the parts.
-    actual_db : tuple of float
-        Actual (contact-filtered) roughness [dB re 1 um]; ``-inf`` where it has
-        no line.
-    equivalent_db : tuple of float
-        Roughness equivalent to the moving axle load (Eq. 33) [dB re 1 um];
-        ``-inf`` in bands holding no ``L/k``.
+    level_db, actual_db, equivalent_db : tuple of float
+        Total, actual (contact-filtered) and axle-load-equivalent (Eq. 33) roughness [dB re 1 um];
+        ``-inf`` where a part has no line.
     speed : float
         Running speed [m/s] (the equivalent roughness depends on it).
     wheel : int
         Wheel index (0-based).
     wheel_position : float
-        Initial position of the wheel ``a_l`` [m].
+        Initial position ``a_l`` of the wheel [m].
     source : str
         Description written into the CSV header.
     omitted : tuple of float
-        Exact centres [m] of the bands between the longest and the shortest
-        listed that hold no roughness line (e.g. the 50 and 40 cm bands of
-        ``L = 0.6 m`` on a smooth rail: no ``L/k`` there); named in every output.
+        Exact centres [m] of the bands within the listed range that hold no line; named in every output.
     """
 
     wavelength_m: tuple
@@ -143,7 +123,7 @@ class EffectiveRoughness:
         return 10.0 ** ((np.asarray(self.equivalent_db) - np.asarray(self.level_db)) / 10.0)
 
     def level_at(self, wavelength: float, part: str = "total") -> float:
-        """Level [dB re 1 um] of the band containing ``wavelength``.
+        """Level [dB re 1 um] of the band containing `wavelength`.
 
         Parameters
         ----------
@@ -155,11 +135,6 @@ class EffectiveRoughness:
         Returns
         -------
         float
-
-        Raises
-        ------
-        InputError
-            If no band containing ``wavelength`` carries roughness, or ``part`` is unknown.
         """
         n = int(containing_band_number(np.array([check_positive("wavelength", wavelength, "m")]), "wavelength")[0])
         levels = {"total": self.level_db, "actual": self.actual_db, "equivalent": self.equivalent_db}
@@ -171,7 +146,7 @@ class EffectiveRoughness:
         return float(levels[part][bands.index(n)])
 
     def to_spectrum(self, part: str = "total") -> RoughnessSpectrum:
-        """One part as a `RoughnessSpectrum` (bands where it is finite).
+        """One part as a `RoughnessSpectrum` (the bands where it is finite).
 
         Parameters
         ----------
@@ -202,12 +177,11 @@ class EffectiveRoughness:
         return f"EffectiveRoughness({len(self)} bands{span}, {self._where()})"
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``{"speed_m_s", "wheel", "source", "bands": [{"wavelength_m", "level_db", ...}]}``.
+        """JSON-ready: ``speed_m_s``, ``wheel``, ``source``, ``bands`` (a missing part as None), omitted bands.
 
         Returns
         -------
         dict
-            A part without roughness in a band (``-inf``) is None.
         """
         return jsonable({
             "speed_m_s": self.speed,
@@ -222,7 +196,7 @@ class EffectiveRoughness:
         })
 
     def omitted_note(self) -> str:
-        """One line naming the bands not listed (empty: no roughness line), or saying there are none.
+        """One line naming the bands not listed, or saying there are none.
 
         Returns
         -------
@@ -252,12 +226,7 @@ class EffectiveRoughness:
         ]
 
     def to_csv(self, path: str | os.PathLike) -> Path:
-        """Write `table` as CSV with the self-describing header of `fourail.export`.
-
-        The first two columns are the total effective roughness in the format
-        of `RoughnessSpectrum.to_csv`, so the file loads back with
-        `RoughnessSpectrum.from_csv`; the ``# source:`` line names the speed
-        and the wheel. A part without roughness in a band is written ``-inf``.
+        """Write `table` as CSV; its first two columns load back with `RoughnessSpectrum.from_csv`.
 
         Parameters
         ----------
@@ -276,14 +245,14 @@ class EffectiveRoughness:
         )
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
-        """Draw the total (and its parts) with `fourail.plotting.plot_effective_roughness`.
+        """Draw the total and its parts with `fourail.plotting.plot_effective_roughness`.
 
         Parameters
         ----------
         ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
+            Axes to draw on; a new figure when omitted.
         **kwargs
-            Passed to `fourail.plotting.plot_effective_roughness` (``parts``).
+            Passed to the plot function (``parts``).
 
         Returns
         -------
@@ -321,30 +290,22 @@ def effective_roughness(
     longest: float | None = None,
     shortest: float | None = None,
 ) -> EffectiveRoughness:
-    """Total effective roughness = actual roughness (+) equivalent roughness of the axle load.
+    """Total effective roughness: actual roughness (+) roughness equivalent to the axle load, in energy.
 
     Parameters
     ----------
     result : InteractionResult
-        A solved case; it gives the equivalent roughness (Eq. 33) of
-        ``wheel`` and, unless ``actual`` is given, the actual roughness (the
-        roughness coefficients the solver was given, i.e. after the contact
-        filter and the wavelength limit of the profile).
+        A solved case: the equivalent roughness (Eq. 33) of `wheel` and, without `actual`, the roughness
+        solved for (after the contact filter and the profile's wavelength limit).
     wheel : int
         Wheel index (0-based).
     actual : RoughnessSpectrum or sequence of them, optional
-        Actual roughness band levels to use instead (e.g. a filtered input
-        spectrum reaching shorter wavelengths than the solution). Several
-        spectra (realisations) are averaged in energy band by band. Band
-        centres must be 1/3-octave centres.
+        Actual roughness band levels to use instead (1/3-octave centres); several are averaged in energy.
     complete : bool
-        Drop bands only partly represented, i.e. whose short edge lies below
-        the first unsolved order ``L/(K+1)`` of the equivalent roughness or,
-        without ``actual``, below the profile's ``shortest_wavelength``
-        (``roughness.Profile`` drops the lines shorter than it). With
-        ``False`` such bands are kept with the lines that were solved.
+        Drop the bands whose short edge lies below ``L/(K+1)`` or, without `actual`, below the profile's
+        ``shortest_wavelength``; False keeps them with the lines solved.
     longest, shortest : float, optional
-        Keep only bands whose exact centre lies in ``[shortest, longest]`` [m].
+        Keep only the bands whose exact centre lies in ``[shortest, longest]`` [m].
 
     Returns
     -------
@@ -353,11 +314,8 @@ def effective_roughness(
 
     Notes
     -----
-    Lines are assigned to the band containing them (see the module notes);
-    ``L_total = 10 log10(10^(L_actual/10) + 10^(L_equivalent/10))``. Bands of
-    the actual roughness below ``1e-20`` of its mean square hold only the
-    rounding noise of the profile's FFT and count as empty, as in
-    `fourail.roughness.spectrum.analyse_profile`.
+    ``L_total = 10 log10(10^(L_actual/10) + 10^(L_equivalent/10))``. Bands of the actual roughness below
+    ``1e-20`` of its mean square hold only FFT rounding noise and count as empty.
     """
     lam_eq, ms_eq = equivalent_roughness_lines(result, wheel)
     b_eq, e_eq, _ = band_energies(lam_eq, ms_eq, "wavelength")
@@ -375,9 +333,7 @@ def effective_roughness(
         lam_a, ms_a = roughness_lines(result)
         b_a, e_a, _ = band_energies(lam_a, ms_a, "wavelength") if lam_a.size else (np.zeros(0, int),) * 3
         e_a = np.asarray(e_a, dtype=float)
-        # Lines the profile does not excite carry FFT rounding noise (~1e-32 of
-        # its mean square): treat bands below 1e-20 of the total as empty, as
-        # `fourail.roughness.spectrum.analyse_profile` does.
+        # unexcited lines carry FFT rounding noise (~1e-32 of the mean square): below 1e-20 counts as empty
         e_a = np.where(e_a > 1e-20 * e_a.sum(), e_a, 0.0) if e_a.size else e_a
         act = dict(zip(np.asarray(b_a).tolist(), e_a.tolist()))
     bands = sorted(set(eq) | set(act), reverse=True)
@@ -425,11 +381,6 @@ def mean_effective_roughness(effective: Sequence[EffectiveRoughness]) -> Effecti
     Returns
     -------
     EffectiveRoughness
-
-    Raises
-    ------
-    InputError
-        If the sequence is empty or the realisations do not share their bands.
     """
     effs = list(effective)
     if not effs:

@@ -1,9 +1,8 @@
-"""The band levels of a case (``fourail bands``): force levels and the total effective roughness.
+"""The band levels of a case (``fourail bands``): force levels and total effective roughness over realisations.
 
-The force bands of one solution are `fourail.results.band_forces`, the
-effective roughness `fourail.results.band_roughness`; `BandLevels` holds both
-for every roughness realisation of a case, with their statistics. Levels are
-dB of the rms: force re 1 N, roughness re 1 um.
+`BandLevels` holds, for every roughness realisation, the force bands (`fourail.results.band_forces`) and
+the effective roughness (`fourail.results.band_roughness`), with their statistics. Levels are dB of the
+rms: force re 1 N, roughness re 1 um.
 """
 
 from __future__ import annotations
@@ -45,10 +44,8 @@ class BandLevels(Outputs):
     ----------
     speed : float
         Running speed [m/s].
-    wheel : int
-        Wheel index (0-based).
-    position : float
-        Its initial position [m].
+    wheel, position : int, float
+        Wheel index (0-based) and its initial position [m].
     harmonics, period_bays : int
         ``K`` and ``N`` of the solutions.
     forces : tuple of ForceBands
@@ -105,12 +102,9 @@ class BandLevels(Outputs):
         Returns
         -------
         dict
-            ``title``, ``speed_m_s``, ``wheel``, ``position_m``, ``harmonics``,
-            ``period_bays``, ``realisations``, ``contact_filter``,
-            ``force_level_convention``, ``force_bands`` (``level_db`` per band
-            of one realisation; ``mean_db``, ``std_db``, ``min_db``, ``max_db``
-            of several), the omitted force bands and their note,
-            ``effective_roughness``, its omitted bands and ``warnings``.
+            The case's ``K``, ``N`` and wheel, ``force_bands`` (``level_db`` of one realisation; ``mean_db``,
+            ``std_db``, ``min_db``, ``max_db`` of several), ``effective_roughness``, the omitted bands of both
+            and ``warnings``.
         """
         filt = self.contact_filter
         eff = self.effective_roughness.to_dict()
@@ -204,11 +198,8 @@ def band_levels(results: list, wheel: int = 0, *, complete: bool = True, contact
     Parameters
     ----------
     results : list of InteractionResult
-        One per realisation of the roughness.
-    wheel : int
-        Wheel index (0-based).
-    complete : bool
-        Only bands wholly inside the truncation.
+        One per roughness realisation.
+    wheel, complete : As `force_bands`.
     contact_filter : ContactFilter, optional
         The filter the roughness went through (reported).
     notes : tuple of WarningMessage

@@ -1,11 +1,8 @@
 """The Fourier-series solution against the independent time-domain model: the force harmonics of both.
 
-Both methods run the track with ``viscous`` damping (``k(1 + i eta
-omega/omega_ref)``, the only convention the time domain represents exactly)
-and a linear contact spring; the complex harmonics of the steady-state
-wheel/rail force are compared (time factor ``exp(+i omega t)``, time origin
-at each wheel's position, single-sided amplitude ``2|P|``). Made by
-`fourail.cross_check`.
+Both run the track with ``viscous`` damping ``k(1 + i eta omega/omega_ref)`` (the one convention the time
+domain represents exactly) and a linear contact spring. Harmonics: time factor ``exp(+i omega t)``, time
+origin at each wheel's position, single-sided amplitude ``2|P|``. Made by `fourail.cross_check`.
 """
 
 from __future__ import annotations
@@ -40,24 +37,18 @@ class CrossCheck(Outputs):
         ``omega_ref / 2 pi`` [Hz] of the viscous damping.
     positions : tuple of float
         Wheel positions ``a_l`` [m] at ``t = 0``.
-    fourier : numpy.ndarray, shape (M, n)
-        Complex force coefficients ``P`` [N] of the Fourier-series solution
-        at ``f1, 2 f1, ..., n f1`` (NaN where the truncation has no such component).
-    timedomain : numpy.ndarray, shape (M, n)
-        The same harmonics of the time-domain force history [N].
+    fourier, timedomain : numpy.ndarray, shape (M, n)
+        Complex force coefficients ``P`` [N] at ``f1 ... n f1`` by each method (NaN: not in the truncation).
     fourier_largest : tuple of float
-        Largest single-sided amplitude ``2|P|`` [N] among all solved
-        components of each wheel (the scale of the comparison threshold).
+        Largest ``2|P|`` [N] of all solved components of each wheel (the scale of `threshold`).
     seconds_fourier, seconds_timedomain : float
         Wall-clock times [s] of the two solutions.
     elements_per_bay : int
         Rail elements per sleeper bay of the time-domain model.
     notes : tuple of str
-        Warnings: the damping conversion (`DampingConversionWarning`, when
-        the track's damping was not viscous) and those of the time-domain run.
+        Warnings: the damping conversion (`DampingConversionWarning`) and those of the time-domain run.
     damping : str
-        The damping both methods used (``"viscous"``, or e.g. ``"viscous
-        (converted from hysteretic)"``).
+        The damping both used (``"viscous"``, or e.g. ``"viscous (converted from hysteretic)"``).
     threshold : float
         Components below this fraction of a wheel's largest are not listed (`to_dict`, `text`).
     inputs : Inputs or None
@@ -109,15 +100,12 @@ class CrossCheck(Outputs):
         wheel : int
             Wheel index (0-based).
         threshold : float
-            Only components whose Fourier amplitude is at least this fraction
-            of the wheel's largest component, in (0, 1).
+            In (0, 1): only components of at least this fraction of the wheel's largest Fourier amplitude.
 
         Returns
         -------
         list of dict
-            ``frequency_hz``, ``fourier_amplitude_n``, ``timedomain_amplitude_n``
-            (single-sided ``2|P|`` [N]), ``fourier_phase_rad``,
-            ``timedomain_phase_rad`` and ``relative_difference``.
+            ``frequency_hz``, the amplitudes ``2|P|`` [N] and phases of both methods, ``relative_difference``.
         """
         if not (0 < threshold < 1):
             raise InputError(f"threshold must be in (0, 1), got {threshold!r}")
@@ -156,15 +144,13 @@ class CrossCheck(Outputs):
         Parameters
         ----------
         threshold : float, optional
-            Components below this fraction of the wheel's largest are left out (default `threshold`).
+            As in `components` (default `threshold`).
 
         Returns
         -------
         dict
-            ``speed_m_s``, ``damping``, ``reference_frequency_hz``,
-            ``fundamental_frequency_hz``, ``timing_s`` (``fourier``,
-            ``timedomain``), ``wheels`` (``position_m`` and ``components``, see
-            `components`) and ``warnings``.
+            ``speed_m_s``, ``damping``, the reference and fundamental frequencies, ``timing_s``, ``wheels``
+            (``position_m`` and `components`) and ``warnings``.
         """
         threshold = self.threshold if threshold is None else threshold
         return {
@@ -179,7 +165,7 @@ class CrossCheck(Outputs):
         }
 
     def to_csv(self, path: str | os.PathLike) -> Path:
-        """Write every compared harmonic of every wheel as a CSV table (`fourail.export.write_csv`).
+        """Write every compared harmonic of every wheel as CSV (`fourail.export.write_csv`).
 
         Parameters
         ----------
@@ -189,7 +175,6 @@ class CrossCheck(Outputs):
         Returns
         -------
         Path
-            The path written.
         """
         from ..export import Column, write_csv
 

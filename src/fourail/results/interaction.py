@@ -1,15 +1,10 @@
-"""Results of the Fourier-series solver: spectra, histories, equivalent roughness, validity.
+"""Results of the Fourier-series solver: force spectra and histories, equivalent roughness, validity checks.
 
-Conventions: compressive force positive; ``P_l(t) = sum_n sum_k P[n, l, k]
-exp(i (k + n/N) Omega0 t)`` with ``t = 0`` when wheel ``l`` is at its
-initial position ``a_l``. A harmonic component at ``f > 0`` is reported as
-its single-sided amplitude ``2 |P|`` and phase ``angle(P)`` (so that
-``P(t) = W + sum_f A_f cos(2 pi f t + phase_f)``). Roughness levels are
-``L = 20 log10(z_rms / 1 um)``; a harmonic pair ``Z, conj(Z)`` has
-``z_rms = sqrt(2) |Z|``.
-
-An `InteractionResult` is frozen data filled by the solver when it solves:
-it holds no solver, pickles, and exports without solving again.
+``P_l(t) = sum_n sum_k P[n, l, k] exp(i (k + n/N) Omega0 t)``, compressive force positive, ``t = 0``
+when wheel ``l`` is at its initial position ``a_l``. A component at ``f > 0`` is reported by its
+single-sided amplitude ``2|P|`` and phase ``angle(P)``, so ``P(t) = W + sum_f A_f cos(2 pi f t + phase_f)``.
+An `InteractionResult` is frozen data filled at solve time: it holds no solver, pickles, and exports
+without solving again. Derivations in ``docs/theory.md``.
 """
 
 from __future__ import annotations
@@ -48,15 +43,14 @@ ILL_CONDITIONED = 1e10
 
 @dataclass(frozen=True)
 class Existence:
-    """The existence and uniqueness check of the periodic solution (paper Eq. 32) and its verdict.
+    """Existence and uniqueness check of the periodic solution (paper Eq. 32), and its verdict.
 
     Attributes
     ----------
     sigma : tuple of float
         Fractional frequencies ``n/N`` of the matrices checked.
     smallest_singular_value, condition_number : tuple of float
-        Per matrix, with its rows scaled by their diagonal (for ``sigma = 0``
-        the reduced matrix of Eq. 27, ``k != 0``).
+        Per matrix, rows scaled by their diagonal (``sigma = 0``: the reduced matrix of Eq. 27, ``k != 0``).
     limit : float
         Condition number above which a matrix counts as ill-conditioned.
     """
@@ -104,10 +98,8 @@ class Component:
         Single-sided amplitude ``2|P|`` [N].
     phase_rad : float
         Phase ``angle(P)`` [rad], time origin at the wheel's initial position.
-    block : int
-        ``n``.
-    order : int
-        ``k``.
+    block, order : int
+        ``n`` and ``k``.
     """
 
     frequency_hz: float
@@ -125,49 +117,38 @@ class Component:
 class InteractionResult(Outputs):
     """Solved Fourier coefficients of the wheel/rail forces and what follows from them.
 
-    Made by `fourail.solver.InteractionSolver.solve`; every array is filled at
-    solve time, so the result needs no solver afterwards.
+    Made by `fourail.solver.InteractionSolver.solve` with every array filled: it needs no solver afterwards.
 
     Attributes
     ----------
-    speed : float
-        Running speed ``c`` [m/s].
-    sleeper_spacing : float
-        ``L`` [m].
-    harmonics : int
-        Truncation ``K``.
+    speed, sleeper_spacing : float
+        Running speed ``c`` [m/s] and sleeper spacing ``L`` [m].
+    harmonics, period_bays : int
+        Truncation ``K`` and roughness period ``N`` [bays].
     wheels : tuple of Wheel
         The wheels, with their initial positions ``a_l`` [m].
     roughness : Roughness
         The roughness solved for.
-    period_bays : int
-        ``N``.
     coefficients : numpy.ndarray
-        Complex ``P[n, l, k + K]`` [N]; ``P[0, l, K] = W_l`` when the axle
-        load is included.
+        Complex force ``P[n, l, k + K]`` [N]; ``P[0, l, K] = W_l`` when the axle load is included.
     roughness_coefficients : numpy.ndarray
-        ``Z[n, k + K]`` [m].
+        Complex roughness ``Z[n, k + K]`` [m].
     axle_load : bool
         Whether the moving-axle-load excitation is included.
     mean_rail_displacement : numpy.ndarray
-        Complex ``(M,)``: mean downward rail displacement at each contact
-        point [m] (Eq. 19, ``sum_m sum_j r^{lj}_m(m Omega0) P^j_{0m}``).
-    equivalent_orders : numpy.ndarray
-        ``k = 1..K`` of the equivalent roughness.
-    equivalent_coefficients : numpy.ndarray
-        Complex ``(M, K)``: roughness ``Z^l_{0k}`` [m] equivalent to the
-        moving-axle-load excitation at each wheel (Eq. 33).
+        Complex ``(M,)``: mean downward rail displacement at each contact point [m] (Eq. 19).
+    equivalent_orders, equivalent_coefficients : numpy.ndarray
+        ``k = 1..K``, and the complex ``(M, K)`` roughness ``Z^l_{0k}`` [m] equivalent to the axle load (Eq. 33).
     truncation : dict or None
         The truncation check (see `convergence`); None if not made.
     existence : Existence or None
         The existence/uniqueness check (Eq. 32); None unless asked for.
     notes : tuple of WarningMessage
-        Warnings noted while solving that the result cannot recompute
-        (receptance fallback, roughness dropped, memory); listed by `warnings`.
+        Warnings of the solve that the result cannot recompute (receptance fallback, roughness dropped, memory).
     timing_s : dict
-        Wall seconds of the solution (``receptances``, ``solve``, ``total``).
+        Wall seconds of ``receptances``, ``solve`` and ``total``.
     inputs : Inputs or None
-        The case it was solved for (`fourail.solve`), carried into its files.
+        The case solved (`fourail.solve`), carried into its files.
     """
 
     FILES = {".json": "result.json", ".csv": "spectrum.csv", ".png": "force_spectrum.png"}
@@ -223,30 +204,20 @@ class InteractionResult(Outputs):
 
     # -- spectra --------------------------------------------------------------
     def spectrum(self, wheel: int = 0, *, positive_only: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Force spectrum of `wheel`, sorted by frequency.
+        """Force spectrum of `wheel`, ascending in frequency.
 
         Parameters
         ----------
         wheel : int
             Wheel index (0-based).
         positive_only : bool
-            True: the components at ``f > 0`` with their single-sided
-            amplitudes ``2|P|``. False: every solved component (negative
-            frequencies and the ``f = 0`` static term ``W`` included) with ``|P|``.
+            True: the components at ``f > 0`` with ``2|P|``. False: every solved component (``f <= 0``
+            and the static term ``W`` included) with ``|P|``.
 
         Returns
         -------
-        frequency_hz : numpy.ndarray
-            [Hz], ascending.
-        amplitude_n : numpy.ndarray
-            [N], ``2|P|`` (``|P|`` with ``positive_only=False``).
-        phase_rad : numpy.ndarray
-            ``angle(P)`` [rad], time origin at the wheel's initial position.
-
-        Raises
-        ------
-        InputError
-            If ``wheel`` is not a wheel index.
+        frequency_hz, amplitude_n, phase_rad : numpy.ndarray
+            [Hz], [N] and ``angle(P)`` [rad] (time origin at the wheel's initial position).
         """
         l = self._wheel_index(wheel)
         f = self.frequencies().ravel()
@@ -259,7 +230,7 @@ class InteractionResult(Outputs):
         return f, np.abs(P), np.angle(P)
 
     def components(self, wheel: int = 0) -> list[Component]:
-        """Every solved non-zero-frequency component of `wheel`, ascending in frequency.
+        """Every solved component of `wheel` at ``f > 0``, ascending in frequency.
 
         Parameters
         ----------
@@ -303,7 +274,7 @@ class InteractionResult(Outputs):
 
     # -- time/position histories ---------------------------------------------
     def force_history(self, t: ArrayLike, wheel: int = 0) -> np.ndarray:
-        """Compressive force ``P_l(t)`` [N] (Eq. 9).
+        """Compressive force ``P_l(t)`` [N] (Eq. 9), static load included when the axle load is.
 
         Parameters
         ----------
@@ -315,8 +286,7 @@ class InteractionResult(Outputs):
         Returns
         -------
         numpy.ndarray
-            Real force [N], of the shape of ``t``; static load included when
-            the result includes the axle load.
+            Real force [N], of the shape of ``t``.
         """
         l = self._wheel_index(wheel)
         t = np.asarray(t, dtype=float)
@@ -326,13 +296,12 @@ class InteractionResult(Outputs):
         return np.real(np.exp(1j * np.multiply.outer(t, w[nz])) @ P[nz])
 
     def position_history(self, x: ArrayLike, wheel: int = 0) -> np.ndarray:
-        """Force [N] of `wheel` when it is at track positions `x`.
+        """Force [N] of `wheel` when it is at track positions `x` (``t = (x - a_l)/c``).
 
         Parameters
         ----------
         x : array_like
-            Positions of the wheel along the track [m] (sleepers at ``x = jL``);
-            ``t = (x - a_l)/c``.
+            Positions of the wheel along the track [m], sleepers at ``x = jL``.
         wheel : int
             Wheel index (0-based).
 
@@ -353,7 +322,7 @@ class InteractionResult(Outputs):
         wheel : int
             Wheel index (0-based).
         samples_per_bay : int
-            Samples per bay (at least ``8 (2K+1)`` per bay are taken).
+            Samples per bay (at least ``8 (2K+1)`` are taken).
 
         Returns
         -------
@@ -388,9 +357,8 @@ class InteractionResult(Outputs):
     def rail_displacement(self) -> np.ndarray:
         """Downward rail displacement coefficients at the contact points [m].
 
-        From the contact condition (Eq. 14) for every non-static component:
-        ``w_R = Z e^{i(k+n/N) beta0 a_l} - g P - P/k_H``; the mean (``n = k = 0``)
-        from Eq. (19), stored at solve time (`mean_rail_displacement`).
+        Contact condition (Eq. 14): ``w_R = Z e^{i(k+n/N) beta0 a_l} - g P - P/k_H``; the mean
+        (``n = k = 0``) is `mean_rail_displacement` (Eq. 19).
 
         Returns
         -------
@@ -424,8 +392,7 @@ class InteractionResult(Outputs):
         orders : numpy.ndarray
             ``k = 1..K`` (wavelength ``L/k``).
         Z : numpy.ndarray
-            Complex ``Z^l_{0k}`` [m], positive upwards (the ``-k`` component
-            is its conjugate).
+            Complex ``Z^l_{0k}`` [m], positive upwards (the ``-k`` component is its conjugate).
         """
         l = self._wheel_index(wheel)
         return self.equivalent_orders.copy(), self.equivalent_coefficients[l].copy()
@@ -443,8 +410,7 @@ class InteractionResult(Outputs):
         wavelength_m : numpy.ndarray
             ``L/k`` [m], long to short.
         level_db : numpy.ndarray
-            ``20 log10(z_rms / 1 um)`` with ``z_rms = sqrt(2) |Z|`` [dB re 1 um]
-            (``-inf`` where ``Z = 0``).
+            ``20 log10(sqrt(2) |Z| / 1 um)`` [dB re 1 um] (``-inf`` where ``Z = 0``).
         """
         k, z = self.equivalent_roughness(wheel)
         lam = self.sleeper_spacing / k
@@ -454,22 +420,18 @@ class InteractionResult(Outputs):
     def convergence(self, reduced: int | None = None) -> dict[str, Any]:
         """Truncation check made at solve time: change of the dynamic force when ``K`` is reduced.
 
-        The solver solved again with the sub-blocks ``|k| <= K_r`` (default
-        ``floor(0.8 K)``; the receptances reused) and stored, per wheel, the
-        RMS of the change of the common components relative to the RMS of
-        the dynamic force, and the worst over the wheels.
+        The solver solved again with ``|k| <= K_r`` (default ``floor(0.8 K)``, receptances reused) and stored
+        per wheel the RMS change of the common components relative to the RMS dynamic force.
 
         Parameters
         ----------
         reduced : int, optional
-            ``K_r``; must be the one of the stored check (another one needs
-            `fourail.solver.InteractionSolver.truncation_checks`).
+            ``K_r``; must be that of the stored check (another one: `fourail.solver.InteractionSolver.truncation_checks`).
 
         Returns
         -------
         dict
-            ``reduced_harmonics``, ``relative_change`` (per wheel) and
-            ``max_relative_change``.
+            ``reduced_harmonics``, ``relative_change`` (per wheel) and ``max_relative_change``.
 
         Raises
         ------
@@ -486,11 +448,7 @@ class InteractionResult(Outputs):
         return {k: (list(v) if isinstance(v, list) else v) for k, v in self.truncation.items()}
 
     def _surely_in_contact(self, wheel: int) -> bool:
-        """True when ``W_l - sum |P~|`` over the dynamic components is > 0 (the force cannot reach 0).
-
-        A cheap bound that spares the sampled `force_extremes` in the usual
-        case; only when it fails is the history evaluated.
-        """
+        """True when ``W_l - sum |P|`` over the dynamic components is > 0: spares the sampled `force_extremes`."""
         if not self.axle_load:
             return False
         P = self.coefficients[:, wheel, :]
@@ -504,16 +462,13 @@ class InteractionResult(Outputs):
         Parameters
         ----------
         convergence_tol : float
-            Largest relative change of the truncation check accepted (for ``K >= 5``).
+            Largest relative change of the truncation check accepted (checked for ``K >= 5``).
 
         Returns
         -------
         list of WarningMessage
-            The warnings of reading the case (`inputs`), then one sentence per
-            problem (a `str` carrying its category: `ContactLossWarning`,
-            `TruncationWarning`, `ExistenceWarning` when the existence check
-            was made and failed), then those noted at solve time (`notes`,
-            e.g. a receptance fallback or dropped roughness).
+            Those of reading the case (`inputs`), then `ContactLossWarning`, `TruncationWarning` and a failed
+            `ExistenceWarning`, then those noted at solve time (`notes`).
         """
         out = [] if self.inputs is None else [warning_message(m) for m in self.inputs.notes]
         for l, w in enumerate(self.wheels):
@@ -546,11 +501,9 @@ class InteractionResult(Outputs):
         Returns
         -------
         dict
-            ``speed_m_s``, ``period_bays``, ``harmonics``, ``wheels`` (index
-            ``wheel`` from 0, position, static load, force extremes and
-            components of each; amplitudes single-sided ``2|P~|``), ``warnings``
-            (``{"category": <FourailWarning subclass name>, "message": <text>}`` each),
-            ``existence`` (when checked, `Existence.to_dict`) and ``timing_s`` (when known).
+            ``speed_m_s``, ``period_bays``, ``harmonics``, ``wheels`` (index, position, static load, force
+            extremes and components ``2|P|`` of each), ``warnings`` (``{"category", "message"}`` each),
+            ``existence`` (when checked) and ``timing_s`` (when known).
         """
         wheels = []
         for l, w in enumerate(self.wheels):
@@ -625,7 +578,6 @@ class InteractionResult(Outputs):
         Returns
         -------
         Path
-            The path written.
         """
         title, notes = TABLES[table] if table in TABLES else (None, ())
         cols = self.table(table, **options)
@@ -639,10 +591,9 @@ class InteractionResult(Outputs):
         Parameters
         ----------
         ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
+            Axes to draw on; a new figure when omitted.
         kind : {"spectrum", "history", "equivalent_roughness"}
-            `fourail.plotting.plot_force_spectrum`, `plot_position_history`
-            or `plot_equivalent_roughness`.
+            `fourail.plotting.plot_force_spectrum`, `plot_position_history` or `plot_equivalent_roughness`.
         **kwargs
             Passed to the plot function.
 
@@ -693,8 +644,7 @@ class InteractionResult(Outputs):
         return "\n".join(lines)
 
     def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
-        """``result.json``, ``spectrum.csv``, ``history.csv`` (over the roughness period),
-        ``equivalent_roughness.csv`` and their three figures."""
+        """The result's JSON, its three tables (history over the roughness period) and their figures."""
         write_json(folder / "result.json", self.to_dict())
         self.to_csv(folder / "spectrum.csv", "spectrum")
         self.to_csv(folder / "history.csv", "history", bays=self.period_bays)
@@ -785,7 +735,7 @@ def _equivalent(result: InteractionResult) -> list[Column]:
 
 
 def table_columns(result: InteractionResult, name: str, **options: Any) -> list[Column]:
-    """The columns of table ``name`` of ``result`` (see `InteractionResult.table`).
+    """The columns of table `name` of `result` (see `InteractionResult.table`).
 
     Parameters
     ----------
@@ -799,11 +749,6 @@ def table_columns(result: InteractionResult, name: str, **options: Any) -> list[
     Returns
     -------
     list of fourail.export.Column
-
-    Raises
-    ------
-    InputError
-        If ``name`` is not a table.
     """
     if name == "spectrum":
         return _spectrum(result, **options)

@@ -1,7 +1,6 @@
 """Receptances of a track as a result (``fourail receptance``): stationary point or transfer, or moving-load.
 
-Conventions: time factor ``exp(+i omega t)``; displacement and load positive
-downwards; receptances [m/N].
+Time factor ``exp(+i omega t)``; displacement and load positive downwards; receptances [m/N].
 """
 
 from __future__ import annotations
@@ -81,8 +80,7 @@ class Receptances(Outputs):
         return "Stationary point receptance" if self.force_position is None else "Stationary transfer receptance"
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: stationary ``frequency_hz``, ``force_position_m``, ``curves`` (``position_m``, ``real``,
-        ``imag``); moving ``frequency_hz``, ``speed_m_s``, ``offset_m``, ``orders``, ``real``, ``imag``."""
+        """JSON-ready: ``frequency_hz`` and the ``real``, ``imag`` parts of each curve, with its point or order."""
         f = self.frequency_hz.tolist()
         r = self.values
         if self.moving:

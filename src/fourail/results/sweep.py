@@ -1,15 +1,9 @@
 """The result of a harmonic-roughness sweep: the force at the excitation frequency, frequency by frequency.
 
-Made by `fourail.solver.sweep_frequencies` (see there for the method). The force
-is the compressive force coefficient ``P`` [N] (time factor ``exp(+i 2 pi f
-t)``, single-sided amplitude ``2|P|``) of the roughness alone; the
-moving-axle-load component at the same frequency (non-zero only on multiples
-of ``c/L``) is kept separately and the linear total is their sum.
-
-Force levels follow the one convention of fourail: dB of the rms re 1 N,
-``L_F = 20 log10(F_rms / 1 N)`` with ``F_rms = 2|P| / sqrt(2)`` for a harmonic
-component (`fourail.bands.FORCE_LEVEL_CONVENTION`); the peak amplitude ``2|P|`` [N] is given
-beside it.
+Made by `fourail.solver.sweep_frequencies`. The force is the compressive force coefficient ``P`` [N]
+(time factor ``exp(+i 2 pi f t)``, single-sided amplitude ``2|P|``) of the roughness alone; the
+moving-axle-load component at the same frequency (only on multiples of ``c/L``) is kept apart, and the
+linear total is their sum. Levels are dB of the rms re 1 N (`fourail.bands.FORCE_LEVEL_CONVENTION`).
 """
 
 from __future__ import annotations
@@ -58,21 +52,14 @@ class HarmonicSweep:
     ----------
     speed : float
         Running speed ``c`` [m/s].
-    requested_hz : numpy.ndarray
-        Frequencies asked for [Hz].
-    frequency_hz : numpy.ndarray
-        Excitation frequencies solved, ``(k + n/N) c/L`` [Hz] (nearest grid point).
+    requested_hz, frequency_hz : numpy.ndarray
+        Frequencies asked for, and solved: the nearest ``(k + n/N) c/L`` [Hz].
     order, bays, block : numpy.ndarray
         ``k``, ``N`` and ``n`` of each frequency (``n/N`` in lowest terms).
-    force : numpy.ndarray
-        Complex force coefficient ``P`` [N] at the excitation frequency per
-        wheel, shape ``(R, M)``: the response to the roughness alone.
-    axle_part : numpy.ndarray
-        Moving-axle-load component [N] at the same frequency, ``(R, M)``
-        (zero except on the multiples of ``c/L``).
+    force, axle_part : numpy.ndarray
+        Complex ``(R, M)`` [N]: response to the roughness alone, and the moving-axle-load component.
     truncation_change : numpy.ndarray
-        ``|P_K - P_{K-5}| / |P_K|`` per frequency (worst wheel): the
-        truncation check.
+        ``|P_K - P_{K-5}| / |P_K|`` per frequency (worst wheel).
     amplitude, phase : float
         Roughness amplitude [m] and phase at ``x = 0`` [rad].
     harmonics : int
@@ -80,8 +67,7 @@ class HarmonicSweep:
     static_load : numpy.ndarray
         Static wheel loads ``W`` [N].
     notes : tuple of WarningMessage
-        Warnings issued while the sweep was computed (e.g. a receptance
-        block evaluated by the quadrature after the completeness guard).
+        Warnings issued while the sweep was computed (e.g. a receptance quadrature fallback).
     """
 
     speed: float
@@ -115,7 +101,7 @@ class HarmonicSweep:
         Parameters
         ----------
         total : bool
-            Add the moving-axle-load component to the response to the roughness.
+            Add the moving-axle-load component.
 
         Returns
         -------
@@ -124,7 +110,7 @@ class HarmonicSweep:
         return single_sided(self.force + (self.axle_part if total else 0.0))
 
     def level_db_rms(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
-        """Force level ``20 log10(F_rms / 1 N)`` [dB re 1 N, rms] of one wheel, ``F_rms = 2|P| / sqrt(2)``.
+        """Force level ``20 log10(F_rms / 1 N)`` [dB re 1 N] of one wheel, ``F_rms = 2|P| / sqrt(2)``.
 
         Parameters
         ----------
@@ -141,36 +127,28 @@ class HarmonicSweep:
         return np.asarray(level_db(0.5 * self.force_amplitude(total=total)[:, wheel] ** 2, REFERENCE_FORCE))
 
     def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
-        """Deprecated: the peak level ``20 log10(2|P| / 1 N)``; use `level_db_rms` (3.01 dB lower).
-
-        Kept with its former meaning so that no script changes silently; it
-        warns (`fourail.errors.FourailWarning`).
+        """Deprecated (warns): the peak level ``20 log10(2|P| / 1 N)``; use `level_db_rms` (3.01 dB lower).
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
-        total : bool
-            Add the moving-axle-load component.
+        wheel, total : As `level_db_rms`.
 
         Returns
         -------
         numpy.ndarray
-            ``(R,)`` peak levels [dB re 1 N]; ``-inf`` for a zero amplitude.
+            ``(R,)`` peak levels [dB re 1 N].
         """
         warnings.warn("HarmonicSweep.level_db is the peak level 20 log10(2|P|) and is deprecated: force levels "
                       "are dB of the rms (level_db_rms, 3.01 dB lower)", FourailWarning, stacklevel=2)
         return np.asarray(level_db(self.force_amplitude(total=total)[:, wheel] ** 2, REFERENCE_FORCE))
 
     def contact_loss(self) -> np.ndarray:
-        """Frequencies where the total component alone exceeds the static load (``(R,)`` bool).
-
-        The linear model assumes the wheel stays on the rail: an amplitude
-        ``2|P|`` above ``W`` means the compressive force would turn tensile.
+        """Where ``2|P|`` of the total exceeds the static load, so the force would turn tensile.
 
         Returns
         -------
         numpy.ndarray
+            ``(R,)`` bool.
         """
         return np.any(self.force_amplitude(total=True) >= self.static_load[None, :], axis=1)
 
@@ -203,12 +181,11 @@ class HarmonicSweep:
         return out
 
     def to_rows(self) -> list[dict]:
-        """One row per frequency and wheel (the rows of `to_csv` and `to_dict`).
+        """One row per frequency and wheel, keyed by the column names of `table`.
 
         Returns
         -------
         list of dict
-            Keys: the column names of `table`.
         """
         rows = []
         amp = self.force_amplitude()
@@ -244,8 +221,7 @@ class HarmonicSweep:
         return [Column(n, [r[n] for r in rows], u, d) for n, u, d in _ROW_COLUMNS]
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``speed_m_s``, ``harmonics``, roughness amplitude and phase, ``force_level_convention``,
-        ``warnings``, ``rows``.
+        """JSON-ready: ``speed_m_s``, ``harmonics``, the roughness, ``force_level_convention``, ``warnings``, ``rows``.
 
         Returns
         -------
@@ -288,9 +264,9 @@ class HarmonicSweep:
         Parameters
         ----------
         ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
+            Axes to draw on; a new figure when omitted.
         **kwargs
-            Passed to `fourail.plotting.plot_sweep` (``wheel``, ``total``).
+            Passed to the plot function (``wheel``, ``total``).
 
         Returns
         -------
@@ -303,7 +279,7 @@ class HarmonicSweep:
 
 @dataclass(frozen=True, eq=False)
 class SpeedSweep(Outputs):
-    """Harmonic-roughness sweeps of one case at several speeds (``fourail sweep``; `fourail.sweep`).
+    """Harmonic-roughness sweeps of one case at several speeds (``fourail sweep``).
 
     Attributes
     ----------
