@@ -1,10 +1,7 @@
 """Case files (TOML) and data files (CSV) to fourail objects, with errors that name the key.
 
-`load_case` reads a whole case file into a `Case` (`fourail.io.case`, one
-reader for every table); `fourail.io.roughness_table` turns the
-``[roughness]`` and ``[contact_filter]`` tables into roughness objects;
-`fourail.io.csv` reads and writes profile files and reads wheel receptance
-tables.
+`load_case` reads a case file into a `Case` (`fourail.io.case`); `fourail.io.roughness_table` builds the
+roughness; `fourail.io.csv` reads and writes profiles and wheel receptance tables. Reference: ``docs/cases.md``.
 """
 
 from __future__ import annotations

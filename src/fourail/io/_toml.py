@@ -12,7 +12,7 @@ __all__ = ["read_toml"]
 
 
 def read_toml(path: str | Path) -> dict[str, Any]:
-    """Read a TOML file into a dictionary.
+    """Read a TOML file into a dictionary; every error is one line naming the file.
 
     Parameters
     ----------
@@ -23,13 +23,6 @@ def read_toml(path: str | Path) -> dict[str, Any]:
     -------
     dict
         The tables and keys of the file.
-
-    Raises
-    ------
-    InputError
-        With a one-line message naming the file if it does not exist, is a
-        directory, cannot be read, is not UTF-8 text (e.g. a binary file) or
-        is not valid TOML.
     """
     path = Path(path)
     try:

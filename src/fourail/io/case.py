@@ -1,50 +1,10 @@
 """Case files (TOML) to a `Case`: one reader for every table, with errors that name the key.
 
-A case file has the tables below. Every table may be omitted and takes the
-default case's values (`DEFAULT_CASE`); an unknown key anywhere is an error
-naming it and listing the accepted keys.
-
-``title`` : str
-    Free text, reported with the results.
-``[track]``
-    ``preset`` (default ``"paper"``) and overrides ``sleeper_spacing`` [m],
-    ``damping`` (``"hysteretic"``, ``"viscous"``, ...),
-    ``damping_reference_frequency`` [Hz], ``[track.rail]``, ``[track.pad]``,
-    ``[track.sleeper]``, ``[track.ballast]`` (see
-    `fourail.components.presets.track_from_mapping`).
-``[[wheels]]`` (array of tables; default one wheel at ``x = 0``)
-    ``position`` [m] (default 0; positions along the direction of travel),
-    ``mass`` [kg], ``static_load`` [N] (both default to the preset's wheel),
-    either ``contact_stiffness`` [N/m] (default: the preset's) or
-    ``wheel_radius`` and ``rail_radius`` [m] (linearised Hertz stiffness at the
-    static load, `fourail.components.hertz.hertz_stiffness`), and
-    ``receptance_file`` (CSV ``frequency_hz,real_m_per_n,imag_m_per_n``,
-    relative to the case file; default: rigid wheel mass).
-``[motion]``
-    ``speed`` [m/s], > 0 (default 40).
-``[roughness]``, ``[contact_filter]``
-    See `fourail.io.roughness_table` (default: a smooth rail, no filter).
-``[solver]``
-    `fourail.SolverSettings`: ``harmonics`` ``K`` (integer 1..400, default
-    50), ``rtol`` (receptance quadrature tolerance, 0 < rtol < 0.01, default
-    1e-8), ``extra_segments`` (integer 2..400, default: the method's own),
-    ``method`` and ``guard``.
-``[timedomain]`` (used by ``fourail simulate`` and ``fourail crosscheck``)
-    ``elements_per_bay``, ``max_frequency`` [Hz], ``steps_per_period``,
-    ``lead_in_time`` [s], ``fine_lead_in_time`` [s], ``lead_in_tolerance``, ``max_lead_in_time`` [s],
-    ``lead_in_max_frequency`` [Hz], ``margin_bays`` (keyword arguments of
-    `fourail.timedomain.TimeDomainSettings`, defaults there),
-    ``absorbing_bays`` (length of the absorbing end layers [bays], default
-    that of `TimeDomainSettings`), ``periods`` (steady-state periods
-    simulated, integer >= 1, default: the model's), ``harmonics``
-    (harmonics reported, integer >= 1, default: automatic) and ``contact``
-    (contact law of ``fourail simulate``, ``"linear"`` or ``"hertz"``,
-    default ``"linear"``; ``fourail crosscheck`` is linear).
-``[wear]``, ``[[traffic]]`` (used by ``fourail growth``)
-    See `fourail.io.growth_table`.
-``[sweep]`` (used by ``fourail sweep``)
-    Speeds, frequencies and amplitude of the harmonic-roughness sweep, see
-    `fourail.io.sweep_table`.
+Tables: ``title``, ``[track]`` (and ``[track.rail]``, ``.pad``, ``.sleeper``, ``.ballast``), ``[[wheels]]``,
+``[motion]``, ``[roughness]`` and ``[contact_filter]`` (`fourail.io.roughness_table`), ``[solver]``,
+``[timedomain]``, ``[wear]`` and ``[[traffic]]`` (`fourail.io.growth_table`), ``[sweep]``
+(`fourail.io.sweep_table`). An omitted table takes the values of `DEFAULT_CASE`; an unknown key is an error
+listing the accepted ones. Every key, its unit and default: ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -110,8 +70,7 @@ class TimeDomainOptions:
     Parameters
     ----------
     settings : tuple of (str, object)
-        Keyword arguments of `fourail.timedomain.TimeDomainSettings` (an
-        ``absorbing_bays`` key becomes ``absorbing_layer``).
+        Keyword arguments of `fourail.timedomain.TimeDomainSettings` (``absorbing_bays`` as ``absorbing_layer``).
     periods : int or None
         Steady-state periods to simulate (None: the model's default).
     harmonics : int or None
@@ -119,7 +78,7 @@ class TimeDomainOptions:
     contact : {"linear", "hertz"}
         Contact law of ``fourail simulate``.
     table : tuple of (str, object)
-        The ``[timedomain]`` table as given (key, value pairs).
+        The ``[timedomain]`` table as given.
     """
 
     settings: tuple = ()
@@ -139,7 +98,7 @@ class TimeDomainOptions:
 
 
 def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | None, int | None]:
-    """Check a ``[timedomain]`` table (keys in `TIMEDOMAIN_KEYS`, see the module notes).
+    """Check a ``[timedomain]`` table (keys in `TIMEDOMAIN_KEYS`).
 
     Parameters
     ----------
@@ -150,15 +109,8 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
     -------
     settings : dict
         Keyword arguments of `fourail.timedomain.TimeDomainSettings`.
-    periods : int or None
-        Steady-state periods to simulate.
-    harmonics : int or None
-        Harmonics to report.
-
-    Raises
-    ------
-    InputError
-        Naming an unknown key, or a bad ``absorbing_bays``.
+    periods, harmonics : int or None
+        Steady-state periods to simulate, harmonics to report.
     """
     check_keys("timedomain", td, TIMEDOMAIN_KEYS)
     settings = {k: td[k] for k in TIMEDOMAIN_SETTINGS_KEYS if k in td}
@@ -177,8 +129,7 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
 class Case:
     """A complete interaction case: what every workflow of `fourail` takes.
 
-    Read from a case file by `load_case` (see the module notes), or built
-    from components: ``Case(paper_track(), paper_wheel(), 40.0, Harmonic(...))``.
+    Read by `load_case`, or built from components: ``Case(paper_track(), paper_wheel(), 40.0, Harmonic(...))``.
 
     Parameters
     ----------
@@ -199,17 +150,14 @@ class Case:
     timedomain_options : TimeDomainOptions
         The checked ``[timedomain]`` table.
     spec : dict, optional
-        The resolved case-file tables (every default filled in, file names
-        absolute; `fourail.io.resolved.resolved_case`): what the outputs
-        carry, and `case_from_mapping` of it gives this case again. Default:
-        the tables of the components (`fourail.io.resolved.tables_of_components`).
+        The resolved case-file tables (defaults filled in, file names absolute), carried by the outputs;
+        default: the tables of the components (`fourail.io.resolved.tables_of_components`).
     notes : tuple of WarningMessage
-        Warnings issued while reading (e.g. a resampled profile), listed in
-        the results of the workflows.
+        Warnings issued while reading (e.g. a resampled profile), listed with the results.
     growth : GrowthSetup or None
-        ``[wear]`` and ``[[traffic]]`` (`fourail.io.growth_table`).
+        ``[wear]`` and ``[[traffic]]``.
     sweep : SweepSetup or None
-        ``[sweep]`` (`fourail.io.sweep_table`).
+        ``[sweep]``.
     contact_filter : ContactFilter or None
         ``[contact_filter]`` (already applied to the roughness).
     """
@@ -266,9 +214,8 @@ class Case:
         Parameters
         ----------
         **tables
-            Table name -> keys replacing those of the table (a None value
-            removes a key), e.g. ``with_tables(motion={"speed": 60.0})``;
-            a value that is not a table (``title``) replaces the entry.
+            Table name -> keys replacing those of the table (None removes a key), e.g.
+            ``with_tables(motion={"speed": 60.0})``; a value that is not a table (``title``) replaces the entry.
 
         Returns
         -------
@@ -277,8 +224,7 @@ class Case:
         Raises
         ------
         InputError
-            For a case built from components (it has no case-file tables:
-            change its fields with `dataclasses.replace`), or a bad key.
+            For a case built from components (change its fields with `dataclasses.replace`).
         """
         if getattr(self, "_built", False):
             raise InputError("this case was built from components, not read from a case file: change its fields "
@@ -332,19 +278,13 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     Parameters
     ----------
     spec : mapping
-        The case file's tables (see the module notes).
+        The case file's tables.
     folder : str or Path
-        Folder that relative file names (``receptance_file``, ``[roughness]
-        file``) refer to: the case file's folder.
+        The folder relative file names refer to (the case file's).
 
     Returns
     -------
     Case
-
-    Raises
-    ------
-    InputError
-        Naming the offending table and key.
     """
     from .roughness_table import case_roughness
 
@@ -393,7 +333,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
 
 
 def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:
-    """The table ``[name]`` of a case (empty when absent); `InputError` when it is not a table."""
+    """The table ``[name]`` of a case (empty when absent)."""
     value = spec.get(name, {})
     if not isinstance(value, Mapping):
         raise InputError(f"[{name}] must be a table, got {type(value).__name__} {value!r}")
@@ -402,26 +342,21 @@ def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:
 
 def load_case(path: str | Path | None = None, *, speed: float | None = None, harmonics: int | None = None,
               overrides: Mapping[str, Mapping[str, Any]] | None = None) -> Case:
-    """Read a TOML case file (see the module notes for its tables and keys).
+    """Read a TOML case file (tables and keys: ``docs/cases.md``).
 
     Parameters
     ----------
     path : str or Path, optional
-        The case file; ``None``: the embedded default case (`DEFAULT_CASE`).
-        A ``.json`` or ``.csv`` output file of fourail is read for the
-        resolved case it carries (`fourail.io.resolved.case_from_output`), so
-        ``fourail run out/result.json`` repeats a computation.
+        The case file; None: `DEFAULT_CASE`. A ``.json`` or ``.csv`` output of fourail is read for the
+        resolved case it carries, so ``fourail run out/result.json`` repeats a computation.
     speed : float, optional
-        Replaces ``[motion] speed`` [m/s] before the roughness is built, so a
-        harmonic given by ``frequency`` keeps that frequency.
+        Replaces ``[motion] speed`` [m/s] before the roughness is built (a ``frequency`` harmonic keeps its
+        frequency).
     harmonics : int, optional
-        Replaces ``[solver] harmonics`` (integer 1..400).
+        Replaces ``[solver] harmonics`` (1..400).
     overrides : mapping, optional
-        Table name -> keys replacing those of the table (a None value
-        removes the key; a table not in the case is added), e.g.
-        ``{"track": {"damping": "viscous"}}``: the command-line options that
-        replace case values, so that the resolved case (`Case.spec`) is the
-        case solved and an output read back repeats the computation.
+        Table name -> keys replacing those of the table (None removes a key), e.g.
+        ``{"track": {"damping": "viscous"}}``; the resolved case (`Case.spec`) is then the case solved.
 
     Returns
     -------
@@ -457,7 +392,6 @@ def load_case(path: str | Path | None = None, *, speed: float | None = None, har
 
 
 def _overridden(spec: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, Any]:
-    """`spec` with the keys of each table in `overrides` replaced (None removes a key)."""
     spec = dict(spec)
     for name, keys in overrides.items():
         if not isinstance(keys, Mapping):

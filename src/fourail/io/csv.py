@@ -1,10 +1,8 @@
 """CSV data files of a case: roughness profiles and tabulated wheel receptances.
 
-Reading is tolerant of the forms these files come in: lines starting with
-``#`` and blank lines are skipped, and a profile may come with or without its
-header line. Writing goes through `fourail.export.write_csv`, so a written
-profile carries the self-describing ``#`` header (title, version, source,
-columns with units) and reads back exactly.
+Reading skips ``#`` lines and blank lines, and takes a profile with or without its header line. Writing
+goes through `fourail.export.write_csv`: a written profile carries the self-describing ``#`` header and
+reads back exactly. File formats: the CSV section of ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -52,28 +50,22 @@ def _numbers(line: str) -> list[float] | None:
 
 
 def read_profile_csv(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
-    """Read a roughness profile: two columns, position ``x`` [m] and height ``z`` [m].
+    """Read a roughness profile: position ``x`` [m] and height ``z`` [m], after an optional header line.
 
     Parameters
     ----------
     path : path-like
-        CSV file. Lines starting with ``#`` and blank lines are skipped; the
-        first remaining line may be the header ``x_m,z_m`` (or any header
-        whose fields are not numbers); every other line holds ``x,z``
-        (further columns are ignored).
+        CSV file; every data line holds ``x,z`` (further columns are ignored).
 
     Returns
     -------
-    x : ndarray
-        Positions [m].
-    z : ndarray
-        Heights [m], positive upwards.
+    x, z : numpy.ndarray
+        Positions [m] and heights [m], positive upwards.
 
     Raises
     ------
     InputError
-        If the file cannot be read, a data row is not two finite numbers,
-        ``x`` does not increase from row to row, or there are fewer than 4 rows.
+        If a data row is not two finite numbers, ``x`` does not increase, or there are fewer than 4 rows.
     """
     name = os.fspath(path)
     lines = _data_lines(path, "profile file")
@@ -105,23 +97,14 @@ def write_profile_csv(path: str | os.PathLike, x: ArrayLike, z: ArrayLike, *, so
     ----------
     path : path-like
         File to write.
-    x : array_like
-        Positions [m].
-    z : array_like
-        Heights [m], positive upwards.
+    x, z : array_like
+        Positions [m] and heights [m], positive upwards.
     source : str
         What produced the profile (written as ``# source: ...``).
 
     Returns
     -------
     Path
-        The path written.
-
-    Raises
-    ------
-    InputError
-        For arrays of different shapes or non-finite values, or if the file
-        cannot be written.
     """
     from ..export import Column, write_csv
 
@@ -137,26 +120,19 @@ def write_profile_csv(path: str | os.PathLike, x: ArrayLike, z: ArrayLike, *, so
 
 
 def read_receptance_table(path: str | os.PathLike, name: str = "receptance_file"):
-    """Read a tabulated wheel receptance ``frequency_hz,real_m_per_n,imag_m_per_n``.
+    """Read a tabulated wheel point receptance ``frequency_hz,real_m_per_n,imag_m_per_n``.
 
     Parameters
     ----------
     path : path-like
-        CSV file with three columns: frequency [Hz] and the real and
-        imaginary parts of the wheel's point receptance [m/N] (time factor
-        ``exp(+i omega t)``), after an optional header line. Lines starting
-        with ``#`` and blank lines are skipped.
+        CSV file: frequency [Hz], real and imaginary part [m/N] (time factor ``exp(+i omega t)``), after an
+        optional header line.
     name : str
         Name of the field in error messages (e.g. ``"wheels[0].receptance_file"``).
 
     Returns
     -------
     fourail.components.wheel.TabulatedReceptance
-
-    Raises
-    ------
-    InputError
-        Naming ``name`` if the file is missing or a row is not three numbers.
     """
     from ..components.wheel import TabulatedReceptance
 

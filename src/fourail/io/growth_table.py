@@ -1,21 +1,8 @@
 """The ``[wear]`` and ``[[traffic]]`` tables of a case file, read into `fourail.growth` objects.
 
-``[wear]``
-    ``wear_coefficient`` [1/Pa] (>= 0, default `DEFAULT_WEAR_COEFFICIENT`),
-    ``creepage`` [-] (>= 0, default 0.003), ``traction_coefficient`` [-]
-    (>= 0, default 0.3), ``relaxation_length`` [m] (>= 0; default the Hertz
-    semi-axis ``a``; 0: steady), ``wheel_radius`` and ``rail_radius`` [m]
-    (Hertz patch; default 0.575 and 0.3), ``contact_filter`` (bool, default
-    true), ``period_bays`` (roughness period of the growth computation, a
-    whole number of bays 1..400 that the roughness's period divides;
-    default the roughness's period, repeated to at least 20 bays so that
-    the rates have a fine wavenumber grid),
-    ``linearisation`` (``"smooth"`` or ``"static"``).
-``[[traffic]]`` (array of tables; default: the case's wheels at its speed, one pass)
-    ``passes`` (passes per traffic cycle, > 0, required), ``speed`` [m/s]
-    (default the case's), ``positions`` [m] (wheel positions; default the
-    case's [[wheels]], the other wheel data those of the case's first
-    wheel), ``label``.
+``[wear]`` holds the wear law (`fourail.growth.wear.WearLaw`), the growth period ``period_bays`` and the
+``linearisation``; each ``[[traffic]]`` table one traffic class (default: the case's wheels at its speed,
+one pass). Keys, units and defaults: the ``[wear]`` and ``[[traffic]]`` sections of ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -47,8 +34,8 @@ class GrowthSetup:
         The traffic of one cycle.
     period_bays : int or None
         Roughness period of the computation [bays] (None: the roughness's).
-    linearisation : str
-        ``"smooth"`` or ``"static"``.
+    linearisation : {"smooth", "static"}
+        The linearisation of the contact.
     """
 
     wear: WearLaw
@@ -113,11 +100,6 @@ def growth_setup(spec: Mapping[str, Any], wheels: tuple, speed: float) -> Growth
     Returns
     -------
     GrowthSetup
-
-    Raises
-    ------
-    InputError
-        Naming the table and key.
     """
     wear = spec.get("wear", {})
     if not isinstance(wear, Mapping):

@@ -19,7 +19,7 @@ _RESAMPLE_TEXT = {"cubic": "a periodic cubic spline (scipy CubicSpline, bc_type=
 
 
 def profile_from_table(spec: Mapping[str, Any], N: int, sleeper_spacing: float, path: Path) -> Profile:
-    """The `Profile` of a ``[roughness]`` table of ``type = "profile"`` (see `fourail.io.roughness_table`).
+    """The `Profile` of a ``[roughness]`` table of ``type = "profile"``.
 
     Parameters
     ----------

@@ -1,16 +1,9 @@
 """The resolved case: a case file with every default filled in, carried by every output.
 
-`resolved_case` turns the tables of a case file (after the command-line
-overrides) into the same tables with every value the reader used written
-out: the track preset merged with its overrides, each wheel's mass, load and
-contact stiffness, the speed, the solver settings, and file names made
-absolute. It is TOML-equivalent JSON: `fourail.io.case_from_mapping` of it
-gives the same `Case`, and so the same result, from any folder.
-
-Every JSON file fourail's commands write carries it as ``"case"`` (with
-``"fourail_version"``); every CSV file as one header line
-``# case: {...}`` (compact JSON, see `fourail.export`). `case_from_output`
-reads it back from either.
+`resolved_case` writes out every value the reader used (the track preset merged with its overrides, each
+wheel's mass, load and contact stiffness, the speed, the solver settings, absolute file names), as
+TOML-equivalent JSON: `fourail.io.case_from_mapping` of it gives the same `Case` from any folder. JSON
+outputs carry it as ``"case"``, CSV outputs as a ``# case: {...}`` header line; `case_from_output` reads it.
 """
 
 from __future__ import annotations
@@ -55,7 +48,7 @@ def _wheel(spec: Mapping[str, Any], wheel: Any, folder: Path) -> dict[str, Any]:
 
 
 def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike = ".") -> dict[str, Any]:
-    """The resolved case-file tables of `case` (see the module notes).
+    """The resolved case-file tables of `case`.
 
     Parameters
     ----------
@@ -69,10 +62,8 @@ def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike 
     Returns
     -------
     dict
-        Tables ``title``, ``track``, ``wheels``, ``motion``, ``roughness``,
-        ``solver`` and, when given, ``contact_filter``, ``timedomain``,
-        ``wear``, ``traffic`` and ``sweep`` (every value filled in);
-        JSON-ready and TOML-equivalent (no None values).
+        ``title``, ``track``, ``wheels``, ``motion``, ``roughness``, ``solver`` and the other tables given,
+        every value filled in; JSON-ready, TOML-equivalent (no None values).
     """
     folder = Path(folder)
     out: dict[str, Any] = {"title": case.title}
@@ -98,23 +89,17 @@ def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike 
 
 
 def case_from_output(path: str | os.PathLike) -> dict[str, Any]:
-    """The resolved case stored in an output file of fourail (JSON ``"case"`` or CSV ``# case:`` line).
+    """The resolved case stored in an output of fourail (JSON ``"case"`` or CSV ``# case:`` line).
 
     Parameters
     ----------
     path : path-like
-        A ``.json`` file with a top-level ``"case"`` or a ``.csv`` file with a
-        ``# case: {...}`` header line.
+        A ``.json`` or ``.csv`` output file.
 
     Returns
     -------
     dict
-        The case-file tables (give them to `fourail.io.case_from_mapping`).
-
-    Raises
-    ------
-    InputError
-        If the file cannot be read or carries no case.
+        The case-file tables (for `fourail.io.case_from_mapping`).
     """
     p = Path(path)
     try:
@@ -144,11 +129,6 @@ def case_from_output(path: str | os.PathLike) -> dict[str, Any]:
 def tables_of_components(case: Any) -> tuple[dict[str, Any], list[str]]:
     """The case-file tables of a case built from components, as far as tables can say it.
 
-    A track on pad/sleeper/ballast supports, rigid wheels, a smooth rail or
-    harmonic roughness and the solver settings have tables; what has none (a
-    tabulated support or wheel receptance, a measured profile, a spectrum
-    realisation) is left out and named in the notes.
-
     Parameters
     ----------
     case : fourail.io.Case
@@ -159,7 +139,7 @@ def tables_of_components(case: Any) -> tuple[dict[str, Any], list[str]]:
     tables : dict
         As `resolved_case` (empty when the track has no table).
     notes : list of str
-        What has no table.
+        What has no table (a tabulated support or wheel receptance, a measured profile, a realisation).
     """
     from dataclasses import asdict
 

@@ -1,81 +1,9 @@
 """The ``[roughness]`` and ``[contact_filter]`` tables of a case file, to roughness objects.
 
-One schema: every key of ``[roughness]`` is checked here, once, and the
-roughness is built here, once per realisation, with the contact filter of
-``[contact_filter]`` applied before solving (paper Eq. 5: "roughness
-expressed in Eq. (4) is understood to be the filtered roughness").
-
-``[roughness]`` keys
---------------------
-type : "smooth" (default), "harmonic", "harmonics", "profile" or "spectrum"
-    The kind of roughness (`fourail.roughness.Smooth`, `Harmonic`,
-    `HarmonicSum`, `Profile`, or random `Profile` realisations of a
-    `RoughnessSpectrum`). ``"smooth"`` takes no other key.
-amplitude, wavelength, frequency, phase : float
-    ``"harmonic"``: amplitude [m]; wavelength [m] or frequency [Hz] (one of
-    them; a frequency ``f`` gives the wavelength ``speed / f``); phase [rad] at
-    ``x = 0`` (default 0).
-components : array of tables
-    ``"harmonics"``: one ``{amplitude, wavelength | frequency, phase}`` table per harmonic.
-wavelength_rtol : float
-    ``"harmonic(s)"``: relative tolerance of ``L/lambda = k + n/N`` (default
-    `fourail.roughness.WAVELENGTH_RTOL` = 1e-6).
-max_period_bays : int
-    ``"harmonic(s)"``: largest period ``N`` [bays] accepted (default 64).
-file : str
-    ``"profile"``: CSV of one period of samples ``x_m,z_m`` [m] on the uniform
-    grid from ``x = 0`` (see `fourail.io.csv.read_profile_csv`);
-    ``"spectrum"``: CSV ``wavelength_m,level_db``. Relative to the case file.
-preset : str
-    ``"spectrum"``: a shipped spectrum instead of ``file`` (e.g. ``"iso3095"``).
-period_bays : int
-    ``"profile"``, ``"spectrum"``: period ``N`` of the profile [bays], >= 1 (required).
-resample : bool or str
-    ``"profile"``: what to do with measured samples that are not exactly the
-    uniform grid ``x_i = i N L / n`` from ``x = 0`` (they include the end
-    point ``x = N L``, start at ``x != 0`` or are not exactly uniform).
-    ``false`` (default): refused, with an error saying so. ``"cubic"`` (or
-    ``true``): interpolated onto the uniform grid of the period by a
-    periodic cubic spline (``scipy.interpolate.CubicSpline``,
-    ``bc_type="periodic"``, the sample at ``x[0] + N L`` taken as the repeat
-    of the first); ``"linear"``: periodic piecewise-linear interpolation;
-    ``"fourier"``: trigonometric interpolation of uniform samples from any
-    start. The grid has the power of two of samples giving at least four per
-    ``shortest_wavelength``. A resampled profile is recorded by a
-    `fourail.errors.ResampledInputWarning` in the results; samples already
-    on the grid are used as they are.
-shortest_wavelength : float
-    ``"profile"``, ``"spectrum"``: wavelength limit [m] of the profile (default 0.02).
-seed : int
-    ``"spectrum"``: seed (>= 0) of the random phases (default: unseeded).
-realisations : int
-    ``"spectrum"``: number ``R`` >= 1 of random realisations (default 1);
-    realisation ``i`` uses the ``i``-th row of phases drawn from ``seed``.
-
-``[contact_filter]`` keys
--------------------------
-model : "1d" (default) or "2d"
-    `fourail.roughness.contact_filter_1d` or the Remington/Thompson
-    `fourail.roughness.contact_filter_2d`.
-weighting : "uniform" (default) or "pressure"
-    Patch averaging of the one-dimensional filter.
-half_length : float
-    Patch semi-axis along the rail ``a`` [m], given directly. Otherwise ``a``
-    (and ``b``) follow from Hertz theory for the wheel load and radii:
-rail_radius, wheel_radius, wheel_transverse_radius, load, youngs_modulus, poisson
-    Hertz inputs [m, m, m, N, Pa, -]; ``load`` and ``wheel_radius`` default
-    to the case's wheel, ``rail_radius`` (crown radius of the rail head) to
-    the wheel's ``rail_radius`` when it has one.
-half_width : float
-    Patch semi-axis across the rail ``b`` [m] (``"2d"``; default: Hertz ``b``).
-alpha : float
-    Lateral correlation parameter of the ``"2d"`` filter [-] (required there).
-
-How the filter acts on each roughness type: a sampled profile (``spectrum``,
-``profile``) is filtered line by line by FFT; a harmonic's amplitude is
-multiplied by ``H(2 pi / lambda)`` (a negative ``H`` of the one-dimensional
-filter, beyond its first zero, turns the phase by ``pi``); a smooth rail
-stays smooth (see `fourail.roughness.ContactFilter.apply`).
+Every key of ``[roughness]`` is checked here once, and the roughness built once per realisation, with the
+``[contact_filter]`` applied before solving (paper Eq. 5: the roughness of Eq. 4 is the filtered one; how
+it acts on each type: `fourail.roughness.ContactFilter.apply`). Keys, units and defaults: the
+``[roughness]`` and ``[contact_filter]`` sections of ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -120,7 +48,7 @@ _HERTZ_KEYS = frozenset({"rail_radius", "wheel_radius", "wheel_transverse_radius
 
 
 def _count(spec: Mapping[str, Any], key: str, default: Any, minimum: int = 1) -> Any:
-    """An integer key >= ``minimum`` (booleans refused), or ``default`` when absent."""
+    """An integer key >= `minimum` (booleans refused), or `default` when absent."""
     value = spec.get(key, default)
     if value is default and value is None:
         return None
@@ -210,26 +138,20 @@ def roughness_from_table(
     Parameters
     ----------
     spec : mapping
-        The ``[roughness]`` table (keys in `ROUGHNESS_KEYS`, see the module notes).
+        The ``[roughness]`` table (keys in `ROUGHNESS_KEYS`).
     speed : float
-        Running speed [m/s] (harmonics given by frequency).
+        Running speed [m/s] (for harmonics given by frequency).
     sleeper_spacing : float
         Sleeper spacing ``L`` [m] of the track.
     folder : str or Path
         Folder of the case file (relative ``file`` paths).
     contact_filter : ContactFilter, optional
-        Applied to every roughness before it is returned (None: no filter).
+        Applied to every roughness (None: no filter).
 
     Returns
     -------
     list of Roughness
-        ``R`` profiles for ``type = "spectrum"`` with ``realisations = R``,
-        otherwise one roughness.
-
-    Raises
-    ------
-    InputError
-        Naming the offending key (an unknown key once, with the accepted ones).
+        ``R`` profiles for ``type = "spectrum"`` with ``realisations = R``, otherwise one roughness.
     """
     check_keys("roughness", spec, ROUGHNESS_KEYS)
     R = _count(spec, "realisations", 1)
@@ -289,22 +211,14 @@ def contact_filter_from_mapping(
     Parameters
     ----------
     spec : mapping
-        The table (keys in `CONTACT_FILTER_KEYS`, see the module notes).
-    wheel_load : float, optional
-        Static wheel load [N] used by Hertz theory unless ``load`` is given.
-    wheel_radius : float, optional
-        Wheel rolling radius [m] unless ``wheel_radius`` is given.
-    rail_radius : float, optional
-        Crown radius of the rail head [m] unless ``rail_radius`` is given.
+        The table (keys in `CONTACT_FILTER_KEYS`).
+    wheel_load, wheel_radius, rail_radius : float, optional
+        Static wheel load [N], wheel rolling radius [m] and rail-head crown radius [m] of the Hertz patch,
+        unless the table gives ``load``, ``wheel_radius`` or ``rail_radius``.
 
     Returns
     -------
     ContactFilter
-
-    Raises
-    ------
-    InputError
-        Naming an unknown key, a missing Hertz input or a bad value.
     """
     check_keys("contact_filter", spec, CONTACT_FILTER_KEYS)
     model, weighting, alpha = _check_filter_model(spec)
@@ -354,37 +268,20 @@ def roughness_realisations(
     wheel_radius: float | None = None,
     rail_radius: float | None = None,
 ) -> list[Roughness]:
-    """The roughness of a ``[roughness]`` table, one object per realisation, contact-filtered.
+    """The roughness of a ``[roughness]`` table with its ``[contact_filter]``, one object per realisation.
 
     Parameters
     ----------
-    spec : mapping
-        The ``[roughness]`` table (see the module notes).
+    spec, speed, folder : As `roughness_from_table`.
     contact_filter : mapping or ContactFilter, optional
-        The ``[contact_filter]`` table (see the module notes) or a built
-        filter; ``None``: no filter.
-    speed : float
-        Running speed [m/s] (harmonics given by frequency).
+        The ``[contact_filter]`` table or a built filter (None: no filter).
     track : Track
         Gives the sleeper spacing ``L`` [m].
-    folder : str or Path
-        Folder of the case file (relative ``file`` paths).
-    wheel_load : float, optional
-        Static wheel load [N] for the Hertz patch (see `contact_filter_from_mapping`).
-    wheel_radius : float, optional
-        Wheel rolling radius [m] for the Hertz patch.
-    rail_radius : float, optional
-        Rail-head crown radius [m] for the Hertz patch.
+    wheel_load, wheel_radius, rail_radius : As `contact_filter_from_mapping`.
 
     Returns
     -------
     list of Roughness
-        See `roughness_from_table`.
-
-    Raises
-    ------
-    InputError
-        Naming the offending key.
     """
     if isinstance(contact_filter, ContactFilter) or contact_filter is None:
         filt = contact_filter
@@ -396,18 +293,15 @@ def roughness_realisations(
 
 
 def case_contact_filter(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> ContactFilter | None:
-    """The `ContactFilter` of a whole case-file mapping, or ``None`` without ``[contact_filter]``.
+    """The `ContactFilter` of a whole case-file mapping, or None without ``[contact_filter]``.
 
-    The Hertz patch uses the static load of the first wheel, the
-    ``wheel_radius`` and ``rail_radius`` of the first ``[[wheels]]`` table
-    when given, and otherwise the ``radius`` of the track preset's wheel;
-    keys of ``[contact_filter]`` take precedence.
+    The Hertz patch takes the first wheel's static load and the radii of the first ``[[wheels]]`` table
+    (else the preset wheel's ``radius``), unless ``[contact_filter]`` gives them.
 
     Parameters
     ----------
     case_spec : mapping
-        The whole case file (its ``[contact_filter]``, ``[[wheels]]`` and
-        ``[track] preset`` are used).
+        The whole case file (its ``[contact_filter]``, ``[[wheels]]`` and ``[track] preset``).
     wheels : sequence of Wheel
         The case's wheels (their static loads [N]).
 
@@ -418,9 +312,8 @@ def case_contact_filter(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> 
     Raises
     ------
     InputError
-        Also when a Hertz patch is asked for but the wheels carry different
-        static loads: the solver takes one roughness for all wheels, so one
-        filter must serve them all (give ``half_length`` or ``load``).
+        Also for a Hertz patch of wheels with different static loads: one filter serves all wheels (give
+        ``half_length`` or ``load``).
     """
     filt = case_spec.get("contact_filter")
     if filt is None:
@@ -456,13 +349,12 @@ def case_roughness(
     wheels: Sequence[Any],
     folder: str | Path = ".",
 ) -> list[Roughness]:
-    """The roughness realisations of a whole case-file mapping, contact-filtered.
+    """The contact-filtered roughness realisations of a whole case-file mapping.
 
     Parameters
     ----------
     case_spec : mapping
-        The case file: its ``[roughness]`` (default smooth) and
-        ``[contact_filter]`` (optional, see `case_contact_filter`).
+        The case file: its ``[roughness]`` (default smooth) and ``[contact_filter]`` (`case_contact_filter`).
     speed : float
         Running speed [m/s].
     track : Track
@@ -475,12 +367,6 @@ def case_roughness(
     Returns
     -------
     list of Roughness
-        See `roughness_from_table`.
-
-    Raises
-    ------
-    InputError
-        Naming the offending key.
     """
     spec = case_spec.get("roughness", {"type": "smooth"})
     filt = case_contact_filter(case_spec, wheels)

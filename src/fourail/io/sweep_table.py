@@ -1,25 +1,8 @@
 """The ``[sweep]`` table of a case: the harmonic-roughness sweep of ``fourail sweep``.
 
-``fourail sweep`` solves a harmonic roughness ``z = A cos(2 pi f x / c)``
-(positive upwards, ``x = 0`` on a sleeper) at many excitation frequencies
-``f`` and speeds ``c``. The table holds what it sweeps, so that a sweep read
-back from its output (whose resolved case carries the table with every
-value filled in) repeats the same computation:
-
-``speeds``
-    Running speeds [m/s], each > 0 (default: ``[motion] speed``).
-``frequencies``
-    Excitation frequencies [Hz], each > 0; or, when omitted, ``points``
-    log-spaced frequencies from ``fmin`` to ``fmax`` [Hz] (defaults 50,
-    3000, 300).
-``amplitude``
-    Roughness amplitude ``A`` [m], > 0 (default 1e-5).
-``max_bays``
-    Largest roughness period ``N`` of the frequency grid [bays], 1..64
-    (default 8): each frequency is moved to the nearest ``(k + n/N) c/L``.
-``harmonics``
-    Truncation ``K`` at every speed, 1..400 (default: automatic, the
-    highest excitation order + 10 at each speed).
+``fourail sweep`` solves a harmonic roughness ``z = A cos(2 pi f x / c)`` (positive upwards, ``x = 0`` on a
+sleeper) at many frequencies ``f`` and speeds ``c``. The table holds all it sweeps, so a sweep read back from
+its output repeats the computation. Keys, ranges and defaults: the ``[sweep]`` section of ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -44,7 +27,7 @@ _DEFAULTS = {"fmin": 50.0, "fmax": 3000.0, "points": 300, "amplitude": 1e-5, "ma
 
 @dataclass(frozen=True)
 class SweepSetup:
-    """The checked ``[sweep]`` table (see the module notes).
+    """The checked ``[sweep]`` table.
 
     Parameters
     ----------
@@ -59,9 +42,9 @@ class SweepSetup:
     amplitude : float
         Roughness amplitude [m].
     max_bays : int
-        Largest roughness period ``N`` [bays].
+        Largest roughness period ``N`` [bays]: each frequency moves to the nearest ``(k + n/N) c/L``.
     harmonics : int or None
-        Truncation ``K`` (None: automatic per speed).
+        Truncation ``K`` (None: automatic per speed, the highest excitation order + 10).
     """
 
     speeds: tuple
@@ -90,8 +73,6 @@ class SweepSetup:
         Returns
         -------
         dict
-            ``speeds``, ``frequencies`` or ``fmin``/``fmax``/``points``,
-            ``amplitude`` [m], ``max_bays`` and, when fixed, ``harmonics``.
         """
         out: dict[str, Any] = {"speeds": list(self.speeds)}
         if self.frequencies is not None:
@@ -135,11 +116,6 @@ def sweep_setup(table: Mapping[str, Any], speed: float) -> SweepSetup:
     Returns
     -------
     SweepSetup
-
-    Raises
-    ------
-    InputError
-        Naming the key and its accepted range.
     """
     check_keys("sweep", table, SWEEP_KEYS)
     t = {**_DEFAULTS, **table}
