@@ -44,8 +44,10 @@ class BandLevels(Outputs):
     ----------
     speed : float
         Running speed [m/s].
-    wheel, position : int, float
-        Wheel index (0-based) and its initial position [m].
+    wheel : int
+        Wheel index (0-based).
+    position : float
+        Its initial position [m].
     harmonics, period_bays : int
         ``K`` and ``N`` of the solutions.
     forces : tuple of ForceBands
