@@ -1,13 +1,10 @@
 """The Fourier-series solver: N decoupled block systems (paper Eqs. 22 and 24) and sweeps.
 
-`InteractionSolver` builds and factorises the blocks of one track, wheel set
-and speed once; every `InteractionSolver.solve` with a new roughness is then a
-triangular solve, and returns an `fourail.results.InteractionResult` filled
-with everything it reports. `solve_realisations` solves many roughness
-realisations at once; `sweep_frequencies` and `sweep_speeds` run
-harmonic-roughness sweeps over frequency (and speed);
-`moving_roughness_force` is the classical moving-roughness model kept for
-comparison.
+`InteractionSolver` factorises the blocks of one track, wheel set and speed once; each
+`InteractionSolver.solve` with a new roughness is then a triangular solve returning a filled
+`fourail.results.InteractionResult`. `solve_realisations` solves many realisations at once,
+`sweep_frequencies` and `sweep_speeds` run harmonic-roughness sweeps, and `moving_roughness_force` is the
+classical moving-roughness model, for comparison. Derivations: ``docs/theory.md`` (section 5).
 """
 
 from __future__ import annotations

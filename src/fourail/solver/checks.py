@@ -1,8 +1,6 @@
 """Checks of a solution: convergence in the truncation ``K`` and existence/uniqueness (paper Eq. 32).
 
-Both are filled into `fourail.results.InteractionResult` by the solver when it
-builds the result; the arithmetic is here, the solving in
-`fourail.solver.interaction`.
+The arithmetic is here; the solver (`fourail.solver.interaction`) solves and fills them into the result.
 """
 
 from __future__ import annotations
@@ -20,7 +18,7 @@ __all__ = ["default_reduced_harmonics", "truncation_summary", "regularity_summar
 
 
 def default_reduced_harmonics(harmonics: int, reduced: int | None = None) -> int:
-    """Truncation of the convergence check: ``floor(0.8 K)`` (at least 1) unless given.
+    """Truncation ``K_r`` of the convergence check: ``floor(0.8 K)`` (at least 1) unless given.
 
     Parameters
     ----------
@@ -32,12 +30,7 @@ def default_reduced_harmonics(harmonics: int, reduced: int | None = None) -> int
     Returns
     -------
     int
-        ``K_r`` with ``1 <= K_r < K``.
-
-    Raises
-    ------
-    InputError
-        If no such ``K_r`` exists (``K = 1``) or the one given is out of range.
+        ``K_r`` with ``1 <= K_r < K`` (`InputError` if there is none, as for ``K = 1``).
     """
     Kr = int(reduced if reduced is not None else max(1, math.floor(0.8 * harmonics)))
     if not (1 <= Kr < harmonics):
@@ -51,37 +44,26 @@ def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarra
 
     Parameters
     ----------
-    full : numpy.ndarray
-        Complex force coefficients ``P[n, l, k + K]`` [N] of truncation ``K``.
-    reduced : numpy.ndarray
-        The same with truncation ``K_r``, ``P[n, l, k + K_r]`` [N].
+    full, reduced : numpy.ndarray
+        Complex force coefficients [N] of truncation ``K`` (``P[n, l, k + K]``) and ``K_r``.
     dynamic : numpy.ndarray
         Boolean ``(N, 2K+1)``: the components of non-zero frequency.
     Kr : int
         ``K_r``.
     driven : numpy.ndarray, optional
-        Boolean ``(N, 2K+1)``: the orders where the roughness itself has a
-        component (default none).
+        Boolean ``(N, 2K+1)``: the orders where the roughness has a component (default none).
 
     Returns
     -------
     dict
-        ``reduced_harmonics`` (``K_r``), ``relative_change`` (per wheel: RMS of
-        the difference of the two dynamic forces relative to the RMS of the
-        dynamic force of truncation ``K``) and ``max_relative_change``.
+        ``reduced_harmonics``, ``relative_change`` (per wheel, relative to the RMS dynamic force of ``K``)
+        and ``max_relative_change``.
 
     Notes
     -----
-    The difference is the change of the coefficients on the common orders
-    ``|k| <= K_r`` and, beyond them, the whole coefficient of truncation
-    ``K`` on the orders the roughness does not drive (`driven` false): the
-    parametric lines that the reduced truncation cannot carry at all, which
-    stand for the force the truncation ``K`` itself leaves out beyond
-    ``K``. Comparing the common orders only missed them and reported a
-    truncated force as converged (e.g. 0.05 % for a force 0.9 % off; the
-    roughness must lie within ``|k| <= K``, so beyond ``K`` only such lines
-    are lost). The orders beyond ``K_r`` that the roughness drives are not
-    counted: they would measure the reduced roughness, not the truncation.
+    The change counts the common orders ``|k| <= K_r`` and, beyond them, the whole coefficient on the orders
+    the roughness does not drive: these parametric lines stand for the force that ``K`` itself leaves out.
+    Driven orders beyond ``K_r`` are not counted: they would measure the reduced roughness, not the truncation.
     """
     K = (full.shape[-1] - 1) // 2
     cut = slice(K - Kr, K + Kr + 1)
@@ -108,8 +90,7 @@ def regularity_summary(sigma: np.ndarray, matrices: Sequence[np.ndarray]) -> Exi
     sigma : numpy.ndarray
         Fractional frequencies ``n/N`` of the matrices.
     matrices : sequence of numpy.ndarray
-        The block matrices (for ``sigma = 0`` the reduced matrix of Eq. 27,
-        ``k != 0``).
+        The block matrices (for ``sigma = 0`` the reduced matrix of Eq. 27, ``k != 0``).
 
     Returns
     -------

@@ -1,24 +1,17 @@
-"""The Fourier-series wheel/rail interaction solver (paper Sections 2.3-2.7).
+r"""The Fourier-series wheel/rail interaction solver (paper Sections 2.3-2.7).
 
-With the roughness periodic over ``N`` bays, each compressive wheel/rail force
-is ``P_l(t) = sum_{n<N} sum_k P[n, l, k] exp(i (k + n/N) Omega0 t)`` (Eq. 9)
-and the coefficients of block ``n`` solve, independently of the other blocks
-(Eqs. 16, 20-25),
+With the roughness periodic over ``N`` bays, each compressive force is ``P_l(t) = sum_{n<N} sum_k P[n, l, k]
+exp(i (k + n/N) Omega0 t)`` (Eq. 9), and block ``n`` solves on its own (Eqs. 16, 20-25)
 
 .. math::
-    (g^l_{nk} + 1/k_H^l) P^l_{nk} + \\sum_m \\sum_j r^{lj}_{m-k}((m + n/N)\\Omega_0) P^j_{nm}
-        = Z_{nk} e^{i (k + n/N) \\beta_0 a_l}
-          \\; [- \\sum_j r^{lj}_{-k}(0) W_j \\text{ for } n = 0],
+    (g^l_{nk} + 1/k_H^l) P^l_{nk} + \sum_m \sum_j r^{lj}_{m-k}((m + n/N)\Omega_0) P^j_{nm}
+        = Z_{nk} e^{i (k + n/N) \beta_0 a_l}
+          \; [- \sum_j r^{lj}_{-k}(0) W_j \text{ for } n = 0],
 
-with ``k, m`` in ``-K..K`` (``k, m != 0`` for ``n = 0``, where ``P_00 = W``).
-The cross-receptance of wheel ``l`` to the force at wheel ``j`` (initial
-positions ``a_l``, ``a_j``) follows from the single-load coefficients as
-``r^{lj}_mu(Omega) = r_mu(Omega; a_l - a_j) exp(-i mu beta0 a_j)``.
-
-The coefficient matrices do not depend on the roughness: `InteractionSolver`
-keeps them (and, once a block is solved repeatedly, their LU factorisations),
-so a new roughness at the same speed and track is a triangular solve
-(`InteractionSolver.solve`).
+with ``k, m`` in ``-K..K`` (``k, m != 0`` for ``n = 0``, where ``P_00 = W``) and the cross-receptances
+``r^{lj}_mu(Omega) = r_mu(Omega; a_l - a_j) exp(-i mu beta0 a_j)``. The matrices do not depend on the
+roughness: `InteractionSolver` keeps them (and their LU factors), so a new roughness is a triangular solve.
+Derivation: ``docs/theory.md``, section 5.
 """
 
 from __future__ import annotations
@@ -55,12 +48,9 @@ class BlockSystem:
     sigma : float
         Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
     matrix : numpy.ndarray
-        Complex ``(M * len(orders), M * len(orders))`` matrix [m/N],
-        wheel-major (row ``l * len(orders) + i`` is wheel ``l``, order
-        ``orders[i]``).
+        Complex square matrix [m/N], wheel-major (row ``l * len(orders) + i``: wheel ``l``, order ``orders[i]``).
     orders : numpy.ndarray
-        The orders ``k`` the block solves for (``k = 0`` removed for
-        ``sigma = 0``, where ``P_00 = W``).
+        The orders ``k`` solved for (``k = 0`` removed for ``sigma = 0``, where ``P_00 = W``).
     """
 
     sigma: float
@@ -89,16 +79,10 @@ class _Block:
     solves: int = 0
 
     def public(self) -> BlockSystem:
-        """The read-only public view of this block."""
         return BlockSystem(sigma=self.sigma, matrix=_read_only(self.matrix), orders=_read_only(self.keep))
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """``A^-1 rhs`` (rhs of shape (n,) or (n, R)).
-
-        The first two solves use ``numpy.linalg.solve`` (a single case or a
-        sweep needs no more, and ``scipy.linalg`` takes a third of a second to
-        import); from the third on, the LU factorisation is kept and re-used.
-        """
+        """``A^-1 rhs``; LU factors kept from the third solve on (one or two solves spare importing scipy.linalg)."""
         self.solves += 1
         if self.lu is None and self.solves <= 2:
             return np.linalg.solve(self.matrix, rhs)
@@ -149,8 +133,7 @@ class InteractionSolver:
     speed : float
         Running speed ``c`` [m/s], below the critical speed of the track.
     harmonics : int, optional
-        Truncation ``K`` (orders ``-K..K`` in every block), 1..400; replaces
-        ``settings.harmonics``.
+        Truncation ``K`` (orders ``-K..K`` in every block), 1..400; replaces ``settings.harmonics``.
     settings : SolverSettings, optional
         Truncation, receptance method and tolerances (default: `SolverSettings()`).
     """
@@ -195,9 +178,9 @@ class InteractionSolver:
         self._notes: list = []  # FourailWarning messages issued while computing (receptances, ...)
 
     def check_resources(self, blocks: int) -> Any:
-        """Estimate memory and time of `blocks` blocks (`fourail.resources`); refuse above the limit.
+        """Estimate memory and time of `blocks` blocks (`fourail.resources`); refuse above the memory limit.
 
-        Above a quarter of the limit or a minute: a `MemoryEstimateWarning`.
+        A `MemoryEstimateWarning` above a quarter of the limit or a minute.
 
         Parameters
         ----------
@@ -207,11 +190,6 @@ class InteractionSolver:
         Returns
         -------
         fourail.resources.ResourceEstimate
-
-        Raises
-        ------
-        InputError
-            If the memory estimate exceeds the limit (nothing is computed).
         """
         from ..resources import check_resources, estimate_solve, format_bytes, memory_limit
 
@@ -235,14 +213,10 @@ class InteractionSolver:
     def cross_receptances(self, sigma: float) -> np.ndarray:
         """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K.
 
-        When the track's response is real in time (hysteretic or viscous
-        damping, no user-function support) the blocks ``sigma`` and ``1 -
-        sigma`` are conjugate mirror images,
-        ``C_{1-sigma}[l, j, k, m] = conj C_sigma[l, j, -1-k, -1-m]``
-        (from ``r_mu(-Omega; d) = conj r_{-mu}(Omega; d)``): one evaluation on
-        the orders ``-K-1..K`` serves both, and the second is taken from the
-        cache.
-        
+        For a response real in time (hysteretic or viscous damping, no function support) the blocks ``sigma``
+        and ``1 - sigma`` are conjugate mirror images, ``C_{1-sigma}[l, j, k, m] = conj C_sigma[l, j, -1-k, -1-m]``:
+        one evaluation on the orders ``-K-1..K`` serves both.
+
         Parameters
         ----------
         sigma : float
@@ -265,7 +239,6 @@ class InteractionSolver:
         return self._cross_cache[key]
 
     def _compute_cross(self, keys: Sequence[float]) -> None:
-        """Cross receptances of the blocks `keys` (rounded sigmas), evaluated together."""
         t0 = time.perf_counter()
         K = self.harmonics
         uniq, inv = self._offsets()
@@ -287,22 +260,12 @@ class InteractionSolver:
         self.timing["receptances"] += time.perf_counter() - t0
 
     def prepare(self, sigmas: Sequence[float]) -> None:
-        """Factorise the blocks `sigmas` (fractions ``n/N``), their receptances evaluated together.
-
-        Equivalent to calling `block` for each, but the receptance blocks not
-        yet known are computed in one pass (one pole search for all of them),
-        and of each conjugate pair ``sigma``, ``1 - sigma`` only one is
-        evaluated.
+        """Assemble the blocks `sigmas`, their missing receptances evaluated in one pass (one of each conjugate pair).
 
         Parameters
         ----------
         sigmas : sequence of float
             Fractional frequencies ``n/N``, each in ``[0, 1)``.
-
-        Raises
-        ------
-        InputError
-            If a ``sigma`` is outside ``[0, 1)``.
         """
         keys = sorted({round(float(s), 12) for s in sigmas})
         for key in keys:
@@ -345,7 +308,7 @@ class InteractionSolver:
         return out
 
     def assemble(self, sigma: float, C: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Coefficient matrix of Eq. (22)/(24)/(32) for block ``sigma``.
+        """Coefficient matrix of Eq. (22)/(24)/(32) for block `sigma`.
 
         Parameters
         ----------
@@ -369,7 +332,7 @@ class InteractionSolver:
         return assemble_matrix(C, self.wheel_diagonal(sigma), keep, self.harmonics), keep, C
 
     def _block(self, sigma: float) -> _Block:
-        """The (private) block of ``sigma``, assembled on first use."""
+        """The private block of `sigma`, assembled on first use."""
         key = round(float(sigma), 12)
         if key in self._blocks:
             return self._blocks[key]
@@ -400,7 +363,6 @@ class InteractionSolver:
         Returns
         -------
         BlockSystem
-            ``sigma``, the matrix and the orders it solves for.
         """
         return self._block(sigma).public()
 
@@ -412,7 +374,7 @@ class InteractionSolver:
         orders : numpy.ndarray
             ``k = -K..K`` without 0.
         excitation : numpy.ndarray
-            Complex, shape ``(M, 2K)``: the right-hand side of wheel ``l`` at order ``k``.
+            Complex ``(M, 2K)``: the right-hand side of wheel ``l`` at order ``k``.
         """
         blk = self._block(0.0)
         return blk.keep.copy(), blk.axle_rhs.copy()
@@ -428,12 +390,9 @@ class InteractionSolver:
         return np.arange(-self.harmonics, self.harmonics + 1)
 
     def reduced(self, harmonics: int) -> "InteractionSolver":
-        """Solver of truncation ``harmonics < K`` whose blocks are sub-blocks of this one's.
+        """Solver of truncation ``harmonics < K`` whose blocks are sub-blocks of this one's (kept, one per ``K_r``).
 
-        Its cross receptances are the entries ``|k|, |m| <= harmonics`` of
-        this solver's (computed here on first use), so the truncation check
-        costs no receptance evaluation. The reduced solver is kept: asking
-        again for the same ``harmonics`` returns the same object.
+        Its cross receptances are entries of this solver's, so a truncation check costs no receptance evaluation.
 
         Parameters
         ----------
@@ -443,11 +402,6 @@ class InteractionSolver:
         Returns
         -------
         InteractionSolver
-
-        Raises
-        ------
-        InputError
-            If ``harmonics`` is out of range.
         """
         if not isinstance(harmonics, (int, np.integer)) or not (1 <= harmonics < self.harmonics):
             raise InputError(f"reduced harmonics must be in 1..{self.harmonics - 1}, got {harmonics}")
@@ -475,8 +429,7 @@ class InteractionSolver:
         Z : numpy.ndarray
             Complex roughness coefficients ``Z[n, k + K]`` [m], shape ``(N, 2K+1)``.
         P : numpy.ndarray
-            Complex force coefficients ``P[n, l, k + K]`` [N], shape
-            ``(N, M, 2K+1)``; ``P[0, l, K] = W_l`` with the axle load, else 0.
+            Complex force coefficients ``P[n, l, k + K]`` [N], ``(N, M, 2K+1)``; ``P[0, l, K] = W_l`` with the axle load.
         """
         roughness = Smooth() if roughness is None else roughness
         L = self.track.sleeper_spacing
@@ -508,24 +461,19 @@ class InteractionSolver:
         roughness : Roughness, optional
             Periodic roughness, positive upwards (default smooth rail).
         axle_load : bool
-            Include the moving-axle-load excitation (Eq. 20). False gives the
-            response to the roughness alone.
+            Include the moving-axle-load excitation (Eq. 20); False: the response to the roughness alone.
         check_truncation : bool
-            Also solve with the reduced truncation ``floor(0.8 K)`` (same
-            receptances, smaller blocks) and store the change of the dynamic
-            force in the result (`InteractionResult.convergence`). Skipped
-            for ``K = 1``.
+            Also solve with ``K_r = floor(0.8 K)`` (same receptances) and store the change of the dynamic force
+            (`InteractionResult.convergence`); skipped for ``K = 1``.
         check_existence : bool
-            Also run `existence_check` (paper Eq. 32; evaluates the blocks
-            not solved yet) and store it in the result.
+            Also run `existence_check` (paper Eq. 32) and store it in the result.
         existence_points : int
             Values of ``sigma`` of the existence check.
 
         Returns
         -------
         InteractionResult
-            Frozen data: coefficients, mean displacement, equivalent
-            roughness and the checks asked for; it holds no solver.
+            Frozen data: coefficients, mean displacement, equivalent roughness and the checks asked for.
         """
         roughness = Smooth() if roughness is None else roughness
         with noted_warnings() as noted:
@@ -555,17 +503,14 @@ class InteractionSolver:
         ----------
         roughness : Roughness
             The roughness solved for.
-        Z : numpy.ndarray
-            Its coefficients ``Z[n, k + K]`` [m], shape ``(N, 2K+1)``.
-        P : numpy.ndarray
-            The force coefficients ``P[n, l, k + K]`` [N], shape ``(N, M, 2K+1)``.
+        Z, P : numpy.ndarray
+            Its coefficients ``Z[n, k + K]`` [m] and the forces ``P[n, l, k + K]`` [N].
         axle_load : bool
             Whether ``P`` includes the moving-axle-load excitation.
         truncation, existence : dict, optional
             Results of `truncation_checks` and `existence_check` to store.
         notes : sequence of WarningMessage
-            Warnings issued while solving (added to those of every earlier
-            solve of this solver: its receptances are shared).
+            Warnings issued while solving (added to those of the solver's earlier solves: they share receptances).
 
         Returns
         -------
@@ -589,17 +534,13 @@ class InteractionSolver:
     ) -> list[dict[str, Any] | None]:
         """Truncation check of solutions: the change of the dynamic force when ``K`` is reduced.
 
-        The roughness lines with ``|k| <= K_r`` are solved again with the
-        sub-blocks ``|k|, |m| <= K_r`` (the receptances are reused); the
-        relative RMS change of the common components is reported per wheel
-        (see `fourail.solver.checks.truncation_summary`).
+        The lines ``|k| <= K_r`` are solved again with the sub-blocks (receptances reused); see
+        `fourail.solver.checks.truncation_summary`.
 
         Parameters
         ----------
-        Z : numpy.ndarray
-            Complex ``(R, N, 2K+1)`` roughness coefficients [m] of ``R`` solutions.
-        P : numpy.ndarray
-            Their force coefficients, ``(R, N, M, 2K+1)`` [N].
+        Z, P : numpy.ndarray
+            Complex roughness ``(R, N, 2K+1)`` [m] and force ``(R, N, M, 2K+1)`` [N] coefficients of ``R`` solutions.
         axle_load : bool
             Whether ``P`` includes the moving-axle-load excitation.
         reduced : int, optional
@@ -608,7 +549,7 @@ class InteractionSolver:
         Returns
         -------
         list of dict or None
-            One summary per solution; None for ``K = 1`` (no reduced truncation).
+            One summary per solution; None for ``K = 1``.
         """
         K = self.harmonics
         if K < 2 and reduced is None:
@@ -627,13 +568,12 @@ class InteractionSolver:
         return [truncation_summary(P[r], Pr[r], dynamic, Kr, Z[r] != 0) for r in range(R)]
 
     def solve_many(self, Z: np.ndarray, *, axle_load: bool = False) -> np.ndarray:
-        """Force coefficients for many roughness inputs of one block at once.
+        """Force coefficients for many roughness inputs of one period at once.
 
         Parameters
         ----------
         Z : numpy.ndarray
-            Complex ``(R, N, 2K+1)`` roughness coefficients (``R`` inputs of
-            period ``N`` bays).
+            Complex ``(R, N, 2K+1)`` roughness coefficients [m] (``R`` inputs of period ``N`` bays).
         axle_load : bool
             Add the moving-axle-load excitation to block 0.
 
@@ -662,11 +602,9 @@ class InteractionSolver:
         sigma : float
             Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
         Z : numpy.ndarray
-            Complex ``(R, 2K+1)`` roughness coefficients ``Z_{nk}`` [m] of the
-            block (orders ``k = -K..K``).
+            Complex ``(R, 2K+1)`` roughness coefficients ``Z_{nk}`` [m], orders ``k = -K..K``.
         axle_load : bool
-            Add the moving-axle-load excitation (``sigma = 0`` only; the
-            returned ``k = 0`` entry is then ``W``, else 0).
+            Add the moving-axle-load excitation (``sigma = 0`` only; the ``k = 0`` entry is then ``W``).
 
         Returns
         -------
@@ -698,18 +636,16 @@ class InteractionSolver:
     def existence_check(self, points: int = 8, settings: SolverSettings | None = None) -> Existence:
         """Regularity of the Eq. (32) matrices over ``sigma`` in ``[0, 1)``.
 
-        For ``sigma = 0`` the reduced matrix of Eq. (27) (``k != 0``) is used,
-        the rigid wheel receptance being undefined at 0 Hz. Blocks already
-        solved are reused; the others are evaluated together (and in
-        conjugate pairs) with `settings`.
+        For ``sigma = 0`` the reduced matrix of Eq. (27) (``k != 0``): the rigid wheel receptance is undefined at
+        0 Hz. Blocks already solved are reused.
 
         Parameters
         ----------
         points : int
             Number of values ``sigma = i / points``.
         settings : SolverSettings, optional
-            Of the blocks not solved yet (default: this solver's, with
-            ``rtol = 1e-6`` and the methods' own extra segments).
+            For the blocks not solved yet (default: this solver's with ``rtol = 1e-6`` and the methods' own
+            extra segments).
 
         Returns
         -------

@@ -1,17 +1,14 @@
-"""The classic moving-roughness model, for comparison with the moving-wheel solution.
+r"""The classical moving-roughness model, for comparison with the moving-wheel solution.
 
-The wheel is held at a fixed position ``x0`` in the bay and a roughness
-strip moves under it, so the system is linear time-invariant and each
-roughness harmonic ``z = Z exp(i omega t)`` gives a force at that frequency
-only:
+The wheel stays at ``x0`` and a roughness strip moves under it: the system is time-invariant and a
+harmonic ``z = Z exp(i omega t)`` gives a force at that frequency only,
 
 .. math::
-    P(\\omega) = \\frac{Z}{g(\\omega) + 1/k_H + \\alpha(x_0, \\omega)},
+    P(\omega) = \frac{Z}{g(\omega) + 1/k_H + \alpha(x_0, \omega)},
 
-with ``g`` the wheel receptance (upward per compressive force), ``1/k_H`` the
-contact spring and ``alpha(x0, omega)`` the stationary point receptance of the
-rail (downward per downward force). The moving axle load and the speed do not
-enter (paper, Section 1 and the discussion of Fig. 9).
+with ``g`` the wheel receptance (upward per compressive force), ``1/k_H`` the contact spring and ``alpha``
+the rail's stationary point receptance (downward per downward force). The axle load and the speed do not
+enter (paper, Section 1 and Fig. 9).
 """
 
 from __future__ import annotations
@@ -36,20 +33,20 @@ def moving_roughness_force(
     Parameters
     ----------
     track : Track
+        The track.
     wheel : Wheel
-        Wheel mass / receptance and contact stiffness.
+        Wheel mass or receptance, and contact stiffness.
     frequency_hz : array_like
         Excitation frequencies [Hz], non-zero.
     amplitude : float
-        Roughness amplitude [m] (single-sided: ``z = A cos(omega t)``).
+        Roughness amplitude ``A`` [m] of ``z = A cos(omega t)``.
     position : float
-        Wheel position in the track ``x0`` [m] (0: above a sleeper; ``L/2``: mid-span).
+        Wheel position ``x0`` [m] in the bay (0: above a sleeper; ``L/2``: mid-span).
 
     Returns
     -------
     numpy.ndarray
-        Complex ``P`` [N] such that ``P(t) = Re(P exp(i omega t))`` for
-        ``z(t) = A cos(omega t)``; ``|P|`` is the single-sided amplitude.
+        Complex ``P`` [N], ``P(t) = Re(P exp(i omega t))``; ``|P|`` is the single-sided amplitude.
     """
     f = check_finite_array("frequency_hz", np.atleast_1d(frequency_hz))
     if np.any(f == 0):

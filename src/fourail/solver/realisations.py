@@ -20,10 +20,8 @@ def solve_realisations(
 ) -> list[InteractionResult]:
     """Solve several roughness realisations with one factorised solver.
 
-    Realisations of the same period ``N`` are solved together
-    (`InteractionSolver.solve_many`): the blocks are factorised once, every
-    further realisation costs a triangular solve. The truncation checks of
-    the results are solved together in the same way.
+    Realisations of one period ``N`` are solved together (`InteractionSolver.solve_many`), their truncation
+    checks too: each further realisation costs a triangular solve.
 
     Parameters
     ----------
@@ -39,12 +37,7 @@ def solve_realisations(
     Returns
     -------
     list of InteractionResult
-        In the order of ``roughnesses``.
-
-    Raises
-    ------
-    InputError
-        If ``roughnesses`` is empty.
+        In the order of `roughnesses`.
     """
     if not roughnesses:
         raise InputError("solve_realisations needs at least one roughness")

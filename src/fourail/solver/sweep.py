@@ -1,24 +1,11 @@
 """Harmonic-roughness sweeps: the force at the excitation frequency over frequencies and speeds.
 
-A harmonic roughness ``z(x) = A cos(2 pi x / lambda + phi)`` (roughness
-positive upwards, ``x = 0`` on a sleeper) excites, at speed ``c``, the
-frequency ``f = c/lambda``. With ``L/lambda = f/f0 = k + n/N``
-(``f0 = c/L`` the sleeper-passing frequency, paper Eq. 8) the force
-component at ``f`` lies in block ``n`` of the ``N``-bay problem (Eq. 9), which
-is independent of every other block: a sweep solves one block per distinct
-``n/N`` and one right-hand side per frequency. Each requested frequency is
-moved to the nearest ``(k + n/N) f0`` with ``N <= max_bays`` (so the number of
-blocks stays small); the frequencies actually solved are reported.
-
-The result at each frequency is the compressive force coefficient ``P`` [N]
-(time factor ``exp(+i 2 pi f t)``, single-sided amplitude ``2|P|``) of the
-roughness alone; the moving-axle-load component at the same frequency
-(non-zero only on multiples of ``f0``) is reported separately and the linear
-total is their sum.
-
-With hysteretic or viscous damping the blocks ``n/N`` and ``1 - n/N`` are
-conjugate mirror images (`InteractionSolver.cross_receptances`), so a sweep
-with ``N <= 8`` evaluates at most 12 receptance blocks per speed.
+A harmonic roughness ``z(x) = A cos(2 pi x / lambda + phi)`` (positive upwards, ``x = 0`` on a sleeper)
+excites at speed ``c`` the frequency ``f = c/lambda``. With ``L/lambda = f/f0 = k + n/N`` (``f0 = c/L``,
+paper Eq. 8) the force at ``f`` lies in block ``n`` of the ``N``-bay problem, independent of the others: a
+sweep solves one block per distinct ``n/N`` and one right-hand side per frequency, each frequency moved to
+the nearest ``(k + n/N) f0`` with ``N <= max_bays``. The result is the force of the roughness alone, the
+axle-load component kept apart (`fourail.results.HarmonicSweep`).
 """
 
 from __future__ import annotations
@@ -96,31 +83,25 @@ def block_coefficients(orders: ArrayLike, sigma: float, harmonics: int, amplitud
                        phase: float) -> np.ndarray:
     """Roughness coefficients ``Z_{nk}`` [m] of block ``sigma = n/N`` for harmonics of orders `orders`.
 
-    ``z = A cos((k + n/N) beta0 x + phi)`` puts ``(A/2) e^{i phi}`` at order
-    ``k`` of block ``n`` and its conjugate at order ``-(k + 1)`` of block
-    ``N - n`` (order ``-k`` of block 0 when ``n = 0``); both lie in the same
-    block when ``sigma`` is 0 or 1/2. The coefficients are those of
-    `fourail.roughness.Harmonic` of wavelength ``L/(k + sigma)`` (with its
-    rational decomposition and tolerance).
+    ``z = A cos((k + n/N) beta0 x + phi)`` puts ``(A/2) e^{i phi}`` at order ``k`` of block ``n`` and its
+    conjugate at order ``-(k + 1)`` of block ``N - n`` (``-k`` of block 0 when ``n = 0``), as
+    `fourail.roughness.Harmonic` of wavelength ``L/(k + sigma)``.
 
     Parameters
     ----------
     orders : array_like
-        Integer orders ``k`` (``k >= 0``), one harmonic each.
+        Integer orders ``k >= 0``, one harmonic each.
     sigma : float
         Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
     harmonics : int
         Truncation ``K``.
-    amplitude : float
-        Roughness amplitude ``A`` [m].
-    phase : float
-        Phase ``phi`` at ``x = 0`` [rad].
+    amplitude, phase : float
+        Roughness amplitude ``A`` [m] and phase ``phi`` at ``x = 0`` [rad].
 
     Returns
     -------
     numpy.ndarray
-        Complex ``(len(orders), 2K+1)``: row ``i`` is block ``sigma`` of the
-        harmonic of order ``orders[i]``.
+        Complex ``(len(orders), 2K+1)``: row ``i`` is block `sigma` of the harmonic of order ``orders[i]``.
     """
     orders = np.atleast_1d(np.asarray(orders, dtype=int))
     Z = np.zeros((orders.size, 2 * harmonics + 1), dtype=complex)
@@ -133,7 +114,7 @@ def block_coefficients(orders: ArrayLike, sigma: float, harmonics: int, amplitud
 
 
 def _highest_order(k: np.ndarray, n: np.ndarray) -> int:
-    """Highest ``|order|`` a sweep needs (the conjugate image of block ``n > 0`` is at ``-(k+1)``)."""
+    """Highest ``|order|`` a sweep needs (the conjugate of block ``n > 0`` is at ``-(k+1)``)."""
     return int(np.max(k + (n > 0)))
 
 
@@ -170,20 +151,15 @@ def sweep_frequencies(
     speed : float
         Running speed [m/s].
     frequencies : array_like
-        Excitation frequencies [Hz]; each is moved to the nearest ``(k + n/N)
-        c/L`` with ``N <= max_bays`` (see `grid_frequencies`).
-    amplitude : float
-        Roughness amplitude ``A`` [m] (default 10 um); the response is linear in it.
-    phase : float
-        Roughness phase at ``x = 0`` [rad].
+        Excitation frequencies [Hz], each moved to the nearest ``(k + n/N) c/L`` (`grid_frequencies`).
+    amplitude, phase : float
+        Roughness amplitude ``A`` [m] (the response is linear in it) and phase at ``x = 0`` [rad].
     max_bays : int
-        Largest period of the grid [bays]: the sweep needs one block per
-        distinct ``n/N`` (at most 23 for ``N <= 8``; 12 evaluated with
-        hysteretic or viscous damping).
+        Largest period of the grid [bays]: one block per distinct ``n/N`` (at most 23 for ``N <= 8``, 12
+        evaluated with hysteretic or viscous damping).
     harmonics : int, optional
-        Truncation ``K``; default: the highest excitation order plus
-        `TRUNCATION_MARGIN` (``settings.harmonics`` is not used). Must exceed
-        every excitation order by at least 5.
+        Truncation ``K``, at least 5 above every excitation order; default: the highest order plus
+        `TRUNCATION_MARGIN` (``settings.harmonics`` is not used).
     settings : SolverSettings, optional
         Receptance method and tolerances.
     solver : InteractionSolver, optional
@@ -270,21 +246,16 @@ def sweep_speeds(
 
     Parameters
     ----------
-    track, wheels, frequencies, **options
-        As in `sweep_frequencies` (the frequencies are the same at every speed).
+    track, wheels, frequencies, **options : As `sweep_frequencies` (the same frequencies at every speed).
     speeds : array_like
         Running speeds [m/s].
     jobs : int
-        Worker processes (`fourail.pool.local_pool`, spawned with one BLAS
-        thread each); 1 runs in this process. ``0`` or a negative value means
-        one per CPU.
+        Worker processes (`fourail.pool.local_pool`, one BLAS thread each); 1: this process; <= 0: one per CPU.
     progress : bool or callable
-        ``True`` shows the progress display of `fourail.progress` on stderr;
-        a callable receives ``(done, total)`` (numbers of speeds) after each speed.
+        True: the progress display of `fourail.progress` on stderr; a callable receives ``(done, total)``
+        speeds after each speed.
     executor : concurrent.futures.Executor, optional
-        Runs the speeds instead of `jobs` (a process pool, a Dask
-        ``Client.get_executor()``, ``mpi4py.futures``, ...); each task limits
-        its BLAS threads to one with threadpoolctl when that is installed.
+        Runs the speeds instead of `jobs` (a process pool, a Dask ``Client.get_executor()``, ``mpi4py.futures``).
 
     Returns
     -------
