@@ -1,12 +1,10 @@
 """Parameter studies: any case key swept, labelled results (xarray), netCDF/zarr files, any executor.
 
-`study` (also ``fourail.study``) runs a base case over swept dotted case keys
-and returns an `xarray.Dataset`; `load_study` reads a study file (TOML);
-`run_study` runs a checked `StudySpec` (resumable with ``checkpoint=``);
-`write_study` / `open_study` write and read ``.nc`` (h5netcdf) and ``.zarr``
-files. Outputs are a registry (`available_outputs`, `register_output`).
-xarray, h5netcdf, zarr, dask and threadpoolctl are the optional extra
-``fourail[study]``: nothing here imports them until a study runs.
+`study` (also ``fourail.study``) runs a base case over swept dotted case keys into an `xarray.Dataset`;
+`load_study` reads a study file, `run_study` runs a checked `StudySpec` (resumable with ``checkpoint=``),
+`write_study` / `open_study` write and read ``.nc`` and ``.zarr`` files; outputs are a registry
+(`available_outputs`, `register_output`). The extra ``fourail[study]`` (xarray, h5netcdf, zarr, dask,
+threadpoolctl) is imported only when a study runs. Guide: ``docs/scaling.md``.
 """
 
 from __future__ import annotations

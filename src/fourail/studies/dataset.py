@@ -1,19 +1,10 @@
 """The study's `xarray.Dataset` and its netCDF (h5netcdf) and zarr files.
 
-Dimensions: one per swept key (``mode = "product"``; the dimension is named
-by the dotted key, e.g. ``motion.speed``) or one ``point`` dimension with a
-coordinate per key (``mode = "zip"``), then the outputs' own dimensions
-(``wheel``, ``block``, ``order``, ``frequency_band``, ``equivalent_order``).
-Every variable and coordinate carries ``units``; the Dataset's attributes
-carry the fourail version, the study (JSON, with the base case) and the
-conventions. ``status`` is 1 for a solved point and -1 for a failed one,
-whose ``error`` holds the message (its values are NaN).
-
-netCDF has no complex type: a complex variable ``x`` is stored as ``x_real``
-and ``x_imag`` (attribute ``complex_part``); zarr stores it natively.
-`open_study` reads either back to the same Dataset. Files are written to a
-temporary name next to the target and renamed when complete, so a file with
-the target's name is always complete.
+Dimensions: one per swept key, named by it (``mode = "product"``), or one ``point`` dimension with a
+coordinate per key (``"zip"``), then the outputs' own. Every variable carries ``units``; ``status`` is 1
+for a solved point, -1 for a failed one (``error`` holds the message). netCDF has no complex type: a
+complex ``x`` is stored as ``x_real`` and ``x_imag``. Files are written under a temporary name and renamed
+when complete. Layout and attributes: ``docs/scaling.md``.
 """
 
 from __future__ import annotations
@@ -73,13 +64,11 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
     shape : StudyShape
         Output dimension sizes.
     values : mapping
-        Variable name -> array ``(points, *own dims)`` in flat C order of ``spec.shape``.
+        Variable name -> array ``(points, *own dims)``, points in flat C order of ``spec.shape``.
     status : numpy.ndarray
         ``(points,)``: 1 solved, -1 failed.
-    errors : sequence of str
-        Message per point (``""`` if solved).
-    warnings : sequence of str, optional
-        The fourail warnings of each point (``Category: message`` lines, ``""`` if none).
+    errors, warnings : sequence of str
+        Per point the error message and the fourail warnings (``Category: message`` lines); ``""``: none.
 
     Returns
     -------
@@ -113,7 +102,7 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
 
 
 def study_format(path: str | os.PathLike) -> str:
-    """``"netcdf"`` for ``.nc``, ``"zarr"`` for ``.zarr``.
+    """``"netcdf"`` for ``.nc``, ``"zarr"`` for ``.zarr`` (`InputError` for any other suffix).
 
     Parameters
     ----------
@@ -123,11 +112,6 @@ def study_format(path: str | os.PathLike) -> str:
     Returns
     -------
     str
-
-    Raises
-    ------
-    InputError
-        For any other suffix.
     """
     suffix = Path(path).suffix.lower()
     if suffix in (".nc", ".nc4", ".netcdf"):
@@ -163,7 +147,7 @@ def _join_complex(ds: Any) -> Any:
 
 
 def _replace(tmp: Path, path: Path) -> None:
-    """Move a finished temporary file or folder onto `path` (the old one removed only after)."""
+    """Move a finished temporary file or folder onto `path`, the old one removed only after."""
     if path.is_dir() and not path.is_symlink():
         old = path.with_name(path.name + ".old")
         shutil.rmtree(old, ignore_errors=True)
@@ -180,7 +164,7 @@ def write_study(ds: Any, path: str | os.PathLike) -> Path:
     Parameters
     ----------
     ds : xarray.Dataset
-        From `build_dataset` / `fourail.study`.
+        From `build_dataset` or `fourail.study`.
     path : path-like
         Target file (``.nc``) or folder (``.zarr``).
 
@@ -208,7 +192,7 @@ def write_study(ds: Any, path: str | os.PathLike) -> Path:
 
 
 def open_study(path: str | os.PathLike) -> Any:
-    """Read a study file written by `write_study` (complex variables rejoined), into memory.
+    """Read a study file written by `write_study` into memory (complex variables rejoined).
 
     Parameters
     ----------

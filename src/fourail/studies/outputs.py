@@ -1,13 +1,9 @@
 """Output variables of a study: a registry of named outputs, each a set of Dataset variables.
 
-An output (`Output`) declares its variables (dimensions of their own beyond
-the study's swept dimensions, dtype, units, description) for a `StudyShape`
-known before any work starts, and computes them at one point from the solved
-`fourail.results.InteractionResult`. Padding (fewer wheels, a shorter period
-or a smaller ``K`` at some points than the largest) is NaN.
-
-Register another output with `register_output`; an unknown name is refused
-with the list of known ones (`check_outputs`).
+An `Output` declares its variables (own dimensions beyond the swept ones, dtype, units, description) for a
+`StudyShape` known before any work starts, and computes them at one point from its
+`fourail.results.InteractionResult`; padding (fewer wheels, a shorter period or a smaller ``K`` than the
+largest) is NaN. `register_output` adds one; an unknown name is refused with the known ones.
 """
 
 from __future__ import annotations
@@ -126,7 +122,7 @@ def register_output(output: Output) -> Output:
     Returns
     -------
     Output
-        The same output (usable as a decorator's result).
+        The same output.
     """
     _REGISTRY[output.name] = output
     return output
@@ -143,7 +139,7 @@ def available_outputs() -> list[str]:
 
 
 def get_output(name: str) -> Output:
-    """The registered output `name`.
+    """The registered output `name` (`InputError` listing the known ones).
 
     Parameters
     ----------
@@ -153,11 +149,6 @@ def get_output(name: str) -> Output:
     Returns
     -------
     Output
-
-    Raises
-    ------
-    InputError
-        Listing the known outputs.
     """
     if name not in _REGISTRY:
         raise InputError(f"outputs: unknown output {name!r}; known: {', '.join(available_outputs())}")
@@ -338,18 +329,14 @@ def empty_values(names: Sequence[str], shape: StudyShape) -> dict[str, np.ndarra
 
 
 def variables_of(names: Sequence[str], shape: StudyShape) -> Mapping[str, Variable]:
-    """Every variable of the outputs `names`.
+    """Every variable of the outputs `names`, by name.
 
     Parameters
     ----------
-    names : sequence of str
-        Output names.
-    shape : StudyShape
-        The study's shape.
+    names, shape : As `empty_values`.
 
     Returns
     -------
-    dict
-        Variable name -> `Variable`.
+    dict of Variable
     """
     return {v.name: v for n in names for v in get_output(n).variables(shape)}

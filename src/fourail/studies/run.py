@@ -1,19 +1,10 @@
 """Running a study: tasks on any `concurrent.futures.Executor`, a resumable checkpoint, the Dataset.
 
-`study` (exported as ``fourail.study``) checks the whole study first (every
-point's case, `fourail.studies.spec.StudySpec.cases`), groups the points into
-tasks (`fourail.studies.tasks.make_tasks`), runs them in this process
-(``executor=None``) or on the executor given (a local process pool,
-``dask.distributed.Client(...).get_executor()``, ``mpi4py.futures``, ...)
-and returns the `xarray.Dataset` of `fourail.studies.dataset.build_dataset`.
-
-With ``checkpoint=DIR`` every finished task is saved at once to ``DIR`` (one
-``.npz`` file per task, written to a temporary name and renamed), next to
-``study.json`` (the study it belongs to). Running again with the same
-checkpoint skips the points found there: an interrupted study (Ctrl-C, a
-killed worker, a lost node) resumes without recomputing finished points. A
-task whose worker died is not recorded; its points are reported as missing
-(`IncompleteStudy`), to be computed by the next run.
+`study` checks every point's case first, groups the points into tasks (`fourail.studies.tasks.make_tasks`),
+runs them here or on the executor given (a process pool, ``dask.distributed.Client(...).get_executor()``,
+``mpi4py.futures``) and returns the `xarray.Dataset`. With ``checkpoint=DIR`` each finished task is saved
+at once (an ``.npz`` per task, next to ``study.json``); running again with it skips the points found there,
+so an interrupted study resumes. A task whose worker died is reported as missing (`IncompleteStudy`).
 """
 
 from __future__ import annotations
@@ -84,7 +75,7 @@ def _checkpoint_save(folder: Path, out: Mapping[str, Any]) -> None:
 
 def _run_tasks(tasks: list, executor: Executor | None, record: Callable[[Mapping[str, Any]], None],
                blas_threads: int | None) -> list:
-    """Run every task; returns ``(task, message)`` of the tasks that failed as a whole (e.g. their worker died)."""
+    """Run every task; ``(task, message)`` of the tasks that failed as a whole (e.g. their worker died)."""
     failed = run_tasks(run_task, tasks, executor, on_result=lambda i, out: record(out), blas_threads=blas_threads,
                        keep_going=True)
     return [(tasks[i], f"{type(exc).__name__}: {exc}") for i, exc in failed]
@@ -94,31 +85,18 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
               progress: bool | Callable[[float], None] = False, points_per_task: int | None = None,
               blas_threads: int | None = 1, cases: Sequence[Any] | None = None,
               workers: int | None = None, task_seconds: float = 0.1) -> Any:
-    """Run a checked study (see the module notes).
+    """Run a checked study.
 
     Parameters
     ----------
     spec : StudySpec
         The study (e.g. `fourail.studies.load_study`).
-    executor : concurrent.futures.Executor, optional
-        Runs the tasks (None: in this process, one after the other).
-    checkpoint : path-like, optional
-        Folder of finished tasks; points found there are not computed again.
-    progress : bool or callable
-        ``True``: a progress bar of points on stderr; a callable receives the fraction done.
-    points_per_task : int, optional
-        Largest number of points per task (default: every point of the same solver).
-    blas_threads : int or None
-        BLAS threads in each worker of an executor (threadpoolctl); None leaves them.
+    executor, checkpoint, progress, points_per_task, blas_threads, workers : As `study`.
     cases : sequence of Case, optional
         ``spec.cases()`` if already built (checked).
-    workers : int, optional
-        Workers of the executor (for packing quick groups into tasks; see below).
     task_seconds : float
-        Smallest wanted task time [s]. With an executor and no
-        `points_per_task`, the first group runs here, timed, and the other
-        groups are packed so that a task takes about this long (at least
-        ``2 * workers`` tasks kept).
+        Smallest wanted task time [s]: with an executor and no `points_per_task`, the first group runs here,
+        timed, and the others are packed into tasks of about this long (at least ``2 * workers`` tasks).
 
     Returns
     -------
@@ -172,12 +150,7 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
 
 
 def _issue_once(noted: Sequence[str]) -> None:
-    """Issue each distinct warning of the points once, with the number of points it concerns.
-
-    The points' warnings were recorded where they were solved (in this
-    process or a worker), not shown there; the dataset's ``warnings``
-    variable keeps them per point.
-    """
+    """Issue each distinct warning of the points once, with the number of points it concerns."""
     from .. import errors
 
     counts: dict[str, int] = {}
@@ -202,37 +175,32 @@ def study(base_case: Mapping[str, Any] | str | os.PathLike | None, sweep: Mappin
     Parameters
     ----------
     base_case : mapping, path or None
-        The base case: the tables of a case file (`fourail.io.case`), a case
-        file's path, or None for the embedded default case.
+        The base case: a case file's tables, its path, or None for the default case.
     sweep : mapping or sequence of (str, values)
-        Dotted case key -> values: an array, ``{"start", "stop", "num",
-        "scale"}`` or ``{"range": [first, last]}`` (as ``[sweep]`` of a study
-        file, `fourail.studies.spec`), e.g. ``{"motion.speed": [40, 80],
-        "track.pad.stiffness": {"start": 1e8, "stop": 1e9, "num": 4, "scale": "log"}}``.
+        Dotted case key -> values, as ``[sweep]`` of a study file (`fourail.studies.spec`), e.g.
+        ``{"motion.speed": [40, 80], "track.pad.stiffness": {"start": 1e8, "stop": 1e9, "num": 4, "scale": "log"}}``.
     outputs : sequence of str
         Output names (`fourail.studies.available_outputs`).
     executor : concurrent.futures.Executor, optional
-        Runs the tasks; None: this process.
+        Runs the tasks; None: this process, one after the other.
     mode : {"product", "zip"}
         Every combination (one dimension per key) or paired arrays (one dimension ``point``).
     checkpoint : path-like, optional
-        Resumable folder of finished tasks (see the module notes).
+        Resumable folder of finished tasks; points found there are not computed again.
     progress : bool or callable
-        Progress bar of points (``True``) or a callable receiving the fraction done.
+        True: a progress bar of points on stderr; a callable receives the fraction done.
     points_per_task : int, optional
-        Largest number of points per task.
+        Largest number of points per task (default: every point of one solver).
     blas_threads : int or None
-        BLAS threads per executor worker.
+        BLAS threads in each executor worker (threadpoolctl); None leaves them.
     workers : int, optional
-        Workers of the executor, if known (quick groups are packed into
-        tasks of about 0.1 s, keeping at least two tasks per worker).
+        Workers of the executor, if known: quick groups are packed into tasks of about 0.1 s.
 
     Returns
     -------
     xarray.Dataset
-        One dimension per swept key (coordinates with ``units``), the
-        outputs' variables, ``status`` and ``error`` per point; the study and
-        fourail version in ``attrs``.
+        One dimension per swept key (coordinates with ``units``), the outputs' variables, ``status`` and
+        ``error`` per point; the study and fourail version in ``attrs``.
     """
     folder = "."
     if base_case is None or isinstance(base_case, Mapping):

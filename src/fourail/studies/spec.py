@@ -1,34 +1,12 @@
 """Study files: a base case plus ``[sweep]`` of dotted case keys, expanded into points and checked.
 
-A study file (TOML) holds
-
-``case = "file.toml"`` or ``[base]``
-    The base case: a case file (relative to the study file) or an inline
-    case table (the tables of a case file, `fourail.io.case`). Neither: the
-    embedded default case.
-``outputs = [...]``
-    Output variables (`fourail.studies.outputs.available_outputs`; default
-    ``["force_components"]``).
-``[sweep]``
-    One entry per swept case key, named by its dotted path
-    (``"motion.speed"``, ``"track.pad.stiffness"``, ``"roughness.seed"``,
-    ``"wheels.0.mass"``; an integer part indexes an array of tables). Its
-    values are one of
-
-    - a non-empty array ``[20, 40, 60]`` (for ``"wheels"``: preset names
-      ``"single"``, ``"locomotive"`` or arrays of wheel tables);
-    - ``{start, stop, num, scale = "linear" | "log"}`` (``num >= 1``
-      values from ``start`` to ``stop`` inclusive);
-    - ``{range = [first, last]}`` or ``{range = [first, last, step]}``:
-      the integers ``first..last`` inclusive.
-
-    ``mode = "product"`` (default: every combination, one dimension per key)
-    or ``mode = "zip"`` (arrays of equal length paired, one dimension
-    ``point``). ``mode`` may be given inside ``[sweep]`` or at the top level.
-
-Nothing in a study file is evaluated: ranges are parsed from numbers. Every
-point's case is built (`fourail.io.case.case_from_mapping`) before any work
-starts, so a bad key or value is reported first, naming the swept key.
+A study file (TOML) holds the base case (``case = "file.toml"``, relative to the study file, or an inline
+``[base]`` table; neither: the default case), ``outputs = [...]`` (`fourail.studies.available_outputs`)
+and ``[sweep]``: per dotted case key (``"motion.speed"``, ``"wheels.0.mass"``: an integer part indexes an
+array of tables) an array of values, a ``{start, stop, num, scale = "linear" | "log"}`` table or a
+``{range = [first, last(, step)]}`` table of integers, inclusive; ``mode = "product"`` (every combination)
+or ``"zip"`` (paired arrays, one ``point`` dimension). Nothing is evaluated, and every point's case is
+built before any work starts, so a bad value is reported first, naming the key. Guide: ``docs/scaling.md``.
 """
 
 from __future__ import annotations
@@ -140,7 +118,7 @@ def _int_range(key: str, table: Mapping[str, Any]) -> list[int]:
 
 
 def sweep_values(key: str, spec: Any) -> list[Any]:
-    """The values of one swept key (see the module notes for the accepted forms).
+    """The values of one swept key.
 
     Parameters
     ----------
@@ -153,11 +131,6 @@ def sweep_values(key: str, spec: Any) -> list[Any]:
     -------
     list
         The values, in order (wheel-set names stay names).
-
-    Raises
-    ------
-    InputError
-        Naming the key: an empty array, ``num <= 0``, an empty range, a bad scale.
     """
     if isinstance(spec, list):
         if not spec:
@@ -174,7 +147,7 @@ def sweep_values(key: str, spec: Any) -> list[Any]:
 
 
 def set_dotted(mapping: dict[str, Any], key: str, value: Any) -> None:
-    """Set ``key`` (dotted path, integer parts index arrays) in a nested case mapping, in place.
+    """Set `key` (dotted path, integer parts index arrays) in a nested case mapping, in place.
 
     Parameters
     ----------
@@ -184,11 +157,6 @@ def set_dotted(mapping: dict[str, Any], key: str, value: Any) -> None:
         E.g. ``"track.pad.stiffness"`` or ``"wheels.1.mass"``; missing tables are made.
     value : any
         The value (``"wheels"`` with a wheel-set name takes that set's tables).
-
-    Raises
-    ------
-    InputError
-        If a path part indexes past an array or goes through a non-table.
     """
     if key == "wheels" and isinstance(value, str):
         value = _wheel_sets()[value]
@@ -237,7 +205,7 @@ def label(value: Any) -> Any:
 
     Returns
     -------
-    float, int, str
+    float, int or str
     """
     if isinstance(value, bool):
         return str(value).lower()
@@ -293,12 +261,11 @@ class StudySpec:
         return math.prod(self.shape)
 
     def point_values(self) -> list[dict[str, Any]]:
-        """Swept values of every point, in C order of `shape`.
+        """Swept values ``{key: value}`` of every point, in C order of `shape`.
 
         Returns
         -------
         list of dict
-            ``{key: value}`` per point.
         """
         if not self.sweep:
             return [{}]
@@ -324,12 +291,11 @@ class StudySpec:
         return spec
 
     def cases(self) -> list[Case]:
-        """Every point's `Case`, built and checked before any work starts.
+        """Every point's `Case`, built and checked before any work starts (in C order of `shape`).
 
         Returns
         -------
         list of Case
-            In C order of `shape`.
 
         Raises
         ------
@@ -361,7 +327,7 @@ class StudySpec:
 
 
 def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> StudySpec:
-    """Check a study-file mapping (see the module notes) and expand its sweep.
+    """Check a study-file mapping and expand its sweep.
 
     Parameters
     ----------
@@ -373,11 +339,6 @@ def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Stu
     Returns
     -------
     StudySpec
-
-    Raises
-    ------
-    InputError
-        Naming the offending key.
     """
     from .outputs import check_outputs
 
@@ -410,7 +371,7 @@ def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Stu
 
 
 def load_study(path: str | Path) -> StudySpec:
-    """Read a study file (TOML; see the module notes).
+    """Read a study file (TOML); errors are one line naming the file and key.
 
     Parameters
     ----------
@@ -420,11 +381,6 @@ def load_study(path: str | Path) -> StudySpec:
     Returns
     -------
     StudySpec
-
-    Raises
-    ------
-    InputError
-        With a one-line message naming the file and key.
     """
     path = Path(path)
     try:

@@ -1,17 +1,10 @@
 """Splitting a study into tasks and running one task (in this process or in any worker).
 
-Points whose cases share the track, wheels, speed and solver settings share
-one `fourail.solver.InteractionSolver`, so its receptance blocks and their
-factorisations are computed once for all of them (only the roughness
-differs). Each such group is one task (a receptance block costs 0.1-1 s,
-well above the per-task overhead of a process pool or of Dask); a group of
-more than ``points_per_task`` points is split into several tasks, which run
-in parallel at the price of computing the blocks once per task.
-
-`run_task` is a module-level function of plain data in, plain data out
-(NumPy arrays and strings), so any `concurrent.futures.Executor` can run it
-(`fourail.pool.run_tasks`), including remote Dask workers. Each point is
-solved by `fourail.solve`, the function of ``fourail run``.
+Points whose cases share track, wheels, speed and solver settings share one
+`fourail.solver.InteractionSolver` (its receptance blocks, 0.1-1 s each, computed once; only the roughness
+differs); each such group is one task, split when larger than ``points_per_task``. `run_task` takes and
+returns plain data, so any `concurrent.futures.Executor` can run it (`fourail.pool.run_tasks`). Each point
+is solved by `fourail.solve`, the function of ``fourail run``.
 """
 
 from __future__ import annotations
@@ -56,7 +49,7 @@ class Task:
 
 
 def solver_key(case: Any) -> bytes:
-    """What decides a point's solver: track, wheels, speed, ``K``, quadrature settings.
+    """What decides a point's solver: track, wheels, speed, ``K`` and quadrature settings.
 
     Parameters
     ----------
@@ -87,8 +80,7 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
     points_per_task : int, optional
         Largest number of points per task (default: a whole group).
     groups_per_task : int
-        Whole groups packed into one task (when groups are too quick to be
-        worth a task each; ignored with `points_per_task`).
+        Whole groups packed into one task (ignored with `points_per_task`).
 
     Returns
     -------
@@ -111,7 +103,7 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
 
 def groups_per_task(first: Task, seconds: float, groups_left: int, *, target: float = 0.1,
                     workers: int | None = None) -> int:
-    """Groups to pack per task so that each takes about ``target`` seconds, from a timed first task.
+    """Groups to pack per task so that each takes about `target` seconds, from a timed first task.
 
     Parameters
     ----------
@@ -122,11 +114,9 @@ def groups_per_task(first: Task, seconds: float, groups_left: int, *, target: fl
     groups_left : int
         Groups still to run.
     target : float
-        Smallest wanted task time [s] (Dask's per-task overhead is ~1 ms; a
-        process pool's less; 0.1 s keeps it below 1 %).
+        Smallest wanted task time [s] (0.1 s keeps Dask's ~1 ms per-task overhead below 1 %).
     workers : int, optional
-        Workers of the executor: at least ``2 * workers`` tasks are kept
-        (when there are that many groups) so that none idles.
+        Workers of the executor: at least ``2 * workers`` tasks are kept so that none idles.
 
     Returns
     -------
@@ -167,10 +157,7 @@ def _lines(*messages: Sequence) -> str:
 
 
 def _solve_point(task: Task, case: Any, solver: Any, key: Any) -> tuple:
-    """One point: ``(values, status, error, solver, solver key, the result's warnings)``.
-
-    A failure is recorded (status -1 and its message), not raised.
-    """
+    """One point: ``(values, status, error, solver, solver key, the result's warnings)``; a failure is recorded."""
     from ..solver.interaction import InteractionSolver
     from ..workflows import solve
 
@@ -203,11 +190,9 @@ def run_task(task: Task) -> dict[str, Any]:
     Returns
     -------
     dict
-        ``points`` (flat indices), ``status`` (1 solved, -1 failed),
-        ``errors`` (message per point, ``""`` if solved), ``warnings``
-        (per point the fourail warnings issued or listed by its result,
-        ``Category: message`` lines, ``""`` if none), ``values`` (variable ->
-        array with a leading point axis), ``seconds`` (wall time).
+        ``points`` (flat indices), ``status`` (1 solved, -1 failed), per point ``errors`` and ``warnings``
+        (``Category: message`` lines, ``""``: none), ``values`` (variable -> array, leading point axis) and
+        ``seconds`` (wall time).
     """
     start = time.perf_counter()
     out = _solve_points(task)
