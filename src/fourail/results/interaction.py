@@ -426,7 +426,8 @@ class InteractionResult(Outputs):
         Parameters
         ----------
         reduced : int, optional
-            ``K_r``; must be that of the stored check (another one: `fourail.solver.InteractionSolver.truncation_checks`).
+            ``K_r``; must be that of the stored check (for another:
+            `fourail.solver.InteractionSolver.truncation_checks`).
 
         Returns
         -------

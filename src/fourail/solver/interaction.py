@@ -429,7 +429,8 @@ class InteractionSolver:
         Z : numpy.ndarray
             Complex roughness coefficients ``Z[n, k + K]`` [m], shape ``(N, 2K+1)``.
         P : numpy.ndarray
-            Complex force coefficients ``P[n, l, k + K]`` [N], ``(N, M, 2K+1)``; ``P[0, l, K] = W_l`` with the axle load.
+            Complex force coefficients ``P[n, l, k + K]`` [N], shape ``(N, M, 2K+1)``; ``P[0, l, K] = W_l``
+            with the axle load.
         """
         roughness = Smooth() if roughness is None else roughness
         L = self.track.sleeper_spacing
