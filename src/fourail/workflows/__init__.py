@@ -15,11 +15,8 @@ function                  task                                            comman
 `cross_check`             Fourier series against the time domain          ``fourail crosscheck``
 ========================  ==============================================  ===================
 
-A case is a `fourail.Case` (read by `fourail.load_case` or built from
-components), the name of a case file, or None for the embedded default case.
-Each function owns its defaults and verdicts and issues its warnings; the
-result carries the case, so ``result.write(out)`` writes every file the
-command writes.
+The case is a `fourail.Case`, a case file's name, or None for the default case. Each function issues its
+warnings, and its result carries the case: ``result.write(out)`` writes every file the command writes.
 """
 
 from __future__ import annotations

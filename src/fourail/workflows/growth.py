@@ -22,9 +22,8 @@ MIN_DEFAULT_PERIOD_BAYS = 20
 def growth_model(case: Case):
     """The `fourail.growth.GrowthModel` of a case's ``[wear]`` and ``[[traffic]]``, and its linearisation.
 
-    Without ``[wear] period_bays`` the period is the roughness's, repeated to
-    at least `MIN_DEFAULT_PERIOD_BAYS` bays (a smooth or sleeper-periodic rail
-    would otherwise give the sleeper harmonics ``L/k`` only).
+    Without ``[wear] period_bays`` the period is the roughness's, repeated to at least
+    `MIN_DEFAULT_PERIOD_BAYS` bays (else a smooth rail would give the sleeper harmonics ``L/k`` only).
 
     Parameters
     ----------
@@ -57,10 +56,7 @@ def compute_growth_rates(case: Case | str | os.PathLike | None = None, *,
                          report: Callable[[str], None] | None = None) -> GrowthRates:
     """Growth rate of every roughness pattern of the period under the case's traffic and wear law.
 
-    Rates are dB per 10^6 axle passes of the linearised wear map
-    (``fourail growth --rates``); ``[wear]`` sets the wear law and
-    ``[[traffic]]`` the passes of one traffic cycle (default: the case's
-    wheels at its speed).
+    Rates are dB per 10^6 axle passes of the linearised wear map (``fourail growth --rates``).
 
     Parameters
     ----------
@@ -89,15 +85,14 @@ def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: fl
     Parameters
     ----------
     case : Case, path or None
-        The case (its ``[roughness]`` is the initial profile), a case file, or None.
+        The case (its roughness is the initial profile), a case file, or None for the default case.
     passes : float
         Axle passes of the run, finite and >= 0.
     updates : int
         Pass groups (re-solves), >= 1.
     at : sequence of float, optional
-        Axle passes at which the profile and spectrum are kept, in
-        ``0..passes`` (default: a tenth, a third and all of `passes`; the
-        start is always kept).
+        Axle passes in ``0..passes`` at which profile and spectrum are kept (default: a tenth, a third and all
+        of `passes`; the start is always kept).
     report : callable, optional
         Receives a status line once the model is built.
     progress : callable, optional

@@ -30,21 +30,17 @@ def solve(case: CaseLike = None, *, existence: bool = False, report: Callable[[s
     case : Case, path or None
         The case, a case file, or None for the default case.
     existence : bool
-        Also run the existence and uniqueness check of the periodic solution
-        (paper Eq. 32) over 4 values of ``sigma``; its verdict is
-        ``result.existence.passed``.
+        Also check existence and uniqueness of the periodic solution (paper Eq. 32) over 4 values of
+        ``sigma``; verdict in ``result.existence.passed``.
     report : callable, optional
         Receives a status line once the input is checked.
     solver : InteractionSolver, optional
-        A solver of the same track, wheels, speed and settings whose
-        factorised blocks are reused (points of a study that differ only in
-        their roughness).
+        A solver of the same track, wheels, speed and settings whose factorised blocks are reused.
 
     Returns
     -------
     InteractionResult
-        With the case (``inputs``) and the wall times (``timing_s``); its
-        warnings (loss of contact, truncation, existence, the case's) are issued.
+        With the case (``inputs``) and the wall times (``timing_s``); its warnings are issued.
     """
     from ..solver.interaction import InteractionSolver
 
@@ -71,11 +67,8 @@ def sweep(case: CaseLike = None, *, jobs: int | None = None, progress: bool | Ca
           executor: Any = None) -> SpeedSweep:
     """Force at the excitation frequency of harmonic roughnesses over frequencies and speeds (``fourail sweep``).
 
-    The speeds, frequencies, roughness amplitude, largest period and
-    truncation are the case's ``[sweep]`` table (`fourail.io.sweep_table`;
-    change them with `fourail.Case.with_tables`); the case's own roughness is
-    not used. Each frequency is moved to the nearest ``(k + n/N) c/L`` with
-    ``N <= max_bays``.
+    Speeds, frequencies, amplitude, largest period and truncation are the case's ``[sweep]`` table (change
+    them with `fourail.Case.with_tables`); the case's own roughness is not used.
 
     Parameters
     ----------
@@ -110,13 +103,11 @@ def sweep(case: CaseLike = None, *, jobs: int | None = None, progress: bool | Ca
 
 def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = False,
                   report: Callable[[str], None] | None = None) -> BandLevels:
-    """Force levels and total effective roughness in 1/3-octave bands over the roughness realisations (``fourail bands``).
+    """Force levels and total effective roughness in 1/3-octave bands, over realisations (``fourail bands``).
 
-    Every realisation of the case's roughness (``[roughness] realisations``)
-    is solved with one factorised solver; the force levels are dB of the rms
-    re 1 N, their mean, standard deviation and range over the realisations;
-    the total effective roughness (actual, contact-filtered, plus the
-    roughness equivalent to the moving axle load) is dB re 1 um.
+    Every realisation (``[roughness] realisations``) is solved with one factorised solver. Force levels are
+    dB of the rms re 1 N, with their statistics over the realisations; the total effective roughness (actual
+    plus equivalent to the moving axle load) is dB re 1 um.
 
     Parameters
     ----------
@@ -132,8 +123,7 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
     Returns
     -------
     BandLevels
-        Its warnings (loss of contact in any realisation, the truncation
-        check of the first, the case's) are issued.
+        Its warnings (loss of contact in any realisation, the truncation check of the first) are issued.
     """
     from ..errors import ContactLossWarning, TruncationWarning
     from ..solver.interaction import InteractionSolver

@@ -24,11 +24,9 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
                        report: Callable[[str], None] | None = None) -> Receptances:
     """Receptances of the case's track against frequency (``fourail receptance``).
 
-    Without `speed`: the stationary receptance at the rail points
-    `positions` of a load at each point (point receptance) or at `force_at`
-    (transfer receptance). With `speed`: the moving-load quasi-receptances
-    ``r_m(2 pi f; offset)`` of paper Eq. (12), with the case's ``[solver]``
-    method and tolerances.
+    Without `speed`: the stationary receptance at the rail points `positions` of a load at each point (point
+    receptance) or at `force_at` (transfer). With `speed`: the moving-load quasi-receptances
+    ``r_m(2 pi f; offset)`` of paper Eq. (12), by the case's ``[solver]`` method and tolerances.
 
     Parameters
     ----------

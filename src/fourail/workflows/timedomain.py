@@ -1,9 +1,8 @@
 """The independent time-domain model on a case, alone and against the Fourier-series solution.
 
-The time-domain model represents only ``viscous`` damping ``k(1 + i eta
-omega/omega_ref)`` (exact dashpots); another damping convention of the case
-is replaced by it with the case's reference frequency, and the result says so
-(a `fourail.errors.DampingConversionWarning`).
+The time-domain model has exact dashpots only, so it represents ``viscous`` damping
+``k(1 + i eta omega/omega_ref)``; another damping of the case is replaced by it at the case's reference
+frequency, and the result says so (`fourail.errors.DampingConversionWarning`).
 """
 
 from __future__ import annotations
@@ -31,11 +30,10 @@ __all__ = ["simulate", "cross_check", "viscous_track", "reported_harmonics"]
 
 
 def viscous_track(track: Track) -> tuple[Track, WarningMessage | None]:
-    """`track` with ``viscous`` damping, and the warning saying so when its damping was another one (not issued).
+    """`track` with ``viscous`` damping, and the (not issued) warning saying so when its damping was another.
 
-    Viscous damping equals the hysteretic ``k(1 + i eta sgn omega)`` at the
-    reference frequency ``f_ref`` only: below it the damping is smaller,
-    above it larger.
+    Viscous damping equals the hysteretic ``k(1 + i eta sgn omega)`` at the reference frequency only: smaller
+    below it, larger above.
 
     Parameters
     ----------
@@ -47,8 +45,7 @@ def viscous_track(track: Track) -> tuple[Track, WarningMessage | None]:
     track : Track
         With ``viscous`` damping (the same reference frequency).
     warning : WarningMessage or None
-        A `DampingConversionWarning` naming ``f_ref`` and how to change it;
-        None when the damping was already viscous.
+        A `DampingConversionWarning` naming ``f_ref``; None when the damping was viscous.
     """
     kind = track.damping.kind
     if kind == "viscous":
@@ -68,12 +65,8 @@ def reported_harmonics(roughness: Any, speed: float, sleeper_spacing: float, fun
     ----------
     roughness : Roughness or None
         The roughness (its lines up to order 400).
-    speed : float
-        ``c`` [m/s].
-    sleeper_spacing : float
-        ``L`` [m].
-    fundamental_frequency : float
-        ``f1`` [Hz].
+    speed, sleeper_spacing, fundamental_frequency : float
+        ``c`` [m/s], ``L`` [m] and ``f1`` [Hz].
 
     Returns
     -------
@@ -108,14 +101,12 @@ def simulate(case: Case | str | os.PathLike | None = None, *, contact: str | Non
     Parameters
     ----------
     case : Case, path or None
-        The case (its ``[timedomain]`` table sets the mesh, time step,
-        lead-in, periods, reported harmonics and contact law), a case file,
-        or None for the default case.
+        The case (its ``[timedomain]`` table sets mesh, time step, lead-in, periods, harmonics and contact
+        law), a case file, or None for the default case.
     contact : {"linear", "hertz"}, optional
         Contact law (default: ``[timedomain] contact``, else linear).
     harmonics : int, optional
-        Harmonics of the fundamental reported (default: ``[timedomain]
-        harmonics``, else `reported_harmonics`).
+        Harmonics of the fundamental reported (default: ``[timedomain] harmonics``, else `reported_harmonics`).
     report : callable, optional
         Receives status lines (what runs, then the size and time of the run).
     progress : bool or callable, optional
@@ -165,9 +156,8 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
                 progress: bool | Callable[[float], None] | None = None) -> CrossCheck:
     """Solve a case by the Fourier series and by the time-domain model, and compare the force harmonics.
 
-    Both use viscous damping (converted if the case has another kind) and a
-    linear contact spring; the time-domain settings and periods are the
-    case's ``[timedomain]`` table (``fourail crosscheck``).
+    Both use viscous damping and a linear contact spring; the time-domain settings are the case's
+    ``[timedomain]`` table (``fourail crosscheck``).
 
     Parameters
     ----------

@@ -46,8 +46,7 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
                    progress: Callable[[float], None] | None = None) -> PassBy:
     """Rail, pad, sleeper and ballast responses at fixed points as the case's wheels pass (``fourail passby``).
 
-    The interaction is solved first (`fourail.solve`); the responses are
-    its series evaluated at the fixed points over the pass.
+    The interaction is solved first (`fourail.solve`); the responses are its series evaluated at the points.
 
     Parameters
     ----------
