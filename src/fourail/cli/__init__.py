@@ -1,8 +1,4 @@
-"""Command-line interface: ``fourail <command> ...``.
-
-Each sub-command lives in its own module exposing ``add_parser(subparsers)``
-(which registers the command and sets ``func``) and is listed in `_COMMANDS`.
-"""
+"""Command line ``fourail <command> ...``: each command module of `_COMMANDS` has ``add_parser(subparsers)``."""
 
 from __future__ import annotations
 
@@ -30,12 +26,7 @@ _COMMANDS = (
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The parser of ``fourail`` with every sub-command.
-
-    Returns
-    -------
-    argparse.ArgumentParser
-    """
+    """The parser of ``fourail`` with every sub-command."""
     parser = argparse.ArgumentParser(
         prog="fourail",
         description="Wheels rolling on a periodically supported rail: the Fourier-series method.",
@@ -63,12 +54,7 @@ def _non_interactive_plots() -> None:
 
 @contextlib.contextmanager
 def _warnings_once():
-    """Print every `FourailWarning` of a command once, as ``fourail: warning: <text>`` on stderr.
-
-    Other warnings keep Python's display; the library's warnings are issued
-    with `warnings.warn` (and listed in the results' JSON), so a message seen
-    in several results or solves of one command is printed once.
-    """
+    """Print each `FourailWarning` of a command once, as ``fourail: warning: <text>`` on stderr."""
     import warnings
 
     from ..errors import FourailWarning
@@ -92,18 +78,7 @@ def _warnings_once():
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run ``fourail <command> ...``.
-
-    Parameters
-    ----------
-    argv : list of str, optional
-        The arguments (default ``sys.argv[1:]``).
-
-    Returns
-    -------
-    int
-        Exit status: 0 on success, 2 on bad input, 1 on a closed pipe, 130 on interrupt.
-    """
+    """Run ``fourail <command> ...``; exit status 0, 2 on bad input, 1 on a closed pipe, 130 on interrupt."""
     _non_interactive_plots()
     import shlex
 

@@ -17,19 +17,7 @@ __all__ = ["parse_floats", "parse_orders", "frequency_grid", "print_json", "warn
 
 
 def parse_floats(name: str, text: str) -> np.ndarray:
-    """``"1,2.5,3"`` -> array; a clear error naming the option otherwise.
-
-    Parameters
-    ----------
-    name : str
-        The option (for the error message).
-    text : str
-        Comma-separated numbers.
-
-    Returns
-    -------
-    numpy.ndarray
-    """
+    """``"1,2.5,3"`` -> array; an error naming the option `name` otherwise."""
     try:
         vals = np.array([float(v) for v in text.split(",") if v.strip() != ""])
     except ValueError:
@@ -42,17 +30,7 @@ def parse_floats(name: str, text: str) -> np.ndarray:
 
 
 def parse_orders(text: str) -> np.ndarray:
-    """``"-3:3"`` (inclusive range) or ``"0,1,5"`` -> integer array.
-
-    Parameters
-    ----------
-    text : str
-        The ``--orders`` value.
-
-    Returns
-    -------
-    numpy.ndarray
-    """
+    """``"-3:3"`` (inclusive range) or ``"0,1,5"`` -> integer array."""
     try:
         if ":" in text:
             a, b = text.split(":")
@@ -66,17 +44,7 @@ def parse_orders(text: str) -> np.ndarray:
 
 
 def frequency_grid(args) -> np.ndarray:
-    """Frequencies [Hz] from ``--frequencies`` or ``--fmin/--fmax/--points`` (log-spaced).
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options.
-
-    Returns
-    -------
-    numpy.ndarray
-    """
+    """Frequencies [Hz] from ``--frequencies`` or ``--fmin/--fmax/--points`` (log-spaced)."""
     if args.frequencies is not None:
         return parse_floats("--frequencies", args.frequencies)
     fmin, fmax, n = args.fmin, args.fmax, args.points
@@ -88,56 +56,25 @@ def frequency_grid(args) -> np.ndarray:
 
 
 def print_json(obj: Any) -> None:
-    """Pure JSON on stdout at full double precision.
-
-    Parameters
-    ----------
-    obj : any
-        JSON-ready value (no NaN or infinity).
-    """
+    """Pure JSON on stdout at full double precision (no NaN or infinity)."""
     sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False) + "\n")
     sys.stdout.flush()
 
 
 def warn(message: str) -> None:
-    """``fourail: warning: <message>`` on standard error.
-
-    Parameters
-    ----------
-    message : str
-        The warning.
-    """
+    """``fourail: warning: <message>`` on standard error."""
     print(f"fourail: warning: {message}", file=sys.stderr)
 
 
 def progress(message: str) -> None:
-    """A one-line status message on standard error (standard output may carry JSON).
-
-    Progress bars of long library calls are `fourail.progress`; this is for
-    the messages between the steps of a command.
-
-    Parameters
-    ----------
-    message : str
-        The message.
-    """
+    """A one-line status message on standard error, between the steps of a command (stdout may carry JSON)."""
     print(message, file=sys.stderr, flush=True)
 
 
 #: Help text of the case argument of the commands.
 CASE_HELP = "TOML case file, or a .json/.csv output of fourail that carries one"
 def out_help(files: dict[str, str]) -> str:
-    """The ``--out`` help text of a command writing `files` (primary file name per suffix).
-
-    Parameters
-    ----------
-    files : dict of str to str
-        Suffix (``".json"``, ...) to the file the command writes for it.
-
-    Returns
-    -------
-    str
-    """
+    """The ``--out`` help text of a command writing `files` (suffix -> primary file name)."""
     names = ", ".join(files.values())
     return (f"a folder (made if needed) for all the files ({names}, ...), or one file by its suffix: "
             f"{' '.join('FILE' + s for s in files)}")
@@ -150,22 +87,7 @@ def add_output_options(p, files: dict[str, str]) -> None:
 
 
 def finish(args: Any, result: Any, text: str | None = None) -> int:
-    """The end of a command: ``result.write(--out)``, then its JSON document (``--json``) or its text.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        With ``out``, ``json`` and ``command_line``.
-    result : fourail.outputs.Outputs
-        The workflow's result.
-    text : str, optional
-        What to print without ``--json`` (default ``result.text()``).
-
-    Returns
-    -------
-    int
-        Exit status 0.
-    """
+    """The end of a command: ``result.write(--out)``, then its JSON document (``--json``) or `text`; exit status 0."""
     line = getattr(args, "command_line", None)
     if args.out:
         result.write(args.out, command=line)

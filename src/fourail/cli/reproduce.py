@@ -21,13 +21,7 @@ targets: fig02 ... fig16 (fig2 = fig02), table2, table3, validation (needs every
 
 
 def add_parser(sub) -> None:
-    """Register ``reproduce`` on the sub-command parsers `sub` of ``fourail``.
-
-    Parameters
-    ----------
-    sub : argparse subparsers action
-        Of the ``fourail`` parser.
-    """
+    """Register ``reproduce`` on the sub-command parsers `sub` of ``fourail``."""
     import argparse
 
     p = sub.add_parser(
@@ -51,24 +45,7 @@ def add_parser(sub) -> None:
 
 
 def main(args) -> int:
-    """Run ``fourail reproduce``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        Parsed options (``out``, ``only``, ``quick``, ``docs``, ``crosscheck``).
-
-    Returns
-    -------
-    int
-        Exit code 0.
-
-    Raises
-    ------
-    InputError
-        For an unknown target, ``--docs`` without the validation target, or an
-        ``--out`` that is not a folder.
-    """
+    """Run ``fourail reproduce``."""
     from ..reproduce import ReproductionSettings, parse_targets, reproduce
     from ..errors import InputError
 

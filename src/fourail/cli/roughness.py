@@ -31,18 +31,7 @@ examples:
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    """Register ``roughness`` on the ``fourail`` sub-command parser.
-
-    Parameters
-    ----------
-    subparsers : argparse._SubParsersAction
-        The sub-command parsers of ``fourail``.
-
-    Returns
-    -------
-    argparse.ArgumentParser
-        The ``roughness`` parser.
-    """
+    """Register ``roughness`` on the ``fourail`` sub-command parsers and return its parser."""
     p = subparsers.add_parser(
         "roughness",
         help="1/3-octave roughness spectra and random periodic profiles",
@@ -101,23 +90,7 @@ def _period(args: argparse.Namespace, required: bool) -> float | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Execute ``fourail roughness``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed command line.
-
-    Returns
-    -------
-    int
-        Exit code (0).
-
-    Raises
-    ------
-    InputError
-        For bad options or files (reported as a one-line message).
-    """
+    """Execute ``fourail roughness`` (exit status 0)."""
     if args.analyse is not None:
         if args.realise:
             raise InputError("--analyse and --realise cannot be combined")

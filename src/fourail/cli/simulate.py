@@ -1,10 +1,4 @@
-"""``fourail simulate``: time-domain simulation of wheels rolling over the track.
-
-Reads the same case files as ``fourail run`` (plus an optional
-``[timedomain]`` table); without one it runs the default case of ``fourail
-run``: one paper wheel at 40 m/s on a smooth rail, with viscous damping (the
-only convention a time-domain model represents exactly).
-"""
+"""``fourail simulate``: time-domain simulation of a case (default: that of ``fourail run``, viscous damping)."""
 
 from __future__ import annotations
 

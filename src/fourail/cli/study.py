@@ -33,18 +33,7 @@ Finished points are kept in OUT.partial/ until the file is complete; --resume co
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    """Register ``study`` on the ``fourail`` sub-command parser.
-
-    Parameters
-    ----------
-    sub : argparse._SubParsersAction
-        The sub-command parsers.
-
-    Returns
-    -------
-    argparse.ArgumentParser
-        The parser of ``study``.
-    """
+    """Register ``study`` on the ``fourail`` sub-command parser."""
     p = sub.add_parser(
         "study",
         help="parameter study: any case key swept, results as netCDF/zarr (local pool or Dask)",
@@ -125,18 +114,7 @@ def _out_file(out: str | None) -> Path | None:
 
 
 def main(args: argparse.Namespace) -> int:
-    """Run ``fourail study``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options.
-
-    Returns
-    -------
-    int
-        Exit status 0.
-    """
+    """Run ``fourail study`` (exit status 0)."""
     from ..studies.dataset import study_format, write_study
     from ..studies.run import run_study
     from ..studies.spec import load_study

@@ -62,19 +62,7 @@ def add_parser(sub: Any) -> None:
 
 
 def parse_speeds(text: str | None, default: float) -> Any:
-    """``"40,80"`` or ``"20:80:10"`` (inclusive) -> array of speeds [m/s].
-
-    Parameters
-    ----------
-    text : str or None
-        The ``--speeds`` value; None gives ``[default]``.
-    default : float
-        The case's speed [m/s].
-
-    Returns
-    -------
-    numpy.ndarray
-    """
+    """``"40,80"`` or ``"20:80:10"`` (inclusive) -> array of speeds [m/s]; None gives ``[default]``."""
     import numpy as np
 
     from ..errors import InputError
@@ -93,26 +81,7 @@ def parse_speeds(text: str | None, default: float) -> Any:
 
 
 def sweep_overrides(args: Any) -> dict[str, Any]:
-    """The ``[sweep]`` keys the command-line options replace (checked here, so that errors name the option).
-
-    ``--frequencies`` replaces a log grid of the case and ``--fmin``,
-    ``--fmax`` or ``--points`` replace its frequency list (None removes a key).
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options.
-
-    Returns
-    -------
-    dict
-        Keys of `fourail.io.sweep_table` (``amplitude`` in m).
-
-    Raises
-    ------
-    InputError
-        For a bad option value.
-    """
+    """The ``[sweep]`` keys the options replace, checked here so that errors name the option."""
     from ..errors import InputError
 
     out: dict[str, Any] = {}
