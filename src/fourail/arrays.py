@@ -7,24 +7,21 @@ from numpy.typing import ArrayLike
 
 
 def sorted_unique(values: ArrayLike, return_inverse: bool = False):
-    """Sorted distinct values of `values` (flattened), optionally with the inverse map.
+    """Sorted distinct values of `values` (flattened), optionally with the inverse map, as ``numpy.unique``.
 
-    The same result as ``numpy.unique``, whose first call imports ``numpy.ma``
-    (15-30 ms, on the path of every first solve). With `return_inverse`,
-    returns ``(unique, inverse)`` with ``unique[inverse]`` equal to the
-    flattened input.
+    ``numpy.unique`` imports ``numpy.ma`` on its first call (15-30 ms on the path of every first solve).
 
     Parameters
     ----------
     values : array_like
         Values to sort (flattened).
     return_inverse : bool
-        Also return the indices of ``unique`` that rebuild the input.
+        Also return the indices into ``unique`` that rebuild the input.
 
     Returns
     -------
     unique : numpy.ndarray
-    inverse : numpy.ndarray of int, only with ``return_inverse``
+    inverse : numpy.ndarray of int, only with `return_inverse`
     """
     flat = np.asarray(values).ravel()
     order = np.argsort(flat, kind="stable")

@@ -1,25 +1,11 @@
 """One-third-octave band arithmetic, dB levels and their references.
 
-One API serves frequency [Hz] and wavelength [m] bands, which share the
-base-10 series: `band_number`, `band_numbers`, `band_centre`, `band_edges`,
-`nominal`; only the edge rule of a line (`containing_band_number`,
-`band_energies`) and the centimetre labels (`band_label`) differ.
-
-Conventions
------------
-* Bands follow the IEC 61260-1 base-10 series. Frequency band ``n`` has the
-  exact centre ``10^(n/10)`` Hz (1 kHz is ``n = 30``) and the edges
-  ``10^((n -+ 1/2)/10)`` Hz; a line at ``f`` belongs to the band with
-  ``lower <= f < upper``.
-* Applied to wavelength (EN 15610, ISO 3095): band ``n`` has the exact centre
-  ``lambda_n = 10^(n/10)`` m and the edges ``lambda_n 10^(-1/20)`` (short) and
-  ``lambda_n 10^(+1/20)`` (long); a wavelength belongs to the band with
-  ``short < lambda <= long``. Nominal labels are the R10 preferred numbers
-  (40 cm is band ``n = -4``, 0.315 cm is ``n = -25``).
-* Levels are dB of the mean square (rms) re a reference: ``L = 10
-  log10(x_rms^2 / x_ref^2)`` with 1 N for forces, 1 um for roughness,
-  1e-9 m/s for velocity and 1e-6 m/s^2 for acceleration (ISO 1683). A
-  harmonic of single-sided amplitude ``A`` has ``x_rms^2 = A^2 / 2``.
+One API serves frequency [Hz] and wavelength [m] bands of the IEC 61260-1 base-10 series: band ``n`` has
+the exact centre ``10^(n/10)`` (1 kHz and 1 km are ``n = 30``) and edges ``10^((n -+ 1/2)/10)``. Only the
+edge rule differs: a frequency belongs to ``lower <= f < upper``, a wavelength (EN 15610, ISO 3095) to
+``short < lambda <= long``; nominal labels are R10 preferred numbers (40 cm is ``n = -4``). Levels are dB
+of the rms, ``L = 10 log10(x_rms^2 / x_ref^2)``, re 1 N, 1 um, 1e-9 m/s and 1e-6 m/s^2 (ISO 1683); a
+harmonic of single-sided amplitude ``A`` has ``x_rms^2 = A^2 / 2``.
 """
 
 from __future__ import annotations
@@ -77,7 +63,6 @@ Axis = Literal["frequency", "wavelength"]
 def level_db(mean_square: ArrayLike, reference: float) -> float | np.ndarray:
     """Level ``10 log10(mean_square / reference^2)`` [dB] of a mean square.
 
-
     Parameters
     ----------
     mean_square : array_like
@@ -85,11 +70,10 @@ def level_db(mean_square: ArrayLike, reference: float) -> float | np.ndarray:
     reference : float
         Reference value ``x_ref`` in the unit of ``x`` (e.g. `REFERENCE_FORCE`).
 
-
     Returns
     -------
     float or ndarray
-        The level [dB re ``reference``].
+        The level [dB re `reference`].
     """
     with np.errstate(divide="ignore"):
         out = 10.0 * np.log10(np.asarray(mean_square, dtype=float) / float(reference) ** 2)
@@ -102,11 +86,7 @@ def level_db(mean_square: ArrayLike, reference: float) -> float | np.ndarray:
 
 
 def band_numbers(lo: float, hi: float) -> np.ndarray:
-    """Numbers ``n`` of the bands whose centres lie in ``[lo, hi]`` (Hz or m).
-
-    A band counts when its exact centre ``10^(n/10)`` is within 0.15 of a
-    band number of the limits, so nominal limits (50 Hz for the exact
-    50.12 Hz, 0.315 cm) select their own band.
+    """Numbers ``n`` of the bands whose centres lie in ``[lo, hi]`` (Hz or m), nominal limits selecting their band.
 
     Parameters
     ----------
@@ -116,14 +96,13 @@ def band_numbers(lo: float, hi: float) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        Consecutive integer band numbers, ascending (1 kHz and 1 km: ``n = 30``), empty if none.
+        Consecutive integer band numbers, ascending; empty if none.
     """
     return np.arange(math.ceil(10 * math.log10(lo) - 0.15), math.floor(10 * math.log10(hi) + 0.15) + 1)
 
 
 def containing_band_number(values: np.ndarray, axis: Axis) -> np.ndarray:
-    """Numbers ``n`` of the bands that contain ``values`` (see the module notes for the edge rules).
-
+    """Numbers ``n`` of the bands that contain `values`.
 
     Parameters
     ----------
@@ -131,7 +110,6 @@ def containing_band_number(values: np.ndarray, axis: Axis) -> np.ndarray:
         Frequencies [Hz] or wavelengths [m], > 0.
     axis : {"frequency", "wavelength"}
         Which edge rule: ``lower <= f < upper`` or ``short < lambda <= long``.
-
 
     Returns
     -------
@@ -149,26 +127,21 @@ def band_energies(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Energy sum of discrete lines in 1/3-octave bands.
 
-
     Parameters
     ----------
     values : array_like
-        Line frequencies [Hz] (``axis="frequency"``) or wavelengths [m]
-        (``axis="wavelength"``), > 0.
+        Line frequencies [Hz] or wavelengths [m], > 0.
     mean_square : array_like
-        Mean square of each line (any unit; e.g. N^2 or m^2), >= 0.
+        Mean square of each line (e.g. N^2 or m^2), >= 0.
     axis : {"frequency", "wavelength"}
-        Which band series and which edge rule (see the module notes).
-
+        Which band series and edge rule.
 
     Returns
     -------
     band : ndarray of int
-        Band numbers ``n`` (centre ``10^(n/10)`` Hz or m) of every band that
-        holds at least one line, ascending in frequency or long to short in
-        wavelength.
+        Numbers ``n`` of the bands holding a line, ascending in frequency or long to short in wavelength.
     energy : ndarray
-        Sum of ``mean_square`` of the lines in each band.
+        Sum of `mean_square` of the lines in each band.
     lines : ndarray of int
         Number of lines in each band.
     """
@@ -212,8 +185,7 @@ def _band_number_or_none(wavelength: np.ndarray) -> np.ndarray:
 
 
 def check_wavelengths(name: str, wavelength: ArrayLike) -> np.ndarray:
-    """Wavelengths [m] as a float array; `InputError` naming ``name`` unless all finite and > 0.
-
+    """Wavelengths [m] as a float array; `InputError` naming `name` unless all finite and > 0.
 
     Parameters
     ----------
@@ -221,7 +193,6 @@ def check_wavelengths(name: str, wavelength: ArrayLike) -> np.ndarray:
         Field name for the message.
     wavelength : array_like
         Wavelengths [m].
-
 
     Returns
     -------
@@ -234,22 +205,16 @@ def check_wavelengths(name: str, wavelength: ArrayLike) -> np.ndarray:
 
 
 def band_number(wavelength: ArrayLike) -> int | np.ndarray:
-    """Number ``n`` of the 1/3-octave band centred on ``wavelength`` [m].
-
-    The exact centre is ``10^(n/10)`` m; nominal values (e.g. 0.315 cm =
-    0.00315 m for ``n = -25``) are accepted within 3 %.
-
+    """Number ``n`` of the 1/3-octave band centred on `wavelength` [m] (nominal values within 3 % accepted).
 
     Parameters
     ----------
     wavelength : float or array_like
-        Band centre wavelength(s) [m], > 0.
-
+        Band centre wavelength(s) [m], > 0, e.g. 0.00315 m for ``n = -25``.
 
     Returns
     -------
     int or ndarray of int
-
 
     Raises
     ------
@@ -287,10 +252,8 @@ def band_centre(n: ArrayLike) -> float | np.ndarray:
 def band_edges(centre: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarray]:
     """Edges ``(lower, upper)`` [Hz or m] of the 1/3-octave bands centred on `centre`.
 
-    ``lower = c 10^(-1/20)``, ``upper = c 10^(+1/20)``, where ``c`` is the
-    exact base-10 centre ``10^(n/10)`` when `centre` is within 3 % of one
-    (so nominal labels give the exact IEC 61260-1 edges) and `centre`
-    itself otherwise. For wavelengths the edges are ``(short, long)``.
+    ``c 10^(-+1/20)``, with ``c`` the exact centre when `centre` is within 3 % of one (so nominal labels give
+    the exact edges), else `centre` itself. For wavelengths the edges are ``(short, long)``.
 
     Parameters
     ----------
@@ -311,21 +274,17 @@ def band_edges(centre: ArrayLike) -> tuple[float | np.ndarray, float | np.ndarra
 
 
 def _nominal_decimal(n: int) -> Decimal:
-    """Nominal wavelength of band ``n`` in m as an exact decimal."""
     q, r = divmod(n, 10)
     return Decimal(_R10[r]).scaleb(q)
 
 
 def nominal(centre: ArrayLike) -> float | np.ndarray:
-    """Nominal (R10 preferred-number) value of the band centred on `centre` [Hz or m].
-
-    E.g. ``10^1.5 = 31.62`` Hz gives 31.5 Hz, ``10^(-2.5) = 0.0031623`` m
-    gives 0.00315 m. The exact centre must be within 3 % of `centre`.
+    """Nominal (R10) value of the band centred on `centre` [Hz or m], e.g. 31.5 Hz for ``10^1.5 = 31.62`` Hz.
 
     Parameters
     ----------
     centre : float or array_like
-        Band centre(s), exact or nominal.
+        Band centre(s), exact or nominal (within 3 %).
 
     Returns
     -------
@@ -337,10 +296,7 @@ def nominal(centre: ArrayLike) -> float | np.ndarray:
 
 
 def band_label(wavelength: float, unit: str = "cm") -> str:
-    """Nominal label of the band centred on ``wavelength`` [m], in ``unit`` ("m", "cm" or "mm").
-
-    As in EN 15610: ``band_label(0.398)`` is ``"40"`` and
-    ``band_label(0.00316)`` is ``"0.315"`` (cm).
+    """Nominal label of the band centred on `wavelength` [m] (EN 15610): ``band_label(0.398)`` is ``"40"`` (cm).
 
     Parameters
     ----------
@@ -348,7 +304,6 @@ def band_label(wavelength: float, unit: str = "cm") -> str:
         Band centre [m].
     unit : {"m", "cm", "mm"}
         Unit of the label.
-
 
     Returns
     -------
@@ -365,14 +320,12 @@ def band_label(wavelength: float, unit: str = "cm") -> str:
 
 
 def band_name(wavelength: float) -> str:
-    """``"31.5 cm"`` for a standard band, ``"0.3 m"``-style otherwise (for messages).
-
+    """``"31.5 cm"`` for a standard band, ``"0.3 m"`` otherwise (for messages).
 
     Parameters
     ----------
     wavelength : float
         Band centre [m].
-
 
     Returns
     -------

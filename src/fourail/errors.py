@@ -1,10 +1,9 @@
 """Exceptions and warnings of fourail.
 
-Every error a user can cause is an `InputError` whose message names the field
-(case-file key, CLI option or argument) and the accepted range. Where the
-linear periodic model stops being valid, or a result is less trustworthy than
-asked for, the library issues a `FourailWarning` (or a subclass) with
-`warnings.warn` and lists it in the result's ``warnings``.
+Every error a user can cause is an `InputError` naming the field (case-file key, CLI option or argument)
+and the accepted range. Where the linear periodic model stops being valid, or a result is less trustworthy
+than asked for, a `FourailWarning` (or subclass) is issued and listed in the result's ``warnings``. The
+warnings and what to do about them: ``docs/guide/warnings.md``.
 """
 
 from __future__ import annotations
@@ -72,10 +71,7 @@ class ResampledInputWarning(FourailWarning):
 
 
 class WarningMessage(str):
-    """The text of a warning (a `str`) that carries its `FourailWarning` category.
-
-    Results list their warnings as `WarningMessage` objects: they compare and
-    print as their text, and `to_dict` gives the JSON form.
+    """The text of a warning (a `str`, compared and printed as its text) that carries its `FourailWarning` category.
 
     Parameters
     ----------
@@ -95,12 +91,7 @@ class WarningMessage(str):
         return obj
 
     def to_dict(self) -> dict[str, str]:
-        """JSON form: ``{"category": <class name>, "message": <text>}``.
-
-        Returns
-        -------
-        dict
-        """
+        """JSON form ``{"category": <class name>, "message": <text>}``."""
         return {"category": self.category.__name__, "message": str(self)}
 
 
@@ -147,7 +138,7 @@ def issue(message: str, category: type = FourailWarning, stacklevel: int = 2) ->
 
 
 def warnings_json(messages) -> list[dict[str, str]]:
-    """The JSON form of a list of warnings (plain strings get the base category).
+    """The JSON form (`WarningMessage.to_dict`) of a list of warnings; plain strings get the base category.
 
     Parameters
     ----------
@@ -157,7 +148,6 @@ def warnings_json(messages) -> list[dict[str, str]]:
     Returns
     -------
     list of dict
-        ``{"category", "message"}`` per warning.
     """
     return [warning_message(m).to_dict() for m in messages]
 
@@ -165,12 +155,9 @@ def warnings_json(messages) -> list[dict[str, str]]:
 class noted_warnings:
     """Context manager: record the warnings of a block, re-issue them after it, keep the fourail ones.
 
-    Used by the solvers to list in a result the `FourailWarning` issued while
-    it was computed (e.g. by the receptances) without hiding them from the
-    caller: every warning is issued again, under the caller's filters, when
-    the block ends. With ``reissue=False`` the fourail warnings are only
-    noted (a study's worker: the study issues each once for all its points);
-    the others are still issued again.
+    Lets a solver list in its result the `FourailWarning` issued while computing it, without hiding them
+    from the caller. With ``reissue=False`` the fourail warnings are only noted (a study's worker: the study
+    issues each once); the others are still issued again.
 
     Parameters
     ----------

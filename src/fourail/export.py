@@ -1,28 +1,18 @@
 """The one writer of fourail's tables: CSV with a self-describing header, and JSON-ready values.
 
-Every result container's ``to_csv(path)`` goes through `write_csv`, so every
-CSV file fourail writes has the same form::
+Every CSV file fourail writes (`write_csv`) has the form::
 
     # <title>
     # fourail <version>
-    # command: <the command line>            (files of the fourail commands)
-    # case: {<the resolved case, compact JSON>}  (files of the fourail commands)
+    # command: <the command line>  /  # case: {<resolved case, compact JSON>}   (files of the commands)
     # source: <what produced the numbers>
     # <note> ...
     # column <name> [<unit>]: <description>
     name1,name2,...
-    v11,v12,...
 
-Lines starting with ``#`` are comments; `read_csv_rows` (and any CSV reader
-told to skip them, e.g. ``numpy.loadtxt(comments="#")``) reads the rest.
-Numbers are written with ``repr`` (round-trip exact); complex values must be
-split into real and imaginary columns by the caller.
-
-The ``# case:`` line is the resolved case-file tables as one line of JSON
-(`fourail.io.resolved`): ``json.loads(line[len(CASE_PREFIX):])`` gives them
-back and `fourail.io.case_from_mapping` of them the same case. The commands
-add it (and ``"case"``, ``"fourail_version"`` to their JSON files) with
-`stamp_case`.
+``#`` lines are comments (`read_csv_rows`, ``numpy.loadtxt(comments="#")``); numbers are written with
+``repr`` (exact round trip). The ``# case:`` line (`stamp_case`) gives the case back:
+``json.loads(line[len(CASE_PREFIX):])``. Output files: ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -55,15 +45,13 @@ class Column:
     Attributes
     ----------
     name : str
-        Header of the column (snake case with the unit as suffix, e.g.
-        ``frequency_hz``).
+        Header of the column (snake case with the unit as suffix, e.g. ``frequency_hz``).
     values : sequence
-        The values, one per row (numbers, strings or None).
+        The values, one per row (numbers, strings or None; complex split by the caller).
     unit : str
         Unit of the values (``"-"`` for none).
     description : str
-        What the column holds, including its convention (e.g. "single-sided
-        amplitude 2|P|").
+        What the column holds, with its convention (e.g. "single-sided amplitude 2|P|").
     """
 
     name: str
@@ -97,7 +85,7 @@ def csv_text(
     notes: Iterable[str] = (),
     float_format: str | None = None,
 ) -> str:
-    """The CSV text of ``columns`` with the self-describing header (see the module notes).
+    """The CSV text of `columns` with the self-describing header.
 
     Parameters
     ----------
@@ -110,8 +98,7 @@ def csv_text(
     notes : iterable of str
         Further header lines (conventions, warnings).
     float_format : str, optional
-        `format` specification of floats (e.g. ``".10g"``); ``repr`` (exact
-        round trip) by default.
+        `format` specification of floats (e.g. ``".10g"``); default ``repr`` (exact round trip).
 
     Returns
     -------
@@ -143,7 +130,7 @@ def csv_text(
 
 
 def write_text(path: str | os.PathLike, text: str) -> Path:
-    """Write ``text`` to ``path`` (UTF-8), naming the path in the error if that fails.
+    """Write `text` to `path` (UTF-8); an `InputError` naming the path if that fails.
 
     Parameters
     ----------
@@ -155,12 +142,6 @@ def write_text(path: str | os.PathLike, text: str) -> Path:
     Returns
     -------
     Path
-        The path written.
-
-    Raises
-    ------
-    InputError
-        If the file cannot be written (missing folder, no permission).
     """
     p = Path(path)
     try:
@@ -179,19 +160,17 @@ def write_csv(
     notes: Iterable[str] = (),
     float_format: str | None = None,
 ) -> Path:
-    """Write ``columns`` as a CSV file with the self-describing header.
+    """Write `columns` as a CSV file with the self-describing header.
 
     Parameters
     ----------
     path : path-like
         File to write.
-    columns, title, source, notes, float_format
-        As for `csv_text`.
+    columns, title, source, notes, float_format : As `csv_text`.
 
     Returns
     -------
     Path
-        The path written.
     """
     return write_text(path, csv_text(columns, title=title, source=source, notes=notes, float_format=float_format))
 
@@ -208,11 +187,6 @@ def read_csv_rows(path: str | os.PathLike) -> tuple[list[str], list[list[str]]]:
     -------
     header : list of str
     rows : list of list of str
-
-    Raises
-    ------
-    InputError
-        If the file cannot be read or is not text.
     """
     p = Path(path)
     try:
@@ -233,7 +207,7 @@ def read_csv_rows(path: str | os.PathLike) -> tuple[list[str], list[list[str]]]:
 
 
 def read_csv_columns(path: str | os.PathLike) -> dict[str, np.ndarray]:
-    """The columns of a CSV file written by fourail (``#`` lines skipped), by name.
+    """The columns of a CSV file written by fourail, by name.
 
     Parameters
     ----------
@@ -243,13 +217,7 @@ def read_csv_columns(path: str | os.PathLike) -> dict[str, np.ndarray]:
     Returns
     -------
     dict of str to numpy.ndarray
-        Float arrays for numeric columns (empty cells as NaN), string arrays
-        otherwise.
-
-    Raises
-    ------
-    InputError
-        If the file cannot be read or its rows differ in length.
+        Float arrays for numeric columns (empty cells as NaN), string arrays otherwise.
     """
     header, rows = read_csv_rows(path)
     if any(len(r) != len(header) for r in rows):
@@ -265,13 +233,13 @@ def read_csv_columns(path: str | os.PathLike) -> dict[str, np.ndarray]:
 
 
 def jsonable(value: Any) -> Any:
-    """``value`` with numpy scalars and arrays as Python numbers and lists, non-finite floats as None.
+    """`value` with numpy scalars and arrays as Python numbers and lists, non-finite floats as None.
 
     Parameters
     ----------
     value : any
-        Nested dicts, lists, tuples, numpy arrays and scalars, dataclass-free.
-        Complex numbers become ``{"real": ..., "imag": ...}``.
+        Nested dicts, lists, tuples, numpy arrays and scalars; complex numbers become
+        ``{"real": ..., "imag": ...}``.
 
     Returns
     -------
@@ -311,8 +279,7 @@ def case_line(case: Mapping[str, Any], command: str | None = None) -> str:
     Returns
     -------
     str
-        One or two lines, each ending in a newline; the case is compact JSON
-        on one line.
+        One or two lines, each ending in a newline.
     """
     text = CASE_PREFIX + json.dumps(jsonable(case), separators=(",", ":"), allow_nan=False) + "\n"
     if command:
@@ -342,23 +309,19 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
                notes: Iterable[str] = ()) -> Path:
     """Add the resolved case (and the fourail version, the command) to a CSV or JSON file in place.
 
-    A CSV file gets the lines of `case_line` after its ``# fourail <version>``
-    line (at the top when it has none), replacing earlier ones; a JSON object
-    gets the keys ``fourail_version``, ``command`` and ``case`` first. Other
-    files are left as they are.
+    A CSV file gets the lines of `case_line` after its ``# fourail <version>`` line, replacing earlier ones;
+    a JSON object gets ``fourail_version``, ``command`` and ``case`` first; other files are left alone.
 
     Parameters
     ----------
     path : path-like
         The file.
     case : mapping or None
-        The resolved case-file tables (None: a command without a case file;
-        only the version and the command are added).
+        The resolved case-file tables (None: a command without a case file).
     command : str, optional
         The command line.
     notes : iterable of str
-        Warnings added to a CSV header as ``# warning: <text>`` lines (after
-        the case line); a JSON file lists its own warnings.
+        Warnings added to a CSV header as ``# warning: <text>`` lines (a JSON file lists its own).
 
     Returns
     -------

@@ -1,9 +1,4 @@
-"""Lazy (PEP 562) re-exports for the package ``__init__`` modules of fourail.
-
-A package lists which submodule defines each public name; the submodule is
-imported on first access of one of its names, so ``import fourail.solver``
-costs nothing until a name is used and a command imports only what it uses.
-"""
+"""Lazy (PEP 562) re-exports of the package ``__init__`` modules: a submodule is imported on first use of a name."""
 
 from __future__ import annotations
 
@@ -18,16 +13,14 @@ __all__ = ["lazy_exports"]
 def lazy_exports(
     package: str, exports: Mapping[str, str], namespace: dict[str, Any], public: Sequence[str] | None = None
 ) -> tuple[Callable[[str], Any], Callable[[], list[str]]]:
-    """Module ``__getattr__`` and ``__dir__`` serving ``exports`` lazily.
+    """Module ``__getattr__`` and ``__dir__`` serving `exports` lazily.
 
     Parameters
     ----------
     package : str
         The package's ``__name__``.
     exports : mapping of str to str
-        Public name -> module that defines it: a submodule name relative to
-        ``package`` (``"interaction"``) or an absolute module name
-        (``"fourail.solver"``).
+        Public name -> module that defines it: relative to `package` (``"interaction"``) or absolute.
     namespace : dict
         The package's ``globals()``; a name is cached there on first access.
     public : sequence of str, optional
@@ -36,7 +29,7 @@ def lazy_exports(
     Returns
     -------
     __getattr__, __dir__ : callable
-        To be assigned to the package's ``__getattr__`` and ``__dir__``.
+        For the package's ``__getattr__`` and ``__dir__``.
     """
 
     def __getattr__(name: str) -> Any:

@@ -1,11 +1,8 @@
 """The lines of a periodic series: the orders ``k + n/N`` of block ``n`` and the single-sided amplitude of a line.
 
-A quantity periodic over ``N`` sleeper bays (roughness, wheel/rail force) is
-``sum_n sum_k X[n, k] exp(i (k + n/N) beta0 x)`` (space) or
-``exp(i (k + n/N) Omega0 t)`` (time), ``k = -K..K``, ``n = 0..N-1``, with
-``beta0 = 2 pi/L`` and ``Omega0 = beta0 c``. A real quantity pairs each line
-with its conjugate at minus the order, so the single-sided amplitude of the
-line at ``f > 0`` is ``2|X|`` and the mean at ``f = 0`` is ``|X|``.
+A quantity periodic over ``N`` bays is ``sum_n sum_k X[n, k] exp(i (k + n/N) beta0 x)`` (or
+``Omega0 t``), ``beta0 = 2 pi/L``, ``Omega0 = beta0 c``. A real quantity pairs each line with its conjugate,
+so the single-sided amplitude at ``f > 0`` is ``2|X|`` and the mean at ``f = 0`` is ``|X|``.
 """
 
 from __future__ import annotations
@@ -20,10 +17,8 @@ def line_orders(N: int, K: int) -> np.ndarray:
 
     Parameters
     ----------
-    N : int
-        Period in bays (number of blocks).
-    K : int
-        Truncation: orders ``-K..K``.
+    N, K : int
+        Period in bays (number of blocks) and truncation (orders ``-K..K``).
 
     Returns
     -------

@@ -1,12 +1,9 @@
 """The files of a result: one folder of files, or the one file its suffix names, written atomically.
 
-Every result a workflow of `fourail.workflows` returns has ``write(out)``:
-``out`` is a folder (made if needed) that receives all the result's files,
-or a file name ending in one of the result's suffixes (``.json``, ``.csv``,
-``.png``, ...) that receives only that file. Nothing is written if anything
-fails, and every CSV and JSON file carries the fourail version, the command
-line (when given) and the resolved case (`fourail.export.stamp_case`), and
-every CSV file the result's warnings (``# warning: ...`` lines).
+Every workflow result has ``write(out)``: ``out`` is a folder (made if needed) for all its files, or a file
+name ending in one of its suffixes (``.json``, ``.csv``, ``.png``, ...) for that file only. Nothing is
+written if anything fails; every CSV and JSON file carries the fourail version, the command line and the
+resolved case (`fourail.export.stamp_case`), every CSV file the warnings. Rules: ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -37,8 +34,7 @@ class Inputs:
     Parameters
     ----------
     case : dict
-        The resolved case-file tables (`fourail.io.Case.spec`; empty for a
-        case built from components).
+        The resolved case-file tables (`fourail.io.Case.spec`).
     title : str
         The case's title.
     notes : tuple of WarningMessage
@@ -51,7 +47,7 @@ class Inputs:
 
     @classmethod
     def of(cls, case: Any) -> Inputs:
-        """The inputs of a case (for a case built from components, the tables that can describe it).
+        """The inputs of a case.
 
         Parameters
         ----------
@@ -68,12 +64,9 @@ class Inputs:
 class Outputs:
     """What the result containers of the workflows share: their JSON document and their files.
 
-    A container sets `FILES` (suffix -> the file ``write`` makes for
-    ``out = FILE.<suffix>``), `COMMAND` (the command it answers, for
-    messages), an ``inputs`` attribute (`Inputs` or None), ``to_dict()``,
-    ``warnings()`` and ``_write_files(folder, wanted)``, which writes every
-    file whose name ``wanted`` accepts (its JSON file ``to_dict()``: the
-    version, command and case are added to it afterwards).
+    A container sets `FILES` (suffix -> the file ``write`` makes for ``out = FILE.<suffix>``), `COMMAND`,
+    ``inputs`` (`Inputs` or None), ``to_dict()``, ``warnings()`` and ``_write_files(folder, wanted)``, which
+    writes every file whose name ``wanted`` accepts.
     """
 
     FILES: ClassVar[dict[str, str]] = {}
@@ -109,7 +102,7 @@ class Outputs:
         Parameters
         ----------
         out : path-like
-            A folder (made if needed), or a file ending in one of `FILES`.
+            A folder (made if needed), or a file ending in one of `FILES` (any other suffix: `InputError`).
         command : str, optional
             The command line recorded in the files.
 
@@ -117,11 +110,6 @@ class Outputs:
         -------
         Path
             `out`.
-
-        Raises
-        ------
-        InputError
-            For a suffix the result does not write, or an output that cannot be written.
         """
         inputs = getattr(self, "inputs", None)
         notes = [str(w) for w in self._all_warnings()]
@@ -172,7 +160,7 @@ def _cannot_write(option: str, path: Path, exc: OSError) -> InputError:
 
 
 def check_output_file(option: str, path: str | os.PathLike) -> Path:
-    """Check, before any computation, that a file can be written at `path`.
+    """Check, before any computation, that a file can be written at `path` (an existing writable folder).
 
     Parameters
     ----------
@@ -184,11 +172,6 @@ def check_output_file(option: str, path: str | os.PathLike) -> Path:
     Returns
     -------
     Path
-
-    Raises
-    ------
-    InputError
-        If its folder does not exist or is not writable, or `path` is a folder.
     """
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
@@ -207,10 +190,7 @@ def atomic_file(option: str, path: str | os.PathLike) -> Iterator[Path]:
 
     Parameters
     ----------
-    option : str
-        The option naming the file (for messages).
-    path : path-like
-        The file to be written (its folder must exist).
+    option, path : As `check_output_file`.
 
     Yields
     ------
@@ -232,11 +212,7 @@ def atomic_file(option: str, path: str | os.PathLike) -> Iterator[Path]:
 
 @contextmanager
 def _atomic_folder(out: str | os.PathLike, option: str) -> Iterator[Path]:
-    """Yield a temporary folder whose files move into `out` only if the block succeeds.
-
-    The folder is made inside `out` when it exists (the same filesystem even
-    when `out` is a mount point) and next to it otherwise.
-    """
+    """A temporary folder (inside `out`, or next to it: same filesystem) whose files move into `out` on success."""
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise InputError(f"{option} {out} exists and is not a folder")
@@ -278,17 +254,16 @@ _ONE_FILE: dict[Path, str] = {}
 
 
 def _wanted(folder: Path, name: str) -> bool:
-    """Whether the file `name` is to be written into the `write_out` folder `folder` (all, or the one asked for)."""
+    """Whether the file `name` is to be written into the `write_out` folder `folder`."""
     return _ONE_FILE.get(folder, name) == name
 
 
 def check_out(out: str | os.PathLike | None, files: dict[str, str], command: str,
               option: str = "--out") -> tuple[str, Path] | None:
-    """Where `out` writes: ``("dir", folder)`` or ``("file", path)``; checked before any computation.
+    """Where `out` writes, checked before any computation: ``("dir", folder)`` or ``("file", path)``.
 
-    `out` ending in one of `FILE_SUFFIXES` (and not an existing folder) names
-    one file, which must be a suffix in `files`; anything else names a
-    folder for all the files.
+    `out` ending in one of `FILE_SUFFIXES` (and not an existing folder) names one file, whose suffix must be
+    in `files`; anything else names a folder for all the files.
 
     Parameters
     ----------
@@ -296,20 +271,13 @@ def check_out(out: str | os.PathLike | None, files: dict[str, str], command: str
         The output.
     files : dict of str to str
         Suffix to the file written for it.
-    command : str
-        The command (for the message).
-    option : str
-        The option (for the message).
+    command, option : str
+        The command and the option (for messages).
 
     Returns
     -------
     tuple or None
         None without `out`.
-
-    Raises
-    ------
-    InputError
-        If the suffix is not one of `files`, or the file cannot be written.
     """
     if not out:
         return None
@@ -329,31 +297,21 @@ def check_out(out: str | os.PathLike | None, files: dict[str, str], command: str
 def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str, *,
               case: dict | None = None, command_line: str | None = None, notes: Any = (),
               option: str = "--out") -> Iterator[Path | None]:
-    """Yield a temporary folder for all the files; then put them where `out` says.
+    """Yield a temporary folder for all the files, then put them where `out` says (nothing if the block fails).
 
-    After the block every CSV and JSON file gets the resolved `case`, the
-    fourail version and the command line, every CSV file the `notes` as
-    ``# warning:`` lines (`fourail.export.stamp_case`); then the folder's
-    files move into `out` (a folder), or the one file of its suffix becomes
-    `out` (a file). Nothing is written if the block fails. Yields None (and
-    writes nothing) without `out`.
+    After the block every file is stamped (`fourail.export.stamp_case`: `case`, version, `command_line`,
+    `notes` as ``# warning:`` lines), then moves into the folder `out`, or the one file of its suffix
+    becomes `out`. Yields None, writing nothing, without `out`.
 
     Parameters
     ----------
-    out : path-like or None
-        The output (see `check_out`).
-    files : dict of str to str
-        Suffix to the file written for it.
-    command : str
-        The command (for messages).
+    out, files, command, option : As `check_out`.
     case : dict, optional
         The resolved case-file tables.
     command_line : str, optional
         The command line, recorded in the files.
     notes : iterable of str
         Warnings to state in every CSV header.
-    option : str
-        The option (for messages).
 
     Yields
     ------

@@ -1,12 +1,9 @@
 """The one engine that runs independent tasks: in this process, on a local process pool or on any executor.
 
-Harmonic sweeps over speeds (`fourail.solver.sweep_speeds`) and parameter
-studies (`fourail.study`) both hand their tasks to `run_tasks`. A local pool
-(`local_pool`) spawns its workers with one BLAS thread each (the tasks are
-numpy-bound, and a worker per core with threaded BLAS oversubscribes the
-machine); on another executor (Dask, mpi4py) each task limits its BLAS threads
-with threadpoolctl when that is installed (environment variables do not reach
-remote workers).
+Speed sweeps (`fourail.solver.sweep_speeds`) and studies (`fourail.study`) hand their tasks to `run_tasks`.
+The tasks are numpy-bound: a local pool (`local_pool`) spawns its workers with one BLAS thread each, and on
+another executor (Dask, mpi4py), which environment variables do not reach, each task limits its BLAS
+threads with threadpoolctl when installed.
 """
 
 from __future__ import annotations
@@ -29,7 +26,7 @@ def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
     Parameters
     ----------
     jobs : int
-        Worker processes; 0 or negative: one per CPU.
+        Worker processes; <= 0: one per CPU.
     tasks : int
         Number of tasks (no more workers than tasks).
 
@@ -77,7 +74,7 @@ def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Execut
     Parameters
     ----------
     func : callable
-        A module-level function (it is pickled for a process pool).
+        A module-level function (pickled for a process pool).
     tasks : sequence
         Its arguments, one per task.
     executor : concurrent.futures.Executor, optional
@@ -87,8 +84,8 @@ def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Execut
     blas_threads : int or None
         BLAS threads of each task on an executor (None: leave them).
     keep_going : bool
-        A task that raises is recorded and the others go on (True), or its
-        exception is raised at once, the tasks not started cancelled (False).
+        True: a task that raises is recorded and the others go on; False: its exception is raised at once and
+        the tasks not started are cancelled.
 
     Returns
     -------

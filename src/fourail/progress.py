@@ -1,10 +1,7 @@
-"""The one progress display of fourail: a bar on a terminal, a line per 10 % otherwise.
+"""The one progress display of fourail: a bar on a terminal, a line per 10 % otherwise, on stderr only.
 
-Long library calls take ``progress=`` (``False``, ``True`` or a callable) and
-turn it into a callback with `progress_callback`; the command line passes
-``True`` on anything that may take more than a couple of seconds. The display
-writes to standard error only, never to standard output (which may carry
-JSON).
+Long library calls take ``progress=`` (False, True or a callable) and turn it into a callback with
+`progress_callback`; standard output stays free for JSON.
 """
 
 from __future__ import annotations
@@ -17,11 +14,7 @@ __all__ = ["ProgressBar", "progress_callback"]
 
 
 class ProgressBar:
-    """Progress of ``total`` units of work, shown on ``stream`` (standard error by default).
-
-    On a terminal the line is redrawn in place (``label: 42 % (21/50 unit)``);
-    elsewhere (a log file, CI) one line is written per 10 % step so that the
-    log stays short.
+    """Progress of `total` units of work: redrawn in place on a terminal, one line per 10 % elsewhere (logs, CI).
 
     Parameters
     ----------
@@ -30,9 +23,9 @@ class ProgressBar:
     total : float
         Amount of work (e.g. the number of speeds; 1.0 for fractions).
     unit : str
-        Unit of ``total`` in the display (e.g. ``"speed"``); empty for fractions.
+        Unit of `total` in the display (e.g. ``"speed"``); empty for fractions.
     stream : file-like, optional
-        Where to write; ``sys.stderr`` by default.
+        Where to write (default ``sys.stderr``).
     """
 
     def __init__(self, label: str, total: float = 1.0, unit: str = "", stream: TextIO | None = None) -> None:
@@ -50,12 +43,12 @@ class ProgressBar:
         return f"{self.label}: {pct:3d} %"
 
     def update(self, done: float) -> None:
-        """Show that ``done`` of ``total`` units are finished.
+        """Show that `done` of `total` units are finished.
 
         Parameters
         ----------
         done : float
-            Units finished so far (0 ... ``total``).
+            Units finished so far (0 ... `total`).
         """
         if self._closed:
             return
@@ -94,20 +87,18 @@ class ProgressBar:
 def progress_callback(
     progress: bool | Callable[[float], None] | None, label: str, total: float = 1.0, unit: str = ""
 ) -> tuple[Callable[[float], None], Callable[[], None]]:
-    """``(report, close)`` for a library call's ``progress`` argument.
+    """``(report, close)`` for a library call's `progress` argument.
 
     Parameters
     ----------
     progress : bool or callable or None
-        ``True``: show a `ProgressBar`; a callable: called with the fraction
-        done (0 ... 1); ``False`` or None: nothing.
-    label, total, unit
-        As for `ProgressBar`.
+        True: show a `ProgressBar`; a callable: called with the fraction done (0 ... 1); False or None: nothing.
+    label, total, unit : As `ProgressBar`.
 
     Returns
     -------
     report : callable
-        ``report(done)`` with ``done`` in units of ``total``.
+        ``report(done)``, `done` in units of `total`.
     close : callable
         Ends the display.
     """

@@ -1,26 +1,11 @@
 """Resource estimate of a Fourier-series solve, and the limit above which fourail refuses to start.
 
-Measured on the reference machine (one wheel, K = 50-100, N = 2-8 sleeper
-bays of a broad-band profile): the peak memory of `InteractionSolver.solve`
-grows as ``(N (2K+1))^2``, about 256 bytes times that square (16 complex
-numbers per entry; 174 MB for N = 8, K = 50 and 656 MB for N = 8, K = 100;
-the issue's 15.5 GB for N = 20, K = 200 is 16.5 GB by this rule), and little
-with the number of wheels M (+7 % for M = 2); the time grows about as ``N K``
-(roughly 15 ms per unit of ``N K`` with the receptances, 6 s for N = 8, K =
-50 on a loaded two-core machine).
-
-Random roughness synthesis (`fourail.roughness.synthesis`) keeps, at its
-peak, about `BYTES_PER_SYNTHESIS_SAMPLE` bytes per sample and realisation
-plus as much again per sample for the first profile (measured 111-114 B per
-sample for one realisation of 2-4 M samples, 57 B per sample and realisation
-for eight); `estimate_synthesis` and `check_memory` refuse it before any
-array is made.
-
-The limit is `memory_limit`: the environment variable ``FOURAIL_MEMORY_LIMIT``
-(bytes, or with a unit: ``"8GB"``, ``"500MB"``; ``"0"`` or ``"none"``
-switches the check off), by default half of the memory available to the
-process: the least of the machine's physical memory, the control group's
-``memory.max`` and the address-space limit (``ulimit -v``).
+Measured (one wheel, K = 50-100, N = 2-8 bays of a broad-band profile): the peak memory of
+`InteractionSolver.solve` is about 256 bytes times ``(N (2K+1))^2`` (174 MB for N = 8, K = 50), +7 % per
+extra wheel; the time grows about as ``N K`` (roughly 15 ms per unit). A random roughness synthesis keeps
+about `BYTES_PER_SYNTHESIS_SAMPLE` bytes per sample and realisation, plus as much per sample for the first.
+The limit (`memory_limit`) is ``FOURAIL_MEMORY_LIMIT`` (bytes or ``"8GB"``, ``"500MB"``; ``"none"``: off),
+by default half the memory available to the process (physical, cgroup ``memory.max``, ``ulimit -v``).
 """
 
 from __future__ import annotations
@@ -59,12 +44,8 @@ class ResourceEstimate:
         Peak memory [bytes].
     seconds : float
         Wall time [s] (order of magnitude).
-    period_bays : int
-        ``N``.
-    harmonics : int
-        ``K``.
-    wheels : int
-        ``M``.
+    period_bays, harmonics, wheels : int
+        ``N``, ``K`` and ``M``.
     """
 
     memory_bytes: float
@@ -163,23 +144,18 @@ def available_memory() -> float | None:
     Returns
     -------
     float or None
-        None if none of them is known.
+        None if none is known.
     """
     known = [m for m in (physical_memory(), _cgroup_memory(), _address_space_limit()) if m is not None]
     return min(known) if known else None
 
 
 def memory_limit() -> float:
-    """The memory limit [bytes] of a solve (``inf``: no limit); see the module notes.
+    """The memory limit [bytes] of a solve (``inf``: no limit; `InputError` for a bad ``FOURAIL_MEMORY_LIMIT``).
 
     Returns
     -------
     float
-
-    Raises
-    ------
-    InputError
-        If ``FOURAIL_MEMORY_LIMIT`` is not a size.
     """
     text = os.environ.get("FOURAIL_MEMORY_LIMIT", "").strip().lower()
     if text in ("0", "none", "off", "inf"):
@@ -207,11 +183,6 @@ def check_resources(estimate: ResourceEstimate, limit: float | None = None) -> R
     -------
     ResourceEstimate
         `estimate`, if it is within the limit.
-
-    Raises
-    ------
-    InputError
-        Naming N, K, the estimate, the limit and what to change.
     """
     limit = memory_limit() if limit is None else float(limit)
     if estimate.memory_bytes > limit:
@@ -225,7 +196,7 @@ def check_resources(estimate: ResourceEstimate, limit: float | None = None) -> R
 
 
 def estimate_synthesis(n_samples: int, realisations: int = 1) -> float:
-    """Peak memory [bytes] of synthesising `realisations` random profiles of `n_samples` samples each.
+    """Peak memory [bytes] ``BYTES_PER_SYNTHESIS_SAMPLE n (R + 1)`` of synthesising `realisations` profiles.
 
     Parameters
     ----------
@@ -237,7 +208,6 @@ def estimate_synthesis(n_samples: int, realisations: int = 1) -> float:
     Returns
     -------
     float
-        ``BYTES_PER_SYNTHESIS_SAMPLE n (R + 1)`` (see the module notes).
     """
     return BYTES_PER_SYNTHESIS_SAMPLE * float(n_samples) * (float(realisations) + 1.0)
 
@@ -260,11 +230,6 @@ def check_memory(what: str, memory_bytes: float, change: str, limit: float | Non
     -------
     float
         `memory_bytes`, if it is within the limit.
-
-    Raises
-    ------
-    InputError
-        Naming the computation, the estimate, the limit and what to change.
     """
     limit = memory_limit() if limit is None else float(limit)
     if not memory_bytes <= limit:

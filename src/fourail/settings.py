@@ -16,7 +16,7 @@ __all__ = ["SolverSettings", "METHODS", "GUARD_MODES", "GUARD_SPEED", "MAX_HARMO
 METHODS = ("auto", "residues", "quadrature")
 #: When the completeness guard of the residue method runs.
 GUARD_MODES = ("auto", "always", "never")
-#: Speed [m/s] below which the ``auto`` guard runs (creeping speeds, where poles were found to be lost).
+#: Speed [m/s] below which the ``auto`` guard runs (at creeping speeds poles can be lost).
 GUARD_SPEED = 5.0
 #: Largest truncation ``K``.
 MAX_HARMONICS = 400
@@ -31,22 +31,18 @@ class SolverSettings:
     harmonics : int
         Truncation ``K``: orders ``-K..K`` in every block, 1..400.
     rtol : float
-        Tolerance of the receptance quadratures relative to the static
-        deflection scale of the track, ``0 < rtol < 0.01`` (the residue method
-        uses at most 1e-10 for its real-axis part).
+        Tolerance of the receptance quadratures relative to the track's static deflection scale,
+        ``0 < rtol < 0.01`` (the residue method uses at most 1e-10 for its real-axis part).
     extra_segments : int or None
-        Brillouin-zone segments beyond ``+-K`` in the receptance integrals,
-        2..2000; None: each method's default (24 for the quadrature; for the
-        residues ``max(20, ceil(500 m/s / c))``, doubled while the estimated
+        Brillouin-zone segments beyond ``+-K`` in the receptance integrals, 2..2000; None: each method's
+        default (24 for the quadrature; ``max(20, ceil(500 m/s / c))`` for the residues, doubled while the
         remainder exceeds 1e-8 of the block).
     method : {"auto", "residues", "quadrature"}
-        Moving-load receptance blocks by Floquet-pole residues
-        (pad/sleeper/ballast supports), by the reference wavenumber
-        quadrature (any support), or ``"auto"``: residues where they apply.
+        Moving-load receptance blocks by Floquet-pole residues (pad/sleeper/ballast supports), by the
+        reference wavenumber quadrature (any support), or ``"auto"``: residues where they apply.
     guard : {"auto", "always", "never"}
-        The completeness guard of the residue method (an argument-principle
-        count of the poles per zone, `fourail.receptance`): on every block,
-        on none, or ``"auto"``: below `GUARD_SPEED`.
+        The completeness guard of the residue method (an argument-principle count of the poles per zone):
+        on every block, on none, or ``"auto"``: below `GUARD_SPEED`.
     """
 
     harmonics: int = 50
@@ -84,11 +80,6 @@ class SolverSettings:
         Returns
         -------
         SolverSettings
-
-        Raises
-        ------
-        InputError
-            Naming an unknown key or a value out of range.
         """
         if not isinstance(table, Mapping):
             raise InputError(f"[solver] must be a table, got {type(table).__name__}")

@@ -29,8 +29,7 @@ def _is_real_number(value: Any) -> bool:
 
 
 def check_finite(name: str, value: Any) -> float:
-    """Return ``value`` as float if it is a finite real number, else raise `InputError`.
-
+    """`value` as float if it is a finite real number, else an `InputError` naming `name`.
 
     Parameters
     ----------
@@ -38,7 +37,6 @@ def check_finite(name: str, value: Any) -> float:
         Field name for the message.
     value : any
         The value to check.
-
 
     Returns
     -------
@@ -50,18 +48,13 @@ def check_finite(name: str, value: Any) -> float:
 
 
 def check_positive(name: str, value: Any, unit: str = "") -> float:
-    """Return ``value`` as float if it is finite and > 0, else raise `InputError`.
-
+    """`value` as float if it is finite and > 0, else an `InputError`.
 
     Parameters
     ----------
-    name : str
-        Field name for the message.
-    value : any
-        The value to check.
+    name, value : As `check_finite`.
     unit : str
         Unit shown in the message.
-
 
     Returns
     -------
@@ -74,18 +67,11 @@ def check_positive(name: str, value: Any, unit: str = "") -> float:
 
 
 def check_nonnegative(name: str, value: Any, unit: str = "") -> float:
-    """Return ``value`` as float if it is finite and >= 0, else raise `InputError`.
-
+    """`value` as float if it is finite and >= 0, else an `InputError`.
 
     Parameters
     ----------
-    name : str
-        Field name for the message.
-    value : any
-        The value to check.
-    unit : str
-        Unit shown in the message.
-
+    name, value, unit : As `check_positive`.
 
     Returns
     -------
@@ -98,8 +84,7 @@ def check_nonnegative(name: str, value: Any, unit: str = "") -> float:
 
 
 def check_finite_array(name: str, values: Any) -> np.ndarray:
-    """Return a float array of ``values``, raising `InputError` if any is not finite.
-
+    """A float array of `values`; an `InputError` if any is not finite.
 
     Parameters
     ----------
@@ -107,7 +92,6 @@ def check_finite_array(name: str, values: Any) -> np.ndarray:
         Field name for the message.
     values : array_like
         The values to check.
-
 
     Returns
     -------
@@ -123,19 +107,15 @@ def check_finite_array(name: str, values: Any) -> np.ndarray:
 
 
 def check_integer_array(name: str, values: Any) -> np.ndarray:
-    """Return an int array of ``values``, raising `InputError` unless every value is a whole number.
+    """An int array (at least 1-D) of `values`; an `InputError` unless every value is a whole number.
 
     Parameters
     ----------
-    name : str
-        Field name for the message.
-    values : array_like
-        The values to check (integers, or floats with whole values).
+    name, values : As `check_finite_array` (integers, or floats with whole values).
 
     Returns
     -------
     numpy.ndarray
-        At least one-dimensional, integer dtype.
     """
     arr = np.atleast_1d(np.asarray(values))
     if np.issubdtype(arr.dtype, np.integer):
@@ -150,24 +130,16 @@ def check_integer_array(name: str, values: Any) -> np.ndarray:
 
 
 def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | frozenset[str]) -> None:
-    """Raise `InputError` naming any key of ``mapping`` not in ``allowed``.
-
+    """Raise an `InputError` naming any key of `mapping` not in `allowed`, listing the accepted keys.
 
     Parameters
     ----------
     section : str
         Name of the table in messages (e.g. ``"track.pad"``).
     mapping : mapping
-        The table read from a case file.
+        The table read from a case file (an error if it is not a table).
     allowed : set of str
         The accepted keys.
-
-
-    Raises
-    ------
-    InputError
-        If ``mapping`` is not a table or has an unknown key; the message lists
-        the accepted keys.
     """
     if not isinstance(mapping, Mapping):
         raise _errors.InputError(f"[{section}] must be a table, got {type(mapping).__name__}")
@@ -189,14 +161,14 @@ MAX_WHEEL_POSITION = 1e4
 
 
 def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
-    """Return the wheel positions as an array if no two are closer than `MIN_WHEEL_SPACING`.
+    """The wheel positions as an array if no two are closer than `MIN_WHEEL_SPACING`.
 
     Parameters
     ----------
     name : str
         Field name for the message (e.g. ``"wheels"``).
     positions : array_like
-        Initial wheel positions ``a_l`` [m].
+        Initial wheel positions ``a_l`` [m], within `MAX_WHEEL_POSITION` of ``x = 0``.
 
     Returns
     -------
@@ -205,8 +177,7 @@ def check_wheel_spacing(name: str, positions: Any) -> np.ndarray:
     Raises
     ------
     InputError
-        Naming the two wheels (from 0) and their distance, or a position
-        beyond `MAX_WHEEL_POSITION`.
+        Naming the two wheels (from 0) and their distance.
     """
     pos = check_finite_array(f"{name} positions", positions).ravel()
     if pos.size and float(np.max(np.abs(pos))) > MAX_WHEEL_POSITION:
