@@ -1,10 +1,9 @@
 """The dynamic wheel/rail force in 1/3-octave bands, and its statistics over roughness realisations.
 
-Force levels are dB re 1 N of the rms, ``L_F = 10 log10(F_rms^2 / (1 N)^2)``; a component pair ``P, conj(P)``
-at ``+-f`` has ``F_rms^2 = 2 |P|^2``, and the static load (``f = 0``) is never counted. A band level is the
-energy sum of the lines it holds (bands of `fourail.bands`: a line at ``f`` belongs to ``lower <= f < upper``).
-A band of the listed range that is empty or more than `LEVEL_FLOOR_DB` below the largest (numerical noise)
-is not listed but recorded in ``omitted`` with its reason, and every output names it.
+Levels are dB of the rms re 1 N; a component pair ``P, conj(P)`` at ``+-f`` has ``F_rms^2 = 2 |P|^2`` and the
+static load is never counted. A band level is the energy sum of its lines (bands of `fourail.bands`). A band
+of the listed range that is empty or more than `LEVEL_FLOOR_DB` below the largest (numerical noise) gets no
+level: it is recorded in ``omitted`` with its reason, and every output names it.
 """
 
 from __future__ import annotations
@@ -43,12 +42,8 @@ class ForceBands(OmittedBands):
 
     Attributes
     ----------
-    frequency_hz : tuple of float
-        Exact band centres ``10^(n/10)`` [Hz], ascending.
-    level_db : tuple of float
-        Band levels [dB re 1 N].
-    mean_square : tuple of float
-        Mean-square force of each band [N^2].
+    frequency_hz, level_db, mean_square : tuple of float
+        Exact band centres ``10^(n/10)`` [Hz] (ascending), band levels [dB re 1 N] and mean squares [N^2].
     lines : tuple of int
         Number of solved components in each band.
     speed : float
@@ -91,12 +86,7 @@ class ForceBands(OmittedBands):
         return float(level_db(self.total_mean_square(), REFERENCE_FORCE))
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``speed_m_s``, ``wheel``, ``source``, ``bands`` and the omitted bands.
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready dict: ``speed_m_s``, ``wheel``, ``source``, ``bands`` and the omitted bands."""
         return jsonable({
             "speed_m_s": self.speed,
             "wheel": self.wheel,
@@ -111,12 +101,7 @@ class ForceBands(OmittedBands):
         })
 
     def table(self) -> list[Column]:
-        """The columns of `to_csv`: ``frequency_hz, nominal_hz, level_db, mean_square_n2, lines``.
-
-        Returns
-        -------
-        list of fourail.export.Column
-        """
+        """The columns of `to_csv`: ``frequency_hz, nominal_hz, level_db, mean_square_n2, lines``."""
         return [
             Column("frequency_hz", list(self.frequency_hz), "Hz", "exact band centre 10^(n/10)"),
             Column("nominal_hz", self.nominal_hz(), "Hz", "nominal band centre"),
@@ -292,12 +277,7 @@ class ForceBandStatistics(OmittedBands):
             if self.frequency_hz else []
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``realisations`` and per band ``mean_db``, ``std_db``, ... (non-finite levels as None).
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready dict: ``realisations`` and per band ``mean_db``, ``std_db``, ... (non-finite levels as None)."""
         return jsonable({
             "speed_m_s": self.speed,
             "wheel": self.wheel,
@@ -317,12 +297,7 @@ class ForceBandStatistics(OmittedBands):
         })
 
     def table(self) -> list[Column]:
-        """The columns of `to_csv`: ``frequency_hz, nominal_hz, mean_db, std_db, energy_mean_db, min_db, max_db``.
-
-        Returns
-        -------
-        list of fourail.export.Column
-        """
+        """The columns of `to_csv`: ``frequency_hz, nominal_hz, mean_db, std_db, energy_mean_db, min_db, max_db``."""
         lv = self.levels_db
         db = "dB re 1 N (rms)"
         return [
@@ -337,12 +312,7 @@ class ForceBandStatistics(OmittedBands):
         ]
 
     def source(self) -> str:
-        """What the statistics are of, in one line.
-
-        Returns
-        -------
-        str
-        """
+        """What the statistics are of, in one line."""
         return (f"dynamic force, wheel {self.wheel}, {self.speed!r} m/s, "
                 f"{self.realisations} roughness realisations; levels re 1 N")
 

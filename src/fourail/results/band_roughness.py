@@ -1,10 +1,9 @@
 """The total effective roughness of a solved case in 1/3-octave wavelength bands.
 
-Bands and levels are those of `fourail.bands` (a line at ``lambda`` belongs to ``short < lambda <= long``,
-levels dB re 1 um of the rms). Band levels are energy sums. The roughness equivalent to the moving axle
-load (paper Eq. 33) has lines only at ``L/k``, so some bands hold none (e.g. 50, 40 and 25 cm for
-``L = 0.6`` m). The total is the energy sum, band by band, of the actual (contact-filtered) and the
-equivalent roughness, incoherent where they share a line, as band-spectrum rolling-noise models take it.
+Bands and levels (dB re 1 um of the rms) are those of `fourail.bands`; band levels are energy sums. The
+roughness equivalent to the moving axle load (paper Eq. 33) has lines only at ``L/k``, so some bands hold
+none (50, 40 and 25 cm for ``L = 0.6`` m). The total adds, band by band and in energy, the actual
+(contact-filtered) and the equivalent roughness, as band-spectrum rolling-noise models take it.
 """
 
 from __future__ import annotations
@@ -35,10 +34,7 @@ def _finite_or_none(values: Sequence[float]) -> list[float | None]:
 
 
 def roughness_lines(result: InteractionResult) -> tuple[np.ndarray, np.ndarray]:
-    """Wavelengths [m] and mean squares ``2 |Z|^2`` [m^2] of the roughness solved for, long to short.
-
-    The roughness after any contact filter and the profile's wavelength limit; line ``Z[n, k]`` has
-    wavenumber ``(k + n/N) 2 pi / L``.
+    """Wavelengths [m] and mean squares ``2 |Z|^2`` [m^2] of the roughness solved for (contact-filtered), long to short.
 
     Parameters
     ----------
@@ -177,12 +173,7 @@ class EffectiveRoughness:
         return f"EffectiveRoughness({len(self)} bands{span}, {self._where()})"
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``speed_m_s``, ``wheel``, ``source``, ``bands`` (a missing part as None), omitted bands.
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready dict: ``speed_m_s``, ``wheel``, ``source``, ``bands`` (a missing part as None), omitted bands."""
         return jsonable({
             "speed_m_s": self.speed,
             "wheel": self.wheel,
@@ -196,12 +187,7 @@ class EffectiveRoughness:
         })
 
     def omitted_note(self) -> str:
-        """One line naming the bands not listed, or saying there are none.
-
-        Returns
-        -------
-        str
-        """
+        """One line naming the bands not listed, or saying there are none."""
         if not self.omitted:
             return "bands not listed: none"
         from ..bands import band_label
@@ -210,12 +196,7 @@ class EffectiveRoughness:
         return f"bands not listed: {names} (empty: no roughness line in the band)"
 
     def table(self) -> list[Column]:
-        """The columns of `to_csv`: ``wavelength_m, level_db, actual_db, equivalent_db`` (long to short).
-
-        Returns
-        -------
-        list of fourail.export.Column
-        """
+        """The columns of `to_csv`: ``wavelength_m, level_db, actual_db, equivalent_db`` (long to short)."""
         db = "dB re 1 um"
         return [
             Column("wavelength_m", list(self.wavelength_m), "m", "exact band centre 10^(n/10)"),
@@ -292,11 +273,13 @@ def effective_roughness(
 ) -> EffectiveRoughness:
     """Total effective roughness: actual roughness (+) roughness equivalent to the axle load, in energy.
 
+    ``L_total = 10 log10(10^(L_actual/10) + 10^(L_equivalent/10))``; bands of the actual roughness below
+    ``1e-20`` of its mean square (FFT rounding noise) count as empty.
+
     Parameters
     ----------
     result : InteractionResult
-        A solved case: the equivalent roughness (Eq. 33) of `wheel` and, without `actual`, the roughness
-        solved for (after the contact filter and the profile's wavelength limit).
+        A solved case: the equivalent roughness of `wheel` and, without `actual`, the roughness solved for.
     wheel : int
         Wheel index (0-based).
     actual : RoughnessSpectrum or sequence of them, optional
@@ -311,11 +294,6 @@ def effective_roughness(
     -------
     EffectiveRoughness
         Every band (long to short) where the total is non-zero.
-
-    Notes
-    -----
-    ``L_total = 10 log10(10^(L_actual/10) + 10^(L_equivalent/10))``. Bands of the actual roughness below
-    ``1e-20`` of its mean square hold only FFT rounding noise and count as empty.
     """
     lam_eq, ms_eq = equivalent_roughness_lines(result, wheel)
     b_eq, e_eq, _ = band_energies(lam_eq, ms_eq, "wavelength")

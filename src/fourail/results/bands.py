@@ -1,8 +1,7 @@
 """The band levels of a case (``fourail bands``): force levels and total effective roughness over realisations.
 
-`BandLevels` holds, for every roughness realisation, the force bands (`fourail.results.band_forces`) and
-the effective roughness (`fourail.results.band_roughness`), with their statistics. Levels are dB of the
-rms: force re 1 N, roughness re 1 um.
+`BandLevels` holds the force bands (`fourail.results.band_forces`) and the effective roughness
+(`fourail.results.band_roughness`) of every realisation, with their statistics.
 """
 
 from __future__ import annotations
@@ -36,9 +35,7 @@ __all__ = [
 
 @dataclass(frozen=True, eq=False)
 class BandLevels(Outputs):
-    """Force levels and total effective roughness of one wheel in 1/3-octave bands, over roughness realisations.
-
-    Made by `fourail.compute_bands`.
+    """Force levels and total effective roughness of one wheel in 1/3-octave bands (`fourail.compute_bands`).
 
     Attributes
     ----------
@@ -99,15 +96,7 @@ class BandLevels(Outputs):
                 f"{len(self.listed.to_dict()['bands'])} force bands)")
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready (the ``fourail bands --json`` format).
-
-        Returns
-        -------
-        dict
-            The case's ``K``, ``N`` and wheel, ``force_bands`` (``level_db`` of one realisation; ``mean_db``,
-            ``std_db``, ``min_db``, ``max_db`` of several), ``effective_roughness``, the omitted bands of both
-            and ``warnings``.
-        """
+        """JSON-ready dict (``fourail bands --json``): force bands, effective roughness, omitted bands, warnings."""
         filt = self.contact_filter
         eff = self.effective_roughness.to_dict()
         return {

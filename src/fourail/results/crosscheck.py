@@ -1,8 +1,7 @@
 """The Fourier-series solution against the independent time-domain model: the force harmonics of both.
 
-Both run the track with ``viscous`` damping ``k(1 + i eta omega/omega_ref)`` (the one convention the time
-domain represents exactly) and a linear contact spring. Harmonics: time factor ``exp(+i omega t)``, time
-origin at each wheel's position, single-sided amplitude ``2|P|``. Made by `fourail.cross_check`.
+Both use ``viscous`` damping ``k(1 + i eta omega/omega_ref)`` (the one the time domain represents exactly)
+and a linear contact spring; harmonics have time origin at each wheel's position. Made by `fourail.cross_check`.
 """
 
 from __future__ import annotations
@@ -29,12 +28,8 @@ class CrossCheck(Outputs):
 
     Attributes
     ----------
-    speed : float
-        ``c`` [m/s].
-    fundamental_frequency : float
-        ``f1`` [Hz]; harmonic ``m`` is at ``m f1``.
-    reference_frequency : float
-        ``omega_ref / 2 pi`` [Hz] of the viscous damping.
+    speed, fundamental_frequency, reference_frequency : float
+        ``c`` [m/s]; ``f1`` [Hz] (harmonic ``m`` at ``m f1``); ``omega_ref / 2 pi`` [Hz] of the damping.
     positions : tuple of float
         Wheel positions ``a_l`` [m] at ``t = 0``.
     fourier, timedomain : numpy.ndarray, shape (M, n)
@@ -149,8 +144,7 @@ class CrossCheck(Outputs):
         Returns
         -------
         dict
-            ``speed_m_s``, ``damping``, the reference and fundamental frequencies, ``timing_s``, ``wheels``
-            (``position_m`` and `components`) and ``warnings``.
+            The case's speed, damping and frequencies, ``timing_s``, ``wheels`` (`components` each), ``warnings``.
         """
         threshold = self.threshold if threshold is None else threshold
         return {

@@ -1,10 +1,8 @@
 """Results of the Fourier-series solver: force spectra and histories, equivalent roughness, validity checks.
 
-``P_l(t) = sum_n sum_k P[n, l, k] exp(i (k + n/N) Omega0 t)``, compressive force positive, ``t = 0``
-when wheel ``l`` is at its initial position ``a_l``. A component at ``f > 0`` is reported by its
-single-sided amplitude ``2|P|`` and phase ``angle(P)``, so ``P(t) = W + sum_f A_f cos(2 pi f t + phase_f)``.
-An `InteractionResult` is frozen data filled at solve time: it holds no solver, pickles, and exports
-without solving again. Derivations in ``docs/theory.md``.
+``P_l(t) = sum_n sum_k P[n, l, k] exp(i (k + n/N) Omega0 t)``, compressive force positive, ``t = 0`` when
+wheel ``l`` is at its initial position ``a_l``; a component at ``f > 0`` is reported by its single-sided
+amplitude ``2|P|`` and phase ``angle(P)``. Derivations: ``docs/theory.md``.
 """
 
 from __future__ import annotations
@@ -115,9 +113,7 @@ class Component:
 
 @dataclass(frozen=True, eq=False)
 class InteractionResult(Outputs):
-    """Solved Fourier coefficients of the wheel/rail forces and what follows from them.
-
-    Made by `fourail.solver.InteractionSolver.solve` with every array filled: it needs no solver afterwards.
+    """Solved Fourier coefficients of the wheel/rail forces and what follows from them: frozen data, no solver.
 
     Attributes
     ----------
@@ -129,10 +125,8 @@ class InteractionResult(Outputs):
         The wheels, with their initial positions ``a_l`` [m].
     roughness : Roughness
         The roughness solved for.
-    coefficients : numpy.ndarray
-        Complex force ``P[n, l, k + K]`` [N]; ``P[0, l, K] = W_l`` when the axle load is included.
-    roughness_coefficients : numpy.ndarray
-        Complex roughness ``Z[n, k + K]`` [m].
+    coefficients, roughness_coefficients : numpy.ndarray
+        Complex force ``P[n, l, k + K]`` [N] (``P[0, l, K] = W_l`` with the axle load), roughness ``Z[n, k + K]`` [m].
     axle_load : bool
         Whether the moving-axle-load excitation is included.
     mean_rail_displacement : numpy.ndarray
@@ -140,7 +134,7 @@ class InteractionResult(Outputs):
     equivalent_orders, equivalent_coefficients : numpy.ndarray
         ``k = 1..K``, and the complex ``(M, K)`` roughness ``Z^l_{0k}`` [m] equivalent to the axle load (Eq. 33).
     truncation : dict or None
-        The truncation check (see `convergence`); None if not made.
+        The truncation check (`convergence`); None if not made.
     existence : Existence or None
         The existence/uniqueness check (Eq. 32); None unless asked for.
     notes : tuple of WarningMessage
@@ -211,8 +205,7 @@ class InteractionResult(Outputs):
         wheel : int
             Wheel index (0-based).
         positive_only : bool
-            True: the components at ``f > 0`` with ``2|P|``. False: every solved component (``f <= 0``
-            and the static term ``W`` included) with ``|P|``.
+            True: the components at ``f > 0``, with ``2|P|``; False: every solved component, with ``|P|``.
 
         Returns
         -------
@@ -274,7 +267,7 @@ class InteractionResult(Outputs):
 
     # -- time/position histories ---------------------------------------------
     def force_history(self, t: ArrayLike, wheel: int = 0) -> np.ndarray:
-        """Compressive force ``P_l(t)`` [N] (Eq. 9), static load included when the axle load is.
+        """Compressive force ``P_l(t)`` [N] (Eq. 9), real, static load included when the axle load is.
 
         Parameters
         ----------
@@ -286,7 +279,6 @@ class InteractionResult(Outputs):
         Returns
         -------
         numpy.ndarray
-            Real force [N], of the shape of ``t``.
         """
         l = self._wheel_index(wheel)
         t = np.asarray(t, dtype=float)
@@ -296,7 +288,7 @@ class InteractionResult(Outputs):
         return np.real(np.exp(1j * np.multiply.outer(t, w[nz])) @ P[nz])
 
     def position_history(self, x: ArrayLike, wheel: int = 0) -> np.ndarray:
-        """Force [N] of `wheel` when it is at track positions `x` (``t = (x - a_l)/c``).
+        """Compressive force [N] of `wheel` when it is at track positions `x` (``t = (x - a_l)/c``).
 
         Parameters
         ----------
@@ -308,14 +300,13 @@ class InteractionResult(Outputs):
         Returns
         -------
         numpy.ndarray
-            Compressive force [N], of the shape of ``x``.
         """
         l = self._wheel_index(wheel)
         x = np.asarray(x, dtype=float)
         return self.force_history((x - self.wheels[l].position) / self.speed, l)
 
     def force_extremes(self, wheel: int = 0, samples_per_bay: int = 400) -> tuple[float, float]:
-        """Minimum and maximum force [N] over one period (``N`` bays), sampled.
+        """Minimum and maximum force ``(min, max)`` [N] over one period (``N`` bays), sampled.
 
         Parameters
         ----------
@@ -327,7 +318,6 @@ class InteractionResult(Outputs):
         Returns
         -------
         tuple of float
-            ``(min, max)`` [N].
         """
         key = ("ext", wheel, samples_per_bay)
         if key not in self._cache:
@@ -340,13 +330,7 @@ class InteractionResult(Outputs):
 
     # -- displacements -------------------------------------------------------
     def wheel_displacement(self) -> np.ndarray:
-        """Upward wheel displacement coefficients ``g P`` [m], zero for the static term.
-
-        Returns
-        -------
-        numpy.ndarray
-            Complex, of the shape of `coefficients`.
-        """
+        """Upward wheel displacement coefficients ``g P`` [m], shaped as `coefficients` (0 for the static term)."""
         out = np.zeros_like(self.coefficients)
         om = 2 * math.pi * self.frequencies()
         for l, w in enumerate(self.wheels):
@@ -355,15 +339,10 @@ class InteractionResult(Outputs):
         return out
 
     def rail_displacement(self) -> np.ndarray:
-        """Downward rail displacement coefficients at the contact points [m].
+        """Downward rail displacement coefficients [m] at the contact points, of the shape of `coefficients`.
 
-        Contact condition (Eq. 14): ``w_R = Z e^{i(k+n/N) beta0 a_l} - g P - P/k_H``; the mean
-        (``n = k = 0``) is `mean_rail_displacement` (Eq. 19).
-
-        Returns
-        -------
-        numpy.ndarray
-            Complex, of the shape of `coefficients`.
+        From the contact condition (Eq. 14), ``w_R = Z e^{i(k+n/N) beta0 a_l} - g P - P/k_H``; the mean is
+        `mean_rail_displacement` (Eq. 19).
         """
         K = self.harmonics
         b0 = 2.0 * math.pi / self.sleeper_spacing
@@ -418,26 +397,20 @@ class InteractionResult(Outputs):
 
     # -- validity -------------------------------------------------------------
     def convergence(self, reduced: int | None = None) -> dict[str, Any]:
-        """Truncation check made at solve time: change of the dynamic force when ``K`` is reduced.
+        """Truncation check made at solve time: change of the dynamic force when ``K`` is reduced to ``K_r``.
 
-        The solver solved again with ``|k| <= K_r`` (default ``floor(0.8 K)``, receptances reused) and stored
-        per wheel the RMS change of the common components relative to the RMS dynamic force.
+        Per wheel, the RMS change of the components ``|k| <= K_r`` relative to the RMS dynamic force; an
+        `InputError` if the result was solved without the check.
 
         Parameters
         ----------
         reduced : int, optional
-            ``K_r``; must be that of the stored check (for another:
-            `fourail.solver.InteractionSolver.truncation_checks`).
+            ``K_r``, that of the stored check (others: `fourail.solver.InteractionSolver.truncation_checks`).
 
         Returns
         -------
         dict
             ``reduced_harmonics``, ``relative_change`` (per wheel) and ``max_relative_change``.
-
-        Raises
-        ------
-        InputError
-            If the result was solved without the check, or for another ``K_r``.
         """
         if self.truncation is None:
             raise InputError("this result was solved without the truncation check (check_truncation=False or K = 1)")
@@ -468,8 +441,7 @@ class InteractionResult(Outputs):
         Returns
         -------
         list of WarningMessage
-            Those of reading the case (`inputs`), then `ContactLossWarning`, `TruncationWarning` and a failed
-            `ExistenceWarning`, then those noted at solve time (`notes`).
+            Those of the case (`inputs`), then contact loss, truncation, a failed existence check, then `notes`.
         """
         out = [] if self.inputs is None else [warning_message(m) for m in self.inputs.notes]
         for l, w in enumerate(self.wheels):
@@ -497,14 +469,10 @@ class InteractionResult(Outputs):
         return out
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready summary (the schema of ``fourail run --json``); never solves.
+        """JSON-ready summary, the schema of ``fourail run --json`` (never solves).
 
-        Returns
-        -------
-        dict
-            ``speed_m_s``, ``period_bays``, ``harmonics``, ``wheels`` (index, position, static load, force
-            extremes and components ``2|P|`` of each), ``warnings`` (``{"category", "message"}`` each),
-            ``existence`` (when checked) and ``timing_s`` (when known).
+        Keys ``speed_m_s``, ``period_bays``, ``harmonics``, ``wheels`` (position, static load, force extremes and
+        components ``2|P|`` of each), ``warnings``, and ``existence`` and ``timing_s`` when known.
         """
         wheels = []
         for l, w in enumerate(self.wheels):
@@ -550,11 +518,8 @@ class InteractionResult(Outputs):
         Parameters
         ----------
         name : {"spectrum", "history", "equivalent_roughness"}
-            ``spectrum``: every wheel's components at ``f >= 0`` (``wheel,
-            position_m, frequency_hz, amplitude_n, phase_rad, real_n,
-            imag_n``); ``history``: the force position-histories (``x_m`` and
-            ``force_wheel<l>_n``); ``equivalent_roughness``: Eq. (33)
-            (``wheel, order, wavelength_m, level_db, real_m, imag_m``).
+            ``spectrum``: every wheel's components at ``f >= 0`` (amplitude, phase, real and imaginary part);
+            ``history``: the force against position ``x_m``; ``equivalent_roughness``: Eq. (33).
         **options
             For ``history``: ``bays`` (default 1) and ``samples_per_bay`` (200).
 
@@ -565,16 +530,13 @@ class InteractionResult(Outputs):
         return table_columns(self, name, **options)
 
     def to_csv(self, path: str | os.PathLike, table: str = "spectrum", **options: Any) -> Path:
-        """Write one table (see `table`) as CSV with the self-describing header of `fourail.export`.
+        """Write one table as CSV with the self-describing header of `fourail.export`.
 
         Parameters
         ----------
         path : path-like
             File to write.
-        table : {"spectrum", "history", "equivalent_roughness"}
-            Which table.
-        **options
-            Passed to `table`.
+        table, **options : As ``name`` and ``**options`` of `table`.
 
         Returns
         -------
@@ -736,16 +698,13 @@ def _equivalent(result: InteractionResult) -> list[Column]:
 
 
 def table_columns(result: InteractionResult, name: str, **options: Any) -> list[Column]:
-    """The columns of table `name` of `result` (see `InteractionResult.table`).
+    """The columns of table `name` of `result`.
 
     Parameters
     ----------
     result : InteractionResult
         The solved case.
-    name : {"spectrum", "history", "equivalent_roughness"}
-        Which table.
-    **options
-        For ``history``: ``bays`` and ``samples_per_bay``.
+    name, **options : As `InteractionResult.table`.
 
     Returns
     -------

@@ -1,9 +1,8 @@
 """The result of a harmonic-roughness sweep: the force at the excitation frequency, frequency by frequency.
 
-Made by `fourail.solver.sweep_frequencies`. The force is the compressive force coefficient ``P`` [N]
-(time factor ``exp(+i 2 pi f t)``, single-sided amplitude ``2|P|``) of the roughness alone; the
-moving-axle-load component at the same frequency (only on multiples of ``c/L``) is kept apart, and the
-linear total is their sum. Levels are dB of the rms re 1 N (`fourail.bands.FORCE_LEVEL_CONVENTION`).
+Made by `fourail.solver.sweep_frequencies`: the compressive force coefficient ``P`` [N] (time factor
+``exp(+i 2 pi f t)``, single-sided amplitude ``2|P|``) of the roughness alone, the moving-axle-load
+component at the same frequency (on multiples of ``c/L``) kept apart. Levels are dB of the rms re 1 N.
 """
 
 from __future__ import annotations
@@ -143,13 +142,7 @@ class HarmonicSweep:
         return np.asarray(level_db(self.force_amplitude(total=total)[:, wheel] ** 2, REFERENCE_FORCE))
 
     def contact_loss(self) -> np.ndarray:
-        """Where ``2|P|`` of the total exceeds the static load, so the force would turn tensile.
-
-        Returns
-        -------
-        numpy.ndarray
-            ``(R,)`` bool.
-        """
+        """Where the total ``2|P|`` exceeds the static load, so the force turns tensile (``(R,)`` bool)."""
         return np.any(self.force_amplitude(total=True) >= self.static_load[None, :], axis=1)
 
     def warnings(self, tolerance: float = 1e-3) -> list[str]:
@@ -181,12 +174,7 @@ class HarmonicSweep:
         return out
 
     def to_rows(self) -> list[dict]:
-        """One row per frequency and wheel, keyed by the column names of `table`.
-
-        Returns
-        -------
-        list of dict
-        """
+        """One row per frequency and wheel (a dict keyed by the column names of `table`)."""
         rows = []
         amp = self.force_amplitude()
         tot = self.force_amplitude(total=True)
@@ -221,12 +209,7 @@ class HarmonicSweep:
         return [Column(n, [r[n] for r in rows], u, d) for n, u, d in _ROW_COLUMNS]
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``speed_m_s``, ``harmonics``, the roughness, ``force_level_convention``, ``warnings``, ``rows``.
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready dict: ``speed_m_s``, ``harmonics``, roughness, level convention, ``warnings``, ``rows``."""
         return jsonable({
             "speed_m_s": self.speed,
             "harmonics": self.harmonics,
