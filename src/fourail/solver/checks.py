@@ -1,7 +1,4 @@
-"""Checks of a solution: convergence in the truncation ``K`` and existence/uniqueness (paper Eq. 32).
-
-The arithmetic is here; the solver (`fourail.solver.interaction`) solves and fills them into the result.
-"""
+"""Checks of a solution, filled into the result by the solver: convergence in ``K`` and existence (paper Eq. 32)."""
 
 from __future__ import annotations
 
@@ -18,19 +15,18 @@ __all__ = ["default_reduced_harmonics", "truncation_summary", "regularity_summar
 
 
 def default_reduced_harmonics(harmonics: int, reduced: int | None = None) -> int:
-    """Truncation ``K_r`` of the convergence check: ``floor(0.8 K)`` (at least 1) unless given.
+    """Truncation ``K_r`` of the convergence check, ``1 <= K_r < K``: ``floor(0.8 K)`` (at least 1) unless given.
 
     Parameters
     ----------
     harmonics : int
-        The truncation ``K`` of the solution.
+        The truncation ``K`` of the solution (``K = 1`` has no ``K_r``: `InputError`).
     reduced : int, optional
         The reduced truncation asked for.
 
     Returns
     -------
     int
-        ``K_r`` with ``1 <= K_r < K`` (`InputError` if there is none, as for ``K = 1``).
     """
     Kr = int(reduced if reduced is not None else max(1, math.floor(0.8 * harmonics)))
     if not (1 <= Kr < harmonics):

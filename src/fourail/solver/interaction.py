@@ -8,10 +8,9 @@ exp(i (k + n/N) Omega0 t)`` (Eq. 9), and block ``n`` solves on its own (Eqs. 16,
         = Z_{nk} e^{i (k + n/N) \beta_0 a_l}
           \; [- \sum_j r^{lj}_{-k}(0) W_j \text{ for } n = 0],
 
-with ``k, m`` in ``-K..K`` (``k, m != 0`` for ``n = 0``, where ``P_00 = W``) and the cross-receptances
-``r^{lj}_mu(Omega) = r_mu(Omega; a_l - a_j) exp(-i mu beta0 a_j)``. The matrices do not depend on the
-roughness: `InteractionSolver` keeps them (and their LU factors), so a new roughness is a triangular solve.
-Derivation: ``docs/theory.md``, section 5.
+with ``k, m`` in ``-K..K`` (``k, m != 0`` for ``n = 0``, where ``P_00 = W``) and ``r^{lj}_mu(Omega) =
+r_mu(Omega; a_l - a_j) exp(-i mu beta0 a_j)``. The matrices do not depend on the roughness: `InteractionSolver`
+keeps them and their LU factors. Derivation: ``docs/theory.md``, section 5.
 """
 
 from __future__ import annotations
@@ -94,7 +93,7 @@ class _Block:
 
 
 def assemble_matrix(C: np.ndarray, diagonal: np.ndarray, keep: np.ndarray, harmonics: int) -> np.ndarray:
-    """Matrix of Eq. (22)/(24): cross receptances ``C`` on the kept orders plus the wheel diagonal.
+    """Wheel-major matrix of Eq. (22)/(24): cross receptances ``C`` on the kept orders plus the wheel diagonal.
 
     Parameters
     ----------
@@ -110,7 +109,6 @@ def assemble_matrix(C: np.ndarray, diagonal: np.ndarray, keep: np.ndarray, harmo
     Returns
     -------
     numpy.ndarray
-        Wheel-major matrix (row ``l*len(keep) + i``).
     """
     idx = keep + harmonics
     M = C.shape[0]
@@ -178,9 +176,7 @@ class InteractionSolver:
         self._notes: list = []  # FourailWarning messages issued while computing (receptances, ...)
 
     def check_resources(self, blocks: int) -> Any:
-        """Estimate memory and time of `blocks` blocks (`fourail.resources`); refuse above the memory limit.
-
-        A `MemoryEstimateWarning` above a quarter of the limit or a minute.
+        """Estimate memory and time of `blocks` blocks; refuse above the memory limit, warn above a quarter or a minute.
 
         Parameters
         ----------
@@ -211,11 +207,10 @@ class InteractionSolver:
         return uniq, inv.reshape(d.shape)
 
     def cross_receptances(self, sigma: float) -> np.ndarray:
-        """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K.
+        """``C[l, j, k, m] = r^{lj}_{m-k}((m + sigma) Omega0)`` [m/N], k, m in -K..K, complex ``(M, M, 2K+1, 2K+1)``.
 
-        For a response real in time (hysteretic or viscous damping, no function support) the blocks ``sigma``
-        and ``1 - sigma`` are conjugate mirror images, ``C_{1-sigma}[l, j, k, m] = conj C_sigma[l, j, -1-k, -1-m]``:
-        one evaluation on the orders ``-K-1..K`` serves both.
+        For a response real in time (hysteretic or viscous damping) the blocks ``sigma`` and ``1 - sigma`` are
+        mirror images, ``C_{1-sigma}[l, j, k, m] = conj C_sigma[l, j, -1-k, -1-m]``: one evaluation serves both.
 
         Parameters
         ----------
@@ -225,7 +220,6 @@ class InteractionSolver:
         Returns
         -------
         numpy.ndarray
-            Complex ``(M, M, 2K+1, 2K+1)``.
         """
         key = round(float(sigma), 12)
         if self._source is not None:
@@ -319,12 +313,8 @@ class InteractionSolver:
 
         Returns
         -------
-        matrix : numpy.ndarray
-            Wheel-major: row ``l*len(keep) + i``.
-        keep : numpy.ndarray
-            The kept orders (``k = 0`` removed for ``sigma = 0``).
-        C : numpy.ndarray
-            The cross receptances.
+        matrix, keep, C : numpy.ndarray
+            The wheel-major matrix, the kept orders (``k = 0`` removed for ``sigma = 0``) and the cross receptances.
         """
         if C is None:
             C = self.cross_receptances(sigma)
@@ -371,10 +361,8 @@ class InteractionSolver:
 
         Returns
         -------
-        orders : numpy.ndarray
-            ``k = -K..K`` without 0.
-        excitation : numpy.ndarray
-            Complex ``(M, 2K)``: the right-hand side of wheel ``l`` at order ``k``.
+        orders, excitation : numpy.ndarray
+            ``k = -K..K`` without 0, and the complex ``(M, 2K)`` right-hand side of wheel ``l`` at order ``k``.
         """
         blk = self._block(0.0)
         return blk.keep.copy(), blk.axle_rhs.copy()
@@ -390,9 +378,9 @@ class InteractionSolver:
         return np.arange(-self.harmonics, self.harmonics + 1)
 
     def reduced(self, harmonics: int) -> "InteractionSolver":
-        """Solver of truncation ``harmonics < K`` whose blocks are sub-blocks of this one's (kept, one per ``K_r``).
+        """Solver of truncation ``harmonics < K`` on sub-blocks of this one's (kept, one per ``K_r``).
 
-        Its cross receptances are entries of this solver's, so a truncation check costs no receptance evaluation.
+        Its cross receptances are entries of this solver's: a truncation check costs no receptance evaluation.
 
         Parameters
         ----------
@@ -426,11 +414,8 @@ class InteractionSolver:
 
         Returns
         -------
-        Z : numpy.ndarray
-            Complex roughness coefficients ``Z[n, k + K]`` [m], shape ``(N, 2K+1)``.
-        P : numpy.ndarray
-            Complex force coefficients ``P[n, l, k + K]`` [N], shape ``(N, M, 2K+1)``; ``P[0, l, K] = W_l``
-            with the axle load.
+        Z, P : numpy.ndarray
+            Complex ``Z[n, k + K]`` [m] and ``P[n, l, k + K]`` [N] (``P[0, l, K] = W_l`` with the axle load).
         """
         roughness = Smooth() if roughness is None else roughness
         L = self.track.sleeper_spacing
@@ -533,15 +518,12 @@ class InteractionSolver:
     def truncation_checks(
         self, Z: np.ndarray, P: np.ndarray, *, axle_load: bool, reduced: int | None = None
     ) -> list[dict[str, Any] | None]:
-        """Truncation check of solutions: the change of the dynamic force when ``K`` is reduced.
-
-        The lines ``|k| <= K_r`` are solved again with the sub-blocks (receptances reused); see
-        `fourail.solver.checks.truncation_summary`.
+        """Truncation checks of ``R`` solutions: lines ``|k| <= K_r`` solved again on the sub-blocks.
 
         Parameters
         ----------
         Z, P : numpy.ndarray
-            Complex roughness ``(R, N, 2K+1)`` [m] and force ``(R, N, M, 2K+1)`` [N] coefficients of ``R`` solutions.
+            Complex roughness ``(R, N, 2K+1)`` [m] and force ``(R, N, M, 2K+1)`` [N] coefficients.
         axle_load : bool
             Whether ``P`` includes the moving-axle-load excitation.
         reduced : int, optional
@@ -550,7 +532,7 @@ class InteractionSolver:
         Returns
         -------
         list of dict or None
-            One summary per solution; None for ``K = 1``.
+            One `fourail.solver.checks.truncation_summary` per solution; None for ``K = 1``.
         """
         K = self.harmonics
         if K < 2 and reduced is None:
@@ -635,18 +617,16 @@ class InteractionSolver:
         return out
 
     def existence_check(self, points: int = 8, settings: SolverSettings | None = None) -> Existence:
-        """Regularity of the Eq. (32) matrices over ``sigma`` in ``[0, 1)``.
+        """Regularity of the Eq. (32) matrices over ``sigma`` in ``[0, 1)``, solved blocks reused.
 
-        For ``sigma = 0`` the reduced matrix of Eq. (27) (``k != 0``): the rigid wheel receptance is undefined at
-        0 Hz. Blocks already solved are reused.
+        For ``sigma = 0`` the reduced matrix of Eq. (27) (``k != 0``): the rigid wheel receptance is undefined at 0 Hz.
 
         Parameters
         ----------
         points : int
             Number of values ``sigma = i / points``.
         settings : SolverSettings, optional
-            For the blocks not solved yet (default: this solver's with ``rtol = 1e-6`` and the methods' own
-            extra segments).
+            For the blocks not solved yet (default: this solver's, ``rtol = 1e-6``, the methods' own segments).
 
         Returns
         -------

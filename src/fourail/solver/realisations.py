@@ -18,10 +18,7 @@ def solve_realisations(
     solver: InteractionSolver, roughnesses: Sequence[Roughness], *, axle_load: bool = True,
     check_truncation: bool = True,
 ) -> list[InteractionResult]:
-    """Solve several roughness realisations with one factorised solver.
-
-    Realisations of one period ``N`` are solved together (`InteractionSolver.solve_many`), their truncation
-    checks too: each further realisation costs a triangular solve.
+    """Solve roughness realisations with one solver, those of one period together (`InteractionSolver.solve_many`).
 
     Parameters
     ----------

@@ -1,11 +1,9 @@
 """Harmonic-roughness sweeps: the force at the excitation frequency over frequencies and speeds.
 
 A harmonic roughness ``z(x) = A cos(2 pi x / lambda + phi)`` (positive upwards, ``x = 0`` on a sleeper)
-excites at speed ``c`` the frequency ``f = c/lambda``. With ``L/lambda = f/f0 = k + n/N`` (``f0 = c/L``,
-paper Eq. 8) the force at ``f`` lies in block ``n`` of the ``N``-bay problem, independent of the others: a
-sweep solves one block per distinct ``n/N`` and one right-hand side per frequency, each frequency moved to
-the nearest ``(k + n/N) f0`` with ``N <= max_bays``. The result is the force of the roughness alone, the
-axle-load component kept apart (`fourail.results.HarmonicSweep`).
+excites ``f = c/lambda``. With ``L/lambda = f/f0 = k + n/N`` (``f0 = c/L``, paper Eq. 8) its force lies in
+block ``n`` of the ``N``-bay problem alone: a sweep solves one block per distinct ``n/N``, one right-hand
+side per frequency, each frequency moved to the nearest ``(k + n/N) f0`` with ``N <= max_bays``.
 """
 
 from __future__ import annotations
@@ -44,10 +42,8 @@ def grid_frequencies(speed: float, sleeper_spacing: float, frequencies: ArrayLik
 
     Parameters
     ----------
-    speed : float
-        [m/s].
-    sleeper_spacing : float
-        ``L`` [m].
+    speed, sleeper_spacing : float
+        ``c`` [m/s] and ``L`` [m].
     frequencies : array_like
         Requested frequencies [Hz], positive.
     max_bays : int
@@ -84,8 +80,7 @@ def block_coefficients(orders: ArrayLike, sigma: float, harmonics: int, amplitud
     """Roughness coefficients ``Z_{nk}`` [m] of block ``sigma = n/N`` for harmonics of orders `orders`.
 
     ``z = A cos((k + n/N) beta0 x + phi)`` puts ``(A/2) e^{i phi}`` at order ``k`` of block ``n`` and its
-    conjugate at order ``-(k + 1)`` of block ``N - n`` (``-k`` of block 0 when ``n = 0``), as
-    `fourail.roughness.Harmonic` of wavelength ``L/(k + sigma)``.
+    conjugate at order ``-(k + 1)`` of block ``N - n``, as `fourail.roughness.Harmonic`.
 
     Parameters
     ----------
@@ -155,11 +150,9 @@ def sweep_frequencies(
     amplitude, phase : float
         Roughness amplitude ``A`` [m] (the response is linear in it) and phase at ``x = 0`` [rad].
     max_bays : int
-        Largest period of the grid [bays]: one block per distinct ``n/N`` (at most 23 for ``N <= 8``, 12
-        evaluated with hysteretic or viscous damping).
+        Largest period of the grid [bays]: one block per distinct ``n/N`` (at most 23 for ``N <= 8``).
     harmonics : int, optional
-        Truncation ``K``, at least 5 above every excitation order; default: the highest order plus
-        `TRUNCATION_MARGIN` (``settings.harmonics`` is not used).
+        Truncation ``K``, at least 5 above every excitation order (default: the highest plus `TRUNCATION_MARGIN`).
     settings : SolverSettings, optional
         Receptance method and tolerances.
     solver : InteractionSolver, optional
