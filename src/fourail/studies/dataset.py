@@ -1,10 +1,8 @@
 """The study's `xarray.Dataset` and its netCDF (h5netcdf) and zarr files.
 
-Dimensions: one per swept key, named by it (``mode = "product"``), or one ``point`` dimension with a
-coordinate per key (``"zip"``), then the outputs' own. Every variable carries ``units``; ``status`` is 1
-for a solved point, -1 for a failed one (``error`` holds the message). netCDF has no complex type: a
-complex ``x`` is stored as ``x_real`` and ``x_imag``. Files are written under a temporary name and renamed
-when complete. Layout and attributes: ``docs/scaling.md``.
+Dimensions: one per swept key (``mode = "zip"``: one ``point``), then the outputs' own; ``status`` is 1 for
+a solved point, -1 for a failed one (message in ``error``). netCDF stores a complex ``x`` as ``x_real`` and
+``x_imag``. Files are written under a temporary name and renamed when complete. Layout: ``docs/scaling.md``.
 """
 
 from __future__ import annotations

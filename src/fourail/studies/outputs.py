@@ -1,9 +1,8 @@
 """Output variables of a study: a registry of named outputs, each a set of Dataset variables.
 
-An `Output` declares its variables (own dimensions beyond the swept ones, dtype, units, description) for a
-`StudyShape` known before any work starts, and computes them at one point from its
-`fourail.results.InteractionResult`; padding (fewer wheels, a shorter period or a smaller ``K`` than the
-largest) is NaN. `register_output` adds one; an unknown name is refused with the known ones.
+An `Output` declares its variables (own dimensions, dtype, units, description) for a `StudyShape` known
+before any work starts, and computes them at a point from its `fourail.results.InteractionResult`; padding
+(fewer wheels, a shorter period or a smaller ``K`` than the largest) is NaN.
 """
 
 from __future__ import annotations
@@ -28,12 +27,8 @@ class StudyShape:
 
     Parameters
     ----------
-    wheels : int
-        Largest number of wheels ``M``.
-    blocks : int
-        Largest roughness period ``N`` [bays] (blocks ``n = 0..N-1``).
-    harmonics : int
-        Largest truncation ``K``.
+    wheels, blocks, harmonics : int
+        Largest number of wheels ``M``, roughness period ``N`` [bays] and truncation ``K``.
     """
 
     wheels: int
@@ -96,8 +91,7 @@ class Output:
     variables : callable
         ``variables(shape: StudyShape) -> list of Variable``.
     compute : callable
-        ``compute(point: Point, shape: StudyShape) -> {variable name: numpy array}``
-        with the shapes of the variables' own dimensions.
+        ``compute(point: Point, shape: StudyShape) -> {variable name: numpy array}`` of the variables' own shapes.
     coords : callable
         ``coords(shape) -> {dimension: (values, attrs)}`` of the output's own dimensions.
     """
@@ -112,7 +106,7 @@ _REGISTRY: dict[str, Output] = {}
 
 
 def register_output(output: Output) -> Output:
-    """Add an output to the registry (replacing one of the same name).
+    """Add an output to the registry (replacing one of the same name) and return it.
 
     Parameters
     ----------
@@ -122,19 +116,13 @@ def register_output(output: Output) -> Output:
     Returns
     -------
     Output
-        The same output.
     """
     _REGISTRY[output.name] = output
     return output
 
 
 def available_outputs() -> list[str]:
-    """Names of the registered outputs.
-
-    Returns
-    -------
-    list of str
-    """
+    """Names of the registered outputs."""
     return sorted(_REGISTRY)
 
 

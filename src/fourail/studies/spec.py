@@ -1,12 +1,10 @@
 """Study files: a base case plus ``[sweep]`` of dotted case keys, expanded into points and checked.
 
-A study file (TOML) holds the base case (``case = "file.toml"``, relative to the study file, or an inline
-``[base]`` table; neither: the default case), ``outputs = [...]`` (`fourail.studies.available_outputs`)
-and ``[sweep]``: per dotted case key (``"motion.speed"``, ``"wheels.0.mass"``: an integer part indexes an
-array of tables) an array of values, a ``{start, stop, num, scale = "linear" | "log"}`` table or a
-``{range = [first, last(, step)]}`` table of integers, inclusive; ``mode = "product"`` (every combination)
-or ``"zip"`` (paired arrays, one ``point`` dimension). Nothing is evaluated, and every point's case is
-built before any work starts, so a bad value is reported first, naming the key. Guide: ``docs/scaling.md``.
+A study file holds the base case (``case = "file.toml"`` or a ``[base]`` table), ``outputs = [...]`` and
+``[sweep]``: per dotted key (``"wheels.0.mass"``: an integer part indexes an array) an array of values, a
+``{start, stop, num, scale}`` table or a ``{range = [first, last(, step)]}`` table; ``mode = "product"``
+or ``"zip"``. Nothing is evaluated, and every point's case is built before any work starts. Study files
+in full: ``docs/scaling.md``.
 """
 
 from __future__ import annotations
@@ -118,7 +116,7 @@ def _int_range(key: str, table: Mapping[str, Any]) -> list[int]:
 
 
 def sweep_values(key: str, spec: Any) -> list[Any]:
-    """The values of one swept key.
+    """The values of one swept key, in order (wheel-set names stay names).
 
     Parameters
     ----------
@@ -130,7 +128,6 @@ def sweep_values(key: str, spec: Any) -> list[Any]:
     Returns
     -------
     list
-        The values, in order (wheel-set names stay names).
     """
     if isinstance(spec, list):
         if not spec:
@@ -261,12 +258,7 @@ class StudySpec:
         return math.prod(self.shape)
 
     def point_values(self) -> list[dict[str, Any]]:
-        """Swept values ``{key: value}`` of every point, in C order of `shape`.
-
-        Returns
-        -------
-        list of dict
-        """
+        """Swept values ``{key: value}`` of every point, in C order of `shape`."""
         if not self.sweep:
             return [{}]
         if self.mode == "zip":
@@ -291,17 +283,7 @@ class StudySpec:
         return spec
 
     def cases(self) -> list[Case]:
-        """Every point's `Case`, built and checked before any work starts (in C order of `shape`).
-
-        Returns
-        -------
-        list of Case
-
-        Raises
-        ------
-        InputError
-            Naming the swept values of the first bad point and the offending key.
-        """
+        """Every point's `Case` (C order of `shape`), built and checked before any work; errors name the point."""
         out, seen = [], {}
         for values in self.point_values():
             mapping = self.point_mapping(values)
@@ -316,12 +298,7 @@ class StudySpec:
         return out
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form (stored in the Dataset's attributes and the resume folder).
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready form (stored in the Dataset's attributes and the resume folder)."""
         return {"title": self.title, "base": self.base, "mode": self.mode, "outputs": list(self.outputs),
                 "sweep": [[k, list(v)] for k, v in self.sweep]}
 
@@ -402,7 +379,6 @@ def sweep_from_arguments(sweep: Mapping[str, Any] | Sequence[tuple[str, Any]], m
     Returns
     -------
     dict
-        The ``[sweep]`` table.
     """
     table = dict(sweep.items() if isinstance(sweep, Mapping) else sweep)
     table["mode"] = mode

@@ -1,10 +1,8 @@
 """Splitting a study into tasks and running one task (in this process or in any worker).
 
-Points whose cases share track, wheels, speed and solver settings share one
-`fourail.solver.InteractionSolver` (its receptance blocks, 0.1-1 s each, computed once; only the roughness
-differs); each such group is one task, split when larger than ``points_per_task``. `run_task` takes and
-returns plain data, so any `concurrent.futures.Executor` can run it (`fourail.pool.run_tasks`). Each point
-is solved by `fourail.solve`, the function of ``fourail run``.
+Points that share track, wheels, speed and solver settings share one `fourail.solver.InteractionSolver`
+(its receptance blocks, 0.1-1 s each, are computed once): each such group is one task. `run_task` takes
+and returns plain data, so any `concurrent.futures.Executor` can run it; each point is solved by `fourail.solve`.
 """
 
 from __future__ import annotations
