@@ -1,10 +1,9 @@
 """Case files (TOML) to a `Case`: one reader for every table, with errors that name the key.
 
-Tables: ``title``, ``[track]`` (and ``[track.rail]``, ``.pad``, ``.sleeper``, ``.ballast``), ``[[wheels]]``,
-``[motion]``, ``[roughness]`` and ``[contact_filter]`` (`fourail.io.roughness_table`), ``[solver]``,
-``[timedomain]``, ``[wear]`` and ``[[traffic]]`` (`fourail.io.growth_table`), ``[sweep]``
-(`fourail.io.sweep_table`). An omitted table takes the values of `DEFAULT_CASE`; an unknown key is an error
-listing the accepted ones. Every key, its unit and default: ``docs/cases.md``.
+An omitted table takes the values of `DEFAULT_CASE`; an unknown key is an error listing the accepted ones.
+``[roughness]`` and ``[contact_filter]`` are read by `fourail.io.roughness_table`, ``[wear]`` and
+``[[traffic]]`` by `fourail.io.growth_table`, ``[sweep]`` by `fourail.io.sweep_table`. Every table and key,
+with units and defaults: ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -88,12 +87,7 @@ class TimeDomainOptions:
     table: tuple = ()
 
     def settings_kwargs(self) -> dict[str, Any]:
-        """Keyword arguments of `fourail.timedomain.TimeDomainSettings`.
-
-        Returns
-        -------
-        dict
-        """
+        """Keyword arguments of `fourail.timedomain.TimeDomainSettings` (a dict)."""
         return dict(self.settings)
 
 
@@ -150,8 +144,7 @@ class Case:
     timedomain_options : TimeDomainOptions
         The checked ``[timedomain]`` table.
     spec : dict, optional
-        The resolved case-file tables (defaults filled in, file names absolute), carried by the outputs;
-        default: the tables of the components (`fourail.io.resolved.tables_of_components`).
+        The resolved case-file tables carried by the outputs (default: those of the components).
     notes : tuple of WarningMessage
         Warnings issued while reading (e.g. a resampled profile), listed with the results.
     growth : GrowthSetup or None
@@ -211,6 +204,8 @@ class Case:
     def with_tables(self, **tables: Mapping[str, Any] | Any) -> Case:
         """This case with case-file tables replaced, read again (as `load_case` ``overrides``).
 
+        An `InputError` for a case built from components: change its fields with `dataclasses.replace`.
+
         Parameters
         ----------
         **tables
@@ -220,11 +215,6 @@ class Case:
         Returns
         -------
         Case
-
-        Raises
-        ------
-        InputError
-            For a case built from components (change its fields with `dataclasses.replace`).
         """
         if getattr(self, "_built", False):
             raise InputError("this case was built from components, not read from a case file: change its fields "
@@ -342,30 +332,24 @@ def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:
 
 def load_case(path: str | Path | None = None, *, speed: float | None = None, harmonics: int | None = None,
               overrides: Mapping[str, Mapping[str, Any]] | None = None) -> Case:
-    """Read a TOML case file (tables and keys: ``docs/cases.md``).
+    """Read a TOML case file; every error is one line naming the file, table and key.
 
     Parameters
     ----------
     path : str or Path, optional
-        The case file; None: `DEFAULT_CASE`. A ``.json`` or ``.csv`` output of fourail is read for the
-        resolved case it carries, so ``fourail run out/result.json`` repeats a computation.
+        The case file; None: `DEFAULT_CASE`. A ``.json`` or ``.csv`` output of fourail is read for the case it
+        carries, so ``fourail run out/result.json`` repeats a computation.
     speed : float, optional
-        Replaces ``[motion] speed`` [m/s] before the roughness is built (a ``frequency`` harmonic keeps its
-        frequency).
+        Replaces ``[motion] speed`` [m/s] before the roughness is built (a ``frequency`` harmonic keeps it).
     harmonics : int, optional
         Replaces ``[solver] harmonics`` (1..400).
     overrides : mapping, optional
         Table name -> keys replacing those of the table (None removes a key), e.g.
-        ``{"track": {"damping": "viscous"}}``; the resolved case (`Case.spec`) is then the case solved.
+        ``{"track": {"damping": "viscous"}}``; `Case.spec` is then the case solved.
 
     Returns
     -------
     Case
-
-    Raises
-    ------
-    InputError
-        With a one-line message naming the file, table and key.
     """
     if path is None:
         spec: dict[str, Any] = dict(DEFAULT_CASE)

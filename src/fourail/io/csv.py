@@ -1,8 +1,7 @@
-"""CSV data files of a case: roughness profiles and tabulated wheel receptances.
+"""CSV data files of a case: roughness profiles and tabulated wheel receptances (formats: ``docs/cases.md``).
 
-Reading skips ``#`` lines and blank lines, and takes a profile with or without its header line. Writing
-goes through `fourail.export.write_csv`: a written profile carries the self-describing ``#`` header and
-reads back exactly. File formats: the CSV section of ``docs/cases.md``.
+Reading skips ``#`` and blank lines, a header line is optional; a profile written by `write_profile_csv`
+carries the self-describing header of `fourail.export` and reads back exactly.
 """
 
 from __future__ import annotations
@@ -50,7 +49,7 @@ def _numbers(line: str) -> list[float] | None:
 
 
 def read_profile_csv(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
-    """Read a roughness profile: position ``x`` [m] and height ``z`` [m], after an optional header line.
+    """Read a roughness profile: at least 4 rows of position ``x`` (increasing) and height ``z``.
 
     Parameters
     ----------
@@ -61,11 +60,6 @@ def read_profile_csv(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     -------
     x, z : numpy.ndarray
         Positions [m] and heights [m], positive upwards.
-
-    Raises
-    ------
-    InputError
-        If a data row is not two finite numbers, ``x`` does not increase, or there are fewer than 4 rows.
     """
     name = os.fspath(path)
     lines = _data_lines(path, "profile file")

@@ -1,8 +1,7 @@
 """The ``[wear]`` and ``[[traffic]]`` tables of a case file, read into `fourail.growth` objects.
 
-``[wear]`` holds the wear law (`fourail.growth.wear.WearLaw`), the growth period ``period_bays`` and the
-``linearisation``; each ``[[traffic]]`` table one traffic class (default: the case's wheels at its speed,
-one pass). Keys, units and defaults: the ``[wear]`` and ``[[traffic]]`` sections of ``docs/cases.md``.
+``[wear]``: the wear law, ``period_bays`` and ``linearisation``; each ``[[traffic]]`` table: one traffic
+class (default: the case's wheels at its speed, one pass). Keys and defaults: ``docs/cases.md``.
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
 """The resolved case: a case file with every default filled in, carried by every output.
 
-`resolved_case` writes out every value the reader used (the track preset merged with its overrides, each
-wheel's mass, load and contact stiffness, the speed, the solver settings, absolute file names), as
-TOML-equivalent JSON: `fourail.io.case_from_mapping` of it gives the same `Case` from any folder. JSON
-outputs carry it as ``"case"``, CSV outputs as a ``# case: {...}`` header line; `case_from_output` reads it.
+`resolved_case` writes out every value the reader used (preset merged with its overrides, each wheel's
+mass, load and contact stiffness, solver settings, absolute file names) as TOML-equivalent JSON, from which
+`fourail.io.case_from_mapping` gives the same `Case`. Outputs carry it as JSON ``"case"`` or a CSV
+``# case: {...}`` line; `case_from_output` reads it back.
 """
 
 from __future__ import annotations

@@ -1,9 +1,7 @@
 """The ``[roughness]`` and ``[contact_filter]`` tables of a case file, to roughness objects.
 
-Every key of ``[roughness]`` is checked here once, and the roughness built once per realisation, with the
-``[contact_filter]`` applied before solving (paper Eq. 5: the roughness of Eq. 4 is the filtered one; how
-it acts on each type: `fourail.roughness.ContactFilter.apply`). Keys, units and defaults: the
-``[roughness]`` and ``[contact_filter]`` sections of ``docs/cases.md``.
+Each key is checked here once and the roughness built once per realisation, contact-filtered before
+solving (paper Eq. 5; `fourail.roughness.ContactFilter.apply`). Keys: ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -295,8 +293,9 @@ def roughness_realisations(
 def case_contact_filter(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> ContactFilter | None:
     """The `ContactFilter` of a whole case-file mapping, or None without ``[contact_filter]``.
 
-    The Hertz patch takes the first wheel's static load and the radii of the first ``[[wheels]]`` table
-    (else the preset wheel's ``radius``), unless ``[contact_filter]`` gives them.
+    The Hertz patch takes the first wheel's static load and the radii of the first ``[[wheels]]`` table (else
+    the preset wheel's ``radius``), unless ``[contact_filter]`` gives them; wheels of different static loads
+    need ``half_length`` or ``load`` (one filter serves all).
 
     Parameters
     ----------
@@ -308,12 +307,6 @@ def case_contact_filter(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> 
     Returns
     -------
     ContactFilter or None
-
-    Raises
-    ------
-    InputError
-        Also for a Hertz patch of wheels with different static loads: one filter serves all wheels (give
-        ``half_length`` or ``load``).
     """
     filt = case_spec.get("contact_filter")
     if filt is None:

@@ -1,8 +1,7 @@
 """The ``[sweep]`` table of a case: the harmonic-roughness sweep of ``fourail sweep``.
 
-``fourail sweep`` solves a harmonic roughness ``z = A cos(2 pi f x / c)`` (positive upwards, ``x = 0`` on a
-sleeper) at many frequencies ``f`` and speeds ``c``. The table holds all it sweeps, so a sweep read back from
-its output repeats the computation. Keys, ranges and defaults: the ``[sweep]`` section of ``docs/cases.md``.
+The table holds all a sweep of ``z = A cos(2 pi f x / c)`` over frequencies ``f`` and speeds ``c`` needs, so
+a sweep read back from its output repeats the computation. Keys, ranges and defaults: ``docs/cases.md``.
 """
 
 from __future__ import annotations
@@ -57,23 +56,13 @@ class SweepSetup:
     harmonics: int | None = None
 
     def frequency_hz(self) -> np.ndarray:
-        """The excitation frequencies [Hz] asked for (before they are moved onto the grid).
-
-        Returns
-        -------
-        numpy.ndarray
-        """
+        """The excitation frequencies [Hz] asked for (before they are moved onto the grid)."""
         if self.frequencies is not None:
             return np.asarray(self.frequencies, dtype=float)
         return np.geomspace(self.fmin, self.fmax, self.points)
 
     def to_table(self) -> dict[str, Any]:
-        """The table with every value filled in (TOML-ready: no None values).
-
-        Returns
-        -------
-        dict
-        """
+        """The table with every value filled in (TOML-ready: no None values)."""
         out: dict[str, Any] = {"speeds": list(self.speeds)}
         if self.frequencies is not None:
             out["frequencies"] = list(self.frequencies)
