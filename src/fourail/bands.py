@@ -1,11 +1,9 @@
 """One-third-octave band arithmetic, dB levels and their references.
 
-One API serves frequency [Hz] and wavelength [m] bands of the IEC 61260-1 base-10 series: band ``n`` has
-the exact centre ``10^(n/10)`` (1 kHz and 1 km are ``n = 30``) and edges ``10^((n -+ 1/2)/10)``. Only the
-edge rule differs: a frequency belongs to ``lower <= f < upper``, a wavelength (EN 15610, ISO 3095) to
-``short < lambda <= long``; nominal labels are R10 preferred numbers (40 cm is ``n = -4``). Levels are dB
-of the rms, ``L = 10 log10(x_rms^2 / x_ref^2)``, re 1 N, 1 um, 1e-9 m/s and 1e-6 m/s^2 (ISO 1683); a
-harmonic of single-sided amplitude ``A`` has ``x_rms^2 = A^2 / 2``.
+Frequency [Hz] and wavelength [m] bands share the IEC 61260-1 base-10 series: band ``n`` is centred on
+``10^(n/10)`` (1 kHz, 1 km: ``n = 30``); a frequency belongs to ``lower <= f < upper``, a wavelength (EN 15610)
+to ``short < lambda <= long``. Levels are dB of the rms, ``10 log10(x_rms^2 / x_ref^2)``, re 1 N, 1 um,
+1e-9 m/s and 1e-6 m/s^2 (ISO 1683).
 """
 
 from __future__ import annotations

@@ -1,9 +1,8 @@
 """Exceptions and warnings of fourail.
 
-Every error a user can cause is an `InputError` naming the field (case-file key, CLI option or argument)
-and the accepted range. Where the linear periodic model stops being valid, or a result is less trustworthy
-than asked for, a `FourailWarning` (or subclass) is issued and listed in the result's ``warnings``. The
-warnings and what to do about them: ``docs/guide/warnings.md``.
+A user's error is an `InputError` naming the field and the accepted range; where the linear periodic model
+or a result is not to be trusted, a `FourailWarning` is issued and listed in the result's ``warnings``
+(what to do about each: ``docs/guide/warnings.md``).
 """
 
 from __future__ import annotations

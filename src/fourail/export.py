@@ -1,18 +1,15 @@
 """The one writer of fourail's tables: CSV with a self-describing header, and JSON-ready values.
 
-Every CSV file fourail writes (`write_csv`) has the form::
+Every CSV file fourail writes has the form::
 
     # <title>
     # fourail <version>
-    # command: <the command line>  /  # case: {<resolved case, compact JSON>}   (files of the commands)
+    # command: ... / # case: {<resolved case, compact JSON>}   (files of the commands)
     # source: <what produced the numbers>
-    # <note> ...
-    # column <name> [<unit>]: <description>
+    # <notes>; # column <name> [<unit>]: <description>
     name1,name2,...
 
-``#`` lines are comments (`read_csv_rows`, ``numpy.loadtxt(comments="#")``); numbers are written with
-``repr`` (exact round trip). The ``# case:`` line (`stamp_case`) gives the case back:
-``json.loads(line[len(CASE_PREFIX):])``. Output files: ``docs/cases.md``.
+Numbers are written with ``repr`` (exact round trip); ``#`` lines are comments for any CSV reader.
 """
 
 from __future__ import annotations

@@ -1,8 +1,7 @@
 """The lines of a periodic series: the orders ``k + n/N`` of block ``n`` and the single-sided amplitude of a line.
 
-A quantity periodic over ``N`` bays is ``sum_n sum_k X[n, k] exp(i (k + n/N) beta0 x)`` (or
-``Omega0 t``), ``beta0 = 2 pi/L``, ``Omega0 = beta0 c``. A real quantity pairs each line with its conjugate,
-so the single-sided amplitude at ``f > 0`` is ``2|X|`` and the mean at ``f = 0`` is ``|X|``.
+A quantity periodic over ``N`` bays is ``sum_n sum_k X[n, k] exp(i (k + n/N) beta0 x)``; a real one pairs each
+line with its conjugate, so its single-sided amplitude at ``f > 0`` is ``2|X|`` (the mean ``|X|``).
 """
 
 from __future__ import annotations

@@ -1,9 +1,7 @@
 """The files of a result: one folder of files, or the one file its suffix names, written atomically.
 
-Every workflow result has ``write(out)``: ``out`` is a folder (made if needed) for all its files, or a file
-name ending in one of its suffixes (``.json``, ``.csv``, ``.png``, ...) for that file only. Nothing is
-written if anything fails; every CSV and JSON file carries the fourail version, the command line and the
-resolved case (`fourail.export.stamp_case`), every CSV file the warnings. Rules: ``docs/cases.md``.
+``write(out)`` of every workflow result takes a folder for all its files or a file name whose suffix
+(``.json``, ``.csv``, ``.png``, ...) picks one; each file carries the version, command and resolved case.
 """
 
 from __future__ import annotations

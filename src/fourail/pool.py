@@ -1,9 +1,7 @@
 """The one engine that runs independent tasks: in this process, on a local process pool or on any executor.
 
-Speed sweeps (`fourail.solver.sweep_speeds`) and studies (`fourail.study`) hand their tasks to `run_tasks`.
-The tasks are numpy-bound: a local pool (`local_pool`) spawns its workers with one BLAS thread each, and on
-another executor (Dask, mpi4py), which environment variables do not reach, each task limits its BLAS
-threads with threadpoolctl when installed.
+Sweeps over speeds and studies hand their numpy-bound tasks to `run_tasks`; a `local_pool` spawns workers
+with one BLAS thread each, other executors (Dask, mpi4py) limit each task's threads with threadpoolctl.
 """
 
 from __future__ import annotations

@@ -1,7 +1,6 @@
-"""The one progress display of fourail: a bar on a terminal, a line per 10 % otherwise, on stderr only.
+"""The one progress display of fourail, on stderr: a bar on a terminal, a line per 10 % otherwise.
 
-Long library calls take ``progress=`` (False, True or a callable) and turn it into a callback with
-`progress_callback`; standard output stays free for JSON.
+Long library calls take ``progress=`` (False, True or a callable), turned into a callback by `progress_callback`.
 """
 
 from __future__ import annotations

@@ -1,11 +1,8 @@
 """Resource estimate of a Fourier-series solve, and the limit above which fourail refuses to start.
 
-Measured (one wheel, K = 50-100, N = 2-8 bays of a broad-band profile): the peak memory of
-`InteractionSolver.solve` is about 256 bytes times ``(N (2K+1))^2`` (174 MB for N = 8, K = 50), +7 % per
-extra wheel; the time grows about as ``N K`` (roughly 15 ms per unit). A random roughness synthesis keeps
-about `BYTES_PER_SYNTHESIS_SAMPLE` bytes per sample and realisation, plus as much per sample for the first.
-The limit (`memory_limit`) is ``FOURAIL_MEMORY_LIMIT`` (bytes or ``"8GB"``, ``"500MB"``; ``"none"``: off),
-by default half the memory available to the process (physical, cgroup ``memory.max``, ``ulimit -v``).
+Measured: a solve peaks at about 256 bytes times ``(N (2K+1))^2`` (174 MB for N = 8, K = 50), its time grows
+as ``N K`` (about 15 ms per unit). The limit `memory_limit` is ``FOURAIL_MEMORY_LIMIT`` (``"8GB"``,
+``"none"``) or half the memory available to the process.
 """
 
 from __future__ import annotations

@@ -1,9 +1,7 @@
 """Case files (TOML) to a `Case`: one reader for every table, with errors that name the key.
 
 An omitted table takes the values of `DEFAULT_CASE`; an unknown key is an error listing the accepted ones.
-``[roughness]`` and ``[contact_filter]`` are read by `fourail.io.roughness_table`, ``[wear]`` and
-``[[traffic]]`` by `fourail.io.growth_table`, ``[sweep]`` by `fourail.io.sweep_table`. Every table and key,
-with units and defaults: ``docs/cases.md``.
+Every table and key, with units and defaults: ``docs/cases.md``.
 """
 
 from __future__ import annotations

@@ -1,9 +1,7 @@
 """The resolved case: a case file with every default filled in, carried by every output.
 
-`resolved_case` writes out every value the reader used (preset merged with its overrides, each wheel's
-mass, load and contact stiffness, solver settings, absolute file names) as TOML-equivalent JSON, from which
-`fourail.io.case_from_mapping` gives the same `Case`. Outputs carry it as JSON ``"case"`` or a CSV
-``# case: {...}`` line; `case_from_output` reads it back.
+TOML-equivalent JSON of every value the reader used (absolute file names): `fourail.io.case_from_mapping`
+of it gives the same `Case`; outputs carry it, `case_from_output` reads it back.
 """
 
 from __future__ import annotations

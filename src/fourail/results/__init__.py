@@ -1,11 +1,7 @@
 """Results of solved interactions: frozen data filled at solve time.
 
-`InteractionResult` (force spectra and histories, equivalent roughness,
-validity checks), `HarmonicSweep` (force at the excitation frequency), and
-the 1/3-octave band outputs `ForceBands`, `ForceBandStatistics` and
-`EffectiveRoughness`. Every container has a one-line ``repr``, ``to_dict()``
-(JSON-ready), ``to_csv(path)`` (through `fourail.export.write_csv`) and
-``plot(ax=None)`` (through `fourail.plotting`).
+`InteractionResult`, `HarmonicSweep` and the 1/3-octave band outputs; each has a one-line ``repr``,
+``to_dict()``, ``to_csv(path)`` and ``plot(ax=None)``.
 """
 
 from __future__ import annotations

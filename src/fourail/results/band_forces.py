@@ -1,9 +1,7 @@
 """The dynamic wheel/rail force in 1/3-octave bands, and its statistics over roughness realisations.
 
-Levels are dB of the rms re 1 N; a component pair ``P, conj(P)`` at ``+-f`` has ``F_rms^2 = 2 |P|^2`` and the
-static load is never counted. A band level is the energy sum of its lines (bands of `fourail.bands`). A band
-of the listed range that is empty or more than `LEVEL_FLOOR_DB` below the largest (numerical noise) gets no
-level: it is recorded in ``omitted`` with its reason, and every output names it.
+Levels are dB of the rms re 1 N, energy sums of the lines (``F_rms^2 = 2 |P|^2``, static load excluded); a
+band empty or more than `LEVEL_FLOOR_DB` below the largest gets no level and is named in ``omitted``.
 """
 
 from __future__ import annotations

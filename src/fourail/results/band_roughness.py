@@ -1,9 +1,7 @@
 """The total effective roughness of a solved case in 1/3-octave wavelength bands.
 
-Bands and levels (dB re 1 um of the rms) are those of `fourail.bands`; band levels are energy sums. The
-roughness equivalent to the moving axle load (paper Eq. 33) has lines only at ``L/k``, so some bands hold
-none (50, 40 and 25 cm for ``L = 0.6`` m). The total adds, band by band and in energy, the actual
-(contact-filtered) and the equivalent roughness, as band-spectrum rolling-noise models take it.
+The actual (contact-filtered) roughness and the roughness equivalent to the moving axle load (Eq. 33, lines
+at ``L/k`` only) add in energy, band by band, as band-spectrum rolling-noise models take them.
 """
 
 from __future__ import annotations

@@ -1,8 +1,7 @@
 """Results of the Fourier-series solver: force spectra and histories, equivalent roughness, validity checks.
 
 ``P_l(t) = sum_n sum_k P[n, l, k] exp(i (k + n/N) Omega0 t)``, compressive force positive, ``t = 0`` when
-wheel ``l`` is at its initial position ``a_l``; a component at ``f > 0`` is reported by its single-sided
-amplitude ``2|P|`` and phase ``angle(P)``. Derivations: ``docs/theory.md``.
+wheel ``l`` is at its initial position; components are reported as ``2|P|`` and ``angle(P)``.
 """
 
 from __future__ import annotations

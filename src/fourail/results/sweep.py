@@ -1,8 +1,7 @@
 """The result of a harmonic-roughness sweep: the force at the excitation frequency, frequency by frequency.
 
-Made by `fourail.solver.sweep_frequencies`: the compressive force coefficient ``P`` [N] (time factor
-``exp(+i 2 pi f t)``, single-sided amplitude ``2|P|``) of the roughness alone, the moving-axle-load
-component at the same frequency (on multiples of ``c/L``) kept apart. Levels are dB of the rms re 1 N.
+The compressive force coefficient ``P`` [N] of the roughness alone (single-sided amplitude ``2|P|``), the
+moving-axle-load component at the same frequency kept apart; levels are dB of the rms re 1 N.
 """
 
 from __future__ import annotations

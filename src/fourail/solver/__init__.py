@@ -1,10 +1,8 @@
 """The Fourier-series solver: N decoupled block systems (paper Eqs. 22 and 24) and sweeps.
 
-`InteractionSolver` factorises the blocks of one track, wheel set and speed once; each
-`InteractionSolver.solve` with a new roughness is then a triangular solve returning a filled
-`fourail.results.InteractionResult`. `solve_realisations` solves many realisations at once,
-`sweep_frequencies` and `sweep_speeds` run harmonic-roughness sweeps, and `moving_roughness_force` is the
-classical moving-roughness model, for comparison. Derivations: ``docs/theory.md`` (section 5).
+`InteractionSolver` factorises the blocks of one track, wheel set and speed once, so each further roughness
+is a triangular solve; `solve_realisations`, `sweep_frequencies`, `sweep_speeds` build on it and
+`moving_roughness_force` is the classical model, for comparison. Theory: ``docs/theory.md``.
 """
 
 from __future__ import annotations

@@ -1,14 +1,12 @@
 r"""The classical moving-roughness model, for comparison with the moving-wheel solution.
 
-The wheel stays at ``x0`` and a roughness strip moves under it: the system is time-invariant and a
-harmonic ``z = Z exp(i omega t)`` gives a force at that frequency only,
+The wheel stays at ``x0`` while the roughness moves under it, so a harmonic ``z = Z exp(i omega t)`` gives
 
 .. math::
     P(\omega) = \frac{Z}{g(\omega) + 1/k_H + \alpha(x_0, \omega)},
 
-with ``g`` the wheel receptance (upward per compressive force), ``1/k_H`` the contact spring and ``alpha``
-the rail's stationary point receptance (downward per downward force). The axle load and the speed do not
-enter (paper, Section 1 and Fig. 9).
+``g`` the wheel receptance (upward per compressive force) and ``alpha`` the rail's point receptance
+(downward per downward force); axle load and speed do not enter (paper, Section 1 and Fig. 9).
 """
 
 from __future__ import annotations

@@ -1,9 +1,7 @@
 """Harmonic-roughness sweeps: the force at the excitation frequency over frequencies and speeds.
 
-A harmonic roughness ``z(x) = A cos(2 pi x / lambda + phi)`` (positive upwards, ``x = 0`` on a sleeper)
-excites ``f = c/lambda``. With ``L/lambda = f/f0 = k + n/N`` (``f0 = c/L``, paper Eq. 8) its force lies in
-block ``n`` of the ``N``-bay problem alone: a sweep solves one block per distinct ``n/N``, one right-hand
-side per frequency, each frequency moved to the nearest ``(k + n/N) f0`` with ``N <= max_bays``.
+A harmonic of ``L/lambda = f/f0 = k + n/N`` (``f0 = c/L``, paper Eq. 8) excites block ``n`` of the ``N``-bay
+problem alone: a sweep solves one block per distinct ``n/N``, each frequency moved to the nearest grid point.
 """
 
 from __future__ import annotations

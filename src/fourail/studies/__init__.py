@@ -1,10 +1,7 @@
 """Parameter studies: any case key swept, labelled results (xarray), netCDF/zarr files, any executor.
 
-`study` (also ``fourail.study``) runs a base case over swept dotted case keys into an `xarray.Dataset`;
-`load_study` reads a study file, `run_study` runs a checked `StudySpec` (resumable with ``checkpoint=``),
-`write_study` / `open_study` write and read ``.nc`` and ``.zarr`` files; outputs are a registry
-(`available_outputs`, `register_output`). The extra ``fourail[study]`` (xarray, h5netcdf, zarr, dask,
-threadpoolctl) is imported only when a study runs. Guide: ``docs/scaling.md``.
+`study` (``fourail.study``) runs a base case over swept dotted keys into an `xarray.Dataset`; `load_study`,
+`run_study`, `write_study` and `open_study` are its parts. Needs ``fourail[study]``. Guide: ``docs/scaling.md``.
 """
 
 from __future__ import annotations

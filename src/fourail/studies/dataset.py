@@ -1,8 +1,7 @@
 """The study's `xarray.Dataset` and its netCDF (h5netcdf) and zarr files.
 
-Dimensions: one per swept key (``mode = "zip"``: one ``point``), then the outputs' own; ``status`` is 1 for
-a solved point, -1 for a failed one (message in ``error``). netCDF stores a complex ``x`` as ``x_real`` and
-``x_imag``. Files are written under a temporary name and renamed when complete. Layout: ``docs/scaling.md``.
+One dimension per swept key (``"zip"``: one ``point``), then the outputs' own; ``status`` 1 solved, -1 failed.
+netCDF stores complex ``x`` as ``x_real``, ``x_imag``; files appear only when complete. Layout: ``docs/scaling.md``.
 """
 
 from __future__ import annotations

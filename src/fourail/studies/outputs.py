@@ -1,8 +1,7 @@
 """Output variables of a study: a registry of named outputs, each a set of Dataset variables.
 
-An `Output` declares its variables (own dimensions, dtype, units, description) for a `StudyShape` known
-before any work starts, and computes them at a point from its `fourail.results.InteractionResult`; padding
-(fewer wheels, a shorter period or a smaller ``K`` than the largest) is NaN.
+An `Output` declares its variables for a `StudyShape` known before any work starts and computes them at a
+point; padding (fewer wheels, a shorter period or a smaller ``K`` than the largest) is NaN.
 """
 
 from __future__ import annotations

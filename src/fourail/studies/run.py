@@ -1,9 +1,7 @@
 """Running a study: tasks on any `concurrent.futures.Executor`, a resumable checkpoint, the Dataset.
 
-`study` checks every point's case, groups the points into tasks (`fourail.studies.tasks.make_tasks`), runs
-them here or on the executor given and returns the `xarray.Dataset`. With ``checkpoint=DIR`` each finished
-task is saved at once (an ``.npz`` next to ``study.json``), and a run with the same folder resumes: only
-the points not found there are computed; those of a dead worker are reported missing (`IncompleteStudy`).
+With ``checkpoint=DIR`` each finished task is saved at once, and a run with the same folder computes only
+the points not found there; those of a dead worker are reported missing (`IncompleteStudy`).
 """
 
 from __future__ import annotations

@@ -1,10 +1,7 @@
 """Study files: a base case plus ``[sweep]`` of dotted case keys, expanded into points and checked.
 
-A study file holds the base case (``case = "file.toml"`` or a ``[base]`` table), ``outputs = [...]`` and
-``[sweep]``: per dotted key (``"wheels.0.mass"``: an integer part indexes an array) an array of values, a
-``{start, stop, num, scale}`` table or a ``{range = [first, last(, step)]}`` table; ``mode = "product"``
-or ``"zip"``. Nothing is evaluated, and every point's case is built before any work starts. Study files
-in full: ``docs/scaling.md``.
+Values are arrays, ``{start, stop, num, scale}`` or ``{range = [first, last(, step)]}`` tables; nothing is
+evaluated, and every point's case is built before any work starts. Study files: ``docs/scaling.md``.
 """
 
 from __future__ import annotations

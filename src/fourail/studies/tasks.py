@@ -1,8 +1,7 @@
 """Splitting a study into tasks and running one task (in this process or in any worker).
 
-Points that share track, wheels, speed and solver settings share one `fourail.solver.InteractionSolver`
-(its receptance blocks, 0.1-1 s each, are computed once): each such group is one task. `run_task` takes
-and returns plain data, so any `concurrent.futures.Executor` can run it; each point is solved by `fourail.solve`.
+Points of one track, wheel set, speed and solver settings form one task on one shared solver (its
+receptance blocks, 0.1-1 s each, computed once); `run_task` takes and returns plain data.
 """
 
 from __future__ import annotations

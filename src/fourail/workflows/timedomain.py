@@ -1,8 +1,7 @@
 """The independent time-domain model on a case, alone and against the Fourier-series solution.
 
-The time-domain model has exact dashpots only, so it represents ``viscous`` damping
-``k(1 + i eta omega/omega_ref)``; another damping of the case is replaced by it at the case's reference
-frequency, and the result says so (`fourail.errors.DampingConversionWarning`).
+Its exact dashpots represent ``viscous`` damping only: another damping of the case is converted at the
+case's reference frequency, with a `fourail.errors.DampingConversionWarning`.
 """
 
 from __future__ import annotations
