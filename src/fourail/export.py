@@ -134,7 +134,6 @@ def write_text(path: str | os.PathLike, text: str) -> Path:
     path : path-like
         File to write; its folder must exist.
     text : str
-        The contents.
 
     Returns
     -------
@@ -161,8 +160,7 @@ def write_csv(
 
     Parameters
     ----------
-    path : path-like
-        File to write.
+    path : path-like (the file to write)
     columns, title, source, notes, float_format : As `csv_text`.
 
     Returns
@@ -178,7 +176,6 @@ def read_csv_rows(path: str | os.PathLike) -> tuple[list[str], list[list[str]]]:
     Parameters
     ----------
     path : path-like
-        The file.
 
     Returns
     -------
@@ -209,7 +206,6 @@ def read_csv_columns(path: str | os.PathLike) -> dict[str, np.ndarray]:
     Parameters
     ----------
     path : path-like
-        The file.
 
     Returns
     -------
@@ -312,7 +308,6 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
     Parameters
     ----------
     path : path-like
-        The file.
     case : mapping or None
         The resolved case-file tables (None: a command without a case file).
     command : str, optional

@@ -34,7 +34,6 @@ class Inputs:
     case : dict
         The resolved case-file tables (`fourail.io.Case.spec`).
     title : str
-        The case's title.
     notes : tuple of WarningMessage
         Warnings issued while reading the case (listed with the result's own).
     """
@@ -50,7 +49,6 @@ class Inputs:
         Parameters
         ----------
         case : fourail.io.Case
-            The case.
 
         Returns
         -------
@@ -123,7 +121,6 @@ def write_json(path: Path, doc: Any) -> None:
     Parameters
     ----------
     path : Path
-        The file.
     doc : any
         JSON-ready value.
     """
@@ -266,7 +263,6 @@ def check_out(out: str | os.PathLike | None, files: dict[str, str], command: str
     Parameters
     ----------
     out : path-like or None
-        The output.
     files : dict of str to str
         Suffix to the file written for it.
     command, option : str

@@ -62,7 +62,6 @@ def format_bytes(n: float) -> str:
     Parameters
     ----------
     n : float
-        Bytes.
 
     Returns
     -------

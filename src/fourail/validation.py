@@ -36,7 +36,6 @@ def check_finite(name: str, value: Any) -> float:
     name : str
         Field name for the message.
     value : any
-        The value to check.
 
     Returns
     -------
@@ -91,7 +90,6 @@ def check_finite_array(name: str, values: Any) -> np.ndarray:
     name : str
         Field name for the message.
     values : array_like
-        The values to check.
 
     Returns
     -------

@@ -95,7 +95,6 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
     Parameters
     ----------
     td : mapping
-        The table.
 
     Returns
     -------
@@ -126,7 +125,6 @@ class Case:
     Parameters
     ----------
     track : Track
-        The track.
     wheels : Wheel or tuple of Wheel
         The wheels (positions along the direction of travel).
     speed : float
@@ -136,7 +134,6 @@ class Case:
     solver : SolverSettings
         Truncation ``K``, receptance method and tolerances.
     title : str
-        The case's title.
     roughness_realisations : tuple of Roughness
         Every realisation of a spectrum roughness (default: ``roughness``).
     timedomain_options : TimeDomainOptions

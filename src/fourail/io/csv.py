@@ -89,8 +89,7 @@ def write_profile_csv(path: str | os.PathLike, x: ArrayLike, z: ArrayLike, *, so
 
     Parameters
     ----------
-    path : path-like
-        File to write.
+    path : path-like (the file to write)
     x, z : array_like
         Positions [m] and heights [m], positive upwards.
     source : str

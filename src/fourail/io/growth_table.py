@@ -28,7 +28,6 @@ class GrowthSetup:
     Parameters
     ----------
     wear : WearLaw
-        The wear law.
     traffic : tuple of Traffic
         The traffic of one cycle.
     period_bays : int or None

@@ -130,7 +130,6 @@ def tables_of_components(case: Any) -> tuple[dict[str, Any], list[str]]:
     Parameters
     ----------
     case : fourail.io.Case
-        The case.
 
     Returns
     -------

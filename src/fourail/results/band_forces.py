@@ -46,8 +46,7 @@ class ForceBands(OmittedBands):
         Number of solved components in each band.
     speed : float
         Running speed [m/s].
-    wheel : int
-        Wheel index (0-based).
+    wheel : int (wheel index, 0-based)
     source : str
         Free text naming the case.
     omitted : tuple of (float, str, float or None)
@@ -113,8 +112,7 @@ class ForceBands(OmittedBands):
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------
@@ -130,10 +128,8 @@ class ForceBands(OmittedBands):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure when omitted.
-        **kwargs
-            Passed to ``ax.plot``.
+        ax : matplotlib Axes, optional (default: a new figure)
+        **kwargs : Passed to ``ax.plot``.
 
         Returns
         -------
@@ -151,8 +147,7 @@ def force_lines(result: InteractionResult, wheel: int = 0) -> tuple[np.ndarray, 
     ----------
     result : InteractionResult
         A solved case.
-    wheel : int
-        Wheel index (0-based).
+    wheel : int (wheel index, 0-based)
 
     Returns
     -------
@@ -182,8 +177,7 @@ def force_bands(
     ----------
     result : InteractionResult
         A solved case.
-    wheel : int
-        Wheel index (0-based).
+    wheel : int (wheel index, 0-based)
     complete : bool
         Keep only the bands whose upper edge is at most ``K c/L`` [Hz], where every line is solved with its
         conjugate; False also lists the lines up to ``(K + 1) c/L`` (counted as pairs too).
@@ -232,8 +226,7 @@ class ForceBandStatistics(OmittedBands):
         Levels [dB re 1 N], shape ``(realisations, bands)``.
     speed : float
         Running speed [m/s].
-    wheel : int
-        Wheel index (0-based).
+    wheel : int (wheel index, 0-based)
     omitted : tuple of (float, str, float or None)
         As `ForceBands.omitted`, plus reason ``"not in every realisation"``.
     """
@@ -319,8 +312,7 @@ class ForceBandStatistics(OmittedBands):
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------
@@ -334,10 +326,8 @@ class ForceBandStatistics(OmittedBands):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure when omitted.
-        **kwargs
-            Passed to ``ax.errorbar``.
+        ax : matplotlib Axes, optional (default: a new figure)
+        **kwargs : Passed to ``ax.errorbar``.
 
         Returns
         -------

@@ -61,8 +61,7 @@ def equivalent_roughness_lines(result: InteractionResult, wheel: int = 0) -> tup
     ----------
     result : InteractionResult
         A solved case.
-    wheel : int
-        Wheel index (0-based).
+    wheel : int (wheel index, 0-based)
 
     Returns
     -------
@@ -85,8 +84,7 @@ class EffectiveRoughness:
         ``-inf`` where a part has no line.
     speed : float
         Running speed [m/s] (the equivalent roughness depends on it).
-    wheel : int
-        Wheel index (0-based).
+    wheel : int (wheel index, 0-based)
     wheel_position : float
         Initial position ``a_l`` of the wheel [m].
     source : str
@@ -209,8 +207,7 @@ class EffectiveRoughness:
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------
@@ -228,10 +225,8 @@ class EffectiveRoughness:
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure when omitted.
-        **kwargs
-            Passed to the plot function (``parts``).
+        ax : matplotlib Axes, optional (default: a new figure)
+        **kwargs : Passed to the plot function (``parts``).
 
         Returns
         -------
@@ -278,8 +273,7 @@ def effective_roughness(
     ----------
     result : InteractionResult
         A solved case: the equivalent roughness of `wheel` and, without `actual`, the roughness solved for.
-    wheel : int
-        Wheel index (0-based).
+    wheel : int (wheel index, 0-based)
     actual : RoughnessSpectrum or sequence of them, optional
         Actual roughness band levels to use instead (1/3-octave centres); several are averaged in energy.
     complete : bool

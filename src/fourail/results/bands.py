@@ -41,8 +41,7 @@ class BandLevels(Outputs):
     ----------
     speed : float
         Running speed [m/s].
-    wheel : int
-        Wheel index (0-based).
+    wheel : int (wheel index, 0-based)
     position : float
         Its initial position [m].
     harmonics, period_bays : int
@@ -58,7 +57,6 @@ class BandLevels(Outputs):
     notes : tuple of WarningMessage
         Loss of contact in any realisation, the truncation check of the first.
     inputs : Inputs or None
-        The case.
     """
 
     speed: float
@@ -196,7 +194,6 @@ def band_levels(results: list, wheel: int = 0, *, complete: bool = True, contact
     notes : tuple of WarningMessage
         The warnings of the solutions.
     inputs : Inputs, optional
-        The case.
 
     Returns
     -------

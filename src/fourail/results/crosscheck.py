@@ -92,8 +92,7 @@ class CrossCheck(Outputs):
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
         threshold : float
             In (0, 1): only components of at least this fraction of the wheel's largest Fourier amplitude.
 
@@ -163,8 +162,7 @@ class CrossCheck(Outputs):
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------

@@ -123,7 +123,6 @@ class InteractionResult(Outputs):
     wheels : tuple of Wheel
         The wheels, with their initial positions ``a_l`` [m].
     roughness : Roughness
-        The roughness solved for.
     coefficients, roughness_coefficients : numpy.ndarray
         Complex force ``P[n, l, k + K]`` [N] (``P[0, l, K] = W_l`` with the axle load), roughness ``Z[n, k + K]`` [m].
     axle_load : bool
@@ -201,8 +200,7 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
         positive_only : bool
             True: the components at ``f > 0``, with ``2|P|``; False: every solved component, with ``|P|``.
 
@@ -226,8 +224,7 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
 
         Returns
         -------
@@ -253,8 +250,7 @@ class InteractionResult(Outputs):
         ----------
         frequency_hz : float
             Frequency [Hz].
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
 
         Returns
         -------
@@ -272,8 +268,7 @@ class InteractionResult(Outputs):
         ----------
         t : array_like
             Times [s]; ``t = 0`` when the wheel is at its initial position ``a_l``.
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
 
         Returns
         -------
@@ -293,8 +288,7 @@ class InteractionResult(Outputs):
         ----------
         x : array_like
             Positions of the wheel along the track [m], sleepers at ``x = jL``.
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
 
         Returns
         -------
@@ -309,8 +303,7 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
         samples_per_bay : int
             Samples per bay (at least ``8 (2K+1)`` are taken).
 
@@ -362,8 +355,7 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
 
         Returns
         -------
@@ -380,8 +372,7 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
 
         Returns
         -------
@@ -502,8 +493,7 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        **kwargs
-            Passed to `to_dict`.
+        **kwargs : Passed to `to_dict`.
 
         Returns
         -------
@@ -533,8 +523,7 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
         table, **options : As ``name`` and ``**options`` of `table`.
 
         Returns
@@ -552,12 +541,10 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure when omitted.
+        ax : matplotlib Axes, optional (default: a new figure)
         kind : {"spectrum", "history", "equivalent_roughness"}
             `fourail.plotting.plot_force_spectrum`, `plot_position_history` or `plot_equivalent_roughness`.
-        **kwargs
-            Passed to the plot function.
+        **kwargs : Passed to the plot function.
 
         Returns
         -------

@@ -42,7 +42,6 @@ class Receptances(Outputs):
     offset : float
         Observation point ``d`` [m] ahead of the moving load.
     inputs : Inputs or None
-        The case.
     """
 
     frequency_hz: np.ndarray
@@ -139,8 +138,7 @@ class Receptances(Outputs):
         ----------
         ax : pair of matplotlib Axes, optional
             ``(magnitude, phase)`` Axes to draw on.
-        **kwargs
-            Passed to `fourail.plotting.plot_receptance`.
+        **kwargs : Passed to `fourail.plotting.plot_receptance`.
 
         Returns
         -------

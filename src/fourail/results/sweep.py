@@ -112,8 +112,7 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
+        wheel : int (wheel index, 0-based)
         total : bool
             Add the moving-axle-load component.
 
@@ -224,8 +223,7 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------
@@ -245,10 +243,8 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure when omitted.
-        **kwargs
-            Passed to the plot function (``wheel``, ``total``).
+        ax : matplotlib Axes, optional (default: a new figure)
+        **kwargs : Passed to the plot function (``wheel``, ``total``).
 
         Returns
         -------

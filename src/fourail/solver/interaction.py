@@ -488,7 +488,6 @@ class InteractionSolver:
         Parameters
         ----------
         roughness : Roughness
-            The roughness solved for.
         Z, P : numpy.ndarray
             Its coefficients ``Z[n, k + K]`` [m] and the forces ``P[n, l, k + K]`` [N].
         axle_load : bool

@@ -31,7 +31,6 @@ def moving_roughness_force(
     Parameters
     ----------
     track : Track
-        The track.
     wheel : Wheel
         Wheel mass or receptance, and contact stiffness.
     frequency_hz : array_like

@@ -25,7 +25,6 @@ def solve_realisations(
     solver : InteractionSolver
         The solver of the track, wheels and speed.
     roughnesses : sequence of Roughness
-        The realisations.
     axle_load : bool
         Include the moving-axle-load excitation.
     check_truncation : bool

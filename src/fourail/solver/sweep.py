@@ -138,7 +138,6 @@ def sweep_frequencies(
     Parameters
     ----------
     track : Track
-        The track.
     wheels : Wheel or sequence of Wheel
         The wheels with their initial positions [m].
     speed : float

@@ -57,7 +57,6 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
     Parameters
     ----------
     spec : StudySpec
-        The study.
     shape : StudyShape
         Output dimension sizes.
     values : mapping

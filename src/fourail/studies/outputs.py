@@ -110,7 +110,6 @@ def register_output(output: Output) -> Output:
     Parameters
     ----------
     output : Output
-        The output.
 
     Returns
     -------
@@ -131,7 +130,6 @@ def get_output(name: str) -> Output:
     Parameters
     ----------
     name : str
-        Output name.
 
     Returns
     -------
@@ -296,9 +294,7 @@ def empty_values(names: Sequence[str], shape: StudyShape) -> dict[str, np.ndarra
     Parameters
     ----------
     names : sequence of str
-        Output names.
     shape : StudyShape
-        The study's shape.
 
     Returns
     -------

@@ -225,7 +225,6 @@ class StudySpec:
     folder : str
         Folder that relative file names of the base case refer to.
     title : str
-        The study's title.
     """
 
     base: dict
@@ -350,7 +349,6 @@ def load_study(path: str | Path) -> StudySpec:
     Parameters
     ----------
     path : str or Path
-        The study file.
 
     Returns
     -------

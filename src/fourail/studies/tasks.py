@@ -33,7 +33,6 @@ class Task:
     cases : tuple of Case
         Their cases (same track, wheels, speed and solver settings).
     outputs : tuple of str
-        Output names.
     shape : StudyShape
         Output dimension sizes.
     """
@@ -71,7 +70,6 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
     todo : sequence of int
         Points still to compute.
     outputs : sequence of str
-        Output names.
     shape : StudyShape
         Output dimension sizes.
     points_per_task : int, optional
@@ -182,7 +180,6 @@ def run_task(task: Task) -> dict[str, Any]:
     Parameters
     ----------
     task : Task
-        The task.
 
     Returns
     -------

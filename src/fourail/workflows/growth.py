@@ -28,7 +28,6 @@ def growth_model(case: Case):
     Parameters
     ----------
     case : Case
-        The case.
 
     Returns
     -------
@@ -60,8 +59,7 @@ def compute_growth_rates(case: Case | str | os.PathLike | None = None, *,
 
     Parameters
     ----------
-    case : Case, path or None
-        The case, a case file, or None for the default case.
+    case : Case, case-file path, or None for the default case
     report : callable, optional
         Receives a status line once the model is built.
 

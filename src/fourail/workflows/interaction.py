@@ -27,8 +27,7 @@ def solve(case: CaseLike = None, *, existence: bool = False, report: Callable[[s
 
     Parameters
     ----------
-    case : Case, path or None
-        The case, a case file, or None for the default case.
+    case : Case, case-file path, or None for the default case
     existence : bool
         Also check existence and uniqueness of the periodic solution (paper Eq. 32) over 4 values of
         ``sigma``; verdict in ``result.existence.passed``.
@@ -72,8 +71,7 @@ def sweep(case: CaseLike = None, *, jobs: int | None = None, progress: bool | Ca
 
     Parameters
     ----------
-    case : Case, path or None
-        The case, a case file, or None for the default case.
+    case : Case, case-file path, or None for the default case
     jobs : int, optional
         Worker processes over the speeds (default: 2 for several speeds, 1 for one).
     progress : bool or callable
@@ -111,8 +109,7 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
 
     Parameters
     ----------
-    case : Case, path or None
-        The case, a case file, or None for the default case.
+    case : Case, case-file path, or None for the default case
     wheel : int
         Wheel index (0-based, order of ``[[wheels]]``).
     all_bands : bool

@@ -50,8 +50,7 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
 
     Parameters
     ----------
-    case : Case, path or None
-        The case, a case file, or None for the default case.
+    case : Case, case-file path, or None for the default case
     positions : sequence of float
         Rail points ``x`` [m].
     sleepers : sequence of int
