@@ -42,13 +42,10 @@ class ForceBands(OmittedBands):
     ----------
     frequency_hz, level_db, mean_square : tuple of float
         Exact band centres ``10^(n/10)`` [Hz] (ascending), band levels [dB re 1 N] and mean squares [N^2].
-    lines : tuple of int
-        Number of solved components in each band.
-    speed : float
-        Running speed [m/s].
+    lines : tuple of int (number of solved components in each band)
+    speed : float (running speed [m/s])
     wheel : int (wheel index, 0-based)
-    source : str
-        Free text naming the case.
+    source : str (free text naming the case)
     omitted : tuple of (float, str, float or None)
         Bands of the listed range not listed: exact centre [Hz], reason (``"empty"``, ``"below floor"``)
         and level [dB re 1 N] (None when empty).
@@ -145,8 +142,7 @@ def force_lines(result: InteractionResult, wheel: int = 0) -> tuple[np.ndarray, 
 
     Parameters
     ----------
-    result : InteractionResult
-        A solved case.
+    result : InteractionResult (a solved case)
     wheel : int (wheel index, 0-based)
 
     Returns
@@ -175,8 +171,7 @@ def force_bands(
 
     Parameters
     ----------
-    result : InteractionResult
-        A solved case.
+    result : InteractionResult (a solved case)
     wheel : int (wheel index, 0-based)
     complete : bool
         Keep only the bands whose upper edge is at most ``K c/L`` [Hz], where every line is solved with its
@@ -224,8 +219,7 @@ class ForceBandStatistics(OmittedBands):
         Exact band centres [Hz], ascending (the bands of every realisation).
     levels_db : numpy.ndarray
         Levels [dB re 1 N], shape ``(realisations, bands)``.
-    speed : float
-        Running speed [m/s].
+    speed : float (running speed [m/s])
     wheel : int (wheel index, 0-based)
     omitted : tuple of (float, str, float or None)
         As `ForceBands.omitted`, plus reason ``"not in every realisation"``.

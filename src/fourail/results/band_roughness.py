@@ -36,8 +36,7 @@ def roughness_lines(result: InteractionResult) -> tuple[np.ndarray, np.ndarray]:
 
     Parameters
     ----------
-    result : InteractionResult
-        A solved case.
+    result : InteractionResult (a solved case)
 
     Returns
     -------
@@ -59,8 +58,7 @@ def equivalent_roughness_lines(result: InteractionResult, wheel: int = 0) -> tup
 
     Parameters
     ----------
-    result : InteractionResult
-        A solved case.
+    result : InteractionResult (a solved case)
     wheel : int (wheel index, 0-based)
 
     Returns
@@ -85,10 +83,8 @@ class EffectiveRoughness:
     speed : float
         Running speed [m/s] (the equivalent roughness depends on it).
     wheel : int (wheel index, 0-based)
-    wheel_position : float
-        Initial position ``a_l`` of the wheel [m].
-    source : str
-        Description written into the CSV header.
+    wheel_position : float (initial position ``a_l`` of the wheel [m])
+    source : str (description written into the CSV header)
     omitted : tuple of float
         Exact centres [m] of the bands within the listed range that hold no line; named in every output.
     """
@@ -119,10 +115,8 @@ class EffectiveRoughness:
 
         Parameters
         ----------
-        wavelength : float
-            A wavelength [m].
-        part : {"total", "actual", "equivalent"}
-            Which level.
+        wavelength : float (a wavelength [m])
+        part : {"total", "actual", "equivalent"} (which level)
 
         Returns
         -------
@@ -142,8 +136,7 @@ class EffectiveRoughness:
 
         Parameters
         ----------
-        part : {"total", "actual", "equivalent"}
-            Which level.
+        part : {"total", "actual", "equivalent"} (which level)
 
         Returns
         -------

@@ -39,24 +39,18 @@ class BandLevels(Outputs):
 
     Attributes
     ----------
-    speed : float
-        Running speed [m/s].
+    speed : float (running speed [m/s])
     wheel : int (wheel index, 0-based)
-    position : float
-        Its initial position [m].
-    harmonics, period_bays : int
-        ``K`` and ``N`` of the solutions.
-    forces : tuple of ForceBands
-        The dynamic force in bands, one per realisation.
-    statistics : ForceBandStatistics
-        Their statistics over the realisations.
+    position : float (its initial position [m])
+    harmonics, period_bays : int (``K`` and ``N`` of the solutions)
+    forces : tuple of ForceBands (the dynamic force in bands, one per realisation)
+    statistics : ForceBandStatistics (their statistics over the realisations)
     effective_roughness : EffectiveRoughness
         The total effective roughness (actual part averaged in energy over the realisations).
-    contact_filter : ContactFilter or None
-        The filter applied to the roughness.
+    contact_filter : ContactFilter or None (the filter applied to the roughness)
     notes : tuple of WarningMessage
         Loss of contact in any realisation, the truncation check of the first.
-    inputs : Inputs or None
+    inputs : Inputs or None (the case)
     """
 
     speed: float
@@ -186,14 +180,12 @@ def band_levels(results: list, wheel: int = 0, *, complete: bool = True, contact
 
     Parameters
     ----------
-    results : list of InteractionResult
-        One per roughness realisation.
+    results : list of InteractionResult (one per roughness realisation)
     wheel, complete : As `force_bands`.
     contact_filter : ContactFilter, optional
         The filter the roughness went through (reported).
-    notes : tuple of WarningMessage
-        The warnings of the solutions.
-    inputs : Inputs, optional
+    notes : tuple of WarningMessage (the warnings of the solutions)
+    inputs : Inputs, optional (the case)
 
     Returns
     -------

@@ -30,16 +30,13 @@ class CrossCheck(Outputs):
     ----------
     speed, fundamental_frequency, reference_frequency : float
         ``c`` [m/s]; ``f1`` [Hz] (harmonic ``m`` at ``m f1``); ``omega_ref / 2 pi`` [Hz] of the damping.
-    positions : tuple of float
-        Wheel positions ``a_l`` [m] at ``t = 0``.
+    positions : tuple of float (wheel positions ``a_l`` [m] at ``t = 0``)
     fourier, timedomain : numpy.ndarray, shape (M, n)
         Complex force coefficients ``P`` [N] at ``f1 ... n f1`` by each method (NaN: not in the truncation).
     fourier_largest : tuple of float
         Largest ``2|P|`` [N] of all solved components of each wheel (the scale of `threshold`).
-    seconds_fourier, seconds_timedomain : float
-        Wall-clock times [s] of the two solutions.
-    elements_per_bay : int
-        Rail elements per sleeper bay of the time-domain model.
+    seconds_fourier, seconds_timedomain : float (wall-clock times [s] of the two solutions)
+    elements_per_bay : int (rail elements per sleeper bay of the time-domain model)
     notes : tuple of str
         Warnings: the damping conversion (`DampingConversionWarning`) and those of the time-domain run.
     damping : str

@@ -44,8 +44,7 @@ class Existence:
 
     Attributes
     ----------
-    sigma : tuple of float
-        Fractional frequencies ``n/N`` of the matrices checked.
+    sigma : tuple of float (fractional frequencies ``n/N`` of the matrices checked)
     smallest_singular_value, condition_number : tuple of float
         Per matrix, rows scaled by their diagonal (``sigma = 0``: the reduced matrix of Eq. 27, ``k != 0``).
     limit : float
@@ -91,12 +90,10 @@ class Component:
     ----------
     frequency_hz : float
         Frequency ``(k + n/N) c/L`` [Hz] (> 0).
-    amplitude_n : float
-        Single-sided amplitude ``2|P|`` [N].
+    amplitude_n : float (single-sided amplitude ``2|P|`` [N])
     phase_rad : float
         Phase ``angle(P)`` [rad], time origin at the wheel's initial position.
-    block, order : int
-        ``n`` and ``k``.
+    block, order : int (``n`` and ``k``)
     """
 
     frequency_hz: float
@@ -116,17 +113,13 @@ class InteractionResult(Outputs):
 
     Attributes
     ----------
-    speed, sleeper_spacing : float
-        Running speed ``c`` [m/s] and sleeper spacing ``L`` [m].
-    harmonics, period_bays : int
-        Truncation ``K`` and roughness period ``N`` [bays].
-    wheels : tuple of Wheel
-        The wheels, with their initial positions ``a_l`` [m].
+    speed, sleeper_spacing : float (running speed ``c`` [m/s] and sleeper spacing ``L`` [m])
+    harmonics, period_bays : int (truncation ``K`` and roughness period ``N`` [bays])
+    wheels : tuple of Wheel (the wheels, with their initial positions ``a_l`` [m])
     roughness : Roughness
     coefficients, roughness_coefficients : numpy.ndarray
         Complex force ``P[n, l, k + K]`` [N] (``P[0, l, K] = W_l`` with the axle load), roughness ``Z[n, k + K]`` [m].
-    axle_load : bool
-        Whether the moving-axle-load excitation is included.
+    axle_load : bool (whether the moving-axle-load excitation is included)
     mean_rail_displacement : numpy.ndarray
         Complex ``(M,)``: mean downward rail displacement at each contact point [m] (Eq. 19).
     equivalent_orders, equivalent_coefficients : numpy.ndarray
@@ -137,8 +130,7 @@ class InteractionResult(Outputs):
         The existence/uniqueness check (Eq. 32); None unless asked for.
     notes : tuple of WarningMessage
         Warnings of the solve that the result cannot recompute (receptance fallback, roughness dropped, memory).
-    timing_s : dict
-        Wall seconds of ``receptances``, ``solve`` and ``total``.
+    timing_s : dict (wall seconds of ``receptances``, ``solve`` and ``total``)
     inputs : Inputs or None
         The case solved (`fourail.solve`), carried into its files.
     """
@@ -248,8 +240,7 @@ class InteractionResult(Outputs):
 
         Parameters
         ----------
-        frequency_hz : float
-            Frequency [Hz].
+        frequency_hz : float (frequency [Hz])
         wheel : int (wheel index, 0-based)
 
         Returns
@@ -359,10 +350,8 @@ class InteractionResult(Outputs):
 
         Returns
         -------
-        orders : numpy.ndarray
-            ``k = 1..K`` (wavelength ``L/k``).
-        Z : numpy.ndarray
-            Complex ``Z^l_{0k}`` [m], positive upwards (the ``-k`` component is its conjugate).
+        orders, Z : numpy.ndarray
+            ``k = 1..K`` (wavelength ``L/k``), and the complex ``Z^l_{0k}`` [m], positive upwards.
         """
         l = self._wheel_index(wheel)
         return self.equivalent_orders.copy(), self.equivalent_coefficients[l].copy()
@@ -376,10 +365,8 @@ class InteractionResult(Outputs):
 
         Returns
         -------
-        wavelength_m : numpy.ndarray
-            ``L/k`` [m], long to short.
-        level_db : numpy.ndarray
-            ``20 log10(sqrt(2) |Z| / 1 um)`` [dB re 1 um] (``-inf`` where ``Z = 0``).
+        wavelength_m, level_db : numpy.ndarray
+            ``L/k`` [m] (long to short), and ``20 log10(sqrt(2) |Z| / 1 um)`` [dB re 1 um] (-inf where Z = 0).
         """
         k, z = self.equivalent_roughness(wheel)
         lam = self.sleeper_spacing / k
@@ -688,8 +675,7 @@ def table_columns(result: InteractionResult, name: str, **options: Any) -> list[
 
     Parameters
     ----------
-    result : InteractionResult
-        The solved case.
+    result : InteractionResult (the solved case)
     name, **options : As `InteractionResult.table`.
 
     Returns

@@ -26,22 +26,18 @@ class Receptances(Outputs):
 
     Attributes
     ----------
-    frequency_hz : numpy.ndarray
-        Frequencies [Hz].
+    frequency_hz : numpy.ndarray (frequencies [Hz])
     values : numpy.ndarray
         Complex [m/N]: stationary ``alpha[i, j]`` at ``positions[j]``, or
         moving ``r[i, j] = r_{orders[j]}(2 pi f_i; offset)``.
-    positions : numpy.ndarray or None
-        Response points [m] of the stationary receptance.
+    positions : numpy.ndarray or None (response points [m] of the stationary receptance)
     force_position : float or None
         Load point [m] of a stationary transfer receptance (None: point receptance).
     speed : float or None
         Load speed [m/s] of the moving-load receptance (None: stationary).
-    orders : numpy.ndarray or None
-        Orders ``m`` of the moving-load receptance.
-    offset : float
-        Observation point ``d`` [m] ahead of the moving load.
-    inputs : Inputs or None
+    orders : numpy.ndarray or None (orders ``m`` of the moving-load receptance)
+    offset : float (observation point ``d`` [m] ahead of the moving load)
+    inputs : Inputs or None (the case)
     """
 
     frequency_hz: np.ndarray

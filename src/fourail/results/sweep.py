@@ -48,8 +48,7 @@ class HarmonicSweep:
 
     Attributes
     ----------
-    speed : float
-        Running speed ``c`` [m/s].
+    speed : float (running speed ``c`` [m/s])
     requested_hz, frequency_hz : numpy.ndarray
         Frequencies asked for, and solved: the nearest ``(k + n/N) c/L`` [Hz].
     order, bays, block : numpy.ndarray
@@ -58,12 +57,9 @@ class HarmonicSweep:
         Complex ``(R, M)`` [N]: response to the roughness alone, and the moving-axle-load component.
     truncation_change : numpy.ndarray
         ``|P_K - P_{K-5}| / |P_K|`` per frequency (worst wheel).
-    amplitude, phase : float
-        Roughness amplitude [m] and phase at ``x = 0`` [rad].
-    harmonics : int
-        Truncation ``K``.
-    static_load : numpy.ndarray
-        Static wheel loads ``W`` [N].
+    amplitude, phase : float (roughness amplitude [m] and phase at ``x = 0`` [rad])
+    harmonics : int (truncation ``K``)
+    static_load : numpy.ndarray (static wheel loads ``W`` [N])
     notes : tuple of WarningMessage
         Warnings issued while the sweep was computed (e.g. a receptance quadrature fallback).
     """
@@ -98,8 +94,7 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        total : bool
-            Add the moving-axle-load component.
+        total : bool (add the moving-axle-load component)
 
         Returns
         -------
@@ -113,8 +108,7 @@ class HarmonicSweep:
         Parameters
         ----------
         wheel : int (wheel index, 0-based)
-        total : bool
-            Add the moving-axle-load component.
+        total : bool (add the moving-axle-load component)
 
         Returns
         -------
@@ -148,8 +142,7 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        tolerance : float
-            Largest `truncation_change` accepted.
+        tolerance : float (largest `truncation_change` accepted)
 
         Returns
         -------
@@ -261,10 +254,8 @@ class SpeedSweep(Outputs):
 
     Attributes
     ----------
-    sweeps : tuple of HarmonicSweep
-        One per speed, in the order of the speeds.
-    seconds : float
-        Wall time of the sweeps [s].
+    sweeps : tuple of HarmonicSweep (one per speed, in the order of the speeds)
+    seconds : float (wall time of the sweeps [s])
     inputs : Inputs or None
         The case (its ``[sweep]`` table gives the speeds, frequencies and amplitude).
     """
