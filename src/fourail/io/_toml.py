@@ -22,7 +22,6 @@ def read_toml(path: str | Path) -> dict[str, Any]:
     Returns
     -------
     dict
-        The tables and keys of the file.
     """
     path = Path(path)
     try:

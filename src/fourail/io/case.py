@@ -72,8 +72,7 @@ class TimeDomainOptions:
         Steady-state periods to simulate (None: the model's default).
     harmonics : int or None
         Harmonics of the fundamental to report (None: automatic).
-    contact : {"linear", "hertz"}
-        Contact law of ``fourail simulate``.
+    contact : {"linear", "hertz"} (contact law of ``fourail simulate``)
     table : tuple of (str, object)
         The ``[timedomain]`` table as given.
     """
@@ -127,25 +126,20 @@ class Case:
     track : Track
     wheels : Wheel or tuple of Wheel
         The wheels (positions along the direction of travel).
-    speed : float
-        Running speed [m/s].
+    speed : float (running speed [m/s])
     roughness : Roughness, optional
         The (first) roughness, contact-filtered (default: a smooth rail).
-    solver : SolverSettings
-        Truncation ``K``, receptance method and tolerances.
+    solver : SolverSettings (truncation ``K``, receptance method and tolerances)
     title : str
     roughness_realisations : tuple of Roughness
         Every realisation of a spectrum roughness (default: ``roughness``).
-    timedomain_options : TimeDomainOptions
-        The checked ``[timedomain]`` table.
+    timedomain_options : TimeDomainOptions (the checked ``[timedomain]`` table)
     spec : dict, optional
         The resolved case-file tables carried by the outputs (default: those of the components).
     notes : tuple of WarningMessage
         Warnings issued while reading (e.g. a resampled profile), listed with the results.
-    growth : GrowthSetup or None
-        ``[wear]`` and ``[[traffic]]``.
-    sweep : SweepSetup or None
-        ``[sweep]``.
+    growth : GrowthSetup or None (``[wear]`` and ``[[traffic]]``)
+    sweep : SweepSetup or None (``[sweep]``)
     contact_filter : ContactFilter or None
         ``[contact_filter]`` (already applied to the roughness).
     """
@@ -262,8 +256,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
 
     Parameters
     ----------
-    spec : mapping
-        The case file's tables.
+    spec : mapping (the case file's tables)
     folder : str or Path
         The folder relative file names refer to (the case file's).
 

@@ -90,8 +90,7 @@ def write_profile_csv(path: str | os.PathLike, x: ArrayLike, z: ArrayLike, *, so
     Parameters
     ----------
     path : path-like (the file to write)
-    x, z : array_like
-        Positions [m] and heights [m], positive upwards.
+    x, z : array_like (positions [m] and heights [m], positive upwards)
     source : str
         What produced the profile (written as ``# source: ...``).
 

@@ -28,12 +28,10 @@ class GrowthSetup:
     Parameters
     ----------
     wear : WearLaw
-    traffic : tuple of Traffic
-        The traffic of one cycle.
+    traffic : tuple of Traffic (the traffic of one cycle)
     period_bays : int or None
         Roughness period of the computation [bays] (None: the roughness's).
-    linearisation : {"smooth", "static"}
-        The linearisation of the contact.
+    linearisation : {"smooth", "static"} (the linearisation of the contact)
     """
 
     wear: WearLaw
@@ -88,12 +86,9 @@ def growth_setup(spec: Mapping[str, Any], wheels: tuple, speed: float) -> Growth
 
     Parameters
     ----------
-    spec : mapping
-        The case file's tables.
-    wheels : tuple of Wheel
-        The case's wheels.
-    speed : float
-        The case's speed [m/s].
+    spec : mapping (the case file's tables)
+    wheels : tuple of Wheel (the case's wheels)
+    speed : float (the case's speed [m/s])
 
     Returns
     -------

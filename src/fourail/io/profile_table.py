@@ -25,12 +25,9 @@ def profile_from_table(spec: Mapping[str, Any], N: int, sleeper_spacing: float, 
     ----------
     spec : mapping
         The table (``shortest_wavelength``, ``resample``).
-    N : int
-        Its ``period_bays``.
-    sleeper_spacing : float
-        ``L`` [m].
-    path : Path
-        The profile file.
+    N : int (its ``period_bays``)
+    sleeper_spacing : float (``L`` [m])
+    path : Path (the profile file)
 
     Returns
     -------

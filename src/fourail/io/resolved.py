@@ -50,10 +50,8 @@ def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike 
 
     Parameters
     ----------
-    spec : mapping
-        The case file's tables, command-line overrides applied.
-    case : fourail.io.Case
-        The case built from them.
+    spec : mapping (the case file's tables, command-line overrides applied)
+    case : fourail.io.Case (the case built from them)
     folder : path-like
         The case file's folder (relative file names refer to it).
 
@@ -91,8 +89,7 @@ def case_from_output(path: str | os.PathLike) -> dict[str, Any]:
 
     Parameters
     ----------
-    path : path-like
-        A ``.json`` or ``.csv`` output file.
+    path : path-like (a ``.json`` or ``.csv`` output file)
 
     Returns
     -------

@@ -139,8 +139,7 @@ def roughness_from_table(
         The ``[roughness]`` table (keys in `ROUGHNESS_KEYS`).
     speed : float
         Running speed [m/s] (for harmonics given by frequency).
-    sleeper_spacing : float
-        Sleeper spacing ``L`` [m] of the track.
+    sleeper_spacing : float (sleeper spacing ``L`` [m] of the track)
     folder : str or Path
         Folder of the case file (relative ``file`` paths).
     contact_filter : ContactFilter, optional
@@ -273,8 +272,7 @@ def roughness_realisations(
     spec, speed, folder : As `roughness_from_table`.
     contact_filter : mapping or ContactFilter, optional
         The ``[contact_filter]`` table or a built filter (None: no filter).
-    track : Track
-        Gives the sleeper spacing ``L`` [m].
+    track : Track (gives the sleeper spacing ``L`` [m])
     wheel_load, wheel_radius, rail_radius : As `contact_filter_from_mapping`.
 
     Returns
@@ -348,10 +346,8 @@ def case_roughness(
     ----------
     case_spec : mapping
         The case file: its ``[roughness]`` (default smooth) and ``[contact_filter]`` (`case_contact_filter`).
-    speed : float
-        Running speed [m/s].
-    track : Track
-        Gives the sleeper spacing ``L`` [m].
+    speed : float (running speed [m/s])
+    track : Track (gives the sleeper spacing ``L`` [m])
     wheels : sequence of Wheel
         The case's wheels (their static loads set the Hertz patch).
     folder : str or Path

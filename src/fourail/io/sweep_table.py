@@ -30,16 +30,12 @@ class SweepSetup:
 
     Parameters
     ----------
-    speeds : tuple of float
-        Running speeds [m/s].
+    speeds : tuple of float (running speeds [m/s])
     frequencies : tuple of float or None
         Excitation frequencies [Hz]; None: the log grid ``fmin .. fmax``.
-    fmin, fmax : float
-        Ends of the log grid [Hz].
-    points : int
-        Frequencies of the log grid.
-    amplitude : float
-        Roughness amplitude [m].
+    fmin, fmax : float (ends of the log grid [Hz])
+    points : int (frequencies of the log grid)
+    amplitude : float (roughness amplitude [m])
     max_bays : int
         Largest roughness period ``N`` [bays]: each frequency moves to the nearest ``(k + n/N) c/L``.
     harmonics : int or None
@@ -99,8 +95,7 @@ def sweep_setup(table: Mapping[str, Any], speed: float) -> SweepSetup:
     ----------
     table : mapping
         The table (keys `SWEEP_KEYS`).
-    speed : float
-        ``[motion] speed`` [m/s], the default speed.
+    speed : float (``[motion] speed`` [m/s], the default speed)
 
     Returns
     -------
