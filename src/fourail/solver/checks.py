@@ -21,8 +21,7 @@ def default_reduced_harmonics(harmonics: int, reduced: int | None = None) -> int
     ----------
     harmonics : int
         The truncation ``K`` of the solution (``K = 1`` has no ``K_r``: `InputError`).
-    reduced : int, optional
-        The reduced truncation asked for.
+    reduced : int, optional (the reduced truncation asked for)
 
     Returns
     -------
@@ -44,8 +43,7 @@ def truncation_summary(full: np.ndarray, reduced: np.ndarray, dynamic: np.ndarra
         Complex force coefficients [N] of truncation ``K`` (``P[n, l, k + K]``) and ``K_r``.
     dynamic : numpy.ndarray
         Boolean ``(N, 2K+1)``: the components of non-zero frequency.
-    Kr : int
-        ``K_r``.
+    Kr : int (``K_r``)
     driven : numpy.ndarray, optional
         Boolean ``(N, 2K+1)``: the orders where the roughness has a component (default none).
 
@@ -83,8 +81,7 @@ def regularity_summary(sigma: np.ndarray, matrices: Sequence[np.ndarray]) -> Exi
 
     Parameters
     ----------
-    sigma : numpy.ndarray
-        Fractional frequencies ``n/N`` of the matrices.
+    sigma : numpy.ndarray (fractional frequencies ``n/N`` of the matrices)
     matrices : sequence of numpy.ndarray
         The block matrices (for ``sigma = 0`` the reduced matrix of Eq. 27, ``k != 0``).
 

@@ -44,8 +44,7 @@ class BlockSystem:
 
     Attributes
     ----------
-    sigma : float
-        Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
+    sigma : float (fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``)
     matrix : numpy.ndarray
         Complex square matrix [m/N], wheel-major (row ``l * len(orders) + i``: wheel ``l``, order ``orders[i]``).
     orders : numpy.ndarray
@@ -97,14 +96,11 @@ def assemble_matrix(C: np.ndarray, diagonal: np.ndarray, keep: np.ndarray, harmo
 
     Parameters
     ----------
-    C : numpy.ndarray
-        ``C[l, j, k, m]`` [m/N], orders ``-K..K``.
+    C : numpy.ndarray (``C[l, j, k, m]`` [m/N], orders ``-K..K``)
     diagonal : numpy.ndarray
         ``g^l + 1/k_H^l`` [m/N], shape ``(M, 2K+1)``.
-    keep : numpy.ndarray
-        Orders kept.
-    harmonics : int
-        ``K``.
+    keep : numpy.ndarray (orders kept)
+    harmonics : int (``K``)
 
     Returns
     -------
@@ -214,8 +210,7 @@ class InteractionSolver:
 
         Parameters
         ----------
-        sigma : float
-            Fractional frequency ``n/N`` of the block.
+        sigma : float (fractional frequency ``n/N`` of the block)
 
         Returns
         -------
@@ -258,8 +253,7 @@ class InteractionSolver:
 
         Parameters
         ----------
-        sigmas : sequence of float
-            Fractional frequencies ``n/N``, each in ``[0, 1)``.
+        sigmas : sequence of float (fractional frequencies ``n/N``, each in ``[0, 1)``)
         """
         keys = sorted({round(float(s), 12) for s in sigmas})
         for key in keys:
@@ -286,8 +280,7 @@ class InteractionSolver:
 
         Parameters
         ----------
-        sigma : float
-            Fractional frequency ``n/N`` of the block.
+        sigma : float (fractional frequency ``n/N`` of the block)
 
         Returns
         -------
@@ -306,8 +299,7 @@ class InteractionSolver:
 
         Parameters
         ----------
-        sigma : float
-            Fractional frequency ``n/N`` of the block.
+        sigma : float (fractional frequency ``n/N`` of the block)
         C : numpy.ndarray, optional
             Its cross receptances (`cross_receptances`), computed when omitted.
 
@@ -347,8 +339,7 @@ class InteractionSolver:
 
         Parameters
         ----------
-        sigma : float
-            Fractional frequency ``n/N``, ``0 <= sigma < 1``.
+        sigma : float (fractional frequency ``n/N``, ``0 <= sigma < 1``)
 
         Returns
         -------
@@ -384,8 +375,7 @@ class InteractionSolver:
 
         Parameters
         ----------
-        harmonics : int
-            Truncation ``K_r`` of the reduced solver, ``1 <= K_r < K``.
+        harmonics : int (truncation ``K_r`` of the reduced solver, ``1 <= K_r < K``)
 
         Returns
         -------
@@ -453,8 +443,7 @@ class InteractionSolver:
             (`InteractionResult.convergence`); skipped for ``K = 1``.
         check_existence : bool
             Also run `existence_check` (paper Eq. 32) and store it in the result.
-        existence_points : int
-            Values of ``sigma`` of the existence check.
+        existence_points : int (values of ``sigma`` of the existence check)
 
         Returns
         -------
@@ -490,10 +479,8 @@ class InteractionSolver:
         roughness : Roughness
         Z, P : numpy.ndarray
             Its coefficients ``Z[n, k + K]`` [m] and the forces ``P[n, l, k + K]`` [N].
-        axle_load : bool
-            Whether ``P`` includes the moving-axle-load excitation.
-        truncation, existence : dict, optional
-            Results of `truncation_checks` and `existence_check` to store.
+        axle_load : bool (whether ``P`` includes the moving-axle-load excitation)
+        truncation, existence : dict, optional (results of `truncation_checks` and `existence_check` to store)
         notes : sequence of WarningMessage
             Warnings issued while solving (added to those of the solver's earlier solves: they share receptances).
 
@@ -523,8 +510,7 @@ class InteractionSolver:
         ----------
         Z, P : numpy.ndarray
             Complex roughness ``(R, N, 2K+1)`` [m] and force ``(R, N, M, 2K+1)`` [N] coefficients.
-        axle_load : bool
-            Whether ``P`` includes the moving-axle-load excitation.
+        axle_load : bool (whether ``P`` includes the moving-axle-load excitation)
         reduced : int, optional
             ``K_r`` (default ``floor(0.8 K)``).
 
@@ -556,8 +542,7 @@ class InteractionSolver:
         ----------
         Z : numpy.ndarray
             Complex ``(R, N, 2K+1)`` roughness coefficients [m] (``R`` inputs of period ``N`` bays).
-        axle_load : bool
-            Add the moving-axle-load excitation to block 0.
+        axle_load : bool (add the moving-axle-load excitation to block 0)
 
         Returns
         -------
@@ -581,8 +566,7 @@ class InteractionSolver:
 
         Parameters
         ----------
-        sigma : float
-            Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
+        sigma : float (fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``)
         Z : numpy.ndarray
             Complex ``(R, 2K+1)`` roughness coefficients ``Z_{nk}`` [m], orders ``k = -K..K``.
         axle_load : bool
@@ -622,8 +606,7 @@ class InteractionSolver:
 
         Parameters
         ----------
-        points : int
-            Number of values ``sigma = i / points``.
+        points : int (number of values ``sigma = i / points``)
         settings : SolverSettings, optional
             For the blocks not solved yet (default: this solver's, ``rtol = 1e-6``, the methods' own segments).
 

@@ -31,10 +31,8 @@ def moving_roughness_force(
     Parameters
     ----------
     track : Track
-    wheel : Wheel
-        Wheel mass or receptance, and contact stiffness.
-    frequency_hz : array_like
-        Excitation frequencies [Hz], non-zero.
+    wheel : Wheel (wheel mass or receptance, and contact stiffness)
+    frequency_hz : array_like (excitation frequencies [Hz], non-zero)
     amplitude : float
         Roughness amplitude ``A`` [m] of ``z = A cos(omega t)``.
     position : float

@@ -22,18 +22,15 @@ def solve_realisations(
 
     Parameters
     ----------
-    solver : InteractionSolver
-        The solver of the track, wheels and speed.
+    solver : InteractionSolver (the solver of the track, wheels and speed)
     roughnesses : sequence of Roughness
-    axle_load : bool
-        Include the moving-axle-load excitation.
+    axle_load : bool (include the moving-axle-load excitation)
     check_truncation : bool
         Fill the truncation check of every result (`InteractionResult.convergence`).
 
     Returns
     -------
     list of InteractionResult
-        In the order of `roughnesses`.
     """
     if not roughnesses:
         raise InputError("solve_realisations needs at least one roughness")

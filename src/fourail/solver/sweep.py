@@ -1,7 +1,8 @@
 """Harmonic-roughness sweeps: the force at the excitation frequency over frequencies and speeds.
 
-A harmonic of ``L/lambda = f/f0 = k + n/N`` (``f0 = c/L``, paper Eq. 8) excites block ``n`` of the ``N``-bay
-problem alone: a sweep solves one block per distinct ``n/N``, each frequency moved to the nearest grid point.
+A harmonic roughness (positive upwards) of ``L/lambda = f/f0 = k + n/N`` (``f0 = c/L``, paper Eq. 8)
+excites block ``n`` of the ``N``-bay problem alone: a sweep solves one block per distinct ``n/N``, each
+frequency moved to the nearest grid point.
 """
 
 from __future__ import annotations
@@ -40,10 +41,8 @@ def grid_frequencies(speed: float, sleeper_spacing: float, frequencies: ArrayLik
 
     Parameters
     ----------
-    speed, sleeper_spacing : float
-        ``c`` [m/s] and ``L`` [m].
-    frequencies : array_like
-        Requested frequencies [Hz], positive.
+    speed, sleeper_spacing : float (``c`` [m/s] and ``L`` [m])
+    frequencies : array_like (requested frequencies [Hz], positive)
     max_bays : int
         Largest period ``N`` [bays] allowed (1..64).
 
@@ -82,12 +81,9 @@ def block_coefficients(orders: ArrayLike, sigma: float, harmonics: int, amplitud
 
     Parameters
     ----------
-    orders : array_like
-        Integer orders ``k >= 0``, one harmonic each.
-    sigma : float
-        Fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``.
-    harmonics : int
-        Truncation ``K``.
+    orders : array_like (integer orders ``k >= 0``, one harmonic each)
+    sigma : float (fractional frequency ``n/N`` of the block, ``0 <= sigma < 1``)
+    harmonics : int (truncation ``K``)
     amplitude, phase : float
         Roughness amplitude ``A`` [m] and phase ``phi`` at ``x = 0`` [rad].
 
@@ -138,10 +134,8 @@ def sweep_frequencies(
     Parameters
     ----------
     track : Track
-    wheels : Wheel or sequence of Wheel
-        The wheels with their initial positions [m].
-    speed : float
-        Running speed [m/s].
+    wheels : Wheel or sequence of Wheel (the wheels with their initial positions [m])
+    speed : float (running speed [m/s])
     frequencies : array_like
         Excitation frequencies [Hz], each moved to the nearest ``(k + n/N) c/L`` (`grid_frequencies`).
     amplitude, phase : float
@@ -150,8 +144,7 @@ def sweep_frequencies(
         Largest period of the grid [bays]: one block per distinct ``n/N`` (at most 23 for ``N <= 8``).
     harmonics : int, optional
         Truncation ``K``, at least 5 above every excitation order (default: the highest plus `TRUNCATION_MARGIN`).
-    settings : SolverSettings, optional
-        Receptance method and tolerances.
+    settings : SolverSettings, optional (receptance method and tolerances)
     solver : InteractionSolver, optional
         Re-use the factorised blocks of this solver (same track, wheels, speed).
 
@@ -237,8 +230,7 @@ def sweep_speeds(
     Parameters
     ----------
     track, wheels, frequencies, **options : As `sweep_frequencies` (the same frequencies at every speed).
-    speeds : array_like
-        Running speeds [m/s].
+    speeds : array_like (running speeds [m/s])
     jobs : int
         Worker processes (`fourail.pool.local_pool`, one BLAS thread each); 1: this process; <= 0: one per CPU.
     progress : bool or callable
@@ -250,7 +242,6 @@ def sweep_speeds(
     Returns
     -------
     list of HarmonicSweep
-        In the order of `speeds`.
     """
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
     if speeds.size == 0 or not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
@@ -303,10 +294,8 @@ def default_frequencies(fmin: float = 50.0, fmax: float = 3000.0, points: int = 
 
     Parameters
     ----------
-    fmin, fmax : float
-        Lowest and highest frequency [Hz], ``0 < fmin < fmax``.
-    points : int
-        Number of frequencies, >= 1.
+    fmin, fmax : float (lowest and highest frequency [Hz], ``0 < fmin < fmax``)
+    points : int (number of frequencies, >= 1)
 
     Returns
     -------
