@@ -57,8 +57,7 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
     Parameters
     ----------
     spec : StudySpec
-    shape : StudyShape
-        Output dimension sizes.
+    shape : StudyShape (output dimension sizes)
     values : mapping
         Variable name -> array ``(points, *own dims)``, points in flat C order of ``spec.shape``.
     status : numpy.ndarray
@@ -102,8 +101,7 @@ def study_format(path: str | os.PathLike) -> str:
 
     Parameters
     ----------
-    path : path-like
-        Output file name.
+    path : path-like (output file name)
 
     Returns
     -------
@@ -159,8 +157,7 @@ def write_study(ds: Any, path: str | os.PathLike) -> Path:
 
     Parameters
     ----------
-    ds : xarray.Dataset
-        From `build_dataset` or `fourail.study`.
+    ds : xarray.Dataset (from `build_dataset` or `fourail.study`)
     path : path-like
         Target file (``.nc``) or folder (``.zarr``).
 
@@ -192,8 +189,7 @@ def open_study(path: str | os.PathLike) -> Any:
 
     Parameters
     ----------
-    path : path-like
-        A ``.nc`` file or ``.zarr`` folder.
+    path : path-like (a ``.nc`` file or ``.zarr`` folder)
 
     Returns
     -------

@@ -41,16 +41,13 @@ class Variable:
 
     Parameters
     ----------
-    name : str
-        Variable name.
+    name : str (variable name)
     dims : tuple of str
         Its own dimensions (after the study's swept dimensions).
     units : str
         Units (``"1"``: dimensionless; ``"dB re 1 N"`` etc. for levels).
-    description : str
-        What it holds, with its sign convention.
-    dtype : str
-        ``"float64"`` or ``"complex128"``.
+    description : str (what it holds, with its sign convention)
+    dtype : str (``"float64"`` or ``"complex128"``)
     """
 
     name: str
@@ -66,10 +63,8 @@ class Point:
 
     Parameters
     ----------
-    case : Case
-        The point's case.
-    result : InteractionResult
-        Its solution.
+    case : Case (the point's case)
+    result : InteractionResult (its solution)
     solver : InteractionSolver
         The solver (shared by the points of the same track, wheels and speed).
     """
@@ -85,8 +80,7 @@ class Output:
 
     Parameters
     ----------
-    name : str
-        The name used in ``outputs = [...]``.
+    name : str (the name used in ``outputs = [...]``)
     variables : callable
         ``variables(shape: StudyShape) -> list of Variable``.
     compute : callable
@@ -145,8 +139,7 @@ def check_outputs(names: Any) -> tuple[str, ...]:
 
     Parameters
     ----------
-    names : any
-        The value of ``outputs``.
+    names : any (the value of ``outputs``)
 
     Returns
     -------
@@ -275,8 +268,7 @@ def study_shape(cases: Sequence[Any]) -> StudyShape:
 
     Parameters
     ----------
-    cases : sequence of Case
-        Every point's case.
+    cases : sequence of Case (every point's case)
 
     Returns
     -------

@@ -178,8 +178,7 @@ def study(base_case: Mapping[str, Any] | str | os.PathLike | None, sweep: Mappin
         ``{"motion.speed": [40, 80], "track.pad.stiffness": {"start": 1e8, "stop": 1e9, "num": 4, "scale": "log"}}``.
     outputs : sequence of str
         Output names (`fourail.studies.available_outputs`).
-    executor : concurrent.futures.Executor, optional
-        Runs the tasks; None: this process, one after the other.
+    executor : concurrent.futures.Executor, optional (runs the tasks; None: this process, one after the other)
     mode : {"product", "zip"}
         Every combination (one dimension per key) or paired arrays (one dimension ``point``).
     checkpoint : path-like, optional

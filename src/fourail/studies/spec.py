@@ -194,8 +194,7 @@ def label(value: Any) -> Any:
 
     Parameters
     ----------
-    value : any
-        A swept value.
+    value : any (a swept value)
 
     Returns
     -------
@@ -218,12 +217,9 @@ class StudySpec:
         The base case's tables (a case-file mapping).
     sweep : tuple of (str, tuple)
         Swept dotted keys and their values, in file order.
-    outputs : tuple of str
-        Output variable names.
-    mode : {"product", "zip"}
-        Full factorial or paired values.
-    folder : str
-        Folder that relative file names of the base case refer to.
+    outputs : tuple of str (output variable names)
+    mode : {"product", "zip"} (full factorial or paired values)
+    folder : str (folder that relative file names of the base case refer to)
     title : str
     """
 
@@ -266,8 +262,7 @@ class StudySpec:
 
         Parameters
         ----------
-        values : mapping
-            ``{dotted key: value}``.
+        values : mapping (``{dotted key: value}``)
 
         Returns
         -------
@@ -304,8 +299,7 @@ def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Stu
 
     Parameters
     ----------
-    spec : mapping
-        The study file's tables.
+    spec : mapping (the study file's tables)
     folder : str or Path
         The study file's folder (relative ``case`` and data file names).
 
@@ -368,8 +362,7 @@ def sweep_from_arguments(sweep: Mapping[str, Any] | Sequence[tuple[str, Any]], m
     ----------
     sweep : mapping or sequence of (str, values)
         As ``[sweep]`` of a study file.
-    mode : {"product", "zip"}
-        Full factorial or paired.
+    mode : {"product", "zip"} (full factorial or paired)
 
     Returns
     -------

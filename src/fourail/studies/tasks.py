@@ -26,15 +26,13 @@ class Task:
 
     Parameters
     ----------
-    index : int
-        Task number.
+    index : int (task number)
     points : tuple of int
         Flat point indices (C order of the study's shape).
     cases : tuple of Case
         Their cases (same track, wheels, speed and solver settings).
     outputs : tuple of str
-    shape : StudyShape
-        Output dimension sizes.
+    shape : StudyShape (output dimension sizes)
     """
 
     index: int
@@ -49,8 +47,7 @@ def solver_key(case: Any) -> bytes:
 
     Parameters
     ----------
-    case : Case
-        A point's case.
+    case : Case (a point's case)
 
     Returns
     -------
@@ -67,11 +64,9 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
     ----------
     cases : sequence of Case
         Every point's case (flat index).
-    todo : sequence of int
-        Points still to compute.
+    todo : sequence of int (points still to compute)
     outputs : sequence of str
-    shape : StudyShape
-        Output dimension sizes.
+    shape : StudyShape (output dimension sizes)
     points_per_task : int, optional
         Largest number of points per task (default: a whole group).
     groups_per_task : int
@@ -102,12 +97,9 @@ def groups_per_task(first: Task, seconds: float, groups_left: int, *, target: fl
 
     Parameters
     ----------
-    first : Task
-        A task of one group, already run.
-    seconds : float
-        Its wall time [s].
-    groups_left : int
-        Groups still to run.
+    first : Task (a task of one group, already run)
+    seconds : float (its wall time [s])
+    groups_left : int (groups still to run)
     target : float
         Smallest wanted task time [s] (0.1 s keeps Dask's ~1 ms per-task overhead below 1 %).
     workers : int, optional
