@@ -60,8 +60,7 @@ def compute_growth_rates(case: Case | str | os.PathLike | None = None, *,
     Parameters
     ----------
     case : Case, case-file path, or None for the default case
-    report : callable, optional
-        Receives a status line once the model is built.
+    report : callable, optional (receives a status line once the model is built)
 
     Returns
     -------
@@ -82,19 +81,15 @@ def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: fl
 
     Parameters
     ----------
-    case : Case, path or None
-        The case (its roughness is the initial profile), a case file, or None for the default case.
-    passes : float
-        Axle passes of the run, finite and >= 0.
+    case : Case, case-file path, or None for the default case
+    passes : float (axle passes of the run, finite and >= 0)
     updates : int
         Pass groups (re-solves), >= 1.
     at : sequence of float, optional
         Axle passes in ``0..passes`` at which profile and spectrum are kept (default: a tenth, a third and all
         of `passes`; the start is always kept).
-    report : callable, optional
-        Receives a status line once the model is built.
-    progress : callable, optional
-        Called with the fraction done after every update.
+    report : callable, optional (receives a status line once the model is built)
+    progress : callable, optional (called with the fraction done after every update)
 
     Returns
     -------

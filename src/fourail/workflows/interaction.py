@@ -31,8 +31,7 @@ def solve(case: CaseLike = None, *, existence: bool = False, report: Callable[[s
     existence : bool
         Also check existence and uniqueness of the periodic solution (paper Eq. 32) over 4 values of
         ``sigma``; verdict in ``result.existence.passed``.
-    report : callable, optional
-        Receives a status line once the input is checked.
+    report : callable, optional (receives a status line once the input is checked)
     solver : InteractionSolver, optional
         A solver of the same track, wheels, speed and settings whose factorised blocks are reused.
 
@@ -114,8 +113,7 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
         Wheel index (0-based, order of ``[[wheels]]``).
     all_bands : bool
         Also list bands only partly inside the truncation (``K c/L``, ``L/(K+1)``).
-    report : callable, optional
-        Receives a status line once the input is checked.
+    report : callable, optional (receives a status line once the input is checked)
 
     Returns
     -------

@@ -30,22 +30,15 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
 
     Parameters
     ----------
-    case : Case, path or None
-        The case (its track), a case file, or None for the default case.
-    frequencies : sequence of float
-        Frequencies [Hz].
+    case : Case, case-file path, or None for the default case
+    frequencies : sequence of float (frequencies [Hz])
     positions : sequence of float, optional
         Stationary response points [m] (default ``0`` and ``L/2``).
-    force_at : float, optional
-        Stationary load point [m].
-    speed : float, optional
-        Load speed [m/s]: moving-load receptances.
-    orders : sequence of int
-        Orders ``m`` of the moving-load receptance.
-    offset : float
-        Observation point ``d`` [m] ahead of the moving load.
-    report : callable, optional
-        Receives a status line before a moving-load computation.
+    force_at : float, optional (stationary load point [m])
+    speed : float, optional (load speed [m/s]: moving-load receptances)
+    orders : sequence of int (orders ``m`` of the moving-load receptance)
+    offset : float (observation point ``d`` [m] ahead of the moving load)
+    report : callable, optional (receives a status line before a moving-load computation)
 
     Returns
     -------

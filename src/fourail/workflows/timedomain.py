@@ -36,8 +36,7 @@ def viscous_track(track: Track) -> tuple[Track, WarningMessage | None]:
 
     Parameters
     ----------
-    track : Track
-        The case's track.
+    track : Track (the case's track)
 
     Returns
     -------
@@ -64,13 +63,11 @@ def reported_harmonics(roughness: Any, speed: float, sleeper_spacing: float, fun
     ----------
     roughness : Roughness or None
         The roughness (its lines up to order 400).
-    speed, sleeper_spacing, fundamental_frequency : float
-        ``c`` [m/s], ``L`` [m] and ``f1`` [Hz].
+    speed, sleeper_spacing, fundamental_frequency : float (``c`` [m/s], ``L`` [m] and ``f1`` [Hz])
 
     Returns
     -------
     int
-        ``floor(f_max / f1)``.
     """
     fmax = 8 * speed / sleeper_spacing
     if roughness is not None:
@@ -97,11 +94,11 @@ def simulate(case: Case | str | os.PathLike | None = None, *, contact: str | Non
              progress: bool | Callable[[float], None] | None = None) -> Simulation:
     """Run a case by the independent finite-element time-domain model (``fourail simulate``).
 
+    The case's ``[timedomain]`` table sets mesh, time step, lead-in, periods, harmonics and contact law.
+
     Parameters
     ----------
-    case : Case, path or None
-        The case (its ``[timedomain]`` table sets mesh, time step, lead-in, periods, harmonics and contact
-        law), a case file, or None for the default case.
+    case : Case, case-file path, or None for the default case
     contact : {"linear", "hertz"}, optional
         Contact law (default: ``[timedomain] contact``, else linear).
     harmonics : int, optional
@@ -155,23 +152,20 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
                 progress: bool | Callable[[float], None] | None = None) -> CrossCheck:
     """Solve a case by the Fourier series and by the time-domain model, and compare the force harmonics.
 
-    Both use viscous damping and a linear contact spring; the time-domain settings are the case's
-    ``[timedomain]`` table (``fourail crosscheck``).
+    Both use viscous damping, a linear contact spring and rigid wheels; the time-domain settings are the
+    case's ``[timedomain]`` table (``fourail crosscheck``).
 
     Parameters
     ----------
-    case : Case, path or None
-        The case (rigid wheels), a case file, or None for the default case.
+    case : Case, case-file path, or None for the default case
     threshold : float
         Components below this fraction of a wheel's largest are not listed, in (0, 1).
     n_harmonics : int, optional
         Harmonics ``f1 .. n f1`` compared (default `reported_harmonics`).
     fundamental_frequency : float, optional
         ``f1`` [Hz] (default ``c / (N L)``, ``N`` the roughness period).
-    report : callable, optional
-        Receives a status line between the two solutions.
-    progress : bool or callable, optional
-        Progress of the time-domain run.
+    report : callable, optional (receives a status line between the two solutions)
+    progress : bool or callable, optional (progress of the time-domain run)
 
     Returns
     -------

@@ -21,12 +21,9 @@ def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: f
 
     Parameters
     ----------
-    case : Case, path or None
-        The case (its track), a case file, or None for the default case.
-    fmin, fmax : float
-        Bands whose centres lie in ``[fmin, fmax]`` [Hz].
-    per_band : int
-        Narrow-band frequencies averaged per band.
+    case : Case, case-file path, or None for the default case
+    fmin, fmax : float (bands whose centres lie in ``[fmin, fmax]`` [Hz])
+    per_band : int (narrow-band frequencies averaged per band)
 
     Returns
     -------
@@ -51,14 +48,11 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     Parameters
     ----------
     case : Case, case-file path, or None for the default case
-    positions : sequence of float
-        Rail points ``x`` [m].
+    positions : sequence of float (rail points ``x`` [m])
     sleepers : sequence of int
         Sleeper indices ``j`` (``x = jL``).
-    extra_orders : int
-        Response orders kept beyond ``+-K``.
-    report : callable, optional
-        Receives a status line once the input is checked.
+    extra_orders : int (response orders kept beyond ``+-K``)
+    report : callable, optional (receives a status line once the input is checked)
     progress : callable, optional
         Called with the fraction of the pass-by evaluated (0..1).
 
