@@ -71,7 +71,6 @@ def level_db(mean_square: ArrayLike, reference: float) -> float | np.ndarray:
     Returns
     -------
     float or ndarray
-        The level [dB re `reference`].
     """
     with np.errstate(divide="ignore"):
         out = 10.0 * np.log10(np.asarray(mean_square, dtype=float) / float(reference) ** 2)
@@ -88,8 +87,7 @@ def band_numbers(lo: float, hi: float) -> np.ndarray:
 
     Parameters
     ----------
-    lo, hi : float
-        Lowest and highest band centre [Hz or m], ``0 < lo``.
+    lo, hi : float (lowest and highest band centre [Hz or m], ``0 < lo``)
 
     Returns
     -------
@@ -104,8 +102,7 @@ def containing_band_number(values: np.ndarray, axis: Axis) -> np.ndarray:
 
     Parameters
     ----------
-    values : ndarray
-        Frequencies [Hz] or wavelengths [m], > 0.
+    values : ndarray (frequencies [Hz] or wavelengths [m], > 0)
     axis : {"frequency", "wavelength"}
         Which edge rule: ``lower <= f < upper`` or ``short < lambda <= long``.
 
@@ -127,21 +124,16 @@ def band_energies(
 
     Parameters
     ----------
-    values : array_like
-        Line frequencies [Hz] or wavelengths [m], > 0.
+    values : array_like (line frequencies [Hz] or wavelengths [m], > 0)
     mean_square : array_like
         Mean square of each line (e.g. N^2 or m^2), >= 0.
-    axis : {"frequency", "wavelength"}
-        Which band series and edge rule.
+    axis : {"frequency", "wavelength"} (which band series and edge rule)
 
     Returns
     -------
-    band : ndarray of int
-        Numbers ``n`` of the bands holding a line, ascending in frequency or long to short in wavelength.
-    energy : ndarray
-        Sum of `mean_square` of the lines in each band.
-    lines : ndarray of int
-        Number of lines in each band.
+    band, energy, lines : ndarray
+        The numbers ``n`` of the bands holding a line (ascending in frequency, long to short in wavelength),
+        the sum of `mean_square` and the number of lines in each.
     """
     if axis not in ("frequency", "wavelength"):
         raise InputError(f"axis must be 'frequency' or 'wavelength', got {axis!r}")
@@ -187,10 +179,8 @@ def check_wavelengths(name: str, wavelength: ArrayLike) -> np.ndarray:
 
     Parameters
     ----------
-    name : str
-        Field name for the message.
-    wavelength : array_like
-        Wavelengths [m].
+    name : str (field name for the message)
+    wavelength : array_like (wavelengths [m])
 
     Returns
     -------
@@ -298,10 +288,8 @@ def band_label(wavelength: float, unit: str = "cm") -> str:
 
     Parameters
     ----------
-    wavelength : float
-        Band centre [m].
-    unit : {"m", "cm", "mm"}
-        Unit of the label.
+    wavelength : float (band centre [m])
+    unit : {"m", "cm", "mm"} (unit of the label)
 
     Returns
     -------
@@ -322,8 +310,7 @@ def band_name(wavelength: float) -> str:
 
     Parameters
     ----------
-    wavelength : float
-        Band centre [m].
+    wavelength : float (band centre [m])
 
     Returns
     -------

@@ -74,8 +74,7 @@ class WarningMessage(str):
 
     Parameters
     ----------
-    message : str
-        The warning's one-sentence text.
+    message : str (the warning's one-sentence text)
     category : type
         A subclass of `FourailWarning` (default the base class).
     """
@@ -101,8 +100,7 @@ def warning_message(message: str, category: type = FourailWarning) -> WarningMes
     ----------
     message : str
         The text (or a `WarningMessage`).
-    category : type
-        Category of a plain string.
+    category : type (category of a plain string)
 
     Returns
     -------
@@ -120,8 +118,7 @@ def issue(message: str, category: type = FourailWarning, stacklevel: int = 2) ->
     ----------
     message : str
         The text (a `WarningMessage` keeps its own category).
-    category : type
-        A subclass of `FourailWarning`.
+    category : type (a subclass of `FourailWarning`)
     stacklevel : int
         As for `warnings.warn`, counted from the caller of `issue`.
 
@@ -141,8 +138,7 @@ def warnings_json(messages) -> list[dict[str, str]]:
 
     Parameters
     ----------
-    messages : iterable of str
-        `WarningMessage` objects or plain strings.
+    messages : iterable of str (`WarningMessage` objects or plain strings)
 
     Returns
     -------

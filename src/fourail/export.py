@@ -86,10 +86,8 @@ def csv_text(
 
     Parameters
     ----------
-    columns : sequence of Column
-        The columns, all of the same length.
-    title : str
-        First header line: what the table is.
+    columns : sequence of Column (the columns, all of the same length)
+    title : str (first header line: what the table is)
     source : str
         What produced the numbers (e.g. the case title or the function).
     notes : iterable of str
@@ -131,8 +129,7 @@ def write_text(path: str | os.PathLike, text: str) -> Path:
 
     Parameters
     ----------
-    path : path-like
-        File to write; its folder must exist.
+    path : path-like (file to write; its folder must exist)
     text : str
 
     Returns
@@ -266,8 +263,7 @@ def case_line(case: Mapping[str, Any], command: str | None = None) -> str:
     ----------
     case : mapping
         The resolved case-file tables (`fourail.io.resolved.resolved_case`).
-    command : str, optional
-        The command line that produced the file.
+    command : str, optional (the command line that produced the file)
 
     Returns
     -------
@@ -310,8 +306,7 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
     path : path-like
     case : mapping or None
         The resolved case-file tables (None: a command without a case file).
-    command : str, optional
-        The command line.
+    command : str, optional (the command line)
     notes : iterable of str
         Warnings added to a CSV header as ``# warning: <text>`` lines (a JSON file lists its own).
 

@@ -17,8 +17,7 @@ def lazy_exports(
 
     Parameters
     ----------
-    package : str
-        The package's ``__name__``.
+    package : str (the package's ``__name__``)
     exports : mapping of str to str
         Public name -> module that defines it: relative to `package` (``"interaction"``) or absolute.
     namespace : dict
@@ -29,7 +28,6 @@ def lazy_exports(
     Returns
     -------
     __getattr__, __dir__ : callable
-        For the package's ``__getattr__`` and ``__dir__``.
     """
 
     def __getattr__(name: str) -> Any:

@@ -82,8 +82,7 @@ class Outputs:
 
         Parameters
         ----------
-        command : str, optional
-            The command line to record.
+        command : str, optional (the command line to record)
 
         Returns
         -------
@@ -99,13 +98,11 @@ class Outputs:
         ----------
         out : path-like
             A folder (made if needed), or a file ending in one of `FILES` (any other suffix: `InputError`).
-        command : str, optional
-            The command line recorded in the files.
+        command : str, optional (the command line recorded in the files)
 
         Returns
         -------
         Path
-            `out`.
         """
         inputs = getattr(self, "inputs", None)
         notes = [str(w) for w in self._all_warnings()]
@@ -121,8 +118,7 @@ def write_json(path: Path, doc: Any) -> None:
     Parameters
     ----------
     path : Path
-    doc : any
-        JSON-ready value.
+    doc : any (JSON-ready value)
     """
     path.write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n", encoding="utf-8")
 
@@ -132,12 +128,9 @@ def with_inputs(doc: dict[str, Any], case: dict | None = None, command_line: str
 
     Parameters
     ----------
-    doc : dict
-        A JSON document.
-    case : dict, optional
-        The resolved case.
-    command_line : str, optional
-        The command line.
+    doc : dict (a JSON document)
+    case : dict, optional (the resolved case)
+    command_line : str, optional (the command line)
 
     Returns
     -------
@@ -161,8 +154,7 @@ def check_output_file(option: str, path: str | os.PathLike) -> Path:
     ----------
     option : str
         The option naming the file (for the message), e.g. ``"--out"``.
-    path : path-like
-        The file to be written.
+    path : path-like (the file to be written)
 
     Returns
     -------
@@ -263,15 +255,13 @@ def check_out(out: str | os.PathLike | None, files: dict[str, str], command: str
     Parameters
     ----------
     out : path-like or None
-    files : dict of str to str
-        Suffix to the file written for it.
+    files : dict of str to str (suffix to the file written for it)
     command, option : str
         The command and the option (for messages).
 
     Returns
     -------
     tuple or None
-        None without `out`.
     """
     if not out:
         return None
@@ -300,12 +290,9 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
     Parameters
     ----------
     out, files, command, option : As `check_out`.
-    case : dict, optional
-        The resolved case-file tables.
-    command_line : str, optional
-        The command line, recorded in the files.
-    notes : iterable of str
-        Warnings to state in every CSV header.
+    case : dict, optional (the resolved case-file tables)
+    command_line : str, optional (the command line, recorded in the files)
+    notes : iterable of str (warnings to state in every CSV header)
 
     Yields
     ------

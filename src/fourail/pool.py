@@ -23,8 +23,7 @@ def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
 
     Parameters
     ----------
-    jobs : int
-        Worker processes; <= 0: one per CPU.
+    jobs : int (worker processes; <= 0: one per CPU)
     tasks : int
         Number of tasks (no more workers than tasks).
 
@@ -73,8 +72,7 @@ def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Execut
     ----------
     func : callable
         A module-level function (pickled for a process pool).
-    tasks : sequence
-        Its arguments, one per task.
+    tasks : sequence (its arguments, one per task)
     executor : concurrent.futures.Executor, optional
         Runs the tasks (None: this process, in order).
     on_result : callable, optional

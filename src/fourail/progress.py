@@ -96,10 +96,8 @@ def progress_callback(
 
     Returns
     -------
-    report : callable
-        ``report(done)``, `done` in units of `total`.
-    close : callable
-        Ends the display.
+    report, close : callable
+        ``report(done)``, `done` in units of `total`; ``close()`` ends the display.
     """
     if callable(progress):
         return (lambda done: progress(min(max(done / (total or 1.0), 0.0), 1.0))), (lambda: None)

@@ -37,12 +37,10 @@ class ResourceEstimate:
 
     Attributes
     ----------
-    memory_bytes : float
-        Peak memory [bytes].
+    memory_bytes : float (peak memory [bytes])
     seconds : float
         Wall time [s] (order of magnitude).
-    period_bays, harmonics, wheels : int
-        ``N``, ``K`` and ``M``.
+    period_bays, harmonics, wheels : int (``N``, ``K`` and ``M``)
     """
 
     memory_bytes: float
@@ -78,12 +76,9 @@ def estimate_solve(period_bays: int, harmonics: int, wheels: int = 1) -> Resourc
 
     Parameters
     ----------
-    period_bays : int
-        Roughness period ``N`` [sleeper bays].
-    harmonics : int
-        Truncation ``K``.
-    wheels : int
-        Number of wheels ``M``.
+    period_bays : int (roughness period ``N`` [sleeper bays])
+    harmonics : int (truncation ``K``)
+    wheels : int (number of wheels ``M``)
 
     Returns
     -------
@@ -140,7 +135,6 @@ def available_memory() -> float | None:
     Returns
     -------
     float or None
-        None if none is known.
     """
     known = [m for m in (physical_memory(), _cgroup_memory(), _address_space_limit()) if m is not None]
     return min(known) if known else None
@@ -170,15 +164,12 @@ def check_resources(estimate: ResourceEstimate, limit: float | None = None) -> R
 
     Parameters
     ----------
-    estimate : ResourceEstimate
-        From `estimate_solve`.
-    limit : float, optional
-        Memory limit [bytes]; default `memory_limit`.
+    estimate : ResourceEstimate (from `estimate_solve`)
+    limit : float, optional (memory limit [bytes]; default `memory_limit`)
 
     Returns
     -------
     ResourceEstimate
-        `estimate`, if it is within the limit.
     """
     limit = memory_limit() if limit is None else float(limit)
     if estimate.memory_bytes > limit:
@@ -196,10 +187,8 @@ def estimate_synthesis(n_samples: int, realisations: int = 1) -> float:
 
     Parameters
     ----------
-    n_samples : int
-        Samples per period.
-    realisations : int
-        Number of profiles.
+    n_samples : int (samples per period)
+    realisations : int (number of profiles)
 
     Returns
     -------
@@ -215,17 +204,14 @@ def check_memory(what: str, memory_bytes: float, change: str, limit: float | Non
     ----------
     what : str
         The computation, e.g. ``"the roughness synthesis (N = 10^8 bays)"``.
-    memory_bytes : float
-        Its estimated peak memory [bytes].
+    memory_bytes : float (its estimated peak memory [bytes])
     change : str
         What the user can lower, naming the key, e.g. ``"lower roughness.period_bays"``.
-    limit : float, optional
-        Memory limit [bytes]; default `memory_limit`.
+    limit : float, optional (memory limit [bytes]; default `memory_limit`)
 
     Returns
     -------
     float
-        `memory_bytes`, if it is within the limit.
     """
     limit = memory_limit() if limit is None else float(limit)
     if not memory_bytes <= limit:

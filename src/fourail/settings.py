@@ -28,8 +28,7 @@ class SolverSettings:
 
     Parameters
     ----------
-    harmonics : int
-        Truncation ``K``: orders ``-K..K`` in every block, 1..400.
+    harmonics : int (truncation ``K``: orders ``-K..K`` in every block, 1..400)
     rtol : float
         Tolerance of the receptance quadratures relative to the track's static deflection scale,
         ``0 < rtol < 0.01`` (the residue method uses at most 1e-10 for its real-axis part).
@@ -74,8 +73,7 @@ class SolverSettings:
 
         Parameters
         ----------
-        table : mapping
-            Keys of `SolverSettings`.
+        table : mapping (keys of `SolverSettings`)
 
         Returns
         -------
@@ -109,8 +107,7 @@ class SolverSettings:
 
         Parameters
         ----------
-        speed : float
-            Load speed [m/s].
+        speed : float (load speed [m/s])
 
         Returns
         -------

@@ -33,8 +33,7 @@ def check_finite(name: str, value: Any) -> float:
 
     Parameters
     ----------
-    name : str
-        Field name for the message.
+    name : str (field name for the message)
     value : any
 
     Returns
@@ -52,8 +51,7 @@ def check_positive(name: str, value: Any, unit: str = "") -> float:
     Parameters
     ----------
     name, value : As `check_finite`.
-    unit : str
-        Unit shown in the message.
+    unit : str (unit shown in the message)
 
     Returns
     -------
@@ -87,8 +85,7 @@ def check_finite_array(name: str, values: Any) -> np.ndarray:
 
     Parameters
     ----------
-    name : str
-        Field name for the message.
+    name : str (field name for the message)
     values : array_like
 
     Returns
@@ -136,8 +133,7 @@ def check_keys(section: str, mapping: Mapping[str, Any], allowed: set[str] | fro
         Name of the table in messages (e.g. ``"track.pad"``).
     mapping : mapping
         The table read from a case file (an error if it is not a table).
-    allowed : set of str
-        The accepted keys.
+    allowed : set of str (the accepted keys)
     """
     if not isinstance(mapping, Mapping):
         raise _errors.InputError(f"[{section}] must be a table, got {type(mapping).__name__}")
