@@ -1,12 +1,7 @@
 """The one engine that runs independent tasks: in this process, on a local process pool or on any executor.
 
-Harmonic sweeps over speeds (`fourail.solver.sweep_speeds`) and parameter
-studies (`fourail.study`) both hand their tasks to `run_tasks`. A local pool
-(`local_pool`) spawns its workers with one BLAS thread each (the tasks are
-numpy-bound, and a worker per core with threaded BLAS oversubscribes the
-machine); on another executor (Dask, mpi4py) each task limits its BLAS threads
-with threadpoolctl when that is installed (environment variables do not reach
-remote workers).
+Sweeps over speeds and studies hand their numpy-bound tasks to `run_tasks`; a `local_pool` spawns workers
+with one BLAS thread each, other executors (Dask, mpi4py) limit each task's threads with threadpoolctl.
 """
 
 from __future__ import annotations
@@ -28,8 +23,7 @@ def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
 
     Parameters
     ----------
-    jobs : int
-        Worker processes; 0 or negative: one per CPU.
+    jobs : int (worker processes; <= 0: one per CPU)
     tasks : int
         Number of tasks (no more workers than tasks).
 
@@ -77,9 +71,8 @@ def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Execut
     Parameters
     ----------
     func : callable
-        A module-level function (it is pickled for a process pool).
-    tasks : sequence
-        Its arguments, one per task.
+        A module-level function (pickled for a process pool).
+    tasks : sequence (its arguments, one per task)
     executor : concurrent.futures.Executor, optional
         Runs the tasks (None: this process, in order).
     on_result : callable, optional
@@ -87,8 +80,8 @@ def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Execut
     blas_threads : int or None
         BLAS threads of each task on an executor (None: leave them).
     keep_going : bool
-        A task that raises is recorded and the others go on (True), or its
-        exception is raised at once, the tasks not started cancelled (False).
+        True: a task that raises is recorded and the others go on; False: its exception is raised at once and
+        the tasks not started are cancelled.
 
     Returns
     -------

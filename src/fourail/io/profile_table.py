@@ -19,18 +19,15 @@ _RESAMPLE_TEXT = {"cubic": "a periodic cubic spline (scipy CubicSpline, bc_type=
 
 
 def profile_from_table(spec: Mapping[str, Any], N: int, sleeper_spacing: float, path: Path) -> Profile:
-    """The `Profile` of a ``[roughness]`` table of ``type = "profile"`` (see `fourail.io.roughness_table`).
+    """The `Profile` of a ``[roughness]`` table of ``type = "profile"``.
 
     Parameters
     ----------
     spec : mapping
         The table (``shortest_wavelength``, ``resample``).
-    N : int
-        Its ``period_bays``.
-    sleeper_spacing : float
-        ``L`` [m].
-    path : Path
-        The profile file.
+    N : int (its ``period_bays``)
+    sleeper_spacing : float (``L`` [m])
+    path : Path (the profile file)
 
     Returns
     -------

@@ -1,20 +1,7 @@
-"""The dynamic wheel/rail force in 1/3-octave frequency bands, and its statistics over realisations.
+"""The dynamic wheel/rail force in 1/3-octave bands, and its statistics over roughness realisations.
 
-Conventions: force levels in dB re 1 N, ``L_F = 10 log10(F_rms^2 / (1 N)^2)``.
-A solved component pair ``P, conj(P)`` at ``+-f`` (single-sided amplitude
-``2|P|``) has ``F_rms^2 = 2 |P|^2``. The static load (``f = 0``) is not part of
-the dynamic force and is never counted. Bands are those of `fourail.bands`
-(IEC 61260-1 base 10; a line at ``f`` belongs to the band with ``lower <= f <
-upper``); band levels are energy sums of the lines they hold (exact for the
-discrete spectra of the periodic solution).
-
-A band between the lowest and the highest band listed that holds no
-component, or whose level is more than `LEVEL_FLOOR_DB` below the largest
-band (the level of the numerical noise of the solution, e.g. -45 dB re 1 N
-beside 60 dB bands), is not listed as a level: it is recorded in
-`ForceBands.omitted` with its reason (``"empty"`` or ``"below floor"``), and
-every output (CSV header, JSON, the ``fourail bands`` table) names it. The
-floor is the one the figures use.
+Levels are dB of the rms re 1 N, energy sums of the lines (``F_rms^2 = 2 |P|^2``, static load excluded); a
+band empty or more than `LEVEL_FLOOR_DB` below the largest gets no level and is named in ``omitted``.
 """
 
 from __future__ import annotations
@@ -49,29 +36,19 @@ def _finite_or_none(values: Sequence[float]) -> list[float | None]:
 
 @dataclass(frozen=True)
 class ForceBands(OmittedBands):
-    """Dynamic wheel/rail force in 1/3-octave frequency bands.
+    """Dynamic wheel/rail force in 1/3-octave bands.
 
     Attributes
     ----------
-    frequency_hz : tuple of float
-        Exact band centres ``10^(n/10)`` [Hz], ascending.
-    level_db : tuple of float
-        Band levels [dB re 1 N], ``10 log10(F_rms^2 / (1 N)^2)``.
-    mean_square : tuple of float
-        Mean-square force of each band [N^2].
-    lines : tuple of int
-        Number of solved components in each band.
-    speed : float
-        Running speed [m/s].
-    wheel : int
-        Wheel index (0-based).
-    source : str
-        Free text naming the case.
+    frequency_hz, level_db, mean_square : tuple of float
+        Exact band centres ``10^(n/10)`` [Hz] (ascending), band levels [dB re 1 N] and mean squares [N^2].
+    lines : tuple of int (number of solved components in each band)
+    speed : float (running speed [m/s])
+    wheel : int (wheel index, 0-based)
+    source : str (free text naming the case)
     omitted : tuple of (float, str, float or None)
-        Bands within the listed range that are not listed: exact centre
-        [Hz], reason (``"empty"``: no solved component; ``"below floor"``:
-        more than `LEVEL_FLOOR_DB` below the largest band) and level [dB re
-        1 N] (None when empty).
+        Bands of the listed range not listed: exact centre [Hz], reason (``"empty"``, ``"below floor"``)
+        and level [dB re 1 N] (None when empty).
     """
 
     frequency_hz: tuple
@@ -103,12 +80,7 @@ class ForceBands(OmittedBands):
         return float(level_db(self.total_mean_square(), REFERENCE_FORCE))
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``{"speed_m_s", "wheel", "source", "bands": [{"frequency_hz", "nominal_hz", "level_db", "lines"}]}``.
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready dict: ``speed_m_s``, ``wheel``, ``source``, ``bands`` and the omitted bands."""
         return jsonable({
             "speed_m_s": self.speed,
             "wheel": self.wheel,
@@ -123,12 +95,7 @@ class ForceBands(OmittedBands):
         })
 
     def table(self) -> list[Column]:
-        """The columns of `to_csv`: ``frequency_hz, nominal_hz, level_db, mean_square_n2, lines``.
-
-        Returns
-        -------
-        list of fourail.export.Column
-        """
+        """The columns of `to_csv`: ``frequency_hz, nominal_hz, level_db, mean_square_n2, lines``."""
         return [
             Column("frequency_hz", list(self.frequency_hz), "Hz", "exact band centre 10^(n/10)"),
             Column("nominal_hz", self.nominal_hz(), "Hz", "nominal band centre"),
@@ -142,8 +109,7 @@ class ForceBands(OmittedBands):
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------
@@ -159,10 +125,8 @@ class ForceBands(OmittedBands):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
-        **kwargs
-            Passed to ``ax.plot``.
+        ax : matplotlib Axes, optional (default: a new figure)
+        **kwargs : Passed to ``ax.plot``.
 
         Returns
         -------
@@ -174,35 +138,24 @@ class ForceBands(OmittedBands):
 
 
 def force_lines(result: InteractionResult, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Frequencies and mean squares of the dynamic force components of ``wheel``.
-
-    Every solved component at ``f > 0`` with ``F_rms^2 = 2 |P|^2`` (its
-    conjugate at ``-f`` is counted in it); ascending in frequency.
+    """Frequencies and mean squares ``2 |P|^2`` of the components of `wheel` at ``f > 0``, ascending.
 
     Parameters
     ----------
-    result : InteractionResult
-        A solved case.
-    wheel : int
-        Wheel index (0-based).
+    result : InteractionResult (a solved case)
+    wheel : int (wheel index, 0-based)
 
     Returns
     -------
-    frequency_hz : numpy.ndarray
-        [Hz].
-    mean_square : numpy.ndarray
-        [N^2].
+    frequency_hz, mean_square : numpy.ndarray
+        [Hz] and [N^2].
     """
     f, amp, _ = result.spectrum(wheel)
     return f, 0.5 * amp**2  # (2|P|)^2 / 2
 
 
 def _top_frequency(result: InteractionResult) -> float:
-    """``K c/L`` [Hz]: every line up to it is solved together with its conjugate.
-
-    A line ``(k + n/N) c/L`` with ``k = K`` and ``n > 0`` is solved, but its
-    conjugate at ``-(K + 1) + (N - n)/N`` lies outside the truncation.
-    """
+    """``K c/L`` [Hz]: above it a solved line ``k = K, n > 0`` has its conjugate outside the truncation."""
     return result.harmonics * result.sleeper_passing_frequency
 
 
@@ -214,36 +167,23 @@ def force_bands(
     fmin: float | None = None,
     fmax: float | None = None,
 ) -> ForceBands:
-    """Dynamic force of ``wheel`` in 1/3-octave frequency bands, by energy summation.
+    """Dynamic force of `wheel` in 1/3-octave bands, by energy summation (Parseval over one period).
 
     Parameters
     ----------
-    result : InteractionResult
-        A solved case.
-    wheel : int
-        Wheel index (0-based).
+    result : InteractionResult (a solved case)
+    wheel : int (wheel index, 0-based)
     complete : bool
-        Keep only bands that lie wholly below the truncation, i.e. whose
-        upper edge is at most ``K c/L`` [Hz]: every line of the band is solved
-        together with its conjugate at ``-f``. With ``False`` every band
-        holding a component is listed, including the lines between ``K c/L``
-        and ``(K + 1) c/L`` (blocks ``n > 0``) whose conjugate lies outside the
-        truncation; they are counted as pairs like all others.
+        Keep only the bands whose upper edge is at most ``K c/L`` [Hz], where every line is solved with its
+        conjugate; False also lists the lines up to ``(K + 1) c/L`` (counted as pairs too).
     fmin, fmax : float, optional
-        Keep only bands whose exact centre lies in ``[fmin, fmax]`` [Hz].
+        Keep only the bands whose exact centre lies in ``[fmin, fmax]`` [Hz].
 
     Returns
     -------
     ForceBands
-        Bands that hold at least one component of non-zero amplitude and
-        are at most `LEVEL_FLOOR_DB` below the largest band, ascending in
-        frequency; the other bands of their range in `ForceBands.omitted`.
-
-    Notes
-    -----
-    ``L_F = 10 log10(sum_band 2|P|^2 / (1 N)^2)``: the band's mean-square
-    force, so that by Parseval the energies of the bands sum to the mean
-    square of the part of ``P(t) - W`` they hold, over one period ``N L / c``.
+        The bands with a non-zero component, at most `LEVEL_FLOOR_DB` below the largest; the others of
+        their range in ``omitted``.
     """
     f, ms = force_lines(result, wheel)
     band, energy, lines = band_energies(f, ms, "frequency")
@@ -276,17 +216,13 @@ class ForceBandStatistics(OmittedBands):
     Attributes
     ----------
     frequency_hz : tuple of float
-        Exact band centres [Hz], ascending (bands present in every realisation).
+        Exact band centres [Hz], ascending (the bands of every realisation).
     levels_db : numpy.ndarray
         Levels [dB re 1 N], shape ``(realisations, bands)``.
-    speed : float
-        Running speed [m/s].
-    wheel : int
-        Wheel index (0-based).
+    speed : float (running speed [m/s])
+    wheel : int (wheel index, 0-based)
     omitted : tuple of (float, str, float or None)
-        Bands not listed (as in `ForceBands.omitted`; reason ``"not in every
-        realisation"`` for a band listed in some realisations only; the level
-        is that of the first realisation omitting it).
+        As `ForceBands.omitted`, plus reason ``"not in every realisation"``.
     """
 
     frequency_hz: tuple
@@ -326,13 +262,7 @@ class ForceBandStatistics(OmittedBands):
             if self.frequency_hz else []
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``{"realisations", "bands": [{"frequency_hz", "nominal_hz", "mean_db", "std_db", ...}]}``.
-
-        Returns
-        -------
-        dict
-            Non-finite levels as None.
-        """
+        """JSON-ready dict: ``realisations`` and per band ``mean_db``, ``std_db``, ... (non-finite levels as None)."""
         return jsonable({
             "speed_m_s": self.speed,
             "wheel": self.wheel,
@@ -352,12 +282,7 @@ class ForceBandStatistics(OmittedBands):
         })
 
     def table(self) -> list[Column]:
-        """The columns of `to_csv`: ``frequency_hz, nominal_hz, mean_db, std_db, energy_mean_db, min_db, max_db``.
-
-        Returns
-        -------
-        list of fourail.export.Column
-        """
+        """The columns of `to_csv`: ``frequency_hz, nominal_hz, mean_db, std_db, energy_mean_db, min_db, max_db``."""
         lv = self.levels_db
         db = "dB re 1 N (rms)"
         return [
@@ -372,12 +297,7 @@ class ForceBandStatistics(OmittedBands):
         ]
 
     def source(self) -> str:
-        """What the statistics are of (one line).
-
-        Returns
-        -------
-        str
-        """
+        """What the statistics are of, in one line."""
         return (f"dynamic force, wheel {self.wheel}, {self.speed!r} m/s, "
                 f"{self.realisations} roughness realisations; levels re 1 N")
 
@@ -386,8 +306,7 @@ class ForceBandStatistics(OmittedBands):
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------
@@ -401,10 +320,8 @@ class ForceBandStatistics(OmittedBands):
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
-        **kwargs
-            Passed to ``ax.errorbar``.
+        ax : matplotlib Axes, optional (default: a new figure)
+        **kwargs : Passed to ``ax.errorbar``.
 
         Returns
         -------
@@ -421,25 +338,18 @@ def force_band_statistics(
     *,
     complete: bool = True,
 ) -> ForceBandStatistics:
-    """Mean and standard deviation of the force band levels over realisations.
+    """Mean and standard deviation of the force band levels over realisations (one speed).
 
     Parameters
     ----------
     results : sequence of InteractionResult or of ForceBands
-        One solved case per roughness realisation (same speed); `ForceBands`
-        are used as they are.
-    wheel, complete
-        As in `force_bands` (used for `InteractionResult` input).
+        One solved case, or its bands, per roughness realisation.
+    wheel, complete : As `force_bands` (for `InteractionResult` input).
 
     Returns
     -------
     ForceBandStatistics
         Over the bands present in every realisation.
-
-    Raises
-    ------
-    InputError
-        If ``results`` is empty or the realisations differ in speed.
     """
     if not results:
         raise InputError("force_band_statistics needs at least one result")

@@ -1,21 +1,7 @@
 """The total effective roughness of a solved case in 1/3-octave wavelength bands.
 
-Conventions
------------
-* Wavelength bands and roughness levels are those of `fourail.bands`:
-  centres ``10^(n/10)`` m, a line at ``lambda`` belongs to the band with
-  ``short < lambda <= long``, levels ``10 log10(z_rms^2 / (1 um)^2)``.
-* Band levels are energy sums: the mean squares of all lines in a band are
-  added. The roughness equivalent to the moving axle load (paper Eq. 33) has
-  lines only at ``L/k`` (0.6, 0.3, 0.2, 0.15 ... m for ``L = 0.6`` m); each
-  line is assigned to the band containing it, so some bands (e.g. 50, 40
-  and 25 cm) hold no equivalent roughness at all, while a short-wavelength
-  band holds several lines.
-* The total effective roughness is the energy sum, band by band, of the
-  actual (contact-filtered) roughness and the equivalent roughness. Where the
-  two share a line (``n = 0`` lines of the roughness, at ``L/k``) they are
-  added in energy, not coherently: this is the incoherent addition used by
-  moving-roughness rolling-noise models, which take a band spectrum.
+The actual (contact-filtered) roughness and the roughness equivalent to the moving axle load (Eq. 33, lines
+at ``L/k`` only) add in energy, band by band, as band-spectrum rolling-noise models take them.
 """
 
 from __future__ import annotations
@@ -46,17 +32,11 @@ def _finite_or_none(values: Sequence[float]) -> list[float | None]:
 
 
 def roughness_lines(result: InteractionResult) -> tuple[np.ndarray, np.ndarray]:
-    """Wavelengths [m] and mean squares [m^2] of the roughness the solver was given.
-
-    Line ``Z[n, k]`` has wavenumber ``(k + n/N) 2 pi / L``; each line of
-    positive wavenumber, with its conjugate, carries ``2 |Z|^2``. Sorted long
-    to short. This is the roughness after any contact filter applied to the
-    profile and after its wavelength limit.
+    """Wavelengths [m] and mean squares ``2 |Z|^2`` [m^2] of the roughness solved for (contact-filtered), long to short.
 
     Parameters
     ----------
-    result : InteractionResult
-        A solved case.
+    result : InteractionResult (a solved case)
 
     Returns
     -------
@@ -78,10 +58,8 @@ def equivalent_roughness_lines(result: InteractionResult, wheel: int = 0) -> tup
 
     Parameters
     ----------
-    result : InteractionResult
-        A solved case.
-    wheel : int
-        Wheel index (0-based).
+    result : InteractionResult (a solved case)
+    wheel : int (wheel index, 0-based)
 
     Returns
     -------
@@ -99,26 +77,16 @@ class EffectiveRoughness:
     ----------
     wavelength_m : tuple of float
         Exact band centres [m], long to short (bands with energy only).
-    level_db : tuple of float
-        Total effective roughness [dB re 1 um]: energy sum of the parts.
-    actual_db : tuple of float
-        Actual (contact-filtered) roughness [dB re 1 um]; ``-inf`` where it has
-        no line.
-    equivalent_db : tuple of float
-        Roughness equivalent to the moving axle load (Eq. 33) [dB re 1 um];
-        ``-inf`` in bands holding no ``L/k``.
+    level_db, actual_db, equivalent_db : tuple of float
+        Total, actual (contact-filtered) and axle-load-equivalent (Eq. 33) roughness [dB re 1 um];
+        ``-inf`` where a part has no line.
     speed : float
         Running speed [m/s] (the equivalent roughness depends on it).
-    wheel : int
-        Wheel index (0-based).
-    wheel_position : float
-        Initial position of the wheel ``a_l`` [m].
-    source : str
-        Description written into the CSV header.
+    wheel : int (wheel index, 0-based)
+    wheel_position : float (initial position ``a_l`` of the wheel [m])
+    source : str (description written into the CSV header)
     omitted : tuple of float
-        Exact centres [m] of the bands between the longest and the shortest
-        listed that hold no roughness line (e.g. the 50 and 40 cm bands of
-        ``L = 0.6 m`` on a smooth rail: no ``L/k`` there); named in every output.
+        Exact centres [m] of the bands within the listed range that hold no line; named in every output.
     """
 
     wavelength_m: tuple
@@ -143,23 +111,16 @@ class EffectiveRoughness:
         return 10.0 ** ((np.asarray(self.equivalent_db) - np.asarray(self.level_db)) / 10.0)
 
     def level_at(self, wavelength: float, part: str = "total") -> float:
-        """Level [dB re 1 um] of the band containing ``wavelength``.
+        """Level [dB re 1 um] of the band containing `wavelength`.
 
         Parameters
         ----------
-        wavelength : float
-            A wavelength [m].
-        part : {"total", "actual", "equivalent"}
-            Which level.
+        wavelength : float (a wavelength [m])
+        part : {"total", "actual", "equivalent"} (which level)
 
         Returns
         -------
         float
-
-        Raises
-        ------
-        InputError
-            If no band containing ``wavelength`` carries roughness, or ``part`` is unknown.
         """
         n = int(containing_band_number(np.array([check_positive("wavelength", wavelength, "m")]), "wavelength")[0])
         levels = {"total": self.level_db, "actual": self.actual_db, "equivalent": self.equivalent_db}
@@ -171,12 +132,11 @@ class EffectiveRoughness:
         return float(levels[part][bands.index(n)])
 
     def to_spectrum(self, part: str = "total") -> RoughnessSpectrum:
-        """One part as a `RoughnessSpectrum` (bands where it is finite).
+        """One part as a `RoughnessSpectrum` (the bands where it is finite).
 
         Parameters
         ----------
-        part : {"total", "actual", "equivalent"}
-            Which level.
+        part : {"total", "actual", "equivalent"} (which level)
 
         Returns
         -------
@@ -202,13 +162,7 @@ class EffectiveRoughness:
         return f"EffectiveRoughness({len(self)} bands{span}, {self._where()})"
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``{"speed_m_s", "wheel", "source", "bands": [{"wavelength_m", "level_db", ...}]}``.
-
-        Returns
-        -------
-        dict
-            A part without roughness in a band (``-inf``) is None.
-        """
+        """JSON-ready dict: ``speed_m_s``, ``wheel``, ``source``, ``bands`` (a missing part as None), omitted bands."""
         return jsonable({
             "speed_m_s": self.speed,
             "wheel": self.wheel,
@@ -222,12 +176,7 @@ class EffectiveRoughness:
         })
 
     def omitted_note(self) -> str:
-        """One line naming the bands not listed (empty: no roughness line), or saying there are none.
-
-        Returns
-        -------
-        str
-        """
+        """One line naming the bands not listed, or saying there are none."""
         if not self.omitted:
             return "bands not listed: none"
         from ..bands import band_label
@@ -236,12 +185,7 @@ class EffectiveRoughness:
         return f"bands not listed: {names} (empty: no roughness line in the band)"
 
     def table(self) -> list[Column]:
-        """The columns of `to_csv`: ``wavelength_m, level_db, actual_db, equivalent_db`` (long to short).
-
-        Returns
-        -------
-        list of fourail.export.Column
-        """
+        """The columns of `to_csv`: ``wavelength_m, level_db, actual_db, equivalent_db`` (long to short)."""
         db = "dB re 1 um"
         return [
             Column("wavelength_m", list(self.wavelength_m), "m", "exact band centre 10^(n/10)"),
@@ -252,17 +196,11 @@ class EffectiveRoughness:
         ]
 
     def to_csv(self, path: str | os.PathLike) -> Path:
-        """Write `table` as CSV with the self-describing header of `fourail.export`.
-
-        The first two columns are the total effective roughness in the format
-        of `RoughnessSpectrum.to_csv`, so the file loads back with
-        `RoughnessSpectrum.from_csv`; the ``# source:`` line names the speed
-        and the wheel. A part without roughness in a band is written ``-inf``.
+        """Write `table` as CSV; its first two columns load back with `RoughnessSpectrum.from_csv`.
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------
@@ -276,14 +214,12 @@ class EffectiveRoughness:
         )
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
-        """Draw the total (and its parts) with `fourail.plotting.plot_effective_roughness`.
+        """Draw the total and its parts with `fourail.plotting.plot_effective_roughness`.
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
-        **kwargs
-            Passed to `fourail.plotting.plot_effective_roughness` (``parts``).
+        ax : matplotlib Axes, optional (default: a new figure)
+        **kwargs : Passed to the plot function (``parts``).
 
         Returns
         -------
@@ -321,43 +257,28 @@ def effective_roughness(
     longest: float | None = None,
     shortest: float | None = None,
 ) -> EffectiveRoughness:
-    """Total effective roughness = actual roughness (+) equivalent roughness of the axle load.
+    """Total effective roughness: actual roughness (+) roughness equivalent to the axle load, in energy.
+
+    ``L_total = 10 log10(10^(L_actual/10) + 10^(L_equivalent/10))``; bands of the actual roughness below
+    ``1e-20`` of its mean square (FFT rounding noise) count as empty.
 
     Parameters
     ----------
     result : InteractionResult
-        A solved case; it gives the equivalent roughness (Eq. 33) of
-        ``wheel`` and, unless ``actual`` is given, the actual roughness (the
-        roughness coefficients the solver was given, i.e. after the contact
-        filter and the wavelength limit of the profile).
-    wheel : int
-        Wheel index (0-based).
+        A solved case: the equivalent roughness of `wheel` and, without `actual`, the roughness solved for.
+    wheel : int (wheel index, 0-based)
     actual : RoughnessSpectrum or sequence of them, optional
-        Actual roughness band levels to use instead (e.g. a filtered input
-        spectrum reaching shorter wavelengths than the solution). Several
-        spectra (realisations) are averaged in energy band by band. Band
-        centres must be 1/3-octave centres.
+        Actual roughness band levels to use instead (1/3-octave centres); several are averaged in energy.
     complete : bool
-        Drop bands only partly represented, i.e. whose short edge lies below
-        the first unsolved order ``L/(K+1)`` of the equivalent roughness or,
-        without ``actual``, below the profile's ``shortest_wavelength``
-        (``roughness.Profile`` drops the lines shorter than it). With
-        ``False`` such bands are kept with the lines that were solved.
+        Drop the bands whose short edge lies below ``L/(K+1)`` or, without `actual`, below the profile's
+        ``shortest_wavelength``; False keeps them with the lines solved.
     longest, shortest : float, optional
-        Keep only bands whose exact centre lies in ``[shortest, longest]`` [m].
+        Keep only the bands whose exact centre lies in ``[shortest, longest]`` [m].
 
     Returns
     -------
     EffectiveRoughness
         Every band (long to short) where the total is non-zero.
-
-    Notes
-    -----
-    Lines are assigned to the band containing them (see the module notes);
-    ``L_total = 10 log10(10^(L_actual/10) + 10^(L_equivalent/10))``. Bands of
-    the actual roughness below ``1e-20`` of its mean square hold only the
-    rounding noise of the profile's FFT and count as empty, as in
-    `fourail.roughness.spectrum.analyse_profile`.
     """
     lam_eq, ms_eq = equivalent_roughness_lines(result, wheel)
     b_eq, e_eq, _ = band_energies(lam_eq, ms_eq, "wavelength")
@@ -375,9 +296,7 @@ def effective_roughness(
         lam_a, ms_a = roughness_lines(result)
         b_a, e_a, _ = band_energies(lam_a, ms_a, "wavelength") if lam_a.size else (np.zeros(0, int),) * 3
         e_a = np.asarray(e_a, dtype=float)
-        # Lines the profile does not excite carry FFT rounding noise (~1e-32 of
-        # its mean square): treat bands below 1e-20 of the total as empty, as
-        # `fourail.roughness.spectrum.analyse_profile` does.
+        # unexcited lines carry FFT rounding noise (~1e-32 of the mean square): below 1e-20 counts as empty
         e_a = np.where(e_a > 1e-20 * e_a.sum(), e_a, 0.0) if e_a.size else e_a
         act = dict(zip(np.asarray(b_a).tolist(), e_a.tolist()))
     bands = sorted(set(eq) | set(act), reverse=True)
@@ -425,11 +344,6 @@ def mean_effective_roughness(effective: Sequence[EffectiveRoughness]) -> Effecti
     Returns
     -------
     EffectiveRoughness
-
-    Raises
-    ------
-    InputError
-        If the sequence is empty or the realisations do not share their bands.
     """
     effs = list(effective)
     if not effs:

@@ -1,9 +1,7 @@
-"""The band levels of a case (``fourail bands``): force levels and the total effective roughness.
+"""The band levels of a case (``fourail bands``): force levels and total effective roughness over realisations.
 
-The force bands of one solution are `fourail.results.band_forces`, the
-effective roughness `fourail.results.band_roughness`; `BandLevels` holds both
-for every roughness realisation of a case, with their statistics. Levels are
-dB of the rms: force re 1 N, roughness re 1 um.
+`BandLevels` holds the force bands (`fourail.results.band_forces`) and the effective roughness
+(`fourail.results.band_roughness`) of every realisation, with their statistics.
 """
 
 from __future__ import annotations
@@ -37,32 +35,22 @@ __all__ = [
 
 @dataclass(frozen=True, eq=False)
 class BandLevels(Outputs):
-    """Force levels and total effective roughness of one wheel in 1/3-octave bands, over roughness realisations.
-
-    Made by `fourail.compute_bands`.
+    """Force levels and total effective roughness of one wheel in 1/3-octave bands (`fourail.compute_bands`).
 
     Attributes
     ----------
-    speed : float
-        Running speed [m/s].
-    wheel : int
-        Wheel index (0-based).
-    position : float
-        Its initial position [m].
-    harmonics, period_bays : int
-        ``K`` and ``N`` of the solutions.
-    forces : tuple of ForceBands
-        The dynamic force in bands, one per realisation.
-    statistics : ForceBandStatistics
-        Their statistics over the realisations.
+    speed : float (running speed [m/s])
+    wheel : int (wheel index, 0-based)
+    position : float (its initial position [m])
+    harmonics, period_bays : int (``K`` and ``N`` of the solutions)
+    forces : tuple of ForceBands (the dynamic force in bands, one per realisation)
+    statistics : ForceBandStatistics (their statistics over the realisations)
     effective_roughness : EffectiveRoughness
         The total effective roughness (actual part averaged in energy over the realisations).
-    contact_filter : ContactFilter or None
-        The filter applied to the roughness.
+    contact_filter : ContactFilter or None (the filter applied to the roughness)
     notes : tuple of WarningMessage
         Loss of contact in any realisation, the truncation check of the first.
-    inputs : Inputs or None
-        The case.
+    inputs : Inputs or None (the case)
     """
 
     speed: float
@@ -100,18 +88,7 @@ class BandLevels(Outputs):
                 f"{len(self.listed.to_dict()['bands'])} force bands)")
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready (the ``fourail bands --json`` format).
-
-        Returns
-        -------
-        dict
-            ``title``, ``speed_m_s``, ``wheel``, ``position_m``, ``harmonics``,
-            ``period_bays``, ``realisations``, ``contact_filter``,
-            ``force_level_convention``, ``force_bands`` (``level_db`` per band
-            of one realisation; ``mean_db``, ``std_db``, ``min_db``, ``max_db``
-            of several), the omitted force bands and their note,
-            ``effective_roughness``, its omitted bands and ``warnings``.
-        """
+        """JSON-ready dict (``fourail bands --json``): force bands, effective roughness, omitted bands, warnings."""
         filt = self.contact_filter
         eff = self.effective_roughness.to_dict()
         return {
@@ -203,18 +180,12 @@ def band_levels(results: list, wheel: int = 0, *, complete: bool = True, contact
 
     Parameters
     ----------
-    results : list of InteractionResult
-        One per realisation of the roughness.
-    wheel : int
-        Wheel index (0-based).
-    complete : bool
-        Only bands wholly inside the truncation.
+    results : list of InteractionResult (one per roughness realisation)
+    wheel, complete : As `force_bands`.
     contact_filter : ContactFilter, optional
         The filter the roughness went through (reported).
-    notes : tuple of WarningMessage
-        The warnings of the solutions.
-    inputs : Inputs, optional
-        The case.
+    notes : tuple of WarningMessage (the warnings of the solutions)
+    inputs : Inputs, optional (the case)
 
     Returns
     -------

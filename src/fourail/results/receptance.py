@@ -1,7 +1,6 @@
 """Receptances of a track as a result (``fourail receptance``): stationary point or transfer, or moving-load.
 
-Conventions: time factor ``exp(+i omega t)``; displacement and load positive
-downwards; receptances [m/N].
+Time factor ``exp(+i omega t)``; displacement and load positive downwards; receptances [m/N].
 """
 
 from __future__ import annotations
@@ -27,23 +26,18 @@ class Receptances(Outputs):
 
     Attributes
     ----------
-    frequency_hz : numpy.ndarray
-        Frequencies [Hz].
+    frequency_hz : numpy.ndarray (frequencies [Hz])
     values : numpy.ndarray
         Complex [m/N]: stationary ``alpha[i, j]`` at ``positions[j]``, or
         moving ``r[i, j] = r_{orders[j]}(2 pi f_i; offset)``.
-    positions : numpy.ndarray or None
-        Response points [m] of the stationary receptance.
+    positions : numpy.ndarray or None (response points [m] of the stationary receptance)
     force_position : float or None
         Load point [m] of a stationary transfer receptance (None: point receptance).
     speed : float or None
         Load speed [m/s] of the moving-load receptance (None: stationary).
-    orders : numpy.ndarray or None
-        Orders ``m`` of the moving-load receptance.
-    offset : float
-        Observation point ``d`` [m] ahead of the moving load.
-    inputs : Inputs or None
-        The case.
+    orders : numpy.ndarray or None (orders ``m`` of the moving-load receptance)
+    offset : float (observation point ``d`` [m] ahead of the moving load)
+    inputs : Inputs or None (the case)
     """
 
     frequency_hz: np.ndarray
@@ -81,8 +75,7 @@ class Receptances(Outputs):
         return "Stationary point receptance" if self.force_position is None else "Stationary transfer receptance"
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: stationary ``frequency_hz``, ``force_position_m``, ``curves`` (``position_m``, ``real``,
-        ``imag``); moving ``frequency_hz``, ``speed_m_s``, ``offset_m``, ``orders``, ``real``, ``imag``."""
+        """JSON-ready: ``frequency_hz`` and the ``real``, ``imag`` parts of each curve, with its point or order."""
         f = self.frequency_hz.tolist()
         r = self.values
         if self.moving:
@@ -141,8 +134,7 @@ class Receptances(Outputs):
         ----------
         ax : pair of matplotlib Axes, optional
             ``(magnitude, phase)`` Axes to draw on.
-        **kwargs
-            Passed to `fourail.plotting.plot_receptance`.
+        **kwargs : Passed to `fourail.plotting.plot_receptance`.
 
         Returns
         -------

@@ -1,15 +1,7 @@
 """The result of a harmonic-roughness sweep: the force at the excitation frequency, frequency by frequency.
 
-Made by `fourail.solver.sweep_frequencies` (see there for the method). The force
-is the compressive force coefficient ``P`` [N] (time factor ``exp(+i 2 pi f
-t)``, single-sided amplitude ``2|P|``) of the roughness alone; the
-moving-axle-load component at the same frequency (non-zero only on multiples
-of ``c/L``) is kept separately and the linear total is their sum.
-
-Force levels follow the one convention of fourail: dB of the rms re 1 N,
-``L_F = 20 log10(F_rms / 1 N)`` with ``F_rms = 2|P| / sqrt(2)`` for a harmonic
-component (`fourail.bands.FORCE_LEVEL_CONVENTION`); the peak amplitude ``2|P|`` [N] is given
-beside it.
+The compressive force coefficient ``P`` [N] of the roughness alone (single-sided amplitude ``2|P|``), the
+moving-axle-load component at the same frequency kept apart; levels are dB of the rms re 1 N.
 """
 
 from __future__ import annotations
@@ -56,32 +48,20 @@ class HarmonicSweep:
 
     Attributes
     ----------
-    speed : float
-        Running speed ``c`` [m/s].
-    requested_hz : numpy.ndarray
-        Frequencies asked for [Hz].
-    frequency_hz : numpy.ndarray
-        Excitation frequencies solved, ``(k + n/N) c/L`` [Hz] (nearest grid point).
+    speed : float (running speed ``c`` [m/s])
+    requested_hz, frequency_hz : numpy.ndarray
+        Frequencies asked for, and solved: the nearest ``(k + n/N) c/L`` [Hz].
     order, bays, block : numpy.ndarray
         ``k``, ``N`` and ``n`` of each frequency (``n/N`` in lowest terms).
-    force : numpy.ndarray
-        Complex force coefficient ``P`` [N] at the excitation frequency per
-        wheel, shape ``(R, M)``: the response to the roughness alone.
-    axle_part : numpy.ndarray
-        Moving-axle-load component [N] at the same frequency, ``(R, M)``
-        (zero except on the multiples of ``c/L``).
+    force, axle_part : numpy.ndarray
+        Complex ``(R, M)`` [N]: response to the roughness alone, and the moving-axle-load component.
     truncation_change : numpy.ndarray
-        ``|P_K - P_{K-5}| / |P_K|`` per frequency (worst wheel): the
-        truncation check.
-    amplitude, phase : float
-        Roughness amplitude [m] and phase at ``x = 0`` [rad].
-    harmonics : int
-        Truncation ``K``.
-    static_load : numpy.ndarray
-        Static wheel loads ``W`` [N].
+        ``|P_K - P_{K-5}| / |P_K|`` per frequency (worst wheel).
+    amplitude, phase : float (roughness amplitude [m] and phase at ``x = 0`` [rad])
+    harmonics : int (truncation ``K``)
+    static_load : numpy.ndarray (static wheel loads ``W`` [N])
     notes : tuple of WarningMessage
-        Warnings issued while the sweep was computed (e.g. a receptance
-        block evaluated by the quadrature after the completeness guard).
+        Warnings issued while the sweep was computed (e.g. a receptance quadrature fallback).
     """
 
     speed: float
@@ -114,8 +94,7 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        total : bool
-            Add the moving-axle-load component to the response to the roughness.
+        total : bool (add the moving-axle-load component)
 
         Returns
         -------
@@ -124,14 +103,12 @@ class HarmonicSweep:
         return single_sided(self.force + (self.axle_part if total else 0.0))
 
     def level_db_rms(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
-        """Force level ``20 log10(F_rms / 1 N)`` [dB re 1 N, rms] of one wheel, ``F_rms = 2|P| / sqrt(2)``.
+        """Force level ``20 log10(F_rms / 1 N)`` [dB re 1 N] of one wheel, ``F_rms = 2|P| / sqrt(2)``.
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
-        total : bool
-            Add the moving-axle-load component.
+        wheel : int (wheel index, 0-based)
+        total : bool (add the moving-axle-load component)
 
         Returns
         -------
@@ -141,37 +118,23 @@ class HarmonicSweep:
         return np.asarray(level_db(0.5 * self.force_amplitude(total=total)[:, wheel] ** 2, REFERENCE_FORCE))
 
     def level_db(self, wheel: int = 0, *, total: bool = False) -> np.ndarray:
-        """Deprecated: the peak level ``20 log10(2|P| / 1 N)``; use `level_db_rms` (3.01 dB lower).
-
-        Kept with its former meaning so that no script changes silently; it
-        warns (`fourail.errors.FourailWarning`).
+        """Deprecated (warns): the peak level ``20 log10(2|P| / 1 N)``; use `level_db_rms` (3.01 dB lower).
 
         Parameters
         ----------
-        wheel : int
-            Wheel index (0-based).
-        total : bool
-            Add the moving-axle-load component.
+        wheel, total : As `level_db_rms`.
 
         Returns
         -------
         numpy.ndarray
-            ``(R,)`` peak levels [dB re 1 N]; ``-inf`` for a zero amplitude.
+            ``(R,)`` peak levels [dB re 1 N].
         """
         warnings.warn("HarmonicSweep.level_db is the peak level 20 log10(2|P|) and is deprecated: force levels "
                       "are dB of the rms (level_db_rms, 3.01 dB lower)", FourailWarning, stacklevel=2)
         return np.asarray(level_db(self.force_amplitude(total=total)[:, wheel] ** 2, REFERENCE_FORCE))
 
     def contact_loss(self) -> np.ndarray:
-        """Frequencies where the total component alone exceeds the static load (``(R,)`` bool).
-
-        The linear model assumes the wheel stays on the rail: an amplitude
-        ``2|P|`` above ``W`` means the compressive force would turn tensile.
-
-        Returns
-        -------
-        numpy.ndarray
-        """
+        """Where the total ``2|P|`` exceeds the static load, so the force turns tensile (``(R,)`` bool)."""
         return np.any(self.force_amplitude(total=True) >= self.static_load[None, :], axis=1)
 
     def warnings(self, tolerance: float = 1e-3) -> list[str]:
@@ -179,8 +142,7 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        tolerance : float
-            Largest `truncation_change` accepted.
+        tolerance : float (largest `truncation_change` accepted)
 
         Returns
         -------
@@ -203,13 +165,7 @@ class HarmonicSweep:
         return out
 
     def to_rows(self) -> list[dict]:
-        """One row per frequency and wheel (the rows of `to_csv` and `to_dict`).
-
-        Returns
-        -------
-        list of dict
-            Keys: the column names of `table`.
-        """
+        """One row per frequency and wheel (a dict keyed by the column names of `table`)."""
         rows = []
         amp = self.force_amplitude()
         tot = self.force_amplitude(total=True)
@@ -244,13 +200,7 @@ class HarmonicSweep:
         return [Column(n, [r[n] for r in rows], u, d) for n, u, d in _ROW_COLUMNS]
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``speed_m_s``, ``harmonics``, roughness amplitude and phase, ``force_level_convention``,
-        ``warnings``, ``rows``.
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready dict: ``speed_m_s``, ``harmonics``, roughness, level convention, ``warnings``, ``rows``."""
         return jsonable({
             "speed_m_s": self.speed,
             "harmonics": self.harmonics,
@@ -266,8 +216,7 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        path : path-like
-            File to write.
+        path : path-like (the file to write)
 
         Returns
         -------
@@ -287,10 +236,8 @@ class HarmonicSweep:
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-            Axes to draw on; a new figure is made when omitted.
-        **kwargs
-            Passed to `fourail.plotting.plot_sweep` (``wheel``, ``total``).
+        ax : matplotlib Axes, optional (default: a new figure)
+        **kwargs : Passed to the plot function (``wheel``, ``total``).
 
         Returns
         -------
@@ -303,14 +250,12 @@ class HarmonicSweep:
 
 @dataclass(frozen=True, eq=False)
 class SpeedSweep(Outputs):
-    """Harmonic-roughness sweeps of one case at several speeds (``fourail sweep``; `fourail.sweep`).
+    """Harmonic-roughness sweeps of one case at several speeds (``fourail sweep``).
 
     Attributes
     ----------
-    sweeps : tuple of HarmonicSweep
-        One per speed, in the order of the speeds.
-    seconds : float
-        Wall time of the sweeps [s].
+    sweeps : tuple of HarmonicSweep (one per speed, in the order of the speeds)
+    seconds : float (wall time of the sweeps [s])
     inputs : Inputs or None
         The case (its ``[sweep]`` table gives the speeds, frequencies and amplitude).
     """

@@ -1,13 +1,8 @@
 """The Fourier-series solver: N decoupled block systems (paper Eqs. 22 and 24) and sweeps.
 
-`InteractionSolver` builds and factorises the blocks of one track, wheel set
-and speed once; every `InteractionSolver.solve` with a new roughness is then a
-triangular solve, and returns an `fourail.results.InteractionResult` filled
-with everything it reports. `solve_realisations` solves many roughness
-realisations at once; `sweep_frequencies` and `sweep_speeds` run
-harmonic-roughness sweeps over frequency (and speed);
-`moving_roughness_force` is the classical moving-roughness model kept for
-comparison.
+`InteractionSolver` factorises the blocks of one track, wheel set and speed once, so each further roughness
+is a triangular solve; `solve_realisations`, `sweep_frequencies`, `sweep_speeds` build on it and
+`moving_roughness_force` is the classical model, for comparison. Theory: ``docs/theory.md``.
 """
 
 from __future__ import annotations

@@ -18,33 +18,19 @@ def solve_realisations(
     solver: InteractionSolver, roughnesses: Sequence[Roughness], *, axle_load: bool = True,
     check_truncation: bool = True,
 ) -> list[InteractionResult]:
-    """Solve several roughness realisations with one factorised solver.
-
-    Realisations of the same period ``N`` are solved together
-    (`InteractionSolver.solve_many`): the blocks are factorised once, every
-    further realisation costs a triangular solve. The truncation checks of
-    the results are solved together in the same way.
+    """Solve roughness realisations with one solver, those of one period together (`InteractionSolver.solve_many`).
 
     Parameters
     ----------
-    solver : InteractionSolver
-        The solver of the track, wheels and speed.
+    solver : InteractionSolver (the solver of the track, wheels and speed)
     roughnesses : sequence of Roughness
-        The realisations.
-    axle_load : bool
-        Include the moving-axle-load excitation.
+    axle_load : bool (include the moving-axle-load excitation)
     check_truncation : bool
         Fill the truncation check of every result (`InteractionResult.convergence`).
 
     Returns
     -------
     list of InteractionResult
-        In the order of ``roughnesses``.
-
-    Raises
-    ------
-    InputError
-        If ``roughnesses`` is empty.
     """
     if not roughnesses:
         raise InputError("solve_realisations needs at least one roughness")

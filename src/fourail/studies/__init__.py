@@ -1,12 +1,7 @@
 """Parameter studies: any case key swept, labelled results (xarray), netCDF/zarr files, any executor.
 
-`study` (also ``fourail.study``) runs a base case over swept dotted case keys
-and returns an `xarray.Dataset`; `load_study` reads a study file (TOML);
-`run_study` runs a checked `StudySpec` (resumable with ``checkpoint=``);
-`write_study` / `open_study` write and read ``.nc`` (h5netcdf) and ``.zarr``
-files. Outputs are a registry (`available_outputs`, `register_output`).
-xarray, h5netcdf, zarr, dask and threadpoolctl are the optional extra
-``fourail[study]``: nothing here imports them until a study runs.
+`study` (``fourail.study``) runs a base case over swept dotted keys into an `xarray.Dataset`; `load_study`,
+`run_study`, `write_study` and `open_study` are its parts. Needs ``fourail[study]``. Guide: ``docs/scaling.md``.
 """
 
 from __future__ import annotations

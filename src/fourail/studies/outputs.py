@@ -1,13 +1,7 @@
 """Output variables of a study: a registry of named outputs, each a set of Dataset variables.
 
-An output (`Output`) declares its variables (dimensions of their own beyond
-the study's swept dimensions, dtype, units, description) for a `StudyShape`
-known before any work starts, and computes them at one point from the solved
-`fourail.results.InteractionResult`. Padding (fewer wheels, a shorter period
-or a smaller ``K`` at some points than the largest) is NaN.
-
-Register another output with `register_output`; an unknown name is refused
-with the list of known ones (`check_outputs`).
+An `Output` declares its variables for a `StudyShape` known before any work starts and computes them at a
+point; padding (fewer wheels, a shorter period or a smaller ``K`` than the largest) is NaN.
 """
 
 from __future__ import annotations
@@ -32,12 +26,8 @@ class StudyShape:
 
     Parameters
     ----------
-    wheels : int
-        Largest number of wheels ``M``.
-    blocks : int
-        Largest roughness period ``N`` [bays] (blocks ``n = 0..N-1``).
-    harmonics : int
-        Largest truncation ``K``.
+    wheels, blocks, harmonics : int
+        Largest number of wheels ``M``, roughness period ``N`` [bays] and truncation ``K``.
     """
 
     wheels: int
@@ -51,16 +41,13 @@ class Variable:
 
     Parameters
     ----------
-    name : str
-        Variable name.
+    name : str (variable name)
     dims : tuple of str
         Its own dimensions (after the study's swept dimensions).
     units : str
         Units (``"1"``: dimensionless; ``"dB re 1 N"`` etc. for levels).
-    description : str
-        What it holds, with its sign convention.
-    dtype : str
-        ``"float64"`` or ``"complex128"``.
+    description : str (what it holds, with its sign convention)
+    dtype : str (``"float64"`` or ``"complex128"``)
     """
 
     name: str
@@ -76,10 +63,8 @@ class Point:
 
     Parameters
     ----------
-    case : Case
-        The point's case.
-    result : InteractionResult
-        Its solution.
+    case : Case (the point's case)
+    result : InteractionResult (its solution)
     solver : InteractionSolver
         The solver (shared by the points of the same track, wheels and speed).
     """
@@ -95,13 +80,11 @@ class Output:
 
     Parameters
     ----------
-    name : str
-        The name used in ``outputs = [...]``.
+    name : str (the name used in ``outputs = [...]``)
     variables : callable
         ``variables(shape: StudyShape) -> list of Variable``.
     compute : callable
-        ``compute(point: Point, shape: StudyShape) -> {variable name: numpy array}``
-        with the shapes of the variables' own dimensions.
+        ``compute(point: Point, shape: StudyShape) -> {variable name: numpy array}`` of the variables' own shapes.
     coords : callable
         ``coords(shape) -> {dimension: (values, attrs)}`` of the output's own dimensions.
     """
@@ -116,48 +99,35 @@ _REGISTRY: dict[str, Output] = {}
 
 
 def register_output(output: Output) -> Output:
-    """Add an output to the registry (replacing one of the same name).
+    """Add an output to the registry (replacing one of the same name) and return it.
 
     Parameters
     ----------
     output : Output
-        The output.
 
     Returns
     -------
     Output
-        The same output (usable as a decorator's result).
     """
     _REGISTRY[output.name] = output
     return output
 
 
 def available_outputs() -> list[str]:
-    """Names of the registered outputs.
-
-    Returns
-    -------
-    list of str
-    """
+    """Names of the registered outputs."""
     return sorted(_REGISTRY)
 
 
 def get_output(name: str) -> Output:
-    """The registered output `name`.
+    """The registered output `name` (`InputError` listing the known ones).
 
     Parameters
     ----------
     name : str
-        Output name.
 
     Returns
     -------
     Output
-
-    Raises
-    ------
-    InputError
-        Listing the known outputs.
     """
     if name not in _REGISTRY:
         raise InputError(f"outputs: unknown output {name!r}; known: {', '.join(available_outputs())}")
@@ -169,8 +139,7 @@ def check_outputs(names: Any) -> tuple[str, ...]:
 
     Parameters
     ----------
-    names : any
-        The value of ``outputs``.
+    names : any (the value of ``outputs``)
 
     Returns
     -------
@@ -299,8 +268,7 @@ def study_shape(cases: Sequence[Any]) -> StudyShape:
 
     Parameters
     ----------
-    cases : sequence of Case
-        Every point's case.
+    cases : sequence of Case (every point's case)
 
     Returns
     -------
@@ -318,9 +286,7 @@ def empty_values(names: Sequence[str], shape: StudyShape) -> dict[str, np.ndarra
     Parameters
     ----------
     names : sequence of str
-        Output names.
     shape : StudyShape
-        The study's shape.
 
     Returns
     -------
@@ -338,18 +304,14 @@ def empty_values(names: Sequence[str], shape: StudyShape) -> dict[str, np.ndarra
 
 
 def variables_of(names: Sequence[str], shape: StudyShape) -> Mapping[str, Variable]:
-    """Every variable of the outputs `names`.
+    """Every variable of the outputs `names`, by name.
 
     Parameters
     ----------
-    names : sequence of str
-        Output names.
-    shape : StudyShape
-        The study's shape.
+    names, shape : As `empty_values`.
 
     Returns
     -------
-    dict
-        Variable name -> `Variable`.
+    dict of Variable
     """
     return {v.name: v for n in names for v in get_output(n).variables(shape)}

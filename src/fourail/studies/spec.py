@@ -1,34 +1,7 @@
 """Study files: a base case plus ``[sweep]`` of dotted case keys, expanded into points and checked.
 
-A study file (TOML) holds
-
-``case = "file.toml"`` or ``[base]``
-    The base case: a case file (relative to the study file) or an inline
-    case table (the tables of a case file, `fourail.io.case`). Neither: the
-    embedded default case.
-``outputs = [...]``
-    Output variables (`fourail.studies.outputs.available_outputs`; default
-    ``["force_components"]``).
-``[sweep]``
-    One entry per swept case key, named by its dotted path
-    (``"motion.speed"``, ``"track.pad.stiffness"``, ``"roughness.seed"``,
-    ``"wheels.0.mass"``; an integer part indexes an array of tables). Its
-    values are one of
-
-    - a non-empty array ``[20, 40, 60]`` (for ``"wheels"``: preset names
-      ``"single"``, ``"locomotive"`` or arrays of wheel tables);
-    - ``{start, stop, num, scale = "linear" | "log"}`` (``num >= 1``
-      values from ``start`` to ``stop`` inclusive);
-    - ``{range = [first, last]}`` or ``{range = [first, last, step]}``:
-      the integers ``first..last`` inclusive.
-
-    ``mode = "product"`` (default: every combination, one dimension per key)
-    or ``mode = "zip"`` (arrays of equal length paired, one dimension
-    ``point``). ``mode`` may be given inside ``[sweep]`` or at the top level.
-
-Nothing in a study file is evaluated: ranges are parsed from numbers. Every
-point's case is built (`fourail.io.case.case_from_mapping`) before any work
-starts, so a bad key or value is reported first, naming the swept key.
+Values are arrays, ``{start, stop, num, scale}`` or ``{range = [first, last(, step)]}`` tables; nothing is
+evaluated, and every point's case is built before any work starts. Study files: ``docs/scaling.md``.
 """
 
 from __future__ import annotations
@@ -140,7 +113,7 @@ def _int_range(key: str, table: Mapping[str, Any]) -> list[int]:
 
 
 def sweep_values(key: str, spec: Any) -> list[Any]:
-    """The values of one swept key (see the module notes for the accepted forms).
+    """The values of one swept key, in order (wheel-set names stay names).
 
     Parameters
     ----------
@@ -152,12 +125,6 @@ def sweep_values(key: str, spec: Any) -> list[Any]:
     Returns
     -------
     list
-        The values, in order (wheel-set names stay names).
-
-    Raises
-    ------
-    InputError
-        Naming the key: an empty array, ``num <= 0``, an empty range, a bad scale.
     """
     if isinstance(spec, list):
         if not spec:
@@ -174,7 +141,7 @@ def sweep_values(key: str, spec: Any) -> list[Any]:
 
 
 def set_dotted(mapping: dict[str, Any], key: str, value: Any) -> None:
-    """Set ``key`` (dotted path, integer parts index arrays) in a nested case mapping, in place.
+    """Set `key` (dotted path, integer parts index arrays) in a nested case mapping, in place.
 
     Parameters
     ----------
@@ -184,11 +151,6 @@ def set_dotted(mapping: dict[str, Any], key: str, value: Any) -> None:
         E.g. ``"track.pad.stiffness"`` or ``"wheels.1.mass"``; missing tables are made.
     value : any
         The value (``"wheels"`` with a wheel-set name takes that set's tables).
-
-    Raises
-    ------
-    InputError
-        If a path part indexes past an array or goes through a non-table.
     """
     if key == "wheels" and isinstance(value, str):
         value = _wheel_sets()[value]
@@ -232,12 +194,11 @@ def label(value: Any) -> Any:
 
     Parameters
     ----------
-    value : any
-        A swept value.
+    value : any (a swept value)
 
     Returns
     -------
-    float, int, str
+    float, int or str
     """
     if isinstance(value, bool):
         return str(value).lower()
@@ -256,14 +217,10 @@ class StudySpec:
         The base case's tables (a case-file mapping).
     sweep : tuple of (str, tuple)
         Swept dotted keys and their values, in file order.
-    outputs : tuple of str
-        Output variable names.
-    mode : {"product", "zip"}
-        Full factorial or paired values.
-    folder : str
-        Folder that relative file names of the base case refer to.
+    outputs : tuple of str (output variable names)
+    mode : {"product", "zip"} (full factorial or paired values)
+    folder : str (folder that relative file names of the base case refer to)
     title : str
-        The study's title.
     """
 
     base: dict
@@ -293,13 +250,7 @@ class StudySpec:
         return math.prod(self.shape)
 
     def point_values(self) -> list[dict[str, Any]]:
-        """Swept values of every point, in C order of `shape`.
-
-        Returns
-        -------
-        list of dict
-            ``{key: value}`` per point.
-        """
+        """Swept values ``{key: value}`` of every point, in C order of `shape`."""
         if not self.sweep:
             return [{}]
         if self.mode == "zip":
@@ -311,8 +262,7 @@ class StudySpec:
 
         Parameters
         ----------
-        values : mapping
-            ``{dotted key: value}``.
+        values : mapping (``{dotted key: value}``)
 
         Returns
         -------
@@ -324,18 +274,7 @@ class StudySpec:
         return spec
 
     def cases(self) -> list[Case]:
-        """Every point's `Case`, built and checked before any work starts.
-
-        Returns
-        -------
-        list of Case
-            In C order of `shape`.
-
-        Raises
-        ------
-        InputError
-            Naming the swept values of the first bad point and the offending key.
-        """
+        """Every point's `Case` (C order of `shape`), built and checked before any work; errors name the point."""
         out, seen = [], {}
         for values in self.point_values():
             mapping = self.point_mapping(values)
@@ -350,34 +289,23 @@ class StudySpec:
         return out
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form (stored in the Dataset's attributes and the resume folder).
-
-        Returns
-        -------
-        dict
-        """
+        """JSON-ready form (stored in the Dataset's attributes and the resume folder)."""
         return {"title": self.title, "base": self.base, "mode": self.mode, "outputs": list(self.outputs),
                 "sweep": [[k, list(v)] for k, v in self.sweep]}
 
 
 def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> StudySpec:
-    """Check a study-file mapping (see the module notes) and expand its sweep.
+    """Check a study-file mapping and expand its sweep.
 
     Parameters
     ----------
-    spec : mapping
-        The study file's tables.
+    spec : mapping (the study file's tables)
     folder : str or Path
         The study file's folder (relative ``case`` and data file names).
 
     Returns
     -------
     StudySpec
-
-    Raises
-    ------
-    InputError
-        Naming the offending key.
     """
     from .outputs import check_outputs
 
@@ -410,21 +338,15 @@ def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Stu
 
 
 def load_study(path: str | Path) -> StudySpec:
-    """Read a study file (TOML; see the module notes).
+    """Read a study file (TOML); errors are one line naming the file and key.
 
     Parameters
     ----------
     path : str or Path
-        The study file.
 
     Returns
     -------
     StudySpec
-
-    Raises
-    ------
-    InputError
-        With a one-line message naming the file and key.
     """
     path = Path(path)
     try:
@@ -440,13 +362,11 @@ def sweep_from_arguments(sweep: Mapping[str, Any] | Sequence[tuple[str, Any]], m
     ----------
     sweep : mapping or sequence of (str, values)
         As ``[sweep]`` of a study file.
-    mode : {"product", "zip"}
-        Full factorial or paired.
+    mode : {"product", "zip"} (full factorial or paired)
 
     Returns
     -------
     dict
-        The ``[sweep]`` table.
     """
     table = dict(sweep.items() if isinstance(sweep, Mapping) else sweep)
     table["mode"] = mode

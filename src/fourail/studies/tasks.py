@@ -1,17 +1,7 @@
 """Splitting a study into tasks and running one task (in this process or in any worker).
 
-Points whose cases share the track, wheels, speed and solver settings share
-one `fourail.solver.InteractionSolver`, so its receptance blocks and their
-factorisations are computed once for all of them (only the roughness
-differs). Each such group is one task (a receptance block costs 0.1-1 s,
-well above the per-task overhead of a process pool or of Dask); a group of
-more than ``points_per_task`` points is split into several tasks, which run
-in parallel at the price of computing the blocks once per task.
-
-`run_task` is a module-level function of plain data in, plain data out
-(NumPy arrays and strings), so any `concurrent.futures.Executor` can run it
-(`fourail.pool.run_tasks`), including remote Dask workers. Each point is
-solved by `fourail.solve`, the function of ``fourail run``.
+Points of one track, wheel set, speed and solver settings form one task on one shared solver (its
+receptance blocks, 0.1-1 s each, computed once); `run_task` takes and returns plain data.
 """
 
 from __future__ import annotations
@@ -36,16 +26,13 @@ class Task:
 
     Parameters
     ----------
-    index : int
-        Task number.
+    index : int (task number)
     points : tuple of int
         Flat point indices (C order of the study's shape).
     cases : tuple of Case
         Their cases (same track, wheels, speed and solver settings).
     outputs : tuple of str
-        Output names.
-    shape : StudyShape
-        Output dimension sizes.
+    shape : StudyShape (output dimension sizes)
     """
 
     index: int
@@ -56,12 +43,11 @@ class Task:
 
 
 def solver_key(case: Any) -> bytes:
-    """What decides a point's solver: track, wheels, speed, ``K``, quadrature settings.
+    """What decides a point's solver: track, wheels, speed, ``K`` and quadrature settings.
 
     Parameters
     ----------
-    case : Case
-        A point's case.
+    case : Case (a point's case)
 
     Returns
     -------
@@ -78,17 +64,13 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
     ----------
     cases : sequence of Case
         Every point's case (flat index).
-    todo : sequence of int
-        Points still to compute.
+    todo : sequence of int (points still to compute)
     outputs : sequence of str
-        Output names.
-    shape : StudyShape
-        Output dimension sizes.
+    shape : StudyShape (output dimension sizes)
     points_per_task : int, optional
         Largest number of points per task (default: a whole group).
     groups_per_task : int
-        Whole groups packed into one task (when groups are too quick to be
-        worth a task each; ignored with `points_per_task`).
+        Whole groups packed into one task (ignored with `points_per_task`).
 
     Returns
     -------
@@ -111,22 +93,17 @@ def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str]
 
 def groups_per_task(first: Task, seconds: float, groups_left: int, *, target: float = 0.1,
                     workers: int | None = None) -> int:
-    """Groups to pack per task so that each takes about ``target`` seconds, from a timed first task.
+    """Groups to pack per task so that each takes about `target` seconds, from a timed first task.
 
     Parameters
     ----------
-    first : Task
-        A task of one group, already run.
-    seconds : float
-        Its wall time [s].
-    groups_left : int
-        Groups still to run.
+    first : Task (a task of one group, already run)
+    seconds : float (its wall time [s])
+    groups_left : int (groups still to run)
     target : float
-        Smallest wanted task time [s] (Dask's per-task overhead is ~1 ms; a
-        process pool's less; 0.1 s keeps it below 1 %).
+        Smallest wanted task time [s] (0.1 s keeps Dask's ~1 ms per-task overhead below 1 %).
     workers : int, optional
-        Workers of the executor: at least ``2 * workers`` tasks are kept
-        (when there are that many groups) so that none idles.
+        Workers of the executor: at least ``2 * workers`` tasks are kept so that none idles.
 
     Returns
     -------
@@ -167,10 +144,7 @@ def _lines(*messages: Sequence) -> str:
 
 
 def _solve_point(task: Task, case: Any, solver: Any, key: Any) -> tuple:
-    """One point: ``(values, status, error, solver, solver key, the result's warnings)``.
-
-    A failure is recorded (status -1 and its message), not raised.
-    """
+    """One point: ``(values, status, error, solver, solver key, the result's warnings)``; a failure is recorded."""
     from ..solver.interaction import InteractionSolver
     from ..workflows import solve
 
@@ -198,16 +172,13 @@ def run_task(task: Task) -> dict[str, Any]:
     Parameters
     ----------
     task : Task
-        The task.
 
     Returns
     -------
     dict
-        ``points`` (flat indices), ``status`` (1 solved, -1 failed),
-        ``errors`` (message per point, ``""`` if solved), ``warnings``
-        (per point the fourail warnings issued or listed by its result,
-        ``Category: message`` lines, ``""`` if none), ``values`` (variable ->
-        array with a leading point axis), ``seconds`` (wall time).
+        ``points`` (flat indices), ``status`` (1 solved, -1 failed), per point ``errors`` and ``warnings``
+        (``Category: message`` lines, ``""``: none), ``values`` (variable -> array, leading point axis) and
+        ``seconds`` (wall time).
     """
     start = time.perf_counter()
     out = _solve_points(task)

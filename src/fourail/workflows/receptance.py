@@ -24,30 +24,21 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
                        report: Callable[[str], None] | None = None) -> Receptances:
     """Receptances of the case's track against frequency (``fourail receptance``).
 
-    Without `speed`: the stationary receptance at the rail points
-    `positions` of a load at each point (point receptance) or at `force_at`
-    (transfer receptance). With `speed`: the moving-load quasi-receptances
-    ``r_m(2 pi f; offset)`` of paper Eq. (12), with the case's ``[solver]``
-    method and tolerances.
+    Without `speed`: the stationary receptance at the rail points `positions` of a load at each point (point
+    receptance) or at `force_at` (transfer). With `speed`: the moving-load quasi-receptances
+    ``r_m(2 pi f; offset)`` of paper Eq. (12), by the case's ``[solver]`` method and tolerances.
 
     Parameters
     ----------
-    case : Case, path or None
-        The case (its track), a case file, or None for the default case.
-    frequencies : sequence of float
-        Frequencies [Hz].
+    case : Case, case-file path, or None for the default case
+    frequencies : sequence of float (frequencies [Hz])
     positions : sequence of float, optional
         Stationary response points [m] (default ``0`` and ``L/2``).
-    force_at : float, optional
-        Stationary load point [m].
-    speed : float, optional
-        Load speed [m/s]: moving-load receptances.
-    orders : sequence of int
-        Orders ``m`` of the moving-load receptance.
-    offset : float
-        Observation point ``d`` [m] ahead of the moving load.
-    report : callable, optional
-        Receives a status line before a moving-load computation.
+    force_at : float, optional (stationary load point [m])
+    speed : float, optional (load speed [m/s]: moving-load receptances)
+    orders : sequence of int (orders ``m`` of the moving-load receptance)
+    offset : float (observation point ``d`` [m] ahead of the moving load)
+    report : callable, optional (receives a status line before a moving-load computation)
 
     Returns
     -------

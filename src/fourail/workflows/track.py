@@ -21,12 +21,9 @@ def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: f
 
     Parameters
     ----------
-    case : Case, path or None
-        The case (its track), a case file, or None for the default case.
-    fmin, fmax : float
-        Bands whose centres lie in ``[fmin, fmax]`` [Hz].
-    per_band : int
-        Narrow-band frequencies averaged per band.
+    case : Case, case-file path, or None for the default case
+    fmin, fmax : float (bands whose centres lie in ``[fmin, fmax]`` [Hz])
+    per_band : int (narrow-band frequencies averaged per band)
 
     Returns
     -------
@@ -47,28 +44,21 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
                    progress: Callable[[float], None] | None = None) -> PassBy:
     """Rail, pad, sleeper and ballast responses at fixed points as the case's wheels pass (``fourail passby``).
 
-    The interaction is solved first (`fourail.solve`); the responses are
-    its series evaluated at the fixed points over the pass.
+    The interaction is solved first (`fourail.solve`); the responses are its series evaluated at the points.
 
     Parameters
     ----------
-    case : Case, path or None
-        The case, a case file, or None for the default case.
-    positions : sequence of float
-        Rail points ``x`` [m].
+    case : Case, case-file path, or None for the default case
+    positions : sequence of float (rail points ``x`` [m])
     sleepers : sequence of int
         Sleeper indices ``j`` (``x = jL``).
-    extra_orders : int
-        Response orders kept beyond ``+-K``.
-    samples_per_bay : int, optional
-        Time samples per ``L/c`` (default ``4 (K + extra_orders) + 4``).
+    extra_orders : int (response orders kept beyond ``+-K``)
+    samples_per_bay : int, optional (time samples per ``L/c``; default ``4 (K + extra_orders) + 4``)
     margin_bays : float
-        The record runs from the first wheel this many bays ahead of the
-        first point to the last wheel as far past the last point.
-    fmin, fmax : float
-        Range [Hz] of the one-third-octave band levels.
-    report : callable, optional
-        Receives a status line once the input is checked.
+        The record runs from the first wheel this many bays ahead of the first point to the last wheel as far
+        past the last point.
+    fmin, fmax : float (range [Hz] of the one-third-octave band levels)
+    report : callable, optional (receives a status line once the input is checked)
     progress : callable, optional
         Called with the fraction of the pass-by evaluated (0..1).
 
