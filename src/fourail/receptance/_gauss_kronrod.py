@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["KRONROD_NODES", "KRONROD_WEIGHTS", "GAUSS_WEIGHTS_ON_KRONROD", "ERROR_WEIGHTS", "AdaptiveResult",
-           "adaptive_gauss_kronrod"]
+           "adaptive_gauss_kronrod", "phase_weights"]
 
 _XGK = np.array([
     0.991455371120812639206854697526329,
@@ -122,3 +122,76 @@ def adaptive_gauss_kronrod(
         error=err_total,
         converged=converged,
     )
+
+
+def _panel_integrals(omega: np.ndarray) -> np.ndarray:
+    """``I[g, j] = int_{-1}^{1} l_j(x) exp(i omega_g x) dx`` of the Lagrange basis on the 15 Kronrod nodes.
+
+    Exact for the interpolating polynomial at any ``omega``: Gauss-Legendre
+    with 64 nodes for ``|omega| <= 40`` (degree 127), beyond it the finite
+    sum of integration by parts ``sum_m (-1)^m [l^(m) e^{i omega x}]_{-1}^{1}
+    / (i omega)^(m+1)`` (its terms fall like ``14/|omega|``).
+    """
+    out = np.empty(omega.shape + (KRONROD_NODES.size,), dtype=complex)
+    mid = np.abs(omega) <= 40.0
+    if mid.any():
+        xg, wg, lg, _, _ = _filon_tables()
+        out[mid] = (wg[None, :] * np.exp(1j * omega[mid][:, None] * xg[None, :])) @ lg
+    big = ~mid
+    if big.any():
+        _, _, _, d_plus, d_minus = _filon_tables()
+        w = omega[big]
+        m = np.arange(KRONROD_NODES.size)
+        fac = ((-1.0) ** m)[None, :] / (1j * w[:, None]) ** (m + 1)[None, :]
+        out[big] = (fac * np.exp(1j * w)[:, None]) @ d_plus - (fac * np.exp(-1j * w)[:, None]) @ d_minus
+    return out
+
+
+_FILON: list = []
+
+
+def _filon_tables() -> tuple:
+    """Gauss-Legendre nodes, weights and Lagrange values of the Kronrod basis; its derivatives at -+1."""
+    if not _FILON:
+        xk = KRONROD_NODES
+        xg, wg = np.polynomial.legendre.leggauss(64)
+        bw = np.array([1.0 / np.prod(xk[j] - np.delete(xk, j)) for j in range(xk.size)])
+        t = bw[None, :] / (xg[:, None] - xk[None, :])  # no Gauss-Legendre node is a Kronrod node
+        lg = t / t.sum(axis=1, keepdims=True)
+        coef = np.linalg.solve(np.vander(xk, xk.size, increasing=True), np.eye(xk.size))
+        d_plus, d_minus = np.zeros((xk.size, xk.size)), np.zeros((xk.size, xk.size))
+        for j in range(xk.size):
+            p = np.polynomial.Polynomial(coef[:, j])
+            for m in range(xk.size):
+                d_plus[m, j], d_minus[m, j] = p(1.0), p(-1.0)
+                p = p.deriv()
+        _FILON.append((xg, wg, lg, d_plus, d_minus))
+    return _FILON[0]
+
+
+def phase_weights(u: np.ndarray, wt: np.ndarray, ds: np.ndarray) -> np.ndarray:
+    """``(len(ds), len(u))`` weights of ``int g(u) exp(i u d) du`` on the accepted Kronrod panels.
+
+    The nodes `u` come in panels of 15 (`_gauss_kronrod`); where a panel's
+    half-width ``h`` times ``|d|`` exceeds 1 the weights are those of the
+    interpolating polynomial times the exact phase (a Filon-type rule, so the
+    phase needs no nodes of its own however far the offset); elsewhere they
+    are the Kronrod weights times ``exp(i u d)``.
+    """
+    ds = np.atleast_1d(np.asarray(ds, dtype=float))
+    W = wt[None, :] * np.exp(1j * ds[:, None] * u[None, :])
+    if u.size == 0:
+        return W
+    P = u.size // KRONROD_NODES.size
+    uu, ww = u.reshape(P, -1), wt.reshape(P, -1)
+    half = (uu[:, -1] - uu[:, 0]) / (2.0 * KRONROD_NODES[-1])
+    om = ds[:, None] * half[None, :]
+    far = np.abs(om) > 1.0
+    if far.any():
+        dd, pp = np.nonzero(far)
+        scale = 0.5 * ww.sum(axis=1)  # the half-width over the norm
+        I = _panel_integrals(om[dd, pp])
+        W3 = W.reshape(ds.size, P, -1)
+        W3[dd, pp] = (scale[pp] * np.exp(1j * ds[dd] * uu[pp, KRONROD_NODES.size // 2]))[:, None] * I
+        W = W3.reshape(ds.size, -1)
+    return W

@@ -14,8 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._contour import phase_weights
-from ._gauss_kronrod import AdaptiveResult, adaptive_gauss_kronrod
+from ._gauss_kronrod import AdaptiveResult, adaptive_gauss_kronrod, phase_weights
 from ._kernel import (
     BlockSpec,
     free_rail_tail,
