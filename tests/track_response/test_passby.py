@@ -46,21 +46,30 @@ def timoshenko_k10():
 
 
 def test_equilibrium_on_the_timoshenko_rail(timoshenko_k10):
-    """Timoshenko rail: int F_B dt and int F_P dt of two sleepers = L W / c to 1e-6 (measured <= 2.6e-7), with
-    8 and 20 extra response orders alike (5e-8 apart; 1.2e-4 apart before the truncated orders' share of the
-    kink at the sleeper was restored, 2.9e-4 off). The record runs 150 bays either side: the rail still rings
-    when a 30-bay record ends (waves of 120-180 Hz at 2e-4..8e-4 of the peak, decaying ~0.6 dB/m), whose
-    missing integral is 3e-6 of the ballast and 3e-5 of the pad impulse there, 2e-7 at 150 bays."""
+    """Timoshenko rail: int F_B dt of two sleepers = L W / c to 1e-6 (measured <= 4e-7), with 8 and 20 extra
+    response orders alike (1e-7 apart; 1.2e-4 apart before the truncated orders' share of the kink at the sleeper
+    was restored, 2.9e-4 off). The record runs 150 bays either side: the rail still rings when a 30-bay record
+    ends (waves of 120-180 Hz at 2e-4..8e-4 of the peak, decaying ~0.6 dB/m), whose missing integral is 3e-6 of
+    the ballast and 3e-5 of the pad impulse there, 2e-7 at 150 bays.
+
+    The pad's dashpot passes the viscous shear's relaxation after each passage (1.6 us, shorter than a sample):
+    the samples are the exact values, the one on the passage the value just before it, so the sum of the pad
+    force misses at most ``c_P |Delta| dt / 2`` per passage (``Delta = c P / kappa G A``), 1.5e-5 of the impulse
+    at 76 samples per bay, 9e-6 at 124 (measured 1.35e-5 and 8.4e-6)."""
     track, res = timoshenko_k10
-    errors = []
+    rail, pad = track.rail, track.support.pad
+    jump = 40.0 * W / (rail.shear_coefficient * rail.shear_modulus * rail.area)
+    dashpot = track.damping.dashpot(float(np.real(pad.stiffness)), pad.loss_factor)
+    ballast, pads = [], []
     for extra in (8, 20):
         p = passby(track, res, [], [0, 3], extra_orders=extra, margin_bays=150)
         dt = p.time_s[1] - p.time_s[0]
-        for force in (p.ballast_force, p.pad_force):
-            errors.append(force.sum(axis=1) * dt / (L * W / 40.0) - 1.0)
-    errors = np.array(errors)
-    assert np.abs(errors).max() < 1e-6, errors
-    assert np.abs(errors[:2] - errors[2:]).max() < 3e-7, errors
+        ballast.append(p.ballast_force.sum(axis=1) * dt / (L * W / 40.0) - 1.0)
+        pads.append(p.pad_force.sum(axis=1) * dt / (L * W / 40.0) - 1.0)
+        assert np.abs(pads[-1]).max() < 1e-6 + dashpot * jump * dt / 2 / (L * W / 40.0), (pads, dt)
+    ballast = np.array(ballast)
+    assert np.abs(ballast).max() < 1e-6, ballast
+    assert np.abs(ballast[0] - ballast[1]).max() < 3e-7, ballast
 
 
 def test_the_cusp_under_the_wheel_does_not_alias_into_the_support_forces(timoshenko_k10):

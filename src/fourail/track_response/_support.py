@@ -6,7 +6,8 @@ Section 8 (displacements positive downwards, forces total and positive in compre
 from __future__ import annotations
 
 import math
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Callable
 
 import numpy as np
 
@@ -26,108 +27,261 @@ def _support_kink_tail(track: Track, orders: int) -> float:
     return -2.0 / (L * b0**2) * float(polygamma(1, orders + 1))
 
 
-def _load_point_cusps(track: Track, result: Any, x: np.ndarray, t: np.ndarray) -> tuple:
-    """``(rows, tau [s] from t[0], Delta [m/s], alpha [1/s])`` of the shear cusps under the wheels."""
+@dataclass(frozen=True)
+class _Passages:
+    """The wheels' passages over the record rows: ``rows``, ``tau`` [s] from the record's first sample, the shear
+    cusp's velocity jump ``Delta = -c P / (kappa G A)`` [m/s] (0 for Euler-Bernoulli), ``alpha`` and ``gamma`` [1/s].
+
+    A viscous rail (Kelvin-Voigt shear) relaxes the jump over ``1/gamma = eta_R / omega_ref`` after the passage
+    (``gamma = inf``: no layer); ``alpha = 2 pi c / L`` sets the width of the subtracted kernels.
+    """
+
+    rows: np.ndarray
+    tau: np.ndarray
+    delta: np.ndarray
+    alpha: float
+    gamma: float
+
+    def kernels(self, row: int, t: np.ndarray, elastic: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``k``, ``k'`` and the regular part of ``k''`` of the row's passages at times ``t`` from the first sample
+        (``elastic``: as if ``gamma = inf``, the sample-scale view of a layer shorter than a sample).
+
+        Elastic shear: ``k = -(Delta/2 alpha) exp(-alpha |s|)``, ``s = t - tau``, has the slope jump ``Delta``
+        (``k'' = regular + Delta delta(s)``). Viscous shear relaxes the jump after the passage,
+        ``w' = w'_elastic - Delta exp(-gamma s)`` for ``s > 0``: the kernel adds the layer
+        ``g = (Delta/gamma) H(s) (exp(-gamma s) - exp(-alpha s))`` and the cusp's jump becomes
+        ``Delta (1 - alpha/gamma)``, so that ``k + g`` is ``C^1`` like the record and ``k''`` has no impulse.
+        """
+        alpha, gamma = self.alpha, math.inf if elastic else self.gamma
+        k, k1, k2 = np.zeros(t.shape), np.zeros(t.shape), np.zeros(t.shape)
+        for ta, de in zip(self.tau[self.rows == row], self.delta[self.rows == row]):
+            if de == 0.0:
+                continue
+            s = t - ta
+            e = np.exp(-alpha * np.abs(s))
+            dc = de * (1 - alpha / gamma)
+            sgn = np.sign(s) if math.isinf(gamma) else np.where(s >= 0, 1.0, -1.0)  # the layer starts at s = 0
+            k -= dc / (2 * alpha) * e
+            k1 += 0.5 * dc * sgn * e
+            k2 -= 0.5 * alpha * dc * e
+            if math.isfinite(gamma):
+                after = s >= 0
+                ea, eg = e[after], np.exp(-gamma * s[after])
+                k[after] += de / gamma * (eg - ea)
+                k1[after] += de * (alpha / gamma * ea - eg)
+                k2[after] += de * (gamma * eg - alpha**2 / gamma * ea)
+        return k, k1, k2
+
+    def unit(self, om: np.ndarray, elastic: bool = False) -> np.ndarray:
+        """The continuous transform ``int k exp(-i omega s) ds`` of the kernel of ``Delta = 1`` at ``tau = 0``."""
+        alpha, gamma = self.alpha, math.inf if elastic else self.gamma
+        kappa = -(1 - alpha / gamma) / (alpha**2 + om**2) + 0j
+        if math.isfinite(gamma):
+            kappa += (1 / (gamma + 1j * om) - 1 / (alpha + 1j * om)) / gamma
+        return kappa
+
+    def transform(self, row: int, om: np.ndarray, dt: float, elastic: bool = False) -> np.ndarray:
+        """The continuous transform of the row's kernels over ``dt`` (the record FFT's scale)."""
+        sel = (self.rows == row) & (self.delta != 0.0)
+        if not sel.any():
+            return np.zeros(om.shape, dtype=complex)
+        phase = np.exp(-1j * np.multiply.outer(om, self.tau[sel])) @ self.delta[sel]
+        return phase * self.unit(om, elastic) / dt
+
+    def instants(self, row: int, dt: float) -> np.ndarray:
+        """Times just before and just after each of the row's passages (where a record can jump or peak)."""
+        tau = self.tau[self.rows == row]
+        eps = 1e-9 * dt
+        return np.concatenate([tau - eps, tau + eps])
+
+
+def _load_point_cusps(track: Track, result: Any, x: np.ndarray, t: np.ndarray) -> _Passages:
+    """The wheels' passages over the points ``x`` within the record times ``t``, with their shear cusps."""
     c = float(result.speed)
     alpha = 2 * math.pi * c / track.sleeper_spacing  # the subtracted cusp decays within L/(2 pi)
-    tp = (x[:, None] - result.positions[None, :]) / c  # (X, l)
-    inside = (tp > t[0]) & (tp < t[-1])
-    if track.rail.theory != "timoshenko" or not inside.any():
-        return np.zeros(0, dtype=int), np.zeros(0), np.zeros(0), alpha
     rail = track.rail
+    gamma = math.inf
+    if track.damping.kind == "viscous" and rail.loss_factor > 0:
+        gamma = track.damping.reference_omega / rail.loss_factor
+    tp = (x[:, None] - result.positions[None, :]) / c  # (X, l)
+    rows, wheels = np.nonzero((tp > t[0]) & (tp < t[-1]))
+    if rail.theory != "timoshenko" or rows.size == 0:
+        return _Passages(rows, tp[rows, wheels] - t[0], np.zeros(rows.size), alpha, gamma)
     kga = rail.shear_coefficient * rail.shear_modulus * rail.area
-    rows, wheels = np.nonzero(inside)
     P = np.array([result.force_history(tp[r, l], wheel=int(l)) for r, l in zip(rows, wheels)], dtype=float)
-    return rows, tp[rows, wheels] - t[0], -c * P / kga, alpha
+    return _Passages(rows, tp[rows, wheels] - t[0], -c * P / kga, alpha, gamma)
 
 
-def _cusp_kernels(shape: tuple, dt: float, cusps: tuple | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``k``, ``k'`` and the regular part of ``k''`` at the samples: ``k = -(Delta/2 alpha) exp(-alpha |t - tau|)``
-    has each wheel's slope jump ``Delta`` at its passage ``tau`` (and ``k'' = regular + Delta delta(t - tau)``)."""
-    k, k1, k2 = np.zeros(shape), np.zeros(shape), np.zeros(shape)
-    if cusps is None or cusps[0].size == 0:
-        return k, k1, k2
-    rows, tau, delta, alpha = cusps
-    tn = dt * np.arange(shape[-1])
-    for r, ta, de in zip(rows, tau, delta):
-        e = np.exp(-alpha * np.abs(tn - ta))
-        k[r] -= de / (2 * alpha) * e
-        k1[r] += 0.5 * de * np.sign(tn - ta) * e
-        k2[r] -= 0.5 * alpha * de * e
-    return k, k1, k2
+class _Records:
+    """Records sampled at ``dt``, split into a smooth part and the passages' kernels, to be filtered.
 
+    ``k`` is a row's kernel, ``k_e`` its elastic view (``gamma = inf``: the velocity jumps by ``Delta``) and ``K``,
+    ``K_e`` their transforms. A filter ``H`` acts on ``k_e`` as ``p(d/dt) k_e`` in closed form (``p = c1 i omega +
+    c2 (i omega)^2``, real, fitted to ``H`` above the record's Nyquist frequency) plus ``(H - p) K_e`` by the record
+    FFT (it decays beyond the Nyquist frequency: no ringing), and on the layer ``k - k_e`` of a viscous rail's shear
+    (it relaxes within ``eta_R/omega_ref``, often shorter than a sample) as ``q(d/dt)(k - k_e)`` (``q`` fitted at
+    ``omega -> inf``), ``(H - q)(K - K_e) W`` by the record FFT (``W = exp(-(omega/omega_c)^8)``, ``omega_c`` half
+    the Nyquist frequency) and ``(H - q)(K - K_e)(1 - W)``, the layer's content above the record's band, once per
+    filter on a grid fine enough to hold it, local to the passage.
 
-def _spectra(w: np.ndarray, dt: float, cusps: tuple | None, nfft: int) -> tuple:
-    """``(FFT(w - k), K, k', omega)``: the records without their cusp kernels (``C^1`` at the passages), the
-    kernels' continuous transforms (``-Delta exp(-i omega tau) / (alpha^2 + omega^2) / dt``) and derivatives."""
-    om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
-    k, k1, _ = _cusp_kernels(w.shape, dt, cusps)
-    K = np.zeros(w.shape[:-1] + (nfft,), dtype=complex)
-    if cusps is not None and cusps[0].size:
-        rows, tau, delta, alpha = cusps
-        for r, ta, de in zip(rows, tau, delta):
-            K[r] -= de * np.exp(-1j * om * ta) / (alpha**2 + om**2) / dt
-    return np.fft.fft(w - k, nfft, axis=-1), K, k1, om
-
-
-def _spectrum(w: np.ndarray, dt: float, cusps: tuple | None, nfft: int) -> tuple[np.ndarray, np.ndarray]:
-    """FFT over ``nfft`` points of the records without the aliasing of their cusps, and the angular frequencies."""
-    smooth, K, _, om = _spectra(w, dt, cusps, nfft)
-    return smooth + K, om
-
-
-def _filtered(H: np.ndarray, smooth: np.ndarray, K: np.ndarray, k1: np.ndarray, om: np.ndarray, n: int,
-              slope: complex) -> np.ndarray:
-    """The records through the filter ``H(omega)``: its part ``slope i omega`` acts on the cusp kernels in closed
-    form (a filter growing like ``omega`` turns the slope jump into a jump, which a series would ring at), the rest
-    by FFT."""
-    rest = np.fft.ifft(H * smooth + (H - slope * 1j * om) * K, axis=-1)[..., :n].real
-    return rest + (slope * k1).real if slope else rest
-
-
-def _growth(H: Any, omega: float = 1e9) -> complex:
-    """``lim H(omega) / (i omega)``: the part of a filter that grows like ``omega`` (a dashpot), 0 if none."""
-    value = complex(H(np.array([omega]))[0] / (1j * omega))
-    return value if abs(value) > 1e-9 * abs(complex(H(np.array([omega]))[0])) / omega else 0.0
-
-
-def _rail_derivatives(w: np.ndarray, dt: float, cusps: tuple | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Velocity and acceleration of rail displacement records, the cusps under the wheels in closed form.
-
-    The velocity jumps by ``Delta`` at each passage and the acceleration carries ``Delta delta(t - tau)``
-    there: the samples hold the jump exactly and the acceleration's regular part (the impulse has no sample).
+    The samples and the values at the passage instants (where a history jumps or peaks between samples) are the
+    exact values of the filtered history there. ``pre`` multiplies every filter (the sleeper kink's truncated
+    orders at a point on a sleeper).
     """
-    n = w.shape[-1]
-    smooth, _, _, om = _spectra(w, dt, cusps, 2 * n)
-    _, k1, k2 = _cusp_kernels(w.shape, dt, cusps)
-    v = np.fft.ifft(1j * om * smooth, axis=-1)[..., :n].real + k1
-    a = np.fft.ifft(-(om**2) * smooth, axis=-1)[..., :n].real + k2
-    return v, a
+
+    _WINDOW = 64  # half width [samples] of the high-frequency response of a layer
+    _RESOLVE = 1000.0  # the fine grid's Nyquist frequency over gamma
+    _FINE_MAX = 2**19  # points of the fine grid at most
+
+    def __init__(self, w: np.ndarray, dt: float, passages: _Passages | None, pre: Callable | None = None):
+        self.n, self.dt, self.passages, self.pre, self.w = w.shape[-1], dt, passages, pre, w
+        nfft = 2 * self.n
+        self.om = 2 * math.pi * np.fft.fftfreq(nfft, dt)
+        tn = dt * np.arange(self.n)
+        rows = range(len(w))
+        none, zero = (np.zeros(self.n),) * 3, np.zeros(nfft, dtype=complex)
+        kern = [passages.kernels(r, tn) if passages is not None else none for r in rows]
+        kel = [passages.kernels(r, tn, elastic=True) if passages is not None else none for r in rows]
+        self.k = np.array([q[0] for q in kern]).reshape(w.shape)
+        self.ke = tuple(np.array([q[i] for q in kel]).reshape(w.shape) for i in range(3))
+        spectrum = w.shape[:-1] + (nfft,)
+        self.K = np.array([passages.transform(r, self.om, dt) if passages is not None else zero
+                           for r in rows]).reshape(spectrum)
+        self.Ke = np.array([passages.transform(r, self.om, dt, elastic=True) if passages is not None else zero
+                            for r in rows]).reshape(spectrum)
+        self.layered = passages is not None and math.isfinite(passages.gamma) and bool(np.any(passages.delta))
+        self.smooth = np.fft.fft(w - self.k, nfft, axis=-1)
+        self.omega_c = math.pi / dt / 2
+        self.band = self._band(self.om)
+
+    def _band(self, om: np.ndarray) -> np.ndarray:
+        """``W = exp(-(omega/omega_c)^8)``: 0.85 at ``0.8 omega_c``, ``e^-256`` at the Nyquist frequency."""
+        return np.exp(-((om / self.omega_c) ** 8))
+
+    def filtered(self, H: Callable | None = None) -> tuple[np.ndarray, list]:
+        """The records through the filter ``H(omega)`` (None: 1) times ``pre``: the samples, and per row the exact
+        values at the passage instants (`_Passages.instants`)."""
+        identity = H is None and self.pre is None  # the record's samples are the displacement's
+        if H is None:
+            H = lambda o: np.ones(np.shape(o), dtype=complex)  # noqa: E731
+        Hp = H if self.pre is None else (lambda o: H(o) * self.pre(o))
+        h = Hp(self.om)
+        cf = _lead(Hp)
+        # the mass term of omega -> inf (an impulse that has no sample) and the dashpot fitted at 2 and 4 times the
+        # Nyquist frequency; the constant stays with the FFT, whose sums are the kernel's integral
+        cb = (0.0,) + _lead(Hp, 2 * math.pi / self.dt, cf[2])[1:]
+        F = h * self.smooth + (h - _poly(cb, self.om)) * self.Ke + (h - _poly(cf, self.om)) * (self.K - self.Ke) * self.band
+        table = self._fine(Hp, cf)
+        samples = np.fft.ifft(F, axis=-1)[..., : self.n].real
+        tn = self.dt * np.arange(self.n)
+        for r in range(samples.shape[0]):
+            samples[r] += self._closed(r, tn, cb, cf, table)
+        return (self.w.copy() if identity else samples), self._at(F, cb, cf, table)
+
+    def _fine(self, H: Callable, c: tuple) -> tuple | None:
+        """``(s, r)``: the response ``(H - q)(K - K_e)(1 - W)`` to the unit layer on the fine grid, or None."""
+        p = self.passages
+        if not self.layered:
+            return None
+        m = 2 * self._WINDOW
+        q = min(max(1, math.ceil(self._RESOLVE * p.gamma * self.dt / math.pi)), self._FINE_MAX // m)
+        dtf = self.dt / q
+        om = 2 * math.pi * np.fft.fftfreq(m * q, dtf)
+        layer = p.unit(om) - p.unit(om, elastic=True)
+        R = (H(om) - _poly(c, om)) * layer * (1 - self._band(om))
+        r = np.fft.fftshift(np.fft.ifft(R).real) / dtf
+        return dtf * (np.arange(m * q) - m * q // 2), r
+
+    def _local(self, table: tuple | None, row: int, t: np.ndarray) -> np.ndarray:
+        """The row's passages' high-frequency layer responses at times ``t`` from the first sample."""
+        out = np.zeros(t.shape)
+        if table is None:
+            return out
+        s, r = table
+        p = self.passages
+        for ta, de in zip(p.tau[p.rows == row], p.delta[p.rows == row]):
+            near = np.abs(t - ta) < s[-1]
+            out[near] += de * np.interp(t[near] - ta, s, r)
+        return out
+
+    def derivatives(self) -> tuple[np.ndarray, np.ndarray, list, list]:
+        """Velocity and acceleration at the samples and at the passage instants (an elastic shear's impulse
+        ``Delta delta(t - tau)`` in the acceleration has no sample)."""
+        v, at_v = self.filtered(lambda o: 1j * o)
+        acc, at_a = self.filtered(lambda o: -(o**2) + 0j)
+        return v, acc, at_v, at_a
+
+    def _closed(self, row: int, t: np.ndarray, cb: tuple, cf: tuple, table: tuple | None) -> np.ndarray:
+        """The closed-form parts at times ``t``: ``p(d/dt) k_e``, ``q(d/dt)(k - k_e)`` and the fine layer response."""
+        value = np.zeros(t.shape)
+        if self.passages is None:
+            return value
+        k = self.passages.kernels(row, t)
+        ke = self.passages.kernels(row, t, elastic=True)
+        for i in range(3):
+            value += cb[i] * ke[i] + cf[i] * (k[i] - ke[i])
+        return value + self._local(table, row, t)
+
+    def _at(self, F: np.ndarray, cb: tuple, cf: tuple, table: tuple | None) -> list:
+        """Per row: the filtered record at the row's passage instants."""
+        out = []
+        for r in range(F.shape[0]):
+            if self.passages is None:
+                out.append(np.zeros(0))
+                continue
+            t = self.passages.instants(r, self.dt)
+            value = (np.exp(1j * np.multiply.outer(t, self.om)) @ F[r]).real / F.shape[-1]
+            out.append(value + self._closed(r, t, cb, cf, table))
+        return out
 
 
-def _sleeper_point_correction(track: Track, w: np.ndarray, dt: float, orders: int,
-                              cusps: tuple | None = None) -> np.ndarray:
-    """Rail displacement at sleepers with the truncated orders' share of the shear kink restored."""
+def _poly(c: tuple, om: np.ndarray) -> np.ndarray:
+    """``c0 + c1 i omega + c2 (i omega)^2``."""
+    z = 1j * om
+    return c[0] + c[1] * z + c[2] * z * z
+
+
+def _lead(H: Callable, omega: float = 1e9, c2: float | None = None) -> tuple[float, float, float]:
+    """Real ``(c0, c1, c2)`` of ``c0 + c1 i omega + c2 (i omega)^2`` through ``H`` at ``omega``, 2 and 4 ``omega``
+    (or at ``omega`` and ``2 omega`` with ``c2`` given). The real parts: a filter's dashpot and mass terms act on the
+    kernels in closed form; any real polynomial keeps the split exact, a good one makes the rest decay."""
+    if c2 is not None:
+        om = omega * np.array([1.0, 2.0])
+        z = 1j * om / omega
+        c = np.linalg.solve(np.stack([np.ones(2), z], axis=1), H(om) - c2 * (1j * om) ** 2)
+        return float(c[0].real), float(c[1].real / omega), float(c2)
+    om = omega * np.array([1.0, 2.0, 4.0])
+    z = 1j * om / omega
+    c = np.linalg.solve(np.stack([np.ones(3), z, z * z], axis=1), H(om))
+    return float(c[0].real), float(c[1].real / omega), float(c[2].real / omega**2)
+
+
+def _sleeper_kink(track: Track, orders: int) -> Callable | None:
+    """The filter ``1 + T_M k_S / (kappa G A - T_M k_S)`` restoring the truncated orders' share of the shear kink
+    at a sleeper (``k_S`` the support's dynamic stiffness, ``kappa G A`` with the rail's damping); None if none."""
     tail = _support_kink_tail(track, orders)
-    if tail == 0.0 or w.size == 0:
-        return w
-    n = w.shape[-1]
-    W, om = _spectrum(w, dt, cusps, 2 * n)
+    if tail == 0.0:
+        return None
     sup, rail = track.support, track.rail
-    kp, kb = sup.pad.dynamic(om, track.damping), sup.ballast.dynamic(om, track.damping)
-    ks = kp * (kb - sup.sleeper_mass * om**2) / (kp + kb - sup.sleeper_mass * om**2)
-    kga = rail.shear_coefficient * rail.shear_modulus * rail.area
-    return w + np.fft.ifft(W * (tail * ks / (kga - tail * ks)), axis=-1)[..., :n].real
+
+    def kink(om: np.ndarray) -> np.ndarray:
+        kp, kb = sup.pad.dynamic(om, track.damping), sup.ballast.dynamic(om, track.damping)
+        ks = kp * (kb - sup.sleeper_mass * om**2) / (kp + kb - sup.sleeper_mass * om**2)
+        kga = rail.shear_coefficient * rail.shear_modulus * rail.area * track.damping.factor(rail.loss_factor, om)
+        return 1 + tail * ks / (kga - tail * ks)
+
+    return kink
 
 
-def _support_responses(track: Track, w: np.ndarray, dt: float, cusps: tuple | None = None) -> dict[str, np.ndarray]:
+def _support_responses(track: Track, w: np.ndarray, dt: float, passages: _Passages | None = None,
+                       pre: Callable | None = None) -> dict[str, tuple[np.ndarray, list]]:
     """Sleeper displacement, velocity, acceleration, pad and ballast forces of rail displacement records ``w``.
 
-    A dashpot (viscous damping) passes the rail velocity's jump at a passage to the pad force and the sleeper
-    acceleration: those filters act on the cusp kernels in closed form (`_filtered`).
+    Each as ``(samples, values at the passage instants per row)``. A dashpot (viscous damping) passes the rail
+    velocity's jump (or fast relaxation) at a passage to the pad force and the sleeper acceleration: the filters'
+    leading parts act on the kernels in closed form (`_Records.filtered`).
     """
-    n = w.shape[-1]
-    smooth, K, k1, om = _spectra(w, dt, cusps, 2 * n)
+    rec = _Records(w, dt, passages, pre)
     sup, damping = track.support, track.damping
     filters = {
         "sleeper_displacement": lambda o: _T(sup, damping, o),
@@ -136,7 +290,7 @@ def _support_responses(track: Track, w: np.ndarray, dt: float, cusps: tuple | No
         "sleeper_velocity": lambda o: 1j * o * _T(sup, damping, o),
         "sleeper_acceleration": lambda o: -(o**2) * _T(sup, damping, o),
     }
-    return {name: _filtered(H(om), smooth, K, k1, om, n, _growth(H)) for name, H in filters.items()}
+    return {name: rec.filtered(H) for name, H in filters.items()}
 
 
 def _T(sup: Any, damping: Any, om: np.ndarray) -> np.ndarray:

@@ -30,7 +30,7 @@ from ..receptance.fields import quasi_receptance_fields
 from ._signals import band_mean_squares as _band_mean_squares
 from ..errors import InputError
 
-from ._support import (_filter_lead, _load_point_cusps, _rail_derivatives, _sleeper_point_correction, _static_peaks,
+from ._support import (_filter_lead, _load_point_cusps, _Records, _sleeper_kink, _static_peaks,
                        _support_responses)
 from ._tail import far_field
 
@@ -118,9 +118,11 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     k = np.arange(-K - extra_orders, K + extra_orders + 1)
     d = x[:, None, None] - a[None, :, None] - c * t[None, None, :]  # (X, l, T)
     near = np.ones(d.shape, dtype=bool) if margin_bays is None else np.abs(d) <= margin_bays * L
-    key = np.round(d[near] / L * 2**20)  # offsets snapped to L/2^20 (< 1e-6 m) to share blocks
+    # equal offsets (points and wheels a whole number of samples apart) share their fields; the key resolves
+    # L/2^36 (~1e-11 m), so a snapped offset moves the displacement by < 1e-14 m (the slope is < 1e-2)
+    key = np.round(d[near] / L * 2**36)
     uniq, inv = np.unique(key, return_inverse=True)
-    du = uniq * L / 2**20
+    du = uniq * L / 2**36
     sig = np.arange(N) / N
     Q = result.coefficients * np.exp(-1j * (m[None, None, :] + sig[:, None, None]) * b0 * a[None, :, None])
     # b0 (a_l + c t) = b0 (x - d_l): the phase of order k splits into exp(i (k + sigma) b0 x), contracted with
@@ -172,6 +174,10 @@ class PassBy(Outputs):
         1/3-octave band numbers of the band levels.
     notes, inputs : tuple of str, Inputs or None
         Validity notes, and the case (`fourail.compute_passby`).
+    passage_values : dict
+        Per history name, ``(points, 2 x wheels)`` values just before and just after each wheel's passage over
+        the point, where a history jumps (the shear cusp's velocity jump) or peaks between samples (the fast
+        relaxation of a viscous rail's shear, ``eta_R / omega_ref``); `peak` includes them.
     """
 
     FILES = {".json": "passby.json", ".csv": "passby.csv", ".png": "bands.png"}
@@ -197,6 +203,7 @@ class PassBy(Outputs):
     band_numbers: np.ndarray
     notes: tuple = ()
     inputs: Inputs | None = field(default=None, repr=False, compare=False)
+    passage_values: dict = field(default_factory=dict, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __repr__(self) -> str:
@@ -221,6 +228,27 @@ class PassBy(Outputs):
         numpy.ndarray
         """
         return (float(x) - self.wheel_positions_m) / self.speed
+
+    def peak(self, quantity: str, index: int = 0, absolute: bool = False) -> float:
+        """Largest value (or ``|value|``) of a history over the samples and the passage instants.
+
+        Parameters
+        ----------
+        quantity : str
+            A history name (``"rail_velocity"``, ``"pad_force"``, ...).
+        index : int
+            Rail point or sleeper index in this result.
+        absolute : bool
+            The largest ``|value|``.
+
+        Returns
+        -------
+        float
+        """
+        at = self.passage_values.get(quantity)
+        values = getattr(self, quantity)[index]
+        values = values if at is None or at.size == 0 else np.concatenate([values, at[index]])
+        return float(np.abs(values).max() if absolute else values.max())
 
     def band_levels(self, quantity: str, index: int = 0) -> np.ndarray:
         """1/3-octave levels [dB] of the rms of a velocity or acceleration over the whole record.
@@ -259,9 +287,10 @@ class PassBy(Outputs):
         rail = [{"x_m": float(x), "displacement_m": self.rail_displacement[i].tolist(),
                  "velocity_m_s": self.rail_velocity[i].tolist(),
                  "acceleration_m_s2": self.rail_acceleration[i].tolist(),
-                 "peak_displacement_m": float(self.rail_displacement[i].max()),
+                 "peak_displacement_m": self.peak("rail_displacement", i),
+                 "peak_velocity_m_s": self.peak("rail_velocity", i, absolute=True),
                  "rms_velocity_m_s": float(np.sqrt(np.mean(self.rail_velocity[i] ** 2))),
-                 "peak_acceleration_m_s2": float(np.abs(self.rail_acceleration[i]).max()),
+                 "peak_acceleration_m_s2": self.peak("rail_acceleration", i, absolute=True),
                  "velocity_band_db": fin(self.band_levels("rail_velocity", i)),
                  "acceleration_band_db": fin(self.band_levels("rail_acceleration", i))}
                 for i, x in enumerate(self.rail_x_m)]
@@ -269,11 +298,11 @@ class PassBy(Outputs):
                "ballast_force_n": self.ballast_force[i].tolist(),
                "sleeper_displacement_m": self.sleeper_displacement[i].tolist(),
                "sleeper_acceleration_m_s2": self.sleeper_acceleration[i].tolist(),
-               "peak_pad_force_n": float(self.pad_force[i].max()),
-               "peak_ballast_force_n": float(self.ballast_force[i].max()),
+               "peak_pad_force_n": self.peak("pad_force", i),
+               "peak_ballast_force_n": self.peak("ballast_force", i),
                "static_peak_ballast_force_n": float(self.static_ballast_force[i]),
-               "ballast_force_amplification": float(self.ballast_force[i].max() / self.static_ballast_force[i]),
-               "pad_force_amplification": float(self.pad_force[i].max() / self.static_pad_force[i]),
+               "ballast_force_amplification": self.peak("ballast_force", i) / float(self.static_ballast_force[i]),
+               "pad_force_amplification": self.peak("pad_force", i) / float(self.static_pad_force[i]),
                "sleeper_acceleration_band_db": fin(self.band_levels("sleeper_acceleration", i))}
               for i, (j, x) in enumerate(zip(self.sleeper_index, self.sleeper_x_m))]
         return {"time_s": self.time_s.tolist(), "speed_m_s": float(self.speed),
@@ -323,7 +352,8 @@ class PassBy(Outputs):
         data = self.to_dict()
         lines = [repr(self)]
         lines += [f"rail x = {r['x_m']:g} m: peak displacement {r['peak_displacement_m']:.4e} m, "
-                  f"rms velocity {r['rms_velocity_m_s']:.4e} m/s, peak |acceleration| "
+                  f"peak |velocity| {r['peak_velocity_m_s']:.4e} m/s, rms velocity {r['rms_velocity_m_s']:.4e} m/s, "
+                  f"peak |acceleration| "
                   f"{r['peak_acceleration_m_s2']:.4e} m/s^2" for r in data["rail"]]
         lines += [f"sleeper {s['index']} (x = {s['x_m']:g} m): peak pad force {s['peak_pad_force_n']:.1f} N, "
                   f"peak ballast force {s['peak_ballast_force_n']:.1f} N "
@@ -422,18 +452,32 @@ def passby(
     te = t0 + dt * np.arange(-before, n + after)
     w = fixed_point_displacement(track, result, pts, te, extra_orders=extra_orders, settings=settings,
                                  progress=progress)
-    # at a sleeper the Timoshenko rail kinks: restore the truncated orders' share of the kink
-    on = np.flatnonzero(np.abs(pts / L - np.round(pts / L)) < 1e-9)
-    w[on] = _sleeper_point_correction(track, w[on], dt, K + extra_orders, _load_point_cusps(track, result, pts[on], te))
+    # at a sleeper the Timoshenko rail kinks: every filter of a point on a sleeper restores the truncated
+    # orders' share of the kink
+    kink = _sleeper_kink(track, K + extra_orders)
     cut = slice(before, before + n)
-    vel, acc = (h[:, cut] for h in _rail_derivatives(w[: x.size], dt, _load_point_cusps(track, result, x, te)))
+    on = np.abs(x / L - np.round(x / L)) < 1e-9
+    at: dict[str, list] = {}
+    vel, acc, disp = np.zeros((x.size, t.size)), np.zeros((x.size, t.size)), np.zeros((x.size, t.size))
+    for group, pre in ((np.flatnonzero(~on), None), (np.flatnonzero(on), kink)):
+        rail = _Records(w[group], dt, _load_point_cusps(track, result, x[group], te), pre)
+        parts = {"rail_displacement": rail.filtered(),
+                 "rail_velocity": rail.filtered(lambda o: 1j * o),
+                 "rail_acceleration": rail.filtered(lambda o: -(o**2) + 0j)}
+        for (name, (h, v)), out in zip(parts.items(), (disp, vel, acc)):
+            out[group] = h[:, cut]
+            at.setdefault(name, [None] * x.size)
+            for i, g in enumerate(group):
+                at[name][g] = v[i]
+    names = ("sleeper_displacement", "pad_force", "ballast_force", "sleeper_velocity", "sleeper_acceleration")
     if j.size:
-        sup = {k: h[:, cut] for k, h in
-               _support_responses(track, w[x.size:], dt, _load_point_cusps(track, result, xj, te)).items()}
+        responses = _support_responses(track, w[x.size:], dt, _load_point_cusps(track, result, xj, te), kink)
+        sup = {k: h[:, cut] for k, (h, _) in responses.items()}
+        at.update({k: v for k, (_, v) in responses.items()})
         static = _static_peaks(track, result, xj, t, margin_bays)
     else:
-        sup = {k: np.zeros((0, t.size)) for k in ("sleeper_displacement", "pad_force", "ballast_force",
-                                                  "sleeper_velocity", "sleeper_acceleration")}
+        sup = {k: np.zeros((0, t.size)) for k in names}
+        at.update({k: [] for k in names})
         static = np.zeros(0)
     asked = band_numbers(fmin, fmax)
     bands = asked[asked <= math.floor(10 * math.log10(0.5 / dt / 1.12))]  # below the Nyquist frequency
@@ -444,7 +488,8 @@ def passby(
                      "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
     if spb < 2 * (K + extra_orders) + 2:
         notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")
-    w = w[:, cut]
-    return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, w[: x.size], vel, acc, j, xj,
+    return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, disp, vel, acc, j, xj,
                   sup["pad_force"], sup["ballast_force"], sup["sleeper_displacement"], sup["sleeper_velocity"],
-                  sup["sleeper_acceleration"], static, static, bands, tuple(notes))
+                  sup["sleeper_acceleration"], static, static, bands, tuple(notes),
+                  passage_values={k: np.array(v, dtype=float).reshape(len(v), -1) if len(v) else np.zeros((0, 0))
+                                  for k, v in at.items()})

@@ -1,0 +1,91 @@
+"""Regressions of the reliability failures of long trains, sleeper passages and large jobs (issue 24, "Found").
+
+Each test is named after the failure it guards against; the large-offset receptances (items 1 and 2) are in
+``tests/receptance/test_large_offsets.py``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import fourail
+
+
+def _viscous(f_ref: float, speed: float, wheels=None):
+    case = fourail.load_case(None).with_tables(
+        track={"damping": "viscous", "damping_reference_frequency": f_ref}, motion={"speed": speed})
+    return case if wheels is None else case.with_tables(wheels=[{"position": a} for a in wheels])
+
+
+def _second_difference(pb, name: str, row: int, x: float, guard: int) -> float:
+    """max |second difference| of a history, ``guard`` samples either side of each passage left out, over its peak."""
+    h = getattr(pb, name)[row]
+    t = pb.time_s
+    tau = pb.passage_times(x)
+    near = np.min(np.abs(t[1:-1, None] - tau[None, :]), axis=1)
+    keep = near > guard * (t[1] - t[0])
+    return float(np.abs(np.diff(h, 2))[keep].max() / np.abs(h).max())
+
+
+# -- 3: the pass-by rang at the sleeper passage ------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def ringing_case():
+    """The issue's case: one paper wheel, 80 m/s, viscous damping with f_ref = 100 Hz, points 0 and 0.3 m."""
+    return fourail.compute_passby(_viscous(100.0, 80.0), [0.0, 0.3], [0])
+
+
+def test_passby_velocity_does_not_alternate_sample_to_sample(ringing_case):
+    """Away from the passage instants (2 samples either side) the second difference of the rail velocity stays
+    below 3 % of its peak at the sleeper and at mid-span (measured 1.3e-2 and 4.5e-2 within 2 samples, 1.5e-2
+    beyond 4; the records alternated by 0.01 m/s, 30 % of the peak, when the offsets were snapped to L/2^20 and
+    the shear's relaxation went through the series), and the pad force below 1 % (measured 3.2e-3)."""
+    pb = ringing_case
+    assert _second_difference(pb, "rail_velocity", 0, 0.0, 2) < 0.03
+    assert _second_difference(pb, "rail_velocity", 1, 0.3, 4) < 0.03
+    assert _second_difference(pb, "pad_force", 0, 0.0, 2) < 0.01
+
+
+def test_passby_velocity_has_no_offset_snapping_noise():
+    """Finely sampled (2000 per bay), the rail velocity at mid-span is smooth away from the passages (40 samples
+    either side): second difference below 1e-3 of its peak (measured 2.4e-4; 7e-3, alternating, when the offsets
+    were snapped to L/2^20 = 0.6 um to share their fields, which put 3e-10 m of noise on the displacement)."""
+    pb = fourail.compute_passby(_viscous(100.0, 80.0), [0.3], [], samples_per_bay=2000)
+    assert _second_difference(pb, "rail_velocity", 0, 0.3, 40) < 1e-3
+
+
+def test_passby_passage_values_are_the_histories_limits(ringing_case):
+    """At each passage the exact values just before and after the wheel continue the samples: the rail velocity
+    at mid-span is continuous through the viscous shear's relaxation, and equals the samples before the passage
+    extrapolated to it (quadratic through 6 samples) within 0.5 % (measured 0.16 %)."""
+    pb = ringing_case
+    before, after = pb.passage_values["rail_velocity"][1]
+    assert before == pytest.approx(after, abs=1e-6)
+    t, v = pb.time_s, pb.rail_velocity[1]
+    tau = pb.passage_times(0.3)[0]
+    i = np.searchsorted(t, tau)
+    left = np.polyval(np.polyfit(t[i - 7:i - 1] - tau, v[i - 7:i - 1], 2), 0.0)
+    assert before == pytest.approx(left, rel=5e-3)
+
+
+@pytest.mark.parametrize("speed", [40.0, 80.0])
+@pytest.mark.parametrize("wheels", [None, (0.0, -2.5, -12.5, -15.0)], ids=["one", "locomotive"])
+@pytest.mark.parametrize("damping", ["hysteretic", "viscous-1000"])
+def test_passby_peaks_converge_in_orders_and_harmonics(speed, wheels, damping):
+    """Peak pad force, ballast force and rail velocity (samples and passage instants) agree to 0.1 % between the
+    default, 40 extra response orders and K = 100 (measured <= 4e-4 for the rail velocity, <= 1e-5 for the
+    forces; 1.5 % with viscous f_ref = 100 Hz before)."""
+    case = fourail.load_case(None).with_tables(motion={"speed": speed})
+    if damping != "hysteretic":
+        case = case.with_tables(track={"damping": "viscous", "damping_reference_frequency": 1000.0})
+    if wheels is not None:
+        case = case.with_tables(wheels=[{"position": a} for a in wheels])
+    peaks = []
+    for K, extra in ((None, 8), (None, 40), (100, 8)):
+        c = case if K is None else case.with_tables(solver={"harmonics": K})
+        pb = fourail.compute_passby(c, [0.3], [0], extra_orders=extra)
+        peaks.append([pb.peak("pad_force"), pb.peak("ballast_force"), pb.peak("rail_velocity", 0, absolute=True)])
+    peaks = np.array(peaks)
+    spread = (peaks.max(axis=0) - peaks.min(axis=0)) / peaks.max(axis=0)
+    assert spread.max() < 1e-3, spread
