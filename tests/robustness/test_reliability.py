@@ -89,3 +89,56 @@ def test_passby_peaks_converge_in_orders_and_harmonics(speed, wheels, damping):
     peaks = np.array(peaks)
     spread = (peaks.max(axis=0) - peaks.min(axis=0)) / peaks.max(axis=0)
     assert spread.max() < 1e-3, spread
+
+
+# -- 6: the completeness guard at every speed ----------------------------------------------------------------
+
+@pytest.mark.parametrize("K", [100, 150])
+def test_guard_does_not_miscount_near_axis_zeros_below_the_real_axis_with_constant_damping(K):
+    """Constant damping, 80 m/s, guard on: the argument-principle count of a block with K >= 100 took a pair of
+    zeros just below the real axis for a missing pole (their -2 pi of phase fell between two samples of the
+    real-axis side) and sent the block to the quadrature (6 s, a fallback warning). The zeros below the axis
+    are the images ``2 sigma beta0 - u`` of those above it and are now divided out there as well."""
+    import warnings as _w
+
+    with _w.catch_warnings():
+        _w.simplefilter("error", fourail.errors.ReceptanceFallbackWarning)
+        _w.simplefilter("ignore", fourail.errors.TruncationWarning)
+        fourail.InteractionSolver(fourail.paper_track("constant"), fourail.paper_wheel(), 80.0, K,
+                                  settings=fourail.SolverSettings(guard="always", method="residues")).solve()
+
+
+def test_guard_follows_the_tops_with_few_points():
+    """Off the real axis the guard follows ``P exp(2 i h u L)``, nearly constant there: a constant-damping block at
+    40 m/s, K = 50 takes 2 012 evaluations of ``P`` (4 572 before), the same count of poles."""
+    import fourail.receptance._completeness as completeness
+    import fourail.receptance._floquet as floquet
+
+    calls = []
+    original = floquet.Problem.P
+
+    def counted(self, br, z):
+        calls.append(np.size(z))
+        return original(self, br, z)
+
+    guard = completeness.complete_poles
+    seen = []
+
+    def wrapped(*args):
+        floquet.Problem.P = counted
+        try:
+            out = guard(*args)
+        finally:
+            floquet.Problem.P = original
+        seen.append(out)
+        return out
+
+    import fourail.receptance._residues as residues
+    residues.complete_poles = wrapped
+    try:
+        fourail.InteractionSolver(fourail.paper_track("constant"), fourail.paper_wheel(), 40.0, 50,
+                                  settings=fourail.SolverSettings(guard="always")).solve()
+    finally:
+        residues.complete_poles = guard
+    assert len(seen) == 1 and seen[0][1]
+    assert sum(calls) < 2500, sum(calls)

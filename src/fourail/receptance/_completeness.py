@@ -16,11 +16,20 @@ of the seeds:
 * the zones are counted together along the boundary of their union
   (`count_total`), and one by one (`zone_counts`) only where the total
   differs from the poles found;
-* the phase of ``P`` is followed with 10 points per ``beta0`` (at least 9);
-  intervals with a phase step above 1.5 rad or ``ln |P|`` changing by more
-  than 1 (a zero close to the side) are refined, down to 1/4096 of a side;
-  on the real axis the known zeros within ``beta0/2`` are divided out and
-  their phase added exactly;
+* the phase of ``P`` is followed with 10 points per ``beta0`` (at least 9)
+  on the real axis; off it, where ``P ~ cos^2(uL) ~ exp(-2 i h u L)``, that of
+  ``P exp(2 i h u L)`` with 2 points per ``beta0`` (at least 3) and the
+  factor's phase taken off exactly; intervals with a phase step above 1.5 rad
+  or ``ln |P|`` changing by more than 1 (a zero close to the side) are
+  refined, down to 1/4096 of a side;
+* on the real axis the known zeros within ``beta0/2`` are divided out and
+  their phase added exactly, with their images ``2 sigma beta0 - u`` below
+  the axis where the dispersion relation is even about ``sigma beta0``
+  (constant damping, a branch of hysteretic damping; ``sigma`` = 0 or 1/2).
+  Zeros below the axis that are not known can fall between two samples as a
+  pair (their ``-2 pi`` is then invisible to any phase step): the count is
+  then one too high and the block goes to the quadrature — a false alarm,
+  found for hysteretic damping at ``K >= 100`` and 40-80 m/s;
 * a zone that disagrees is searched again (`repair`: its seeds, then a 6 x 6
   grid); a block whose zones still disagree, or whose poles are not located
   to `POLE_STEP_RTOL` (`pole_accuracy`), is evaluated by the quadrature
@@ -28,8 +37,8 @@ of the seeds:
 
 When it runs is `fourail.SolverSettings.guard` (by default below
 `fourail.settings.GUARD_SPEED`: creeping speeds, where the zones are narrow
-and ``P`` cancels near ``omega = 0``). It costs 14-19 % of a single-wheel
-solve with hysteretic damping, 29-37 % with constant or viscous damping
+and ``P`` cancels near ``omega = 0``). It costs 14-18 % of a single-wheel
+solve with hysteretic damping, 25-30 % with constant or viscous damping
 (`benchmarks/guard.py`).
 """
 
@@ -50,9 +59,15 @@ _POINTS_PER_ZONE = 8
 #: The same for `count_total` and `zone_counts` (only unsafe intervals refined there: a denser start
 #: is cheaper than refining; the phase turns by about 4 pi per zone along the tops).
 _POINTS_PER_SIDE_ZONE = 10
+#: The same on the sides off the real axis, where ``P exp(2 i h u L)`` is followed (`_winding`), and their
+#: fewest points.
+_POINTS_PER_TILTED_ZONE = 2
+_START_POINTS_TILTED = 3
 #: Zones counted together in one rectangle.
 _GROUP = 1
 _MAX_POINTS = 4096
+#: Parts an unsafe interval is cut into per refinement pass.
+_SPLIT = 4
 _MAX_PHASE_STEP = 1.5
 #: Largest change of ``ln |P|`` between neighbouring points (a zero close to the side).
 _MAX_LOG_CHANGE = 1.0
@@ -91,29 +106,45 @@ def _heights(pr: Problem, br: Branch, edges: np.ndarray, found: np.ndarray) -> n
 
 
 def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarray,
-             near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved."""
+             near: np.ndarray, tilt: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Phase change of ``P`` along the segments ``a -> b`` and whether each was resolved.
+
+    ``tilt`` (per segment, 0 by default): the phase of ``P exp(i tilt u L)`` is followed and that of the
+    factor, ``tilt L Re(b - a)``, taken off exactly. Far from the real axis ``P ~ cos^2(uL) ~ exp(-2 i h u L)``
+    (``h = sign Im u``): with ``tilt = 2 h`` the product is nearly constant there and a few points resolve it.
+    """
+    tilt = np.zeros(a.size) if tilt is None else np.asarray(tilt, dtype=float)
     seg = np.repeat(np.arange(a.size), n0)
     start = np.cumsum(n0) - n0
     t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
     D, exact = _deflation(pr, a, b, near)
+    tilted = tilt != 0
+    if D is not None:
+        deflated = ~np.isnan(D).all(axis=1)
+        D = np.where(np.isnan(D), np.inf, D)  # a padded column divides by (z - inf) -> handled as 1 below
+    iL = 1j * pr.L
 
     def G(sg, tt):
         z = a[sg] + (b - a)[sg] * tt
         with np.errstate(all="ignore"):
             v = pr.P(br, z)
+            on = tilted[sg]
+            if on.any():
+                v[on] *= np.exp(iL * tilt[sg[on]] * z[on])
             if D is not None:
-                fac = np.prod(np.where(np.isnan(D[sg]), 1.0, z[:, None] - D[sg]), axis=1)
-                v = v / fac
+                on = deflated[sg]
+                if on.any():
+                    Dz = D[sg[on]]
+                    v[on] /= np.prod(np.where(np.isinf(Dz.real), 1.0, z[on, None] - Dz), axis=1)
         return v
 
     val = G(seg, t)
     same = seg[1:] == seg[:-1]
     # the intervals: segment, ends (t) and values at both ends
     s_, ta, tb, va, vb = seg[1:][same], t[:-1][same], t[1:][same], val[:-1][same], val[1:][same]
-    total = exact.copy()
+    total = exact - tilt * pr.L * (b - a).real
     resolved = np.ones(a.size, bool)
-    for _ in range(int(np.log2(_MAX_POINTS)) // 2 + 8):
+    for _ in range(int(np.log(_MAX_POINTS) / np.log(_SPLIT)) + 8):
         bad = _unsafe(va, vb)
         small = (tb - ta) <= 1.0 / _MAX_POINTS
         done = ~bad | small
@@ -125,11 +156,12 @@ def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarr
         if not keep.any():
             break
         s_, ta, tb, va, vb = s_[keep], ta[keep], tb[keep], va[keep], vb[keep]
-        # each unsafe interval in four (fewer passes: each costs about 0.15 ms of overhead)
+        # each unsafe interval in `_SPLIT` (fewer passes: each costs about 0.1 ms of overhead)
         n = s_.size
-        tq = ta[None, :] + (tb - ta)[None, :] * np.array([0.25, 0.5, 0.75])[:, None]
-        vq = G(np.tile(s_, 3), tq.ravel()).reshape(3, n)
-        s_ = np.tile(s_, 4)
+        frac = np.arange(1, _SPLIT) / _SPLIT
+        tq = ta[None, :] + (tb - ta)[None, :] * frac[:, None]
+        vq = G(np.tile(s_, _SPLIT - 1), tq.ravel()).reshape(_SPLIT - 1, n)
+        s_ = np.tile(s_, _SPLIT)
         ta, tb = np.concatenate([ta, tq.ravel()]), np.concatenate([tq.ravel(), tb])
         va, vb = np.concatenate([va, vq.ravel()]), np.concatenate([vq.ravel(), vb])
     else:
@@ -172,6 +204,15 @@ def _unsafe(va: np.ndarray, vb: np.ndarray) -> np.ndarray:
     return ~(np.abs(dph) <= _MAX_PHASE_STEP) | jump
 
 
+def _mirrored(pr: Problem, zeros: np.ndarray) -> np.ndarray:
+    """Zeros of the other half plane known from `zeros` by symmetry: ``2 sigma beta0 - u`` at ``sigma`` = 0 or 1/2
+    when the stiffnesses do not depend on ``omega`` (constant damping, and each branch of hysteretic damping:
+    ``P`` then depends on ``u`` through ``cos uL`` and ``omega^2``, even about ``sigma beta0``); none for viscous."""
+    if pr.track.damping.kind in ("constant", "hysteretic") and pr.sigma in (0.0, 0.5) and zeros.size:
+        return 2.0 * pr.sigma * pr.b0 - zeros
+    return np.zeros(0, complex)
+
+
 def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
                 near: np.ndarray | None = None, kept: dict | None = None) -> int:
     """Zeros of ``P`` in the union of the zones' rectangles (-1 if unresolved); `kept` receives the sides evaluated."""
@@ -185,9 +226,13 @@ def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray,
     b = np.concatenate([hi, [hi[-1] + top[-1]], lo + top, inner + 1j * h * heights[:-1], [lo[0]]])
     nz = np.abs(b - a) > 0
     near = np.zeros(0, complex) if near is None else near[np.abs(near.imag) < 0.5 * pr.b0]
+    near = np.concatenate([near, _mirrored(pr, near)])
     phase, ok = np.zeros(a.size), np.ones(a.size, bool)
-    per = np.ceil(_POINTS_PER_SIDE_ZONE * np.abs(b[nz] - a[nz]) / pr.b0).astype(int)
-    phase[nz], ok[nz] = _winding(pr, br, a[nz], b[nz], np.maximum(per, _START_POINTS), near)
+    tilt = np.where(np.arange(a.size) < Z, 0.0, 2.0 * h)  # the bottoms on the real axis as they are
+    density = np.where(np.arange(a.size) < Z, _POINTS_PER_SIDE_ZONE, _POINTS_PER_TILTED_ZONE)
+    least = np.where(np.arange(a.size) < Z, _START_POINTS, _START_POINTS_TILTED)
+    per = np.maximum(np.ceil(density * np.abs(b - a) / pr.b0).astype(int), least)
+    phase[nz], ok[nz] = _winding(pr, br, a[nz], b[nz], per[nz], near, tilt[nz])
     if kept is not None:
         kept.update(phase=phase, ok=ok, Z=Z, near=near)
     turns = h * float(np.sum(phase)) / (2.0 * np.pi)
@@ -205,8 +250,9 @@ def zone_counts(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray,
     e = edges[1:-1] + 0j
     V, okv = np.zeros(Z - 1), np.ones(Z - 1, bool)
     if Z > 1:
-        per = np.ceil(_POINTS_PER_SIDE_ZONE * m / pr.b0).astype(int)
-        V, okv = _winding(pr, br, e, e + 1j * h * m, np.maximum(per, _START_POINTS), kept["near"])
+        per = np.ceil(_POINTS_PER_TILTED_ZONE * m / pr.b0).astype(int)
+        V, okv = _winding(pr, br, e, e + 1j * h * m, np.maximum(per, _START_POINTS_TILTED), kept["near"],
+                          np.full(e.size, 2.0 * h))
     # at inner edge i: right side of zone i - 1, left side of zone i (up to the lower height, plus the step)
     right = np.concatenate([V + np.where(heights[:-1] > heights[1:], steps, 0.0), [right_out]])
     left = np.concatenate([[left_out], -V + np.where(heights[1:] > heights[:-1], steps, 0.0)])
