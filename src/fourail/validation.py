@@ -14,6 +14,7 @@ from . import errors as _errors
 __all__ = [
     "check_positive",
     "check_nonnegative",
+    "check_range",
     "check_finite",
     "check_finite_array",
     "check_integer_array",
@@ -77,6 +78,24 @@ def check_nonnegative(name: str, value: Any, unit: str = "") -> float:
     v = check_finite(name, value)
     if v < 0:
         raise _errors.InputError(f"{name} must be >= 0{(' ' + unit) if unit else ''}, got {value!r}")
+    return v
+
+
+def check_range(name: str, value: Any, low: float, high: float, unit: str = "") -> float:
+    """`value` as float if it is finite and in ``low .. high`` (both included), else an `InputError` naming the range.
+
+    Parameters
+    ----------
+    name, value, unit : As `check_positive`.
+    low, high : float (the accepted range)
+
+    Returns
+    -------
+    float
+    """
+    v = check_finite(name, value)
+    if not low <= v <= high:
+        raise _errors.InputError(f"{name} must be in {low:g}..{high:g}{(' ' + unit) if unit else ''}, got {value!r}")
     return v
 
 

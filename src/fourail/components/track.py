@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 
 from .damping import Damping
 from ..errors import InputError
-from ..validation import check_finite_array, check_nonnegative, check_positive
+from ..validation import check_finite_array, check_range
 
 __all__ = [
     "Rail",
@@ -30,14 +30,42 @@ __all__ = [
     "FunctionSupport",
     "Support",
     "Track",
+    "RAIL_RANGES",
+    "SPRING_STIFFNESS_RANGE",
+    "SPRING_LOSS_FACTOR_RANGE",
+    "SLEEPER_MASS_RANGE",
+    "SLEEPER_SPACING_RANGE",
 ]
 
 BEAM_THEORIES = ("timoshenko", "euler-bernoulli")
+
+#: Accepted ranges ``(low, high, unit)`` of the rail's properties: every railway rail (UIC60: 7850 kg/m^3,
+#: 2.1e11 and 0.81e11 N/m^2, 7.69e-3 m^2, 30.55e-6 m^4, kappa 0.4, eta 0.01) lies well inside them; beyond
+#: them the beam is not a rail and the solution loses its digits (a critical speed of 0 m/s, overflow).
+RAIL_RANGES = {
+    "density": (1e3, 2e4, "kg/m^3"),
+    "youngs_modulus": (1e9, 1e12, "N/m^2"),
+    "shear_modulus": (1e8, 1e12, "N/m^2"),
+    "loss_factor": (0.0, 1.0, ""),
+    "area": (1e-4, 0.1, "m^2"),
+    "second_moment": (1e-8, 1e-3, "m^4"),
+    "shear_coefficient": (0.01, 1.0, ""),
+}
+#: Accepted stiffness of a rail pad or ballast spring per support [N/m] (soft baseplates 1e7, stiff pads 3e9,
+#: ballast 1e7-2e8; a support spacing shrunk to 0.04 m with its stiffness per length kept stays above 1e5).
+SPRING_STIFFNESS_RANGE = (1e5, 1e11)
+#: Accepted loss factor of a rail pad or ballast (measured up to about 2 for ballast).
+SPRING_LOSS_FACTOR_RANGE = (0.0, 2.0)
+#: Accepted (half-)sleeper mass [kg] and support spacing [m] (down to 1 mm: the continuous-support limit).
+SLEEPER_MASS_RANGE = (1.0, 1e4)
+SLEEPER_SPACING_RANGE = (1e-3, 5.0)
 
 
 @dataclass(frozen=True, kw_only=True)
 class Rail:
     """A uniform rail beam (Timoshenko by default).
+
+    Every property must lie in its range of `RAIL_RANGES` (`InputError` naming it otherwise).
 
     Attributes
     ----------
@@ -69,13 +97,8 @@ class Rail:
     theory: Literal["timoshenko", "euler-bernoulli"] = "timoshenko"
 
     def __post_init__(self) -> None:
-        check_positive("rail.density", self.density, "kg/m^3")
-        check_positive("rail.youngs_modulus", self.youngs_modulus, "N/m^2")
-        check_positive("rail.shear_modulus", self.shear_modulus, "N/m^2")
-        check_nonnegative("rail.loss_factor", self.loss_factor)
-        check_positive("rail.area", self.area, "m^2")
-        check_positive("rail.second_moment", self.second_moment, "m^4")
-        check_positive("rail.shear_coefficient", self.shear_coefficient)
+        for key, (low, high, unit) in RAIL_RANGES.items():
+            check_range(f"rail.{key}", getattr(self, key), low, high, unit)
         if self.theory not in BEAM_THEORIES:
             raise InputError(
                 f"rail.theory must be one of {', '.join(BEAM_THEORIES)}, got {self.theory!r}"
@@ -104,17 +127,17 @@ class Spring:
     Attributes
     ----------
     stiffness : float
-        Real (storage) stiffness ``k`` [N/m].
+        Real (storage) stiffness ``k`` [N/m], in `SPRING_STIFFNESS_RANGE`.
     loss_factor : float
-        Loss factor ``eta`` [-].
+        Loss factor ``eta`` [-], in `SPRING_LOSS_FACTOR_RANGE`.
     """
 
     stiffness: float
     loss_factor: float = 0.0
 
     def __post_init__(self) -> None:
-        check_positive("stiffness", self.stiffness, "N/m")
-        check_nonnegative("loss_factor", self.loss_factor)
+        check_range("stiffness", self.stiffness, *SPRING_STIFFNESS_RANGE, "N/m")
+        check_range("loss_factor", self.loss_factor, *SPRING_LOSS_FACTOR_RANGE)
 
     def dynamic(self, omega: ArrayLike, damping: Damping) -> np.ndarray:
         """Complex stiffness ``k * factor(eta, omega)`` [N/m], the shape of `omega`.
@@ -142,7 +165,7 @@ class DiscreteSupport:
     pad : Spring
         Rail pad (between rail and sleeper).
     sleeper_mass : float
-        Mass of the (half-)sleeper ``m_S`` [kg].
+        Mass of the (half-)sleeper ``m_S`` [kg], in `SLEEPER_MASS_RANGE`.
     ballast : Spring
         Ballast (between sleeper and ground).
     """
@@ -152,7 +175,7 @@ class DiscreteSupport:
     ballast: Spring
 
     def __post_init__(self) -> None:
-        check_positive("sleeper.mass", self.sleeper_mass, "kg")
+        check_range("sleeper.mass", self.sleeper_mass, *SLEEPER_MASS_RANGE, "kg")
 
     def stiffness(self, omega: ArrayLike, damping: Damping) -> np.ndarray:
         """Complex dynamic stiffness ``k_s = k_P (k_B - m_S w^2) / (k_P + k_B - m_S w^2)`` [N/m] seen from the rail.
@@ -286,7 +309,7 @@ class Track:
     rail : Rail
     support : DiscreteSupport, TabulatedSupport or FunctionSupport
     sleeper_spacing : float
-        Support spacing ``L`` [m].
+        Support spacing ``L`` [m], in `SLEEPER_SPACING_RANGE`.
     damping : Damping
         Convention for all loss factors of this track.
     """
@@ -297,7 +320,7 @@ class Track:
     damping: Damping = field(default_factory=Damping)
 
     def __post_init__(self) -> None:
-        check_positive("track.sleeper_spacing", self.sleeper_spacing, "m")
+        check_range("track.sleeper_spacing", self.sleeper_spacing, *SLEEPER_SPACING_RANGE, "m")
 
     # -- derived quantities ------------------------------------------------
     @property
@@ -351,7 +374,7 @@ class Track:
         -------
         Track
         """
-        check_positive("track.sleeper_spacing", spacing, "m")
+        check_range("track.sleeper_spacing", spacing, *SLEEPER_SPACING_RANGE, "m")
         sup = self.support
         if not isinstance(sup, DiscreteSupport):
             raise InputError("with_sleeper_spacing needs a discrete (pad, sleeper, ballast) support")
