@@ -28,8 +28,8 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["Column", "csv_text", "write_csv", "write_text", "jsonable", "read_csv_rows", "read_csv_columns",
-           "CASE_PREFIX", "case_line", "stamp_case"]
+__all__ = ["Column", "csv_text", "write_csv", "write_text", "jsonable", "read_text", "read_csv_rows",
+           "read_csv_columns", "CASE_PREFIX", "case_line", "stamp_case"]
 
 #: Start of the header line of a CSV file that carries the resolved case.
 CASE_PREFIX = "# case: "
@@ -167,6 +167,34 @@ def write_csv(
     return write_text(path, csv_text(columns, title=title, source=source, notes=notes, float_format=float_format))
 
 
+def read_text(path: str | os.PathLike, what: str = "file") -> str:
+    """The text of a UTF-8 file, a byte-order mark (as spreadsheet programs write) removed.
+
+    Every reader of fourail's input and output files reads through here; errors are one line,
+    ``cannot read <what> <path>: <why>``.
+
+    Parameters
+    ----------
+    path : path-like
+    what : str (what the file is, e.g. ``"profile file"``)
+
+    Returns
+    -------
+    str
+    """
+    name = os.fspath(path)
+    try:
+        return Path(path).read_text(encoding="utf-8-sig")
+    except FileNotFoundError:
+        raise InputError(f"cannot read {what} {name!r}: No such file or directory") from None
+    except IsADirectoryError:
+        raise InputError(f"cannot read {what} {name!r}: it is a directory") from None
+    except UnicodeDecodeError:
+        raise InputError(f"cannot read {what} {name!r}: not a UTF-8 text file") from None
+    except OSError as exc:
+        raise InputError(f"cannot read {what} {name!r}: {exc.strerror or exc}") from None
+
+
 def read_csv_rows(path: str | os.PathLike) -> tuple[list[str], list[list[str]]]:
     """Header and rows of a CSV file, skipping ``#`` comment lines and blank lines.
 
@@ -179,17 +207,7 @@ def read_csv_rows(path: str | os.PathLike) -> tuple[list[str], list[list[str]]]:
     header : list of str
     rows : list of list of str
     """
-    p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"file not found: {p}") from None
-    except IsADirectoryError:
-        raise InputError(f"{p} is a directory, not a CSV file") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{p} is not a UTF-8 text file") from None
-    except OSError as exc:
-        raise InputError(f"cannot read {p}: {exc.strerror or exc}") from None
+    text = read_text(path, "CSV file")
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     rows = list(csv.reader(lines))
     if not rows:

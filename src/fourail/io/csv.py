@@ -1,12 +1,12 @@
 """CSV data files of a case: roughness profiles and tabulated wheel receptances (formats: ``docs/cases.md``).
 
-Reading skips ``#`` and blank lines, a header line is optional; a profile written by `write_profile_csv`
-carries the self-describing header of `fourail.export` and reads back exactly.
+Reading skips ``#`` and blank lines and a byte-order mark; a header line, optional, names the columns (in any
+order, no others); a profile written by `write_profile_csv` carries the self-describing header of
+`fourail.export` and reads back exactly.
 """
 
 from __future__ import annotations
 
-import math
 import os
 from pathlib import Path
 
@@ -26,17 +26,9 @@ RECEPTANCE_HEADER = ("frequency_hz", "real_m_per_n", "imag_m_per_n")
 
 def _data_lines(path: str | os.PathLike, what: str) -> list[str]:
     """The non-blank, non-comment lines of a text file; errors say ``cannot read <what> <path>``."""
-    name = os.fspath(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"cannot read {what} {name!r}: No such file or directory") from None
-    except IsADirectoryError:
-        raise InputError(f"cannot read {what} {name!r}: it is a directory") from None
-    except UnicodeDecodeError:
-        raise InputError(f"cannot read {what} {name!r}: not a UTF-8 text file") from None
-    except OSError as exc:
-        raise InputError(f"cannot read {what} {name!r}: {exc.strerror or exc}") from None
+    from ..export import read_text
+
+    text = read_text(path, what)
     return [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
 
 
@@ -48,13 +40,53 @@ def _numbers(line: str) -> list[float] | None:
         return None
 
 
+def _table(path: str | os.PathLike, what: str, columns: tuple[str, ...]) -> tuple[np.ndarray, list[str]]:
+    """The rows of a CSV file of the named `columns`, ordered as `columns`, and its data lines.
+
+    A header line names every column, in any order, by its name or the name's first word (``x`` for
+    ``x_m``); an unknown, missing or repeated name is an error naming it. Without a header the rows hold
+    exactly the columns, in the order of `columns`. Every row must have one number per column.
+    """
+    name = os.fspath(path)
+    lines = _data_lines(path, what)
+    expected = ",".join(columns)
+    words = {2: "two", 3: "three"}.get(len(columns), str(len(columns)))
+    order = list(range(len(columns)))
+    if lines and _numbers(lines[0]) is None:
+        text = lines[0].strip()
+        header = [h.strip().lower() for h in lines[0].split(",")]
+        known = {alias: c for c in columns for alias in (c, c.split("_")[0])}
+        for h in header:
+            if h not in known:
+                raise InputError(f"{name}: unknown column {h!r} in the header {text!r}: must have columns {expected} "
+                                 "(in any order, no others)")
+        named = [known[h] for h in header]
+        for c in columns:
+            if named.count(c) != 1:
+                why = f"no column {c!r}" if c not in named else f"column {c!r} named twice"
+                raise InputError(f"{name}: {why} in the header {text!r}: must have columns {expected} (in any order)")
+        order = [named.index(c) for c in columns]
+        lines = lines[1:]
+    rows = []
+    for i, ln in enumerate(lines, start=1):
+        values = _numbers(ln)
+        if values is None or len(values) != len(columns):
+            extra = "" if values is None or len(values) < len(columns) else \
+                f"; column {len(columns) + 1} is not one of them"
+            raise InputError(f"{name}: must have columns {expected}: every data row must be {words} numbers "
+                             f"(row {i}: {ln!r}){extra}")
+        rows.append([values[k] for k in order])
+    return np.array(rows, dtype=float).reshape(len(rows), len(columns)), lines
+
+
 def read_profile_csv(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     """Read a roughness profile: at least 4 rows of position ``x`` (increasing) and height ``z``.
 
     Parameters
     ----------
     path : path-like
-        CSV file; every data line holds ``x,z`` (further columns are ignored).
+        CSV file of the two columns ``x_m,z_m``: a header line naming them (in either order), or rows of
+        ``x,z`` without one; any other column is an error.
 
     Returns
     -------
@@ -62,25 +94,15 @@ def read_profile_csv(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
         Positions [m] and heights [m], positive upwards.
     """
     name = os.fspath(path)
-    lines = _data_lines(path, "profile file")
-    if lines and _numbers(lines[0]) is None:
-        header = [h.strip() for h in lines[0].split(",")]
-        if len(header) < 2:
-            raise InputError(f"{name}: header must be 'x_m,z_m', got {lines[0]!r}")
-        lines = lines[1:]
-    rows = []
-    for i, ln in enumerate(lines, start=1):
-        values = _numbers(ln)
-        if values is None or len(values) < 2:
-            raise InputError(f"{name}: every data row must be two numbers x_m,z_m (row {i}: {ln!r})")
-        if not all(math.isfinite(v) for v in values[:2]):
+    data, lines = _table(path, "profile file", PROFILE_HEADER)
+    for i, (row, ln) in enumerate(zip(data, lines), start=1):
+        if not np.all(np.isfinite(row)):
             raise InputError(f"{name}: x_m and z_m must be finite numbers (row {i}: {ln!r})")
-        if rows and not values[0] > rows[-1][0]:
-            raise InputError(f"{name}: x_m must increase from row to row (row {i}: {ln!r} after x_m = {rows[-1][0]:g})")
-        rows.append(values[:2])
-    if len(rows) < 4:
+        if i > 1 and not row[0] > data[i - 2, 0]:
+            raise InputError(f"{name}: x_m must increase from row to row (row {i}: {ln!r} after "
+                             f"x_m = {data[i - 2, 0]:g})")
+    if len(data) < 4:
         raise InputError(f"{name}: needs at least 4 rows of x_m,z_m")
-    data = np.array(rows, dtype=float)
     return data[:, 0].copy(), data[:, 1].copy()
 
 
@@ -118,7 +140,7 @@ def read_receptance_table(path: str | os.PathLike, name: str = "receptance_file"
     ----------
     path : path-like
         CSV file: frequency [Hz], real and imaginary part [m/N] (time factor ``exp(+i omega t)``), after an
-        optional header line.
+        optional header line naming the three columns (in any order).
     name : str
         Name of the field in error messages (e.g. ``"wheels[0].receptance_file"``).
 
@@ -130,16 +152,10 @@ def read_receptance_table(path: str | os.PathLike, name: str = "receptance_file"
 
     if not Path(path).is_file():
         raise InputError(f"{name} not found: {path}")
-    lines = _data_lines(path, name)
-    if lines and _numbers(lines[0]) is None:
-        lines = lines[1:]  # the header
-    rows = []
-    for i, ln in enumerate(lines, start=1):
-        values = _numbers(ln)
-        if values is None or len(values) != 3:
-            raise InputError(f"{name} must have columns {','.join(RECEPTANCE_HEADER)} (file {path}, row {i}: {ln!r})")
-        rows.append(values)
-    if not rows:
+    try:
+        data, _ = _table(path, name, RECEPTANCE_HEADER)
+    except InputError as exc:
+        raise InputError(f"{name}: {exc}") from None
+    if not len(data):
         raise InputError(f"{name} {path}: no data rows")
-    data = np.array(rows, dtype=float)
     return TabulatedReceptance(frequency=tuple(data[:, 0]), receptance=tuple(data[:, 1] + 1j * data[:, 2]))

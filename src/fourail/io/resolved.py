@@ -96,11 +96,10 @@ def case_from_output(path: str | os.PathLike) -> dict[str, Any]:
     dict
         The case-file tables (for `fourail.io.case_from_mapping`).
     """
+    from ..export import read_text
+
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read {p}: {getattr(exc, 'strerror', None) or exc}") from None
+    text = read_text(p, "output file")
     if p.suffix.lower() == ".json":
         try:
             doc = json.loads(text)

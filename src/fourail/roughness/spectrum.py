@@ -275,14 +275,9 @@ class RoughnessSpectrum:
         -------
         RoughnessSpectrum
         """
-        try:
-            with open(path, encoding="utf-8") as fh:
-                text = fh.read()
-        except UnicodeDecodeError:
-            raise InputError(f"cannot read spectrum file {os.fspath(path)!r}: not a UTF-8 text file") from None
-        except OSError as exc:
-            raise InputError(f"cannot read spectrum file {os.fspath(path)!r}: {exc.strerror}") from None
-        return cls._from_text(text, os.fspath(path), source)
+        from ..export import read_text
+
+        return cls._from_text(read_text(path, "spectrum file"), os.fspath(path), source)
 
     @classmethod
     def _from_text(cls, text: str, name: str, source: str | None) -> "RoughnessSpectrum":
