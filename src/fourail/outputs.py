@@ -9,6 +9,7 @@ from __future__ import annotations
 import errno
 import json
 import os
+import re
 import shutil
 import tempfile
 from contextlib import contextmanager
@@ -18,11 +19,33 @@ from typing import Any, Callable, ClassVar, Iterator
 
 from .errors import InputError
 
-__all__ = ["Inputs", "Outputs", "FILE_SUFFIXES", "check_out", "check_output_file", "write_out", "with_inputs",
-           "write_json", "atomic_file"]
+__all__ = ["Inputs", "Outputs", "FILE_SUFFIXES", "check_out", "check_output_file", "names_a_file", "write_out",
+           "with_inputs", "write_json", "atomic_file"]
 
-#: Suffixes that make ``out`` one file rather than a folder.
+#: Suffixes of the files fourail writes (``out`` ending in one names that file rather than a folder).
 FILE_SUFFIXES = (".json", ".csv", ".png", ".nc", ".zarr")
+#: What a file type's suffix looks like (``.txt``, ``.h5``, ``.xlsx``): a letter, then letters or digits.
+_FILE_TYPE = re.compile(r"\.[a-z][a-z0-9]{0,7}")
+
+
+def names_a_file(out: str | os.PathLike) -> bool:
+    """Whether `out` names one file by its suffix rather than a folder.
+
+    A name ending in one of `FILE_SUFFIXES` or in any file type's suffix (``.txt``, ``.h5``) names a file,
+    unless a folder of that name exists; a name without a suffix, or whose suffix is not a file type
+    (``results.2024``), names a folder.
+
+    Parameters
+    ----------
+    out : path-like
+
+    Returns
+    -------
+    bool
+    """
+    path = Path(out)
+    suffix = path.suffix.lower()
+    return not path.is_dir() and (suffix in FILE_SUFFIXES or _FILE_TYPE.fullmatch(suffix) is not None)
 
 
 @dataclass(frozen=True)
@@ -249,8 +272,9 @@ def check_out(out: str | os.PathLike | None, files: dict[str, str], command: str
               option: str = "--out") -> tuple[str, Path] | None:
     """Where `out` writes, checked before any computation: ``("dir", folder)`` or ``("file", path)``.
 
-    `out` ending in one of `FILE_SUFFIXES` (and not an existing folder) names one file, whose suffix must be
-    in `files`; anything else names a folder for all the files.
+    `out` ending in a file suffix (`names_a_file`: one of `FILE_SUFFIXES` or any other file type, and not an
+    existing folder) names one file, whose suffix must be in `files`; anything else names a folder for all
+    the files.
 
     Parameters
     ----------
@@ -267,7 +291,7 @@ def check_out(out: str | os.PathLike | None, files: dict[str, str], command: str
         return None
     path = Path(out)
     suffix = path.suffix.lower()
-    if path.is_dir() or suffix not in FILE_SUFFIXES:
+    if not names_a_file(path):
         if path.exists() and not path.is_dir():
             raise InputError(f"{option} {path} exists and is not a folder")
         return "dir", path

@@ -11,10 +11,35 @@ from concurrent.futures import FIRST_COMPLETED, Executor, wait
 from contextlib import contextmanager
 from typing import Any, Callable, Iterator, Sequence
 
-__all__ = ["local_pool", "run_tasks", "THREAD_VARIABLES"]
+__all__ = ["local_pool", "run_tasks", "check_jobs", "THREAD_VARIABLES"]
 
 #: Environment variables that set the BLAS threads of a spawned worker.
 THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def check_jobs(name: str, jobs: Any) -> int:
+    """Worker processes `jobs` as an int if it is a whole number >= 0 (0: one per CPU), else an `InputError`.
+
+    Parameters
+    ----------
+    name : str (the option or argument, e.g. ``"--jobs"``)
+    jobs : any
+
+    Returns
+    -------
+    int
+    """
+    import operator
+
+    from .errors import InputError
+
+    try:
+        n = None if isinstance(jobs, bool) else operator.index(jobs)
+    except TypeError:
+        n = None
+    if n is None or n < 0:
+        raise InputError(f"{name} must be an integer >= 0 (worker processes; 0: one per CPU), got {jobs!r}")
+    return n
 
 
 @contextmanager
@@ -23,7 +48,7 @@ def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
 
     Parameters
     ----------
-    jobs : int (worker processes; <= 0: one per CPU)
+    jobs : int (worker processes; 0: one per CPU)
     tasks : int
         Number of tasks (no more workers than tasks).
 

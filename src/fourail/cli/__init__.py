@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import importlib
+import re
 import sys
 
 from ..errors import InputError
@@ -25,6 +26,11 @@ _COMMANDS = (
 )
 
 
+#: What argparse takes for a negative number rather than an option: ``-3``, ``-0.5``, ``-1e6``, ``-inf`` (its own
+#: rule knows no exponent, so ``--passes -1e6`` would be "expected one argument" instead of the option's check).
+NEGATIVE_NUMBER = re.compile(r"^-(?:(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|inf(?:inity)?|nan)$", re.IGNORECASE)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser of ``fourail`` with every sub-command."""
     parser = argparse.ArgumentParser(
@@ -37,6 +43,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in _COMMANDS:
         importlib.import_module(f"{__name__}.{name}").add_parser(sub)
+    for p in (parser, *sub.choices.values()):
+        p._negative_number_matcher = NEGATIVE_NUMBER  # a negative value reaches the option's own check
     return parser
 
 

@@ -56,12 +56,12 @@ def main(args) -> int:
             raise InputError("--docs needs the validation target (drop --only or add 'validation' to it)")
         docs = Path(args.docs)
     settings = ReproductionSettings.reduced() if args.quick else ReproductionSettings.full()
-    from ..outputs import FILE_SUFFIXES
+    from ..outputs import names_a_file
 
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {out} exists and is not a folder")
-    if not out.is_dir() and out.suffix.lower() in FILE_SUFFIXES:
+    if names_a_file(out):
         raise InputError(f"--out {out}: fourail reproduce writes many files; give a folder, not a {out.suffix} file")
     result = reproduce(out, targets, settings, docs=docs, crosscheck=args.crosscheck)
     print(f"wrote {len(result['files'])} files to {out} in {result['seconds']:.0f} s"

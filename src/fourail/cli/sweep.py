@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from ..pool import check_jobs
 from .common import CASE_HELP, add_output_options, check_out, finish, frequency_grid, parse_floats
 
 EPILOG = """examples:
@@ -55,7 +56,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--harmonics", type=int,
                    help="truncation K (default: the highest excitation order + 10 at each speed)")
     p.add_argument("--jobs", type=int, default=None,
-                   help="worker processes over speeds (default: 2 for several speeds, 1 for one)")
+                   help="worker processes over speeds, >= 0 (default: 2 for several speeds, 1 for one; 0: one per "
+                        "CPU)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_output_options(p, SpeedSweep.FILES)
     p.set_defaults(func=main)
@@ -117,6 +119,8 @@ def main(args: Any) -> int:
     from ..workflows import sweep
 
     check_out(args.out, SpeedSweep.FILES, "sweep")  # before the computation
+    if args.jobs is not None:
+        check_jobs("--jobs", args.jobs)
     case = load_case(args.case, overrides={"sweep": sweep_overrides(args)})
     result = sweep(case, jobs=args.jobs, progress=not (args.no_progress or args.json))
     return finish(args, result)

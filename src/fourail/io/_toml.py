@@ -11,13 +11,15 @@ from ..errors import InputError
 __all__ = ["read_toml"]
 
 
-def read_toml(path: str | Path) -> dict[str, Any]:
+def read_toml(path: str | Path, what: str = "case file") -> dict[str, Any]:
     """Read a TOML file into a dictionary; every error is one line naming the file.
 
     Parameters
     ----------
     path : str or Path
         The file (UTF-8 TOML).
+    what : str
+        What the file is, for the messages (``"case file"``, ``"study file"``).
 
     Returns
     -------
@@ -27,17 +29,17 @@ def read_toml(path: str | Path) -> dict[str, Any]:
     try:
         data = path.read_bytes()
     except FileNotFoundError:
-        raise InputError(f"case file not found: {path}") from None
+        raise InputError(f"{what} not found: {path}") from None
     except IsADirectoryError:
-        raise InputError(f"case file {path} is a directory, not a TOML file") from None
+        raise InputError(f"{what} {path} is a directory, not a TOML file") from None
     except OSError as exc:
-        raise InputError(f"cannot read case file {path}: {exc.strerror or exc}") from None
+        raise InputError(f"cannot read {what} {path}: {exc.strerror or exc}") from None
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise InputError(f"case file {path} is not UTF-8 text (byte {exc.start}); is it a binary file?") from None
+        raise InputError(f"{what} {path} is not UTF-8 text (byte {exc.start}); is it a binary file?") from None
     if "\x00" in text:
-        raise InputError(f"case file {path} is not a text file (it contains NUL bytes)")
+        raise InputError(f"{what} {path} is not a text file (it contains NUL bytes)")
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

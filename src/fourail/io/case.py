@@ -186,6 +186,8 @@ class Case:
     def __post_init__(self) -> None:
         from ..roughness.periodic import Smooth
 
+        if not isinstance(self.title, str):
+            raise InputError(f"title must be a string (free text), got {self.title!r}")
         wheels = (self.wheels,) if isinstance(self.wheels, Wheel) else tuple(self.wheels)
         if not wheels or not all(isinstance(w, Wheel) for w in wheels):
             raise InputError("case wheels must be a Wheel or a non-empty sequence of Wheel")
@@ -336,7 +338,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     from .roughness_table import case_contact_filter
 
     case = Case(track=track, wheels=wheels, speed=speed, roughness=realised[0], solver=settings, spec={},
-                title=str(spec.get("title", "")), roughness_realisations=tuple(realised),
+                title=spec.get("title", ""), roughness_realisations=tuple(realised),
                 timedomain_options=TimeDomainOptions(tuple(sorted(td_settings.items())), periods, n_harm, contact,
                                                      tuple(sorted(td.items()))),
                 notes=tuple(notes), growth=growth, sweep=sweep, contact_filter=case_contact_filter(spec, wheels))

@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike
 from ..components.track import Track
 from ..components.wheel import Wheel
 from ..errors import issue, noted_warnings
-from ..pool import local_pool, run_tasks
+from ..pool import check_jobs, local_pool, run_tasks
 from ..progress import progress_callback
 from ..results.sweep import CHECK_DROP, HarmonicSweep
 from ..roughness.periodic import Harmonic
@@ -232,7 +232,7 @@ def sweep_speeds(
     track, wheels, frequencies, **options : As `sweep_frequencies` (the same frequencies at every speed).
     speeds : array_like (running speeds [m/s])
     jobs : int
-        Worker processes (`fourail.pool.local_pool`, one BLAS thread each); 1: this process; <= 0: one per CPU.
+        Worker processes (`fourail.pool.local_pool`, one BLAS thread each), >= 0; 1: this process; 0: one per CPU.
     progress : bool or callable
         True: the progress display of `fourail.progress` on stderr; a callable receives ``(done, total)``
         speeds after each speed.
@@ -247,9 +247,7 @@ def sweep_speeds(
     if speeds.size == 0 or not np.all(np.isfinite(speeds)) or np.any(speeds <= 0):
         raise InputError("sweep speeds must be positive finite numbers [m/s]")
     wheels = [wheels] if isinstance(wheels, Wheel) else list(wheels)
-    if not isinstance(jobs, (int, np.integer)):
-        raise InputError(f"jobs must be an integer, got {jobs!r}")
-    if jobs <= 0:
+    if check_jobs("jobs", jobs) == 0:
         jobs = os.cpu_count() or 1
     jobs = int(min(jobs, speeds.size))
     # input errors before any work starts: the slowest speed needs the highest orders

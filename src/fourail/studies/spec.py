@@ -12,7 +12,7 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 from ..io.case import DEFAULT_CASE, Case, case_from_mapping, read_toml
 from ..errors import InputError
@@ -273,20 +273,55 @@ class StudySpec:
             set_dotted(spec, key, value)
         return spec
 
-    def cases(self) -> list[Case]:
-        """Every point's `Case` (C order of `shape`), built and checked before any work; errors name the point."""
+    def _case(self, values: Mapping[str, Any]) -> Case:
+        """The `Case` of the point of swept `values`; an error names the point."""
+        try:
+            return case_from_mapping(self.point_mapping(values), self.folder)
+        except InputError as exc:
+            where = ", ".join(f"{k} = {label(v)}" for k, v in values.items())
+            raise InputError(f"sweep point ({where}): {exc}") from None
+
+    def cases(self, progress: Callable[[float], None] | None = None) -> list[Case]:
+        """Every point's `Case` (C order of `shape`), built and checked before any work; errors name the point.
+
+        Parameters
+        ----------
+        progress : callable, optional
+            Called with the number of points built so far, every 1000 points and at the end.
+
+        Returns
+        -------
+        list of Case
+        """
         out, seen = [], {}
-        for values in self.point_values():
-            mapping = self.point_mapping(values)
-            marker = json.dumps(mapping, sort_keys=True, default=str)
+        for i, values in enumerate(self.point_values()):
+            marker = json.dumps(self.point_mapping(values), sort_keys=True, default=str)
             if marker not in seen:
-                try:
-                    seen[marker] = case_from_mapping(mapping, self.folder)
-                except InputError as exc:
-                    where = ", ".join(f"{k} = {label(v)}" for k, v in values.items())
-                    raise InputError(f"sweep point ({where}): {exc}") from None
+                seen[marker] = self._case(values)
             out.append(seen[marker])
+            if progress is not None and (i + 1) % 1000 == 0:
+                progress(i + 1)
+        if progress is not None:
+            progress(len(out))
         return out
+
+    def sample_cases(self) -> list[Case]:
+        """The cases of a few points: the first and the last, and each swept key at its first and last value.
+
+        They give the study's output shape and memory (`fourail.studies.run.check_study`) before the cases of
+        every point are built.
+
+        Returns
+        -------
+        list of Case
+        """
+        if not self.sweep:
+            return [self._case({})]
+        first = {k: v[0] for k, v in self.sweep}
+        points = [first, {k: v[-1] for k, v in self.sweep}]
+        if self.mode == "product":
+            points += [{**first, k: v[-1]} for k, v in self.sweep]
+        return [self._case(values) for values in points]
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready form (stored in the Dataset's attributes and the resume folder)."""
@@ -333,7 +368,12 @@ def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Stu
         raise InputError(f"sweep mode = 'zip' needs arrays of equal length, got {sizes}")
     outputs = spec.get("outputs", ["force_components"])
     outputs = check_outputs(outputs)
-    title = str(spec.get("title", base.get("title", "")))
+    title = spec.get("title", base.get("title", ""))
+    if not isinstance(title, str):
+        raise InputError(f"title must be a string (free text), got {title!r}")
+    if not items:
+        raise InputError("[sweep] has no swept key: a study needs at least one, e.g. \"motion.speed\" = [20, 40] "
+                         "(fourail run solves a single case)")
     return StudySpec(base=base, sweep=items, outputs=outputs, mode=mode, folder=str(case_folder), title=title)
 
 
@@ -350,7 +390,7 @@ def load_study(path: str | Path) -> StudySpec:
     """
     path = Path(path)
     try:
-        return study_from_mapping(read_toml(path), path.parent)
+        return study_from_mapping(read_toml(path, "study file"), path.parent)
     except InputError as exc:
         raise InputError(f"{path}: {exc}") from None
 
