@@ -1,11 +1,14 @@
 """The one progress display of fourail, on stderr: a bar on a terminal, a line per 10 % otherwise.
 
+After a few seconds of work the display adds the time left, extrapolated from the time so far.
+
 Long library calls take ``progress=`` (False, True or a callable), turned into a callback by `progress_callback`.
 """
 
 from __future__ import annotations
 
 import sys
+import time
 from collections.abc import Callable
 from typing import Any, TextIO
 
@@ -13,7 +16,7 @@ __all__ = ["ProgressBar", "progress_callback"]
 
 
 class ProgressBar:
-    """Progress of `total` units of work: redrawn in place on a terminal, one line per 10 % elsewhere (logs, CI).
+    """Progress of `total` units of work: redrawn in place on a terminal, a line per 10 % (and per minute) elsewhere.
 
     Parameters
     ----------
@@ -35,11 +38,24 @@ class ProgressBar:
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self._last_step = -1
         self._closed = False
+        self._start = self._line = time.perf_counter()
+        self._width = 0
+
+    #: Seconds of work after which the display adds the estimated time left.
+    ESTIMATE_AFTER = 5.0
+    #: Longest interval [s] between two lines off a terminal (at least one line per 10 % besides).
+    LINE_EVERY = 60.0
 
     def _text(self, done: float, pct: int) -> str:
+        text = f"{self.label}: {pct:3d} %"
         if self.unit:
-            return f"{self.label}: {pct:3d} % ({done:g}/{self.total:g} {self.unit})"
-        return f"{self.label}: {pct:3d} %"
+            text += f" ({done:g}/{self.total:g} {self.unit})"
+        elapsed, frac = time.perf_counter() - self._start, done / self.total
+        if elapsed >= self.ESTIMATE_AFTER and 0.0 < frac < 1.0:
+            from .resources import format_duration
+
+            text += f", about {format_duration(elapsed * (1.0 - frac) / frac)} left"
+        return text
 
     def update(self, done: float) -> None:
         """Show that `done` of `total` units are finished.
@@ -54,13 +70,16 @@ class ProgressBar:
         frac = min(max(done / self.total, 0.0), 1.0)
         pct = int(100 * frac)
         if self.tty:
-            self.stream.write("\r" + self._text(done, pct))
+            text = self._text(done, pct)
+            self.stream.write("\r" + text.ljust(self._width))  # blanks over a longer line before it
+            self._width = len(text)
             if frac >= 1.0:
                 self.stream.write("\n")
                 self._closed = True
-        elif pct // 10 > self._last_step or frac >= 1.0:
+        elif pct // 10 > self._last_step or frac >= 1.0 or time.perf_counter() - self._line > self.LINE_EVERY:
             self.stream.write(self._text(done, pct).replace("  ", " ") + "\n")
             self._last_step = pct // 10
+            self._line = time.perf_counter()
             if frac >= 1.0:
                 self._closed = True
         self.stream.flush()

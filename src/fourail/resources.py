@@ -1,8 +1,11 @@
-"""Resource estimate of a Fourier-series solve, and the limit above which fourail refuses to start.
+"""Resource estimates of every large computation, and the limit above which fourail refuses to start one.
 
 Measured: a solve peaks at about 256 bytes times ``(N (2K+1))^2`` (174 MB for N = 8, K = 50), its time grows
-as ``N K`` (about 15 ms per unit). The limit `memory_limit` is ``FOURAIL_MEMORY_LIMIT`` (``"8GB"``,
-``"none"``) or half the memory available to the process.
+as ``N K`` (about 15 ms per unit). Force histories, pass-by records, decay grids, the growth model and whole
+studies have their estimates here too (`estimate_history`, `estimate_passby`, `estimate_decay`,
+`estimate_growth`, `estimate_study`), each checked by `check_memory` before its arrays are made. The limit
+`memory_limit` is ``FOURAIL_MEMORY_LIMIT`` (``"8GB"``, ``"none"``) or half the memory available to the
+process.
 """
 
 from __future__ import annotations
@@ -15,8 +18,10 @@ from dataclasses import dataclass
 from .errors import InputError
 
 __all__ = ["ResourceEstimate", "estimate_solve", "memory_limit", "physical_memory", "available_memory",
-           "check_resources", "check_memory", "estimate_synthesis", "format_bytes",
-           "BYTES_PER_ENTRY", "SECONDS_PER_NK", "DEFAULT_FRACTION", "BYTES_PER_SYNTHESIS_SAMPLE"]
+           "check_resources", "check_memory", "estimate_synthesis", "estimate_history", "estimate_period_samples",
+           "estimate_table", "estimate_passby", "estimate_decay", "estimate_growth", "estimate_study",
+           "format_bytes", "format_duration", "BYTES_PER_ENTRY", "SECONDS_PER_NK", "DEFAULT_FRACTION",
+           "BYTES_PER_SYNTHESIS_SAMPLE", "HISTORY_CHUNK_ENTRIES"]
 
 #: Peak bytes per entry of ``(N (2K+1))^2`` (measured, see the module notes).
 BYTES_PER_ENTRY = 256.0
@@ -26,6 +31,33 @@ SECONDS_PER_NK = 0.015
 DEFAULT_FRACTION = 0.5
 #: Peak bytes per sample and realisation of a random roughness synthesis (measured, see the module notes).
 BYTES_PER_SYNTHESIS_SAMPLE = 64.0
+
+#: Phases ``exp(i omega t)`` of a force history made at once (times x components): 16 MB of complex numbers.
+HISTORY_CHUNK_ENTRIES = 2**20
+#: Peak bytes per entry of a history chunk (times, phases, their exponential) and per time (times, result).
+BYTES_PER_HISTORY_ENTRY = 48.0
+BYTES_PER_HISTORY_TIME = 32.0
+#: Peak bytes per sample of a force history over one period by an inverse FFT (spectrum, transform, real part).
+BYTES_PER_PERIOD_SAMPLE = 48.0
+#: Peak bytes per cell of a table written as CSV (a Python float in a column list, its text, the row strings).
+BYTES_PER_TABLE_CELL = 160.0
+#: Pass-by records: peak bytes per record sample and (point, wheel) pair (offsets, keys, the field gathered),
+#: per distinct offset and (point, wheel) pair (the fields at every offset), per sample and point (the
+#: filtered records of each quantity and their transforms), and of the field evaluation (chunks of offsets).
+#: Measured with tracemalloc: 43-436 MB for 2-41 points, 1-4 wheels, K = 20; the estimate is 10-40 % above.
+BYTES_PER_PASSBY_PAIR_SAMPLE = 48.0
+BYTES_PER_PASSBY_OFFSET_PAIR = 16.0
+BYTES_PER_PASSBY_POINT_SAMPLE = 256.0
+BYTES_PASSBY_FIELDS = 50e6
+#: Decay rates: peak bytes per frequency of a band (the bay solver of the transfer receptance) and per
+#: frequency and position (the mobilities).
+BYTES_PER_DECAY_FREQUENCY = 3000.0
+BYTES_PER_DECAY_ENTRY = 64.0
+#: Study: bytes held per point besides its outputs (its case, status, error and warning texts, bookkeeping),
+#: and the copies of its output values held at once (the finished points, their stacked arrays, the Dataset).
+#: Measured with tracemalloc: 12 kB per point with 3.3 kB of outputs, 18 kB with 4.7 kB.
+BYTES_PER_STUDY_POINT = 6e3
+STUDY_OUTPUT_COPIES = 3.0
 
 _UNITS = {"": 1, "b": 1, "kb": 1e3, "mb": 1e6, "gb": 1e9, "tb": 1e12, "kib": 2**10, "mib": 2**20, "gib": 2**30,
           "tib": 2**40, "k": 1e3, "m": 1e6, "g": 1e9, "t": 1e12}
@@ -69,6 +101,25 @@ def format_bytes(n: float) -> str:
         if n >= size:
             return f"{n / size:.3g} {unit}"
     return f"{n:.0f} B"
+
+
+def format_duration(seconds: float) -> str:
+    """``3.2 s``, ``5 min``, ``2.3 h`` or ``4.1 days``: a duration in its largest sensible unit.
+
+    Parameters
+    ----------
+    seconds : float
+
+    Returns
+    -------
+    str
+    """
+    for unit, size, least in (("days", 86400.0, 2 * 86400.0), ("h", 3600.0, 3600.0), ("min", 60.0, 60.0)):
+        if seconds >= least:
+            return f"{seconds / size:.2g} {unit}"
+    if seconds >= 0.1:
+        return f"{seconds:.2g} s"
+    return f"{1e3 * seconds:.2g} ms"
 
 
 def estimate_solve(period_bays: int, harmonics: int, wheels: int = 1) -> ResourceEstimate:
@@ -220,3 +271,130 @@ def check_memory(what: str, memory_bytes: float, change: str, limit: float | Non
             f"{change}, or raise FOURAIL_MEMORY_LIMIT"
         )
     return memory_bytes
+
+
+def estimate_history(times: int, components: int) -> float:
+    """Peak memory [bytes] of a force history at `times` instants of `components` Fourier components.
+
+    The phases are made in chunks of at most `HISTORY_CHUNK_ENTRIES` (times x components).
+
+    Parameters
+    ----------
+    times : int (instants asked for)
+    components : int (non-zero Fourier coefficients)
+
+    Returns
+    -------
+    float
+    """
+    entries = min(float(times) * float(max(components, 1)), float(HISTORY_CHUNK_ENTRIES))
+    return BYTES_PER_HISTORY_TIME * float(times) + BYTES_PER_HISTORY_ENTRY * entries
+
+
+def estimate_period_samples(samples: int) -> float:
+    """Peak memory [bytes] of a force history sampled over one period by an inverse FFT of `samples` points.
+
+    Parameters
+    ----------
+    samples : int
+
+    Returns
+    -------
+    float
+    """
+    return BYTES_PER_PERIOD_SAMPLE * float(samples)
+
+
+def estimate_table(rows: int, columns: int) -> float:
+    """Peak memory [bytes] of writing a table of `rows` x `columns` numbers as CSV.
+
+    Parameters
+    ----------
+    rows, columns : int
+
+    Returns
+    -------
+    float
+    """
+    return BYTES_PER_TABLE_CELL * float(rows) * float(columns)
+
+
+def estimate_passby(samples: int, points: int, wheels: int, offsets: int) -> float:
+    """Peak memory [bytes] of pass-by records: `samples` instants at `points` points as `wheels` wheels pass.
+
+    Parameters
+    ----------
+    samples : int (record samples, the filters' extension included)
+    points : int (rail points and sleepers)
+    wheels : int
+    offsets : int
+        Distinct point-to-wheel offsets over the record (at most ``samples x points x wheels``).
+
+    Returns
+    -------
+    float
+    """
+    pairs = float(points) * float(wheels)
+    return (BYTES_PASSBY_FIELDS + BYTES_PER_PASSBY_PAIR_SAMPLE * pairs * float(samples)
+            + BYTES_PER_PASSBY_OFFSET_PAIR * pairs * float(offsets)
+            + BYTES_PER_PASSBY_POINT_SAMPLE * float(points) * float(samples))
+
+
+def estimate_decay(frequencies_per_band: int, positions: int) -> float:
+    """Peak memory [bytes] of the decay rates of one band (bands are computed one after the other).
+
+    Parameters
+    ----------
+    frequencies_per_band : int
+    positions : int (force positions)
+
+    Returns
+    -------
+    float
+    """
+    n = float(frequencies_per_band)
+    return BYTES_PER_DECAY_FREQUENCY * n + BYTES_PER_DECAY_ENTRY * n * float(positions)
+
+
+def estimate_growth(period_bays: int, harmonics: int, wheels: list[int] | tuple[int, ...], samples: int) -> float:
+    """Peak memory [bytes] of a growth model: its factorised blocks, its growth rates and an update.
+
+    Every traffic entry of ``M`` wheels keeps ``N`` factorised blocks of ``(M (2K+1))^2`` entries (their
+    making takes about three times as much again, one entry at a time); the growth rates and the solution
+    operators add about ``160 N (2K+1)^2 M`` bytes, an update the forces and depths at the `samples` points
+    of the period. Measured with tracemalloc: 40-509 MB for N = 20-100, K = 30-100, one and four wheels; the
+    estimate is up to 2.4 times above.
+
+    Parameters
+    ----------
+    period_bays, harmonics : int (``N`` and ``K``)
+    wheels : sequence of int (wheels of each traffic entry)
+    samples : int (points of the period at which the wear law is evaluated)
+
+    Returns
+    -------
+    float
+    """
+    unit = float(period_bays) * float(2 * int(harmonics) + 1) ** 2
+    M = [float(m) for m in wheels] or [1.0]
+    blocks = 32.0 * unit * sum(m * m for m in M)
+    making = blocks + 56.0 * unit * max(M) ** 2
+    rates = blocks + 160.0 * unit * sum(M) + 64.0 * float(samples) * max(M)
+    return max(making, rates) + 25e6
+
+
+def estimate_study(points: int, output_bytes: float) -> float:
+    """Peak memory [bytes] of a study of `points` points, each with `output_bytes` of output values.
+
+    A study holds every point's case and results until its dataset is written.
+
+    Parameters
+    ----------
+    points : int
+    output_bytes : float (bytes of one point's output variables)
+
+    Returns
+    -------
+    float
+    """
+    return float(points) * (BYTES_PER_STUDY_POINT + STUDY_OUTPUT_COPIES * float(output_bytes))

@@ -9,6 +9,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Iterator
 
+from ..pool import check_jobs
 from .common import progress, warn
 
 EPILOG = """examples:
@@ -44,7 +45,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     )
     p.add_argument("study", help="TOML study file")
     p.add_argument("--jobs", type=int, default=0,
-                   help="local worker processes (default 0: one per CPU; 1: in this process)")
+                   help="local worker processes, >= 0 (default 0: one per CPU; 1: in this process)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler address, e.g. tcp://host:8786")
     where.add_argument("--scheduler-file", metavar="F", help="Dask scheduler file (dask-jobqueue, dask-mpi, ...)")
@@ -100,12 +101,12 @@ def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
 def _out_file(out: str | None) -> Path | None:
     """The study file of ``--out``: FILE.nc / FILE.zarr as given; a folder (as for every command) gets study.nc."""
     from ..errors import InputError
-    from ..outputs import FILE_SUFFIXES
+    from ..outputs import names_a_file
 
     if not out:
         return None
     path = Path(out)
-    if path.suffix.lower() in (".nc", ".zarr") or (path.suffix.lower() in FILE_SUFFIXES and not path.is_dir()):
+    if path.suffix.lower() == ".zarr" or names_a_file(path):
         return path  # study_format refuses the suffixes a study does not write
     if path.exists() and not path.is_dir():
         raise InputError(f"--out {path} exists and is not a folder")
@@ -115,10 +116,12 @@ def _out_file(out: str | None) -> Path | None:
 
 def main(args: argparse.Namespace) -> int:
     """Run ``fourail study`` (exit status 0)."""
-    from ..studies.dataset import study_format, write_study
-    from ..studies.run import run_study
-    from ..studies.spec import load_study
     from ..errors import InputError
+    from ..progress import progress_callback
+    from ..resources import format_bytes
+    from ..studies.dataset import study_format, write_study
+    from ..studies.run import check_study, run_study
+    from ..studies.spec import load_study
 
     spec = load_study(args.study)
     out = _out_file(args.out)
@@ -132,12 +135,20 @@ def main(args: argparse.Namespace) -> int:
         raise InputError("--resume needs --out (the interrupted run's file)")
     if args.points_per_task is not None and args.points_per_task < 1:
         raise InputError(f"--points-per-task must be >= 1, got {args.points_per_task}")
+    check_jobs("--jobs", args.jobs)
     try:
-        cases = spec.cases()  # every bad key or value before any connection or work
+        memory = check_study(spec)  # the whole study, before its points are built
+        many = spec.size >= 10_000 and not args.no_progress
+        report, close = progress_callback(many, "checking the points", spec.size, "point")
+        try:
+            cases = spec.cases(progress=report)  # every bad key or value before any connection or work
+        finally:
+            close()
     except InputError as exc:
         raise InputError(f"{args.study}: {exc}") from None
     with _executor(args, spec.size) as (executor, workers):
-        progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}")
+        progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}, about "
+                 f"{format_bytes(memory)} of memory")
         ds = run_study(spec, executor, checkpoint=checkpoint, progress=not args.no_progress,
                        points_per_task=args.points_per_task, cases=cases, workers=workers)
     failed = int((ds["status"].values < 0).sum())

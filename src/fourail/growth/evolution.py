@@ -20,7 +20,13 @@ from ..validation import check_finite
 from .model import LINEAR_CONTACT_RANGE, GrowthModel
 from .results import GrowthEvolution
 
-__all__ = ["evolve", "roughness_lines"]
+__all__ = ["evolve", "roughness_lines", "MAX_UPDATES", "MAX_PASSES"]
+
+#: Most pass groups (re-solves) of an evolution: 1000 updates of the locomotive on a 20-bay period take
+#: about 3 s, so this bound is minutes to hours; the explicit step has converged far below it.
+MAX_UPDATES = 100_000
+#: Most axle passes of an evolution: a rail's life is of the order of 1e8 axle passes.
+MAX_PASSES = 1e10
 
 
 def roughness_lines(model: GrowthModel, roughness: Roughness | np.ndarray | None) -> np.ndarray:
@@ -68,12 +74,29 @@ def _spectrum(model: GrowthModel, Z: np.ndarray):
         return None
 
 
+def check_updates(updates: int, name: str = "updates") -> int:
+    """`updates` as an int if it is a whole number in ``1..MAX_UPDATES``, else an `InputError` naming `name`.
+
+    Parameters
+    ----------
+    updates : int (pass groups of an evolution)
+    name : str (the field or option, e.g. ``"--updates"``)
+
+    Returns
+    -------
+    int
+    """
+    if not isinstance(updates, (int, np.integer)) or isinstance(updates, bool) or not 1 <= updates <= MAX_UPDATES:
+        raise InputError(f"{name} must be an integer in 1..{MAX_UPDATES} (pass groups, one solve each), "
+                         f"got {updates!r}")
+    return int(updates)
+
+
 def _check_schedule(cycles: float, updates: int, outputs: Sequence[float] | None) -> list[float]:
     cycles = check_finite("growth.passes", cycles)
     if cycles < 0:
         raise InputError(f"growth.passes must be >= 0, got {cycles!r}")
-    if not isinstance(updates, (int, np.integer)) or isinstance(updates, bool) or updates < 1:
-        raise InputError(f"growth.updates must be an integer >= 1, got {updates!r}")
+    check_updates(updates, "growth.updates")
     outs = sorted({float(o) for o in (outputs or [cycles])} | {0.0})
     if outs[-1] > cycles * (1 + 1e-12) or outs[0] < 0:
         raise InputError(f"growth output passes must lie in 0..{cycles:g}, got {outputs!r}")
@@ -88,6 +111,7 @@ def evolve(
     *,
     outputs: Sequence[float] | None = None,
     progress: Callable[[float], None] | None = None,
+    report: Callable[[str], None] | None = None,
 ) -> GrowthEvolution:
     """Evolve the roughness over ``cycles`` traffic cycles in ``updates`` pass groups.
 
@@ -104,6 +128,8 @@ def evolve(
         Cycle counts at which the profile is kept (rounded to the nearest update); default the start and end.
     progress : callable, optional
         Called with the fraction done after every update.
+    report : callable, optional
+        Receives, after the first update, a status line with the estimated time of the whole evolution.
 
     Returns
     -------
@@ -126,6 +152,12 @@ def evolve(
         if model.wear.scale != 0.0:
             Z = Z - g * H
             mean += g * m
+        if u == 0 and report is not None and updates > 1:
+            from ..resources import format_duration
+
+            each = time.perf_counter() - t0
+            report(f"growth: {updates} updates of about {format_duration(each)} each, about "
+                   f"{format_duration(each * updates)} in all")
         if progress is not None:
             progress((u + 1) / updates)
     warn = _warnings(lo, hi)

@@ -21,6 +21,7 @@ from ..components.wheel import Wheel
 from ..settings import SolverSettings
 from ..solver.interaction import InteractionSolver
 from ..errors import InputError
+from ..resources import check_memory, estimate_growth
 from ..validation import check_positive
 from .wear import WearLaw
 
@@ -99,6 +100,12 @@ class GrowthModel:
             raise InputError(f"growth period_bays must be a whole number of bays in 1..400, got {period_bays!r}")
         self.track, self.traffic, self.wear = track, traffic, wear
         self.period_bays, self.harmonics = int(period_bays), int(harmonics)
+        N, K = self.period_bays, self.harmonics
+        samples = 1 << max(4, math.ceil(math.log2(4 * N * (K + 1))))
+        check_memory(f"the growth model (N = {N} bays, K = {K}, {len(traffic)} traffic entries)",
+                     estimate_growth(N, K, [t.axles for t in traffic], samples),
+                     "lower solver.harmonics (--harmonics) or wear.period_bays, or use fewer wheels per "
+                     "traffic entry")
         t0 = time.perf_counter()
         self.solvers = tuple(InteractionSolver(track, t.wheels, t.speed, harmonics, settings=settings)
                              for t in traffic)
@@ -108,7 +115,7 @@ class GrowthModel:
         self.timing = {"factorise": time.perf_counter() - t0, "solve": 0.0, "wear": 0.0}
         K = self.harmonics
         self.q = np.arange(-K, K + 1)[None, :] * N + np.arange(N)[:, None]  # (N, 2K+1) global line index
-        self.samples = 1 << max(4, math.ceil(math.log2(4 * N * (K + 1))))
+        self.samples = samples
         self._idx = self.q % self.samples
         self.paired = np.abs(self.q) <= K * N  # lines with their conjugate partner in the array
         self.kept = self.paired.copy()

@@ -265,12 +265,22 @@ class InteractionResult(Outputs):
         -------
         numpy.ndarray
         """
+        from ..resources import HISTORY_CHUNK_ENTRIES, check_memory, estimate_history
+
         l = self._wheel_index(wheel)
         t = np.asarray(t, dtype=float)
         w = 2 * math.pi * self.frequencies().ravel()
         P = self.coefficients[:, l, :].ravel()
         nz = P != 0
-        return np.real(np.exp(1j * np.multiply.outer(t, w[nz])) @ P[nz])
+        w, P = w[nz], P[nz]
+        check_memory(f"the force history of wheel {l} at {t.size} times", estimate_history(t.size, P.size),
+                     "ask for fewer times (bays, samples per bay)")
+        flat = t.ravel()
+        out = np.empty(flat.size)
+        step = max(1, HISTORY_CHUNK_ENTRIES // max(1, P.size))  # the phases of a chunk of times at once
+        for i in range(0, flat.size, step):
+            out[i:i + step] = np.real(np.exp(1j * np.multiply.outer(flat[i:i + step], w)) @ P)
+        return out.reshape(t.shape)
 
     def position_history(self, x: ArrayLike, wheel: int = 0) -> np.ndarray:
         """Compressive force [N] of `wheel` when it is at track positions `x` (``t = (x - a_l)/c``).
@@ -302,12 +312,22 @@ class InteractionResult(Outputs):
         -------
         tuple of float
         """
+        from ..resources import check_memory, estimate_period_samples
+
         key = ("ext", wheel, samples_per_bay)
         if key not in self._cache:
-            N = self.period_bays
-            nsamp = max(samples_per_bay * N, 8 * (2 * self.harmonics + 1) * N)
-            t = np.arange(nsamp) * (N * self.sleeper_spacing / self.speed) / nsamp
-            p = self.force_history(t, wheel)
+            l = self._wheel_index(wheel)
+            N, K = self.period_bays, self.harmonics
+            nsamp = max(samples_per_bay * N, 8 * (2 * K + 1) * N)
+            check_memory(f"the force extremes of wheel {l} ({nsamp} samples over N = {N} bays)",
+                         estimate_period_samples(nsamp), "lower roughness.period_bays (or max_period_bays) or "
+                         "solver.harmonics")
+            # over the period N L/c every component (k + n/N) c/L is the harmonic k N + n of the sampling:
+            # the samples are one inverse FFT (nsamp > 2 (K N + N) leaves no alias)
+            m = np.arange(-K, K + 1)[None, :] * N + np.arange(N)[:, None]
+            spec = np.zeros(nsamp, dtype=complex)
+            spec[(m % nsamp).ravel()] = self.coefficients[:, l, :].ravel()
+            p = np.fft.ifft(spec).real * nsamp
             self._cache[key] = (float(p.min()), float(p.max()))
         return self._cache[key]
 
@@ -647,8 +667,15 @@ def _history(result: InteractionResult, bays: int = 1, samples_per_bay: int = 20
         raise InputError(f"history bays must be an integer >= 1, got {bays!r}")
     if not isinstance(samples_per_bay, (int, np.integer)) or samples_per_bay < 1:
         raise InputError(f"history samples_per_bay must be an integer >= 1, got {samples_per_bay!r}")
+    from ..resources import check_memory, estimate_table
+
     L = result.sleeper_spacing
-    x = np.arange(bays * samples_per_bay + 1) * L / samples_per_bay
+    rows = bays * samples_per_bay + 1
+    check_memory(f"the force history table ({bays} bays x {samples_per_bay} samples, {rows} rows)",
+                 estimate_table(rows, 1 + len(result.wheels)),
+                 "ask for fewer bays or samples per bay (fourail run --out writes one roughness period: lower "
+                 "roughness.period_bays or max_period_bays)")
+    x = np.arange(rows) * L / samples_per_bay
     cols = [Column("x_m", [float(v) for v in x], "m", "position of the wheel along the track")]
     for l in range(len(result.wheels)):
         p = result.position_history(x, l)

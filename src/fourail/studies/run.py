@@ -22,7 +22,7 @@ from .outputs import StudyShape, empty_values, study_shape
 from .spec import StudySpec, study_from_mapping
 from .tasks import groups_per_task, make_tasks, run_task
 
-__all__ = ["study", "run_study", "IncompleteStudy"]
+__all__ = ["study", "run_study", "check_study", "IncompleteStudy"]
 
 
 class IncompleteStudy(InputError):
@@ -70,6 +70,32 @@ def _checkpoint_save(folder: Path, out: Mapping[str, Any]) -> None:
     os.replace(tmp, folder / f"{name}.npz")
 
 
+def check_study(spec: StudySpec) -> float:
+    """Estimate the memory of a whole study from a few of its points, and refuse it above the memory limit.
+
+    Every point's case and results are held until the dataset is made: the estimate is the number of points
+    times their cost (`fourail.resources.estimate_study`), the output shape that of the sample points
+    (`StudySpec.sample_cases`). It runs before the cases of every point are built.
+
+    Parameters
+    ----------
+    spec : StudySpec
+
+    Returns
+    -------
+    float
+        The estimated peak memory [bytes].
+    """
+    from ..resources import check_memory, estimate_study
+
+    shape = study_shape(spec.sample_cases())
+    per_point = float(sum(v.nbytes for v in empty_values(spec.outputs, shape).values()))
+    sizes = ", ".join(f"{k!r}: {len(v)}" for k, v in spec.sweep) or "no swept key"
+    return check_memory(f"this study of {spec.size} points ({spec.mode}; {sizes} values)",
+                        estimate_study(spec.size, per_point),
+                        "sweep fewer values (or split the study into several)")
+
+
 def _run_tasks(tasks: list, executor: Executor | None, record: Callable[[Mapping[str, Any]], None],
                blas_threads: int | None) -> list:
     """Run every task; ``(task, message)`` of the tasks that failed as a whole (e.g. their worker died)."""
@@ -106,7 +132,10 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
     """
     from ..progress import progress_callback
 
-    cases = spec.cases() if cases is None else list(cases)  # every input error before any work
+    if cases is None:
+        check_study(spec)
+        cases = spec.cases()  # every input error before any work
+    cases = list(cases)
     shape = study_shape(cases)
     folder = None if checkpoint is None else Path(checkpoint)
     done = {} if folder is None else _checkpoint_open(folder, spec, shape)

@@ -22,15 +22,16 @@ from numpy.typing import ArrayLike
 
 from ..bands import band_centre, band_edges, band_numbers, nominal
 from ..components.track import Track
-from ..export import Column, write_csv
+from ..export import Column, jsonable, write_csv
 from ..outputs import Inputs, Outputs, write_json
 from ..receptance.stationary import floquet_multipliers
 from ..receptance.transfer import transfer_mobility
 from ..errors import InputError
+from ..resources import check_memory, estimate_decay
 from .limits import iso3095_decay_limits
 
-__all__ = ["EN15461_POSITIONS_BAYS", "DB_PER_NEPER_POWER", "decay_intervals", "decay_rate",
-           "DecayRates", "track_decay_rates"]
+__all__ = ["EN15461_POSITIONS_BAYS", "DB_PER_NEPER_POWER", "MAX_FREQUENCIES_PER_BAND", "decay_intervals",
+           "decay_rate", "shear_cut_on_frequency", "DecayRates", "track_decay_rates"]
 
 #: The force positions of EN 15461 (Figure 2), in sleeper bays from the accelerometer.
 EN15461_POSITIONS_BAYS = (0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0, 3.5, 4.0, 5.0,
@@ -38,6 +39,28 @@ EN15461_POSITIONS_BAYS = (0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25,
 
 #: ``10 log10(e)``: the constant 4.343 of the EN 15461 formula [dB].
 DB_PER_NEPER_POWER = 10.0 / math.log(10.0)
+#: Most narrow-band frequencies per band: 24 (the default) changes no rate of the paper track by more than
+#: 0.3 % against 96.
+MAX_FREQUENCIES_PER_BAND = 1000
+
+
+def shear_cut_on_frequency(track: Track) -> float:
+    """The rail's shear cut-on ``sqrt(kappa G A / (rho I)) / (2 pi)`` [Hz], the upper limit of the beam model.
+
+    At this frequency the second (shear-rotation) wave of the Timoshenko beam cuts on (5.1 kHz for the
+    paper's UIC60 rail); above it the rail's cross-section deforms (web bending, foot flapping) and neither
+    beam theory represents its vertical vibration.
+
+    Parameters
+    ----------
+    track : Track
+
+    Returns
+    -------
+    float
+    """
+    rail = track.rail
+    return math.sqrt(rail.shear_stiffness / (rail.density * rail.second_moment)) / (2.0 * math.pi)
 
 
 def decay_intervals(x: ArrayLike) -> np.ndarray:
@@ -147,7 +170,8 @@ class DecayRates(Outputs):
         dict
             ``bands`` (``frequency_hz``, ``decay_rate_db_per_m``, ``suitable``, ``far_field``,
             ``floquet_decay_db_per_m``, ``iso3095_limit_db_per_m``, ``meets_iso3095_limit``: null without a
-            limit), ``positions_m``, ``minimum_measurable_db_per_m``, ``frequencies_per_band``.
+            limit), ``positions_m``, ``minimum_measurable_db_per_m``, ``frequencies_per_band``; a value that is
+            not finite (a wave that decays beyond the floating-point range) is null.
         """
         bands = [{"frequency_hz": float(f), "decay_rate_db_per_m": float(dr), "suitable": bool(s),
                   "far_field": bool(ff), "floquet_decay_db_per_m": float(fl), "iso3095_limit_db_per_m": lim,
@@ -155,9 +179,9 @@ class DecayRates(Outputs):
                  for f, dr, s, ff, fl, lim, ok in zip(self.nominal_hz, self.decay_rate_db_per_m, self.suitable,
                                                       self.far_field, self.floquet_db_per_m, self.limits_db_per_m,
                                                       self.meets_limits)]
-        return {"bands": bands, "positions_m": [float(x) for x in self.positions_m],
-                "minimum_measurable_db_per_m": float(self.minimum_measurable_db_per_m),
-                "frequencies_per_band": int(self.frequencies_per_band)}
+        return jsonable({"bands": bands, "positions_m": [float(x) for x in self.positions_m],
+                         "minimum_measurable_db_per_m": float(self.minimum_measurable_db_per_m),
+                         "frequencies_per_band": int(self.frequencies_per_band)})
 
     def warnings(self) -> list:
         """None of its own (the case's are listed with its files)."""
@@ -174,7 +198,8 @@ class DecayRates(Outputs):
             mark = "-" if meets is None else ("yes" if meets else "NO")
             if meets is False:
                 below.append(f"{b['frequency_hz']:g}")
-            lines.append(f"{b['frequency_hz']:10g} {b['decay_rate_db_per_m']:10.3f} {b['floquet_decay_db_per_m']:9.3f} "
+            dr, fl = ("-" if b[k] is None else f"{b[k]:.3f}" for k in ("decay_rate_db_per_m", "floquet_decay_db_per_m"))
+            lines.append(f"{b['frequency_hz']:10g} {dr:>10} {fl:>9} "
                          f"{str(b['suitable']):>9} {str(b['far_field']):>10} {lim:>9}  {mark:>5}")
         lines.append(f"below the ISO 3095 minimum vertical decay rate in {len(below)} band(s): {', '.join(below)} Hz"
                      if below else "at or above the ISO 3095 minimum vertical decay rate in every band that has a limit")
@@ -239,12 +264,21 @@ class DecayRates(Outputs):
         return plot_decay_rates(self, ax=ax, **kwargs)
 
 
-def _check_bands(fmin: float, fmax: float, per_band: int) -> np.ndarray:
+def _check_bands(track: Track, fmin: float, fmax: float, per_band: int) -> np.ndarray:
     if not (math.isfinite(fmin) and math.isfinite(fmax) and 0 < fmin <= fmax):
         raise InputError(f"decay bands need 0 < fmin <= fmax [Hz], got fmin={fmin!r}, fmax={fmax!r}")
-    if not isinstance(per_band, (int, np.integer)) or per_band < 1:
-        raise InputError(f"frequencies_per_band must be a positive integer, got {per_band!r}")
+    if isinstance(per_band, bool) or not isinstance(per_band, (int, np.integer)) \
+            or not 1 <= per_band <= MAX_FREQUENCIES_PER_BAND:
+        raise InputError(f"frequencies_per_band (--per-band) must be an integer in 1..{MAX_FREQUENCIES_PER_BAND}, "
+                         f"got {per_band!r}")
     n = band_numbers(fmin, fmax)
+    cut_on = shear_cut_on_frequency(track)
+    highest = int(math.floor(10.0 * math.log10(cut_on) + 0.5))  # the band holding the cut-on
+    if n.size and n[-1] > highest:
+        raise InputError(
+            f"decay bands end at the band holding the rail's shear cut-on sqrt(kappa G A/(rho I))/(2 pi) = "
+            f"{cut_on:.0f} Hz, above which the beam model does not apply: fmax (--fmax) must be at most "
+            f"{nominal(10.0 ** (highest / 10.0)):g} Hz, got {fmax:g}")
     if n.size == 0:
         raise InputError(f"no one-third-octave band between {fmin:g} and {fmax:g} Hz")
     return n
@@ -266,10 +300,11 @@ def track_decay_rates(
     track : Track
         The periodic track (its damping convention applies).
     fmin, fmax : float
-        Bands whose centres lie in ``[fmin, fmax]`` [Hz] (nominal centres accepted, e.g. 50 and 5000).
+        Bands whose centres lie in ``[fmin, fmax]`` [Hz] (nominal centres accepted, e.g. 50 and 5000), up to
+        the band holding the rail's `shear_cut_on_frequency` (5000 Hz for the paper track).
     frequencies_per_band : int
-        Narrow-band frequencies per band; the default 24 changes no rate of the paper track by more than
-        0.3 % against 96 (``docs/track_response.md``).
+        Narrow-band frequencies per band, ``1..MAX_FREQUENCIES_PER_BAND``; the default 24 changes no rate of
+        the paper track by more than 0.3 % against 96 (``docs/track_response.md``).
     positions_bays : array_like
         Force distances from the accelerometer [sleeper bays], increasing from 0 (default: EN 15461's 29).
     progress : callable, optional
@@ -279,10 +314,13 @@ def track_decay_rates(
     -------
     DecayRates
     """
-    n = _check_bands(float(fmin), float(fmax), frequencies_per_band)
+    n = _check_bands(track, float(fmin), float(fmax), frequencies_per_band)
     pos = np.asarray(positions_bays, dtype=float)
     if pos.ndim != 1 or pos.size < 2 or pos[0] != 0.0:
         raise InputError("positions_bays must start at 0 and hold at least two positions [bays]")
+    check_memory(f"the decay rates ({frequencies_per_band} frequencies per band at {pos.size} positions)",
+                 estimate_decay(frequencies_per_band, pos.size),
+                 "use fewer frequencies per band (--per-band, frequencies_per_band)")
     L = track.sleeper_spacing
     x = pos * L
     decay_intervals(x)  # checks the order

@@ -29,12 +29,13 @@ from ..settings import SolverSettings
 from ..receptance.fields import quasi_receptance_fields
 from ._signals import band_mean_squares as _band_mean_squares
 from ..errors import InputError
+from ..resources import check_memory, estimate_passby
 
 from ._support import (_filter_lead, _load_point_cusps, _Records, _sleeper_kink, _static_peaks,
                        _support_responses)
 from ._tail import far_field
 
-__all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points"]
+__all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points", "check_passby", "distinct_offsets"]
 
 _CHUNK = 2000  # offsets per field evaluation (memory: CHUNK x poles x wheels complex)
 
@@ -144,6 +145,84 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     out[ix, il, it] = S[inv, ix, il]
     w = out.real.sum(axis=1)
     return w if margin_bays is None else w + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
+
+
+def check_passby(track: Track, wheel_positions: ArrayLike, speed: float, harmonics: int, positions: ArrayLike,
+                 sleepers: ArrayLike, *, extra_orders: int = 8, samples_per_bay: int | None = None,
+                 margin_bays: float = 30.0) -> tuple:
+    """Check a pass-by's input and estimate its records' memory before any solve (`InputError` otherwise).
+
+    Parameters
+    ----------
+    track : Track
+    wheel_positions : array_like (initial wheel positions ``a_l`` [m])
+    speed : float (``c`` [m/s])
+    harmonics : int (the solution's truncation ``K``)
+    positions, sleepers, extra_orders, samples_per_bay, margin_bays : As `passby`.
+
+    Returns
+    -------
+    tuple
+        Rail points, sleeper indices, samples per bay and the record grid ``(t0, dt, n, before, after)``: ``n``
+        samples of ``dt`` from ``t0``, extended by ``before`` and ``after`` samples for the filters.
+    """
+    if isinstance(extra_orders, bool) or not isinstance(extra_orders, (int, np.integer)) or extra_orders < 0:
+        raise InputError(f"extra_orders (--extra-orders) must be an integer >= 0, got {extra_orders!r}")
+    a = np.atleast_1d(np.asarray(wheel_positions, dtype=float))
+    x, j = check_points(track, a, positions, sleepers, float(margin_bays))
+    if x.size + j.size == 0:
+        raise InputError("passby needs at least one --positions point or --sleepers index")
+    L, c, K = track.sleeper_spacing, float(speed), int(harmonics)
+    spb = int(samples_per_bay) if samples_per_bay is not None else 4 * (K + extra_orders) + 4
+    if spb < 8:
+        raise InputError(f"samples_per_bay must be >= 8, got {samples_per_bay!r}")
+    pts = np.concatenate([x, j * L])
+    dt = L / (c * spb)
+    t0 = (pts.min() - margin_bays * L - a.max()) / c
+    t1 = (pts.max() + margin_bays * L - a.min()) / c
+    n = int(math.ceil((t1 - t0) / dt)) + 1
+    # the filters (kink, support, derivatives) see the record extended by the support's memory, then cut back
+    before, after = _filter_lead(track, dt, 2 * margin_bays * L / c, L / c)
+    samples = before + n + after
+    check_memory(f"the pass-by records ({samples} samples at {pts.size} points, {a.size} wheels)",
+                 estimate_passby(samples, pts.size, a.size, distinct_offsets(pts, a, c * dt, samples)),
+                 "give fewer --positions/--sleepers, points closer to the wheels, fewer wheels or fewer "
+                 "--extra-orders (samples per bay)")
+    return x, j, spb, (t0, dt, n, before, after)
+
+
+def distinct_offsets(x: ArrayLike, a: ArrayLike, step: float, samples: int) -> int:
+    """Distinct offsets ``d = x_p - a_l - i step`` (``i = 0 .. samples-1``) over every point and wheel.
+
+    The points and wheels whose offsets lie on one grid (``x_p - a_l`` a whole number of steps apart) share
+    theirs; the count is that of the union of their ranges, without making the offsets.
+
+    Parameters
+    ----------
+    x, a : array_like (points and initial wheel positions [m])
+    step : float (``c dt`` [m])
+    samples : int
+
+    Returns
+    -------
+    int
+    """
+    s = (np.subtract.outer(np.atleast_1d(np.asarray(x, dtype=float)),
+                           np.atleast_1d(np.asarray(a, dtype=float))) / step).ravel()
+    whole = np.floor(s + 1e-9)
+    frac = np.round(s - whole, 9)
+    total = 0
+    for f in np.unique(frac):
+        starts = np.sort(whole[frac == f])
+        ends = starts + samples
+        covered, reach = 0, -np.inf
+        for lo, hi in zip(starts, ends):
+            lo = max(lo, reach)
+            if hi > lo:
+                covered += int(hi - lo)
+                reach = hi
+        total += covered
+    return total
 
 
 @dataclass(frozen=True, eq=False)
@@ -420,7 +499,7 @@ def passby(
         The record starts when the first wheel is this many bays ahead of the first point and ends when the
         last is as far past the last point.
     extra_orders : int
-        Response orders kept beyond ``+-K``.
+        Response orders kept beyond ``+-K``, >= 0.
     fmin, fmax : float
         Range [Hz] of the 1/3-octave band levels.
     settings, progress : As `fixed_point_displacement`.
@@ -432,23 +511,14 @@ def passby(
     if abs(track.sleeper_spacing - result.sleeper_spacing) > 1e-12 * track.sleeper_spacing:
         raise InputError(f"track sleeper spacing {track.sleeper_spacing:g} m differs from the result's "
                          f"{result.sleeper_spacing:g} m")
-    x, j = check_points(track, result.positions, positions, sleepers, float(margin_bays))
-    if x.size + j.size == 0:
-        raise InputError("passby needs at least one --positions point or --sleepers index")
     L, c, K = track.sleeper_spacing, result.speed, result.harmonics
-    spb = int(samples_per_bay) if samples_per_bay is not None else 4 * (K + extra_orders) + 4
-    if spb < 8:
-        raise InputError(f"samples_per_bay must be >= 8, got {samples_per_bay!r}")
+    a = result.positions
+    x, j, spb, (t0, dt, n, before, after) = check_passby(track, a, c, K, positions, sleepers,
+                                                         extra_orders=extra_orders, samples_per_bay=samples_per_bay,
+                                                         margin_bays=margin_bays)
     xj = j * L
     pts = np.concatenate([x, xj])
-    a = result.positions
-    dt = L / (c * spb)
-    t0 = (pts.min() - margin_bays * L - a.max()) / c
-    t1 = (pts.max() + margin_bays * L - a.min()) / c
-    n = int(math.ceil((t1 - t0) / dt)) + 1
     t = t0 + dt * np.arange(n)
-    # the filters (kink, support, derivatives) see the record extended by the support's memory, then cut back
-    before, after = _filter_lead(track, dt, 2 * margin_bays * L / c, L / c)
     te = t0 + dt * np.arange(-before, n + after)
     w = fixed_point_displacement(track, result, pts, te, extra_orders=extra_orders, settings=settings,
                                  progress=progress)

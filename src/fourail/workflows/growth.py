@@ -84,13 +84,14 @@ def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: fl
     Parameters
     ----------
     case : Case, case-file path, or None for the default case
-    passes : float (axle passes of the run, finite and >= 0)
+    passes : float (axle passes of the run, > 0 and at most `fourail.growth.evolution.MAX_PASSES`)
     updates : int
-        Pass groups (re-solves), >= 1.
+        Pass groups (re-solves), ``1..MAX_UPDATES`` and at most `passes`.
     at : sequence of float, optional
         Axle passes in ``0..passes`` at which profile and spectrum are kept (default: a tenth, a third and all
         of `passes`; the start is always kept).
-    report : callable, optional (receives a status line once the model is built)
+    report : callable, optional
+        Receives a status line once the model is built, and the estimated time after the first update.
     progress : callable, optional (called with the fraction done after every update)
 
     Returns
@@ -101,8 +102,14 @@ def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: fl
     from ..growth.evolution import evolve
     from ..growth.rates import growth_rates
 
-    if not (isinstance(passes, (int, float)) and passes >= 0 and math.isfinite(passes)):
-        raise InputError(f"--passes must be a finite number >= 0, got {passes!r}")
+    from ..growth.evolution import MAX_PASSES, check_updates
+
+    if isinstance(passes, bool) or not (isinstance(passes, (int, float)) and 0 < passes <= MAX_PASSES):
+        raise InputError(f"--passes must be > 0 and at most {MAX_PASSES:g} axle passes, got {passes!r}")
+    updates = check_updates(updates, "--updates")
+    if updates > passes:
+        raise InputError(f"--updates {updates} is more than --passes {passes:g}: a pass group holds at least one "
+                         "axle pass; lower --updates")
     at = [passes / 10, passes / 3, passes] if at is None else [float(v) for v in at]
     if at and (min(at) < 0 or max(at) > passes):
         raise InputError(f"--at must lie in 0..--passes = {passes:g} axle passes, got {at!r}")
@@ -113,5 +120,5 @@ def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: fl
     apc = model.axles_per_cycle
     cycles = passes / apc
     evo = evolve(model, case.roughness, cycles, updates, outputs=[0.0, *(min(p / apc, cycles) for p in at)],
-                 progress=progress)
+                 progress=progress, report=report)
     return replace(evo, rates=rates, inputs=Inputs.of(case))

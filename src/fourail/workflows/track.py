@@ -52,7 +52,7 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     positions : sequence of float (rail points ``x`` [m])
     sleepers : sequence of int
         Sleeper indices ``j`` (``x = jL``).
-    extra_orders : int (response orders kept beyond ``+-K``)
+    extra_orders : int (response orders kept beyond ``+-K``, >= 0)
     samples_per_bay : int, optional (time samples per ``L/c``; default ``4 (K + extra_orders) + 4``)
     margin_bays : float
         The record runs from the first wheel this many bays ahead of the first point to the last wheel as far
@@ -67,10 +67,11 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     PassBy
     """
     from ..solver.interaction import InteractionSolver
-    from ..track_response.fixed_points import check_points, passby
+    from ..track_response.fixed_points import check_passby, passby
 
     case = as_case(case)
-    check_points(case.track, [w.position for w in case.wheels], positions, sleepers)
+    check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
+                 extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays)
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
     pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders, samples_per_bay=samples_per_bay,
