@@ -82,7 +82,7 @@ def check_nonnegative(name: str, value: Any, unit: str = "") -> float:
 
 
 def check_range(name: str, value: Any, low: float, high: float, unit: str = "") -> float:
-    """`value` as float if it is finite and in ``low .. high`` (both included), else an `InputError` naming the range.
+    """`value` as float if finite and between ``low`` and ``high`` (included), else an `InputError` naming the range.
 
     Parameters
     ----------

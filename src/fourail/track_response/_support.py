@@ -170,7 +170,8 @@ class _Records:
         # the mass term of omega -> inf (an impulse that has no sample) and the dashpot fitted at 2 and 4 times the
         # Nyquist frequency; the constant stays with the FFT, whose sums are the kernel's integral
         cb = (0.0,) + _lead(Hp, 2 * math.pi / self.dt, cf[2])[1:]
-        F = h * self.smooth + (h - _poly(cb, self.om)) * self.Ke + (h - _poly(cf, self.om)) * (self.K - self.Ke) * self.band
+        F = (h * self.smooth + (h - _poly(cb, self.om)) * self.Ke
+             + (h - _poly(cf, self.om)) * (self.K - self.Ke) * self.band)
         table = self._fine(Hp, cf)
         samples = np.fft.ifft(F, axis=-1)[..., : self.n].real
         tn = self.dt * np.arange(self.n)
