@@ -28,12 +28,17 @@ upwards; ``t = 0`` when wheel ``l`` is at its ``position``; harmonics
 >>> res = simulate(track, fourail.paper_wheel(), 40.0, roughness=rough, contact="hertz")  # doctest: +SKIP
 """
 
-from .contact import HertzLaw, LinearLaw
-from .history import ForceComponent, Simulation, TimeDomainResult
-from .model import AbsorbingLayer, TrackModel
-from .settings import SimulationError, TimeDomainSettings
-from .simulation import simulate
-from .timegrid import roughness_period
+from ..lazy import lazy_exports
+
+# names served on first use (PEP 562): the result containers load without the model and scipy.sparse
+_EXPORTS = {
+    "HertzLaw": "contact", "LinearLaw": "contact",
+    "ForceComponent": "history", "Simulation": "history", "TimeDomainResult": "history",
+    "AbsorbingLayer": "model", "TrackModel": "model",
+    "SimulationError": "settings", "TimeDomainSettings": "settings",
+    "simulate": "simulation",
+    "roughness_period": "timegrid",
+}
 
 __all__ = [
     "AbsorbingLayer",
@@ -48,3 +53,5 @@ __all__ = [
     "roughness_period",
     "simulate",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
