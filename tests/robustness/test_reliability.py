@@ -142,3 +142,35 @@ def test_guard_follows_the_tops_with_few_points():
         residues.complete_poles = guard
     assert len(seen) == 1 and seen[0][1]
     assert sum(calls) < 2500, sum(calls)
+
+
+# -- 4: a hysteretic pass-by at low speed said nothing -----------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def creeping():
+    """One paper wheel at 1 m/s on a smooth rail, hysteretic (the default) and viscous damping."""
+    case = fourail.load_case(None).with_tables(motion={"speed": 1.0})
+    return {kind: fourail.compute_passby(case if kind == "hysteretic" else
+                                         case.with_tables(track={"damping": kind}), [0.3], [0])
+            for kind in ("hysteretic", "viscous")}
+
+
+def test_hysteretic_passby_at_low_speed_says_how_far_it_is_from_the_static_track(creeping):
+    """At 1 m/s the hysteretic law's odd tail lifts the rail by 0.23 mm (33 % of the peak) and puts the ballast in
+    tension (-4.2 kN) with a peak 1.09 x the static one: the summary and the files say so in numbers; the viscous
+    (causal) track is within 0.1 % of the static influence line and gets no such note."""
+    hyst, visc = creeping["hysteretic"], creeping["viscous"]
+    notes = " ".join(hyst.notes)
+    assert "distorts the quasi-static pass" in notes and "the rail lifts by" in notes
+    assert "note: at 1 m/s the hysteretic law distorts" in hyst.text()
+    assert visc.peak("ballast_force") == pytest.approx(visc.static_ballast_force[0], rel=1e-3)
+    assert not any("distorts" in n or "lifts" in n for n in visc.notes)
+
+
+def test_viscous_acceleration_peak_leaves_out_the_shear_relaxation(creeping):
+    """With viscous damping the rail's shear relaxes within eta_R/omega_ref = 1.6 us after a passage, an
+    acceleration of c P omega_ref/(eta_R kappa G A) = 250 m/s^2 at 1 m/s, far below the contact patch: the
+    acceleration record holds it band-limited, so its peak is that of the pass (0.18 m/s^2; 252 when the
+    passage sample took the relaxation's value)."""
+    visc = creeping["viscous"]
+    assert visc.peak("rail_acceleration", 0, absolute=True) < 1.0

@@ -158,21 +158,22 @@ class _Records:
         """``W = exp(-(omega/omega_c)^8)``: 0.85 at ``0.8 omega_c``, ``e^-256`` at the Nyquist frequency."""
         return np.exp(-((om / self.omega_c) ** 8))
 
-    def filtered(self, H: Callable | None = None) -> tuple[np.ndarray, list]:
+    def filtered(self, H: Callable | None = None, layer: bool = True) -> tuple[np.ndarray, list]:
         """The records through the filter ``H(omega)`` (None: 1) times ``pre``: the samples, and per row the exact
-        values at the passage instants (`_Passages.instants`)."""
+        values at the passage instants (`_Passages.instants`). ``layer=False``: the viscous layer band-limited to
+        the record (an acceleration: its microsecond relaxation, like an elastic shear's impulse, left out)."""
         identity = H is None and self.pre is None  # the record's samples are the displacement's
         if H is None:
             H = lambda o: np.ones(np.shape(o), dtype=complex)  # noqa: E731
         Hp = H if self.pre is None else (lambda o: H(o) * self.pre(o))
         h = Hp(self.om)
-        cf = _lead(Hp)
+        cf = _lead(Hp) if layer else (0.0, 0.0, 0.0)
         # the mass term of omega -> inf (an impulse that has no sample) and the dashpot fitted at 2 and 4 times the
         # Nyquist frequency; the constant stays with the FFT, whose sums are the kernel's integral
         cb = (0.0,) + _lead(Hp, 2 * math.pi / self.dt, cf[2])[1:]
         F = (h * self.smooth + (h - _poly(cb, self.om)) * self.Ke
              + (h - _poly(cf, self.om)) * (self.K - self.Ke) * self.band)
-        table = self._fine(Hp, cf)
+        table = self._fine(Hp, cf) if layer else None
         samples = np.fft.ifft(F, axis=-1)[..., : self.n].real
         tn = self.dt * np.arange(self.n)
         for r in range(samples.shape[0]):
@@ -209,7 +210,7 @@ class _Records:
         """Velocity and acceleration at the samples and at the passage instants (an elastic shear's impulse
         ``Delta delta(t - tau)`` in the acceleration has no sample)."""
         v, at_v = self.filtered(lambda o: 1j * o)
-        acc, at_a = self.filtered(lambda o: -(o**2) + 0j)
+        acc, at_a = self.filtered(lambda o: -(o**2) + 0j, layer=False)
         return v, acc, at_v, at_a
 
     def _closed(self, row: int, t: np.ndarray, cb: tuple, cf: tuple, table: tuple | None) -> np.ndarray:

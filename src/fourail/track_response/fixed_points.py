@@ -225,6 +225,29 @@ def distinct_offsets(x: ArrayLike, a: ArrayLike, step: float, samples: int) -> i
     return total
 
 
+def _hysteretic_distortion(disp: np.ndarray, ballast: np.ndarray, static: np.ndarray, speed: float) -> list[str]:
+    """Notes measuring how far a hysteretic pass-by is from the static track where it should be close to it.
+
+    ``k(1 + i eta sgn omega)`` has no static limit (its ``omega -> 0`` stiffness is ``k(1 +- i eta)``): at low
+    speed the histories keep an odd part of relative size ~``eta``, seen as an uplift of the rail ahead of the
+    wheel and a ballast force peak off the static one.
+    """
+    out = []
+    if ballast.size and np.all(static > 0):
+        ratio = float(np.max(ballast.max(axis=1) / static))
+        tension = float(ballast.min())
+        if abs(ratio - 1.0) > 0.02 or tension < -0.01 * float(static.max()):
+            out.append(f"at {speed:g} m/s the hysteretic law distorts the quasi-static pass: peak ballast force "
+                       f"{ratio:.3f} x the static influence line's" + (f", ballast tension {tension / 1e3:.2g} kN"
+                                                                         if tension < 0 else ""))
+    if disp.size:
+        lift = -float(disp.min())
+        if lift > 0.01 * float(disp.max()):
+            out.append(f"the rail lifts by {lift * 1e3:.3g} mm away from the wheels ({100 * lift / disp.max():.0f} % "
+                       "of the peak deflection), part of hysteretic damping's odd tail")
+    return out
+
+
 @dataclass(frozen=True, eq=False)
 class PassBy(Outputs):
     """Track responses at fixed points during a pass-by.
@@ -310,6 +333,10 @@ class PassBy(Outputs):
 
     def peak(self, quantity: str, index: int = 0, absolute: bool = False) -> float:
         """Largest value (or ``|value|``) of a history over the samples and the passage instants.
+
+        The accelerations leave out what happens at a passage within the contact patch the point load stands for:
+        an elastic shear's impulse, a viscous one's relaxation (``c P / (kappa G A) * omega_ref / eta_R`` for
+        ``eta_R / omega_ref``, microseconds), which they hold band-limited to the record.
 
         Parameters
         ----------
@@ -438,6 +465,7 @@ class PassBy(Outputs):
                   f"peak ballast force {s['peak_ballast_force_n']:.1f} N "
                   f"(x {s['ballast_force_amplification']:.3f} of the static {s['static_peak_ballast_force_n']:.1f} N)"
                   for s in data["sleepers"]]
+        lines += [f"note: {n}" for n in self.notes]
         return "\n".join(lines)
 
     def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
@@ -533,7 +561,7 @@ def passby(
         rail = _Records(w[group], dt, _load_point_cusps(track, result, x[group], te), pre)
         parts = {"rail_displacement": rail.filtered(),
                  "rail_velocity": rail.filtered(lambda o: 1j * o),
-                 "rail_acceleration": rail.filtered(lambda o: -(o**2) + 0j)}
+                 "rail_acceleration": rail.filtered(lambda o: -(o**2) + 0j, layer=False)}
         for (name, (h, v)), out in zip(parts.items(), (disp, vel, acc)):
             out[group] = h[:, cut]
             at.setdefault(name, [None] * x.size)
@@ -556,6 +584,7 @@ def passby(
     if track.damping.kind == "hysteretic":
         notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
                      "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
+        notes += _hysteretic_distortion(disp, sup["ballast_force"], static, c)
     if spb < 2 * (K + extra_orders) + 2:
         notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")
     return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, disp, vel, acc, j, xj,
