@@ -178,6 +178,11 @@ def test_cli_passby_out_writes_csv_and_plots(tmp_path, capsys):
     assert "peak ballast force" in text
     cols = read_csv_columns(out / "passby.csv")
     assert "time_s" in cols and "ballast_force_0_n" in cols
+    # every history, velocities included, each described as what it is
+    assert {"rail_velocity_0_m_s", "sleeper_velocity_0_m_s", "sleeper_acceleration_0_m_s2",
+            "sleeper_displacement_0_m"} <= set(cols)
+    header = (out / "passby.csv").read_text().split("\ntime_s")[0]
+    assert "sleeper j = 0: sleeper displacement, downwards positive" in header
     for name in ("rail_displacement.png", "ballast_force.png", "bands.png"):
         assert (out / name).stat().st_size > 0
 

@@ -423,15 +423,20 @@ class PassBy(Outputs):
         list of Column
         """
         cols = [Column("time_s", self.time_s.tolist(), "s", "solver time: wheel l at a_l + c t")]
+        rail = (("displacement", "m", "m"), ("velocity", "m_s", "m/s"), ("acceleration", "m_s2", "m/s^2"))
         for i, x in enumerate(self.rail_x_m):
-            cols.append(Column(f"rail_displacement_{i}_m", self.rail_displacement[i].tolist(), "m",
-                               f"rail at x = {x:g} m, downwards positive"))
-            cols.append(Column(f"rail_acceleration_{i}_m_s2", self.rail_acceleration[i].tolist(), "m/s^2",
-                               f"rail at x = {x:g} m, downwards positive"))
+            for name, suffix, unit in rail:
+                cols.append(Column(f"rail_{name}_{i}_{suffix}", getattr(self, f"rail_{name}")[i].tolist(), unit,
+                                   f"rail {name} at x = {x:g} m, downwards positive"))
+        sleeper = (("pad_force", "n", "N", "pad force, total (elastic and damping), compression positive"),
+                   ("ballast_force", "n", "N", "ballast force, total (elastic and damping), compression positive"),
+                   ("sleeper_displacement", "m", "m", "sleeper displacement, downwards positive"),
+                   ("sleeper_velocity", "m_s", "m/s", "sleeper velocity, downwards positive"),
+                   ("sleeper_acceleration", "m_s2", "m/s^2", "sleeper acceleration, downwards positive"))
         for i, j in enumerate(self.sleeper_index):
-            for name, unit in (("pad_force", "N"), ("ballast_force", "N"), ("sleeper_displacement", "m")):
-                cols.append(Column(f"{name}_{j}_{'n' if unit == 'N' else 'm'}", getattr(self, name)[i].tolist(),
-                                   unit, f"sleeper j = {j}; forces total, compression positive"))
+            for name, suffix, unit, what in sleeper:
+                cols.append(Column(f"{name}_{j}_{suffix}", getattr(self, name)[i].tolist(), unit,
+                                   f"sleeper j = {j}: {what}"))
         return cols
 
     def to_csv(self, path: str | os.PathLike) -> Path:
