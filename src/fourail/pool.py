@@ -76,15 +76,24 @@ def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
                 os.environ[v] = val
 
 
-def _limited(func: Callable[[Any], Any], task: Any, threads: int | None) -> Any:
-    """``func(task)`` with at most `threads` BLAS threads (threadpoolctl, when installed)."""
+@contextmanager
+def _threads(threads: int | None) -> Iterator[None]:
+    """At most `threads` BLAS threads within the block (threadpoolctl, when installed; None: leave them)."""
     if threads is None:
-        return func(task)
+        yield
+        return
     try:
         from threadpoolctl import threadpool_limits
     except ImportError:  # optional: the study extra installs it
-        return func(task)
+        yield
+        return
     with threadpool_limits(limits=int(threads)):
+        yield
+
+
+def _limited(func: Callable[[Any], Any], task: Any, threads: int | None) -> Any:
+    """``func(task)`` with at most `threads` BLAS threads."""
+    with _threads(threads):
         return func(task)
 
 
@@ -103,7 +112,8 @@ def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Execut
     on_result : callable, optional
         Receives the task's index and result, in the order they finish.
     blas_threads : int or None
-        BLAS threads of each task on an executor (None: leave them).
+        BLAS threads of each task, in this process as on an executor (None: leave them). One by default: the
+        tasks are many small factorisations, which more threads slow on a busy machine.
     keep_going : bool
         True: a task that raises is recorded and the others go on; False: its exception is raised at once and
         the tasks not started are cancelled.
@@ -116,8 +126,9 @@ def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Execut
     report = on_result or (lambda i, r: None)
     failed: list[tuple[int, BaseException]] = []
     if executor is None:
-        for i, t in enumerate(tasks):
-            report(i, func(t))
+        with _threads(blas_threads):
+            for i, t in enumerate(tasks):
+                report(i, func(t))
         return failed
     pending = {executor.submit(_limited, func, t, blas_threads): i for i, t in enumerate(tasks)}
     try:
