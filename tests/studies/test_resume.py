@@ -56,7 +56,7 @@ def test_interrupted_study_resumes_without_recomputing(serial_study, tmp_path):
     parts = sorted(ck.glob("part-*.npz"))
     assert len(parts) == 2  # two of the four (speed, pad) groups finished
     ex = CountingExecutor()
-    resumed = run_study(spec, ex, checkpoint=ck, blas_threads=None)  # as in the serial run
+    resumed = run_study(spec, ex, checkpoint=ck)  # one BLAS thread, as in the serial run
     assert len(ex.points) == 6 and len(set(ex.points)) == 6  # only the missing half
     xr.testing.assert_identical(resumed.drop_attrs(), serial_study.drop_attrs())
     assert resumed.attrs == serial_study.attrs
@@ -65,10 +65,10 @@ def test_interrupted_study_resumes_without_recomputing(serial_study, tmp_path):
 def test_lost_worker_leaves_the_missing_points_to_the_next_run(serial_study, tmp_path):
     spec, ck = _spec(), tmp_path / "ck"
     with pytest.raises(IncompleteStudy, match="6 of 12 points were not computed"):
-        run_study(spec, CountingExecutor(fail_after=6), checkpoint=ck, blas_threads=None,
+        run_study(spec, CountingExecutor(fail_after=6), checkpoint=ck,
                   points_per_task=3)  # one task per group
     ex = CountingExecutor()
-    resumed = run_study(spec, ex, checkpoint=ck, blas_threads=None)  # as in the serial run
+    resumed = run_study(spec, ex, checkpoint=ck)  # one BLAS thread, as in the serial run
     assert len(ex.points) == 6
     xr.testing.assert_identical(resumed, serial_study)
 
