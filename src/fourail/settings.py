@@ -41,14 +41,15 @@ class SolverSettings:
         reference wavenumber quadrature (any support), or ``"auto"``: residues where they apply.
     guard : {"auto", "always", "never"}
         The completeness guard of the residue method (an argument-principle count of the poles per zone):
-        on every block, on none, or ``"auto"``: below `GUARD_SPEED`.
+        on every block (default; 14-17 % of a one-wheel solve with hysteretic damping, about 25 % with
+        constant or viscous damping), on none, or ``"auto"``: below `GUARD_SPEED` only.
     """
 
     harmonics: int = 50
     rtol: float = 1e-8
     extra_segments: int | None = None
     method: str = "auto"
-    guard: str = "auto"
+    guard: str = "always"
 
     def __post_init__(self) -> None:
         K = self.harmonics

@@ -89,7 +89,7 @@ def test_csv_case_line_is_one_line_of_json(two_wheel_run):
     assert lines[1].startswith("# fourail ") and lines[2].startswith("# command: fourail run")
     assert lines[3].startswith(CASE_PREFIX)
     assert json.loads(lines[3][len(CASE_PREFIX):])["solver"] == {"harmonics": 14, "rtol": 1e-8, "method": "auto",
-                                                                 "guard": "auto"}
+                                                                 "guard": "always"}
     # the resampling of the profile is stated in the files' headers and the JSON warnings
     assert any(ln.startswith("# warning: roughness.file profile.csv") and "cubic spline" in ln for ln in lines)
     warnings = json.loads((out / "result.json").read_text())["warnings"]

@@ -93,10 +93,11 @@ def test_guard_falls_back_to_the_quadrature_with_a_warning(monkeypatch):
 
 
 def test_guard_setting_runs_below_its_speed_or_when_asked():
-    """auto: guard below GUARD_SPEED only; always / never override; anything else is an input error."""
+    """always (default): on every block; auto: below GUARD_SPEED only; never: none; anything else is an input error."""
     from fourail import InputError
 
-    auto = SolverSettings()
+    assert SolverSettings().guard == "always" and SolverSettings().guard_on(80.0)
+    auto = SolverSettings(guard="auto")
     assert auto.guard_on(0.1) and not auto.guard_on(40.0) and not auto.guard_on(GUARD_SPEED)
     assert SolverSettings(guard="always").guard_on(40.0)
     assert not SolverSettings(guard="never").guard_on(0.1)

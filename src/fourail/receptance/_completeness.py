@@ -27,19 +27,19 @@ of the seeds:
   the axis where the dispersion relation is even about ``sigma beta0``
   (constant damping, a branch of hysteretic damping; ``sigma`` = 0 or 1/2).
   Zeros below the axis that are not known can fall between two samples as a
-  pair (their ``-2 pi`` is then invisible to any phase step): the count is
-  then one too high and the block goes to the quadrature — a false alarm,
-  found for hysteretic damping at ``K >= 100`` and 40-80 m/s;
+  pair (their ``-2 pi`` is then invisible to any phase step), as for
+  hysteretic damping at ``K >= 100`` and 60-80 m/s (``|n| ~ 99``, ``Im u ~
+  -0.007`` and ``-0.015 beta0``): the zone is counted one too high;
 * a zone that disagrees is searched again (`repair`: its seeds, then a 6 x 6
-  grid); a block whose zones still disagree, or whose poles are not located
-  to `POLE_STEP_RTOL` (`pole_accuracy`), is evaluated by the quadrature
+  grid); a zone still counted higher than found is counted again with the
+  zeros of the other half plane near the axis deflated (`_recount`); a block
+  whose zones still disagree, or whose poles are not located to
+  `POLE_STEP_RTOL` (`pole_accuracy`), is evaluated by the quadrature
   (`fourail.errors.ReceptanceFallbackWarning`).
 
-When it runs is `fourail.SolverSettings.guard` (by default below
-`fourail.settings.GUARD_SPEED`: creeping speeds, where the zones are narrow
-and ``P`` cancels near ``omega = 0``). It costs 14-18 % of a single-wheel
-solve with hysteretic damping, 25-30 % with constant or viscous damping
-(`benchmarks/guard.py`).
+When it runs is `fourail.SolverSettings.guard` (by default on every block).
+It costs 14-17 % of a single-wheel solve with hysteretic damping, about 25 %
+with constant or viscous damping (`benchmarks/guard.py`).
 """
 
 from __future__ import annotations
@@ -58,7 +58,7 @@ _START_POINTS = 9
 _POINTS_PER_ZONE = 8
 #: The same for `count_total` and `zone_counts` (only unsafe intervals refined there: a denser start
 #: is cheaper than refining; the phase turns by about 4 pi per zone along the tops).
-_POINTS_PER_SIDE_ZONE = 10
+_POINTS_PER_SIDE_ZONE = 6
 #: The same on the sides off the real axis, where ``P exp(2 i h u L)`` is followed (`_winding`), and their
 #: fewest points.
 _POINTS_PER_TILTED_ZONE = 2
@@ -68,6 +68,9 @@ _GROUP = 1
 _MAX_POINTS = 4096
 #: Parts an unsafe interval is cut into per refinement pass.
 _SPLIT = 4
+#: Points a refinement pass may add, and the most parts an interval is cut into in one pass.
+_POINTS_PER_PASS = 512
+_MAX_SPLIT = 64
 _MAX_PHASE_STEP = 1.5
 #: Largest change of ``ln |P|`` between neighbouring points (a zero close to the side).
 _MAX_LOG_CHANGE = 1.0
@@ -156,12 +159,14 @@ def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarr
         if not keep.any():
             break
         s_, ta, tb, va, vb = s_[keep], ta[keep], tb[keep], va[keep], vb[keep]
-        # each unsafe interval in `_SPLIT` (fewer passes: each costs about 0.1 ms of overhead)
+        # each unsafe interval in `_SPLIT` parts or more when they are few (a pass costs about 0.1 ms of
+        # overhead, a point about 0.1 us: a few intervals near a zero are resolved in one pass, not four)
         n = s_.size
-        frac = np.arange(1, _SPLIT) / _SPLIT
+        parts = int(min(max(_SPLIT, _POINTS_PER_PASS // n), _MAX_SPLIT))
+        frac = np.arange(1, parts) / parts
         tq = ta[None, :] + (tb - ta)[None, :] * frac[:, None]
-        vq = G(np.tile(s_, _SPLIT - 1), tq.ravel()).reshape(_SPLIT - 1, n)
-        s_ = np.tile(s_, _SPLIT)
+        vq = G(np.tile(s_, parts - 1), tq.ravel()).reshape(parts - 1, n)
+        s_ = np.tile(s_, parts)
         ta, tb = np.concatenate([ta, tq.ravel()]), np.concatenate([tq.ravel(), tb])
         va, vb = np.concatenate([va, vq.ravel()]), np.concatenate([vq.ravel(), vb])
     else:
@@ -320,6 +325,29 @@ def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zone
     return _merge(pr, edges, h, poles, roots)
 
 
+def _recount(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zones: np.ndarray, h: int,
+             poles: np.ndarray) -> np.ndarray:
+    """Counts of `zones` again with the zeros of the other half plane near the real axis divided out.
+
+    Two zeros of ``P`` just across the axis (``|Im u|`` well below the sample spacing, e.g. 0.007 and 0.015
+    ``beta0`` for hysteretic damping at 60 m/s, ``|n| ~ 99``) turn the phase along the bottom side by ``-2 pi``
+    between two samples, invisible to any phase step: the zone is counted one too high. They are found from
+    the zone's own seeds in that half plane and deflated, as the known zeros are.
+    """
+    ns = np.unique(np.rint(0.5 * (edges[zones] + edges[zones + 1]) / pr.b0).astype(int))
+    with np.errstate(all="ignore"):
+        u = pr.seeds(br, ns, -h)
+        roots, _ = newton(pr, br, u, np.full(u.size, pr.sigma), np.full(u.size, float(br.sign)), np.zeros(u.size))
+    roots = roots[np.isfinite(roots) & (np.sign(roots.imag) == -h) & (np.abs(roots.imag) < 0.5 * pr.b0)]
+    with np.errstate(all="ignore"):
+        P, dP = pr.dP_du(br, roots)
+        located = np.abs(P / dP) <= POLE_STEP_RTOL * (1.0 + np.abs(roots))
+    near = unique(np.concatenate([poles, roots[located]]), 1e-7 * pr.b0)
+    near = np.concatenate([near, _mirrored(pr, near)])
+    near = unique(near, 1e-7 * pr.b0)
+    return np.array([count_in_zones(pr, br, edges[i:i + 2], heights[i:i + 1], h, near)[0] for i in zones])
+
+
 def _merge(pr: Problem, edges: np.ndarray, h: int, poles: np.ndarray, roots: np.ndarray) -> np.ndarray:
     """`poles` and the `roots` of half plane `h` within the edges, duplicates merged."""
     roots = roots[(np.sign(roots.imag) == h) & (roots.real >= edges[0]) & (roots.real < edges[-1])]
@@ -330,9 +358,19 @@ def pole_accuracy(pr: Problem, br: Branch, poles: np.ndarray) -> float:
     """Largest Newton step ``|P/P'|`` at `poles`, relative to ``1 + |u|`` (0 for none)."""
     if poles.size == 0:
         return 0.0
+    if br._fixed is not None and np.ndim(br._fixed[0]):  # per-point branches: the circle rule
+        with np.errstate(all="ignore"):
+            P, dP = pr.dP_du(br, poles)
+            step = np.abs(P / dP) / (1.0 + np.abs(poles))
+        return float(np.max(np.where(np.isfinite(step), step, np.inf)))
+    om = pr.omega(poles)
+    h = 1e-7 * (1.0 + np.abs(om))  # forward difference in omega, as the Newton iteration (P' to ~1e-7)
+    L, n = pr.L, poles.size
     with np.errstate(all="ignore"):
-        P, dP = pr.dP_du(br, poles)
-        step = np.abs(P / dP) / (1.0 + np.abs(poles))
+        C, S = np.cos(poles * L), np.sin(poles * L)
+        PP, dd = br.dispersion(np.concatenate([om, om + h]), np.concatenate([C, C]))
+        dP = dd[:n] * (-L * S) - pr.c * (PP[n:] - PP[:n]) / h
+        step = np.abs(PP[:n] / dP) / (1.0 + np.abs(poles))
     return float(np.max(np.where(np.isfinite(step), step, np.inf)))
 
 
@@ -367,7 +405,11 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
         bad = np.nonzero(counted != found_in_zones(edges, heights, poles, h))[0]
         if bad.size:
             poles = repair(pr, br, edges, heights, bad, h, poles, counted)
-            complete &= bool(np.all(counted[bad] == found_in_zones(edges, heights, poles, h)[bad]))
+            found = found_in_zones(edges, heights, poles, h)
+            over = bad[counted[bad] > found[bad]]
+            if over.size:  # perhaps a pair of unknown zeros just across the real axis
+                counted[over] = _recount(pr, br, edges, heights, over, h, poles)
+            complete &= bool(np.all(counted[bad] == found[bad]))
     sel = poles[(poles.real >= lo) & (poles.real < hi)]
     complete &= pole_accuracy(pr, br, sel[np.isin(np.sign(sel.imag), needed)]) <= POLE_STEP_RTOL
     return np.sort_complex(poles), complete, poles.size - n0

@@ -144,7 +144,7 @@ def residue_block(
     *,
     extra_segments: int | None = None,
     rtol: float = 1e-10,
-    guard: str = "auto",
+    guard: str = "always",
     return_info: bool = False,
 ):
     """Block of quasi-receptances by Floquet-pole residues (contour integration).
@@ -201,7 +201,7 @@ def residue_blocks(
     *,
     extra_segments: int | None = None,
     rtol: float = 1e-10,
-    guard: str = "auto",
+    guard: str = "always",
 ) -> list[np.ndarray]:
     """`residue_block` for several ``sigma`` at once, the poles of all blocks found by one Newton iteration.
 
