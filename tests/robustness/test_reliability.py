@@ -108,6 +108,25 @@ def test_guard_does_not_miscount_near_axis_zeros_below_the_real_axis_with_consta
                                   settings=fourail.SolverSettings(guard="always", method="residues")).solve()
 
 
+@pytest.mark.parametrize("K, speed", [(100, 60.0), (100, 80.0), (150, 70.0)])
+def test_guard_does_not_miscount_near_axis_zeros_below_the_real_axis_with_hysteretic_damping(K, speed):
+    """Hysteretic damping, guard on: at K = 100 and 60 m/s zones |n| ~ 94-99 of branch + were counted 3 for 2
+    poles (two zeros of the other half plane at Im u = -0.007 and -0.015 beta0, between two samples of the
+    real-axis side, not images of any pole found) and the block went to the quadrature (9-14 s). The zone is
+    now counted again with those zeros found and divided out: no fallback, the same forces as unguarded."""
+    import warnings as _w
+
+    forces = {}
+    for guard in ("always", "never"):
+        with _w.catch_warnings():
+            _w.simplefilter("error", fourail.errors.ReceptanceFallbackWarning)
+            _w.simplefilter("ignore", fourail.errors.TruncationWarning)
+            res = fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), speed, K,
+                                            settings=fourail.SolverSettings(guard=guard)).solve()
+        forces[guard] = np.asarray(res.coefficients)
+    assert np.max(np.abs(forces["always"] - forces["never"])) <= 1e-12 * np.max(np.abs(forces["never"]))
+
+
 def test_guard_follows_the_tops_with_few_points():
     """Off the real axis the guard follows ``P exp(2 i h u L)``, nearly constant there: a constant-damping block at
     40 m/s, K = 50 takes 2 012 evaluations of ``P`` (4 572 before), the same count of poles."""
