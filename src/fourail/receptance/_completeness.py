@@ -53,7 +53,7 @@ __all__ = ["zone_edges", "count_in_zones", "count_total", "zone_counts", "counte
            "pole_accuracy", "complete_poles"]
 
 _EDGE_SHIFT = 0.0137
-_START_POINTS = 9
+_START_POINTS = 7
 #: First points per beta0 of a side's length (P turns about twice per zone along the real axis).
 _POINTS_PER_ZONE = 8
 #: The same for `count_total` and `zone_counts` (only unsafe intervals refined there: a denser start
