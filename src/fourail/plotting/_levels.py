@@ -9,7 +9,7 @@ import numpy as np
 from ..bands import band_label, band_number, nominal
 from ..errors import InputError
 from ..validation import check_positive
-from ._style import band_ticks, curve_style, legend_outside, level_floor, next_curve
+from ._style import band_ticks, curve_style, legend_outside, level_floor, mark_at, mark_omitted, next_curve
 
 __all__ = ["with_gaps", "band_numbers_or_none", "wavelength_levels",
            "frequency_band_axis"]
@@ -44,9 +44,19 @@ def _floored(lev: np.ndarray, floor: float) -> np.ndarray:
     return np.where(np.isfinite(lev) & (lev >= floor), lev, np.nan)
 
 
+#: Ratio of a 1/3-octave band's upper edge to its centre.
+HALF_BAND = 10.0 ** 0.05
+
+
 def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, str]], speed: float | None = None,
-                      styles: Iterable[dict] | None = None, legend: str = "right", **kwargs: Any) -> Any:
-    """Curves ``(wavelength_m, level_db, label)`` [dB re 1 µm] against wavelength [cm] (``speed``: frequency axis)."""
+                      styles: Iterable[dict] | None = None, legend: str = "right", *, case: str | None = None,
+                      omitted: Iterable[float] = (), omitted_text: str = "band without a level",
+                      marks: dict[str, float] | None = None, **kwargs: Any) -> Any:
+    """Curves ``(wavelength_m, level_db, label)`` [dB re 1 µm] against wavelength [cm] (``speed``: frequency axis).
+
+    ``omitted``: band centres [m] shaded as bands without a level (``omitted_text`` in the legend); ``marks``:
+    legend text -> wavelength [m] drawn as a dotted line; ``case`` heads the legend.
+    """
     from matplotlib.ticker import FuncFormatter, NullFormatter
 
     curves = [(np.asarray(lam, dtype=float), np.asarray(lev, dtype=float), label) for lam, lev, label in curves]
@@ -54,24 +64,36 @@ def wavelength_levels(ax: Any, curves: Iterable[tuple[np.ndarray, np.ndarray, st
     styles = list(styles) if styles is not None else [curve_style(i0 + i) for i in range(len(curves))]
     floor = level_floor(np.concatenate([lev for _, lev, _ in curves]) if curves else [])
     ticks: dict[int, float] = {}
+    drawn = []
     for (lam, lev, label), st in zip(curves, styles):
         numbers = band_numbers_or_none(lam)
         x, y = lam * 100.0, _floored(lev, floor)
+        drawn.append(x[np.isfinite(y)])
         if numbers is not None:
-            ticks.update(zip(numbers.tolist(), lam.tolist()))
+            ticks.update((n, w) for n, w, v in zip(numbers.tolist(), lam.tolist(), y.tolist()) if np.isfinite(v))
             x, y = with_gaps(x, y, numbers)
         ax.plot(x, y, label=label or None, **{**st, **kwargs})
+    omitted = np.asarray(list(omitted), dtype=float)
+    if omitted.size:
+        mark_omitted(ax, [(w * 100.0 / HALF_BAND, w * 100.0 * HALF_BAND) for w in omitted], omitted_text)
+    mark_at(ax, {k: 100.0 * v for k, v in (marks or {}).items()})
     ax.set_xscale("log")
-    xs = np.concatenate([lam for lam, _, _ in curves]) * 100.0 if curves else np.array([])
+    xs = np.concatenate(drawn + [omitted * 100.0, 100.0 * np.asarray(list((marks or {}).values()), dtype=float)])
+    xs = xs if drawn else np.array([])
+    xs = xs[np.isfinite(xs)]
     if xs.size:
-        ax.set_xlim(xs.max() * 1.15, xs.min() / 1.15)
+        old = ax.get_xlim() if i0 else None  # a second result keeps the first's range
+        hi, lo = xs.max() * 1.15, xs.min() / 1.15
+        if old is not None:
+            hi, lo = max(hi, *old), min(lo, *old)
+        ax.set_xlim(hi, lo)
     if ticks:
         n = sorted(ticks, reverse=True)
         band_ticks(ax.xaxis, [ticks[k] * 100.0 for k in n], [band_label(ticks[k], "cm") for k in n], n)
     ax.set_xlabel("Wavelength [cm] (1/3-octave band centres)" if ticks else "Wavelength [cm]")
     ax.set_ylabel("Roughness level [dB re 1 µm]")
     ax.grid(True, which="both", alpha=0.3)
-    legend_outside(ax, where=legend)
+    legend_outside(ax, where=legend, case=case)
     if speed is not None:
         c = check_positive("speed", speed, "m/s")
 

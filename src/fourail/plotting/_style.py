@@ -7,6 +7,8 @@ the `CURVE_GID` curves already on its Axes; marks of the axes (sleepers, limits)
 
 from __future__ import annotations
 
+import functools
+import re
 import textwrap
 from pathlib import Path
 from typing import Any
@@ -35,6 +37,10 @@ CURVE_STYLES = (
 CURVE_GID = "fourail-curve"
 #: ``gid`` of the sleeper marks of `mark_sleepers`.
 SLEEPER_GID = "fourail-sleepers"
+#: ``gid`` of the marks of `mark_at` (cut-offs, limits) and `mark_omitted` (bands without a level).
+MARK_GID, OMITTED_GID = "fourail-mark", "fourail-omitted"
+#: Height of one panel of a figure of stacked panels [inch] (`panel_axes`).
+PANEL_HEIGHT = 2.3
 
 
 def pyplot() -> Any:
@@ -91,22 +97,106 @@ def already_drawn(ax: Any, gid: str) -> bool:
     return any(a.get_gid() == gid for a in (*ax.get_lines(), *ax.collections))
 
 
+def _font_paths() -> tuple[str, ...]:
+    """The font files matplotlib draws text with: every family of ``font.family`` it finds, generic ones expanded."""
+    from matplotlib import font_manager, rcParams
+
+    names: list[str] = []
+    for family in rcParams["font.family"]:
+        key = f"font.{family}"
+        names += list(rcParams[key]) if key in rcParams else [family]
+    paths = [font_manager.findfont(font_manager.FontProperties())]
+    for name in names:
+        try:
+            paths.append(font_manager.findfont(font_manager.FontProperties(family=name), fallback_to_default=False))
+        except ValueError:  # not installed
+            continue
+    return tuple(dict.fromkeys(paths))
+
+
+@functools.lru_cache(maxsize=8)
+def _charmap(paths: tuple[str, ...]) -> frozenset[int]:
+    """Code points the fonts at ``paths`` have a glyph for."""
+    from matplotlib import ft2font
+
+    points: set[int] = set()
+    for path in paths:
+        try:
+            points.update(ft2font.FT2Font(path).get_charmap())
+        except (OSError, RuntimeError):
+            continue
+    return frozenset(points)
+
+
+def drawable(text: str) -> str:
+    """``text`` without the characters no font of matplotlib's ``font.family`` can draw (an emoji, say).
+
+    Such a character would be drawn as an empty box, with a warning naming a source file of matplotlib;
+    spaces left doubled are joined and math text (``$...$``) is kept as it is. A font with the glyphs,
+    put first in ``matplotlib.rcParams["font.sans-serif"]`` (or ``font.family``), keeps them.
+
+    Parameters
+    ----------
+    text : str
+        A title, label or legend entry.
+
+    Returns
+    -------
+    str
+    """
+    text = str(text)
+    if text.isascii():
+        return text
+    known = _charmap(_font_paths())
+    parts = text.split("$") if text.count("$") % 2 == 0 else [text]
+    for i in range(0, len(parts), 2):  # even parts are plain text, odd ones math text
+        kept = "".join(ch for ch in parts[i] if ord(ch) in known or ch.isspace())
+        if kept != parts[i]:
+            kept = re.sub(r"[ \t]{2,}", " ", kept)
+            kept = "\n".join(line.strip() if line.strip() else line for line in kept.split("\n"))
+        parts[i] = kept
+    out = "$".join(parts)
+    return out.strip() if out != text else text
+
+
 def set_title(ax: Any, what: str, case_title: str | None = None) -> Any:
     """Title of a panel: the case's title (when given) above what is drawn, wrapped at `TITLE_WIDTH`."""
-    lines = [textwrap.fill(line, TITLE_WIDTH) for line in ([case_title] if case_title else []) + what.split("\n")]
-    ax.set_title("\n".join(lines), fontsize=TITLE_SIZE)
+    case_title = drawable(case_title) if case_title else ""
+    lines = [textwrap.fill(line, TITLE_WIDTH) for line in ([case_title] if case_title else []) + what.split("\n")
+             if line]
+    ax.set_title(drawable("\n".join(lines)), fontsize=TITLE_SIZE)
     return ax
 
 
-def legend_outside(ax: Any, where: str = "right", **kwargs: Any) -> Any:
-    """A legend right of the axes or below them (``where="below"``), sleepers last; None without labels."""
+#: Longest line of a legend's title naming the case [characters] (wrapped beyond).
+CASE_WIDTH = 34
+#: Longest legend entry kept right of the axes by ``legend_outside(where="auto")`` [characters].
+AUTO_WIDTH = 30
+
+
+def legend_outside(ax: Any, where: str = "right", *, case: str | None = None, **kwargs: Any) -> Any:
+    """A legend right of the axes or below them (``where="below"``), sleepers last; None without labels.
+
+    ``where="auto"``: below when an entry is longer than `AUTO_WIDTH` characters, else right.
+    ``case`` (the case's title) heads the legend, above a ``title`` given; labels and titles are `drawable`.
+    """
     handles, labels = ax.get_legend_handles_labels()
     if not handles:
         return None
     # the marks of the axes (sleepers) after the results, however many results were drawn
     order = sorted(range(len(handles)), key=lambda i: getattr(handles[i], "get_gid", lambda: None)() == SLEEPER_GID)
     opts = {"fontsize": "small", "frameon": False,
-            "handles": [handles[i] for i in order], "labels": [labels[i] for i in order]}
+            "handles": [handles[i] for i in order], "labels": [drawable(labels[i]) for i in order]}
+    head = [textwrap.fill(drawable(case), CASE_WIDTH)] if case and drawable(case) else []
+    if kwargs.get("title") or head:
+        kwargs["title"] = drawable("\n".join(head + ([kwargs["title"]] if kwargs.get("title") else [])))
+        kwargs.setdefault("title_fontsize", "small")
+        kwargs.setdefault("alignment", "left")
+    if where == "auto":  # long entries would squeeze the axes: below them, in as many columns as fit
+        longest = max(len(t) for t in opts["labels"])
+        where = "below" if longest > AUTO_WIDTH else "right"
+        if where == "below":
+            kwargs.setdefault("ncol", 3 if longest <= 28 else 2 if longest <= 48 else 1)
     if where == "below":
         opts.update(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=3)
     else:
@@ -140,13 +230,26 @@ def _tick_step(count: int, most: int, steps: tuple[int, ...]) -> int:
 
 
 def band_ticks(axis: Any, centres: Any, labels: Any, band_numbers: Any, most: int = 12) -> Any:
-    """Ticks at band centres, labelled (nominal) where the band number is a multiple of 1, 3, 6, 9 ... bands."""
+    """Ticks at band centres, labelled (nominal) where the band number is a multiple of 1, 3, 6, 9 ... bands.
+
+    The first and last band of every run of bands (the data's ends, and the bands beside a gap) are labelled
+    too, unless a labelled band lies nearer than half a step: no data point stands at an unlabelled tick alone.
+    """
     from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter, NullLocator
 
     centres = np.asarray(centres, dtype=float)
     numbers = np.asarray(band_numbers, dtype=int)
     step = _tick_step(centres.size, most, (1, 3, 6, 9, 12, 30))
     keep = numbers % step == 0
+    if numbers.size:
+        ordered = np.sort(np.unique(numbers))
+        cut = np.nonzero(np.diff(ordered) > 1)[0]
+        ends = [ordered[0], ordered[-1], *ordered[cut], *ordered[cut + 1]]
+        gap = max(1, (step + 1) // 2)
+        for e in dict.fromkeys(int(v) for v in ends):
+            labelled = numbers[keep]
+            if not np.any(labelled == e) and np.all(np.abs(labelled - e) >= gap):
+                keep |= numbers == e
     axis.set_major_locator(FixedLocator(centres[keep]))
     axis.set_major_formatter(FixedFormatter([lab for lab, k in zip(labels, keep) if k]))
     axis.set_minor_locator(FixedLocator(centres[~keep]) if (~keep).any() else NullLocator())
@@ -228,3 +331,100 @@ def mark_sleepers(ax: Any, x0: float, x1: float, spacing: float) -> Any:
         lo, hi = min(lo, old[0]), max(hi, old[1])
     ax.set_xlim(lo, hi)
     return ax
+
+
+def panel_axes(n: int, *, sharey: bool = True, width: float = FIGSIZE[0]) -> np.ndarray:
+    """``n`` gridded panels stacked in a new figure (constrained layout), sharing the x axis.
+
+    Parameters
+    ----------
+    n : int
+        Number of panels, >= 1.
+    sharey : bool
+        The panels also share the y axis (their curves compare at a glance).
+    width : float
+        Figure width [inch].
+
+    Returns
+    -------
+    numpy.ndarray of matplotlib.axes.Axes
+        The panels, top to bottom.
+    """
+    n = max(int(n), 1)
+    height = 1.3 + (PANEL_HEIGHT if n <= 4 else max(1.5, 9.2 / n)) * n
+    _, axes = pyplot().subplots(n, 1, figsize=(width, height), sharex=True, sharey=sharey, constrained_layout=True,
+                                squeeze=False)
+    axes = axes[:, 0]
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+    return axes
+
+
+def mark_at(ax: Any, marks: dict[str, float] | None, axis: str = "x") -> Any:
+    """Dotted lines at ``marks`` (legend text -> position on the x or y axis), each text once per Axes.
+
+    The marks of a cut-off or a limit: named in the legend, never written over the curves.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    marks : dict of str to float, optional
+        Legend text -> x (or y) value; non-finite values are left out.
+    axis : {"x", "y"}
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    known = {ln.get_label() for ln in ax.get_lines() if ln.get_gid() == MARK_GID}
+    for i, (text, value) in enumerate((marks or {}).items()):
+        if text in known or value is None or not np.isfinite(value):
+            continue
+        line = ax.axvline if axis == "x" else ax.axhline
+        line(float(value), color="0.25", lw=1.1, ls=(0, (1 + 2 * (i % 3), 1.5)), zorder=1.5, gid=MARK_GID,
+             label=text)
+    return ax
+
+
+def mark_omitted(ax: Any, spans: Any, text: str) -> Any:
+    """Shade the x ranges ``spans`` (pairs ``(lo, hi)``) where a band has no level, named once as ``text``.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    spans : iterable of (float, float)
+        The bands' edges on the x axis.
+    text : str
+        Legend text (e.g. why those bands are not drawn).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    spans = [(float(a), float(b)) for a, b in spans]
+    first = not any(p.get_gid() == OMITTED_GID and p.get_label() == text for p in ax.patches)
+    for i, (lo, hi) in enumerate(spans):
+        ax.axvspan(min(lo, hi), max(lo, hi), color="0.9", lw=0.0, zorder=0,
+                   gid=OMITTED_GID, label=text if first and i == 0 else "_omitted")
+    return ax
+
+
+def below_floor_note(count: int, total: int, floor: float, what: str) -> str:
+    """The legend title stating a floor: how many of the values lie below the axis (``""`` when none do).
+
+    Parameters
+    ----------
+    count, total : int
+        Values below the floor, and all values.
+    floor : float
+        The lower end of the axis.
+    what : str
+        The quantity and its unit (``"dB per 10^6 axle passes"``).
+
+    Returns
+    -------
+    str
+    """
+    if count <= 0:
+        return ""
+    return f"{count} of {total} below {floor:g} {what} (not drawn)"

@@ -11,8 +11,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ._style import (FLOOR_DB, curve_style, legend_outside, mark_sleepers, new_axes, next_curve, set_title,
-                     stems, wavelength_ticks)
+from ._style import (CURVE_GID, CURVE_STYLES, FLOOR_DB, curve_style, legend_outside, mark_sleepers, new_axes, next_curve, panel_axes,
+                     set_title, stems, wavelength_ticks)
 
 __all__ = ["plot_force_spectrum", "plot_position_history", "plot_equivalent_roughness"]
 
@@ -72,13 +72,14 @@ def plot_force_spectrum(result: Any, wheels: Sequence[int] | None = None, ax: An
     ax.set_xlabel("Frequency [Hz]")
     ax.set_ylabel("Force amplitude 2|P| [N]")
     set_title(ax, f"Wheel/rail force spectrum (discrete components), {result.speed:g} m/s", title)
-    legend_outside(ax)
+    legend_outside(ax, case=None if label or labels else title)
     return ax
 
 
 def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | None = None, ax: Any = None,
                           labels: Sequence[str] | None = None, samples_per_bay: int = 300,
-                          dynamic_only: bool = False, title: str | None = None, label: str | None = None) -> Any:
+                          dynamic_only: bool = False, title: str | None = None, label: str | None = None,
+                          panels: bool = False) -> Any:
     """Force [kN] of each wheel against its position along the track, sleepers marked.
 
     Parameters
@@ -90,15 +91,36 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
         Points per bay.
     dynamic_only : bool
         Subtract the static load.
+    panels : bool
+        One panel per wheel (a new figure, ``ax`` not used), sharing both axes, each wheel a plain line:
+        wheels whose histories nearly coincide (a bogie) stay readable.
 
     Returns
     -------
-    matplotlib.axes.Axes
+    matplotlib.axes.Axes or numpy.ndarray of them
+        The Axes; with ``panels`` the panels, top to bottom.
     """
+    wheels = list(range(len(result.wheels)) if wheels is None else wheels)
+    if panels:
+        axes = panel_axes(len(wheels))
+        for i, (a, l) in enumerate(zip(axes, wheels)):
+            name = labels[i] if labels else f"{label + ', ' if label else ''}wheel {l} (a = {result.wheels[l].position:g} m)"
+            plot_position_history(result, bays, [l], ax=a, labels=[name], samples_per_bay=samples_per_bay,
+                                  dynamic_only=dynamic_only, title=title if i == 0 else None, label=label)
+            curve = [ln for ln in a.get_lines() if ln.get_gid() == CURVE_GID][-1]
+            curve.set(marker="None", color=CURVE_STYLES[i % len(CURVE_STYLES)]["color"], ls="-")  # a plain line
+            if a.get_legend() is not None:
+                a.get_legend().remove()
+            legend_outside(a, case=title if i == 0 and not label else None)
+            a.set_title("")
+            if i < len(wheels) - 1:
+                a.set_xlabel("")
+        set_title(axes[0], f"Wheel/rail force position-history, {result.speed:g} m/s, "
+                           f"{len(wheels)} wheels, one panel each", title)
+        return axes
     ax = new_axes(ax)
     L = result.sleeper_spacing
     x = np.linspace(0.0, bays * L, bays * samples_per_bay + 1)
-    wheels = range(len(result.wheels)) if wheels is None else wheels
     every = max(1, samples_per_bay // 5)
     i0 = next_curve(ax)
     for i, l in enumerate(wheels):
@@ -113,7 +135,7 @@ def plot_position_history(result: Any, bays: int = 1, wheels: Sequence[int] | No
     ax.set_xlabel(f"Position of the wheel along the track x [m] (sleepers at x = jL, L = {L:g} m)")
     ax.set_ylabel("Dynamic force [kN]" if dynamic_only else "Wheel/rail force [kN]")
     set_title(ax, f"Wheel/rail force position-history, {result.speed:g} m/s", title)
-    legend_outside(ax)
+    legend_outside(ax, case=None if label or labels else title)
     return ax
 
 
@@ -149,5 +171,5 @@ def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, 
     ax.set_xlabel(f"Wavelength L/k [m] (L = {L:g} m), long to short")
     ax.set_ylabel("Equivalent roughness level [dB re 1 µm]")
     set_title(ax, f"Roughness equivalent to the moving axle load, {result.speed:g} m/s", title)
-    legend_outside(ax)
+    legend_outside(ax, case=None if label or labels else title)
     return ax

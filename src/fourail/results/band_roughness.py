@@ -53,6 +53,26 @@ def roughness_lines(result: InteractionResult) -> tuple[np.ndarray, np.ndarray]:
     return lam[order], ms[order]
 
 
+def shortest_roughness_wavelength(result: InteractionResult) -> float:
+    """Shortest wavelength [m] of a roughness line the case was solved for: its cut-off ``c / lambda`` in frequency.
+
+    Lines below ``1e-20`` of the roughness's mean square (FFT rounding noise) do not count.
+
+    Parameters
+    ----------
+    result : InteractionResult (a solved case)
+
+    Returns
+    -------
+    float
+        NaN on a smooth rail.
+    """
+    lam, ms = roughness_lines(result)
+    total = float(np.sum(ms))
+    big = ms > 1e-20 * total if total > 0 else np.zeros(ms.shape, dtype=bool)
+    return float(np.min(lam[big])) if np.any(big) else float("nan")
+
+
 def equivalent_roughness_lines(result: InteractionResult, wheel: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """Wavelengths ``L/k`` [m] and mean squares ``2 |Z_0k|^2`` [m^2] of Eq. (33), long to short.
 

@@ -10,13 +10,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+import numpy as np
+
 from ..bands import FORCE_LEVEL_CONVENTION, band_label
 from ..errors import warnings_json
 from ..outputs import Inputs, Outputs, write_json
 from .band_forces import (LEVEL_FLOOR_DB, ForceBands, ForceBandStatistics, force_band_statistics, force_bands,
                           force_lines)
 from .band_roughness import (EffectiveRoughness, effective_roughness, equivalent_roughness_lines,
-                             mean_effective_roughness, roughness_lines)
+                             mean_effective_roughness, roughness_lines, shortest_roughness_wavelength)
 
 __all__ = [
     "BandLevels",
@@ -48,6 +50,8 @@ class BandLevels(Outputs):
     effective_roughness : EffectiveRoughness
         The total effective roughness (actual part averaged in energy over the realisations).
     contact_filter : ContactFilter or None (the filter applied to the roughness)
+    shortest_wavelength_m : float
+        Shortest roughness wavelength solved for [m] (NaN: smooth rail), the cut-off marked in the figures.
     notes : tuple of WarningMessage
         Loss of contact in any realisation, the truncation check of the first.
     inputs : Inputs or None (the case)
@@ -64,6 +68,7 @@ class BandLevels(Outputs):
     contact_filter: Any = None
     notes: tuple = ()
     inputs: Inputs | None = field(default=None, repr=False)
+    shortest_wavelength_m: float = float("nan")
 
     FILES = {".json": "bands.json", ".csv": "force_bands.csv", ".png": "force_bands.png"}
     COMMAND = "bands"
@@ -163,11 +168,13 @@ class BandLevels(Outputs):
         title = (self.inputs.title if self.inputs else "") or None
         write_json(folder / "bands.json", self.to_dict())
         self.listed.to_csv(folder / "force_bands.csv")
+        cut = self.shortest_wavelength_m
         if wanted("force_bands.png"):
-            plotting.save(self.listed.plot(title=title), folder / "force_bands.png")
+            plotting.save(self.listed.plot(title=title, shortest_wavelength=cut), folder / "force_bands.png")
         self.effective_roughness.to_csv(folder / "effective_roughness.csv")
         if wanted("effective_roughness.png"):
-            plotting.save(self.effective_roughness.plot(title=title), folder / "effective_roughness.png")
+            plotting.save(self.effective_roughness.plot(title=title, shortest_wavelength=cut),
+                          folder / "effective_roughness.png")
 
 
 def _fmt(v: float | None, width: int = 8) -> str:
@@ -200,4 +207,11 @@ def band_levels(results: list, wheel: int = 0, *, complete: bool = True, contact
                       harmonics=first.harmonics, period_bays=first.period_bays, forces=force,
                       statistics=force_band_statistics(list(force)),
                       effective_roughness=effs[0] if len(effs) == 1 else mean_effective_roughness(effs),
-                      contact_filter=contact_filter, notes=tuple(notes), inputs=inputs)
+                      contact_filter=contact_filter, notes=tuple(notes), inputs=inputs,
+                      shortest_wavelength_m=_shortest(shortest_roughness_wavelength(r) for r in results))
+
+
+def _shortest(values: Any) -> float:
+    """The smallest finite value (NaN when there is none)."""
+    finite = [float(v) for v in values if np.isfinite(v)]
+    return min(finite) if finite else float("nan")

@@ -608,8 +608,9 @@ class InteractionResult(Outputs):
         from .. import plotting
 
         title = (self.inputs.title if self.inputs else "") or None
+        history = {"bays": self.period_bays, "panels": len(self.wheels) > 1}  # a panel per wheel: each readable
         for name, kind, options in (("force_spectrum.png", "spectrum", {}),
-                                    ("position_history.png", "history", {"bays": self.period_bays}),
+                                    ("position_history.png", "history", history),
                                     ("equivalent_roughness.png", "equivalent_roughness", {})):
             if wanted(name):
                 plotting.save(self.plot(kind=kind, title=title, **options), folder / name)

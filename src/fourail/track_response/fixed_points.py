@@ -276,6 +276,9 @@ class PassBy(Outputs):
         1/3-octave band numbers of the band levels.
     notes, inputs : tuple of str, Inputs or None
         Validity notes, and the case (`fourail.compute_passby`).
+    shortest_wavelength_m : float
+        Shortest roughness wavelength of the solution [m] (NaN: smooth rail); ``speed`` over it is the
+        roughness's cut-off frequency, marked in ``bands.png``.
     passage_values : dict
         Per history name, ``(points, 2 x wheels)`` values just before and just after each wheel's passage over
         the point, where a history jumps (the shear cusp's velocity jump) or peaks between samples (the fast
@@ -306,6 +309,7 @@ class PassBy(Outputs):
     notes: tuple = ()
     inputs: Inputs | None = field(default=None, repr=False, compare=False)
     passage_values: dict = field(default_factory=dict, repr=False, compare=False)
+    shortest_wavelength_m: float = field(default=float("nan"), compare=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __repr__(self) -> str:
@@ -478,26 +482,32 @@ class PassBy(Outputs):
 
         write_json(folder / "passby.json", self.to_dict())
         self.to_csv(folder / "passby.csv")
-        if self.rail_x_m.size and wanted("rail_displacement.png"):
-            plotting.save(self.plot(quantity="rail_displacement"), folder / "rail_displacement.png")
-        if self.sleeper_index.size and wanted("ballast_force.png"):
-            plotting.save(self.plot(quantity="ballast_force"), folder / "ballast_force.png")
+        title = (self.inputs.title if self.inputs else "") or None
+        histories = (("rail_displacement.png", "rail_displacement", self.rail_x_m.size),
+                     ("pad_force.png", "pad_force", self.sleeper_index.size),
+                     ("ballast_force.png", "ballast_force", self.sleeper_index.size))
+        for name, quantity, count in histories:  # every rail point and sleeper asked for, a panel each
+            if count and wanted(name):
+                plotting.save(self.plot(quantity=quantity, index=None, title=title), folder / name)
         if wanted("bands.png"):
-            plotting.save(plotting.plot_passby_bands(self), folder / "bands.png")
+            plotting.save(plotting.plot_passby_bands(self, title=title), folder / "bands.png")
 
-    def plot(self, ax: Any = None, quantity: str = "rail_displacement", index: int = 0, **kwargs: Any) -> Any:
+    def plot(self, ax: Any = None, quantity: str = "rail_displacement", index: int | None = 0, **kwargs: Any) -> Any:
         """A history with the wheel passages marked (`fourail.plotting.plot_passby_history`).
 
         Parameters
         ----------
-        ax, quantity, index, **kwargs : As `fourail.plotting.plot_passby_history`.
+        ax, quantity, index, **kwargs : As `fourail.plotting.plot_passby_history` (``index=None``: every
+            point, a panel each; ``title`` defaults to the case's title).
 
         Returns
         -------
-        matplotlib.axes.Axes
+        matplotlib.axes.Axes or numpy.ndarray of them
         """
         from ..plotting.track_response import plot_passby_history
 
+        if "title" not in kwargs and "label" not in kwargs and self.inputs is not None and self.inputs.title:
+            kwargs["title"] = self.inputs.title
         return plot_passby_history(self, quantity, index, ax=ax, **kwargs)
 
 
@@ -592,8 +602,11 @@ def passby(
         notes += _hysteretic_distortion(disp, sup["ballast_force"], static, c)
     if spb < 2 * (K + extra_orders) + 2:
         notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")
+    from ..results.band_roughness import shortest_roughness_wavelength
+
     return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, disp, vel, acc, j, xj,
                   sup["pad_force"], sup["ballast_force"], sup["sleeper_displacement"], sup["sleeper_velocity"],
                   sup["sleeper_acceleration"], static, static, bands, tuple(notes),
                   passage_values={k: np.array(v, dtype=float).reshape(len(v), -1) if len(v) else np.zeros((0, 0))
-                                  for k, v in at.items()})
+                                  for k, v in at.items()},
+                  shortest_wavelength_m=shortest_roughness_wavelength(result))
