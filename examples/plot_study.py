@@ -42,20 +42,34 @@ print(ds)
 # %%
 # The force level in three 1/3-octave bands (125, 250, 500 Hz) against the pad stiffness, one
 # line per speed, drawn with matplotlib from the labelled arrays. A band that
-# holds no roughness line at a speed is NaN and not drawn (125 Hz at 60 m/s:
-# no wavelength of the 2-bay period falls in the band 0.43-0.54 m).
+# holds no roughness line at a speed is NaN: the panel's title says which
+# speed is not drawn and why (125 Hz at 60 m/s: no wavelength ``1.2 m / p`` of
+# the 2-bay period falls in the band's 0.43-0.54 m).
+
+import numpy as np
 
 level = ds["force_band_level"].isel(wheel=0)
+period = 2 * 0.6  # the roughness period [m]: 2 bays of the paper track
 bands = (125.0, 250.0, 500.0)  # nominal centres; the coordinate holds the exact ones (10^(n/10))
-fig, axes = pyplot().subplots(1, len(bands), figsize=(10, 3.8), sharey=True, constrained_layout=True)
+fig, axes = pyplot().subplots(1, len(bands), figsize=(10, 4.2), sharey=True, constrained_layout=True)
 for ax, band in zip(axes, bands):
+    title = f"{band:g} Hz band"
     for speed, style in zip(ds["motion.speed"].values, ("o-", "s--")):
-        ax.semilogx(ds["track.pad.stiffness"].values, level.sel({"frequency_band": band}, method="nearest").sel({"motion.speed": speed}),
-                    style, label=f"{speed:g} m/s")
-    ax.set_title(f"{band:g} Hz band")
+        y = level.sel({"frequency_band": band}, method="nearest").sel({"motion.speed": speed})
+        if np.isfinite(y).any():
+            ax.semilogx(ds["track.pad.stiffness"].values, y, style, label=f"{speed:g} m/s")
+            continue
+        # the wavelengths c/f of the band at this speed hold no line p of the period (lambda = period / p)
+        short, long = speed / (band * 10**0.05), speed / (band / 10**0.05)
+        title += (f"\n{speed:g} m/s not drawn: no roughness line\nof the {period:g} m period in "
+                  f"{short:.2f}-{long:.2f} m")
+    ax.set_title(title, fontsize=9.5)
     ax.set_xlabel("pad stiffness [N/m]")
     ax.grid(True, which="both", alpha=0.3)
 axes[0].set_ylabel("force level [dB re 1 N, rms]")
-axes[-1].legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
-fig.suptitle(base["title"])
+entries = {}  # every speed once, from whichever panel drew it
+for ax in axes:
+    entries.update({lab: h for h, lab in zip(*ax.get_legend_handles_labels()) if lab not in entries})
+axes[-1].legend(entries.values(), entries.keys(), loc="upper left", bbox_to_anchor=(1.02, 1.0))
+fig.suptitle(f"{base['title']}: force in 1/3-octave bands, wheel 0")
 save(fig, "study_pad_stiffness.png")

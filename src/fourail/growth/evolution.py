@@ -171,6 +171,7 @@ def evolve(
         period_length=model.period_length, updates=int(updates), warnings_list=tuple(warn),
         timing_s={"total": total, "solves": model.timing["solve"] - s0, "wear": model.timing["wear"] - w0},
         positions=model.positions(), profiles=tuple(model.to_samples(snaps[u][0]) for u in keys),
+        traffic=tuple(model.traffic),
     )
 
 

@@ -119,7 +119,7 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
         moving_roughness=mr, speed=speed, period_bays=N, sleeper_spacing=L, harmonics=K,
         smooth_rail_wavelength_m=L / so[pos], smooth_rail_depth_m_per_million=2 * np.abs(sc[pos]) * per,
         mean_wear_mm_per_million_passes=model.mean_depth_per_cycle() * per * 1e3,
-        axles_per_cycle=model.axles_per_cycle, linearisation=about,
+        axles_per_cycle=model.axles_per_cycle, linearisation=about, traffic=tuple(model.traffic),
         eigenvectors=tuple(vecs[i] for i in order) if vectors else (), fastest_pattern=best[1] or (),
         timing_s={"rates": time.perf_counter() - t0, "solves": model.timing["solve"] - solve0,
                   "factorise": model.timing["factorise"]},

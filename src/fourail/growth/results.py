@@ -56,6 +56,8 @@ class GrowthRates(Outputs):
         Wall-clock seconds (``rates``, ``solves``, ``factorise``).
     inputs : Inputs or None
         The case (`fourail.compute_growth_rates`).
+    traffic : tuple of Traffic
+        The traffic of one cycle (named in the figures).
     """
 
     wavelength_m: np.ndarray
@@ -78,6 +80,7 @@ class GrowthRates(Outputs):
     fastest_pattern: tuple = ()
     timing_s: dict = field(default_factory=dict)
     inputs: Inputs | None = field(default=None, repr=False)
+    traffic: tuple = field(default=(), repr=False)
 
     FILES = {".json": "growth.json", ".csv": "growth_rates.csv", ".png": "growth_rates.png"}
     COMMAND = "growth"
@@ -121,7 +124,7 @@ class GrowthRates(Outputs):
         if wanted("growth_rates.png"):
             from .. import plotting
 
-            plotting.save(self.plot().figure, folder / "growth_rates.png")
+            plotting.save(self.plot(), folder / "growth_rates.png")
         write_json(folder / "growth.json", self.document_dict())
 
     def fastest(self, shortest: float = 0.0) -> dict[str, float]:
@@ -210,7 +213,7 @@ class GrowthRates(Outputs):
 
         Parameters
         ----------
-        ax, **kwargs : As `fourail.plotting.plot_growth_rates` (``title``, ``label``).
+        ax, **kwargs : As `fourail.plotting.plot_growth_rates` (``title``, default the case's title; ``label``).
 
         Returns
         -------
@@ -218,6 +221,8 @@ class GrowthRates(Outputs):
         """
         from ..plotting.growth import plot_growth_rates
 
+        if "title" not in kwargs and "label" not in kwargs and self.inputs is not None and self.inputs.title:
+            kwargs["title"] = self.inputs.title
         return plot_growth_rates(self, ax=ax, **kwargs)
 
 
@@ -251,6 +256,8 @@ class GrowthEvolution(Outputs):
         Roughness [m], positive upwards, at `positions` at each output.
     rates, inputs : GrowthRates or None, Inputs or None
         The growth rates of the same model (`fourail.evolve_roughness`), and the case.
+    traffic : tuple of Traffic
+        The traffic of one cycle (named in the figures).
     """
 
     FILES = {".json": "growth.json", ".csv": "growth_rates.csv", ".png": "growth_rates.png"}
@@ -270,6 +277,7 @@ class GrowthEvolution(Outputs):
     profiles: tuple = ()
     rates: GrowthRates | None = None
     inputs: Inputs | None = field(default=None, repr=False)
+    traffic: tuple = field(default=(), repr=False)
 
     def document_dict(self) -> dict[str, Any]:
         """``growth.json``: the case's ``title``, the rates (`GrowthRates.to_dict`) and the evolution."""
@@ -310,7 +318,7 @@ class GrowthEvolution(Outputs):
         self.to_csv(folder / "growth_spectra.csv")
         self.profiles_to_csv(folder / "growth_profiles.csv")
         if wanted("growth_spectra.png"):
-            plotting.save(self.plot().figure, folder / "growth_spectra.png")
+            plotting.save(self.plot(), folder / "growth_spectra.png")
         write_json(folder / "growth.json", self.document_dict())
 
     def __repr__(self) -> str:
@@ -396,7 +404,7 @@ class GrowthEvolution(Outputs):
 
         Parameters
         ----------
-        ax, **kwargs : As `fourail.plotting.plot_growth_spectra` (``title``, ``label``).
+        ax, **kwargs : As `fourail.plotting.plot_growth_spectra` (``title``, default the case's title; ``label``).
 
         Returns
         -------
@@ -404,4 +412,6 @@ class GrowthEvolution(Outputs):
         """
         from ..plotting.growth import plot_growth_spectra
 
+        if "title" not in kwargs and "label" not in kwargs and self.inputs is not None and self.inputs.title:
+            kwargs["title"] = self.inputs.title
         return plot_growth_spectra(self, ax=ax, **kwargs)

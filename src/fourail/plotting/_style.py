@@ -189,7 +189,9 @@ def legend_outside(ax: Any, where: str = "right", *, case: str | None = None, **
             "handles": [handles[i] for i in order], "labels": [drawable(labels[i]) for i in order]}
     head = [textwrap.fill(drawable(case), CASE_WIDTH)] if case and drawable(case) else []
     if kwargs.get("title") or head:
-        kwargs["title"] = drawable("\n".join(head + ([kwargs["title"]] if kwargs.get("title") else [])))
+        own = [textwrap.fill(line, 2 * CASE_WIDTH if where == "below" else CASE_WIDTH + 6)
+               for line in str(kwargs["title"]).split("\n")] if kwargs.get("title") else []
+        kwargs["title"] = drawable("\n".join(head + own))
         kwargs.setdefault("title_fontsize", "small")
         kwargs.setdefault("alignment", "left")
     if where == "auto":  # long entries would squeeze the axes: below them, in as many columns as fit

@@ -32,7 +32,7 @@ def _band_ticks(ax: Any) -> None:
 
 
 def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True, label: str | None = None,
-                     **kwargs: Any) -> Any:
+                     title: str | None = None, **kwargs: Any) -> Any:
     """Decay rate [dB/m] per 1/3-octave band in the standard's form: log rate axis, bands equidistant.
 
     The x axis is the band number ``round(10 log10 f)``, so tracks computed over different bands line up;
@@ -45,7 +45,7 @@ def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True, label:
         ``minimum_measurable_db_per_m``.
     floquet : bool
         Also draw the decay of the propagating Floquet wave (same colour, thin, no marker).
-    ax, label : As `plot_force_spectrum` (default label ``"EN 15461 decay rate"``).
+    ax, label, title : As `plot_force_spectrum` (default label ``"EN 15461 decay rate"``).
     **kwargs
         Style passed to ``ax.plot`` of the decay rate (e.g. ``color``, ``ls``, ``marker``).
 
@@ -71,10 +71,12 @@ def plot_decay_rates(rates: Any, ax: Any = None, *, floquet: bool = True, label:
                    label="DR_min = 4.343/x_max" if first else f"DR_min = {drmin:.3g} dB/m")
     ax.set_yscale("log")
     _band_ticks(ax)
-    ax.set_xlabel("one-third-octave band [Hz]")
-    ax.set_ylabel("decay rate [dB/m]")
+    ax.set_xlabel("1/3-octave band centre frequency [Hz]")
+    ax.set_ylabel("Decay rate [dB/m]")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    what = getattr(rates, "title", "") or "EN 15461 track decay rate"
+    set_title(ax, what[:1].upper() + what[1:], title)
+    legend_outside(ax, case=None if label else title)
     return ax
 
 

@@ -253,7 +253,7 @@ class DecayRates(Outputs):
 
         Parameters
         ----------
-        ax, **kwargs : As `fourail.plotting.plot_decay_rates`.
+        ax, **kwargs : As `fourail.plotting.plot_decay_rates` (``title`` defaults to the case's title).
 
         Returns
         -------
@@ -261,6 +261,8 @@ class DecayRates(Outputs):
         """
         from ..plotting.track_response import plot_decay_rates
 
+        if "title" not in kwargs and "label" not in kwargs and self.inputs is not None and self.inputs.title:
+            kwargs["title"] = self.inputs.title
         return plot_decay_rates(self, ax=ax, **kwargs)
 
 
