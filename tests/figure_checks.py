@@ -1,4 +1,12 @@
-"""Checks of a drawn figure: labelled axes with units, tick labels that do not overlap, and a recorder of saves.
+"""Checks of a drawn figure, and a recorder of saves.
+
+A figure passes when it has a title; every axis with tick labels has a label
+with a [unit]; no two tick labels overlap; no title, axis label or legend is
+cut off by the figure's edge; every series named in a legend has a point in
+view; and no series is hidden under another (the same points to within a
+pixel, covered by a later line at least as wide with the same or solid
+dashes, its markers, if any, on the same points). `missing_series` says
+which requested series a figure does not name.
 
 `recording_saves` wraps `fourail.plotting.save` so that every figure a command
 writes is checked (with the renderer's text bounding boxes) just before it is
@@ -71,9 +79,88 @@ def _clipped_texts(fig, renderer) -> list[str]:
     return out
 
 
+#: Distance [pixels] within which two series' points coincide.
+COINCIDE_PX = 1.0
+_NO_MARKER = {None, "", " ", "None", "none"}
+
+
+def _display_points(line) -> np.ndarray:
+    """The line's points in display coordinates (NaN where a coordinate is missing)."""
+    x = np.asarray(line.get_xdata(orig=False), dtype=float).ravel()
+    y = np.asarray(line.get_ydata(orig=False), dtype=float).ravel()
+    if x.size != y.size:
+        return np.zeros((0, 2))
+    pts = np.column_stack([x, y])
+    ok = np.all(np.isfinite(pts), axis=1)
+    out = np.full(pts.shape, np.nan)
+    with np.errstate(all="ignore"):
+        if ok.any():
+            out[ok] = line.get_transform().transform(pts[ok])
+    return out
+
+
+def _series(ax) -> list:
+    """The data series of an Axes: its visible lines with a legend label or fourail's curve tag."""
+    return [ln for ln in ax.get_lines() if ln.get_visible()
+            and (not ln.get_label().startswith("_") or ln.get_gid() == "fourail-curve")]
+
+
+def _in_view(ax, pts: np.ndarray) -> bool:
+    box = ax.bbox
+    ok = np.all(np.isfinite(pts), axis=1)
+    p = pts[ok]
+    return bool(np.any((p[:, 0] >= box.x0 - 1) & (p[:, 0] <= box.x1 + 1) & (p[:, 1] >= box.y0 - 1)
+                       & (p[:, 1] <= box.y1 + 1)))
+
+
+def _covers(top, under) -> bool:
+    """Whether line `top`, drawn over `under` on the same points, hides it."""
+    if top.get_alpha() not in (None, 1, 1.0):
+        return False
+    marker_under = under.get_marker() if under.get_marker() not in _NO_MARKER else None
+    if marker_under is not None and (top.get_marker() != marker_under or top.get_markevery() != under.get_markevery()
+                                     or top.get_markersize() < under.get_markersize()):
+        return False  # the lower series' markers show
+    ls_under = under.get_linestyle()
+    if ls_under in ("None", "", " ", "none"):
+        return marker_under is not None
+    ls_top = top.get_linestyle()
+    same_dashes = ls_top == ls_under and (getattr(top, "_unscaled_dash_pattern", None)
+                                          == getattr(under, "_unscaled_dash_pattern", None))
+    return (ls_top == "-" or same_dashes) and top.get_linewidth() >= under.get_linewidth() - 1e-9
+
+
+def _hidden(ax) -> list[str]:
+    """Series drawn under another one that covers them."""
+    lines = _series(ax)
+    order = sorted(range(len(lines)), key=lambda i: (lines[i].get_zorder(), i))  # drawing order
+    points = {i: _display_points(lines[i]) for i in order}
+    out = []
+    for a_pos, i in enumerate(order):
+        pa = points[i]
+        if pa.shape[0] == 0 or not np.isfinite(pa).any():
+            continue
+        for j in order[a_pos + 1:]:
+            pb = points[j]
+            if pb.shape != pa.shape or not np.array_equal(np.isnan(pa), np.isnan(pb)):
+                continue
+            ok = np.isfinite(pa)
+            if np.max(np.abs(pa[ok] - pb[ok])) <= COINCIDE_PX and _covers(lines[j], lines[i]):
+                out.append(f"series {lines[i].get_label()!r} is hidden under {lines[j].get_label()!r}")
+                break
+    return out
+
+
+def _has_title(fig) -> bool:
+    titles = [fig.get_suptitle()] + [ax.get_title(loc=loc) for ax in fig.axes if ax.get_visible()
+                                     for loc in ("center", "left", "right")]
+    return any(t.strip() for t in titles if t)
+
+
 def figure_problems(fig) -> list[str]:
-    """What is wrong with a figure: an axis with tick labels but no label with a [unit], overlapping tick labels,
-    a title, axis label or legend cut off by the figure's edge.
+    """What is wrong with a figure: no title, an axis with tick labels but no label with a [unit], overlapping
+    tick labels, a title, axis label or legend cut off by the figure's edge, a series named in a legend with
+    nothing in view, a series hidden under another.
 
     Parameters
     ----------
@@ -90,10 +177,16 @@ def figure_problems(fig) -> list[str]:
     problems = []
     fallback = {"x": fig.get_supxlabel(), "y": fig.get_supylabel()}
     problems.extend(_clipped_texts(fig, renderer))
+    if not _has_title(fig):
+        problems.append("the figure has no title")
     for ax in _all_axes(fig):
         if not ax.get_visible() or not ax.axison:
             continue
         name = (ax.get_title() if hasattr(ax, "get_title") else "") or type(ax).__name__
+        for line in _series(ax):
+            if not line.get_label().startswith("_") and not _in_view(ax, _display_points(line)):
+                problems.append(f"{name!r}: series {line.get_label()!r} has nothing in view")
+        problems.extend(f"{name!r}: {p}" for p in _hidden(ax))
         for which, axis in (("x", ax.xaxis), ("y", ax.yaxis)):
             if not axis.get_visible():
                 continue
@@ -112,8 +205,27 @@ def figure_problems(fig) -> list[str]:
     return problems
 
 
+def missing_series(texts: list[str], expected: list[str]) -> list[str]:
+    """The expected series names (``"x = 0.3 m"``, ``"wheel 1"``) no title, legend entry or text names.
+
+    Parameters
+    ----------
+    texts : list of str
+        The figure's texts (`figure_texts`).
+    expected : list of str
+        What must be named somewhere.
+
+    Returns
+    -------
+    list of str
+        The missing ones.
+    """
+    flat = [" ".join(t.split()) for t in texts]  # a title wrapped over lines names it still
+    return [e for e in expected if not any(e in t for t in flat)]
+
+
 def figure_texts(fig) -> list[str]:
-    """The titles of a figure: its suptitle, every panel's title and every legend's title.
+    """The titles of a figure: its suptitle, every panel's title and texts, every legend's title and entries.
 
     Parameters
     ----------
@@ -127,6 +239,7 @@ def figure_texts(fig) -> list[str]:
     texts = [fig.get_suptitle()]
     for ax in fig.axes:
         texts.append(ax.get_title())
+        texts.extend(t.get_text() for t in ax.texts)
         leg = ax.get_legend()
         if leg is not None:
             texts.append(leg.get_title().get_text())

@@ -168,8 +168,26 @@ def set_title(ax: Any, what: str, case_title: str | None = None) -> Any:
     return ax
 
 
-#: Longest line of a legend's title naming the case [characters] (wrapped beyond).
-CASE_WIDTH = 34
+#: Longest line of a legend's title naming the case [characters] (wrapped beyond, two lines at most).
+CASE_WIDTH = 28
+
+
+def case_heading(case: str) -> str:
+    """The case's title as a legend's heading: `drawable`, wrapped at `CASE_WIDTH`, cut after two lines (…).
+
+    Parameters
+    ----------
+    case : str
+        The case's title (the figure's title holds it whole).
+
+    Returns
+    -------
+    str
+    """
+    lines = textwrap.wrap(drawable(case), CASE_WIDTH)
+    if len(lines) > 2:
+        lines = [lines[0], textwrap.shorten(" ".join(lines[1:]), CASE_WIDTH, placeholder=" …")]
+    return "\n".join(lines)
 #: Longest legend entry kept right of the axes by ``legend_outside(where="auto")`` [characters].
 AUTO_WIDTH = 30
 
@@ -187,9 +205,9 @@ def legend_outside(ax: Any, where: str = "right", *, case: str | None = None, **
     order = sorted(range(len(handles)), key=lambda i: getattr(handles[i], "get_gid", lambda: None)() == SLEEPER_GID)
     opts = {"fontsize": "small", "frameon": False,
             "handles": [handles[i] for i in order], "labels": [drawable(labels[i]) for i in order]}
-    head = [textwrap.fill(drawable(case), CASE_WIDTH)] if case and drawable(case) else []
+    head = [case_heading(case)] if case and drawable(case) else []
     if kwargs.get("title") or head:
-        own = [textwrap.fill(line, 2 * CASE_WIDTH if where == "below" else CASE_WIDTH + 6)
+        own = [textwrap.fill(line, 2 * CASE_WIDTH + 10 if where == "below" else CASE_WIDTH + 10)
                for line in str(kwargs["title"]).split("\n")] if kwargs.get("title") else []
         kwargs["title"] = drawable("\n".join(head + own))
         kwargs.setdefault("title_fontsize", "small")
@@ -260,10 +278,10 @@ def band_ticks(axis: Any, centres: Any, labels: Any, band_numbers: Any, most: in
 
 
 def wavelength_ticks(axis: Any, spacing: float, shortest: float, scale: float = 1.0) -> Any:
-    """Ticks at wavelengths ``L/k``, ``k`` = 1, 2, 3, 5, 10, 20, ... to ``shortest`` (``scale``: axis unit per m)."""
+    """Ticks at wavelengths ``L/k``, ``k`` = 1, 2, 3, 5, 10, 20, 50, ... to ``shortest`` (``scale``: axis unit per m)."""
     from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter
 
-    orders = [k * 10**d for d in range(6) for k in (1, 2, 3, 5)]
+    orders = [k * 10**d for d in range(6) for k in ((1, 2, 3, 5) if d == 0 else (1, 2, 5))]
     orders = [k for k in orders if spacing / k >= shortest * (1 - 1e-9)]
     ticks = [spacing / k * scale for k in orders]
     axis.set_major_locator(FixedLocator(ticks))

@@ -73,7 +73,7 @@ def plot_receptance(frequency_hz: np.ndarray, curves: dict[str, np.ndarray], ax:
     ap.set_xlabel("Frequency [Hz]")
     for a in (am, ap):
         a.grid(True, which="both", alpha=0.3)
-    legend_outside(am)
+    legend_outside(am, case=case_title)
     if title or case_title:
         set_title(am, title or "", case_title)
     return np.array([am, ap], dtype=object)

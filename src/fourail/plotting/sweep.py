@@ -47,5 +47,5 @@ def plot_sweep(sweeps: Sequence[Any], wheel: int = 0, ax: Any = None, *, total: 
     part = "total force" if total else "force due to the roughness"
     set_title(ax, f"Harmonic roughness of amplitude {amp0 * 1e6:g} µm: {part} at the excitation frequency, "
                   f"wheel {wheel}, {speeds} m/s", title)
-    legend_outside(ax, title="speed")
+    legend_outside(ax, case=None if label else title, title="speed")
     return ax

@@ -63,5 +63,5 @@ def plot_contact_force(
     if what is None:
         what = "Wheel/rail contact force" + (f", {speed:g} m/s" if speed is not None else "")
     set_title(ax, what, title)
-    legend_outside(ax)
+    legend_outside(ax, case=title)
     return ax
