@@ -44,10 +44,10 @@ wheel = fourail.paper_wheel()
 traffic = (Traffic((wheel,), 40.0),)  # one wheel at 40 m/s, one pass per traffic cycle
 
 
-def growth_case(law, roughness=None):
+def growth_case(law, roughness=None, title=""):
     """The paper wheel at 40 m/s wearing the paper track by `law`, period N bays, truncation K."""
     return fourail.Case(track, wheel, 40.0, roughness, solver=fourail.SolverSettings(harmonics=K),
-                        growth=GrowthSetup(wear=law, traffic=traffic, period_bays=N))
+                        growth=GrowthSetup(wear=law, traffic=traffic, period_bays=N), title=title)
 
 
 # The default relaxation length of the tangential force is the Hertz
@@ -56,14 +56,14 @@ def growth_case(law, roughness=None):
 for relaxation in (0.0, None):
     law = WearLaw(wear_coefficient=1e-13, creepage=0.003, traction_coefficient=0.3,
                   relaxation_length=relaxation)
-    rates = fourail.compute_growth_rates(growth_case(law))
+    title = "Paper track and wheel, relaxation length " + ("a" if relaxation is None else f"{relaxation:g} m")
+    rates = fourail.compute_growth_rates(growth_case(law, title=title))
     fast = rates.fastest()
     print(law)
     print(f"  fastest growth {fast['rate_db_per_million_passes']:.1f} dB per 10^6 passes at "
           f"{fast['wavelength_m'] * 1e3:.1f} mm ({fast['frequency_hz']:.0f} Hz at 40 m/s)")
 print(f"mean wear {rates.mean_wear_mm_per_million_passes:.2f} mm per 10^6 axle passes")
-ax = rates.plot()
-ax.set_title("Paper track and wheel, 40 m/s, relaxation length a")
+ax = rates.plot()  # titled with the case and its traffic
 save(ax, "growth_rates.png")
 
 # %%
@@ -81,10 +81,10 @@ save(ax, "growth_rates.png")
 L = track.sleeper_spacing
 x, z = realise_profile(load_spectrum_preset("iso3095"), N * L, seed=3)
 initial = Profile.from_samples(x, z, N, L, shortest_wavelength=L / K)
-evolution = fourail.evolve_roughness(growth_case(law, initial), passes=1e6, updates=updates, at=[2e5, 1e6])
+evolution = fourail.evolve_roughness(growth_case(law, initial, "Paper track and wheel, ISO 3095 roughness over 12 m"),
+                                     passes=1e6, updates=updates, at=[2e5, 1e6])
 print(evolution)
 for w in evolution.warnings():
     print("warning:", w)
 ax = evolution.plot()
-ax.set_title("Roughness spectra after 0, 2e5 and 1e6 axle passes")
 save(ax, "growth_spectra.png")

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..errors import InputError
 from ._levels import wavelength_levels
-from ._style import new_axes
+from ._style import new_axes, set_title
 
 __all__ = ["plot_spectrum", "legend_name"]
 
@@ -60,6 +60,8 @@ def plot_spectrum(
     spectrum: Any,
     ax: Any = None,
     speed: float | None = None,
+    *,
+    title: str | None = None,
     **kwargs: Any,
 ) -> Any:
     """Plot band levels [dB re 1 µm] against wavelength, long to short.
@@ -73,6 +75,8 @@ def plot_spectrum(
     ax : As `plot_force_spectrum`.
     speed : float, optional
         Running speed ``c`` [m/s], > 0: adds a secondary axis of frequency ``c / lambda`` [Hz].
+    title : str, optional
+        The case's title, above the panel's own (``"Roughness in 1/3-octave bands"``).
     **kwargs
         Passed to ``ax.plot``; ``label`` (a string, or one per spectrum) replaces the spectra's names.
 
@@ -89,4 +93,6 @@ def plot_spectrum(
         raise InputError(f"label: one label per spectrum ({len(spectra)}), got {len(labels)}")
     curves = [(s.wavelength_m, s.level_db, legend_name(s) if lab is None else lab)
               for s, lab in zip(spectra, labels)]
-    return wavelength_levels(ax, curves, speed=speed, **kwargs)
+    wavelength_levels(ax, curves, speed=speed, **kwargs)
+    set_title(ax, "Roughness in 1/3-octave bands" + (f", frequency at {speed:g} m/s" if speed else ""), title)
+    return ax

@@ -250,7 +250,8 @@ class RoughnessSpectrum:
         ax : matplotlib Axes, optional
             Axes to draw on (default: a new figure).
         **kwargs
-            Passed to `plot_spectrum` (``speed`` [m/s] adds a frequency axis; the rest goes to ``ax.plot``).
+            Passed to `plot_spectrum` (``speed`` [m/s] adds a frequency axis, ``title`` names the case; the rest
+            goes to ``ax.plot``).
 
         Returns
         -------
