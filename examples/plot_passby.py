@@ -45,15 +45,20 @@ print(f"sleeper 0: peak ballast force {sleeper['peak_ballast_force_n'] / 1e3:.1f
 
 # %%
 # The rail displacement at mid-span and the ballast force under sleeper 0
-# during the pass: the four wheels (two bogies) are marked.
+# during the pass: the four wheels (two bogies) are marked, and the force
+# figure shows the sleeper's static peak (``c -> 0``) beside the dynamic one.
+# ``index=None`` draws every rail point (or sleeper) asked for, a panel each,
+# as ``fourail passby --out`` does.
 
-save(pb.plot(quantity="rail_displacement"), "passby_rail_displacement.png")
-save(pb.plot(quantity="ballast_force"), "passby_ballast_force.png")
+save(pb.plot(quantity="rail_displacement", title=case.title), "passby_rail_displacement.png")
+save(pb.plot(quantity="ballast_force", title=case.title), "passby_ballast_force.png")
 
 # %%
 # 1/3-octave velocity levels over the pass (dB re 1e-9 m/s) of the rail and
-# the sleeper. The roughness line at 500 Hz stands out in both; above it (with
-# the full settings, up to 5 kHz) the sleeper, isolated by the pad, moves far
-# less than the rail.
+# the sleeper. The roughness line at 500 Hz stands out in both (the dotted
+# line marks it: the roughness's cut-off, its shortest wavelength at 40 m/s);
+# above it (with the full settings, up to 5 kHz) only the moving axle load
+# excites the track, and the sleeper, isolated by the pad, moves far less
+# than the rail.
 
-save(plot_passby_bands(pb), "passby_bands.png")
+save(plot_passby_bands(pb, title=case.title), "passby_bands.png")

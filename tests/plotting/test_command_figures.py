@@ -79,7 +79,7 @@ RUNS = {
                 "bands.png": ["rail at x = 0 m", "rail at x = 0.3 m", "sleeper at 0 m", "sleeper at 0.6 m",
                               "cut-off c/λ_min = 800 Hz"]}),
     "growth": (["--passes", "1e4", "--updates", "4"],
-               {"growth_rates.png": ["freight 1 pass of 2 axles at 30 m/s", "passenger 2 passes", "eigenvalues"],
+               {"growth_rates.png": ["freight: 1 pass of 2 axles at 30 m/s", "passenger: 2 passes", "eigenvalues"],
                 "growth_spectra.png": ["freight", "passenger", "initial roughness", "after 10,000 axle passes"]}),
     "decay": (["--per-band", "3", "--fmin", "100", "--fmax", "2000"],
               {"decay_rates.png": ["EN 15461 decay rate", "ISO 3095 minimum"]}),

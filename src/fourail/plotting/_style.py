@@ -193,7 +193,7 @@ AUTO_WIDTH = 30
 
 
 def legend_outside(ax: Any, where: str = "right", *, case: str | None = None, **kwargs: Any) -> Any:
-    """A legend right of the axes or below them (``where="below"``), sleepers last; None without labels.
+    """A legend right of the axes or below them (``where="below"``), marks last; None without labels.
 
     ``where="auto"``: below when an entry is longer than `AUTO_WIDTH` characters, else right.
     ``case`` (the case's title) heads the legend, above a ``title`` given; labels and titles are `drawable`.
@@ -201,8 +201,12 @@ def legend_outside(ax: Any, where: str = "right", *, case: str | None = None, **
     handles, labels = ax.get_legend_handles_labels()
     if not handles:
         return None
-    # the marks of the axes (sleepers) after the results, however many results were drawn
-    order = sorted(range(len(handles)), key=lambda i: getattr(handles[i], "get_gid", lambda: None)() == SLEEPER_GID)
+    # the marks of the axes (sleepers, limits, cut-offs) after the results, however many results were drawn
+    def is_mark(handle: Any) -> bool:
+        gid = str(getattr(handle, "get_gid", lambda: None)() or "")
+        return gid.startswith("fourail-") and gid != CURVE_GID
+
+    order = sorted(range(len(handles)), key=lambda i: is_mark(handles[i]))
     opts = {"fontsize": "small", "frameon": False,
             "handles": [handles[i] for i in order], "labels": [drawable(labels[i]) for i in order]}
     head = [case_heading(case)] if case and drawable(case) else []

@@ -20,7 +20,7 @@ GROWTH_FLOOR_DB = 30.0
 
 
 def traffic_text(traffic: Sequence[Any]) -> str:
-    """The traffic of one cycle in words: ``"traffic per cycle: freight 1 pass of 4 axles at 30 m/s; ..."``.
+    """The traffic of one cycle in words: ``"traffic per cycle, freight: 1 pass of 4 axles at 30 m/s; ..."``.
 
     Parameters
     ----------
@@ -37,9 +37,9 @@ def traffic_text(traffic: Sequence[Any]) -> str:
         axles = int(getattr(t, "axles", len(getattr(t, "wheels", ())) or 1))
         name = str(getattr(t, "label", "") or "").strip() or (f"entry {i + 1}" if len(traffic) > 1 else "")
         passes = float(t.passes)
-        parts.append(f"{name + ' ' if name else ''}{passes:g} pass{'' if passes == 1 else 'es'} of {axles} "
+        parts.append(f"{name + ': ' if name else ''}{passes:g} pass{'' if passes == 1 else 'es'} of {axles} "
                      f"axle{'' if axles == 1 else 's'} at {float(t.speed):g} m/s")
-    return ("traffic per cycle: " + "; ".join(parts)) if parts else ""
+    return ("traffic per cycle, " + "; ".join(parts)) if parts else ""
 
 
 def _rate_limits(ax: Any) -> tuple[float, float, float]:
