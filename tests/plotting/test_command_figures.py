@@ -126,3 +126,63 @@ def test_every_png_of_a_command_passes_every_check(tmp_path, capsys, command):
         assert not missing_series(texts, expected[name]), (name, missing_series(texts, expected[name]), texts)
     glyphs = [str(w.message) for w in caught if "Glyph" in str(w.message)]
     assert not glyphs and "Glyph" not in err, glyphs or err
+
+
+LOCOMOTIVE = f"""
+title = "{TITLE}, four axles"
+[track]
+preset = "paper"
+[[wheels]]
+position = 0.0
+[[wheels]]
+position = -2.5
+[[wheels]]
+position = -10.0
+[[wheels]]
+position = -12.5
+[motion]
+speed = 60.0
+[roughness]
+type = "spectrum"
+preset = "iso3095"
+period_bays = 20
+seed = 3
+shortest_wavelength = 0.04
+[solver]
+harmonics = 20
+[wear]
+period_bays = 20
+[[traffic]]
+passes = 1
+label = "locomotive"
+"""
+
+#: The heavier variants: the four-axle case of the report, a 20-bay roughness period (growth rates from -200 dB).
+HEAVY = {
+    "passby": (["--positions", "0,0.15,0.3", "--sleepers", "0,1,2"],
+               {"rail_displacement.png": ["x = 0 m", "x = 0.15 m", "x = 0.3 m"],
+                "pad_force.png": ["j = 0", "j = 1", "j = 2"], "ballast_force.png": ["j = 0", "j = 1", "j = 2"],
+                "bands.png": ["x = 0.15 m", "sleeper at 1.2 m", "cut-off c/λ_min = 1500 Hz"]}),
+    "growth": (["--passes", "1e5", "--updates", "5"],
+               {"growth_rates.png": ["locomotive: 1 pass of 4 axles at 60 m/s", "patterns below"],
+                "growth_spectra.png": ["locomotive", "initial roughness"]}),
+    "run": ([], {"force_spectrum.png": WHEELS + ["wheel 3"], "position_history.png": WHEELS + ["wheel 3"],
+                 "equivalent_roughness.png": WHEELS + ["wheel 3"]}),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("command", sorted(HEAVY))
+def test_every_png_of_a_four_axle_case_passes_every_check(tmp_path, capsys, command):
+    case = tmp_path / "locomotive.toml"
+    case.write_text(LOCOMOTIVE, encoding="utf-8")
+    out = tmp_path / "out"
+    extra, expected = HEAVY[command]
+    with pytest.MonkeyPatch.context() as mp, recording_saves(mp) as found:
+        assert main([command, str(case), *extra, "--out", str(out)]) == 0
+    written = sorted(p.name for p in out.glob("*.png"))
+    assert written == sorted(expected), written
+    bad = {name: found[name] for name in written if found[name]}
+    assert not bad, bad
+    for name in written:
+        assert not missing_series(found.texts[name], expected[name] + [SHOWN]), (name, found.texts[name])

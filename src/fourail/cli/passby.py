@@ -16,9 +16,11 @@ Fourier-series solution: rail displacement/velocity/acceleration at each
 --positions x [m], rail-pad force, sleeper displacement/acceleration and
 ballast force of each --sleepers j (x = jL). Displacements positive down,
 forces total (elastic + damping) and positive in compression. --out DIR writes
-passby.json, passby.csv and PNG plots (histories with the wheel passages
-marked, bands.png) into DIR; --out FILE.json, FILE.csv or FILE.png only that
-file (the PNG: bands.png).
+passby.json, passby.csv and PNG plots into DIR: rail_displacement.png (a panel
+per rail point), pad_force.png and ballast_force.png (a panel per sleeper, the
+static peak marked), the wheel passages dashed, and bands.png (the roughness's
+cut-off marked); --out FILE.json, FILE.csv or FILE.png only that file (the
+PNG: bands.png).
 """
 
 

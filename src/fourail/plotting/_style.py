@@ -152,7 +152,7 @@ def drawable(text: str) -> str:
     for i in range(0, len(parts), 2):  # even parts are plain text, odd ones math text
         kept = "".join(ch for ch in parts[i] if ord(ch) in known or ch.isspace())
         if kept != parts[i]:
-            kept = re.sub(r"[ \t]{2,}", " ", kept)
+            kept = re.sub(r"[ \t]+([,.;:!?)])", r"\1", re.sub(r"[ \t]{2,}", " ", kept))
             kept = "\n".join(line.strip() if line.strip() else line for line in kept.split("\n"))
         parts[i] = kept
     out = "$".join(parts)
@@ -172,21 +172,23 @@ def set_title(ax: Any, what: str, case_title: str | None = None) -> Any:
 CASE_WIDTH = 28
 
 
-def case_heading(case: str) -> str:
-    """The case's title as a legend's heading: `drawable`, wrapped at `CASE_WIDTH`, cut after two lines (…).
+def case_heading(case: str, width: int = CASE_WIDTH) -> str:
+    """The case's title as a legend's heading: `drawable`, wrapped at ``width``, cut after two lines (…).
 
     Parameters
     ----------
     case : str
         The case's title (the figure's title holds it whole).
+    width : int
+        Longest line [characters].
 
     Returns
     -------
     str
     """
-    lines = textwrap.wrap(drawable(case), CASE_WIDTH)
+    lines = textwrap.wrap(drawable(case), width)
     if len(lines) > 2:
-        lines = [lines[0], textwrap.shorten(" ".join(lines[1:]), CASE_WIDTH, placeholder=" …")]
+        lines = [lines[0], textwrap.shorten(" ".join(lines[1:]), width, placeholder=" …")]
     return "\n".join(lines)
 #: Longest legend entry kept right of the axes by ``legend_outside(where="auto")`` [characters].
 AUTO_WIDTH = 30
@@ -209,18 +211,18 @@ def legend_outside(ax: Any, where: str = "right", *, case: str | None = None, **
     order = sorted(range(len(handles)), key=lambda i: is_mark(handles[i]))
     opts = {"fontsize": "small", "frameon": False,
             "handles": [handles[i] for i in order], "labels": [drawable(labels[i]) for i in order]}
-    head = [case_heading(case)] if case and drawable(case) else []
-    if kwargs.get("title") or head:
-        own = [textwrap.fill(line, 2 * CASE_WIDTH + 10 if where == "below" else CASE_WIDTH + 10)
-               for line in str(kwargs["title"]).split("\n")] if kwargs.get("title") else []
-        kwargs["title"] = drawable("\n".join(head + own))
-        kwargs.setdefault("title_fontsize", "small")
-        kwargs.setdefault("alignment", "left")
     if where == "auto":  # long entries would squeeze the axes: below them, in as many columns as fit
         longest = max(len(t) for t in opts["labels"])
         where = "below" if longest > AUTO_WIDTH else "right"
         if where == "below":
             kwargs.setdefault("ncol", 3 if longest <= 28 else 2 if longest <= 48 else 1)
+    width = 2 * CASE_WIDTH + 10 if where == "below" else CASE_WIDTH + 10
+    head = [case_heading(case, 2 * CASE_WIDTH if where == "below" else CASE_WIDTH)] if case and drawable(case) else []
+    if kwargs.get("title") or head:
+        own = [textwrap.fill(line, width) for line in str(kwargs["title"]).split("\n")] if kwargs.get("title") else []
+        kwargs["title"] = drawable("\n".join(head + own))
+        kwargs.setdefault("title_fontsize", "small")
+        kwargs.setdefault("alignment", "left")
     if where == "below":
         opts.update(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=3)
     else:
