@@ -150,7 +150,7 @@ def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, 
     ----------
     result, wheels, ax, labels, title, label : As `plot_force_spectrum`.
     min_wavelength : float
-        Shortest wavelength drawn [m].
+        Shortest wavelength drawn [m] (the axis ends at the shortest there is, ``L/K`` or longer).
 
     Returns
     -------
@@ -160,14 +160,19 @@ def plot_equivalent_roughness(result: Any, wheels: Sequence[int] | None = None, 
     wheels = range(len(result.wheels)) if wheels is None else wheels
     L = result.sleeper_spacing
     i0 = next_curve(ax)
+    shortest = L
     for i, l in enumerate(wheels):
         lam, lev = result.equivalent_roughness_levels(l)
         sel = lam >= min_wavelength
+        drawn = lam[sel & np.isfinite(lev)]
+        shortest = min(shortest, float(drawn.min())) if drawn.size else shortest
         ax.plot(lam[sel], lev[sel], label=_label(result, labels, i, l, f"wheel {l}", label),
                 **{**curve_style(i0 + i), "lw": 0.9})
+    if i0:  # a second result keeps the first's range
+        shortest = min(shortest, ax.get_xlim()[1] * 1.15)
     ax.set_xscale("log")
-    ax.set_xlim(L * 1.15, min_wavelength / 1.15)
-    wavelength_ticks(ax.xaxis, L, min_wavelength)
+    ax.set_xlim(L * 1.15, shortest / 1.15)  # to the shortest wavelength drawn (L/K), not beyond
+    wavelength_ticks(ax.xaxis, L, shortest)
     ax.set_xlabel(f"Wavelength L/k [m] (L = {L:g} m), long to short")
     ax.set_ylabel("Equivalent roughness level [dB re 1 µm]")
     set_title(ax, f"Roughness equivalent to the moving axle load, {result.speed:g} m/s", title)
