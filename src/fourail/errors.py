@@ -23,6 +23,7 @@ __all__ = [
     "warning_message",
     "issue",
     "warnings_json",
+    "merged_warnings",
     "noted_warnings",
 ]
 
@@ -147,6 +148,38 @@ def warnings_json(messages) -> list[dict[str, str]]:
     list of dict
     """
     return [warning_message(m).to_dict() for m in messages]
+
+
+def merged_warnings(*groups) -> list[WarningMessage]:
+    """The warnings of every group in order, each text once (the first one's category kept).
+
+    Parameters
+    ----------
+    *groups : iterable of str
+        `WarningMessage` objects, plain strings (the base category) or their JSON form
+        (``{"category": ..., "message": ...}``).
+
+    Returns
+    -------
+    list of WarningMessage
+    """
+    import sys
+
+    module = sys.modules[__name__]
+    out: list[WarningMessage] = []
+    seen: set[str] = set()
+    for group in groups:
+        for m in group:
+            if isinstance(m, dict):
+                category = getattr(module, str(m.get("category")), FourailWarning)
+                if not (isinstance(category, type) and issubclass(category, FourailWarning)):
+                    category = FourailWarning
+                m = WarningMessage(str(m.get("message", "")), category)
+            text = " ".join(str(m).splitlines())
+            if text not in seen:
+                seen.add(text)
+                out.append(warning_message(m))
+    return out
 
 
 class noted_warnings:

@@ -29,7 +29,7 @@ import numpy as np
 from .errors import InputError
 
 __all__ = ["Column", "csv_text", "write_csv", "write_text", "jsonable", "read_text", "read_csv_rows",
-           "read_csv_columns", "CASE_PREFIX", "case_line", "stamp_case"]
+           "read_csv_columns", "CASE_PREFIX", "case_line", "stamp_case", "with_warnings"]
 
 #: Start of the header line of a CSV file that carries the resolved case.
 CASE_PREFIX = "# case: "
@@ -312,12 +312,34 @@ def _stamp_csv(text: str, case: Mapping[str, Any] | None, command: str | None) -
     return "".join(lines[:at]) + head + "".join(lines[at:])
 
 
+def with_warnings(doc: dict[str, Any], notes: Iterable[str]) -> dict[str, Any]:
+    """`doc` whose ``warnings`` list also holds every one of `notes` it lacks (JSON form, each text once).
+
+    Parameters
+    ----------
+    doc : dict (a JSON document; a ``warnings`` key is added at the end if it has none and `notes` is not empty)
+    notes : iterable of str (`fourail.errors.WarningMessage` objects or plain strings)
+
+    Returns
+    -------
+    dict
+    """
+    from .errors import merged_warnings, warnings_json
+
+    notes = list(notes)
+    if "warnings" not in doc and not notes:
+        return doc
+    own = doc.get("warnings") or []
+    return {**doc, "warnings": warnings_json(merged_warnings(own if isinstance(own, list) else [own], notes))}
+
+
 def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command: str | None = None,
                notes: Iterable[str] = ()) -> Path:
-    """Add the resolved case (and the fourail version, the command) to a CSV or JSON file in place.
+    """Add the resolved case (and the fourail version, the command, the warnings) to a CSV or JSON file in place.
 
     A CSV file gets the lines of `case_line` after its ``# fourail <version>`` line, replacing earlier ones;
-    a JSON object gets ``fourail_version``, ``command`` and ``case`` first; other files are left alone.
+    a JSON object gets ``fourail_version``, ``command`` and ``case`` first and `notes` in its ``warnings``
+    (`with_warnings`); other files are left alone.
 
     Parameters
     ----------
@@ -326,7 +348,7 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
         The resolved case-file tables (None: a command without a case file).
     command : str, optional (the command line)
     notes : iterable of str
-        Warnings added to a CSV header as ``# warning: <text>`` lines (a JSON file lists its own).
+        Warnings added to a CSV header as ``# warning: <text>`` lines and to a JSON object's ``warnings``.
 
     Returns
     -------
@@ -336,6 +358,7 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
 
     p = Path(path)
     suffix = p.suffix.lower()
+    notes = list(notes)
     if suffix == ".csv":
         text = _stamp_csv(p.read_text(encoding="utf-8"), case, command)
         said = dict.fromkeys(" ".join(str(n).splitlines()) for n in notes)
@@ -351,6 +374,6 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
             head = {"fourail_version": __version__, "command": command,
                     "case": None if case is None else jsonable(case)}
             head = {k: v for k, v in head.items() if v is not None}
-            doc = head | {k: v for k, v in doc.items() if k not in head}
+            doc = with_warnings(head | {k: v for k, v in doc.items() if k not in head}, notes)
             write_text(p, json.dumps(doc, indent=2, allow_nan=False) + "\n")
     return p

@@ -94,43 +94,62 @@ class Outputs:
     def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
         raise NotImplementedError
 
-    def _all_warnings(self) -> list:
-        inputs = getattr(self, "inputs", None)
-        own = list(self.warnings())  # type: ignore[attr-defined]
-        read = [] if inputs is None else [n for n in inputs.notes if n not in own]
-        return read + own
+    def _all_warnings(self, extra: Any = ()) -> list:
+        """The case's warnings, the result's own, then `extra` (e.g. those a command printed), each once."""
+        from .errors import merged_warnings
 
-    def document(self, command: str | None = None) -> dict[str, Any]:
+        inputs = getattr(self, "inputs", None)
+        read = [] if inputs is None else list(inputs.notes)
+        return merged_warnings(read, self.warnings(), extra)  # type: ignore[attr-defined]
+
+    def _document_dict(self) -> dict[str, Any]:
+        """The JSON document without the version, command and case (``document_dict`` where defined)."""
+        made = getattr(self, "document_dict", None)
+        return made() if made is not None else self.to_dict()  # type: ignore[attr-defined]
+
+    def document(self, command: str | None = None, *, warnings: Any = ()) -> dict[str, Any]:
         """The JSON document of the result: ``fourail_version``, ``command``, ``case``, then `to_dict`.
+
+        Its ``warnings`` list the case's, the result's own and `warnings`, each once.
 
         Parameters
         ----------
         command : str, optional (the command line to record)
+        warnings : iterable of str
+            Further warnings to list (``fourail <command>`` gives every one it printed).
 
         Returns
         -------
         dict
         """
-        inputs = getattr(self, "inputs", None)
-        return with_inputs(self.to_dict(), None if inputs is None else inputs.case, command)  # type: ignore[attr-defined]
+        from .export import with_warnings
 
-    def write(self, out: str | os.PathLike, *, command: str | None = None) -> Path:
+        inputs = getattr(self, "inputs", None)
+        doc = with_inputs(self._document_dict(), None if inputs is None else inputs.case, command)
+        return with_warnings(doc, self._all_warnings(warnings))
+
+    def write(self, out: str | os.PathLike, *, command: str | None = None, warnings: Any = ()) -> Path:
         """Write the result's files into the folder `out`, or only the file `out` names by its suffix.
+
+        Every file lists the case's warnings, the result's own and `warnings` (JSON ``warnings``, CSV
+        ``# warning:`` header lines).
 
         Parameters
         ----------
         out : path-like
             A folder (made if needed), or a file ending in one of `FILES` (any other suffix: `InputError`).
         command : str, optional (the command line recorded in the files)
+        warnings : iterable of str
+            Further warnings to list, read when the files are complete (``fourail <command>`` gives the
+            list of every one it printed, those issued while writing included).
 
         Returns
         -------
         Path
         """
         inputs = getattr(self, "inputs", None)
-        notes = [str(w) for w in self._all_warnings()]
         with write_out(out, self.FILES, self.COMMAND, case=None if inputs is None else (inputs.case or None),
-                       command_line=command, notes=notes) as folder:
+                       command_line=command, notes=lambda: self._all_warnings(warnings)) as folder:
             self._write_files(folder, lambda name: _wanted(folder, name))
         return Path(out)
 
@@ -308,15 +327,17 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
     """Yield a temporary folder for all the files, then put them where `out` says (nothing if the block fails).
 
     After the block every file is stamped (`fourail.export.stamp_case`: `case`, version, `command_line`,
-    `notes` as ``# warning:`` lines), then moves into the folder `out`, or the one file of its suffix
-    becomes `out`. Yields None, writing nothing, without `out`.
+    `notes` as ``# warning:`` lines and in a JSON file's ``warnings``), then moves into the folder `out`, or
+    the one file of its suffix becomes `out`. Yields None, writing nothing, without `out`.
 
     Parameters
     ----------
     out, files, command, option : As `check_out`.
     case : dict, optional (the resolved case-file tables)
     command_line : str, optional (the command line, recorded in the files)
-    notes : iterable of str (warnings to state in every CSV header)
+    notes : iterable of str, or a callable returning one
+        Warnings to state in every file (a callable is called after the block: the warnings issued while
+        the files were made are in it too).
 
     Yields
     ------
@@ -331,8 +352,9 @@ def write_out(out: str | os.PathLike | None, files: dict[str, str], command: str
     kind, path = target
 
     def stamp(folder: Path) -> None:
+        said = list(notes() if callable(notes) else notes)
         for f in sorted(folder.iterdir()):
-            stamp_case(f, case, command_line, notes=notes)
+            stamp_case(f, case, command_line, notes=said)
 
     if kind == "dir":
         with _atomic_folder(path, option) as tmp:

@@ -1,7 +1,8 @@
 """The one engine that runs independent tasks: in this process, on a local process pool or on any executor.
 
 Sweeps over speeds and studies hand their numpy-bound tasks to `run_tasks`; a `local_pool` spawns workers
-with one BLAS thread each, other executors (Dask, mpi4py) limit each task's threads with threadpoolctl.
+with one BLAS thread each (``blas_threads``), and every task, in this process or on any executor (Dask,
+mpi4py), runs under a threadpoolctl limit of its BLAS threads (one by default).
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ from concurrent.futures import FIRST_COMPLETED, Executor, wait
 from contextlib import contextmanager
 from typing import Any, Callable, Iterator, Sequence
 
-__all__ = ["local_pool", "run_tasks", "check_jobs", "THREAD_VARIABLES"]
+__all__ = ["local_pool", "run_tasks", "check_jobs", "blas_limit", "THREAD_VARIABLES"]
 
 #: Environment variables that set the BLAS threads of a spawned worker.
 THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
@@ -42,15 +43,24 @@ def check_jobs(name: str, jobs: Any) -> int:
     return n
 
 
+def _quiet_worker() -> None:
+    """A pool worker leaves Ctrl-C to the main process (which stops the pool and says how to continue)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 @contextmanager
-def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
-    """A spawned process pool of ``min(jobs, tasks)`` workers with one BLAS thread each; None for one worker.
+def local_pool(jobs: int, tasks: int, *, blas_threads: int | None = 1) -> Iterator[Executor | None]:
+    """A spawned process pool of ``min(jobs, tasks)`` workers with `blas_threads` BLAS threads each; None for one.
 
     Parameters
     ----------
     jobs : int (worker processes; 0: one per CPU)
     tasks : int
         Number of tasks (no more workers than tasks).
+    blas_threads : int or None
+        BLAS threads of each worker, set by `THREAD_VARIABLES` in its environment (None: inherited).
 
     Yields
     ------
@@ -64,10 +74,17 @@ def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
         yield None
         return
     saved = {v: os.environ.get(v) for v in THREAD_VARIABLES}
-    os.environ.update({v: "1" for v in THREAD_VARIABLES})  # inherited by the workers as they are spawned
+    if blas_threads is not None:  # inherited by the workers as they are spawned
+        os.environ.update({v: str(int(blas_threads)) for v in THREAD_VARIABLES})
     try:
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
+        pool = ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn"),
+                                   initializer=_quiet_worker)
+        try:
             yield pool
+        except BaseException:
+            pool.shutdown(wait=False, cancel_futures=True)  # an interrupt: do not wait for the queued tasks
+            raise
+        pool.shutdown(wait=True)
     finally:
         for v, val in saved.items():
             if val is None:
@@ -77,8 +94,20 @@ def local_pool(jobs: int, tasks: int) -> Iterator[Executor | None]:
 
 
 @contextmanager
-def _threads(threads: int | None) -> Iterator[None]:
-    """At most `threads` BLAS threads within the block (threadpoolctl, when installed; None: leave them)."""
+def blas_limit(threads: int | None) -> Iterator[None]:
+    """At most `threads` BLAS threads within the block (threadpoolctl, when installed; None: leave them).
+
+    numpy's and scipy's BLAS libraries (two of them in the wheels) are both loaded first: a library loaded
+    inside the block would escape the limit.
+
+    Parameters
+    ----------
+    threads : int or None
+
+    Yields
+    ------
+    None
+    """
     if threads is None:
         yield
         return
@@ -87,13 +116,16 @@ def _threads(threads: int | None) -> Iterator[None]:
     except ImportError:  # optional: the study extra installs it
         yield
         return
+    import numpy.linalg  # noqa: F401  (loads the BLAS libraries the tasks use)
+    import scipy.linalg  # noqa: F401
+
     with threadpool_limits(limits=int(threads)):
         yield
 
 
 def _limited(func: Callable[[Any], Any], task: Any, threads: int | None) -> Any:
     """``func(task)`` with at most `threads` BLAS threads."""
-    with _threads(threads):
+    with blas_limit(threads):
         return func(task)
 
 
@@ -126,7 +158,7 @@ def run_tasks(func: Callable[[Any], Any], tasks: Sequence[Any], executor: Execut
     report = on_result or (lambda i, r: None)
     failed: list[tuple[int, BaseException]] = []
     if executor is None:
-        with _threads(blas_threads):
+        with blas_limit(blas_threads):
             for i, t in enumerate(tasks):
                 report(i, func(t))
         return failed

@@ -120,8 +120,11 @@ def _kill_after_first_part(tmp_path: Path, out: str, jobs: str, sig: int = signa
     assert proc.poll() is None, "the study ended before it could be interrupted"
     os.kill(proc.pid, sig)
     code = proc.wait()
-    if sig == signal.SIGINT:  # Ctrl-C: a one-line message, exit status 130
-        assert code == 130 and "fourail: interrupted" in proc.stderr.read()
+    if sig == signal.SIGINT:  # Ctrl-C: a one-line message saying how to continue, exit status 130
+        (line,) = [ln for ln in proc.stderr.read().splitlines() if ln.startswith("fourail: interrupted")]
+        assert code == 130 and f"kept in {out}.partial" in line
+        assert line.endswith(f"continue with: fourail study study.toml --out {out} --jobs {jobs} --no-progress "
+                             "--points-per-task 1 --resume")
     assert not (tmp_path / out).exists()  # never a file that looks complete but is not
 
 
@@ -148,7 +151,14 @@ def test_killed_command_resumes(tmp_path, out, sig):
     full = _cli("study", "study.toml", "--out", name, "--jobs", "1", "--no-progress", "--points-per-task", "1",
                 cwd=tmp_path)
     assert full.wait() == 0
-    xr.testing.assert_identical(resumed, open_study(tmp_path / name))
+    full = open_study(tmp_path / name)
+    assert full.attrs["command"].startswith(f"fourail study study.toml --out {name}")
+    xr.testing.assert_identical(_without_command(resumed), _without_command(full))
+
+
+def _without_command(ds):
+    """The study without its ``command`` attribute (which names the output)."""
+    return ds.assign_attrs(command="")
 
 
 @pytest.mark.slow

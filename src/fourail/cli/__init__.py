@@ -62,19 +62,22 @@ def _non_interactive_plots() -> None:
 
 @contextlib.contextmanager
 def _warnings_once():
-    """Print each `FourailWarning` of a command once, as ``fourail: warning: <text>`` on stderr."""
+    """Print each `FourailWarning` of a command once, as ``fourail: warning: <text>`` on stderr.
+
+    Yields the list of the warnings printed (`WarningMessage`, in order): the command writes them into its files.
+    """
     import warnings
 
-    from ..errors import FourailWarning
+    from ..errors import FourailWarning, WarningMessage
 
-    seen: set[str] = set()
+    printed: list[WarningMessage] = []
     shown = warnings.showwarning
 
     def show(message, category, filename, lineno, file=None, line=None):
         if isinstance(category, type) and issubclass(category, FourailWarning):
             text = str(message)
-            if text not in seen:
-                seen.add(text)
+            if text not in printed:
+                printed.append(WarningMessage(text, category))
                 print(f"fourail: warning: {text}", file=sys.stderr, flush=True)
             return
         shown(message, category, filename, lineno, file, line)
@@ -82,7 +85,7 @@ def _warnings_once():
     with warnings.catch_warnings():
         warnings.simplefilter("always", FourailWarning)
         warnings.showwarning = show
-        yield
+        yield printed
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -98,7 +101,8 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        with _warnings_once():
+        with _warnings_once() as printed:
+            args.printed_warnings = printed  # every file the command writes lists them
             return int(args.func(args) or 0)
     except InputError as exc:
         print(f"fourail: error: {exc}", file=sys.stderr)
@@ -115,8 +119,11 @@ def main(argv: list[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 1
-    except KeyboardInterrupt:
-        print("fourail: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        # one line: what was kept and how to continue, where the command knows (study, reproduce)
+        hint = getattr(exc, "hint", "")
+        start = "\n" if sys.stderr.isatty() else ""  # after the terminal's ^C or a progress bar
+        print(f"{start}fourail: interrupted" + (f"; {hint}" if hint else ""), file=sys.stderr, flush=True)
         return 130
 
 

@@ -13,7 +13,37 @@ from ..outputs import check_out
 from ..errors import InputError
 
 __all__ = ["parse_floats", "parse_orders", "frequency_grid", "print_json", "warn", "progress", "CASE_HELP",
-           "out_help", "add_output_options", "finish", "check_out"]
+           "out_help", "add_output_options", "finish", "check_out", "printed_warnings", "Interrupted",
+           "add_blas_threads_option", "blas_threads"]
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C during a command that can say how to continue: ``fourail: interrupted; <hint>``.
+
+    Parameters
+    ----------
+    hint : str (one sentence: what was kept and the command that continues)
+    """
+
+    def __init__(self, hint: str) -> None:
+        super().__init__(hint)
+        self.hint = hint
+
+
+def add_blas_threads_option(p: Any) -> None:
+    """``--blas-threads N`` of a command that runs many small tasks (sweep, study)."""
+    p.add_argument("--blas-threads", type=int, default=1, dest="blas_threads", metavar="N",
+                   help="BLAS threads of each task, in this process (--jobs 1) as in every worker (default 1: "
+                        "the tasks are many small factorisations, which more threads slow on a busy machine; "
+                        "0: leave the BLAS library's own setting)")
+
+
+def blas_threads(args: Any) -> int | None:
+    """The BLAS threads of ``--blas-threads`` (None for 0: the library's own setting), checked."""
+    n = args.blas_threads
+    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+        raise InputError(f"--blas-threads must be an integer >= 0 (0: the BLAS library's own setting), got {n!r}")
+    return n or None
 
 
 def parse_floats(name: str, text: str) -> np.ndarray:
@@ -61,9 +91,13 @@ def print_json(obj: Any) -> None:
     sys.stdout.flush()
 
 
-def warn(message: str) -> None:
-    """``fourail: warning: <message>`` on standard error."""
-    print(f"fourail: warning: {message}", file=sys.stderr)
+def warn(message: str, category: type | None = None) -> None:
+    """Issue a `FourailWarning` (printed once as ``fourail: warning: <message>``, and put into the files written)."""
+    import warnings
+
+    from ..errors import FourailWarning
+
+    warnings.warn(message, category or FourailWarning, stacklevel=2)
 
 
 def progress(message: str) -> None:
@@ -86,15 +120,27 @@ def add_output_options(p, files: dict[str, str]) -> None:
     p.add_argument("--out", metavar="DIR|FILE", help=out_help(files))
 
 
+def printed_warnings(args: Any) -> list:
+    """The warnings the command has printed so far (`fourail.errors.WarningMessage`; empty outside `fourail.cli.main`)."""
+    printed = getattr(args, "printed_warnings", None)
+    return [] if printed is None else printed  # the live list: warnings printed later are in it too
+
+
 def finish(args: Any, result: Any, text: str | None = None) -> int:
-    """The end of a command: ``result.write(--out)``, then its JSON document (``--json``) or `text`; exit status 0."""
+    """The end of a command: ``result.write(--out)``, then its JSON document (``--json``) or `text`; exit status 0.
+
+    The summary is made before the files are written and the JSON document after, so that the files and the
+    document list every warning the command printed (the list of `printed_warnings`, read as they are stamped).
+    """
     line = getattr(args, "command_line", None)
+    printed = printed_warnings(args)
+    summary = None if args.json else (result.text() if text is None else text)
     if args.out:
-        result.write(args.out, command=line)
+        result.write(args.out, command=line, warnings=printed)
         if not args.json:
             progress(f"wrote {args.out}")
     if args.json:
-        print_json(result.document(line))
+        print_json(result.document(line, warnings=printed))
     else:
-        print(result.text() if text is None else text)
+        print(summary)
     return 0

@@ -17,6 +17,9 @@ EPILOG = f"""examples:
                                             (how the repository's committed report is regenerated)
 
 targets: fig02 ... fig16 (fig2 = fig02), table2, table3, validation (needs every figure's numbers)
+
+Interrupted (Ctrl-C), it says which targets were written; `--only` with the
+others computes only those (INCOMPLETE.txt marks the folder until a run ends).
 """
 
 
@@ -44,6 +47,41 @@ def add_parser(sub) -> None:
     p.set_defaults(func=main)
 
 
+def _written(out: Path, name: str, since: float) -> bool:
+    """Whether the target `name` was written into `out` by the run that started at `since` (its last file)."""
+    last = out / (f"{name}.png" if name.startswith("fig") else f"{name}.md")
+    try:
+        return last.stat().st_mtime >= since - 1.0
+    except OSError:
+        return False
+
+
+def _continue_hint(args, out: Path, targets: list[str], since: float) -> str:
+    """What an interrupted reproduction wrote and the command that does the rest."""
+    done = [t for t in targets if _written(out, t, since)]
+    rest = [t for t in targets if t not in done]
+    line = getattr(args, "command_line", None) or "fourail reproduce"
+    if args.only:  # the --only of the command line is replaced
+        import shlex
+
+        words = shlex.split(line)
+        kept, skip = [], False
+        for w in words:
+            if skip:
+                skip = False
+                continue
+            if w == "--only":
+                skip = True
+                continue
+            if not w.startswith("--only="):
+                kept.append(w)
+        line = " ".join(shlex.quote(w) for w in kept)
+    wrote = f"{', '.join(done)} written to {out}" if done else f"no target finished in {out}"
+    again = f"{line} --only {','.join(rest)}"
+    note = " (validation computes every figure's numbers again)" if "validation" in rest and len(rest) > 1 else ""
+    return f"{wrote}; the rest with: {again}{note}"
+
+
 def main(args) -> int:
     """Run ``fourail reproduce``."""
     from ..reproduce import ReproductionSettings, parse_targets, reproduce
@@ -63,7 +101,15 @@ def main(args) -> int:
         raise InputError(f"--out {out} exists and is not a folder")
     if names_a_file(out):
         raise InputError(f"--out {out}: fourail reproduce writes many files; give a folder, not a {out.suffix} file")
-    result = reproduce(out, targets, settings, docs=docs, crosscheck=args.crosscheck)
+    import time
+
+    started = time.time()
+    try:
+        result = reproduce(out, targets, settings, docs=docs, crosscheck=args.crosscheck)
+    except KeyboardInterrupt:
+        from .common import Interrupted
+
+        raise Interrupted(_continue_hint(args, out, targets, started)) from None
     print(f"wrote {len(result['files'])} files to {out} in {result['seconds']:.0f} s"
           + (f"; validation report also in {docs}" if docs else ""))
     return 0

@@ -13,7 +13,7 @@ from ..roughness.synthesis import realise_profile
 from ..errors import InputError
 from ..validation import check_positive
 from ..outputs import check_out, with_inputs, write_out
-from .common import out_help
+from .common import out_help, printed_warnings
 
 #: The file ``fourail roughness --realise --out FILE.<suffix>`` writes, per suffix.
 FILES = {".csv": "profile.csv", ".json": "profile.json"}
@@ -142,7 +142,8 @@ def run(args: argparse.Namespace) -> int:
         "seed": args.seed,
     }
     line = getattr(args, "command_line", None)
-    with write_out(args.out, FILES, "roughness", command_line=line) as tmp:
+    printed = printed_warnings(args)
+    with write_out(args.out, FILES, "roughness", command_line=line, notes=lambda: list(printed)) as tmp:
         write_profile_csv(tmp / FILES[".csv"], x, z,
                           source=f"random-phase realisation of {spectrum.source or 'a spectrum'} "
                                  f"over {period:g} m ({seed})")

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any, Iterator
 
 from ..pool import check_jobs
-from .common import progress, warn
+from .common import Interrupted, add_blas_threads_option, blas_threads, printed_warnings, progress, warn
 
 EPILOG = """examples:
   fourail study study.toml                          summary on stdout (local pool, one worker per CPU)
@@ -29,7 +29,14 @@ study.toml:
   "wheels" = ["single", "locomotive"]
   # mode = "zip"                     # pair arrays of equal length instead of every combination
 
-Finished points are kept in OUT.partial/ until the file is complete; --resume computes only the rest.
+Finished points are kept in OUT.partial/ until the file is complete; after an
+interruption (Ctrl-C, a lost worker) the same command with --resume computes
+only the rest. The file's attributes carry the fourail version, the command,
+the resolved case of the first point and every warning printed.
+
+Each task runs with one BLAS thread (--blas-threads), in this process (--jobs 1)
+as in every worker: the points are many small factorisations, which more
+threads slow down on a busy machine.
 """
 
 
@@ -56,6 +63,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
                         "FILE.zarr")
     p.add_argument("--resume", action="store_true", help="continue the interrupted run of --out")
     p.add_argument("--points-per-task", type=int, help="largest number of points per task (default: a whole group)")
+    add_blas_threads_option(p)
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=main)
     return p
@@ -94,7 +102,7 @@ def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
     from ..pool import local_pool
 
     jobs = min(args.jobs if args.jobs > 0 else (os.cpu_count() or 1), points)
-    with local_pool(jobs, points) as pool:
+    with local_pool(jobs, points, blas_threads=blas_threads(args)) as pool:
         yield pool, (jobs if pool is not None else None)
 
 
@@ -112,6 +120,16 @@ def _out_file(out: str | None) -> Path | None:
         raise InputError(f"--out {path} exists and is not a folder")
     path.mkdir(parents=True, exist_ok=True)
     return path / "study.nc"
+
+
+def _continue_hint(args: argparse.Namespace, checkpoint: Path | None) -> str:
+    """What an interrupted study kept and the command that continues it."""
+    if checkpoint is None:
+        return ("no point was kept (a study without --out has no checkpoint); run it with --out FILE.nc (or "
+                "FILE.zarr), which --resume continues after an interruption")
+    line = getattr(args, "command_line", None) or f"fourail study {args.study} --out {args.out}"
+    again = line if args.resume else f"{line} --resume"
+    return f"the finished points are kept in {checkpoint}; continue with: {again}"
 
 
 def main(args: argparse.Namespace) -> int:
@@ -136,6 +154,7 @@ def main(args: argparse.Namespace) -> int:
     if args.points_per_task is not None and args.points_per_task < 1:
         raise InputError(f"--points-per-task must be >= 1, got {args.points_per_task}")
     check_jobs("--jobs", args.jobs)
+    threads = blas_threads(args)
     try:
         memory = check_study(spec)  # the whole study, before its points are built
         many = spec.size >= 10_000 and not args.no_progress
@@ -146,17 +165,20 @@ def main(args: argparse.Namespace) -> int:
             close()
     except InputError as exc:
         raise InputError(f"{args.study}: {exc}") from None
-    with _executor(args, spec.size) as (executor, workers):
-        progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}, about "
-                 f"{format_bytes(memory)} of memory")
-        ds = run_study(spec, executor, checkpoint=checkpoint, progress=not args.no_progress,
-                       points_per_task=args.points_per_task, cases=cases, workers=workers)
+    try:
+        with _executor(args, spec.size) as (executor, workers):
+            progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}, about "
+                     f"{format_bytes(memory)} of memory")
+            ds = run_study(spec, executor, checkpoint=checkpoint, progress=not args.no_progress,
+                           points_per_task=args.points_per_task, cases=cases, workers=workers, blas_threads=threads)
+    except KeyboardInterrupt:
+        raise Interrupted(_continue_hint(args, checkpoint)) from None
     failed = int((ds["status"].values < 0).sum())
     if failed:
         first = next(e for e in ds["error"].values.ravel() if e)
         warn(f"{failed} of {spec.size} points failed (see the error variable); first: {first}")
     if out is not None:
-        write_study(ds, out)
+        write_study(ds, out, command=getattr(args, "command_line", None), warnings=printed_warnings(args))
         shutil.rmtree(checkpoint, ignore_errors=True)
         progress(f"wrote {out}")
     else:

@@ -8,7 +8,8 @@ from typing import Any
 import numpy as np
 
 from ..pool import check_jobs
-from .common import CASE_HELP, add_output_options, check_out, finish, frequency_grid, parse_floats
+from .common import (CASE_HELP, add_blas_threads_option, add_output_options, blas_threads, check_out, finish,
+                     frequency_grid, parse_floats)
 
 EPILOG = """examples:
   fourail sweep                                   the default case, 40 m/s, 300 frequencies 50-3000 Hz
@@ -31,6 +32,9 @@ the moving-axle-load component on the multiples of c/L.
 --out DIR writes sweep.csv, sweep.json and sweep.png (sweep_wheel<l>.png per
 wheel l = 0, 1, ... with several wheels) into DIR; --out FILE.csv, FILE.json or
 FILE.png writes only that file (the PNG of wheel 0).
+
+Each speed runs with one BLAS thread (--blas-threads), in this process (--jobs
+1) as in every worker process.
 """
 
 
@@ -58,6 +62,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--jobs", type=int, default=None,
                    help="worker processes over speeds, >= 0 (default: 2 for several speeds, 1 for one; 0: one per "
                         "CPU)")
+    add_blas_threads_option(p)
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_output_options(p, SpeedSweep.FILES)
     p.set_defaults(func=main)
@@ -121,6 +126,7 @@ def main(args: Any) -> int:
     check_out(args.out, SpeedSweep.FILES, "sweep")  # before the computation
     if args.jobs is not None:
         check_jobs("--jobs", args.jobs)
+    threads = blas_threads(args)
     case = load_case(args.case, overrides={"sweep": sweep_overrides(args)})
-    result = sweep(case, jobs=args.jobs, progress=not (args.no_progress or args.json))
+    result = sweep(case, jobs=args.jobs, progress=not (args.no_progress or args.json), blas_threads=threads)
     return finish(args, result)

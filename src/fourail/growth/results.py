@@ -98,23 +98,7 @@ class GrowthRates(Outputs):
     def document_dict(self) -> dict[str, Any]:
         """``growth.json`` of the rates alone: the case's ``title``, `to_dict` and ``warnings``."""
         return {"title": "" if self.inputs is None else self.inputs.title, **self.to_dict(),
-                "warnings": warnings_json(())}
-
-    def document(self, command: str | None = None) -> dict[str, Any]:
-        """`document_dict` with the version, command and case first.
-
-        Parameters
-        ----------
-        command : str, optional
-            The command line to record.
-
-        Returns
-        -------
-        dict
-        """
-        from ..outputs import with_inputs
-
-        return with_inputs(self.document_dict(), None if self.inputs is None else self.inputs.case, command)
+                "warnings": warnings_json(self.warnings())}
 
     def _write_files(self, folder: Path, wanted: Callable[[str], bool]) -> None:
         self.to_csv(folder / "growth_rates.csv")
@@ -279,21 +263,6 @@ class GrowthEvolution(Outputs):
         return {"title": "" if self.inputs is None else self.inputs.title, **rates, "evolution": d["evolution"],
                 "mean_wear_mm_per_million_passes": d["mean_wear_mm_per_million_passes"], "warnings": d["warnings"],
                 "timing_s": timing}
-
-    def document(self, command: str | None = None) -> dict[str, Any]:
-        """`document_dict` with the version, command and case first.
-
-        Parameters
-        ----------
-        command : As `GrowthRates.document`.
-
-        Returns
-        -------
-        dict
-        """
-        from ..outputs import with_inputs
-
-        return with_inputs(self.document_dict(), None if self.inputs is None else self.inputs.case, command)
 
     def text(self) -> str:
         """The summary ``fourail growth`` prints: the rates, then the evolution and its warnings."""

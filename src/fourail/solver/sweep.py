@@ -223,6 +223,7 @@ def sweep_speeds(
     jobs: int = 1,
     progress: bool | Callable[[int, int], None] = False,
     executor: Any = None,
+    blas_threads: int | None = 1,
     **options: Any,
 ) -> list[HarmonicSweep]:
     """`sweep_frequencies` at several speeds, optionally in parallel processes.
@@ -232,12 +233,15 @@ def sweep_speeds(
     track, wheels, frequencies, **options : As `sweep_frequencies` (the same frequencies at every speed).
     speeds : array_like (running speeds [m/s])
     jobs : int
-        Worker processes (`fourail.pool.local_pool`, one BLAS thread each), >= 0; 1: this process; 0: one per CPU.
+        Worker processes (`fourail.pool.local_pool`, `blas_threads` BLAS threads each), >= 0; 1: this process;
+        0: one per CPU.
     progress : bool or callable
         True: the progress display of `fourail.progress` on stderr; a callable receives ``(done, total)``
         speeds after each speed.
     executor : concurrent.futures.Executor, optional
         Runs the speeds instead of `jobs` (a process pool, a Dask ``Client.get_executor()``, ``mpi4py.futures``).
+    blas_threads : int or None
+        BLAS threads of each speed's task, in this process (``jobs = 1``) as in every worker (None: leave them).
 
     Returns
     -------
@@ -276,8 +280,8 @@ def sweep_speeds(
             except Exception as exc:  # e.g. a FunctionSupport holding a lambda
                 raise InputError(f"jobs > 1 needs a track and wheels that can be pickled ({exc}); use jobs = 1") \
                     from None
-        with local_pool(jobs if executor is None else 1, total) as pool:
-            run_tasks(_sweep_task, tasks, executor or pool, on_result=done)
+        with local_pool(jobs if executor is None else 1, total, blas_threads=blas_threads) as pool:
+            run_tasks(_sweep_task, tasks, executor or pool, on_result=done, blas_threads=blas_threads)
     finally:
         close()
     if executor is not None or jobs > 1:  # issued in the workers; issued again here, where the caller sees them

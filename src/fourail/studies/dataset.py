@@ -51,8 +51,13 @@ def _sweep_coords(spec: StudySpec) -> tuple[tuple[str, ...], dict[str, Any]]:
 
 
 def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.ndarray], status: np.ndarray,
-                  errors: Sequence[str], warnings: Sequence[str] | None = None) -> Any:
+                  errors: Sequence[str], warnings: Sequence[str] | None = None, *,
+                  case: Mapping[str, Any] | None = None, issued: Sequence[str] = ()) -> Any:
     """Assemble the Dataset from flat per-point arrays.
+
+    Its attributes: ``title``, ``fourail_version``, ``conventions``, ``study`` (the study as JSON), ``base_case``
+    (its base tables as given), ``case`` (`case`, JSON), ``warnings`` (`issued` as a JSON list of
+    ``{"category", "message"}``), ``sweep_mode``, ``outputs``, ``source``.
 
     Parameters
     ----------
@@ -64,6 +69,10 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
         ``(points,)``: 1 solved, -1 failed.
     errors, warnings : sequence of str
         Per point the error message and the fourail warnings (``Category: message`` lines); ``""``: none.
+    case : mapping, optional
+        The resolved case of the first point (`fourail.io.Case.spec`; the others differ by their swept keys).
+    issued : sequence of str
+        The warnings of the study as a whole (`fourail.errors.WarningMessage` or plain strings).
 
     Returns
     -------
@@ -93,7 +102,20 @@ def build_dataset(spec: StudySpec, shape: StudyShape, values: Mapping[str, np.nd
     attrs = {"title": spec.title, "fourail_version": __version__, "conventions": CONVENTIONS,
              "study": json.dumps(spec.to_dict(), sort_keys=True), "base_case": json.dumps(spec.base, sort_keys=True),
              "sweep_mode": spec.mode, "outputs": ",".join(spec.outputs), "source": "fourail study"}
+    if case is not None:
+        from ..export import jsonable
+
+        attrs["case"] = json.dumps(jsonable(case), allow_nan=False)
+    attrs["warnings"] = _warnings_attr([], issued)
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def _warnings_attr(text: Any, more: Sequence[str]) -> str:
+    """The ``warnings`` attribute: the JSON list `text` (or list) with `more` added, each message once."""
+    from ..errors import merged_warnings, warnings_json
+
+    old = json.loads(text) if isinstance(text, str) and text else list(text or [])
+    return json.dumps(warnings_json(merged_warnings(old, more)))
 
 
 def study_format(path: str | os.PathLike) -> str:
@@ -152,14 +174,20 @@ def _replace(tmp: Path, path: Path) -> None:
         os.replace(tmp, path)
 
 
-def write_study(ds: Any, path: str | os.PathLike) -> Path:
-    """Write a study Dataset to netCDF (``.nc``, h5netcdf) or zarr (``.zarr``), atomically.
+def write_study(ds: Any, path: str | os.PathLike, *, command: str | None = None, warnings: Sequence[str] = ()) -> Path:
+    """Write a study Dataset to netCDF (``.nc``, h5netcdf) or zarr (``.zarr``, consolidated), atomically.
+
+    The file's attributes are the Dataset's, with the ``command`` line and `warnings` added to its
+    ``warnings`` (JSON list of ``{"category", "message"}``).
 
     Parameters
     ----------
     ds : xarray.Dataset (from `build_dataset` or `fourail.study`)
     path : path-like
         Target file (``.nc``) or folder (``.zarr``).
+    command : str, optional (the command line, recorded as the ``command`` attribute)
+    warnings : sequence of str
+        Further warnings to record (``fourail study`` gives every one it printed).
 
     Returns
     -------
@@ -167,6 +195,11 @@ def write_study(ds: Any, path: str | os.PathLike) -> Path:
     """
     path = Path(path)
     fmt = study_format(path)
+    attrs = dict(ds.attrs)
+    if command:
+        attrs["command"] = " ".join(str(command).splitlines())
+    attrs["warnings"] = _warnings_attr(attrs.get("warnings", ""), warnings)
+    ds = ds.assign_attrs(attrs)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.writing")
     shutil.rmtree(tmp, ignore_errors=True) if tmp.is_dir() else tmp.unlink(missing_ok=True)
@@ -174,7 +207,12 @@ def write_study(ds: Any, path: str | os.PathLike) -> Path:
         if fmt == "netcdf":
             _split_complex(ds).to_netcdf(tmp, engine="h5netcdf")
         else:
-            ds.to_zarr(tmp, mode="w", consolidated=False, zarr_format=3)
+            import warnings as _warnings
+
+            with _warnings.catch_warnings():
+                # zarr's note that consolidated metadata is an extension of format 3; xarray reads it
+                _warnings.filterwarnings("ignore", message="Consolidated metadata", category=UserWarning)
+                ds.to_zarr(tmp, mode="w", consolidated=True, zarr_format=3)
         _replace(tmp, path)
     finally:
         if tmp.is_dir():
@@ -203,5 +241,5 @@ def open_study(path: str | os.PathLike) -> Any:
     if study_format(path) == "netcdf":
         with xr.open_dataset(path, engine="h5netcdf") as ds:
             return _join_complex(ds.load())
-    with xr.open_zarr(path, consolidated=False) as ds:
+    with xr.open_zarr(path) as ds:  # consolidated metadata (a store without it is read with a warning)
         return ds.load()

@@ -16,7 +16,7 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 
 from ..errors import InputError
-from ..pool import run_tasks
+from ..pool import blas_limit, run_tasks
 from .dataset import build_dataset
 from .outputs import StudyShape, empty_values, study_shape
 from .spec import StudySpec, study_from_mapping
@@ -154,7 +154,8 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
 
     try:
         if executor is not None and points_per_task is None and len(tasks) > 2:
-            first = run_task(tasks[0])  # timed here: how many quick groups make a task worth sending
+            with blas_limit(blas_threads):  # timed here: how many quick groups make a task worth sending
+                first = run_task(tasks[0])
             record(first)
             g = groups_per_task(tasks[0], first["seconds"], len(tasks) - 1, target=task_seconds, workers=workers)
             rest = [i for t in tasks[1:] for i in t.points]
@@ -171,14 +172,16 @@ def run_study(spec: StudySpec, executor: Executor | None = None, *, checkpoint: 
     status = np.array([done[i][0] for i in range(spec.size)], dtype=np.int8)
     errors = [done[i][1] for i in range(spec.size)]
     noted = [done[i][3] for i in range(spec.size)]
-    _issue_once(noted)
-    return build_dataset(spec, shape, values, status, errors, noted)
+    issued = _issue_once(noted)
+    return build_dataset(spec, shape, values, status, errors, noted, case=cases[0].spec if cases else None,
+                         issued=issued)
 
 
-def _issue_once(noted: Sequence[str]) -> None:
-    """Issue each distinct warning of the points once, with the number of points it concerns."""
+def _issue_once(noted: Sequence[str]) -> list:
+    """Issue each distinct warning of the points once, with the number of points it concerns; the warnings issued."""
     from .. import errors
 
+    issued = []
     counts: dict[str, int] = {}
     for text in noted:
         for line in filter(None, text.split("\n")):
@@ -188,7 +191,9 @@ def _issue_once(noted: Sequence[str]) -> None:
         category = getattr(errors, name, errors.FourailWarning)
         if not (isinstance(category, type) and issubclass(category, errors.FourailWarning)):
             category = errors.FourailWarning
-        errors.issue(f"{message} ({n} of {len(noted)} points; see the warnings variable)", category, stacklevel=3)
+        issued.append(errors.issue(f"{message} ({n} of {len(noted)} points; see the warnings variable)", category,
+                                   stacklevel=3))
+    return issued
 
 
 def study(base_case: Mapping[str, Any] | str | os.PathLike | None, sweep: Mapping[str, Any] | Sequence,

@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike
 from ..bands import (REFERENCE_ACCELERATION, REFERENCE_VELOCITY, band_numbers, level_db,
                      nominal)
 from ..components.track import DiscreteSupport, Track
+from ..errors import warnings_json
 from ..export import Column, write_csv
 from ..outputs import Inputs, Outputs, write_json
 from ..settings import SolverSettings
@@ -413,7 +414,7 @@ class PassBy(Outputs):
               for i, (j, x) in enumerate(zip(self.sleeper_index, self.sleeper_x_m))]
         return {"time_s": self.time_s.tolist(), "speed_m_s": float(self.speed),
                 "band_hz": self.band_hz.tolist(), "rail": rail, "sleepers": sl,
-                "warnings": [str(w) for w in self.warnings()]}
+                "warnings": warnings_json(self.warnings())}
 
     def table(self) -> list[Column]:
         """The histories as CSV columns (one per point and quantity).
@@ -455,8 +456,9 @@ class PassBy(Outputs):
 
     def warnings(self) -> list:
         """The warnings of the case, then the validity notes of the pass-by."""
-        inputs = [] if self.inputs is None else [str(n) for n in self.inputs.notes]
-        return inputs + [n for n in self.notes if n not in inputs]
+        from ..errors import merged_warnings
+
+        return merged_warnings([] if self.inputs is None else self.inputs.notes, self.notes)
 
     def text(self) -> str:
         """The summary ``fourail passby`` prints: peaks per rail point and sleeper."""

@@ -62,7 +62,7 @@ def solve(case: CaseLike = None, *, existence: bool = False, report: Callable[[s
 
 
 def sweep(case: CaseLike = None, *, jobs: int | None = None, progress: bool | Callable[[int, int], None] = False,
-          executor: Any = None) -> SpeedSweep:
+          executor: Any = None, blas_threads: int | None = 1) -> SpeedSweep:
     """Force at the excitation frequency of harmonic roughnesses over frequencies and speeds (``fourail sweep``).
 
     Speeds, frequencies, amplitude, largest period and truncation are the case's ``[sweep]`` table (change
@@ -77,6 +77,8 @@ def sweep(case: CaseLike = None, *, jobs: int | None = None, progress: bool | Ca
         A progress display on stderr, or a callable receiving ``(done, total)`` speeds.
     executor : concurrent.futures.Executor, optional
         Runs the speeds instead of `jobs` (e.g. a Dask client's executor).
+    blas_threads : int or None
+        BLAS threads of each speed, in this process (``jobs = 1``) as in every worker (None: leave them).
 
     Returns
     -------
@@ -94,7 +96,7 @@ def sweep(case: CaseLike = None, *, jobs: int | None = None, progress: bool | Ca
     t0 = time.perf_counter()
     sweeps = sweep_speeds(case.track, case.wheels, speeds, setup.frequency_hz(), jobs=jobs, progress=progress,
                           executor=executor, amplitude=setup.amplitude, max_bays=setup.max_bays,
-                          harmonics=setup.harmonics, settings=case.solver)
+                          harmonics=setup.harmonics, settings=case.solver, blas_threads=blas_threads)
     return SpeedSweep(tuple(sweeps), time.perf_counter() - t0, Inputs.of(case))
 
 
@@ -120,7 +122,7 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
     BandLevels
         Its warnings (loss of contact in any realisation, the truncation check of the first) are issued.
     """
-    from ..errors import ContactLossWarning, TruncationWarning
+    from ..errors import ContactLossWarning
     from ..solver.interaction import InteractionSolver
     from ..solver.realisations import solve_realisations
 
@@ -135,11 +137,11 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
     solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
     results = solve_realisations(solver, roughnesses)
     notes = []
-    for i, r in enumerate(results, start=1):  # loss of contact in any realisation, truncation of the first
+    for i, r in enumerate(results, start=1):  # loss of contact in any realisation, the others of the first
         where = f"realisation {i}, " if R > 1 else ""
         notes += [WarningMessage(where + m, ContactLossWarning) for m in r.warnings()
                   if m.category is ContactLossWarning]
-    notes += [m for m in results[0].warnings() if m.category is TruncationWarning]
+    notes += [m for m in results[0].warnings() if m.category is not ContactLossWarning]
     for m in notes:
         issue(m)
     return band_levels(results, wheel, complete=not all_bands, contact_filter=case.contact_filter,

@@ -76,5 +76,5 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     result = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
     pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders, samples_per_bay=samples_per_bay,
                 margin_bays=margin_bays, fmin=fmin, fmax=fmax, settings=case.solver, progress=progress)
-    solved = tuple(str(w) for w in result.warnings())  # the interaction's own (truncation, contact loss)
+    solved = tuple(result.warnings())  # the interaction's own (truncation, contact loss), with their categories
     return replace(pb, notes=solved + tuple(n for n in pb.notes if n not in solved), inputs=Inputs.of(case))
