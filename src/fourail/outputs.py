@@ -66,18 +66,25 @@ class Inputs:
     notes: tuple = ()
 
     @classmethod
-    def of(cls, case: Any) -> Inputs:
+    def of(cls, case: Any, **tables: Any) -> Inputs:
         """The inputs of a case.
 
         Parameters
         ----------
         case : fourail.io.Case
+        **tables
+            Tables of the resolved case as the computation used them (e.g. ``wear``, ``timedomain`` with
+            every setting filled in), added to or replacing those of ``case.spec``; ignored for a case
+            without tables.
 
         Returns
         -------
         Inputs
         """
-        return cls(dict(case.spec), case.title, tuple(case.notes))
+        spec = dict(case.spec)
+        if spec:
+            spec.update({k: v for k, v in tables.items() if v is not None})
+        return cls(spec, case.title, tuple(case.notes))
 
 
 class Outputs:

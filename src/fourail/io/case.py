@@ -6,6 +6,7 @@ Every table and key, with units and defaults: ``docs/cases.md``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
@@ -24,6 +25,7 @@ __all__ = [
     "case_from_mapping",
     "load_case",
     "timedomain_options",
+    "timedomain_table",
     "read_toml",
     "track_from_mapping",
     "track_from_preset",
@@ -139,6 +141,30 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
     return settings, td.get("periods"), td.get("harmonics")
 
 
+def timedomain_table(given: Mapping[str, Any], settings: Any, **used: Any) -> dict[str, Any]:
+    """The ``[timedomain]`` table of a time-domain run: `given` with the settings used filled in.
+
+    Parameters
+    ----------
+    given : mapping (the case's ``[timedomain]`` table)
+    settings : fourail.timedomain.TimeDomainSettings (the settings of the run)
+    **used
+        Further keys as used (``contact``, ``harmonics``; None values left out).
+
+    Returns
+    -------
+    dict
+    """
+    out = dict(given)
+    for key in TIMEDOMAIN_SETTINGS_KEYS:
+        value = getattr(settings, key)
+        if value is not None:
+            out[key] = value
+    out["absorbing_bays"] = int(settings.absorbing_layer.bays)
+    out.update({k: v for k, v in used.items() if v is not None})
+    return out
+
+
 @dataclass(frozen=True)
 class Case:
     """A complete interaction case: what every workflow of `fourail` takes.
@@ -167,6 +193,9 @@ class Case:
     sweep : SweepSetup or None (``[sweep]``)
     contact_filter : ContactFilter or None
         ``[contact_filter]`` (already applied to the roughness).
+    tables : dict, optional
+        The case-file tables as read (overrides applied, a drawn seed set, file names absolute): what
+        `with_tables` changes, so that the values `spec` computes from them follow (default: `spec`).
     """
 
     track: Track
@@ -182,6 +211,7 @@ class Case:
     growth: Any = None
     sweep: Any = None
     contact_filter: Any = None
+    tables: dict | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         from ..roughness.periodic import Smooth
@@ -243,7 +273,7 @@ class Case:
         if getattr(self, "_built", False):
             raise InputError("this case was built from components, not read from a case file: change its fields "
                              "with dataclasses.replace")
-        return case_from_mapping(_overridden(self.spec, tables))
+        return case_from_mapping(_overridden(self.spec if self.tables is None else self.tables, tables))
 
     def __repr__(self) -> str:
         return (f"Case({self.title or 'untitled'!r}: {len(self.wheels)} wheel(s) at {self.speed:g} m/s, "
@@ -254,8 +284,6 @@ def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any]
     name = f"wheels[{i}]"
     check_keys(name, spec, _WHEEL_KEYS)
     load = spec.get("static_load", base["static_load"])
-    if "contact_stiffness" in spec and ("wheel_radius" in spec or "rail_radius" in spec):
-        raise InputError(f"[{name}]: give either contact_stiffness or wheel_radius and rail_radius, not both")
     if "wheel_radius" in spec or "rail_radius" in spec:
         if not ("wheel_radius" in spec and "rail_radius" in spec):
             raise InputError(f"[{name}]: Hertz contact needs both wheel_radius and rail_radius [m]")
@@ -263,6 +291,12 @@ def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any]
 
         check_positive(f"{name}.static_load", load, "N")
         kh = float(hertz_stiffness(load, spec["wheel_radius"], spec["rail_radius"]))
+        if "contact_stiffness" in spec:  # a resolved case records the stiffness the radii give
+            given = check_positive(f"{name}.contact_stiffness", spec["contact_stiffness"], "N/m")
+            if not math.isclose(given, kh, rel_tol=1e-9):
+                raise InputError(f"[{name}]: give either contact_stiffness or wheel_radius and rail_radius, not both "
+                                 f"(contact_stiffness = {given:g} N/m; the radii give {kh:g} N/m at static_load "
+                                 f"{load:g} N)")
     else:
         kh = spec.get("contact_stiffness", base["contact_stiffness"])
     receptance = None
@@ -314,6 +348,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     check_keys("motion", motion, {"speed"})
     speed = check_positive("motion.speed", motion.get("speed", DEFAULT_CASE["motion"]["speed"]), "m/s")
     settings = _solver(spec)
+    spec = _seeded(spec)
     from ..errors import noted_warnings
     from .resolved import resolved_case
 
@@ -342,7 +377,19 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
                 timedomain_options=TimeDomainOptions(tuple(sorted(td_settings.items())), periods, n_harm, contact,
                                                      tuple(sorted(td.items()))),
                 notes=tuple(notes), growth=growth, sweep=sweep, contact_filter=case_contact_filter(spec, wheels))
-    return replace(case, spec=resolved_case(spec, case, folder))
+    from .resolved import given_tables
+
+    return replace(case, spec=resolved_case(spec, case, folder), tables=given_tables(spec, folder))
+
+
+def _seeded(spec: Mapping[str, Any]) -> Mapping[str, Any]:
+    """`spec` with a random ``[roughness] seed`` drawn for a spectrum that has none (the outputs record it)."""
+    rough = spec.get("roughness")
+    if not (isinstance(rough, Mapping) and rough.get("type") == "spectrum" and "seed" not in rough):
+        return spec
+    import secrets
+
+    return {**spec, "roughness": {**rough, "seed": secrets.randbits(32)}}
 
 
 def _table(spec: Mapping[str, Any], name: str) -> Mapping[str, Any]:

@@ -9,7 +9,10 @@ from typing import Any
 from ..roughness.periodic import Profile
 from ..errors import InputError
 
-__all__ = ["RESAMPLE_METHODS", "profile_from_table"]
+__all__ = ["RESAMPLE_METHODS", "SHORTEST_WAVELENGTH", "profile_from_table"]
+
+#: Default ``[roughness] shortest_wavelength`` [m] of a profile or spectrum (the contact-patch limit).
+SHORTEST_WAVELENGTH = 0.02
 
 #: Values of ``[roughness] resample`` (``true`` is ``"cubic"``, ``false`` refuses samples off the grid).
 RESAMPLE_METHODS = ("cubic", "linear", "fourier")
@@ -37,7 +40,7 @@ def profile_from_table(spec: Mapping[str, Any], N: int, sleeper_spacing: float, 
 
     x, z = read_profile_csv(path)
     method = _resample_method(spec)
-    lam = spec.get("shortest_wavelength", 0.02)
+    lam = spec.get("shortest_wavelength", SHORTEST_WAVELENGTH)
     try:
         return Profile.from_samples(x, z, N, sleeper_spacing, lam)
     except InputError as exc:

@@ -15,7 +15,7 @@ from typing import Any
 from ..components.presets import load_preset, merge_tables
 from ..errors import InputError
 
-__all__ = ["resolved_case", "case_from_output", "tables_of_components"]
+__all__ = ["resolved_case", "case_from_output", "tables_of_components", "wear_table", "given_tables"]
 
 #: Keys naming a file relative to the case file, per table.
 _FILE_KEYS = {"roughness": ("file",), "wheels": ("receptance_file",)}
@@ -23,6 +23,30 @@ _FILE_KEYS = {"roughness": ("file",), "wheels": ("receptance_file",)}
 
 def _absolute(value: Any, folder: Path) -> str:
     return str((folder / str(value)).resolve())
+
+
+def given_tables(spec: Mapping[str, Any], folder: str | os.PathLike = ".") -> dict[str, Any]:
+    """The case-file tables as given, their file names made absolute (what `fourail.Case.with_tables` changes).
+
+    Parameters
+    ----------
+    spec : mapping (the case file's tables)
+    folder : path-like (the case file's folder)
+
+    Returns
+    -------
+    dict
+    """
+    folder = Path(folder)
+    out = dict(spec)
+    rough = out.get("roughness")
+    if isinstance(rough, Mapping):
+        out["roughness"] = {k: _absolute(v, folder) if k in _FILE_KEYS["roughness"] else v for k, v in rough.items()}
+    wheels = out.get("wheels")
+    if isinstance(wheels, list):
+        out["wheels"] = [{k: _absolute(v, folder) if k in _FILE_KEYS["wheels"] else v for k, v in w.items()}
+                         if isinstance(w, Mapping) else w for w in wheels]
+    return out
 
 
 def _track(spec: Mapping[str, Any], track: Any) -> dict[str, Any]:
@@ -36,9 +60,9 @@ def _track(spec: Mapping[str, Any], track: Any) -> dict[str, Any]:
 
 def _wheel(spec: Mapping[str, Any], wheel: Any, folder: Path) -> dict[str, Any]:
     out = dict(spec)
-    out.update(position=float(wheel.position), mass=float(wheel.mass), static_load=float(wheel.static_load))
-    if "wheel_radius" not in spec:  # Hertz radii are kept as given: the contact filter may use them
-        out["contact_stiffness"] = float(wheel.contact_stiffness)
+    # Hertz radii are kept as given (the contact filter may use them), with the stiffness they give
+    out.update(position=float(wheel.position), mass=float(wheel.mass), static_load=float(wheel.static_load),
+               contact_stiffness=float(wheel.contact_stiffness))
     for key in _FILE_KEYS["wheels"]:
         if key in out:
             out[key] = _absolute(out[key], folder)
@@ -67,20 +91,91 @@ def resolved_case(spec: Mapping[str, Any], case: Any, folder: str | os.PathLike 
     wheels_spec = spec.get("wheels") or [{} for _ in case.wheels]
     out["wheels"] = [_wheel(s, w, folder) for s, w in zip(wheels_spec, case.wheels)]
     out["motion"] = {"speed": float(case.speed)}
-    rough = dict(spec.get("roughness", {"type": "smooth"}))
-    rough.setdefault("type", "smooth")
+    rough = _roughness(spec.get("roughness", {"type": "smooth"}))
     for key in _FILE_KEYS["roughness"]:
         if key in rough:
             rough[key] = _absolute(rough[key], folder)
     out["roughness"] = rough
-    for name in ("contact_filter", "timedomain", "wear"):
-        if spec.get(name):
-            out[name] = dict(spec[name])
+    if spec.get("contact_filter"):
+        out["contact_filter"] = _contact_filter(spec, case)
+    if spec.get("timedomain"):
+        out["timedomain"] = dict(spec["timedomain"])
+    if "wear" in spec and getattr(case, "growth", None) is not None:
+        out["wear"] = wear_table(case.growth)
     if spec.get("traffic"):
         out["traffic"] = [dict(entry) for entry in spec["traffic"]]
     if getattr(case, "sweep", None) is not None:
         out["sweep"] = case.sweep.to_table()
     out["solver"] = case.solver.to_table()
+    return out
+
+
+def _roughness(spec: Mapping[str, Any]) -> dict[str, Any]:
+    """The ``[roughness]`` table with the defaults its type uses filled in."""
+    from ..roughness.periodic import MAX_PERIOD_BAYS, WAVELENGTH_RTOL
+    from .profile_table import SHORTEST_WAVELENGTH
+
+    out = dict(spec)
+    kind = out.setdefault("type", "smooth")
+    if kind in ("harmonic", "harmonics"):
+        if kind == "harmonic":
+            out.setdefault("phase", 0.0)
+        elif isinstance(out.get("components"), list):
+            out["components"] = [{"phase": 0.0, **c} if isinstance(c, Mapping) else c for c in out["components"]]
+        out.setdefault("wavelength_rtol", WAVELENGTH_RTOL)
+        out.setdefault("max_period_bays", MAX_PERIOD_BAYS)
+    elif kind == "profile":
+        out.setdefault("shortest_wavelength", SHORTEST_WAVELENGTH)
+        out.setdefault("resample", False)
+    elif kind == "spectrum":
+        out.setdefault("shortest_wavelength", SHORTEST_WAVELENGTH)
+        out.setdefault("realisations", 1)  # the seed: drawn when the case is read (`fourail.io.case_from_mapping`)
+    return out
+
+
+def _contact_filter(spec: Mapping[str, Any], case: Any) -> dict[str, Any]:
+    """The ``[contact_filter]`` table with its model and the patch it gives (and the Hertz inputs used)."""
+    from .roughness_table import HERTZ_DEFAULTS, contact_filter_inputs
+
+    given = spec["contact_filter"]
+    filt = case.contact_filter
+    out = dict(given)
+    out["model"] = filt.model
+    if filt.model == "1d":
+        out["weighting"] = filt.weighting
+    else:
+        out["half_width"] = float(filt.half_width)
+    if "half_length" not in given:  # the Hertz patch: its inputs, then the half-length they give
+        inputs = contact_filter_inputs(spec, case.wheels)
+        out.setdefault("load", inputs["wheel_load"])
+        for key in ("wheel_radius", "rail_radius"):
+            if inputs[key] is not None:
+                out.setdefault(key, float(inputs[key]))
+        for key, value in HERTZ_DEFAULTS.items():
+            out.setdefault(key, value)
+        out["half_length"] = float(filt.half_length)
+    return out
+
+
+def wear_table(growth: Any) -> dict[str, Any]:
+    """The ``[wear]`` table of a case's growth inputs, every value filled in.
+
+    Parameters
+    ----------
+    growth : fourail.io.growth_table.GrowthSetup
+
+    Returns
+    -------
+    dict
+        The wear law's values (``relaxation_length`` left out when it is the Hertz half-length), then
+        ``period_bays`` (when given) and ``linearisation``.
+    """
+    from dataclasses import asdict
+
+    out = {k: v for k, v in asdict(growth.wear).items() if v is not None}
+    if growth.period_bays is not None:
+        out["period_bays"] = int(growth.period_bays)
+    out["linearisation"] = growth.linearisation
     return out
 
 

@@ -6,6 +6,7 @@ solving (paper Eq. 5; `fourail.roughness.ContactFilter.apply`). Keys: ``docs/cas
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -15,6 +16,7 @@ from ..roughness.contact_filter import ContactFilter
 from ..roughness.periodic import MAX_PERIOD_BAYS, WAVELENGTH_RTOL, Harmonic, HarmonicSum, Profile, Roughness, Smooth
 from ..errors import InputError
 from ..validation import check_finite, check_keys, check_positive
+from .profile_table import SHORTEST_WAVELENGTH
 
 __all__ = [
     "ROUGHNESS_KEYS",
@@ -26,7 +28,12 @@ __all__ = [
     "roughness_realisations",
     "case_contact_filter",
     "case_roughness",
+    "HERTZ_DEFAULTS",
+    "contact_filter_inputs",
 ]
+
+#: Defaults of the Hertz inputs of ``[contact_filter]`` (`fourail.components.hertz.hertz_contact`).
+HERTZ_DEFAULTS = {"youngs_modulus": 2.1e11, "poisson": 0.3}
 
 #: Keys accepted in ``[roughness]`` (see the module notes).
 ROUGHNESS_KEYS = frozenset({
@@ -115,7 +122,8 @@ def _spectrum(spec: Mapping[str, Any], sleeper_spacing: float, folder: Path, R: 
     unused = sorted(set(spec) & (_HARMONIC_KEYS | {"components"}))
     if unused:
         raise InputError(f"roughness.type = 'spectrum' does not take {', '.join(unused)}")
-    lam_min = check_positive("roughness.shortest_wavelength", spec.get("shortest_wavelength", 0.02), "m")
+    lam_min = check_positive("roughness.shortest_wavelength", spec.get("shortest_wavelength", SHORTEST_WAVELENGTH),
+                             "m")
     seed = _count(spec, "seed", None, minimum=0)
     spectrum = (load_spectrum_preset(spec["preset"]) if "preset" in spec
                 else RoughnessSpectrum.from_csv(_file(spec, folder)))
@@ -220,12 +228,22 @@ def contact_filter_from_mapping(
     check_keys("contact_filter", spec, CONTACT_FILTER_KEYS)
     model, weighting, alpha = _check_filter_model(spec)
     half_width = spec.get("half_width")
+    if "half_length" in spec and _HERTZ_KEYS & set(spec):
+        # a resolved case records both: the Hertz inputs and the half-length they give
+        a = check_positive("contact_filter.half_length", spec["half_length"], "m")
+        given = ", ".join(sorted(_HERTZ_KEYS & set(spec)))
+        try:
+            filt = contact_filter_from_mapping({k: v for k, v in spec.items() if k != "half_length"},
+                                               wheel_load=wheel_load, wheel_radius=wheel_radius,
+                                               rail_radius=rail_radius)
+        except InputError:
+            filt = None
+        if filt is None or not math.isclose(a, filt.half_length, rel_tol=1e-9):
+            hertz = "" if filt is None else f" (the Hertz half-length of these is {filt.half_length:g} m)"
+            raise InputError(f"[contact_filter]: give half_length or the Hertz inputs ({given}), not both"
+                             f"{hertz}; half_length = {a:g} m")
+        return filt
     if "half_length" in spec:
-        given = sorted(_HERTZ_KEYS & set(spec))
-        if given:
-            raise InputError(
-                f"[contact_filter]: give half_length or the Hertz inputs ({', '.join(given)}), not both"
-            )
         a = check_positive("contact_filter.half_length", spec["half_length"], "m")
         if model == "2d" and half_width is None:
             raise InputError("contact_filter.model = '2d' with half_length needs half_width [m] too")
@@ -311,25 +329,38 @@ def case_contact_filter(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> 
         return None
     if not isinstance(filt, Mapping):
         raise InputError(f"[contact_filter] must be a table, got {type(filt).__name__}")
-    wheels_spec = case_spec.get("wheels") or [{}]
-    first = wheels_spec[0] if isinstance(wheels_spec, list) and isinstance(wheels_spec[0], Mapping) else {}
     loads = [float(w.static_load) for w in wheels]
     if "half_length" not in filt and "load" not in filt and max(loads) > min(loads) * (1.0 + 1e-12):
         raise InputError(
             "[contact_filter]: the wheels carry different static loads, so their Hertz patches differ; "
             "give half_length or load (one filter for the rail roughness all wheels see)"
         )
+    return contact_filter_from_mapping(filt, **contact_filter_inputs(case_spec, wheels))
+
+
+def contact_filter_inputs(case_spec: Mapping[str, Any], wheels: Sequence[Any]) -> dict[str, Any]:
+    """The Hertz inputs the rest of a case gives ``[contact_filter]``: the first wheel's load and radii.
+
+    Parameters
+    ----------
+    case_spec : mapping (the whole case file)
+    wheels : sequence of Wheel (the case's wheels)
+
+    Returns
+    -------
+    dict
+        ``wheel_load`` [N], ``wheel_radius`` and ``rail_radius`` [m] (None where the case has none).
+    """
     from ..components.presets import load_preset
 
+    wheels_spec = case_spec.get("wheels") or [{}]
+    first = wheels_spec[0] if isinstance(wheels_spec, list) and isinstance(wheels_spec[0], Mapping) else {}
     track = case_spec.get("track")
     preset = track.get("preset", "paper") if isinstance(track, Mapping) else "paper"
     preset_wheel = load_preset(preset).get("wheel") or {}
-    return contact_filter_from_mapping(
-        filt,
-        wheel_load=loads[0],
-        wheel_radius=first.get("wheel_radius", preset_wheel.get("radius")),
-        rail_radius=first.get("rail_radius"),
-    )
+    return {"wheel_load": float(wheels[0].static_load),
+            "wheel_radius": first.get("wheel_radius", preset_wheel.get("radius")),
+            "rail_radius": first.get("rail_radius")}
 
 
 def case_roughness(

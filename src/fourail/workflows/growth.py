@@ -9,6 +9,7 @@ from typing import Callable, Sequence
 
 from ..growth.results import GrowthEvolution, GrowthRates
 from ..io.case import Case
+from ..io.resolved import wear_table
 from ..outputs import Inputs
 from ..errors import InputError
 from ._case import as_case, report_to
@@ -47,6 +48,14 @@ def growth_model(case: Case):
     return model, setup.linearisation
 
 
+def _inputs(case: Case) -> Inputs:
+    """The inputs of a growth computation: the case with its ``[wear]`` table filled in."""
+    from ..io.growth_table import growth_setup
+
+    setup = case.growth if case.growth is not None else growth_setup({}, case.wheels, case.speed)
+    return Inputs.of(case, wear=wear_table(setup))
+
+
 def _describe(model) -> str:
     n = len(model.traffic)
     return (f"growth: {n} traffic entr{'y' if n == 1 else 'ies'}, N = {model.period_bays} bays, "
@@ -73,7 +82,7 @@ def compute_growth_rates(case: Case | str | os.PathLike | None = None, *,
     case = as_case(case)
     model, about = growth_model(case)
     report_to(report)(_describe(model))
-    return replace(growth_rates(model, about=about), inputs=Inputs.of(case))
+    return replace(growth_rates(model, about=about), inputs=_inputs(case))
 
 
 def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: float = 1e6, updates: int = 100,
@@ -116,9 +125,9 @@ def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: fl
     case = as_case(case)
     model, about = growth_model(case)
     report_to(report)(_describe(model))
-    rates = replace(growth_rates(model, about=about), inputs=Inputs.of(case))
+    rates = replace(growth_rates(model, about=about), inputs=_inputs(case))
     apc = model.axles_per_cycle
     cycles = passes / apc
     evo = evolve(model, case.roughness, cycles, updates, outputs=[0.0, *(min(p / apc, cycles) for p in at)],
                  progress=progress, report=report)
-    return replace(evo, rates=rates, inputs=Inputs.of(case))
+    return replace(evo, rates=rates, inputs=_inputs(case))

@@ -17,7 +17,7 @@ import numpy as np
 from ..components.track import Track
 from ..errors import DampingConversionWarning, InputDroppedWarning, WarningMessage, issue
 from ..export import jsonable
-from ..io.case import Case
+from ..io.case import Case, timedomain_table
 from ..lines import line_orders
 from ..outputs import Inputs
 from ..results.crosscheck import CrossCheck
@@ -142,8 +142,9 @@ def simulate(case: Case | str | os.PathLike | None = None, *, contact: str | Non
     damping = {"kind": "viscous", "reference_frequency_hz": track.damping.reference_frequency,
                "converted": converted is not None, "from": case.track.damping.kind}
     notes = tuple(case.notes) + ((converted,) if converted is not None else ())
+    table = timedomain_table(dict(options.table), settings, contact=contact, harmonics=int(n), periods=periods)
     return Simulation(result, int(n), damping, jsonable(asdict(settings)), track.sleeper_spacing, notes,
-                      Inputs.of(case))
+                      Inputs.of(case, timedomain=table))
 
 
 def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: float = 1e-3,
@@ -211,7 +212,9 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
         notes=tuple(dict.fromkeys((*case.notes, *((converted,) if converted is not None else ()), *dropped,
                                    *fs.warnings(), *td.warnings))),
         damping="viscous" if converted is None else f"viscous (converted from {original})",
-        threshold=threshold, inputs=Inputs.of(case),
+        threshold=threshold,
+        inputs=Inputs.of(case, timedomain=timedomain_table(dict(case.timedomain_options.table), settings,
+                                                           periods=periods)),
     )
 
 
