@@ -30,6 +30,22 @@ harmonics = 6
 period_bays = 1
 """
 
+#: A quick time-domain case (hysteretic damping: a DampingConversionWarning).
+SIM = """[motion]
+speed = 20.0
+[solver]
+harmonics = 6
+[timedomain]
+elements_per_bay = 5
+max_frequency = 1000.0
+lead_in_time = 0.02
+lead_in_max_frequency = 1000.0
+margin_bays = 10
+absorbing_bays = 15
+periods = 2
+harmonics = 4
+"""
+
 #: command -> (its arguments after the case file, the workflow it calls, whether K = 6 warns by itself).
 COMMANDS = {
     "run": ([], "solve", True),
@@ -41,6 +57,8 @@ COMMANDS = {
     "receptance": (["--frequencies", "100,1000"], "compute_receptance", False),
     "sweep": (["--speeds", "40", "--frequencies", "200,700", "--harmonics", "16", "--jobs", "1", "--no-progress"],
               "sweep", False),
+    "simulate": ([], "simulate", False),
+    "crosscheck": ([], "cross_check", True),
 }
 
 COMPUTING = "injected while computing: a note the computation issued"
@@ -77,14 +95,18 @@ def _inject(monkeypatch, workflow: str) -> None:
 def test_every_printed_warning_is_in_every_file_the_command_writes(tmp_path, capsys, monkeypatch, name):
     options, workflow, truncated = COMMANDS[name]
     _inject(monkeypatch, workflow)
-    (tmp_path / "case.toml").write_text(CASE, encoding="utf-8")
     command = name.split("-")[0]
+    (tmp_path / "case.toml").write_text(SIM if command in ("simulate", "crosscheck") else CASE, encoding="utf-8")
     out = tmp_path / "out"
     assert main([command, str(tmp_path / "case.toml"), *options, "--out", str(out)]) == 0
     printed = _printed(capsys.readouterr().err)
-    assert COMPUTING in printed and WRITING in printed  # a figure was saved after the computation
+    assert COMPUTING in printed
+    if list(out.glob("*.png")):
+        assert WRITING in printed  # a figure was saved after the computation
     if truncated:
         assert any(m.startswith("not converged in K") for m in printed)
+    if command in ("simulate", "crosscheck"):
+        assert any(m.startswith("damping converted") for m in printed)
     files = sorted(p for p in out.iterdir() if p.suffix in (".json", ".csv"))
     assert any(p.suffix == ".json" for p in files) and any(p.suffix == ".csv" for p in files)
     for path in files:

@@ -4,7 +4,11 @@ The options that replace case values (``sweep --speeds/--frequencies/
 --amplitude/--max-bays``, ``--damping``, ``simulate --contact/--harmonics``)
 go into the resolved case the outputs carry, so ``fourail <command>
 out/<file>.json`` (or ``.csv``) solves the same case without them. And the
-commands that solve pass the case's ``[solver]`` settings through.
+commands that solve pass the case's ``[solver]`` settings through. The
+resolved case holds every computed default (the contact stiffness of Hertz
+radii, a spectrum's drawn seed, realisations and shortest wavelength, the
+contact filter's inputs and half-length, the wear law, the time-domain
+settings), so the rerun gives the same numbers.
 """
 
 from __future__ import annotations
@@ -175,3 +179,149 @@ def test_passby_uses_the_case_solver_settings_and_its_plot_takes_a_label(tmp_pat
     labels = ax.get_legend_handles_labels()[1]
     assert "soft pad" in labels and "stiff pad" in labels
     plt.close(ax.figure)
+
+
+# -- every computed default is in the resolved case ----------------------------------------------------------------
+HERTZ = """title = "Hertz wheel, filtered random roughness"
+[[wheels]]
+wheel_radius = 0.46
+rail_radius = 0.3
+[roughness]
+type = "spectrum"
+preset = "iso3095"
+period_bays = 2
+shortest_wavelength = 0.1
+realisations = 2
+[contact_filter]
+model = "1d"
+[solver]
+harmonics = 8
+"""
+
+
+def test_resolved_case_has_every_computed_default_and_the_rerun_repeats_the_bands(tmp_path, capsys):
+    """Contact stiffness of the radii, the drawn seed, realisations, shortest wavelength, the filter's patch."""
+    from fourail.components.hertz import hertz_stiffness
+
+    case = tmp_path / "case.toml"
+    case.write_text(HERTZ)
+    out = tmp_path / "b"
+    assert main(["bands", str(case), "--out", str(out), "--json"]) == 0
+    first = _json(capsys)
+    resolved = first["case"]
+    (wheel,) = resolved["wheels"]
+    assert wheel["contact_stiffness"] == float(hertz_stiffness(100e3, 0.46, 0.3))
+    assert (wheel["wheel_radius"], wheel["rail_radius"]) == (0.46, 0.3)
+    rough = resolved["roughness"]
+    assert rough["realisations"] == 2 and rough["shortest_wavelength"] == 0.1
+    assert isinstance(rough["seed"], int)  # drawn when the case was read: the same phases again
+    filt = resolved["contact_filter"]
+    assert filt == {"model": "1d", "weighting": "uniform", "load": 100e3, "wheel_radius": 0.46, "rail_radius": 0.3,
+                    "youngs_modulus": 2.1e11, "poisson": 0.3, "half_length": first["contact_filter"]["half_length_m"]}
+    assert resolved["solver"] == {"harmonics": 8, "rtol": 1e-8, "method": "auto", "guard": "auto"}
+    for source in ("bands.json", "force_bands.csv", "effective_roughness.csv"):
+        assert main(["bands", str(out / source), "--json"]) == 0
+        again = _json(capsys)
+        assert again["case"] == resolved, source
+        for key in ("force_bands", "contact_filter", "effective_roughness"):
+            assert again[key] == first[key], (source, key)
+    # a file read twice draws two seeds: only the recorded one repeats the numbers
+    assert main(["bands", str(case), "--json"]) == 0
+    assert _json(capsys)["case"]["roughness"]["seed"] != rough["seed"]
+
+
+@pytest.mark.parametrize("table, key, value, field", [
+    ("wheels", "contact_stiffness", 1.2e9, "wheels[0]"),
+    ("contact_filter", "half_length", 0.005, "contact_filter"),
+])
+def test_a_recorded_default_that_disagrees_with_its_inputs_is_refused(tmp_path, capsys, table, key, value, field):
+    case = tmp_path / "case.toml"
+    case.write_text(HERTZ)
+    assert main(["bands", str(case), "--out", str(tmp_path / "b.json")]) == 0
+    capsys.readouterr()
+    doc = json.loads((tmp_path / "b.json").read_text())
+    entry = doc["case"][table]
+    (entry[0] if isinstance(entry, list) else entry)[key] = value
+    (tmp_path / "edited.json").write_text(json.dumps(doc))
+    assert main(["bands", str(tmp_path / "edited.json")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and field in err[0] and "not both" in err[0] and key in err[0]
+
+
+def test_with_tables_recomputes_what_follows_from_the_changed_tables(tmp_path):
+    """The contact stiffness and the filter's patch follow a new static load; the drawn seed is kept."""
+    case = tmp_path / "case.toml"
+    case.write_text(HERTZ)
+    loaded = load_case(case)
+    lighter = loaded.with_tables(wheels=[{"wheel_radius": 0.46, "rail_radius": 0.3, "static_load": 50e3}])
+    assert lighter.wheels[0].contact_stiffness < loaded.wheels[0].contact_stiffness
+    assert lighter.contact_filter.half_length < loaded.contact_filter.half_length
+    assert lighter.spec["contact_filter"]["load"] == 50e3
+    assert lighter.spec["roughness"]["seed"] == loaded.spec["roughness"]["seed"]
+
+
+def test_growth_rerun_from_its_output_repeats_the_rates_with_the_wear_law_recorded(tmp_path, capsys):
+    case = tmp_path / "case.toml"
+    case.write_text("[roughness]\ntype = \"harmonic\"\namplitude = 1e-6\nwavelength = 0.3\n[solver]\nharmonics = 6\n")
+    out = tmp_path / "g"
+    assert main(["growth", str(case), "--rates", "--out", str(out), "--json"]) == 0
+    first = _json(capsys)
+    assert first["case"]["wear"] == {"wear_coefficient": 1e-13, "creepage": 0.003, "traction_coefficient": 0.3,
+                                     "wheel_radius": 0.575, "rail_radius": 0.3, "contact_filter": True,
+                                     "linearisation": "smooth"}
+    assert first["case"]["roughness"]["phase"] == 0.0
+    for source in ("growth.json", "growth_rates.csv"):
+        assert main(["growth", str(out / source), "--rates", "--json"]) == 0
+        again = _json(capsys)
+        assert again["case"] == first["case"], source
+        assert again["growth_rates"] == first["growth_rates"] and again["fastest"] == first["fastest"], source
+
+
+def test_simulate_rerun_from_its_output_records_every_time_domain_setting(tmp_path, capsys):
+    from fourail.io.case import TIMEDOMAIN_SETTINGS_KEYS
+
+    case = tmp_path / "case.toml"
+    case.write_text("[motion]\nspeed = 20.0\n[timedomain]\nelements_per_bay = 5\nmax_frequency = 1000.0\n"
+                    "lead_in_time = 0.02\nlead_in_max_frequency = 1000.0\nmargin_bays = 10\nabsorbing_bays = 15\n"
+                    "periods = 2\n")
+    out = tmp_path / "td"
+    assert main(["simulate", str(case), "--out", str(out)]) == 0
+    capsys.readouterr()
+    doc = json.loads((out / "timedomain_harmonics.json").read_text())
+    table = doc["case"]["timedomain"]
+    assert {k for k in TIMEDOMAIN_SETTINGS_KEYS if doc["timedomain_settings"].get(k) is not None} <= set(table)
+    assert table["steps_per_period"] == doc["timedomain_settings"]["steps_per_period"]
+    assert table["contact"] == "linear" and table["harmonics"] == len(doc["wheels"][0]["components"])
+    assert main(["simulate", str(out / "timedomain_harmonics.json"), "--json"]) == 0
+    again = _json(capsys)
+    assert again["case"] == doc["case"] and again["wheels"] == doc["wheels"]
+
+
+@pytest.mark.parametrize("tables", [
+    HERTZ,
+    HERTZ.replace('model = "1d"', 'model = "2d"\nalpha = 0.5'),
+    HERTZ.replace('model = "1d"', 'half_length = 0.006\nweighting = "pressure"'),
+    HERTZ.replace('model = "1d"', 'model = "2d"\nalpha = 0.5\nhalf_length = 0.006\nhalf_width = 0.004'),
+    '[roughness]\ntype = "harmonics"\ncomponents = [{amplitude = 1e-6, wavelength = 0.3}, '
+    '{amplitude = 2e-6, frequency = 400.0, phase = 1.0}]\n[contact_filter]\nhalf_length = 0.006\n',
+])
+def test_the_resolved_case_reads_back_to_itself_and_the_same_roughness(tables):
+    """Read from its resolved case, a case is the same case: tables, filter, wheels and roughness coefficients."""
+    import numpy as np
+
+    from fourail.io import case_from_mapping
+
+    first = case_from_mapping(_tables(tables))
+    again = case_from_mapping(first.spec)
+    assert again.spec == first.spec
+    assert again.contact_filter == first.contact_filter and again.wheels == first.wheels
+    L = first.track.sleeper_spacing
+    for a, b in zip(first.realisations, again.realisations, strict=True):
+        np.testing.assert_array_equal(a.coefficients(L, first.harmonics), b.coefficients(L, first.harmonics))
+
+
+def _tables(text: str) -> dict:
+    """The tables of a case file's text."""
+    import tomllib
+
+    return tomllib.loads(text)
