@@ -363,10 +363,11 @@ def stamp_case(path: str | os.PathLike, case: Mapping[str, Any] | None, command:
         text = _stamp_csv(p.read_text(encoding="utf-8"), case, command)
         said = dict.fromkeys(" ".join(str(n).splitlines()) for n in notes)
         extra = "".join(f"# warning: {n}\n" for n in said if f"# {n}\n" not in text and f"# warning: {n}\n" not in text)
-        if extra:
-            at = text.index(CASE_PREFIX) if case is not None else 0
-            at = text.index("\n", at) + 1 if case is not None else at
-            text = text[:at] + extra + text[at:]
+        if extra:  # after the case line, else the command line, else the version line
+            lines = text.splitlines(keepends=True)
+            at = next((i + 1 for mark in (CASE_PREFIX, "# command: ", "# fourail ")
+                       for i, ln in enumerate(lines) if ln.startswith(mark)), 0)
+            text = "".join(lines[:at]) + extra + "".join(lines[at:])
         write_text(p, text)
     elif suffix == ".json":
         doc = json.loads(p.read_text(encoding="utf-8"))

@@ -217,3 +217,28 @@ def test_resumed_study_file_names_the_resuming_command(tmp_path, capsys):
     assert main(argv) == 0
     capsys.readouterr()
     assert open_study(out).attrs["command"].endswith("--resume")
+
+
+def test_reproduce_puts_every_printed_warning_into_its_tables(tmp_path, capsys, monkeypatch):
+    """``fourail reproduce`` writes its files as it goes: the warnings of the whole run go into each table."""
+    import fourail.reproduce
+    from fourail.export import Column, write_csv
+
+    def reproduce(folder, targets, settings, **kwargs):
+        folder.mkdir(parents=True, exist_ok=True)
+        files = []
+        for name in targets:
+            files.append(write_csv(folder / f"{name}.csv", [Column("x", [1.0])], title=f"{name}: a figure"))
+            warnings.warn(f"{name}: not converged", TruncationWarning, stacklevel=2)
+        return {"files": files, "seconds": 0.0}
+
+    monkeypatch.setattr(fourail.reproduce, "reproduce", reproduce)
+    out = tmp_path / "r"
+    assert main(["reproduce", "--quick", "--only", "fig2,fig3", "--out", str(out)]) == 0
+    printed = _printed(capsys.readouterr().err)
+    assert printed == ["fig02: not converged", "fig03: not converged"]
+    for name in ("fig02", "fig03"):
+        text = (out / f"{name}.csv").read_text()
+        assert text.startswith(f"# {name}: a figure\n# fourail ")
+        assert "# command: fourail reproduce --quick --only fig2,fig3" in text
+        assert all(f"# warning: {m}\n" in text for m in printed), name

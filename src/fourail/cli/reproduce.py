@@ -110,6 +110,12 @@ def main(args) -> int:
         from .common import Interrupted
 
         raise Interrupted(_continue_hint(args, out, targets, started)) from None
+    from ..export import stamp_case
+    from .common import printed_warnings
+
+    for path in result["files"]:  # every warning printed, in every table (the command line too)
+        if Path(path).suffix.lower() == ".csv":
+            stamp_case(path, None, getattr(args, "command_line", None), notes=printed_warnings(args))
     print(f"wrote {len(result['files'])} files to {out} in {result['seconds']:.0f} s"
           + (f"; validation report also in {docs}" if docs else ""))
     return 0

@@ -9,7 +9,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Iterator
 
-from ..pool import check_jobs
+from ..pool import blas_limit, check_jobs
 from .common import Interrupted, add_blas_threads_option, blas_threads, printed_warnings, progress, warn
 
 EPILOG = """examples:
@@ -155,24 +155,26 @@ def main(args: argparse.Namespace) -> int:
         raise InputError(f"--points-per-task must be >= 1, got {args.points_per_task}")
     check_jobs("--jobs", args.jobs)
     threads = blas_threads(args)
-    try:
-        memory = check_study(spec)  # the whole study, before its points are built
-        many = spec.size >= 10_000 and not args.no_progress
-        report, close = progress_callback(many, "checking the points", spec.size, "point")
+    with blas_limit(threads):  # the checks of the points too: small factorisations like the points
         try:
-            cases = spec.cases(progress=report)  # every bad key or value before any connection or work
-        finally:
-            close()
-    except InputError as exc:
-        raise InputError(f"{args.study}: {exc}") from None
-    try:
-        with _executor(args, spec.size) as (executor, workers):
-            progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}, about "
-                     f"{format_bytes(memory)} of memory")
-            ds = run_study(spec, executor, checkpoint=checkpoint, progress=not args.no_progress,
-                           points_per_task=args.points_per_task, cases=cases, workers=workers, blas_threads=threads)
-    except KeyboardInterrupt:
-        raise Interrupted(_continue_hint(args, checkpoint)) from None
+            memory = check_study(spec)  # the whole study, before its points are built
+            many = spec.size >= 10_000 and not args.no_progress
+            report, close = progress_callback(many, "checking the points", spec.size, "point")
+            try:
+                cases = spec.cases(progress=report)  # every bad key or value before any connection or work
+            finally:
+                close()
+        except InputError as exc:
+            raise InputError(f"{args.study}: {exc}") from None
+        try:
+            with _executor(args, spec.size) as (executor, workers):
+                progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}, about "
+                         f"{format_bytes(memory)} of memory")
+                ds = run_study(spec, executor, checkpoint=checkpoint, progress=not args.no_progress,
+                               points_per_task=args.points_per_task, cases=cases, workers=workers,
+                               blas_threads=threads)
+        except KeyboardInterrupt:
+            raise Interrupted(_continue_hint(args, checkpoint)) from None
     failed = int((ds["status"].values < 0).sum())
     if failed:
         first = next(e for e in ds["error"].values.ravel() if e)
