@@ -218,7 +218,7 @@ def test_resolved_case_has_every_computed_default_and_the_rerun_repeats_the_band
     filt = resolved["contact_filter"]
     assert filt == {"model": "1d", "weighting": "uniform", "load": 100e3, "wheel_radius": 0.46, "rail_radius": 0.3,
                     "youngs_modulus": 2.1e11, "poisson": 0.3, "half_length": first["contact_filter"]["half_length_m"]}
-    assert resolved["solver"] == {"harmonics": 8, "rtol": 1e-8, "method": "auto", "guard": "auto"}
+    assert resolved["solver"] == {"harmonics": 8, "rtol": 1e-8, "method": "auto", "guard": "always"}
     for source in ("bands.json", "force_bands.csv", "effective_roughness.csv"):
         assert main(["bands", str(out / source), "--json"]) == 0
         again = _json(capsys)
