@@ -344,7 +344,7 @@ def test_study_and_reproduce_follow_the_out_rule(tmp_path, capsys):
     assert _out_file(str(tmp_path / "s.nc")) == tmp_path / "s.nc"
     assert _out_file(str(tmp_path / "s.zarr")) == tmp_path / "s.zarr"
     assert _out_file(str(tmp_path / "folder")) == tmp_path / "folder" / "study.nc"
-    assert (tmp_path / "folder").is_dir()
+    assert not (tmp_path / "folder").exists()  # made once the study is checked, when it starts
     assert main(["reproduce", "--out", str(tmp_path / "r.png")]) == 2
     assert "give a folder" in capsys.readouterr().err
 

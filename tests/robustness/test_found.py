@@ -311,3 +311,35 @@ def test_found_by_fuzzing_a_key_where_a_table_belongs_with_an_override(tmp_path,
         assert main(["run", str(case), *args]) == 2
         err = capsys.readouterr().err
         assert err.startswith("fourail: error:") and table in err and len(err.strip().splitlines()) == 1
+
+
+def test_found_by_fuzzing_a_study_sweep_or_base_that_is_not_a_table_is_one_line(tmp_path, capsys):
+    """``sweep = 5`` (or an array, a string) and ``base = 5`` gave a TypeError or ValueError from ``dict()``."""
+    for text, what in (("sweep = 5\n", "[sweep] must be a table"), ("sweep = [1, 2]\n", "[sweep] must be a table"),
+                       ('sweep = "motion.speed"\n', "[sweep] must be a table"),
+                       ('base = 5\n[sweep]\n"motion.speed" = [40]\n', "study.base must be a table"),
+                       ('base = "case.toml"\n[sweep]\n"motion.speed" = [40]\n', "study.base must be a table")):
+        study = tmp_path / "study.toml"
+        study.write_text(text)
+        code, out, err = run_cli(capsys, "study", study, "--jobs", 1)
+        assert code == 2 and out == "" and what in err and len(err.strip().splitlines()) == 1, (text, err)
+
+
+def test_found_by_fuzzing_a_refused_study_makes_no_out_folder(tmp_path, capsys):
+    """``--out DIR`` made the folder before the study's points were checked: a refused study left it, empty."""
+    study = tmp_path / "study.toml"
+    study.write_text('[base.solver]\nharmonics = 1\n[sweep]\n"roughness.amplitude" = [1e-6]\n')  # smooth: refused
+    code, _, err = run_cli(capsys, "study", study, "--jobs", 1, "--out", tmp_path / "out" / "res")
+    assert code == 2 and "roughness.amplitude" in err and not (tmp_path / "out").exists()
+    study.write_text('[base.solver]\nharmonics = 1\n[sweep]\n"motion.speed" = [40]\n')
+    code, _, _ = run_cli(capsys, "study", study, "--jobs", 1, "--no-progress", "--out", tmp_path / "out" / "res")
+    assert code == 0 and [p.name for p in (tmp_path / "out" / "res").iterdir()] == ["study.nc"]
+
+
+def test_found_by_fuzzing_an_unreadable_study_file_is_named_once(tmp_path, capsys):
+    """Invalid TOML or bytes in a study file: ``fourail: error: F: F: invalid TOML ...`` named the file twice."""
+    study = tmp_path / "study.toml"
+    for data in (b'[sweep]\n"motion.speed" = [40\n', b"\xff\xfe\x00"):
+        study.write_bytes(data)
+        code, _, err = run_cli(capsys, "study", study)
+        assert code == 2 and err.count(str(study)) == 1, err

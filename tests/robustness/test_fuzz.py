@@ -1,9 +1,12 @@
-"""Property-based fuzzing (hypothesis) of case files, CSV inputs and command-line arguments.
+"""Property-based fuzzing (hypothesis) of case files, CSV inputs, command-line arguments, study files and
+the options of ``growth``, ``passby`` and ``decay``.
 
 Contract (`fuzz.run_hostile`): success with finite numbers, or exit 2 with a
-one-line ``fourail: error: ...``; never a traceback, never partial output.
-The default run checks a few dozen examples of each kind; ``-m slow`` runs
-more than 10 000 in all (the count is written to docs/robustness.md).
+one-line ``fourail: error: ...``; never a traceback, never a hang (each
+example within `fuzz.TIME_LIMIT`), never partial output. The default run
+checks a few examples of each kind; ``-m slow`` runs 2 600 of each of the
+first four kinds and 2 000 of each of the others (the counts are printed at
+the end of the run and written to docs/robustness.md).
 """
 
 from __future__ import annotations
@@ -19,6 +22,10 @@ from . import fuzz
 QUICK = settings(max_examples=8, deadline=None, database=None, derandomize=True,
                  suppress_health_check=list(HealthCheck))
 SLOW = settings(max_examples=2600, deadline=None, database=None, suppress_health_check=list(HealthCheck))
+#: The kinds added later: a handful in the default run, 2 000 under ``-m slow``.
+FEW = settings(max_examples=5, deadline=None, database=None, derandomize=True,
+               suppress_health_check=list(HealthCheck))
+MANY = settings(max_examples=2000, deadline=None, database=None, suppress_health_check=list(HealthCheck))
 
 
 def _case(example: tuple[bytes, bool]) -> None:
@@ -43,6 +50,30 @@ def _cli(argv: list[str]) -> None:
         fuzz.run_hostile("CLI arguments", argv)
 
 
+def _study(example: tuple[tuple[bytes, bytes | None], list[str], bool]) -> None:
+    (text, case), argv, out = example  # out: the output folder exists beforehand
+    files = {"study.toml": text, **({"case.toml": case} if case is not None else {})}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fuzz.run_hostile("study file", argv, files, out_folder=out, accept=fuzz.check_study_output)
+
+
+def _options(kind: str):
+    def check(example: tuple[tuple[list[str], dict[str, bytes]], bool]) -> None:
+        (argv, files), out = example  # out: the output folder exists beforehand
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            fuzz.run_hostile(kind, argv, files, out_folder=out)
+    return check
+
+
+_OUT = st.integers(0, 3).map(bool)
+_STUDIES = st.tuples(fuzz.study_texts(), fuzz.study_arguments(), _OUT)
+_OPTIONS = {"growth options": st.tuples(fuzz.growth_arguments(), _OUT),
+            "passby options": st.tuples(fuzz.passby_arguments(), _OUT),
+            "decay options": st.tuples(fuzz.decay_arguments(), _OUT)}
+
+
 @QUICK
 @given(st.tuples(fuzz.case_texts(), st.integers(0, 7).map(lambda i: i == 0)))
 def test_hostile_case_files(data):
@@ -65,6 +96,17 @@ def test_hostile_spectrum_csv(data):
 @given(fuzz.cli_arguments())
 def test_hostile_cli_arguments(argv):
     _cli(argv)
+
+
+@FEW
+@given(_STUDIES)
+def test_hostile_study_files(example):
+    _study(example)
+
+
+@pytest.mark.parametrize("kind", list(_OPTIONS))
+def test_hostile_command_options(kind):
+    given(_OPTIONS[kind])(FEW(_options(kind)))()
 
 
 @pytest.mark.slow
@@ -93,6 +135,24 @@ def test_hostile_spectrum_csv_many(data):
 @given(fuzz.cli_arguments())
 def test_hostile_cli_arguments_many(argv):
     _cli(argv)
+
+
+def _many(kind: str, strategy, check) -> None:
+    """`MANY` examples of `kind`, and at least that many counted by `fuzz.run_hostile`."""
+    before = fuzz.COUNT.get(kind, 0)
+    given(strategy)(MANY(check))()
+    assert fuzz.COUNT.get(kind, 0) - before >= MANY.max_examples
+
+
+@pytest.mark.slow
+def test_hostile_study_files_many():
+    _many("study file", _STUDIES, _study)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", list(_OPTIONS))
+def test_hostile_command_options_many(kind):
+    _many(kind, _OPTIONS[kind], _options(kind))
 
 
 def test_found_by_fuzzing_a_speed_of_1e_minus_300_is_refused_not_a_memory_error():

@@ -99,7 +99,10 @@ def _executor(args: argparse.Namespace, points: int) -> Iterator[Any]:
 
 
 def _out_file(out: str | None) -> Path | None:
-    """The study file of ``--out``: FILE.nc / FILE.zarr as given; a folder (as for every command) gets study.nc."""
+    """The study file of ``--out``: FILE.nc / FILE.zarr as given; a folder (as for every command) gets study.nc.
+
+    Nothing is made here: the folder is made only once the study is checked and about to run.
+    """
     from ..errors import InputError
     from ..outputs import names_a_file
 
@@ -110,7 +113,6 @@ def _out_file(out: str | None) -> Path | None:
         return path  # study_format refuses the suffixes a study does not write
     if path.exists() and not path.is_dir():
         raise InputError(f"--out {path} exists and is not a folder")
-    path.mkdir(parents=True, exist_ok=True)
     return path / "study.nc"
 
 
@@ -149,6 +151,12 @@ def main(args: argparse.Namespace) -> int:
     with _executor(args, spec.size) as (executor, workers):
         progress(f"fourail study: {spec.size} points, outputs {', '.join(spec.outputs)}, about "
                  f"{format_bytes(memory)} of memory")
+        if out is not None:  # checked and connected: the run starts
+            try:
+                out.parent.mkdir(parents=True, exist_ok=True)
+            except OSError as exc:
+                raise InputError(f"--out {args.out}: cannot make the folder {out.parent} "
+                                 f"({exc.strerror or exc})") from None
         ds = run_study(spec, executor, checkpoint=checkpoint, progress=not args.no_progress,
                        points_per_task=args.points_per_task, cases=cases, workers=workers)
     failed = int((ds["status"].values < 0).sum())

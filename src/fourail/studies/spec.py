@@ -354,11 +354,16 @@ def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Stu
         path = folder / spec["case"]
         base, case_folder = read_toml(path), path.parent
     else:
-        base = dict(spec.get("base", DEFAULT_CASE))
+        base = spec.get("base", DEFAULT_CASE)
+        if not isinstance(base, Mapping):
+            raise InputError(f"study.base must be a table of case tables ([base.track], [base.solver], ...), "
+                             f"got {base!r}")
+        base = dict(base)
         case_folder = folder
-    if not isinstance(base, dict):
-        raise InputError("study.base must be a table")
-    sweep = dict(spec.get("sweep", {}))
+    sweep = spec.get("sweep", {})
+    if not isinstance(sweep, Mapping):
+        raise InputError(f"[sweep] must be a table of swept keys, e.g. \"motion.speed\" = [20, 40], got {sweep!r}")
+    sweep = dict(sweep)
     mode = sweep.pop("mode", spec.get("mode", "product"))
     if mode not in _MODES:
         raise InputError(f"sweep.mode must be 'product' or 'zip', got {mode!r}")
@@ -389,8 +394,9 @@ def load_study(path: str | Path) -> StudySpec:
     StudySpec
     """
     path = Path(path)
+    spec = read_toml(path, "study file")  # its errors name the file
     try:
-        return study_from_mapping(read_toml(path, "study file"), path.parent)
+        return study_from_mapping(spec, path.parent)
     except InputError as exc:
         raise InputError(f"{path}: {exc}") from None
 
