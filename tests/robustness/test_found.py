@@ -343,3 +343,19 @@ def test_found_by_fuzzing_an_unreadable_study_file_is_named_once(tmp_path, capsy
         study.write_bytes(data)
         code, _, err = run_cli(capsys, "study", study)
         assert code == 2 and err.count(str(study)) == 1, err
+
+
+def test_found_by_fuzzing_a_sweep_of_a_billion_values_is_refused_before_they_are_made(monkeypatch, tmp_path, capsys):
+    """``{start, stop, num = 1000000000}`` and ``{range = [1, 10^12]}`` made every value (tens of GB, minutes)
+    before the study's memory check: now counted first and refused in one line naming the key and its size."""
+    import time
+
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "2GB")
+    study = tmp_path / "study.toml"
+    for sweep, n in (('"motion.speed" = {start = 10, stop = 20, num = 1000000000}', "1000000000"),
+                     ('"roughness.seed" = {range = [1, 1000000000000]}', "1000000000000")):
+        study.write_text(f"[base.solver]\nharmonics = 1\n[sweep]\n{sweep}\n")
+        t0 = time.perf_counter()
+        code, _, err = run_cli(capsys, "study", study, "--jobs", 1, "--out", tmp_path / "out")
+        assert code == 2 and time.perf_counter() - t0 < 5 and not (tmp_path / "out").exists()
+        assert f"{n} values" in err and "limit 2 GB" in err and len(err.strip().splitlines()) == 1, err

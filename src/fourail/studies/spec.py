@@ -73,7 +73,8 @@ def _integer(key: str, name: str, value: Any) -> int:
     return int(value)
 
 
-def _linspace(key: str, table: Mapping[str, Any]) -> list[float]:
+def _linspace_args(key: str, table: Mapping[str, Any]) -> tuple[float, float, int, str]:
+    """The checked ``start, stop, num, scale`` of a ``{start, stop, num, scale}`` table."""
     check_keys(f"sweep.{key}", table, {"start", "stop", "num", "scale"})
     for name in ("start", "stop", "num"):
         if name not in table:
@@ -86,11 +87,16 @@ def _linspace(key: str, table: Mapping[str, Any]) -> list[float]:
     scale = table.get("scale", "linear")
     if scale not in ("linear", "log"):
         raise InputError(f"sweep {key!r}: scale must be 'linear' or 'log', got {scale!r}")
+    if scale == "log" and num > 1 and (start <= 0 or stop <= 0):
+        raise InputError(f"sweep {key!r}: scale = 'log' needs start > 0 and stop > 0")
+    return start, stop, num, scale
+
+
+def _linspace(key: str, table: Mapping[str, Any]) -> list[float]:
+    start, stop, num, scale = _linspace_args(key, table)
     if num == 1:
         return [start]
     if scale == "log":
-        if start <= 0 or stop <= 0:
-            raise InputError(f"sweep {key!r}: scale = 'log' needs start > 0 and stop > 0")
         a, b = math.log(start), math.log(stop)
         vals = [math.exp(a + (b - a) * i / (num - 1)) for i in range(num)]
         vals[0], vals[-1] = start, stop
@@ -98,7 +104,7 @@ def _linspace(key: str, table: Mapping[str, Any]) -> list[float]:
     return [start + (stop - start) * i / (num - 1) for i in range(num)]
 
 
-def _int_range(key: str, table: Mapping[str, Any]) -> list[int]:
+def _int_range(key: str, table: Mapping[str, Any]) -> range:
     check_keys(f"sweep.{key}", table, {"range"})
     r = table["range"]
     if not isinstance(r, list) or len(r) not in (2, 3):
@@ -109,7 +115,31 @@ def _int_range(key: str, table: Mapping[str, Any]) -> list[int]:
         raise InputError(f"sweep {key!r}: range step must be an integer >= 1, got {step}")
     if last < first:
         raise InputError(f"sweep {key!r}: range [{first}, {last}] is empty (last < first)")
-    return list(range(first, last + 1, step))
+    return range(first, last + 1, step)
+
+
+def _count(key: str, spec: Any) -> int:
+    """The number of values of one swept key, checked as `sweep_values` does, without making them."""
+    if isinstance(spec, Mapping):
+        return len(_int_range(key, spec)) if "range" in spec else _linspace_args(key, spec)[2]
+    return len(sweep_values(key, spec))
+
+
+def _check_size(counts: Sequence[tuple[str, int]], mode: str) -> None:
+    """Refuse a sweep whose points could not be held, before any value is made (`check_study` sizes the rest).
+
+    The estimate is that of the points' cases alone (`fourail.resources.estimate_study` without outputs), a
+    lower bound of the whole study's.
+    """
+    from ..resources import check_memory, estimate_study
+
+    if mode == "zip" and len({n for _, n in counts}) > 1:
+        sizes = ", ".join(f"{k}: {n}" for k, n in counts)
+        raise InputError(f"sweep mode = 'zip' needs arrays of equal length, got {sizes}")
+    points = counts[0][1] if mode == "zip" and counts else math.prod(n for _, n in counts)
+    sizes = ", ".join(f"{k!r}: {n}" for k, n in counts)
+    check_memory(f"this study of {points} points ({mode}; {sizes} values)", estimate_study(points, 0.0),
+                 "sweep fewer values (or split the study into several)")
 
 
 def sweep_values(key: str, spec: Any) -> list[Any]:
@@ -135,7 +165,7 @@ def sweep_values(key: str, spec: Any) -> list[Any]:
                     raise InputError(f"sweep 'wheels': unknown wheel set {v!r}; known: {', '.join(WHEEL_SETS)}")
         return list(spec)
     if isinstance(spec, Mapping):
-        return _int_range(key, spec) if "range" in spec else _linspace(key, spec)
+        return list(_int_range(key, spec)) if "range" in spec else _linspace(key, spec)
     raise InputError(f"sweep {key!r}: give an array of values, a {{start, stop, num}} table "
                      f"or a {{range = [first, last]}} table, got {spec!r}")
 
@@ -367,10 +397,8 @@ def study_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Stu
     mode = sweep.pop("mode", spec.get("mode", "product"))
     if mode not in _MODES:
         raise InputError(f"sweep.mode must be 'product' or 'zip', got {mode!r}")
+    _check_size([(str(k), _count(str(k), v)) for k, v in sweep.items()], mode)  # before the values are made
     items = tuple((str(k), tuple(sweep_values(str(k), v))) for k, v in sweep.items())
-    if mode == "zip" and len({len(v) for _, v in items}) > 1:
-        sizes = ", ".join(f"{k}: {len(v)}" for k, v in items)
-        raise InputError(f"sweep mode = 'zip' needs arrays of equal length, got {sizes}")
     outputs = spec.get("outputs", ["force_components"])
     outputs = check_outputs(outputs)
     title = spec.get("title", base.get("title", ""))
