@@ -401,6 +401,18 @@ def check_study_output(folder: Path, out: str, err: str) -> None:
         assert np.all(np.any(np.isfinite(amp[solved]), axis=1)), "a solved point without any finite force"
 
 
+def check_written(folder: Path, out: str, err: str) -> None:
+    """What a command that succeeded wrote under ``OUT``: every JSON file readable, with finite numbers only.
+
+    (CSV and PNG files are not read: a CSV may hold documented NaN cells, such as a band without a line.)
+    """
+    outdir = folder / "OUT"
+    for path in outdir.rglob("*.json") if outdir.exists() else []:
+        assert _finite(json.loads(path.read_text(encoding="utf-8"))), (path.name, "non-finite number")
+    if outdir.exists():
+        assert not [p for p in outdir.rglob(".fourail-*")], "a temporary file was left"
+
+
 # -- the options of growth, passby and decay -------------------------------------------------------------
 
 _OPTION_NUMBERS = st.one_of(
@@ -672,7 +684,7 @@ def run_hostile(kind: str, argv: list[str], files: dict[str, bytes] | None = Non
             if code == 2:
                 lines = [ln for ln in e.splitlines() if ln.startswith("fourail: error:") or ": error:" in ln]
                 assert len(lines) == 1, (argv, e)
-                assert e.strip().splitlines()[-1] == lines[0], (argv, "the error is not the last line", e)
+                assert e.strip().splitlines()[-1] == lines[0].strip(), (argv, "the error is not the last line", e)
                 assert not outdir.exists() or not any(outdir.rglob("*")), (argv, "partial output",
                                                                            list(outdir.rglob("*")))
                 left = {p.name for p in folder.iterdir()} - set(files)

@@ -359,3 +359,32 @@ def test_found_by_fuzzing_a_sweep_of_a_billion_values_is_refused_before_they_are
         code, _, err = run_cli(capsys, "study", study, "--jobs", 1, "--out", tmp_path / "out")
         assert code == 2 and time.perf_counter() - t0 < 5 and not (tmp_path / "out").exists()
         assert f"{n} values" in err and "limit 2 GB" in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_found_by_fuzzing_a_point_whose_wavelength_has_no_period_is_named(tmp_path, capsys):
+    """A harmonic of 0.6 m swept over ``track.sleeper_spacing = 0.5085`` was refused without saying which point
+    (the period was first computed for the study's shape, outside the checks that name the point)."""
+    study = tmp_path / "study.toml"
+    study.write_text('[base.solver]\nharmonics = 1\n[base.roughness]\ntype = "harmonic"\namplitude = 1e-6\n'
+                     'wavelength = 0.6\n[sweep]\n"motion.speed" = [40, 50]\n"track.sleeper_spacing" = [0.6, 0.5085]\n')
+    code, _, err = run_cli(capsys, "study", study, "--jobs", 1)
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "sweep point (motion.speed = 50, track.sleeper_spacing = 0.5085)" in err and "wavelength" in err
+
+
+def test_found_by_fuzzing_decay_bands_far_below_10_hz_are_refused():
+    """``decay --fmin 1e-300 --fmax 10`` computed 3011 bands (9 s with one frequency per band, minutes with the
+    default 24), printed numpy's divide warnings and gave no rate below ~1e-290 Hz: now one line."""
+    import json
+
+    from . import fuzz
+
+    code, _, err = fuzz.run_hostile("decay options", ["decay", "--fmin", "1e-300", "--fmax", "10", "--json"])
+    assert code == 2 and "fmin (--fmin) must be at least 10 Hz" in err and "RuntimeWarning" not in err
+    with pytest.raises(InputError, match="at least 10 Hz"):
+        from fourail.track_response.decay import track_decay_rates
+
+        track_decay_rates(fourail.paper_track(), fmin=8.0, fmax=100.0)
+    code, out, _ = fuzz.run_hostile("decay options", ["decay", "--fmin", "10", "--fmax", "12.5", "--per-band", "2",
+                                                      "--json"])
+    assert code == 0 and [b["frequency_hz"] for b in json.loads(out)["bands"]] == [10.0, 12.5]

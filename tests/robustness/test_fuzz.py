@@ -63,7 +63,7 @@ def _options(kind: str):
         (argv, files), out = example  # out: the output folder exists beforehand
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            fuzz.run_hostile(kind, argv, files, out_folder=out)
+            fuzz.run_hostile(kind, argv, files, out_folder=out, accept=fuzz.check_written)
     return check
 
 

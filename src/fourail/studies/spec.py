@@ -306,7 +306,9 @@ class StudySpec:
     def _case(self, values: Mapping[str, Any]) -> Case:
         """The `Case` of the point of swept `values`; an error names the point."""
         try:
-            return case_from_mapping(self.point_mapping(values), self.folder)
+            case = case_from_mapping(self.point_mapping(values), self.folder)
+            case.roughness.period_bays(case.track.sleeper_spacing)  # e.g. a wavelength of no period of this L
+            return case
         except InputError as exc:
             where = ", ".join(f"{k} = {label(v)}" for k, v in values.items())
             raise InputError(f"sweep point ({where}): {exc}") from None

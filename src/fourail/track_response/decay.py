@@ -42,6 +42,10 @@ DB_PER_NEPER_POWER = 10.0 / math.log(10.0)
 #: Most narrow-band frequencies per band: 24 (the default) changes no rate of the paper track by more than
 #: 0.3 % against 96.
 MAX_FREQUENCIES_PER_BAND = 1000
+#: Number of the lowest decay band (10 Hz, as the force bands): below it the track's response is quasi-static
+#: (the rates of 10 Hz and 1e-6 Hz agree within 0.5 %), and ``fmin`` far below asked for thousands of bands
+#: whose mobilities underflow.
+LOWEST_BAND = 10
 
 
 def shear_cut_on_frequency(track: Track) -> float:
@@ -272,6 +276,10 @@ def _check_bands(track: Track, fmin: float, fmax: float, per_band: int) -> np.nd
         raise InputError(f"frequencies_per_band (--per-band) must be an integer in 1..{MAX_FREQUENCIES_PER_BAND}, "
                          f"got {per_band!r}")
     n = band_numbers(fmin, fmax)
+    if n.size and n[0] < LOWEST_BAND:
+        raise InputError(f"decay bands start at the {nominal(10.0 ** (LOWEST_BAND / 10.0)):g} Hz band (below it "
+                         f"the track responds quasi-statically): fmin (--fmin) must be at least "
+                         f"{nominal(10.0 ** (LOWEST_BAND / 10.0)):g} Hz, got {fmin:g}")
     cut_on = shear_cut_on_frequency(track)
     highest = int(math.floor(10.0 * math.log10(cut_on) + 0.5))  # the band holding the cut-on
     if n.size and n[-1] > highest:
