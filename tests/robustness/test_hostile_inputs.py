@@ -364,7 +364,7 @@ def test_passby_negative_extra_orders_is_refused(tmp_path, capsys):
     case = write(tmp_path / "case.toml", "[solver]\nharmonics = 5\n")
     code, _, err = run_cli(capsys, "passby", case, "--extra-orders", "-5")
     line = one_error_line(err)
-    assert code == 2 and "--extra-orders" in line and ">= 0" in line and "solving" not in err
+    assert code == 2 and "--extra-orders" in line and "0..100" in line and "solving" not in err
 
 
 def test_decay_per_band_hint_names_per_band(capsys):
@@ -372,3 +372,12 @@ def test_decay_per_band_hint_names_per_band(capsys):
     code, _, err = run_cli(capsys, "decay", "--per-band", "10000000")
     line = one_error_line(err)
     assert code == 2 and "--per-band" in line and "1..1000" in line and "--points" not in line
+
+
+def test_found_by_fuzzing_passby_with_374_extra_orders_is_refused_not_half_a_minute(tmp_path, capsys):
+    """``passby --extra-orders=374`` with K = 1 made 90 993 samples (28 s): orders beyond +-K are capped at 100."""
+    case = tmp_path / "case.toml"
+    case.write_text("[solver]\nharmonics = 1\n")
+    code, _, err = run_cli(capsys, "passby", str(case), "--extra-orders=374")
+    line = err.strip().splitlines()[-1]
+    assert code == 2 and "--extra-orders" in line and "0..100" in line and "got 374" in line

@@ -33,7 +33,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--positions", default="0.3", help="comma-separated rail points x [m] (default 0.3)")
     p.add_argument("--sleepers", default="0", help="comma-separated sleeper indices j, x = jL (default 0)")
     p.add_argument("--extra-orders", type=int, default=8, dest="extra_orders",
-                   help="response orders kept beyond +-K (default 8)")
+                   help="response orders kept beyond +-K, 0..100 (default 8)")
     add_output_options(p, PassBy.FILES)
     p.set_defaults(func=main)
 

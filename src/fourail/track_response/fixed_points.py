@@ -37,6 +37,8 @@ from ._tail import far_field
 
 __all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points", "check_passby", "distinct_offsets"]
 
+#: Most response orders kept beyond ``+-K`` (the pass-by's peaks converge to 0.1 % with 40).
+MAX_EXTRA_ORDERS = 100
 _CHUNK = 2000  # offsets per field evaluation (memory: CHUNK x poles x wheels complex)
 
 
@@ -166,8 +168,10 @@ def check_passby(track: Track, wheel_positions: ArrayLike, speed: float, harmoni
         Rail points, sleeper indices, samples per bay and the record grid ``(t0, dt, n, before, after)``: ``n``
         samples of ``dt`` from ``t0``, extended by ``before`` and ``after`` samples for the filters.
     """
-    if isinstance(extra_orders, bool) or not isinstance(extra_orders, (int, np.integer)) or extra_orders < 0:
-        raise InputError(f"extra_orders (--extra-orders) must be an integer >= 0, got {extra_orders!r}")
+    if (isinstance(extra_orders, bool) or not isinstance(extra_orders, (int, np.integer))
+            or not 0 <= extra_orders <= MAX_EXTRA_ORDERS):
+        raise InputError(f"extra_orders (--extra-orders) must be an integer in 0..{MAX_EXTRA_ORDERS}, "
+                         f"got {extra_orders!r}")
     a = np.atleast_1d(np.asarray(wheel_positions, dtype=float))
     x, j = check_points(track, a, positions, sleepers, float(margin_bays))
     if x.size + j.size == 0:

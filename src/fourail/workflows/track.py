@@ -52,7 +52,7 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     positions : sequence of float (rail points ``x`` [m])
     sleepers : sequence of int
         Sleeper indices ``j`` (``x = jL``).
-    extra_orders : int (response orders kept beyond ``+-K``, >= 0)
+    extra_orders : int (response orders kept beyond ``+-K``, 0..100)
     samples_per_bay : int, optional (time samples per ``L/c``; default ``4 (K + extra_orders) + 4``)
     margin_bays : float
         The record runs from the first wheel this many bays ahead of the first point to the last wheel as far
