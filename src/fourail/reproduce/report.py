@@ -120,10 +120,11 @@ def _robustness_lines() -> list[str]:
     """What the slow robustness tests check and last measured (not rerun by this command)."""
     return [
         "## Robustness (slow tests, not rerun by this command)", "",
-        "- Hostile-input fuzzing (`pytest -m slow tests/robustness/test_fuzz.py`, hypothesis): 10 400 generated "
-        "inputs (2 600 each of case files, profile CSVs, spectrum CSVs and command lines), 0 tracebacks, 0 partial "
-        "outputs; every invalid input a one-line error naming the key or file and row, exit status 2. The default "
-        "run draws a bounded number of examples of each kind.",
+        "- Hostile-input fuzzing (`pytest -m slow tests/robustness/test_fuzz.py`, hypothesis): 18 400 generated "
+        "inputs (2 600 each of case files, profile CSVs, spectrum CSVs and command lines; 2 000 each of study "
+        "files and of the options of growth, passby and decay, each in a forked child with a 20 s limit), 0 "
+        "tracebacks, 0 hangs, 0 partial outputs; every invalid input a one-line error naming the key or file and "
+        "row, exit status 2. The default run draws a bounded number of examples of each kind.",
         "- Completeness of the residue receptances (`pytest -m slow tests/robustness/test_receptance_guard.py`): "
         "500 random (track, creeping speed 0.05-1 m/s, damping, 0-2 kHz) cases, 170 hysteretic, 173 constant, 157 viscous, against "
         "the wavenumber quadrature with 800 extra segments at rtol 1e-12: the largest difference 2.3e-9 of max|r| "
