@@ -311,3 +311,80 @@ def test_found_by_fuzzing_a_key_where_a_table_belongs_with_an_override(tmp_path,
         assert main(["run", str(case), *args]) == 2
         err = capsys.readouterr().err
         assert err.startswith("fourail: error:") and table in err and len(err.strip().splitlines()) == 1
+
+
+def test_found_by_fuzzing_a_study_sweep_or_base_that_is_not_a_table_is_one_line(tmp_path, capsys):
+    """``sweep = 5`` (or an array, a string) and ``base = 5`` gave a TypeError or ValueError from ``dict()``."""
+    for text, what in (("sweep = 5\n", "[sweep] must be a table"), ("sweep = [1, 2]\n", "[sweep] must be a table"),
+                       ('sweep = "motion.speed"\n', "[sweep] must be a table"),
+                       ('base = 5\n[sweep]\n"motion.speed" = [40]\n', "study.base must be a table"),
+                       ('base = "case.toml"\n[sweep]\n"motion.speed" = [40]\n', "study.base must be a table")):
+        study = tmp_path / "study.toml"
+        study.write_text(text)
+        code, out, err = run_cli(capsys, "study", study, "--jobs", 1)
+        assert code == 2 and out == "" and what in err and len(err.strip().splitlines()) == 1, (text, err)
+
+
+def test_found_by_fuzzing_a_refused_study_makes_no_out_folder(tmp_path, capsys):
+    """``--out DIR`` made the folder before the study's points were checked: a refused study left it, empty."""
+    study = tmp_path / "study.toml"
+    study.write_text('[base.solver]\nharmonics = 1\n[sweep]\n"roughness.amplitude" = [1e-6]\n')  # smooth: refused
+    code, _, err = run_cli(capsys, "study", study, "--jobs", 1, "--out", tmp_path / "out" / "res")
+    assert code == 2 and "roughness.amplitude" in err and not (tmp_path / "out").exists()
+    study.write_text('[base.solver]\nharmonics = 1\n[sweep]\n"motion.speed" = [40]\n')
+    code, _, _ = run_cli(capsys, "study", study, "--jobs", 1, "--no-progress", "--out", tmp_path / "out" / "res")
+    assert code == 0 and [p.name for p in (tmp_path / "out" / "res").iterdir()] == ["study.nc"]
+
+
+def test_found_by_fuzzing_an_unreadable_study_file_is_named_once(tmp_path, capsys):
+    """Invalid TOML or bytes in a study file: ``fourail: error: F: F: invalid TOML ...`` named the file twice."""
+    study = tmp_path / "study.toml"
+    for data in (b'[sweep]\n"motion.speed" = [40\n', b"\xff\xfe\x00"):
+        study.write_bytes(data)
+        code, _, err = run_cli(capsys, "study", study)
+        assert code == 2 and err.count(str(study)) == 1, err
+
+
+def test_found_by_fuzzing_a_sweep_of_a_billion_values_is_refused_before_they_are_made(monkeypatch, tmp_path, capsys):
+    """``{start, stop, num = 1000000000}`` and ``{range = [1, 10^12]}`` made every value (tens of GB, minutes)
+    before the study's memory check: now counted first and refused in one line naming the key and its size."""
+    import time
+
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "2GB")
+    study = tmp_path / "study.toml"
+    for sweep, n in (('"motion.speed" = {start = 10, stop = 20, num = 1000000000}', "1000000000"),
+                     ('"roughness.seed" = {range = [1, 1000000000000]}', "1000000000000")):
+        study.write_text(f"[base.solver]\nharmonics = 1\n[sweep]\n{sweep}\n")
+        t0 = time.perf_counter()
+        code, _, err = run_cli(capsys, "study", study, "--jobs", 1, "--out", tmp_path / "out")
+        assert code == 2 and time.perf_counter() - t0 < 5 and not (tmp_path / "out").exists()
+        assert f"{n} values" in err and "limit 2 GB" in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_found_by_fuzzing_a_point_whose_wavelength_has_no_period_is_named(tmp_path, capsys):
+    """A harmonic of 0.6 m swept over ``track.sleeper_spacing = 0.5085`` was refused without saying which point
+    (the period was first computed for the study's shape, outside the checks that name the point)."""
+    study = tmp_path / "study.toml"
+    study.write_text('[base.solver]\nharmonics = 1\n[base.roughness]\ntype = "harmonic"\namplitude = 1e-6\n'
+                     'wavelength = 0.6\n[sweep]\n"motion.speed" = [40, 50]\n"track.sleeper_spacing" = [0.6, 0.5085]\n')
+    code, _, err = run_cli(capsys, "study", study, "--jobs", 1)
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "sweep point (motion.speed = 50, track.sleeper_spacing = 0.5085)" in err and "wavelength" in err
+
+
+def test_found_by_fuzzing_decay_bands_far_below_10_hz_are_refused():
+    """``decay --fmin 1e-300 --fmax 10`` computed 3011 bands (9 s with one frequency per band, minutes with the
+    default 24), printed numpy's divide warnings and gave no rate below ~1e-290 Hz: now one line."""
+    import json
+
+    from . import fuzz
+
+    code, _, err = fuzz.run_hostile("decay options", ["decay", "--fmin", "1e-300", "--fmax", "10", "--json"])
+    assert code == 2 and "fmin (--fmin) must be at least 10 Hz" in err and "RuntimeWarning" not in err
+    with pytest.raises(InputError, match="at least 10 Hz"):
+        from fourail.track_response.decay import track_decay_rates
+
+        track_decay_rates(fourail.paper_track(), fmin=8.0, fmax=100.0)
+    code, out, _ = fuzz.run_hostile("decay options", ["decay", "--fmin", "10", "--fmax", "12.5", "--per-band", "2",
+                                                      "--json"])
+    assert code == 0 and [b["frequency_hz"] for b in json.loads(out)["bands"]] == [10.0, 12.5]
