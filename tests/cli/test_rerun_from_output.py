@@ -162,7 +162,7 @@ def test_passby_uses_the_case_solver_settings_and_its_plot_takes_a_label(tmp_pat
 
     case = tmp_path / "case.toml"
     case.write_text("[track]\ndamping = \"viscous\"\n[solver]\nharmonics = 6\nrtol = 1e-6\nextra_segments = 7\n")
-    calls = _record_settings(monkeypatch, fixed_points, "quasi_receptance_fields")
+    calls = _record_settings(monkeypatch, fixed_points, "prepare_fields")
     assert main(["passby", str(case), "--positions", "0.3", "--json"]) == 0
     capsys.readouterr()
     assert calls and all(c == (1e-6, 7) for c in calls)

@@ -25,7 +25,7 @@ from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
 from ._kernel import indicator, lattice_integrand, pole_window, receptance_scale
 
 __all__ = ["legs", "free_poles", "leg_position", "real_parts", "real_contribution", "real_contribution_contracted",
-           "real_contribution_row_contracted"]
+           "real_contribution_row_contracted", "real_grid", "interpolate_grid"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -239,13 +239,82 @@ def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weight
     return E
 
 
+#: Samples per ``pi / B`` of the coarse offset grid of `real_contribution_row_contracted`, and the points of
+#: its Lagrange stencil: a function band-limited to ``B`` is interpolated to ~1e-14 of its largest value.
+OVERSAMPLE = 8
+STENCIL = 20
+
+
 def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, weights, row_weights):
-    """`real_contribution_contracted` with the rows contracted by `row_weights` too, index phases removed."""
+    """`real_contribution_contracted` with the rows contracted by `row_weights` too, index phases removed.
+
+    With the index phases removed the contribution is ``int g(u) exp(i (u - s beta0) d) du`` over a finite
+    interval of ``v = u - s beta0``: an entire function of the offset ``d`` band-limited to ``B = max |v|``
+    (the Filon rule integrates each panel's interpolant exactly, so this holds for the rule too). Many offsets
+    closer than ``pi / B`` (a pass-by record: thousands per metre) are therefore evaluated on a grid of
+    spacing ``pi / (OVERSAMPLE B)`` and interpolated by `STENCIL`-point Lagrange polynomials, each used in its
+    central interval (`real_grid`, `interpolate_grid`).
+    """
+    args = (real, index, rows, cols, ri, ci, b0)
+    if real[0].size == 0 or ds.size < 4 * STENCIL:
+        return _real_row_contracted(*args, ds, weights, row_weights)
+    grid = real_grid(*args, float(ds.min()), float(ds.max()), weights, row_weights, most=ds.size // 2)
+    if grid is None:
+        return _real_row_contracted(*args, ds, weights, row_weights)
+    return interpolate_grid(grid, ds)
+
+
+def real_grid(real, index, rows, cols, ri, ci, b0, lo, hi, weights, row_weights, most: int | None = None):
+    """``(first offset, spacing, values (G, X, q))`` of the row-contracted real-axis part on its coarse grid
+    over ``[lo, hi]`` [m] (None if more than `most` points would be needed)."""
+    q, s = real[0], real[1]
+    P = q.size // 15
+    qq = q.reshape(P, -1)
+    half = np.max(np.abs(qq[:, -1] - qq[:, 0])) / 1.98  # the panels' half-widths, outermost nodes inside
+    band = float(np.max(np.abs(q - s * b0))) + half
+    h = math.pi / (OVERSAMPLE * band)
+    n = int(math.ceil((hi - lo) / h)) + STENCIL + 1
+    if most is not None and n >= most:
+        return None
+    first = STENCIL // 2 - 1  # stencil nodes -first .. STENCIL - 1 - first around the interval of each offset
+    grid = lo + h * (np.arange(n) - first)
+    return grid[0], h, _real_row_contracted(real, index, rows, cols, ri, ci, b0, grid, weights, row_weights)
+
+
+def interpolate_grid(grid, ds: np.ndarray, points=None, loads=None) -> np.ndarray:
+    """`real_grid` values at offsets `ds` [m] inside its range (columns `points`, `loads` if given)."""
+    g0, h, values = grid
+    if points is not None:
+        values = values[:, points]
+    if loads is not None:
+        values = values[:, :, loads]
+    n = values.shape[0]
+    first = STENCIL // 2 - 1
+    pos = (ds - g0) / h
+    i0 = np.clip(np.floor(pos).astype(int), first, n - STENCIL + first)
+    lag = _lagrange(pos - i0, np.arange(-first, STENCIL - first))  # (D, STENCIL)
+    taken = values[i0[:, None] + np.arange(-first, STENCIL - first)[None, :]]  # (D, STENCIL, X, q)
+    return np.matmul(lag[:, None, :], taken.reshape(ds.size, STENCIL, -1))[:, 0].reshape(ds.size, *values.shape[1:])
+
+
+def _lagrange(t: np.ndarray, nodes: np.ndarray) -> np.ndarray:
+    """Lagrange basis values ``(len(t), len(nodes))`` at `t` on integer `nodes` (prefix/suffix products)."""
+    T = t[:, None] - nodes[None, :]
+    ones = np.ones((t.size, 1))
+    left = np.cumprod(np.concatenate([ones, T[:, :-1]], axis=1), axis=1)
+    right = np.cumprod(np.concatenate([ones, T[:, :0:-1]], axis=1), axis=1)[:, ::-1]
+    denom = np.array([np.prod([j - k for k in nodes if k != j]) for j in nodes], dtype=float)
+    return left * right / denom[None, :]
+
+
+def _real_row_contracted(real, index, rows, cols, ri, ci, b0, ds, weights, row_weights):
+    """`real_contribution_row_contracted` evaluated at every offset."""
     q, s, wt, X, A, (uh, fh, dh) = real
     wn = phase_weights(q - s * b0, wt, ds)  # (D, Q)
     node = (X[:, ri] @ row_weights)[:, :, None] * (A[:, ci] @ weights)[:, None, :]  # (Q, X, q)
     ii, jj = np.nonzero(rows[:, None] == cols[None, :])
-    node = node + np.einsum("ni,ix,iq->nxq", A[:, ci[jj]], row_weights[ii], weights[jj])
+    pair = (row_weights[ii][:, :, None] * weights[jj][:, None, :]).reshape(ii.size, -1)  # (i, X q)
+    node = node + (A[:, ci[jj]] @ pair).reshape(node.shape)
     out = (wn @ node.reshape(q.size, -1)).reshape(ds.size, row_weights.shape[1], weights.shape[1])
     hn = np.nonzero(uh >= 0)[0]
     order = np.argsort(cols)
@@ -255,5 +324,6 @@ def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, we
     if hn.size:
         same = rows[None, :] == s[hn][:, None]
         coef = np.where(same, dh[hn][:, None], A[hn][:, ri] * fh[hn][:, None])  # (H, R)
-        out += np.einsum("dh,hx,hq->dxq", wn[:, hn], coef @ row_weights, weights[jh])
+        pair = ((coef @ row_weights)[:, :, None] * weights[jh][:, None, :]).reshape(hn.size, -1)  # (H, X q)
+        out += (wn[:, hn] @ pair).reshape(out.shape)
     return out

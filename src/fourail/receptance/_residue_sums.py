@@ -12,6 +12,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
 
 from ._beam import receptance
@@ -184,7 +186,8 @@ def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.nd
         node = half.wpole[:, None, None] * Z[:, :, None] * yw[:, None, :]  # (P, X, q)
         if half.has_free:  # the diagonal rows k_i = m_j: free term y_m exp(i (u + k beta0) d)
             ii, jj = np.nonzero(rows[:, None] == cols[None, :])
-            node = node + half.wfree[:, None, None] * np.einsum("pi,ix,iq->pxq", Y[:, ci[jj]], rw[ii], wts[jj])
+            pair = (rw[ii][:, :, None] * wts[jj][:, None, :]).reshape(ii.size, -1)  # (i, X q): one product
+            node = node + half.wfree[:, None, None] * (Y[:, ci[jj]] @ pair).reshape(node.shape)
         out += _decayed_product(u, node.reshape(u.size, -1), ds).reshape(ds.size, nx, nq)
     if real is not None:
         out += real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, wts, rw)
@@ -196,16 +199,55 @@ _BLOCK = 512  # offsets per block of `_decayed_product`
 
 
 def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndarray:
-    """``exp(i ds u^T) @ node`` without the nodes decayed below `_NEGLIGIBLE` over each block of offsets."""
+    """``exp(i ds u^T) @ node`` without the nodes decayed below `_NEGLIGIBLE` over each block of offsets.
+
+    A block of equally spaced offsets ``d_0 + r h`` (a pass-by's record; sorted by ``|d|``, so ``h`` points away
+    from the load) takes ``exp(i d_0 u) exp(i r h u)``: one exponential per node and block, the second factor
+    shared by every block of that spacing (``|exp(i r h u)| <= 1`` for the nodes of the half plane of that side).
+    """
     if ds.size <= _BLOCK:
         return np.exp(1j * np.multiply.outer(ds, u)) @ node
+    ramped = _progression_product(u, node, ds)
+    if ramped is not None:
+        return ramped
     size = np.log(np.max(np.abs(node), axis=1) + 1e-300)
     floor = float(size.max()) + float(np.log(_NEGLIGIBLE))
     order = np.argsort(np.abs(ds), kind="stable")
     out = np.empty((ds.size, node.shape[1]), dtype=complex)
+    ramp, ramp_step = None, None
     for start in range(0, ds.size, _BLOCK):
         idx = order[start:start + _BLOCK]
         d = ds[idx]
         keep = size + np.maximum(-u.imag * d.min(), -u.imag * d.max()) >= floor
-        out[idx] = np.exp(1j * np.multiply.outer(d, u[keep])) @ node[keep]
+        h = d[1] - d[0] if d.size > 16 else 0.0
+        if h != 0.0 and np.all(np.abs(np.diff(d) - h) <= 1e-9 * abs(h)):
+            if ramp_step is None or abs(ramp_step - h) > 1e-12 * abs(h):
+                ramp, ramp_step = np.exp(1j * np.multiply.outer(h * np.arange(_BLOCK), u)), h
+            E = ramp[:d.size][:, keep] * np.exp(1j * d[0] * u[keep])[None, :]
+        else:
+            E = np.exp(1j * np.multiply.outer(d, u[keep]))
+        out[idx] = E @ node[keep]
     return out
+
+
+def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndarray | None:
+    """`_decayed_product` of offsets that are one run ``d_0 + i h`` (either order; else None), in one matrix product.
+
+    Sorted from the load outwards, ``d_0 + (b B + r) h`` gives ``exp(i u d) = A[b] R[r]`` with ``A[b] = exp(i u
+    (d_0 + b B h))`` and ``R[r] = exp(i u r h)`` (both of modulus <= 1 for the nodes of the side's half plane):
+    ``(B, P) @ (P, blocks x columns)``, ``P (blocks + B)`` exponentials instead of ``P D``.
+    """
+    D = ds.size
+    h = (ds[-1] - ds[0]) / (D - 1)
+    if h == 0.0 or not np.all(np.abs(np.diff(ds) - h) <= 1e-9 * abs(h)):
+        return None
+    flip = abs(ds[-1]) < abs(ds[0])  # start at the offset nearest the load
+    d0, h = (ds[-1], -h) if flip else (ds[0], h)
+    B = int(min(max(16, math.isqrt(D)), D))  # P (D/B + B) exponentials: fewest near sqrt(D)
+    nb = -(-D // B)
+    A = np.exp(1j * np.multiply.outer(d0 + h * B * np.arange(nb), u))  # (nb, P)
+    R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
+    cols = node.shape[1]
+    M = (A.T[:, :, None] * node[:, None, :]).reshape(u.size, nb * cols)  # (P, nb cols)
+    out = (R @ M).reshape(B, nb, cols).transpose(1, 0, 2).reshape(nb * B, cols)[:D]
+    return out[::-1] if flip else out

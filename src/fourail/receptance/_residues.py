@@ -36,19 +36,20 @@ a rank-one term ``Res_p(w) x_k y_m``.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ._completeness import complete_poles
-from ._contour import free_poles, leg_position, legs, real_parts
+from ._contour import free_poles, interpolate_grid, leg_position, legs, real_grid, real_parts
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 from ._pole_search import count_zeros, find_pole_sets, floquet_poles, unique
 from ._residue_sums import block_sum, contracted_sum, half_planes, residues, row_mirror
 
-__all__ = ["evaluate_blocks", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]
+__all__ = ["evaluate_blocks", "PreparedBlock", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -92,10 +93,15 @@ _MAX_EXTRA_ZONES = 640
 
 
 def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: float,
-                    return_info: bool, guard: bool = False) -> list[tuple[np.ndarray, ResidueInfo | None]]:
-    """``(block, info)`` per spec (one track and speed), ``(None, None)`` where the guard failed."""
+                    return_info: bool, guard: bool = False, prepared: bool = False) -> list[tuple]:
+    """``(block, info)`` per spec (one track and speed), ``(None, None)`` where the guard failed.
+
+    `prepared`: ``(PreparedBlock, None)`` instead, whose `PreparedBlock.sum` gives the contracted block at any
+    offsets of the signs of ``spec.offsets`` (poles, residues and the real-axis part found once).
+    """
     def run(sel: list[int], zones: list) -> list:
-        return _run_steps([_block_steps(specs[j], z, rtol, return_info, guard) for j, z in zip(sel, zones)])
+        return _run_steps([_block_steps(specs[j], z, rtol, return_info, guard, prepared)
+                           for j, z in zip(sel, zones)])
 
     out = run(list(range(len(specs))), [extra_segments] * len(specs))
     if extra_segments is None:
@@ -276,7 +282,61 @@ def _checked_branches(pr: Problem, br_p: Branch, br_m: Branch, left: np.ndarray,
     return tuple(out), complete
 
 
-def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool, guard: bool):
+@dataclass
+class PreparedBlock:
+    """A contracted block's poles, residues and real-axis part, summed at offsets on demand.
+
+    With row weights (fields at fixed points) the real-axis part, band-limited in the offset, is computed once
+    on a coarse grid over ``span`` for every column and interpolated (`_contour.real_grid`).
+    """
+
+    spec: BlockSpec
+    halves: dict
+    real: object
+    span: tuple = (0.0, 0.0)
+    _grid: object = None
+
+    def sum(self, offsets: np.ndarray, points=None, loads=None) -> np.ndarray:
+        """``(len(offsets), X, q)`` (or ``(len(offsets), len(rows), q)``) at `offsets` [m]; `points` and `loads`
+        (indices) keep only those columns of the row weights and of the weights."""
+        offsets = np.asarray(offsets, dtype=float)
+        spec = self.spec
+        if points is not None or loads is not None:
+            spec = dataclasses.replace(
+                spec, weights=spec.weights if loads is None else spec.weights[:, loads],
+                row_weights=spec.row_weights if points is None or spec.row_weights is None
+                else spec.row_weights[:, points])
+        width = spec.weights.shape[1]
+        height = spec.rows.size if spec.row_weights is None else spec.row_weights.shape[1]
+        gridded = self._gridded(offsets)
+        out = np.zeros((offsets.size, height, width), dtype=complex)
+        for h in (1, -1):
+            sel = np.nonzero((offsets >= 0) if h == 1 else (offsets < 0))[0]
+            if sel.size and h not in self.halves:
+                raise ValueError(f"offsets {'>= 0' if h == 1 else '< 0'} were not prepared")
+            if sel.size:
+                out[sel] = contracted_sum(spec, self.halves[h], None if gridded else self.real, offsets[sel])
+        if gridded and offsets.size:
+            out += interpolate_grid(self._grid, offsets, points, loads)
+        return out
+
+    def _gridded(self, offsets: np.ndarray) -> bool:
+        """Whether the real-axis part comes from the coarse grid (made here on first use)."""
+        spec = self.spec
+        if self.real is None or spec.row_weights is None or offsets.size == 0:
+            return False
+        lo, hi = self.span
+        if offsets.min() < lo or offsets.max() > hi:
+            return False
+        if self._grid is None:
+            grid = real_grid(self.real, spec.index, spec.rows, spec.cols, spec.ri, spec.ci, spec.track.beta0,
+                             lo, hi, spec.weights, spec.row_weights)
+            self._grid = grid
+        return True
+
+
+def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool, guard: bool,
+                 prepared: bool = False):
     """One block as a generator: yields pole requests, receives poles, returns ``((block, info), estimate, zones)``."""
     pr = Problem(spec.track, spec.speed, spec.sigma)
     b0 = pr.b0
@@ -298,6 +358,11 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
         return (None, None), 0.0, zones  # evaluated by the quadrature (`evaluate_blocks`)
     halves, tail_terms = half_planes(pr, spec, pieces, needed, u_lo, u_hi)
     mirror = row_mirror(spec)
+    if prepared:  # contracted (`spec.weights` given): the sums are made later, at any offsets
+        block = PreparedBlock(spec, {h: halves[h] for h in needed}, real)
+        d0 = np.array([0.0 if needed[0] == 1 else -1e-9])
+        scale = float(np.max(np.abs(block_sum(spec, halves[needed[0]], real, mirror, d0))))
+        return (block, None), zones * max(tail_terms, default=0.0) / max(scale, 1e-300), zones
     offsets = spec.offsets
     width = spec.cols.size if spec.weights is None else spec.weights.shape[1]
     height = spec.rows.size if spec.row_weights is None else spec.row_weights.shape[1]

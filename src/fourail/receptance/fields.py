@@ -21,7 +21,7 @@ from ._quadrature import fallback_segments
 from ._residues import evaluate_blocks
 from .moving import block_spec, receptance_block
 
-__all__ = ["quasi_receptance_fields"]
+__all__ = ["quasi_receptance_fields", "prepare_fields", "PreparedFields"]
 
 
 def quasi_receptance_fields(
@@ -57,6 +57,65 @@ def quasi_receptance_fields(
         Complex ``(len(offsets), len(rows), q)`` [m] per ``sigma``
         (``(len(offsets), X, q)`` with `row_weights`).
     """
+    return prepare_fields(track, speed, sigmas, rows, cols, offsets, weights, settings,
+                          row_weights=row_weights).at(offsets)
+
+
+class PreparedFields:
+    """The fields of `quasi_receptance_fields` with the poles found once, evaluated at offsets in chunks."""
+
+    def __init__(self, blocks: list, fallback) -> None:
+        self._blocks, self._fallback = blocks, fallback
+
+    def at(self, offsets: ArrayLike, points: ArrayLike | None = None, loads: ArrayLike | None = None
+           ) -> list[np.ndarray]:
+        """Per ``sigma``, the fields ``(len(offsets), X or len(rows), q)`` at `offsets` [m] (of the prepared signs).
+
+        Parameters
+        ----------
+        offsets : array_like (offsets ``d`` [m] from the loads)
+        points, loads : array_like of int, optional
+            Only these columns of the row weights (``X``) and of the weights (``q``).
+
+        Returns
+        -------
+        list of numpy.ndarray
+        """
+        d = np.atleast_1d(np.asarray(offsets, dtype=float))
+        out = [None if b is None else b.sum(d, points, loads) for b in self._blocks]
+        failed = [i for i, F in enumerate(out) if F is None]
+        if failed:
+            for i, F in zip(failed, self._fallback(failed, d)):
+                F = F if points is None else F[:, points]
+                out[i] = F if loads is None else F[:, :, loads]
+        return out
+
+
+def prepare_fields(
+    track: Track,
+    speed: float,
+    sigmas: ArrayLike,
+    rows: ArrayLike,
+    cols: ArrayLike,
+    offsets: ArrayLike,
+    weights: ArrayLike,
+    settings: SolverSettings | None = None,
+    *,
+    row_weights: ArrayLike | None = None,
+) -> PreparedFields:
+    """`quasi_receptance_fields` prepared once for many offsets: the poles and residues of every block are found
+    here, the sums at the offsets made by `PreparedFields.at` (a pass-by's hundreds of thousands, in chunks).
+
+    Parameters
+    ----------
+    track, speed, sigmas, rows, cols, weights, settings, row_weights : As `quasi_receptance_fields`.
+    offsets : array_like
+        The offsets [m] to come, or any of the same signs (the half planes closed).
+
+    Returns
+    -------
+    PreparedFields
+    """
     sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
     cols = np.atleast_1d(np.asarray(cols, dtype=int))
     w = np.asarray(weights, dtype=complex)
@@ -73,22 +132,31 @@ def quasi_receptance_fields(
         raise InputError(f"row_weights must have shape (len(sigmas), len(rows), X) = ({sigmas.size}, {rk.size}, X), "
                          f"got {rw.shape}")
     if method == "quadrature":
-        return _quadrature_fields(track, speed, sigmas, rk, cols, offsets, w, rw, rtol, extra_segments)
-    specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, offsets), weights=w[i],
+        def quadrature(sel, d):
+            return _quadrature_fields(track, speed, sigmas[sel], rk, cols, d, w[sel], None if rw is None else rw[sel],
+                                      rtol, extra_segments)
+        return PreparedFields([None] * sigmas.size, quadrature)
+    d = np.atleast_1d(np.asarray(offsets, dtype=float))
+    signs = np.unique(np.where(d >= 0, 0.0, -1.0)) if d.size else np.zeros(1)
+    specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, signs), weights=w[i],
                                  row_weights=None if rw is None else rw[i])
              for i, sg in enumerate(sigmas)]
     guard = s.guard_on(specs[0].speed) if specs else False
-    out = [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False, guard)]
-    failed = [i for i, F in enumerate(out) if F is None]
+    blocks = [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False, guard,
+                                                    prepared=True)]
+    for b in blocks:
+        if b is not None and d.size:
+            b.span = (float(d.min()), float(d.max()))  # the real-axis part's coarse grid covers them all
+    failed = [i for i, b in enumerate(blocks) if b is None]
     if failed:  # poles that failed the completeness guard: the wavenumber quadrature, as for the blocks
         issue(f"moving-load fields at {speed:g} m/s, sigma = {', '.join(f'{sigmas[i]:.6g}' for i in failed)}: the "
               "Floquet poles found do not pass the completeness guard; computed by the wavenumber quadrature "
               "instead (slower, same quantity)", ReceptanceFallbackWarning, stacklevel=3)
-        again = _quadrature_fields(track, speed, sigmas[failed], rk, cols, offsets, w[failed],
-                                   None if rw is None else rw[failed], 1e-10, fallback_segments(speed, extra_segments))
-        for j, i in enumerate(failed):
-            out[i] = again[j]
-    return out
+
+    def fallback(sel, d):
+        return _quadrature_fields(track, speed, sigmas[sel], rk, cols, d, w[sel], None if rw is None else rw[sel],
+                                  1e-10, fallback_segments(speed, extra_segments))
+    return PreparedFields(blocks, fallback)
 
 
 def _quadrature_fields(track: Track, speed: float, sigmas: np.ndarray, rk: np.ndarray, cols: np.ndarray,

@@ -27,7 +27,7 @@ from ..errors import warnings_json
 from ..export import Column, write_csv
 from ..outputs import Inputs, Outputs, write_json
 from ..settings import SolverSettings
-from ..receptance.fields import quasi_receptance_fields
+from ..receptance.fields import prepare_fields
 from ._signals import band_mean_squares as _band_mean_squares
 from ..errors import InputError
 from ..resources import check_memory, estimate_passby
@@ -40,7 +40,7 @@ __all__ = ["PassBy", "passby", "fixed_point_displacement", "check_points", "chec
 
 #: Most response orders kept beyond ``+-K`` (the pass-by's peaks converge to 0.1 % with 40).
 MAX_EXTRA_ORDERS = 100
-_CHUNK = 2000  # offsets per field evaluation (memory: CHUNK x poles x wheels complex)
+_CHUNK = 8192  # offsets per field evaluation (memory: the real-axis stencils, CHUNK x 20 x points x wheels)
 
 
 def check_points(track: Track, wheel_positions: ArrayLike, positions: ArrayLike, sleepers: ArrayLike,
@@ -122,32 +122,76 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     k = np.arange(-K - extra_orders, K + extra_orders + 1)
     d = x[:, None, None] - a[None, :, None] - c * t[None, None, :]  # (X, l, T)
     near = np.ones(d.shape, dtype=bool) if margin_bays is None else np.abs(d) <= margin_bays * L
-    # equal offsets (points and wheels a whole number of samples apart) share their fields; the key resolves
-    # L/2^36 (~1e-11 m), so a snapped offset moves the displacement by < 1e-14 m (the slope is < 1e-2)
-    key = np.round(d[near] / L * 2**36)
-    uniq, inv = np.unique(key, return_inverse=True)
-    du = uniq * L / 2**36
     sig = np.arange(N) / N
     Q = result.coefficients * np.exp(-1j * (m[None, None, :] + sig[:, None, None]) * b0 * a[None, :, None])
     # b0 (a_l + c t) = b0 (x - d_l): the phase of order k splits into exp(i (k + sigma) b0 x), contracted with
     # the rows before the offsets enter, and exp(-i (k + sigma) b0 d), whose integer part cancels the rows' own
     # index phase (`quasi_receptance_fields` with `row_weights`)
     rw = np.exp(1j * b0 * np.multiply.outer(k[None, :] + sig[:, None], x))  # (N, R, X)
-    S = np.zeros((du.size, x.size, len(a)), dtype=complex)
-    nchunks = max(1, math.ceil(du.size / _CHUNK))
-    for ic in range(nchunks):
-        sl = slice(ic * _CHUNK, min((ic + 1) * _CHUNK, du.size))
-        fields = quasi_receptance_fields(track, c, sig, k, m, du[sl], np.swapaxes(Q, 1, 2), settings,
-                                         row_weights=rw)
-        for n, F in enumerate(fields):
-            S[sl] += F * np.exp(-1j * sig[n] * b0 * du[sl])[:, None, None]
-        if progress is not None:
-            progress((ic + 1) / nchunks)
+    runs = _offset_runs(d, near, t)
+    prepared = None if not runs else prepare_fields(track, c, sig, k, m, np.concatenate([r[0] for r in runs]), np.swapaxes(Q, 1, 2),
+                              settings, row_weights=rw)
+    total = sum(r[0].size for r in runs)
+    done = 0
     out = np.zeros(d.shape, dtype=complex)
-    ix, il, it = np.nonzero(near)
-    out[ix, il, it] = S[inv, ix, il]
+    for du, targets in runs:
+        xs = np.unique(np.concatenate([tg[0] for tg in targets]))  # only the points and wheels of the run
+        ls = np.unique(np.concatenate([tg[1] for tg in targets]))
+        S = np.zeros((du.size, xs.size, ls.size), dtype=complex)
+        for lo in range(0, du.size, _CHUNK):
+            sl = slice(lo, min(lo + _CHUNK, du.size))
+            for n, F in enumerate(prepared.at(du[sl], xs, ls)):
+                S[sl] += F * np.exp(-1j * sig[n] * b0 * du[sl])[:, None, None]
+            done += sl.stop - sl.start
+            if progress is not None:
+                progress(done / total)
+        for ix, il, it, pos in targets:
+            out[ix, il, it] = S[pos, np.searchsorted(xs, ix), np.searchsorted(ls, il)]
     w = out.real.sum(axis=1)
     return w if margin_bays is None else w + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
+
+
+def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[np.ndarray, list]]:
+    """The offsets ``d`` ``(X, l, T)`` kept by `near`, as runs of equally spaced offsets, each computed once.
+
+    On a uniform time grid every (point, wheel) pair's offsets step by ``c dt``; pairs a whole number of steps
+    apart share one grid (their common offsets are computed once), and a run of equally spaced offsets has
+    its pole terms from one exponential per pole and block (`fourail.receptance._residue_sums`). Returns
+    ``(offsets, targets)`` per run, ``targets`` the ``(ix, il, it, position in the run)`` index arrays that
+    take its values. On another time grid: one run of the distinct offsets (snapped to ``L/2^36``).
+    """
+    X, W, T = d.shape
+    steps = np.diff(t)
+    if T < 2 or not np.all(np.abs(steps - steps[0]) <= 1e-9 * abs(steps[0])) or steps[0] <= 0:
+        key = np.round(d[near] / 2.0**-36)
+        uniq, inv = np.unique(key, return_inverse=True)
+        ix, il, it = np.nonzero(near)
+        return [(uniq * 2.0**-36, [(ix, il, it, inv)])]
+    step = float(d[0, 0, 0] - d[0, 0, 1])  # c dt: the offsets fall with t
+    pos = d[:, :, 0] / step
+    base = np.floor(pos + 1e-9)
+    frac = np.round(pos - base, 9) % 1.0
+    runs = []
+    for f in np.unique(frac):
+        pairs = np.argwhere(frac == f)
+        spans = []  # per pair: the samples kept (contiguous: |d| falls, then rises along t) as j = base - i
+        for ix, il in pairs:
+            keep = np.nonzero(near[ix, il])[0]
+            if keep.size:
+                spans.append((int(base[ix, il] - keep[-1]), int(base[ix, il] - keep[0]), ix, il, keep))
+        spans.sort(key=lambda sp: sp[0])
+        group: list = []
+        for sp in spans + [None]:
+            if group and (sp is None or sp[0] > max(g[1] for g in group) + 1):
+                j0, j1 = group[0][0], max(g[1] for g in group)
+                offsets = (f + np.arange(j0, j1 + 1)) * step
+                targets = [(np.full(g[4].size, g[2]), np.full(g[4].size, g[3]), g[4],
+                            (base[g[2], g[3]] - g[4]).astype(int) - j0) for g in group]
+                runs.append((offsets, targets))
+                group = []
+            if sp is not None:
+                group.append(sp)
+    return runs
 
 
 def check_passby(track: Track, wheel_positions: ArrayLike, speed: float, harmonics: int, positions: ArrayLike,

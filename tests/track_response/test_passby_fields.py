@@ -1,0 +1,75 @@
+"""The pass-by's fields from runs of equally spaced offsets (pole terms from one exponential per block, the
+real-axis part from a coarse offset grid): the same histories as term by term at every offset."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+import fourail
+import fourail.receptance._contour as contour
+import fourail.receptance._residue_sums as sums
+import fourail.receptance._residues as residues
+from fourail.receptance._contour import _lagrange
+
+
+@pytest.fixture(scope="module")
+def rough_bogie(tmp_path_factory):
+    """A bogie at 33 m/s on ISO 3095 limit roughness, N = 4, K = 20 (hysteretic: the real-axis interval)."""
+    path = tmp_path_factory.mktemp("bogie") / "case.toml"
+    path.write_text(
+        "[motion]\nspeed = 33.0\n[[wheels]]\nposition = 0.0\n[[wheels]]\nposition = -2.5\n"
+        "[roughness]\ntype = \"spectrum\"\npreset = \"iso3095\"\nperiod_bays = 4\nseed = 1\n"
+        "shortest_wavelength = 0.05\n[solver]\nharmonics = 20\n")
+    return fourail.load_case(path)
+
+
+def _histories(case):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        pb = fourail.compute_passby(case, [0.3, 0.0], [0, 1])
+    return pb
+
+
+def test_pass_by_fields_equal_the_term_by_term_evaluation(rough_bogie, monkeypatch):
+    """Runs of offsets ``d_0 + i h`` take ``exp(i u d)`` as ``A[b] R[r]`` in one matrix product, and the
+    hysteretic real-axis part (band-limited in ``d``) is interpolated from a grid of pi / (8 B) by 20-point
+    Lagrange stencils: every history within 1e-11 of its largest value of the evaluation term by term."""
+    fast = _histories(rough_bogie)
+    monkeypatch.setattr(residues.PreparedBlock, "_gridded", lambda self, offsets: False)
+    monkeypatch.setattr(sums, "real_contribution_row_contracted", contour._real_row_contracted)
+    monkeypatch.setattr(sums, "_progression_product", lambda u, node, ds: None)
+    direct = _histories(rough_bogie)
+    for name in ("rail_displacement", "rail_velocity", "rail_acceleration", "pad_force", "ballast_force",
+                 "sleeper_velocity"):
+        a, b = getattr(fast, name), getattr(direct, name)
+        assert np.max(np.abs(a - b)) <= 1e-11 * np.max(np.abs(b)), name
+
+
+def test_progression_product_equals_the_exponentials():
+    """``exp(i d u^T) @ node`` for a run of offsets either way from the load, poles of the matching half plane."""
+    rng = np.random.default_rng(3)
+    for sign in (1, -1):
+        u = rng.uniform(-300, 300, 400) + 1j * sign * rng.uniform(0.01, 150, 400)
+        node = rng.normal(size=(400, 3)) + 1j * rng.normal(size=(400, 3))
+        ds = sign * (0.013 + 0.0021 * np.arange(3001))
+        for d in (ds, ds[::-1]):
+            ref = np.exp(1j * np.multiply.outer(d, u)) @ node
+            got = sums._progression_product(u, node, d)
+            assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))
+    assert sums._progression_product(u, node, np.sort(rng.uniform(0, 1, 100))) is None
+
+
+def test_lagrange_stencil_reproduces_band_limited_functions():
+    """20 nodes, the central interval, 8 samples per pi / B: exp(i v d) for |v| <= B to 1e-13."""
+    B, h = 10.0, np.pi / (8 * 10.0)
+    nodes = np.arange(-9, 11)
+    t = np.linspace(0.0, 1.0, 101)
+    lag = _lagrange(t, nodes)
+    assert np.allclose(lag.sum(axis=1), 1.0, atol=1e-14, rtol=0)
+    for v in (-B, -3.7, 0.0, 5.1, B):
+        exact = np.exp(1j * v * h * t)
+        interp = lag @ np.exp(1j * v * h * nodes)
+        assert np.max(np.abs(interp - exact)) <= 1e-13
