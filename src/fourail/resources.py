@@ -49,6 +49,9 @@ BYTES_PER_PASSBY_PAIR_SAMPLE = 48.0
 BYTES_PER_PASSBY_OFFSET_PAIR = 16.0
 BYTES_PER_PASSBY_POINT_SAMPLE = 256.0
 BYTES_PASSBY_FIELDS = 50e6
+#: Prepared fields and the solve per block and squared response order (measured: N = 20, 137 orders, 2-4 wheels,
+#: 335-364 MB at peak).
+BYTES_PER_PASSBY_BLOCK_ORDER2 = 800.0
 #: Decay rates: peak bytes per frequency of a band (the bay solver of the transfer receptance) and per
 #: frequency and position (the mobilities).
 BYTES_PER_DECAY_FREQUENCY = 3000.0
@@ -319,7 +322,8 @@ def estimate_table(rows: int, columns: int) -> float:
     return BYTES_PER_TABLE_CELL * float(rows) * float(columns)
 
 
-def estimate_passby(samples: int, points: int, wheels: int, offsets: int) -> float:
+def estimate_passby(samples: int, points: int, wheels: int, offsets: int, blocks: int = 1,
+                    orders: int = 117) -> float:
     """Peak memory [bytes] of pass-by records: `samples` instants at `points` points as `wheels` wheels pass.
 
     Parameters
@@ -329,6 +333,9 @@ def estimate_passby(samples: int, points: int, wheels: int, offsets: int) -> flo
     wheels : int
     offsets : int
         Distinct point-to-wheel offsets over the record (at most ``samples x points x wheels``).
+    blocks, orders : int
+        Blocks ``N`` (the roughness period in bays) and response orders ``2 (K + extra) + 1``: every block's
+        poles, residue vectors and real-axis part are held at once (about ``orders^2`` each).
 
     Returns
     -------
@@ -337,7 +344,8 @@ def estimate_passby(samples: int, points: int, wheels: int, offsets: int) -> flo
     pairs = float(points) * float(wheels)
     return (BYTES_PASSBY_FIELDS + BYTES_PER_PASSBY_PAIR_SAMPLE * pairs * float(samples)
             + BYTES_PER_PASSBY_OFFSET_PAIR * pairs * float(offsets)
-            + BYTES_PER_PASSBY_POINT_SAMPLE * float(points) * float(samples))
+            + BYTES_PER_PASSBY_POINT_SAMPLE * float(points) * float(samples)
+            + BYTES_PER_PASSBY_BLOCK_ORDER2 * float(blocks) * float(orders) ** 2)
 
 
 def estimate_decay(frequencies_per_band: int, positions: int) -> float:

@@ -73,3 +73,29 @@ def test_lagrange_stencil_reproduces_band_limited_functions():
         exact = np.exp(1j * v * h * t)
         interp = lag @ np.exp(1j * v * h * nodes)
         assert np.max(np.abs(interp - exact)) <= 1e-13
+
+
+def test_the_pass_by_memory_estimate_bounds_the_measured_peak(rough_bogie):
+    """`fourail.resources.estimate_passby` (checked before the solve) is not below the traced peak of the pass-by
+    (the solve included): the prepared blocks of every sigma are held at once, ~ N orders^2."""
+    import tracemalloc
+
+    from fourail.resources import estimate_passby
+    from fourail.track_response.fixed_points import check_passby, distinct_offsets
+
+    case = rough_bogie
+    a = [w.position for w in case.wheels]
+    N = case.roughness.period_bays(case.track.sleeper_spacing)
+    x, j, spb, (t0, dt, n, before, after) = check_passby(case.track, a, case.speed, case.harmonics, [0.3, 0.0],
+                                                         [0, 1], period_bays=N)
+    pts = np.concatenate([x, j * case.track.sleeper_spacing])
+    samples = before + n + after
+    estimate = estimate_passby(samples, pts.size, len(a), distinct_offsets(pts, a, case.speed * dt, samples), N,
+                               2 * (case.harmonics + 8) + 1)
+    tracemalloc.start()
+    try:
+        _histories(case)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak <= estimate

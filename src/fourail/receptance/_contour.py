@@ -243,6 +243,7 @@ def real_contribution_contracted(real, index, rows, cols, ri, ci, b0, ds, weight
 #: its Lagrange stencil: a function band-limited to ``B`` is interpolated to ~1e-14 of its largest value.
 OVERSAMPLE = 8
 STENCIL = 20
+_SLICE = 1024  # offsets per step of the grid's evaluation and of the interpolation (memory)
 
 
 def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, weights, row_weights):
@@ -278,7 +279,9 @@ def real_grid(real, index, rows, cols, ri, ci, b0, lo, hi, weights, row_weights,
         return None
     first = STENCIL // 2 - 1  # stencil nodes -first .. STENCIL - 1 - first around the interval of each offset
     grid = lo + h * (np.arange(n) - first)
-    return grid[0], h, _real_row_contracted(real, index, rows, cols, ri, ci, b0, grid, weights, row_weights)
+    values = np.concatenate([_real_row_contracted(real, index, rows, cols, ri, ci, b0, grid[i:i + _SLICE], weights,
+                                                  row_weights) for i in range(0, n, _SLICE)])
+    return grid[0], h, values
 
 
 def interpolate_grid(grid, ds: np.ndarray, points=None, loads=None) -> np.ndarray:
@@ -290,11 +293,16 @@ def interpolate_grid(grid, ds: np.ndarray, points=None, loads=None) -> np.ndarra
         values = values[:, :, loads]
     n = values.shape[0]
     first = STENCIL // 2 - 1
-    pos = (ds - g0) / h
-    i0 = np.clip(np.floor(pos).astype(int), first, n - STENCIL + first)
-    lag = _lagrange(pos - i0, np.arange(-first, STENCIL - first))  # (D, STENCIL)
-    taken = values[i0[:, None] + np.arange(-first, STENCIL - first)[None, :]]  # (D, STENCIL, X, q)
-    return np.matmul(lag[:, None, :], taken.reshape(ds.size, STENCIL, -1))[:, 0].reshape(ds.size, *values.shape[1:])
+    nodes = np.arange(-first, STENCIL - first)
+    flat = values.reshape(n, -1)
+    out = np.empty((ds.size, flat.shape[1]), dtype=complex)
+    for i in range(0, ds.size, _SLICE):  # (slice, STENCIL, X q) at a time
+        d = ds[i:i + _SLICE]
+        pos = (d - g0) / h
+        i0 = np.clip(np.floor(pos).astype(int), first, n - STENCIL + first)
+        lag = _lagrange(pos - i0, nodes)  # (D, STENCIL)
+        out[i:i + _SLICE] = np.matmul(lag[:, None, :], flat[i0[:, None] + nodes[None, :]])[:, 0]
+    return out.reshape(ds.size, *values.shape[1:])
 
 
 def _lagrange(t: np.ndarray, nodes: np.ndarray) -> np.ndarray:

@@ -196,7 +196,7 @@ def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[n
 
 def check_passby(track: Track, wheel_positions: ArrayLike, speed: float, harmonics: int, positions: ArrayLike,
                  sleepers: ArrayLike, *, extra_orders: int = 8, samples_per_bay: int | None = None,
-                 margin_bays: float = 30.0) -> tuple:
+                 margin_bays: float = 30.0, period_bays: int = 1) -> tuple:
     """Check a pass-by's input and estimate its records' memory before any solve (`InputError` otherwise).
 
     Parameters
@@ -206,6 +206,7 @@ def check_passby(track: Track, wheel_positions: ArrayLike, speed: float, harmoni
     speed : float (``c`` [m/s])
     harmonics : int (the solution's truncation ``K``)
     positions, sleepers, extra_orders, samples_per_bay, margin_bays : As `passby`.
+    period_bays : int (the roughness period ``N`` [bays]: the solution's blocks)
 
     Returns
     -------
@@ -234,7 +235,8 @@ def check_passby(track: Track, wheel_positions: ArrayLike, speed: float, harmoni
     before, after = _filter_lead(track, dt, 2 * margin_bays * L / c, L / c)
     samples = before + n + after
     check_memory(f"the pass-by records ({samples} samples at {pts.size} points, {a.size} wheels)",
-                 estimate_passby(samples, pts.size, a.size, distinct_offsets(pts, a, c * dt, samples)),
+                 estimate_passby(samples, pts.size, a.size, distinct_offsets(pts, a, c * dt, samples),
+                                 int(period_bays), 2 * (K + int(extra_orders)) + 1),
                  "give fewer --positions/--sleepers, points closer to the wheels, fewer wheels or fewer "
                  "--extra-orders (samples per bay)")
     return x, j, spb, (t0, dt, n, before, after)
@@ -608,7 +610,7 @@ def passby(
     a = result.positions
     x, j, spb, (t0, dt, n, before, after) = check_passby(track, a, c, K, positions, sleepers,
                                                          extra_orders=extra_orders, samples_per_bay=samples_per_bay,
-                                                         margin_bays=margin_bays)
+                                                         margin_bays=margin_bays, period_bays=result.period_bays)
     xj = j * L
     pts = np.concatenate([x, xj])
     t = t0 + dt * np.arange(n)

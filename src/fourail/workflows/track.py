@@ -71,7 +71,8 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
 
     case = as_case(case)
     check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
-                 extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays)
+                 extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays,
+                 period_bays=case.roughness.period_bays(case.track.sleeper_spacing))
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
     pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders, samples_per_bay=samples_per_bay,
