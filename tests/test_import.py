@@ -77,3 +77,12 @@ def test_workflows_are_the_functions_the_commands_call():
         assert getattr(fourail, name) is getattr(workflows, name)
     assert importlib.util.find_spec("fourail.sweep") is None
     assert importlib.util.find_spec("fourail.crosscheck") is None
+
+
+def test_fourail_run_of_the_default_case_does_not_import_numpy_ma():
+    """``numpy.unique`` imports ``numpy.ma`` on its first call (11-18 ms of every first solve); the default
+    case's path uses `fourail.arrays.sorted_unique` instead."""
+    probe = ("import sys\nfrom fourail.cli import main\nmain(['run', '--json'])\n"
+             "print('numpy.ma' in sys.modules, file=sys.stderr)")
+    out = subprocess.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True, timeout=120)
+    assert out.stderr.strip().splitlines()[-1] == "False"

@@ -16,6 +16,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .arrays import sorted_unique
 from .errors import InputError
 
 from .validation import check_finite_array, check_positive
@@ -149,7 +150,7 @@ def band_energies(
         empty = np.zeros(0)
         return empty.astype(int), empty, empty.astype(int)
     n = containing_band_number(v, axis)
-    band, inv = np.unique(n, return_inverse=True)
+    band, inv = sorted_unique(n, return_inverse=True)
     energy = np.bincount(inv, weights=ms, minlength=band.size)
     lines = np.bincount(inv, minlength=band.size)
     if axis == "wavelength":

@@ -16,6 +16,7 @@ from typing import Sequence
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from ..components.track import Track
 from ..components.wheel import Wheel
 from ..settings import SolverSettings
@@ -252,7 +253,7 @@ class GrowthModel:
             hi = max(hi, float((forces.max(axis=1) / loads).max()))
             rms = max(rms, float(np.sqrt(np.mean((forces - loads[:, None]) ** 2, axis=1)).max()))
             if self.wear.scale != 0.0:
-                for W in np.unique(loads):  # wheels of one load together: one patch filter
+                for W in sorted_unique(loads):  # wheels of one load together: one patch filter
                     h = self.wear.depth(forces[loads == W], self.period_length, float(W), smooth=False).sum(axis=0)
                     spectrum += t.passes * np.fft.fft(h) * self.wear.filter_transfer(k, float(W))
             self.timing["wear"] += time.perf_counter() - t0

@@ -15,6 +15,8 @@ from typing import Any
 
 import numpy as np
 
+from ..arrays import sorted_unique
+
 
 #: Size of a one-panel figure [inch] (the reproduced paper figures' size).
 FIGSIZE = (7.2, 4.4)
@@ -268,7 +270,7 @@ def band_ticks(axis: Any, centres: Any, labels: Any, band_numbers: Any, most: in
     step = _tick_step(centres.size, most, (1, 3, 6, 9, 12, 30))
     keep = numbers % step == 0
     if numbers.size:
-        ordered = np.sort(np.unique(numbers))
+        ordered = np.sort(sorted_unique(numbers))
         cut = np.nonzero(np.diff(ordered) > 1)[0]
         ends = [ordered[0], ordered[-1], *ordered[cut], *ordered[cut + 1]]
         gap = max(1, (step + 1) // 2)

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..arrays import sorted_unique
 from ..components.track import Track
 from ..errors import InputError
 from ..validation import check_finite_array
@@ -134,7 +135,7 @@ def segment_stiffness(beam: _Beam, length: float) -> np.ndarray:
     out = np.empty((n, 4, 4), dtype=complex)
     need = beam.growth * length / _MAX_GROWTH
     levels = np.where(need > 1.0, np.ceil(np.log2(np.maximum(need, 1.0))), 0.0).astype(int)
-    for level in np.unique(levels):
+    for level in sorted_unique(levels):
         sel = levels == level
         sub = length / 2.0**level
         k = _stiffness_from_transfer(_expm(beam.state[sel] * sub))

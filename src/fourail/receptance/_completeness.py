@@ -46,6 +46,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
 
@@ -301,7 +302,7 @@ def repair(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zone
     """`poles` with the zeros found in `zones`: their seeds, then where short of `counted` a grid."""
     poles = unique(poles, 1e-7 * pr.b0)
     if counted is not None:
-        ns = np.unique(np.rint(0.5 * (edges[zones] + edges[zones + 1]) / pr.b0).astype(int))
+        ns = sorted_unique(np.rint(0.5 * (edges[zones] + edges[zones + 1]) / pr.b0).astype(int))
         with np.errstate(all="ignore"):
             u = pr.seeds(br, ns, h)
             roots, _ = newton(pr, br, u, np.full(u.size, pr.sigma), np.full(u.size, float(br.sign)),
@@ -334,7 +335,7 @@ def _recount(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, zo
     between two samples, invisible to any phase step: the zone is counted one too high. They are found from
     the zone's own seeds in that half plane and deflated, as the known zeros are.
     """
-    ns = np.unique(np.rint(0.5 * (edges[zones] + edges[zones + 1]) / pr.b0).astype(int))
+    ns = sorted_unique(np.rint(0.5 * (edges[zones] + edges[zones + 1]) / pr.b0).astype(int))
     with np.errstate(all="ignore"):
         u = pr.seeds(br, ns, -h)
         roots, _ = newton(pr, br, u, np.full(u.size, pr.sigma), np.full(u.size, float(br.sign)), np.zeros(u.size))
@@ -392,7 +393,7 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     n0 = poles.size
     zones = zone_edges(pr, lo, hi, poles)
     # rectangles of `_GROUP` zones, as high as their highest zone
-    cut = np.unique(np.r_[np.arange(0, zones.size - 1, _GROUP), zones.size - 1])
+    cut = sorted_unique(np.r_[np.arange(0, zones.size - 1, _GROUP), zones.size - 1])
     edges = zones[cut]
     complete = True
     for h in needed:

@@ -20,6 +20,7 @@ import math
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from ._floquet import Branch, Problem
 from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
 from ._kernel import indicator, lattice_integrand, pole_window, receptance_scale
@@ -63,7 +64,7 @@ def legs(pr: Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
             steps = d0 * 2.0 ** np.arange(-2, max(0, math.ceil(math.log2(t0 / d0))) + 2)
             edges.append(np.concatenate([t0 - steps, t0 + steps]))
     edges = np.concatenate(edges)
-    edges = np.unique(edges[(edges >= 0.0) & (edges <= t_max)])
+    edges = sorted_unique(edges[(edges >= 0.0) & (edges <= t_max)])
     a, b = edges[:-1, None], edges[1:, None]
     t = (0.5 * (a + b) + 0.5 * (b - a) * x).ravel()
     wt = (0.5 * (b - a) * wg).ravel()

@@ -13,6 +13,7 @@ import dataclasses
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..arrays import sorted_unique
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..settings import SolverSettings
@@ -137,7 +138,7 @@ def prepare_fields(
                                       rtol, extra_segments)
         return PreparedFields([None] * sigmas.size, quadrature)
     d = np.atleast_1d(np.asarray(offsets, dtype=float))
-    signs = np.unique(np.where(d >= 0, 0.0, -1.0)) if d.size else np.zeros(1)
+    signs = sorted_unique(np.where(d >= 0, 0.0, -1.0)) if d.size else np.zeros(1)
     specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, signs), weights=w[i],
                                  row_weights=None if rw is None else rw[i])
              for i, sg in enumerate(sigmas)]

@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..arrays import sorted_unique
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..resources import check_memory
@@ -352,15 +353,15 @@ def moving_receptance(
     orders = check_integer_array("orders", orders)
     W0 = track.beta0 * c
     j, sigma = _split_frequency(omega, W0)
-    groups = np.unique(sigma).size
+    groups = sorted_unique(sigma).size
     check_memory(f"the moving-load receptance at {omega.size} frequencies ({groups} fractional parts)",
                  BYTES_PER_MOVING_GROUP * groups * max(1.0, orders.size / 7.0),
                  "use fewer frequencies (e.g. fewer --points) or orders")
     out = np.empty((omega.size, orders.size), dtype=complex)
-    for sg in np.unique(sigma):
+    for sg in sorted_unique(sigma):
         sel = np.nonzero(sigma == sg)[0]
-        cols = np.unique(j[sel])
-        rows = np.unique((cols[:, None] - orders[None, :]).ravel())
+        cols = sorted_unique(j[sel])
+        rows = sorted_unique((cols[:, None] - orders[None, :]).ravel())
         E = quasi_receptance_block(track, c, float(sg), rows, cols, (offset,), settings)[0]
         for i in sel:
             jc = np.searchsorted(cols, j[i])

@@ -10,6 +10,7 @@ from typing import Callable
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from ..receptance.moving import moving_receptance
 from ..receptance.stationary import stationary_receptance
 from ..solver.moving_roughness import moving_roughness_force
@@ -87,7 +88,7 @@ def moving_load_curves(cases: Cases, speed: float = MOVING_LOAD_SPEED,
     f = np.sort(f[(f >= f_min) & (f <= f_max)])
     r = np.empty((f.size, MOVING_ORDERS.size), dtype=complex)
     sig = np.round((f / f0) % 1.0 * N).astype(int) % N
-    for i, nn in enumerate(np.unique(sig)):
+    for i, nn in enumerate(sorted_unique(sig)):
         sel = sig == nn
         r[sel] = moving_receptance(cases.track, speed, 2 * np.pi * f[sel], MOVING_ORDERS, settings=s.solver)
         cases.log(f"  moving-load receptance {speed:g} m/s, sigma = {nn}/{N} ({i + 1}/{N})")

@@ -8,6 +8,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..arrays import sorted_unique
 from ..errors import InputError
 
 from ..validation import check_finite_array, check_positive
@@ -130,7 +131,7 @@ def contact_filter_2d(
     periods = x * (math.sqrt(1.0 + beta * beta) - 1.0) / math.pi
     n_nodes = 2 ** np.ceil(np.log2(64.0 + 16.0 * periods)).astype(int)
     out = np.empty_like(x)
-    for n in np.unique(n_nodes):
+    for n in sorted_unique(n_nodes):
         idx = np.flatnonzero(n_nodes == n)
         t, w = _gauss_legendre(int(n))
         root = np.sqrt(1.0 + (beta * t) ** 2)

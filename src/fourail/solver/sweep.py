@@ -15,6 +15,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..arrays import sorted_unique
 from ..components.track import Track
 from ..components.wheel import Wheel
 from ..errors import issue, noted_warnings
@@ -182,8 +183,8 @@ def sweep_frequencies(
     axle = np.zeros((R, M), dtype=complex)
     on_f0 = np.nonzero(n == 0)[0]
     with noted_warnings() as noted:  # e.g. a receptance fallback: listed in the sweep's warnings
-        solver.prepare(np.unique(keys))  # every receptance block in one pass
-        for key in np.unique(keys):
+        solver.prepare(sorted_unique(keys))  # every receptance block in one pass
+        for key in sorted_unique(keys):
             idx = np.nonzero(keys == key)[0]
             for s, KK, P_out in ((solver, K, force_u), (check, K - _CHECK_DROP, coarse_u)):
                 Z = block_coefficients(uk[idx], float(key), KK, amplitude, phase)

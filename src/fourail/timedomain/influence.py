@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from .model import BandedSPD, TrackModel
 
 __all__ = ["Influence"]
@@ -65,7 +66,7 @@ class Influence:
             return
         # the reference bay and every element on the wheels' path must have their window
         # inside the uniform region (outside the absorbing layers)
-        el = np.unique(np.append(np.ravel(elements_needed), e0))
+        el = sorted_unique(np.append(np.ravel(elements_needed), e0))
         win_lo = el - (e0 - lo_node) - (el % epb)
         win_hi = win_lo + (hi_node - lo_node)
         if win_lo.min() < 0 or win_hi.max() >= n_el:

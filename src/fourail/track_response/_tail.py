@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 from numpy.polynomial import chebyshev
 
+from ..arrays import sorted_unique
 from ..lines import line_orders
 from ..components.track import Track
 from ..receptance.transfer import transfer_receptance
@@ -30,7 +31,7 @@ def _kernel(track: Track, x: float, reach: float) -> tuple[np.ndarray, np.ndarra
     """Gauss-Legendre nodes ``s`` [m] on ``[-reach, reach]`` and the weights times ``Im alpha(x, x + s; 0+)/pi``."""
     L = track.sleeper_spacing
     sleepers = np.arange(math.ceil((x - reach) / L), math.floor((x + reach) / L) + 1) * L - x
-    br = np.unique(np.concatenate([[-reach, 0.0, reach], sleepers]))
+    br = sorted_unique(np.concatenate([[-reach, 0.0, reach], sleepers]))
     br = br[(br >= -reach) & (br <= reach)]
     br = br[np.concatenate([[True], np.diff(br) > 1e-9 * L])]
     g, gw = np.polynomial.legendre.leggauss(_GAUSS)

@@ -20,6 +20,7 @@ from typing import Any, Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..arrays import sorted_unique
 from ..bands import (REFERENCE_ACCELERATION, REFERENCE_VELOCITY, band_numbers, level_db,
                      nominal)
 from ..components.track import DiscreteSupport, Track
@@ -135,8 +136,8 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     done = 0
     out = np.zeros(d.shape, dtype=complex)
     for du, targets in runs:
-        xs = np.unique(np.concatenate([tg[0] for tg in targets]))  # only the points and wheels of the run
-        ls = np.unique(np.concatenate([tg[1] for tg in targets]))
+        xs = sorted_unique(np.concatenate([tg[0] for tg in targets]))  # only the points and wheels of the run
+        ls = sorted_unique(np.concatenate([tg[1] for tg in targets]))
         S = np.zeros((du.size, xs.size, ls.size), dtype=complex)
         for lo in range(0, du.size, _CHUNK):
             sl = slice(lo, min(lo + _CHUNK, du.size))
@@ -164,7 +165,7 @@ def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[n
     steps = np.diff(t)
     if T < 2 or not np.all(np.abs(steps - steps[0]) <= 1e-9 * abs(steps[0])) or steps[0] <= 0:
         key = np.round(d[near] / 2.0**-36)
-        uniq, inv = np.unique(key, return_inverse=True)
+        uniq, inv = sorted_unique(key, return_inverse=True)
         ix, il, it = np.nonzero(near)
         return [(uniq * 2.0**-36, [(ix, il, it, inv)])]
     step = float(d[0, 0, 0] - d[0, 0, 1])  # c dt: the offsets fall with t
@@ -172,7 +173,7 @@ def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[n
     base = np.floor(pos + 1e-9)
     frac = np.round(pos - base, 9) % 1.0
     runs = []
-    for f in np.unique(frac):
+    for f in sorted_unique(frac):
         pairs = np.argwhere(frac == f)
         spans = []  # per pair: the samples kept (contiguous: |d| falls, then rises along t) as j = base - i
         for ix, il in pairs:
@@ -263,7 +264,7 @@ def distinct_offsets(x: ArrayLike, a: ArrayLike, step: float, samples: int) -> i
     whole = np.floor(s + 1e-9)
     frac = np.round(s - whole, 9)
     total = 0
-    for f in np.unique(frac):
+    for f in sorted_unique(frac):
         starts = np.sort(whole[frac == f])
         ends = starts + samples
         covered, reach = 0, -np.inf
