@@ -63,7 +63,15 @@ def quasi_receptance_fields(
 
 
 class PreparedFields:
-    """The fields of `quasi_receptance_fields` with the poles found once, evaluated at offsets in chunks."""
+    """The fields of `quasi_receptance_fields` with the poles found once, evaluated at offsets in chunks.
+
+    Parameters
+    ----------
+    blocks : list
+        A `fourail.receptance._residues.PreparedBlock` per ``sigma``, None where the guard failed.
+    fallback : callable
+        ``fallback(indices, offsets)``: the fields of those ``sigma`` by the wavenumber quadrature.
+    """
 
     def __init__(self, blocks: list, fallback) -> None:
         self._blocks, self._fallback = blocks, fallback
