@@ -26,7 +26,7 @@ from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
 from ._kernel import indicator, lattice_integrand, pole_window, receptance_scale
 
 __all__ = ["legs", "free_poles", "leg_position", "real_parts", "real_contribution", "real_contribution_contracted",
-           "real_contribution_row_contracted", "real_grid", "interpolate_grid"]
+           "real_contribution_row_contracted", "real_band", "real_grid", "interpolate_grid"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -266,15 +266,21 @@ def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, we
     return interpolate_grid(grid, ds)
 
 
-def real_grid(real, index, rows, cols, ri, ci, b0, lo, hi, weights, row_weights, most: int | None = None):
-    """``(first offset, spacing, values (G, X, q))`` of the row-contracted real-axis part on its coarse grid
-    over ``[lo, hi]`` [m] (None if more than `most` points would be needed)."""
+def real_band(real, b0: float) -> float:
+    """Band limit ``B = max |u - s beta0|`` [rad/m] of the real-axis part (panel ends included)."""
     q, s = real[0], real[1]
     P = q.size // 15
     qq = q.reshape(P, -1)
     half = np.max(np.abs(qq[:, -1] - qq[:, 0])) / 1.98  # the panels' half-widths, outermost nodes inside
-    band = float(np.max(np.abs(q - s * b0))) + half
-    h = math.pi / (OVERSAMPLE * band)
+    return float(np.max(np.abs(q - s * b0))) + half
+
+
+def real_grid(real, index, rows, cols, ri, ci, b0, lo, hi, weights, row_weights, most: int | None = None,
+              step: float | None = None):
+    """``(first offset, spacing, values (G, X, q))`` of the row-contracted real-axis part on its coarse grid
+    over ``[lo, hi]`` [m] (None if more than `most` points would be needed); `step`: a spacing [m] below
+    ``pi / (OVERSAMPLE B)`` shared by several blocks."""
+    h = math.pi / (OVERSAMPLE * real_band(real, b0)) if step is None else step
     n = int(math.ceil((hi - lo) / h)) + STENCIL + 1
     if most is not None and n >= most:
         return None
@@ -285,8 +291,9 @@ def real_grid(real, index, rows, cols, ri, ci, b0, lo, hi, weights, row_weights,
     return grid[0], h, values
 
 
-def interpolate_grid(grid, ds: np.ndarray, points=None, loads=None) -> np.ndarray:
-    """`real_grid` values at offsets `ds` [m] inside its range (columns `points`, `loads` if given)."""
+def interpolate_grid(grid, ds: np.ndarray, points=None, loads=None, cache: dict | None = None) -> np.ndarray:
+    """`real_grid` values at offsets `ds` [m] inside its range (columns `points`, `loads` if given); `cache`
+    keeps the stencils for other grids of the same first offset, spacing and size."""
     g0, h, values = grid
     if points is not None:
         values = values[:, points]
@@ -297,12 +304,18 @@ def interpolate_grid(grid, ds: np.ndarray, points=None, loads=None) -> np.ndarra
     nodes = np.arange(-first, STENCIL - first)
     flat = values.reshape(n, -1)
     out = np.empty((ds.size, flat.shape[1]), dtype=complex)
-    for i in range(0, ds.size, _SLICE):  # (slice, STENCIL, X q) at a time
-        d = ds[i:i + _SLICE]
-        pos = (d - g0) / h
-        i0 = np.clip(np.floor(pos).astype(int), first, n - STENCIL + first)
-        lag = _lagrange(pos - i0, nodes)  # (D, STENCIL)
-        out[i:i + _SLICE] = np.matmul(lag[:, None, :], flat[i0[:, None] + nodes[None, :]])[:, 0]
+    key = (g0, h, n)
+    stencils = None if cache is None else cache.get(key)
+    if stencils is None:
+        stencils = []
+        for i in range(0, ds.size, _SLICE):
+            pos = (ds[i:i + _SLICE] - g0) / h
+            i0 = np.clip(np.floor(pos).astype(int), first, n - STENCIL + first)
+            stencils.append((i0[:, None] + nodes[None, :], _lagrange(pos - i0, nodes)[:, None, :]))
+        if cache is not None:
+            cache[key] = stencils
+    for i, (take, lag) in zip(range(0, ds.size, _SLICE), stencils):  # (slice, STENCIL, X q) at a time
+        out[i:i + _SLICE] = np.matmul(lag, flat[take])[:, 0]
     return out.reshape(ds.size, *values.shape[1:])
 
 

@@ -294,11 +294,13 @@ class PreparedBlock:
     halves: dict
     real: object
     span: tuple = (0.0, 0.0)
+    step: float | None = None
     _grid: object = None
 
-    def sum(self, offsets: np.ndarray, points=None, loads=None) -> np.ndarray:
+    def sum(self, offsets: np.ndarray, points=None, loads=None, cache: dict | None = None) -> np.ndarray:
         """``(len(offsets), X, q)`` (or ``(len(offsets), len(rows), q)``) at `offsets` [m]; `points` and `loads`
-        (indices) keep only those columns of the row weights and of the weights."""
+        (indices) keep only those columns of the row weights and of the weights; `cache` shares the real-axis
+        grid's stencils with the other blocks at the same offsets."""
         offsets = np.asarray(offsets, dtype=float)
         spec = self.spec
         if points is not None or loads is not None:
@@ -317,7 +319,7 @@ class PreparedBlock:
             if sel.size:
                 out[sel] = contracted_sum(spec, self.halves[h], None if gridded else self.real, offsets[sel])
         if gridded and offsets.size:
-            out += interpolate_grid(self._grid, offsets, points, loads)
+            out += interpolate_grid(self._grid, offsets, points, loads, cache)
         return out
 
     def _gridded(self, offsets: np.ndarray) -> bool:
@@ -330,7 +332,7 @@ class PreparedBlock:
             return False
         if self._grid is None:
             grid = real_grid(self.real, spec.index, spec.rows, spec.cols, spec.ri, spec.ci, spec.track.beta0,
-                             lo, hi, spec.weights, spec.row_weights)
+                             lo, hi, spec.weights, spec.row_weights, step=self.step)
             self._grid = grid
         return True
 

@@ -9,6 +9,7 @@ poles x q`` rather than ``offsets x rows x poles x cols``. Conventions of
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -19,6 +20,7 @@ from ..errors import ReceptanceFallbackWarning, issue
 from ..settings import SolverSettings
 from ..errors import InputError
 from ._quadrature import fallback_segments
+from ._contour import OVERSAMPLE, real_band
 from ._residues import evaluate_blocks
 from .moving import block_spec, receptance_block
 
@@ -91,7 +93,8 @@ class PreparedFields:
         list of numpy.ndarray
         """
         d = np.atleast_1d(np.asarray(offsets, dtype=float))
-        out = [None if b is None else b.sum(d, points, loads) for b in self._blocks]
+        cache: dict = {}  # the real-axis stencils, shared by the blocks
+        out = [None if b is None else b.sum(d, points, loads, cache) for b in self._blocks]
         failed = [i for i, F in enumerate(out) if F is None]
         if failed:
             for i, F in zip(failed, self._fallback(failed, d)):
@@ -153,9 +156,12 @@ def prepare_fields(
     guard = s.guard_on(specs[0].speed) if specs else False
     blocks = [block for block, _ in evaluate_blocks(specs, extra_segments, min(rtol, 1e-10), False, guard,
                                                     prepared=True)]
+    bands = [real_band(b.real, track.beta0) for b in blocks if b is not None and b.real is not None]
+    step = math.pi / (OVERSAMPLE * max(bands)) if bands else None  # one grid for every block: shared stencils
     for b in blocks:
         if b is not None and d.size:
             b.span = (float(d.min()), float(d.max()))  # the real-axis part's coarse grid covers them all
+            b.step = step
     failed = [i for i, b in enumerate(blocks) if b is None]
     if failed:  # poles that failed the completeness guard: the wavenumber quadrature, as for the blocks
         issue(f"moving-load fields at {speed:g} m/s, sigma = {', '.join(f'{sigmas[i]:.6g}' for i in failed)}: the "
