@@ -99,3 +99,24 @@ def test_the_pass_by_memory_estimate_bounds_the_measured_peak(rough_bogie):
     finally:
         tracemalloc.stop()
     assert peak <= estimate
+
+
+@pytest.mark.parametrize("below", [9e-10, 7e-10, 3e-10, 0.0, -3e-10, -7e-10])
+def test_a_first_offset_just_off_a_whole_step_keeps_its_samples(below):
+    """Found by the time-domain cross-check at 80 m/s: a first offset 6e-10 steps below a whole number of steps
+    was put one step away (its fraction rounded to 1 - 1e-9 while the whole part stayed), shifting the history
+    by one sample (0.4 % of the dynamic part). On a uniform grid the histories equal the distinct-offset path."""
+    import fourail.track_response.fixed_points as fp
+    from fourail.solver.interaction import InteractionSolver
+
+    track = fourail.paper_track("viscous")
+    c, dt, n = 80.0, 5e-5, 400
+    res = InteractionSolver(track, (fourail.paper_wheel(),), speed=c, harmonics=8).solve()
+    x = 0.3
+    t0 = (x - (1200 - below) * c * dt) / c  # (x - c t0) / (c dt) = 1200 - below
+    t = t0 + dt * np.arange(n)
+    on_grid = fp.fixed_point_displacement(track, res, [x], t, extra_orders=4)[0]
+    jitter = t.copy()
+    jitter[1] += 1e-13  # not uniform: the distinct offsets, one by one
+    reference = fp.fixed_point_displacement(track, res, [x], jitter, extra_orders=4)[0]
+    assert np.max(np.abs(on_grid - reference)) <= 1e-9 * np.max(np.abs(reference))

@@ -170,8 +170,9 @@ def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[n
         return [(uniq * 2.0**-36, [(ix, il, it, inv)])]
     step = float(d[0, 0, 0] - d[0, 0, 1])  # c dt: the offsets fall with t
     pos = d[:, :, 0] / step
-    base = np.floor(pos + 1e-9)
-    frac = np.round(pos - base, 9) % 1.0
+    whole = np.abs(pos - np.round(pos)) < 1e-9  # on the grid of whole steps (either side of an integer)
+    base = np.where(whole, np.round(pos), np.floor(pos))
+    frac = np.where(whole, 0.0, np.round(pos - base, 9))
     runs = []
     for f in sorted_unique(frac):
         pairs = np.argwhere(frac == f)
