@@ -92,8 +92,8 @@ def test_loss_factor_1e300_is_refused_at_construction_naming_the_key(tmp_path, c
 
 
 @pytest.mark.parametrize("table, key, value, names", [
-    ("track.pad", "stiffness", "1e300", ("track.pad.stiffness", "100000..1e+11 N/m")),
-    ("track.ballast", "stiffness", "1e-300", ("track.ballast.stiffness", "100000..1e+11 N/m")),
+    ("track.pad", "stiffness", "1e300", ("track.pad.stiffness", "1000..1e+11 N/m")),
+    ("track.ballast", "stiffness", "1e-300", ("track.ballast.stiffness", "1000..1e+11 N/m")),
     ("track.rail", "second_moment", "1e-300", ("rail.second_moment", "1e-08..0.001 m^4")),
     ("track.rail", "area", "10.0", ("rail.area", "m^2")),
     ("track.sleeper", "mass", "1e-300", ("sleeper.mass", "1..10000 kg")),

@@ -3,7 +3,8 @@
 Frozen, keyword-only dataclasses in SI units: `Rail` (Timoshenko or
 Euler-Bernoulli beam), `Spring`, `DiscreteSupport` (pad, sleeper, ballast),
 `TabulatedSupport` and `FunctionSupport` (a support's dynamic stiffness as
-data or a function), `Track`, `Wheel` (rigid mass or `TabulatedReceptance`)
+data or a function), `Track`, `SupercellTrack` (a `Supercell` of bays with their own
+supports and `RailDamper` s), `Wheel` (rigid mass or `TabulatedReceptance`)
 and `Damping` (the loss-factor convention); `hertz_stiffness` and friends
 give the linearised contact stiffness, `paper_track`, `paper_wheel` and
 `paper_locomotive` the reference paper's components.
@@ -30,6 +31,9 @@ _EXPORTS = {
     "track_from_mapping": "presets",
     "track_from_preset": "presets",
     "wheel_from_preset": "presets",
+    "RailDamper": "supercell",
+    "Supercell": "supercell",
+    "SupercellTrack": "supercell",
     "DiscreteSupport": "track",
     "FunctionSupport": "track",
     "Rail": "track",
@@ -51,6 +55,9 @@ __all__ = [
     "FunctionSupport",
     "Support",
     "Track",
+    "Supercell",
+    "SupercellTrack",
+    "RailDamper",
     "Wheel",
     "TabulatedReceptance",
     "effective_modulus",

@@ -53,7 +53,7 @@ RAIL_RANGES = {
 }
 #: Accepted stiffness of a rail pad or ballast spring per support [N/m] (soft baseplates 1e7, stiff pads 3e9,
 #: ballast 1e7-2e8; a support spacing shrunk to 0.04 m with its stiffness per length kept stays above 1e5).
-SPRING_STIFFNESS_RANGE = (1e5, 1e11)
+SPRING_STIFFNESS_RANGE = (1e3, 1e11)  # down to a hanging (voided) sleeper's ballast
 #: Accepted loss factor of a rail pad or ballast (measured up to about 2 for ballast).
 SPRING_LOSS_FACTOR_RANGE = (0.0, 2.0)
 #: Accepted (half-)sleeper mass [kg] and support spacing [m] (down to 1 mm: the continuous-support limit).

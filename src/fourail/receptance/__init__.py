@@ -6,6 +6,9 @@ Public modules:
   receptance and the Floquet multipliers of a bay (no wavenumber integral).
 * `fourail.receptance.transfer` -- stationary harmonic load: transfer
   receptance, mobility and accelerance between any positions.
+* `fourail.receptance.supercell` -- stationary harmonic load on a track whose
+  supports and rail dampers repeat every ``S`` bays: transfer receptance and
+  the Floquet multipliers of the super-cell.
 * `fourail.receptance.moving` -- moving harmonic load: the quasi-receptances
   ``r_m(Omega; d)`` of paper Eq. (12), by Floquet-pole residues (fast,
   pad/sleeper/ballast supports) or wavenumber quadrature (reference, any
@@ -42,6 +45,8 @@ _EXPORTS = {
     "transfer_receptance": "transfer",
     "transfer_mobility": "transfer",
     "transfer_accelerance": "transfer",
+    "supercell_transfer_receptance": "supercell",
+    "supercell_floquet_multipliers": "supercell",
 }
 
 __all__ = [
@@ -50,6 +55,8 @@ __all__ = [
     "transfer_mobility",
     "transfer_accelerance",
     "floquet_multipliers",
+    "supercell_transfer_receptance",
+    "supercell_floquet_multipliers",
     "moving_receptance",
     "quasi_receptance_block",
     "quasi_receptance_blocks",
