@@ -103,3 +103,40 @@ def test_a_damper_carries_no_static_load_and_is_rigid_far_above_its_tuning():
 def test_bad_layouts_are_refused_naming_the_key(make, key):
     with pytest.raises(InputError, match=key.replace(".", r"\.")):
         make()
+
+
+def test_decay_rates_of_identical_bays_are_the_periodic_tracks():
+    """EN 15461 decay rates and the Floquet decay of an S = 5 super-cell of identical bays, accelerometer in
+    bay 2, equal the periodic track's to 1e-10."""
+    from fourail.track_response.decay import track_decay_rates
+
+    a = track_decay_rates(TRACK, fmin=100.0, fmax=2000.0, frequencies_per_band=6)
+    b = track_decay_rates(SupercellTrack(track=TRACK, cell=Supercell(bays=5)), bay=2, fmin=100.0, fmax=2000.0,
+                          frequencies_per_band=6)
+    assert np.allclose(a.decay_rate_db_per_m, b.decay_rate_db_per_m, rtol=1e-10, atol=0)
+    assert np.allclose(a.floquet_db_per_m, b.floquet_db_per_m, rtol=1e-10, atol=0)
+
+
+def test_dampers_raise_the_decay_rate_around_their_tuning_and_not_far_below():
+    """3 kg at every mid-span tuned to 1 kHz (eta 0.35): the 1 kHz band's decay rate rises from 1.08 to 8.9 dB/m,
+    the 800 Hz band's from 1.85 to 4.3; from 50 to 250 Hz it changes by less than 1.5 %."""
+    from fourail.track_response.decay import track_decay_rates
+
+    damped = SupercellTrack(track=TRACK, cell=Supercell(bays=1, dampers=(
+        RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0, loss_factor=0.35),)))
+    a = track_decay_rates(TRACK, frequencies_per_band=12)
+    b = track_decay_rates(damped, frequencies_per_band=12)
+    f = a.nominal_hz
+    assert b.decay_rate_db_per_m[f == 1000.0][0] > 5 * a.decay_rate_db_per_m[f == 1000.0][0]
+    assert b.decay_rate_db_per_m[f == 800.0][0] > 2 * a.decay_rate_db_per_m[f == 800.0][0]
+    low = f <= 250.0
+    assert np.all(np.abs(b.decay_rate_db_per_m[low] / a.decay_rate_db_per_m[low] - 1.0) < 0.015)
+
+
+def test_the_accelerometer_bay_must_be_in_the_super_cell():
+    from fourail.track_response.decay import track_decay_rates
+
+    with pytest.raises(InputError, match=r"bay \(--bay\) must be an integer in 0\.\.4"):
+        track_decay_rates(SupercellTrack(track=TRACK, cell=Supercell(bays=5)), bay=5)
+    with pytest.raises(InputError, match=r"in 0\.\.0"):
+        track_decay_rates(TRACK, bay=1)

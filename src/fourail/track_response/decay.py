@@ -24,7 +24,9 @@ from ..bands import band_centre, band_edges, band_numbers, nominal
 from ..components.track import Track
 from ..export import Column, jsonable, write_csv
 from ..outputs import Inputs, Outputs, write_json
+from ..components.supercell import SupercellTrack
 from ..receptance.stationary import floquet_multipliers
+from ..receptance.supercell import supercell_floquet_multipliers, supercell_transfer_receptance
 from ..receptance.transfer import transfer_mobility
 from ..errors import InputError
 from ..resources import check_memory, estimate_decay
@@ -295,8 +297,9 @@ def _check_bands(track: Track, fmin: float, fmax: float, per_band: int) -> np.nd
 
 
 def track_decay_rates(
-    track: Track,
+    track: Track | SupercellTrack,
     *,
+    bay: int = 0,
     fmin: float = 50.0,
     fmax: float = 5000.0,
     frequencies_per_band: int = 24,
@@ -307,8 +310,11 @@ def track_decay_rates(
 
     Parameters
     ----------
-    track : Track
-        The periodic track (its damping convention applies).
+    track : Track or SupercellTrack
+        The periodic track, or one whose supports and dampers repeat every ``S`` bays (its damping convention
+        applies).
+    bay : int
+        The bay of the super-cell whose mid-span holds the accelerometer, ``0 .. S-1`` (0 on a `Track`).
     fmin, fmax : float
         Bands whose centres lie in ``[fmin, fmax]`` [Hz] (nominal centres accepted, e.g. 50 and 5000), up to
         the band holding the rail's `shear_cut_on_frequency` (5000 Hz for the paper track).
@@ -324,16 +330,25 @@ def track_decay_rates(
     -------
     DecayRates
     """
-    n = _check_bands(track, float(fmin), float(fmax), frequencies_per_band)
+    cell = track if isinstance(track, SupercellTrack) else None
+    base = track if cell is None else cell.track
+    S = 1 if cell is None else cell.cell.bays
+    if isinstance(bay, bool) or not isinstance(bay, (int, np.integer)) or not 0 <= bay < S:
+        raise InputError(f"bay (--bay) must be an integer in 0..{S - 1} (the bays of the super-cell), got {bay!r}")
+    n = _check_bands(base, float(fmin), float(fmax), frequencies_per_band)
     pos = np.asarray(positions_bays, dtype=float)
     if pos.ndim != 1 or pos.size < 2 or pos[0] != 0.0:
         raise InputError("positions_bays must start at 0 and hold at least two positions [bays]")
     check_memory(f"the decay rates ({frequencies_per_band} frequencies per band at {pos.size} positions)",
                  estimate_decay(frequencies_per_band, pos.size),
                  "use fewer frequencies per band (--per-band, frequencies_per_band)")
-    L = track.sleeper_spacing
+    L = base.sleeper_spacing
     x = pos * L
     decay_intervals(x)  # checks the order
+    if cell is None:
+        x_a, period = 0.5 * L, L
+    else:  # mid-span of the chosen bay of the super-cell; the Floquet wave over the super-cell
+        x_a, period = float(cell.sleeper_positions[bay] + 0.5 * cell.spacings[bay]), cell.length
     lo, hi = band_edges(band_centre(n))
     frac = (np.arange(frequencies_per_band) + 0.5) / frequencies_per_band
     levels = np.empty((n.size, x.size))
@@ -341,11 +356,15 @@ def track_decay_rates(
     for i in range(n.size):
         f = lo[i] + (hi[i] - lo[i]) * frac
         w = 2 * math.pi * f
-        y = transfer_mobility(track, w, 0.5 * L, 0.5 * L + x)
+        if cell is None:
+            y = transfer_mobility(track, w, x_a, x_a + x)
+            lam = np.abs(floquet_multipliers(track, w)[:, -1])
+        else:
+            y = 1j * w[:, None] * supercell_transfer_receptance(cell, w, x_a, x_a + x)
+            lam = np.abs(supercell_floquet_multipliers(cell, w)[:, -1])
         ms = np.mean(np.abs(y) ** 2, axis=0)
         levels[i] = 10 * np.log10(ms / ms[0])
-        lam = np.abs(floquet_multipliers(track, w)[:, -1])
-        floquet[i] = float(np.mean(-20 * np.log10(lam) / L))
+        floquet[i] = float(np.mean(-20 * np.log10(lam) / period))
         if progress is not None:
             progress((i + 1) / n.size)
     rates = decay_rate(x, 10 ** (levels / 10))
@@ -353,4 +372,5 @@ def track_decay_rates(
     table = iso3095_decay_limits()
     limits = tuple(table.get(float(f)) for f in nominal_hz)
     return DecayRates(n, nominal_hz, x, levels, rates, floquet, DB_PER_NEPER_POWER / x[-1], int(frequencies_per_band),
-                      limits, title=f"EN 15461 track decay rate, sleeper spacing {L:g} m")
+                      limits, title=f"EN 15461 track decay rate, sleeper spacing {L:g} m"
+                      + ("" if cell is None else f", super-cell of {S} bays, accelerometer in bay {bay}"))
