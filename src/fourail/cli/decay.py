@@ -10,7 +10,8 @@ EPILOG = """examples:
   fourail decay --json
   fourail decay case.toml --fmin 100 --fmax 5000 --out decay/
 
-EN 15461: accelerometer at mid-span of bay 0, force at the 29 positions of the
+EN 15461: accelerometer at mid-span of bay 0 (--bay J: bay J of the case's
+[track.supercell], whose sleepers and [[track.dampers]] repeat every S bays), force at the 29 positions of the
 standard (0 ... 66 sleeper bays), band magnitude the RMS of the transfer
 mobility over each one-third-octave band, DR = 4.343 / sum |A_n/A_0|^2 dx_n
 [dB/m]. A band is suitable when DR >= 2 DR_min (DR_min = 4.343/x_max); the
@@ -34,6 +35,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--per-band", type=int, default=24, dest="per_band",
                    help="narrow-band frequencies averaged per band (default 24)")
     p.add_argument("--damping", choices=("hysteretic", "constant", "viscous"), help="override the damping convention")
+    p.add_argument("--bay", type=int, default=0,
+                   help="bay of the super-cell ([track.supercell]) whose mid-span holds the accelerometer (default 0)")
     add_output_options(p, DecayRates.FILES)
     p.set_defaults(func=main)
 
@@ -48,4 +51,5 @@ def main(args: argparse.Namespace) -> int:
     # without a file: the default case, whose track is the preset 'paper'; --damping goes into the case
     # (and so into the resolved case the outputs carry)
     case = load_case(args.case, overrides={"track": {"damping": args.damping}} if args.damping else None)
-    return finish(args, compute_decay_rates(case, fmin=args.fmin, fmax=args.fmax, per_band=args.per_band))
+    return finish(args, compute_decay_rates(case, fmin=args.fmin, fmax=args.fmax, per_band=args.per_band,
+                                            bay=args.bay))

@@ -19,6 +19,7 @@ from ..errors import InputError
 
 from ..validation import check_keys
 from .damping import Damping
+from .supercell import RailDamper, Supercell
 from .track import DiscreteSupport, Rail, Spring, Track
 from .wheel import Wheel
 
@@ -27,6 +28,7 @@ __all__ = [
     "load_preset",
     "merge_tables",
     "track_from_mapping",
+    "supercell_from_mapping",
     "track_from_preset",
     "wheel_from_preset",
     "paper_track",
@@ -76,8 +78,11 @@ _RAIL_KEYS = {
 _SPRING_KEYS = {"stiffness", "loss_factor"}
 _TRACK_KEYS = {
     "preset", "sleeper_spacing", "damping", "damping_reference_frequency",
-    "rail", "pad", "sleeper", "ballast",
+    "rail", "pad", "sleeper", "ballast", "supercell", "dampers",
 }
+_SUPERCELL_KEYS = {"bays", "spacings", "sleepers"}
+_SLEEPER_OVERRIDE_KEYS = {"index", "pad", "sleeper", "ballast"}
+_DAMPER_KEYS = {"position", "mass", "stiffness", "tuned_frequency", "loss_factor"}
 
 
 def merge_tables(base: dict[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
@@ -151,7 +156,7 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
     base = load_preset(preset).get("track")
     if base is None:
         raise InputError(f"preset {preset!r} has no [track] table")
-    merged = merge_tables(base, {k: v for k, v in spec.items() if k != "preset"})
+    merged = merge_tables(base, {k: v for k, v in spec.items() if k not in ("preset", "supercell", "dampers")})
     rail = merged.get("rail", {})
     check_keys("track.rail", rail, _RAIL_KEYS)
     try:
@@ -268,3 +273,77 @@ def paper_locomotive() -> tuple[Wheel, ...]:
     """
     positions = load_preset("paper")["locomotive"]["positions"]
     return tuple(paper_wheel(float(a)) for a in positions)
+
+
+def supercell_from_mapping(spec: Mapping[str, Any], track: Track) -> Supercell | None:
+    """The `Supercell` of a ``[track]`` table's ``[track.supercell]`` and ``[[track.dampers]]`` (None if neither).
+
+    Parameters
+    ----------
+    spec : mapping
+        The ``[track]`` table: ``supercell`` (``bays``, optional ``spacings`` [m], ``[[track.supercell.sleepers]]``
+        with ``index`` and any of ``pad``/``ballast`` (``stiffness`` [N/m], ``loss_factor``) and ``sleeper``
+        (``mass`` [kg]) overriding the track's) and ``dampers`` (``position`` [m] from sleeper 0, ``mass`` [kg],
+        ``tuned_frequency`` [Hz] or ``stiffness`` [N/m], ``loss_factor``).
+    track : Track
+        The track the overrides start from.
+
+    Returns
+    -------
+    Supercell or None
+    """
+    cell = spec.get("supercell")
+    dampers = spec.get("dampers")
+    if cell is None and dampers is None:
+        return None
+    cell = {"bays": 1} if cell is None else cell
+    if not isinstance(cell, Mapping):
+        raise InputError("[track.supercell] must be a table")
+    check_keys("track.supercell", cell, _SUPERCELL_KEYS)
+    if "bays" not in cell:
+        raise InputError("[track.supercell] needs key 'bays'")
+    spacings = cell.get("spacings")
+    if spacings is not None and not isinstance(spacings, list):
+        raise InputError(f"track.supercell.spacings must be an array of bay lengths [m], got {spacings!r}")
+    sleepers = cell.get("sleepers", [])
+    if not isinstance(sleepers, list) or not all(isinstance(t, Mapping) for t in sleepers):
+        raise InputError("[[track.supercell.sleepers]] must be an array of tables")
+    supports = []
+    base = track.support
+    for table in sleepers:
+        check_keys("track.supercell.sleepers", table, _SLEEPER_OVERRIDE_KEYS)
+        if "index" not in table:
+            raise InputError("[[track.supercell.sleepers]] needs key 'index' (0 .. bays-1)")
+        parts = {}
+        for name in ("pad", "ballast"):
+            sub = table.get(name, {})
+            if not isinstance(sub, Mapping):
+                raise InputError(f"track.supercell.sleepers.{name} must be a table")
+            check_keys(f"track.supercell.sleepers.{name}", sub, _SPRING_KEYS)
+            old = getattr(base, name)
+            with _prefixed(f"track.supercell.sleepers.{name}"):
+                parts[name] = Spring(stiffness=sub.get("stiffness", old.stiffness),
+                                     loss_factor=sub.get("loss_factor", old.loss_factor))
+        sleeper = table.get("sleeper", {})
+        if not isinstance(sleeper, Mapping):
+            raise InputError("track.supercell.sleepers.sleeper must be a table")
+        check_keys("track.supercell.sleepers.sleeper", sleeper, {"mass"})
+        supports.append((table["index"], DiscreteSupport(pad=parts["pad"], ballast=parts["ballast"],
+                                                         sleeper_mass=sleeper.get("mass", base.sleeper_mass))))
+    if dampers is None:
+        dampers = []
+    if not isinstance(dampers, list) or not all(isinstance(t, Mapping) for t in dampers):
+        raise InputError("[[track.dampers]] must be an array of tables")
+    out = []
+    for table in dampers:
+        check_keys("track.dampers", table, _DAMPER_KEYS)
+        for key in ("position", "mass"):
+            if key not in table:
+                raise InputError(f"[[track.dampers]] needs key {key!r}")
+        if ("stiffness" in table) == ("tuned_frequency" in table):
+            raise InputError("[[track.dampers]] needs exactly one of 'tuned_frequency' [Hz] and 'stiffness' [N/m]")
+        common = dict(position=table["position"], mass=table["mass"], loss_factor=table.get("loss_factor", 0.0))
+        out.append(RailDamper.tuned(tuned_frequency=table["tuned_frequency"], **common)
+                   if "tuned_frequency" in table else RailDamper(stiffness=table["stiffness"], **common))
+    return Supercell(bays=cell["bays"], spacings=None if spacings is None else tuple(spacings),
+                     supports=tuple(supports), dampers=tuple(out))

@@ -11,7 +11,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..components.presets import load_preset, track_from_mapping, track_from_preset, wheel_from_preset
+from ..components.presets import (load_preset, supercell_from_mapping, track_from_mapping, track_from_preset,
+                                  wheel_from_preset)
 from ..components.track import Track
 from ..components.wheel import Wheel
 from ..settings import SolverSettings
@@ -212,6 +213,7 @@ class Case:
     sweep: Any = None
     contact_filter: Any = None
     tables: dict | None = field(default=None, repr=False, compare=False)
+    layout: Any = None
 
     def __post_init__(self) -> None:
         from ..roughness.periodic import Smooth
@@ -224,6 +226,12 @@ class Case:
         object.__setattr__(self, "wheels", wheels)
         if not isinstance(self.solver, SolverSettings):
             raise InputError(f"case solver must be a SolverSettings, got {type(self.solver).__name__}")
+        if self.layout is not None:
+            from ..components.supercell import Supercell, SupercellTrack
+
+            if not isinstance(self.layout, Supercell):
+                raise InputError(f"case layout must be a Supercell, got {type(self.layout).__name__}")
+            SupercellTrack(track=self.track, cell=self.layout)  # positions inside the super-cell, discrete support
         given = tuple(self.roughness_realisations)
         if self.roughness is None:
             object.__setattr__(self, "roughness", given[0] if given else Smooth())
@@ -338,6 +346,7 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
     check_keys("case", spec, _TOP_KEYS)
     folder = Path(folder)
     track = track_from_mapping(spec.get("track", DEFAULT_CASE["track"]))
+    layout = supercell_from_mapping(spec.get("track", {}), track)
     wheel_base = load_preset(spec.get("track", {}).get("preset", "paper")).get("wheel") or load_preset("paper")["wheel"]
     wheels_spec = spec.get("wheels", DEFAULT_CASE["wheels"])
     if not isinstance(wheels_spec, list) or not wheels_spec:
@@ -376,7 +385,8 @@ def case_from_mapping(spec: Mapping[str, Any], folder: str | Path = ".") -> Case
                 title=spec.get("title", ""), roughness_realisations=tuple(realised),
                 timedomain_options=TimeDomainOptions(tuple(sorted(td_settings.items())), periods, n_harm, contact,
                                                      tuple(sorted(td.items()))),
-                notes=tuple(notes), growth=growth, sweep=sweep, contact_filter=case_contact_filter(spec, wheels))
+                notes=tuple(notes), growth=growth, sweep=sweep, contact_filter=case_contact_filter(spec, wheels),
+                layout=layout)
     from .resolved import given_tables
 
     return replace(case, spec=resolved_case(spec, case, folder), tables=given_tables(spec, folder))

@@ -11,12 +11,17 @@ from ..errors import InputError
 __all__ = ["as_case"]
 
 
-def as_case(case: Case | str | os.PathLike | None) -> Case:
-    """`case` itself, the case file (or fourail output) it names, or the default case for None."""
+def as_case(case: Case | str | os.PathLike | None, supercell: bool = False) -> Case:
+    """`case` itself, the case file (or fourail output) it names, or the default case for None; a super-cell
+    track (``[track.supercell]``, ``[[track.dampers]]``) only where the task takes one (`supercell`)."""
     if case is None or isinstance(case, (str, os.PathLike)):
-        return load_case(case)
-    if not isinstance(case, Case):
+        case = load_case(case)
+    elif not isinstance(case, Case):
         raise InputError(f"case must be a fourail.Case, a case file name or None, got {type(case).__name__}")
+    if case.layout is not None and not supercell:
+        raise InputError("[track.supercell] / [[track.dampers]]: this task does not take a super-cell track yet "
+                         "(moving wheels on it are to come); fourail decay and the library's stationary "
+                         "receptances (fourail.receptance.supercell) do")
     return case
 
 

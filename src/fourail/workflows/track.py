@@ -16,7 +16,7 @@ __all__ = ["compute_decay_rates", "compute_passby"]
 
 
 def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: float = 50.0, fmax: float = 5000.0,
-                        per_band: int = 24) -> DecayRates:
+                        per_band: int = 24, bay: int = 0) -> DecayRates:
     """Track decay rates per one-third-octave band (EN 15461) of the case's track (``fourail decay``).
 
     Parameters
@@ -24,6 +24,7 @@ def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: f
     case : Case, case-file path, or None for the default case
     fmin, fmax : float (bands whose centres lie in ``[fmin, fmax]`` [Hz])
     per_band : int (narrow-band frequencies averaged per band)
+    bay : int (the bay of a super-cell track whose mid-span holds the accelerometer, ``0 .. S-1``)
 
     Returns
     -------
@@ -32,8 +33,11 @@ def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: f
     """
     from ..track_response.decay import track_decay_rates
 
-    case = as_case(case)
-    rates = track_decay_rates(case.track, fmin=fmin, fmax=fmax, frequencies_per_band=per_band)
+    from ..components.supercell import SupercellTrack
+
+    case = as_case(case, supercell=True)
+    track = case.track if case.layout is None else SupercellTrack(track=case.track, cell=case.layout)
+    rates = track_decay_rates(track, bay=bay, fmin=fmin, fmax=fmax, frequencies_per_band=per_band)
     return replace(rates, inputs=Inputs.of(case))
 
 

@@ -1,0 +1,109 @@
+"""Case files with [track.supercell] and [[track.dampers]]: read, resolved, used by ``fourail decay``, refused
+(one line naming the key) where a task does not take them yet."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import fourail
+from fourail.cli import main
+from fourail.components.supercell import RailDamper, Supercell, SupercellTrack
+from fourail.track_response.decay import track_decay_rates
+
+CASE = """title = "Hanging sleeper every fifth, a damper per super-cell"
+[track.supercell]
+bays = 5
+spacings = [0.6, 0.6, 0.6, 0.6, 0.65]
+[[track.supercell.sleepers]]
+index = 0
+ballast = { stiffness = 5e3 }
+[[track.supercell.sleepers]]
+index = 3
+pad = { stiffness = 1.5e8 }
+[[track.dampers]]
+position = 0.3
+mass = 3.0
+tuned_frequency = 1000.0
+loss_factor = 0.35
+"""
+
+
+def _run(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_the_case_file_builds_the_super_cell(tmp_path):
+    path = tmp_path / "case.toml"
+    path.write_text(CASE)
+    case = fourail.load_case(path)
+    cell = case.layout
+    assert cell.bays == 5 and cell.spacings == (0.6, 0.6, 0.6, 0.6, 0.65)
+    st = SupercellTrack(track=case.track, cell=cell)
+    assert st.support(0).ballast.stiffness == 5e3 and st.support(0).pad == case.track.support.pad
+    assert st.support(3).pad.stiffness == 1.5e8 and st.support(3).pad.loss_factor == case.track.support.pad.loss_factor
+    assert st.support(1) == case.track.support
+    (d,) = cell.dampers
+    assert d.tuned_frequency == pytest.approx(1000.0) and d.position == 0.3 and d.loss_factor == 0.35
+
+
+def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_path, capsys):
+    """``fourail decay CASE --bay 2`` equals `track_decay_rates` of the same SupercellTrack; its JSON carries the
+    super-cell in the resolved case, and deciding again from it repeats the rates."""
+    path = tmp_path / "case.toml"
+    path.write_text(CASE)
+    code, _, _ = _run(capsys, "decay", str(path), "--bay", "2", "--fmin", "500", "--fmax", "1250", "--per-band", "4",
+                      "--out", str(tmp_path / "out"))
+    assert code == 0
+    written = json.loads((tmp_path / "out" / "decay_rates.json").read_text())
+    assert written["case"]["track"]["supercell"]["bays"] == 5
+    case = fourail.load_case(path)
+    lib = track_decay_rates(SupercellTrack(track=case.track, cell=case.layout), bay=2, fmin=500, fmax=1250,
+                            frequencies_per_band=4)
+    rates = [b["decay_rate_db_per_m"] for b in written["bands"]]
+    assert np.allclose(rates, lib.decay_rate_db_per_m, rtol=1e-12)
+    code, _, _ = _run(capsys, "decay", str(tmp_path / "out" / "decay_rates.json"), "--bay", "2", "--fmin", "500",
+                      "--fmax", "1250", "--per-band", "4", "--out", str(tmp_path / "again"))
+    again = json.loads((tmp_path / "again" / "decay_rates.json").read_text())
+    assert [b["decay_rate_db_per_m"] for b in again["bands"]] == rates
+
+
+@pytest.mark.parametrize("command", [["run"], ["passby"], ["bands"], ["growth"], ["simulate"], ["crosscheck"], ["sweep", "--speeds", "30,40"],
+                                     ["receptance"]])
+def test_tasks_without_a_super_cell_refuse_it_in_one_line(tmp_path, capsys, command):
+    """Moving wheels on a super-cell are not computed yet: every such task says so, naming the tables, exit 2."""
+    path = tmp_path / "case.toml"
+    path.write_text(CASE)
+    code, _, err = _run(capsys, command[0], str(path), *command[1:])
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and "[track.supercell] / [[track.dampers]]" in lines[0]
+
+
+@pytest.mark.parametrize("text, key", [
+    ("[track.supercell]\nbays = 3\n[[track.supercell.sleepers]]\nindex = 3\n", "track.supercell.sleepers.index"),
+    ("[track.supercell]\nbays = 3\nspacings = [0.6, 0.6]\n", "track.supercell.spacings"),
+    ("[track.supercell]\nbays = 2\n[[track.dampers]]\nposition = 1.3\nmass = 3.0\nstiffness = 1e8\n",
+     "track.dampers.position"),
+    ("[[track.dampers]]\nposition = 0.3\nmass = 3.0\nstiffness = 1e8\ntuned_frequency = 900.0\n",
+     "tuned_frequency"),
+    ("[track.supercell]\nbays = 2\nsleeper_count = 4\n", "sleeper_count"),
+    ("[track.supercell]\nspacings = [0.6]\n", "bays"),
+])
+def test_bad_super_cells_are_one_line_naming_the_key(tmp_path, capsys, text, key):
+    path = tmp_path / "case.toml"
+    path.write_text(text)
+    code, _, err = _run(capsys, "decay", str(path))
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and key in lines[0] and "Traceback" not in err
+
+
+def test_dampers_alone_make_a_one_bay_super_cell(tmp_path):
+    path = tmp_path / "case.toml"
+    path.write_text("[[track.dampers]]\nposition = 0.3\nmass = 3.0\ntuned_frequency = 1000.0\nloss_factor = 0.35\n")
+    case = fourail.load_case(path)
+    assert case.layout == Supercell(bays=1, dampers=(RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0,
+                                                                      loss_factor=0.35),))
