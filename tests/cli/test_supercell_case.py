@@ -73,7 +73,7 @@ def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_
 
 
 @pytest.mark.parametrize("command", [["run"], ["passby"], ["bands"], ["growth"], ["simulate"], ["crosscheck"], ["sweep", "--speeds", "30,40"],
-                                     ["receptance"]])
+                                     ["receptance", "--speed", "40"]])
 def test_tasks_without_a_super_cell_refuse_it_in_one_line(tmp_path, capsys, command):
     """Moving wheels on a super-cell are not computed yet: every such task says so, naming the tables, exit 2."""
     path = tmp_path / "case.toml"
@@ -107,3 +107,20 @@ def test_dampers_alone_make_a_one_bay_super_cell(tmp_path):
     case = fourail.load_case(path)
     assert case.layout == Supercell(bays=1, dampers=(RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0,
                                                                       loss_factor=0.35),))
+
+
+def test_stationary_receptances_of_a_super_cell_case(tmp_path, capsys):
+    """``fourail receptance CASE --positions ... --force-at ...`` on a super-cell case is its transfer receptance."""
+    from fourail.receptance.supercell import supercell_transfer_receptance
+
+    path = tmp_path / "case.toml"
+    path.write_text(CASE)
+    code, out, _ = _run(capsys, "receptance", str(path), "--frequencies", "100,1000", "--positions", "0,1.2",
+                        "--force-at", "0.3", "--json")
+    assert code == 0
+    data = json.loads(out)
+    case = fourail.load_case(path)
+    ref = supercell_transfer_receptance(SupercellTrack(track=case.track, cell=case.layout),
+                                        2 * np.pi * np.array([100.0, 1000.0]), [0.0, 1.2], 0.3)
+    got = np.array([np.array(c["real"]) + 1j * np.array(c["imag"]) for c in data["curves"]]).T
+    assert np.allclose(got, ref, rtol=1e-12, atol=0)

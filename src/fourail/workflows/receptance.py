@@ -44,15 +44,24 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
     -------
     Receptances
     """
-    case = as_case(case)
+    case = as_case(case, supercell=speed is None)  # a super-cell track: stationary receptances only, so far
     track = case.track
     f = check_finite_array("frequencies", np.atleast_1d(np.asarray(frequencies, dtype=float)))
     if speed is None:
-        from ..receptance.stationary import stationary_receptance
-
         L = track.sleeper_spacing
         x = np.array([0.0, 0.5 * L]) if positions is None else np.atleast_1d(np.asarray(positions, dtype=float))
-        alpha = stationary_receptance(track, 2 * math.pi * f, x, load_position=force_at)
+        if case.layout is None:
+            from ..receptance.stationary import stationary_receptance
+
+            alpha = stationary_receptance(track, 2 * math.pi * f, x, load_position=force_at)
+        else:
+            from ..components.supercell import SupercellTrack
+            from ..receptance.supercell import supercell_transfer_receptance
+
+            if force_at is not None and np.ndim(force_at) != 0:
+                raise InputError("force_at (--force-at) must be a single position in m")
+            alpha = supercell_transfer_receptance(SupercellTrack(track=track, cell=case.layout), 2 * math.pi * f, x,
+                                                  x if force_at is None else force_at)
         return Receptances(f, alpha, positions=x, force_position=force_at, inputs=Inputs.of(case))
     from ..receptance.moving import moving_receptance
 
