@@ -20,8 +20,8 @@ def as_case(case: Case | str | os.PathLike | None, supercell: bool = False) -> C
         raise InputError(f"case must be a fourail.Case, a case file name or None, got {type(case).__name__}")
     if case.layout is not None and not supercell:
         raise InputError("[track.supercell] / [[track.dampers]]: this task does not take a super-cell track yet "
-                         "(moving wheels on it are to come); fourail decay and the library's stationary "
-                         "receptances (fourail.receptance.supercell) do")
+                         "(moving wheels on it are to come); fourail decay, fourail receptance without --speed and the "
+                         "library's stationary receptances (fourail.receptance.supercell) do")
     return case
 
 
