@@ -197,6 +197,9 @@ class Case:
     tables : dict, optional
         The case-file tables as read (overrides applied, a drawn seed set, file names absolute): what
         `with_tables` changes, so that the values `spec` computes from them follow (default: `spec`).
+    layout : Supercell or None
+        ``[track.supercell]`` and ``[[track.dampers]]``: the supports and rail dampers repeating every ``S`` bays
+        (`fourail.components.SupercellTrack`); None: every bay the same.
     """
 
     track: Track
