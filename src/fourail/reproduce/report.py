@@ -116,6 +116,10 @@ def write_report(groups: dict, figures: dict, tables: dict, cases: Cases, timing
     return "\n".join(lines)
 
 
+#: The super-cell checks of the test suite, last measured (not rerun by this command).
+SUPERCELL_LINE = '- Super-cell tracks (`tests/receptance/test_supercell_vs_finite_track.py`, `tests/receptance/test_supercell.py`): the stationary point and transfer receptances of a track with one hanging sleeper (ballast 5 kN/m) in five, of tuned dampers (3 kg, 1 kHz, loss factor 0.35) at mid-span with S = 1 and S = 2, and of uneven bays with a soft pad and two dampers, against a brute-force finite track of about 2 000 explicit supports and dampers solved directly (`tests/reference/finite_track.py`, written independently of the frequency-domain code): within 1.4e-10 to 2.2e-10 of the largest value, 20 Hz-3 kHz, load and responses to 12 m (the criterion is 1e-4); identical bays (S = 2, 5) equal the periodic track to 3.3e-11; the static support forces of a unit load sum to 1 within 1e-12. Moving loads on super-cells are not computed yet.'
+
+
 def _robustness_lines() -> list[str]:
     """What the slow robustness tests check and last measured (not rerun by this command)."""
     return [
@@ -130,7 +134,8 @@ def _robustness_lines() -> list[str]:
         "the wavenumber quadrature with 800 extra segments at rtol 1e-12: the largest difference 2.3e-9 of max|r| "
         "(median 1e-11), the completeness guard fired once; the criterion is 1e-8 or the guard fires. At creeping "
         "speeds the quadrature, not the residues, had been wrong (its free-rail tail; docs/theory.md Sec. 7).",
-        "- Details, the warnings and the guards: `docs/robustness.md`.", ""]
+        "- Details, the warnings and the guards: `docs/robustness.md`.",
+        SUPERCELL_LINE, ""]
 
 
 def _check_block(c: Check) -> list[str]:
