@@ -38,8 +38,10 @@ of the seeds:
   (`fourail.errors.ReceptanceFallbackWarning`).
 
 When it runs is `fourail.SolverSettings.guard` (by default on every block).
-It costs 14-17 % of a single-wheel solve with hysteretic damping, about 25 %
-with constant or viscous damping (`benchmarks/guard.py`).
+It costs 14-15 % of a single-wheel solve with hysteretic damping at 1-80 m/s
+(17 % at 0.1 m/s), 22-27 % with constant or viscous damping
+(`benchmarks/guard.py`). The rectangles' heights come from the quadratic's
+roots the pole search's seeds already computed (`Problem.zone_heights`).
 """
 
 from __future__ import annotations
@@ -59,7 +61,7 @@ _START_POINTS = 7
 _POINTS_PER_ZONE = 8
 #: The same for `count_total` and `zone_counts` (only unsafe intervals refined there: a denser start
 #: is cheaper than refining; the phase turns by about 4 pi per zone along the tops).
-_POINTS_PER_SIDE_ZONE = 6
+_POINTS_PER_SIDE_ZONE = 8
 #: The same on the sides off the real axis, where ``P exp(2 i h u L)`` is followed (`_winding`), and their
 #: fewest points.
 _POINTS_PER_TILTED_ZONE = 2
@@ -97,10 +99,15 @@ def _heights(pr: Problem, br: Branch, edges: np.ndarray, found: np.ndarray) -> n
     """Height ``Y_n`` [rad/m] of each zone's rectangle (see the module notes)."""
     L, b0 = pr.L, pr.b0
     centre = 0.5 * (edges[:-1] + edges[1:])
-    with np.errstate(all="ignore"):
-        C = np.stack(br.quadratic_roots(pr.omega(centre) + 0j))
-        th = np.abs(np.arccos(C + 0j).imag) / L
-    yq = np.nan_to_num(np.max(th, axis=0), nan=0.0, posinf=0.0)
+    known = pr.zone_heights.get(float(br.sign)) if np.ndim(br.sign) == 0 else None
+    n = np.rint(centre / b0).astype(int)
+    if known is not None and all(k in known for k in n.tolist()):  # from the seeds, at the zones' +-1/4 points
+        yq = np.array([known[k] for k in n.tolist()])
+    else:
+        with np.errstate(all="ignore"):
+            C = np.stack(br.quadratic_roots(pr.omega(centre) + 0j))
+            th = np.abs(np.arccos(C + 0j).imag) / L
+        yq = np.nan_to_num(np.max(th, axis=0), nan=0.0, posinf=0.0)
     yf = np.zeros(centre.size)
     if found.size:
         zone = np.searchsorted(edges, found.real, side="right") - 1

@@ -160,6 +160,8 @@ class Problem:
         self.b0 = track.beta0
         self.W0 = self.b0 * speed
         self.hysteretic = track.damping.kind == "hysteretic"
+        #: Per branch sign, zone -> largest |Im u| of the quadratic's roots there (filled by `seeds`).
+        self.zone_heights: dict = {}
 
     def omega(self, u):
         """``omega(u) = sigma Omega0 - u c`` [rad/s] at wavenumbers `u` [rad/m]."""
@@ -205,6 +207,10 @@ class Problem:
         uc = np.concatenate([a.ravel() for a in uc])
         C = np.stack(br.quadratic_roots(self.omega(uc) + 0j))  # (2, n): both roots
         th = np.arccos(C + 0j) / L
+        if np.ndim(br.sign) == 0:  # the guard's rectangle heights: the roots' |Im| at the zones' two real points
+            y = np.nan_to_num(np.max(np.abs(th[:, :2 * zones.size].imag), axis=0), nan=0.0, posinf=0.0)
+            y = np.maximum(y[:zones.size], y[zones.size:])
+            self.zone_heights.setdefault(float(br.sign), {}).update(zip(zones.astype(int).tolist(), y.tolist()))
         if half:  # the sign that puts the seed in the wanted half plane
             v = np.where(th.imag * half < 0, -th, th)
         else:
