@@ -124,3 +124,21 @@ def test_stationary_receptances_of_a_super_cell_case(tmp_path, capsys):
                                         2 * np.pi * np.array([100.0, 1000.0]), [0.0, 1.2], 0.3)
     got = np.array([np.array(c["real"]) + 1j * np.array(c["imag"]) for c in data["curves"]]).T
     assert np.allclose(got, ref, rtol=1e-12, atol=0)
+
+
+def test_a_case_built_from_components_records_its_super_cell(tmp_path):
+    """`Case(..., layout=...)` writes [track.supercell] and [[track.dampers]] into its tables: reading them again
+    gives the same layout."""
+    hanging = fourail.Spring(stiffness=5e3, loss_factor=1.0)
+    track = fourail.paper_track()
+    import dataclasses
+
+    layout = Supercell(bays=3, spacings=(0.6, 0.6, 0.7),
+                       supports=((1, dataclasses.replace(track.support, ballast=hanging)),),
+                       dampers=(RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0, loss_factor=0.35),))
+    case = fourail.Case(track=track, wheels=fourail.paper_wheel(), speed=40.0, layout=layout)
+    assert case.spec["track"]["supercell"]["bays"] == 3
+    from fourail.io.case import case_from_mapping
+
+    again = case_from_mapping(case.spec, tmp_path)
+    assert again.layout == layout

@@ -215,6 +215,37 @@ def case_from_output(path: str | os.PathLike) -> dict[str, Any]:
     return dict(case)
 
 
+def layout_tables(layout: Any, support: Any) -> dict[str, Any]:
+    """``supercell`` and ``dampers`` tables of a `fourail.components.Supercell` (each sleeper's whole support).
+
+    Parameters
+    ----------
+    layout : Supercell
+    support : DiscreteSupport (the track's, which the sleepers not listed keep)
+
+    Returns
+    -------
+    dict
+    """
+    cell: dict[str, Any] = {"bays": int(layout.bays)}
+    if layout.spacings is not None:
+        cell["spacings"] = [float(v) for v in layout.spacings]
+    sleepers = []
+    for index, s in layout.supports:
+        sleepers.append({"index": int(index),
+                         "pad": {"stiffness": float(s.pad.stiffness), "loss_factor": float(s.pad.loss_factor)},
+                         "sleeper": {"mass": float(s.sleeper_mass)},
+                         "ballast": {"stiffness": float(s.ballast.stiffness),
+                                     "loss_factor": float(s.ballast.loss_factor)}})
+    if sleepers:
+        cell["sleepers"] = sleepers
+    out: dict[str, Any] = {"supercell": cell}
+    if layout.dampers:
+        out["dampers"] = [{"position": float(d.position), "mass": float(d.mass), "stiffness": float(d.stiffness),
+                           "loss_factor": float(d.loss_factor)} for d in layout.dampers]
+    return out
+
+
 def tables_of_components(case: Any) -> tuple[dict[str, Any], list[str]]:
     """The case-file tables of a case built from components, as far as tables can say it.
 
@@ -245,6 +276,8 @@ def tables_of_components(case: Any) -> tuple[dict[str, Any], list[str]]:
         "ballast": {"stiffness": float(sup.ballast.stiffness), "loss_factor": float(sup.ballast.loss_factor)},
         "damping": t.damping.kind, "damping_reference_frequency": float(t.damping.reference_frequency)}}
     notes = []
+    if getattr(case, "layout", None) is not None:
+        out["track"].update(layout_tables(case.layout, sup))
     wheels = []
     for i, w in enumerate(case.wheels):
         if w.receptance is not None:
