@@ -4,7 +4,7 @@ Frozen, keyword-only dataclasses in SI units: `Rail` (Timoshenko or
 Euler-Bernoulli beam), `Spring`, `DiscreteSupport` (pad, sleeper, ballast),
 `TabulatedSupport` and `FunctionSupport` (a support's dynamic stiffness as
 data or a function), `Track`, `SupercellTrack` (a `Supercell` of bays with their own
-supports and `RailDamper` s), `Wheel` (rigid mass or `TabulatedReceptance`)
+supports and `RailDamper` s), `Wheel` (rigid mass with its `WheelMode` s, or `TabulatedReceptance`)
 and `Damping` (the loss-factor convention); `hertz_stiffness` and friends
 give the linearised contact stiffness, `paper_track`, `paper_wheel` and
 `paper_locomotive` the reference paper's components.
@@ -42,6 +42,7 @@ _EXPORTS = {
     "TabulatedSupport": "track",
     "Track": "track",
     "TabulatedReceptance": "wheel",
+    "WheelMode": "wheel",
     "Wheel": "wheel",
 }
 
@@ -60,6 +61,7 @@ __all__ = [
     "RailDamper",
     "Wheel",
     "TabulatedReceptance",
+    "WheelMode",
     "effective_modulus",
     "hertz_contact",
     "hertz_constant",

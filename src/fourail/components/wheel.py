@@ -1,4 +1,4 @@
-"""Wheels: rigid unsprung masses (or tabulated receptance) with a linear contact spring.
+"""Wheels: rigid unsprung masses (with their modes, or a tabulated receptance) with a linear contact spring.
 
 Wheel displacement positive *upwards* (paper Eq. 1c), wheel/rail force ``P``
 positive when compressive. The wheel receptance ``g(omega)`` is the upward
@@ -19,7 +19,52 @@ from ..errors import InputError
 
 from ..validation import check_finite, check_finite_array, check_positive
 
-__all__ = ["Wheel", "TabulatedReceptance"]
+__all__ = ["Wheel", "TabulatedReceptance", "WheelMode"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class WheelMode:
+    """One mode of the wheel seen at the contact point in the vertical direction.
+
+    Its receptance is ``1 / (m_r [omega_r^2 (1 + i eta_r sgn omega) - omega^2])`` (upward displacement per
+    compressive force [m/N]): a mass-normalised mode whose shape is 1/sqrt(m_r) at the contact point,
+    hysteretic modal damping (real time responses, like the track's default).
+
+    Attributes
+    ----------
+    frequency : float
+        Natural frequency ``f_r`` [Hz] of the free wheel(set), 1 Hz .. 50 kHz.
+    modal_mass : float
+        Modal mass at the contact point ``m_r`` [kg] (the inverse of the modal residue), 1e-3 .. 1e7.
+    loss_factor : float
+        Modal loss factor ``eta_r`` [-], 0 .. 1 (for a wheel 1e-4 .. 1e-2; twice the damping ratio).
+    """
+
+    frequency: float
+    modal_mass: float
+    loss_factor: float = 1e-4
+
+    def __post_init__(self) -> None:
+        from ..validation import check_range
+
+        check_range("wheels.modes.frequency", self.frequency, 1.0, 5e4, "Hz")
+        check_range("wheels.modes.modal_mass", self.modal_mass, 1e-3, 1e7, "kg")
+        check_range("wheels.modes.loss_factor", self.loss_factor, 0.0, 1.0)
+
+    def receptance(self, omega: ArrayLike) -> np.ndarray:
+        """The mode's receptance [m/N] at `omega` [rad/s] (any sign).
+
+        Parameters
+        ----------
+        omega : array_like
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        omega = np.asarray(omega, dtype=float)
+        wr2 = (2.0 * math.pi * self.frequency) ** 2
+        return 1.0 / (self.modal_mass * (wr2 * (1.0 + 1j * self.loss_factor * np.sign(omega)) - omega**2))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -82,6 +127,9 @@ class Wheel:
         Linearised contact stiffness ``k_H`` [N/m].
     receptance : TabulatedReceptance or None
         If given, replaces the rigid-mass receptance.
+    modes : tuple of WheelMode
+        The wheel's flexible modes at the contact point, added to the rigid mass: ``g = -1/(m omega^2) + sum_r
+        1/(m_r [omega_r^2 (1 + i eta_r sgn omega) - omega^2])`` (not with `receptance`).
     """
 
     position: float = 0.0
@@ -89,12 +137,19 @@ class Wheel:
     static_load: float = 100e3
     contact_stiffness: float = 1.4e9
     receptance: TabulatedReceptance | None = field(default=None)
+    modes: tuple = ()
 
     def __post_init__(self) -> None:
         check_finite("wheel.position", self.position)
         check_positive("wheel.mass", self.mass, "kg")
         check_positive("wheel.static_load", self.static_load, "N")
         check_positive("wheel.contact_stiffness", self.contact_stiffness, "N/m")
+        modes = tuple(self.modes)
+        if not all(isinstance(m, WheelMode) for m in modes):
+            raise InputError("wheel.modes must be WheelMode objects (frequency, modal_mass, loss_factor)")
+        if modes and self.receptance is not None:
+            raise InputError("wheel: give either a tabulated receptance or modes, not both")
+        object.__setattr__(self, "modes", modes)
 
     def wheel_receptance(self, omega: ArrayLike) -> np.ndarray:
         """Wheel receptance ``g(omega)`` [m/N], complex: upward wheel displacement per compressive force.
@@ -113,7 +168,10 @@ class Wheel:
         if self.receptance is not None:
             return self.receptance(omega)
         with np.errstate(divide="ignore"):
-            return -1.0 / (self.mass * omega.astype(complex) ** 2)
+            g = -1.0 / (self.mass * omega.astype(complex) ** 2)
+        for mode in self.modes:
+            g = g + mode.receptance(omega)
+        return g
 
     def contact_receptance(self) -> float:
         """Receptance of the contact spring ``1/k_H`` [m/N]."""

@@ -40,7 +40,7 @@ _TOP_KEYS = {"track", "wheels", "motion", "roughness", "solver", "title", "conta
              "wear", "traffic", "sweep"}
 _WHEEL_KEYS = {
     "position", "mass", "static_load", "contact_stiffness", "wheel_radius", "rail_radius",
-    "receptance_file",
+    "receptance_file", "modes",
 }
 #: Keys of ``[timedomain]`` passed to `fourail.timedomain.TimeDomainSettings`.
 TIMEDOMAIN_SETTINGS_KEYS = (
@@ -315,6 +315,23 @@ def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any]
         from .csv import read_receptance_table
 
         receptance = read_receptance_table(folder / spec["receptance_file"], f"{name}.receptance_file")
+    modes = spec.get("modes", [])
+    if not isinstance(modes, list) or not all(isinstance(m, Mapping) for m in modes):
+        raise InputError(f"[[{name}.modes]] must be an array of tables (frequency, modal_mass, loss_factor)")
+    from ..components.wheel import WheelMode
+
+    parsed = []
+    for m in modes:
+        check_keys(f"{name}.modes", m, {"frequency", "modal_mass", "loss_factor"})
+        for key in ("frequency", "modal_mass"):
+            if key not in m:
+                raise InputError(f"[[{name}.modes]] needs key {key!r}")
+        try:
+            parsed.append(WheelMode(**m))
+        except InputError as exc:
+            raise InputError(str(exc).replace("wheels.modes.", f"{name}.modes.")) from None
+        except TypeError as exc:
+            raise InputError(f"[[{name}.modes]]: {exc}") from None
     try:
         return Wheel(
             position=spec.get("position", 0.0),
@@ -322,6 +339,7 @@ def _wheel_from_mapping(i: int, spec: Mapping[str, Any], base: Mapping[str, Any]
             static_load=load,
             contact_stiffness=kh,
             receptance=receptance,
+            modes=tuple(parsed),
         )
     except InputError as exc:
         raise InputError(str(exc).replace("wheel.", f"{name}.")) from None

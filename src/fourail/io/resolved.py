@@ -282,8 +282,12 @@ def tables_of_components(case: Any) -> tuple[dict[str, Any], list[str]]:
     for i, w in enumerate(case.wheels):
         if w.receptance is not None:
             notes.append(f"wheels[{i}]: a tabulated wheel receptance has no case-file table (give receptance_file)")
-        wheels.append({"position": float(w.position), "mass": float(w.mass), "static_load": float(w.static_load),
-                       "contact_stiffness": float(w.contact_stiffness)})
+        table = {"position": float(w.position), "mass": float(w.mass), "static_load": float(w.static_load),
+                 "contact_stiffness": float(w.contact_stiffness)}
+        if w.modes:
+            table["modes"] = [{"frequency": float(m.frequency), "modal_mass": float(m.modal_mass),
+                               "loss_factor": float(m.loss_factor)} for m in w.modes]
+        wheels.append(table)
     out["wheels"] = wheels
     out["motion"] = {"speed": float(case.speed)}
     r = case.roughness

@@ -341,6 +341,19 @@ class InteractionResult(Outputs):
             out[:, l][nz] = w.wheel_receptance(om[nz]) * self.coefficients[:, l][nz]
         return out
 
+    def wheel_velocity(self) -> np.ndarray:
+        """Upward wheel velocity coefficients at the contact ``i omega g P`` [m/s], shaped as `coefficients`.
+
+        With `fourail.components.WheelMode` s the wheel's own vibration at the contact is in it (the velocity
+        a wheel radiation model starts from); a rigid wheel gives ``P / (i omega m)``.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        om = 2 * math.pi * self.frequencies()  # (N, 2K+1); the coefficients are (N, wheels, 2K+1)
+        return 1j * om[:, None, :] * self.wheel_displacement()
+
     def rail_displacement(self) -> np.ndarray:
         """Downward rail displacement coefficients [m] at the contact points, of the shape of `coefficients`.
 

@@ -47,6 +47,11 @@ def _check_wheels(wheels: Wheel | Sequence[Wheel]) -> tuple[Wheel, ...]:
                 f"wheels[{i}].receptance: the time-domain model represents wheels as rigid masses; "
                 "a tabulated receptance is not supported"
             )
+        if getattr(w, "modes", ()):
+            raise InputError(
+                f"wheels[{i}].modes: the time-domain model represents wheels as rigid masses; "
+                "a wheel with modes is not supported there"
+            )
     return wheels
 
 
