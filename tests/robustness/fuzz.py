@@ -56,7 +56,8 @@ _TOML_VALUES = st.one_of(
 _KEYS = {
     "": ["title", "track", "wheels", "motion", "roughness", "solver", "timedomain", "bogus"],
     "track": ["preset", "damping", "damping_reference_frequency", "sleeper_spacing", "rail", "pad", "ballast",
-              "sleeper", "extra"],
+              "sleeper", "extra", "supercell", "dampers"],
+    "track.supercell": ["bays", "spacings", "sleepers", "extra"],
     "track.rail": ["density", "youngs_modulus", "shear_modulus", "loss_factor", "area", "second_moment",
                    "shear_coefficient", "theory"],
     "track.pad": ["stiffness", "loss_factor"],
@@ -103,6 +104,13 @@ def case_texts(draw) -> bytes:
             lines.append(f"{k} = {_toml_value(draw(_TOML_VALUES))}")
     if "solver" not in [ln.strip("[]") for ln in lines if ln.startswith("[")] and draw(st.booleans()):
         lines.append(f"[solver]\nharmonics = {base['solver']['harmonics']}")
+    if draw(st.integers(0, 5)) == 0:  # a super-cell's sleeper or a rail damper with hostile keys
+        header = draw(st.sampled_from(["[[track.supercell.sleepers]]", "[[track.dampers]]"]))
+        keys = (["index", "pad", "ballast", "sleeper", "extra"] if "sleepers" in header else
+                ["position", "mass", "stiffness", "tuned_frequency", "loss_factor", "extra"])
+        lines.append(header)
+        for k in draw(st.lists(st.sampled_from(keys), max_size=4, unique=True)):
+            lines.append(f"{k} = {_toml_value(draw(_TOML_VALUES))}")
     if draw(st.booleans()):
         lines.append("[[wheels]]")
         lines.append(f"position = {_toml_value(draw(_NUMBERS))}")
