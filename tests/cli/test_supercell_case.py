@@ -61,6 +61,7 @@ def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_
     assert code == 0
     written = json.loads((tmp_path / "out" / "decay_rates.json").read_text())
     assert written["case"]["track"]["supercell"]["bays"] == 5
+    assert written["accelerometer_m"] == pytest.approx(1.5)  # mid-span of bay 2: 0.6 + 0.6 + 0.3
     case = fourail.load_case(path)
     lib = track_decay_rates(SupercellTrack(track=case.track, cell=case.layout), bay=2, fmin=500, fmax=1250,
                             frequencies_per_band=4)

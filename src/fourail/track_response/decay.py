@@ -118,7 +118,7 @@ class DecayRates(Outputs):
     band_numbers, nominal_hz : numpy.ndarray
         Band numbers ``n`` (centre ``10^(n/10)`` Hz) and nominal band centres [Hz].
     positions_m : numpy.ndarray
-        Force positions ``x_n`` [m] from the accelerometer (middle of bay 0).
+        Force positions ``x_n`` [m] from the accelerometer.
     band_levels_db : numpy.ndarray
         ``10 log10(|A(x_n)|^2/|A(x_0)|^2)`` [dB], shape ``(bands, positions)``.
     decay_rate_db_per_m, floquet_db_per_m : numpy.ndarray
@@ -131,6 +131,8 @@ class DecayRates(Outputs):
         ISO 3095 vertical limit [dB/m] per band, None where unknown.
     title, inputs : str, Inputs or None
         What was computed (track description), and the case (`fourail.compute_decay_rates`).
+    accelerometer_m : float
+        The accelerometer's position ``x_a`` [m] (mid-span of the chosen bay; NaN: not recorded).
     """
 
     FILES = {".json": "decay_rates.json", ".csv": "decay_rates.csv", ".png": "decay_rates.png"}
@@ -147,6 +149,7 @@ class DecayRates(Outputs):
     limits_db_per_m: tuple
     title: str = "track decay rate"
     inputs: Inputs | None = field(default=None, repr=False)
+    accelerometer_m: float = float("nan")
 
     def __repr__(self) -> str:
         return (f"DecayRates({len(self.nominal_hz)} bands {self.nominal_hz[0]:g}-{self.nominal_hz[-1]:g} Hz, "
@@ -176,8 +179,8 @@ class DecayRates(Outputs):
         dict
             ``bands`` (``frequency_hz``, ``decay_rate_db_per_m``, ``suitable``, ``far_field``,
             ``floquet_decay_db_per_m``, ``iso3095_limit_db_per_m``, ``meets_iso3095_limit``: null without a
-            limit), ``positions_m``, ``minimum_measurable_db_per_m``, ``frequencies_per_band``; a value that is
-            not finite (a wave that decays beyond the floating-point range) is null.
+            limit), ``positions_m``, ``accelerometer_m``, ``minimum_measurable_db_per_m``, ``frequencies_per_band``;
+            a value that is not finite (a wave that decays beyond the floating-point range) is null.
         """
         bands = [{"frequency_hz": float(f), "decay_rate_db_per_m": float(dr), "suitable": bool(s),
                   "far_field": bool(ff), "floquet_decay_db_per_m": float(fl), "iso3095_limit_db_per_m": lim,
@@ -186,6 +189,7 @@ class DecayRates(Outputs):
                                                       self.far_field, self.floquet_db_per_m, self.limits_db_per_m,
                                                       self.meets_limits)]
         return jsonable({"bands": bands, "positions_m": [float(x) for x in self.positions_m],
+                         "accelerometer_m": float(self.accelerometer_m),
                          "minimum_measurable_db_per_m": float(self.minimum_measurable_db_per_m),
                          "frequencies_per_band": int(self.frequencies_per_band)})
 
@@ -373,4 +377,5 @@ def track_decay_rates(
     limits = tuple(table.get(float(f)) for f in nominal_hz)
     return DecayRates(n, nominal_hz, x, levels, rates, floquet, DB_PER_NEPER_POWER / x[-1], int(frequencies_per_band),
                       limits, title=f"EN 15461 track decay rate, sleeper spacing {L:g} m"
-                      + ("" if cell is None else f", super-cell of {S} bays, accelerometer in bay {bay}"))
+                      + ("" if cell is None else f", super-cell of {S} bays, accelerometer in bay {bay}"),
+                      accelerometer_m=x_a)
