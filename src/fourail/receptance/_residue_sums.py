@@ -235,7 +235,9 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.
 
     Sorted from the load outwards, ``d_0 + (b B + r) h`` gives ``exp(i u d) = A[b] R[r]`` with ``A[b] = exp(i u
     (d_0 + b B h))`` and ``R[r] = exp(i u r h)`` (both of modulus <= 1 for the nodes of the side's half plane):
-    ``(B, P) @ (P, blocks x columns)``, ``P (blocks + B)`` exponentials instead of ``P D``.
+    ``(B, P) @ (P, blocks x columns)``, ``P (blocks + B)`` exponentials instead of ``P D``. Groups of blocks leave
+    out the nodes decayed below `_NEGLIGIBLE` of the largest at their first offset (the far part of a record
+    keeps only the slowly decaying waves).
     """
     D = ds.size
     h = (ds[-1] - ds[0]) / (D - 1)
@@ -245,9 +247,22 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.
     d0, h = (ds[-1], -h) if flip else (ds[0], h)
     B = int(min(max(16, math.isqrt(D)), D))  # P (D/B + B) exponentials: fewest near sqrt(D)
     nb = -(-D // B)
-    A = np.exp(1j * np.multiply.outer(d0 + h * B * np.arange(nb), u))  # (nb, P)
-    R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
     cols = node.shape[1]
-    M = (A.T[:, :, None] * node[:, None, :]).reshape(u.size, nb * cols)  # (P, nb cols)
-    out = (R @ M).reshape(B, nb, cols).transpose(1, 0, 2).reshape(nb * B, cols)[:D]
+    R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
+    starts = d0 + h * B * np.arange(nb)  # first offset of each block, from the load outwards
+    # the nodes decayed below `_NEGLIGIBLE` of the largest from a block on are left out of it and the blocks beyond
+    size = np.log(np.max(np.abs(node), axis=1) + 1e-300)
+    floor = float(size.max()) + float(np.log(_NEGLIGIBLE))
+    out = np.empty((nb, B, cols), dtype=complex)
+    group = max(1, nb // 8)  # blocks sharing one set of kept nodes
+    for b0 in range(0, nb, group):
+        b1 = min(nb, b0 + group)
+        keep = size + np.minimum(0.0, -u.imag * starts[b0]) >= floor  # at the block's start: its largest
+        if not keep.any():
+            out[b0:b1] = 0.0
+            continue
+        A = np.exp(1j * np.multiply.outer(starts[b0:b1], u[keep]))  # (blocks, P_kept)
+        M = (A.T[:, :, None] * node[keep][:, None, :]).reshape(int(keep.sum()), (b1 - b0) * cols)
+        out[b0:b1] = (R[:, keep] @ M).reshape(B, b1 - b0, cols).transpose(1, 0, 2)
+    out = out.reshape(nb * B, cols)[:D]
     return out[::-1] if flip else out
