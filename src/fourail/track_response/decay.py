@@ -199,8 +199,11 @@ class DecayRates(Outputs):
 
     def text(self) -> str:
         """The table ``fourail decay`` prints: rate per band against the ISO 3095 minimum."""
-        lines = [repr(self), f"{'band [Hz]':>10} {'DR [dB/m]':>10} {'Floquet':>9} {'suitable':>9} "
-                             f"{'far field':>10} {'ISO 3095':>9}  {'meets':>5}"]
+        lines = [repr(self)]
+        if "super-cell" in self.title and math.isfinite(self.accelerometer_m):
+            lines.append(f"{self.title.split(', ', 1)[1]} (mid-span, x = {self.accelerometer_m:g} m)")
+        lines.append(f"{'band [Hz]':>10} {'DR [dB/m]':>10} {'Floquet':>9} {'suitable':>9} "
+                     f"{'far field':>10} {'ISO 3095':>9}  {'meets':>5}")
         below = []
         for b in self.to_dict()["bands"]:
             lim = "-" if b["iso3095_limit_db_per_m"] is None else f"{b['iso3095_limit_db_per_m']:.2f}"
