@@ -35,7 +35,7 @@ from ..components.track import Track
 from ..errors import InputError
 from ..validation import check_finite_array
 
-__all__ = ["beam_data", "segment_stiffness", "solvents", "check_omega", "check_positions"]
+__all__ = ["beam_data", "segment_stiffness", "solvents", "check_omega", "check_positions", "check_pairs"]
 
 # Largest growth |Re(beta)| * l (non-dimensional) allowed over one exponentiated sub-segment.
 _MAX_GROWTH = 2.0
@@ -219,3 +219,18 @@ def check_positions(name: str, x: ArrayLike) -> np.ndarray:
     return np.atleast_1d(v)
 
 
+
+
+def check_pairs(omega: ArrayLike, x_response: ArrayLike, x_load: ArrayLike) -> tuple[np.ndarray, np.ndarray,
+                                                                                   np.ndarray]:
+    """Checked frequencies and the response/load positions broadcast to 1-D pairs (`InputError` otherwise)."""
+    w = check_omega(omega)
+    xr = check_positions("x_response", x_response)
+    xl = check_positions("x_load", x_load)
+    try:
+        xr, xl = np.broadcast_arrays(xr, xl)
+    except ValueError:
+        raise InputError(
+            f"x_response and x_load must broadcast together, got {xr.shape} and {xl.shape}"
+        ) from None
+    return w, xr, xl

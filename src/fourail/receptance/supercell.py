@@ -29,7 +29,8 @@ from numpy.typing import ArrayLike
 
 from ..components.supercell import SupercellTrack
 from ..errors import InputError
-from ._bay import beam_data, check_omega, check_positions, segment_stiffness, solvents
+from ._bay import beam_data, check_omega, check_pairs, segment_stiffness, solvents
+from ._loaded_bay import _power
 
 __all__ = ["supercell_transfer_receptance", "supercell_floquet_multipliers"]
 
@@ -133,13 +134,7 @@ def supercell_transfer_receptance(track: SupercellTrack, omega: ArrayLike, x_res
         Complex, shape ``(len(omega), n_pairs)`` [m/N]: downward rail displacement at ``x_response`` per unit
         downward harmonic force at ``x_load``.
     """
-    w = check_omega(omega)
-    xr = check_positions("x_response", x_response)
-    xl = check_positions("x_load", x_load)
-    try:
-        xr, xl = np.broadcast_arrays(xr, xl)
-    except ValueError:
-        raise InputError(f"x_response and x_load must broadcast together, got {xr.shape} and {xl.shape}") from None
+    w, xr, xl = check_pairs(omega, x_response, x_load)
     chain = _Chain(track, w)
     out = np.empty((w.size, xr.size), dtype=complex)
     for i, (a, b) in enumerate(zip(xr / chain.L, xl / chain.L)):
@@ -167,10 +162,10 @@ def _response(chain: _Chain, xr: float, xl: float) -> np.ndarray:
     u = np.linalg.solve(K, f)[..., 0]
     left, right = u[:, :2], u[:, -2:]
     if m > 0:
-        a = _apply_power(chain.x, m - 1, right)
+        a = np.einsum("nij,nj->ni", _power(chain.x, m - 1), right)
         b = np.einsum("nij,nj->ni", chain.x, a)
     else:
-        b = _apply_power(chain.y, -m - 1, left)
+        b = np.einsum("nij,nj->ni", _power(chain.y, -m - 1), left)
         a = np.einsum("nij,nj->ni", chain.y, b)
     if local == 0.0:
         return a[:, 0]
@@ -183,12 +178,6 @@ def _response(chain: _Chain, xr: float, xl: float) -> np.ndarray:
     ub = np.concatenate([a, b], axis=1)[..., None]
     ui = -np.linalg.solve(K[:, inner][:, :, inner], K[:, inner][:, :, ends] @ ub)[..., 0]
     return ui[:, 2 * nodes.index(chain._key(local)) - 2]
-
-
-def _apply_power(m: np.ndarray, p: int, v: np.ndarray) -> np.ndarray:
-    for _ in range(p):
-        v = np.einsum("nij,nj->ni", m, v)
-    return v
 
 
 def supercell_floquet_multipliers(track: SupercellTrack, omega: ArrayLike) -> np.ndarray:

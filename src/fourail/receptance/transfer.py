@@ -14,8 +14,7 @@ from numpy.typing import ArrayLike
 
 from ..components.track import Track
 from ..resources import check_memory
-from ..errors import InputError
-from ._bay import check_omega, check_positions
+from ._bay import check_omega, check_pairs
 from ._loaded_bay import BaySolver, response
 
 __all__ = ["transfer_receptance", "transfer_mobility", "transfer_accelerance"]
@@ -46,15 +45,7 @@ def transfer_receptance(
         at ``x_response`` per unit downward harmonic force ``exp(i omega t)``
         at ``x_load``.
     """
-    w = check_omega(omega)
-    xr = check_positions("x_response", x_response)
-    xl = check_positions("x_load", x_load)
-    try:
-        xr, xl = np.broadcast_arrays(xr, xl)
-    except ValueError:
-        raise InputError(
-            f"x_response and x_load must broadcast together, got {xr.shape} and {xl.shape}"
-        ) from None
+    w, xr, xl = check_pairs(omega, x_response, x_load)
     check_memory(f"the transfer receptance at {w.size} frequencies", BYTES_PER_FREQUENCY * w.size
                  + 16.0 * w.size * xr.size, "use fewer frequencies (e.g. fewer --points)")
     solver = BaySolver(track, w)
