@@ -198,35 +198,28 @@ _NEGLIGIBLE = 1e-17  # terms below this fraction of the largest node weight are 
 _BLOCK = 512  # offsets per block of `_decayed_product`
 
 
-def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndarray:
-    """``exp(i ds u^T) @ node`` without the nodes decayed below `_NEGLIGIBLE` over each block of offsets.
+def _node_sizes(node: np.ndarray) -> tuple[np.ndarray, float]:
+    """``ln`` of each node's largest weight, and the ``ln`` of `_NEGLIGIBLE` times the largest of all."""
+    size = np.log(np.max(np.abs(node), axis=1) + 1e-300)
+    return size, float(size.max()) + float(np.log(_NEGLIGIBLE))
 
-    A block of equally spaced offsets ``d_0 + r h`` (a pass-by's record; sorted by ``|d|``, so ``h`` points away
-    from the load) takes ``exp(i d_0 u) exp(i r h u)``: one exponential per node and block, the second factor
-    shared by every block of that spacing (``|exp(i r h u)| <= 1`` for the nodes of the half plane of that side).
-    """
+
+def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndarray:
+    """``exp(i ds u^T) @ node`` without the nodes decayed below `_NEGLIGIBLE` over each block of offsets (one run of
+    equally spaced offsets, a pass-by's record: `_progression_product`)."""
     if ds.size <= _BLOCK:
         return np.exp(1j * np.multiply.outer(ds, u)) @ node
     ramped = _progression_product(u, node, ds)
     if ramped is not None:
         return ramped
-    size = np.log(np.max(np.abs(node), axis=1) + 1e-300)
-    floor = float(size.max()) + float(np.log(_NEGLIGIBLE))
+    size, floor = _node_sizes(node)
     order = np.argsort(np.abs(ds), kind="stable")
     out = np.empty((ds.size, node.shape[1]), dtype=complex)
-    ramp, ramp_step = None, None
     for start in range(0, ds.size, _BLOCK):
         idx = order[start:start + _BLOCK]
         d = ds[idx]
         keep = size + np.maximum(-u.imag * d.min(), -u.imag * d.max()) >= floor
-        h = d[1] - d[0] if d.size > 16 else 0.0
-        if h != 0.0 and np.all(np.abs(np.diff(d) - h) <= 1e-9 * abs(h)):
-            if ramp_step is None or abs(ramp_step - h) > 1e-12 * abs(h):
-                ramp, ramp_step = np.exp(1j * np.multiply.outer(h * np.arange(_BLOCK), u)), h
-            E = ramp[:d.size][:, keep] * np.exp(1j * d[0] * u[keep])[None, :]
-        else:
-            E = np.exp(1j * np.multiply.outer(d, u[keep]))
-        out[idx] = E @ node[keep]
+        out[idx] = np.exp(1j * np.multiply.outer(d, u[keep])) @ node[keep]
     return out
 
 
@@ -250,9 +243,7 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.
     cols = node.shape[1]
     R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
     starts = d0 + h * B * np.arange(nb)  # first offset of each block, from the load outwards
-    # the nodes decayed below `_NEGLIGIBLE` of the largest from a block on are left out of it and the blocks beyond
-    size = np.log(np.max(np.abs(node), axis=1) + 1e-300)
-    floor = float(size.max()) + float(np.log(_NEGLIGIBLE))
+    size, floor = _node_sizes(node)  # nodes decayed below the floor from a block on are left out of it and beyond
     out = np.empty((nb, B, cols), dtype=complex)
     group = max(1, nb // 8)  # blocks sharing one set of kept nodes
     for b0 in range(0, nb, group):
