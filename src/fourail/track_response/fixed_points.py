@@ -169,30 +169,41 @@ def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[n
         ix, il, it = np.nonzero(near)
         return [(uniq * 2.0**-36, [(ix, il, it, inv)])]
     step = float(d[0, 0, 0] - d[0, 0, 1])  # c dt: the offsets fall with t
-    pos = d[:, :, 0] / step
+    kept = [(ix, il, np.nonzero(near[ix, il])[0]) for ix in range(X) for il in range(W)]
+    kept = [k for k in kept if k[2].size]  # the samples kept are contiguous: |d| falls, then rises along t
+    pos = np.array([d[ix, il, 0] / step for ix, il, _ in kept])
+    first, last = np.array([k[2][0] for k in kept]), np.array([k[2][-1] for k in kept])
+    runs = []
+    for f, j0, j1, items, base in _grid_runs(pos, first, last):
+        offsets = (f + np.arange(j0, j1 + 1)) * step
+        targets = [(np.full(kept[k][2].size, kept[k][0]), np.full(kept[k][2].size, kept[k][1]), kept[k][2],
+                    (base[k] - kept[k][2]).astype(int) - j0) for k in items]
+        runs.append((offsets, targets))
+    return runs
+
+
+def _grid_runs(pos: np.ndarray, first: np.ndarray, last: np.ndarray) -> list[tuple]:
+    """Runs of a union of offset grids, in steps: item ``k`` (``pos_k = base_k + frac_k`` steps, a fraction within
+    1e-9 of a whole step taken as 0) covers ``j = base_k - last_k .. base_k - first_k`` of its grid, ``(frac_k + j)``
+    steps; items of one grid whose ranges touch or overlap share a run. Returns ``(frac, j0, j1, items, base)``
+    per run."""
+    pos = np.asarray(pos, dtype=float)
     whole = np.abs(pos - np.round(pos)) < 1e-9  # on the grid of whole steps (either side of an integer)
     base = np.where(whole, np.round(pos), np.floor(pos))
     frac = np.where(whole, 0.0, np.round(pos - base, 9))
+    lo, hi = base - last, base - first
     runs = []
     for f in sorted_unique(frac):
-        pairs = np.argwhere(frac == f)
-        spans = []  # per pair: the samples kept (contiguous: |d| falls, then rises along t) as j = base - i
-        for ix, il in pairs:
-            keep = np.nonzero(near[ix, il])[0]
-            if keep.size:
-                spans.append((int(base[ix, il] - keep[-1]), int(base[ix, il] - keep[0]), ix, il, keep))
-        spans.sort(key=lambda sp: sp[0])
+        items = np.nonzero(frac == f)[0]
         group: list = []
-        for sp in spans + [None]:
-            if group and (sp is None or sp[0] > max(g[1] for g in group) + 1):
-                j0, j1 = group[0][0], max(g[1] for g in group)
-                offsets = (f + np.arange(j0, j1 + 1)) * step
-                targets = [(np.full(g[4].size, g[2]), np.full(g[4].size, g[3]), g[4],
-                            (base[g[2], g[3]] - g[4]).astype(int) - j0) for g in group]
-                runs.append((offsets, targets))
+        for k in items[np.argsort(lo[items], kind="stable")]:
+            if group and lo[k] > reach + 1:
+                runs.append((f, int(lo[group[0]]), int(reach), group, base))
                 group = []
-            if sp is not None:
-                group.append(sp)
+            reach = hi[k] if not group else max(reach, hi[k])
+            group.append(int(k))
+        if group:
+            runs.append((f, int(lo[group[0]]), int(reach), group, base))
     return runs
 
 
@@ -262,20 +273,7 @@ def distinct_offsets(x: ArrayLike, a: ArrayLike, step: float, samples: int) -> i
     """
     s = (np.subtract.outer(np.atleast_1d(np.asarray(x, dtype=float)),
                            np.atleast_1d(np.asarray(a, dtype=float))) / step).ravel()
-    whole = np.floor(s + 1e-9)
-    frac = np.round(s - whole, 9)
-    total = 0
-    for f in sorted_unique(frac):
-        starts = np.sort(whole[frac == f])
-        ends = starts + samples
-        covered, reach = 0, -np.inf
-        for lo, hi in zip(starts, ends):
-            lo = max(lo, reach)
-            if hi > lo:
-                covered += int(hi - lo)
-                reach = hi
-        total += covered
-    return total
+    return sum(j1 - j0 + 1 for _, j0, j1, _, _ in _grid_runs(s, np.zeros(s.size), np.full(s.size, samples - 1)))
 
 
 def _hysteretic_distortion(disp: np.ndarray, ballast: np.ndarray, static: np.ndarray, speed: float) -> list[str]:
