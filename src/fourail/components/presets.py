@@ -130,6 +130,26 @@ def _prefixed(section: str):
     return _Ctx()
 
 
+def _support(section: str, tables: Mapping[str, Any]) -> DiscreteSupport:
+    """The pad, sleeper and ballast of `tables` (keys ``pad``, ``sleeper``, ``ballast``; errors name `section`)."""
+    springs = {}
+    for name in ("pad", "ballast"):
+        table = tables.get(name, {})
+        check_keys(f"{section}.{name}", table, _SPRING_KEYS)
+        with _prefixed(f"{section}.{name}"):
+            springs[name] = Spring(
+                stiffness=_number(f"{section}.{name}", table, "stiffness"),
+                loss_factor=table.get("loss_factor", 0.0),
+            )
+    sleeper = tables.get("sleeper", {})
+    check_keys(f"{section}.sleeper", sleeper, {"mass"})
+    return DiscreteSupport(
+        pad=springs["pad"],
+        sleeper_mass=_number(f"{section}.sleeper", sleeper, "mass"),
+        ballast=springs["ballast"],
+    )
+
+
 def track_from_mapping(spec: Mapping[str, Any]) -> Track:
     """Build a `Track` from a ``[track]`` table (preset plus overrides; `InputError` naming a bad key or value).
 
@@ -163,22 +183,7 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
         rail_obj = Rail(**{k: rail[k] for k in _RAIL_KEYS if k in rail})
     except TypeError as exc:
         raise InputError(f"[track.rail] incomplete: {exc}") from None
-    springs = {}
-    for name in ("pad", "ballast"):
-        table = merged.get(name, {})
-        check_keys(f"track.{name}", table, _SPRING_KEYS)
-        with _prefixed(f"track.{name}"):
-            springs[name] = Spring(
-                stiffness=_number(f"track.{name}", table, "stiffness"),
-                loss_factor=table.get("loss_factor", 0.0),
-            )
-    sleeper = merged.get("sleeper", {})
-    check_keys("track.sleeper", sleeper, {"mass"})
-    support = DiscreteSupport(
-        pad=springs["pad"],
-        sleeper_mass=_number("track.sleeper", sleeper, "mass"),
-        ballast=springs["ballast"],
-    )
+    support = _support("track", merged)
     damping = Damping(
         kind=merged.get("damping", "hysteretic"),
         reference_frequency=merged.get("damping_reference_frequency", 1000.0),
@@ -310,26 +315,15 @@ def supercell_from_mapping(spec: Mapping[str, Any], track: Track) -> Supercell |
         raise InputError("[[track.supercell.sleepers]] must be an array of tables")
     supports = []
     base = track.support
+    default = {"pad": {"stiffness": base.pad.stiffness, "loss_factor": base.pad.loss_factor},
+               "sleeper": {"mass": base.sleeper_mass},
+               "ballast": {"stiffness": base.ballast.stiffness, "loss_factor": base.ballast.loss_factor}}
     for table in sleepers:
         check_keys("track.supercell.sleepers", table, _SLEEPER_OVERRIDE_KEYS)
         if "index" not in table:
             raise InputError("[[track.supercell.sleepers]] needs key 'index' (0 .. bays-1)")
-        parts = {}
-        for name in ("pad", "ballast"):
-            sub = table.get(name, {})
-            if not isinstance(sub, Mapping):
-                raise InputError(f"track.supercell.sleepers.{name} must be a table")
-            check_keys(f"track.supercell.sleepers.{name}", sub, _SPRING_KEYS)
-            old = getattr(base, name)
-            with _prefixed(f"track.supercell.sleepers.{name}"):
-                parts[name] = Spring(stiffness=sub.get("stiffness", old.stiffness),
-                                     loss_factor=sub.get("loss_factor", old.loss_factor))
-        sleeper = table.get("sleeper", {})
-        if not isinstance(sleeper, Mapping):
-            raise InputError("track.supercell.sleepers.sleeper must be a table")
-        check_keys("track.supercell.sleepers.sleeper", sleeper, {"mass"})
-        supports.append((table["index"], DiscreteSupport(pad=parts["pad"], ballast=parts["ballast"],
-                                                         sleeper_mass=sleeper.get("mass", base.sleeper_mass))))
+        given = {k: v for k, v in table.items() if k != "index"}
+        supports.append((table["index"], _support("track.supercell.sleepers", merge_tables(default, given))))
     if dampers is None:
         dampers = []
     if not isinstance(dampers, list) or not all(isinstance(t, Mapping) for t in dampers):
