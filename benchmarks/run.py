@@ -25,8 +25,9 @@ from __future__ import annotations
 
 import os
 
-for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ[_v] = "1"
+from _timing import median_time, one_blas_thread  # noqa: E402
+
+one_blas_thread()
 
 import argparse  # noqa: E402
 import json  # noqa: E402
@@ -46,16 +47,6 @@ from fourail.solver.interaction import InteractionSolver  # noqa: E402
 from fourail.solver.sweep import default_frequencies, sweep_frequencies  # noqa: E402
 
 ROWS: list[tuple] = []
-
-
-def median_time(fn, repeat: int) -> tuple[float, object]:
-    out = fn()  # warm-up (imports, caches)
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts), out
 
 
 def report(name: str, value: float, target: float, unit: str, accuracy: str, higher_is_better: bool = False):

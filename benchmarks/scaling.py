@@ -10,14 +10,11 @@ least-squares fit over the upper half of the range. Run:
 
 from __future__ import annotations
 
-import os
+from _timing import median_time, one_blas_thread  # noqa: E402
 
-for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ[_v] = "1"
+one_blas_thread()
 
 import argparse  # noqa: E402
-import statistics  # noqa: E402
-import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
@@ -25,18 +22,8 @@ import fourail  # noqa: E402
 from fourail.solver.interaction import InteractionSolver  # noqa: E402
 
 
-def median_time(fn, repeat: int) -> float:
-    fn()
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
-
-
 def series(name: str, xs, fn, repeat: int) -> None:
-    ts = [median_time(lambda x=x: fn(x), repeat) for x in xs]
+    ts = [median_time(lambda x=x: fn(x), repeat)[0] for x in xs]
     print(f"\n{name}")
     for i, (x, t) in enumerate(zip(xs, ts)):
         local = "" if i == 0 else f"   local exponent {np.log(t / ts[i - 1]) / np.log(x / xs[i - 1]):5.2f}"

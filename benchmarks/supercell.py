@@ -11,28 +11,15 @@ thread. Run from the repository root:
 
 from __future__ import annotations
 
-import os
+from _timing import median_time, one_blas_thread  # noqa: E402
 
-for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ[_v] = "1"
+one_blas_thread()
 
 import argparse  # noqa: E402
 import dataclasses  # noqa: E402
-import statistics  # noqa: E402
-import time  # noqa: E402
 
 import fourail  # noqa: E402
 from fourail.track_response.decay import track_decay_rates  # noqa: E402
-
-
-def median_time(fn, repeat: int) -> float:
-    fn()
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
 
 
 def main() -> None:
@@ -44,8 +31,8 @@ def main() -> None:
     damper = fourail.RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0, loss_factor=0.35)
     cell = fourail.SupercellTrack(track=track, cell=fourail.Supercell(bays=5, supports=((0, hanging),),
                                                                       dampers=(damper,)))
-    t_cell = median_time(lambda: track_decay_rates(cell, bay=2), args.repeat)
-    t_plain = median_time(lambda: track_decay_rates(track), args.repeat)
+    t_cell = median_time(lambda: track_decay_rates(cell, bay=2), args.repeat)[0]
+    t_plain = median_time(lambda: track_decay_rates(track), args.repeat)[0]
     print(f"decay rates, S = 5 super-cell with a damper: {t_cell:.3f} s (target 3 s: "
           f"{'met' if t_cell <= 3.0 else 'NOT met'})")
     print(f"decay rates, periodic paper track:          {t_plain:.3f} s")

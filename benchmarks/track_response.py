@@ -10,27 +10,14 @@ one BLAS thread. Run from the repository root:
 
 from __future__ import annotations
 
-import os
+from _timing import median_time, one_blas_thread  # noqa: E402
 
-for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ[_v] = "1"
+one_blas_thread()
 
 import argparse  # noqa: E402
-import statistics  # noqa: E402
-import time  # noqa: E402
 
 import fourail  # noqa: E402
 from fourail.track_response import passby, track_decay_rates  # noqa: E402
-
-
-def median_time(fn, repeat: int) -> tuple[float, object]:
-    out = fn()
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts), out
 
 
 def main() -> None:
