@@ -14,10 +14,9 @@ time, one run each (they are long). Run from the repository root:
 
 from __future__ import annotations
 
-import os
+from _timing import one_blas_thread  # noqa: E402
 
-for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ[_v] = "1"
+one_blas_thread()
 
 import argparse  # noqa: E402
 import tempfile  # noqa: E402
