@@ -17,6 +17,7 @@ import fourail.plotting
 import fourail.workflows
 from fourail.cli import main
 from fourail.errors import FourailWarning, TruncationWarning
+from tests.quick_tables import QUICK_TIMEDOMAIN
 
 #: A cheap case whose truncation K = 6 has not converged (a TruncationWarning where the force is solved).
 CASE = """title = "warned case"
@@ -35,16 +36,7 @@ SIM = """[motion]
 speed = 20.0
 [solver]
 harmonics = 6
-[timedomain]
-elements_per_bay = 5
-max_frequency = 1000.0
-lead_in_time = 0.02
-lead_in_max_frequency = 1000.0
-margin_bays = 10
-absorbing_bays = 15
-periods = 2
-harmonics = 4
-"""
+""" + QUICK_TIMEDOMAIN + "harmonics = 4\n"
 
 #: command -> (its arguments after the case file, the workflow it calls, whether K = 6 warns by itself).
 COMMANDS = {

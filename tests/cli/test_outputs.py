@@ -13,6 +13,7 @@ import pytest
 from fourail.cli import main
 from fourail.export import CASE_PREFIX, read_csv_columns
 from fourail.io import case_from_mapping, case_from_output, load_case
+from tests.quick_tables import QUICK_TIMEDOMAIN
 
 TWO_WHEELS = """
 title = "two wheels on a profile"
@@ -227,16 +228,7 @@ def test_a_band_far_below_the_largest_is_not_a_level(amplitude, listed):
 SIM = """
 [motion]
 speed = 20.0
-[timedomain]
-elements_per_bay = 5
-max_frequency = 1000.0
-lead_in_time = 0.02
-lead_in_max_frequency = 1000.0
-margin_bays = 10
-absorbing_bays = 15
-periods = 2
-harmonics = 4
-"""
+""" + QUICK_TIMEDOMAIN + "harmonics = 4\n"
 
 #: command line, the suffixes it writes, and those checked as --out FILE (the rest: the folder only).
 COMMANDS = {

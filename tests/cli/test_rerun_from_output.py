@@ -19,6 +19,7 @@ import pytest
 
 from fourail.cli import main
 from fourail.io import case_from_output, load_case
+from tests.quick_tables import QUICK_TIMEDOMAIN
 
 SWEEP = ["--speeds", "30,60", "--frequencies", "200,700", "--amplitude", "5", "--max-bays", "4",
          "--jobs", "1", "--no-progress"]
@@ -91,9 +92,7 @@ def test_damping_override_is_in_the_case_and_the_rerun_repeats_it(tmp_path, caps
 
 def test_simulate_contact_and_harmonics_options_are_recorded(tmp_path, capsys):
     case = tmp_path / "case.toml"
-    case.write_text("[motion]\nspeed = 20.0\n[timedomain]\nelements_per_bay = 5\nmax_frequency = 1000.0\n"
-                    "lead_in_time = 0.02\nlead_in_max_frequency = 1000.0\nmargin_bays = 10\nabsorbing_bays = 15\n"
-                    "periods = 2\nharmonics = 4\n")
+    case.write_text("[motion]\nspeed = 20.0\n" + QUICK_TIMEDOMAIN + "harmonics = 4\n")
     out = tmp_path / "td.json"
     assert main(["simulate", str(case), "--contact", "hertz", "--harmonics", "3", "--out", str(out)]) == 0
     capsys.readouterr()
@@ -281,9 +280,7 @@ def test_simulate_rerun_from_its_output_records_every_time_domain_setting(tmp_pa
     from fourail.io.case import TIMEDOMAIN_SETTINGS_KEYS
 
     case = tmp_path / "case.toml"
-    case.write_text("[motion]\nspeed = 20.0\n[timedomain]\nelements_per_bay = 5\nmax_frequency = 1000.0\n"
-                    "lead_in_time = 0.02\nlead_in_max_frequency = 1000.0\nmargin_bays = 10\nabsorbing_bays = 15\n"
-                    "periods = 2\n")
+    case.write_text("[motion]\nspeed = 20.0\n" + QUICK_TIMEDOMAIN)
     out = tmp_path / "td"
     assert main(["simulate", str(case), "--out", str(out)]) == 0
     capsys.readouterr()

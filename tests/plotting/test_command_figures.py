@@ -21,6 +21,7 @@ import pytest
 from fourail.cli import _COMMANDS, main
 
 from ..figure_checks import missing_series, recording_saves
+from ..quick_tables import QUICK_TIMEDOMAIN
 
 #: The case title, with a glyph no installed font has; the figures carry it without.
 TITLE = "Figure check: bogie on ISO 3095 roughness 🚆"
@@ -52,16 +53,7 @@ speed = 30.0
 passes = 2
 label = "passenger"
 speed = 40.0
-[timedomain]
-elements_per_bay = 5
-max_frequency = 1000.0
-lead_in_time = 0.02
-lead_in_max_frequency = 1000.0
-margin_bays = 10
-absorbing_bays = 15
-periods = 2
-harmonics = 4
-"""
+""" + QUICK_TIMEDOMAIN + "harmonics = 4\n"
 
 WHEELS = ["wheel 0", "wheel 1"]
 

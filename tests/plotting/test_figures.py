@@ -17,6 +17,7 @@ import pytest
 from fourail.cli import main
 
 from ..figure_checks import figure_problems, recording_saves
+from ..quick_tables import QUICK_TIMEDOMAIN
 
 FIGURES = [f"fig{i:02d}.png" for i in range(2, 17)]
 TITLE = "Figure test case"
@@ -57,16 +58,7 @@ SIMULATE = f"""
 title = "{TITLE}"
 [motion]
 speed = 20.0
-[timedomain]
-elements_per_bay = 5
-max_frequency = 1000.0
-lead_in_time = 0.02
-lead_in_max_frequency = 1000.0
-margin_bays = 10
-absorbing_bays = 15
-periods = 2
-harmonics = 4
-"""
+""" + QUICK_TIMEDOMAIN + "harmonics = 4\n"
 
 
 @pytest.fixture

@@ -6,21 +6,13 @@ import pytest
 
 from fourail.cli import main
 from fourail.export import read_csv_rows
+from tests.quick_tables import QUICK_TIMEDOMAIN
 
 FAST = """
 [motion]
 speed = 20.0
 
-[timedomain]
-elements_per_bay = 5
-max_frequency = 1000.0
-lead_in_time = 0.02
-lead_in_max_frequency = 1000.0
-margin_bays = 10
-absorbing_bays = 15
-periods = 2
-harmonics = 4
-"""
+""" + QUICK_TIMEDOMAIN + "harmonics = 4\n"
 
 
 @pytest.fixture
