@@ -228,10 +228,3 @@ class SupercellTrack:
         numpy.ndarray
         """
         return np.asarray(self.support(index).stiffness(omega, self.track.damping), dtype=complex)
-
-    @property
-    def uniform(self) -> bool:
-        """Whether the layout is that of the plain `Track` (every bay ``L``, every support the default, no
-        dampers)."""
-        return (not self.cell.dampers and all(s == self.track.support for _, s in self.cell.supports)
-                and bool(np.allclose(self.spacings, self.track.sleeper_spacing, rtol=0, atol=1e-12)))
