@@ -21,6 +21,8 @@ __all__ = [
     "receptance",
     "lattice_sum",
     "lattice_sum_without_home",
+    "partial_fractions",
+    "hurwitz_zeta",
 ]
 
 #: Below this |omega| [rad/s] the lattice sum uses the static-sum route.
@@ -153,24 +155,27 @@ def _pole_term(X: np.ndarray, q: np.ndarray, L: float) -> np.ndarray:
     return (0.5 * L / b) * np.sin(b * L) / den
 
 
-def _partial_fraction_route(bp: BeamProperties, q: np.ndarray) -> np.ndarray:
+def partial_fractions(bp: BeamProperties) -> list[tuple[np.ndarray, np.ndarray]]:
+    """``H = sum_r c_r / (beta^2 - X_r)``: the pairs ``(c_r, X_r)`` at ``bp.omega`` (two for either theory)."""
     w2 = bp.omega**2
     EI, GA, rhoA, rhoI = bp.EI, bp.GA, bp.rhoA, bp.rhoI
     if not bp.timoshenko:
         X1 = np.sqrt(rhoA * w2 / EI)
         c1 = 1.0 / (2.0 * EI * X1)
-        return c1 * (_pole_term(X1, q, bp.L) - _pole_term(-X1, q, bp.L))
+        return [(c1, X1), (-c1, -X1)]
     a = EI * GA
     bq = -w2 * (GA * rhoI + rhoA * EI)
     cq = -rhoA * w2 * (GA - rhoI * w2)
     disc = np.sqrt(bq * bq - 4 * a * cq)
     X1 = (-bq + disc) / (2 * a)
     X2 = (-bq - disc) / (2 * a)
-    num1 = EI * X1 + GA - rhoI * w2
-    num2 = EI * X2 + GA - rhoI * w2
-    c1 = num1 / (a * (X1 - X2))
-    c2 = num2 / (a * (X2 - X1))
-    return c1 * _pole_term(X1, q, bp.L) + c2 * _pole_term(X2, q, bp.L)
+    c1 = (EI * X1 + GA - rhoI * w2) / (a * (X1 - X2))
+    c2 = (EI * X2 + GA - rhoI * w2) / (a * (X2 - X1))
+    return [(c1, X1), (c2, X2)]
+
+
+def _partial_fraction_route(bp: BeamProperties, q: np.ndarray) -> np.ndarray:
+    return sum(c * _pole_term(X, q, bp.L) for c, X in partial_fractions(bp))
 
 
 def lattice_sum(bp: BeamProperties, q: np.ndarray) -> np.ndarray:

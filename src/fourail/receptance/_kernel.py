@@ -143,13 +143,14 @@ def indicator(X, A, uh, fh, dh, s: np.ndarray, index: np.ndarray, window: int) -
     return np.concatenate([I1, I2], axis=1)
 
 
-def pole_window(track: Track, omega_max: float) -> int:
-    """Number of lattice indices around the home term that can hold free-rail poles for ``|omega| <= omega_max``."""
+def pole_window(track: Track, omega_max: float, beta0: float | None = None) -> int:
+    """Number of lattice indices (spacing `beta0`, default the track's) around the home term that can hold
+    free-rail poles for ``|omega| <= omega_max``."""
     rail = track.rail
     b_eb = (rail.density * rail.area * omega_max**2 / rail.bending_stiffness) ** 0.25
     c_shear = math.sqrt(rail.shear_coefficient * rail.shear_modulus / rail.density)
     b = max(1.5 * b_eb, 1.2 * omega_max / c_shear)
-    return int(math.ceil(b / track.beta0)) + 3
+    return int(math.ceil(b / (track.beta0 if beta0 is None else beta0))) + 3
 
 
 def _tail_integrals(B: float, d: float, nmax: int) -> np.ndarray:

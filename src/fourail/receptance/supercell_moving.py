@@ -1,0 +1,288 @@
+"""Moving-load quasi-receptances of a super-cell track, by wavenumber quadrature (``docs/theory.md`` Section 11).
+
+The supports and rail dampers repeat with the period ``S_L`` (`SupercellTrack`),
+so a unit load ``exp(i Omega t)`` moving at ``x = c t`` (over sleeper 0 at
+``t = 0``) gives at ``x = c t + d``
+
+.. math::
+    w(ct + d, t) = e^{i\\Omega t} \\sum_m r_m(\\Omega; d)\\, e^{-i m \\Omega_S t},
+    \\qquad \\Omega_S = 2\\pi c / S_L,
+
+and the block ``E[d][i, j] = r_{m_j - k_i}((m_j + sigma) Omega_S; d)`` has the
+layout of `fourail.receptance.moving.quasi_receptance_block` with ``L``
+replaced by ``S_L`` (for ``S = 1`` without dampers the two are the same).
+
+On segment ``s`` at the Brillouin-zone wavenumber ``q`` the rail sees
+``omega_s = (s + sigma) Omega_S - q c``; the load's wave ``e^{i beta x}``,
+``beta_m = q + (m - s) b_S``, drives the ``P`` point elements of the super-cell
+(sleeper supports ``k_s,p(omega)`` and dampers ``Z_p(omega)`` at ``x_p``),
+whose displacements solve ``(I + G Sd) u = H_m e^{i beta_m x}``,
+``G_pq = (1/S_L) sum_n H(beta_n) e^{i beta_n (x_p - x_q)}``, ``Sd = diag(k_p)``.
+The response's wave ``beta_k`` has the amplitude
+
+.. math::
+    H_k \\delta_{km} - \\frac{1}{S_L} H_k H_m\\, g_k^T T \\hat g_m, \\qquad
+    T = Sd (I + G Sd)^{-1}, \\; g_{k,p} = e^{-i\\beta_k x_p}, \\; \\hat g_{m,p} = e^{i\\beta_m x_p}.
+
+The home wave (``k`` or ``m = s``, ``beta = q``; ``H(q)`` is singular as
+``q, omega_s -> 0`` and on the free rail's dispersion curve) is split off
+by Sherman-Morrison: with ``A = I + G' Sd`` (``G'`` without it,
+`_phased_lattice.phased_lattice_sum`), ``T' = Sd A^{-1}``, ``b = T' \\hat g_h``,
+``a = g_h^T T'``, ``gamma = a \\hat g_h`` and ``den = S_L D(q) + gamma``:
+``T = T' - b a^T/den``, the home-home entry is ``S_L/den``, the home column
+``-H_k g_k^T b / den`` and the home row ``-a^T \\hat g_m H_m / den``, all
+finite. Panels, the adaptive rule and the free-rail tail are those of the
+periodic reference method (`_quadrature`).
+
+Conventions: SI units, ``exp(+i omega t)``, load and displacement positive
+downwards, ``x = 0`` on sleeper 0 of a super-cell.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..components.supercell import SupercellTrack
+from ..errors import InputError
+from ._beam import BeamProperties, dynamic_stiffness, receptance
+from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
+from ._kernel import BlockSpec, free_rail_tail, pole_window, receptance_scale
+from ._phased_lattice import phased_lattice_sum
+from ._quadrature import QuadratureInfo
+from .continuous import critical_speed
+
+__all__ = ["supercell_receptance_block", "supercell_critical_speed", "check_supercell_speed"]
+
+_CHUNK = 4096  # nodes assembled at a time
+
+
+def supercell_critical_speed(track: SupercellTrack) -> float:
+    """Lowest critical speed [m/s] of the continuously supported rails of the super-cell's supports.
+
+    Parameters
+    ----------
+    track : SupercellTrack
+
+    Returns
+    -------
+    float
+        The smallest `fourail.receptance.continuous.critical_speed` over the super-cell's sleeper supports
+        (each spread over the base spacing ``L``), a bound below which a steady moving solution exists.
+    """
+    base = track.track
+    supports = {id(track.support(j)): track.support(j) for j in range(track.cell.bays)}
+    return min(critical_speed(dataclasses.replace(base, support=s)) for s in supports.values())
+
+
+def check_supercell_speed(track: SupercellTrack, speed: float) -> float:
+    """`fourail.receptance.moving.check_speed` for a super-cell track (its lowest critical speed)."""
+    from .moving import MIN_SPEED
+
+    c = float(speed)
+    if not math.isfinite(c) or c < MIN_SPEED:
+        raise InputError(f"speed must be a finite number of at least {MIN_SPEED:g} m/s, got {speed!r}")
+    ccr = supercell_critical_speed(track)
+    if c >= ccr:
+        raise InputError(f"speed must be below the critical speed of the track ({ccr:.1f} m/s, its softest "
+                         f"support), got {c:g} m/s: no steady periodic solution exists at or above it")
+    return c
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class _Cell:
+    """The point elements of a super-cell: positions ``x_p`` [m] and their stiffness on the rail."""
+
+    track: SupercellTrack
+    x: np.ndarray
+    period: float
+
+    @classmethod
+    def of(cls, track: SupercellTrack) -> "_Cell":
+        x = np.r_[track.sleeper_positions, [d.position for d in track.cell.dampers]]
+        return cls(track=track, x=x, period=track.length)
+
+    @property
+    def beta_s(self) -> float:
+        return 2 * math.pi / self.period
+
+    def stiffness(self, omega: np.ndarray) -> np.ndarray:
+        """``(n, P)`` complex stiffness of each element on the rail [N/m]."""
+        tr = self.track
+        cols = [tr.support_stiffness(j, omega) for j in range(tr.cell.bays)]
+        cols += [d.stiffness_on_rail(omega, tr.track.damping) for d in tr.cell.dampers]
+        return np.stack([np.broadcast_to(np.asarray(c, complex), omega.shape) for c in cols], axis=-1)
+
+
+def _home_values(cell: _Cell, speed: float, sigma: float, s: np.ndarray, q: np.ndarray):
+    """Per node: ``(omega, T, b, a, den)`` of the module's home split."""
+    base = cell.track.track
+    Lam, bs = cell.period, cell.beta_s
+    om = (s + sigma) * bs * speed - q * speed
+    bp = BeamProperties(base, om)
+    x = cell.x
+    P = x.size
+    delta = (x[:, None] - x[None, :]).ravel()  # Delta_pq = x_p - x_q
+    G = phased_lattice_sum(bp, q, delta, Lam).reshape(q.size, P, P) / Lam
+    kd = cell.stiffness(om)  # (n, P)
+    A = np.eye(P)[None] + G * kd[:, None, :]
+    Ainv = np.linalg.inv(A)
+    Tp = kd[:, :, None] * Ainv  # Sd A^-1
+    gh = np.exp(1j * q[:, None] * x[None, :])  # \hat g_h
+    b = np.einsum("npq,nq->np", Tp, gh)
+    a = np.einsum("np,npq->nq", 1.0 / gh, Tp)
+    gamma = np.einsum("np,np->n", a, gh)
+    den = Lam * dynamic_stiffness(bp, q) + gamma
+    T = Tp - b[:, :, None] * a[:, None, :] / den[:, None, None]
+    return om, T, b, a, den
+
+
+def _waves(cell: _Cell, om: np.ndarray, q: np.ndarray, s: np.ndarray, index: np.ndarray):
+    """Free-rail ``H_k`` (home 0), ``g_k H_k`` and ``\\hat g_k H_k`` ``(n, P, U)`` for the indices, and the home flag."""
+    base = cell.track.track
+    bp = BeamProperties(base, om)
+    bp2 = bp.with_arrays(om[:, None], np.broadcast_to(bp.EI, om.shape)[:, None],
+                         np.broadcast_to(bp.GA, om.shape)[:, None])
+    beta = q[:, None] + (index[None, :] - s[:, None]) * cell.beta_s
+    home = index[None, :] == s[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        H = np.where(home, 0.0, receptance(bp2, beta))
+    ph = np.exp(1j * beta[:, None, :] * cell.x[None, :, None])  # (n, P, U)
+    return H, H[:, None, :] / ph, H[:, None, :] * ph, home
+
+
+def _node_block(cell: _Cell, vals, q, s, index):
+    """Per-node entries over the index union: ``(R, C, hc, hr, free, home)`` with ``E = R^T C`` plus the rest."""
+    om, T, b, a, den = vals
+    H, R, Y, home = _waves(cell, om, q, s, index)
+    C = -np.einsum("npq,nqm->npm", T, Y) / cell.period
+    hc = -np.einsum("npk,np->nk", R, b) / den[:, None]
+    hr = -np.einsum("nq,nqm->nm", a, Y) / den[:, None]
+    hc = np.where(home, (cell.period / den)[:, None], hc)
+    hr = np.where(home, 0.0, hr)
+    return R, C, hc, hr, H, home
+
+
+def _indicator(cell: _Cell, vals, q, s, window: int) -> np.ndarray:
+    """Refinement functions: the diagonal and first super-diagonal of the block within `window` of home."""
+    rel = np.arange(-window, window + 1)  # indices relative to each node's home
+    R, C, hc, hr, H, home = _node_block(cell, vals, q, np.zeros_like(s), rel)
+    prod = np.einsum("npk,npk->nk", R, C) + H
+    prod[:, window] = hc[:, window]
+    off = np.einsum("npk,npk->nk", R[:, :, :-1], C[:, :, 1:])
+    off[:, window - 1] = hc[:, window - 1]  # (k = -1, m = 0): the home column
+    off[:, window] = hr[:, window + 1]  # (k = 0, m = 1): the home row
+    return np.concatenate([prod, off], axis=1)
+
+
+def supercell_receptance_block(
+    track: SupercellTrack,
+    speed: float,
+    sigma: float,
+    rows: ArrayLike,
+    cols: ArrayLike | None = None,
+    offsets: ArrayLike = (0.0,),
+    *,
+    rtol: float = 1e-8,
+    extra_segments: int | None = None,
+    max_panels: int = 400_000,
+    return_info: bool = False,
+):
+    """Block of quasi-receptances of a super-cell track by adaptive wavenumber quadrature.
+
+    Parameters
+    ----------
+    track : SupercellTrack
+    speed : float
+        Load speed ``c`` [m/s], below `supercell_critical_speed`.
+    sigma : float
+        Fractional frequency, ``0 <= sigma < 1`` (in units of ``Omega_S = 2 pi c / S_L``).
+    rows, cols : array_like of int
+        Row indices ``k`` and column indices ``m`` (cols default to rows).
+    offsets : array_like of float
+        Offsets ``d`` [m] of the response point from the load.
+    rtol : float
+        Quadrature tolerance relative to the static deflection of the continuously supported rail.
+    extra_segments : int, optional
+        Brillouin-zone segments (of width ``2 pi / S_L``) integrated beyond the index range on each side;
+        default ``24 S``, the wavenumber range of the periodic method's 24.
+    max_panels : int
+        Panel limit of the adaptive rule (`QuadratureInfo.converged` False if reached).
+    return_info : bool
+        Also return a `QuadratureInfo`.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(len(offsets), len(rows), len(cols))`` complex [m/N]; with `return_info`, ``(block, info)``.
+    """
+    if not isinstance(track, SupercellTrack):
+        raise InputError(f"track must be a SupercellTrack, got {type(track).__name__}")
+    c = check_supercell_speed(track, speed)
+    spec = BlockSpec.build(track.track, c, sigma, rows, cols, offsets)  # the checks; track is the base rail
+    cell = _Cell.of(track)
+    bs, Lam = cell.beta_s, cell.period
+    Os = bs * c
+    if extra_segments is None:
+        extra_segments = 24 * track.cell.bays
+    smin, smax = int(spec.index.min()) - extra_segments, int(spec.index.max()) + extra_segments
+    segments = np.arange(smin, smax + 1)
+    split = track.track.damping.kind == "hysteretic" or spec.sigma == 0.0
+    lo_l, hi_l, seg_l = [], [], []
+    edges = np.linspace(-0.5 * bs, 0.5 * bs, 5)
+    for sg in segments:
+        e = edges
+        qz = (sg + spec.sigma) * bs  # omega_s(qz) = 0
+        if split and -0.5 * bs < qz < 0.5 * bs and not np.any(np.isclose(e, qz, rtol=0, atol=1e-12 * bs)):
+            e = np.sort(np.append(e, qz))
+        lo_l.append(e[:-1])
+        hi_l.append(e[1:])
+        seg_l.append(np.full(e.size - 1, sg))
+    lo, hi, seg = np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(seg_l)
+    window = pole_window(track.track, (max(abs(smin), abs(smax)) + 1.5) * Os, beta0=bs)
+    scale = receptance_scale(track.track)
+    atol = rtol * scale
+
+    def evaluate(qn, tags):
+        (sn,) = tags
+        vals = _home_values(cell, c, spec.sigma, sn, qn)
+        return vals, _indicator(cell, vals, qn, sn, window)
+
+    res = adaptive_gauss_kronrod(lo, hi, (seg,), evaluate, lambda half: 0.25 * atol * (2 * half / track.track.beta0),
+                                 norm=2 * math.pi, max_panels=max_panels)
+    index, offs = spec.index, spec.offsets
+    U = index.size
+    out = np.zeros((offs.size, U, U), dtype=complex)
+    qn, wt, (sn,) = res.nodes, res.weights, res.tags
+    wn_all = phase_weights(qn - sn * bs, wt, offs)  # (D, n)
+    for lo_i in range(0, qn.size, _CHUNK):
+        sl = slice(lo_i, lo_i + _CHUNK)
+        vals = tuple(v[sl] for v in res.values)
+        R, C, hc, hr, H, home = _node_block(cell, vals, qn[sl], sn[sl], index)
+        n, P = R.shape[0], R.shape[1]
+        Rf = R.reshape(n * P, U)
+        Cf = C.reshape(n * P, U)
+        hidx = np.searchsorted(index, sn[sl])
+        inside = (hidx < U) & (index[np.clip(hidx, 0, U - 1)] == sn[sl])
+        for t in range(offs.size):
+            wn = wn_all[t, sl]
+            E = (Rf * np.repeat(wn, P)[:, None]).T @ Cf
+            E[np.arange(U), np.arange(U)] += wn @ H
+            if inside.any():
+                hn = np.nonzero(inside)[0]
+                np.add.at(E.T, hidx[hn], hc[hn] * wn[hn, None])  # home columns
+                np.add.at(E, hidx[hn], hr[hn] * wn[hn, None])  # home rows
+            out[t] += E
+    for t, d in enumerate(offs):
+        out[t] *= np.exp(1j * index * bs * d)[:, None]
+        for j, m in enumerate(index):
+            Om = (m + spec.sigma) * Os
+            out[t, j, j] += free_rail_tail(track.track, c, Om, (m - smax - 0.5) * bs, (m - smin + 0.5) * bs, d)
+    block = out[:, spec.ri][:, :, spec.ci]
+    if return_info:
+        return block, QuadratureInfo(panels=res.panels, nodes=int(qn.size), segments=smax - smin + 1,
+                                     error_estimate=res.error, converged=res.converged)
+    return block
