@@ -195,6 +195,21 @@ class SupercellTrack:
         return float(np.sum(self.spacings))
 
     @property
+    def period(self) -> float:
+        """Length [m] after which the track repeats: ``S_L`` (`Track.period` of a periodic track)."""
+        return self.length
+
+    @property
+    def beta0(self) -> float:
+        """Lattice wavenumber of the period, ``2 pi / S_L`` [rad/m] (`Track.beta0` for ``S = 1``)."""
+        return 2.0 * math.pi / self.length
+
+    @property
+    def damping(self) -> Damping:
+        """The loss-factor convention of every element (the base track's)."""
+        return self.track.damping
+
+    @property
     def sleeper_positions(self) -> np.ndarray:
         """Positions of the super-cell's sleepers ``0 .. S-1`` [m] (sleeper 0 at 0)."""
         return np.concatenate([[0.0], np.cumsum(self.spacings)[:-1]])

@@ -328,6 +328,11 @@ class Track:
         """Lattice wavenumber ``2*pi/L`` [rad/m]."""
         return 2.0 * math.pi / self.sleeper_spacing
 
+    @property
+    def period(self) -> float:
+        """Length [m] after which the track repeats: ``L``."""
+        return self.sleeper_spacing
+
     def support_stiffness(self, omega: ArrayLike) -> np.ndarray:
         """Complex dynamic stiffness [N/m] of one support, with the track's damping convention.
 

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..arrays import sorted_unique
+from ..components.supercell import SupercellTrack
 from ..components.track import DiscreteSupport, Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..resources import check_memory
@@ -46,12 +47,14 @@ __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_bloc
 MIN_SPEED = 0.01
 
 
-def check_speed(track: Track, speed: float) -> float:
+def check_speed(track: Track | SupercellTrack, speed: float) -> float:
     """Check a load speed against `MIN_SPEED` and the track's critical speed.
 
     Parameters
     ----------
-    track : Track
+    track : Track or SupercellTrack
+        (A super-cell track: the lowest critical speed of its supports,
+        `fourail.receptance.supercell_moving.supercell_critical_speed`.)
     speed : float
         Load speed [m/s].
 
@@ -67,6 +70,10 @@ def check_speed(track: Track, speed: float) -> float:
         (no steady periodic solution exists at or above it).
     """
     c = check_positive("speed", speed, "m/s")
+    if isinstance(track, SupercellTrack):
+        from .supercell_moving import check_supercell_speed
+
+        return check_supercell_speed(track, c)
     if c < MIN_SPEED:
         raise InputError(
             f"speed must be at least {MIN_SPEED:g} m/s, got {c:g} m/s: the number of wavenumber zones grows as "
@@ -237,7 +244,10 @@ def quasi_receptance_block(
 
     Parameters
     ----------
-    track : Track
+    track : Track or SupercellTrack
+        A super-cell track (supports and dampers repeating every ``S_L``) is
+        evaluated by `fourail.receptance.supercell_moving.supercell_receptance_block`,
+        with ``L`` replaced by ``S_L`` below.
     speed : float
         Load speed ``c`` [m/s], `MIN_SPEED` ``<= c <`` the critical speed.
     sigma : float
@@ -294,9 +304,17 @@ def quasi_receptance_blocks(
     """
     s = SolverSettings() if settings is None else settings
     method = s.method
+    sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
+    if isinstance(track, SupercellTrack):
+        from .supercell_moving import supercell_receptance_block
+
+        if method == "residues":
+            raise InputError("solver.method = \"residues\" is not available for a super-cell track yet: use "
+                             "\"auto\" or \"quadrature\" (the wavenumber quadrature over the super-cell)")
+        return [supercell_receptance_block(track, speed, sg, rows, cols, offsets, rtol=s.rtol,
+                                           extra_segments=s.extra_segments) for sg in sigmas]
     if method == "auto":
         method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
-    sigmas = np.atleast_1d(np.asarray(sigmas, dtype=float))
     if method == "residues":
         return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(s.rtol, 1e-10),
                               extra_segments=s.extra_segments, guard=s.guard)

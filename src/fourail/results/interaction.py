@@ -113,13 +113,15 @@ class InteractionResult(Outputs):
 
     Attributes
     ----------
-    speed, sleeper_spacing : float (running speed ``c`` [m/s] and sleeper spacing ``L`` [m])
-    harmonics, period_bays : int (truncation ``K`` and roughness period ``N`` [bays])
+    speed, sleeper_spacing : float (running speed ``c`` [m/s] and the track's period ``L`` [m]: the sleeper
+        spacing, or the super-cell's length ``S_L`` of a super-cell track)
+    harmonics, period_bays : int (truncation ``K`` and roughness period ``N`` [periods ``L``: bays, or super-cells])
     wheels : tuple of Wheel (the wheels, with their initial positions ``a_l`` [m])
     roughness : Roughness
     coefficients, roughness_coefficients : numpy.ndarray
         Complex force ``P[n, l, k + K]`` [N] (``P[0, l, K] = W_l`` with the axle load), roughness ``Z[n, k + K]`` [m].
     axle_load : bool (whether the moving-axle-load excitation is included)
+    supercell_bays : int (``S``: bays in the track's period; 1 unless the track is a super-cell track)
     mean_rail_displacement : numpy.ndarray
         Complex ``(M,)``: mean downward rail displacement at each contact point [m] (Eq. 19).
     equivalent_orders, equivalent_coefficients : numpy.ndarray
@@ -147,6 +149,7 @@ class InteractionResult(Outputs):
     coefficients: np.ndarray
     roughness_coefficients: np.ndarray
     axle_load: bool = True
+    supercell_bays: int = 1
     mean_rail_displacement: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=complex))
     equivalent_orders: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     equivalent_coefficients: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=complex))
@@ -169,7 +172,7 @@ class InteractionResult(Outputs):
 
     @property
     def sleeper_passing_frequency(self) -> float:
-        """``c/L`` [Hz]."""
+        """``c/L`` [Hz] (of a super-cell track ``c/S_L``, the super-cell passing frequency)."""
         return self.speed / self.sleeper_spacing
 
     def frequencies(self) -> np.ndarray:
@@ -498,6 +501,8 @@ class InteractionResult(Outputs):
         doc = {
             "speed_m_s": self.speed,
             "period_bays": self.period_bays,
+            **({"supercell_bays": self.supercell_bays, "period_unit": "super-cell"} if self.supercell_bays > 1
+               else {}),
             "harmonics": self.harmonics,
             "wheels": wheels,
             "warnings": warnings_json(self.warnings()),

@@ -22,6 +22,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from ..arrays import sorted_unique
+from ..components.supercell import SupercellTrack
 from ..components.track import FunctionSupport, Track
 from ..components.wheel import Wheel
 from ..errors import MemoryEstimateWarning, issue, noted_warnings
@@ -136,8 +137,10 @@ class InteractionSolver:
 
     Parameters
     ----------
-    track : Track
-        The track (rail, discrete supports, damping).
+    track : Track or SupercellTrack
+        The track (rail, discrete supports, damping); a `SupercellTrack` repeats every ``S_L`` and its blocks
+        are in harmonics of ``c/S_L`` (``L`` below reads ``S_L``; the roughness period a whole number of
+        super-cells).
     wheels : Wheel or sequence of Wheel
         Wheels with their initial positions ``a_l`` [m] (wheel at ``a_l + c t``).
     speed : float
@@ -179,7 +182,7 @@ class InteractionSolver:
         self.loads = np.array([w.static_load for w in self.wheels])
         # time responses are real: r_mu(-Omega) = conj r_{-mu}(Omega) (see cross_receptances)
         self._real_time = (track.damping.kind in ("hysteretic", "viscous")
-                           and not isinstance(track.support, FunctionSupport))
+                           and not (isinstance(track, Track) and isinstance(track.support, FunctionSupport)))
         self._blocks: dict[float, _Block] = {}
         self._cross_cache: dict[float, np.ndarray] = {}
         self._source: InteractionSolver | None = None  # set by `reduced`
@@ -428,7 +431,7 @@ class InteractionSolver:
             with `reduced`, also ``Pr[n, l, k + K_r]`` [N].
         """
         roughness = Smooth() if roughness is None else roughness
-        L = self.track.sleeper_spacing
+        L = self.track.period
         K = self.harmonics
         N = roughness.period_bays(L)
         Z = roughness.coefficients(L, K)  # (N, 2K+1)
@@ -524,7 +527,8 @@ class InteractionSolver:
         z = rhs * np.exp(-1j * (keep * self.track.beta0)[None, :] * self.positions[:, None])  # Eq. (33)
         pos = keep > 0
         return InteractionResult(
-            speed=self.speed, sleeper_spacing=self.track.sleeper_spacing, harmonics=self.harmonics,
+            speed=self.speed, sleeper_spacing=self.track.period, harmonics=self.harmonics,
+            supercell_bays=self.track.cell.bays if isinstance(self.track, SupercellTrack) else 1,
             wheels=self.wheels, roughness=roughness, period_bays=int(Z.shape[0]), coefficients=P,
             roughness_coefficients=Z, axle_load=axle_load, mean_rail_displacement=mean,
             equivalent_orders=keep[pos].copy(), equivalent_coefficients=z[:, pos],

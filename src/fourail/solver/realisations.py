@@ -34,7 +34,7 @@ def solve_realisations(
     """
     if not roughnesses:
         raise InputError("solve_realisations needs at least one roughness")
-    L = solver.track.sleeper_spacing
+    L = solver.track.period
     K = solver.harmonics
     out: list[InteractionResult | None] = [None] * len(roughnesses)
     groups: dict[int, list[int]] = {}

@@ -1,0 +1,90 @@
+"""The Fourier-series solver on a super-cell track (supports repeating every S bays): harmonics of c/(S L)."""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+
+import numpy as np
+import pytest
+
+import fourail
+from fourail.components.supercell import Supercell, SupercellTrack
+from fourail.errors import InputError
+from fourail.settings import SolverSettings
+from fourail.solver.interaction import InteractionSolver
+
+TRACK = fourail.paper_track()
+WHEEL = fourail.paper_wheel()
+
+
+def _solve(track, speed, K, settings=None):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # K = 10 is not converged: the comparison is of the same truncation
+        return InteractionSolver(track, WHEEL, speed, K, settings=settings).solve()
+
+
+@pytest.mark.parametrize("bays", [2, 5])
+def test_identical_sleepers_give_the_periodic_forces(bays):
+    """S identical bays, K S harmonics of c/(S L): the lines at multiples of c/L are the periodic solve's (the
+    same quadrature settings: 1e-7 of the largest dynamic component), the others vanish (1e-12)."""
+    settings = SolverSettings(method="quadrature", extra_segments=24)
+    ref = _solve(TRACK, 40.0, 10, settings)
+    got = _solve(SupercellTrack(track=TRACK, cell=Supercell(bays=bays)), 40.0, 10 * bays,
+                 SolverSettings(extra_segments=24 * bays))
+    assert got.supercell_bays == bays and got.sleeper_passing_frequency == pytest.approx(40.0 / (0.6 * bays))
+    fa, a = ref.frequencies()[0], ref.amplitudes()[0, 0]
+    fb, b = got.frequencies()[0], got.amplitudes()[0, 0]
+    sel = np.searchsorted(fb, fa - 1e-9)
+    assert np.allclose(fb[sel], fa)
+    dyn = np.max(a[fa > 0])
+    assert np.max(np.abs(b[sel] - a)) <= 1e-7 * dyn
+    assert np.max(np.abs(np.delete(b, sel))) <= 1e-12 * dyn
+    assert got.to_dict()["supercell_bays"] == bays
+
+
+def _hanging_case(tmp_path, speed: float) -> str:
+    case = tmp_path / "case.toml"
+    case.write_text(f'[motion]\nspeed = {speed}\n[track]\ndamping = "viscous"\n[track.supercell]\nbays = 5\n'
+                    "[[track.supercell.sleepers]]\nindex = 0\nballast = { stiffness = 5e3 }\n"
+                    "[timedomain]\nelements_per_bay = 5\nmax_frequency = 1000.0\nlead_in_max_frequency = 1000.0\n"
+                    "margin_bays = 60\nabsorbing_bays = 15\nperiods = 2\nharmonics = 10\n")
+    return case
+
+
+@pytest.mark.parametrize("speed", [40.0, pytest.param(80.0, marks=pytest.mark.slow)])
+def test_a_wheel_over_a_hanging_sleeper_agrees_with_the_time_domain_model(tmp_path, speed):
+    """A paper wheel over a hanging sleeper (ballast 5 kN/m) every 5 bays, viscous damping, smooth rail: the lines
+    at k c/(5 L), k = 1..8, of the Fourier-series solve and of the independent time-domain model (finite
+    elements, Newmark) agree within 0.1 % of the largest dynamic component (measured 0.001 % at 40 m/s, 0.04 % at
+    80 m/s; the issue's bound is 1 %)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        td = fourail.simulate(_hanging_case(tmp_path, speed)).result
+    lines = {round(h.frequency_hz, 3): h.amplitude_n for h in td.harmonics(n_harmonics=10)[0]}
+    track = fourail.paper_track(damping="viscous")
+    hang = dataclasses.replace(track.support, ballast=fourail.Spring(stiffness=5e3,
+                                                                      loss_factor=track.support.ballast.loss_factor))
+    st = SupercellTrack(track=track, cell=Supercell(bays=5, supports=((0, hang),)))
+    fd = _solve(st, speed, int(np.ceil(1000.0 / (speed / 3.0))))
+    f, a = fd.frequencies()[0], fd.amplitudes()[0, 0]
+    largest = max(v for k, v in lines.items() if k > 0)
+    for k in range(1, 9):
+        fk = k * speed / 3.0
+        j = int(np.argmin(np.abs(f - fk)))
+        assert f[j] == pytest.approx(fk)
+        assert abs(a[j] - lines[round(fk, 3)]) <= 1e-3 * largest, (fk, a[j], lines[round(fk, 3)])
+    assert lines[round(speed / 3.0, 3)] > 0.1 * largest  # the super-cell's own line, absent on a uniform track
+
+
+def test_residue_method_is_refused_on_a_super_cell_track():
+    st = SupercellTrack(track=TRACK, cell=Supercell(bays=2))
+    with pytest.raises(InputError, match="residues"):
+        InteractionSolver(st, WHEEL, 40.0, 4, settings=SolverSettings(method="residues")).solve()
+
+
+def test_speed_at_the_softest_supports_critical_speed_is_refused():
+    soft = dataclasses.replace(TRACK.support, ballast=fourail.Spring(stiffness=5e3, loss_factor=1.0))
+    st = SupercellTrack(track=TRACK, cell=Supercell(bays=5, supports=((0, soft),)))
+    with pytest.raises(InputError, match="critical speed"):
+        InteractionSolver(st, WHEEL, 300.0, 4)
