@@ -73,15 +73,42 @@ def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_
     assert [b["decay_rate_db_per_m"] for b in again["bands"]] == rates
 
 
-@pytest.mark.parametrize("command", [["run"], ["passby"], ["bands"], ["growth"], ["crosscheck"], ["sweep", "--speeds", "30,40"],
+@pytest.mark.parametrize("command", [["passby"], ["bands"], ["growth"], ["crosscheck"], ["sweep", "--speeds", "30,40"],
                                      ["receptance", "--speed", "40"]])
 def test_tasks_without_a_super_cell_refuse_it_in_one_line(tmp_path, capsys, command):
-    """Moving wheels on a super-cell are not computed yet: every such task says so, naming the tables, exit 2."""
+    """Tasks beyond the interaction solve do not take a super-cell yet: each says so, naming the tables, exit 2."""
     path = tmp_path / "case.toml"
     path.write_text(CASE)
     code, _, err = _run(capsys, command[0], str(path), *command[1:])
     lines = err.strip().splitlines()
     assert code == 2 and len(lines) == 1 and "[track.supercell] / [[track.dampers]]" in lines[0]
+
+
+def test_run_solves_the_super_cell_case_as_the_library_does(tmp_path, capsys):
+    """``fourail run`` of a super-cell case (uneven bays, a hanging sleeper, a soft pad, a damper) is
+    `InteractionSolver` on its `SupercellTrack`: the same coefficients, lines at multiples of c/S_L, the
+    super-cell named in the table and in result.json."""
+    path = tmp_path / "case.toml"
+    path.write_text(CASE + "[solver]\nharmonics = 30\n")
+    code, out, _ = _run(capsys, "run", str(path), "--out", str(tmp_path / "out"))
+    assert code == 0 and "super-cell (5 bays, 3.05 m)" in out
+    doc = json.loads((tmp_path / "out" / "result.json").read_text())
+    assert doc["supercell_bays"] == 5
+    case = fourail.load_case(path)
+    ref = fourail.InteractionSolver(case.layout_track, case.wheels, case.speed, settings=case.solver).solve()
+    got = fourail.solve(path)
+    assert np.array_equal(got.coefficients, ref.coefficients)
+    assert got.sleeper_passing_frequency == pytest.approx(case.speed / 3.05)
+    comps = {round(c["frequency_hz"], 6) for c in doc["wheels"][0]["components"]}
+    assert round(case.speed / 3.05, 6) in comps  # the super-cell's own line
+
+
+def test_a_roughness_period_that_is_not_whole_super_cells_is_one_line(tmp_path, capsys):
+    path = tmp_path / "case.toml"
+    path.write_text(CASE + '[roughness]\ntype = "spectrum"\npreset = "iso3095"\nperiod_bays = 12\n')
+    code, _, err = _run(capsys, "run", str(path))
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and "roughness.period_bays" in lines[0] and "supercell.bays" in lines[0]
 
 
 def test_simulate_takes_the_supercell_but_a_damper_off_its_mesh_is_one_line(tmp_path, capsys):

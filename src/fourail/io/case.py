@@ -259,6 +259,16 @@ class Case:
                     InputDroppedWarning, stacklevel=4),))
 
     @property
+    def layout_track(self) -> Any:
+        """The track with its layout: a `fourail.components.SupercellTrack` if the case has ``[track.supercell]``
+        or ``[[track.dampers]]``, else `track`."""
+        if self.layout is None:
+            return self.track
+        from ..components.supercell import SupercellTrack
+
+        return SupercellTrack(track=self.track, cell=self.layout)
+
+    @property
     def realisations(self) -> tuple:
         """Every roughness realisation (``roughness`` alone unless the case asks for several)."""
         return self.roughness_realisations or (self.roughness,)

@@ -558,7 +558,9 @@ class InteractionResult(Outputs):
         title, notes = TABLES[table] if table in TABLES else (None, ())
         cols = self.table(table, **options)
         source = (f"fourail Fourier-series solution, {len(self.wheels)} wheel(s), {self.speed:g} m/s, "
-                  f"N = {self.period_bays}, K = {self.harmonics}")
+                  f"N = {self.period_bays}, K = {self.harmonics}"
+                  + (f", super-cell of {self.supercell_bays} bays ({self.sleeper_spacing:g} m): N and K in "
+                     "super-cells" if self.supercell_bays > 1 else ""))
         return write_csv(path, cols, title=title, source=source, notes=notes)
 
     def plot(self, ax: Any = None, kind: str = "spectrum", **kwargs: Any) -> Any:
@@ -596,9 +598,16 @@ class InteractionResult(Outputs):
         str
         """
         lines = [self.inputs.title] if self.inputs is not None and self.inputs.title else []
-        lines.append(
-            f"speed {self.speed:g} m/s, sleeper-passing frequency {self.sleeper_passing_frequency:.4g} Hz, "
-            f"roughness period N = {self.period_bays} bays, K = {self.harmonics}")
+        S = self.supercell_bays
+        if S > 1:
+            lines.append(
+                f"speed {self.speed:g} m/s, super-cell ({S} bays, {self.sleeper_spacing:g} m) passing frequency "
+                f"{self.sleeper_passing_frequency:.4g} Hz, roughness period N = {self.period_bays} super-cell(s), "
+                f"K = {self.harmonics} harmonics of it")
+        else:
+            lines.append(
+                f"speed {self.speed:g} m/s, sleeper-passing frequency {self.sleeper_passing_frequency:.4g} Hz, "
+                f"roughness period N = {self.period_bays} bays, K = {self.harmonics}")
         if self.existence is not None:
             lines.append(self.existence.describe())
         for l, w in enumerate(self.wheels):

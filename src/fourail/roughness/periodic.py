@@ -249,11 +249,22 @@ class Profile(Roughness):
                    shortest_wavelength=shortest_wavelength)
 
     def period_bays(self, sleeper_spacing: float) -> int:  # type: ignore[override]
-        if not math.isclose(sleeper_spacing, self.sleeper_spacing, rel_tol=1e-12):
+        """``N`` for the profile's own ``L``; for a super-cell's length ``S_L`` (the track's period), the number
+        of super-cells in the profile's period ``N L`` (`InputError` unless a whole number)."""
+        if math.isclose(sleeper_spacing, self.sleeper_spacing, rel_tol=1e-12):
+            return self.period_bays_
+        P = self.period_bays_ * self.sleeper_spacing
+        cells = P / sleeper_spacing
+        if sleeper_spacing > self.sleeper_spacing and abs(cells - round(cells)) <= 1e-9 * cells and round(cells) >= 1:
+            return int(round(cells))
+        if sleeper_spacing > self.sleeper_spacing:
             raise InputError(
-                f"roughness profile was sampled for L = {self.sleeper_spacing:g} m, track has {sleeper_spacing:g} m"
+                f"roughness.period_bays: the profile's period ({self.period_bays_} bays, {P:g} m) must be a whole "
+                f"number of the track's super-cells ({sleeper_spacing:g} m); give a multiple of track.supercell.bays"
             )
-        return self.period_bays_
+        raise InputError(
+            f"roughness profile was sampled for L = {self.sleeper_spacing:g} m, track has {sleeper_spacing:g} m"
+        )
 
     def line_coefficients(self) -> tuple[np.ndarray, np.ndarray]:
         """Indices ``p`` and complex ``Z_p`` [m] of the lines of Eq. (4), after the wavelength limit.

@@ -346,13 +346,11 @@ def _decay_variables(shape: StudyShape) -> list[Variable]:
 
 
 def _decay_compute(point: Point, shape: StudyShape) -> dict[str, np.ndarray]:
-    from ..components.supercell import SupercellTrack
     from ..track_response.decay import shear_cut_on_frequency, track_decay_rates
 
     case = point.case
-    track = case.track if case.layout is None else SupercellTrack(track=case.track, cell=case.layout)
     top = min(10.0 ** (DECAY_BANDS[-1] / 10.0), shear_cut_on_frequency(case.track))
-    rates = track_decay_rates(track, fmin=50.0, fmax=top)
+    rates = track_decay_rates(case.layout_track, fmin=50.0, fmax=top)
     index = {b: i for i, b in enumerate(DECAY_BANDS)}
     dr, fl = np.full(len(DECAY_BANDS), np.nan), np.full(len(DECAY_BANDS), np.nan)
     for b, a, f in zip(rates.band_numbers, rates.decay_rate_db_per_m, rates.floquet_db_per_m):

@@ -42,13 +42,15 @@ def solve(case: CaseLike = None, *, existence: bool = False, report: Callable[[s
     """
     from ..solver.interaction import InteractionSolver
 
-    case = as_case(case)
+    case = as_case(case, supercell=True)  # a super-cell track: harmonics of c/S_L, roughness over super-cells
     t0 = time.perf_counter()
+    track = case.layout_track
     if solver is None:
-        solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
-    elif not (solver.track == case.track and solver.wheels == case.wheels and solver.speed == case.speed
+        solver = InteractionSolver(track, case.wheels, case.speed, settings=case.solver)
+    elif not (solver.track == track and solver.wheels == case.wheels and solver.speed == case.speed
               and solver.settings == case.solver):
         raise InputError("solver: the solver given must be of the case's track, wheels, speed and [solver] settings")
+    case.roughness.period_bays(track.period)  # a period that is not whole super-cells: refused before solving
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = solver.solve(case.roughness, check_existence=existence)
     notes = result.notes

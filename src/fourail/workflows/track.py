@@ -33,11 +33,8 @@ def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: f
     """
     from ..track_response.decay import track_decay_rates
 
-    from ..components.supercell import SupercellTrack
-
     case = as_case(case, supercell=True)
-    track = case.track if case.layout is None else SupercellTrack(track=case.track, cell=case.layout)
-    rates = track_decay_rates(track, bay=bay, fmin=fmin, fmax=fmax, frequencies_per_band=per_band)
+    rates = track_decay_rates(case.layout_track, bay=bay, fmin=fmin, fmax=fmax, frequencies_per_band=per_band)
     return replace(rates, inputs=Inputs.of(case))
 
 
