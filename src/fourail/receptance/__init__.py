@@ -13,6 +13,9 @@ Public modules:
   ``r_m(Omega; d)`` of paper Eq. (12), by Floquet-pole residues (fast,
   pad/sleeper/ballast supports) or wavenumber quadrature (reference, any
   support).
+* `fourail.receptance.supercell_moving` -- moving harmonic load on a
+  super-cell track: quasi-receptances in harmonics of ``c/S_L`` by
+  wavenumber quadrature (theory Section 11).
 * `fourail.receptance.fields` -- moving-load blocks contracted with load
   amplitudes at many offsets (the response field around passing wheels).
 * `fourail.receptance.passage` -- moving loads seen from the fixed track:
@@ -25,8 +28,9 @@ Private modules: `_bay`, `_loaded_bay` (stationary); `_kernel`,
 `_gauss_kronrod` (shared by the two moving-load methods); `_quadrature`
 (reference method); `_floquet`, `_pole_search`, `_completeness`, `_contour`,
 `_residue_sums`, `_residues` (residue method); `_beam` (free rail and its
-lattice sums); `_foundation` (Winkler foundations). Derivations:
-``docs/theory.md`` Sections 2-4 and 7.
+lattice sums); `_phased_lattice` (lattice sums with phases over a
+super-cell); `_foundation` (Winkler foundations). Derivations:
+``docs/theory.md`` Sections 2-4, 7 and 11.
 """
 
 from __future__ import annotations
@@ -50,6 +54,8 @@ _EXPORTS = {
     "transfer_accelerance": "transfer",
     "supercell_transfer_receptance": "supercell",
     "supercell_floquet_multipliers": "supercell",
+    "supercell_receptance_block": "supercell_moving",
+    "supercell_critical_speed": "supercell_moving",
     "pass_energies": "passage",
     "PassEnergies": "passage",
 }
@@ -62,6 +68,8 @@ __all__ = [
     "floquet_multipliers",
     "supercell_transfer_receptance",
     "supercell_floquet_multipliers",
+    "supercell_receptance_block",
+    "supercell_critical_speed",
     "moving_receptance",
     "quasi_receptance_block",
     "quasi_receptance_blocks",

@@ -29,7 +29,11 @@ from ._beam import (
     receptance,
 )
 
-__all__ = ["BlockSpec", "receptance_scale", "lattice_integrand", "indicator", "pole_window", "free_rail_tail"]
+#: Slowest load speed accepted [m/s]: the residue method keeps ``500 m/s / c``
+#: zones on either side (10 000 at 0.05 m/s, 50 000 at this limit).
+MIN_SPEED = 0.01
+
+__all__ = ["MIN_SPEED", "BlockSpec", "receptance_scale", "lattice_integrand", "indicator", "pole_window", "free_rail_tail"]
 
 
 @dataclass(frozen=True, eq=False)

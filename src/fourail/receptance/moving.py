@@ -32,7 +32,7 @@ from ..resources import check_memory
 from ..settings import SolverSettings
 from ..errors import InputError
 from ..validation import check_finite_array, check_integer_array, check_positive
-from ._kernel import BlockSpec, receptance_scale
+from ._kernel import MIN_SPEED, BlockSpec, receptance_scale
 from ._quadrature import QuadratureInfo, fallback_segments, quadrature_block
 from ._residues import TRUNCATION_RTOL, ResidueInfo, evaluate_blocks
 from .continuous import critical_speed
@@ -42,9 +42,6 @@ __all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_bloc
            "receptance_scale", "check_speed", "block_spec", "MIN_SPEED"]
 
 
-#: Slowest load speed accepted [m/s]: the residue method keeps ``500 m/s / c``
-#: zones on either side (10 000 at 0.05 m/s, 50 000 at this limit).
-MIN_SPEED = 0.01
 
 
 def check_speed(track: Track | SupercellTrack, speed: float) -> float:

@@ -50,12 +50,12 @@ from ..components.supercell import SupercellTrack
 from ..errors import InputError
 from ._beam import BeamProperties, dynamic_stiffness, receptance
 from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
-from ._kernel import BlockSpec, free_rail_tail, pole_window, receptance_scale
+from ._kernel import MIN_SPEED, BlockSpec, free_rail_tail, pole_window, receptance_scale
 from ._phased_lattice import phased_lattice_sum
 from ._quadrature import QuadratureInfo
 from .continuous import critical_speed
 
-__all__ = ["supercell_receptance_block", "supercell_critical_speed", "check_supercell_speed"]
+__all__ = ["supercell_receptance_block", "supercell_critical_speed"]
 
 _CHUNK = 4096  # nodes assembled at a time
 
@@ -79,9 +79,19 @@ def supercell_critical_speed(track: SupercellTrack) -> float:
 
 
 def check_supercell_speed(track: SupercellTrack, speed: float) -> float:
-    """`fourail.receptance.moving.check_speed` for a super-cell track (its lowest critical speed)."""
-    from .moving import MIN_SPEED
+    """`fourail.receptance.moving.check_speed` for a super-cell track (its lowest critical speed).
 
+    Parameters
+    ----------
+    track : SupercellTrack
+    speed : float
+        Load speed [m/s].
+
+    Returns
+    -------
+    float
+        `speed` [m/s] (`InputError` below ``MIN_SPEED`` or at or above `supercell_critical_speed`).
+    """
     c = float(speed)
     if not math.isfinite(c) or c < MIN_SPEED:
         raise InputError(f"speed must be a finite number of at least {MIN_SPEED:g} m/s, got {speed!r}")

@@ -249,8 +249,7 @@ class Profile(Roughness):
                    shortest_wavelength=shortest_wavelength)
 
     def period_bays(self, sleeper_spacing: float) -> int:  # type: ignore[override]
-        """``N`` for the profile's own ``L``; for a super-cell's length ``S_L`` (the track's period), the number
-        of super-cells in the profile's period ``N L`` (`InputError` unless a whole number)."""
+        # for a super-cell's length S_L (the track's period): the number of super-cells in N L, if whole
         if math.isclose(sleeper_spacing, self.sleeper_spacing, rel_tol=1e-12):
             return self.period_bays_
         P = self.period_bays_ * self.sleeper_spacing
