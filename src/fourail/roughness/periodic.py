@@ -249,20 +249,17 @@ class Profile(Roughness):
                    shortest_wavelength=shortest_wavelength)
 
     def period_bays(self, sleeper_spacing: float) -> int:  # type: ignore[override]
-        # for a super-cell's length S_L (the track's period): the number of super-cells in N L, if whole
+        # any other period L' (a super-cell's length S_L): the number of L' in the profile's period N L, if whole
         if math.isclose(sleeper_spacing, self.sleeper_spacing, rel_tol=1e-12):
             return self.period_bays_
         P = self.period_bays_ * self.sleeper_spacing
         cells = P / sleeper_spacing
-        if sleeper_spacing > self.sleeper_spacing and abs(cells - round(cells)) <= 1e-9 * cells and round(cells) >= 1:
+        if abs(cells - round(cells)) <= 1e-9 * cells and round(cells) >= 1:
             return int(round(cells))
-        if sleeper_spacing > self.sleeper_spacing:
-            raise InputError(
-                f"roughness.period_bays: the profile's period ({self.period_bays_} bays, {P:g} m) must be a whole "
-                f"number of the track's super-cells ({sleeper_spacing:g} m); give a multiple of track.supercell.bays"
-            )
         raise InputError(
-            f"roughness profile was sampled for L = {self.sleeper_spacing:g} m, track has {sleeper_spacing:g} m"
+            f"roughness.period_bays: the profile was sampled for L = {self.sleeper_spacing:g} m over "
+            f"{self.period_bays_} bays ({P:g} m), not a whole number of the track's period {sleeper_spacing:g} m "
+            "(its sleeper spacing, or its super-cell: then give a multiple of track.supercell.bays)"
         )
 
     def line_coefficients(self) -> tuple[np.ndarray, np.ndarray]:
