@@ -155,6 +155,36 @@ def test_a_damper_study_of_decay_rates_on_a_supercell_track(tmp_path, capsys):
     rates = fourail.compute_decay_rates(single)
     n = min(len(got), len(rates.decay_rate_db_per_m))
     assert np.allclose(got[:n], rates.decay_rate_db_per_m[:n], rtol=1e-12)
-    # an output of moving wheels still refuses the super-cell, naming itself
-    code, cap = _run(tmp_path, text.replace('"decay_rates"', '"decay_rates", "force_bands"'), capsys=capsys)
-    assert code == 2 and "the outputs force_bands solve moving wheels" in cap.err
+    # an output the super-cell does not take yet refuses it, naming itself
+    code, cap = _run(tmp_path, text.replace('"decay_rates"', '"decay_rates", "rolling_noise"'), capsys=capsys)
+    assert code == 2 and "the outputs rolling_noise do not take a super-cell track yet" in cap.err
+
+
+def test_a_study_of_which_sleeper_hangs_solves_each_point_as_fourail_run(tmp_path, capsys):
+    """force_components over a super-cell of 3 bays, the hanging sleeper swept over the three places: each point is
+    the run of its case; moving the hanging sleeper along the cell only moves the time origin of the smooth rail's
+    axle-load excitation, so the line amplitudes do not depend on where it hangs (1e-6)."""
+    import warnings
+
+    import xarray as xr
+
+    import fourail
+
+    base = ('[base]\ntitle = "hanging"\n[base.solver]\nharmonics = 12\n[base.track.supercell]\nbays = 3\n'
+            '[[base.track.supercell.sleepers]]\nindex = 0\nballast = { stiffness = 5e3 }\n')
+    text = 'outputs = ["force_components"]\n' + base + '[sweep]\n"track.supercell.sleepers.0.index" = [0, 1, 2]\n'
+    code, cap = _run(tmp_path, text, "--out", str(tmp_path / "h.nc"), capsys=capsys)
+    assert code == 0, cap.err
+    with xr.open_dataset(tmp_path / "h.nc") as ds:
+        amp = ds["force_amplitude"].isel(wheel=0, block=0).values  # (index, order)
+        freq = ds["component_frequency"].isel(block=0).values[1]
+    one = tmp_path / "one.toml"
+    one.write_text('title = "hanging"\n[solver]\nharmonics = 12\n[track.supercell]\nbays = 3\n'
+                   '[[track.supercell.sleepers]]\nindex = 1\nballast = { stiffness = 5e3 }\n')
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ref = fourail.solve(one)
+    assert np.allclose(amp[1], ref.amplitudes()[0, 0], rtol=1e-12, atol=0)
+    assert np.allclose(freq, ref.frequencies()[0])
+    assert np.isclose(freq[13], ref.speed / 1.8)  # order 1: the super-cell's line c/(3 L)
+    assert np.allclose(amp[0], amp[2], rtol=1e-6) and np.allclose(amp[0], amp[1], rtol=1e-6)

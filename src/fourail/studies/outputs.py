@@ -90,8 +90,12 @@ class Output:
     coords : callable
         ``coords(shape) -> {dimension: (values, attrs)}`` of the output's own dimensions.
     moving : bool
-        Whether it needs the moving wheels' solution (``Point.result``); an output of the track alone (False)
-        takes super-cell tracks, and a study of such outputs only solves no interaction.
+        Whether it needs the moving wheels' solution (``Point.result``); a study of outputs of the track alone
+        (False) solves no interaction.
+    supercell : bool
+        Whether it takes super-cell tracks (``[track.supercell]``, ``[[track.dampers]]``): outputs of the track
+        alone and of the interaction result do (orders and blocks then count harmonics of ``c/S_L`` and
+        super-cells, ``component_frequency`` is in Hz either way).
     """
 
     name: str
@@ -99,6 +103,7 @@ class Output:
     compute: Callable[[Point, StudyShape], dict]
     coords: Callable[[StudyShape], dict]
     moving: bool = True
+    supercell: bool = True
 
 
 _REGISTRY: dict[str, Output] = {}
@@ -332,7 +337,7 @@ def _noise_coords(shape: StudyShape) -> dict[str, tuple]:
                              {"units": "Hz", "long_name": "CNOSSOS-EU 1/3-octave band centre 10^(n/10)"})}
 
 
-register_output(Output("rolling_noise", _noise_variables, _noise_compute, _noise_coords))
+register_output(Output("rolling_noise", _noise_variables, _noise_compute, _noise_coords, supercell=False))
 
 
 # -- decay_rates -----------------------------------------------------------------
@@ -381,7 +386,7 @@ def study_shape(cases: Sequence[Any]) -> StudyShape:
     StudyShape
     """
     M = max(len(c.wheels) for c in cases)
-    N = max(c.roughness.period_bays(c.track.sleeper_spacing) for c in cases)
+    N = max(c.roughness.period_bays(c.layout_track.period) for c in cases)
     K = max(c.harmonics for c in cases)
     return StudyShape(wheels=M, blocks=N, harmonics=K)
 

@@ -307,15 +307,15 @@ class StudySpec:
         """The `Case` of the point of swept `values`; an error names the point."""
         try:
             case = case_from_mapping(self.point_mapping(values), self.folder)
-            case.roughness.period_bays(case.track.sleeper_spacing)  # e.g. a wavelength of no period of this L
+            case.roughness.period_bays(case.layout_track.period)  # e.g. a wavelength of no period of this L
             if case.layout is not None:
                 from .outputs import get_output
 
-                moving = [n for n in self.outputs if get_output(n).moving]
-                if moving:
+                refused = [n for n in self.outputs if not get_output(n).supercell]
+                if refused:
                     raise InputError("[track.supercell] / [[track.dampers]]: the outputs "
-                                     f"{', '.join(moving)} solve moving wheels, which do not take a super-cell "
-                                     "track yet (decay_rates does)")
+                                     f"{', '.join(refused)} do not take a super-cell track yet (force_components, "
+                                     "force_bands, equivalent_roughness and decay_rates do)")
             return case
         except InputError as exc:
             where = ", ".join(f"{k} = {label(v)}" for k, v in values.items())

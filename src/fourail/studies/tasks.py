@@ -53,7 +53,7 @@ def solver_key(case: Any) -> bytes:
     -------
     bytes
     """
-    return pickle.dumps((case.track, case.wheels, case.speed, case.solver))
+    return pickle.dumps((case.layout_track, case.wheels, case.speed, case.solver))
 
 
 def make_tasks(cases: Sequence[Any], todo: Sequence[int], outputs: Sequence[str], shape: StudyShape, *,
@@ -159,7 +159,7 @@ def _solve_point(task: Task, case: Any, solver: Any, key: Any) -> tuple:
         if solver is None or solver_key(case) != key:  # packed tasks hold several groups, in turn
             solver = None
             key = solver_key(case)
-            solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
+            solver = InteractionSolver(case.layout_track, case.wheels, case.speed, settings=case.solver)
         result = solve(case, solver=solver)  # the points of a group share the solver's factorisations
         point = Point(case=case, result=result, solver=solver)
         got = {}
