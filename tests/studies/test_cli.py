@@ -155,9 +155,17 @@ def test_a_damper_study_of_decay_rates_on_a_supercell_track(tmp_path, capsys):
     rates = fourail.compute_decay_rates(single)
     n = min(len(got), len(rates.decay_rate_db_per_m))
     assert np.allclose(got[:n], rates.decay_rate_db_per_m[:n], rtol=1e-12)
-    # an output the super-cell does not take yet refuses it, naming itself
-    code, cap = _run(tmp_path, text.replace('"decay_rates"', '"decay_rates", "rolling_noise"'), capsys=capsys)
-    assert code == 2 and "the outputs rolling_noise do not take a super-cell track yet" in cap.err
+    # an output that does not take a super-cell refuses it, naming itself
+    from fourail.studies.outputs import Output, _REGISTRY, register_output
+
+    decay = _REGISTRY["decay_rates"]
+    register_output(Output("periodic_only", decay.variables, decay.compute, decay.coords, moving=False,
+                           supercell=False))
+    try:
+        code, cap = _run(tmp_path, text.replace('"decay_rates"', '"decay_rates", "periodic_only"'), capsys=capsys)
+    finally:
+        del _REGISTRY["periodic_only"]
+    assert code == 2 and "the outputs periodic_only do not take a super-cell track" in cap.err
 
 
 def test_a_study_of_which_sleeper_hangs_solves_each_point_as_fourail_run(tmp_path, capsys):

@@ -488,8 +488,9 @@ def rolling_noise(track: Track, result, setup: NoiseSetup | None = None, *, cont
 
     Parameters
     ----------
-    track : Track
-        The track the interaction was solved on.
+    track : Track or SupercellTrack
+        The track the interaction was solved on (a super-cell track: its sleepers one by one, its dampers in
+        the rail's response).
     result : InteractionResult
         A solved interaction (its wheels form one vehicle on one rail).
     setup : NoiseSetup, optional
@@ -512,9 +513,13 @@ def rolling_noise(track: Track, result, setup: NoiseSetup | None = None, *, cont
     setup = NoiseSetup() if setup is None else setup
     if not isinstance(setup, NoiseSetup):
         raise InputError(f"setup must be a NoiseSetup, got {type(setup).__name__}")
-    if abs(track.sleeper_spacing - result.sleeper_spacing) > 1e-12 * track.sleeper_spacing:
-        raise InputError(f"track sleeper spacing {track.sleeper_spacing:g} m differs from the result's "
-                         f"{result.sleeper_spacing:g} m")
+    from ..components.supercell import SupercellTrack
+
+    cell = isinstance(track, SupercellTrack)
+    if abs(track.period - result.sleeper_spacing) > 1e-12 * track.period:
+        raise InputError(f"track period {track.period:g} m differs from the result's {result.sleeper_spacing:g} m")
+    bays = track.cell.bays if cell else 1  # sleepers per period
+    base = track.track if cell else track
     bands, notes = _model_bands(result, setup)
     if bands.size == 0:
         raise InputError(f"noise: no band of {setup.fmin:g} .. {setup.fmax:g} Hz lies inside the model's range: "
@@ -543,7 +548,7 @@ def rolling_noise(track: Track, result, setup: NoiseSetup | None = None, *, cont
         sleeper = np.zeros(bands.size)
         notes.append("noise: the support has no sleepers (pad, sleeper, ballast): no sleeper sound power")
     else:
-        sleeper = sides * rho_c * eff["sleeper"] * rad.sleeper_area_per_rail * (c / L) * energies.sleeper
+        sleeper = sides * rho_c * eff["sleeper"] * rad.sleeper_area_per_rail * (bays * c / L) * energies.sleeper
     f = result.frequencies()
     om = 2 * math.pi * f
     vw = result.wheel_velocity()
@@ -557,8 +562,8 @@ def rolling_noise(track: Track, result, setup: NoiseSetup | None = None, *, cont
     wheel = sides * rho_c * eff["wheel"] * rad.wheel_area * wheel_ms
     # the decay-rate estimate, where EN 15461 gives a rate
     decay = np.full(bands.size, np.nan)
-    if isinstance(track.support, DiscreteSupport):
-        lo, hi = float(np.min(centres)), min(float(np.max(centres)), shear_cut_on_frequency(track))
+    if cell or isinstance(track.support, DiscreteSupport):
+        lo, hi = float(np.min(centres)), min(float(np.max(centres)), shear_cut_on_frequency(base))
         try:
             dr = track_decay_rates(track, fmin=lo, fmax=hi)
             idx = {int(b): i for i, b in enumerate(dr.band_numbers)}

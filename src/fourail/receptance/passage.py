@@ -60,6 +60,9 @@ class PassEnergies:
         ``<int F_B(x_j, t)^2 dt>`` over the sleepers [N^2 s]: the ballast's total (elastic and damping) force
         ``k_B s_j``; None for a support without sleepers.
     converged : bool (every band integral met its tolerance)
+    sleeper_by_index, ballast_force_by_index : numpy.ndarray or None
+        A super-cell track's sleepers one by one, ``(S, bands)``: row ``j`` is sleeper ``j`` of every
+        super-cell (``sleeper`` and ``ballast_force`` are their means); None on a periodic track.
     """
 
     band_numbers: np.ndarray
@@ -67,6 +70,8 @@ class PassEnergies:
     sleeper: np.ndarray | None
     ballast_force: np.ndarray | None
     converged: bool
+    sleeper_by_index: np.ndarray | None = None
+    ballast_force_by_index: np.ndarray | None = None
 
 
 def _phased_loads(result):
@@ -103,15 +108,14 @@ class _Integrand:
 
     def __init__(self, track: Track, result, patch_half_length: float | None, weighting: str, extra_orders: int):
         self.track, self.c = track, result.speed
-        self.L = track.sleeper_spacing
+        self.L = track.period
         self.b0 = 2.0 * math.pi / self.L
         self.K = result.harmonics
         self.B, self.sig, self.a, self.live = _phased_loads(result)
         self.patch, self.weighting = patch_half_length, weighting
         self.p = np.arange(-self.K - extra_orders, self.K + extra_orders + 1)
         self.loaded = slice(extra_orders, extra_orders + 2 * self.K + 1)  # the columns of p in -K..K
-        sup = track.support
-        self.sleepers = isinstance(sup, DiscreteSupport)
+        self.sleepers = isinstance(track, Track) and isinstance(track.support, DiscreteSupport)
 
     def _spread(self, beta: np.ndarray, sigma: float, om: np.ndarray) -> np.ndarray:
         """`_patch` at ``beta = (m + sigma) beta0 - omega/c``; the uniform one as ``sin(A - B)`` of outer products."""
@@ -159,7 +163,96 @@ class _Integrand:
             T = kp / (kp + kb - sup.sleeper_mass * om**2)
             sleeper = sleeper * np.abs(T) ** 2
             ballast = sleeper * np.abs(kb) ** 2
-        return w2 * rail, w2 * sleeper, ballast
+        return np.stack([w2 * rail, w2 * sleeper, ballast], axis=1)
+
+
+class _SupercellIntegrand(_Integrand):
+    """The integrands of a super-cell track: the module's Floquet response with the super-cell's ``P`` point
+    elements (``docs/theory.md`` Section 11), ``[rail, sleeper mean, ballast mean, sleeper j..., ballast j...]``.
+
+    A load set ``Pi_m`` at ``beta_m = q + m b_S`` gives the free rail's displacement ``h_p = sum_m H_m Pi_m
+    e^{i beta_m x_p}`` at the elements, their displacements ``u = (I + G D_k)^-1 h`` (``G`` the phased lattice
+    sum with its home wave, at the zone wavenumber of ``q``), their forces ``D_k u``, and the rail's waves
+    ``X_k = H_k Pi_k - (1/S_L) H_k sum_p e^{-i beta_k x_p} k_p u_p``; sleeper ``j`` moves with ``T_j u_j``.
+    """
+
+    def __init__(self, track, result, patch_half_length, weighting, extra_orders):
+        from ..components.supercell import SupercellTrack
+
+        if not isinstance(track, SupercellTrack):
+            raise InputError(f"track must be a SupercellTrack, got {type(track).__name__}")
+        super().__init__(track, result, patch_half_length, weighting, extra_orders)
+        self.sleepers = True
+        self.S = track.cell.bays
+        self.x = np.r_[track.sleeper_positions, [d.position for d in track.cell.dampers]]
+
+    def _stiffness(self, om: np.ndarray) -> np.ndarray:
+        tr = self.track
+        cols = [tr.support_stiffness(j, om) for j in range(self.S)]
+        cols += [d.stiffness_on_rail(om, tr.damping) for d in tr.cell.dampers]
+        return np.stack([np.broadcast_to(np.asarray(c, complex), om.shape) for c in cols], axis=-1)
+
+    def __call__(self, om: np.ndarray) -> np.ndarray:
+        from ._phased_lattice import phased_lattice_sum
+
+        tr, c, b0, Lam, x, S = self.track, self.c, self.b0, self.L, self.x, self.S
+        base = tr.track
+        bp = BeamProperties(base, om)
+        bp2 = bp.with_arrays(om[:, None], bp.EI[:, None], bp.GA[:, None])
+        kd = self._stiffness(om)  # (nodes, P)
+        P = x.size
+        delta = (x[:, None] - x[None, :]).ravel()
+        phase = np.exp(1j * np.multiply.outer(om / c, self.a))
+        rail = np.zeros(om.shape)
+        u2 = np.zeros((om.size, S))
+        for n in self.live:
+            sg = self.sig[n]
+            q = sg * b0 - om / c
+            beta = q[:, None] + self.p[None, :] * b0
+            H = receptance(bp2, beta)
+            Pi = phase @ self.B[n]
+            if self.patch is not None:
+                Pi = Pi * self._spread(beta[:, self.loaded], sg, om)
+            bl = beta[:, self.loaded]
+            h = np.einsum("nm,nmp->np", H[:, self.loaded] * Pi, np.exp(1j * bl[:, :, None] * x[None, None, :]))
+            qz = q - np.round(q / b0) * b0
+            G = phased_lattice_sum(bp, qz, delta, Lam, home=True).reshape(om.size, P, P) / Lam
+            # the phases of G are those of qz; the loads' of q: e^{i q x} = e^{i qz x} e^{i (q - qz) x} is a
+            # whole number of b_S, periodic over S_L: the elements see h as computed
+            A = np.eye(P)[None] + G * kd[:, None, :]
+            u = np.linalg.solve(A, h[:, :, None])[:, :, 0]
+            f = kd * u
+            X = -(H / Lam) * np.einsum("np,nkp->nk", f, np.exp(-1j * beta[:, :, None] * x[None, None, :]))
+            X[:, self.loaded] += H[:, self.loaded] * Pi
+            rail += np.einsum("ij,ij->i", X.real, X.real) + np.einsum("ij,ij->i", X.imag, X.imag)
+            u2 += np.abs(u[:, :S]) ** 2
+        w2 = om**2
+        sl = np.empty((om.size, S))
+        bf = np.empty((om.size, S))
+        for j in range(S):
+            sup = tr.support(j)
+            kp, kb = sup.pad.dynamic(om, base.damping), sup.ballast.dynamic(om, base.damping)
+            T = kp / (kp + kb - sup.sleeper_mass * om**2)
+            sl[:, j] = w2 * u2[:, j] * np.abs(T) ** 2
+            bf[:, j] = u2[:, j] * np.abs(T * kb) ** 2
+        return np.concatenate([(w2 * rail)[:, None], sl.mean(axis=1, keepdims=True),
+                               bf.mean(axis=1, keepdims=True), sl, bf], axis=1)
+
+
+def _integrand(track, result, patch_half_length, weighting, extra_orders) -> _Integrand:
+    from ..components.supercell import SupercellTrack
+
+    cls = _SupercellIntegrand if isinstance(track, SupercellTrack) else _Integrand
+    return cls(track, result, patch_half_length, weighting, extra_orders)
+
+
+def _packed(bands: np.ndarray, f: _Integrand, values: np.ndarray, converged: bool) -> PassEnergies:
+    """`PassEnergies` of the band integrals ``values`` ``(Q, bands)`` of `f`'s outputs."""
+    if isinstance(f, _SupercellIntegrand):
+        S = f.S
+        return PassEnergies(bands, values[0], values[1], values[2], converged, values[3:3 + S], values[3 + S:])
+    return PassEnergies(bands, values[0], values[1] if f.sleepers else None, values[2] if f.sleepers else None,
+                        converged)
 
 
 def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_length: float | None = None,
@@ -170,8 +263,8 @@ def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_l
 
     Parameters
     ----------
-    track : Track
-        The track the interaction was solved on.
+    track : Track or SupercellTrack
+        The track the interaction was solved on (a super-cell track: its sleepers also one by one).
     result : InteractionResult
         The solved interaction (any wheels, roughness, speed).
     band_numbers : array_like of int
@@ -209,11 +302,11 @@ def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_l
     if patch_weighting not in ("uniform", "pressure"):
         raise InputError(f"patch_weighting must be 'uniform' or 'pressure', got {patch_weighting!r}")
     jobs = check_jobs("jobs", jobs)
-    f = _Integrand(track, result, patch_half_length, patch_weighting, int(extra_orders))
+    f = _integrand(track, result, patch_half_length, patch_weighting, int(extra_orders))
     live = list(f.live)
     groups = max(1, min(len(live), jobs if jobs > 0 else (os.cpu_count() or 1)))
     if groups == 1:
-        return _energies(f, bands, rtol, max_panels, progress)
+        return _packed(bands, f, *_energies(f, bands, rtol, max_panels, progress))
     tasks = [(track, result, bands, patch_half_length, patch_weighting, int(extra_orders), rtol, max_panels,
               tuple(live[g::groups])) for g in range(groups)]
     parts: list = [None] * groups
@@ -225,25 +318,20 @@ def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_l
 
     with local_pool(groups, groups) as pool:
         run_tasks(_group_energies, tasks, pool, on_result=done)
-    total = [sum(p[k] for p in parts) for k in range(3)]
-    return PassEnergies(bands, total[0], total[1] if f.sleepers else None, total[2] if f.sleepers else None,
-                        all(p[3] for p in parts))
+    return _packed(bands, f, sum(p[0] for p in parts), all(p[1] for p in parts))
 
 
 def _group_energies(task: tuple) -> tuple:
-    """`pass_energies` of some blocks only, ``(rail, sleeper, ballast, converged)`` (a pool's task)."""
+    """`pass_energies` of some blocks only, ``(values, converged)`` (a pool's task)."""
     track, result, bands, patch, weighting, extra, rtol, max_panels, blocks = task
-    f = _Integrand(track, result, patch, weighting, extra)
+    f = _integrand(track, result, patch, weighting, extra)
     f.live = list(blocks)
-    pe = _energies(f, bands, rtol, max_panels, None)
-    zero = np.zeros(bands.size)
-    return (pe.rail, zero if pe.sleeper is None else pe.sleeper, zero if pe.ballast_force is None else pe.ballast_force,
-            pe.converged)
+    return _energies(f, bands, rtol, max_panels, None)
 
 
 def _energies(f: _Integrand, bands: np.ndarray, rtol: float, max_panels: int,
-              progress: Callable[[float], None] | None) -> PassEnergies:
-    """The band integrals of `f`'s blocks by adaptive Gauss-Kronrod quadrature in ``omega``."""
+              progress: Callable[[float], None] | None) -> tuple[np.ndarray, bool]:
+    """The band integrals ``(Q, bands)`` of `f`'s outputs by adaptive Gauss-Kronrod quadrature in ``omega``."""
     lo_hz, hi_hz = band_edges(np.atleast_1d(band_centre(bands)))
     lo, hi = 2 * math.pi * np.asarray(lo_hz, float), 2 * math.pi * np.asarray(hi_hz, float)
     # first panels: a quarter of the interference period of the farthest wheels, 2 pi c / span, and an eighth of
@@ -259,14 +347,14 @@ def _energies(f: _Integrand, bands: np.ndarray, rtol: float, max_panels: int,
     expected = 2.0 * KRONROD_WEIGHTS.size * edges_lo.size  # refinement about doubles the first panels
 
     def evaluate(x, tags):
-        out = [np.empty(x.size), np.empty(x.size), np.empty(x.size)]
         chunk = max(64, _ENTRIES_PER_ROUND // f.p.size)
+        parts = []
         for s in range(0, x.size, chunk):
-            sl = slice(s, s + chunk)
-            out[0][sl], out[1][sl], out[2][sl] = f(x[sl])
-            state["done"] += min(sl.stop, x.size) - s
+            parts.append(f(x[s:s + chunk]))
+            state["done"] += parts[-1].shape[0]
             if progress is not None:
                 progress(min(0.99, state["done"] / expected))
+        out = np.concatenate(parts, axis=0).T  # (Q, nodes)
         b = tags[0]
         if "scale" not in state:  # the first round: the first panels, in order; each band's integrals from them
             w = (0.5 * (edges_hi - edges_lo))[:, None] * KRONROD_WEIGHTS[None, :]
@@ -280,8 +368,5 @@ def _energies(f: _Integrand, bands: np.ndarray, rtol: float, max_panels: int,
                                  max_panels=max_panels)
     b = res.tags[0]
     c2pi = f.c**2 * math.pi
-    rail = np.bincount(b, weights=res.weights * res.values[0], minlength=bands.size) / c2pi
-    sleeper, ballast = (np.bincount(b, weights=res.weights * res.values[i], minlength=bands.size) / c2pi
-                        for i in (1, 2))
-    return PassEnergies(bands, rail, sleeper if f.sleepers else None, ballast if f.sleepers else None,
-                        res.converged)
+    values = np.stack([np.bincount(b, weights=res.weights * v, minlength=bands.size) for v in res.values]) / c2pi
+    return values, res.converged

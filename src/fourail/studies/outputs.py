@@ -311,7 +311,7 @@ def _noise_compute(point: Point, shape: StudyShape) -> dict[str, np.ndarray]:
 
     case = point.case
     cf = case.contact_filter
-    nz = rolling_noise(case.track, point.result, case.noise if case.noise is not None else NoiseSetup(),
+    nz = rolling_noise(case.layout_track, point.result, case.noise if case.noise is not None else NoiseSetup(),
                        contact_half_length=None if cf is None else cf.half_length,
                        contact_weighting="pressure" if cf is not None and cf.weighting == "pressure" else "uniform")
     index = {b: i for i, b in enumerate(CNOSSOS_BANDS)}
@@ -337,7 +337,7 @@ def _noise_coords(shape: StudyShape) -> dict[str, tuple]:
                              {"units": "Hz", "long_name": "CNOSSOS-EU 1/3-octave band centre 10^(n/10)"})}
 
 
-register_output(Output("rolling_noise", _noise_variables, _noise_compute, _noise_coords, supercell=False))
+register_output(Output("rolling_noise", _noise_variables, _noise_compute, _noise_coords))
 
 
 # -- decay_rates -----------------------------------------------------------------

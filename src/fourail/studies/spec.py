@@ -314,8 +314,7 @@ class StudySpec:
                 refused = [n for n in self.outputs if not get_output(n).supercell]
                 if refused:
                     raise InputError("[track.supercell] / [[track.dampers]]: the outputs "
-                                     f"{', '.join(refused)} do not take a super-cell track yet (force_components, "
-                                     "force_bands, equivalent_roughness and decay_rates do)")
+                                     f"{', '.join(refused)} do not take a super-cell track")
             return case
         except InputError as exc:
             where = ", ".join(f"{k} = {label(v)}" for k, v in values.items())

@@ -44,7 +44,8 @@ def compute_noise(case: Case | str | os.PathLike | None = None, *, vehicles: int
     from ..noise.sound import NoiseSetup, rolling_noise
     from ..solver.interaction import InteractionSolver
 
-    case = as_case(case)
+    case = as_case(case, supercell=True)  # a super-cell track: sleepers one by one, rail dampers in the rail
+    track = case.layout_track
     setup = case.noise if case.noise is not None else NoiseSetup()
     setup = _wheel_radius_of_the_case(case, setup)
     if vehicles is not None:
@@ -52,11 +53,12 @@ def compute_noise(case: Case | str | os.PathLike | None = None, *, vehicles: int
     if train_length is not None:
         setup = replace(setup, train_length=train_length)
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
-    result = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
+    case.roughness.period_bays(track.period)  # a period that is not whole super-cells: refused before solving
+    result = InteractionSolver(track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
     if progress is not None:
         progress(0.1)
     cf = case.contact_filter
-    noise = rolling_noise(case.track, result, setup, contact_half_length=None if cf is None else cf.half_length,
+    noise = rolling_noise(track, result, setup, contact_half_length=None if cf is None else cf.half_length,
                           contact_weighting="pressure" if cf is not None and cf.weighting == "pressure" else "uniform",
                           progress=progress, jobs=jobs)
     solved = tuple(result.warnings())
