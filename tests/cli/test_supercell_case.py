@@ -73,7 +73,7 @@ def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_
     assert [b["decay_rate_db_per_m"] for b in again["bands"]] == rates
 
 
-@pytest.mark.parametrize("command", [["passby"], ["bands"], ["growth"], ["crosscheck"], ["sweep", "--speeds", "30,40"],
+@pytest.mark.parametrize("command", [["passby"], ["crosscheck"], ["sweep", "--speeds", "30,40"],
                                      ["receptance", "--speed", "40"]])
 def test_tasks_without_a_super_cell_refuse_it_in_one_line(tmp_path, capsys, command):
     """Tasks beyond the interaction solve do not take a super-cell yet: each says so, naming the tables, exit 2."""
@@ -181,3 +181,22 @@ def test_a_case_built_from_components_records_its_super_cell(tmp_path):
 
     again = case_from_mapping(case.spec, tmp_path)
     assert again.layout == layout
+
+
+def test_bands_of_identical_bays_are_the_periodic_tracks(tmp_path):
+    """``fourail bands`` over two realisations: a super-cell of 2 identical bays (K doubled) gives the periodic
+    track's force band levels (mean squares within 1e-5 of the largest band's: the quadrature against the residue
+    method)."""
+    base = ('[roughness]\ntype = "spectrum"\npreset = "iso3095"\nperiod_bays = 4\nrealisations = 2\nseed = 3\n'
+            'shortest_wavelength = 0.1\n')
+    plain, cell = tmp_path / "plain.toml", tmp_path / "cell.toml"
+    plain.write_text(base + "[solver]\nharmonics = 10\n")
+    cell.write_text(base + "[solver]\nharmonics = 20\n[track.supercell]\nbays = 2\n")
+    with __import__("warnings").catch_warnings():
+        __import__("warnings").simplefilter("ignore")
+        a, b = fourail.compute_bands(plain), fourail.compute_bands(cell)
+    assert len(a.forces) == len(b.forces) == 2
+    for fa, fb in zip(a.forces, b.forces):
+        assert np.allclose(fa.frequency_hz, fb.frequency_hz)
+        ma, mb = 10 ** (np.array(fa.level_db) / 10), 10 ** (np.array(fb.level_db) / 10)
+        assert np.max(np.abs(ma - mb)) <= 1e-5 * np.max(ma)

@@ -52,7 +52,7 @@ def roughness_lines(model: GrowthModel, roughness: Roughness | np.ndarray | None
         if Z.shape != (N, 2 * K + 1):
             raise InputError(f"roughness coefficients must have shape {(N, 2 * K + 1)}, got {Z.shape}")
         return np.where(model.paired, Z, 0.0)
-    L = model.track.sleeper_spacing
+    L = model.track.period
     Nr = roughness.period_bays(L)
     if N % Nr:
         raise InputError(f"wear.period_bays = {N} must be a multiple of the roughness period ({Nr} bays)")

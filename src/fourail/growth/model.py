@@ -75,7 +75,7 @@ class GrowthModel:
 
     Parameters
     ----------
-    track : Track
+    track : Track or SupercellTrack (a super-cell track: ``period_bays`` counts super-cells, ``K`` harmonics of ``c/S_L``)
     traffic : Traffic or sequence of Traffic
         The passes of one traffic cycle.
     wear : WearLaw
@@ -130,8 +130,8 @@ class GrowthModel:
     # -- geometry ---------------------------------------------------------
     @property
     def period_length(self) -> float:
-        """``N L`` [m]."""
-        return self.period_bays * self.track.sleeper_spacing
+        """``N L`` [m] (``L`` the track's period: a super-cell's length ``S_L``)."""
+        return self.period_bays * self.track.period
 
     @property
     def wavenumbers(self) -> np.ndarray:

@@ -77,7 +77,7 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
     """
     t0 = time.perf_counter()
     solve0 = model.timing["solve"]
-    N, L, K = model.period_bays, model.track.sleeper_spacing, model.harmonics
+    N, L, K = model.period_bays, model.track.period, model.harmonics
     rows: list[tuple] = []
     vecs = []
     smooth = None
@@ -109,7 +109,9 @@ def growth_rates(model: GrowthModel, *, about: str = "smooth", vectors: bool = F
     per = 1e6 / model.axles_per_cycle
     speed = model.traffic[0].speed
     mr = {"sleeper": moving_roughness_rates(model, beta, 0.0),
-          "midspan": moving_roughness_rates(model, beta, 0.5 * L)}
+          # mid-span of the first bay (of a super-cell track's first bay)
+          "midspan": moving_roughness_rates(model, beta, 0.5 * (model.track.spacings[0] if hasattr(model.track, "cell")
+                                                               else L))}
     so, sc = smooth
     pos = so > 0
     return GrowthRates(

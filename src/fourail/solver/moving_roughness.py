@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..receptance.stationary import stationary_receptance
+from ..components.supercell import SupercellTrack
 from ..components.track import Track
 from ..errors import InputError
 from ..validation import check_finite_array
@@ -30,7 +31,7 @@ def moving_roughness_force(
 
     Parameters
     ----------
-    track : Track
+    track : Track or SupercellTrack
     wheel : Wheel (wheel mass or receptance, and contact stiffness)
     frequency_hz : array_like (excitation frequencies [Hz], non-zero)
     amplitude : float
@@ -47,6 +48,11 @@ def moving_roughness_force(
     if np.any(f == 0):
         raise InputError("frequency_hz must be non-zero for the moving-roughness model")
     om = 2 * np.pi * f
-    alpha = stationary_receptance(track, om, [position])[:, 0]
+    if isinstance(track, SupercellTrack):
+        from ..receptance.supercell import supercell_transfer_receptance
+
+        alpha = supercell_transfer_receptance(track, om, position, position)[:, 0]
+    else:
+        alpha = stationary_receptance(track, om, [position])[:, 0]
     g = wheel.wheel_receptance(om)
     return amplitude / (g + wheel.contact_receptance() + alpha)

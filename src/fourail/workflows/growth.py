@@ -40,11 +40,17 @@ def growth_model(case: Case):
     from ..io.growth_table import growth_setup
 
     setup = case.growth if case.growth is not None else growth_setup({}, case.wheels, case.speed)
-    Nr = case.roughness.period_bays(case.track.sleeper_spacing)
-    N = setup.period_bays or Nr * -(-MIN_DEFAULT_PERIOD_BAYS // Nr)
+    track = case.layout_track
+    S = 1 if case.layout is None else case.layout.bays  # a super-cell track: periods of S bays
+    Nr = case.roughness.period_bays(track.period)
+    if setup.period_bays is not None and setup.period_bays % S:
+        raise InputError(f"wear.period_bays = {setup.period_bays} must be a whole number of super-cells "
+                         f"(a multiple of track.supercell.bays = {S})")
+    cells = -(-MIN_DEFAULT_PERIOD_BAYS // S)  # periods in the default's bays, rounded up
+    N = setup.period_bays // S if setup.period_bays else Nr * -(-cells // Nr)
     if N % Nr:
-        raise InputError(f"wear.period_bays = {N} must be a multiple of the roughness period ({Nr} bays)")
-    model = GrowthModel(case.track, setup.traffic, setup.wear, N, case.harmonics, settings=case.solver)
+        raise InputError(f"wear.period_bays = {N * S} must be a multiple of the roughness period ({Nr * S} bays)")
+    model = GrowthModel(track, setup.traffic, setup.wear, N, case.harmonics, settings=case.solver)
     return model, setup.linearisation
 
 
@@ -58,8 +64,10 @@ def _inputs(case: Case) -> Inputs:
 
 def _describe(model) -> str:
     n = len(model.traffic)
-    return (f"growth: {n} traffic entr{'y' if n == 1 else 'ies'}, N = {model.period_bays} bays, "
-            f"K = {model.harmonics}, {model.wear!r}")
+    S = getattr(getattr(model.track, "cell", None), "bays", 1)
+    period = (f"N = {model.period_bays} bays" if S == 1 else
+              f"N = {model.period_bays} super-cells of {S} bays, K in harmonics of c/S_L")
+    return f"growth: {n} traffic entr{'y' if n == 1 else 'ies'}, {period}, K = {model.harmonics}, {model.wear!r}"
 
 
 def compute_growth_rates(case: Case | str | os.PathLike | None = None, *,
@@ -79,7 +87,7 @@ def compute_growth_rates(case: Case | str | os.PathLike | None = None, *,
     """
     from ..growth.rates import growth_rates
 
-    case = as_case(case)
+    case = as_case(case, supercell=True)  # a super-cell track: periods and harmonics of S_L
     model, about = growth_model(case)
     report_to(report)(_describe(model))
     return replace(growth_rates(model, about=about), inputs=_inputs(case))
@@ -122,7 +130,7 @@ def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: fl
     at = [passes / 10, passes / 3, passes] if at is None else [float(v) for v in at]
     if at and (min(at) < 0 or max(at) > passes):
         raise InputError(f"--at must lie in 0..--passes = {passes:g} axle passes, got {at!r}")
-    case = as_case(case)
+    case = as_case(case, supercell=True)  # a super-cell track: periods and harmonics of S_L
     model, about = growth_model(case)
     report_to(report)(_describe(model))
     rates = replace(growth_rates(model, about=about), inputs=_inputs(case))

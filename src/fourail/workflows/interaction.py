@@ -128,7 +128,7 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
     from ..solver.interaction import InteractionSolver
     from ..solver.realisations import solve_realisations
 
-    case = as_case(case)
+    case = as_case(case, supercell=True)  # a super-cell track: harmonics of c/S_L
     if not isinstance(wheel, int) or not (0 <= wheel < len(case.wheels)):
         raise InputError(f"--wheel must be in 0..{len(case.wheels) - 1} (wheels from 0 in [[wheels]] order), "
                          f"got {wheel}")
@@ -136,7 +136,10 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
     R = len(roughnesses)
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics}, "
                       f"{R} roughness realisation{'s' if R > 1 else ''} ...")
-    solver = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver)
+    track = case.layout_track
+    for r in roughnesses:  # a period that is not whole super-cells: refused before solving
+        r.period_bays(track.period)
+    solver = InteractionSolver(track, case.wheels, case.speed, settings=case.solver)
     results = solve_realisations(solver, roughnesses)
     notes = []
     for i, r in enumerate(results, start=1):  # loss of contact in any realisation, the others of the first
