@@ -73,7 +73,7 @@ def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_
     assert [b["decay_rate_db_per_m"] for b in again["bands"]] == rates
 
 
-@pytest.mark.parametrize("command", [["passby"], ["crosscheck"], ["sweep", "--speeds", "30,40"],
+@pytest.mark.parametrize("command", [["passby"], ["sweep", "--speeds", "30,40"],
                                      ["receptance", "--speed", "40"]])
 def test_tasks_without_a_super_cell_refuse_it_in_one_line(tmp_path, capsys, command):
     """Tasks beyond the interaction solve do not take a super-cell yet: each says so, naming the tables, exit 2."""

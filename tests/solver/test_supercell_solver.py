@@ -88,3 +88,24 @@ def test_speed_at_the_softest_supports_critical_speed_is_refused():
     st = SupercellTrack(track=TRACK, cell=Supercell(bays=5, supports=((0, soft),)))
     with pytest.raises(InputError, match="critical speed"):
         InteractionSolver(st, WHEEL, 300.0, 4)
+
+
+def test_crosscheck_of_a_hanging_sleeper_with_roughness(tmp_path):
+    """``fourail.cross_check`` on a super-cell case (hanging sleeper every 5 bays, a 0.2 m harmonic at 200 Hz):
+    both models take the super-cell; every line k c/(5L) up to 300 Hz, the roughness line among them, agrees
+    within 0.2 % of the largest component (5 elements per bay)."""
+    case = tmp_path / "case.toml"
+    case.write_text('[motion]\nspeed = 40.0\n[track]\ndamping = "viscous"\n[track.supercell]\nbays = 5\n'
+                    '[[track.supercell.sleepers]]\nindex = 0\nballast = { stiffness = 5e3 }\n'
+                    '[roughness]\ntype = "harmonic"\nwavelength = 0.2\namplitude = 5e-6\n[solver]\nharmonics = 45\n'
+                    "[timedomain]\nelements_per_bay = 5\nmax_frequency = 1000.0\nlead_in_max_frequency = 1000.0\n"
+                    "margin_bays = 60\nabsorbing_bays = 15\nperiods = 2\n")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        xc = fourail.cross_check(case, n_harmonics=22)
+    assert xc.fundamental_frequency == pytest.approx(40.0 / 3.0)
+    f = xc.frequency_hz
+    fs, td = np.abs(xc.fourier[0]), np.abs(xc.timedomain[0])
+    assert fs[np.argmin(np.abs(f - 200.0))] > 0.1 * xc.fourier_largest[0]  # the roughness line
+    assert np.max(np.abs(xc.fourier[0] - xc.timedomain[0])) <= 2e-3 * xc.fourier_largest[0]
+    assert np.all(np.isfinite(fs)) and np.all(np.isfinite(td))

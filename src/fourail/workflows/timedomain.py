@@ -184,21 +184,29 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
 
     if not (0 < threshold < 1):
         raise InputError(f"--threshold must be in (0, 1), got {threshold!r}")
-    case = as_case(case)
+    case = as_case(case, supercell=True)  # both models take the super-cell's sleepers, bays and dampers
     track, converted, settings, periods = _timedomain_setup(case)
     wheels = list(case.wheels)
     L = track.sleeper_spacing
+    if case.layout is not None:
+        from ..components.supercell import SupercellTrack
+
+        fs_track = SupercellTrack(track=track, cell=case.layout)
+        case.roughness.period_bays(fs_track.period)  # whole super-cells, before solving
+    else:
+        fs_track = track
     t0 = time.perf_counter()
-    fs = InteractionSolver(track, wheels, case.speed, settings=case.solver).solve(case.roughness)
+    fs = InteractionSolver(fs_track, wheels, case.speed, settings=case.solver).solve(case.roughness)
     t_fs = time.perf_counter() - t0
-    f1 = case.speed / (fs.period_bays * L) if fundamental_frequency is None else float(fundamental_frequency)
+    f1 = (case.speed / (fs.period_bays * fs.sleeper_spacing) if fundamental_frequency is None
+          else float(fundamental_frequency))
     smooth = case.roughness.is_smooth()
     n = reported_harmonics(None if smooth else case.roughness, case.speed, L, f1) if n_harmonics is None \
         else int(n_harmonics)
     report_to(report)(f"Fourier series: {t_fs:.2f} s; time-domain model up to {n} x {f1:.4g} Hz ...")
     t1 = time.perf_counter()
     td = run(track, wheels, case.speed, roughness=None if smooth else case.roughness, contact="linear",
-             fundamental_frequency=f1, settings=settings, periods=periods, progress=progress)
+             fundamental_frequency=f1, settings=settings, periods=periods, progress=progress, cell=case.layout)
     t_td = time.perf_counter() - t1
     p_td = np.array([[c.amplitude for c in comps] for comps in td.harmonics(f1, n)], dtype=complex)
     p_fs, largest = _fourier_harmonics(fs, f1, n)
