@@ -160,15 +160,19 @@ def _waves(cell: _Cell, om: np.ndarray, q: np.ndarray, s: np.ndarray, index: np.
     home = index[None, :] == s[:, None]
     with np.errstate(divide="ignore", invalid="ignore"):
         H = np.where(home, 0.0, receptance(bp2, beta))
-    ph = np.exp(1j * beta[:, None, :] * cell.x[None, :, None])  # (n, P, U)
-    return H, H[:, None, :] / ph, H[:, None, :] * ph, home
+    # e^{i beta_k x_p} = e^{i (q - s b_S) x_p} e^{i k b_S x_p}: a node part times an index part, no exp per entry
+    node = np.exp(1j * np.multiply.outer(q - s * cell.beta_s, cell.x))  # (n, P)
+    idx = np.exp(1j * np.multiply.outer(cell.x, index * cell.beta_s))  # (P, U)
+    Y = H[:, None, :] * node[:, :, None] * idx[None, :, :]
+    R = H[:, None, :] * np.conj(node)[:, :, None] * np.conj(idx)[None, :, :]  # real beta: 1/ph = conj(ph)
+    return H, R, Y, home
 
 
 def _node_block(cell: _Cell, vals, q, s, index):
     """Per-node entries over the index union: ``(R, C, hc, hr, free, home)`` with ``E = R^T C`` plus the rest."""
     om, T, b, a, den = vals
     H, R, Y, home = _waves(cell, om, q, s, index)
-    C = -np.einsum("npq,nqm->npm", T, Y) / cell.period
+    C = np.matmul(T, Y) * (-1.0 / cell.period)
     hc = -np.einsum("npk,np->nk", R, b) / den[:, None]
     hr = -np.einsum("nq,nqm->nm", a, Y) / den[:, None]
     hc = np.where(home, (cell.period / den)[:, None], hc)
