@@ -73,8 +73,7 @@ def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_
     assert [b["decay_rate_db_per_m"] for b in again["bands"]] == rates
 
 
-@pytest.mark.parametrize("command", [["passby"], ["sweep", "--speeds", "30,40"],
-                                     ["receptance", "--speed", "40"]])
+@pytest.mark.parametrize("command", [["passby"], ["sweep", "--speeds", "30,40"]])
 def test_tasks_without_a_super_cell_refuse_it_in_one_line(tmp_path, capsys, command):
     """Tasks beyond the interaction solve do not take a super-cell yet: each says so, naming the tables, exit 2."""
     path = tmp_path / "case.toml"
@@ -200,3 +199,21 @@ def test_bands_of_identical_bays_are_the_periodic_tracks(tmp_path):
         assert np.allclose(fa.frequency_hz, fb.frequency_hz)
         ma, mb = 10 ** (np.array(fa.level_db) / 10), 10 ** (np.array(fb.level_db) / 10)
         assert np.max(np.abs(ma - mb)) <= 1e-5 * np.max(ma)
+
+
+def test_moving_receptance_of_identical_bays(tmp_path, capsys):
+    """``fourail receptance --speed`` on a super-cell of 2 identical bays: order 0 is the periodic track's (2e-8
+    of it, the quadrature against the residue method), order 1 of c/S_L (half the sleeper-passing frequency)
+    vanishes, order 2 is the periodic order 1; the super-cell is named."""
+    cell = tmp_path / "cell.toml"
+    cell.write_text("[track.supercell]\nbays = 2\n")
+    code, out, _ = _run(capsys, "receptance", str(cell), "--speed", "40", "--frequencies", "100,700",
+                        "--orders=0:2", "--json")
+    assert code == 0
+    doc = json.loads(out)
+    assert doc["supercell_length_m"] == pytest.approx(1.2)
+    r = np.array(doc["real"]) + 1j * np.array(doc["imag"])  # (frequencies, orders)
+    ref = fourail.compute_receptance(None, [100.0, 700.0], speed=40.0, orders=[0, 1]).values
+    assert np.max(np.abs(r[:, 0] - ref[:, 0])) <= 2e-8 * np.max(np.abs(ref[:, 0]))
+    assert np.max(np.abs(r[:, 1])) <= 1e-12 * np.max(np.abs(ref[:, 0]))
+    assert np.max(np.abs(r[:, 2] - ref[:, 1])) <= 2e-8 * np.max(np.abs(ref[:, 0]))

@@ -63,6 +63,10 @@ class PassEnergies:
     sleeper_by_index, ballast_force_by_index : numpy.ndarray or None
         A super-cell track's sleepers one by one, ``(S, bands)``: row ``j`` is sleeper ``j`` of every
         super-cell (``sleeper`` and ``ballast_force`` are their means); None on a periodic track.
+    damper_velocity, damper_force : numpy.ndarray or None
+        A super-cell track's rail dampers, ``(dampers, bands)``: ``<int v_d^2 dt>`` of each damper's mass
+        [m^2/s] and ``<int F_d^2 dt>`` of the force its spring puts on the rail [N^2 s] (``Z w``); None without
+        dampers.
     """
 
     band_numbers: np.ndarray
@@ -72,6 +76,8 @@ class PassEnergies:
     converged: bool
     sleeper_by_index: np.ndarray | None = None
     ballast_force_by_index: np.ndarray | None = None
+    damper_velocity: np.ndarray | None = None
+    damper_force: np.ndarray | None = None
 
 
 def _phased_loads(result):
@@ -173,7 +179,9 @@ class _SupercellIntegrand(_Integrand):
     A load set ``Pi_m`` at ``beta_m = q + m b_S`` gives the free rail's displacement ``h_p = sum_m H_m Pi_m
     e^{i beta_m x_p}`` at the elements, their displacements ``u = (I + G D_k)^-1 h`` (``G`` the phased lattice
     sum with its home wave, at the zone wavenumber of ``q``), their forces ``D_k u``, and the rail's waves
-    ``X_k = H_k Pi_k - (1/S_L) H_k sum_p e^{-i beta_k x_p} k_p u_p``; sleeper ``j`` moves with ``T_j u_j``.
+    ``X_k = H_k Pi_k - (1/S_L) H_k sum_p e^{-i beta_k x_p} k_p u_p``; sleeper ``j`` moves with ``T_j u_j``,
+    damper ``d``'s mass with ``k_d* u_d / (k_d* - m_d omega^2)`` and its spring's force on the rail is ``Z_d u_d``.
+    Outputs ``[rail, sleeper mean, ballast mean, sleeper j..., ballast j..., damper mass d..., damper force d...]``.
     """
 
     def __init__(self, track, result, patch_half_length, weighting, extra_orders):
@@ -204,7 +212,7 @@ class _SupercellIntegrand(_Integrand):
         delta = (x[:, None] - x[None, :]).ravel()
         phase = np.exp(1j * np.multiply.outer(om / c, self.a))
         rail = np.zeros(om.shape)
-        u2 = np.zeros((om.size, S))
+        u2 = np.zeros((om.size, P))
         for n in self.live:
             sg = self.sig[n]
             q = sg * b0 - om / c
@@ -225,7 +233,7 @@ class _SupercellIntegrand(_Integrand):
             X = -(H / Lam) * np.einsum("np,nkp->nk", f, np.exp(-1j * beta[:, :, None] * x[None, None, :]))
             X[:, self.loaded] += H[:, self.loaded] * Pi
             rail += np.einsum("ij,ij->i", X.real, X.real) + np.einsum("ij,ij->i", X.imag, X.imag)
-            u2 += np.abs(u[:, :S]) ** 2
+            u2 += np.abs(u) ** 2
         w2 = om**2
         sl = np.empty((om.size, S))
         bf = np.empty((om.size, S))
@@ -235,8 +243,15 @@ class _SupercellIntegrand(_Integrand):
             T = kp / (kp + kb - sup.sleeper_mass * om**2)
             sl[:, j] = w2 * u2[:, j] * np.abs(T) ** 2
             bf[:, j] = u2[:, j] * np.abs(T * kb) ** 2
+        D = P - S
+        dv = np.empty((om.size, D))
+        dfc = np.empty((om.size, D))
+        for i, d in enumerate(tr.cell.dampers):
+            k = d.stiffness * base.damping.factor(d.loss_factor, om)
+            dv[:, i] = w2 * u2[:, S + i] * np.abs(k / (k - d.mass * om**2)) ** 2
+            dfc[:, i] = u2[:, S + i] * np.abs(kd[:, S + i]) ** 2
         return np.concatenate([(w2 * rail)[:, None], sl.mean(axis=1, keepdims=True),
-                               bf.mean(axis=1, keepdims=True), sl, bf], axis=1)
+                               bf.mean(axis=1, keepdims=True), sl, bf, dv, dfc], axis=1)
 
 
 def _integrand(track, result, patch_half_length, weighting, extra_orders) -> _Integrand:
@@ -249,8 +264,10 @@ def _integrand(track, result, patch_half_length, weighting, extra_orders) -> _In
 def _packed(bands: np.ndarray, f: _Integrand, values: np.ndarray, converged: bool) -> PassEnergies:
     """`PassEnergies` of the band integrals ``values`` ``(Q, bands)`` of `f`'s outputs."""
     if isinstance(f, _SupercellIntegrand):
-        S = f.S
-        return PassEnergies(bands, values[0], values[1], values[2], converged, values[3:3 + S], values[3 + S:])
+        S, D = f.S, f.x.size - f.S
+        dampers = (values[3 + 2 * S:3 + 2 * S + D], values[3 + 2 * S + D:]) if D else (None, None)
+        return PassEnergies(bands, values[0], values[1], values[2], converged, values[3:3 + S],
+                            values[3 + S:3 + 2 * S], *dampers)
     return PassEnergies(bands, values[0], values[1] if f.sleepers else None, values[2] if f.sleepers else None,
                         converged)
 

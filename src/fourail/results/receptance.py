@@ -38,6 +38,8 @@ class Receptances(Outputs):
     orders : numpy.ndarray or None (orders ``m`` of the moving-load receptance)
     offset : float (observation point ``d`` [m] ahead of the moving load)
     inputs : Inputs or None (the case)
+    supercell_length : float or None
+        Of a super-cell track's moving-load receptance: ``S_L`` [m], the orders ``m`` are harmonics of ``c/S_L``.
     """
 
     frequency_hz: np.ndarray
@@ -48,6 +50,7 @@ class Receptances(Outputs):
     orders: np.ndarray | None = None
     offset: float = 0.0
     inputs: Inputs | None = field(default=None, repr=False)
+    supercell_length: float | None = None
 
     FILES = {".json": "receptance.json", ".csv": "receptance.csv", ".png": "receptance.png"}
     COMMAND = "receptance"
@@ -79,7 +82,8 @@ class Receptances(Outputs):
         f = self.frequency_hz.tolist()
         r = self.values
         if self.moving:
-            return {"frequency_hz": f, "speed_m_s": float(self.speed), "offset_m": float(self.offset),
+            cell = {} if self.supercell_length is None else {"supercell_length_m": self.supercell_length}
+            return {"frequency_hz": f, "speed_m_s": float(self.speed), "offset_m": float(self.offset), **cell,
                     "orders": self.orders.tolist(), "real": r.real.tolist(), "imag": r.imag.tolist()}
         return {"frequency_hz": f,
                 "force_position_m": None if self.force_position is None else float(self.force_position),
@@ -116,7 +120,10 @@ class Receptances(Outputs):
         """The table ``fourail receptance`` prints (magnitudes; phases of the stationary receptance)."""
         f, v = self.frequency_hz, self.values
         if self.moving:
-            lines = [f"speed {self.speed:g} m/s, offset d = {self.offset:g} m; |r_m| [m/N]",
+            cell = ("" if self.supercell_length is None else
+                    f"; orders m of c/S_L = {self.speed / self.supercell_length:.4g} Hz (super-cell "
+                    f"{self.supercell_length:g} m)")
+            lines = [f"speed {self.speed:g} m/s, offset d = {self.offset:g} m{cell}; |r_m| [m/N]",
                      f"{'frequency [Hz]':>15}" + "".join(f"{'m=' + str(m):>14}" for m in self.orders)]
             lines += [f"{fi:15.4f}" + "".join(f"{abs(x):14.4e}" for x in v[i]) for i, fi in enumerate(f)]
             return "\n".join(lines)

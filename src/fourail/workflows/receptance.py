@@ -44,7 +44,7 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
     -------
     Receptances
     """
-    case = as_case(case, supercell=speed is None)  # a super-cell track: stationary receptances only, so far
+    case = as_case(case, supercell=True)  # a super-cell track: moving-load orders in harmonics of c/S_L
     track = case.track
     f = check_finite_array("frequencies", np.atleast_1d(np.asarray(frequencies, dtype=float)))
     if speed is None:
@@ -71,5 +71,6 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
         raise InputError("--positions applies to stationary receptances; with --speed use --offset")
     orders = np.atleast_1d(np.asarray(orders, dtype=int))
     report_to(report)(f"moving-load receptances at {speed:g} m/s for {f.size} frequencies ...")
-    r = moving_receptance(track, speed, 2 * math.pi * f, orders, offset, case.solver)
-    return Receptances(f, r, speed=float(speed), orders=orders, offset=float(offset), inputs=Inputs.of(case))
+    r = moving_receptance(case.layout_track, speed, 2 * math.pi * f, orders, offset, case.solver)
+    return Receptances(f, r, speed=float(speed), orders=orders, offset=float(offset), inputs=Inputs.of(case),
+                       supercell_length=None if case.layout is None else case.layout_track.length)
