@@ -36,7 +36,7 @@ def test_identical_sleepers_give_the_periodic_integrands():
     got = _solve(st, WHEELS, 40.0, 24, rough, SolverSettings(extra_segments=48))
     om = 2 * np.pi * np.linspace(60.0, 900.0, 50)
     a = _integrand(TRACK, ref, None, "uniform", 24)(om)
-    b = _integrand(st, got, None, "uniform", 48)(om)
+    b = _integrand(st, got, None, "uniform", 24)(om)  # 24 orders of 2 pi/L: 48 of 2 pi/S_L
     err = np.max(np.abs(a - b[:, :3]), axis=0) / np.max(np.abs(a), axis=0)
     assert err[0] <= 1e-5 and err[1] <= 1e-6 and err[2] <= 1e-6, err
     assert np.max(np.abs(b[:, 3] - b[:, 4])) > 1e-3 * np.max(b[:, 3])

@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike
 from ..bands import band_centre, band_edges
 from ..components.track import DiscreteSupport, Track
 from ..errors import InputError
-from ._beam import BeamProperties, lattice_sum, receptance
+from ._beam import BeamProperties, dynamic_stiffness, lattice_sum, receptance
 from ._gauss_kronrod import KRONROD_WEIGHTS, adaptive_gauss_kronrod
 
 __all__ = ["PassEnergies", "pass_energies", "EXTRA_ORDERS"]
@@ -200,38 +200,62 @@ class _SupercellIntegrand(_Integrand):
         cols += [d.stiffness_on_rail(om, tr.damping) for d in tr.cell.dampers]
         return np.stack([np.broadcast_to(np.asarray(c, complex), om.shape) for c in cols], axis=-1)
 
-    def __call__(self, om: np.ndarray) -> np.ndarray:
+    def response(self, n: int, om: np.ndarray, bp, bp2, kd: np.ndarray, phase: np.ndarray):
+        """Block `n` at ``omega > 0``: the elements' displacements ``u`` ``(nodes, P)`` and the rail's wave
+        amplitudes ``X`` ``(nodes, len(p))`` (at ``beta_p = q + p b_S``, ``q = sigma b_S - omega/c``), per unit
+        ``1/c`` of the fixed-frame spectrum.
+
+        The home wave (``beta = qz``, the zone wavenumber of ``q``; singular where the free rail resonates, and
+        as ``q, omega -> 0``) is split off by Sherman-Morrison: with ``A' = I + G' D_k`` (``G'`` without it),
+        ``w' = A'^-1 h'`` (``h'`` the other loads' free-rail displacement at the elements), ``v = A'^-1 g^_h``,
+        ``gamma = g_h^T D_k v`` and ``den = S_L D(qz) + gamma``: ``X_h = (S_L Pi_h - g_h^T D_k w') / den`` and
+        ``u = w' + X_h v``, finite everywhere.
+        """
         from ._phased_lattice import phased_lattice_sum
 
-        tr, c, b0, Lam, x, S = self.track, self.c, self.b0, self.L, self.x, self.S
+        b0, Lam, x = self.b0, self.L, self.x
+        P = x.size
+        sg = self.sig[n]
+        q = sg * b0 - om / self.c
+        j = np.round(q / b0)
+        qz = q - j * b0
+        beta = q[:, None] + self.p[None, :] * b0
+        home = self.p[None, :] == -j[:, None]  # beta_p = qz
+        with np.errstate(divide="ignore", invalid="ignore"):
+            H = np.where(home, 0.0, receptance(bp2, beta))
+        Pi = phase @ self.B[n]
+        if self.patch is not None:
+            Pi = Pi * self._spread(beta[:, self.loaded], sg, om)
+        Pi_h = np.sum(np.where(home[:, self.loaded], Pi, 0.0), axis=1)
+        e = np.exp(1j * np.multiply.outer(beta, x))  # (nodes, orders, P): e^{i beta_p x_e}
+        h = np.einsum("nm,nme->ne", H[:, self.loaded] * Pi, e[:, self.loaded])
+        delta = (x[:, None] - x[None, :]).ravel()
+        G = phased_lattice_sum(bp, qz, delta, Lam).reshape(om.size, P, P) / Lam
+        A = np.eye(P)[None] + G * kd[:, None, :]
+        gh = np.exp(1j * np.multiply.outer(qz, x))
+        sol = np.linalg.solve(A, np.stack([h, gh], axis=-1))
+        w, v = sol[..., 0], sol[..., 1]
+        Dh = dynamic_stiffness(bp, qz)
+        gamma = np.einsum("ne,ne->n", np.conj(gh) * kd, v)
+        Xh = (Lam * Pi_h - np.einsum("ne,ne->n", np.conj(gh) * kd, w)) / (Lam * Dh + gamma)
+        u = w + Xh[:, None] * v
+        f = kd * u
+        X = -(H / Lam) * np.einsum("ne,npe->np", f, np.conj(e))
+        X[:, self.loaded] += H[:, self.loaded] * Pi
+        X = np.where(home, Xh[:, None], X)
+        return u, X
+
+    def __call__(self, om: np.ndarray) -> np.ndarray:
+        tr, S, P = self.track, self.S, self.x.size
         base = tr.track
         bp = BeamProperties(base, om)
         bp2 = bp.with_arrays(om[:, None], bp.EI[:, None], bp.GA[:, None])
         kd = self._stiffness(om)  # (nodes, P)
-        P = x.size
-        delta = (x[:, None] - x[None, :]).ravel()
-        phase = np.exp(1j * np.multiply.outer(om / c, self.a))
+        phase = np.exp(1j * np.multiply.outer(om / self.c, self.a))
         rail = np.zeros(om.shape)
         u2 = np.zeros((om.size, P))
         for n in self.live:
-            sg = self.sig[n]
-            q = sg * b0 - om / c
-            beta = q[:, None] + self.p[None, :] * b0
-            H = receptance(bp2, beta)
-            Pi = phase @ self.B[n]
-            if self.patch is not None:
-                Pi = Pi * self._spread(beta[:, self.loaded], sg, om)
-            bl = beta[:, self.loaded]
-            h = np.einsum("nm,nmp->np", H[:, self.loaded] * Pi, np.exp(1j * bl[:, :, None] * x[None, None, :]))
-            qz = q - np.round(q / b0) * b0
-            G = phased_lattice_sum(bp, qz, delta, Lam, home=True).reshape(om.size, P, P) / Lam
-            # the phases of G are those of qz; the loads' of q: e^{i q x} = e^{i qz x} e^{i (q - qz) x} is a
-            # whole number of b_S, periodic over S_L: the elements see h as computed
-            A = np.eye(P)[None] + G * kd[:, None, :]
-            u = np.linalg.solve(A, h[:, :, None])[:, :, 0]
-            f = kd * u
-            X = -(H / Lam) * np.einsum("np,nkp->nk", f, np.exp(-1j * beta[:, :, None] * x[None, None, :]))
-            X[:, self.loaded] += H[:, self.loaded] * Pi
+            u, X = self.response(n, om, bp, bp2, kd, phase)
             rail += np.einsum("ij,ij->i", X.real, X.real) + np.einsum("ij,ij->i", X.imag, X.imag)
             u2 += np.abs(u) ** 2
         w2 = om**2
@@ -257,8 +281,9 @@ class _SupercellIntegrand(_Integrand):
 def _integrand(track, result, patch_half_length, weighting, extra_orders) -> _Integrand:
     from ..components.supercell import SupercellTrack
 
-    cls = _SupercellIntegrand if isinstance(track, SupercellTrack) else _Integrand
-    return cls(track, result, patch_half_length, weighting, extra_orders)
+    if isinstance(track, SupercellTrack):  # extra orders of 2 pi/L: S times as many of 2 pi/S_L
+        return _SupercellIntegrand(track, result, patch_half_length, weighting, extra_orders * track.cell.bays)
+    return _Integrand(track, result, patch_half_length, weighting, extra_orders)
 
 
 def _packed(bands: np.ndarray, f: _Integrand, values: np.ndarray, converged: bool) -> PassEnergies:
@@ -295,7 +320,8 @@ def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_l
     rtol : float
         Relative tolerance of each band integral.
     extra_orders : int
-        Rail wavenumber orders beyond ``-K..K``.
+        Rail wavenumber orders beyond ``-K..K`` (of ``2 pi/L``; a super-cell track keeps ``S`` times as many of
+        ``2 pi/S_L``).
     max_panels : int
         Most quadrature panels over all bands (per group of blocks).
     progress : callable, optional

@@ -52,7 +52,8 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     case : Case, case-file path, or None for the default case
     positions : sequence of float (rail points ``x`` [m])
     sleepers : sequence of int
-        Sleeper indices ``j`` (``x = jL``).
+        Sleeper indices ``j`` (``x = jL``; on a super-cell track sleeper ``j mod S`` of super-cell ``j // S``,
+        each with its own support: `fourail.track_response.supercell_passby`).
     extra_orders : int (response orders kept beyond ``+-K``, 0..100)
     samples_per_bay : int, optional (time samples per ``L/c``; default ``4 (K + extra_orders) + 4``)
     margin_bays : float
@@ -70,13 +71,25 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     from ..solver.interaction import InteractionSolver
     from ..track_response.fixed_points import check_passby, passby
 
-    case = as_case(case)
-    check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
-                 extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays,
-                 period_bays=case.roughness.period_bays(case.track.sleeper_spacing))
+    case = as_case(case, supercell=True)  # a super-cell track: every sleeper with its own support
+    track = case.layout_track
+    if case.layout is None:
+        check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
+                     extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays,
+                     period_bays=case.roughness.period_bays(case.track.sleeper_spacing))
+    else:
+        case.roughness.period_bays(track.period)  # whole super-cells, before solving
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
-    result = InteractionSolver(case.track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
-    pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders, samples_per_bay=samples_per_bay,
-                margin_bays=margin_bays, fmin=fmin, fmax=fmax, settings=case.solver, progress=progress)
+    result = InteractionSolver(track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
+    if case.layout is None:
+        pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders,
+                    samples_per_bay=samples_per_bay, margin_bays=margin_bays, fmin=fmin, fmax=fmax,
+                    settings=case.solver, progress=progress)
+    else:
+        from ..track_response.supercell_passby import supercell_passby
+
+        pb = supercell_passby(track, result, positions, sleepers, extra_orders=extra_orders,
+                              samples_per_bay=samples_per_bay, margin_bays=margin_bays, fmin=fmin, fmax=fmax,
+                              progress=progress)
     solved = tuple(result.warnings())  # the interaction's own (truncation, contact loss), with their categories
     return replace(pb, notes=solved + tuple(n for n in pb.notes if n not in solved), inputs=Inputs.of(case))

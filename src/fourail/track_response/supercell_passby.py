@@ -1,0 +1,203 @@
+"""Pass-by on a super-cell track: every sleeper's own pad, sleeper and ballast, from the fixed-frame spectra.
+
+On a super-cell track (`fourail.components.SupercellTrack`) the responses at fixed points are synthesised from
+the fixed-frame spectrum of the solved series (``docs/theory.md`` Sections 10 and 11): every coefficient
+``P[sigma, m, l]`` reaches the fixed-frame frequency ``omega`` at ``beta_m = (m + sigma) b_S - omega/c``, the
+super-cell's Floquet response gives the rail's waves ``X_k`` and the elements' displacements ``u_e``
+(`fourail.receptance.passage`), and
+
+    w(x, omega) = (1/c) sum_sigma sum_k X_k e^{i beta_k x},    w(x_j, omega) = (1/c) sum_sigma u_e e^{i q i S_L}
+
+for sleeper ``j`` = element ``e`` of super-cell ``i`` (``q = sigma b_S - omega/c``). The histories are the inverse
+transform on a grid of ``2 pi / T`` over a window ``T`` twice the record (what lies beyond it folds back, as the
+record's own length leaves out the far approach). Sleeper ``j`` moves with ``T_e = k_P/(k_P + k_B - m_S omega^2)``
+times the rail above it; the pad's force is ``k_P (1 - T_e)``, the ballast's ``k_B T_e`` times it (total, elastic
+and damping, compression positive). SI units, displacements downwards.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Callable
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..components.supercell import SupercellTrack
+from ..errors import InputError
+from ..resources import check_memory
+from ..validation import check_range
+
+__all__ = ["supercell_passby"]
+
+_CHUNK = 512  # frequencies evaluated at once
+
+
+def _sleeper_positions(track: SupercellTrack, j: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Positions [m] of sleepers ``j``, their element ``e = j mod S`` and super-cell ``i = j // S``."""
+    S = track.cell.bays
+    e, i = np.mod(j, S), np.floor_divide(j, S)
+    return i * track.length + track.sleeper_positions[e], e, i
+
+
+def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = (), sleepers: ArrayLike = (), *,
+                     samples_per_bay: int | None = None, margin_bays: float = 30.0, extra_orders: int = 8,
+                     fmin: float = 20.0, fmax: float = 5000.0, progress: Callable[[float], None] | None = None,
+                     vehicle_length: float | None = None) -> Any:
+    """Rail, pad, sleeper and ballast responses at fixed points of a super-cell track over a whole pass-by.
+
+    Parameters
+    ----------
+    track : SupercellTrack
+        The track the interaction was solved on.
+    result : InteractionResult
+        A solved interaction on it (any wheels, roughness, speed).
+    positions, sleepers : array_like
+        Rail points [m] and sleeper indices ``j`` (sleeper ``j mod S`` of super-cell ``j // S``), within 1000
+        bays of the wheels.
+    samples_per_bay : int, optional
+        Time samples per ``L/c`` (``L`` the mean bay); default ``4 (K/S + extra_orders) + 4``.
+    margin_bays : float
+        The record starts when the first wheel is this many bays ahead of the first point and ends when the
+        last is as far past the last point.
+    extra_orders : int
+        Rail wavenumber orders of ``2 pi/L`` kept beyond the loads' (``S`` times as many of ``2 pi/S_L``), 0..100.
+    fmin, fmax : float
+        Range [Hz] of the 1/3-octave band levels.
+    progress : callable, optional (called with the fraction done)
+    vehicle_length : float, optional
+        As `fourail.track_response.passby`.
+
+    Returns
+    -------
+    PassBy
+    """
+    from ..bands import band_numbers
+    from ..components.track import Track
+    from ..receptance._beam import BeamProperties
+    from ..receptance.passage import _integrand, pass_energies
+    from ..results.band_roughness import shortest_roughness_wavelength
+    from .fixed_points import DENSITY_BANDS, PassBy, check_points
+    from ..bands import band_centre, band_edges
+
+    if not isinstance(track, SupercellTrack):
+        raise InputError(f"track must be a SupercellTrack, got {type(track).__name__}")
+    if abs(track.period - result.sleeper_spacing) > 1e-12 * track.period:
+        raise InputError(f"track period {track.period:g} m differs from the result's {result.sleeper_spacing:g} m")
+    if (isinstance(extra_orders, bool) or not isinstance(extra_orders, (int, np.integer))
+            or not 0 <= extra_orders <= 100):
+        raise InputError(f"extra_orders (--extra-orders) must be an integer in 0..100, got {extra_orders!r}")
+    base: Track = track.track
+    S, Lam = track.cell.bays, track.length
+    Lm = Lam / S  # the mean bay
+    c, K = result.speed, result.harmonics
+    a = result.positions
+    mean = base.with_sleeper_spacing(Lm) if abs(Lm - base.sleeper_spacing) > 1e-12 else base
+    x, j = check_points(mean, a, positions, sleepers, float(margin_bays))
+    if x.size + j.size == 0:
+        raise InputError("passby needs at least one --positions point or --sleepers index")
+    spb = int(samples_per_bay) if samples_per_bay is not None else 4 * (-(-K // S) + extra_orders) + 4
+    if spb < 8:
+        raise InputError(f"samples_per_bay must be >= 8, got {samples_per_bay!r}")
+    xj, e, icell = _sleeper_positions(track, j)
+    pts = np.concatenate([x, xj])
+    dt = Lm / (c * spb)
+    t0 = (pts.min() - margin_bays * Lm - a.max()) / c
+    t1 = (pts.max() + margin_bays * Lm - a.min()) / c
+    n = int(math.ceil((t1 - t0) / dt)) + 1
+    nfft = 1 << int(math.ceil(math.log2(2 * n)))
+    check_memory(f"the pass-by spectra ({nfft // 2 + 1} frequencies at {pts.size} points)",
+                 48.0 * (nfft // 2 + 1) * (pts.size + 4 * j.size) + 32.0 * _CHUNK * (2 * K + 1) * 48 * S,
+                 "give fewer --positions/--sleepers, points closer to the wheels or fewer samples per bay")
+    T = nfft * dt
+    om = 2 * math.pi * np.arange(nfft // 2 + 1) / T
+    om[0] = 1e-6 * om[1]  # the mean: the limit omega -> 0+ (its real part)
+    f = _integrand(track, result, None, "uniform", int(extra_orders))
+    top = float(f.p.max()) * f.b0 * c  # the waves kept reach (K + extra S) b_S c
+    Wx = np.zeros((om.size, x.size), dtype=complex)
+    We = np.zeros((om.size, j.size), dtype=complex)
+    live = [k for k in range(om.size) if om[k] <= top]
+    for lo in range(0, len(live), _CHUNK):
+        sel = np.array(live[lo:lo + _CHUNK])
+        o = om[sel]
+        bp = BeamProperties(base, o)
+        bp2 = bp.with_arrays(o[:, None], bp.EI[:, None], bp.GA[:, None])
+        kd = f._stiffness(o)
+        phase = np.exp(1j * np.multiply.outer(o / c, a))
+        for blk in f.live:
+            u, X = f.response(blk, o, bp, bp2, kd, phase)
+            q = f.sig[blk] * f.b0 - o / c
+            beta = q[:, None] + f.p[None, :] * f.b0
+            if x.size:
+                Wx[sel] += np.einsum("np,npx->nx", X, np.exp(1j * beta[:, :, None] * x[None, None, :]))
+            if j.size:
+                We[sel] += u[:, e] * np.exp(1j * np.multiply.outer(q, icell * Lam))
+        if progress is not None:
+            progress(min(0.99, (lo + sel.size) / max(1, len(live))))
+    Wx /= c
+    We /= c
+    shift = np.exp(1j * om * t0)  # the record's first sample at t0
+    iw = 1j * om
+
+    def history(W):
+        return np.fft.irfft(W * shift[:, None], nfft, axis=0)[:n].T / dt
+
+    t = t0 + dt * np.arange(n)
+    disp, vel, acc = (history(Wx * g[:, None]) for g in (np.ones_like(iw), iw, iw**2))
+    names = ("sleeper_displacement", "pad_force", "ballast_force", "sleeper_velocity", "sleeper_acceleration")
+    sup: dict[str, np.ndarray] = {k: np.zeros((j.size, n)) for k in names}
+    static = np.zeros(j.size)
+    if j.size:
+        Ts, kp_e, kb_e = (np.zeros((om.size, j.size), dtype=complex) for _ in range(3))
+        for col, ee in enumerate(e):
+            s_ = track.support(int(ee))
+            kp, kb = s_.pad.dynamic(om, base.damping), s_.ballast.dynamic(om, base.damping)
+            Ts[:, col] = kp / (kp + kb - s_.sleeper_mass * om**2)
+            kp_e[:, col], kb_e[:, col] = kp, kb
+        Ws = Ts * We
+        sup = {"sleeper_displacement": history(Ws), "pad_force": history(kp_e * (We - Ws)),
+               "ballast_force": history(kb_e * Ws), "sleeper_velocity": history(iw[:, None] * Ws),
+               "sleeper_acceleration": history(iw[:, None] ** 2 * Ws)}
+        static = _static_peaks(track, result, xj, e, t)
+    asked = band_numbers(fmin, fmax)
+    bands = asked[asked <= math.floor(10 * math.log10(0.5 / dt / 1.12))]
+    notes = [] if bands.size == asked.size else [
+        f"no band levels above {0.5 / dt:.4g} Hz (the record's Nyquist frequency); raise samples_per_bay"]
+    if base.damping.kind == "hysteretic":
+        notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
+                     "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
+    notes.append(f"super-cell track ({S} bays, {Lam:g} m): histories from the fixed-frame spectra of the series, "
+                 f"{nfft // 2 + 1} frequencies to {top / (2 * math.pi):.4g} Hz")
+    lv = float(np.ptp(a)) + 5.0 if vehicle_length is None else check_range("vehicle_length", vehicle_length, 1.0,
+                                                                           1000.0, "m")
+    limit = K * c / Lam
+    hi = np.atleast_1d(band_edges(np.atleast_1d(band_centre(DENSITY_BANDS)))[1])
+    dbands = DENSITY_BANDS[hi <= limit]
+    energy = pass_energies(track, result, dbands).ballast_force / Lm if dbands.size else np.zeros(0)
+    return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, disp, vel, acc, j, xj,
+                  sup["pad_force"], sup["ballast_force"], sup["sleeper_displacement"], sup["sleeper_velocity"],
+                  sup["sleeper_acceleration"], static, static, bands, tuple(notes),
+                  shortest_wavelength_m=shortest_roughness_wavelength(result), density_band_numbers=dbands,
+                  ballast_force_energy=energy, vehicle_length_m=lv)
+
+
+def _static_peaks(track: SupercellTrack, result: Any, xj: np.ndarray, e: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Peak static support force [N] of each sleeper over the record, ``k_s,e(0) sum_l W_l alpha(x_j, a_l + c t; 0)``:
+    the influence line of a load at the sleeper (reciprocity) tabulated every 2 cm over +-15 m (it decays as
+    ``e^{-beta |x|}``, ``beta ~ 1/m``), a cubic spline between, at every sample of the record."""
+    from scipy.interpolate import CubicSpline
+
+    from ..receptance.supercell import supercell_transfer_receptance
+
+    W = np.array([w.static_load for w in result.wheels])
+    a = result.positions
+    reach = 15.0
+    xi = np.linspace(-reach, reach, 1501)
+    out = np.zeros(xj.size)
+    for col, (x0, ee) in enumerate(zip(xj, e)):
+        ks = float(track.support_stiffness(int(ee), np.array([0.0]))[0].real)
+        line = CubicSpline(xi, supercell_transfer_receptance(track, [0.0], x0 + xi, x0)[0].real)
+        d = a[:, None] + result.speed * t[None, :] - x0
+        alpha = np.where(np.abs(d) <= reach, line(np.clip(d, -reach, reach)), 0.0)
+        out[col] = ks * np.max(W @ alpha)
+    return out
