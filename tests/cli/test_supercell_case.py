@@ -73,7 +73,7 @@ def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_
     assert [b["decay_rate_db_per_m"] for b in again["bands"]] == rates
 
 
-@pytest.mark.parametrize("command", [["passby"], ["sweep", "--speeds", "30,40"]])
+@pytest.mark.parametrize("command", [["sweep", "--speeds", "30,40"]])
 def test_tasks_without_a_super_cell_refuse_it_in_one_line(tmp_path, capsys, command):
     """Tasks beyond the interaction solve do not take a super-cell yet: each says so, naming the tables, exit 2."""
     path = tmp_path / "case.toml"
@@ -217,3 +217,20 @@ def test_moving_receptance_of_identical_bays(tmp_path, capsys):
     assert np.max(np.abs(r[:, 0] - ref[:, 0])) <= 2e-8 * np.max(np.abs(ref[:, 0]))
     assert np.max(np.abs(r[:, 1])) <= 1e-12 * np.max(np.abs(ref[:, 0]))
     assert np.max(np.abs(r[:, 2] - ref[:, 1])) <= 2e-8 * np.max(np.abs(ref[:, 0]))
+
+
+def test_passby_of_the_super_cell_case(tmp_path, capsys):
+    """``fourail passby`` of the super-cell case: every sleeper asked for with its own support at its own place
+    (uneven bays: sleeper 5 at 3.05 m, sleeper 0 of the next super-cell), the hanging one carrying almost nothing,
+    its neighbours more than the others; the files written."""
+    path = tmp_path / "case.toml"
+    path.write_text(CASE + "[solver]\nharmonics = 30\n")
+    code, out, _ = _run(capsys, "passby", str(path), "--sleepers", "0,1,2,4,5", "--positions", "0.3",
+                        "--out", str(tmp_path / "pb"))
+    assert code == 0, out
+    pb = fourail.compute_passby(path, positions=[0.3], sleepers=[0, 1, 2, 4, 5])
+    assert np.allclose(pb.sleeper_x_m, [0.0, 0.6, 1.2, 2.4, 3.05])
+    peak = pb.ballast_force.max(axis=1)
+    assert peak[0] < 1e-3 * peak[1] and peak[4] < 1e-3 * peak[1]  # the hanging sleeper, here and a cell on
+    assert min(peak[1], peak[3]) > peak[2]  # its neighbours carry more
+    assert (tmp_path / "pb" / "passby.json").exists() and (tmp_path / "pb" / "ballast_force.png").exists()

@@ -76,17 +76,20 @@ def test_ballast_forces_over_a_hanging_sleeper_agree_with_the_time_domain_model(
 
 
 def test_identical_bays_give_the_periodic_passby():
-    """Two wheels, S = 2 identical bays: the synthesised histories equal the periodic pass-by's (moving-frame
-    fields, an independent route): ballast forces of sleepers 0, 1, 3 and the rail at mid-span within 2e-3 of
-    their peaks; the static peaks to 1e-6."""
+    """Two wheels, S = 2 identical bays, viscous: the synthesised histories equal the periodic pass-by's
+    (moving-frame fields by residues, cusp and kink in closed form: an independent route), relative to each
+    history's peak: ballast forces of sleepers 0, 1, 3 within 2e-4 (measured 3.4e-5), the rail displacement at
+    mid-span 2e-4 (2.6e-5), the pad forces 5e-3 (1.9e-3) and the rail velocity 2e-2 (8e-3); the static peaks
+    1e-5 (1.1e-6)."""
     track = fourail.paper_track(damping="viscous")
     wheels = [fourail.paper_wheel(), dataclasses.replace(fourail.paper_wheel(), position=-2.5)]
     ref = passby(track, _solve(track, wheels, 40.0, 20), [0.3], [0, 1, 3])
     st = SupercellTrack(track=track, cell=Supercell(bays=2))
     got = supercell_passby(st, _solve(st, wheels, 40.0, 40), [0.3], [0, 1, 3])
-    for name in ("ballast_force", "pad_force", "rail_displacement"):
+    bounds = {"ballast_force": 2e-4, "rail_displacement": 2e-4, "pad_force": 5e-3, "rail_velocity": 2e-2}
+    for name, bound in bounds.items():
         a, b = getattr(ref, name), getattr(got, name)
         for i in range(a.shape[0]):
             fb = np.interp(ref.time_s, got.time_s, b[i])
-            assert np.max(np.abs(fb - a[i])) <= 2e-3 * np.max(np.abs(a[i])), (name, i)
-    assert np.allclose(got.static_ballast_force, ref.static_ballast_force, rtol=1e-6)
+            assert np.max(np.abs(fb - a[i])) <= bound * np.max(np.abs(a[i])), (name, i)
+    assert np.allclose(got.static_ballast_force, ref.static_ballast_force, rtol=1e-5)

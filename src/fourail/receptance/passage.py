@@ -200,17 +200,8 @@ class _SupercellIntegrand(_Integrand):
         cols += [d.stiffness_on_rail(om, tr.damping) for d in tr.cell.dampers]
         return np.stack([np.broadcast_to(np.asarray(c, complex), om.shape) for c in cols], axis=-1)
 
-    def response(self, n: int, om: np.ndarray, bp, bp2, kd: np.ndarray, phase: np.ndarray):
-        """Block `n` at ``omega > 0``: the elements' displacements ``u`` ``(nodes, P)`` and the rail's wave
-        amplitudes ``X`` ``(nodes, len(p))`` (at ``beta_p = q + p b_S``, ``q = sigma b_S - omega/c``), per unit
-        ``1/c`` of the fixed-frame spectrum.
-
-        The home wave (``beta = qz``, the zone wavenumber of ``q``; singular where the free rail resonates, and
-        as ``q, omega -> 0``) is split off by Sherman-Morrison: with ``A' = I + G' D_k`` (``G'`` without it),
-        ``w' = A'^-1 h'`` (``h'`` the other loads' free-rail displacement at the elements), ``v = A'^-1 g^_h``,
-        ``gamma = g_h^T D_k v`` and ``den = S_L D(qz) + gamma``: ``X_h = (S_L Pi_h - g_h^T D_k w') / den`` and
-        ``u = w' + X_h v``, finite everywhere.
-        """
+    def _solved(self, n: int, om: np.ndarray, bp, bp2, kd: np.ndarray, phase: np.ndarray) -> dict:
+        """Block `n` at ``omega > 0`` (see `response`): the waves, loads, element displacements and home wave."""
         from ._phased_lattice import phased_lattice_sum
 
         b0, Lam, x = self.b0, self.L, self.x
@@ -239,11 +230,41 @@ class _SupercellIntegrand(_Integrand):
         gamma = np.einsum("ne,ne->n", np.conj(gh) * kd, v)
         Xh = (Lam * Pi_h - np.einsum("ne,ne->n", np.conj(gh) * kd, w)) / (Lam * Dh + gamma)
         u = w + Xh[:, None] * v
-        f = kd * u
-        X = -(H / Lam) * np.einsum("ne,npe->np", f, np.conj(e))
-        X[:, self.loaded] += H[:, self.loaded] * Pi
-        X = np.where(home, Xh[:, None], X)
-        return u, X
+        return {"q": q, "qz": qz, "beta": beta, "home": home, "H": H, "Pi": Pi, "e": e, "u": u, "Xh": Xh,
+                "f": kd * u}
+
+    def response(self, n: int, om: np.ndarray, bp, bp2, kd: np.ndarray, phase: np.ndarray):
+        """Block `n` at ``omega > 0``: the elements' displacements ``u`` ``(nodes, P)`` and the rail's wave
+        amplitudes ``X`` ``(nodes, len(p))`` (at ``beta_p = q + p b_S``, ``q = sigma b_S - omega/c``), per unit
+        ``1/c`` of the fixed-frame spectrum.
+
+        The home wave (``beta = qz``, the zone wavenumber of ``q``; singular where the free rail resonates, and
+        as ``q, omega -> 0``) is split off by Sherman-Morrison: with ``A' = I + G' D_k`` (``G'`` without it),
+        ``w' = A'^-1 h'`` (``h'`` the other loads' free-rail displacement at the elements), ``v = A'^-1 g^_h``,
+        ``gamma = g_h^T D_k v`` and ``den = S_L D(qz) + gamma``: ``X_h = (S_L Pi_h - g_h^T D_k w') / den`` and
+        ``u = w' + X_h v``, finite everywhere.
+        """
+        r = self._solved(n, om, bp, bp2, kd, phase)
+        H = r["H"]
+        X = -(H / self.L) * np.einsum("ne,npe->np", r["f"], np.conj(r["e"]))
+        X[:, self.loaded] += H[:, self.loaded] * r["Pi"]
+        X = np.where(r["home"], r["Xh"][:, None], X)
+        return r["u"], X
+
+    def at_points(self, n: int, om: np.ndarray, bp, bp2, kd: np.ndarray, phase: np.ndarray, x: np.ndarray):
+        """Block `n`: the elements' displacements ``u`` and the rail's at the points `x` ``(nodes, len(x))``, per
+        unit ``1/c``, with every wave: the loads' free-rail response ``sum_m H_m Pi_m e^{i beta_m x}`` and the
+        elements' ``-sum_e f_e G'(qz, x - x_e)`` (the phased lattice sum without the home wave, in closed form),
+        plus the home wave ``X_h e^{i qz x}``: no truncation in wavenumber."""
+        from ._phased_lattice import phased_lattice_sum
+
+        r = self._solved(n, om, bp, bp2, kd, phase)
+        free = np.einsum("nm,nmx->nx", r["H"][:, self.loaded] * r["Pi"],
+                         np.exp(1j * r["beta"][:, self.loaded, None] * x[None, None, :]))
+        sep = (x[:, None] - self.x[None, :]).ravel()  # (points, P)
+        G = phased_lattice_sum(bp, r["qz"], sep, self.L).reshape(om.size, x.size, self.x.size) / self.L
+        coupled = -np.einsum("ne,nxe->nx", r["f"], G)
+        return r["u"], free + coupled + r["Xh"][:, None] * np.exp(1j * np.multiply.outer(r["qz"], x))
 
     def __call__(self, om: np.ndarray) -> np.ndarray:
         tr, S, P = self.track, self.S, self.x.size

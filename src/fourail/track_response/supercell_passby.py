@@ -113,10 +113,9 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     om = 2 * math.pi * np.arange(nfft // 2 + 1) / T
     om[0] = 1e-6 * om[1]  # the mean: the limit omega -> 0+ (its real part)
     f = _integrand(track, result, None, "uniform", int(extra_orders))
-    top = float(f.p.max()) * f.b0 * c  # the waves kept reach (K + extra S) b_S c
     Wx = np.zeros((om.size, x.size), dtype=complex)
     We = np.zeros((om.size, j.size), dtype=complex)
-    live = [k for k in range(om.size) if om[k] <= top]
+    live = list(range(om.size))  # every wave at every frequency to the record's Nyquist frequency
     for lo in range(0, len(live), _CHUNK):
         sel = np.array(live[lo:lo + _CHUNK])
         o = om[sel]
@@ -125,11 +124,9 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
         kd = f._stiffness(o)
         phase = np.exp(1j * np.multiply.outer(o / c, a))
         for blk in f.live:
-            u, X = f.response(blk, o, bp, bp2, kd, phase)
+            u, wx = f.at_points(blk, o, bp, bp2, kd, phase, x)
             q = f.sig[blk] * f.b0 - o / c
-            beta = q[:, None] + f.p[None, :] * f.b0
-            if x.size:
-                Wx[sel] += np.einsum("np,npx->nx", X, np.exp(1j * beta[:, :, None] * x[None, None, :]))
+            Wx[sel] += wx
             if j.size:
                 We[sel] += u[:, e] * np.exp(1j * np.multiply.outer(q, icell * Lam))
         if progress is not None:
@@ -143,7 +140,16 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
         return np.fft.irfft(W * shift[:, None], nfft, axis=0)[:n].T / dt
 
     t = t0 + dt * np.arange(n)
-    disp, vel, acc = (history(Wx * g[:, None]) for g in (np.ones_like(iw), iw, iw**2))
+    # the shear cusp under each wheel (Timoshenko: the rail's velocity at x jumps by Delta = -c P/(kappa G A) as
+    # a wheel passes, tau): h(s) = -(Delta/2 alpha) e^{-alpha |s|}, transform -Delta e^{-i omega tau}/(alpha^2 +
+    # omega^2), is taken out of the spectrum and added back exactly, with its derivatives (the velocity's jump,
+    # the acceleration without its impulse at tau); the rest has no jump to ring at the Nyquist frequency
+    rail = base.rail
+    alpha = 2 * math.pi * c / Lm
+    Ws, (hx, gx, dgx) = _without_cusps(base, result, Wx, x, om, t, alpha)
+    disp = history(Ws) + hx
+    vel = history(iw[:, None] * Ws) + gx
+    acc = history(iw[:, None] ** 2 * Ws) + dgx
     names = ("sleeper_displacement", "pad_force", "ballast_force", "sleeper_velocity", "sleeper_acceleration")
     sup: dict[str, np.ndarray] = {k: np.zeros((j.size, n)) for k in names}
     static = np.zeros(j.size)
@@ -154,10 +160,19 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
             kp, kb = s_.pad.dynamic(om, base.damping), s_.ballast.dynamic(om, base.damping)
             Ts[:, col] = kp / (kp + kb - s_.sleeper_mass * om**2)
             kp_e[:, col], kb_e[:, col] = kp, kb
-        Ws = Ts * We
-        sup = {"sleeper_displacement": history(Ws), "pad_force": history(kp_e * (We - Ws)),
-               "ballast_force": history(kb_e * Ws), "sleeper_velocity": history(iw[:, None] * Ws),
-               "sleeper_acceleration": history(iw[:, None] ** 2 * Ws)}
+        Wsl = Ts * We  # the sleeper: smooth (its mass filters the rail's cusp)
+        # the pad sees the rail's cusp as the wheel passes the sleeper: with viscous damping k_P h + c_P dh/dt
+        # exactly, the rest by the transform; otherwise the whole by the transform (rounded at Nyquist)
+        pad = history(kp_e * (We - Wsl))
+        if base.damping.kind == "viscous":
+            Wes, (he, ge, _) = _without_cusps(base, result, We, xj, om, t, alpha)
+            kpr = np.array([track.support(int(ee)).pad.stiffness for ee in e])
+            cpr = np.array([base.damping.dashpot(track.support(int(ee)).pad.stiffness,
+                                                 track.support(int(ee)).pad.loss_factor) for ee in e])
+            pad = history(kp_e * (Wes - Wsl)) + kpr[:, None] * he + cpr[:, None] * ge
+        sup = {"sleeper_displacement": history(Wsl), "pad_force": pad,
+               "ballast_force": history(kb_e * Wsl), "sleeper_velocity": history(iw[:, None] * Wsl),
+               "sleeper_acceleration": history(iw[:, None] ** 2 * Wsl)}
         static = _static_peaks(track, result, xj, e, t)
     asked = band_numbers(fmin, fmax)
     bands = asked[asked <= math.floor(10 * math.log10(0.5 / dt / 1.12))]
@@ -167,7 +182,7 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
         notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
                      "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
     notes.append(f"super-cell track ({S} bays, {Lam:g} m): histories from the fixed-frame spectra of the series, "
-                 f"{nfft // 2 + 1} frequencies to {top / (2 * math.pi):.4g} Hz")
+                 f"{nfft // 2 + 1} frequencies to the Nyquist frequency {0.5 / dt:.4g} Hz")
     lv = float(np.ptp(a)) + 5.0 if vehicle_length is None else check_range("vehicle_length", vehicle_length, 1.0,
                                                                            1000.0, "m")
     limit = K * c / Lam
@@ -179,6 +194,36 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
                   sup["sleeper_acceleration"], static, static, bands, tuple(notes),
                   shortest_wavelength_m=shortest_roughness_wavelength(result), density_band_numbers=dbands,
                   ballast_force_energy=energy, vehicle_length_m=lv)
+
+
+def _without_cusps(base: Any, result: Any, W: np.ndarray, x: np.ndarray, om: np.ndarray, t: np.ndarray,
+                   alpha: float) -> tuple[np.ndarray, tuple]:
+    """The spectra ``W`` ``(omega, points)`` less the wheels' shear cusps, and the cusps' histories.
+
+    Timoshenko rail: as a wheel passes ``x`` (at ``tau``) the rail's velocity there jumps by ``Delta = -c P/(kappa G
+    A)``. The cusp ``h(s) = -(Delta/2 alpha) e^{-alpha |s|}``, ``s = t - tau``, transform ``-Delta e^{-i omega
+    tau}/(alpha^2 + omega^2)``, is taken out of the spectrum and returned with its velocity ``(Delta/2) sgn(s)
+    e^{-alpha|s|}`` (the left limit at ``s = 0``) and its acceleration without the impulse at ``tau``, ``-(alpha
+    Delta/2) e^{-alpha|s|}``: what remains has no jump to ring at the record's Nyquist frequency.
+    """
+    rail = base.rail
+    h, g, dg = (np.zeros((x.size, t.size)) for _ in range(3))
+    if rail.theory != "timoshenko" or x.size == 0:
+        return W, (h, g, dg)
+    kga = rail.shear_coefficient * rail.shear_modulus * rail.area
+    c = result.speed
+    tp = (x[:, None] - result.positions[None, :]) / c
+    K = np.zeros_like(W)
+    for r, l in zip(*np.nonzero((tp > t[0]) & (tp < t[-1]))):
+        tau = float(tp[r, l])
+        delta = -c * float(result.force_history(tau, wheel=int(l))) / kga
+        K[:, r] += -delta * np.exp(-1j * om * tau) / (alpha**2 + om**2)
+        s = t - tau
+        decay = np.exp(-alpha * np.abs(s))
+        h[r] += -delta / (2 * alpha) * decay
+        g[r] += 0.5 * delta * np.where(s > 1e-9 * (t[1] - t[0]), 1.0, -1.0) * decay  # left limit at tau
+        dg[r] += -0.5 * alpha * delta * decay
+    return W - K, (h, g, dg)
 
 
 def _static_peaks(track: SupercellTrack, result: Any, xj: np.ndarray, e: np.ndarray, t: np.ndarray) -> np.ndarray:

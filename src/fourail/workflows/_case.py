@@ -20,7 +20,8 @@ def as_case(case: Case | str | os.PathLike | None, supercell: bool = False) -> C
         raise InputError(f"case must be a fourail.Case, a case file name or None, got {type(case).__name__}")
     if case.layout is not None and not supercell:
         raise InputError("[track.supercell] / [[track.dampers]]: this task does not take a super-cell track yet; "
-                         "fourail run, bands, noise, growth, crosscheck, decay, simulate, receptance, studies and the "
+                         "every task but fourail sweep (run, passby, bands, noise, growth, crosscheck, decay, simulate, "
+                         "receptance), studies and the "
                          "library's receptances (fourail.receptance.supercell, supercell_moving) do")
     return case
 
