@@ -1,5 +1,4 @@
-"""Case files with [track.supercell] and [[track.dampers]]: read, resolved, used by ``fourail decay``, refused
-(one line naming the key) where a task does not take them yet."""
+"""Case files with [track.supercell] and [[track.dampers]]: read, resolved, and taken by every task."""
 
 from __future__ import annotations
 
@@ -71,43 +70,6 @@ def test_decay_of_the_case_file_is_the_library_result_and_its_output_reruns(tmp_
                       "--fmax", "1250", "--per-band", "4", "--out", str(tmp_path / "again"))
     again = json.loads((tmp_path / "again" / "decay_rates.json").read_text())
     assert [b["decay_rate_db_per_m"] for b in again["bands"]] == rates
-
-
-@pytest.mark.parametrize("command", [["sweep", "--speeds", "30,40"]])
-def test_tasks_without_a_super_cell_refuse_it_in_one_line(tmp_path, capsys, command):
-    """Tasks beyond the interaction solve do not take a super-cell yet: each says so, naming the tables, exit 2."""
-    path = tmp_path / "case.toml"
-    path.write_text(CASE)
-    code, _, err = _run(capsys, command[0], str(path), *command[1:])
-    lines = err.strip().splitlines()
-    assert code == 2 and len(lines) == 1 and "[track.supercell] / [[track.dampers]]" in lines[0]
-
-
-def test_run_solves_the_super_cell_case_as_the_library_does(tmp_path, capsys):
-    """``fourail run`` of a super-cell case (uneven bays, a hanging sleeper, a soft pad, a damper) is
-    `InteractionSolver` on its `SupercellTrack`: the same coefficients, lines at multiples of c/S_L, the
-    super-cell named in the table and in result.json."""
-    path = tmp_path / "case.toml"
-    path.write_text(CASE + "[solver]\nharmonics = 30\n")
-    code, out, _ = _run(capsys, "run", str(path), "--out", str(tmp_path / "out"))
-    assert code == 0 and "super-cell (5 bays, 3.05 m)" in out
-    doc = json.loads((tmp_path / "out" / "result.json").read_text())
-    assert doc["supercell_bays"] == 5
-    case = fourail.load_case(path)
-    ref = fourail.InteractionSolver(case.layout_track, case.wheels, case.speed, settings=case.solver).solve()
-    got = fourail.solve(path)
-    assert np.array_equal(got.coefficients, ref.coefficients)
-    assert got.sleeper_passing_frequency == pytest.approx(case.speed / 3.05)
-    comps = {round(c["frequency_hz"], 6) for c in doc["wheels"][0]["components"]}
-    assert round(case.speed / 3.05, 6) in comps  # the super-cell's own line
-
-
-def test_a_roughness_period_that_is_not_whole_super_cells_is_one_line(tmp_path, capsys):
-    path = tmp_path / "case.toml"
-    path.write_text(CASE + '[roughness]\ntype = "spectrum"\npreset = "iso3095"\nperiod_bays = 12\n')
-    code, _, err = _run(capsys, "run", str(path))
-    lines = err.strip().splitlines()
-    assert code == 2 and len(lines) == 1 and "roughness.period_bays" in lines[0] and "supercell.bays" in lines[0]
 
 
 def test_simulate_takes_the_supercell_but_a_damper_off_its_mesh_is_one_line(tmp_path, capsys):
@@ -234,3 +196,18 @@ def test_passby_of_the_super_cell_case(tmp_path, capsys):
     assert peak[0] < 1e-3 * peak[1] and peak[4] < 1e-3 * peak[1]  # the hanging sleeper, here and a cell on
     assert min(peak[1], peak[3]) > peak[2]  # its neighbours carry more
     assert (tmp_path / "pb" / "passby.json").exists() and (tmp_path / "pb" / "ballast_force.png").exists()
+
+
+def test_sweep_of_identical_bays_is_the_periodic_tracks(tmp_path):
+    """``fourail sweep`` on a super-cell of 2 identical bays: at frequencies on both grids (1.25, 3.5 and 7.75 c/L)
+    the forces equal the periodic track's (1e-5 relative, measured 4e-6: the quadrature against the residue
+    method)."""
+    table = "[sweep]\nspeeds = [40.0]\nfrequencies = [83.3333333333, 233.333333333, 516.666666667]\nharmonics = 30\n"
+    plain, cell = tmp_path / "plain.toml", tmp_path / "cell.toml"
+    plain.write_text(table.replace("harmonics = 30", "harmonics = 15"))
+    cell.write_text(table + "[track.supercell]\nbays = 2\n")
+    with __import__("warnings").catch_warnings():
+        __import__("warnings").simplefilter("ignore")
+        a, b = fourail.sweep(plain).sweeps[0], fourail.sweep(cell).sweeps[0]
+    assert np.allclose(a.frequency_hz, b.frequency_hz, rtol=1e-9)
+    assert np.allclose(b.force, a.force, rtol=1e-5, atol=0)

@@ -12,7 +12,7 @@ import fourail
 from fourail.components.supercell import Supercell, SupercellTrack
 from fourail.solver.interaction import InteractionSolver
 from fourail.track_response.fixed_points import passby
-from fourail.track_response.supercell_passby import supercell_passby
+from fourail.track_response.supercell import supercell_passby
 
 
 def _solve(track, wheels, speed, K):

@@ -37,7 +37,7 @@ from ..errors import InputError
 from ._beam import BeamProperties, dynamic_stiffness, lattice_sum, receptance
 from ._gauss_kronrod import KRONROD_WEIGHTS, adaptive_gauss_kronrod
 
-__all__ = ["PassEnergies", "pass_energies", "EXTRA_ORDERS"]
+__all__ = ["PassEnergies", "pass_energies", "supercell_spectra", "EXTRA_ORDERS"]
 
 #: Rail wavenumber orders kept beyond the loads' ``-K..K`` (the coupled term falls as ``|p|^-4``).
 EXTRA_ORDERS = 24
@@ -305,6 +305,61 @@ def _integrand(track, result, patch_half_length, weighting, extra_orders) -> _In
     if isinstance(track, SupercellTrack):  # extra orders of 2 pi/L: S times as many of 2 pi/S_L
         return _SupercellIntegrand(track, result, patch_half_length, weighting, extra_orders * track.cell.bays)
     return _Integrand(track, result, patch_half_length, weighting, extra_orders)
+
+
+def supercell_spectra(track, result, omega: ArrayLike, points: ArrayLike, sleepers: ArrayLike, *,
+                      extra_orders: int = 8, chunk: int = 512,
+                      progress: Callable[[float], None] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Fixed-frame spectra of a super-cell track under the solved series: the rail at points, the rail over sleepers.
+
+    Parameters
+    ----------
+    track : SupercellTrack
+    result : InteractionResult (solved on `track`)
+    omega : array_like
+        Fixed-frame frequencies ``omega > 0`` [rad/s].
+    points : array_like
+        Rail positions ``x`` [m].
+    sleepers : array_like of int
+        Sleepers ``j`` (sleeper ``j mod S`` of super-cell ``j // S``).
+    extra_orders : int
+        Wave orders of ``2 pi/L`` beyond the loads' kept in the elements' coupling (``S`` times as many of
+        ``2 pi/S_L``); the rail at the points has every wave (`_SupercellIntegrand.at_points`).
+    chunk : int
+        Frequencies evaluated at once.
+    progress : callable, optional (called with the fraction done)
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        Complex ``(len(omega), len(points))`` and ``(len(omega), len(sleepers))`` [m s]: ``w(x, omega)`` of the
+        module's transform pair (the rail's displacement over time is ``(1/2 pi) int w e^{i omega t} d omega``).
+    """
+    om = np.atleast_1d(np.asarray(omega, dtype=float))
+    x = np.atleast_1d(np.asarray(points, dtype=float))
+    j = np.atleast_1d(np.asarray(sleepers, dtype=int))
+    f = _integrand(track, result, None, "uniform", int(extra_orders))
+    c, S, Lam = f.c, track.cell.bays, track.length
+    e, icell = np.mod(j, S), np.floor_divide(j, S)
+    Wx = np.zeros((om.size, x.size), dtype=complex)
+    Wj = np.zeros((om.size, j.size), dtype=complex)
+    base = track.track
+    for lo in range(0, om.size, chunk):
+        sl = slice(lo, lo + chunk)
+        o = om[sl]
+        bp = BeamProperties(base, o)
+        bp2 = bp.with_arrays(o[:, None], bp.EI[:, None], bp.GA[:, None])
+        kd = f._stiffness(o)
+        phase = np.exp(1j * np.multiply.outer(o / c, f.a))
+        for blk in f.live:
+            u, wx = f.at_points(blk, o, bp, bp2, kd, phase, x)
+            Wx[sl] += wx
+            if j.size:
+                q = f.sig[blk] * f.b0 - o / c
+                Wj[sl] += u[:, e] * np.exp(1j * np.multiply.outer(q, icell * Lam))
+        if progress is not None:
+            progress(min(0.99, (lo + o.size) / om.size))
+    return Wx / c, Wj / c
 
 
 def _packed(bands: np.ndarray, f: _Integrand, values: np.ndarray, converged: bool) -> PassEnergies:

@@ -134,7 +134,7 @@ def sweep_frequencies(
 
     Parameters
     ----------
-    track : Track
+    track : Track or SupercellTrack (a super-cell track: the grid and K in harmonics of c/S_L, N in super-cells)
     wheels : Wheel or sequence of Wheel (the wheels with their initial positions [m])
     speed : float (running speed [m/s])
     frequencies : array_like
@@ -157,7 +157,7 @@ def sweep_frequencies(
     speed = check_positive("motion.speed", speed, "m/s")
     check_finite("roughness.amplitude", amplitude)
     check_finite("roughness.phase", phase)
-    L = track.sleeper_spacing
+    L = track.period  # a super-cell track: the grid (k + n/N) c/S_L, N in super-cells
     fq, k, N, n = grid_frequencies(speed, L, frequencies, max_bays)
     kmax = _highest_order(k, n)
     if solver is not None:
@@ -257,7 +257,7 @@ def sweep_speeds(
     jobs = int(min(jobs, speeds.size))
     # input errors before any work starts: the slowest speed needs the highest orders
     slow = float(np.min(speeds))
-    _, k, _, n = grid_frequencies(slow, track.sleeper_spacing, frequencies, options.get("max_bays", 8))
+    _, k, _, n = grid_frequencies(slow, track.period, frequencies, options.get("max_bays", 8))
     if options.get("harmonics") is not None:
         _check_harmonics(int(options["harmonics"]), _highest_order(k, n), f"the frequencies at {slow:g} m/s")
     total = int(speeds.size)

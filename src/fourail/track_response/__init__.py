@@ -3,7 +3,8 @@
 `decay`: the EN 15461 decay rate per 1/3-octave band and the decay of the propagating Floquet wave
 (`track_decay_rates`, `DecayRates`); `limits`: the ISO 3095 minimum vertical limits; `fixed_points`:
 rail, pad, sleeper and ballast responses at fixed points during a pass-by of a solved interaction
-(`passby`, `PassBy`). Derivations: ``docs/theory.md`` Section 8; results: ``docs/track_response.md``.
+(`passby`, `PassBy`); `supercell`: the same on a super-cell track, every sleeper with its own support
+(`supercell_passby`). Derivations: ``docs/theory.md`` Sections 8 and 11; results: ``docs/track_response.md``.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ _EXPORTS = {
     "iso3095_decay_limits": "limits",
     "PassBy": "fixed_points",
     "passby": "fixed_points",
+    "supercell_passby": "supercell",
 }
 
 __all__ = list(_EXPORTS)

@@ -11,18 +11,13 @@ from ..errors import InputError
 __all__ = ["as_case"]
 
 
-def as_case(case: Case | str | os.PathLike | None, supercell: bool = False) -> Case:
-    """`case` itself, the case file (or fourail output) it names, or the default case for None; a super-cell
-    track (``[track.supercell]``, ``[[track.dampers]]``) only where the task takes one (`supercell`)."""
+def as_case(case: Case | str | os.PathLike | None) -> Case:
+    """`case` itself, the case file (or fourail output) it names, or the default case for None (a super-cell
+    track, ``[track.supercell]`` and ``[[track.dampers]]``, in `Case.layout`)."""
     if case is None or isinstance(case, (str, os.PathLike)):
         case = load_case(case)
     elif not isinstance(case, Case):
         raise InputError(f"case must be a fourail.Case, a case file name or None, got {type(case).__name__}")
-    if case.layout is not None and not supercell:
-        raise InputError("[track.supercell] / [[track.dampers]]: this task does not take a super-cell track yet; "
-                         "every task but fourail sweep (run, passby, bands, noise, growth, crosscheck, decay, simulate, "
-                         "receptance), studies and the "
-                         "library's receptances (fourail.receptance.supercell, supercell_moving) do")
     return case
 
 

@@ -87,7 +87,7 @@ def compute_growth_rates(case: Case | str | os.PathLike | None = None, *,
     """
     from ..growth.rates import growth_rates
 
-    case = as_case(case, supercell=True)  # a super-cell track: periods and harmonics of S_L
+    case = as_case(case)  # a super-cell track: periods and harmonics of S_L
     model, about = growth_model(case)
     report_to(report)(_describe(model))
     return replace(growth_rates(model, about=about), inputs=_inputs(case))
@@ -130,7 +130,7 @@ def evolve_roughness(case: Case | str | os.PathLike | None = None, *, passes: fl
     at = [passes / 10, passes / 3, passes] if at is None else [float(v) for v in at]
     if at and (min(at) < 0 or max(at) > passes):
         raise InputError(f"--at must lie in 0..--passes = {passes:g} axle passes, got {at!r}")
-    case = as_case(case, supercell=True)  # a super-cell track: periods and harmonics of S_L
+    case = as_case(case)  # a super-cell track: periods and harmonics of S_L
     model, about = growth_model(case)
     report_to(report)(_describe(model))
     rates = replace(growth_rates(model, about=about), inputs=_inputs(case))

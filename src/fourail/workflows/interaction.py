@@ -42,7 +42,7 @@ def solve(case: CaseLike = None, *, existence: bool = False, report: Callable[[s
     """
     from ..solver.interaction import InteractionSolver
 
-    case = as_case(case, supercell=True)  # a super-cell track: harmonics of c/S_L, roughness over super-cells
+    case = as_case(case)  # a super-cell track: harmonics of c/S_L, roughness over super-cells
     t0 = time.perf_counter()
     track = case.layout_track
     if solver is None:
@@ -91,12 +91,12 @@ def sweep(case: CaseLike = None, *, jobs: int | None = None, progress: bool | Ca
     from ..io.sweep_table import sweep_setup
     from ..solver.sweep import sweep_speeds
 
-    case = as_case(case)
+    case = as_case(case)  # a super-cell track: the grid (k + n/N) c/S_L
     setup = case.sweep if case.sweep is not None else sweep_setup({}, case.speed)
     speeds = np.asarray(setup.speeds, dtype=float)
     jobs = jobs if jobs is not None else (2 if speeds.size > 1 else 1)
     t0 = time.perf_counter()
-    sweeps = sweep_speeds(case.track, case.wheels, speeds, setup.frequency_hz(), jobs=jobs, progress=progress,
+    sweeps = sweep_speeds(case.layout_track, case.wheels, speeds, setup.frequency_hz(), jobs=jobs, progress=progress,
                           executor=executor, amplitude=setup.amplitude, max_bays=setup.max_bays,
                           harmonics=setup.harmonics, settings=case.solver, blas_threads=blas_threads)
     return SpeedSweep(tuple(sweeps), time.perf_counter() - t0, Inputs.of(case))
@@ -128,7 +128,7 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
     from ..solver.interaction import InteractionSolver
     from ..solver.realisations import solve_realisations
 
-    case = as_case(case, supercell=True)  # a super-cell track: harmonics of c/S_L
+    case = as_case(case)  # a super-cell track: harmonics of c/S_L
     if not isinstance(wheel, int) or not (0 <= wheel < len(case.wheels)):
         raise InputError(f"--wheel must be in 0..{len(case.wheels) - 1} (wheels from 0 in [[wheels]] order), "
                          f"got {wheel}")

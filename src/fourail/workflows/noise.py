@@ -44,7 +44,7 @@ def compute_noise(case: Case | str | os.PathLike | None = None, *, vehicles: int
     from ..noise.sound import NoiseSetup, rolling_noise
     from ..solver.interaction import InteractionSolver
 
-    case = as_case(case, supercell=True)  # a super-cell track: sleepers one by one, rail dampers in the rail
+    case = as_case(case)  # a super-cell track: sleepers one by one, rail dampers in the rail
     track = case.layout_track
     setup = case.noise if case.noise is not None else NoiseSetup()
     setup = _wheel_radius_of_the_case(case, setup)

@@ -44,7 +44,7 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
     -------
     Receptances
     """
-    case = as_case(case, supercell=True)  # a super-cell track: moving-load orders in harmonics of c/S_L
+    case = as_case(case)  # a super-cell track: moving-load orders in harmonics of c/S_L
     track = case.track
     f = check_finite_array("frequencies", np.atleast_1d(np.asarray(frequencies, dtype=float)))
     if speed is None:

@@ -121,7 +121,7 @@ def simulate(case: Case | str | os.PathLike | None = None, *, contact: str | Non
     """
     from ..timedomain.simulation import simulate as run
 
-    case = as_case(case, supercell=True)  # [track.supercell] sleepers, bays and dampers: the model takes them
+    case = as_case(case)  # [track.supercell] sleepers, bays and dampers: the model takes them
     track, converted, settings, periods = _timedomain_setup(case)
     options = case.timedomain_options
     contact = contact or options.contact
@@ -184,7 +184,7 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
 
     if not (0 < threshold < 1):
         raise InputError(f"--threshold must be in (0, 1), got {threshold!r}")
-    case = as_case(case, supercell=True)  # both models take the super-cell's sleepers, bays and dampers
+    case = as_case(case)  # both models take the super-cell's sleepers, bays and dampers
     track, converted, settings, periods = _timedomain_setup(case)
     wheels = list(case.wheels)
     L = track.sleeper_spacing

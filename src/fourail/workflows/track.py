@@ -33,7 +33,7 @@ def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: f
     """
     from ..track_response.decay import track_decay_rates
 
-    case = as_case(case, supercell=True)
+    case = as_case(case)
     rates = track_decay_rates(case.layout_track, bay=bay, fmin=fmin, fmax=fmax, frequencies_per_band=per_band)
     return replace(rates, inputs=Inputs.of(case))
 
@@ -71,7 +71,7 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     from ..solver.interaction import InteractionSolver
     from ..track_response.fixed_points import check_passby, passby
 
-    case = as_case(case, supercell=True)  # a super-cell track: every sleeper with its own support
+    case = as_case(case)  # a super-cell track: every sleeper with its own support
     track = case.layout_track
     if case.layout is None:
         check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
@@ -86,7 +86,7 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
                     samples_per_bay=samples_per_bay, margin_bays=margin_bays, fmin=fmin, fmax=fmax,
                     settings=case.solver, progress=progress)
     else:
-        from ..track_response.supercell_passby import supercell_passby
+        from ..track_response.supercell import supercell_passby
 
         pb = supercell_passby(track, result, positions, sleepers, extra_orders=extra_orders,
                               samples_per_bay=samples_per_bay, margin_bays=margin_bays, fmin=fmin, fmax=fmax,

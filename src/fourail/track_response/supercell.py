@@ -74,8 +74,7 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     """
     from ..bands import band_numbers
     from ..components.track import Track
-    from ..receptance._beam import BeamProperties
-    from ..receptance.passage import _integrand, pass_energies
+    from ..receptance.passage import pass_energies, supercell_spectra
     from ..results.band_roughness import shortest_roughness_wavelength
     from .fixed_points import DENSITY_BANDS, PassBy, check_points
     from ..bands import band_centre, band_edges
@@ -99,7 +98,7 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     spb = int(samples_per_bay) if samples_per_bay is not None else 4 * (-(-K // S) + extra_orders) + 4
     if spb < 8:
         raise InputError(f"samples_per_bay must be >= 8, got {samples_per_bay!r}")
-    xj, e, icell = _sleeper_positions(track, j)
+    xj, e, _ = _sleeper_positions(track, j)
     pts = np.concatenate([x, xj])
     dt = Lm / (c * spb)
     t0 = (pts.min() - margin_bays * Lm - a.max()) / c
@@ -112,27 +111,8 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     T = nfft * dt
     om = 2 * math.pi * np.arange(nfft // 2 + 1) / T
     om[0] = 1e-6 * om[1]  # the mean: the limit omega -> 0+ (its real part)
-    f = _integrand(track, result, None, "uniform", int(extra_orders))
-    Wx = np.zeros((om.size, x.size), dtype=complex)
-    We = np.zeros((om.size, j.size), dtype=complex)
-    live = list(range(om.size))  # every wave at every frequency to the record's Nyquist frequency
-    for lo in range(0, len(live), _CHUNK):
-        sel = np.array(live[lo:lo + _CHUNK])
-        o = om[sel]
-        bp = BeamProperties(base, o)
-        bp2 = bp.with_arrays(o[:, None], bp.EI[:, None], bp.GA[:, None])
-        kd = f._stiffness(o)
-        phase = np.exp(1j * np.multiply.outer(o / c, a))
-        for blk in f.live:
-            u, wx = f.at_points(blk, o, bp, bp2, kd, phase, x)
-            q = f.sig[blk] * f.b0 - o / c
-            Wx[sel] += wx
-            if j.size:
-                We[sel] += u[:, e] * np.exp(1j * np.multiply.outer(q, icell * Lam))
-        if progress is not None:
-            progress(min(0.99, (lo + sel.size) / max(1, len(live))))
-    Wx /= c
-    We /= c
+    Wx, We = supercell_spectra(track, result, om, x, j, extra_orders=int(extra_orders), chunk=_CHUNK,
+                               progress=progress)
     shift = np.exp(1j * om * t0)  # the record's first sample at t0
     iw = 1j * om
 
