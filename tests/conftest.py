@@ -68,3 +68,37 @@ def quick_reproduction(tmp_path_factory):
     with pytest.MonkeyPatch.context() as mp, recording_saves(mp) as problems:
         assert main(["reproduce", "--quick", "--out", str(folder / "out"), "--docs", str(docs)]) == 0
     return folder, problems
+
+
+class HangingSleeperRun:
+    """A paper wheel at 40 m/s over a hanging sleeper (ballast 5 kN/m) every 5 bays, viscous damping, smooth rail:
+    the super-cell track, the time-domain model's run (5 elements per bay, 60 margin bays, two periods, the last
+    one's field recorded) and the Fourier-series solution to 1 kHz (K = 75 of c/S_L)."""
+
+    def __init__(self):
+        import dataclasses
+        import warnings
+
+        from fourail.components.supercell import Supercell, SupercellTrack
+        from fourail.timedomain import TimeDomainSettings, simulate
+
+        self.speed = 40.0
+        self.track = fourail.paper_track(damping="viscous")
+        hang = dataclasses.replace(self.track.support, ballast=fourail.Spring(
+            stiffness=5e3, loss_factor=self.track.support.ballast.loss_factor))
+        self.cell = Supercell(bays=5, supports=((0, hang),))
+        self.supercell = SupercellTrack(track=self.track, cell=self.cell)
+        base = TimeDomainSettings(elements_per_bay=5, max_frequency=1000.0, lead_in_max_frequency=1000.0,
+                                  margin_bays=60, record_field_from=self.supercell.length / self.speed)
+        settings = dataclasses.replace(base, absorbing_layer=dataclasses.replace(base.absorbing_layer, bays=15))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            self.timedomain = simulate(self.track, [fourail.paper_wheel()], self.speed, periods=2,
+                                       settings=settings, cell=self.cell)
+            self.fourier = InteractionSolver(self.supercell, fourail.paper_wheel(), self.speed, 75).solve()
+
+
+@pytest.fixture(scope="session")
+def hanging_sleeper_run():
+    """`HangingSleeperRun`, once per session (three test modules compare with it)."""
+    return HangingSleeperRun()

@@ -49,28 +49,18 @@ def _hanging():
     return track, Supercell(bays=5, supports=((0, hang),))
 
 
-def test_ballast_force_of_each_sleeper_agrees_with_the_time_domain_model():
+def test_ballast_force_of_each_sleeper_agrees_with_the_time_domain_model(hanging_sleeper_run):
     """A paper wheel at 40 m/s over a hanging sleeper every 5 bays (viscous, smooth rail): the band energies of the
     ballast force of the hanging sleeper, its neighbour and the next, integrated over the pass, against the
     time-domain model's force histories (its recorded field, sleeper j of every super-cell at its passage):
     within 0.25 dB in the bands 10-100 Hz within 30 dB of each sleeper's largest (measured 0.21 dB at most); the
     neighbour carries about 2 dB more than a sleeper of the uniform track in the lowest bands (2.5 and 1.9 dB
     at 10 and 12.5 Hz), the hanging one 75 dB less."""
-    from fourail.timedomain import TimeDomainSettings, simulate
-    from fourail.timedomain.settings import AbsorbingLayer
-
-    track, cell = _hanging()
-    st = SupercellTrack(track=track, cell=cell)
-    wheel, c, L, S = fourail.paper_wheel(), 40.0, 0.6, 5
-    Lam = st.length
-    base = TimeDomainSettings(elements_per_bay=5, max_frequency=1000.0, lead_in_max_frequency=1000.0,
-                              margin_bays=60, record_field_from=Lam / c)
-    settings = dataclasses.replace(base, absorbing_layer=dataclasses.replace(base.absorbing_layer, bays=15))
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        f = simulate(track, [wheel], c, periods=2, settings=settings, cell=cell).field
+    run = hanging_sleeper_run
+    track, st, f = run.track, run.supercell, run.timedomain.field
+    wheel, c, L, S = fourail.paper_wheel(), run.speed, 0.6, 5
     bands = np.arange(10, 21)
-    pe = pass_energies(st, _solve(st, wheel, c, 75), bands, rtol=1e-3)
+    pe = pass_energies(st, run.fourier, bands, rtol=1e-3)
     lo, hi = band_edges(np.atleast_1d(band_centre(bands)))
     for p in (0, 1, 2):
         sup = st.support(p)

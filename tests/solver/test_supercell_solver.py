@@ -53,20 +53,24 @@ def _hanging_case(tmp_path, speed: float) -> str:
 
 
 @pytest.mark.parametrize("speed", [40.0, pytest.param(80.0, marks=pytest.mark.slow)])
-def test_a_wheel_over_a_hanging_sleeper_agrees_with_the_time_domain_model(tmp_path, speed):
+def test_a_wheel_over_a_hanging_sleeper_agrees_with_the_time_domain_model(tmp_path, speed, hanging_sleeper_run):
     """A paper wheel over a hanging sleeper (ballast 5 kN/m) every 5 bays, viscous damping, smooth rail: the lines
     at k c/(5 L), k = 1..8, of the Fourier-series solve and of the independent time-domain model (finite
-    elements, Newmark) agree within 0.1 % of the largest dynamic component (measured 0.001 % at 40 m/s, 0.04 % at
-    80 m/s; the issue's bound is 1 %)."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        td = fourail.simulate(_hanging_case(tmp_path, speed)).result
+    elements, Newmark; at 40 m/s the session's run, at 80 m/s from a case file by ``fourail.simulate``) agree
+    within 0.1 % of the largest dynamic component (measured 0.001 % at 40 m/s, 0.04 % at 80 m/s; the issue's
+    bound is 1 %)."""
+    if speed == hanging_sleeper_run.speed:
+        td, fd = hanging_sleeper_run.timedomain, hanging_sleeper_run.fourier
+    else:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            td = fourail.simulate(_hanging_case(tmp_path, speed)).result
+        track = fourail.paper_track(damping="viscous")
+        hang = dataclasses.replace(track.support, ballast=fourail.Spring(
+            stiffness=5e3, loss_factor=track.support.ballast.loss_factor))
+        st = SupercellTrack(track=track, cell=Supercell(bays=5, supports=((0, hang),)))
+        fd = _solve(st, speed, int(np.ceil(1000.0 / (speed / 3.0))))
     lines = {round(h.frequency_hz, 3): h.amplitude_n for h in td.harmonics(n_harmonics=10)[0]}
-    track = fourail.paper_track(damping="viscous")
-    hang = dataclasses.replace(track.support, ballast=fourail.Spring(stiffness=5e3,
-                                                                      loss_factor=track.support.ballast.loss_factor))
-    st = SupercellTrack(track=track, cell=Supercell(bays=5, supports=((0, hang),)))
-    fd = _solve(st, speed, int(np.ceil(1000.0 / (speed / 3.0))))
     f, a = fd.frequencies()[0], fd.amplitudes()[0, 0]
     largest = max(v for k, v in lines.items() if k > 0)
     for k in range(1, 9):
