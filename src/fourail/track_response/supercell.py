@@ -72,12 +72,11 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     -------
     PassBy
     """
-    from ..bands import band_numbers
+    from ..bands import band_centre, band_edges, band_numbers
     from ..components.track import Track
     from ..receptance.passage import pass_energies, supercell_spectra
     from ..results.band_roughness import shortest_roughness_wavelength
     from .fixed_points import DENSITY_BANDS, PassBy, check_points
-    from ..bands import band_centre, band_edges
 
     if not isinstance(track, SupercellTrack):
         raise InputError(f"track must be a SupercellTrack, got {type(track).__name__}")
@@ -105,8 +104,12 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     t1 = (pts.max() + margin_bays * Lm - a.min()) / c
     n = int(math.ceil((t1 - t0) / dt)) + 1
     nfft = 1 << int(math.ceil(math.log2(2 * n)))
+    P = S + len(track.cell.dampers)
+    orders = 2 * (K + int(extra_orders) * S) + 1
+    # the spectra and histories (complex, a few copies) and one chunk's waves, elements and point fields
     check_memory(f"the pass-by spectra ({nfft // 2 + 1} frequencies at {pts.size} points)",
-                 48.0 * (nfft // 2 + 1) * (pts.size + 4 * j.size) + 32.0 * _CHUNK * (2 * K + 1) * 48 * S,
+                 16.0 * 6 * (nfft // 2 + 1) * (pts.size + 4 * j.size)
+                 + 16.0 * 4 * _CHUNK * (orders * (P + x.size) + x.size * P),
                  "give fewer --positions/--sleepers, points closer to the wheels or fewer samples per bay")
     T = nfft * dt
     om = 2 * math.pi * np.arange(nfft // 2 + 1) / T
