@@ -41,7 +41,8 @@ TASKS = {
     "plot_study.py": ["fourail.study"],
     "plot_roughness_growth.py": ["fourail.compute_growth_rates(", "fourail.evolve_roughness("],
     "plot_rolling_noise.py": ["fourail.compute_noise(", "plot_transfer_functions"],
-    "plot_hanging_sleeper.py": ["fourail.compute_decay_rates(", "fourail.simulate(", "supercell"],
+    "plot_hanging_sleeper.py": ["fourail.compute_decay_rates(", "fourail.simulate(", "supercell", "fourail.solve(",
+                                "fourail.compute_passby("],
 }
 
 
