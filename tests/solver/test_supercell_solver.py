@@ -87,11 +87,22 @@ def test_residue_method_is_refused_on_a_super_cell_track():
         InteractionSolver(st, WHEEL, 40.0, 4, settings=SolverSettings(method="residues")).solve()
 
 
-def test_speed_at_the_softest_supports_critical_speed_is_refused():
+def test_critical_speed_is_the_mean_supports():
+    """The critical speed of a super-cell is the continuous rail's on its mean support (S identical bays: the
+    periodic track's exactly): one hanging sleeper in five lowers it by a few per cent, not to the hanging
+    sleeper's own (87.5 m/s); a speed of 100 m/s is solved, one above the critical speed refused."""
+    from fourail.receptance.continuous import critical_speed
+    from fourail.receptance.supercell_moving import supercell_critical_speed
+
+    same = SupercellTrack(track=TRACK, cell=Supercell(bays=5))
+    assert supercell_critical_speed(same) == pytest.approx(critical_speed(TRACK), rel=1e-12)
     soft = dataclasses.replace(TRACK.support, ballast=fourail.Spring(stiffness=5e3, loss_factor=1.0))
     st = SupercellTrack(track=TRACK, cell=Supercell(bays=5, supports=((0, soft),)))
+    ccr = supercell_critical_speed(st)
+    assert 0.9 * critical_speed(TRACK) < ccr < critical_speed(TRACK)
+    assert np.all(np.isfinite(_solve(st, 100.0, 8).coefficients))
     with pytest.raises(InputError, match="critical speed"):
-        InteractionSolver(st, WHEEL, 300.0, 4)
+        InteractionSolver(st, WHEEL, 1.01 * ccr, 4)
 
 
 def test_crosscheck_of_a_hanging_sleeper_with_roughness(tmp_path):

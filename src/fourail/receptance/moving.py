@@ -50,7 +50,7 @@ def check_speed(track: Track | SupercellTrack, speed: float) -> float:
     Parameters
     ----------
     track : Track or SupercellTrack
-        (A super-cell track: the lowest critical speed of its supports,
+        (A super-cell track: the critical speed on its mean support,
         `fourail.receptance.supercell_moving.supercell_critical_speed`.)
     speed : float
         Load speed [m/s].

@@ -53,7 +53,6 @@ from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
 from ._kernel import MIN_SPEED, BlockSpec, free_rail_tail, pole_window, receptance_scale
 from ._phased_lattice import phased_lattice_sum
 from ._quadrature import QuadratureInfo
-from .continuous import critical_speed
 
 __all__ = ["supercell_receptance_block", "supercell_critical_speed"]
 
@@ -61,7 +60,12 @@ _CHUNK = 4096  # nodes assembled at a time
 
 
 def supercell_critical_speed(track: SupercellTrack) -> float:
-    """Lowest critical speed [m/s] of the continuously supported rails of the super-cell's supports.
+    """Critical speed [m/s] of a super-cell track, the rule of the periodic track over the super-cell.
+
+    `fourail.receptance.continuous.winkler_critical_speed` of the equivalent continuously supported rail on the
+    super-cell's mean support ``k_f = sum_j Re k_s,j(0) / S_L``, the dampers' masses spread along it (far below
+    their tuning they move with the rail: ``c`` scales as ``(m / (m + sum m_d / S_L))^(1/2)``). For ``S``
+    identical bays without dampers it is `fourail.receptance.continuous.critical_speed` of the periodic track.
 
     Parameters
     ----------
@@ -70,16 +74,19 @@ def supercell_critical_speed(track: SupercellTrack) -> float:
     Returns
     -------
     float
-        The smallest `fourail.receptance.continuous.critical_speed` over the super-cell's sleeper supports
-        (each spread over the base spacing ``L``), a bound below which a steady moving solution exists.
     """
+    from .continuous import winkler_critical_speed
+
     base = track.track
-    supports = {id(track.support(j)): track.support(j) for j in range(track.cell.bays)}
-    return min(critical_speed(dataclasses.replace(base, support=s)) for s in supports.values())
+    kf = sum(float(np.real(track.support_stiffness(j, np.array([0.0]))[0])) for j in range(track.cell.bays))
+    c = winkler_critical_speed(base.rail, kf / track.length)
+    m = base.rail.mass_per_length
+    md = sum(d.mass for d in track.cell.dampers) / track.length
+    return c * math.sqrt(m / (m + md))
 
 
 def check_supercell_speed(track: SupercellTrack, speed: float) -> float:
-    """`fourail.receptance.moving.check_speed` for a super-cell track (its lowest critical speed).
+    """`fourail.receptance.moving.check_speed` for a super-cell track (`supercell_critical_speed`).
 
     Parameters
     ----------
@@ -97,8 +104,8 @@ def check_supercell_speed(track: SupercellTrack, speed: float) -> float:
         raise InputError(f"speed must be a finite number of at least {MIN_SPEED:g} m/s, got {speed!r}")
     ccr = supercell_critical_speed(track)
     if c >= ccr:
-        raise InputError(f"speed must be below the critical speed of the track ({ccr:.1f} m/s, its softest "
-                         f"support), got {c:g} m/s: no steady periodic solution exists at or above it")
+        raise InputError(f"speed must be below the critical speed of the track ({ccr:.1f} m/s, on the super-cell's "
+                         f"mean support), got {c:g} m/s: no steady periodic solution exists at or above it")
     return c
 
 
