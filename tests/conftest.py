@@ -71,18 +71,19 @@ def quick_reproduction(tmp_path_factory):
 
 
 class HangingSleeperRun:
-    """A paper wheel at 40 m/s over a hanging sleeper (ballast 5 kN/m) every 5 bays, viscous damping, smooth rail:
+    """A paper wheel at `speed` over a hanging sleeper (ballast 5 kN/m) every 5 bays, viscous damping, smooth rail:
     the super-cell track, the time-domain model's run (5 elements per bay, 60 margin bays, two periods, the last
-    one's field recorded) and the Fourier-series solution to 1 kHz (K = 75 of c/S_L)."""
+    one's field recorded) and the Fourier-series solution to 1 kHz (``K = ceil(1 kHz S_L / c)`` of c/S_L)."""
 
-    def __init__(self):
+    def __init__(self, speed: float = 40.0):
         import dataclasses
+        import math
         import warnings
 
         from fourail.components.supercell import Supercell, SupercellTrack
         from fourail.timedomain import TimeDomainSettings, simulate
 
-        self.speed = 40.0
+        self.speed = speed
         self.track = fourail.paper_track(damping="viscous")
         hang = dataclasses.replace(self.track.support, ballast=fourail.Spring(
             stiffness=5e3, loss_factor=self.track.support.ballast.loss_factor))
@@ -91,14 +92,47 @@ class HangingSleeperRun:
         base = TimeDomainSettings(elements_per_bay=5, max_frequency=1000.0, lead_in_max_frequency=1000.0,
                                   margin_bays=60, record_field_from=self.supercell.length / self.speed)
         settings = dataclasses.replace(base, absorbing_layer=dataclasses.replace(base.absorbing_layer, bays=15))
+        K = math.ceil(1000.0 * self.supercell.length / speed)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             self.timedomain = simulate(self.track, [fourail.paper_wheel()], self.speed, periods=2,
                                        settings=settings, cell=self.cell)
-            self.fourier = InteractionSolver(self.supercell, fourail.paper_wheel(), self.speed, 75).solve()
+            self.fourier = InteractionSolver(self.supercell, fourail.paper_wheel(), self.speed, K).solve()
+
+    def ballast_history(self, sleeper: int, reach: float):
+        """``(t, F_B)``: the time-domain ballast force [N] of sleeper `sleeper` of every super-cell within `reach`
+        [m] of the wheel, each at its time of the passage over sleeper `sleeper` of super-cell 0, sorted."""
+        import numpy as np
+
+        f, st, L = self.timedomain.field, self.supercell, self.track.sleeper_spacing
+        sup = st.support(sleeper)
+        kb, cb = sup.ballast.stiffness, self.track.damping.dashpot(sup.ballast.stiffness, sup.ballast.loss_factor)
+        x_p = st.sleeper_positions[sleeper]
+        ts, fb = [], []
+        for i, tau in enumerate(f["time"]):
+            xs = f["sleeper_x0"] + f["shift"][i] * L
+            sel = (np.mod(np.round(xs / L).astype(int), st.cell.bays) == sleeper) & (np.abs(xs) <= reach)
+            ts.append(tau - (xs[sel] - x_p) / self.speed)
+            fb.append(kb * f["sleeper_w"][i, sel] + cb * f["sleeper_v"][i, sel])
+        ts, fb = np.concatenate(ts), np.concatenate(fb)
+        order = np.argsort(ts)
+        return ts[order], fb[order]
 
 
 @pytest.fixture(scope="session")
-def hanging_sleeper_run():
-    """`HangingSleeperRun`, once per session (three test modules compare with it)."""
-    return HangingSleeperRun()
+def hanging_sleeper_runs():
+    """`HangingSleeperRun` at a speed [m/s], each speed made once per session."""
+    made: dict = {}
+
+    def at(speed: float) -> HangingSleeperRun:
+        if speed not in made:
+            made[speed] = HangingSleeperRun(speed)
+        return made[speed]
+
+    return at
+
+
+@pytest.fixture(scope="session")
+def hanging_sleeper_run(hanging_sleeper_runs):
+    """`HangingSleeperRun` at 40 m/s (three test modules compare with it)."""
+    return hanging_sleeper_runs(40.0)

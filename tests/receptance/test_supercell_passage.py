@@ -6,11 +6,10 @@ import dataclasses
 import warnings
 
 import numpy as np
-import pytest
 
 import fourail
 from fourail.bands import band_centre, band_edges
-from fourail.components.supercell import RailDamper, Supercell, SupercellTrack
+from fourail.components.supercell import Supercell, SupercellTrack
 from fourail.receptance.passage import _integrand, pass_energies
 from fourail.roughness.periodic import Harmonic
 from fourail.settings import SolverSettings
@@ -42,13 +41,6 @@ def test_identical_sleepers_give_the_periodic_integrands():
     assert np.max(np.abs(b[:, 3] - b[:, 4])) > 1e-3 * np.max(b[:, 3])
 
 
-def _hanging():
-    track = fourail.paper_track(damping="viscous")
-    hang = dataclasses.replace(track.support, ballast=fourail.Spring(
-        stiffness=5e3, loss_factor=track.support.ballast.loss_factor))
-    return track, Supercell(bays=5, supports=((0, hang),))
-
-
 def test_ballast_force_of_each_sleeper_agrees_with_the_time_domain_model(hanging_sleeper_run):
     """A paper wheel at 40 m/s over a hanging sleeper every 5 bays (viscous, smooth rail): the band energies of the
     ballast force of the hanging sleeper, its neighbour and the next, integrated over the pass, against the
@@ -57,24 +49,12 @@ def test_ballast_force_of_each_sleeper_agrees_with_the_time_domain_model(hanging
     neighbour carries about 2 dB more than a sleeper of the uniform track in the lowest bands (2.5 and 1.9 dB
     at 10 and 12.5 Hz), the hanging one 75 dB less."""
     run = hanging_sleeper_run
-    track, st, f = run.track, run.supercell, run.timedomain.field
-    wheel, c, L, S = fourail.paper_wheel(), run.speed, 0.6, 5
+    track, st, c = run.track, run.supercell, run.speed
     bands = np.arange(10, 21)
     pe = pass_energies(st, run.fourier, bands, rtol=1e-3)
     lo, hi = band_edges(np.atleast_1d(band_centre(bands)))
     for p in (0, 1, 2):
-        sup = st.support(p)
-        kb = sup.ballast.stiffness
-        cb = sup.ballast.loss_factor * kb / (2 * np.pi * track.damping.reference_frequency)
-        ts, fb = [], []
-        for i, tau in enumerate(f["time"]):
-            xs = f["sleeper_x0"] + f["shift"][i] * L
-            sel = (np.mod(np.round(xs / L).astype(int), S) == p) & (np.abs(xs) <= 15.0)
-            ts.append(tau - (xs[sel] - p * L) / c)  # sleeper j of every super-cell: the passage over x_p
-            fb.append(kb * f["sleeper_w"][i, sel] + cb * f["sleeper_v"][i, sel])
-        ts, fb = np.concatenate(ts), np.concatenate(fb)
-        order = np.argsort(ts)
-        ts, fb = ts[order], fb[order]
+        ts, fb = run.ballast_history(p, reach=15.0)
         dt = float(np.median(np.diff(ts)))
         grid = np.arange(ts[0], ts[-1], dt)
         F = np.interp(grid, ts, fb)
@@ -85,7 +65,7 @@ def test_ballast_force_of_each_sleeper_agrees_with_the_time_domain_model(hanging
         level = 10 * np.log10(e_td)
         near = level > level.max() - 30.0
         assert np.max(np.abs(10 * np.log10(e_fs / e_td))[near]) <= 0.25, (p, 10 * np.log10(e_fs / e_td))
-    uniform = pass_energies(track, _solve(track, wheel, c, 15), bands[:2], rtol=1e-3).ballast_force
+    uniform = pass_energies(track, _solve(track, fourail.paper_wheel(), c, 15), bands[:2], rtol=1e-3).ballast_force
     by = pe.ballast_force_by_index
     assert np.all(10 * np.log10(by[1, :2] / uniform) > 1.5) and np.all(10 * np.log10(by[0, :2] / uniform) < -60)
     assert np.allclose(pe.ballast_force, by.mean(axis=0))

@@ -21,49 +21,19 @@ def _solve(track, wheels, speed, K):
         return InteractionSolver(track, wheels, speed, K).solve()
 
 
-def _hanging(speed):
-    """The hanging-sleeper super-cell track, the time-domain field and the Fourier solution at `speed`."""
-    from fourail.timedomain import TimeDomainSettings, simulate
-
-    track = fourail.paper_track(damping="viscous")
-    hang = dataclasses.replace(track.support, ballast=fourail.Spring(
-        stiffness=5e3, loss_factor=track.support.ballast.loss_factor))
-    cell = Supercell(bays=5, supports=((0, hang),))
-    st = SupercellTrack(track=track, cell=cell)
-    base = TimeDomainSettings(elements_per_bay=5, max_frequency=1000.0, lead_in_max_frequency=1000.0,
-                              margin_bays=60, record_field_from=st.length / speed)
-    settings = dataclasses.replace(base, absorbing_layer=dataclasses.replace(base.absorbing_layer, bays=15))
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        fld = simulate(track, [fourail.paper_wheel()], speed, periods=2, settings=settings, cell=cell).field
-    return track, st, fld, _solve(st, fourail.paper_wheel(), speed, int(np.ceil(1000 / (speed / st.length))))
-
-
 @pytest.mark.parametrize("speed", [40.0, pytest.param(80.0, marks=pytest.mark.slow)])
-def test_ballast_forces_over_a_hanging_sleeper_agree_with_the_time_domain_model(speed, hanging_sleeper_run):
+def test_ballast_forces_over_a_hanging_sleeper_agree_with_the_time_domain_model(speed, hanging_sleeper_runs):
     """A paper wheel over a hanging sleeper (ballast 5 kN/m) every 5 bays, viscous, smooth rail: the ballast force
     histories of the hanging sleeper, its neighbour and the next, and the rail at a mesh node of bay 0, against the
     time-domain model's recorded field: within 1e-3 of each history's peak (measured 6.5e-5 .. 2.1e-4 at 40 and
     80 m/s; the issue asks 1 %). The neighbour's peak is 57.2 kN at 40 m/s against 51.6 kN static."""
-    if speed == hanging_sleeper_run.speed:
-        run = hanging_sleeper_run
-        track, st, fld, res = run.track, run.supercell, run.timedomain.field, run.fourier
-    else:
-        track, st, fld, res = _hanging(speed)
-    L, S, Lam = 0.6, 5, st.length
+    run = hanging_sleeper_runs(speed)
+    st, fld = run.supercell, run.timedomain.field
+    L, Lam = 0.6, st.length
     x0 = 0.24  # a rail node of the 5-element mesh, in bay 0
-    pb = supercell_passby(st, res, [x0], [0, 1, 2])
+    pb = supercell_passby(st, run.fourier, [x0], [0, 1, 2])
     for col, p in enumerate((0, 1, 2)):
-        sup = st.support(p)
-        kb = sup.ballast.stiffness
-        cb = sup.ballast.loss_factor * kb / (2 * np.pi * track.damping.reference_frequency)
-        ts, fb = [], []
-        for i, tau in enumerate(fld["time"]):
-            xs = fld["sleeper_x0"] + fld["shift"][i] * L
-            sel = (np.mod(np.round(xs / L).astype(int), S) == p) & (np.abs(xs) <= 12.0)
-            ts.append(tau - (xs[sel] - p * L) / speed)
-            fb.append(kb * fld["sleeper_w"][i, sel] + cb * fld["sleeper_v"][i, sel])
-        ts, fb = np.concatenate(ts), np.concatenate(fb)
+        ts, fb = run.ballast_history(p, reach=12.0)
         keep = (ts > pb.time_s[0]) & (ts < pb.time_s[-1])
         peak = np.max(np.abs(pb.ballast_force[col]))
         assert np.max(np.abs(np.interp(ts[keep], pb.time_s, pb.ballast_force[col]) - fb[keep])) <= 1e-3 * peak
