@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike
 from ..arrays import sorted_unique
 from ..components.track import Track
 from ..errors import InputError
-from ..validation import check_finite_array
+from ..validation import check_finite_array, check_positive
 from ._beam import (
     BeamProperties,
     dynamic_stiffness,
@@ -33,7 +33,25 @@ from ._beam import (
 #: zones on either side (10 000 at 0.05 m/s, 50 000 at this limit).
 MIN_SPEED = 0.01
 
-__all__ = ["MIN_SPEED", "BlockSpec", "receptance_scale", "lattice_integrand", "indicator", "pole_window", "free_rail_tail"]
+__all__ = ["MIN_SPEED", "check_load_speed", "BlockSpec", "receptance_scale", "lattice_integrand", "indicator",
+           "pole_window", "free_rail_tail"]
+
+
+def check_load_speed(speed: float, critical: float, which: str = "") -> float:
+    """`speed` [m/s] if ``MIN_SPEED <= speed < critical`` [m/s], else `InputError` (`which`: how the critical
+    speed was found, for the message)."""
+    c = check_positive("speed", speed, "m/s")
+    if c < MIN_SPEED:
+        raise InputError(
+            f"speed must be at least {MIN_SPEED:g} m/s, got {c:g} m/s: the number of wavenumber zones grows as "
+            "1/c; for a load this slow use the stationary receptance (fourail receptance without --speed)"
+        )
+    if c >= critical:
+        raise InputError(
+            f"speed must be below the critical speed of the track ({critical:.1f} m/s{which}), got {c:g} m/s: "
+            "no steady periodic solution exists at or above it"
+        )
+    return c
 
 
 @dataclass(frozen=True, eq=False)

@@ -31,8 +31,8 @@ from ..errors import ReceptanceFallbackWarning, issue
 from ..resources import check_memory
 from ..settings import SolverSettings
 from ..errors import InputError
-from ..validation import check_finite_array, check_integer_array, check_positive
-from ._kernel import MIN_SPEED, BlockSpec, receptance_scale
+from ..validation import check_finite_array, check_integer_array
+from ._kernel import MIN_SPEED, BlockSpec, check_load_speed, receptance_scale
 from ._quadrature import QuadratureInfo, fallback_segments, quadrature_block
 from ._residues import TRUNCATION_RTOL, ResidueInfo, evaluate_blocks
 from .continuous import critical_speed
@@ -66,23 +66,11 @@ def check_speed(track: Track | SupercellTrack, speed: float) -> float:
         Unless `MIN_SPEED` ``<= speed <`` `fourail.receptance.continuous.critical_speed`
         (no steady periodic solution exists at or above it).
     """
-    c = check_positive("speed", speed, "m/s")
     if isinstance(track, SupercellTrack):
         from .supercell_moving import check_supercell_speed
 
-        return check_supercell_speed(track, c)
-    if c < MIN_SPEED:
-        raise InputError(
-            f"speed must be at least {MIN_SPEED:g} m/s, got {c:g} m/s: the number of wavenumber zones grows as "
-            "1/c; for a load this slow use the stationary receptance (fourail receptance without --speed)"
-        )
-    ccr = critical_speed(track)
-    if c >= ccr:
-        raise InputError(
-            f"speed must be below the critical speed of the track ({ccr:.1f} m/s), got {c:g} m/s: "
-            "no steady periodic solution exists at or above it"
-        )
-    return c
+        return check_supercell_speed(track, speed)
+    return check_load_speed(speed, critical_speed(track))
 
 
 def block_spec(track: Track, speed: float, sigma: float, rows: ArrayLike, cols: ArrayLike | None = None,

@@ -50,7 +50,7 @@ from ..components.supercell import SupercellTrack
 from ..errors import InputError
 from ._beam import BeamProperties, dynamic_stiffness, receptance
 from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
-from ._kernel import MIN_SPEED, BlockSpec, free_rail_tail, pole_window, receptance_scale
+from ._kernel import BlockSpec, check_load_speed, free_rail_tail, pole_window, receptance_scale
 from ._phased_lattice import phased_lattice_sum
 from ._quadrature import QuadratureInfo
 
@@ -99,14 +99,7 @@ def check_supercell_speed(track: SupercellTrack, speed: float) -> float:
     float
         `speed` [m/s] (`InputError` below ``MIN_SPEED`` or at or above `supercell_critical_speed`).
     """
-    c = float(speed)
-    if not math.isfinite(c) or c < MIN_SPEED:
-        raise InputError(f"speed must be a finite number of at least {MIN_SPEED:g} m/s, got {speed!r}")
-    ccr = supercell_critical_speed(track)
-    if c >= ccr:
-        raise InputError(f"speed must be below the critical speed of the track ({ccr:.1f} m/s, on the super-cell's "
-                         f"mean support), got {c:g} m/s: no steady periodic solution exists at or above it")
-    return c
+    return check_load_speed(speed, supercell_critical_speed(track), ", on the super-cell's mean support")
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
