@@ -14,7 +14,7 @@ from ..results.bands import BandLevels, band_levels
 from ..results.interaction import InteractionResult
 from ..results.sweep import SpeedSweep
 from ..errors import InputError
-from ._case import as_case, report_to
+from ._case import as_case, report_to, solving_track
 
 __all__ = ["solve", "sweep", "compute_bands"]
 
@@ -44,13 +44,12 @@ def solve(case: CaseLike = None, *, existence: bool = False, report: Callable[[s
 
     case = as_case(case)  # a super-cell track: harmonics of c/S_L, roughness over super-cells
     t0 = time.perf_counter()
-    track = case.layout_track
+    track = solving_track(case)
     if solver is None:
         solver = InteractionSolver(track, case.wheels, case.speed, settings=case.solver)
     elif not (solver.track == track and solver.wheels == case.wheels and solver.speed == case.speed
               and solver.settings == case.solver):
         raise InputError("solver: the solver given must be of the case's track, wheels, speed and [solver] settings")
-    case.roughness.period_bays(track.period)  # a period that is not whole super-cells: refused before solving
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = solver.solve(case.roughness, check_existence=existence)
     notes = result.notes
@@ -136,10 +135,7 @@ def compute_bands(case: CaseLike = None, *, wheel: int = 0, all_bands: bool = Fa
     R = len(roughnesses)
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics}, "
                       f"{R} roughness realisation{'s' if R > 1 else ''} ...")
-    track = case.layout_track
-    for r in roughnesses:  # a period that is not whole super-cells: refused before solving
-        r.period_bays(track.period)
-    solver = InteractionSolver(track, case.wheels, case.speed, settings=case.solver)
+    solver = InteractionSolver(solving_track(case), case.wheels, case.speed, settings=case.solver)
     results = solve_realisations(solver, roughnesses)
     notes = []
     for i, r in enumerate(results, start=1):  # loss of contact in any realisation, the others of the first

@@ -9,7 +9,7 @@ from typing import Callable
 from ..io.case import Case
 from ..noise.sound import RollingNoise
 from ..outputs import Inputs
-from ._case import as_case, report_to
+from ._case import as_case, report_to, solving_track
 
 __all__ = ["compute_noise"]
 
@@ -45,7 +45,7 @@ def compute_noise(case: Case | str | os.PathLike | None = None, *, vehicles: int
     from ..solver.interaction import InteractionSolver
 
     case = as_case(case)  # a super-cell track: sleepers one by one, rail dampers in the rail
-    track = case.layout_track
+    track = solving_track(case)
     setup = case.noise if case.noise is not None else NoiseSetup()
     setup = _wheel_radius_of_the_case(case, setup)
     if vehicles is not None:
@@ -53,7 +53,6 @@ def compute_noise(case: Case | str | os.PathLike | None = None, *, vehicles: int
     if train_length is not None:
         setup = replace(setup, train_length=train_length)
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
-    case.roughness.period_bays(track.period)  # a period that is not whole super-cells: refused before solving
     result = InteractionSolver(track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
     if progress is not None:
         progress(0.1)

@@ -55,12 +55,11 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
 
             alpha = stationary_receptance(track, 2 * math.pi * f, x, load_position=force_at)
         else:
-            from ..components.supercell import SupercellTrack
             from ..receptance.supercell import supercell_transfer_receptance
 
             if force_at is not None and np.ndim(force_at) != 0:
                 raise InputError("force_at (--force-at) must be a single position in m")
-            alpha = supercell_transfer_receptance(SupercellTrack(track=track, cell=case.layout), 2 * math.pi * f, x,
+            alpha = supercell_transfer_receptance(case.layout_track, 2 * math.pi * f, x,
                                                   x if force_at is None else force_at)
         return Receptances(f, alpha, positions=x, force_position=force_at, inputs=Inputs.of(case))
     from ..receptance.moving import moving_receptance
@@ -71,6 +70,7 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
         raise InputError("--positions applies to stationary receptances; with --speed use --offset")
     orders = np.atleast_1d(np.asarray(orders, dtype=int))
     report_to(report)(f"moving-load receptances at {speed:g} m/s for {f.size} frequencies ...")
-    r = moving_receptance(case.layout_track, speed, 2 * math.pi * f, orders, offset, case.solver)
+    moving = case.layout_track
+    r = moving_receptance(moving, speed, 2 * math.pi * f, orders, offset, case.solver)
     return Receptances(f, r, speed=float(speed), orders=orders, offset=float(offset), inputs=Inputs.of(case),
-                       supercell_length=None if case.layout is None else case.layout_track.length)
+                       supercell_length=None if case.layout is None else moving.length)

@@ -23,7 +23,7 @@ from ..outputs import Inputs
 from ..results.crosscheck import CrossCheck
 from ..timedomain.history import Simulation
 from ..errors import InputError
-from ._case import as_case, report_to
+from ._case import as_case, report_to, solving_track
 
 __all__ = ["simulate", "cross_check", "viscous_track", "reported_harmonics"]
 
@@ -188,13 +188,7 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
     track, converted, settings, periods = _timedomain_setup(case)
     wheels = list(case.wheels)
     L = track.sleeper_spacing
-    if case.layout is not None:
-        from ..components.supercell import SupercellTrack
-
-        fs_track = SupercellTrack(track=track, cell=case.layout)
-        case.roughness.period_bays(fs_track.period)  # whole super-cells, before solving
-    else:
-        fs_track = track
+    fs_track = solving_track(case, track)  # the viscous track with the case's layout
     t0 = time.perf_counter()
     fs = InteractionSolver(fs_track, wheels, case.speed, settings=case.solver).solve(case.roughness)
     t_fs = time.perf_counter() - t0

@@ -10,7 +10,7 @@ from ..io.case import Case
 from ..outputs import Inputs
 from ..track_response.decay import DecayRates
 from ..track_response.fixed_points import PassBy
-from ._case import as_case, report_to
+from ._case import as_case, report_to, solving_track
 
 __all__ = ["compute_decay_rates", "compute_passby"]
 
@@ -72,13 +72,11 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     from ..track_response.fixed_points import check_passby, passby
 
     case = as_case(case)  # a super-cell track: every sleeper with its own support
-    track = case.layout_track
+    track = solving_track(case)
     if case.layout is None:
         check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
                      extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays,
                      period_bays=case.roughness.period_bays(case.track.sleeper_spacing))
-    else:
-        case.roughness.period_bays(track.period)  # whole super-cells, before solving
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = InteractionSolver(track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
     if case.layout is None:
