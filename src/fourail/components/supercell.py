@@ -243,3 +243,26 @@ class SupercellTrack:
         numpy.ndarray
         """
         return np.asarray(self.support(index).stiffness(omega, self.track.damping), dtype=complex)
+
+    @property
+    def element_positions(self) -> np.ndarray:
+        """Positions [m] of the super-cell's point elements on the rail: its sleepers ``0 .. S-1``, then its
+        dampers, ``(S + dampers,)``."""
+        return np.r_[self.sleeper_positions, [d.position for d in self.cell.dampers]]
+
+    def element_stiffness(self, omega: ArrayLike) -> np.ndarray:
+        """Complex stiffness [N/m] each point element adds to the rail, in the order of `element_positions`.
+
+        Parameters
+        ----------
+        omega : array_like (radian frequency [rad/s], any sign)
+
+        Returns
+        -------
+        numpy.ndarray
+            ``omega.shape + (S + dampers,)``: the sleepers' ``k_s,j(omega)``, the dampers' ``Z(omega)``.
+        """
+        omega = np.asarray(omega)
+        cols = [self.support_stiffness(j, omega) for j in range(self.cell.bays)]
+        cols += [d.stiffness_on_rail(omega, self.track.damping) for d in self.cell.dampers]
+        return np.stack([np.broadcast_to(np.asarray(c, complex), omega.shape) for c in cols], axis=-1)

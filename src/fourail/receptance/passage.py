@@ -192,13 +192,7 @@ class _SupercellIntegrand(_Integrand):
         super().__init__(track, result, patch_half_length, weighting, extra_orders)
         self.sleepers = True
         self.S = track.cell.bays
-        self.x = np.r_[track.sleeper_positions, [d.position for d in track.cell.dampers]]
-
-    def _stiffness(self, om: np.ndarray) -> np.ndarray:
-        tr = self.track
-        cols = [tr.support_stiffness(j, om) for j in range(self.S)]
-        cols += [d.stiffness_on_rail(om, tr.damping) for d in tr.cell.dampers]
-        return np.stack([np.broadcast_to(np.asarray(c, complex), om.shape) for c in cols], axis=-1)
+        self.x = track.element_positions
 
     def _solved(self, n: int, om: np.ndarray, bp, bp2, kd: np.ndarray, phase: np.ndarray) -> dict:
         """Block `n` at ``omega > 0`` (see `response`): the waves, loads, element displacements and home wave."""
@@ -271,7 +265,7 @@ class _SupercellIntegrand(_Integrand):
         base = tr.track
         bp = BeamProperties(base, om)
         bp2 = bp.with_arrays(om[:, None], bp.EI[:, None], bp.GA[:, None])
-        kd = self._stiffness(om)  # (nodes, P)
+        kd = tr.element_stiffness(om)  # (nodes, P)
         phase = np.exp(1j * np.multiply.outer(om / self.c, self.a))
         rail = np.zeros(om.shape)
         u2 = np.zeros((om.size, P))
@@ -349,7 +343,7 @@ def supercell_spectra(track, result, omega: ArrayLike, points: ArrayLike, sleepe
         o = om[sl]
         bp = BeamProperties(base, o)
         bp2 = bp.with_arrays(o[:, None], bp.EI[:, None], bp.GA[:, None])
-        kd = f._stiffness(o)
+        kd = track.element_stiffness(o)
         phase = np.exp(1j * np.multiply.outer(o / c, f.a))
         for blk in f.live:
             u, wx = f.at_points(blk, o, bp, bp2, kd, phase, x)

@@ -104,7 +104,7 @@ def check_supercell_speed(track: SupercellTrack, speed: float) -> float:
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class _Cell:
-    """The point elements of a super-cell: positions ``x_p`` [m] and their stiffness on the rail."""
+    """The point elements of a super-cell (`SupercellTrack.element_positions`) and its period."""
 
     track: SupercellTrack
     x: np.ndarray
@@ -112,19 +112,11 @@ class _Cell:
 
     @classmethod
     def of(cls, track: SupercellTrack) -> "_Cell":
-        x = np.r_[track.sleeper_positions, [d.position for d in track.cell.dampers]]
-        return cls(track=track, x=x, period=track.length)
+        return cls(track=track, x=track.element_positions, period=track.length)
 
     @property
     def beta_s(self) -> float:
         return 2 * math.pi / self.period
-
-    def stiffness(self, omega: np.ndarray) -> np.ndarray:
-        """``(n, P)`` complex stiffness of each element on the rail [N/m]."""
-        tr = self.track
-        cols = [tr.support_stiffness(j, omega) for j in range(tr.cell.bays)]
-        cols += [d.stiffness_on_rail(omega, tr.track.damping) for d in tr.cell.dampers]
-        return np.stack([np.broadcast_to(np.asarray(c, complex), omega.shape) for c in cols], axis=-1)
 
 
 def _home_values(cell: _Cell, speed: float, sigma: float, s: np.ndarray, q: np.ndarray):
@@ -137,7 +129,7 @@ def _home_values(cell: _Cell, speed: float, sigma: float, s: np.ndarray, q: np.n
     P = x.size
     delta = (x[:, None] - x[None, :]).ravel()  # Delta_pq = x_p - x_q
     G = phased_lattice_sum(bp, q, delta, Lam).reshape(q.size, P, P) / Lam
-    kd = cell.stiffness(om)  # (n, P)
+    kd = cell.track.element_stiffness(om)  # (n, P)
     A = np.eye(P)[None] + G * kd[:, None, :]
     Ainv = np.linalg.inv(A)
     Tp = kd[:, :, None] * Ainv  # Sd A^-1
