@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from ..components.damping import DAMPING_KINDS
+
 from .common import CASE_HELP, add_output_options, check_out, finish
 
 EPILOG = """examples:
@@ -34,7 +36,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fmax", type=float, default=5000.0, help="highest band centre [Hz] (default 5000)")
     p.add_argument("--per-band", type=int, default=24, dest="per_band",
                    help="narrow-band frequencies averaged per band (default 24)")
-    p.add_argument("--damping", choices=("hysteretic", "constant", "viscous"), help="override the damping convention")
+    p.add_argument("--damping", choices=DAMPING_KINDS, help="override the damping convention")
     p.add_argument("--bay", type=int, default=0,
                    help="bay of the super-cell ([track.supercell]) whose mid-span holds the accelerometer (default 0)")
     add_output_options(p, DecayRates.FILES)

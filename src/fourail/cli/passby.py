@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..components.damping import DAMPING_KINDS
 from .common import CASE_HELP, add_output_options, check_out, finish, parse_floats, progress
 
 EPILOG = """examples:
@@ -12,7 +13,9 @@ EPILOG = """examples:
 
 Time histories over the whole pass (first wheel 30 bays ahead to last wheel
 30 bays behind; t is the solver's time, wheel l at a_l + c t) from the
-Fourier-series solution: rail displacement/velocity/acceleration at each
+Fourier-series solution (damping: the case's [track] damping if it names one,
+else "causal", whose static limit is the static track; --damping to choose):
+rail displacement/velocity/acceleration at each
 --positions x [m], rail-pad force, sleeper displacement/acceleration and
 ballast force of each --sleepers j (x = jL). Displacements positive down,
 forces total (elastic + damping) and positive in compression; the ballast-force
@@ -38,6 +41,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sleepers", default="0", help="comma-separated sleeper indices j, x = jL (default 0)")
     p.add_argument("--extra-orders", type=int, default=8, dest="extra_orders",
                    help="response orders kept beyond +-K, 0..100 (default 8)")
+    p.add_argument("--damping", choices=DAMPING_KINDS,
+                   help="damping law of the pass-by (default: the case's [track] damping if it names one, else "
+                        "causal: static limit the static track)")
     add_output_options(p, PassBy.FILES)
     p.set_defaults(func=main)
 
@@ -55,7 +61,8 @@ def main(args: argparse.Namespace) -> int:
     j = parse_floats("--sleepers", args.sleepers) if args.sleepers.strip() else []
     report, close = progress_callback(not args.json, "pass-by responses")
     try:
-        pb = compute_passby(case, x, j, extra_orders=args.extra_orders, report=progress, progress=report)
+        pb = compute_passby(case, x, j, extra_orders=args.extra_orders, damping=args.damping, report=progress,
+                            progress=report)
     finally:
         close()
     return finish(args, pb)

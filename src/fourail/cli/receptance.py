@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from ..components.damping import DAMPING_KINDS
+
 from .common import (CASE_HELP, add_output_options, check_out, finish, frequency_grid, parse_floats, parse_orders,
                      progress)
 
@@ -45,7 +47,7 @@ def add_parser(sub) -> None:
     p.add_argument("--speed", type=float, help="load speed [m/s]: moving-load quasi-receptances")
     p.add_argument("--orders", default="-3:3", help="orders m, e.g. -3:3 or 0,1,2 (moving load)")
     p.add_argument("--offset", type=float, default=0.0, help="observation offset d [m] ahead of the load")
-    p.add_argument("--damping", choices=("hysteretic", "constant", "viscous"), help="override the damping convention")
+    p.add_argument("--damping", choices=DAMPING_KINDS, help="override the damping convention")
     add_output_options(p, Receptances.FILES)
     p.add_argument("--plot", metavar="FILE.png", help="draw magnitude and phase to this PNG file (= --out FILE.png)")
     p.set_defaults(func=main)

@@ -77,7 +77,7 @@ _RAIL_KEYS = {
 }
 _SPRING_KEYS = {"stiffness", "loss_factor"}
 _TRACK_KEYS = {
-    "preset", "sleeper_spacing", "damping", "damping_reference_frequency",
+    "preset", "sleeper_spacing", "damping", "damping_reference_frequency", "damping_band", "damping_stiffness_at",
     "rail", "pad", "sleeper", "ballast", "supercell", "dampers",
 }
 _SUPERCELL_KEYS = {"bays", "spacings", "sleepers"}
@@ -157,8 +157,8 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
     ----------
     spec : mapping
         Keys ``preset`` (default ``"paper"``), ``sleeper_spacing`` [m],
-        ``damping`` (``"hysteretic"``, ``"constant"``, ``"viscous"``),
-        ``damping_reference_frequency`` [Hz] and the tables ``rail``
+        ``damping`` (``"hysteretic"``, ``"constant"``, ``"viscous"``, ``"causal"``),
+        ``damping_reference_frequency`` [Hz], ``damping_band`` and ``damping_stiffness_at`` (`Damping`) and the tables ``rail``
         (``density`` [kg/m^3], ``youngs_modulus`` [Pa], ``shear_modulus`` [Pa],
         ``loss_factor``, ``area`` [m^2], ``second_moment`` [m^4],
         ``shear_coefficient``, ``theory``), ``pad`` and ``ballast``
@@ -184,10 +184,7 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
     except TypeError as exc:
         raise InputError(f"[track.rail] incomplete: {exc}") from None
     support = _support("track", merged)
-    damping = Damping(
-        kind=merged.get("damping", "hysteretic"),
-        reference_frequency=merged.get("damping_reference_frequency", 1000.0),
-    )
+    damping = Damping.from_table(merged)
     return Track(
         rail=rail_obj,
         support=support,

@@ -396,8 +396,8 @@ class Track:
 
         Parameters
         ----------
-        kind : {"hysteretic", "constant", "viscous"}
-            The convention (see `Damping`).
+        kind : {"hysteretic", "constant", "viscous", "causal"}
+            The convention (see `Damping`; its other fields are the track's own).
         reference_frequency : float, optional
             ``f_ref`` [Hz] of the viscous kind; the track's own by default.
 
@@ -406,7 +406,7 @@ class Track:
         Track
         """
         ref = self.damping.reference_frequency if reference_frequency is None else reference_frequency
-        return replace(self, damping=Damping(kind=kind, reference_frequency=ref))
+        return replace(self, damping=replace(self.damping, kind=kind, reference_frequency=ref))
 
     def static_support_stiffness(self) -> float:
         """Real static stiffness of one support [N/m]."""

@@ -53,8 +53,7 @@ def _track(spec: Mapping[str, Any], track: Any) -> dict[str, Any]:
     preset = spec.get("preset", "paper")
     merged = merge_tables(load_preset(preset).get("track", {}), {k: v for k, v in spec.items() if k != "preset"})
     merged = {"preset": preset, **merged}
-    merged["damping"] = track.damping.kind
-    merged["damping_reference_frequency"] = float(track.damping.reference_frequency)
+    merged.update(track.damping.table())
     return merged
 
 
@@ -276,7 +275,7 @@ def tables_of_components(case: Any) -> tuple[dict[str, Any], list[str]]:
         "pad": {"stiffness": float(sup.pad.stiffness), "loss_factor": float(sup.pad.loss_factor)},
         "sleeper": {"mass": float(sup.sleeper_mass)},
         "ballast": {"stiffness": float(sup.ballast.stiffness), "loss_factor": float(sup.ballast.loss_factor)},
-        "damping": t.damping.kind, "damping_reference_frequency": float(t.damping.reference_frequency)}}
+        **t.damping.table()}}
     notes = []
     if getattr(case, "layout", None) is not None:
         out["track"].update(layout_tables(case.layout, sup))

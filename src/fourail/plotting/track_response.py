@@ -142,6 +142,8 @@ def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index:
     what, ylabel, scale, kind = _HISTORIES[quantity]
     speed = getattr(passby, "speed", None)
     at = f", {speed:g} m/s" if speed is not None else ""
+    law = getattr(passby, "damping", "")
+    at += f", {law.split(':')[0]}" if law else ""  # the law's name (`Damping.describe`)
     if index is None:
         count = len(passby.rail_x_m if kind == "rail" else passby.sleeper_x_m)
         axes = panel_axes(count)

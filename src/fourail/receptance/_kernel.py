@@ -246,7 +246,8 @@ def _expanded_tail(track: Track, speed: float, Omega: float, B: float, sign: flo
 
 def free_rail_tail(track: Track, speed: float, Omega: float, beta_lo: float, beta_hi: float, d: float) -> complex:
     """``(1/2pi) int H(beta, Omega - beta c) e^{i beta d} dbeta`` over ``beta > beta_hi`` and ``beta < beta_lo``."""
-    viscous = track.damping.kind == "viscous" and d == 0.0
+    # moduli that vary with omega along the tail (viscous, causal): numerically at d = 0
+    viscous = track.damping.kind in ("viscous", "causal") and d == 0.0
     total = 0.0 + 0.0j
     for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
         if viscous:

@@ -15,14 +15,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..arrays import sorted_unique
-from ..components.track import DiscreteSupport, Track
+from ..components.track import Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..settings import SolverSettings
 from ..errors import InputError
 from ._quadrature import fallback_segments
 from ._contour import OVERSAMPLE, real_band
 from ._residues import evaluate_blocks
-from .moving import block_spec, receptance_block
+from .moving import block_method, block_spec, receptance_block
 
 __all__ = ["quasi_receptance_fields", "prepare_fields", "PreparedFields"]
 
@@ -136,8 +136,7 @@ def prepare_fields(
                          f"got {w.shape}")
     s = SolverSettings() if settings is None else settings
     method, rtol, extra_segments = s.method, s.rtol, s.extra_segments
-    if method == "auto":
-        method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
+    method = block_method(track, method)
     rk = np.atleast_1d(np.asarray(rows, dtype=int))
     rw = None if row_weights is None else np.asarray(row_weights, dtype=complex)
     if rw is not None and (rw.ndim != 3 or rw.shape[:2] != (sigmas.size, rk.size)):

@@ -298,14 +298,39 @@ def quasi_receptance_blocks(
                              "\"auto\" or \"quadrature\" (the wavenumber quadrature over the super-cell)")
         return [supercell_receptance_block(track, speed, sg, rows, cols, offsets, rtol=s.rtol,
                                            extra_segments=s.extra_segments) for sg in sigmas]
-    if method == "auto":
-        method = "residues" if isinstance(track.support, DiscreteSupport) else "quadrature"
+    method = block_method(track, method)
     if method == "residues":
         return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(s.rtol, 1e-10),
                               extra_segments=s.extra_segments, guard=s.guard)
     return [receptance_block(track, speed, sg, rows, cols, offsets, rtol=s.rtol,
                              extra_segments=24 if s.extra_segments is None else s.extra_segments)
             for sg in sigmas]
+
+
+def block_method(track: Track, method: str) -> str:
+    """The method of a periodic track's blocks for a ``solver.method``: ``"auto"`` is the residues for a
+    `DiscreteSupport` and analytic or hysteretic damping, else the quadrature; ``"residues"`` where they do not
+    apply is refused in one line.
+
+    Parameters
+    ----------
+    track : Track
+    method : {"auto", "residues", "quadrature"}
+
+    Returns
+    -------
+    str
+        ``"residues"`` or ``"quadrature"``.
+    """
+    fits = isinstance(track.support, DiscreteSupport) and track.damping.kind != "causal"
+    if method == "auto":
+        return "residues" if fits else "quadrature"
+    if method == "residues" and not fits:
+        why = ("damping = \"causal\" (its Maxwell arms are not in the residue method's dispersion function)"
+               if track.damping.kind == "causal" else "a support other than pad, sleeper and ballast")
+        raise InputError(f"solver.method = \"residues\" is not available for {why}: use \"auto\" or "
+                         "\"quadrature\"")
+    return method
 
 
 def _split_frequency(omega: np.ndarray, W0: float) -> tuple[np.ndarray, np.ndarray]:

@@ -181,7 +181,7 @@ class InteractionSolver:
         self.positions = check_wheel_spacing("wheels", [w.position for w in self.wheels])
         self.loads = np.array([w.static_load for w in self.wheels])
         # time responses are real: r_mu(-Omega) = conj r_{-mu}(Omega) (see cross_receptances)
-        self._real_time = (track.damping.kind in ("hysteretic", "viscous")
+        self._real_time = (track.damping.real_time
                            and not (isinstance(track, Track) and isinstance(track.support, FunctionSupport)))
         self._blocks: dict[float, _Block] = {}
         self._cross_cache: dict[float, np.ndarray] = {}

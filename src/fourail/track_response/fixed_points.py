@@ -373,6 +373,7 @@ class PassBy(Outputs):
     density_band_numbers: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int), compare=False)
     ballast_force_energy: np.ndarray = field(default_factory=lambda: np.zeros(0), compare=False)
     vehicle_length_m: float = field(default=float("nan"), compare=False)
+    damping: str = field(default="", compare=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __repr__(self) -> str:
@@ -481,7 +482,8 @@ class PassBy(Outputs):
             ``time_s``, ``rail`` (per point: histories, peaks, rms, band levels), ``sleepers`` (per sleeper:
             forces, displacement, acceleration, peaks, amplification over the static peak),
             ``ballast_force_density`` (with sleepers: ``frequency_hz``, ``energy_n2_s_per_m``,
-            ``level_db_re_1n_per_sqrt_m``, ``vehicle_length_m``), ``warnings``.
+            ``level_db_re_1n_per_sqrt_m``, ``vehicle_length_m``), ``damping`` (the law, `Damping.describe`),
+            ``warnings``.
         """
         rail = [{"x_m": float(x), "displacement_m": self.rail_displacement[i].tolist(),
                  "velocity_m_s": self.rail_velocity[i].tolist(),
@@ -504,7 +506,7 @@ class PassBy(Outputs):
                "pad_force_amplification": self.peak("pad_force", i) / float(self.static_pad_force[i]),
                "sleeper_acceleration_band_db": finite_or_none(self.band_levels("sleeper_acceleration", i))}
               for i, (j, x) in enumerate(zip(self.sleeper_index, self.sleeper_x_m))]
-        return {"time_s": self.time_s.tolist(), "speed_m_s": float(self.speed),
+        return {"time_s": self.time_s.tolist(), "speed_m_s": float(self.speed), "damping": self.damping,
                 "band_hz": self.band_hz.tolist(), "rail": rail, "sleepers": sl, **self._density_dict(),
                 "warnings": warnings_json(self.warnings())}
 
@@ -544,7 +546,8 @@ class PassBy(Outputs):
         Path
         """
         return write_csv(path, self.table(), title=f"pass-by responses at {self.speed:g} m/s",
-                         source="fourail.track_response.fixed_points", notes=self.notes)
+                         source="fourail.track_response.fixed_points",
+                         notes=([f"damping: {self.damping}"] if self.damping else []) + list(self.notes))
 
     def density_csv(self, path: str | os.PathLike) -> Path:
         """Write the ballast-force density per band with the fourail CSV header.
@@ -576,7 +579,7 @@ class PassBy(Outputs):
     def text(self) -> str:
         """The summary ``fourail passby`` prints: peaks per rail point and sleeper."""
         data = self.to_dict()
-        lines = [repr(self)]
+        lines = [repr(self)] + ([f"damping: {self.damping}"] if self.damping else [])
         lines += [f"rail x = {r['x_m']:g} m: peak displacement {r['peak_displacement_m']:.4e} m, "
                   f"peak |velocity| {r['peak_velocity_m_s']:.4e} m/s, rms velocity {r['rms_velocity_m_s']:.4e} m/s, "
                   f"peak |acceleration| "
@@ -732,7 +735,7 @@ def passby(
                   passage_values={k: np.array(v, dtype=float).reshape(len(v), -1) if len(v) else np.zeros((0, 0))
                                   for k, v in at.items()},
                   shortest_wavelength_m=shortest_roughness_wavelength(result), density_band_numbers=density_bands,
-                  ballast_force_energy=energy, vehicle_length_m=lv)
+                  ballast_force_energy=energy, vehicle_length_m=lv, damping=track.damping.describe())
 
 
 #: Bands of the ballast-force density: 4 Hz .. 250 Hz (ground-borne vibration and noise, ISO 14837-1).

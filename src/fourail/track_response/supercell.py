@@ -164,7 +164,8 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     if base.damping.kind == "hysteretic":
         notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
                      "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
-    notes.append(f"super-cell track ({S} bays, {Lam:g} m): histories from the fixed-frame spectra of the series, "
+    which = f"super-cell track ({S} bays, {Lam:g} m)" if S > 1 or track.cell.dampers else "periodic track"
+    notes.append(f"{which}: histories from the fixed-frame spectra of the series, "
                  f"{nfft // 2 + 1} frequencies to the Nyquist frequency {0.5 / dt:.4g} Hz")
     lv = float(np.ptp(a)) + 5.0 if vehicle_length is None else check_range("vehicle_length", vehicle_length, 1.0,
                                                                            1000.0, "m")
@@ -176,7 +177,7 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
                   sup["pad_force"], sup["ballast_force"], sup["sleeper_displacement"], sup["sleeper_velocity"],
                   sup["sleeper_acceleration"], static, static, bands, tuple(notes),
                   shortest_wavelength_m=shortest_roughness_wavelength(result), density_band_numbers=dbands,
-                  ballast_force_energy=energy, vehicle_length_m=lv)
+                  ballast_force_energy=energy, vehicle_length_m=lv, damping=base.damping.describe())
 
 
 def _without_cusps(base: Any, result: Any, W: np.ndarray, x: np.ndarray, om: np.ndarray, t: np.ndarray,

@@ -6,6 +6,7 @@ import os
 from dataclasses import replace
 from typing import Callable, Sequence
 
+from ..components.supercell import SupercellTrack
 from ..io.case import Case
 from ..outputs import Inputs
 from ..track_response.decay import DecayRates
@@ -41,7 +42,7 @@ def compute_decay_rates(case: Case | str | os.PathLike | None = None, *, fmin: f
 def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequence[float] = (0.3,),
                    sleepers: Sequence[int] = (0,), *, extra_orders: int = 8, samples_per_bay: int | None = None,
                    margin_bays: float = 30.0, fmin: float = 20.0, fmax: float = 5000.0,
-                   report: Callable[[str], None] | None = None,
+                   damping: str | None = None, report: Callable[[str], None] | None = None,
                    progress: Callable[[float], None] | None = None) -> PassBy:
     """Rail, pad, sleeper and ballast responses at fixed points as the case's wheels pass (``fourail passby``).
 
@@ -60,6 +61,11 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
         The record runs from the first wheel this many bays ahead of the first point to the last wheel as far
         past the last point.
     fmin, fmax : float (range [Hz] of the one-third-octave band levels)
+    damping : {"hysteretic", "constant", "viscous", "causal"}, optional
+        The damping law of the pass-by (its other keys, ``damping_band`` ..., the case's). Default: the case's
+        when its ``[track]`` names one, else ``"causal"`` (`fourail.components.Damping`: a static limit that is
+        the static track, so slow passes and the rail ahead of the wheels are right; the contact-force solve's
+        default stays hysteretic, the paper's).
     report : callable, optional (receives a status line once the input is checked)
     progress : callable, optional
         Called with the fraction of the pass-by evaluated (0..1).
@@ -72,14 +78,22 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     from ..track_response.fixed_points import check_passby, passby
 
     case = as_case(case)  # a super-cell track: every sleeper with its own support
+    named = "damping" in (((case.spec if case.tables is None else case.tables) or {}).get("track") or {})
+    kind = damping if damping is not None else (case.track.damping.kind if named else "causal")
+    if kind != case.track.damping.kind:
+        case = (replace(case, track=case.track.with_damping(kind), spec=None) if getattr(case, "_built", False)
+                else case.with_tables(track={"damping": kind}))
     track = solving_track(case)
-    if case.layout is None:
+    if case.layout is None and track.damping.kind == "causal":
+        # the fixed-frame spectra of a one-bay super-cell take any damping law (the residue fields do not)
+        track = solving_track(case, SupercellTrack(track=track))
+    if not isinstance(track, SupercellTrack):
         check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
                      extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays,
                      period_bays=case.roughness.period_bays(case.track.sleeper_spacing))
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = InteractionSolver(track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
-    if case.layout is None:
+    if not isinstance(track, SupercellTrack):
         pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders,
                     samples_per_bay=samples_per_bay, margin_bays=margin_bays, fmin=fmin, fmax=fmax,
                     settings=case.solver, progress=progress)
