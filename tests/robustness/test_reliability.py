@@ -167,10 +167,9 @@ def test_guard_follows_the_tops_with_few_points():
 
 @pytest.fixture(scope="module")
 def creeping():
-    """One paper wheel at 1 m/s on a smooth rail, hysteretic (the default) and viscous damping."""
+    """One paper wheel at 1 m/s on a smooth rail, hysteretic (the solve's default) and viscous damping."""
     case = fourail.load_case(None).with_tables(motion={"speed": 1.0})
-    return {kind: fourail.compute_passby(case if kind == "hysteretic" else
-                                         case.with_tables(track={"damping": kind}), [0.3], [0])
+    return {kind: fourail.compute_passby(case.with_tables(track={"damping": kind}), [0.3], [0])
             for kind in ("hysteretic", "viscous")}
 
 

@@ -142,8 +142,7 @@ def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index:
     what, ylabel, scale, kind = _HISTORIES[quantity]
     speed = getattr(passby, "speed", None)
     at = f", {speed:g} m/s" if speed is not None else ""
-    law = getattr(passby, "damping", "")
-    at += f", {law.split(':')[0]}" if law else ""  # the law's name (`Damping.describe`)
+    law = getattr(passby, "damping", "")  # `Damping.describe`, under the time axis
     if index is None:
         count = len(passby.rail_x_m if kind == "rail" else passby.sleeper_x_m)
         axes = panel_axes(count)
@@ -167,7 +166,7 @@ def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index:
                    label=f"static peak (c → 0) {scale * float(static[index]):.3g} kN")
     _passages(ax, passby, x)
     ax.set_ylabel(ylabel)
-    ax.set_xlabel("Time t [s] (wheel l at a_l + c t; dashed: the wheels passing the point)")
+    ax.set_xlabel("Time t [s] (wheel l at a_l + c t; dashed: the wheels passing the point)" + (f"\n{law}" if law else ""))
     ax.grid(True, alpha=0.3)
     set_title(ax, f"{what}, {name}{at}", title)
     legend_outside(ax, case=None if label else title)

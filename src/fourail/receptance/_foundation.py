@@ -67,15 +67,15 @@ class RationalFoundation:
 
 
 def loss_polynomial(damping: Damping, loss_factor: float) -> Polynomial:
-    """``damping.factor(loss_factor, omega)`` as a polynomial in omega [rad/s]; `InputError` for hysteretic damping."""
+    """``damping.factor(loss_factor, omega)`` as a polynomial in omega [rad/s]; `InputError` for the other kinds."""
     if damping.kind == "constant":
         return Polynomial([1.0 + 1j * loss_factor])
     if damping.kind == "viscous":
         return Polynomial([1.0, 1j * loss_factor / damping.reference_omega])
     raise InputError(
-        "damping.kind must be 'constant' or 'viscous' for a moving load on a Winkler beam: "
-        "hysteretic loss factors (sgn omega) are not analytic in omega, so the residue "
-        "method does not apply"
+        f"damping.kind must be 'constant' or 'viscous' for a moving load on a Winkler beam, got {damping.kind!r}: "
+        "its loss factors are not a polynomial in omega (hysteretic: sgn omega; causal: Maxwell arms), so the "
+        "residue method does not apply"
     )
 
 

@@ -343,6 +343,8 @@ class PassBy(Outputs):
     vehicle_length_m : float
         The length of track the wheels' vehicle occupies [m] (default their span plus 5 m): a train of such
         vehicles loads the ground with the force density ``sqrt(E c / l_v)`` [N/sqrt(m)].
+    damping : str
+        The damping law of the histories (`fourail.components.Damping.describe`).
     """
 
     FILES = {".json": "passby.json", ".csv": "passby.csv", ".png": "bands.png"}

@@ -87,7 +87,7 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
     if case.layout is None and track.damping.kind == "causal":
         # the fixed-frame spectra of a one-bay super-cell take any damping law (the residue fields do not)
         track = solving_track(case, SupercellTrack(track=track))
-    if not isinstance(track, SupercellTrack):
+    if case.layout is None:
         check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
                      extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays,
                      period_bays=case.roughness.period_bays(case.track.sleeper_spacing))
