@@ -11,7 +11,8 @@ EPILOG = """examples:
   fourail crosscheck case.toml --json
 
 Both methods run the case with viscous damping (k(1 + i eta omega/omega_ref),
-exact dashpots in the time domain) and linear contact. A case with other
+exact dashpots in the time domain) or its causal damping (Maxwell arms in the
+time domain) and linear contact. A case with other
 damping (the default: hysteretic) is converted to viscous at its reference
 frequency f_ref ([track] damping_reference_frequency, default 1000 Hz), equal
 to it only at f_ref; the output says so (a DampingConversionWarning). For each wheel the
@@ -38,7 +39,8 @@ def add_parser(sub) -> None:
 
     p = sub.add_parser(
         "crosscheck", help="compare the Fourier-series solution with the time-domain model",
-        description="Run a case by both methods (viscous damping, linear contact) and compare the force components.",
+        description="Run a case by both methods (viscous or causal damping, linear contact) and compare the force "
+                    "components.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("case", nargs="?", help=CASE_HELP + " (default: the default case of fourail run)")

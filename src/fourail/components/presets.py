@@ -158,7 +158,8 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
     spec : mapping
         Keys ``preset`` (default ``"paper"``), ``sleeper_spacing`` [m],
         ``damping`` (``"hysteretic"``, ``"constant"``, ``"viscous"``, ``"causal"``),
-        ``damping_reference_frequency`` [Hz], ``damping_band`` and ``damping_stiffness_at`` (`Damping`) and the tables ``rail``
+        ``damping_reference_frequency`` [Hz], ``damping_band`` and ``damping_stiffness_at`` (`Damping`) and the
+        tables ``rail``
         (``density`` [kg/m^3], ``youngs_modulus`` [Pa], ``shear_modulus`` [Pa],
         ``loss_factor``, ``area`` [m^2], ``second_moment`` [m^4],
         ``shear_coefficient``, ``theory``), ``pad`` and ``ballast``

@@ -166,7 +166,8 @@ def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index:
                    label=f"static peak (c → 0) {scale * float(static[index]):.3g} kN")
     _passages(ax, passby, x)
     ax.set_ylabel(ylabel)
-    ax.set_xlabel("Time t [s] (wheel l at a_l + c t; dashed: the wheels passing the point)" + (f"\n{law}" if law else ""))
+    ax.set_xlabel("Time t [s] (wheel l at a_l + c t; dashed: the wheels passing the point)"
+                  + (f"\n{law}" if law else ""))
     ax.grid(True, alpha=0.3)
     set_title(ax, f"{what}, {name}{at}", title)
     legend_outside(ax, case=None if label else title)

@@ -1,7 +1,8 @@
 """The Fourier-series solution against the independent time-domain model: the force harmonics of both.
 
-Both use ``viscous`` damping ``k(1 + i eta omega/omega_ref)`` (the one the time domain represents exactly)
-and a linear contact spring; harmonics have time origin at each wheel's position. Made by `fourail.cross_check`.
+Both use ``viscous`` damping ``k(1 + i eta omega/omega_ref)`` or the case's ``causal`` law (the two the time
+domain represents exactly: dashpots, Maxwell arms) and a linear contact spring; harmonics have time origin at
+each wheel's position. Made by `fourail.cross_check`.
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ class CrossCheck(Outputs):
     notes : tuple of str
         Warnings: the damping conversion (`DampingConversionWarning`) and those of the time-domain run.
     damping : str
-        The damping both used (``"viscous"``, or e.g. ``"viscous (converted from hysteretic)"``).
+        The damping both used (``"viscous"``, ``"causal"``, or e.g. ``"viscous (converted from hysteretic)"``).
     threshold : float
         Components below this fraction of a wheel's largest are not listed (`to_dict`, `text`).
     inputs : Inputs or None
@@ -183,16 +184,18 @@ class CrossCheck(Outputs):
             Column("relative_difference", self.relative_difference().ravel().tolist(), "-",
                    "|P_td - P_fs| / |P_fs| of the complex amplitudes"),
         ]
-        notes = [f"{self.damping} damping k(1 + i eta omega/omega_ref), f_ref = {self.reference_frequency:g} Hz, "
-                 "linear contact; time origin at each wheel's position"]
+        law = (f"{self.damping} damping k(1 + i eta omega/omega_ref), f_ref = {self.reference_frequency:g} Hz"
+               if self.damping.startswith("viscous") else f"{self.damping} damping (the case's, both methods)")
+        notes = [f"{law}, linear contact; time origin at each wheel's position"]
         return write_csv(path, columns, title="Cross-check: Fourier series vs time domain (fourail.crosscheck)",
                          source=repr(self), notes=notes + [f"warning: {w}" for w in self.notes])
 
     def text(self) -> str:
         """The comparison table ``fourail crosscheck`` prints."""
         out = self.to_dict()
-        lines = [f"speed {out['speed_m_s']:g} m/s, {out['damping']} damping (f_ref = "
-                 f"{out['reference_frequency_hz']:g} Hz), linear contact; Fourier {out['timing_s']['fourier']:.2f} s, "
+        law = (f"{out['damping']} damping (f_ref = {out['reference_frequency_hz']:g} Hz)"
+               if out["damping"].startswith("viscous") else f"{out['damping']} damping")
+        lines = [f"speed {out['speed_m_s']:g} m/s, {law}, linear contact; Fourier {out['timing_s']['fourier']:.2f} s, "
                  f"time domain {out['timing_s']['timedomain']:.2f} s"]
         lines += [f"NOTE: {w['message']}" for w in out["warnings"] if w["category"] == "DampingConversionWarning"]
         for w in out["wheels"]:

@@ -11,7 +11,13 @@ so that waves leaving the analysed region are dissipated, not reflected.
 Displacements [m] positive downwards, ``psi`` [rad] the bending rotation,
 supports at ``x = j L``. ``viscous`` damping ``k (1 + i eta omega/omega_ref)``
 is a dashpot ``c = eta k / omega_ref`` beside each spring; for the rail
-``C_rail = (eta_R / omega_ref) K_rail``.
+``C_rail = (eta_R / omega_ref) K_rail``. ``causal`` damping (the generalised
+Maxwell law of `fourail.components.Damping`) is each spring's static stiffness
+``s k`` in `K` and, for every relaxation frequency ``omega_j``, a Maxwell arm
+of stiffness ``s a_j(eta) k`` in series with a dashpot ``s a_j k / omega_j``
+(`MaxwellArms`: the arms of all springs with the same ``omega_j`` in one
+matrix ``A_j``, the rail's ``K_rail`` scaled as a whole, since ``eta_R``
+multiplies both ``E`` and ``G``).
 """
 
 from __future__ import annotations
@@ -36,7 +42,34 @@ from .elements import (
     shear_parameter,
 )
 
-__all__ = ["AbsorbingLayer", "TrackModel", "check_track", "check_cell"]
+__all__ = ["AbsorbingLayer", "TrackModel", "MaxwellArms", "check_track", "check_cell"]
+
+
+@dataclass(frozen=True)
+class MaxwellArms:
+    """The Maxwell arms of a causal track model, grouped by relaxation frequency.
+
+    The arm force of group ``j`` is ``A_j S_j``, with the arm state ``S_j`` (a displacement-like vector over the
+    DOFs) obeying ``dS_j/dt + omega_j S_j = du/dt``: ``S_j = 0`` when relaxed, the force per unit deformation
+    ``A_j i omega / (omega_j + i omega)`` at frequency ``omega``.
+
+    Attributes
+    ----------
+    omega : numpy.ndarray
+        Relaxation frequencies ``omega_j`` [rad/s].
+    matrices : tuple of scipy.sparse.csr_matrix
+        ``A_j`` [N/m], the arm stiffnesses of every spring assembled.
+    """
+
+    omega: np.ndarray
+    matrices: tuple
+
+    def step(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """``(e_j, c_j)`` of the exact step of an arm whose deformation varies linearly over `dt` [s]:
+        ``S_j(t + dt) = e_j S_j(t) + c_j (u(t + dt) - u(t))``, ``e_j = exp(-omega_j dt)``,
+        ``c_j = (1 - e_j) / (omega_j dt)``."""
+        e = np.exp(-self.omega * dt)
+        return e, -np.expm1(-self.omega * dt) / (self.omega * dt)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -72,7 +105,7 @@ def check_track(track: Track, undamped: bool = False) -> DiscreteSupport:
     Parameters
     ----------
     track : Track
-        A `DiscreteSupport` and, unless `undamped`, ``viscous`` damping.
+        A `DiscreteSupport` and, unless `undamped`, ``viscous`` or ``causal`` damping.
     undamped : bool
         Drop all damping (then the damping kind does not matter).
 
@@ -87,10 +120,11 @@ def check_track(track: Track, undamped: bool = False) -> DiscreteSupport:
             "track.support must be a DiscreteSupport (pad, sleeper mass, ballast) for the "
             f"time-domain model, got {type(track.support).__name__}"
         )
-    if not undamped and track.damping.kind != "viscous":
+    if not undamped and track.damping.kind not in ("viscous", "causal"):
         raise InputError(
             f"track.damping.kind is {track.damping.kind!r}; the time-domain model needs 'viscous' "
-            "(k(1 + i eta omega/omega_ref), exact dashpots). Use track.with_damping('viscous')."
+            "(k(1 + i eta omega/omega_ref), exact dashpots) or 'causal' (Maxwell arms). Use "
+            "track.with_damping('viscous')."
         )
     return track.support
 
@@ -186,7 +220,9 @@ class TrackModel:
     period, dofs_per_period : int
         Bays after which the track repeats (``S``, 1 without a super-cell) and the DOFs of that many bays.
     M, C, K : scipy.sparse.csr_matrix
-        Mass [kg], damping [N s/m] and stiffness [N/m] matrices.
+        Mass [kg], damping [N s/m] and (static) stiffness [N/m] matrices.
+    arms : MaxwellArms or None
+        The Maxwell arms of ``causal`` damping (None for the other kinds and undamped models).
     """
 
     def __init__(
@@ -245,8 +281,12 @@ class TrackModel:
         self._number_dofs(n_nodes)
         s_el, s_sl = self._layer_grading()
         self.layer_weight = s_el
+        self._springs: list = []  # (unit-stiffness matrix, loss factor) of every spring, for causal damping
         K, M, C = self._rail_matrices(s_el)
         K, M, C = self._add_supports(K, M, C, s_sl)
+        self.arms = None
+        if self.track.damping.kind == "causal" and not self.undamped:
+            K, self.arms = self._maxwell_arms()
         self.K = K.tocsr()
         self.M = M.tocsr()
         self.C = C.tocsr()
@@ -328,13 +368,15 @@ class TrackModel:
         edofs = self.element_dofs
         rows = np.repeat(edofs, 4, axis=1).ravel()
         cols = np.tile(edofs, (1, 4)).ravel()
-        rail_c = 0.0 if self.undamped else self.track.damping.dashpot(1.0, rail.loss_factor)  # eta_R / omega_ref [s]
+        viscous = self.track.damping.kind == "viscous" and not self.undamped
+        rail_c = self.track.damping.dashpot(1.0, rail.loss_factor) if viscous else 0.0  # eta_R / omega_ref [s]
         ke_el = ke_c[self.h_class].reshape(-1, 16)
         me_el = me_c[self.h_class].reshape(-1, 16)
         c_el = (rail_c + s_el * layer.stiffness_damping)[:, None] * ke_el
         c_el = c_el + (s_el * layer.mass_damping)[:, None] * me_el
         n = self.n_dof
         K = sp.coo_matrix((ke_el.ravel(), (rows, cols)), shape=(n, n))
+        self._springs.append((K, rail.loss_factor))
         M = sp.coo_matrix((me_el.ravel(), (rows, cols)), shape=(n, n))
         C = sp.coo_matrix((c_el.ravel(), (rows, cols)), shape=(n, n))
         return K, M, C
@@ -345,13 +387,20 @@ class TrackModel:
         n = self.n_dof
         rw = self.w_dof[self.sleeper_node]
         rs = self.sleeper_dof
-        kp, kb, ms, cp, cb = (np.empty(rs.size) for _ in range(5))
+        viscous = damping.kind == "viscous" and not self.undamped
+        kp, kb, ms, cp, cb, ep, eb = (np.zeros(rs.size) for _ in range(7))
         for i, sup in enumerate(self.sleeper_supports()):
             kp[i], kb[i], ms[i] = sup.pad.stiffness, sup.ballast.stiffness, sup.sleeper_mass
-            cp[i] = 0.0 if self.undamped else damping.dashpot(kp[i], sup.pad.loss_factor)
-            cb[i] = 0.0 if self.undamped else damping.dashpot(kb[i], sup.ballast.loss_factor)
+            ep[i], eb[i] = sup.pad.loss_factor, sup.ballast.loss_factor
+            if viscous:
+                cp[i] = damping.dashpot(kp[i], ep[i])
+                cb[i] = damping.dashpot(kb[i], eb[i])
         pr = np.concatenate([rw, rw, rs, rs, rs])
         pc = np.concatenate([rw, rs, rw, rs, rs])
+        for eta in sorted_unique(np.concatenate([ep, eb])):
+            on_p, on_b = np.where(ep == eta, kp, 0.0), np.where(eb == eta, kb, 0.0)
+            self._springs.append((sp.coo_matrix((np.concatenate([on_p, -on_p, -on_p, on_p, on_b]), (pr, pc)),
+                                                shape=(n, n)), float(eta)))
         K = K + sp.coo_matrix((np.concatenate([kp, -kp, -kp, kp, kb]), (pr, pc)), shape=(n, n))
         C = C + sp.coo_matrix((np.concatenate([cp, -cp, -cp, cp, cb]), (pr, pc)), shape=(n, n))
         M = M + sp.coo_matrix((ms, (rs, rs)), shape=(n, n))
@@ -361,15 +410,38 @@ class TrackModel:
             ds = [self.cell.dampers[i] for i in self._damper_index]
             kd = np.array([d.stiffness for d in ds])
             md = np.array([d.mass for d in ds])
-            cd = np.zeros(kd.size) if self.undamped else np.array(
-                [damping.dashpot(d.stiffness, d.loss_factor) for d in ds])
+            cd = np.array([damping.dashpot(d.stiffness, d.loss_factor) for d in ds]) if viscous else \
+                np.zeros(kd.size)
             rw, rd = self.w_dof[self.damper_node], self.damper_dof
             pr = np.concatenate([rw, rw, rd, rd])
             pc = np.concatenate([rw, rd, rw, rd])
+            ed = np.array([d.loss_factor for d in ds])
+            for eta in sorted_unique(ed):
+                on = np.where(ed == eta, kd, 0.0)
+                self._springs.append((sp.coo_matrix((np.concatenate([on, -on, -on, on]), (pr, pc)), shape=(n, n)),
+                                      float(eta)))
             K = K + sp.coo_matrix((np.concatenate([kd, -kd, -kd, kd]), (pr, pc)), shape=(n, n))
             C = C + sp.coo_matrix((np.concatenate([cd, -cd, -cd, cd]), (pr, pc)), shape=(n, n))
             M = M + sp.coo_matrix((md, (rd, rd)), shape=(n, n))
         return K, M, C
+
+    def _maxwell_arms(self) -> tuple:
+        """The static stiffness ``sum s K_eta`` and the `MaxwellArms` of the springs grouped by loss factor."""
+        damping = self.track.damping
+        n = self.n_dof
+        K = sp.csr_matrix((n, n))
+        omega, arms = None, None
+        for unit, eta in self._springs:
+            law = damping.ladder(eta)
+            unit = unit.tocsr()
+            K = K + law.scale * unit
+            if law.a_j.size:  # the relaxation frequencies depend on the band only: one grid for every eta
+                omega = law.omega_j
+                arms = [(law.scale * a) * unit if arms is None else arms[j] + (law.scale * a) * unit
+                        for j, a in enumerate(law.a_j)]
+        if arms is None:
+            return K, None
+        return K, MaxwellArms(omega=np.asarray(omega, dtype=float), matrices=tuple(A.tocsr() for A in arms))
 
     def shift_dofs(self, bays: int) -> int:
         """DOFs the state moves by when the wheels have rolled `bays` bays.

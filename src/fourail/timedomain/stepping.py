@@ -155,6 +155,10 @@ class _Stepper:
         self.settings = settings
         self.KC = -sp.hstack([model.K, model.C], format="csr")  # one product -(K u~ + C v~) per step
         n_d = model.n_dof
+        arms = model.arms
+        # Maxwell arms (causal damping): states S_j, forces A_j S_j, all arms in one product per step
+        self.arm_matrix = None if arms is None else sp.hstack(arms.matrices, format="csr")
+        self.S = None if arms is None else np.zeros((arms.omega.size, n_d))
         self.pq = np.empty(2 * n_d)
         self.ut, self.vt = self.pq[:n_d], self.pq[n_d:]  # predictors side by side for the product with [K C]
         self.tmp = np.empty(n_d)
@@ -164,7 +168,11 @@ class _Stepper:
     def start(self, u: np.ndarray, v: np.ndarray, ww: np.ndarray, vw: np.ndarray) -> None:
         """Initial state: track `u`, `v`; wheel displacement `ww` [m, up], velocity `vw`; static forces."""
         self.u, self.v = u, v
-        self.acc = -BandedSPD(self.model.M).solve(self.model.C @ v)
+        f = self.model.C @ v
+        if self.S is not None:  # a slowly convected field: each arm lags by dS/dt + omega S = du/dt, S ~ v/omega
+            self.S[:] = v[None, :] / self.model.arms.omega[:, None]
+            f += self.arm_matrix @ self.S.ravel()
+        self.acc = -BandedSPD(self.model.M).solve(f)
         self.pf = [float(p) for p in self.wheels.load]
         self.ww = [float(q) for q in ww]
         self.vw = [float(q) for q in vw]
@@ -175,7 +183,13 @@ class _Stepper:
         model = self.model
         self.dt = dt
         self.a0, self.a1 = 4.0 / dt**2, 2.0 / dt
-        self.solver = BandedSPD(model.K + self.a0 * model.M + self.a1 * model.C)
+        K = model.K
+        if model.arms is not None:
+            # S_j(new) = e_j S_j + c_j (u_new - u): the arms add sum_j c_j A_j to the stiffness of the step
+            self.arm_e, self.arm_c = model.arms.step(dt)
+            K = K + sum(c * A for c, A in zip(self.arm_c, model.arms.matrices))
+            self.KC = -sp.hstack([K, model.C], format="csr")
+        self.solver = BandedSPD(K + self.a0 * model.M + self.a1 * model.C)
         self.influence = Influence(model, self.solver, self.settings.influence_tolerance, elements)
         self.beta_w = dt * dt / (4.0 * self.wheels.mass)
 
@@ -185,6 +199,9 @@ class _Stepper:
         for arr in (self.u, self.v, self.acc):
             arr[:-s] = arr[s:]
             arr[-s:] = 0.0
+        if self.S is not None:
+            self.S[:, :-s] = self.S[:, s:]
+            self.S[:, -s:] = 0.0
 
     def free_step(self) -> np.ndarray:
         """Newmark predictors ``u~``, ``v~`` and the step without contact forces, ``u_new - u~``."""
@@ -195,7 +212,10 @@ class _Stepper:
         ut += tmp
         np.multiply(self.acc, 0.5 * dt, out=vt)
         vt += self.v
-        return self.solver.solve(self.KC @ self.pq)
+        rhs = self.KC @ self.pq
+        if self.S is not None:  # the arms' forces at the new level from their states: sum A_j (e_j S_j - c_j u)
+            rhs -= self.arm_matrix @ (self.arm_e[:, None] * self.S - self.arm_c[:, None] * self.u[None, :]).ravel()
+        return self.solver.solve(rhs)
 
     def contact_flexibility(self, n1: int, x0: np.ndarray) -> tuple[list, list, list]:
         """``(cols, wfree, flex)``: responses to unit forces, free rail displacement and coupling at the wheels."""
@@ -254,6 +274,9 @@ class _Stepper:
         np.multiply(x0, self.a1, out=self.v)
         self.v += self.vt
         x0 += self.ut
+        if self.S is not None:
+            self.S *= self.arm_e[:, None]
+            self.S += self.arm_c[:, None] * (x0 - self.u)[None, :]
         self.u = x0
         dt, h2 = self.dt, 0.25 * self.dt * self.dt
         mass, load, ww, vw, aw = self.wheels.mass, self.wheels.load, self.ww, self.vw, self.aw

@@ -1,7 +1,8 @@
 """The independent time-domain model on a case, alone and against the Fourier-series solution.
 
-Its exact dashpots represent ``viscous`` damping only: another damping of the case is converted at the
-case's reference frequency, with a `fourail.errors.DampingConversionWarning`.
+Its exact dashpots represent ``viscous`` damping and its Maxwell arms ``causal`` damping: another damping of the
+case (hysteretic, constant) is converted to viscous at the case's reference frequency, with a
+`fourail.errors.DampingConversionWarning`.
 """
 
 from __future__ import annotations
@@ -29,7 +30,8 @@ __all__ = ["simulate", "cross_check", "viscous_track", "reported_harmonics"]
 
 
 def viscous_track(track: Track) -> tuple[Track, WarningMessage | None]:
-    """`track` with ``viscous`` damping, and the (not issued) warning saying so when its damping was another.
+    """`track` with damping the time-domain model holds exactly (``viscous`` or ``causal`` kept; the others made
+    ``viscous``), and the (not issued) warning saying so when its damping was converted.
 
     Viscous damping equals the hysteretic ``k(1 + i eta sgn omega)`` at the reference frequency only: smaller
     below it, larger above.
@@ -41,12 +43,12 @@ def viscous_track(track: Track) -> tuple[Track, WarningMessage | None]:
     Returns
     -------
     track : Track
-        With ``viscous`` damping (the same reference frequency).
+        With ``viscous`` damping (the same reference frequency) or its own ``causal`` damping.
     warning : WarningMessage or None
-        A `DampingConversionWarning` naming ``f_ref``; None when the damping was viscous.
+        A `DampingConversionWarning` naming ``f_ref``; None when the damping was kept.
     """
     kind = track.damping.kind
-    if kind == "viscous":
+    if kind in ("viscous", "causal"):  # exact dashpots, or Maxwell arms
         return track, None
     f_ref = track.damping.reference_frequency
     message = (f"damping converted: the case's '{kind}' damping is replaced by 'viscous' k(1 + i eta f/f_ref) "
@@ -141,7 +143,7 @@ def simulate(case: Case | str | os.PathLike | None = None, *, contact: str | Non
     size = f"{result.dofs} DOFs, {result.time.size - 1} steps of {result.time_step:.4g} s, {result.runtime_s:.2f} s"
     say(f"{size}; lead-in {lead.time_s:.3g} s ({'converged' if lead.converged else 'NOT converged'})"
         if lead is not None and lead.automatic else size)
-    damping = {"kind": "viscous", "reference_frequency_hz": track.damping.reference_frequency,
+    damping = {"kind": track.damping.kind, "reference_frequency_hz": track.damping.reference_frequency,
                "converted": converted is not None, "from": case.track.damping.kind}
     notes = tuple(case.notes) + ((converted,) if converted is not None else ())
     table = timedomain_table(dict(options.table), settings, contact=contact, harmonics=int(n), periods=periods)
@@ -155,8 +157,8 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
                 progress: bool | Callable[[float], None] | None = None) -> CrossCheck:
     """Solve a case by the Fourier series and by the time-domain model, and compare the force harmonics.
 
-    Both use viscous damping, a linear contact spring and rigid wheels; the time-domain settings are the
-    case's ``[timedomain]`` table (``fourail crosscheck``).
+    Both use viscous damping (or the case's causal law), a linear contact spring and rigid wheels; the
+    time-domain settings are the case's ``[timedomain]`` table (``fourail crosscheck``).
 
     Parameters
     ----------
@@ -215,7 +217,7 @@ def cross_check(case: Case | str | os.PathLike | None = None, *, threshold: floa
         seconds_fourier=t_fs, seconds_timedomain=t_td, elements_per_bay=settings.elements_per_bay,
         notes=tuple(dict.fromkeys((*case.notes, *((converted,) if converted is not None else ()), *dropped,
                                    *fs.warnings(), *td.warnings))),
-        damping="viscous" if converted is None else f"viscous (converted from {original})",
+        damping=track.damping.kind if converted is None else f"viscous (converted from {original})",
         threshold=threshold,
         inputs=Inputs.of(case, timedomain=timedomain_table(dict(case.timedomain_options.table), settings,
                                                            periods=periods)),
