@@ -48,15 +48,15 @@ _TOML_VALUES = st.one_of(
     _NUMBERS,
     st.booleans(),
     st.text(max_size=12),
-    st.sampled_from(["hysteretic", "constant", "viscous", "viscus", "paper", "harmonic", "spectrum",
-                     "profile", "smooth", "harmonics", "iso3095", "timoshenko", "none", ""]),
+    st.sampled_from(["hysteretic", "constant", "viscous", "causal", "viscus", "paper", "harmonic", "spectrum",
+                     "profile", "smooth", "harmonics", "iso3095", "timoshenko", "none", "static", ""]),
     st.lists(_NUMBERS, max_size=3),
 )
 
 _KEYS = {
     "": ["title", "track", "wheels", "motion", "roughness", "solver", "timedomain", "noise", "bogus"],
-    "track": ["preset", "damping", "damping_reference_frequency", "sleeper_spacing", "rail", "pad", "ballast",
-              "sleeper", "extra", "supercell", "dampers"],
+    "track": ["preset", "damping", "damping_reference_frequency", "damping_band", "damping_stiffness_at",
+              "sleeper_spacing", "rail", "pad", "ballast", "sleeper", "extra", "supercell", "dampers"],
     "track.supercell": ["bays", "spacings", "sleepers", "extra"],
     "track.rail": ["density", "youngs_modulus", "shear_modulus", "loss_factor", "area", "second_moment",
                    "shear_coefficient", "theory"],
@@ -197,7 +197,7 @@ _PLAUSIBLE = {
     "track.sleeper.mass": st.floats(50, 300),
     "track.ballast.stiffness": st.floats(1e7, 1e9),
     "track.rail.loss_factor": st.floats(0.0, 0.1),
-    "track.damping": st.sampled_from(["hysteretic", "constant", "viscous"]),
+    "track.damping": st.sampled_from(["hysteretic", "constant", "viscous", "causal"]),
     "track.damping_reference_frequency": st.floats(10, 5000),
     "roughness.amplitude": st.floats(1e-7, 1e-4),
     "roughness.wavelength": st.floats(0.3, 3.0),
@@ -523,6 +523,7 @@ _PASSBY_CASES = [
     b"[solver]\nharmonics = 2\n[[wheels]]\nposition = 0.0\n[[wheels]]\nposition = -3.3\n",
     b'[solver]\nharmonics = 2\n[roughness]\ntype = "harmonic"\namplitude = 1e-6\nwavelength = 0.6\n',
     b'[solver]\nharmonics = 1\n[track]\npreset = "paper"\ndamping = "viscous"\n',
+    b'[solver]\nharmonics = 1\n[track]\ndamping = "causal"\ndamping_band = [10, 2000]\ndamping_stiffness_at = 100.0\n',
 ]
 
 
@@ -535,6 +536,7 @@ def passby_arguments(draw) -> tuple[list[str], dict[str, bytes]]:
         "--positions": _numbers_list(_plausible(-20, 20)),
         "--sleepers": _numbers_list(_plausible(-30, 30, integer=True)),
         "--extra-orders": _either(_plausible(0, 12, integer=True)),
+        "--damping": st.sampled_from(["hysteretic", "constant", "viscous", "causal", "viscus", ""]),
     })
     return argv + _outputs(draw), files
 
@@ -580,7 +582,7 @@ def decay_arguments(draw) -> tuple[list[str], dict[str, bytes]]:
         "--fmin": _either(st.one_of(_plausible(10, 5000), st.sampled_from(["50", "100", "5000", "20", "1"]))),
         "--fmax": _either(st.one_of(_plausible(10, 5000), st.sampled_from(["5000", "1000", "50", "6300", "1e5"]))),
         "--per-band": _either(st.one_of(_plausible(1, 50, integer=True), st.sampled_from(["1000", "1001"]))),
-        "--damping": st.sampled_from(["hysteretic", "constant", "viscous", "viscus", "", "nan"]),
+        "--damping": st.sampled_from(["hysteretic", "constant", "viscous", "causal", "viscus", "", "nan"]),
     })
     if not any(a.startswith("--per-band") for a in argv) and draw(st.integers(0, 3)):
         argv += ["--per-band", draw(st.sampled_from(["1", "2", "4"]))]  # a quick run by default
