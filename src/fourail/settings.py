@@ -41,7 +41,7 @@ class SolverSettings:
         reference wavenumber quadrature (any support), or ``"auto"``: residues where they apply.
     guard : {"auto", "always", "never"}
         The completeness guard of the residue method (an argument-principle count of the poles per zone):
-        on every block (default; 14-15 % of a one-wheel solve with hysteretic damping, 22-27 % with
+        on every block (default; 11-15 % of a one-wheel solve with hysteretic damping, 16-25 % with
         constant or viscous damping), on none, or ``"auto"``: below `GUARD_SPEED` only.
     """
 

@@ -58,14 +58,16 @@ def test_creeping_speed_receptances_are_not_silently_wrong(kind):
     assert np.max(np.abs(res - ref)) < 1e-8 * np.max(np.abs(ref))
 
 
-def test_guard_finds_the_poles_newton_lost(monkeypatch):
-    """With the old stopping rule (noise-limited roots dropped) the guard sees the missing zone and repairs it."""
+def test_guard_finds_the_poles_newton_lost():
+    """The central zone's poles lost (as the old stopping rule dropped noise-limited roots at 0.1 m/s): the guard
+    sees the missing zone and repairs it."""
     track = fourail.paper_track().with_damping("viscous", 100.0)
     b0 = track.beta0
     pr, br = Problem(track, 0.1, 0.0), Branch(track, 0)
-    monkeypatch.setattr(pole_search, "NOISE_LIMITED_STEP", 0.0)
     found = pole_search.find_pole_sets([(pr, br, (-20 * b0, 20 * b0), 0)])[0]
-    assert not np.any(np.abs(found.real) < 0.5 * b0)  # the central zone's four poles are lost
+    central = np.abs(found.real) < 0.5 * b0
+    assert central.sum() == 4
+    found = found[~central]
     poles, complete, added = completeness.complete_poles(pr, br, -20 * b0, 20 * b0, found, [1, -1], True)
     assert added >= 1 or not complete
     # the argument principle counts them independently of the seeds
@@ -156,10 +158,11 @@ def test_a_block_that_is_not_finite_falls_back_to_the_quadrature(monkeypatch):
 
     real_residues = residues.residues
 
-    def one_nan(pr, br, up):
-        res = real_residues(pr, br, up)
+    def one_nan(pr, br, up, **kw):
+        out = real_residues(pr, br, up, **kw)
+        res = out[0] if kw.get("steps") else out
         res[0] = complex("nan")
-        return res
+        return out
 
     monkeypatch.setattr(residues, "residues", one_nan)
     track = fourail.paper_track(damping="constant")

@@ -34,12 +34,13 @@ of the seeds:
   grid); a zone still counted higher than found is counted again with the
   zeros of the other half plane near the axis deflated (`_recount`); a block
   whose zones still disagree, or whose poles are not located to
-  `POLE_STEP_RTOL` (`pole_accuracy`), is evaluated by the quadrature
-  (`fourail.errors.ReceptanceFallbackWarning`).
+  `POLE_STEP_RTOL` (the Newton step ``|P/P'|`` at each pole, from the
+  evaluation that gives its residue: `_residue_sums.residues`), is evaluated
+  by the quadrature (`fourail.errors.ReceptanceFallbackWarning`).
 
 When it runs is `fourail.SolverSettings.guard` (by default on every block).
-It costs 14-15 % of a single-wheel solve with hysteretic damping at 1-80 m/s
-(17 % at 0.1 m/s), 22-27 % with constant or viscous damping
+It costs 11-14 % of a single-wheel solve with hysteretic damping at 1-80 m/s
+(15 % at 0.1 m/s), 16-25 % with constant or viscous damping
 (`benchmarks/guard.py`). The rectangles' heights come from the quadratic's
 roots the pole search's seeds already computed (`Problem.zone_heights`).
 """
@@ -53,7 +54,7 @@ from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
 
 __all__ = ["zone_edges", "count_in_zones", "count_total", "zone_counts", "counted_all", "found_in_zones", "repair",
-           "pole_accuracy", "complete_poles"]
+           "complete_poles"]
 
 _EDGE_SHIFT = 0.0137
 _START_POINTS = 7
@@ -362,26 +363,6 @@ def _merge(pr: Problem, edges: np.ndarray, h: int, poles: np.ndarray, roots: np.
     return unique(np.concatenate([poles, roots]), 1e-7 * pr.b0)
 
 
-def pole_accuracy(pr: Problem, br: Branch, poles: np.ndarray) -> float:
-    """Largest Newton step ``|P/P'|`` at `poles`, relative to ``1 + |u|`` (0 for none)."""
-    if poles.size == 0:
-        return 0.0
-    if br._fixed is not None and np.ndim(br._fixed[0]):  # per-point branches: the circle rule
-        with np.errstate(all="ignore"):
-            P, dP = pr.dP_du(br, poles)
-            step = np.abs(P / dP) / (1.0 + np.abs(poles))
-        return float(np.max(np.where(np.isfinite(step), step, np.inf)))
-    om = pr.omega(poles)
-    h = 1e-7 * (1.0 + np.abs(om))  # forward difference in omega, as the Newton iteration (P' to ~1e-7)
-    L, n = pr.L, poles.size
-    with np.errstate(all="ignore"):
-        C, S = np.cos(poles * L), np.sin(poles * L)
-        PP, dd = br.dispersion(np.concatenate([om, om + h]), np.concatenate([C, C]))
-        dP = dd[:n] * (-L * S) - pr.c * (PP[n:] - PP[:n]) / h
-        step = np.abs(PP[:n] / dP) / (1.0 + np.abs(poles))
-    return float(np.max(np.where(np.isfinite(step), step, np.inf)))
-
-
 def counted_all(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray, h: int) -> bool:
     """Whether `poles` are all the zeros of half plane `h` in the zones of ``[lo, hi)`` (one count, no repair)."""
     if not hi > lo:
@@ -418,6 +399,6 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
             if over.size:  # perhaps a pair of unknown zeros just across the real axis
                 counted[over] = _recount(pr, br, edges, heights, over, h, poles)
             complete &= bool(np.all(counted[bad] == found[bad]))
-    sel = poles[(poles.real >= lo) & (poles.real < hi)]
-    complete &= pole_accuracy(pr, br, sel[np.isin(np.sign(sel.imag), needed)]) <= POLE_STEP_RTOL
+    # how well each pole is located (`POLE_STEP_RTOL`) is checked where the residues are evaluated, from the same
+    # evaluation of P and P' (`_residue_sums.residues`)
     return np.sort_complex(poles), complete, poles.size - n0

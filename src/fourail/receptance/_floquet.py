@@ -45,6 +45,11 @@ class Branch:
         self.EI0, self.GA0 = rail.bending_stiffness, rail.shear_stiffness
         if self.kind == "viscous":
             self._fixed = None
+            # linear in omega: (EI, GA, k_P, k_B) = a + b omega, two products per evaluation (the inner loop)
+            at0, at1 = np.asarray(0.0), np.asarray(1.0)
+            v0 = (*track.rail_moduli(at0), sup.pad.dynamic(at0, track.damping), sup.ballast.dynamic(at0, track.damping))
+            v1 = (*track.rail_moduli(at1), sup.pad.dynamic(at1, track.damping), sup.ballast.dynamic(at1, track.damping))
+            self._linear = tuple((complex(a), complex(b) - complex(a)) for a, b in zip(v0, v1))
         else:  # constant on the branch: one evaluation
             at = np.asarray(sign, dtype=float) if self.kind == "hysteretic" else np.asarray(0.0)
             fixed = (*track.rail_moduli(at), sup.pad.dynamic(at, track.damping),
@@ -59,14 +64,15 @@ class Branch:
     def moduli(self, om):
         """Complex ``(E I, kappa A G)`` [N m^2, N] on the branch at `om` [rad/s] (complex allowed)."""
         if self._fixed is None:
-            return self.track.rail_moduli(om)
+            (e0, e1), (g0, g1) = self._linear[0], self._linear[1]
+            return e0 + e1 * om, g0 + g1 * om
         return self._fixed[0], self._fixed[1]
 
     def springs(self, om):
         """Complex pad and ballast stiffnesses ``(k_P, k_B)`` [N/m] on the branch at `om` [rad/s]."""
         if self._fixed is None:
-            sup = self.track.support
-            return sup.pad.dynamic(om, self.track.damping), sup.ballast.dynamic(om, self.track.damping)
+            (p0, p1), (b0, b1) = self._linear[2], self._linear[3]
+            return p0 + p1 * om, b0 + b1 * om
         return self._fixed[2], self._fixed[3]
 
     def beam(self, om) -> BeamProperties:

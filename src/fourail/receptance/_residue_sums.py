@@ -24,12 +24,19 @@ from ._kernel import BlockSpec
 __all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum", "contracted_sum"]
 
 
-def residues(pr: Problem, br: Branch, up: np.ndarray) -> np.ndarray:
-    """``Res_{u_p} w`` [rad/m] at the Floquet poles `up`, ``w = -(N/L)(C1 - C)(C2 - C)/P``."""
-    _, dP, dd, N = pr.dP_du(br, up, parts=True)
+def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
+    """``Res_{u_p} w`` [rad/m] at the Floquet poles `up`, ``w = -(N/L)(C1 - C)(C2 - C)/P``; with `steps` also the
+    Newton step ``|P/P'|`` at each pole relative to ``1 + |u|`` (how well it is located, from the same
+    evaluation; inf where not finite)."""
+    P, dP, dd, N = pr.dP_du(br, up, parts=True)
     # dd and dP both grow like cos(u L)^2: far from the real axis (|Im u| L ~ 350, poles next to a
     # sleeper-resonance pole of kappa at creeping speeds) their product with N overflows, their ratio does not
-    return -(N / pr.L) * (dd / dP)
+    res = -(N / pr.L) * (dd / dP)
+    if not steps:
+        return res
+    with np.errstate(all="ignore"):
+        step = np.abs(P / dP) / (1.0 + np.abs(up))
+    return res, np.where(np.isfinite(step), step, np.inf)
 
 
 def _columns(pr: Problem, br: Branch, u: np.ndarray, index: np.ndarray) -> np.ndarray:

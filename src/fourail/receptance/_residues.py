@@ -42,7 +42,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._completeness import complete_poles
+from ._completeness import POLE_STEP_RTOL, complete_poles
 from ._contour import free_poles, interpolate_grid, leg_position, legs, real_grid, real_parts
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
@@ -139,6 +139,11 @@ def _run_steps(gens: list) -> list:
     return out
 
 
+def _located(up: np.ndarray, step: np.ndarray, needed: list) -> bool:
+    """Whether the poles of the `needed` half planes are located to `POLE_STEP_RTOL` (the guard's last check)."""
+    return bool(np.all(step[np.isin(np.sign(up.imag), needed)] <= POLE_STEP_RTOL))
+
+
 def _pole_pieces(found: np.ndarray, res: np.ndarray, br: Branch, needed: list) -> list:
     """Pole pieces (weights ``i h Res``) of `found` per needed half plane ``h``."""
     pieces = []
@@ -171,7 +176,9 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
     circle = _viscous_cluster(pr, br, needed)
     if circle is not None:  # its poles are summed by the circle, not one by one
         up = up[np.abs(up - circle[0]) >= circle[1]]
-    pieces = _pole_pieces(up, residues(pr, br, up), br, needed)
+    res, step = residues(pr, br, up, steps=True)
+    complete &= not guard or _located(up, step, needed)
+    pieces = _pole_pieces(up, res, br, needed)
     if circle is not None:
         pieces.append(circle[2])
     return pieces, up.size, complete
@@ -248,7 +255,8 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     checked, complete = _checked_branches(pr, br_p, br_m, left, right, (u_lo, ua), (ub, u_hi), needed, guard)
     pieces, n_poles = [], 0
     for sign, br, found, up, u_leg in ((1, br_p, left, checked[0], ua), (-1, br_m, right, checked[1], ub)):
-        res = residues(pr, br, up)
+        res, step = residues(pr, br, up, steps=True)
+        complete &= not guard or _located(up, step, needed)
         n_poles += up.size
         for h in needed:
             sel = np.sign(up.imag) == h
