@@ -5,14 +5,15 @@ They take `fourail.track_response.DecayRates` and `fourail.track_response.PassBy
 
 from __future__ import annotations
 
+import textwrap
 from typing import Any
 
 import numpy as np
 
 from ..bands import band_number, nominal
 from ..errors import InputError
-from ._style import (CURVE_GID, already_drawn, curve_style, legend_outside, mark_at, new_axes, next_curve,
-                     panel_axes, set_title)
+from ._style import (CURVE_GID, TITLE_WIDTH, already_drawn, curve_style, legend_outside, mark_at, new_axes,
+                     next_curve, panel_axes, set_title)
 
 __all__ = ["plot_decay_rates", "plot_passby_history", "plot_passby_bands", "plot_force_density"]
 
@@ -167,7 +168,7 @@ def plot_passby_history(passby: Any, quantity: str = "rail_displacement", index:
     _passages(ax, passby, x)
     ax.set_ylabel(ylabel)
     ax.set_xlabel("Time t [s] (wheel l at a_l + c t; dashed: the wheels passing the point)"
-                  + (f"\n{law}" if law else ""))
+                  + (f"\n{textwrap.fill(law, TITLE_WIDTH)}" if law else ""))
     ax.grid(True, alpha=0.3)
     set_title(ax, f"{what}, {name}{at}", title)
     legend_outside(ax, case=None if label else title)

@@ -65,9 +65,21 @@ class MaxwellArms:
     matrices: tuple
 
     def step(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """``(e_j, c_j)`` of the exact step of an arm whose deformation varies linearly over `dt` [s]:
+        """The exact step of an arm whose deformation varies linearly over a time step.
+
         ``S_j(t + dt) = e_j S_j(t) + c_j (u(t + dt) - u(t))``, ``e_j = exp(-omega_j dt)``,
-        ``c_j = (1 - e_j) / (omega_j dt)``."""
+        ``c_j = (1 - e_j) / (omega_j dt)``.
+
+        Parameters
+        ----------
+        dt : float
+            Time step [s].
+
+        Returns
+        -------
+        e, c : numpy.ndarray
+            ``e_j`` and ``c_j`` per relaxation frequency.
+        """
         e = np.exp(-self.omega * dt)
         return e, -np.expm1(-self.omega * dt) / (self.omega * dt)
 
