@@ -143,3 +143,21 @@ def test_bad_input_is_refused():
         supercell_receptance_block(st, 40.0, 1.0, [0])
     with pytest.raises(InputError, match="SupercellTrack"):
         supercell_receptance_block(TRACK, 40.0, 0.0, [0])
+
+
+@pytest.mark.parametrize("kind", ["viscous", "causal"])
+def test_real_time_mirror_of_the_rows_equals_the_rows_integrated(kind, monkeypatch):
+    # sigma = 0, real time responses: row -k is the conjugate of row k with the columns mirrored, so only the
+    # rows k >= 0 are integrated; integrating every row gives the same block (and the relation)
+    import fourail.receptance.supercell_moving as supercell_moving
+
+    cell = Supercell(bays=5, supports=((0, _hanging()),),
+                     dampers=(RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0, loss_factor=0.35),))
+    track = SupercellTrack(track=TRACK.with_damping(kind), cell=cell)
+    idx = np.arange(-6, 7)
+    mirrored = supercell_receptance_block(track, 40.0, 0.0, idx, offsets=OFFSETS)
+    monkeypatch.setattr(supercell_moving, "_MIRROR", False)
+    whole = supercell_receptance_block(track, 40.0, 0.0, idx, offsets=OFFSETS)
+    scale = np.abs(whole).max()
+    assert np.max(np.abs(mirrored - whole)) < 1e-12 * scale
+    assert np.max(np.abs(whole[:, ::-1, ::-1] - np.conj(whole))) < 1e-12 * scale

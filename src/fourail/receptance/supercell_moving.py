@@ -56,7 +56,8 @@ from ._quadrature import QuadratureInfo
 
 __all__ = ["supercell_receptance_block", "supercell_critical_speed"]
 
-_CHUNK = 4096  # nodes assembled at a time
+_CHUNK = 1024  # nodes assembled at a time
+_MIRROR = True
 
 
 def supercell_critical_speed(track: SupercellTrack) -> float:
@@ -143,7 +144,7 @@ def _home_values(cell: _Cell, speed: float, sigma: float, s: np.ndarray, q: np.n
 
 
 def _waves(cell: _Cell, om: np.ndarray, q: np.ndarray, s: np.ndarray, index: np.ndarray):
-    """Free-rail ``H_k`` (home 0), ``g_k H_k`` and ``\\hat g_k H_k`` ``(n, P, U)`` for the indices, and the home flag."""
+    """Free-rail ``H_k`` (home 0) ``(n, U)``, the phases ``e^{i beta_k x_p}`` ``(n, P, U)`` and the home flag."""
     base = cell.track.track
     bp = BeamProperties(base, om)
     bp2 = bp.with_arrays(om[:, None], np.broadcast_to(bp.EI, om.shape)[:, None],
@@ -155,27 +156,35 @@ def _waves(cell: _Cell, om: np.ndarray, q: np.ndarray, s: np.ndarray, index: np.
     # e^{i beta_k x_p} = e^{i (q - s b_S) x_p} e^{i k b_S x_p}: a node part times an index part, no exp per entry
     node = np.exp(1j * np.multiply.outer(q - s * cell.beta_s, cell.x))  # (n, P)
     idx = np.exp(1j * np.multiply.outer(cell.x, index * cell.beta_s))  # (P, U)
-    Y = H[:, None, :] * node[:, :, None] * idx[None, :, :]
-    R = H[:, None, :] * np.conj(node)[:, :, None] * np.conj(idx)[None, :, :]  # real beta: 1/ph = conj(ph)
-    return H, R, Y, home
+    return H, node[:, :, None] * idx[None, :, :], home
 
 
-def _node_block(cell: _Cell, vals, q, s, index):
-    """Per-node entries over the index union: ``(R, C, hc, hr, free, home)`` with ``E = R^T C`` plus the rest."""
+def _node_block(cell: _Cell, vals, q, s, index, rows: np.ndarray | None = None):
+    """Per node over the index union: ``(R, Y, hc, hr, H, home)``; ``E = sum_n R_n^T T_n Y_n (-w_n / S_L)`` plus
+    the home rows and columns ``hc``, ``hr`` and the free rail ``H`` on the diagonal. `rows` (positions in
+    `index`, default all): the rows of ``R`` and ``hc`` computed."""
     om, T, b, a, den = vals
-    H, R, Y, home = _waves(cell, om, q, s, index)
-    C = np.matmul(T, Y) * (-1.0 / cell.period)
+    H, ph, home = _waves(cell, om, q, s, index)
+    Y = ph * H[:, None, :]  # \hat g_k H_k
+    if rows is None:
+        R = np.conjugate(ph, out=ph)  # real beta: 1/ph = conj(ph)
+        R *= H[:, None, :]  # g_k H_k
+        hrow = home
+    else:
+        R = np.conjugate(ph[:, :, rows]) * H[:, None, rows]
+        hrow = home[:, rows]
     hc = -np.einsum("npk,np->nk", R, b) / den[:, None]
     hr = -np.einsum("nq,nqm->nm", a, Y) / den[:, None]
-    hc = np.where(home, (cell.period / den)[:, None], hc)
+    hc = np.where(hrow, (cell.period / den)[:, None], hc)
     hr = np.where(home, 0.0, hr)
-    return R, C, hc, hr, H, home
+    return R, Y, hc, hr, H, home
 
 
 def _indicator(cell: _Cell, vals, q, s, window: int) -> np.ndarray:
     """Refinement functions: the diagonal and first super-diagonal of the block within `window` of home."""
     rel = np.arange(-window, window + 1)  # indices relative to each node's home
-    R, C, hc, hr, H, home = _node_block(cell, vals, q, np.zeros_like(s), rel)
+    R, Y, hc, hr, H, home = _node_block(cell, vals, q, np.zeros_like(s), rel)
+    C = np.matmul(vals[1] * (-1.0 / cell.period), Y)
     prod = np.einsum("npk,npk->nk", R, C) + H
     prod[:, window] = hc[:, window]
     off = np.einsum("npk,npk->nk", R[:, :, :-1], C[:, :, 1:])
@@ -264,24 +273,38 @@ def supercell_receptance_block(
     out = np.zeros((offs.size, U, U), dtype=complex)
     qn, wt, (sn,) = res.nodes, res.weights, res.tags
     wn_all = phase_weights(qn - sn * bs, wt, offs)  # (D, n)
+    # real time responses: for sigma = 0 or 1/2 row -k - 2 sigma is the conjugate of row k (columns mirrored
+    # alike), so only the rows k >= -k - 2 sigma are integrated
+    shift = int(round(2.0 * spec.sigma))
+    partner = np.searchsorted(index, -index - shift)
+    mirror = (_MIRROR and track.damping.real_time and spec.sigma in (0.0, 0.5) and np.all(partner < U)
+              and np.array_equal(index[np.clip(partner, 0, U - 1)], -index - shift))
+    calc = np.flatnonzero(index >= -index - shift) if mirror else np.arange(U)
+    where = np.full(U, -1)
+    where[calc] = np.arange(calc.size)  # row position in the computed rows
     for lo_i in range(0, qn.size, _CHUNK):
         sl = slice(lo_i, lo_i + _CHUNK)
         vals = tuple(v[sl] for v in res.values)
-        R, C, hc, hr, H, home = _node_block(cell, vals, qn[sl], sn[sl], index)
-        n, P = R.shape[0], R.shape[1]
-        Rf = R.reshape(n * P, U)
-        Cf = C.reshape(n * P, U)
+        R, Y, hc, hr, H, home = _node_block(cell, vals, qn[sl], sn[sl], index, calc if mirror else None)
+        n, P, Uc = R.shape
+        Rf = R.reshape(n * P, Uc)
         hidx = np.searchsorted(index, sn[sl])
         inside = (hidx < U) & (index[np.clip(hidx, 0, U - 1)] == sn[sl])
         for t in range(offs.size):
             wn = wn_all[t, sl]
-            E = (Rf * np.repeat(wn, P)[:, None]).T @ Cf
-            E[np.arange(U), np.arange(U)] += wn @ H
+            # the node weights and -1/S_L in the P x P factor T, not in the (n, P, U) arrays
+            Cf = np.matmul(vals[1] * (-wn / Lam)[:, None, None], Y).reshape(n * P, U)
+            E = Rf.T @ Cf
+            E[np.arange(Uc), calc] += (wn @ H)[calc]
             if inside.any():
                 hn = np.nonzero(inside)[0]
                 np.add.at(E.T, hidx[hn], hc[hn] * wn[hn, None])  # home columns
-                np.add.at(E, hidx[hn], hr[hn] * wn[hn, None])  # home rows
-            out[t] += E
+                hn = hn[where[hidx[hn]] >= 0]
+                np.add.at(E, where[hidx[hn]], hr[hn] * wn[hn, None])  # home rows
+            out[t, calc] += E
+    if mirror:
+        rest = np.flatnonzero(where < 0)
+        out[:, rest] = np.conj(out[:, partner[rest]][:, :, partner])
     for t, d in enumerate(offs):
         out[t] *= np.exp(1j * index * bs * d)[:, None]
         for j, m in enumerate(index):
