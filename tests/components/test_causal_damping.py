@@ -60,8 +60,14 @@ def test_causal_law_bad_settings_name_the_key(kw, key):
 
 
 def test_causal_law_refuses_a_loss_factor_it_cannot_hold():
-    with pytest.raises(InputError, match="loss factor of 3"):
+    with pytest.raises(InputError, match="loss factor = 3 with damping"):
         LAW.factor(3.0, 100.0)
+    # a case names the key, before anything is solved
+    with pytest.raises(InputError, match=r"^track.ballast.loss_factor = 2 with damping = \"causal\""):
+        load_case(overrides={"track": {"damping": "causal", "ballast": {"loss_factor": 2.0}}})
+    with pytest.raises(InputError, match=r"sleepers \(index 1\) ballast.loss_factor = 2"):
+        load_case(overrides={"track": {"damping": "causal", "supercell": {
+            "bays": 2, "sleepers": [{"index": 1, "ballast": {"loss_factor": 2.0}}]}}})
 
 
 def test_causal_law_refuses_the_residue_method_and_auto_takes_the_quadrature():

@@ -39,8 +39,8 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
@@ -232,13 +232,15 @@ class Damping:
             out["damping_stiffness_at"] = self.stiffness_at
         return out
 
-    def ladder(self, loss_factor: float) -> CausalLadder:
+    def ladder(self, loss_factor: float, name: str = "") -> CausalLadder:
         """The fitted `CausalLadder` of the ``causal`` kind for `loss_factor` (else `InputError`).
 
         Parameters
         ----------
         loss_factor : float
-            Loss factor ``eta`` [-] held across `band`, ``0 <= eta <= 10``.
+            Loss factor ``eta`` [-] held across `band`.
+        name : str
+            The key of the loss factor, for the message of a loss factor the ladder cannot hold.
 
         Returns
         -------
@@ -250,10 +252,10 @@ class Damping:
         law = _fit_ladder(eta, *self.band, self.stiffness_at)
         if law.loss_deviation > CAUSAL_LOSS_RTOL:
             raise InputError(
-                f"damping = \"causal\": a loss factor of {eta:g} cannot be held across {self.band[0]:g}-"
-                f"{self.band[1]:g} Hz by a Maxwell ladder (its loss factor is {100 * law.loss_deviation:.0f} % off; "
-                f"the limit is {100 * CAUSAL_LOSS_RTOL:.0f} %): give a smaller loss factor, a narrower "
-                f"track.damping_band or another damping")
+                f"{name or 'loss factor'} = {eta:g} with damping = \"causal\": a Maxwell ladder cannot hold it across "
+                f"{self.band[0]:g}-{self.band[1]:g} Hz (its loss factor is {100 * law.loss_deviation:.0f} % off; the "
+                f"limit is {100 * CAUSAL_LOSS_RTOL:.0f} %): give a smaller loss factor, a narrower track.damping_band "
+                "or another damping")
         return law
 
     def dashpot(self, stiffness: float, loss_factor: float) -> float:

@@ -182,6 +182,13 @@ class SupercellTrack:
             if not 0.0 <= d.position < length:
                 raise InputError(f"track.dampers.position must be in 0 .. {length:g} m (the super-cell), "
                                  f"got {d.position!r}")
+        damping = self.track.damping
+        if damping.kind == "causal":  # every loss factor held by the ladder, or refused naming its key
+            for j, sup in self.cell.supports:
+                damping.ladder(sup.pad.loss_factor, f"track.supercell.sleepers (index {j}) pad.loss_factor")
+                damping.ladder(sup.ballast.loss_factor, f"track.supercell.sleepers (index {j}) ballast.loss_factor")
+            for d in self.cell.dampers:
+                damping.ladder(d.loss_factor, "track.dampers.loss_factor")
 
     @property
     def spacings(self) -> np.ndarray:

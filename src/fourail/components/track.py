@@ -321,6 +321,11 @@ class Track:
 
     def __post_init__(self) -> None:
         check_range("track.sleeper_spacing", self.sleeper_spacing, *SLEEPER_SPACING_RANGE, "m")
+        if self.damping.kind == "causal":  # every loss factor held by the ladder, or refused naming its key
+            self.damping.ladder(self.rail.loss_factor, "track.rail.loss_factor")
+            if isinstance(self.support, DiscreteSupport):
+                self.damping.ladder(self.support.pad.loss_factor, "track.pad.loss_factor")
+                self.damping.ladder(self.support.ballast.loss_factor, "track.ballast.loss_factor")
 
     # -- derived quantities ------------------------------------------------
     @property
