@@ -91,6 +91,28 @@ def test_passby_peaks_converge_in_orders_and_harmonics(speed, wheels, damping):
     assert spread.max() < 1e-3, spread
 
 
+def test_causal_passby_peaks_converge_and_do_not_alternate():
+    """The pass-by's default law (causal; histories from the fixed-frame spectra): one wheel at 80 m/s, peaks
+    converged to 0.1 % between the default, 40 extra orders and K = 100 (measured <= 5.5e-4 for the rail
+    velocity with the locomotive, 1e-5 for the forces), the pad force's second difference below 1 % of its peak
+    and the rail velocity's at mid-span below 3 % away from the passages (measured 1.0e-3 and 2.8e-2; at the
+    sleeper the largest, 3.9e-2, is the kink the wheel makes passing the next sleeper arriving 0.6 m away: a
+    single sample, first order in the time step, not an alternation)."""
+    case = fourail.load_case(None).with_tables(motion={"speed": 80.0})
+    peaks = []
+    for K, extra in ((None, 8), (None, 40), (100, 8)):
+        c = case if K is None else case.with_tables(solver={"harmonics": K})
+        pb = fourail.compute_passby(c, [0.3], [0], extra_orders=extra)
+        assert pb.damping.startswith("causal")
+        peaks.append([pb.peak("pad_force"), pb.peak("ballast_force"), pb.peak("rail_velocity", 0, absolute=True)])
+        if K is None and extra == 8:
+            assert _second_difference(pb, "rail_velocity", 0, 0.3, 4) < 0.03
+            assert _second_difference(pb, "pad_force", 0, 0.0, 2) < 0.01
+    peaks = np.array(peaks)
+    spread = (peaks.max(axis=0) - peaks.min(axis=0)) / peaks.max(axis=0)
+    assert spread.max() < 1e-3, spread
+
+
 # -- 6: the completeness guard at every speed ----------------------------------------------------------------
 
 @pytest.mark.parametrize("K", [100, 150])
