@@ -722,7 +722,8 @@ def passby(
         f"no band levels above {0.5 / dt:.4g} Hz (the record's Nyquist frequency); raise samples_per_bay"]
     if track.damping.kind == "hysteretic":
         notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
-                     "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
+                     "decaying tails of odd symmetry about each wheel; use damping = 'causal' (the pass-by's "
+                     "default) or 'viscous' for transients")
         notes += _hysteretic_distortion(disp, sup["ballast_force"], static, c)
     if spb < 2 * (K + extra_orders) + 2:
         notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")

@@ -163,7 +163,8 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
         f"no band levels above {0.5 / dt:.4g} Hz (the record's Nyquist frequency); raise samples_per_bay"]
     if base.damping.kind == "hysteretic":
         notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
-                     "decaying tails of odd symmetry about each wheel; use damping = 'viscous' for transients")
+                     "decaying tails of odd symmetry about each wheel; use damping = 'causal' (the pass-by's "
+                     "default) or 'viscous' for transients")
     which = f"super-cell track ({S} bays, {Lam:g} m)" if S > 1 or track.cell.dampers else "periodic track"
     notes.append(f"{which}: histories from the fixed-frame spectra of the series, "
                  f"{nfft // 2 + 1} frequencies to the Nyquist frequency {0.5 / dt:.4g} Hz")
