@@ -100,3 +100,10 @@ def test_causal_case_keys_read_and_repeat(tmp_path):
     assert again.track.damping == d
     with pytest.raises(InputError, match="damping_band"):
         load_case(overrides={"track": {"damping": "causal", "damping_band": [10]}})
+
+
+def test_causal_keys_with_another_damping_say_they_are_unused():
+    from fourail.errors import InputDroppedWarning
+
+    with pytest.warns(InputDroppedWarning, match="damping_band used by damping = \"causal\" only"):
+        load_case(overrides={"track": {"damping": "viscous", "damping_band": [10, 100]}})

@@ -186,6 +186,12 @@ def track_from_mapping(spec: Mapping[str, Any]) -> Track:
         raise InputError(f"[track.rail] incomplete: {exc}") from None
     support = _support("track", merged)
     damping = Damping.from_table(merged)
+    unused = [k for k in ("damping_band", "damping_stiffness_at") if k in spec]
+    if unused and "damping" in spec and damping.kind != "causal":
+        from ..errors import InputDroppedWarning, issue
+
+        issue(f"track.{' and track.'.join(unused)} used by damping = \"causal\" only; this case's damping is "
+              f"{damping.kind!r} (fourail passby takes it too)", InputDroppedWarning, stacklevel=3)
     return Track(
         rail=rail_obj,
         support=support,
