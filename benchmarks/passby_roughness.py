@@ -4,7 +4,7 @@ Cases: a four-axle vehicle (two 2.5 m bogies, 12.5 m apart) at 33 m/s on the
 ISO 3095 limit roughness (N = 20, K = 60, seed 1), two rail points and one
 sleeper, on a soft-pad track (150 MN/m pads, 0.65 m spacing, 80 MN/m
 ballast) and on the paper track; a bogie at 70 m/s on the paper track. For
-each: the solve, the pass-by beyond it, and the same pass-by with the
+each: the solve, the (hysteretic) pass-by beyond it, and the same pass-by with the
 real-axis interval of the hysteretic receptances evaluated at every offset
 (the way before the coarse offset grid), their ratio. One BLAS thread; wall
 time, one run each (they are long). Run from the repository root:
@@ -53,7 +53,7 @@ def timed(case) -> tuple[float, float]:
     fourail.solve(case)
     solve = time.perf_counter() - t0
     t0 = time.perf_counter()
-    fourail.compute_passby(case, [0.3, 0.0], [0])
+    fourail.compute_passby(case, [0.3, 0.0], [0], damping="hysteretic")  # the residue fields (not the default)
     return solve, time.perf_counter() - t0 - solve
 
 

@@ -193,6 +193,16 @@ def _indicator(cell: _Cell, vals, q, s, window: int) -> np.ndarray:
     return np.concatenate([prod, off], axis=1)
 
 
+def _add_rows(target: np.ndarray, rows: np.ndarray, values: np.ndarray) -> None:
+    """``target[rows[i]] += values[i]`` with repeated rows summed first (``np.add.at`` is element by element)."""
+    if not rows.size:
+        return
+    order = np.argsort(rows, kind="stable")
+    r = rows[order]
+    starts = np.flatnonzero(np.r_[True, r[1:] != r[:-1]])
+    target[r[starts]] += np.add.reduceat(values[order], starts, axis=0)
+
+
 def supercell_receptance_block(
     track: SupercellTrack,
     speed: float,
@@ -298,9 +308,9 @@ def supercell_receptance_block(
             E[np.arange(Uc), calc] += (wn @ H)[calc]
             if inside.any():
                 hn = np.nonzero(inside)[0]
-                np.add.at(E.T, hidx[hn], hc[hn] * wn[hn, None])  # home columns
+                _add_rows(E.T, hidx[hn], hc[hn] * wn[hn, None])  # home columns
                 hn = hn[where[hidx[hn]] >= 0]
-                np.add.at(E, where[hidx[hn]], hr[hn] * wn[hn, None])  # home rows
+                _add_rows(E, where[hidx[hn]], hr[hn] * wn[hn, None])  # home rows
             out[t, calc] += E
     if mirror:
         rest = np.flatnonzero(where < 0)
