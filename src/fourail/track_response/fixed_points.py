@@ -716,21 +716,13 @@ def passby(
         sup = {k: np.zeros((0, t.size)) for k in names}
         at.update({k: [] for k in names})
         static = np.zeros(0)
-    asked = band_numbers(fmin, fmax)
-    bands = asked[asked <= math.floor(10 * math.log10(0.5 / dt / 1.12))]  # below the Nyquist frequency
-    notes = [] if bands.size == asked.size else [
-        f"no band levels above {0.5 / dt:.4g} Hz (the record's Nyquist frequency); raise samples_per_bay"]
+    bands, notes, lv = _record_bands_and_notes(track.damping, fmin, fmax, dt, a, vehicle_length)
     if track.damping.kind == "hysteretic":
-        notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
-                     "decaying tails of odd symmetry about each wheel; use damping = 'causal' (the pass-by's "
-                     "default) or 'viscous' for transients")
         notes += _hysteretic_distortion(disp, sup["ballast_force"], static, c)
     if spb < 2 * (K + extra_orders) + 2:
         notes.append(f"{spb} samples per bay under-sample order K + {extra_orders}")
     from ..results.band_roughness import shortest_roughness_wavelength
 
-    lv = float(np.ptp(a)) + 5.0 if vehicle_length is None else check_range("vehicle_length", vehicle_length, 1.0,
-                                                                           1000.0, "m")
     density_bands, energy = _ballast_force_energy(track, result)
     return PassBy(t, c, a, np.array([wh.static_load for wh in result.wheels]), x, disp, vel, acc, j, xj,
                   sup["pad_force"], sup["ballast_force"], sup["sleeper_displacement"], sup["sleeper_velocity"],
@@ -739,6 +731,23 @@ def passby(
                                   for k, v in at.items()},
                   shortest_wavelength_m=shortest_roughness_wavelength(result), density_band_numbers=density_bands,
                   ballast_force_energy=energy, vehicle_length_m=lv, damping=track.damping.describe())
+
+
+def _record_bands_and_notes(damping: Any, fmin: float, fmax: float, dt: float, positions: np.ndarray,
+                            vehicle_length: float | None) -> tuple[np.ndarray, list, float]:
+    """A pass-by record's band numbers (those of ``fmin..fmax`` below its Nyquist frequency), its first notes
+    (bands left out; hysteretic damping's tails) and the vehicle length [m] (default the wheels' span plus 5 m)."""
+    asked = band_numbers(fmin, fmax)
+    bands = asked[asked <= math.floor(10 * math.log10(0.5 / dt / 1.12))]  # below the Nyquist frequency
+    notes = [] if bands.size == asked.size else [
+        f"no band levels above {0.5 / dt:.4g} Hz (the record's Nyquist frequency); raise samples_per_bay"]
+    if damping.kind == "hysteretic":
+        notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
+                     "decaying tails of odd symmetry about each wheel; use damping = 'causal' (the pass-by's "
+                     "default) or 'viscous' for transients")
+    lv = float(np.ptp(positions)) + 5.0 if vehicle_length is None else check_range(
+        "vehicle_length", vehicle_length, 1.0, 1000.0, "m")
+    return bands, notes, lv
 
 
 #: Bands of the ballast-force density: 4 Hz .. 250 Hz (ground-borne vibration and noise, ISO 14837-1).

@@ -26,7 +26,6 @@ from numpy.typing import ArrayLike
 from ..components.supercell import SupercellTrack
 from ..errors import InputError
 from ..resources import check_memory
-from ..validation import check_range
 
 __all__ = ["supercell_passby"]
 
@@ -72,11 +71,11 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     -------
     PassBy
     """
-    from ..bands import band_centre, band_edges, band_numbers
+    from ..bands import band_centre, band_edges
     from ..components.track import Track
     from ..receptance.passage import pass_energies, supercell_spectra
     from ..results.band_roughness import shortest_roughness_wavelength
-    from .fixed_points import DENSITY_BANDS, PassBy, check_points
+    from .fixed_points import DENSITY_BANDS, PassBy, check_points, _record_bands_and_notes
 
     if not isinstance(track, SupercellTrack):
         raise InputError(f"track must be a SupercellTrack, got {type(track).__name__}")
@@ -127,7 +126,6 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
     # a wheel passes, tau): h(s) = -(Delta/2 alpha) e^{-alpha |s|}, transform -Delta e^{-i omega tau}/(alpha^2 +
     # omega^2), is taken out of the spectrum and added back exactly, with its derivatives (the velocity's jump,
     # the acceleration without its impulse at tau); the rest has no jump to ring at the Nyquist frequency
-    rail = base.rail
     alpha = 2 * math.pi * c / Lm
     Ws, (hx, gx, dgx) = _without_cusps(base, result, Wx, x, om, t, alpha)
     disp = history(Ws) + hx
@@ -157,19 +155,10 @@ def supercell_passby(track: SupercellTrack, result: Any, positions: ArrayLike = 
                "ballast_force": history(kb_e * Wsl), "sleeper_velocity": history(iw[:, None] * Wsl),
                "sleeper_acceleration": history(iw[:, None] ** 2 * Wsl)}
         static = _static_peaks(track, result, xj, e, t)
-    asked = band_numbers(fmin, fmax)
-    bands = asked[asked <= math.floor(10 * math.log10(0.5 / dt / 1.12))]
-    notes = [] if bands.size == asked.size else [
-        f"no band levels above {0.5 / dt:.4g} Hz (the record's Nyquist frequency); raise samples_per_bay"]
-    if base.damping.kind == "hysteretic":
-        notes.append("hysteretic damping (k(1 + i eta sgn omega)) is not causal: the histories carry slowly "
-                     "decaying tails of odd symmetry about each wheel; use damping = 'causal' (the pass-by's "
-                     "default) or 'viscous' for transients")
+    bands, notes, lv = _record_bands_and_notes(base.damping, fmin, fmax, dt, a, vehicle_length)
     which = f"super-cell track ({S} bays, {Lam:g} m)" if S > 1 or track.cell.dampers else "periodic track"
     notes.append(f"{which}: histories from the fixed-frame spectra of the series, "
                  f"{nfft // 2 + 1} frequencies to the Nyquist frequency {0.5 / dt:.4g} Hz")
-    lv = float(np.ptp(a)) + 5.0 if vehicle_length is None else check_range("vehicle_length", vehicle_length, 1.0,
-                                                                           1000.0, "m")
     limit = K * c / Lam
     hi = np.atleast_1d(band_edges(np.atleast_1d(band_centre(DENSITY_BANDS)))[1])
     dbands = DENSITY_BANDS[hi <= limit]
