@@ -43,17 +43,17 @@ class Branch:
         sup = track.support
         self.ms = sup.sleeper_mass
         self.EI0, self.GA0 = rail.bending_stiffness, rail.shear_stiffness
+        def values(at):  # (EI, GA, k_P, k_B) at `at`
+            return (*track.rail_moduli(at), sup.pad.dynamic(at, track.damping), sup.ballast.dynamic(at, track.damping))
+
         if self.kind == "viscous":
             self._fixed = None
             # linear in omega: (EI, GA, k_P, k_B) = a + b omega, two products per evaluation (the inner loop)
-            at0, at1 = np.asarray(0.0), np.asarray(1.0)
-            v0 = (*track.rail_moduli(at0), sup.pad.dynamic(at0, track.damping), sup.ballast.dynamic(at0, track.damping))
-            v1 = (*track.rail_moduli(at1), sup.pad.dynamic(at1, track.damping), sup.ballast.dynamic(at1, track.damping))
+            v0, v1 = values(np.asarray(0.0)), values(np.asarray(1.0))
             self._linear = tuple((complex(a), complex(b) - complex(a)) for a, b in zip(v0, v1))
         else:  # constant on the branch: one evaluation
             at = np.asarray(sign, dtype=float) if self.kind == "hysteretic" else np.asarray(0.0)
-            fixed = (*track.rail_moduli(at), sup.pad.dynamic(at, track.damping),
-                     sup.ballast.dynamic(at, track.damping))
+            fixed = values(at)
             # one branch: Python scalars (cheaper than 0-d arrays in the inner loop)
             self._fixed = tuple(complex(v) for v in fixed) if at.ndim == 0 else fixed
 
