@@ -193,14 +193,27 @@ def _indicator(cell: _Cell, vals, q, s, window: int) -> np.ndarray:
     return np.concatenate([prod, off], axis=1)
 
 
-def _add_rows(target: np.ndarray, rows: np.ndarray, values: np.ndarray) -> None:
-    """``target[rows[i]] += values[i]`` with repeated rows summed first (``np.add.at`` is element by element)."""
-    if not rows.size:
-        return
-    order = np.argsort(rows, kind="stable")
-    r = rows[order]
-    starts = np.flatnonzero(np.r_[True, r[1:] != r[:-1]])
-    target[r[starts]] += np.add.reduceat(values[order], starts, axis=0)
+@dataclasses.dataclass(frozen=True)
+class _Groups:
+    """Nodes grouped by the row they add to: ``target[rows[i]] += values[i]`` as one sum per row (``np.add.at``
+    goes element by element), the grouping made once for every offset."""
+
+    nodes: np.ndarray  # the nodes, sorted by row
+    rows: np.ndarray  # the distinct rows
+    starts: np.ndarray  # where each row's nodes start in `nodes`
+
+    @classmethod
+    def of(cls, nodes: np.ndarray, rows: np.ndarray) -> "_Groups":
+        order = np.argsort(rows, kind="stable")
+        r = rows[order]
+        starts = np.flatnonzero(np.r_[True, r[1:] != r[:-1]]) if r.size else np.zeros(0, int)
+        return cls(nodes[order], r[starts], starts)
+
+    def add(self, target: np.ndarray, values: np.ndarray, weights: np.ndarray) -> None:
+        """``target[row] += sum over the row's nodes of values * weights`` (values per node, ``(n, U)``)."""
+        if self.nodes.size:
+            v = values[self.nodes] * weights[self.nodes, None]
+            target[self.rows] += np.add.reduceat(v, self.starts, axis=0)
 
 
 def supercell_receptance_block(
@@ -299,18 +312,18 @@ def supercell_receptance_block(
         n, P, Uc = R.shape
         Rf = R.reshape(n * P, Uc)
         hidx = np.searchsorted(index, sn[sl])
-        inside = (hidx < U) & (index[np.clip(hidx, 0, U - 1)] == sn[sl])
+        hn = np.nonzero((hidx < U) & (index[np.clip(hidx, 0, U - 1)] == sn[sl]))[0]  # nodes whose home is in index
+        home_cols = _Groups.of(hn, hidx[hn])
+        hr_n = hn[where[hidx[hn]] >= 0]  # ... and among the rows computed
+        home_rows = _Groups.of(hr_n, where[hidx[hr_n]])
         for t in range(offs.size):
             wn = wn_all[t, sl]
             # the node weights and -1/S_L in the P x P factor T, not in the (n, P, U) arrays
             Cf = np.matmul(vals[1] * (-wn / Lam)[:, None, None], Y).reshape(n * P, U)
             E = Rf.T @ Cf
             E[np.arange(Uc), calc] += (wn @ H)[calc]
-            if inside.any():
-                hn = np.nonzero(inside)[0]
-                _add_rows(E.T, hidx[hn], hc[hn] * wn[hn, None])  # home columns
-                hn = hn[where[hidx[hn]] >= 0]
-                _add_rows(E, where[hidx[hn]], hr[hn] * wn[hn, None])  # home rows
+            home_cols.add(E.T, hc, wn)
+            home_rows.add(E, hr, wn)
             out[t, calc] += E
     if mirror:
         rest = np.flatnonzero(where < 0)
