@@ -220,8 +220,7 @@ class Damping:
         """
         return cls(kind=table.get("damping", "hysteretic"),
                    reference_frequency=table.get("damping_reference_frequency", 1000.0),
-                   band=tuple(table["damping_band"]) if isinstance(table.get("damping_band"), list)
-                   else table.get("damping_band", (20.0, 5000.0)),
+                   band=table.get("damping_band", (20.0, 5000.0)),
                    stiffness_at=table.get("damping_stiffness_at", "static"))
 
     def table(self) -> dict:

@@ -110,7 +110,7 @@ def row_mirror(spec: BlockSpec) -> RowMirror:
     """Rows to assemble: for ``sigma`` = 0 or 1/2 with real responses row ``-k - 2 sigma`` is the conjugate of ``k``."""
     rows, cols, sigma = spec.rows, spec.cols, spec.sigma
     shift_k = int(round(2.0 * sigma))
-    real_time = spec.track.damping.kind in ("hysteretic", "viscous") and sigma in (0.0, 0.5)
+    real_time = spec.track.damping.real_time and sigma in (0.0, 0.5)
     active = bool(real_time and np.all(np.isin(-rows - shift_k, rows)) and np.all(np.isin(-cols - shift_k, cols)))
     calc = rows >= -rows - shift_k if active else np.ones(rows.size, bool)
     return RowMirror(active, calc, shift_k)
