@@ -10,9 +10,8 @@ from fourail.components.presets import paper_track
 from fourail.components.supercell import SupercellTrack
 from fourail.errors import InputError
 from fourail.io.case import load_case
-from fourail.receptance.moving import quasi_receptance_block, receptance_block
+from fourail.receptance.moving import receptance_block
 from fourail.receptance.supercell_moving import supercell_receptance_block
-from fourail.settings import SolverSettings
 
 LAW = Damping(kind="causal")
 
@@ -68,15 +67,6 @@ def test_causal_law_refuses_a_loss_factor_it_cannot_hold():
     with pytest.raises(InputError, match=r"sleepers \(index 1\) ballast.loss_factor = 2"):
         load_case(overrides={"track": {"damping": "causal", "supercell": {
             "bays": 2, "sleepers": [{"index": 1, "ballast": {"loss_factor": 2.0}}]}}})
-
-
-def test_causal_law_refuses_the_residue_method_and_auto_takes_the_quadrature():
-    track = paper_track().with_damping("causal")
-    with pytest.raises(InputError, match="residues"):
-        quasi_receptance_block(track, 40.0, 0.0, [-2, 0, 2], settings=SolverSettings(method="residues"))
-    auto = quasi_receptance_block(track, 40.0, 0.25, [-2, 0, 2], settings=SolverSettings(method="auto"))
-    quad = receptance_block(track, 40.0, 0.25, [-2, 0, 2], rtol=1e-8, extra_segments=24)
-    np.testing.assert_allclose(auto, quad, rtol=0, atol=1e-14 * np.abs(quad).max())
 
 
 def test_causal_receptances_periodic_quadrature_and_one_bay_supercell_agree():

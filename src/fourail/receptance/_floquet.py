@@ -11,6 +11,10 @@ m_S omega^2``), the poles are the zeros of
 .. math::
     P(u) = D_s (C_1 - C)(C_2 - C) + \\frac{N}{L}\\,[A_1 (C_2 - C) + A_2 (C_1 - C)].
 
+With causal damping ``k_P``, ``k_B``, ``E I`` and ``kappa A G`` are
+rational in ``omega`` (the Maxwell arms, `_Arms`), poles at ``omega = i
+omega_j``: ``P`` is then analytic in the upper half plane of ``u`` only.
+
 `Branch` holds the moduli and springs on one side of ``omega = 0``, `Problem`
 the block at one speed and ``sigma``; the search is in `_pole_search`.
 """
@@ -24,6 +28,52 @@ from ..errors import InputError
 from ._beam import BeamProperties
 
 __all__ = ["Branch", "Problem"]
+
+
+class _Arms:
+    """The generalised Maxwell laws of the rail, pad and ballast (``damping = "causal"``) on one set of arms.
+
+    Each factor ``f(omega) = s (1 + sum_j a_j i omega/(omega_j + i omega))`` is written ``f = A - sum_j b_j
+    R_j`` with ``R_j = 1/(omega_j + i omega)``, ``A = s (1 + sum_j a_j)``, ``b_j = s a_j omega_j``: one array of
+    ``R_j`` per evaluation serves the four values. Poles at ``omega = i omega_j`` (upper half plane of
+    ``omega``, lower of ``u``): analytic where the upper closure needs them.
+    """
+
+    def __init__(self, wj: np.ndarray, static: np.ndarray, arms: np.ndarray) -> None:
+        self.wj, self.static, self.arms = wj, static, arms  # (J,), (4,), (J, 4)
+
+    @classmethod
+    def of(cls, track: Track) -> "_Arms":
+        d, rail, sup = track.damping, track.rail, track.support
+        base = (rail.bending_stiffness, rail.shear_stiffness, sup.pad.stiffness, sup.ballast.stiffness)
+        laws = [d.ladder(eta) for eta in (rail.loss_factor, rail.loss_factor, sup.pad.loss_factor,
+                                          sup.ballast.loss_factor)]
+        wj = np.unique(np.concatenate([law.omega_j for law in laws]))
+        static = np.empty(4)
+        arms = np.zeros((wj.size, 4))
+        for i, (k, law) in enumerate(zip(base, laws)):
+            static[i] = k * law.scale * (1.0 + float(np.sum(law.a_j)))
+            arms[np.searchsorted(wj, law.omega_j), i] = k * law.scale * law.a_j * law.omega_j
+        return cls(wj, static, arms)
+
+    def __call__(self, om) -> tuple:
+        """``(E I, kappa A G, k_P, k_B)`` at `om` [rad/s] (any shape, complex allowed)."""
+        om = np.asarray(om)
+        R = 1.0 / (self.wj + 1j * om[..., None])
+        v = self.static - R @ self.arms
+        return v[..., 0], v[..., 1], v[..., 2], v[..., 3]
+
+    def support_roots(self, ms: float) -> np.ndarray:
+        """The sleeper resonances: ``omega`` with ``k_P + k_B - m_S omega^2 = 0`` (both signs of ``Re omega``)."""
+        _, _, kp, kb = self(np.asarray(0.0))
+        w = complex(np.sqrt((kp + kb) / ms))
+        for _ in range(60):  # the springs stiffen slowly with omega: the fixed point converges
+            _, _, kp, kb = self(np.asarray(w))
+            new = complex(np.sqrt((kp + kb) / ms))
+            if abs(new - w) <= 1e-12 * abs(w):
+                break
+            w = new
+        return np.array([new, -np.conj(new)])
 
 
 class Branch:
@@ -46,11 +96,13 @@ class Branch:
         def values(at):  # (EI, GA, k_P, k_B) at `at`
             return (*track.rail_moduli(at), sup.pad.dynamic(at, track.damping), sup.ballast.dynamic(at, track.damping))
 
+        self._fixed = self._linear = self._arms = None
         if self.kind == "viscous":
-            self._fixed = None
             # linear in omega: (EI, GA, k_P, k_B) = a + b omega, two products per evaluation (the inner loop)
             v0, v1 = values(np.asarray(0.0)), values(np.asarray(1.0))
             self._linear = tuple((complex(a), complex(b) - complex(a)) for a, b in zip(v0, v1))
+        elif self.kind == "causal":
+            self._arms = _Arms.of(track)
         else:  # constant on the branch: one evaluation
             at = np.asarray(sign, dtype=float) if self.kind == "hysteretic" else np.asarray(0.0)
             fixed = values(at)
@@ -61,19 +113,22 @@ class Branch:
         """The same track on other hysteretic branch(es), one sign or one per point (other kinds: this branch)."""
         return Branch(self.track, sign) if self.kind == "hysteretic" else self
 
+    def values(self, om) -> tuple:
+        """``(E I, kappa A G, k_P, k_B)`` on the branch at `om` [rad/s] (complex allowed; for causal damping in the
+        lower half plane of ``omega`` and on the real axis, where the Maxwell arms are analytic)."""
+        if self._fixed is not None:
+            return self._fixed
+        if self._linear is not None:
+            return tuple(a + b * om for a, b in self._linear)
+        return self._arms(om)
+
     def moduli(self, om):
         """Complex ``(E I, kappa A G)`` [N m^2, N] on the branch at `om` [rad/s] (complex allowed)."""
-        if self._fixed is None:
-            (e0, e1), (g0, g1) = self._linear[0], self._linear[1]
-            return e0 + e1 * om, g0 + g1 * om
-        return self._fixed[0], self._fixed[1]
+        return self.values(om)[:2]
 
     def springs(self, om):
         """Complex pad and ballast stiffnesses ``(k_P, k_B)`` [N/m] on the branch at `om` [rad/s]."""
-        if self._fixed is None:
-            (p0, p1), (b0, b1) = self._linear[2], self._linear[3]
-            return p0 + p1 * om, b0 + b1 * om
-        return self._fixed[2], self._fixed[3]
+        return self.values(om)[2:]
 
     def beam(self, om) -> BeamProperties:
         """`BeamProperties` of the branch at `om` [rad/s] (any shape, complex allowed)."""
@@ -83,9 +138,10 @@ class Branch:
         bp.EI, bp.GA = self.moduli(om)
         return bp
 
-    def support(self, om):
-        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m] at `om`: pad and ballast-plus-sleeper in series."""
-        kp, kb = self.springs(om)
+    def support(self, om, vals: tuple | None = None):
+        """``(N, D_s)`` with ``k_s = N/D_s`` [N/m] at `om`: pad and ballast-plus-sleeper in series (`vals`: the
+        branch's `values` at `om`, if already evaluated)."""
+        kp, kb = (self.values(om) if vals is None else vals)[2:]
         kb = kb - self.ms * om * om
         return kp * kb, kp + kb
 
@@ -96,14 +152,17 @@ class Branch:
             kp0, kb0 = self.springs(np.asarray(0.0))
             kp1, kb1 = self.springs(np.asarray(1.0))
             return np.roots([-self.ms, (kp1 - kp0) + (kb1 - kb0), kp0 + kb0])
+        if self.kind == "causal":
+            return self._arms.support_roots(self.ms)
         kp, kb = self.springs(0.0)
         r = np.sqrt((kp + kb) / self.ms)
         return np.array([r, -r])
 
-    def lattice(self, om):
-        """``(A1, A2, C1, C2)`` of ``S = A1/(C1 - C) + A2/(C2 - C)`` at `om` (few array operations: the inner loop)."""
+    def lattice(self, om, vals: tuple | None = None):
+        """``(A1, A2, C1, C2)`` of ``S = A1/(C1 - C) + A2/(C2 - C)`` at `om` (few array operations: the inner loop;
+        `vals` as in `support`)."""
         w2 = om * om
-        EI, GA = self.moduli(om)
+        EI, GA = (self.values(om) if vals is None else vals)[:2]
         L = self.L
         if self.timoshenko:
             a = EI * GA
@@ -133,8 +192,9 @@ class Branch:
 
     def dispersion(self, om, C, parts: bool = False):
         """Entire dispersion function ``P(C, omega)`` and ``dP/dC`` (`parts`: also ``C1 - C``, ``C2 - C`` and ``N``)."""
-        A1, A2, C1, C2 = self.lattice(om)
-        N, Ds = self.support(om)
+        vals = self.values(om)
+        A1, A2, C1, C2 = self.lattice(om, vals)
+        N, Ds = self.support(om, vals)
         NL = N / self.L
         d1, d2 = C1 - C, C2 - C
         P = Ds * d1 * d2 + NL * (A1 * d2 + A2 * d1)
@@ -145,8 +205,9 @@ class Branch:
 
     def quadratic_roots(self, om):
         """The two roots ``C`` of ``P(C, omega) = 0`` at fixed `om`."""
-        A1, A2, C1, C2 = self.lattice(om)
-        N, Ds = self.support(om)
+        vals = self.values(om)
+        A1, A2, C1, C2 = self.lattice(om, vals)
+        N, Ds = self.support(om, vals)
         NL = N / self.L
         a = Ds
         b = -(Ds * (C1 + C2) + NL * (A1 + A2))
@@ -243,6 +304,6 @@ class Problem:
 
     def _static_support(self) -> float:
         """Static stiffness of one support ``k_s(0)`` [N/m] (pad and ballast in series)."""
-        sup = self.track.support
-        kp, kb = sup.pad.stiffness, sup.ballast.stiffness
+        sup, damping = self.track.support, self.track.damping
+        kp, kb = (float(np.real(s.dynamic(0.0, damping))) for s in (sup.pad, sup.ballast))
         return kp * kb / (kp + kb)

@@ -15,6 +15,12 @@ a rank-one term ``Res_p(w) x_k y_m``.
   (`ResidueInfo.closure_difference`), except with viscous damping, whose
   far cluster of poles at ``Im u ~ -omega_ref/(eta_R c)`` is not searched
   (the upper closure does not need it; below, ``exp(-|Im u| |d|)`` damps it).
+* Causal damping (generalised Maxwell arms, `fourail.components.Damping`):
+  the moduli and springs are analytic in the lower half plane of ``omega``,
+  the upper one of ``u``, so ``d >= 0`` closes upwards as for constant
+  damping (`_floquet.Branch` evaluates the arms at complex ``omega``); their
+  poles ``omega = i omega_j`` lie below, and offsets ``d < 0`` go to the
+  quadrature (`fourail.receptance.moving.block_method`).
 * Hysteretic damping: ``F_+`` for ``u < sigma beta0`` (``omega > 0``),
   ``F_-`` beyond. A real-axis interval ``[u_a, u_b]`` around the jump (ends
   at ``|omega| >= 80`` rad/s, away from the poles) is integrated directly,
@@ -42,6 +48,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InputError
 from ._completeness import POLE_STEP_RTOL, complete_poles
 from ._contour import free_poles, interpolate_grid, leg_position, legs, real_grid, real_parts
 from ._floquet import Branch, Problem
@@ -163,7 +170,7 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
     if sigma in (0.0, 0.5):
         if kind == "constant" and not half:
             mirror = lambda v: shift - v  # noqa: E731
-        elif kind == "viscous":
+        elif kind in ("viscous", "causal"):
             mirror = lambda v: shift - np.conj(v)  # noqa: E731
     # the range searched and checked; with a mirror only the part up to sigma beta0 (the rest is its image)
     lo, hi = (u_lo, u_hi) if mirror is None else (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0)
@@ -355,8 +362,13 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
     u_hi = -(int(spec.index.min()) - zones - 0.5) * b0
     # half planes needed: d >= 0 closes upwards, d < 0 downwards (both for the
     # closure difference); a single one halves the pole search
-    needed = sorted({1 if d >= 0 else -1 for d in spec.offsets} | ({1, -1} if return_info else set()),
-                    reverse=True)
+    causal = spec.track.damping.kind == "causal"
+    if causal and np.any(spec.offsets < 0):
+        raise InputError("the residue method takes causal damping only at offsets d >= 0 (behind the load the "
+                         "lower closure meets the Maxwell arms' relaxation poles): use solver.method = \"auto\"")
+    # with causal damping only the upper closure (the lower one holds the arms' poles): no closure difference
+    both = {1, -1} if return_info and not causal else set()
+    needed = sorted({1 if d >= 0 else -1 for d in spec.offsets} | both, reverse=True)
     half = needed[0] if len(needed) == 1 else 0
     if not pr.hysteretic:
         pieces, n_poles, complete = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half, guard)
@@ -393,9 +405,12 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
     truncation = zones * max(tail_terms, default=0.0) / max(scale, 1e-300)
     info = None
     if return_info:
-        Eu, El = (block_sum(spec, halves[h], real, mirror, np.zeros(1))[0] for h in (1, -1))
+        closure = math.nan
+        if -1 in halves and 1 in halves:
+            Eu, El = (block_sum(spec, halves[h], real, mirror, np.zeros(1))[0] for h in (1, -1))
+            closure = float(np.max(np.abs(Eu - El)) / np.max(np.abs(Eu)))
         info = ResidueInfo(poles=n_poles, leg_nodes=sum(p[0].size for p in pieces if p[4] == "leg"),
                            real_nodes=0 if real is None else int(real[0].size),
-                           closure_difference=float(np.max(np.abs(Eu - El)) / np.max(np.abs(Eu))),
+                           closure_difference=closure,
                            truncation_estimate=truncation, extra_zones=zones)
     return (out, info), truncation, zones
