@@ -10,12 +10,12 @@ import pytest
 
 import fourail
 from fourail.components import Damping
-from fourail.errors import InputError, ReceptanceFallbackWarning
+from fourail.errors import ReceptanceFallbackWarning
 from fourail.receptance._floquet import Branch
 from fourail.receptance.moving import quasi_receptance_block, receptance_block, residue_block
 from fourail.settings import SolverSettings
 
-AHEAD = (0.0, 0.2, 3.3)
+OFFSETS = (0.0, 0.2, 3.3, -0.4, -3.3)
 IDX = np.arange(-6, 7)
 
 
@@ -45,18 +45,18 @@ def _residues(track, speed, sigma, rows, offsets):
 
 @pytest.mark.parametrize("speed,sigma", [(1.0, 0.0), (5.0, 0.25), (40.0, 0.0), (40.0, 0.5), (80.0, 0.3),
                                          (120.0, 0.1)])
-def test_causal_residues_match_the_quadrature_ahead_of_the_load(speed, sigma):
+def test_causal_residues_match_the_quadrature(speed, sigma):
     track = _track()
-    ref = receptance_block(track, speed, sigma, IDX, IDX, AHEAD, rtol=1e-10, extra_segments=48)
-    assert _rel(_residues(track, speed, sigma, IDX, AHEAD), ref) < 1e-8
+    ref = receptance_block(track, speed, sigma, IDX, IDX, OFFSETS, rtol=1e-10, extra_segments=48)
+    assert _rel(_residues(track, speed, sigma, IDX, OFFSETS), ref) < 1e-8
 
 
 @pytest.mark.parametrize("track", [_track("euler-bernoulli"), _track(stiffness_at=100.0), _soft(),
                                    _track(band=(5.0, 2000.0))], ids=["euler", "k-at-100Hz", "soft-pads", "band"])
 def test_causal_residues_on_other_tracks_and_laws(track):
     for speed, sigma in ((20.0, 0.5), (60.0, 0.7)):
-        ref = receptance_block(track, speed, sigma, IDX, IDX, AHEAD, rtol=1e-10, extra_segments=48)
-        assert _rel(_residues(track, speed, sigma, IDX, AHEAD), ref) < 1e-8
+        ref = receptance_block(track, speed, sigma, IDX, IDX, OFFSETS, rtol=1e-10, extra_segments=48)
+        assert _rel(_residues(track, speed, sigma, IDX, OFFSETS), ref) < 1e-8
 
 
 def test_causal_branch_is_the_tracks_own_law():
@@ -76,27 +76,22 @@ def test_causal_branch_is_the_tracks_own_law():
         assert abs(br.support(np.array([w]))[1][0]) < 1e-9 * track.support.pad.stiffness
 
 
-def test_causal_auto_takes_the_residues_ahead_and_the_quadrature_behind():
+def test_causal_closures_agree_and_the_lower_one_is_continuous_at_the_load():
+    """Both closures at d = 0 (the lower one beside the arms' poles on legs reaching past the deepest), and the
+    lower closure at d -> 0- equal to the upper one at d = 0 (the rail's displacement is continuous)."""
     track = _track()
-    offsets = (-3.3, 0.0, 2.5, -0.4)
-    auto = quasi_receptance_block(track, 40.0, 0.25, IDX, offsets=offsets)
-    ahead = np.array(offsets) >= 0
-    np.testing.assert_array_equal(auto[ahead], residue_block(track, 40.0, 0.25, IDX, offsets=np.array(offsets)[ahead]))
-    quad = receptance_block(track, 40.0, 0.25, IDX, offsets=offsets, rtol=1e-8, extra_segments=24)
-    np.testing.assert_array_equal(auto[~ahead], quad[~ahead])
-    assert _rel(auto, quad) < 1e-7
+    for speed, sigma in ((40.0, 0.3), (5.0, 0.0), (120.0, 0.5)):
+        _, info = residue_block(track, speed, sigma, IDX, return_info=True)
+        assert info.closure_difference < 1e-8
+        E = _residues(track, speed, sigma, IDX, (0.0, -1e-6))
+        assert _rel(E[1], E[0]) < 2e-6  # the slope's share over 1 um, as with hysteretic damping (3e-7)
 
 
-def test_causal_residues_behind_the_load_are_refused_in_one_line():
+def test_causal_residues_need_no_other_method():
     track = _track()
-    with pytest.raises(InputError, match=r"residues.*causal.*d < 0"):
-        quasi_receptance_block(track, 40.0, 0.0, [-2, 0, 2], offsets=(0.0, -1.0),
+    r = quasi_receptance_block(track, 40.0, 0.0, [-2, 0, 2], offsets=(0.0, -1.0),
                                settings=SolverSettings(method="residues"))
-    with pytest.raises(InputError, match="d >= 0"):
-        residue_block(track, 40.0, 0.0, [-2, 0, 2], offsets=(-1.0,))
-    # ahead of the load "residues" is what "auto" does
-    r = quasi_receptance_block(track, 40.0, 0.0, [-2, 0, 2], settings=SolverSettings(method="residues"))
-    np.testing.assert_array_equal(r, quasi_receptance_block(track, 40.0, 0.0, [-2, 0, 2]))
+    np.testing.assert_array_equal(r, quasi_receptance_block(track, 40.0, 0.0, [-2, 0, 2], offsets=(0.0, -1.0)))
 
 
 def test_causal_one_wheel_solve_by_residues_equals_the_quadrature_solve():
@@ -110,3 +105,14 @@ def test_causal_one_wheel_solve_by_residues_equals_the_quadrature_solve():
     # carries the quadrature's tolerance relative to the static deflection into the dynamic scale
     assert np.max(np.abs(P - Q)) < 1e-6 * dynamic
     assert abs(P[30] - Q[30]) < 1e-9 * abs(Q[30])
+
+
+def test_causal_locomotive_solve_by_residues_equals_the_quadrature_solve():
+    """Wheels behind wheels: the cross receptances at d < 0 by the lower closure."""
+    track = _track()
+    loco = fourail.paper_locomotive()
+    fast = fourail.InteractionSolver(track, loco, 40.0, 20).solve()
+    slow = fourail.InteractionSolver(track, loco, 40.0, 20, settings=SolverSettings(
+        method="quadrature", rtol=1e-10, extra_segments=48)).solve()
+    P, Q = fast.coefficients, slow.coefficients
+    assert np.max(np.abs(P - Q)) < 1e-6 * np.max(np.abs(np.delete(Q, 20, axis=-1)))

@@ -45,20 +45,24 @@ LEG_GRADING_OFFSET = 4.0
 
 
 def legs(pr: Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
-          poles: np.ndarray | None = None, reach: float = 0.0):
-    """Nodes ``u0 + i h t`` and weights (with ``i h dt``) of a vertical leg, panels refined near `poles`.
+         poles: np.ndarray | None = None, reach: float = 0.0, lean: float = 0.0):
+    """Nodes ``u0 + (lean + i h) t`` and weights (with ``(lean + i h) dt``) of a leg, panels refined near `poles`.
 
     Offsets up to `reach` [m] weight the leg by ``exp(-t |d|)``: beyond
     `LEG_GRADING_OFFSET` the first panel ``[0, 0.5]`` is graded by halving
-    down to ``1/(8 reach)``.
+    down to ``1/(8 reach)``. `lean` (0: vertical) tilts the leg away from
+    ``Re u = u0`` as it goes down (causal damping: the arms' singularities on
+    that line stay at a distance of the order of their depth).
     """
     x, wg = _gauss_legendre(nodes)
     edges = [np.concatenate([[0.0], 0.5 * 2.0 ** np.arange(0, int(math.log2(t_max / 0.5)) + 1)])]
     if reach > LEG_GRADING_OFFSET:
         edges.append(0.5 * 2.0 ** -np.arange(1, math.ceil(math.log2(4.0 * reach)) + 1))
+    step = lean + 1j * direction
     if poles is not None and poles.size:
-        tp = np.abs(poles.imag)
-        d = np.abs(poles.real - u0)
+        # each pole's position along the leg and its distance from it
+        rel = (poles - u0) * np.conj(step) / abs(step)
+        tp, d = rel.real / abs(step), np.abs(rel.imag)
         close = (d < tp) & (tp < t_max)
         for t0, d0 in zip(tp[close], np.maximum(d[close], 1e-6)):
             steps = d0 * 2.0 ** np.arange(-2, max(0, math.ceil(math.log2(t0 / d0))) + 2)
@@ -71,7 +75,7 @@ def legs(pr: Problem, u0: float, direction: int, t_max: float, nodes: int = 8,
     tau = 0.5 * (x + 1.0)
     t = np.concatenate([t, edges[-1] / (1.0 - tau)])
     wt = np.concatenate([wt, 0.5 * wg * edges[-1] / (1.0 - tau) ** 2])
-    return u0 + 1j * direction * t, 1j * direction * wt
+    return u0 + step * t, step * wt
 
 
 def _pmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -158,6 +158,10 @@ class Branch:
         r = np.sqrt((kp + kb) / self.ms)
         return np.array([r, -r])
 
+    def arm_poles(self) -> np.ndarray:
+        """``omega = i omega_j`` [rad/s] where the causal law's Maxwell arms are singular (none for other kinds)."""
+        return np.zeros(0, complex) if self._arms is None else 1j * self._arms.wj
+
     def lattice(self, om, vals: tuple | None = None):
         """``(A1, A2, C1, C2)`` of ``S = A1/(C1 - C) + A2/(C2 - C)`` at `om` (few array operations: the inner loop;
         `vals` as in `support`)."""
@@ -233,6 +237,10 @@ class Problem:
     def omega(self, u):
         """``omega(u) = sigma Omega0 - u c`` [rad/s] at wavenumbers `u` [rad/m]."""
         return self.sigma * self.W0 - u * self.c
+
+    def omega_to_u(self, om):
+        """The wavenumbers [rad/m] where ``omega(u)`` is `om` [rad/s]: ``u = (sigma Omega0 - omega)/c``."""
+        return (self.sigma * self.W0 - np.asarray(om)) / self.c
 
     def P(self, br: Branch, u):
         """The entire dispersion function ``P`` at complex wavenumbers `u` [rad/m]."""

@@ -16,12 +16,13 @@ import math
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from ._beam import receptance
 from ._contour import real_contribution, real_contribution_contracted, real_contribution_row_contracted
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 
-__all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum", "contracted_sum"]
+__all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum", "contracted_sum", "row_contracted_nodes"]
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
@@ -154,10 +155,12 @@ def block_sum(spec: BlockSpec, half: HalfPlane | None, real, mirror: RowMirror, 
     return out
 
 
-def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray) -> np.ndarray:
-    """``sum_j E[d][i, j] spec.weights[j, :]`` at the offsets `ds`, closed in one half plane, block never formed."""
+def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray,
+                   node: np.ndarray | None = None) -> np.ndarray:
+    """``sum_j E[d][i, j] spec.weights[j, :]`` at the offsets `ds`, closed in one half plane, block never formed
+    (`node`: with row weights, their `row_contracted_nodes`)."""
     if spec.row_weights is not None:
-        return _row_contracted_sum(spec, half, real, ds)
+        return _row_contracted_sum(spec, half, real, ds, node)
     b0, index, rows, cols, ri, ci, wts = (spec.track.beta0, spec.index, spec.rows, spec.cols, spec.ri, spec.ci,
                                          spec.weights)
     out = np.zeros((ds.size, rows.size, wts.shape[1]), dtype=complex)
@@ -180,22 +183,33 @@ def contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray
     return out
 
 
-def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray) -> np.ndarray:
-    """`contracted_sum` with the rows contracted too: they meet the nodes before the offsets (``nodes x X x q``)."""
+def row_contracted_nodes(spec: BlockSpec, half: HalfPlane) -> np.ndarray:
+    """The node weights ``(nodes, X q)`` of `_row_contracted_sum` (independent of the offsets: made once per
+    selection of points and loads)."""
+    rows, cols, ri, ci, wts, rw = spec.rows, spec.cols, spec.ri, spec.ci, spec.weights, spec.row_weights
+    Y = half.Y
+    Z = Y[:, ri] @ rw  # (P, X)
+    yw = Y[:, ci] @ wts  # (P, q)
+    node = half.wpole[:, None, None] * Z[:, :, None] * yw[:, None, :]  # (P, X, q)
+    if half.has_free:  # the diagonal rows k_i = m_j: free term y_m exp(i (u + k beta0) d)
+        ii, jj = np.nonzero(rows[:, None] == cols[None, :])
+        pair = (rw[ii][:, :, None] * wts[jj][:, None, :]).reshape(ii.size, -1)  # (i, X q): one product
+        node = node + half.wfree[:, None, None] * (Y[:, ci[jj]] @ pair).reshape(node.shape)
+    return node.reshape(half.u.size, -1)
+
+
+def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.ndarray,
+                        node: np.ndarray | None = None) -> np.ndarray:
+    """`contracted_sum` with the rows contracted too: they meet the nodes before the offsets (``nodes x X x q``;
+    `node`: `row_contracted_nodes`, if already made)."""
     b0, index, rows, cols, ri, ci, wts, rw = (spec.track.beta0, spec.index, spec.rows, spec.cols, spec.ri,
                                              spec.ci, spec.weights, spec.row_weights)
     nx, nq = rw.shape[1], wts.shape[1]
     out = np.zeros((ds.size, nx, nq), dtype=complex)
     if half is not None:
-        u, Y = half.u, half.Y
-        Z = Y[:, ri] @ rw  # (P, X)
-        yw = Y[:, ci] @ wts  # (P, q)
-        node = half.wpole[:, None, None] * Z[:, :, None] * yw[:, None, :]  # (P, X, q)
-        if half.has_free:  # the diagonal rows k_i = m_j: free term y_m exp(i (u + k beta0) d)
-            ii, jj = np.nonzero(rows[:, None] == cols[None, :])
-            pair = (rw[ii][:, :, None] * wts[jj][:, None, :]).reshape(ii.size, -1)  # (i, X q): one product
-            node = node + half.wfree[:, None, None] * (Y[:, ci[jj]] @ pair).reshape(node.shape)
-        out += _decayed_product(u, node.reshape(u.size, -1), ds).reshape(ds.size, nx, nq)
+        if node is None:
+            node = row_contracted_nodes(spec, half)
+        out += _decayed_product(half.u, node, ds).reshape(ds.size, nx, nq)
     if real is not None:
         out += real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, wts, rw)
     return out
@@ -252,9 +266,11 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.
     starts = d0 + h * B * np.arange(nb)  # first offset of each block, from the load outwards
     size, floor = _node_sizes(node)  # nodes decayed below the floor from a block on are left out of it and beyond
     out = np.empty((nb, B, cols), dtype=complex)
-    group = max(1, nb // 8)  # blocks sharing one set of kept nodes
-    for b0 in range(0, nb, group):
-        b1 = min(nb, b0 + group)
+    # blocks sharing one set of kept nodes: groups doubling from the load outwards (the deep nodes of the legs and
+    # the strongly damped poles leave the near ones; a few dozen slowly decaying waves carry the far record)
+    bounds = sorted_unique(np.r_[0, np.minimum(2 ** np.arange(int(math.log2(max(nb, 1))) + 2), nb)])
+    for b0, b1 in zip(bounds[:-1], bounds[1:]):
+        b0, b1 = int(b0), int(b1)
         keep = size + np.minimum(0.0, -u.imag * starts[b0]) >= floor  # at the block's start: its largest
         if not keep.any():
             out[b0:b1] = 0.0

@@ -48,13 +48,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError
 from ._completeness import POLE_STEP_RTOL, complete_poles
 from ._contour import free_poles, interpolate_grid, leg_position, legs, real_grid, real_parts
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 from ._pole_search import count_zeros, find_pole_sets, floquet_poles, unique
-from ._residue_sums import block_sum, contracted_sum, half_planes, residues, row_mirror
+from ._residue_sums import block_sum, contracted_sum, half_planes, residues, row_contracted_nodes, row_mirror
 
 __all__ = ["evaluate_blocks", "PreparedBlock", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]
 
@@ -256,12 +255,19 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     br_p, br_m = Branch(pr.track, 1), Branch(pr.track, -1)
     left, near_l, right, near_r = yield from _hysteretic_search(pr, br_p, br_m, u0, a_min, a_max, u_lo, u_hi, half)
     near_k = index[np.abs(index * b0 + u0) < a_max + 2.5]
-    t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0)))
+    # causal damping: the arms' poles and the track's relaxation modes lie on Re u = u0 below the axis; the legs
+    # lean away from that line at 45 degrees (a pole beside a vertical leg at the depth ~ omega_j/c would need
+    # its panels graded from a fraction of a_min) and reach past the deepest arm
+    lean = 1.0 if pr.track.damping.kind == "causal" else 0.0
+    deepest = 4.0 * float(np.max(np.abs(pr.omega_to_u(br_p.arm_poles()).imag), initial=0.0))
+    t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0, deepest)))
     ua = leg_position(np.concatenate([left, near_l, free_poles(pr, br_p, near_k)]), u0 - a_max, u0 - a_min, "hi")
     ub = leg_position(np.concatenate([right, near_r, free_poles(pr, br_m, near_k)]), u0 + a_min, u0 + a_max, "lo")
     checked, complete = _checked_branches(pr, br_p, br_m, left, right, (u_lo, ua), (ub, u_hi), needed, guard)
     pieces, n_poles = [], 0
     for sign, br, found, up, u_leg in ((1, br_p, left, checked[0], ua), (-1, br_m, right, checked[1], ub)):
+        # the poles on the far side of a leaning leg (between it and the vertical) are not in its closure
+        up = up[sign * (u_leg - up.real) - lean * np.abs(up.imag) > 0.0] if lean else up
         res, step = residues(pr, br, up, steps=True)
         complete &= not guard or _located(up, step, needed)
         n_poles += up.size
@@ -270,7 +276,8 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
             pieces.append((up[sel], 1j * h * res[sel], br, h, "pole"))
             side = spec.offsets[(spec.offsets >= 0) if h == 1 else (spec.offsets < 0)]
             reach = float(np.max(np.abs(side))) if side.size else 0.0
-            nodes, wts = legs(pr, u_leg, h, t_max, poles=found[np.sign(found.imag) == h], reach=reach)
+            nodes, wts = legs(pr, u_leg, h, t_max, poles=found[np.sign(found.imag) == h], reach=reach,
+                              lean=-sign * lean)
             fac = -1.0 if sign == 1 else 1.0
             pieces.append((nodes, fac * wts / _TWO_PI, br, h, "leg"))
     return pieces, n_poles, complete, (pr.sigma, ua, ub)
@@ -311,6 +318,7 @@ class PreparedBlock:
     span: tuple = (0.0, 0.0)
     step: float | None = None
     _grid: object = None
+    _nodes: dict = dataclasses.field(default_factory=dict)  # row-contracted node weights per (points, loads, h)
 
     def sum(self, offsets: np.ndarray, points=None, loads=None, cache: dict | None = None) -> np.ndarray:
         """``(len(offsets), X, q)`` (or ``(len(offsets), len(rows), q)``) at `offsets` [m]; `points` and `loads`
@@ -332,7 +340,15 @@ class PreparedBlock:
             if sel.size and h not in self.halves:
                 raise ValueError(f"offsets {'>= 0' if h == 1 else '< 0'} were not prepared")
             if sel.size:
-                out[sel] = contracted_sum(spec, self.halves[h], None if gridded else self.real, offsets[sel])
+                half = self.halves[h]
+                node = None
+                if half is not None and spec.row_weights is not None:
+                    key = (None if points is None else tuple(np.asarray(points).tolist()),
+                           None if loads is None else tuple(np.asarray(loads).tolist()), h)
+                    if key not in self._nodes:
+                        self._nodes[key] = row_contracted_nodes(spec, half)
+                    node = self._nodes[key]
+                out[sel] = contracted_sum(spec, half, None if gridded else self.real, offsets[sel], node)
         if gridded and offsets.size:
             out += interpolate_grid(self._grid, offsets, points, loads, cache)
         return out
@@ -362,15 +378,11 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
     u_hi = -(int(spec.index.min()) - zones - 0.5) * b0
     # half planes needed: d >= 0 closes upwards, d < 0 downwards (both for the
     # closure difference); a single one halves the pole search
-    causal = spec.track.damping.kind == "causal"
-    if causal and np.any(spec.offsets < 0):
-        raise InputError("the residue method takes causal damping only at offsets d >= 0 (behind the load the "
-                         "lower closure meets the Maxwell arms' relaxation poles): use solver.method = \"auto\"")
-    # with causal damping only the upper closure (the lower one holds the arms' poles): no closure difference
-    both = {1, -1} if return_info and not causal else set()
-    needed = sorted({1 if d >= 0 else -1 for d in spec.offsets} | both, reverse=True)
+    needed = sorted({1 if d >= 0 else -1 for d in spec.offsets} | ({1, -1} if return_info else set()),
+                    reverse=True)
     half = needed[0] if len(needed) == 1 else 0
-    if not pr.hysteretic:
+    legged = pr.hysteretic or (pr.track.damping.kind == "causal" and -1 in needed)
+    if not legged:
         pieces, n_poles, complete = yield from _analytic_steps(pr, spec, u_lo, u_hi, needed, half, guard)
         real = None
     else:

@@ -136,7 +136,7 @@ def prepare_fields(
                          f"got {w.shape}")
     s = SolverSettings() if settings is None else settings
     method, rtol, extra_segments = s.method, s.rtol, s.extra_segments
-    method = block_method(track, method, offsets)
+    method = block_method(track, method)
     rk = np.atleast_1d(np.asarray(rows, dtype=int))
     rw = None if row_weights is None else np.asarray(row_weights, dtype=complex)
     if rw is not None and (rw.ndim != 3 or rw.shape[:2] != (sigmas.size, rk.size)):

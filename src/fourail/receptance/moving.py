@@ -298,19 +298,7 @@ def quasi_receptance_blocks(
                              "\"auto\" or \"quadrature\" (the wavenumber quadrature over the super-cell)")
         return [supercell_receptance_block(track, speed, sg, rows, cols, offsets, rtol=s.rtol,
                                            extra_segments=s.extra_segments) for sg in sigmas]
-    offs = np.atleast_1d(np.asarray(offsets, dtype=float))
-    ahead = offs >= 0
-    if method == "auto" and _causal_residues(track) and ahead.any() and not ahead.all():
-        # causal damping: the offsets ahead of the load by the residues, those behind by the quadrature
-        parts = [quasi_receptance_blocks(track, speed, sigmas, rows, cols, offs[sel], settings)
-                 for sel in (ahead, ~ahead)]
-        out = []
-        for front, back in zip(*parts):
-            E = np.empty((offs.size,) + front.shape[1:], dtype=complex)
-            E[ahead], E[~ahead] = front, back
-            out.append(E)
-        return out
-    method = block_method(track, method, offs)
+    method = block_method(track, method)
     if method == "residues":
         return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(s.rtol, 1e-10),
                               extra_segments=s.extra_segments, guard=s.guard)
@@ -319,40 +307,27 @@ def quasi_receptance_blocks(
             for sg in sigmas]
 
 
-def block_method(track: Track, method: str, offsets: ArrayLike | None = None) -> str:
+def block_method(track: Track, method: str) -> str:
     """The method of a periodic track's blocks for a ``solver.method``: ``"auto"`` is the residues for a
-    `DiscreteSupport` with analytic or hysteretic damping, or causal damping at offsets ``d >= 0`` only, else the
-    quadrature; ``"residues"`` where they do not apply is refused in one line.
+    `DiscreteSupport`, else the quadrature; ``"residues"`` where they do not apply is refused in one line.
 
     Parameters
     ----------
     track : Track
     method : {"auto", "residues", "quadrature"}
-    offsets : array_like of float, optional
-        The offsets [m] of the blocks (causal damping: the residue method closes in the upper half plane only,
-        the lower one holding the Maxwell arms' relaxation poles). None: not known, as if some were behind.
 
     Returns
     -------
     str
         ``"residues"`` or ``"quadrature"``.
     """
-    discrete = isinstance(track.support, DiscreteSupport)
-    behind = offsets is None or bool(np.any(np.asarray(offsets, dtype=float) < 0))
-    fits = discrete and not (track.damping.kind == "causal" and behind)
+    fits = isinstance(track.support, DiscreteSupport)
     if method == "auto":
         return "residues" if fits else "quadrature"
     if method == "residues" and not fits:
-        why = ("damping = \"causal\" at offsets behind the load (d < 0: the lower closure meets the Maxwell arms' "
-               "relaxation poles)" if discrete else "a support other than pad, sleeper and ballast")
-        raise InputError(f"solver.method = \"residues\" is not available for {why}: use \"auto\" or "
-                         "\"quadrature\"")
+        raise InputError("solver.method = \"residues\" is not available for a support other than pad, sleeper and "
+                         "ballast: use \"auto\" or \"quadrature\"")
     return method
-
-
-def _causal_residues(track: Track) -> bool:
-    """Whether the track's blocks take the residue method at offsets ahead of the load only (causal damping)."""
-    return isinstance(track.support, DiscreteSupport) and track.damping.kind == "causal"
 
 
 def _split_frequency(omega: np.ndarray, W0: float) -> tuple[np.ndarray, np.ndarray]:

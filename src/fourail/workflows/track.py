@@ -85,10 +85,6 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
                 else case.with_tables(track={"damping": kind}))
     track = solving_track(case)
     fields = track
-    if case.layout is None and track.damping.kind == "causal":
-        # the fixed-frame spectra of a one-bay super-cell take any damping law (the residue fields do not); the
-        # interaction is solved on the periodic track (its quadrature), whose series is the one-bay cell's
-        fields = SupercellTrack(track=track)
     if case.layout is None:
         check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
                      extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays,
