@@ -4,7 +4,8 @@ Cases: a four-axle vehicle (two 2.5 m bogies, 12.5 m apart) at 33 m/s on the
 ISO 3095 limit roughness (N = 20, K = 60, seed 1), two rail points and one
 sleeper, on a soft-pad track (150 MN/m pads, 0.65 m spacing, 80 MN/m
 ballast) and on the paper track; a bogie at 70 m/s on the paper track. For
-each: the solve, the (hysteretic) pass-by beyond it, and the same pass-by with the
+each: the solve, the (hysteretic) pass-by beyond it, the pass-by with the
+default (causal) law in all, and the same hysteretic pass-by with the
 real-axis interval of the hysteretic receptances evaluated at every offset
 (the way before the coarse offset grid), their ratio. One BLAS thread; wall
 time, one run each (they are long). Run from the repository root:
@@ -47,13 +48,15 @@ CASES = {
 }
 
 
-def timed(case) -> tuple[float, float]:
-    """(solve seconds, pass-by seconds beyond the solve)."""
+def timed(case, damping: str = "hysteretic") -> tuple[float, float]:
+    """(solve seconds, pass-by seconds beyond the solve) with the `damping` law."""
+    case = case if damping == "hysteretic" else fourail.load_case(overrides={**case.spec, "track": {
+        **case.spec.get("track", {}), "damping": damping}})
     t0 = time.perf_counter()
     fourail.solve(case)
     solve = time.perf_counter() - t0
     t0 = time.perf_counter()
-    fourail.compute_passby(case, [0.3, 0.0], [0], damping="hysteretic")  # the residue fields (not the default)
+    fourail.compute_passby(case, [0.3, 0.0], [0], damping=damping)
     return solve, time.perf_counter() - t0 - solve
 
 
@@ -69,6 +72,8 @@ def main() -> None:
             case = fourail.load_case(path)
             solve, fast = timed(case)
             line = f"{name:34s} solve {solve:6.2f} s, pass-by beyond it {fast:7.2f} s ({fast / solve:5.1f} x the solve)"
+            c_solve, c_fast = timed(case, "causal")
+            line += f"; causal (the default) solve {c_solve:5.2f} s, pass-by in all {c_solve + c_fast:6.2f} s"
             if args.direct:
                 sums.real_contribution_row_contracted = contour._real_row_contracted
                 try:

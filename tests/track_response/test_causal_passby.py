@@ -52,3 +52,22 @@ def test_passby_keeps_the_damping_a_case_names_and_takes_one_asked_for():
     assert pb.damping.startswith("hysteretic damping")
     assert pb.to_dict()["damping"] == pb.damping
     assert pb.text().splitlines()[1] == f"damping: {pb.damping}"
+
+
+@pytest.mark.filterwarnings("ignore::fourail.errors.TruncationWarning")
+@pytest.mark.parametrize("speed", [1.0, 40.0])
+def test_causal_passby_by_residue_fields_equals_the_one_bay_supercell_synthesis(speed):
+    """Two syntheses of the same pass-by: the residue fields of the periodic track (both closures, the lower one
+    beside the Maxwell arms) and the fixed-frame spectra of a one-bay super-cell (any k(omega), Section 11)."""
+    from fourail.components.supercell import SupercellTrack
+    from fourail.solver.interaction import InteractionSolver
+    from fourail.track_response.supercell import supercell_passby
+
+    case = load_case(overrides={"motion": {"speed": speed}, "solver": {"harmonics": 20 if speed < 5 else 30}})
+    pb = compute_passby(case, positions=(0.3, 0.0), sleepers=(0, 1))
+    track = case.track.with_damping("causal")
+    result = InteractionSolver(track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
+    ref = supercell_passby(SupercellTrack(track=track), result, (0.3, 0.0), (0, 1))
+    for name in ("rail_displacement", "pad_force", "ballast_force"):
+        a, b = getattr(pb, name), getattr(ref, name)
+        assert np.max(np.abs(a - b)) < 1e-3 * np.max(np.abs(b)), name

@@ -131,7 +131,15 @@ CAUSAL_LINE = ('- Causal damping (`tests/components/test_causal_damping.py`, '
                'within 1.2 % of the peak (0.62 % at 0.5 m/s: the viscoelastic lag, first order in c), no uplift beyond '
                "0.2 % of the peak past the static line's. Its contact force is not the hysteretic solve's (66.7 Hz line "
                'at 40 m/s: 13 121 N with k static, 2030 N with k the storage stiffness at 66.7 Hz, 2283 N hysteretic): '
-               'Kramers-Kronig, docs/theory.md Section 8.')
+               'Kramers-Kronig, docs/theory.md Section 8.'
+               ' The residue method takes the causal law (`tests/receptance/test_causal_residues.py`, theory Section'
+               " 8): upper closure as for constant damping, lower closure with legs leaning away from the arms' "
+               'poles; against the quadrature 1e-10 to 6e-9 of max|r| at offsets 0, 0.2, 3.3, -0.4, -3.3 m (1-120 '
+               'm/s, Euler-Bernoulli and Timoshenko, k static or at 100 Hz, soft pads), the two closures at d = 0 '
+               'within 1e-12 to 2.5e-11, the solve of one wheel and of the locomotive within 1e-6 of the largest '
+               "dynamic component of the quadrature's (as the hysteretic residue and quadrature solves, 4e-7); the "
+               'causal pass-by by the residue fields against the one-bay super-cell synthesis within 1e-4 to 3.5e-4 '
+               'of the peak displacement and 7e-4 of the peak pad and ballast forces (1, 40, 100 m/s).')
 
 NOISE_LINE = ('- Rolling noise (`tests/noise/`): the rail\'s and sleepers\' vibration energy over a pass, integrated '
               'exactly from the fixed-frame spectra of the series (`fourail.receptance.passage`), against the pass-by '
