@@ -18,9 +18,12 @@ a rank-one term ``Res_p(w) x_k y_m``.
 * Causal damping (generalised Maxwell arms, `fourail.components.Damping`):
   the moduli and springs are analytic in the lower half plane of ``omega``,
   the upper one of ``u``, so ``d >= 0`` closes upwards as for constant
-  damping (`_floquet.Branch` evaluates the arms at complex ``omega``); their
-  poles ``omega = i omega_j`` lie below, and offsets ``d < 0`` go to the
-  quadrature (`fourail.receptance.moving.block_method`).
+  damping (`_floquet.Branch` evaluates the arms at complex ``omega``). Their
+  poles ``omega = i omega_j`` lie below on ``Re u = sigma beta0``, with the
+  rail's clusters and the track's relaxation zeros: ``d < 0`` (or the closure
+  difference) takes the hysteretic construction below with one branch, its
+  legs leaning away from that line at 45 degrees (``docs/theory.md``
+  Section 8).
 * Hysteretic damping: ``F_+`` for ``u < sigma beta0`` (``omega > 0``),
   ``F_-`` beyond. A real-axis interval ``[u_a, u_b]`` around the jump (ends
   at ``|omega| >= 80`` rad/s, away from the poles) is integrated directly,
