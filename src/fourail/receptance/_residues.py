@@ -250,7 +250,8 @@ def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min
 
 def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, needed: list, half: int,
                       guard: bool):
-    """Hysteretic damping: residues of both branches, legs and the real-axis interval (a generator)."""
+    """Hysteretic damping (causal below the axis: one branch): residues of both branches, legs and the real-axis
+    interval (a generator)."""
     b0, c, index = pr.b0, pr.c, spec.index
     u0 = pr.sigma * b0
     a_min = min(max(0.25 * b0, 80.0 / c), 0.5 * b0)
