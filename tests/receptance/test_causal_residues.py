@@ -116,3 +116,56 @@ def test_causal_locomotive_solve_by_residues_equals_the_quadrature_solve():
         method="quadrature", rtol=1e-10, extra_segments=48)).solve()
     P, Q = fast.coefficients, slow.coefficients
     assert np.max(np.abs(P - Q)) < 1e-6 * np.max(np.abs(np.delete(Q, 20, axis=-1)))
+
+
+# the hard tracks of the hysteretic tests (heavy, soft, heavily damped; fast loads), the causal law holding the
+# ballast's loss factor (1.2 at most over 20 Hz-5 kHz)
+HARD = [  # L [m], pad k, eta, ballast k, eta, sleeper mass [kg], speed [m/s], sigma
+    (0.6, 3.45e8, 0.137, 1.036e7, 0.531, 252.1, 120.0, 0.0),
+    (0.7262, 3.276e8, 0.021, 1.057e7, 1.2, 392.8, 89.2, 0.5),
+    (0.6212, 1.192e9, 0.416, 1.584e7, 0.627, 637.8, 187.3, 0.5),
+]
+
+
+def _support_track(L, kp, etap, kb, etab, ms, theory="timoshenko"):
+    from fourail.components.track import DiscreteSupport, Spring
+
+    sup = DiscreteSupport(pad=Spring(stiffness=kp, loss_factor=etap), sleeper_mass=ms,
+                          ballast=Spring(stiffness=kb, loss_factor=etab))
+    track = dataclasses.replace(_track(theory), support=sup, sleeper_spacing=L)
+    return track
+
+
+@pytest.mark.parametrize("case", HARD)
+def test_causal_residues_on_hard_tracks(case):
+    *support, speed, sigma = case
+    track = _support_track(*support)
+    idx = np.arange(-4, 5)
+    offsets = (0.0, 1.3, -2.2, -0.05)
+    # 80 extra segments leave the quadrature itself 3e-8 off at 187 m/s (the residues keep 160 zones there)
+    ref = receptance_block(track, speed, sigma, idx, idx, offsets, rtol=1e-11, extra_segments=200)
+    assert _rel(_residues(track, speed, sigma, idx, offsets), ref) < 1e-8
+
+
+@pytest.mark.slow
+def test_causal_residues_on_random_tracks():
+    """Twenty random tracks, speeds (1-200 m/s), sigma and offsets, a quarter with Euler-Bernoulli rails: within
+    1e-8 of a quadrature of 200 extra segments at rtol 1e-11 (one of 80 segments is itself 2e-8 off), the
+    guard passing or falling back to the quadrature."""
+    rng = np.random.default_rng(7)
+    s = fourail.paper_track().support
+    worst = 0.0
+    for trial in range(20):
+        track = _support_track(float(rng.uniform(0.5, 0.75)), s.pad.stiffness * 10 ** rng.uniform(-1.3, 1),
+                               rng.uniform(0.02, 0.5), s.ballast.stiffness * 10 ** rng.uniform(-1, 0.7),
+                               rng.uniform(0.2, 1.3), s.sleeper_mass * 10 ** rng.uniform(-0.6, 0.6),
+                               "euler-bernoulli" if trial % 4 == 3 else "timoshenko")
+        speed, sigma = float(rng.uniform(1, 200)), float(rng.choice([0.0, 0.5, rng.uniform(0, 1)]))
+        idx = np.arange(-4, 5)
+        offsets = (0.0, 1.3, -2.2, -0.05)
+        ref = receptance_block(track, speed, sigma, idx, idx, offsets, rtol=1e-11, extra_segments=200)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ReceptanceFallbackWarning)
+            E = residue_block(track, speed, sigma, idx, idx, offsets)
+        worst = max(worst, _rel(E, ref))
+    assert worst < 1e-8
