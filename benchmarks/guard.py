@@ -56,7 +56,7 @@ def main() -> None:
     ap.add_argument("--K", type=int, default=50)
     args = ap.parse_args()
     fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 40.0, 5).solve()  # imports, caches
-    for kind in ("hysteretic", "constant", "viscous"):
+    for kind in ("hysteretic", "constant", "viscous", "causal"):
         for speed in (80.0, 40.0, 10.0, 1.0, 0.1):
             solve, guard = measure(kind, speed, args.K, args.repeat)
             print(f"{kind:10s} {speed:5.1f} m/s, K = {args.K}: solve {solve * 1e3:7.1f} ms CPU, "
