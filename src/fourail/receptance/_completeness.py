@@ -41,8 +41,9 @@ of the seeds:
 When it runs is `fourail.SolverSettings.guard` (by default on every block).
 It costs 11-14 % of a single-wheel solve with hysteretic damping at 1-80 m/s
 (15 % at 0.1 m/s), 16-25 % with constant or viscous damping, 13-26 % with
-causal damping (53 % at 80 m/s, where a zone is recounted; `benchmarks/guard.py`). The rectangles' heights come from the quadratic's
-roots the pole search's seeds already computed (`Problem.zone_heights`).
+causal damping (53 % at 80 m/s, where a zone is recounted; `benchmarks/guard.py`).
+The rectangles' heights come from the quadratic's roots the pole search's
+seeds already computed (`Problem.zone_heights`).
 """
 
 from __future__ import annotations
