@@ -1,4 +1,4 @@
-"""Pass-by responses against fourail's own time-domain model (every sleeper explicit; viscous damping both sides).
+"""Pass-by responses against fourail's own time-domain model (every sleeper explicit; viscous or causal damping both sides).
 
 The time-domain model follows the wheels and records, over its last period
 ``L/c`` of steady state, the rail displacement at every node and the
@@ -37,3 +37,19 @@ def test_against_time_domain(vehicle, c):
     wheels = fourail.paper_wheel() if vehicle == "wheel" else fourail.paper_locomotive()
     rail, ballast = _compare(wheels, c, harmonics=30)
     assert rail < 0.01 and ballast < 0.01, (rail, ballast)
+
+
+def test_causal_one_wheel_40_m_s_against_time_domain():
+    """The pass-by's default law (causal: Maxwell arms in both models, the Fourier side by the residue fields with
+    the lower closure beside the arms' poles): rail at mid-span and the sleeper's displacement within 1 % of their
+    peak dynamic parts (measured 0.16 % and 0.01 %)."""
+    rail, sleeper = passby_against_timedomain(fourail.paper_wheel(), 40.0, 20, damping="causal")
+    assert rail < 0.01 and sleeper < 0.01, (rail, sleeper)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("vehicle, c", [("wheel", 80.0), ("locomotive", 40.0)])
+def test_causal_against_time_domain(vehicle, c):
+    wheels = fourail.paper_wheel() if vehicle == "wheel" else fourail.paper_locomotive()
+    rail, sleeper = passby_against_timedomain(wheels, c, harmonics=30, damping="causal")
+    assert rail < 0.01 and sleeper < 0.01, (rail, sleeper)

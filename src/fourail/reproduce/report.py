@@ -139,7 +139,13 @@ CAUSAL_LINE = ('- Causal damping (`tests/components/test_causal_damping.py`, '
                'within 1e-12 to 2.5e-11, the solve of one wheel and of the locomotive within 1e-6 of the largest '
                "dynamic component of the quadrature's (as the hysteretic residue and quadrature solves, 4e-7); the "
                'causal pass-by by the residue fields against the one-bay super-cell synthesis within 1e-4 to 3.5e-4 '
-               'of the peak displacement and 7e-4 of the peak pad and ballast forces (1, 40, 100 m/s).')
+               'of the peak displacement and 7e-4 of the peak pad and ballast forces (1, 40, 100 m/s).'
+               ' The causal pass-by against the time-domain model with Maxwell arms '
+               '(`tests/track_response/test_passby_timedomain.py`, the recorded field as for viscous damping): the '
+               "rail at mid-span and the sleeper's displacement (the field holds no arm states for the ballast "
+               'force, which is k_B(omega) times it) within 0.16 % / 0.0095 % (one wheel, 40 m/s, K = 20), 0.034 % /'
+               ' 0.0022 % (80 m/s) and 0.18 % / 0.011 % (the locomotive, 40 m/s) of their peak dynamic parts (the '
+               'criterion is 1 %).')
 
 NOISE_LINE = ('- Rolling noise (`tests/noise/`): the rail\'s and sleepers\' vibration energy over a pass, integrated '
               'exactly from the fixed-frame spectra of the series (`fourail.receptance.passage`), against the pass-by '

@@ -45,11 +45,9 @@ def _rail_samples(f: dict, x0: float, reach: int, L: float, c: float, every: int
     return np.asarray(ts)[o], np.asarray(ws)[o]
 
 
-def _ballast_samples(f: dict, track: Any, reach_m: float, c: float) -> tuple:
-    """Ballast force history of sleeper 0 from the field: ``F_B(x_j, tau) = F_B(0, tau - x_j/c)``."""
-    sup = track.support
-    kb = sup.ballast.stiffness
-    cb = sup.ballast.loss_factor * kb / (2 * np.pi * track.damping.reference_frequency)
+def _ballast_samples(f: dict, track: Any, reach_m: float, c: float, kb: float = 1.0, cb: float = 0.0) -> tuple:
+    """Ballast force history ``kb w + cb v`` of sleeper 0 from the field (``F_B(x_j, tau) = F_B(0, tau -
+    x_j/c)``; ``kb = 1``, ``cb = 0``: the sleeper's displacement)."""
     L = track.sleeper_spacing
     ts, fb = [], []
     for i, tau in list(enumerate(f["time"][:-1]))[::3]:
@@ -63,12 +61,15 @@ def _ballast_samples(f: dict, track: Any, reach_m: float, c: float) -> tuple:
 
 
 def passby_against_timedomain(wheels: Any, c: float, harmonics: int, *, reach_bays: int = 15,
-                              extra_orders: int = 20, settings: Any = None, periods: int = 3) -> tuple[float, float]:
+                              extra_orders: int = 20, settings: Any = None, periods: int = 3,
+                              damping: str = "viscous") -> tuple[float, float]:
     """Pass-by responses against the time-domain model: largest differences relative to the peak dynamic parts.
 
-    Paper track with viscous damping, smooth rail. The time domain records its last period ``L/c`` of steady
-    state, which holds the whole fixed-point history within ``reach_bays``; the Fourier side evaluates each
-    wheel's field from the series at every instant.
+    Paper track with viscous (or causal) damping, smooth rail. The time domain records its last period ``L/c``
+    of steady state, which holds the whole fixed-point history within ``reach_bays``; the Fourier side evaluates
+    each wheel's field from the series at every instant. With causal damping the ballast force of the time
+    domain holds its Maxwell arms' states, which the field does not record: the sleeper's displacement is
+    compared instead (the ballast force is ``k_B(omega)`` times it on the Fourier side).
 
     Parameters
     ----------
@@ -85,12 +86,14 @@ def passby_against_timedomain(wheels: Any, c: float, harmonics: int, *, reach_ba
         Time-domain settings (``record_field_from`` is set here; default a 2 s lead-in).
     periods : int
         Periods ``L/c`` of the time-domain window.
+    damping : {"viscous", "causal"}
+        The track's damping law (both models hold either exactly).
 
     Returns
     -------
     (float, float)
-        ``max |FS - TD| / max |FS - static|`` of the rail displacement at mid-span and the ballast force of
-        sleeper 0.
+        ``max |FS - TD| / max |FS - static|`` of the rail displacement at mid-span and the ballast force (causal:
+        the displacement) of sleeper 0.
     """
     from dataclasses import replace
 
@@ -99,7 +102,7 @@ def passby_against_timedomain(wheels: Any, c: float, harmonics: int, *, reach_ba
     from ..timedomain import TimeDomainSettings, simulate
     from ..track_response.fixed_points import fixed_point_displacement, passby
 
-    track = paper_track("viscous")
+    track = paper_track(damping)
     L = track.sleeper_spacing
     wheels = tuple(np.atleast_1d(wheels))
     settings = TimeDomainSettings(lead_in_time=2.0) if settings is None else settings
@@ -119,11 +122,19 @@ def passby_against_timedomain(wheels: Any, c: float, harmonics: int, *, reach_ba
     n = pb.time_s.size
     fine = np.fft.irfft(np.fft.rfft(pb.ballast_force[0], 2 * n), 2 * n * up)[: n * up] * up
     t_fine = pb.time_s[0] + np.arange(n * up) * (pb.time_s[1] - pb.time_s[0]) / up
-    tb, fb_td = _ballast_samples(f, track, reach_bays * L, c)
+    sup = track.support
+    ks = float(track.support_stiffness(np.array([0.0]))[0].real)
+    if damping == "causal":  # the sleeper's displacement, static part (k_s/k_B) w_R
+        tb, fb_td = _ballast_samples(f, track, reach_bays * L, c)
+        ks = ks / float(np.real(sup.ballast.dynamic(np.array([0.0]), track.damping)[0]))
+        fine = np.fft.irfft(np.fft.rfft(pb.sleeper_displacement[0], 2 * n), 2 * n * up)[: n * up] * up
+    else:
+        kb = sup.ballast.stiffness
+        tb, fb_td = _ballast_samples(f, track, reach_bays * L, c, kb,
+                                     sup.ballast.loss_factor * kb / (2 * np.pi * track.damping.reference_frequency))
     keep = (tb > t_fine[0]) & (tb < t_fine[-1])
     tb, fb_td = tb[keep], fb_td[keep]
     fb_fs = np.interp(tb, t_fine, fine)
-    ks = float(track.support_stiffness(np.array([0.0]))[0].real)
     fb_static = ks * sum(Wl * _influence(track, 0.0, al + c * tb) for Wl, al in zip(W, a))
     ballast = np.abs(fb_fs - fb_td).max() / np.abs(fb_fs - fb_static).max()
     return float(rail), float(ballast)
@@ -152,7 +163,7 @@ def _equilibrium_lines() -> list[str]:
     from ..solver.interaction import InteractionSolver
     from ..track_response.fixed_points import passby
 
-    track = paper_track("viscous")
+    track = paper_track(damping)
     wheel = paper_wheel()
     res = InteractionSolver(track, [wheel], speed=40.0, harmonics=10).solve()
     ratios = []
