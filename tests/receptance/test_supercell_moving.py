@@ -161,3 +161,30 @@ def test_real_time_mirror_of_the_rows_equals_the_rows_integrated(kind, monkeypat
     scale = np.abs(whole).max()
     assert np.max(np.abs(mirrored - whole)) < 1e-12 * scale
     assert np.max(np.abs(whole[:, ::-1, ::-1] - np.conj(whole))) < 1e-12 * scale
+
+
+def test_a_noisy_integrand_does_not_halve_its_panels_without_end():
+    """Viscous, hanging sleeper and a damper, rtol = 1e-10, 60 extra segments: at a double Bragg degeneracy (the free
+    rail's wavenumber b_S/2 at the zone edge) the integrand carries rounding noise of 1e-9 of itself, above the
+    per-panel tolerance at any panel width; every panel of that interval was halved each round (4.8 million nodes,
+    16 GB, then killed). Accepted once their summed error meets the range's (1.1 s), the block agrees with the
+    rtol = 1e-9 one; a panel budget reached says so."""
+    import warnings
+
+    from fourail.errors import TruncationWarning
+
+    track = fourail.paper_track("viscous")
+    hanging = dataclasses.replace(track.support, ballast=fourail.Spring(stiffness=5e3, loss_factor=1.0))
+    damper = fourail.RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0, loss_factor=0.35)
+    cell = SupercellTrack(track=track, cell=Supercell(bays=5, supports=((0, hanging),), dampers=(damper,)))
+    idx = np.arange(-6, 7)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", TruncationWarning)
+        E, info = supercell_receptance_block(cell, 40.0, 0.3, idx, rtol=1e-10, extra_segments=60, return_info=True)
+        ref = supercell_receptance_block(cell, 40.0, 0.3, idx, rtol=1e-9, extra_segments=60)
+    assert info.converged and info.panels < 20_000
+    assert np.max(np.abs(E - ref)) < 1e-9 * np.max(np.abs(ref))
+    with pytest.warns(TruncationWarning, match="panel budget"):
+        _, few = supercell_receptance_block(cell, 40.0, 0.3, idx, rtol=1e-10, extra_segments=60, max_panels=600,
+                                            return_info=True)
+    assert not few.converged

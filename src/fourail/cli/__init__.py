@@ -9,6 +9,7 @@ import re
 import sys
 
 from ..errors import InputError
+from .common import error_line
 
 _COMMANDS = (
     "run",
@@ -32,9 +33,19 @@ _COMMANDS = (
 NEGATIVE_NUMBER = re.compile(r"^-(?:(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|inf(?:inity)?|nan)$", re.IGNORECASE)
 
 
+class _Parser(argparse.ArgumentParser):
+    """`argparse.ArgumentParser` whose error message stays one line whatever the arguments it echoes."""
+
+    def error(self, message: str):
+        from .common import one_line
+
+        self.print_usage(sys.stderr)
+        self.exit(2, f"{self.prog}: error: {one_line(message)}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser of ``fourail`` with every sub-command."""
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="fourail",
         description="Wheels rolling on a periodically supported rail: the Fourier-series method.",
     )
@@ -106,12 +117,12 @@ def main(argv: list[str] | None = None) -> int:
             args.printed_warnings = printed  # every file the command writes lists them
             return int(args.func(args) or 0)
     except InputError as exc:
-        print(f"fourail: error: {exc}", file=sys.stderr)
+        error_line(str(exc))
         return 2
     except (FileNotFoundError, IsADirectoryError, NotADirectoryError, PermissionError) as exc:
         # a file named on the command line that cannot be read or written
         name = f" {exc.filename}" if exc.filename else ""
-        print(f"fourail: error: cannot access{name}: {exc.strerror or exc}", file=sys.stderr)
+        error_line(f"cannot access{name}: {exc.strerror or exc}")
         return 2
     except BrokenPipeError:
         # output piped into a program that stopped reading (e.g. head)

@@ -30,6 +30,25 @@ class Interrupted(KeyboardInterrupt):
         self.hint = hint
 
 
+#: Characters `str.splitlines` breaks at, besides the ordinary ones: shown escaped in a one-line message.
+_BREAKS = str.maketrans({c: c.encode("unicode_escape").decode("ascii")
+                         for c in "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"})
+
+
+def one_line(text: str) -> str:
+    """`text` with its line breaks and other unprintable characters escaped (an error message that echoes the
+    user's input stays one line)."""
+    text = str(text).translate(_BREAKS)
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text)
+
+
+def error_line(message: str) -> None:
+    """Print ``fourail: error: <message>`` to stderr as one line."""
+    print(f"fourail: error: {one_line(message)}", file=sys.stderr)
+
+
 def add_blas_threads_option(p: Any) -> None:
     """``--blas-threads N`` of a command that runs many small tasks (sweep, study)."""
     p.add_argument("--blas-threads", type=int, default=1, dest="blas_threads", metavar="N",

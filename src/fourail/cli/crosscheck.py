@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import sys
-
-from .common import CASE_HELP, add_output_options, check_out, finish, progress
+from .common import CASE_HELP, add_output_options, check_out, error_line, finish, progress
 
 EPILOG = """examples:
   fourail crosscheck                  the default case (one paper wheel, 40 m/s, smooth rail)
@@ -63,6 +61,6 @@ def main(args) -> int:
     try:
         cc = cross_check(case, threshold=args.threshold, report=progress, progress=True)
     except SimulationError as exc:
-        print(f"fourail: error: time-domain model: {exc}", file=sys.stderr)
+        error_line(f"time-domain model: {exc}")
         return 1
     return finish(args, cc)

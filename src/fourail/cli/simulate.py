@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import sys
 from typing import Any
 
-from .common import CASE_HELP, add_output_options, check_out, finish, progress
+from .common import CASE_HELP, add_output_options, check_out, error_line, finish, progress
 
 EXAMPLES = """\
 examples:
@@ -74,6 +73,6 @@ def main(args: argparse.Namespace) -> int:
     try:
         sim = simulate(case, report=progress, progress=True)
     except SimulationError as exc:
-        print(f"fourail: error: {exc}", file=sys.stderr)
+        error_line(str(exc))
         return 1
     return finish(args, sim)

@@ -10,6 +10,20 @@ panels whose error (largest over the indicators) meets
 ``tolerance(half_width)`` and halves the others. Past ``max_panels`` all
 pending panels are accepted and the result is marked not converged. Weights
 and errors are divided by ``norm`` (e.g. ``2 pi`` for ``dq / 2 pi``).
+
+Memory: the values of the accepted nodes are kept (the callers assemble from
+them), so the panel budget is also what a quarter of
+`fourail.resources.memory_limit` holds at the first round's bytes per node
+and at most `_GROWTH` times the initial panels; a round evaluates its pending
+panels `_ROUND_PANELS` at a time. Once more than four times the initial panels
+are pending, they are all accepted if the summed error estimate meets the
+error the per-panel rule allows over the whole range (``sum tolerance(half)``
+of the initial panels: the same bound, met globally). (An
+integrand whose values carry noise above the tolerance, e.g. the super-cell
+integrand at a double Bragg degeneracy with ``rtol = 1e-10``, keeps halving
+every panel of the noisy interval: the global test accepts them when their
+summed error is small enough, else the budget stops it, marked not converged,
+instead of the memory.)
 """
 
 from __future__ import annotations
@@ -17,7 +31,11 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
+
+from ..resources import memory_limit
 
 __all__ = ["KRONROD_NODES", "KRONROD_WEIGHTS", "GAUSS_WEIGHTS_ON_KRONROD", "ERROR_WEIGHTS", "AdaptiveResult",
            "adaptive_gauss_kronrod", "phase_weights"]
@@ -90,15 +108,27 @@ def adaptive_gauss_kronrod(
     n_panels = 0
     converged = True
     n = KRONROD_NODES.size
+    budget = None
+    # the error the per-panel rule allows over the whole range: met by the sum of the estimates, the panels
+    # still pending are accepted once the refinement has grown well past the start (a noisy integrand)
+    first, whole = lo.size, float(np.sum(tolerance(0.5 * (hi - lo))))
     while lo.size:
         half = 0.5 * (hi - lo)
         mid = 0.5 * (hi + lo)
         x = (mid[:, None] + half[:, None] * KRONROD_NODES[None, :]).ravel()
         node_tags = tuple(np.repeat(t, n) for t in tags)
-        values, indicator = evaluate(x, node_tags)
+        values, indicator = _evaluate_rounds(evaluate, x, node_tags, n)
+        if budget is None:  # what the kept values of a quarter of the memory limit allow
+            per_panel = n * sum(v.nbytes for v in values) / max(x.size, 1)
+            held = 0.25 * memory_limit() / max(per_panel, 1.0)
+            budget = min(max_panels, max(lo.size, int(held))) if math.isfinite(held) else max_panels
+            budget = min(budget, _GROWTH * lo.size + 10_000)
+        max_panels = budget
         ind = indicator.reshape(lo.size, n, -1)
         err = np.max(np.abs(np.einsum("pnk,n->pk", ind, ERROR_WEIGHTS)), axis=1) * half / norm
         good = err <= tolerance(half)
+        if lo.size > 4 * first and err_total + float(np.sum(err)) <= whole:
+            good[:] = True
         give_up = n_panels + 2 * lo.size > max_panels
         if give_up and not np.all(good):
             converged = False
@@ -122,6 +152,23 @@ def adaptive_gauss_kronrod(
         error=err_total,
         converged=converged,
     )
+
+
+#: The panel budget is at most this many times the initial panels (plus 10 000): the quadratures take 2-10 times
+#: as many at their default tolerances; a noisy integrand halves its panels without end.
+_GROWTH = 100
+#: Panels evaluated at once within a round (bounds the integrand's temporaries).
+_ROUND_PANELS = 2048
+
+
+def _evaluate_rounds(evaluate, x: np.ndarray, node_tags: tuple, n: int) -> tuple[tuple, np.ndarray]:
+    """`evaluate` at the nodes `x`, `_ROUND_PANELS` panels (of `n` nodes) at a time, joined."""
+    step = _ROUND_PANELS * n
+    if x.size <= step:
+        return evaluate(x, node_tags)
+    parts = [evaluate(x[i:i + step], tuple(t[i:i + step] for t in node_tags)) for i in range(0, x.size, step)]
+    values = tuple(np.concatenate([p[0][k] for p in parts]) for k in range(len(parts[0][0])))
+    return values, np.concatenate([p[1] for p in parts])
 
 
 def _panel_integrals(omega: np.ndarray) -> np.ndarray:

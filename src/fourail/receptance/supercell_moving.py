@@ -52,7 +52,7 @@ from ._beam import BeamProperties, dynamic_stiffness, receptance
 from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
 from ._kernel import BlockSpec, check_load_speed, free_rail_tail, pole_window, receptance_scale
 from ._phased_lattice import phased_lattice_sum
-from ._quadrature import QuadratureInfo
+from ._quadrature import QuadratureInfo, warn_unconverged
 
 __all__ = ["supercell_receptance_block", "supercell_critical_speed"]
 
@@ -291,6 +291,7 @@ def supercell_receptance_block(
 
     res = adaptive_gauss_kronrod(lo, hi, (seg,), evaluate, lambda half: 0.25 * atol * (2 * half / track.track.beta0),
                                  norm=2 * math.pi, max_panels=max_panels)
+    warn_unconverged(f"super-cell moving-load receptances at {c:g} m/s, sigma = {spec.sigma:.6g}", res, rtol)
     index, offs = spec.index, spec.offsets
     U = index.size
     out = np.zeros((offs.size, U, U), dtype=complex)

@@ -163,7 +163,7 @@ def _equilibrium_lines() -> list[str]:
     from ..solver.interaction import InteractionSolver
     from ..track_response.fixed_points import passby
 
-    track = paper_track(damping)
+    track = paper_track("viscous")
     wheel = paper_wheel()
     res = InteractionSolver(track, [wheel], speed=40.0, harmonics=10).solve()
     ratios = []
