@@ -180,8 +180,11 @@ def _node_block(cell: _Cell, vals, q, s, index, rows: np.ndarray | None = None):
     return R, Y, hc, hr, H, home
 
 
-def _indicator(cell: _Cell, vals, q, s, window: int) -> np.ndarray:
-    """Refinement functions: the diagonal and first super-diagonal of the block within `window` of home."""
+def _indicator(cell: _Cell, vals, q, s, window: int, span: tuple[int, int] | None = None) -> np.ndarray:
+    """Refinement functions: the diagonal and first super-diagonal of the block within `window` of home; for a
+    node whose home lies more than `window` outside the index range `span` (the extra segments), those of the
+    `2 window + 1` indices of the range nearest it (what it adds to the block asked for: the entries at its home
+    are not asked for, and resolving them refined the far segments most)."""
     rel = np.arange(-window, window + 1)  # indices relative to each node's home
     R, Y, hc, hr, H, home = _node_block(cell, vals, q, np.zeros_like(s), rel)
     C = np.matmul(vals[1] * (-1.0 / cell.period), Y)
@@ -190,7 +193,19 @@ def _indicator(cell: _Cell, vals, q, s, window: int) -> np.ndarray:
     off = np.einsum("npk,npk->nk", R[:, :, :-1], C[:, :, 1:])
     off[:, window - 1] = hc[:, window - 1]  # (k = -1, m = 0): the home column
     off[:, window] = hr[:, window + 1]  # (k = 0, m = 1): the home row
-    return np.concatenate([prod, off], axis=1)
+    out = np.concatenate([prod, off], axis=1)
+    if span is None:
+        return out
+    lo, hi = span
+    for far, edge in ((s < lo - window, np.arange(lo, lo + 2 * window + 1)),
+                      (s > hi + window, np.arange(hi - 2 * window, hi + 1))):
+        if far.any():
+            v = tuple(x[far] for x in vals)
+            R, Y, _, _, H, _ = _node_block(cell, v, q[far], s[far], edge)  # no home among them
+            C = np.matmul(v[1] * (-1.0 / cell.period), Y)
+            out[far] = np.concatenate([np.einsum("npk,npk->nk", R, C) + H,
+                                       np.einsum("npk,npk->nk", R[:, :, :-1], C[:, :, 1:])], axis=1)
+    return out
 
 
 @dataclasses.dataclass(frozen=True)
@@ -284,10 +299,12 @@ def supercell_receptance_block(
     scale = receptance_scale(track.track)
     atol = rtol * scale
 
+    span = (int(spec.index.min()), int(spec.index.max()))
+
     def evaluate(qn, tags):
         (sn,) = tags
         vals = _home_values(cell, c, spec.sigma, sn, qn)
-        return vals, _indicator(cell, vals, qn, sn, window)
+        return vals, _indicator(cell, vals, qn, sn, window, span)
 
     res = adaptive_gauss_kronrod(lo, hi, (seg,), evaluate, lambda half: 0.25 * atol * (2 * half / track.track.beta0),
                                  norm=2 * math.pi, max_panels=max_panels)
