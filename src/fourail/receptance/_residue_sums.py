@@ -22,7 +22,8 @@ from ._contour import real_contribution, real_contribution_contracted, real_cont
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 
-__all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum", "contracted_sum", "row_contracted_nodes"]
+__all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum", "contracted_sum",
+           "row_contracted_nodes"]
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
