@@ -1,4 +1,5 @@
-"""Pass-by responses against fourail's own time-domain model (every sleeper explicit; viscous or causal damping both sides).
+"""Pass-by responses against fourail's own time-domain model (every sleeper explicit; viscous or causal damping
+both sides).
 
 The time-domain model follows the wheels and records, over its last period
 ``L/c`` of steady state, the rail displacement at every node and the
