@@ -16,7 +16,6 @@ import math
 
 import numpy as np
 
-from ..arrays import sorted_unique
 from ._beam import receptance
 from ._contour import real_contribution, real_contribution_contracted, real_contribution_row_contracted
 from ._floquet import Branch, Problem
@@ -267,11 +266,9 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.
     starts = d0 + h * B * np.arange(nb)  # first offset of each block, from the load outwards
     size, floor = _node_sizes(node)  # nodes decayed below the floor from a block on are left out of it and beyond
     out = np.empty((nb, B, cols), dtype=complex)
-    # blocks sharing one set of kept nodes: groups doubling from the load outwards (the deep nodes of the legs and
-    # the strongly damped poles leave the near ones; a few dozen slowly decaying waves carry the far record)
-    bounds = sorted_unique(np.r_[0, np.minimum(2 ** np.arange(int(math.log2(max(nb, 1))) + 2), nb)])
-    for b0, b1 in zip(bounds[:-1], bounds[1:]):
-        b0, b1 = int(b0), int(b1)
+    group = max(1, nb // 8)  # blocks sharing one set of kept nodes
+    for b0 in range(0, nb, group):
+        b1 = min(nb, b0 + group)
         keep = size + np.minimum(0.0, -u.imag * starts[b0]) >= floor  # at the block's start: its largest
         if not keep.any():
             out[b0:b1] = 0.0
