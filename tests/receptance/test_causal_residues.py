@@ -43,8 +43,8 @@ def _residues(track, speed, sigma, rows, offsets):
         return residue_block(track, speed, sigma, rows, rows, offsets)
 
 
-@pytest.mark.parametrize("speed,sigma", [(1.0, 0.0), (5.0, 0.25), (40.0, 0.0), (40.0, 0.5), (80.0, 0.3),
-                                         (120.0, 0.1)])
+@pytest.mark.parametrize("speed,sigma", [(0.1, 0.0), (1.0, 0.0), (5.0, 0.25), (40.0, 0.0), (40.0, 0.5), (80.0, 0.3),
+                                         (120.0, 0.1), (250.0, 0.2)])
 def test_causal_residues_match_the_quadrature(speed, sigma):
     track = _track()
     ref = receptance_block(track, speed, sigma, IDX, IDX, OFFSETS, rtol=1e-10, extra_segments=48)
