@@ -13,17 +13,16 @@ and errors are divided by ``norm`` (e.g. ``2 pi`` for ``dq / 2 pi``).
 
 Memory: the values of the accepted nodes are kept (the callers assemble from
 them), so the panel budget is also what a quarter of
-`fourail.resources.memory_limit` holds at the first round's bytes per node
-and at most `_GROWTH` times the initial panels; a round evaluates its pending
-panels `_ROUND_PANELS` at a time. Once more than four times the initial panels
-are pending, they are all accepted if the summed error estimate meets the
-error the per-panel rule allows over the whole range (``sum tolerance(half)``
-of the initial panels: the same bound, met globally). (An
-integrand whose values carry noise above the tolerance, e.g. the super-cell
-integrand at a double Bragg degeneracy with ``rtol = 1e-10``, keeps halving
-every panel of the noisy interval: the global test accepts them when their
-summed error is small enough, else the budget stops it, marked not converged,
-instead of the memory.)
+`fourail.resources.memory_limit` holds at the first round's bytes per node,
+and at most `_GROWTH` times the initial panels. Once more than four times the
+initial panels are pending, they are all accepted if the summed error
+estimate meets the error the per-panel rule allows over the whole range
+(``sum tolerance(half)`` of the initial panels: the same bound, met
+globally). An integrand whose values carry noise above the tolerance (the
+super-cell integrand at a double Bragg degeneracy with ``rtol = 1e-10``)
+otherwise halves every panel of the noisy interval without end; the global
+test accepts them when their summed error is small enough, else the budget
+stops the refinement, marked not converged, before the memory does.
 """
 
 from __future__ import annotations
@@ -117,7 +116,7 @@ def adaptive_gauss_kronrod(
         mid = 0.5 * (hi + lo)
         x = (mid[:, None] + half[:, None] * KRONROD_NODES[None, :]).ravel()
         node_tags = tuple(np.repeat(t, n) for t in tags)
-        values, indicator = _evaluate_rounds(evaluate, x, node_tags, n)
+        values, indicator = evaluate(x, node_tags)
         if budget is None:  # what the kept values of a quarter of the memory limit allow
             per_panel = n * sum(v.nbytes for v in values) / max(x.size, 1)
             held = 0.25 * memory_limit() / max(per_panel, 1.0)
@@ -157,20 +156,6 @@ def adaptive_gauss_kronrod(
 #: The panel budget is at most this many times the initial panels (plus 10 000): the quadratures take 2-10 times
 #: as many at their default tolerances; a noisy integrand halves its panels without end.
 _GROWTH = 100
-#: Panels evaluated at once within a round (bounds the integrand's temporaries).
-_ROUND_PANELS = 2048
-
-
-def _evaluate_rounds(evaluate, x: np.ndarray, node_tags: tuple, n: int) -> tuple[tuple, np.ndarray]:
-    """`evaluate` at the nodes `x`, `_ROUND_PANELS` panels (of `n` nodes) at a time, joined."""
-    step = _ROUND_PANELS * n
-    if x.size <= step:
-        return evaluate(x, node_tags)
-    parts = [evaluate(x[i:i + step], tuple(t[i:i + step] for t in node_tags)) for i in range(0, x.size, step)]
-    values = tuple(np.concatenate([p[0][k] for p in parts]) for k in range(len(parts[0][0])))
-    return values, np.concatenate([p[1] for p in parts])
-
-
 def _panel_integrals(omega: np.ndarray) -> np.ndarray:
     """``I[g, j] = int_{-1}^{1} l_j(x) exp(i omega_g x) dx`` of the Lagrange basis on the 15 Kronrod nodes.
 

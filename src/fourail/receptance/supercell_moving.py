@@ -57,6 +57,7 @@ from ._quadrature import QuadratureInfo, warn_unconverged
 __all__ = ["supercell_receptance_block", "supercell_critical_speed"]
 
 _CHUNK = 1024  # nodes assembled at a time
+_ROUND = 30_720  # nodes of the adaptive rule's round evaluated at a time
 _MIRROR = True
 
 
@@ -303,8 +304,15 @@ def supercell_receptance_block(
 
     def evaluate(qn, tags):
         (sn,) = tags
-        vals = _home_values(cell, c, spec.sigma, sn, qn)
-        return vals, _indicator(cell, vals, qn, sn, window, span)
+        parts = []
+        for i in range(0, qn.size, _ROUND):  # bounded temporaries ((n, P, P) and the phased sums per node)
+            q_i, s_i = qn[i:i + _ROUND], sn[i:i + _ROUND]
+            vals = _home_values(cell, c, spec.sigma, s_i, q_i)
+            parts.append((vals, _indicator(cell, vals, q_i, s_i, window, span)))
+        if len(parts) == 1:
+            return parts[0]
+        return (tuple(np.concatenate([p[0][k] for p in parts]) for k in range(len(parts[0][0]))),
+                np.concatenate([p[1] for p in parts]))
 
     res = adaptive_gauss_kronrod(lo, hi, (seg,), evaluate, lambda half: 0.25 * atol * (2 * half / track.track.beta0),
                                  norm=2 * math.pi, max_panels=max_panels)
