@@ -107,28 +107,29 @@ def adaptive_gauss_kronrod(
     n_panels = 0
     converged = True
     n = KRONROD_NODES.size
-    budget = None
     # the error the per-panel rule allows over the whole range: met by the sum of the estimates, the panels
     # still pending are accepted once the refinement has grown well past the start (a noisy integrand)
     first, whole = lo.size, float(np.sum(tolerance(0.5 * (hi - lo))))
+    budget, sized = min(max_panels, _GROWTH * first + 10_000), False
     while lo.size:
         half = 0.5 * (hi - lo)
         mid = 0.5 * (hi + lo)
         x = (mid[:, None] + half[:, None] * KRONROD_NODES[None, :]).ravel()
         node_tags = tuple(np.repeat(t, n) for t in tags)
         values, indicator = evaluate(x, node_tags)
-        if budget is None:  # what the kept values of a quarter of the memory limit allow
+        if lo.size > 4 * first and not sized:
+            # grown well past the start: also what the kept values of a quarter of the memory limit allow
+            sized = True
             per_panel = n * sum(v.nbytes for v in values) / max(x.size, 1)
             held = 0.25 * memory_limit() / max(per_panel, 1.0)
-            budget = min(max_panels, max(lo.size, int(held))) if math.isfinite(held) else max_panels
-            budget = min(budget, _GROWTH * lo.size + 10_000)
-        max_panels = budget
+            if math.isfinite(held):
+                budget = min(budget, max(n_panels + 2 * lo.size, int(held)))
         ind = indicator.reshape(lo.size, n, -1)
         err = np.max(np.abs(np.einsum("pnk,n->pk", ind, ERROR_WEIGHTS)), axis=1) * half / norm
         good = err <= tolerance(half)
         if lo.size > 4 * first and err_total + float(np.sum(err)) <= whole:
             good[:] = True
-        give_up = n_panels + 2 * lo.size > max_panels
+        give_up = n_panels + 2 * lo.size > budget
         if give_up and not np.all(good):
             converged = False
         ok = good | give_up
