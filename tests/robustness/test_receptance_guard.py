@@ -196,3 +196,41 @@ def test_a_receptance_fallback_is_listed_in_the_sweep_warnings(monkeypatch):
                             harmonics=20, settings=SolverSettings(guard="always"))
     assert any(w.category is ReceptanceFallbackWarning for w in sw.warnings())
     assert any(d["category"] == "ReceptanceFallbackWarning" for d in sw.to_dict()["warnings"])
+
+
+def _random_causal_case(seed: int) -> dict:
+    """A random causal track (ballast loss factor the law holds, <= 1.2) at a creeping speed, as `_check_random_case`."""
+    rng = np.random.default_rng(seed)
+    base = fourail.paper_track()
+    sup = base.support
+    pad = dataclasses.replace(sup.pad, stiffness=sup.pad.stiffness * 10 ** rng.uniform(-0.7, 0.7),
+                              loss_factor=rng.uniform(0.05, 0.4))
+    ballast = dataclasses.replace(sup.ballast, stiffness=sup.ballast.stiffness * 10 ** rng.uniform(-0.7, 0.7),
+                                  loss_factor=rng.uniform(0.2, 1.2))
+    mass = sup.sleeper_mass * 10 ** rng.uniform(-0.4, 0.4)
+    track = dataclasses.replace(base, support=dataclasses.replace(sup, pad=pad, ballast=ballast, sleeper_mass=mass))
+    track = track.with_damping("causal")
+    speed = float(10 ** rng.uniform(math.log10(0.05), 0.0))  # 0.05-1 m/s
+    f = float(rng.choice([0.0, rng.uniform(0.0, 2000.0)]))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        res = moving_receptance(track, speed, [2 * math.pi * f], ORDERS)
+    fired = any(issubclass(w.category, ReceptanceFallbackWarning) for w in caught)
+    ref = _reference(track, speed, [2 * math.pi * f])
+    err = float(np.max(np.abs(res - ref)) / np.max(np.abs(ref)))
+    return {"seed": seed, "speed": speed, "f": f, "error": err, "fired": fired}
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3, 4])
+def test_random_causal_track_at_a_creeping_speed_agrees_or_guard_fires(seed):
+    """The causal law by the residue method (the legs leaning beside the Maxwell arms' poles, which at creeping
+    speeds lie thousands of rad/m below the axis) against the quadrature."""
+    r = _random_causal_case(seed)
+    assert r["error"] < 1e-8 or r["fired"], r
+
+
+@pytest.mark.slow
+def test_100_random_causal_tracks_at_creeping_speeds():
+    out = [_random_causal_case(seed) for seed in range(2000, 2100)]
+    bad = [r for r in out if not (r["error"] < 1e-8 or r["fired"])]
+    assert not bad, (bad[:5], len(bad))

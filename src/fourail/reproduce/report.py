@@ -145,7 +145,9 @@ CAUSAL_LINE = ('- Causal damping (`tests/components/test_causal_damping.py`, '
                "rail at mid-span and the sleeper's displacement (the field holds no arm states for the ballast "
                'force, which is k_B(omega) times it) within 0.16 % / 0.0095 % (one wheel, 40 m/s, K = 20), 0.034 % /'
                ' 0.0022 % (80 m/s) and 0.18 % / 0.011 % (the locomotive, 40 m/s) of their peak dynamic parts (the '
-               'criterion is 1 %).')
+               'criterion is 1 %).'
+               ' At creeping speeds (0.05-1 m/s, `tests/robustness/test_receptance_guard.py`): 100 random causal '
+               'tracks within 1.4e-9 of max|r| of the quadrature, the guard never firing.')
 
 NOISE_LINE = ('- Rolling noise (`tests/noise/`): the rail\'s and sleepers\' vibration energy over a pass, integrated '
               'exactly from the fixed-frame spectra of the series (`fourail.receptance.passage`), against the pass-by '
