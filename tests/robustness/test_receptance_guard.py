@@ -107,24 +107,28 @@ def test_guard_setting_runs_below_its_speed_or_when_asked():
         SolverSettings(guard="sometimes")
 
 
-def _random_track(rng):
+def _random_support(rng, ballast_eta_max: float):
+    """The paper track with its pad, ballast and sleeper mass drawn at random (in that order)."""
     base = fourail.paper_track()
     sup = base.support
-    kind = rng.choice(["hysteretic", "constant", "viscous"])
     pad = dataclasses.replace(sup.pad, stiffness=sup.pad.stiffness * 10 ** rng.uniform(-0.7, 0.7),
                               loss_factor=rng.uniform(0.05, 0.4))
     ballast = dataclasses.replace(sup.ballast, stiffness=sup.ballast.stiffness * 10 ** rng.uniform(-0.7, 0.7),
-                                  loss_factor=rng.uniform(0.2, 1.5))
+                                  loss_factor=rng.uniform(0.2, ballast_eta_max))
     mass = sup.sleeper_mass * 10 ** rng.uniform(-0.4, 0.4)
-    track = dataclasses.replace(base, support=dataclasses.replace(sup, pad=pad, ballast=ballast, sleeper_mass=mass))
+    return dataclasses.replace(base, support=dataclasses.replace(sup, pad=pad, ballast=ballast, sleeper_mass=mass))
+
+
+def _random_track(rng):
+    kind = rng.choice(["hysteretic", "constant", "viscous"])
+    track = _random_support(rng, 1.5)
     args = (float(rng.uniform(20.0, 500.0)),) if kind == "viscous" else ()
     return track.with_damping(str(kind), *args), str(kind)
 
 
-def _check_random_case(seed: int) -> dict:
-    rng = np.random.default_rng(seed)
-    track, kind = _random_track(rng)
-    speed = float(10 ** rng.uniform(math.log10(0.05), 0.0))  # 0.05-1 m/s
+def _creeping_case(track, rng) -> dict:
+    """A creeping speed (0.05-1 m/s) and a frequency drawn at random: the residues against the quadrature."""
+    speed = float(10 ** rng.uniform(math.log10(0.05), 0.0))
     f = float(rng.choice([0.0, rng.uniform(0.0, 2000.0)]))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -132,7 +136,13 @@ def _check_random_case(seed: int) -> dict:
     fired = any(issubclass(w.category, ReceptanceFallbackWarning) for w in caught)
     ref = _reference(track, speed, [2 * math.pi * f])
     err = float(np.max(np.abs(res - ref)) / np.max(np.abs(ref)))
-    return {"seed": seed, "kind": kind, "speed": speed, "f": f, "error": err, "fired": fired}
+    return {"speed": speed, "f": f, "error": err, "fired": fired}
+
+
+def _check_random_case(seed: int) -> dict:
+    rng = np.random.default_rng(seed)
+    track, kind = _random_track(rng)
+    return {"seed": seed, "kind": kind, **_creeping_case(track, rng)}
 
 
 @pytest.mark.parametrize("seed", [3, 11, 12, 1013])
@@ -201,24 +211,7 @@ def test_a_receptance_fallback_is_listed_in_the_sweep_warnings(monkeypatch):
 def _random_causal_case(seed: int) -> dict:
     """A random causal track (ballast loss factor the law holds, <= 1.2) at a creeping speed, as `_check_random_case`."""
     rng = np.random.default_rng(seed)
-    base = fourail.paper_track()
-    sup = base.support
-    pad = dataclasses.replace(sup.pad, stiffness=sup.pad.stiffness * 10 ** rng.uniform(-0.7, 0.7),
-                              loss_factor=rng.uniform(0.05, 0.4))
-    ballast = dataclasses.replace(sup.ballast, stiffness=sup.ballast.stiffness * 10 ** rng.uniform(-0.7, 0.7),
-                                  loss_factor=rng.uniform(0.2, 1.2))
-    mass = sup.sleeper_mass * 10 ** rng.uniform(-0.4, 0.4)
-    track = dataclasses.replace(base, support=dataclasses.replace(sup, pad=pad, ballast=ballast, sleeper_mass=mass))
-    track = track.with_damping("causal")
-    speed = float(10 ** rng.uniform(math.log10(0.05), 0.0))  # 0.05-1 m/s
-    f = float(rng.choice([0.0, rng.uniform(0.0, 2000.0)]))
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        res = moving_receptance(track, speed, [2 * math.pi * f], ORDERS)
-    fired = any(issubclass(w.category, ReceptanceFallbackWarning) for w in caught)
-    ref = _reference(track, speed, [2 * math.pi * f])
-    err = float(np.max(np.abs(res - ref)) / np.max(np.abs(ref)))
-    return {"seed": seed, "speed": speed, "f": f, "error": err, "fired": fired}
+    return {"seed": seed, **_creeping_case(_random_support(rng, 1.2).with_damping("causal"), rng)}
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3, 4])
