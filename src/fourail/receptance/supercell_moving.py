@@ -49,10 +49,10 @@ from numpy.typing import ArrayLike
 from ..components.supercell import SupercellTrack
 from ..errors import InputError
 from ._beam import BeamProperties, dynamic_stiffness, receptance
-from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
+from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights, warn_unconverged
 from ._kernel import BlockSpec, check_load_speed, free_rail_tail, pole_window, receptance_scale
 from ._phased_lattice import phased_lattice_sum
-from ._quadrature import QuadratureInfo, warn_unconverged
+from ._quadrature import QuadratureInfo
 
 __all__ = ["supercell_receptance_block", "supercell_critical_speed"]
 
@@ -188,10 +188,8 @@ def _indicator(cell: _Cell, vals, q, s, window: int, span: tuple[int, int] | Non
     are not asked for, and resolving them refined the far segments most)."""
     rel = np.arange(-window, window + 1)  # indices relative to each node's home
     R, Y, hc, hr, H, home = _node_block(cell, vals, q, np.zeros_like(s), rel)
-    C = np.matmul(vals[1] * (-1.0 / cell.period), Y)
-    prod = np.einsum("npk,npk->nk", R, C) + H
+    prod, off = _near_diagonal(cell, vals, R, Y, H)
     prod[:, window] = hc[:, window]
-    off = np.einsum("npk,npk->nk", R[:, :, :-1], C[:, :, 1:])
     off[:, window - 1] = hc[:, window - 1]  # (k = -1, m = 0): the home column
     off[:, window] = hr[:, window + 1]  # (k = 0, m = 1): the home row
     out = np.concatenate([prod, off], axis=1)
@@ -203,10 +201,15 @@ def _indicator(cell: _Cell, vals, q, s, window: int, span: tuple[int, int] | Non
         if far.any():
             v = tuple(x[far] for x in vals)
             R, Y, _, _, H, _ = _node_block(cell, v, q[far], s[far], edge)  # no home among them
-            C = np.matmul(v[1] * (-1.0 / cell.period), Y)
-            out[far] = np.concatenate([np.einsum("npk,npk->nk", R, C) + H,
-                                       np.einsum("npk,npk->nk", R[:, :, :-1], C[:, :, 1:])], axis=1)
+            out[far] = np.concatenate(_near_diagonal(cell, v, R, Y, H), axis=1)
     return out
+
+
+def _near_diagonal(cell: _Cell, vals, R, Y, H) -> tuple[np.ndarray, np.ndarray]:
+    """Per node, the diagonal (free rail included) and first super-diagonal of ``R^T T Y (-1/S_L)`` over the
+    indices of `R` and `Y`."""
+    C = np.matmul(vals[1] * (-1.0 / cell.period), Y)
+    return (np.einsum("npk,npk->nk", R, C) + H, np.einsum("npk,npk->nk", R[:, :, :-1], C[:, :, 1:]))
 
 
 @dataclasses.dataclass(frozen=True)
