@@ -256,7 +256,8 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     u0 = pr.sigma * b0
     a_min = min(max(0.25 * b0, 80.0 / c), 0.5 * b0)
     a_max = max(a_min, 0.75 * b0)
-    br_p, br_m = Branch(pr.track, 1), Branch(pr.track, -1)
+    br_p = Branch(pr.track, 1)
+    br_m = br_p.with_sign(-1)  # causal damping: the same branch
     left, near_l, right, near_r = yield from _hysteretic_search(pr, br_p, br_m, u0, a_min, a_max, u_lo, u_hi, half)
     near_k = index[np.abs(index * b0 + u0) < a_max + 2.5]
     # causal damping: the arms' poles and the track's relaxation modes lie on Re u = u0 below the axis; the legs
