@@ -22,7 +22,7 @@ import numpy as np
 
 from ..arrays import sorted_unique
 from ._floquet import Branch, Problem
-from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights
+from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights, warn_unconverged
 from ._kernel import indicator, lattice_integrand, pole_window, receptance_scale
 
 __all__ = ["legs", "free_poles", "leg_position", "real_parts", "real_contribution", "real_contribution_contracted",
@@ -183,6 +183,8 @@ def real_parts(track, speed: float, index: np.ndarray, rtol: float, jobs) -> lis
 
     res = adaptive_gauss_kronrod(lo, hi, (seg, blk), evaluate, lambda half: 0.25 * atol * (2 * half / b0),
                                  norm=_TWO_PI, max_panels=REAL_AXIS_MAX_PANELS)
+    warn_unconverged(f"the real-axis part of the residue receptances at {speed:g} m/s", res, rtol,
+                     "solver.method = \"quadrature\" evaluates the blocks without it")
     (s, bn), (X, A, uh, fh, dh) = res.tags, res.values
     out = []
     for b in range(len(jobs)):

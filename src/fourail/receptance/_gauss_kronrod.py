@@ -34,10 +34,11 @@ import math
 
 import numpy as np
 
+from ..errors import TruncationWarning, issue
 from ..resources import memory_limit
 
 __all__ = ["KRONROD_NODES", "KRONROD_WEIGHTS", "GAUSS_WEIGHTS_ON_KRONROD", "ERROR_WEIGHTS", "AdaptiveResult",
-           "adaptive_gauss_kronrod", "phase_weights"]
+           "adaptive_gauss_kronrod", "phase_weights", "warn_unconverged"]
 
 _XGK = np.array([
     0.991455371120812639206854697526329,
@@ -157,6 +158,16 @@ def adaptive_gauss_kronrod(
 #: The panel budget is at most this many times the initial panels (plus 10 000): the quadratures take 2-10 times
 #: as many at their default tolerances; a noisy integrand halves its panels without end.
 _GROWTH = 100
+def warn_unconverged(what: str, res: AdaptiveResult, rtol: float,
+                     advice: str = "raise solver.rtol (1e-8 is the default)") -> None:
+    """A `TruncationWarning` when the adaptive quadrature of `what` stopped at its panel budget (the result is
+    kept: its estimated error is said)."""
+    if not res.converged:
+        issue(f"{what}: the wavenumber quadrature stopped at its panel budget ({res.panels} panels) short of "
+              f"its tolerance {rtol:g} (error estimate {res.error:.3g} m/N; the integrand is too noisy or too steep "
+              f"for it here): {advice}", TruncationWarning, stacklevel=4)
+
+
 def _panel_integrals(omega: np.ndarray) -> np.ndarray:
     """``I[g, j] = int_{-1}^{1} l_j(x) exp(i omega_g x) dx`` of the Lagrange basis on the 15 Kronrod nodes.
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._gauss_kronrod import AdaptiveResult, adaptive_gauss_kronrod, phase_weights
+from ._gauss_kronrod import AdaptiveResult, adaptive_gauss_kronrod, phase_weights, warn_unconverged
 from ._kernel import (
     BlockSpec,
     free_rail_tail,
@@ -24,7 +24,7 @@ from ._kernel import (
     receptance_scale,
 )
 
-__all__ = ["QuadratureInfo", "quadrature_block", "fallback_segments", "FALLBACK_SEGMENTS", "warn_unconverged"]
+__all__ = ["QuadratureInfo", "quadrature_block", "fallback_segments", "FALLBACK_SEGMENTS"]
 
 #: Extra segments of the quadrature that replaces a block failing the completeness guard (the coupled remainder
 #: depends on the frequency, not the speed: 3.5e-10 of max|r| at 1800 Hz, ``docs/theory.md`` Section 3.1).
@@ -55,18 +55,6 @@ class QuadratureInfo:
     segments: int
     error_estimate: float
     converged: bool
-
-
-def warn_unconverged(what: str, res: AdaptiveResult, rtol: float) -> None:
-    """A `TruncationWarning` when the adaptive quadrature of `what` stopped at its panel budget (the result is
-    kept: its estimated error is said)."""
-    if res.converged:
-        return
-    from ..errors import TruncationWarning, issue
-
-    issue(f"{what}: the wavenumber quadrature stopped at its panel budget ({res.panels} panels) short of "
-          f"solver.rtol = {rtol:g} (error estimate {res.error:.3g} m/N); the integrand's own rounding is above "
-          "that tolerance here: raise solver.rtol (1e-8 is the default)", TruncationWarning, stacklevel=4)
 
 
 def _initial_panels(spec: BlockSpec, segments: np.ndarray, per_zone: int, split_zero: bool):
