@@ -26,11 +26,17 @@ def _track(theory: str = "timoshenko", **damping):
     return dataclasses.replace(track, damping=Damping(kind="causal", **damping))
 
 
+def _support_track(L, kp, etap, kb, etab, ms, theory="timoshenko"):
+    from fourail.components.track import DiscreteSupport, Spring
+
+    sup = DiscreteSupport(pad=Spring(stiffness=kp, loss_factor=etap), sleeper_mass=ms,
+                          ballast=Spring(stiffness=kb, loss_factor=etab))
+    track = dataclasses.replace(_track(theory), support=sup, sleeper_spacing=L)
+    return track
+
+
 def _soft():
-    track = _track()
-    return dataclasses.replace(track, sleeper_spacing=0.65, support=dataclasses.replace(
-        track.support, pad=fourail.Spring(stiffness=150e6, loss_factor=0.25),
-        ballast=fourail.Spring(stiffness=80e6, loss_factor=1.0)))
+    return _support_track(0.65, 150e6, 0.25, 80e6, 1.0, fourail.paper_track().support.sleeper_mass)
 
 
 def _rel(E, ref):
@@ -125,15 +131,6 @@ HARD = [  # L [m], pad k, eta, ballast k, eta, sleeper mass [kg], speed [m/s], s
     (0.7262, 3.276e8, 0.021, 1.057e7, 1.2, 392.8, 89.2, 0.5),
     (0.6212, 1.192e9, 0.416, 1.584e7, 0.627, 637.8, 187.3, 0.5),
 ]
-
-
-def _support_track(L, kp, etap, kb, etab, ms, theory="timoshenko"):
-    from fourail.components.track import DiscreteSupport, Spring
-
-    sup = DiscreteSupport(pad=Spring(stiffness=kp, loss_factor=etap), sleeper_mass=ms,
-                          ballast=Spring(stiffness=kb, loss_factor=etab))
-    track = dataclasses.replace(_track(theory), support=sup, sleeper_spacing=L)
-    return track
 
 
 @pytest.mark.parametrize("case", HARD)

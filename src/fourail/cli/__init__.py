@@ -9,7 +9,7 @@ import re
 import sys
 
 from ..errors import InputError
-from .common import error_line
+from .common import error_line, one_line
 
 _COMMANDS = (
     "run",
@@ -37,8 +37,6 @@ class _Parser(argparse.ArgumentParser):
     """`argparse.ArgumentParser` whose error message stays one line whatever the arguments it echoes."""
 
     def error(self, message: str):
-        from .common import one_line
-
         self.print_usage(sys.stderr)
         self.exit(2, f"{self.prog}: error: {one_line(message)}\n")
 
