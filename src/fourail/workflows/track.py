@@ -84,21 +84,20 @@ def compute_passby(case: Case | str | os.PathLike | None = None, positions: Sequ
         case = (replace(case, track=case.track.with_damping(kind), spec=None) if getattr(case, "_built", False)
                 else case.with_tables(track={"damping": kind}))
     track = solving_track(case)
-    fields = track
     if case.layout is None:
         check_passby(case.track, [w.position for w in case.wheels], case.speed, case.harmonics, positions, sleepers,
                      extra_orders=extra_orders, samples_per_bay=samples_per_bay, margin_bays=margin_bays,
                      period_bays=case.roughness.period_bays(case.track.sleeper_spacing))
     report_to(report)(f"solving: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, K = {case.harmonics} ...")
     result = InteractionSolver(track, case.wheels, case.speed, settings=case.solver).solve(case.roughness)
-    if not isinstance(fields, SupercellTrack):
+    if not isinstance(track, SupercellTrack):
         pb = passby(case.track, result, positions, sleepers, extra_orders=extra_orders,
                     samples_per_bay=samples_per_bay, margin_bays=margin_bays, fmin=fmin, fmax=fmax,
                     settings=case.solver, progress=progress)
     else:
         from ..track_response.supercell import supercell_passby
 
-        pb = supercell_passby(fields, result, positions, sleepers, extra_orders=extra_orders,
+        pb = supercell_passby(track, result, positions, sleepers, extra_orders=extra_orders,
                               samples_per_bay=samples_per_bay, margin_bays=margin_bays, fmin=fmin, fmax=fmax,
                               progress=progress)
     solved = tuple(result.warnings())  # the interaction's own (truncation, contact loss), with their categories
