@@ -30,15 +30,10 @@ class Interrupted(KeyboardInterrupt):
         self.hint = hint
 
 
-#: Characters `str.splitlines` breaks at, besides the ordinary ones: shown escaped in a one-line message.
-_BREAKS = str.maketrans({c: c.encode("unicode_escape").decode("ascii")
-                         for c in "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"})
-
-
 def one_line(text: str) -> str:
-    """`text` with its line breaks and other unprintable characters escaped (an error message that echoes the
-    user's input stays one line)."""
-    text = str(text).translate(_BREAKS)
+    """`text` with its unprintable characters escaped, among them every one `str.splitlines` breaks at (an error
+    message that echoes the user's input stays one line)."""
+    text = str(text)
     if text.isprintable():
         return text
     return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in text)
