@@ -1,0 +1,342 @@
+"""Floquet poles of a super-cell's moving-load integrand (``docs/theory.md`` Section 11).
+
+With ``omega(u) = sigma Omega_S - u c`` (``u`` [rad/m], ``Omega_S = b_S c``,
+``b_S = 2 pi/S_L``) the integrand of `supercell_moving` is, on the whole real
+axis of ``u``,
+
+.. math::
+    f_{km}(u) = \\Big[H_k \\delta_{km} - \\frac{1}{S_L} H_k H_m\\, g_k^T T \\hat g_m\\Big] e^{i \\beta_k d},
+    \\qquad \\beta_k = u + k b_S,
+
+``T = Sd (I + G Sd)^{-1}`` with the full phased lattice sums ``G_pq = (1/S_L)
+sum_n H(beta_n) exp(i beta_n (x_p - x_q))`` (home wave included: off the real
+axis nothing is singular). Each element ``p`` (a sleeper's support, a damper)
+has ``k_p = N_p/D_p`` (`CellBranch.elements`), so ``I + G Sd = M diag(D)^{-1}``
+with ``M = diag(D) + G diag(N)`` and ``T = diag(N) M^{-1}``: the poles of
+``f`` are the zeros of ``det M``. ``G`` has rank-one poles where ``cos u S_L
+= cos b_r S_L`` (``b_r^2`` the roots of the free rail's dispersion relation
+in ``beta^2``), so
+
+.. math::
+    F(u) = \\det\\big(M(u) \\operatorname{diag}(s)^{-1}\\big)\\, \\prod_r \\frac{C - C_r}{1 + |C_r|},
+    \\qquad C = \\cos u S_L,\\; C_r = \\cos b_r S_L,
+
+(``s_p`` the static ``|D_p(0)|``, a scale) is analytic wherever the damping
+law is (everywhere for constant and viscous damping, on each branch for
+hysteretic damping, above the axis for causal damping). For ``S = 1`` without
+dampers its zeros are those of ``P`` of `_floquet`.
+
+Seeds: the super-cell's Floquet wavenumbers (`supercell._Chain`) at two real
+frequencies per zone of width ``b_S``, rings around the elements' resonances
+(``D_p = 0``) and the moving-load poles of the equivalent continuously
+supported rail near ``omega = 0``; Newton's method with a central difference
+for ``F'``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from ..components.supercell import SupercellTrack
+from ._beam import BeamProperties, partial_fractions
+from ._floquet import Branch
+from ._pole_search import unique_index
+
+__all__ = ["CellBranch", "CellProblem", "cell_poles"]
+
+
+class CellBranch:
+    """The rail's moduli and the point elements' ``(N_p, D_p)`` on one side of ``omega = 0`` (`sign`)."""
+
+    def __init__(self, track: SupercellTrack, sign) -> None:
+        base = track.track
+        self.track, self.sign = track, sign
+        self.rail = Branch(base, sign)
+        self.kind = base.damping.kind
+        damping = base.damping
+        self._ref = damping.reference_omega
+        self._ladders: dict = {}
+        # per element: ("support", k_P, eta_P, k_B, eta_B, m_S) or ("damper", k_d, eta_d, m_d)
+        elems = []
+        for j in range(track.cell.bays):
+            sup = track.support(j)
+            elems.append(("support", sup.pad.stiffness, sup.pad.loss_factor, sup.ballast.stiffness,
+                          sup.ballast.loss_factor, sup.sleeper_mass))
+        for d in track.cell.dampers:
+            elems.append(("damper", d.stiffness, d.loss_factor, d.mass))
+        self.elems = elems
+        _, D0 = self.elements(np.zeros(1))
+        self.scale = np.abs(D0[0])  # (P,)
+
+    def with_sign(self, sign) -> "CellBranch":
+        """The same track on the other hysteretic branch (other kinds: this branch)."""
+        return CellBranch(self.track, sign) if self.kind == "hysteretic" else self
+
+    def factor(self, eta: float, om):
+        """The law's complex factor ``k*/k`` at complex `om` [rad/s] on this branch."""
+        if self.kind == "hysteretic":
+            return 1.0 + 1j * eta * self.sign
+        if self.kind == "constant":
+            return 1.0 + 1j * eta
+        if self.kind == "viscous":
+            return 1.0 + 1j * eta * om / self._ref
+        if eta not in self._ladders:
+            self._ladders[eta] = self.track.damping.ladder(eta)
+        return self._ladders[eta](om)
+
+    def elements(self, om) -> tuple[np.ndarray, np.ndarray]:
+        """``(N, D)`` ``om.shape + (P,)`` with ``k_p = N_p/D_p`` [N/m] at complex `om` [rad/s]."""
+        om = np.asarray(om)
+        w2 = om * om
+        N, D = [], []
+        for e in self.elems:
+            if e[0] == "support":
+                _, kp, ep, kb, eb, ms = e
+                a = kp * self.factor(ep, om)
+                b = kb * self.factor(eb, om) - ms * w2
+                N.append(a * b)
+                D.append(a + b)
+            else:
+                _, kd, ed, md = e
+                a = kd * self.factor(ed, om)
+                b = -md * w2
+                N.append(a * b)
+                D.append(a + b)
+        shape = om.shape
+        return (np.stack([np.broadcast_to(v, shape) for v in N], axis=-1).astype(complex),
+                np.stack([np.broadcast_to(v, shape) for v in D], axis=-1).astype(complex))
+
+    def resonances(self) -> np.ndarray:
+        """Complex ``omega`` [rad/s] near which some ``D_p = 0`` (sleeper on its springs, damper mass), both signs
+        of ``Re omega`` (seeds: a fixed-point estimate for the frequency-dependent laws)."""
+        out = []
+        for e in self.elems:
+            if e[0] == "support":
+                _, kp, ep, kb, eb, m = e
+                k = lambda w: kp * self.factor(ep, w) + kb * self.factor(eb, w)  # noqa: E731
+            else:
+                _, kd, ed, m = e
+                k = lambda w: kd * self.factor(ed, w)  # noqa: E731
+            for s in (1.0, -1.0):
+                w = s * math.sqrt(abs(complex(k(np.asarray(0.0)))) / m) + 0j
+                for _ in range(30):
+                    w = s * np.sqrt(complex(k(np.asarray(w))) / m)
+                out.append(complex(w))
+        return np.array(out)
+
+
+class CellProblem:
+    """The super-cell block problem at one speed and ``sigma`` (in units of ``Omega_S``)."""
+
+    def __init__(self, track: SupercellTrack, speed: float, sigma: float) -> None:
+        self.track = track
+        self.c, self.sigma = float(speed), float(sigma)
+        self.period = track.length
+        self.bs = 2.0 * math.pi / self.period
+        self.Ws = self.bs * self.c
+        self.x = track.element_positions
+        delta = (self.x[:, None] - self.x[None, :]).ravel()
+        uniq, back = np.unique(delta, return_inverse=True)
+        j = np.floor(uniq / self.period)
+        d0 = uniq - j * self.period
+        over = d0 >= self.period
+        self._d0, self._j = np.where(over, d0 - self.period, d0), np.where(over, j + 1, j)
+        self._back = back.ravel()
+
+    def omega(self, u):
+        """``omega(u) = sigma Omega_S - u c`` [rad/s]."""
+        return self.sigma * self.Ws - u * self.c
+
+    def omega_to_u(self, om):
+        """``u = (sigma Omega_S - omega)/c`` [rad/m]."""
+        return (self.sigma * self.Ws - np.asarray(om)) / self.c
+
+    def lattice(self, br: CellBranch, u: np.ndarray, om: np.ndarray | None = None):
+        """``(G~, fac)``: the gauged phased lattice sums ``G~_pq = G_pq exp(-i u (x_p - x_q))`` ``(n, P, P)``
+        [m/N] at complex `u` (bounded in both half planes: ``G`` itself grows like ``exp(|Im u| |x_p - x_q|)``) and
+        the pole factor ``prod_r (C - C_r)/(1 + |C_r|)`` ``(n,)`` of `F`."""
+        u = np.asarray(u, dtype=complex)
+        om = self.omega(u) if om is None else om
+        bp = br.rail.beam(om)
+        Lam = self.period
+        Q = np.exp(-1j * u * Lam)[:, None]
+        C = np.cos(u * Lam)
+        d0 = self._d0[None, :]
+        total = 0.0
+        fac = 1.0
+        for c_r, X in partial_fractions(bp):
+            b = np.sqrt(np.asarray(X, dtype=complex))
+            b = np.where(b.imag < 0, -b, b)[:, None]
+            E = np.exp(1j * b * Lam)
+            # the sum of the module times exp(-i u Delta) = exp(-i u Delta0) exp(-i u j S_L), its j cancelled
+            first = np.exp(1j * (b - u[:, None]) * d0) / (1.0 - Q * E)
+            second = E * np.exp(-1j * (b + u[:, None]) * d0) / (E - Q)
+            total = total + (np.asarray(c_r)[..., None] * (0.5j * Lam / b)) * (first - second)
+            Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
+            fac = fac * (C - Cr) / (1.0 + np.abs(Cr))
+        P = self.x.size
+        G = total[:, self._back].reshape(u.size, P, P) / Lam
+        return G, fac
+
+    def matrix(self, br: CellBranch, u: np.ndarray):
+        """``(M~, fac, N, D, G~)`` at complex `u`: ``M~ = diag(D) + G~ diag(N)`` ``(n, P, P)``, the gauged ``M``
+        (``M = X M~ X^-1``, ``X = diag(exp(i u x_p))``: the same determinant, null vectors ``X^-1 r`` and ``l^T X``)."""
+        om = self.omega(np.asarray(u, dtype=complex))
+        G, fac = self.lattice(br, u, om)
+        N, D = br.elements(om)
+        M = G * N[:, None, :]
+        idx = np.arange(D.shape[-1])
+        M[:, idx, idx] += D
+        return M, fac, N, D, G
+
+    def F(self, br: CellBranch, u: np.ndarray) -> np.ndarray:
+        """The dispersion function ``F(u)`` of the module at complex `u` [rad/m]."""
+        M, fac, *_ = self.matrix(br, np.atleast_1d(u))
+        with np.errstate(all="ignore"):
+            return np.linalg.det(M / br.scale[None, None, :]) * fac
+
+    def seeds(self, br: CellBranch, zones: np.ndarray, half: int = 0) -> np.ndarray:
+        """Newton seeds in `zones` (``u`` near ``n b_S``), in half plane `half` if +-1."""
+        from .supercell import _Chain
+
+        bs = self.bs
+        lo, hi = (zones.min() - 0.5) * bs, (zones.max() + 0.5) * bs
+        uc = np.concatenate([zones - 0.25, zones + 0.25]) * bs
+        om = self.omega(uc)
+        om = np.where(np.abs(om) < 1e-3, 1e-3, om)  # the chain at omega = 0 is singular for a free end
+        track = self.track
+        if br.kind == "hysteretic":  # the branch at every real omega: k(1 + i eta), conjugated for sign -1
+            base = dataclasses.replace(track.track, damping=dataclasses.replace(track.damping, kind="constant"))
+            track = dataclasses.replace(track, track=base)
+        with np.errstate(all="ignore"):
+            lam = np.linalg.eigvals(_Chain(track, om).x)  # (n, 2), |lambda| < 1: decaying to the right
+        if br.kind == "hysteretic" and np.ndim(br.sign) == 0 and br.sign < 0:
+            lam = np.conj(lam)
+        q = -1j * np.log(lam + 0j) / self.period  # e^{i q S_L} = lambda, Im q > 0
+        if half == 1:
+            v = q
+        elif half == -1:
+            v = -q
+        else:
+            v = np.concatenate([q, -q], axis=1)
+        v = v + np.round((uc[:, None] - v.real) / bs) * bs
+        seeds = [v.ravel()]
+        extra = []
+        for wk in br.resonances():
+            uk = self.omega_to_u(wk)
+            if uk.real + 1.5 * bs < lo or uk.real - 1.5 * bs > hi:
+                continue
+            ang = np.exp(2j * np.pi * np.arange(12) / 12)
+            extra.append(uk + bs * np.concatenate([[0.0], *(r * ang for r in (0.1, 0.25, 0.45))]))
+        # near omega = 0: the moving-load poles of the rail on the super-cell's mean support
+        base = self.track.track
+        kf = sum(float(np.real(self.track.support_stiffness(j, np.array([0.0]))[0]))
+                 for j in range(self.track.cell.bays)) / self.period
+        rhoA, EI = base.rail.density * base.rail.area, base.rail.bending_stiffness
+        W = self.sigma * self.Ws
+        roots = np.roots([EI, 0.0, -rhoA * self.c**2, 2.0 * rhoA * W * self.c, -(rhoA * W * W) + kf])
+        ring = np.exp(2j * np.pi * np.arange(6) / 6)
+        near0 = np.concatenate([roots, (roots[:, None] + 0.3 * np.abs(roots)[:, None] * ring).ravel()])
+        extra.append(near0[(near0.real >= lo - bs) & (near0.real <= hi + bs)])
+        extra = np.concatenate(extra)
+        if half:
+            extra = extra[extra.imag * half > -0.05 * bs]
+        seeds.append(extra)
+        out = np.concatenate(seeds)
+        return out[np.isfinite(out)]
+
+
+def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,
+           known: np.ndarray | None = None) -> np.ndarray:
+    """Refine seeds `u` [rad/m] to zeros of ``F`` (central difference for ``F'``); seeds still moving are dropped.
+
+    `known`: zeros divided out (``F / prod (u - z)``, each seed seeing those within two zones of it), so that
+    seeds drawn to them find the others."""
+    u = np.asarray(u, dtype=complex)
+    near = None
+    if known is not None and known.size:
+        near = np.abs(u[:, None].real - known[None, :].real) < 2.0 * pr.bs  # (seeds, known)
+    bs = pr.bs
+    h = 1e-6 * bs
+    cap = 0.25 * bs
+    done = []
+    last = np.full(u.size, np.inf)
+    # F grows like exp(2 S_L |Im u|) off the axis: Newton on F exp(2 i S_L s u) (s the seed's half plane, fixed
+    # per seed: the same zeros), whose linearisation holds over the zone's width
+    grow = 2j * pr.period * np.where(u.imag >= 0, 1.0, -1.0)
+    for it in range(iters):
+        n = u.size
+        if n == 0:
+            break
+        vals = pr.F(br, np.concatenate([u, u + h, u - h]))
+        F0, Fp, Fm = vals[:n], vals[n:2 * n], vals[2 * n:]
+        with np.errstate(all="ignore"):
+            dlog = (Fp - Fm) / (2.0 * h * F0) + grow
+            if near is not None:
+                dlog = dlog - np.sum(np.where(near, 1.0 / (u[:, None] - known[None, :]), 0.0), axis=1)
+            step = 1.0 / dlog
+        a = np.abs(step)
+        ok = np.isfinite(a)
+        u, step, a, last, grow = u[ok], step[ok], a[ok], last[ok], grow[ok]
+        if near is not None:
+            near = near[ok]
+        big = a > cap
+        step = np.where(big, step * (cap / np.where(big, a, 1.0)), step)
+        u = u - step
+        conv = a < 1e-12 * (1.0 + np.abs(u))
+        done.append(u[conv])
+        u, last, grow = u[~conv], a[~conv], grow[~conv]
+        if near is not None:
+            near = near[~conv]
+        if it in (2, 6, 12):
+            keep = unique_index(u, 1e-6 * bs)
+            u, last, grow = u[keep], last[keep], grow[keep]
+            if near is not None:
+                near = near[keep]
+    if u.size:  # limited by the rounding noise of F: tiny last step
+        done.append(u[last < 1e-8 * (1.0 + np.abs(u))])
+    roots = np.concatenate(done) if done else np.zeros(0, complex)
+    roots = roots[unique_index(roots, 1e-7 * bs)]
+    # a zero is where |F| is small against its values a little away (a tiny Newton step alone also stops where F
+    # overflows or varies on a scale far below the zone's)
+    dz = 1e-3 * bs
+    n = roots.size
+    vals = np.abs(pr.F(br, np.concatenate([roots, roots + dz, roots - dz, roots + 1j * dz])))
+    with np.errstate(all="ignore"):
+        ok = vals[:n] <= 1e-6 * np.min(vals[n:].reshape(3, n), axis=0)
+    return roots[ok & np.isfinite(vals[:n])]
+
+
+def cell_poles(track: SupercellTrack, speed: float, sigma: float, u_range: tuple[float, float], sign=0,
+               half: int = 0) -> np.ndarray:
+    """Zeros of ``F`` with ``Re u`` in `u_range` [rad/m] on branch `sign`, in half plane `half` (0: both), sorted by
+    real part."""
+    pr = CellProblem(track, speed, sigma)
+    br = CellBranch(track, sign)
+    bs = pr.bs
+    zones = np.arange(math.floor(u_range[0] / bs) - 1, math.ceil(u_range[1] / bs) + 2)
+    with np.errstate(all="ignore"):
+        seeds = pr.seeds(br, zones, half)
+        roots = newton(pr, br, seeds)
+        # a zone with fewer than two zeros in a half plane (one per right- or left-decaying wave): its seeds again,
+        # the zeros found divided out (two complex waves in a stop band draw each other's seeds)
+        halves = [half] if half else [1, -1]
+        again = []
+        for h in halves:
+            zr = np.round(roots[roots.imag * h > 0].real / bs)
+            zs = np.round(seeds.real / bs)
+            counts = np.array([np.sum(zr == z) for z in zones])
+            short = zones[counts < 2]
+            again.append(seeds[np.isin(zs, short) & (seeds.imag * h > 0)])
+        again = np.concatenate(again)
+        if again.size:
+            roots = np.concatenate([roots, newton(pr, br, again, known=roots)])
+            roots = roots[unique_index(roots, 1e-7 * bs)]
+    sel = (np.abs(roots.imag) > 1e-12) & (roots.real >= u_range[0]) & (roots.real < u_range[1])
+    if half:
+        sel &= roots.imag * half > 0
+    r = roots[sel]
+    return r[np.argsort(r.real)]
