@@ -45,7 +45,7 @@ from ._beam import BeamProperties, partial_fractions
 from ._floquet import Branch
 from ._pole_search import unique_index
 
-__all__ = ["CellBranch", "CellProblem", "cell_poles"]
+__all__ = ["CellBranch", "CellProblem", "newton"]
 
 
 class CellBranch:
@@ -154,16 +154,19 @@ class CellProblem:
         """``u = (sigma Omega_S - omega)/c`` [rad/m]."""
         return (self.sigma * self.Ws - np.asarray(om)) / self.c
 
-    def lattice(self, br: CellBranch, u: np.ndarray, om: np.ndarray | None = None):
+    def lattice(self, br: CellBranch, u: np.ndarray, om: np.ndarray | None = None, h=None):
         """``(G~, fac)``: the gauged phased lattice sums ``G~_pq = G_pq exp(-i u (x_p - x_q))`` ``(n, P, P)``
         [m/N] at complex `u` (bounded in both half planes: ``G`` itself grows like ``exp(|Im u| |x_p - x_q|)``) and
-        the pole factor ``prod_r (C - C_r)/(1 + |C_r|)`` ``(n,)`` of `F`."""
+        the pole factor ``prod_r (C - C_r) exp(i h u S_L)/(1 + |C_r|)`` ``(n,)`` of `F`, bounded in the half
+        plane `h` (+-1 per point; default the point's own)."""
         u = np.asarray(u, dtype=complex)
         om = self.omega(u) if om is None else om
+        h = np.where(u.imag >= 0, 1.0, -1.0) if h is None else h
         bp = br.rail.beam(om)
         Lam = self.period
         Q = np.exp(-1j * u * Lam)[:, None]
-        C = np.cos(u * Lam)
+        turn = np.exp(1j * h * u * Lam)
+        C = 0.5 * (1.0 + np.exp(2j * h * u * Lam))  # cos(u S_L) exp(i h u S_L)
         d0 = self._d0[None, :]
         total = 0.0
         fac = 1.0
@@ -176,25 +179,26 @@ class CellProblem:
             second = E * np.exp(-1j * (b + u[:, None]) * d0) / (E - Q)
             total = total + (np.asarray(c_r)[..., None] * (0.5j * Lam / b)) * (first - second)
             Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
-            fac = fac * (C - Cr) / (1.0 + np.abs(Cr))
+            fac = fac * (C - Cr * turn) / (1.0 + np.abs(Cr))
         P = self.x.size
         G = total[:, self._back].reshape(u.size, P, P) / Lam
         return G, fac
 
-    def matrix(self, br: CellBranch, u: np.ndarray):
+    def matrix(self, br: CellBranch, u: np.ndarray, h=None):
         """``(M~, fac, N, D, G~)`` at complex `u`: ``M~ = diag(D) + G~ diag(N)`` ``(n, P, P)``, the gauged ``M``
         (``M = X M~ X^-1``, ``X = diag(exp(i u x_p))``: the same determinant, null vectors ``X^-1 r`` and ``l^T X``)."""
         om = self.omega(np.asarray(u, dtype=complex))
-        G, fac = self.lattice(br, u, om)
+        G, fac = self.lattice(br, u, om, h)
         N, D = br.elements(om)
         M = G * N[:, None, :]
         idx = np.arange(D.shape[-1])
         M[:, idx, idx] += D
         return M, fac, N, D, G
 
-    def F(self, br: CellBranch, u: np.ndarray) -> np.ndarray:
-        """The dispersion function ``F(u)`` of the module at complex `u` [rad/m]."""
-        M, fac, *_ = self.matrix(br, np.atleast_1d(u))
+    def F(self, br: CellBranch, u: np.ndarray, h=None) -> np.ndarray:
+        """The dispersion function ``F(u)`` of the module at complex `u` [rad/m], times ``exp(2 i h u S_L)``
+        (bounded in the half plane `h`, +-1 per point; default the point's own)."""
+        M, fac, *_ = self.matrix(br, np.atleast_1d(u), h)
         with np.errstate(all="ignore"):
             return np.linalg.det(M / br.scale[None, None, :]) * fac
 
@@ -266,15 +270,15 @@ def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,
     last = np.full(u.size, np.inf)
     # F grows like exp(2 S_L |Im u|) off the axis: Newton on F exp(2 i S_L s u) (s the seed's half plane, fixed
     # per seed: the same zeros), whose linearisation holds over the zone's width
-    grow = 2j * pr.period * np.where(u.imag >= 0, 1.0, -1.0)
+    grow = np.where(u.imag >= 0, 1.0, -1.0)
     for it in range(iters):
         n = u.size
         if n == 0:
             break
-        vals = pr.F(br, np.concatenate([u, u + h, u - h]))
+        vals = pr.F(br, np.concatenate([u, u + h, u - h]), np.tile(grow, 3))
         F0, Fp, Fm = vals[:n], vals[n:2 * n], vals[2 * n:]
         with np.errstate(all="ignore"):
-            dlog = (Fp - Fm) / (2.0 * h * F0) + grow
+            dlog = (Fp - Fm) / (2.0 * h * F0)
             if near is not None:
                 dlog = dlog - np.sum(np.where(near, 1.0 / (u[:, None] - known[None, :]), 0.0), axis=1)
             step = 1.0 / dlog
@@ -304,39 +308,8 @@ def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,
     # overflows or varies on a scale far below the zone's)
     dz = 1e-3 * bs
     n = roots.size
-    vals = np.abs(pr.F(br, np.concatenate([roots, roots + dz, roots - dz, roots + 1j * dz])))
+    side = np.tile(np.where(roots.imag >= 0, 1.0, -1.0), 4)
+    vals = np.abs(pr.F(br, np.concatenate([roots, roots + dz, roots - dz, roots + 1j * dz]), side))
     with np.errstate(all="ignore"):
         ok = vals[:n] <= 1e-6 * np.min(vals[n:].reshape(3, n), axis=0)
     return roots[ok & np.isfinite(vals[:n])]
-
-
-def cell_poles(track: SupercellTrack, speed: float, sigma: float, u_range: tuple[float, float], sign=0,
-               half: int = 0) -> np.ndarray:
-    """Zeros of ``F`` with ``Re u`` in `u_range` [rad/m] on branch `sign`, in half plane `half` (0: both), sorted by
-    real part."""
-    pr = CellProblem(track, speed, sigma)
-    br = CellBranch(track, sign)
-    bs = pr.bs
-    zones = np.arange(math.floor(u_range[0] / bs) - 1, math.ceil(u_range[1] / bs) + 2)
-    with np.errstate(all="ignore"):
-        seeds = pr.seeds(br, zones, half)
-        roots = newton(pr, br, seeds)
-        # a zone with fewer than two zeros in a half plane (one per right- or left-decaying wave): its seeds again,
-        # the zeros found divided out (two complex waves in a stop band draw each other's seeds)
-        halves = [half] if half else [1, -1]
-        again = []
-        for h in halves:
-            zr = np.round(roots[roots.imag * h > 0].real / bs)
-            zs = np.round(seeds.real / bs)
-            counts = np.array([np.sum(zr == z) for z in zones])
-            short = zones[counts < 2]
-            again.append(seeds[np.isin(zs, short) & (seeds.imag * h > 0)])
-        again = np.concatenate(again)
-        if again.size:
-            roots = np.concatenate([roots, newton(pr, br, again, known=roots)])
-            roots = roots[unique_index(roots, 1e-7 * bs)]
-    sel = (np.abs(roots.imag) > 1e-12) & (roots.real >= u_range[0]) & (roots.real < u_range[1])
-    if half:
-        sel &= roots.imag * half > 0
-    r = roots[sel]
-    return r[np.argsort(r.real)]

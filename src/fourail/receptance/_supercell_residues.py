@@ -28,7 +28,8 @@ import numpy as np
 from ..components.supercell import SupercellTrack
 from ._beam import receptance
 from ._kernel import BlockSpec
-from ._supercell_floquet import CellBranch, CellProblem, cell_poles
+from ._supercell_floquet import CellBranch, CellProblem
+from ._supercell_poles import cell_poles
 
 __all__ = ["cell_residues", "residue_block"]
 
@@ -73,7 +74,9 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         sel = np.flatnonzero((spec.offsets >= 0) if h == 1 else (spec.offsets < 0))
         if not sel.size:
             continue
-        up = cell_poles(track, speed, spec.sigma, (u_lo, u_hi), 0, h)
+        up, complete = cell_poles(pr, br, (u_lo, u_hi), h)
+        if not complete:
+            raise RuntimeError('incomplete')
         Nr, l, den = cell_residues(pr, br, up)
         beta = up[:, None] + index[None, :] * bs  # (n, U)
         om = pr.omega(up)

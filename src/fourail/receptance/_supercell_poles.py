@@ -1,0 +1,178 @@
+"""The zeros of a super-cell's ``F`` (`_supercell_floquet`) in a range of ``Re u``, and the guard that they are all.
+
+`cell_poles`: Newton's method from the seeds of `CellProblem.seeds`; the seeds of a
+zone with fewer than two zeros in a half plane (one per right- or left-decaying
+wave) again with the zeros found divided out (two complex waves in a stop band
+draw each other's seeds); then the guard, per half plane.
+
+Each zone ``[e_i, e_{i+1})`` of width ``b_S`` (edges at ``(n - 1/2 + 0.0137)
+b_S``, moved off the zeros found) and the rectangle from the real axis to
+``h Y`` (``Y`` 1.5 times the largest ``|Im u|`` of the zeros found and of the
+elements' resonances, at least ``2 b_S``) holds as many zeros of ``F``
+(`_supercell_floquet`, normalised for the half plane ``h``) as the winding
+number of ``F / prod (u - z_j)`` along its sides, the product over the zeros
+found within two zones of it (which leaves its phase smooth where every zero
+is found): the winding is zero where the zone is complete. The phase is
+followed from nine points per side, intervals with a phase step above 1 rad
+or ``ln |.|`` changing by more than 1 halved, down to ``2^-16`` of a side. A
+zone that disagrees is searched again from a 6 x 10 grid of seeds (heights geometric from ``5e-3 b_S`` to ``Y``) with every
+zero found divided out (`_supercell_floquet.newton`), twice at most.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+import math
+
+from ..components.supercell import SupercellTrack
+from ._pole_search import unique_index
+from ._supercell_floquet import CellBranch, CellProblem, newton
+
+__all__ = ["cell_poles", "zone_edges", "zone_excess", "complete"]
+
+_EDGE_SHIFT = 0.0137
+_SIDE_POINTS = 9
+_MAX_ROUNDS = 16
+_NEAR_ZONES = 2
+
+
+def zone_edges(pr: CellProblem, lo: float, hi: float, roots: np.ndarray) -> np.ndarray:
+    """Zone edges [rad/m] covering ``[lo, hi)``, each at least ``1e-3 b_S`` from the real part of a zero."""
+    bs = pr.bs
+    n = np.arange(np.floor(lo / bs - _EDGE_SHIFT + 0.5), np.ceil(hi / bs - _EDGE_SHIFT + 0.5) + 1)
+    edges = (n - 0.5 + _EDGE_SHIFT) * bs
+    re = np.sort(roots.real)
+    for _ in range(4):
+        if not re.size:
+            break
+        k = np.clip(np.searchsorted(re, edges), 1, re.size - 1)
+        close = np.minimum(np.abs(re[k] - edges), np.abs(re[k - 1] - edges)) < 1e-3 * bs
+        if not close.any():
+            break
+        edges = np.where(close, edges + 0.021 * bs, edges)
+    return edges
+
+
+def _near_roots(edges: np.ndarray, roots: np.ndarray, bs: float) -> np.ndarray:
+    """``(zones, R)`` the zeros within `_NEAR_ZONES` zones of each zone, padded with NaN."""
+    re = roots.real
+    order = np.argsort(re)
+    r = roots[order]
+    lo = np.searchsorted(r.real, edges[:-1] - _NEAR_ZONES * bs)
+    hi = np.searchsorted(r.real, edges[1:] + _NEAR_ZONES * bs)
+    width = int(np.max(hi - lo, initial=0))
+    out = np.full((edges.size - 1, max(width, 1)), np.nan + 0j)
+    for z, (a, b) in enumerate(zip(lo, hi)):
+        out[z, :b - a] = r[a:b]
+    return out
+
+
+def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: float, h: int,
+                roots: np.ndarray) -> np.ndarray:
+    """Per zone: the zeros of ``F`` in its rectangle (half plane `h`, height `Y`) less those of `roots` there."""
+    nz = edges.size - 1
+    near = _near_roots(edges, roots, pr.bs)
+    a, b = edges[:-1], edges[1:]
+    top = 1j * h * Y
+    # the four sides of each zone, counter-clockwise for h = 1 (clockwise for h = -1: the sign of the count)
+    starts = np.stack([a + 0j, b + 0j, b + top, a + top], axis=1)  # (nz, 4)
+    ends = np.stack([b + 0j, b + top, a + top, a + 0j], axis=1)
+    t0 = np.linspace(0.0, 1.0, _SIDE_POINTS)
+    zone = np.repeat(np.arange(nz), 4 * t0.size)
+    side = np.tile(np.repeat(np.arange(4), t0.size), nz)
+    t = np.tile(t0, 4 * nz)
+
+    def values(zs, sd, tt):
+        u = starts[zs, sd] + (ends[zs, sd] - starts[zs, sd]) * tt
+        with np.errstate(all="ignore"):
+            f = pr.F(br, u, np.full(u.size, float(h)))
+            den = np.prod(np.where(np.isnan(near[zs]), 1.0, u[:, None] - near[zs]), axis=1)
+        return f / den
+
+    g = values(zone, side, t)
+    for _ in range(_MAX_ROUNDS):
+        order = np.lexsort((t, side, zone))
+        zone, side, t, g = zone[order], side[order], t[order], g[order]
+        same = (zone[1:] == zone[:-1]) & (side[1:] == side[:-1])
+        with np.errstate(all="ignore"):
+            step = np.angle(g[1:] / g[:-1])
+            jump = np.abs(np.log(np.abs(g[1:]) / np.abs(g[:-1])))
+        bad = same & ((np.abs(step) > 1.0) | ~(jump <= 1.0)) & (t[1:] - t[:-1] > 2.0 ** -16)
+        if not bad.any():
+            break
+        k = np.flatnonzero(bad)
+        tm = 0.5 * (t[k] + t[k + 1])
+        zone, side, t = np.concatenate([zone, zone[k]]), np.concatenate([side, side[k]]), np.concatenate([t, tm])
+        g = np.concatenate([g, values(zone[-k.size:], side[-k.size:], tm)])
+    order = np.lexsort((t, side, zone))
+    zone, side, g = zone[order], side[order], g[order]
+    same = (zone[1:] == zone[:-1]) & (side[1:] == side[:-1])
+    with np.errstate(all="ignore"):
+        step = np.where(same, np.angle(g[1:] / g[:-1]), 0.0)
+    wind = np.bincount(zone[:-1], weights=np.nan_to_num(step, nan=np.inf), minlength=nz) / (2.0 * np.pi)
+    excess = h * wind  # counter-clockwise around the rectangle in either half plane; the zeros found divided out
+    with np.errstate(invalid="ignore"):
+        return np.where(np.isfinite(excess), np.round(excess), np.inf)
+
+
+def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.ndarray, h: int,
+             floor: float = 0.0) -> tuple[np.ndarray, bool]:
+    """The zeros of half plane `h` with ``Re u`` in ``[lo, hi)`` after the guard, and whether every zone agrees
+    (`floor`: a least height of the rectangles, e.g. the elements' resonances')."""
+    bs = pr.bs
+    mine = roots[roots.imag * h > 0]
+    for attempt in range(3):
+        Y = max(2.0 * bs, 1.5 * float(np.max(np.abs(mine.imag), initial=0.0)), floor)
+        edges = zone_edges(pr, lo, hi, mine)
+        excess = zone_excess(pr, br, edges, Y, h, mine)
+        bad = np.flatnonzero(excess != 0)
+        if not bad.size:
+            break
+        if attempt == 2:
+            return mine[(mine.real >= lo) & (mine.real < hi)], False
+        g = (np.arange(6) + 0.5) / 6
+        y = np.geomspace(5e-3 * bs, Y, 10)  # the zeros crowd towards the axis
+        seeds = (edges[bad][:, None, None] + (edges[bad + 1] - edges[bad])[:, None, None] * g[None, :, None]
+                 + 1j * h * y[None, None, :]).ravel()
+        with np.errstate(all="ignore"):
+            new = newton(pr, br, seeds, known=mine)
+        new = new[new.imag * h > 0]
+        mine = np.concatenate([mine, new])
+        mine = mine[unique_index(mine, 1e-7 * bs)]
+    return mine[(mine.real >= lo) & (mine.real < hi)], True
+
+
+def cell_poles(pr: CellProblem, br: CellBranch, u_range: tuple[float, float], half: int = 0,
+               guard: bool = True) -> tuple[np.ndarray, bool]:
+    """``(zeros, complete)``: the zeros of ``F`` with ``Re u`` in `u_range` [rad/m] in half plane `half` (0: both),
+    sorted by real part, and whether the guard (`guard`) found every zone complete."""
+    bs = pr.bs
+    zones = np.arange(math.floor(u_range[0] / bs) - 1, math.ceil(u_range[1] / bs) + 2)
+    halves = [half] if half else [1, -1]
+    with np.errstate(all="ignore"):
+        seeds = pr.seeds(br, zones, half)
+        roots = newton(pr, br, seeds)
+        again = []
+        for h in halves:
+            zr = np.round(roots[roots.imag * h > 0].real / bs)
+            zs = np.round(seeds.real / bs)
+            counts = np.array([np.sum(zr == z) for z in zones])
+            again.append(seeds[np.isin(zs, zones[counts < 2]) & (seeds.imag * h > 0)])
+        again = np.concatenate(again)
+        if again.size:
+            roots = np.concatenate([roots, newton(pr, br, again, known=roots)])
+            roots = roots[unique_index(roots, 1e-7 * bs)]
+    roots = roots[(np.abs(roots.imag) > 1e-12) & ((roots.imag * half > 0) if half else True)]
+    ok = True
+    if guard:
+        floor = 1.5 * float(np.max(np.abs(pr.omega_to_u(br.resonances()).imag), initial=0.0))
+        parts = []
+        for h in halves:
+            found, good = complete(pr, br, u_range[0], u_range[1], roots, h, floor)
+            parts.append(found)
+            ok &= good
+        roots = np.concatenate(parts)
+    sel = (roots.real >= u_range[0]) & (roots.real < u_range[1])
+    r = roots[sel]
+    return r[np.argsort(r.real)], ok
