@@ -281,28 +281,67 @@ def supercell_receptance_block(
     c = check_supercell_speed(track, speed)
     spec = BlockSpec.build(track.track, c, sigma, rows, cols, offsets)  # the checks; track is the base rail
     cell = _Cell.of(track)
-    bs, Lam = cell.beta_s, cell.period
+    bs = cell.beta_s
     Os = bs * c
     if extra_segments is None:
         extra_segments = 24 * track.cell.bays
     smin, smax = int(spec.index.min()) - extra_segments, int(spec.index.max()) + extra_segments
     segments = np.arange(smin, smax + 1)
     split = track.track.damping.kind == "hysteretic" or spec.sigma == 0.0
+    lo, hi, seg = _segment_panels(segments, spec.sigma, bs, split)
+    window = pole_window(track.track, (max(abs(smin), abs(smax)) + 1.5) * Os, beta0=bs)
+    res, out = integrate_panels(cell, c, spec, lo, hi, seg, window, rtol, max_panels, mirror=_MIRROR)
+    offs, index = spec.offsets, spec.index
+    for t, d in enumerate(offs):
+        for j, m in enumerate(index):
+            Om = (m + spec.sigma) * Os
+            out[t, j, j] += free_rail_tail(track.track, c, Om, (m - smax - 0.5) * bs, (m - smin + 0.5) * bs, d)
+    qn = res.nodes
+    block = out[:, spec.ri][:, :, spec.ci]
+    if return_info:
+        return block, QuadratureInfo(panels=res.panels, nodes=int(qn.size), segments=smax - smin + 1,
+                                     error_estimate=res.error, converged=res.converged)
+    return block
+
+
+def _segment_panels(segments: np.ndarray, sigma: float, bs: float, split: bool):
+    """Initial panels ``(lo, hi, segment)`` in ``q`` of whole segments: four per segment, split where ``omega_s =
+    0`` (`split`: the hysteretic law's jump, or ``sigma = 0``)."""
     lo_l, hi_l, seg_l = [], [], []
     edges = np.linspace(-0.5 * bs, 0.5 * bs, 5)
     for sg in segments:
         e = edges
-        qz = (sg + spec.sigma) * bs  # omega_s(qz) = 0
+        qz = (sg + sigma) * bs  # omega_s(qz) = 0
         if split and -0.5 * bs < qz < 0.5 * bs and not np.any(np.isclose(e, qz, rtol=0, atol=1e-12 * bs)):
             e = np.sort(np.append(e, qz))
         lo_l.append(e[:-1])
         hi_l.append(e[1:])
         seg_l.append(np.full(e.size - 1, sg))
-    lo, hi, seg = np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(seg_l)
-    window = pole_window(track.track, (max(abs(smin), abs(smax)) + 1.5) * Os, beta0=bs)
-    scale = receptance_scale(track.track)
-    atol = rtol * scale
+    return np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(seg_l)
 
+
+def interval_panels(u_a: float, u_b: float, sigma: float, bs: float):
+    """Initial panels ``(lo, hi, segment)`` in ``q`` of the interval ``u_a <= u = q - s b_S <= u_b``: cut at the
+    segments' edges and at ``omega = 0`` (``u = sigma b_S``), four panels per piece."""
+    cuts = [u_a, u_b, sigma * bs] + [(n + 0.5) * bs for n in range(math.floor(u_a / bs) - 1, math.ceil(u_b / bs) + 1)]
+    cuts = np.array(sorted({v for v in cuts if u_a <= v <= u_b}))
+    lo_l, hi_l, seg_l = [], [], []
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        sg = -int(round(0.5 * (a + b) / bs))  # the segment holding u in (a, b): q = u + s b_S
+        e = np.linspace(a, b, 5) + sg * bs
+        lo_l.append(e[:-1])
+        hi_l.append(e[1:])
+        seg_l.append(np.full(e.size - 1, sg))
+    return np.concatenate(lo_l), np.concatenate(hi_l), np.concatenate(seg_l)
+
+
+def integrate_panels(cell: _Cell, c: float, spec: BlockSpec, lo: np.ndarray, hi: np.ndarray, seg: np.ndarray,
+                     window: int, rtol: float, max_panels: int, mirror: bool = False):
+    """``(res, out)``: the adaptive quadrature over the panels and its block ``(offsets, U, U)`` over the index
+    union, without the free rail's tail (`mirror`: rows of ``sigma = 0, 1/2`` as conjugates, for the whole axis)."""
+    track = cell.track
+    bs, Lam = cell.beta_s, cell.period
+    atol = rtol * receptance_scale(track.track)
     span = (int(spec.index.min()), int(spec.index.max()))
 
     def evaluate(qn, tags):
@@ -329,7 +368,7 @@ def supercell_receptance_block(
     # alike), so only the rows k >= -k - 2 sigma are integrated
     shift = int(round(2.0 * spec.sigma))
     partner = np.searchsorted(index, -index - shift)
-    mirror = (_MIRROR and track.damping.real_time and spec.sigma in (0.0, 0.5) and np.all(partner < U)
+    mirror = (mirror and track.damping.real_time and spec.sigma in (0.0, 0.5) and np.all(partner < U)
               and np.array_equal(index[np.clip(partner, 0, U - 1)], -index - shift))
     calc = np.flatnonzero(index >= -index - shift) if mirror else np.arange(U)
     where = np.full(U, -1)
@@ -359,11 +398,4 @@ def supercell_receptance_block(
         out[:, rest] = np.conj(out[:, partner[rest]][:, :, partner])
     for t, d in enumerate(offs):
         out[t] *= np.exp(1j * index * bs * d)[:, None]
-        for j, m in enumerate(index):
-            Om = (m + spec.sigma) * Os
-            out[t, j, j] += free_rail_tail(track.track, c, Om, (m - smax - 0.5) * bs, (m - smin + 0.5) * bs, d)
-    block = out[:, spec.ri][:, :, spec.ci]
-    if return_info:
-        return block, QuadratureInfo(panels=res.panels, nodes=int(qn.size), segments=smax - smin + 1,
-                                     error_estimate=res.error, converged=res.converged)
-    return block
+    return res, out
