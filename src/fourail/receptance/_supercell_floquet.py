@@ -164,7 +164,6 @@ class CellProblem:
         h = np.where(u.imag >= 0, 1.0, -1.0) if h is None else h
         bp = br.rail.beam(om)
         Lam = self.period
-        Q = np.exp(-1j * u * Lam)[:, None]
         turn = np.exp(1j * h * u * Lam)
         C = 0.5 * (1.0 + np.exp(2j * h * u * Lam))  # cos(u S_L) exp(i h u S_L)
         d0 = self._d0[None, :]
@@ -174,9 +173,15 @@ class CellProblem:
             b = np.sqrt(np.asarray(X, dtype=complex))
             b = np.where(b.imag < 0, -b, b)[:, None]
             E = np.exp(1j * b * Lam)
-            # the sum of the module times exp(-i u Delta) = exp(-i u Delta0) exp(-i u j S_L), its j cancelled
-            first = np.exp(1j * (b - u[:, None]) * d0) / (1.0 - Q * E)
-            second = E * np.exp(-1j * (b + u[:, None]) * d0) / (E - Q)
+            # the sum of the module times exp(-i u Delta) = exp(-i u Delta0) exp(-i u j S_L), its j cancelled; each
+            # fraction in the form whose exponentials stay below 1 (Q E = exp(i (b - u) S_L), Q/E = exp(-i (b + u)
+            # S_L): the other form overflows far from the axis)
+            bu, bv = b - u[:, None], b + u[:, None]
+            with np.errstate(all="ignore"):
+                first = np.where(bu.imag < 0, -np.exp(1j * bu * (d0 - Lam)) / (1.0 - np.exp(-1j * bu * Lam)),
+                                 np.exp(1j * bu * d0) / (1.0 - np.exp(1j * bu * Lam)))
+                second = np.where(bv.imag > 0, np.exp(1j * bv * (Lam - d0)) / (np.exp(1j * bv * Lam) - 1.0),
+                                  np.exp(-1j * bv * d0) / (1.0 - np.exp(-1j * bv * Lam)))
             total = total + (np.asarray(c_r)[..., None] * (0.5j * Lam / b)) * (first - second)
             Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
             fac = fac * (C - Cr * turn) / (1.0 + np.abs(Cr))

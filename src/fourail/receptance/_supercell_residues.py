@@ -2,21 +2,29 @@
 
 The block ``E[k, m](d) = (1/2 pi) int f_km(u) du`` over the real axis (the
 integrand of `_supercell_floquet`) closes upwards for ``d >= 0`` and
-downwards for ``d < 0`` where the damping law is analytic (constant and
-viscous damping; causal damping above the axis). At a simple zero ``u_p`` of
-``det M`` with ``M r = 0`` and ``l^T M = 0``,
+downwards for ``d < 0``. At a simple zero ``u_p`` of ``det M~`` with ``M~ r =
+0`` and ``l^T M~ = 0`` (the gauged matrix: bounded phases),
 
 .. math::
-    \\operatorname{Res}_{u_p} T = \\frac{\\operatorname{diag}(N)\\, r\\, l^T}{l^T M' r},
-    \\qquad
     \\operatorname{Res}_{u_p} f_{km} = -\\frac{1}{S_L}\\,
-    \\frac{H_k (g_k^T \\operatorname{diag}(N) r)\\,(l^T \\hat g_m) H_m}{l^T M' r}\\, e^{i \\beta_k d},
+    \\frac{H_k (\\phi_k^* \\cdot N r)\\,(l \\cdot \\phi_m) H_m}{l^T \\tilde M' r}\\, e^{i \\beta_k d},
+    \\qquad \\phi_{k,p} = e^{i k b_S x_p},
 
-rank one in ``(k, m)``: the block of every offset is one matrix product of
-``(U, poles)`` by ``(poles, U)``. ``E = i h sum Res`` over the zeros of half
-plane ``h``; zones of width ``b_S`` are kept to `extra_zones` beyond the
-index range. ``M'`` by the four-point circle rule. Units: ``u`` [rad/m],
-receptances [m/N].
+rank one in ``(k, m)``: the poles of a half plane give every offset's block as
+one matrix product of ``(U, poles)`` by ``(poles, U)``. ``E = i h sum Res``
+over the zeros of half plane ``h`` with ``Re u`` within `extra_zones` zones
+(width ``b_S``) beyond the index range; ``M~'`` by the four-point circle
+rule.
+
+Where the law is not analytic in the half plane (hysteretic damping: a jump at
+``omega = 0``, ``u_0 = sigma b_S``; causal damping below the axis) the
+construction of the periodic track (`_residues`) carries over: the real
+interval ``[u_a, u_b]`` around ``u_0`` by the super-cell quadrature
+(`supercell_moving.integrate_panels`), each side closed by the residues of its
+branch and a leg (`_contour.legs`) at ``u_a`` or ``u_b``, placed away from the
+poles (`_contour.leg_position`), on which ``f`` is summed in full:
+``diag(H) - (1/S_L) R^T diag(N) M~^{-1} Y``. Units: ``u`` [rad/m], receptances
+[m/N].
 """
 
 from __future__ import annotations
@@ -27,13 +35,17 @@ import numpy as np
 
 from ..components.supercell import SupercellTrack
 from ._beam import receptance
-from ._kernel import BlockSpec
+from ._contour import free_poles, leg_position, legs
+from ._kernel import BlockSpec, pole_window
 from ._supercell_floquet import CellBranch, CellProblem
 from ._supercell_poles import cell_poles
 
 __all__ = ["cell_residues", "residue_block"]
 
 _CIRCLE = np.exp(0.5j * np.pi * np.arange(4))
+_TWO_PI = 2.0 * math.pi
+#: Zeros searched this far [rad/m] past each branch's range (the leg's neighbourhood).
+_MARGIN = 12.0
 
 
 def cell_residues(pr: CellProblem, br: CellBranch, up: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -43,54 +55,133 @@ def cell_residues(pr: CellProblem, br: CellBranch, up: np.ndarray) -> tuple[np.n
     n = up.size
     h = 1e-4 * pr.bs
     pts = np.concatenate([up, (up[:, None] + h * _CIRCLE[None, :]).ravel()])
-    M, _, N, _, _ = pr.matrix(br, pts)
-    M0 = M[:n]
+    side = np.where(pts.imag >= 0, 1.0, -1.0)
+    side[n:] = np.repeat(side[:n], 4)
+    M, _, N, _, _ = pr.matrix(br, pts, side)
     dM = np.mean(M[n:].reshape(n, 4, *M.shape[1:]) / (h * _CIRCLE)[None, :, None, None], axis=1)
-    U, s, Vh = np.linalg.svd(M0)
-    r = np.conj(Vh[:, -1, :])  # M r = 0
-    l = np.conj(U[:, :, -1])  # l^T M = 0
+    U, _, Vh = np.linalg.svd(M[:n])
+    r = np.conj(Vh[:, -1, :])  # M~ r = 0
+    l = np.conj(U[:, :, -1])  # l^T M~ = 0
     den = np.einsum("np,npq,nq->n", l, dM, r)
     return N[:n] * r, l, den
 
 
+def _columns(pr: CellProblem, br: CellBranch, u: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``H(u + k b_S, omega(u))`` ``(n, U)``."""
+    bp = br.rail.beam(pr.omega(u)[:, None])
+    with np.errstate(all="ignore"):
+        return receptance(bp, u[:, None] + index[None, :] * pr.bs)
+
+
+def _pole_part(pr: CellProblem, br: CellBranch, up: np.ndarray, h: int, index: np.ndarray,
+               offsets: np.ndarray) -> np.ndarray:
+    """``i h sum Res f`` over the zeros `up` of half plane `h`, ``(len(offsets), U, U)`` (index phases excluded)."""
+    out = np.zeros((offsets.size, index.size, index.size), dtype=complex)
+    if not up.size:
+        return out
+    Nr, l, den = cell_residues(pr, br, up)
+    H = _columns(pr, br, up, index)
+    phi = np.exp(1j * np.multiply.outer(pr.x, index * pr.bs))  # (P, U)
+    a = H * (Nr @ np.conj(phi))  # H_k phi_k^* . N r
+    b = H * (l @ phi)  # (l . phi_m) H_m
+    coef = (1j * h) * (-1.0 / pr.period) / den
+    for t, d in enumerate(offsets):
+        out[t] = (a * (coef * np.exp(1j * up * d))[:, None]).T @ b
+    return out
+
+
+def _leg_part(pr: CellProblem, br: CellBranch, u: np.ndarray, w: np.ndarray, h: int, index: np.ndarray,
+              offsets: np.ndarray) -> np.ndarray:
+    """``sum_n w_n f(u_n)`` over leg nodes `u` in half plane `h` (index phases excluded)."""
+    out = np.zeros((offsets.size, index.size, index.size), dtype=complex)
+    M, _, N, _, _ = pr.matrix(br, u, np.full(u.size, float(h)))
+    T = N[:, :, None] * np.linalg.inv(M)  # diag(N) M~^-1
+    H = _columns(pr, br, u, index)
+    phi = np.exp(1j * np.multiply.outer(pr.x, index * pr.bs))
+    R = np.conj(phi)[None] * H[:, None, :]  # (n, P, U)
+    Y = phi[None] * H[:, None, :]
+    n, P, U = R.shape
+    Rf = R.reshape(n * P, U)
+    for t, d in enumerate(offsets):
+        wd = w * np.exp(1j * u * d)
+        Cf = np.matmul(T * (-wd / pr.period)[:, None, None], Y).reshape(n * P, U)
+        out[t] = Rf.T @ Cf
+        out[t][np.arange(U), np.arange(U)] += wd @ H
+    return out
+
+
+def _shim(pr: CellProblem):
+    """`pr` under the names `_contour.free_poles` reads (``sigma``, ``W0``, ``c``, ``b0``)."""
+    class _P:
+        sigma, W0, c, b0 = pr.sigma, pr.Ws, pr.c, pr.bs
+    return _P
+
+
 def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=None, offsets=(0.0,), *,
-                  extra_zones: int | None = None) -> np.ndarray:
-    """Block ``(len(offsets), len(rows), len(cols))`` [m/N] of a super-cell track by residues (analytic laws:
-    constant and viscous damping, causal for ``d >= 0``)."""
+                  extra_zones: int | None = None, rtol: float = 1e-8, guard: bool = True):
+    """Block ``(len(offsets), len(rows), len(cols))`` [m/N] of a super-cell track by residues, or None where the
+    guard finds a zone incomplete."""
+    from .supercell_moving import integrate_panels, interval_panels, _Cell
+
     spec = BlockSpec.build(track.track, speed, sigma, rows, cols, offsets)
     pr = CellProblem(track, speed, spec.sigma)
     kind = track.damping.kind
-    if kind == "hysteretic" or (kind == "causal" and np.any(spec.offsets < 0)):
-        raise ValueError("residue_block: the closure needs a law analytic in the half plane")
-    br = CellBranch(track, 0)
-    bs, Lam = pr.bs, pr.period
+    bs, c = pr.bs, pr.c
     zones = 24 * track.cell.bays if extra_zones is None else int(extra_zones)
-    index = spec.index
+    index, offs = spec.index, spec.offsets
     u_lo = -(int(index.max()) + zones + 0.5) * bs
     u_hi = -(int(index.min()) - zones - 0.5) * bs
     U = index.size
-    out = np.zeros((spec.offsets.size, U, U), dtype=complex)
-    for h in (1, -1):
-        sel = np.flatnonzero((spec.offsets >= 0) if h == 1 else (spec.offsets < 0))
-        if not sel.size:
+    out = np.zeros((offs.size, U, U), dtype=complex)
+    needed = [h for h in (1, -1) if np.any((offs >= 0) if h == 1 else (offs < 0))]
+    legged = kind == "hysteretic" or (kind == "causal" and -1 in needed)
+    br_p = CellBranch(track, 1 if kind == "hysteretic" else 0)
+    br_m = br_p.with_sign(-1)
+    if legged:
+        u0 = spec.sigma * bs
+        a_min = min(max(0.25 * bs, 80.0 / c), 0.5 * bs)
+        a_max = max(a_min, 0.75 * bs)
+        lean = 1.0 if kind == "causal" else 0.0
+        deepest = 4.0 * float(np.max(np.abs(pr.omega_to_u(br_p.rail.arm_poles()).imag), initial=0.0))
+        t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * bs, deepest)))
+        near_k = index[np.abs(index * bs + u0) < a_max + 2.5]
+        shim = _shim(pr)
+    real_u = None
+    for h in needed:
+        sel = np.flatnonzero((offs >= 0) if h == 1 else (offs < 0))
+        d = offs[sel]
+        if not legged or (kind == "causal" and h == 1):
+            up, ok = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
+            if not ok:
+                return None
+            out[sel] += _pole_part(pr, br_p, up, h, index, d)
             continue
-        up, complete = cell_poles(pr, br, (u_lo, u_hi), h)
-        if not complete:
-            raise RuntimeError('incomplete')
-        Nr, l, den = cell_residues(pr, br, up)
-        beta = up[:, None] + index[None, :] * bs  # (n, U)
-        om = pr.omega(up)
-        bp = br.rail.beam(om[:, None])
-        with np.errstate(all="ignore"):
-            H = receptance(bp, beta)
-        # gauged null vectors: the phases e^{i beta_k x_p} less their e^{i u x_p}
-        ph = np.exp(1j * np.multiply.outer(pr.x, index * bs))  # (P, U)
-        a = H * (Nr @ np.conj(ph))  # H_k g_k^T diag(N) r
-        b = H * (l @ ph)  # (l^T g^_m) H_m
-        coef = (1j * h) * (-1.0 / Lam) / den
-        for t in sel:
-            d = spec.offsets[t]
-            w = coef * np.exp(1j * up * d)
-            out[t] = (a * w[:, None]).T @ b
-            out[t] *= np.exp(1j * index * bs * d)[:, None]
+        left, ok_l = cell_poles(pr, br_p, (u_lo, u0 - a_min + _MARGIN), h, guard)
+        right, ok_r = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u_hi), h, guard)
+        if not (ok_l and ok_r):
+            return None
+        if real_u is None:  # the legs of both half planes at the same abscissae (one real interval)
+            near_l, _ = cell_poles(pr, br_p, (u0 - a_max - _MARGIN, u0 - a_min + _MARGIN), -h, False)
+            near_r, _ = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u0 + a_max + _MARGIN), -h, False)
+            ua = leg_position(np.concatenate([left, near_l, free_poles(shim, br_p.rail, near_k)]),
+                              u0 - a_max, u0 - a_min, "hi")
+            ub = leg_position(np.concatenate([right, near_r, free_poles(shim, br_m.rail, near_k)]),
+                              u0 + a_min, u0 + a_max, "lo")
+            real_u = (ua, ub)
+        ua, ub = real_u
+        reach = float(np.max(np.abs(d))) if d.size else 0.0
+        for sgn, br, found, u_leg in ((1, br_p, left, ua), (-1, br_m, right, ub)):
+            up = found[sgn * (u_leg - found.real) - lean * np.abs(found.imag) > 0.0]
+            out[sel] += _pole_part(pr, br, up, h, index, d)
+            nodes, wts = legs(pr, u_leg, h, t_max, poles=found, reach=reach, lean=-sgn * lean)
+            fac = -1.0 if sgn == 1 else 1.0
+            out[sel] += _leg_part(pr, br, nodes, fac * wts / _TWO_PI, h, index, d)
+    for t, d in enumerate(offs):
+        out[t] *= np.exp(1j * index * bs * d)[:, None]
+    if real_u is not None:
+        cell = _Cell.of(track)
+        lo, hi, seg = interval_panels(*real_u, spec.sigma, bs)
+        window = pole_window(track.track, (np.max(np.abs(index)) + 3) * bs * c, beta0=bs)
+        _, part = integrate_panels(cell, c, spec, lo, hi, seg, window, rtol, 20_000)
+        out += part
     return out[:, spec.ri][:, :, spec.ci]
