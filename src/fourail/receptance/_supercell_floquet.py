@@ -174,14 +174,13 @@ class CellProblem:
             b = np.where(b.imag < 0, -b, b)[:, None]
             E = np.exp(1j * b * Lam)
             # the sum of the module times exp(-i u Delta) = exp(-i u Delta0) exp(-i u j S_L), its j cancelled; each
-            # fraction in the form whose exponentials stay below 1 (Q E = exp(i (b - u) S_L), Q/E = exp(-i (b + u)
-            # S_L): the other form overflows far from the axis)
-            bu, bv = b - u[:, None], b + u[:, None]
+            # fraction in the form whose exponentials stay below 1 (numerator and denominator times exp(-i z S_L)
+            # where Im z < 0: the other form overflows far from the axis)
+            bu, bv = b - u[:, None], -(b + u[:, None])  # first: e^{i bu d0}/(1 - e^{i bu L}); second: bv likewise
+            e1, e2 = (bu.imag < 0).astype(float), (bv.imag < 0).astype(float)
             with np.errstate(all="ignore"):
-                first = np.where(bu.imag < 0, -np.exp(1j * bu * (d0 - Lam)) / (1.0 - np.exp(-1j * bu * Lam)),
-                                 np.exp(1j * bu * d0) / (1.0 - np.exp(1j * bu * Lam)))
-                second = np.where(bv.imag > 0, np.exp(1j * bv * (Lam - d0)) / (np.exp(1j * bv * Lam) - 1.0),
-                                  np.exp(-1j * bv * d0) / (1.0 - np.exp(-1j * bv * Lam)))
+                first = (1.0 - 2.0 * e1) * np.exp(1j * bu * (d0 - e1 * Lam)) / (1.0 - np.exp(1j * (1.0 - 2.0 * e1) * bu * Lam))
+                second = (1.0 - 2.0 * e2) * np.exp(1j * bv * (d0 - e2 * Lam)) / (1.0 - np.exp(1j * (1.0 - 2.0 * e2) * bv * Lam))
             total = total + (np.asarray(c_r)[..., None] * (0.5j * Lam / b)) * (first - second)
             Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
             fac = fac * (C - Cr * turn) / (1.0 + np.abs(Cr))

@@ -3,7 +3,8 @@
 `cell_poles`: Newton's method from the seeds of `CellProblem.seeds`; the seeds of a
 zone with fewer than two zeros in a half plane (one per right- or left-decaying
 wave) again with the zeros found divided out (two complex waves in a stop band
-draw each other's seeds); then the guard, per half plane.
+draw each other's seeds); the clusters at resonances shared by several elements (`_clusters`); then the guard,
+per half plane.
 
 Each zone ``[e_i, e_{i+1})`` of width ``b_S`` (edges at ``(n - 1/2 + 0.0137)
 b_S``, moved off the zeros found) and the rectangle from the real axis to
@@ -24,17 +25,20 @@ from __future__ import annotations
 import numpy as np
 
 import math
+from dataclasses import dataclass
 
 from ..components.supercell import SupercellTrack
 from ._pole_search import unique_index
 from ._supercell_floquet import CellBranch, CellProblem, newton
 
-__all__ = ["cell_poles", "zone_edges", "zone_excess", "complete"]
+__all__ = ["CellPoles", "cell_poles", "zone_edges", "zone_excess", "complete"]
 
 _EDGE_SHIFT = 0.0137
 _SIDE_POINTS = 9
 _MAX_ROUNDS = 16
 _NEAR_ZONES = 2
+_PHASE_STEP = 1.0
+_LOG_JUMP = 1.0
 
 
 def zone_edges(pr: CellProblem, lo: float, hi: float, roots: np.ndarray) -> np.ndarray:
@@ -98,7 +102,7 @@ def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: float, h:
         with np.errstate(all="ignore"):
             step = np.angle(g[1:] / g[:-1])
             jump = np.abs(np.log(np.abs(g[1:]) / np.abs(g[:-1])))
-        bad = same & ((np.abs(step) > 1.0) | ~(jump <= 1.0)) & (t[1:] - t[:-1] > 2.0 ** -16)
+        bad = same & ((np.abs(step) > _PHASE_STEP) | ~(jump <= _LOG_JUMP)) & (t[1:] - t[:-1] > 2.0 ** -16)
         if not bad.any():
             break
         k = np.flatnonzero(bad)
@@ -117,15 +121,18 @@ def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: float, h:
 
 
 def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.ndarray, h: int,
-             floor: float = 0.0) -> tuple[np.ndarray, bool]:
+             floor: float = 0.0, fixed: np.ndarray | None = None) -> tuple[np.ndarray, bool]:
     """The zeros of half plane `h` with ``Re u`` in ``[lo, hi)`` after the guard, and whether every zone agrees
-    (`floor`: a least height of the rectangles, e.g. the elements' resonances')."""
+    (`floor`: a least height of the rectangles, e.g. the elements' resonances'; `fixed`: zeros known otherwise,
+    e.g. a cluster's centre once per zero it holds, divided out but not returned)."""
     bs = pr.bs
+    fixed = np.zeros(0, complex) if fixed is None else fixed[fixed.imag * h > 0]
     mine = roots[roots.imag * h > 0]
     for attempt in range(3):
-        Y = max(2.0 * bs, 1.5 * float(np.max(np.abs(mine.imag), initial=0.0)), floor)
-        edges = zone_edges(pr, lo, hi, mine)
-        excess = zone_excess(pr, br, edges, Y, h, mine)
+        known = np.concatenate([mine, fixed])
+        Y = max(2.0 * bs, 1.5 * float(np.max(np.abs(known.imag), initial=0.0)), floor)
+        edges = zone_edges(pr, lo, hi, known)
+        excess = zone_excess(pr, br, edges, Y, h, known)
         bad = np.flatnonzero(excess != 0)
         if not bad.size:
             break
@@ -136,17 +143,89 @@ def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.nd
         seeds = (edges[bad][:, None, None] + (edges[bad + 1] - edges[bad])[:, None, None] * g[None, :, None]
                  + 1j * h * y[None, None, :]).ravel()
         with np.errstate(all="ignore"):
-            new = newton(pr, br, seeds, known=mine)
+            new = newton(pr, br, seeds, known=known)
         new = new[new.imag * h > 0]
+        if fixed.size:  # a cluster's zeros are summed by its circle
+            new = new[np.min(np.abs(new[:, None] - fixed[None, :]), axis=1) > 1e-3 * bs]
         mine = np.concatenate([mine, new])
         mine = mine[unique_index(mine, 1e-7 * bs)]
     return mine[(mine.real >= lo) & (mine.real < hi)], True
 
 
+@dataclass(frozen=True)
+class CellPoles:
+    """The zeros of ``F`` in a range, and the resonance clusters summed by circles instead.
+
+    Attributes
+    ----------
+    zeros : numpy.ndarray
+        Simple zeros [rad/m], sorted by real part.
+    centres, counts, radii : numpy.ndarray
+        Per cluster: the elements' common resonance ``u`` [rad/m], the zeros its circle holds (its winding
+        number) and the circle's radius [rad/m].
+    complete : bool
+        Whether the guard found every zone complete.
+    """
+
+    zeros: np.ndarray
+    centres: np.ndarray
+    counts: np.ndarray
+    radii: np.ndarray
+    complete: bool
+
+    def circle(self, h: int, nodes: int = 32) -> tuple[np.ndarray, np.ndarray]:
+        """Nodes and weights ``h i rho e^{i theta}/n`` of the trapezoidal rule on the circles of half plane `h`:
+        ``sum w f = h (1/2 pi) oint f du`` (counter-clockwise), the share of a closure in half plane `h`."""
+        sel = self.centres.imag * h > 0
+        ring = np.exp(2j * np.pi * np.arange(nodes) / nodes)
+        u = (self.centres[sel, None] + self.radii[sel, None] * ring[None, :]).ravel()
+        w = (h * 1j * self.radii[sel, None] * ring[None, :] / nodes).ravel()
+        return u, w
+
+
+#: Nodes of the circle around a resonance cluster.
+CIRCLE_NODES = 32
+
+
+def _clusters(pr: CellProblem, br: CellBranch, roots: np.ndarray, u_range: tuple[float, float], half: int):
+    """``(roots, centres, counts, radii, ok)``: the resonances shared by several elements (identical sleepers)
+    and the zeros near them. Their ``m`` zeros lie closer together than the coupling through the rail splits them
+    (``exp(-|Im u| L)``): a near-multiple zero whose residues are large and cancel. Each is summed by a circle of
+    radius 0.3 times the distance to the nearest other zero (at most ``b_S/2`` and half its height); its winding
+    number, from the circle's nodes, is the count the guard divides out."""
+    bs = pr.bs
+    res = pr.omega_to_u(br.resonances())
+    res = res[(res.real > u_range[0] - 1.5 * bs) & (res.real < u_range[1] + 1.5 * bs) & (np.abs(res.imag) > 0)]
+    if half:
+        res = res[res.imag * half > 0]
+    centres, counts, radii, ok = [], [], [], True
+    for c in res[unique_index(res, 1e-9 * bs)]:
+        if int(np.sum(np.abs(res - c) < 1e-9 * bs)) < 2:
+            continue
+        dist = np.abs(roots - c)
+        others = dist[dist > 1e-3 * bs]
+        rho = min(0.3 * float(np.min(others, initial=np.inf)), 0.5 * bs, 0.5 * abs(c.imag))
+        ring = np.exp(2j * np.pi * np.arange(CIRCLE_NODES + 1) / CIRCLE_NODES)
+        with np.errstate(all="ignore"):
+            f = pr.F(br, c + rho * ring, np.full(ring.size, np.sign(c.imag)))
+            step = np.angle(f[1:] / f[:-1])
+        if not np.all(np.abs(step) < 1.0):
+            ok = False
+            continue
+        wind = int(round(float(np.sum(step)) / (2.0 * np.pi)))
+        if wind <= 0:
+            continue
+        roots = roots[np.abs(roots - c) >= rho]
+        centres.append(c)
+        counts.append(wind)
+        radii.append(rho)
+    return roots, np.array(centres, complex), np.array(counts, int), np.array(radii, float), ok
+
+
 def cell_poles(pr: CellProblem, br: CellBranch, u_range: tuple[float, float], half: int = 0,
-               guard: bool = True) -> tuple[np.ndarray, bool]:
-    """``(zeros, complete)``: the zeros of ``F`` with ``Re u`` in `u_range` [rad/m] in half plane `half` (0: both),
-    sorted by real part, and whether the guard (`guard`) found every zone complete."""
+               guard: bool = True) -> CellPoles:
+    """The zeros of ``F`` with ``Re u`` in `u_range` [rad/m] in half plane `half` (0: both) and the clusters
+    (`CellPoles`); `guard`: count them (else `CellPoles.complete` is True)."""
     bs = pr.bs
     zones = np.arange(math.floor(u_range[0] / bs) - 1, math.ceil(u_range[1] / bs) + 2)
     halves = [half] if half else [1, -1]
@@ -164,15 +243,17 @@ def cell_poles(pr: CellProblem, br: CellBranch, u_range: tuple[float, float], ha
             roots = np.concatenate([roots, newton(pr, br, again, known=roots)])
             roots = roots[unique_index(roots, 1e-7 * bs)]
     roots = roots[(np.abs(roots.imag) > 1e-12) & ((roots.imag * half > 0) if half else True)]
-    ok = True
+    roots, centres, counts, radii, ok = _clusters(pr, br, roots, u_range, half)
     if guard:
         floor = 1.5 * float(np.max(np.abs(pr.omega_to_u(br.resonances()).imag), initial=0.0))
+        fixed = np.repeat(centres, counts)
         parts = []
         for h in halves:
-            found, good = complete(pr, br, u_range[0], u_range[1], roots, h, floor)
+            found, good = complete(pr, br, u_range[0], u_range[1], roots, h, floor, fixed)
             parts.append(found)
             ok &= good
         roots = np.concatenate(parts)
     sel = (roots.real >= u_range[0]) & (roots.real < u_range[1])
     r = roots[sel]
-    return r[np.argsort(r.real)], ok
+    keep = (centres.real >= u_range[0]) & (centres.real < u_range[1])
+    return CellPoles(r[np.argsort(r.real)], centres[keep], counts[keep], radii[keep], bool(ok))

@@ -38,7 +38,7 @@ from ._beam import receptance
 from ._contour import free_poles, leg_position, legs
 from ._kernel import BlockSpec, pole_window
 from ._supercell_floquet import CellBranch, CellProblem
-from ._supercell_poles import cell_poles
+from ._supercell_poles import CIRCLE_NODES, cell_poles
 
 __all__ = ["cell_residues", "residue_block"]
 
@@ -151,18 +151,20 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         sel = np.flatnonzero((offs >= 0) if h == 1 else (offs < 0))
         d = offs[sel]
         if not legged or (kind == "causal" and h == 1):
-            up, ok = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
-            if not ok:
+            poles = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
+            if not poles.complete:
                 return None
-            out[sel] += _pole_part(pr, br_p, up, h, index, d)
+            out[sel] += _pole_part(pr, br_p, poles.zeros, h, index, d)
+            out[sel] += _leg_part(pr, br_p, *poles.circle(h), h, index, d)
             continue
-        left, ok_l = cell_poles(pr, br_p, (u_lo, u0 - a_min + _MARGIN), h, guard)
-        right, ok_r = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u_hi), h, guard)
-        if not (ok_l and ok_r):
+        pl = cell_poles(pr, br_p, (u_lo, u0 - a_min + _MARGIN), h, guard)
+        pm = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u_hi), h, guard)
+        if not (pl.complete and pm.complete):
             return None
+        left, right = pl.zeros, pm.zeros
         if real_u is None:  # the legs of both half planes at the same abscissae (one real interval)
-            near_l, _ = cell_poles(pr, br_p, (u0 - a_max - _MARGIN, u0 - a_min + _MARGIN), -h, False)
-            near_r, _ = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u0 + a_max + _MARGIN), -h, False)
+            near_l = cell_poles(pr, br_p, (u0 - a_max - _MARGIN, u0 - a_min + _MARGIN), -h, False).zeros
+            near_r = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u0 + a_max + _MARGIN), -h, False).zeros
             ua = leg_position(np.concatenate([left, near_l, free_poles(shim, br_p.rail, near_k)]),
                               u0 - a_max, u0 - a_min, "hi")
             ub = leg_position(np.concatenate([right, near_r, free_poles(shim, br_m.rail, near_k)]),
@@ -170,9 +172,13 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
             real_u = (ua, ub)
         ua, ub = real_u
         reach = float(np.max(np.abs(d))) if d.size else 0.0
-        for sgn, br, found, u_leg in ((1, br_p, left, ua), (-1, br_m, right, ub)):
+        for sgn, br, found, u_leg, poles in ((1, br_p, left, ua, pl), (-1, br_m, right, ub, pm)):
             up = found[sgn * (u_leg - found.real) - lean * np.abs(found.imag) > 0.0]
             out[sel] += _pole_part(pr, br, up, h, index, d)
+            cu, cw = poles.circle(h)
+            c0 = np.repeat(poles.centres[poles.centres.imag * h > 0], CIRCLE_NODES)  # each circle wholly or not
+            side = sgn * (u_leg - c0.real) - lean * np.abs(c0.imag) > 0.0
+            out[sel] += _leg_part(pr, br, cu[side], cw[side], h, index, d)
             nodes, wts = legs(pr, u_leg, h, t_max, poles=found, reach=reach, lean=-sgn * lean)
             fac = -1.0 if sgn == 1 else 1.0
             out[sel] += _leg_part(pr, br, nodes, fac * wts / _TWO_PI, h, index, d)
