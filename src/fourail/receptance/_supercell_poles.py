@@ -9,7 +9,9 @@ per half plane.
 Each zone ``[e_i, e_{i+1})`` of width ``b_S`` (edges at ``(n - 1/2 + 0.0137)
 b_S``, moved off the zeros found) and the rectangle from the real axis to
 ``h Y`` (``Y`` 1.5 times the largest ``|Im u|`` of the zeros found and of the
-elements' resonances, at least ``2 b_S``) holds as many zeros of ``F``
+elements' resonances in the zone and its neighbours, at least ``2 b_S``: a zone's
+height from its own zeros, as tall rectangles beside the causal law's arms, at
+``Re u = sigma b_S``, meet their singularities) holds as many zeros of ``F``
 (`_supercell_floquet`, normalised for the half plane ``h``) as the winding
 number of ``F / prod (u - z_j)`` along its sides, the product over the zeros
 found within two zones of it (which leaves its phase smooth where every zero
@@ -24,6 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -31,7 +34,7 @@ from ..components.supercell import SupercellTrack
 from ._pole_search import unique_index
 from ._supercell_floquet import CellBranch, CellProblem, newton
 
-__all__ = ["CellPoles", "cell_poles", "zone_edges", "zone_excess", "complete"]
+__all__ = ["CellPoles", "cell_poles", "guarded", "zone_edges", "zone_heights", "zone_excess", "complete"]
 
 _EDGE_SHIFT = 0.0137
 _SIDE_POINTS = 9
@@ -42,20 +45,22 @@ _LOG_JUMP = 1.0
 
 
 def zone_edges(pr: CellProblem, lo: float, hi: float, roots: np.ndarray) -> np.ndarray:
-    """Zone edges [rad/m] covering ``[lo, hi)``, each at least ``1e-3 b_S`` from the real part of a zero."""
+    """Zone edges [rad/m] from `lo` to `hi` (the zones' grid ``(n - 1/2 + 0.0137) b_S`` between), each inner one at
+    least ``1e-3 b_S`` from the real part of a zero."""
     bs = pr.bs
-    n = np.arange(np.floor(lo / bs - _EDGE_SHIFT + 0.5), np.ceil(hi / bs - _EDGE_SHIFT + 0.5) + 1)
-    edges = (n - 0.5 + _EDGE_SHIFT) * bs
+    n = np.arange(np.ceil(lo / bs - _EDGE_SHIFT + 0.5), np.floor(hi / bs - _EDGE_SHIFT + 0.5) + 1)
+    inner = (n - 0.5 + _EDGE_SHIFT) * bs
+    inner = inner[(inner > lo + 0.05 * bs) & (inner < hi - 0.05 * bs)]
     re = np.sort(roots.real)
     for _ in range(4):
-        if not re.size:
+        if not re.size or not inner.size:
             break
-        k = np.clip(np.searchsorted(re, edges), 1, re.size - 1)
-        close = np.minimum(np.abs(re[k] - edges), np.abs(re[k - 1] - edges)) < 1e-3 * bs
+        k = np.clip(np.searchsorted(re, inner), 1, max(re.size - 1, 1))
+        close = np.minimum(np.abs(re[np.minimum(k, re.size - 1)] - inner), np.abs(re[k - 1] - inner)) < 1e-3 * bs
         if not close.any():
             break
-        edges = np.where(close, edges + 0.021 * bs, edges)
-    return edges
+        inner = np.where(close, inner + 0.021 * bs, inner)
+    return np.concatenate([[lo], inner, [hi]])
 
 
 def _near_roots(edges: np.ndarray, roots: np.ndarray, bs: float) -> np.ndarray:
@@ -72,13 +77,25 @@ def _near_roots(edges: np.ndarray, roots: np.ndarray, bs: float) -> np.ndarray:
     return out
 
 
-def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: float, h: int,
+def zone_heights(pr: CellProblem, edges: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Per zone the rectangle's height [rad/m]: ``2 b_S`` or 1.5 times the largest ``|Im u|`` of `points` (zeros
+    found, resonances) in it or its neighbours."""
+    k = np.searchsorted(edges, points.real, side="right") - 1
+    tall = np.zeros(edges.size + 1)
+    inside = (k >= 0) & (k < edges.size - 1)
+    np.maximum.at(tall, k[inside] + 1, 1.5 * np.abs(points.imag[inside]))
+    tall = np.maximum(np.maximum(tall[:-2], tall[1:-1]), tall[2:])
+    return np.maximum(tall, 2.0 * pr.bs)
+
+
+def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y, h: int,
                 roots: np.ndarray) -> np.ndarray:
-    """Per zone: the zeros of ``F`` in its rectangle (half plane `h`, height `Y`) less those of `roots` there."""
+    """Per zone: the zeros of ``F`` in its rectangle (half plane `h`, height `Y`, one or per zone) less those of
+    `roots` there."""
     nz = edges.size - 1
     near = _near_roots(edges, roots, pr.bs)
     a, b = edges[:-1], edges[1:]
-    top = 1j * h * Y
+    top = 1j * h * np.broadcast_to(np.asarray(Y, dtype=float), a.shape)
     # the four sides of each zone, counter-clockwise for h = 1 (clockwise for h = -1: the sign of the count)
     starts = np.stack([a + 0j, b + 0j, b + top, a + top], axis=1)  # (nz, 4)
     ends = np.stack([b + 0j, b + top, a + top, a + 0j], axis=1)
@@ -121,17 +138,18 @@ def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: float, h:
 
 
 def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.ndarray, h: int,
-             floor: float = 0.0, fixed: np.ndarray | None = None) -> tuple[np.ndarray, bool]:
+             tall: np.ndarray | None = None, fixed: np.ndarray | None = None) -> tuple[np.ndarray, bool]:
     """The zeros of half plane `h` with ``Re u`` in ``[lo, hi)`` after the guard, and whether every zone agrees
-    (`floor`: a least height of the rectangles, e.g. the elements' resonances'; `fixed`: zeros known otherwise,
-    e.g. a cluster's centre once per zero it holds, divided out but not returned)."""
+    (`tall`: points whose zone's rectangle reaches above them, e.g. the elements' resonances; `fixed`: zeros known
+    otherwise, e.g. a cluster's centre once per zero it holds, divided out but not returned)."""
     bs = pr.bs
     fixed = np.zeros(0, complex) if fixed is None else fixed[fixed.imag * h > 0]
+    tall = np.zeros(0, complex) if tall is None else tall[tall.imag * h > 0]
     mine = roots[roots.imag * h > 0]
     for attempt in range(3):
         known = np.concatenate([mine, fixed])
-        Y = max(2.0 * bs, 1.5 * float(np.max(np.abs(known.imag), initial=0.0)), floor)
         edges = zone_edges(pr, lo, hi, known)
+        Y = zone_heights(pr, edges, np.concatenate([known, tall]))
         excess = zone_excess(pr, br, edges, Y, h, known)
         bad = np.flatnonzero(excess != 0)
         if not bad.size:
@@ -139,9 +157,9 @@ def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.nd
         if attempt == 2:
             return mine[(mine.real >= lo) & (mine.real < hi)], False
         g = (np.arange(6) + 0.5) / 6
-        y = np.geomspace(5e-3 * bs, Y, 10)  # the zeros crowd towards the axis
+        y = np.geomspace(5e-3 * bs, 1.0, 10)[None, None, :] * Y[bad][:, None, None]  # crowding towards the axis
         seeds = (edges[bad][:, None, None] + (edges[bad + 1] - edges[bad])[:, None, None] * g[None, :, None]
-                 + 1j * h * y[None, None, :]).ravel()
+                 + 1j * h * y).ravel()
         with np.errstate(all="ignore"):
             new = newton(pr, br, seeds, known=known)
         new = new[new.imag * h > 0]
@@ -181,6 +199,13 @@ class CellPoles:
         u = (self.centres[sel, None] + self.radii[sel, None] * ring[None, :]).ravel()
         w = (h * 1j * self.radii[sel, None] * ring[None, :] / nodes).ravel()
         return u, w
+
+    def within(self, lo: float, hi: float) -> "CellPoles":
+        """The zeros and clusters with ``lo <= Re u < hi``."""
+        z, c = self.zeros, self.centres
+        keep = (c.real >= lo) & (c.real < hi)
+        return CellPoles(z[(z.real >= lo) & (z.real < hi)], c[keep], self.counts[keep], self.radii[keep],
+                         self.complete)
 
 
 #: Nodes of the circle around a resonance cluster.
@@ -225,7 +250,8 @@ def _clusters(pr: CellProblem, br: CellBranch, roots: np.ndarray, u_range: tuple
 def cell_poles(pr: CellProblem, br: CellBranch, u_range: tuple[float, float], half: int = 0,
                guard: bool = True) -> CellPoles:
     """The zeros of ``F`` with ``Re u`` in `u_range` [rad/m] in half plane `half` (0: both) and the clusters
-    (`CellPoles`); `guard`: count them (else `CellPoles.complete` is True)."""
+    (`CellPoles`); `guard`: count them over `u_range` (else `CellPoles.complete` is True; `guarded` counts them
+    over a range of one's own)."""
     bs = pr.bs
     zones = np.arange(math.floor(u_range[0] / bs) - 1, math.ceil(u_range[1] / bs) + 2)
     halves = [half] if half else [1, -1]
@@ -244,16 +270,20 @@ def cell_poles(pr: CellProblem, br: CellBranch, u_range: tuple[float, float], ha
             roots = roots[unique_index(roots, 1e-7 * bs)]
     roots = roots[(np.abs(roots.imag) > 1e-12) & ((roots.imag * half > 0) if half else True)]
     roots, centres, counts, radii, ok = _clusters(pr, br, roots, u_range, half)
+    poles = CellPoles(roots[np.argsort(roots.real)], centres, counts, radii, bool(ok))
     if guard:
-        floor = 1.5 * float(np.max(np.abs(pr.omega_to_u(br.resonances()).imag), initial=0.0))
-        fixed = np.repeat(centres, counts)
-        parts = []
-        for h in halves:
-            found, good = complete(pr, br, u_range[0], u_range[1], roots, h, floor, fixed)
-            parts.append(found)
-            ok &= good
-        roots = np.concatenate(parts)
-    sel = (roots.real >= u_range[0]) & (roots.real < u_range[1])
-    r = roots[sel]
-    keep = (centres.real >= u_range[0]) & (centres.real < u_range[1])
-    return CellPoles(r[np.argsort(r.real)], centres[keep], counts[keep], radii[keep], bool(ok))
+        poles = guarded(pr, br, poles, u_range[0], u_range[1], halves)
+    return poles.within(*u_range)
+
+
+def guarded(pr: CellProblem, br: CellBranch, poles: CellPoles, lo: float, hi: float, halves) -> CellPoles:
+    """`poles` after the guard over ``[lo, hi)`` in the half planes `halves` (missing zeros added)."""
+    tall = pr.omega_to_u(br.resonances())
+    fixed = np.repeat(poles.centres, poles.counts)
+    parts, ok = [poles.zeros[(poles.zeros.real < lo) | (poles.zeros.real >= hi)]], poles.complete
+    for h in halves:
+        found, good = complete(pr, br, lo, hi, poles.zeros, h, tall, fixed)
+        parts.append(found)
+        ok &= good
+    z = np.concatenate(parts)
+    return dataclasses.replace(poles, zeros=z[np.argsort(z.real)], complete=bool(ok))

@@ -29,6 +29,7 @@ poles (`_contour.leg_position`), on which ``f`` is summed in full:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -38,7 +39,7 @@ from ._beam import receptance
 from ._contour import free_poles, leg_position, legs
 from ._kernel import BlockSpec, pole_window
 from ._supercell_floquet import CellBranch, CellProblem
-from ._supercell_poles import CIRCLE_NODES, cell_poles
+from ._supercell_poles import CIRCLE_NODES, cell_poles, guarded
 
 __all__ = ["cell_residues", "residue_block"]
 
@@ -146,7 +147,7 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * bs, deepest)))
         near_k = index[np.abs(index * bs + u0) < a_max + 2.5]
         shim = _shim(pr)
-    real_u = None
+    real_u, closed = None, np.zeros(offs.size, bool)  # the offsets whose closure has legs (and the real interval)
     for h in needed:
         sel = np.flatnonzero((offs >= 0) if h == 1 else (offs < 0))
         d = offs[sel]
@@ -157,10 +158,8 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
             out[sel] += _pole_part(pr, br_p, poles.zeros, h, index, d)
             out[sel] += _leg_part(pr, br_p, *poles.circle(h), h, index, d)
             continue
-        pl = cell_poles(pr, br_p, (u_lo, u0 - a_min + _MARGIN), h, guard)
-        pm = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u_hi), h, guard)
-        if not (pl.complete and pm.complete):
-            return None
+        pl = cell_poles(pr, br_p, (u_lo, u0 - a_min + _MARGIN), h, False)
+        pm = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u_hi), h, False)
         left, right = pl.zeros, pm.zeros
         if real_u is None:  # the legs of both half planes at the same abscissae (one real interval)
             near_l = cell_poles(pr, br_p, (u0 - a_max - _MARGIN, u0 - a_min + _MARGIN), -h, False).zeros
@@ -171,6 +170,13 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
                               u0 + a_min, u0 + a_max, "lo")
             real_u = (ua, ub)
         ua, ub = real_u
+        closed[sel] = True
+        if guard:  # each side's residue range only (the arms' poles of causal damping lie on Re u = u0)
+            pl, pm = guarded(pr, br_p, pl, u_lo, ua, [h]), guarded(pr, br_m, pm, ub, u_hi, [h])
+            if not (pl.complete and pm.complete):
+                return None
+            left = np.concatenate([pl.zeros, left[left.real >= ua]])
+            right = np.concatenate([pm.zeros, right[right.real < ub]])
         reach = float(np.max(np.abs(d))) if d.size else 0.0
         for sgn, br, found, u_leg, poles in ((1, br_p, left, ua, pl), (-1, br_m, right, ub, pm)):
             up = found[sgn * (u_leg - found.real) - lean * np.abs(found.imag) > 0.0]
@@ -188,6 +194,7 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         cell = _Cell.of(track)
         lo, hi, seg = interval_panels(*real_u, spec.sigma, bs)
         window = pole_window(track.track, (np.max(np.abs(index)) + 3) * bs * c, beta0=bs)
-        _, part = integrate_panels(cell, c, spec, lo, hi, seg, window, rtol, 20_000)
-        out += part
+        part_spec = dataclasses.replace(spec, offsets=offs[closed])
+        _, part = integrate_panels(cell, c, part_spec, lo, hi, seg, window, rtol, 20_000)
+        out[closed] += part
     return out[:, spec.ri][:, :, spec.ci]
