@@ -25,12 +25,14 @@ def _solve(track, speed, K, settings=None):
 
 
 @pytest.mark.parametrize("bays", [2, 5])
-def test_identical_sleepers_give_the_periodic_forces(bays):
-    """S identical bays, K S harmonics of c/(S L): the lines at multiples of c/L are the periodic solve's (the
-    same quadrature settings: 1e-7 of the largest dynamic component), the others vanish (1e-12)."""
-    settings = SolverSettings(method="quadrature", extra_segments=24)
-    ref = _solve(TRACK, 40.0, 10, settings)
-    got = _solve(SupercellTrack(track=TRACK, cell=Supercell(bays=bays)), 40.0, 10 * bays,
+@pytest.mark.parametrize("damping", ["hysteretic", pytest.param("causal", marks=pytest.mark.slow)])
+def test_identical_sleepers_give_the_periodic_forces(bays, damping):
+    """S identical bays, K S harmonics of c/(S L), by the residue methods of both (the super-cell's zones S times
+    the periodic's): the lines at multiples of c/L are the periodic solve's within 1e-10 of the largest dynamic
+    component (measured 5e-13 to 6e-12, every damping law), the others vanish (1e-12)."""
+    track = fourail.paper_track(damping=damping)
+    ref = _solve(track, 40.0, 10, SolverSettings(extra_segments=24))
+    got = _solve(SupercellTrack(track=track, cell=Supercell(bays=bays)), 40.0, 10 * bays,
                  SolverSettings(extra_segments=24 * bays))
     assert got.supercell_bays == bays and got.sleeper_passing_frequency == pytest.approx(40.0 / (0.6 * bays))
     fa, a = ref.frequencies()[0], ref.amplitudes()[0, 0]
@@ -38,7 +40,7 @@ def test_identical_sleepers_give_the_periodic_forces(bays):
     sel = np.searchsorted(fb, fa - 1e-9)
     assert np.allclose(fb[sel], fa)
     dyn = np.max(a[fa > 0])
-    assert np.max(np.abs(b[sel] - a)) <= 1e-7 * dyn
+    assert np.max(np.abs(b[sel] - a)) <= 1e-10 * dyn
     assert np.max(np.abs(np.delete(b, sel))) <= 1e-12 * dyn
     assert got.to_dict()["supercell_bays"] == bays
 
@@ -81,10 +83,20 @@ def test_a_wheel_over_a_hanging_sleeper_agrees_with_the_time_domain_model(tmp_pa
     assert lines[round(speed / 3.0, 3)] > 0.1 * largest  # the super-cell's own line, absent on a uniform track
 
 
-def test_residue_method_is_refused_on_a_super_cell_track():
-    st = SupercellTrack(track=TRACK, cell=Supercell(bays=2))
-    with pytest.raises(InputError, match="residues"):
-        InteractionSolver(st, WHEEL, 40.0, 4, settings=SolverSettings(method="residues")).solve()
+def test_residues_and_quadrature_give_the_same_forces_over_a_hanging_sleeper_and_a_damper():
+    """One wheel, 40 m/s, a hanging sleeper every five bays and a tuned damper: the residue method (default)
+    converges in its zones (120 against 480: 2.3e-8 of the largest dynamic line) and the quadrature (rtol 1e-10,
+    120 segments) agrees within its own truncation (measured 9.6e-7; 1.4e-7 with 240 segments at rtol 1e-11)."""
+    hang = dataclasses.replace(TRACK.support, ballast=fourail.Spring(stiffness=5e3, loss_factor=1.0))
+    damper = fourail.RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0, loss_factor=0.35)
+    st = SupercellTrack(track=TRACK, cell=Supercell(bays=5, supports=((0, hang),), dampers=(damper,)))
+    res = _solve(st, 40.0, 20, SolverSettings(method="residues"))
+    far = _solve(st, 40.0, 20, SolverSettings(method="residues", extra_segments=480))
+    quad = _solve(st, 40.0, 20, SolverSettings(method="quadrature", rtol=1e-10))
+    f, a = far.frequencies()[0], far.amplitudes()[0, 0]
+    dyn = np.max(a[f > 0])
+    assert np.max(np.abs(res.amplitudes()[0, 0] - a)) <= 1e-7 * dyn
+    assert np.max(np.abs(quad.amplitudes()[0, 0] - a)) <= 3e-6 * dyn
 
 
 def test_critical_speed_is_the_mean_supports():

@@ -182,8 +182,9 @@ class CellProblem:
                 first = (1.0 - 2.0 * e1) * np.exp(1j * bu * (d0 - e1 * Lam)) / (1.0 - np.exp(1j * (1.0 - 2.0 * e1) * bu * Lam))
                 second = (1.0 - 2.0 * e2) * np.exp(1j * bv * (d0 - e2 * Lam)) / (1.0 - np.exp(1j * (1.0 - 2.0 * e2) * bv * Lam))
             total = total + (np.asarray(c_r)[..., None] * (0.5j * Lam / b)) * (first - second)
-            Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
-            fac = fac * (C - Cr * turn) / (1.0 + np.abs(Cr))
+            with np.errstate(all="ignore"):  # far down the legs (which need G only) cos(b S_L) overflows
+                Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
+                fac = fac * (C - Cr * turn) / (1.0 + np.abs(Cr))
         P = self.x.size
         G = total[:, self._back].reshape(u.size, P, P) / Lam
         return G, fac

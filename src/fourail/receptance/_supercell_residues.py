@@ -130,8 +130,10 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
     bs, c = pr.bs, pr.c
     zones = 24 * track.cell.bays if extra_zones is None else int(extra_zones)
     index, offs = spec.index, spec.offsets
-    u_lo = -(int(index.max()) + zones + 0.5) * bs
-    u_hi = -(int(index.min()) - zones - 0.5) * bs
+    # the periodic method's range for S identical bays: half a bay's zone (S/2 of the super-cell's) past the zones
+    pad = zones + 0.5 * track.cell.bays
+    u_lo = -(int(index.max()) + pad) * bs
+    u_hi = -(int(index.min()) - pad) * bs
     U = index.size
     out = np.zeros((offs.size, U, U), dtype=complex)
     needed = [h for h in (1, -1) if np.any((offs >= 0) if h == 1 else (offs < 0))]

@@ -293,11 +293,26 @@ def quasi_receptance_blocks(
     if isinstance(track, SupercellTrack):
         from .supercell_moving import supercell_receptance_block
 
-        if method == "residues":
-            raise InputError("solver.method = \"residues\" is not available for a super-cell track yet: use "
-                             "\"auto\" or \"quadrature\" (the wavenumber quadrature over the super-cell)")
-        return [supercell_receptance_block(track, speed, sg, rows, cols, offsets, rtol=s.rtol,
-                                           extra_segments=s.extra_segments) for sg in sigmas]
+        if method == "quadrature":
+            return [supercell_receptance_block(track, speed, sg, rows, cols, offsets, rtol=s.rtol,
+                                               extra_segments=s.extra_segments) for sg in sigmas]
+        from ._supercell_residues import residue_block as cell_residue_block
+        from .supercell_moving import check_supercell_speed
+
+        c = check_supercell_speed(track, speed)
+        out = []
+        for sg in sigmas:
+            block = cell_residue_block(track, c, sg, rows, cols, offsets, extra_zones=s.extra_segments,
+                                       rtol=min(s.rtol, 1e-10), guard=s.guard_on(c))
+            if block is None:
+                issue(f"super-cell moving-load receptances at {c:g} m/s, sigma = {sg:.6g}: the Floquet poles found "
+                      "do not pass the completeness guard (argument-principle count per zone); the block was "
+                      "computed by the wavenumber quadrature instead (slower, same quantity)",
+                      ReceptanceFallbackWarning, stacklevel=3)
+                block = supercell_receptance_block(track, c, sg, rows, cols, offsets, rtol=s.rtol,
+                                                   extra_segments=s.extra_segments)
+            out.append(block)
+        return out
     method = block_method(track, method)
     if method == "residues":
         return residue_blocks(track, speed, sigmas, rows, cols, offsets, rtol=min(s.rtol, 1e-10),

@@ -1,0 +1,112 @@
+"""The residue method on super-cell tracks: its poles, its guard and its blocks against the wavenumber quadrature."""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+
+import numpy as np
+import pytest
+
+import fourail
+from fourail.components.supercell import RailDamper, Supercell, SupercellTrack
+from fourail.receptance._pole_search import floquet_poles
+from fourail.receptance._supercell_floquet import CellBranch, CellProblem
+from fourail.receptance._supercell_poles import cell_poles, zone_edges, zone_excess, zone_heights
+from fourail.receptance._supercell_residues import residue_block
+from fourail.receptance.supercell_moving import supercell_receptance_block
+
+OFFSETS = [0.0, 0.2, -0.4, 1.5, -2.5]
+
+
+def _hanging(damping: str) -> SupercellTrack:
+    """A hanging sleeper (ballast 5 kN/m) in five and a tuned damper (3 kg, 1 kHz, loss factor 0.35) in bay 0."""
+    track = fourail.paper_track(damping=damping)
+    hang = dataclasses.replace(track.support, ballast=fourail.Spring(stiffness=5e3, loss_factor=1.0))
+    damper = RailDamper.tuned(position=0.3, mass=3.0, tuned_frequency=1000.0, loss_factor=0.35)
+    return SupercellTrack(track=track, cell=Supercell(bays=5, supports=((0, hang),), dampers=(damper,)))
+
+
+@pytest.mark.parametrize("damping", ["constant", "viscous", "hysteretic", "causal"])
+@pytest.mark.parametrize("sigma", [0.0, 0.3])
+def test_a_one_bay_super_cell_has_the_periodic_poles(damping, sigma):
+    """S = 1 without dampers: the zeros of the super-cell's determinant are the periodic track's Floquet poles
+    (`_floquet`, a formulation of its own) to 1e-12, none missing, none extra (upper half plane, 20 zones each
+    side; the hysteretic law on its branch for omega > 0)."""
+    track = fourail.paper_track(damping=damping)
+    cell = SupercellTrack(track=track)
+    sign = 1 if damping == "hysteretic" else 0
+    rng = (-20 * track.beta0, 20 * track.beta0)
+    ref = floquet_poles(track, 40.0, sigma, rng, sign, 1)
+    got = cell_poles(CellProblem(cell, 40.0, sigma), CellBranch(cell, sign), rng, 1)
+    assert got.complete and got.zeros.size == ref.size
+    assert np.max(np.abs(got.zeros - ref)) <= 1e-12 * np.max(np.abs(ref))
+
+
+def test_the_guard_sees_a_zero_left_out():
+    """With one zero of a zone removed, the zone's count (argument principle, the others divided out) is one
+    above the zeros given, the other zones' zero."""
+    cell = _hanging("hysteretic")
+    pr, br = CellProblem(cell, 40.0, 0.3), CellBranch(cell, 1)
+    lo, hi = -60 * pr.bs, -2 * pr.bs
+    found = cell_poles(pr, br, (lo, hi), 1)
+    assert found.complete
+    z = found.zeros
+    drop = int(np.argmin(np.abs(z - (-30 * pr.bs + 0.5j))))
+    rest = np.delete(z, drop)
+    edges = zone_edges(pr, lo, hi, rest)
+    excess = zone_excess(pr, br, edges, zone_heights(pr, edges, rest), 1, rest)
+    k = int(np.searchsorted(edges, z[drop].real)) - 1
+    assert excess[k] == 1 and np.count_nonzero(excess) == 1
+
+
+def test_a_resonance_shared_by_identical_sleepers_is_summed_by_a_circle():
+    """At 10 m/s the four ordinary sleepers' common resonance lies 27 rad/m below the axis, where the rail couples
+    them by exp(-27 L): its four zeros are one near-quadruple zero, summed by one circle whose winding is 4."""
+    cell = _hanging("hysteretic")
+    pr, br = CellProblem(cell, 10.0, 0.3), CellBranch(cell, 1)
+    poles = cell_poles(pr, br, (-300.0, 0.0), -1)
+    assert poles.complete
+    assert poles.counts.tolist() == [4]
+    centre = pr.omega_to_u(br.resonances())
+    assert np.min(np.abs(centre - poles.centres[0])) < 1e-9
+
+
+@pytest.mark.parametrize("damping, speed, sigma", [
+    ("hysteretic", 40.0, 0.3), ("causal", 40.0, 0.5),
+    pytest.param("hysteretic", 10.0, 0.0, marks=pytest.mark.slow),
+    pytest.param("hysteretic", 80.0, 0.5, marks=pytest.mark.slow),
+    pytest.param("constant", 10.0, 0.3, marks=pytest.mark.slow),
+    pytest.param("viscous", 80.0, 0.0, marks=pytest.mark.slow),
+    pytest.param("viscous", 10.0, 0.5, marks=pytest.mark.slow),
+    pytest.param("causal", 10.0, 0.0, marks=pytest.mark.slow),
+    pytest.param("causal", 80.0, 0.3, marks=pytest.mark.slow),
+])
+def test_residue_blocks_agree_with_the_quadrature(damping, speed, sigma):
+    """Hanging sleeper and damper, 13 harmonics, offsets on both sides of the load: residues (240 zones) and the
+    quadrature (240 segments, rtol 1e-10: 2.3e-9 from its converged value) agree within 1e-8 of max|E| (measured
+    1e-12 to 4e-9, the largest at d = 0, where both truncations are slowest)."""
+    cell = _hanging(damping)
+    rows = np.arange(-6, 7)
+    ref = supercell_receptance_block(cell, speed, sigma, rows, offsets=OFFSETS, rtol=1e-10, extra_segments=240)
+    got = residue_block(cell, speed, sigma, rows, offsets=OFFSETS, extra_zones=240)
+    assert got is not None
+    assert np.max(np.abs(got - ref)) <= 1e-8 * np.max(np.abs(ref))
+
+
+def test_the_quasi_receptance_block_of_a_super_cell_is_the_residues_by_default():
+    """`quasi_receptance_block` on a super-cell: "auto" and "residues" give the residue block, "quadrature" the
+    quadrature's, within 1e-8 of each other at d = 0.2 m (40 m/s)."""
+    from fourail.receptance import quasi_receptance_block
+    from fourail.settings import SolverSettings
+
+    cell = _hanging("hysteretic")
+    rows = np.arange(-4, 5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no fallback to the quadrature
+        auto = quasi_receptance_block(cell, 40.0, 0.2, rows, offsets=[0.2])
+    res = quasi_receptance_block(cell, 40.0, 0.2, rows, offsets=[0.2], settings=SolverSettings(method="residues"))
+    quad = quasi_receptance_block(cell, 40.0, 0.2, rows, offsets=[0.2],
+                                  settings=SolverSettings(method="quadrature", rtol=1e-10))
+    assert np.array_equal(auto, res)
+    assert np.max(np.abs(res - quad)) <= 1e-8 * np.max(np.abs(quad))
