@@ -260,7 +260,9 @@ class CellProblem:
 
 def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,
            known: np.ndarray | None = None) -> np.ndarray:
-    """Refine seeds `u` [rad/m] to zeros of ``F`` (central difference for ``F'``); seeds still moving are dropped.
+    """Refine seeds `u` [rad/m] to zeros of ``F``; seeds still moving are dropped. ``F'`` by a forward difference,
+    refreshed on the first two steps and every second after (a quasi-Newton iteration: the zeros are those of
+    ``F``, located to its rounding).
 
     `known`: zeros divided out (``F / prod (u - z)``, each seed seeing those within two zones of it), so that
     seeds drawn to them find the others."""
@@ -273,23 +275,28 @@ def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,
     cap = 0.25 * bs
     done = []
     last = np.full(u.size, np.inf)
-    # F grows like exp(2 S_L |Im u|) off the axis: Newton on F exp(2 i S_L s u) (s the seed's half plane, fixed
-    # per seed: the same zeros), whose linearisation holds over the zone's width
+    # F grows like exp(2 S_L |Im u|) off the axis: `F` is normalised for the seed's half plane (fixed per seed:
+    # the same zeros), whose linearisation then holds over the zone's width
     grow = np.where(u.imag >= 0, 1.0, -1.0)
+    dF = np.zeros(u.size, complex)
     for it in range(iters):
         n = u.size
         if n == 0:
             break
-        vals = pr.F(br, np.concatenate([u, u + h, u - h]), np.tile(grow, 3))
-        F0, Fp, Fm = vals[:n], vals[n:2 * n], vals[2 * n:]
+        if it < 2 or it % 2 == 0:
+            vals = pr.F(br, np.concatenate([u, u + h]), np.tile(grow, 2))
+            F0 = vals[:n]
+            dF = (vals[n:] - F0) / h
+        else:
+            F0 = pr.F(br, u, grow)
         with np.errstate(all="ignore"):
-            dlog = (Fp - Fm) / (2.0 * h * F0)
+            dlog = dF / F0
             if near is not None:
                 dlog = dlog - np.sum(np.where(near, 1.0 / (u[:, None] - known[None, :]), 0.0), axis=1)
             step = 1.0 / dlog
         a = np.abs(step)
         ok = np.isfinite(a)
-        u, step, a, last, grow = u[ok], step[ok], a[ok], last[ok], grow[ok]
+        u, step, a, last, grow, dF = u[ok], step[ok], a[ok], last[ok], grow[ok], dF[ok]
         if near is not None:
             near = near[ok]
         big = a > cap
@@ -297,12 +304,12 @@ def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,
         u = u - step
         conv = a < 1e-12 * (1.0 + np.abs(u))
         done.append(u[conv])
-        u, last, grow = u[~conv], a[~conv], grow[~conv]
+        u, last, grow, dF = u[~conv], a[~conv], grow[~conv], dF[~conv]
         if near is not None:
             near = near[~conv]
         if it in (2, 6, 12):
             keep = unique_index(u, 1e-6 * bs)
-            u, last, grow = u[keep], last[keep], grow[keep]
+            u, last, grow, dF = u[keep], last[keep], grow[keep], dF[keep]
             if near is not None:
                 near = near[keep]
     if u.size:  # limited by the rounding noise of F: tiny last step

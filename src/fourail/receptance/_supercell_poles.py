@@ -37,11 +37,11 @@ from ._supercell_floquet import CellBranch, CellProblem, newton
 __all__ = ["CellPoles", "cell_poles", "guarded", "zone_edges", "zone_heights", "zone_excess", "complete"]
 
 _EDGE_SHIFT = 0.0137
-_SIDE_POINTS = 9
+_SIDE_POINTS = 7
 _MAX_ROUNDS = 16
 _NEAR_ZONES = 2
-_PHASE_STEP = 1.0
-_LOG_JUMP = 1.0
+_PHASE_STEP = 1.2
+_LOG_JUMP = 3.0
 
 
 def zone_edges(pr: CellProblem, lo: float, hi: float, roots: np.ndarray) -> np.ndarray:
