@@ -26,7 +26,7 @@ law is (everywhere for constant and viscous damping, on each branch for
 hysteretic damping, above the axis for causal damping). For ``S = 1`` without
 dampers its zeros are those of ``P`` of `_floquet`.
 
-Seeds: the super-cell's Floquet wavenumbers (`supercell._Chain`) at two real
+Seeds: the super-cell's Floquet wavenumbers (`_supercell_chain.Chain`) at two real
 frequencies per zone of width ``b_S``, rings around the elements' resonances
 (``D_p = 0``) and the moving-load poles of the equivalent continuously
 supported rail near ``omega = 0``; Newton's method with a central difference
@@ -41,9 +41,10 @@ import math
 import numpy as np
 
 from ..components.supercell import SupercellTrack
-from ._beam import BeamProperties, partial_fractions
+from ._beam import partial_fractions
 from ._floquet import Branch
 from ._pole_search import unique_index
+from ._supercell_chain import Chain
 
 __all__ = ["CellBranch", "CellProblem", "newton"]
 
@@ -128,6 +129,14 @@ class CellBranch:
         return np.array(out)
 
 
+def _bounded_fraction(z: np.ndarray, d0: np.ndarray, period: float) -> np.ndarray:
+    """``e^{i z d0}/(1 - e^{i z S_L})`` ``(n, D)`` for ``z`` ``(n, 1)``, as ``-e^{i z (d0 - S_L)}/(1 - e^{-i z S_L})``
+    where ``Im z < 0`` (``0 <= d0 < S_L``: every exponential below 1)."""
+    low = (z.imag < 0).astype(float)
+    sign = 1.0 - 2.0 * low
+    return sign * np.exp(1j * z * (d0 - low * period)) / (1.0 - np.exp(1j * sign * z * period))
+
+
 class CellProblem:
     """The super-cell block problem at one speed and ``sigma`` (in units of ``Omega_S``)."""
 
@@ -177,10 +186,8 @@ class CellProblem:
             # fraction in the form whose exponentials stay below 1 (numerator and denominator times exp(-i z S_L)
             # where Im z < 0: the other form overflows far from the axis)
             bu, bv = b - u[:, None], -(b + u[:, None])  # first: e^{i bu d0}/(1 - e^{i bu L}); second: bv likewise
-            e1, e2 = (bu.imag < 0).astype(float), (bv.imag < 0).astype(float)
             with np.errstate(all="ignore"):
-                first = (1.0 - 2.0 * e1) * np.exp(1j * bu * (d0 - e1 * Lam)) / (1.0 - np.exp(1j * (1.0 - 2.0 * e1) * bu * Lam))
-                second = (1.0 - 2.0 * e2) * np.exp(1j * bv * (d0 - e2 * Lam)) / (1.0 - np.exp(1j * (1.0 - 2.0 * e2) * bv * Lam))
+                first, second = (_bounded_fraction(z, d0, Lam) for z in (bu, bv))
             total = total + (np.asarray(c_r)[..., None] * (0.5j * Lam / b)) * (first - second)
             with np.errstate(all="ignore"):  # far down the legs (which need G only) cos(b S_L) overflows
                 Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
@@ -209,8 +216,6 @@ class CellProblem:
 
     def seeds(self, br: CellBranch, zones: np.ndarray, half: int = 0) -> np.ndarray:
         """Newton seeds in `zones` (``u`` near ``n b_S``), in half plane `half` if +-1."""
-        from .supercell import _Chain
-
         bs = self.bs
         lo, hi = (zones.min() - 0.5) * bs, (zones.max() + 0.5) * bs
         uc = np.concatenate([zones - 0.25, zones + 0.25]) * bs
@@ -221,7 +226,7 @@ class CellProblem:
             base = dataclasses.replace(track.track, damping=dataclasses.replace(track.damping, kind="constant"))
             track = dataclasses.replace(track, track=base)
         with np.errstate(all="ignore"):
-            lam = np.linalg.eigvals(_Chain(track, om).x)  # (n, 2), |lambda| < 1: decaying to the right
+            lam = np.linalg.eigvals(Chain(track, om).x)  # (n, 2), |lambda| < 1: decaying to the right
         if br.kind == "hysteretic" and np.ndim(br.sign) == 0 and br.sign < 0:
             lam = np.conj(lam)
         q = -1j * np.log(lam + 0j) / self.period  # e^{i q S_L} = lambda, Im q > 0

@@ -3,8 +3,8 @@
 `cell_poles`: Newton's method from the seeds of `CellProblem.seeds`; the seeds of a
 zone with fewer than two zeros in a half plane (one per right- or left-decaying
 wave) again with the zeros found divided out (two complex waves in a stop band
-draw each other's seeds); the clusters at resonances shared by several elements (`_clusters`); then the guard,
-per half plane.
+draw each other's seeds); the clusters at resonances shared by several elements
+(`_clusters`); then the guard, per half plane.
 
 Each zone ``[e_i, e_{i+1})`` of width ``b_S`` (edges at ``(n - 1/2 + 0.0137)
 b_S``, moved off the zeros found) and the rectangle from the real axis to
@@ -16,21 +16,21 @@ height from its own zeros, as tall rectangles beside the causal law's arms, at
 number of ``F / prod (u - z_j)`` along its sides, the product over the zeros
 found within two zones of it (which leaves its phase smooth where every zero
 is found): the winding is zero where the zone is complete. The phase is
-followed from nine points per side, intervals with a phase step above 1 rad
-or ``ln |.|`` changing by more than 1 halved, down to ``2^-16`` of a side. A
-zone that disagrees is searched again from a 6 x 10 grid of seeds (heights geometric from ``5e-3 b_S`` to ``Y``) with every
-zero found divided out (`_supercell_floquet.newton`), twice at most.
+followed from seven points per side, intervals with a phase step above 1.2
+rad or ``ln |.|`` changing by more than 3 halved, down to ``2^-16`` of a side.
+A zone that disagrees is searched again from a 6 x 10 grid of seeds (heights
+geometric from ``5e-3 b_S`` to ``Y``) with every zero found divided out
+(`_supercell_floquet.newton`), twice at most.
 """
 
 from __future__ import annotations
-
-import numpy as np
 
 import dataclasses
 import math
 from dataclasses import dataclass
 
-from ..components.supercell import SupercellTrack
+import numpy as np
+
 from ._pole_search import unique_index
 from ._supercell_floquet import CellBranch, CellProblem, newton
 

@@ -20,7 +20,7 @@ Where the law is not analytic in the half plane (hysteretic damping: a jump at
 ``omega = 0``, ``u_0 = sigma b_S``; causal damping below the axis) the
 construction of the periodic track (`_residues`) carries over: the real
 interval ``[u_a, u_b]`` around ``u_0`` by the super-cell quadrature
-(`supercell_moving.integrate_panels`), each side closed by the residues of its
+(`_supercell_quadrature.integrate_panels`), each side closed by the residues of its
 branch and a leg (`_contour.legs`) at ``u_a`` or ``u_b``, placed away from the
 poles (`_contour.leg_position`), on which ``f`` is summed in full:
 ``diag(H) - (1/S_L) R^T diag(N) M~^{-1} Y``. Units: ``u`` [rad/m], receptances
@@ -40,6 +40,7 @@ from ._contour import free_poles, leg_position, legs
 from ._kernel import BlockSpec, pole_window
 from ._supercell_floquet import CellBranch, CellProblem
 from ._supercell_poles import CIRCLE_NODES, cell_poles, guarded
+from ._supercell_quadrature import Cell, integrate_panels, interval_panels
 
 __all__ = ["cell_residues", "residue_block"]
 
@@ -122,8 +123,6 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
                   extra_zones: int | None = None, rtol: float = 1e-8, guard: bool = True):
     """Block ``(len(offsets), len(rows), len(cols))`` [m/N] of a super-cell track by residues, or None where the
     guard finds a zone incomplete."""
-    from .supercell_moving import integrate_panels, interval_panels, _Cell
-
     spec = BlockSpec.build(track.track, speed, sigma, rows, cols, offsets)
     pr = CellProblem(track, speed, spec.sigma)
     kind = track.damping.kind
@@ -193,7 +192,7 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
     for t, d in enumerate(offs):
         out[t] *= np.exp(1j * index * bs * d)[:, None]
     if real_u is not None:
-        cell = _Cell.of(track)
+        cell = Cell.of(track)
         lo, hi, seg = interval_panels(*real_u, spec.sigma, bs)
         window = pole_window(track.track, (np.max(np.abs(index)) + 3) * bs * c, beta0=bs)
         part_spec = dataclasses.replace(spec, offsets=offs[closed])
