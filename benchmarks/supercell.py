@@ -7,9 +7,9 @@ A paper track with one hanging sleeper (ballast 5 kN/m) in five and a damper (3 
   frequencies per band, 29 positions (target: <= 3 s), and the periodic track's;
 - one paper wheel at 40 m/s, smooth rail, over the same frequency range as the
   periodic solve of K harmonics of c/L (``K S`` harmonics of c/S_L; the issue's
-  target: K = 50 within 10x the periodic solve): the super-cell by the wavenumber
-  quadrature (the only method on super-cells), the periodic track by the residue
-  method (default) and by the quadrature;
+  target: K = 50 within 10x the periodic solve): the super-cell by its residue
+  method (default) and by its wavenumber quadrature, the periodic track by the
+  residue method (default) and by the quadrature;
 - the pass energies (rail, every sleeper, ballast) of that solve, 50 Hz - 1 kHz.
 
 Median of several runs, one BLAS thread. Run from the repository root:
@@ -55,13 +55,16 @@ def main() -> None:
     print(f"decay rates, periodic paper track:          {t_plain:.3f} s")
     print(f"ratio super-cell / periodic:                {t_cell / t_plain:.2f}")
     quad = fourail.SolverSettings(method="quadrature", extra_segments=24)
+    cell_quad = fourail.SolverSettings(method="quadrature")
     for K in args.K:
         t_res = median_time(lambda: _solve(track, K), args.repeat)[0]
         t_quad = median_time(lambda: _solve(track, K, quad), args.repeat)[0]
-        t_sc = median_time(lambda: _solve(cell, 5 * K), 1)[0]
-        print(f"solve, K = {K} (super-cell: {5 * K} harmonics of c/S_L): super-cell {t_sc:.2f} s, periodic "
-              f"residues {t_res:.3f} s (ratio {t_sc / t_res:.0f}; target 10), periodic quadrature {t_quad:.3f} s "
-              f"(ratio {t_sc / t_quad:.1f})")
+        t_sc = median_time(lambda: _solve(cell, 5 * K), args.repeat)[0]
+        t_scq = median_time(lambda: _solve(cell, 5 * K, cell_quad), 1)[0]
+        print(f"solve, K = {K} (super-cell: {5 * K} harmonics of c/S_L): super-cell residues {t_sc:.2f} s, its "
+              f"quadrature {t_scq:.2f} s (ratio {t_scq / t_sc:.1f}); periodic residues {t_res:.3f} s (ratio "
+              f"{t_sc / t_res:.0f}; target 10: {'met' if t_sc <= 10 * t_res else 'NOT met'}), periodic quadrature "
+              f"{t_quad:.3f} s (ratio {t_sc / t_quad:.1f})")
     res = _solve(cell, 5 * args.K[0])
     bands = list(range(17, 31))
     t_pe = median_time(lambda: pass_energies(cell, res, bands), args.repeat)[0]

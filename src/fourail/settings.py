@@ -37,8 +37,9 @@ class SolverSettings:
         default (24 for the quadrature; ``max(20, ceil(500 m/s / c))`` for the residues, doubled while the
         remainder exceeds 1e-8 of the block).
     method : {"auto", "residues", "quadrature"}
-        Moving-load receptance blocks by Floquet-pole residues (pad/sleeper/ballast supports), by the
-        reference wavenumber quadrature (any support), or ``"auto"``: residues where they apply.
+        Moving-load receptance blocks by Floquet-pole residues (pad/sleeper/ballast supports, super-cells
+        included), by the reference wavenumber quadrature (any support), or ``"auto"``: residues where they
+        apply.
     guard : {"auto", "always", "never"}
         The completeness guard of the residue method (an argument-principle count of the poles per zone):
         on every block (default; 11-15 % of a one-wheel solve with hysteretic damping, 16-25 % with

@@ -15,7 +15,8 @@ Public modules:
   support).
 * `fourail.receptance.supercell_moving` -- moving harmonic load on a
   super-cell track: quasi-receptances in harmonics of ``c/S_L`` by
-  wavenumber quadrature (theory Section 11).
+  wavenumber quadrature (the reference; theory Section 11; the residue
+  method on super-cells is `quasi_receptance_block`'s default).
 * `fourail.receptance.fields` -- moving-load blocks contracted with load
   amplitudes at many offsets (the response field around passing wheels).
 * `fourail.receptance.passage` -- moving loads seen from the fixed track:
@@ -29,7 +30,10 @@ Private modules: `_bay`, `_loaded_bay` (stationary); `_kernel`,
 (reference method); `_floquet`, `_pole_search`, `_completeness`, `_contour`,
 `_residue_sums`, `_residues` (residue method); `_beam` (free rail and its
 lattice sums); `_phased_lattice` (lattice sums with phases over a
-super-cell); `_foundation` (Winkler foundations). Derivations:
+super-cell); `_supercell_chain` (a super-cell's chain of segments);
+`_supercell_quadrature` (its wavenumber quadrature); `_supercell_floquet`,
+`_supercell_poles`, `_supercell_residues` (its residue method);
+`_foundation` (Winkler foundations). Derivations:
 ``docs/theory.md`` Sections 2-4, 7 and 11.
 """
 

@@ -23,8 +23,10 @@ interval ``[u_a, u_b]`` around ``u_0`` by the super-cell quadrature
 (`_supercell_quadrature.integrate_panels`), each side closed by the residues of its
 branch and a leg (`_contour.legs`) at ``u_a`` or ``u_b``, placed away from the
 poles (`_contour.leg_position`), on which ``f`` is summed in full:
-``diag(H) - (1/S_L) R^T diag(N) M~^{-1} Y``. Units: ``u`` [rad/m], receptances
-[m/N].
+``diag(H) - (1/S_L) R^T diag(N) M~^{-1} Y``. With real time responses at
+``sigma = 0, 1/2`` the zeros right of ``sigma b_S`` (and branch -1's) are the
+images ``2 sigma b_S - conj(u)`` of those left of it, which alone are searched
+and counted. Units: ``u`` [rad/m], receptances [m/N].
 """
 
 from __future__ import annotations
@@ -38,8 +40,9 @@ from ..components.supercell import SupercellTrack
 from ._beam import receptance
 from ._contour import free_poles, leg_position, legs
 from ._kernel import BlockSpec, pole_window
+from ._pole_search import unique_index
 from ._supercell_floquet import CellBranch, CellProblem
-from ._supercell_poles import CIRCLE_NODES, cell_poles, guarded
+from ._supercell_poles import CIRCLE_NODES, CellPoles, cell_poles, guarded
 from ._supercell_quadrature import Cell, integrate_panels, interval_panels
 
 __all__ = ["cell_residues", "residue_block"]
@@ -112,6 +115,25 @@ def _leg_part(pr: CellProblem, br: CellBranch, u: np.ndarray, w: np.ndarray, h: 
     return out
 
 
+def _image(poles: CellPoles, shift: float) -> CellPoles:
+    """The zeros and clusters at ``shift - conj(u)`` (sorted)."""
+    z = shift - np.conj(poles.zeros)
+    order = np.argsort(z.real)
+    return dataclasses.replace(poles, zeros=z[order], centres=shift - np.conj(poles.centres))
+
+
+def _with_image(poles: CellPoles, shift: float) -> CellPoles:
+    """`poles` and their images (`_image`), those on the mirror line once."""
+    im = _image(poles, shift)
+    z = np.concatenate([poles.zeros, im.zeros])
+    z = np.sort_complex(z[unique_index(z, 1e-9 * (1.0 + np.max(np.abs(z), initial=0.0)))])
+    c = np.concatenate([poles.centres, im.centres])
+    keep = unique_index(c, 1e-9 * (1.0 + np.max(np.abs(c), initial=0.0)))
+    return dataclasses.replace(poles, zeros=z, centres=c[keep],
+                               counts=np.concatenate([poles.counts, im.counts])[keep],
+                               radii=np.concatenate([poles.radii, im.radii])[keep])
+
+
 def _shim(pr: CellProblem):
     """`pr` under the names `_contour.free_poles` reads (``sigma``, ``W0``, ``c``, ``b0``)."""
     class _P:
@@ -148,32 +170,45 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * bs, deepest)))
         near_k = index[np.abs(index * bs + u0) < a_max + 2.5]
         shim = _shim(pr)
+    # real time responses at sigma = 0, 1/2: the zeros (and branch -1's of branch +1's) are the images
+    # u -> 2 sigma b_S - conj(u) of those left of sigma b_S, which are the only ones searched and counted
+    shift = 2.0 * spec.sigma * bs
+    mirror = track.damping.real_time and spec.sigma in (0.0, 0.5)
+    lo_m = min(u_lo, shift - u_hi) if mirror else u_lo
     real_u, closed = None, np.zeros(offs.size, bool)  # the offsets whose closure has legs (and the real interval)
     for h in needed:
         sel = np.flatnonzero((offs >= 0) if h == 1 else (offs < 0))
         d = offs[sel]
         if not legged or (kind == "causal" and h == 1):
-            poles = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
+            if mirror:
+                poles = cell_poles(pr, br_p, (lo_m, spec.sigma * bs + 0.01 * bs), h, guard)
+                poles = _with_image(poles, shift).within(u_lo, u_hi)
+            else:
+                poles = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
             if not poles.complete:
                 return None
             out[sel] += _pole_part(pr, br_p, poles.zeros, h, index, d)
             out[sel] += _leg_part(pr, br_p, *poles.circle(h), h, index, d)
             continue
-        pl = cell_poles(pr, br_p, (u_lo, u0 - a_min + _MARGIN), h, False)
-        pm = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u_hi), h, False)
+        pl = cell_poles(pr, br_p, (lo_m, u0 - a_min + _MARGIN), h, False)
+        pm = _image(pl, shift) if mirror else cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u_hi), h, False)
         left, right = pl.zeros, pm.zeros
         if real_u is None:  # the legs of both half planes at the same abscissae (one real interval)
             near_l = cell_poles(pr, br_p, (u0 - a_max - _MARGIN, u0 - a_min + _MARGIN), -h, False).zeros
-            near_r = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u0 + a_max + _MARGIN), -h, False).zeros
             ua = leg_position(np.concatenate([left, near_l, free_poles(shim, br_p.rail, near_k)]),
                               u0 - a_max, u0 - a_min, "hi")
-            ub = leg_position(np.concatenate([right, near_r, free_poles(shim, br_m.rail, near_k)]),
-                              u0 + a_min, u0 + a_max, "lo")
+            if mirror:
+                ub = shift - ua
+            else:
+                near_r = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u0 + a_max + _MARGIN), -h, False).zeros
+                ub = leg_position(np.concatenate([right, near_r, free_poles(shim, br_m.rail, near_k)]),
+                                  u0 + a_min, u0 + a_max, "lo")
             real_u = (ua, ub)
         ua, ub = real_u
         closed[sel] = True
         if guard:  # each side's residue range only (the arms' poles of causal damping lie on Re u = u0)
-            pl, pm = guarded(pr, br_p, pl, u_lo, ua, [h]), guarded(pr, br_m, pm, ub, u_hi, [h])
+            pl = guarded(pr, br_p, pl, lo_m, ua, [h])
+            pm = _image(pl, shift) if mirror else guarded(pr, br_m, pm, ub, u_hi, [h])
             if not (pl.complete and pm.complete):
                 return None
             left = np.concatenate([pl.zeros, left[left.real >= ua]])

@@ -231,8 +231,10 @@ def quasi_receptance_block(
     ----------
     track : Track or SupercellTrack
         A super-cell track (supports and dampers repeating every ``S_L``) is
-        evaluated by `fourail.receptance.supercell_moving.supercell_receptance_block`,
-        with ``L`` replaced by ``S_L`` below.
+        evaluated by its residue method (``docs/theory.md`` Section 11) or, with
+        ``method = "quadrature"`` or where its guard fails, by
+        `fourail.receptance.supercell_moving.supercell_receptance_block`, with
+        ``L`` replaced by ``S_L`` below.
     speed : float
         Load speed ``c`` [m/s], `MIN_SPEED` ``<= c <`` the critical speed.
     sigma : float
