@@ -146,6 +146,7 @@ class CellProblem:
         self.period = track.length
         self.bs = 2.0 * math.pi / self.period
         self.Ws = self.bs * self.c
+        self.b0, self.W0 = self.bs, self.Ws  # the names of `_floquet.Problem` (`_contour.free_poles` reads them)
         self.x = track.element_positions
         delta = (self.x[:, None] - self.x[None, :]).ravel()
         uniq, back = np.unique(delta, return_inverse=True)

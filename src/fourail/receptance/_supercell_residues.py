@@ -134,13 +134,6 @@ def _with_image(poles: CellPoles, shift: float) -> CellPoles:
                                radii=np.concatenate([poles.radii, im.radii])[keep])
 
 
-def _shim(pr: CellProblem):
-    """`pr` under the names `_contour.free_poles` reads (``sigma``, ``W0``, ``c``, ``b0``)."""
-    class _P:
-        sigma, W0, c, b0 = pr.sigma, pr.Ws, pr.c, pr.bs
-    return _P
-
-
 def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=None, offsets=(0.0,), *,
                   extra_zones: int | None = None, rtol: float = 1e-8, guard: bool = True):
     """Block ``(len(offsets), len(rows), len(cols))`` [m/N] of a super-cell track by residues, or None where the
@@ -169,7 +162,6 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         deepest = 4.0 * float(np.max(np.abs(pr.omega_to_u(br_p.rail.arm_poles()).imag), initial=0.0))
         t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * bs, deepest)))
         near_k = index[np.abs(index * bs + u0) < a_max + 2.5]
-        shim = _shim(pr)
     # real time responses at sigma = 0, 1/2: the zeros (and branch -1's of branch +1's) are the images
     # u -> 2 sigma b_S - conj(u) of those left of sigma b_S, which are the only ones searched and counted
     shift = 2.0 * spec.sigma * bs
@@ -195,13 +187,13 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         left, right = pl.zeros, pm.zeros
         if real_u is None:  # the legs of both half planes at the same abscissae (one real interval)
             near_l = cell_poles(pr, br_p, (u0 - a_max - _MARGIN, u0 - a_min + _MARGIN), -h, False).zeros
-            ua = leg_position(np.concatenate([left, near_l, free_poles(shim, br_p.rail, near_k)]),
+            ua = leg_position(np.concatenate([left, near_l, free_poles(pr, br_p.rail, near_k)]),
                               u0 - a_max, u0 - a_min, "hi")
             if mirror:
                 ub = shift - ua
             else:
                 near_r = cell_poles(pr, br_m, (u0 + a_min - _MARGIN, u0 + a_max + _MARGIN), -h, False).zeros
-                ub = leg_position(np.concatenate([right, near_r, free_poles(shim, br_m.rail, near_k)]),
+                ub = leg_position(np.concatenate([right, near_r, free_poles(pr, br_m.rail, near_k)]),
                                   u0 + a_min, u0 + a_max, "lo")
             real_u = (ua, ub)
         ua, ub = real_u
