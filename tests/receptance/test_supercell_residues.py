@@ -110,3 +110,46 @@ def test_the_quasi_receptance_block_of_a_super_cell_is_the_residues_by_default()
                                   settings=SolverSettings(method="quadrature", rtol=1e-10))
     assert np.array_equal(auto, res)
     assert np.max(np.abs(res - quad)) <= 1e-8 * np.max(np.abs(quad))
+
+
+def _random_supercell(rng) -> SupercellTrack:
+    """A random super-cell: damping law, rail theory, 2/3/5 bays, some sleepers with their own pad and ballast,
+    uneven bays or not, up to two dampers anywhere in it."""
+    base = fourail.paper_track(damping=str(rng.choice(["hysteretic", "constant", "viscous", "causal"])))
+    if rng.random() < 0.5:
+        base = dataclasses.replace(base, rail=dataclasses.replace(base.rail, theory="timoshenko"))
+    S = int(rng.choice([2, 3, 5]))
+    own = []
+    for j in rng.choice(S, size=int(rng.integers(0, S)), replace=False):
+        own.append((int(j), dataclasses.replace(
+            base.support,
+            pad=fourail.Spring(stiffness=float(10 ** rng.uniform(7.5, 9)), loss_factor=float(rng.uniform(0.05, 0.5))),
+            ballast=fourail.Spring(stiffness=float(10 ** rng.uniform(3.5, 8.5)),
+                                   loss_factor=float(rng.uniform(0.2, 1.0))))))
+    spacings = tuple(float(v) for v in rng.uniform(0.5, 0.75, S)) if rng.random() < 0.4 else None
+    length = sum(spacings) if spacings else 0.6 * S
+    dampers = tuple(RailDamper.tuned(position=float(rng.uniform(0, length)), mass=float(rng.uniform(1, 8)),
+                                     tuned_frequency=float(rng.uniform(200, 3000)),
+                                     loss_factor=float(rng.uniform(0.05, 0.5))) for _ in range(int(rng.integers(0, 3))))
+    return SupercellTrack(track=base, cell=Supercell(bays=S, spacings=spacings, supports=tuple(own), dampers=dampers))
+
+
+@pytest.mark.slow
+def test_random_super_cell_tracks_match_the_quadrature():
+    """30 random super-cells (law, theory, bays, supports, spacings, dampers), 1-200 m/s below 0.8 of the critical
+    speed, sigma 0, 1/2 or random: residues (240 zones, guarded) within 1e-8 of max|E| of the quadrature (240
+    segments, rtol 1e-10), no block left to the quadrature by the guard (measured 7e-11 to 1.4e-9)."""
+    from fourail.receptance.supercell_moving import supercell_critical_speed
+
+    rng = np.random.default_rng(20261224)
+    for _ in range(30):
+        cell = _random_supercell(rng)
+        c = float(min(10 ** rng.uniform(0, 2.3), 0.8 * supercell_critical_speed(cell)))
+        sigma = float(rng.choice([0.0, 0.5, rng.uniform(0, 1)]))
+        rows, offs = np.arange(-4, 5), [0.0, 0.3, -0.5]
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the quadrature's budget on a few hard ones
+            got = residue_block(cell, c, sigma, rows, offsets=offs, extra_zones=240)
+            ref = supercell_receptance_block(cell, c, sigma, rows, offsets=offs, rtol=1e-10, extra_segments=240)
+        assert got is not None, (cell, c, sigma)
+        assert np.max(np.abs(got - ref)) <= 1e-8 * np.max(np.abs(ref)), (cell, c, sigma)
