@@ -41,6 +41,7 @@ from ._beam import receptance
 from ._contour import free_poles, leg_position, legs
 from ._kernel import BlockSpec, pole_window
 from ._pole_search import unique_index
+from ._residues import CLUSTER_NODES
 from ._supercell_floquet import CellBranch, CellProblem
 from ._supercell_poles import CIRCLE_NODES, CellPoles, cell_poles, guarded
 from ._supercell_quadrature import Cell, integrate_panels, interval_panels
@@ -115,6 +116,19 @@ def _leg_part(pr: CellProblem, br: CellBranch, u: np.ndarray, w: np.ndarray, h: 
     return out
 
 
+def _viscous_cluster(pr: CellProblem, track: SupercellTrack, h: int):
+    """``(centre, radius, nodes, weights)`` of the circle around the viscous rail's accumulation point below the
+    axis (`_residues._viscous_cluster`: the moduli vanish at ``omega* = i omega_ref/eta``, every lattice term loses
+    its stiffness and the zeros crowd there), or None."""
+    eta = track.track.rail.loss_factor
+    if track.damping.kind != "viscous" or eta <= 0.0 or h != -1:
+        return None
+    centre = pr.omega_to_u(1j * track.damping.reference_omega / eta)
+    radius = 0.5 * abs(centre.imag)
+    ring = np.exp(2j * np.pi * np.arange(CLUSTER_NODES) / CLUSTER_NODES)
+    return centre, radius, centre + radius * ring, -1j * radius * ring / CLUSTER_NODES
+
+
 def _image(poles: CellPoles, shift: float) -> CellPoles:
     """The zeros and clusters at ``shift - conj(u)`` (sorted)."""
     z = shift - np.conj(poles.zeros)
@@ -179,7 +193,12 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
                 poles = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
             if not poles.complete:
                 return None
-            out[sel] += _pole_part(pr, br_p, poles.zeros, h, index, d)
+            zeros = poles.zeros
+            cluster = _viscous_cluster(pr, track, h)
+            if cluster is not None:  # its zeros are summed by its circle, not one by one
+                zeros = zeros[np.abs(zeros - cluster[0]) >= cluster[1]]
+                out[sel] += _leg_part(pr, br_p, cluster[2], cluster[3], h, index, d)
+            out[sel] += _pole_part(pr, br_p, zeros, h, index, d)
             out[sel] += _leg_part(pr, br_p, *poles.circle(h), h, index, d)
             continue
         pl = cell_poles(pr, br_p, (lo_m, u0 - a_min + _MARGIN), h, False)
