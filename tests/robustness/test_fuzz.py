@@ -63,7 +63,8 @@ def _options(kind: str):
         (argv, files), out = example  # out: the output folder exists beforehand
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            fuzz.run_hostile(kind, argv, files, out_folder=out, accept=fuzz.check_written)
+            limit = fuzz.GROWTH_TIME_LIMIT if kind == "growth options" else fuzz.TIME_LIMIT
+            fuzz.run_hostile(kind, argv, files, out_folder=out, accept=fuzz.check_written, timeout=limit)
     return check
 
 
