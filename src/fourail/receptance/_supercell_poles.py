@@ -15,8 +15,10 @@ height from its own zeros, as tall rectangles beside the causal law's arms, at
 (`_supercell_floquet`, normalised for the half plane ``h``) as the winding
 number of ``F / prod (u - z_j)`` along its sides, the product over the zeros
 found within two zones of it (which leaves its phase smooth where every zero
-is found): the winding is zero where the zone is complete. The phase is
-followed from seven points per side, intervals with a phase step above 1.2
+is found): the winding is zero where the zone is complete. The zones are
+counted four at a time (the rectangle of the four, as tall as the tallest),
+one by one only in a group that disagrees. The phase is followed from seven
+points per side and per zone width, intervals with a phase step above 1.2
 rad or ``ln |.|`` changing by more than 3 halved, down to ``2^-16`` of a side.
 A zone that disagrees is searched again from a 6 x 10 grid of seeds (heights
 geometric from ``5e-3 b_S`` to ``Y``) with every zero found divided out
@@ -40,6 +42,7 @@ _EDGE_SHIFT = 0.0137
 _SIDE_POINTS = 7
 _MAX_ROUNDS = 16
 _NEAR_ZONES = 2
+_GROUP = 4
 _PHASE_STEP = 1.2
 _LOG_JUMP = 3.0
 
@@ -99,10 +102,14 @@ def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y, h: int,
     # the four sides of each zone, counter-clockwise for h = 1 (clockwise for h = -1: the sign of the count)
     starts = np.stack([a + 0j, b + 0j, b + top, a + top], axis=1)  # (nz, 4)
     ends = np.stack([b + 0j, b + top, a + top, a + 0j], axis=1)
-    t0 = np.linspace(0.0, 1.0, _SIDE_POINTS)
-    zone = np.repeat(np.arange(nz), 4 * t0.size)
-    side = np.tile(np.repeat(np.arange(4), t0.size), nz)
-    t = np.tile(t0, 4 * nz)
+    # _SIDE_POINTS per zone width on the horizontal sides (a coarser start aliases the phase of a wide one)
+    across = max(_SIDE_POINTS, math.ceil(_SIDE_POINTS * float(np.max(b - a)) / pr.bs))
+    t_h, t_v = np.linspace(0.0, 1.0, across), np.linspace(0.0, 1.0, _SIDE_POINTS)
+    per = [t_h, t_v, t_h, t_v]
+    counts = np.array([v.size for v in per])
+    zone = np.repeat(np.arange(nz), counts.sum())
+    side = np.tile(np.repeat(np.arange(4), counts), nz)
+    t = np.tile(np.concatenate(per), nz)
 
     def values(zs, sd, tt):
         u = starts[zs, sd] + (ends[zs, sd] - starts[zs, sd]) * tt
@@ -150,7 +157,16 @@ def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.nd
         known = np.concatenate([mine, fixed])
         edges = zone_edges(pr, lo, hi, known)
         Y = zone_heights(pr, edges, np.concatenate([known, tall]))
-        excess = zone_excess(pr, br, edges, Y, h, known)
+        # zones counted _GROUP at a time (fewer sides to follow), one by one only in a group that disagrees
+        cut = np.r_[np.arange(0, edges.size - 1, _GROUP), edges.size - 1]
+        tops = np.maximum.reduceat(Y, cut[:-1])
+        group_excess = zone_excess(pr, br, edges[cut], tops, h, known)
+        excess = np.zeros(edges.size - 1)
+        for g_i in np.flatnonzero(group_excess != 0):
+            a, b = cut[g_i], cut[g_i + 1]
+            excess[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known)
+            if not np.any(excess[a:b] != 0):  # the group's count and its zones' disagree: search them all
+                excess[a:b] = np.inf
         bad = np.flatnonzero(excess != 0)
         if not bad.size:
             break
