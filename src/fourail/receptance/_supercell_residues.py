@@ -151,7 +151,7 @@ def _with_image(poles: CellPoles, shift: float) -> CellPoles:
 def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=None, offsets=(0.0,), *,
                   extra_zones: int | None = None, rtol: float = 1e-8, guard: bool = True):
     """Block ``(len(offsets), len(rows), len(cols))`` [m/N] of a super-cell track by residues, or None where the
-    guard finds a zone incomplete."""
+    guard finds a zone incomplete or a term is not finite."""
     spec = BlockSpec.build(track.track, speed, sigma, rows, cols, offsets)
     pr = CellProblem(track, speed, spec.sigma)
     kind = track.damping.kind
@@ -244,4 +244,6 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         part_spec = dataclasses.replace(spec, offsets=offs[closed])
         _, part = integrate_panels(cell, c, part_spec, lo, hi, seg, window, rtol, 20_000)
         out[closed] += part
+    if not np.isfinite(out).all():  # an overflowed term: evaluated by the quadrature, as a failed guard
+        return None
     return out[:, spec.ri][:, :, spec.ci]
