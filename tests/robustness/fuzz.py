@@ -36,7 +36,7 @@ SECONDS: dict[str, float] = {}
 #: Longest time an example may take [s]; beyond it the example fails as a hang.
 TIME_LIMIT = 20.0
 #: The same for `fourail growth`: its largest accepted run (``--updates`` at `fourail.growth.evolution.MAX_UPDATES`,
-#: one solve and wear step each) takes 14 s on a quiet machine and twice that on a loaded one, which is not a hang.
+#: one solve and wear step each) takes 10 s on a quiet machine and twice that on a loaded one, which is not a hang.
 GROWTH_TIME_LIMIT = 90.0
 
 # -- values ------------------------------------------------------------------------------------

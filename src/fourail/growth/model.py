@@ -126,6 +126,7 @@ class GrowthModel:
         self._raw_cache: dict = {}
         self._operators: dict = {}
         self._axles: dict = {}
+        self._load_cache: dict = {}
 
     # -- geometry ---------------------------------------------------------
     @property
@@ -244,23 +245,32 @@ class GrowthModel:
         """
         spectrum = np.zeros(self.samples, dtype=complex)
         lo, hi, rms = np.inf, -np.inf, 0.0
-        k = 2.0 * math.pi * np.fft.fftfreq(self.samples, d=self.period_length / self.samples)
         for i, t in enumerate(self.traffic):
             forces = self.to_samples(self.force_lines(i, Z))  # (M, J)
             t0 = time.perf_counter()
-            loads = np.array([w.static_load for w in t.wheels])
+            loads, groups = self._loads(i)
             lo = min(lo, float((forces.min(axis=1) / loads).min()))
             hi = max(hi, float((forces.max(axis=1) / loads).max()))
             rms = max(rms, float(np.sqrt(np.mean((forces - loads[:, None]) ** 2, axis=1)).max()))
             if self.wear.scale != 0.0:
-                for W in sorted_unique(loads):  # wheels of one load together: one patch filter
-                    h = self.wear.depth(forces[loads == W], self.period_length, float(W), smooth=False).sum(axis=0)
-                    spectrum += t.passes * np.fft.fft(h) * self.wear.filter_transfer(k, float(W))
+                for W, same, patch in groups:  # wheels of one load together: one patch filter
+                    h = self.wear.depth(forces[same], self.period_length, W, smooth=False).sum(axis=0)
+                    spectrum += t.passes * np.fft.fft(h) * patch
             self.timing["wear"] += time.perf_counter() - t0
         spectrum /= self.samples
         H = np.where(self.kept, spectrum[self._idx], 0.0)
         mean = float(spectrum[0].real)
         return H, mean, np.array([lo, hi, rms])
+
+    def _loads(self, i: int) -> tuple[np.ndarray, list]:
+        """Static loads [N] of entry `i`'s wheels and, per distinct load, ``(W, wheels, patch)``: the wear law's
+        contact-patch factor on the samples' wavenumbers (made once: every update of an evolution asks for it)."""
+        if i not in self._load_cache:
+            loads = np.array([w.static_load for w in self.traffic[i].wheels])
+            k = 2.0 * math.pi * np.fft.fftfreq(self.samples, d=self.period_length / self.samples)
+            groups = [(float(W), loads == W, self.wear.filter_transfer(k, float(W))) for W in sorted_unique(loads)]
+            self._load_cache[i] = (loads, groups)
+        return self._load_cache[i]
 
     # -- the linear map -----------------------------------------------------
     def _kernels(self, i: int, about: str) -> list[tuple[np.ndarray, np.ndarray]]:
