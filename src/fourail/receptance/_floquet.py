@@ -27,7 +27,7 @@ from ..components.track import DiscreteSupport, Track
 from ..errors import InputError
 from ._beam import BeamProperties
 
-__all__ = ["Branch", "Problem"]
+__all__ = ["Branch", "Problem", "winkler_seeds"]
 
 
 class _Arms:
@@ -220,6 +220,19 @@ class Branch:
         return (-b + d) / (2 * a), (-b - d) / (2 * a)
 
 
+def winkler_seeds(EI: float, rhoA: float, kf: float, W: float, c: float, lo: float, hi: float) -> np.ndarray:
+    """Seeds near ``omega = 0`` with ``lo <= Re u <= hi``: the moving-load poles of the rail (``EI`` [N m^2],
+    ``rhoA`` [kg/m]) on the equivalent continuous support ``kf`` [N/m^2], ``EI u^4 - rhoA (W - u c)^2 + kf = 0``
+    (``W = sigma Omega0`` [rad/s], `c` [m/s]), and a ring of six around each."""
+    comp = np.zeros((4, 4))
+    comp[np.arange(1, 4), np.arange(3)] = 1.0
+    comp[:, -1] = -np.array([kf - rhoA * W * W, 2.0 * rhoA * W * c, -rhoA * c**2, 0.0]) / EI
+    roots = np.linalg.eigvals(comp)
+    ring = np.exp(2j * np.pi * np.arange(6) / 6)
+    near0 = np.concatenate([roots, (roots[:, None] + 0.3 * np.abs(roots)[:, None] * ring).ravel()])
+    return near0[(near0.real >= lo) & (near0.real <= hi)]
+
+
 class Problem:
     """The block problem at one speed and ``sigma``."""
 
@@ -295,15 +308,8 @@ class Problem:
         # near omega = 0 (the zone of u = sigma beta0) the moving load on the
         # equivalent continuously supported rail has its own poles, far from the
         # stationary branches: EI u^4 - rho A (sigma Omega0 - u c)^2 + k_s(0)/L = 0
-        kap0 = self._static_support() / L
-        W = self.sigma * self.W0
-        comp = np.zeros((4, 4))
-        comp[np.arange(1, 4), np.arange(3)] = 1.0
-        comp[:, -1] = -np.array([kap0 - br.rhoA * W * W, 2.0 * br.rhoA * W * self.c, -br.rhoA * self.c**2, 0.0]) / br.EI0
-        wk_roots = np.linalg.eigvals(comp)
-        ring = np.exp(2j * np.pi * np.arange(6) / 6)
-        near0 = np.concatenate([wk_roots, (wk_roots[:, None] + 0.3 * np.abs(wk_roots)[:, None] * ring).ravel()])
-        extra.append(near0[(near0.real >= lo - b0) & (near0.real <= hi + b0)])
+        extra.append(winkler_seeds(br.EI0, br.rhoA, self._static_support() / L, self.sigma * self.W0, self.c,
+                                   lo - b0, hi + b0))
         extra = np.concatenate(extra)
         if half:
             extra = extra[extra.imag * half > -0.05 * b0]

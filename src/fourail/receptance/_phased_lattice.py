@@ -34,7 +34,7 @@ from scipy.special import bernoulli, binom
 
 from ._beam import BeamProperties, dynamic_stiffness, partial_fractions
 
-__all__ = ["phased_lattice_sum"]
+__all__ = ["phased_lattice_sum", "reduce_separations"]
 
 _SMALL_OMEGA = 50.0  # [rad/s], as `_beam`
 _N_DIRECT = 40  # terms of H - H_static summed directly on either side
@@ -70,7 +70,7 @@ def _static_sums(z: np.ndarray, theta: np.ndarray, p: int) -> np.ndarray:
     return total
 
 
-def _reduce(delta: np.ndarray, period: float) -> tuple[np.ndarray, np.ndarray]:
+def reduce_separations(delta: np.ndarray, period: float) -> tuple[np.ndarray, np.ndarray]:
     """``Delta = Delta0 + j S_L`` with ``0 <= Delta0 < S_L``: ``(Delta0, j)``."""
     j = np.floor(delta / period)
     d0 = delta - j * period
@@ -143,7 +143,7 @@ def phased_lattice_sum(bp: BeamProperties, q: np.ndarray, delta: np.ndarray, per
     """
     q = np.asarray(q, dtype=float)
     uniq, back = np.unique(np.asarray(delta, dtype=float), return_inverse=True)
-    d0, j = _reduce(uniq, period)
+    d0, j = reduce_separations(uniq, period)
     out = np.empty((q.size, uniq.size), dtype=complex)
     om = np.broadcast_to(bp.omega, q.shape)
     EI = np.broadcast_to(bp.EI, q.shape)

@@ -21,8 +21,8 @@ from ._contour import real_contribution, real_contribution_contracted, real_cont
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 
-__all__ = ["residues", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum", "contracted_sum",
-           "row_contracted_nodes"]
+__all__ = ["residues", "free_rail_columns", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum",
+           "contracted_sum", "row_contracted_nodes"]
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
@@ -40,7 +40,7 @@ def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
     return res, np.where(np.isfinite(step), step, np.inf)
 
 
-def _columns(pr: Problem, br: Branch, u: np.ndarray, index: np.ndarray) -> np.ndarray:
+def free_rail_columns(pr: Problem, br: Branch, u: np.ndarray, index: np.ndarray) -> np.ndarray:
     """``H(u + k beta0, omega(u))`` for every node (rows) and index ``k`` (columns)."""
     om = pr.omega(u)
     bp = br.beam(om[:, None])
@@ -84,7 +84,7 @@ def half_planes(pr: Problem, spec: BlockSpec, pieces: list, needed: list, u_lo: 
             halves[h] = None
             continue
         u = np.concatenate([p[0] for p in sel])
-        Y = np.concatenate([_columns(pr, p[2], p[0], spec.index) for p in sel])
+        Y = np.concatenate([free_rail_columns(pr, p[2], p[0], spec.index) for p in sel])
         # pole terms: wts; leg terms: wts * w (and the free-rail term wts on the diagonal)
         wpole = np.concatenate([p[1] * _w(pr, p[2], p[0]) if p[4] == "leg" else p[1] for p in sel])
         wfree = np.concatenate([p[1] if p[4] == "leg" else np.zeros(p[0].size, complex) for p in sel])

@@ -51,6 +51,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..components.track import Track
 from ._completeness import POLE_STEP_RTOL, complete_poles
 from ._contour import free_poles, interpolate_grid, leg_position, legs, real_grid, real_parts
 from ._floquet import Branch, Problem
@@ -198,7 +199,19 @@ CLUSTER_NODES = 96
 
 
 def _viscous_cluster(pr: Problem, br: Branch, needed: list):
-    """``(centre, radius, piece)`` of the circle around the accumulation point of the viscous rail's poles, or None.
+    """``(centre, radius, piece)`` of `viscous_circle` for a block, or None (not viscous, or no lower closure)."""
+    if -1 not in needed:
+        return None
+    circle = viscous_circle(pr.track, pr.sigma * pr.W0, pr.c)
+    if circle is None:
+        return None
+    centre, radius, nodes, weights = circle
+    return centre, radius, (nodes, weights, br, -1, "leg")
+
+
+def viscous_circle(track: Track, W: float, c: float):
+    """``(centre, radius, nodes, weights)`` of the circle around the accumulation point of the viscous rail's
+    poles, or None (``W = sigma Omega0`` [rad/s], `c` the speed [m/s]; the super-cell's block uses it too).
 
     With viscous damping the rail's moduli ``E (1 + i eta omega/omega_ref)`` and
     ``G (...)`` vanish at ``omega* = i omega_ref/eta``, i.e. at ``u* = (sigma
@@ -209,18 +222,18 @@ def _viscous_cluster(pr: Problem, br: Branch, needed: list):
     ``1/|Im u*|`` of the load (mm at ordinary speeds) needs them. Their sum is
     the integral over a circle of radius ``|Im u*|/2`` around ``u*``
     (trapezoidal rule, the integrand analytic on it), clockwise as the
-    lower closure.
+    lower closure: ``sum weights f = -(1/2 pi) oint f du``.
     """
-    eta = pr.track.rail.loss_factor
-    if pr.track.damping.kind != "viscous" or eta <= 0.0 or -1 not in needed:
+    eta = track.rail.loss_factor
+    if track.damping.kind != "viscous" or eta <= 0.0:
         return None
-    centre = (pr.sigma * pr.W0 - 1j * pr.track.damping.reference_omega / eta) / pr.c
+    centre = (W - 1j * track.damping.reference_omega / eta) / c
     radius = 0.5 * abs(centre.imag)
     theta = 2.0 * math.pi * np.arange(CLUSTER_NODES) / CLUSTER_NODES
     ring = np.exp(1j * theta)
     nodes = centre + radius * ring
     weights = -1j * radius * ring / CLUSTER_NODES  # (1/2 pi) du, clockwise
-    return centre, radius, (nodes, weights, br, -1, "leg")
+    return centre, radius, nodes, weights
 
 
 def _hysteretic_search(pr: Problem, br_p: Branch, br_m: Branch, u0: float, a_min: float, a_max: float,

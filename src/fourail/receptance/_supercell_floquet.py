@@ -42,7 +42,8 @@ import numpy as np
 
 from ..components.supercell import SupercellTrack
 from ._beam import partial_fractions
-from ._floquet import Branch
+from ._floquet import Branch, winkler_seeds
+from ._phased_lattice import reduce_separations
 from ._pole_search import unique_index
 from ._supercell_chain import Chain
 
@@ -53,21 +54,17 @@ class CellBranch:
     """The rail's moduli and the point elements' ``(N_p, D_p)`` on one side of ``omega = 0`` (`sign`)."""
 
     def __init__(self, track: SupercellTrack, sign) -> None:
-        base = track.track
         self.track, self.sign = track, sign
-        self.rail = Branch(base, sign)
-        self.kind = base.damping.kind
-        damping = base.damping
-        self._ref = damping.reference_omega
-        self._ladders: dict = {}
-        # per element: ("support", k_P, eta_P, k_B, eta_B, m_S) or ("damper", k_d, eta_d, m_d)
+        self.rail = Branch(track.track, sign)
+        self.kind = track.damping.kind
+        # per element (k_a, eta_a, k_b, eta_b, m): a sleeper's pad, ballast and mass; a damper's spring, none, mass
         elems = []
         for j in range(track.cell.bays):
             sup = track.support(j)
-            elems.append(("support", sup.pad.stiffness, sup.pad.loss_factor, sup.ballast.stiffness,
-                          sup.ballast.loss_factor, sup.sleeper_mass))
+            elems.append((sup.pad.stiffness, sup.pad.loss_factor, sup.ballast.stiffness, sup.ballast.loss_factor,
+                          sup.sleeper_mass))
         for d in track.cell.dampers:
-            elems.append(("damper", d.stiffness, d.loss_factor, d.mass))
+            elems.append((d.stiffness, d.loss_factor, 0.0, 0.0, d.mass))
         self.elems = elems
         _, D0 = self.elements(np.zeros(1))
         self.scale = np.abs(D0[0])  # (P,)
@@ -77,16 +74,15 @@ class CellBranch:
         return CellBranch(self.track, sign) if self.kind == "hysteretic" else self
 
     def factor(self, eta: float, om):
-        """The law's complex factor ``k*/k`` at complex `om` [rad/s] on this branch."""
-        if self.kind == "hysteretic":
-            return 1.0 + 1j * eta * self.sign
-        if self.kind == "constant":
-            return 1.0 + 1j * eta
-        if self.kind == "viscous":
-            return 1.0 + 1j * eta * om / self._ref
-        if eta not in self._ladders:
-            self._ladders[eta] = self.track.damping.ladder(eta)
-        return self._ladders[eta](om)
+        """The law's complex factor ``k*/k`` at complex `om` [rad/s] on this branch (`Damping.factor`, the
+        hysteretic law at its branch's sign)."""
+        return self.track.damping.factor(eta, self.sign if self.kind == "hysteretic" else om)
+
+    def _springs(self, e: tuple, om) -> tuple:
+        """``(a, b)`` of element `e`: ``a`` in series with ``b - m omega^2`` (``k_p = a (b - m w^2)/(a + b - m w^2)``;
+        a damper's ``b`` is 0: ``Z = k_d* (-m w^2)/(k_d* - m w^2)``)."""
+        ka, ea, kb, eb, _ = e
+        return ka * self.factor(ea, om), kb * self.factor(eb, om) if kb else 0.0
 
     def elements(self, om) -> tuple[np.ndarray, np.ndarray]:
         """``(N, D)`` ``om.shape + (P,)`` with ``k_p = N_p/D_p`` [N/m] at complex `om` [rad/s]."""
@@ -94,18 +90,10 @@ class CellBranch:
         w2 = om * om
         N, D = [], []
         for e in self.elems:
-            if e[0] == "support":
-                _, kp, ep, kb, eb, ms = e
-                a = kp * self.factor(ep, om)
-                b = kb * self.factor(eb, om) - ms * w2
-                N.append(a * b)
-                D.append(a + b)
-            else:
-                _, kd, ed, md = e
-                a = kd * self.factor(ed, om)
-                b = -md * w2
-                N.append(a * b)
-                D.append(a + b)
+            a, b = self._springs(e, om)
+            b = b - e[4] * w2
+            N.append(a * b)
+            D.append(a + b)
         shape = om.shape
         return (np.stack([np.broadcast_to(v, shape) for v in N], axis=-1).astype(complex),
                 np.stack([np.broadcast_to(v, shape) for v in D], axis=-1).astype(complex))
@@ -115,16 +103,11 @@ class CellBranch:
         of ``Re omega`` (seeds: a fixed-point estimate for the frequency-dependent laws)."""
         out = []
         for e in self.elems:
-            if e[0] == "support":
-                _, kp, ep, kb, eb, m = e
-                k = lambda w: kp * self.factor(ep, w) + kb * self.factor(eb, w)  # noqa: E731
-            else:
-                _, kd, ed, m = e
-                k = lambda w: kd * self.factor(ed, w)  # noqa: E731
+            m = e[4]
             for s in (1.0, -1.0):
-                w = s * math.sqrt(abs(complex(k(np.asarray(0.0)))) / m) + 0j
+                w = s * math.sqrt(abs(complex(sum(self._springs(e, np.asarray(0.0))))) / m) + 0j
                 for _ in range(30):
-                    w = s * np.sqrt(complex(k(np.asarray(w))) / m)
+                    w = s * np.sqrt(complex(sum(self._springs(e, np.asarray(w)))) / m)
                 out.append(complex(w))
         return np.array(out)
 
@@ -150,10 +133,8 @@ class CellProblem:
         self.x = track.element_positions
         delta = (self.x[:, None] - self.x[None, :]).ravel()
         uniq, back = np.unique(delta, return_inverse=True)
-        j = np.floor(uniq / self.period)
-        d0 = uniq - j * self.period
-        over = d0 >= self.period
-        self._d0, self._j = np.where(over, d0 - self.period, d0), np.where(over, j + 1, j)
+        # 0 <= Delta0 < S_L: the gauge cancels the j of Delta = Delta0 + j S_L
+        self._d0 = reduce_separations(uniq, self.period)[0]
         self._back = back.ravel()
 
     def omega(self, u):
@@ -247,15 +228,9 @@ class CellProblem:
             ang = np.exp(2j * np.pi * np.arange(12) / 12)
             extra.append(uk + bs * np.concatenate([[0.0], *(r * ang for r in (0.1, 0.25, 0.45))]))
         # near omega = 0: the moving-load poles of the rail on the super-cell's mean support
-        base = self.track.track
         kf = sum(float(np.real(self.track.support_stiffness(j, np.array([0.0]))[0]))
                  for j in range(self.track.cell.bays)) / self.period
-        rhoA, EI = base.rail.density * base.rail.area, base.rail.bending_stiffness
-        W = self.sigma * self.Ws
-        roots = np.roots([EI, 0.0, -rhoA * self.c**2, 2.0 * rhoA * W * self.c, -(rhoA * W * W) + kf])
-        ring = np.exp(2j * np.pi * np.arange(6) / 6)
-        near0 = np.concatenate([roots, (roots[:, None] + 0.3 * np.abs(roots)[:, None] * ring).ravel()])
-        extra.append(near0[(near0.real >= lo - bs) & (near0.real <= hi + bs)])
+        extra.append(winkler_seeds(br.rail.EI0, br.rail.rhoA, kf, self.sigma * self.Ws, self.c, lo - bs, hi + bs))
         extra = np.concatenate(extra)
         if half:
             extra = extra[extra.imag * half > -0.05 * bs]

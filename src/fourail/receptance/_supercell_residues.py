@@ -37,11 +37,11 @@ import math
 import numpy as np
 
 from ..components.supercell import SupercellTrack
-from ._beam import receptance
 from ._contour import free_poles, leg_position, legs
 from ._kernel import BlockSpec, pole_window
 from ._pole_search import unique_index
-from ._residues import CLUSTER_NODES
+from ._residue_sums import free_rail_columns
+from ._residues import viscous_circle
 from ._supercell_floquet import CellBranch, CellProblem
 from ._supercell_poles import CIRCLE_NODES, CellPoles, cell_poles, guarded
 from ._supercell_quadrature import Cell, integrate_panels, interval_panels
@@ -72,13 +72,6 @@ def cell_residues(pr: CellProblem, br: CellBranch, up: np.ndarray) -> tuple[np.n
     return N[:n] * r, l, den
 
 
-def _columns(pr: CellProblem, br: CellBranch, u: np.ndarray, index: np.ndarray) -> np.ndarray:
-    """``H(u + k b_S, omega(u))`` ``(n, U)``."""
-    bp = br.rail.beam(pr.omega(u)[:, None])
-    with np.errstate(all="ignore"):
-        return receptance(bp, u[:, None] + index[None, :] * pr.bs)
-
-
 def _pole_part(pr: CellProblem, br: CellBranch, up: np.ndarray, h: int, index: np.ndarray,
                offsets: np.ndarray) -> np.ndarray:
     """``i h sum Res f`` over the zeros `up` of half plane `h`, ``(len(offsets), U, U)`` (index phases excluded)."""
@@ -86,7 +79,7 @@ def _pole_part(pr: CellProblem, br: CellBranch, up: np.ndarray, h: int, index: n
     if not up.size:
         return out
     Nr, l, den = cell_residues(pr, br, up)
-    H = _columns(pr, br, up, index)
+    H = free_rail_columns(pr, br.rail, up, index)
     phi = np.exp(1j * np.multiply.outer(pr.x, index * pr.bs))  # (P, U)
     a = H * (Nr @ np.conj(phi))  # H_k phi_k^* . N r
     b = H * (l @ phi)  # (l . phi_m) H_m
@@ -102,7 +95,7 @@ def _leg_part(pr: CellProblem, br: CellBranch, u: np.ndarray, w: np.ndarray, h: 
     out = np.zeros((offsets.size, index.size, index.size), dtype=complex)
     M, _, N, _, _ = pr.matrix(br, u, np.full(u.size, float(h)))
     T = N[:, :, None] * np.linalg.inv(M)  # diag(N) M~^-1
-    H = _columns(pr, br, u, index)
+    H = free_rail_columns(pr, br.rail, u, index)
     phi = np.exp(1j * np.multiply.outer(pr.x, index * pr.bs))
     R = np.conj(phi)[None] * H[:, None, :]  # (n, P, U)
     Y = phi[None] * H[:, None, :]
@@ -114,19 +107,6 @@ def _leg_part(pr: CellProblem, br: CellBranch, u: np.ndarray, w: np.ndarray, h: 
         out[t] = Rf.T @ Cf
         out[t][np.arange(U), np.arange(U)] += wd @ H
     return out
-
-
-def _viscous_cluster(pr: CellProblem, track: SupercellTrack, h: int):
-    """``(centre, radius, nodes, weights)`` of the circle around the viscous rail's accumulation point below the
-    axis (`_residues._viscous_cluster`: the moduli vanish at ``omega* = i omega_ref/eta``, every lattice term loses
-    its stiffness and the zeros crowd there), or None."""
-    eta = track.track.rail.loss_factor
-    if track.damping.kind != "viscous" or eta <= 0.0 or h != -1:
-        return None
-    centre = pr.omega_to_u(1j * track.damping.reference_omega / eta)
-    radius = 0.5 * abs(centre.imag)
-    ring = np.exp(2j * np.pi * np.arange(CLUSTER_NODES) / CLUSTER_NODES)
-    return centre, radius, centre + radius * ring, -1j * radius * ring / CLUSTER_NODES
 
 
 def _image(poles: CellPoles, shift: float) -> CellPoles:
@@ -194,7 +174,7 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
             if not poles.complete:
                 return None
             zeros = poles.zeros
-            cluster = _viscous_cluster(pr, track, h)
+            cluster = viscous_circle(track.track, pr.sigma * pr.Ws, pr.c) if h == -1 else None
             if cluster is not None:  # its zeros are summed by its circle, not one by one
                 zeros = zeros[np.abs(zeros - cluster[0]) >= cluster[1]]
                 out[sel] += _leg_part(pr, br_p, cluster[2], cluster[3], h, index, d)
