@@ -144,6 +144,22 @@ def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y, h: int,
         return np.where(np.isfinite(excess), np.round(excess), np.inf)
 
 
+def _counted(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: np.ndarray, h: int,
+             known: np.ndarray) -> np.ndarray:
+    """`zone_excess` of every zone, counted `_GROUP` at a time (fewer sides to follow), one by one only in a group
+    that disagrees (inf where a group's count and its zones' disagree: all of them searched)."""
+    cut = np.r_[np.arange(0, edges.size - 1, _GROUP), edges.size - 1]
+    tops = np.maximum.reduceat(Y, cut[:-1])
+    group_excess = zone_excess(pr, br, edges[cut], tops, h, known)
+    excess = np.zeros(edges.size - 1)
+    for g_i in np.flatnonzero(group_excess != 0):
+        a, b = cut[g_i], cut[g_i + 1]
+        excess[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known)
+        if not np.any(excess[a:b] != 0):
+            excess[a:b] = np.inf
+    return excess
+
+
 def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.ndarray, h: int,
              tall: np.ndarray | None = None, fixed: np.ndarray | None = None) -> tuple[np.ndarray, bool]:
     """The zeros of half plane `h` with ``Re u`` in ``[lo, hi)`` after the guard, and whether every zone agrees
@@ -153,20 +169,30 @@ def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.nd
     fixed = np.zeros(0, complex) if fixed is None else fixed[fixed.imag * h > 0]
     tall = np.zeros(0, complex) if tall is None else tall[tall.imag * h > 0]
     mine = roots[roots.imag * h > 0]
+    edges = Y = bad = None
+    new = np.zeros(0, complex)
     for attempt in range(3):
         known = np.concatenate([mine, fixed])
+        last_edges, last_Y, last_bad = edges, Y, bad
         edges = zone_edges(pr, lo, hi, known)
         Y = zone_heights(pr, edges, np.concatenate([known, tall]))
-        # zones counted _GROUP at a time (fewer sides to follow), one by one only in a group that disagrees
-        cut = np.r_[np.arange(0, edges.size - 1, _GROUP), edges.size - 1]
-        tops = np.maximum.reduceat(Y, cut[:-1])
-        group_excess = zone_excess(pr, br, edges[cut], tops, h, known)
-        excess = np.zeros(edges.size - 1)
-        for g_i in np.flatnonzero(group_excess != 0):
-            a, b = cut[g_i], cut[g_i + 1]
-            excess[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known)
-            if not np.any(excess[a:b] != 0):  # the group's count and its zones' disagree: search them all
-                excess[a:b] = np.inf
+        if last_edges is not None and np.array_equal(edges, last_edges):
+            # after a repair on the same edges only the zones it can have changed are counted again: those that
+            # disagreed, those whose height grew and those holding a zero it found (the others' counts stand:
+            # a zero outside a rectangle adds no winding to it)
+            k = np.searchsorted(edges, new.real, side="right") - 1
+            again = np.zeros(edges.size - 1, bool)
+            again[last_bad] = True
+            again |= Y != last_Y
+            again[k[(k >= 0) & (k < edges.size - 1)]] = True
+            excess = np.zeros(edges.size - 1)
+            idx = np.flatnonzero(again)
+            for run in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1):
+                if run.size:
+                    a, b = run[0], run[-1] + 1
+                    excess[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known)
+        else:
+            excess = _counted(pr, br, edges, Y, h, known)
         bad = np.flatnonzero(excess != 0)
         if not bad.size:
             break
