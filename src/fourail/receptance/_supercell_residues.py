@@ -72,13 +72,44 @@ def cell_residues(pr: CellProblem, br: CellBranch, up: np.ndarray) -> tuple[np.n
     return N[:n] * r, l, den
 
 
+def matched_residues(pr: CellProblem, br: CellBranch, up: np.ndarray, source: tuple | None = None,
+                     shift: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`cell_residues` at `up`, taken from `source` ``(zeros, (Nr, l, den))`` where a zero is one of its zeros or
+    its image ``shift - conj(z)``: with real time responses ``M~(shift - conj u) = conj(M~(u))`` up to the phases
+    ``q_p = exp(-i shift x_p)`` (``shift = 2 sigma b_S``, ``sigma = 0, 1/2``), so ``N r -> conj(N r) q``,
+    ``l -> conj(l)/q`` and ``l^T M~' r -> -conj(l^T M~' r)`` (``u`` reversed); the others evaluated."""
+    up = np.asarray(up, dtype=complex)
+    if source is None or not source[0].size:
+        return cell_residues(pr, br, up)
+    zs, (Nr_s, l_s, den_s) = source
+    same = {complex(z): i for i, z in enumerate(zs)}
+    image = {complex(z): i for i, z in enumerate(shift - np.conj(zs))}
+    q = np.exp(-1j * shift * pr.x)
+    P = pr.x.size
+    Nr, l, den = np.empty((up.size, P), complex), np.empty((up.size, P), complex), np.empty(up.size, complex)
+    rest = []
+    for n, z in enumerate(up.tolist()):
+        if z in same:
+            i = same[z]
+            Nr[n], l[n], den[n] = Nr_s[i], l_s[i], den_s[i]
+        elif z in image:
+            i = image[z]
+            Nr[n], l[n], den[n] = np.conj(Nr_s[i]) * q, np.conj(l_s[i]) / q, -np.conj(den_s[i])
+        else:
+            rest.append(n)
+    if rest:
+        Nr[rest], l[rest], den[rest] = cell_residues(pr, br, up[rest])
+    return Nr, l, den
+
+
 def _pole_part(pr: CellProblem, br: CellBranch, up: np.ndarray, h: int, index: np.ndarray,
-               offsets: np.ndarray) -> np.ndarray:
-    """``i h sum Res f`` over the zeros `up` of half plane `h`, ``(len(offsets), U, U)`` (index phases excluded)."""
+               offsets: np.ndarray, residues: tuple | None = None) -> np.ndarray:
+    """``i h sum Res f`` over the zeros `up` of half plane `h`, ``(len(offsets), U, U)`` (index phases excluded;
+    `residues`: `cell_residues` at `up` if made already)."""
     out = np.zeros((offsets.size, index.size, index.size), dtype=complex)
     if not up.size:
         return out
-    Nr, l, den = cell_residues(pr, br, up)
+    Nr, l, den = cell_residues(pr, br, up) if residues is None else residues
     H = free_rail_columns(pr, br.rail, up, index)
     phi = np.exp(1j * np.multiply.outer(pr.x, index * pr.bs))  # (P, U)
     a = H * (Nr @ np.conj(phi))  # H_k phi_k^* . N r
@@ -166,8 +197,10 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         sel = np.flatnonzero((offs >= 0) if h == 1 else (offs < 0))
         d = offs[sel]
         if not legged or (kind == "causal" and h == 1):
+            source = None
             if mirror:
                 poles = cell_poles(pr, br_p, (lo_m, spec.sigma * bs + 0.01 * bs), h, guard)
+                searched = poles.zeros
                 poles = _with_image(poles, shift).within(u_lo, u_hi)
             else:
                 poles = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
@@ -178,7 +211,10 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
             if cluster is not None:  # its zeros are summed by its circle, not one by one
                 zeros = zeros[np.abs(zeros - cluster[0]) >= cluster[1]]
                 out[sel] += _leg_part(pr, br_p, cluster[2], cluster[3], h, index, d)
-            out[sel] += _pole_part(pr, br_p, zeros, h, index, d)
+            if mirror:  # the residues at the zeros searched; their images' from them
+                searched = searched[np.isin(searched, zeros) | np.isin(shift - np.conj(searched), zeros)]
+                source = (searched, cell_residues(pr, br_p, searched))
+            out[sel] += _pole_part(pr, br_p, zeros, h, index, d, matched_residues(pr, br_p, zeros, source, shift))
             out[sel] += _leg_part(pr, br_p, *poles.circle(h), h, index, d)
             continue
         pl = cell_poles(pr, br_p, (lo_m, u0 - a_min + _MARGIN), h, False)
@@ -205,9 +241,13 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
             left = np.concatenate([pl.zeros, left[left.real >= ua]])
             right = np.concatenate([pm.zeros, right[right.real < ub]])
         reach = float(np.max(np.abs(d))) if d.size else 0.0
+        source = None
         for sgn, br, found, u_leg, poles in ((1, br_p, left, ua, pl), (-1, br_m, right, ub, pm)):
             up = found[sgn * (u_leg - found.real) - lean * np.abs(found.imag) > 0.0]
-            out[sel] += _pole_part(pr, br, up, h, index, d)
+            res = matched_residues(pr, br, up, source, shift)
+            if mirror:  # the right side's zeros are the left's images: their residues from the left's
+                source = (up, res)
+            out[sel] += _pole_part(pr, br, up, h, index, d, res)
             cu, cw = poles.circle(h)
             c0 = np.repeat(poles.centres[poles.centres.imag * h > 0], CIRCLE_NODES)  # each circle wholly or not
             side = sgn * (u_leg - c0.real) - lean * np.abs(c0.imag) > 0.0
