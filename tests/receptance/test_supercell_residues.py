@@ -13,7 +13,7 @@ from fourail.components.supercell import RailDamper, Supercell, SupercellTrack
 from fourail.receptance._pole_search import floquet_poles
 from fourail.receptance._supercell_floquet import CellBranch, CellProblem
 from fourail.receptance._supercell_poles import cell_poles, zone_edges, zone_excess, zone_heights
-from fourail.receptance._supercell_residues import residue_block
+from fourail.receptance._supercell_residues import cell_residues, matched_residues, residue_block
 from fourail.receptance.supercell_moving import supercell_receptance_block
 
 OFFSETS = [0.0, 0.2, -0.4, 1.5, -2.5]
@@ -41,6 +41,30 @@ def test_a_one_bay_super_cell_has_the_periodic_poles(damping, sigma):
     got = cell_poles(CellProblem(cell, 40.0, sigma), CellBranch(cell, sign), rng, 1)
     assert got.complete and got.zeros.size == ref.size
     assert np.max(np.abs(got.zeros - ref)) <= 1e-12 * np.max(np.abs(ref))
+
+
+@pytest.mark.parametrize("damping", ["viscous", "hysteretic"])
+@pytest.mark.parametrize("sigma", [0.0, 0.5])
+def test_the_residues_at_mirrored_zeros_follow_from_the_searched_ones(damping, sigma):
+    """Real time responses, sigma = 0 and 1/2: the rank-one residue ``N r l^T / (l^T M~' r)`` at the image
+    ``2 sigma b_S - conj(u)`` of a zero (the other branch for hysteretic damping), evaluated there, equals the one
+    `matched_residues` makes from the zero's by conjugation and the phases (1e-9 of each residue; the four-point
+    rule of either is good to about 1e-11)."""
+    cell = _hanging(damping)
+    pr = CellProblem(cell, 40.0, sigma)
+    br = CellBranch(cell, 1 if damping == "hysteretic" else 0)
+    zeros = cell_poles(pr, br, (-30 * pr.bs, (sigma - 0.3) * pr.bs), 1, False).zeros
+    shift = 2.0 * sigma * pr.bs
+    images = shift - np.conj(zeros)
+    got = matched_residues(pr, br.with_sign(-1), images, (zeros, cell_residues(pr, br, zeros)), shift)
+    want = cell_residues(pr, br.with_sign(-1), images)
+
+    def rank_one(r):
+        return np.einsum("np,nq->npq", r[0], r[1]) / r[2][:, None, None]
+
+    a, b = rank_one(got), rank_one(want)
+    assert zeros.size > 40
+    assert np.max(np.max(np.abs(a - b), axis=(1, 2)) / np.max(np.abs(b), axis=(1, 2))) <= 1e-9
 
 
 def test_the_guard_sees_a_zero_left_out():
