@@ -246,7 +246,8 @@ def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,
     ``F``, located to its rounding).
 
     `known`: zeros divided out (``F / prod (u - z)``, each seed seeing those within two zones of it), so that
-    seeds drawn to them find the others."""
+    seeds drawn to them find the others; a seed still taking steps of a tenth of a zone after 16 is dropped
+    (deflated, some wander without end; those that find a zero have settled by 12)."""
     u = np.asarray(u, dtype=complex)
     near = None
     if known is not None and known.size:
@@ -277,6 +278,8 @@ def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,
             step = 1.0 / dlog
         a = np.abs(step)
         ok = np.isfinite(a)
+        if near is not None and it >= 16:
+            ok &= a <= 0.1 * bs
         u, step, a, last, grow, dF = u[ok], step[ok], a[ok], last[ok], grow[ok], dF[ok]
         if near is not None:
             near = near[ok]
