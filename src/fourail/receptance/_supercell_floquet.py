@@ -66,6 +66,7 @@ class CellBranch:
         for d in track.cell.dampers:
             elems.append((d.stiffness, d.loss_factor, 0.0, 0.0, d.mass))
         self.elems = elems
+        self._resonances = None
         _, D0 = self.elements(np.zeros(1))
         self.scale = np.abs(D0[0])  # (P,)
 
@@ -101,6 +102,12 @@ class CellBranch:
     def resonances(self) -> np.ndarray:
         """Complex ``omega`` [rad/s] near which some ``D_p = 0`` (sleeper on its springs, damper mass), both signs
         of ``Re omega`` (seeds: a fixed-point estimate for the frequency-dependent laws)."""
+        if self._resonances is None:
+            self._resonances = self._fixed_points()
+        return self._resonances.copy()
+
+    def _fixed_points(self) -> np.ndarray:
+        """The iteration of `resonances`."""
         out = []
         for e in self.elems:
             m = e[4]
@@ -112,12 +119,31 @@ class CellBranch:
         return np.array(out)
 
 
-def _bounded_fraction(z: np.ndarray, d0: np.ndarray, period: float) -> np.ndarray:
-    """``e^{i z d0}/(1 - e^{i z S_L})`` ``(n, D)`` for ``z`` ``(n, 1)``, as ``-e^{i z (d0 - S_L)}/(1 - e^{-i z S_L})``
-    where ``Im z < 0`` (``0 <= d0 < S_L``: every exponential below 1)."""
-    low = (z.imag < 0).astype(float)
-    sign = 1.0 - 2.0 * low
-    return sign * np.exp(1j * z * (d0 - low * period)) / (1.0 - np.exp(1j * sign * z * period))
+def _add_bounded_fraction(total: np.ndarray, coef: np.ndarray, z: np.ndarray, d0: np.ndarray, period: float,
+                          buf: np.ndarray) -> None:
+    """``total += coef e^{i z d0}/(1 - e^{i z S_L})`` ``(n, D)`` for ``z``, `coef` ``(n, 1)``, as
+    ``-e^{i z (d0 - S_L)}/(1 - e^{-i z S_L})`` where ``Im z < 0`` (``0 <= d0 < S_L``: every exponential below 1;
+    `buf` the work array)."""
+    low = z.imag < 0
+    sign = np.where(low, -1.0, 1.0)
+    iz = 1j * z
+    np.multiply(iz, np.where(low, d0 - period, d0), out=buf)
+    np.exp(buf, out=buf)
+    buf *= coef * sign / (1.0 - np.exp(sign * iz * period))
+    total += buf
+
+
+def _distinct_separations(delta: np.ndarray, period: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(d0, back)``: the distinct ``Delta0`` of `delta` reduced to ``[0, S_L)``, values within ``1e-12 S_L`` one
+    (and ``S_L - epsilon`` 0: ``G~`` is periodic and continuous in ``Delta``), ``d0[back]`` each separation's."""
+    tol = 1e-12 * period
+    d0 = reduce_separations(delta, period)[0]
+    d0 = np.where(d0 > period - tol, 0.0, d0)
+    order = np.argsort(d0, kind="stable")
+    first = np.r_[True, np.diff(d0[order]) > tol]
+    back = np.empty(delta.size, dtype=int)
+    back[order] = np.cumsum(first) - 1
+    return d0[order][first], back
 
 
 class CellProblem:
@@ -131,11 +157,9 @@ class CellProblem:
         self.Ws = self.bs * self.c
         self.b0, self.W0 = self.bs, self.Ws  # the names of `_floquet.Problem` (`_contour.free_poles` reads them)
         self.x = track.element_positions
-        delta = (self.x[:, None] - self.x[None, :]).ravel()
-        uniq, back = np.unique(delta, return_inverse=True)
-        # 0 <= Delta0 < S_L: the gauge cancels the j of Delta = Delta0 + j S_L
-        self._d0 = reduce_separations(uniq, self.period)[0]
-        self._back = back.ravel()
+        # 0 <= Delta0 < S_L: the gauge cancels the j of Delta = Delta0 + j S_L; the separations' distinct values
+        # (rounding makes 1.2 - 0.3 and 0.9 two: the complex exponentials of each are most of `F`'s cost)
+        self._d0, self._back = _distinct_separations((self.x[:, None] - self.x[None, :]).ravel(), self.period)
 
     def omega(self, u):
         """``omega(u) = sigma Omega_S - u c`` [rad/s]."""
@@ -158,7 +182,8 @@ class CellProblem:
         turn = np.exp(1j * h * u * Lam)
         C = 0.5 * (1.0 + np.exp(2j * h * u * Lam))  # cos(u S_L) exp(i h u S_L)
         d0 = self._d0[None, :]
-        total = 0.0
+        total = np.zeros((u.size, d0.size), complex)
+        buf = np.empty_like(total)
         fac = 1.0
         for c_r, X in partial_fractions(bp):
             b = np.sqrt(np.asarray(X, dtype=complex))
@@ -168,9 +193,10 @@ class CellProblem:
             # fraction in the form whose exponentials stay below 1 (numerator and denominator times exp(-i z S_L)
             # where Im z < 0: the other form overflows far from the axis)
             bu, bv = b - u[:, None], -(b + u[:, None])  # first: e^{i bu d0}/(1 - e^{i bu L}); second: bv likewise
+            coef = np.asarray(c_r)[..., None] * (0.5j * Lam / b)
             with np.errstate(all="ignore"):
-                first, second = (_bounded_fraction(z, d0, Lam) for z in (bu, bv))
-            total = total + (np.asarray(c_r)[..., None] * (0.5j * Lam / b)) * (first - second)
+                _add_bounded_fraction(total, coef, bu, d0, Lam, buf)
+                _add_bounded_fraction(total, -coef, bv, d0, Lam, buf)
             with np.errstate(all="ignore"):  # far down the legs (which need G only) cos(b S_L) overflows
                 Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
                 fac = fac * (C - Cr * turn) / (1.0 + np.abs(Cr))
