@@ -40,6 +40,7 @@ import math
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from ..components.supercell import SupercellTrack
 from ._beam import partial_fractions
 from ._floquet import Branch, winkler_seeds
@@ -67,6 +68,9 @@ class CellBranch:
             elems.append((d.stiffness, d.loss_factor, 0.0, 0.0, d.mass))
         self.elems = elems
         self._resonances = None
+        self._columns = tuple(np.array(col, dtype=float) for col in zip(*elems))  # (P,) each
+        etas, back = sorted_unique(np.concatenate([self._columns[1], self._columns[3]]), return_inverse=True)
+        self._etas = (etas, back.reshape(2, -1))
         _, D0 = self.elements(np.zeros(1))
         self.scale = np.abs(D0[0])  # (P,)
 
@@ -86,18 +90,15 @@ class CellBranch:
         return ka * self.factor(ea, om), kb * self.factor(eb, om) if kb else 0.0
 
     def elements(self, om) -> tuple[np.ndarray, np.ndarray]:
-        """``(N, D)`` ``om.shape + (P,)`` with ``k_p = N_p/D_p`` [N/m] at complex `om` [rad/s]."""
+        """``(N, D)`` ``om.shape + (P,)`` with ``k_p = N_p/D_p`` [N/m] at complex `om` [rad/s] (the law's factor
+        once per distinct loss factor)."""
         om = np.asarray(om)
-        w2 = om * om
-        N, D = [], []
-        for e in self.elems:
-            a, b = self._springs(e, om)
-            b = b - e[4] * w2
-            N.append(a * b)
-            D.append(a + b)
-        shape = om.shape
-        return (np.stack([np.broadcast_to(v, shape) for v in N], axis=-1).astype(complex),
-                np.stack([np.broadcast_to(v, shape) for v in D], axis=-1).astype(complex))
+        ka, ea, kb, eb, m = self._columns
+        etas, back = self._etas
+        fac = np.stack([np.broadcast_to(self.factor(eta, om), om.shape) for eta in etas], axis=-1)
+        a = ka * fac[..., back[0]]
+        b = kb * fac[..., back[1]] - m * (om * om)[..., None]
+        return (a * b).astype(complex), (a + b).astype(complex)
 
     def resonances(self) -> np.ndarray:
         """Complex ``omega`` [rad/s] near which some ``D_p = 0`` (sleeper on its springs, damper mass), both signs
