@@ -95,7 +95,9 @@ class CellBranch:
         om = np.asarray(om)
         ka, ea, kb, eb, m = self._columns
         etas, back = self._etas
-        fac = np.stack([np.broadcast_to(self.factor(eta, om), om.shape) for eta in etas], axis=-1)
+        fac = np.empty(om.shape + (len(etas),), complex)
+        for i, eta in enumerate(etas):
+            fac[..., i] = self.factor(eta, om)
         a = ka * fac[..., back[0]]
         b = kb * fac[..., back[1]] - m * (om * om)[..., None]
         return (a * b).astype(complex), (a + b).astype(complex)

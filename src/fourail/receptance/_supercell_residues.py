@@ -36,6 +36,7 @@ import math
 
 import numpy as np
 
+from ..arrays import sorted_unique
 from ..components.supercell import SupercellTrack
 from ._contour import free_poles, leg_position, legs
 from ._kernel import BlockSpec, pole_window
@@ -140,6 +141,14 @@ def _leg_part(pr: CellProblem, br: CellBranch, u: np.ndarray, w: np.ndarray, h: 
     return out
 
 
+def _reflection(index: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(ext, rev, at)``: `index` with its reflections ``k' = -k - 2 sigma`` (``sigma = 0, 1/2``), the position of
+    each one's reflection in it, and those of `index`."""
+    k2 = int(round(2.0 * sigma))
+    ext = sorted_unique(np.concatenate([index, -index - k2]))
+    return ext, np.searchsorted(ext, -ext - k2), np.searchsorted(ext, index)
+
+
 def _image(poles: CellPoles, shift: float) -> CellPoles:
     """The zeros and clusters at ``shift - conj(u)`` (sorted)."""
     z = shift - np.conj(poles.zeros)
@@ -241,20 +250,26 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
             left = np.concatenate([pl.zeros, left[left.real >= ua]])
             right = np.concatenate([pm.zeros, right[right.real < ub]])
         reach = float(np.max(np.abs(d))) if d.size else 0.0
-        source = None
-        for sgn, br, found, u_leg, poles in ((1, br_p, left, ua, pl), (-1, br_m, right, ub, pm)):
+
+        def side(sgn, br, found, u_leg, poles, idx):
+            """One side's closure: its residues, circles and leg, ``(len(d), len(idx), len(idx))``."""
             up = found[sgn * (u_leg - found.real) - lean * np.abs(found.imag) > 0.0]
-            res = matched_residues(pr, br, up, source, shift)
-            if mirror:  # the right side's zeros are the left's images: their residues from the left's
-                source = (up, res)
-            out[sel] += _pole_part(pr, br, up, h, index, d, res)
+            part = _pole_part(pr, br, up, h, idx, d)
             cu, cw = poles.circle(h)
             c0 = np.repeat(poles.centres[poles.centres.imag * h > 0], CIRCLE_NODES)  # each circle wholly or not
-            side = sgn * (u_leg - c0.real) - lean * np.abs(c0.imag) > 0.0
-            out[sel] += _leg_part(pr, br, cu[side], cw[side], h, index, d)
+            inside = sgn * (u_leg - c0.real) - lean * np.abs(c0.imag) > 0.0
+            part += _leg_part(pr, br, cu[inside], cw[inside], h, idx, d)
             nodes, wts = legs(pr, u_leg, h, t_max, poles=found, reach=reach, lean=-sgn * lean)
-            fac = -1.0 if sgn == 1 else 1.0
-            out[sel] += _leg_part(pr, br, nodes, fac * wts / _TWO_PI, h, index, d)
+            part += _leg_part(pr, br, nodes, (-sgn) * wts / _TWO_PI, h, idx, d)
+            return part
+
+        if mirror:  # the right side is the left's image: E_R[k, m](d) = e^{i 2 sigma b_S d} conj(E_L[k', m'](d))
+            ext, rev, at = _reflection(index, spec.sigma)
+            part = side(1, br_p, left, ua, pl, ext)
+            part = part + np.exp(1j * shift * d)[:, None, None] * np.conj(part[:, rev][:, :, rev])
+            out[sel] += part[:, at][:, :, at]
+        else:
+            out[sel] += side(1, br_p, left, ua, pl, index) + side(-1, br_m, right, ub, pm, index)
     for t, d in enumerate(offs):
         out[t] *= np.exp(1j * index * bs * d)[:, None]
     if real_u is not None:
