@@ -13,7 +13,8 @@ from fourail.components.supercell import RailDamper, Supercell, SupercellTrack
 from fourail.receptance._pole_search import floquet_poles
 from fourail.receptance._supercell_floquet import CellBranch, CellProblem
 from fourail.receptance._supercell_poles import cell_poles, zone_edges, zone_excess, zone_heights
-from fourail.receptance._supercell_residues import cell_residues, matched_residues, residue_block
+from fourail.receptance._supercell_residues import (_leg_part, _mirrored_closure, _pole_part, _with_image,
+                                                     residue_block)
 from fourail.receptance.supercell_moving import supercell_receptance_block
 
 OFFSETS = [0.0, 0.2, -0.4, 1.5, -2.5]
@@ -43,28 +44,27 @@ def test_a_one_bay_super_cell_has_the_periodic_poles(damping, sigma):
     assert np.max(np.abs(got.zeros - ref)) <= 1e-12 * np.max(np.abs(ref))
 
 
-@pytest.mark.parametrize("damping", ["viscous", "hysteretic"])
+@pytest.mark.parametrize("damping", ["viscous", "causal"])
 @pytest.mark.parametrize("sigma", [0.0, 0.5])
-def test_the_residues_at_mirrored_zeros_follow_from_the_searched_ones(damping, sigma):
-    """Real time responses, sigma = 0 and 1/2: the rank-one residue ``N r l^T / (l^T M~' r)`` at the image
-    ``2 sigma b_S - conj(u)`` of a zero (the other branch for hysteretic damping), evaluated there, equals the one
-    `matched_residues` makes from the zero's by conjugation and the phases (1e-9 of each residue; the four-point
-    rule of either is good to about 1e-11)."""
+def test_the_closure_over_mirrored_zeros_is_the_image_of_the_searched_ones(damping, sigma):
+    """Real time responses, sigma = 0 and 1/2: the residues and circles over the zeros left of ``sigma b_S``
+    and their images ``2 sigma b_S - conj(u)``, summed one by one, equal the left ones' sum and its reflection
+    ``e^{i 2 sigma b_S d} conj(E[-k - 2 sigma, -m - 2 sigma](d))`` (`_mirrored_closure`) to 1e-10 of the block
+    (each residue by its four-point rule on a near-singular matrix: 4e-12 at sigma = 0, 4e-11 at 1/2; a phase
+    or index wrong is of order 1)."""
     cell = _hanging(damping)
-    pr = CellProblem(cell, 40.0, sigma)
-    br = CellBranch(cell, 1 if damping == "hysteretic" else 0)
-    zeros = cell_poles(pr, br, (-30 * pr.bs, (sigma - 0.3) * pr.bs), 1, False).zeros
+    pr, br = CellProblem(cell, 40.0, sigma), CellBranch(cell, 0)
+    index = np.arange(-8, 8 + (sigma == 0.0))  # closed under the reflection
+    d = np.array([0.0, 0.7, 2.5])
+    lo = -(int(index.max()) + 30) * pr.bs
+    poles = cell_poles(pr, br, (lo, (sigma + 0.01) * pr.bs), 1)
+    assert poles.complete and poles.zeros.size > 40
     shift = 2.0 * sigma * pr.bs
-    images = shift - np.conj(zeros)
-    got = matched_residues(pr, br.with_sign(-1), images, (zeros, cell_residues(pr, br, zeros)), shift)
-    want = cell_residues(pr, br.with_sign(-1), images)
-
-    def rank_one(r):
-        return np.einsum("np,nq->npq", r[0], r[1]) / r[2][:, None, None]
-
-    a, b = rank_one(got), rank_one(want)
-    assert zeros.size > 40
-    assert np.max(np.max(np.abs(a - b), axis=(1, 2)) / np.max(np.abs(b), axis=(1, 2))) <= 1e-9
+    both = _with_image(poles, shift)
+    both = both.within(lo, shift - lo + 1e-9)
+    want = _pole_part(pr, br, both.zeros, 1, index, d) + _leg_part(pr, br, *both.circle(1), 1, index, d)
+    got = _mirrored_closure(pr, br, poles, None, 1, index, d, lo)
+    assert np.max(np.abs(got - want)) <= 1e-10 * np.max(np.abs(want))
 
 
 def test_the_guard_sees_a_zero_left_out():

@@ -73,44 +73,13 @@ def cell_residues(pr: CellProblem, br: CellBranch, up: np.ndarray) -> tuple[np.n
     return N[:n] * r, l, den
 
 
-def matched_residues(pr: CellProblem, br: CellBranch, up: np.ndarray, source: tuple | None = None,
-                     shift: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """`cell_residues` at `up`, taken from `source` ``(zeros, (Nr, l, den))`` where a zero is one of its zeros or
-    its image ``shift - conj(z)``: with real time responses ``M~(shift - conj u) = conj(M~(u))`` up to the phases
-    ``q_p = exp(-i shift x_p)`` (``shift = 2 sigma b_S``, ``sigma = 0, 1/2``), so ``N r -> conj(N r) q``,
-    ``l -> conj(l)/q`` and ``l^T M~' r -> -conj(l^T M~' r)`` (``u`` reversed); the others evaluated."""
-    up = np.asarray(up, dtype=complex)
-    if source is None or not source[0].size:
-        return cell_residues(pr, br, up)
-    zs, (Nr_s, l_s, den_s) = source
-    same = {complex(z): i for i, z in enumerate(zs)}
-    image = {complex(z): i for i, z in enumerate(shift - np.conj(zs))}
-    q = np.exp(-1j * shift * pr.x)
-    P = pr.x.size
-    Nr, l, den = np.empty((up.size, P), complex), np.empty((up.size, P), complex), np.empty(up.size, complex)
-    rest = []
-    for n, z in enumerate(up.tolist()):
-        if z in same:
-            i = same[z]
-            Nr[n], l[n], den[n] = Nr_s[i], l_s[i], den_s[i]
-        elif z in image:
-            i = image[z]
-            Nr[n], l[n], den[n] = np.conj(Nr_s[i]) * q, np.conj(l_s[i]) / q, -np.conj(den_s[i])
-        else:
-            rest.append(n)
-    if rest:
-        Nr[rest], l[rest], den[rest] = cell_residues(pr, br, up[rest])
-    return Nr, l, den
-
-
 def _pole_part(pr: CellProblem, br: CellBranch, up: np.ndarray, h: int, index: np.ndarray,
-               offsets: np.ndarray, residues: tuple | None = None) -> np.ndarray:
-    """``i h sum Res f`` over the zeros `up` of half plane `h`, ``(len(offsets), U, U)`` (index phases excluded;
-    `residues`: `cell_residues` at `up` if made already)."""
+               offsets: np.ndarray) -> np.ndarray:
+    """``i h sum Res f`` over the zeros `up` of half plane `h`, ``(len(offsets), U, U)`` (index phases excluded)."""
     out = np.zeros((offsets.size, index.size, index.size), dtype=complex)
     if not up.size:
         return out
-    Nr, l, den = cell_residues(pr, br, up) if residues is None else residues
+    Nr, l, den = cell_residues(pr, br, up)
     H = free_rail_columns(pr, br.rail, up, index)
     phi = np.exp(1j * np.multiply.outer(pr.x, index * pr.bs))  # (P, U)
     a = H * (Nr @ np.conj(phi))  # H_k phi_k^* . N r
@@ -147,6 +116,33 @@ def _reflection(index: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray
     k2 = int(round(2.0 * sigma))
     ext = sorted_unique(np.concatenate([index, -index - k2]))
     return ext, np.searchsorted(ext, -ext - k2), np.searchsorted(ext, index)
+
+
+def _mirrored_closure(pr: CellProblem, br: CellBranch, poles: CellPoles, cluster, h: int, index: np.ndarray,
+                      d: np.ndarray, lo: float) -> np.ndarray:
+    """The residues and circles of half plane `h` at ``sigma = 0, 1/2`` with real time responses, from the zeros
+    and clusters searched left of ``sigma b_S`` (`poles`, from `lo`): the sum over those strictly left of the line,
+    its image ``e^{i 2 sigma b_S d} conj(E[k', m'])`` (`_reflection`), and the zeros on the line once (their own
+    images); the viscous rail's `cluster` (on the line) left out, its circle summed by the caller."""
+    line, shift = pr.sigma * pr.bs, 2.0 * pr.sigma * pr.bs
+    tol = 1e-9 * pr.bs
+    z = poles.zeros
+    left = np.concatenate([z[z.real < line - tol], shift - np.conj(z[z.real > line + tol])])
+    left = left[unique_index(left, 1e-9 * (1.0 + np.max(np.abs(left), initial=0.0)))]
+    on = z[np.abs(z.real - line) <= tol]
+    if cluster is not None:
+        left, on = (v[np.abs(v - cluster[0]) >= cluster[1]] for v in (left, on))
+    left = left[left.real >= lo]
+    ext, rev, at = _reflection(index, pr.sigma)
+    cu, cw = poles.circle(h)
+    c0 = np.repeat(poles.centres[poles.centres.imag * h > 0], CIRCLE_NODES)
+    part = _pole_part(pr, br, left, h, ext, d) + _leg_part(pr, br, cu[c0.real < line - tol],
+                                                          cw[c0.real < line - tol], h, ext, d)
+    part = part + np.exp(1j * shift * d)[:, None, None] * np.conj(part[:, rev][:, :, rev])
+    part += _pole_part(pr, br, on, h, ext, d)
+    on_c = np.abs(c0.real - line) <= tol
+    part += _leg_part(pr, br, cu[on_c], cw[on_c], h, ext, d)
+    return part[:, at][:, :, at]
 
 
 def _image(poles: CellPoles, shift: float) -> CellPoles:
@@ -206,24 +202,22 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         sel = np.flatnonzero((offs >= 0) if h == 1 else (offs < 0))
         d = offs[sel]
         if not legged or (kind == "causal" and h == 1):
-            source = None
+            cluster = viscous_circle(track.track, pr.sigma * pr.Ws, pr.c) if h == -1 else None
+            if cluster is not None:  # its zeros are summed by its circle, not one by one
+                out[sel] += _leg_part(pr, br_p, cluster[2], cluster[3], h, index, d)
             if mirror:
                 poles = cell_poles(pr, br_p, (lo_m, spec.sigma * bs + 0.01 * bs), h, guard)
-                searched = poles.zeros
-                poles = _with_image(poles, shift).within(u_lo, u_hi)
-            else:
-                poles = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
+                if not poles.complete:
+                    return None
+                out[sel] += _mirrored_closure(pr, br_p, poles, cluster, h, index, d, lo_m)
+                continue
+            poles = cell_poles(pr, br_p, (u_lo, u_hi), h, guard)
             if not poles.complete:
                 return None
             zeros = poles.zeros
-            cluster = viscous_circle(track.track, pr.sigma * pr.Ws, pr.c) if h == -1 else None
-            if cluster is not None:  # its zeros are summed by its circle, not one by one
+            if cluster is not None:
                 zeros = zeros[np.abs(zeros - cluster[0]) >= cluster[1]]
-                out[sel] += _leg_part(pr, br_p, cluster[2], cluster[3], h, index, d)
-            if mirror:  # the residues at the zeros searched; their images' from them
-                searched = searched[np.isin(searched, zeros) | np.isin(shift - np.conj(searched), zeros)]
-                source = (searched, cell_residues(pr, br_p, searched))
-            out[sel] += _pole_part(pr, br_p, zeros, h, index, d, matched_residues(pr, br_p, zeros, source, shift))
+            out[sel] += _pole_part(pr, br_p, zeros, h, index, d)
             out[sel] += _leg_part(pr, br_p, *poles.circle(h), h, index, d)
             continue
         pl = cell_poles(pr, br_p, (lo_m, u0 - a_min + _MARGIN), h, False)
