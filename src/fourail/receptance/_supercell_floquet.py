@@ -123,17 +123,40 @@ class CellBranch:
 
 
 def _add_bounded_fraction(total: np.ndarray, coef: np.ndarray, z: np.ndarray, d0: np.ndarray, period: float,
-                          buf: np.ndarray) -> None:
+                          buf: np.ndarray, grid: tuple | None) -> None:
     """``total += coef e^{i z d0}/(1 - e^{i z S_L})`` ``(n, D)`` for ``z``, `coef` ``(n, 1)``, as
     ``-e^{i z (d0 - S_L)}/(1 - e^{-i z S_L})`` where ``Im z < 0`` (``0 <= d0 < S_L``: every exponential below 1;
-    `buf` the work array)."""
+    `buf` the work array). With `grid` ``(m, M)`` (``d0 = m S_L/M``) the exponentials are the powers of the one
+    of ``S_L/M``, ``e^{+-i z S_L/M}`` (below 1), by a running product: one complex exponential per point instead
+    of one per separation."""
     low = z.imag < 0
     sign = np.where(low, -1.0, 1.0)
     iz = 1j * z
-    np.multiply(iz, np.where(low, d0 - period, d0), out=buf)
-    np.exp(buf, out=buf)
-    buf *= coef * sign / (1.0 - np.exp(sign * iz * period))
+    if grid is None:
+        np.multiply(iz, np.where(low, d0 - period, d0), out=buf)
+        np.exp(buf, out=buf)
+        last = np.exp(sign * iz * period)
+    else:
+        m, M = grid
+        powers = np.empty((z.shape[0], M + 1), complex)
+        powers[:, 0] = 1.0
+        powers[:, 1:] = np.exp(sign * iz * (period / M))
+        np.cumprod(powers, axis=1, out=powers)
+        np.copyto(buf, np.where(low, powers[:, M - m], powers[:, m]))
+        last = powers[:, M:]
+    buf *= coef * sign / (1.0 - last)
     total += buf
+
+
+def _grid(d0: np.ndarray, period: float, most: int = 64) -> tuple | None:
+    """``(m, M)`` with ``d0 = m S_L/M`` (integers ``m``, to ``1e-11`` of a step), the smallest ``M <= most``, or
+    None (separations off every such grid)."""
+    for M in range(1, most + 1):
+        m = d0 * (M / period)
+        k = np.round(m)
+        if np.all(np.abs(m - k) <= 1e-11):
+            return k.astype(int), M
+    return None
 
 
 def _distinct_separations(delta: np.ndarray, period: float) -> tuple[np.ndarray, np.ndarray]:
@@ -163,6 +186,7 @@ class CellProblem:
         # 0 <= Delta0 < S_L: the gauge cancels the j of Delta = Delta0 + j S_L; the separations' distinct values
         # (rounding makes 1.2 - 0.3 and 0.9 two: the complex exponentials of each are most of `F`'s cost)
         self._d0, self._back = _distinct_separations((self.x[:, None] - self.x[None, :]).ravel(), self.period)
+        self._grid = _grid(self._d0, self.period)
 
     def omega(self, u):
         """``omega(u) = sigma Omega_S - u c`` [rad/s]."""
@@ -198,8 +222,8 @@ class CellProblem:
             bu, bv = b - u[:, None], -(b + u[:, None])  # first: e^{i bu d0}/(1 - e^{i bu L}); second: bv likewise
             coef = np.asarray(c_r)[..., None] * (0.5j * Lam / b)
             with np.errstate(all="ignore"):
-                _add_bounded_fraction(total, coef, bu, d0, Lam, buf)
-                _add_bounded_fraction(total, -coef, bv, d0, Lam, buf)
+                _add_bounded_fraction(total, coef, bu, d0, Lam, buf, self._grid)
+                _add_bounded_fraction(total, -coef, bv, d0, Lam, buf, self._grid)
             with np.errstate(all="ignore"):  # far down the legs (which need G only) cos(b S_L) overflows
                 Cr = 0.5 * (E[:, 0] + 1.0 / E[:, 0])
                 fac = fac * (C - Cr * turn) / (1.0 + np.abs(Cr))
