@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 import warnings
 
 import numpy as np
@@ -177,3 +178,27 @@ def test_random_super_cell_tracks_match_the_quadrature():
             ref = supercell_receptance_block(cell, c, sigma, rows, offsets=offs, rtol=1e-10, extra_segments=240)
         assert got is not None, (cell, c, sigma)
         assert np.max(np.abs(got - ref)) <= 1e-8 * np.max(np.abs(ref)), (cell, c, sigma)
+
+
+def test_lattice_sums_on_a_grid_of_separations_equal_the_exponentials():
+    """The hanging-sleeper cell's separations lie on 0.3 m (S_L/10): its gauged lattice sums by powers of one step's
+    exponential equal those by one exponential per separation to 1e-11, near the axis and far from it; a cell
+    whose damper is off every grid of S_L/64 takes the exponentials."""
+    cell = _hanging("hysteretic")
+    pr, br = CellProblem(cell, 40.0, 0.3), CellBranch(cell, 1)
+    assert pr._grid is not None and pr._grid[1] == 10
+    rng = np.random.default_rng(3)
+    for height in (0.5, 5.0, 500.0):
+        u = (rng.uniform(-80.0, 80.0, 400) + 1j * rng.uniform(-height, height, 400)) * pr.bs
+        with np.errstate(all="ignore"):
+            grid, _ = pr.lattice(br, u)
+            pr._grid, kept = None, pr._grid
+            direct, _ = pr.lattice(br, u)
+            pr._grid = kept
+        scale = np.max(np.abs(direct), axis=(1, 2))
+        ok = scale > 0
+        assert np.max(np.max(np.abs(grid - direct), axis=(1, 2))[ok] / scale[ok]) <= 1e-11
+    off = dataclasses.replace(cell, cell=dataclasses.replace(
+        cell.cell, dampers=(RailDamper.tuned(position=0.3 + math.sqrt(2) * 1e-3, mass=3.0, tuned_frequency=1000.0,
+                                             loss_factor=0.35),)))
+    assert CellProblem(off, 40.0, 0.3)._grid is None
