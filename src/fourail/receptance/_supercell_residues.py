@@ -271,7 +271,8 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
         lo, hi, seg = interval_panels(*real_u, spec.sigma, bs)
         window = pole_window(track.track, (np.max(np.abs(index)) + 3) * bs * c, beta0=bs)
         part_spec = dataclasses.replace(spec, offsets=offs[closed])
-        _, part = integrate_panels(cell, c, part_spec, lo, hi, seg, window, rtol, 20_000)
+        # the interval is symmetric about sigma b_S (u_b = 2 sigma b_S - u_a): the mirrored rows as conjugates
+        _, part = integrate_panels(cell, c, part_spec, lo, hi, seg, window, rtol, 20_000, mirror=mirror)
         out[closed] += part
     if not np.isfinite(out).all():  # an overflowed term: evaluated by the quadrature, as a failed guard
         return None
