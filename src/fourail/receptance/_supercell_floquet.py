@@ -250,29 +250,12 @@ class CellProblem:
             return np.linalg.det(M / br.scale[None, None, :]) * fac
 
     def seeds(self, br: CellBranch, zones: np.ndarray, half: int = 0) -> np.ndarray:
-        """Newton seeds in `zones` (``u`` near ``n b_S``), in half plane `half` if +-1."""
+        """Newton seeds in `zones` (``u`` near ``n b_S``), in half plane `half` if +-1: the Floquet wavenumbers at
+        each zone's centre (`chain_seeds`; the guard's repairs add those a quarter zone to either side), rings
+        around the elements' resonances and the moving-load poles of the mean support near ``omega = 0``."""
         bs = self.bs
         lo, hi = (zones.min() - 0.5) * bs, (zones.max() + 0.5) * bs
-        uc = np.concatenate([zones - 0.25, zones + 0.25]) * bs
-        om = self.omega(uc)
-        om = np.where(np.abs(om) < 1e-3, 1e-3, om)  # the chain at omega = 0 is singular for a free end
-        track = self.track
-        if br.kind == "hysteretic":  # the branch at every real omega: k(1 + i eta), conjugated for sign -1
-            base = dataclasses.replace(track.track, damping=dataclasses.replace(track.damping, kind="constant"))
-            track = dataclasses.replace(track, track=base)
-        with np.errstate(all="ignore"):
-            lam = np.linalg.eigvals(Chain(track, om).x)  # (n, 2), |lambda| < 1: decaying to the right
-        if br.kind == "hysteretic" and np.ndim(br.sign) == 0 and br.sign < 0:
-            lam = np.conj(lam)
-        q = -1j * np.log(lam + 0j) / self.period  # e^{i q S_L} = lambda, Im q > 0
-        if half == 1:
-            v = q
-        elif half == -1:
-            v = -q
-        else:
-            v = np.concatenate([q, -q], axis=1)
-        v = v + np.round((uc[:, None] - v.real) / bs) * bs
-        seeds = [v.ravel()]
+        seeds = [self.chain_seeds(br, zones * bs, half)]
         extra = []
         for wk in br.resonances():
             uk = self.omega_to_u(wk)
@@ -290,6 +273,24 @@ class CellProblem:
         seeds.append(extra)
         out = np.concatenate(seeds)
         return out[np.isfinite(out)]
+
+    def chain_seeds(self, br: CellBranch, uc: np.ndarray, half: int = 0) -> np.ndarray:
+        """The Floquet wavenumbers of the super-cell's chain at the real frequencies ``omega(uc)``, each placed in
+        the zone of its `uc` [rad/m] (half plane `half` if +-1, else both)."""
+        bs = self.bs
+        om = self.omega(uc)
+        om = np.where(np.abs(om) < 1e-3, 1e-3, om)  # the chain at omega = 0 is singular for a free end
+        track = self.track
+        if br.kind == "hysteretic":  # the branch at every real omega: k(1 + i eta), conjugated for sign -1
+            base = dataclasses.replace(track.track, damping=dataclasses.replace(track.damping, kind="constant"))
+            track = dataclasses.replace(track, track=base)
+        with np.errstate(all="ignore"):
+            lam = np.linalg.eigvals(Chain(track, om).x)  # (n, 2), |lambda| < 1: decaying to the right
+        if br.kind == "hysteretic" and np.ndim(br.sign) == 0 and br.sign < 0:
+            lam = np.conj(lam)
+        q = -1j * np.log(lam + 0j) / self.period  # e^{i q S_L} = lambda, Im q > 0
+        v = q if half == 1 else -q if half == -1 else np.concatenate([q, -q], axis=1)
+        return (v + np.round((uc[:, None] - v.real) / bs) * bs).ravel()
 
 
 def newton(pr: CellProblem, br: CellBranch, u: np.ndarray, iters: int = 30,

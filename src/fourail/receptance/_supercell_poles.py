@@ -20,9 +20,12 @@ counted four at a time (the rectangle of the four, as tall as the tallest),
 one by one only in a group that disagrees. The phase is followed from seven
 points per side and per zone width, intervals with a phase step above 1.2
 rad or ``ln |.|`` changing by more than 3 halved, down to ``2^-16`` of a side.
-A zone that disagrees is searched again from a 6 x 10 grid of seeds (heights
-geometric from ``5e-3 b_S`` to ``Y``) with every zero found divided out
-(`_supercell_floquet.newton`), twice at most.
+A zone that lacks one or two zeros is searched again first from the estimates of
+their moments ``sum z^j`` (``(1/2 pi i) oint u^j d log g`` on the phase's samples)
+and the chain's Floquet wavenumbers a quarter zone to either side of its centre,
+then (as a zone that disagrees otherwise) from a 6 x 10 grid of seeds (heights
+geometric from ``5e-3 b_S`` to ``Y``), with every zero found divided out
+(`_supercell_floquet.newton`), three searches at most.
 """
 
 from __future__ import annotations
@@ -92,9 +95,11 @@ def zone_heights(pr: CellProblem, edges: np.ndarray, points: np.ndarray) -> np.n
 
 
 def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y, h: int,
-                roots: np.ndarray) -> np.ndarray:
+                roots: np.ndarray, moments: bool = False):
     """Per zone: the zeros of ``F`` in its rectangle (half plane `h`, height `Y`, one or per zone) less those of
-    `roots` there."""
+    `roots` there; with `moments` also ``sum z`` and ``sum z^2`` over those zeros ``z`` (``(1/2 pi i) oint u^j
+    d log g``, ``g`` the function whose phase is followed, by the midpoint rule on its samples: estimates, to
+    seed a search)."""
     nz = edges.size - 1
     near = _near_roots(edges, roots, pr.bs)
     a, b = edges[:-1], edges[1:]
@@ -134,30 +139,60 @@ def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y, h: int,
         zone, side, t = np.concatenate([zone, zone[k]]), np.concatenate([side, side[k]]), np.concatenate([t, tm])
         g = np.concatenate([g, values(zone[-k.size:], side[-k.size:], tm)])
     order = np.lexsort((t, side, zone))
-    zone, side, g = zone[order], side[order], g[order]
+    zone, side, t, g = zone[order], side[order], t[order], g[order]
     same = (zone[1:] == zone[:-1]) & (side[1:] == side[:-1])
     with np.errstate(all="ignore"):
         step = np.where(same, np.angle(g[1:] / g[:-1]), 0.0)
     wind = np.bincount(zone[:-1], weights=np.nan_to_num(step, nan=np.inf), minlength=nz) / (2.0 * np.pi)
     excess = h * wind  # counter-clockwise around the rectangle in either half plane; the zeros found divided out
     with np.errstate(invalid="ignore"):
-        return np.where(np.isfinite(excess), np.round(excess), np.inf)
+        excess = np.where(np.isfinite(excess), np.round(excess), np.inf)
+    if not moments:
+        return excess
+    u = starts[zone, side] + (ends[zone, side] - starts[zone, side]) * t
+    um = 0.5 * (u[1:] + u[:-1])
+    with np.errstate(all="ignore"):
+        dlog = np.where(same, np.log(np.abs(g[1:]) / np.abs(g[:-1])) + 1j * step, 0.0)
+        s1, s2 = ((h / (2j * np.pi)) * np.bincount(zone[:-1], weights=(um ** j * dlog).real, minlength=nz)
+                  + (h / (2.0 * np.pi)) * np.bincount(zone[:-1], weights=(um ** j * dlog).imag, minlength=nz)
+                  for j in (1, 2))
+    return excess, s1, s2
 
 
 def _counted(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: np.ndarray, h: int,
-             known: np.ndarray) -> np.ndarray:
-    """`zone_excess` of every zone, counted `_GROUP` at a time (fewer sides to follow), one by one only in a group
-    that disagrees (inf where a group's count and its zones' disagree: all of them searched)."""
+             known: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`zone_excess` with moments of every zone, counted `_GROUP` at a time (fewer sides to follow), one by one only
+    in a group that disagrees (inf where a group's count and its zones' disagree: all of them searched; the
+    moments NaN where not counted one by one)."""
     cut = np.r_[np.arange(0, edges.size - 1, _GROUP), edges.size - 1]
     tops = np.maximum.reduceat(Y, cut[:-1])
     group_excess = zone_excess(pr, br, edges[cut], tops, h, known)
     excess = np.zeros(edges.size - 1)
+    s1, s2 = np.full(excess.size, np.nan + 0j), np.full(excess.size, np.nan + 0j)
     for g_i in np.flatnonzero(group_excess != 0):
         a, b = cut[g_i], cut[g_i + 1]
-        excess[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known)
+        excess[a:b], s1[a:b], s2[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known, moments=True)
         if not np.any(excess[a:b] != 0):
             excess[a:b] = np.inf
-    return excess
+    return excess, s1, s2
+
+
+def _moment_seeds(excess: np.ndarray, s1: np.ndarray, s2: np.ndarray, h: int, bs: float) -> np.ndarray:
+    """Seeds at the zeros a zone lacks, from their moments (one or two: ``z^2 - s1 z + (s1^2 - s2)/2``), each with
+    four more at ``0.1 b_S`` around it, in half plane `h`."""
+    est = []
+    for e, a, b in zip(excess, s1, s2):
+        if e == 1 and np.isfinite(a):
+            est.append([a])
+        elif e == 2 and np.isfinite(a) and np.isfinite(b):
+            est.append(np.roots([1.0, -a, 0.5 * (a * a - b)]))
+    if not est:
+        return np.zeros(0, complex)
+    z = np.concatenate(est)
+    z = z.real + 1j * h * np.maximum(h * z.imag, 0.01 * bs)
+    ring = 0.1 * bs * np.exp(0.5j * np.pi * np.arange(5))
+    ring[0] = 0.0
+    return (z[:, None] + ring[None, :]).ravel()
 
 
 def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.ndarray, h: int,
@@ -171,7 +206,7 @@ def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.nd
     mine = roots[roots.imag * h > 0]
     edges = Y = bad = None
     new = np.zeros(0, complex)
-    for attempt in range(3):
+    for attempt in range(4):
         known = np.concatenate([mine, fixed])
         last_edges, last_Y, last_bad = edges, Y, bad
         edges = zone_edges(pr, lo, hi, known)
@@ -186,22 +221,36 @@ def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.nd
             again |= Y != last_Y
             again[k[(k >= 0) & (k < edges.size - 1)]] = True
             excess = np.zeros(edges.size - 1)
+            s1, s2 = np.full(excess.size, np.nan + 0j), np.full(excess.size, np.nan + 0j)
             idx = np.flatnonzero(again)
             for run in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1):
                 if run.size:
                     a, b = run[0], run[-1] + 1
-                    excess[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known)
+                    excess[a:b], s1[a:b], s2[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known,
+                                                                moments=True)
         else:
-            excess = _counted(pr, br, edges, Y, h, known)
+            excess, s1, s2 = _counted(pr, br, edges, Y, h, known)
         bad = np.flatnonzero(excess != 0)
         if not bad.size:
             break
-        if attempt == 2:
+        if attempt == 3:
             return mine[(mine.real >= lo) & (mine.real < hi)], False
+        # first from the missing zeros' moments (where one or two are missing) and the chain's Floquet wavenumbers
+        # a quarter zone to either side of the zone's centre; then from a grid over the zone
+        if attempt == 0:
+            centre = 0.5 * (edges[bad] + edges[bad + 1])
+            quarters = np.concatenate([centre - 0.25 * bs, centre + 0.25 * bs])
+            with np.errstate(all="ignore"):
+                seeds = np.concatenate([_moment_seeds(excess[bad], s1[bad], s2[bad], h, bs),
+                                        pr.chain_seeds(br, quarters, h)])
+            seeds = seeds[np.isfinite(seeds)]
+        else:
+            seeds = np.zeros(0, complex)
+        grid = bad if attempt else bad[~np.isin(excess[bad], (1, 2)) | ~np.isfinite(s1[bad])]
         g = (np.arange(6) + 0.5) / 6
-        y = np.geomspace(5e-3 * bs, 1.0, 10)[None, None, :] * Y[bad][:, None, None]  # crowding towards the axis
-        seeds = (edges[bad][:, None, None] + (edges[bad + 1] - edges[bad])[:, None, None] * g[None, :, None]
-                 + 1j * h * y).ravel()
+        y = np.geomspace(5e-3 * bs, 1.0, 10)[None, None, :] * Y[grid][:, None, None]  # crowding towards the axis
+        seeds = np.concatenate([seeds, (edges[grid][:, None, None] + (edges[grid + 1] - edges[grid])[:, None, None]
+                                        * g[None, :, None] + 1j * h * y).ravel()])
         with np.errstate(all="ignore"):
             new = newton(pr, br, seeds, known=known)
         new = new[new.imag * h > 0]
