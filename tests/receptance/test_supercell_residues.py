@@ -70,7 +70,7 @@ def test_the_closure_over_mirrored_zeros_is_the_image_of_the_searched_ones(dampi
 
 def test_the_guard_sees_a_zero_left_out():
     """With one zero of a zone removed, the zone's count (argument principle, the others divided out) is one
-    above the zeros given, the other zones' zero."""
+    above the zeros given, the other zones' zero; the moments of the one missing locate it."""
     cell = _hanging("hysteretic")
     pr, br = CellProblem(cell, 40.0, 0.3), CellBranch(cell, 1)
     lo, hi = -60 * pr.bs, -2 * pr.bs
@@ -80,9 +80,12 @@ def test_the_guard_sees_a_zero_left_out():
     drop = int(np.argmin(np.abs(z - (-30 * pr.bs + 0.5j))))
     rest = np.delete(z, drop)
     edges = zone_edges(pr, lo, hi, rest)
-    excess = zone_excess(pr, br, edges, zone_heights(pr, edges, rest), 1, rest)
+    excess, s1, s2 = zone_excess(pr, br, edges, zone_heights(pr, edges, rest), 1, rest, moments=True)
     k = int(np.searchsorted(edges, z[drop].real)) - 1
     assert excess[k] == 1 and np.count_nonzero(excess) == 1
+    # its moments (the repair's first seeds) locate it: 0.05 of a zone here
+    assert abs(s1[k] - z[drop]) <= 0.2 * pr.bs
+    assert abs(s2[k] - z[drop] ** 2) <= 0.2 * pr.bs * 2.0 * abs(z[drop])
 
 
 def test_a_resonance_shared_by_identical_sleepers_is_summed_by_a_circle():
