@@ -23,3 +23,21 @@ def median_time(fn: Callable[[], Any], repeat: int, warm_up: bool = True) -> tup
         out = fn()
         ts.append(time.perf_counter() - t0)
     return statistics.median(ts), out
+
+
+def paired_ratio(fa: Callable[[], Any], fb: Callable[[], Any], repeat: int) -> tuple[float, float, float]:
+    """``(a, b, ratio)``: median CPU times [s] of `fa` and `fb` called in turn `repeat` times (after one call of
+    each not timed) and the median of the pairs' ratios ``a/b``. CPU time of this process, one BLAS thread: on a
+    shared machine the wall time of either varies by a third from run to run, their ratio taken pair by pair
+    much less."""
+    fa(), fb()
+    ta, tb = [], []
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fa()
+        t1 = time.process_time()
+        fb()
+        t2 = time.process_time()
+        ta.append(t1 - t0)
+        tb.append(t2 - t1)
+    return statistics.median(ta), statistics.median(tb), statistics.median(a / b for a, b in zip(ta, tb))
