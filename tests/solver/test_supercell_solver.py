@@ -29,7 +29,7 @@ def _solve(track, speed, K, settings=None):
 def test_identical_sleepers_give_the_periodic_forces(bays, damping):
     """S identical bays, K S harmonics of c/(S L), by the residue methods of both (the super-cell's zones S times
     the periodic's): the lines at multiples of c/L are the periodic solve's within 1e-10 of the largest dynamic
-    component (measured 5e-13 to 6e-12, every damping law), the others vanish (1e-12)."""
+    component (measured 5e-13 to 7e-12, every damping law), the others vanish (1e-12)."""
     track = fourail.paper_track(damping=damping)
     ref = _solve(track, 40.0, 10, SolverSettings(extra_segments=24))
     got = _solve(SupercellTrack(track=track, cell=Supercell(bays=bays)), 40.0, 10 * bays,
