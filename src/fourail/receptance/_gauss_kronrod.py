@@ -169,25 +169,32 @@ def warn_unconverged(what: str, res: AdaptiveResult, rtol: float,
 
 
 def _panel_integrals(omega: np.ndarray) -> np.ndarray:
-    """``I[g, j] = int_{-1}^{1} l_j(x) exp(i omega_g x) dx`` of the Lagrange basis on the 15 Kronrod nodes.
+    """``I[g, j] = int_{-1}^{1} l_j(x) exp(i omega_g x) dx`` of the Lagrange basis on the 15 Kronrod nodes, real
+    `omega`.
 
     Exact for the interpolating polynomial at any ``omega``: Gauss-Legendre
-    with 64 nodes for ``|omega| <= 40`` (degree 127), beyond it the finite
-    sum of integration by parts ``sum_m (-1)^m [l^(m) e^{i omega x}]_{-1}^{1}
-    / (i omega)^(m+1)`` (its terms fall like ``14/|omega|``).
+    with 64 nodes for ``|omega| <= 40`` (degree 127; the nodes symmetric, so
+    ``cos`` and ``sin`` of the 32 positive ones against the even and odd parts
+    of the basis), beyond it the finite sum of integration by parts ``sum_m
+    (-1)^m [l^(m) e^{i omega x}]_{-1}^{1} / (i omega)^(m+1)`` (its terms fall
+    like ``14/|omega|``; the powers by a running product).
     """
     out = np.empty(omega.shape + (KRONROD_NODES.size,), dtype=complex)
     mid = np.abs(omega) <= 40.0
     if mid.any():
-        xg, wg, lg, _, _ = _filon_tables()
-        out[mid] = (wg[None, :] * np.exp(1j * omega[mid][:, None] * xg[None, :])) @ lg
+        xp, even, odd, _, _ = _filon_tables()
+        arg = np.multiply.outer(omega[mid], xp)
+        out[mid] = np.cos(arg) @ even + 1j * (np.sin(arg) @ odd)
     big = ~mid
     if big.any():
         _, _, _, d_plus, d_minus = _filon_tables()
         w = omega[big]
-        m = np.arange(KRONROD_NODES.size)
-        fac = ((-1.0) ** m)[None, :] / (1j * w[:, None]) ** (m + 1)[None, :]
-        out[big] = (fac * np.exp(1j * w)[:, None]) @ d_plus - (fac * np.exp(-1j * w)[:, None]) @ d_minus
+        inv = np.empty((w.size, KRONROD_NODES.size), dtype=complex)
+        inv[:] = 1.0 / (1j * w)[:, None]
+        inv[:, 1:] *= -1.0  # (-1)^m / (i w)^(m+1) = (1/(i w)) (-1/(i w))^m
+        fac = np.cumprod(inv, axis=1)
+        e = np.exp(1j * w)[:, None]
+        out[big] = (fac * e) @ d_plus - (fac * np.conj(e)) @ d_minus
     return out
 
 
@@ -195,13 +202,16 @@ _FILON: list = []
 
 
 def _filon_tables() -> tuple:
-    """Gauss-Legendre nodes, weights and Lagrange values of the Kronrod basis; its derivatives at -+1."""
+    """The 32 positive Gauss-Legendre nodes of 64, the weighted even and odd parts of the Kronrod Lagrange basis at
+    them; the basis's derivatives at -+1."""
     if not _FILON:
         xk = KRONROD_NODES
         xg, wg = np.polynomial.legendre.leggauss(64)
         bw = np.array([1.0 / np.prod(xk[j] - np.delete(xk, j)) for j in range(xk.size)])
         t = bw[None, :] / (xg[:, None] - xk[None, :])  # no Gauss-Legendre node is a Kronrod node
-        lg = t / t.sum(axis=1, keepdims=True)
+        lg = wg[:, None] * t / t.sum(axis=1, keepdims=True)
+        pos = xg > 0  # xg ascending and symmetric: node i and 63 - i are -+ one another
+        lp, lm = lg[pos], lg[::-1][pos]
         coef = np.linalg.solve(np.vander(xk, xk.size, increasing=True), np.eye(xk.size))
         d_plus, d_minus = np.zeros((xk.size, xk.size)), np.zeros((xk.size, xk.size))
         for j in range(xk.size):
@@ -209,7 +219,7 @@ def _filon_tables() -> tuple:
             for m in range(xk.size):
                 d_plus[m, j], d_minus[m, j] = p(1.0), p(-1.0)
                 p = p.deriv()
-        _FILON.append((xg, wg, lg, d_plus, d_minus))
+        _FILON.append((xg[pos], lp + lm, lp - lm, d_plus, d_minus))
     return _FILON[0]
 
 
@@ -223,19 +233,22 @@ def phase_weights(u: np.ndarray, wt: np.ndarray, ds: np.ndarray) -> np.ndarray:
     are the Kronrod weights times ``exp(i u d)``.
     """
     ds = np.atleast_1d(np.asarray(ds, dtype=float))
-    W = wt[None, :] * np.exp(1j * ds[:, None] * u[None, :])
     if u.size == 0:
-        return W
+        return np.zeros((ds.size, 0), dtype=complex)
     P = u.size // KRONROD_NODES.size
     uu, ww = u.reshape(P, -1), wt.reshape(P, -1)
     half = (uu[:, -1] - uu[:, 0]) / (2.0 * KRONROD_NODES[-1])
     om = ds[:, None] * half[None, :]
     far = np.abs(om) > 1.0
+    if far.mean() < 0.5:  # mostly near: all by the Kronrod weights, the far panels overwritten
+        W3 = (wt[None, :] * np.exp(1j * ds[:, None] * u[None, :])).reshape(ds.size, P, -1)
+    else:  # mostly far: the near panels' exponentials only
+        W3 = np.empty((ds.size, P, KRONROD_NODES.size), dtype=complex)
+        dd, pp = np.nonzero(~far)
+        W3[dd, pp] = ww[pp] * np.exp(1j * ds[dd, None] * uu[pp])
     if far.any():
         dd, pp = np.nonzero(far)
         scale = 0.5 * ww.sum(axis=1)  # the half-width over the norm
         I = _panel_integrals(om[dd, pp])
-        W3 = W.reshape(ds.size, P, -1)
         W3[dd, pp] = (scale[pp] * np.exp(1j * ds[dd] * uu[pp, KRONROD_NODES.size // 2]))[:, None] * I
-        W = W3.reshape(ds.size, -1)
-    return W
+    return W3.reshape(ds.size, -1)
