@@ -10,7 +10,7 @@ d))) Y_c`` times the index phases ``exp(i k beta0 d)``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import math
 
@@ -71,6 +71,8 @@ class HalfPlane:
     wpole: np.ndarray
     wfree: np.ndarray
     has_free: bool
+    #: `_progression_product`'s ramps ``exp(i u r h)`` per step ``h`` (the same for every run of a pass-by)
+    ramps: dict = field(default_factory=dict, compare=False, repr=False)
 
 
 def half_planes(pr: Problem, spec: BlockSpec, pieces: list, needed: list, u_lo: float, u_hi: float):
@@ -209,7 +211,7 @@ def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.nd
     if half is not None:
         if node is None:
             node = row_contracted_nodes(spec, half)
-        out += _decayed_product(half.u, node, ds).reshape(ds.size, nx, nq)
+        out += _decayed_product(half.u, node, ds, half.ramps).reshape(ds.size, nx, nq)
     if real is not None:
         out += real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, wts, rw)
     return out
@@ -225,12 +227,12 @@ def _node_sizes(node: np.ndarray) -> tuple[np.ndarray, float]:
     return size, float(size.max()) + float(np.log(_NEGLIGIBLE))
 
 
-def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndarray:
+def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray, ramps: dict | None = None) -> np.ndarray:
     """``exp(i ds u^T) @ node`` without the nodes decayed below `_NEGLIGIBLE` over each block of offsets (one run of
-    equally spaced offsets, a pass-by's record: `_progression_product`)."""
+    equally spaced offsets, a pass-by's record: `_progression_product`, its ramps kept in `ramps`)."""
     if ds.size <= _BLOCK:
         return np.exp(1j * np.multiply.outer(ds, u)) @ node
-    ramped = _progression_product(u, node, ds)
+    ramped = _progression_product(u, node, ds, ramps)
     if ramped is not None:
         return ramped
     size, floor = _node_sizes(node)
@@ -244,14 +246,16 @@ def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndar
     return out
 
 
-def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.ndarray | None:
+def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray,
+                         ramps: dict | None = None) -> np.ndarray | None:
     """`_decayed_product` of offsets that are one run ``d_0 + i h`` (either order; else None), in one matrix product.
 
     Sorted from the load outwards, ``d_0 + (b B + r) h`` gives ``exp(i u d) = A[b] R[r]`` with ``A[b] = exp(i u
     (d_0 + b B h))`` and ``R[r] = exp(i u r h)`` (both of modulus <= 1 for the nodes of the side's half plane):
-    ``(B, P) @ (P, blocks x columns)``, ``P (blocks + B)`` exponentials instead of ``P D``. Groups of blocks leave
-    out the nodes decayed below `_NEGLIGIBLE` of the largest at their first offset (the far part of a record
-    keeps only the slowly decaying waves).
+    ``(B, P) @ (P, blocks x columns)``. ``R`` depends on the step alone (kept in `ramps` for the other runs of
+    the same step); ``A[b]`` is ``A[b0] exp(i u B h)^(b - b0)`` over a group of blocks, a running product. Groups
+    of blocks leave out the nodes decayed below `_NEGLIGIBLE` of the largest at their first offset (the far part
+    of a record keeps only the slowly decaying waves).
     """
     D = ds.size
     h = (ds[-1] - ds[0]) / (D - 1)
@@ -262,7 +266,13 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.
     B = int(min(max(16, math.isqrt(D)), D))  # P (D/B + B) exponentials: fewest near sqrt(D)
     nb = -(-D // B)
     cols = node.shape[1]
-    R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
+    R = None if ramps is None else ramps.get(h)
+    if R is None or R.shape[0] < B:
+        R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
+        if ramps is not None:
+            ramps[h] = R
+    R = R[:B]
+    step = np.exp(1j * u * (B * h))  # modulus <= 1
     starts = d0 + h * B * np.arange(nb)  # first offset of each block, from the load outwards
     size, floor = _node_sizes(node)  # nodes decayed below the floor from a block on are left out of it and beyond
     out = np.empty((nb, B, cols), dtype=complex)
@@ -273,8 +283,11 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray) -> np.
         if not keep.any():
             out[b0:b1] = 0.0
             continue
-        A = np.exp(1j * np.multiply.outer(starts[b0:b1], u[keep]))  # (blocks, P_kept)
-        M = (A.T[:, :, None] * node[keep][:, None, :]).reshape(int(keep.sum()), (b1 - b0) * cols)
+        A = np.empty((b1 - b0, int(keep.sum())), dtype=complex)  # (blocks, P_kept)
+        A[0] = np.exp(1j * u[keep] * starts[b0])
+        A[1:] = step[keep]
+        np.cumprod(A, axis=0, out=A)
+        M = (A.T[:, :, None] * node[keep][:, None, :]).reshape(A.shape[1], (b1 - b0) * cols)
         out[b0:b1] = (R[:, keep] @ M).reshape(B, b1 - b0, cols).transpose(1, 0, 2)
     out = out.reshape(nb * B, cols)[:D]
     return out[::-1] if flip else out
