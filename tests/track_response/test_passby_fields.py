@@ -40,7 +40,7 @@ def test_pass_by_fields_equal_the_term_by_term_evaluation(rough_bogie, monkeypat
     fast = _histories(rough_bogie)
     monkeypatch.setattr(residues.PreparedBlock, "_gridded", lambda self, offsets: False)
     monkeypatch.setattr(sums, "real_contribution_row_contracted", contour._real_row_contracted)
-    monkeypatch.setattr(sums, "_progression_product", lambda u, node, ds: None)
+    monkeypatch.setattr(sums, "_progression_product", lambda u, node, ds, ramps=None: None)
     direct = _histories(rough_bogie)
     for name in ("rail_displacement", "rail_velocity", "rail_acceleration", "pad_force", "ballast_force",
                  "sleeper_velocity"):
@@ -49,16 +49,20 @@ def test_pass_by_fields_equal_the_term_by_term_evaluation(rough_bogie, monkeypat
 
 
 def test_progression_product_equals_the_exponentials():
-    """``exp(i d u^T) @ node`` for a run of offsets either way from the load, poles of the matching half plane."""
+    """``exp(i d u^T) @ node`` for a run of offsets either way from the load, poles of the matching half plane,
+    with and without the ramps kept from earlier runs of the same step."""
     rng = np.random.default_rng(3)
     for sign in (1, -1):
         u = rng.uniform(-300, 300, 400) + 1j * sign * rng.uniform(0.01, 150, 400)
         node = rng.normal(size=(400, 3)) + 1j * rng.normal(size=(400, 3))
         ds = sign * (0.013 + 0.0021 * np.arange(3001))
-        for d in (ds, ds[::-1]):
+        ramps = {}  # the ramps of a step, reused by later runs of it (a shorter one takes the first rows)
+        for d in (ds, ds[::-1], ds, ds[:900]):
             ref = np.exp(1j * np.multiply.outer(d, u)) @ node
-            got = sums._progression_product(u, node, d)
-            assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))
+            for cache in (None, ramps):
+                got = sums._progression_product(u, node, d, cache)
+                assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))
+        assert len(ramps) == 1  # one step outwards from the load, whichever order the run comes in
     assert sums._progression_product(u, node, np.sort(rng.uniform(0, 1, 100))) is None
 
 
