@@ -271,23 +271,30 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray,
         R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
         if ramps is not None:
             ramps[h] = R
-    R = R[:B]
-    step = np.exp(1j * u * (B * h))  # modulus <= 1
     starts = d0 + h * B * np.arange(nb)  # first offset of each block, from the load outwards
-    size, floor = _node_sizes(node)  # nodes decayed below the floor from a block on are left out of it and beyond
+    # node p is kept at a block starting at |d| = t while size_p - max(gamma_p, 0) t >= floor (gamma_p its decay
+    # rate outwards): up to its reach; in order of reach the nodes kept are a leading run
+    size, floor = _node_sizes(node)
+    gamma = np.maximum(u.imag * math.copysign(1.0, h), 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        reach = np.where(size < floor, -np.inf, np.where(gamma > 0.0, (size - floor) / gamma, np.inf))
+    order = np.argsort(-reach, kind="stable")
+    reach, u, node = reach[order], u[order], node[order]
+    R = R[:B][:, order]
+    step = np.exp(1j * u * (B * h))  # modulus <= 1
     out = np.empty((nb, B, cols), dtype=complex)
     group = max(1, nb // 8)  # blocks sharing one set of kept nodes
     for b0 in range(0, nb, group):
         b1 = min(nb, b0 + group)
-        keep = size + np.minimum(0.0, -u.imag * starts[b0]) >= floor  # at the block's start: its largest
-        if not keep.any():
+        k = int(np.count_nonzero(reach >= abs(starts[b0])))  # at the block's start: its largest
+        if not k:
             out[b0:b1] = 0.0
             continue
-        A = np.empty((b1 - b0, int(keep.sum())), dtype=complex)  # (blocks, P_kept)
-        A[0] = np.exp(1j * u[keep] * starts[b0])
-        A[1:] = step[keep]
+        A = np.empty((b1 - b0, k), dtype=complex)  # (blocks, P_kept)
+        A[0] = np.exp(1j * u[:k] * starts[b0])
+        A[1:] = step[:k]
         np.cumprod(A, axis=0, out=A)
-        M = (A.T[:, :, None] * node[keep][:, None, :]).reshape(A.shape[1], (b1 - b0) * cols)
-        out[b0:b1] = (R[:, keep] @ M).reshape(B, b1 - b0, cols).transpose(1, 0, 2)
+        M = (A.T[:, :, None] * node[:k, None, :]).reshape(k, (b1 - b0) * cols)
+        out[b0:b1] = (R[:, :k] @ M).reshape(B, b1 - b0, cols).transpose(1, 0, 2)
     out = out.reshape(nb * B, cols)[:D]
     return out[::-1] if flip else out
