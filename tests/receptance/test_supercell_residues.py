@@ -11,11 +11,10 @@ import pytest
 
 import fourail
 from fourail.components.supercell import RailDamper, Supercell, SupercellTrack
-from fourail.receptance._pole_search import floquet_poles
+from fourail.receptance._pole_search import floquet_poles, unique_index
 from fourail.receptance._supercell_floquet import CellBranch, CellProblem
 from fourail.receptance._supercell_poles import cell_poles, zone_edges, zone_excess, zone_heights
-from fourail.receptance._supercell_residues import (_leg_part, _mirrored_closure, _pole_part, _with_image,
-                                                     residue_block)
+from fourail.receptance._supercell_residues import _image, _leg_part, _mirrored_closure, _pole_part, residue_block
 from fourail.receptance.supercell_moving import supercell_receptance_block
 
 OFFSETS = [0.0, 0.2, -0.4, 1.5, -2.5]
@@ -43,6 +42,18 @@ def test_a_one_bay_super_cell_has_the_periodic_poles(damping, sigma):
     got = cell_poles(CellProblem(cell, 40.0, sigma), CellBranch(cell, sign), rng, 1)
     assert got.complete and got.zeros.size == ref.size
     assert np.max(np.abs(got.zeros - ref)) <= 1e-12 * np.max(np.abs(ref))
+
+
+def _with_image(poles, shift):
+    """`poles` and their images ``shift - conj(u)``, those on the mirror line once (the sum one by one)."""
+    im = _image(poles, shift)
+    z = np.concatenate([poles.zeros, im.zeros])
+    z = np.sort_complex(z[unique_index(z, 1e-9 * (1.0 + np.max(np.abs(z), initial=0.0)))])
+    c = np.concatenate([poles.centres, im.centres])
+    keep = unique_index(c, 1e-9 * (1.0 + np.max(np.abs(c), initial=0.0)))
+    return dataclasses.replace(poles, zeros=z, centres=c[keep],
+                               counts=np.concatenate([poles.counts, im.counts])[keep],
+                               radii=np.concatenate([poles.radii, im.radii])[keep])
 
 
 @pytest.mark.parametrize("damping", ["viscous", "causal"])

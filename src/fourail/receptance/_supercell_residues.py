@@ -152,18 +152,6 @@ def _image(poles: CellPoles, shift: float) -> CellPoles:
     return dataclasses.replace(poles, zeros=z[order], centres=shift - np.conj(poles.centres))
 
 
-def _with_image(poles: CellPoles, shift: float) -> CellPoles:
-    """`poles` and their images (`_image`), those on the mirror line once."""
-    im = _image(poles, shift)
-    z = np.concatenate([poles.zeros, im.zeros])
-    z = np.sort_complex(z[unique_index(z, 1e-9 * (1.0 + np.max(np.abs(z), initial=0.0)))])
-    c = np.concatenate([poles.centres, im.centres])
-    keep = unique_index(c, 1e-9 * (1.0 + np.max(np.abs(c), initial=0.0)))
-    return dataclasses.replace(poles, zeros=z, centres=c[keep],
-                               counts=np.concatenate([poles.counts, im.counts])[keep],
-                               radii=np.concatenate([poles.radii, im.radii])[keep])
-
-
 def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=None, offsets=(0.0,), *,
                   extra_zones: int | None = None, rtol: float = 1e-8, guard: bool = True):
     """Block ``(len(offsets), len(rows), len(cols))`` [m/N] of a super-cell track by residues, or None where the
