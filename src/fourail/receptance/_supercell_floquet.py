@@ -26,11 +26,11 @@ law is (everywhere for constant and viscous damping, on each branch for
 hysteretic damping, above the axis for causal damping). For ``S = 1`` without
 dampers its zeros are those of ``P`` of `_floquet`.
 
-Seeds: the super-cell's Floquet wavenumbers (`_supercell_chain.Chain`) at two real
-frequencies per zone of width ``b_S``, rings around the elements' resonances
-(``D_p = 0``) and the moving-load poles of the equivalent continuously
-supported rail near ``omega = 0``; Newton's method with a central difference
-for ``F'``.
+Seeds: the super-cell's Floquet wavenumbers (`_supercell_chain.Chain`) at the real
+frequency of each zone's centre (width ``b_S``; the guard's repairs add a quarter
+zone either side), rings around the elements' resonances (``D_p = 0``) and the
+moving-load poles of the equivalent continuously supported rail near ``omega =
+0``; a quasi-Newton iteration with a forward difference for ``F'``.
 """
 
 from __future__ import annotations

@@ -26,7 +26,10 @@ poles (`_contour.leg_position`), on which ``f`` is summed in full:
 ``diag(H) - (1/S_L) R^T diag(N) M~^{-1} Y``. With real time responses at
 ``sigma = 0, 1/2`` the zeros right of ``sigma b_S`` (and branch -1's) are the
 images ``2 sigma b_S - conj(u)`` of those left of it, which alone are searched
-and counted. Units: ``u`` [rad/m], receptances [m/N].
+and counted, and the images' closure is the reflection ``E_R[k, m](d) =
+e^{2 i sigma b_S d} conj(E_L[-k - 2 sigma, -m - 2 sigma](d))`` of the left
+side's (`_reflection`, `_mirrored_closure`). Units: ``u`` [rad/m],
+receptances [m/N].
 """
 
 from __future__ import annotations
