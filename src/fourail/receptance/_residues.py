@@ -338,10 +338,12 @@ class PreparedBlock:
     _grid: object = None
     _nodes: dict = dataclasses.field(default_factory=dict)  # row-contracted node weights per (points, loads, h)
 
-    def sum(self, offsets: np.ndarray, points=None, loads=None, cache: dict | None = None) -> np.ndarray:
+    def sum(self, offsets: np.ndarray, points=None, loads=None, cache: dict | None = None,
+            deferred: list | None = None) -> np.ndarray:
         """``(len(offsets), X, q)`` (or ``(len(offsets), len(rows), q)``) at `offsets` [m]; `points` and `loads`
         (indices) keep only those columns of the row weights and of the weights; `cache` shares the real-axis
-        grid's stencils with the other blocks at the same offsets."""
+        grid's stencils with the other blocks at the same offsets; `deferred`: the real-axis part from the coarse
+        grid is not added but its grid appended (`PreparedFields.at` interpolates the blocks' grids at once)."""
         offsets = np.asarray(offsets, dtype=float)
         spec = self.spec
         if points is not None or loads is not None:
@@ -368,7 +370,10 @@ class PreparedBlock:
                     node = self._nodes[key]
                 out[sel] = contracted_sum(spec, half, None if gridded else self.real, offsets[sel], node)
         if gridded and offsets.size:
-            out += interpolate_grid(self._grid, offsets, points, loads, cache)
+            if deferred is not None:
+                deferred.append(self._grid)
+            else:
+                out += interpolate_grid(self._grid, offsets, points, loads, cache)
         return out
 
     def _gridded(self, offsets: np.ndarray) -> bool:

@@ -20,7 +20,7 @@ from ..errors import ReceptanceFallbackWarning, issue
 from ..settings import SolverSettings
 from ..errors import InputError
 from ._quadrature import fallback_segments
-from ._contour import OVERSAMPLE, real_band
+from ._contour import OVERSAMPLE, interpolate_grid, real_band
 from ._residues import evaluate_blocks
 from .moving import block_method, block_spec, receptance_block
 
@@ -94,13 +94,36 @@ class PreparedFields:
         """
         d = np.atleast_1d(np.asarray(offsets, dtype=float))
         cache: dict = {}  # the real-axis stencils, shared by the blocks
-        out = [None if b is None else b.sum(d, points, loads, cache) for b in self._blocks]
+        deferred: list = []
+        out = []
+        for b in self._blocks:
+            grids: list = []
+            out.append(None if b is None else b.sum(d, points, loads, cache, grids))
+            deferred.extend((len(out) - 1, g) for g in grids)
+        _add_grids(out, deferred, d, points, loads, cache)
         failed = [i for i, F in enumerate(out) if F is None]
         if failed:
             for i, F in zip(failed, self._fallback(failed, d)):
                 F = F if points is None else F[:, points]
                 out[i] = F if loads is None else F[:, :, loads]
         return out
+
+
+def _add_grids(out: list, deferred: list, d: np.ndarray, points, loads, cache: dict) -> None:
+    """Add the blocks' real-axis parts from their coarse grids (`deferred`: ``(block, grid)``), the grids of one
+    first offset, spacing and size interpolated together: one gather of every block's values per stencil (the
+    columns of a block alone are one or two: a gather of such short rows costs more than its arithmetic)."""
+    groups: dict = {}
+    for i, (g0, h, values) in deferred:
+        groups.setdefault((g0, h, values.shape[0]), []).append((i, values))
+    for (g0, h, _), members in groups.items():
+        vals = [v if points is None else v[:, points] for _, v in members]
+        vals = [v if loads is None else v[:, :, loads] for v in vals]
+        stacked = np.stack(vals, axis=-1)  # (G, X, q, blocks)
+        part = interpolate_grid((g0, h, stacked.reshape(*stacked.shape[:2], -1)), d, cache=cache)
+        part = part.reshape(d.size, *stacked.shape[1:])
+        for k, (i, _) in enumerate(members):
+            out[i] += part[..., k]
 
 
 def prepare_fields(
