@@ -59,14 +59,9 @@ class CellBranch:
         self.rail = Branch(track.track, sign)
         self.kind = track.damping.kind
         # per element (k_a, eta_a, k_b, eta_b, m): a sleeper's pad, ballast and mass; a damper's spring, none, mass
-        elems = []
-        for j in range(track.cell.bays):
-            sup = track.support(j)
-            elems.append((sup.pad.stiffness, sup.pad.loss_factor, sup.ballast.stiffness, sup.ballast.loss_factor,
-                          sup.sleeper_mass))
-        for d in track.cell.dampers:
-            elems.append((d.stiffness, d.loss_factor, 0.0, 0.0, d.mass))
-        self.elems = elems
+        elems = [(sup.pad.stiffness, sup.pad.loss_factor, sup.ballast.stiffness, sup.ballast.loss_factor,
+                  sup.sleeper_mass) for sup in (track.support(j) for j in range(track.cell.bays))]
+        elems += [(d.stiffness, d.loss_factor, 0.0, 0.0, d.mass) for d in track.cell.dampers]
         self._resonances = None
         self._columns = tuple(np.array(col, dtype=float) for col in zip(*elems))  # (P,) each
         etas, back = sorted_unique(np.concatenate([self._columns[1], self._columns[3]]), return_inverse=True)
@@ -83,23 +78,22 @@ class CellBranch:
         hysteretic law at its branch's sign)."""
         return self.track.damping.factor(eta, self.sign if self.kind == "hysteretic" else om)
 
-    def _springs(self, e: tuple, om) -> tuple:
-        """``(a, b)`` of element `e`: ``a`` in series with ``b - m omega^2`` (``k_p = a (b - m w^2)/(a + b - m w^2)``;
-        a damper's ``b`` is 0: ``Z = k_d* (-m w^2)/(k_d* - m w^2)``)."""
-        ka, ea, kb, eb, _ = e
-        return ka * self.factor(ea, om), kb * self.factor(eb, om) if kb else 0.0
-
-    def elements(self, om) -> tuple[np.ndarray, np.ndarray]:
-        """``(N, D)`` ``om.shape + (P,)`` with ``k_p = N_p/D_p`` [N/m] at complex `om` [rad/s] (the law's factor
-        once per distinct loss factor)."""
-        om = np.asarray(om)
-        ka, ea, kb, eb, m = self._columns
+    def _springs(self, om) -> tuple[np.ndarray, np.ndarray]:
+        """``(a, b)`` ``om.shape + (P,)`` [N/m]: each element is ``a`` in series with ``b - m omega^2`` (``k_p = a
+        (b - m w^2)/(a + b - m w^2)``; a damper's ``b`` is 0: ``Z = k_d* (-m w^2)/(k_d* - m w^2)``), the law's factor
+        once per distinct loss factor."""
+        ka, _, kb, _, _ = self._columns
         etas, back = self._etas
         fac = np.empty(om.shape + (len(etas),), complex)
         for i, eta in enumerate(etas):
             fac[..., i] = self.factor(eta, om)
-        a = ka * fac[..., back[0]]
-        b = kb * fac[..., back[1]] - m * (om * om)[..., None]
+        return ka * fac[..., back[0]], kb * fac[..., back[1]]
+
+    def elements(self, om) -> tuple[np.ndarray, np.ndarray]:
+        """``(N, D)`` ``om.shape + (P,)`` with ``k_p = N_p/D_p`` [N/m] at complex `om` [rad/s]."""
+        om = np.asarray(om)
+        a, b = self._springs(om)
+        b = b - self._columns[4] * (om * om)[..., None]
         return (a * b).astype(complex), (a + b).astype(complex)
 
     def resonances(self) -> np.ndarray:
@@ -110,16 +104,19 @@ class CellBranch:
         return self._resonances.copy()
 
     def _fixed_points(self) -> np.ndarray:
-        """The iteration of `resonances`."""
-        out = []
-        for e in self.elems:
-            m = e[4]
-            for s in (1.0, -1.0):
-                w = s * math.sqrt(abs(complex(sum(self._springs(e, np.asarray(0.0))))) / m) + 0j
-                for _ in range(30):
-                    w = s * np.sqrt(complex(sum(self._springs(e, np.asarray(w)))) / m)
-                out.append(complex(w))
-        return np.array(out)
+        """The iteration of `resonances`, ``omega = +-sqrt((a + b)(omega)/m)`` per element (`_springs`), both
+        signs of each element in turn."""
+        m = self._columns[4]
+        P = m.size
+        out = np.empty((P, 2), complex)
+        a, b = self._springs(np.zeros(1))
+        for i, s in enumerate((1.0, -1.0)):
+            w = s * np.sqrt(np.abs(a[0] + b[0]) / m) + 0j
+            for _ in range(30):
+                a, b = self._springs(w)  # (P, P): element p's springs at its own omega on the diagonal
+                w = s * np.sqrt(np.diagonal(a + b) / m)
+            out[:, i] = w
+        return out.ravel()
 
 
 def _add_bounded_fraction(total: np.ndarray, coef: np.ndarray, z: np.ndarray, d0: np.ndarray, period: float,

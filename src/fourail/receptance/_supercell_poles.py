@@ -159,6 +159,17 @@ def zone_excess(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y, h: int,
     return excess, s1, s2
 
 
+def _one_by_one(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: np.ndarray, h: int, known: np.ndarray,
+                runs: list) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`zone_excess` with moments of the zones of each run ``(a, b)`` (zones ``a .. b - 1``, one call per run), zero
+    and NaN moments for the others."""
+    excess = np.zeros(edges.size - 1)
+    s1, s2 = np.full(excess.size, np.nan + 0j), np.full(excess.size, np.nan + 0j)
+    for a, b in runs:
+        excess[a:b], s1[a:b], s2[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known, moments=True)
+    return excess, s1, s2
+
+
 def _counted(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: np.ndarray, h: int,
              known: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """`zone_excess` with moments of every zone, counted `_GROUP` at a time (fewer sides to follow), one by one only
@@ -167,11 +178,9 @@ def _counted(pr: CellProblem, br: CellBranch, edges: np.ndarray, Y: np.ndarray, 
     cut = np.r_[np.arange(0, edges.size - 1, _GROUP), edges.size - 1]
     tops = np.maximum.reduceat(Y, cut[:-1])
     group_excess = zone_excess(pr, br, edges[cut], tops, h, known)
-    excess = np.zeros(edges.size - 1)
-    s1, s2 = np.full(excess.size, np.nan + 0j), np.full(excess.size, np.nan + 0j)
-    for g_i in np.flatnonzero(group_excess != 0):
-        a, b = cut[g_i], cut[g_i + 1]
-        excess[a:b], s1[a:b], s2[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known, moments=True)
+    runs = [(cut[g], cut[g + 1]) for g in np.flatnonzero(group_excess != 0)]
+    excess, s1, s2 = _one_by_one(pr, br, edges, Y, h, known, runs)
+    for a, b in runs:
         if not np.any(excess[a:b] != 0):
             excess[a:b] = np.inf
     return excess, s1, s2
@@ -220,14 +229,9 @@ def complete(pr: CellProblem, br: CellBranch, lo: float, hi: float, roots: np.nd
             again[last_bad] = True
             again |= Y != last_Y
             again[k[(k >= 0) & (k < edges.size - 1)]] = True
-            excess = np.zeros(edges.size - 1)
-            s1, s2 = np.full(excess.size, np.nan + 0j), np.full(excess.size, np.nan + 0j)
             idx = np.flatnonzero(again)
-            for run in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1):
-                if run.size:
-                    a, b = run[0], run[-1] + 1
-                    excess[a:b], s1[a:b], s2[a:b] = zone_excess(pr, br, edges[a:b + 1], Y[a:b], h, known,
-                                                                moments=True)
+            runs = [(r[0], r[-1] + 1) for r in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1) if r.size]
+            excess, s1, s2 = _one_by_one(pr, br, edges, Y, h, known, runs)
         else:
             excess, s1, s2 = _counted(pr, br, edges, Y, h, known)
         bad = np.flatnonzero(excess != 0)

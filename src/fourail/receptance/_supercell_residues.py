@@ -121,6 +121,11 @@ def _reflection(index: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray
     return ext, np.searchsorted(ext, -ext - k2), np.searchsorted(ext, index)
 
 
+def _with_reflection(part: np.ndarray, rev: np.ndarray, shift: float, d: np.ndarray) -> np.ndarray:
+    """`part` ``(len(d), ext, ext)`` and its image ``e^{i shift d} conj(part[k', m'])`` (`_reflection`'s `rev`)."""
+    return part + np.exp(1j * shift * d)[:, None, None] * np.conj(part[:, rev][:, :, rev])
+
+
 def _mirrored_closure(pr: CellProblem, br: CellBranch, poles: CellPoles, cluster, h: int, index: np.ndarray,
                       d: np.ndarray, lo: float) -> np.ndarray:
     """The residues and circles of half plane `h` at ``sigma = 0, 1/2`` with real time responses, from the zeros
@@ -141,7 +146,7 @@ def _mirrored_closure(pr: CellProblem, br: CellBranch, poles: CellPoles, cluster
     c0 = np.repeat(poles.centres[poles.centres.imag * h > 0], CIRCLE_NODES)
     part = _pole_part(pr, br, left, h, ext, d) + _leg_part(pr, br, cu[c0.real < line - tol],
                                                           cw[c0.real < line - tol], h, ext, d)
-    part = part + np.exp(1j * shift * d)[:, None, None] * np.conj(part[:, rev][:, :, rev])
+    part = _with_reflection(part, rev, shift, d)
     part += _pole_part(pr, br, on, h, ext, d)
     on_c = np.abs(c0.real - line) <= tol
     part += _leg_part(pr, br, cu[on_c], cw[on_c], h, ext, d)
@@ -250,8 +255,7 @@ def residue_block(track: SupercellTrack, speed: float, sigma: float, rows, cols=
 
         if mirror:  # the right side is the left's image: E_R[k, m](d) = e^{i 2 sigma b_S d} conj(E_L[k', m'](d))
             ext, rev, at = _reflection(index, spec.sigma)
-            part = side(1, br_p, left, ua, pl, ext)
-            part = part + np.exp(1j * shift * d)[:, None, None] * np.conj(part[:, rev][:, :, rev])
+            part = _with_reflection(side(1, br_p, left, ua, pl, ext), rev, shift, d)
             out[sel] += part[:, at][:, :, at]
         else:
             out[sel] += side(1, br_p, left, ua, pl, index) + side(-1, br_m, right, ub, pm, index)
