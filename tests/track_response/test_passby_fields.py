@@ -34,9 +34,14 @@ def _histories(case):
 
 
 def test_pass_by_fields_equal_the_term_by_term_evaluation(rough_bogie, monkeypatch):
-    """Runs of offsets ``d_0 + i h`` take ``exp(i u d)`` as ``A[b] R[r]`` in one matrix product, and the
-    hysteretic real-axis part (band-limited in ``d``) is interpolated from a grid of pi / (8 B) by 20-point
-    Lagrange stencils: every history within 1e-11 of its largest value of the evaluation term by term."""
+    """Wheel by wheel (the evaluation of offsets not on one uniform record), runs of offsets ``d_0 + i h`` take
+    ``exp(i u d)`` as ``A[b] R[r]`` in one matrix product, and the hysteretic real-axis part (band-limited in
+    ``d``) is interpolated from a grid of pi / (8 B) by 20-point Lagrange stencils: every history within 1e-11
+    of its largest value of the evaluation term by term. (The uniform record's wheels summed per side: the next
+    test.)"""
+    import fourail.track_response.fixed_points as fp
+
+    monkeypatch.setattr(fp, "_uniform", lambda t: False)
     fast = _histories(rough_bogie)
     monkeypatch.setattr(residues.PreparedBlock, "_gridded", lambda self, offsets: False)
     monkeypatch.setattr(sums, "real_contribution_row_contracted", contour._real_row_contracted)
@@ -124,3 +129,68 @@ def test_a_first_offset_just_off_a_whole_step_keeps_its_samples(below):
     jitter[1] += 1e-13  # not uniform: the distinct offsets, one by one
     reference = fp.fixed_point_displacement(track, res, [x], jitter, extra_orders=4)[0]
     assert np.max(np.abs(on_grid - reference)) <= 1e-9 * np.max(np.abs(reference))
+
+
+def test_wheels_summed_on_each_side_equal_the_fields_at_exact_offsets(rough_bogie):
+    """The pole terms of the wheels ahead of a point (``d_l >= 0``) summed at the nearest one's offset with the
+    phases ``exp(i (u - sigma beta0) s_l)``, those behind likewise, and the blocks' real-axis parts summed on one
+    grid: equal, sample by sample, to the fields of each wheel and block evaluated at the exact offsets (one
+    offset per call: the exponentials themselves) to 1e-12 of the peak; and to the run-by-run evaluation, whose
+    grids' fractional steps are rounded to 1e-9 of a step, to 1e-9."""
+    import math
+
+    import fourail.track_response.fixed_points as fp
+    from fourail.receptance.fields import prepare_fields
+
+    case = rough_bogie
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = fourail.solve(case)
+    track, c, K, N, a = case.track, res.speed, res.harmonics, res.period_bays, res.positions
+    L = track.sleeper_spacing
+    b0 = 2 * math.pi / L
+    x = np.array([0.3, 1.0])
+    dt = L / (c * 100)
+    t = (x.min() - 8 * L - a.max()) / c + dt * np.arange(int((x.max() - x.min() + 16 * L + 2.5) / (c * dt)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fast = fp.fixed_point_displacement(track, res, x, t, extra_orders=4)
+    m, k, sig = np.arange(-K, K + 1), np.arange(-K - 4, K + 5), np.arange(N) / N
+    Q = res.coefficients * np.exp(-1j * (m[None, None, :] + sig[:, None, None]) * b0 * a[None, :, None])
+    rw = np.exp(1j * b0 * np.multiply.outer(k[None, :] + sig[:, None], x))
+    d = x[:, None, None] - a[None, :, None] - c * t[None, None, :]
+    prep = prepare_fields(track, c, sig, k, m, d.ravel(), np.swapaxes(Q, 1, 2), None, row_weights=rw)
+    peak = np.max(np.abs(fast))
+    for it in sorted({0, 150, t.size // 2, t.size // 2 + 37, t.size - 1,
+                      *np.random.default_rng(3).integers(0, t.size, 25).tolist()}):
+        exact = np.zeros(x.size, dtype=complex)
+        for ix in range(x.size):
+            for il in range(a.size):
+                dl = d[ix, il, it]
+                for n, F in enumerate(prep.at(np.array([dl]), [ix], [il])):
+                    exact[ix] += F[0, 0, 0] * np.exp(-1j * sig[n] * b0 * dl)
+        assert np.max(np.abs(fast[:, it] - exact.real)) <= 1e-12 * peak, it
+    jittered = t.copy()
+    jittered[1] += 1e-13 * dt  # not uniform: run by run, wheel by wheel
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        runs = fp.fixed_point_displacement(track, res, x, jittered, extra_orders=4)
+    assert np.max(np.abs(fast - runs)) <= 1e-9 * peak
+
+
+def test_wheel_sum_jobs_cover_every_wheel_once_per_sample():
+    """Each (point, sample) sees every wheel in exactly one job, on the side of its offset's sign, and each job's
+    reference is its wheel nearest the point."""
+    import fourail.track_response.fixed_points as fp
+
+    a = np.array([0.0, -2.5, -12.5, -15.0, -15.0])
+    x = np.array([0.3, -14.0])
+    t = np.linspace(-1.0, 2.0, 301)
+    d = x[:, None, None] - a[None, :, None] - 10.0 * t[None, None, :]
+    seen = np.zeros(d.shape, dtype=int)
+    for ix, first, stop, h, ls, ref in fp._wheel_sum_jobs(d):
+        block = d[ix, ls, first:stop]
+        assert np.all(block >= 0) if h == 1 else np.all(block < 0)
+        assert ref in ls and np.all(np.abs(d[ix, ref, first:stop]) <= np.abs(block).min(axis=0) + 1e-12)
+        seen[ix, ls, first:stop] += 1
+    assert np.all(seen == 1)

@@ -249,6 +249,20 @@ def phase_weights(u: np.ndarray, wt: np.ndarray, ds: np.ndarray) -> np.ndarray:
     if far.any():
         dd, pp = np.nonzero(far)
         scale = 0.5 * ww.sum(axis=1)  # the half-width over the norm
-        I = _panel_integrals(om[dd, pp])
+        # the panels of an adaptive rule share a few widths (halvings of the initial ones): the integrals of
+        # each width once per offset
+        width, cls = _width_classes(half)
+        I = _panel_integrals(np.multiply.outer(ds, width))[dd, cls[pp]] if width.size < 0.5 * P else \
+            _panel_integrals(om[dd, pp])
         W3[dd, pp] = (scale[pp] * np.exp(1j * ds[dd] * uu[pp, KRONROD_NODES.size // 2]))[:, None] * I
     return W3.reshape(ds.size, -1)
+
+
+def _width_classes(half: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct panel half-widths (equal to 4e-16 relative: one rounding of a node apart) and each panel's."""
+    order = np.argsort(half, kind="stable")
+    hs = half[order]
+    new = np.concatenate([[True], np.diff(hs) > 4e-16 * hs[1:]])
+    cls = np.empty(half.size, dtype=int)
+    cls[order] = np.cumsum(new) - 1
+    return hs[new], cls

@@ -22,7 +22,7 @@ from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 
 __all__ = ["residues", "free_rail_columns", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum",
-           "contracted_sum", "row_contracted_nodes"]
+           "contracted_sum", "row_contracted_nodes", "decayed_product"]
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
@@ -211,14 +211,14 @@ def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.nd
     if half is not None:
         if node is None:
             node = row_contracted_nodes(spec, half)
-        out += _decayed_product(half.u, node, ds, half.ramps).reshape(ds.size, nx, nq)
+        out += decayed_product(half.u, node, ds, half.ramps).reshape(ds.size, nx, nq)
     if real is not None:
         out += real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, wts, rw)
     return out
 
 
 _NEGLIGIBLE = 1e-17  # terms below this fraction of the largest node weight are left out of a block of offsets
-_BLOCK = 512  # offsets per block of `_decayed_product`
+_BLOCK = 512  # offsets per block of `decayed_product`
 
 
 def _node_sizes(node: np.ndarray) -> tuple[np.ndarray, float]:
@@ -227,7 +227,7 @@ def _node_sizes(node: np.ndarray) -> tuple[np.ndarray, float]:
     return size, float(size.max()) + float(np.log(_NEGLIGIBLE))
 
 
-def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray, ramps: dict | None = None) -> np.ndarray:
+def decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray, ramps: dict | None = None) -> np.ndarray:
     """``exp(i ds u^T) @ node`` without the nodes decayed below `_NEGLIGIBLE` over each block of offsets (one run of
     equally spaced offsets, a pass-by's record: `_progression_product`, its ramps kept in `ramps`)."""
     if ds.size <= _BLOCK:
@@ -248,7 +248,7 @@ def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray, ramps: dic
 
 def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray,
                          ramps: dict | None = None) -> np.ndarray | None:
-    """`_decayed_product` of offsets that are one run ``d_0 + i h`` (either order; else None), in one matrix product.
+    """`decayed_product` of offsets that are one run ``d_0 + i h`` (either order; else None), in one matrix product.
 
     Sorted from the load outwards, ``d_0 + (b B + r) h`` gives ``exp(i u d) = A[b] R[r]`` with ``A[b] = exp(i u
     (d_0 + b B h))`` and ``R[r] = exp(i u r h)`` (both of modulus <= 1 for the nodes of the side's half plane):

@@ -339,11 +339,12 @@ class PreparedBlock:
     _nodes: dict = dataclasses.field(default_factory=dict)  # row-contracted node weights per (points, loads, h)
 
     def sum(self, offsets: np.ndarray, points=None, loads=None, cache: dict | None = None,
-            deferred: list | None = None) -> np.ndarray:
+            deferred: list | None = None, poles: bool = True) -> np.ndarray:
         """``(len(offsets), X, q)`` (or ``(len(offsets), len(rows), q)``) at `offsets` [m]; `points` and `loads`
         (indices) keep only those columns of the row weights and of the weights; `cache` shares the real-axis
         grid's stencils with the other blocks at the same offsets; `deferred`: the real-axis part from the coarse
-        grid is not added but its grid appended (`PreparedFields.at` interpolates the blocks' grids at once)."""
+        grid is not added but its grid appended (`PreparedFields.at` interpolates the blocks' grids at once);
+        `poles` False: the real-axis part alone (the pole and leg terms are `pole_terms`)."""
         offsets = np.asarray(offsets, dtype=float)
         spec = self.spec
         if points is not None or loads is not None:
@@ -360,21 +361,37 @@ class PreparedBlock:
             if sel.size and h not in self.halves:
                 raise ValueError(f"offsets {'>= 0' if h == 1 else '< 0'} were not prepared")
             if sel.size:
-                half = self.halves[h]
+                half = self.halves[h] if poles else None
                 node = None
                 if half is not None and spec.row_weights is not None:
-                    key = (None if points is None else tuple(np.asarray(points).tolist()),
-                           None if loads is None else tuple(np.asarray(loads).tolist()), h)
-                    if key not in self._nodes:
-                        self._nodes[key] = row_contracted_nodes(spec, half)
-                    node = self._nodes[key]
-                out[sel] = contracted_sum(spec, half, None if gridded else self.real, offsets[sel], node)
+                    node = self._row_nodes(spec, points, loads, h)
+                if half is not None or not gridded:
+                    out[sel] = contracted_sum(spec, half, None if gridded else self.real, offsets[sel], node)
         if gridded and offsets.size:
             if deferred is not None:
                 deferred.append(self._grid)
             else:
                 out += interpolate_grid(self._grid, offsets, points, loads, cache)
         return out
+
+    def _row_nodes(self, spec: BlockSpec, points, loads, h: int) -> np.ndarray:
+        """`row_contracted_nodes` of half plane `h` for the selection `points`, `loads` (made once)."""
+        key = (None if points is None else tuple(np.asarray(points).tolist()),
+               None if loads is None else tuple(np.asarray(loads).tolist()), h)
+        if key not in self._nodes:
+            self._nodes[key] = row_contracted_nodes(spec, self.halves[h])
+        return self._nodes[key]
+
+    def pole_terms(self, h: int) -> tuple | None:
+        """The pole and leg terms of half plane `h` (+1 offsets >= 0, -1 below) with row weights: ``(u, node,
+        ramps)``, the field ``G[d][x, q] = sum_p node[p, x, q] exp(i u_p d)`` plus the real-axis part (``u``
+        [rad/m], ``node`` [m] ``(nodes, X, q)``, ``ramps`` the half plane's cache for `progression_sum`); None
+        without terms there."""
+        half = self.halves.get(h)
+        if half is None or self.spec.row_weights is None:
+            return None
+        node = self._row_nodes(self.spec, None, None, h)
+        return half.u, node.reshape(half.u.size, self.spec.row_weights.shape[1], -1), half.ramps
 
     def _gridded(self, offsets: np.ndarray) -> bool:
         """Whether the real-axis part comes from the coarse grid (made here on first use)."""

@@ -20,11 +20,12 @@ from ..errors import ReceptanceFallbackWarning, issue
 from ..settings import SolverSettings
 from ..errors import InputError
 from ._quadrature import fallback_segments
-from ._contour import OVERSAMPLE, interpolate_grid, real_band
+from ._contour import OVERSAMPLE, STENCIL, interpolate_grid, real_band, real_grid
+from ._residue_sums import decayed_product
 from ._residues import evaluate_blocks
 from .moving import block_method, block_spec, receptance_block
 
-__all__ = ["quasi_receptance_fields", "prepare_fields", "PreparedFields"]
+__all__ = ["quasi_receptance_fields", "prepare_fields", "PreparedFields", "RealGrid", "pole_sum"]
 
 
 def quasi_receptance_fields(
@@ -78,8 +79,8 @@ class PreparedFields:
     def __init__(self, blocks: list, fallback) -> None:
         self._blocks, self._fallback = blocks, fallback
 
-    def at(self, offsets: ArrayLike, points: ArrayLike | None = None, loads: ArrayLike | None = None
-           ) -> list[np.ndarray]:
+    def at(self, offsets: ArrayLike, points: ArrayLike | None = None, loads: ArrayLike | None = None,
+           poles: bool = True, blocks: list[int] | None = None) -> list[np.ndarray]:
         """Per ``sigma``, the fields ``(len(offsets), X or len(rows), q)`` at `offsets` [m] (of the prepared signs).
 
         Parameters
@@ -87,6 +88,11 @@ class PreparedFields:
         offsets : array_like (offsets ``d`` [m] from the loads)
         points, loads : array_like of int, optional
             Only these columns of the row weights (``X``) and of the weights (``q``).
+        poles : bool
+            False: without the pole and leg terms of the residue blocks (`pole_terms` gives them); the blocks
+            evaluated by the quadrature come in full.
+        blocks : list of int, optional
+            Only these blocks (the others None).
 
         Returns
         -------
@@ -96,17 +102,88 @@ class PreparedFields:
         cache: dict = {}  # the real-axis stencils, shared by the blocks
         deferred: list = []
         out = []
-        for b in self._blocks:
+        wanted = range(len(self._blocks)) if blocks is None else set(blocks)
+        for i, b in enumerate(self._blocks):
             grids: list = []
-            out.append(None if b is None else b.sum(d, points, loads, cache, grids))
+            out.append(None if b is None or i not in wanted else b.sum(d, points, loads, cache, grids, poles))
             deferred.extend((len(out) - 1, g) for g in grids)
         _add_grids(out, deferred, d, points, loads, cache)
-        failed = [i for i, F in enumerate(out) if F is None]
+        failed = [i for i, F in enumerate(out) if F is None and i in wanted]
         if failed:
             for i, F in zip(failed, self._fallback(failed, d)):
                 F = F if points is None else F[:, points]
                 out[i] = F if loads is None else F[:, :, loads]
         return out
+
+
+    def pole_terms(self, block: int, h: int) -> tuple | None:
+        """The pole and leg terms of block `block` in half plane `h` (+1: offsets >= 0; -1: below), with row
+        weights: ``(u, node, ramps)``, the field's share ``sum_p node[p, x, q] exp(i u_p d)`` [m] (`pole_sum`);
+        None where the block has none there or comes from the quadrature (in full from `at`)."""
+        b = self._blocks[block]
+        return None if b is None else b.pole_terms(h)
+
+    @property
+    def failed(self) -> list[int]:
+        """The blocks evaluated by the wavenumber quadrature (in full from `at`: no `pole_terms`, no `real_sum`)."""
+        return [i for i, b in enumerate(self._blocks) if b is None]
+
+    def real_sum(self, shifts: ArrayLike, lo: float, hi: float) -> "RealGrid | None":
+        """The real-axis parts of the residue blocks with row weights, block ``n`` times ``exp(-i shifts[n] d)``,
+        summed on one coarse grid over offsets ``[lo, hi]`` [m] (a `RealGrid`); None if no block has one.
+
+        Each term is band-limited to its band plus ``|shifts[n]|`` [rad/m], and so is the sum: the grid's
+        spacing, ``pi / (OVERSAMPLE B)`` with ``B`` the largest of them, interpolates it as finely as each
+        block's own grid (`PreparedBlock`) does its term.
+        """
+        shifts = np.asarray(shifts, dtype=float)
+        reals = [(n, b) for n, b in enumerate(self._blocks) if b is not None and b.real is not None]
+        if not reals or not hi >= lo:
+            return None
+        b0 = reals[0][1].spec.track.beta0
+        step = math.pi / (OVERSAMPLE * max(real_band(b.real, b0) + abs(shifts[n]) for n, b in reals))
+        total = None
+        for n, b in reals:
+            spec = b.spec
+            g0, h, values = real_grid(b.real, spec.index, spec.rows, spec.cols, spec.ri, spec.ci, b0, lo, hi,
+                                      spec.weights, spec.row_weights, step=step)
+            values = values * np.exp(-1j * shifts[n] * (g0 + h * np.arange(values.shape[0])))[:, None, None]
+            total = values if total is None else total + values
+        return RealGrid(g0, h, total)
+
+
+@dataclasses.dataclass(frozen=True)
+class RealGrid:
+    """Values ``(G, X, q)`` of a band-limited field on the offsets ``first + i step`` [m], interpolated by
+    `STENCIL`-point Lagrange polynomials (`PreparedFields.real_sum`)."""
+
+    first: float
+    step: float
+    values: np.ndarray
+
+    def at(self, offsets: ArrayLike, points: ArrayLike | None = None, loads: ArrayLike | None = None) -> np.ndarray:
+        """``(len(offsets), X, q)`` at `offsets` [m] inside the grid (columns `points`, `loads` if given)."""
+        return interpolate_grid((self.first, self.step, self.values), np.asarray(offsets, dtype=float), points, loads)
+
+
+def pole_sum(u: np.ndarray, weights: np.ndarray, offsets: np.ndarray, ramps: dict | None = None) -> np.ndarray:
+    """``sum_p weights[p, :] exp(i u_p d)`` at `offsets` ``d`` [m] of one side of the load, the terms decayed below
+    1e-17 of the largest left out; a run ``d_0 + i h`` (a pass-by's record) costs one matrix product (`ramps`:
+    the half plane's, from `PreparedFields.pole_terms`).
+
+    Parameters
+    ----------
+    u : numpy.ndarray (the nodes [rad/m] of one half plane, ``Im u`` of the side's sign)
+    weights : numpy.ndarray (complex ``(nodes, columns)``)
+    offsets : numpy.ndarray (offsets [m], all of the half plane's side)
+    ramps : dict, optional
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(len(offsets), columns)``.
+    """
+    return decayed_product(u, weights, np.asarray(offsets, dtype=float), ramps)
 
 
 def _add_grids(out: list, deferred: list, d: np.ndarray, points, loads, cache: dict) -> None:

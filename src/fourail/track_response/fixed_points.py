@@ -29,7 +29,7 @@ from ..export import Column, finite_or_none, write_csv
 from ..outputs import Inputs, Outputs, write_json
 from ..settings import SolverSettings
 from ..validation import check_range
-from ..receptance.fields import prepare_fields
+from ..receptance.fields import pole_sum, prepare_fields
 from ._signals import band_mean_squares as _band_mean_squares
 from ..errors import InputError
 from ..resources import check_memory, estimate_passby
@@ -115,10 +115,14 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     numpy.ndarray
         Real, ``(len(x), len(t))`` [m], with the static deflection when the result includes the axle load.
     """
-    L, c, K, N = result.sleeper_spacing, result.speed, result.harmonics, result.period_bays
-    b0 = 2 * math.pi / L
     x = np.atleast_1d(np.asarray(x, dtype=float))
     t = np.atleast_1d(np.asarray(t, dtype=float))
+    xs, back = sorted_unique(x, return_inverse=True)
+    if xs.size < x.size:  # a point given twice (a rail position on a sleeper beside the sleeper) is computed once
+        return fixed_point_displacement(track, result, xs, t, margin_bays=margin_bays, extra_orders=extra_orders,
+                                        settings=settings, progress=progress)[back]
+    L, c, K, N = result.sleeper_spacing, result.speed, result.harmonics, result.period_bays
+    b0 = 2 * math.pi / L
     a = result.positions
     m = np.arange(-K, K + 1)
     k = np.arange(-K - extra_orders, K + extra_orders + 1)
@@ -131,26 +135,112 @@ def fixed_point_displacement(track: Track, result: Any, x: ArrayLike, t: ArrayLi
     # index phase (`quasi_receptance_fields` with `row_weights`)
     rw = np.exp(1j * b0 * np.multiply.outer(k[None, :] + sig[:, None], x))  # (N, R, X)
     runs = _offset_runs(d, near, t)
-    prepared = None if not runs else prepare_fields(track, c, sig, k, m, np.concatenate([r[0] for r in runs]), np.swapaxes(Q, 1, 2),
-                              settings, row_weights=rw)
+    prepared = None if not runs else prepare_fields(track, c, sig, k, m, np.concatenate([r[0] for r in runs]),
+                                                    np.swapaxes(Q, 1, 2), settings, row_weights=rw)
+    if prepared is not None and margin_bays is None and _uniform(t):
+        # every wheel at every sample of a uniform record: the wheels on one side of a point summed before the
+        # offsets enter (poles), the blocks summed before the interpolation (real-axis parts)
+        return _fields_together(prepared, sig * b0, d, runs, progress).real
     total = sum(r[0].size for r in runs)
-    done = 0
     out = np.zeros(d.shape, dtype=complex)
+    _add_runs(prepared, sig * b0, runs, out, None, progress, 0, total)
+    w = out.real.sum(axis=1)
+    return w if margin_bays is None else w + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
+
+
+def _add_runs(prepared, shifts: np.ndarray, runs: list, out: np.ndarray, blocks: list | None, progress,
+              done: int, total: int) -> int:
+    """Add the fields of the `blocks` (all if None) at the runs' offsets to `out` ``(X, l, T)``, each wheel at its
+    own offsets (block ``n`` times ``exp(-i shifts[n] d)``). Returns the samples done."""
     for du, targets in runs:
         xs = sorted_unique(np.concatenate([tg[0] for tg in targets]))  # only the points and wheels of the run
         ls = sorted_unique(np.concatenate([tg[1] for tg in targets]))
         S = np.zeros((du.size, xs.size, ls.size), dtype=complex)
         for lo in range(0, du.size, _CHUNK):
             sl = slice(lo, min(lo + _CHUNK, du.size))
-            for n, F in enumerate(prepared.at(du[sl], xs, ls)):
-                S[sl] += F * np.exp(-1j * sig[n] * b0 * du[sl])[:, None, None]
+            for n, F in enumerate(prepared.at(du[sl], xs, ls, blocks=blocks)):
+                if F is not None:
+                    S[sl] += F * np.exp(-1j * shifts[n] * du[sl])[:, None, None]
             done += sl.stop - sl.start
             if progress is not None:
                 progress(done / total)
         for ix, il, it, pos in targets:
             out[ix, il, it] = S[pos, np.searchsorted(xs, ix), np.searchsorted(ls, il)]
-    w = out.real.sum(axis=1)
-    return w if margin_bays is None else w + far_field(track, result, x, d, margin_bays * L).sum(axis=1)
+    return done
+
+
+def _fields_together(prepared, shifts: np.ndarray, d: np.ndarray, runs: list, progress) -> np.ndarray:
+    """``(X, T)``: the sum over the wheels and blocks of the fields at the offsets ``d`` ``(X, l, T)`` of a uniform
+    record; the pole and leg terms by `_wheel_sums`, the real-axis parts from `PreparedFields.real_sum`, the
+    blocks by the quadrature (failed guard) wheel by wheel."""
+    X, W, T = d.shape
+    jobs = _wheel_sum_jobs(d)
+    failed = prepared.failed
+    per_block = sum(j[2] - j[1] for j in jobs)
+    total = (shifts.size - len(failed)) * per_block + X * W * T + (sum(r[0].size for r in runs) if failed else 0)
+    out = np.zeros((X, T), dtype=complex)
+    grid = prepared.real_sum(shifts, float(d.min()), float(d.max()))
+    done = 0
+    for ix in range(X):
+        for il in range(W):
+            if grid is not None:
+                out[ix] += grid.at(d[ix, il], [ix], [il])[:, 0, 0]
+            done += T
+    for n in sorted(set(range(shifts.size)) - set(failed)):
+        _wheel_sums(prepared, n, shifts[n], d, jobs, out)
+        done += per_block
+        if progress is not None:
+            progress(done / total)
+    if failed:
+        full = np.zeros(d.shape, dtype=complex)
+        _add_runs(prepared, shifts, runs, full, failed, progress, done, total)
+        out += full.sum(axis=1)
+    return out
+
+
+def _uniform(t: np.ndarray) -> bool:
+    """Whether `t` is a uniform grid of at least two rising samples (the `_offset_runs` criterion)."""
+    steps = np.diff(t)
+    return bool(t.size >= 2 and steps[0] > 0 and np.all(np.abs(steps - steps[0]) <= 1e-9 * abs(steps[0])))
+
+
+def _wheel_sum_jobs(d: np.ndarray) -> list[tuple]:
+    """The runs of samples over which the wheels on each side of each point stay the same.
+
+    Along a uniform record the offsets ``d_l = x - a_l - c t`` fall: the first ``n_l`` samples have ``d_l >= 0``.
+    Between two of the ``n_l`` the wheels ahead of the point (``d_l >= 0``, the upper half plane's poles) and
+    behind it are fixed sets. Returns ``(point, first, stop, h, wheels, reference)``: over samples ``first ..
+    stop - 1`` the wheels `wheels` on side `h`, `reference` the one of them nearest the point (whose offset the
+    sum is evaluated at: the others are ``s_l = d_l - d_ref`` further out, a constant).
+    """
+    X, W, T = d.shape
+    jobs = []
+    for ix in range(X):
+        ahead = np.count_nonzero(d[ix] >= 0.0, axis=1)  # n_l
+        cuts = sorted_unique(np.concatenate([[0, T], ahead]))
+        for first, stop in zip(cuts[:-1], cuts[1:]):
+            for h in (1, -1):
+                ls = np.flatnonzero(ahead > first) if h == 1 else np.flatnonzero(ahead <= first)
+                if ls.size:
+                    ref = ls[np.argmin(np.abs(d[ix, ls, first]))]
+                    jobs.append((ix, int(first), int(stop), h, ls, int(ref)))
+    return jobs
+
+
+def _wheel_sums(prepared, n: int, sb: float, d: np.ndarray, jobs: list, out: np.ndarray) -> None:
+    """Add block `n`'s pole and leg terms to `out` ``(X, T)``, the wheels of each job summed at its reference's
+    offsets: ``sum_l node_l exp(i u d_l) exp(-i sigma b0 d_l) = [sum_l node_l exp(i (u - sigma b0) s_l)]
+    exp(i u d_ref) exp(-i sigma b0 d_ref)``, each factor of modulus <= 1 on its side (``s_l >= 0`` with
+    ``Im u >= 0``, ``s_l <= 0`` with ``Im u <= 0``)."""
+    terms = {h: prepared.pole_terms(n, h) for h in (1, -1)}
+    for ix, first, stop, h, ls, ref in jobs:
+        if terms[h] is None:
+            continue
+        u, node, ramps = terms[h]
+        e = d[ix, ref, first:stop]
+        s_l = d[ix, ls, first] - d[ix, ref, first]
+        col = np.einsum("pl,pl->p", node[:, ix, ls], np.exp(1j * np.multiply.outer(u - sb, s_l)))
+        out[ix, first:stop] += pole_sum(u, col[:, None], e, ramps)[:, 0] * np.exp(-1j * sb * e)
 
 
 def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[np.ndarray, list]]:
