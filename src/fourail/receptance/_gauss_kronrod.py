@@ -198,6 +198,38 @@ def _panel_integrals(omega: np.ndarray) -> np.ndarray:
     return out
 
 
+def _uniform(ds: np.ndarray) -> bool:
+    """Whether `ds` is a run ``d_0 + g h`` of at least 64 offsets (to 1e-12 of the step)."""
+    if ds.size < 64:
+        return False
+    h = (ds[-1] - ds[0]) / (ds.size - 1)
+    return bool(h != 0.0 and np.all(np.abs(np.diff(ds) - h) <= 1e-12 * abs(h)))
+
+
+def _uniform_panel_integrals(d0: float, h: float, n: int, width: np.ndarray) -> np.ndarray:
+    """`_panel_integrals` ``(n, len(width), 15)`` at ``omega = (d0 + g h) width`` (``g = 0 .. n-1``): where
+    ``|omega| <= 40`` the phases ``exp(i omega x)`` at the 32 Gauss nodes as products ``S[b] R[r]`` of exact
+    exponentials (``g = b B + r``, ``B ~ sqrt(n)``: two roundings, and ``n/B + B`` exponentials per node and
+    width instead of ``n`` cosines and sines)."""
+    xp, even, odd, _, _ = _filon_tables()
+    E = _run_phases(d0, h, n, np.multiply.outer(width, xp))  # (n, W, 32)
+    omega = np.multiply.outer(d0 + h * np.arange(n), width)
+    out = (E.real @ even) + 1j * (E.imag @ odd)
+    big = np.abs(omega) > 40.0
+    if big.any():
+        out[big] = _panel_integrals(omega[big])
+    return out
+
+
+def _run_phases(d0: float, h: float, n: int, v: np.ndarray) -> np.ndarray:
+    """``exp(i (d0 + g h) v)`` ``(n, *v.shape)`` for real `v`, as ``S[b] R[r]`` (``g = b B + r``, ``B ~ sqrt(n)``)."""
+    B = max(1, math.isqrt(n))
+    nb = -(-n // B)
+    R = np.exp(1j * h * np.multiply.outer(np.arange(B), v))
+    S = np.exp(1j * np.multiply.outer(d0 + h * B * np.arange(nb), v))
+    return (S[:, None] * R[None]).reshape(nb * B, *v.shape)[:n]
+
+
 _FILON: list = []
 
 
@@ -252,9 +284,16 @@ def phase_weights(u: np.ndarray, wt: np.ndarray, ds: np.ndarray) -> np.ndarray:
         # the panels of an adaptive rule share a few widths (halvings of the initial ones): the integrals of
         # each width once per offset
         width, cls = _width_classes(half)
-        I = _panel_integrals(np.multiply.outer(ds, width))[dd, cls[pp]] if width.size < 0.5 * P else \
-            _panel_integrals(om[dd, pp])
-        W3[dd, pp] = (scale[pp] * np.exp(1j * ds[dd] * uu[pp, KRONROD_NODES.size // 2]))[:, None] * I
+        centre = uu[:, KRONROD_NODES.size // 2]
+        if _uniform(ds):
+            step = (ds[-1] - ds[0]) / (ds.size - 1)
+            I = _uniform_panel_integrals(ds[0], step, ds.size, width)[dd, cls[pp]]
+            phase = _run_phases(ds[0], step, ds.size, centre)[dd, pp]
+        else:
+            I = _panel_integrals(om[dd, pp]) if width.size >= 0.5 * P else \
+                _panel_integrals(np.multiply.outer(ds, width))[dd, cls[pp]]
+            phase = np.exp(1j * ds[dd] * centre[pp])
+        W3[dd, pp] = (scale[pp] * phase)[:, None] * I
     return W3.reshape(ds.size, -1)
 
 
