@@ -117,9 +117,19 @@ class PreparedFields:
 
 
     def pole_terms(self, block: int, h: int) -> tuple | None:
-        """The pole and leg terms of block `block` in half plane `h` (+1: offsets >= 0; -1: below), with row
-        weights: ``(u, node, ramps)``, the field's share ``sum_p node[p, x, q] exp(i u_p d)`` [m] (`pole_sum`);
-        None where the block has none there or comes from the quadrature (in full from `at`)."""
+        """The pole and leg terms of one block and half plane, with row weights.
+
+        Parameters
+        ----------
+        block : int (index of the block ``sigma``)
+        h : int (+1: the offsets >= 0, upper half plane; -1: below)
+
+        Returns
+        -------
+        tuple or None
+            ``(u, node, ramps)``: the field's share ``sum_p node[p, x, q] exp(i u_p d)`` [m] (`pole_sum`);
+            None where the block has none there or comes from the quadrature (in full from `at`).
+        """
         b = self._blocks[block]
         return None if b is None else b.pole_terms(h)
 
@@ -129,12 +139,21 @@ class PreparedFields:
         return [i for i, b in enumerate(self._blocks) if b is None]
 
     def real_sum(self, shifts: ArrayLike, lo: float, hi: float) -> "RealGrid | None":
-        """The real-axis parts of the residue blocks with row weights, block ``n`` times ``exp(-i shifts[n] d)``,
-        summed on one coarse grid over offsets ``[lo, hi]`` [m] (a `RealGrid`); None if no block has one.
+        """The real-axis parts of the residue blocks with row weights, summed on one coarse grid.
 
         Each term is band-limited to its band plus ``|shifts[n]|`` [rad/m], and so is the sum: the grid's
         spacing, ``pi / (OVERSAMPLE B)`` with ``B`` the largest of them, interpolates it as finely as each
         block's own grid (`PreparedBlock`) does its term.
+
+        Parameters
+        ----------
+        shifts : array_like of float (per block, the wavenumber [rad/m] of its phase ``exp(-i shifts[n] d)``)
+        lo, hi : float (the offsets [m] covered)
+
+        Returns
+        -------
+        RealGrid or None
+            None if no block has a real-axis part.
         """
         shifts = np.asarray(shifts, dtype=float)
         reals = [(n, b) for n, b in enumerate(self._blocks) if b is not None and b.real is not None]
@@ -154,15 +173,32 @@ class PreparedFields:
 
 @dataclasses.dataclass(frozen=True)
 class RealGrid:
-    """Values ``(G, X, q)`` of a band-limited field on the offsets ``first + i step`` [m], interpolated by
-    `STENCIL`-point Lagrange polynomials (`PreparedFields.real_sum`)."""
+    """A band-limited field on a uniform grid of offsets, interpolated by `STENCIL`-point Lagrange polynomials
+    (`PreparedFields.real_sum`).
+
+    Parameters
+    ----------
+    first, step : float (the grid's offsets ``first + i step`` [m])
+    values : numpy.ndarray (complex ``(G, X, q)`` [m], the field at them)
+    """
 
     first: float
     step: float
     values: np.ndarray
 
     def at(self, offsets: ArrayLike, points: ArrayLike | None = None, loads: ArrayLike | None = None) -> np.ndarray:
-        """``(len(offsets), X, q)`` at `offsets` [m] inside the grid (columns `points`, `loads` if given)."""
+        """The field at offsets inside the grid.
+
+        Parameters
+        ----------
+        offsets : array_like (offsets [m])
+        points, loads : array_like of int, optional (only these columns ``X`` and ``q``)
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex ``(len(offsets), X, q)`` [m].
+        """
         return interpolate_grid((self.first, self.step, self.values), np.asarray(offsets, dtype=float), points, loads)
 
 
