@@ -109,3 +109,17 @@ def test_blocks_shared_out_to_workers_give_the_same_energies(tmp_path):
         assert np.allclose(a, b, rtol=3e-4)
     with pytest.raises(Exception, match="jobs"):
         pass_energies(case.track, r, BANDS, jobs=-1)
+
+
+def test_the_sleepers_alone_equal_those_beside_the_rail(tmp_path):
+    """``rail=False`` (the pass-by's ballast-force density) evaluates only the loaded orders of the free rail,
+    which the sleepers' response ``G/(1 + kappa S)`` needs: the sleepers' and ballast's energies as with the
+    rail's integrand (to the tolerance, which the rail's output no longer steers), the rail's NaN; with two
+    workers too."""
+    case, r = _solved(tmp_path, wheels=(0.0, -2.5), harmonics=30, period=4)
+    both = pass_energies(case.track, r, BANDS, rtol=1e-4)
+    for jobs in (1, 2):
+        alone = pass_energies(case.track, r, BANDS, rtol=1e-4, rail=False, jobs=jobs)
+        assert np.all(np.isnan(alone.rail))
+        assert np.allclose(alone.sleeper, both.sleeper, rtol=3e-4, atol=0)
+        assert np.allclose(alone.ballast_force, both.ballast_force, rtol=3e-4, atol=0)

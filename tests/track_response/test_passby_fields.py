@@ -71,6 +71,32 @@ def test_progression_product_equals_the_exponentials():
     assert sums._progression_product(u, node, np.sort(rng.uniform(0, 1, 100))) is None
 
 
+def test_runs_of_one_step_together_equal_the_exponentials():
+    """`pole_runs`: runs of one step and their own columns, short and long, starting near and far from the load,
+    in shared products: each equal to ``exp(i d u^T) @ node_j`` to 1e-12 of its largest value (a far run keeps
+    only the slowly decaying nodes; what it leaves out is below 1e-17 of the largest weight), with the ramps
+    kept in the cache of a first call."""
+    from fourail.receptance.fields import pole_runs
+
+    rng = np.random.default_rng(5)
+    for sign in (1, -1):
+        u = rng.uniform(-300, 300, 400) + 1j * sign * rng.uniform(0.001, 150, 400)
+        node = rng.normal(size=(400, 5)) + 1j * rng.normal(size=(400, 5))
+        h = sign * 0.0021
+        # offsets within 6.5 m: beyond, the reference's own exponentials lose 1e-12 (|u d| ~ 2000 radians)
+        starts = sign * np.array([0.0, 0.013, 2.5, 6.3, 4.0])
+        lengths = np.array([3001, 17, 1060, 5, 1200])
+        ramps: dict = {}
+        for cache in (ramps, ramps, None):
+            got = pole_runs(u, node, starts, lengths, h, cache)
+            for j, v in enumerate(got):
+                d = starts[j] + h * np.arange(lengths[j])
+                ref = np.exp(1j * np.multiply.outer(d, u)) @ node[:, j]
+                assert v.shape == (lengths[j],)
+                assert np.max(np.abs(v - ref)) <= 1e-12 * np.max(np.abs(ref)), (sign, j)
+        assert list(ramps) == [h]
+
+
 def test_lagrange_stencil_reproduces_band_limited_functions():
     """20 nodes, the central interval, 8 samples per pi / B: exp(i v d) for |v| <= B to 1e-13."""
     B, h = 10.0, np.pi / (8 * 10.0)
@@ -131,12 +157,12 @@ def test_a_first_offset_just_off_a_whole_step_keeps_its_samples(below):
     assert np.max(np.abs(on_grid - reference)) <= 1e-9 * np.max(np.abs(reference))
 
 
-def test_wheels_summed_on_each_side_equal_the_fields_at_exact_offsets(rough_bogie):
+def test_wheels_summed_on_each_side_equal_the_fields_at_exact_offsets(rough_bogie, monkeypatch):
     """The pole terms of the wheels ahead of a point (``d_l >= 0``) summed at the nearest one's offset with the
     phases ``exp(i (u - sigma beta0) s_l)``, those behind likewise, and the blocks' real-axis parts summed on one
     grid: equal, sample by sample, to the fields of each wheel and block evaluated at the exact offsets (one
-    offset per call: the exponentials themselves) to 1e-12 of the peak; and to the run-by-run evaluation, whose
-    grids' fractional steps are rounded to 1e-9 of a step, to 1e-9."""
+    offset per call: the exponentials themselves) to 1e-12 of the peak; and to the wheel-by-wheel evaluation
+    over runs of offsets (whose grids share a wheel's fraction of a step to 1e-9 of a step) to 1e-11."""
     import math
 
     import fourail.track_response.fixed_points as fp
@@ -170,12 +196,11 @@ def test_wheels_summed_on_each_side_equal_the_fields_at_exact_offsets(rough_bogi
                 for n, F in enumerate(prep.at(np.array([dl]), [ix], [il])):
                     exact[ix] += F[0, 0, 0] * np.exp(-1j * sig[n] * b0 * dl)
         assert np.max(np.abs(fast[:, it] - exact.real)) <= 1e-12 * peak, it
-    jittered = t.copy()
-    jittered[1] += 1e-13 * dt  # not uniform: run by run, wheel by wheel
+    monkeypatch.setattr(fp, "_uniform", lambda t: False)  # run by run, wheel by wheel
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        runs = fp.fixed_point_displacement(track, res, x, jittered, extra_orders=4)
-    assert np.max(np.abs(fast - runs)) <= 1e-9 * peak
+        runs = fp.fixed_point_displacement(track, res, x, t, extra_orders=4)
+    assert np.max(np.abs(fast - runs)) <= 1e-11 * peak
 
 
 def test_wheel_sum_jobs_cover_every_wheel_once_per_sample():

@@ -22,7 +22,7 @@ from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 
 __all__ = ["residues", "free_rail_columns", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum",
-           "contracted_sum", "row_contracted_nodes", "decayed_product"]
+           "contracted_sum", "row_contracted_nodes", "decayed_product", "progression_runs"]
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
@@ -298,3 +298,56 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray,
         out[b0:b1] = (R[:, :k] @ M).reshape(B, b1 - b0, cols).transpose(1, 0, 2)
     out = out.reshape(nb * B, cols)[:D]
     return out[::-1] if flip else out
+
+
+def progression_runs(u: np.ndarray, node: np.ndarray, starts: np.ndarray, lengths: np.ndarray, h: float,
+                     ramps: dict | None = None) -> list[np.ndarray]:
+    """`_progression_product` of several runs of one step at once: run ``j`` is the offsets ``starts[j] + i h``
+    (``i = 0 .. lengths[j] - 1``, from the load outwards: ``Im u h >= 0``) with its own column ``node[:, j]``.
+
+    All runs' blocks of ``B ~ sqrt(mean length)`` offsets are columns of the same products ``R (A ⊙ c)ᵀ``
+    (one matrix product per group of blocks at like distances from the load, instead of several per run:
+    short runs, e.g. the samples between two wheels, made small products). Returns the ``lengths[j]`` sums of
+    each run.
+    """
+    starts = np.asarray(starts, dtype=float)
+    lengths = np.asarray(lengths, dtype=int)
+    J = starts.size
+    B = int(min(max(16, math.isqrt(max(1, int(lengths.mean())))), lengths.max()))
+    nbs = -(-lengths // B)
+    R = None if ramps is None else ramps.get(h)
+    if R is None or R.shape[0] < B:
+        R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))
+        if ramps is not None:
+            ramps[h] = R
+    size, floor = _node_sizes(node)
+    gamma = np.maximum(u.imag * math.copysign(1.0, h), 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        reach = np.where(size < floor, -np.inf, np.where(gamma > 0.0, (size - floor) / gamma, np.inf))
+    order = np.argsort(-reach, kind="stable")
+    reach, u, node = reach[order], u[order], node[order]
+    R = R[:B][:, order]
+    step = np.exp(1j * u * (B * h))
+    # every block's start exp(i u s) by a running product along its run
+    A = np.empty((int(nbs.sum()), u.size), dtype=complex)
+    first = np.concatenate([[0], np.cumsum(nbs)[:-1]])
+    A[first] = np.exp(1j * np.multiply.outer(starts, u))
+    rest = np.ones(A.shape[0], dtype=bool)
+    rest[first] = False
+    A[rest] = step
+    for j in range(J):
+        np.cumprod(A[first[j]:first[j] + nbs[j]], axis=0, out=A[first[j]:first[j] + nbs[j]])
+    run = np.repeat(np.arange(J), nbs)
+    dist = np.abs(np.repeat(starts, nbs) + h * B * (np.arange(A.shape[0]) - np.repeat(first, nbs)))
+    by = np.argsort(dist, kind="stable")
+    out = np.empty((A.shape[0], B), dtype=complex)
+    group = max(1, -(-A.shape[0] // 8))
+    for g0 in range(0, by.size, group):
+        blk = by[g0:g0 + group]
+        k = int(np.count_nonzero(reach >= dist[blk[0]]))  # at the nearest block: its largest
+        if not k:
+            out[blk] = 0.0
+            continue
+        M = A[blk, :k].T * node[:k, run[blk]]  # (k, blocks)
+        out[blk] = (R[:, :k] @ M).T
+    return [out[first[j]:first[j] + nbs[j]].reshape(-1)[:lengths[j]] for j in range(J)]

@@ -21,11 +21,11 @@ from ..settings import SolverSettings
 from ..errors import InputError
 from ._quadrature import fallback_segments
 from ._contour import OVERSAMPLE, STENCIL, interpolate_grid, real_band, real_grid
-from ._residue_sums import decayed_product
+from ._residue_sums import progression_runs
 from ._residues import evaluate_blocks
 from .moving import block_method, block_spec, receptance_block
 
-__all__ = ["quasi_receptance_fields", "prepare_fields", "PreparedFields", "RealGrid", "pole_sum"]
+__all__ = ["quasi_receptance_fields", "prepare_fields", "PreparedFields", "RealGrid", "pole_runs"]
 
 
 def quasi_receptance_fields(
@@ -127,7 +127,7 @@ class PreparedFields:
         Returns
         -------
         tuple or None
-            ``(u, node, ramps)``: the field's share ``sum_p node[p, x, q] exp(i u_p d)`` [m] (`pole_sum`);
+            ``(u, node, ramps)``: the field's share ``sum_p node[p, x, q] exp(i u_p d)`` [m] (`pole_runs`);
             None where the block has none there or comes from the quadrature (in full from `at`).
         """
         b = self._blocks[block]
@@ -202,24 +202,27 @@ class RealGrid:
         return interpolate_grid((self.first, self.step, self.values), np.asarray(offsets, dtype=float), points, loads)
 
 
-def pole_sum(u: np.ndarray, weights: np.ndarray, offsets: np.ndarray, ramps: dict | None = None) -> np.ndarray:
-    """``sum_p weights[p, :] exp(i u_p d)`` at `offsets` ``d`` [m] of one side of the load, the terms decayed below
-    1e-17 of the largest left out; a run ``d_0 + i h`` (a pass-by's record) costs one matrix product (`ramps`:
-    the half plane's, from `PreparedFields.pole_terms`).
+def pole_runs(u: np.ndarray, weights: np.ndarray, starts: ArrayLike, lengths: ArrayLike, step: float,
+              ramps: dict | None = None) -> list[np.ndarray]:
+    """``sum_p weights[p, j] exp(i u_p d)`` over runs of offsets ``d = starts[j] + i step`` (``i = 0 ..
+    lengths[j] - 1``, from the load outwards on one side) in shared matrix products, the terms decayed below
+    1e-17 of the largest left out.
 
     Parameters
     ----------
-    u : numpy.ndarray (the nodes [rad/m] of one half plane, ``Im u`` of the side's sign)
-    weights : numpy.ndarray (complex ``(nodes, columns)``)
-    offsets : numpy.ndarray (offsets [m], all of the half plane's side)
-    ramps : dict, optional
+    u : numpy.ndarray (the nodes [rad/m] of one half plane, ``Im u step >= 0``)
+    weights : numpy.ndarray (complex ``(nodes, runs)``: each run's column)
+    starts, lengths : array_like (each run's first offset [m], nearest the load, and its number of offsets)
+    step : float (the offsets' step [m], away from the load)
+    ramps : dict, optional (the half plane's cache, from `PreparedFields.pole_terms`)
 
     Returns
     -------
-    numpy.ndarray
-        Complex ``(len(offsets), columns)``.
+    list of numpy.ndarray
+        Complex, ``lengths[j]`` values per run.
     """
-    return decayed_product(u, weights, np.asarray(offsets, dtype=float), ramps)
+    return progression_runs(u, weights, np.asarray(starts, dtype=float), np.asarray(lengths, dtype=int),
+                            float(step), ramps)
 
 
 def _add_grids(out: list, deferred: list, d: np.ndarray, points, loads, cache: dict) -> None:

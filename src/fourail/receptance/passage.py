@@ -122,6 +122,7 @@ class _Integrand:
         self.p = np.arange(-self.K - extra_orders, self.K + extra_orders + 1)
         self.loaded = slice(extra_orders, extra_orders + 2 * self.K + 1)  # the columns of p in -K..K
         self.sleepers = isinstance(track, Track) and isinstance(track.support, DiscreteSupport)
+        self.rail = True  # False: the sleepers' outputs only (the rail's stays 0)
 
     def _spread(self, beta: np.ndarray, sigma: float, om: np.ndarray) -> np.ndarray:
         """`_patch` at ``beta = (m + sigma) beta0 - omega/c``; the uniform one as ``sin(A - B)`` of outer products."""
@@ -145,21 +146,24 @@ class _Integrand:
         phase = np.exp(1j * np.multiply.outer(om / c, self.a))  # e^{-i beta_m a_l} = e^{-i (m+sigma) b0 a} e^{i om a/c}
         rail = np.zeros(om.shape)
         sleeper = np.zeros(om.shape)
+        p = self.p if self.rail else self.p[self.loaded]  # the sleepers need the loaded orders alone
+        loaded = self.loaded if self.rail else slice(None)
         for n in self.live:
             sg = self.sig[n]
             q = sg * b0 - om / c
-            beta = q[:, None] + self.p[None, :] * b0
+            beta = q[:, None] + p[None, :] * b0
             H = receptance(bp2, beta)
             Pi = phase @ self.B[n]  # (nodes, 2K+1)
             if self.patch is not None:
-                Pi = Pi * self._spread(beta[:, self.loaded], sg, om)
-            G = np.einsum("ij,ij->i", H[:, self.loaded], Pi)
+                Pi = Pi * self._spread(beta[:, loaded], sg, om)
+            G = np.einsum("ij,ij->i", H[:, loaded], Pi)
             qz = q - np.round(q / b0) * b0
             S = lattice_sum(bp, qz)
             Ws = G / (1.0 + kappa * S)
-            X = -H * (kappa * Ws)[:, None]
-            X[:, self.loaded] += H[:, self.loaded] * Pi
-            rail += np.einsum("ij,ij->i", X.real, X.real) + np.einsum("ij,ij->i", X.imag, X.imag)
+            if self.rail:
+                X = -H * (kappa * Ws)[:, None]
+                X[:, loaded] += H[:, loaded] * Pi
+                rail += np.einsum("ij,ij->i", X.real, X.real) + np.einsum("ij,ij->i", X.imag, X.imag)
             sleeper += np.abs(Ws) ** 2
         w2 = om**2
         ballast = np.zeros(om.shape)
@@ -293,12 +297,14 @@ class _SupercellIntegrand(_Integrand):
                                bf.mean(axis=1, keepdims=True), sl, bf, dv, dfc], axis=1)
 
 
-def _integrand(track, result, patch_half_length, weighting, extra_orders) -> _Integrand:
+def _integrand(track, result, patch_half_length, weighting, extra_orders, rail: bool = True) -> _Integrand:
     from ..components.supercell import SupercellTrack
 
     if isinstance(track, SupercellTrack):  # extra orders of 2 pi/L: S times as many of 2 pi/S_L
         return _SupercellIntegrand(track, result, patch_half_length, weighting, extra_orders * track.cell.bays)
-    return _Integrand(track, result, patch_half_length, weighting, extra_orders)
+    f = _Integrand(track, result, patch_half_length, weighting, extra_orders)
+    f.rail = rail
+    return f
 
 
 def supercell_spectra(track, result, omega: ArrayLike, points: ArrayLike, sleepers: ArrayLike, *,
@@ -363,14 +369,15 @@ def _packed(bands: np.ndarray, f: _Integrand, values: np.ndarray, converged: boo
         dampers = (values[3 + 2 * S:3 + 2 * S + D], values[3 + 2 * S + D:]) if D else (None, None)
         return PassEnergies(bands, values[0], values[1], values[2], converged, values[3:3 + S],
                             values[3 + S:3 + 2 * S], *dampers)
-    return PassEnergies(bands, values[0], values[1] if f.sleepers else None, values[2] if f.sleepers else None,
+    rail = values[0] if f.rail else np.full(bands.size, np.nan)
+    return PassEnergies(bands, rail, values[1] if f.sleepers else None, values[2] if f.sleepers else None,
                         converged)
 
 
 def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_length: float | None = None,
                   patch_weighting: str = "uniform", rtol: float = 1e-2, extra_orders: int = EXTRA_ORDERS,
                   max_panels: int = 400_000, progress: Callable[[float], None] | None = None,
-                  jobs: int = 1) -> PassEnergies:
+                  jobs: int = 1, rail: bool = True) -> PassEnergies:
     """Time integrals of the rail's and the sleepers' squared velocity over a pass, per band (see the module).
 
     Parameters
@@ -401,6 +408,10 @@ def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_l
         ``sigma`` are shared out in as many groups, each integrated on its own (the blocks add: the groups'
         integrals sum to the whole within `rtol`); 1: every block at the same nodes, in this process.
 
+    rail : bool
+        False: the sleepers' and the ballast's energies only, on a track of identical bays (the rail's
+        integrand, over all orders, is about half the cost; `PassEnergies.rail` is then NaN).
+
     Returns
     -------
     PassEnergies
@@ -415,13 +426,13 @@ def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_l
     if patch_weighting not in ("uniform", "pressure"):
         raise InputError(f"patch_weighting must be 'uniform' or 'pressure', got {patch_weighting!r}")
     jobs = check_jobs("jobs", jobs)
-    f = _integrand(track, result, patch_half_length, patch_weighting, int(extra_orders))
+    f = _integrand(track, result, patch_half_length, patch_weighting, int(extra_orders), bool(rail))
     live = list(f.live)
     groups = max(1, min(len(live), jobs if jobs > 0 else (os.cpu_count() or 1)))
     if groups == 1:
         return _packed(bands, f, *_energies(f, bands, rtol, max_panels, progress))
     tasks = [(track, result, bands, patch_half_length, patch_weighting, int(extra_orders), rtol, max_panels,
-              tuple(live[g::groups])) for g in range(groups)]
+              tuple(live[g::groups]), bool(rail)) for g in range(groups)]
     parts: list = [None] * groups
 
     def done(i, part):
@@ -436,8 +447,8 @@ def pass_energies(track: Track, result, band_numbers: ArrayLike, *, patch_half_l
 
 def _group_energies(task: tuple) -> tuple:
     """`pass_energies` of some blocks only, ``(values, converged)`` (a pool's task)."""
-    track, result, bands, patch, weighting, extra, rtol, max_panels, blocks = task
-    f = _integrand(track, result, patch, weighting, extra)
+    track, result, bands, patch, weighting, extra, rtol, max_panels, blocks, rail = task
+    f = _integrand(track, result, patch, weighting, extra, rail)
     f.live = list(blocks)
     return _energies(f, bands, rtol, max_panels, None)
 

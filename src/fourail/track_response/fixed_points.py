@@ -29,7 +29,7 @@ from ..export import Column, finite_or_none, write_csv
 from ..outputs import Inputs, Outputs, write_json
 from ..settings import SolverSettings
 from ..validation import check_range
-from ..receptance.fields import pole_sum, prepare_fields
+from ..receptance.fields import pole_runs, prepare_fields
 from ._signals import band_mean_squares as _band_mean_squares
 from ..errors import InputError
 from ..resources import check_memory, estimate_passby
@@ -231,16 +231,24 @@ def _wheel_sums(prepared, n: int, sb: float, d: np.ndarray, jobs: list, out: np.
     """Add block `n`'s pole and leg terms to `out` ``(X, T)``, the wheels of each job summed at its reference's
     offsets: ``sum_l node_l exp(i u d_l) exp(-i sigma b0 d_l) = [sum_l node_l exp(i (u - sigma b0) s_l)]
     exp(i u d_ref) exp(-i sigma b0 d_ref)``, each factor of modulus <= 1 on its side (``s_l >= 0`` with
-    ``Im u >= 0``, ``s_l <= 0`` with ``Im u <= 0``)."""
-    terms = {h: prepared.pole_terms(n, h) for h in (1, -1)}
-    for ix, first, stop, h, ls, ref in jobs:
-        if terms[h] is None:
+    ``Im u >= 0``, ``s_l <= 0`` with ``Im u <= 0``); the jobs of one side in one `pole_runs`."""
+    for h in (1, -1):
+        terms = prepared.pole_terms(n, h)
+        mine = [job for job in jobs if job[3] == h]
+        if terms is None or not mine:
             continue
-        u, node, ramps = terms[h]
-        e = d[ix, ref, first:stop]
-        s_l = d[ix, ls, first] - d[ix, ref, first]
-        col = np.einsum("pl,pl->p", node[:, ix, ls], np.exp(1j * np.multiply.outer(u - sb, s_l)))
-        out[ix, first:stop] += pole_sum(u, col[:, None], e, ramps)[:, 0] * np.exp(-1j * sb * e)
+        u, node, ramps = terms
+        cols, starts, lengths = [], [], []
+        for ix, first, stop, _, ls, ref in mine:
+            s_l = d[ix, ls, first] - d[ix, ref, first]
+            cols.append(np.einsum("pl,pl->p", node[:, ix, ls], np.exp(1j * np.multiply.outer(u - sb, s_l))))
+            e = d[ix, ref, first:stop]
+            starts.append(e[-1] if h == 1 else e[0])  # the offset nearest the load: the runs go outwards
+            lengths.append(stop - first)
+        step = h * abs(float(d[0, 0, 0] - d[0, 0, -1])) / (d.shape[2] - 1)  # outwards, from the whole record
+        sums = pole_runs(u, np.stack(cols, axis=1), np.array(starts), np.array(lengths), step, ramps)
+        for (ix, first, stop, _, _, ref), v in zip(mine, sums):
+            out[ix, first:stop] += (v[::-1] if h == 1 else v) * np.exp(-1j * sb * d[ix, ref, first:stop])
 
 
 def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[np.ndarray, list]]:
@@ -259,7 +267,7 @@ def _offset_runs(d: np.ndarray, near: np.ndarray, t: np.ndarray) -> list[tuple[n
         uniq, inv = sorted_unique(key, return_inverse=True)
         ix, il, it = np.nonzero(near)
         return [(uniq * 2.0**-36, [(ix, il, it, inv)])]
-    step = float(d[0, 0, 0] - d[0, 0, 1])  # c dt: the offsets fall with t
+    step = float(d[0, 0, 0] - d[0, 0, -1]) / (T - 1)  # c dt (from the whole record): the offsets fall with t
     kept = [(ix, il, np.nonzero(near[ix, il])[0]) for ix in range(X) for il in range(W)]
     kept = [k for k in kept if k[2].size]  # the samples kept are contiguous: |d| falls, then rises along t
     pos = np.array([d[ix, il, 0] / step for ix, il, _ in kept])
@@ -856,5 +864,5 @@ def _ballast_force_energy(track: Track, result: Any) -> tuple[np.ndarray, np.nda
     bands = DENSITY_BANDS[hi <= limit]
     if not bands.size:
         return bands, np.zeros(0)
-    pe = pass_energies(track, result, bands)
+    pe = pass_energies(track, result, bands, rail=False)  # the ballast's alone
     return bands, pe.ballast_force / track.sleeper_spacing
