@@ -272,13 +272,14 @@ def real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, we
     return interpolate_grid(grid, ds)
 
 
-def real_band(real, b0: float) -> float:
-    """Band limit ``B = max |u - s beta0|`` [rad/m] of the real-axis part (panel ends included)."""
+def real_band(real, b0: float, shift: float = 0.0) -> float:
+    """Band limit ``B = max |u - s beta0 - shift|`` [rad/m] of the real-axis part (panel ends included), times
+    ``exp(-i shift d)`` if `shift` [rad/m] is given."""
     q, s = real[0], real[1]
     P = q.size // 15
     qq = q.reshape(P, -1)
     half = np.max(np.abs(qq[:, -1] - qq[:, 0])) / 1.98  # the panels' half-widths, outermost nodes inside
-    return float(np.max(np.abs(q - s * b0))) + half
+    return float(np.max(np.abs(q - s * b0 - shift))) + half
 
 
 def real_grid(real, index, rows, cols, ri, ci, b0, lo, hi, weights, row_weights, most: int | None = None,

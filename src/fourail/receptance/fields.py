@@ -141,9 +141,10 @@ class PreparedFields:
     def real_sum(self, shifts: ArrayLike, lo: float, hi: float) -> "RealGrid | None":
         """The real-axis parts of the residue blocks with row weights, summed on one coarse grid.
 
-        Each term is band-limited to its band plus ``|shifts[n]|`` [rad/m], and so is the sum: the grid's
-        spacing, ``pi / (OVERSAMPLE B)`` with ``B`` the largest of them, interpolates it as finely as each
-        block's own grid (`PreparedBlock`) does its term.
+        Term ``n``, ``int g(u) exp(i (u - s beta0 - shifts[n]) d) du``, is band-limited to ``B_n = max |u - s
+        beta0 - shifts[n]|`` (the interval lies about ``sigma_n beta0``: with ``shifts[n] = sigma_n beta0`` its
+        band is centred), and so is the sum to the largest: the grid's spacing ``pi / (OVERSAMPLE max B_n)``
+        interpolates it as finely as each block's own grid (`PreparedBlock`) does its term.
 
         Parameters
         ----------
@@ -160,7 +161,7 @@ class PreparedFields:
         if not reals or not hi >= lo:
             return None
         b0 = reals[0][1].spec.track.beta0
-        step = math.pi / (OVERSAMPLE * max(real_band(b.real, b0) + abs(shifts[n]) for n, b in reals))
+        step = math.pi / (OVERSAMPLE * max(real_band(b.real, b0, shifts[n]) for n, b in reals))
         total = None
         for n, b in reals:
             spec = b.spec
