@@ -314,3 +314,29 @@ def test_decayed_product_leaves_out_only_decayed_nodes():
         ds = h * rng.uniform(0, 40, 3000)
         full = np.exp(1j * np.multiply.outer(ds, u)) @ node
         np.testing.assert_allclose(rs.decayed_product(u, node, ds), full, rtol=0, atol=1e-14 * np.abs(full).max())
+
+
+@pytest.mark.parametrize("damping, speed", [("hysteretic", 30.0), ("causal", 55.0), ("constant", 80.0)])
+def test_a_prepared_blocks_estimate_from_one_entry_decides_as_the_whole_block(damping, speed):
+    """A prepared block (fields) bounds its remainder estimate by one diagonal entry of ``E(d0)``, a lower bound
+    of the block's scale: wherever that bound is at most the threshold the whole block's estimate is too, and
+    above it the whole block is taken, so a block is evaluated again with more zones exactly when it was."""
+    from fourail.receptance import _residues as R
+    from fourail.receptance._kernel import BlockSpec
+    from fourail.receptance._residue_sums import block_sum, row_mirror
+
+    track = fourail.paper_track(damping)
+    for sigma in (0.0, 0.3, 0.5):
+        spec = dataclasses.replace(BlockSpec.build(track, speed, sigma, np.arange(-24, 25), np.arange(-20, 21),
+                                                   [0.0, -1.0]), weights=np.ones((41, 1), complex))
+        (block, _), = R.evaluate_blocks([spec], None, 1e-10, False, False, prepared=True)
+        half, d0 = block.halves[1], np.zeros(1)
+        scale = float(np.max(np.abs(block_sum(spec, half, block.real, row_mirror(spec), d0))))
+        for tail in scale * np.geomspace(1e-12, 1e-5, 15):
+            bound = R._estimate_below(spec, half, block.real, row_mirror(spec), d0, tail)
+            exact = tail / scale
+            assert bound >= exact * (1 - 1e-12)
+            assert (bound <= R.TRUNCATION_RTOL) == (exact <= R.TRUNCATION_RTOL)
+            if bound > R.TRUNCATION_RTOL:
+                assert bound == pytest.approx(exact, rel=1e-12)
+        assert R._estimate_below(spec, half, block.real, row_mirror(spec), d0, 0.0) == 0.0

@@ -408,6 +408,24 @@ class PreparedBlock:
         return True
 
 
+def _estimate_below(spec: BlockSpec, half, real, mirror, d0: np.ndarray, tail: float) -> float:
+    """``tail / max|E(d0)|``, or where one diagonal entry of ``E(d0)`` (a lower bound of the block's scale: the
+    order nearest ``omega = 0``) already puts it at most `TRUNCATION_RTOL`, that bound: the same decision of
+    `evaluate_blocks` without the whole block (a prepared block keeps no estimate)."""
+    if tail == 0.0:
+        return 0.0
+    diag = spec.rows[np.isin(spec.rows, spec.cols)]
+    if diag.size:
+        k = diag[np.argmin(np.abs(diag + spec.sigma))]
+        i, j = int(np.flatnonzero(spec.rows == k)[0]), int(np.flatnonzero(spec.cols == k)[0])
+        one = dataclasses.replace(spec, rows=spec.rows[[i]], cols=spec.cols[[j]], ri=spec.ri[[i]],
+                                  ci=spec.ci[[j]], weights=None, row_weights=None)
+        entry = float(np.abs(block_sum(one, half, real, row_mirror(one), d0)[0, 0, 0]))
+        if entry > 0.0 and tail / entry <= TRUNCATION_RTOL:
+            return tail / entry
+    return tail / max(float(np.max(np.abs(block_sum(spec, half, real, mirror, d0)))), 1e-300)
+
+
 def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, return_info: bool, guard: bool,
                  prepared: bool = False):
     """One block as a generator: yields pole requests, receives poles, returns ``((block, info), estimate, zones)``."""
@@ -435,8 +453,8 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
     if prepared:  # contracted (`spec.weights` given): the sums are made later, at any offsets
         block = PreparedBlock(spec, {h: halves[h] for h in needed}, real)
         d0 = np.array([0.0 if needed[0] == 1 else -1e-9])
-        scale = float(np.max(np.abs(block_sum(spec, halves[needed[0]], real, mirror, d0))))
-        return (block, None), zones * max(tail_terms, default=0.0) / max(scale, 1e-300), zones
+        return (block, None), _estimate_below(spec, halves[needed[0]], real, mirror, d0,
+                                              zones * max(tail_terms, default=0.0)), zones
     offsets = spec.offsets
     width = spec.cols.size if spec.weights is None else spec.weights.shape[1]
     height = spec.rows.size if spec.row_weights is None else spec.row_weights.shape[1]
