@@ -232,9 +232,24 @@ class _Records:
                 out.append(np.zeros(0))
                 continue
             t = self.passages.instants(r, self.dt)
-            value = (np.exp(1j * np.multiply.outer(t, self.om)) @ F[r]).real / F.shape[-1]
+            value = (_grid_phases(t, self.om) @ F[r]).real / F.shape[-1]
             out.append(value + self._closed(r, t, cb, cf, table))
         return out
+
+
+def _grid_phases(t: np.ndarray, om: np.ndarray) -> np.ndarray:
+    """``exp(i t omega)`` ``(len(t), len(om))`` for the FFT's frequencies (whole multiples of ``om[1]``), as products
+    of exact exponentials ``exp(i t dw (k0 + b B)) exp(i t dw r)`` (``B ~ sqrt(n)``; two roundings, ``n/B + B``
+    exponentials per time instead of ``n``)."""
+    dw = float(om[1])
+    k = np.rint(om / dw).astype(int)
+    k0 = int(k.min())
+    n = int(k.max()) - k0 + 1
+    B = max(1, math.isqrt(n))
+    nb = -(-n // B)
+    R = np.exp(1j * np.multiply.outer(t, dw * np.arange(B)))
+    S = np.exp(1j * np.multiply.outer(t, dw * (k0 + B * np.arange(nb))))
+    return (S[:, :, None] * R[:, None, :]).reshape(t.size, -1)[:, k - k0]
 
 
 def _poly(c: tuple, om: np.ndarray) -> np.ndarray:
