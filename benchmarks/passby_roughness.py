@@ -7,8 +7,9 @@ ballast) and on the paper track; a bogie at 70 m/s on the paper track. For
 each: the solve, the (hysteretic) pass-by beyond it, the pass-by with the
 default (causal) law in all, and the same hysteretic pass-by with the
 real-axis interval of the hysteretic receptances evaluated at every offset
-(the way before the coarse offset grid), their ratio. One BLAS thread; wall
-time, one run each (they are long). Run from the repository root:
+(the way before the coarse offset grid), their ratio. One BLAS thread; CPU
+time, the solve and the pass-by in turn three times (medians; the ratio the
+median of the pairs'). Run from the repository root:
 
     python benchmarks/passby_roughness.py [--direct]
 """
@@ -20,6 +21,7 @@ from _timing import one_blas_thread  # noqa: E402
 one_blas_thread()
 
 import argparse  # noqa: E402
+import statistics  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
 import warnings  # noqa: E402
@@ -48,16 +50,23 @@ CASES = {
 }
 
 
-def timed(case, damping: str = "hysteretic") -> tuple[float, float]:
-    """(solve seconds, pass-by seconds beyond the solve) with the `damping` law."""
+def timed(case, damping: str = "hysteretic", repeat: int = 3) -> tuple[float, float, float]:
+    """(solve, pass-by beyond the solve, their ratio) with the `damping` law: CPU time [s] of this process, the
+    solve and the pass-by (which solves again) run in turn `repeat` times after one of each not timed, medians;
+    the ratio is the median of the pairs' (the machine's speed drifts between pairs more than within one)."""
     case = case if damping == "hysteretic" else fourail.load_case(overrides={**case.spec, "track": {
         **case.spec.get("track", {}), "damping": damping}})
-    t0 = time.perf_counter()
-    fourail.solve(case)
-    solve = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    fourail.compute_passby(case, [0.3, 0.0], [0], damping=damping)
-    return solve, time.perf_counter() - t0 - solve
+    ts, tb = [], []
+    for i in range(repeat + 1):
+        t0 = time.process_time()
+        fourail.solve(case)
+        t1 = time.process_time()
+        fourail.compute_passby(case, [0.3, 0.0], [0], damping=damping)
+        t2 = time.process_time()
+        if i:
+            ts.append(t1 - t0)
+            tb.append(t2 - t1 - (t1 - t0))
+    return (statistics.median(ts), statistics.median(tb), statistics.median(b / a for a, b in zip(ts, tb)))
 
 
 def main() -> None:
@@ -70,14 +79,15 @@ def main() -> None:
             path = Path(tmp) / "case.toml"
             path.write_text(text)
             case = fourail.load_case(path)
-            solve, fast = timed(case)
-            line = f"{name:34s} solve {solve:6.2f} s, pass-by beyond it {fast:7.2f} s ({fast / solve:5.1f} x the solve)"
-            c_solve, c_fast = timed(case, "causal")
-            line += f"; causal (the default) solve {c_solve:5.2f} s, pass-by in all {c_solve + c_fast:6.2f} s"
+            solve, fast, ratio = timed(case)
+            line = f"{name:34s} solve {solve:6.2f} s, pass-by beyond it {fast:7.2f} s ({ratio:5.2f} x the solve)"
+            c_solve, c_fast, c_ratio = timed(case, "causal")
+            line += (f"; causal (the default) solve {c_solve:5.2f} s, pass-by in all {c_solve + c_fast:6.2f} s "
+                     f"({c_ratio:5.2f} x beyond)")
             if args.direct:
                 sums.real_contribution_row_contracted = contour._real_row_contracted
                 try:
-                    _, direct = timed(case)
+                    _, direct, _ = timed(case, repeat=1)
                 finally:
                     sums.real_contribution_row_contracted = contour.real_contribution_row_contracted
                 line += f"; every offset {direct:7.2f} s, ratio {direct / fast:5.1f}"
