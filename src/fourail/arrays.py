@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -32,3 +34,32 @@ def sorted_unique(values: ArrayLike, return_inverse: bool = False):
     inv = np.empty(flat.size, dtype=int)
     inv[order] = np.cumsum(new) - 1
     return srt[new], inv
+
+
+def run_phases(d0: float, h: float, n: int, v: ArrayLike) -> np.ndarray:
+    """``exp(i (d0 + g h) v)`` for ``g = 0 .. n-1`` and real `v`, as products ``S[b] R[r]`` of exact exponentials.
+
+    With ``g = b B + r`` (``B ~ sqrt(n)``), ``S[b] = exp(i (d0 + b B h) v)`` and ``R[r] = exp(i r h v)``: two
+    roundings, and ``n/B + B`` complex exponentials per value of `v` instead of ``n`` (an exponential costs some
+    20 products).
+
+    Parameters
+    ----------
+    d0, h : float
+        First point and step of the run.
+    n : int
+        Points of the run (at least 1).
+    v : array_like
+        Real values (any shape).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex ``(n, *v.shape)``.
+    """
+    v = np.asarray(v, dtype=float)
+    B = max(1, math.isqrt(n))
+    nb = -(-n // B)
+    R = np.exp(1j * h * np.multiply.outer(np.arange(B), v))
+    S = np.exp(1j * np.multiply.outer(d0 + h * B * np.arange(nb), v))
+    return (S[:, None] * R[None]).reshape(nb * B, *v.shape)[:n]

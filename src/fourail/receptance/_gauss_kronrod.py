@@ -34,6 +34,7 @@ import math
 
 import numpy as np
 
+from ..arrays import run_phases
 from ..errors import TruncationWarning, issue
 from ..resources import memory_limit
 
@@ -212,22 +213,13 @@ def _uniform_panel_integrals(d0: float, h: float, n: int, width: np.ndarray) -> 
     exponentials (``g = b B + r``, ``B ~ sqrt(n)``: two roundings, and ``n/B + B`` exponentials per node and
     width instead of ``n`` cosines and sines)."""
     xp, even, odd, _, _ = _filon_tables()
-    E = _run_phases(d0, h, n, np.multiply.outer(width, xp))  # (n, W, 32)
+    E = run_phases(d0, h, n, np.multiply.outer(width, xp))  # (n, W, 32)
     omega = np.multiply.outer(d0 + h * np.arange(n), width)
     out = (E.real @ even) + 1j * (E.imag @ odd)
     big = np.abs(omega) > 40.0
     if big.any():
         out[big] = _panel_integrals(omega[big])
     return out
-
-
-def _run_phases(d0: float, h: float, n: int, v: np.ndarray) -> np.ndarray:
-    """``exp(i (d0 + g h) v)`` ``(n, *v.shape)`` for real `v`, as ``S[b] R[r]`` (``g = b B + r``, ``B ~ sqrt(n)``)."""
-    B = max(1, math.isqrt(n))
-    nb = -(-n // B)
-    R = np.exp(1j * h * np.multiply.outer(np.arange(B), v))
-    S = np.exp(1j * np.multiply.outer(d0 + h * B * np.arange(nb), v))
-    return (S[:, None] * R[None]).reshape(nb * B, *v.shape)[:n]
 
 
 _FILON: list = []
@@ -288,7 +280,7 @@ def phase_weights(u: np.ndarray, wt: np.ndarray, ds: np.ndarray) -> np.ndarray:
         if _uniform(ds):
             step = (ds[-1] - ds[0]) / (ds.size - 1)
             I = _uniform_panel_integrals(ds[0], step, ds.size, width)[dd, cls[pp]]
-            phase = _run_phases(ds[0], step, ds.size, centre)[dd, pp]
+            phase = run_phases(ds[0], step, ds.size, centre)[dd, pp]
         else:
             I = _panel_integrals(om[dd, pp]) if width.size >= 0.5 * P else \
                 _panel_integrals(np.multiply.outer(ds, width))[dd, cls[pp]]

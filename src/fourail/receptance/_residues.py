@@ -339,12 +339,11 @@ class PreparedBlock:
     _nodes: dict = dataclasses.field(default_factory=dict)  # row-contracted node weights per (points, loads, h)
 
     def sum(self, offsets: np.ndarray, points=None, loads=None, cache: dict | None = None,
-            deferred: list | None = None, poles: bool = True) -> np.ndarray:
+            deferred: list | None = None) -> np.ndarray:
         """``(len(offsets), X, q)`` (or ``(len(offsets), len(rows), q)``) at `offsets` [m]; `points` and `loads`
         (indices) keep only those columns of the row weights and of the weights; `cache` shares the real-axis
         grid's stencils with the other blocks at the same offsets; `deferred`: the real-axis part from the coarse
-        grid is not added but its grid appended (`PreparedFields.at` interpolates the blocks' grids at once);
-        `poles` False: the real-axis part alone (the pole and leg terms are `pole_terms`)."""
+        grid is not added but its grid appended (`PreparedFields.at` interpolates the blocks' grids at once)."""
         offsets = np.asarray(offsets, dtype=float)
         spec = self.spec
         if points is not None or loads is not None:
@@ -361,12 +360,11 @@ class PreparedBlock:
             if sel.size and h not in self.halves:
                 raise ValueError(f"offsets {'>= 0' if h == 1 else '< 0'} were not prepared")
             if sel.size:
-                half = self.halves[h] if poles else None
+                half = self.halves[h]
                 node = None
                 if half is not None and spec.row_weights is not None:
                     node = self._row_nodes(spec, points, loads, h)
-                if half is not None or not gridded:
-                    out[sel] = contracted_sum(spec, half, None if gridded else self.real, offsets[sel], node)
+                out[sel] = contracted_sum(spec, half, None if gridded else self.real, offsets[sel], node)
         if gridded and offsets.size:
             if deferred is not None:
                 deferred.append(self._grid)

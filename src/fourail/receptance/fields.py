@@ -80,7 +80,7 @@ class PreparedFields:
         self._blocks, self._fallback = blocks, fallback
 
     def at(self, offsets: ArrayLike, points: ArrayLike | None = None, loads: ArrayLike | None = None,
-           poles: bool = True, blocks: list[int] | None = None) -> list[np.ndarray]:
+           blocks: list[int] | None = None) -> list[np.ndarray]:
         """Per ``sigma``, the fields ``(len(offsets), X or len(rows), q)`` at `offsets` [m] (of the prepared signs).
 
         Parameters
@@ -88,9 +88,6 @@ class PreparedFields:
         offsets : array_like (offsets ``d`` [m] from the loads)
         points, loads : array_like of int, optional
             Only these columns of the row weights (``X``) and of the weights (``q``).
-        poles : bool
-            False: without the pole and leg terms of the residue blocks (`pole_terms` gives them); the blocks
-            evaluated by the quadrature come in full.
         blocks : list of int, optional
             Only these blocks (the others None).
 
@@ -105,7 +102,7 @@ class PreparedFields:
         wanted = range(len(self._blocks)) if blocks is None else set(blocks)
         for i, b in enumerate(self._blocks):
             grids: list = []
-            out.append(None if b is None or i not in wanted else b.sum(d, points, loads, cache, grids, poles))
+            out.append(None if b is None or i not in wanted else b.sum(d, points, loads, cache, grids))
             deferred.extend((len(out) - 1, g) for g in grids)
         _add_grids(out, deferred, d, points, loads, cache)
         failed = [i for i, F in enumerate(out) if F is None and i in wanted]

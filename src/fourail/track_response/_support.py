@@ -11,6 +11,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from ..arrays import run_phases
 from ..components.track import DiscreteSupport, Track
 
 __all__: list[str] = []
@@ -238,18 +239,12 @@ class _Records:
 
 
 def _grid_phases(t: np.ndarray, om: np.ndarray) -> np.ndarray:
-    """``exp(i t omega)`` ``(len(t), len(om))`` for the FFT's frequencies (whole multiples of ``om[1]``), as products
-    of exact exponentials ``exp(i t dw (k0 + b B)) exp(i t dw r)`` (``B ~ sqrt(n)``; two roundings, ``n/B + B``
-    exponentials per time instead of ``n``)."""
+    """``exp(i t omega)`` ``(len(t), len(om))`` for the FFT's frequencies (whole multiples of ``om[1]``), by
+    `fourail.arrays.run_phases` over the multiples."""
     dw = float(om[1])
     k = np.rint(om / dw).astype(int)
     k0 = int(k.min())
-    n = int(k.max()) - k0 + 1
-    B = max(1, math.isqrt(n))
-    nb = -(-n // B)
-    R = np.exp(1j * np.multiply.outer(t, dw * np.arange(B)))
-    S = np.exp(1j * np.multiply.outer(t, dw * (k0 + B * np.arange(nb))))
-    return (S[:, :, None] * R[:, None, :]).reshape(t.size, -1)[:, k - k0]
+    return run_phases(dw * k0, dw, int(k.max()) - k0 + 1, t).T[:, k - k0]
 
 
 def _poly(c: tuple, om: np.ndarray) -> np.ndarray:
