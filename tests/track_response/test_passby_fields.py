@@ -219,3 +219,35 @@ def test_wheel_sum_jobs_cover_every_wheel_once_per_sample():
         assert ref in ls and np.all(np.abs(d[ix, ref, first:stop]) <= np.abs(block).min(axis=0) + 1e-12)
         seen[ix, ls, first:stop] += 1
     assert np.all(seen == 1)
+
+
+def test_a_block_left_to_the_quadrature_joins_the_wheel_sums(rough_bogie, monkeypatch):
+    """A block whose poles fail the completeness guard is evaluated by the wavenumber quadrature, in full and
+    wheel by wheel, beside the other blocks' wheel sums and summed real-axis grid: the record as with every
+    block by residues, to the quadrature's accuracy (1e-8 of the peak here), with the fallback warning. (A
+    short record: the quadrature at every offset is slow.)"""
+    import fourail.receptance.fields as fields
+    import fourail.track_response.fixed_points as fp
+    from fourail.errors import ReceptanceFallbackWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = fourail.solve(rough_bogie)
+    track, c, L = rough_bogie.track, res.speed, rough_bogie.track.sleeper_spacing
+    x = np.array([0.3])
+    t = (0.3 - 1.25) / c + L / (c * 40) * np.arange(-24, 24)  # the point between the two wheels
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        reference = fp.fixed_point_displacement(track, res, x, t, extra_orders=4)
+    real = fields.evaluate_blocks
+
+    def one_failed(specs, *args, **kwargs):
+        out = real(specs, *args, **kwargs)
+        return [(None, None) if i == 1 else b for i, b in enumerate(out)]
+
+    monkeypatch.setattr(fields, "evaluate_blocks", one_failed)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        got = fp.fixed_point_displacement(track, res, x, t, extra_orders=4)
+    assert any(issubclass(w.category, ReceptanceFallbackWarning) for w in caught)
+    assert np.max(np.abs(got - reference)) <= 1e-8 * np.max(np.abs(reference))
