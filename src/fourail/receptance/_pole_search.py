@@ -22,6 +22,7 @@ import math
 import numpy as np
 
 from ..components.track import Track
+from ..arrays import sorted_unique
 from ._floquet import Branch, Problem
 
 __all__ = ["floquet_poles", "count_zeros", "find_pole_sets", "newton", "unique"]
@@ -33,8 +34,10 @@ _TWO_PI = 2.0 * math.pi
 NOISE_LIMITED_STEP = 1e-8
 
 
-def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
-    """Refine seeds `u` [rad/m] to zeros of ``P``, each with its own ``sigma``, sign and group."""
+def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12, stacked: "Stacked | None" = None):
+    """Refine seeds `u` [rad/m] to zeros of ``P``, each with its own ``sigma``, sign and group (`stacked`: the
+    groups are problems of their own, of one sleeper spacing, rail theory and damping law: each seed takes its
+    group's speed and branch; otherwise `pr` and `br` for all)."""
     u = np.asarray(u, dtype=complex)
     # state, one column per seed: u, dP/domega, sigma, branch sign, group, |last step|
     st = np.empty((6, u.size), dtype=complex)
@@ -49,6 +52,9 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
             break
         u = st[0]
         sg, sn = st[2].real, st[3].real
+        if stacked is not None:
+            g = st[4].real.astype(int)
+            c, W0 = stacked.c[g], stacked.W0[g]
         om = sg * W0 - u * c
         e = np.exp(iL * u)
         ei = 1.0 / e
@@ -56,12 +62,14 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
         if it < 3 or it % 3 == 0:
             # P at omega and omega + h in one evaluation (forward difference in omega)
             h = 1e-7 * (1.0 + np.abs(om))
-            PP, dd = _branch(br, np.concatenate([sn, sn]), branches).dispersion(np.concatenate([om, om + h]),
-                                                                                np.concatenate([C, C]))
+            both = _branch(br, np.concatenate([sn, sn]), branches) if stacked is None else \
+                stacked.branch(np.concatenate([g, g]))
+            PP, dd = both.dispersion(np.concatenate([om, om + h]), np.concatenate([C, C]))
             P, dPdC = PP[:n], dd[:n]
             st[1] = (PP[n:] - P) / h
         else:
-            P, dPdC = _branch(br, sn, branches).dispersion(om, C)
+            one = _branch(br, sn, branches) if stacked is None else stacked.branch(g)
+            P, dPdC = one.dispersion(om, C)
         step = P / (dPdC * (-L * Sn) - c * st[1])
         a = np.abs(step)
         finite = np.isfinite(a)
@@ -91,6 +99,68 @@ def newton(pr: Problem, br: Branch, u, sigma, sign, group, iters: int = 12):
     roots, groups = res[0], res[1].real.astype(int)
     keep = unique_index(roots, 1e-7 * b0, groups)
     return roots[keep], groups[keep]
+
+
+class Stacked:
+    """The speeds and branches of several problems (one per group of seeds) for one Newton iteration over all.
+
+    The problems share the sleeper spacing, the rail theory and the damping law; each group's branch is the
+    request's own (its track and hysteretic sign). `branch(g)` is a `Branch` whose moduli, springs and masses
+    are per-seed arrays (seed ``i`` of group ``g[i]``): the same arithmetic, element by element, as each
+    problem's own.
+    """
+
+    def __init__(self, problems: list, branches: list) -> None:
+        self.c = np.array([pr.c for pr in problems], dtype=float)
+        self.W0 = np.array([pr.W0 for pr in problems], dtype=float)
+        self._base = branches[0]
+        self._rho = np.array([(b.rhoA, b.rhoI, b.ms) for b in branches], dtype=float)
+        kind = self._base.kind
+        if kind == "viscous":
+            self._values = np.array([[v for pair in b._linear for v in pair] for b in branches])  # (G, 8)
+        elif kind == "causal":
+            wj = sorted_unique(np.concatenate([b._arms.wj for b in branches]))
+            self._wj = wj
+            self._static = np.array([b._arms.static for b in branches])
+            self._arms = np.zeros((len(branches), wj.size, 4))
+            for i, b in enumerate(branches):
+                self._arms[i, np.searchsorted(wj, b._arms.wj)] = b._arms.arms
+        else:
+            self._values = np.array([b._fixed for b in branches], dtype=complex)  # (G, 4)
+
+    @staticmethod
+    def compatible(requests) -> bool:
+        """Whether the problems of `requests` ``(problem, branch, ...)`` can share one iteration."""
+        pr0, br0 = requests[0][0], requests[0][1]
+        return all(pr.L == pr0.L and br.timoshenko == br0.timoshenko and br.kind == br0.kind
+                   and (br.kind != "hysteretic" or np.ndim(br.sign) == 0) for pr, br, *_ in requests)
+
+    def branch(self, g: np.ndarray) -> Branch:
+        """The branch of seeds in groups `g`."""
+        out = Branch.__new__(Branch)
+        out.__dict__.update(self._base.__dict__)
+        out.rhoA, out.rhoI, out.ms = self._rho[g, 0], self._rho[g, 1], self._rho[g, 2]
+        if self._base.kind == "viscous":
+            v = self._values[g]
+            out._linear = tuple((v[:, 2 * i], v[:, 2 * i + 1]) for i in range(4))
+        elif self._base.kind == "causal":
+            out._arms = _SeedArms(self._wj, self._static[g], self._arms[g])
+        else:
+            v = self._values[g]
+            out._fixed = tuple(v[:, i] for i in range(4))
+        return out
+
+
+class _SeedArms:
+    """`_floquet._Arms` with per-seed arms (one problem's per seed), for 1-D ``omega``."""
+
+    def __init__(self, wj: np.ndarray, static: np.ndarray, arms: np.ndarray) -> None:
+        self.wj, self.static, self.arms = wj, static, arms  # (J,), (n, 4), (n, J, 4)
+
+    def __call__(self, om) -> tuple:
+        R = 1.0 / (self.wj + 1j * np.asarray(om)[:, None])
+        v = self.static - np.einsum("nj,njk->nk", R, self.arms)
+        return v[:, 0], v[:, 1], v[:, 2], v[:, 3]
 
 
 def _branch(br: Branch, signs: np.ndarray, cache: dict) -> Branch:
@@ -154,9 +224,21 @@ def floquet_poles(track: Track, speed: float, sigma: float, u_range: tuple[float
 
 
 def find_pole_sets(requests) -> list[np.ndarray]:
-    """Poles of several ``(problem, branch, u_range, half[, guarded])`` requests (one track, speed) at once."""
+    """Poles of several ``(problem, branch, u_range, half[, guarded])`` requests at once: one Newton iteration
+    over all seeds, of one problem or of several (each seed with its problem's speed and branch, `Stacked`)."""
     if not requests:
         return []
+    keys = [(id(pr.track), pr.c) for pr, *_ in requests]
+    stacked = None
+    if any(k != keys[0] for k in keys):  # several problems (tracks or speeds)
+        if not Stacked.compatible(requests):
+            out: list = [None] * len(requests)
+            for key in dict.fromkeys(keys):
+                sel = [i for i, k in enumerate(keys) if k == key]
+                for i, r in zip(sel, find_pole_sets([requests[i] for i in sel])):
+                    out[i] = r
+            return out
+        stacked = Stacked([r[0] for r in requests], [r[1] for r in requests])
     pr0, br0 = requests[0][0], requests[0][1]
     b0 = pr0.b0
     seeds, sig, sgn, grp = [], [], [], []
@@ -175,7 +257,7 @@ def find_pole_sets(requests) -> list[np.ndarray]:
         grp.append(np.full(n, g))
     with np.errstate(all="ignore"):
         roots, groups = newton(pr0, br0, np.concatenate(seeds), np.concatenate(sig),
-                                np.concatenate(sgn), np.concatenate(grp))
+                               np.concatenate(sgn), np.concatenate(grp), stacked=stacked)
     out = []
     for g, (pr, br, rng, hh, *_) in enumerate(requests):
         sel = (groups == g) & (np.abs(roots.imag) > 1e-12) & (roots.real >= rng[0]) & (roots.real < rng[1])

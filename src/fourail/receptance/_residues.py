@@ -103,14 +103,20 @@ _MAX_EXTRA_ZONES = 640
 
 
 def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: float,
-                    return_info: bool, guard: bool = False, prepared: bool = False) -> list[tuple]:
-    """``(block, info)`` per spec (one track and speed), ``(None, None)`` where the guard failed.
+                    return_info: bool, guard: bool | list[bool] = False, prepared: bool = False) -> list[tuple]:
+    """``(block, info)`` per spec, ``(None, None)`` where the guard failed (`guard`: one for all, or per spec).
+
+    The specs may be of several tracks and speeds (a batch of study points): their pole searches share one
+    Newton iteration where the problems allow it (`fourail.receptance._pole_search.Stacked`), each block
+    otherwise as on its own.
 
     `prepared`: ``(PreparedBlock, None)`` instead, whose `PreparedBlock.sum` gives the contracted block at any
     offsets of the signs of ``spec.offsets`` (poles, residues and the real-axis part found once).
     """
+    guards = list(guard) if isinstance(guard, (list, tuple)) else [guard] * len(specs)
+
     def run(sel: list[int], zones: list) -> list:
-        return _run_steps([_block_steps(specs[j], z, rtol, return_info, guard, prepared)
+        return _run_steps([_block_steps(specs[j], z, rtol, return_info, guards[j], prepared)
                            for j, z in zip(sel, zones)])
 
     out = run(list(range(len(specs))), [extra_segments] * len(specs))
@@ -136,10 +142,13 @@ def _run_steps(gens: list) -> list:
         except StopIteration as stop:
             out[i] = stop.value
         pos += len(rs)
-    if jobs:
-        g0 = next(iter(jobs))
-        parts = real_parts(*jobs[g0][0], [jobs[i][1] for i in jobs])
-        for i, part in zip(jobs, parts):
+    groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance)
+    for i, (head, _) in jobs.items():
+        track, speed, index, rtol = head
+        groups.setdefault((id(track), speed, index.tobytes(), rtol), []).append(i)
+    for members in groups.values():
+        parts = real_parts(*jobs[members[0]][0], [jobs[i][1] for i in members])
+        for i, part in zip(members, parts):
             try:
                 gens[i].send(part)
             except StopIteration as stop:

@@ -1,0 +1,67 @@
+"""Neighbouring problems (study points: speeds, supports) evaluated together: the same poles and blocks as each
+on its own."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import fourail
+from fourail.io.case import case_from_mapping
+from fourail.receptance._floquet import Branch, Problem
+from fourail.receptance._pole_search import find_pole_sets
+from fourail.receptance._residues import evaluate_blocks
+from fourail.receptance.moving import block_spec
+
+LAWS = ("hysteretic", "causal", "viscous", "constant")
+
+
+def _tracks(law, key):
+    """Four tracks of the paper's with `key` varied: one track at four speeds, or four pad stiffnesses."""
+    if key == "speed":
+        return [fourail.paper_track(law)] * 4, [20.0, 35.0, 57.0, 80.0]
+    tracks = [case_from_mapping({"track": {"damping": law, "pad": {"stiffness": kp}}}).track
+              for kp in (1e8, 2.5e8, 5e8, 1e9)]
+    return tracks, [40.0] * 4
+
+
+@pytest.mark.parametrize("key", ["speed", "pad"])
+@pytest.mark.parametrize("law", LAWS)
+def test_one_newton_iteration_over_several_problems_finds_each_ones_poles(law, key):
+    """The seeds of several problems refined together (each with its own speed, moduli, springs and masses: the
+    same arithmetic element by element) give each problem's poles as its own search does (to rounding)."""
+    tracks, speeds = _tracks(law, key)
+    reqs = []
+    for track, c in zip(tracks, speeds):
+        pr = Problem(track, c, 0.3)
+        for sign in ((1, -1) if law == "hysteretic" else (0,)):
+            reqs.append((pr, Branch(track, sign), (-25 * pr.b0, 25 * pr.b0), 0))
+    alone = [find_pole_sets([r])[0] for r in reqs]
+    together = find_pole_sets(reqs)
+    for a, b in zip(alone, together):
+        assert a.size == b.size > 0
+        assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(a))
+
+
+def test_problems_that_cannot_share_an_iteration_are_searched_apart():
+    """Another sleeper spacing or damping law: each problem's search on its own, the same poles."""
+    a, b = fourail.paper_track("hysteretic"), fourail.paper_track("constant")
+    c = case_from_mapping({"track": {"sleeper_spacing": 0.65}}).track
+    reqs = [(Problem(t, 40.0, 0.0), Branch(t, 1), (-20 * t.beta0, 20 * t.beta0), 0) for t in (a, b, c)]
+    for r, got in zip(reqs, find_pole_sets(reqs)):
+        np.testing.assert_array_equal(got, find_pole_sets([r])[0])
+
+
+@pytest.mark.parametrize("law", ["hysteretic", "causal"])
+def test_blocks_of_a_batch_of_points_equal_each_points_own(law):
+    """`evaluate_blocks` over the blocks of eight points (speeds and pad stiffnesses), one pole search and one
+    real-axis quadrature per problem: each block within 1e-12 of max|E| of its own evaluation."""
+    specs = []
+    for track, c in zip(*_tracks(law, "speed")):
+        specs.append(block_spec(track, c, 0.0, np.arange(-12, 13), None, [0.0, -1.3]))
+    for track, c in zip(*_tracks(law, "pad")):
+        specs.append(block_spec(track, c, 0.5, np.arange(-12, 13), None, [0.0]))
+    alone = [evaluate_blocks([s], None, 1e-10, False, True)[0][0] for s in specs]
+    together = [b for b, _ in evaluate_blocks(specs, None, 1e-10, False, [True] * len(specs))]
+    for a, b in zip(alone, together):
+        assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(a))
