@@ -34,3 +34,20 @@ def test_groups_per_task_reaches_the_target_time_and_keeps_workers_busy():
     assert groups_per_task(t, 0.03, 100, target=0.1) == 4
     assert groups_per_task(t, 0.5, 100, target=0.1) == 1
     assert groups_per_task(t, 0.001, 40, target=0.1, workers=4) == 5  # 8 tasks for 4 workers
+
+
+def test_a_tasks_solvers_are_prepared_together_and_solve_as_alone(monkeypatch):
+    """A packed task's solvers have their receptances evaluated together (`prepare_together`, one Newton
+    iteration over every point's seeds): the forces as with each solver preparing its own, to 1e-12."""
+    import fourail.studies.tasks as tasks
+
+    spec = study_from_mapping({"base": BASE, "sweep": SWEEP})
+    cases = spec.cases()
+    packed = make_tasks(cases, range(spec.size), spec.outputs, study_shape(cases), groups_per_task=4)[0]
+    solvers = tasks._prepared_solvers(packed)
+    assert len(solvers) == 4 and all(s._cross_cache for s in solvers.values())
+    together = run_task(packed)
+    monkeypatch.setattr(tasks, "_prepared_solvers", lambda task: {})
+    alone = run_task(packed)
+    a, b = together["values"]["force"], alone["values"]["force"]
+    np.testing.assert_allclose(a, b, rtol=0, atol=1e-12 * np.nanmax(np.abs(b)))

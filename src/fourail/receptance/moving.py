@@ -21,6 +21,8 @@ Units: speed [m/s], ``Omega`` [rad/s], offsets [m], receptances [m/N].
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -37,7 +39,8 @@ from ._quadrature import QuadratureInfo, fallback_segments, quadrature_block
 from ._residues import TRUNCATION_RTOL, ResidueInfo, evaluate_blocks
 from .continuous import critical_speed
 
-__all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "receptance_block",
+__all__ = ["moving_receptance", "quasi_receptance_block", "quasi_receptance_blocks", "quasi_receptance_blocks_batch",
+           "receptance_block",
            "residue_block", "residue_blocks", "QuadratureInfo", "ResidueInfo", "TRUNCATION_RTOL",
            "receptance_scale", "check_speed", "block_spec", "MIN_SPEED"]
 
@@ -322,6 +325,43 @@ def quasi_receptance_blocks(
     return [receptance_block(track, speed, sg, rows, cols, offsets, rtol=s.rtol,
                              extra_segments=24 if s.extra_segments is None else s.extra_segments)
             for sg in sigmas]
+
+
+def quasi_receptance_blocks_batch(requests: Sequence[tuple]) -> list[list[np.ndarray]]:
+    """`quasi_receptance_blocks` of several problems (study points: tracks and speeds) at once.
+
+    The blocks of the periodic tracks that the residue method takes are evaluated together (one Newton
+    iteration over every point's seeds where the problems share a sleeper spacing, rail theory and damping
+    law; `fourail.receptance._pole_search.Stacked`); each block equals its problem's own evaluation (to
+    rounding). Other requests are evaluated one by one.
+
+    Parameters
+    ----------
+    requests : sequence of tuple
+        ``(track, speed, sigmas, rows, cols, offsets, settings)``, the arguments of `quasi_receptance_blocks`.
+
+    Returns
+    -------
+    list of list of numpy.ndarray
+        The blocks of each request, in the order of its `sigmas`.
+    """
+    out: list = [None] * len(requests)
+    groups: dict = {}
+    for i, (track, speed, sigmas, rows, cols, offsets, settings) in enumerate(requests):
+        s = SolverSettings() if settings is None else settings
+        if isinstance(track, SupercellTrack) or block_method(track, s.method) != "residues":
+            out[i] = quasi_receptance_blocks(track, speed, sigmas, rows, cols, offsets, s)
+            continue
+        specs = [block_spec(track, speed, sg, rows, cols, offsets)
+                 for sg in np.atleast_1d(np.asarray(sigmas, dtype=float))]
+        groups.setdefault((s.extra_segments, min(s.rtol, 1e-10)), []).append((i, specs, s))
+    for (extra, rtol), members in groups.items():
+        specs = [spec for _, sp, _ in members for spec in sp]
+        guards = [s.guard_on(spec.speed) for _, sp, s in members for spec in sp]
+        results = iter(evaluate_blocks(specs, extra, rtol, False, guards))
+        for i, sp, _ in members:
+            out[i] = [_guarded(spec, next(results), extra)[0] for spec in sp]
+    return out
 
 
 def block_method(track: Track, method: str) -> str:

@@ -34,7 +34,7 @@ from ..errors import InputError
 from ..validation import check_positive, check_wheel_spacing
 from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
 
-__all__ = ["InteractionSolver", "BlockSystem"]
+__all__ = ["InteractionSolver", "BlockSystem", "prepare_together"]
 
 
 
@@ -248,24 +248,47 @@ class InteractionSolver:
 
     def _compute_cross(self, keys: Sequence[float]) -> None:
         t0 = time.perf_counter()
+        for request, meta in self._cross_requests(keys):
+            self._store_cross(meta, quasi_receptance_blocks(*request))
+        self.timing["receptances"] += time.perf_counter() - t0
+
+    def _cross_requests(self, keys: Sequence[float]) -> list[tuple]:
+        """``(request, meta)`` per group of `keys`: the `quasi_receptance_blocks` arguments and what
+        `_store_cross` needs (the conjugate pairs' blocks carry one order more)."""
         K = self.harmonics
         uniq, inv = self._offsets()
+        out = []
         for pair in (False, True):
             group = [k for k in keys if (self._real_time and k not in (0.0, 0.5)) == pair]
             if not group:
                 continue
             k = np.arange(-K - 1, K + 1) if pair else self.orders
-            Es = quasi_receptance_blocks(self.track, self.speed, group, k, offsets=uniq, settings=self.settings)
-            # exp(-i (m - k) beta0 a_j) = exp(i k beta0 a_j) exp(-i m beta0 a_j)
-            ph = np.exp(1j * self.track.beta0 * np.outer(self.positions, k))  # (M, n)
-            phase = ph[None, :, :, None] * np.conj(ph)[None, :, None, :]
-            for key, E in zip(group, Es):
-                C = E[inv] * phase
-                if pair:
-                    self._cross_cache[round(1.0 - key, 12)] = np.conj(C[:, :, -2::-1, -2::-1])
-                    C = C[:, :, 1:, 1:]
-                self._cross_cache[key] = C
-        self.timing["receptances"] += time.perf_counter() - t0
+            out.append(((self.track, self.speed, group, k, None, uniq, self.settings), (pair, group, k, inv)))
+        return out
+
+    def _store_cross(self, meta: tuple, Es: list) -> None:
+        pair, group, k, inv = meta
+        # exp(-i (m - k) beta0 a_j) = exp(i k beta0 a_j) exp(-i m beta0 a_j)
+        ph = np.exp(1j * self.track.beta0 * np.outer(self.positions, k))  # (M, n)
+        phase = ph[None, :, :, None] * np.conj(ph)[None, :, None, :]
+        for key, E in zip(group, Es):
+            C = E[inv] * phase
+            if pair:
+                self._cross_cache[round(1.0 - key, 12)] = np.conj(C[:, :, -2::-1, -2::-1])
+                C = C[:, :, 1:, 1:]
+            self._cross_cache[key] = C
+
+    def _missing(self, keys: Sequence[float]) -> list[float]:
+        """The keys whose receptances are not cached (one of each conjugate pair)."""
+        todo, seen = [], set()
+        for key in keys:
+            if key in self._cross_cache or key in seen:
+                continue
+            todo.append(key)
+            seen.add(key)
+            if self._real_time:
+                seen.add(round(1.0 - key, 12))  # comes with its partner
+        return todo
 
     def prepare(self, sigmas: Sequence[float]) -> None:
         """Assemble the blocks `sigmas`, their missing receptances evaluated in one pass (one of each conjugate pair).
@@ -274,19 +297,9 @@ class InteractionSolver:
         ----------
         sigmas : sequence of float (fractional frequencies ``n/N``, each in ``[0, 1)``)
         """
-        keys = sorted({round(float(s), 12) for s in sigmas})
-        for key in keys:
-            if not (0.0 <= key < 1.0):
-                raise InputError(f"block sigma must satisfy 0 <= sigma < 1, got {key!r}")
+        keys = _block_keys(sigmas)
         if self._source is None:
-            todo, seen = [], set()
-            for key in keys:
-                if key in self._cross_cache or key in seen:
-                    continue
-                todo.append(key)
-                seen.add(key)
-                if self._real_time:
-                    seen.add(round(1.0 - key, 12))  # comes with its partner
+            todo = self._missing(keys)
             if todo:
                 self._compute_cross(todo)
         elif keys:
@@ -448,6 +461,22 @@ class InteractionSolver:
                 P[n], Pr[n] = full[0], small[0]
         P[0, :, K] = self.loads if axle_load else 0.0
         return (Z, P) if Pr is None else (Z, P, Pr)
+
+    def excited_blocks(self, roughness: Roughness | None = None) -> list[float]:
+        """The blocks ``sigma = n/N`` that `solve` evaluates for `roughness` (block 0 and the excited others).
+
+        Parameters
+        ----------
+        roughness : Roughness, optional (default smooth rail)
+
+        Returns
+        -------
+        list of float
+        """
+        roughness = Smooth() if roughness is None else roughness
+        N = roughness.period_bays(self.track.period)
+        Z = roughness.coefficients(self.track.period, self.harmonics)
+        return [n / N for n in range(N) if n == 0 or np.any(Z[n])]
 
     def solve(
         self,
@@ -685,3 +714,41 @@ class InteractionSolver:
     def __repr__(self) -> str:
         return (f"InteractionSolver({len(self.wheels)} wheel(s), {self.speed:g} m/s, K = {self.harmonics}, "
                 f"{len(self._blocks)} block(s) assembled)")
+
+
+def _block_keys(sigmas: Sequence[float]) -> list[float]:
+    keys = sorted({round(float(s), 12) for s in sigmas})
+    for key in keys:
+        if not (0.0 <= key < 1.0):
+            raise InputError(f"block sigma must satisfy 0 <= sigma < 1, got {key!r}")
+    return keys
+
+
+def prepare_together(solvers: Sequence[InteractionSolver], sigmas: Sequence[Sequence[float]]) -> None:
+    """`InteractionSolver.prepare` of several solvers (neighbouring study points), their receptances evaluated
+    in one pass: the Floquet poles of every point's blocks by one Newton iteration where the problems allow it
+    (`fourail.receptance.moving.quasi_receptance_blocks_batch`); each solver's blocks as its own `prepare`
+    makes them (to rounding).
+
+    Parameters
+    ----------
+    solvers : sequence of InteractionSolver
+    sigmas : sequence of sequence of float
+        Per solver, its blocks' fractional frequencies ``n/N``, each in ``[0, 1)`` (`excited_blocks`).
+    """
+    from ..receptance.moving import quasi_receptance_blocks_batch
+
+    if len(sigmas) != len(solvers):
+        raise InputError(f"prepare_together needs one list of blocks per solver, got {len(sigmas)} for "
+                         f"{len(solvers)}")
+    keys = [_block_keys(sg) for sg in sigmas]
+    t0 = time.perf_counter()
+    pending = [(s, r) for s, k in zip(solvers, keys) if s._source is None
+               for r in s._cross_requests(s._missing(k))]
+    for (solver, (_, meta)), Es in zip(pending, quasi_receptance_blocks_batch([r for _, (r, _) in pending])):
+        solver._store_cross(meta, Es)
+    share = (time.perf_counter() - t0) / max(1, len({id(s) for s, _ in pending}))
+    for solver in {id(s): s for s, _ in pending}.values():
+        solver.timing["receptances"] += share
+    for solver, k in zip(solvers, keys):
+        solver.prepare(k)

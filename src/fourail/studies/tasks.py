@@ -120,7 +120,12 @@ def _solve_points(task: Task) -> dict[str, Any]:
     values = {name: [] for name in empty_values(task.outputs, task.shape)}
     status, errors, noted = [], [], []
     solver, key = None, None
+    prepared = _prepared_solvers(task)
     for case in task.cases:
+        if prepared:
+            k = solver_key(case)
+            if k != key and k in prepared:
+                solver, key = prepared[k], k
         with noted_warnings(reissue=False) as caught:  # the study issues them once for all its points
             got, ok, error, solver, key, listed = _solve_point(task, case, solver, key)
         status.append(ok)
@@ -131,6 +136,52 @@ def _solve_points(task: Task) -> dict[str, Any]:
     return {"points": np.asarray(task.points, dtype=np.int64), "status": np.asarray(status, dtype=np.int8),
             "errors": np.asarray(errors, dtype=str), "warnings": np.asarray(noted, dtype=str),
             "values": {k: np.stack(v) for k, v in values.items()}}
+
+
+#: Most solvers whose receptances one task evaluates together (`fourail.solver.interaction.prepare_together`).
+BATCH_POINTS = 16
+
+
+def _prepared_solvers(task: Task) -> dict:
+    """The task's solvers (by `solver_key`), their receptances evaluated together in batches of at most
+    `BATCH_POINTS` and a tenth of the memory limit; empty if the outputs need no solution. A point whose solver
+    cannot be made, or a batch during which a warning is issued, is left to `_solve_point` (which records its
+    error or its warnings point by point)."""
+    from ..resources import memory_limit
+    from ..solver.interaction import InteractionSolver, prepare_together
+    from .outputs import needs_solution
+
+    if not needs_solution(task.outputs) or len(task.cases) < 2:
+        return {}
+    solvers: dict = {}
+    sigmas: dict = {}
+    for case in task.cases:
+        try:
+            k = solver_key(case)
+            if k not in solvers:
+                solvers[k] = InteractionSolver(case.layout_track, case.wheels, case.speed, settings=case.solver)
+                sigmas[k] = set()
+            sigmas[k].update(solvers[k].excited_blocks(case.roughness))
+        except Exception:  # noqa: BLE001 - recorded when the point is solved
+            continue
+    if len(solvers) < 2:
+        return solvers
+    keys = list(solvers)
+    # a solver's receptances and blocks: about twice (blocks x M^2 (2K+1)^2) complex numbers
+    size = max(32.0 * len(sigmas[k]) * (len(solvers[k].wheels) * (2 * solvers[k].harmonics + 1)) ** 2 for k in keys)
+    batch = int(max(1, min(BATCH_POINTS, 0.1 * memory_limit() // max(size, 1.0))))
+    for lo in range(0, len(keys), batch):
+        part = keys[lo:lo + batch]
+        failed = False
+        with noted_warnings(reissue=False) as caught:
+            try:
+                prepare_together([solvers[k] for k in part], [sorted(sigmas[k]) for k in part])
+            except Exception:  # noqa: BLE001 - the points meet it again one by one
+                failed = True
+        if failed or caught:
+            for k in part:
+                del solvers[k]
+    return solvers
 
 
 def _lines(*messages: Sequence) -> str:
