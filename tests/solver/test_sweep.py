@@ -151,3 +151,21 @@ def test_sweep_reuses_a_given_solver():
     np.testing.assert_allclose(a.force, b.force, rtol=1e-12)
     with pytest.raises(InputError, match="same track, wheels and speed"):
         sweep_frequencies(TRACK, w, 50.0, [200.0], solver=s)
+
+
+def test_speeds_prepared_together_sweep_as_alone(monkeypatch):
+    """`sweep_speeds` in this process evaluates the receptances of up to 16 speeds together (one Newton
+    iteration over all their seeds), still reporting speed by speed: the forces of each speed's own sweep."""
+    import fourail.solver.sweep as sweep
+
+    w, f = fourail.paper_wheel(), [150.0, 420.0, 900.0]
+    speeds = [25.0, 40.0, 55.0, 70.0]
+    calls = []
+    real = sweep._prepared
+    monkeypatch.setattr(sweep, "_prepared", lambda *a: calls.append(a[2]) or real(*a))
+    seen = []
+    together = sweep_speeds(TRACK, w, speeds, f, harmonics=30, progress=lambda d, t: seen.append(d))
+    assert calls == [speeds] and seen == [1, 2, 3, 4]
+    for c, sw in zip(speeds, together):
+        alone = sweep_frequencies(TRACK, w, c, f, harmonics=30)
+        np.testing.assert_allclose(sw.force, alone.force, rtol=0, atol=1e-12 * np.max(np.abs(alone.force)))

@@ -209,10 +209,56 @@ def sweep_frequencies(
     return sweep
 
 
+#: Most speeds of one task of `sweep_speeds` (their receptances evaluated together).
+BATCH_SPEEDS = 16
+
+
 def _sweep_task(args: tuple) -> list[HarmonicSweep]:
-    """The sweeps of a list of speeds (a task of `sweep_speeds`)."""
-    track, wheels, speeds, frequencies, options = args
-    return [sweep_frequencies(track, wheels, c, frequencies, **options) for c in speeds]
+    """The sweeps of a list of speeds (a task of `sweep_speeds`), their receptances evaluated together
+    (`prepare_together`), or those of a `_Batch` of speeds shared by several tasks in this process; a batch
+    during which a warning is issued is left to each sweep, which lists it."""
+    track, wheels, speeds, frequencies, options, *batch = args
+    if batch:
+        solvers = [batch[0].solver(c) for c in speeds]
+    else:
+        solvers = _prepared(track, wheels, speeds, frequencies, options) if len(speeds) > 1 else [None] * len(speeds)
+    return [sweep_frequencies(track, wheels, c, frequencies, **options, **({"solver": s} if s else {}))
+            for c, s in zip(speeds, solvers)]
+
+
+class _Batch:
+    """Solvers of a run of speeds, their receptances prepared together at the first speed's task (a sweep in
+    this process: the speeds still reported one by one)."""
+
+    def __init__(self, track, wheels, speeds: list, frequencies, options: dict) -> None:
+        self._args = (track, wheels, speeds, frequencies, options)
+        self._solvers: dict | None = None
+
+    def solver(self, speed: float):
+        if self._solvers is None:
+            self._solvers = dict(zip(self._args[2], _prepared(*self._args)))
+        return self._solvers.pop(speed, None)  # each solver goes with its sweep
+
+
+def _prepared(track, wheels, speeds, frequencies, options) -> list:
+    """A solver per speed with the sweep's blocks prepared together (None for all if that could not be done
+    quietly: each sweep then prepares its own and notes its warnings)."""
+    from .interaction import prepare_together
+
+    wheels = [wheels] if isinstance(wheels, Wheel) else list(wheels)
+    solvers, keys = [], []
+    try:
+        for c in speeds:
+            _, k, N, n = grid_frequencies(c, track.period, frequencies, options.get("max_bays", 8))
+            h = options.get("harmonics")
+            K = _highest_order(k, n) + TRUNCATION_MARGIN if h is None else int(h)
+            solvers.append(InteractionSolver(track, wheels, c, K, settings=options.get("settings")))
+            keys.append(sorted_unique(np.round(n / N, 12)).tolist())
+        with noted_warnings(reissue=False) as caught:
+            prepare_together(solvers, keys)
+    except Exception:  # noqa: BLE001 - each sweep meets it again and says it
+        return [None] * len(speeds)
+    return [None] * len(speeds) if caught else solvers
 
 
 def sweep_speeds(
@@ -238,7 +284,8 @@ def sweep_speeds(
         0: one per CPU.
     progress : bool or callable
         True: the progress display of `fourail.progress` on stderr; a callable receives ``(done, total)``
-        speeds after each speed.
+        speeds after each speed (on a local pool, after each task: up to `BATCH_SPEEDS` speeds whose
+        receptances are evaluated together).
     executor : concurrent.futures.Executor, optional
         Runs the speeds instead of `jobs` (a process pool, a Dask ``Client.get_executor()``, ``mpi4py.futures``).
     blas_threads : int or None
@@ -261,8 +308,22 @@ def sweep_speeds(
     if options.get("harmonics") is not None:
         _check_harmonics(int(options["harmonics"]), _highest_order(k, n), f"the frequencies at {slow:g} m/s")
     total = int(speeds.size)
-    parts = [[i] for i in range(total)]
-    tasks = [(track, wheels, [float(speeds[i]) for i in p], frequencies, options) for p in parts]
+    # speeds in batches of up to BATCH_SPEEDS, their receptances evaluated together: in this process one task
+    # per speed sharing its batch's solvers; on a local pool one task per batch (at least two per worker); on
+    # an executor of unknown size one per speed
+    if executor is None and jobs == 1:
+        parts = [[i] for i in range(total)]
+        batches = {}
+        for lo in range(0, total, BATCH_SPEEDS):
+            run = [float(c) for c in speeds[lo:lo + BATCH_SPEEDS]]
+            shared = _Batch(track, wheels, run, frequencies, options) if len(set(run)) == len(run) > 1 else None
+            batches.update({i: shared for i in range(lo, min(lo + BATCH_SPEEDS, total))})
+        tasks = [(track, wheels, [float(speeds[i])], frequencies, options, *([batches[i]] if batches[i] else []))
+                 for i in range(total)]
+    else:
+        size = 1 if executor is not None else max(1, min(BATCH_SPEEDS, total // (2 * jobs)))
+        parts = [list(range(i, min(i + size, total))) for i in range(0, total, size)]
+        tasks = [(track, wheels, [float(speeds[i]) for i in p], frequencies, options) for p in parts]
     if callable(progress):
         report, close = (lambda done: progress(done, total)), (lambda: None)
     else:
