@@ -13,6 +13,7 @@ from ..lazy import lazy_exports
 _EXPORTS = {
     "BlockSystem": "interaction",
     "InteractionSolver": "interaction",
+    "prepare_together": "interaction",
     "moving_roughness_force": "moving_roughness",
     "solve_realisations": "realisations",
     "default_frequencies": "sweep",
@@ -24,6 +25,7 @@ _EXPORTS = {
 __all__ = [
     "InteractionSolver",
     "BlockSystem",
+    "prepare_together",
     "solve_realisations",
     "sweep_frequencies",
     "sweep_speeds",
