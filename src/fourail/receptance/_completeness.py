@@ -55,7 +55,7 @@ from ._floquet import Branch, Problem
 from ._pole_search import newton, unique
 
 __all__ = ["zone_edges", "count_in_zones", "count_total", "zone_counts", "counted_all", "found_in_zones", "repair",
-           "complete_poles"]
+           "complete_poles", "complete_steps", "winding_many", "WindingRequest"]
 
 _EDGE_SHIFT = 0.0137
 _START_POINTS = 7
@@ -127,20 +127,56 @@ def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarr
     (``h = sign Im u``): with ``tilt = 2 h`` the product is nearly constant there and a few points resolve it.
     """
     tilt = np.zeros(a.size) if tilt is None else np.asarray(tilt, dtype=float)
+    D, exact = _deflation(pr, a, b, near)
+    return _wind(a, b, n0, tilt, D, exact, pr.L, lambda sg, z: pr.P(br, z))
+
+
+def winding_many(jobs: list) -> list[tuple[np.ndarray, np.ndarray]]:
+    """`_winding` of several ``(problem, branch, a, b, n0, near, tilt)`` jobs (the guards of several blocks or
+    study points), their segments followed together where the problems allow it (`_pole_search.Stacked`: one
+    evaluation of ``P`` per pass for all)."""
+    from ._pole_search import Stacked
+
+    if len(jobs) < 2 or not Stacked.compatible(jobs):
+        return [_winding(*job) for job in jobs]
+    stacked = Stacked([j[0] for j in jobs], [j[1] for j in jobs])
+    tilts = [np.zeros(j[2].size) if j[6] is None else np.asarray(j[6], dtype=float) for j in jobs]
+    parts = [_deflation(pr, a, b, near) for pr, _, a, b, _, near, _ in jobs]
+    width = max((D.shape[1] for D, _ in parts if D is not None), default=0)
+    sizes = [j[2].size for j in jobs]
+    D = None
+    if width:
+        D = np.full((sum(sizes), width), np.nan + 0j)
+        at = 0
+        for (Dj, _), n in zip(parts, sizes):
+            if Dj is not None:
+                D[at:at + n, :Dj.shape[1]] = Dj
+            at += n
+    prob = np.repeat(np.arange(len(jobs)), sizes)
+    total, resolved = _wind(np.concatenate([j[2] for j in jobs]), np.concatenate([j[3] for j in jobs]),
+                            np.concatenate([j[4] for j in jobs]), np.concatenate(tilts), D,
+                            np.concatenate([e for _, e in parts]), jobs[0][0].L,
+                            lambda sg, z: stacked.P(prob[sg], z))
+    cuts = np.cumsum(sizes)[:-1]
+    return list(zip(np.split(total, cuts), np.split(resolved, cuts)))
+
+
+def _wind(a, b, n0, tilt, D, exact, L: float, P) -> tuple[np.ndarray, np.ndarray]:
+    """The phase changes of `_winding`: ``P(segment index, z)`` on `n0` points per segment, unsafe intervals
+    split until resolved (`D`: the known zeros divided out per segment, NaN-padded; `exact` their phases)."""
     seg = np.repeat(np.arange(a.size), n0)
     start = np.cumsum(n0) - n0
     t = (np.arange(seg.size) - start[seg]) / (n0[seg] - 1.0)
-    D, exact = _deflation(pr, a, b, near)
     tilted = tilt != 0
     if D is not None:
         deflated = ~np.isnan(D).all(axis=1)
         D = np.where(np.isnan(D), np.inf, D)  # a padded column divides by (z - inf) -> handled as 1 below
-    iL = 1j * pr.L
+    iL = 1j * L
 
     def G(sg, tt):
         z = a[sg] + (b - a)[sg] * tt
         with np.errstate(all="ignore"):
-            v = pr.P(br, z)
+            v = P(sg, z)
             on = tilted[sg]
             if on.any():
                 v[on] *= np.exp(iL * tilt[sg[on]] * z[on])
@@ -155,7 +191,7 @@ def _winding(pr: Problem, br: Branch, a: np.ndarray, b: np.ndarray, n0: np.ndarr
     same = seg[1:] == seg[:-1]
     # the intervals: segment, ends (t) and values at both ends
     s_, ta, tb, va, vb = seg[1:][same], t[:-1][same], t[1:][same], val[:-1][same], val[1:][same]
-    total = exact - tilt * pr.L * (b - a).real
+    total = exact - tilt * L * (b - a).real
     resolved = np.ones(a.size, bool)
     for _ in range(int(np.log(_MAX_POINTS) / np.log(_SPLIT)) + 8):
         bad = _unsafe(va, vb)
@@ -231,6 +267,12 @@ def _mirrored(pr: Problem, zeros: np.ndarray) -> np.ndarray:
 def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray, h: int,
                 near: np.ndarray | None = None, kept: dict | None = None) -> int:
     """Zeros of ``P`` in the union of the zones' rectangles (-1 if unresolved); `kept` receives the sides evaluated."""
+    sides = _total_sides(pr, edges, heights, h, near)
+    return _total_count(sides, *_winding(pr, br, *sides["job"]), kept)
+
+
+def _total_sides(pr: Problem, edges: np.ndarray, heights: np.ndarray, h: int, near: np.ndarray | None) -> dict:
+    """The sides of `count_total`'s contour: ``job`` the `_winding` arguments after the problem and branch."""
     Z = edges.size - 1
     lo, hi = edges[:-1] + 0j, edges[1:] + 0j
     top = 1j * h * heights
@@ -242,15 +284,21 @@ def count_total(pr: Problem, br: Branch, edges: np.ndarray, heights: np.ndarray,
     nz = np.abs(b - a) > 0
     near = np.zeros(0, complex) if near is None else near[np.abs(near.imag) < 0.5 * pr.b0]
     near = np.concatenate([near, _mirrored(pr, near)])
-    phase, ok = np.zeros(a.size), np.ones(a.size, bool)
     tilt = np.where(np.arange(a.size) < Z, 0.0, 2.0 * h)  # the bottoms on the real axis as they are
     density = np.where(np.arange(a.size) < Z, _POINTS_PER_SIDE_ZONE, _POINTS_PER_TILTED_ZONE)
     least = np.where(np.arange(a.size) < Z, _START_POINTS, _START_POINTS_TILTED)
     per = np.maximum(np.ceil(density * np.abs(b - a) / pr.b0).astype(int), least)
-    phase[nz], ok[nz] = _winding(pr, br, a[nz], b[nz], per[nz], near, tilt[nz])
+    return {"job": (a[nz], b[nz], per[nz], near, tilt[nz]), "nz": nz, "size": a.size, "Z": Z, "near": near,
+            "h": h}
+
+
+def _total_count(sides: dict, phase_nz: np.ndarray, ok_nz: np.ndarray, kept: dict | None) -> int:
+    """`count_total` from the phase changes of its sides."""
+    phase, ok = np.zeros(sides["size"]), np.ones(sides["size"], bool)
+    phase[sides["nz"]], ok[sides["nz"]] = phase_nz, ok_nz
     if kept is not None:
-        kept.update(phase=phase, ok=ok, Z=Z, near=near)
-    turns = h * float(np.sum(phase)) / (2.0 * np.pi)
+        kept.update(phase=phase, ok=ok, Z=sides["Z"], near=sides["near"])
+    turns = sides["h"] * float(np.sum(phase)) / (2.0 * np.pi)
     count = int(np.rint(turns))
     return count if ok.all() and abs(turns - count) <= 0.1 else -1
 
@@ -374,9 +422,29 @@ def counted_all(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray
     return count_total(pr, br, edges, heights, h, poles) == int(found_in_zones(edges, heights, sel, h).sum())
 
 
+class WindingRequest:
+    """What a guard asks of `_residues._run_steps` (a generator stage): the `winding_many` jobs of its first
+    counts, answered with their ``(phase, resolved)``."""
+
+    def __init__(self, jobs: list) -> None:
+        self.jobs = jobs
+
+
 def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray,
                    needed: list, guard: bool) -> tuple[np.ndarray, bool, int]:
     """Check and repair the poles of ``[lo, hi)`` for the half planes `needed`: ``(poles, complete, added)``."""
+    steps = complete_steps(pr, br, lo, hi, poles, needed, guard)
+    try:
+        request = steps.send(None)
+        steps.send([_winding(*job) for job in request.jobs])
+    except StopIteration as stop:
+        return stop.value
+    raise RuntimeError("the guard asked for a second stage")  # pragma: no cover
+
+
+def complete_steps(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndarray, needed: list, guard: bool):
+    """`complete_poles` as a generator: yields one `WindingRequest` (the first count of every needed half plane,
+    evaluated with other blocks' and points'), returns ``(poles, complete, added)``."""
     if not hi > lo or not guard:
         return poles, True, 0
     n0 = poles.size
@@ -384,12 +452,21 @@ def complete_poles(pr: Problem, br: Branch, lo: float, hi: float, poles: np.ndar
     # rectangles of `_GROUP` zones, as high as their highest zone
     cut = sorted_unique(np.r_[np.arange(0, zones.size - 1, _GROUP), zones.size - 1])
     edges = zones[cut]
-    complete = True
+    plans = []
     for h in needed:
         zh = _heights(pr, br, zones, poles[np.sign(poles.imag) == h])
         heights = np.maximum.reduceat(zh, cut[:-1])
+        plans.append((h, heights, _total_sides(pr, edges, heights, h, poles)))
+    answers = yield WindingRequest([(pr, br, *sides["job"]) for _, _, sides in plans])
+    complete = True
+    first = poles
+    for (h, heights, sides), answer in zip(plans, answers):
         kept: dict = {}
-        if count_total(pr, br, edges, heights, h, poles, kept) == int(found_in_zones(edges, heights, poles, h).sum()):
+        if poles is not first:  # an earlier half plane was repaired: this one counted again as it would alone
+            heights = np.maximum.reduceat(_heights(pr, br, zones, poles[np.sign(poles.imag) == h]), cut[:-1])
+            sides = _total_sides(pr, edges, heights, h, poles)
+            answer = _winding(pr, br, *sides["job"])
+        if _total_count(sides, *answer, kept) == int(found_in_zones(edges, heights, poles, h).sum()):
             continue  # none missing: the zones need not be counted one by one
         counted = zone_counts(pr, br, edges, heights, h, kept)
         bad = np.nonzero(counted != found_in_zones(edges, heights, poles, h))[0]

@@ -113,6 +113,8 @@ class Stacked:
     def __init__(self, problems: list, branches: list) -> None:
         self.c = np.array([pr.c for pr in problems], dtype=float)
         self.W0 = np.array([pr.W0 for pr in problems], dtype=float)
+        self.sigma = np.array([pr.sigma for pr in problems], dtype=float)
+        self.L = problems[0].L
         self._base = branches[0]
         self._rho = np.array([(b.rhoA, b.rhoI, b.ms) for b in branches], dtype=float)
         kind = self._base.kind
@@ -134,6 +136,11 @@ class Stacked:
         pr0, br0 = requests[0][0], requests[0][1]
         return all(pr.L == pr0.L and br.timoshenko == br0.timoshenko and br.kind == br0.kind
                    and (br.kind != "hysteretic" or np.ndim(br.sign) == 0) for pr, br, *_ in requests)
+
+    def P(self, g: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """The dispersion function of each point's problem ``g`` at `u` (`Problem.P`, element by element)."""
+        om = self.sigma[g] * self.W0[g] - u * self.c[g]
+        return self.branch(g).dispersion(om, np.cos(u * self.L))[0]
 
     def branch(self, g: np.ndarray) -> Branch:
         """The branch of seeds in groups `g`."""

@@ -52,7 +52,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..components.track import Track
-from ._completeness import POLE_STEP_RTOL, complete_poles
+from ._completeness import POLE_STEP_RTOL, WindingRequest, complete_steps, winding_many
 from ._contour import free_poles, interpolate_grid, leg_position, legs, real_grid, real_parts
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
@@ -131,30 +131,50 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
 
 
 def _run_steps(gens: list) -> list:
-    """Drive `_block_steps` generators: one pole search for all, then one real-axis quadrature (hysteretic)."""
-    reqs = [g.send(None) for g in gens]
-    sets = find_pole_sets([r for rs in reqs for r in rs])
+    """Drive `_block_steps` generators, each stage of all of them at once: the pole searches (a list of
+    requests), the guards' first counts (`WindingRequest`), then the real-axis quadratures (hysteretic and
+    causal), one per problem."""
     out: list = [None] * len(gens)
-    jobs, pos = {}, 0
-    for i, (g, rs) in enumerate(zip(gens, reqs)):
+    pending: dict = {}
+
+    def advance(i: int, value) -> None:
         try:
-            jobs[i] = g.send(sets[pos:pos + len(rs)])  # (sigma, u_a, u_b) of the real-axis part
+            pending[i] = gens[i].send(value)
         except StopIteration as stop:
             out[i] = stop.value
-        pos += len(rs)
-    groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance)
-    for i, (head, _) in jobs.items():
-        track, speed, index, rtol = head
-        groups.setdefault((id(track), speed, index.tobytes(), rtol), []).append(i)
-    for members in groups.values():
-        parts = real_parts(*jobs[members[0]][0], [jobs[i][1] for i in members])
-        for i, part in zip(members, parts):
-            try:
-                gens[i].send(part)
-            except StopIteration as stop:
-                out[i] = stop.value
-            else:  # pragma: no cover - two stages only
-                raise RuntimeError("residue block asked for a third stage")
+            pending.pop(i, None)
+
+    for i in range(len(gens)):
+        advance(i, None)
+    while pending:
+        poles = [i for i, r in pending.items() if isinstance(r, list)]
+        windings = [i for i, r in pending.items() if isinstance(r, WindingRequest)]
+        if poles:
+            sets = find_pole_sets([r for i in poles for r in pending[i]])
+            pos = 0
+            for i in poles:
+                n = len(pending[i])
+                advance(i, sets[pos:pos + n])  # then a guard's counts, or the (sigma, u_a, u_b) of a real part
+                pos += n
+            continue
+        if windings:
+            answers = winding_many([job for i in windings for job in pending[i].jobs])
+            pos = 0
+            for i in windings:
+                n = len(pending[i].jobs)
+                advance(i, answers[pos:pos + n])
+                pos += n
+            continue
+        groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance)
+        for i, (head, _) in pending.items():
+            track, speed, index, rtol = head
+            groups.setdefault((id(track), speed, index.tobytes(), rtol), []).append(i)
+        for members in groups.values():
+            parts = real_parts(*pending[members[0]][0], [pending[i][1] for i in members])
+            for i, part in zip(members, parts):
+                advance(i, part)
+                if i in pending:  # pragma: no cover - the real part is the last stage
+                    raise RuntimeError("residue block asked for a stage after its real-axis part")
     return out
 
 
@@ -187,7 +207,7 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
     # the range searched and checked; with a mirror only the part up to sigma beta0 (the rest is its image)
     lo, hi = (u_lo, u_hi) if mirror is None else (min(u_lo, shift - u_hi), sigma * b0 + 0.01 * b0)
     (up,) = yield [(pr, br, (lo, hi), half)]
-    up, complete, _ = complete_poles(pr, br, lo, hi, np.sort_complex(up), needed, guard)
+    up, complete, _ = yield from complete_steps(pr, br, lo, hi, np.sort_complex(up), needed, guard)
     if mirror is not None:
         up = unique(np.concatenate([up, mirror(up)]), 1e-7 * b0)
         up = np.sort_complex(up)
@@ -290,7 +310,8 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     t_max = 2.0 ** math.ceil(math.log2(max(64.0, (np.max(np.abs(index)) + 1) * b0, deepest)))
     ua = leg_position(np.concatenate([left, near_l, free_poles(pr, br_p, near_k)]), u0 - a_max, u0 - a_min, "hi")
     ub = leg_position(np.concatenate([right, near_r, free_poles(pr, br_m, near_k)]), u0 + a_min, u0 + a_max, "lo")
-    checked, complete = _checked_branches(pr, br_p, br_m, left, right, (u_lo, ua), (ub, u_hi), needed, guard)
+    checked, complete = yield from _checked_branches(pr, br_p, br_m, left, right, (u_lo, ua), (ub, u_hi), needed,
+                                                     guard)
     pieces, n_poles = [], 0
     for sign, br, found, up, u_leg in ((1, br_p, left, checked[0], ua), (-1, br_m, right, checked[1], ub)):
         # the poles on the far side of a leaning leg (between it and the vertical) are not in its closure
@@ -312,20 +333,21 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
 
 def _checked_branches(pr: Problem, br_p: Branch, br_m: Branch, left: np.ndarray, right: np.ndarray,
                       rng_l: tuple, rng_r: tuple, needed: list, guard: bool) -> tuple:
-    """The poles of both residue ranges after the completeness guard (one check if mirrored), and whether it passed."""
+    """The poles of both residue ranges after the completeness guard (one check if mirrored), and whether it passed
+    (a generator: the guards' `WindingRequest` stages)."""
     shift = 2.0 * pr.sigma * pr.b0
     if pr.sigma in (0.0, 0.5):
         lo, hi = min(rng_l[0], shift - rng_r[1]), max(rng_l[1], shift - rng_r[0])
         cands = unique(np.concatenate([left, shift - np.conj(right)]), 1e-7 * pr.b0)
         up = np.sort_complex(cands[(cands.real >= lo) & (cands.real < hi)])
-        up, ok, _ = complete_poles(pr, br_p, lo, hi, up, needed, guard)
+        up, ok, _ = yield from complete_steps(pr, br_p, lo, hi, up, needed, guard)
         image = shift - np.conj(up)
         return ((up[(up.real >= rng_l[0]) & (up.real < rng_l[1])],
                  np.sort_complex(image[(image.real >= rng_r[0]) & (image.real < rng_r[1])])), ok)
     out, complete = [], True
     for sign, br, found, rng in ((1, br_p, left, rng_l), (-1, br_m, right, rng_r)):
         up = np.sort_complex(found[(found.real >= rng[0]) & (found.real < rng[1])])
-        up, ok, _ = complete_poles(pr, br, rng[0], rng[1], up, needed, guard)
+        up, ok, _ = yield from complete_steps(pr, br, rng[0], rng[1], up, needed, guard)
         out.append(up[(up.real >= rng[0]) & (up.real < rng[1])])
         complete &= ok
     return tuple(out), complete
