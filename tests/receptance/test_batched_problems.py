@@ -65,3 +65,35 @@ def test_blocks_of_a_batch_of_points_equal_each_points_own(law):
     together = [b for b, _ in evaluate_blocks(specs, None, 1e-10, False, [True] * len(specs))]
     for a, b in zip(alone, together):
         assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(a))
+
+
+@pytest.mark.parametrize("law", ["hysteretic", "causal", "viscous"])
+def test_guard_contours_of_several_problems_followed_together_equal_each_alone(law):
+    """`winding_many`: the contour sides of several problems' guards (their known zeros divided out, rows of
+    different widths padded) give each problem's phase changes and resolution as `_winding` alone, and so the
+    same counts; with a known zero left out of one problem's deflation, the same count (the deflation divides
+    out what its exact phase adds back)."""
+    from fourail.receptance import _completeness as G
+
+    tracks, speeds = _tracks(law, "pad")
+    jobs, sides = [], []
+    for track, c in zip(tracks, [25.0, 40.0, 60.0, 75.0]):
+        pr, br = Problem(track, c, 0.0), Branch(track, 1)
+        lo, hi = -12 * pr.b0, 12 * pr.b0
+        poles = find_pole_sets([(pr, br, (lo, hi), 0)])[0]
+        edges = G.zone_edges(pr, lo, hi, poles)
+        heights = G._heights(pr, br, edges, poles[poles.imag > 0])
+        sd = G._total_sides(pr, edges, heights, 1, poles)
+        sides.append((sd, G.found_in_zones(edges, heights, poles, 1).sum()))
+        jobs.append((pr, br, *sd["job"]))
+    together = G.winding_many(jobs)
+    for job, (phase, ok), (sd, found) in zip(jobs, together, sides):
+        p1, ok1 = G._winding(*job)
+        np.testing.assert_allclose(phase, p1, rtol=0, atol=1e-9)
+        np.testing.assert_array_equal(ok, ok1)
+        assert G._total_count(sd, phase, ok, None) == found
+    pr, br, a, b, n0, near, tilt = jobs[1]
+    fewer = list(jobs)
+    fewer[1] = (pr, br, a, b, n0, near[1:], tilt)
+    again = G.winding_many(fewer)
+    assert G._total_count(sides[1][0], *again[1], None) == sides[1][1]
