@@ -158,29 +158,27 @@ def test_guard_follows_the_tops_with_few_points():
     calls = []
     original = floquet.Problem.P
 
-    def counted(self, br, z):
+    def counted(self, br, z):  # in a solve only the guard's contours evaluate P itself
         calls.append(np.size(z))
         return original(self, br, z)
 
-    guard = completeness.complete_poles
+    guard = completeness.complete_steps
     seen = []
 
     def wrapped(*args):
-        floquet.Problem.P = counted
-        try:
-            out = guard(*args)
-        finally:
-            floquet.Problem.P = original
+        out = yield from guard(*args)
         seen.append(out)
         return out
 
     import fourail.receptance._residues as residues
-    residues.complete_poles = wrapped
+    residues.complete_steps = wrapped
+    floquet.Problem.P = counted
     try:
         fourail.InteractionSolver(fourail.paper_track("constant"), fourail.paper_wheel(), 40.0, 50,
                                   settings=fourail.SolverSettings(guard="always")).solve()
     finally:
-        residues.complete_poles = guard
+        residues.complete_steps = guard
+        floquet.Problem.P = original
     assert len(seen) == 1 and seen[0][1]
     assert sum(calls) < 2500, sum(calls)
 
