@@ -25,3 +25,13 @@ def test_an_error_echoing_a_line_break_character_is_one_line(argv, capsys):
 def test_one_line_escapes_only_what_breaks_or_does_not_print():
     assert one_line("speed = 40 m/s") == "speed = 40 m/s"
     assert one_line("a\nb\x1ec\u2028d\x07") == "a\\nb\\x1ec\\u2028d\\x07"
+
+
+@pytest.mark.parametrize("points", ["1661992959", "100001", "1", "-3"])
+def test_a_frequency_grid_too_large_or_too_small_is_refused_at_once(points, capsys):
+    """Found by the slow command-line fuzzing: ``fourail receptance --points 1661992959`` tried to make a grid
+    of 1.7e9 frequencies (13 GB) and hung; now a one-line error naming the option and its range."""
+    code = main(["receptance", "--points", points])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "--points must be an integer in 2..100000" in err

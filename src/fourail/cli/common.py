@@ -87,6 +87,10 @@ def parse_orders(text: str) -> np.ndarray:
         raise InputError(f"--orders must be a range like -3:3 or integers like 0,1,2, got {text!r}") from None
 
 
+#: Most points of a ``--fmin/--fmax/--points`` grid (a receptance costs about a millisecond a frequency).
+MAX_GRID_POINTS = 100_000
+
+
 def frequency_grid(args) -> np.ndarray:
     """Frequencies [Hz] from ``--frequencies`` or ``--fmin/--fmax/--points`` (log-spaced)."""
     if args.frequencies is not None:
@@ -94,8 +98,8 @@ def frequency_grid(args) -> np.ndarray:
     fmin, fmax, n = args.fmin, args.fmax, args.points
     if not (math.isfinite(fmin) and math.isfinite(fmax) and 0 < fmin < fmax):
         raise InputError(f"--fmin/--fmax must satisfy 0 < fmin < fmax, got {fmin:g}, {fmax:g}")
-    if n < 2:
-        raise InputError(f"--points must be >= 2, got {n}")
+    if not 2 <= n <= MAX_GRID_POINTS:
+        raise InputError(f"--points must be an integer in 2..{MAX_GRID_POINTS}, got {n}")
     return np.geomspace(fmin, fmax, n)
 
 
