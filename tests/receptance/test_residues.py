@@ -313,7 +313,7 @@ def test_decayed_product_leaves_out_only_decayed_nodes():
         node = (rng.normal(size=(200, 6)) + 1j * rng.normal(size=(200, 6))) * rng.uniform(0.1, 10, (200, 1))
         ds = h * rng.uniform(0, 40, 3000)
         full = np.exp(1j * np.multiply.outer(ds, u)) @ node
-        np.testing.assert_allclose(rs.decayed_product(u, node, ds), full, rtol=0, atol=1e-14 * np.abs(full).max())
+        np.testing.assert_allclose(rs._decayed_product(u, node, ds), full, rtol=0, atol=1e-14 * np.abs(full).max())
 
 
 @pytest.mark.parametrize("damping, speed", [("hysteretic", 30.0), ("causal", 55.0), ("constant", 80.0)])

@@ -22,7 +22,7 @@ from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 
 __all__ = ["residues", "free_rail_columns", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum",
-           "contracted_sum", "row_contracted_nodes", "decayed_product", "progression_runs"]
+           "contracted_sum", "row_contracted_nodes", "progression_runs"]
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
@@ -211,14 +211,14 @@ def _row_contracted_sum(spec: BlockSpec, half: HalfPlane | None, real, ds: np.nd
     if half is not None:
         if node is None:
             node = row_contracted_nodes(spec, half)
-        out += decayed_product(half.u, node, ds, half.ramps).reshape(ds.size, nx, nq)
+        out += _decayed_product(half.u, node, ds, half.ramps).reshape(ds.size, nx, nq)
     if real is not None:
         out += real_contribution_row_contracted(real, index, rows, cols, ri, ci, b0, ds, wts, rw)
     return out
 
 
 _NEGLIGIBLE = 1e-17  # terms below this fraction of the largest node weight are left out of a block of offsets
-_BLOCK = 512  # offsets per block of `decayed_product`
+_BLOCK = 512  # offsets per block of `_decayed_product`
 
 
 def _node_sizes(node: np.ndarray) -> tuple[np.ndarray, float]:
@@ -227,7 +227,7 @@ def _node_sizes(node: np.ndarray) -> tuple[np.ndarray, float]:
     return size, float(size.max()) + float(np.log(_NEGLIGIBLE))
 
 
-def decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray, ramps: dict | None = None) -> np.ndarray:
+def _decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray, ramps: dict | None = None) -> np.ndarray:
     """``exp(i ds u^T) @ node`` without the nodes decayed below `_NEGLIGIBLE` over each block of offsets (one run of
     equally spaced offsets, a pass-by's record: `_progression_product`, its ramps kept in `ramps`)."""
     if ds.size <= _BLOCK:
@@ -248,7 +248,7 @@ def decayed_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray, ramps: dict
 
 def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray,
                          ramps: dict | None = None) -> np.ndarray | None:
-    """`decayed_product` of offsets that are one run ``d_0 + i h`` (either order; else None), in one matrix product.
+    """`_decayed_product` of offsets that are one run ``d_0 + i h`` (either order; else None), in one matrix product.
 
     Sorted from the load outwards, ``d_0 + (b B + r) h`` gives ``exp(i u d) = A[b] R[r]`` with ``A[b] = exp(i u
     (d_0 + b B h))`` and ``R[r] = exp(i u r h)`` (both of modulus <= 1 for the nodes of the side's half plane):
@@ -266,22 +266,8 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray,
     B = int(min(max(16, math.isqrt(D)), D))  # P (D/B + B) exponentials: fewest near sqrt(D)
     nb = -(-D // B)
     cols = node.shape[1]
-    R = None if ramps is None else ramps.get(h)
-    if R is None or R.shape[0] < B:
-        R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
-        if ramps is not None:
-            ramps[h] = R
     starts = d0 + h * B * np.arange(nb)  # first offset of each block, from the load outwards
-    # node p is kept at a block starting at |d| = t while size_p - max(gamma_p, 0) t >= floor (gamma_p its decay
-    # rate outwards): up to its reach; in order of reach the nodes kept are a leading run
-    size, floor = _node_sizes(node)
-    gamma = np.maximum(u.imag * math.copysign(1.0, h), 0.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        reach = np.where(size < floor, -np.inf, np.where(gamma > 0.0, (size - floor) / gamma, np.inf))
-    order = np.argsort(-reach, kind="stable")
-    reach, u, node = reach[order], u[order], node[order]
-    R = R[:B][:, order]
-    step = np.exp(1j * u * (B * h))  # modulus <= 1
+    reach, u, node, R, step = _by_reach(u, node, h, B, ramps)
     out = np.empty((nb, B, cols), dtype=complex)
     group = max(1, nb // 8)  # blocks sharing one set of kept nodes
     for b0 in range(0, nb, group):
@@ -300,6 +286,26 @@ def _progression_product(u: np.ndarray, node: np.ndarray, ds: np.ndarray,
     return out[::-1] if flip else out
 
 
+def _by_reach(u: np.ndarray, node: np.ndarray, h: float, B: int, ramps: dict | None) -> tuple:
+    """The nodes in order of their reach, with the ramps ``R = exp(i u r h)`` (``B`` rows, kept in `ramps` per
+    step) and the block step ``exp(i u B h)`` (modulus <= 1) in that order: ``(reach, u, node, R, step)``.
+
+    Node p is kept at a block starting at ``|d| = t`` while ``size_p - max(gamma_p, 0) t >= floor`` (``gamma_p``
+    its decay rate outwards): up to its reach; in order of reach the nodes kept are a leading run."""
+    R = None if ramps is None else ramps.get(h)
+    if R is None or R.shape[0] < B:
+        R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))  # (B, P)
+        if ramps is not None:
+            ramps[h] = R
+    size, floor = _node_sizes(node)
+    gamma = np.maximum(u.imag * math.copysign(1.0, h), 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        reach = np.where(size < floor, -np.inf, np.where(gamma > 0.0, (size - floor) / gamma, np.inf))
+    order = np.argsort(-reach, kind="stable")
+    u = u[order]
+    return reach[order], u, node[order], R[:B][:, order], np.exp(1j * u * (B * h))
+
+
 def progression_runs(u: np.ndarray, node: np.ndarray, starts: np.ndarray, lengths: np.ndarray, h: float,
                      ramps: dict | None = None) -> list[np.ndarray]:
     """`_progression_product` of several runs of one step at once: run ``j`` is the offsets ``starts[j] + i h``
@@ -315,19 +321,7 @@ def progression_runs(u: np.ndarray, node: np.ndarray, starts: np.ndarray, length
     J = starts.size
     B = int(min(max(16, math.isqrt(max(1, int(lengths.mean())))), lengths.max()))
     nbs = -(-lengths // B)
-    R = None if ramps is None else ramps.get(h)
-    if R is None or R.shape[0] < B:
-        R = np.exp(1j * np.multiply.outer(h * np.arange(B), u))
-        if ramps is not None:
-            ramps[h] = R
-    size, floor = _node_sizes(node)
-    gamma = np.maximum(u.imag * math.copysign(1.0, h), 0.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        reach = np.where(size < floor, -np.inf, np.where(gamma > 0.0, (size - floor) / gamma, np.inf))
-    order = np.argsort(-reach, kind="stable")
-    reach, u, node = reach[order], u[order], node[order]
-    R = R[:B][:, order]
-    step = np.exp(1j * u * (B * h))
+    reach, u, node, R, step = _by_reach(u, node, h, B, ramps)
     # every block's start exp(i u s) by a running product along its run
     A = np.empty((int(nbs.sum()), u.size), dtype=complex)
     first = np.concatenate([[0], np.cumsum(nbs)[:-1]])
