@@ -149,6 +149,17 @@ CAUSAL_LINE = ('- Causal damping (`tests/components/test_causal_damping.py`, '
                ' At creeping speeds (0.05-1 m/s, `tests/robustness/test_receptance_guard.py`): 100 random causal '
                'tracks within 1.4e-9 of max|r| of the quadrature, the guard never firing.')
 
+PASSBY_LINE = ("- The pass-by's wheel sums and study points in batches (`tests/track_response/test_passby_fields.py`, "
+               '`tests/receptance/test_batched_problems.py`, `tests/solver/test_batched_points.py`): the records with the '
+               "pole terms of each side's wheels summed first and the blocks' real-axis parts on one grid against the fields"
+               ' of every wheel and block at the exact offsets, one offset per call: within 1e-12 of the peak (measured '
+               '1e-15, four axles on soft pads), and within 1e-11 of the wheel-by-wheel runs; the pass-by against the '
+               'time-domain model (`tests/track_response/test_passby_timedomain.py`, above) unchanged. Points prepared '
+               "together (one Newton iteration and one set of guard contours for all): poles within 1e-12 of each problem's "
+               'own (measured 1.8e-16), four damping laws, speed and pad-stiffness chains; forces within 1e-12 of the '
+               "largest dynamic component of each point's own solve (measured 1.2e-14), one wheel and the locomotive. These "
+               'are checks of the same quantity by the same method; the independent one for the pass-by remains the '
+               'time-domain model.')
 NOISE_LINE = ('- Rolling noise (`tests/noise/`): the rail\'s and sleepers\' vibration energy over a pass, integrated '
               'exactly from the fixed-frame spectra of the series (`fourail.receptance.passage`), against the pass-by '
               'records of `fourail passby` (Floquet-pole residues in the moving frame, time records at 64 points of '
@@ -176,7 +187,7 @@ def _robustness_lines() -> list[str]:
         "(median 1e-11), the completeness guard fired once; the criterion is 1e-8 or the guard fires. At creeping "
         "speeds the quadrature, not the residues, had been wrong (its free-rail tail; docs/theory.md Sec. 7).",
         "- Details, the warnings and the guards: `docs/robustness.md`.",
-        SUPERCELL_LINE, CAUSAL_LINE, NOISE_LINE, ""]
+        SUPERCELL_LINE, CAUSAL_LINE, PASSBY_LINE, NOISE_LINE, ""]
 
 
 def _check_block(c: Check) -> list[str]:
