@@ -97,3 +97,61 @@ def test_guard_contours_of_several_problems_followed_together_equal_each_alone(l
     fewer[1] = (pr, br, a, b, n0, near[1:], tilt)
     again = G.winding_many(fewer)
     assert G._total_count(sides[1][0], *again[1], None) == sides[1][1]
+
+
+def test_grouped_adaptive_quadrature_is_each_group_alone():
+    """`adaptive_gauss_kronrod` with groups: each group's panels accepted, refined, budgeted and flagged as in a
+    run of that group alone (a smooth group converges beside a steep one that stops at its budget), whatever
+    the other groups' tolerances."""
+    from fourail.receptance._gauss_kronrod import adaptive_gauss_kronrod
+
+    eps = np.array([1.0, 1e-3, 1e-9])  # Lorentzian widths: smooth, steep, too steep for 60 panels
+
+    def run(groups, scale):
+        lo = np.concatenate([np.linspace(-1.0, 0.75, 8) for _ in groups])
+        hi = lo + 0.25
+        g = np.repeat(np.arange(len(groups)), 8)
+
+        def evaluate(x, tags):
+            (gg,) = tags
+            f = 1.0 / (x * x + eps[np.asarray(groups)[gg]])
+            return (f,), f[:, None]
+
+        return adaptive_gauss_kronrod(lo, hi, (g,), evaluate, lambda half: 1e-9 * half, max_panels=60,
+                                      groups=g, group_scale=np.asarray(scale))
+
+    both = run([0, 1, 2], [1.0, 10.0, 1.0])
+    assert list(both.group_converged) == [True, True, False] and not both.converged
+    for k, sc in zip(range(3), (1.0, 10.0, 1.0)):
+        alone = run([k], [sc])
+        mine = both.tags[0] == k
+        np.testing.assert_array_equal(both.nodes[mine], alone.nodes)
+        np.testing.assert_array_equal(both.weights[mine], alone.weights)
+        assert both.group_panels[k] == alone.panels and both.group_converged[k] == alone.converged
+        assert both.group_error[k] == pytest.approx(alone.error, rel=1e-12)
+    assert 0.0 < both.group_error[0] <= 1e-9 * 2.0 and both.group_panels[2] >= 60 - 16
+
+
+@pytest.mark.parametrize("law", ["hysteretic", "causal"])
+def test_real_axis_parts_of_several_problems_in_one_loop_equal_each_alone(law):
+    """`real_parts` of problems at several speeds and pad stiffnesses, tolerances and blocks in one adaptive loop:
+    each problem's nodes and weights those of its own quadrature, its integrand values to rounding."""
+    from fourail.receptance._contour import real_parts
+
+    index = np.arange(-10, 11)
+    problems = []
+    for k, (track, c) in enumerate(zip(*_tracks(law, "speed"))):
+        b0 = track.beta0
+        problems.append((track, c, index, (1e-8, 1e-10)[k % 2], [(0.0, -0.35 * b0, 0.3 * b0)]))
+    for track, c in zip(*_tracks(law, "pad")):
+        b0 = track.beta0
+        problems.append((track, c, index, 1e-9, [(0.25, -0.1 * b0, 0.6 * b0), (0.5, 0.2 * b0, 0.8 * b0)]))
+    together = real_parts(problems)
+    for prob, got in zip(problems, together):
+        (alone,) = real_parts([prob])
+        assert len(got) == len(alone) == len(prob[4])
+        for a, b in zip(alone, got):
+            np.testing.assert_array_equal(a[0], b[0])  # nodes
+            np.testing.assert_array_equal(a[2], b[2])  # weights
+            for va, vb in zip((a[3], a[4], *a[5]), (b[3], b[4], *b[5])):
+                np.testing.assert_allclose(vb, va, rtol=1e-14, atol=1e-14 * np.max(np.abs(va)))

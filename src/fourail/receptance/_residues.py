@@ -165,14 +165,15 @@ def _run_steps(gens: list) -> list:
                 advance(i, answers[pos:pos + n])
                 pos += n
             continue
-        groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance)
+        groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance), all in one loop
         for i, (head, _) in pending.items():
             track, speed, index, rtol = head
             groups.setdefault((id(track), speed, index.tobytes(), rtol), []).append(i)
-        for members in groups.values():
-            parts = real_parts(*pending[members[0]][0], [pending[i][1] for i in members])
-            for i, part in zip(members, parts):
-                advance(i, part)
+        members = list(groups.values())
+        parts = real_parts([(*pending[m[0]][0], [pending[i][1] for i in m]) for m in members])
+        for m, part in zip(members, parts):
+            for i, piece in zip(m, part):
+                advance(i, piece)
                 if i in pending:  # pragma: no cover - the real part is the last stage
                     raise RuntimeError("residue block asked for a stage after its real-axis part")
     return out
