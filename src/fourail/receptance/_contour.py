@@ -361,8 +361,12 @@ def interpolate_grid(grid, ds: np.ndarray, points=None, loads=None, cache: dict 
             stencils.append((i0[:, None] + nodes[None, :], _lagrange(pos - i0, nodes)[:, None, :]))
         if cache is not None:
             cache[key] = stencils
-    for i, (take, lag) in zip(range(0, ds.size, _SLICE), stencils):  # (slice, STENCIL, X q) at a time
-        out[i:i + _SLICE] = np.matmul(lag, flat[take])[:, 0]
+    one = flat.shape[1] == 1  # one column (a record of one point and wheel): a dot product per offset, 4x
+    for i, (take, lag) in zip(range(0, ds.size, _SLICE), stencils):  # faster than the batched (1 x S) products
+        if one:
+            out[i:i + _SLICE, 0] = np.einsum("sj,sj->s", lag[:, 0], flat[take, 0])
+        else:  # (slice, STENCIL, X q) at a time
+            out[i:i + _SLICE] = np.matmul(lag, flat[take])[:, 0]
     return out.reshape(ds.size, *values.shape[1:])
 
 
