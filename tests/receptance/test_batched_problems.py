@@ -155,3 +155,33 @@ def test_real_axis_parts_of_several_problems_in_one_loop_equal_each_alone(law):
             np.testing.assert_array_equal(a[2], b[2])  # weights
             for va, vb in zip((a[3], a[4], *a[5]), (b[3], b[4], *b[5])):
                 np.testing.assert_allclose(vb, va, rtol=1e-14, atol=1e-14 * np.max(np.abs(va)))
+
+
+@pytest.mark.parametrize("law", LAWS)
+def test_seeds_of_several_problems_from_one_evaluation_equal_each_ones_own(law):
+    """The quadratic's roots of several problems' seed points in one evaluation (`_stacked_seeds`): each request's
+    seeds, and the guard's zone heights its problem records, as its own `Problem.seeds`."""
+    from fourail.receptance._pole_search import Stacked, _stacked_seeds
+
+    reqs = []
+    for key in ("speed", "pad"):
+        for track, c in zip(*_tracks(law, key)):
+            pr = Problem(track, c, 0.25)
+            for sign, half in (((1, 1), (-1, 0)) if law == "hysteretic" else ((0, -1), (0, 0))):
+                reqs.append((pr, Branch(track, sign), (-15 * pr.b0, 12 * pr.b0), half))
+    reqs.append((reqs[0][0], reqs[0][1], (3.0, 3.0), 0))  # an empty range: no seeds
+    mine = [Problem(r[0].track, r[0].c, r[0].sigma) for r in reqs]
+    with np.errstate(all="ignore"):  # as in `find_pole_sets`
+        got = _stacked_seeds(reqs, Stacked([r[0] for r in reqs], [r[1] for r in reqs]))
+    assert got[-1] is None
+    for (pr, br, rng, half), own, seeds in zip(reqs[:-1], mine, got[:-1]):
+        b0 = pr.b0
+        zones = np.arange(np.floor(rng[0] / b0) - 1, np.ceil(rng[1] / b0) + 2)
+        with np.errstate(all="ignore"):
+            alone = own.seeds(br, zones, half)
+        assert seeds.size == alone.size > 0
+        np.testing.assert_allclose(seeds, alone, rtol=1e-13, atol=1e-13 * b0)
+        key = float(br.sign)
+        assert own.zone_heights[key].keys() <= pr.zone_heights[key].keys()
+        np.testing.assert_allclose([pr.zone_heights[key][z] for z in own.zone_heights[key]],
+                                   list(own.zone_heights[key].values()), rtol=1e-13, atol=1e-13)
