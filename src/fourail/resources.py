@@ -11,6 +11,7 @@ process.
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import re
@@ -162,6 +163,12 @@ def physical_memory() -> float | None:
 
 def _cgroup_memory() -> float | None:
     """``memory.max`` of the process's control group (v2) or ``memory.limit_in_bytes`` (v1) [bytes]."""
+    return _cgroup_file_limit()
+
+
+@functools.cache
+def _cgroup_file_limit() -> float | None:
+    """`_cgroup_memory` read once per process (two file reads were a fifth of a small solve's own cost)."""
     for path in ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"):
         try:
             with open(path, encoding="ascii") as fh:
