@@ -185,3 +185,37 @@ def test_seeds_of_several_problems_from_one_evaluation_equal_each_ones_own(law):
         assert own.zone_heights[key].keys() <= pr.zone_heights[key].keys()
         np.testing.assert_allclose([pr.zone_heights[key][z] for z in own.zone_heights[key]],
                                    list(own.zone_heights[key].values()), rtol=1e-13, atol=1e-13)
+
+
+@pytest.mark.parametrize("law", LAWS)
+def test_residues_and_free_rail_columns_of_several_problems_together_equal_each_alone(law):
+    """`node_values`: the residues and Newton steps at the poles, the free-rail columns and the legs' ``w`` of
+    several problems (speeds and pad stiffnesses) in one evaluation each, as each problem's own (`residues`,
+    `free_rail_columns`, `_w`) to rounding."""
+    from fourail.receptance._residue_sums import _w, free_rail_columns, node_values, residues
+
+    index = np.arange(-8, 9)
+    jobs = []
+    for key in ("speed", "pad"):
+        for track, c in zip(*_tracks(law, key)):
+            pr = Problem(track, c, 0.25)
+            br = Branch(track, 1 if law == "hysteretic" else 0)
+            up = find_pole_sets([(pr, br, (-10 * pr.b0, 10 * pr.b0), 0)])[0]
+            leg = pr.sigma * pr.b0 - 0.3 * pr.b0 + 1j * np.geomspace(0.01, 50.0, 12)
+            jobs += [("residues", pr, br, up), ("columns", pr, br, up, index, False),
+                     ("columns", pr, br, leg, index, True)]
+    got = node_values(jobs)
+    for job, answer in zip(jobs, got):
+        with np.errstate(all="ignore"):
+            if job[0] == "residues":
+                own = residues(job[1], job[2], job[3], steps=True)
+                # the causal arms of several problems are summed over the union of their relaxation frequencies
+                # (other roundings), which the residues near a sleeper resonance (|Res| ~ 4e10) amplify to 6e-13
+                np.testing.assert_allclose(answer[0], own[0], rtol=1e-11 if law == "causal" else 1e-13)
+                np.testing.assert_allclose(answer[1], own[1], rtol=0, atol=1e-14)  # rounding noise; vs POLE_STEP_RTOL
+            else:
+                np.testing.assert_allclose(answer[0], free_rail_columns(*job[1:5]), rtol=1e-13)
+                if job[5]:
+                    np.testing.assert_allclose(answer[1], _w(*job[1:4]), rtol=1e-13)
+                else:
+                    assert answer[1] is None

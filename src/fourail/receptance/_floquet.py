@@ -27,7 +27,7 @@ from ..components.track import DiscreteSupport, Track
 from ..errors import InputError
 from ._beam import BeamProperties
 
-__all__ = ["Branch", "Problem", "winkler_seeds"]
+__all__ = ["Branch", "Problem", "winkler_seeds", "dispersion_slope"]
 
 
 class _Arms:
@@ -261,18 +261,8 @@ class Problem:
 
     def dP_du(self, br: Branch, u, radius: float = 0.5, points: int = 4, parts: bool = False):
         """``(P, P')`` at `u`: exact ``dP/dC``, circle rule for ``dP/domega`` (4 points, 0.5 rad/s: 2e-12 relative)."""
-        om = self.omega(u)
-        C = np.cos(u * self.L)
-        z = radius * np.exp(2j * np.pi * np.arange(points) / points)
-        # the point itself and the circle in one evaluation
-        Pall, dall, d1, d2, N = br.dispersion(om[..., None] + np.concatenate([[0.0], z]), C[..., None],
-                                              parts=True)
-        P, dPdC = Pall[..., 0], dall[..., 0]
-        dPdw = np.mean(Pall[..., 1:] / z, axis=-1)
-        dP = dPdC * (-self.L * np.sin(u * self.L)) - self.c * dPdw
-        if parts:
-            return P, dP, d1[..., 0] * d2[..., 0], N[..., 0]
-        return P, dP
+        return dispersion_slope(br, self.omega(u), u, self.L, self.c, radius, points, parts)
+
 
     def seeds(self, br: Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
         """Newton seeds in `zones` (``u`` near ``n beta0``), in half plane `half` if +-1 (see `_pole_search`)."""
@@ -331,3 +321,23 @@ class Problem:
         sup, damping = self.track.support, self.track.damping
         kp, kb = (float(np.real(s.dynamic(0.0, damping))) for s in (sup.pad, sup.ballast))
         return kp * kb / (kp + kb)
+
+
+def dispersion_slope(br: Branch, om, u, L: float, c, radius: float = 0.5, points: int = 4, parts: bool = False):
+    """`Problem.dP_du` at frequencies `om` [rad/s] of the wavenumbers `u` [rad/m], speed `c` [m/s] (a scalar, or one
+    per point with a branch of per-point arrays for the ``points + 1`` evaluations of each, point-major: several
+    problems at once)."""
+    om, u = np.asarray(om), np.asarray(u)
+    C = np.cos(u * L)
+    z = radius * np.exp(2j * np.pi * np.arange(points) / points)
+    # the point itself and the circle in one evaluation (flat: a branch of per-point arrays matches it)
+    shape = om.shape + (points + 1,)
+    Pall, dall, d1, d2, N = (v.reshape(shape) for v in br.dispersion(
+        (om[..., None] + np.concatenate([[0.0], z])).reshape(-1), np.broadcast_to(C[..., None], shape).reshape(-1),
+        parts=True))
+    P, dPdC = Pall[..., 0], dall[..., 0]
+    dPdw = np.mean(Pall[..., 1:] / z, axis=-1)
+    dP = dPdC * (-L * np.sin(u * L)) - c * dPdw
+    if parts:
+        return P, dP, d1[..., 0] * d2[..., 0], N[..., 0]
+    return P, dP
