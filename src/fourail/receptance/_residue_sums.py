@@ -101,14 +101,16 @@ def node_values(jobs: list) -> list:
             continue
         stacked = Stacked([pr for pr, _ in pairs], [br for _, br in pairs])
         u = [jobs[i][3] for i in members]
-        g = np.repeat(np.arange(len(members)), [v.size for v in u])
+        sizes = [v.size for v in u]
+        g = np.repeat(np.arange(len(members)), sizes)
+        cuts = np.cumsum(sizes)[:-1]  # each job's nodes, contiguous
         u = np.concatenate(u)
         om = stacked.sigma[g] * stacked.W0[g] - u * stacked.c[g]  # Problem.omega, node by node
         if jobs[members[0]][0] == "residues":
             with np.errstate(all="ignore"):
                 slope = dispersion_slope(stacked.branch(np.repeat(g, 5)), om, u, stacked.L, stacked.c[g], parts=True)
             values = _residues_from(slope, u, stacked.L, True)
-            parts = [(values[0][g == k], values[1][g == k]) for k in range(len(members))]
+            parts = list(zip(np.split(values[0], cuts), np.split(values[1], cuts)))
         else:
             index = jobs[members[0]][4]
             br = stacked.branch(g)
@@ -121,7 +123,8 @@ def node_values(jobs: list) -> list:
             w = np.zeros(u.size, dtype=complex)
             if leg.any():
                 w[leg] = _w_at(stacked.branch(g[leg]), om[leg], u[leg], stacked.L)
-            parts = [(Y[g == k], w[g == k] if jobs[i][5] else None) for k, i in enumerate(members)]
+            parts = [(y, v if jobs[i][5] else None)
+                     for i, y, v in zip(members, np.split(Y, cuts), np.split(w, cuts))]
         for i, part in zip(members, parts):
             out[i] = part
     return out
