@@ -27,12 +27,13 @@ def test_one_line_escapes_only_what_breaks_or_does_not_print():
     assert one_line("a\nb\x1ec\u2028d\x07") == "a\\nb\\x1ec\\u2028d\\x07"
 
 
-@pytest.mark.parametrize("points", ["1661992959", "10000001", "1", "-3"])
+@pytest.mark.parametrize("points", ["1661992959", "329471", "100001", "1", "-3"])
 def test_a_frequency_grid_too_large_or_too_small_is_refused_at_once(points, capsys):
     """Found by the slow command-line fuzzing: ``fourail receptance --points 1661992959`` tried to make a grid
-    of 1.7e9 frequencies (13 GB) before the memory check and hung; now a one-line error naming the option and
-    its range (up to 1e7 the command's memory check says what it cannot hold)."""
+    of 1.7e9 frequencies (13 GB) before the memory check and hung, and ``--points 329471`` took 18-25 s; now a
+    one-line error naming the option and its range (up to 100 000, which answer in seconds; within it the
+    command's memory check says what it cannot hold)."""
     code = main(["receptance", "--points", points])
     assert code == 2
     err = capsys.readouterr().err
-    assert "--points must be an integer in 2..10000000" in err
+    assert "--points must be an integer in 2..100000" in err

@@ -203,9 +203,39 @@ def test_the_synthesis_memory_estimate_bounds_the_measured_peak():
 
 def test_found_by_fuzzing_receptance_over_a_huge_frequency_grid_is_refused_not_a_memory_error(monkeypatch):
     """``receptance --points 10000000`` (stationary: ~3 kB per frequency, 30 GB) and ``--speed 40 --points
-    100000`` (moving: ~0.5 MB per fractional frequency) ended in a MemoryError under ``ulimit -v``; now one line."""
-    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "2GB")
-    for argv in (["receptance", "--points", "10000000", "--fmin", "10", "--fmax", "100"],
+    100000`` (moving: ~0.5 MB per fractional frequency) ended in a MemoryError under ``ulimit -v``; now one line
+    (the grid's own limit, or the memory check within it)."""
+    code, _, err = fuzz.run_hostile("CLI arguments", ["receptance", "--points", "10000000"])
+    assert code == 2 and "--points must be an integer in 2..100000, got 10000000" in err
+    monkeypatch.setenv("FOURAIL_MEMORY_LIMIT", "100MB")
+    for argv in (["receptance", "--points", "100000", "--fmin", "10", "--fmax", "100"],
                  ["receptance", "--speed", "40", "--points", "100000", "--fmin", "10", "--fmax", "100"]):
         code, _, err = fuzz.run_hostile("CLI arguments", argv)
-        assert code == 2 and "frequencies" in err and "limit 2 GB" in err and "--points" in err
+        assert code == 2 and "frequencies" in err and "limit 100 MB" in err and "--points" in err
+
+
+def test_found_by_fuzzing_a_frequency_grid_past_its_limit_is_refused():
+    """``receptance --points 329471`` took 18-25 s (the stationary receptance's transfer matrices and 330 000
+    lines of text), past the fuzzing's 20 s: the grid is now at most 100 000 points."""
+    code, _, err = fuzz.run_hostile("CLI arguments", ["receptance", "--points", "329471"])
+    assert code == 2 and "--points must be an integer in 2..100000" in err
+
+
+@pytest.mark.slow
+def test_the_largest_frequency_grid_answers_within_the_time_limit():
+    """The largest accepted grid (100 000 points) answers within the fuzzing's time limit (some 6 s)."""
+    code, out, _ = fuzz.run_hostile("CLI arguments", ["receptance", "--points", "100000"])
+    assert code == 0 and len(out.splitlines()) > 100_000
+
+
+def test_found_by_fuzzing_a_time_domain_key_out_of_range_is_refused_where_the_case_is_read():
+    """``[timedomain] periods = inf`` (or ``harmonics``, ``max_frequency``) was read unchecked: ``fourail run``
+    ignores the table, but its ``--json`` echo of the case failed on the infinity (a traceback); now one line
+    naming the key and its range, for every command."""
+    for key, value, says in (("periods", "inf", "timedomain.periods must be an integer >= 1, got inf"),
+                             ("harmonics", "-1", "timedomain.harmonics must be an integer >= 0, got -1"),
+                             ("max_frequency", "inf", "timedomain.max_frequency must be a finite number > 0")):
+        case = f"[timedomain]\n{key} = {value}\n".encode()
+        code, _, err = fuzz.run_hostile("case file", ["run", "case.toml", "--harmonics", "3", "--json"],
+                                        {"case.toml": case})
+        assert code == 2 and says in err, err

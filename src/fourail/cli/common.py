@@ -87,9 +87,9 @@ def parse_orders(text: str) -> np.ndarray:
         raise InputError(f"--orders must be a range like -3:3 or integers like 0,1,2, got {text!r}") from None
 
 
-#: Most points of a ``--fmin/--fmax/--points`` grid (beyond, the grid alone is over 80 MB; the memory check
-#: of each command refuses what it cannot hold).
-MAX_GRID_POINTS = 10_000_000
+#: Most points of a ``--fmin/--fmax/--points`` grid: the stationary receptance of so many takes some 6 s (0.05 Hz
+#: steps over 20-5000 Hz; beyond, minutes); the memory check of each command refuses what it cannot hold.
+MAX_GRID_POINTS = 100_000
 
 
 def frequency_grid(args) -> np.ndarray:
