@@ -129,21 +129,22 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
     periods, harmonics : int or None
         Steady-state periods to simulate, harmonics to report.
     """
-    from ..timedomain.settings import TimeDomainSettings
-
     check_keys("timedomain", td, TIMEDOMAIN_KEYS)
     settings = {k: td[k] for k in TIMEDOMAIN_SETTINGS_KEYS if k in td}
-    if "absorbing_bays" in td:
-        from ..timedomain.model import AbsorbingLayer
+    if settings or "absorbing_bays" in td:  # (the time-domain package only when the table sets them: scipy)
+        from ..timedomain.settings import TimeDomainSettings
 
-        layer = TimeDomainSettings().absorbing_layer
-        settings["absorbing_layer"] = AbsorbingLayer(
-            bays=td["absorbing_bays"], mass_damping=layer.mass_damping, stiffness_damping=layer.stiffness_damping
-        )
-    try:  # checked here, where the case is read, though only fourail simulate and crosscheck use them
-        TimeDomainSettings(**settings)
-    except InputError as err:
-        raise InputError(str(err).replace("settings.", "timedomain.", 1)) from None
+        if "absorbing_bays" in td:
+            from ..timedomain.model import AbsorbingLayer
+
+            layer = TimeDomainSettings().absorbing_layer
+            settings["absorbing_layer"] = AbsorbingLayer(
+                bays=td["absorbing_bays"], mass_damping=layer.mass_damping, stiffness_damping=layer.stiffness_damping
+            )
+        try:  # checked here, where the case is read, though only fourail simulate and crosscheck use them
+            TimeDomainSettings(**settings)
+        except InputError as err:
+            raise InputError(str(err).replace("settings.", "timedomain.", 1)) from None
     for key, least in (("periods", 1), ("harmonics", 0)):
         value = td.get(key)
         if value is not None and (not isinstance(value, int) or isinstance(value, bool) or value < least):
