@@ -168,7 +168,8 @@ def _cgroup_memory() -> float | None:
 
 @functools.cache
 def _cgroup_file_limit() -> float | None:
-    """`_cgroup_memory` read once per process (two file reads were a fifth of a small solve's own cost)."""
+    """`_cgroup_memory` read once per process (two file reads per solve had been 0.15-0.25 ms of a 7 ms one-wheel
+    solve)."""
     for path in ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"):
         try:
             with open(path, encoding="ascii") as fh:

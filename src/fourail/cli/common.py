@@ -87,8 +87,8 @@ def parse_orders(text: str) -> np.ndarray:
         raise InputError(f"--orders must be a range like -3:3 or integers like 0,1,2, got {text!r}") from None
 
 
-#: Most points of a ``--fmin/--fmax/--points`` grid: the stationary receptance of so many takes some 6 s (0.05 Hz
-#: steps over 20-5000 Hz; beyond, minutes); the memory check of each command refuses what it cannot hold.
+#: Most points of a ``--fmin/--fmax/--points`` grid: the stationary receptance at so many frequencies takes some
+#: 6 s (beyond, minutes); within it the memory check of each command refuses what it cannot hold.
 MAX_GRID_POINTS = 100_000
 
 

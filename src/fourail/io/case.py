@@ -131,7 +131,7 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
     """
     check_keys("timedomain", td, TIMEDOMAIN_KEYS)
     settings = {k: td[k] for k in TIMEDOMAIN_SETTINGS_KEYS if k in td}
-    if settings or "absorbing_bays" in td:  # (the time-domain package only when the table sets them: scipy)
+    if settings or "absorbing_bays" in td:  # the time-domain package (it imports scipy) only when they are set
         from ..timedomain.settings import TimeDomainSettings
 
         if "absorbing_bays" in td:
