@@ -6,7 +6,8 @@ locomotive (six wheels), the default case otherwise. Each point solved on its
 own (`InteractionSolver(...).solve()`), and the 16 with their receptances
 prepared together (`fourail.solver.interaction.prepare_together`, as a study
 task and a serial `sweep_speeds` do), in turn three times after one of each
-not timed: CPU time per point, and the largest difference of the forces
+not timed: CPU time per point (user and sys: the page faults of fresh large arrays
+are sys time, reported apart), and the largest difference of the forces
 relative to the largest dynamic component. Target of the issue: <= 0.6 of an
 isolated solve. Run from the repository root:
 
@@ -19,7 +20,7 @@ from _timing import one_blas_thread  # noqa: E402
 
 one_blas_thread()
 
-import time  # noqa: E402
+import resource  # noqa: E402
 import warnings  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -59,16 +60,14 @@ def main() -> None:
                 return [s.solve(c.roughness) for s, c in zip(solvers, cases)]
 
             alone(), together()
-            ta, tb, ratios = [], [], []
+            ta, tb, ratios, sys_a, sys_b = [], [], [], [], []
             for _ in range(3):
-                t0 = time.process_time()
-                a = alone()
-                t1 = time.process_time()
-                b = together()
-                t2 = time.process_time()
-                ta.append(t1 - t0)
-                tb.append(t2 - t1)
-                ratios.append((t2 - t1) / (t1 - t0))
+                (a, ua, sa, fa), (b, ub, sb, fb) = _used(alone), _used(together)
+                ta.append(ua + sa)
+                tb.append(ub + sb)
+                ratios.append((ub + sb) / (ua + sa))
+                sys_a.append((sa, fa))
+                sys_b.append((sb, fb))
             diff = 0.0
             for x, y in zip(a, b):
                 dyn = x.coefficients.copy()
@@ -77,8 +76,20 @@ def main() -> None:
             r = float(np.median(ratios))
             print(f"{label:10s} {key:5s} chain: isolated {np.median(ta) / 16 * 1e3:6.2f} ms/point, batch of 16 "
                   f"{np.median(tb) / 16 * 1e3:6.2f} ms/point, ratio {r:.3f} (target 0.6: "
-                  f"{'met' if r <= 0.6 else 'NOT met'}); forces within {diff:.1e} of the largest dynamic one",
+                  f"{'met' if r <= 0.6 else 'NOT met'}); forces within {diff:.1e} of the largest dynamic one; "
+                  f"of it sys (page faults) {np.median([s for s, _ in sys_a]) / 16 * 1e3:.2f} / "
+                  f"{np.median([s for s, _ in sys_b]) / 16 * 1e3:.2f} ms a point, faults "
+                  f"{int(np.median([f for _, f in sys_a]))} / {int(np.median([f for _, f in sys_b]))}",
                   flush=True)
+
+
+def _used(run):
+    """``(result, user s, sys s, minor page faults)`` of `run()` in this process (`resource.getrusage`: the
+    allocator maps large arrays afresh, and their page faults are sys time, a tenth or more of a batch here)."""
+    r0 = resource.getrusage(resource.RUSAGE_SELF)
+    out = run()
+    r1 = resource.getrusage(resource.RUSAGE_SELF)
+    return out, r1.ru_utime - r0.ru_utime, r1.ru_stime - r0.ru_stime, r1.ru_minflt - r0.ru_minflt
 
 
 if __name__ == "__main__":
