@@ -1,7 +1,9 @@
 """Benchmark: cost of the completeness guard of the residue receptances in a single-wheel solve.
 
-The guard (`fourail.receptance._completeness.complete_poles`: argument-principle
-count of the Floquet poles per group of zones, repair, pole accuracy) runs in
+The guard (`fourail.receptance._completeness.complete_steps`, a stage of the
+residue blocks' driver, and the `winding_many` that answers its first counts:
+argument-principle count of the Floquet poles per group of zones, repair,
+pole accuracy) runs in
 every residue block here (``SolverSettings(guard="always")``). This prints, per damping kind and speed, the CPU time of
 one single-wheel smooth-rail solve (K = 50, receptances included, a new
 solver each time) and the CPU time spent in the guard within it (minimum over
@@ -24,16 +26,28 @@ import fourail.receptance._residues as residues
 def measure(kind: str, speed: float, K: int, repeat: int) -> tuple[float, float]:
     """(solve CPU seconds, guard CPU seconds within it), minima over `repeat` solves."""
     spent = [0.0]
-    original = completeness.complete_poles
+    steps, many = completeness.complete_steps, completeness.winding_many
 
-    def timed(*args):
+    def timed_steps(*args):  # the generator's own work between its stages
+        gen, value = steps(*args), None
+        while True:
+            c0 = time.process_time()
+            try:
+                request = gen.send(value)
+            except StopIteration as stop:
+                return stop.value
+            finally:
+                spent[0] += time.process_time() - c0
+            value = yield request
+
+    def timed_many(jobs):
         c0 = time.process_time()
         try:
-            return original(*args)
+            return many(jobs)
         finally:
             spent[0] += time.process_time() - c0
 
-    residues.complete_poles = timed
+    residues.complete_steps, residues.winding_many = timed_steps, timed_many
     try:
         track = fourail.paper_track(damping=kind)
         best = (float("inf"), float("inf"))
@@ -47,7 +61,7 @@ def measure(kind: str, speed: float, K: int, repeat: int) -> tuple[float, float]
                 best = (total, spent[0])
         return best
     finally:
-        residues.complete_poles = original
+        residues.complete_steps, residues.winding_many = steps, many
 
 
 def main() -> None:
