@@ -144,26 +144,24 @@ def _run_steps(gens: list) -> list:
             out[i] = stop.value
             pending.pop(i, None)
 
+    def answer(members: list, asked: list, answers: list) -> None:  # each member its share, in order
+        pos = 0
+        for i, jobs in zip(members, asked):
+            advance(i, answers[pos:pos + len(jobs)])
+            pos += len(jobs)
+
     for i in range(len(gens)):
         advance(i, None)
     while pending:
         poles = [i for i, r in pending.items() if isinstance(r, list)]
         windings = [i for i, r in pending.items() if isinstance(r, WindingRequest)]
-        if poles:
-            sets = find_pole_sets([r for i in poles for r in pending[i]])
-            pos = 0
-            for i in poles:
-                n = len(pending[i])
-                advance(i, sets[pos:pos + n])  # then a guard's counts, or the (sigma, u_a, u_b) of a real part
-                pos += n
+        if poles:  # then a guard's counts, or the (sigma, u_a, u_b) of a real part
+            asked = [pending[i] for i in poles]
+            answer(poles, asked, find_pole_sets([r for rs in asked for r in rs]))
             continue
         if windings:
-            answers = winding_many([job for i in windings for job in pending[i].jobs])
-            pos = 0
-            for i in windings:
-                n = len(pending[i].jobs)
-                advance(i, answers[pos:pos + n])
-                pos += n
+            asked = [pending[i].jobs for i in windings]
+            answer(windings, asked, winding_many([job for jobs in asked for job in jobs]))
             continue
         groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance)
         for i, (head, _) in pending.items():
