@@ -161,15 +161,10 @@ def physical_memory() -> float | None:
         return None
 
 
-def _cgroup_memory() -> float | None:
-    """``memory.max`` of the process's control group (v2) or ``memory.limit_in_bytes`` (v1) [bytes]."""
-    return _cgroup_file_limit()
-
-
 @functools.cache
-def _cgroup_file_limit() -> float | None:
-    """`_cgroup_memory` read once per process (two file reads per solve had been 0.15-0.25 ms of a 7 ms one-wheel
-    solve)."""
+def _cgroup_memory() -> float | None:
+    """``memory.max`` of the process's control group (v2) or ``memory.limit_in_bytes`` (v1) [bytes], read once per
+    process (two file reads per solve had been 0.15-0.25 ms of a 7 ms one-wheel solve)."""
     for path in ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"):
         try:
             with open(path, encoding="ascii") as fh:
