@@ -15,6 +15,7 @@ __all__ = [
     "check_positive",
     "check_nonnegative",
     "check_range",
+    "check_integer",
     "check_finite",
     "check_finite_array",
     "check_integer_array",
@@ -97,6 +98,24 @@ def check_range(name: str, value: Any, low: float, high: float, unit: str = "") 
     if not low <= v <= high:
         raise _errors.InputError(f"{name} must be in {low:g}..{high:g}{(' ' + unit) if unit else ''}, got {value!r}")
     return v
+
+
+def check_integer(name: str, value: Any, minimum: int = 1) -> int:
+    """`value` if it is a Python ``int`` (not a bool) of at least `minimum`, else an `InputError`.
+
+    Parameters
+    ----------
+    name : str (the field, as the user wrote it)
+    value : object
+    minimum : int (the least accepted)
+
+    Returns
+    -------
+    int
+    """
+    if not isinstance(value, int) or isinstance(value, bool) or value < minimum:
+        raise _errors.InputError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    return value
 
 
 def check_finite_array(name: str, values: Any) -> np.ndarray:

@@ -233,7 +233,7 @@ def test_found_by_fuzzing_a_time_domain_key_out_of_range_is_refused_where_the_ca
     ignores the table, but its ``--json`` echo of the case failed on the infinity (a traceback); now one line
     naming the key and its range, for every command."""
     for key, value, says in (("periods", "inf", "timedomain.periods must be an integer >= 1, got inf"),
-                             ("harmonics", "-1", "timedomain.harmonics must be an integer >= 0, got -1"),
+                             ("harmonics", "0", "timedomain.harmonics must be an integer >= 1, got 0"),
                              ("max_frequency", "inf", "timedomain.max_frequency must be a finite number > 0")):
         case = f"[timedomain]\n{key} = {value}\n".encode()
         code, _, err = fuzz.run_hostile("case file", ["run", "case.toml", "--harmonics", "3", "--json"],

@@ -17,7 +17,7 @@ from ..components.track import Track
 from ..components.wheel import Wheel
 from ..settings import SolverSettings
 from ..errors import InputError
-from ..validation import check_keys, check_positive, check_wheel_spacing
+from ..validation import check_integer, check_keys, check_positive, check_wheel_spacing
 from ._toml import read_toml
 
 __all__ = [
@@ -145,10 +145,9 @@ def timedomain_options(td: Mapping[str, Any]) -> tuple[dict[str, Any], int | Non
             TimeDomainSettings(**settings)
         except InputError as err:
             raise InputError(str(err).replace("settings.", "timedomain.", 1)) from None
-    for key, least in (("periods", 1), ("harmonics", 0)):
-        value = td.get(key)
-        if value is not None and (not isinstance(value, int) or isinstance(value, bool) or value < least):
-            raise InputError(f"timedomain.{key} must be an integer >= {least}, got {value!r}")
+    for key in ("periods", "harmonics"):  # as `fourail simulate` takes them: at least one of each
+        if td.get(key) is not None:
+            check_integer(f"timedomain.{key}", td[key])
     return settings, td.get("periods"), td.get("harmonics")
 
 

@@ -7,14 +7,10 @@ from dataclasses import dataclass, field
 
 from ..errors import SimulationError
 from ..errors import InputError
+from ..validation import check_integer
 from .model import AbsorbingLayer
 
 __all__ = ["TimeDomainSettings", "SimulationError"]
-
-
-def _positive_int(name: str, value: object, minimum: int = 1) -> None:
-    if not isinstance(value, int) or isinstance(value, bool) or value < minimum:
-        raise InputError(f"{name} must be an integer >= {minimum}, got {value!r}")
 
 
 def _number(name: str, value: object, low: float, low_inclusive: bool = False) -> None:
@@ -141,9 +137,9 @@ class TimeDomainSettings:
         return cls(**values)  # type: ignore[arg-type]
 
     def __post_init__(self) -> None:
-        _positive_int("settings.elements_per_bay", self.elements_per_bay)
+        check_integer("settings.elements_per_bay", self.elements_per_bay)
         _number("settings.max_frequency", self.max_frequency, 0.0)
-        _positive_int("settings.steps_per_period", self.steps_per_period, 4)
+        check_integer("settings.steps_per_period", self.steps_per_period, 4)
         if self.lead_in_time is not None:
             _number("settings.lead_in_time", self.lead_in_time, 0.0, low_inclusive=True)
         _number("settings.lead_in_tolerance", self.lead_in_tolerance, 0.0)
@@ -153,14 +149,14 @@ class TimeDomainSettings:
         _number("settings.ramp_fraction", self.ramp_fraction, 0.0, low_inclusive=True)
         if self.ramp_fraction > 1.0:
             raise InputError(f"settings.ramp_fraction must be in [0, 1], got {self.ramp_fraction!r}")
-        _positive_int("settings.margin_bays", self.margin_bays, 0)
+        check_integer("settings.margin_bays", self.margin_bays, 0)
         if not isinstance(self.absorbing_layer, AbsorbingLayer):
             raise InputError("settings.absorbing_layer must be an AbsorbingLayer")
         if self.record_field_from is not None:
             _number("settings.record_field_from", self.record_field_from, -math.inf)
-        _positive_int("settings.check_every", self.check_every)
+        check_integer("settings.check_every", self.check_every)
         _number("settings.energy_limit", self.energy_limit, 1.0)
         _number("settings.reflection_tolerance", self.reflection_tolerance, 0.0)
         _number("settings.layer_reflection", self.layer_reflection, 0.0, low_inclusive=True)
         _number("settings.influence_tolerance", self.influence_tolerance, 0.0, low_inclusive=True)
-        _positive_int("settings.max_steps", self.max_steps)
+        check_integer("settings.max_steps", self.max_steps)

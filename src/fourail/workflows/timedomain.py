@@ -24,6 +24,7 @@ from ..outputs import Inputs
 from ..results.crosscheck import CrossCheck
 from ..timedomain.history import Simulation
 from ..errors import InputError
+from ..validation import check_integer
 from ._case import as_case, report_to, solving_track
 
 __all__ = ["simulate", "cross_check", "viscous_track", "reported_harmonics"]
@@ -128,8 +129,8 @@ def simulate(case: Case | str | os.PathLike | None = None, *, contact: str | Non
     options = case.timedomain_options
     contact = contact or options.contact
     n = options.harmonics if harmonics is None else harmonics
-    if n is not None and (not isinstance(n, int) or isinstance(n, bool) or n < 1):
-        raise InputError(f"harmonics must be an integer >= 1, got {n!r}")
+    if n is not None:
+        check_integer("harmonics", n)
     roughness = None if case.roughness.is_smooth() else case.roughness
     say = report_to(report)
     say(f"fourail simulate: {len(case.wheels)} wheel(s) at {case.speed:g} m/s, {contact} contact, "
