@@ -262,9 +262,14 @@ def find_pole_sets(requests) -> list[np.ndarray]:
         sig.append(np.full(n, pr.sigma))
         sgn.append(np.full(n, float(br.sign)))
         grp.append(np.full(n, g))
-    with np.errstate(all="ignore"):
-        roots, groups = newton(pr0, br0, np.concatenate(seeds), np.concatenate(sig),
-                               np.concatenate(sgn), np.concatenate(grp), stacked=stacked)
+    roots, groups = [], []
+    for a, b in _seed_chunks([s.size for s in seeds]):
+        with np.errstate(all="ignore"):
+            r, g = newton(pr0, br0, np.concatenate(seeds[a:b]), np.concatenate(sig[a:b]),
+                          np.concatenate(sgn[a:b]), np.concatenate(grp[a:b]), stacked=stacked)
+        roots.append(r)
+        groups.append(g)
+    roots, groups = np.concatenate(roots), np.concatenate(groups)
     out = []
     for g, (pr, br, rng, hh, *_) in enumerate(requests):
         sel = (groups == g) & (np.abs(roots.imag) > 1e-12) & (roots.real >= rng[0]) & (roots.real < rng[1])
@@ -273,6 +278,25 @@ def find_pole_sets(requests) -> list[np.ndarray]:
         r = roots[sel]
         out.append(r[np.argsort(r.real)])
     return out
+
+
+#: Most seeds in one Newton run (whole requests; one larger request runs alone). The bay matrices of twice as
+#: many frequencies (256 B each) then stay under 4 MB, from where numpy asks the kernel for huge pages: their
+#: first touch after the allocator gave memory back was 0.24-0.27 s of system time in one run of 37 000 seeds
+#: (a pass-by's 20 blocks), against 0.07-0.09 s for all of it in runs of whole blocks.
+NEWTON_SEEDS = 4096
+
+
+def _seed_chunks(sizes: list[int]) -> list[tuple[int, int]]:
+    """Runs ``[a, b)`` of consecutive requests with at most `NEWTON_SEEDS` seeds in all (or one request)."""
+    chunks, a, total = [], 0, 0
+    for i, n in enumerate(sizes):
+        if i > a and total + n > NEWTON_SEEDS:
+            chunks.append((a, i))
+            a, total = i, 0
+        total += n
+    chunks.append((a, len(sizes)))
+    return chunks
 
 
 def count_zeros(track: Track, speed: float, sigma: float, u_lo: float, u_hi: float,
