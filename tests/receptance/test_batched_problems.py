@@ -43,6 +43,24 @@ def test_one_newton_iteration_over_several_problems_finds_each_ones_poles(law, k
         assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(a))
 
 
+def test_newton_runs_in_chunks_of_whole_requests_find_the_same_poles(monkeypatch):
+    """The seeds of many requests (the 20 blocks of a pass-by's fields) refined in runs of whole requests, at
+    most `NEWTON_SEEDS` seeds each: the same poles as in one run, to rounding (every step is element by element
+    and the merging of near roots is within a request; numpy's vector loops round the last bit by position)."""
+    from fourail.receptance import _pole_search
+
+    track = fourail.paper_track("hysteretic")
+    reqs = [(Problem(track, 33.0, n / 8), Branch(track, sign), (-20 * track.beta0, 20 * track.beta0), 0)
+            for n in range(8) for sign in (1, -1)]
+    monkeypatch.setattr(_pole_search, "NEWTON_SEEDS", 10**9)
+    whole = find_pole_sets(reqs)
+    monkeypatch.setattr(_pole_search, "NEWTON_SEEDS", 1)
+    assert len(_pole_search._seed_chunks([10] * len(reqs))) == len(reqs)
+    for a, b in zip(whole, find_pole_sets(reqs)):
+        assert a.size == b.size > 0
+        assert np.max(np.abs(a - b)) <= 1e-14 * np.max(np.abs(a))
+
+
 def test_problems_that_cannot_share_an_iteration_are_searched_apart():
     """Another sleeper spacing or damping law: each problem's search on its own, the same poles."""
     a, b = fourail.paper_track("hysteretic"), fourail.paper_track("constant")
