@@ -44,10 +44,14 @@ def check_jobs(name: str, jobs: Any) -> int:
 
 
 def _quiet_worker() -> None:
-    """A pool worker leaves Ctrl-C to the main process (which stops the pool and says how to continue)."""
+    """A pool worker leaves Ctrl-C to the main process (which stops the pool and says how to continue) and keeps
+    the memory its tasks free (`fourail.resources.keep_freed_memory`)."""
     import signal
 
+    from .resources import keep_freed_memory
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    keep_freed_memory()
 
 
 @contextmanager

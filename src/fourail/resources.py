@@ -6,7 +6,8 @@ per entry (N = 8-40, K = 100-300, M = 1-4, one BLAS thread: 0.2-3.2 GB, 0.4-17 s
 studies have their estimates here too (`estimate_history`, `estimate_passby`, `estimate_decay`,
 `estimate_growth`, `estimate_study`), each checked by `check_memory` before its arrays are made. The limit
 `memory_limit` is ``FOURAIL_MEMORY_LIMIT`` (``"8GB"``, ``"none"``) or half the memory available to the
-process.
+process. `keep_freed_memory` keeps the memory a computation frees in the process for its next arrays (the
+command line and the pool's workers call it).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from .errors import InputError
 __all__ = ["ResourceEstimate", "estimate_solve", "memory_limit", "physical_memory", "available_memory",
            "check_resources", "check_memory", "estimate_synthesis", "estimate_history", "estimate_period_samples",
            "estimate_table", "estimate_passby", "estimate_decay", "estimate_growth", "estimate_study",
-           "format_bytes", "format_duration", "BYTES_PER_BLOCK_ENTRY", "SECONDS_PER_BLOCK_ENTRY", "DEFAULT_FRACTION",
+           "format_bytes", "format_duration", "keep_freed_memory", "BYTES_PER_BLOCK_ENTRY", "SECONDS_PER_BLOCK_ENTRY", "DEFAULT_FRACTION",
            "BYTES_PER_SYNTHESIS_SAMPLE", "HISTORY_CHUNK_ENTRIES"]
 
 #: Peak bytes per entry of the ``N`` blocks of ``((2K+1) M)^2`` entries (measured 30-41, see the module notes).
@@ -187,6 +188,49 @@ def _address_space_limit() -> float | None:
     except (ValueError, OSError):
         return None
     return None if soft in (resource.RLIM_INFINITY, -1) or soft <= 0 else float(soft)
+
+
+#: glibc's ``mallopt`` parameters and the values `keep_freed_memory` sets (the largest mmap threshold glibc takes).
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+_MMAP_THRESHOLD = 32 * 2**20
+
+
+def keep_freed_memory(trim_threshold: float = 1e9) -> bool:
+    """Keep the memory freed by this process for its next arrays, up to `trim_threshold` bytes (glibc only).
+
+    The solver's temporaries (1-30 MB: receptance blocks, matrices, the frequencies of a quadrature) are
+    allocated and freed many times a solve. By default glibc maps the larger ones afresh and gives freed memory
+    back to the kernel, so their pages are faulted in again at the next use (a fault costs 2-20 us on a
+    virtual machine): the locomotive's solve (K = 50) had 2 700-5 000 faults, 15-20 % of its CPU time. With
+    allocations up to 32 MB from the heap and up to `trim_threshold` of its free top kept, the same solves had
+    none; paired in turn, 2-20 % faster. Memory stays at its peak until the process ends (what a computation
+    frees is reused by the next one). `fourail` commands and the workers of `fourail.pool.local_pool` call
+    this on start; a program that solves many cases in one process may call it too. Elsewhere than glibc (macOS,
+    Windows, musl) nothing changes.
+
+    Parameters
+    ----------
+    trim_threshold : float
+        Free memory [bytes] at the top of the heap above which it is given back to the kernel, 32 MiB to
+        ``2**31 - 1`` (the allocator's int).
+
+    Returns
+    -------
+    bool
+        Whether the allocator took both settings.
+    """
+    if isinstance(trim_threshold, bool) or not _MMAP_THRESHOLD <= trim_threshold <= 2**31 - 1:
+        raise InputError(f"trim_threshold must be in [{_MMAP_THRESHOLD}, {2**31 - 1}] bytes, got {trim_threshold!r}")
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None)
+        mallopt = libc.mallopt
+        libc.gnu_get_libc_version  # noqa: B018  (glibc's own symbol: musl has a mallopt that does nothing)
+    except (OSError, AttributeError):
+        return False
+    mallopt.argtypes, mallopt.restype = [ctypes.c_int, ctypes.c_int], ctypes.c_int
+    return bool(mallopt(_M_MMAP_THRESHOLD, _MMAP_THRESHOLD)) and bool(mallopt(_M_TRIM_THRESHOLD, int(trim_threshold)))
 
 
 def available_memory() -> float | None:

@@ -103,6 +103,10 @@ def main(argv: list[str] | None = None) -> int:
     _non_interactive_plots()
     import shlex
 
+    from ..resources import keep_freed_memory
+
+    keep_freed_memory()
+
     parser = build_parser()
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
