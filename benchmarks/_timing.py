@@ -9,9 +9,13 @@ from typing import Any, Callable
 
 
 def one_blas_thread() -> None:
-    """Limit OpenBLAS, OpenMP and MKL to one thread (call before numpy is imported)."""
+    """Limit OpenBLAS, OpenMP and MKL to one thread (call before numpy is imported) and keep freed memory in the
+    process, as `fourail` commands and pool workers do (`fourail.resources.keep_freed_memory`)."""
     for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ[name] = "1"
+    from fourail.resources import keep_freed_memory
+
+    keep_freed_memory()
 
 
 def median_time(fn: Callable[[], Any], repeat: int, warm_up: bool = True) -> tuple[float, Any]:

@@ -8,7 +8,7 @@ from typing import Any
 
 from .errors import InputError
 
-from .validation import check_keys, check_positive
+from .validation import check_integer, check_keys, check_positive
 
 __all__ = ["SolverSettings", "METHODS", "GUARD_MODES", "GUARD_SPEED", "MAX_HARMONICS"]
 
@@ -55,14 +55,13 @@ class SolverSettings:
 
     def __post_init__(self) -> None:
         K = self.harmonics
-        if not _is_int(K) or not 1 <= K <= MAX_HARMONICS:
-            raise InputError(f"solver.harmonics must be an integer in 1..{MAX_HARMONICS}, got {K!r}")
+        check_integer("solver.harmonics", K, 1, MAX_HARMONICS)
         rtol = check_positive("solver.rtol", self.rtol)
         if rtol >= 1e-2:
             raise InputError(f"solver.rtol must be < 0.01, got {self.rtol!r}")
         extra = self.extra_segments
-        if extra is not None and (not _is_int(extra) or not 2 <= extra <= 2000):
-            raise InputError(f"solver.extra_segments must be an integer in 2..2000, got {extra!r}")
+        if extra is not None:
+            check_integer("solver.extra_segments", extra, 2, 2000)
         for key, value, modes in (("method", self.method, METHODS), ("guard", self.guard, GUARD_MODES)):
             if value not in modes:
                 raise InputError(f"solver.{key} must be one of {', '.join(map(repr, modes))}, got {value!r}")
@@ -118,8 +117,3 @@ class SolverSettings:
         """
         return self.guard == "always" or (self.guard == "auto" and speed < GUARD_SPEED)
 
-
-def _is_int(value: Any) -> bool:
-    import numpy as np
-
-    return isinstance(value, (int, np.integer)) and not isinstance(value, bool)

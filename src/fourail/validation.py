@@ -100,22 +100,26 @@ def check_range(name: str, value: Any, low: float, high: float, unit: str = "") 
     return v
 
 
-def check_integer(name: str, value: Any, minimum: int = 1) -> int:
-    """`value` if it is a Python ``int`` (not a bool) of at least `minimum`, else an `InputError`.
+def check_integer(name: str, value: Any, minimum: int = 1, maximum: int | None = None) -> int:
+    """`value` as an ``int`` if it is an integer (Python or numpy, not a bool) in ``minimum..maximum``, else an
+    `InputError` naming the field and the range.
 
     Parameters
     ----------
     name : str (the field, as the user wrote it)
     value : object
     minimum : int (the least accepted)
+    maximum : int, optional (the largest accepted; None: no bound)
 
     Returns
     -------
     int
     """
-    if not isinstance(value, int) or isinstance(value, bool) or value < minimum:
-        raise _errors.InputError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return value
+    ok = isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+    if not ok or value < minimum or (maximum is not None and value > maximum):
+        accepted = f">= {minimum}" if maximum is None else f"in {minimum}..{maximum}"
+        raise _errors.InputError(f"{name} must be an integer {accepted}, got {value!r}")
+    return int(value)
 
 
 def check_finite_array(name: str, values: Any) -> np.ndarray:

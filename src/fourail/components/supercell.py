@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputError
-from ..validation import check_range
+from ..validation import check_integer, check_range
 from .damping import Damping
 from .track import SLEEPER_SPACING_RANGE, DiscreteSupport, Track
 
@@ -134,8 +134,7 @@ class Supercell:
 
     def __post_init__(self) -> None:
         S = self.bays
-        if isinstance(S, bool) or not isinstance(S, (int, np.integer)) or not 1 <= S <= MAX_BAYS:
-            raise InputError(f"track.supercell.bays must be an integer in 1..{MAX_BAYS}, got {S!r}")
+        check_integer("track.supercell.bays", S, 1, MAX_BAYS)
         if self.spacings is not None:
             sp = tuple(self.spacings)
             if len(sp) != S:

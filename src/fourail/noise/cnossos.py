@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputError
+from ..validation import check_integer
 
 __all__ = ["CNOSSOS_BANDS", "a_weighting_db", "combined_roughness_db", "sound_power_levels", "REFERENCE_POWER",
            "REFERENCE_PRESSURE"]
@@ -71,8 +72,7 @@ def sound_power_levels(transfer_db: ArrayLike, roughness_db: ArrayLike, axles: i
     if h.shape != r.shape:
         raise InputError(f"transfer functions and roughness levels must have the same bands, got {h.size} and "
                          f"{r.size}")
-    if not isinstance(axles, (int, np.integer)) or axles < 1:
-        raise InputError(f"axles must be an integer >= 1, got {axles!r}")
+    check_integer("axles", axles)
     return r + h + 10.0 * math.log10(axles)
 
 

@@ -88,7 +88,7 @@ class NoiseSetup:
     patch_half_length: float | None = None
 
     def __post_init__(self) -> None:
-        from ..validation import check_range
+        from ..validation import check_integer, check_range
 
         if not isinstance(self.radiation, Radiation):
             raise InputError(f"noise radiation must be a Radiation, got {type(self.radiation).__name__}")
@@ -100,8 +100,7 @@ class NoiseSetup:
                              "track centre)")
         if self.vehicle_length is not None:
             check_range("noise.vehicle_length", self.vehicle_length, 1.0, 1000.0, "m")
-        if not isinstance(self.vehicles, (int, np.integer)) or not 1 <= self.vehicles <= 1000:
-            raise InputError(f"noise.vehicles must be an integer in 1..1000, got {self.vehicles!r}")
+        check_integer("noise.vehicles", self.vehicles, 1, 1000)
         if self.train_length is not None:
             check_range("noise.train_length", self.train_length, 1.0, 20000.0, "m")
         check_range("noise.fmin", self.fmin, 50.0, 10000.0, "Hz (the CNOSSOS-EU bands)")

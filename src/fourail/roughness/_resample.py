@@ -8,7 +8,7 @@ import numpy as np
 
 from ..errors import InputError
 
-from ..validation import check_finite_array, check_positive
+from ..validation import check_finite_array, check_integer, check_positive
 from ._lines import default_samples
 
 __all__ = ["INTERPOLATIONS", "grid_heights", "resample_periodic"]
@@ -87,8 +87,7 @@ def grid_heights(
     z = check_finite_array("profile z", z)
     if x.shape != z.shape or x.ndim != 1:
         raise InputError("profile x and z must be 1-D of equal length")
-    if not isinstance(period_bays, (int, np.integer)) or isinstance(period_bays, bool) or period_bays < 1:
-        raise InputError(f"roughness.period_bays must be an integer >= 1, got {period_bays!r}")
+    check_integer("roughness.period_bays", period_bays)
     if x.size < 4:
         raise InputError("roughness profile needs at least 4 samples")
     P = period_bays * sleeper_spacing
@@ -98,8 +97,7 @@ def grid_heights(
     if resample and not (on_grid and n_samples is None):
         lam_min = check_positive("roughness.shortest_wavelength", shortest_wavelength, "m")
         n = default_samples(P, lam_min) if n_samples is None else n_samples
-        if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 4:
-            raise InputError(f"profile n_samples must be an integer >= 4, got {n_samples!r}")
+        check_integer("profile n_samples", n, 4)
         z = resample_periodic(x, z, P, int(n), interpolation)
     elif not on_grid:
         raise InputError(

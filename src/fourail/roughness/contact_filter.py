@@ -28,7 +28,7 @@ from numpy.typing import ArrayLike
 from ..bands import band_edges, level_db
 from ..components.hertz import contact_semi_axes
 from ..errors import InputError
-from ..validation import check_finite_array, check_positive
+from ..validation import check_finite_array, check_integer, check_positive
 from ._contact_transfer import (
     Weighting,
     _check_weighting,
@@ -99,8 +99,7 @@ def contact_filter_band_db(
     if np.any(lam <= 0):
         raise InputError("wavelength_m must be > 0 m")
     a = check_positive("half_length", half_length, "m")
-    if not isinstance(points_per_band, (int, np.integer)) or points_per_band < 1:
-        raise InputError(f"points_per_band must be an integer >= 1, got {points_per_band!r}")
+    check_integer("points_per_band", points_per_band)
     if model == "1d":
         _check_weighting(weighting)
 

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike
 from ..errors import InputDroppedWarning, issue
 from ..errors import InputError
 from ..lines import line_orders
-from ..validation import check_finite, check_finite_array, check_positive
+from ..validation import check_finite, check_finite_array, check_integer, check_positive
 from ._base import MAX_PERIOD_BAYS, WAVELENGTH_RTOL, Roughness, decompose_wavelength
 
 __all__ = [
@@ -196,8 +196,7 @@ class Profile(Roughness):
         z = check_finite_array("roughness profile z", self.z)
         if z.ndim != 1 or z.size < 4:
             raise InputError("roughness profile needs at least 4 samples")
-        if not isinstance(self.period_bays_, (int, np.integer)) or self.period_bays_ < 1:
-            raise InputError(f"roughness.period_bays must be an integer >= 1, got {self.period_bays_!r}")
+        check_integer("roughness.period_bays", self.period_bays_)
         check_positive("track.sleeper_spacing", self.sleeper_spacing, "m")
         check_positive("roughness.shortest_wavelength", self.shortest_wavelength, "m")
         object.__setattr__(self, "z", tuple(float(v) for v in z))

@@ -15,7 +15,7 @@ import numpy as np
 from ..bands import band_edges, band_name
 from ..resources import check_memory, estimate_synthesis
 from ..errors import InputError
-from ..validation import check_positive
+from ..validation import check_integer, check_positive
 from ._lines import default_samples, line_bands
 from .periodic import Profile
 from .spectrum import RoughnessSpectrum
@@ -59,8 +59,7 @@ def realise_profile(
     if not isinstance(spectrum, RoughnessSpectrum):
         raise InputError(f"spectrum must be a RoughnessSpectrum, got {type(spectrum).__name__}")
     p = check_positive("period_length", period_length, "m")
-    if not isinstance(realisations, (int, np.integer)) or isinstance(realisations, bool) or realisations < 1:
-        raise InputError(f"realisations must be an integer >= 1, got {realisations!r}")
+    check_integer("realisations", realisations)
     short, long_ = band_edges(np.asarray(spectrum.wavelength_m))
     short, long_ = np.atleast_1d(short), np.atleast_1d(long_)
     if np.any(short[:-1] < long_[1:] * (1.0 - 1e-12)):
@@ -69,8 +68,7 @@ def realise_profile(
             "their band; interpolate the spectrum onto 1/3-octave bands first"
         )
     if n_samples is not None:
-        if not isinstance(n_samples, (int, np.integer)) or isinstance(n_samples, bool) or n_samples < 4:
-            raise InputError(f"n_samples must be an integer >= 4, got {n_samples!r}")
+        check_integer("n_samples", n_samples, 4)
         if n_samples % 2:
             raise InputError(f"n_samples must be even, got {n_samples}")
     n = _synthesis_samples(p, spectrum, int(realisations), n_samples,
@@ -150,8 +148,7 @@ def spectrum_realisations(
     -------
     list of Profile
     """
-    if not isinstance(period_bays, (int, np.integer)) or isinstance(period_bays, bool) or period_bays < 1:
-        raise InputError(f"roughness.period_bays must be an integer >= 1, got {period_bays!r}")
+    check_integer("roughness.period_bays", period_bays)
     L = check_positive("track.sleeper_spacing", sleeper_spacing, "m")
     period = period_bays * L
     if (isinstance(spectrum, RoughnessSpectrum) and isinstance(realisations, (int, np.integer))

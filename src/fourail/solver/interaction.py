@@ -31,7 +31,7 @@ from ..results.interaction import Existence, InteractionResult
 from ..roughness.periodic import Roughness, Smooth
 from ..settings import SolverSettings
 from ..errors import InputError
-from ..validation import check_positive, check_wheel_spacing
+from ..validation import check_integer, check_positive, check_wheel_spacing
 from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
 
 __all__ = ["InteractionSolver", "BlockSystem", "prepare_together"]
@@ -697,8 +697,7 @@ class InteractionSolver:
         -------
         fourail.results.Existence
         """
-        if not isinstance(points, (int, np.integer)) or points < 1:
-            raise InputError(f"existence check points must be an integer >= 1, got {points!r}")
+        check_integer("existence check points", points)
         sig = np.arange(points) / points
         keys = [round(float(s), 12) for s in sig]
         missing = [k for k in keys if k not in self._blocks]

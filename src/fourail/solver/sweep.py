@@ -25,7 +25,7 @@ from ..results.sweep import CHECK_DROP, HarmonicSweep
 from ..roughness.periodic import Harmonic
 from ..settings import SolverSettings
 from ..errors import InputError
-from ..validation import check_finite, check_positive
+from ..validation import check_finite, check_integer, check_positive
 from .interaction import InteractionSolver
 
 __all__ = ["HarmonicSweep", "grid_frequencies", "sweep_frequencies", "sweep_speeds", "block_coefficients",
@@ -55,8 +55,7 @@ def grid_frequencies(speed: float, sleeper_spacing: float, frequencies: ArrayLik
     f = np.atleast_1d(np.asarray(frequencies, dtype=float))
     if f.size == 0 or not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError("sweep frequencies must be positive finite numbers [Hz]")
-    if not isinstance(max_bays, (int, np.integer)) or not (1 <= max_bays <= 64):
-        raise InputError(f"sweep max_bays must be an integer in 1..64, got {max_bays!r}")
+    check_integer("sweep max_bays", max_bays, 1, 64)
     f0 = speed / sleeper_spacing
     v = f / f0
     # nearest n/N for every N <= max_bays; the smallest N among equally near ones

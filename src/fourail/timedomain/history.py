@@ -17,6 +17,7 @@ import numpy as np
 from ..lines import single_sided
 from ..outputs import Inputs, Outputs, write_json
 from ..errors import InputError
+from ..validation import check_integer
 from .leadin import LeadIn
 
 __all__ = ["ForceComponent", "TimeDomainResult", "Simulation"]
@@ -211,8 +212,7 @@ class TimeDomainResult:
         f1 = self.fundamental_frequency if fundamental_frequency is None else fundamental_frequency
         if f1 is None or not (isinstance(f1, (int, float)) and math.isfinite(f1) and f1 > 0):
             raise InputError(f"fundamental_frequency must be a finite number > 0 Hz, got {f1!r}")
-        if not isinstance(n_harmonics, int) or n_harmonics < 0:
-            raise InputError(f"n_harmonics must be an integer >= 0, got {n_harmonics!r}")
+        n_harmonics = check_integer("n_harmonics", n_harmonics, 0)
         t = self.time[self.window]
         available = int(math.floor((t[-1] - t[0]) * f1 * (1 + 1e-9)))
         if periods is None:

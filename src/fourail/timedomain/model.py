@@ -34,6 +34,7 @@ from ..arrays import sorted_unique
 from ..components.supercell import Supercell, SupercellTrack
 from ..components.track import DiscreteSupport, Track
 from ..errors import InputError
+from ..validation import check_integer
 from .elements import (
     element_bubble_flexibility,
     element_mass,
@@ -103,8 +104,7 @@ class AbsorbingLayer:
     stiffness_damping: float = 3e-5
 
     def __post_init__(self) -> None:
-        if not isinstance(self.bays, int) or isinstance(self.bays, bool) or self.bays < 0:
-            raise InputError(f"absorbing_layer.bays must be an integer >= 0, got {self.bays!r}")
+        check_integer("absorbing_layer.bays", self.bays, 0)
         for name in ("mass_damping", "stiffness_damping"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
@@ -250,8 +250,7 @@ class TrackModel:
     ) -> None:
         support = check_track(track, undamped)
         self.cell = check_cell(cell)
-        if not isinstance(elements_per_bay, int) or elements_per_bay < 1:
-            raise InputError(f"elements_per_bay must be an integer >= 1, got {elements_per_bay!r}")
+        elements_per_bay = check_integer("elements_per_bay", elements_per_bay)
         layer = AbsorbingLayer(bays=0) if absorbing_layer is None else absorbing_layer
         if not isinstance(bays, int) or bays < max(1, 2 * layer.bays + 1):
             raise InputError(

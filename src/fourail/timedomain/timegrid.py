@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..validation import check_integer
 from .settings import TimeDomainSettings
 
 __all__ = ["TimeGrid", "roughness_period", "time_grid", "ramp", "fundamental", "fixed_lead_in", "STANDING_LEAD_IN"]
@@ -127,8 +128,7 @@ def _moving_steps(speed: float, L: float, f1: float, periods: int | None, settin
     dt = 1.0 / (f1 * steps_per_f1)
     if periods is None:
         periods = max(2, int(math.ceil(10.0 * L / speed * f1 - 1e-9)))
-    if not isinstance(periods, int) or isinstance(periods, bool) or periods < 1:
-        raise InputError(f"periods must be an integer >= 1, got {periods!r}")
+    periods = check_integer("periods", periods)
     n_window = periods * steps_per_f1
     lead = fixed_lead_in(settings)
     dt_coarse = 1.0 / (settings.steps_per_period * settings.lead_in_max_frequency)
