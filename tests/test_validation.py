@@ -8,6 +8,7 @@ import pytest
 import fourail
 from fourail.errors import InputError
 from fourail.noise.cnossos import sound_power_levels
+from fourail.noise.sound import NoiseSetup
 from fourail.roughness.spectrum import load_spectrum_preset
 from fourail.roughness.synthesis import realise_profile
 from fourail.validation import check_integer
@@ -28,9 +29,11 @@ def test_anything_else_is_refused_naming_the_field_and_range(value, minimum, max
 
 
 def test_a_bool_is_not_a_count_where_the_check_used_to_let_it_pass():
-    """`axles=True` had passed as one axle and `SolverSettings(harmonics=True)` as K = 1."""
+    """`axles=True` had passed as one axle and `NoiseSetup(vehicles=True)` as one vehicle."""
     with pytest.raises(InputError, match="axles must be an integer >= 1, got True"):
         sound_power_levels([80.0], [0.0], axles=True)
+    with pytest.raises(InputError, match=r"noise.vehicles must be an integer in 1\.\.1000, got True"):
+        NoiseSetup(vehicles=True)
     with pytest.raises(InputError, match=r"solver.harmonics must be an integer in 1\.\.\d+, got True"):
         fourail.SolverSettings(harmonics=True)
     with pytest.raises(InputError, match="realisations must be an integer >= 1, got 0"):
