@@ -17,10 +17,12 @@ from __future__ import annotations
 
 import argparse
 import time
+import warnings
 
 import fourail
 import fourail.receptance._completeness as completeness
 import fourail.receptance._residues as residues
+from fourail.errors import TruncationWarning
 
 
 def measure(kind: str, speed: float, K: int, repeat: int) -> tuple[float, float]:
@@ -69,6 +71,8 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=7)
     ap.add_argument("--K", type=int, default=50)
     args = ap.parse_args()
+    # a smooth rail: the truncation warnings about its dynamic force (1e-4 % of the load) say nothing here
+    warnings.simplefilter("ignore", TruncationWarning)
     fourail.InteractionSolver(fourail.paper_track(), fourail.paper_wheel(), 40.0, 5).solve()  # imports, caches
     for kind in ("hysteretic", "constant", "viscous", "causal"):
         for speed in (80.0, 40.0, 10.0, 1.0, 0.1):

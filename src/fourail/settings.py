@@ -42,8 +42,8 @@ class SolverSettings:
         apply.
     guard : {"auto", "always", "never"}
         The completeness guard of the residue method (an argument-principle count of the poles per zone):
-        on every block (default; 11-15 % of a one-wheel solve with hysteretic damping, 16-25 % with
-        constant or viscous damping, 13-26 % with causal damping, 53 % at 80 m/s), on none, or ``"auto"``:
+        on every block (default; 11-16 % of a one-wheel solve with hysteretic damping, 18-26 % with
+        constant or viscous damping, 15-27 % with causal damping, 53 % at 80 m/s), on none, or ``"auto"``:
         below `GUARD_SPEED` only.
     """
 

@@ -39,9 +39,10 @@ of the seeds:
   by the quadrature (`fourail.errors.ReceptanceFallbackWarning`).
 
 When it runs is `fourail.SolverSettings.guard` (by default on every block).
-It costs 11-14 % of a single-wheel solve with hysteretic damping at 1-80 m/s
-(15 % at 0.1 m/s), 16-25 % with constant or viscous damping, 13-26 % with
-causal damping (53 % at 80 m/s, where a zone is recounted; `benchmarks/guard.py`).
+It costs 11-13 % of a single-wheel solve with hysteretic damping at 1-80 m/s
+(16 % at 0.1 m/s), 18-26 % with constant or viscous damping, 15-27 % with
+causal damping (53 % at 80 m/s, where a zone is recounted; `benchmarks/guard.py
+--repeat 7`, K = 50).
 The rectangles' heights come from the quadratic's roots the pole search's
 seeds already computed (`Problem.zone_heights`).
 """
