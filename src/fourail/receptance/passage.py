@@ -459,10 +459,10 @@ def _energies(f: _Integrand, bands: np.ndarray, rtol: float, max_panels: int,
     lo_hz, hi_hz = band_edges(np.atleast_1d(band_centre(bands)))
     lo, hi = 2 * math.pi * np.asarray(lo_hz, float), 2 * math.pi * np.asarray(hi_hz, float)
     # first panels: half the interference period of the farthest wheels, 2 pi c / span (15 Kronrod nodes
-    # integrate e^{i omega span/c} over it to about 1e-12), and a sixteenth of the sleeper-passing frequency, over
+    # integrate e^{i omega span/c} over it to about 1e-12), and an eighth of the sleeper-passing frequency, over
     # which the Floquet resonances of each block recur (twice)
     span = float(np.ptp(f.a)) if f.a.size > 1 else 0.0
-    width = min(2 * math.pi * f.c / span / 2 if span > 0 else np.inf, f.b0 * f.c / 16)
+    width = min(2 * math.pi * f.c / span / 2 if span > 0 else np.inf, f.b0 * f.c / 8)
     pieces = np.maximum(2, np.ceil((hi - lo) / width)).astype(int)
     edges_lo = np.concatenate([lo[i] + (hi[i] - lo[i]) * np.arange(k) / k for i, k in enumerate(pieces)])
     edges_hi = np.concatenate([lo[i] + (hi[i] - lo[i]) * np.arange(1, k + 1) / k for i, k in enumerate(pieces)])
