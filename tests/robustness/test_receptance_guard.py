@@ -164,7 +164,7 @@ def test_a_pole_beside_a_sleeper_resonance_does_not_overflow_its_residue():
 
 def test_a_block_that_is_not_finite_falls_back_to_the_quadrature(monkeypatch):
     """Should a pole term still overflow, the block is the quadrature's, with a ReceptanceFallbackWarning."""
-    import fourail.receptance._residues as residues
+    import fourail.receptance._residue_sums as residues  # where the blocks' driver evaluates them
 
     real_residues = residues.residues
 

@@ -168,28 +168,68 @@ def _real_panels(b0: float, jobs):
 REAL_AXIS_MAX_PANELS = 20_000
 
 
-def real_parts(track, speed: float, index: np.ndarray, rtol: float, jobs) -> list:
-    """Real-axis quadrature of the jobs ``(sigma, u_a, u_b)``: per job ``(q, s, dq/2pi, X, A, (uh, fh, dh))``."""
-    b0 = track.beta0
-    sigmas = np.array([j[0] for j in jobs], dtype=float)
-    lo, hi, seg, blk = _real_panels(b0, jobs)
-    window = pole_window(track, (max(abs(int(index.min())), abs(int(index.max()))) + 3) * (b0 * speed))
-    atol = rtol * receptance_scale(track)
+def real_parts(problems: list) -> list:
+    """Real-axis quadratures of several problems ``(track, speed, index, rtol, jobs)``, the jobs ``(sigma, u_a,
+    u_b)``: per problem, per job ``(q, s, dq/2pi, X, A, (uh, fh, dh))``.
+
+    Problems of one rail, sleeper spacing, damping law and index (a batch of study points: speeds, supports,
+    tolerances) share one adaptive loop, each its own quadrature in it (`adaptive_gauss_kronrod` groups): the
+    nodes, weights and acceptance of each as alone.
+    """
+    out: list = [None] * len(problems)
+    sets: dict = {}
+    for i, (track, _, index, _, _) in enumerate(problems):
+        key = (track.rail, track.sleeper_spacing, track.damping, index.tobytes())
+        sets.setdefault(key, []).append(i)
+    for members in sets.values():
+        for i, parts in zip(members, _real_parts_together([problems[i] for i in members])):
+            out[i] = parts
+    return out
+
+
+def _real_parts_together(problems: list) -> list:
+    """`real_parts` of problems that share the rail, spacing, damping law and index: one loop, a group each."""
+    track0, _, index, _, _ = problems[0]
+    b0 = track0.beta0
+    span = max(abs(int(index.min())), abs(int(index.max()))) + 3
+    sigmas, speeds, windows, atols, owner, panels = [], [], [], [], [], []
+    tracks: list = []  # the distinct tracks (supports) and each problem's
+    which = []
+    for g, (track, speed, _, rtol, jobs) in enumerate(problems):
+        lo, hi, seg, blk = _real_panels(b0, jobs)
+        panels.append((lo, hi, seg, blk + len(sigmas)))
+        sigmas.extend(j[0] for j in jobs)
+        speeds.extend([speed] * len(jobs))
+        owner.extend([g] * len(jobs))
+        windows.append(pole_window(track, span * (b0 * speed)))
+        atols.append(rtol * receptance_scale(track))
+        if not any(track == t for t in tracks):
+            tracks.append(track)
+        which.append(next(k for k, t in enumerate(tracks) if track == t))
+    sigmas, speeds, owner = np.array(sigmas, dtype=float), np.array(speeds, dtype=float), np.array(owner)
+    windows, which = np.array(windows), np.array(which)
+    lo, hi, seg, blk = (np.concatenate([p[k] for p in panels]) for k in range(4))
+    single = len(problems) == 1
 
     def evaluate(q, tags):
         s, bn = tags
-        values = lattice_integrand(track, speed, index, sigmas[bn], s, q)
-        return values, indicator(*values, s, index, window)
+        g = owner[bn]
+        supports = None if len(tracks) == 1 else (tracks, which[g])
+        values = lattice_integrand(track0, speeds[bn] if not single else problems[0][1], index, sigmas[bn], s, q,
+                                   supports=supports)
+        return values, indicator(*values, s, index, int(windows[0]) if single else windows[g])
 
-    res = adaptive_gauss_kronrod(lo, hi, (seg, blk), evaluate, lambda half: 0.25 * atol * (2 * half / b0),
-                                 norm=_TWO_PI, max_panels=REAL_AXIS_MAX_PANELS)
-    warn_unconverged(f"the real-axis part of the residue receptances at {speed:g} m/s", res, rtol,
-                     "solver.method = \"quadrature\" evaluates the blocks without it")
+    res = adaptive_gauss_kronrod(lo, hi, (seg, blk), evaluate, lambda half: 0.25 * (2 * half / b0),
+                                 norm=_TWO_PI, max_panels=REAL_AXIS_MAX_PANELS, groups=owner[blk],
+                                 group_scale=np.array(atols))
+    for g, (_, speed, _, rtol, _) in enumerate(problems):
+        warn_unconverged(f"the real-axis part of the residue receptances at {speed:g} m/s", res, rtol,
+                         "solver.method = \"quadrature\" evaluates the blocks without it", group=g)
     (s, bn), (X, A, uh, fh, dh) = res.tags, res.values
-    out = []
-    for b in range(len(jobs)):
+    out = [[] for _ in problems]
+    for b in range(sigmas.size):
         m = bn == b
-        out.append((res.nodes[m], s[m], res.weights[m], X[m], A[m], (uh[m], fh[m], dh[m])))
+        out[owner[b]].append((res.nodes[m], s[m], res.weights[m], X[m], A[m], (uh[m], fh[m], dh[m])))
     return out
 
 

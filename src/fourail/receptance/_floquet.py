@@ -27,7 +27,7 @@ from ..components.track import DiscreteSupport, Track
 from ..errors import InputError
 from ._beam import BeamProperties
 
-__all__ = ["Branch", "Problem", "winkler_seeds"]
+__all__ = ["Branch", "Problem", "winkler_seeds", "dispersion_slope"]
 
 
 class _Arms:
@@ -261,25 +261,21 @@ class Problem:
 
     def dP_du(self, br: Branch, u, radius: float = 0.5, points: int = 4, parts: bool = False):
         """``(P, P')`` at `u`: exact ``dP/dC``, circle rule for ``dP/domega`` (4 points, 0.5 rad/s: 2e-12 relative)."""
-        om = self.omega(u)
-        C = np.cos(u * self.L)
-        z = radius * np.exp(2j * np.pi * np.arange(points) / points)
-        # the point itself and the circle in one evaluation
-        Pall, dall, d1, d2, N = br.dispersion(om[..., None] + np.concatenate([[0.0], z]), C[..., None],
-                                              parts=True)
-        P, dPdC = Pall[..., 0], dall[..., 0]
-        dPdw = np.mean(Pall[..., 1:] / z, axis=-1)
-        dP = dPdC * (-self.L * np.sin(u * self.L)) - self.c * dPdw
-        if parts:
-            return P, dP, d1[..., 0] * d2[..., 0], N[..., 0]
-        return P, dP
+        return dispersion_slope(br, self.omega(u), u, self.L, self.c, radius, points, parts)
+
 
     def seeds(self, br: Branch, zones: np.ndarray, half: int = 0) -> np.ndarray:
         """Newton seeds in `zones` (``u`` near ``n beta0``), in half plane `half` if +-1 (see `_pole_search`)."""
-        b0, L = self.b0, self.L
+        uc, extra = self.seed_points(br, zones, half)
+        return self.seeds_from_roots(br, zones, half, uc, np.stack(br.quadratic_roots(self.omega(uc) + 0j)), extra)
+
+    def seed_points(self, br: Branch, zones: np.ndarray, half: int = 0) -> tuple[np.ndarray, list]:
+        """The wavenumbers ``u_c`` [rad/m] whose frequencies give the quadratic's seeds (two per zone on the real
+        axis, complex ones near the poles of ``kappa``), and the seeds found otherwise (`seeds` in two steps: the
+        quadratic's roots at ``omega(u_c)`` between them, for several problems at once)."""
+        b0 = self.b0
         lo, hi = (zones.min() - 0.5) * b0, (zones.max() + 0.5) * b0
-        # frequencies of the quadratic: two per zone on the real axis, and complex ones near the poles of kappa
-        # (a heavily damped support puts zeros of 1 + kappa S far off the axis, out of reach of real seeds)
+        # a heavily damped support puts zeros of 1 + kappa S far off the axis, out of reach of real seeds
         uc = [np.concatenate([zones - 0.25, zones + 0.25]) * b0]
         extra = []
         for wk in br.support_poles():
@@ -292,8 +288,17 @@ class Problem:
             ys = b0 * np.array([0.5])
             ys = np.concatenate([ys, -ys]) if not half else half * ys
             uc.append(((nk[:, None] + np.array([-0.25, 0.25])[None, :]).ravel() * b0)[:, None] + 1j * ys[None, :])
-        uc = np.concatenate([a.ravel() for a in uc])
-        C = np.stack(br.quadratic_roots(self.omega(uc) + 0j))  # (2, n): both roots
+        # near omega = 0 (the zone of u = sigma beta0) the moving load on the
+        # equivalent continuously supported rail has its own poles, far from the
+        # stationary branches: EI u^4 - rho A (sigma Omega0 - u c)^2 + k_s(0)/L = 0
+        extra.append(winkler_seeds(br.EI0, br.rhoA, self._static_support() / self.L, self.sigma * self.W0, self.c,
+                                   lo - b0, hi + b0))
+        return np.concatenate([a.ravel() for a in uc]), extra
+
+    def seeds_from_roots(self, br: Branch, zones: np.ndarray, half: int, uc: np.ndarray, C: np.ndarray,
+                         extra: list) -> np.ndarray:
+        """`seeds` from `seed_points` and the quadratic's roots ``C`` ``(2, len(uc))`` at ``omega(uc)``."""
+        b0, L = self.b0, self.L
         th = np.arccos(C + 0j) / L
         if np.ndim(br.sign) == 0:  # the guard's rectangle heights: the roots' |Im| at the zones' two real points
             y = np.nan_to_num(np.max(np.abs(th[:, :2 * zones.size].imag), axis=0), nan=0.0, posinf=0.0)
@@ -305,11 +310,6 @@ class Problem:
             v = np.concatenate([th, -th])
         # shift into the zone of u_c
         seeds = [(v + np.round((uc.real - v.real) / b0) * b0).ravel()]
-        # near omega = 0 (the zone of u = sigma beta0) the moving load on the
-        # equivalent continuously supported rail has its own poles, far from the
-        # stationary branches: EI u^4 - rho A (sigma Omega0 - u c)^2 + k_s(0)/L = 0
-        extra.append(winkler_seeds(br.EI0, br.rhoA, self._static_support() / L, self.sigma * self.W0, self.c,
-                                   lo - b0, hi + b0))
         extra = np.concatenate(extra)
         if half:
             extra = extra[extra.imag * half > -0.05 * b0]
@@ -321,3 +321,23 @@ class Problem:
         sup, damping = self.track.support, self.track.damping
         kp, kb = (float(np.real(s.dynamic(0.0, damping))) for s in (sup.pad, sup.ballast))
         return kp * kb / (kp + kb)
+
+
+def dispersion_slope(br: Branch, om, u, L: float, c, radius: float = 0.5, points: int = 4, parts: bool = False):
+    """`Problem.dP_du` at frequencies `om` [rad/s] of the wavenumbers `u` [rad/m], speed `c` [m/s] (a scalar, or one
+    per point with a branch of per-point arrays for the ``points + 1`` evaluations of each, point-major: several
+    problems at once)."""
+    om, u = np.asarray(om), np.asarray(u)
+    C = np.cos(u * L)
+    z = radius * np.exp(2j * np.pi * np.arange(points) / points)
+    # the point itself and the circle in one evaluation (flat: a branch of per-point arrays matches it)
+    shape = om.shape + (points + 1,)
+    Pall, dall, d1, d2, N = (v.reshape(shape) for v in br.dispersion(
+        (om[..., None] + np.concatenate([[0.0], z])).reshape(-1), np.broadcast_to(C[..., None], shape).reshape(-1),
+        parts=True))
+    P, dPdC = Pall[..., 0], dall[..., 0]
+    dPdw = np.mean(Pall[..., 1:] / z, axis=-1)
+    dP = dPdC * (-L * np.sin(u * L)) - c * dPdw
+    if parts:
+        return P, dP, d1[..., 0] * d2[..., 0], N[..., 0]
+    return P, dP

@@ -82,7 +82,8 @@ ERROR_WEIGHTS = KRONROD_WEIGHTS - GAUSS_WEIGHTS_ON_KRONROD
 
 @dataclass(frozen=True, eq=False)
 class AdaptiveResult:
-    """Accepted nodes, weights, per-node tags and values of `adaptive_gauss_kronrod`, panel count and error sum."""
+    """Accepted nodes, weights, per-node tags and values of `adaptive_gauss_kronrod`, panel count and error sum
+    (in all, and per group: ``group_*``)."""
 
     nodes: np.ndarray
     weights: np.ndarray
@@ -91,6 +92,9 @@ class AdaptiveResult:
     panels: int
     error: float
     converged: bool
+    group_panels: np.ndarray | None = None
+    group_error: np.ndarray | None = None
+    group_converged: np.ndarray | None = None
 
 
 def adaptive_gauss_kronrod(
@@ -102,41 +106,54 @@ def adaptive_gauss_kronrod(
     *,
     norm: float = 1.0,
     max_panels: int,
+    groups: np.ndarray | None = None,
+    group_scale: np.ndarray | None = None,
 ) -> AdaptiveResult:
-    """Globally adaptive Gauss-Kronrod (7, 15) quadrature of many panels ``[lo, hi]`` at once (see the module)."""
+    """Globally adaptive Gauss-Kronrod (7, 15) quadrature of many panels ``[lo, hi]`` at once (see the module).
+
+    `groups` (an int ``0..G-1`` per initial panel): the panels of each group are a quadrature of their own that
+    shares the evaluations with the others (acceptance, the global test, the panel budget and convergence per
+    group, as if run alone); `group_scale` ``(G,)`` multiplies group ``g``'s tolerance.
+    """
     acc_x, acc_w, acc_t, acc_v = [], [], [], []
-    err_total = 0.0
-    n_panels = 0
-    converged = True
     n = KRONROD_NODES.size
+    grp = np.zeros(lo.size, dtype=int) if groups is None else np.asarray(groups, dtype=int)
+    G = int(grp.max(initial=-1)) + 1
+    scale = np.ones(G) if group_scale is None else np.asarray(group_scale, dtype=float)
+    err_total = np.zeros(G)
+    n_panels = np.zeros(G, dtype=int)
+    converged = np.ones(G, dtype=bool)
     # the error the per-panel rule allows over the whole range: met by the sum of the estimates, the panels
     # still pending are accepted once the refinement has grown well past the start (a noisy integrand)
-    first, whole = lo.size, float(np.sum(tolerance(0.5 * (hi - lo))))
-    budget, sized = min(max_panels, _GROWTH * first + 10_000), False
+    first = np.bincount(grp, minlength=G)
+    whole = np.bincount(grp, weights=tolerance(0.5 * (hi - lo)) * scale[grp], minlength=G)
+    budget, sized = np.minimum(max_panels, _GROWTH * first + 10_000), np.zeros(G, dtype=bool)
     while lo.size:
         half = 0.5 * (hi - lo)
         mid = 0.5 * (hi + lo)
         x = (mid[:, None] + half[:, None] * KRONROD_NODES[None, :]).ravel()
         node_tags = tuple(np.repeat(t, n) for t in tags)
         values, indicator = evaluate(x, node_tags)
-        if lo.size > 4 * first and not sized:
+        pending = np.bincount(grp, minlength=G)
+        grown = pending > 4 * first
+        if np.any(grown & ~sized):
             # grown well past the start: also what the kept values of a quarter of the memory limit allow
-            sized = True
             per_panel = n * sum(v.nbytes for v in values) / max(x.size, 1)
             held = 0.25 * memory_limit() / max(per_panel, 1.0)
             if math.isfinite(held):
-                budget = min(budget, max(n_panels + 2 * lo.size, int(held)))
+                now = grown & ~sized
+                budget[now] = np.minimum(budget[now], np.maximum(n_panels[now] + 2 * pending[now], int(held)))
+            sized |= grown
         ind = indicator.reshape(lo.size, n, -1)
         err = np.max(np.abs(np.einsum("pnk,n->pk", ind, ERROR_WEIGHTS)), axis=1) * half / norm
-        good = err <= tolerance(half)
-        if lo.size > 4 * first and err_total + float(np.sum(err)) <= whole:
-            good[:] = True
-        give_up = n_panels + 2 * lo.size > budget
-        if give_up and not np.all(good):
-            converged = False
-        ok = good | give_up
-        n_panels += int(np.count_nonzero(ok))
-        err_total += float(np.sum(err[ok]))
+        good = err <= tolerance(half) * scale[grp]
+        loose = grown & (err_total + np.bincount(grp, weights=err, minlength=G) <= whole)
+        good |= loose[grp]
+        stop = n_panels + 2 * pending > budget
+        converged &= ~(stop & (np.bincount(grp, weights=~good, minlength=G) > 0))
+        ok = good | stop[grp]
+        n_panels += np.bincount(grp[ok], minlength=G)
+        err_total += np.bincount(grp[ok], weights=err[ok], minlength=G)
         okn = np.repeat(ok, n)
         acc_x.append(x[okn])
         acc_t.append(tuple(t[okn] for t in node_tags))
@@ -145,14 +162,18 @@ def adaptive_gauss_kronrod(
         bad = ~ok
         lo, hi = np.concatenate([lo[bad], mid[bad]]), np.concatenate([mid[bad], hi[bad]])
         tags = tuple(np.concatenate([t[bad], t[bad]]) for t in tags)
+        grp = np.concatenate([grp[bad], grp[bad]])
     return AdaptiveResult(
         nodes=np.concatenate(acc_x),
         weights=np.concatenate(acc_w),
         tags=tuple(np.concatenate([a[i] for a in acc_t]) for i in range(len(tags))),
         values=tuple(np.concatenate([a[i] for a in acc_v]) for i in range(len(acc_v[0]))),
-        panels=n_panels,
-        error=err_total,
-        converged=converged,
+        panels=int(n_panels.sum()),
+        error=float(err_total.sum()),
+        converged=bool(converged.all()),
+        group_panels=n_panels,
+        group_error=err_total,
+        group_converged=converged,
     )
 
 
@@ -160,12 +181,17 @@ def adaptive_gauss_kronrod(
 #: as many at their default tolerances; a noisy integrand halves its panels without end.
 _GROWTH = 100
 def warn_unconverged(what: str, res: AdaptiveResult, rtol: float,
-                     advice: str = "raise solver.rtol (1e-8 is the default)") -> None:
-    """A `TruncationWarning` when the adaptive quadrature of `what` stopped at its panel budget (the result is
-    kept: its estimated error is said)."""
-    if not res.converged:
-        issue(f"{what}: the wavenumber quadrature stopped at its panel budget ({res.panels} panels) short of "
-              f"its tolerance {rtol:g} (error estimate {res.error:.3g} m/N; the integrand is too noisy or too steep "
+                     advice: str = "raise solver.rtol (1e-8 is the default)", group: int | None = None) -> None:
+    """A `TruncationWarning` when the adaptive quadrature of `what` (of its `group`, if given) stopped at its panel
+    budget (the result is kept: its estimated error is said)."""
+    if group is None:
+        converged, panels, error = res.converged, res.panels, res.error
+    else:
+        converged = bool(res.group_converged[group])
+        panels, error = int(res.group_panels[group]), float(res.group_error[group])
+    if not converged:
+        issue(f"{what}: the wavenumber quadrature stopped at its panel budget ({panels} panels) short of "
+              f"its tolerance {rtol:g} (error estimate {error:.3g} m/N; the integrand is too noisy or too steep "
               f"for it here): {advice}", TruncationWarning, stacklevel=4)
 
 

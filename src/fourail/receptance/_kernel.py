@@ -117,11 +117,25 @@ def _home_column(index: np.ndarray, s: np.ndarray) -> np.ndarray:
     return np.where(index[u] == s, u, -1)
 
 
-def lattice_integrand(track: Track, speed: float, index: np.ndarray, sigma, s: np.ndarray, q: np.ndarray):
-    """Integrand ``(X, A, uh, fh, dh)`` at nodes ``(s, q)``: ``w a``, ``a`` per column, home column regularised."""
+def lattice_integrand(track: Track, speed, index: np.ndarray, sigma, s: np.ndarray, q: np.ndarray,
+                      supports: tuple | None = None):
+    """Integrand ``(X, A, uh, fh, dh)`` at nodes ``(s, q)``: ``w a``, ``a`` per column, home column regularised.
+
+    `speed` [m/s] and `sigma` are scalars or one per node; `supports` ``(tracks, which)``: node ``i`` on the
+    supports of ``tracks[which[i]]`` (tracks with the rail, spacing and damping law of `track`).
+    """
     om = (s + sigma) * (track.beta0 * speed) - q * speed
     bp = BeamProperties(track, om)
-    kappa = track.support_stiffness(om) / track.sleeper_spacing
+    if supports is None:
+        ks = track.support_stiffness(om)
+    else:
+        tracks, which = supports
+        ks = np.empty(om.shape, dtype=complex)
+        for k, other in enumerate(tracks):
+            sel = which == k
+            if sel.any():
+                ks[sel] = other.support_stiffness(om[sel])
+    kappa = ks / track.sleeper_spacing
     n = index[None, :] - s[:, None]
     beta = q[:, None] + n * track.beta0
     bp2 = bp.with_arrays(om[:, None], bp.EI[:, None], bp.GA[:, None])
@@ -142,20 +156,25 @@ def lattice_integrand(track: Track, speed: float, index: np.ndarray, sigma, s: n
     return X, A, uh, fh, dh
 
 
-def indicator(X, A, uh, fh, dh, s: np.ndarray, index: np.ndarray, window: int) -> np.ndarray:
-    """Refinement functions: ``w a_n^2 + a_n`` and ``w a_n a_{n+1}`` for the columns within `window` of home."""
+def indicator(X, A, uh, fh, dh, s: np.ndarray, index: np.ndarray, window) -> np.ndarray:
+    """Refinement functions: ``w a_n^2 + a_n`` and ``w a_n a_{n+1}`` for the columns within `window` of home
+    (one for all nodes, or one per node: zeros beyond a node's own, out to the largest)."""
     U = A.shape[1]
-    rel = np.arange(-window, window + 1)
+    per_node = np.ndim(window) > 0
+    wmax = int(np.max(window)) if per_node else int(window)
+    rel = np.arange(-wmax, wmax + 1)
     centre = np.searchsorted(index, s)  # position of k = s (or where it would be)
     cols = centre[:, None] + rel[None, :]
     valid = (cols >= 0) & (cols < U)
+    if per_node:
+        valid &= np.abs(rel)[None, :] <= np.asarray(window)[:, None]
     cols = np.clip(cols, 0, U - 1)
     Xg = np.take_along_axis(X, cols, axis=1)
     Ag = np.take_along_axis(A, cols, axis=1)
     I1 = Xg * Ag + Ag
     I2 = Xg[:, :-1] * Ag[:, 1:]
     has = np.nonzero(uh >= 0)[0]
-    w0 = window
+    w0 = wmax
     I1[has, w0] = dh[has]
     # a_{h-1} w a_h and w a_h a_{h+1}
     I2[has, w0] = fh[has] * Ag[has, w0 + 1]

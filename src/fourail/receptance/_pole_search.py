@@ -249,11 +249,15 @@ def find_pole_sets(requests) -> list[np.ndarray]:
     pr0, br0 = requests[0][0], requests[0][1]
     b0 = pr0.b0
     seeds, sig, sgn, grp = [], [], [], []
+    with np.errstate(all="ignore"):
+        made = None if stacked is None else _stacked_seeds(requests, stacked)
     for g, (pr, br, rng, hh, *_) in enumerate(requests):
         if not rng[1] > rng[0]:
             # an empty range (e.g. the far branch of a block whose index range
             # lies wholly on one side of omega = 0, above ~27 c/L): no poles
             seeds.append(np.zeros(0, complex))
+        elif made is not None:
+            seeds.append(made[g])
         else:
             zones = np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
             with np.errstate(all="ignore"):
@@ -297,6 +301,31 @@ def _seed_chunks(sizes: list[int]) -> list[tuple[int, int]]:
         total += n
     chunks.append((a, len(sizes)))
     return chunks
+
+
+def _stacked_seeds(requests, stacked: Stacked) -> list:
+    """`Problem.seeds` of every request with a range, the quadratic's roots of all in one evaluation (each point
+    with its problem's branch: the same arithmetic, element by element)."""
+    b0 = requests[0][0].b0
+    parts, uc, grp = {}, [], []
+    for g, (pr, br, rng, hh, *_) in enumerate(requests):
+        if rng[1] > rng[0]:
+            zones = np.arange(math.floor(rng[0] / b0) - 1, math.ceil(rng[1] / b0) + 2)
+            points, extra = pr.seed_points(br, zones, hh)
+            parts[g] = (zones, points, extra)
+            uc.append(pr.omega(points) + 0j)
+            grp.append(np.full(points.size, g))
+    if not parts:
+        return [None] * len(requests)
+    g = np.concatenate(grp)
+    C = np.stack(stacked.branch(g).quadratic_roots(np.concatenate(uc)))
+    out: list = [None] * len(requests)
+    pos = 0
+    for k, (zones, points, extra) in parts.items():
+        pr, br, _, hh, *_ = requests[k]
+        out[k] = pr.seeds_from_roots(br, zones, hh, points, C[:, pos:pos + points.size], extra)
+        pos += points.size
+    return out
 
 
 def count_zeros(track: Track, speed: float, sigma: float, u_lo: float, u_hi: float,

@@ -18,21 +18,26 @@ import numpy as np
 
 from ._beam import receptance
 from ._contour import real_contribution, real_contribution_contracted, real_contribution_row_contracted
-from ._floquet import Branch, Problem
+from ._floquet import Branch, Problem, dispersion_slope
 from ._kernel import BlockSpec
 
-__all__ = ["residues", "free_rail_columns", "HalfPlane", "half_planes", "RowMirror", "row_mirror", "block_sum",
-           "contracted_sum", "row_contracted_nodes", "progression_runs"]
+__all__ = ["residues", "free_rail_columns", "NodeRequest", "node_values", "column_jobs", "HalfPlane", "half_planes",
+           "RowMirror", "row_mirror", "block_sum", "contracted_sum", "row_contracted_nodes", "progression_runs"]
 
 
 def residues(pr: Problem, br: Branch, up: np.ndarray, steps: bool = False):
     """``Res_{u_p} w`` [rad/m] at the Floquet poles `up`, ``w = -(N/L)(C1 - C)(C2 - C)/P``; with `steps` also the
     Newton step ``|P/P'|`` at each pole relative to ``1 + |u|`` (how well it is located, from the same
     evaluation; inf where not finite)."""
-    P, dP, dd, N = pr.dP_du(br, up, parts=True)
+    return _residues_from(pr.dP_du(br, up, parts=True), up, pr.L, steps)
+
+
+def _residues_from(slope: tuple, up: np.ndarray, L: float, steps: bool):
+    """`residues` from the dispersion function's ``(P, P', (C1 - C)(C2 - C), N)`` at the poles."""
+    P, dP, dd, N = slope
     # dd and dP both grow like cos(u L)^2: far from the real axis (|Im u| L ~ 350, poles next to a
     # sleeper-resonance pole of kappa at creeping speeds) their product with N overflows, their ratio does not
-    res = -(N / pr.L) * (dd / dP)
+    res = -(N / L) * (dd / dP)
     if not steps:
         return res
     with np.errstate(all="ignore"):
@@ -50,16 +55,87 @@ def free_rail_columns(pr: Problem, br: Branch, u: np.ndarray, index: np.ndarray)
 
 def _w(pr: Problem, br: Branch, u: np.ndarray) -> np.ndarray:
     """``w = -kappa/(1 + kappa S)`` at complex `u` (the leg nodes)."""
-    om = pr.omega(u)
+    return _w_at(br, pr.omega(u), u, pr.L)
+
+
+def _w_at(br: Branch, om: np.ndarray, u: np.ndarray, L: float) -> np.ndarray:
+    """`_w` at the frequencies `om` of the nodes `u` (a branch of per-node arrays: several problems at once)."""
     with np.errstate(all="ignore"):
-        C = np.cos(u * pr.L)
+        C = np.cos(u * L)
         A1, A2, C1, C2 = br.lattice(om)
         S = A1 / (C1 - C) + A2 / (C2 - C)
     N, Ds = br.support(om)
-    kappa = N / (Ds * pr.L)
+    kappa = N / (Ds * L)
     # far from the real axis cos uL overflows and S vanishes exponentially
-    S = np.where(np.abs(np.imag(u)) * pr.L > 600.0, 0.0, S)
+    S = np.where(np.abs(np.imag(u)) * L > 600.0, 0.0, S)
     return -kappa / (1.0 + kappa * S)
+
+
+class NodeRequest:
+    """What a block asks of `_residues._run_steps` (a generator stage), answered in order by `node_values`: per
+    job ``("residues", problem, branch, poles)`` the residues and Newton steps (`residues`), or ``("columns",
+    problem, branch, nodes, index, leg)`` the free-rail columns (`free_rail_columns`) and, for leg nodes, ``w``
+    (None for poles)."""
+
+    def __init__(self, jobs: list) -> None:
+        self.jobs = jobs
+
+
+def node_values(jobs: list) -> list:
+    """The answers to `NodeRequest` jobs: the jobs of several problems that can share one evaluation (`Stacked`:
+    one sleeper spacing, rail theory and damping law; the columns of one index) in one per kind, element by
+    element the arithmetic of each alone; the others one by one."""
+    from ._pole_search import Stacked
+
+    out: list = [None] * len(jobs)
+    sets: dict = {}
+    for i, job in enumerate(jobs):
+        pr, br = job[1], job[2]
+        key = (job[0], pr.L, br.timoshenko, br.kind, job[4].tobytes() if job[0] == "columns" else None)
+        sets.setdefault(key, []).append(i)
+    for members in sets.values():
+        pairs = [(jobs[i][1], jobs[i][2]) for i in members]
+        if len({(id(pr.track), pr.c) for pr, _ in pairs}) < 2 or not Stacked.compatible(pairs):
+            for i in members:
+                out[i] = _node_value(jobs[i])
+            continue
+        stacked = Stacked([pr for pr, _ in pairs], [br for _, br in pairs])
+        u = [jobs[i][3] for i in members]
+        sizes = [v.size for v in u]
+        g = np.repeat(np.arange(len(members)), sizes)
+        cuts = np.cumsum(sizes)[:-1]  # each job's nodes, contiguous
+        u = np.concatenate(u)
+        om = stacked.sigma[g] * stacked.W0[g] - u * stacked.c[g]  # Problem.omega, node by node
+        if jobs[members[0]][0] == "residues":
+            with np.errstate(all="ignore"):
+                slope = dispersion_slope(stacked.branch(np.repeat(g, 5)), om, u, stacked.L, stacked.c[g], parts=True)
+            values = _residues_from(slope, u, stacked.L, True)
+            parts = list(zip(np.split(values[0], cuts), np.split(values[1], cuts)))
+        else:
+            index = jobs[members[0]][4]
+            br = stacked.branch(g)
+            bp = br.beam(om)
+            bp.omega, bp.EI, bp.GA = om[:, None], bp.EI[:, None], bp.GA[:, None]
+            bp.rhoA, bp.rhoI = np.asarray(bp.rhoA)[:, None], np.asarray(bp.rhoI)[:, None]
+            with np.errstate(all="ignore"):
+                Y = receptance(bp, u[:, None] + index[None, :] * pairs[0][0].b0)
+            leg = np.repeat([jobs[i][5] for i in members], [jobs[i][3].size for i in members])
+            w = np.zeros(u.size, dtype=complex)
+            if leg.any():
+                w[leg] = _w_at(stacked.branch(g[leg]), om[leg], u[leg], stacked.L)
+            parts = [(y, v if jobs[i][5] else None)
+                     for i, y, v in zip(members, np.split(Y, cuts), np.split(w, cuts))]
+        for i, part in zip(members, parts):
+            out[i] = part
+    return out
+
+
+def _node_value(job: tuple):
+    """One `NodeRequest` job alone."""
+    if job[0] == "residues":
+        return residues(job[1], job[2], job[3], steps=True)
+    _, pr, br, u, index, leg = job
+    return free_rail_columns(pr, br, u, index), (_w(pr, br, u) if leg else None)
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,20 +151,31 @@ class HalfPlane:
     ramps: dict = field(default_factory=dict, compare=False, repr=False)
 
 
-def half_planes(pr: Problem, spec: BlockSpec, pieces: list, needed: list, u_lo: float, u_hi: float):
-    """`HalfPlane` (or None) per needed half plane, and the outermost zones' pole-term bounds (truncation estimate)."""
+def column_jobs(pr: Problem, spec: BlockSpec, pieces: list, needed: list) -> list:
+    """The `NodeRequest` jobs of `half_planes`: one per piece of a needed half plane with nodes."""
+    return [("columns", pr, p[2], p[0], spec.index, p[4] == "leg") for p in pieces if p[3] in needed and p[0].size]
+
+
+def half_planes(pr: Problem, spec: BlockSpec, pieces: list, needed: list, u_lo: float, u_hi: float,
+                values: list | None = None):
+    """`HalfPlane` (or None) per needed half plane, and the outermost zones' pole-term bounds (truncation estimate);
+    `values`: the answers to `column_jobs` (else computed here)."""
     b0 = pr.b0
     halves = {}
     tail_terms = []
+    if values is None:
+        values = [_node_value(job) for job in column_jobs(pr, spec, pieces, needed)]
+    found = iter(values)
+    answer = {id(p): next(found) for p in pieces if p[3] in needed and p[0].size}
     for h in needed:
         sel = [p for p in pieces if p[3] == h and p[0].size]
         if not sel:
             halves[h] = None
             continue
         u = np.concatenate([p[0] for p in sel])
-        Y = np.concatenate([free_rail_columns(pr, p[2], p[0], spec.index) for p in sel])
+        Y = np.concatenate([answer[id(p)][0] for p in sel])
         # pole terms: wts; leg terms: wts * w (and the free-rail term wts on the diagonal)
-        wpole = np.concatenate([p[1] * _w(pr, p[2], p[0]) if p[4] == "leg" else p[1] for p in sel])
+        wpole = np.concatenate([p[1] * answer[id(p)][1] if p[4] == "leg" else p[1] for p in sel])
         wfree = np.concatenate([p[1] if p[4] == "leg" else np.zeros(p[0].size, complex) for p in sel])
         halves[h] = HalfPlane(u, Y, wpole, wfree, bool(np.any(wfree != 0)))
         pole = np.concatenate([np.full(p[0].size, p[4] == "pole") for p in sel])

@@ -57,7 +57,8 @@ from ._contour import free_poles, interpolate_grid, leg_position, legs, real_gri
 from ._floquet import Branch, Problem
 from ._kernel import BlockSpec
 from ._pole_search import count_zeros, find_pole_sets, floquet_poles, unique
-from ._residue_sums import block_sum, contracted_sum, half_planes, residues, row_contracted_nodes, row_mirror
+from ._residue_sums import (NodeRequest, block_sum, column_jobs, contracted_sum, half_planes, node_values,
+                           row_contracted_nodes, row_mirror)
 
 __all__ = ["evaluate_blocks", "PreparedBlock", "ResidueInfo", "floquet_poles", "count_zeros", "TRUNCATION_RTOL"]
 
@@ -132,8 +133,8 @@ def evaluate_blocks(specs: list[BlockSpec], extra_segments: int | None, rtol: fl
 
 def _run_steps(gens: list) -> list:
     """Drive `_block_steps` generators, each stage of all of them at once: the pole searches (a list of
-    requests), the guards' first counts (`WindingRequest`), then the real-axis quadratures (hysteretic and
-    causal), one per problem."""
+    requests), the guards' first counts (`WindingRequest`), the residues and free-rail columns (`NodeRequest`),
+    then the real-axis quadratures (hysteretic and causal), one loop for all problems."""
     out: list = [None] * len(gens)
     pending: dict = {}
 
@@ -155,6 +156,7 @@ def _run_steps(gens: list) -> list:
     while pending:
         poles = [i for i, r in pending.items() if isinstance(r, list)]
         windings = [i for i, r in pending.items() if isinstance(r, WindingRequest)]
+        nodes = [i for i, r in pending.items() if isinstance(r, NodeRequest)]
         if poles:  # then a guard's counts, or the (sigma, u_a, u_b) of a real part
             asked = [pending[i] for i in poles]
             answer(poles, asked, find_pole_sets([r for rs in asked for r in rs]))
@@ -163,16 +165,19 @@ def _run_steps(gens: list) -> list:
             asked = [pending[i].jobs for i in windings]
             answer(windings, asked, winding_many([job for jobs in asked for job in jobs]))
             continue
-        groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance)
+        if nodes:
+            asked = [pending[i].jobs for i in nodes]
+            answer(nodes, asked, node_values([job for jobs in asked for job in jobs]))
+            continue
+        groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance), all in one loop
         for i, (head, _) in pending.items():
             track, speed, index, rtol = head
             groups.setdefault((id(track), speed, index.tobytes(), rtol), []).append(i)
-        for members in groups.values():
-            parts = real_parts(*pending[members[0]][0], [pending[i][1] for i in members])
-            for i, part in zip(members, parts):
-                advance(i, part)
-                if i in pending:  # pragma: no cover - the real part is the last stage
-                    raise RuntimeError("residue block asked for a stage after its real-axis part")
+        members = list(groups.values())
+        parts = real_parts([(*pending[m[0]][0], [pending[i][1] for i in m]) for m in members])
+        for m, part in zip(members, parts):
+            for i, piece in zip(m, part):
+                advance(i, piece)  # then its free-rail columns (`NodeRequest`)
     return out
 
 
@@ -213,7 +218,7 @@ def _analytic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, need
     circle = _viscous_cluster(pr, br, needed)
     if circle is not None:  # its poles are summed by the circle, not one by one
         up = up[np.abs(up - circle[0]) >= circle[1]]
-    res, step = residues(pr, br, up, steps=True)
+    ((res, step),) = yield NodeRequest([("residues", pr, br, up)])
     complete &= not guard or _located(up, step, needed)
     pieces = _pole_pieces(up, res, br, needed)
     if circle is not None:
@@ -311,10 +316,13 @@ def _hysteretic_steps(pr: Problem, spec: BlockSpec, u_lo: float, u_hi: float, ne
     checked, complete = yield from _checked_branches(pr, br_p, br_m, left, right, (u_lo, ua), (ub, u_hi), needed,
                                                      guard)
     pieces, n_poles = [], 0
+    sides = []
     for sign, br, found, up, u_leg in ((1, br_p, left, checked[0], ua), (-1, br_m, right, checked[1], ub)):
         # the poles on the far side of a leaning leg (between it and the vertical) are not in its closure
-        up = up[sign * (u_leg - up.real) - lean * np.abs(up.imag) > 0.0] if lean else up
-        res, step = residues(pr, br, up, steps=True)
+        sides.append((sign, br, found, up[sign * (u_leg - up.real) - lean * np.abs(up.imag) > 0.0] if lean else up,
+                      u_leg))
+    located = yield NodeRequest([("residues", pr, br, up) for _, br, _, up, _ in sides])
+    for (sign, br, found, up, u_leg), (res, step) in zip(sides, located):
         complete &= not guard or _located(up, step, needed)
         n_poles += up.size
         for h in needed:
@@ -475,7 +483,8 @@ def _block_steps(spec: BlockSpec, extra_segments: int | None, rtol: float, retur
         real = yield ((spec.track, spec.speed, spec.index, rtol), job)
     if not complete:
         return (None, None), 0.0, zones  # evaluated by the quadrature (`evaluate_blocks`)
-    halves, tail_terms = half_planes(pr, spec, pieces, needed, u_lo, u_hi)
+    columns = yield NodeRequest(column_jobs(pr, spec, pieces, needed))
+    halves, tail_terms = half_planes(pr, spec, pieces, needed, u_lo, u_hi, columns)
     mirror = row_mirror(spec)
     if prepared:  # contracted (`spec.weights` given): the sums are made later, at any offsets
         block = PreparedBlock(spec, {h: halves[h] for h in needed}, real)

@@ -155,8 +155,11 @@ PASSBY_LINE = ("- The pass-by's wheel sums and study points in batches (`tests/t
                ' of every wheel and block at the exact offsets, one offset per call: within 1e-12 of the peak (measured '
                '1e-15, four axles on soft pads), and within 1e-11 of the wheel-by-wheel runs; the pass-by against the '
                'time-domain model (`tests/track_response/test_passby_timedomain.py`, above) unchanged. Points prepared '
-               "together (one Newton iteration and one set of guard contours for all): poles within 1e-12 of each problem's "
-               'own (measured 1.8e-16), four damping laws, speed and pad-stiffness chains; forces within 1e-12 of the '
+               "together (one Newton iteration, one set of guard contours, one evaluation of the seeds, residues and "
+               'free-rail columns and one adaptive real-axis loop for all): poles within 1e-12 of each problem\'s own '
+               '(measured 1.8e-16), seeds, residues and columns within 1e-13 (1e-11 for the causal law\'s residues), '
+               'the real-axis nodes and weights identical, four damping laws, speed and pad-stiffness chains; the grouped '
+               'quadrature\'s groups as each alone (acceptance, budget, convergence); forces within 1e-12 of the '
                "largest dynamic component of each point's own solve (measured 1.2e-14), one wheel and the locomotive. These "
                'are checks of the same quantity by the same method; the independent one for the pass-by remains the '
                'time-domain model.')
