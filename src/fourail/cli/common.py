@@ -126,6 +126,8 @@ def progress(message: str) -> None:
 
 #: Help text of the case argument of the commands.
 CASE_HELP = "TOML case file, or a .json/.csv output of fourail that carries one"
+
+
 def out_help(files: dict[str, str]) -> str:
     """The ``--out`` help text of a command writing `files` (suffix -> primary file name)."""
     names = ", ".join(files.values())
