@@ -24,7 +24,7 @@ __all__ = ["ResourceEstimate", "estimate_solve", "memory_limit", "physical_memor
            "check_resources", "check_memory", "estimate_synthesis", "estimate_history", "estimate_period_samples",
            "estimate_table", "estimate_passby", "estimate_decay", "estimate_growth", "estimate_study",
            "format_bytes", "format_duration", "keep_freed_memory", "BYTES_PER_BLOCK_ENTRY", "SECONDS_PER_BLOCK_ENTRY", "DEFAULT_FRACTION",
-           "BYTES_PER_SYNTHESIS_SAMPLE", "HISTORY_CHUNK_ENTRIES"]
+           "BYTES_PER_SYNTHESIS_SAMPLE", "HISTORY_CHUNK_ENTRIES", "SECONDS_PER_MOVING_FREQUENCY"]
 
 #: Peak bytes per entry of the ``N`` blocks of ``((2K+1) M)^2`` entries (measured 30-41, see the module notes).
 BYTES_PER_BLOCK_ENTRY = 48.0
@@ -32,6 +32,9 @@ BYTES_PER_BLOCK_ENTRY = 48.0
 BYTES_SOLVE_BASE = 120e6
 #: Seconds per block entry (measured 0.15-0.3 us, order of magnitude only).
 SECONDS_PER_BLOCK_ENTRY = 3e-7
+#: Seconds per frequency of moving-load receptances (the paper track at 40 m/s, one BLAS thread: measured 16-34
+#: ms; order of magnitude only, for the status line of ``fourail receptance --speed``).
+SECONDS_PER_MOVING_FREQUENCY = 0.025
 #: Default limit: this fraction of the memory available to the process (`available_memory`).
 DEFAULT_FRACTION = 0.5
 #: Peak bytes per sample and realisation of a random roughness synthesis (measured, see the module notes).

@@ -156,6 +156,18 @@ def test_receptance_moving_json(capsys):
     np.testing.assert_allclose(r, ref, rtol=1e-12, atol=0)
 
 
+def test_moving_receptance_says_how_long_it_will_take(tmp_path, capsys):
+    """The status line of a moving-load grid gives its expected time (about 25 ms a frequency): 400 points
+    are about 10 s before the first is computed."""
+    from fourail.resources import SECONDS_PER_MOVING_FREQUENCY, format_duration
+
+    code, _, err = run_cli(capsys, "receptance", "--speed", "40", "--frequencies", "100,200", "--out",
+                           str(tmp_path / "r"))
+    assert code == 0
+    assert f"for 2 frequencies (about {format_duration(2 * SECONDS_PER_MOVING_FREQUENCY)}) ..." in err
+    assert format_duration(400 * SECONDS_PER_MOVING_FREQUENCY) == "10 s"
+
+
 def test_receptance_plot_and_table(tmp_path, capsys):
     png = tmp_path / "fig3.png"
     code, out, _ = run_cli(capsys, "receptance", "--fmin", "50", "--fmax", "3000", "--points", "40", "--plot", str(png))

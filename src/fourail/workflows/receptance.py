@@ -12,6 +12,7 @@ from ..io.case import Case
 from ..outputs import Inputs
 from ..results.receptance import Receptances
 from ..errors import InputError
+from ..resources import SECONDS_PER_MOVING_FREQUENCY, format_duration
 from ..validation import check_finite_array
 from ._case import as_case, report_to
 
@@ -69,7 +70,8 @@ def compute_receptance(case: Case | str | os.PathLike | None, frequencies: Seque
     if positions is not None:
         raise InputError("--positions applies to stationary receptances; with --speed use --offset")
     orders = np.atleast_1d(np.asarray(orders, dtype=int))
-    report_to(report)(f"moving-load receptances at {speed:g} m/s for {f.size} frequencies ...")
+    took = format_duration(SECONDS_PER_MOVING_FREQUENCY * f.size)
+    report_to(report)(f"moving-load receptances at {speed:g} m/s for {f.size} frequencies (about {took}) ...")
     moving = case.layout_track
     r = moving_receptance(moving, speed, 2 * math.pi * f, orders, offset, case.solver)
     return Receptances(f, r, speed=float(speed), orders=orders, offset=float(offset), inputs=Inputs.of(case),
