@@ -54,3 +54,24 @@ def test_keep_freed_memory_says_whether_the_allocator_took_it():
 def test_a_trim_threshold_out_of_range_is_refused_naming_it(value):
     with pytest.raises(InputError, match=r"trim_threshold must be in \[33554432, 2147483647\] bytes"):
         keep_freed_memory(value)
+
+
+def test_the_commands_and_the_pool_workers_keep_freed_memory(monkeypatch, capsys):
+    """`fourail` commands and the workers of `fourail.pool.local_pool` call it on start (the library does not:
+    the allocator is the program's)."""
+    import signal
+
+    import fourail.resources as resources
+    from fourail.cli import main
+    from fourail.pool import _quiet_worker
+
+    calls = []
+    monkeypatch.setattr(resources, "keep_freed_memory", lambda *a: calls.append("called") or True)
+    assert main(["run", "--json"]) == 0
+    assert calls == ["called"]
+    previous = signal.getsignal(signal.SIGINT)
+    try:
+        _quiet_worker()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert calls == ["called", "called"]
