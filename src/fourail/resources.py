@@ -23,8 +23,8 @@ from .errors import InputError
 __all__ = ["ResourceEstimate", "estimate_solve", "memory_limit", "physical_memory", "available_memory",
            "check_resources", "check_memory", "estimate_synthesis", "estimate_history", "estimate_period_samples",
            "estimate_table", "estimate_passby", "estimate_decay", "estimate_growth", "estimate_study",
-           "format_bytes", "format_duration", "keep_freed_memory", "BYTES_PER_BLOCK_ENTRY", "SECONDS_PER_BLOCK_ENTRY", "DEFAULT_FRACTION",
-           "BYTES_PER_SYNTHESIS_SAMPLE", "HISTORY_CHUNK_ENTRIES", "SECONDS_PER_MOVING_FREQUENCY"]
+           "format_bytes", "format_duration", "keep_freed_memory", "BYTES_PER_BLOCK_ENTRY", "SECONDS_PER_BLOCK_ENTRY",
+           "DEFAULT_FRACTION", "BYTES_PER_SYNTHESIS_SAMPLE", "HISTORY_CHUNK_ENTRIES", "SECONDS_PER_MOVING_FREQUENCY"]
 
 #: Peak bytes per entry of the ``N`` blocks of ``((2K+1) M)^2`` entries (measured 30-41, see the module notes).
 BYTES_PER_BLOCK_ENTRY = 48.0
@@ -204,7 +204,7 @@ def keep_freed_memory(trim_threshold: float = 1e9) -> bool:
     The solver's temporaries (1-30 MB: receptance blocks, matrices, the frequencies of a quadrature) are
     allocated and freed many times a solve. By default glibc maps the larger ones afresh and gives freed memory
     back to the kernel, so their pages are faulted in again at the next use (a fault costs 2-20 us on a
-    virtual machine): the locomotive's solve (K = 50) had 2 700-5 000 faults, 15-20 % of its CPU time. With
+    virtual machine): the locomotive's solve (K = 50) had 2 700-6 000 faults, 12-25 % of its CPU time. With
     allocations up to 32 MB from the heap and up to `trim_threshold` of its free top kept, the same solves had
     none; paired in turn, 2-20 % faster. Memory stays at its peak until the process ends (what a computation
     frees is reused by the next one). `fourail` commands and the workers of `fourail.pool.local_pool` call
@@ -229,7 +229,7 @@ def keep_freed_memory(trim_threshold: float = 1e9) -> bool:
 
         libc = ctypes.CDLL(None)
         mallopt = libc.mallopt
-        libc.gnu_get_libc_version  # noqa: B018  (glibc's own symbol: musl has a mallopt that does nothing)
+        libc.gnu_get_libc_version  # noqa: B018  (glibc's own symbol: the parameters below are glibc's)
     except (OSError, AttributeError):
         return False
     mallopt.argtypes, mallopt.restype = [ctypes.c_int, ctypes.c_int], ctypes.c_int
