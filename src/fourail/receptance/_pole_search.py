@@ -287,7 +287,7 @@ def find_pole_sets(requests) -> list[np.ndarray]:
 #: Most seeds in one Newton run (whole requests; one larger request runs alone). The bay matrices of twice as
 #: many frequencies (256 B each) then stay under 4 MB, from where numpy asks the kernel for huge pages: their
 #: first touch after the allocator gave memory back was 0.24-0.27 s of system time in one run of 37 000 seeds
-#: (a pass-by's 20 blocks), against 0.07-0.09 s for all of it in runs of whole blocks.
+#: (a pass-by's 20 blocks), where the whole Newton takes 0.07-0.09 s in runs of whole blocks.
 NEWTON_SEEDS = 4096
 
 
