@@ -84,8 +84,8 @@ def main() -> None:
 
 
 def _used(run):
-    """``(result, user s, sys s, minor page faults)`` of `run()` in this process (`resource.getrusage`: the
-    allocator maps large arrays afresh, and their page faults are sys time, a tenth or more of a batch here)."""
+    """``(result, user s, sys s, minor page faults)`` of `run()` in this process (`resource.getrusage`: page
+    faults of memory the allocator maps afresh are sys time; with freed memory kept, as here, there are few)."""
     r0 = resource.getrusage(resource.RUSAGE_SELF)
     out = run()
     r1 = resource.getrusage(resource.RUSAGE_SELF)

@@ -145,8 +145,8 @@ def _run_steps(gens: list) -> list:
             out[i] = stop.value
             pending.pop(i, None)
 
-    def answer(members: list, asked: list, answers: list) -> None:  # each member its share, in order
-        pos = 0
+    def answer(members: list, asked: list, solve) -> None:  # all members' jobs in one call, each its share
+        answers, pos = solve([job for jobs in asked for job in jobs]), 0
         for i, jobs in zip(members, asked):
             advance(i, answers[pos:pos + len(jobs)])
             pos += len(jobs)
@@ -158,16 +158,13 @@ def _run_steps(gens: list) -> list:
         windings = [i for i, r in pending.items() if isinstance(r, WindingRequest)]
         nodes = [i for i, r in pending.items() if isinstance(r, NodeRequest)]
         if poles:  # then a guard's counts, or the (sigma, u_a, u_b) of a real part
-            asked = [pending[i] for i in poles]
-            answer(poles, asked, find_pole_sets([r for rs in asked for r in rs]))
+            answer(poles, [pending[i] for i in poles], find_pole_sets)
             continue
         if windings:
-            asked = [pending[i].jobs for i in windings]
-            answer(windings, asked, winding_many([job for jobs in asked for job in jobs]))
+            answer(windings, [pending[i].jobs for i in windings], winding_many)
             continue
         if nodes:
-            asked = [pending[i].jobs for i in nodes]
-            answer(nodes, asked, node_values([job for jobs in asked for job in jobs]))
+            answer(nodes, [pending[i].jobs for i in nodes], node_values)
             continue
         groups: dict = {}  # one real-axis quadrature per problem (track, speed, index, tolerance), all in one loop
         for i, (head, _) in pending.items():
