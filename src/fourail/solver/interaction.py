@@ -32,6 +32,7 @@ from ..roughness.periodic import Roughness, Smooth
 from ..settings import SolverSettings
 from ..errors import InputError
 from ..validation import check_integer, check_positive, check_wheel_spacing
+from ._conjugate import RealForm, partners, real_form
 from .checks import default_reduced_harmonics, regularity_summary, truncation_summary
 
 __all__ = ["InteractionSolver", "BlockSystem", "prepare_together"]
@@ -76,36 +77,59 @@ class _Block:
     row0: np.ndarray | None  # r^{lj}_{m}(m Omega0) for k = 0 (mean rail displacement), shape (M, M, 2K+1)
     lu: tuple | None = None  # LU factorisation, made when the block is solved a third time
     solves: int = 0
+    real: Any = None  # its `RealForm` (False where it has none), made on the first solve
 
     def public(self) -> BlockSystem:
         return BlockSystem(sigma=self.sigma, matrix=_read_only(self.matrix), orders=_read_only(self.keep))
 
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """``A^-1 rhs``; LU factors kept from the third solve on (one or two solves spare importing scipy.linalg)."""
-        self.solves += 1
-        if self.lu is None and self.solves <= 2:
-            return np.linalg.solve(self.matrix, rhs)
-        from scipy import linalg
+    def real_form(self) -> RealForm | None:
+        """The real form of a conjugate-symmetric block (``sigma = 0``, real time responses), else None."""
+        if self.real is None:
+            M = self.matrix.shape[0] // self.keep.size
+            self.real = real_form(self.matrix, partners(self.keep, self.sigma, M), self.keep) or False
+        return self.real or None
 
-        if self.lu is None:
-            self.lu = linalg.lu_factor(self.matrix, check_finite=False)
-        return linalg.lu_solve(self.lu, rhs, check_finite=False)
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        """``A^-1 rhs`` (in real form where the block has one); LU factors kept from the third solve on (one or two
+        solves spare importing scipy.linalg)."""
+        self.solves += 1
+        rf = self.real_form()
+        A, b = (self.matrix, rhs) if rf is None else (rf.matrix, rf.rhs(rhs))
+        if self.lu is None and self.solves <= 2:
+            x = np.linalg.solve(A, b)
+        else:
+            from scipy import linalg
+
+            if self.lu is None:
+                self.lu = linalg.lu_factor(A, check_finite=False)
+            x = linalg.lu_solve(self.lu, b, check_finite=False)
+        return x if rf is None else rf.solution(x)
 
     def solve_split(self, rhs: np.ndarray, inner: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(A^-1 rhs, A11^-1 rhs_1)`` with ``A11`` the rows and columns `inner`: one factorisation of ``A11`` and
-        one of its Schur complement ``S = A22 - A21 A11^-1 A12``, in place of factorising ``A`` and ``A11``."""
+        """``(A^-1 rhs, A11^-1 rhs_1)`` with ``A11`` the rows and columns `inner` (closed under the order
+        reflection where the block has a real form): `_split` of the complex or the real system."""
         self.solves += 1
-        A = self.matrix
-        mask = np.ones(A.shape[0], dtype=bool)
-        mask[inner] = False
-        outer = np.flatnonzero(mask)  # (not np.setdiff1d: its np.unique imports numpy.ma)
-        A12, A21 = A[np.ix_(inner, outer)], A[np.ix_(outer, inner)]
-        both = np.linalg.solve(A[np.ix_(inner, inner)], np.concatenate([A12, rhs[inner]], axis=1))
-        Y, y1 = both[:, :outer.size], both[:, outer.size:]
-        x2 = np.linalg.solve(A[np.ix_(outer, outer)] - A21 @ Y, rhs[outer] - A21 @ y1)
-        x = np.empty_like(rhs)
-        x[inner], x[outer] = y1 - Y @ x2, x2
-        return x, y1
+        rf = self.real_form()
+        if rf is None:
+            return _split(self.matrix, rhs, inner)
+        pairs, rows = rf.indices(inner)
+        x, y1 = _split(rf.matrix, rf.rhs(rhs), rows)
+        return rf.solution(x), rf.solution(y1, pairs, inner)
+
+
+def _split(A: np.ndarray, rhs: np.ndarray, inner: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(A^-1 rhs, A11^-1 rhs_1)``: one factorisation of ``A11`` and one of its Schur complement ``S = A22 -
+    A21 A11^-1 A12``, in place of factorising ``A`` and ``A11``."""
+    mask = np.ones(A.shape[0], dtype=bool)
+    mask[inner] = False
+    outer = np.flatnonzero(mask)  # (not np.setdiff1d: its np.unique imports numpy.ma)
+    A12, A21 = A[np.ix_(inner, outer)], A[np.ix_(outer, inner)]
+    both = np.linalg.solve(A[np.ix_(inner, inner)], np.concatenate([A12, rhs[inner]], axis=1))
+    Y, y1 = both[:, :outer.size], both[:, outer.size:]
+    x2 = np.linalg.solve(A[np.ix_(outer, outer)] - A21 @ Y, rhs[outer] - A21 @ y1)
+    x = np.empty_like(rhs)
+    x[inner], x[outer] = y1 - Y @ x2, x2
+    return x, y1
 
 
 def assemble_matrix(C: np.ndarray, diagonal: np.ndarray, keep: np.ndarray, harmonics: int) -> np.ndarray:
