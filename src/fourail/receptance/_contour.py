@@ -252,9 +252,12 @@ def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
         V = A[hn][:, ri][None] * fh[hn][None, :, None] * wn[:, hn][:, :, None]  # (D, H, R)
         same = rows[None, :] == s[hn][:, None]
         V = np.where(same[None], dh[hn][None, :, None] * wn[:, hn][:, :, None], V)
-        M = np.zeros((hn.size, cols.size))
-        M[np.arange(hn.size), jh] = 1.0
-        E += np.swapaxes(V, 1, 2) @ M
+        # each node adds to its home column: the nodes of one column summed (a 0/1 matrix product was a
+        # complex GEMM of (D R) x H x C)
+        order = np.argsort(jh, kind="stable")
+        js = jh[order]
+        first = np.flatnonzero(np.concatenate([[True], js[1:] != js[:-1]]))
+        E[:, :, js[first]] += np.swapaxes(np.add.reduceat(V[:, order], first, axis=1), 1, 2)
     E *= rho[:, ri][:, :, None]
     ii, jj = np.nonzero(rows[:, None] == cols[None, :])
     E[:, ii, jj] += free[:, ci[jj]] * rho[:, ci[jj]]
