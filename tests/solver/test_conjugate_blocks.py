@@ -62,6 +62,10 @@ def test_split_in_real_form_gives_the_full_and_the_inner_solutions():
     for _ in range(3):  # the third solve on keeps the real LU factors
         assert np.max(np.abs(blk.solve(b) - np.linalg.solve(A, b))) <= 1e-13 * scale
     assert blk.lu is not None and blk.lu[0].dtype == float
+    odd = inner[1:]  # one unknown without its mirror: the complex system's split
+    assert blk.real_form().indices(odd) is None
+    x, y1 = blk.solve_split(b, odd)
+    assert np.max(np.abs(y1 - np.linalg.solve(A[np.ix_(odd, odd)], b[odd]))) <= 1e-13 * scale
 
 
 def test_a_matrix_that_is_not_conjugate_symmetric_has_no_real_form():

@@ -56,11 +56,14 @@ class RealForm:
         x[q] = np.conj(z1) + 1j * np.conj(z2)
         return x if at is None else x[at]
 
-    def indices(self, inner: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The pairs whose unknowns are in `inner` (closed under ``J``) and their rows and columns here."""
+    def indices(self, inner: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """The pairs whose unknowns are in `inner` and their rows and columns here; None unless `inner` is
+        closed under ``J`` (a sub-system of whole pairs)."""
         member = np.zeros(self.matrix.shape[0], dtype=bool)
         member[inner] = True
         pairs = np.flatnonzero(member[self.p])
+        if not (np.all(member[self.q[pairs]]) and 2 * pairs.size == np.count_nonzero(member) == len(inner)):
+            return None
         return pairs, np.concatenate([pairs, pairs + self.p.size])
 
 

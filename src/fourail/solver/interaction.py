@@ -106,13 +106,14 @@ class _Block:
         return x if rf is None else rf.solution(x)
 
     def solve_split(self, rhs: np.ndarray, inner: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(A^-1 rhs, A11^-1 rhs_1)`` with ``A11`` the rows and columns `inner` (closed under the order
-        reflection where the block has a real form): `_split` of the complex or the real system."""
+        """``(A^-1 rhs, A11^-1 rhs_1)`` with ``A11`` the rows and columns `inner`: `_split` of the real system
+        where the block has a real form and `inner` is closed under the order reflection, else of the complex."""
         self.solves += 1
         rf = self.real_form()
-        if rf is None:
+        sub = None if rf is None else rf.indices(inner)
+        if sub is None:
             return _split(self.matrix, rhs, inner)
-        pairs, rows = rf.indices(inner)
+        pairs, rows = sub
         x, y1 = _split(rf.matrix, rf.rhs(rhs), rows)
         return rf.solution(x), rf.solution(y1, pairs, inner)
 
