@@ -194,21 +194,26 @@ def pole_window(track: Track, omega_max: float, beta0: float | None = None) -> i
     return int(math.ceil(b / (track.beta0 if beta0 is None else beta0))) + 3
 
 
-def _tail_integrals(B: float, d: float, nmax: int) -> np.ndarray:
-    """``J_n = int_B^inf exp(i beta d) beta^-n dbeta`` for n = 1..nmax (B > 0)."""
-    J = np.zeros(nmax + 1, dtype=complex)
-    if d == 0.0:
-        for n in range(2, nmax + 1):
-            J[n] = B ** (1 - n) / (n - 1)
-        return J
-    from scipy.special import sici
+def _tail_integrals(B: float, d, nmax: int) -> np.ndarray:
+    """``J_n = int_B^inf exp(i beta d) beta^-n dbeta`` for n = 1..nmax (B > 0), shape ``(nmax + 1,) + shape(d)``."""
+    d = np.asarray(d, dtype=float)
+    flat = d.reshape(-1)
+    J = np.zeros((nmax + 1, flat.size), dtype=complex)
+    for n in range(2, nmax + 1):  # d = 0 (J_1 diverges there and is not used)
+        J[n] = B ** (1 - n) / (n - 1)
+    nz = np.flatnonzero(flat != 0.0)
+    if nz.size:
+        from scipy.special import sici
 
-    si, ci = sici(B * abs(d))
-    J[1] = -ci + 1j * math.copysign(1.0, d) * (0.5 * math.pi - si)
-    e = np.exp(1j * B * d)
-    for n in range(2, nmax + 1):
-        J[n] = e * B ** (1 - n) / (n - 1) + 1j * d / (n - 1) * J[n - 1]
-    return J
+        dn = flat[nz]
+        si, ci = sici(B * np.abs(dn))
+        Jn = np.zeros((nmax + 1, nz.size), dtype=complex)
+        Jn[1] = -ci + 1j * np.copysign(1.0, dn) * (0.5 * math.pi - si)
+        e = np.exp(1j * B * dn)
+        for n in range(2, nmax + 1):
+            Jn[n] = e * B ** (1 - n) / (n - 1) + 1j * dn / (n - 1) * Jn[n - 1]
+        J[:, nz] = Jn
+    return J.reshape((nmax + 1,) + d.shape)
 
 
 def _tail_nodes(n: int = 16, octaves: int = 48) -> tuple[np.ndarray, np.ndarray]:
@@ -236,8 +241,8 @@ def _viscous_tail(track: Track, speed: float, Omega: float, B: float, sign: floa
     return complex(np.sum(wq * receptance(bp, beta) * B / t**2))
 
 
-def _expanded_tail(track: Track, speed: float, Omega: float, B: float, sign: float, d: float) -> complex:
-    """``int H e^{i beta d} dbeta`` over ``sign*beta > B`` by the large-``|beta|`` expansion."""
+def _expanded_tail(track: Track, speed: float, Omega: float, B: float, sign: float, d):
+    """``int H e^{i beta d} dbeta`` over ``sign*beta > B`` by the large-``|beta|`` expansion (`d` scalar or array)."""
     rail = track.rail
     rhoA, c = rail.density * rail.area, speed
     cuts = [B]
@@ -263,14 +268,25 @@ def _expanded_tail(track: Track, speed: float, Omega: float, B: float, sign: flo
     return total
 
 
-def free_rail_tail(track: Track, speed: float, Omega: float, beta_lo: float, beta_hi: float, d: float) -> complex:
-    """``(1/2pi) int H(beta, Omega - beta c) e^{i beta d} dbeta`` over ``beta > beta_hi`` and ``beta < beta_lo``."""
+def free_rail_tail(track: Track, speed: float, Omega: float, beta_lo: float, beta_hi: float, d):
+    """``(1/2pi) int H(beta, Omega - beta c) e^{i beta d} dbeta`` over ``beta > beta_hi`` and ``beta < beta_lo``
+    (complex; an array for an array of offsets `d` [m])."""
     # moduli that vary with omega along the tail (viscous, causal): numerically at d = 0
-    viscous = track.damping.kind in ("viscous", "causal") and d == 0.0
-    total = 0.0 + 0.0j
+    numeric = track.damping.kind in ("viscous", "causal")
+    if np.ndim(d) == 0:
+        total = 0.0 + 0.0j
+        for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
+            if numeric and d == 0.0:
+                total += _viscous_tail(track, speed, Omega, B, sign)
+            else:
+                total += complex(_expanded_tail(track, speed, Omega, B, sign, d))
+        return total / (2.0 * math.pi)
+    d = np.asarray(d, dtype=float)
+    at0 = (d == 0.0) if numeric else np.zeros(d.shape, dtype=bool)
+    total = np.zeros(d.shape, dtype=complex)
     for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
-        if viscous:
-            total += _viscous_tail(track, speed, Omega, B, sign)
-        else:
-            total += _expanded_tail(track, speed, Omega, B, sign, d)
+        if not at0.all():
+            total[~at0] += _expanded_tail(track, speed, Omega, B, sign, d[~at0])
+        if at0.any():
+            total[at0] += _viscous_tail(track, speed, Omega, B, sign)
     return total / (2.0 * math.pi)

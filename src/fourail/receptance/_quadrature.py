@@ -24,7 +24,7 @@ from ._kernel import (
     receptance_scale,
 )
 
-__all__ = ["QuadratureInfo", "quadrature_block", "fallback_segments", "FALLBACK_SEGMENTS"]
+__all__ = ["QuadratureInfo", "quadrature_block", "QuadratureFields", "fallback_segments", "FALLBACK_SEGMENTS"]
 
 #: Extra segments of the quadrature that replaces a block failing the completeness guard (the coupled remainder
 #: depends on the frequency, not the speed: 3.5e-10 of max|r| at 1800 Hz, ``docs/theory.md`` Section 3.1).
@@ -153,6 +153,102 @@ def quadrature_block(spec: BlockSpec, *, rtol: float = 1e-8, extra_segments: int
     info = QuadratureInfo(panels=res.panels, nodes=int(res.nodes.size), segments=smax - smin + 1,
                           error_estimate=res.error, converged=res.converged)
     return out, info
+
+
+#: Offsets per step of `QuadratureFields.at` (its phase weights are offsets x nodes)
+_FIELD_OFFSETS = 256
+
+
+class QuadratureFields:
+    """`quadrature_block` of one block integrated once and contracted with weights at any offsets, the block
+    never formed (the quadrature's nodes do not depend on the offsets).
+
+    Parameters
+    ----------
+    spec : BlockSpec (its offsets are not used)
+    rtol, extra_segments, max_panels : As `quadrature_block`.
+    """
+
+    def __init__(self, spec: BlockSpec, rtol: float = 1e-8, extra_segments: int = 24,
+                 max_panels: int = 200_000) -> None:
+        self.spec = spec
+        self.smin = int(spec.index.min()) - extra_segments
+        self.smax = int(spec.index.max()) + extra_segments
+        self.res = _integrate(spec, self.smin, self.smax, rtol, max_panels)
+        warn_unconverged(f"moving-load receptances at {spec.speed:g} m/s, sigma = {spec.sigma:.6g}", self.res, rtol)
+        X, A, uh, fh, dh = self.res.values
+        self.home, self.home_col, _ = _home_groups(spec, self.res.tags[0], uh)
+        self.v0 = None
+        if self.home.size:  # as in `_assemble`
+            hn = self.home
+            v0 = A[hn] * fh[hn][:, None]
+            v0[np.arange(hn.size), uh[hn]] = dh[hn]
+            self.v0 = v0[:, spec.ri]
+
+    def at(self, offsets: np.ndarray, weights: np.ndarray, row_weights: np.ndarray | None = None) -> np.ndarray:
+        """The block's fields at `offsets` [m].
+
+        Parameters
+        ----------
+        offsets : numpy.ndarray (offsets ``d`` [m])
+        weights : numpy.ndarray (complex ``(len(cols), q)``)
+        row_weights : numpy.ndarray, optional
+            Complex ``(len(rows), X)``: the rows are summed ``sum_i row_weights[i, x] exp(-i rows[i] beta0 d)``,
+            so that the index phases of the rows cancel.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``sum_j E[d, i, j] weights[j, :]`` ``(len(offsets), len(rows), q)`` [m], or with `row_weights` the
+            rows contracted too, ``(len(offsets), X, q)``.
+        """
+        spec, res, smin, smax = self.spec, self.res, self.smin, self.smax
+        track, c, sigma, b0 = spec.track, spec.speed, spec.sigma, spec.track.beta0
+        rows, cols, ri, ci = spec.rows, spec.cols, spec.ri, spec.ci
+        offsets = np.atleast_1d(np.asarray(offsets, dtype=float))
+        w = np.asarray(weights, dtype=complex)
+        q, wt, (s,) = res.nodes, res.weights, res.tags
+        X, A = res.values[:2]
+        hn, hcol, v0 = self.home, self.home_col, self.v0
+        ii, jj = np.nonzero(rows[:, None] == cols[None, :])  # the diagonal pairs (row i and column j of one index)
+        Aw = A[:, ci] @ w  # (P, q)
+        u = q - s * b0
+        tails = np.stack([free_rail_tail(track, c, (cols[j] + sigma) * spec.Omega0, (cols[j] - smax - 0.5) * b0,
+                                         (cols[j] - smin + 0.5) * b0, offsets) for j in jj]) if jj.size else None
+        nq = w.shape[1]
+        if row_weights is not None:
+            rw = np.asarray(row_weights, dtype=complex)
+            nx = rw.shape[1]
+            node = (X[:, ri] @ rw)[:, :, None] * Aw[:, None, :]  # (P, X, q)
+            if hn.size:
+                node[hn] += (v0 @ rw)[:, :, None] * w[hcol][:, None, :]
+            if ii.size:
+                pair = (rw[ii][:, :, None] * w[jj][:, None, :]).reshape(ii.size, -1)
+                node += (A[:, ci[jj]] @ pair).reshape(node.shape)
+            node = node.reshape(q.size, -1)
+            out = np.empty((offsets.size, nx, nq), dtype=complex)
+            for lo in range(0, offsets.size, _FIELD_OFFSETS):
+                d = offsets[lo:lo + _FIELD_OFFSETS]
+                out[lo:lo + d.size] = (phase_weights(u, wt, d) @ node).reshape(d.size, nx, nq)
+            if ii.size:
+                ph = np.exp(-1j * np.multiply.outer(rows[ii] * b0, offsets))  # (pairs, D)
+                out += np.einsum("nd,nx,nq->dxq", tails * ph, rw[ii], w[jj])
+            return out
+        out = np.empty((offsets.size, rows.size, nq), dtype=complex)
+        Xr = X[:, ri]
+        for lo in range(0, offsets.size, _FIELD_OFFSETS):
+            d = offsets[lo:lo + _FIELD_OFFSETS]
+            wn = phase_weights(u, wt, d)  # (D, P)
+            part = np.stack([(wn * Aw[:, k]) @ Xr for k in range(nq)], axis=2)  # (D, R, q)
+            if hn.size:
+                part += np.stack([(wn[:, hn] * w[hcol, k]) @ v0 for k in range(nq)], axis=2)
+            if ii.size:
+                part[:, ii, :] += (wn @ A[:, ci[jj]])[:, :, None] * w[jj][None]
+            rho = np.exp(1j * np.multiply.outer(d, rows * b0))  # (D, R)
+            out[lo:lo + d.size] = part * rho[:, :, None]
+        if ii.size:
+            out[:, ii, :] += tails.T[:, :, None] * w[jj][None]
+        return out
 
 
 def fallback_segments(speed: float, extra_segments: int | None) -> int:

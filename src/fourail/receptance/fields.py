@@ -19,11 +19,11 @@ from ..components.track import Track
 from ..errors import ReceptanceFallbackWarning, issue
 from ..settings import SolverSettings
 from ..errors import InputError
-from ._quadrature import fallback_segments
+from ._quadrature import QuadratureFields, fallback_segments
 from ._contour import OVERSAMPLE, STENCIL, interpolate_grid, real_band, real_grid
 from ._residue_sums import progression_runs
 from ._residues import evaluate_blocks
-from .moving import block_method, block_spec, receptance_block
+from .moving import block_method, block_spec
 
 __all__ = ["quasi_receptance_fields", "prepare_fields", "PreparedFields", "RealGrid", "pole_runs"]
 
@@ -280,10 +280,8 @@ def prepare_fields(
         raise InputError(f"row_weights must have shape (len(sigmas), len(rows), X) = ({sigmas.size}, {rk.size}, X), "
                          f"got {rw.shape}")
     if method == "quadrature":
-        def quadrature(sel, d):
-            return _quadrature_fields(track, speed, sigmas[sel], rk, cols, d, w[sel], None if rw is None else rw[sel],
-                                      rtol, extra_segments)
-        return PreparedFields([None] * sigmas.size, quadrature)
+        return PreparedFields([None] * sigmas.size, _quadrature_fields(track, speed, sigmas, rk, cols, w, rw, rtol,
+                                                                       extra_segments))
     d = np.atleast_1d(np.asarray(offsets, dtype=float))
     signs = sorted_unique(np.where(d >= 0, 0.0, -1.0)) if d.size else np.zeros(1)
     specs = [dataclasses.replace(block_spec(track, speed, sg, rows, cols, signs), weights=w[i],
@@ -304,21 +302,20 @@ def prepare_fields(
               "Floquet poles found do not pass the completeness guard; computed by the wavenumber quadrature "
               "instead (slower, same quantity)", ReceptanceFallbackWarning, stacklevel=3)
 
-    def fallback(sel, d):
-        return _quadrature_fields(track, speed, sigmas[sel], rk, cols, d, w[sel], None if rw is None else rw[sel],
-                                  1e-10, fallback_segments(speed, extra_segments))
-    return PreparedFields(blocks, fallback)
+    return PreparedFields(blocks, _quadrature_fields(track, speed, sigmas, rk, cols, w, rw, 1e-10,
+                                                     fallback_segments(speed, extra_segments)))
 
 
 def _quadrature_fields(track: Track, speed: float, sigmas: np.ndarray, rk: np.ndarray, cols: np.ndarray,
-                       offsets: ArrayLike, w: np.ndarray, rw: np.ndarray | None, rtol: float,
-                       extra_segments: int | None) -> list[np.ndarray]:
-    """The fields of `quasi_receptance_fields` from the quadrature's blocks."""
+                       w: np.ndarray, rw: np.ndarray | None, rtol: float, extra_segments: int | None):
+    """``fields(indices, offsets)``: the fields of `quasi_receptance_fields` of those ``sigma`` by the quadrature,
+    each block integrated on its first call and contracted at its nodes (blocks never formed)."""
     segments = 24 if extra_segments is None else extra_segments
-    blocks = [receptance_block(track, speed, sg, rk, cols, offsets, rtol=rtol, extra_segments=segments)
-              for sg in sigmas]
-    out = [E @ w[i] for i, E in enumerate(blocks)]
-    if rw is None:
-        return out
-    ph = np.exp(-1j * np.multiply.outer(np.atleast_1d(np.asarray(offsets, dtype=float)), rk * track.beta0))
-    return [np.einsum("diq,ix->dxq", F * ph[:, :, None], rw[i]) for i, F in enumerate(out)]
+    made: dict = {}
+
+    def fields(sel, offsets) -> list[np.ndarray]:
+        for i in sel:
+            if i not in made:
+                made[i] = QuadratureFields(block_spec(track, speed, sigmas[i], rk, cols, 0.0), rtol, segments)
+        return [made[i].at(offsets, w[i], None if rw is None else rw[i]) for i in sel]
+    return fields
