@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fourail.arrays import run_phases, sorted_unique
+from fourail.arrays import run_phases, sorted_groups, sorted_unique
 
 
 def test_run_phases_equal_the_exponentials():
@@ -28,3 +28,14 @@ def test_sorted_unique_equals_numpy_unique():
         np.testing.assert_array_equal(got, u)
         np.testing.assert_array_equal(got[back], x.ravel())
         np.testing.assert_array_equal(sorted_unique(x), u)
+
+
+def test_sorted_groups_sum_as_add_at():
+    keys = np.array([5, 2, 5, 9, 2, 2, 7])
+    values = np.arange(keys.size * 3, dtype=float).reshape(keys.size, 3)
+    order, distinct, starts = sorted_groups(keys)
+    ref = np.zeros((10, 3))
+    np.add.at(ref, keys, values)
+    assert distinct.tolist() == [2, 5, 7, 9]
+    assert np.array_equal(np.add.reduceat(values[order], starts, axis=0), ref[distinct])
+    assert [a.size for a in sorted_groups(np.zeros(0, int))] == [0, 0, 0]

@@ -36,6 +36,27 @@ def sorted_unique(values: ArrayLike, return_inverse: bool = False):
     return srt[new], inv
 
 
+def sorted_groups(keys: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The runs of equal `keys` once sorted, for sums per key by ``np.add.reduceat`` (``np.add.at`` goes element
+    by element).
+
+    Parameters
+    ----------
+    keys : array_like (flattened)
+
+    Returns
+    -------
+    order, distinct, starts : numpy.ndarray
+        The stable sorting order, the distinct keys in rising order, and where each one's run starts in
+        ``keys[order]``: ``np.add.reduceat(values[order], starts)`` sums the values of each distinct key.
+    """
+    flat = np.asarray(keys).ravel()
+    order = np.argsort(flat, kind="stable")
+    srt = flat[order]
+    starts = np.flatnonzero(np.concatenate([[True], srt[1:] != srt[:-1]])) if srt.size else np.zeros(0, int)
+    return order, srt[starts], starts
+
+
 def run_phases(d0: float, h: float, n: int, v: ArrayLike) -> np.ndarray:
     """``exp(i (d0 + g h) v)`` for ``g = 0 .. n-1`` and real `v`, as products ``S[b] R[r]`` of exact exponentials.
 

@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from ..arrays import sorted_unique
+from ..arrays import sorted_groups, sorted_unique
 from ._floquet import Branch, Problem
 from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights, warn_unconverged
 from ._kernel import indicator, lattice_integrand, pole_window, receptance_scale
@@ -254,10 +254,8 @@ def real_contribution(real, index, rows, cols, ri, ci, b0, ds):
         V = np.where(same[None], dh[hn][None, :, None] * wn[:, hn][:, :, None], V)
         # each node adds to its home column: the nodes of one column summed (a 0/1 matrix product was a
         # complex GEMM of (D R) x H x C)
-        order = np.argsort(jh, kind="stable")
-        js = jh[order]
-        first = np.flatnonzero(np.concatenate([[True], js[1:] != js[:-1]]))
-        E[:, :, js[first]] += np.swapaxes(np.add.reduceat(V[:, order], first, axis=1), 1, 2)
+        order, home_cols, starts = sorted_groups(jh)
+        E[:, :, home_cols] += np.swapaxes(np.add.reduceat(V[:, order], starts, axis=1), 1, 2)
     E *= rho[:, ri][:, :, None]
     ii, jj = np.nonzero(rows[:, None] == cols[None, :])
     E[:, ii, jj] += free[:, ci[jj]] * rho[:, ci[jj]]

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..arrays import sorted_groups
 from ._gauss_kronrod import AdaptiveResult, adaptive_gauss_kronrod, phase_weights, warn_unconverged
 from ._kernel import (
     BlockSpec,
@@ -99,20 +100,34 @@ def _home_groups(spec: BlockSpec, s: np.ndarray, uh: np.ndarray):
     hn = np.nonzero(uh >= 0)[0]
     hcol = np.array([col_of.get(int(v), -1) for v in s[hn]], dtype=int) if hn.size else np.zeros(0, int)
     hn, hcol = hn[hcol >= 0], hcol[hcol >= 0]
-    order = np.argsort(hcol, kind="stable")
-    hn, hcol = hn[order], hcol[order]
-    starts = np.nonzero(np.r_[True, hcol[1:] != hcol[:-1]])[0] if hn.size else np.zeros(0, int)
-    return hn, hcol, starts
+    order, _, starts = sorted_groups(hcol)
+    return hn[order], hcol[order], starts
+
+
+def _home_values(spec: BlockSpec, A: np.ndarray, uh: np.ndarray, fh: np.ndarray, dh: np.ndarray,
+                 hn: np.ndarray) -> np.ndarray:
+    """The home column's terms of nodes `hn` on the rows: ``w a_k a_h = (w a_h) a_k`` for ``k != h`` and ``a_h (1 +
+    w a_h)`` for ``k = h``, ``(len(hn), len(rows))``."""
+    v0 = A[hn] * fh[hn][:, None]
+    v0[np.arange(hn.size), uh[hn]] = dh[hn]
+    return v0[:, spec.ri]
+
+
+def _tails(spec: BlockSpec, smin: int, smax: int, cols: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """The free-rail tails beyond segments ``smin..smax`` of the columns `cols` at `offsets`, ``(len(cols), D)``."""
+    track, b0 = spec.track, spec.track.beta0
+    return np.array([free_rail_tail(track, spec.speed, (m + spec.sigma) * spec.Omega0, (m - smax - 0.5) * b0,
+                                    (m - smin + 0.5) * b0, offsets) for m in cols]).reshape(cols.size, offsets.size)
 
 
 def _assemble(spec: BlockSpec, res: AdaptiveResult, smin: int, smax: int) -> np.ndarray:
     """The block of every offset from the accepted nodes, plus the free-rail tails."""
-    track, c, sigma, b0 = spec.track, spec.speed, spec.sigma, spec.track.beta0
+    b0 = spec.track.beta0
     rows, cols, ri, ci, index, offsets = spec.rows, spec.cols, spec.ri, spec.ci, spec.index, spec.offsets
     q, wt, (s,) = res.nodes, res.weights, res.tags
     X, A, uh, fh, dh = res.values
     out = np.zeros((offsets.size, rows.size, cols.size), dtype=complex)
-    diag_pairs = [(i, j) for j, m in enumerate(cols) for i in np.nonzero(rows == m)[0]]
+    ii, jj = np.nonzero(rows[:, None] == cols[None, :])  # the diagonal pairs (row i and column j of one index)
     hn, hcol, starts = _home_groups(spec, s, uh)
     # the phase exp(i (q + (k - s) beta0) d) factorises into a per-node part
     # exp(i (q - s beta0) d), integrated exactly with the panels' interpolants
@@ -120,10 +135,8 @@ def _assemble(spec: BlockSpec, res: AdaptiveResult, smin: int, smax: int) -> np.
     Xr = X[:, ri]
     Aci = A[:, ci]
     if hn.size:
-        # home column: w a_k a_h = (w a_h) a_k for k != h, and a_h (1 + w a_h) for k = h
-        v0 = A[hn] * fh[hn][:, None]
-        v0[np.arange(hn.size), uh[hn]] = dh[hn]
-        v0 = v0[:, ri]
+        v0 = _home_values(spec, A, uh, fh, dh, hn)
+    tails = _tails(spec, smin, smax, cols[jj], offsets)
     u = q - s * b0
     for t, d in enumerate(offsets):
         wn = phase_weights(u, wt, np.array([d]))[0]
@@ -134,11 +147,8 @@ def _assemble(spec: BlockSpec, res: AdaptiveResult, smin: int, smax: int) -> np.
             sums = np.add.reduceat(v0 * wn[hn, None], starts, axis=0)
             E[:, hcol[starts]] += sums.T
         E *= rho[ri][:, None]
-        for i, j in diag_pairs:
-            m = cols[j]
-            E[i, j] += free[ci[j]]
-            Om = (m + sigma) * spec.Omega0
-            E[i, j] += free_rail_tail(track, c, Om, (m - smax - 0.5) * b0, (m - smin + 0.5) * b0, d)
+        E[ii, jj] += free[ci[jj]]
+        E[ii, jj] += tails[:, t]
         out[t] = E
     return out
 
@@ -178,12 +188,7 @@ class QuadratureFields:
         warn_unconverged(f"moving-load receptances at {spec.speed:g} m/s, sigma = {spec.sigma:.6g}", self.res, rtol)
         X, A, uh, fh, dh = self.res.values
         self.home, self.home_col, _ = _home_groups(spec, self.res.tags[0], uh)
-        self.v0 = None
-        if self.home.size:  # as in `_assemble`
-            hn = self.home
-            v0 = A[hn] * fh[hn][:, None]
-            v0[np.arange(hn.size), uh[hn]] = dh[hn]
-            self.v0 = v0[:, spec.ri]
+        self.v0 = _home_values(spec, A, uh, fh, dh, self.home) if self.home.size else None
 
     def at(self, offsets: np.ndarray, weights: np.ndarray, row_weights: np.ndarray | None = None) -> np.ndarray:
         """The block's fields at `offsets` [m].
@@ -203,7 +208,7 @@ class QuadratureFields:
             rows contracted too, ``(len(offsets), X, q)``.
         """
         spec, res, smin, smax = self.spec, self.res, self.smin, self.smax
-        track, c, sigma, b0 = spec.track, spec.speed, spec.sigma, spec.track.beta0
+        b0 = spec.track.beta0
         rows, cols, ri, ci = spec.rows, spec.cols, spec.ri, spec.ci
         offsets = np.atleast_1d(np.asarray(offsets, dtype=float))
         w = np.asarray(weights, dtype=complex)
@@ -213,8 +218,7 @@ class QuadratureFields:
         ii, jj = np.nonzero(rows[:, None] == cols[None, :])  # the diagonal pairs (row i and column j of one index)
         Aw = A[:, ci] @ w  # (P, q)
         u = q - s * b0
-        tails = np.stack([free_rail_tail(track, c, (cols[j] + sigma) * spec.Omega0, (cols[j] - smax - 0.5) * b0,
-                                         (cols[j] - smin + 0.5) * b0, offsets) for j in jj]) if jj.size else None
+        tails = _tails(spec, smin, smax, cols[jj], offsets)
         nq = w.shape[1]
         if row_weights is not None:
             rw = np.asarray(row_weights, dtype=complex)

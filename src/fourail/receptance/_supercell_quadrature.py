@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from ..components.supercell import SupercellTrack
+from ..arrays import sorted_groups
 from ._beam import BeamProperties, dynamic_stiffness, receptance
 from ._gauss_kronrod import adaptive_gauss_kronrod, phase_weights, warn_unconverged
 from ._kernel import BlockSpec, receptance_scale
@@ -139,10 +140,8 @@ class _Groups:
 
     @classmethod
     def of(cls, nodes: np.ndarray, rows: np.ndarray) -> "_Groups":
-        order = np.argsort(rows, kind="stable")
-        r = rows[order]
-        starts = np.flatnonzero(np.r_[True, r[1:] != r[:-1]]) if r.size else np.zeros(0, int)
-        return cls(nodes[order], r[starts], starts)
+        order, distinct, starts = sorted_groups(rows)
+        return cls(nodes[order], distinct, starts)
 
     def add(self, target: np.ndarray, values: np.ndarray, weights: np.ndarray) -> None:
         """``target[row] += sum over the row's nodes of values * weights`` (values per node, ``(n, U)``)."""

@@ -155,11 +155,9 @@ def supercell_receptance_block(
     lo, hi, seg = segment_panels(segments, spec.sigma, bs, split)
     window = pole_window(track.track, (max(abs(smin), abs(smax)) + 1.5) * Os, beta0=bs)
     res, out = integrate_panels(cell, c, spec, lo, hi, seg, window, rtol, max_panels, mirror=_MIRROR)
-    offs, index = spec.offsets, spec.index
-    for t, d in enumerate(offs):
-        for j, m in enumerate(index):
-            Om = (m + spec.sigma) * Os
-            out[t, j, j] += free_rail_tail(track.track, c, Om, (m - smax - 0.5) * bs, (m - smin + 0.5) * bs, d)
+    for j, m in enumerate(spec.index):  # each column's tails at all offsets at once
+        out[:, j, j] += free_rail_tail(track.track, c, (m + spec.sigma) * Os, (m - smax - 0.5) * bs,
+                                       (m - smin + 0.5) * bs, spec.offsets)
     qn = res.nodes
     block = out[:, spec.ri][:, :, spec.ci]
     if return_info:
