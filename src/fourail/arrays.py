@@ -25,15 +25,14 @@ def sorted_unique(values: ArrayLike, return_inverse: bool = False):
     unique : numpy.ndarray
     inverse : numpy.ndarray of int, only with `return_inverse`
     """
-    flat = np.asarray(values).ravel()
-    order = np.argsort(flat, kind="stable")
-    srt = flat[order]
-    new = np.concatenate([[True], srt[1:] != srt[:-1]]) if srt.size else np.zeros(0, bool)
+    order, distinct, starts = sorted_groups(values)
     if not return_inverse:
-        return srt[new]
-    inv = np.empty(flat.size, dtype=int)
-    inv[order] = np.cumsum(new) - 1
-    return srt[new], inv
+        return distinct
+    steps = np.zeros(order.size, dtype=int)
+    steps[starts[1:]] = 1
+    inv = np.empty(order.size, dtype=int)
+    inv[order] = np.cumsum(steps)
+    return distinct, inv
 
 
 def sorted_groups(keys: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
