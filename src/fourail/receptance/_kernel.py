@@ -273,20 +273,13 @@ def free_rail_tail(track: Track, speed: float, Omega: float, beta_lo: float, bet
     (complex; an array for an array of offsets `d` [m])."""
     # moduli that vary with omega along the tail (viscous, causal): numerically at d = 0
     numeric = track.damping.kind in ("viscous", "causal")
-    if np.ndim(d) == 0:
-        total = 0.0 + 0.0j
-        for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
-            if numeric and d == 0.0:
-                total += _viscous_tail(track, speed, Omega, B, sign)
-            else:
-                total += complex(_expanded_tail(track, speed, Omega, B, sign, d))
-        return total / (2.0 * math.pi)
-    d = np.asarray(d, dtype=float)
-    at0 = (d == 0.0) if numeric else np.zeros(d.shape, dtype=bool)
-    total = np.zeros(d.shape, dtype=complex)
+    dd = np.atleast_1d(np.asarray(d, dtype=float))
+    at0 = (dd == 0.0) if numeric else np.zeros(dd.shape, dtype=bool)
+    total = np.zeros(dd.shape, dtype=complex)
     for B, sign in ((beta_hi, 1.0), (-beta_lo, -1.0)):
         if not at0.all():
-            total[~at0] += _expanded_tail(track, speed, Omega, B, sign, d[~at0])
+            total[~at0] += _expanded_tail(track, speed, Omega, B, sign, dd[~at0])
         if at0.any():
             total[at0] += _viscous_tail(track, speed, Omega, B, sign)
-    return total / (2.0 * math.pi)
+    total /= 2.0 * math.pi
+    return complex(total[0]) if np.ndim(d) == 0 else total.reshape(np.shape(d))

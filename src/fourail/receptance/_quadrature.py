@@ -75,6 +75,16 @@ def _initial_panels(spec: BlockSpec, segments: np.ndarray, per_zone: int, split_
     return np.concatenate(lo_list), np.concatenate(hi_list), np.concatenate(seg_list)
 
 
+def _integrated(spec: BlockSpec, rtol: float, extra_segments: int,
+                max_panels: int) -> tuple[AdaptiveResult, int, int]:
+    """`_integrate` over the block's segments and `extra_segments` each side, warned if unconverged: ``(result,
+    smin, smax)``."""
+    smin, smax = int(spec.index.min()) - extra_segments, int(spec.index.max()) + extra_segments
+    res = _integrate(spec, smin, smax, rtol, max_panels)
+    warn_unconverged(f"moving-load receptances at {spec.speed:g} m/s, sigma = {spec.sigma:.6g}", res, rtol)
+    return res, smin, smax
+
+
 def _integrate(spec: BlockSpec, smin: int, smax: int, rtol: float, max_panels: int) -> AdaptiveResult:
     """Adaptive quadrature over segments ``smin..smax``; values ``(X, A, uh, fh, dh)`` per node."""
     track, c, b0 = spec.track, spec.speed, spec.track.beta0
@@ -156,9 +166,7 @@ def _assemble(spec: BlockSpec, res: AdaptiveResult, smin: int, smax: int) -> np.
 def quadrature_block(spec: BlockSpec, *, rtol: float = 1e-8, extra_segments: int = 24,
                      max_panels: int = 200_000) -> tuple[np.ndarray, QuadratureInfo]:
     """The block of `spec` by adaptive quadrature, and its `QuadratureInfo`."""
-    smin, smax = int(spec.index.min()) - extra_segments, int(spec.index.max()) + extra_segments
-    res = _integrate(spec, smin, smax, rtol, max_panels)
-    warn_unconverged(f"moving-load receptances at {spec.speed:g} m/s, sigma = {spec.sigma:.6g}", res, rtol)
+    res, smin, smax = _integrated(spec, rtol, extra_segments, max_panels)
     out = _assemble(spec, res, smin, smax)
     info = QuadratureInfo(panels=res.panels, nodes=int(res.nodes.size), segments=smax - smin + 1,
                           error_estimate=res.error, converged=res.converged)
@@ -182,10 +190,7 @@ class QuadratureFields:
     def __init__(self, spec: BlockSpec, rtol: float = 1e-8, extra_segments: int = 24,
                  max_panels: int = 200_000) -> None:
         self.spec = spec
-        self.smin = int(spec.index.min()) - extra_segments
-        self.smax = int(spec.index.max()) + extra_segments
-        self.res = _integrate(spec, self.smin, self.smax, rtol, max_panels)
-        warn_unconverged(f"moving-load receptances at {spec.speed:g} m/s, sigma = {spec.sigma:.6g}", self.res, rtol)
+        self.res, self.smin, self.smax = _integrated(spec, rtol, extra_segments, max_panels)
         X, A, uh, fh, dh = self.res.values
         self.home, self.home_col, _ = _home_groups(spec, self.res.tags[0], uh)
         self.v0 = _home_values(spec, A, uh, fh, dh, self.home) if self.home.size else None
