@@ -160,8 +160,13 @@ PASSBY_LINE = ("- The pass-by's wheel sums and study points in batches (`tests/t
                '(measured 1.8e-16), seeds, residues and columns within 1e-13 (1e-11 for the causal law\'s residues), '
                'the real-axis nodes and weights identical, four damping laws, speed and pad-stiffness chains; the grouped '
                'quadrature\'s groups as each alone (acceptance, budget, convergence); forces within 1e-12 of the '
-               "largest dynamic component of each point's own solve (measured 1.2e-14), one wheel and the locomotive. These "
-               'are checks of the same quantity by the same method; the independent one for the pass-by remains the '
+               "largest dynamic component of each point's own solve (measured 1.2e-14), one wheel and the locomotive. "
+               'The `n = 0` block in real form (`tests/solver/test_conjugate_blocks.py`): the same solutions as the complex '
+               'system for any right-hand side, split included, and the forces of the locomotive on two harmonics within '
+               '1e-13 of the largest dynamic one of the complex solves; the fields of a block that fails the guard, '
+               'contracted at the quadrature\'s nodes (`tests/receptance/test_quadrature_fields.py`), within 1e-13 of '
+               'the formed blocks\' (three damping laws, sigma 0 and 0.35, with and without row weights). '
+               'These are checks of the same quantity by the same method; the independent one for the pass-by remains the '
                'time-domain model.')
 NOISE_LINE = ('- Rolling noise (`tests/noise/`): the rail\'s and sleepers\' vibration energy over a pass, integrated '
               'exactly from the fixed-frame spectra of the series (`fourail.receptance.passage`), against the pass-by '
